@@ -1,0 +1,528 @@
+"""AST → checked `Mission`: resolve names, evaluate constants, convert units, and reject
+whatever the mission model cannot mean, each time with the place it was written."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import networkx as nx
+
+from . import ast
+from . import model as m
+from .errors import ModelError
+from .variants import WORLD, Variant
+
+UNIT_SECONDS = {"s": 1.0, "min": 60.0, "h": 3600.0}
+PROBABILITY_TOLERANCE = 1e-9
+DEFAULT_REWARD = "reward"
+_CMP_OPS = {"=", "!=", "<", "<=", ">", ">="}
+
+
+@dataclass
+class _Scope:
+    """Names declared so far, with where each was declared (for duplicate errors)."""
+
+    consts: dict[str, float] = field(default_factory=dict)
+    dists: dict[str, ast.DistributionDecl] = field(default_factory=dict)
+    seen: dict[tuple[str, str], ast.Pos] = field(default_factory=dict)
+
+    def declare(self, kind: str, name: str, pos: ast.Pos) -> None:
+        if (kind, name) in self.seen:
+            raise ModelError(f"duplicate {kind} {name!r} (first declared at {self.seen[kind, name]})",
+                             pos)
+        self.seen[kind, name] = pos
+
+
+def check_program(program: ast.Program, source: str) -> m.Mission:
+    """Check a parsed program and build its typed mission (raises ModelError)."""
+    return _Checker(program, source).mission()
+
+
+class _Checker:
+    def __init__(self, program: ast.Program, source: str):
+        self.program = program
+        self.source = source
+        self.scope = _Scope()
+        self.warnings: list[str] = []
+        self.difficulty_names: tuple[str, ...] = ()
+        self.time_step: float | None = None
+
+    def _all(self, kind):
+        return [d for d in self.program.declarations if isinstance(d, kind)]
+
+    # ---- top level -------------------------------------------------------------------
+    def mission(self) -> m.Mission:
+        header = self._header()
+        for decl in self.program.declarations:  # constants and distributions in file order
+            if isinstance(decl, ast.ConstDecl):
+                self.scope.declare("constant", decl.name, decl.pos)
+                self.scope.consts[decl.name] = self.number(decl.value)
+            elif isinstance(decl, ast.DistributionDecl):
+                self.scope.declare("distribution", decl.name, decl.pos)
+                self.scope.dists[decl.name] = decl
+        self.difficulty_names = self._difficulties()
+        services = self._services()
+        nodes, start, tasks, edges = self._map(services)
+        variant, variant_pos = self._variant()
+        rewards = self._reward_structures(services)
+        labels = self._labels(nodes, tasks, services)
+        properties = self._properties(labels, rewards, nodes, tasks, services)
+        self._warn_unreachable(nodes, start, tasks, edges)
+        return m.Mission(
+            name=header.name, source=self.source, time_step=self.time_step,
+            default_horizon=self._default_horizon(header), difficulty_names=self.difficulty_names,
+            services=services, nodes=nodes, start=start, tasks=tasks, edges=edges,
+            variant=variant, variant_pos=variant_pos, reward_structures=rewards, labels=labels,
+            properties=properties, constants=dict(self.scope.consts),
+            warnings=tuple(self.warnings))
+
+    def _header(self) -> ast.ModelDecl:
+        headers = self._all(ast.ModelDecl)
+        if not headers:
+            raise ModelError("no model header: expected 'model \"NAME\" { time_step = 5 s; }'",
+                             ast.Pos(self.source, 1, 1))
+        if len(headers) > 1:
+            raise ModelError(f"second model header (the first is at {headers[0].pos})",
+                             headers[1].pos)
+        header = headers[0]
+        settings: dict[str, ast.Duration] = {}
+        for key, value, pos in header.settings:
+            if key in settings:
+                raise ModelError(f"duplicate setting {key!r}", pos)
+            settings[key] = value
+        if "time_step" not in settings:
+            raise ModelError("the model header needs 'time_step = DURATION;'", header.pos)
+        step = settings["time_step"]
+        self.time_step = self.seconds(step)
+        if self.time_step <= 0:
+            raise ModelError("time_step must be a positive duration", step.pos)
+        return header
+
+    def _default_horizon(self, header: ast.ModelDecl) -> float | None:
+        for key, value, pos in header.settings:
+            if key == "horizon":
+                seconds = self.seconds(value)
+                if seconds <= 0:
+                    raise ModelError("horizon must be a positive duration", value.pos)
+                return seconds
+        return None
+
+    # ---- numbers, durations, distributions ---------------------------------------------
+    def number(self, expr: ast.Expr) -> float:
+        if isinstance(expr, ast.Number):
+            value = expr.value
+        elif isinstance(expr, ast.ConstRef):
+            if expr.name not in self.scope.consts:
+                raise ModelError(f"unknown constant {expr.name!r}", expr.pos)
+            value = self.scope.consts[expr.name]
+        elif isinstance(expr, ast.Neg):
+            value = -self.number(expr.operand)
+        else:
+            left, right = self.number(expr.left), self.number(expr.right)
+            if expr.op == "/" and right == 0:
+                raise ModelError("division by zero", expr.pos)
+            value = {"+": left + right, "-": left - right, "*": left * right}.get(expr.op)
+            if value is None:
+                value = left / right
+        if not math.isfinite(value):
+            raise ModelError("number out of range", expr.pos)
+        return value
+
+    def seconds(self, duration: ast.Duration) -> float:
+        value = self.number(duration.amount) * UNIT_SECONDS[duration.unit]
+        if not math.isfinite(value):
+            raise ModelError("duration out of range", duration.pos)
+        return value
+
+    def step_duration(self, duration: ast.Duration) -> float:
+        """Seconds of a duration that must last at least one time step."""
+        seconds = self.seconds(duration)
+        if seconds <= 0:
+            raise ModelError("a duration must be positive", duration.pos)
+        if m.seconds_to_steps(seconds, self.time_step) > 10_000_000:
+            raise ModelError("duration too long: more than 10^7 time steps", duration.pos)
+        return seconds
+
+    def _resolve(self, dist: ast.Dist, seen=()) -> ast.Dist:
+        if not isinstance(dist, ast.DistRef):
+            return dist
+        if dist.name not in self.scope.dists:
+            raise ModelError(f"unknown distribution {dist.name!r}", dist.pos)
+        if dist.name in seen:
+            raise ModelError(f"distribution {dist.name!r} refers to itself", dist.pos)
+        return self._resolve(self.scope.dists[dist.name].dist, seen + (dist.name,))
+
+    def _probabilities(self, dist: ast.Categorical) -> list[float]:
+        probs = []
+        for outcome in dist.outcomes:
+            p = self.number(outcome.probability)
+            if not 0 <= p <= 1:
+                raise ModelError(f"probability {p:g} is not in [0, 1]", outcome.probability.pos)
+            probs.append(p)
+        total = math.fsum(probs)
+        if abs(total - 1) > PROBABILITY_TOLERANCE:
+            raise ModelError(f"probabilities sum to {total:.12g}, expected 1 (within 1e-9)",
+                             dist.pos)
+        return probs
+
+    def duration_dist(self, dist: ast.Dist) -> m.DurationDist:
+        """A distribution over durations (a single duration is deterministic)."""
+        dist = self._resolve(dist)
+        if isinstance(dist, ast.PointDist):
+            return m.DurationDist((self.step_duration(dist.duration),), (1.0,))
+        for outcome in dist.outcomes:
+            if not isinstance(outcome.value, ast.Duration):
+                raise ModelError(f"expected a duration such as '40 s', found {outcome.value!r}",
+                                 outcome.pos)
+        probs = self._probabilities(dist)
+        seconds = tuple(self.step_duration(o.value) for o in dist.outcomes)
+        kept = [(s, p) for s, p in zip(seconds, probs) if p > 0]
+        return m.DurationDist(tuple(s for s, _ in kept), tuple(p for _, p in kept))
+
+    def difficulty_dist(self, dist: ast.Dist) -> tuple[float, ...]:
+        """P(d) over the declared difficulty levels, in their order."""
+        dist = self._resolve(dist)
+        if not isinstance(dist, ast.Categorical):
+            raise ModelError("expected a distribution over difficulty levels, e.g. "
+                             "{low: 0.7, high: 0.3}", dist.pos)
+        probs = self._probabilities(dist)
+        result = [0.0] * len(self.difficulty_names)
+        seen = set()
+        for outcome, p in zip(dist.outcomes, probs):
+            name = outcome.value
+            if not isinstance(name, str):
+                raise ModelError("expected a difficulty name, found a duration", outcome.pos)
+            index = self.difficulty(name, outcome.pos)
+            if name in seen:
+                raise ModelError(f"difficulty {name!r} appears twice", outcome.pos)
+            seen.add(name)
+            result[index] = p
+        return tuple(result)
+
+    def difficulty(self, name: str, pos: ast.Pos) -> int:
+        if name not in self.difficulty_names:
+            known = ", ".join(self.difficulty_names) or "none declared"
+            raise ModelError(f"unknown difficulty {name!r} (known: {known})", pos)
+        return self.difficulty_names.index(name)
+
+    # ---- difficulty and services --------------------------------------------------------
+    def _difficulties(self) -> tuple[str, ...]:
+        decls = self._all(ast.DifficultyDecl)
+        if len(decls) > 1:
+            raise ModelError(f"second difficulty declaration (the first is at {decls[0].pos})",
+                             decls[1].pos)
+        if not decls:
+            return ()
+        names: list[str] = []
+        for name, pos in decls[0].levels:
+            if name in names:
+                raise ModelError(f"duplicate difficulty level {name!r}", pos)
+            names.append(name)
+        return tuple(names)
+
+    def _services(self) -> dict[str, m.Service]:
+        services = {}
+        for decl in self._all(ast.ServiceDecl):
+            self.scope.declare("service", decl.name, decl.pos)
+            services[decl.name] = self._service(decl)
+        return services
+
+    def _service(self, decl: ast.ServiceDecl) -> m.Service:
+        if not decl.levels:
+            raise ModelError(f"service {decl.name!r} has no levels", decl.pos)
+        names, rewards = [], []
+        for level in decl.levels:
+            if level.name in names:
+                raise ModelError(f"duplicate level {level.name!r} in service {decl.name!r}",
+                                 level.pos)
+            reward = self.number(level.reward)
+            if reward < 0:
+                raise ModelError(f"negative reward {reward:g}", level.reward.pos)
+            names.append(level.name)
+            rewards.append(reward)
+        if not self.difficulty_names:
+            raise ModelError("a service needs difficulty levels: declare "
+                             "'difficulty NAME { d1, d2 }'", decl.pos)
+        durations, multipliers = self._service_durations(decl, len(names))
+        return m.Service(decl.name, tuple(names), tuple(rewards), durations, multipliers,
+                         pos=decl.pos)
+
+    def _per_difficulty(self, items, where: ast.Pos) -> tuple[m.DurationDist, ...]:
+        found: dict[int, m.DurationDist] = {}
+        for item in items:
+            index = self.difficulty(item.difficulty, item.pos)
+            if index in found:
+                raise ModelError(f"difficulty {item.difficulty!r} given twice", item.pos)
+            found[index] = self.duration_dist(item.dist)
+        missing = [d for i, d in enumerate(self.difficulty_names) if i not in found]
+        if missing:
+            raise ModelError(f"no duration for difficulty {', '.join(missing)}", where)
+        return tuple(found[i] for i in range(len(self.difficulty_names)))
+
+    def _service_durations(self, decl: ast.ServiceDecl, max_level: int):
+        if not decl.durations:
+            raise ModelError(f"service {decl.name!r} has no durations", decl.pos)
+        loglinear = [d for d in decl.durations if isinstance(d, ast.LogLinearDurations)]
+        if loglinear and len(decl.durations) > 1:
+            raise ModelError("a service has either one 'duration loglinear' block or "
+                             "'duration L -> L'' blocks, not both", decl.durations[1].pos)
+        if loglinear:
+            return self._loglinear(loglinear[0], max_level)
+        durations = {}
+        for block in decl.durations:
+            key = (block.from_level, block.to_level)
+            if not 0 <= block.from_level < block.to_level <= max_level:
+                raise ModelError(f"level transition {key[0]} -> {key[1]} is not within "
+                                 f"0..{max_level} going up", block.pos)
+            if key in durations:
+                raise ModelError(f"duplicate durations for {key[0]} -> {key[1]}", block.pos)
+            durations[key] = self._per_difficulty(block.per_difficulty, block.pos)
+        return durations, None
+
+    def _loglinear(self, block: ast.LogLinearDurations, max_level: int):
+        multipliers = tuple(self.number(x) for x in block.multipliers)
+        if len(multipliers) != max_level:
+            raise ModelError(f"expected {max_level} multipliers (one per level), found "
+                             f"{len(multipliers)}", block.pos)
+        steps = (0.0,) + multipliers
+        if any(b <= a for a, b in zip(steps, steps[1:])):
+            raise ModelError("log-linear multipliers must be positive and increasing", block.pos)
+        base = self._per_difficulty(block.per_difficulty, block.pos)
+        durations = {}
+        for low in range(max_level):
+            for high in range(low + 1, max_level + 1):
+                factor = steps[high] - steps[low]
+                scaled = tuple(d.scaled(factor) for d in base)
+                for d in scaled:
+                    if min(d.seconds) * 1 <= 0 or m.seconds_to_steps(min(d.seconds),
+                                                                     self.time_step) < 1:
+                        raise ModelError(f"duration for {low} -> {high} rounds to 0 steps",
+                                         block.pos)
+                durations[(low, high)] = scaled
+        return durations, multipliers
+
+    # ---- the map ------------------------------------------------------------------------
+    def _map(self, services):
+        maps = self._all(ast.MapDecl)
+        if not maps:
+            raise ModelError("no map: expected 'map { node ...; start ...; }'",
+                             ast.Pos(self.source, 1, 1))
+        items = [item for decl in maps for item in decl.items]
+        nodes, index = [], {}
+        for item in items:
+            if isinstance(item, ast.NodeDecl):
+                self.scope.declare("node", item.name, item.pos)
+                xy = tuple(self.number(c) for c in item.at) if item.at else None
+                index[item.name] = len(nodes)
+                nodes.append(m.Node(item.name, xy))
+
+        def node(name: str, pos: ast.Pos) -> int:
+            if name not in index:
+                raise ModelError(f"unknown node {name!r}", pos)
+            return index[name]
+
+        starts = [i for i in items if isinstance(i, ast.StartDecl)]
+        if not starts:
+            raise ModelError("no start node: expected 'start NODE;' in the map", maps[0].pos)
+        if len(starts) > 1:
+            raise ModelError(f"second start node (the first is at {starts[0].pos})", starts[1].pos)
+        start = node(starts[0].node, starts[0].pos)
+        tasks, task_nodes = [], set()
+        for item in items:
+            if isinstance(item, ast.TaskDecl):
+                where = node(item.node, item.pos)
+                if where in task_nodes:
+                    raise ModelError(f"node {item.node!r} already has a task", item.pos)
+                if item.service not in services:
+                    raise ModelError(f"unknown service {item.service!r}", item.pos)
+                task_nodes.add(where)
+                tasks.append(m.Task(where, item.service, self.difficulty_dist(item.difficulty)))
+        edges = []
+        for item in items:
+            if isinstance(item, ast.EdgeDecl):
+                source, target = node(item.source, item.pos), node(item.target, item.pos)
+                if source == target:
+                    raise ModelError(f"edge from {item.source!r} to itself", item.pos)
+                travel = self.duration_dist(item.travel)
+                edges.append(m.Edge(source, target, travel))
+                if not item.directed:
+                    edges.append(m.Edge(target, source, travel))
+        seen_pairs = set()
+        for edge in edges:
+            pair = (edge.source, edge.target)
+            if pair in seen_pairs:
+                edge_decl = next(i for i in items if isinstance(i, ast.EdgeDecl)
+                                 and {index[i.source], index[i.target]} == set(pair))
+                raise ModelError(f"more than one edge from {nodes[pair[0]].name!r} to "
+                                 f"{nodes[pair[1]].name!r}", edge_decl.pos)
+            seen_pairs.add(pair)
+        return tuple(nodes), start, tuple(tasks), tuple(edges)
+
+    def _warn_unreachable(self, nodes, start, tasks, edges) -> None:
+        graph = nx.DiGraph()
+        graph.add_nodes_from(range(len(nodes)))
+        graph.add_edges_from((e.source, e.target) for e in edges)
+        reachable = nx.descendants(graph, start) | {start}
+        task_decls = {}
+        for decl in self._all(ast.MapDecl):
+            for item in decl.items:
+                if isinstance(item, ast.TaskDecl):
+                    task_decls[item.node] = item.pos
+        for task in tasks:
+            if task.node not in reachable:
+                name = nodes[task.node].name
+                self.warnings.append(f"{task_decls[name]}: warning: task node {name!r} is not "
+                                     "reachable from the start node")
+
+    # ---- planner and rewards --------------------------------------------------------------
+    def _variant(self) -> tuple[Variant, ast.Pos | None]:
+        planners = self._all(ast.PlannerDecl)
+        if len(planners) > 1:
+            raise ModelError(f"second planner block (the first is at {planners[0].pos})",
+                             planners[1].pos)
+        if not planners:
+            return WORLD, None
+        try:
+            return Variant.parse(planners[0].variant), planners[0].pos
+        except ValueError as err:
+            raise ModelError(str(err), planners[0].pos) from None
+
+    def _reward_structures(self, services) -> dict[str, dict[tuple[str, int], float]]:
+        structures = {DEFAULT_REWARD: {(s.name, level + 1): r for s in services.values()
+                                       for level, r in enumerate(s.level_rewards)}}
+        for decl in self._all(ast.RewardsDecl):
+            if decl.name in structures:
+                raise ModelError(f"duplicate reward structure {decl.name!r}", decl.pos)
+            table = {}
+            for item in decl.items:
+                if item.service not in services:
+                    raise ModelError(f"unknown service {item.service!r}", item.pos)
+                level = services[item.service].level_index(item.level)
+                if level is None:
+                    raise ModelError(f"service {item.service!r} has no level {item.level!r}",
+                                     item.pos)
+                value = self.number(item.value)
+                if value < 0:
+                    raise ModelError(f"negative reward {value:g}", item.value.pos)
+                table[(item.service, level)] = value
+            structures[decl.name] = table
+        return structures
+
+    # ---- labels and properties -------------------------------------------------------------
+    def _labels(self, nodes, tasks, services) -> dict[str, m.Formula]:
+        decls: dict[str, ast.LabelDecl] = {}
+        for decl in self._all(ast.LabelDecl):
+            if decl.name == "end" or decl.name in decls:
+                raise ModelError(f"duplicate label {decl.name!r}", decl.pos)
+            decls[decl.name] = decl
+        resolver = _FormulaResolver(self, decls, nodes, tasks, services)
+        return {name: resolver.label(name, decl.pos) for name, decl in decls.items()}
+
+    def _properties(self, labels, rewards, nodes, tasks, services) -> tuple[m.Property, ...]:
+        resolver = _FormulaResolver(self, {}, nodes, tasks, services, labels)
+        properties, names = [], set()
+        for decl in self._all(ast.PropertyDecl):
+            if decl.name in names:
+                raise ModelError(f"duplicate property {decl.name!r}", decl.pos)
+            names.add(decl.name)
+            properties.append(resolve_property(decl.prop, decl.name, resolver, rewards))
+        return tuple(properties)
+
+
+def check_property(mission: m.Mission, prop: ast.PropertyAst, name: str) -> m.Property:
+    """Resolve an ad hoc property (e.g. from `--property`) against a checked mission."""
+    checker = _Checker(ast.Program(()), mission.source)
+    checker.scope.consts = dict(mission.constants)
+    checker.difficulty_names = mission.difficulty_names
+    checker.time_step = mission.time_step
+    resolver = _FormulaResolver(checker, {}, mission.nodes, mission.tasks, mission.services,
+                                mission.labels)
+    return resolve_property(prop, name, resolver, mission.reward_structures)
+
+
+def resolve_property(prop: ast.PropertyAst, name: str, resolver: "_FormulaResolver",
+                     rewards) -> m.Property:
+    reward = None
+    if prop.kind == "R":
+        reward = prop.reward or DEFAULT_REWARD
+        if reward not in rewards:
+            raise ModelError(f"unknown reward structure {reward!r} (known: "
+                             f"{', '.join(sorted(rewards))})", prop.pos)
+    elif prop.reward is not None:
+        raise ModelError("a reward structure name goes with R, not P", prop.pos)
+    return m.Property(name, prop.kind, prop.direction, resolver.formula(prop.target), reward,
+                      prop.text)
+
+
+class _FormulaResolver:
+    """Boolean AST → `model.Formula` with nodes, levels and difficulties as indices."""
+
+    def __init__(self, checker: _Checker, decls, nodes, tasks, services, resolved=None):
+        self.checker = checker
+        self.decls = decls
+        self.nodes = {n.name: i for i, n in enumerate(nodes)}
+        self.tasks = tasks
+        self.services = services
+        self.resolved: dict[str, m.Formula] = dict(resolved or {})
+        self.in_progress: set[str] = set()
+
+    def label(self, name: str, pos: ast.Pos) -> m.Formula:
+        if name == "end":
+            return m.End()
+        if name in self.resolved:
+            return self.resolved[name]
+        if name not in self.decls:
+            raise ModelError(f"unknown label {name!r}", pos)
+        if name in self.in_progress:
+            raise ModelError(f"label {name!r} is defined in terms of itself", pos)
+        self.in_progress.add(name)
+        self.resolved[name] = self.formula(self.decls[name].expr)
+        self.in_progress.discard(name)
+        return self.resolved[name]
+
+    def formula(self, expr: ast.BoolExpr) -> m.Formula:
+        if isinstance(expr, ast.BoolConst):
+            return m.Const(expr.value)
+        if isinstance(expr, ast.LabelRef):
+            return self.label(expr.name, expr.pos)
+        if isinstance(expr, ast.AtNode):
+            if expr.node not in self.nodes:
+                raise ModelError(f"unknown node {expr.node!r}", expr.pos)
+            return m.AtNode(self.nodes[expr.node])
+        if isinstance(expr, ast.LevelCmp):
+            return self._levels(expr)
+        if isinstance(expr, ast.DifficultyCmp):
+            return m.DifficultyAtom(expr.op, self.checker.difficulty(expr.difficulty, expr.pos))
+        if isinstance(expr, ast.TimeCmp):
+            return m.TimeAtom(expr.op, self.checker.seconds(expr.duration))
+        if isinstance(expr, ast.Not):
+            return m.Not(self.formula(expr.operand))
+        left, right = self.formula(expr.left), self.formula(expr.right)
+        return m.And(left, right) if expr.op == "&" else m.Or(left, right)
+
+    def _levels(self, expr: ast.LevelCmp) -> m.LevelAtom:
+        if expr.node is not None:
+            if expr.node not in self.nodes:
+                raise ModelError(f"unknown node {expr.node!r}", expr.pos)
+            node = self.nodes[expr.node]
+            locations = [k for k, t in enumerate(self.tasks) if t.node == node]
+            if not locations:
+                raise ModelError(f"node {expr.node!r} has no task, so no level", expr.pos)
+        else:
+            locations = list(range(len(self.tasks)))
+        levels = []
+        for k in locations:
+            service = self.services[self.tasks[k].service]
+            if isinstance(expr.level, int):
+                level = expr.level
+                if level > service.max_level:
+                    raise ModelError(f"level {level} is above the top level {service.max_level} "
+                                     f"of service {service.name!r}", expr.pos)
+            else:
+                level = service.level_index(expr.level)
+                if level is None:
+                    raise ModelError(f"service {service.name!r} has no level {expr.level!r}",
+                                     expr.pos)
+            levels.append(level)
+        return m.LevelAtom(tuple(locations), tuple(levels), expr.op,
+                           expr.quantifier or "all")

@@ -1,0 +1,52 @@
+"""Collects a model's outcome entries group by group, then assembles the TimedMDP.
+
+A *group* is many configurations that take the same action with the same duration
+distribution (for example: serve at shelf 3 at level 1 with difficulty high, for every
+combination of the other locations' levels). Groups are few; configurations are many; so the
+Python loop runs over groups and numpy broadcasts over configurations.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+from uvcheck.engine.timed import TimedMDP, assemble
+
+
+class EntryCollector:
+    def __init__(self, reward_names):
+        self.reward_names = tuple(reward_names)
+        self.parts: list[tuple] = []
+        self.action_names: list[str] = []
+        self._action_ids: dict[str, int] = {}
+
+    def action(self, name: str) -> int:
+        if name not in self._action_ids:
+            self._action_ids[name] = len(self.action_names)
+            self.action_names.append(name)
+        return self._action_ids[name]
+
+    def add(self, configs: np.ndarray, slot: int, action: int, delays: np.ndarray,
+            probs: np.ndarray, targets: np.ndarray, rewards: dict[str, float] | None = None):
+        """Every config in `configs` gets one choice in `slot` with the outcomes
+        (delays[j], targets[i, j]) with probability probs[j] (targets: shape (G, m) or (m,))."""
+        configs = np.asarray(configs, dtype=np.int64)
+        g, m = len(configs), len(delays)
+        if g == 0 or m == 0:
+            return
+        targets = np.broadcast_to(np.asarray(targets, dtype=np.int64), (g, m))
+        self.parts.append((np.repeat(configs, m), np.full(g * m, slot, dtype=np.int64),
+                           np.tile(np.asarray(delays, dtype=np.int64), g),
+                           targets.reshape(-1), np.tile(np.asarray(probs, dtype=float), g),
+                           action, {k: float(v) for k, v in (rewards or {}).items()}))
+
+    def assemble(self, horizon_steps: int, n_configs: int, n_chance: int,
+                 chance: sp.csr_matrix, initial: int, factors: dict) -> TimedMDP:
+        cat = lambda i: np.concatenate([p[i] for p in self.parts])  # noqa: E731
+        sizes = [len(p[0]) for p in self.parts]
+        actions = np.repeat([p[5] for p in self.parts], sizes).astype(np.int32)
+        rewards = {name: np.repeat([p[6].get(name, 0.0) for p in self.parts], sizes)
+                   for name in self.reward_names}
+        return assemble(horizon_steps, n_configs, n_chance, cat(0), cat(1), cat(2), cat(3),
+                        cat(4), actions, tuple(self.action_names), rewards, chance, initial,
+                        factors)

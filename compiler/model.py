@@ -1,0 +1,201 @@
+"""The typed, checked mission: every name resolved, every number a float, every duration
+in seconds. Built by `checker.check_program`; consumed by the state-space builders."""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .variants import Variant
+
+
+@dataclass(frozen=True)
+class DurationDist:
+    """A categorical distribution over durations in seconds."""
+
+    seconds: tuple[float, ...]
+    probs: tuple[float, ...]
+
+    def scaled(self, factor: float) -> "DurationDist":
+        return DurationDist(tuple(s * factor for s in self.seconds), self.probs)
+
+    def steps(self, time_step: float) -> tuple[np.ndarray, np.ndarray]:
+        """(steps, probs): each duration rounded up to whole steps, equal steps merged."""
+        steps = np.array([seconds_to_steps(s, time_step) for s in self.seconds], dtype=np.int64)
+        unique, inverse = np.unique(steps, return_inverse=True)
+        probs = np.zeros(len(unique))
+        np.add.at(probs, inverse, np.asarray(self.probs, dtype=float))
+        return unique, probs
+
+    def mean_seconds(self) -> float:
+        return float(np.dot(self.seconds, self.probs))
+
+
+def seconds_to_steps(seconds: float, time_step: float) -> int:
+    """ceil(seconds / Δ), robust to float noise such as 0.1 + 0.2 (mission model §2)."""
+    ratio = seconds / time_step
+    nearest = round(ratio)
+    if math.isclose(ratio, nearest, rel_tol=1e-12, abs_tol=1e-12):
+        return int(nearest)
+    return int(math.ceil(ratio))
+
+
+@dataclass(frozen=True)
+class Service:
+    """A service type: levels 1..L with rewards, and how long each level transition takes."""
+
+    name: str
+    level_names: tuple[str, ...]
+    level_rewards: tuple[float, ...]
+    # (from_level, to_level) -> one distribution per difficulty index
+    durations: dict[tuple[int, int], tuple[DurationDist, ...]]
+    # the log-linear multipliers m_1..m_L when durations were given that way
+    multipliers: tuple[float, ...] | None = None
+    pos: object = field(default=None, compare=False)  # where it was declared, for errors
+
+    @property
+    def max_level(self) -> int:
+        return len(self.level_names)
+
+    def duration(self, from_level: int, to_level: int, difficulty: int) -> DurationDist:
+        return self.durations[(from_level, to_level)][difficulty]
+
+    def level_index(self, name: str) -> int | None:
+        return self.level_names.index(name) + 1 if name in self.level_names else None
+
+
+@dataclass(frozen=True)
+class Node:
+    name: str
+    xy: tuple[float, float] | None
+
+
+@dataclass(frozen=True)
+class Task:
+    """A node that carries a service; `difficulty` is P_v(d) over the difficulty levels."""
+
+    node: int
+    service: str
+    difficulty: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class Edge:
+    """A directed travel option; an undirected edge of the file becomes two of these."""
+
+    source: int
+    target: int
+    travel: DurationDist
+
+
+# ---- state formulas (labels and property targets), names resolved to indices ------------
+@dataclass(frozen=True)
+class Const:
+    value: bool
+
+
+@dataclass(frozen=True)
+class End:
+    """Holds in the end state only (the built-in label "end")."""
+
+
+@dataclass(frozen=True)
+class AtNode:
+    node: int
+
+
+@dataclass(frozen=True)
+class LevelAtom:
+    """Levels of `locations` (task indices) compared with per-location `levels`."""
+
+    locations: tuple[int, ...]
+    levels: tuple[int, ...]
+    op: str
+    quantifier: str  # all | any
+
+
+@dataclass(frozen=True)
+class DifficultyAtom:
+    op: str
+    difficulty: int
+
+
+@dataclass(frozen=True)
+class TimeAtom:
+    op: str
+    seconds: float
+
+
+@dataclass(frozen=True)
+class Not:
+    operand: "Formula"
+
+
+@dataclass(frozen=True)
+class And:
+    left: "Formula"
+    right: "Formula"
+
+
+@dataclass(frozen=True)
+class Or:
+    left: "Formula"
+    right: "Formula"
+
+
+Formula = Const | End | AtNode | LevelAtom | DifficultyAtom | TimeAtom | Not | And | Or
+
+
+@dataclass(frozen=True)
+class Property:
+    """A query at the initial state: R or P, max or min, reach `target`."""
+
+    name: str
+    kind: str  # R | P
+    direction: str  # max | min
+    target: Formula
+    reward: str | None  # reward structure for R
+    text: str
+
+
+@dataclass(frozen=True)
+class Mission:
+    """One checked `.uvm` model."""
+
+    name: str
+    source: str
+    time_step: float  # seconds
+    default_horizon: float | None  # seconds
+    difficulty_names: tuple[str, ...]
+    services: dict[str, Service]
+    nodes: tuple[Node, ...]
+    start: int
+    tasks: tuple[Task, ...]
+    edges: tuple[Edge, ...]
+    variant: Variant
+    variant_pos: object  # the planner block's position (None when the default was used)
+    # reward structure name -> (service, level) -> reward for reaching that level
+    reward_structures: dict[str, dict[tuple[str, int], float]]
+    labels: dict[str, Formula]
+    properties: tuple[Property, ...]
+    constants: dict[str, float]
+    warnings: tuple[str, ...] = field(default=())
+
+    def node_index(self, name: str) -> int:
+        return [n.name for n in self.nodes].index(name)
+
+    def task_at(self, node: int) -> int | None:
+        """The task index at a node, or None."""
+        for k, task in enumerate(self.tasks):
+            if task.node == node:
+                return k
+        return None
+
+    def horizon_steps(self, horizon_seconds: float) -> int:
+        """H = floor(T / Δ) (mission model §2)."""
+        ratio = horizon_seconds / self.time_step
+        nearest = round(ratio)
+        if math.isclose(ratio, nearest, rel_tol=1e-12, abs_tol=1e-12):
+            return int(nearest)
+        return int(math.floor(ratio))

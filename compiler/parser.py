@@ -1,0 +1,394 @@
+"""Text → positioned AST: the Lark parser, its error messages, and `include`."""
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedInput, v_args
+from lark.exceptions import UnexpectedEOF, UnexpectedToken, VisitError
+
+from . import ast
+from .errors import ModelError
+
+# What the user should read for a terminal the parser expected.
+_READABLE = {
+    "NAME": "a name",
+    "STRING": 'a string "..."',
+    "NUMBER": "a number",
+    "INT": "a whole number",
+    "UNIT": "a unit (s, min, h)",
+    "VARIANT": "a model variant such as I-AD-FN",
+    "SETTING": "time_step or horizon",
+    "EDGE_KIND": "'--' or '->'",
+    "CMP": "a comparison (= != < <= > >=)",
+    "QUANT": "'all' or 'any'",
+    "PROP_OP": "'R' or 'P'",
+    "MINMAX": "'max' or 'min'",
+    "$END": "end of file",
+}
+_MAX_INCLUDE_DEPTH = 32
+
+
+@functools.cache
+def _lark() -> Lark:
+    # grammar/ sits beside compiler/ both in the source tree and in the installed package.
+    grammar = Path(__file__).resolve().parent.parent / "grammar" / "uvm.lark"
+    return Lark(grammar.read_text(encoding="utf-8"), parser="lalr", propagate_positions=True, start=["start", "prop"],
+                maybe_placeholders=False)
+
+
+def _describe_terminal(name: str) -> str:
+    if name in _READABLE:
+        return _READABLE[name]
+    try:
+        return repr(_lark().get_terminal(name).pattern.value)
+    except KeyError:
+        return name.lower()
+
+
+def _expected(names) -> str:
+    described = sorted({_describe_terminal(n) for n in names})
+    if len(described) > 8:
+        described = described[:8] + ["..."]
+    return ", ".join(described)
+
+
+def _syntax_error(err: UnexpectedInput, file: str) -> ModelError:
+    pos = ast.Pos(file, err.line if err.line > 0 else 1, err.column if err.column > 0 else 1)
+    if isinstance(err, UnexpectedCharacters):
+        char = err.char if err.char.isprintable() else f"\\x{ord(err.char):02x}"
+        return ModelError(f"unexpected character '{char}'", pos)
+    if isinstance(err, UnexpectedEOF) or (isinstance(err, UnexpectedToken)
+                                          and err.token.type == "$END"):
+        expected = getattr(err, "expected", None) or getattr(err, "accepts", None) or []
+        return ModelError(f"unexpected end of file, expected {_expected(expected)}", pos)
+    assert isinstance(err, UnexpectedToken)
+    expected = err.accepts or err.expected
+    return ModelError(f"unexpected {err.token.value!r}, expected {_expected(expected)}", pos)
+
+
+def _pos_of(file: str, meta) -> ast.Pos:
+    return ast.Pos(file, getattr(meta, "line", 1), getattr(meta, "column", 1))
+
+
+class _ToAst(Transformer):
+    """Parse tree → AST dataclasses; every node keeps its source position."""
+
+    def __init__(self, file: str, text: str):
+        super().__init__()
+        self.file = file
+        self.text = text
+
+    def _p(self, meta) -> ast.Pos:
+        return _pos_of(self.file, meta)
+
+    def _tok(self, token: Token) -> ast.Pos:
+        return ast.Pos(self.file, token.line, token.column)
+
+    # ---- expressions
+    @v_args(meta=True)
+    def number(self, meta, children):
+        (token,) = children
+        return ast.Number(float(token), self._tok(token))
+
+    @v_args(meta=True)
+    def const_ref(self, meta, children):
+        (token,) = children
+        return ast.ConstRef(str(token), self._tok(token))
+
+    def _binop(op):  # noqa: N805 - a factory evaluated in the class body
+        @v_args(meta=True)
+        def build(self, meta, children):
+            left, right = children
+            return ast.BinOp(op, left, right, self._p(meta))
+        return build
+
+    add, sub, mul, div = _binop("+"), _binop("-"), _binop("*"), _binop("/")
+
+    @v_args(meta=True)
+    def neg(self, meta, children):
+        return ast.Neg(children[0], self._p(meta))
+
+    @v_args(meta=True)
+    def duration(self, meta, children):
+        amount, unit = children
+        return ast.Duration(amount, str(unit), self._p(meta))
+
+    # ---- distributions
+    @v_args(meta=True)
+    def duration_outcome(self, meta, children):
+        value, prob = children
+        return ast.Outcome(value, prob, self._p(meta))
+
+    @v_args(meta=True)
+    def name_outcome(self, meta, children):
+        name, prob = children
+        return ast.Outcome(str(name), prob, self._p(meta))
+
+    @v_args(meta=True)
+    def categorical(self, meta, children):
+        return ast.Categorical(tuple(children), self._p(meta))
+
+    @v_args(meta=True)
+    def point_dist(self, meta, children):
+        return ast.PointDist(children[0], self._p(meta))
+
+    @v_args(meta=True)
+    def dist_ref(self, meta, children):
+        (token,) = children
+        return ast.DistRef(str(token), self._tok(token))
+
+    # ---- declarations
+    @v_args(meta=True)
+    def model_setting(self, meta, children):
+        key, value = children
+        return (str(key), value, self._tok(key))
+
+    @v_args(meta=True)
+    def model_decl(self, meta, children):
+        name, *settings = children
+        return ast.ModelDecl(_unquote(name), tuple(settings), self._p(meta))
+
+    @v_args(meta=True)
+    def include_decl(self, meta, children):
+        return ("include", _unquote(children[0]), self._p(meta))
+
+    @v_args(meta=True)
+    def const_decl(self, meta, children):
+        name, value = children
+        return ast.ConstDecl(str(name), value, self._tok(name))
+
+    @v_args(meta=True)
+    def difficulty_decl(self, meta, children):
+        name, *levels = children
+        return ast.DifficultyDecl(str(name), tuple((str(t), self._tok(t)) for t in levels),
+                                  self._p(meta))
+
+    @v_args(meta=True)
+    def per_difficulty(self, meta, children):
+        name, dist = children
+        return ast.PerDifficulty(str(name), dist, self._tok(name))
+
+    @v_args(meta=True)
+    def level_decl(self, meta, children):
+        name, reward = children
+        return ast.LevelDecl(str(name), reward, self._tok(name))
+
+    @v_args(meta=True)
+    def loglinear_decl(self, meta, children):
+        multipliers = tuple(c for c in children if not isinstance(c, ast.PerDifficulty))
+        per = tuple(c for c in children if isinstance(c, ast.PerDifficulty))
+        return ast.LogLinearDurations(multipliers, per, self._p(meta))
+
+    @v_args(meta=True)
+    def transition_decl(self, meta, children):
+        low, high, *per = children
+        return ast.TransitionDurations(int(low), int(high), tuple(per), self._p(meta))
+
+    @v_args(meta=True)
+    def service_decl(self, meta, children):
+        name, *items = children
+        levels = tuple(i for i in items if isinstance(i, ast.LevelDecl))
+        durations = tuple(i for i in items if not isinstance(i, ast.LevelDecl))
+        return ast.ServiceDecl(str(name), levels, durations, self._tok(name))
+
+    @v_args(meta=True)
+    def distribution_decl(self, meta, children):
+        name, dist = children
+        return ast.DistributionDecl(str(name), dist, self._tok(name))
+
+    @v_args(meta=True)
+    def node_decl(self, meta, children):
+        name, *coords = children
+        return ast.NodeDecl(str(name), tuple(coords) if coords else None, self._tok(name))
+
+    @v_args(meta=True)
+    def start_decl(self, meta, children):
+        return ast.StartDecl(str(children[0]), self._tok(children[0]))
+
+    @v_args(meta=True)
+    def task_decl(self, meta, children):
+        node, service, dist = children
+        return ast.TaskDecl(str(node), str(service), dist, self._tok(node))
+
+    @v_args(meta=True)
+    def edge_decl(self, meta, children):
+        source, kind, target, travel = children
+        return ast.EdgeDecl(str(source), str(target), str(kind) == "->", travel,
+                            self._tok(source))
+
+    @v_args(meta=True)
+    def map_decl(self, meta, children):
+        return ast.MapDecl(tuple(children), self._p(meta))
+
+    @v_args(meta=True)
+    def planner_decl(self, meta, children):
+        (variant,) = children
+        return ast.PlannerDecl(str(variant), self._tok(variant))
+
+    @v_args(meta=True)
+    def reward_item(self, meta, children):
+        service, level, value = children
+        return ast.RewardItem(str(service), str(level), value, self._tok(service))
+
+    @v_args(meta=True)
+    def rewards_decl(self, meta, children):
+        name, *items = children
+        return ast.RewardsDecl(_unquote(name), tuple(items), self._tok(name))
+
+    @v_args(meta=True)
+    def label_decl(self, meta, children):
+        name, expr = children
+        return ast.LabelDecl(_unquote(name), expr, self._tok(name))
+
+    @v_args(meta=True)
+    def property_decl(self, meta, children):
+        name, prop = children
+        return ast.PropertyDecl(_unquote(name), prop, self._tok(name))
+
+    @v_args(meta=True)
+    def prop(self, meta, children):
+        kind, *rest = children
+        reward = _unquote(rest.pop(0)) if rest[0].type == "STRING" else None
+        direction, target = rest
+        text = self.text[meta.start_pos:meta.end_pos]
+        return ast.PropertyAst(str(kind), reward, str(direction), target, text, self._p(meta))
+
+    # ---- boolean expressions
+    @v_args(meta=True)
+    def true_(self, meta, children):
+        return ast.BoolConst(True, self._p(meta))
+
+    @v_args(meta=True)
+    def false_(self, meta, children):
+        return ast.BoolConst(False, self._p(meta))
+
+    @v_args(meta=True)
+    def label_ref(self, meta, children):
+        return ast.LabelRef(_unquote(children[0]), self._tok(children[0]))
+
+    @v_args(meta=True)
+    def at_node(self, meta, children):
+        return ast.AtNode(str(children[0]), self._tok(children[0]))
+
+    def level_number(self, children):
+        return int(children[0])
+
+    def level_name(self, children):
+        return str(children[0])
+
+    @v_args(meta=True)
+    def level_cmp(self, meta, children):
+        node, op, level = children
+        return ast.LevelCmp(str(node), None, str(op), level, self._p(meta))
+
+    @v_args(meta=True)
+    def levels_cmp(self, meta, children):
+        quantifier, op, level = children
+        return ast.LevelCmp(None, str(quantifier), str(op), level, self._p(meta))
+
+    @v_args(meta=True)
+    def difficulty_cmp(self, meta, children):
+        op, name = children
+        return ast.DifficultyCmp(str(op), str(name), self._p(meta))
+
+    @v_args(meta=True)
+    def time_cmp(self, meta, children):
+        op, duration = children
+        return ast.TimeCmp(str(op), duration, self._p(meta))
+
+    @v_args(meta=True)
+    def not_(self, meta, children):
+        return ast.Not(children[0], self._p(meta))
+
+    @v_args(meta=True)
+    def and_(self, meta, children):
+        return ast.BoolOp("&", children[0], children[1], self._p(meta))
+
+    @v_args(meta=True)
+    def or_(self, meta, children):
+        return ast.BoolOp("|", children[0], children[1], self._p(meta))
+
+
+def _unquote(token) -> str:
+    return str(token)[1:-1]
+
+
+def _parse_text(text: str, file: str, start: str = "start"):
+    try:
+        tree = _lark().parse(text, start=start)
+    except UnexpectedInput as err:
+        raise _syntax_error(err, file) from None
+    try:
+        return _ToAst(file, text).transform(tree)
+    except VisitError as err:  # e.g. a number too large for float
+        raise ModelError(str(err.orig_exc), None) from None
+
+
+def read_source(path: Path, shown_as: str) -> str:
+    """The text of a model file, or a ModelError saying why it cannot be read."""
+    if not path.exists():
+        raise ModelError(f"{shown_as}: no such file")
+    if path.is_dir():
+        raise ModelError(f"{shown_as}: is a directory, expected a .uvm file")
+    try:
+        data = path.read_bytes()
+    except OSError as err:
+        raise ModelError(f"{shown_as}: cannot read: {err.strerror}") from None
+    if b"\x00" in data:
+        raise ModelError(f"{shown_as}: is a binary file, expected .uvm text")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as err:
+        raise ModelError(f"{shown_as}:1:1: not UTF-8 text (byte {err.start})") from None
+
+
+def parse_text(text: str, file: str = "<string>") -> ast.Program:
+    """Parse model text that has no includes.
+
+    >>> parse_text('const N = 3;').declarations[0].name
+    'N'
+    """
+    tree = _parse_text(text, file)
+    decls = tuple(c for c in tree.children)
+    for decl in decls:
+        if isinstance(decl, tuple):
+            raise ModelError("include needs a file on disk", decl[2])
+    return ast.Program(decls)
+
+
+def parse_file(path: str | Path) -> ast.Program:
+    """Parse a `.uvm` file and the files it includes, in order.
+
+    Positions name each file as it was given (includes relative to their includer).
+    """
+    return ast.Program(tuple(_declarations(Path(path), str(path), ())))
+
+
+def _declarations(path: Path, shown_as: str, stack: tuple[Path, ...]):
+    resolved = path.resolve()
+    text = read_source(path, shown_as)
+    tree = _parse_text(text, shown_as)
+    for decl in tree.children:
+        if not isinstance(decl, tuple):
+            yield decl
+            continue
+        _, target, pos = decl
+        child = path.parent / target
+        if child.resolve() in stack + (resolved,):
+            raise ModelError(f"include cycle: {target!r} includes itself", pos)
+        if len(stack) >= _MAX_INCLUDE_DEPTH:
+            raise ModelError("includes nested too deeply", pos)
+        if not child.is_file():
+            raise ModelError(f"cannot include {target!r}: no such file", pos)
+        child_shown = str(Path(shown_as).parent / target)
+        yield from _declarations(child, child_shown, stack + (resolved,))
+
+
+def parse_property(text: str, file: str = "<property>") -> ast.PropertyAst:
+    """Parse one PRISM-style property, e.g. for `--property` on the command line.
+
+    >>> parse_property('Pmax=? [ F "home" ]').kind
+    'P'
+    """
+    return _parse_text(text, file, start="prop")

@@ -1,0 +1,181 @@
+"""Export a compiled mission to the PRISM language, so that PRISM or Storm can check it.
+
+The PRISM model encodes the same state space as our explicit MDP: variables for the node,
+each location's level, the observed difficulty and the elapsed steps, plus `done` for the
+end state. Every update that would pass the horizon goes to the single end state (all other
+variables reset to 0), so state counts agree with ours. A service's reward is written as the
+expected reward of the choice: r · P(the step ends within the horizon), like ours.
+"""
+from __future__ import annotations
+
+from . import model as m
+from .build import CompiledModel
+from .free_navigation import level_rewards, service_steps
+from .variants import DifficultyMode, NavigationMode
+
+_CMP = {"=": "=", "!=": "!=", "<": "<", "<=": "<=", ">": ">", ">=": ">="}
+
+
+def _num(x: float) -> str:
+    return repr(float(x))
+
+
+class _FreeNavigationExport:
+    def __init__(self, compiled: CompiledModel):
+        self.c = compiled
+        self.mission = compiled.mission
+        self.variant = compiled.variant
+        self.observed = self.variant.difficulty is not DifficultyMode.NONE
+        self.n_difficulties = len(self.mission.difficulty_names) if self.observed else 1
+        self.task_nodes = {t.node: k for k, t in enumerate(self.mission.tasks)}
+        self.start_draws = self.observed and self.mission.start in self.task_nodes
+
+    # ---- updates
+    def _update(self, delay: int, node: int, levels: dict[int, int] | None, difficulty) -> str:
+        """Assignments for an outcome of `delay` steps; past the horizon: the end state."""
+        over = f"t+{delay}>H"
+        parts = [f"(done'={over})", f"(n'=({over} ? 0 : {node}))"]
+        for k in range(len(self.mission.tasks)):
+            value = (levels or {}).get(k, f"l{k}")
+            parts.append(f"(l{k}'=({over} ? 0 : {value}))")
+        parts.append(f"(d'=({over} ? 0 : {difficulty}))")
+        parts.append(f"(t'=({over} ? 0 : t+{delay}))")
+        return "&".join(parts)
+
+    def _arrival_branches(self, prob: str, delay: int, node: int, levels=None) -> list[str]:
+        if node in self.task_nodes and self.observed:
+            q = self.mission.tasks[self.task_nodes[node]].difficulty
+            return [f"{prob}*{_num(p)} : {self._update(delay, node, levels, d)}"
+                    for d, p in enumerate(q) if p > 0]
+        return [f"{prob} : {self._update(delay, node, levels, 0)}"]
+
+    def _guard(self, *conditions: str) -> str:
+        base = ["!done"] + (["d<" + str(self.n_difficulties)] if self.start_draws else [])
+        return " & ".join(base + list(conditions))
+
+    # ---- commands
+    def commands(self) -> list[str]:
+        lines = []
+        reset = "&".join(["(done'=true)", "(n'=0)"] + [f"(l{k}'=0)" for k in
+                                                      range(len(self.mission.tasks))]
+                         + ["(d'=0)", "(t'=0)"])
+        lines.append(f"  [stop] {self._guard()} -> {reset};")
+        lines.append("  [] done -> true;")
+        if self.start_draws:
+            q = self.mission.tasks[self.task_nodes[self.mission.start]].difficulty
+            branches = " + ".join(f"{_num(p)} : (d'={d})" for d, p in enumerate(q) if p > 0)
+            lines.append(f"  [observe] !done & d={self.n_difficulties} -> {branches};")
+        for edge in self.mission.edges:
+            steps, probs = edge.travel.steps(self.mission.time_step)
+            branches = []
+            for delay, p in zip(steps, probs):
+                branches += self._arrival_branches(_num(p), int(delay), edge.target)
+            src, dst = self.mission.nodes[edge.source].name, self.mission.nodes[edge.target].name
+            lines.append(f"  [move_{src}_{dst}] {self._guard(f'n={edge.source}')} -> "
+                         + " + ".join(branches) + ";")
+        for k, task in enumerate(self.mission.tasks):
+            lines += self._serve_commands(k, task)
+        return lines
+
+    def _service_cases(self, k: int, task: m.Task):
+        service = self.mission.services[task.service]
+        for low in range(service.max_level):
+            for d in range(self.n_difficulties):
+                steps, probs = service_steps(self.mission, task, low, low + 1,
+                                             d if self.observed else None)
+                yield low, d, steps, probs
+
+    def _serve_commands(self, k: int, task: m.Task) -> list[str]:
+        lines = []
+        name = self.mission.nodes[task.node].name
+        for low, d, steps, probs in self._service_cases(k, task):
+            branches = []
+            for delay, p in zip(steps, probs):
+                if self.variant.difficulty is DifficultyMode.ADAPTIVE:
+                    branches += self._arrival_branches(_num(p), int(delay), task.node,
+                                                       {k: low + 1})
+                else:
+                    branches.append(f"{_num(p)} : "
+                                    f"{self._update(int(delay), task.node, {k: low + 1}, d)}")
+            guard = self._guard(f"n={task.node}", f"l{k}={low}", f"d={d}")
+            lines.append(f"  [serve_{name}] {guard} -> " + " + ".join(branches) + ";")
+        return lines
+
+    def reward_items(self, structure: str) -> list[str]:
+        items = []
+        for k, task in enumerate(self.mission.tasks):
+            name = self.mission.nodes[task.node].name
+            for low, d, steps, probs in self._service_cases(k, task):
+                reward = level_rewards(self.mission, task.service, low, low + 1)[structure]
+                if reward == 0:
+                    continue
+                in_time = " + ".join(f"(t+{int(s)}<=H ? {_num(p)} : 0)"
+                                     for s, p in zip(steps, probs))
+                guard = self._guard(f"n={task.node}", f"l{k}={low}", f"d={d}")
+                items.append(f"  [serve_{name}] {guard} : {_num(reward)} * ({in_time});")
+        return items
+
+    def variables(self) -> list[str]:
+        mission = self.mission
+        d_max = self.n_difficulties if self.start_draws else max(self.n_difficulties - 1, 0)
+        d_init = self.n_difficulties if self.start_draws else 0
+        lines = ["  done : bool init false;",
+                 f"  n : [0..{len(mission.nodes) - 1}] init {mission.start};"]
+        for k, task in enumerate(mission.tasks):
+            lines.append(f"  l{k} : [0..{mission.services[task.service].max_level}] init 0;"
+                         f"  // level of {mission.nodes[task.node].name}")
+        lines.append(f"  d : [0..{d_max}] init {d_init};")
+        lines.append("  t : [0..H] init 0;")
+        return lines
+
+    # ---- formulas
+    def formula(self, f: m.Formula) -> str:
+        if isinstance(f, m.Const):
+            return "true" if f.value else "false"
+        if isinstance(f, m.End):
+            return "done"
+        if isinstance(f, m.AtNode):
+            return f"(!done & n={f.node})"
+        if isinstance(f, m.LevelAtom):
+            joiner = " & " if f.quantifier == "all" else " | "
+            atoms = [f"l{k}{_CMP[f.op]}{v}" for k, v in zip(f.locations, f.levels)]
+            if not atoms:
+                return "(!done)" if f.quantifier == "all" else "false"
+            return f"(!done & ({joiner.join(atoms)}))"
+        if isinstance(f, m.DifficultyAtom):
+            if not self.observed:
+                return "false"
+            nodes = " | ".join(f"n={n}" for n in self.task_nodes)
+            drawn = f" & d<{self.n_difficulties}" if self.start_draws else ""
+            return f"(!done & ({nodes}){drawn} & d{_CMP[f.op]}{f.difficulty})"
+        if isinstance(f, m.TimeAtom):
+            return f"(!done & t*{_num(self.mission.time_step)}{_CMP[f.op]}{_num(f.seconds)})"
+        if isinstance(f, m.Not):
+            return f"!{self.formula(f.operand)}"
+        op = "&" if isinstance(f, m.And) else "|"
+        return f"({self.formula(f.left)} {op} {self.formula(f.right)})"
+
+
+def prism_property(prop: m.Property, export: _FreeNavigationExport) -> str:
+    reward = f'{{"{prop.reward}"}}' if prop.kind == "R" else ""
+    return f'"{prop.name}": {prop.kind}{reward}{prop.direction}=? [ F {export.formula(prop.target)} ]'
+
+
+def export_prism(compiled: CompiledModel, properties: tuple[m.Property, ...]) -> tuple[str, str]:
+    """(model text, properties text) in the PRISM language."""
+    if compiled.variant.navigation is not NavigationMode.FREE:
+        raise NotImplementedError(f"PRISM export of {compiled.variant}")
+    export = _FreeNavigationExport(compiled)
+    mission = compiled.mission
+    lines = [f"// {mission.name}: {compiled.variant}, horizon {compiled.horizon_steps} steps of "
+             f"{mission.time_step:g} s, exported by uvcheck",
+             "mdp", "", f"const int H = {compiled.horizon_steps};", "", "module mission"]
+    lines += export.variables() + [""] + export.commands() + ["endmodule", ""]
+    lines.append('label "end" = done;')
+    for name, formula in mission.labels.items():
+        lines.append(f'label "{name}" = {export.formula(formula)};')
+    for structure in mission.reward_structures:
+        items = export.reward_items(structure) or ["  true : 0;"]
+        lines += ["", f'rewards "{structure}"'] + items + ["endrewards"]
+    props = "\n".join(prism_property(p, export) for p in properties) + "\n"
+    return "\n".join(lines) + "\n", props

@@ -1,0 +1,121 @@
+"""Exact solution of a time-layered MDP: one backward sweep over τ = H, H-1, ..., 0.
+
+Layer τ depends only on layers τ+1..τ+Δmax (every action takes at least one step), so the
+values are exact, not a fixed-point approximation. Only Δmax+1 layers of values are alive at
+once: a sliding buffer keeps memory at O(Δmax · width) instead of O(H · width).
+"""
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from .query import MAX, Query
+from .timed import TimedMDP
+
+
+@dataclass(frozen=True, eq=False)
+class TimedSolution:
+    """Values at τ = 0 and, if asked for, the optimal choice of every (τ, configuration).
+
+    `policy[τ, c]` is the index of the chosen choice within configuration c's choices.
+    """
+
+    initial_value: float
+    values_at_start: np.ndarray  # over the width of layer 0 (configurations, chance, end)
+    policy: np.ndarray | None
+
+
+def _duration_mass(mdp: TimedMDP, rows: np.ndarray) -> sp.csr_matrix:
+    """(len(rows), Δmax+1): probability that choice rows[i] takes exactly δ steps."""
+    sub = mdp.outcomes[rows]
+    delays = sub.indices // mdp.width
+    return sp.csr_matrix((sub.data, delays, sub.indptr), shape=(len(rows), mdp.max_delay + 1))
+
+
+class _SlidingLayers:
+    """Value rows for absolute layers; keeps the newest `depth` layers while sweeping down."""
+
+    def __init__(self, mdp: TimedMDP, fill: float):
+        self.depth = mdp.max_delay + 1
+        self.total = mdp.horizon_steps + self.depth  # layers 0 .. H + Δmax
+        self.size = min(self.total, max(4 * self.depth, 256))
+        self.base = self.total - self.size
+        self.rows = np.full((self.size, mdp.width), fill)
+
+    def window(self, tau: int) -> np.ndarray:
+        """Layers τ..τ+Δmax as one flat, contiguous vector."""
+        if tau < self.base:
+            self._slide(tau)
+        start = tau - self.base
+        return self.rows[start:start + self.depth].reshape(-1)
+
+    def layer(self, tau: int) -> np.ndarray:
+        return self.rows[tau - self.base]
+
+    def _slide(self, tau: int) -> None:
+        keep = self.depth - 1  # layers τ+1 .. τ+Δmax stay alive
+        new_base = max(0, tau + self.depth - self.size)
+        offset = self.base - new_base
+        self.rows[offset:offset + keep] = self.rows[:keep].copy()
+        self.base = new_base
+
+
+def _reduce(mdp: TimedMDP, q: np.ndarray, direction: str) -> np.ndarray:
+    starts = mdp.choice_starts[:-1]
+    return (np.maximum if direction == MAX else np.minimum).reduceat(q, starts)
+
+
+def _best_choice(mdp: TimedMDP, q: np.ndarray, best: np.ndarray,
+                 local_index: np.ndarray, choice_config: np.ndarray) -> np.ndarray:
+    """Per configuration, the first choice attaining the optimum."""
+    hits = np.where(q == best[choice_config], local_index, np.iinfo(local_index.dtype).max)
+    return np.minimum.reduceat(hits, mdp.choice_starts[:-1])
+
+
+def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
+          progress: Callable[[int], None] | None = None) -> TimedSolution:
+    """Optimal values of `query` by one exact backward sweep over the time layers.
+
+    >>> # see tests/test_engine.py for hand-built models
+    """
+    horizon = mdp.horizon_steps
+    c, a = mdp.n_configs, mdp.n_chance
+    end_value, target_value = query.end_value(), query.target_value()
+    layers = _SlidingLayers(mdp, end_value)  # layers past H stay at the end value
+    reward_rows = reward_values = mass = None
+    if query.kind == "R" and query.reward is not None:
+        reward_rows = np.flatnonzero(query.reward)
+        reward_values = query.reward[reward_rows]
+        mass = _duration_mass(mdp, reward_rows)
+    alive = np.zeros(mdp.max_delay + 1)
+    policy = None
+    if keep_policy:
+        dtype = np.int8 if np.diff(mdp.choice_starts).max() < 127 else np.int32
+        policy = np.zeros((horizon + 1, c), dtype=dtype)
+        choice_config = mdp.choice_config()
+        local_index = (np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]).astype(dtype)
+    outcomes = mdp.outcomes
+    for tau in range(horizon, -1, -1):
+        window = layers.window(tau)
+        layer = layers.layer(tau)
+        layer[mdp.end_column] = end_value
+        q = outcomes @ window
+        if reward_rows is not None:
+            alive[:] = 0
+            alive[:horizon - tau + 1] = 1
+            q[reward_rows] += reward_values * (mass @ alive)
+        best = _reduce(mdp, q, query.direction)
+        if keep_policy:
+            policy[tau] = _best_choice(mdp, q, best, local_index, choice_config)
+        if query.target.configs_at is not None:
+            best[query.target.configs_at(tau)] = target_value
+        layer[:c] = best
+        if a:
+            layer[c:c + a] = mdp.chance @ best
+        if progress is not None:
+            progress(horizon - tau + 1)
+    start = layers.layer(0).copy()
+    return TimedSolution(float(start[mdp.initial]), start, policy)

@@ -1,0 +1,105 @@
+"""The time-layered MDP: transitions over configurations, each taking whole time steps.
+
+A state of a mission model is (configuration, τ) with τ in 0..H, plus one end state. Every
+action takes δ ≥ 1 steps, so instead of the flat matrix over all (configuration, τ) we store
+one sparse matrix whose columns are (δ, target) pairs. Row-major over (δ, target), the targets
+of a choice taken at time τ are the contiguous slice of the value buffer for layers τ..τ+Δmax,
+so one backward sweep over τ computes the exact values with one sparse product per layer.
+
+Columns of one layer (its `width`): the configurations, then *chance nodes* (an arrival whose
+difficulty is not drawn yet: a distribution over configurations, see `chance`), then one
+column for the end state. Outcomes past the horizon end the mission, and so does a choice
+whose only entry is the end column (stop).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+
+
+@dataclass(frozen=True, eq=False)
+class TimedMDP:
+    """A mission MDP in time-layered form (see the module docstring).
+
+    - `choice_starts[c]:choice_starts[c+1]` are the choices (rows) of configuration c;
+      every configuration has at least one.
+    - `outcomes`: shape (n_choices, (max_delay + 1) * width); column δ·width + j holds the
+      probability that the choice takes δ steps and leads to column j.
+    - `chance`: shape (n_chance, n_configs), each row a distribution over configurations.
+    - `rewards[name]`: per choice, earned when the choice ends within the horizon.
+    - `initial`: the column of layer τ = 0 the mission starts in (a configuration or a chance
+      node).
+    - `factors`: per configuration, the value of each state factor (for labels and display).
+    """
+
+    horizon_steps: int
+    n_configs: int
+    n_chance: int
+    max_delay: int
+    choice_starts: np.ndarray
+    choice_actions: np.ndarray
+    action_names: tuple[str, ...]
+    outcomes: sp.csr_matrix
+    chance: sp.csr_matrix
+    rewards: dict[str, np.ndarray]
+    initial: int
+    factors: dict[str, np.ndarray] = field(default_factory=dict)
+
+    @property
+    def width(self) -> int:
+        return self.n_configs + self.n_chance + 1
+
+    @property
+    def end_column(self) -> int:
+        return self.n_configs + self.n_chance
+
+    @property
+    def n_choices(self) -> int:
+        return int(self.choice_starts[-1])
+
+    def choice_config(self) -> np.ndarray:
+        """The configuration each choice belongs to."""
+        return np.repeat(np.arange(self.n_configs), np.diff(self.choice_starts))
+
+    def delays_and_targets(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per stored outcome entry (CSR order): its delay δ and its target column j."""
+        return np.divmod(self.outcomes.indices, self.width)
+
+
+def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray,
+             slots: np.ndarray, delays: np.ndarray, targets: np.ndarray, probs: np.ndarray,
+             actions: np.ndarray, action_names: tuple[str, ...],
+             rewards: dict[str, np.ndarray], chance: sp.csr_matrix, initial: int,
+             factors: dict[str, np.ndarray]) -> TimedMDP:
+    """Build a TimedMDP from outcome entries, without a loop over states.
+
+    Each entry belongs to choice (`rows[i]` = configuration, `slots[i]` = the choice's slot
+    within the configuration), takes `delays[i]` steps to `targets[i]` with `probs[i]`.
+    `actions` and the `rewards` values are given per entry and must agree within a choice.
+    Choices are ordered by configuration, then by slot.
+    """
+    max_slot = int(slots.max()) + 1
+    keys = rows.astype(np.int64) * max_slot + slots
+    choice_keys, entry_choice = np.unique(keys, return_inverse=True)
+    n_choices = len(choice_keys)
+    choice_rows = choice_keys // max_slot
+    if len(np.unique(choice_rows)) != n_configs:
+        raise ValueError("every configuration needs at least one choice (stop)")
+    choice_starts = np.searchsorted(choice_rows, np.arange(n_configs + 1)).astype(np.int64)
+    max_delay = int(delays.max())
+    width = n_configs + n_chance + 1
+    outcomes = sp.csr_matrix((probs, (entry_choice, delays.astype(np.int64) * width + targets)),
+                             shape=(n_choices, (max_delay + 1) * width))
+    outcomes.sum_duplicates()
+    choice_actions = np.zeros(n_choices, dtype=np.int32)
+    choice_actions[entry_choice] = actions
+    choice_rewards = {}
+    for name, per_entry in rewards.items():
+        values = np.zeros(n_choices)
+        values[entry_choice] = per_entry
+        choice_rewards[name] = values
+    return TimedMDP(horizon_steps, n_configs, n_chance, max_delay, choice_starts,
+                    choice_actions, action_names, outcomes, chance, choice_rewards, initial,
+                    factors)

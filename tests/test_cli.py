@@ -1,0 +1,90 @@
+"""The command line as a user meets it: values printed, errors one line with exit code 2."""
+from __future__ import annotations
+
+import json
+import re
+import subprocess
+import sys
+
+import pytest
+from click.testing import CliRunner
+
+from uvcheck.cli import main
+
+ONE = """model "one" { time_step = 5 s; horizon = 30 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  level L2 reward 4;
+  duration loglinear (1, 2) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
+}
+map { node base; node shelf; start base;
+      task shelf uv difficulty {easy: 0.5, hard: 0.5}; edge base -- shelf : 10 s; }
+"""
+
+
+def run(*args):
+    return CliRunner().invoke(main, [str(a) for a in args])
+
+
+def test_main_job_prints_the_value_and_sizes(write_model):
+    result = run(write_model(ONE))
+    assert result.exit_code == 0, result.output
+    assert "horizon     30 s = 6 steps of 5 s" in result.output
+    assert re.search(r"^max_reward +8\.5 +R\{\"reward\"\}max=\? \[ F \"end\" \]$", result.output,
+                     re.M)  # hand-computed in test_hand_computed.py
+
+
+def test_json_and_ad_hoc_properties(write_model):
+    path = write_model(ONE + 'label "l2" = level shelf >= L2;\n')
+    result = run(path, "--horizon", "40s", "--json", "-p", 'Pmax=? [ F "l2" ]', "-p", "Rmax=? [ F \"end\" ]")
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    assert data["horizon_steps"] == 8
+    assert data["values"]['Rmax=? [ F "end" ]'] == pytest.approx(12.0)
+    # P(reach level 2 by τ=8): easy first (2 steps) then easy/hard step: .5·(.5 + .5·.5)
+    # + hard first (4 steps, p .5, at τ=6) then easy: .5·.5·.5 → .375 + .125 = .5
+    assert data["values"]['Pmax=? [ F "l2" ]'] == pytest.approx(0.5)
+    assert set(data["timings_seconds"]) >= {"parse", "build", "solve"}
+
+
+def test_export_prism_writes_model_and_properties(write_model, tmp_path):
+    out = tmp_path / "one.prism"
+    result = run(write_model(ONE), "--export-prism", out)
+    assert result.exit_code == 0, result.output
+    assert out.read_text().startswith("// one: I-AD-FN")
+    assert '"max_reward": R{"reward"}max=? [ F done ]' in out.with_suffix(".props").read_text()
+
+
+@pytest.mark.parametrize("args, message", [
+    (["{model}", "--horizon", "0"], "horizon '0' must be a positive time"),
+    (["{model}", "--horizon", "-5min"], "horizon '-5min' is not a time"),
+    (["{model}", "--horizon", "ten"], "horizon 'ten' is not a time"),
+    (["{model}", "--horizon", "5 parsecs"], "horizon '5 parsecs' is not a time"),
+    (["{model}", "--model", "X-Y-Z"], "unknown model variant 'X-Y-Z'"),
+    (["{model}", "--model", "S-ST-TSP"], "model variant S-ST-TSP is not yet supported"),
+    (["{model}", "-p", "Pmax=? [ F \"nope\" ]"], "unknown label 'nope'"),
+    (["{missing}"], "no such file"),
+    (["{folder}"], "is a directory"),
+    (["{binary}"], "is a binary file"),
+    (["{broken}"], "broken.uvm:1:7: unexpected '{', expected"),
+])
+def test_bad_input_is_one_line_exit_2_no_traceback(write_model, tmp_path, args, message):
+    paths = {"model": write_model(ONE), "missing": tmp_path / "missing.uvm",
+             "folder": tmp_path, "binary": write_model("x\x00y", "bin.uvm"),
+             "broken": write_model("model { }", "broken.uvm")}
+    paths["binary"].write_bytes(b"\x00\x01\x02")
+    argv = [a.format(**paths) for a in args]
+    proc = subprocess.run([sys.executable, "-m", "uvcheck.cli", *argv], capture_output=True,
+                          text=True)
+    assert proc.returncode == 2
+    assert proc.stdout == ""
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert message in lines[0]
+
+
+def test_help_teaches_by_example():
+    result = run("check", "--help")
+    assert result.exit_code == 0
+    assert "uvcheck models/uv_tiny.uvm --horizon 10min" in result.output

@@ -1,0 +1,75 @@
+"""The engine on hand-built time-layered MDPs, without the compiler."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+
+from uvcheck.engine.query import END, Query, Target
+from uvcheck.engine.reachability import model_size
+from uvcheck.engine.sweep import solve
+from uvcheck.engine.timed import assemble
+
+
+def worker(horizon: int):
+    """One configuration, choices: stop; work (1 step, reward 1); sprint (3 steps, reward
+    3.5 with p .8, else 5 steps)."""
+    end = 1
+    rows = np.zeros(4, dtype=np.int64)
+    slots = np.array([0, 1, 2, 2])
+    delays = np.array([0, 1, 3, 5])
+    targets = np.array([end, 0, 0, 0])
+    probs = np.array([1.0, 1.0, 0.8, 0.2])
+    actions = np.array([0, 1, 2, 2])
+    rewards = {"r": np.array([0.0, 1.0, 3.5, 3.5])}
+    return assemble(horizon, 1, 0, rows, slots, delays, targets, probs, actions,
+                    ("stop", "work", "sprint"), rewards, sp.csr_matrix((0, 1)), 0,
+                    {"node": np.zeros(1, np.int32)})
+
+
+def reference_values(horizon: int) -> float:
+    """The same problem by the textbook recursion over remaining time."""
+    v = {}
+    for remaining in range(0, horizon + 1):
+        work = 1 + v[remaining - 1] if remaining >= 1 else 0
+        sprint = 0.0
+        if remaining >= 3:
+            sprint += 0.8 * (3.5 + v[remaining - 3])
+        if remaining >= 5:
+            sprint += 0.2 * (3.5 + v[remaining - 5])
+        v[remaining] = max(0.0, work, sprint)
+    return v[horizon]
+
+
+@pytest.mark.parametrize("horizon", [0, 1, 4, 7, 300, 1000])  # 300, 1000 slide the buffer
+def test_sweep_equals_the_textbook_recursion(horizon):
+    mdp = worker(horizon)
+    query = Query("R", "max", END, mdp.rewards["r"])
+    solution = solve(mdp, query, keep_policy=True)
+    assert solution.initial_value == pytest.approx(reference_values(horizon), rel=1e-12)
+    assert solution.policy.shape == (horizon + 1, 1)
+
+
+def test_policy_prefers_the_first_optimal_choice():
+    mdp = worker(3)
+    solution = solve(mdp, Query("R", "max", END, mdp.rewards["r"]), keep_policy=True)
+    # τ=0 (3 left): work·3 = 3 vs sprint .8·3.5 = 2.8 → work (choice 1). τ=3: stop (0).
+    assert solution.policy[:, 0].tolist() == [1, 1, 1, 0]
+
+
+def test_probability_and_min_queries():
+    mdp = worker(4)
+    at_start = Target(at_end=False, configs_at=lambda tau: np.array([tau == 3]))
+    assert solve(mdp, Query("P", "max", at_start)).initial_value == pytest.approx(1.0)
+    assert solve(mdp, Query("P", "min", at_start)).initial_value == pytest.approx(0.0)
+    assert solve(mdp, Query("R", "min", END, mdp.rewards["r"])).initial_value == 0.0
+
+
+def test_flat_model_size_by_hand():
+    # H=4: states (c, τ) for τ=0..4 all reachable (work), plus end: 6.
+    # choices: 3 per state + end's self-loop = 16.
+    # transitions per τ: stop 1; work 1 (in time if τ<4, else to end: still 1);
+    # sprint: τ=0: 3→τ3 + 5→end = 2; τ=1: 2 (4, end); τ≥2: both to end = 1. Sum:
+    # stops 5 + works 5 + sprints (2+2+1+1+1) + end 1 = 18.
+    size = model_size(worker(4))
+    assert (size.states, size.choices, size.transitions) == (6, 16, 18)

@@ -1,0 +1,104 @@
+"""Our values and state counts against Storm on the same MDP exported to the PRISM language."""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from uvcheck.api import check
+from uvcheck.compiler.prism import export_prism
+
+stormpy = pytest.importorskip("stormpy")
+pytestmark = pytest.mark.storm
+
+RELATIVE = 1e-6
+
+
+def storm_values(result, tmp_path):
+    """Build and check the exported model with Storm; (values by property, model)."""
+    model_text, props_text = export_prism(result.compiled, result.properties)
+    path = tmp_path / "exported.prism"
+    path.write_text(model_text)
+    program = stormpy.parse_prism_program(str(path))
+    props = stormpy.parse_properties(";".join(props_text.strip().splitlines()), program)
+    model = stormpy.build_model(program, props)
+    values = {}
+    for prop, ours in zip(props, result.properties):
+        outcome = stormpy.model_checking(model, prop, only_initial_states=True)
+        values[ours.name] = outcome.get_value(model.initial_states[0])
+    return values, model
+
+
+def assert_agrees(result, tmp_path):
+    values, model = storm_values(result, tmp_path)
+    for name, ours in result.values.items():
+        theirs = values[name]
+        if math.isinf(theirs):
+            assert math.isinf(ours), name
+        else:
+            assert ours == pytest.approx(theirs, rel=RELATIVE, abs=1e-9), name
+    assert result.size.states == model.nr_states
+    assert result.size.choices == model.nr_choices
+    assert result.size.transitions == model.nr_transitions
+    return values
+
+
+@pytest.mark.parametrize("model, horizon", [
+    ("uv_tiny.uvm", "1min"),
+    ("uv_tiny.uvm", "150s"),
+    ("uv_tiny_fc.uvm", "90s"),
+    ("uv_tiny_fc.uvm", "2min"),
+])
+def test_shipped_models_agree_with_storm(models, model, horizon, tmp_path):
+    result = check(models / model, horizon=horizon)
+    values = assert_agrees(result, tmp_path)
+    assert values["max_reward"] > 0
+
+
+@pytest.mark.parametrize("variant", ["I-AD-FN", "I-ST-FN", "I-ND-FN"])
+def test_variants_agree_with_storm(models, variant, tmp_path):
+    result = check(models / "uv_tiny.uvm", horizon="100s", variant=variant)
+    assert_agrees(result, tmp_path)
+
+
+START_AT_TASK = """
+model "start_task" { time_step = 5 s; }
+difficulty loc { good, bad }
+service uv {
+  level D90 reward 100;
+  level D99 reward 50;
+  duration loglinear (1, 2) {
+    good: {20 s: 0.6, 25 s: 0.4};
+    bad:  {15 s: 0.3, 30 s: 0.4, 45 s: 0.3};
+  }
+}
+map {
+  node dock at (0, 0); node a at (1, 0); node b at (2, 0);
+  start dock;
+  task dock uv difficulty {good: 0.5, bad: 0.5};
+  task a uv difficulty {good: 0.9, bad: 0.1};
+  task b uv difficulty {good: 0.2, bad: 0.8};
+  edge dock -- a : {10 s: 0.5, 15 s: 0.5};
+  edge a -> b : 10 s;
+  edge b -> dock : 20 s;
+}
+label "a_full" = level a >= D99;
+label "late_at_b" = at b & time >= 1 min;
+label "bad_here" = difficulty = bad & !at dock;
+property "r" = Rmax=? [ F "end" ];
+property "rmin" = Rmin=? [ F "end" ];
+property "p_a_full" = Pmax=? [ F "a_full" ];
+property "p_a_full_min" = Pmin=? [ F "a_full" ];
+property "p_late" = Pmax=? [ F "late_at_b" | "bad_here" ];
+property "r_to_a_full" = Rmin=? [ F "a_full" ];
+"""
+
+
+@pytest.mark.parametrize("horizon", ["1min", "2min"])
+def test_start_at_task_labels_and_all_query_kinds_agree_with_storm(write_model, tmp_path,
+                                                                   horizon):
+    result = check(write_model(START_AT_TASK), horizon=horizon)
+    values = assert_agrees(result, tmp_path)
+    assert values["rmin"] == 0  # stopping at once earns nothing
+    # As in PRISM: Rmin to a target is infinite exactly where no policy reaches it surely.
+    assert math.isinf(values["r_to_a_full"]) == (values["p_a_full"] < 1)
