@@ -5,6 +5,7 @@ import json
 import re
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
@@ -75,8 +76,9 @@ def test_bad_input_is_one_line_exit_2_no_traceback(write_model, tmp_path, args, 
              "broken": write_model("model { }", "broken.uvm")}
     paths["binary"].write_bytes(b"\x00\x01\x02")
     argv = [a.format(**paths) for a in args]
-    proc = subprocess.run([sys.executable, "-m", "uvcheck.cli", *argv], capture_output=True,
-                          text=True)
+    # The installed console script, as a user runs it (not the source folder).
+    script = Path(sys.executable).with_name("uvcheck")
+    proc = subprocess.run([str(script), *argv], capture_output=True, text=True)
     assert proc.returncode == 2
     assert proc.stdout == ""
     lines = proc.stderr.strip().splitlines()
