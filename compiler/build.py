@@ -10,9 +10,9 @@ from . import model as m
 from .errors import ModelError
 from .free_navigation import build_free_navigation
 from .labels import target_of
-from .variants import NavigationMode, ServiceMode, Variant
+from .variants import DifficultyMode, NavigationMode, ServiceMode, Variant
 
-SUPPORTED = {"I-AD-FN", "I-ST-FN", "I-ND-FN"}
+SUPPORTED = {"I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -23,6 +23,7 @@ class CompiledModel:
     variant: Variant
     horizon_steps: int
     mdp: TimedMDP
+    notes: tuple[str, ...] = ()
 
     def query(self, prop: m.Property) -> Query:
         target = target_of(prop.target, self.mdp.factors, self.mission.time_step)
@@ -30,14 +31,26 @@ class CompiledModel:
         return Query(prop.kind, prop.direction, target, reward)
 
 
+def normalise(variant: Variant) -> tuple[Variant, tuple[str, ...]]:
+    """S-AD is S-ST: with one service action per visit there is no step after which the
+    difficulty could be re-drawn (mission model §4)."""
+    if variant.service is ServiceMode.SINGLE and variant.difficulty is DifficultyMode.ADAPTIVE:
+        same = Variant(variant.service, DifficultyMode.STATIC, variant.navigation)
+        return same, (f"{variant} is the same model as {same}: single service has no step "
+                      "after which to re-draw the difficulty",)
+    return variant, ()
+
+
 def check_variant(mission: m.Mission, variant: Variant) -> None:
     if variant.name not in SUPPORTED:
         raise ModelError(f"model variant {variant} is not yet supported (supported: "
                          f"{', '.join(sorted(SUPPORTED))})", mission.variant_pos)
-    needed = []
     for service in mission.services.values():
+        top = service.max_level
         if variant.service is ServiceMode.INCREMENTAL:
-            needed = [(l, l + 1) for l in range(service.max_level)]
+            needed = [(low, low + 1) for low in range(top)]
+        else:
+            needed = [(low, high) for low in range(top) for high in range(low + 1, top + 1)]
         missing = [f"{a} -> {b}" for a, b in needed if (a, b) not in service.durations]
         if missing:
             raise ModelError(f"service {service.name!r} has no durations for "
@@ -46,7 +59,7 @@ def check_variant(mission: m.Mission, variant: Variant) -> None:
 
 def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None) -> CompiledModel:
     """Compile `mission` for `variant` (default: the model's planner block)."""
-    variant = variant or mission.variant
+    variant, notes = normalise(variant or mission.variant)
     check_variant(mission, variant)
     if horizon_steps < 0:
         raise ModelError("the horizon must not be negative")
@@ -54,4 +67,4 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
         mdp = build_free_navigation(mission, variant, horizon_steps)
     else:  # pragma: no cover - guarded by SUPPORTED
         raise ModelError(f"{variant} is not yet supported")
-    return CompiledModel(mission, variant, horizon_steps, mdp)
+    return CompiledModel(mission, variant, horizon_steps, mdp, notes)

@@ -1,10 +1,11 @@
 """Free-navigation state spaces: the robot may take any edge, and every task location's level
 is part of the state. Configuration = (node n, levels ℓ of all locations, difficulty d).
 
-Configurations are numbered node by node: node n owns Λ·D_n consecutive indices, where
-Λ = Π_k (L_k + 1) is the number of level combinations and D_n the number of difficulties
-observable at n (1 at a node without a task, or when difficulty is not modelled).
-Index = offset[n] + λ·D_n + d with λ = Σ_k ℓ_k · stride_k.
+Configurations are numbered node by node: node n owns Λ·D_n·S_n consecutive indices, where
+Λ = Π_k (L_k + 1) is the number of level combinations, D_n the number of difficulties
+observable at n (1 at a node without a task, or when difficulty is not modelled) and S_n = 2
+for single service at a task node (a flag: served on this visit, after which only moves and
+stop remain) else 1. Index = offset[n] + (λ·D_n + d)·S_n + served, λ = Σ_k ℓ_k · stride_k.
 """
 from __future__ import annotations
 
@@ -30,6 +31,7 @@ class FreeNavigationLayout:
     strides: np.ndarray
     n_levels: int  # Λ
     difficulties: np.ndarray  # D_n per node
+    visit_flags: np.ndarray  # S_n per node
     offsets: np.ndarray  # first configuration of each node (plus the total at the end)
     chance_offsets: dict[int, int]  # task node -> first chance node (one per λ)
 
@@ -43,13 +45,17 @@ class FreeNavigationLayout:
         task_nodes = {t.node for t in mission.tasks}
         difficulties = np.array([len(mission.difficulty_names) if observed and n in task_nodes
                                  else 1 for n in range(len(mission.nodes))], dtype=np.int64)
-        offsets = np.concatenate([[0], np.cumsum(difficulties * n_levels)]).astype(np.int64)
+        single = variant.service is ServiceMode.SINGLE
+        visit_flags = np.array([2 if single and n in task_nodes else 1
+                                for n in range(len(mission.nodes))], dtype=np.int64)
+        offsets = np.concatenate([[0], np.cumsum(difficulties * visit_flags * n_levels)]
+                                 ).astype(np.int64)
         chance_offsets = {}
         if observed:
             for k, node in enumerate(sorted(task_nodes)):
                 chance_offsets[node] = k * n_levels
-        return cls(mission, variant, counts, strides, n_levels, difficulties, offsets,
-                   chance_offsets)
+        return cls(mission, variant, counts, strides, n_levels, difficulties, visit_flags,
+                   offsets, chance_offsets)
 
     @property
     def n_configs(self) -> int:
@@ -63,8 +69,10 @@ class FreeNavigationLayout:
     def end_column(self) -> int:
         return self.n_configs + self.n_chance
 
-    def config(self, node: int, lam, difficulty=0):
-        return self.offsets[node] + np.asarray(lam) * self.difficulties[node] + difficulty
+    def config(self, node: int, lam, difficulty=0, served=0):
+        flags = self.visit_flags[node]
+        return (self.offsets[node] + (np.asarray(lam) * self.difficulties[node] + difficulty)
+                * flags + served)
 
     def arrival(self, node: int, lam):
         """The column a robot lands in on arriving at `node` with levels λ: a chance node
@@ -77,9 +85,14 @@ class FreeNavigationLayout:
         return (lam // self.strides[k]) % self.level_counts[k]
 
     def factors(self) -> dict[str, np.ndarray]:
-        """Per configuration: node, difficulty (-1 where none is observed), levels (C × K)."""
-        nodes = np.repeat(np.arange(len(self.difficulties)), self.difficulties * self.n_levels)
-        local = np.arange(self.n_configs) - self.offsets[nodes]
+        """Per configuration: node, difficulty (-1 where none is observed), levels (C × K),
+        served (single service: already served on this visit)."""
+        nodes = np.repeat(np.arange(len(self.difficulties)),
+                          self.difficulties * self.visit_flags * self.n_levels)
+        flags = self.visit_flags[nodes]
+        local = (np.arange(self.n_configs) - self.offsets[nodes])
+        served = local % flags
+        local = local // flags
         per_node = self.difficulties[nodes]
         lam = local // per_node
         observed = np.isin(nodes, list(self.chance_offsets))
@@ -88,7 +101,7 @@ class FreeNavigationLayout:
                           axis=1).astype(np.int8) if len(self.level_counts) else \
             np.zeros((self.n_configs, 0), np.int8)
         return {"node": nodes.astype(np.int32), "difficulty": difficulty.astype(np.int8),
-                "levels": levels}
+                "levels": levels, "served": served.astype(np.int8)}
 
     def chance_matrix(self) -> sp.csr_matrix:
         rows, cols, vals = [], [], []
@@ -149,29 +162,31 @@ def build_free_navigation(mission: m.Mission, variant: Variant, horizon_steps: i
 
 
 def _add_services(out: EntryCollector, layout: FreeNavigationLayout, all_levels) -> int:
-    """Serve choices; returns the first free slot for moves."""
+    """Serve choices in slots 1..L_max; returns the first free slot for moves."""
     mission, variant = layout.mission, layout.variant
-    if variant.service is not ServiceMode.INCREMENTAL:
-        raise NotImplementedError(f"{variant} is not built yet")
+    single = variant.service is ServiceMode.SINGLE
+    observed = variant.difficulty is not DifficultyMode.NONE
     for k, task in enumerate(mission.tasks):
         node, service = task.node, mission.services[task.service]
         name = mission.nodes[node].name
         level = layout.level_of(all_levels, k)
         for low in range(service.max_level):
             lam = all_levels[level == low]
-            rewards = level_rewards(mission, task.service, low, low + 1)
-            action = out.action(f"serve {name} {low}->{low + 1}")
-            for d in range(layout.difficulties[node]):
-                observed = variant.difficulty is not DifficultyMode.NONE
-                steps, probs = service_steps(mission, task, low, low + 1, d if observed else None)
-                raised = lam + layout.strides[k]
-                if variant.difficulty is DifficultyMode.ADAPTIVE:
-                    target = layout.arrival(node, raised)
-                else:
-                    target = layout.config(node, raised, d)
-                out.add(layout.config(node, lam, d), 1, action, steps, probs,
-                        np.broadcast_to(target[:, None], (len(lam), len(steps))), rewards)
-    return 2
+            highs = range(low + 1, service.max_level + 1) if single else (low + 1,)
+            for high in highs:
+                action = out.action(f"serve {name} {low}->{high}")
+                rewards = level_rewards(mission, task.service, low, high)
+                raised = lam + (high - low) * layout.strides[k]
+                for d in range(layout.difficulties[node]):
+                    steps, probs = service_steps(mission, task, low, high, d if observed else None)
+                    if variant.difficulty is DifficultyMode.ADAPTIVE and not single:
+                        target = layout.arrival(node, raised)
+                    else:  # static (or none): the difficulty stays; single: served now
+                        target = layout.config(node, raised, d, served=int(single))
+                    out.add(layout.config(node, lam, d), high - low if single else 1, action,
+                            steps, probs,
+                            np.broadcast_to(target[:, None], (len(lam), len(steps))), rewards)
+    return 1 + max((s.max_level for s in mission.services.values()), default=0)
 
 
 def _add_moves(out: EntryCollector, layout: FreeNavigationLayout, all_levels, first_slot):
@@ -185,5 +200,6 @@ def _add_moves(out: EntryCollector, layout: FreeNavigationLayout, all_levels, fi
                             f"{mission.nodes[edge.target].name}")
         target = layout.arrival(edge.target, all_levels)
         for d in range(layout.difficulties[edge.source]):
-            out.add(layout.config(edge.source, all_levels, d), slot, action, steps, probs,
-                    np.broadcast_to(target[:, None], (layout.n_levels, len(steps))))
+            for served in range(layout.visit_flags[edge.source]):
+                out.add(layout.config(edge.source, all_levels, d, served), slot, action, steps,
+                        probs, np.broadcast_to(target[:, None], (layout.n_levels, len(steps))))

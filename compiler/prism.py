@@ -11,7 +11,7 @@ from __future__ import annotations
 from . import model as m
 from .build import CompiledModel
 from .free_navigation import level_rewards, service_steps
-from .variants import DifficultyMode, NavigationMode
+from .variants import DifficultyMode, NavigationMode, ServiceMode
 
 _CMP = {"=": "=", "!=": "!=", "<": "<", "<=": "<=", ">": ">", ">=": ">="}
 
@@ -29,9 +29,11 @@ class _FreeNavigationExport:
         self.n_difficulties = len(self.mission.difficulty_names) if self.observed else 1
         self.task_nodes = {t.node: k for k, t in enumerate(self.mission.tasks)}
         self.start_draws = self.observed and self.mission.start in self.task_nodes
+        self.single = self.variant.service is ServiceMode.SINGLE  # s: served on this visit
 
     # ---- updates
-    def _update(self, delay: int, node: int, levels: dict[int, int] | None, difficulty) -> str:
+    def _update(self, delay: int, node: int, levels: dict[int, int] | None, difficulty,
+                served: bool = False) -> str:
         """Assignments for an outcome of `delay` steps; past the horizon: the end state."""
         over = f"t+{delay}>H"
         parts = [f"(done'={over})", f"(n'=({over} ? 0 : {node}))"]
@@ -40,6 +42,8 @@ class _FreeNavigationExport:
             parts.append(f"(l{k}'=({over} ? 0 : {value}))")
         parts.append(f"(d'=({over} ? 0 : {difficulty}))")
         parts.append(f"(t'=({over} ? 0 : t+{delay}))")
+        if self.single:
+            parts.append(f"(s'=({over} ? false : {'true' if served else 'false'}))")
         return "&".join(parts)
 
     def _arrival_branches(self, prob: str, delay: int, node: int, levels=None) -> list[str]:
@@ -58,7 +62,7 @@ class _FreeNavigationExport:
         lines = []
         reset = "&".join(["(done'=true)", "(n'=0)"] + [f"(l{k}'=0)" for k in
                                                       range(len(self.mission.tasks))]
-                         + ["(d'=0)", "(t'=0)"])
+                         + ["(d'=0)", "(t'=0)"] + (["(s'=false)"] if self.single else []))
         lines.append(f"  [stop] {self._guard()} -> {reset};")
         lines.append("  [] done -> true;")
         if self.start_draws:
@@ -78,41 +82,48 @@ class _FreeNavigationExport:
         return lines
 
     def _service_cases(self, k: int, task: m.Task):
-        service = self.mission.services[task.service]
-        for low in range(service.max_level):
-            for d in range(self.n_difficulties):
-                steps, probs = service_steps(self.mission, task, low, low + 1,
-                                             d if self.observed else None)
-                yield low, d, steps, probs
+        """(low, high, difficulty, steps, probs) of every serve command at location k."""
+        top = self.mission.services[task.service].max_level
+        for low in range(top):
+            for high in (range(low + 1, top + 1) if self.single else (low + 1,)):
+                for d in range(self.n_difficulties):
+                    steps, probs = service_steps(self.mission, task, low, high,
+                                                 d if self.observed else None)
+                    yield low, high, d, steps, probs
+
+    def _serve_guard(self, k: int, task: m.Task, low: int, d: int) -> str:
+        return self._guard(f"n={task.node}", f"l{k}={low}", f"d={d}", *(["!s"] if self.single
+                                                                        else []))
 
     def _serve_commands(self, k: int, task: m.Task) -> list[str]:
         lines = []
         name = self.mission.nodes[task.node].name
-        for low, d, steps, probs in self._service_cases(k, task):
+        adaptive = self.variant.difficulty is DifficultyMode.ADAPTIVE and not self.single
+        for low, high, d, steps, probs in self._service_cases(k, task):
             branches = []
             for delay, p in zip(steps, probs):
-                if self.variant.difficulty is DifficultyMode.ADAPTIVE:
+                if adaptive:
                     branches += self._arrival_branches(_num(p), int(delay), task.node,
-                                                       {k: low + 1})
+                                                       {k: high})
                 else:
-                    branches.append(f"{_num(p)} : "
-                                    f"{self._update(int(delay), task.node, {k: low + 1}, d)}")
-            guard = self._guard(f"n={task.node}", f"l{k}={low}", f"d={d}")
-            lines.append(f"  [serve_{name}] {guard} -> " + " + ".join(branches) + ";")
+                    update = self._update(int(delay), task.node, {k: high}, d, self.single)
+                    branches.append(f"{_num(p)} : {update}")
+            lines.append(f"  [serve_{name}_{high}] {self._serve_guard(k, task, low, d)} -> "
+                         + " + ".join(branches) + ";")
         return lines
 
     def reward_items(self, structure: str) -> list[str]:
         items = []
         for k, task in enumerate(self.mission.tasks):
             name = self.mission.nodes[task.node].name
-            for low, d, steps, probs in self._service_cases(k, task):
-                reward = level_rewards(self.mission, task.service, low, low + 1)[structure]
+            for low, high, d, steps, probs in self._service_cases(k, task):
+                reward = level_rewards(self.mission, task.service, low, high)[structure]
                 if reward == 0:
                     continue
                 in_time = " + ".join(f"(t+{int(s)}<=H ? {_num(p)} : 0)"
                                      for s, p in zip(steps, probs))
-                guard = self._guard(f"n={task.node}", f"l{k}={low}", f"d={d}")
-                items.append(f"  [serve_{name}] {guard} : {_num(reward)} * ({in_time});")
+                items.append(f"  [serve_{name}_{high}] {self._serve_guard(k, task, low, d)} : "
+                             f"{_num(reward)} * ({in_time});")
         return items
 
     def variables(self) -> list[str]:
@@ -126,6 +137,8 @@ class _FreeNavigationExport:
                          f"  // level of {mission.nodes[task.node].name}")
         lines.append(f"  d : [0..{d_max}] init {d_init};")
         lines.append("  t : [0..H] init 0;")
+        if self.single:
+            lines.append("  s : bool init false;  // served on this visit")
         return lines
 
     # ---- formulas

@@ -106,3 +106,15 @@ def test_probability_of_reaching_a_label(write_model):
     assert check(path, horizon=3, properties=(prop,)).values[prop] == pytest.approx(0.5)
     assert check(path, horizon=3, properties=('Pmin=? [ F "a_done" ]',)).values[
         'Pmin=? [ F "a_done" ]'] == pytest.approx(0.0)
+
+
+def test_single_service_one_action_per_visit(write_model):
+    # S-ST-FN, H = 8, d drawn at τ=2 and kept. easy: 0→2 takes 2·10 s = 4 steps, ends at 6:
+    # 10 + 4 = 14 (no second action at this visit). hard: 0→1 ends at 6 or 8: 10; 0→2 takes
+    # 8 or 12 steps: too late. Value = .5·14 + .5·10 = 12.
+    result = check(write_model(ONE_SHELF), horizon="40s", variant="S-ST-FN")
+    assert result.values["max_reward"] == pytest.approx(12.0, abs=1e-12)
+    # S-AD is the same model as S-ST (and says so).
+    same = check(write_model(ONE_SHELF), horizon="40s", variant="S-AD-FN")
+    assert same.compiled.variant.name == "S-ST-FN" and same.compiled.notes
+    assert same.values["max_reward"] == result.values["max_reward"]

@@ -55,7 +55,7 @@ def test_shipped_models_agree_with_storm(models, model, horizon, tmp_path):
     assert values["max_reward"] > 0
 
 
-@pytest.mark.parametrize("variant", ["I-AD-FN", "I-ST-FN", "I-ND-FN"])
+@pytest.mark.parametrize("variant", ["I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"])
 def test_variants_agree_with_storm(models, variant, tmp_path):
     result = check(models / "uv_tiny.uvm", horizon="100s", variant=variant)
     assert_agrees(result, tmp_path)

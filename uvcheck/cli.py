@@ -135,7 +135,7 @@ def check_command(model, horizon, variant, properties, as_json, export_prism, no
             write_atomic(export_prism.with_suffix(".props"), props_text)
     except ModelError as err:
         _fail(str(err))
-    for warning in result.mission.warnings:
+    for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     click.echo(_as_json(result) if as_json else _as_text(result))
 

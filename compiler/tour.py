@@ -1,0 +1,249 @@
+"""The fixed tour of the TSP planning models (mission model §4, navigation TSP).
+
+The tour is an open path that starts at the start node and visits every task location once,
+ordered to minimise the total *expected* travel time. Between two consecutive stops the
+robot takes the shortest path of the directed map graph, where an edge weighs its mean
+travel time in seconds (Dijkstra). A leg's duration is the sum of its edges' durations,
+each rounded up to whole steps as everywhere else: the exact distribution is the
+convolution of the edges' step distributions.
+
+Ordering the stops is an asymmetric open-path travelling-salesman problem:
+- up to `EXACT_LIMIT` stops after the start, exactly, by Held–Karp dynamic programming over
+  subsets (vectorised over all subsets of one size at a time);
+- beyond that, nearest neighbour from the start followed by 2-opt on the open path
+  (best improving segment reversal, repeated until none improves). A reversal turns the
+  edges inside the segment around, so its cost is recomputed for the directed distances.
+
+Both are deterministic: ties go to the lower stop index (stops after the start are the task
+locations in file order).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import networkx as nx
+import numpy as np
+
+from . import model as m
+from .errors import ModelError
+
+EXACT_LIMIT = 10  # stops after the start ordered exactly; more use the heuristic
+
+
+@dataclass(frozen=True, eq=False)
+class Leg:
+    """Travel from one stop to the next along a shortest path.
+
+    `steps`/`probs` are the leg's duration distribution in whole time steps (increasing
+    steps, positive probabilities); `expected_seconds` is the sum of the edges' mean travel
+    times in seconds (before rounding to steps), the quantity the tour minimises.
+    """
+
+    source: int
+    target: int
+    path: tuple[int, ...]
+    steps: np.ndarray
+    probs: np.ndarray
+    expected_seconds: float
+
+    def expected_steps(self) -> float:
+        return float(np.dot(self.steps, self.probs))
+
+
+@dataclass(frozen=True, eq=False)
+class Tour:
+    """`stops`: node indices in visiting order, the start node first; `legs[i]` goes from
+    stops[i] to stops[i+1]; `exact` tells whether the order is optimal (Held–Karp) or
+    heuristic (nearest neighbour + 2-opt)."""
+
+    stops: tuple[int, ...]
+    legs: tuple[Leg, ...]
+    exact: bool
+
+    @property
+    def expected_seconds(self) -> float:
+        """Total expected travel time of the tour in seconds."""
+        return float(sum(leg.expected_seconds for leg in self.legs))
+
+
+# ---- leg distributions -----------------------------------------------------------------
+def convolve_steps(parts) -> tuple[np.ndarray, np.ndarray]:
+    """The distribution of a sum of independent step counts, each given as (steps, probs);
+    exact (probability vectors indexed by step, `numpy.convolve`)."""
+    total = np.ones(1)
+    for steps, probs in parts:
+        vector = np.zeros(int(np.max(steps)) + 1)
+        np.add.at(vector, np.asarray(steps, dtype=np.int64), np.asarray(probs, dtype=float))
+        total = np.convolve(total, vector)
+    support = np.flatnonzero(total > 0)
+    return support.astype(np.int64), total[support]
+
+
+def leg_steps(edges, time_step: float) -> tuple[np.ndarray, np.ndarray]:
+    """(steps, probs) of travelling `edges` one after the other."""
+    return convolve_steps(edge.travel.steps(time_step) for edge in edges)
+
+
+# ---- the stop order ----------------------------------------------------------------------
+def path_cost(cost: np.ndarray, order) -> float:
+    """Cost of the open path visiting `order` (indices into `cost`)."""
+    order = np.asarray(order, dtype=np.int64)
+    return float(cost[order[:-1], order[1:]].sum()) if len(order) > 1 else 0.0
+
+
+def held_karp_order(cost: np.ndarray) -> list[int]:
+    """The cheapest open path from index 0 through every index of the square matrix `cost`
+    (asymmetric allowed, inf = no path), by dynamic programming over subsets.
+
+    best[S, j] is the cheapest path from 0 through exactly the set S of other stops that
+    ends at j ∈ S; it is computed for all S of one size at once.
+    """
+    n = len(cost)
+    k = n - 1  # stops after the start; stop j+1 is bit j
+    if k <= 1:
+        return list(range(n))
+    inner = cost[1:, 1:]
+    best = np.full((1 << k, k), np.inf)
+    parent = np.full((1 << k, k), -1, dtype=np.int64)
+    bits = 1 << np.arange(k)
+    best[bits, np.arange(k)] = cost[0, 1:]
+    masks = np.arange(1 << k)
+    sizes = np.array([bin(x).count("1") for x in range(1 << k)])
+    for size in range(2, k + 1):
+        layer = masks[sizes == size]
+        for j in range(k):
+            sets = layer[(layer & bits[j]) != 0]
+            before = best[sets ^ bits[j]] + inner[:, j][None, :]  # (sets, predecessor)
+            choice = np.argmin(before, axis=1)  # first minimum: the lower index wins ties
+            best[sets, j] = before[np.arange(len(sets)), choice]
+            parent[sets, j] = choice
+    full = (1 << k) - 1
+    if not np.isfinite(best[full]).any():
+        return list(range(n))  # no order exists; the caller sees the infinite cost
+    last = int(np.argmin(best[full]))
+    order, mask = [], full
+    while last >= 0:
+        order.append(last + 1)
+        mask, last = mask ^ bits[last], int(parent[mask, last])
+    return [0] + order[::-1]
+
+
+def heuristic_order(cost: np.ndarray) -> list[int]:
+    """Nearest neighbour from index 0, then 2-opt on the open path (index 0 stays first).
+
+    Missing paths (inf) are replaced by a penalty larger than any path of finite edges, so
+    the result uses one only where the heuristic found no way around it.
+    """
+    n = len(cost)
+    if n <= 2:
+        return list(range(n))
+    finite = cost[np.isfinite(cost)]
+    penalty = (float(finite.max()) + 1.0) * (n + 1) * 10.0 if len(finite) else 1.0
+    c = np.where(np.isfinite(cost), cost, penalty)
+    order, left = [0], np.ones(n, dtype=bool)
+    left[0] = False
+    while left.any():
+        row = np.where(left, c[order[-1]], np.inf)
+        nxt = int(np.argmin(row))
+        order.append(nxt)
+        left[nxt] = False
+    return two_opt(c, order)
+
+
+def two_opt(cost: np.ndarray, order) -> list[int]:
+    """Best-improvement 2-opt for an open path with a fixed first stop and directed costs:
+    reversing positions a..b (1 ≤ a < b) gives
+    prefix(a-1) + c[p_{a-1}, p_b] + reversed inner edges + c[p_a, p_{b+1}] + suffix(b+1)."""
+    p = np.asarray(order, dtype=np.int64)
+    n = len(p)
+    a_idx, b_idx = np.triu_indices(n, k=1)
+    keep = a_idx >= 1
+    a_idx, b_idx = a_idx[keep], b_idx[keep]
+    for _ in range(100 * n * n):  # every pass strictly improves; this only bounds the loop
+        forward = np.concatenate([[0.0], np.cumsum(cost[p[:-1], p[1:]])])
+        backward = np.concatenate([[0.0], np.cumsum(cost[p[1:], p[:-1]])])
+        current = forward[-1]
+        inside = backward[b_idx] - backward[a_idx]
+        join = cost[p[a_idx - 1], p[b_idx]]
+        has_tail = b_idx < n - 1
+        tail_start = np.minimum(b_idx + 1, n - 1)
+        tail = np.where(has_tail, cost[p[a_idx], p[tail_start]] + forward[-1]
+                        - forward[tail_start], 0.0)
+        candidate = forward[a_idx - 1] + join + inside + tail
+        move = int(np.argmin(candidate))  # first minimum: the lowest (a, b) wins ties
+        if not candidate[move] < current - 1e-9 * max(1.0, abs(current)):
+            break
+        a, b = a_idx[move], b_idx[move]
+        p[a:b + 1] = p[a:b + 1][::-1].copy()
+    return [int(x) for x in p]
+
+
+# ---- the tour of a mission -----------------------------------------------------------------
+def tour_stops(mission: m.Mission) -> list[int]:
+    """The nodes to visit: the start node, then every other task node in file order."""
+    return [mission.start] + [t.node for t in mission.tasks if t.node != mission.start]
+
+
+def plan_tour(mission: m.Mission) -> Tour:
+    """The mission's TSP tour (see the module docstring); raises ModelError when a task
+    location cannot be reached from the start node or no visiting order exists."""
+    graph = nx.DiGraph()
+    graph.add_nodes_from(range(len(mission.nodes)))
+    by_pair = {}
+    for edge in mission.edges:
+        graph.add_edge(edge.source, edge.target, weight=edge.travel.mean_seconds())
+        by_pair[(edge.source, edge.target)] = edge
+    stops = tour_stops(mission)
+    reachable = nx.descendants(graph, mission.start) | {mission.start}
+    for node in stops:
+        if node not in reachable:
+            raise ModelError(f"task node {mission.nodes[node].name!r} is not reachable from "
+                             "the start node; a TSP tour needs every task reachable")
+    n = len(stops)
+    cost = np.full((n, n), np.inf)
+    paths = {}
+    for i, source in enumerate(stops):
+        distance, path = nx.single_source_dijkstra(graph, source, weight="weight")
+        for j, target in enumerate(stops):
+            if target in distance:
+                cost[i, j] = distance[target]
+                paths[(i, j)] = path[target]
+    exact = n - 1 <= EXACT_LIMIT
+    order = held_karp_order(cost) if exact else heuristic_order(cost)
+    total = path_cost(cost, order)
+    if not np.isfinite(total):
+        raise ModelError("no visiting order of the task locations exists along the map's "
+                         "directed edges; a TSP tour needs a path from each stop to the next"
+                         + ("" if exact else " (the tour heuristic found none)"))
+    legs = []
+    for i, j in zip(order, order[1:]):
+        path = tuple(int(x) for x in paths[(i, j)])
+        edges = [by_pair[pair] for pair in zip(path, path[1:])]
+        steps, probs = leg_steps(edges, mission.time_step)
+        legs.append(Leg(stops[i], stops[j], path, steps, probs,
+                        float(sum(e.travel.mean_seconds() for e in edges))))
+    return Tour(tuple(stops[i] for i in order), tuple(legs), exact)
+
+
+def format_tour(mission: m.Mission, tour: Tour) -> str:
+    """The tour as text: visiting order, each leg's path and travel times, expected total."""
+    names = [n.name for n in mission.nodes]
+    dt = mission.time_step
+    how = ("optimal, Held-Karp" if tour.exact
+           else "nearest neighbour + 2-opt, not necessarily optimal")
+    lines = [f"tour        {' -> '.join(names[s] for s in tour.stops)}",
+             f"            {len(tour.stops)} stops ({how})"]
+    if tour.legs:
+        width = max(len(names[s]) for s in tour.stops)
+        lines.append(f"  leg  {'from':<{width}}  {'to':<{width}}  expected  in steps of "
+                     f"{dt:g} s        path")
+        for k, leg in enumerate(tour.legs, 1):
+            low, high = int(leg.steps[0]) * dt, int(leg.steps[-1]) * dt
+            span = f"{low:g} s" if low == high else f"{low:g}-{high:g} s"
+            rounded = f"{leg.expected_steps() * dt:.1f} s ({span})"
+            lines.append(f"  {k:<3}  {names[leg.source]:<{width}}  {names[leg.target]:<{width}}"
+                         f"  {leg.expected_seconds:>6.1f} s  {rounded:<20}  "
+                         + " ".join(names[x] for x in leg.path))
+    lines.append(f"expected    {tour.expected_seconds:.1f} s of travel in total "
+                 f"({sum(l.expected_steps() for l in tour.legs) * dt:.1f} s in whole steps)")
+    return "\n".join(lines)
