@@ -10,6 +10,7 @@ from . import model as m
 from .errors import ModelError
 from .free_navigation import build_free_navigation
 from .labels import target_of
+from .memory import default_budget, guard
 from .variants import DifficultyMode, NavigationMode, ServiceMode, Variant
 
 SUPPORTED = {"I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"}
@@ -57,10 +58,13 @@ def check_variant(mission: m.Mission, variant: Variant) -> None:
                              f"{', '.join(missing)}, which {variant} needs", service.pos)
 
 
-def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None) -> CompiledModel:
-    """Compile `mission` for `variant` (default: the model's planner block)."""
+def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
+          max_memory: int | None = None) -> CompiledModel:
+    """Compile `mission` for `variant` (default: the model's planner block), refusing with
+    a ModelError when the estimate exceeds `max_memory` bytes (default: 70% of available)."""
     variant, notes = normalise(variant or mission.variant)
     check_variant(mission, variant)
+    guard(mission, variant, horizon_steps, max_memory or default_budget(), SUPPORTED)
     if horizon_steps < 0:
         raise ModelError("the horizon must not be negative")
     if variant.navigation is NavigationMode.FREE:

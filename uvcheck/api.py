@@ -16,6 +16,7 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import UNIT_SECONDS, check_program, check_property
 from uvcheck.compiler.errors import ModelError
+from uvcheck.compiler.memory import parse_bytes
 from uvcheck.compiler.parser import parse_file, parse_property
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
@@ -68,8 +69,8 @@ class CheckResult:
 
 
 def resolve_properties(mission: m.Mission, extra: tuple[str, ...] = ()) -> tuple[m.Property, ...]:
-    """The model's properties plus ad hoc ones; the default query if there are none."""
-    props = list(mission.properties)
+    """The ad hoc properties if any are given, else the model's own, else the default query."""
+    props = [] if extra else list(mission.properties)
     texts = list(extra) or ([] if props else [DEFAULT_PROPERTY])
     for i, text in enumerate(texts):
         name = text.strip() if extra else "max_reward"
@@ -79,6 +80,7 @@ def resolve_properties(mission: m.Mission, extra: tuple[str, ...] = ()) -> tuple
 
 def check(path: str | Path, horizon: str | float | None = None, properties: tuple[str, ...] = (),
           variant: str | None = None, count_states: bool = True, keep_policy: bool = False,
+          max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None) -> CheckResult:
     """Load, compile and solve a model: the values of its properties at the initial state."""
     clock = time.perf_counter()
@@ -98,7 +100,8 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
     props = resolve_properties(mission, properties)
     timings = {"parse": time.perf_counter() - clock}
     clock = time.perf_counter()
-    compiled = build(mission, mission.horizon_steps(horizon_seconds), chosen)
+    budget = parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
+    compiled = build(mission, mission.horizon_steps(horizon_seconds), chosen, budget)
     timings["build"] = time.perf_counter() - clock
     size = None
     if count_states:

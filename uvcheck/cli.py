@@ -23,8 +23,8 @@ Examples:
   uvcheck models/uv_tiny.uvm --horizon 5min --export-prism /tmp/uv_tiny.prism
 \b
 The horizon is a time bound T with a unit (s, min, h; a bare number is seconds); it
-becomes H = floor(T / time_step) steps. Without -p, the model's own properties are
-answered, or the maximal expected reward R{"reward"}max=? [ F "end" ] if it has none.
+becomes H = floor(T / time_step) steps. With -p, only those queries are answered;
+without, the model's own properties, or R{"reward"}max=? [ F "end" ] if it has none.
 """
 
 # Subcommand groups, imported only when used so that `uvcheck model.uvm` starts fast.
@@ -120,13 +120,16 @@ def main():
               "properties to FILE with suffix .props.")
 @click.option("--no-count", is_flag=True, help="Skip counting the explicit states "
               "(saves a forward sweep on very large models).")
+@click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB (default: 70% of "
+              "the memory available); a larger model stops with an estimate and a hint.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
-def check_command(model, horizon, variant, properties, as_json, export_prism, no_count, quiet):
+def check_command(model, horizon, variant, properties, as_json, export_prism, no_count,
+                  max_memory, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     try:
         result = api.check(model, horizon=horizon, properties=tuple(properties),
-                           variant=variant, count_states=not no_count,
+                           variant=variant, count_states=not no_count, max_memory=max_memory,
                            progress=_Progress(not quiet and not as_json))
         if export_prism:
             from uvcheck.compiler.prism import export_prism as to_prism
