@@ -95,5 +95,5 @@ def test_help_teaches_by_example():
 def test_memory_guard_stops_before_building_and_names_a_model_that_fits(models):
     result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
     assert result.exit_code == 2
-    assert "needs about 0.27 GB, more than the memory budget of 100 MB" in result.output
+    assert "needs about 0.27 GB, more than the memory budget of 0.10 GB" in result.output
     assert "a simpler model that fits: I-ND-FN" in result.output
