@@ -31,6 +31,7 @@ without, the model's own properties, or R{"reward"}max=? [ F "end" ] if it has n
 _LAZY_GROUPS = {
     "uv": ("uvcheck.uv.cli", "uv", "UV domain: distributions from a robot file and AMCL logs"),
     "maps": ("uvcheck.maps.cli", "maps", "Maps: import STRANDS maps, generate, plot"),
+    "cleaning": ("uvcheck.cleaning.cli", "cleaning", "Cleaning domain: dirtiness archetypes, models"),
 }
 
 
@@ -96,7 +97,7 @@ class _Progress:
 
 @click.group(cls=_MainGroup, context_settings={"help_option_names": ["-h", "--help"]},
              invoke_without_command=False,
-             epilog="Run 'uvcheck check --help' for the options of the main job." + CHECK_EXAMPLES)
+             epilog="Run 'uvcheck check --help' for the options of the main job.\n" + CHECK_EXAMPLES)
 @click.version_option(__version__, prog_name="uvcheck")
 def main():
     """uvcheck: optimal time-bounded robot missions whose service difficulty is random.

@@ -1,0 +1,195 @@
+"""Importing STRANDS topological maps: both formats, hand-computed travel times, bad input."""
+from __future__ import annotations
+
+import re
+import textwrap
+
+import pytest
+from click.testing import CliRunner
+
+from uvcheck.maps import MapError, import_strands, map_block
+from uvcheck.maps.cli import maps
+
+# Three nodes: A (0, 0), B (3, 4), C (3, 0). |AB| = 5 m, |AC| = 3 m, |BC| = 4 m.
+LEGACY = """\
+- meta: {map: test_map, node: A, pointset: test_set}
+  node:
+    name: A
+    map: test_map
+    pointset: test_set
+    pose:
+      position: {x: 0.0, y: 0.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges:
+    - {action: move_base, edge_id: A_B, node: B, top_vel: 0.5, inflation_radius: 0.0, map_2d: test_map, recovery_behaviours_config: ''}
+    - {action: move_base, edge_id: A_C, node: C, top_vel: 0.0, inflation_radius: 0.0, map_2d: test_map, recovery_behaviours_config: ''}
+    localise_by_topic: ''
+    verts: [{x: 0.69, y: 0.287}, {x: -0.69, y: 0.287}]
+    xy_goal_tolerance: 0.3
+    yaw_goal_tolerance: 0.1
+- meta: {map: test_map, node: B, pointset: test_set}
+  node:
+    name: B
+    pose:
+      position: {x: 3.0, y: 4.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges:
+    - {action: move_base, edge_id: B_A, node: A, top_vel: 0.5}
+    - {action: move_base, edge_id: B_C, node: C}
+- meta: {map: test_map, node: C, pointset: test_set}
+  node:
+    name: C
+    pose:
+      position: {x: 3.0, y: 0.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges:
+    - {action: move_base, edge_id: C_A, node: A, top_vel: 1.0}
+"""
+
+TMAP2 = """\
+meta: {last_updated: 2024-01-01_00-00-00}
+metric_map: test_map
+name: test_tmap2
+pointset: test_tmap2
+nodes:
+- meta: {map: test_map, node: A, pointset: test_tmap2}
+  node:
+    name: A
+    parent_frame: map
+    pose:
+      position: {x: 0.0, y: 0.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    properties: {xy_goal_tolerance: 0.3, yaw_goal_tolerance: 0.1}
+    edges:
+    - action: move_base
+      action_type: move_base_msgs/MoveBaseGoal
+      config: []
+      edge_id: A_B
+      fail_policy: fail
+      fluid_navigation: true
+      node: B
+      recovery_behaviours_config: ''
+      restrictions_planning: 'True'
+      restrictions_runtime: 'True'
+- meta: {map: test_map, node: B, pointset: test_tmap2}
+  node:
+    name: B
+    parent_frame: map
+    pose:
+      position: {x: 3.0, y: 4.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges:
+    - action: move_base
+      config:
+      - {namespace: move_base/DWAPlannerROS, name: max_vel_x, value: 0.2}
+      edge_id: B_A
+      node: A
+    - {action: move_base, config: [], edge_id: B_r1.5-ca, node: r1.5-ca}
+- meta: {map: test_map, node: r1.5-ca, pointset: test_tmap2}
+  node:
+    name: r1.5-ca
+    parent_frame: map
+    pose:
+      position: {x: 3.0, y: 0.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges: []
+"""
+
+
+@pytest.fixture
+def write(tmp_path):
+    def write(text: str, name: str) -> str:
+        path = tmp_path / name
+        path.write_text(textwrap.dedent(text))
+        return str(path)
+    return write
+
+
+def test_legacy_nodes_edges_and_times(write):
+    m = import_strands(write(LEGACY, "legacy.yaml"), speed=0.25)
+    assert {n: (v.x, v.y) for n, v in m.nodes.items()} == {
+        "A": (0.0, 0.0), "B": (3.0, 4.0), "C": (3.0, 0.0)}
+    assert m.edges == pytest.approx({
+        ("A", "B"): 5 / 0.5,    # top_vel 0.5
+        ("A", "C"): 3 / 0.25,   # top_vel 0 -> robot speed
+        ("B", "A"): 5 / 0.5,
+        ("B", "C"): 4 / 0.25,   # no top_vel -> robot speed
+        ("C", "A"): 3 / 1.0,
+    })
+    assert m.start == "A" and m.tasks == ["B", "C"]   # default: all but the first node
+    assert m.name == "test_set"
+
+
+def test_legacy_writes_two_way_edges_once_and_one_way_edges_as_arrows(write):
+    block = map_block(import_strands(write(LEGACY, "legacy.yaml"), speed=0.25))
+    edges = sorted(line.strip() for line in block.splitlines() if "edge" in line)
+    assert edges == ["edge A -- B : 10 s;", "edge A -> C : 12 s;", "edge B -> C : 16 s;",
+                     "edge C -> A : 3 s;"]
+
+
+def test_tmap2_speed_from_config_and_renamed_nodes(write):
+    m = import_strands(write(TMAP2, "map.tmap2.yaml"), speed=0.5, tasks="B", start="A")
+    assert m.name == "test_tmap2"
+    assert set(m.nodes) == {"A", "B", "r1_5_ca"}
+    assert m.original_names == {"r1_5_ca": "r1.5-ca"}
+    assert m.edges == pytest.approx({
+        ("A", "B"): 5 / 0.5,       # config [] -> robot speed
+        ("B", "A"): 5 / 0.2,       # max_vel_x reconfigured to 0.2 m/s on this edge
+        ("B", "r1_5_ca"): 4 / 0.5,
+    })
+    assert m.tasks == ["B"]
+
+
+def test_task_patterns_select_by_regex_and_list(write):
+    path = write(TMAP2, "map.tmap2.yaml")
+    assert import_strands(path, tasks="r1.5-ca,B").tasks == ["B", "r1_5_ca"]
+    assert import_strands(path, tasks=r"r\d.*").tasks == ["r1_5_ca"]
+    with pytest.raises(MapError, match="matches no node"):
+        import_strands(path, tasks="WayPoint.*")
+
+
+def test_shipped_formats_agree_at_the_legacy_corridor_speed(models):
+    legacy = import_strands(models / "maps" / "strands_library.yaml", tasks="WayPoint.*")
+    tmap2 = import_strands(models / "maps" / "strands_library.tmap2.yaml",
+                           tasks="WayPoint.*", speed=0.55)  # the legacy corridors' top_vel
+    assert legacy.nodes == tmap2.nodes and legacy.tasks == tmap2.tasks
+    assert legacy.edges == pytest.approx(tmap2.edges)
+    # WayPoint2 -> WayPoint4: (2, 5) -> (6, 5) is 4 m at top_vel 0.3; one way only
+    assert legacy.edges[("WayPoint2", "WayPoint4")] == pytest.approx(4 / 0.3)
+    assert ("WayPoint4", "WayPoint2") not in legacy.edges
+
+
+BAD = {
+    "syntax": ("- meta: {node: A}\n  node:\n\tname: A\n", r":3:1: YAML syntax"),
+    "missing pose": ("- node: {name: A, edges: []}\n", r":1:\d+: node 'A': missing field 'pose'"),
+    "missing y": ("- node:\n    name: A\n    pose: {position: {x: 1.0}}\n",
+                  r":3:\d+: position of 'A': missing field 'y'"),
+    "unknown node": (LEGACY.replace("edge_id: C_A, node: A", "edge_id: C_Z, node: Z"),
+                     r":32:7: edge from 'C' to unknown node 'Z'"),
+    "not a map": ("just: text\n", "not a STRANDS topological map"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_input_is_one_clear_line_exit_2_and_no_output(case, write, tmp_path):
+    text, expected = BAD[case]
+    source = write(text, "bad.yaml")
+    out = tmp_path / "out.uvm"
+    result = CliRunner().invoke(maps, ["import", source, "--out", str(out)])
+    assert result.exit_code == 2
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in result.output
+    assert lines[0].startswith(f"error: {source}")
+    assert re.search(expected, lines[0]), lines[0]
+    assert not out.exists() and list(tmp_path.iterdir()) == [tmp_path / "bad.yaml"]
+
+
+def test_cli_import_writes_map_block_only(write, tmp_path):
+    out = tmp_path / "m.uvm"
+    result = CliRunner().invoke(maps, ["import", write(LEGACY, "legacy.yaml"), "--out",
+                                       str(out), "--speed", "0.25", "--domain", "map",
+                                       "--tasks", "B"])
+    assert result.exit_code == 0, result.output
+    text = out.read_text()
+    assert "task B uv difficulty difficulty_B;" in text and "edge A -- B : 10 s;" in text
+    assert "model " not in text and "planner" not in text

@@ -1,0 +1,184 @@
+"""`uvcheck uv generate`: the written library, its errors, and that the core can solve it."""
+
+from functools import lru_cache
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from uvcheck.uv import build_library, load_amcl_csv, load_setup
+from uvcheck.uv.cli import uv
+
+MODELS = Path(__file__).resolve().parents[1] / "models"
+SHELVES = [f"shelf{i}" for i in range(1, 7)]
+NODES = "".join(f"  node {name} at ({i}, 1);\n" for i, name in enumerate(SHELVES, start=1))
+MAP = "map {\n  node base at (0, 0);\n" + NODES + "  start base;\n}\n"
+
+
+def run(*args):
+    return CliRunner().invoke(uv, ["generate", *map(str, args)])
+
+
+def generate_args(folder, out, samples=200, amcl=MODELS / "amcl_samples.csv"):
+    # K <= 4 keeps the run short; the true K = 3 is still inside the range.
+    return ("--robot", MODELS / "robot.toml", "--amcl", amcl, "--map", folder / "map.uvm",
+            "--out", out, "--seed", 1, "--samples", samples, "--max-components", 4)
+
+
+@pytest.fixture(scope="module")
+def folder(tmp_path_factory):
+    path = tmp_path_factory.mktemp("uv")
+    (path / "map.uvm").write_text(MAP)
+    return path
+
+
+@pytest.fixture(scope="module")
+def generated(folder):
+    result = run(*generate_args(folder, folder / "uv_library.uvm"))
+    assert result.exit_code == 0, result.output
+    return folder / "uv_library.uvm", result.output
+
+
+@pytest.fixture(scope="module")
+def library(generated):
+    return generated[0]
+
+
+@pytest.fixture(scope="module")
+def rebuilt():
+    """The same run through the Python API."""
+    return build_library(load_setup(MODELS / "robot.toml"),
+                         load_amcl_csv(MODELS / "amcl_samples.csv"), seed=1, n_samples=200,
+                         k_max=4)
+
+
+def body(text):
+    return text.split("\n", 2)[2]  # below the regeneration command, which names the out file
+
+
+def test_library_declares_levels_service_and_every_location(library):
+    text = library.read_text()
+    assert "difficulty localisation { low, medium, high }" in text
+    assert "service uv {" in text and "duration loglinear (1, 2, 4) {" in text
+    for name in SHELVES:
+        assert f"distribution difficulty_{name} = {{" in text
+    assert "K = 3:" in text and "<- chosen" in text
+
+
+def test_library_names_no_machine_path(library, folder):
+    assert str(folder) not in library.read_text()
+
+
+def test_same_seed_same_library(library, rebuilt):
+    assert body(rebuilt.text) == body(library.read_text())
+
+
+def test_cli_prints_the_bic_table(generated):
+    lines = generated[1].splitlines()
+    assert lines[0] == "K  BIC"
+    assert [line.split()[0] for line in lines[1:5]] == ["1", "2", "3", "4"]
+    assert lines[3].endswith("*") and lines[4][-1].isdigit()
+
+
+def test_unknown_location_is_one_line_exit_2_and_keeps_the_old_file(folder, tmp_path):
+    csv = tmp_path / "log.csv"
+    csv.write_text("location,sigma_x,sigma_y,sigma_theta\n" +
+                   "".join(f"nowhere,0.0{i % 9 + 1},0.02,0.01\n" for i in range(20)))
+    out = tmp_path / "lib.uvm"
+    out.write_text("// old\n")
+    result = run(*generate_args(folder, out, amcl=csv))
+    assert result.exit_code == 2
+    assert result.output.strip() == "uvcheck: error: location(s) not in map.uvm: nowhere"
+    assert out.read_text() == "// old\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["lib.uvm", "log.csv"]
+
+
+def test_missing_output_folder_is_exit_2_before_any_work(folder, tmp_path):
+    result = run(*generate_args(folder, tmp_path / "no" / "lib.uvm"))
+    assert result.exit_code == 2
+    assert result.output.strip().endswith("lib.uvm: its folder does not exist")
+
+
+def test_bad_robot_file_is_exit_2(folder, tmp_path):
+    robot = tmp_path / "robot.toml"
+    robot.write_text("[lamp]\npower = 8\n")
+    args = list(generate_args(folder, tmp_path / "lib.uvm"))
+    args[1] = robot
+    result = run(*args)
+    assert result.exit_code == 2
+    assert "unknown key(s) in [lamp]: power" in result.output
+    assert "Traceback" not in result.output
+
+
+def test_plots_are_written(folder, tmp_path):
+    args = generate_args(folder, tmp_path / "lib.uvm", samples=30)[:-2]
+    result = run(*args, "--max-components", 1, "--plots", tmp_path / "img")
+    assert result.exit_code == 0, result.output
+    names = sorted(p.name for p in (tmp_path / "img").iterdir())
+    assert names == ["uv_difficulty.png", "uv_distance_sweep.png", "uv_durations.png",
+                     "uv_heatmap.png"]
+    assert all((tmp_path / "img" / n).read_bytes()[:4] == b"\x89PNG" for n in names)
+
+
+def test_shipped_library_parses():
+    parser = pytest.importorskip("uvcheck.compiler.parser", reason="the parser is not there yet")
+    program = parser.parse_file(MODELS / "uv_library.uvm")
+    kinds = [type(d).__name__ for d in program.declarations]
+    assert kinds == ["DifficultyDecl", "ServiceDecl"] + ["DistributionDecl"] * 6
+
+
+# ---- solving: the core against an independent dynamic programme on one shelf ------------
+
+STEP_S, TRAVEL_STEPS, HORIZON_S = 5, 4, 280  # a bound at which level 3 often misses
+REWARDS, INCREMENTS = (100, 50, 25), (1, 1, 2)  # m = (1, 2, 4): steps 0->1, 1->2, 2->3
+
+
+def one_shelf_model(folder, library):
+    path = folder / "one_shelf.uvm"
+    path.write_text(f"""
+model "one_shelf" {{ time_step = {STEP_S} s; }}
+include "{library.name}";
+map {{
+  node base at (0, 0);
+  node shelf1 at (1, 1);
+  start base;
+  task shelf1 uv difficulty difficulty_shelf1;
+  edge base -- shelf1 : {TRAVEL_STEPS * STEP_S} s;
+}}
+planner {{ model = I-AD-FN; }}
+property "best" = Rmax=? [ F "end" ];
+""")
+    return path
+
+
+def expected_reward(durations, difficulty, horizon_steps):
+    """Rmax of I-AD-FN on base -- shelf1 by backward recursion, written from the mission model."""
+    draws = [{s // STEP_S: c / d.total for s, c in d.counts.items()} for d in durations]
+    arrive = [c / sum(difficulty) for c in difficulty]
+
+    @lru_cache(maxsize=None)
+    def value(at_shelf, level, diff, tau):
+        def fresh(lvl, t):  # a new difficulty is drawn on arrival and after each service
+            return sum(p * value(True, lvl, d, t) for d, p in enumerate(arrive) if p)
+
+        options = [0.0]  # stop
+        if tau + TRAVEL_STEPS <= horizon_steps:
+            after = tau + TRAVEL_STEPS
+            options.append(value(False, level, 0, after) if at_shelf else fresh(level, after))
+        if at_shelf and level < 3:
+            k = INCREMENTS[level]
+            options.append(sum(p * (REWARDS[level] + fresh(level + 1, tau + k * steps))
+                               for steps, p in draws[diff].items()
+                               if tau + k * steps <= horizon_steps))
+        return max(options)
+
+    return value(False, 0, 0, 0)
+
+
+def test_generated_library_solves_to_the_independent_value(folder, library, rebuilt):
+    api = pytest.importorskip("uvcheck.api", reason="uvcheck.api is not there yet")
+    lib = rebuilt  # the numbers the file was written from
+    result = api.check(one_shelf_model(folder, library), horizon=f"{HORIZON_S}s")
+    expected = expected_reward(lib.durations, lib.counts["shelf1"], HORIZON_S // STEP_S)
+    assert 150 < expected < 175  # levels 1 and 2 fit, level 3 only with luck
+    assert result.values["best"] == pytest.approx(expected, rel=1e-9)

@@ -1,0 +1,82 @@
+"""``uvcheck cleaning``: write the cleaning library and cleaning models.
+
+    uvcheck cleaning library --out models/cleaning_library.uvm
+    uvcheck cleaning figure --out docs/img/cleaning_domain.png
+    uvcheck cleaning model --floor small --planner I-AD-FN --out models/cleaning_small.uvm
+    uvcheck cleaning model --floor office --rooms 20 --seed 1 --out models/cleaning_office.uvm
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import click
+
+from uvcheck.files import write_atomic
+from uvcheck.maps.cli import check_duration, check_planner
+from uvcheck.maps.errors import MapError
+from uvcheck.maps.generate import generate_floor
+
+from .archetypes import assign_archetypes
+from .floors import SPEED, small_floor
+from .writer import LIBRARY_FILE, cleaning_model, library_text
+
+cleaning = click.Group("cleaning", help="The cleaning domain: library and models.")
+
+
+@cleaning.command("library")
+@click.option("--out", required=True, type=click.Path(dir_okay=False))
+def library_command(out):
+    """Write the cleaning domain library (difficulty, service, archetypes)."""
+    write_atomic(out, library_text())
+    click.echo(f"wrote {out}")
+
+
+@cleaning.command("figure")
+@click.option("--out", required=True, type=click.Path(dir_okay=False))
+def figure_command(out):
+    """Draw the archetypes and the step-duration distributions as a PNG."""
+    from .plot import plot_domain
+    plot_domain(out)
+    click.echo(f"wrote {out}")
+
+
+@cleaning.command("model")
+@click.option("--floor", type=click.Choice(["small", "office", "library"]), default="office",
+              show_default=True, help="small: the hand-drawn four-room floor")
+@click.option("--rooms", type=click.IntRange(min=1), default=20, show_default=True,
+              help="task rooms of a generated floor")
+@click.option("--seed", type=int, default=1, show_default=True,
+              help="seed of the floor layout and of the archetype assignment")
+@click.option("--planner", default="I-ST-TSP", show_default=True, callback=check_planner)
+@click.option("--horizon", default=None, callback=check_duration,
+              help="default time bound (default: about alpha1 = 1)")
+@click.option("--include", default=LIBRARY_FILE, show_default=True,
+              help="library path written in the include line")
+@click.option("--out", required=True, type=click.Path(dir_okay=False))
+@click.option("--plot", "plot_path", default=None, type=click.Path(dir_okay=False))
+def model_command(floor, rooms, seed, planner, horizon, include, out, plot_path):
+    """Write a complete cleaning model: a floor, one archetype per room, a planner."""
+    try:
+        m = small_floor() if floor == "small" else generate_floor(floor, rooms, seed, SPEED)
+        m.name = Path(out).stem  # the model is named after its file
+        assignment = assign_archetypes(m.tasks, seed)
+        text = cleaning_model(m, assignment, planner=planner, include=include,
+                              horizon=horizon, comments=_comments(m, seed))
+    except (MapError, ValueError) as e:
+        click.echo(f"error: {e}", err=True)
+        sys.exit(2)
+    write_atomic(out, text)
+    if plot_path:
+        from uvcheck.maps.plot import plot_map
+        from .archetypes import mean_dirtiness
+        plot_map(m, plot_path, difficulty={v: mean_dirtiness(a) for v, a in assignment.items()},
+                 levels=("clean", "dirty", "filthy"))
+    click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} rooms")
+
+
+def _comments(m, seed) -> tuple[str, ...]:
+    return (f"{m.name}: cleaning on a {m.source}.",
+            f"Dirtiness archetypes assigned at random per room (seed {seed}); "
+            "see docs/cleaning.md.",
+            "Written by `uvcheck cleaning model`.")

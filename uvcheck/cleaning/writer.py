@@ -1,0 +1,98 @@
+"""Write the cleaning domain as ``.uvm``: the library and complete models for a map.
+
+The library declares ``difficulty dirtiness``, ``service cleaning`` with explicit
+``duration l -> l'`` blocks and the archetypes as named distributions; a model includes
+it and says, per room, which archetype applies (``task room_a01 cleaning difficulty
+bimodal;``).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from uvcheck.maps.model import TopoMap
+from uvcheck.maps.tour import alpha1_horizon
+from uvcheck.maps.uvm_writer import Tasks, format_distribution, format_number, model_text
+
+from .archetypes import ARCHETYPES, DIRTINESS
+from .durations import LEVELS, transition_distribution, transitions
+
+LIBRARY_FILE = "cleaning_library.uvm"
+TIME_STEP = "10 s"  # cleaning steps last minutes; 10 s keeps corridor hops (~8 s) honest
+
+
+def format_minutes(seconds: float) -> str:
+    """A duration literal in minutes when whole, else in seconds.
+
+    >>> format_minutes(180), format_minutes(150)
+    ('3 min', '150 s')
+    """
+    return f"{int(seconds) // 60} min" if seconds % 60 == 0 else f"{format_number(seconds)} s"
+
+
+def duration_block(level: int, target: int) -> str:
+    """The ``duration l -> l' { clean: ...; dirty: ...; filthy: ...; }`` block."""
+    rows = []
+    for d in DIRTINESS:
+        seconds, probs = transition_distribution(level, target, d)
+        rows.append(f"    {d + ':':7} {format_distribution([format_minutes(s) for s in seconds], probs)};")
+    return f"  duration {level} -> {target} {{\n" + "\n".join(rows) + "\n  }"
+
+
+def library_text() -> str:
+    """The cleaning domain library, ``models/cleaning_library.uvm``."""
+    levels = [f"  level {name:9} reward {reward};   // level {k}"
+              for k, (name, reward) in enumerate(LEVELS, start=1)]
+    blocks = [duration_block(l, t) for l, t in transitions()]
+    archetypes = [f"distribution {name} = {format_distribution(DIRTINESS, p)};"
+                  for name, p in ARCHETYPES.items()]
+    return "\n".join([
+        "// cleaning_library.uvm: the cleaning domain (docs/cleaning.md).",
+        "// Include it from a model; it declares no model, map or planner.",
+        "// Written by `uvcheck cleaning library`; edit the Python tables, not this file.",
+        "",
+        "difficulty dirtiness { " + ", ".join(DIRTINESS) + " }   // ordered: clean is easiest",
+        "",
+        "service cleaning {",
+        *levels,
+        "  // l -> l+1 is one step (vacuum, mop, sanitise); l -> l' (single service) is the",
+        "  // sum of its independent steps, so both service models agree in distribution.",
+        *blocks,
+        "}",
+        "",
+        "// Archetypal dirtiness distributions (supplement Fig. 2), one per room at random.",
+        *archetypes,
+    ]) + "\n"
+
+
+def expected_vacuum_seconds(archetype: str) -> float:
+    """E[duration 0 -> 1] of a room of ``archetype``, marginalised over dirtiness."""
+    means = [float(np.dot(*transition_distribution(0, 1, d))) for d in DIRTINESS]
+    return float(np.dot(ARCHETYPES[archetype], means))
+
+
+def cleaning_model(m: TopoMap, assignment: dict[str, str], *, planner: str,
+                   include: str = LIBRARY_FILE, horizon: str | None = None,
+                   time_step: str = TIME_STEP, comments: tuple[str, ...] = (),
+                   properties: tuple[str, ...] | None = None) -> str:
+    """A complete cleaning model of ``m``, each task room using its assigned archetype.
+
+    >>> from uvcheck.cleaning.floors import small_floor
+    >>> from uvcheck.cleaning.archetypes import assign_archetypes
+    >>> m = small_floor(); a = assign_archetypes(m.tasks, seed=1)
+    >>> "task room_1 cleaning difficulty" in cleaning_model(m, a, planner="I-AD-FN")
+    True
+    """
+    missing = [t for t in m.tasks if t not in assignment]
+    if missing:
+        raise ValueError(f"no archetype for {missing}")
+    horizon = horizon or alpha1_horizon(
+        m, {t: expected_vacuum_seconds(assignment[t]) for t in m.tasks})
+    if properties is None:
+        properties = ('property "best" = Rmax=? [ F "end" ];',)
+        if planner.endswith("-FN"):  # whole-map labels need every level in the state
+            properties = ('label "all_vacuumed" = all levels >= 1;',
+                          *properties,
+                          'property "p_all_vacuumed" = Pmax=? [ F "all_vacuumed" ];')
+    return model_text(m, model_name=m.name, time_step=time_step, horizon=horizon,
+                      includes=(include,), tasks=Tasks("cleaning", assignment),
+                      planner=planner, properties=properties, comments=comments)

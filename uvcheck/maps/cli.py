@@ -1,0 +1,212 @@
+"""``uvcheck maps``: import STRANDS maps, generate floors, plot maps.
+
+    uvcheck maps import map.yaml --out map.uvm --speed 0.5 --tasks 'WayPoint.*'
+    uvcheck maps generate --kind library --tasks 50 --seed 1 --out library_50.uvm
+    uvcheck maps plot library_50.uvm --out library_50.png --tour quick
+"""
+from __future__ import annotations
+
+import os
+import re
+import sys
+from functools import wraps
+from pathlib import Path
+
+import click
+
+from uvcheck.files import write_atomic
+from .connect import fully_connected
+from .domains import uv_model
+from .errors import MapError
+from .generate import KINDS, generate_floor
+from .model import TopoMap
+from .strands import DEFAULT_SPEED, import_strands
+from .tour import quick_tour
+from .uvm_scan import scan_uvm
+from .uvm_writer import Tasks, map_block
+
+DOMAINS = ("uv", "cleaning", "map")
+LIBRARIES = {"uv": "uv_library.uvm", "cleaning": "cleaning_library.uvm"}
+
+maps = click.Group("maps", help="Import, generate and plot topological maps.")
+
+_VARIANT = re.compile(r"[IS]-(AD|ST|ND)-(FN|TSP)")
+_DURATION = re.compile(r"(\d+(\.\d*)?)\s*(s|min|h)")
+
+
+def check_planner(ctx, param, value):
+    """Click callback: a planning model name such as I-ST-TSP."""
+    if value is not None and not _VARIANT.fullmatch(value):
+        raise click.BadParameter(f"{value!r} is not a planning model such as I-ST-TSP")
+    return value
+
+
+def check_duration(ctx, param, value):
+    """Click callback: a .uvm duration such as '5 s' or '30min', written as '30 min'."""
+    if value is None:
+        return None
+    hit = _DURATION.fullmatch(value.strip())
+    if not hit:
+        raise click.BadParameter(f"{value!r} is not a duration such as '5 s' or '30 min'")
+    return f"{hit.group(1)} {hit.group(3)}"
+
+
+def _clean_errors(command):
+    """Bad input ends the command with one line on stderr and exit code 2, no traceback."""
+    @wraps(command)
+    def run(*args, **kwargs):
+        try:
+            return command(*args, **kwargs)
+        except (MapError, ValueError) as e:
+            click.echo(f"error: {e}", err=True)
+            sys.exit(2)
+    return run
+
+
+def _model_options(command):
+    """Options shared by ``import`` and ``generate``: what to write around the map."""
+    for option in reversed([
+        click.option("--out", "out", required=True, type=click.Path(dir_okay=False),
+                     help="the .uvm file to write"),
+        click.option("--speed", default=DEFAULT_SPEED, show_default=True, type=float,
+                     help="robot speed in m/s (edges without their own limit)"),
+        click.option("--fully-connected", "fully_connected_map", is_flag=True,
+                     help="join every node pair by a straight line instead"),
+        click.option("--domain", type=click.Choice(DOMAINS), default="uv", show_default=True,
+                     help="uv / cleaning: a complete model; map: the map block only"),
+        click.option("--include", "include", default=None,
+                     help="library path written in the include line (default: found "
+                          "next to the output or one folder up, else the bare file name)"),
+        click.option("--seed", default=1, show_default=True, type=int,
+                     help="seed of the per-location difficulty distributions"),
+        click.option("--planner", default="I-ST-TSP", show_default=True, callback=check_planner,
+                     help="planning model, e.g. I-ST-TSP, S-ST-TSP, I-AD-FN"),
+        click.option("--time-step", default=None, callback=check_duration,
+                     help="e.g. '5 s' (uv, the default), '10 s' (cleaning, the default)"),
+        click.option("--horizon", default=None, callback=check_duration,
+                     help="default time bound, e.g. '30 min' (default: about alpha1 = 1)"),
+        click.option("--plot", "plot_path", default=None, type=click.Path(dir_okay=False),
+                     help="also write a PNG of the map"),
+    ]):
+        command = option(command)
+    return command
+
+
+@maps.command("import")
+@click.argument("source", type=click.Path(dir_okay=False))
+@click.option("--tasks", default=None,
+              help="task nodes: comma-separated names or regular expressions "
+                   "(default: all but the start)")
+@click.option("--start", default=None, help="start node (default: ChargingPoint*, else first)")
+@_model_options
+@_clean_errors
+def import_command(source, tasks, start, **opts):
+    """Import a STRANDS topological map (legacy YAML or tmap2) as .uvm."""
+    m = import_strands(source, speed=opts["speed"], tasks=tasks, start=start)
+    try:
+        _write(m, f"imported from {m.source}", **opts)
+    except MapError as e:
+        raise e.located(source) from None
+
+
+@maps.command("generate")
+@click.option("--kind", type=click.Choice(KINDS), default="office", show_default=True)
+@click.option("--tasks", "n_tasks", type=click.IntRange(min=1), default=20, show_default=True,
+              help="number of task locations")
+@_model_options
+@_clean_errors
+def generate_command(kind, n_tasks, **opts):
+    """Generate a realistic floor (corridors and rooms, or library aisles) as .uvm."""
+    m = generate_floor(kind, n_tasks, opts["seed"], speed=opts["speed"])
+    _write(m, m.source, **opts)
+
+
+@maps.command("plot")
+@click.argument("source", type=click.Path(dir_okay=False))
+@click.option("--out", "out", required=True, type=click.Path(dir_okay=False))
+@click.option("--tour", default=None,
+              help="comma-separated node names to draw as arrows, or 'quick' for a "
+                   "nearest-neighbour + 2-opt tour through the tasks")
+@click.option("--tasks", default=None, help="task nodes of a STRANDS map (as for import)")
+@click.option("--title", default=None)
+@_clean_errors
+def plot_command(source, out, tour, tasks, title):
+    """Plot a .uvm model's map or a STRANDS map as a PNG."""
+    if Path(source).suffix == ".uvm":
+        m = _plot_file(source, out, tour, title)
+    else:
+        from .plot import plot_map  # matplotlib only when plotting
+        m = import_strands(source, tasks=tasks)
+        plot_map(m, out, tour=_tour(m, tour), title=title)
+    click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} tasks")
+
+
+def _plot_file(source, out, tour: str | None = None, title: str | None = None) -> TopoMap:
+    """Plot the map of a .uvm file, tasks coloured by their distributions' mean."""
+    from .plot import plot_map
+    scanned = scan_uvm(source)
+    for name in scanned.missing_includes:
+        click.echo(f"note: {source}: included {name} not found; tasks it describes are "
+                   "drawn without colour", err=True)
+    levels = next((scanned.order_of(d) for d in scanned.task_difficulty.values()),
+                  None) or ("low", "medium", "high")
+    plot_map(scanned.map, out, difficulty=scanned.mean_difficulty(), levels=levels,
+             tour=_tour(scanned.map, tour), title=title)
+    return scanned.map
+
+
+def _tour(m: TopoMap, spec: str | None) -> list[str] | None:
+    if not spec:
+        return None
+    if spec == "quick":
+        return quick_tour(m)
+    names = [s.strip() for s in spec.split(",") if s.strip()]
+    missing = [n for n in names if n not in m.nodes]
+    if missing:
+        raise MapError(f"--tour: unknown nodes {', '.join(missing)}")
+    return names
+
+
+def _write(m: TopoMap, origin: str, *, out, speed, fully_connected_map: bool, domain, include,
+           seed, planner, time_step, horizon, plot_path) -> None:
+    if fully_connected_map:
+        m = fully_connected(m, speed)
+    m.name = Path(out).stem  # the model is named after its file
+    if m.unreachable_tasks():
+        raise MapError(f"tasks unreachable from {m.start}: {', '.join(m.unreachable_tasks())}")
+    include = include or _find_library(Path(out), domain)
+    text = _model(m, origin, domain, include, seed, planner, time_step, horizon)
+    write_atomic(out, text)
+    if plot_path:
+        _plot_file(out, plot_path)
+    click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.edges)} directed edges, "
+               f"{len(m.tasks)} tasks")
+
+
+def _model(m, origin, domain, include, seed, planner, time_step, horizon) -> str:
+    comments = (f"{m.name}: {origin}.", "Written by `uvcheck maps`; see docs/maps.md.")
+    if domain == "uv":
+        return uv_model(m, seed=seed, include=include, planner=planner,
+                        time_step=time_step or "5 s", horizon=horizon, comments=comments)
+    if domain == "cleaning":
+        from uvcheck.cleaning.archetypes import assign_archetypes
+        from uvcheck.cleaning.writer import TIME_STEP, cleaning_model
+        return cleaning_model(m, assign_archetypes(m.tasks, seed), planner=planner,
+                              include=include, horizon=horizon,
+                              time_step=time_step or TIME_STEP, comments=comments)
+    head = "\n".join(f"// {c}" for c in comments)
+    inc = f'include "{include}";\n\n' if include else ""
+    return f"{head}\n{inc}{map_block(m, Tasks())}\n"
+
+
+def _find_library(out: Path, domain: str) -> str | None:
+    """The library's path relative to ``out``'s folder if it lies there or one folder up
+    (``models/maps/x.uvm`` -> ``../uv_library.uvm``), else its bare file name."""
+    name = LIBRARIES.get(domain)
+    if name is None:
+        return None
+    folder = out.resolve().parent
+    for candidate in (folder / name, folder.parent / name):
+        if candidate.exists():
+            return Path(os.path.relpath(candidate, folder)).as_posix()
+    return name

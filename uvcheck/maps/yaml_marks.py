@@ -1,0 +1,67 @@
+"""Load YAML keeping each mapping's and list's position, for error messages."""
+from __future__ import annotations
+
+import yaml
+
+from .errors import MapError
+
+
+class MarkedDict(dict):
+    """A dict that remembers where it starts in the YAML text (``line``/``column``, 1-based)."""
+
+    line: int | None = None
+    column: int | None = None
+
+
+class MarkedList(list):
+    """A list that remembers where it starts in the YAML text."""
+
+    line: int | None = None
+    column: int | None = None
+
+
+class _MarkedLoader(yaml.SafeLoader):
+    """SafeLoader whose mappings and sequences carry their start mark."""
+
+
+def _mark(obj, node):
+    obj.line, obj.column = node.start_mark.line + 1, node.start_mark.column + 1
+    return obj
+
+
+def _mapping(loader, node):
+    return _mark(MarkedDict(loader.construct_mapping(node, deep=True)), node)
+
+
+def _sequence(loader, node):
+    return _mark(MarkedList(loader.construct_sequence(node, deep=True)), node)
+
+
+_MarkedLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+_MarkedLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _sequence)
+
+
+def load_marked(text: str, path: str):
+    """Parse YAML text; syntax errors become a ``MapError`` with the line and column.
+
+    >>> load_marked("a: [1, 2]", "m.yaml")["a"].line
+    1
+    >>> load_marked("a: [1, 2", "m.yaml")
+    Traceback (most recent call last):
+    ...
+    uvcheck.maps.errors.MapError: m.yaml:1:9: YAML syntax: expected ',' or ']', but got '<stream end>'
+    """
+    try:
+        return yaml.load(text, Loader=_MarkedLoader)  # noqa: S506 - a SafeLoader subclass
+    except yaml.MarkedYAMLError as e:
+        mark = e.problem_mark or e.context_mark
+        problem = e.problem or e.context or "malformed YAML"
+        line, col = (mark.line + 1, mark.column + 1) if mark else (None, None)
+        raise MapError(f"YAML syntax: {problem}", path, line, col) from None
+    except yaml.YAMLError as e:
+        raise MapError(f"YAML: {e}", path) from None
+
+
+def where(obj) -> tuple[int | None, int | None]:
+    """The (line, column) a loaded mapping or list started at, or (None, None)."""
+    return getattr(obj, "line", None), getattr(obj, "column", None)

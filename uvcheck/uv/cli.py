@@ -1,0 +1,73 @@
+"""`uvcheck uv ...`: regenerate the UV domain's distributions from a robot and its logs."""
+
+from __future__ import annotations
+
+import math
+
+import click
+
+
+
+class UVError(click.ClickException):
+    """One line on stderr and exit code 2, like every uvcheck error, never a traceback."""
+
+    exit_code = 2
+
+    def show(self, file=None) -> None:
+        click.echo(f"uvcheck: error: {self.format_message()}", err=True, file=file)
+
+
+uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and distributions.")
+
+
+@uv.command("generate")
+@click.option("--robot", required=True, type=click.Path(exists=True, dir_okay=False),
+              help="Robot TOML file (lamps, panel, shelf, dwell distance).")
+@click.option("--amcl", required=True, type=click.Path(exists=True),
+              help="AMCL samples: CSV (location,sigma_x,sigma_y,sigma_theta) or a ROS bag.")
+@click.option("--map", "map_path", required=True, type=click.Path(exists=True, dir_okay=False),
+              help="The .uvm map whose nodes the locations must be.")
+@click.option("--out", required=True, type=click.Path(dir_okay=False, writable=True),
+              help="The .uvm library to write.")
+@click.option("--seed", default=1, show_default=True, type=int, help="Seed of every random choice.")
+@click.option("--samples", default=2000, show_default=True, type=click.IntRange(min=1),
+              help="Pose samples per difficulty level (Algorithm 1).")
+@click.option("--plots", "plots_dir", type=click.Path(file_okay=False),
+              help="Also write the PNG figures into this directory.")
+@click.option("--topic", default="/amcl_pose", show_default=True,
+              help="Bag topic with geometry_msgs/PoseWithCovarianceStamped.")
+@click.option("--max-components", "k_max", default=6, show_default=True,
+              type=click.IntRange(min=1), help="Largest mixture size tried by BIC.")
+@click.option("--max-node-distance", type=click.FloatRange(min=0),
+              help="Bags only: drop samples farther than this (m) from every node.")
+def generate(robot, amcl, map_path, out, seed, samples, plots_dir, topic, k_max,
+             max_node_distance):
+    """Write difficulty levels, the uv service and per-location difficulty distributions.
+
+    Example: uvcheck uv generate --robot models/robot.toml --amcl models/amcl_samples.csv
+    --map models/maps/uv_tiny.uvm --out models/uv_library.uvm --seed 1 --samples 2000
+    """
+    # Imported here: the pipeline pulls in scikit-learn and matplotlib, which every other
+    # uvcheck command would otherwise pay for at start-up.
+    from .bag import MissingRosbags
+    from .generate import generate as run_generate
+
+    try:
+        library = run_generate(robot, amcl, map_path, out, seed=seed, samples=samples,
+                               plots_dir=plots_dir, topic=topic, k_max=k_max,
+                               max_node_distance=max_node_distance)
+    except (ValueError, OSError, MissingRosbags) as error:
+        raise UVError(str(error)) from None
+    _report(library, out)
+
+
+def _report(library, out) -> None:
+    model = library.difficulty
+    best_k = min(model.bic, key=model.bic.get)
+    click.echo("K  BIC")
+    for k, bic in model.bic.items():
+        click.echo(f"{k}  {bic:.1f}{'  *' if k == best_k else ''}")
+    for name, mean, dist in zip(model.names, model.means, library.durations):
+        click.echo(f"{name}: sigma = ({mean[0]:.3f} m, {mean[1]:.3f} m, "
+                   f"{math.degrees(mean[2]):.2f} deg), mean level-1 duration {dist.mean():.1f} s")
+    click.echo(f"wrote {out}: difficulty distributions for {', '.join(library.counts)}")

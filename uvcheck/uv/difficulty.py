@@ -1,0 +1,131 @@
+"""Difficulty levels from localisation uncertainty (supplement Sec. I-B.3).
+
+A Gaussian mixture over AMCL pose standard deviations (sigma_x, sigma_y, sigma_theta);
+the number of components K is chosen by BIC, components are ordered by the norm of
+their mean (lowest uncertainty = easiest level), and a location's difficulty
+distribution is the share of its samples assigned to each component by maximum
+likelihood.
+
+Input CSV: a header row with at least ``location,sigma_x,sigma_y,sigma_theta``
+(metres, metres, radians), one row per AMCL sample; extra columns are ignored.
+"""
+
+from __future__ import annotations
+
+import csv
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from sklearn.mixture import GaussianMixture
+
+COLUMNS = ("location", "sigma_x", "sigma_y", "sigma_theta")
+_NAMED_LEVELS = {2: ("low", "high"), 3: ("low", "medium", "high")}
+
+
+@dataclass(frozen=True)
+class AmclSamples:
+    """Pose standard deviations, one row per sample, with the location each was taken at."""
+
+    locations: np.ndarray  # (n,) str
+    sigmas: np.ndarray  # (n, 3): sigma_x [m], sigma_y [m], sigma_theta [rad]
+
+    def location_names(self) -> list[str]:
+        """Locations in order of first appearance."""
+        return list(dict.fromkeys(self.locations.tolist()))
+
+
+@dataclass(frozen=True)
+class DifficultyModel:
+    """A fitted mixture with its components put in difficulty order."""
+
+    mixture: GaussianMixture
+    order: np.ndarray  # order[level] = mixture component index
+    names: tuple[str, ...]
+    bic: dict[int, float]
+
+    @property
+    def means(self) -> np.ndarray:
+        """Component means in difficulty order, shape (K, 3)."""
+        return self.mixture.means_[self.order]
+
+    def assign(self, sigmas) -> np.ndarray:
+        """The difficulty level (0 = easiest) of each sample, by maximum likelihood."""
+        rank = np.empty_like(self.order)
+        rank[self.order] = np.arange(len(self.order))
+        return rank[self.mixture.predict(np.asarray(sigmas, dtype=float))]
+
+
+def level_names(k: int) -> tuple[str, ...]:
+    """Names of K ordered levels: ``low, medium, high`` for 3, ``d0, d1, ...`` beyond.
+
+    >>> level_names(3), level_names(4)
+    (('low', 'medium', 'high'), ('d0', 'd1', 'd2', 'd3'))
+    """
+    return _NAMED_LEVELS.get(k, tuple(f"d{i}" for i in range(k)))
+
+
+def load_amcl_csv(path: str | Path) -> AmclSamples:
+    """Read the AMCL sample CSV described in the module docstring.
+
+    >>> load_amcl_csv("models/amcl_samples.csv").sigmas.shape  # doctest: +SKIP
+    (3000, 3)
+    """
+    path = Path(path)
+    with path.open(newline="") as handle:
+        reader = csv.DictReader(handle)
+        missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            raise ValueError(f"{path.name}: missing column(s) {', '.join(missing)}")
+        rows = list(reader)
+    if not rows:
+        raise ValueError(f"{path.name}: no samples")
+    try:
+        sigmas = np.array([[float(r[c]) for c in COLUMNS[1:]] for r in rows])
+    except ValueError as error:
+        raise ValueError(f"{path.name}: {error}") from None
+    if not np.all(np.isfinite(sigmas)) or np.any(sigmas < 0):
+        raise ValueError(f"{path.name}: standard deviations must be finite and >= 0")
+    return AmclSamples(np.array([r["location"].strip() for r in rows]), sigmas)
+
+
+def fit_mixture(sigmas, k: int, seed: int) -> GaussianMixture:
+    """One full-covariance mixture with K components (seeded, a few restarts).
+
+    >>> fit_mixture(np.random.default_rng(0).normal(size=(50, 3)), 1, seed=0).n_components
+    1
+    """
+    return GaussianMixture(n_components=k, covariance_type="full", n_init=3,
+                           random_state=seed).fit(sigmas)
+
+
+def fit_difficulty(sigmas, k_max: int = 6, seed: int = 0) -> DifficultyModel:
+    """Fit K = 1..k_max, keep the lowest BIC, order components by the norm of their mean.
+
+    >>> model = fit_difficulty(samples.sigmas, k_max=5, seed=1)  # doctest: +SKIP
+    >>> model.names, min(model.bic, key=model.bic.get)            # doctest: +SKIP
+    (('low', 'medium', 'high'), 3)
+    """
+    sigmas = np.asarray(sigmas, dtype=float)
+    k_max = min(k_max, len(sigmas))
+    if k_max < 1:
+        raise ValueError("need at least one sample and k_max >= 1")
+    fits = {k: fit_mixture(sigmas, k, seed) for k in range(1, k_max + 1)}
+    bic = {k: float(m.bic(sigmas)) for k, m in fits.items()}
+    best = fits[min(bic, key=bic.get)]
+    order = np.argsort(np.linalg.norm(best.means_, axis=1), kind="stable")
+    return DifficultyModel(best, order, level_names(best.n_components), bic)
+
+
+def location_counts(model: DifficultyModel, samples: AmclSamples) -> dict[str, np.ndarray]:
+    """How many of each location's samples fall in each difficulty level.
+
+    The difficulty distribution of a location is its row divided by its sum.
+
+    >>> location_counts(model, samples)["shelf1"]  # doctest: +SKIP
+    array([396,  83,  21])
+    """
+    levels = model.assign(samples.sigmas)
+    k = len(model.names)
+    return {name: np.bincount(levels[samples.locations == name], minlength=k)
+            for name in samples.location_names()}

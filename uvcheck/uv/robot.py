@@ -1,0 +1,178 @@
+"""The irradiation set-up read from a robot TOML file: lamps, panel, shelf, dwell pose.
+
+Frames: the *dwell frame* has its origin at the robot's base when it stands exactly on the
+map node, x pointing at the shelf, y to the left, z up. The robot frame is the same frame
+moved by the robot's pose error (dx, dy, dtheta). Lengths are metres, angles degrees in
+the file and radians in code.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Lamp:
+    """One UVC point source: power P, efficiency eta, emission cone.
+
+    The supplement's "45 degree cone" is read as a 45 degree *half*-angle (90 degree apex);
+    docs/uv-domain.md explains why.
+    """
+
+    power_w: float = 8.0
+    efficiency: float = 0.1
+    cone_half_angle_deg: float = 45.0
+
+
+@dataclass(frozen=True)
+class Panel:
+    """Vertical strips of point sources, side by side, all facing the panel's normal."""
+
+    strips: int = 4
+    sources_per_strip: int = 10
+    source_spacing_m: float = 0.15
+    strip_spacing_m: float = 0.2
+    x_m: float = 0.3
+    y_m: float = 0.0
+    bottom_z_m: float = 0.2
+    yaw_deg: float = 0.0
+
+
+@dataclass(frozen=True)
+class Shelf:
+    """The treated surface: a vertical plane facing the robot, split into square cells."""
+
+    width_m: float = 1.0
+    height_m: float = 1.8
+    bottom_z_m: float = 0.0
+    cell_m: float = 0.05
+
+
+@dataclass(frozen=True)
+class UVSetup:
+    """Everything the irradiation model needs; ``distance_m`` is the dwell distance d."""
+
+    name: str
+    lamp: Lamp
+    panel: Panel
+    shelf: Shelf
+    distance_m: float = 1.0
+
+    def at_distance(self, distance_m: float) -> "UVSetup":
+        """The same set-up with another dwell distance, e.g. ``setup.at_distance(0.5)``."""
+        return replace(self, distance_m=distance_m)
+
+
+_SECTIONS = {"lamp": Lamp, "panel": Panel, "shelf": Shelf}
+
+
+def load_setup(path: str | Path) -> UVSetup:
+    """Read a robot TOML file.
+
+    >>> load_setup("models/robot.toml").panel.strips  # doctest: +SKIP
+    3
+    """
+    path = Path(path)
+    with path.open("rb") as handle:
+        data = tomllib.load(handle)
+    return setup_from_dict(data, source=path.name)
+
+
+def setup_from_dict(data: dict, source: str = "robot file") -> UVSetup:
+    """Build a set-up from parsed TOML; unknown keys are errors so typos do not pass silently.
+
+    >>> setup_from_dict({"panel": {"strips": 2}, "dwell": {"distance_m": 0.8}}).distance_m
+    0.8
+    """
+    parts = {}
+    for section, cls in _SECTIONS.items():
+        values = data.get(section, {})
+        known = set(cls.__dataclass_fields__)
+        unknown = sorted(set(values) - known)
+        if unknown:
+            raise ValueError(f"{source}: unknown key(s) in [{section}]: {', '.join(unknown)}")
+        parts[section] = cls(**values)
+    dwell = data.get("dwell", {})
+    if set(dwell) - {"distance_m"}:
+        raise ValueError(f"{source}: [dwell] takes only distance_m")
+    setup = UVSetup(
+        name=str(data.get("name", "robot")),
+        distance_m=float(dwell.get("distance_m", 1.0)),
+        **parts,
+    )
+    validate(setup, source)
+    return setup
+
+
+def validate(setup: UVSetup, source: str = "robot file") -> None:
+    """Reject set-ups the physics cannot handle (no sources, panel behind the shelf, ...).
+
+    >>> validate(UVSetup("r", Lamp(), Panel(), Shelf(), distance_m=0.2))
+    Traceback (most recent call last):
+    ValueError: robot file: the shelf must be in front of the panel (distance_m > panel x_m)
+    """
+    p, s, lamp = setup.panel, setup.shelf, setup.lamp
+    checks = [
+        (p.strips >= 1 and p.sources_per_strip >= 1, "the panel needs at least one source"),
+        (p.source_spacing_m >= 0 and p.strip_spacing_m >= 0, "spacings must be >= 0"),
+        (lamp.power_w > 0 and 0 < lamp.efficiency <= 1, "need power_w > 0 and 0 < efficiency <= 1"),
+        (0 < lamp.cone_half_angle_deg < 90, "cone_half_angle_deg must be in (0, 90)"),
+        (s.width_m > 0 and s.height_m > 0 and s.cell_m > 0, "shelf sizes must be > 0"),
+        (setup.distance_m > p.x_m,
+         "the shelf must be in front of the panel (distance_m > panel x_m)"),
+    ]
+    for ok, message in checks:
+        if not ok:
+            raise ValueError(f"{source}: {message}")
+
+
+def source_positions(panel: Panel) -> np.ndarray:
+    """Source centres in the robot frame, shape (strips * sources_per_strip, 3).
+
+    Strips are centred on the panel's (x_m, y_m) and spread across the panel, sideways
+    to its facing direction; sources climb each strip from ``bottom_z_m``.
+
+    >>> source_positions(Panel(strips=2, sources_per_strip=1, strip_spacing_m=0.2)).tolist()
+    [[0.3, -0.1, 0.2], [0.3, 0.1, 0.2]]
+    """
+    yaw = math.radians(panel.yaw_deg)
+    across = (np.arange(panel.strips) - (panel.strips - 1) / 2) * panel.strip_spacing_m
+    heights = panel.bottom_z_m + np.arange(panel.sources_per_strip) * panel.source_spacing_m
+    lateral, z = np.meshgrid(across, heights, indexing="ij")
+    x = panel.x_m - np.sin(yaw) * lateral
+    y = panel.y_m + np.cos(yaw) * lateral
+    return np.column_stack([x.ravel(), y.ravel(), z.ravel()])
+
+
+def source_axis(panel: Panel) -> np.ndarray:
+    """The unit vector every source's cone is centred on, in the robot frame.
+
+    >>> source_axis(Panel(yaw_deg=90)).round(6).tolist()
+    [0.0, 1.0, 0.0]
+    """
+    yaw = math.radians(panel.yaw_deg)
+    return np.array([math.cos(yaw), math.sin(yaw), 0.0])
+
+
+def shelf_cells(shelf: Shelf, distance_m: float) -> tuple[np.ndarray, tuple[int, int]]:
+    """Cell centres on the plane x = distance_m of the dwell frame, and the grid shape.
+
+    Rows run bottom to top (z), columns left to right as seen from the robot (y falling).
+    Cells are resized slightly where needed so the grid tiles the shelf exactly.
+
+    >>> cells, shape = shelf_cells(Shelf(width_m=1.0, height_m=1.8, cell_m=0.05), 1.0)
+    >>> shape, cells[0].round(3).tolist()
+    ((36, 20), [1.0, 0.475, 0.025])
+    """
+    rows = max(1, round(shelf.height_m / shelf.cell_m))
+    cols = max(1, round(shelf.width_m / shelf.cell_m))
+    z = shelf.bottom_z_m + (np.arange(rows) + 0.5) * shelf.height_m / rows
+    y = shelf.width_m / 2 - (np.arange(cols) + 0.5) * shelf.width_m / cols
+    zz, yy = np.meshgrid(z, y, indexing="ij")
+    xx = np.full_like(zz, distance_m)
+    return np.column_stack([xx.ravel(), yy.ravel(), zz.ravel()]), (rows, cols)
