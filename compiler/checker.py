@@ -5,7 +5,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import networkx as nx
+import numpy as np
+import scipy.sparse as sp
+from scipy.sparse.csgraph import breadth_first_order
 
 from . import ast
 from . import model as m
@@ -359,10 +361,11 @@ class _Checker:
         return tuple(nodes), start, tuple(tasks), tuple(edges)
 
     def _warn_unreachable(self, nodes, start, tasks, edges) -> None:
-        graph = nx.DiGraph()
-        graph.add_nodes_from(range(len(nodes)))
-        graph.add_edges_from((e.source, e.target) for e in edges)
-        reachable = nx.descendants(graph, start) | {start}
+        n = len(nodes)
+        arcs = np.array([(e.source, e.target) for e in edges], dtype=np.int64).reshape(-1, 2)
+        graph = sp.csr_matrix((np.ones(len(arcs)), (arcs[:, 0], arcs[:, 1])), shape=(n, n))
+        reachable = set(breadth_first_order(graph, start, directed=True,
+                                            return_predecessors=False).tolist())
         task_decls = {}
         for decl in self._all(ast.MapDecl):
             for item in decl.items:

@@ -33,8 +33,9 @@ _MAX_INCLUDE_DEPTH = 32
 def _lark() -> Lark:
     # grammar/ sits beside compiler/ both in the source tree and in the installed package.
     grammar = Path(__file__).resolve().parent.parent / "grammar" / "uvm.lark"
-    return Lark(grammar.read_text(encoding="utf-8"), parser="lalr", propagate_positions=True, start=["start", "prop"],
-                maybe_placeholders=False)
+    # cache=True keeps the built LALR tables in the temp folder, keyed by the grammar's hash.
+    return Lark(grammar.read_text(encoding="utf-8"), parser="lalr", propagate_positions=True,
+                start=["start", "prop"], maybe_placeholders=False, cache=True)
 
 
 def _describe_terminal(name: str) -> str:
