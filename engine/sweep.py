@@ -79,8 +79,44 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
           progress: Callable[[int], None] | None = None) -> TimedSolution:
     """Optimal values of `query` by one exact backward sweep over the time layers.
 
-    >>> # see tests/test_engine.py for hand-built models
+    With `keep_policy`, also the optimal choice of every (τ, configuration); ties go to the
+    first optimal choice. See tests/test_engine.py for hand-built examples.
     """
+    policy = None
+    if keep_policy:
+        dtype = np.int8 if np.diff(mdp.choice_starts).max() < 127 else np.int32
+        policy = np.zeros((mdp.horizon_steps + 1, mdp.n_configs), dtype=dtype)
+        choice_config = mdp.choice_config()
+        local_index = (np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]).astype(dtype)
+
+    def decide(tau: int, q: np.ndarray) -> np.ndarray:
+        best = _reduce(mdp, q, query.direction)
+        if keep_policy:
+            policy[tau] = _best_choice(mdp, q, best, local_index, choice_config)
+        return best
+
+    value, start = _sweep(mdp, query, decide, progress)
+    return TimedSolution(value, start, policy)
+
+
+def evaluate(mdp: TimedMDP, query: Query, policy_at: Callable[[int], np.ndarray],
+             progress: Callable[[int], None] | None = None) -> TimedSolution:
+    """The value of a fixed policy: `policy_at(τ)` gives each configuration's local choice.
+
+    This is the induced Markov chain of the policy, solved by the same exact sweep
+    (`query.direction` is ignored).
+    """
+    firsts = mdp.choice_starts[:-1]
+
+    def decide(tau: int, q: np.ndarray) -> np.ndarray:
+        return q[firsts + policy_at(tau)]
+
+    value, start = _sweep(mdp, query, decide, progress)
+    return TimedSolution(value, start, None)
+
+
+def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.ndarray]:
+    """The backward sweep; `decide(τ, choice_values)` turns choice values into config values."""
     horizon = mdp.horizon_steps
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
@@ -91,12 +127,6 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
         reward_values = query.reward[reward_rows]
         mass = _duration_mass(mdp, reward_rows)
     alive = np.zeros(mdp.max_delay + 1)
-    policy = None
-    if keep_policy:
-        dtype = np.int8 if np.diff(mdp.choice_starts).max() < 127 else np.int32
-        policy = np.zeros((horizon + 1, c), dtype=dtype)
-        choice_config = mdp.choice_config()
-        local_index = (np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]).astype(dtype)
     outcomes = mdp.outcomes
     for tau in range(horizon, -1, -1):
         window = layers.window(tau)
@@ -107,9 +137,7 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
             alive[:] = 0
             alive[:horizon - tau + 1] = 1
             q[reward_rows] += reward_values * (mass @ alive)
-        best = _reduce(mdp, q, query.direction)
-        if keep_policy:
-            policy[tau] = _best_choice(mdp, q, best, local_index, choice_config)
+        best = decide(tau, q)
         if query.target.configs_at is not None:
             best[query.target.configs_at(tau)] = target_value
         layer[:c] = best
@@ -118,4 +146,4 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
         if progress is not None:
             progress(horizon - tau + 1)
     start = layers.layer(0).copy()
-    return TimedSolution(float(start[mdp.initial]), start, policy)
+    return float(start[mdp.initial]), start

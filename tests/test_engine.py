@@ -73,3 +73,16 @@ def test_flat_model_size_by_hand():
     # stops 5 + works 5 + sprints (2+2+1+1+1) + end 1 = 18.
     size = model_size(worker(4))
     assert (size.states, size.choices, size.transitions) == (6, 16, 18)
+
+
+def test_evaluating_the_optimal_policy_gives_the_optimal_value_and_others_less():
+    from uvcheck.engine.sweep import evaluate
+    mdp = worker(7)
+    query = Query("R", "max", END, mdp.rewards["r"])
+    optimal = solve(mdp, query, keep_policy=True)
+    again = evaluate(mdp, query, lambda tau: optimal.policy[tau].astype(np.int64))
+    assert again.initial_value == pytest.approx(optimal.initial_value, rel=1e-15)
+    # Always sprint (choice 2), r steps left: V(r) = .8·[r≥3](3.5+V(r-3)) + .2·[r≥5](3.5+V(r-5)),
+    # V(0..2) = 0, V(3) = V(4) = .8·3.5 = 2.8, V(7) = .8·(3.5+V(4)) + .2·(3.5+V(2)) = 5.74.
+    sprint = evaluate(mdp, query, lambda tau: np.array([2]))
+    assert sprint.initial_value == pytest.approx(5.74, rel=1e-12)
