@@ -1,6 +1,7 @@
 """Mission + variant + horizon → TimedMDP, and properties → engine queries."""
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from uvcheck.engine.query import Query
@@ -8,12 +9,16 @@ from uvcheck.engine.timed import TimedMDP
 
 from . import model as m
 from .errors import ModelError
+from .fixed_tour import FixedTourLayout, build_fixed_tour, tour_location_levels
 from .free_navigation import build_free_navigation
 from .labels import target_of
 from .memory import default_budget, guard
+from .tour import Tour, plan_tour
 from .variants import DifficultyMode, NavigationMode, ServiceMode, Variant
 
-SUPPORTED = {"I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"}
+SUPPORTED = {f"{service}-{difficulty}-{navigation}" for service in "IS"
+             for difficulty in ("AD", "ST", "ND") for navigation in ("FN", "TSP")
+             if not (service == "S" and difficulty == "AD")}  # S-AD is S-ST (normalise)
 
 
 @dataclass(frozen=True, eq=False)
@@ -25,9 +30,14 @@ class CompiledModel:
     horizon_steps: int
     mdp: TimedMDP
     notes: tuple[str, ...] = ()
+    tour: Tour | None = None  # the fixed tour of a TSP variant
+    # location k -> its level per configuration, or None where the state does not keep it
+    location_levels: Callable | None = None
 
     def query(self, prop: m.Property) -> Query:
-        target = target_of(prop.target, self.mdp.factors, self.mission.time_step)
+        """The engine query of `prop`; ModelError if this variant's state cannot answer it."""
+        target = target_of(prop.target, self.mdp.factors, self.mission.time_step,
+                           self.location_levels)
         reward = self.mdp.rewards[prop.reward] if prop.kind == "R" else None
         return Query(prop.kind, prop.direction, target, reward)
 
@@ -69,6 +79,8 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
         raise ModelError("the horizon must not be negative")
     if variant.navigation is NavigationMode.FREE:
         mdp = build_free_navigation(mission, variant, horizon_steps)
-    else:  # pragma: no cover - guarded by SUPPORTED
-        raise ModelError(f"{variant} is not yet supported")
-    return CompiledModel(mission, variant, horizon_steps, mdp, notes)
+        return CompiledModel(mission, variant, horizon_steps, mdp, notes)
+    tour = plan_tour(mission)
+    mdp = build_fixed_tour(mission, variant, horizon_steps, tour)
+    levels = tour_location_levels(FixedTourLayout.of(mission, variant, tour))
+    return CompiledModel(mission, variant, horizon_steps, mdp, notes, tour, levels)

@@ -11,13 +11,11 @@ from __future__ import annotations
 from . import model as m
 from .build import CompiledModel
 from .free_navigation import level_rewards, service_steps
+from .prism_text import CMP as _CMP
+from .prism_text import number as _num
+from .prism_text import property_line
+from .prism_tour import export_prism_tour
 from .variants import DifficultyMode, NavigationMode, ServiceMode
-
-_CMP = {"=": "=", "!=": "!=", "<": "<", "<=": "<=", ">": ">", ">=": ">="}
-
-
-def _num(x: float) -> str:
-    return repr(float(x))
 
 
 class _FreeNavigationExport:
@@ -169,15 +167,10 @@ class _FreeNavigationExport:
         return f"({self.formula(f.left)} {op} {self.formula(f.right)})"
 
 
-def prism_property(prop: m.Property, export: _FreeNavigationExport) -> str:
-    reward = f'{{"{prop.reward}"}}' if prop.kind == "R" else ""
-    return f'"{prop.name}": {prop.kind}{reward}{prop.direction}=? [ F {export.formula(prop.target)} ]'
-
-
 def export_prism(compiled: CompiledModel, properties: tuple[m.Property, ...]) -> tuple[str, str]:
     """(model text, properties text) in the PRISM language."""
-    if compiled.variant.navigation is not NavigationMode.FREE:
-        raise NotImplementedError(f"PRISM export of {compiled.variant}")
+    if compiled.variant.navigation is NavigationMode.TSP:
+        return export_prism_tour(compiled, properties)
     export = _FreeNavigationExport(compiled)
     mission = compiled.mission
     lines = [f"// {mission.name}: {compiled.variant}, horizon {compiled.horizon_steps} steps of "
@@ -190,5 +183,5 @@ def export_prism(compiled: CompiledModel, properties: tuple[m.Property, ...]) ->
     for structure in mission.reward_structures:
         items = export.reward_items(structure) or ["  true : 0;"]
         lines += ["", f'rewards "{structure}"'] + items + ["endrewards"]
-    props = "\n".join(prism_property(p, export) for p in properties) + "\n"
+    props = "\n".join(property_line(p, export.formula) for p in properties) + "\n"
     return "\n".join(lines) + "\n", props

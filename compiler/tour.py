@@ -19,6 +19,7 @@ locations in file order).
 """
 from __future__ import annotations
 
+import textwrap
 from dataclasses import dataclass
 
 import networkx as nx
@@ -93,39 +94,48 @@ def path_cost(cost: np.ndarray, order) -> float:
 
 def held_karp_order(cost: np.ndarray) -> list[int]:
     """The cheapest open path from index 0 through every index of the square matrix `cost`
-    (asymmetric allowed, inf = no path), by dynamic programming over subsets.
+    (asymmetric allowed, inf = no path), by Held–Karp dynamic programming over subsets.
 
-    best[S, j] is the cheapest path from 0 through exactly the set S of other stops that
-    ends at j ∈ S; it is computed for all S of one size at once.
+    rest[S, j] is the cheapest path that starts at stop j and visits exactly the set S of
+    other stops (j ∉ S); it is computed for all S of one size at once. The path is then
+    read forwards from the start, taking at each step the lowest-index stop that still
+    completes an optimal path (within a relative 1e-9), so among equally cheap orders the
+    lexicographically first is returned.
     """
     n = len(cost)
     k = n - 1  # stops after the start; stop j+1 is bit j
     if k <= 1:
         return list(range(n))
     inner = cost[1:, 1:]
-    best = np.full((1 << k, k), np.inf)
-    parent = np.full((1 << k, k), -1, dtype=np.int64)
     bits = 1 << np.arange(k)
-    best[bits, np.arange(k)] = cost[0, 1:]
+    rest = np.full((1 << k, k), np.inf)
+    rest[0] = 0.0
     masks = np.arange(1 << k)
     sizes = np.array([bin(x).count("1") for x in range(1 << k)])
-    for size in range(2, k + 1):
+    for size in range(1, k):
         layer = masks[sizes == size]
-        for j in range(k):
-            sets = layer[(layer & bits[j]) != 0]
-            before = best[sets ^ bits[j]] + inner[:, j][None, :]  # (sets, predecessor)
-            choice = np.argmin(before, axis=1)  # first minimum: the lower index wins ties
-            best[sets, j] = before[np.arange(len(sets)), choice]
-            parent[sets, j] = choice
+        for u in range(k):  # u = the first stop of S visited after j
+            sets = layer[(layer & bits[u]) != 0]
+            via = inner[:, u][None, :] + rest[sets ^ bits[u], u][:, None]  # (sets, j)
+            rest[sets] = np.minimum(rest[sets], via)
     full = (1 << k) - 1
-    if not np.isfinite(best[full]).any():
+    total = cost[0, 1:] + rest[full ^ bits, np.arange(k)]
+    best = float(total.min())
+    if not np.isfinite(best):
         return list(range(n))  # no order exists; the caller sees the infinite cost
-    last = int(np.argmin(best[full]))
-    order, mask = [], full
-    while last >= 0:
-        order.append(last + 1)
-        mask, last = mask ^ bits[last], int(parent[mask, last])
-    return [0] + order[::-1]
+    slack = 1e-9 * max(1.0, abs(best))
+    order, here, left, spent = [0], None, full, 0.0
+    while left:
+        for j in range(k):
+            if not left & bits[j]:
+                continue
+            step = cost[0, j + 1] if here is None else inner[here, j]
+            if spent + step + rest[left ^ bits[j], j] <= best + slack:
+                break
+        order.append(j + 1)
+        spent += cost[0, j + 1] if here is None else inner[here, j]
+        here, left = j, left ^ bits[j]
+    return order
 
 
 def heuristic_order(cost: np.ndarray) -> list[int]:
@@ -231,8 +241,10 @@ def format_tour(mission: m.Mission, tour: Tour) -> str:
     dt = mission.time_step
     how = ("optimal, Held-Karp" if tour.exact
            else "nearest neighbour + 2-opt, not necessarily optimal")
-    lines = [f"tour        {' -> '.join(names[s] for s in tour.stops)}",
-             f"            {len(tour.stops)} stops ({how})"]
+    order = textwrap.wrap(" -> ".join(names[s] for s in tour.stops), width=88,
+                          break_on_hyphens=False)
+    lines = [f"{'tour' if k == 0 else '':<12}{part}" for k, part in enumerate(order)]
+    lines.append(f"{'':<12}{len(tour.stops)} stops ({how})")
     if tour.legs:
         width = max(len(names[s]) for s in tour.stops)
         lines.append(f"  leg  {'from':<{width}}  {'to':<{width}}  expected  in steps of "

@@ -63,7 +63,6 @@ def test_export_prism_writes_model_and_properties(write_model, tmp_path):
     (["{model}", "--horizon", "ten"], "horizon 'ten' is not a time"),
     (["{model}", "--horizon", "5 parsecs"], "horizon '5 parsecs' is not a time"),
     (["{model}", "--model", "X-Y-Z"], "unknown model variant 'X-Y-Z'"),
-    (["{model}", "--model", "S-ST-TSP"], "model variant S-ST-TSP is not yet supported"),
     (["{model}", "-p", "Pmax=? [ F \"nope\" ]"], "unknown label 'nope'"),
     (["{missing}"], "no such file"),
     (["{folder}"], "is a directory"),
@@ -97,3 +96,13 @@ def test_memory_guard_stops_before_building_and_names_a_model_that_fits(models):
     assert result.exit_code == 2
     assert "needs about 0.27 GB, more than the memory budget of 0.10 GB" in result.output
     assert "a simpler model that fits: I-ND-FN" in result.output
+
+
+def test_tsp_variant_shows_its_tour_and_marks_what_it_cannot_answer(models):
+    result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--model", "I-AD-TSP",
+                 "--show-tour")
+    assert result.exit_code == 0, result.output
+    assert "tour        base -> shelf1 -> shelf2 -> shelf3 -> shelf6 -> shelf5 -> shelf4" \
+        in result.output
+    assert re.search(r"^p_all_treated +n/a ", result.output, re.M)
+    assert re.search(r"^max_reward +763\.24155", result.output, re.M)  # Storm: test_fixed_tour

@@ -62,6 +62,8 @@ class CheckResult:
     properties: tuple[m.Property, ...]
     solutions: dict[str, TimedSolution]
     timings: dict[str, float] = field(default_factory=dict)
+    # the model's own properties this variant's state cannot answer, with the reason
+    not_applicable: dict[str, str] = field(default_factory=dict)
 
     @property
     def horizon_steps(self) -> int:
@@ -109,14 +111,20 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         size = model_size(compiled.mdp)
         timings["count"] = time.perf_counter() - clock
     clock = time.perf_counter()
-    values, solutions = {}, {}
+    values, solutions, not_applicable = {}, {}, {}
     for prop in props:
+        try:
+            query = compiled.query(prop)
+        except ModelError as err:
+            if properties:  # asked for on the command line: an error
+                raise
+            not_applicable[prop.name] = err.message
+            continue
         report = (lambda done, name=prop.name: progress(name, done, compiled.horizon_steps + 1)) \
             if progress else None
-        solution = solve(compiled.mdp, compiled.query(prop), keep_policy=keep_policy,
-                         progress=report)
+        solution = solve(compiled.mdp, query, keep_policy=keep_policy, progress=report)
         values[prop.name] = solution.initial_value
         solutions[prop.name] = solution
     timings["solve"] = time.perf_counter() - clock
     return CheckResult(mission, compiled, horizon_seconds, size, values, props, solutions,
-                       timings)
+                       timings, not_applicable)

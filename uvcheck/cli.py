@@ -21,6 +21,7 @@ Examples:
   uvcheck models/uv_tiny.uvm --horizon 5min -p 'Pmax=? [ F "all_treated" ]'
   uvcheck models/uv_tiny.uvm --horizon 5min --json
   uvcheck models/uv_tiny.uvm --horizon 5min --export-prism /tmp/uv_tiny.prism
+  uvcheck models/maps/library_100.uvm --model S-ST-TSP --show-tour
 \b
 The horizon is a time bound T with a unit (s, min, h; a bare number is seconds); it
 becomes H = floor(T / time_step) steps. With -p, only those queries are answered;
@@ -123,9 +124,11 @@ def main():
               "(saves a forward sweep on very large models).")
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB (default: 70% of "
               "the memory available); a larger model stops with an estimate and a hint.")
+@click.option("--show-tour", is_flag=True, help="Print the fixed tour (order, leg times, "
+              "total) that the TSP models follow.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def check_command(model, horizon, variant, properties, as_json, export_prism, no_count,
-                  max_memory, quiet):
+                  max_memory, show_tour, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     try:
@@ -141,7 +144,15 @@ def check_command(model, horizon, variant, properties, as_json, export_prism, no
         _fail(str(err))
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
+    if show_tour and not as_json:
+        click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
+
+
+def _tour_text(result) -> str:
+    from uvcheck.compiler.tour import format_tour, plan_tour
+    tour = result.compiled.tour or plan_tour(result.mission)
+    return format_tour(result.mission, tour)
 
 
 def _as_json(result) -> str:
@@ -157,10 +168,19 @@ def _as_json(result) -> str:
         "choices": size.choices if size else None,
         "transitions": size.transitions if size else None,
         "properties": {p.name: p.text for p in result.properties},
-        "values": {k: ("inf" if math.isinf(v) else v) for k, v in result.values.items()},
+        "values": {p.name: _json_value(result.values.get(p.name)) for p in result.properties},
+        "not_applicable": result.not_applicable,
         "timings_seconds": result.timings,
     }
+    if result.compiled.tour is not None:
+        data["tour"] = [result.mission.nodes[n].name for n in result.compiled.tour.stops]
     return json.dumps(data, indent=2)
+
+
+def _json_value(value):
+    if value is None:
+        return None
+    return "inf" if math.isinf(value) else value
 
 
 def _as_text(result) -> str:
@@ -180,15 +200,25 @@ def _as_text(result) -> str:
                  + f"solve {t['solve']:.3f} s")
     width = max(len(p.name) for p in result.properties)
     for prop in result.properties:
+        if prop.name in result.not_applicable:
+            lines.append(f"{prop.name:<{width}}  {'n/a':>16}   {prop.text}   "
+                         f"({result.not_applicable[prop.name]})")
+            continue
         lines.append(f"{prop.name:<{width}}  {_format_value(result.values[prop.name]):>16}"
                      f"   {prop.text}")
     return "\n".join(lines)
 
 
 def _state_factors(result) -> str:
-    mission = result.mission
-    factors = ["node", f"level of {len(mission.tasks)} locations"]
-    if result.compiled.variant.difficulty.value != "ND":
+    mission, variant = result.mission, result.compiled.variant
+    if variant.navigation.value == "TSP":
+        factors = [f"position in the tour of {len(result.compiled.tour.stops)} stops",
+                   "level of the current stop"]
+    else:
+        factors = ["node", f"level of {len(mission.tasks)} locations"]
+        if variant.service.value == "S":
+            factors.append("served on this visit")
+    if variant.difficulty.value != "ND":
         factors.append("difficulty")
     return ", ".join(factors + ["time"])
 
