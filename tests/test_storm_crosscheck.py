@@ -55,10 +55,42 @@ def test_shipped_models_agree_with_storm(models, model, horizon, tmp_path):
     assert values["max_reward"] > 0
 
 
-@pytest.mark.parametrize("variant", ["I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"])
-def test_variants_agree_with_storm(models, variant, tmp_path):
-    result = check(models / "uv_tiny.uvm", horizon="100s", variant=variant)
+FREE_NAVIGATION = ["I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"]
+
+
+@pytest.mark.parametrize("variant", FREE_NAVIGATION)
+@pytest.mark.parametrize("horizon", ["80s", "2min"])
+@pytest.mark.parametrize("model", ["uv_tiny.uvm", "uv_tiny_fc.uvm"])
+def test_variants_agree_with_storm(models, model, horizon, variant, tmp_path):
+    result = check(models / model, horizon=horizon, variant=variant)
     assert_agrees(result, tmp_path)
+
+
+TWO_SHELVES = """
+model "two_shelves" { time_step = 5 s; }
+include "uv_tiny_service.uvm";
+map {
+  node base; node shelf1; node shelf2; node shelf3; node shelf4; node shelf5; node shelf6;
+  start base;
+  task shelf1 uv difficulty difficulty_shelf1;
+  task shelf6 uv difficulty difficulty_shelf6;
+  edge base -- shelf1 : {20 s: 0.8, 30 s: 0.2};
+  edge shelf1 -- shelf6 : 40 s;
+}
+"""
+
+
+@pytest.mark.parametrize("variant", FREE_NAVIGATION)
+def test_long_enough_horizon_earns_every_reward_and_too_short_earns_nothing(
+        models, write_model, variant):
+    write_model((models / "uv_tiny_service.uvm").read_text(), "uv_tiny_service.uvm")
+    path = write_model(TWO_SHELVES)
+    prop = ('Rmax=? [ F "end" ]',)
+    # Two shelves at 100 + 50 + 25 each; an hour is far more than 2·(4·65 s) + travel.
+    assert check(path, horizon="1h", variant=variant, properties=prop).values[prop[0]] == \
+        pytest.approx(350.0, rel=1e-12)
+    # The first leg takes at least 20 s and the shortest service 30 s: nothing fits in 45 s.
+    assert check(path, horizon="45s", variant=variant, properties=prop).values[prop[0]] == 0.0
 
 
 START_AT_TASK = """
