@@ -5,7 +5,6 @@ simpler planning model would fit, instead of being killed by the operating syste
 """
 from __future__ import annotations
 
-import os
 
 import numpy as np
 

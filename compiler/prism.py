@@ -13,18 +13,14 @@ from .build import CompiledModel
 from .free_navigation import level_rewards, service_steps
 from .prism_text import CMP as _CMP
 from .prism_text import number as _num
-from .prism_text import property_line
+from .prism_text import ExportBase, property_line
 from .prism_tour import export_prism_tour
 from .variants import DifficultyMode, NavigationMode, ServiceMode
 
 
-class _FreeNavigationExport:
+class _FreeNavigationExport(ExportBase):
     def __init__(self, compiled: CompiledModel):
-        self.c = compiled
-        self.mission = compiled.mission
-        self.variant = compiled.variant
-        self.observed = self.variant.difficulty is not DifficultyMode.NONE
-        self.n_difficulties = len(self.mission.difficulty_names) if self.observed else 1
+        super().__init__(compiled)
         self.task_nodes = {t.node: k for k, t in enumerate(self.mission.tasks)}
         self.start_draws = self.observed and self.mission.start in self.task_nodes
         self.single = self.variant.service is ServiceMode.SINGLE  # s: served on this visit
@@ -45,15 +41,9 @@ class _FreeNavigationExport:
         return "&".join(parts)
 
     def _arrival_branches(self, prob: str, delay: int, node: int, levels=None) -> list[str]:
-        if node in self.task_nodes and self.observed:
-            q = self.mission.tasks[self.task_nodes[node]].difficulty
-            return [f"{prob}*{_num(p)} : {self._update(delay, node, levels, d)}"
-                    for d, p in enumerate(q) if p > 0]
-        return [f"{prob} : {self._update(delay, node, levels, 0)}"]
-
-    def _guard(self, *conditions: str) -> str:
-        base = ["!done"] + (["d<" + str(self.n_difficulties)] if self.start_draws else [])
-        return " & ".join(base + list(conditions))
+        drawn = node in self.task_nodes and self.observed
+        q = self.mission.tasks[self.task_nodes[node]].difficulty if drawn else None
+        return self._draw_branches(prob, q, lambda d: self._update(delay, node, levels, d))
 
     # ---- commands
     def commands(self) -> list[str]:

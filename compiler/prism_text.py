@@ -4,6 +4,7 @@ from __future__ import annotations
 import re
 
 from . import model as m
+from .variants import DifficultyMode
 
 CMP = {"=": "=", "!=": "!=", "<": "<", "<=": "<=", ">": ">", ">=": ">="}
 
@@ -23,3 +24,32 @@ def property_line(prop: m.Property, formula) -> str:
     reward = f'{{"{prop.reward}"}}' if prop.kind == "R" else ""
     return (f'"{property_name(prop.name)}": {prop.kind}{reward}{prop.direction}=? '
             f'[ F {formula(prop.target)} ]')
+
+
+class ExportBase:
+    """What both state-space exports share: difficulty bookkeeping and guards.
+
+    Subclasses set `start_draws` (the start stop draws its difficulty in an extra initial
+    state, encoded as d = the number of difficulties).
+    """
+
+    start_draws = False
+
+    def __init__(self, compiled):
+        self.c = compiled
+        self.mission = compiled.mission
+        self.variant = compiled.variant
+        self.observed = self.variant.difficulty is not DifficultyMode.NONE
+        self.n_difficulties = len(self.mission.difficulty_names) if self.observed else 1
+
+    def _guard(self, *conditions: str) -> str:
+        base = ["!done"] + (["d<" + str(self.n_difficulties)] if self.start_draws else [])
+        return " & ".join(base + list(conditions))
+
+    @staticmethod
+    def _draw_branches(prob: str, difficulty: tuple[float, ...] | None, update) -> list[str]:
+        """Branches `prob*P(d) : update(d)` of an arrival that draws the difficulty
+        (`difficulty` None: nothing is drawn, d = 0)."""
+        if difficulty is None:
+            return [f"{prob} : {update(0)}"]
+        return [f"{prob}*{number(p)} : {update(d)}" for d, p in enumerate(difficulty) if p > 0]

@@ -23,8 +23,9 @@ from . import model as m
 from .errors import ModelError
 from .fixed_tour import FixedTourLayout, redraws, serve_targets
 from .free_navigation import level_rewards, service_steps
-from .prism_text import CMP, number as _num, property_line
-from .variants import DifficultyMode, NavigationMode
+from .prism_text import CMP, ExportBase, property_line
+from .prism_text import number as _num
+from .variants import NavigationMode
 
 if TYPE_CHECKING:  # pragma: no cover
     from .build import CompiledModel
@@ -33,14 +34,10 @@ _LEVELS_UNKNOWN = ("this planning model does not keep the level of every locatio
                    "over levels needs a free-navigation model")
 
 
-class _FixedTourExport:
+class _FixedTourExport(ExportBase):
     def __init__(self, compiled: "CompiledModel"):
-        self.c = compiled
-        self.mission = compiled.mission
-        self.variant = compiled.variant
-        self.layout = FixedTourLayout.of(self.mission, self.variant)
-        self.observed = self.variant.difficulty is not DifficultyMode.NONE
-        self.n_difficulties = len(self.mission.difficulty_names) if self.observed else 1
+        super().__init__(compiled)
+        self.layout = FixedTourLayout.of(self.mission, self.variant, compiled.tour)
         self.start_draws = self.observed and self.layout.tasks[0] is not None
 
     def _name(self, i: int) -> str:
@@ -58,15 +55,8 @@ class _FixedTourExport:
 
     def _arrival_branches(self, prob: str, delay: int, i: int, level: int) -> list[str]:
         """Arrive at stop i with `level` and draw the difficulty (if one is observed)."""
-        if self._draws(i):
-            q = self.mission.tasks[self.layout.tasks[i]].difficulty
-            return [f"{prob}*{_num(p)} : {self._update(delay, i, level, d)}"
-                    for d, p in enumerate(q) if p > 0]
-        return [f"{prob} : {self._update(delay, i, level, 0)}"]
-
-    def _guard(self, *conditions: str) -> str:
-        base = ["!done"] + (["d<" + str(self.n_difficulties)] if self.start_draws else [])
-        return " & ".join(base + list(conditions))
+        q = self.mission.tasks[self.layout.tasks[i]].difficulty if self._draws(i) else None
+        return self._draw_branches(prob, q, lambda d: self._update(delay, i, level, d))
 
     # ---- commands
     def commands(self) -> list[str]:

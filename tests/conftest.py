@@ -24,3 +24,23 @@ def write_model(tmp_path):
 def models() -> Path:
     """The folder of shipped models."""
     return MODELS
+
+
+@pytest.fixture
+def storm_solve(tmp_path):
+    """storm_solve(model_text, props_text, names) -> (values by name, (states, choices,
+    transitions)): Storm builds and checks an exported PRISM model."""
+    stormpy = pytest.importorskip("stormpy")
+
+    def solve(model_text: str, props_text: str, names) -> tuple[dict, tuple[int, int, int]]:
+        path = tmp_path / "exported.prism"
+        path.write_text(model_text)
+        program = stormpy.parse_prism_program(str(path))
+        parsed = stormpy.parse_properties(";".join(props_text.strip().splitlines()), program)
+        model = stormpy.build_model(program, parsed)
+        values = {}
+        for formula, name in zip(parsed, names):
+            outcome = stormpy.model_checking(model, formula, only_initial_states=True)
+            values[name] = outcome.get_value(model.initial_states[0])
+        return values, (model.nr_states, model.nr_choices, model.nr_transitions)
+    return solve

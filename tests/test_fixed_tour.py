@@ -7,15 +7,13 @@ import pytest
 
 from uvcheck.api import check, load, resolve_properties
 from uvcheck.compiler import model as m
-from uvcheck.compiler.build import CompiledModel
+from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import check_property
 from uvcheck.compiler.errors import ModelError
-from uvcheck.compiler.fixed_tour import FixedTourLayout, build_fixed_tour, tour_location_levels
-from uvcheck.compiler.labels import target_of
+from uvcheck.compiler.fixed_tour import FixedTourLayout
 from uvcheck.compiler.parser import parse_property
 from uvcheck.compiler.prism_tour import export_prism_tour
 from uvcheck.compiler.variants import Variant
-from uvcheck.engine.query import Query
 from uvcheck.engine.reachability import model_size
 from uvcheck.engine.sweep import solve
 
@@ -24,21 +22,11 @@ RELATIVE = 1e-6
 
 
 def compile_tsp(mission: m.Mission, variant: str, horizon_seconds: float) -> CompiledModel:
-    chosen = Variant.parse(variant)
-    steps = mission.horizon_steps(horizon_seconds)
-    return CompiledModel(mission, chosen, steps, build_fixed_tour(mission, chosen, steps))
-
-
-def query(compiled: CompiledModel, prop: m.Property) -> Query:
-    layout = FixedTourLayout.of(compiled.mission, compiled.variant)
-    target = target_of(prop.target, compiled.mdp.factors, compiled.mission.time_step,
-                       tour_location_levels(layout))
-    reward = compiled.mdp.rewards[prop.reward] if prop.kind == "R" else None
-    return Query(prop.kind, prop.direction, target, reward)
+    return build(mission, mission.horizon_steps(horizon_seconds), Variant.parse(variant))
 
 
 def our_values(compiled: CompiledModel, props) -> dict[str, float]:
-    return {p.name: solve(compiled.mdp, query(compiled, p)).initial_value for p in props}
+    return {p.name: solve(compiled.mdp, compiled.query(p)).initial_value for p in props}
 
 
 def tsp_properties(mission: m.Mission, **extra: str) -> tuple[m.Property, ...]:
@@ -49,28 +37,18 @@ def tsp_properties(mission: m.Mission, **extra: str) -> tuple[m.Property, ...]:
     return tuple(props)
 
 
-def storm_check(compiled: CompiledModel, props, tmp_path):
+def storm_check(compiled: CompiledModel, props, storm_solve):
     """Our values and counts must equal Storm's on the exported PRISM model."""
-    stormpy = pytest.importorskip("stormpy")
     model_text, props_text = export_prism_tour(compiled, props)
-    path = tmp_path / "tour.prism"
-    path.write_text(model_text)
-    program = stormpy.parse_prism_program(str(path))
-    parsed = stormpy.parse_properties(";".join(props_text.strip().splitlines()), program)
-    model = stormpy.build_model(program, parsed)
+    theirs, counts = storm_solve(model_text, props_text, [p.name for p in props])
     ours = our_values(compiled, props)
-    theirs = {}
-    for formula, prop in zip(parsed, props):
-        outcome = stormpy.model_checking(model, formula, only_initial_states=True)
-        theirs[prop.name] = outcome.get_value(model.initial_states[0])
     for name, value in ours.items():
         if math.isinf(theirs[name]):
             assert math.isinf(value), name
         else:
             assert value == pytest.approx(theirs[name], rel=RELATIVE, abs=1e-9), name
     size = model_size(compiled.mdp)
-    assert (size.states, size.choices, size.transitions) == \
-        (model.nr_states, model.nr_choices, model.nr_transitions)
+    assert (size.states, size.choices, size.transitions) == counts
     return ours
 
 
@@ -78,12 +56,12 @@ def storm_check(compiled: CompiledModel, props, tmp_path):
 @pytest.mark.parametrize("variant", TSP_VARIANTS)
 @pytest.mark.parametrize("horizon", [120.0, 240.0])
 @pytest.mark.parametrize("model", ["uv_tiny.uvm", "uv_tiny_fc.uvm"])
-def test_shipped_models_agree_with_storm(models, model, horizon, variant, tmp_path):
+def test_shipped_models_agree_with_storm(models, model, horizon, variant, storm_solve):
     mission = load(models / model)
     props = tsp_properties(mission, late='Pmax=? [ F at shelf3 & time >= 1 min ]',
                            hard='Pmax=? [ F difficulty >= medium & at shelf2 ]',
                            home='Rmin=? [ F "home" ]')
-    values = storm_check(compile_tsp(mission, variant, horizon), props, tmp_path)
+    values = storm_check(compile_tsp(mission, variant, horizon), props, storm_solve)
     assert values["max_reward"] > 0
 
 
@@ -122,13 +100,13 @@ property "r_to_late" = Rmin=? [ F "late_at_b" ];
 
 @pytest.mark.storm
 @pytest.mark.parametrize("variant", TSP_VARIANTS)
-def test_start_at_task_and_directed_legs_agree_with_storm(write_model, variant, tmp_path):
+def test_start_at_task_and_directed_legs_agree_with_storm(write_model, variant, storm_solve):
     mission = load(write_model(START_AT_TASK))
     compiled = compile_tsp(mission, variant, 100.0)
     layout = FixedTourLayout.of(mission, compiled.variant)
     assert [mission.nodes[s].name for s in layout.tour.stops] == ["dock", "a", "b"]
     assert layout.tour.legs[1].path == tuple(mission.node_index(x) for x in ("a", "hall", "b"))
-    values = storm_check(compiled, tsp_properties(mission), tmp_path)
+    values = storm_check(compiled, tsp_properties(mission), storm_solve)
     assert values["r"] > 0 and values["rmin"] == 0
     assert values["p_hall"] == 0  # the robot passes the hall inside a leg, never stops there
 
@@ -225,7 +203,7 @@ def test_labels_over_levels_are_refused(models):
     compiled = compile_tsp(mission, "I-AD-TSP", 60.0)
     every = {p.name: p for p in resolve_properties(mission)}
     with pytest.raises(ModelError, match="does not keep the level of every location"):
-        query(compiled, every["p_all_treated"])
+        compiled.query(every["p_all_treated"])
     with pytest.raises(ModelError, match="does not keep the level of every location"):
         export_prism_tour(compiled, (every["p_all_treated"],))
     model_text, _ = export_prism_tour(compiled, (every["max_reward"],))

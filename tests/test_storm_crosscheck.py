@@ -8,38 +8,23 @@ import pytest
 from uvcheck.api import check
 from uvcheck.compiler.prism import export_prism
 
-stormpy = pytest.importorskip("stormpy")
 pytestmark = pytest.mark.storm
 
 RELATIVE = 1e-6
 
 
-def storm_values(result, tmp_path):
-    """Build and check the exported model with Storm; (values by property, model)."""
+def assert_agrees(result, storm_solve):
+    """Our values and counts equal Storm's on the exported model; returns Storm's values."""
     model_text, props_text = export_prism(result.compiled, result.properties)
-    path = tmp_path / "exported.prism"
-    path.write_text(model_text)
-    program = stormpy.parse_prism_program(str(path))
-    props = stormpy.parse_properties(";".join(props_text.strip().splitlines()), program)
-    model = stormpy.build_model(program, props)
-    values = {}
-    for prop, ours in zip(props, result.properties):
-        outcome = stormpy.model_checking(model, prop, only_initial_states=True)
-        values[ours.name] = outcome.get_value(model.initial_states[0])
-    return values, model
-
-
-def assert_agrees(result, tmp_path):
-    values, model = storm_values(result, tmp_path)
+    values, counts = storm_solve(model_text, props_text, [p.name for p in result.properties])
     for name, ours in result.values.items():
         theirs = values[name]
         if math.isinf(theirs):
             assert math.isinf(ours), name
         else:
             assert ours == pytest.approx(theirs, rel=RELATIVE, abs=1e-9), name
-    assert result.size.states == model.nr_states
-    assert result.size.choices == model.nr_choices
-    assert result.size.transitions == model.nr_transitions
+    size = result.size
+    assert (size.states, size.choices, size.transitions) == counts
     return values
 
 
@@ -49,9 +34,9 @@ def assert_agrees(result, tmp_path):
     ("uv_tiny_fc.uvm", "90s"),
     ("uv_tiny_fc.uvm", "2min"),
 ])
-def test_shipped_models_agree_with_storm(models, model, horizon, tmp_path):
+def test_shipped_models_agree_with_storm(models, model, horizon, storm_solve):
     result = check(models / model, horizon=horizon)
-    values = assert_agrees(result, tmp_path)
+    values = assert_agrees(result, storm_solve)
     assert values["max_reward"] > 0
 
 
@@ -61,9 +46,9 @@ FREE_NAVIGATION = ["I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"]
 @pytest.mark.parametrize("variant", FREE_NAVIGATION)
 @pytest.mark.parametrize("horizon", ["80s", "2min"])
 @pytest.mark.parametrize("model", ["uv_tiny.uvm", "uv_tiny_fc.uvm"])
-def test_variants_agree_with_storm(models, model, horizon, variant, tmp_path):
+def test_variants_agree_with_storm(models, model, horizon, variant, storm_solve):
     result = check(models / model, horizon=horizon, variant=variant)
-    assert_agrees(result, tmp_path)
+    assert_agrees(result, storm_solve)
 
 
 TWO_SHELVES = """
@@ -127,10 +112,10 @@ property "r_to_a_full" = Rmin=? [ F "a_full" ];
 
 
 @pytest.mark.parametrize("horizon", ["1min", "2min"])
-def test_start_at_task_labels_and_all_query_kinds_agree_with_storm(write_model, tmp_path,
+def test_start_at_task_labels_and_all_query_kinds_agree_with_storm(write_model, storm_solve,
                                                                    horizon):
     result = check(write_model(START_AT_TASK), horizon=horizon)
-    values = assert_agrees(result, tmp_path)
+    values = assert_agrees(result, storm_solve)
     assert values["rmin"] == 0  # stopping at once earns nothing
     # As in PRISM: Rmin to a target is infinite exactly where no policy reaches it surely.
     assert math.isinf(values["r_to_a_full"]) == (values["p_a_full"] < 1)
