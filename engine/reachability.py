@@ -85,17 +85,16 @@ class _FlatCounter:
         self.ends_now[entry_choice[targets == mdp.end_column]] = True
         to_config = _choice_to_config(mdp)
         # Away from the horizon: every outcome in time; only stop-like choices reach the end.
-        self.config_in_time = to_config @ np.asarray(self.by_delay.sum(axis=1)).ravel()
-        self.config_ends = to_config @ self.ends_now.astype(float)
+        in_time = to_config @ np.asarray(self.by_delay.sum(axis=1)).ravel()
+        ends = to_config @ self.ends_now.astype(float)
+        self.config_far = np.rint(in_time + ends).astype(np.int64)
         self.config_choices = np.diff(mdp.choice_starts)
         self.mdp = mdp
 
     def transitions(self, tau: int, here: np.ndarray) -> int:
         slack = self.mdp.horizon_steps - tau
-        if slack >= self.mdp.max_delay:
-            weights = here.astype(float)
-            return int(round(np.dot(self.config_in_time, weights)
-                             + np.dot(self.config_ends, weights)))
+        if slack >= self.mdp.max_delay:  # (integer sums: no BLAS in the hot loop)
+            return int(self.config_far[here].sum())
         active = np.repeat(here, self.config_choices)
         in_time = (self.by_delay.T @ active.astype(float))[:slack + 1].sum()
         to_end = np.count_nonzero(active & ((self.longest > slack) | self.ends_now))
@@ -105,12 +104,11 @@ class _FlatCounter:
 def model_size(mdp: TimedMDP) -> ModelSize:
     """States, choices and transitions of the equivalent flat MDP."""
     counter = _FlatCounter(mdp)
-    choices_per_config = counter.config_choices.astype(float)
     totals = np.zeros(3, dtype=np.int64)
 
     def visit(tau: int, here: np.ndarray) -> None:
         totals[0] += np.count_nonzero(here)
-        totals[1] += int(round(np.dot(choices_per_config, here.astype(float))))
+        totals[1] += int(counter.config_choices[here].sum())
         totals[2] += counter.transitions(tau, here)
 
     reachable_layers(mdp, visit)
