@@ -34,37 +34,48 @@ def _choice_to_config(mdp: TimedMDP) -> sp.csr_matrix:
                          shape=(mdp.n_configs, mdp.n_choices))
 
 
-def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) -> None:
-    """Call visit(τ, reachable_config_mask) for τ = 0..H in increasing order."""
-    depth = mdp.max_delay + 1
+def _successor_pattern(mdp: TimedMDP) -> tuple[sp.csr_matrix, np.ndarray, np.ndarray]:
+    """Which (delay, configuration) each configuration can reach in one choice, with chance
+    nodes expanded: (matrix config × used pairs, delay of each pair, config of each pair)."""
     c, width = mdp.n_configs, mdp.width
     pattern = mdp.outcomes.copy()
     pattern.data[:] = 1.0
-    # config × (delay·target); used transposed (a CSC product loops over configurations).
-    successors_t = (_choice_to_config(mdp) @ pattern).tocsr().T
-    chance_t = mdp.chance.T.tocsr()
-    future = np.zeros((depth, c), dtype=bool)  # ring buffer indexed by τ mod depth
-    first = np.zeros((1, width))
-    first[0, mdp.initial] = 1.0
-    future[0] = _expand(first, mdp, chance_t)[0]
+    per_config = (_choice_to_config(mdp) @ pattern).tocoo()
+    delay, target = np.divmod(per_config.col, width)
+    direct = target < c
+    rows, cols = [per_config.row[direct]], [delay[direct] * c + target[direct]]
+    chance = (target >= c) & (target < mdp.end_column)
+    if chance.any():
+        node = target[chance] - c
+        starts, counts = mdp.chance.indptr[node], np.diff(mdp.chance.indptr)[node]
+        offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+        rows.append(np.repeat(per_config.row[chance], counts))
+        cols.append(np.repeat(delay[chance] * c, counts)
+                    + mdp.chance.indices[np.repeat(starts, counts) + offsets])
+    rows, cols = np.concatenate(rows), np.concatenate(cols)
+    used, compact = np.unique(cols, return_inverse=True)
+    successors = sp.csr_matrix((np.ones(len(rows)), (rows, compact)), shape=(c, len(used)))
+    return successors, used // c, used % c
+
+
+def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) -> None:
+    """Call visit(τ, reachable_config_mask) for τ = 0..H in increasing order."""
+    depth = mdp.max_delay + 1
+    successors, delays, configs = _successor_pattern(mdp)
+    successors_t = successors.T  # a CSC product: one pass over the configurations
+    future = np.zeros((depth, mdp.n_configs), dtype=bool)  # ring buffer: τ mod depth
+    if mdp.initial < mdp.n_configs:
+        future[0, mdp.initial] = True
+    else:
+        row = mdp.initial - mdp.n_configs
+        future[0, mdp.chance.indices[mdp.chance.indptr[row]:mdp.chance.indptr[row + 1]]] = True
     for tau in range(mdp.horizon_steps + 1):
         here = future[tau % depth].copy()
         future[tau % depth] = False
         visit(tau, here)
-        reach = min(depth, mdp.horizon_steps - tau + 1)
-        if reach <= 1:
-            continue
-        hits = (successors_t @ here.astype(float)).reshape(depth, width)[1:reach]
-        rows = (np.arange(1, reach) + tau) % depth
-        future[rows] |= _expand(hits, mdp, chance_t)
-
-
-def _expand(columns: np.ndarray, mdp: TimedMDP, chance_t: sp.csr_matrix) -> np.ndarray:
-    """Rows of layer columns (delays × width) → reached configurations (delays × configs)."""
-    reached = columns[:, :mdp.n_configs] > 0
-    if mdp.n_chance:
-        reached |= (chance_t @ columns[:, mdp.n_configs:mdp.end_column].T).T > 0
-    return reached
+        hit = np.flatnonzero(successors_t @ here.astype(float))
+        hit = hit[delays[hit] <= mdp.horizon_steps - tau]
+        future[(tau + delays[hit]) % depth, configs[hit]] = True
 
 
 class _FlatCounter:

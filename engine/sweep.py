@@ -41,7 +41,7 @@ class _SlidingLayers:
     def __init__(self, mdp: TimedMDP, fill: float):
         self.depth = mdp.max_delay + 1
         self.total = mdp.horizon_steps + self.depth  # layers 0 .. H + Δmax
-        self.size = min(self.total, max(4 * self.depth, 256))
+        self.size = min(self.total, 3 * self.depth)  # a slide copies Δmax rows every 2Δmax+1 layers
         self.base = self.total - self.size
         self.rows = np.full((self.size, mdp.width), fill)
 
