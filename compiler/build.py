@@ -3,17 +3,19 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from uvcheck.engine.query import Query
 from uvcheck.engine.timed import TimedMDP
 
 from . import model as m
 from .errors import ModelError
-from .fixed_tour import FixedTourLayout, build_fixed_tour, tour_location_levels
 from .free_navigation import build_free_navigation
 from .labels import target_of
 from .memory import default_budget, guard
-from .tour import Tour, plan_tour
+
+if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
+    from .tour import Tour
 from .variants import DifficultyMode, NavigationMode, ServiceMode, Variant
 
 SUPPORTED = {f"{service}-{difficulty}-{navigation}" for service in "IS"
@@ -30,7 +32,7 @@ class CompiledModel:
     horizon_steps: int
     mdp: TimedMDP
     notes: tuple[str, ...] = ()
-    tour: Tour | None = None  # the fixed tour of a TSP variant
+    tour: "Tour | None" = None  # the fixed tour of a TSP variant
     # location k -> its level per configuration, or None where the state does not keep it
     location_levels: Callable | None = None
 
@@ -80,6 +82,8 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
     if variant.navigation is NavigationMode.FREE:
         mdp = build_free_navigation(mission, variant, horizon_steps)
         return CompiledModel(mission, variant, horizon_steps, mdp, notes)
+    from .fixed_tour import FixedTourLayout, build_fixed_tour, tour_location_levels
+    from .tour import plan_tour
     tour = plan_tour(mission)
     mdp = build_fixed_tour(mission, variant, horizon_steps, tour)
     levels = tour_location_levels(FixedTourLayout.of(mission, variant, tour))

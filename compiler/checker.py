@@ -5,9 +5,6 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-import numpy as np
-import scipy.sparse as sp
-from scipy.sparse.csgraph import breadth_first_order
 
 from . import ast
 from . import model as m
@@ -361,11 +358,16 @@ class _Checker:
         return tuple(nodes), start, tuple(tasks), tuple(edges)
 
     def _warn_unreachable(self, nodes, start, tasks, edges) -> None:
-        n = len(nodes)
-        arcs = np.array([(e.source, e.target) for e in edges], dtype=np.int64).reshape(-1, 2)
-        graph = sp.csr_matrix((np.ones(len(arcs)), (arcs[:, 0], arcs[:, 1])), shape=(n, n))
-        reachable = set(breadth_first_order(graph, start, directed=True,
-                                            return_predecessors=False).tolist())
+        successors: dict[int, list[int]] = {}
+        for edge in edges:
+            successors.setdefault(edge.source, []).append(edge.target)
+        reachable, frontier = {start}, [start]  # over map nodes (few), not states
+        while frontier:
+            node = frontier.pop()
+            for nxt in successors.get(node, ()):
+                if nxt not in reachable:
+                    reachable.add(nxt)
+                    frontier.append(nxt)
         task_decls = {}
         for decl in self._all(ast.MapDecl):
             for item in decl.items:
