@@ -62,7 +62,6 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
     """Call visit(τ, reachable_config_mask) for τ = 0..H in increasing order."""
     depth = mdp.max_delay + 1
     successors, delays, configs = _successor_pattern(mdp)
-    successors_t = successors.T  # a CSC product: one pass over the configurations
     future = np.zeros((depth, mdp.n_configs), dtype=bool)  # ring buffer: τ mod depth
     if mdp.initial < mdp.n_configs:
         future[0, mdp.initial] = True
@@ -73,7 +72,8 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         here = future[tau % depth].copy()
         future[tau % depth] = False
         visit(tau, here)
-        hit = np.flatnonzero(successors_t @ here.astype(float))
+        # The successor pairs of the reachable rows only: work in proportion to them.
+        hit = successors[np.flatnonzero(here)].indices
         hit = hit[delays[hit] <= mdp.horizon_steps - tau]
         future[(tau + delays[hit]) % depth, configs[hit]] = True
 
