@@ -34,49 +34,76 @@ def _choice_to_config(mdp: TimedMDP) -> sp.csr_matrix:
                          shape=(mdp.n_configs, mdp.n_choices))
 
 
-def _successor_pattern(mdp: TimedMDP) -> tuple[sp.csr_matrix, np.ndarray, np.ndarray]:
-    """Which (delay, configuration) each configuration can reach in one choice, with chance
-    nodes expanded: (matrix config × used pairs, delay of each pair, config of each pair)."""
+def reach_classes(mdp: TimedMDP) -> np.ndarray:
+    """A class id per configuration such that a class's configurations are always reachable
+    at exactly the same times: those reached only through one chance node (never a direct
+    target, not the start) form its class; every other configuration is a class of its own.
+
+    In the adaptive-difficulty models every difficulty at a location shares a class, so the
+    forward sweep runs over (node, levels) instead of (node, levels, difficulty).
+    """
+    c = mdp.n_configs
+    _, targets = mdp.delays_and_targets()
+    direct = np.zeros(c, dtype=bool)
+    direct[targets[targets < c]] = True
+    if mdp.initial < c:
+        direct[mdp.initial] = True
+    owner = np.full(c, -1, dtype=np.int64)
+    owner[mdp.chance.indices] = np.repeat(np.arange(mdp.n_chance), np.diff(mdp.chance.indptr))
+    once = np.bincount(mdp.chance.indices, minlength=c) == 1
+    shared = (owner >= 0) & once & ~direct
+    key = np.where(shared, owner, mdp.n_chance + np.arange(c))
+    return np.unique(key, return_inverse=True)[1]
+
+
+def _successor_pattern(mdp: TimedMDP, classes: np.ndarray):
+    """Which (delay, class) each class can reach in one choice, chance nodes expanded:
+    (matrix class × used pairs, delay of each pair, class of each pair)."""
     c, width = mdp.n_configs, mdp.width
+    n_classes = int(classes.max()) + 1
     pattern = mdp.outcomes.copy()
     pattern.data[:] = 1.0
     per_config = (_choice_to_config(mdp) @ pattern).tocoo()
     delay, target = np.divmod(per_config.col, width)
     direct = target < c
-    rows, cols = [per_config.row[direct]], [delay[direct] * c + target[direct]]
+    rows, delays, ends = [per_config.row[direct]], [delay[direct]], [target[direct]]
     chance = (target >= c) & (target < mdp.end_column)
     if chance.any():
         node = target[chance] - c
         starts, counts = mdp.chance.indptr[node], np.diff(mdp.chance.indptr)[node]
         offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
         rows.append(np.repeat(per_config.row[chance], counts))
-        cols.append(np.repeat(delay[chance] * c, counts)
-                    + mdp.chance.indices[np.repeat(starts, counts) + offsets])
-    rows, cols = np.concatenate(rows), np.concatenate(cols)
+        delays.append(np.repeat(delay[chance], counts))
+        ends.append(mdp.chance.indices[np.repeat(starts, counts) + offsets])
+    rows = classes[np.concatenate(rows)]
+    cols = np.concatenate(delays) * n_classes + classes[np.concatenate(ends)]
     used, compact = np.unique(cols, return_inverse=True)
-    successors = sp.csr_matrix((np.ones(len(rows)), (rows, compact)), shape=(c, len(used)))
-    return successors, used // c, used % c
+    successors = sp.csr_matrix((np.ones(len(rows)), (rows, compact)),
+                               shape=(n_classes, len(used)))
+    return successors, used // n_classes, used % n_classes
 
 
 def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) -> None:
     """Call visit(τ, reachable_config_mask) for τ = 0..H in increasing order."""
     depth = mdp.max_delay + 1
-    successors, delays, configs = _successor_pattern(mdp)
-    successors_t = successors.T  # a CSC product: one pass over the configurations
-    future = np.zeros((depth, mdp.n_configs), dtype=bool)  # ring buffer: τ mod depth
+    classes = reach_classes(mdp)
+    successors, delays, targets = _successor_pattern(mdp, classes)
+    successors_t = successors.T  # a CSC product: one pass over the classes
+    future = np.zeros((depth, successors.shape[0]), dtype=bool)  # ring buffer: τ mod depth
     if mdp.initial < mdp.n_configs:
-        future[0, mdp.initial] = True
+        future[0, classes[mdp.initial]] = True
     else:
         row = mdp.initial - mdp.n_configs
-        future[0, mdp.chance.indices[mdp.chance.indptr[row]:mdp.chance.indptr[row + 1]]] = True
+        first = mdp.chance.indices[mdp.chance.indptr[row]:mdp.chance.indptr[row + 1]]
+        future[0, classes[first]] = True
     for tau in range(mdp.horizon_steps + 1):
         here = future[tau % depth].copy()
         future[tau % depth] = False
-        visit(tau, here)
+        visit(tau, here[classes])
         # (Measured: faster than gathering the reachable rows' successors, 2x at 12M states.)
         hit = np.flatnonzero(successors_t @ here.astype(float))
         hit = hit[delays[hit] <= mdp.horizon_steps - tau]
-        future[(tau + delays[hit]) % depth, configs[hit]] = True
+        future[(tau + delays[hit]) % depth, targets[hit]] = True
 
 
 class _FlatCounter:
