@@ -34,10 +34,11 @@ def _choice_to_config(mdp: TimedMDP) -> sp.csr_matrix:
                          shape=(mdp.n_configs, mdp.n_choices))
 
 
-def reach_classes(mdp: TimedMDP) -> np.ndarray:
+def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
     """A class id per configuration such that a class's configurations are always reachable
     at exactly the same times: those reached only through one chance node (never a direct
     target, not the start) form its class; every other configuration is a class of its own.
+    Also, per chance node, its class if its whole support is that class, else -1.
 
     In the adaptive-difficulty models every difficulty at a location shares a class, so the
     forward sweep runs over (node, levels) instead of (node, levels, difficulty).
@@ -48,15 +49,24 @@ def reach_classes(mdp: TimedMDP) -> np.ndarray:
     direct[targets[targets < c]] = True
     if mdp.initial < c:
         direct[mdp.initial] = True
+    chance_row = np.repeat(np.arange(mdp.n_chance), np.diff(mdp.chance.indptr))
     owner = np.full(c, -1, dtype=np.int64)
-    owner[mdp.chance.indices] = np.repeat(np.arange(mdp.n_chance), np.diff(mdp.chance.indptr))
+    owner[mdp.chance.indices] = chance_row
     once = np.bincount(mdp.chance.indices, minlength=c) == 1
     shared = (owner >= 0) & once & ~direct
     key = np.where(shared, owner, mdp.n_chance + np.arange(c))
-    return np.unique(key, return_inverse=True)[1]
+    used = np.zeros(mdp.n_chance + c, dtype=bool)
+    used[key] = True
+    classes = (np.cumsum(used) - 1)[key]  # dense ids in key order, without a sort
+    whole = np.ones(mdp.n_chance, dtype=bool)
+    np.logical_and.at(whole, chance_row, shared[mdp.chance.indices])
+    chance_class = np.full(mdp.n_chance, -1, dtype=np.int64)
+    first = mdp.chance.indices[mdp.chance.indptr[:-1][whole]]
+    chance_class[whole] = classes[first]
+    return classes, chance_class
 
 
-def _successor_pattern(mdp: TimedMDP, classes: np.ndarray):
+def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndarray):
     """Which (delay, class) each class can reach in one choice, chance nodes expanded:
     (matrix class × used pairs, delay of each pair, class of each pair)."""
     c, width = mdp.n_configs, mdp.width
@@ -66,19 +76,32 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray):
     per_config = (_choice_to_config(mdp) @ pattern).tocoo()
     delay, target = np.divmod(per_config.col, width)
     direct = target < c
-    rows, delays, ends = [per_config.row[direct]], [delay[direct]], [target[direct]]
+    rows = [per_config.row[direct]]
+    delays, ends = [delay[direct]], [classes[target[direct]]]
     chance = (target >= c) & (target < mdp.end_column)
-    if chance.any():
-        node = target[chance] - c
+    whole = np.zeros_like(chance)
+    whole[chance] = chance_class[target[chance] - c] >= 0
+    rows.append(per_config.row[whole])  # a chance node that is one class: no expansion
+    delays.append(delay[whole])
+    ends.append(chance_class[target[whole] - c])
+    split = chance & ~whole
+    if split.any():
+        node = target[split] - c
         starts, counts = mdp.chance.indptr[node], np.diff(mdp.chance.indptr)[node]
         offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
-        rows.append(np.repeat(per_config.row[chance], counts))
-        delays.append(np.repeat(delay[chance], counts))
-        ends.append(mdp.chance.indices[np.repeat(starts, counts) + offsets])
+        rows.append(np.repeat(per_config.row[split], counts))
+        delays.append(np.repeat(delay[split], counts))
+        ends.append(classes[mdp.chance.indices[np.repeat(starts, counts) + offsets]])
     rows = classes[np.concatenate(rows)]
-    cols = np.concatenate(delays) * n_classes + classes[np.concatenate(ends)]
-    used, compact = np.unique(cols, return_inverse=True)
-    successors = sp.csr_matrix((np.ones(len(rows)), (rows, compact)),
+    cols = np.concatenate(delays) * n_classes + np.concatenate(ends)
+    wide = sp.csr_matrix((np.ones(len(rows), dtype=np.float32), (rows, cols)),
+                         shape=(n_classes, (mdp.max_delay + 1) * n_classes))
+    wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
+    occurs = np.zeros(wide.shape[1], dtype=bool)  # keep only the (delay, class) pairs used
+    occurs[wide.indices] = True
+    compact = np.cumsum(occurs) - 1
+    used = np.flatnonzero(occurs)
+    successors = sp.csr_matrix((np.ones(wide.nnz), compact[wide.indices], wide.indptr),
                                shape=(n_classes, len(used)))
     return successors, used // n_classes, used % n_classes
 
@@ -86,8 +109,8 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray):
 def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) -> None:
     """Call visit(τ, reachable_config_mask) for τ = 0..H in increasing order."""
     depth = mdp.max_delay + 1
-    classes = reach_classes(mdp)
-    successors, delays, targets = _successor_pattern(mdp, classes)
+    classes, chance_class = reach_classes(mdp)
+    successors, delays, targets = _successor_pattern(mdp, classes, chance_class)
     successors_t = successors.T  # a CSC product: one pass over the classes
     future = np.zeros((depth, successors.shape[0]), dtype=bool)  # ring buffer: τ mod depth
     if mdp.initial < mdp.n_configs:
