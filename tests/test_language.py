@@ -27,10 +27,9 @@ map {
 
 
 def test_shipped_models_and_the_documented_example_check(models, write_model):
-    for path in sorted(models.glob("uv_tiny*.uvm")):
-        if "service" not in path.name:
-            mission = load(path)
-            assert len(mission.tasks) == 6 and mission.variant.name == "I-AD-FN"
+    for name, tasks in [("uv_tiny.uvm", 6), ("uv_tiny_fc.uvm", 6), ("uv_tiny8.uvm", 8)]:
+        mission = load(models / name)
+        assert len(mission.tasks) == tasks and mission.variant.name == "I-AD-FN"
     example = re.search(r"```\n(// uv_mini.*?)```", (DOCS / "language.md").read_text(), re.S)
     mission = load(write_model(example.group(1)))
     assert mission.services["uv"].durations[(0, 3)][0].seconds == (160.0, 180.0)

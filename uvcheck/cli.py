@@ -112,6 +112,9 @@ def main():
 @click.argument("model", type=click.Path(dir_okay=True, path_type=Path))
 @click.option("--horizon", "-T", metavar="T", help="Time bound, e.g. 10min, 90s, 1.5h "
               "(default: the model's 'horizon' setting).")
+@click.option("--alpha", metavar="A1,A2,...", help="Time bound from the fractions of "
+              "locations to bring to each level, e.g. 1,0,0 (instead of --horizon; see "
+              "docs/experiments.md).")
 @click.option("--model", "variant", metavar="VARIANT",
               help="Planning model, e.g. I-AD-FN (default: the model's planner block).")
 @click.option("--property", "-p", "properties", multiple=True, metavar="PROP",
@@ -127,14 +130,14 @@ def main():
 @click.option("--show-tour", is_flag=True, help="Print the fixed tour (order, leg times, "
               "total) that the TSP models follow.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
-def check_command(model, horizon, variant, properties, as_json, export_prism, no_count,
+def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
                   max_memory, show_tour, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     try:
         result = api.check(model, horizon=horizon, properties=tuple(properties),
                            variant=variant, count_states=not no_count, max_memory=max_memory,
-                           progress=_Progress(not quiet and not as_json))
+                           progress=_Progress(not quiet and not as_json), alpha=alpha)
         if export_prism:
             from uvcheck.compiler.prism import export_prism as to_prism
             model_text, props_text = to_prism(result.compiled, result.properties)
@@ -164,6 +167,7 @@ def _as_json(result) -> str:
         "time_step_seconds": result.mission.time_step,
         "horizon_seconds": result.horizon_seconds,
         "horizon_steps": result.horizon_steps,
+        "alpha": list(result.alpha.alpha) if result.alpha else None,
         "states": size.states if size else None,
         "choices": size.choices if size else None,
         "transitions": size.transitions if size else None,
@@ -189,7 +193,7 @@ def _as_text(result) -> str:
         f"model       {mission.name}  ({mission.source})",
         f"variant     {compiled.variant.name}  (state: {_state_factors(result)})",
         f"horizon     {result.horizon_seconds:g} s = {result.horizon_steps} steps of "
-        f"{mission.time_step:g} s",
+        f"{mission.time_step:g} s" + _alpha_note(result.alpha),
     ]
     if size:
         lines.append(f"states      {size.states:,}   choices {size.choices:,}   "
@@ -209,6 +213,14 @@ def _as_text(result) -> str:
     return "\n".join(lines)
 
 
+def _alpha_note(bound) -> str:
+    if bound is None:
+        return ""
+    alpha = ",".join(f"{a:g}" for a in bound.alpha)
+    return (f"  (alpha {alpha}: ceil(tour {bound.tour_seconds:.1f} s + service "
+            f"{bound.service_seconds:.1f} s))")
+
+
 def _state_factors(result) -> str:
     mission, variant = result.mission, result.compiled.variant
     if variant.navigation.value == "TSP":
@@ -221,6 +233,198 @@ def _state_factors(result) -> str:
     if variant.difficulty.value != "ND":
         factors.append("difficulty")
     return ", ".join(factors + ["time"])
+
+
+# ---- policies, simulation, experiments ---------------------------------------------------
+POLICY_EXAMPLES = """
+\b
+Examples:
+  uvcheck policy models/uv_tiny.uvm --horizon 10min --out policy.csv
+  uvcheck policy models/uv_tiny.uvm --alpha 1,0,0 --model S-ST-TSP --out policy.json
+\b
+One row per state reachable from the initial state when following the optimal policy:
+tau, the state factors by name, the action (docs/policies.md).
+"""
+
+SIMULATE_EXAMPLES = """
+\b
+Examples:
+  uvcheck simulate models/uv_tiny.uvm --alpha 0.5,0.5,0 --model S-ST-TSP --runs 1000 --seed 1
+  uvcheck simulate models/uv_tiny.uvm --alpha 1,0,0 --baseline --target-level 3
+  uvcheck simulate models/uv_tiny.uvm --horizon 10min --policy policy.csv --histogram h.png
+\b
+The policy of the planning model (--model, default the model's planner block; or a policy
+file, --policy) is translated into the world model (--world, default I-AD-FN) and executed
+--runs times; the exact expected reward of the executed policy in the world comes from its
+induced Markov chain and must agree with the simulated mean within sampling error.
+"""
+
+
+def _horizon_options(command):
+    command = click.option("--alpha", metavar="A1,A2,...", help="Time bound from the "
+                           "fractions of locations to bring to each level, e.g. 1,0,0.")(command)
+    return click.option("--horizon", "-T", metavar="T", help="Time bound, e.g. 10min "
+                        "(default: the model's 'horizon' setting).")(command)
+
+
+@main.command("policy", epilog=POLICY_EXAMPLES)
+@click.argument("model", type=click.Path(dir_okay=False, path_type=Path))
+@_horizon_options
+@click.option("--model", "variant", metavar="VARIANT", help="Planning model (default: the "
+              "model's planner block).")
+@click.option("--out", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
+              metavar="FILE", help="Policy file to write: CSV, or JSON for a .json name.")
+@click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable summary on stdout.")
+def policy_command(model, horizon, alpha, variant, out, max_memory, as_json):
+    """Write the optimal policy of MODEL to a file."""
+    from uvcheck import api
+    try:
+        result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
+                                    max_memory=max_memory, out=out)
+    except ModelError as err:
+        _fail(str(err))
+    policy, mission = result.policy, result.mission
+    for note in policy.compiled.notes:
+        click.echo(note, err=True)
+    if as_json:
+        click.echo(json.dumps({"model": mission.name, "file": mission.source,
+                               "variant": policy.variant.name,
+                               "horizon_seconds": result.horizon_seconds,
+                               "horizon_steps": result.horizon_steps,
+                               "alpha": list(result.alpha.alpha) if result.alpha else None,
+                               "value": policy.value, "rows": result.rows,
+                               "out": str(result.path)}, indent=2))
+        return
+    click.echo("\n".join([
+        f"model       {mission.name}  ({mission.source})",
+        f"variant     {policy.variant.name}",
+        f"horizon     {result.horizon_seconds:g} s = {result.horizon_steps} steps of "
+        f"{mission.time_step:g} s" + _alpha_note(result.alpha),
+        f"value       {_format_value(policy.value)}   R{{\"reward\"}}max=? [ F \"end\" ]",
+        f"policy      {result.rows:,} states reachable under the policy -> {result.path}"]))
+
+
+@main.command("simulate", epilog=SIMULATE_EXAMPLES)
+@click.argument("model", type=click.Path(dir_okay=False, path_type=Path))
+@_horizon_options
+@click.option("--model", "variant", metavar="VARIANT", help="Planning model whose optimal "
+              "policy is executed (default: the model's planner block).")
+@click.option("--world", metavar="VARIANT", help="World model, a free-navigation variant "
+              "(default: I-AD-FN).")
+@click.option("--policy", "policy_file", type=click.Path(dir_okay=False, path_type=Path),
+              metavar="FILE", help="Execute the policy in FILE (written by 'uvcheck policy').")
+@click.option("--baseline", is_flag=True, help="Execute the rule-based baseline: follow the "
+              "tour, serve each stop up to --target-level.")
+@click.option("--target-level", type=int, metavar="L", help="The baseline's target level "
+              "(default: the top level).")
+@click.option("--runs", "-n", type=int, default=1000, show_default=True,
+              help="Number of executions.")
+@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
+@click.option("--no-exact", is_flag=True, help="Skip the exact evaluation in the world.")
+@click.option("--histogram", type=click.Path(dir_okay=False, path_type=Path), metavar="PNG",
+              help="Write a histogram of the total rewards.")
+@click.option("--policy-out", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
+              help="Also write the executed policy (CSV, or JSON for .json).")
+@click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
+def simulate_command(model, horizon, alpha, variant, world, policy_file, baseline,
+                     target_level, runs, seed, no_exact, histogram, policy_out, max_memory,
+                     as_json):
+    """Execute a policy of MODEL in its world model, many times."""
+    from uvcheck import api
+    if target_level is not None and not baseline:
+        _fail("--target-level is the baseline's: add --baseline")
+    try:
+        report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant,
+                              world=world, runs=runs, seed=seed, baseline=baseline,
+                              target_level=target_level, policy_file=policy_file,
+                              exact=not no_exact, max_memory=max_memory)
+        if policy_out is not None:
+            if report.policy is None:
+                raise ModelError("--policy-out needs a policy; the baseline has none")
+            from uvcheck.compiler.controllers import write_policy
+            write_policy(policy_out, report.policy)
+        if histogram is not None:
+            from uvcheck.experiments import histogram_png
+            write_atomic(histogram, histogram_png(report))
+    except ModelError as err:
+        _fail(str(err))
+    for note in report.notes:
+        click.echo(note, err=True)
+    if as_json:
+        click.echo(json.dumps(report.as_dict(), indent=2))
+        return
+    click.echo(_simulation_text(report))
+
+
+def _simulation_text(report) -> str:
+    mission, s = report.mission, report.summary
+    lines = [
+        f"model       {mission.name}  ({mission.source})",
+        f"world       {report.world}",
+        f"executed    {report.controller}" + ("" if report.policy_variant is None
+                                             or report.policy_variant == report.world
+                                             else f", translated into {report.world}"),
+        f"horizon     {report.horizon_seconds:g} s = {report.horizon_steps} steps of "
+        f"{mission.time_step:g} s" + _alpha_note(report.alpha),
+        f"runs        {s['runs']} (seed {report.seed})",
+        f"reward      {s['mean']:.2f} ± {s['std']:.2f} (mean ± std)   standard error "
+        f"{s['sem']:.2f}   min {s['min']:g}   max {s['max']:g}",
+    ]
+    if report.exact is not None:
+        z = (s["mean"] - report.exact) / s["sem"] if s["sem"] > 0 else 0.0
+        lines.append(f"exact       {report.exact:.4f}   expected reward of the executed "
+                     f"controller in the world (simulated mean is {z:+.1f} standard errors "
+                     "away)")
+    if report.policy_value is not None:
+        lines.append(f"policy      {report.policy_value:.4f}   the policy model's own optimal "
+                     "value")
+    lines.append(f"fallbacks   {report.fallbacks} decisions in {report.fallback_runs} runs")
+    t = report.timings
+    lines.append("time        " + "   ".join(f"{k} {v:.3f} s" for k, v in t.items()))
+    return "\n".join(lines)
+
+
+@main.group("experiment")
+def experiment():
+    """Experiments of the supplement (Table I)."""
+
+
+@experiment.command("table1")
+@click.option("--runs", "-n", type=int, default=1000, show_default=True,
+              help="Executions per model, map and bound.")
+@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
+@click.option("--out-dir", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
+              show_default=True, help="Where table1.csv and table1.png go.")
+@click.option("--partial", type=click.Path(dir_okay=False, path_type=Path), metavar="UVM",
+              help="The partially connected map (default: models/uv_tiny.uvm).")
+@click.option("--full", type=click.Path(dir_okay=False, path_type=Path), metavar="UVM",
+              help="The fully connected map (default: models/uv_tiny_fc.uvm).")
+@click.option("--max-memory", metavar="SIZE", help="Memory budget per model, e.g. 8GB; a "
+              "model beyond it is N/A.")
+@click.option("--per-map-bounds", is_flag=True, help="Give each map its own H(alpha) "
+              "(default: the bounds of map P on both maps, so that only connectivity differs).")
+@click.option("--no-exact", is_flag=True, help="Skip the exact evaluations.")
+@click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
+def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bounds, no_exact,
+                   as_json, quiet):
+    """Table I: baseline and six planning models on the tiny maps P and F, three bounds."""
+    from uvcheck import experiments
+    progress = None if quiet else (lambda text: click.echo(text, err=True))
+    try:
+        result = experiments.table1(runs=runs, seed=seed, partial=partial, full=full,
+                                    max_memory=max_memory, exact=not no_exact,
+                                    progress=progress, per_map_bounds=per_map_bounds)
+        csv_path, png_path = experiments.write_table1(result, out_dir)
+    except ModelError as err:
+        _fail(str(err))
+    if as_json:
+        click.echo(json.dumps(result.as_dict(), indent=2))
+        return
+    click.echo(experiments.format_table1(result))
+    click.echo(f"\nwrote {csv_path} and {png_path}")
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -1,0 +1,242 @@
+"""The world model of the simulator: a free-navigation variant (normally I-AD-FN) of a mission.
+
+`WorldModel` bundles what the simulator and the exact evaluation of a controller need:
+- `arrays`: the mission's own distributions as plain numpy tables for
+  `uvcheck.engine.simulate` (edge travel steps, service steps per (task, l, l', d), the
+  difficulty distribution per task, rewards). These come from the `Mission`, not from the
+  compiled MDP, so the simulator is an independent implementation of the world's semantics;
+- `actions`: the world's actions, numbered 0 = stop, then every service step the variant has
+  (`serve <node> l->l'`), then one move per edge (`move <a>-><b>`), with the names the
+  compiler gives the same actions;
+- `state(...)`: world states by their factors, as controllers read them (no enumeration
+  of configurations: any map size);
+- `layout`, `factors`, `compiled()`, `local_choice`: the world's configuration numbering
+  (`FreeNavigationLayout`), the state of every configuration, the world's TimedMDP (built on
+  first use, within the memory budget) and its choices by action, on which a controller is
+  evaluated exactly (`controllers.exact_value`). Only the exact evaluation needs these.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from functools import cached_property
+
+import numpy as np
+
+from uvcheck.engine.simulate import MOVE, SERVE, STOP, WorldArrays
+
+from . import model as m
+from .build import CompiledModel, build, normalise
+from .errors import ModelError
+from .free_navigation import FreeNavigationLayout, level_rewards, service_steps
+from .variants import WORLD, DifficultyMode, NavigationMode, ServiceMode, Variant
+
+
+def _padded(dists) -> tuple[np.ndarray, np.ndarray]:
+    """(steps, cdf) tables of equal width from a list of (steps, probs) (None: not allowed)."""
+    width = max([len(d[0]) for d in dists if d is not None] + [1])
+    steps = np.zeros((len(dists), width), dtype=np.int64)
+    cdf = np.ones((len(dists), width))
+    for i, dist in enumerate(dists):
+        if dist is None:
+            continue
+        s, p = dist
+        steps[i, :len(s)] = s
+        steps[i, len(s):] = s[-1]
+        cumulative = np.cumsum(p) / np.sum(p)
+        cumulative[-1] = 1.0
+        cdf[i, :len(s)] = cumulative
+    return steps, cdf
+
+
+def service_pairs(mission: m.Mission, variant: Variant, task: m.Task) -> list[tuple[int, int]]:
+    """The (from, to) level pairs of the service actions `variant` has at `task`."""
+    top = mission.services[task.service].max_level
+    if variant.service is ServiceMode.SINGLE:
+        return [(low, high) for low in range(top) for high in range(low + 1, top + 1)]
+    return [(low, low + 1) for low in range(top)]
+
+
+def world_arrays(mission: m.Mission, variant: Variant, horizon_steps: int) -> WorldArrays:
+    """The mission's distributions as the simulator's arrays (see the module docstring)."""
+    observed = variant.difficulty is not DifficultyMode.NONE
+    n_diff = len(mission.difficulty_names) if observed else 1
+    n_tasks = len(mission.tasks)
+    top = max([mission.services[t.service].max_level for t in mission.tasks] + [1])
+    node_task = np.full(len(mission.nodes), -1, dtype=np.int64)
+    for k, task in enumerate(mission.tasks):
+        node_task[task.node] = k
+    dists = {}
+    for k, task in enumerate(mission.tasks):
+        for low, high in service_pairs(mission, variant, task):
+            for d in range(n_diff):
+                dists[(k, low, high, d)] = service_steps(mission, task, low, high,
+                                                         d if observed else None)
+    keys = [(k, low, high, d) for k in range(n_tasks) for low in range(top)
+            for high in range(top + 1) for d in range(n_diff)]
+    steps, cdf = _padded([dists.get(key) for key in keys])
+    steps[[key not in dists for key in keys]] = 0
+    shape = (n_tasks, top, top + 1, n_diff, steps.shape[1])
+    reward = np.zeros((n_tasks, top, top + 1))
+    for k, task in enumerate(mission.tasks):
+        for low, high in service_pairs(mission, variant, task):
+            reward[k, low, high] = level_rewards(mission, task.service, low, high)["reward"]
+    edge_steps, edge_cdf = _padded([e.travel.steps(mission.time_step) for e in mission.edges])
+    diff_cdf = np.ones((n_tasks, n_diff))
+    if observed and n_tasks:
+        diff_cdf = np.cumsum(np.array([t.difficulty for t in mission.tasks], dtype=float), axis=1)
+        diff_cdf /= diff_cdf[:, -1:]
+        diff_cdf[:, -1] = 1.0
+    return WorldArrays(
+        horizon_steps=horizon_steps, start=mission.start, node_task=node_task,
+        task_node=np.array([t.node for t in mission.tasks], dtype=np.int64),
+        max_level=np.array([mission.services[t.service].max_level for t in mission.tasks],
+                           dtype=np.int64),
+        difficulty_cdf=diff_cdf,
+        edge_source=np.array([e.source for e in mission.edges], dtype=np.int64),
+        edge_target=np.array([e.target for e in mission.edges], dtype=np.int64),
+        edge_steps=edge_steps, edge_cdf=edge_cdf,
+        serve_steps=steps.reshape(shape), serve_cdf=cdf.reshape(shape), serve_reward=reward,
+        observed=observed,
+        adaptive=(variant.difficulty is DifficultyMode.ADAPTIVE
+                  and variant.service is ServiceMode.INCREMENTAL),
+        single=variant.service is ServiceMode.SINGLE)
+
+
+@dataclass(frozen=True, eq=False)
+class WorldActions:
+    """The world's actions: id 0 stop, then service steps, then one move per edge."""
+
+    names: tuple[str, ...]
+    kind: np.ndarray  # STOP, SERVE, MOVE per action id
+    arg: np.ndarray  # target level (SERVE), edge index (MOVE)
+    task: np.ndarray  # task index (SERVE), -1 otherwise
+    low: np.ndarray  # from level (SERVE), -1 otherwise
+    serve_id: np.ndarray  # (K, Lmax, Lmax + 1): id of serve l -> t, -1 if the world has none
+    edge_id: np.ndarray  # (E,): id of the move along edge e
+
+    @classmethod
+    def of(cls, mission: m.Mission, variant: Variant) -> "WorldActions":
+        names, kind, arg, task, low = ["stop"], [STOP], [0], [-1], [-1]
+        top = max([mission.services[t.service].max_level for t in mission.tasks] + [1])
+        serve_id = np.full((len(mission.tasks), top, top + 1), -1, dtype=np.int64)
+        for k, t in enumerate(mission.tasks):
+            for a, b in service_pairs(mission, variant, t):
+                serve_id[k, a, b] = len(names)
+                names.append(f"serve {mission.nodes[t.node].name} {a}->{b}")
+                kind.append(SERVE), arg.append(b), task.append(k), low.append(a)
+        edge_id = np.zeros(len(mission.edges), dtype=np.int64)
+        for e, edge in enumerate(mission.edges):
+            edge_id[e] = len(names)
+            names.append(f"move {mission.nodes[edge.source].name}->"
+                         f"{mission.nodes[edge.target].name}")
+            kind.append(MOVE), arg.append(e), task.append(-1), low.append(-1)
+        as_array = lambda x: np.array(x, dtype=np.int64)  # noqa: E731
+        return cls(tuple(names), as_array(kind), as_array(arg), as_array(task), as_array(low),
+                   serve_id, edge_id)
+
+
+@dataclass(eq=False)
+class WorldModel:
+    """A mission's world model for one horizon (see the module docstring)."""
+
+    mission: m.Mission
+    variant: Variant
+    horizon_steps: int
+    max_memory: int | None = None
+    notes: tuple[str, ...] = ()
+    _compiled: CompiledModel | None = field(default=None, repr=False)
+
+    @classmethod
+    def of(cls, mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
+           max_memory: int | None = None, compiled: CompiledModel | None = None
+           ) -> "WorldModel":
+        """The world `variant` (default I-AD-FN) of `mission`; any free-navigation variant."""
+        variant, notes = normalise(variant or WORLD)
+        if variant.navigation is not NavigationMode.FREE:
+            raise ModelError(f"the world model must be a free-navigation model (e.g. I-AD-FN), "
+                             f"not {variant}: the world is the map as the robot meets it")
+        if compiled is not None and (compiled.variant != variant
+                                     or compiled.horizon_steps != horizon_steps):
+            raise ValueError("the compiled model is not this world")
+        return cls(mission, variant, horizon_steps, max_memory, notes, compiled)
+
+    @cached_property
+    def arrays(self) -> WorldArrays:
+        return world_arrays(self.mission, self.variant, self.horizon_steps)
+
+    @cached_property
+    def actions(self) -> WorldActions:
+        return WorldActions.of(self.mission, self.variant)
+
+    @cached_property
+    def layout(self) -> FreeNavigationLayout:
+        return FreeNavigationLayout.of(self.mission, self.variant)
+
+    @cached_property
+    def factors(self) -> dict[str, np.ndarray]:
+        """`state` of every configuration of the world MDP (for the exact evaluation)."""
+        f = self.layout.factors()
+        return self.state(f["node"], f["levels"], np.maximum(f["difficulty"], 0), f["served"])
+
+    @property
+    def n_configs(self) -> int:
+        return self.layout.n_configs
+
+    def compiled(self) -> CompiledModel:
+        """The world's TimedMDP (built once; ModelError beyond the memory budget)."""
+        if self._compiled is None:
+            configs = math.prod(self.mission.services[t.service].max_level + 1
+                                for t in self.mission.tasks) * len(self.mission.nodes)
+            if configs > 1 << 40:  # beyond any memory (and beyond int64 arithmetic soon)
+                raise ModelError(f"the {self.variant} world of {len(self.mission.tasks)} "
+                                 f"locations has about {float(configs):.1e} configurations: "
+                                 "too many for the exact evaluation (simulation works)")
+            self._compiled = build(self.mission, self.horizon_steps, self.variant,
+                                   self.max_memory)
+        return self._compiled
+
+    def state(self, node, levels, difficulty, served) -> dict[str, np.ndarray]:
+        """World states by their factors (arrays, one entry per state), with `task` (the
+        task at the node, -1) and `level` (that task's level, 0) added: what controllers
+        read. Nothing here enumerates configurations, so any map size works."""
+        node = np.asarray(node, np.int64)
+        levels = np.asarray(levels, np.int64).reshape(len(node), -1)
+        task = self.arrays.node_task[node]
+        if levels.shape[1]:
+            level = np.where(task >= 0, levels[np.arange(len(node)), np.maximum(task, 0)], 0)
+        else:
+            level = np.zeros(len(node), np.int64)
+        return {"node": node, "levels": levels,
+                "difficulty": np.asarray(difficulty, np.int64),
+                "served": np.asarray(served, bool), "task": task, "level": level}
+
+    def valid(self, state: dict, action: np.ndarray) -> np.ndarray:
+        """Whether world action ids `action` are available in the world states `state`."""
+        acts = self.actions
+        action = np.asarray(action, np.int64)
+        kind = acts.kind[action]
+        serve_ok = ((acts.task[action] == state["task"]) & (acts.low[action] == state["level"])
+                    & ~state["served"])
+        if len(self.arrays.edge_source):
+            move_ok = self.arrays.edge_source[np.where(kind == MOVE, acts.arg[action], 0)] \
+                == state["node"]
+        else:
+            move_ok = np.zeros(len(action), bool)
+        return np.where(kind == STOP, True, np.where(kind == SERVE, serve_ok, move_ok))
+
+    @cached_property
+    def local_choice(self) -> np.ndarray:
+        """(C, number of world action ids): the local choice index of each action in each
+        configuration of the compiled world MDP (-1 where the action is not available)."""
+        mdp = self.compiled().mdp
+        ids = {name: i for i, name in enumerate(self.actions.names)}
+        to_world = np.array([ids.get(name, -1) for name in mdp.action_names], dtype=np.int64)
+        if (to_world < 0).any():
+            raise ValueError("the compiled world has actions the simulator does not know")
+        table = np.full((mdp.n_configs, len(self.actions.names)), -1,
+                        dtype=np.int16 if len(self.actions.names) < 32000 else np.int32)
+        owner = mdp.choice_config()
+        table[owner, to_world[mdp.choice_actions]] = np.arange(mdp.n_choices) - \
+            mdp.choice_starts[owner]
+        return table

@@ -1,0 +1,362 @@
+"""The supplement's Table I: policies of the planning models executed in the world model.
+
+For each of the two tiny maps (P: models/uv_tiny.uvm, partially connected; F:
+models/uv_tiny_fc.uvm, fully connected) and each of three time bounds H(α) (α1 = 1;
+α1 = α2 = 0.5; α2 = α3 = 0.5; `compiler.alpha`), the baseline and the optimal policies of six
+planning models are executed `runs` times in the I-AD-FN world of the same map
+(`compiler.controllers`, `engine.simulate`). Reported per cell: mean ± standard deviation of
+the total reward, the exact expected reward of the executed (translated) policy in the world,
+the policy model's own optimal value, fallbacks; and per model and bound the two-sided
+Kolmogorov–Smirnov p-value between the P and F reward samples (`scipy.stats.ks_2samp`).
+
+A model that does not fit the memory budget (`compiler.memory`) is N/A, with the reason.
+Every cell has its own random stream: `numpy.random.SeedSequence([seed, map, bound, row])`,
+so cells are independent samples and each is reproducible on its own.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import time
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from uvcheck.compiler.errors import ModelError
+from uvcheck.compiler.variants import WORLD, Variant
+from uvcheck.files import write_atomic
+
+ROWS = ("Baseline", "I-AD-FN", "I-ST-FN", "S-ST-FN", "I-AD-TSP", "I-ST-TSP", "S-ST-TSP")
+BOUNDS = (("α1 = 1", (1.0, 0.0, 0.0)), ("α1 = α2 = 0.5", (0.5, 0.5, 0.0)),
+          ("α2 = α3 = 0.5", (0.0, 0.5, 0.5)))
+MAPS = (("P", "uv_tiny.uvm"), ("F", "uv_tiny_fc.uvm"))
+# the supplement's Table I (mean, std), for the comparison in docs/experiments.md
+SUPPLEMENT = {
+    ("Baseline", "P"): ((68, 79), (315, 61), (424, 32)),
+    ("Baseline", "F"): ((69, 75), (317, 62), (424, 32)),
+    ("I-AD-FN", "P"): ((516, 29), (722, 27), (962, 13)),
+    ("I-AD-FN", "F"): ((522, 29), (722, 27), None),
+    ("I-ST-FN", "P"): ((506, 23), (711, 23), (956, 11)),
+    ("I-ST-FN", "F"): ((518, 28), (712, 23), (956, 11)),
+    ("S-ST-FN", "P"): ((505, 22), (705, 23), (952, 12)),
+    ("S-ST-FN", "F"): ((513, 25), (703, 25), (953, 12)),
+    ("I-AD-TSP", "P"): ((513, 31), (720, 25), (960, 13)),
+    ("I-AD-TSP", "F"): ((513, 31), (719, 25), (961, 13)),
+    ("I-ST-TSP", "P"): ((506, 22), (708, 23), (954, 12)),
+    ("I-ST-TSP", "F"): ((505, 20), (707, 22), (955, 11)),
+    ("S-ST-TSP", "P"): ((506, 22), (703, 24), (952, 12)),
+    ("S-ST-TSP", "F"): ((505, 20), (702, 24), (952, 12)),
+}
+
+
+@dataclass
+class Cell:
+    """One model on one map at one bound."""
+
+    row: str
+    conn: str
+    bound: int
+    horizon_seconds: float
+    horizon_steps: int
+    summary: dict | None = None
+    rewards: np.ndarray | None = field(default=None, repr=False)
+    exact: float | None = None
+    policy_value: float | None = None
+    fallbacks: int = 0
+    reason: str | None = None  # why the cell is N/A
+    seconds: float = 0.0
+
+
+@dataclass
+class Table1:
+    runs: int
+    seed: int
+    maps: dict[str, str]
+    bounds: dict[tuple[str, int], object]  # (conn, bound) -> AlphaBound
+    cells: dict[tuple[str, str, int], Cell]
+    ks: dict[tuple[str, int], float | None]
+    seconds: float = 0.0
+    own_bounds: dict = field(default_factory=dict)  # (conn, bound) -> each map's own H(α)
+    per_map_bounds: bool = False
+
+    def as_dict(self) -> dict:
+        out = {"runs": self.runs, "seed": self.seed, "maps": self.maps,
+               "bounds": [label for label, _ in BOUNDS], "seconds": self.seconds,
+               "horizons": {f"{conn} {BOUNDS[b][0]}": {"seconds": v.seconds, "steps": v.steps}
+                            for (conn, b), v in self.bounds.items()},
+               "cells": [], "ks_p_values": []}
+        for cell in self.cells.values():
+            s = cell.summary or {}
+            out["cells"].append({"model": cell.row, "conn": cell.conn,
+                                 "bound": BOUNDS[cell.bound][0],
+                                 "horizon_seconds": cell.horizon_seconds,
+                                 "horizon_steps": cell.horizon_steps,
+                                 "mean": s.get("mean"), "std": s.get("std"),
+                                 "min": s.get("min"), "max": s.get("max"),
+                                 "exact": cell.exact, "policy_value": cell.policy_value,
+                                 "fallbacks": cell.fallbacks, "na": cell.reason})
+        for (row, b), p in self.ks.items():
+            out["ks_p_values"].append({"model": row, "bound": BOUNDS[b][0], "p": p})
+        return out
+
+
+def _default_map(name: str) -> Path:
+    here = Path("models") / name
+    if here.exists():
+        return here
+    return Path(__file__).resolve().parent.parent / "models" / name
+
+
+def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
+           full: str | Path | None = None, max_memory: str | int | None = None,
+           exact: bool = True, progress: Callable[[str], None] | None = None,
+           per_map_bounds: bool = False) -> Table1:
+    """Run the Table I experiment (see the module docstring). The time bounds are H(α) of
+    the partially connected map, used on both maps so that they differ only in their
+    connectivity; with `per_map_bounds`, each map gets its own H(α) (the fully connected
+    map's tour is shorter, so its bounds are too)."""
+    from scipy.stats import ks_2samp
+
+    from uvcheck.api import _budget, load
+    from uvcheck.compiler import controllers as ctl
+    from uvcheck.compiler.alpha import AlphaBound, alpha_bound
+    from uvcheck.compiler.world import WorldModel
+    from uvcheck.engine.simulate import simulate
+
+    if runs < 2:
+        raise ModelError("--runs must be at least 2 (a standard deviation needs two)")
+    started = time.perf_counter()
+    budget = _budget(max_memory)
+    paths = {"P": Path(partial) if partial else _default_map(MAPS[0][1]),
+             "F": Path(full) if full else _default_map(MAPS[1][1])}
+    cells: dict[tuple[str, str, int], Cell] = {}
+    missions = {conn: load(paths[conn]) for conn, _ in MAPS}
+    own = {(conn, b): alpha_bound(missions[conn], alpha) for conn, _ in MAPS
+           for b, (_, alpha) in enumerate(BOUNDS)}
+    bounds = {}
+    for (conn, b), bound in own.items():
+        used = bound if per_map_bounds else own[("P", b)]
+        steps = missions[conn].horizon_steps(used.seconds)
+        bounds[(conn, b)] = AlphaBound(used.alpha, used.tour_seconds, used.service_seconds,
+                                       used.seconds, steps)
+    for conn_index, (conn, _) in enumerate(MAPS):
+        mission = missions[conn]
+        for b, (label, alpha) in enumerate(BOUNDS):
+            bound = bounds[(conn, b)]
+            steps = bound.steps
+            if progress:
+                progress(f"{conn} {label}: {bound.seconds:g} s = {steps} steps (this map's "
+                         f"own H(alpha): {own[(conn, b)].seconds:g} s)")
+            # the I-AD-FN model is the world and a planning model: build it once
+            world_reason = None
+            world_policy = None
+            try:
+                world_policy = ctl.optimal_policy(mission, steps, WORLD, budget)
+                world = WorldModel.of(mission, steps, WORLD, budget, world_policy.compiled)
+            except ModelError as err:
+                world_reason = err.message
+                world = WorldModel.of(mission, steps, WORLD, budget)
+            for r, row in enumerate(ROWS):
+                clock = time.perf_counter()
+                cell = Cell(row, conn, b, bound.seconds, steps)
+                cells[(row, conn, b)] = cell
+                try:
+                    if row == "Baseline":
+                        controller = ctl.Baseline(world)
+                    else:
+                        variant = Variant.parse(row)
+                        if variant == WORLD:
+                            if world_policy is None:
+                                raise ModelError(world_reason)
+                            policy = world_policy
+                        else:
+                            policy = ctl.optimal_policy(mission, steps, variant, budget)
+                        cell.policy_value = policy.value
+                        controller = ctl.TranslatedPolicy(world, policy)
+                except ModelError as err:
+                    cell.reason = err.message
+                    if progress:
+                        progress(f"  {row:<9} N/A: {cell.reason}")
+                    continue
+                rng = np.random.default_rng(np.random.SeedSequence([seed, conn_index, b, r]))
+                sim = simulate(world.arrays, ctl.Executor(controller), runs, rng)
+                cell.rewards = sim.rewards
+                cell.summary = sim.summary()
+                cell.fallbacks = int(sim.fallbacks.sum())
+                if exact and world_reason is None:
+                    cell.exact = ctl.exact_value(controller)
+                cell.seconds = time.perf_counter() - clock
+                if progress:
+                    s = cell.summary
+                    extra = f"  exact {cell.exact:.2f}" if cell.exact is not None else ""
+                    progress(f"  {row:<9} {s['mean']:7.2f} ± {s['std']:6.2f}{extra}  "
+                             f"({cell.seconds:.1f} s)")
+    ks = {}
+    for r, row in enumerate(ROWS):
+        for b in range(len(BOUNDS)):
+            p, f = cells[(row, "P", b)], cells[(row, "F", b)]
+            if p.rewards is None or f.rewards is None:
+                ks[(row, b)] = None
+            else:
+                with warnings.catch_warnings():  # scipy may switch from exact to asymp
+                    warnings.simplefilter("ignore", RuntimeWarning)
+                    ks[(row, b)] = float(ks_2samp(p.rewards, f.rewards).pvalue)
+    return Table1(runs, seed, {k: str(v) for k, v in paths.items()}, bounds, cells, ks,
+                  time.perf_counter() - started, own, per_map_bounds)
+
+
+# ---- output ------------------------------------------------------------------------------
+def _pvalue(p: float | None) -> str:
+    if p is None:
+        return "N/A"
+    return f"{p:.2g}" if p >= 1e-3 else f"{p:.1e}"
+
+
+def format_table1(result: Table1) -> str:
+    """The table in the supplement's layout, the KS p-values and the exact values."""
+    labels = [label for label, _ in BOUNDS]
+    width = 16
+    head = f"{'Model':<10}{'Conn':<6}" + "".join(f"{label:<{width}}" for label in labels)
+    which = ("each map's own H(alpha)" if result.per_map_bounds
+             else "H(alpha) of map P on both maps")
+    lines = [f"Total reward over {result.runs} executions in the I-AD-FN world of each map "
+             f"(mean ± std), seed {result.seed}; bounds: {which}", "", head, "-" * len(head)]
+    for conn, _ in MAPS:
+        horizons = [result.bounds[(conn, b)] for b in range(len(BOUNDS))]
+        lines.append(f"{'horizon' if conn == 'P' else '':<10}{conn:<6}" + "".join(
+            f"{f'{h.seconds:g} s ({h.steps})':<{width}}" for h in horizons))
+    notes = []
+    for row in ROWS:
+        for conn, _ in MAPS:
+            parts = []
+            for b in range(len(BOUNDS)):
+                cell = result.cells[(row, conn, b)]
+                if cell.summary is None:
+                    notes.append(f"N/A {row} {conn} {labels[b]}: {cell.reason}")
+                    parts.append(f"{'N/A':<{width}}")
+                else:
+                    text = f"{cell.summary['mean']:.0f} ± {cell.summary['std']:.0f}"
+                    parts.append(f"{text:<{width}}")
+            lines.append(f"{row if conn == 'P' else '':<10}{conn:<6}" + "".join(parts))
+    lines += ["", "Two-sided Kolmogorov-Smirnov p-value, P vs F",
+              f"{'Model':<16}" + "".join(f"{label:<{width}}" for label in labels)]
+    for row in ROWS:
+        lines.append(f"{row:<16}" + "".join(f"{_pvalue(result.ks[(row, b)]):<{width}}"
+                                             for b in range(len(BOUNDS))))
+    lines += ["", "Exact expected reward of the executed policy in the world "
+              "/ the policy model's own optimal value",
+              f"{'Model':<10}{'Conn':<6}" + "".join(f"{label:<{width + 4}}" for label in labels)]
+    for row in ROWS:
+        for conn, _ in MAPS:
+            parts = []
+            for b in range(len(BOUNDS)):
+                cell = result.cells[(row, conn, b)]
+                exact = "N/A" if cell.exact is None else f"{cell.exact:.1f}"
+                own = "" if cell.policy_value is None else f" / {cell.policy_value:.1f}"
+                parts.append(f"{exact + own:<{width + 4}}")
+            lines.append(f"{row if conn == 'P' else '':<10}{conn:<6}" + "".join(parts))
+    fallbacks = sum(c.fallbacks for c in result.cells.values())
+    lines += ["", f"fallbacks: {fallbacks} decisions in all cells; "
+              f"time: {result.seconds:.0f} s"]
+    lines += notes
+    return "\n".join(lines)
+
+
+def table1_csv(result: Table1) -> str:
+    out = io.StringIO()
+    writer = csv.writer(out, lineterminator="\n")
+    writer.writerow(["model", "conn", "bound", "alpha", "horizon_seconds", "horizon_steps",
+                     "runs", "mean", "std", "sem", "min", "max", "exact", "policy_value",
+                     "fallbacks", "ks_p_value_P_vs_F", "na_reason"])
+    for (row, conn, b), cell in result.cells.items():
+        s = cell.summary or {}
+        fmt = lambda v: "" if v is None else f"{v:.6g}" if isinstance(v, float) else v  # noqa
+        writer.writerow([row, conn, BOUNDS[b][0], ",".join(f"{a:g}" for a in BOUNDS[b][1]),
+                         f"{cell.horizon_seconds:g}", cell.horizon_steps, s.get("runs", ""),
+                         fmt(s.get("mean")), fmt(s.get("std")), fmt(s.get("sem")),
+                         fmt(s.get("min")), fmt(s.get("max")), fmt(cell.exact),
+                         fmt(cell.policy_value), cell.fallbacks,
+                         fmt(result.ks[(row, b)]), cell.reason or ""])
+    return out.getvalue()
+
+
+def _png(figure) -> bytes:
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=120, bbox_inches="tight")
+    return buffer.getvalue()
+
+
+def table1_png(result: Table1) -> bytes:
+    """Grouped bars: one panel per bound, the models on the x axis, P and F side by side,
+    error bars one standard deviation."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(BOUNDS), figsize=(15, 4.6), sharey=False)
+    x = np.arange(len(ROWS))
+    for b, ax in enumerate(axes):
+        for k, (conn, color) in enumerate((("P", "#4878a8"), ("F", "#e0913a"))):
+            cells = [result.cells[(row, conn, b)] for row in ROWS]
+            means = [c.summary["mean"] if c.summary else np.nan for c in cells]
+            stds = [c.summary["std"] if c.summary else 0.0 for c in cells]
+            ax.bar(x + (k - 0.5) * 0.38, means, 0.38, yerr=stds, capsize=3, color=color,
+                   label=conn)
+            for i, c in enumerate(cells):
+                if c.summary is None:
+                    ax.text(x[i] + (k - 0.5) * 0.38, 0, "N/A", rotation=90, ha="center",
+                            va="bottom", fontsize=8)
+        bound = result.bounds[("P", b)]
+        ax.set_title(f"{BOUNDS[b][0]}  (P: {bound.seconds:g} s, "
+                     f"F: {result.bounds[('F', b)].seconds:g} s)", fontsize=10)
+        ax.set_xticks(x, ROWS, rotation=35, ha="right", fontsize=9)
+        ax.grid(axis="y", alpha=0.3)
+        if b == 0:
+            ax.set_ylabel("total reward (mean ± std)")
+            ax.legend(title="map", fontsize=8)
+    fig.suptitle(f"Table I: {result.runs} executions per bar in the I-AD-FN world", fontsize=11)
+    data = _png(fig)
+    plt.close(fig)
+    return data
+
+
+def write_table1(result: Table1, out_dir: str | Path) -> tuple[Path, Path]:
+    """table1.csv and table1.png in `out_dir` (written atomically)."""
+    out_dir = Path(out_dir)
+    csv_path = write_atomic(out_dir / "table1.csv", table1_csv(result))
+    png_path = write_atomic(out_dir / "table1.png", table1_png(result))
+    return csv_path, png_path
+
+
+def histogram_png(report) -> bytes:
+    """A histogram of the total rewards of a `SimulationReport` (with mean and exact)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rewards = np.asarray(report.rewards, dtype=float)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    distinct = np.unique(rewards)
+    step = float(np.min(np.diff(distinct))) if distinct.size > 1 else 1.0
+    span = float(distinct[-1] - distinct[0])
+    if span / step <= 80:  # rewards on a grid (sums of level rewards): one bar per value
+        edges = np.arange(distinct[0] - step / 2, distinct[-1] + step, step)
+        ax.hist(rewards, bins=edges, color="#4878a8", rwidth=0.85)
+    else:
+        ax.hist(rewards, bins=60, color="#4878a8", edgecolor="white")
+    s = report.summary
+    ax.axvline(s["mean"], color="black", lw=1.2, label=f"mean {s['mean']:.1f}")
+    if report.exact is not None:
+        ax.axvline(report.exact, color="#c03030", lw=1.2, ls="--",
+                   label=f"exact {report.exact:.1f}")
+    ax.set_xlabel("total reward")
+    ax.set_ylabel("executions")
+    ax.set_title(f"{report.mission.name}: {report.controller} in {report.world}, "
+                 f"{report.horizon_seconds:g} s, {s['runs']} runs", fontsize=10)
+    ax.legend(fontsize=8)
+    data = _png(fig)
+    plt.close(fig)
+    return data
