@@ -34,19 +34,25 @@ class EntryCollector:
         g, m = len(configs), len(delays)
         if g == 0 or m == 0:
             return
+        # Compact dtypes: the entries of a large model are many, and all alive at once here.
         targets = np.broadcast_to(np.asarray(targets, dtype=np.int64), (g, m))
-        self.parts.append((np.repeat(configs, m), np.full(g * m, slot, dtype=np.int64),
-                           np.tile(np.asarray(delays, dtype=np.int64), g),
+        self.parts.append((np.repeat(configs, m), np.full(g * m, slot, dtype=np.int16),
+                           np.tile(np.asarray(delays, dtype=np.int32), g),
                            targets.reshape(-1), np.tile(np.asarray(probs, dtype=float), g),
                            action, {k: float(v) for k, v in (rewards or {}).items()}))
 
     def assemble(self, horizon_steps: int, n_configs: int, n_chance: int,
                  chance: sp.csr_matrix, initial: int, factors: dict) -> TimedMDP:
-        cat = lambda i: np.concatenate([p[i] for p in self.parts])  # noqa: E731
-        sizes = [len(p[0]) for p in self.parts]
-        actions = np.repeat([p[5] for p in self.parts], sizes).astype(np.int32)
-        rewards = {name: np.repeat([p[6].get(name, 0.0) for p in self.parts], sizes)
+        parts, self.parts = [list(p) for p in self.parts], []
+        sizes = [len(p[0]) for p in parts]
+        actions = np.repeat([p[5] for p in parts], sizes).astype(np.int32)
+        rewards = {name: np.repeat([p[6].get(name, 0.0) for p in parts], sizes)
                    for name in self.reward_names}
-        return assemble(horizon_steps, n_configs, n_chance, cat(0), cat(1), cat(2), cat(3),
-                        cat(4), actions, tuple(self.action_names), rewards, chance, initial,
-                        factors)
+        columns = []
+        for i in range(5):  # concatenate one column at a time, freeing the parts' copies
+            columns.append(np.concatenate([p[i] for p in parts]))
+            for part in parts:
+                part[i] = None
+        del parts
+        return assemble(horizon_steps, n_configs, n_chance, *columns, actions,
+                        tuple(self.action_names), rewards, chance, initial, factors)

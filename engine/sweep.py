@@ -41,7 +41,8 @@ class _SlidingLayers:
     def __init__(self, mdp: TimedMDP, fill: float):
         self.depth = mdp.max_delay + 1
         self.total = mdp.horizon_steps + self.depth  # layers 0 .. H + Δmax
-        self.size = min(self.total, 3 * self.depth)  # a slide copies Δmax rows every 2Δmax+1 layers
+        # A slide copies Δmax rows every Δmax+1 layers (measured: less slack costs time).
+        self.size = min(self.total, 2 * self.depth)
         self.base = self.total - self.size
         self.rows = np.full((self.size, mdp.width), fill)
 
@@ -59,7 +60,7 @@ class _SlidingLayers:
         keep = self.depth - 1  # layers τ+1 .. τ+Δmax stay alive
         new_base = max(0, tau + self.depth - self.size)
         offset = self.base - new_base
-        self.rows[offset:offset + keep] = self.rows[:keep].copy()
+        self.rows[offset:offset + keep] = self.rows[:keep]  # disjoint: no temporary copy
         self.base = new_base
 
 
