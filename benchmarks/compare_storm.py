@@ -52,9 +52,11 @@ MEMORY_TARGET = 8.0  # uvcheck peak <= 1/8 of Storm's peak
 DEFAULT_CASES = [
     ("models/uv_tiny.uvm", "5min"),
     ("models/uv_tiny.uvm", "7.5min"),
+    ("models/uv_tiny.uvm", "8.5min"),  # 1.4 million states: the low end of the target range
     ("models/uv_tiny.uvm", "10min"),
     ("models/uv_tiny_fc.uvm", "5min"),
     ("models/uv_tiny_fc.uvm", "7.5min"),
+    ("models/uv_tiny_fc.uvm", "8.5min"),
     ("models/uv_tiny_fc.uvm", "10min"),
 ]
 # About 5, 5, 7 and 12 million explicit states; Storm needs minutes and gigabytes for these.

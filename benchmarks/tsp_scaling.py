@@ -26,7 +26,7 @@ VARIANTS = ("I-ST-TSP", "S-ST-TSP")
 def generate(size: int, folder: Path) -> Path:
     """A library floor with `size` shelves, written by `uvcheck maps generate`."""
     out = folder / f"library_{size}.uvm"
-    library = REPO / "models" / "uv_library.uvm"
+    library = REPO / "models" / "uv_distributions.uvm"
     subprocess.run([sys.executable, "-m", "uvcheck.cli", "maps", "generate", "--kind", "library",
                     "--tasks", str(size), "--seed", "1", "--include", str(library),
                     "--out", str(out)], check=True, cwd=folder, capture_output=True)

@@ -18,6 +18,7 @@ if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is 
     from .tour import Tour
 from .variants import DifficultyMode, NavigationMode, ServiceMode, Variant
 
+MAX_HORIZON_STEPS = 10**6  # each step of the count and of every solve costs 20-70 µs
 SUPPORTED = {f"{service}-{difficulty}-{navigation}" for service in "IS"
              for difficulty in ("AD", "ST", "ND") for navigation in ("FN", "TSP")
              if not (service == "S" and difficulty == "AD")}  # S-AD is S-ST (normalise)
@@ -79,6 +80,9 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
     guard(mission, variant, horizon_steps, max_memory or default_budget(), SUPPORTED)
     if horizon_steps < 0:
         raise ModelError("the horizon must not be negative")
+    if horizon_steps > MAX_HORIZON_STEPS:  # fits in memory, but hours of sweeping
+        raise ModelError(f"{horizon_steps:,} time steps is more than {MAX_HORIZON_STEPS:,}: "
+                         "shorten the horizon or take a longer time_step")
     if variant.navigation is NavigationMode.FREE:
         mdp = build_free_navigation(mission, variant, horizon_steps)
         return CompiledModel(mission, variant, horizon_steps, mdp, notes)

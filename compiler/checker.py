@@ -13,6 +13,7 @@ from .variants import WORLD, Variant
 
 UNIT_SECONDS = {"s": 1.0, "min": 60.0, "h": 3600.0}
 PROBABILITY_TOLERANCE = 1e-9
+MAX_REWARD_TOTAL = 1e300
 DEFAULT_REWARD = "reward"
 _CMP_OPS = {"=", "!=", "<", "<=", ">", ">="}
 
@@ -64,6 +65,7 @@ class _Checker:
         nodes, start, tasks, edges = self._map(services)
         variant, variant_pos = self._variant()
         rewards = self._reward_structures(services)
+        self._check_reward_totals(rewards, services, tasks)
         labels = self._labels(nodes, tasks, services)
         properties = self._properties(labels, rewards, nodes, tasks, services)
         self._warn_unreachable(nodes, start, tasks, edges)
@@ -138,7 +140,8 @@ class _Checker:
         seconds = self.seconds(duration)
         if seconds <= 0:
             raise ModelError("a duration must be positive", duration.pos)
-        if m.seconds_to_steps(seconds, self.time_step) > 10_000_000:
+        if not seconds / self.time_step <= 10_000_000 or \
+                m.seconds_to_steps(seconds, self.time_step) > 10_000_000:
             raise ModelError("duration too long: more than 10^7 time steps", duration.pos)
         return seconds
 
@@ -293,6 +296,9 @@ class _Checker:
                 factor = steps[high] - steps[low]
                 scaled = tuple(d.scaled(factor) for d in base)
                 for d in scaled:
+                    if not max(d.seconds) / self.time_step <= 10_000_000:
+                        raise ModelError(f"duration for {low} -> {high} too long: more than "
+                                         "10^7 time steps", block.pos)
                     if min(d.seconds) * 1 <= 0 or m.seconds_to_steps(min(d.seconds),
                                                                      self.time_step) < 1:
                         raise ModelError(f"duration for {low} -> {high} rounds to 0 steps",
@@ -335,26 +341,22 @@ class _Checker:
                 if item.service not in services:
                     raise ModelError(f"unknown service {item.service!r}", item.pos)
                 task_nodes.add(where)
-                tasks.append(m.Task(where, item.service, self.difficulty_dist(item.difficulty)))
-        edges = []
+                tasks.append(m.Task(where, item.service, self.difficulty_dist(item.difficulty),
+                                    pos=item.pos))
+        edges, seen_pairs = [], set()
         for item in items:
             if isinstance(item, ast.EdgeDecl):
                 source, target = node(item.source, item.pos), node(item.target, item.pos)
                 if source == target:
                     raise ModelError(f"edge from {item.source!r} to itself", item.pos)
+                pairs = [(source, target)] + ([] if item.directed else [(target, source)])
+                for pair in pairs:
+                    if pair in seen_pairs:  # located at the second edge of the pair
+                        raise ModelError(f"more than one edge from {nodes[pair[0]].name!r} to "
+                                         f"{nodes[pair[1]].name!r}", item.pos)
+                    seen_pairs.add(pair)
                 travel = self.duration_dist(item.travel)
-                edges.append(m.Edge(source, target, travel))
-                if not item.directed:
-                    edges.append(m.Edge(target, source, travel))
-        seen_pairs = set()
-        for edge in edges:
-            pair = (edge.source, edge.target)
-            if pair in seen_pairs:
-                edge_decl = next(i for i in items if isinstance(i, ast.EdgeDecl)
-                                 and {index[i.source], index[i.target]} == set(pair))
-                raise ModelError(f"more than one edge from {nodes[pair[0]].name!r} to "
-                                 f"{nodes[pair[1]].name!r}", edge_decl.pos)
-            seen_pairs.add(pair)
+                edges.extend(m.Edge(a, b, travel) for a, b in pairs)
         return tuple(nodes), start, tuple(tasks), tuple(edges)
 
     def _warn_unreachable(self, nodes, start, tasks, edges) -> None:
@@ -413,6 +415,19 @@ class _Checker:
             structures[decl.name] = table
         return structures
 
+    def _check_reward_totals(self, rewards, services, tasks) -> None:
+        """Every reward the mission can earn, added up, must stay a float with room to spare
+        (an inf reward turns into NaN where the sweep multiplies it by a zero mass)."""
+        per_service = {name: sum(1 for t in tasks if t.service == name) for name in services}
+        declared = {d.name: d.pos for d in self._all(ast.RewardsDecl)}
+        for name, table in rewards.items():
+            total = sum(value * per_service[service] for (service, _), value in table.items())
+            if not total <= MAX_REWARD_TOTAL:
+                where = declared.get(name) or next(
+                    (services[s].pos for (s, _), v in table.items() if v), None)
+                raise ModelError(f"the rewards of {name!r} add up to {total:g} over all tasks, "
+                                 f"more than {MAX_REWARD_TOTAL:g}", where)
+
     # ---- labels and properties -------------------------------------------------------------
     def _labels(self, nodes, tasks, services) -> dict[str, m.Formula]:
         decls: dict[str, ast.LabelDecl] = {}
@@ -459,8 +474,24 @@ def resolve_property(prop: ast.PropertyAst, name: str, resolver: "_FormulaResolv
                       prop.text)
 
 
+MAX_FORMULA_DEPTH = 200  # operators and label uses inside each other, labels written out
+MAX_FORMULA_SIZE = 10_000  # atoms and operators of a formula, labels written out
+
+
+def _parts(formula: m.Formula) -> tuple:
+    if isinstance(formula, m.Not):
+        return (formula.operand,)
+    if isinstance(formula, (m.And, m.Or)):
+        return (formula.left, formula.right)
+    return ()
+
+
 class _FormulaResolver:
-    """Boolean AST → `model.Formula` with nodes, levels and difficulties as indices."""
+    """Boolean AST → `model.Formula` with nodes, levels and difficulties as indices.
+
+    Formulas share the formulas of the labels they use, so a formula is a DAG; written out
+    (as every recursive pass over it sees it), it is limited to MAX_FORMULA_DEPTH levels
+    and MAX_FORMULA_SIZE nodes."""
 
     def __init__(self, checker: _Checker, decls, nodes, tasks, services, resolved=None):
         self.checker = checker
@@ -470,6 +501,26 @@ class _FormulaResolver:
         self.services = services
         self.resolved: dict[str, m.Formula] = dict(resolved or {})
         self.in_progress: set[str] = set()
+        self.active = 0  # formula() calls on the stack
+        self.shape: dict[int, tuple[int, int]] = {}  # id(formula) -> (depth, size) written out
+
+    def _measure(self, formula: m.Formula) -> tuple[int, int]:
+        """(depth, size) of `formula` written out, memoised by identity, without recursion."""
+        stack = [formula]
+        while stack:
+            top = stack[-1]
+            if id(top) in self.shape:
+                stack.pop()
+                continue
+            todo = [p for p in _parts(top) if id(p) not in self.shape]
+            if todo:
+                stack.extend(todo)
+                continue
+            stack.pop()
+            shapes = [self.shape[id(p)] for p in _parts(top)]
+            self.shape[id(top)] = (1 + max((d for d, _ in shapes), default=0),
+                                   1 + sum(n for _, n in shapes))
+        return self.shape[id(formula)]
 
     def label(self, name: str, pos: ast.Pos) -> m.Formula:
         if name == "end":
@@ -486,6 +537,24 @@ class _FormulaResolver:
         return self.resolved[name]
 
     def formula(self, expr: ast.BoolExpr) -> m.Formula:
+        self.active += 1
+        try:
+            if self.active > MAX_FORMULA_DEPTH:
+                raise ModelError(f"formula nested too deeply: more than {MAX_FORMULA_DEPTH} "
+                                 "operators and labels inside each other", expr.pos)
+            result = self._formula(expr)
+        finally:
+            self.active -= 1
+        depth, size = self._measure(result)
+        if depth > MAX_FORMULA_DEPTH:
+            raise ModelError(f"formula nested too deeply: more than {MAX_FORMULA_DEPTH} "
+                             "operators and labels inside each other", expr.pos)
+        if size > MAX_FORMULA_SIZE:
+            raise ModelError(f"formula too large: {size:,} operators and atoms once the labels "
+                             f"it uses are written out (at most {MAX_FORMULA_SIZE:,})", expr.pos)
+        return result
+
+    def _formula(self, expr: ast.BoolExpr) -> m.Formula:
         if isinstance(expr, ast.BoolConst):
             return m.Const(expr.value)
         if isinstance(expr, ast.LabelRef):

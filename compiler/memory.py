@@ -5,6 +5,7 @@ simpler planning model would fit, instead of being killed by the operating syste
 """
 from __future__ import annotations
 
+import math
 
 import numpy as np
 
@@ -44,6 +45,10 @@ def estimate_bytes(mission: m.Mission, variant: Variant, horizon_steps: int) -> 
         top = max((s.max_level for s in mission.services.values()), default=1) + 1
         configs = stops * top * max(len(mission.difficulty_names), 1) * 2
         return configs * 64 * 20 + configs * BYTES_PER_VALUE * (horizon_steps + 1) // 8
+    # Python integers: from 32 locations of 4 levels on, the product overflows int64.
+    n_levels = math.prod(mission.services[t.service].max_level + 1 for t in mission.tasks)
+    if n_levels > 2**40:  # more level combinations than any machine holds
+        return min(n_levels, 2**62) * len(mission.nodes) * BYTES_PER_VALUE
     layout = FreeNavigationLayout.of(mission, variant)
     per_node = layout.n_levels * layout.difficulties * layout.visit_flags
     out_degree = np.zeros(len(mission.nodes))
@@ -76,6 +81,8 @@ def parse_bytes(text: str) -> int:
     unit = cleaned[len(number):]
     try:
         value = float(number) * units[unit]
+        if not math.isfinite(value):
+            raise ValueError(text)
     except (ValueError, KeyError):
         raise ModelError(f"memory budget {text!r} is not a size: expected e.g. 4GB, 512MB") \
             from None

@@ -78,6 +78,7 @@ class Task:
     node: int
     service: str
     difficulty: tuple[float, ...]
+    pos: object = field(default=None, compare=False)  # where it was declared, for errors
 
 
 @dataclass(frozen=True)

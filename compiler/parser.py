@@ -4,7 +4,7 @@ from __future__ import annotations
 import functools
 from pathlib import Path
 
-from lark import Lark, Token, Transformer, UnexpectedCharacters, UnexpectedInput, v_args
+from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedInput, v_args
 from lark.exceptions import UnexpectedEOF, UnexpectedToken, VisitError
 
 from . import ast
@@ -27,6 +27,10 @@ _READABLE = {
     "$END": "end of file",
 }
 _MAX_INCLUDE_DEPTH = 32
+# Operators nested inside each other in one expression (parentheses do not count: the grammar
+# inlines them). Every pass after the parser recurses over expressions; Python's stack holds
+# about 1000 frames, the transformer needs two or three per level.
+MAX_NESTING = 200
 
 
 @functools.cache
@@ -315,15 +319,31 @@ def _unquote(token) -> str:
     return str(token)[1:-1]
 
 
+def _check_nesting(tree: Tree, file: str) -> None:
+    """Refuse expressions nested deeper than MAX_NESTING, before any recursive pass."""
+    stack = [(tree, 0)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_NESTING:
+            raise ModelError(f"nested too deeply: more than {MAX_NESTING} operators inside "
+                             "each other", _pos_of(file, node.meta))
+        stack.extend((child, depth + 1) for child in node.children if isinstance(child, Tree))
+
+
 def _parse_text(text: str, file: str, start: str = "start"):
     try:
         tree = _lark().parse(text, start=start)
     except UnexpectedInput as err:
         raise _syntax_error(err, file) from None
+    _check_nesting(tree, file)
     try:
         return _ToAst(file, text).transform(tree)
-    except VisitError as err:  # e.g. a number too large for float
-        raise ModelError(str(err.orig_exc), None) from None
+    except VisitError as err:  # a whole number beyond Python's int() limit of 4300 digits
+        meta = getattr(err.obj, "meta", None)
+        message = ("whole number too long" if isinstance(err.orig_exc, ValueError)
+                   else str(err.orig_exc))
+        raise ModelError(message, _pos_of(file, meta) if meta is not None
+                         else ast.Pos(file, 1, 1)) from None
 
 
 def read_source(path: Path, shown_as: str) -> str:
@@ -341,7 +361,11 @@ def read_source(path: Path, shown_as: str) -> str:
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as err:
-        raise ModelError(f"{shown_as}:1:1: not UTF-8 text (byte {err.start})") from None
+        line_start = data.rfind(b"\n", 0, err.start) + 1
+        line = data.count(b"\n", 0, err.start) + 1
+        column = len(data[line_start:err.start].decode("utf-8")) + 1
+        raise ModelError(f"{shown_as}:{line}:{column}: not UTF-8 text (byte {err.start})") \
+            from None
 
 
 def parse_text(text: str, file: str = "<string>") -> ast.Program:

@@ -208,7 +208,8 @@ def plan_tour(mission: m.Mission) -> Tour:
     for node in stops:
         if node not in reachable:
             raise ModelError(f"task node {mission.nodes[node].name!r} is not reachable from "
-                             "the start node; a TSP tour needs every task reachable")
+                             "the start node; a TSP tour needs every task reachable",
+                             next((t.pos for t in mission.tasks if t.node == node), None))
     n = len(stops)
     cost = np.full((n, n), np.inf)
     paths = {}

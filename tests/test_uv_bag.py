@@ -97,7 +97,9 @@ def test_generate_reads_a_bag(tmp_path):
     poor = [(6.0, 1.0, s) for s in rng.normal((0.12, 0.10, 0.08), 0.01, size=(40, 3))]
     write_bag(tmp_path / "run", good + poor)
     (tmp_path / "map.uvm").write_text(
-        "map { node base at (0, 0); node shelf1 at (3, 1); node shelf2 at (6, 1); start base; }\n")
+        'model "m" { time_step = 5 s; }\n'
+        "map { node base at (0, 0); node shelf1 at (3, 1); node shelf2 at (6, 1); start base;\n"
+        "  edge base -- shelf1 : 10 s; edge shelf1 -- shelf2 : 10 s; }\n")
     out = tmp_path / "lib.uvm"
     result = CliRunner().invoke(uv, [
         "generate", "--robot", str(ROBOT), "--amcl", str(tmp_path / "run"),
@@ -108,3 +110,4 @@ def test_generate_reads_a_bag(tmp_path):
     assert "difficulty localisation { low, high }" in text
     assert "distribution difficulty_shelf1 = {low: 1};" in text
     assert "distribution difficulty_shelf2 = {high: 1};" in text
+    assert "task shelf1 uv difficulty difficulty_shelf1;" in text

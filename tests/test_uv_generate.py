@@ -1,4 +1,5 @@
-"""`uvcheck uv generate`: the written library, its errors, and that the core can solve it."""
+"""`uvcheck uv generate`: the written model and library, their errors, and that the core
+solves them."""
 
 from functools import lru_cache
 from pathlib import Path
@@ -11,8 +12,27 @@ from uvcheck.uv.cli import uv
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
 SHELVES = [f"shelf{i}" for i in range(1, 7)]
-NODES = "".join(f"  node {name} at ({i}, 1);\n" for i, name in enumerate(SHELVES, start=1))
-MAP = "map {\n  node base at (0, 0);\n" + NODES + "  start base;\n}\n"
+NODES = "".join(f"  node {name} at ({i}, 1.5);\n" for i, name in enumerate(SHELVES, start=1))
+# A map as shipped maps are: its own header, include and tasks (replaced by the generated
+# ones), undirected, one-way and probabilistic edges, a node without samples (dock).
+MAP = ('model "map" { time_step = 5 s; horizon = 10 min; }\n'
+       'include "map_service.uvm";\n'
+       "map {\n  node base at (0, 0);\n  node dock at (-2.25, 0.1);\n" + NODES +
+       "  start base;\n  task shelf1 uv difficulty hand_shelf1;\n"
+       "  edge base -- shelf1 : {20 s: 0.8, 30 s: 0.2};\n"
+       "  edge base -- dock : 12.5 s;\n"
+       "  edge dock -> shelf4 : 1 min;\n"
+       "  edge shelf4 -> dock : 45 s;\n" +
+       "".join(f"  edge {a} -- {b} : 15 s;\n" for a, b in zip(SHELVES, SHELVES[1:])) +
+       "  edge shelf6 -> base : {25 s: 0.7, 35 s: 0.3};\n"
+       "}\nplanner { model = S-ST-TSP; }\n")
+SERVICE = """difficulty localisation { low, medium, high }
+service uv {
+  level D90 reward 100;
+  duration loglinear (1) { low: 60 s; medium: 60 s; high: 60 s; }
+}
+distribution hand_shelf1 = {low: 1};
+"""
 
 
 def run(*args):
@@ -29,19 +49,26 @@ def generate_args(folder, out, samples=200, amcl=MODELS / "amcl_samples.csv"):
 def folder(tmp_path_factory):
     path = tmp_path_factory.mktemp("uv")
     (path / "map.uvm").write_text(MAP)
+    (path / "map_service.uvm").write_text(SERVICE)
     return path
 
 
 @pytest.fixture(scope="module")
 def generated(folder):
-    result = run(*generate_args(folder, folder / "uv_library.uvm"))
+    result = run(*generate_args(folder, folder / "uv_model.uvm"),
+                 "--library-out", folder / "uv_distributions.uvm")
     assert result.exit_code == 0, result.output
-    return folder / "uv_library.uvm", result.output
+    return folder / "uv_model.uvm", folder / "uv_distributions.uvm", result.output
+
+
+@pytest.fixture(scope="module")
+def model(generated):
+    return generated[0]
 
 
 @pytest.fixture(scope="module")
 def library(generated):
-    return generated[0]
+    return generated[1]
 
 
 @pytest.fixture(scope="module")
@@ -65,8 +92,66 @@ def test_library_declares_levels_service_and_every_location(library):
     assert "K = 3:" in text and "<- chosen" in text
 
 
-def test_library_names_no_machine_path(library, folder):
+def test_library_names_no_machine_path(library, model, folder):
     assert str(folder) not in library.read_text()
+    assert str(folder) not in model.read_text()
+
+
+def test_header_names_the_exact_command(library, model, folder):
+    for path in (library, model):
+        command = path.read_text().splitlines()[1]
+        assert command.startswith("//   uvcheck uv generate --robot ")
+        assert command.endswith("--map map.uvm --out uv_model.uvm "
+                                "--library-out uv_distributions.uvm --seed 1 --samples 200")
+
+
+def test_model_is_complete_and_solves_at_15min(model):
+    api = pytest.importorskip("uvcheck.api", reason="uvcheck.api is not there yet")
+    result = api.check(model, horizon="15min")
+    mission = result.mission
+    assert mission.name == "uv_model"
+    assert [mission.nodes[t.node].name for t in mission.tasks] == SHELVES  # not dock
+    # S-ST-TSP keeps no per-location levels, so "all_treated" is not answerable there
+    assert set(result.values) == {"max_reward"}
+    assert set(result.not_applicable) == {"p_all_treated"}
+    assert 0 < result.values["max_reward"] <= 6 * 175
+
+
+def test_model_keeps_the_map(model, folder):
+    api = pytest.importorskip("uvcheck.api", reason="uvcheck.api is not there yet")
+    original, written = api.load(folder / "map.uvm"), api.load(model)
+
+    def edges(mission):
+        names = [n.name for n in mission.nodes]
+        return {(names[e.source], names[e.target], e.travel.seconds, e.travel.probs)
+                for e in mission.edges}
+
+    assert len(written.edges) == len(original.edges) == 17
+    assert edges(written) == edges(original)
+    assert written.nodes == original.nodes and written.start == original.start
+    assert (written.time_step, written.default_horizon) == (5.0, 600.0)
+    assert str(written.variant) == "S-ST-TSP"
+    text = model.read_text()
+    assert "edge base -- shelf1 : {20 s: 0.8, 30 s: 0.2};" in text
+    assert "edge dock -> shelf4 : 60 s;" in text and "edge shelf4 -> dock : 45 s;" in text
+    assert "edge base -- dock : 12.5 s;" in text and "node dock at (-2.25, 0.1);" in text
+    assert "include" not in text and "hand_shelf1" not in text
+    assert 'label "home" = at base;' in text
+
+
+def test_model_and_library_share_the_declarations(model, library):
+    declarations = library.read_text().split("\n\n", 1)[1]  # below the header comment
+    assert declarations.startswith("difficulty localisation") and declarations in model.read_text()
+
+
+def test_map_that_does_not_load_is_one_line_exit_2(tmp_path):
+    (tmp_path / "map.uvm").write_text("map {\n  node base;\n  start base;\n}\n")
+    result = run(*generate_args(tmp_path, tmp_path / "out.uvm"))
+    assert result.exit_code == 2
+    assert result.output.count("\n") == 1
+    assert result.output.startswith("uvcheck: error: cannot read the map: ")
+    assert "map.uvm:1:1: no model header" in result.output
+    assert not (tmp_path / "out.uvm").exists()
 
 
 def test_same_seed_same_library(library, rebuilt):
@@ -74,7 +159,7 @@ def test_same_seed_same_library(library, rebuilt):
 
 
 def test_cli_prints_the_bic_table(generated):
-    lines = generated[1].splitlines()
+    lines = generated[2].splitlines()
     assert lines[0] == "K  BIC"
     assert [line.split()[0] for line in lines[1:5]] == ["1", "2", "3", "4"]
     assert lines[3].endswith("*") and lines[4][-1].isdigit()
@@ -93,10 +178,16 @@ def test_unknown_location_is_one_line_exit_2_and_keeps_the_old_file(folder, tmp_
     assert sorted(p.name for p in tmp_path.iterdir()) == ["lib.uvm", "log.csv"]
 
 
-def test_missing_output_folder_is_exit_2_before_any_work(folder, tmp_path):
-    result = run(*generate_args(folder, tmp_path / "no" / "lib.uvm"))
+@pytest.mark.parametrize("library_out", [False, True])
+def test_missing_output_folder_is_exit_2_before_any_work(folder, tmp_path, library_out):
+    if library_out:
+        result = run(*generate_args(folder, tmp_path / "model.uvm"),
+                     "--library-out", tmp_path / "no" / "lib.uvm")
+    else:
+        result = run(*generate_args(folder, tmp_path / "no" / "lib.uvm"))
     assert result.exit_code == 2
     assert result.output.strip().endswith("lib.uvm: its folder does not exist")
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_bad_robot_file_is_exit_2(folder, tmp_path):
@@ -122,9 +213,23 @@ def test_plots_are_written(folder, tmp_path):
 
 def test_shipped_library_parses():
     parser = pytest.importorskip("uvcheck.compiler.parser", reason="the parser is not there yet")
-    program = parser.parse_file(MODELS / "uv_library.uvm")
+    program = parser.parse_file(MODELS / "uv_distributions.uvm")
     kinds = [type(d).__name__ for d in program.declarations]
     assert kinds == ["DifficultyDecl", "ServiceDecl"] + ["DistributionDecl"] * 6
+
+
+def test_shipped_model_solves_at_15min():
+    api = pytest.importorskip("uvcheck.api", reason="uvcheck.api is not there yet")
+    result = api.check(MODELS / "uv_library.uvm", horizon="15min", count_states=False)
+    assert len(result.mission.tasks) == 6
+    assert result.values["max_reward"] == pytest.approx(842.565231, abs=1e-6)
+
+
+def test_shipped_model_and_library_are_one_command():
+    model = (MODELS / "uv_library.uvm").read_text().splitlines()
+    library = (MODELS / "uv_distributions.uvm").read_text().splitlines()
+    assert model[:2] == library[:2]
+    assert "--out models/uv_library.uvm --library-out models/uv_distributions.uvm" in model[1]
 
 
 # ---- solving: the core against an independent dynamic programme on one shelf ------------

@@ -27,6 +27,7 @@ if TYPE_CHECKING:  # the tour planner (networkx) loads only when --alpha is used
     from uvcheck.compiler.alpha import AlphaBound
 
 DEFAULT_PROPERTY = 'R{"reward"}max=? [ F "end" ]'
+MAX_HORIZON_STEPS = 10**9
 _HORIZON = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(s|min|h)?\s*$")
 
 
@@ -69,6 +70,7 @@ class CheckResult:
     # the model's own properties this variant's state cannot answer, with the reason
     not_applicable: dict[str, str] = field(default_factory=dict)
     alpha: AlphaBound | None = None  # when the bound came from --alpha
+    exact_values: dict | None = None  # --exact: each value as a Fraction
 
     @property
     def horizon_steps(self) -> int:
@@ -86,7 +88,16 @@ def resolve_properties(mission: m.Mission, extra: tuple[str, ...] = ()) -> tuple
 
 
 def resolve_horizon(mission: m.Mission, horizon: str | float | None = None,
-                    alpha: str | tuple | None = None) -> tuple[float, AlphaBound | None]:
+                    alpha: str | tuple | None = None) -> tuple[float, "AlphaBound | None"]:
+    seconds, bound = _resolve_horizon(mission, horizon, alpha)
+    if not seconds / mission.time_step <= MAX_HORIZON_STEPS:
+        raise ModelError(f"horizon of {seconds:g} s is more than {MAX_HORIZON_STEPS:.0e} time "
+                         f"steps of {mission.time_step:g} s")
+    return seconds, bound
+
+
+def _resolve_horizon(mission: m.Mission, horizon: str | float | None = None,
+                     alpha: str | tuple | None = None) -> tuple[float, "AlphaBound | None"]:
     """The time bound in seconds from `horizon`, or from `alpha` (H(α), mission model §6),
     or the model's default; both given, or neither without a default, is a ModelError."""
     if horizon is not None and alpha is not None:

@@ -129,20 +129,29 @@ def main():
               "the memory available); a larger model stops with an estimate and a hint.")
 @click.option("--show-tour", is_flag=True, help="Print the fixed tour (order, leg times, "
               "total) that the TSP models follow.")
+@click.option("--exact", is_flag=True, help="Also solve in exact rational arithmetic and print "
+              "each value as a fraction (small models only: at most 200,000 reachable "
+              "(configuration, time) pairs).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
-                  max_memory, show_tour, quiet):
+                  max_memory, show_tour, exact, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     try:
         result = api.check(model, horizon=horizon, properties=tuple(properties),
                            variant=variant, count_states=not no_count, max_memory=max_memory,
                            progress=_Progress(not quiet and not as_json), alpha=alpha)
+        if exact:
+            result.exact_values = _exact_values(result)
         if export_prism:
             from uvcheck.compiler.prism import export_prism as to_prism
             model_text, props_text = to_prism(result.compiled, result.properties)
-            write_atomic(export_prism, model_text)
-            write_atomic(export_prism.with_suffix(".props"), props_text)
+            try:
+                write_atomic(export_prism, model_text)
+                write_atomic(export_prism.with_suffix(".props"), props_text)
+            except OSError as err:
+                raise ModelError(f"cannot write {err.filename or export_prism}: "
+                                 f"{err.strerror}") from None
     except ModelError as err:
         _fail(str(err))
     for warning in result.mission.warnings + result.compiled.notes:
@@ -150,6 +159,16 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
+
+
+def _exact_values(result) -> dict:
+    """Each answered property again, in exact rational arithmetic (engine/exact.py)."""
+    from uvcheck.engine.exact import TooLargeForExact, solve_exact
+    try:
+        return {p.name: solve_exact(result.compiled.mdp, result.compiled.query(p)).initial_value
+                for p in result.properties if p.name in result.values}
+    except TooLargeForExact as err:
+        raise ModelError(str(err)) from None
 
 
 def _tour_text(result) -> str:
@@ -176,6 +195,8 @@ def _as_json(result) -> str:
         "not_applicable": result.not_applicable,
         "timings_seconds": result.timings,
     }
+    if result.exact_values is not None:  # --exact: fractions as text
+        data["exact_values"] = {k: str(v) for k, v in result.exact_values.items()}
     if result.compiled.tour is not None:
         data["tour"] = [result.mission.nodes[n].name for n in result.compiled.tour.stops]
     return json.dumps(data, indent=2)
@@ -210,6 +231,8 @@ def _as_text(result) -> str:
             continue
         lines.append(f"{prop.name:<{width}}  {_format_value(result.values[prop.name]):>16}"
                      f"   {prop.text}")
+    for name, value in (result.exact_values or {}).items():
+        lines.append(f"exact       {name} = {value}")
     return "\n".join(lines)
 
 

@@ -1,4 +1,4 @@
-"""Regenerate the shipped map and cleaning models and their pictures (run from the repo root).
+"""Regenerate the shipped UV, map and cleaning models and their pictures (run from the repo root).
 
     python models/maps/make_maps.py
 """
@@ -10,8 +10,11 @@ import click
 
 from uvcheck.cleaning.cli import cleaning
 from uvcheck.maps.cli import maps
+from uvcheck.uv.cli import uv
 
+# The UV maps include ../uv_distributions.uvm, so the UV domain comes first.
 COMMANDS = """
+uv generate --robot models/robot.toml --amcl models/amcl_samples.csv --map models/uv_tiny.uvm --out models/uv_library.uvm --library-out models/uv_distributions.uvm --seed 1 --samples 2000
 cleaning library --out models/cleaning_library.uvm
 cleaning figure --out docs/img/cleaning_domain.png
 cleaning model --floor small --planner I-AD-FN --seed 1 --out models/cleaning_small.uvm --plot docs/img/cleaning_small.png
@@ -32,7 +35,7 @@ maps plot models/maps/office_50.uvm --out docs/img/map_office_50.png
 
 
 def main() -> None:
-    group = click.Group("uvcheck", commands={"maps": maps, "cleaning": cleaning})
+    group = click.Group("uvcheck", commands={"maps": maps, "cleaning": cleaning, "uv": uv})
     for line in filter(None, map(str.strip, COMMANDS.splitlines())):
         group.main(shlex.split(line), standalone_mode=False)
 

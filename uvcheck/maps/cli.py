@@ -26,7 +26,7 @@ from .uvm_scan import scan_uvm
 from .uvm_writer import Tasks, map_block
 
 DOMAINS = ("uv", "cleaning", "map")
-LIBRARIES = {"uv": "uv_library.uvm", "cleaning": "cleaning_library.uvm"}
+LIBRARIES = {"uv": "uv_distributions.uvm", "cleaning": "cleaning_library.uvm"}
 
 maps = click.Group("maps", help="Import, generate and plot topological maps.")
 
@@ -201,7 +201,7 @@ def _model(m, origin, domain, include, seed, planner, time_step, horizon) -> str
 
 def _find_library(out: Path, domain: str) -> str | None:
     """The library's path relative to ``out``'s folder if it lies there or one folder up
-    (``models/maps/x.uvm`` -> ``../uv_library.uvm``), else its bare file name."""
+    (``models/maps/x.uvm`` -> ``../uv_distributions.uvm``), else its bare file name."""
     name = LIBRARIES.get(domain)
     if name is None:
         return None

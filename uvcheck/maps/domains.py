@@ -1,6 +1,6 @@
 """Complete UV-disinfection models for any map, combined with the UV domain library.
 
-The library (``models/uv_library.uvm``) declares ``difficulty localisation {low, medium,
+The library (``models/uv_distributions.uvm``) declares ``difficulty localisation {low, medium,
 high}`` and ``service uv``; for a map whose nodes it does not know, this module writes
 one seeded ``distribution d_<node>`` per task (see ``difficulty.py``).
 """
@@ -21,14 +21,14 @@ def uv_distributions(m: TopoMap, seed: int) -> dict[str, str]:
             for v, p in probs.items()}
 
 
-def uv_model(m: TopoMap, *, seed: int, include: str = "uv_library.uvm",
+def uv_model(m: TopoMap, *, seed: int, include: str = "uv_distributions.uvm",
              planner: str = "I-ST-TSP", time_step: str = "5 s",
              horizon: str | None = None, comments: tuple[str, ...] = ()) -> str:
     """A complete ``.uvm`` model of UV disinfection on ``m``.
 
     >>> from uvcheck.maps.generate import generate_floor
     >>> text = uv_model(generate_floor("library", 20, seed=1), seed=1)
-    >>> 'include "uv_library.uvm";' in text, "planner { model = I-ST-TSP; }" in text
+    >>> 'include "uv_distributions.uvm";' in text, "planner { model = I-ST-TSP; }" in text
     (True, True)
     """
     dists = uv_distributions(m, seed)

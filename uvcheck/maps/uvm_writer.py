@@ -1,7 +1,7 @@
 """Write a ``TopoMap`` as ``.uvm`` text: the ``map { ... }`` block, or a whole model.
 
 The map block references, for every task node, a service and a difficulty distribution by
-name, so it combines with a domain library (``include "uv_library.uvm";``) that declares
+name, so it combines with a domain library (``include "uv_distributions.uvm";``) that declares
 them. ``model_text`` adds the header, includes, extra declarations and the planner.
 """
 from __future__ import annotations
@@ -128,8 +128,8 @@ def model_text(m: TopoMap, *, model_name: str, time_step: str = "5 s",
     """A complete model: header, includes, declarations, map, planner and properties.
 
     >>> m = TopoMap("m"); m.add_node("base", 0, 0); m.start = "base"
-    >>> print(model_text(m, model_name="m", includes=("uv_library.uvm",)).splitlines()[2])
-    include "uv_library.uvm";
+    >>> print(model_text(m, model_name="m", includes=("uv_distributions.uvm",)).splitlines()[2])
+    include "uv_distributions.uvm";
     """
     head = [f"// {line}" for line in comments]
     head += [f"//   {new} is {old!r} in the source map"

@@ -3,7 +3,8 @@
 A physical irradiation model (`radiation`) turns a robot pose in front of a shelf into a
 dose rate; a Gaussian mixture over AMCL localisation uncertainty (`difficulty`) defines
 the difficulty levels; Algorithm 1 (`durations`) turns both into categorical service
-durations; `generate` writes them as an includable `.uvm` library.
+durations; `generate` writes them, on a map, as a complete `.uvm` model (and, if asked, as
+an includable library).
 
 Names are imported on first use so that loading the CLI (`uvcheck.uv.cli`) stays quick:
 scikit-learn and matplotlib load only when the pipeline runs.
@@ -24,6 +25,7 @@ _EXPORTS = {
     "bag": ("load_amcl_bag", "nearest_nodes", "MissingRosbags"),
     "mapfile": ("map_nodes",),
     "generate": ("Library", "build_library", "generate"),
+    "mission": ("model_text", "read_map"),
 }
 _HOME = {name: module for module, names in _EXPORTS.items() for name in names}
 __all__ = sorted(_HOME)

@@ -28,7 +28,9 @@ uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and 
 @click.option("--map", "map_path", required=True, type=click.Path(exists=True, dir_okay=False),
               help="The .uvm map whose nodes the locations must be.")
 @click.option("--out", required=True, type=click.Path(dir_okay=False, writable=True),
-              help="The .uvm library to write.")
+              help="The complete .uvm model to write (the map with the generated UV tasks).")
+@click.option("--library-out", type=click.Path(dir_okay=False, writable=True),
+              help="Also write the includable library (difficulty, service, distributions).")
 @click.option("--seed", default=1, show_default=True, type=int, help="Seed of every random choice.")
 @click.option("--samples", default=2000, show_default=True, type=click.IntRange(min=1),
               help="Pose samples per difficulty level (Algorithm 1).")
@@ -40,12 +42,14 @@ uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and 
               type=click.IntRange(min=1), help="Largest mixture size tried by BIC.")
 @click.option("--max-node-distance", type=click.FloatRange(min=0),
               help="Bags only: drop samples farther than this (m) from every node.")
-def generate(robot, amcl, map_path, out, seed, samples, plots_dir, topic, k_max,
+def generate(robot, amcl, map_path, out, library_out, seed, samples, plots_dir, topic, k_max,
              max_node_distance):
-    """Write difficulty levels, the uv service and per-location difficulty distributions.
+    """Write a complete model: difficulty levels, the uv service, per-location difficulty
+    distributions and the map with a uv task at each sampled location.
 
     Example: uvcheck uv generate --robot models/robot.toml --amcl models/amcl_samples.csv
-    --map models/maps/uv_tiny.uvm --out models/uv_library.uvm --seed 1 --samples 2000
+    --map models/uv_tiny.uvm --out models/uv_library.uvm
+    --library-out models/uv_distributions.uvm --seed 1 --samples 2000
     """
     # Imported here: the pipeline pulls in scikit-learn and matplotlib, which every other
     # uvcheck command would otherwise pay for at start-up.
@@ -55,13 +59,13 @@ def generate(robot, amcl, map_path, out, seed, samples, plots_dir, topic, k_max,
     try:
         library = run_generate(robot, amcl, map_path, out, seed=seed, samples=samples,
                                plots_dir=plots_dir, topic=topic, k_max=k_max,
-                               max_node_distance=max_node_distance)
+                               max_node_distance=max_node_distance, library_out=library_out)
     except (ValueError, OSError, MissingRosbags) as error:
         raise UVError(str(error)) from None
-    _report(library, out)
+    _report(library, out, library_out)
 
 
-def _report(library, out) -> None:
+def _report(library, out, library_out=None) -> None:
     model = library.difficulty
     best_k = min(model.bic, key=model.bic.get)
     click.echo("K  BIC")
@@ -70,4 +74,7 @@ def _report(library, out) -> None:
     for name, mean, dist in zip(model.names, model.means, library.durations):
         click.echo(f"{name}: sigma = ({mean[0]:.3f} m, {mean[1]:.3f} m, "
                    f"{math.degrees(mean[2]):.2f} deg), mean level-1 duration {dist.mean():.1f} s")
-    click.echo(f"wrote {out}: difficulty distributions for {', '.join(library.counts)}")
+    click.echo(f"wrote {out}: a model with uv tasks at {', '.join(library.counts)}")
+    if library_out is not None:
+        click.echo(f"wrote {library_out}: difficulty distributions for "
+                   f"{', '.join(library.counts)}")

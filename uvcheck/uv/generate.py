@@ -1,9 +1,10 @@
-"""The whole UV pipeline: robot file + AMCL samples + map -> an includable `.uvm` library."""
+"""The whole UV pipeline: robot file + AMCL samples + map -> a complete `.uvm` model and,
+optionally, the includable library of its difficulty, service and distribution declarations."""
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Mapping
 
@@ -12,7 +13,7 @@ import numpy as np
 from .bag import is_bag, load_amcl_bag
 from .difficulty import AmclSamples, DifficultyModel, fit_difficulty, load_amcl_csv, location_counts
 from .durations import DurationDistribution, duration_distributions
-from .mapfile import map_nodes
+from .mission import model_text, read_map
 from .radiation import best_distance, distance_sweep
 from .robot import UVSetup, load_setup
 from uvcheck.files import write_atomic
@@ -24,13 +25,17 @@ DIFFICULTY_NAME = "localisation"
 
 @dataclass(frozen=True)
 class Library:
-    """What one run produced; ``text`` is the `.uvm` source."""
+    """What one run produced; ``text`` is the includable library's `.uvm` source (its header
+    comment, then ``declarations``), ``model`` the complete model when a map was given."""
 
     setup: UVSetup
     difficulty: DifficultyModel
     durations: list[DurationDistribution]
     counts: dict[str, np.ndarray]
     text: str
+    declarations: str = ""
+    header: str = ""
+    model: str | None = None
 
 
 def sweep_distances(setup: UVSetup, stop: float = 2.0, step: float = 0.01) -> np.ndarray:
@@ -80,14 +85,14 @@ def build_library(setup: UVSetup, samples: AmclSamples, seed: int = 1, n_samples
     model = fit_difficulty(samples.sigmas, k_max=k_max, seed=seed)
     durations = duration_distributions(setup, model.means, n_samples, seed)
     counts = location_counts(model, samples)
-    header = provenance(setup, model, durations, seed, n_samples, sources or {})
-    text = "\n".join([
-        comment(header),
+    header = comment(provenance(setup, model, durations, seed, n_samples, sources or {}))
+    declarations = "\n".join([
         difficulty_block(DIFFICULTY_NAME, model.names),
         service_block(model.names, durations),
         location_lines(model.names, counts),
     ])
-    return Library(setup, model, durations, counts, text)
+    return Library(setup, model, durations, counts, header + "\n" + declarations,
+                   declarations, header)
 
 
 def provenance(setup: UVSetup, model: DifficultyModel, durations, seed: int, n_samples: int,
@@ -143,22 +148,37 @@ def write_plots(library: Library, directory: str | Path) -> list[Path]:
 def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str | Path,
              seed: int = 1, samples: int = 2000, plots_dir: str | Path | None = None,
              topic: str = "/amcl_pose", k_max: int = 6,
-             max_node_distance: float | None = None) -> Library:
-    """Run the pipeline and write ``out`` (atomically) and, if asked, the figures.
+             max_node_distance: float | None = None,
+             library_out: str | Path | None = None) -> Library:
+    """Run the pipeline; write the complete model ``out`` and, if asked, the includable
+    library ``library_out`` and the figures (each file atomically).
 
-    >>> generate("models/robot.toml", "models/amcl_samples.csv", "models/maps/uv_tiny.uvm",
-    ...          "models/uv_library.uvm", seed=1, samples=2000)  # doctest: +SKIP
+    >>> generate("models/robot.toml", "models/amcl_samples.csv", "models/uv_tiny.uvm",
+    ...          "models/uv_library.uvm", seed=1, samples=2000,
+    ...          library_out="models/uv_distributions.uvm")  # doctest: +SKIP
     """
-    if not Path(out).parent.is_dir():  # fail before minutes of work, not after
-        raise ValueError(f"cannot write {out}: its folder does not exist")
+    for path in (out, library_out):  # fail before minutes of work, not after
+        if path is not None and not Path(path).parent.is_dir():
+            raise ValueError(f"cannot write {path}: its folder does not exist")
     setup = load_setup(robot)
-    nodes = map_nodes(map_path)
+    mission = read_map(map_path)
+    nodes = {node.name: node.xy for node in mission.nodes}
     amcl_samples = load_samples(amcl, nodes, topic, max_node_distance)
     check_locations(amcl_samples, nodes, Path(map_path).name)
     sources = {"robot": _shown(robot), "amcl": _shown(amcl), "map": _shown(map_path),
                "out": _shown(out)}
+    if library_out is not None:
+        sources["library-out"] = _shown(library_out)
     library = build_library(setup, amcl_samples, seed, samples, k_max, sources)
-    write_atomic(out, library.text)
+    locations = [name for name in nodes if name in library.counts]  # in the map's order
+    header = library.header + comment([
+        "", f"The map of {_shown(map_path)} (nodes, start, edges, time step, horizon and",
+        "planning model), with a uv task at each sampled location."])
+    text = model_text(mission, Path(out).stem, header, library.declarations, locations)
+    library = replace(library, model=text)
+    if library_out is not None:
+        write_atomic(library_out, library.text)
+    write_atomic(out, text)
     if plots_dir is not None:
         write_plots(library, plots_dir)
     return library

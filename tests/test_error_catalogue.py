@@ -1,0 +1,1075 @@
+"""The error catalogue: every message the parser and compiler can give, each with a test.
+
+Every `ModelError(...)` in compiler/ and uvcheck/api.py, uvcheck/cli.py is a *site*; its
+message template is the first argument as written in the code. `CATALOGUE` lists each
+template with at least one input that produces it, the exact message the user reads on
+stderr, and where it must point. `test_every_error_site_is_catalogued` fails when a site is
+added, removed or reworded without updating this file and docs/errors.md.
+
+Then the limits: files that cannot be read, horizons that are not times, budgets and models
+too large — each one line on stderr, exit code 2, no traceback (a few through the installed
+console script, as a user runs it).
+"""
+from __future__ import annotations
+
+import ast as pyast
+import os
+import re
+import subprocess
+import sys
+import time
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from uvcheck.cli import main
+
+REPO = Path(__file__).resolve().parent.parent
+SOURCES = sorted((REPO / "compiler").glob("*.py")) + [REPO / "uvcheck" / "api.py",
+                                                      REPO / "uvcheck" / "cli.py"]
+SCRIPT = Path(sys.executable).with_name("uvcheck")
+LOCATED = re.compile(r"^[^:\n]+:\d+:\d+: .+$")
+
+BASE = """model "m" { time_step = 5 s; horizon = 30 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
+}
+map {
+  node base; node shelf;
+  start base;
+  task shelf uv difficulty {easy: 0.5, hard: 0.5};
+  edge base -- shelf : 10 s;
+}
+"""
+
+TWO_LEVELS = BASE.replace("  level L1 reward 10;\n", "  level L1 reward 10;\n  level L2 reward 5;\n"
+                          ).replace("loglinear (1)", "loglinear (1, 2)")
+EXPLICIT = BASE.replace("loglinear (1)", "0 -> 1")
+
+
+@dataclass
+class Case:
+    """One input and the one line it must print.
+
+    `text` is m.uvm (`files` are more files beside it); `args` the command line after the
+    model path (default: `--horizon 1min`). `message` is the whole stderr line, with {dir}
+    for the temporary folder. `at` is the text the location must point at: its first
+    occurrence in m.uvm (or (text, n) for the n-th), or None for an unlocated message.
+    """
+
+    text: str | None
+    message: str
+    at: str | tuple[str, int] | None = None
+    args: tuple[str, ...] = ("--horizon", "1min")
+    files: dict[str, str | bytes] = field(default_factory=dict)
+    model: str = "m.uvm"  # the path given on the command line, relative to the folder
+    api: object = None  # instead of the command line: a callable(folder) raising ModelError
+    xfail: str | None = None
+    command: str = "check"  # or simulate, policy
+    prepare: object = None  # a callable(folder) that writes more files first (policy files)
+
+
+def edit(old: str, new: str, base: str = BASE) -> str:
+    assert base.count(old) >= 1, old
+    return base.replace(old, new, 1)
+
+
+def located(message: str) -> str:
+    return "{dir}/m.uvm:{line}:{column}: " + message
+
+
+def cli(message: str) -> str:
+    return "uvcheck: error: " + message
+
+
+@dataclass
+class Entry:
+    """A message template (as written in `file`), how many sites use it, and its cases."""
+
+    file: str
+    template: str
+    cases: list[Case]
+    sites: int = 1
+    doc: str = ""
+
+
+def _api_parse_text(folder):
+    from uvcheck.compiler.parser import parse_text
+    parse_text('include "lib.uvm";\n')
+
+
+def _api_negative_horizon(folder):
+    from uvcheck.api import load
+    from uvcheck.compiler.build import build
+    build(load(folder / "m.uvm"), -1)
+
+
+def _api_unsupported_variant(folder):
+    from uvcheck.api import load
+    from uvcheck.compiler import build as build_module
+    from uvcheck.compiler.variants import Variant
+    mission = load(folder / "m.uvm")
+    saved = build_module.SUPPORTED
+    build_module.SUPPORTED = {"I-AD-FN"}
+    try:
+        build_module.check_variant(mission, Variant.parse("I-ST-FN"))
+    finally:
+        build_module.SUPPORTED = saved
+
+
+def _api_levels_unknown(folder):
+    import numpy as np
+    from uvcheck.compiler import model as m
+    from uvcheck.compiler.labels import config_mask
+    atom = m.LevelAtom((0,), (1,), ">=", "all")
+    config_mask(atom, {"node": np.zeros(3, np.int32)}, 0.0, lambda k: None)
+
+
+def _policy(name="p.csv", edit=None):
+    """prepare: write the optimal policy of m.uvm with `uvcheck policy`, then edit its text."""
+    def prepare(folder):
+        out = folder / name
+        result = CliRunner().invoke(main, ["policy", str(folder / "m.uvm"), "--out", str(out)],
+                                    catch_exceptions=False)
+        assert result.exit_code == 0, result.output
+        if edit is not None:
+            out.write_text(edit(out.read_text()))
+    return prepare
+
+
+def _write(name, text):
+    def prepare(folder):
+        (folder / name).write_text(text)
+    return prepare
+
+
+def _api_zero_alpha(folder):
+    from uvcheck.api import check
+    check(folder / "m.uvm", alpha=())
+
+
+def _api_policy_format(folder):
+    from uvcheck.api import optimal_policy
+    from uvcheck.compiler.controllers import policy_text
+    policy_text(optimal_policy(folder / "m.uvm").policy, "xml")
+
+
+def _api_untranslatable_action(folder):
+    import dataclasses
+    from uvcheck.api import load
+    from uvcheck.compiler import controllers as ctl
+    from uvcheck.compiler.variants import Variant
+    from uvcheck.compiler.world import WorldModel
+    mission = load(folder / "m.uvm")
+    policy = ctl.optimal_policy(mission, 6, Variant.parse("I-AD-FN"))
+    mdp = dataclasses.replace(policy.compiled.mdp,
+                              action_names=policy.compiled.mdp.action_names + ("dance",))
+    policy.compiled = dataclasses.replace(policy.compiled, mdp=mdp)
+    ctl.TranslatedPolicy(WorldModel.of(mission, 6), policy)
+
+
+def _api_world_too_large(folder):
+    from uvcheck.api import load
+    from uvcheck.compiler.world import WorldModel
+    mission = load(REPO / "models" / "maps" / "library_20.uvm")
+    WorldModel.of(mission, 60).compiled()
+
+
+def _rows(edit_row):
+    """An edit of a policy CSV: `edit_row(rows)` changes the list of data rows."""
+    def edit(text):
+        lines = text.splitlines()
+        header = next(i for i, line in enumerate(lines) if not line.startswith("#"))
+        rows = lines[header + 1:]
+        return "\n".join(lines[:header + 1] + edit_row(rows)) + "\n"
+    return edit
+
+
+CHAIN = {f"i{k}.uvm": f'include "i{k + 1}.uvm";\n' for k in range(40)}
+# 259 labels, each the negation of the one before: "a259" is 259 operators deep written out.
+# In declaration order each label is resolved before the next uses it (the written-out depth
+# gives the error); in reverse order resolving "a259" recurses through all the others (the
+# depth of the resolution gives it).
+NOT_CHAIN = "".join(f'label "a{k}" = !"a{k - 1}";\n' for k in range(1, 260))
+NOT_CHAIN_REVERSED = "".join(f'label "a{k}" = !"a{k - 1}";\n' for k in range(259, 0, -1))
+# 14 labels, each the disjunction of the one before with itself: "b13" is 14 deep but
+# 2^14 - 1 operators and atoms written out.
+DOUBLING = 'label "b0" = at base;\n' + "".join(f'label "b{k}" = "b{k - 1}" | "b{k - 1}";\n'
+                                            for k in range(1, 15))
+LEVEL_PROPS = BASE + 'property "p" = Pmax=? [ F all levels >= 1 ];\n'
+
+CATALOGUE: list[Entry] = [
+    # ---- reading files (compiler/parser.py) --------------------------------------------
+    Entry("compiler/parser.py", "f'{shown_as}: no such file'", [
+        Case(None, "{dir}/missing.uvm: no such file", model="missing.uvm")],
+        doc="The model file does not exist."),
+    Entry("compiler/parser.py", "f'{shown_as}: is a directory, expected a .uvm file'", [
+        Case(None, "uvcheck: error: {dir}/sub: is a directory, expected a .uvm file",
+             files={"sub/x.uvm": "x"}, model="sub")],
+        doc="A folder was given instead of a model file."),
+    Entry("compiler/parser.py", "f'{shown_as}: cannot read: {err.strerror}'", [
+        Case(BASE, "{dir}/m.uvm: cannot read: Permission denied", args=("chmod000",))],
+        doc="The file exists but cannot be read (permissions)."),
+    Entry("compiler/parser.py", "f'{shown_as}: is a binary file, expected .uvm text'", [
+        Case(None, "{dir}/m.uvm: is a binary file, expected .uvm text",
+             files={"m.uvm": b"\x7fELF\x02\x01\x01\x00\x00"})],
+        doc="The file holds NUL bytes: not a text file."),
+    Entry("compiler/parser.py", "f'{shown_as}:{line}:{column}: not UTF-8 text (byte "
+                                "{err.start})'", [
+        Case(None, "{dir}/m.uvm:1:11: not UTF-8 text (byte 10)",
+             files={"m.uvm": b'model "caf\xe9" { time_step = 5 s; }\n'}),
+        Case(None, "{dir}/m.uvm:3:11: not UTF-8 text (byte 42)",
+             files={"m.uvm": b'model "m" { time_step = 5 s; }\n\nconst A = \xe9;\n'})],
+        doc="The file is not UTF-8 (e.g. Latin-1): save it as UTF-8. The location is the "
+            "first byte that is not UTF-8."),
+    Entry("compiler/parser.py", "'include needs a file on disk'", [
+        Case(None, "<string>:1:1: include needs a file on disk", api=_api_parse_text)],
+        doc="Python API only: `parse_text` cannot follow an include; use `parse_file`."),
+    Entry("compiler/parser.py", "f'include cycle: {target!r} includes itself'", [
+        Case('include "m.uvm";\n' + BASE, located("include cycle: 'm.uvm' includes itself"),
+             at="include")],
+        doc="A file includes itself, directly or through others."),
+    Entry("compiler/parser.py", "'includes nested too deeply'", [
+        Case('include "i0.uvm";\n' + BASE, "{dir}/i31.uvm:1:1: includes nested too deeply",
+             files={**CHAIN, "i40.uvm": "const Z = 1;\n"})],
+        doc="More than 32 levels of include."),
+    Entry("compiler/parser.py", "f'cannot include {target!r}: no such file'", [
+        Case('include "lib.uvm";\n' + BASE, located("cannot include 'lib.uvm': no such file"),
+             at="include")],
+        doc="The included file does not exist (paths are relative to the including file)."),
+    Entry("compiler/parser.py", "message", [
+        Case(edit("start base;", 'start base;\n') + 'label "x" = level shelf >= ' + "9" * 5000
+             + ";\n", located("whole number too long"), at="9" * 5000)],
+        doc="A whole number of more than 4300 digits (Python's limit for int()); any other "
+            "failure of the transformer is reported the same way, with its own text."),
+    Entry("compiler/parser.py", "f'nested too deeply: more than {MAX_NESTING} operators inside "
+                                "each other'", [
+        Case(BASE + 'label "x" = ' + "!" * 300 + "true;\n",
+             located("nested too deeply: more than 200 operators inside each other"),
+             at=("!", 200))],
+        doc="An expression nested more than 200 deep (counted from the top of the file's "
+            "syntax tree); the location is where the limit is reached."),
+    # ---- syntax (compiler/parser.py) ---------------------------------------------------
+    Entry("compiler/parser.py", "f\"unexpected character '{char}'\"", [
+        Case(edit("node shelf;", "node shelf; §"), located("unexpected character '§'"), at="§"),
+        Case(edit("node shelf;", "node shelf; \x0b"), located("unexpected character '\\x0b'"),
+             at="\x0b"),
+        Case(edit("edge base -- shelf", "edge base — shelf"),
+             located("unexpected character '—'"), at="—")],
+        doc="A character that is not part of the language (a typographic dash, a stray "
+            "symbol); invisible characters are shown as \\xNN."),
+    Entry("compiler/parser.py",
+          "f'unexpected {err.token.value!r}, expected {_expected(expected)}'", [
+        Case(edit("time_step = 5 s;", "time_step = 5 parsecs;"),
+             located("unexpected 'parsecs', expected a unit (s, min, h)"), at="parsecs"),
+        Case(edit("time_step = 5 s;", "time_step = 5 s"),
+             located("unexpected 'horizon', expected ';'"), at="horizon"),
+        Case(edit("node shelf;", "node shelf"),
+             located("unexpected 'start', expected ';', 'at'"), at="start"),
+        Case(edit("start base;", "start base; level"),
+             located("unexpected 'level', expected 'edge', 'node', 'start', 'task', '}'"),
+             at=("level", 2))],
+        doc="A word or symbol where the grammar expects something else; the message lists "
+            "what would be accepted."),
+    Entry("compiler/parser.py", "f'unexpected end of file, expected {_expected(expected)}'", [
+        Case(BASE + 'label "x" = at', "{dir}/m.uvm:13:13: unexpected end of file, expected "
+             "a name"),
+        Case(BASE[:BASE.index("  edge")], "{dir}/m.uvm:10:50: unexpected end of file, "
+             "expected 'edge', 'node', 'start', 'task', '}'")],
+        doc="The file ends in the middle of a declaration (a missing `}` or `;`)."),
+    # ---- the model header (compiler/checker.py) ----------------------------------------
+    Entry("compiler/checker.py",
+          "'no model header: expected \\'model \"NAME\" { time_step = 5 s; }\\''", [
+              Case(BASE[BASE.index("\n") + 1:], "{dir}/m.uvm:1:1: no model header: expected "
+                   "'model \"NAME\" { time_step = 5 s; }'"),
+              Case("", "{dir}/m.uvm:1:1: no model header: expected "
+                   "'model \"NAME\" { time_step = 5 s; }'")],
+          doc="Every model starts with its header (an empty file too)."),
+    Entry("compiler/checker.py", "f'second model header (the first is at {headers[0].pos})'", [
+        Case(BASE + 'model "n" { time_step = 1 s; }\n',
+             located("second model header (the first is at {dir}/m.uvm:1:1)"),
+             at='model "n"')]),
+    Entry("compiler/checker.py", "f'duplicate setting {key!r}'", [
+        Case(edit("horizon = 30 s;", "horizon = 30 s; horizon = 1 min;"),
+             located("duplicate setting 'horizon'"), at=("horizon", 2))]),
+    Entry("compiler/checker.py", "\"the model header needs 'time_step = DURATION;'\"", [
+        Case(edit("time_step = 5 s; ", ""),
+             located("the model header needs 'time_step = DURATION;'"), at="model")]),
+    Entry("compiler/checker.py", "'time_step must be a positive duration'", [
+        Case(edit("time_step = 5 s", "time_step = 0 s"),
+             located("time_step must be a positive duration"), at="0 s")]),
+    Entry("compiler/checker.py", "'horizon must be a positive duration'", [
+        Case(edit("horizon = 30 s", "horizon = 0 min"),
+             located("horizon must be a positive duration"), at="0 min", args=())]),
+    # ---- numbers and durations ---------------------------------------------------------
+    Entry("compiler/checker.py", "f'duplicate {kind} {name!r} (first declared at "
+                                 "{self.seen[kind, name]})'", [
+        Case(edit("node base;", "node base; node base;"),
+             located("duplicate node 'base' (first declared at {dir}/m.uvm:8:8)"),
+             at=("base", 2)),
+        Case("const A = 1;\nconst A = 2;\n" + BASE,
+             "{dir}/m.uvm:2:7: duplicate constant 'A' (first declared at {dir}/m.uvm:1:7)")],
+        doc="A constant, distribution, service or node declared twice (in this file or an "
+            "included one)."),
+    Entry("compiler/checker.py", "f'unknown constant {expr.name!r}'", [
+        Case(edit("reward 10", "reward N"), located("unknown constant 'N'"), at="N;")],
+        doc="Constants must be declared (with `const`) before they are used."),
+    Entry("compiler/checker.py", "'division by zero'", [
+        Case(edit("reward 10", "reward 10 / (2 - 2)"), located("division by zero"),
+             at="10 /")]),
+    Entry("compiler/checker.py", "'number out of range'", [
+        Case(edit("reward 10", "reward 1e308 * 10"), located("number out of range"),
+             at="1e308"),
+        Case(edit("reward 10", "reward 1e999"), located("number out of range"), at="1e999")],
+        doc="A number or an expression beyond about 1.8e308."),
+    Entry("compiler/checker.py", "'duration out of range'", [
+        Case(edit(": 10 s;", ": 1e307 h;"), located("duration out of range"), at="1e307")]),
+    Entry("compiler/checker.py", "'a duration must be positive'", [
+        Case(edit(": 10 s;", ": 0 s;"), located("a duration must be positive"),
+             at="0 s;\n}")]),
+    Entry("compiler/checker.py", "'duration too long: more than 10^7 time steps'", [
+        Case(edit(": 10 s;", ": 1e8 s;"), located("duration too long: more than 10^7 time "
+                                                  "steps"), at="1e8")]),
+    # ---- distributions -------------------------------------------------------------------
+    Entry("compiler/checker.py", "f'unknown distribution {dist.name!r}'", [
+        Case(edit("difficulty {easy: 0.5, hard: 0.5}", "difficulty shelf_d"),
+             located("unknown distribution 'shelf_d'"), at="shelf_d")]),
+    Entry("compiler/checker.py", "f'distribution {dist.name!r} refers to itself'", [
+        Case("distribution a = b;\ndistribution b = a;\n"
+             + edit("{easy: 0.5, hard: 0.5}", "a"),
+             located("distribution 'a' refers to itself"), at="a;\nmodel")]),
+    Entry("compiler/checker.py", "f'probability {p:g} is not in [0, 1]'", [
+        Case(edit("{easy: 0.5, hard: 0.5}", "{easy: 1.5, hard: -0.5}"),
+             located("probability 1.5 is not in [0, 1]"), at="1.5")]),
+    Entry("compiler/checker.py",
+          "f'probabilities sum to {total:.12g}, expected 1 (within 1e-9)'", [
+              Case(edit("{easy: 0.5, hard: 0.5}", "{easy: 0.5, hard: 0.4}"),
+                   located("probabilities sum to 0.9, expected 1 (within 1e-9)"), at="{easy"),
+              Case(edit("{20 s: 0.5, 30 s: 0.5}", "{20 s: 0.5, 30 s: 0.5000000011}"),
+                   located("probabilities sum to 1.0000000011, expected 1 (within 1e-9)"),
+                   at="{20 s")],
+          doc="The probabilities of a distribution must add up to 1 within 1e-9 (so "
+              "1/3-style decimals with 10 digits are fine)."),
+    Entry("compiler/checker.py",
+          "f\"expected a duration such as '40 s', found {outcome.value!r}\"", [
+              Case(edit(": 10 s;", ": {easy: 1};"),
+                   located("expected a duration such as '40 s', found 'easy'"), at="easy: 1}")]),
+    Entry("compiler/checker.py", "'expected a distribution over difficulty levels, e.g. "
+                                 "{low: 0.7, high: 0.3}'", [
+        Case(edit("difficulty {easy: 0.5, hard: 0.5}", "difficulty 10 s"),
+             located("expected a distribution over difficulty levels, e.g. "
+                     "{low: 0.7, high: 0.3}"), at="10 s;\n  edge")]),
+    Entry("compiler/checker.py", "'expected a difficulty name, found a duration'", [
+        Case(edit("difficulty {easy: 0.5, hard: 0.5}", "difficulty {10 s: 1}"),
+             located("expected a difficulty name, found a duration"),
+             at="10 s: 1};\n  edge")]),
+    Entry("compiler/checker.py", "f'difficulty {name!r} appears twice'", [
+        Case(edit("{easy: 0.5, hard: 0.5}", "{easy: 0.5, easy: 0.5}"),
+             located("difficulty 'easy' appears twice"), at="easy: 0.5}")]),
+    Entry("compiler/checker.py", "f'unknown difficulty {name!r} (known: {known})'", [
+        Case(edit("{easy: 0.5, hard: 0.5}", "{easy: 0.5, tough: 0.5}"),
+             located("unknown difficulty 'tough' (known: easy, hard)"), at="tough")]),
+    # ---- difficulty and services ---------------------------------------------------------
+    Entry("compiler/checker.py",
+          "f'second difficulty declaration (the first is at {decls[0].pos})'", [
+              Case(edit("difficulty d { easy, hard }", "difficulty d { easy, hard }\n"
+                        "difficulty e { x }"),
+                   located("second difficulty declaration (the first is at {dir}/m.uvm:2:1)"),
+                   at="difficulty e")]),
+    Entry("compiler/checker.py", "f'duplicate difficulty level {name!r}'", [
+        Case(edit("{ easy, hard }", "{ easy, hard, easy }"),
+             located("duplicate difficulty level 'easy'"), at="easy }")]),
+    Entry("compiler/checker.py", "f'service {decl.name!r} has no levels'", [
+        Case(edit("  level L1 reward 10;\n", ""), located("service 'uv' has no levels"),
+             at="uv {")]),
+    Entry("compiler/checker.py", "f'duplicate level {level.name!r} in service {decl.name!r}'", [
+        Case(edit("level L1 reward 10;", "level L1 reward 10; level L1 reward 5;"),
+             located("duplicate level 'L1' in service 'uv'"), at="L1 reward 5")]),
+    Entry("compiler/checker.py", "f'negative reward {reward:g}'", [
+        Case(edit("reward 10", "reward -10"), located("negative reward -10"), at="-10")]),
+    Entry("compiler/checker.py", "\"a service needs difficulty levels: declare 'difficulty "
+                                 "NAME { d1, d2 }'\"", [
+        Case(edit("difficulty d { easy, hard }\n", ""),
+             located("a service needs difficulty levels: declare 'difficulty NAME { d1, d2 }'"),
+             at="uv {")]),
+    Entry("compiler/checker.py", "f'difficulty {item.difficulty!r} given twice'", [
+        Case(edit("easy: {10 s: 1};", "easy: {10 s: 1}; easy: {15 s: 1};"),
+             located("difficulty 'easy' given twice"), at="easy: {15")]),
+    Entry("compiler/checker.py", "f\"no duration for difficulty {', '.join(missing)}\"", [
+        Case(edit("hard: {20 s: 0.5, 30 s: 0.5}; ", ""),
+             located("no duration for difficulty hard"), at="duration")]),
+    Entry("compiler/checker.py", "f'service {decl.name!r} has no durations'", [
+        Case(edit("  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }\n",
+                  ""), located("service 'uv' has no durations"), at="uv {")]),
+    Entry("compiler/checker.py", "\"a service has either one 'duration loglinear' block or "
+                                 "'duration L -> L'' blocks, not both\"", [
+        Case(edit("  duration loglinear", "  duration 0 -> 1 { easy: {5 s: 1}; hard: {5 s: 1}; }"
+                  "\n  duration loglinear"),
+             located("a service has either one 'duration loglinear' block or "
+                     "'duration L -> L'' blocks, not both"), at="duration loglinear")]),
+    Entry("compiler/checker.py",
+          "f'level transition {key[0]} -> {key[1]} is not within 0..{max_level} going up'", [
+              Case(edit("0 -> 1", "0 -> 2", EXPLICIT),
+                   located("level transition 0 -> 2 is not within 0..1 going up"),
+                   at="duration")]),
+    Entry("compiler/checker.py", "f'duplicate durations for {key[0]} -> {key[1]}'", [
+        Case(edit("  duration 0 -> 1", "  duration 0 -> 1 { easy: {5 s: 1}; hard: {5 s: 1}; }"
+                  "\n  duration 0 -> 1", EXPLICIT),
+             located("duplicate durations for 0 -> 1"), at=("duration", 2))]),
+    Entry("compiler/checker.py",
+          "f'expected {max_level} multipliers (one per level), found {len(multipliers)}'", [
+              Case(edit("loglinear (1)", "loglinear (1, 2)"),
+                   located("expected 1 multipliers (one per level), found 2"), at="duration")]),
+    Entry("compiler/checker.py", "'log-linear multipliers must be positive and increasing'", [
+        Case(edit("(1, 2)", "(2, 1)", TWO_LEVELS),
+             located("log-linear multipliers must be positive and increasing"),
+             at="duration")]),
+    Entry("compiler/checker.py", "f'duration for {low} -> {high} rounds to 0 steps'", [
+        Case(edit("loglinear (1)", "loglinear (1e-15)"),
+             located("duration for 0 -> 1 rounds to 0 steps"), at="duration")]),
+    Entry("compiler/checker.py", "f'duration for {low} -> {high} too long: more than 10^7 time "
+                                 "steps'", [
+        Case(edit("loglinear (1)", "loglinear (1e7)"),
+             located("duration for 0 -> 1 too long: more than 10^7 time steps"),
+             at="duration")],
+        doc="A log-linear multiplier makes a duration of the block longer than 10^7 time "
+            "steps (here 10 s x 10^7 = 2 * 10^7 steps of 5 s)."),
+    # ---- the map ---------------------------------------------------------------------------
+    Entry("compiler/checker.py", "\"no map: expected 'map { node ...; start ...; }'\"", [
+        Case(BASE[:BASE.index("map {")],
+             "{dir}/m.uvm:1:1: no map: expected 'map { node ...; start ...; }'")]),
+    Entry("compiler/checker.py", "f'unknown node {name!r}'", [
+        Case(edit("start base;", "start dock;"), located("unknown node 'dock'"), at="dock"),
+        Case(edit("edge base -- shelf", "edge base -- shelf2"),
+             located("unknown node 'shelf2'"), at="base -- shelf2")],
+        doc="`start`, `task` and `edge` must name a declared node."),
+    Entry("compiler/checker.py", "\"no start node: expected 'start NODE;' in the map\"", [
+        Case(edit("  start base;\n", ""),
+             located("no start node: expected 'start NODE;' in the map"), at="map")]),
+    Entry("compiler/checker.py", "f'second start node (the first is at {starts[0].pos})'", [
+        Case(edit("start base;", "start base; start shelf;"),
+             located("second start node (the first is at {dir}/m.uvm:9:9)"),
+             at="shelf;\n  task")]),
+    Entry("compiler/checker.py", "f'node {item.node!r} already has a task'", [
+        Case(edit("  edge", "  task shelf uv difficulty {easy: 1};\n  edge"),
+             located("node 'shelf' already has a task"), at=("shelf uv", 2))]),
+    Entry("compiler/checker.py", "f'unknown service {item.service!r}'", [
+        Case(edit("task shelf uv", "task shelf uvc"), located("unknown service 'uvc'"),
+             at="shelf uvc"),
+        Case(BASE + 'rewards "r" { uvc.L1 : 1; }\n', located("unknown service 'uvc'"),
+             at="uvc.")],
+        sites=2, doc="A task or a reward structure names a service that is not declared."),
+    Entry("compiler/checker.py", "f'edge from {item.source!r} to itself'", [
+        Case(edit("edge base -- shelf", "edge base -- base"),
+             located("edge from 'base' to itself"), at="base -- base")]),
+    Entry("compiler/checker.py", "f'more than one edge from {nodes[pair[0]].name!r} to "
+                                 "{nodes[pair[1]].name!r}'", [
+        Case(edit("  edge base -- shelf : 10 s;", "  edge base -- shelf : 10 s;\n"
+                  "  edge base -> shelf : 20 s;"),
+             located("more than one edge from 'base' to 'shelf'"), at="base -> shelf")],
+        doc="Two edges join the same pair in the same direction (an undirected edge counts "
+            "both ways); put both travel times in one distribution instead."),
+    # ---- planner and reward structures -------------------------------------------------------
+    Entry("compiler/checker.py",
+          "f'second planner block (the first is at {planners[0].pos})'", [
+              Case(BASE + "planner { model = I-AD-FN; }\nplanner { model = I-ST-FN; }\n",
+                   located("second planner block (the first is at {dir}/m.uvm:13:19)"),
+                   at="I-ST-FN")]),
+    Entry("compiler/checker.py", "str(err)", [
+        Case(BASE + "planner { model = I-XX-FN; }\n",
+             located("unknown model variant 'I-XX-FN': expected SERVICE-DIFFICULTY-NAVIGATION "
+                     "with SERVICE in I, S; DIFFICULTY in AD, ST, ND; NAVIGATION in FN, TSP "
+                     "(e.g. I-AD-FN)"), at="I-XX-FN")],
+        doc="The planner block names a variant that does not exist."),
+    Entry("compiler/checker.py", "f'duplicate reward structure {decl.name!r}'", [
+        Case(BASE + 'rewards "reward" { uv.L1 : 1; }\n',
+             located("duplicate reward structure 'reward'"), at='"reward"')],
+        doc='Reward structure names must be unique; "reward" (the level rewards) always '
+            "exists."),
+    Entry("compiler/checker.py", "f'service {item.service!r} has no level {item.level!r}'", [
+        Case(BASE + 'rewards "r" { uv.L9 : 1; }\n',
+             located("service 'uv' has no level 'L9'"), at="uv.L9")]),
+    Entry("compiler/checker.py", "f'negative reward {value:g}'", [
+        Case(BASE + 'rewards "r" { uv.L1 : -2; }\n', located("negative reward -2"), at="-2")]),
+    Entry("compiler/checker.py", "f'the rewards of {name!r} add up to {total:g} over all tasks, "
+                                 "more than {MAX_REWARD_TOTAL:g}'", [
+        Case(edit("reward 10", "reward 1e301"),
+             located("the rewards of 'reward' add up to 1e+301 over all tasks, more than 1e+300"),
+             at="uv {"),
+        Case(BASE + 'rewards "r" { uv.L1 : 1e301; }\n',
+             located("the rewards of 'r' add up to 1e+301 over all tasks, more than 1e+300"),
+             at='"r"')],
+        doc="Every reward of a structure, over all tasks, must add up to at most 1e300; the "
+            "location is the reward structure, or for the level rewards the service."),
+    # ---- labels and properties ----------------------------------------------------------------
+    Entry("compiler/checker.py", "f'duplicate label {decl.name!r}'", [
+        Case(BASE + 'label "x" = true;\nlabel "x" = false;\n', located("duplicate label 'x'"),
+             at=('"x"', 2)),
+        Case(BASE + 'label "end" = true;\n', located("duplicate label 'end'"), at='"end"')],
+        doc='Label names must be unique; "end" is built in.'),
+    Entry("compiler/checker.py", "f'duplicate property {decl.name!r}'", [
+        Case(BASE + 'property "p" = Pmax=? [ F "end" ];\nproperty "p" = Pmin=? [ F "end" ];\n',
+             located("duplicate property 'p'"), at=('"p"', 2))]),
+    Entry("compiler/checker.py",
+          "f\"unknown reward structure {reward!r} (known: {', '.join(sorted(rewards))})\"", [
+              Case(BASE + 'property "p" = R{"time"}max=? [ F "end" ];\n',
+                   located("unknown reward structure 'time' (known: reward)"), at="R{")]),
+    Entry("compiler/checker.py", "'a reward structure name goes with R, not P'", [
+        Case(BASE + 'property "p" = P{"reward"}max=? [ F "end" ];\n',
+             located("a reward structure name goes with R, not P"), at="P{")]),
+    Entry("compiler/checker.py", "f'unknown label {name!r}'", [
+        Case(BASE + 'property "p" = Pmax=? [ F "done" ];\n', located("unknown label 'done'"),
+             at='"done"'),
+        Case(BASE, "<property 1>:1:12: unknown label 'nope'",
+             args=("--horizon", "1min", "-p", 'Pmax=? [ F "nope" ]'))]),
+    Entry("compiler/checker.py", "f'label {name!r} is defined in terms of itself'", [
+        Case(BASE + 'label "a" = "b";\nlabel "b" = !"a";\n',
+             located("label 'a' is defined in terms of itself"), at=('"a"', 2))]),
+    Entry("compiler/checker.py", "f'unknown node {expr.node!r}'", [
+        Case(BASE + 'label "x" = at dock;\n', located("unknown node 'dock'"), at="dock"),
+        Case(BASE + 'label "x" = level dock >= 1;\n', located("unknown node 'dock'"),
+             at="level dock")],
+        sites=2, doc="`at NODE` or `level NODE ...` in a label names no declared node."),
+    Entry("compiler/checker.py", "f'node {expr.node!r} has no task, so no level'", [
+        Case(BASE + 'label "x" = level base >= 1;\n',
+             located("node 'base' has no task, so no level"), at="level base")]),
+    Entry("compiler/checker.py", "f'level {level} is above the top level {service.max_level} "
+                                 "of service {service.name!r}'", [
+        Case(BASE + 'label "x" = all levels >= 2;\n',
+             located("level 2 is above the top level 1 of service 'uv'"), at="all levels")]),
+    Entry("compiler/checker.py", "f'service {service.name!r} has no level {expr.level!r}'", [
+        Case(BASE + 'label "x" = level shelf >= L9;\n',
+             located("service 'uv' has no level 'L9'"), at="level shelf")]),
+    Entry("compiler/checker.py", "f'formula nested too deeply: more than {MAX_FORMULA_DEPTH} "
+                                 "operators and labels inside each other'", [
+        Case(BASE + 'label "a0" = true;\n' + NOT_CHAIN,
+             located("formula nested too deeply: more than 200 operators and labels inside "
+                     "each other"), at='!"a199"'),
+        Case(BASE + NOT_CHAIN_REVERSED + 'label "a0" = true;\n',
+             located("formula nested too deeply: more than 200 operators and labels inside "
+                     "each other"), at='!"a158"')],
+        sites=2, doc="A label or property more than 200 deep once the labels it uses are "
+                     "written out (the depth of the formula, or of resolving the labels it "
+                     "uses)."),
+    Entry("compiler/checker.py", "f'formula too large: {size:,} operators and atoms once the "
+                                 "labels it uses are written out (at most "
+                                 "{MAX_FORMULA_SIZE:,})'", [
+        Case(BASE + DOUBLING,
+             located("formula too large: 16,383 operators and atoms once the labels it uses "
+                     "are written out (at most 10,000)"), at='"b12" | "b12"')],
+        doc="A label or property of more than 10,000 operators and atoms written out: labels "
+            "that use each other twice double in size."),
+    # ---- planning models (compiler/build.py, labels.py, tour.py, prism_tour.py) -----------------
+    Entry("compiler/build.py", "f\"model variant {variant} is not yet supported (supported: "
+                               "{', '.join(sorted(SUPPORTED))})\"", [
+        Case(BASE + "planner { model = I-ST-FN; }\n",
+             located("model variant I-ST-FN is not yet supported (supported: I-AD-FN)"),
+             at="I-ST-FN", api=_api_unsupported_variant)],
+        doc="Every variant is supported today; the message exists for variants still to "
+            "come (shown with the supported set reduced to I-AD-FN)."),
+    Entry("compiler/build.py", "f\"service {service.name!r} has no durations for "
+                               "{', '.join(missing)}, which {variant} needs\"", [
+        Case(edit("0 -> 1", "0 -> 1 { easy: {5 s: 1}; hard: {5 s: 1}; }\n  duration 1 -> 2",
+                  TWO_LEVELS.replace("loglinear (1, 2)", "0 -> 1")),
+             "{dir}/m.uvm:3:9: service 'uv' has no durations for 0 -> 2, which S-ST-FN needs",
+             args=("--horizon", "1min", "--model", "S-ST-FN"))],
+        doc="Single service (S-...) jumps from any level to any higher one, so it needs "
+            "every `duration L -> L'` block (or a log-linear block)."),
+    Entry("compiler/build.py", "'the horizon must not be negative'", [
+        Case(BASE, "the horizon must not be negative", api=_api_negative_horizon)],
+        doc="Python API only: `build` with a negative number of steps."),
+    Entry("compiler/build.py", "f'{horizon_steps:,} time steps is more than "
+                               "{MAX_HORIZON_STEPS:,}: shorten the horizon or take a longer "
+                               "time_step'", [
+        Case(BASE, cli("2,000,000 time steps is more than 1,000,000: shorten the horizon or "
+                       "take a longer time_step"), args=("--horizon", "1e7"))],
+        doc="A horizon of more than 10^6 time steps (here 10^7 s of 5 s steps): the model "
+            "would fit in memory but take hours to solve."),
+    Entry("compiler/labels.py", "'this planning model does not keep the level of every "
+                                "location; a label over all levels needs a free-navigation "
+                                "model'", [
+        Case(BASE, "this planning model does not keep the level of every location; a label "
+             "over all levels needs a free-navigation model", api=_api_levels_unknown),
+        Case(BASE, cli("this planning model does not keep the level of every location; a "
+                       "label over all levels needs a free-navigation model"),
+             args=("--horizon", "1min", "--model", "I-ST-TSP", "-p",
+                   "Pmax=? [ F all levels >= 1 ]"))],
+        doc="A TSP model keeps only the current stop's level, so it cannot answer a query "
+            "over the levels of all locations (a model's own such property prints n/a)."),
+    Entry("compiler/prism_tour.py", "_LEVELS_UNKNOWN", [
+        Case(LEVEL_PROPS, cli("this planning model does not keep the level of every "
+                              "location; a label over levels needs a free-navigation model"),
+             args=("--horizon", "1min", "--model", "I-ST-TSP", "--export-prism", "@out.prism"))],
+        doc="Exporting a TSP model to PRISM with a property over levels."),
+    Entry("compiler/tour.py", "f'task node {mission.nodes[node].name!r} is not reachable from "
+                              "the start node; a TSP tour needs every task reachable'", [
+        Case(edit("edge base -- shelf", "edge shelf -> base"),
+             located("task node 'shelf' is not reachable from the start node; a TSP tour "
+                     "needs every task reachable"), at="shelf uv",
+             args=("--horizon", "1min", "--model", "I-ST-TSP"))],
+        doc="TSP models visit every task: each must be reachable from the start node. The "
+            "location is the task."),
+    Entry("compiler/tour.py", "\"no visiting order of the task locations exists along the "
+                              "map's directed edges; a TSP tour needs a path from each stop "
+                              "to the next\" + ('' if exact else ' (the tour heuristic found "
+                              "none)')", [
+        Case(edit("  edge base -- shelf : 10 s;",
+                  "  node b; task b uv difficulty {easy: 1};\n"
+                  "  edge base -> shelf : 10 s; edge base -> b : 10 s;"),
+             cli("no visiting order of the task locations exists along the map's directed "
+                 "edges; a TSP tour needs a path from each stop to the next"),
+             args=("--horizon", "1min", "--model", "I-ST-TSP"))],
+        doc="The directed edges allow no order that visits every task (here: two dead ends)."),
+    # ---- memory (compiler/memory.py) -------------------------------------------------------
+    Entry("compiler/memory.py", "f'memory budget {text!r} is not a size: expected e.g. 4GB, "
+                                "512MB'", [
+        Case(BASE, cli("memory budget 'lots' is not a size: expected e.g. 4GB, 512MB"),
+             args=("--horizon", "1min", "--max-memory", "lots"))]),
+    Entry("compiler/memory.py", "f'memory budget {text!r} must be positive'", [
+        Case(BASE, cli("memory budget '0GB' must be positive"),
+             args=("--horizon", "1min", "--max-memory", "0GB"))]),
+    Entry("compiler/memory.py", "f'{variant} at {horizon_steps} steps needs about "
+                                "{_gb(need)}, more than the memory budget of {_gb(budget)} "
+                                "(--max-memory){hint}'", [
+        Case(None, cli("I-AD-FN at 120 steps needs about 0.27 GB, more than the memory budget "
+                       "of 0.10 GB (--max-memory); a simpler model that fits: I-ND-FN (about "
+                       "83 MB), I-AD-TSP (about 0 MB), I-ST-TSP (about 0 MB)"),
+             args=("--horizon", "10min", "--max-memory", "100MB"),
+             files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
+                    "SHIPPED uv_tiny_service.uvm"})],
+        doc="The model would not fit in the memory budget (default 70% of the memory "
+            "available): the estimate, and simpler planning models that fit."),
+    # ---- the command line (uvcheck/api.py) ------------------------------------------------------
+    Entry("uvcheck/api.py", "f'horizon {text!r} is not a time: expected a number with an "
+                            "optional unit s, min or h (e.g. 10min)'", [
+        Case(BASE, cli("horizon 'ten' is not a time: expected a number with an optional unit "
+                       "s, min or h (e.g. 10min)"), args=("--horizon", "ten")),
+        Case(BASE, cli("horizon '5 parsecs' is not a time: expected a number with an optional "
+                       "unit s, min or h (e.g. 10min)"), args=("--horizon", "5 parsecs")),
+        Case(BASE, cli("horizon '-5min' is not a time: expected a number with an optional "
+                       "unit s, min or h (e.g. 10min)"), args=("--horizon", "-5min"))]),
+    Entry("uvcheck/api.py", "f'horizon {text!r} must be a positive time'", [
+        Case(BASE, cli("horizon '0' must be a positive time"), args=("--horizon", "0")),
+        Case(BASE, cli("horizon '1e400h' must be a positive time"), args=("--horizon", "1e400h"))]),
+    Entry("uvcheck/api.py", "\"no horizon: give --horizon T, --alpha A1,A2,... or 'horizon = "
+                            "T;' in the model header\"", [
+        Case(edit(" horizon = 30 s;", ""), cli("no horizon: give --horizon T, --alpha A1,A2,... "
+                                               "or 'horizon = T;' in the model header"),
+             args=())]),
+    Entry("uvcheck/api.py", "str(err)", [
+        Case(BASE, cli("unknown model variant 'X-Y-Z': expected SERVICE-DIFFICULTY-NAVIGATION "
+                       "with SERVICE in I, S; DIFFICULTY in AD, ST, ND; NAVIGATION in FN, TSP "
+                       "(e.g. I-AD-FN)"), args=("--horizon", "1min", "--model", "X-Y-Z"))],
+        doc="`--model` names a variant that does not exist."),
+    Entry("uvcheck/api.py", "f'horizon of {seconds:g} s is more than {MAX_HORIZON_STEPS:.0e} "
+                            "time steps of {mission.time_step:g} s'", [
+        Case(BASE, cli("horizon of 1e+10 s is more than 1e+09 time steps of 5 s"),
+             args=("--horizon", "1e10"))],
+        doc="A horizon (or the time bound of an alpha) of more than 10^9 time steps, refused "
+            "before any estimate of the memory."),
+    Entry("uvcheck/api.py", "'give either a horizon (--horizon) or alpha (--alpha), not both'", [
+        Case(BASE, cli("give either a horizon (--horizon) or alpha (--alpha), not both"),
+             args=("--horizon", "1min", "--alpha", "1"))]),
+    Entry("uvcheck/api.py", "f'alpha {alpha!r} gives a time bound of 0 s'", [
+        Case(edit("  task shelf uv difficulty {easy: 0.5, hard: 0.5};\n", ""),
+             "alpha () gives a time bound of 0 s", api=_api_zero_alpha)],
+        doc="Python API only: an empty alpha for a map without tasks (on the command line an "
+            "empty alpha is refused earlier)."),
+    # ---- alpha: the time bound from fractions of locations per level (compiler/alpha.py) -----
+    Entry("compiler/alpha.py", "f'alpha {text!r} is not a list of fractions: expected e.g. "
+                               "1,0,0 or 0.5,0.5,0'", [
+        Case(BASE, cli("alpha 'half' is not a list of fractions: expected e.g. 1,0,0 or "
+                       "0.5,0.5,0"), args=("--alpha", "half"))]),
+    Entry("compiler/alpha.py", "f'alpha {text!r}: every fraction must be between 0 and 1'", [
+        Case(BASE, cli("alpha '2': every fraction must be between 0 and 1"),
+             args=("--alpha", "2"))]),
+    Entry("compiler/alpha.py", "f'alpha {text!r}: the fractions sum to {sum(values):g}, more "
+                               "than 1'", [
+        Case(TWO_LEVELS, cli("alpha '0.6,0.6': the fractions sum to 1.2, more than 1"),
+             args=("--alpha", "0.6,0.6"))]),
+    Entry("compiler/alpha.py", "f'alpha gives a fraction for level {len(alpha)} but the "
+                               "services have at most {top} levels'", [
+        Case(BASE, cli("alpha gives a fraction for level 2 but the services have at most 1 "
+                       "levels"), args=("--alpha", "0,1"))],
+        doc="A positive fraction for a level no service has (trailing zeros are fine)."),
+    # ---- check: writing and exact mode (uvcheck/cli.py) -----------------------------------------
+    Entry("uvcheck/cli.py", "f'cannot write {err.filename or export_prism}: {err.strerror}'", [
+        Case(BASE, cli("cannot write {dir}/f.txt/sub: Not a directory"),
+             args=("--horizon", "1min", "--export-prism", "@f.txt/sub/out.prism"),
+             files={"f.txt": "not a folder\n"})],
+        doc="`--export-prism` names a file that cannot be written (here its folder would be "
+            "inside a file)."),
+    Entry("uvcheck/cli.py", "str(err)", [
+        Case(BASE, cli("exact mode: more than 200,000 (configuration, time) pairs are "
+                       "reachable; it is for small models: use the float engine (the default) "
+                       "or a shorter horizon"), args=("--horizon", "150h", "--exact"))],
+        doc="`--exact` (rational arithmetic) is for small models: at most 200,000 "
+            "(configuration, time) pairs."),
+    # ---- simulate and policy files (uvcheck/api.py, uvcheck/cli.py, compiler/world.py,
+    #      compiler/controllers.py) ---------------------------------------------------------
+    Entry("uvcheck/api.py", "'--runs must be at least 1'", [
+        Case(BASE, cli("--runs must be at least 1"), command="simulate", args=("--runs", "0"))]),
+    Entry("uvcheck/api.py", "'--baseline runs the rule-based baseline: it takes no --model or "
+                            "--policy'", [
+        Case(BASE, cli("--baseline runs the rule-based baseline: it takes no --model or "
+                       "--policy"), command="simulate",
+             args=("--baseline", "--model", "I-AD-FN"))]),
+    Entry("uvcheck/api.py", "'--policy gives the policy (and its model): drop --model'", [
+        Case(BASE, cli("--policy gives the policy (and its model): drop --model"),
+             command="simulate", args=("--policy", "@p.csv", "--model", "I-AD-FN"),
+             prepare=_policy())]),
+    Entry("uvcheck/cli.py", "'--policy-out needs a policy; the baseline has none'", [
+        Case(BASE, cli("--policy-out needs a policy; the baseline has none"),
+             command="simulate", args=("--baseline", "--policy-out", "@out.csv"))]),
+    Entry("compiler/world.py", "f'the world model must be a free-navigation model (e.g. "
+                               "I-AD-FN), not {variant}: the world is the map as the robot "
+                               "meets it'", [
+        Case(BASE, cli("the world model must be a free-navigation model (e.g. I-AD-FN), not "
+                       "I-ST-TSP: the world is the map as the robot meets it"),
+             command="simulate", args=("--world", "I-ST-TSP", "--runs", "5"))]),
+    Entry("compiler/world.py", "f'the {self.variant} world of {len(self.mission.tasks)} "
+                               "locations has about {float(configs):.1e} configurations: too "
+                               "many for the exact evaluation (simulation works)'", [
+        Case(BASE, "the I-AD-FN world of 20 locations has about 3.0e+13 configurations: too "
+             "many for the exact evaluation (simulation works)", api=_api_world_too_large)],
+        doc="`uvcheck simulate` prints it as a note (`No exact evaluation: ...`) and still "
+            "simulates; here from the world model of models/maps/library_20.uvm."),
+    Entry("compiler/controllers.py", "f'a {pv} policy needs the difficulty, which the {wv} "
+                                     "world does not observe'", [
+        Case(BASE, cli("a I-AD-FN policy needs the difficulty, which the I-ND-FN world does "
+                       "not observe"), command="simulate",
+             args=("--model", "I-AD-FN", "--world", "I-ND-FN", "--runs", "5"))]),
+    Entry("compiler/controllers.py", "f'an incremental policy ({pv}) cannot run in a "
+                                     "single-service world ({wv}): it would serve twice in one "
+                                     "visit'", [
+        Case(BASE, cli("an incremental policy (I-AD-FN) cannot run in a single-service world "
+                       "(S-ST-FN): it would serve twice in one visit"), command="simulate",
+             args=("--model", "I-AD-FN", "--world", "S-ST-FN", "--runs", "5"))]),
+    Entry("compiler/controllers.py", "f\"cannot translate the policy's action "
+                                     "{missing[0]!r}\"", [
+        Case(BASE, "cannot translate the policy's action 'dance'",
+             api=_api_untranslatable_action)],
+        doc="Internal: a policy whose action the world model has no meaning for."),
+    Entry("compiler/controllers.py", "f'the target level must be between 1 and {top}, not "
+                                     "{target_level}'", [
+        Case(BASE, cli("the target level must be between 1 and 1, not 5"), command="simulate",
+             args=("--baseline", "--target-level", "5", "--runs", "5"))]),
+    Entry("compiler/controllers.py", "f'unknown policy format {fmt!r}: expected csv or json'", [
+        Case(BASE, "unknown policy format 'xml': expected csv or json", api=_api_policy_format)],
+        doc="Python API only: `policy_text` with a format other than csv or json."),
+    Entry("compiler/controllers.py", "f\"{self.path}: no valid 'variant' in the policy file\"", [
+        Case(BASE, cli("{dir}/p.csv: no valid 'variant' in the policy file"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=lambda t: t.replace("# variant: I-AD-FN", "# variant: X")))]),
+    Entry("compiler/controllers.py", "f\"{self.path}: no valid 'horizon_steps' in the policy "
+                                     "file\"", [
+        Case(BASE, cli("{dir}/p.csv: no valid 'horizon_steps' in the policy file"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=lambda t: t.replace("# horizon_steps: 6",
+                                                      "# horizon_steps: six")))]),
+    Entry("compiler/controllers.py", "f\"{self.path}: the policy is for model "
+                                     "{self.meta['model']!r}, not {mission.name!r}\"", [
+        Case(BASE, cli("{dir}/p.csv: the policy is for model 'other', not 'm'"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=lambda t: t.replace("# model: m\n", "# model: other\n")))]),
+    Entry("compiler/controllers.py", "f\"{self.path}: expected the columns {','.join(expected)}, "
+                                     "found {','.join(self.columns)}\"", [
+        Case(BASE, cli("{dir}/p.csv: expected the columns tau,node,level.shelf,difficulty,action, "
+                       "found tau,node,level.shelf,action"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=lambda t: t.replace("level.shelf,difficulty,action",
+                                                      "level.shelf,action")))]),
+    Entry("compiler/controllers.py", "f'{self.path}: the policy file has no rows'", [
+        Case(BASE, cli("{dir}/p.csv: the policy file has no rows"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: [])))]),
+    Entry("compiler/controllers.py", "f'{self.path}: a row does not describe a state of "
+                                     "{compiled.variant} ({err})'", [
+        Case(BASE, cli("{dir}/p.csv: a row does not describe a state of I-AD-FN ('dock')"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: [rows[0].replace("base", "dock", 1)]
+                                        + rows[1:])))]),
+    Entry("compiler/controllers.py", "f'{self.path}: row {bad + 1} is not a state of "
+                                     "{compiled.variant}'", [
+        Case(BASE, cli("{dir}/p.csv: row 2 is not a state of I-AD-FN"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: rows[:1] + ["99" + rows[1][1:]]
+                                        + rows[2:])))]),
+    Entry("compiler/controllers.py", "f'{self.path}: unknown action {err.args[0]!r}'", [
+        Case(BASE, cli("{dir}/p.csv: unknown action 'dance'"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0] + ",dance"]
+                                        + rows[1:])))]),
+    Entry("compiler/controllers.py", "f\"{self.path}: row {bad + 1}: action "
+                                     "{rows[bad][col['action']]!r} is not available in that "
+                                     "state\"", [
+        Case(BASE, cli("{dir}/p.csv: row 1: action 'serve shelf 0->1' is not available in "
+                       "that state"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0]
+                                                      + ",serve shelf 0->1"] + rows[1:])))]),
+    Entry("compiler/controllers.py", "f'cannot read the policy file {path}: {err.strerror}'", [
+        Case(BASE, cli("cannot read the policy file {dir}/missing.csv: No such file or "
+                       "directory"), command="simulate",
+             args=("--policy", "@missing.csv", "--runs", "5"))]),
+    Entry("compiler/controllers.py", "f'{path}: not a uvcheck policy file (JSON)'", [
+        Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
+             args=("--policy", "@p.json", "--runs", "5"), prepare=_write("p.json", "{}"))]),
+    Entry("compiler/controllers.py", "f'{path}: not a uvcheck policy file (no header)'", [
+        Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (no header)"), command="simulate",
+             args=("--policy", "@p.csv", "--runs", "5"), prepare=_write("p.csv", "\n"))]),
+    Entry("compiler/controllers.py", "f\"{path}: not a uvcheck policy file (format "
+                                     "{meta.get('format')!r})\"", [
+        Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (format None)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_write("p.csv", "tau,node,action\n0,base,stop\n"))]),
+]
+
+CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]
+
+
+# ---- the sites in the source ---------------------------------------------------------------
+def error_sites() -> Counter:
+    """(file, template) of every ModelError(...) call in the compiler and the CLI layer."""
+    sites = Counter()
+    for path in SOURCES:
+        tree = pyast.parse(path.read_text(encoding="utf-8"))
+        for node in pyast.walk(tree):
+            if (isinstance(node, pyast.Call) and isinstance(node.func, pyast.Name)
+                    and node.func.id == "ModelError" and node.args):
+                sites[(path.relative_to(REPO).as_posix(), pyast.unparse(node.args[0]))] += 1
+    return sites
+
+
+def test_every_error_site_is_catalogued():
+    """A new, removed or reworded ModelError needs its catalogue entry (and docs/errors.md)."""
+    catalogued = Counter({(e.file, e.template): e.sites for e in CATALOGUE})
+    in_code = error_sites()
+    assert len(CATALOGUE) == len(catalogued), "a template is catalogued twice"
+    missing = in_code - catalogued
+    stale = catalogued - in_code
+    assert not missing, f"ModelError sites without a catalogue entry: {sorted(missing)}"
+    assert not stale, f"catalogue entries whose code is gone or reworded: {sorted(stale)}"
+
+
+def test_the_catalogue_counts_its_sites():
+    assert sum(e.sites for e in CATALOGUE) == sum(error_sites().values())
+
+
+# ---- running a case --------------------------------------------------------------------------
+def _materialise(case: Case, folder: Path) -> Path:
+    for name, content in case.files.items():
+        target = folder / name
+        target.parent.mkdir(parents=True, exist_ok=True)
+        if isinstance(content, str) and content.startswith("SHIPPED "):
+            content = (REPO / "models" / content.split(" ", 1)[1]).read_text(encoding="utf-8")
+        if isinstance(content, bytes):
+            target.write_bytes(content)
+        else:
+            target.write_text(content, encoding="utf-8")
+    if case.text is not None:
+        (folder / "m.uvm").write_text(case.text, encoding="utf-8")
+    return folder / case.model
+
+
+def expected_line(case: Case, folder: Path) -> str:
+    message = case.message.replace("{dir}", str(folder))
+    if case.at is not None:
+        needle, nth = case.at if isinstance(case.at, tuple) else (case.at, 1)
+        text = case.text
+        offset = -1
+        for _ in range(nth):
+            offset = text.index(needle, offset + 1)
+        line = text.count("\n", 0, offset) + 1
+        column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+        message = message.replace("{line}", str(line)).replace("{column}", str(column))
+    return message
+
+
+def run_case(case: Case, folder: Path) -> tuple[int, str, str]:
+    """(exit code, stdout, stderr) of the case, in-process; a traceback fails the test."""
+    from uvcheck.compiler.errors import ModelError
+    path = _materialise(case, folder)
+    if case.api is not None:
+        with pytest.raises(ModelError) as caught:
+            case.api(folder)
+        return 2, "", str(caught.value) + "\n"
+    if case.prepare is not None:
+        case.prepare(folder)
+    args = list(case.args)
+    if args == ["chmod000"]:
+        os.chmod(path, 0)
+        args = ["--horizon", "1min"]
+    args = [str(folder / a[1:]) if a.startswith("@") else a for a in args]
+    quiet = ["-q"] if case.command == "check" else []
+    result = CliRunner().invoke(main, [case.command, str(path), *quiet, *args],
+                                catch_exceptions=False)
+    return result.exit_code, result.stdout, result.stderr
+
+
+def _case_id(pair) -> str:
+    entry, case = pair
+    return re.sub(r"\W+", "_", case.message.replace("{dir}", "")[:60]).strip("_")
+
+
+@pytest.mark.parametrize("entry, case", [
+    pytest.param(e, c, marks=[pytest.mark.xfail(strict=True, reason=c.xfail)] if c.xfail else [],
+                 id=_case_id((e, c))) for e, c in CASES])
+def test_catalogued_error(entry, case, tmp_path):
+    if case.args == ("chmod000",) and os.geteuid() == 0:
+        pytest.skip("running as root: chmod 000 does not stop root from reading")
+    code, out, err = run_case(case, tmp_path)
+    assert code == 2 and out == "", (code, out, err)
+    assert err == expected_line(case, tmp_path) + "\n"
+    line = err.rstrip("\n")
+    if case.at is not None or re.match(r"\{dir\}/m\.uvm:\d", case.message):
+        assert LOCATED.match(line)
+
+
+def test_docs_list_every_catalogued_message():
+    """docs/errors.md shows each message (with the folder written as `models/`)."""
+    docs = (REPO / "docs" / "errors.md").read_text(encoding="utf-8")
+    for entry in CATALOGUE:
+        shown = [doc_message(case) for case in entry.cases if not case.xfail]
+        assert not shown or any(message in docs for message in shown), shown
+        assert f"`{entry.file}`" in docs
+
+
+def doc_message(case: Case) -> str:
+    """The message as docs/errors.md shows it: the folder is `models/`, the location the
+    one the test computes."""
+    return expected_line(case, Path("models")).replace("{dir}", "models")
+
+
+# ---- limits: files, horizons, budgets ----------------------------------------------------------
+ONE = BASE
+
+
+def script(*args, timeout=120):
+    """The installed console script, as a user runs it."""
+    return subprocess.run([str(SCRIPT), *map(str, args)], capture_output=True, text=True,
+                          timeout=timeout)
+
+
+def assert_one_line_error(proc, message):
+    assert proc.returncode == 2, proc
+    assert proc.stdout == ""
+    lines = proc.stderr.splitlines()
+    assert len(lines) == 1 and "Traceback" not in proc.stderr, proc.stderr
+    assert message in lines[0], lines[0]
+
+
+@pytest.mark.parametrize("kind, message", [
+    ("missing", "missing.uvm: no such file"),
+    ("directory", "is a directory, expected a .uvm file"),
+    ("binary", "is a binary file, expected .uvm text"),
+    ("latin1", ":1:1: not UTF-8 text (byte"),
+    ("unreadable", "cannot read: Permission denied"),
+    ("empty", ":1:1: no model header"),
+])
+def test_files_that_are_not_models(tmp_path, kind, message):
+    path = tmp_path / "m.uvm"
+    if kind == "missing":
+        path = tmp_path / "missing.uvm"
+    elif kind == "directory":
+        path = tmp_path
+    elif kind == "binary":
+        path.write_bytes(bytes(range(256)) * 4)
+    elif kind == "latin1":
+        path.write_bytes(BASE.replace("m", "é").encode("latin-1"))
+    elif kind == "unreadable":
+        if os.geteuid() == 0:
+            pytest.skip("running as root: chmod 000 does not stop root from reading")
+        path.write_text(BASE)
+        path.chmod(0)
+    elif kind == "empty":
+        path.write_text("")
+    assert_one_line_error(script(path, "--horizon", "1min"), message)
+
+
+@pytest.mark.parametrize("horizon, message", [
+    ("0", "horizon '0' must be a positive time"),
+    ("0min", "horizon '0min' must be a positive time"),
+    ("-1", "horizon '-1' is not a time"),
+    ("-5min", "horizon '-5min' is not a time"),
+    ("ten", "horizon 'ten' is not a time"),
+    ("nan", "horizon 'nan' is not a time"),
+    ("inf", "horizon 'inf' is not a time"),
+    ("5 parsecs", "horizon '5 parsecs' is not a time"),
+    ("5 days", "horizon '5 days' is not a time"),
+    ("", "horizon '' is not a time"),
+    ("1e400", "horizon '1e400' must be a positive time"),
+])
+def test_horizons_that_are_not_times(write_model, horizon, message):
+    result = CliRunner().invoke(main, [str(write_model(ONE)), "--horizon", horizon],
+                                catch_exceptions=False)
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == f"uvcheck: error: {message}" + result.stderr.split(message, 1)[1]
+    assert result.stderr.count("\n") == 1
+
+
+def test_a_horizon_too_long_for_the_model_stops_at_the_guard(models):
+    # The default budget (70% of the memory available) and an absurd horizon: the guard's
+    # estimate, at once, instead of the operating system killing the process.
+    started = time.perf_counter()
+    proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h")
+    assert time.perf_counter() - started < 30
+    assert_one_line_error(proc, "I-AD-FN at 720000000 steps needs about ")
+    assert "more than the memory budget of" in proc.stderr
+
+
+def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):
+    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
+    assert_one_line_error(proc, "I-AD-FN at 120 steps needs about 0.27 GB, more than the "
+                                "memory budget of 0.10 GB (--max-memory); a simpler model "
+                                "that fits:")
+
+
+def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):
+    # 20 locations of 4 levels: 4^20 level combinations.
+    nodes = "".join(f"  node s{i}; task s{i} uv difficulty {{easy: 0.5, hard: 0.5}};\n"
+                    f"  edge {'base' if i == 0 else f's{i - 1}'} -- s{i} : 10 s;\n"
+                    for i in range(20))
+    text = (TWO_LEVELS.replace("level L2 reward 5;", "level L2 reward 5; level L3 reward 1;")
+            .replace("loglinear (1, 2)", "loglinear (1, 2, 4)")
+            .replace("  task shelf uv difficulty {easy: 0.5, hard: 0.5};\n", nodes))
+    result = CliRunner().invoke(main, [str(write_model(text)), "--horizon", "1min"],
+                                catch_exceptions=False)
+    assert result.exit_code == 2 and result.stdout == ""
+    assert re.fullmatch(r"uvcheck: error: I-AD-FN at 12 steps needs about [0-9.]+ GB, more "
+                        r"than the memory budget of [0-9.]+ GB \(--max-memory\); a simpler "
+                        r"model that fits: .*\n", result.stderr), result.stderr
+
+
+def test_a_map_with_40_locations_stops_at_the_guard(write_model):
+    nodes = "".join(f"  node s{i}; task s{i} uv difficulty {{easy: 0.5, hard: 0.5}};\n"
+                    f"  edge {'base' if i == 0 else f's{i - 1}'} -- s{i} : 10 s;\n"
+                    for i in range(40))
+    text = (TWO_LEVELS.replace("level L2 reward 5;", "level L2 reward 5; level L3 reward 1;")
+            .replace("loglinear (1, 2)", "loglinear (1, 2, 4)")
+            .replace("  task shelf uv difficulty {easy: 0.5, hard: 0.5};\n", nodes))
+    result = CliRunner().invoke(main, [str(write_model(text)), "--horizon", "1min"],
+                                catch_exceptions=False)
+    assert result.exit_code == 2
+    assert "needs about" in result.stderr and "more than the memory budget" in result.stderr
+
+
+@pytest.mark.parametrize("budget", ["inf", "nan", "1e400GB"])
+def test_a_budget_that_is_not_finite_is_an_error(write_model, budget):
+    result = CliRunner().invoke(main, [str(write_model(ONE)), "--horizon", "1min",
+                                       "--max-memory", budget], catch_exceptions=False)
+    assert result.exit_code == 2
+    assert result.stderr == f"uvcheck: error: memory budget {budget!r} must be positive\n" or \
+        "is not a size" in result.stderr
+
+
+def test_no_traceback_reaches_the_terminal_for_a_broken_model(tmp_path):
+    path = tmp_path / "m.uvm"
+    path.write_text(BASE.replace("start base;", "start dock;"))
+    proc = script(path, "--horizon", "1min")
+    assert_one_line_error(proc, f"{path}:9:9: unknown node 'dock'")
