@@ -1,28 +1,13 @@
 """Optimal values of 1- and 2-location missions, computed by hand in each test."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import pytest
 
 from uvcheck.api import check
 
-ONE_SHELF = """
-model "one" { time_step = 5 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  level L2 reward 4;
-  duration loglinear (1, 2) {
-    easy: {10 s: 1};                  // 2 steps
-    hard: {20 s: 0.5, 30 s: 0.5};     // 4 or 6 steps
-  }
-}
-map {
-  node base; node shelf;
-  start base;
-  task shelf uv difficulty {easy: 0.5, hard: 0.5};
-  edge base -- shelf : 10 s;          // 2 steps
-}
-"""
+ONE_SHELF = (Path(__file__).parent / "data" / "one_shelf.uvm").read_text()  # hand-computed
 
 
 def test_one_location_single_level_fits_only_when_easy_or_lucky(write_model):

@@ -3,6 +3,7 @@ policy files (rows enumerated by hand, round trips), the `uvcheck policy` comman
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -29,24 +30,7 @@ def worker(horizon: int):
                     ("stop", "work", "sprint"), {"r": np.array([0.0, 1.0, 3.5, 3.5])},
                     sp.csr_matrix((0, 1)), 0, {"node": np.zeros(1, np.int32)})
 
-ONE_SHELF = """
-model "one" { time_step = 5 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  level L2 reward 4;
-  duration loglinear (1, 2) {
-    easy: {10 s: 1};                  // 2 steps
-    hard: {20 s: 0.5, 30 s: 0.5};     // 4 or 6 steps
-  }
-}
-map {
-  node base; node shelf;
-  start base;
-  task shelf uv difficulty {easy: 0.5, hard: 0.5};
-  edge base -- shelf : 10 s;          // 2 steps
-}
-"""
+ONE_SHELF = (Path(__file__).parent / "data" / "one_shelf.uvm").read_text()  # hand-computed
 
 
 def test_fallback_table_earlier_then_later_then_stop():

@@ -3,6 +3,8 @@ policy: simulated means against exact values, translated actions against the §5
 fallbacks and seeds."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -14,24 +16,7 @@ from uvcheck.compiler.variants import Variant
 from uvcheck.compiler.world import WorldModel
 from uvcheck.engine.simulate import simulate
 
-ONE_SHELF = """
-model "one" { time_step = 5 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  level L2 reward 4;
-  duration loglinear (1, 2) {
-    easy: {10 s: 1};                  // 2 steps
-    hard: {20 s: 0.5, 30 s: 0.5};     // 4 or 6 steps
-  }
-}
-map {
-  node base; node shelf;
-  start base;
-  task shelf uv difficulty {easy: 0.5, hard: 0.5};
-  edge base -- shelf : 10 s;          // 2 steps
-}
-"""
+ONE_SHELF = (Path(__file__).parent / "data" / "one_shelf.uvm").read_text()  # hand-computed
 
 HALL = """
 model "hall" { time_step = 1 s; }
