@@ -216,7 +216,8 @@ def test_sigint_at_a_chosen_point_of_the_write(export_case, tmp_path, point):
     out = tmp_path / "m.prism"
     out.write_text(OLD_MODEL)
     out.with_suffix(".props").write_text(OLD_PROPS)
-    proc = subprocess.run([sys.executable, "-c", SELF_INTERRUPT, point, str(model), "-q",
+    # -P: not the source folder on sys.path, the installed package
+    proc = subprocess.run([sys.executable, "-P", "-c", SELF_INTERRUPT, point, str(model), "-q",
                            "--export-prism", str(out)], capture_output=True, text=True,
                           timeout=120)
     assert proc.returncode != 0 and "Aborted" in proc.stderr, proc.stderr

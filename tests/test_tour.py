@@ -149,7 +149,8 @@ def test_tour_is_the_same_in_a_fresh_process():
               "import sys; print(plan_tour(load(sys.argv[1])).stops)")
     path = MODELS / "uv_tiny_fc.uvm"
     env = dict(os.environ, PYTHONHASHSEED="12345")
-    run = subprocess.run([sys.executable, "-c", script, str(path)], capture_output=True,
+    # -P: not the source folder on sys.path, the installed package
+    run = subprocess.run([sys.executable, "-P", "-c", script, str(path)], capture_output=True,
                          text=True, env=env, check=True)
     assert run.stdout.strip() == str(plan_tour(load(path)).stops)
 
