@@ -86,3 +86,36 @@ def test_evaluating_the_optimal_policy_gives_the_optimal_value_and_others_less()
     # V(0..2) = 0, V(3) = V(4) = .8·3.5 = 2.8, V(7) = .8·(3.5+V(4)) + .2·(3.5+V(2)) = 5.74.
     sprint = evaluate(mdp, query, lambda tau: np.array([2]))
     assert sprint.initial_value == pytest.approx(5.74, rel=1e-12)
+
+
+def retry_mdp():
+    """State 0: 'try' (reward 1; goal with p .4, else back to 0) or 'safe' (reward 4, goal
+    surely); state 1: the goal (self-loop). A cycle: not solvable by the time sweep."""
+    from uvcheck.engine.iterative import ExplicitMDP
+    transitions = sp.csr_matrix(np.array([[0.6, 0.4], [0.0, 1.0], [0.0, 1.0]]))
+    return ExplicitMDP(transitions, np.array([0, 2, 3])), np.array([1.0, 4.0, 0.0])
+
+
+def test_value_iteration_on_a_cyclic_model_by_hand():
+    from uvcheck.engine.iterative import value_iteration
+    mdp, reward = retry_mdp()
+    goal = np.array([False, True])
+    # Always try: expected tries until success = 1/.4 = 2.5, each earning 1.
+    rmin, _ = value_iteration(mdp, "R", "min", goal, reward)
+    rmax, _ = value_iteration(mdp, "R", "max", goal, reward)
+    assert rmin[0] == pytest.approx(2.5, rel=1e-5) and rmax[0] == pytest.approx(4.0)
+    pmax, _ = value_iteration(mdp, "P", "max", goal)
+    assert pmax[0] == pytest.approx(1.0)
+
+
+def test_value_iteration_stopping_criterion_and_divergence():
+    from uvcheck.engine.iterative import ExplicitMDP, NoConvergence, value_iteration
+    mdp, reward = retry_mdp()
+    goal = np.array([False, True])
+    # The error after k tries-only iterations is 2.5·.6^k: a looser epsilon stops earlier.
+    _, loose = value_iteration(mdp, "R", "min", goal, reward, epsilon=1e-2)
+    _, tight = value_iteration(mdp, "R", "min", goal, reward, epsilon=1e-8)
+    assert loose < tight
+    looping = ExplicitMDP(sp.csr_matrix(np.array([[1.0, 0.0], [0.0, 1.0]])), np.array([0, 1, 2]))
+    with pytest.raises(NoConvergence):  # reward 1 forever, target never reached
+        value_iteration(looping, "R", "max", goal, np.array([1.0, 0.0]), max_iterations=500)
