@@ -53,6 +53,10 @@ FILE_LEVEL = re.compile(r"^(uvcheck: error: )?[^:\n]+: (is a binary file, expect
                         r"no such file|is a directory, expected a \.uvm file)$")
 GUARD = re.compile(r"^uvcheck: error: [A-Z]+-[A-Z]+-[A-Z]+ at \d+ steps needs about .+, more "
                    r"than the memory budget of .+ \(--max-memory\); .+$")
+# The time guard, like the memory guard, is about the size of the job, not a place in a file.
+TIME_GUARD = re.compile(r"^uvcheck: error: ([\d,]+ time steps is more than [\d,]+: shorten the "
+                        r"horizon or take a longer time_step|horizon of .+ s is more than .+ time "
+                        r"steps of .+ s)$")
 VALUE = re.compile(r"^\S.*\s(-?[0-9][0-9.e+-]*|inf|n/a)\s{3}[RP]", re.M)
 OUTCOMES: Counter = Counter()
 
@@ -323,6 +327,8 @@ def check_outcome(folder: Path, seed: Seed, content, code: int, out: str, err: s
                    for n in written), written
     if GUARD.match(line):
         return "memory guard"
+    if TIME_GUARD.match(line):
+        return "time guard"
     if FILE_LEVEL.match(line):
         return "file error"
     match = LOCATED.match(line)
