@@ -163,8 +163,9 @@ class _FlatCounter:
         return int(round(in_time)) + to_end
 
 
-def model_size(mdp: TimedMDP) -> ModelSize:
-    """States, choices and transitions of the equivalent flat MDP."""
+def model_size(mdp: TimedMDP, progress: Callable[[int], None] | None = None) -> ModelSize:
+    """States, choices and transitions of the equivalent flat MDP; `progress(layers done)`
+    is called after each time layer."""
     counter = _FlatCounter(mdp)
     totals = np.zeros(3, dtype=np.int64)
 
@@ -172,6 +173,8 @@ def model_size(mdp: TimedMDP) -> ModelSize:
         totals[0] += np.count_nonzero(here)
         totals[1] += int(counter.config_choices[here].sum())
         totals[2] += counter.transitions(tau, here)
+        if progress is not None:
+            progress(tau + 1)
 
     reachable_layers(mdp, visit)
     states, choices, transitions = (int(x) + 1 for x in totals)  # the end state, its self-loop

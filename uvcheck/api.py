@@ -149,7 +149,9 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
     size = None
     if count_states:
         clock = time.perf_counter()
-        size = model_size(compiled.mdp)
+        counting = (lambda done: progress("count", done, compiled.horizon_steps + 1)) \
+            if progress else None
+        size = model_size(compiled.mdp, counting)
         timings["count"] = time.perf_counter() - clock
     clock = time.perf_counter()
     values, solutions, not_applicable = {}, {}, {}

@@ -103,7 +103,8 @@ class _Progress:
             return
         width = 30
         filled = int(width * done / total)
-        sys.stderr.write(f"\rsolving {name} [{'#' * filled}{'.' * (width - filled)}] "
+        what = "counting states" if name == "count" else f"solving {name}"
+        sys.stderr.write(f"\r{what} [{'#' * filled}{'.' * (width - filled)}] "
                          f"{done}/{total} steps")
         if done == total:
             sys.stderr.write("\n")
