@@ -320,3 +320,30 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         sim.rewards, sim.summary(), value, policy.value if policy is not None else None,
         int(sim.fallbacks.sum()), int((sim.fallbacks > 0).sum()), controller.n_memory,
         tuple(notes), timings, policy)
+
+
+def explicit_mdp(path: str | Path, horizon: str | float | None = None,
+                 variant: str | None = None):
+    """The flat explicit MDP of a model (what PRISM or Storm would build), with a label
+    bit-vector per property target: for inspection and other tools; small models only.
+
+    >>> flat = explicit_mdp("models/uv_tiny.uvm", horizon="1min")   # doctest: +SKIP
+    >>> flat.n_states, flat.transitions.nnz                          # doctest: +SKIP
+    """
+    from uvcheck.engine.explicit import flatten
+    mission = load(path)
+    seconds, _ = resolve_horizon(mission, horizon)
+    chosen = None
+    if variant is not None:
+        try:
+            chosen = Variant.parse(variant)
+        except ValueError as err:
+            raise ModelError(str(err)) from None
+    compiled = build(mission, mission.horizon_steps(seconds), chosen)
+    targets = {}
+    for prop in resolve_properties(mission):
+        try:
+            targets[prop.name] = compiled.query(prop).target
+        except ModelError:
+            continue  # not answerable in this variant's state
+    return flatten(compiled.mdp, targets)

@@ -1,0 +1,138 @@
+"""The flat explicit MDP of a time-layered one: every reachable (configuration, τ) a state.
+
+The solver never needs this form (the time-layered sweep is exact and far smaller); it is
+what PRISM and Storm build, and what a user can inspect or hand to another tool: one CSR row
+per state-action choice, the choice offsets of each state, an action name and one reward per
+choice and structure, and a bit-vector per label. States are numbered layer by layer
+(τ = 0..H, configurations in index order), after an initial `observe` state when the start
+draws its difficulty, and the end state comes last. Built layer by layer with numpy: no
+Python loop over states.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+
+from .iterative import ExplicitMDP
+from .query import Target
+from .reachability import reachable_layers
+from .timed import TimedMDP
+
+
+@dataclass(frozen=True, eq=False)
+class FlatMDP(ExplicitMDP):
+    """An `ExplicitMDP` with what a model checker reports about it."""
+
+    initial: int = 0
+    time: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # τ per state
+    config: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64))  # -1: none
+    action_names: tuple[str, ...] = ()
+    choice_actions: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))
+    rewards: dict[str, np.ndarray] = field(default_factory=dict)
+    labels: dict[str, np.ndarray] = field(default_factory=dict)
+
+
+def _expand_chance(mdp: TimedMDP, rows, nodes, probs):
+    """Entries (row, chance node, p) → (row, configuration, p·q) through the chance rows."""
+    starts, counts = mdp.chance.indptr[nodes], np.diff(mdp.chance.indptr)[nodes]
+    offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
+    at = np.repeat(starts, counts) + offsets
+    return (np.repeat(rows, counts), mdp.chance.indices[at],
+            np.repeat(probs, counts) * mdp.chance.data[at])
+
+
+def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None) -> FlatMDP:
+    """The flat explicit MDP of `mdp`, with a bit-vector for each named target.
+
+    Its state, choice and transition counts are `reachability.model_size(mdp)`.
+    """
+    horizon, c = mdp.horizon_steps, mdp.n_configs
+    layers: list[np.ndarray] = []
+    reachable_layers(mdp, lambda tau, here: layers.append(np.flatnonzero(here)))
+    pseudo = 1 if mdp.initial >= c else 0
+    first_id = np.concatenate([[0], np.cumsum([len(r) for r in layers])]) + pseudo
+    end = int(first_id[-1])
+    n_states = end + 1
+
+    def state_ids(tau: np.ndarray, configs: np.ndarray) -> np.ndarray:
+        ids = np.full(len(tau), end, dtype=np.int64)
+        for t in np.unique(tau[tau <= horizon]):
+            pick = tau == t
+            ids[pick] = first_id[t] + np.searchsorted(layers[t], configs[pick])
+        return ids
+
+    rows, cols, vals, actions, rewards = [], [], [], [], {k: [] for k in mdp.rewards}
+    choice_counts, next_row = [], 0
+    if pseudo:  # the start draws its difficulty: one `observe` choice at τ = 0
+        node = np.array([mdp.initial - c])
+        r, cfg, p = _expand_chance(mdp, np.zeros(1, np.int64), node, np.ones(1))
+        rows.append(r)
+        cols.append(state_ids(np.zeros(len(cfg), np.int64), cfg))
+        vals.append(p)
+        actions.append(np.array([len(mdp.action_names)], np.int32))
+        for k in rewards:
+            rewards[k].append(np.zeros(1))
+        choice_counts.append(np.array([1]))
+        next_row = 1
+    per_config = np.diff(mdp.choice_starts)
+    for tau, configs in enumerate(layers):
+        counts = per_config[configs]
+        choice = (np.repeat(mdp.choice_starts[configs], counts) + np.arange(counts.sum())
+                  - np.repeat(np.cumsum(counts) - counts, counts))
+        sub = mdp.outcomes[choice]
+        local = np.repeat(np.arange(len(choice)), np.diff(sub.indptr)) + next_row
+        delay, target = np.divmod(sub.indices, mdp.width)
+        arrive = tau + delay
+        in_time = arrive <= horizon
+        direct = in_time & (target < c)
+        chance = in_time & (target >= c) & (target < mdp.end_column)
+        rows.append(local[direct])
+        cols.append(state_ids(arrive[direct], target[direct]))
+        vals.append(sub.data[direct])
+        if chance.any():
+            r, cfg, p = _expand_chance(mdp, local[chance], target[chance] - c, sub.data[chance])
+            arrival = np.repeat(arrive[chance], np.diff(mdp.chance.indptr)[target[chance] - c])
+            rows.append(r)
+            cols.append(state_ids(arrival, cfg))
+            vals.append(p)
+        gone = ~direct & ~chance  # past the horizon, or stop: the end state
+        rows.append(local[gone])
+        cols.append(np.full(gone.sum(), end))
+        vals.append(sub.data[gone])
+        ends_in_time = np.bincount(local[in_time] - next_row, weights=sub.data[in_time],
+                                   minlength=len(choice))
+        for k, per_choice in mdp.rewards.items():
+            rewards[k].append(per_choice[choice] * ends_in_time)
+        actions.append(mdp.choice_actions[choice])
+        choice_counts.append(counts)
+        next_row += len(choice)
+    rows.append(np.array([next_row]))  # the end state's self-loop
+    cols.append(np.array([end]))
+    vals.append(np.ones(1))
+    actions.append(np.array([len(mdp.action_names) + 1], np.int32))
+    for k in rewards:
+        rewards[k].append(np.zeros(1))
+    choice_counts.append(np.array([1]))
+    n_choices = next_row + 1
+    transitions = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows),
+                                                        np.concatenate(cols))),
+                                shape=(n_choices, n_states))
+    transitions.sum_duplicates()
+    time = np.concatenate([[0] * pseudo] + [np.full(len(r), t) for t, r in enumerate(layers)]
+                          + [[horizon + 1]]).astype(np.int64)
+    config = np.concatenate([[-1] * pseudo] + layers + [[-1]]).astype(np.int64)
+    labels = {}
+    for name, target in (targets or {}).items():
+        bits = np.zeros(n_states, dtype=bool)
+        bits[end] = target.at_end
+        if target.configs_at is not None:
+            for t, r in enumerate(layers):
+                bits[first_id[t]:first_id[t + 1]] = target.configs_at(t)[r]
+        labels[name] = bits
+    return FlatMDP(transitions, np.concatenate([[0], np.cumsum(np.concatenate(choice_counts))]),
+                   initial=0, time=time, config=config,
+                   action_names=mdp.action_names + ("observe", "end"),
+                   choice_actions=np.concatenate(actions).astype(np.int32),
+                   rewards={k: np.concatenate(v) for k, v in rewards.items()}, labels=labels)

@@ -1,0 +1,69 @@
+"""The flat explicit MDP: its sizes are the counted ones (checked against Storm elsewhere),
+and solving it by value iteration gives the sweep's values."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from uvcheck.api import load, resolve_properties
+from uvcheck.compiler.build import build
+from uvcheck.compiler.errors import ModelError
+from uvcheck.compiler.variants import Variant
+from uvcheck.engine.explicit import flatten
+from uvcheck.engine.iterative import value_iteration
+from uvcheck.engine.reachability import model_size
+from uvcheck.engine.sweep import solve
+
+START_AT_TASK = """
+model "start_task" { time_step = 5 s; }
+difficulty loc { good, bad }
+service uv {
+  level D90 reward 100;
+  level D99 reward 50;
+  duration loglinear (1, 2) { good: {20 s: 0.6, 25 s: 0.4}; bad: {15 s: 0.3, 45 s: 0.7}; }
+}
+map {
+  node dock; node a;
+  start dock;
+  task dock uv difficulty {good: 0.5, bad: 0.5};
+  task a uv difficulty {good: 0.9, bad: 0.1};
+  edge dock -- a : {10 s: 0.5, 15 s: 0.5};
+}
+label "a_done" = level a >= 1;
+property "r" = Rmax=? [ F "end" ];
+property "p" = Pmax=? [ F "a_done" ];
+"""
+
+
+def answerable(compiled, prop) -> bool:
+    """Whether this variant's state can answer `prop` (a TSP state forgets left stops)."""
+    try:
+        compiled.query(prop)
+    except ModelError:
+        return False
+    return True
+
+
+@pytest.mark.parametrize("case, steps, variant", [
+    ("uv_tiny.uvm", 24, "I-AD-FN"), ("uv_tiny_fc.uvm", 18, "S-ST-FN"),
+    ("uv_tiny.uvm", 40, "I-AD-TSP"), ("start", 20, "I-AD-FN"), ("start", 20, "I-ST-TSP")])
+def test_flat_mdp_has_the_counted_size_and_the_swept_values(models, write_model, case, steps,
+                                                            variant):
+    path = write_model(START_AT_TASK) if case == "start" else models / case
+    mission = load(path)
+    compiled = build(mission, steps, Variant.parse(variant))
+    props = [p for p in resolve_properties(mission) if answerable(compiled, p)]
+    flat = flatten(compiled.mdp, {p.name: compiled.query(p).target for p in props})
+    size = model_size(compiled.mdp)
+    assert (flat.n_states, flat.transitions.shape[0], flat.transitions.nnz) == \
+        (size.states, size.choices, size.transitions)
+    rows = np.asarray(flat.transitions.sum(axis=1)).ravel()
+    assert np.allclose(rows, 1.0)  # every choice a distribution over states
+    for prop in props:
+        reward = flat.rewards[prop.reward] if prop.kind == "R" else None
+        values, _ = value_iteration(flat, prop.kind, prop.direction, flat.labels[prop.name],
+                                    reward, epsilon=1e-12)
+        swept = solve(compiled.mdp, compiled.query(prop)).initial_value
+        assert values[flat.initial] == pytest.approx(swept, rel=1e-9), prop.name
+    assert flat.action_names[flat.choice_actions[-1]] == "end"
+    assert flat.time[-1] == steps + 1 and (np.diff(flat.time) >= 0).all()
