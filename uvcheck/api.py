@@ -333,13 +333,7 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     from uvcheck.engine.explicit import flatten
     mission = load(path)
     seconds, _ = resolve_horizon(mission, horizon)
-    chosen = None
-    if variant is not None:
-        try:
-            chosen = Variant.parse(variant)
-        except ValueError as err:
-            raise ModelError(str(err)) from None
-    compiled = build(mission, mission.horizon_steps(seconds), chosen)
+    compiled = build(mission, mission.horizon_steps(seconds), parse_variant(variant))
     targets = {}
     for prop in resolve_properties(mission):
         try:
