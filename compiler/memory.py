@@ -92,7 +92,10 @@ def parse_bytes(text: str) -> int:
 
 
 def _gb(n: float) -> str:
-    return f"{n / 1e9:.2f} GB" if n >= 1e8 else f"{n / 1e6:.0f} MB"
+    """`about 0.27 GB`, `about 83 MB`, or `under 1 MB`."""
+    if n < 1e6:
+        return "under 1 MB"
+    return f"about {n / 1e9:.2f} GB" if n >= 1e8 else f"about {n / 1e6:.0f} MB"
 
 
 def guard(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int,
@@ -107,8 +110,9 @@ def guard(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int,
         if name != variant.name and name in supported:
             other_need = estimate_bytes(mission, other, horizon_steps)
             if other_need <= budget:
-                fits.append(f"{name} (about {_gb(other_need)})")
+                fits.append(f"{name} ({_gb(other_need)})")
     hint = (f"; a simpler model that fits: {', '.join(fits[:3])}" if fits
             else "; no simpler model fits either: shorten the horizon or split the map")
-    raise ModelError(f"{variant} at {horizon_steps} steps needs about {_gb(need)}, more than the "
-                     f"memory budget of {_gb(budget)} (--max-memory){hint}")
+    budget_text = _gb(budget).removeprefix("about ")  # the budget is exact, not estimated
+    raise ModelError(f"{variant} at {horizon_steps} steps needs {_gb(need)}, more than the "
+                     f"memory budget of {budget_text} (--max-memory){hint}")

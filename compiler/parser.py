@@ -358,6 +358,7 @@ def read_source(path: Path, shown_as: str) -> str:
         raise ModelError(f"{shown_as}: cannot read: {err.strerror}") from None
     if b"\x00" in data:
         raise ModelError(f"{shown_as}: is a binary file, expected .uvm text")
+    data = data.removeprefix(b"\xef\xbb\xbf")  # a byte-order mark, as some editors write
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as err:

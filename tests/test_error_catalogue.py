@@ -633,12 +633,12 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/memory.py", "f'memory budget {text!r} must be positive'", [
         Case(BASE, cli("memory budget '0GB' must be positive"),
              args=("--horizon", "1min", "--max-memory", "0GB"))]),
-    Entry("compiler/memory.py", "f'{variant} at {horizon_steps} steps needs about "
-                                "{_gb(need)}, more than the memory budget of {_gb(budget)} "
+    Entry("compiler/memory.py", "f'{variant} at {horizon_steps} steps needs "
+                                "{_gb(need)}, more than the memory budget of {budget_text} "
                                 "(--max-memory){hint}'", [
         Case(None, cli("I-AD-FN at 120 steps needs about 0.27 GB, more than the memory budget "
                        "of 0.10 GB (--max-memory); a simpler model that fits: I-ND-FN (about "
-                       "83 MB), I-AD-TSP (about 0 MB), I-ST-TSP (about 0 MB)"),
+                       "83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB)"),
              args=("--horizon", "10min", "--max-memory", "100MB"),
              files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
                     "SHIPPED uv_tiny_service.uvm"})],

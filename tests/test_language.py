@@ -129,3 +129,12 @@ def test_errors_inside_an_included_file_name_that_file(write_model):
     write_model("const X = ;\n", "lib.uvm")
     with pytest.raises(ModelError, match=r"lib\.uvm:1:11: unexpected ';'"):
         load(write_model('include "lib.uvm";\n' + BASE))
+
+
+def test_a_utf8_byte_order_mark_is_accepted_and_positions_stay_right(write_model):
+    path = write_model(BASE)
+    path.write_bytes(b"\xef\xbb\xbf" + BASE.encode())
+    assert len(load(path).tasks) == 1
+    path.write_bytes(b"\xef\xbb\xbf" + BASE.replace("start base;", "start dock;").encode())
+    with pytest.raises(ModelError, match=r"m\.uvm:9:9: unknown node 'dock'"):
+        load(path)
