@@ -130,11 +130,7 @@ class _FreeNavigationExport(ExportBase):
         return lines
 
     # ---- formulas
-    def formula(self, f: m.Formula) -> str:
-        if isinstance(f, m.Const):
-            return "true" if f.value else "false"
-        if isinstance(f, m.End):
-            return "done"
+    def atom(self, f: m.Formula) -> str:
         if isinstance(f, m.AtNode):
             return f"(!done & n={f.node})"
         if isinstance(f, m.LevelAtom):
@@ -149,12 +145,7 @@ class _FreeNavigationExport(ExportBase):
             nodes = " | ".join(f"n={n}" for n in self.task_nodes)
             drawn = f" & d<{self.n_difficulties}" if self.start_draws else ""
             return f"(!done & ({nodes}){drawn} & d{_CMP[f.op]}{f.difficulty})"
-        if isinstance(f, m.TimeAtom):
-            return f"(!done & t*{_num(self.mission.time_step)}{_CMP[f.op]}{_num(f.seconds)})"
-        if isinstance(f, m.Not):
-            return f"!{self.formula(f.operand)}"
-        op = "&" if isinstance(f, m.And) else "|"
-        return f"({self.formula(f.left)} {op} {self.formula(f.right)})"
+        raise ValueError(f"not an atom: {f!r}")
 
 
 def export_prism(compiled: CompiledModel, properties: tuple[m.Property, ...]) -> tuple[str, str]:

@@ -53,3 +53,22 @@ class ExportBase:
         if difficulty is None:
             return [f"{prob} : {update(0)}"]
         return [f"{prob}*{number(p)} : {update(d)}" for d, p in enumerate(difficulty) if p > 0]
+
+    def formula(self, f: m.Formula) -> str:
+        """A state formula as a PRISM expression; the state-specific atoms (node, levels,
+        difficulty) come from the subclass's `atom`."""
+        if isinstance(f, m.Const):
+            return "true" if f.value else "false"
+        if isinstance(f, m.End):
+            return "done"
+        if isinstance(f, m.TimeAtom):
+            return f"(!done & t*{number(self.mission.time_step)}{CMP[f.op]}{number(f.seconds)})"
+        if isinstance(f, m.Not):
+            return f"!{self.formula(f.operand)}"
+        if isinstance(f, (m.And, m.Or)):
+            op = "&" if isinstance(f, m.And) else "|"
+            return f"({self.formula(f.left)} {op} {self.formula(f.right)})"
+        return self.atom(f)
+
+    def atom(self, f: m.Formula) -> str:  # pragma: no cover - every export defines it
+        raise NotImplementedError

@@ -137,11 +137,7 @@ class _FixedTourExport(ExportBase):
         hits = [f"i={i}" for i in range(self.layout.n_stops) if keep(i)]
         return " | ".join(hits)
 
-    def formula(self, f: m.Formula) -> str:
-        if isinstance(f, m.Const):
-            return "true" if f.value else "false"
-        if isinstance(f, m.End):
-            return "done"
+    def atom(self, f: m.Formula) -> str:
         if isinstance(f, m.AtNode):
             stops = self._stops_where(lambda i: self.layout.node(i) == f.node)
             return f"(!done & ({stops}))" if stops else "false"
@@ -155,13 +151,7 @@ class _FixedTourExport(ExportBase):
                 return "false"
             drawn = f" & d<{self.n_difficulties}" if self.start_draws else ""
             return f"(!done & ({stops}){drawn} & d{CMP[f.op]}{f.difficulty})"
-        if isinstance(f, m.TimeAtom):
-            return (f"(!done & t*{_num(self.mission.time_step)}{CMP[f.op]}"
-                    f"{_num(f.seconds)})")
-        if isinstance(f, m.Not):
-            return f"!{self.formula(f.operand)}"
-        op = "&" if isinstance(f, m.And) else "|"
-        return f"({self.formula(f.left)} {op} {self.formula(f.right)})"
+        raise ValueError(f"not an atom: {f!r}")
 
 
 def export_prism_tour(compiled: "CompiledModel",
