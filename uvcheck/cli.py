@@ -12,6 +12,7 @@ import click
 
 from uvcheck import __version__
 from uvcheck.compiler.errors import ModelError
+from uvcheck.errors import UvcheckError
 from uvcheck.files import write_atomic
 
 CHECK_EXAMPLES = """
@@ -47,6 +48,14 @@ class _MainGroup(click.Group):
 
     def list_commands(self, ctx):
         return sorted(set(super().list_commands(ctx)) | set(_LAZY_GROUPS))
+
+    def invoke(self, ctx):
+        """Every command fails the same way: one line on stderr, exit code 2."""
+        try:
+            return super().invoke(ctx)
+        except UvcheckError as err:
+            click.echo(str(err) if err.pos is not None else f"uvcheck: error: {err}", err=True)
+            sys.exit(err.exit_code)
 
     def get_command(self, ctx, name):
         if name in _LAZY_GROUPS:
