@@ -37,66 +37,22 @@ The **baseline** (mission model §5) follows the TSP tour, serves each stop step
 a fixed target level (default: the top level), then moves on, until the tour ends or time
 runs out.
 
-Policy files (`write_policy`, `load_policy`; the format is docs/policies.md) hold one row per
-state reachable from the initial state when following the policy.
+Running a controller (in the simulator, and exactly) is `execution.py`; policies as files are
+`policy_file.py`.
 """
 from __future__ import annotations
-
-import csv
-import io
-import json
-from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 
 from uvcheck.engine import policy as pol
-from uvcheck.engine.query import END, Query
-from uvcheck.engine.simulate import Decision
-from uvcheck.engine.sweep import solve
+from uvcheck.errors import UsageError
 
-from . import model as m
-from .build import CompiledModel, build, normalise
-from .errors import ModelError
-from .fixed_tour import FixedTourLayout
-from .free_navigation import FreeNavigationLayout
+from .policies import Policy
+from .spaces import ChoiceKind
 from .tour import Tour, plan_tour
-from .variants import DifficultyMode, NavigationMode, ServiceMode, Variant
 from .world import WorldModel
 
 IDLE, IDLE_SERVED, SERVE_MACRO, TRAVEL_MACRO = 0, 1, 2, 3
-P_STOP, P_SERVE, P_MOVE, P_NEXT = 0, 1, 2, 3
-FORMAT = "uvcheck-policy"
-VERSION = 1
-
-
-# ---- policies ----------------------------------------------------------------------------
-@dataclass(eq=False)
-class Policy:
-    """A planning model's policy: the compiled model, its table, and its optimal value at
-    the initial state (None when unknown)."""
-
-    compiled: CompiledModel
-    table: pol.PolicyTable
-    value: float | None = None
-
-    @property
-    def variant(self) -> Variant:
-        return self.compiled.variant
-
-
-def reward_query(compiled: CompiledModel) -> Query:
-    return Query("R", "max", END, compiled.mdp.rewards["reward"])
-
-
-def optimal_policy(mission: m.Mission, horizon_steps: int, variant: Variant,
-                   max_memory: int | None = None, compiled: CompiledModel | None = None
-                   ) -> Policy:
-    """The optimal policy of R{"reward"}max=? [ F "end" ] in `variant` (ties: first choice)."""
-    compiled = compiled or build(mission, horizon_steps, variant, max_memory)
-    solution = solve(compiled.mdp, reward_query(compiled), keep_policy=True)
-    return Policy(compiled, pol.PolicyTable(compiled.mdp, solution.policy),
-                  solution.initial_value)
 
 
 # ---- controllers -------------------------------------------------------------------------
@@ -192,11 +148,11 @@ class Controller:
         """Unavailable actions (or none, -1) become stop, counted as fallbacks."""
         bad = action < 0
         ok = ~bad
-        bad[ok] = ~self.world.valid(_subset(state, ok), action[ok])
+        bad[ok] = ~self.world.valid(subset(state, ok), action[ok])
         return (np.where(bad, 0, action), np.where(bad, IDLE, nxt), fallback | bad)
 
 
-def _subset(state: dict, index) -> dict:
+def subset(state: dict, index) -> dict:
     return {key: value[index] for key, value in state.items()}
 
 
@@ -207,17 +163,16 @@ class TranslatedPolicy(Controller):
         self.world, self.policy = world, policy
         mission = world.mission
         pv, wv = policy.variant, world.variant
-        if pv.difficulty is not DifficultyMode.NONE and wv.difficulty is DifficultyMode.NONE:
-            raise ModelError(f"a {pv} policy needs the difficulty, which the {wv} world "
+        if pv.observes_difficulty and not wv.observes_difficulty:
+            raise UsageError(f"a {pv} policy needs the difficulty, which the {wv} world "
                              "does not observe")
-        p_single = pv.service is ServiceMode.SINGLE
-        self.w_single = wv.service is ServiceMode.SINGLE
-        if self.w_single and not p_single:
-            raise ModelError(f"an incremental policy ({pv}) cannot run in a single-service "
+        self.w_single = wv.single
+        if self.w_single and not pv.single:
+            raise UsageError(f"an incremental policy ({pv}) cannot run in a single-service "
                              f"world ({wv}): it would serve twice in one visit")
-        self.tsp = pv.navigation is NavigationMode.TSP
-        macro = p_single and not self.w_single
-        self.track_served = macro and not self.tsp
+        self.space = policy.compiled.space
+        macro = pv.single and not self.w_single
+        self.track_served = macro and self.space.tour is None
         self.description = f"{pv} policy"
         self._init_memory()
         if self.track_served:
@@ -228,56 +183,31 @@ class TranslatedPolicy(Controller):
         if macro:
             for t in range(2, top + 1):
                 self.serve_code[t] = self._new_memory(SERVE_MACRO, t)
-        self._setup_travel(policy.compiled.tour if self.tsp else None)
+        self._setup_travel(self.space.tour)
         self._finish_memory()
-        self.layout = (FixedTourLayout.of(mission, pv, policy.compiled.tour) if self.tsp
-                       else FreeNavigationLayout.of(mission, pv))
         self._policy_actions()
 
     def _policy_config(self, state: dict, served_memory: np.ndarray) -> np.ndarray:
         """The policy model's configuration of each world state (-1 where it has none);
-        `served_memory`: the controller's own served-on-this-visit flag."""
-        node, d, layout = state["node"], state["difficulty"], self.layout
-        if self.tsp:
-            stop = self.stop_of_node[node]
-            here = np.maximum(stop, 0)
-            pd = np.where(layout.difficulties[here] > 1, d, 0)
-            return np.where(stop >= 0, layout.config(here, state["level"], pd), -1)
-        lam = (state["levels"] @ layout.strides if len(layout.strides)
-               else np.zeros(len(node), np.int64))
-        pd = np.where(layout.difficulties[node] > 1, d, 0)
-        served = state["served"] if self.w_single else served_memory
-        flag = np.where(layout.visit_flags[node] > 1, served.astype(np.int64), 0)
-        return layout.config(node, lam, pd, flag).astype(np.int64)
+        `served_memory`: the controller's own served-on-this-visit flag (a single-service
+        policy in an incremental world, which does not keep the flag)."""
+        if not self.w_single:
+            state = {**state, "served": served_memory}
+        return self.space.configs_of(state)
 
     def _policy_actions(self):
-        """Per policy action id: kind (P_*), argument (target level, world action, leg)."""
-        mission, compiled = self.world.mission, self.policy.compiled
-        names = compiled.mdp.action_names
-        meaning = {"stop": (P_STOP, 0)}
-        world_ids = {name: i for i, name in enumerate(self.world.actions.names)}
-        for task in mission.tasks:
-            top = mission.services[task.service].max_level
-            for low in range(top):
-                for high in range(low + 1, top + 1):
-                    meaning[f"serve {mission.nodes[task.node].name} {low}->{high}"] = \
-                        (P_SERVE, high)
-        for edge in mission.edges:
-            name = f"move {mission.nodes[edge.source].name}->{mission.nodes[edge.target].name}"
-            meaning[name] = (P_MOVE, world_ids[name])
-        if self.tsp:
-            stops = compiled.tour.stops
-            for i, node in enumerate(stops):
-                here = mission.nodes[node].name
-                if i + 1 == len(stops):
-                    meaning[f"next {here}->end"] = (P_STOP, 0)
-                else:
-                    meaning[f"next {here}->{mission.nodes[stops[i + 1]].name}"] = (P_NEXT, i)
-        missing = [n for n in names if n not in meaning]
-        if missing:
-            raise ModelError(f"cannot translate the policy's action {missing[0]!r}")
-        self.p_kind = np.array([meaning[n][0] for n in names], dtype=np.int64)
-        self.p_arg = np.array([meaning[n][1] for n in names], dtype=np.int64)
+        """Per policy action id: what the controller does (`ChoiceKind`; the last stop's
+        next ends the mission, like stop) and its argument (the level to reach, the world's
+        move action, the tour leg)."""
+        table = self.policy.compiled.actions
+        kind, edge = table.kind, np.maximum(table.edge, 0)
+        edge_id = self.world.actions.edge_id
+        moves = edge_id[edge] if len(edge_id) else np.zeros_like(edge)
+        ends = (kind == ChoiceKind.NEXT) & (table.leg < 0)
+        self.p_kind = np.where(ends, ChoiceKind.STOP, kind)
+        self.p_arg = np.select([kind == ChoiceKind.SERVE, kind == ChoiceKind.MOVE,
+                                self.p_kind == ChoiceKind.NEXT],
+                               [table.high, moves, table.leg], 0)
 
     def prepare(self, state, memory, local=None):
         memory = np.asarray(memory, np.int64)
@@ -303,7 +233,7 @@ class TranslatedPolicy(Controller):
 
         # idle: the policy decides; translate each of the policy's choices there once
         rows = np.flatnonzero(idle)
-        here = _subset(state, rows)
+        here = subset(state, rows)
         pc = self._policy_config(here, kind_m[rows] == IDLE_SERVED)
         missing = pc < 0
         pc = np.maximum(pc, 0)
@@ -314,7 +244,7 @@ class TranslatedPolicy(Controller):
         k = np.minimum(np.arange(width)[None, :], count[:, None] - 1)
         pa = mdp.choice_actions[first[:, None] + k].reshape(-1)
         flat = np.repeat(np.arange(len(rows)), width)
-        a, x, bad = self._translate(_subset(here, flat), pa)
+        a, x, bad = self._translate(subset(here, flat), pa)
         a, x, bad = (v.reshape(len(rows), width) for v in (a, x, bad))
         a[missing], x[missing], bad[missing] = 0, IDLE, True
         if local is not None:
@@ -353,7 +283,7 @@ class TranslatedPolicy(Controller):
         kind, arg = self.p_kind[pa], self.p_arg[pa]
         a = np.zeros(len(pa), np.int64)
         x = np.full(len(pa), IDLE, np.int64)
-        s = kind == P_SERVE
+        s = kind == ChoiceKind.SERVE
         if self.w_single:
             a[s] = self._serve_id(task[s], level[s], arg[s])
         else:
@@ -361,9 +291,9 @@ class TranslatedPolicy(Controller):
             x[s] = np.where(arg[s] > level[s] + 1,
                             self.serve_code[np.minimum(arg[s], len(self.serve_code) - 1)],
                             self.done_code)
-        mv = kind == P_MOVE
+        mv = kind == ChoiceKind.MOVE
         a[mv] = arg[mv]
-        nx = kind == P_NEXT
+        nx = kind == ChoiceKind.NEXT
         if nx.any():
             a[nx], x[nx] = self._start_leg(arg[nx])
         return self._checked(state, a, x, np.zeros(len(pa), bool))
@@ -379,7 +309,7 @@ class Baseline(Controller):
         mission = world.mission
         top = max([mission.services[t.service].max_level for t in mission.tasks] + [1])
         if target_level is not None and not 1 <= target_level <= top:
-            raise ModelError(f"the target level must be between 1 and {top}, not "
+            raise UsageError(f"the target level must be between 1 and {top}, not "
                              f"{target_level}")
         self.target_level = top if target_level is None else target_level
         self.goal = np.array([min(self.target_level, mission.services[t.service].max_level)
@@ -417,278 +347,3 @@ class Baseline(Controller):
             action = local(np.arange(n), action)
         return lambda tau: (action, nxt, fallback)  # the baseline does not look at the time
 
-
-# ---- running a controller ------------------------------------------------------------------
-class Executor:
-    """A controller as the simulator's `Controller`: keeps each execution's memory."""
-
-    def __init__(self, controller: Controller):
-        self.controller = controller
-        self.world = controller.world
-        self.memory = np.zeros(0, np.int64)
-
-    def start(self, runs: int) -> None:
-        self.memory = np.zeros(runs, np.int64)
-
-    def act(self, runs, tau, node, levels, difficulty, served) -> Decision:
-        state = self.world.state(node, levels, difficulty, served)
-        action, nxt, fallback = self.controller.decide(tau, state, self.memory[runs])
-        self.memory[runs] = nxt
-        acts = self.world.actions
-        return Decision(acts.kind[action], acts.arg[action], fallback)
-
-
-def exact_value(controller: Controller) -> float:
-    """The controller's exact expected total reward in its world (the induced Markov chain
-    of the world MDP and the controller's memory, `engine.policy.evaluate_controller`)."""
-    world = controller.world
-    mdp = world.compiled().mdp
-    table = world.local_choice
-    factors = world.factors
-
-    def prepare(configs, memory):
-        def local(index, action):
-            choice = table[configs[index], action].astype(np.int64)
-            if (choice < 0).any():
-                raise ValueError("a controller chose an action the world MDP does not have")
-            return choice
-
-        at = controller.prepare(_subset(factors, configs), memory, local)
-        return lambda tau: at(tau)[:2]
-
-    return pol.evaluate_controller(mdp, "reward", controller.n_memory, prepare)
-
-
-# ---- policy files ------------------------------------------------------------------------
-def _state_columns(compiled: CompiledModel) -> list[str]:
-    mission, variant = compiled.mission, compiled.variant
-    if variant.navigation is NavigationMode.TSP:
-        return ["tau", "stop", "node", "level", "difficulty", "action"]
-    columns = ["tau", "node"] + [f"level.{mission.nodes[t.node].name}" for t in mission.tasks]
-    columns.append("difficulty")
-    if variant.service is ServiceMode.SINGLE:
-        columns.append("served")
-    return columns + ["action"]
-
-
-def policy_rows(policy: Policy) -> tuple[list[str], list[list]]:
-    """(columns, rows): one row per (τ, configuration) reachable from the initial state when
-    following the policy, in order of τ then configuration."""
-    compiled, table = policy.compiled, policy.table
-    mdp, mission = compiled.mdp, compiled.mission
-    taus, configs = [], []
-    for tau, reached in pol.reachable_under(mdp, table.choice_at):
-        taus.append(np.full(len(reached), tau, np.int64))
-        configs.append(reached)
-    tau = np.concatenate(taus) if taus else np.zeros(0, np.int64)
-    conf = np.concatenate(configs) if configs else np.zeros(0, np.int64)
-    f = mdp.factors
-    names = [n.name for n in mission.nodes]
-    diff_names = mission.difficulty_names
-    cols: list = [tau.tolist()]
-    if compiled.variant.navigation is NavigationMode.TSP:
-        cols += [f["stop"][conf].tolist(), [names[n] for n in f["node"][conf]],
-                 f["level"][conf].tolist()]
-    else:
-        cols.append([names[n] for n in f["node"][conf]])
-        cols += [f["levels"][conf, k].tolist() for k in range(len(mission.tasks))]
-    cols.append([diff_names[d] if d >= 0 else None for d in f["difficulty"][conf]])
-    if "served" in _state_columns(compiled):
-        cols.append(f["served"][conf].tolist())
-    action_names = mdp.action_names
-    cols.append([action_names[a] for a in table.actions(tau, conf)])
-    return _state_columns(compiled), [list(row) for row in zip(*cols)]
-
-
-def _metadata(policy: Policy, rows: int) -> dict:
-    compiled = policy.compiled
-    mission = compiled.mission
-    meta = {"format": FORMAT, "version": VERSION, "model": mission.name,
-            "source": Path(mission.source).name, "variant": compiled.variant.name,
-            "time_step_seconds": mission.time_step, "horizon_steps": compiled.horizon_steps,
-            "value": policy.value, "states": rows}
-    if compiled.tour is not None:
-        meta["tour"] = " ".join(mission.nodes[n].name for n in compiled.tour.stops)
-    return meta
-
-
-def policy_text(policy: Policy, fmt: str = "csv") -> tuple[str, int]:
-    """The policy file's text in `fmt` (csv or json) and its number of rows."""
-    columns, rows = policy_rows(policy)
-    meta = _metadata(policy, len(rows))
-    if fmt == "json":
-        return json.dumps({**meta, "columns": columns, "rows": rows}) + "\n", len(rows)
-    if fmt != "csv":
-        raise ModelError(f"unknown policy format {fmt!r}: expected csv or json")
-    out = io.StringIO()
-    for key, value in meta.items():
-        out.write(f"# {key}: {value}\n")
-    writer = csv.writer(out, lineterminator="\n")
-    writer.writerow(columns)
-    writer.writerows([["" if v is None else v for v in row] for row in rows])
-    return out.getvalue(), len(rows)
-
-
-def format_of(path: str | Path) -> str:
-    return "json" if str(path).lower().endswith(".json") else "csv"
-
-
-def write_policy(path: str | Path, policy: Policy) -> int:
-    """Write the policy file (CSV, or JSON for a .json name) atomically; returns its rows."""
-    from uvcheck.files import write_atomic
-    text, rows = policy_text(policy, format_of(path))
-    write_atomic(path, text)
-    return rows
-
-
-@dataclass
-class PolicyFile:
-    """A policy file as read: its metadata, columns and rows (strings and numbers)."""
-
-    path: str
-    meta: dict
-    columns: list[str]
-    rows: list[list]
-
-    @property
-    def variant(self) -> Variant:
-        try:
-            return Variant.parse(str(self.meta["variant"]))
-        except (KeyError, ValueError):
-            raise ModelError(f"{self.path}: no valid 'variant' in the policy file") from None
-
-    @property
-    def horizon_steps(self) -> int:
-        try:
-            return int(self.meta["horizon_steps"])
-        except (KeyError, ValueError):
-            raise ModelError(f"{self.path}: no valid 'horizon_steps' in the policy file") \
-                from None
-
-    def bind(self, mission: m.Mission, max_memory: int | None = None) -> Policy:
-        """The policy as a table over its planning model of `mission` (built here). States
-        missing from the file get the fallback rule of `engine.policy.from_entries`."""
-        if self.meta.get("model") not in (None, mission.name):
-            raise ModelError(f"{self.path}: the policy is for model {self.meta['model']!r}, "
-                             f"not {mission.name!r}")
-        compiled = build(mission, self.horizon_steps, normalise(self.variant)[0], max_memory)
-        expected = _state_columns(compiled)
-        if self.columns != expected:
-            raise ModelError(f"{self.path}: expected the columns {','.join(expected)}, found "
-                             f"{','.join(self.columns)}")
-        mdp = compiled.mdp
-        col = {name: i for i, name in enumerate(self.columns)}
-        rows = self.rows
-        if not rows:
-            raise ModelError(f"{self.path}: the policy file has no rows")
-        nodes = {n.name: i for i, n in enumerate(mission.nodes)}
-        diffs = {d: i for i, d in enumerate(mission.difficulty_names)}
-        try:
-            tau = np.array([int(r[col["tau"]]) for r in rows], np.int64)
-            node = np.array([nodes[r[col["node"]]] for r in rows], np.int64)
-            diff = np.array([diffs[r[col["difficulty"]]] if r[col["difficulty"]] not in
-                             ("", None) else 0 for r in rows], np.int64)
-            if compiled.variant.navigation is NavigationMode.TSP:
-                layout = FixedTourLayout.of(mission, compiled.variant, compiled.tour)
-                stop = np.array([int(r[col["stop"]]) for r in rows], np.int64)
-                level = np.array([int(r[col["level"]]) for r in rows], np.int64)
-                if ((stop < 0) | (stop >= layout.n_stops)).any() or (
-                        np.asarray(compiled.tour.stops)[np.clip(stop, 0, layout.n_stops - 1)]
-                        != node).any():
-                    raise ValueError("a stop does not match its node")
-                ok = (level >= 0) & (level < layout.level_counts[stop]) & (
-                    diff < layout.difficulties[stop])
-                configs = layout.config(stop, level, diff)
-            else:
-                layout = FreeNavigationLayout.of(mission, compiled.variant)
-                levels = np.array([[int(r[col[f"level.{mission.nodes[t.node].name}"]])
-                                    for t in mission.tasks] for r in rows],
-                                  np.int64).reshape(len(rows), len(mission.tasks))
-                served = (np.array([int(r[col["served"]]) for r in rows], np.int64)
-                          if "served" in col else np.zeros(len(rows), np.int64))
-                ok = ((levels >= 0) & (levels < layout.level_counts)).all(axis=1) & (
-                    diff < layout.difficulties[node]) & (served >= 0) & (
-                    served < layout.visit_flags[node])
-                lam = levels @ layout.strides if len(layout.strides) else 0
-                configs = layout.config(node, lam, diff, served)
-            ok &= (tau >= 0) & (tau <= compiled.horizon_steps)
-        except (KeyError, ValueError, IndexError, TypeError) as err:
-            raise ModelError(f"{self.path}: a row does not describe a state of "
-                             f"{compiled.variant} ({err})") from None
-        if not ok.all():
-            bad = int(np.flatnonzero(~ok)[0])
-            raise ModelError(f"{self.path}: row {bad + 1} is not a state of {compiled.variant}")
-        local = pol.local_choices(mdp)
-        ids = {name: i for i, name in enumerate(mdp.action_names)}
-        try:
-            action = np.array([ids[r[col["action"]]] for r in rows], np.int64)
-        except KeyError as err:
-            raise ModelError(f"{self.path}: unknown action {err.args[0]!r}") from None
-        choice = local[configs, action]
-        if (choice < 0).any():
-            bad = int(np.flatnonzero(choice < 0)[0])
-            raise ModelError(f"{self.path}: row {bad + 1}: action {rows[bad][col['action']]!r} "
-                             "is not available in that state")
-        value = self.meta.get("value")
-        try:
-            value = None if value in (None, "", "None") else float(value)
-        except ValueError:
-            value = None
-        return Policy(compiled, pol.from_entries(mdp, tau, configs, choice,
-                                                 difficulty_neighbours(compiled)), value)
-
-
-def difficulty_neighbours(compiled: CompiledModel) -> np.ndarray:
-    """(n_configs, D): the configuration equal to c but with difficulty d, -1 where there is
-    none (for the fallback rule of `engine.policy.from_entries`)."""
-    mission, variant = compiled.mission, compiled.variant
-    f = compiled.mdp.factors
-    n_diff = max(len(mission.difficulty_names), 1)
-    out = np.full((compiled.mdp.n_configs, n_diff), -1, dtype=np.int64)
-    if variant.navigation is NavigationMode.TSP:
-        layout = FixedTourLayout.of(mission, variant, compiled.tour)
-        stop, level = f["stop"].astype(np.int64), f["level"].astype(np.int64)
-        per = layout.difficulties[stop]
-        for d in range(n_diff):
-            out[:, d] = np.where(d < per, layout.config(stop, level, d), -1)
-        return out
-    layout = FreeNavigationLayout.of(mission, variant)
-    node = f["node"].astype(np.int64)
-    lam = (f["levels"].astype(np.int64) @ layout.strides if len(layout.strides)
-           else np.zeros(len(node), np.int64))
-    served = f["served"].astype(np.int64)
-    per = layout.difficulties[node]
-    for d in range(n_diff):
-        out[:, d] = np.where(d < per, layout.config(node, lam, d, served), -1)
-    return out
-
-
-def load_policy(path: str | Path) -> PolicyFile:
-    """Read a policy file written by `write_policy` (CSV, or JSON for a .json name)."""
-    path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise ModelError(f"cannot read the policy file {path}: {err.strerror}") from None
-    if format_of(path) == "json":
-        try:
-            data = json.loads(text)
-            columns, rows = data.pop("columns"), data.pop("rows")
-        except (ValueError, KeyError, AttributeError):
-            raise ModelError(f"{path}: not a uvcheck policy file (JSON)") from None
-        meta = data
-    else:
-        meta, body = {}, []
-        for line in text.splitlines():
-            if line.startswith("#"):
-                key, _, value = line[1:].partition(":")
-                meta[key.strip()] = value.strip()
-            elif line.strip():
-                body.append(line)
-        table = list(csv.reader(body))
-        if not table:
-            raise ModelError(f"{path}: not a uvcheck policy file (no header)")
-        columns, rows = table[0], table[1:]
-    if meta.get("format") != FORMAT:
-        raise ModelError(f"{path}: not a uvcheck policy file (format {meta.get('format')!r})")
-    return PolicyFile(str(path), meta, list(columns), [list(r) for r in rows])

@@ -4,10 +4,15 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from .variants import Variant
+
+if TYPE_CHECKING:  # pragma: no cover
+    from .timing import Discretised
 
 
 @dataclass(frozen=True)
@@ -192,6 +197,12 @@ class Mission:
             if task.node == node:
                 return k
         return None
+
+    @cached_property
+    def in_steps(self) -> "Discretised":
+        """Every duration of the mission in whole time steps, converted once."""
+        from .timing import Discretised
+        return Discretised.of(self)
 
     def horizon_steps(self, horizon_seconds: float) -> int:
         """H = floor(T / Δ) (mission model §2)."""

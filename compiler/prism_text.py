@@ -4,7 +4,6 @@ from __future__ import annotations
 import re
 
 from . import model as m
-from .variants import DifficultyMode
 
 CMP = {"=": "=", "!=": "!=", "<": "<", "<=": "<=", ">": ">", ">=": ">="}
 
@@ -27,7 +26,9 @@ def property_line(prop: m.Property, formula) -> str:
 
 
 class ExportBase:
-    """What both state-space exports share: difficulty bookkeeping and guards.
+    """What every state space's export shares: the document's frame (header, module,
+    labels, rewards, properties), difficulty bookkeeping and guards. A space's export adds
+    its `variables`, `commands`, `reward_items` and `atom`.
 
     Subclasses set `start_draws` (the start stop draws its difficulty in an extra initial
     state, encoded as d = the number of difficulties).
@@ -35,12 +36,43 @@ class ExportBase:
 
     start_draws = False
 
-    def __init__(self, compiled):
-        self.c = compiled
-        self.mission = compiled.mission
-        self.variant = compiled.variant
-        self.observed = self.variant.difficulty is not DifficultyMode.NONE
+    def __init__(self, space, horizon_steps: int):
+        self.space = space
+        self.horizon_steps = horizon_steps
+        self.mission = space.mission
+        self.variant = space.variant
+        self.observed = self.variant.observes_difficulty
         self.n_difficulties = len(self.mission.difficulty_names) if self.observed else 1
+
+    def document(self, properties) -> tuple[str, str]:
+        """(model text, properties text) in the PRISM language."""
+        mission = self.mission
+        lines = [f"// {mission.name}: {self.variant}, horizon {self.horizon_steps} steps of "
+                 f"{mission.time_step:g} s, exported by uvcheck", *self.header_comments(),
+                 "mdp", "", f"const int H = {self.horizon_steps};", "", "module mission"]
+        lines += self.variables() + [""] + self.commands() + ["endmodule", ""]
+        lines.append('label "end" = done;')
+        lines += [self.label_line(name, formula) for name, formula in mission.labels.items()]
+        for structure in mission.reward_structures:
+            items = self.reward_items(structure) or ["  true : 0;"]
+            lines += ["", f'rewards "{structure}"'] + items + ["endrewards"]
+        props = "\n".join(property_line(p, self.formula) for p in properties) + "\n"
+        return "\n".join(lines) + "\n", props
+
+    def header_comments(self) -> list[str]:
+        return []
+
+    def label_line(self, name: str, formula: m.Formula) -> str:
+        return f'label "{name}" = {self.formula(formula)};'
+
+    def variables(self) -> list[str]:  # pragma: no cover - every export defines it
+        raise NotImplementedError
+
+    def commands(self) -> list[str]:  # pragma: no cover - every export defines it
+        raise NotImplementedError
+
+    def reward_items(self, structure: str) -> list[str]:  # pragma: no cover - likewise
+        raise NotImplementedError
 
     def _guard(self, *conditions: str) -> str:
         base = ["!done"] + (["d<" + str(self.n_difficulties)] if self.start_draws else [])

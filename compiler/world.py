@@ -5,13 +5,12 @@
   `uvcheck.engine.simulate` (edge travel steps, service steps per (task, l, l', d), the
   difficulty distribution per task, rewards). These come from the `Mission`, not from the
   compiled MDP, so the simulator is an independent implementation of the world's semantics;
-- `actions`: the world's actions, numbered 0 = stop, then every service step the variant has
-  (`serve <node> l->l'`), then one move per edge (`move <a>-><b>`), with the names the
-  compiler gives the same actions;
+- `actions`: the world's actions: those of its free-navigation state space (0 = stop, then
+  every service step the variant has, then one move per edge), as lookup tables;
 - `state(...)`: world states by their factors, as controllers read them (no enumeration
   of configurations: any map size);
-- `layout`, `factors`, `compiled()`, `local_choice`: the world's configuration numbering
-  (`FreeNavigationLayout`), the state of every configuration, the world's TimedMDP (built on
+- `space`, `factors`, `compiled()`, `local_choice`: the world's configuration numbering
+  (`FreeNavigationSpace`), the state of every configuration, the world's TimedMDP (built on
   first use, within the memory budget) and its choices by action, on which a controller is
   evaluated exactly (`controllers.exact_value`). Only the exact evaluation needs these.
 """
@@ -23,13 +22,14 @@ from functools import cached_property
 
 import numpy as np
 
-from uvcheck.engine.simulate import MOVE, SERVE, STOP, WorldArrays
-
 from . import model as m
-from .build import CompiledModel, build, normalise
+from .build import CompiledModel, build
 from .errors import ModelError
-from .free_navigation import FreeNavigationLayout, level_rewards, service_steps
-from .variants import WORLD, DifficultyMode, NavigationMode, ServiceMode, Variant
+from .simulator import WorldArrays
+from .spaces import ActionTable, ChoiceKind
+from .spaces.base import level_rewards, service_steps, top_level
+from .spaces.free_navigation import FreeNavigationSpace
+from .variants import WORLD, Variant
 
 
 def _padded(dists) -> tuple[np.ndarray, np.ndarray]:
@@ -49,17 +49,9 @@ def _padded(dists) -> tuple[np.ndarray, np.ndarray]:
     return steps, cdf
 
 
-def service_pairs(mission: m.Mission, variant: Variant, task: m.Task) -> list[tuple[int, int]]:
-    """The (from, to) level pairs of the service actions `variant` has at `task`."""
-    top = mission.services[task.service].max_level
-    if variant.service is ServiceMode.SINGLE:
-        return [(low, high) for low in range(top) for high in range(low + 1, top + 1)]
-    return [(low, low + 1) for low in range(top)]
-
-
 def world_arrays(mission: m.Mission, variant: Variant, horizon_steps: int) -> WorldArrays:
     """The mission's distributions as the simulator's arrays (see the module docstring)."""
-    observed = variant.difficulty is not DifficultyMode.NONE
+    observed = variant.observes_difficulty
     n_diff = len(mission.difficulty_names) if observed else 1
     n_tasks = len(mission.tasks)
     top = max([mission.services[t.service].max_level for t in mission.tasks] + [1])
@@ -68,7 +60,7 @@ def world_arrays(mission: m.Mission, variant: Variant, horizon_steps: int) -> Wo
         node_task[task.node] = k
     dists = {}
     for k, task in enumerate(mission.tasks):
-        for low, high in service_pairs(mission, variant, task):
+        for low, high in variant.serve_pairs(top_level(mission, task)):
             for d in range(n_diff):
                 dists[(k, low, high, d)] = service_steps(mission, task, low, high,
                                                          d if observed else None)
@@ -79,9 +71,9 @@ def world_arrays(mission: m.Mission, variant: Variant, horizon_steps: int) -> Wo
     shape = (n_tasks, top, top + 1, n_diff, steps.shape[1])
     reward = np.zeros((n_tasks, top, top + 1))
     for k, task in enumerate(mission.tasks):
-        for low, high in service_pairs(mission, variant, task):
+        for low, high in variant.serve_pairs(top_level(mission, task)):
             reward[k, low, high] = level_rewards(mission, task.service, low, high)["reward"]
-    edge_steps, edge_cdf = _padded([e.travel.steps(mission.time_step) for e in mission.edges])
+    edge_steps, edge_cdf = _padded(list(mission.in_steps.edges))
     diff_cdf = np.ones((n_tasks, n_diff))
     if observed and n_tasks:
         diff_cdf = np.cumsum(np.array([t.difficulty for t in mission.tasks], dtype=float), axis=1)
@@ -97,43 +89,50 @@ def world_arrays(mission: m.Mission, variant: Variant, horizon_steps: int) -> Wo
         edge_target=np.array([e.target for e in mission.edges], dtype=np.int64),
         edge_steps=edge_steps, edge_cdf=edge_cdf,
         serve_steps=steps.reshape(shape), serve_cdf=cdf.reshape(shape), serve_reward=reward,
-        observed=observed,
-        adaptive=(variant.difficulty is DifficultyMode.ADAPTIVE
-                  and variant.service is ServiceMode.INCREMENTAL),
-        single=variant.service is ServiceMode.SINGLE)
+        observed=observed, adaptive=variant.redraws, single=variant.single)
 
 
 @dataclass(frozen=True, eq=False)
 class WorldActions:
-    """The world's actions: id 0 stop, then service steps, then one move per edge."""
+    """The world's actions (its space's `ActionTable`) as the lookups controllers need."""
 
-    names: tuple[str, ...]
-    kind: np.ndarray  # STOP, SERVE, MOVE per action id
-    arg: np.ndarray  # target level (SERVE), edge index (MOVE)
-    task: np.ndarray  # task index (SERVE), -1 otherwise
-    low: np.ndarray  # from level (SERVE), -1 otherwise
+    table: ActionTable
     serve_id: np.ndarray  # (K, Lmax, Lmax + 1): id of serve l -> t, -1 if the world has none
     edge_id: np.ndarray  # (E,): id of the move along edge e
 
     @classmethod
-    def of(cls, mission: m.Mission, variant: Variant) -> "WorldActions":
-        names, kind, arg, task, low = ["stop"], [STOP], [0], [-1], [-1]
-        top = max([mission.services[t.service].max_level for t in mission.tasks] + [1])
+    def of(cls, mission: m.Mission, table: ActionTable) -> "WorldActions":
+        top = max([top_level(mission, t) for t in mission.tasks] + [1])
         serve_id = np.full((len(mission.tasks), top, top + 1), -1, dtype=np.int64)
-        for k, t in enumerate(mission.tasks):
-            for a, b in service_pairs(mission, variant, t):
-                serve_id[k, a, b] = len(names)
-                names.append(f"serve {mission.nodes[t.node].name} {a}->{b}")
-                kind.append(SERVE), arg.append(b), task.append(k), low.append(a)
         edge_id = np.zeros(len(mission.edges), dtype=np.int64)
-        for e, edge in enumerate(mission.edges):
-            edge_id[e] = len(names)
-            names.append(f"move {mission.nodes[edge.source].name}->"
-                         f"{mission.nodes[edge.target].name}")
-            kind.append(MOVE), arg.append(e), task.append(-1), low.append(-1)
-        as_array = lambda x: np.array(x, dtype=np.int64)  # noqa: E731
-        return cls(tuple(names), as_array(kind), as_array(arg), as_array(task), as_array(low),
-                   serve_id, edge_id)
+        serve = table.kind == ChoiceKind.SERVE
+        serve_id[table.task[serve], table.low[serve], table.high[serve]] = np.flatnonzero(serve)
+        move = table.kind == ChoiceKind.MOVE
+        edge_id[table.edge[move]] = np.flatnonzero(move)
+        return cls(table, serve_id, edge_id)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return self.table.names
+
+    @cached_property
+    def kind(self) -> np.ndarray:
+        """The simulator's action kind (`ChoiceKind` STOP, SERVE, MOVE) per action id."""
+        return self.table.kind
+
+    @cached_property
+    def arg(self) -> np.ndarray:
+        """The simulator's argument: the level reached (SERVE), the edge (MOVE)."""
+        return np.where(self.table.kind == ChoiceKind.MOVE, self.table.edge,
+                        np.maximum(self.table.high, 0))
+
+    @property
+    def task(self) -> np.ndarray:
+        return self.table.task
+
+    @property
+    def low(self) -> np.ndarray:
+        return self.table.low
 
 
 @dataclass(eq=False)
@@ -152,8 +151,8 @@ class WorldModel:
            max_memory: int | None = None, compiled: CompiledModel | None = None
            ) -> "WorldModel":
         """The world `variant` (default I-AD-FN) of `mission`; any free-navigation variant."""
-        variant, notes = normalise(variant or WORLD)
-        if variant.navigation is not NavigationMode.FREE:
+        variant, notes = (variant or WORLD).normalised()
+        if not variant.free_navigation:
             raise ModelError(f"the world model must be a free-navigation model (e.g. I-AD-FN), "
                              f"not {variant}: the world is the map as the robot meets it")
         if compiled is not None and (compiled.variant != variant
@@ -166,22 +165,22 @@ class WorldModel:
         return world_arrays(self.mission, self.variant, self.horizon_steps)
 
     @cached_property
-    def actions(self) -> WorldActions:
-        return WorldActions.of(self.mission, self.variant)
+    def space(self) -> FreeNavigationSpace:
+        return FreeNavigationSpace.of(self.mission, self.variant)
 
     @cached_property
-    def layout(self) -> FreeNavigationLayout:
-        return FreeNavigationLayout.of(self.mission, self.variant)
+    def actions(self) -> WorldActions:
+        return WorldActions.of(self.mission, self.space.actions)
 
     @cached_property
     def factors(self) -> dict[str, np.ndarray]:
         """`state` of every configuration of the world MDP (for the exact evaluation)."""
-        f = self.layout.factors()
+        f = self.space.factors()
         return self.state(f["node"], f["levels"], np.maximum(f["difficulty"], 0), f["served"])
 
     @property
     def n_configs(self) -> int:
-        return self.layout.n_configs
+        return self.space.n_configs
 
     def compiled(self) -> CompiledModel:
         """The world's TimedMDP (built once; ModelError beyond the memory budget)."""
@@ -219,24 +218,21 @@ class WorldModel:
         serve_ok = ((acts.task[action] == state["task"]) & (acts.low[action] == state["level"])
                     & ~state["served"])
         if len(self.arrays.edge_source):
-            move_ok = self.arrays.edge_source[np.where(kind == MOVE, acts.arg[action], 0)] \
-                == state["node"]
+            edge = np.where(kind == ChoiceKind.MOVE, acts.arg[action], 0)
+            move_ok = self.arrays.edge_source[edge] == state["node"]
         else:
             move_ok = np.zeros(len(action), bool)
-        return np.where(kind == STOP, True, np.where(kind == SERVE, serve_ok, move_ok))
+        return np.where(kind == ChoiceKind.STOP, True,
+                        np.where(kind == ChoiceKind.SERVE, serve_ok, move_ok))
 
     @cached_property
     def local_choice(self) -> np.ndarray:
         """(C, number of world action ids): the local choice index of each action in each
-        configuration of the compiled world MDP (-1 where the action is not available)."""
+        configuration of the compiled world MDP (-1 where the action is not available). The
+        world MDP is built from the world's own space, so its action ids are the world's."""
         mdp = self.compiled().mdp
-        ids = {name: i for i, name in enumerate(self.actions.names)}
-        to_world = np.array([ids.get(name, -1) for name in mdp.action_names], dtype=np.int64)
-        if (to_world < 0).any():
-            raise ValueError("the compiled world has actions the simulator does not know")
         table = np.full((mdp.n_configs, len(self.actions.names)), -1,
                         dtype=np.int16 if len(self.actions.names) < 32000 else np.int32)
         owner = mdp.choice_config()
-        table[owner, to_world[mdp.choice_actions]] = np.arange(mdp.n_choices) - \
-            mdp.choice_starts[owner]
+        table[owner, mdp.choice_actions] = np.arange(mdp.n_choices) - mdp.choice_starts[owner]
         return table

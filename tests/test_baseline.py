@@ -7,10 +7,11 @@ from click.testing import CliRunner
 
 from uvcheck.api import load
 from uvcheck.cli import main
-from uvcheck.compiler.controllers import Baseline, Executor, exact_value
-from uvcheck.compiler.errors import ModelError
+from uvcheck.compiler.controllers import Baseline
+from uvcheck.compiler.execution import Executor, exact_value
+from uvcheck.errors import UsageError
 from uvcheck.compiler.world import WorldModel
-from uvcheck.engine.simulate import simulate
+from uvcheck.compiler.simulator import simulate
 
 LINE = """
 model "line" { time_step = 1 s; }
@@ -88,7 +89,7 @@ def test_baseline_target_level_one_by_hand(write_model):
     assert exact_value(baseline) == pytest.approx(20.0, abs=1e-12)
     sim = within_sampling_error(baseline, 20.0, runs=500)
     assert (sim.rewards == 20).all()
-    with pytest.raises(ModelError, match="between 1 and 2"):
+    with pytest.raises(UsageError, match="between 1 and 2"):
         Baseline(WorldModel.of(mission, 6), target_level=3)
 
 

@@ -28,8 +28,11 @@ from click.testing import CliRunner
 from uvcheck.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
-SOURCES = sorted((REPO / "compiler").glob("*.py")) + [REPO / "uvcheck" / "api.py",
-                                                      REPO / "uvcheck" / "cli.py"]
+SOURCES = sorted((REPO / "compiler").rglob("*.py")) + [REPO / "uvcheck" / "api.py",
+                                                       REPO / "uvcheck" / "cli.py"]
+# The error classes of uvcheck.errors whose raise sites are catalogued.
+ERRORS = {"ModelError", "UsageError", "BudgetError", "PolicyFileError", "FileAccessError",
+          "MapError", "DomainInputError"}
 SCRIPT = Path(sys.executable).with_name("uvcheck")
 LOCATED = re.compile(r"^[^:\n]+:\d+:\d+: .+$")
 
@@ -155,22 +158,8 @@ def _api_zero_alpha(folder):
 
 def _api_policy_format(folder):
     from uvcheck.api import optimal_policy
-    from uvcheck.compiler.controllers import policy_text
+    from uvcheck.compiler.policy_file import policy_text
     policy_text(optimal_policy(folder / "m.uvm").policy, "xml")
-
-
-def _api_untranslatable_action(folder):
-    import dataclasses
-    from uvcheck.api import load
-    from uvcheck.compiler import controllers as ctl
-    from uvcheck.compiler.variants import Variant
-    from uvcheck.compiler.world import WorldModel
-    mission = load(folder / "m.uvm")
-    policy = ctl.optimal_policy(mission, 6, Variant.parse("I-AD-FN"))
-    mdp = dataclasses.replace(policy.compiled.mdp,
-                              action_names=policy.compiled.mdp.action_names + ("dance",))
-    policy.compiled = dataclasses.replace(policy.compiled, mdp=mdp)
-    ctl.TranslatedPolicy(WorldModel.of(mission, 6), policy)
 
 
 def _api_world_too_large(folder):
@@ -564,7 +553,7 @@ CATALOGUE: list[Entry] = [
                      "are written out (at most 10,000)"), at='"b12" | "b12"')],
         doc="A label or property of more than 10,000 operators and atoms written out: labels "
             "that use each other twice double in size."),
-    # ---- planning models (compiler/build.py, labels.py, tour.py, prism_tour.py) -----------------
+    # ---- planning models (compiler/build.py, labels.py, tour.py, spaces/prism_fixed_tour.py) -----------------
     Entry("compiler/build.py", "f\"model variant {variant} is not yet supported (supported: "
                                "{', '.join(sorted(SUPPORTED))})\"", [
         Case(BASE + "planner { model = I-ST-FN; }\n",
@@ -601,7 +590,7 @@ CATALOGUE: list[Entry] = [
                    "Pmax=? [ F all levels >= 1 ]"))],
         doc="A TSP model keeps only the current stop's level, so it cannot answer a query "
             "over the levels of all locations (a model's own such property prints n/a)."),
-    Entry("compiler/prism_tour.py", "_LEVELS_UNKNOWN", [
+    Entry("compiler/spaces/prism_fixed_tour.py", "_LEVELS_UNKNOWN", [
         Case(LEVEL_PROPS, cli("this planning model does not keep the level of every "
                               "location; a label over levels needs a free-navigation model"),
              args=("--horizon", "1min", "--model", "I-ST-TSP", "--export-prism", "@out.prism"))],
@@ -750,80 +739,75 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("an incremental policy (I-AD-FN) cannot run in a single-service world "
                        "(S-ST-FN): it would serve twice in one visit"), command="simulate",
              args=("--model", "I-AD-FN", "--world", "S-ST-FN", "--runs", "5"))]),
-    Entry("compiler/controllers.py", "f\"cannot translate the policy's action "
-                                     "{missing[0]!r}\"", [
-        Case(BASE, "cannot translate the policy's action 'dance'",
-             api=_api_untranslatable_action)],
-        doc="Internal: a policy whose action the world model has no meaning for."),
     Entry("compiler/controllers.py", "f'the target level must be between 1 and {top}, not "
                                      "{target_level}'", [
         Case(BASE, cli("the target level must be between 1 and 1, not 5"), command="simulate",
              args=("--baseline", "--target-level", "5", "--runs", "5"))]),
-    Entry("compiler/controllers.py", "f'unknown policy format {fmt!r}: expected csv or json'", [
+    Entry("compiler/policy_file.py", "f'unknown policy format {fmt!r}: expected csv or json'", [
         Case(BASE, "unknown policy format 'xml': expected csv or json", api=_api_policy_format)],
         doc="Python API only: `policy_text` with a format other than csv or json."),
-    Entry("compiler/controllers.py", "f\"{self.path}: no valid 'variant' in the policy file\"", [
+    Entry("compiler/policy_file.py", "f\"{self.path}: no valid 'variant' in the policy file\"", [
         Case(BASE, cli("{dir}/p.csv: no valid 'variant' in the policy file"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("# variant: I-AD-FN", "# variant: X")))]),
-    Entry("compiler/controllers.py", "f\"{self.path}: no valid 'horizon_steps' in the policy "
+    Entry("compiler/policy_file.py", "f\"{self.path}: no valid 'horizon_steps' in the policy "
                                      "file\"", [
         Case(BASE, cli("{dir}/p.csv: no valid 'horizon_steps' in the policy file"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("# horizon_steps: 6",
                                                       "# horizon_steps: six")))]),
-    Entry("compiler/controllers.py", "f\"{self.path}: the policy is for model "
+    Entry("compiler/policy_file.py", "f\"{self.path}: the policy is for model "
                                      "{self.meta['model']!r}, not {mission.name!r}\"", [
         Case(BASE, cli("{dir}/p.csv: the policy is for model 'other', not 'm'"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("# model: m\n", "# model: other\n")))]),
-    Entry("compiler/controllers.py", "f\"{self.path}: expected the columns {','.join(expected)}, "
+    Entry("compiler/policy_file.py", "f\"{self.path}: expected the columns {','.join(expected)}, "
                                      "found {','.join(self.columns)}\"", [
         Case(BASE, cli("{dir}/p.csv: expected the columns tau,node,level.shelf,difficulty,action, "
                        "found tau,node,level.shelf,action"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("level.shelf,difficulty,action",
                                                       "level.shelf,action")))]),
-    Entry("compiler/controllers.py", "f'{self.path}: the policy file has no rows'", [
+    Entry("compiler/policy_file.py", "f'{self.path}: the policy file has no rows'", [
         Case(BASE, cli("{dir}/p.csv: the policy file has no rows"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [])))]),
-    Entry("compiler/controllers.py", "f'{self.path}: a row does not describe a state of "
+    Entry("compiler/policy_file.py", "f'{self.path}: a row does not describe a state of "
                                      "{compiled.variant} ({err})'", [
         Case(BASE, cli("{dir}/p.csv: a row does not describe a state of I-AD-FN ('dock')"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].replace("base", "dock", 1)]
                                         + rows[1:])))]),
-    Entry("compiler/controllers.py", "f'{self.path}: row {bad + 1} is not a state of "
+    Entry("compiler/policy_file.py", "f'{self.path}: row {bad + 1} is not a state of "
                                      "{compiled.variant}'", [
         Case(BASE, cli("{dir}/p.csv: row 2 is not a state of I-AD-FN"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: rows[:1] + ["99" + rows[1][1:]]
                                         + rows[2:])))]),
-    Entry("compiler/controllers.py", "f'{self.path}: unknown action {err.args[0]!r}'", [
+    Entry("compiler/policy_file.py", "f'{self.path}: unknown action {err.args[0]!r}'", [
         Case(BASE, cli("{dir}/p.csv: unknown action 'dance'"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0] + ",dance"]
                                         + rows[1:])))]),
-    Entry("compiler/controllers.py", "f\"{self.path}: row {bad + 1}: action "
-                                     "{rows[bad][col['action']]!r} is not available in that "
-                                     "state\"", [
+    Entry("compiler/policy_file.py", "f'{self.path}: row {bad + 1}: action "
+                                     "{self.rows[bad][at]!r} is not available in that "
+                                     "state'", [
         Case(BASE, cli("{dir}/p.csv: row 1: action 'serve shelf 0->1' is not available in "
                        "that state"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0]
                                                       + ",serve shelf 0->1"] + rows[1:])))]),
-    Entry("compiler/controllers.py", "f'cannot read the policy file {path}: {err.strerror}'", [
+    Entry("compiler/policy_file.py", "f'cannot read the policy file {path}: {err.strerror}'", [
         Case(BASE, cli("cannot read the policy file {dir}/missing.csv: No such file or "
                        "directory"), command="simulate",
              args=("--policy", "@missing.csv", "--runs", "5"))]),
-    Entry("compiler/controllers.py", "f'{path}: not a uvcheck policy file (JSON)'", [
+    Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (JSON)'", [
         Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
              args=("--policy", "@p.json", "--runs", "5"), prepare=_write("p.json", "{}"))]),
-    Entry("compiler/controllers.py", "f'{path}: not a uvcheck policy file (no header)'", [
+    Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (no header)'", [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (no header)"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5"), prepare=_write("p.csv", "\n"))]),
-    Entry("compiler/controllers.py", "f\"{path}: not a uvcheck policy file (format "
+    Entry("compiler/policy_file.py", "f\"{path}: not a uvcheck policy file (format "
                                      "{meta.get('format')!r})\"", [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (format None)"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
@@ -841,7 +825,7 @@ def error_sites() -> Counter:
         tree = pyast.parse(path.read_text(encoding="utf-8"))
         for node in pyast.walk(tree):
             if (isinstance(node, pyast.Call) and isinstance(node.func, pyast.Name)
-                    and node.func.id == "ModelError" and node.args):
+                    and node.func.id in ERRORS and node.args):
                 sites[(path.relative_to(REPO).as_posix(), pyast.unparse(node.args[0]))] += 1
     return sites
 
@@ -893,10 +877,10 @@ def expected_line(case: Case, folder: Path) -> str:
 
 def run_case(case: Case, folder: Path) -> tuple[int, str, str]:
     """(exit code, stdout, stderr) of the case, in-process; a traceback fails the test."""
-    from uvcheck.compiler.errors import ModelError
+    from uvcheck.errors import UvcheckError
     path = _materialise(case, folder)
     if case.api is not None:
-        with pytest.raises(ModelError) as caught:
+        with pytest.raises(UvcheckError) as caught:
             case.api(folder)
         return 2, "", str(caught.value) + "\n"
     if case.prepare is not None:

@@ -10,9 +10,8 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import check_property
 from uvcheck.compiler.errors import ModelError
-from uvcheck.compiler.fixed_tour import FixedTourLayout
+from uvcheck.compiler.spaces.fixed_tour import FixedTourSpace
 from uvcheck.compiler.parser import parse_property
-from uvcheck.compiler.prism_tour import export_prism_tour
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import model_size
 from uvcheck.engine.sweep import solve
@@ -39,7 +38,7 @@ def tsp_properties(mission: m.Mission, **extra: str) -> tuple[m.Property, ...]:
 
 def storm_check(compiled: CompiledModel, props, storm_solve):
     """Our values and counts must equal Storm's on the exported PRISM model."""
-    model_text, props_text = export_prism_tour(compiled, props)
+    model_text, props_text = compiled.space.export_prism(compiled.horizon_steps, props)
     theirs, counts = storm_solve(model_text, props_text, [p.name for p in props])
     ours = our_values(compiled, props)
     for name, value in ours.items():
@@ -103,7 +102,7 @@ property "r_to_late" = Rmin=? [ F "late_at_b" ];
 def test_start_at_task_and_directed_legs_agree_with_storm(write_model, variant, storm_solve):
     mission = load(write_model(START_AT_TASK))
     compiled = compile_tsp(mission, variant, 100.0)
-    layout = FixedTourLayout.of(mission, compiled.variant)
+    layout = FixedTourSpace.of(mission, compiled.variant)
     assert [mission.nodes[s].name for s in layout.tour.stops] == ["dock", "a", "b"]
     assert layout.tour.legs[1].path == tuple(mission.node_index(x) for x in ("a", "hall", "b"))
     values = storm_check(compiled, tsp_properties(mission), storm_solve)
@@ -175,7 +174,7 @@ def test_two_stops_by_hand(write_model, variant, expected):
     compiled = compile_tsp(mission, variant, 6.0)
     assert compiled.horizon_steps == 6
     assert [mission.nodes[s].name for s in
-            FixedTourLayout.of(mission, compiled.variant).tour.stops] == ["base", "a", "b"]
+            FixedTourSpace.of(mission, compiled.variant).tour.stops] == ["base", "a", "b"]
     values = our_values(compiled, resolve_properties(mission))
     assert values["max_reward"] == pytest.approx(expected, abs=1e-12)
 
@@ -205,8 +204,8 @@ def test_labels_over_levels_are_refused(models):
     with pytest.raises(ModelError, match="does not keep the level of every location"):
         compiled.query(every["p_all_treated"])
     with pytest.raises(ModelError, match="does not keep the level of every location"):
-        export_prism_tour(compiled, (every["p_all_treated"],))
-    model_text, _ = export_prism_tour(compiled, (every["max_reward"],))
+        compiled.space.export_prism(compiled.horizon_steps, (every["p_all_treated"],))
+    model_text, _ = compiled.space.export_prism(compiled.horizon_steps, (every["max_reward"],))
     assert 'label "home" = (!done & (i=0));' in model_text
     assert '// label "all_treated" is over levels' in model_text
 

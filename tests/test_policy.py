@@ -11,12 +11,16 @@ from click.testing import CliRunner
 
 from uvcheck.api import load
 from uvcheck.cli import main
-from uvcheck.compiler import controllers as ctl
-from uvcheck.compiler.errors import ModelError
+from uvcheck.api import write_policy
+from uvcheck.compiler.controllers import TranslatedPolicy
+from uvcheck.compiler.execution import Executor, exact_value
+from uvcheck.compiler.policies import optimal_policy
+from uvcheck.compiler.policy_file import load_policy, policy_rows
+from uvcheck.errors import PolicyFileError
 from uvcheck.compiler.variants import Variant
 from uvcheck.compiler.world import WorldModel
 from uvcheck.engine import policy as pol
-from uvcheck.engine.simulate import simulate
+from uvcheck.compiler.simulator import simulate
 from uvcheck.engine.timed import assemble
 
 
@@ -73,9 +77,9 @@ def test_policy_file_rows_by_hand(write_model, tmp_path):
     # difficulty re-drawn: easy → serve 1->2 (ends at 6), hard → stop (4 or 6 steps: late);
     # hard ends at 6 (p .5) with either difficulty; at τ6 every action is too late → stop.
     mission = load(write_model(ONE_SHELF))
-    policy = ctl.optimal_policy(mission, 6, Variant.parse("I-AD-FN"))
+    policy = optimal_policy(mission, 6, Variant.parse("I-AD-FN"))
     path = tmp_path / "p.csv"
-    assert ctl.write_policy(path, policy) == 9
+    assert write_policy(path, policy) == 9
     table = rows_of(path.read_text())
     assert table[0] == ["tau", "node", "level.shelf", "difficulty", "action"]
     assert table[1:] == [
@@ -89,21 +93,21 @@ def test_policy_file_rows_by_hand(write_model, tmp_path):
         ["6", "shelf", "2", "easy", "stop"],
         ["6", "shelf", "2", "hard", "stop"],
     ]
-    meta = ctl.load_policy(path).meta
+    meta = load_policy(path).meta
     assert (meta["variant"], meta["horizon_steps"], float(meta["value"])) == ("I-AD-FN", "6", 8.5)
 
 
 def test_tsp_and_single_service_columns(write_model):
     mission = load(write_model(ONE_SHELF))
-    tsp = ctl.optimal_policy(mission, 8, Variant.parse("S-ST-TSP"))
-    columns, rows = ctl.policy_rows(tsp)
+    tsp = optimal_policy(mission, 8, Variant.parse("S-ST-TSP"))
+    columns, rows = policy_rows(tsp)
     assert columns == ["tau", "stop", "node", "level", "difficulty", "action"]
     assert rows[0] == [0, 0, "base", 0, None, "next base->shelf"]
     # easy: 0→2 (4 steps, ends at 6: 14); hard: 0→1 (test_hand_computed)
     assert [2, 1, "shelf", 0, "easy", "serve shelf 0->2"] in rows
     assert [2, 1, "shelf", 0, "hard", "serve shelf 0->1"] in rows
-    fn = ctl.optimal_policy(mission, 8, Variant.parse("S-ST-FN"))
-    columns, rows = ctl.policy_rows(fn)
+    fn = optimal_policy(mission, 8, Variant.parse("S-ST-FN"))
+    columns, rows = policy_rows(fn)
     assert columns[-2:] == ["served", "action"]
     assert [6, "shelf", 2, "easy", 1, "stop"] in rows
 
@@ -111,12 +115,12 @@ def test_tsp_and_single_service_columns(write_model):
 @pytest.mark.parametrize("suffix", [".csv", ".json"])
 def test_round_trip_through_a_file(models, tmp_path, suffix):
     mission = load(models / "uv_tiny.uvm")
-    policy = ctl.optimal_policy(mission, 40, Variant.parse("I-AD-FN"))
+    policy = optimal_policy(mission, 40, Variant.parse("I-AD-FN"))
     path = tmp_path / f"policy{suffix}"
-    rows = ctl.write_policy(path, policy)
+    rows = write_policy(path, policy)
     if suffix == ".json":
         assert len(json.loads(path.read_text())["rows"]) == rows
-    loaded = ctl.load_policy(path).bind(mission)
+    loaded = load_policy(path).bind(mission)
     assert loaded.value == pytest.approx(policy.value)
     # every row reads back as the same decision
     for tau, configs in pol.reachable_under(policy.compiled.mdp, policy.table.choice_at):
@@ -124,30 +128,30 @@ def test_round_trip_through_a_file(models, tmp_path, suffix):
         assert (loaded.table.source[tau, configs] == pol.OWN).all()
     # in its own world the file policy meets only states it has: the same executions
     world = WorldModel.of(mission, 40, compiled=policy.compiled)
-    a = simulate(world.arrays, ctl.Executor(ctl.TranslatedPolicy(world, policy)), 2000,
+    a = simulate(world.arrays, Executor(TranslatedPolicy(world, policy)), 2000,
                  np.random.default_rng(9))
-    b = simulate(world.arrays, ctl.Executor(ctl.TranslatedPolicy(world, loaded)), 2000,
+    b = simulate(world.arrays, Executor(TranslatedPolicy(world, loaded)), 2000,
                  np.random.default_rng(9))
     assert np.array_equal(a.rewards, b.rewards) and b.fallbacks.sum() == 0
-    assert ctl.exact_value(ctl.TranslatedPolicy(world, loaded)) == pytest.approx(
+    assert exact_value(TranslatedPolicy(world, loaded)) == pytest.approx(
         policy.value, rel=1e-12)
 
 
 def test_bad_policy_files(write_model, tmp_path):
     mission = load(write_model(ONE_SHELF))
-    policy = ctl.optimal_policy(mission, 6, Variant.parse("I-AD-FN"))
+    policy = optimal_policy(mission, 6, Variant.parse("I-AD-FN"))
     path = tmp_path / "p.csv"
-    ctl.write_policy(path, policy)
+    write_policy(path, policy)
     text = path.read_text()
     other = load(write_model(ONE_SHELF.replace('"one"', '"other"'), "other.uvm"))
-    with pytest.raises(ModelError, match="for model 'one'"):
-        ctl.load_policy(path).bind(other)
+    with pytest.raises(PolicyFileError, match="for model 'one'"):
+        load_policy(path).bind(other)
     (tmp_path / "bad.csv").write_text(text.replace("serve shelf 1->2", "serve shelf 0->1"))
-    with pytest.raises(ModelError, match="not available"):
-        ctl.load_policy(tmp_path / "bad.csv").bind(mission)
+    with pytest.raises(PolicyFileError, match="not available"):
+        load_policy(tmp_path / "bad.csv").bind(mission)
     (tmp_path / "junk.csv").write_text("tau,node\n0,base\n")
-    with pytest.raises(ModelError, match="not a uvcheck policy file"):
-        ctl.load_policy(tmp_path / "junk.csv")
+    with pytest.raises(PolicyFileError, match="not a uvcheck policy file"):
+        load_policy(tmp_path / "junk.csv")
 
 
 def test_policy_command(write_model, tmp_path):

@@ -10,11 +10,15 @@ import pytest
 
 from uvcheck import api
 from uvcheck.api import load
-from uvcheck.compiler import controllers as ctl
-from uvcheck.compiler.free_navigation import FreeNavigationLayout
+from uvcheck.api import write_policy
+from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
+from uvcheck.compiler.execution import Executor, exact_value
+from uvcheck.compiler.policies import optimal_policy
+from uvcheck.compiler.policy_file import load_policy
+from uvcheck.compiler.spaces.free_navigation import FreeNavigationSpace
 from uvcheck.compiler.variants import Variant
 from uvcheck.compiler.world import WorldModel
-from uvcheck.engine.simulate import simulate
+from uvcheck.compiler.simulator import simulate
 
 ONE_SHELF = (Path(__file__).parent / "data" / "one_shelf.uvm").read_text()  # hand-computed
 
@@ -37,7 +41,7 @@ map {
 
 
 def run(controller, runs, seed, trace=False):
-    return simulate(controller.world.arrays, ctl.Executor(controller), runs,
+    return simulate(controller.world.arrays, Executor(controller), runs,
                     np.random.default_rng(seed), trace=trace)
 
 
@@ -46,7 +50,7 @@ def tiny():
     from pathlib import Path
     mission = load(Path(__file__).resolve().parent.parent / "models" / "uv_tiny.uvm")
     horizon = 40  # 200 s: two or three shelves, so that the policies differ
-    optimal = ctl.optimal_policy(mission, horizon, Variant.parse("I-AD-FN"))
+    optimal = optimal_policy(mission, horizon, Variant.parse("I-AD-FN"))
     return mission, horizon, optimal
 
 
@@ -60,11 +64,11 @@ def test_simulated_mean_within_four_standard_errors_of_the_exact_value(
     variant = Variant.parse(policy_model)
     world_variant = Variant.parse(world_model)
     policy = optimal if variant.name == "I-AD-FN" else \
-        ctl.optimal_policy(mission, horizon, variant)
+        optimal_policy(mission, horizon, variant)
     world = WorldModel.of(mission, horizon, world_variant,
                           compiled=optimal.compiled if world_model == "I-AD-FN" else None)
-    controller = ctl.TranslatedPolicy(world, policy)
-    exact = ctl.exact_value(controller)
+    controller = TranslatedPolicy(world, policy)
+    exact = exact_value(controller)
     sim = run(controller, 4000, seed=11)
     s = sim.summary()
     assert abs(s["mean"] - exact) <= 4 * s["sem"], (s, exact)
@@ -79,8 +83,8 @@ def test_simulated_mean_within_four_standard_errors_of_the_exact_value(
 def test_baseline_in_the_tiny_world(tiny):
     mission, horizon, optimal = tiny
     world = WorldModel.of(mission, horizon, compiled=optimal.compiled)
-    baseline = ctl.Baseline(world)
-    exact = ctl.exact_value(baseline)
+    baseline = Baseline(world)
+    exact = exact_value(baseline)
     s = run(baseline, 4000, seed=5).summary()
     assert abs(s["mean"] - exact) <= 4 * s["sem"], (s, exact)
     assert exact < optimal.value
@@ -89,7 +93,7 @@ def test_baseline_in_the_tiny_world(tiny):
 def test_the_same_seed_repeats_and_another_differs(tiny):
     mission, horizon, optimal = tiny
     world = WorldModel.of(mission, horizon, compiled=optimal.compiled)
-    controller = ctl.TranslatedPolicy(world, optimal)
+    controller = TranslatedPolicy(world, optimal)
     a, b, c = (run(controller, 300, seed) for seed in (1, 1, 2))
     assert np.array_equal(a.rewards, b.rewards) and np.array_equal(a.final_tau, b.final_tau)
     assert not np.array_equal(a.rewards, c.rewards)
@@ -103,14 +107,14 @@ def test_single_service_becomes_incremental_steps(write_model):
     # when hard (test_hand_computed). In the I-AD world, 0→2 is serve 0→1 then serve 1→2,
     # each with its own draw, the difficulty re-drawn in between, and the macro goes on.
     mission = load(write_model(ONE_SHELF))
-    policy = ctl.optimal_policy(mission, 8, Variant.parse("S-ST-FN"))
-    layout = FreeNavigationLayout.of(mission, policy.variant)
+    policy = optimal_policy(mission, 8, Variant.parse("S-ST-FN"))
+    layout = FreeNavigationSpace.of(mission, policy.variant)
     shelf = mission.node_index("shelf")
     names = policy.compiled.mdp.action_names
     assert names[policy.table.actions(2, layout.config(shelf, 0, 0))] == "serve shelf 0->2"
     assert names[policy.table.actions(2, layout.config(shelf, 0, 1))] == "serve shelf 0->1"
     world = WorldModel.of(mission, 8)
-    controller = ctl.TranslatedPolicy(world, policy)
+    controller = TranslatedPolicy(world, policy)
     sim = run(controller, 400, seed=3, trace=True)
     redrawn_hard = 0
     for events in sim.trace:
@@ -130,7 +134,7 @@ def test_single_service_becomes_incremental_steps(write_model):
     # step 0→1 ends at 4 (+10); re-drawn easy: 1→2 ends at 6 (+4); hard: 4 or 6 steps,
     # ends at 8 (p .5, +4) or too late → 10 + .5·4 + .25·4 = 13. Hard on arrival: 0→1 ends
     # at 6 or 8 (+10) → 10. Value = .5·13 + .5·10 = 11.5 (the S model itself promised 12).
-    assert ctl.exact_value(controller) == pytest.approx(11.5, abs=1e-12)
+    assert exact_value(controller) == pytest.approx(11.5, abs=1e-12)
     assert policy.value == pytest.approx(12.0, abs=1e-12)
     assert abs(sim.summary()["mean"] - 11.5) <= 4 * sim.summary()["sem"]
 
@@ -139,10 +143,10 @@ def test_tsp_next_becomes_the_edge_moves_of_its_leg(write_model):
     # The leg base -> a is base -> hall -> a; the TSP policy's one `next` becomes two moves.
     # H = 4: arrive at 2 (p .5: L1 at 3, L2 at 4: 14) or 3 (L1 at 4: 10) → 12.
     mission = load(write_model(HALL))
-    policy = ctl.optimal_policy(mission, 4, Variant.parse("I-ST-TSP"))
+    policy = optimal_policy(mission, 4, Variant.parse("I-ST-TSP"))
     assert policy.compiled.tour.legs[0].path == tuple(
         mission.node_index(n) for n in ("base", "hall", "a"))
-    controller = ctl.TranslatedPolicy(WorldModel.of(mission, 4), policy)
+    controller = TranslatedPolicy(WorldModel.of(mission, 4), policy)
     assert controller.n_memory == 2
     sim = run(controller, 300, seed=8, trace=True)
     names = [n.name for n in mission.nodes]
@@ -150,15 +154,15 @@ def test_tsp_next_becomes_the_edge_moves_of_its_leg(write_model):
         moves = [f"{names[mission.edges[e.arg].source]}->{names[mission.edges[e.arg].target]}"
                  for e in events if e.kind == "move"]
         assert moves == ["base->hall", "hall->a"]
-    assert ctl.exact_value(controller) == pytest.approx(12.0, abs=1e-12)
+    assert exact_value(controller) == pytest.approx(12.0, abs=1e-12)
     assert policy.value == pytest.approx(12.0, abs=1e-12)
 
 
 def _policy_file(tmp_path, mission, variant, horizon, drop):
     """Write the optimal policy, without the rows for which drop(row) holds."""
-    policy = ctl.optimal_policy(mission, horizon, Variant.parse(variant))
+    policy = optimal_policy(mission, horizon, Variant.parse(variant))
     path = tmp_path / "policy.csv"
-    ctl.write_policy(path, policy)
+    write_policy(path, policy)
     lines = path.read_text().splitlines()
     header = next(i for i, line in enumerate(lines) if not line.startswith("#"))
     columns = lines[header].split(",")
@@ -178,9 +182,9 @@ def test_fallback_nearest_later_time_fires_and_is_counted(write_model, tmp_path)
         tmp_path, mission, "I-AD-FN", 6,
         lambda r: (r["tau"], r["level.shelf"], r["difficulty"]) == ("4", "1", "easy"))
     assert dropped == 1
-    policy = ctl.load_policy(path).bind(mission)
-    controller = ctl.TranslatedPolicy(WorldModel.of(mission, 6), policy)
-    assert ctl.exact_value(controller) == pytest.approx(7.5, abs=1e-12)
+    policy = load_policy(path).bind(mission)
+    controller = TranslatedPolicy(WorldModel.of(mission, 6), policy)
+    assert exact_value(controller) == pytest.approx(7.5, abs=1e-12)
     sim = run(controller, 1000, seed=2, trace=True)
     hits = sum(1 for events in sim.trace for e in events
                if (e.tau, e.difficulty, e.kind) == (4, 0, "stop"))
@@ -196,11 +200,11 @@ def test_fallback_nearest_difficulty_and_beyond_the_policy_horizon(write_model, 
         tmp_path, mission, "I-AD-FN", 6,
         lambda r: (r["tau"], r["level.shelf"], r["difficulty"]) == ("2", "0", "easy"))
     world = WorldModel.of(mission, 6)
-    loaded = ctl.TranslatedPolicy(world, ctl.load_policy(path).bind(mission))
+    loaded = TranslatedPolicy(world, load_policy(path).bind(mission))
     sim = run(loaded, 1000, seed=6, trace=True)
     easy = sum(events[1].difficulty == 0 for events in sim.trace)
     assert 0 < easy == sim.fallbacks.sum()
-    reference = run(ctl.TranslatedPolicy(world, full), 1000, seed=6)
+    reference = run(TranslatedPolicy(world, full), 1000, seed=6)
     assert np.array_equal(sim.rewards, reference.rewards)
     # A world bound beyond the policy's (8 > 6 steps): decisions after τ = 6 take the
     # policy's last time step, and are counted.

@@ -6,7 +6,6 @@ import math
 import pytest
 
 from uvcheck.api import check
-from uvcheck.compiler.prism import export_prism
 
 pytestmark = pytest.mark.storm
 
@@ -15,7 +14,8 @@ RELATIVE = 1e-6
 
 def assert_agrees(result, storm_solve):
     """Our values and counts equal Storm's on the exported model; returns Storm's values."""
-    model_text, props_text = export_prism(result.compiled, result.properties)
+    model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
+                                                               result.properties)
     values, counts = storm_solve(model_text, props_text, [p.name for p in result.properties])
     for name, ours in result.values.items():
         theirs = values[name]

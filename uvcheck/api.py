@@ -17,6 +17,7 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import UNIT_SECONDS, check_program, check_property
 from uvcheck.compiler.errors import ModelError
+from uvcheck.errors import UvcheckError
 from uvcheck.compiler.memory import parse_bytes
 from uvcheck.compiler.parser import parse_file, parse_property
 from uvcheck.compiler.variants import Variant
@@ -158,7 +159,7 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
     for prop in props:
         try:
             query = compiled.query(prop)
-        except ModelError as err:
+        except UvcheckError as err:
             if properties:  # asked for on the command line: an error
                 raise
             not_applicable[prop.name] = err.message
@@ -179,7 +180,7 @@ class PolicyResult:
     """An optimal policy, and where it was written."""
 
     mission: m.Mission
-    policy: object  # compiler.controllers.Policy
+    policy: object  # compiler.policies.Policy
     horizon_seconds: float
     alpha: AlphaBound | None
     rows: int | None = None
@@ -197,7 +198,7 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
                    ) -> PolicyResult:
     """The optimal policy of R{"reward"}max=? [ F "end" ] (written to `out` if given: CSV,
     or JSON for a .json name; docs/policies.md)."""
-    from uvcheck.compiler.controllers import optimal_policy as solve_policy, write_policy
+    from uvcheck.compiler.policies import optimal_policy as solve_policy
     clock = time.perf_counter()
     mission = load(path)
     seconds, bound = resolve_horizon(mission, horizon, alpha)
@@ -234,7 +235,7 @@ class SimulationReport:
     memory: int  # controller memory values (1: memoryless)
     notes: tuple[str, ...] = ()
     timings: dict[str, float] = field(default_factory=dict)
-    policy: object = None  # compiler.controllers.Policy, when a policy was executed
+    policy: object = None  # compiler.policies.Policy, when a policy was executed
 
     def as_dict(self) -> dict:
         data = {"model": self.mission.name, "file": self.mission.source, "world": self.world,
@@ -263,9 +264,12 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     compute its exact expected value there (mission model §5)."""
     import numpy as np
 
-    from uvcheck.compiler import controllers as ctl
+    from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
+    from uvcheck.compiler.execution import Executor, exact_value
+    from uvcheck.compiler.policies import optimal_policy as solve_policy
+    from uvcheck.compiler.policy_file import load_policy
+    from uvcheck.compiler.simulator import simulate as run_simulation
     from uvcheck.compiler.world import WorldModel
-    from uvcheck.engine.simulate import simulate as run_simulation
 
     if runs < 1:
         raise ModelError("--runs must be at least 1")
@@ -278,7 +282,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     clock = time.perf_counter()
     mission = load(path)
     budget = _budget(max_memory)
-    loaded = ctl.load_policy(policy_file) if policy_file is not None else None
+    loaded = load_policy(policy_file) if policy_file is not None else None
     if loaded is not None and horizon is None and alpha is None:
         steps, bound = loaded.horizon_steps, None
         seconds = steps * mission.time_step
@@ -292,27 +296,27 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     if loaded is not None:
         policy = loaded.bind(mission, budget)
     elif chosen is not None:
-        policy = ctl.optimal_policy(mission, steps, chosen, budget)
+        policy = solve_policy(mission, steps, chosen, budget)
         notes += list(policy.compiled.notes)
     model = WorldModel.of(mission, steps, world_variant, budget)
     if policy is not None and policy.compiled.variant == model.variant \
             and policy.compiled.horizon_steps == steps:  # the policy model is the world
         model = WorldModel.of(mission, steps, model.variant, budget, policy.compiled)
     notes += list(model.notes)
-    controller = (ctl.Baseline(model, target_level) if policy is None
-                  else ctl.TranslatedPolicy(model, policy))
+    controller = (Baseline(model, target_level) if policy is None
+                  else TranslatedPolicy(model, policy))
     timings["policy"] = time.perf_counter() - clock
     clock = time.perf_counter()
-    sim = run_simulation(model.arrays, ctl.Executor(controller), runs,
+    sim = run_simulation(model.arrays, Executor(controller), runs,
                          np.random.default_rng(seed))
     timings["simulate"] = time.perf_counter() - clock
     value = None
     if exact:
         clock = time.perf_counter()
         try:
-            value = ctl.exact_value(controller)
+            value = exact_value(controller)
             timings["exact"] = time.perf_counter() - clock
-        except ModelError as err:  # too large to enumerate: the simulation still stands
+        except UvcheckError as err:  # too large to enumerate: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
     return SimulationReport(
         mission, model.variant.name, controller.description,
@@ -320,6 +324,15 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         sim.rewards, sim.summary(), value, policy.value if policy is not None else None,
         int(sim.fallbacks.sum()), int((sim.fallbacks > 0).sum()), controller.n_memory,
         tuple(notes), timings, policy)
+
+
+def write_policy(path: str | Path, policy) -> int:
+    """Write a policy file (CSV, or JSON for a .json name) atomically; returns its rows."""
+    from uvcheck.compiler.policy_file import format_of, policy_text
+    from uvcheck.files import write_atomic
+    text, rows = policy_text(policy, format_of(path))
+    write_atomic(path, text)
+    return rows
 
 
 def explicit_mdp(path: str | Path, horizon: str | float | None = None,
@@ -338,6 +351,6 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     for prop in resolve_properties(mission):
         try:
             targets[prop.name] = compiled.query(prop).target
-        except ModelError:
+        except UvcheckError:
             continue  # not answerable in this variant's state
     return flatten(compiled.mdp, targets)

@@ -169,15 +169,15 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
         if exact:
             result.exact_values = _exact_values(result)
         if export_prism:
-            from uvcheck.compiler.prism import export_prism as to_prism
-            model_text, props_text = to_prism(result.compiled, result.properties)
+            model_text, props_text = result.compiled.space.export_prism(
+                result.compiled.horizon_steps, result.properties)
             try:
                 write_atomic(export_prism, model_text)
                 write_atomic(export_prism.with_suffix(".props"), props_text)
             except OSError as err:
                 raise ModelError(f"cannot write {err.filename or export_prism}: "
                                  f"{err.strerror}") from None
-    except ModelError as err:
+    except UvcheckError as err:
         _fail(str(err))
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
@@ -270,17 +270,7 @@ def _alpha_note(bound) -> str:
 
 
 def _state_factors(result) -> str:
-    mission, variant = result.mission, result.compiled.variant
-    if variant.navigation.value == "TSP":
-        factors = [f"position in the tour of {len(result.compiled.tour.stops)} stops",
-                   "level of the current stop"]
-    else:
-        factors = ["node", f"level of {len(mission.tasks)} locations"]
-        if variant.service.value == "S":
-            factors.append("served on this visit")
-    if variant.difficulty.value != "ND":
-        factors.append("difficulty")
-    return ", ".join(factors + ["time"])
+    return result.compiled.space.describe()
 
 
 # ---- policies, simulation, experiments ---------------------------------------------------
@@ -330,7 +320,7 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, as_json):
     try:
         result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
                                     max_memory=max_memory, out=out)
-    except ModelError as err:
+    except UvcheckError as err:
         _fail(str(err))
     policy, mission = result.policy, result.mission
     for note in policy.compiled.notes:
@@ -391,12 +381,11 @@ def simulate_command(model, horizon, alpha, variant, world, policy_file, baselin
         if policy_out is not None:
             if report.policy is None:
                 raise ModelError("--policy-out needs a policy; the baseline has none")
-            from uvcheck.compiler.controllers import write_policy
-            write_policy(policy_out, report.policy)
+            api.write_policy(policy_out, report.policy)
         if histogram is not None:
             from uvcheck.experiments import histogram_png
             write_atomic(histogram, histogram_png(report))
-    except ModelError as err:
+    except UvcheckError as err:
         _fail(str(err))
     for note in report.notes:
         click.echo(note, err=True)
@@ -466,7 +455,7 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
                                     max_memory=max_memory, exact=not no_exact,
                                     progress=progress, per_map_bounds=per_map_bounds)
         csv_path, png_path = experiments.write_table1(result, out_dir)
-    except ModelError as err:
+    except UvcheckError as err:
         _fail(str(err))
     if as_json:
         click.echo(json.dumps(result.as_dict(), indent=2))

@@ -4,7 +4,7 @@ For each of the two tiny maps (P: models/uv_tiny.uvm, partially connected; F:
 models/uv_tiny_fc.uvm, fully connected) and each of three time bounds H(α) (α1 = 1;
 α1 = α2 = 0.5; α2 = α3 = 0.5; `compiler.alpha`), the baseline and the optimal policies of six
 planning models are executed `runs` times in the I-AD-FN world of the same map
-(`compiler.controllers`, `engine.simulate`). Reported per cell: mean ± standard deviation of
+(`compiler.controllers`, `compiler.simulator`). Reported per cell: mean ± standard deviation of
 the total reward, the exact expected reward of the executed (translated) policy in the world,
 the policy model's own optimal value, fallbacks; and per model and bound the two-sided
 Kolmogorov–Smirnov p-value between the P and F reward samples (`scipy.stats.ks_2samp`).
@@ -26,6 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from uvcheck.compiler.errors import ModelError
+from uvcheck.errors import UvcheckError
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.files import write_atomic
 
@@ -121,10 +122,12 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     from scipy.stats import ks_2samp
 
     from uvcheck.api import _budget, load
-    from uvcheck.compiler import controllers as ctl
     from uvcheck.compiler.alpha import AlphaBound, alpha_bound
+    from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
+    from uvcheck.compiler.execution import Executor, exact_value
+    from uvcheck.compiler.policies import optimal_policy
+    from uvcheck.compiler.simulator import simulate
     from uvcheck.compiler.world import WorldModel
-    from uvcheck.engine.simulate import simulate
 
     if runs < 2:
         raise ModelError("--runs must be at least 2 (a standard deviation needs two)")
@@ -154,9 +157,9 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
             world_reason = None
             world_policy = None
             try:
-                world_policy = ctl.optimal_policy(mission, steps, WORLD, budget)
+                world_policy = optimal_policy(mission, steps, WORLD, budget)
                 world = WorldModel.of(mission, steps, WORLD, budget, world_policy.compiled)
-            except ModelError as err:
+            except UvcheckError as err:
                 world_reason = err.message
                 world = WorldModel.of(mission, steps, WORLD, budget)
             for r, row in enumerate(ROWS):
@@ -165,7 +168,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                 cells[(row, conn, b)] = cell
                 try:
                     if row == "Baseline":
-                        controller = ctl.Baseline(world)
+                        controller = Baseline(world)
                     else:
                         variant = Variant.parse(row)
                         if variant == WORLD:
@@ -173,21 +176,21 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                                 raise ModelError(world_reason)
                             policy = world_policy
                         else:
-                            policy = ctl.optimal_policy(mission, steps, variant, budget)
+                            policy = optimal_policy(mission, steps, variant, budget)
                         cell.policy_value = policy.value
-                        controller = ctl.TranslatedPolicy(world, policy)
-                except ModelError as err:
+                        controller = TranslatedPolicy(world, policy)
+                except UvcheckError as err:
                     cell.reason = err.message
                     if progress:
                         progress(f"  {row:<9} N/A: {cell.reason}")
                     continue
                 rng = np.random.default_rng(np.random.SeedSequence([seed, conn_index, b, r]))
-                sim = simulate(world.arrays, ctl.Executor(controller), runs, rng)
+                sim = simulate(world.arrays, Executor(controller), runs, rng)
                 cell.rewards = sim.rewards
                 cell.summary = sim.summary()
                 cell.fallbacks = int(sim.fallbacks.sum())
                 if exact and world_reason is None:
-                    cell.exact = ctl.exact_value(controller)
+                    cell.exact = exact_value(controller)
                 cell.seconds = time.perf_counter() - clock
                 if progress:
                     s = cell.summary

@@ -3,9 +3,10 @@
 The world is given as plain numpy arrays (`WorldArrays`): the map's edges with their travel
 step distributions, every task's service step distributions per (from level, to level,
 difficulty), the difficulty distribution of every task, the rewards. The simulator samples
-these distributions directly; it never looks at a compiled MDP. Who builds the arrays from a
-mission (`uvcheck.compiler.world`) and who decides what to do (a *controller*, e.g. a policy
-translated from a planning model, `uvcheck.compiler.controllers`) is not the engine's business.
+these distributions directly; it never looks at a compiled MDP, so it is an implementation
+of the world's semantics independent of the compiler's state spaces. `world.py` builds the
+arrays from a mission; a *controller* (`controllers.py`: a policy translated from a planning
+model, or the baseline) decides what to do.
 
 One world state per execution: node n, the level of every task location, the difficulty d
 observed at n (0 where none is observed), whether the current visit has served (single
@@ -31,7 +32,9 @@ from typing import Protocol
 
 import numpy as np
 
-STOP, SERVE, MOVE = 0, 1, 2
+from .spaces.base import ChoiceKind
+
+STOP, SERVE, MOVE = ChoiceKind.STOP, ChoiceKind.SERVE, ChoiceKind.MOVE
 KIND_NAMES = {STOP: "stop", SERVE: "serve", MOVE: "move"}
 
 

@@ -12,21 +12,18 @@ import scipy.sparse as sp
 
 from uvcheck.engine.timed import TimedMDP, assemble
 
+from .base import Action, ActionTable
+
 
 class EntryCollector:
-    def __init__(self, reward_names):
+    """Outcome entries of one space's choices, each filed under one of its `actions`."""
+
+    def __init__(self, reward_names, actions: ActionTable):
         self.reward_names = tuple(reward_names)
+        self.actions = actions
         self.parts: list[tuple] = []
-        self.action_names: list[str] = []
-        self._action_ids: dict[str, int] = {}
 
-    def action(self, name: str) -> int:
-        if name not in self._action_ids:
-            self._action_ids[name] = len(self.action_names)
-            self.action_names.append(name)
-        return self._action_ids[name]
-
-    def add(self, configs: np.ndarray, slot: int, action: int, delays: np.ndarray,
+    def add(self, configs: np.ndarray, slot: int, action: Action, delays: np.ndarray,
             probs: np.ndarray, targets: np.ndarray, rewards: dict[str, float] | None = None):
         """Every config in `configs` gets one choice in `slot` with the outcomes
         (delays[j], targets[i, j]) with probability probs[j] (targets: shape (G, m) or (m,))."""
@@ -39,7 +36,7 @@ class EntryCollector:
         self.parts.append((np.repeat(configs, m), np.full(g * m, slot, dtype=np.int16),
                            np.tile(np.asarray(delays, dtype=np.int32), g),
                            targets.reshape(-1), np.tile(np.asarray(probs, dtype=float), g),
-                           action, {k: float(v) for k, v in (rewards or {}).items()}))
+                           self.actions.ids[action], {k: float(v) for k, v in (rewards or {}).items()}))
 
     def assemble(self, horizon_steps: int, n_configs: int, n_chance: int,
                  chance: sp.csr_matrix, initial: int, factors: dict) -> TimedMDP:
@@ -55,4 +52,4 @@ class EntryCollector:
                 part[i] = None
         del parts
         return assemble(horizon_steps, n_configs, n_chance, *columns, actions,
-                        tuple(self.action_names), rewards, chance, initial, factors)
+                        self.actions.names, rewards, chance, initial, factors)

@@ -1,4 +1,4 @@
-"""Export a compiled mission to the PRISM language, so that PRISM or Storm can check it.
+"""A free-navigation space in the PRISM language, so that PRISM or Storm can check it.
 
 The PRISM model encodes the same state space as our explicit MDP: variables for the node,
 each location's level, the observed difficulty and the elapsed steps, plus `done` for the
@@ -8,22 +8,19 @@ expected reward of the choice: r · P(the step ends within the horizon), like ou
 """
 from __future__ import annotations
 
-from . import model as m
-from .build import CompiledModel
-from .free_navigation import level_rewards, service_steps
-from .prism_text import CMP as _CMP
-from .prism_text import number as _num
-from .prism_text import ExportBase, property_line
-from .prism_tour import export_prism_tour
-from .variants import DifficultyMode, NavigationMode, ServiceMode
+from .. import model as m
+from ..prism_text import CMP as _CMP
+from ..prism_text import ExportBase
+from ..prism_text import number as _num
+from .base import level_rewards, service_steps, top_level
 
 
-class _FreeNavigationExport(ExportBase):
-    def __init__(self, compiled: CompiledModel):
-        super().__init__(compiled)
+class FreeNavigationExport(ExportBase):
+    def __init__(self, space, horizon_steps: int):
+        super().__init__(space, horizon_steps)
         self.task_nodes = {t.node: k for k, t in enumerate(self.mission.tasks)}
         self.start_draws = self.observed and self.mission.start in self.task_nodes
-        self.single = self.variant.service is ServiceMode.SINGLE  # s: served on this visit
+        self.single = self.variant.single  # s: served on this visit
 
     # ---- updates
     def _update(self, delay: int, node: int, levels: dict[int, int] | None, difficulty,
@@ -57,8 +54,7 @@ class _FreeNavigationExport(ExportBase):
             q = self.mission.tasks[self.task_nodes[self.mission.start]].difficulty
             branches = " + ".join(f"{_num(p)} : (d'={d})" for d, p in enumerate(q) if p > 0)
             lines.append(f"  [observe] !done & d={self.n_difficulties} -> {branches};")
-        for edge in self.mission.edges:
-            steps, probs = edge.travel.steps(self.mission.time_step)
+        for edge, (steps, probs) in zip(self.mission.edges, self.mission.in_steps.edges):
             branches = []
             for delay, p in zip(steps, probs):
                 branches += self._arrival_branches(_num(p), int(delay), edge.target)
@@ -71,13 +67,11 @@ class _FreeNavigationExport(ExportBase):
 
     def _service_cases(self, k: int, task: m.Task):
         """(low, high, difficulty, steps, probs) of every serve command at location k."""
-        top = self.mission.services[task.service].max_level
-        for low in range(top):
-            for high in (range(low + 1, top + 1) if self.single else (low + 1,)):
-                for d in range(self.n_difficulties):
-                    steps, probs = service_steps(self.mission, task, low, high,
-                                                 d if self.observed else None)
-                    yield low, high, d, steps, probs
+        for low, high in self.variant.serve_pairs(top_level(self.mission, task)):
+            for d in range(self.n_difficulties):
+                steps, probs = service_steps(self.mission, task, low, high,
+                                             d if self.observed else None)
+                yield low, high, d, steps, probs
 
     def _serve_guard(self, k: int, task: m.Task, low: int, d: int) -> str:
         return self._guard(f"n={task.node}", f"l{k}={low}", f"d={d}", *(["!s"] if self.single
@@ -86,7 +80,7 @@ class _FreeNavigationExport(ExportBase):
     def _serve_commands(self, k: int, task: m.Task) -> list[str]:
         lines = []
         name = self.mission.nodes[task.node].name
-        adaptive = self.variant.difficulty is DifficultyMode.ADAPTIVE and not self.single
+        adaptive = self.variant.redraws
         for low, high, d, steps, probs in self._service_cases(k, task):
             branches = []
             for delay, p in zip(steps, probs):
@@ -146,23 +140,3 @@ class _FreeNavigationExport(ExportBase):
             drawn = f" & d<{self.n_difficulties}" if self.start_draws else ""
             return f"(!done & ({nodes}){drawn} & d{_CMP[f.op]}{f.difficulty})"
         raise ValueError(f"not an atom: {f!r}")
-
-
-def export_prism(compiled: CompiledModel, properties: tuple[m.Property, ...]) -> tuple[str, str]:
-    """(model text, properties text) in the PRISM language."""
-    if compiled.variant.navigation is NavigationMode.TSP:
-        return export_prism_tour(compiled, properties)
-    export = _FreeNavigationExport(compiled)
-    mission = compiled.mission
-    lines = [f"// {mission.name}: {compiled.variant}, horizon {compiled.horizon_steps} steps of "
-             f"{mission.time_step:g} s, exported by uvcheck",
-             "mdp", "", f"const int H = {compiled.horizon_steps};", "", "module mission"]
-    lines += export.variables() + [""] + export.commands() + ["endmodule", ""]
-    lines.append('label "end" = done;')
-    for name, formula in mission.labels.items():
-        lines.append(f'label "{name}" = {export.formula(formula)};')
-    for structure in mission.reward_structures:
-        items = export.reward_items(structure) or ["  true : 0;"]
-        lines += ["", f'rewards "{structure}"'] + items + ["endrewards"]
-    props = "\n".join(property_line(p, export.formula) for p in properties) + "\n"
-    return "\n".join(lines) + "\n", props

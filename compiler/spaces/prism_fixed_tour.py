@@ -1,14 +1,14 @@
-"""Export a compiled TSP (fixed-navigation) mission to the PRISM language.
+"""A fixed-tour (TSP) space in the PRISM language.
 
 The same state space as `fixed_tour.py`: variables `i` (position in the tour), `l` (level of
 the current stop), `d` (its observed difficulty), `t` (elapsed steps) and `done` for the end
 state. Every update that would pass the horizon goes to the single end state (all other
-variables reset to 0), as in `prism.py`, so the state, choice and transition counts equal
+variables reset to 0), as in the free-navigation export, so the state, choice and transition counts equal
 ours. Chance nodes are not states: a drawn difficulty is written as branches of the update
 (probability × P(d)); only a start stop with a task draws its difficulty in an extra initial
-state (`d` = the number of difficulties) with one `observe` command, as in `prism.py`. A
+state (`d` = the number of difficulties) with one `observe` command, as in the free-navigation export. A
 service's reward is r · P(the step ends within the horizon). Serve commands are labelled
-`serve_<node>_<level reached>` as in `prism.py`; single service needs no served flag, since
+`serve_<node>_<level reached>` as in the free-navigation export; single service needs no served flag, since
 a stop is visited once and `l` > 0 already means served.
 
 Labels over levels cannot be written: the state keeps only the current stop's level. Such
@@ -17,34 +17,26 @@ ModelError.
 """
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
-
-from . import model as m
-from .errors import ModelError
-from .fixed_tour import FixedTourLayout, redraws, serve_targets
-from .free_navigation import level_rewards, service_steps
-from .prism_text import CMP, ExportBase, property_line
-from .prism_text import number as _num
-from .variants import NavigationMode
-
-if TYPE_CHECKING:  # pragma: no cover
-    from .build import CompiledModel
+from .. import model as m
+from ..errors import ModelError
+from ..prism_text import CMP, ExportBase
+from ..prism_text import number as _num
+from .base import level_rewards, service_steps
 
 _LEVELS_UNKNOWN = ("this planning model does not keep the level of every location; a label "
                    "over levels needs a free-navigation model")
 
 
-class _FixedTourExport(ExportBase):
-    def __init__(self, compiled: "CompiledModel"):
-        super().__init__(compiled)
-        self.layout = FixedTourLayout.of(self.mission, self.variant, compiled.tour)
-        self.start_draws = self.observed and self.layout.tasks[0] is not None
+class FixedTourExport(ExportBase):
+    def __init__(self, space, horizon_steps: int):
+        super().__init__(space, horizon_steps)
+        self.start_draws = self.observed and self.space.tasks[0] is not None
 
     def _name(self, i: int) -> str:
-        return self.mission.nodes[self.layout.node(i)].name
+        return self.mission.nodes[self.space.node(i)].name
 
     def _draws(self, i: int) -> bool:
-        return self.observed and self.layout.tasks[i] is not None
+        return self.observed and self.space.tasks[i] is not None
 
     # ---- updates
     def _update(self, delay: int, i: int, level: int, difficulty: int) -> str:
@@ -55,7 +47,7 @@ class _FixedTourExport(ExportBase):
 
     def _arrival_branches(self, prob: str, delay: int, i: int, level: int) -> list[str]:
         """Arrive at stop i with `level` and draw the difficulty (if one is observed)."""
-        q = self.mission.tasks[self.layout.tasks[i]].difficulty if self._draws(i) else None
+        q = self.mission.tasks[self.space.tasks[i]].difficulty if self._draws(i) else None
         return self._draw_branches(prob, q, lambda d: self._update(delay, i, level, d))
 
     # ---- commands
@@ -63,22 +55,22 @@ class _FixedTourExport(ExportBase):
         reset = "(done'=true)&(i'=0)&(l'=0)&(d'=0)&(t'=0)"
         lines = [f"  [stop] {self._guard()} -> {reset};", "  [] done -> true;"]
         if self.start_draws:
-            q = self.mission.tasks[self.layout.tasks[0]].difficulty
+            q = self.mission.tasks[self.space.tasks[0]].difficulty
             branches = " + ".join(f"{_num(p)} : (d'={d})" for d, p in enumerate(q) if p > 0)
             lines.append(f"  [observe] !done & d={self.n_difficulties} -> {branches};")
-        for i in range(self.layout.n_stops):
+        for i in range(self.space.n_stops):
             lines += self._serve_commands(i)
             lines.append(self._next_command(i, reset))
         return lines
 
     def _service_cases(self, i: int):
         """(task, low, high, difficulty, steps, probs) of every serve command at stop i."""
-        k = self.layout.tasks[i]
+        k = self.space.tasks[i]
         if k is None:
             return
         task = self.mission.tasks[k]
-        for low, high in serve_targets(self.layout, i):
-            for d in range(int(self.layout.difficulties[i])):
+        for low, high in self.space.serve_pairs(i):
+            for d in range(int(self.space.difficulties[i])):
                 steps, probs = service_steps(self.mission, task, low, high,
                                              d if self.observed else None)
                 yield task, low, high, d, steps, probs
@@ -88,7 +80,7 @@ class _FixedTourExport(ExportBase):
         for task, low, high, d, steps, probs in self._service_cases(i):
             branches = []
             for delay, p in zip(steps, probs):
-                if redraws(self.variant):
+                if self.variant.redraws:
                     branches += self._arrival_branches(_num(p), int(delay), i, high)
                 else:
                     branches.append(f"{_num(p)} : {self._update(int(delay), i, high, d)}")
@@ -98,9 +90,9 @@ class _FixedTourExport(ExportBase):
         return lines
 
     def _next_command(self, i: int, reset: str) -> str:
-        if i + 1 == self.layout.n_stops:
+        if i + 1 == self.space.n_stops:
             return f"  [next_{self._name(i)}_end] {self._guard(f'i={i}')} -> {reset};"
-        leg = self.layout.tour.legs[i]
+        leg = self.space.tour.legs[i]
         branches = []
         for delay, p in zip(leg.steps, leg.probs):
             branches += self._arrival_branches(_num(p), int(delay), i + 1, 0)
@@ -109,7 +101,7 @@ class _FixedTourExport(ExportBase):
 
     def reward_items(self, structure: str) -> list[str]:
         items = []
-        for i in range(self.layout.n_stops):
+        for i in range(self.space.n_stops):
             for task, low, high, d, steps, probs in self._service_cases(i):
                 reward = level_rewards(self.mission, task.service, low, high)[structure]
                 if reward == 0:
@@ -124,22 +116,22 @@ class _FixedTourExport(ExportBase):
     def variables(self) -> list[str]:
         d_max = self.n_difficulties if self.start_draws else self.n_difficulties - 1
         d_init = self.n_difficulties if self.start_draws else 0
-        order = ", ".join(f"{i}={self._name(i)}" for i in range(self.layout.n_stops))
+        order = ", ".join(f"{i}={self._name(i)}" for i in range(self.space.n_stops))
         return ["  done : bool init false;",
-                f"  i : [0..{self.layout.n_stops - 1}] init 0;  // tour position: {order}",
-                f"  l : [0..{int(self.layout.level_counts.max()) - 1}] init 0;"
+                f"  i : [0..{self.space.n_stops - 1}] init 0;  // tour position: {order}",
+                f"  l : [0..{int(self.space.level_counts.max()) - 1}] init 0;"
                 "  // level of the current stop",
                 f"  d : [0..{d_max}] init {d_init};",
                 "  t : [0..H] init 0;"]
 
     # ---- formulas
     def _stops_where(self, keep) -> str:
-        hits = [f"i={i}" for i in range(self.layout.n_stops) if keep(i)]
+        hits = [f"i={i}" for i in range(self.space.n_stops) if keep(i)]
         return " | ".join(hits)
 
     def atom(self, f: m.Formula) -> str:
         if isinstance(f, m.AtNode):
-            stops = self._stops_where(lambda i: self.layout.node(i) == f.node)
+            stops = self._stops_where(lambda i: self.space.node(i) == f.node)
             return f"(!done & ({stops}))" if stops else "false"
         if isinstance(f, m.LevelAtom):
             if f.locations:
@@ -153,28 +145,12 @@ class _FixedTourExport(ExportBase):
             return f"(!done & ({stops}){drawn} & d{CMP[f.op]}{f.difficulty})"
         raise ValueError(f"not an atom: {f!r}")
 
+    def header_comments(self) -> list[str]:
+        stops = " -> ".join(self._name(i) for i in range(self.space.n_stops))
+        return [f"// tour: {stops}"]
 
-def export_prism_tour(compiled: "CompiledModel",
-                      properties: tuple[m.Property, ...]) -> tuple[str, str]:
-    """(model text, properties text) in the PRISM language for a TSP variant."""
-    if compiled.variant.navigation is not NavigationMode.TSP:
-        raise ValueError(f"{compiled.variant} is not a TSP variant")
-    export = _FixedTourExport(compiled)
-    mission = compiled.mission
-    stops = " -> ".join(export._name(i) for i in range(export.layout.n_stops))
-    lines = [f"// {mission.name}: {compiled.variant}, horizon {compiled.horizon_steps} steps of "
-             f"{mission.time_step:g} s, exported by uvcheck",
-             f"// tour: {stops}",
-             "mdp", "", f"const int H = {compiled.horizon_steps};", "", "module mission"]
-    lines += export.variables() + [""] + export.commands() + ["endmodule", ""]
-    lines.append('label "end" = done;')
-    for name, formula in mission.labels.items():
+    def label_line(self, name: str, formula: m.Formula) -> str:
         try:
-            lines.append(f'label "{name}" = {export.formula(formula)};')
+            return super().label_line(name, formula)
         except ModelError:
-            lines.append(f'// label "{name}" is over levels, which a TSP state does not keep')
-    for structure in mission.reward_structures:
-        items = export.reward_items(structure) or ["  true : 0;"]
-        lines += ["", f'rewards "{structure}"'] + items + ["endrewards"]
-    props = "\n".join(property_line(p, export.formula) for p in properties) + "\n"
-    return "\n".join(lines) + "\n", props
+            return f'// label "{name}" is over levels, which a TSP state does not keep'

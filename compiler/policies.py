@@ -1,0 +1,41 @@
+"""A planning model's policy: its compiled model and a choice for every (τ, configuration)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from uvcheck.engine import policy as pol
+from uvcheck.engine.query import END, Query
+from uvcheck.engine.sweep import solve
+
+from . import model as m
+from .build import CompiledModel, build
+from .variants import Variant
+
+
+@dataclass(eq=False)
+class Policy:
+    """A planning model's policy: the compiled model, its table, and its optimal value at
+    the initial state (None when unknown)."""
+
+    compiled: CompiledModel
+    table: pol.PolicyTable
+    value: float | None = None
+
+    @property
+    def variant(self) -> Variant:
+        return self.compiled.variant
+
+
+def reward_query(compiled: CompiledModel) -> Query:
+    """R{"reward"}max=? [ F "end" ]: the query every policy and controller is judged by."""
+    return Query("R", "max", END, compiled.mdp.rewards["reward"])
+
+
+def optimal_policy(mission: m.Mission, horizon_steps: int, variant: Variant,
+                   max_memory: int | None = None, compiled: CompiledModel | None = None
+                   ) -> Policy:
+    """The optimal policy of R{"reward"}max=? [ F "end" ] in `variant` (ties: first choice)."""
+    compiled = compiled or build(mission, horizon_steps, variant, max_memory)
+    solution = solve(compiled.mdp, reward_query(compiled), keep_policy=True)
+    return Policy(compiled, pol.PolicyTable(compiled.mdp, solution.policy),
+                  solution.initial_value)
