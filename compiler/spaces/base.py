@@ -20,6 +20,7 @@ from functools import cached_property
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
+import scipy.sparse as sp
 
 from .. import model as m
 from ..variants import Variant
@@ -74,46 +75,28 @@ STOP = Action(ChoiceKind.STOP)
 
 @dataclass(frozen=True, eq=False)
 class ActionTable:
-    """A space's actions, numbered, with their names and their fields as arrays."""
+    """A space's actions, numbered, with their names and their fields as arrays (one entry
+    per action id: `kind`, `task`, `low`, `high`, `edge`, `leg`)."""
 
     actions: tuple[Action, ...]
     names: tuple[str, ...]
+    kind: np.ndarray
+    task: np.ndarray
+    low: np.ndarray
+    high: np.ndarray
+    edge: np.ndarray
+    leg: np.ndarray
 
     @classmethod
     def of(cls, actions, mission: m.Mission, tour: "Tour | None" = None) -> "ActionTable":
         actions = tuple(actions)
-        return cls(actions, tuple(a.name(mission, tour) for a in actions))
+        fields = np.array([(a.kind, a.task, a.low, a.high, a.edge, a.leg) for a in actions],
+                          dtype=np.int64).reshape(len(actions), 6)
+        return cls(actions, tuple(a.name(mission, tour) for a in actions), *fields.T)
 
     @cached_property
     def ids(self) -> dict[Action, int]:
         return {action: i for i, action in enumerate(self.actions)}
-
-    def _field(self, name: str) -> np.ndarray:
-        return np.array([int(getattr(a, name)) for a in self.actions], dtype=np.int64)
-
-    @cached_property
-    def kind(self) -> np.ndarray:
-        return self._field("kind")
-
-    @cached_property
-    def task(self) -> np.ndarray:
-        return self._field("task")
-
-    @cached_property
-    def low(self) -> np.ndarray:
-        return self._field("low")
-
-    @cached_property
-    def high(self) -> np.ndarray:
-        return self._field("high")
-
-    @cached_property
-    def edge(self) -> np.ndarray:
-        return self._field("edge")
-
-    @cached_property
-    def leg(self) -> np.ndarray:
-        return self._field("leg")
 
     def __len__(self) -> int:
         return len(self.actions)
@@ -206,6 +189,15 @@ def highest_level(mission: m.Mission) -> int:
 def difficulty_count(mission: m.Mission, variant: Variant) -> int:
     """How many difficulties a state can observe (1 when difficulty is not modelled)."""
     return len(mission.difficulty_names) if variant.observes_difficulty else 1
+
+
+def draw_matrix(rows: list, configs: list, probs: list, n_chance: int, n_configs: int
+                ) -> sp.csr_matrix:
+    """The (n_chance, n_configs) matrix of difficulty draws, from per-group index arrays."""
+    if not rows:
+        return sp.csr_matrix((0, n_configs))
+    return sp.csr_matrix((np.concatenate(probs), (np.concatenate(rows), np.concatenate(configs))),
+                         shape=(n_chance, n_configs))
 
 
 def difficulty_names_of(mission: m.Mission, difficulty: np.ndarray) -> list:

@@ -39,7 +39,8 @@ from uvcheck.engine.timed import TimedMDP
 from .. import model as m
 from ..tour import Tour, plan_tour
 from ..variants import Variant
-from .base import (STOP, Action, ActionTable, ChoiceKind, difficulties_from_policy,
+from .base import (STOP, Action, ActionTable, ChoiceKind, draw_matrix,
+                   difficulties_from_policy,
                    difficulty_count, difficulty_names_of, highest_level, level_rewards,
                    service_steps, top_level)
 from .entries import EntryCollector
@@ -211,11 +212,7 @@ class FixedTourSpace:
                     rows.append(self.chance_offsets[i] + levels)
                     cols.append(self.config(i, levels, d))
                     vals.append(np.full(len(levels), p))
-        if not rows:
-            return sp.csr_matrix((0, self.n_configs))
-        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows),
-                                                     np.concatenate(cols))),
-                             shape=(self.n_chance, self.n_configs))
+        return draw_matrix(rows, cols, vals, self.n_chance, self.n_configs)
 
     def build(self, horizon_steps: int) -> TimedMDP:
         """The time-layered MDP of this TSP space (see the module docstring)."""
