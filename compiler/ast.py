@@ -6,6 +6,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from uvcheck.engine.query import Comparison, Direction, QueryKind
+
 
 @dataclass(frozen=True)
 class Pos:
@@ -235,21 +237,21 @@ class LevelCmp:
 
     node: str | None
     quantifier: str | None
-    op: str
+    op: Comparison
     level: int | str
     pos: Pos
 
 
 @dataclass(frozen=True)
 class DifficultyCmp:
-    op: str
+    op: Comparison
     difficulty: str
     pos: Pos
 
 
 @dataclass(frozen=True)
 class TimeCmp:
-    op: str
+    op: Comparison
     duration: Duration
     pos: Pos
 
@@ -282,9 +284,9 @@ class LabelDecl:
 class PropertyAst:
     """`R{"s"}max=? [ F target ]` or `Pmin=? [ F target ]`."""
 
-    kind: str  # R or P
+    kind: QueryKind
     reward: str | None
-    direction: str  # max or min
+    direction: Direction
     target: BoolExpr
     text: str
     pos: Pos

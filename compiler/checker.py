@@ -6,6 +6,8 @@ import math
 from dataclasses import dataclass, field
 
 
+from uvcheck.engine.query import QueryKind
+
 from . import ast
 from . import model as m
 from .errors import ModelError
@@ -15,7 +17,6 @@ UNIT_SECONDS = {"s": 1.0, "min": 60.0, "h": 3600.0}
 PROBABILITY_TOLERANCE = 1e-9
 MAX_REWARD_TOTAL = 1e300
 DEFAULT_REWARD = "reward"
-_CMP_OPS = {"=", "!=", "<", "<=", ">", ">="}
 
 
 @dataclass
@@ -463,7 +464,7 @@ def check_property(mission: m.Mission, prop: ast.PropertyAst, name: str) -> m.Pr
 def resolve_property(prop: ast.PropertyAst, name: str, resolver: "_FormulaResolver",
                      rewards) -> m.Property:
     reward = None
-    if prop.kind == "R":
+    if prop.kind is QueryKind.REWARD:
         reward = prop.reward or DEFAULT_REWARD
         if reward not in rewards:
             raise ModelError(f"unknown reward structure {reward!r} (known: "

@@ -1,17 +1,12 @@
 """State formulas → engine targets: boolean masks over configurations, per time step."""
 from __future__ import annotations
 
-import operator
-
 import numpy as np
 
 from uvcheck.engine.query import Target
 
 from . import model as m
 from .errors import ModelError
-
-_OPS = {"=": operator.eq, "!=": operator.ne, "<": operator.lt, "<=": operator.le,
-        ">": operator.gt, ">=": operator.ge}
 
 
 def holds_at_end(formula: m.Formula) -> bool:
@@ -56,9 +51,9 @@ def config_mask(formula: m.Formula, factors: dict[str, np.ndarray], seconds: flo
         return factors["node"] == formula.node
     if isinstance(formula, m.DifficultyAtom):
         difficulty = factors["difficulty"]
-        return (difficulty >= 0) & _OPS[formula.op](difficulty, formula.difficulty)
+        return (difficulty >= 0) & formula.op.holds(difficulty, formula.difficulty)
     if isinstance(formula, m.TimeAtom):
-        return np.full(n, bool(_OPS[formula.op](seconds, formula.seconds)))
+        return np.full(n, bool(formula.op.holds(seconds, formula.seconds)))
     if isinstance(formula, m.LevelAtom):
         return _level_mask(formula, factors, location_levels)
     if isinstance(formula, m.Not):
@@ -69,7 +64,7 @@ def config_mask(formula: m.Formula, factors: dict[str, np.ndarray], seconds: flo
 
 
 def _level_mask(atom: m.LevelAtom, factors, location_levels) -> np.ndarray:
-    compare = _OPS[atom.op]
+    compare = atom.op.holds
     result = None
     for location, level in zip(atom.locations, atom.levels):
         column = (location_levels(location) if location_levels

@@ -7,6 +7,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from uvcheck.engine.query import Comparison, Direction, QueryKind
+
 from .variants import Variant
 
 
@@ -112,20 +114,29 @@ class LevelAtom:
 
     locations: tuple[int, ...]
     levels: tuple[int, ...]
-    op: str
+    op: Comparison
     quantifier: str  # all | any
+
+    def __post_init__(self):
+        object.__setattr__(self, "op", Comparison(self.op))
 
 
 @dataclass(frozen=True)
 class DifficultyAtom:
-    op: str
+    op: Comparison
     difficulty: int
+
+    def __post_init__(self):
+        object.__setattr__(self, "op", Comparison(self.op))
 
 
 @dataclass(frozen=True)
 class TimeAtom:
-    op: str
+    op: Comparison
     seconds: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "op", Comparison(self.op))
 
 
 @dataclass(frozen=True)
@@ -153,11 +164,15 @@ class Property:
     """A query at the initial state: R or P, max or min, reach `target`."""
 
     name: str
-    kind: str  # R | P
-    direction: str  # max | min
+    kind: QueryKind
+    direction: Direction
     target: Formula
     reward: str | None  # reward structure for R
     text: str
+
+    def __post_init__(self):
+        object.__setattr__(self, "kind", QueryKind(self.kind))
+        object.__setattr__(self, "direction", Direction(self.direction))
 
 
 @dataclass(frozen=True)

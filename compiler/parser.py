@@ -7,6 +7,8 @@ from pathlib import Path
 from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedInput, v_args
 from lark.exceptions import UnexpectedEOF, UnexpectedToken, VisitError
 
+from uvcheck.engine.query import Comparison, Direction, QueryKind
+
 from . import ast
 from .errors import ModelError
 
@@ -257,7 +259,8 @@ class _ToAst(Transformer):
         reward = _unquote(rest.pop(0)) if rest[0].type == "STRING" else None
         direction, target = rest
         text = self.text[meta.start_pos:meta.end_pos]
-        return ast.PropertyAst(str(kind), reward, str(direction), target, text, self._p(meta))
+        return ast.PropertyAst(QueryKind(kind), reward, Direction(direction), target, text,
+                               self._p(meta))
 
     # ---- boolean expressions
     @v_args(meta=True)
@@ -285,22 +288,22 @@ class _ToAst(Transformer):
     @v_args(meta=True)
     def level_cmp(self, meta, children):
         node, op, level = children
-        return ast.LevelCmp(str(node), None, str(op), level, self._p(meta))
+        return ast.LevelCmp(str(node), None, Comparison(op), level, self._p(meta))
 
     @v_args(meta=True)
     def levels_cmp(self, meta, children):
         quantifier, op, level = children
-        return ast.LevelCmp(None, str(quantifier), str(op), level, self._p(meta))
+        return ast.LevelCmp(None, str(quantifier), Comparison(op), level, self._p(meta))
 
     @v_args(meta=True)
     def difficulty_cmp(self, meta, children):
         op, name = children
-        return ast.DifficultyCmp(str(op), str(name), self._p(meta))
+        return ast.DifficultyCmp(Comparison(op), str(name), self._p(meta))
 
     @v_args(meta=True)
     def time_cmp(self, meta, children):
         op, duration = children
-        return ast.TimeCmp(str(op), duration, self._p(meta))
+        return ast.TimeCmp(Comparison(op), duration, self._p(meta))
 
     @v_args(meta=True)
     def not_(self, meta, children):
@@ -415,6 +418,6 @@ def parse_property(text: str, file: str = "<property>") -> ast.PropertyAst:
     """Parse one PRISM-style property, e.g. for `--property` on the command line.
 
     >>> parse_property('Pmax=? [ F "home" ]').kind
-    'P'
+    <QueryKind.PROBABILITY: 'P'>
     """
     return _parse_text(text, file, start="prop")

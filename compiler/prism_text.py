@@ -3,10 +3,12 @@ from __future__ import annotations
 
 import re
 
+from uvcheck.engine.query import Comparison, QueryKind
+
 from . import model as m
 from .variants import DifficultyMode
 
-CMP = {"=": "=", "!=": "!=", "<": "<", "<=": "<=", ">": ">", ">=": ">="}
+CMP = {op: op.value for op in Comparison}  # PRISM writes each comparison as the language does
 
 
 def number(x: float) -> str:
@@ -21,7 +23,7 @@ def property_name(name: str) -> str:
 
 def property_line(prop: m.Property, formula) -> str:
     """`"name": R{"reward"}max=? [ F expr ]`, with `formula` turning a Formula into text."""
-    reward = f'{{"{prop.reward}"}}' if prop.kind == "R" else ""
+    reward = f'{{"{prop.reward}"}}' if prop.kind is QueryKind.REWARD else ""
     return (f'"{property_name(prop.name)}": {prop.kind}{reward}{prop.direction}=? '
             f'[ F {formula(prop.target)} ]')
 

@@ -26,14 +26,19 @@ from fractions import Fraction
 
 import numpy as np
 
-from .query import MAX, Query
+from uvcheck.errors import BudgetError
+
+from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
+
+__all__ = ["MAX_PAIRS", "ExactSolution", "TooLargeForExact", "rational", "reachable_pairs",
+           "solve_exact"]
 
 MAX_PAIRS = 200_000
 SIMPLE_DENOMINATOR = 10**6
 
 
-class TooLargeForExact(ValueError):
+class TooLargeForExact(BudgetError):
     """The model has too many reachable (configuration, τ) pairs for the exact mode."""
 
 
@@ -155,8 +160,8 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
     indptr, indices, data = mdp.outcomes.indptr, mdp.outcomes.indices, mdp.outcomes.data
     chance = mdp.chance.tocsr()
     starts = mdp.choice_starts
-    reward = query.reward if query.kind == "R" else None
-    better = max if query.direction == MAX else min
+    reward = query.reward if query.kind is QueryKind.REWARD else None
+    better = max if query.direction is Direction.MAX else min
     values: list[dict[int, Fraction | float]] = [dict() for _ in range(horizon + 1)]
     chance_values: dict[tuple[int, int], Fraction | float] = {}
 

@@ -20,6 +20,8 @@ from .query import Target
 from .reachability import reachable_layers
 from .timed import TimedMDP
 
+__all__ = ["FlatMDP", "flatten"]
+
 
 @dataclass(frozen=True, eq=False)
 class FlatMDP(ExplicitMDP):

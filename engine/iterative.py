@@ -16,10 +16,14 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from .query import MAX
+from uvcheck.errors import UvcheckError
+
+from .query import Direction, QueryKind
+
+__all__ = ["ExplicitMDP", "NoConvergence", "value_iteration"]
 
 
-class NoConvergence(RuntimeError):
+class NoConvergence(UvcheckError):
     """Value iteration did not meet its stopping criterion within the allowed iterations."""
 
 
@@ -36,11 +40,12 @@ class ExplicitMDP:
         return len(self.choice_starts) - 1
 
 
-def value_iteration(mdp: ExplicitMDP, kind: str, direction: str, target: np.ndarray,
-                    reward: np.ndarray | None = None, epsilon: float = 1e-6,
-                    max_iterations: int = 100_000) -> tuple[np.ndarray, int]:
-    """(values per state, iterations) of `R{reward}max|min=? [ F target ]` (kind "R") or
-    `Pmax|min=? [ F target ]` (kind "P").
+def value_iteration(mdp: ExplicitMDP, kind: QueryKind | str, direction: Direction | str,
+                    target: np.ndarray, reward: np.ndarray | None = None,
+                    epsilon: float = 1e-6, max_iterations: int = 100_000
+                    ) -> tuple[np.ndarray, int]:
+    """(values per state, iterations) of `R{reward}max|min=? [ F target ]` (kind R) or
+    `Pmax|min=? [ F target ]` (kind P); kind and direction as enums or their text.
 
     >>> import numpy as np, scipy.sparse as sp
     >>> # state 0: try (p .4 to the goal, else back), reward 1 per try; state 1: the goal
@@ -50,13 +55,14 @@ def value_iteration(mdp: ExplicitMDP, kind: str, direction: str, target: np.ndar
     >>> round(float(values[0]), 4)
     2.5
     """
-    reduce = np.maximum if direction == MAX else np.minimum
+    reduce = np.maximum if Direction(direction) is Direction.MAX else np.minimum
+    at_target = 1.0 if QueryKind(kind) is QueryKind.PROBABILITY else 0.0
     starts = mdp.choice_starts[:-1]
     gain = np.zeros(mdp.transitions.shape[0]) if reward is None else reward
-    values = np.where(target, 1.0 if kind == "P" else 0.0, 0.0)
+    values = np.where(target, at_target, 0.0)
     for iteration in range(1, max_iterations + 1):
         updated = reduce.reduceat(mdp.transitions @ values + gain, starts)
-        updated[target] = 1.0 if kind == "P" else 0.0
+        updated[target] = at_target
         scale = np.where(updated != 0, np.abs(updated), 1.0)
         if np.max(np.abs(updated - values) / scale, initial=0.0) < epsilon:
             return updated, iteration

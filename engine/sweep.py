@@ -12,8 +12,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from .query import MAX, Query
+from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
+
+__all__ = ["TimedSolution", "evaluate", "solve"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -64,9 +66,9 @@ class _SlidingLayers:
         self.base = new_base
 
 
-def _reduce(mdp: TimedMDP, q: np.ndarray, direction: str) -> np.ndarray:
+def _reduce(mdp: TimedMDP, q: np.ndarray, direction: Direction) -> np.ndarray:
     starts = mdp.choice_starts[:-1]
-    return (np.maximum if direction == MAX else np.minimum).reduceat(q, starts)
+    return (np.maximum if direction is Direction.MAX else np.minimum).reduceat(q, starts)
 
 
 def _best_choice(mdp: TimedMDP, q: np.ndarray, best: np.ndarray,
@@ -123,7 +125,7 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.nda
     end_value, target_value = query.end_value(), query.target_value()
     layers = _SlidingLayers(mdp, end_value)  # layers past H stay at the end value
     reward_rows = reward_values = mass = None
-    if query.kind == "R" and query.reward is not None:
+    if query.kind is QueryKind.REWARD and query.reward is not None:
         reward_rows = np.flatnonzero(query.reward)
         reward_values = query.reward[reward_rows]
         mass = _duration_mass(mdp, reward_rows)
