@@ -5,12 +5,11 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-
 from uvcheck.engine.query import QueryKind
+from uvcheck.errors import ModelError
 
 from . import ast
 from . import model as m
-from .errors import ModelError
 from .variants import WORLD, Variant
 
 UNIT_SECONDS = {"s": 1.0, "min": 60.0, "h": 3600.0}

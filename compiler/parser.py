@@ -8,9 +8,9 @@ from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, Unexpecte
 from lark.exceptions import UnexpectedEOF, UnexpectedToken, VisitError
 
 from uvcheck.engine.query import Comparison, Direction, QueryKind
+from uvcheck.errors import FileAccessError, Location, ModelError
 
 from . import ast
-from .errors import ModelError
 
 # What the user should read for a terminal the parser expected.
 _READABLE = {
@@ -350,17 +350,19 @@ def _parse_text(text: str, file: str, start: str = "start"):
 
 
 def read_source(path: Path, shown_as: str) -> str:
-    """The text of a model file, or a ModelError saying why it cannot be read."""
+    """The text of a model file; FileAccessError if it cannot be read, ModelError if it is
+    not UTF-8 text. Both name the file (`shown_as`)."""
+    where = Location(shown_as)
     if not path.exists():
-        raise ModelError(f"{shown_as}: no such file")
+        raise FileAccessError("no such file", where)
     if path.is_dir():
-        raise ModelError(f"{shown_as}: is a directory, expected a .uvm file")
+        raise FileAccessError("is a directory, expected a .uvm file", where)
     try:
         data = path.read_bytes()
     except OSError as err:
-        raise ModelError(f"{shown_as}: cannot read: {err.strerror}") from None
+        raise FileAccessError(f"cannot read: {err.strerror}", where) from None
     if b"\x00" in data:
-        raise ModelError(f"{shown_as}: is a binary file, expected .uvm text")
+        raise ModelError("is a binary file, expected .uvm text", where)
     data = data.removeprefix(b"\xef\xbb\xbf")  # a byte-order mark, as some editors write
     try:
         return data.decode("utf-8")
@@ -368,7 +370,7 @@ def read_source(path: Path, shown_as: str) -> str:
         line_start = data.rfind(b"\n", 0, err.start) + 1
         line = data.count(b"\n", 0, err.start) + 1
         column = len(data[line_start:err.start].decode("utf-8")) + 1
-        raise ModelError(f"{shown_as}:{line}:{column}: not UTF-8 text (byte {err.start})") \
+        raise ModelError(f"not UTF-8 text (byte {err.start})", ast.Pos(shown_as, line, column)) \
             from None
 
 

@@ -1,7 +1,9 @@
 """The error catalogue: every message the parser and compiler can give, each with a test.
 
-Every `ModelError(...)` in compiler/ and uvcheck/api.py, uvcheck/cli.py is a *site*; its
-message template is the first argument as written in the code. `CATALOGUE` lists each
+Every `ModelError(...)`, or any other error of the one tree (`uvcheck.errors`: UsageError,
+BudgetError, ...), raised in compiler/, engine/ and the API and CLI layer (uvcheck/api.py,
+cli.py, experiments.py, files.py) is a *site*; its message template is the first argument
+as written in the code. `CATALOGUE` lists each
 template with at least one input that produces it, the exact message the user reads on
 stderr, and where it must point. `test_every_error_site_is_catalogued` fails when a site is
 added, removed or reworded without updating this file and docs/errors.md.
@@ -26,10 +28,23 @@ import pytest
 from click.testing import CliRunner
 
 from uvcheck.cli import main
+from uvcheck.engine.exact import TooLargeForExact
+from uvcheck.engine.iterative import NoConvergence
+from uvcheck.errors import UvcheckError
 
 REPO = Path(__file__).resolve().parent.parent
-SOURCES = sorted((REPO / "compiler").glob("*.py")) + [REPO / "uvcheck" / "api.py",
-                                                      REPO / "uvcheck" / "cli.py"]
+SOURCES = (sorted((REPO / "compiler").glob("*.py")) + sorted((REPO / "engine").glob("*.py"))
+           + [REPO / "uvcheck" / f"{name}.py" for name in ("api", "cli", "experiments", "files")])
+
+
+def _error_classes(root=UvcheckError) -> set[str]:
+    """The names of the error tree's classes (the engine's among them)."""
+    return {root.__name__}.union(*(_error_classes(c) for c in root.__subclasses__()))
+
+
+ERROR_CLASSES = _error_classes()
+assert {"ModelError", "UsageError", TooLargeForExact.__name__,
+        NoConvergence.__name__} <= ERROR_CLASSES
 SCRIPT = Path(sys.executable).with_name("uvcheck")
 LOCATED = re.compile(r"^[^:\n]+:\d+:\d+: .+$")
 
@@ -68,7 +83,7 @@ class Case:
     args: tuple[str, ...] = ("--horizon", "1min")
     files: dict[str, str | bytes] = field(default_factory=dict)
     model: str = "m.uvm"  # the path given on the command line, relative to the folder
-    api: object = None  # instead of the command line: a callable(folder) raising ModelError
+    api: object = None  # instead of the command line: a callable(folder) raising UvcheckError
     xfail: str | None = None
     command: str = "check"  # or simulate, policy
     prepare: object = None  # a callable(folder) that writes more files first (policy files)
@@ -107,6 +122,26 @@ def _api_negative_horizon(folder):
     from uvcheck.api import load
     from uvcheck.compiler.build import build
     build(load(folder / "m.uvm"), -1)
+
+
+def _api_build_too_many_steps(folder):
+    from uvcheck.api import load
+    from uvcheck.compiler.build import build
+    build(load(folder / "m.uvm"), 2_000_000)
+
+
+def _api_table1_one_run(folder):
+    from uvcheck.experiments import table1
+    table1(runs=1)
+
+
+def _api_no_convergence(folder):
+    import numpy as np
+    import scipy.sparse as sp
+    from uvcheck.engine.iterative import ExplicitMDP, value_iteration
+    looping = ExplicitMDP(sp.csr_matrix([[1.0, 0.0], [0.0, 1.0]]), np.array([0, 1, 2]))
+    value_iteration(looping, "R", "max", np.array([False, True]), np.array([1.0, 0.0]),
+                    max_iterations=500)
 
 
 def _api_unsupported_variant(folder):
@@ -205,22 +240,21 @@ LEVEL_PROPS = BASE + 'property "p" = Pmax=? [ F all levels >= 1 ];\n'
 
 CATALOGUE: list[Entry] = [
     # ---- reading files (compiler/parser.py) --------------------------------------------
-    Entry("compiler/parser.py", "f'{shown_as}: no such file'", [
+    Entry("compiler/parser.py", "'no such file'", [
         Case(None, "{dir}/missing.uvm: no such file", model="missing.uvm")],
         doc="The model file does not exist."),
-    Entry("compiler/parser.py", "f'{shown_as}: is a directory, expected a .uvm file'", [
-        Case(None, "uvcheck: error: {dir}/sub: is a directory, expected a .uvm file",
+    Entry("compiler/parser.py", "'is a directory, expected a .uvm file'", [
+        Case(None, "{dir}/sub: is a directory, expected a .uvm file",
              files={"sub/x.uvm": "x"}, model="sub")],
         doc="A folder was given instead of a model file."),
-    Entry("compiler/parser.py", "f'{shown_as}: cannot read: {err.strerror}'", [
+    Entry("compiler/parser.py", "f'cannot read: {err.strerror}'", [
         Case(BASE, "{dir}/m.uvm: cannot read: Permission denied", args=("chmod000",))],
         doc="The file exists but cannot be read (permissions)."),
-    Entry("compiler/parser.py", "f'{shown_as}: is a binary file, expected .uvm text'", [
+    Entry("compiler/parser.py", "'is a binary file, expected .uvm text'", [
         Case(None, "{dir}/m.uvm: is a binary file, expected .uvm text",
              files={"m.uvm": b"\x7fELF\x02\x01\x01\x00\x00"})],
         doc="The file holds NUL bytes: not a text file."),
-    Entry("compiler/parser.py", "f'{shown_as}:{line}:{column}: not UTF-8 text (byte "
-                                "{err.start})'", [
+    Entry("compiler/parser.py", "f'not UTF-8 text (byte {err.start})'", [
         Case(None, "{dir}/m.uvm:1:11: not UTF-8 text (byte 10)",
              files={"m.uvm": b'model "caf\xe9" { time_step = 5 s; }\n'}),
         Case(None, "{dir}/m.uvm:3:11: not UTF-8 text (byte 42)",
@@ -586,10 +620,10 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/build.py", "f'{horizon_steps:,} time steps is more than "
                                "{MAX_HORIZON_STEPS:,}: shorten the horizon or take a longer "
                                "time_step'", [
-        Case(BASE, cli("2,000,000 time steps is more than 1,000,000: shorten the horizon or "
-                       "take a longer time_step"), args=("--horizon", "1e7"))],
-        doc="A horizon of more than 10^6 time steps (here 10^7 s of 5 s steps): the model "
-            "would fit in memory but take hours to solve."),
+        Case(BASE, "2,000,000 time steps is more than 1,000,000: shorten the horizon or take "
+             "a longer time_step", api=_api_build_too_many_steps)],
+        doc="Python API only: `build` with more than 10^6 time steps (the command line and "
+            "`uvcheck.api` stop earlier, in the job preparation, with the same message)."),
     Entry("compiler/labels.py", "'this planning model does not keep the level of every "
                                 "location; a label over all levels needs a free-navigation "
                                 "model'", [
@@ -666,12 +700,15 @@ CATALOGUE: list[Entry] = [
                        "with SERVICE in I, S; DIFFICULTY in AD, ST, ND; NAVIGATION in FN, TSP "
                        "(e.g. I-AD-FN)"), args=("--horizon", "1min", "--model", "X-Y-Z"))],
         doc="`--model` names a variant that does not exist."),
-    Entry("uvcheck/api.py", "f'horizon of {seconds:g} s is more than {MAX_HORIZON_STEPS:.0e} "
-                            "time steps of {mission.time_step:g} s'", [
-        Case(BASE, cli("horizon of 1e+10 s is more than 1e+09 time steps of 5 s"),
-             args=("--horizon", "1e10"))],
-        doc="A horizon (or the time bound of an alpha) of more than 10^9 time steps, refused "
-            "before any estimate of the memory."),
+    Entry("uvcheck/api.py", "f'{steps:,} time steps is more than {MAX_HORIZON_STEPS:,}: "
+                            "shorten the horizon or take a longer time_step'", [
+        Case(BASE, cli("2,000,000 time steps is more than 1,000,000: shorten the horizon or "
+                       "take a longer time_step"), args=("--horizon", "1e7")),
+        Case(BASE, cli("2,000,000,000 time steps is more than 1,000,000: shorten the horizon "
+                       "or take a longer time_step"), args=("--horizon", "1e10"))],
+        doc="A horizon (or the time bound of an alpha, or a policy file's) of more than 10^6 "
+            "time steps (here 10^7 s of 5 s steps), refused before any estimate of the "
+            "memory: the model might fit in memory but take hours to solve."),
     Entry("uvcheck/api.py", "'give either a horizon (--horizon) or alpha (--alpha), not both'", [
         Case(BASE, cli("give either a horizon (--horizon) or alpha (--alpha), not both"),
              args=("--horizon", "1min", "--alpha", "1"))]),
@@ -697,21 +734,26 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("alpha gives a fraction for level 2 but the services have at most 1 "
                        "levels"), args=("--alpha", "0,1"))],
         doc="A positive fraction for a level no service has (trailing zeros are fine)."),
-    # ---- check: writing and exact mode (uvcheck/cli.py) -----------------------------------------
-    Entry("uvcheck/cli.py", "f'cannot write {err.filename or export_prism}: {err.strerror}'", [
+    # ---- check: writing and exact mode (uvcheck/api.py, engine/exact.py) ------------------------
+    Entry("uvcheck/api.py", "f'cannot write {err.filename or path}: {err.strerror}'", [
         Case(BASE, cli("cannot write {dir}/f.txt/sub: Not a directory"),
              args=("--horizon", "1min", "--export-prism", "@f.txt/sub/out.prism"),
              files={"f.txt": "not a folder\n"})],
-        doc="`--export-prism` names a file that cannot be written (here its folder would be "
-            "inside a file)."),
-    Entry("uvcheck/cli.py", "str(err)", [
+        doc="`--export-prism` (or `--out`, `--policy-out`, `--histogram`) names a file that "
+            "cannot be written (here its folder would be inside a file)."),
+    Entry("engine/exact.py", "f'exact mode: more than {max_pairs:,} (configuration, time) "
+                             "pairs are reachable; it is for small models: use the float "
+                             "engine (the default) or a shorter horizon'", [
         Case(BASE, cli("exact mode: more than 200,000 (configuration, time) pairs are "
                        "reachable; it is for small models: use the float engine (the default) "
                        "or a shorter horizon"), args=("--horizon", "150h", "--exact"))],
         doc="`--exact` (rational arithmetic) is for small models: at most 200,000 "
             "(configuration, time) pairs."),
-    # ---- simulate and policy files (uvcheck/api.py, uvcheck/cli.py, compiler/world.py,
+    # ---- simulate and policy files (uvcheck/api.py, compiler/world.py,
     #      compiler/controllers.py) ---------------------------------------------------------
+    Entry("uvcheck/api.py", "\"--target-level is the baseline's: add --baseline\"", [
+        Case(BASE, cli("--target-level is the baseline's: add --baseline"), command="simulate",
+             args=("--target-level", "1"))]),
     Entry("uvcheck/api.py", "'--runs must be at least 1'", [
         Case(BASE, cli("--runs must be at least 1"), command="simulate", args=("--runs", "0"))]),
     Entry("uvcheck/api.py", "'--baseline runs the rule-based baseline: it takes no --model or "
@@ -723,7 +765,7 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("--policy gives the policy (and its model): drop --model"),
              command="simulate", args=("--policy", "@p.csv", "--model", "I-AD-FN"),
              prepare=_policy())]),
-    Entry("uvcheck/cli.py", "'--policy-out needs a policy; the baseline has none'", [
+    Entry("uvcheck/api.py", "'--policy-out needs a policy; the baseline has none'", [
         Case(BASE, cli("--policy-out needs a policy; the baseline has none"),
              command="simulate", args=("--baseline", "--policy-out", "@out.csv"))]),
     Entry("compiler/world.py", "f'the world model must be a free-navigation model (e.g. "
@@ -828,6 +870,20 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (format None)"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_write("p.csv", "tau,node,action\n0,base,stop\n"))]),
+    # ---- experiments and the general solver (uvcheck/experiments.py, engine/iterative.py) ----
+    Entry("uvcheck/experiments.py", "'--runs must be at least 2 (a standard deviation needs "
+                                    "two)'", [
+        Case(BASE, "--runs must be at least 2 (a standard deviation needs two)",
+             api=_api_table1_one_run)],
+        doc="`uvcheck experiment table1 --runs 1`: each cell reports a standard deviation."),
+    Entry("engine/iterative.py", "f'value iteration did not converge within {max_iterations} "
+                                 "iterations (relative epsilon {epsilon:g}); is the target "
+                                 "reached with probability 1?'", [
+        Case(BASE, "value iteration did not converge within 500 iterations (relative epsilon "
+             "1e-06); is the target reached with probability 1?", api=_api_no_convergence)],
+        doc="Python API only: value iteration on an explicit MDP with cycles "
+            "(`engine/iterative.py`) where a reward query's target is missed with positive "
+            "probability (here: reward 1 forever)."),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]
@@ -835,25 +891,26 @@ CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]
 
 # ---- the sites in the source ---------------------------------------------------------------
 def error_sites() -> Counter:
-    """(file, template) of every ModelError(...) call in the compiler and the CLI layer."""
+    """(file, template) of every call of an error class in the compiler, the engine and the
+    API and CLI layer."""
     sites = Counter()
     for path in SOURCES:
         tree = pyast.parse(path.read_text(encoding="utf-8"))
         for node in pyast.walk(tree):
             if (isinstance(node, pyast.Call) and isinstance(node.func, pyast.Name)
-                    and node.func.id == "ModelError" and node.args):
+                    and node.func.id in ERROR_CLASSES and node.args):
                 sites[(path.relative_to(REPO).as_posix(), pyast.unparse(node.args[0]))] += 1
     return sites
 
 
 def test_every_error_site_is_catalogued():
-    """A new, removed or reworded ModelError needs its catalogue entry (and docs/errors.md)."""
+    """A new, removed or reworded error needs its catalogue entry (and docs/errors.md)."""
     catalogued = Counter({(e.file, e.template): e.sites for e in CATALOGUE})
     in_code = error_sites()
     assert len(CATALOGUE) == len(catalogued), "a template is catalogued twice"
     missing = in_code - catalogued
     stale = catalogued - in_code
-    assert not missing, f"ModelError sites without a catalogue entry: {sorted(missing)}"
+    assert not missing, f"error sites without a catalogue entry: {sorted(missing)}"
     assert not stale, f"catalogue entries whose code is gone or reworded: {sorted(stale)}"
 
 
@@ -893,10 +950,9 @@ def expected_line(case: Case, folder: Path) -> str:
 
 def run_case(case: Case, folder: Path) -> tuple[int, str, str]:
     """(exit code, stdout, stderr) of the case, in-process; a traceback fails the test."""
-    from uvcheck.compiler.errors import ModelError
     path = _materialise(case, folder)
     if case.api is not None:
-        with pytest.raises(ModelError) as caught:
+        with pytest.raises(UvcheckError) as caught:
             case.api(folder)
         return 2, "", str(caught.value) + "\n"
     if case.prepare is not None:
@@ -1014,13 +1070,13 @@ def test_horizons_that_are_not_times(write_model, horizon, message):
 
 
 def test_a_horizon_too_long_for_the_model_stops_at_the_guard(models):
-    # The default budget (70% of the memory available) and an absurd horizon: the guard's
-    # estimate, at once, instead of the operating system killing the process.
+    # An absurd horizon: the job preparation's guard on the number of steps, at once, before
+    # any estimate of the memory, instead of the operating system killing the process.
     started = time.perf_counter()
     proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h")
     assert time.perf_counter() - started < 30
-    assert_one_line_error(proc, "I-AD-FN at 720000000 steps needs about ")
-    assert "more than the memory budget of" in proc.stderr
+    assert_one_line_error(proc, "uvcheck: error: 720,000,000 time steps is more than "
+                                "1,000,000: shorten the horizon or take a longer time_step")
 
 
 def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):

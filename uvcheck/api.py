@@ -1,33 +1,45 @@
 """The Python API behind the command line: load a model, compile it, answer its properties.
 
+Every entry point (`check`, `optimal_policy`, `simulate`, `explicit_mdp`, `export_prism`,
+and the experiments) starts from one `Job`, made by `prepare`: the checked mission, its
+time bound, planning model, memory budget and properties.
+
 >>> from uvcheck.api import check
 >>> result = check("models/uv_tiny.uvm", horizon="2min")   # doctest: +SKIP
 >>> round(result.values["max_reward"], 3)                   # doctest: +SKIP
 """
 from __future__ import annotations
 
+import math
 import re
 import time
 from collections.abc import Callable
+from contextlib import contextmanager
 from dataclasses import dataclass, field
+from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import UNIT_SECONDS, check_program, check_property
-from uvcheck.compiler.errors import ModelError
 from uvcheck.compiler.memory import parse_bytes
 from uvcheck.compiler.parser import parse_file, parse_property
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution, solve
+from uvcheck.errors import BudgetError, FileAccessError, ModelError, UsageError
 
 if TYPE_CHECKING:  # the tour planner (networkx) loads only when --alpha is used
     from uvcheck.compiler.alpha import AlphaBound
 
+__all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "CheckResult", "Job", "PolicyResult",
+           "SimulationReport", "check", "explicit_mdp", "export_prism", "load",
+           "optimal_policy", "parse_horizon", "parse_variant", "prepare", "resolve_properties",
+           "simulate"]
+
 DEFAULT_PROPERTY = 'R{"reward"}max=? [ F "end" ]'
-MAX_HORIZON_STEPS = 10**9
+MAX_HORIZON_STEPS = 10**6  # each step of the count and of every solve costs 20-70 µs
 _HORIZON = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(s|min|h)?\s*$")
 
 
@@ -42,12 +54,26 @@ def parse_horizon(text: str | float) -> float:
     else:
         match = _HORIZON.match(text)
         if not match:
-            raise ModelError(f"horizon {text!r} is not a time: expected a number with an "
+            raise UsageError(f"horizon {text!r} is not a time: expected a number with an "
                              "optional unit s, min or h (e.g. 10min)")
         seconds = float(match.group(1)) * UNIT_SECONDS[match.group(2) or "s"]
     if not seconds > 0 or seconds == float("inf"):
-        raise ModelError(f"horizon {text!r} must be a positive time")
+        raise UsageError(f"horizon {text!r} must be a positive time")
     return seconds
+
+
+def parse_variant(text: str | None) -> Variant | None:
+    """A planning model from its name (`I-AD-FN`), or None for None.
+
+    >>> parse_variant("s-st-tsp").name
+    'S-ST-TSP'
+    """
+    if text is None:
+        return None
+    try:
+        return Variant.parse(text)
+    except ValueError as err:
+        raise UsageError(str(err)) from None
 
 
 def load(path: str | Path) -> m.Mission:
@@ -55,6 +81,105 @@ def load(path: str | Path) -> m.Mission:
     return check_program(parse_file(path), str(path))
 
 
+def resolve_properties(mission: m.Mission, extra: tuple[str, ...] = ()) -> tuple[m.Property, ...]:
+    """The ad hoc properties if any are given, else the model's own, else the default query."""
+    props = [] if extra else list(mission.properties)
+    texts = list(extra) or ([] if props else [DEFAULT_PROPERTY])
+    for i, text in enumerate(texts):
+        name = text.strip() if extra else "max_reward"
+        props.append(check_property(mission, parse_property(text, f"<property {i + 1}>"), name))
+    return tuple(props)
+
+
+# ---- the job: what every entry point starts from ---------------------------------------
+@dataclass(frozen=True)
+class Job:
+    """A model ready to compile: the checked mission, the time bound in seconds and in steps
+    (with the α bound it came from, if any), the planning model, the memory budget in bytes
+    (None: the default, 70% of the memory available) and the properties to answer."""
+
+    mission: m.Mission
+    horizon_seconds: float
+    horizon_steps: int
+    alpha: AlphaBound | None
+    variant: Variant
+    max_memory: int | None
+    properties: tuple[m.Property, ...]
+
+    def build(self) -> CompiledModel:
+        """The time-layered MDP of the job (stops at the memory guard first)."""
+        return build(self.mission, self.horizon_steps, self.variant, self.max_memory)
+
+
+def prepare(model: str | Path | m.Mission, horizon: str | float | None = None,
+            alpha: str | tuple | None = None, variant: str | None = None,
+            max_memory: str | int | None = None, properties: tuple[str, ...] = (),
+            horizon_steps: int | None = None) -> Job:
+    """The one preparation of a job: load the model (unless a checked mission is given),
+    resolve the time bound, the planning model, the memory budget and the properties.
+
+    The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or `horizon_steps` (a
+    policy file's own), or the model's default; at most MAX_HORIZON_STEPS steps. The
+    planning model is `variant` or the model's planner block; the properties are
+    `properties` (query texts) if given, else the model's own, else DEFAULT_PROPERTY.
+
+    >>> job = prepare("models/uv_tiny.uvm", horizon="1min")   # doctest: +SKIP
+    >>> job.horizon_steps, job.variant.name                    # doctest: +SKIP
+    (12, 'I-AD-FN')
+    """
+    mission = model if isinstance(model, m.Mission) else load(model)
+    seconds, bound, steps = _time_bound(mission, horizon, alpha, horizon_steps)
+    chosen = parse_variant(variant) or mission.variant
+    budget = parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
+    props = resolve_properties(mission, tuple(properties))
+    return Job(mission, seconds, steps, bound, chosen, budget, props)
+
+
+def _time_bound(mission: m.Mission, horizon, alpha, horizon_steps
+                ) -> tuple[float, "AlphaBound | None", int]:
+    """(seconds, α bound or None, steps); the one guard on the number of steps."""
+    if horizon is not None and alpha is not None:
+        raise UsageError("give either a horizon (--horizon) or alpha (--alpha), not both")
+    bound, steps = None, None
+    if alpha is not None:
+        from uvcheck.compiler.alpha import alpha_bound
+        bound = alpha_bound(mission, alpha)
+        if bound.seconds <= 0:
+            raise UsageError(f"alpha {alpha!r} gives a time bound of 0 s")
+        seconds = bound.seconds
+    elif horizon is not None:
+        seconds = parse_horizon(horizon)
+    elif horizon_steps is not None:
+        seconds, steps = horizon_steps * mission.time_step, horizon_steps
+    elif mission.default_horizon is not None:
+        seconds = mission.default_horizon
+    else:
+        raise UsageError("no horizon: give --horizon T, --alpha A1,A2,... or "
+                         "'horizon = T;' in the model header")
+    steps = _steps(mission, seconds) if steps is None else steps
+    if steps > MAX_HORIZON_STEPS:  # fits in memory, but hours of sweeping
+        raise BudgetError(f"{steps:,} time steps is more than {MAX_HORIZON_STEPS:,}: "
+                          "shorten the horizon or take a longer time_step")
+    return seconds, bound, steps
+
+
+def _steps(mission: m.Mission, seconds: float) -> int:
+    """H = floor(T / Δ); exactly, where T / Δ overflows a float."""
+    if math.isfinite(seconds / mission.time_step):
+        return mission.horizon_steps(seconds)
+    return math.floor(Fraction(seconds) / Fraction(mission.time_step))
+
+
+@contextmanager
+def _writing(path: str | Path):
+    """An OSError while writing `path` as the one-line FileAccessError."""
+    try:
+        yield
+    except OSError as err:
+        raise FileAccessError(f"cannot write {err.filename or path}: {err.strerror}") from None
+
+
+# ---- check: the values of the properties ------------------------------------------------
 @dataclass
 class CheckResult:
     """Everything `uvcheck model.uvm` prints, as data."""
@@ -70,81 +195,35 @@ class CheckResult:
     # the model's own properties this variant's state cannot answer, with the reason
     not_applicable: dict[str, str] = field(default_factory=dict)
     alpha: AlphaBound | None = None  # when the bound came from --alpha
-    exact_values: dict | None = None  # --exact: each value as a Fraction
+    exact_values: dict[str, Fraction | float] | None = None  # exact=True: rational values
 
     @property
     def horizon_steps(self) -> int:
         return self.compiled.horizon_steps
 
-
-def resolve_properties(mission: m.Mission, extra: tuple[str, ...] = ()) -> tuple[m.Property, ...]:
-    """The ad hoc properties if any are given, else the model's own, else the default query."""
-    props = [] if extra else list(mission.properties)
-    texts = list(extra) or ([] if props else [DEFAULT_PROPERTY])
-    for i, text in enumerate(texts):
-        name = text.strip() if extra else "max_reward"
-        props.append(check_property(mission, parse_property(text, f"<property {i + 1}>"), name))
-    return tuple(props)
-
-
-def resolve_horizon(mission: m.Mission, horizon: str | float | None = None,
-                    alpha: str | tuple | None = None) -> tuple[float, "AlphaBound | None"]:
-    seconds, bound = _resolve_horizon(mission, horizon, alpha)
-    if not seconds / mission.time_step <= MAX_HORIZON_STEPS:
-        raise ModelError(f"horizon of {seconds:g} s is more than {MAX_HORIZON_STEPS:.0e} time "
-                         f"steps of {mission.time_step:g} s")
-    return seconds, bound
-
-
-def _resolve_horizon(mission: m.Mission, horizon: str | float | None = None,
-                     alpha: str | tuple | None = None) -> tuple[float, "AlphaBound | None"]:
-    """The time bound in seconds from `horizon`, or from `alpha` (H(α), mission model §6),
-    or the model's default; both given, or neither without a default, is a ModelError."""
-    if horizon is not None and alpha is not None:
-        raise ModelError("give either a horizon (--horizon) or alpha (--alpha), not both")
-    if alpha is not None:
-        from uvcheck.compiler.alpha import alpha_bound
-        bound = alpha_bound(mission, alpha)
-        if bound.seconds <= 0:
-            raise ModelError(f"alpha {alpha!r} gives a time bound of 0 s")
-        return bound.seconds, bound
-    if horizon is None:
-        if mission.default_horizon is None:
-            raise ModelError("no horizon: give --horizon T, --alpha A1,A2,... or "
-                             "'horizon = T;' in the model header")
-        return mission.default_horizon, None
-    return parse_horizon(horizon), None
-
-
-def parse_variant(text: str | None) -> Variant | None:
-    if text is None:
-        return None
-    try:
-        return Variant.parse(text)
-    except ValueError as err:
-        raise ModelError(str(err)) from None
-
-
-def _budget(max_memory: str | int | None) -> int | None:
-    return parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
+    def tour(self):
+        """The fixed tour of a TSP model; for a free-navigation model, the one a TSP model
+        of the same mission would follow (`compiler.tour`)."""
+        if self.compiled.tour is not None:
+            return self.compiled.tour
+        from uvcheck.compiler.tour import plan_tour
+        return plan_tour(self.mission)
 
 
 def check(path: str | Path, horizon: str | float | None = None, properties: tuple[str, ...] = (),
           variant: str | None = None, count_states: bool = True, keep_policy: bool = False,
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
-          alpha: str | tuple | None = None) -> CheckResult:
+          alpha: str | tuple | None = None, exact: bool = False) -> CheckResult:
     """Load, compile and solve a model: the values of its properties at the initial state.
-    The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default."""
+    The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default.
+    With `exact`, each answered property is solved again in rational arithmetic
+    (`engine.exact`, small models only) into `exact_values`."""
     clock = time.perf_counter()
-    mission = load(path)
-    horizon_seconds, bound = resolve_horizon(mission, horizon, alpha)
-    chosen = parse_variant(variant)
-    props = resolve_properties(mission, properties)
+    job = prepare(path, horizon, alpha, variant, max_memory, properties)
     timings = {"parse": time.perf_counter() - clock}
     clock = time.perf_counter()
-    budget = parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
-    compiled = build(mission, mission.horizon_steps(horizon_seconds), chosen, budget)
+    compiled = job.build()
     timings["build"] = time.perf_counter() - clock
     size = None
     if count_states:
@@ -155,7 +234,7 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         timings["count"] = time.perf_counter() - clock
     clock = time.perf_counter()
     values, solutions, not_applicable = {}, {}, {}
-    for prop in props:
+    for prop in job.properties:
         try:
             query = compiled.query(prop)
         except ModelError as err:
@@ -169,8 +248,33 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         values[prop.name] = solution.initial_value
         solutions[prop.name] = solution
     timings["solve"] = time.perf_counter() - clock
-    return CheckResult(mission, compiled, horizon_seconds, size, values, props, solutions,
-                       timings, not_applicable, bound)
+    result = CheckResult(job.mission, compiled, job.horizon_seconds, size, values,
+                         job.properties, solutions, timings, not_applicable, job.alpha)
+    if exact:
+        result.exact_values = _exact_values(compiled, job.properties, values)
+    return result
+
+
+def _exact_values(compiled: CompiledModel, properties, answered) -> dict:
+    """Each answered property again, in exact rational arithmetic (TooLargeForExact, a
+    BudgetError, beyond the exact mode's size)."""
+    from uvcheck.engine.exact import solve_exact
+    return {p.name: solve_exact(compiled.mdp, compiled.query(p)).initial_value
+            for p in properties if p.name in answered}
+
+
+def export_prism(source: CheckResult | Job, path: str | Path) -> tuple[Path, Path]:
+    """Write the MDP of a checked result (or of a job, compiled for this) in the PRISM
+    language to `path` and its properties to `path` with the suffix .props, atomically;
+    returns the two paths."""
+    from uvcheck.compiler.prism import export_prism as to_prism
+    from uvcheck.files import write_atomic
+    compiled = source.build() if isinstance(source, Job) else source.compiled
+    model_text, props_text = to_prism(compiled, source.properties)
+    path = Path(path)
+    with _writing(path):
+        return (write_atomic(path, model_text),
+                write_atomic(path.with_suffix(".props"), props_text))
 
 
 # ---- policies and simulation (mission model §5) -------------------------------------------
@@ -197,20 +301,24 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
                    ) -> PolicyResult:
     """The optimal policy of R{"reward"}max=? [ F "end" ] (written to `out` if given: CSV,
     or JSON for a .json name; docs/policies.md)."""
-    from uvcheck.compiler.controllers import optimal_policy as solve_policy, write_policy
+    from uvcheck.compiler.controllers import optimal_policy as solve_policy
     clock = time.perf_counter()
-    mission = load(path)
-    seconds, bound = resolve_horizon(mission, horizon, alpha)
-    chosen = parse_variant(variant) or mission.variant
-    policy = solve_policy(mission, mission.horizon_steps(seconds), chosen, _budget(max_memory))
-    result = PolicyResult(mission, policy, seconds, bound)
+    job = prepare(path, horizon, alpha, variant, max_memory)
+    policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory)
+    result = PolicyResult(job.mission, policy, job.horizon_seconds, job.alpha)
     result.timings["solve"] = time.perf_counter() - clock
     if out is not None:
         clock = time.perf_counter()
-        result.rows = write_policy(out, policy)
+        result.rows = _write_policy(out, policy)
         result.path = Path(out)
         result.timings["write"] = time.perf_counter() - clock
     return result
+
+
+def _write_policy(path: str | Path, policy) -> int:
+    from uvcheck.compiler.controllers import write_policy
+    with _writing(path):
+        return write_policy(path, policy)
 
 
 @dataclass
@@ -257,42 +365,34 @@ def simulate(path: str | Path, horizon: str | float | None = None,
              world: str | None = None, runs: int = 1000, seed: int = 1,
              baseline: bool = False, target_level: int | None = None,
              policy_file: str | Path | None = None, exact: bool = True,
-             max_memory: str | int | None = None) -> SimulationReport:
+             max_memory: str | int | None = None, policy_out: str | Path | None = None,
+             histogram: str | Path | None = None) -> SimulationReport:
     """Execute a policy (the optimal one of `variant`, the one in `policy_file`, or the
     baseline) `runs` times in the world model (default I-AD-FN) of the same mission, and
-    compute its exact expected value there (mission model §5)."""
+    compute its exact expected value there (mission model §5). The executed policy is
+    written to `policy_out` and a histogram of the rewards (PNG) to `histogram`, if given."""
     import numpy as np
 
     from uvcheck.compiler import controllers as ctl
     from uvcheck.compiler.world import WorldModel
     from uvcheck.engine.simulate import simulate as run_simulation
 
-    if runs < 1:
-        raise ModelError("--runs must be at least 1")
-    if baseline and (variant is not None or policy_file is not None):
-        raise ModelError("--baseline runs the rule-based baseline: it takes no --model or "
-                         "--policy")
-    if policy_file is not None and variant is not None:
-        raise ModelError("--policy gives the policy (and its model): drop --model")
+    _check_simulation_options(runs, baseline, variant, policy_file, target_level, policy_out)
     timings: dict[str, float] = {}
     clock = time.perf_counter()
     mission = load(path)
-    budget = _budget(max_memory)
     loaded = ctl.load_policy(policy_file) if policy_file is not None else None
-    if loaded is not None and horizon is None and alpha is None:
-        steps, bound = loaded.horizon_steps, None
-        seconds = steps * mission.time_step
-    else:
-        seconds, bound = resolve_horizon(mission, horizon, alpha)
-        steps = mission.horizon_steps(seconds)
+    own_steps = loaded.horizon_steps if loaded is not None and horizon is None \
+        and alpha is None else None
+    job = prepare(mission, horizon, alpha, variant, max_memory, horizon_steps=own_steps)
+    steps, budget = job.horizon_steps, job.max_memory
     world_variant = parse_variant(world)
-    chosen = None if baseline or loaded else (parse_variant(variant) or mission.variant)
     notes: list[str] = []
     policy = None
     if loaded is not None:
         policy = loaded.bind(mission, budget)
-    elif chosen is not None:
-        policy = ctl.optimal_policy(mission, steps, chosen, budget)
+    elif not baseline:
+        policy = ctl.optimal_policy(mission, steps, job.variant, budget)
         notes += list(policy.compiled.notes)
     model = WorldModel.of(mission, steps, world_variant, budget)
     if policy is not None and policy.compiled.variant == model.variant \
@@ -312,18 +412,43 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         try:
             value = ctl.exact_value(controller)
             timings["exact"] = time.perf_counter() - clock
-        except ModelError as err:  # too large to enumerate: the simulation still stands
+        except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
-    return SimulationReport(
+    report = SimulationReport(
         mission, model.variant.name, controller.description,
-        policy.variant.name if policy is not None else None, seconds, steps, bound, seed,
-        sim.rewards, sim.summary(), value, policy.value if policy is not None else None,
-        int(sim.fallbacks.sum()), int((sim.fallbacks > 0).sum()), controller.n_memory,
-        tuple(notes), timings, policy)
+        policy.variant.name if policy is not None else None, job.horizon_seconds, steps,
+        job.alpha, seed, sim.rewards, sim.summary(), value,
+        policy.value if policy is not None else None, int(sim.fallbacks.sum()),
+        int((sim.fallbacks > 0).sum()), controller.n_memory, tuple(notes), timings, policy)
+    if policy_out is not None:
+        _write_policy(policy_out, policy)
+    if histogram is not None:
+        from uvcheck.experiments import histogram_png
+        from uvcheck.files import write_atomic
+        with _writing(histogram):
+            write_atomic(histogram, histogram_png(report))
+    return report
+
+
+def _check_simulation_options(runs, baseline, variant, policy_file, target_level,
+                              policy_out) -> None:
+    """Options of `simulate` that do not fit together (UsageError), before any work."""
+    if target_level is not None and not baseline:
+        raise UsageError("--target-level is the baseline's: add --baseline")
+    if runs < 1:
+        raise UsageError("--runs must be at least 1")
+    if baseline and (variant is not None or policy_file is not None):
+        raise UsageError("--baseline runs the rule-based baseline: it takes no --model or "
+                         "--policy")
+    if policy_file is not None and variant is not None:
+        raise UsageError("--policy gives the policy (and its model): drop --model")
+    if baseline and policy_out is not None:
+        raise UsageError("--policy-out needs a policy; the baseline has none")
 
 
 def explicit_mdp(path: str | Path, horizon: str | float | None = None,
-                 variant: str | None = None):
+                 variant: str | None = None, alpha: str | tuple | None = None,
+                 max_memory: str | int | None = None):
     """The flat explicit MDP of a model (what PRISM or Storm would build), with a label
     bit-vector per property target: for inspection and other tools; small models only.
 
@@ -331,11 +456,10 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     >>> flat.n_states, flat.transitions.nnz                          # doctest: +SKIP
     """
     from uvcheck.engine.explicit import flatten
-    mission = load(path)
-    seconds, _ = resolve_horizon(mission, horizon)
-    compiled = build(mission, mission.horizon_steps(seconds), parse_variant(variant))
+    job = prepare(path, horizon, alpha, variant, max_memory)
+    compiled = job.build()
     targets = {}
-    for prop in resolve_properties(mission):
+    for prop in job.properties:
         try:
             targets[prop.name] = compiled.query(prop).target
         except ModelError:

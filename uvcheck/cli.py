@@ -11,9 +11,9 @@ from pathlib import Path
 import click
 
 from uvcheck import __version__
-from uvcheck.compiler.errors import ModelError
 from uvcheck.errors import UvcheckError
-from uvcheck.files import write_atomic
+
+__all__ = ["main"]
 
 CHECK_EXAMPLES = """
 \b
@@ -78,16 +78,6 @@ def _return_freed_memory_to_the_os() -> None:
         libc.mallopt(-1, 1 << 20)  # M_TRIM_THRESHOLD
     except (OSError, AttributeError):
         pass
-
-
-def _fail(message: str) -> None:
-    click.echo(f"uvcheck: error: {message}" if not _located(message) else message, err=True)
-    sys.exit(2)
-
-
-def _located(message: str) -> bool:
-    head = message.split(": ", 1)[0]
-    return head.count(":") >= 2 or head.endswith(".uvm")
 
 
 def _format_value(value: float) -> str:
@@ -162,23 +152,11 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                   max_memory, show_tour, exact, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
-    try:
-        result = api.check(model, horizon=horizon, properties=tuple(properties),
-                           variant=variant, count_states=not no_count, max_memory=max_memory,
-                           progress=_Progress(not quiet and not as_json), alpha=alpha)
-        if exact:
-            result.exact_values = _exact_values(result)
-        if export_prism:
-            from uvcheck.compiler.prism import export_prism as to_prism
-            model_text, props_text = to_prism(result.compiled, result.properties)
-            try:
-                write_atomic(export_prism, model_text)
-                write_atomic(export_prism.with_suffix(".props"), props_text)
-            except OSError as err:
-                raise ModelError(f"cannot write {err.filename or export_prism}: "
-                                 f"{err.strerror}") from None
-    except ModelError as err:
-        _fail(str(err))
+    result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
+                       count_states=not no_count, max_memory=max_memory,
+                       progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact)
+    if export_prism:
+        api.export_prism(result, export_prism)
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if show_tour and not as_json:
@@ -186,20 +164,9 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     click.echo(_as_json(result) if as_json else _as_text(result))
 
 
-def _exact_values(result) -> dict:
-    """Each answered property again, in exact rational arithmetic (engine/exact.py)."""
-    from uvcheck.engine.exact import TooLargeForExact, solve_exact
-    try:
-        return {p.name: solve_exact(result.compiled.mdp, result.compiled.query(p)).initial_value
-                for p in result.properties if p.name in result.values}
-    except TooLargeForExact as err:
-        raise ModelError(str(err)) from None
-
-
 def _tour_text(result) -> str:
-    from uvcheck.compiler.tour import format_tour, plan_tour
-    tour = result.compiled.tour or plan_tour(result.mission)
-    return format_tour(result.mission, tour)
+    from uvcheck.compiler.tour import format_tour
+    return format_tour(result.mission, result.tour())
 
 
 def _as_json(result) -> str:
@@ -327,11 +294,8 @@ def _horizon_options(command):
 def policy_command(model, horizon, alpha, variant, out, max_memory, as_json):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api
-    try:
-        result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                    max_memory=max_memory, out=out)
-    except ModelError as err:
-        _fail(str(err))
+    result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
+                                max_memory=max_memory, out=out)
     policy, mission = result.policy, result.mission
     for note in policy.compiled.notes:
         click.echo(note, err=True)
@@ -381,23 +345,10 @@ def simulate_command(model, horizon, alpha, variant, world, policy_file, baselin
                      as_json):
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api
-    if target_level is not None and not baseline:
-        _fail("--target-level is the baseline's: add --baseline")
-    try:
-        report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant,
-                              world=world, runs=runs, seed=seed, baseline=baseline,
-                              target_level=target_level, policy_file=policy_file,
-                              exact=not no_exact, max_memory=max_memory)
-        if policy_out is not None:
-            if report.policy is None:
-                raise ModelError("--policy-out needs a policy; the baseline has none")
-            from uvcheck.compiler.controllers import write_policy
-            write_policy(policy_out, report.policy)
-        if histogram is not None:
-            from uvcheck.experiments import histogram_png
-            write_atomic(histogram, histogram_png(report))
-    except ModelError as err:
-        _fail(str(err))
+    report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
+                          runs=runs, seed=seed, baseline=baseline, target_level=target_level,
+                          policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
+                          policy_out=policy_out, histogram=histogram)
     for note in report.notes:
         click.echo(note, err=True)
     if as_json:
@@ -461,13 +412,10 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
     """Table I: baseline and six planning models on the tiny maps P and F, three bounds."""
     from uvcheck import experiments
     progress = None if quiet else (lambda text: click.echo(text, err=True))
-    try:
-        result = experiments.table1(runs=runs, seed=seed, partial=partial, full=full,
-                                    max_memory=max_memory, exact=not no_exact,
-                                    progress=progress, per_map_bounds=per_map_bounds)
-        csv_path, png_path = experiments.write_table1(result, out_dir)
-    except ModelError as err:
-        _fail(str(err))
+    result = experiments.table1(runs=runs, seed=seed, partial=partial, full=full,
+                                max_memory=max_memory, exact=not no_exact, progress=progress,
+                                per_map_bounds=per_map_bounds)
+    csv_path, png_path = experiments.write_table1(result, out_dir)
     if as_json:
         click.echo(json.dumps(result.as_dict(), indent=2))
         return

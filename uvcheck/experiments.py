@@ -25,9 +25,12 @@ from pathlib import Path
 
 import numpy as np
 
-from uvcheck.compiler.errors import ModelError
 from uvcheck.compiler.variants import WORLD, Variant
+from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.files import write_atomic
+
+__all__ = ["BOUNDS", "MAPS", "ROWS", "SUPPLEMENT", "Cell", "Table1", "format_table1",
+           "histogram_png", "table1", "table1_csv", "table1_png", "write_table1"]
 
 ROWS = ("Baseline", "I-AD-FN", "I-ST-FN", "S-ST-FN", "I-AD-TSP", "I-ST-TSP", "S-ST-TSP")
 BOUNDS = (("α1 = 1", (1.0, 0.0, 0.0)), ("α1 = α2 = 0.5", (0.5, 0.5, 0.0)),
@@ -103,6 +106,11 @@ class Table1:
         return out
 
 
+# A planning model that cannot be built (over the memory budget, or not meaningful for the
+# map) makes its cell N/A instead of stopping the table.
+_NOT_AVAILABLE = (BudgetError, ModelError)
+
+
 def _default_map(name: str) -> Path:
     here = Path("models") / name
     if here.exists():
@@ -120,44 +128,45 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     map's tour is shorter, so its bounds are too)."""
     from scipy.stats import ks_2samp
 
-    from uvcheck.api import _budget, load
+    from uvcheck.api import load, prepare
     from uvcheck.compiler import controllers as ctl
-    from uvcheck.compiler.alpha import AlphaBound, alpha_bound
+    from uvcheck.compiler.alpha import AlphaBound
     from uvcheck.compiler.world import WorldModel
     from uvcheck.engine.simulate import simulate
 
     if runs < 2:
-        raise ModelError("--runs must be at least 2 (a standard deviation needs two)")
+        raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
     started = time.perf_counter()
-    budget = _budget(max_memory)
     paths = {"P": Path(partial) if partial else _default_map(MAPS[0][1]),
              "F": Path(full) if full else _default_map(MAPS[1][1])}
     cells: dict[tuple[str, str, int], Cell] = {}
     missions = {conn: load(paths[conn]) for conn, _ in MAPS}
-    own = {(conn, b): alpha_bound(missions[conn], alpha) for conn, _ in MAPS
-           for b, (_, alpha) in enumerate(BOUNDS)}
-    bounds = {}
-    for (conn, b), bound in own.items():
-        used = bound if per_map_bounds else own[("P", b)]
-        steps = missions[conn].horizon_steps(used.seconds)
-        bounds[(conn, b)] = AlphaBound(used.alpha, used.tour_seconds, used.service_seconds,
-                                       used.seconds, steps)
+    own = {(conn, b): prepare(missions[conn], alpha=alpha, max_memory=max_memory)
+           for conn, _ in MAPS for b, (_, alpha) in enumerate(BOUNDS)}
+    jobs, bounds = {}, {}
+    for (conn, b), job in own.items():
+        used = job if per_map_bounds else own[("P", b)]
+        jobs[(conn, b)] = prepare(missions[conn], horizon=used.horizon_seconds,
+                                  max_memory=max_memory)
+        bounds[(conn, b)] = AlphaBound(used.alpha.alpha, used.alpha.tour_seconds,
+                                       used.alpha.service_seconds, used.alpha.seconds,
+                                       jobs[(conn, b)].horizon_steps)
     for conn_index, (conn, _) in enumerate(MAPS):
         mission = missions[conn]
         for b, (label, alpha) in enumerate(BOUNDS):
-            bound = bounds[(conn, b)]
-            steps = bound.steps
+            bound, job = bounds[(conn, b)], jobs[(conn, b)]
+            steps, budget = job.horizon_steps, job.max_memory
             if progress:
                 progress(f"{conn} {label}: {bound.seconds:g} s = {steps} steps (this map's "
-                         f"own H(alpha): {own[(conn, b)].seconds:g} s)")
+                         f"own H(alpha): {own[(conn, b)].horizon_seconds:g} s)")
             # the I-AD-FN model is the world and a planning model: build it once
-            world_reason = None
+            world_error = None
             world_policy = None
             try:
                 world_policy = ctl.optimal_policy(mission, steps, WORLD, budget)
                 world = WorldModel.of(mission, steps, WORLD, budget, world_policy.compiled)
-            except ModelError as err:
-                world_reason = err.message
+            except _NOT_AVAILABLE as err:
+                world_error = err
                 world = WorldModel.of(mission, steps, WORLD, budget)
             for r, row in enumerate(ROWS):
                 clock = time.perf_counter()
@@ -170,13 +179,13 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                         variant = Variant.parse(row)
                         if variant == WORLD:
                             if world_policy is None:
-                                raise ModelError(world_reason)
+                                raise world_error
                             policy = world_policy
                         else:
                             policy = ctl.optimal_policy(mission, steps, variant, budget)
                         cell.policy_value = policy.value
                         controller = ctl.TranslatedPolicy(world, policy)
-                except ModelError as err:
+                except _NOT_AVAILABLE as err:
                     cell.reason = err.message
                     if progress:
                         progress(f"  {row:<9} N/A: {cell.reason}")
@@ -186,7 +195,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                 cell.rewards = sim.rewards
                 cell.summary = sim.summary()
                 cell.fallbacks = int(sim.fallbacks.sum())
-                if exact and world_reason is None:
+                if exact and world_error is None:
                     cell.exact = ctl.exact_value(controller)
                 cell.seconds = time.perf_counter() - clock
                 if progress:
@@ -205,7 +214,8 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                     warnings.simplefilter("ignore", RuntimeWarning)
                     ks[(row, b)] = float(ks_2samp(p.rewards, f.rewards).pvalue)
     return Table1(runs, seed, {k: str(v) for k, v in paths.items()}, bounds, cells, ks,
-                  time.perf_counter() - started, own, per_map_bounds)
+                  time.perf_counter() - started, {k: job.alpha for k, job in own.items()},
+                  per_map_bounds)
 
 
 # ---- output ------------------------------------------------------------------------------
