@@ -13,15 +13,11 @@ test), must end with
 
 within `HANG_SECONDS`, and an error writes no file. The default run is `FUZZ_EXAMPLES`
 examples; `UVCHECK_FUZZ_EXAMPLES=10000 pytest tests/test_fuzz.py` is the long mode
-(docs/robustness.md records its last result).
-
-Bugs already reported are listed in `KNOWN`, each with a probe that shows it and a strict
-expected-failure test. While the probe still shows the bug, the fuzz tolerates (and counts)
-that one kind of failure; once it is fixed, the fuzz is strict about it again by itself.
+(docs/robustness.md records its last result). The fuzz tolerates no failure: the bugs it
+found are fixed, and `REPORTED` keeps the input of each, held to the same oracle.
 """
 from __future__ import annotations
 
-import functools
 import json
 import math
 import os
@@ -30,7 +26,6 @@ import signal
 import tempfile
 import warnings
 from collections import Counter
-from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -49,14 +44,13 @@ FUZZ_EXAMPLES = int(os.environ.get("UVCHECK_FUZZ_EXAMPLES", "300"))
 DERANDOMIZE = "UVCHECK_FUZZ_EXAMPLES" not in os.environ
 HANG_SECONDS = 30
 LOCATED = re.compile(r"^([^:\n]+):(\d+):(\d+): .+$")
-FILE_LEVEL = re.compile(r"^(uvcheck: error: )?[^:\n]+: (is a binary file, expected \.uvm text|"
-                        r"no such file|is a directory, expected a \.uvm file)$")
+FILE_LEVEL = re.compile(r"^[^:\n]+: (is a binary file, expected \.uvm text|no such file|"
+                        r"is a directory, expected a \.uvm file)$")
 GUARD = re.compile(r"^uvcheck: error: [A-Z]+-[A-Z]+-[A-Z]+ at \d+ steps needs about .+, more "
                    r"than the memory budget of .+ \(--max-memory\); .+$")
 # The time guard, like the memory guard, is about the size of the job, not a place in a file.
-TIME_GUARD = re.compile(r"^uvcheck: error: ([\d,]+ time steps is more than [\d,]+: shorten the "
-                        r"horizon or take a longer time_step|horizon of .+ s is more than .+ time "
-                        r"steps of .+ s)$")
+TIME_GUARD = re.compile(r"^uvcheck: error: [\d,]+ time steps is more than [\d,]+: shorten the "
+                        r"horizon or take a longer time_step$")
 VALUE = re.compile(r"^\S.*\s(-?[0-9][0-9.e+-]*|inf|n/a)\s{3}[RP]", re.M)
 OUTCOMES: Counter = Counter()
 
@@ -235,34 +229,24 @@ def timed(seconds: int, function, *args):
         signal.signal(signal.SIGALRM, previous)
 
 
-# ---- bugs already reported (see the strict expected failures at the end) -----------------------
-@dataclass(frozen=True)
-class Known:
-    """A reported bug: the exception (or the start of the stderr line) that shows it, and its
-    probe: an edit of the documented example that shows it, with these options."""
-
-    name: str
-    probe: Callable[[str], str]
-    probe_args: tuple[str, ...] = ()
-    exception: type | None = None
-    stderr: str | None = None
-
-
-KNOWN = {known.name: known for known in [
-    Known("recursion", lambda text: text + "\n" + nested("negations", 1000) + "\n",
-          exception=RecursionError),
-    Known("overflow_to_int", lambda text: text.replace("loglinear (1, 2, 4)",
-                                                       "loglinear (1, 2, 1e308)"),
-          exception=OverflowError),
-    Known("int_digits", lambda text: text + '\nlabel "big" = all levels >= ' + "9" * 5000
-          + ";\n", stderr="uvcheck: error: Exceeds the limit (4300 digits)"),
-    Known("reward_overflow", lambda text: text.replace("reward R1;", "reward 1e308;").replace(
-        "reward R1 / 2;", "reward 1e308;"), ("--model", "S-ST-FN"), exception=RuntimeWarning),
+# ---- bugs reported and fixed ------------------------------------------------------------------
+# Each an edit of the documented example that showed the bug, the options it was run with,
+# and the outcome the oracle must give now (see test_reported_bugs_stay_fixed).
+REPORTED = {
+    "recursion": (lambda text: text + "\n" + nested("negations", 1000) + "\n",
+                  ("--horizon", "1min"), "located error"),
+    "overflow_to_int": (lambda text: text.replace("loglinear (1, 2, 4)",
+                                                  "loglinear (1, 2, 1e308)"),
+                        ("--horizon", "1min"), "located error"),
+    "int_digits": (lambda text: text + '\nlabel "big" = all levels >= ' + "9" * 5000 + ";\n",
+                   ("--horizon", "1min"), "located error"),
+    "reward_overflow": (lambda text: text.replace("reward R1;", "reward 1e308;").replace(
+        "reward R1 / 2;", "reward 1e308;"), ("--horizon", "1min", "--model", "S-ST-FN"),
+        "located error"),
     # 12 million steps of a tiny model: within the memory budget, about 14 minutes of work.
-    Known("no_time_guard", lambda text: text.replace("horizon = 2 min;", "horizon = 1e6 min;"),
-          exception=Hang),
-]}
-PROBE_SECONDS = 5
+    "no_time_guard": (lambda text: text.replace("horizon = 2 min;", "horizon = 1e6 min;"), (),
+                      "time guard"),
+}
 
 
 def _run(folder: Path, main_file: str, options) -> tuple[int, str, str]:
@@ -273,36 +257,6 @@ def _run(folder: Path, main_file: str, options) -> tuple[int, str, str]:
         warnings.simplefilter("error", RuntimeWarning)
         result = CliRunner().invoke(main, args, catch_exceptions=False)
     return result.exit_code, result.stdout, result.stderr
-
-
-def _probe_text(name: str) -> str:
-    return KNOWN[name].probe(docs_example())
-
-
-@functools.cache
-def still_broken(name: str, folder: str) -> bool:
-    """Whether the known bug `name` still shows on its probe."""
-    known = KNOWN[name]
-    path = Path(folder) / f"probe_{name}"
-    path.mkdir(parents=True, exist_ok=True)
-    (path / "m.uvm").write_text(_probe_text(name), encoding="utf-8")
-    horizon = () if known.exception is Hang else ("--horizon", "1min")
-    try:
-        code, out, err = timed(PROBE_SECONDS, _run, path, "m.uvm", horizon + known.probe_args)
-    except BaseException as exc:  # noqa: BLE001 - the probe's bug is the exception
-        return known.exception is not None and isinstance(exc, known.exception)
-    return known.stderr is not None and err.startswith(known.stderr)
-
-
-def known_bug(exc: BaseException | None, err: str, folder: Path) -> str | None:
-    for known in KNOWN.values():
-        if exc is not None and known.exception is not None and isinstance(exc, known.exception):
-            if still_broken(known.name, str(folder)):
-                return known.name
-        if exc is None and known.stderr is not None and err.startswith(known.stderr):
-            if still_broken(known.name, str(folder)):
-                return known.name
-    return None
 
 
 # ---- the oracle -------------------------------------------------------------------------
@@ -353,10 +307,10 @@ def check_outcome(folder: Path, seed: Seed, content, code: int, out: str, err: s
 def test_mutated_models_give_a_result_or_one_located_error(tmp_path_factory, case):
     seed, content, options, done = case
     with tempfile.TemporaryDirectory(dir=tmp_path_factory.getbasetemp()) as folder:
-        _fuzz_one(Path(folder), seed, content, options, tmp_path_factory.getbasetemp())
+        _fuzz_one(Path(folder), seed, content, options)
 
 
-def _fuzz_one(folder: Path, seed: Seed, content, options, base: Path) -> None:
+def _fuzz_one(folder: Path, seed: Seed, content, options) -> None:
     for name, text in seed.files.items():
         (folder / name).write_text(text, encoding="utf-8")
     target = folder / seed.mutated
@@ -364,18 +318,7 @@ def _fuzz_one(folder: Path, seed: Seed, content, options, base: Path) -> None:
         target.write_bytes(content)
     else:
         target.write_text(content, encoding="utf-8", newline="")
-    try:
-        code, out, err = timed(HANG_SECONDS, _run, folder, seed.main, options)
-    except BaseException as exc:  # noqa: BLE001 - classify, then re-raise if unknown
-        bug = known_bug(exc, "", base)
-        if bug is None:
-            raise
-        OUTCOMES[f"known bug: {bug}"] += 1
-        return
-    bug = known_bug(None, err, base) if code == 2 else None
-    if bug is not None:
-        OUTCOMES[f"known bug: {bug}"] += 1
-        return
+    code, out, err = timed(HANG_SECONDS, _run, folder, seed.main, options)
     OUTCOMES[check_outcome(folder, seed, content, code, out, err, options)] += 1
 
 
@@ -478,29 +421,15 @@ def test_a_denormal_time_step_without_durations_is_one_line(write_model):
     assert code == 2 and out == "" and err.count("\n") == 1, (code, out, err)
 
 
-def test_a_huge_loglinear_multiplier_is_a_located_error(write_model):
-    path = write_model(_probe_text("overflow_to_int"))
-    _located_line(*_run(path.parent, path.name, ("--horizon", "1min")))
-
-
-def test_rewards_that_overflow_are_a_located_error(write_model):
-    path = write_model(_probe_text("reward_overflow"))
-    _located_line(*_run(path.parent, path.name, ("--horizon", "1min", "--model", "S-ST-FN")))
-
-
-def test_a_whole_number_of_5000_digits_is_a_located_error(write_model):
-    path = write_model(_probe_text("int_digits"))
-    _located_line(*_run(path.parent, path.name, ("--horizon", "1min")))
-
-
-def test_an_absurd_horizon_for_a_small_model_stops_quickly(write_model):
-    path = write_model(_probe_text("no_time_guard"))
-    code, out, err = timed(5, _run, path.parent, path.name, ())
-    assert code == 2 and out == "" and err.count("\n") == 1, (code, out, err)
-
-
-def test_every_known_bug_has_a_working_probe(tmp_path):
-    """The fuzz tolerates a known bug only while its probe shows it; the probes must be
-    meaningful (they reproduce the bug now, or it has been fixed and the xfail above says so)."""
-    for name in KNOWN:
-        still_broken(name, str(tmp_path))  # runs without an unexpected exception
+@pytest.mark.parametrize("name", sorted(REPORTED))
+def test_reported_bugs_stay_fixed(tmp_path, name):
+    """Each reported bug's input gives the outcome it should, by the fuzz's own oracle
+    (the absurd horizon within 5 s: the time guard stops it before any work)."""
+    edit, options, outcome = REPORTED[name]
+    text = edit(docs_example())
+    assert text != docs_example(), "the edit no longer applies to the documented example"
+    seed = Seed(name, "m.uvm", "m.uvm", {"m.uvm": text})
+    (tmp_path / "m.uvm").write_text(text, encoding="utf-8")
+    seconds = 5 if outcome == "time guard" else HANG_SECONDS
+    code, out, err = timed(seconds, _run, tmp_path, "m.uvm", options)
+    assert check_outcome(tmp_path, seed, text, code, out, err, options) == outcome, err
