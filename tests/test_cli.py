@@ -106,3 +106,55 @@ def test_tsp_variant_shows_its_tour_and_marks_what_it_cannot_answer(models):
         in result.output
     assert re.search(r"^p_all_treated +n/a ", result.output, re.M)
     assert re.search(r"^max_reward +763\.24155", result.output, re.M)  # Storm: test_fixed_tour
+
+
+def test_python_dash_m_is_the_command(write_model):
+    proc = subprocess.run([sys.executable, "-m", "uvcheck", str(write_model(ONE))],
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert re.search(r"^max_reward +8\.5 ", proc.stdout, re.M)
+    missing = subprocess.run([sys.executable, "-m", "uvcheck", "missing.uvm"],
+                             capture_output=True, text=True)
+    assert (missing.returncode, missing.stderr) == (2, "missing.uvm: no such file\n")
+
+
+def test_help_imports_neither_the_solvers_nor_the_domains():
+    code = ("import sys; from click.testing import CliRunner; from uvcheck.cli import main; "
+            "r = CliRunner().invoke(main, ['--help']); assert r.exit_code == 0, r.output; "
+            "print(sorted(m for m in sys.modules if m.split('.')[0] in "
+            "('numpy', 'scipy', 'lark', 'networkx', 'matplotlib') or m.startswith('uvcheck.')))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == "['uvcheck.cli', 'uvcheck.errors']"
+
+
+def test_help_lists_the_lazy_groups_with_their_own_help():
+    import importlib
+
+    from uvcheck.cli import _LAZY_GROUPS
+    for module, attribute, short_help in _LAZY_GROUPS.values():
+        group = getattr(importlib.import_module(module), attribute)
+        assert group.get_short_help_str(1000) == short_help
+
+
+def test_every_command_fails_the_same_way(write_model, tmp_path):
+    path = write_model(ONE)
+    for args in (["check", path, "--horizon", "ten"], ["policy", path, "--horizon", "ten",
+                                                        "--out", tmp_path / "p.csv"],
+                 ["simulate", path, "--horizon", "ten"], ["experiment", "table1", "--runs", "1"]):
+        result = CliRunner().invoke(main, [str(a) for a in args])
+        assert result.exit_code == 2 and result.stdout == "", result.output
+        assert result.stderr.startswith("uvcheck: error: ") and result.stderr.count("\n") == 1
+
+
+def test_the_api_exports_a_job_and_solves_exactly(write_model, tmp_path):
+    from fractions import Fraction
+
+    from uvcheck import api
+    path = write_model(ONE)
+    result = api.check(path, exact=True)
+    assert result.exact_values == {"max_reward": Fraction(17, 2)}
+    from_result = api.export_prism(result, tmp_path / "a.prism")
+    from_job = api.export_prism(api.prepare(path), tmp_path / "b.prism")
+    assert [p.name for p in from_result] == ["a.prism", "a.props"]
+    assert [p.read_text() for p in from_result] == [p.read_text() for p in from_job]

@@ -30,11 +30,13 @@ becomes H = floor(T / time_step) steps. With -p, only those queries are answered
 without, the model's own properties, or R{"reward"}max=? [ F "end" ] if it has none.
 """
 
-# Subcommand groups, imported only when used so that `uvcheck model.uvm` starts fast.
+# Subcommand groups, imported only when used so that `uvcheck model.uvm` and `uvcheck --help`
+# start fast: (module, attribute, the group's short help as its docstring gives it).
 _LAZY_GROUPS = {
-    "uv": ("uvcheck.uv.cli", "uv", "UV domain: distributions from a robot file and AMCL logs"),
-    "maps": ("uvcheck.maps.cli", "maps", "Maps: import STRANDS maps, generate, plot"),
-    "cleaning": ("uvcheck.cleaning.cli", "cleaning", "Cleaning domain: dirtiness archetypes, models"),
+    "uv": ("uvcheck.uv.cli", "uv",
+           "UV disinfection domain: irradiation model and distributions."),
+    "maps": ("uvcheck.maps.cli", "maps", "Import, generate and plot topological maps."),
+    "cleaning": ("uvcheck.cleaning.cli", "cleaning", "The cleaning domain: library and models."),
 }
 
 
@@ -56,6 +58,21 @@ class _MainGroup(click.Group):
         except UvcheckError as err:
             click.echo(str(err) if err.pos is not None else f"uvcheck: error: {err}", err=True)
             sys.exit(err.exit_code)
+
+    def format_commands(self, ctx, formatter):
+        """The command list of --help, as click writes it, but with the lazy groups' help
+        from `_LAZY_GROUPS` instead of importing them."""
+        names = self.list_commands(ctx)
+        limit = formatter.width - 6 - max(len(name) for name in names)
+        rows = []
+        for name in names:
+            if name in _LAZY_GROUPS:
+                rows.append((name, click.utils.make_default_short_help(_LAZY_GROUPS[name][2],
+                                                                       limit)))
+            elif not (command := self.get_command(ctx, name)).hidden:
+                rows.append((name, command.get_short_help_str(limit)))
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
 
     def get_command(self, ctx, name):
         if name in _LAZY_GROUPS:

@@ -1,0 +1,4 @@
+"""`python -m uvcheck ...` is the `uvcheck` command."""
+from uvcheck.cli import main
+
+main(prog_name="uvcheck")
