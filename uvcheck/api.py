@@ -5,8 +5,9 @@ and the experiments) starts from one `Job`, made by `prepare`: the checked missi
 time bound, planning model, memory budget and properties.
 
 >>> from uvcheck.api import check
->>> result = check("models/uv_tiny.uvm", horizon="2min")   # doctest: +SKIP
->>> round(result.values["max_reward"], 3)                   # doctest: +SKIP
+>>> result = check("models/uv_tiny.uvm", horizon="2min")
+>>> round(result.values["max_reward"], 3), result.size.states
+(126.878, 886)
 """
 from __future__ import annotations
 
@@ -123,9 +124,9 @@ def prepare(model: str | Path | m.Mission, horizon: str | float | None = None,
     planning model is `variant` or the model's planner block; the properties are
     `properties` (query texts) if given, else the model's own, else DEFAULT_PROPERTY.
 
-    >>> job = prepare("models/uv_tiny.uvm", horizon="1min")   # doctest: +SKIP
-    >>> job.horizon_steps, job.variant.name                    # doctest: +SKIP
-    (12, 'I-AD-FN')
+    >>> job = prepare("models/uv_tiny.uvm", horizon="1min")
+    >>> job.horizon_steps, job.variant.name, [p.name for p in job.properties]
+    (12, 'I-AD-FN', ['max_reward', 'p_all_treated', 'shelves_treated'])
     """
     mission = model if isinstance(model, m.Mission) else load(model)
     seconds, bound, steps = _time_bound(mission, horizon, alpha, horizon_steps)
@@ -452,8 +453,9 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     """The flat explicit MDP of a model (what PRISM or Storm would build), with a label
     bit-vector per property target: for inspection and other tools; small models only.
 
-    >>> flat = explicit_mdp("models/uv_tiny.uvm", horizon="1min")   # doctest: +SKIP
-    >>> flat.n_states, flat.transitions.nnz                          # doctest: +SKIP
+    >>> flat = explicit_mdp("models/uv_tiny.uvm", horizon="1min")
+    >>> flat.n_states, flat.transitions.nnz
+    (53, 323)
     """
     from uvcheck.engine.explicit import flatten
     job = prepare(path, horizon, alpha, variant, max_memory)
