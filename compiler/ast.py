@@ -8,6 +8,15 @@ from dataclasses import dataclass
 
 from uvcheck.engine.query import Comparison, Direction, QueryKind
 
+__all__ = ["Pos", "Number", "ConstRef", "BinOp", "Neg", "Expr", "Duration", "Outcome",
+           "Categorical", "PointDist", "DistRef", "Dist", "ModelDecl", "ConstDecl",
+           "DifficultyDecl", "PerDifficulty", "LevelDecl", "LogLinearDurations",
+           "TransitionDurations", "ServiceDecl", "DistributionDecl", "NodeDecl", "StartDecl",
+           "TaskDecl", "EdgeDecl", "MapDecl", "PlannerDecl", "RewardItem", "RewardsDecl",
+           "BoolConst", "LabelRef", "AtNode", "LevelCmp", "DifficultyCmp", "TimeCmp", "Not",
+           "BoolOp", "BoolExpr", "LabelDecl", "PropertyAst", "PropertyDecl", "Declaration",
+           "Program"]
+
 
 @dataclass(frozen=True)
 class Pos:

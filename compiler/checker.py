@@ -12,6 +12,10 @@ from . import ast
 from . import model as m
 from .variants import WORLD, Variant
 
+__all__ = ["DEFAULT_REWARD", "MAX_FORMULA_DEPTH", "MAX_FORMULA_SIZE", "MAX_REWARD_TOTAL",
+           "PROBABILITY_TOLERANCE", "UNIT_SECONDS", "check_program", "check_property",
+           "resolve_property"]
+
 UNIT_SECONDS = {"s": 1.0, "min": 60.0, "h": 3600.0}
 PROBABILITY_TOLERANCE = 1e-9
 MAX_REWARD_TOTAL = 1e300

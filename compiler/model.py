@@ -11,6 +11,10 @@ from uvcheck.engine.query import Comparison, Direction, QueryKind
 
 from .variants import Variant
 
+__all__ = ["DurationDist", "seconds_to_steps", "Service", "Node", "Task", "Edge", "Const",
+           "End", "AtNode", "LevelAtom", "DifficultyAtom", "TimeAtom", "Not", "And", "Or",
+           "Formula", "Property", "Mission"]
+
 
 @dataclass(frozen=True)
 class DurationDist:

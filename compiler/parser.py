@@ -12,6 +12,8 @@ from uvcheck.errors import FileAccessError, Location, ModelError
 
 from . import ast
 
+__all__ = ["MAX_NESTING", "parse_file", "parse_property", "parse_text", "read_source"]
+
 # What the user should read for a terminal the parser expected.
 _READABLE = {
     "NAME": "a name",

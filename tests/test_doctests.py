@@ -1,9 +1,10 @@
 """The examples in the docstrings of the package run and give what they say.
 
 Every module of `uvcheck` (found by walking the package and the folders mapped into it,
-compiler/ and engine/, so a new module is included by itself) except the maps and cleaning domains, whose examples tests/test_maps_doctests.py
-runs, and `uvcheck.__main__`, which runs the command line when imported. A module that
-fails to import fails its test: none is skipped.
+compiler/ and engine/, so a new module is included by itself) except the maps and cleaning
+domains, whose examples tests/test_maps_doctests.py runs, and `uvcheck.__main__`, which
+runs the command line when imported. A module that fails to import fails its test: none
+is skipped.
 """
 from __future__ import annotations
 
