@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from uvcheck.engine.query import END, Query, Target
+from uvcheck.engine.query import END, Comparison, Direction, Query, QueryKind, Target
 from uvcheck.engine.reachability import model_size
 from uvcheck.engine.sweep import solve
 from uvcheck.engine.timed import assemble
@@ -119,3 +119,16 @@ def test_value_iteration_stopping_criterion_and_divergence():
     looping = ExplicitMDP(sp.csr_matrix(np.array([[1.0, 0.0], [0.0, 1.0]])), np.array([0, 1, 2]))
     with pytest.raises(NoConvergence):  # reward 1 forever, target never reached
         value_iteration(looping, "R", "max", goal, np.array([1.0, 0.0]), max_iterations=500)
+    from uvcheck.errors import UvcheckError
+    assert issubclass(NoConvergence, UvcheckError)
+
+
+def test_a_query_takes_its_kind_and_direction_as_text_or_enum():
+    assert Query("R", "max", END) == Query(QueryKind.REWARD, Direction.MAX, END)
+    assert Query("P", "min", END).kind is QueryKind.PROBABILITY
+    with pytest.raises(ValueError):
+        Query("X", "max", END)
+    levels = np.array([0, 1, 2])
+    assert [Comparison(op).holds(levels, 1).tolist() for op in ("=", "!=", "<", "<=", ">", ">=")
+            ] == [[False, True, False], [True, False, True], [True, False, False],
+                  [True, True, False], [False, False, True], [False, True, True]]

@@ -20,7 +20,7 @@ import scipy.sparse as sp
 
 import uvcheck.engine.exact as exact_module
 from uvcheck.api import check, load
-from uvcheck.compiler.errors import ModelError
+from uvcheck.errors import BudgetError, ModelError
 from uvcheck.engine.exact import MAX_PAIRS, TooLargeForExact, rational, solve_exact
 from uvcheck.engine.query import END, Query, Target
 from uvcheck.engine.sweep import solve
@@ -213,6 +213,14 @@ def test_too_large_for_exact_is_refused_quickly():
                                                "pairs are reachable"):
         solve_exact(result.compiled.mdp, result.compiled.query(result.properties[0]))
     assert time.perf_counter() - started < 20
+    assert issubclass(TooLargeForExact, BudgetError)  # one line on the command line, exit 2
+
+
+def test_check_with_exact_gives_the_exact_value_of_every_answered_property(models):
+    result = check(models / "uv_tiny.uvm", horizon="1min", exact=True)
+    assert result.exact_values == exact_values(result)
+    assert all(float(v) == pytest.approx(result.values[k], rel=1e-12)
+               for k, v in result.exact_values.items())
 
 
 # ---- probabilities that sum to 1 up to rounding ---------------------------------------------

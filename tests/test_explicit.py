@@ -7,7 +7,7 @@ import pytest
 
 from uvcheck.api import load, resolve_properties
 from uvcheck.compiler.build import build
-from uvcheck.compiler.errors import ModelError
+from uvcheck.errors import ModelError
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.explicit import flatten
 from uvcheck.engine.iterative import value_iteration

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from uvcheck.api import load
-from uvcheck.compiler.errors import ModelError
+from uvcheck.errors import ModelError
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 
@@ -138,3 +138,16 @@ def test_a_utf8_byte_order_mark_is_accepted_and_positions_stay_right(write_model
     path.write_bytes(b"\xef\xbb\xbf" + BASE.replace("start base;", "start dock;").encode())
     with pytest.raises(ModelError, match=r"m\.uvm:9:9: unknown node 'dock'"):
         load(path)
+
+
+def test_queries_and_comparisons_are_enums_that_print_as_written(write_model):
+    from uvcheck.api import resolve_properties
+    from uvcheck.compiler import model as m
+    from uvcheck.engine.query import Comparison, Direction, QueryKind
+    mission = load(write_model(BASE))
+    (prop,) = resolve_properties(mission, ('Pmin=? [ F level shelf >= 1 & time < 20 s ]',))
+    assert (prop.kind, prop.direction) == (QueryKind.PROBABILITY, Direction.MIN)
+    assert f"{prop.kind}{prop.direction}" == "Pmin"
+    level, time = prop.target.left, prop.target.right
+    assert isinstance(level, m.LevelAtom) and level.op is Comparison.GE
+    assert isinstance(time, m.TimeAtom) and time.op is Comparison.LT
