@@ -734,11 +734,13 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("alpha gives a fraction for level 2 but the services have at most 1 "
                        "levels"), args=("--alpha", "0,1"))],
         doc="A positive fraction for a level no service has (trailing zeros are fine)."),
-    # ---- check: writing and exact mode (uvcheck/api.py, engine/exact.py) ------------------------
-    Entry("uvcheck/api.py", "f'cannot write {err.filename or path}: {err.strerror}'", [
+    # ---- writing and exact mode (uvcheck/files.py, engine/exact.py) -----------------------------
+    Entry("uvcheck/files.py", "f'cannot write {err.filename or path}: {err.strerror}'", [
         Case(BASE, cli("cannot write {dir}/f.txt/sub: Not a directory"),
              args=("--horizon", "1min", "--export-prism", "@f.txt/sub/out.prism"),
-             files={"f.txt": "not a folder\n"})],
+             files={"f.txt": "not a folder\n"}),
+        Case(BASE, cli("cannot write {dir}/f.txt/sub: Not a directory"), command="policy",
+             args=("--out", "@f.txt/sub/p.csv"), files={"f.txt": "not a folder\n"})],
         doc="`--export-prism` (or `--out`, `--policy-out`, `--histogram`) names a file that "
             "cannot be written (here its folder would be inside a file)."),
     Entry("engine/exact.py", "f'exact mode: more than {max_pairs:,} (configuration, time) "

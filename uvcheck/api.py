@@ -15,7 +15,6 @@ import math
 import re
 import time
 from collections.abc import Callable
-from contextlib import contextmanager
 from dataclasses import dataclass, field
 from fractions import Fraction
 from pathlib import Path
@@ -29,7 +28,8 @@ from uvcheck.compiler.parser import parse_file, parse_property
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution, solve
-from uvcheck.errors import BudgetError, FileAccessError, ModelError, UsageError
+from uvcheck.errors import BudgetError, ModelError, UsageError
+from uvcheck.files import write_atomic, writing
 
 if TYPE_CHECKING:  # the tour planner (networkx) loads only when --alpha is used
     from uvcheck.compiler.alpha import AlphaBound
@@ -171,15 +171,6 @@ def _steps(mission: m.Mission, seconds: float) -> int:
     return math.floor(Fraction(seconds) / Fraction(mission.time_step))
 
 
-@contextmanager
-def _writing(path: str | Path):
-    """An OSError while writing `path` as the one-line FileAccessError."""
-    try:
-        yield
-    except OSError as err:
-        raise FileAccessError(f"cannot write {err.filename or path}: {err.strerror}") from None
-
-
 # ---- check: the values of the properties ------------------------------------------------
 @dataclass
 class CheckResult:
@@ -269,11 +260,10 @@ def export_prism(source: CheckResult | Job, path: str | Path) -> tuple[Path, Pat
     language to `path` and its properties to `path` with the suffix .props, atomically;
     returns the two paths."""
     from uvcheck.compiler.prism import export_prism as to_prism
-    from uvcheck.files import write_atomic
     compiled = source.build() if isinstance(source, Job) else source.compiled
     model_text, props_text = to_prism(compiled, source.properties)
     path = Path(path)
-    with _writing(path):
+    with writing(path):
         return (write_atomic(path, model_text),
                 write_atomic(path.with_suffix(".props"), props_text))
 
@@ -318,7 +308,7 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
 
 def _write_policy(path: str | Path, policy) -> int:
     from uvcheck.compiler.controllers import write_policy
-    with _writing(path):
+    with writing(path):
         return write_policy(path, policy)
 
 
@@ -425,8 +415,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         _write_policy(policy_out, policy)
     if histogram is not None:
         from uvcheck.experiments import histogram_png
-        from uvcheck.files import write_atomic
-        with _writing(histogram):
+        with writing(histogram):
             write_atomic(histogram, histogram_png(report))
     return report
 

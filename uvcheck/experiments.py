@@ -27,7 +27,7 @@ import numpy as np
 
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.errors import BudgetError, ModelError, UsageError
-from uvcheck.files import write_atomic
+from uvcheck.files import write_atomic, writing
 
 __all__ = ["BOUNDS", "MAPS", "ROWS", "SUPPLEMENT", "Cell", "Table1", "format_table1",
            "histogram_png", "table1", "table1_csv", "table1_png", "write_table1"]
@@ -336,8 +336,9 @@ def table1_png(result: Table1) -> bytes:
 def write_table1(result: Table1, out_dir: str | Path) -> tuple[Path, Path]:
     """table1.csv and table1.png in `out_dir` (written atomically)."""
     out_dir = Path(out_dir)
-    csv_path = write_atomic(out_dir / "table1.csv", table1_csv(result))
-    png_path = write_atomic(out_dir / "table1.png", table1_png(result))
+    with writing(out_dir):
+        csv_path = write_atomic(out_dir / "table1.csv", table1_csv(result))
+        png_path = write_atomic(out_dir / "table1.png", table1_png(result))
     return csv_path, png_path
 
 

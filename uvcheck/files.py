@@ -3,9 +3,13 @@ from __future__ import annotations
 
 import os
 import tempfile
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 
-__all__ = ["write_atomic"]
+from uvcheck.errors import FileAccessError
+
+__all__ = ["write_atomic", "writing"]
 
 
 def write_atomic(path: str | os.PathLike, data: str | bytes) -> Path:
@@ -30,6 +34,21 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> Path:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+@contextmanager
+def writing(path: str | os.PathLike) -> Iterator[None]:
+    """Turn an OSError while writing `path` into the one-line FileAccessError.
+
+    >>> with writing("/proc/no/out.csv"):
+    ...     raise PermissionError(13, "Permission denied", "/proc/no")
+    Traceback (most recent call last):
+    uvcheck.errors.FileAccessError: cannot write /proc/no: Permission denied
+    """
+    try:
+        yield
+    except OSError as err:
+        raise FileAccessError(f"cannot write {err.filename or path}: {err.strerror}") from None
 
 
 def _file_mode(path: Path) -> int:
