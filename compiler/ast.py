@@ -6,6 +6,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from uvcheck.engine.query import Comparison, Direction, QueryKind
+
+__all__ = ["Pos", "Number", "ConstRef", "BinOp", "Neg", "Expr", "Duration", "Outcome",
+           "Categorical", "PointDist", "DistRef", "Dist", "ModelDecl", "ConstDecl",
+           "DifficultyDecl", "PerDifficulty", "LevelDecl", "LogLinearDurations",
+           "TransitionDurations", "ServiceDecl", "DistributionDecl", "NodeDecl", "StartDecl",
+           "TaskDecl", "EdgeDecl", "MapDecl", "PlannerDecl", "RewardItem", "RewardsDecl",
+           "BoolConst", "LabelRef", "AtNode", "LevelCmp", "DifficultyCmp", "TimeCmp", "Not",
+           "BoolOp", "BoolExpr", "LabelDecl", "PropertyAst", "PropertyDecl", "Declaration",
+           "Program"]
+
 
 @dataclass(frozen=True)
 class Pos:
@@ -235,21 +246,21 @@ class LevelCmp:
 
     node: str | None
     quantifier: str | None
-    op: str
+    op: Comparison
     level: int | str
     pos: Pos
 
 
 @dataclass(frozen=True)
 class DifficultyCmp:
-    op: str
+    op: Comparison
     difficulty: str
     pos: Pos
 
 
 @dataclass(frozen=True)
 class TimeCmp:
-    op: str
+    op: Comparison
     duration: Duration
     pos: Pos
 
@@ -282,9 +293,9 @@ class LabelDecl:
 class PropertyAst:
     """`R{"s"}max=? [ F target ]` or `Pmin=? [ F target ]`."""
 
-    kind: str  # R or P
+    kind: QueryKind
     reward: str | None
-    direction: str  # max or min
+    direction: Direction
     target: BoolExpr
     text: str
     pos: Pos

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from uvcheck.engine.query import Query
+from uvcheck.engine.query import Query, QueryKind
 from uvcheck.engine.timed import TimedMDP
 
 from . import model as m
@@ -17,9 +17,6 @@ from .variants import SUPPORTED, Variant
 
 if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
     from .tour import Tour
-
-MAX_HORIZON_STEPS = 10**6  # each step of the count and of every solve costs 20-70 µs
-
 
 @dataclass(frozen=True, eq=False)
 class CompiledModel:
@@ -53,7 +50,7 @@ class CompiledModel:
         factors = self.mdp.factors
         target = target_of(prop.target, factors, self.mission.time_step,
                            lambda k: self.space.location_levels(factors, k))
-        reward = self.mdp.rewards[prop.reward] if prop.kind == "R" else None
+        reward = self.mdp.rewards[prop.reward] if prop.kind == QueryKind.REWARD else None
         return Query(prop.kind, prop.direction, target, reward)
 
 
@@ -69,17 +66,31 @@ def check_variant(mission: m.Mission, variant: Variant) -> None:
                              f"{', '.join(missing)}, which {variant} needs", service.pos)
 
 
+def planning_variant(mission: m.Mission, variant: Variant | None = None
+                     ) -> tuple[Variant, tuple[str, ...]]:
+    """The variant to build (default: the model's planner block; S-AD is S-ST), checked
+    against the mission's services, and the notes to show about it."""
+    variant, notes = (variant or mission.variant).normalised()
+    check_variant(mission, variant)
+    return variant, notes
+
+
+def planning_space(mission: m.Mission, variant: Variant | None = None
+                   ) -> tuple[StateSpace, tuple[str, ...]]:
+    """The state space of `variant` for `mission`, without building its MDP (the PRISM
+    export needs no more), and the notes to show about the variant."""
+    variant, notes = planning_variant(mission, variant)
+    return space_for(mission, variant), notes
+
+
 def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
           max_memory: int | None = None) -> CompiledModel:
     """Compile `mission` for `variant` (default: the model's planner block), refusing with
-    a BudgetError when the estimate exceeds `max_memory` bytes (default: 70% of available)."""
-    variant, notes = (variant or mission.variant).normalised()
-    check_variant(mission, variant)
+    a BudgetError when the estimate exceeds `max_memory` bytes (default: 70% of available).
+    The number of steps is the caller's to bound (`uvcheck.api.prepare` does)."""
+    variant, notes = planning_variant(mission, variant)
     guard(mission, variant, horizon_steps, max_memory or default_budget())
     if horizon_steps < 0:
         raise ModelError("the horizon must not be negative")
-    if horizon_steps > MAX_HORIZON_STEPS:  # fits in memory, but hours of sweeping
-        raise ModelError(f"{horizon_steps:,} time steps is more than {MAX_HORIZON_STEPS:,}: "
-                         "shorten the horizon or take a longer time_step")
     space = space_for(mission, variant)
     return CompiledModel(space, horizon_steps, space.build(horizon_steps), notes)

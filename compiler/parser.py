@@ -7,8 +7,12 @@ from pathlib import Path
 from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedInput, v_args
 from lark.exceptions import UnexpectedEOF, UnexpectedToken, VisitError
 
+from uvcheck.engine.query import Comparison, Direction, QueryKind
+from uvcheck.errors import FileAccessError, Location, ModelError
+
 from . import ast
-from .errors import ModelError
+
+__all__ = ["MAX_NESTING", "parse_file", "parse_property", "parse_text", "read_source"]
 
 # What the user should read for a terminal the parser expected.
 _READABLE = {
@@ -257,7 +261,8 @@ class _ToAst(Transformer):
         reward = _unquote(rest.pop(0)) if rest[0].type == "STRING" else None
         direction, target = rest
         text = self.text[meta.start_pos:meta.end_pos]
-        return ast.PropertyAst(str(kind), reward, str(direction), target, text, self._p(meta))
+        return ast.PropertyAst(QueryKind(kind), reward, Direction(direction), target, text,
+                               self._p(meta))
 
     # ---- boolean expressions
     @v_args(meta=True)
@@ -285,22 +290,22 @@ class _ToAst(Transformer):
     @v_args(meta=True)
     def level_cmp(self, meta, children):
         node, op, level = children
-        return ast.LevelCmp(str(node), None, str(op), level, self._p(meta))
+        return ast.LevelCmp(str(node), None, Comparison(op), level, self._p(meta))
 
     @v_args(meta=True)
     def levels_cmp(self, meta, children):
         quantifier, op, level = children
-        return ast.LevelCmp(None, str(quantifier), str(op), level, self._p(meta))
+        return ast.LevelCmp(None, str(quantifier), Comparison(op), level, self._p(meta))
 
     @v_args(meta=True)
     def difficulty_cmp(self, meta, children):
         op, name = children
-        return ast.DifficultyCmp(str(op), str(name), self._p(meta))
+        return ast.DifficultyCmp(Comparison(op), str(name), self._p(meta))
 
     @v_args(meta=True)
     def time_cmp(self, meta, children):
         op, duration = children
-        return ast.TimeCmp(str(op), duration, self._p(meta))
+        return ast.TimeCmp(Comparison(op), duration, self._p(meta))
 
     @v_args(meta=True)
     def not_(self, meta, children):
@@ -347,17 +352,19 @@ def _parse_text(text: str, file: str, start: str = "start"):
 
 
 def read_source(path: Path, shown_as: str) -> str:
-    """The text of a model file, or a ModelError saying why it cannot be read."""
+    """The text of a model file; FileAccessError if it cannot be read, ModelError if it is
+    not UTF-8 text. Both name the file (`shown_as`)."""
+    where = Location(shown_as)
     if not path.exists():
-        raise ModelError(f"{shown_as}: no such file")
+        raise FileAccessError("no such file", where)
     if path.is_dir():
-        raise ModelError(f"{shown_as}: is a directory, expected a .uvm file")
+        raise FileAccessError("is a directory, expected a .uvm file", where)
     try:
         data = path.read_bytes()
     except OSError as err:
-        raise ModelError(f"{shown_as}: cannot read: {err.strerror}") from None
+        raise FileAccessError(f"cannot read: {err.strerror}", where) from None
     if b"\x00" in data:
-        raise ModelError(f"{shown_as}: is a binary file, expected .uvm text")
+        raise ModelError("is a binary file, expected .uvm text", where)
     data = data.removeprefix(b"\xef\xbb\xbf")  # a byte-order mark, as some editors write
     try:
         return data.decode("utf-8")
@@ -365,7 +372,7 @@ def read_source(path: Path, shown_as: str) -> str:
         line_start = data.rfind(b"\n", 0, err.start) + 1
         line = data.count(b"\n", 0, err.start) + 1
         column = len(data[line_start:err.start].decode("utf-8")) + 1
-        raise ModelError(f"{shown_as}:{line}:{column}: not UTF-8 text (byte {err.start})") \
+        raise ModelError(f"not UTF-8 text (byte {err.start})", ast.Pos(shown_as, line, column)) \
             from None
 
 
@@ -415,6 +422,6 @@ def parse_property(text: str, file: str = "<property>") -> ast.PropertyAst:
     """Parse one PRISM-style property, e.g. for `--property` on the command line.
 
     >>> parse_property('Pmax=? [ F "home" ]').kind
-    'P'
+    <QueryKind.PROBABILITY: 'P'>
     """
     return _parse_text(text, file, start="prop")

@@ -4,7 +4,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from uvcheck.engine import policy as pol
-from uvcheck.engine.query import END, Query
+from uvcheck.engine.query import END, Direction, Query, QueryKind
 from uvcheck.engine.sweep import solve
 
 from . import model as m
@@ -28,7 +28,7 @@ class Policy:
 
 def reward_query(compiled: CompiledModel) -> Query:
     """R{"reward"}max=? [ F "end" ]: the query every policy and controller is judged by."""
-    return Query("R", "max", END, compiled.mdp.rewards["reward"])
+    return Query(QueryKind.REWARD, Direction.MAX, END, compiled.mdp.rewards["reward"])
 
 
 def optimal_policy(mission: m.Mission, horizon_steps: int, variant: Variant,

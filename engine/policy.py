@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from .query import END, Query
+from .query import END, Direction, Query, QueryKind
 from .sweep import evaluate
 from .timed import TimedMDP
 
@@ -235,8 +235,8 @@ def evaluate_controller(world: TimedMDP, reward: str, n_memory: int, prepare: Pr
     if n_memory == 1:
         every = np.arange(world.n_configs, dtype=np.int64)
         decide = prepare(every, np.zeros(world.n_configs, dtype=np.int64))
-        return evaluate(world, Query("R", "max", END, world.rewards[reward]),
+        return evaluate(world, Query(QueryKind.REWARD, Direction.MAX, END, world.rewards[reward]),
                         lambda tau: np.asarray(decide(tau)[0], np.int64)).initial_value
     product, policy_at = controlled_chain(world, n_memory, prepare)
-    return evaluate(product, Query("R", "max", END, product.rewards[reward]),
+    return evaluate(product, Query(QueryKind.REWARD, Direction.MAX, END, product.rewards[reward]),
                     policy_at).initial_value

@@ -11,9 +11,9 @@ from pathlib import Path
 import click
 
 from uvcheck import __version__
-from uvcheck.compiler.errors import ModelError
 from uvcheck.errors import UvcheckError
-from uvcheck.files import write_atomic
+
+__all__ = ["main"]
 
 CHECK_EXAMPLES = """
 \b
@@ -30,11 +30,13 @@ becomes H = floor(T / time_step) steps. With -p, only those queries are answered
 without, the model's own properties, or R{"reward"}max=? [ F "end" ] if it has none.
 """
 
-# Subcommand groups, imported only when used so that `uvcheck model.uvm` starts fast.
+# Subcommand groups, imported only when used so that `uvcheck model.uvm` and `uvcheck --help`
+# start fast: (module, attribute, the group's short help as its docstring gives it).
 _LAZY_GROUPS = {
-    "uv": ("uvcheck.uv.cli", "uv", "UV domain: distributions from a robot file and AMCL logs"),
-    "maps": ("uvcheck.maps.cli", "maps", "Maps: import STRANDS maps, generate, plot"),
-    "cleaning": ("uvcheck.cleaning.cli", "cleaning", "Cleaning domain: dirtiness archetypes, models"),
+    "uv": ("uvcheck.uv.cli", "uv",
+           "UV disinfection domain: irradiation model and distributions."),
+    "maps": ("uvcheck.maps.cli", "maps", "Import, generate and plot topological maps."),
+    "cleaning": ("uvcheck.cleaning.cli", "cleaning", "The cleaning domain: library and models."),
 }
 
 
@@ -57,6 +59,21 @@ class _MainGroup(click.Group):
             click.echo(str(err) if err.pos is not None else f"uvcheck: error: {err}", err=True)
             sys.exit(err.exit_code)
 
+    def format_commands(self, ctx, formatter):
+        """The command list of --help, as click writes it, but with the lazy groups' help
+        from `_LAZY_GROUPS` instead of importing them."""
+        names = self.list_commands(ctx)
+        limit = formatter.width - 6 - max(len(name) for name in names)
+        rows = []
+        for name in names:
+            if name in _LAZY_GROUPS:
+                rows.append((name, click.utils.make_default_short_help(_LAZY_GROUPS[name][2],
+                                                                       limit)))
+            elif not (command := self.get_command(ctx, name)).hidden:
+                rows.append((name, command.get_short_help_str(limit)))
+        with formatter.section("Commands"):
+            formatter.write_dl(rows)
+
     def get_command(self, ctx, name):
         if name in _LAZY_GROUPS:
             module, attribute, _ = _LAZY_GROUPS[name]
@@ -78,16 +95,6 @@ def _return_freed_memory_to_the_os() -> None:
         libc.mallopt(-1, 1 << 20)  # M_TRIM_THRESHOLD
     except (OSError, AttributeError):
         pass
-
-
-def _fail(message: str) -> None:
-    click.echo(f"uvcheck: error: {message}" if not _located(message) else message, err=True)
-    sys.exit(2)
-
-
-def _located(message: str) -> bool:
-    head = message.split(": ", 1)[0]
-    return head.count(":") >= 2 or head.endswith(".uvm")
 
 
 def _format_value(value: float) -> str:
@@ -162,23 +169,11 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                   max_memory, show_tour, exact, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
-    try:
-        result = api.check(model, horizon=horizon, properties=tuple(properties),
-                           variant=variant, count_states=not no_count, max_memory=max_memory,
-                           progress=_Progress(not quiet and not as_json), alpha=alpha)
-        if exact:
-            result.exact_values = _exact_values(result)
-        if export_prism:
-            model_text, props_text = result.compiled.space.export_prism(
-                result.compiled.horizon_steps, result.properties)
-            try:
-                write_atomic(export_prism, model_text)
-                write_atomic(export_prism.with_suffix(".props"), props_text)
-            except OSError as err:
-                raise ModelError(f"cannot write {err.filename or export_prism}: "
-                                 f"{err.strerror}") from None
-    except UvcheckError as err:
-        _fail(str(err))
+    result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
+                       count_states=not no_count, max_memory=max_memory,
+                       progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact)
+    if export_prism:
+        api.export_prism(result, export_prism)
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if show_tour and not as_json:
@@ -186,20 +181,9 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     click.echo(_as_json(result) if as_json else _as_text(result))
 
 
-def _exact_values(result) -> dict:
-    """Each answered property again, in exact rational arithmetic (engine/exact.py)."""
-    from uvcheck.engine.exact import TooLargeForExact, solve_exact
-    try:
-        return {p.name: solve_exact(result.compiled.mdp, result.compiled.query(p)).initial_value
-                for p in result.properties if p.name in result.values}
-    except TooLargeForExact as err:
-        raise ModelError(str(err)) from None
-
-
 def _tour_text(result) -> str:
-    from uvcheck.compiler.tour import format_tour, plan_tour
-    tour = result.compiled.tour or plan_tour(result.mission)
-    return format_tour(result.mission, tour)
+    from uvcheck.compiler.tour import format_tour
+    return format_tour(result.mission, result.tour())
 
 
 def _as_json(result) -> str:
@@ -317,11 +301,8 @@ def _horizon_options(command):
 def policy_command(model, horizon, alpha, variant, out, max_memory, as_json):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api
-    try:
-        result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                    max_memory=max_memory, out=out)
-    except UvcheckError as err:
-        _fail(str(err))
+    result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
+                                max_memory=max_memory, out=out)
     policy, mission = result.policy, result.mission
     for note in policy.compiled.notes:
         click.echo(note, err=True)
@@ -371,22 +352,10 @@ def simulate_command(model, horizon, alpha, variant, world, policy_file, baselin
                      as_json):
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api
-    if target_level is not None and not baseline:
-        _fail("--target-level is the baseline's: add --baseline")
-    try:
-        report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant,
-                              world=world, runs=runs, seed=seed, baseline=baseline,
-                              target_level=target_level, policy_file=policy_file,
-                              exact=not no_exact, max_memory=max_memory)
-        if policy_out is not None:
-            if report.policy is None:
-                raise ModelError("--policy-out needs a policy; the baseline has none")
-            api.write_policy(policy_out, report.policy)
-        if histogram is not None:
-            from uvcheck.experiments import histogram_png
-            write_atomic(histogram, histogram_png(report))
-    except UvcheckError as err:
-        _fail(str(err))
+    report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
+                          runs=runs, seed=seed, baseline=baseline, target_level=target_level,
+                          policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
+                          policy_out=policy_out, histogram=histogram)
     for note in report.notes:
         click.echo(note, err=True)
     if as_json:
@@ -450,13 +419,10 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
     """Table I: baseline and six planning models on the tiny maps P and F, three bounds."""
     from uvcheck import experiments
     progress = None if quiet else (lambda text: click.echo(text, err=True))
-    try:
-        result = experiments.table1(runs=runs, seed=seed, partial=partial, full=full,
-                                    max_memory=max_memory, exact=not no_exact,
-                                    progress=progress, per_map_bounds=per_map_bounds)
-        csv_path, png_path = experiments.write_table1(result, out_dir)
-    except UvcheckError as err:
-        _fail(str(err))
+    result = experiments.table1(runs=runs, seed=seed, partial=partial, full=full,
+                                max_memory=max_memory, exact=not no_exact, progress=progress,
+                                per_map_bounds=per_map_bounds)
+    csv_path, png_path = experiments.write_table1(result, out_dir)
     if as_json:
         click.echo(json.dumps(result.as_dict(), indent=2))
         return

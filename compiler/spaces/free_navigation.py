@@ -41,9 +41,12 @@ BYTES_PER_VALUE = 8
 class FreeNavigationSpace:
     """The FN state space of a mission for one variant (see the module docstring).
 
-    >>> from uvcheck.api import load                                  # doctest: +SKIP
+    >>> from uvcheck.api import load
     >>> space = FreeNavigationSpace.of(load("models/uv_tiny.uvm"), Variant.parse("I-AD-FN"))
-    >>> space.n_configs                                                # doctest: +SKIP
+    >>> space.n_configs, space.describe()
+    (77824, 'node, level of 6 locations, difficulty, time')
+    >>> space.actions.names[:2]
+    ('stop', 'serve shelf1 0->1')
     """
 
     mission: m.Mission
