@@ -87,8 +87,18 @@ def alpha_bound(mission: m.Mission, alpha) -> AlphaBound:
         for level, share in enumerate(alpha, start=1):
             if share > 0 and level <= levels:
                 service += share * expected_service_seconds(mission, task, level)
-    total = tour + service
-    nearest = round(total)
-    seconds = float(nearest if math.isclose(total, nearest, rel_tol=1e-12, abs_tol=1e-9)
-                    else math.ceil(total))
+    seconds = bound_seconds(tour, service)
     return AlphaBound(alpha, tour, service, seconds, mission.horizon_steps(seconds))
+
+
+def bound_seconds(tour_seconds: float, service_seconds: float) -> float:
+    """ceil(C_tour + service) in seconds; a total within float noise of a whole second is
+    that second (so 0.1 + 0.2 + 59.7 s is 60 s, not 61 s).
+
+    >>> bound_seconds(12.5, 47.5), bound_seconds(0.1 + 0.2, 59.7), bound_seconds(10.2, 0)
+    (60.0, 60.0, 11.0)
+    """
+    total = tour_seconds + service_seconds
+    nearest = round(total)
+    return float(nearest if math.isclose(total, nearest, rel_tol=1e-12, abs_tol=1e-9)
+                 else math.ceil(total))

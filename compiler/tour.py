@@ -188,6 +188,26 @@ def two_opt(cost: np.ndarray, order) -> list[int]:
     return [int(x) for x in p]
 
 
+def stop_costs(graph: nx.DiGraph, stops, weight: str = "weight") -> tuple[np.ndarray, dict]:
+    """Shortest-path costs between `stops` (Dijkstra over `weight`; inf where there is no
+    path) and the paths themselves, keyed by (i, j) positions in `stops`.
+
+    >>> g = nx.DiGraph(); g.add_edge("a", "b", weight=2.0); g.add_edge("b", "c", weight=3.0)
+    >>> stop_costs(g, ["a", "c"])[0].tolist()
+    [[0.0, 5.0], [inf, 0.0]]
+    """
+    n = len(stops)
+    cost = np.full((n, n), np.inf)
+    paths = {}
+    for i, source in enumerate(stops):
+        distance, path = nx.single_source_dijkstra(graph, source, weight=weight)
+        for j, target in enumerate(stops):
+            if target in distance:
+                cost[i, j] = distance[target]
+                paths[(i, j)] = path[target]
+    return cost, paths
+
+
 # ---- the tour of a mission -----------------------------------------------------------------
 def tour_stops(mission: m.Mission) -> list[int]:
     """The nodes to visit: the start node, then every other task node in file order."""
@@ -211,14 +231,7 @@ def plan_tour(mission: m.Mission) -> Tour:
                              "the start node; a TSP tour needs every task reachable",
                              next((t.pos for t in mission.tasks if t.node == node), None))
     n = len(stops)
-    cost = np.full((n, n), np.inf)
-    paths = {}
-    for i, source in enumerate(stops):
-        distance, path = nx.single_source_dijkstra(graph, source, weight="weight")
-        for j, target in enumerate(stops):
-            if target in distance:
-                cost[i, j] = distance[target]
-                paths[(i, j)] = path[target]
+    cost, paths = stop_costs(graph, stops)
     exact = n - 1 <= EXACT_LIMIT
     order = held_karp_order(cost) if exact else heuristic_order(cost)
     total = path_cost(cost, order)

@@ -1,24 +1,23 @@
-"""A quick open tour through the task nodes, for drawing on a map.
+"""A quick open tour through a map's task nodes, and the default horizon it sizes.
 
-Nearest neighbour from the start, then 2-opt on the open path, over shortest-path travel
-times. It illustrates a visiting order; the planner computes its own tour.
+The tour is the compiler's heuristic (`uvcheck.compiler.tour.heuristic_order`: nearest
+neighbour from the start, then 2-opt) over shortest-path travel times on the map. It
+illustrates a visiting order and sizes a horizon; the planner computes its own tour.
 """
 from __future__ import annotations
 
-import networkx as nx
 import numpy as np
+
+from uvcheck.compiler.alpha import bound_seconds
+from uvcheck.compiler.tour import heuristic_order, path_cost, stop_costs
 
 from .model import TopoMap
 
 
-def travel_matrix(m: TopoMap, stops: list[str]) -> np.ndarray:
-    """Shortest-path travel times (s) between ``stops`` (inf where unreachable)."""
-    g = m.graph()
-    times = np.full((len(stops), len(stops)), np.inf)
-    for i, a in enumerate(stops):
-        lengths = nx.single_source_dijkstra_path_length(g, a, weight="seconds")
-        times[i] = [lengths.get(b, np.inf) for b in stops]
-    return times
+def _stops_and_order(m: TopoMap) -> tuple[list[str], np.ndarray, list[int]]:
+    stops = [m.start] + [t for t in m.tasks if t != m.start]
+    times, _ = stop_costs(m.graph(), stops, weight="seconds")
+    return stops, times, heuristic_order(times)
 
 
 def quick_tour(m: TopoMap) -> list[str]:
@@ -30,59 +29,21 @@ def quick_tour(m: TopoMap) -> list[str]:
     >>> m.start, m.tasks = "b", ["t2", "t1"]; quick_tour(m)
     ['b', 't1', 't2']
     """
-    stops = [m.start] + [t for t in m.tasks if t != m.start]
-    times = travel_matrix(m, stops)
-    order = _nearest_neighbour(times)
-    return [stops[i] for i in _two_opt(order, times)]
-
-
-def _nearest_neighbour(times: np.ndarray) -> list[int]:
-    order, left = [0], set(range(1, len(times)))
-    while left:
-        here = order[-1]
-        nxt = min(left, key=lambda j: (times[here, j], j))
-        order.append(nxt)
-        left.remove(nxt)
-    return order
-
-
-def _two_opt(order: list[int], times: np.ndarray, rounds: int = 50) -> list[int]:
-    """Reverse segments (never moving the start) while that shortens the open path.
-
-    Times may be asymmetric (one-way edges), so a reversal's gain includes the
-    segment's own arcs run backwards; prefix sums make each candidate O(1).
-    """
-    n = len(order)
-    for _ in range(rounds):
-        o = np.array(order)
-        fwd, bwd = times[o[:-1], o[1:]], times[o[1:], o[:-1]]
-        cf, cb = np.concatenate([[0], np.cumsum(fwd)]), np.concatenate([[0], np.cumsum(bwd)])
-        best, move = -1e-9, None
-        for i in range(1, n - 1):
-            for j in range(i + 1, n):
-                after = times[o[i], o[j + 1]] - times[o[j], o[j + 1]] if j + 1 < n else 0.0
-                gain = (times[o[i - 1], o[i]] - times[o[i - 1], o[j]] - after
-                        + (cf[j] - cf[i]) - (cb[j] - cb[i]))
-                if gain > -best:
-                    best, move = -gain, (i, j)
-        if move is None:
-            break
-        i, j = move
-        order = order[:i] + order[i:j + 1][::-1] + order[j + 1:]
-    return order
-
-
-def tour_seconds(m: TopoMap, tour: list[str]) -> float:
-    """Total shortest-path travel time (s) of visiting ``tour`` in order."""
-    times = travel_matrix(m, tour)
-    return float(sum(times[i, i + 1] for i in range(len(tour) - 1)))
+    stops, _, order = _stops_and_order(m)
+    return [stops[i] for i in order]
 
 
 def alpha1_horizon(m: TopoMap, service_seconds: dict[str, float]) -> str:
-    """A horizon of about enough time to bring every task to level 1 (mission model 6).
+    """A horizon of about enough time to bring every task to level 1: H(α = 1) of mission
+    model 6 (`uvcheck.compiler.alpha.bound_seconds`) over the quick tour and each task's
+    expected level-1 time, rounded up to whole minutes and written as a ``.uvm`` duration.
 
-    Quick-tour travel time plus each task's expected level-1 time, rounded up to whole
-    minutes and written as a ``.uvm`` duration.
+    >>> m = TopoMap("line"); m.add_node("b", 0, 0); m.add_node("t", 1, 0)
+    >>> m.add_edge("b", "t", 30.0, True); m.start, m.tasks = "b", ["t"]
+    >>> alpha1_horizon(m, {"t": 70.0})
+    '2 min'
     """
-    total = tour_seconds(m, quick_tour(m)) + sum(service_seconds.get(t, 0.0) for t in m.tasks)
-    return f"{max(1, int(np.ceil(total / 60)))} min"
+    _, times, order = _stops_and_order(m)
+    seconds = bound_seconds(path_cost(times, order),
+                            sum(service_seconds.get(t, 0.0) for t in m.tasks))
+    return f"{max(1, int(np.ceil(seconds / 60)))} min"
