@@ -8,7 +8,7 @@ from click.testing import CliRunner
 from uvcheck.cleaning import ARCHETYPES, DIRTINESS, assign_archetypes, library_text
 from uvcheck.cleaning.cli import cleaning
 from uvcheck.cleaning.durations import transition_distribution
-from uvcheck.maps import generate_floor, scan_uvm
+from uvcheck.maps import generate_floor, read_model_map
 
 ROOMS = generate_floor("office", 100, seed=1).tasks
 
@@ -64,7 +64,7 @@ def test_shipped_library_is_up_to_date(models):
 
 def test_shipped_models_use_the_seeded_assignment(models):
     for name, rooms in (("cleaning_small", 4), ("cleaning_office", 20)):
-        scanned = scan_uvm(models / f"{name}.uvm")
+        scanned = read_model_map(models / f"{name}.uvm")
         assert len(scanned.map.tasks) == rooms
         expected = assign_archetypes(scanned.map.tasks, seed=1)
         assert {t: _archetype_of(scanned, t) for t in scanned.map.tasks} == expected

@@ -16,7 +16,7 @@ import pytest
 from uvcheck.cleaning.archetypes import ARCHETYPES
 from uvcheck.cleaning.durations import LEVELS, STEP_MINUTES
 from uvcheck.cleaning.floors import small_floor
-from uvcheck.maps import scan_uvm
+from uvcheck.maps import read_model_map
 
 STEP = 10.0  # seconds, the cleaning models' time step
 
@@ -110,7 +110,7 @@ def test_office_model_value_lies_between_simple_policy_and_knapsack_bounds(model
 def _steps_from_base(path, room) -> int:
     import networkx as nx
 
-    m = scan_uvm(path).map
+    m = read_model_map(path).map
     g = nx.DiGraph()
     g.add_weighted_edges_from((a, b, math.ceil(t / STEP - 1e-9)) for (a, b), t in m.edges.items())
     return nx.shortest_path_length(g, m.start, room, weight="weight")

@@ -1,4 +1,5 @@
-"""The examples in the maps and cleaning docstrings run and give what they say."""
+"""The examples in the docstrings of the domain tools (maps, cleaning, uv, the .uvm writer)
+and of the tour planner and H(alpha) run and give what they say."""
 from __future__ import annotations
 
 import doctest
@@ -10,12 +11,15 @@ import pytest
 
 import uvcheck.cleaning
 import uvcheck.maps
+import uvcheck.uv
 
 REPO = Path(__file__).resolve().parent.parent
 MODULES = sorted(
     f"{pkg.__name__}.{info.name}"
-    for pkg in (uvcheck.maps, uvcheck.cleaning)
-    for info in pkgutil.iter_modules(pkg.__path__)) + ["uvcheck.maps", "uvcheck.cleaning"]
+    for pkg in (uvcheck.maps, uvcheck.cleaning, uvcheck.uv)
+    for info in pkgutil.iter_modules(pkg.__path__)) + [
+    "uvcheck.maps", "uvcheck.cleaning", "uvcheck.uv", "uvcheck.uvm_writer",
+    "uvcheck.compiler.tour", "uvcheck.compiler.alpha"]
 
 
 @pytest.mark.parametrize("name", MODULES)

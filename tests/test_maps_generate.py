@@ -8,7 +8,8 @@ import networkx as nx
 import pytest
 from click.testing import CliRunner
 
-from uvcheck.maps import generate_floor, scan_uvm
+from uvcheck.maps import generate_floor, read_model_map
+from uvcheck.cli import main
 from uvcheck.maps.cli import maps
 from uvcheck.maps.generate import STOP_SPACING
 
@@ -49,9 +50,10 @@ def test_plot_writes_a_png(tmp_path, models):
 
 
 def test_plot_rejects_an_unknown_tour_node(tmp_path, models):
-    result = CliRunner().invoke(maps, ["plot", str(models / "cleaning_small.uvm"),
-                                       "--out", str(tmp_path / "p.png"), "--tour", "base,nowhere"])
-    assert result.exit_code == 2 and "nowhere" in result.stderr
+    result = CliRunner().invoke(main, ["maps", "plot", str(models / "cleaning_small.uvm"), "--out",
+                                       str(tmp_path / "p.png"), "--tour", "base,nowhere"])
+    assert result.exit_code == 2
+    assert result.stderr == "uvcheck: error: --tour: unknown nodes nowhere\n"
     assert not (tmp_path / "p.png").exists()
 
 
@@ -74,7 +76,7 @@ SHIPPED = {"library_20": 20, "library_50": 50, "library_100": 100,
 @pytest.mark.parametrize("name", sorted(SHIPPED))
 def test_shipped_generated_maps_match_the_generator(name, models):
     kind, n = name.split("_")
-    scanned = scan_uvm(models / "maps" / f"{name}.uvm")
+    scanned = read_model_map(models / "maps" / f"{name}.uvm")
     fresh = generate_floor(kind, int(n), seed=1)
     assert set(scanned.map.nodes) == set(fresh.nodes)
     assert scanned.map.tasks == fresh.tasks and len(scanned.map.tasks) == SHIPPED[name]

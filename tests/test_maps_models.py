@@ -6,7 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from uvcheck.maps import import_strands, scan_uvm
+from uvcheck.maps import import_strands, read_model_map
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
 SHIPPED = sorted(p.relative_to(MODELS).as_posix() for p in (MODELS / "maps").glob("*.uvm")) + [
@@ -16,7 +16,7 @@ SHIPPED = sorted(p.relative_to(MODELS).as_posix() for p in (MODELS / "maps").glo
 def _load(relative: str):
     api = pytest.importorskip("uvcheck.api", reason="the core (uvcheck.api) is not available")
     path = MODELS / relative
-    for library in scan_uvm(path).missing_includes:
+    for library in read_model_map(path).missing_includes:
         pytest.skip(f"{relative} includes {library}, which does not exist yet")
     return api.load(path)
 
@@ -24,7 +24,7 @@ def _load(relative: str):
 @pytest.mark.parametrize("relative", SHIPPED)
 def test_core_sees_the_written_nodes_tasks_and_rounded_edges(relative):
     mission = _load(relative)
-    scanned = scan_uvm(MODELS / relative).map
+    scanned = read_model_map(MODELS / relative).map
     names = [n.name for n in mission.nodes]
     assert set(names) == set(scanned.nodes)
     assert names[mission.start] == scanned.start
@@ -38,10 +38,10 @@ def test_core_sees_the_written_nodes_tasks_and_rounded_edges(relative):
 
 def test_shipped_import_matches_a_fresh_import():
     fresh = import_strands(MODELS / "maps" / "strands_library.yaml", tasks="WayPoint.*")
-    shipped = scan_uvm(MODELS / "maps" / "strands_library.uvm").map
+    shipped = read_model_map(MODELS / "maps" / "strands_library.uvm").map
     assert shipped.edges == pytest.approx(fresh.edges, abs=5e-4)
     assert shipped.tasks == fresh.tasks and shipped.start == fresh.start == "ChargingPoint"
-    fc = scan_uvm(MODELS / "maps" / "strands_library_fc.uvm").map
+    fc = read_model_map(MODELS / "maps" / "strands_library_fc.uvm").map
     assert len(fc.edges) == 11 * 10   # every ordered pair of the 11 nodes
 
 
@@ -55,5 +55,5 @@ def test_uv_map_models_solve_within_reward_bounds(relative):
         if "not yet supported" in str(e):
             pytest.skip(f"core: {e}")
         raise
-    tasks = len(scan_uvm(MODELS / relative).map.tasks)
+    tasks = len(read_model_map(MODELS / relative).map.tasks)
     assert 0 < result.values["best"] <= tasks * (100 + 50 + 25)

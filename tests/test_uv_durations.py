@@ -8,9 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from uvcheck.errors import DomainInputError
 from uvcheck.uv import (Lamp, Panel, Shelf, UVSetup, bin_durations, duration_distributions,
-                        exact_decimals, level1_durations, load_setup)
+                        level1_durations, load_setup)
 from uvcheck.uv.uvm import service_block
+from uvcheck.uvm_writer import exact_decimals
 
 ROBOT = Path(__file__).resolve().parents[1] / "models" / "robot.toml"
 CALM = (0.01, 0.01, 0.005)
@@ -82,7 +84,7 @@ def test_levels_are_seeded_and_independent(setup):
 
 
 def test_a_dwell_pose_that_cannot_treat_the_shelf_is_an_error(setup):
-    with pytest.raises(ValueError, match="unlit"):
+    with pytest.raises(DomainInputError, match="unlit"):
         level1_durations(setup, (0.05, 0.05, math.pi), 200, np.random.default_rng(0))
 
 

@@ -8,7 +8,7 @@ import pytest
 from click.testing import CliRunner
 
 from uvcheck.uv import build_library, load_amcl_csv, load_setup
-from uvcheck.uv.cli import uv
+from uvcheck.cli import main
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
 SHELVES = [f"shelf{i}" for i in range(1, 7)]
@@ -36,7 +36,8 @@ distribution hand_shelf1 = {low: 1};
 
 
 def run(*args):
-    return CliRunner().invoke(uv, ["generate", *map(str, args)])
+    # through the main command, whose one handler prints every error as one line, exit 2
+    return CliRunner().invoke(main, ["uv", "generate", *map(str, args)])
 
 
 def generate_args(folder, out, samples=200, amcl=MODELS / "amcl_samples.csv"):

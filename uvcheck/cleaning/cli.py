@@ -7,14 +7,12 @@
 """
 from __future__ import annotations
 
-import sys
 from pathlib import Path
 
 import click
 
 from uvcheck.files import write_atomic
 from uvcheck.maps.cli import check_duration, check_planner
-from uvcheck.maps.errors import MapError
 from uvcheck.maps.generate import generate_floor
 
 from .archetypes import assign_archetypes
@@ -57,15 +55,11 @@ def figure_command(out):
 @click.option("--plot", "plot_path", default=None, type=click.Path(dir_okay=False))
 def model_command(floor, rooms, seed, planner, horizon, include, out, plot_path):
     """Write a complete cleaning model: a floor, one archetype per room, a planner."""
-    try:
-        m = small_floor() if floor == "small" else generate_floor(floor, rooms, seed, SPEED)
-        m.name = Path(out).stem  # the model is named after its file
-        assignment = assign_archetypes(m.tasks, seed)
-        text = cleaning_model(m, assignment, planner=planner, include=include,
-                              horizon=horizon, comments=_comments(m, seed))
-    except (MapError, ValueError) as e:
-        click.echo(f"error: {e}", err=True)
-        sys.exit(2)
+    m = small_floor() if floor == "small" else generate_floor(floor, rooms, seed, SPEED)
+    m.name = Path(out).stem  # the model is named after its file
+    assignment = assign_archetypes(m.tasks, seed)
+    text = cleaning_model(m, assignment, planner=planner, include=include,
+                          horizon=horizon, comments=_comments(m, seed))
     write_atomic(out, text)
     if plot_path:
         from uvcheck.maps.plot import plot_map

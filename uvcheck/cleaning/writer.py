@@ -9,9 +9,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from uvcheck import uvm_writer as uvm
+from uvcheck.errors import DomainInputError
+from uvcheck.maps.map_text import Tasks, model_text
 from uvcheck.maps.model import TopoMap
 from uvcheck.maps.tour import alpha1_horizon
-from uvcheck.maps.uvm_writer import Tasks, format_distribution, format_number, model_text
 
 from .archetypes import ARCHETYPES, DIRTINESS
 from .durations import LEVELS, transition_distribution, transitions
@@ -20,22 +22,19 @@ LIBRARY_FILE = "cleaning_library.uvm"
 TIME_STEP = "10 s"  # cleaning steps last minutes; 10 s keeps corridor hops (~8 s) honest
 
 
-def format_minutes(seconds: float) -> str:
-    """A duration literal in minutes when whole, else in seconds.
-
-    >>> format_minutes(180), format_minutes(150)
-    ('3 min', '150 s')
-    """
-    return f"{int(seconds) // 60} min" if seconds % 60 == 0 else f"{format_number(seconds)} s"
-
-
 def duration_block(level: int, target: int) -> str:
-    """The ``duration l -> l' { clean: ...; dirty: ...; filthy: ...; }`` block."""
+    """The ``duration l -> l' { clean: ...; dirty: ...; filthy: ...; }`` block; whole
+    minutes are written in minutes.
+
+    >>> print(duration_block(0, 1).splitlines()[1])
+        clean:  {3 min: 0.6, 4 min: 0.4};
+    """
     rows = []
     for d in DIRTINESS:
         seconds, probs = transition_distribution(level, target, d)
-        rows.append(f"    {d + ':':7} {format_distribution([format_minutes(s) for s in seconds], probs)};")
-    return f"  duration {level} -> {target} {{\n" + "\n".join(rows) + "\n  }"
+        outcomes = [uvm.duration(s, 3, whole_minutes=True) for s in seconds]
+        rows.append((d, uvm.distribution(outcomes, probs)))
+    return uvm.duration_block(f"{level} -> {target}", rows)
 
 
 def library_text() -> str:
@@ -43,25 +42,21 @@ def library_text() -> str:
     levels = [f"  level {name:9} reward {reward};   // level {k}"
               for k, (name, reward) in enumerate(LEVELS, start=1)]
     blocks = [duration_block(l, t) for l, t in transitions()]
-    archetypes = [f"distribution {name} = {format_distribution(DIRTINESS, p)};"
+    archetypes = [uvm.distribution_decl(name, uvm.distribution(DIRTINESS, p))
                   for name, p in ARCHETYPES.items()]
-    return "\n".join([
-        "// cleaning_library.uvm: the cleaning domain (docs/cleaning.md).",
-        "// Include it from a model; it declares no model, map or planner.",
-        "// Written by `uvcheck cleaning library`; edit the Python tables, not this file.",
-        "",
-        "difficulty dirtiness { " + ", ".join(DIRTINESS) + " }   // ordered: clean is easiest",
-        "",
-        "service cleaning {",
-        *levels,
-        "  // l -> l+1 is one step (vacuum, mop, sanitise); l -> l' (single service) is the",
-        "  // sum of its independent steps, so both service models agree in distribution.",
-        *blocks,
-        "}",
-        "",
-        "// Archetypal dirtiness distributions (supplement Fig. 2), one per room at random.",
-        *archetypes,
-    ]) + "\n"
+    return uvm.document(
+        uvm.comment(["cleaning_library.uvm: the cleaning domain (docs/cleaning.md).",
+                     "Include it from a model; it declares no model, map or planner.",
+                     "Written by `uvcheck cleaning library`; edit the Python tables, not "
+                     "this file."]),
+        uvm.difficulty_decl("dirtiness", DIRTINESS) + "   // ordered: clean is easiest",
+        uvm.service_block("cleaning", [
+            *levels,
+            "  // l -> l+1 is one step (vacuum, mop, sanitise); l -> l' (single service) is the",
+            "  // sum of its independent steps, so both service models agree in distribution.",
+            *blocks]),
+        "\n".join([uvm.comment(["Archetypal dirtiness distributions (supplement Fig. 2), "
+                                 "one per room at random."]), *archetypes]))
 
 
 def expected_vacuum_seconds(archetype: str) -> float:
@@ -84,7 +79,7 @@ def cleaning_model(m: TopoMap, assignment: dict[str, str], *, planner: str,
     """
     missing = [t for t in m.tasks if t not in assignment]
     if missing:
-        raise ValueError(f"no archetype for {missing}")
+        raise DomainInputError(f"no archetype for {missing}")
     horizon = horizon or alpha1_horizon(
         m, {t: expected_vacuum_seconds(assignment[t]) for t in m.tasks})
     if properties is None:

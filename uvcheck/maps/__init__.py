@@ -4,16 +4,19 @@
 >>> "map {" in map_block(generate_floor("office", 5, seed=2))
 True
 """
-from .connect import fully_connected
-from .errors import MapError
-from .generate import generate_floor
-from .model import Node, TopoMap
-from .strands import import_strands
-from .uvm_scan import scan_uvm
-from .uvm_writer import Tasks, map_block, model_text
+from uvcheck.errors import MapError
 
-__all__ = ["MapError", "Node", "Tasks", "TopoMap", "fully_connected", "generate_floor",
-           "import_strands", "map_block", "model_text", "plot_map", "scan_uvm"]
+from .connect import fully_connected
+from .generate import generate_floor
+from .map_text import Tasks, map_block, model_text
+from .model import Node, TopoMap
+from .model_map import ModelMap, read_model_map
+from .strands import import_strands
+from .tour import alpha1_horizon, quick_tour
+
+__all__ = ["MapError", "ModelMap", "Node", "Tasks", "TopoMap", "alpha1_horizon",
+           "fully_connected", "generate_floor", "import_strands", "map_block", "model_text",
+           "plot_map", "quick_tour", "read_model_map"]
 
 
 def __getattr__(name):

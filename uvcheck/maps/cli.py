@@ -8,22 +8,20 @@ from __future__ import annotations
 
 import os
 import re
-import sys
-from functools import wraps
 from pathlib import Path
 
 import click
 
+from uvcheck.errors import MapError
 from uvcheck.files import write_atomic
 from .connect import fully_connected
 from .domains import uv_model
-from .errors import MapError
 from .generate import KINDS, generate_floor
+from .map_text import map_text
 from .model import TopoMap
+from .model_map import read_model_map
 from .strands import DEFAULT_SPEED, import_strands
 from .tour import quick_tour
-from .uvm_scan import scan_uvm
-from .uvm_writer import Tasks, map_block
 
 DOMAINS = ("uv", "cleaning", "map")
 LIBRARIES = {"uv": "uv_distributions.uvm", "cleaning": "cleaning_library.uvm"}
@@ -49,18 +47,6 @@ def check_duration(ctx, param, value):
     if not hit:
         raise click.BadParameter(f"{value!r} is not a duration such as '5 s' or '30 min'")
     return f"{hit.group(1)} {hit.group(3)}"
-
-
-def _clean_errors(command):
-    """Bad input ends the command with one line on stderr and exit code 2, no traceback."""
-    @wraps(command)
-    def run(*args, **kwargs):
-        try:
-            return command(*args, **kwargs)
-        except (MapError, ValueError) as e:
-            click.echo(f"error: {e}", err=True)
-            sys.exit(2)
-    return run
 
 
 def _model_options(command):
@@ -99,7 +85,6 @@ def _model_options(command):
                    "(default: all but the start)")
 @click.option("--start", default=None, help="start node (default: ChargingPoint*, else first)")
 @_model_options
-@_clean_errors
 def import_command(source, tasks, start, **opts):
     """Import a STRANDS topological map (legacy YAML or tmap2) as .uvm."""
     m = import_strands(source, speed=opts["speed"], tasks=tasks, start=start)
@@ -114,7 +99,6 @@ def import_command(source, tasks, start, **opts):
 @click.option("--tasks", "n_tasks", type=click.IntRange(min=1), default=20, show_default=True,
               help="number of task locations")
 @_model_options
-@_clean_errors
 def generate_command(kind, n_tasks, **opts):
     """Generate a realistic floor (corridors and rooms, or library aisles) as .uvm."""
     m = generate_floor(kind, n_tasks, opts["seed"], speed=opts["speed"])
@@ -129,7 +113,6 @@ def generate_command(kind, n_tasks, **opts):
                    "nearest-neighbour + 2-opt tour through the tasks")
 @click.option("--tasks", default=None, help="task nodes of a STRANDS map (as for import)")
 @click.option("--title", default=None)
-@_clean_errors
 def plot_command(source, out, tour, tasks, title):
     """Plot a .uvm model's map or a STRANDS map as a PNG."""
     if Path(source).suffix == ".uvm":
@@ -144,15 +127,15 @@ def plot_command(source, out, tour, tasks, title):
 def _plot_file(source, out, tour: str | None = None, title: str | None = None) -> TopoMap:
     """Plot the map of a .uvm file, tasks coloured by their distributions' mean."""
     from .plot import plot_map
-    scanned = scan_uvm(source)
-    for name in scanned.missing_includes:
+    read = read_model_map(source)
+    for name in read.missing_includes:
         click.echo(f"note: {source}: included {name} not found; tasks it describes are "
                    "drawn without colour", err=True)
-    levels = next((scanned.order_of(d) for d in scanned.task_difficulty.values()),
+    levels = next((read.order_of(d) for d in read.task_difficulty.values()),
                   None) or ("low", "medium", "high")
-    plot_map(scanned.map, out, difficulty=scanned.mean_difficulty(), levels=levels,
-             tour=_tour(scanned.map, tour), title=title)
-    return scanned.map
+    plot_map(read.map, out, difficulty=read.mean_difficulty(), levels=levels,
+             tour=_tour(read.map, tour), title=title)
+    return read.map
 
 
 def _tour(m: TopoMap, spec: str | None) -> list[str] | None:
@@ -194,9 +177,7 @@ def _model(m, origin, domain, include, seed, planner, time_step, horizon) -> str
         return cleaning_model(m, assign_archetypes(m.tasks, seed), planner=planner,
                               include=include, horizon=horizon,
                               time_step=time_step or TIME_STEP, comments=comments)
-    head = "\n".join(f"// {c}" for c in comments)
-    inc = f'include "{include}";\n\n' if include else ""
-    return f"{head}\n{inc}{map_block(m, Tasks())}\n"
+    return map_text(m, include, comments)
 
 
 def _find_library(out: Path, domain: str) -> str | None:

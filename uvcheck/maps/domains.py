@@ -6,10 +6,12 @@ one seeded ``distribution d_<node>`` per task (see ``difficulty.py``).
 """
 from __future__ import annotations
 
+from uvcheck import uvm_writer as uvm
+
 from .difficulty import LOCALISATION, localisation_difficulty, task_depth
+from .map_text import Tasks, model_text
 from .model import TopoMap
 from .tour import alpha1_horizon
-from .uvm_writer import Tasks, format_distribution, model_text
 
 UV_LEVEL1_SECONDS = 70.0  # about the UV library's mean level-1 (D90) time; sizes the horizon
 
@@ -17,7 +19,7 @@ UV_LEVEL1_SECONDS = 70.0  # about the UV library's mean level-1 (D90) time; size
 def uv_distributions(m: TopoMap, seed: int) -> dict[str, str]:
     """``distribution`` declarations (name -> text) for every task node of ``m``."""
     probs = localisation_difficulty(m.tasks, seed, depth=task_depth(m))
-    return {f"d_{v}": f"distribution d_{v} = {format_distribution(LOCALISATION, p, 3)};"
+    return {f"d_{v}": uvm.distribution_decl(f"d_{v}", uvm.distribution(LOCALISATION, p, 3))
             for v, p in probs.items()}
 
 

@@ -21,9 +21,8 @@ _EXPORTS = {
                    "load_amcl_csv", "location_counts"),
     "durations": ("DurationDistribution", "bin_durations", "duration_distributions",
                   "level1_durations", "sample_pose_errors"),
-    "uvm": ("exact_decimals",),
-    "bag": ("load_amcl_bag", "nearest_nodes", "MissingRosbags"),
-    "mapfile": ("map_nodes",),
+    "uvm": ("location_lines", "service_block"),
+    "bag": ("load_amcl_bag", "nearest_nodes"),
     "generate": ("Library", "build_library", "generate"),
     "mission": ("model_text", "read_map"),
 }

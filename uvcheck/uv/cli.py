@@ -6,17 +6,6 @@ import math
 
 import click
 
-
-
-class UVError(click.ClickException):
-    """One line on stderr and exit code 2, like every uvcheck error, never a traceback."""
-
-    exit_code = 2
-
-    def show(self, file=None) -> None:
-        click.echo(f"uvcheck: error: {self.format_message()}", err=True, file=file)
-
-
 uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and distributions.")
 
 
@@ -53,15 +42,11 @@ def generate(robot, amcl, map_path, out, library_out, seed, samples, plots_dir, 
     """
     # Imported here: the pipeline pulls in scikit-learn and matplotlib, which every other
     # uvcheck command would otherwise pay for at start-up.
-    from .bag import MissingRosbags
     from .generate import generate as run_generate
 
-    try:
-        library = run_generate(robot, amcl, map_path, out, seed=seed, samples=samples,
-                               plots_dir=plots_dir, topic=topic, k_max=k_max,
-                               max_node_distance=max_node_distance, library_out=library_out)
-    except (ValueError, OSError, MissingRosbags) as error:
-        raise UVError(str(error)) from None
+    library = run_generate(robot, amcl, map_path, out, seed=seed, samples=samples,
+                           plots_dir=plots_dir, topic=topic, k_max=k_max,
+                           max_node_distance=max_node_distance, library_out=library_out)
     _report(library, out, library_out)
 
 

@@ -10,15 +10,17 @@ from typing import Mapping
 
 import numpy as np
 
+from uvcheck import uvm_writer as uvm
+from uvcheck.errors import DomainInputError, FileAccessError
+from uvcheck.files import write_atomic
+
 from .bag import is_bag, load_amcl_bag
 from .difficulty import AmclSamples, DifficultyModel, fit_difficulty, load_amcl_csv, location_counts
 from .durations import DurationDistribution, duration_distributions
 from .mission import model_text, read_map
 from .radiation import best_distance, distance_sweep
 from .robot import UVSetup, load_setup
-from uvcheck.files import write_atomic
-
-from .uvm import comment, difficulty_block, location_lines, service_block
+from .uvm import location_lines, service_block
 
 DIFFICULTY_NAME = "localisation"
 
@@ -66,11 +68,11 @@ def check_locations(samples: AmclSamples, nodes: Mapping, map_name: str) -> None
     >>> check_locations(AmclSamples(np.array(["shelf9"]), np.zeros((1, 3))), {"base": None},
     ...                 "map.uvm")
     Traceback (most recent call last):
-    ValueError: location(s) not in map.uvm: shelf9
+    uvcheck.errors.DomainInputError: location(s) not in map.uvm: shelf9
     """
     unknown = [v for v in samples.location_names() if v not in nodes]
     if unknown:
-        raise ValueError(f"location(s) not in {map_name}: {', '.join(unknown)}")
+        raise DomainInputError(f"location(s) not in {map_name}: {', '.join(unknown)}")
 
 
 def build_library(setup: UVSetup, samples: AmclSamples, seed: int = 1, n_samples: int = 2000,
@@ -85,13 +87,13 @@ def build_library(setup: UVSetup, samples: AmclSamples, seed: int = 1, n_samples
     model = fit_difficulty(samples.sigmas, k_max=k_max, seed=seed)
     durations = duration_distributions(setup, model.means, n_samples, seed)
     counts = location_counts(model, samples)
-    header = comment(provenance(setup, model, durations, seed, n_samples, sources or {}))
-    declarations = "\n".join([
-        difficulty_block(DIFFICULTY_NAME, model.names),
+    header = uvm.comment(provenance(setup, model, durations, seed, n_samples, sources or {}))
+    declarations = "\n\n".join([
+        uvm.difficulty_decl(DIFFICULTY_NAME, model.names),
         service_block(model.names, durations),
         location_lines(model.names, counts),
     ])
-    return Library(setup, model, durations, counts, header + "\n" + declarations,
+    return Library(setup, model, durations, counts, uvm.document(header, declarations),
                    declarations, header)
 
 
@@ -159,7 +161,7 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
     """
     for path in (out, library_out):  # fail before minutes of work, not after
         if path is not None and not Path(path).parent.is_dir():
-            raise ValueError(f"cannot write {path}: its folder does not exist")
+            raise FileAccessError(f"cannot write {path}: its folder does not exist")
     setup = load_setup(robot)
     mission = read_map(map_path)
     nodes = {node.name: node.xy for node in mission.nodes}
@@ -171,16 +173,19 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
         sources["library-out"] = _shown(library_out)
     library = build_library(setup, amcl_samples, seed, samples, k_max, sources)
     locations = [name for name in nodes if name in library.counts]  # in the map's order
-    header = library.header + comment([
+    header = "\n".join([library.header, uvm.comment([
         "", f"The map of {_shown(map_path)} (nodes, start, edges, time step, horizon and",
-        "planning model), with a uv task at each sampled location."])
+        "planning model), with a uv task at each sampled location."])])
     text = model_text(mission, Path(out).stem, header, library.declarations, locations)
     library = replace(library, model=text)
-    if library_out is not None:
-        write_atomic(library_out, library.text)
-    write_atomic(out, text)
-    if plots_dir is not None:
-        write_plots(library, plots_dir)
+    try:  # a full disk or a read-only folder: one line, like every input error
+        if library_out is not None:
+            write_atomic(library_out, library.text)
+        write_atomic(out, text)
+        if plots_dir is not None:
+            write_plots(library, plots_dir)
+    except OSError as error:
+        raise FileAccessError(str(error)) from None
     return library
 
 
