@@ -8,6 +8,7 @@ import pytest
 from click.testing import CliRunner
 
 from uvcheck.maps import MapError, import_strands, map_block
+from uvcheck.cli import main
 from uvcheck.maps.cli import maps
 
 # Three nodes: A (0, 0), B (3, 4), C (3, 0). |AB| = 5 m, |AC| = 3 m, |BC| = 4 m.
@@ -175,11 +176,11 @@ def test_bad_input_is_one_clear_line_exit_2_and_no_output(case, write, tmp_path)
     text, expected = BAD[case]
     source = write(text, "bad.yaml")
     out = tmp_path / "out.uvm"
-    result = CliRunner().invoke(maps, ["import", source, "--out", str(out)])
+    result = CliRunner().invoke(main, ["maps", "import", source, "--out", str(out)])
     assert result.exit_code == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in result.output
-    assert lines[0].startswith(f"error: {source}")
+    assert lines[0].startswith(f"{source}")
     assert re.search(expected, lines[0]), lines[0]
     assert not out.exists() and list(tmp_path.iterdir()) == [tmp_path / "bad.yaml"]
 

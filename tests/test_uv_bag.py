@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from uvcheck.errors import DomainInputError
 from uvcheck.uv import load_amcl_bag, nearest_nodes
 
 rosbags = pytest.importorskip("rosbags", reason="the optional 'rosbags' package is not installed")
@@ -64,12 +65,12 @@ def test_samples_far_from_every_node_are_left_out(bag):
 
 
 def test_a_missing_topic_is_a_clear_error(bag):
-    with pytest.raises(ValueError, match="no topic /robot_pose"):
+    with pytest.raises(DomainInputError, match="no topic /robot_pose"):
         load_amcl_bag(bag, NODES, topic="/robot_pose")
 
 
 def test_nearest_nodes_needs_coordinates():
-    with pytest.raises(ValueError, match="no node coordinates"):
+    with pytest.raises(DomainInputError, match="no node coordinates"):
         nearest_nodes([(0, 0)], {"base": None})
     assert nearest_nodes([(5.9, 1.0)], NODES).tolist() == ["shelf2"]
 

@@ -5,6 +5,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from uvcheck.errors import DomainInputError
 from uvcheck.uv import AmclSamples, fit_difficulty, level_names, load_amcl_csv, location_counts
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
@@ -90,5 +91,5 @@ def test_csv_with_extra_columns_is_read(tmp_path):
 def test_bad_csv_is_a_clear_error(tmp_path, text, message):
     path = tmp_path / "log.csv"
     path.write_text(text)
-    with pytest.raises(ValueError, match=message):
+    with pytest.raises(DomainInputError, match=message):
         load_amcl_csv(path)

@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from uvcheck.errors import DomainInputError
 from uvcheck.uv import (Lamp, Panel, Shelf, UVSetup, cell_irradiance, dose_rate,
                         load_setup, point_irradiance, shelf_cells, source_positions)
 from uvcheck.uv.radiation import posed_sources
@@ -100,10 +101,10 @@ def test_shipped_robot_file_describes_a_4_by_10_panel():
 
 
 def test_unknown_key_in_robot_file_is_an_error():
-    with pytest.raises(ValueError, match="unknown key.*powr_w"):
+    with pytest.raises(DomainInputError, match="unknown key.*powr_w"):
         setup_from_dict({"lamp": {"powr_w": 8}})
 
 
 def test_panel_behind_the_shelf_is_an_error():
-    with pytest.raises(ValueError, match="in front of the panel"):
+    with pytest.raises(DomainInputError, match="in front of the panel"):
         setup_from_dict({"panel": {"x_m": 0.5}, "dwell": {"distance_m": 0.4}})

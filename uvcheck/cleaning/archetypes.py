@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from uvcheck.errors import DomainInputError
+
 DIRTINESS = ("clean", "dirty", "filthy")  # the ordered difficulty levels, easiest first
 
 ARCHETYPES: dict[str, np.ndarray] = {
@@ -37,7 +39,7 @@ def assign_archetypes(locations: list[str], seed: int,
     """
     unknown = set(archetypes) - set(ARCHETYPES)
     if unknown:
-        raise ValueError(f"unknown archetypes {sorted(unknown)}")
+        raise DomainInputError(f"unknown archetypes {sorted(unknown)}")
     picks = np.random.default_rng(seed).integers(len(archetypes), size=len(locations))
     return {v: archetypes[k] for v, k in zip(locations, picks)}
 

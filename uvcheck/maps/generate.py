@@ -16,6 +16,8 @@ import string
 
 import numpy as np
 
+from uvcheck.errors import UsageError
+
 from .model import TopoMap
 from .strands import DEFAULT_SPEED
 
@@ -33,9 +35,9 @@ def generate_floor(kind: str, n_tasks: int, seed: int,
     (20, 'base', [])
     """
     if kind not in KINDS:
-        raise ValueError(f"unknown floor kind {kind!r}; expected one of {KINDS}")
+        raise UsageError(f"unknown floor kind {kind!r}; expected one of {KINDS}")
     if n_tasks < 1 or not speed > 0:
-        raise ValueError("need n_tasks >= 1 and speed > 0")
+        raise UsageError("need n_tasks >= 1 and speed > 0")
     rng = np.random.default_rng(seed)
     builder = _Floor(f"{kind}_{n_tasks}", speed)
     (_office if kind == "office" else _library)(builder, n_tasks, rng)

@@ -11,6 +11,8 @@ from dataclasses import dataclass, field
 import networkx as nx
 import numpy as np
 
+from uvcheck.errors import MapError
+
 
 @dataclass(frozen=True)
 class Node:
@@ -42,7 +44,7 @@ class TopoMap:
 
     def add_node(self, name: str, x: float, y: float) -> None:
         if name in self.nodes:
-            raise ValueError(f"duplicate node {name!r}")
+            raise MapError(f"duplicate node {name!r}")
         self.nodes[name] = Node(name, float(x), float(y))
 
     def add_edge(self, a: str, b: str, seconds: float, both_ways: bool = False) -> None:

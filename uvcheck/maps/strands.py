@@ -24,11 +24,12 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from .errors import MapError
+from uvcheck.errors import FileAccessError, Location, MapError
+
 from .model import TopoMap
 from .names import uvm_names
 from .tasks import choose_start, select_tasks
-from .yaml_marks import load_marked, where
+from .yaml_marks import load_marked, place, where
 
 DEFAULT_SPEED = 0.5  # m/s, a typical indoor service robot's cruise speed
 _SPEED_KEYS = ("max_vel_x", "top_vel", "max_speed")
@@ -48,11 +49,11 @@ def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
     """
     path = str(path)
     if not speed > 0:
-        raise MapError(f"robot speed must be > 0 m/s, got {speed}", path)
+        raise MapError(f"robot speed must be > 0 m/s, got {speed}", Location(path))
     try:
         text = Path(path).read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as e:
-        raise MapError(f"cannot read: {e}", path) from None
+        raise FileAccessError(f"cannot read: {e}", Location(path)) from None
     try:
         return _build(load_marked(text, path), path, speed, tasks, start)
     except MapError as e:
@@ -73,7 +74,7 @@ def _build(doc, path, speed, tasks, start) -> TopoMap:
         for target, edge_speed, mark in edges:
             if target not in rename:
                 raise MapError(f"edge from {node_name!r} to unknown node {target!r}",
-                               path, *mark)
+                               Location(path, *mark))
             if target == node_name:
                 continue  # a self-loop moves nowhere; the language needs time to pass
             seconds = m.distance(rename[node_name], rename[target]) / (edge_speed or speed)
@@ -92,10 +93,10 @@ def _entries(doc, path):
         return doc, name, "legacy"
     if isinstance(doc, dict) and "nodes" in doc:
         if not isinstance(doc["nodes"], list):
-            raise MapError("'nodes' must be a list of node entries", path, *where(doc["nodes"]))
+            raise MapError("'nodes' must be a list of node entries", place(path, doc["nodes"]))
         return doc["nodes"], str(doc.get("name") or doc.get("pointset") or Path(path).stem), "tmap2"
     raise MapError("not a STRANDS topological map: expected a list of node entries "
-                   "(legacy format) or a mapping with 'nodes' (tmap2)", path, *where(doc))
+                   "(legacy format) or a mapping with 'nodes' (tmap2)", place(path, doc))
 
 
 def _parse_entry(entry, path):
@@ -107,7 +108,7 @@ def _parse_entry(entry, path):
     x, y = (_number(position, k, path, f"position of {name!r}") for k in ("x", "y"))
     edges = node.get("edges") or []
     if not isinstance(edges, list):
-        raise MapError(f"edges of {name!r} must be a list", path, *where(node))
+        raise MapError(f"edges of {name!r} must be a list", place(path, node))
     return name, x, y, [_parse_edge(e, name, path) for e in edges], where(entry)
 
 
@@ -133,19 +134,19 @@ def _edge_speed(edge) -> float | None:
 
 def _field(obj, key, kind, path, what):
     if not isinstance(obj, dict):
-        raise MapError(f"{what}: expected a mapping", path, *where(obj))
+        raise MapError(f"{what}: expected a mapping", place(path, obj))
     if key not in obj or obj[key] is None:
-        raise MapError(f"{what}: missing field '{key}'", path, *where(obj))
+        raise MapError(f"{what}: missing field '{key}'", place(path, obj))
     value = obj[key]
     if not isinstance(value, kind) or isinstance(value, bool):
-        raise MapError(f"{what}: field '{key}' has the wrong type", path, *where(obj))
+        raise MapError(f"{what}: field '{key}' has the wrong type", place(path, obj))
     return value
 
 
 def _number(obj, key, path, what) -> float:
     value = _field(obj, key, (int, float), path, what)
     if not math.isfinite(value):
-        raise MapError(f"{what}: field '{key}' is not a finite number", path, *where(obj))
+        raise MapError(f"{what}: field '{key}' is not a finite number", place(path, obj))
     return float(value)
 
 
@@ -157,5 +158,5 @@ def _check_unique(raw, path) -> None:
     seen: set[str] = set()
     for name, *_, mark in raw:
         if name in seen:
-            raise MapError(f"duplicate node name {name!r}", path, *mark)
+            raise MapError(f"duplicate node name {name!r}", Location(path, *mark))
         seen.add(name)

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import re
 
-from .errors import MapError
+from uvcheck.errors import MapError
 
 ALL_BUT_START = "all-but-start"
 

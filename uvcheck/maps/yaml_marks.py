@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import yaml
 
-from .errors import MapError
+from uvcheck.errors import Location, MapError
 
 
 class MarkedDict(dict):
@@ -49,7 +49,7 @@ def load_marked(text: str, path: str):
     >>> load_marked("a: [1, 2", "m.yaml")
     Traceback (most recent call last):
     ...
-    uvcheck.maps.errors.MapError: m.yaml:1:9: YAML syntax: expected ',' or ']', but got '<stream end>'
+    uvcheck.errors.MapError: m.yaml:1:9: YAML syntax: expected ',' or ']', but got '<stream end>'
     """
     try:
         return yaml.load(text, Loader=_MarkedLoader)  # noqa: S506 - a SafeLoader subclass
@@ -57,11 +57,20 @@ def load_marked(text: str, path: str):
         mark = e.problem_mark or e.context_mark
         problem = e.problem or e.context or "malformed YAML"
         line, col = (mark.line + 1, mark.column + 1) if mark else (None, None)
-        raise MapError(f"YAML syntax: {problem}", path, line, col) from None
+        raise MapError(f"YAML syntax: {problem}", Location(path, line, col)) from None
     except yaml.YAMLError as e:
-        raise MapError(f"YAML: {e}", path) from None
+        raise MapError(f"YAML: {e}", Location(path)) from None
 
 
 def where(obj) -> tuple[int | None, int | None]:
     """The (line, column) a loaded mapping or list started at, or (None, None)."""
     return getattr(obj, "line", None), getattr(obj, "column", None)
+
+
+def place(path: str, obj) -> Location:
+    """Where in ``path`` a loaded mapping or list started (just the file if unknown).
+
+    >>> str(place("m.yaml", load_marked("a: [1, 2]", "m.yaml")["a"]))
+    'm.yaml:1:4'
+    """
+    return Location(path, *where(obj))

@@ -13,6 +13,8 @@ from typing import Mapping
 
 import numpy as np
 
+from uvcheck.errors import DomainInputError
+
 from .difficulty import AmclSamples
 
 POSE_TYPES = {"geometry_msgs/msg/PoseWithCovarianceStamped",
@@ -21,15 +23,11 @@ POSE_TYPES = {"geometry_msgs/msg/PoseWithCovarianceStamped",
 _VARIANCE_INDEX = (0, 7, 35)
 
 
-class MissingRosbags(RuntimeError):
-    """Reading bags needs the optional dependency ``rosbags``."""
-
-
 def _any_reader():
     try:
         from rosbags.highlevel import AnyReader
     except ImportError:
-        raise MissingRosbags("reading ROS bags needs the 'rosbags' package "
+        raise DomainInputError("reading ROS bags needs the 'rosbags' package "
                              "(pip install rosbags), or convert the log to CSV") from None
     return AnyReader
 
@@ -54,16 +52,16 @@ def read_poses(path: str | Path, topic: str = "/amcl_pose") -> tuple[np.ndarray,
     with any_reader([Path(path)]) as reader:
         connections = [c for c in reader.connections if c.topic == topic]
         if not connections:
-            raise ValueError(f"{Path(path).name}: no topic {topic}")
+            raise DomainInputError(f"{Path(path).name}: no topic {topic}")
         if any(c.msgtype not in POSE_TYPES for c in connections):
-            raise ValueError(f"{topic} is not geometry_msgs/PoseWithCovarianceStamped")
+            raise DomainInputError(f"{topic} is not geometry_msgs/PoseWithCovarianceStamped")
         for connection, _, raw in reader.messages(connections=connections):
             pose = reader.deserialize(raw, connection.msgtype).pose
             positions.append((pose.pose.position.x, pose.pose.position.y))
             covariance = np.asarray(pose.covariance, dtype=float)
             sigmas.append(np.sqrt(np.maximum(covariance[list(_VARIANCE_INDEX)], 0.0)))
     if not sigmas:
-        raise ValueError(f"{Path(path).name}: no messages on {topic}")
+        raise DomainInputError(f"{Path(path).name}: no messages on {topic}")
     return np.array(positions), np.array(sigmas)
 
 
@@ -76,7 +74,7 @@ def nearest_nodes(positions, nodes: Mapping[str, tuple[float, float] | None],
     """
     placed = {name: xy for name, xy in nodes.items() if xy is not None}
     if not placed:
-        raise ValueError("the map gives no node coordinates (node NAME at (X, Y);)")
+        raise DomainInputError("the map gives no node coordinates (node NAME at (X, Y);)")
     names = np.array(list(placed))
     xy = np.array(list(placed.values()), dtype=float)
     gaps = np.linalg.norm(np.asarray(positions, float)[:, None, :] - xy[None], axis=-1)
@@ -93,11 +91,11 @@ def load_amcl_bag(path: str | Path, nodes: Mapping[str, tuple[float, float] | No
     Samples farther than ``max_distance`` from every node (the robot between nodes) are
     left out.
 
-    >>> load_amcl_bag("run1.bag", map_nodes("map.uvm"), max_distance=0.5)  # doctest: +SKIP
+    >>> load_amcl_bag("run1.bag", {"shelf1": (3.0, 1.0)}, max_distance=0.5)  # doctest: +SKIP
     """
     positions, sigmas = read_poses(path, topic)
     locations = nearest_nodes(positions, nodes, max_distance)
     kept = locations != ""
     if not kept.any():
-        raise ValueError(f"no AMCL sample within {max_distance} m of a map node")
+        raise DomainInputError(f"no AMCL sample within {max_distance} m of a map node")
     return AmclSamples(locations[kept], sigmas[kept])

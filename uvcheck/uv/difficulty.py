@@ -19,6 +19,8 @@ from pathlib import Path
 import numpy as np
 from sklearn.mixture import GaussianMixture
 
+from uvcheck.errors import DomainInputError, FileAccessError
+
 COLUMNS = ("location", "sigma_x", "sigma_y", "sigma_theta")
 _NAMED_LEVELS = {2: ("low", "high"), 3: ("low", "medium", "high")}
 
@@ -72,20 +74,25 @@ def load_amcl_csv(path: str | Path) -> AmclSamples:
     (3000, 3)
     """
     path = Path(path)
-    with path.open(newline="") as handle:
-        reader = csv.DictReader(handle)
-        missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
-        if missing:
-            raise ValueError(f"{path.name}: missing column(s) {', '.join(missing)}")
-        rows = list(reader)
+    try:
+        with path.open(newline="") as handle:
+            reader = csv.DictReader(handle)
+            missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
+            if missing:
+                raise DomainInputError(f"{path.name}: missing column(s) {', '.join(missing)}")
+            rows = list(reader)
+    except OSError as error:
+        raise FileAccessError(str(error)) from None
+    except UnicodeDecodeError as error:
+        raise DomainInputError(str(error)) from None
     if not rows:
-        raise ValueError(f"{path.name}: no samples")
+        raise DomainInputError(f"{path.name}: no samples")
     try:
         sigmas = np.array([[float(r[c]) for c in COLUMNS[1:]] for r in rows])
     except ValueError as error:
-        raise ValueError(f"{path.name}: {error}") from None
+        raise DomainInputError(f"{path.name}: {error}") from None
     if not np.all(np.isfinite(sigmas)) or np.any(sigmas < 0):
-        raise ValueError(f"{path.name}: standard deviations must be finite and >= 0")
+        raise DomainInputError(f"{path.name}: standard deviations must be finite and >= 0")
     return AmclSamples(np.array([r["location"].strip() for r in rows]), sigmas)
 
 
@@ -109,8 +116,11 @@ def fit_difficulty(sigmas, k_max: int = 6, seed: int = 0) -> DifficultyModel:
     sigmas = np.asarray(sigmas, dtype=float)
     k_max = min(k_max, len(sigmas))
     if k_max < 1:
-        raise ValueError("need at least one sample and k_max >= 1")
-    fits = {k: fit_mixture(sigmas, k, seed) for k in range(1, k_max + 1)}
+        raise DomainInputError("need at least one sample and k_max >= 1")
+    try:
+        fits = {k: fit_mixture(sigmas, k, seed) for k in range(1, k_max + 1)}
+    except ValueError as error:  # e.g. samples too alike for a covariance matrix
+        raise DomainInputError(str(error)) from None
     bic = {k: float(m.bic(sigmas)) for k, m in fits.items()}
     best = fits[min(bic, key=bic.get)]
     order = np.argsort(np.linalg.norm(best.means_, axis=1), kind="stable")

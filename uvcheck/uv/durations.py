@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from uvcheck.errors import DomainInputError
+
 from .radiation import dose_rate
 from .robot import UVSetup
 
@@ -87,7 +89,7 @@ def level1_durations(setup: UVSetup, sigma, samples: int, rng: np.random.Generat
     rates = dose_rate(setup, sample_pose_errors(sigma, samples, rng))
     dark = np.flatnonzero(rates <= 0)
     if len(dark) > max_unlit_share * samples:
-        raise ValueError(f"{len(dark)} of {samples} sampled poses leave more than a quarter "
+        raise DomainInputError(f"{len(dark)} of {samples} sampled poses leave more than a quarter "
                          "of the shelf unlit; move the dwell pose or check the robot file")
     redrawn = 0
     while len(dark):

@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from uvcheck.errors import DomainInputError, FileAccessError
+
 
 @dataclass(frozen=True)
 class Lamp:
@@ -78,8 +80,13 @@ def load_setup(path: str | Path) -> UVSetup:
     3
     """
     path = Path(path)
-    with path.open("rb") as handle:
-        data = tomllib.load(handle)
+    try:
+        with path.open("rb") as handle:
+            data = tomllib.load(handle)
+    except OSError as error:
+        raise FileAccessError(str(error)) from None
+    except tomllib.TOMLDecodeError as error:
+        raise DomainInputError(str(error)) from None
     return setup_from_dict(data, source=path.name)
 
 
@@ -95,16 +102,16 @@ def setup_from_dict(data: dict, source: str = "robot file") -> UVSetup:
         known = set(cls.__dataclass_fields__)
         unknown = sorted(set(values) - known)
         if unknown:
-            raise ValueError(f"{source}: unknown key(s) in [{section}]: {', '.join(unknown)}")
+            raise DomainInputError(f"{source}: unknown key(s) in [{section}]: {', '.join(unknown)}")
         parts[section] = cls(**values)
     dwell = data.get("dwell", {})
     if set(dwell) - {"distance_m"}:
-        raise ValueError(f"{source}: [dwell] takes only distance_m")
-    setup = UVSetup(
-        name=str(data.get("name", "robot")),
-        distance_m=float(dwell.get("distance_m", 1.0)),
-        **parts,
-    )
+        raise DomainInputError(f"{source}: [dwell] takes only distance_m")
+    try:
+        distance_m = float(dwell.get("distance_m", 1.0))
+    except (TypeError, ValueError) as error:
+        raise DomainInputError(str(error)) from None
+    setup = UVSetup(name=str(data.get("name", "robot")), distance_m=distance_m, **parts)
     validate(setup, source)
     return setup
 
@@ -114,7 +121,7 @@ def validate(setup: UVSetup, source: str = "robot file") -> None:
 
     >>> validate(UVSetup("r", Lamp(), Panel(), Shelf(), distance_m=0.2))
     Traceback (most recent call last):
-    ValueError: robot file: the shelf must be in front of the panel (distance_m > panel x_m)
+    uvcheck.errors.DomainInputError: robot file: the shelf must be in front of the panel (distance_m > panel x_m)
     """
     p, s, lamp = setup.panel, setup.shelf, setup.lamp
     checks = [
@@ -128,7 +135,7 @@ def validate(setup: UVSetup, source: str = "robot file") -> None:
     ]
     for ok, message in checks:
         if not ok:
-            raise ValueError(f"{source}: {message}")
+            raise DomainInputError(f"{source}: {message}")
 
 
 def source_positions(panel: Panel) -> np.ndarray:
