@@ -13,6 +13,7 @@ from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
 from mpl_toolkits.axes_grid1 import make_axes_locatable
 
+from uvcheck.errors import MapError
 from uvcheck.files import write_atomic
 from .model import TopoMap
 
@@ -32,6 +33,10 @@ def plot_map(m: TopoMap, out: str | Path, *, difficulty: dict[str, float] | None
     >>> plot_map(m, tempfile.mkdtemp() + "/m.png", difficulty={"s1": 1.2}).suffix
     '.png'
     """
+    unplaced = [n.name for n in m.nodes.values() if not np.isfinite([n.x, n.y]).all()]
+    if unplaced:
+        raise MapError("cannot draw nodes without coordinates (node NAME at (X, Y);): "
+                       + ", ".join(unplaced))
     fig = Figure(figsize=_figsize(m), dpi=110)
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
