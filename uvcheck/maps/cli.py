@@ -12,6 +12,7 @@ from pathlib import Path
 
 import click
 
+from uvcheck.compiler.variants import Variant
 from uvcheck.errors import MapError
 from uvcheck.files import write_atomic
 from .connect import fully_connected
@@ -28,15 +29,17 @@ LIBRARIES = {"uv": "uv_distributions.uvm", "cleaning": "cleaning_library.uvm"}
 
 maps = click.Group("maps", help="Import, generate and plot topological maps.")
 
-_VARIANT = re.compile(r"[IS]-(AD|ST|ND)-(FN|TSP)")
 _DURATION = re.compile(r"(\d+(\.\d*)?)\s*(s|min|h)")
 
 
 def check_planner(ctx, param, value):
-    """Click callback: a planning model name such as I-ST-TSP."""
-    if value is not None and not _VARIANT.fullmatch(value):
-        raise click.BadParameter(f"{value!r} is not a planning model such as I-ST-TSP")
-    return value
+    """Click callback: a planning model name such as I-ST-TSP, as the compiler reads it."""
+    if value is None:
+        return None
+    try:
+        return Variant.parse(value).name
+    except ValueError:
+        raise click.BadParameter(f"{value!r} is not a planning model such as I-ST-TSP") from None
 
 
 def check_duration(ctx, param, value):
