@@ -10,7 +10,6 @@ from .connect import fully_connected
 from .generate import generate_floor
 from .map_text import Tasks, map_block, model_text
 from .model import Node, TopoMap
-from .model_map import ModelMap, read_model_map
 from .strands import import_strands
 from .tour import alpha1_horizon, quick_tour
 
@@ -20,8 +19,12 @@ __all__ = ["MapError", "ModelMap", "Node", "Tasks", "TopoMap", "alpha1_horizon",
 
 
 def __getattr__(name):
-    # matplotlib is imported only when a plot is asked for: it would slow every CLI start
+    # matplotlib (plots) and the parser (reading models) are imported only when asked for:
+    # they would slow every CLI start
     if name == "plot_map":
         from .plot import plot_map
         return plot_map
+    if name in ("ModelMap", "read_model_map"):
+        from . import model_map
+        return getattr(model_map, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

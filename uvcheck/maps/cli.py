@@ -20,7 +20,6 @@ from .domains import uv_model
 from .generate import KINDS, generate_floor
 from .map_text import map_text
 from .model import TopoMap
-from .model_map import read_model_map
 from .strands import DEFAULT_SPEED, import_strands
 from .tour import quick_tour
 
@@ -129,6 +128,7 @@ def plot_command(source, out, tour, tasks, title):
 
 def _plot_file(source, out, tour: str | None = None, title: str | None = None) -> TopoMap:
     """Plot the map of a .uvm file, tasks coloured by their distributions' mean."""
+    from .model_map import read_model_map  # the parser only when reading a model
     from .plot import plot_map
     read = read_model_map(source)
     for name in read.missing_includes:
