@@ -80,11 +80,6 @@ def convolve_steps(parts) -> tuple[np.ndarray, np.ndarray]:
     return support.astype(np.int64), total[support]
 
 
-def leg_steps(edges, time_step: float) -> tuple[np.ndarray, np.ndarray]:
-    """(steps, probs) of travelling `edges` one after the other."""
-    return convolve_steps(edge.travel.steps(time_step) for edge in edges)
-
-
 # ---- the stop order ----------------------------------------------------------------------
 def path_cost(cost: np.ndarray, order) -> float:
     """Cost of the open path visiting `order` (indices into `cost`)."""
@@ -220,9 +215,9 @@ def plan_tour(mission: m.Mission) -> Tour:
     graph = nx.DiGraph()
     graph.add_nodes_from(range(len(mission.nodes)))
     by_pair = {}
-    for edge in mission.edges:
+    for k, edge in enumerate(mission.edges):
         graph.add_edge(edge.source, edge.target, weight=edge.travel.mean_seconds())
-        by_pair[(edge.source, edge.target)] = edge
+        by_pair[(edge.source, edge.target)] = k
     stops = tour_stops(mission)
     reachable = nx.descendants(graph, mission.start) | {mission.start}
     for node in stops:
@@ -242,10 +237,10 @@ def plan_tour(mission: m.Mission) -> Tour:
     legs = []
     for i, j in zip(order, order[1:]):
         path = tuple(int(x) for x in paths[(i, j)])
-        edges = [by_pair[pair] for pair in zip(path, path[1:])]
-        steps, probs = leg_steps(edges, mission.time_step)
+        hops = [by_pair[pair] for pair in zip(path, path[1:])]
+        steps, probs = convolve_steps(mission.in_steps.edges[k] for k in hops)
         legs.append(Leg(stops[i], stops[j], path, steps, probs,
-                        float(sum(e.travel.mean_seconds() for e in edges))))
+                        float(sum(mission.edges[k].travel.mean_seconds() for k in hops))))
     return Tour(tuple(stops[i] for i in order), tuple(legs), exact)
 
 

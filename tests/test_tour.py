@@ -16,7 +16,7 @@ from uvcheck.api import load
 from uvcheck.compiler import model as m
 from uvcheck.compiler.errors import ModelError
 from uvcheck.compiler.tour import (EXACT_LIMIT, convolve_steps, format_tour, held_karp_order,
-                                   heuristic_order, leg_steps, path_cost, plan_tour)
+                                   heuristic_order, path_cost, plan_tour)
 
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
@@ -201,12 +201,12 @@ def test_leg_distribution_is_the_convolution():
     assert steps.tolist() == [4, 5] and probs.tolist() == [0.5, 0.5]
     edges = [m.Edge(0, 1, m.DurationDist((1.0, 2.0), (0.5, 0.5))),
              m.Edge(1, 2, m.DurationDist((3.0,), (1.0,)))]
-    steps, probs = leg_steps(edges, time_step=1.0)
+    steps, probs = convolve_steps(e.travel.steps(1.0) for e in edges)
     assert steps.tolist() == [4, 5] and probs.tolist() == [0.5, 0.5]
     # rounding up per edge: 6 s and 6 s with Δ = 5 s are 2 + 2 steps, not ceil(12/5) = 3
     edges = [m.Edge(0, 1, m.DurationDist((6.0,), (1.0,))),
              m.Edge(1, 2, m.DurationDist((6.0, 11.0), (0.25, 0.75)))]
-    steps, probs = leg_steps(edges, time_step=5.0)
+    steps, probs = convolve_steps(e.travel.steps(5.0) for e in edges)
     assert steps.tolist() == [4, 5] and probs.tolist() == [0.25, 0.75]
 
 
