@@ -1,7 +1,7 @@
 """The error catalogue: every message the parser and compiler can give, each with a test.
 
 Every `ModelError(...)`, or any other error of the one tree (`uvcheck.errors`: UsageError,
-BudgetError, ...), raised in compiler/, engine/ and the API and CLI layer (uvcheck/api.py,
+BudgetError, ...), raised in compiler/, engine/ and the API and CLI layer (src/uvcheck/api.py,
 cli.py, experiments.py, files.py) is a *site*; its message template is the first argument
 as written in the code. `CATALOGUE` lists each
 template with at least one input that produces it, the exact message the user reads on
@@ -34,7 +34,7 @@ from uvcheck.errors import UvcheckError
 
 REPO = Path(__file__).resolve().parent.parent
 SOURCES = (sorted((REPO / "compiler").rglob("*.py")) + sorted((REPO / "engine").glob("*.py"))
-           + [REPO / "uvcheck" / f"{name}.py" for name in ("api", "cli", "experiments", "files")])
+           + [REPO / "src" / "uvcheck" / f"{name}.py" for name in ("api", "cli", "experiments", "files")])
 
 
 def _error_classes(root=UvcheckError) -> set[str]:
@@ -651,8 +651,8 @@ CATALOGUE: list[Entry] = [
                     "SHIPPED uv_tiny_service.uvm"})],
         doc="The model would not fit in the memory budget (default 70% of the memory "
             "available): the estimate, and simpler planning models that fit."),
-    # ---- the command line (uvcheck/api.py) ------------------------------------------------------
-    Entry("uvcheck/api.py", "f'horizon {text!r} is not a time: expected a number with an "
+    # ---- the command line (src/uvcheck/api.py) ------------------------------------------------------
+    Entry("src/uvcheck/api.py", "f'horizon {text!r} is not a time: expected a number with an "
                             "optional unit s, min or h (e.g. 10min)'", [
         Case(BASE, cli("horizon 'ten' is not a time: expected a number with an optional unit "
                        "s, min or h (e.g. 10min)"), args=("--horizon", "ten")),
@@ -660,20 +660,20 @@ CATALOGUE: list[Entry] = [
                        "unit s, min or h (e.g. 10min)"), args=("--horizon", "5 parsecs")),
         Case(BASE, cli("horizon '-5min' is not a time: expected a number with an optional "
                        "unit s, min or h (e.g. 10min)"), args=("--horizon", "-5min"))]),
-    Entry("uvcheck/api.py", "f'horizon {text!r} must be a positive time'", [
+    Entry("src/uvcheck/api.py", "f'horizon {text!r} must be a positive time'", [
         Case(BASE, cli("horizon '0' must be a positive time"), args=("--horizon", "0")),
         Case(BASE, cli("horizon '1e400h' must be a positive time"), args=("--horizon", "1e400h"))]),
-    Entry("uvcheck/api.py", "\"no horizon: give --horizon T, --alpha A1,A2,... or 'horizon = "
+    Entry("src/uvcheck/api.py", "\"no horizon: give --horizon T, --alpha A1,A2,... or 'horizon = "
                             "T;' in the model header\"", [
         Case(edit(" horizon = 30 s;", ""), cli("no horizon: give --horizon T, --alpha A1,A2,... "
                                                "or 'horizon = T;' in the model header"),
              args=())]),
-    Entry("uvcheck/api.py", "str(err)", [
+    Entry("src/uvcheck/api.py", "str(err)", [
         Case(BASE, cli("unknown model variant 'X-Y-Z': expected SERVICE-DIFFICULTY-NAVIGATION "
                        "with SERVICE in I, S; DIFFICULTY in AD, ST, ND; NAVIGATION in FN, TSP "
                        "(e.g. I-AD-FN)"), args=("--horizon", "1min", "--model", "X-Y-Z"))],
         doc="`--model` names a variant that does not exist."),
-    Entry("uvcheck/api.py", "f'{steps:,} time steps is more than {MAX_HORIZON_STEPS:,}: "
+    Entry("src/uvcheck/api.py", "f'{steps:,} time steps is more than {MAX_HORIZON_STEPS:,}: "
                             "shorten the horizon or take a longer time_step'", [
         Case(BASE, cli("2,000,000 time steps is more than 1,000,000: shorten the horizon or "
                        "take a longer time_step"), args=("--horizon", "1e7")),
@@ -682,10 +682,10 @@ CATALOGUE: list[Entry] = [
         doc="A horizon (or the time bound of an alpha, or a policy file's) of more than 10^6 "
             "time steps (here 10^7 s of 5 s steps), refused before any estimate of the "
             "memory: the model might fit in memory but take hours to solve."),
-    Entry("uvcheck/api.py", "'give either a horizon (--horizon) or alpha (--alpha), not both'", [
+    Entry("src/uvcheck/api.py", "'give either a horizon (--horizon) or alpha (--alpha), not both'", [
         Case(BASE, cli("give either a horizon (--horizon) or alpha (--alpha), not both"),
              args=("--horizon", "1min", "--alpha", "1"))]),
-    Entry("uvcheck/api.py", "f'alpha {alpha!r} gives a time bound of 0 s'", [
+    Entry("src/uvcheck/api.py", "f'alpha {alpha!r} gives a time bound of 0 s'", [
         Case(edit("  task shelf uv difficulty {easy: 0.5, hard: 0.5};\n", ""),
              "alpha () gives a time bound of 0 s", api=_api_zero_alpha)],
         doc="Python API only: an empty alpha for a map without tasks (on the command line an "
@@ -707,8 +707,8 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("alpha gives a fraction for level 2 but the services have at most 1 "
                        "levels"), args=("--alpha", "0,1"))],
         doc="A positive fraction for a level no service has (trailing zeros are fine)."),
-    # ---- writing and exact mode (uvcheck/files.py, engine/exact.py) -----------------------------
-    Entry("uvcheck/files.py", "f'cannot write {err.filename or path}: {err.strerror}'", [
+    # ---- writing and exact mode (src/uvcheck/files.py, engine/exact.py) -----------------------------
+    Entry("src/uvcheck/files.py", "f'cannot write {err.filename or path}: {err.strerror}'", [
         Case(BASE, cli("cannot write {dir}/f.txt/sub: Not a directory"),
              args=("--horizon", "1min", "--export-prism", "@f.txt/sub/out.prism"),
              files={"f.txt": "not a folder\n"}),
@@ -724,23 +724,23 @@ CATALOGUE: list[Entry] = [
                        "or a shorter horizon"), args=("--horizon", "150h", "--exact"))],
         doc="`--exact` (rational arithmetic) is for small models: at most 200,000 "
             "(configuration, time) pairs."),
-    # ---- simulate and policy files (uvcheck/api.py, compiler/world.py,
+    # ---- simulate and policy files (src/uvcheck/api.py, compiler/world.py,
     #      compiler/controllers.py) ---------------------------------------------------------
-    Entry("uvcheck/api.py", "\"--target-level is the baseline's: add --baseline\"", [
+    Entry("src/uvcheck/api.py", "\"--target-level is the baseline's: add --baseline\"", [
         Case(BASE, cli("--target-level is the baseline's: add --baseline"), command="simulate",
              args=("--target-level", "1"))]),
-    Entry("uvcheck/api.py", "'--runs must be at least 1'", [
+    Entry("src/uvcheck/api.py", "'--runs must be at least 1'", [
         Case(BASE, cli("--runs must be at least 1"), command="simulate", args=("--runs", "0"))]),
-    Entry("uvcheck/api.py", "'--baseline runs the rule-based baseline: it takes no --model or "
+    Entry("src/uvcheck/api.py", "'--baseline runs the rule-based baseline: it takes no --model or "
                             "--policy'", [
         Case(BASE, cli("--baseline runs the rule-based baseline: it takes no --model or "
                        "--policy"), command="simulate",
              args=("--baseline", "--model", "I-AD-FN"))]),
-    Entry("uvcheck/api.py", "'--policy gives the policy (and its model): drop --model'", [
+    Entry("src/uvcheck/api.py", "'--policy gives the policy (and its model): drop --model'", [
         Case(BASE, cli("--policy gives the policy (and its model): drop --model"),
              command="simulate", args=("--policy", "@p.csv", "--model", "I-AD-FN"),
              prepare=_policy())]),
-    Entry("uvcheck/api.py", "'--policy-out needs a policy; the baseline has none'", [
+    Entry("src/uvcheck/api.py", "'--policy-out needs a policy; the baseline has none'", [
         Case(BASE, cli("--policy-out needs a policy; the baseline has none"),
              command="simulate", args=("--baseline", "--policy-out", "@out.csv"))]),
     Entry("compiler/world.py", "f'the world model must be a free-navigation model (e.g. "
@@ -840,8 +840,8 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (format None)"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_write("p.csv", "tau,node,action\n0,base,stop\n"))]),
-    # ---- experiments and the general solver (uvcheck/experiments.py, engine/iterative.py) ----
-    Entry("uvcheck/experiments.py", "'--runs must be at least 2 (a standard deviation needs "
+    # ---- experiments and the general solver (src/uvcheck/experiments.py, engine/iterative.py) ----
+    Entry("src/uvcheck/experiments.py", "'--runs must be at least 2 (a standard deviation needs "
                                     "two)'", [
         Case(BASE, "--runs must be at least 2 (a standard deviation needs two)",
              api=_api_table1_one_run)],
