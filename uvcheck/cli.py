@@ -35,6 +35,7 @@ _LAZY_GROUPS = {
     "uv": ("uvcheck.uv.cli", "uv", "UV domain: distributions from a robot file and AMCL logs"),
     "maps": ("uvcheck.maps.cli", "maps", "Maps: import STRANDS maps, generate, plot"),
     "cleaning": ("uvcheck.cleaning.cli", "cleaning", "Cleaning domain: dirtiness archetypes, models"),
+    "sweep": ("uvcheck.sweeps.cli", "sweep", "Sweeps: a study's grid of cells on Dask"),
 }
 
 

@@ -1,0 +1,152 @@
+"""Cells: one combination of a sweep's grid, and running one through the API.
+
+A cell is plain data (it travels to a Dask worker) that holds everything its numbers depend
+on: the model's path and content hash, variant, bound, seed and options. `run_cell` calls
+`uvcheck.api.check` or `uvcheck.api.simulate` exactly as `uvcheck check` / `uvcheck
+simulate` would, so a cell's row is what those commands print for the same arguments.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+from uvcheck import __version__
+from uvcheck.errors import UvcheckError
+
+from .spec import BASELINE, SpecError, SweepSpec
+
+
+@dataclass(frozen=True)
+class Cell:
+    kind: str  # "check" or "simulate"
+    model: str
+    model_sha256: str
+    variant: str | None  # None: the model's planner block; "baseline"
+    bound: str  # the bound's label
+    horizon: float | None  # seconds given to the API as horizon=
+    alpha: tuple[float, ...] | None  # given to the API as alpha= (each model its own H(α))
+    horizon_seconds: float  # the bound the API resolves (rows only)
+    horizon_steps: int
+    index: tuple[int, int, int]  # positions of model, bound, variant in the spec
+    seed: int | None = None
+    stream: tuple[int, ...] | None = None  # SeedSequence entropy ("independent" streams)
+    runs: int | None = None
+    world: str | None = None
+    exact: bool = True
+    keep_rewards: bool = False
+    properties: tuple[str, ...] = ()
+    count_states: bool = True
+    max_memory: int | None = None  # the spec's budget (None: the worker's)
+
+    @property
+    def id(self) -> str:
+        """A name for the cell from everything its numbers depend on: not the budget, nor
+        its place in the grid unless its stream is drawn from it."""
+        key = {k: v for k, v in asdict(self).items()
+               if k not in ("max_memory", "horizon_seconds", "horizon_steps", "index")}
+        text = json.dumps(key, sort_keys=True, separators=(",", ":"))
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+    def describe(self) -> str:
+        seed = f" seed {self.seed}" if self.seed is not None else ""
+        return f"{self.kind} {self.model} {self.variant or 'planner'} {self.bound}{seed}"
+
+
+def file_sha256(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def expand(spec: SweepSpec) -> list[tuple[Cell, object]]:
+    """Every cell of the grid in the spec's order (model, bound, variant, then seeds), each
+    with its mission (for the memory estimate). Loads every model: a model or bound that
+    cannot be used stops here, before any work."""
+    from uvcheck.api import load, resolve_horizon
+    from uvcheck.compiler.alpha import alpha_bound
+    reference = load(spec.alpha_from) if spec.alpha_from else None
+    cells: list[tuple[Cell, object]] = []
+    for i, path in enumerate(spec.models):
+        mission = load(path)
+        digest = file_sha256(path)
+        for b, bound in enumerate(spec.bounds):
+            seconds, alpha = bound.seconds, bound.alpha
+            try:
+                if reference is not None:  # one H(α) for all, given to each as a horizon
+                    seconds, alpha = alpha_bound(reference, bound.alpha).seconds, None
+                used, _ = resolve_horizon(mission, seconds, alpha)
+            except UvcheckError as err:
+                raise SpecError(f"{path}, {bound.label}: {err.message}", bound.pos) from None
+            common = dict(model=str(path), model_sha256=digest, bound=bound.label,
+                          horizon=seconds, alpha=alpha, horizon_seconds=used,
+                          horizon_steps=mission.horizon_steps(used),
+                          max_memory=spec.max_memory)
+            for r, variant in enumerate(spec.variants):
+                index = (i, b, r)
+                if spec.check is not None and variant != BASELINE:
+                    cells.append((Cell("check", variant=variant, index=index,
+                                       properties=spec.check.properties,
+                                       count_states=spec.check.count_states, **common),
+                                  mission))
+                sim = spec.simulate
+                for seed in sim.seeds if sim is not None else ():
+                    stream = (seed, i, b, r) if sim.streams == "independent" else None
+                    cells.append((Cell("simulate", variant=variant, index=index, seed=seed,
+                                       stream=stream, runs=sim.runs, world=sim.world,
+                                       exact=sim.exact, keep_rewards=sim.keep_rewards,
+                                       **common), mission))
+    ids = [cell.id for cell, _ in cells]
+    if len(set(ids)) != len(ids):
+        raise SpecError("the grid holds the same cell twice (a model, variant or bound is "
+                        "listed twice)", spec.path)
+    return cells
+
+
+def run_cell(cell: Cell, budget: int | None = None) -> tuple[dict, object]:
+    """Run one cell (on a worker): its row, and its total rewards if the cell keeps them.
+    A failure the user can cause (UvcheckError) is the row's error; the rest go on."""
+    from uvcheck import api
+    started = time.perf_counter()
+    row = base_row(cell)
+    rewards = None
+    memory = cell.max_memory or budget
+    try:
+        if cell.kind == "check":
+            result = api.check(cell.model, horizon=cell.horizon, alpha=cell.alpha,
+                               properties=cell.properties, variant=cell.variant,
+                               count_states=cell.count_states, max_memory=memory)
+            size = result.size
+            row.update(values=result.values, not_applicable=result.not_applicable,
+                       states=size.states if size else None,
+                       choices=size.choices if size else None,
+                       transitions=size.transitions if size else None,
+                       timings=result.timings)
+        else:
+            import numpy as np
+            seed = np.random.SeedSequence(cell.stream) if cell.stream else cell.seed
+            baseline = cell.variant == BASELINE
+            report = api.simulate(cell.model, horizon=cell.horizon, alpha=cell.alpha,
+                                  variant=None if baseline else cell.variant,
+                                  world=cell.world, runs=cell.runs, seed=seed,
+                                  baseline=baseline, exact=cell.exact, max_memory=memory)
+            s = report.summary
+            row.update(runs=s["runs"], mean=s["mean"], std=s["std"], sem=s["sem"],
+                       min=s["min"], max=s["max"], exact=report.exact,
+                       policy_value=report.policy_value, fallbacks=report.fallbacks,
+                       fallback_runs=report.fallback_runs, world=report.world,
+                       notes=list(report.notes), timings=report.timings)
+            if cell.keep_rewards:
+                rewards = report.rewards
+    except UvcheckError as err:
+        row.update(status="error", error=str(err))
+    row["seconds"] = time.perf_counter() - started
+    return row, rewards
+
+
+def base_row(cell: Cell) -> dict:
+    return {"cell": cell.id, "kind": cell.kind, "model": cell.model,
+            "model_sha256": cell.model_sha256, "variant": cell.variant or "",
+            "bound": cell.bound, "horizon_seconds": cell.horizon_seconds,
+            "horizon_steps": cell.horizon_steps,
+            "seed": cell.seed, "status": "ok", "error": None, "uvcheck_version": __version__}

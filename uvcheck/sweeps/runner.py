@@ -1,0 +1,207 @@
+"""Running a sweep's cells as Dask tasks, on a LocalCluster started here or on an existing
+cluster, with resume, the memory guard up front and progress on stderr.
+
+Dask loads only here, when a sweep runs: `uvcheck model.uvm` does not pay for it.
+"""
+from __future__ import annotations
+
+import os
+import time
+import uuid
+from collections.abc import Callable
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+
+from uvcheck.errors import BudgetError, UsageError, UvcheckError
+
+from .cells import Cell, base_row, expand, run_cell
+from .spec import BASELINE, SweepSpec
+from .store import ResultStore
+
+WORKER_SHARE = 0.7  # of a worker's memory limit given to a cell, like --max-memory's default
+
+
+@dataclass
+class SweepResult:
+    cells: list[Cell]
+    rows: list[dict]  # one per cell, in the spec's order
+    ran: int  # cells run by this call (the others were finished before)
+    table: Path
+    store: ResultStore
+
+    @property
+    def failed(self) -> list[dict]:
+        return [row for row in self.rows if row["status"] != "ok"]
+
+
+def run_sweep(spec: SweepSpec, out: str | Path, scheduler: str | None = None,
+              workers: int | None = None, memory_per_worker: str | None = None,
+              retry_failed: bool = False, progress: Callable[[str], None] | None = None,
+              on_row: Callable[[dict], None] | None = None) -> SweepResult:
+    """Run every cell of `spec` not yet finished in `out` and write the table.
+
+    `scheduler`: the address of a running cluster (else a LocalCluster of `workers`
+    processes, default one per core, is started and stopped here); `on_row` is called with
+    each row as it is stored."""
+    if scheduler is not None and memory_per_worker is not None:
+        raise UsageError("--memory-per-worker is for the local cluster: with --scheduler, "
+                         "the workers' own --memory-limit holds")
+    say = progress or (lambda text: None)
+    expanded = expand(spec)
+    cells = [cell for cell, _ in expanded]
+    store = ResultStore(out)
+    finished = store.finished()
+    todo = [(cell, mission) for cell, mission in expanded
+            if cell.id not in finished
+            or (retry_failed and finished[cell.id]["status"] != "ok")]
+    if len(todo) < len(cells):
+        say(f"{len(cells) - len(todo)} of {len(cells)} cells finished before: skipped")
+    if todo:
+        with _client(scheduler, workers, memory_per_worker, say) as client:
+            _run(client, todo, store, len(cells) - len(todo), len(cells), say, on_row)
+    finished = store.finished()
+    rows = [finished[cell.id] for cell in cells]
+    return SweepResult(cells, rows, len(todo), store.write_table(rows), store)
+
+
+# ---- the cluster --------------------------------------------------------------------------
+@contextmanager
+def _client(scheduler, workers, memory_per_worker, say):
+    from dask.distributed import Client
+    if scheduler is not None:
+        with Client(scheduler) as client:
+            if workers:
+                say(f"waiting for {workers} workers at {scheduler}")
+                client.wait_for_workers(workers)
+            _announce(client, say)
+            yield client
+        return
+    from dask.distributed import LocalCluster
+    count = workers or os.cpu_count() or 1
+    limit = _worker_memory(memory_per_worker, count)
+    with LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
+                      memory_limit=limit, resources={"MEMORY": limit},
+                      dashboard_address=":0") as cluster, \
+            Client(cluster) as client:
+        _announce(client, say)
+        yield client
+
+
+def _worker_memory(text: str | None, count: int) -> int:
+    from uvcheck.compiler.memory import available_bytes, parse_bytes
+    return parse_bytes(text) if text is not None else available_bytes() // count
+
+
+def _has_dashboard() -> bool:
+    try:
+        import bokeh  # noqa: F401  (the dashboard needs it)
+    except ImportError:
+        return False
+    return True
+
+
+def _announce(client, say) -> None:
+    workers = client.scheduler_info()["workers"]
+    dashboard = client.dashboard_link if _has_dashboard() else "none (pip install bokeh)"
+    say(f"cluster: {client.scheduler.address}, {len(workers)} workers; dashboard: "
+        f"{dashboard}")
+
+
+# ---- running ------------------------------------------------------------------------------
+def _run(client, todo, store, done, total, say, on_row) -> None:
+    from dask.distributed import as_completed
+    workers = client.scheduler_info()["workers"].values()
+    limits = [w.get("memory_limit") or 0 for w in workers]
+    budget = int(min(limits) * WORKER_SHARE) if limits and min(limits) > 0 else None
+    largest = max(limits) if limits else 0
+    with_resources = bool(workers) and all("MEMORY" in w.get("resources", {}) for w in workers)
+    clock = _Clock(done, total, say)
+    run = uuid.uuid4().hex[:8]  # keys of this run only: a cancelled run leaves none behind
+    futures = {}
+    for cell, mission in todo:
+        need, refusal = _memory_need(cell, mission, cell.max_memory or budget)
+        if refusal is not None:  # refused up front: the guard's message, no task
+            row = base_row(cell) | {"status": "error", "error": refusal, "seconds": 0.0}
+            _store(store, row, None, clock, cell, on_row)
+            continue
+        resources = {"MEMORY": min(need, largest)} if with_resources and need else None
+        future = client.submit(run_cell, cell, budget, key=f"cell-{cell.id}-{run}", pure=False,
+                               resources=resources)
+        futures[future] = cell
+    try:
+        for future in as_completed(list(futures)):
+            cell = futures.pop(future)
+            if future.status == "finished":
+                row, rewards = future.result()
+            else:  # a failure that is not the user's (a bug, a worker killed too often)
+                error = future.exception()
+                row = base_row(cell) | {"status": "error", "seconds": None,
+                                        "error": f"{type(error).__name__}: {error}"}
+                rewards = None
+            _store(store, row, rewards, clock, cell, on_row)
+    finally:
+        client.cancel(list(futures))
+
+
+def _store(store, row, rewards, clock, cell, on_row) -> None:
+    store.append(row, rewards)
+    clock.tick(cell, row)
+    if on_row:
+        on_row(row)
+
+
+def _memory_need(cell: Cell, mission, budget: int | None) -> tuple[int, str | None]:
+    """Bytes the cell's models take (the guard's estimates), and the guard's message if the
+    model the API guards (the planning model; not the world, whose exact evaluation is
+    skipped with a note when it does not fit) is beyond `budget`."""
+    from uvcheck.api import parse_variant
+    from uvcheck.compiler.memory import guard
+    from uvcheck.compiler.spaces import estimate_bytes
+    from uvcheck.compiler.variants import WORLD
+    planning = None if cell.variant == BASELINE else (parse_variant(cell.variant)
+                                                      or mission.variant)
+    world = parse_variant(cell.world) or WORLD if cell.kind == "simulate" and cell.exact \
+        else None
+    try:
+        need = sum(estimate_bytes(mission, v, cell.horizon_steps)
+                   for v in {planning, world} - {None})
+        if planning is not None and budget is not None:
+            guard(mission, planning, cell.horizon_steps, budget)
+    except BudgetError as err:
+        return need, str(err)
+    except UvcheckError:
+        return 0, None  # not estimable here: the cell reports why
+    return need, None
+
+
+class _Clock:
+    """`[12/42] ... ok (2.3 s); about 1 min 20 s left` on stderr as each cell ends."""
+
+    def __init__(self, done: int, total: int, say):
+        self.done, self.total, self.say = done, total, say
+        self.first, self.started, self.failed = done, time.perf_counter(), 0
+
+    def tick(self, cell: Cell, row: dict) -> None:
+        self.done += 1
+        ok = row["status"] == "ok"
+        self.failed += not ok
+        ran = self.done - self.first
+        left = (time.perf_counter() - self.started) / ran * (self.total - self.done)
+        what = f"ok ({row['seconds']:.1f} s)" if ok else f"error: {row['error']}"
+        failed = f", {self.failed} failed" if self.failed else ""
+        self.say(f"[{self.done}/{self.total}{failed}] {cell.describe()}: {what}; "
+                 f"{_duration(left)} left")
+
+
+def _duration(seconds: float) -> str:
+    """A time left, as the progress lines show it.
+
+    >>> _duration(42.4), _duration(125), _duration(7300)
+    ('about 42 s', 'about 2 min 5 s', 'about 2 h 1 min')
+    """
+    if seconds < 60:
+        return f"about {seconds:.0f} s"
+    if seconds < 3600:
+        return f"about {seconds // 60:.0f} min {seconds % 60:.0f} s"
+    return f"about {seconds // 3600:.0f} h {seconds % 3600 // 60:.0f} min"
