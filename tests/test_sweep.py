@@ -282,3 +282,22 @@ def test_a_bound_a_model_cannot_have_is_refused_at_the_bound(tmp_path):
     with pytest.raises(SpecError) as caught:
         expand(load_spec(path))
     assert str(caught.value).startswith(f"{path}:3:10: {ONE_SHELF}, alpha 0,0,1: alpha gives")
+
+
+def test_a_failing_cell_is_a_row_with_its_error_and_the_rest_go_on(cluster, tmp_path):
+    local, _ = cluster
+    spec = load_spec(write_spec(tmp_path, f"""
+        [sweep]
+        models = ["{ONE_SHELF}"]
+        variants = ["I-AD-FN"]
+        horizons = ["30s"]
+        [check]
+        properties = ['Pmax=? [ F "nowhere" ]']
+        [simulate]
+        runs = 10
+        """))
+    result = run_sweep(spec, tmp_path / "out", scheduler=local.scheduler_address)
+    checked, simulated = result.rows
+    assert checked["status"] == "error" and "nowhere" in checked["error"]
+    assert simulated["status"] == "ok" and result.failed == [checked]
+    assert ",error," in result.table.read_text().splitlines()[1]

@@ -104,13 +104,14 @@ def expand(spec: SweepSpec) -> list[tuple[Cell, object]]:
 
 
 def run_cell(cell: Cell, budget: int | None = None) -> tuple[dict, object]:
-    """Run one cell (on a worker): its row, and its total rewards if the cell keeps them.
+    """Run one cell (on a worker) within `budget` bytes (default: the spec's max_memory, else
+    the API's default): its row, and its total rewards if the cell keeps them.
     A failure the user can cause (UvcheckError) is the row's error; the rest go on."""
     from uvcheck import api
     started = time.perf_counter()
     row = base_row(cell)
     rewards = None
-    memory = cell.max_memory or budget
+    memory = budget if budget is not None else cell.max_memory
     try:
         if cell.kind == "check":
             result = api.check(cell.model, horizon=cell.horizon, alpha=cell.alpha,

@@ -114,20 +114,21 @@ def _run(client, todo, store, done, total, say, on_row) -> None:
     workers = client.scheduler_info()["workers"].values()
     limits = [w.get("memory_limit") or 0 for w in workers]
     budget = int(min(limits) * WORKER_SHARE) if limits and min(limits) > 0 else None
-    largest = max(limits) if limits else 0
-    with_resources = bool(workers) and all("MEMORY" in w.get("resources", {}) for w in workers)
+    room = [w.get("resources", {}).get("MEMORY") for w in workers]
+    largest = max(room) if room and None not in room else None  # None: no MEMORY resource
     clock = _Clock(done, total, say)
     run = uuid.uuid4().hex[:8]  # keys of this run only: a cancelled run leaves none behind
     futures = {}
     for cell, mission in todo:
-        need, refusal = _memory_need(cell, mission, cell.max_memory or budget)
+        cell_budget = min(filter(None, (cell.max_memory, budget)), default=None)
+        need, refusal = _memory_need(cell, mission, cell_budget)
         if refusal is not None:  # refused up front: the guard's message, no task
             row = base_row(cell) | {"status": "error", "error": refusal, "seconds": 0.0}
             _store(store, row, None, clock, cell, on_row)
             continue
-        resources = {"MEMORY": min(need, largest)} if with_resources and need else None
-        future = client.submit(run_cell, cell, budget, key=f"cell-{cell.id}-{run}", pure=False,
-                               resources=resources)
+        resources = {"MEMORY": min(need, largest)} if largest and need else None
+        future = client.submit(run_cell, cell, cell_budget, key=f"cell-{cell.id}-{run}",
+                               pure=False, resources=resources)
         futures[future] = cell
     try:
         for future in as_completed(list(futures)):
