@@ -7,6 +7,7 @@ import json
 import os
 import signal
 import textwrap
+import time
 from pathlib import Path
 
 import numpy as np
@@ -86,20 +87,34 @@ def test_a_sweep_on_two_workers_equals_the_serial_results(cluster, serial, tmp_p
 def test_a_killed_worker_loses_no_cell_and_duplicates_no_row(cluster, serial, tmp_path):
     local, client = cluster
     spec = load_spec(write_spec(tmp_path, GRID))
-    killed = []
+    killed, stored = [], []
 
-    def kill_a_busy_worker(row):
-        if killed:
-            return
-        busy = [addr for addr, keys in client.processing().items() if keys]
-        if busy:
-            pid = client.run(os.getpid, workers=busy[:1])[busy[0]]
+    def kill_one_of(workers) -> None:
+        if workers:
+            pid = client.run(os.getpid, workers=workers[:1])[workers[0]]
             os.kill(pid, signal.SIGKILL)
             killed.append(pid)
 
+    def replaced() -> None:
+        """Wait until the nanny's new worker has joined and the dead one is gone."""
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline:
+            pids = client.run(os.getpid).values() if killed else ()
+            if len(pids) == 2 and not set(killed) & set(pids):
+                return
+            time.sleep(0.2)
+
+    def on_row(row):
+        stored.append(row)
+        if len(stored) == 1:  # a worker in the middle of a cell
+            kill_one_of([addr for addr, keys in client.processing().items() if keys])
+        elif len(stored) == 4:  # one that holds finished cells whose rows are not stored yet
+            replaced()
+            kill_one_of([addr for addr, keys in client.has_what().items() if keys]
+                        or [addr for addr, keys in client.processing().items() if keys])
+
     out = tmp_path / "out"
-    result = run_sweep(spec, out, scheduler=local.scheduler_address,
-                       on_row=kill_a_busy_worker)
+    result = run_sweep(spec, out, scheduler=local.scheduler_address, on_row=on_row)
     assert killed
     lines = (out / "results.jsonl").read_text().splitlines()
     ids = [json.loads(line)["cell"] for line in lines]
@@ -108,7 +123,7 @@ def test_a_killed_worker_loses_no_cell_and_duplicates_no_row(cluster, serial, tm
         expected = serial[row["cell"]]
         assert numbers(row) == expected, {k: (v, expected.get(k)) for k, v in row.items()
                                           if k not in TIMES and v != expected.get(k)}
-    client.wait_for_workers(2)  # the nanny restarts the killed worker for the next tests
+    replaced()  # for the next tests
 
 
 def test_an_interrupted_sweep_resumes_and_ends_with_the_same_table(cluster, serial,

@@ -133,16 +133,24 @@ def _run(client, todo, store, done, total, say, on_row) -> None:
     try:
         for future in as_completed(list(futures)):
             cell = futures.pop(future)
-            if future.status == "finished":
-                row, rewards = future.result()
-            else:  # a failure that is not the user's (a bug, a worker killed too often)
-                error = future.exception()
-                row = base_row(cell) | {"status": "error", "seconds": None,
-                                        "error": f"{type(error).__name__}: {error}"}
-                rewards = None
+            row, rewards = _outcome(future, cell)
             _store(store, row, rewards, clock, cell, on_row)
     finally:
         client.cancel(list(futures))
+
+
+def _outcome(future, cell: Cell) -> tuple[dict, object]:
+    """The cell's row. A result lost with its worker since the task ended is computed
+    again (`result` waits for it); a task that failed (a bug, or `KilledWorker` when its
+    worker died too often) is a failed cell; anything else (the scheduler gone) stops the
+    sweep, and the cell runs on resume."""
+    try:
+        return future.result()
+    except Exception as error:
+        if future.status != "error":
+            raise
+        return base_row(cell) | {"status": "error", "seconds": None,
+                                 "error": f"{type(error).__name__}: {error}"}, None
 
 
 def _store(store, row, rewards, clock, cell, on_row) -> None:
