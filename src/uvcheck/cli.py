@@ -37,6 +37,8 @@ _LAZY_GROUPS = {
            "UV disinfection domain: irradiation model and distributions."),
     "maps": ("uvcheck.maps.cli", "maps", "Import, generate and plot topological maps."),
     "cleaning": ("uvcheck.cleaning.cli", "cleaning", "The cleaning domain: library and models."),
+    "sweep": ("uvcheck.sweeps.cli", "sweep",
+              "Run every cell of the sweep SPEC (a .toml file, or the name of a shipped spec)."),
 }
 
 
