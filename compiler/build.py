@@ -50,7 +50,8 @@ class CompiledModel:
         factors = self.mdp.factors
         target = target_of(prop.target, factors, self.mission.time_step,
                            lambda k: self.space.location_levels(factors, k))
-        reward = self.mdp.rewards[prop.reward] if prop.kind == QueryKind.REWARD else None
+        reward = (self.mdp.rewards[prop.reward]
+                  if prop.kind == QueryKind.REWARD and prop.reward is not None else None)
         return Query(prop.kind, prop.direction, target, reward)
 
 

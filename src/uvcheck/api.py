@@ -31,8 +31,11 @@ from uvcheck.engine.sweep import TimedSolution, solve
 from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.files import write_atomic, writing
 
-if TYPE_CHECKING:  # the tour planner (networkx) loads only when --alpha is used
+if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alpha is used
+    from numpy.random import SeedSequence
+
     from uvcheck.compiler.alpha import AlphaBound
+    from uvcheck.compiler.policies import Policy
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "CheckResult", "Job", "PolicyResult",
            "SimulationReport", "check", "explicit_mdp", "export_prism", "load",
@@ -277,7 +280,7 @@ class PolicyResult:
     """An optimal policy, and where it was written."""
 
     mission: m.Mission
-    policy: object  # compiler.policies.Policy
+    policy: Policy
     horizon_seconds: float
     alpha: AlphaBound | None
     rows: int | None = None
@@ -339,7 +342,7 @@ class SimulationReport:
     memory: int  # controller memory values (1: memoryless)
     notes: tuple[str, ...] = ()
     timings: dict[str, float] = field(default_factory=dict)
-    policy: object = None  # compiler.policies.Policy, when a policy was executed
+    policy: Policy | None = None  # when a policy was executed
 
     def as_dict(self) -> dict:
         data = {"model": self.mission.name, "file": self.mission.source, "world": self.world,
@@ -359,7 +362,7 @@ class SimulationReport:
 
 def simulate(path: str | Path, horizon: str | float | None = None,
              alpha: str | tuple | None = None, variant: str | None = None,
-             world: str | None = None, runs: int = 1000, seed: int = 1,
+             world: str | None = None, runs: int = 1000, seed: int | SeedSequence = 1,
              baseline: bool = False, target_level: int | None = None,
              policy_file: str | Path | None = None, exact: bool = True,
              max_memory: str | int | None = None, policy_out: str | Path | None = None,

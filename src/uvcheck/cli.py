@@ -108,7 +108,7 @@ class _Progress:
 
     def __init__(self, enabled: bool):
         self.enabled = enabled and sys.stderr.isatty()
-        self.started = None
+        self.started: float | None = None
 
     def __call__(self, name: str, done: int, total: int) -> None:
         import time

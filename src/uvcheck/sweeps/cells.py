@@ -10,7 +10,7 @@ from __future__ import annotations
 import hashlib
 import json
 import time
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from uvcheck import __version__
@@ -78,24 +78,24 @@ def expand(spec: SweepSpec) -> list[tuple[Cell, object]]:
                 job = prepare(mission, seconds, alpha)
             except UvcheckError as err:
                 raise SpecError(f"{path}, {bound.label}: {err.message}", bound.pos) from None
-            common = dict(model=str(path), model_sha256=digest, bound=bound.label,
-                          horizon=seconds, alpha=alpha, horizon_seconds=job.horizon_seconds,
-                          horizon_steps=job.horizon_steps,
-                          max_memory=spec.max_memory)
+            base = Cell("check", str(path), digest, None, bound.label, seconds, alpha,
+                        job.horizon_seconds, job.horizon_steps, (i, b, 0),
+                        max_memory=spec.max_memory)
             for r, variant in enumerate(spec.variants):
                 index = (i, b, r)
                 if spec.check is not None and variant != BASELINE:
-                    cells.append((Cell("check", variant=variant, index=index,
-                                       properties=spec.check.properties,
-                                       count_states=spec.check.count_states, **common),
-                                  mission))
+                    cells.append((replace(base, variant=variant, index=index,
+                                          properties=spec.check.properties,
+                                          count_states=spec.check.count_states), mission))
                 sim = spec.simulate
-                for seed in sim.seeds if sim is not None else ():
+                if sim is None:
+                    continue
+                for seed in sim.seeds:
                     stream = (seed, i, b, r) if sim.streams == "independent" else None
-                    cells.append((Cell("simulate", variant=variant, index=index, seed=seed,
-                                       stream=stream, runs=sim.runs, world=sim.world,
-                                       exact=sim.exact, keep_rewards=sim.keep_rewards,
-                                       **common), mission))
+                    cells.append((replace(base, kind="simulate", variant=variant, index=index,
+                                          seed=seed, stream=stream, runs=sim.runs,
+                                          world=sim.world, exact=sim.exact,
+                                          keep_rewards=sim.keep_rewards), mission))
     ids = [cell.id for cell, _ in cells]
     if len(set(ids)) != len(ids):
         raise SpecError("the grid holds the same cell twice (a model, variant or bound is "
@@ -127,6 +127,7 @@ def run_cell(cell: Cell, budget: int | None = None) -> tuple[dict, object]:
             import numpy as np
             seed = np.random.SeedSequence(cell.stream) if cell.stream else cell.seed
             baseline = cell.variant == BASELINE
+            assert cell.runs is not None, "a simulate cell has its number of runs"
             report = api.simulate(cell.model, horizon=cell.horizon, alpha=cell.alpha,
                                   variant=None if baseline else cell.variant,
                                   world=cell.world, runs=cell.runs, seed=seed,

@@ -22,6 +22,7 @@ import re
 import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
+from typing import NoReturn
 
 from uvcheck.errors import Location, UsageError, UvcheckError
 
@@ -117,7 +118,7 @@ class _Reader:
     def __init__(self, path: Path, text: str, data: dict):
         self.path, self.lines, self.data = path, text.splitlines(), data
 
-    def fail(self, table: str, key: str | None, message: str):
+    def fail(self, table: str, key: str | None, message: str) -> NoReturn:
         raise SpecError(message, self.place(table, key))
 
     def place(self, table: str, key: str | None) -> Location:

@@ -50,6 +50,7 @@ def table1_spec(partial: Path, full: Path, runs: int, seed: int, max_memory=None
     spec = load_spec(SHIPPED["table1"]).with_models(
         (partial, full), alpha_from=None if per_map_bounds else partial)
     budget = parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
+    assert spec.simulate is not None, "the shipped Table I spec simulates"
     return replace(spec, max_memory=budget,
                    simulate=replace(spec.simulate, runs=runs, seeds=(seed,), exact=exact))
 
