@@ -32,6 +32,9 @@ class TimedMDP:
     - `initial`: the column of layer τ = 0 the mission starts in (a configuration or a chance
       node).
     - `factors`: per configuration, the value of each state factor (for labels and display).
+    - `earliest`, `chance_earliest` (optional): the earliest step at which each configuration
+      and chance node can occur, non-decreasing; layer τ then needs only the prefix of
+      configurations with earliest ≤ τ (`engine.prefix`). None: every layer needs them all.
     """
 
     horizon_steps: int
@@ -46,6 +49,8 @@ class TimedMDP:
     rewards: dict[str, np.ndarray]
     initial: int
     factors: dict[str, np.ndarray] = field(default_factory=dict)
+    earliest: np.ndarray | None = None
+    chance_earliest: np.ndarray | None = None
 
     @property
     def width(self) -> int:

@@ -1,0 +1,346 @@
+"""The free-navigation configurations a time bound reaches, with the earliest step of each.
+
+e(c), the earliest step at which configuration c can occur, is a shortest path over
+configurations where every choice costs its *minimum* delay. The exploration runs rounds
+τ = 0, 1, ..., H of a bucket queue: the configurations first met at τ are expanded all at
+once (every move from their node, every service step of the task there) and their
+successors land in the buckets τ + δ_min. Keys are packed level words (`level_keys`), so
+the cost follows the reachable configurations, never the levels^N of the dense layout.
+
+`ReachableLayout` numbers the configurations in order of e(c) (so the configurations of
+layer τ are a prefix, see `engine.prefix`), and the chance nodes (an arrival whose
+difficulty is not drawn yet) likewise; its lookups turn factors into indices.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+
+import numpy as np
+import scipy.sparse as sp
+
+from uvcheck.errors import BudgetError
+
+from . import model as m
+from .free_navigation import service_steps
+from .level_keys import KeyCodec, SortedRuns
+from .variants import DifficultyMode, ServiceMode, Variant
+
+BYTES_PER_ENTRY = 80  # as the dense guard (memory.py): COO columns while assembling + CSR
+BYTES_PER_VALUE = 8
+
+
+@dataclass(frozen=True, eq=False)
+class Distributions:
+    """The mission's delays in steps, as the builder and the exploration read them."""
+
+    observed: bool
+    adaptive: bool  # re-draw after each service step (I-AD)
+    single: bool
+    n_difficulties: int  # D: difficulty codes 0..D-1, and D = chance
+    node_task: np.ndarray  # task index per node, -1
+    level_counts: np.ndarray  # L_k + 1
+    support: np.ndarray  # (K, D) bool: P_k(d) > 0
+    draws: np.ndarray  # per node: an arrival there draws the difficulty (a chance node)
+    edges: list  # (source, target, steps, probs) per edge, in the mission's order
+    serves: dict  # (k, low, high, d) -> (steps, probs); d = 0 where none is observed
+
+    @classmethod
+    def of(cls, mission: m.Mission, variant: Variant) -> "Distributions":
+        observed = variant.difficulty is not DifficultyMode.NONE
+        single = variant.service is ServiceMode.SINGLE
+        n_diff = len(mission.difficulty_names) if observed else 1
+        node_task = np.full(len(mission.nodes), -1, np.int64)
+        for k, task in enumerate(mission.tasks):
+            node_task[task.node] = k
+        counts = np.array([mission.services[t.service].max_level + 1 for t in mission.tasks],
+                          np.int64)
+        support = np.zeros((len(mission.tasks), n_diff), bool)
+        serves = {}
+        for k, task in enumerate(mission.tasks):
+            if observed:
+                support[k] = np.asarray(task.difficulty[:n_diff]) > 0
+            top = int(counts[k]) - 1
+            for low in range(top):
+                for high in (range(low + 1, top + 1) if single else (low + 1,)):
+                    for d in range(n_diff):
+                        serves[(k, low, high, d)] = service_steps(mission, task, low, high,
+                                                                  d if observed else None)
+        edges = [(e.source, e.target, *e.travel.steps(mission.time_step)) for e in mission.edges]
+        return cls(observed, variant.difficulty is DifficultyMode.ADAPTIVE and not single,
+                   single, n_diff, node_task, counts, support,
+                   (node_task >= 0) & observed, edges, serves)
+
+    @property
+    def max_step(self) -> int:
+        """The most levels one service action raises."""
+        return int(self.level_counts.max()) - 1 if self.single and len(self.level_counts) else 1
+
+    @cached_property
+    def serve_min(self) -> np.ndarray:
+        """(K, Lmax, Lmax + 1, D): the shortest delay of each service action (0: none)."""
+        top = int(self.level_counts.max()) if len(self.level_counts) else 1
+        table = np.zeros((len(self.level_counts), top, top + 1, self.n_difficulties), np.int64)
+        for (k, low, high, d), (steps, _) in self.serves.items():
+            table[k, low, high, d] = steps.min()
+        return table
+
+    @cached_property
+    def moves_by_source(self):
+        """(first edge per node + total, edge ids ordered by source, target, shortest delay)."""
+        source = np.array([e[0] for e in self.edges], np.int64)
+        order = np.argsort(source, kind="stable")
+        first = np.searchsorted(source[order], np.arange(len(self.node_task) + 1))
+        target = np.array([e[1] for e in self.edges], np.int64)
+        shortest = np.array([e[2].min() for e in self.edges], np.int64)
+        return first, order, target, shortest
+
+    def entries_per_config(self) -> int:
+        """An upper bound on the outcome entries of one configuration (for the guard)."""
+        first, order, _, _ = self.moves_by_source
+        per_edge = np.array([len(e[2]) for e in self.edges], np.int64)[order]
+        moves = max([int(per_edge[first[n]:first[n + 1]].sum())
+                     for n in range(len(first) - 1)] + [0])
+        serve = max([len(s) for s, _ in self.serves.values()] + [0])
+        return 1 + moves + self.max_step * serve
+
+
+@dataclass(frozen=True, eq=False)
+class ReachableLayout:
+    """The reachable configurations and chance nodes, each numbered in order of e(c)."""
+
+    mission: m.Mission
+    variant: Variant
+    horizon_steps: int
+    dists: Distributions
+    codec: KeyCodec
+    keys: np.ndarray  # (C, W) uint64, by e(c)
+    earliest: np.ndarray  # e(c), non-decreasing
+    chance_keys: np.ndarray  # (A, W), code = chance
+    chance_earliest: np.ndarray
+
+    @property
+    def n_configs(self) -> int:
+        return len(self.keys)
+
+    @property
+    def n_chance(self) -> int:
+        return len(self.chance_keys)
+
+    @property
+    def end_column(self) -> int:
+        return self.n_configs + self.n_chance
+
+    @cached_property
+    def _index(self):
+        """Every column's key sorted, and the column (config, then chance) of each."""
+        both = self.codec.sortable(np.concatenate([self.keys, self.chance_keys]))
+        order = np.argsort(both, kind="stable")
+        return both[order], order
+
+    def column_of(self, keys: np.ndarray) -> np.ndarray:
+        """The column of each key row (a configuration or a chance node), -1 where the key
+        is not reachable within the horizon."""
+        ordered, column = self._index
+        if len(ordered) == 0:
+            return np.full(len(keys), -1, np.int64)
+        query = self.codec.sortable(keys)
+        at = np.minimum(np.searchsorted(ordered, query), len(ordered) - 1)
+        return np.where(ordered[at] == query, column[at], -1).astype(np.int64)
+
+    def lookup(self, node, levels, difficulty, served) -> np.ndarray:
+        """The configuration of each (node, levels (n × K), difficulty, served), -1 where it
+        is not reachable within the horizon (or not a state of this variant)."""
+        node = np.asarray(node, np.int64)
+        levels = np.asarray(levels, np.int64).reshape(len(node), -1)
+        difficulty = np.asarray(difficulty, np.int64)
+        served = np.asarray(served, np.int64)
+        counts, node_task = self.dists.level_counts, self.dists.node_task
+        safe = np.clip(node, 0, len(node_task) - 1)
+        task = node_task[safe]
+        code = np.where(self.dists.draws[safe], difficulty, 0)
+        ok = ((node >= 0) & (node < len(node_task))
+              & ((levels >= 0) & (levels < counts)).all(axis=1)
+              & (code >= 0) & (code < self.dists.n_difficulties)
+              & (served >= 0) & (served <= (self.dists.single & (task >= 0))))
+        keys = self.codec.encode(np.where(ok, node, 0), np.where(ok, code, 0),
+                                 np.where(ok, served, 0), np.where(ok[:, None], levels, 0))
+        column = self.column_of(keys)
+        return np.where(ok & (column >= 0) & (column < self.n_configs), column, -1)
+
+    def factors(self) -> dict[str, np.ndarray]:
+        """As the dense layout's: node, difficulty (-1 where none is observed), levels
+        (C × K int8), served."""
+        node, code, served = self.codec.header(self.keys)
+        difficulty = np.where(self.dists.draws[node], code, -1)
+        return {"node": node.astype(np.int32), "difficulty": difficulty.astype(np.int8),
+                "levels": self.codec.levels(self.keys), "served": served.astype(np.int8)}
+
+    def chance_matrix(self) -> sp.csr_matrix:
+        """Per chance node, its distribution over the configurations of each difficulty."""
+        node, _, _ = self.codec.header(self.chance_keys)
+        rows, cols, vals = [], [], []
+        for d in range(self.dists.n_difficulties):
+            p = np.array([self.mission.tasks[k].difficulty[d] if len(
+                self.mission.tasks[k].difficulty) > d else 0.0
+                for k in range(len(self.mission.tasks))] + [0.0])[self.dists.node_task[node]]
+            hit = np.flatnonzero(p > 0)
+            target = self.column_of(self.codec.with_header(self.chance_keys[hit], node[hit], d, 0))
+            rows.append(hit), cols.append(target), vals.append(p[hit])
+        if not rows or not sum(len(r) for r in rows):
+            return sp.csr_matrix((self.n_chance, self.n_configs))
+        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                             shape=(self.n_chance, self.n_configs))
+
+
+class Explorer:
+    """The rounds of the bucket queue (see the module docstring)."""
+
+    def __init__(self, mission: m.Mission, variant: Variant, horizon_steps: int):
+        self.mission, self.variant, self.horizon = mission, variant, horizon_steps
+        self.dists = dists = Distributions.of(mission, variant)
+        n_codes = dists.n_difficulties + (1 if dists.observed else 0)
+        self.codec = KeyCodec.of(dists.level_counts, len(mission.nodes), n_codes)
+        self.chance = dists.n_difficulties  # the difficulty code of a chance node
+        self.pending: dict[int, list[np.ndarray]] = {}
+        self.seen = SortedRuns()
+        self.rounds: list[tuple[int, np.ndarray]] = []  # (τ, new keys)
+        self.n_configs = self.n_chance = 0
+
+    # ---- arrivals ----------------------------------------------------------------------
+    def arrival(self, keys: np.ndarray, node: np.ndarray) -> np.ndarray:
+        """Keys landed in on arriving at `node` with the levels of `keys`: the chance node
+        where the difficulty is drawn there, else the configuration (served cleared)."""
+        code = np.where(self.dists.draws[node], self.chance, 0)
+        return self.codec.with_header(keys, node, code, 0)
+
+    def push(self, tau: int, keys: np.ndarray, delays: np.ndarray) -> None:
+        """Successor keys met at τ + delay (chance nodes bring their configurations along)."""
+        keep = tau + delays <= self.horizon
+        keys, delays = keys[keep], delays[keep]
+        node, code, _ = self.codec.header(keys)
+        drawn = self.dists.observed & (code == self.chance)
+        if drawn.any():
+            task = self.dists.node_task[node[drawn]]
+            parts, part_delays = [keys], [delays]
+            for d in range(self.dists.n_difficulties):
+                hit = self.dists.support[task, d]
+                parts.append(self.codec.with_header(keys[drawn][hit], node[drawn][hit], d, 0))
+                part_delays.append(delays[drawn][hit])
+            keys, delays = np.concatenate(parts), np.concatenate(part_delays)
+        for delay in np.unique(delays):
+            self.pending.setdefault(tau + int(delay), []).append(keys[delays == delay])
+
+    # ---- one round ---------------------------------------------------------------------
+    def step(self, tau: int) -> int:
+        """Round τ: settle the keys first met at τ and push their successors; returns how
+        many were new."""
+        batch = self.pending.pop(tau, None)
+        if not batch:
+            return 0
+        codec = self.codec
+        keys = np.unique(codec.sortable(np.concatenate(batch)))
+        keys = keys[~self.seen.contains(keys)]
+        if not len(keys):
+            return 0
+        self.seen.add(keys)
+        keys = codec.rows(keys)
+        self.rounds.append((tau, keys))
+        node, code, served = codec.header(keys)
+        configs = ~(self.dists.observed & (code == self.chance))
+        self.n_configs += int(configs.sum())
+        self.n_chance += int((~configs).sum())
+        keys, node, code, served = keys[configs], node[configs], code[configs], served[configs]
+        self._push_moves(tau, keys, node)
+        self._push_serves(tau, keys, node, code, served)
+        return len(configs)
+
+    def _push_moves(self, tau, keys, node):
+        first, order, target, shortest = self.dists.moves_by_source
+        degree = first[node + 1] - first[node]
+        owner = np.repeat(np.arange(len(keys)), degree)
+        rank = np.arange(len(owner)) - np.repeat(np.cumsum(degree) - degree, degree)
+        edge = order[first[node[owner]] + rank]
+        self.push(tau, self.arrival(keys[owner], target[edge]), shortest[edge])
+
+    def _push_serves(self, tau, keys, node, code, served):
+        d = self.dists
+        task = d.node_task[node]
+        here = np.flatnonzero((task >= 0) & (served == 0))
+        if not len(here):
+            return
+        keys, node, code, task = keys[here], node[here], code[here], task[here]
+        low = self.codec.level(keys, task)
+        for by in range(1, d.max_step + 1):
+            can = low + by < d.level_counts[task]
+            if not can.any():
+                continue
+            k, lo, c, n = task[can], low[can], code[can], node[can]
+            raised = self.codec.raised(keys[can], k, by)
+            if d.adaptive:
+                successor = self.arrival(raised, n)
+            else:
+                successor = self.codec.with_header(raised, n, c, int(d.single))
+            self.push(tau, successor, d.serve_min[k, lo, lo + by, c])
+
+    # ---- the whole exploration ---------------------------------------------------------
+    def start(self) -> None:
+        start = np.array([self.mission.start])
+        zero = self.codec.encode(start, [0], [0], np.zeros((1, self.codec.n_tasks)))
+        self.push(0, self.arrival(zero, start), np.array([0]))
+
+    def layout(self) -> ReachableLayout:
+        keys = np.concatenate([k for _, k in self.rounds]) if self.rounds else \
+            np.zeros((0, self.codec.n_words), np.uint64)
+        earliest = np.repeat([t for t, _ in self.rounds], [len(k) for _, k in self.rounds]
+                             ).astype(np.int64)
+        _, code, _ = self.codec.header(keys)
+        drawn = self.dists.observed & (code == self.chance)
+        return ReachableLayout(self.mission, self.variant, self.horizon, self.dists, self.codec,
+                               keys[~drawn], earliest[~drawn], keys[drawn], earliest[drawn])
+
+
+def reachable_bytes(n_configs: int, n_chance: int, horizon_steps: int, entries: int,
+                    max_delay: int, words: int) -> int:
+    """Peak bytes of building and solving over these configurations (upper side)."""
+    width = n_configs + n_chance + 1
+    keys = (n_configs + n_chance) * words * 8 * 4  # rounds, runs, the index, a sort
+    window = (2 * (max_delay + 1) + 2) * width * BYTES_PER_VALUE
+    policy = (horizon_steps + 1) * n_configs  # int8 choices, when kept
+    return int(n_configs * entries * BYTES_PER_ENTRY + window + policy + keys)
+
+
+def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
+            budget: int | None = None, give_up_above: int | None = None,
+            hint=None) -> ReachableLayout | None:
+    """The reachable layout of `variant` within `horizon_steps`; None as soon as more than
+    `give_up_above` configurations are met (the dense layout is then the better choice);
+    BudgetError as soon as the configurations met so far need more than `budget` bytes
+    (`hint(steps that fit)` words the way out)."""
+    explorer = Explorer(mission, variant, horizon_steps)
+    entries = explorer.dists.entries_per_config()
+    longest = max([int(s.max()) for _, _, s, _ in explorer.dists.edges]
+                  + [int(s.max()) for s, _ in explorer.dists.serves.values()] + [1])
+    explorer.start()
+    fits = -1  # the longest horizon (in steps) whose reachable configurations fit
+    for tau in range(horizon_steps + 1):
+        explorer.step(tau)
+        if give_up_above is not None and explorer.n_configs > give_up_above:
+            return None
+        if budget is None:
+            continue
+        need = reachable_bytes(explorer.n_configs, explorer.n_chance, horizon_steps, entries,
+                               longest, explorer.codec.n_words)
+        if need > budget:
+            raise BudgetError(_stop_message(variant, horizon_steps, tau, explorer, need,
+                                            budget, hint(fits) if hint else ""))
+        fits = tau
+    return explorer.layout()
+
+
+def _stop_message(variant, horizon_steps, tau, explorer, need, budget, hint) -> str:
+    from .memory import _gb
+    return (f"{variant} at {horizon_steps} steps: the exploration met "
+            f"{explorer.n_configs:,} reachable configurations by step {tau}, which need "
+            f"{_gb(need)}, more than the memory budget of {_gb(budget).removeprefix('about ')}"
+            f" (--max-memory){hint}")
