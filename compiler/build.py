@@ -36,6 +36,7 @@ class CompiledModel:
     tour: "Tour | None" = None  # the fixed tour of a TSP variant
     # location k -> its level per configuration, or None where the state does not keep it
     location_levels: Callable | None = None
+    layout: str = "dense"  # how the configurations are numbered: "dense" or "reachable"
 
     def query(self, prop: m.Property) -> Query:
         """The engine query of `prop`; ModelError if this variant's state cannot answer it."""
@@ -71,18 +72,35 @@ def check_variant(mission: m.Mission, variant: Variant) -> None:
                              f"{', '.join(missing)}, which {variant} needs", service.pos)
 
 
+LAYOUTS = ("dense", "reachable", "auto")
+
+
 def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
-          max_memory: int | None = None) -> CompiledModel:
+          max_memory: int | None = None, layout: str = "dense") -> CompiledModel:
     """Compile `mission` for `variant` (default: the model's planner block), refusing with
-    a ModelError when the estimate exceeds `max_memory` bytes (default: 70% of available)."""
+    a ModelError when the estimate exceeds `max_memory` bytes (default: 70% of available).
+
+    `layout` (free navigation): "dense" numbers every level combination, "reachable" only
+    the configurations the horizon reaches (`reachable.py`; the guard then watches the
+    exploration and raises BudgetError), "auto" the reachable one unless nearly everything
+    is reachable. The values are the same either way."""
     variant, notes = normalise(variant or mission.variant)
     check_variant(mission, variant)
-    guard(mission, variant, horizon_steps, max_memory or default_budget(), SUPPORTED)
+    budget = max_memory or default_budget()
+    reachable = layout != "dense" and variant.navigation is NavigationMode.FREE
+    if not reachable:
+        guard(mission, variant, horizon_steps, budget, SUPPORTED)
     if horizon_steps < 0:
         raise ModelError("the horizon must not be negative")
     if horizon_steps > MAX_HORIZON_STEPS:  # fits in memory, but hours of sweeping
         raise ModelError(f"{horizon_steps:,} time steps is more than {MAX_HORIZON_STEPS:,}: "
                          "shorten the horizon or take a longer time_step")
+    if reachable:
+        from .reachable_build import build_if_reachable
+        mdp = build_if_reachable(mission, variant, horizon_steps, budget, layout == "auto")
+        if mdp is not None:
+            return CompiledModel(mission, variant, horizon_steps, mdp, notes, layout="reachable")
+        guard(mission, variant, horizon_steps, budget, SUPPORTED)  # auto: the dense layout
     if variant.navigation is NavigationMode.FREE:
         mdp = build_free_navigation(mission, variant, horizon_steps)
         return CompiledModel(mission, variant, horizon_steps, mdp, notes)

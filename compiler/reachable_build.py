@@ -9,6 +9,7 @@ can only happen past it, where every outcome ends the mission: it points at the 
 from __future__ import annotations
 
 import dataclasses
+import math
 
 import numpy as np
 
@@ -16,7 +17,8 @@ from uvcheck.engine.timed import TimedMDP
 
 from .entries import EntryCollector
 from .free_navigation import STOP_SLOT, level_rewards
-from .reachable import ReachableLayout
+from .reachable import Distributions, ReachableLayout, explore
+from .variants import Variant
 
 
 def build_reachable(layout: ReachableLayout) -> TimedMDP:
@@ -93,3 +95,44 @@ def _initial_column(layout: ReachableLayout) -> int:
     zero = layout.codec.encode(start, [0], [0], np.zeros((1, layout.codec.n_tasks)))
     code = layout.dists.n_difficulties if layout.dists.draws[mission.start] else 0
     return int(layout.column_of(layout.codec.with_header(zero, start, code, 0))[0])
+
+
+AUTO_DENSE_SHARE = 0.95  # measured: below it the reachable layout is faster (uv_tiny, 10 min)
+
+
+def dense_configs(mission, variant) -> int:
+    """The dense layout's configuration count, in Python integers (no overflow)."""
+    dists = Distributions.of(mission, variant)
+    per_node = [(dists.n_difficulties if dists.draws[n] else 1)
+                * (2 if dists.single and dists.node_task[n] >= 0 else 1)
+                for n in range(len(mission.nodes))]
+    return math.prod(int(c) for c in dists.level_counts) * sum(per_node)
+
+
+def build_if_reachable(mission, variant, horizon_steps: int, budget: int,
+                       auto: bool) -> TimedMDP | None:
+    """The reachable layout's TimedMDP; with `auto`, None where nearly every dense
+    configuration is reachable (the dense layout is then faster). BudgetError as soon as
+    the exploration passes `budget`."""
+    give_up = int(AUTO_DENSE_SHARE * dense_configs(mission, variant)) if auto else None
+    layout = explore(mission, variant, horizon_steps, budget, give_up,
+                     lambda fits: _way_out(mission, variant, horizon_steps, budget, fits))
+    return None if layout is None else build_reachable(layout)
+
+
+def _way_out(mission, variant, horizon_steps: int, budget: int, fits: int) -> str:
+    """The hint of the exploration's stop: simpler models that fit (by the dense guard's
+    estimate, an upper side), and the longest horizon whose configurations fit."""
+    from .build import SUPPORTED
+    from .memory import SIMPLER, _gb, estimate_bytes
+    models = []
+    for name in SIMPLER:
+        if name in SUPPORTED and name != variant.name:
+            need = estimate_bytes(mission, Variant.parse(name), horizon_steps)
+            if need <= budget:
+                models.append(f"{name} ({_gb(need)})")
+    hint = f"; a simpler model that fits: {', '.join(models[:3])}" if models else ""
+    if fits >= 0:
+        return hint + (f"; {'or ' if models else ''}a horizon of at most {fits} steps "
+                       f"({fits * mission.time_step:g} s)")
+    return hint or "; no simpler model fits either: split the map"

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from .prefix import LayerPrefixes, first_rows
 from .query import MAX, Query
 from .timed import TimedMDP
 
@@ -64,16 +65,18 @@ class _SlidingLayers:
         self.base = new_base
 
 
-def _reduce(mdp: TimedMDP, q: np.ndarray, direction: str) -> np.ndarray:
-    starts = mdp.choice_starts[:-1]
+def _reduce(mdp: TimedMDP, q: np.ndarray, direction: str, n: int) -> np.ndarray:
+    starts = mdp.choice_starts[:n]
     return (np.maximum if direction == MAX else np.minimum).reduceat(q, starts)
 
 
 def _best_choice(mdp: TimedMDP, q: np.ndarray, best: np.ndarray,
                  local_index: np.ndarray, choice_config: np.ndarray) -> np.ndarray:
-    """Per configuration, the first choice attaining the optimum."""
-    hits = np.where(q == best[choice_config], local_index, np.iinfo(local_index.dtype).max)
-    return np.minimum.reduceat(hits, mdp.choice_starts[:-1])
+    """Per configuration (of the first len(best)), the first choice attaining the optimum."""
+    n = len(q)
+    hits = np.where(q == best[choice_config[:n]], local_index[:n],
+                    np.iinfo(local_index.dtype).max)
+    return np.minimum.reduceat(hits, mdp.choice_starts[:len(best)])
 
 
 def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
@@ -90,10 +93,10 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
         choice_config = mdp.choice_config()
         local_index = (np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]).astype(dtype)
 
-    def decide(tau: int, q: np.ndarray) -> np.ndarray:
-        best = _reduce(mdp, q, query.direction)
+    def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
+        best = _reduce(mdp, q, query.direction, n)
         if keep_policy:
-            policy[tau] = _best_choice(mdp, q, best, local_index, choice_config)
+            policy[tau, :n] = _best_choice(mdp, q, best, local_index, choice_config)
         return best
 
     value, start = _sweep(mdp, query, decide, progress)
@@ -109,15 +112,16 @@ def evaluate(mdp: TimedMDP, query: Query, policy_at: Callable[[int], np.ndarray]
     """
     firsts = mdp.choice_starts[:-1]
 
-    def decide(tau: int, q: np.ndarray) -> np.ndarray:
-        return q[firsts + policy_at(tau)]
+    def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
+        return q[firsts[:n] + policy_at(tau)[:n]]
 
     value, start = _sweep(mdp, query, decide, progress)
     return TimedSolution(value, start, None)
 
 
 def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.ndarray]:
-    """The backward sweep; `decide(τ, choice_values)` turns choice values into config values."""
+    """The backward sweep; `decide(τ, choice_values, n)` turns the choice values of the
+    first n configurations into their values (layer τ needs only those, `engine.prefix`)."""
     horizon = mdp.horizon_steps
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
@@ -128,22 +132,25 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.nda
         reward_values = query.reward[reward_rows]
         mass = _duration_mass(mdp, reward_rows)
     alive = np.zeros(mdp.max_delay + 1)
-    outcomes = mdp.outcomes
+    prefix = LayerPrefixes(mdp)
     for tau in range(horizon, -1, -1):
         window = layers.window(tau)
         layer = layers.layer(tau)
         layer[mdp.end_column] = end_value
-        q = outcomes @ window
+        n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
+        q = first_rows(mdp.outcomes, rows) @ window
         if reward_rows is not None:
             alive[:] = 0
             alive[:horizon - tau + 1] = 1
-            q[reward_rows] += reward_values * (mass @ alive)
-        best = decide(tau, q)
+            paid = int(np.searchsorted(reward_rows, rows))
+            q[reward_rows[:paid]] += reward_values[:paid] * (first_rows(mass, paid) @ alive)
+        best = decide(tau, q, n)
         if query.target.configs_at is not None:
-            best[query.target.configs_at(tau)] = target_value
-        layer[:c] = best
+            best[query.target.configs_at(tau)[:n]] = target_value
+        layer[:n] = best
         if a:
-            layer[c:c + a] = mdp.chance @ best
+            drawn = int(prefix.chance[tau])
+            layer[c:c + drawn] = first_rows(mdp.chance, drawn) @ layer[:c]
         if progress is not None:
             progress(horizon - tau + 1)
     start = layers.layer(0).copy()

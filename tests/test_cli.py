@@ -94,8 +94,14 @@ def test_help_teaches_by_example():
 def test_memory_guard_stops_before_building_and_names_a_model_that_fits(models):
     result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
     assert result.exit_code == 2
-    assert "needs about 0.27 GB, more than the memory budget of 0.10 GB" in result.output
+    assert ("the exploration met 65,069 reachable configurations by step 110, which need "
+            "about 0.10 GB, more than the memory budget of 0.10 GB") in result.output
     assert "a simpler model that fits: I-ND-FN" in result.output
+    assert "or a horizon of at most 109 steps (545 s)" in result.output
+    dense = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB",
+                "--layout", "dense")
+    assert "needs about 0.27 GB, more than the memory budget of 0.10 GB" in dense.output
+    assert "a simpler model that fits: I-ND-FN" in dense.output
 
 
 def test_tsp_variant_shows_its_tour_and_marks_what_it_cannot_answer(models):

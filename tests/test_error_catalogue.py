@@ -639,7 +639,7 @@ CATALOGUE: list[Entry] = [
         Case(None, cli("I-AD-FN at 120 steps needs about 0.27 GB, more than the memory budget "
                        "of 0.10 GB (--max-memory); a simpler model that fits: I-ND-FN (about "
                        "83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB)"),
-             args=("--horizon", "10min", "--max-memory", "100MB"),
+             args=("--horizon", "10min", "--max-memory", "100MB", "--layout", "dense"),
              files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
                     "SHIPPED uv_tiny_service.uvm"})],
         doc="The model would not fit in the memory budget (default 70% of the memory "
@@ -1016,18 +1016,33 @@ def test_horizons_that_are_not_times(write_model, horizon, message):
 def test_a_horizon_too_long_for_the_model_stops_at_the_guard(models):
     # The default budget (70% of the memory available) and an absurd horizon: the guard's
     # estimate, at once, instead of the operating system killing the process.
+    # The reachable layout (the default) stops at the horizon limit before exploring.
     started = time.perf_counter()
-    proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h")
+    proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h", "--layout", "dense")
     assert time.perf_counter() - started < 30
     assert_one_line_error(proc, "I-AD-FN at 720000000 steps needs about ")
     assert "more than the memory budget of" in proc.stderr
+    started = time.perf_counter()
+    proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h")
+    assert time.perf_counter() - started < 30
+    assert_one_line_error(proc, "720,000,000 time steps is more than 1,000,000: shorten the "
+                                "horizon or take a longer time_step")
 
 
 def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):
-    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
+    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB",
+                  "--layout", "dense")
     assert_one_line_error(proc, "I-AD-FN at 120 steps needs about 0.27 GB, more than the "
                                 "memory budget of 0.10 GB (--max-memory); a simpler model "
                                 "that fits:")
+    # The reachable layout's guard watches the exploration: the count so far, the estimate.
+    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
+    assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 65,069 reachable "
+                                "configurations by step 110, which need about 0.10 GB, more "
+                                "than the memory budget of 0.10 GB (--max-memory); a simpler "
+                                "model that fits: I-ND-FN (about 83 MB), I-AD-TSP (under 1 MB), "
+                                "I-ST-TSP (under 1 MB); or a horizon of at most 109 steps "
+                                "(545 s)")
 
 
 def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):
@@ -1038,12 +1053,17 @@ def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):
     text = (TWO_LEVELS.replace("level L2 reward 5;", "level L2 reward 5; level L3 reward 1;")
             .replace("loglinear (1, 2)", "loglinear (1, 2, 4)")
             .replace("  task shelf uv difficulty {easy: 0.5, hard: 0.5};\n", nodes))
-    result = CliRunner().invoke(main, [str(write_model(text)), "--horizon", "1min"],
+    path = write_model(text)
+    result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--layout", "dense"],
                                 catch_exceptions=False)
     assert result.exit_code == 2 and result.stdout == ""
     assert re.fullmatch(r"uvcheck: error: I-AD-FN at 12 steps needs about [0-9.]+ GB, more "
                         r"than the memory budget of [0-9.]+ GB \(--max-memory\); a simpler "
                         r"model that fits: .*\n", result.stderr), result.stderr
+    # Only the configurations one minute reaches: the reachable layout (the default) solves.
+    result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--json"],
+                                catch_exceptions=False)
+    assert result.exit_code == 0 and '"layout": "reachable"' in result.stdout
 
 
 def test_a_map_with_40_locations_stops_at_the_guard(write_model):
@@ -1053,10 +1073,14 @@ def test_a_map_with_40_locations_stops_at_the_guard(write_model):
     text = (TWO_LEVELS.replace("level L2 reward 5;", "level L2 reward 5; level L3 reward 1;")
             .replace("loglinear (1, 2)", "loglinear (1, 2, 4)")
             .replace("  task shelf uv difficulty {easy: 0.5, hard: 0.5};\n", nodes))
-    result = CliRunner().invoke(main, [str(write_model(text)), "--horizon", "1min"],
+    path = write_model(text)
+    result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--layout", "dense"],
                                 catch_exceptions=False)
     assert result.exit_code == 2
     assert "needs about" in result.stderr and "more than the memory budget" in result.stderr
+    result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--json"],
+                                catch_exceptions=False)
+    assert result.exit_code == 0 and '"layout": "reachable"' in result.stdout
 
 
 @pytest.mark.parametrize("budget", ["inf", "nan", "1e400GB"])

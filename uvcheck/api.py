@@ -14,7 +14,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 from uvcheck.compiler import model as m
-from uvcheck.compiler.build import CompiledModel, build
+from uvcheck.compiler.build import LAYOUTS, CompiledModel, build
 from uvcheck.compiler.checker import UNIT_SECONDS, check_program, check_property
 from uvcheck.compiler.errors import ModelError
 from uvcheck.compiler.memory import parse_bytes
@@ -22,6 +22,7 @@ from uvcheck.compiler.parser import parse_file, parse_property
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution, solve
+from uvcheck.errors import UsageError
 
 if TYPE_CHECKING:  # the tour planner (networkx) loads only when --alpha is used
     from uvcheck.compiler.alpha import AlphaBound
@@ -133,9 +134,12 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
           variant: str | None = None, count_states: bool = True, keep_policy: bool = False,
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
-          alpha: str | tuple | None = None) -> CheckResult:
+          alpha: str | tuple | None = None, layout: str = "auto") -> CheckResult:
     """Load, compile and solve a model: the values of its properties at the initial state.
-    The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default."""
+    The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default.
+    `layout`: "dense", "reachable" or "auto" (`compiler.build.build`; same values)."""
+    if layout not in LAYOUTS:
+        raise UsageError(f"layout {layout!r} is not one of {', '.join(LAYOUTS)}")
     clock = time.perf_counter()
     mission = load(path)
     horizon_seconds, bound = resolve_horizon(mission, horizon, alpha)
@@ -144,7 +148,7 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
     timings = {"parse": time.perf_counter() - clock}
     clock = time.perf_counter()
     budget = parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
-    compiled = build(mission, mission.horizon_steps(horizon_seconds), chosen, budget)
+    compiled = build(mission, mission.horizon_steps(horizon_seconds), chosen, budget, layout)
     timings["build"] = time.perf_counter() - clock
     size = None
     if count_states:

@@ -157,15 +157,20 @@ def main():
 @click.option("--exact", is_flag=True, help="Also solve in exact rational arithmetic and print "
               "each value as a fraction (small models only: at most 200,000 reachable "
               "(configuration, time) pairs).")
+@click.option("--layout", type=click.Choice(["auto", "dense", "reachable"]), default="auto",
+              show_default=True, help="Free navigation: number every level combination "
+              "(dense) or only the configurations the horizon reaches (reachable); the "
+              "values are the same.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
-                  max_memory, show_tour, exact, quiet):
+                  max_memory, show_tour, exact, layout, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     try:
         result = api.check(model, horizon=horizon, properties=tuple(properties),
                            variant=variant, count_states=not no_count, max_memory=max_memory,
-                           progress=_Progress(not quiet and not as_json), alpha=alpha)
+                           progress=_Progress(not quiet and not as_json), alpha=alpha,
+                           layout=layout)
         if exact:
             result.exact_values = _exact_values(result)
         if export_prism:
@@ -208,6 +213,7 @@ def _as_json(result) -> str:
         "model": result.mission.name,
         "file": result.mission.source,
         "variant": result.compiled.variant.name,
+        "layout": result.compiled.layout,
         "time_step_seconds": result.mission.time_step,
         "horizon_seconds": result.horizon_seconds,
         "horizon_steps": result.horizon_steps,

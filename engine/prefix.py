@@ -1,0 +1,37 @@
+"""Which rows a time layer needs, when configurations are numbered by earliest arrival.
+
+A configuration c cannot occur before step e(c) (`TimedMDP.earliest`). With the rows sorted
+by e(c), the configurations of layer τ are a prefix, and so are their choices (rows of
+`outcomes`) and the chance nodes they can reach. Every successor of c through an outcome of
+δ steps has e ≤ e(c) + δ, so it lies in the prefix of layer τ + δ: what the prefix reads at
+τ has been computed. Without `earliest`, every layer is the whole model.
+"""
+from __future__ import annotations
+
+import numpy as np
+import scipy.sparse as sp
+
+from .timed import TimedMDP
+
+
+class LayerPrefixes:
+    """Per layer τ: `configs[τ]`, `choices[τ]`, `chance[τ]` rows in the prefix."""
+
+    def __init__(self, mdp: TimedMDP):
+        taus = np.arange(mdp.horizon_steps + 1)
+        if mdp.earliest is None:
+            self.configs = np.full(len(taus), mdp.n_configs, np.int64)
+            self.chance = np.full(len(taus), mdp.n_chance, np.int64)
+        else:
+            self.configs = np.searchsorted(mdp.earliest, taus, side="right")
+            self.chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
+        self.choices = mdp.choice_starts[self.configs]
+
+
+def first_rows(matrix: sp.csr_matrix, rows: int) -> sp.csr_matrix:
+    """The first `rows` rows of a CSR matrix, sharing its arrays (no copy)."""
+    if rows == matrix.shape[0]:
+        return matrix
+    end = matrix.indptr[rows]
+    return sp.csr_matrix((matrix.data[:end], matrix.indices[:end], matrix.indptr[:rows + 1]),
+                         shape=(rows, matrix.shape[1]), copy=False)
