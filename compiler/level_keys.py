@@ -116,8 +116,18 @@ class KeyCodec:
         """The inverse of `sortable`."""
         return np.ascontiguousarray(sortable).view(np.uint64).reshape(-1, self.n_words)
 
-    def unique(self, keys: np.ndarray) -> np.ndarray:
-        return self.rows(np.unique(self.sortable(keys)))
+
+
+def sorted_unique(values: np.ndarray) -> np.ndarray:
+    """np.unique by a sort (numpy's hash-based unique is many times slower on large arrays
+    of many distinct keys)."""
+    values = np.sort(values)
+    if len(values) < 2:
+        return values
+    keep = np.empty(len(values), bool)
+    keep[0] = True
+    np.not_equal(values[1:], values[:-1], out=keep[1:])
+    return values[keep]
 
 
 class SortedRuns:

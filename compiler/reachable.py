@@ -23,7 +23,7 @@ from uvcheck.errors import BudgetError
 
 from . import model as m
 from .free_navigation import service_steps
-from .level_keys import KeyCodec, SortedRuns
+from .level_keys import KeyCodec, SortedRuns, sorted_unique
 from .variants import DifficultyMode, ServiceMode, Variant
 
 BYTES_PER_ENTRY = 80  # as the dense guard (memory.py): COO columns while assembling + CSR
@@ -228,7 +228,7 @@ class Explorer:
                 parts.append(self.codec.with_header(keys[drawn][hit], node[drawn][hit], d, 0))
                 part_delays.append(delays[drawn][hit])
             keys, delays = np.concatenate(parts), np.concatenate(part_delays)
-        for delay in np.unique(delays):
+        for delay in sorted_unique(delays):
             self.pending.setdefault(tau + int(delay), []).append(keys[delays == delay])
 
     # ---- one round ---------------------------------------------------------------------
@@ -239,7 +239,7 @@ class Explorer:
         if not batch:
             return 0
         codec = self.codec
-        keys = np.unique(codec.sortable(np.concatenate(batch)))
+        keys = sorted_unique(codec.sortable(np.concatenate(batch)))
         keys = keys[~self.seen.contains(keys)]
         if not len(keys):
             return 0

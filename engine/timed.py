@@ -87,10 +87,11 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
     """
     max_slot = int(slots.max()) + 1
     keys = rows.astype(np.int64) * max_slot + slots
-    choice_keys, entry_choice = np.unique(keys, return_inverse=True)
+    choice_keys, entry_choice = _number_choices(keys, n_configs * max_slot)
     n_choices = len(choice_keys)
     choice_rows = choice_keys // max_slot
-    if len(np.unique(choice_rows)) != n_configs:
+    distinct = np.count_nonzero(np.diff(choice_rows)) + 1 if len(choice_rows) else 0
+    if distinct != n_configs:  # (choice_rows is sorted)
         raise ValueError("every configuration needs at least one choice (stop)")
     choice_starts = np.searchsorted(choice_rows, np.arange(n_configs + 1)).astype(np.int64)
     max_delay = int(delays.max())
@@ -108,3 +109,21 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
     return TimedMDP(horizon_steps, n_configs, n_chance, max_delay, choice_starts,
                     choice_actions, action_names, outcomes, chance, choice_rewards, initial,
                     factors)
+
+
+def _number_choices(keys: np.ndarray, space: int) -> tuple[np.ndarray, np.ndarray]:
+    """np.unique(keys, return_inverse=True) for keys in 0..space-1: by marking the keys used
+    and counting them (no sort) where the key space is not much larger than the entries."""
+    if space > 4 * len(keys) + 4096:  # a sort (numpy's hash-based unique is slower)
+        order = np.argsort(keys)
+        ordered = keys[order]
+        new = np.empty(len(keys), bool)
+        new[:1] = True
+        np.not_equal(ordered[1:], ordered[:-1], out=new[1:])
+        inverse = np.empty(len(keys), np.int64)
+        inverse[order] = np.cumsum(new) - 1
+        return ordered[new], inverse
+    used = np.zeros(space, dtype=bool)
+    used[keys] = True
+    rank = np.cumsum(used, dtype=np.int32 if space < 2**31 else np.int64) - 1
+    return np.flatnonzero(used), rank[keys].astype(np.int64)
