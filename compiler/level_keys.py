@@ -126,7 +126,7 @@ def sorted_unique(values: np.ndarray) -> np.ndarray:
         return values
     keep = np.empty(len(values), bool)
     keep[0] = True
-    np.not_equal(values[1:], values[:-1], out=keep[1:])
+    keep[1:] = values[1:] != values[:-1]  # (no ufunc for the bytes of several words)
     return values[keep]
 
 
