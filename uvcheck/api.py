@@ -327,9 +327,10 @@ def simulate(path: str | Path, horizon: str | float | None = None,
 
 
 def explicit_mdp(path: str | Path, horizon: str | float | None = None,
-                 variant: str | None = None):
+                 variant: str | None = None, layout: str = "auto"):
     """The flat explicit MDP of a model (what PRISM or Storm would build), with a label
     bit-vector per property target: for inspection and other tools; small models only.
+    `layout` as in `check` (the states are the same; their order follows the layout).
 
     >>> flat = explicit_mdp("models/uv_tiny.uvm", horizon="1min")   # doctest: +SKIP
     >>> flat.n_states, flat.transitions.nnz                          # doctest: +SKIP
@@ -337,7 +338,8 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     from uvcheck.engine.explicit import flatten
     mission = load(path)
     seconds, _ = resolve_horizon(mission, horizon)
-    compiled = build(mission, mission.horizon_steps(seconds), parse_variant(variant))
+    compiled = build(mission, mission.horizon_steps(seconds), parse_variant(variant),
+                     layout=layout)
     targets = {}
     for prop in resolve_properties(mission):
         try:
