@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from .prefix import first_rows
 from .timed import TimedMDP
 
 
@@ -41,7 +42,9 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
     Also, per chance node, its class if its whole support is that class, else -1.
 
     In the adaptive-difficulty models every difficulty at a location shares a class, so the
-    forward sweep runs over (node, levels) instead of (node, levels, difficulty).
+    forward sweep runs over (node, levels) instead of (node, levels, difficulty). Where the
+    model knows its earliest arrivals, classes are numbered in that order: the classes a
+    layer can reach are then a prefix (`class_prefixes`).
     """
     c = mdp.n_configs
     _, targets = mdp.delays_and_targets()
@@ -58,6 +61,11 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
     used = np.zeros(mdp.n_chance + c, dtype=bool)
     used[key] = True
     classes = (np.cumsum(used) - 1)[key]  # dense ids in key order, without a sort
+    if mdp.earliest is not None:  # number the classes by earliest arrival (see below)
+        earliest = np.concatenate([mdp.chance_earliest, mdp.earliest])[np.flatnonzero(used)]
+        rank = np.empty(len(earliest), dtype=np.int64)
+        rank[np.argsort(earliest, kind="stable")] = np.arange(len(earliest))
+        classes = rank[classes]
     whole = np.ones(mdp.n_chance, dtype=bool)
     np.logical_and.at(whole, chance_row, shared[mdp.chance.indices])
     chance_class = np.full(mdp.n_chance, -1, dtype=np.int64)
@@ -106,12 +114,23 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     return successors, used // n_classes, used % n_classes
 
 
+def class_prefixes(mdp: TimedMDP, classes: np.ndarray) -> np.ndarray:
+    """Per layer τ, how many classes (numbered by `reach_classes`) it can reach."""
+    if mdp.earliest is None:
+        n_classes = int(classes.max()) + 1 if len(classes) else 0
+        return np.full(mdp.horizon_steps + 1, n_classes, dtype=np.int64)
+    # (Correct for any numbering: the prefix of τ ends after the last class met by τ.)
+    met = np.searchsorted(mdp.earliest, np.arange(mdp.horizon_steps + 1), side="right")
+    last = np.maximum.accumulate(classes) + 1 if len(classes) else np.zeros(1, np.int64)
+    return np.where(met > 0, last[np.maximum(met - 1, 0)], 0)
+
+
 def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) -> None:
     """Call visit(τ, reachable_config_mask) for τ = 0..H in increasing order."""
     depth = mdp.max_delay + 1
     classes, chance_class = reach_classes(mdp)
     successors, delays, targets = _successor_pattern(mdp, classes, chance_class)
-    successors_t = successors.T  # a CSC product: one pass over the classes
+    prefixes = class_prefixes(mdp, classes)
     future = np.zeros((depth, successors.shape[0]), dtype=bool)  # ring buffer: τ mod depth
     if mdp.initial < mdp.n_configs:
         future[0, classes[mdp.initial]] = True
@@ -123,8 +142,10 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         here = future[tau % depth].copy()
         future[tau % depth] = False
         visit(tau, here[classes])
-        # (Measured: faster than gathering the reachable rows' successors, 2x at 12M states.)
-        hit = np.flatnonzero(successors_t @ here.astype(float))
+        # (Measured: a CSC product is faster than gathering the reachable rows' successors,
+        # 2x at 12M states; only the classes layer τ can reach take part.)
+        n = int(prefixes[tau])
+        hit = np.flatnonzero(first_rows(successors, n).T @ here[:n].astype(float))
         hit = hit[delays[hit] <= mdp.horizon_steps - tau]
         future[(tau + delays[hit]) % depth, targets[hit]] = True
 
