@@ -167,7 +167,8 @@ def main(argv=None) -> int:
     cases = DEFAULT_CASES
     if args.kinds or args.sizes or args.horizons:
         cases = [(k, int(n), h) for k in (args.kinds or "ring").split(",")
-                 for n in (args.sizes or "20").split(",") for h in (args.horizons or "30s").split(",")]
+                 for n in (args.sizes or "20").split(",")
+                 for h in (args.horizons or "30s").split(",")]
     uvcheck = cs.find_uvcheck()
     header = ["map", "n", "T", "variant", "states", "reach s", "MB", "dense s", "MB",
               "Storm s", "MB", "Storm/reach", "agree"]

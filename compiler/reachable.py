@@ -232,17 +232,16 @@ class Explorer:
             self.pending.setdefault(tau + int(delay), []).append(keys[delays == delay])
 
     # ---- one round ---------------------------------------------------------------------
-    def step(self, tau: int) -> int:
-        """Round τ: settle the keys first met at τ and push their successors; returns how
-        many were new."""
+    def step(self, tau: int) -> None:
+        """Round τ: settle the keys first met at τ and push their successors."""
         batch = self.pending.pop(tau, None)
         if not batch:
-            return 0
+            return
         codec = self.codec
         keys = sorted_unique(codec.sortable(np.concatenate(batch)))
         keys = keys[~self.seen.contains(keys)]
         if not len(keys):
-            return 0
+            return
         self.seen.add(keys)
         keys = codec.rows(keys)
         self.rounds.append((tau, keys))
@@ -253,7 +252,6 @@ class Explorer:
         keys, node, code, served = keys[configs], node[configs], code[configs], served[configs]
         self._push_moves(tau, keys, node)
         self._push_serves(tau, keys, node, code, served)
-        return len(configs)
 
     def _push_moves(self, tau, keys, node):
         first, order, target, shortest = self.dists.moves_by_source
