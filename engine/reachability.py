@@ -18,7 +18,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
-from .prefix import first_rows
+from .prefix import LayerPrefixes, first_rows
 from .timed import TimedMDP
 
 
@@ -162,8 +162,12 @@ class _FlatCounter:
         entry_choice = np.repeat(np.arange(mdp.n_choices), np.diff(mdp.outcomes.indptr))
         self.by_delay = sp.csr_matrix((weights, delays, mdp.outcomes.indptr),
                                       shape=(mdp.n_choices, mdp.max_delay + 1))
-        self.longest = np.zeros(mdp.n_choices, dtype=np.int64)
-        np.maximum.at(self.longest, entry_choice, delays)
+        starts = mdp.outcomes.indptr[:-1]
+        if mdp.n_choices and (np.diff(mdp.outcomes.indptr) > 0).all():  # (ufunc.at is slow)
+            self.longest = np.maximum.reduceat(delays, starts).astype(np.int64)
+        else:
+            self.longest = np.zeros(mdp.n_choices, dtype=np.int64)
+            np.maximum.at(self.longest, entry_choice, delays)
         self.ends_now = np.zeros(mdp.n_choices, dtype=bool)
         self.ends_now[entry_choice[targets == mdp.end_column]] = True
         to_config = _choice_to_config(mdp)
@@ -172,15 +176,18 @@ class _FlatCounter:
         ends = to_config @ self.ends_now.astype(float)
         self.config_far = np.rint(in_time + ends).astype(np.int64)
         self.config_choices = np.diff(mdp.choice_starts)
+        self.prefix = LayerPrefixes(mdp)  # configurations reachable at τ lie in its prefix
         self.mdp = mdp
 
     def transitions(self, tau: int, here: np.ndarray) -> int:
         slack = self.mdp.horizon_steps - tau
         if slack >= self.mdp.max_delay:  # (integer sums: no BLAS in the hot loop)
             return int(self.config_far[here].sum())
-        active = np.repeat(here, self.config_choices)
-        in_time = (self.by_delay.T @ active.astype(float))[:slack + 1].sum()
-        to_end = np.count_nonzero(active & ((self.longest > slack) | self.ends_now))
+        n, rows = int(self.prefix.configs[tau]), int(self.prefix.choices[tau])
+        active = np.repeat(here[:n], self.config_choices[:n])
+        in_time = (first_rows(self.by_delay, rows).T @ active.astype(float))[:slack + 1].sum()
+        to_end = np.count_nonzero(active & ((self.longest[:rows] > slack)
+                                            | self.ends_now[:rows]))
         return int(round(in_time)) + to_end
 
 
