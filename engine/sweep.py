@@ -22,6 +22,8 @@ class TimedSolution:
     """Values at τ = 0 and, if asked for, the optimal choice of every (τ, configuration).
 
     `policy[τ, c]` is the index of the chosen choice within configuration c's choices.
+    Where the model knows its earliest arrivals (`TimedMDP.earliest`), only the pairs with
+    τ ≥ e(c) are computed: the others (never reached) hold no meaningful value or choice.
     """
 
     initial_value: float
