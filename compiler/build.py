@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 
 from uvcheck.engine.query import Query, QueryKind
 from uvcheck.engine.timed import TimedMDP
+from uvcheck.errors import UsageError
 
 from . import model as m
 from .errors import ModelError
@@ -44,6 +45,11 @@ class CompiledModel:
     @property
     def actions(self) -> ActionTable:
         return self.space.actions
+
+    @property
+    def layout(self) -> str:
+        """How the configurations are numbered: "dense" or "reachable"."""
+        return self.space.layout
 
     def query(self, prop: m.Property) -> Query:
         """The engine query of `prop`; ModelError if this variant's state cannot answer it."""
@@ -84,14 +90,33 @@ def planning_space(mission: m.Mission, variant: Variant | None = None
     return space_for(mission, variant), notes
 
 
+LAYOUTS = ("dense", "reachable", "auto")
+
+
 def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
-          max_memory: int | None = None) -> CompiledModel:
+          max_memory: int | None = None, layout: str = "dense") -> CompiledModel:
     """Compile `mission` for `variant` (default: the model's planner block), refusing with
     a BudgetError when the estimate exceeds `max_memory` bytes (default: 70% of available).
-    The number of steps is the caller's to bound (`uvcheck.api.prepare` does)."""
+    The number of steps is the caller's to bound (`uvcheck.api.prepare` does).
+
+    `layout` (free navigation): "dense" numbers every level combination, "reachable" only
+    the configurations the horizon reaches (the guard then watches the exploration), "auto"
+    the reachable one unless nearly everything is reachable. The values are the same."""
+    if layout not in LAYOUTS:
+        raise UsageError(f"layout {layout!r} is not one of {', '.join(LAYOUTS)}")
     variant, notes = planning_variant(mission, variant)
-    guard(mission, variant, horizon_steps, max_memory or default_budget())
+    budget = max_memory or default_budget()
+    reachable = layout != "dense" and variant.free_navigation
+    if not reachable:
+        guard(mission, variant, horizon_steps, budget)
     if horizon_steps < 0:
         raise ModelError("the horizon must not be negative")
-    space = space_for(mission, variant)
+    space: StateSpace | None = None
+    if reachable:
+        from .spaces.free_navigation_reachable import reachable_space
+        space = reachable_space(mission, variant, horizon_steps, budget, layout == "auto")
+        if space is None:  # auto: nearly everything is reachable, the dense layout is faster
+            guard(mission, variant, horizon_steps, budget)
+    if space is None:
+        space = space_for(mission, variant)
     return CompiledModel(space, horizon_steps, space.build(horizon_steps), notes)

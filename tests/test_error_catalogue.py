@@ -118,6 +118,12 @@ def _api_parse_text(folder):
     parse_text('include "lib.uvm";\n')
 
 
+def _api_unknown_layout(folder):
+    from uvcheck.api import load
+    from uvcheck.compiler.build import build
+    build(load(folder / "m.uvm"), 6, layout="sparse")
+
+
 def _api_negative_horizon(folder):
     from uvcheck.api import load
     from uvcheck.compiler.build import build
@@ -646,11 +652,30 @@ CATALOGUE: list[Entry] = [
         Case(None, cli("I-AD-FN at 120 steps needs about 0.27 GB, more than the memory budget "
                        "of 0.10 GB (--max-memory); a simpler model that fits: I-ND-FN (about "
                        "83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB)"),
-             args=("--horizon", "10min", "--max-memory", "100MB"),
+             args=("--horizon", "10min", "--max-memory", "100MB", "--layout", "dense"),
              files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
                     "SHIPPED uv_tiny_service.uvm"})],
         doc="The model would not fit in the memory budget (default 70% of the memory "
             "available): the estimate, and simpler planning models that fit."),
+    Entry("compiler/spaces/reachable.py", "_stop_message(variant, horizon_steps, tau, explorer, "
+                                          "need, budget, hint(fits) if hint else '')", [
+        Case(None, cli("I-AD-FN at 120 steps: the exploration met 65,069 reachable "
+                       "configurations by step 110, which need about 0.10 GB, more than the "
+                       "memory budget of 0.10 GB (--max-memory); a simpler model that fits: "
+                       "I-ND-FN (about 83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB); or "
+                       "a horizon of at most 109 steps (545 s)"),
+             args=("--horizon", "10min", "--max-memory", "100MB"),
+             files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
+                    "SHIPPED uv_tiny_service.uvm"})],
+        doc="The reachable layout (free navigation, the default) watches its exploration of "
+            "the configurations the horizon reaches and stops as soon as those met so far "
+            "would not fit: the count so far, the estimate, simpler models that fit (by the "
+            "dense estimate) and the longest horizon whose configurations fit."),
+    Entry("compiler/build.py", "f\"layout {layout!r} is not one of {', '.join(LAYOUTS)}\"", [
+        Case(BASE, "layout 'sparse' is not one of dense, reachable, auto",
+             api=_api_unknown_layout)],
+        doc="Python API only: `build` (or `check`) with a layout other than dense, reachable "
+            "or auto; the command line offers only those."),
     # ---- the command line (src/uvcheck/api.py) ------------------------------------------------------
     Entry("src/uvcheck/api.py", "f'horizon {text!r} is not a time: expected a number with an "
                             "optional unit s, min or h (e.g. 10min)'", [
@@ -1041,19 +1066,31 @@ def test_horizons_that_are_not_times(write_model, horizon, message):
 
 def test_a_horizon_too_long_for_the_model_stops_at_the_guard(models):
     # An absurd horizon: the job preparation's guard on the number of steps, at once, before
-    # any estimate of the memory, instead of the operating system killing the process.
+    # any estimate of the memory or any exploration, whatever the layout.
     started = time.perf_counter()
-    proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h")
+    proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h", "--layout", "dense")
     assert time.perf_counter() - started < 30
+    assert_one_line_error(proc, "uvcheck: error: 720,000,000 time steps is more than "
+                                "1,000,000: shorten the horizon or take a longer time_step")
+    proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h")
     assert_one_line_error(proc, "uvcheck: error: 720,000,000 time steps is more than "
                                 "1,000,000: shorten the horizon or take a longer time_step")
 
 
 def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):
-    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
+    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB",
+                  "--layout", "dense")
     assert_one_line_error(proc, "I-AD-FN at 120 steps needs about 0.27 GB, more than the "
                                 "memory budget of 0.10 GB (--max-memory); a simpler model "
                                 "that fits:")
+    # The reachable layout's guard watches the exploration: the count so far, the estimate.
+    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
+    assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 65,069 reachable "
+                                "configurations by step 110, which need about 0.10 GB, more "
+                                "than the memory budget of 0.10 GB (--max-memory); a simpler "
+                                "model that fits: I-ND-FN (about 83 MB), I-AD-TSP (under 1 MB), "
+                                "I-ST-TSP (under 1 MB); or a horizon of at most 109 steps "
+                                "(545 s)")
 
 
 def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):
@@ -1064,12 +1101,17 @@ def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):
     text = (TWO_LEVELS.replace("level L2 reward 5;", "level L2 reward 5; level L3 reward 1;")
             .replace("loglinear (1, 2)", "loglinear (1, 2, 4)")
             .replace("  task shelf uv difficulty {easy: 0.5, hard: 0.5};\n", nodes))
-    result = CliRunner().invoke(main, [str(write_model(text)), "--horizon", "1min"],
+    path = write_model(text)
+    result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--layout", "dense"],
                                 catch_exceptions=False)
     assert result.exit_code == 2 and result.stdout == ""
     assert re.fullmatch(r"uvcheck: error: I-AD-FN at 12 steps needs about [0-9.]+ GB, more "
                         r"than the memory budget of [0-9.]+ GB \(--max-memory\); a simpler "
                         r"model that fits: .*\n", result.stderr), result.stderr
+    # Only the configurations one minute reaches: the reachable layout (the default) solves.
+    result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--json"],
+                                catch_exceptions=False)
+    assert result.exit_code == 0 and '"layout": "reachable"' in result.stdout
 
 
 def test_a_map_with_40_locations_stops_at_the_guard(write_model):
@@ -1079,10 +1121,14 @@ def test_a_map_with_40_locations_stops_at_the_guard(write_model):
     text = (TWO_LEVELS.replace("level L2 reward 5;", "level L2 reward 5; level L3 reward 1;")
             .replace("loglinear (1, 2)", "loglinear (1, 2, 4)")
             .replace("  task shelf uv difficulty {easy: 0.5, hard: 0.5};\n", nodes))
-    result = CliRunner().invoke(main, [str(write_model(text)), "--horizon", "1min"],
+    path = write_model(text)
+    result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--layout", "dense"],
                                 catch_exceptions=False)
     assert result.exit_code == 2
     assert "needs about" in result.stderr and "more than the memory budget" in result.stderr
+    result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--json"],
+                                catch_exceptions=False)
+    assert result.exit_code == 0 and '"layout": "reachable"' in result.stdout
 
 
 @pytest.mark.parametrize("budget", ["inf", "nan", "1e400GB"])

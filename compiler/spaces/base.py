@@ -110,6 +110,7 @@ class StateSpace(Protocol):
     mission: m.Mission
     variant: Variant
     tour: "Tour | None"  # the fixed tour, for spaces that follow one
+    layout: str  # how configurations are numbered: "dense", or "reachable" (what a horizon reaches)
 
     @property
     def actions(self) -> ActionTable: ...

@@ -62,6 +62,7 @@ class FixedTourSpace:
     offsets: np.ndarray  # first configuration of each stop (plus the total at the end)
     chance_offsets: np.ndarray  # first chance node of each stop (-1 where none)
     n_chance: int
+    layout = "dense"  # every (stop, level, difficulty): the tour keeps the space small
 
     @classmethod
     def of(cls, mission: m.Mission, variant: Variant, tour: Tour | None = None

@@ -37,8 +37,81 @@ BYTES_PER_ENTRY = 80  # COO columns, key, inverse and the CSR result while build
 BYTES_PER_VALUE = 8
 
 
+def free_navigation_actions(mission: m.Mission, variant: Variant) -> ActionTable:
+    """stop, then every service action task by task, then one move per edge (both layouts)."""
+    serves = [Action(ChoiceKind.SERVE, task=k, low=low, high=high)
+              for k, task in enumerate(mission.tasks)
+              for low, high in variant.serve_pairs(top_level(mission, task))]
+    moves = [Action(ChoiceKind.MOVE, edge=e) for e in range(len(mission.edges))]
+    return ActionTable.of([STOP, *serves, *moves], mission)
+
+
+class FreeNavigationStates:
+    """What both FN layouts (dense here, reachable in `free_navigation_reachable.py`) share:
+    the factors' meaning, the description, the policy-file columns and the export. A layout
+    adds its numbering: `config_of_factors` (-1 where it has no such configuration)."""
+
+    mission: m.Mission
+    variant: Variant
+    tour = None  # free navigation follows no tour
+
+    def config_of_factors(self, node, levels, difficulty, served, strict: bool = False
+                          ) -> np.ndarray:
+        raise NotImplementedError  # pragma: no cover - every layout defines it
+
+    def location_levels(self, factors, location: int) -> np.ndarray:
+        return factors["levels"][:, location]
+
+    def configs_of(self, state: dict[str, np.ndarray]) -> np.ndarray:
+        return self.config_of_factors(state["node"], state["levels"], state["difficulty"],
+                                      state["served"])
+
+    def with_difficulty(self, factors, difficulty: int) -> np.ndarray:
+        return self.config_of_factors(factors["node"], factors["levels"],
+                                      np.full(len(factors["node"]), difficulty),
+                                      factors["served"], strict=True)
+
+    def describe(self) -> str:
+        words = ["node", f"level of {len(self.mission.tasks)} locations"]
+        if self.variant.single:
+            words.append("served on this visit")
+        if self.variant.observes_difficulty:
+            words.append("difficulty")
+        return ", ".join(words + ["time"])
+
+    def policy_columns(self) -> list[str]:
+        nodes = self.mission.nodes
+        columns = ["node"] + [f"level.{nodes[t.node].name}" for t in self.mission.tasks]
+        return columns + ["difficulty"] + (["served"] if self.variant.single else [])
+
+    def policy_values(self, factors, configs) -> list[list]:
+        names = [n.name for n in self.mission.nodes]
+        values = [[names[n] for n in factors["node"][configs]]]
+        values += [factors["levels"][configs, k].tolist() for k in range(len(self.mission.tasks))]
+        values.append(difficulty_names_of(self.mission, factors["difficulty"][configs]))
+        if self.variant.single:
+            values.append(factors["served"][configs].tolist())
+        return values
+
+    def configs_from_policy(self, column, rows) -> tuple[np.ndarray, np.ndarray]:
+        nodes = {n.name: i for i, n in enumerate(self.mission.nodes)}
+        node = np.array([nodes[column("node", r)] for r in rows], np.int64)
+        diff = difficulties_from_policy(self.mission, column, rows)
+        levels = np.array([[int(column(f"level.{self.mission.nodes[t.node].name}", r))
+                            for t in self.mission.tasks] for r in rows],
+                          np.int64).reshape(len(rows), len(self.mission.tasks))
+        served = (np.array([int(column("served", r)) for r in rows], np.int64)
+                  if self.variant.single else np.zeros(len(rows), np.int64))
+        configs = self.config_of_factors(node, levels, diff, served, strict=True)
+        return np.maximum(configs, 0), configs >= 0
+
+    def export_prism(self, horizon_steps: int, properties) -> tuple[str, str]:
+        from .prism_free_navigation import FreeNavigationExport
+        return FreeNavigationExport(self, horizon_steps).document(properties)
+
+
 @dataclass(frozen=True, eq=False)
-class FreeNavigationSpace:
+class FreeNavigationSpace(FreeNavigationStates):
     """The FN state space of a mission for one variant (see the module docstring).
 
     >>> from uvcheck.api import load
@@ -58,7 +131,6 @@ class FreeNavigationSpace:
     visit_flags: np.ndarray  # S_n per node
     offsets: np.ndarray  # first configuration of each node (plus the total at the end)
     chance_offsets: dict[int, int]  # task node -> first chance node (one per λ)
-    tour: None = None  # free navigation follows no tour
 
     @classmethod
     def of(cls, mission: m.Mission, variant: Variant) -> "FreeNavigationSpace":
@@ -108,6 +180,26 @@ class FreeNavigationSpace:
     def level_of(self, lam: np.ndarray, k: int) -> np.ndarray:
         return (lam // self.strides[k]) % self.level_counts[k]
 
+    layout = "dense"
+
+    def config_of_factors(self, node, levels, difficulty, served, strict: bool = False
+                          ) -> np.ndarray:
+        """The configuration of each (node, levels, difficulty, served); a difficulty or
+        served flag the node does not keep is ignored, or with `strict` gives -1 (as does
+        a level out of range)."""
+        node = np.asarray(node, np.int64)
+        levels = np.asarray(levels, np.int64).reshape(len(node), len(self.level_counts))
+        difficulty, served = np.asarray(difficulty, np.int64), np.asarray(served, np.int64)
+        d = np.where(self.difficulties[node] > 1, difficulty, 0)
+        flag = np.where(self.visit_flags[node] > 1, served, 0)
+        config = self.config(node, self._lam(levels, len(node)), d, flag).astype(np.int64)
+        if not strict:
+            return config
+        ok = (((levels >= 0) & (levels < self.level_counts)).all(axis=1)
+              & (difficulty >= 0) & (difficulty < self.difficulties[node])
+              & (served >= 0) & (served < self.visit_flags[node]))
+        return np.where(ok, config, -1)
+
     def _lam(self, levels: np.ndarray, n: int) -> np.ndarray:
         if not len(self.strides):
             return np.zeros(n, np.int64)
@@ -116,12 +208,7 @@ class FreeNavigationSpace:
     # ---- the protocol ------------------------------------------------------------------------
     @cached_property
     def actions(self) -> ActionTable:
-        """stop, then every service action task by task, then one move per edge."""
-        serves = [Action(ChoiceKind.SERVE, task=k, low=low, high=high)
-                  for k, task in enumerate(self.mission.tasks)
-                  for low, high in self.variant.serve_pairs(top_level(self.mission, task))]
-        moves = [Action(ChoiceKind.MOVE, edge=e) for e in range(len(self.mission.edges))]
-        return ActionTable.of([STOP, *serves, *moves], self.mission)
+        return free_navigation_actions(self.mission, self.variant)
 
     def factors(self) -> dict[str, np.ndarray]:
         """Per configuration: node, difficulty (-1 where none is observed), levels (C × K),
@@ -141,64 +228,6 @@ class FreeNavigationSpace:
             np.zeros((self.n_configs, 0), np.int8)
         return {"node": nodes.astype(np.int32), "difficulty": difficulty.astype(np.int8),
                 "levels": levels, "served": served.astype(np.int8)}
-
-    def location_levels(self, factors, location: int) -> np.ndarray:
-        return factors["levels"][:, location]
-
-    def configs_of(self, state: dict[str, np.ndarray]) -> np.ndarray:
-        node = np.asarray(state["node"], np.int64)
-        lam = self._lam(state["levels"], len(node))
-        d = np.where(self.difficulties[node] > 1, state["difficulty"], 0)
-        flag = np.where(self.visit_flags[node] > 1, np.asarray(state["served"], np.int64), 0)
-        return self.config(node, lam, d, flag).astype(np.int64)
-
-    def with_difficulty(self, factors, difficulty: int) -> np.ndarray:
-        node = factors["node"].astype(np.int64)
-        lam = self._lam(factors["levels"], len(node))
-        served = factors["served"].astype(np.int64)
-        return np.where(difficulty < self.difficulties[node],
-                        self.config(node, lam, difficulty, served), -1)
-
-    def describe(self) -> str:
-        words = ["node", f"level of {len(self.mission.tasks)} locations"]
-        if self.variant.single:
-            words.append("served on this visit")
-        if self.variant.observes_difficulty:
-            words.append("difficulty")
-        return ", ".join(words + ["time"])
-
-    # ---- policy files ------------------------------------------------------------------------
-    def policy_columns(self) -> list[str]:
-        nodes = self.mission.nodes
-        columns = ["node"] + [f"level.{nodes[t.node].name}" for t in self.mission.tasks]
-        return columns + ["difficulty"] + (["served"] if self.variant.single else [])
-
-    def policy_values(self, factors, configs) -> list[list]:
-        names = [n.name for n in self.mission.nodes]
-        values = [[names[n] for n in factors["node"][configs]]]
-        values += [factors["levels"][configs, k].tolist() for k in range(len(self.mission.tasks))]
-        values.append(difficulty_names_of(self.mission, factors["difficulty"][configs]))
-        if self.variant.single:
-            values.append(factors["served"][configs].tolist())
-        return values
-
-    def configs_from_policy(self, column, rows) -> tuple[np.ndarray, np.ndarray]:
-        nodes = {n.name: i for i, n in enumerate(self.mission.nodes)}
-        node = np.array([nodes[column("node", r)] for r in rows], np.int64)
-        diff = difficulties_from_policy(self.mission, column, rows)
-        levels = np.array([[int(column(f"level.{self.mission.nodes[t.node].name}", r))
-                            for t in self.mission.tasks] for r in rows],
-                          np.int64).reshape(len(rows), len(self.mission.tasks))
-        served = (np.array([int(column("served", r)) for r in rows], np.int64)
-                  if self.variant.single else np.zeros(len(rows), np.int64))
-        ok = ((levels >= 0) & (levels < self.level_counts)).all(axis=1) & (
-            diff < self.difficulties[node]) & (served >= 0) & (served < self.visit_flags[node])
-        return self.config(node, self._lam(levels, len(rows)), diff, served), ok
-
-    # ---- export ---------------------------------------------------------------------
-    def export_prism(self, horizon_steps: int, properties) -> tuple[str, str]:
-        from .prism_free_navigation import FreeNavigationExport
-        return FreeNavigationExport(self, horizon_steps).document(properties)
 
     # ---- the builder -------------------------------------------------------------------------
     def chance_matrix(self) -> sp.csr_matrix:

@@ -110,9 +110,10 @@ class Job:
     max_memory: int | None
     properties: tuple[m.Property, ...]
 
-    def build(self) -> CompiledModel:
-        """The time-layered MDP of the job (stops at the memory guard first)."""
-        return build(self.mission, self.horizon_steps, self.variant, self.max_memory)
+    def build(self, layout: str = "dense") -> CompiledModel:
+        """The time-layered MDP of the job (stops at the memory guard first); `layout` as
+        in `compiler.build.build` (free navigation: dense, reachable or auto)."""
+        return build(self.mission, self.horizon_steps, self.variant, self.max_memory, layout)
 
 
 def prepare(model: str | Path | m.Mission, horizon: str | float | None = None,
@@ -209,16 +210,18 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
           variant: str | None = None, count_states: bool = True, keep_policy: bool = False,
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
-          alpha: str | tuple | None = None, exact: bool = False) -> CheckResult:
+          alpha: str | tuple | None = None, exact: bool = False,
+          layout: str = "auto") -> CheckResult:
     """Load, compile and solve a model: the values of its properties at the initial state.
     The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default.
+    `layout`: "dense", "reachable" or "auto" (free navigation; the values are the same).
     With `exact`, each answered property is solved again in rational arithmetic
     (`engine.exact`, small models only) into `exact_values`."""
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory, properties)
     timings = {"parse": time.perf_counter() - clock}
     clock = time.perf_counter()
-    compiled = job.build()
+    compiled = job.build(layout)
     timings["build"] = time.perf_counter() - clock
     size = None
     if count_states:
@@ -450,9 +453,10 @@ def _check_simulation_options(runs, baseline, variant, policy_file, target_level
 
 def explicit_mdp(path: str | Path, horizon: str | float | None = None,
                  variant: str | None = None, alpha: str | tuple | None = None,
-                 max_memory: str | int | None = None):
+                 max_memory: str | int | None = None, layout: str = "auto"):
     """The flat explicit MDP of a model (what PRISM or Storm would build), with a label
-    bit-vector per property target: for inspection and other tools; small models only.
+    bit-vector per property target: for inspection and other tools. `layout` as in
+    `check` (the states are the same; their order follows the layout).
 
     >>> flat = explicit_mdp("models/uv_tiny.uvm", horizon="1min")
     >>> flat.n_states, flat.transitions.nnz
@@ -460,7 +464,7 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     """
     from uvcheck.engine.explicit import flatten
     job = prepare(path, horizon, alpha, variant, max_memory)
-    compiled = job.build()
+    compiled = job.build(layout)
     targets = {}
     for prop in job.properties:
         try:
