@@ -49,7 +49,17 @@ class _Checker:
         self.scope = _Scope()
         self.warnings: list[str] = []
         self.difficulty_names: tuple[str, ...] = ()
-        self.time_step: float | None = None
+        self._time_step: float | None = None
+
+    @property
+    def time_step(self) -> float:
+        """Δ in seconds, once the model header (or a checked mission) has set it."""
+        assert self._time_step is not None, "the model header is read first"
+        return self._time_step
+
+    @time_step.setter
+    def time_step(self, seconds: float) -> None:
+        self._time_step = seconds
 
     def _all(self, kind):
         return [d for d in self.program.declarations if isinstance(d, kind)]
@@ -126,9 +136,8 @@ class _Checker:
             left, right = self.number(expr.left), self.number(expr.right)
             if expr.op == "/" and right == 0:
                 raise ModelError("division by zero", expr.pos)
-            value = {"+": left + right, "-": left - right, "*": left * right}.get(expr.op)
-            if value is None:
-                value = left / right
+            by_op = {"+": left + right, "-": left - right, "*": left * right}
+            value = by_op[expr.op] if expr.op in by_op else left / right
         if not math.isfinite(value):
             raise ModelError("number out of range", expr.pos)
         return value
@@ -149,7 +158,7 @@ class _Checker:
             raise ModelError("duration too long: more than 10^7 time steps", duration.pos)
         return seconds
 
-    def _resolve(self, dist: ast.Dist, seen=()) -> ast.Dist:
+    def _resolve(self, dist: ast.Dist, seen=()) -> ast.Categorical | ast.PointDist:
         if not isinstance(dist, ast.DistRef):
             return dist
         if dist.name not in self.scope.dists:
@@ -176,12 +185,14 @@ class _Checker:
         dist = self._resolve(dist)
         if isinstance(dist, ast.PointDist):
             return m.DurationDist((self.step_duration(dist.duration),), (1.0,))
+        durations = []
         for outcome in dist.outcomes:
             if not isinstance(outcome.value, ast.Duration):
                 raise ModelError(f"expected a duration such as '40 s', found {outcome.value!r}",
                                  outcome.pos)
+            durations.append(outcome.value)
         probs = self._probabilities(dist)
-        seconds = tuple(self.step_duration(o.value) for o in dist.outcomes)
+        seconds = tuple(self.step_duration(d) for d in durations)
         kept = [(s, p) for s, p in zip(seconds, probs) if p > 0]
         return m.DurationDist(tuple(s for s, _ in kept), tuple(p for _, p in kept))
 
@@ -275,7 +286,8 @@ class _Checker:
         if loglinear:
             return self._loglinear(loglinear[0], max_level)
         durations = {}
-        for block in decl.durations:
+        transitions = [d for d in decl.durations if isinstance(d, ast.TransitionDurations)]
+        for block in transitions:  # all of decl.durations: there is no loglinear block
             key = (block.from_level, block.to_level)
             if not 0 <= block.from_level < block.to_level <= max_level:
                 raise ModelError(f"level transition {key[0]} -> {key[1]} is not within "

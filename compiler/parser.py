@@ -80,6 +80,15 @@ def _pos_of(file: str, meta) -> ast.Pos:
     return ast.Pos(file, getattr(meta, "line", 1), getattr(meta, "column", 1))
 
 
+def _binop(op: str):
+    """The `_ToAst` callback of a binary operator rule (`add`, `sub`, ...)."""
+    @v_args(meta=True)
+    def build(self, meta, children):
+        left, right = children
+        return ast.BinOp(op, left, right, self._p(meta))
+    return build
+
+
 class _ToAst(Transformer):
     """Parse tree → AST dataclasses; every node keeps its source position."""
 
@@ -92,6 +101,8 @@ class _ToAst(Transformer):
         return _pos_of(self.file, meta)
 
     def _tok(self, token: Token) -> ast.Pos:
+        # Tokens of a parse tree come from the lexer, which always sets their position.
+        assert token.line is not None and token.column is not None
         return ast.Pos(self.file, token.line, token.column)
 
     # ---- expressions
@@ -104,13 +115,6 @@ class _ToAst(Transformer):
     def const_ref(self, meta, children):
         (token,) = children
         return ast.ConstRef(str(token), self._tok(token))
-
-    def _binop(op):  # noqa: N805 - a factory evaluated in the class body
-        @v_args(meta=True)
-        def build(self, meta, children):
-            left, right = children
-            return ast.BinOp(op, left, right, self._p(meta))
-        return build
 
     add, sub, mul, div = _binop("+"), _binop("-"), _binop("*"), _binop("/")
 

@@ -37,5 +37,6 @@ def optimal_policy(mission: m.Mission, horizon_steps: int, variant: Variant,
     """The optimal policy of R{"reward"}max=? [ F "end" ] in `variant` (ties: first choice)."""
     compiled = compiled or build(mission, horizon_steps, variant, max_memory)
     solution = solve(compiled.mdp, reward_query(compiled), keep_policy=True)
+    assert solution.policy is not None  # kept, as asked
     return Policy(compiled, pol.PolicyTable(compiled.mdp, solution.policy),
                   solution.initial_value)

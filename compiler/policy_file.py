@@ -39,8 +39,8 @@ def policy_rows(policy: Policy) -> tuple[list[str], list[list]]:
     compiled, table = policy.compiled, policy.table
     mdp = compiled.mdp
     taus, configs = [], []
-    for tau, reached in pol.reachable_under(mdp, table.choice_at):
-        taus.append(np.full(len(reached), tau, np.int64))
+    for step, reached in pol.reachable_under(mdp, table.choice_at):
+        taus.append(np.full(len(reached), step, np.int64))
         configs.append(reached)
     tau = np.concatenate(taus) if taus else np.zeros(0, np.int64)
     conf = np.concatenate(configs) if configs else np.zeros(0, np.int64)

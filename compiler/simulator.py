@@ -35,7 +35,7 @@ import numpy as np
 from .spaces.base import ChoiceKind
 
 STOP, SERVE, MOVE = ChoiceKind.STOP, ChoiceKind.SERVE, ChoiceKind.MOVE
-KIND_NAMES = {STOP: "stop", SERVE: "serve", MOVE: "move"}
+KIND_NAMES: dict[int, str] = {STOP: "stop", SERVE: "serve", MOVE: "move"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -166,7 +166,7 @@ def simulate(world: WorldArrays, controller: Controller, runs: int,
     first_task = world.node_task[world.start]
     if first_task >= 0 and world.observed:
         difficulty[:] = _draw_difficulty(world, np.full(runs, first_task), rng)
-    events = [[] for _ in range(runs)] if trace else None
+    events: list[list[Event]] | None = [[] for _ in range(runs)] if trace else None
     controller.start(runs)
     rounds = 0
     while True:
@@ -241,7 +241,7 @@ def simulate(world: WorldArrays, controller: Controller, runs: int,
         stop = kind == STOP
         ended = stop | ((serve | move) & ~completed)
         active[idx[ended]] = False
-        if trace:
+        if events is not None:  # tracing
             fb = np.asarray(decision.fallback, dtype=bool)
             for pos, run in enumerate(idx):
                 events[run].append(Event(int(tau[run] - steps[pos]), int(before[0][pos]),

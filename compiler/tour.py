@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import textwrap
 from dataclasses import dataclass
+from typing import cast
 
 import networkx as nx
 import numpy as np
@@ -195,7 +196,9 @@ def stop_costs(graph: nx.DiGraph, stops, weight: str = "weight") -> tuple[np.nda
     cost = np.full((n, n), np.inf)
     paths = {}
     for i, source in enumerate(stops):
-        distance, path = nx.single_source_dijkstra(graph, source, weight=weight)
+        # Without a target the result is (distances, paths); the stubs do not overload on it.
+        distance, path = cast(tuple[dict, dict],
+                              nx.single_source_dijkstra(graph, source, weight=weight))
         for j, target in enumerate(stops):
             if target in distance:
                 cost[i, j] = distance[target]
@@ -212,7 +215,7 @@ def tour_stops(mission: m.Mission) -> list[int]:
 def plan_tour(mission: m.Mission) -> Tour:
     """The mission's TSP tour (see the module docstring); raises ModelError when a task
     location cannot be reached from the start node or no visiting order exists."""
-    graph = nx.DiGraph()
+    graph: nx.DiGraph[int] = nx.DiGraph()
     graph.add_nodes_from(range(len(mission.nodes)))
     by_pair = {}
     for k, edge in enumerate(mission.edges):

@@ -173,7 +173,7 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
         key = (tau, column)
         if key not in chance_values:
             a = column - c
-            total = Fraction(0)
+            total: Fraction | float = Fraction(0)
             for k in range(chance.indptr[a], chance.indptr[a + 1]):
                 p = chance.data[k]
                 if p > 0:
@@ -187,14 +187,15 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
             if mask is not None and mask[config]:
                 values[tau][config] = target_value
                 continue
-            best = None
+            best: Fraction | float | None = None
             for row in range(starts[config], starts[config + 1]):
-                q, in_time = Fraction(0), Fraction(0)
+                q: Fraction | float = Fraction(0)
+                in_time = Fraction(0)
                 for k in range(indptr[row], indptr[row + 1]):
-                    p = float(data[k])
-                    if p == 0:
+                    weight = float(data[k])
+                    if weight == 0:
                         continue
-                    p = rational(p)
+                    p = rational(weight)
                     delay, column = divmod(int(indices[k]), width)
                     q = q + p * value(tau + delay, column)
                     if tau + delay <= horizon:
@@ -202,6 +203,7 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
                 if reward is not None and reward[row] != 0 and in_time:
                     q = q + rational(float(reward[row])) * in_time
                 best = q if best is None else better(best, q)
+            assert best is not None  # every configuration has a choice (see timed.assemble)
             values[tau][config] = best
     pairs = sum(len(layer) for layer in layers)
     return ExactSolution(value(0, mdp.initial), pairs)

@@ -65,7 +65,8 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None) -> FlatMDP:
             ids[pick] = first_id[t] + np.searchsorted(layers[t], configs[pick])
         return ids
 
-    rows, cols, vals, actions, rewards = [], [], [], [], {k: [] for k in mdp.rewards}
+    rewards: dict[str, list[np.ndarray]] = {k: [] for k in mdp.rewards}
+    rows, cols, vals, actions = [], [], [], []
     choice_counts, next_row = [], 0
     if pseudo:  # the start draws its difficulty: one `observe` choice at τ = 0
         node = np.array([mdp.initial - c])

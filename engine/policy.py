@@ -100,7 +100,7 @@ def from_entries(mdp: TimedMDP, taus: np.ndarray, configs: np.ndarray, local: np
     filled = np.take_along_axis(choice, pick, axis=0)
     filled[source == STOPPED] = 0
     del earlier, later, pick
-    has = known.any(axis=0)
+    has = np.asarray(known.any(axis=0))  # one flag per configuration
     if difficulty_of is not None and not has.all():
         _borrow(mdp, filled, source, has, np.asarray(difficulty_of, np.int64))
     return PolicyTable(mdp, filled.astype(np.int16), source)

@@ -8,6 +8,7 @@ Python loop runs over groups and numpy broadcasts over configurations.
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 import scipy.sparse as sp
 
 from uvcheck.engine.timed import TimedMDP, assemble
@@ -23,18 +24,19 @@ class EntryCollector:
         self.actions = actions
         self.parts: list[tuple] = []
 
-    def add(self, configs: np.ndarray, slot: int, action: Action, delays: np.ndarray,
-            probs: np.ndarray, targets: np.ndarray, rewards: dict[str, float] | None = None):
+    def add(self, configs: npt.ArrayLike, slot: int, action: Action, delays: npt.ArrayLike,
+            probs: npt.ArrayLike, targets: npt.ArrayLike, rewards: dict[str, float] | None = None):
         """Every config in `configs` gets one choice in `slot` with the outcomes
         (delays[j], targets[i, j]) with probability probs[j] (targets: shape (G, m) or (m,))."""
         configs = np.asarray(configs, dtype=np.int64)
+        delays = np.asarray(delays, dtype=np.int32)
         g, m = len(configs), len(delays)
         if g == 0 or m == 0:
             return
         # Compact dtypes: the entries of a large model are many, and all alive at once here.
         targets = np.broadcast_to(np.asarray(targets, dtype=np.int64), (g, m))
         self.parts.append((np.repeat(configs, m), np.full(g * m, slot, dtype=np.int16),
-                           np.tile(np.asarray(delays, dtype=np.int32), g),
+                           np.tile(delays, g),
                            targets.reshape(-1), np.tile(np.asarray(probs, dtype=float), g),
                            self.actions.ids[action], {k: float(v) for k, v in (rewards or {}).items()}))
 
@@ -51,5 +53,6 @@ class EntryCollector:
             for part in parts:
                 part[i] = None
         del parts
-        return assemble(horizon_steps, n_configs, n_chance, *columns, actions,
-                        self.actions.names, rewards, chance, initial, factors)
+        rows, slots, delays, targets, probs = columns
+        return assemble(horizon_steps, n_configs, n_chance, rows, slots, delays, targets, probs,
+                        actions, self.actions.names, rewards, chance, initial, factors)

@@ -206,6 +206,7 @@ class FixedTourSpace:
         for i, k in enumerate(self.tasks):
             if self.chance_offsets[i] < 0:
                 continue
+            assert k is not None  # only the stops with a task have chance nodes
             levels = np.arange(self.level_counts[i] if self.variant.redraws else 1)
             for d, p in enumerate(self.mission.tasks[k].difficulty):
                 if p > 0:

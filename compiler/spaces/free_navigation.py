@@ -205,7 +205,9 @@ class FreeNavigationSpace:
         rows, cols, vals = [], [], []
         lam = np.arange(self.n_levels)
         for node, first in self.chance_offsets.items():
-            task = self.mission.tasks[self.mission.task_at(node)]
+            k = self.mission.task_at(node)
+            assert k is not None  # chance nodes belong to task nodes
+            task = self.mission.tasks[k]
             for d, p in enumerate(task.difficulty):
                 if p > 0:
                     rows.append(first + lam)

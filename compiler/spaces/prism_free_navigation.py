@@ -55,12 +55,12 @@ class FreeNavigationExport(ExportBase):
             branches = " + ".join(f"{_num(p)} : (d'={d})" for d, p in enumerate(q) if p > 0)
             lines.append(f"  [observe] !done & d={self.n_difficulties} -> {branches};")
         for edge, (steps, probs) in zip(self.mission.edges, self.mission.in_steps.edges):
-            branches = []
+            arrivals: list[str] = []
             for delay, p in zip(steps, probs):
-                branches += self._arrival_branches(_num(p), int(delay), edge.target)
+                arrivals += self._arrival_branches(_num(p), int(delay), edge.target)
             src, dst = self.mission.nodes[edge.source].name, self.mission.nodes[edge.target].name
             lines.append(f"  [move_{src}_{dst}] {self._guard(f'n={edge.source}')} -> "
-                         + " + ".join(branches) + ";")
+                         + " + ".join(arrivals) + ";")
         for k, task in enumerate(self.mission.tasks):
             lines += self._serve_commands(k, task)
         return lines

@@ -22,12 +22,16 @@ import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.files import write_atomic, writing
+
+if TYPE_CHECKING:
+    from uvcheck.compiler.alpha import AlphaBound
 
 __all__ = ["BOUNDS", "MAPS", "ROWS", "SUPPLEMENT", "Cell", "Table1", "format_table1",
            "histogram_png", "table1", "table1_csv", "table1_png", "write_table1"]
@@ -78,7 +82,7 @@ class Table1:
     runs: int
     seed: int
     maps: dict[str, str]
-    bounds: dict[tuple[str, int], object]  # (conn, bound) -> AlphaBound
+    bounds: dict[tuple[str, int], AlphaBound]  # (conn, bound) -> the horizon used
     cells: dict[tuple[str, str, int], Cell]
     ks: dict[tuple[str, int], float | None]
     seconds: float = 0.0
@@ -86,6 +90,7 @@ class Table1:
     per_map_bounds: bool = False
 
     def as_dict(self) -> dict:
+        out: dict[str, Any]  # JSON-ready: lists of rows under "cells" and "ks_p_values"
         out = {"runs": self.runs, "seed": self.seed, "maps": self.maps,
                "bounds": [label for label, _ in BOUNDS], "seconds": self.seconds,
                "horizons": {f"{conn} {BOUNDS[b][0]}": {"seconds": v.seconds, "steps": v.steps}
@@ -129,7 +134,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     from scipy.stats import ks_2samp
 
     from uvcheck.api import load, prepare
-    from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
+    from uvcheck.compiler.controllers import Baseline, Controller, TranslatedPolicy
     from uvcheck.compiler.execution import Executor, exact_value
     from uvcheck.compiler.policies import optimal_policy
     from uvcheck.compiler.alpha import AlphaBound
@@ -145,9 +150,11 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     missions = {conn: load(paths[conn]) for conn, _ in MAPS}
     own = {(conn, b): prepare(missions[conn], alpha=alpha, max_memory=max_memory)
            for conn, _ in MAPS for b, (_, alpha) in enumerate(BOUNDS)}
-    jobs, bounds = {}, {}
+    jobs = {}
+    bounds: dict[tuple[str, int], AlphaBound] = {}
     for (conn, b), job in own.items():
         used = job if per_map_bounds else own[("P", b)]
+        assert used.alpha is not None  # prepared with an alpha
         jobs[(conn, b)] = prepare(missions[conn], horizon=used.horizon_seconds,
                                   max_memory=max_memory)
         bounds[(conn, b)] = AlphaBound(used.alpha.alpha, used.alpha.tour_seconds,
@@ -162,7 +169,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                 progress(f"{conn} {label}: {bound.seconds:g} s = {steps} steps (this map's "
                          f"own H(alpha): {own[(conn, b)].horizon_seconds:g} s)")
             # the I-AD-FN model is the world and a planning model: build it once
-            world_error = None
+            world_error: BudgetError | ModelError | None = None
             world_policy = None
             try:
                 world_policy = optimal_policy(mission, steps, WORLD, budget)
@@ -174,6 +181,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                 clock = time.perf_counter()
                 cell = Cell(row, conn, b, bound.seconds, steps)
                 cells[(row, conn, b)] = cell
+                controller: Controller
                 try:
                     if row == "Baseline":
                         controller = Baseline(world)
@@ -181,6 +189,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                         variant = Variant.parse(row)
                         if variant == WORLD:
                             if world_policy is None:
+                                assert world_error is not None  # the world failed to build
                                 raise world_error
                             policy = world_policy
                         else:
@@ -205,7 +214,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                     extra = f"  exact {cell.exact:.2f}" if cell.exact is not None else ""
                     progress(f"  {row:<9} {s['mean']:7.2f} ± {s['std']:6.2f}{extra}  "
                              f"({cell.seconds:.1f} s)")
-    ks = {}
+    ks: dict[tuple[str, int], float | None] = {}
     for r, row in enumerate(ROWS):
         for b in range(len(BOUNDS)):
             p, f = cells[(row, "P", b)], cells[(row, "F", b)]
@@ -357,7 +366,7 @@ def histogram_png(report) -> bytes:
     span = float(distinct[-1] - distinct[0])
     if span / step <= 80:  # rewards on a grid (sums of level rewards): one bar per value
         edges = np.arange(distinct[0] - step / 2, distinct[-1] + step, step)
-        ax.hist(rewards, bins=edges, color="#4878a8", rwidth=0.85)
+        ax.hist(rewards, bins=edges.tolist(), color="#4878a8", rwidth=0.85)
     else:
         ax.hist(rewards, bins=60, color="#4878a8", edgecolor="white")
     s = report.summary

@@ -53,7 +53,7 @@ def task_depth(m) -> dict[str, float]:
     """
     import networkx as nx
 
-    g = nx.Graph()
+    g: nx.Graph[str] = nx.Graph()
     g.add_nodes_from(m.nodes)
     g.add_weighted_edges_from((a, b, m.distance(a, b)) for a, b in m.edges)
     tasks = set(m.tasks)

@@ -65,7 +65,7 @@ class TopoMap:
 
     def graph(self) -> nx.DiGraph:
         """The map as a networkx digraph with ``seconds`` on every edge."""
-        g = nx.DiGraph()
+        g: nx.DiGraph[str] = nx.DiGraph()
         g.add_nodes_from(self.nodes)
         g.add_weighted_edges_from(((a, b, t) for (a, b), t in self.edges.items()),
                                   weight="seconds")

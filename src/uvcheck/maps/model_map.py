@@ -80,7 +80,8 @@ def _declarations(path: Path) -> tuple[list, list[str]]:
         if not error.message.startswith("cannot include"):
             raise
     text = read_source(path, str(path))
-    included, missing = [], []
+    included: list = []
+    missing: list[str] = []
     while True:  # the parser points at each include in turn; read it, then blank it out
         try:
             own = parse_text(text, str(path)).declarations
@@ -88,6 +89,7 @@ def _declarations(path: Path) -> tuple[list, list[str]]:
         except ModelError as error:
             if error.message != "include needs a file on disk":
                 raise
+            assert isinstance(error.pos, ast.Pos)  # the parser points at the include
             text, name = _cut_statement(text, error.pos)
         if (path.parent / name).is_file():
             decls, inner_missing = _declarations(path.parent / name)

@@ -11,6 +11,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
+
 from mpl_toolkits.axes_grid1 import make_axes_locatable
 
 from uvcheck.errors import MapError
@@ -103,7 +104,8 @@ def _draw_nodes(ax, fig, m: TopoMap, difficulty, levels) -> None:
         ax.scatter([s.x], [s.y], marker="*", s=260, color="royalblue", edgecolors="black",
                    zorder=4, label=f"start ({m.start})")
     named = [] if len(m.nodes) > LABEL_LIMIT else (
-        list(m.nodes) if len(m.nodes) <= WAYPOINT_LABEL_LIMIT else tasks + [m.start])
+        list(m.nodes) if len(m.nodes) <= WAYPOINT_LABEL_LIMIT
+        else tasks + ([m.start] if m.start is not None else []))
     for name in named:
         n = m.nodes[name]
         ax.annotate(n.name, (n.x, n.y), xytext=(5, 5), textcoords="offset points",

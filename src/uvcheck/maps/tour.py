@@ -15,6 +15,7 @@ from .model import TopoMap
 
 
 def _stops_and_order(m: TopoMap) -> tuple[list[str], np.ndarray, list[int]]:
+    assert m.start is not None, "a tour leaves from the map's start node"
     stops = [m.start] + [t for t in m.tasks if t != m.start]
     times, _ = stop_costs(m.graph(), stops, weight="seconds")
     return stops, times, heuristic_order(times)

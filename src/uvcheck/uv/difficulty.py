@@ -17,6 +17,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+
 from sklearn.mixture import GaussianMixture
 
 from uvcheck.errors import DomainInputError, FileAccessError
@@ -122,7 +123,7 @@ def fit_difficulty(sigmas, k_max: int = 6, seed: int = 0) -> DifficultyModel:
     except ValueError as error:  # e.g. samples too alike for a covariance matrix
         raise DomainInputError(str(error)) from None
     bic = {k: float(m.bic(sigmas)) for k, m in fits.items()}
-    best = fits[min(bic, key=bic.get)]
+    best = fits[min(bic, key=bic.__getitem__)]
     order = np.argsort(np.linalg.norm(best.means_, axis=1), kind="stable")
     return DifficultyModel(best, order, level_names(best.n_components), bic)
 

@@ -11,6 +11,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only, never a window
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+import numpy.typing as npt  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
 from .durations import LEVEL1_DOSE, DurationDistribution  # noqa: E402
@@ -124,7 +125,7 @@ def durations_plot(names: Sequence[str], durations: Sequence[DurationDistributio
     return _save(fig, path)
 
 
-def difficulty_plot(names: Sequence[str], counts: Mapping[str, Sequence[int]], path: Path) -> Path:
+def difficulty_plot(names: Sequence[str], counts: Mapping[str, npt.ArrayLike], path: Path) -> Path:
     """Stacked bars: each location's difficulty distribution P_v(d).
 
     >>> difficulty_plot(("low", "high"), {"shelf1": [3, 1]}, Path("d.png"))  # doctest: +SKIP

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -99,7 +99,7 @@ def setup_from_dict(data: dict, source: str = "robot file") -> UVSetup:
     parts = {}
     for section, cls in _SECTIONS.items():
         values = data.get(section, {})
-        known = set(cls.__dataclass_fields__)
+        known = {f.name for f in fields(cls)}
         unknown = sorted(set(values) - known)
         if unknown:
             raise DomainInputError(f"{source}: unknown key(s) in [{section}]: {', '.join(unknown)}")

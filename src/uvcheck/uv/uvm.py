@@ -3,7 +3,7 @@ difficulty distributions (spelled by ``uvcheck.uvm_writer``)."""
 
 from __future__ import annotations
 
-from typing import Mapping, Sequence
+from typing import Iterable, Mapping, Sequence
 
 from uvcheck import uvm_writer as uvm
 
@@ -34,7 +34,7 @@ def service_block(levels: Sequence[str], durations: Sequence[DurationDistributio
         uvm.duration_block(f"loglinear ({', '.join(map(str, MULTIPLIERS))})", rows)])
 
 
-def location_lines(levels: Sequence[str], counts: Mapping[str, Sequence[int]]) -> str:
+def location_lines(levels: Sequence[str], counts: Mapping[str, Iterable[int]]) -> str:
     """One ``distribution difficulty_<location> = {...};`` per location.
 
     >>> location_lines(["low", "high"], {"shelf1": [3, 1]})
