@@ -125,6 +125,7 @@ def run_cell(cell: Cell, budget: int | None = None) -> tuple[dict, object]:
                        timings=result.timings)
         else:
             import numpy as np
+            assert cell.seed is not None, "a simulate cell has its seed"
             seed = np.random.SeedSequence(cell.stream) if cell.stream else cell.seed
             baseline = cell.variant == BASELINE
             assert cell.runs is not None, "a simulate cell has its number of runs"

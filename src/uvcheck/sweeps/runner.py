@@ -174,7 +174,7 @@ def _memory_need(cell: Cell, mission, budget: int | None) -> tuple[int, str | No
         else None
     try:
         need = sum(estimate_bytes(mission, v, cell.horizon_steps)
-                   for v in {planning, world} - {None})
+                   for v in {x for x in (planning, world) if x is not None})
         if planning is not None and budget is not None:
             guard(mission, planning, cell.horizon_steps, budget)
     except BudgetError as err:
