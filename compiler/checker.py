@@ -32,8 +32,8 @@ class _Scope:
 
     def declare(self, kind: str, name: str, pos: ast.Pos) -> None:
         if (kind, name) in self.seen:
-            raise ModelError(f"duplicate {kind} {name!r} (first declared at {self.seen[kind, name]})",
-                             pos)
+            raise ModelError(f"duplicate {kind} {name!r} "
+                             f"(first declared at {self.seen[kind, name]})", pos)
         self.seen[kind, name] = pos
 
 
@@ -114,7 +114,7 @@ class _Checker:
         return header
 
     def _default_horizon(self, header: ast.ModelDecl) -> float | None:
-        for key, value, pos in header.settings:
+        for key, value, _ in header.settings:
             if key == "horizon":
                 seconds = self.seconds(value)
                 if seconds <= 0:

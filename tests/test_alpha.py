@@ -70,7 +70,8 @@ def test_alpha_bound_of_the_shipped_tiny_map(models):
 
 
 @pytest.mark.parametrize("text, message", [
-    ("1,x", "not a list"), ("1.5", "between 0 and 1"), ("0.7,0.5", "more than 1"), ("", "not a list")])
+    ("1,x", "not a list"), ("1.5", "between 0 and 1"), ("0.7,0.5", "more than 1"),
+    ("", "not a list")])
 def test_bad_alpha(text, message):
     with pytest.raises(ModelError, match=message):
         parse_alpha(text)

@@ -9,9 +9,9 @@ from uvcheck.api import load
 from uvcheck.cli import main
 from uvcheck.compiler.controllers import Baseline
 from uvcheck.compiler.execution import Executor, exact_value
-from uvcheck.errors import UsageError
-from uvcheck.compiler.world import WorldModel
 from uvcheck.compiler.simulator import simulate
+from uvcheck.compiler.world import WorldModel
+from uvcheck.errors import UsageError
 
 LINE = """
 model "line" { time_step = 1 s; }

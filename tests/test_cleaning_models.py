@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import re
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
@@ -57,7 +57,7 @@ def independent_small_value(archetype: dict[str, str], horizon_steps: int) -> fl
             return value(node, levels, -1, tau)
         return sum(q * value(node, levels, d, tau) for d, q in enumerate(p_dirt[node]) if q)
 
-    @lru_cache(maxsize=None)
+    @cache
     def value(node, levels, dirt, tau):
         best = 0.0  # stop
         for target, k in moves[node]:

@@ -20,11 +20,11 @@ import scipy.sparse as sp
 
 import uvcheck.engine.exact as exact_module
 from uvcheck.api import check, load
-from uvcheck.errors import BudgetError, ModelError
 from uvcheck.engine.exact import MAX_PAIRS, TooLargeForExact, rational, solve_exact
 from uvcheck.engine.query import END, Query, Target
 from uvcheck.engine.sweep import solve
 from uvcheck.engine.timed import assemble
+from uvcheck.errors import BudgetError, ModelError
 
 REPO = Path(__file__).resolve().parent.parent
 MODELS = REPO / "models"

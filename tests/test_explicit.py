@@ -7,12 +7,12 @@ import pytest
 
 from uvcheck.api import load, resolve_properties
 from uvcheck.compiler.build import build
-from uvcheck.errors import ModelError
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.explicit import flatten
 from uvcheck.engine.iterative import value_iteration
 from uvcheck.engine.reachability import model_size
 from uvcheck.engine.sweep import solve
+from uvcheck.errors import ModelError
 
 START_AT_TASK = """
 model "start_task" { time_step = 5 s; }

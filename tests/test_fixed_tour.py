@@ -10,8 +10,8 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import check_property
 from uvcheck.compiler.errors import ModelError
-from uvcheck.compiler.spaces.fixed_tour import FixedTourSpace
 from uvcheck.compiler.parser import parse_property
+from uvcheck.compiler.spaces.fixed_tour import FixedTourSpace
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import model_size
 from uvcheck.engine.sweep import solve

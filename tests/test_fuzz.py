@@ -158,7 +158,7 @@ def mutants(draw):
         op = draw(st.sampled_from(OPERATIONS))
         toks = tokens(data) or [""]
         solid = [i for i, t in enumerate(toks) if not t.isspace()] or [0]
-        pick = lambda: draw(st.sampled_from(solid))  # noqa: E731
+        pick = lambda solid=solid: draw(st.sampled_from(solid))  # noqa: E731
         if op == "delete":
             i = pick()
             del toks[i:i + draw(st.integers(1, 3))]

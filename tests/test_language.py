@@ -63,7 +63,8 @@ def test_unreachable_task_is_a_warning(write_model):
         "edge base", "task far uv difficulty {easy: 1};\n  edge base")
     mission = load(write_model(text))
     assert len(mission.warnings) == 1
-    assert re.match(r".*m\.uvm:\d+:\d+: warning: task node 'far' is not reachable", mission.warnings[0])
+    assert re.match(r".*m\.uvm:\d+:\d+: warning: task node 'far' is not reachable",
+                    mission.warnings[0])
 
 
 # (replace this, with that, expected message, line, column) — the error must be exactly here.

@@ -8,8 +8,8 @@ import networkx as nx
 import pytest
 from click.testing import CliRunner
 
-from uvcheck.maps import generate_floor, read_model_map
 from uvcheck.cli import main
+from uvcheck.maps import generate_floor, read_model_map
 from uvcheck.maps.cli import maps
 from uvcheck.maps.generate import STOP_SPACING
 

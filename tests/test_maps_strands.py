@@ -7,8 +7,8 @@ import textwrap
 import pytest
 from click.testing import CliRunner
 
-from uvcheck.maps import MapError, import_strands, map_block
 from uvcheck.cli import main
+from uvcheck.maps import MapError, import_strands, map_block
 from uvcheck.maps.cli import maps
 
 # Three nodes: A (0, 0), B (3, 4), C (3, 0). |AB| = 5 m, |AC| = 3 m, |BC| = 4 m.
@@ -45,7 +45,7 @@ LEGACY = """\
       orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
     edges:
     - {action: move_base, edge_id: C_A, node: A, top_vel: 1.0}
-"""
+"""  # noqa: E501 - the STRANDS file as written
 
 TMAP2 = """\
 meta: {last_updated: 2024-01-01_00-00-00}

@@ -9,19 +9,18 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from uvcheck.api import load
+from uvcheck.api import load, write_policy
 from uvcheck.cli import main
-from uvcheck.api import write_policy
 from uvcheck.compiler.controllers import TranslatedPolicy
 from uvcheck.compiler.execution import Executor, exact_value
 from uvcheck.compiler.policies import optimal_policy
 from uvcheck.compiler.policy_file import load_policy, policy_rows
-from uvcheck.errors import PolicyFileError
+from uvcheck.compiler.simulator import simulate
 from uvcheck.compiler.variants import Variant
 from uvcheck.compiler.world import WorldModel
 from uvcheck.engine import policy as pol
-from uvcheck.compiler.simulator import simulate
 from uvcheck.engine.timed import assemble
+from uvcheck.errors import PolicyFileError
 
 
 def worker(horizon: int):

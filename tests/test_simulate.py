@@ -9,16 +9,15 @@ import numpy as np
 import pytest
 
 from uvcheck import api
-from uvcheck.api import load
-from uvcheck.api import write_policy
+from uvcheck.api import load, write_policy
 from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
 from uvcheck.compiler.execution import Executor, exact_value
 from uvcheck.compiler.policies import optimal_policy
 from uvcheck.compiler.policy_file import load_policy
+from uvcheck.compiler.simulator import simulate
 from uvcheck.compiler.spaces.free_navigation import FreeNavigationSpace
 from uvcheck.compiler.variants import Variant
 from uvcheck.compiler.world import WorldModel
-from uvcheck.compiler.simulator import simulate
 
 ONE_SHELF = (Path(__file__).parent / "data" / "one_shelf.uvm").read_text()  # hand-computed
 

@@ -198,6 +198,7 @@ def test_a_bad_spec_is_refused_with_its_place(tmp_path, text, place, words):
 
 def test_the_command_refuses_a_bad_spec_before_any_work(tmp_path):
     from click.testing import CliRunner
+
     from uvcheck.cli import main
     path = write_spec(tmp_path, f'[sweep]\nmodels = ["{ONE_SHELF}"]\nalphas = ["2,0"]\n'
                                 '[simulate]\n')
@@ -210,6 +211,7 @@ def test_the_command_refuses_a_bad_spec_before_any_work(tmp_path):
 
 def test_the_command_runs_a_local_cluster_and_reports_progress(tmp_path):
     from click.testing import CliRunner
+
     from uvcheck.cli import main
     path = write_spec(tmp_path, f"""
         [sweep]

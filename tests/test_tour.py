@@ -15,9 +15,15 @@ import scipy.sparse.csgraph as csgraph
 from uvcheck.api import load
 from uvcheck.compiler import model as m
 from uvcheck.compiler.errors import ModelError
-from uvcheck.compiler.tour import (EXACT_LIMIT, convolve_steps, format_tour, held_karp_order,
-                                   heuristic_order, path_cost, plan_tour)
-
+from uvcheck.compiler.tour import (
+    EXACT_LIMIT,
+    convolve_steps,
+    format_tour,
+    held_karp_order,
+    heuristic_order,
+    path_cost,
+    plan_tour,
+)
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
 

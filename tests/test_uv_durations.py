@@ -9,8 +9,16 @@ import numpy as np
 import pytest
 
 from uvcheck.errors import DomainInputError
-from uvcheck.uv import (Lamp, Panel, Shelf, UVSetup, bin_durations, duration_distributions,
-                        level1_durations, load_setup)
+from uvcheck.uv import (
+    Lamp,
+    Panel,
+    Shelf,
+    UVSetup,
+    bin_durations,
+    duration_distributions,
+    level1_durations,
+    load_setup,
+)
 from uvcheck.uv.uvm import service_block
 from uvcheck.uvm_writer import exact_decimals
 

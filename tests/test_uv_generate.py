@@ -1,14 +1,14 @@
 """`uvcheck uv generate`: the written model and library, their errors, and that the core
 solves them."""
 
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
 
-from uvcheck.uv import build_library, load_amcl_csv, load_setup
 from uvcheck.cli import main
+from uvcheck.uv import build_library, load_amcl_csv, load_setup
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
 SHELVES = [f"shelf{i}" for i in range(1, 7)]
@@ -262,7 +262,7 @@ def expected_reward(durations, difficulty, horizon_steps):
     draws = [{s // STEP_S: c / d.total for s, c in d.counts.items()} for d in durations]
     arrive = [c / sum(difficulty) for c in difficulty]
 
-    @lru_cache(maxsize=None)
+    @cache
     def value(at_shelf, level, diff, tau):
         def fresh(lvl, t):  # a new difficulty is drawn on arrival and after each service
             return sum(p * value(True, lvl, d, t) for d, p in enumerate(arrive) if p)

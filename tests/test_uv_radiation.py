@@ -7,8 +7,18 @@ import numpy as np
 import pytest
 
 from uvcheck.errors import DomainInputError
-from uvcheck.uv import (Lamp, Panel, Shelf, UVSetup, cell_irradiance, dose_rate,
-                        load_setup, point_irradiance, shelf_cells, source_positions)
+from uvcheck.uv import (
+    Lamp,
+    Panel,
+    Shelf,
+    UVSetup,
+    cell_irradiance,
+    dose_rate,
+    load_setup,
+    point_irradiance,
+    shelf_cells,
+    source_positions,
+)
 from uvcheck.uv.radiation import posed_sources
 from uvcheck.uv.robot import setup_from_dict
 

@@ -38,7 +38,8 @@ class EntryCollector:
         self.parts.append((np.repeat(configs, m), np.full(g * m, slot, dtype=np.int16),
                            np.tile(delays, g),
                            targets.reshape(-1), np.tile(np.asarray(probs, dtype=float), g),
-                           self.actions.ids[action], {k: float(v) for k, v in (rewards or {}).items()}))
+                           self.actions.ids[action],
+                           {k: float(v) for k, v in (rewards or {}).items()}))
 
     def assemble(self, horizon_steps: int, n_configs: int, n_chance: int,
                  chance: sp.csr_matrix, initial: int, factors: dict) -> TimedMDP:

@@ -26,10 +26,20 @@ from uvcheck.engine.timed import TimedMDP
 
 from .. import model as m
 from ..variants import Variant
-from .base import (STOP, Action, ActionTable, ChoiceKind, draw_matrix,
-                   difficulties_from_policy,
-                   difficulty_count, difficulty_names_of, highest_level, level_rewards,
-                   service_steps, top_level)
+from .base import (
+    STOP,
+    Action,
+    ActionTable,
+    ChoiceKind,
+    difficulties_from_policy,
+    difficulty_count,
+    difficulty_names_of,
+    draw_matrix,
+    highest_level,
+    level_rewards,
+    service_steps,
+    top_level,
+)
 from .entries import EntryCollector
 
 STOP_SLOT = 0

@@ -3,13 +3,13 @@
 The same state space as `fixed_tour.py`: variables `i` (position in the tour), `l` (level of
 the current stop), `d` (its observed difficulty), `t` (elapsed steps) and `done` for the end
 state. Every update that would pass the horizon goes to the single end state (all other
-variables reset to 0), as in the free-navigation export, so the state, choice and transition counts equal
-ours. Chance nodes are not states: a drawn difficulty is written as branches of the update
-(probability × P(d)); only a start stop with a task draws its difficulty in an extra initial
-state (`d` = the number of difficulties) with one `observe` command, as in the free-navigation export. A
-service's reward is r · P(the step ends within the horizon). Serve commands are labelled
-`serve_<node>_<level reached>` as in the free-navigation export; single service needs no served flag, since
-a stop is visited once and `l` > 0 already means served.
+variables reset to 0), as in the free-navigation export, so the state, choice and transition
+counts equal ours. Chance nodes are not states: a drawn difficulty is written as branches of
+the update (probability × P(d)); only a start stop with a task draws its difficulty in an
+extra initial state (`d` = the number of difficulties) with one `observe` command, as in the
+free-navigation export. A service's reward is r · P(the step ends within the horizon). Serve
+commands are labelled `serve_<node>_<level reached>` as in the free-navigation export; single
+service needs no served flag, since a stop is visited once and `l` > 0 already means served.
 
 Labels over levels cannot be written: the state keeps only the current stop's level. Such
 labels are left out of the model file (with a comment), and a property that uses one raises
@@ -77,7 +77,7 @@ class FixedTourExport(ExportBase):
 
     def _serve_commands(self, i: int) -> list[str]:
         lines = []
-        for task, low, high, d, steps, probs in self._service_cases(i):
+        for _, low, high, d, steps, probs in self._service_cases(i):
             branches = []
             for delay, p in zip(steps, probs):
                 if self.variant.redraws:

@@ -31,7 +31,7 @@ maps plot models/maps/strands_library_fc.uvm --out docs/img/map_strands_library_
 maps plot models/maps/library_50.uvm --out docs/img/map_library_50.png --tour quick
 maps plot models/maps/library_100.uvm --out docs/img/map_library_100.png
 maps plot models/maps/office_50.uvm --out docs/img/map_office_50.png
-"""
+"""  # noqa: E501 - one command a line, as typed
 
 
 def main() -> None:

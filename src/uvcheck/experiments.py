@@ -134,12 +134,12 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     from scipy.stats import ks_2samp
 
     from uvcheck.api import load, prepare
+    from uvcheck.compiler.alpha import AlphaBound
     from uvcheck.compiler.controllers import Baseline, Controller, TranslatedPolicy
     from uvcheck.compiler.execution import Executor, exact_value
     from uvcheck.compiler.policies import optimal_policy
-    from uvcheck.compiler.alpha import AlphaBound
-    from uvcheck.compiler.world import WorldModel
     from uvcheck.compiler.simulator import simulate
+    from uvcheck.compiler.world import WorldModel
 
     if runs < 2:
         raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
@@ -162,7 +162,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                                        jobs[(conn, b)].horizon_steps)
     for conn_index, (conn, _) in enumerate(MAPS):
         mission = missions[conn]
-        for b, (label, alpha) in enumerate(BOUNDS):
+        for b, (label, _) in enumerate(BOUNDS):
             bound, job = bounds[(conn, b)], jobs[(conn, b)]
             steps, budget = job.horizon_steps, job.max_memory
             if progress:
@@ -215,7 +215,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                     progress(f"  {row:<9} {s['mean']:7.2f} ± {s['std']:6.2f}{extra}  "
                              f"({cell.seconds:.1f} s)")
     ks: dict[tuple[str, int], float | None] = {}
-    for r, row in enumerate(ROWS):
+    for row in ROWS:
         for b in range(len(BOUNDS)):
             p, f = cells[(row, "P", b)], cells[(row, "F", b)]
             if p.rewards is None or f.rewards is None:

@@ -14,8 +14,8 @@ planner { model = I-ST-TSP; }
 """
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping, Sequence
 from decimal import Decimal
-from typing import Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -182,7 +182,8 @@ def per_difficulty_lines(rows: Sequence[tuple[str, str]]) -> list[str]:
 
 
 def duration_block(head: str, rows: Sequence[tuple[str, str]]) -> str:
-    """``duration HEAD { d: dist; ... }`` inside a service (HEAD: ``0 -> 1``, ``loglinear (...)``)."""
+    """``duration HEAD { d: dist; ... }`` inside a service (HEAD: ``0 -> 1`` or
+    ``loglinear (...)``)."""
     return f"  duration {head} {{\n" + "\n".join(per_difficulty_lines(rows)) + "\n  }"
 
 

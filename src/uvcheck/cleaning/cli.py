@@ -63,6 +63,7 @@ def model_command(floor, rooms, seed, planner, horizon, include, out, plot_path)
     write_atomic(out, text)
     if plot_path:
         from uvcheck.maps.plot import plot_map
+
         from .archetypes import mean_dirtiness
         plot_map(m, plot_path, difficulty={v: mean_dirtiness(a) for v, a in assignment.items()},
                  levels=("clean", "dirty", "filthy"))

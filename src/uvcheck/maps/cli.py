@@ -15,6 +15,7 @@ import click
 from uvcheck.compiler.variants import Variant
 from uvcheck.errors import MapError
 from uvcheck.files import write_atomic
+
 from .connect import fully_connected
 from .domains import uv_model
 from .generate import KINDS, generate_floor

@@ -7,8 +7,8 @@ spelling of every piece is ``uvcheck.uvm_writer``'s.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from typing import Mapping
 
 from uvcheck import uvm_writer as uvm
 

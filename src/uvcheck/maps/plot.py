@@ -11,11 +11,11 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
-
 from mpl_toolkits.axes_grid1 import make_axes_locatable
 
 from uvcheck.errors import MapError
 from uvcheck.files import write_atomic
+
 from .model import TopoMap
 
 CMAP = "RdYlGn_r"        # green = easy, red = hard, readable for most colour vision

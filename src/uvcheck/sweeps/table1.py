@@ -84,7 +84,7 @@ def gather(result: SweepResult, paths: dict, runs: int, seed: int, per_map_bound
         else:
             entry.reason = row["error"]
         cells[(name, conn, b)] = entry
-    for (name, conn, b), entry in cells.items():  # no world policy: no exact values
+    for (_, conn, b), entry in cells.items():  # no world policy: no exact values
         if cells[("I-AD-FN", conn, b)].reason is not None:
             entry.exact = None
     ks = {(name, b): _ks(cells[(name, "P", b)], cells[(name, "F", b)])

@@ -8,8 +8,8 @@ and the bag must share a frame (AMCL's ``map`` frame).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from pathlib import Path
-from typing import Mapping
 
 import numpy as np
 

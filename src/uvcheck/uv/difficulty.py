@@ -17,7 +17,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-
 from sklearn.mixture import GaussianMixture
 
 from uvcheck.errors import DomainInputError, FileAccessError

@@ -4,9 +4,9 @@ optionally, the includable library of its difficulty, service and distribution d
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Mapping
 
 import numpy as np
 

@@ -8,8 +8,8 @@ back as the same float (``uvcheck.uvm_writer.number``).
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from pathlib import Path
-from typing import Iterable
 
 from uvcheck import uvm_writer as uvm
 from uvcheck.errors import DomainInputError, ModelError

@@ -122,7 +122,7 @@ def validate(setup: UVSetup, source: str = "robot file") -> None:
     >>> validate(UVSetup("r", Lamp(), Panel(), Shelf(), distance_m=0.2))
     Traceback (most recent call last):
     uvcheck.errors.DomainInputError: robot file: the shelf must be in front of the panel (distance_m > panel x_m)
-    """
+    """  # noqa: E501 - a doctest's expected message is one line
     p, s, lamp = setup.panel, setup.shelf, setup.lamp
     checks = [
         (p.strips >= 1 and p.sources_per_strip >= 1, "the panel needs at least one source"),

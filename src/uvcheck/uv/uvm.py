@@ -3,7 +3,7 @@ difficulty distributions (spelled by ``uvcheck.uvm_writer``)."""
 
 from __future__ import annotations
 
-from typing import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Mapping, Sequence
 
 from uvcheck import uvm_writer as uvm
 
