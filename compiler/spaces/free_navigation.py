@@ -26,10 +26,20 @@ from uvcheck.engine.timed import TimedMDP
 
 from .. import model as m
 from ..variants import Variant
-from .base import (STOP, Action, ActionTable, ChoiceKind, draw_matrix,
-                   difficulties_from_policy,
-                   difficulty_count, difficulty_names_of, highest_level, level_rewards,
-                   service_steps, top_level)
+from .base import (
+    STOP,
+    Action,
+    ActionTable,
+    ChoiceKind,
+    difficulties_from_policy,
+    difficulty_count,
+    difficulty_names_of,
+    draw_matrix,
+    highest_level,
+    level_rewards,
+    service_steps,
+    top_level,
+)
 from .entries import EntryCollector
 
 STOP_SLOT = 0
@@ -234,7 +244,9 @@ class FreeNavigationSpace(FreeNavigationStates):
         rows, cols, vals = [], [], []
         lam = np.arange(self.n_levels)
         for node, first in self.chance_offsets.items():
-            task = self.mission.tasks[self.mission.task_at(node)]
+            k = self.mission.task_at(node)
+            assert k is not None  # chance nodes belong to task nodes
+            task = self.mission.tasks[k]
             for d, p in enumerate(task.difficulty):
                 if p > 0:
                     rows.append(first + lam)

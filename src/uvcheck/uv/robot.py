@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import tomllib
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 
 import numpy as np
@@ -99,7 +99,7 @@ def setup_from_dict(data: dict, source: str = "robot file") -> UVSetup:
     parts = {}
     for section, cls in _SECTIONS.items():
         values = data.get(section, {})
-        known = set(cls.__dataclass_fields__)
+        known = {f.name for f in fields(cls)}
         unknown = sorted(set(values) - known)
         if unknown:
             raise DomainInputError(f"{source}: unknown key(s) in [{section}]: {', '.join(unknown)}")
@@ -122,7 +122,7 @@ def validate(setup: UVSetup, source: str = "robot file") -> None:
     >>> validate(UVSetup("r", Lamp(), Panel(), Shelf(), distance_m=0.2))
     Traceback (most recent call last):
     uvcheck.errors.DomainInputError: robot file: the shelf must be in front of the panel (distance_m > panel x_m)
-    """
+    """  # noqa: E501 - a doctest's expected message is one line
     p, s, lamp = setup.panel, setup.shelf, setup.lamp
     checks = [
         (p.strips >= 1 and p.sources_per_strip >= 1, "the panel needs at least one source"),
