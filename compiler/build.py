@@ -114,7 +114,8 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
     space: StateSpace | None = None
     if reachable:
         from .spaces.free_navigation_reachable import reachable_space
-        space = reachable_space(mission, variant, horizon_steps, budget, layout == "auto")
+        space = reachable_space(mission, variant, horizon_steps, budget,
+                                auto=layout == "auto")
         if space is None:  # auto: nearly everything is reachable, the dense layout is faster
             guard(mission, variant, horizon_steps, budget)
     if space is None:

@@ -19,7 +19,7 @@ class LayerPrefixes:
 
     def __init__(self, mdp: TimedMDP):
         taus = np.arange(mdp.horizon_steps + 1)
-        if mdp.earliest is None:
+        if mdp.earliest is None or mdp.chance_earliest is None:  # dense: every row, always
             self.configs = np.full(len(taus), mdp.n_configs, np.int64)
             self.chance = np.full(len(taus), mdp.n_chance, np.int64)
         else:

@@ -188,7 +188,7 @@ class _FlatCounter:
         in_time = (first_rows(self.by_delay, rows).T @ active.astype(float))[:slack + 1].sum()
         to_end = np.count_nonzero(active & ((self.longest[:rows] > slack)
                                             | self.ends_now[:rows]))
-        return int(round(in_time)) + to_end
+        return int(round(in_time)) + int(to_end)
 
 
 def model_size(mdp: TimedMDP, progress: Callable[[int], None] | None = None) -> ModelSize:

@@ -99,7 +99,7 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
 
     def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
         best = _reduce(mdp, q, query.direction, n)
-        if keep_policy:
+        if policy is not None:
             policy[tau, :n] = _best_choice(mdp, q, best, local_index, choice_config)
         return best
 
@@ -130,11 +130,10 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.nda
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
     layers = _SlidingLayers(mdp, end_value)  # layers past H stay at the end value
-    reward_rows = reward_values = mass = None
+    rewarded = None  # (choices that earn, what they earn, their duration mass)
     if query.kind is QueryKind.REWARD and query.reward is not None:
-        reward_rows = np.flatnonzero(query.reward)
-        reward_values = query.reward[reward_rows]
-        mass = _duration_mass(mdp, reward_rows)
+        earning = np.flatnonzero(query.reward)
+        rewarded = (earning, query.reward[earning], _duration_mass(mdp, earning))
     alive = np.zeros(mdp.max_delay + 1)
     prefix = LayerPrefixes(mdp)
     for tau in range(horizon, -1, -1):
@@ -143,7 +142,8 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.nda
         layer[mdp.end_column] = end_value
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         q = first_rows(mdp.outcomes, rows) @ window
-        if reward_rows is not None:
+        if rewarded is not None:
+            reward_rows, reward_values, mass = rewarded
             alive[:] = 0
             alive[:horizon - tau + 1] = 1
             paid = int(np.searchsorted(reward_rows, rows))

@@ -38,7 +38,8 @@ def test_main_job_prints_the_value_and_sizes(write_model):
 
 def test_json_and_ad_hoc_properties(write_model):
     path = write_model(ONE + 'label "l2" = level shelf >= L2;\n')
-    result = run(path, "--horizon", "40s", "--json", "-p", 'Pmax=? [ F "l2" ]', "-p", "Rmax=? [ F \"end\" ]")
+    result = run(path, "--horizon", "40s", "--json", "-p", 'Pmax=? [ F "l2" ]',
+                 "-p", 'Rmax=? [ F "end" ]')
     assert result.exit_code == 0, result.output
     data = json.loads(result.output)
     assert data["horizon_steps"] == 8

@@ -34,7 +34,8 @@ from uvcheck.errors import UvcheckError
 
 REPO = Path(__file__).resolve().parent.parent
 SOURCES = (sorted((REPO / "compiler").rglob("*.py")) + sorted((REPO / "engine").glob("*.py"))
-           + [REPO / "src" / "uvcheck" / f"{name}.py" for name in ("api", "cli", "experiments", "files")])
+           + [REPO / "src" / "uvcheck" / f"{name}.py"
+              for name in ("api", "cli", "experiments", "files")])
 
 
 def _error_classes(root=UvcheckError) -> set[str]:
@@ -138,6 +139,7 @@ def _api_table1_one_run(folder):
 def _api_no_convergence(folder):
     import numpy as np
     import scipy.sparse as sp
+
     from uvcheck.engine.iterative import ExplicitMDP, value_iteration
     looping = ExplicitMDP(sp.csr_matrix([[1.0, 0.0], [0.0, 1.0]]), np.array([0, 1, 2]))
     value_iteration(looping, "R", "max", np.array([False, True]), np.array([1.0, 0.0]),
@@ -159,6 +161,7 @@ def _api_unsupported_variant(folder):
 
 def _api_levels_unknown(folder):
     import numpy as np
+
     from uvcheck.compiler import model as m
     from uvcheck.compiler.labels import config_mask
     atom = m.LevelAtom((0,), (1,), ">=", "all")
@@ -584,7 +587,7 @@ CATALOGUE: list[Entry] = [
                      "are written out (at most 10,000)"), at='"b12" | "b12"')],
         doc="A label or property of more than 10,000 operators and atoms written out: labels "
             "that use each other twice double in size."),
-    # ---- planning models (compiler/build.py, labels.py, tour.py, spaces/prism_fixed_tour.py) -----------------
+    # ---- planning models (compiler/build.py, labels.py, tour.py, spaces/prism_fixed_tour.py) --
     Entry("compiler/build.py", "f\"model variant {variant} is not yet supported (supported: "
                                "{', '.join(sorted(SUPPORTED))})\"", [
         Case(BASE + "planner { model = I-ST-FN; }\n",
@@ -676,7 +679,7 @@ CATALOGUE: list[Entry] = [
              api=_api_unknown_layout)],
         doc="Python API only: `build` (or `check`) with a layout other than dense, reachable "
             "or auto; the command line offers only those."),
-    # ---- the command line (src/uvcheck/api.py) ------------------------------------------------------
+    # ---- the command line (src/uvcheck/api.py) --------------------------------------------------
     Entry("src/uvcheck/api.py", "f'horizon {text!r} is not a time: expected a number with an "
                             "optional unit s, min or h (e.g. 10min)'", [
         Case(BASE, cli("horizon 'ten' is not a time: expected a number with an optional unit "
@@ -707,7 +710,8 @@ CATALOGUE: list[Entry] = [
         doc="A horizon (or the time bound of an alpha, or a policy file's) of more than 10^6 "
             "time steps (here 10^7 s of 5 s steps), refused before any estimate of the "
             "memory: the model might fit in memory but take hours to solve."),
-    Entry("src/uvcheck/api.py", "'give either a horizon (--horizon) or alpha (--alpha), not both'", [
+    Entry("src/uvcheck/api.py", "'give either a horizon (--horizon) or alpha (--alpha), not "
+                                "both'", [
         Case(BASE, cli("give either a horizon (--horizon) or alpha (--alpha), not both"),
              args=("--horizon", "1min", "--alpha", "1"))]),
     Entry("src/uvcheck/api.py", "f'alpha {alpha!r} gives a time bound of 0 s'", [
@@ -732,7 +736,7 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("alpha gives a fraction for level 2 but the services have at most 1 "
                        "levels"), args=("--alpha", "0,1"))],
         doc="A positive fraction for a level no service has (trailing zeros are fine)."),
-    # ---- writing and exact mode (src/uvcheck/files.py, engine/exact.py) -----------------------------
+    # ---- writing and exact mode (src/uvcheck/files.py, engine/exact.py) -------------------------
     Entry("src/uvcheck/files.py", "f'cannot write {err.filename or path}: {err.strerror}'", [
         Case(BASE, cli("cannot write {dir}/f.txt/sub: Not a directory"),
              args=("--horizon", "1min", "--export-prism", "@f.txt/sub/out.prism"),

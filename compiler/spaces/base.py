@@ -107,10 +107,21 @@ class StateSpace(Protocol):
     docstring). Configurations are numbered 0..n_configs-1; chance nodes (an arrival whose
     difficulty is not drawn yet) follow them in a layer's columns."""
 
-    mission: m.Mission
-    variant: Variant
-    tour: "Tour | None"  # the fixed tour, for spaces that follow one
-    layout: str  # how configurations are numbered: "dense", or "reachable" (what a horizon reaches)
+    @property
+    def mission(self) -> m.Mission: ...
+
+    @property
+    def variant(self) -> Variant: ...
+
+    @property
+    def tour(self) -> "Tour | None":
+        """The fixed tour, for spaces that follow one."""
+        ...
+
+    @property
+    def layout(self) -> str:
+        """How configurations are numbered: "dense", or "reachable" (what a horizon reaches)."""
+        ...
 
     @property
     def actions(self) -> ActionTable: ...

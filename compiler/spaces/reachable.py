@@ -182,7 +182,9 @@ class ReachableLayout:
                 for k in range(len(self.mission.tasks))] + [0.0])[self.dists.node_task[node]]
             hit = np.flatnonzero(p > 0)
             target = self.column_of(self.codec.with_header(self.chance_keys[hit], node[hit], d, 0))
-            rows.append(hit), cols.append(target), vals.append(p[hit])
+            rows.append(hit)
+            cols.append(target)
+            vals.append(p[hit])
         if not rows or not sum(len(r) for r in rows):
             return sp.csr_matrix((self.n_chance, self.n_configs))
         return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),

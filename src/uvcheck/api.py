@@ -335,7 +335,7 @@ class SimulationReport:
     horizon_seconds: float
     horizon_steps: int
     alpha: AlphaBound | None
-    seed: int
+    seed: int | SeedSequence
     rewards: object  # numpy array, one total reward per execution
     summary: dict[str, float]
     exact: float | None  # the executed controller's expected reward in the world

@@ -131,7 +131,8 @@ class _Progress:
 
 @click.group(cls=_MainGroup, context_settings={"help_option_names": ["-h", "--help"]},
              invoke_without_command=False,
-             epilog="Run 'uvcheck check --help' for the options of the main job.\n" + CHECK_EXAMPLES)
+             epilog="Run 'uvcheck check --help' for the options of the main job.\n"
+             + CHECK_EXAMPLES)
 @click.version_option(__version__, prog_name="uvcheck")
 def main():
     """uvcheck: optimal time-bounded robot missions whose service difficulty is random.
