@@ -35,15 +35,9 @@ import compare_storm as cs  # noqa: E402  (the measured subprocesses and the Sto
 
 FREE_NAVIGATION = ("I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN")
 PROPERTY = 'R{"reward"}max=? [ F "end" ]'
-SERVICE = """difficulty localisation { low, medium, high }
-service uv {
-  level D90 reward 100; level D99 reward 50; level D99_9 reward 25;
-  duration loglinear (1, 2, 4) {
-    low: {9 s: 0.1, 10 s: 0.6, 11 s: 0.3};
-    medium: {8 s: 0.2, 9 s: 0.3, 10 s: 0.3, 11 s: 0.2};
-    high: {6 s: 0.15, 7 s: 0.2, 9 s: 0.25, 11 s: 0.2, 13 s: 0.2};
-  }
-}"""
+# The generated floors' service, shipped with the models.
+SERVICE = (Path(__file__).resolve().parent.parent / "models" / "maps" / "ring_service.uvm"
+           ).read_text(encoding="utf-8")
 # (kind, locations, horizon): from about 1e4 to a few 1e6 explicit states under I-AD-FN.
 DEFAULT_CASES = [("ring", 10, "30s"), ("ring", 20, "30s"), ("ring", 20, "40s"),
                  ("grid", 20, "30s"), ("library", 20, "40s"), ("ring", 40, "30s"),

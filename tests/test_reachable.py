@@ -22,16 +22,9 @@ from uvcheck.errors import BudgetError
 
 FREE_NAVIGATION = ["I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"]
 
-SERVICE = """difficulty localisation { low, medium, high }
-service uv {
-  level D90 reward 100; level D99 reward 50; level D99_9 reward 25;
-  duration loglinear (1, 2, 4) {
-    low: {9 s: 0.1, 10 s: 0.6, 11 s: 0.3};
-    medium: {8 s: 0.2, 9 s: 0.3, 10 s: 0.3, 11 s: 0.2};
-    high: {6 s: 0.15, 7 s: 0.2, 9 s: 0.25, 11 s: 0.2, 13 s: 0.2};
-  }
-}
-"""
+# The generated floors' service, shipped with the models.
+SERVICE = (Path(__file__).resolve().parent.parent / "models" / "maps" / "ring_service.uvm"
+           ).read_text(encoding="utf-8")
 
 
 def ring_model(n: int, seed: int = 1) -> str:

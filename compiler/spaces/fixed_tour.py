@@ -39,20 +39,8 @@ from uvcheck.engine.timed import TimedMDP
 from .. import model as m
 from ..tour import Tour, plan_tour
 from ..variants import Variant
-from .base import (
-    STOP,
-    Action,
-    ActionTable,
-    ChoiceKind,
-    difficulties_from_policy,
-    difficulty_count,
-    difficulty_names_of,
-    draw_matrix,
-    highest_level,
-    level_rewards,
-    service_steps,
-    top_level,
-)
+from . import base
+from .base import STOP, Action, ActionTable, ChoiceKind
 from .entries import EntryCollector
 
 STOP_SLOT = 0
@@ -79,9 +67,9 @@ class FixedTourSpace:
            ) -> "FixedTourSpace":
         tour = tour or plan_tour(mission)
         tasks = tuple(mission.task_at(node) for node in tour.stops)
-        counts = np.array([1 if k is None else top_level(mission, mission.tasks[k]) + 1
+        counts = np.array([1 if k is None else base.top_level(mission, mission.tasks[k]) + 1
                            for k in tasks], dtype=np.int64)
-        observed = difficulty_count(mission, variant)
+        observed = base.difficulty_count(mission, variant)
         difficulties = np.array([observed if k is not None else 1 for k in tasks],
                                 dtype=np.int64)
         offsets = np.concatenate([[0], np.cumsum(counts * difficulties)]).astype(np.int64)
@@ -192,12 +180,12 @@ class FixedTourSpace:
         names = [n.name for n in self.mission.nodes]
         return [factors["stop"][configs].tolist(), [names[n] for n in factors["node"][configs]],
                 factors["level"][configs].tolist(),
-                difficulty_names_of(self.mission, factors["difficulty"][configs])]
+                base.difficulty_names_of(self.mission, factors["difficulty"][configs])]
 
     def configs_from_policy(self, column, rows) -> tuple[np.ndarray, np.ndarray]:
         nodes = {n.name: i for i, n in enumerate(self.mission.nodes)}
         node = np.array([nodes[column("node", r)] for r in rows], np.int64)
-        diff = difficulties_from_policy(self.mission, column, rows)
+        diff = base.difficulties_from_policy(self.mission, column, rows)
         stop = np.array([int(column("stop", r)) for r in rows], np.int64)
         level = np.array([int(column("level", r)) for r in rows], np.int64)
         if ((stop < 0) | (stop >= self.n_stops)).any() or (
@@ -224,14 +212,14 @@ class FixedTourSpace:
                     rows.append(self.chance_offsets[i] + levels)
                     cols.append(self.config(i, levels, d))
                     vals.append(np.full(len(levels), p))
-        return draw_matrix(rows, cols, vals, self.n_chance, self.n_configs)
+        return base.draw_matrix(rows, cols, vals, self.n_chance, self.n_configs)
 
     def build(self, horizon_steps: int) -> TimedMDP:
         """The time-layered MDP of this TSP space (see the module docstring)."""
         out = EntryCollector(self.mission.reward_structures, self.actions)
         out.add(np.arange(self.n_configs), STOP_SLOT, STOP, [0], [1.0], [self.end_column])
         self._add_services(out)
-        self._add_next(out, 1 + highest_level(self.mission))
+        self._add_next(out, 1 + base.highest_level(self.mission))
         initial = int(self.arrival(0, 0))
         return out.assemble(horizon_steps, self.n_configs, self.n_chance,
                             self.chance_matrix(), initial, self.factors())
@@ -244,11 +232,11 @@ class FixedTourSpace:
                 continue
             task = mission.tasks[k]
             for low, high in self.serve_pairs(i):
-                rewards = level_rewards(mission, task.service, low, high)
+                rewards = base.level_rewards(mission, task.service, low, high)
                 action = Action(ChoiceKind.SERVE, task=k, low=low, high=high)
                 slot = high if variant.single else 1
                 for d in range(int(self.difficulties[i])):
-                    steps, probs = service_steps(mission, task, low, high,
+                    steps, probs = base.service_steps(mission, task, low, high,
                                                  d if variant.observes_difficulty else None)
                     target = (self.arrival(i, high) if variant.redraws
                               else self.config(i, high, d))
@@ -274,6 +262,6 @@ def space(mission: m.Mission, variant: Variant) -> FixedTourSpace:
 def estimate_bytes(mission: m.Mission, variant: Variant, horizon_steps: int) -> int:
     """Peak bytes of building and solving a TSP variant (an upper-side estimate)."""
     stops = len(mission.tasks) + 1
-    top = max(highest_level(mission), 1) + 1
+    top = max(base.highest_level(mission), 1) + 1
     configs = stops * top * max(len(mission.difficulty_names), 1) * 2
     return configs * 64 * 20 + configs * BYTES_PER_VALUE * (horizon_steps + 1) // 8
