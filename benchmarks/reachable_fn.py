@@ -36,7 +36,7 @@ import compare_storm as cs  # noqa: E402  (the measured subprocesses and the Sto
 FREE_NAVIGATION = ("I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN")
 PROPERTY = 'R{"reward"}max=? [ F "end" ]'
 # The generated floors' service, shipped with the models.
-SERVICE = (Path(__file__).resolve().parent.parent / "models" / "maps" / "ring_service.uvm"
+SERVICE = (Path(__file__).resolve().parent.parent / "models" / "ring_service.uvm"
            ).read_text(encoding="utf-8")
 # (kind, locations, horizon): from about 1e4 to a few 1e6 explicit states under I-AD-FN.
 DEFAULT_CASES = [("ring", 10, "30s"), ("ring", 20, "30s"), ("ring", 20, "40s"),

@@ -23,7 +23,7 @@ from uvcheck.errors import BudgetError
 FREE_NAVIGATION = ["I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN"]
 
 # The generated floors' service, shipped with the models.
-SERVICE = (Path(__file__).resolve().parent.parent / "models" / "maps" / "ring_service.uvm"
+SERVICE = (Path(__file__).resolve().parent.parent / "models" / "ring_service.uvm"
            ).read_text(encoding="utf-8")
 
 

@@ -27,6 +27,7 @@ from typing import NoReturn
 from uvcheck.errors import Location, UsageError, UvcheckError
 
 BASELINE = "baseline"
+SHIPPED_FOLDER = Path(__file__).resolve().parent  # where the package's own specs are
 STREAMS = ("common", "independent")
 _KEYS = {
     "sweep": {"name", "models", "variants", "horizons", "alphas", "alpha_from", "max_memory"},
@@ -190,7 +191,16 @@ class _Reader:
         return tuple(paths)
 
     def resolve(self, item: str) -> list[Path]:
-        full = Path(item) if Path(item).is_absolute() else self.path.parent / item
+        """The files `item` names, relative to the spec (a spec shipped with the package:
+        else relative to the current folder, where a source checkout keeps its models)."""
+        found = self._matches(self.path.parent, item)
+        if not found and self.path.parent == SHIPPED_FOLDER:
+            found = self._matches(Path.cwd(), item)
+        return found
+
+    @staticmethod
+    def _matches(folder: Path, item: str) -> list[Path]:
+        full = Path(item) if Path(item).is_absolute() else folder / item
         if glob.has_magic(item):
             return [Path(p) for p in sorted(glob.glob(str(full), recursive=True))]
         return [full] if full.is_file() else []
