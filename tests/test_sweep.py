@@ -318,3 +318,21 @@ def test_a_failing_cell_is_a_row_with_its_error_and_the_rest_go_on(cluster, tmp_
     assert checked["status"] == "error" and "nowhere" in checked["error"]
     assert simulated["status"] == "ok" and result.failed == [checked]
     assert ",error," in result.table.read_text().splitlines()[1]
+
+
+def test_the_experiment_command_runs_table1_as_a_sweep(tmp_path):
+    """`uvcheck experiment table1 --workers 2` runs the shipped spec on Dask and writes the
+    table the in-process command writes, number for number."""
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+    partial = write_spec(tmp_path, MINI.replace("EXTRA", ""), "p.uvm")
+    full = write_spec(tmp_path, MINI.replace("EXTRA", "edge base -- b : 15 s;"), "f.uvm")
+    args = ["experiment", "table1", "--runs", "3", "--seed", "4", "--partial", str(partial),
+            "--full", str(full), "--no-exact", "-q"]
+    for out, more in (("serial", []), ("swept", ["--workers", "2"])):
+        result = CliRunner().invoke(main, [*args, "--out-dir", str(tmp_path / out), *more],
+                                    catch_exceptions=False)
+        assert result.exit_code == 0, result.output
+    csv = [(tmp_path / out / "table1.csv").read_text() for out in ("serial", "swept")]
+    assert csv[0] == csv[1] and "I-AD-FN" in csv[0]

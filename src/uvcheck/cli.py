@@ -421,16 +421,27 @@ def experiment():
 @click.option("--per-map-bounds", is_flag=True, help="Give each map its own H(alpha) "
               "(default: the bounds of map P on both maps, so that only connectivity differs).")
 @click.option("--no-exact", is_flag=True, help="Skip the exact evaluations.")
+@click.option("--workers", type=click.IntRange(min=1), metavar="N", help="Run the 42 cells as "
+              "the shipped sweep spec on a local Dask cluster of N workers (same numbers).")
+@click.option("--scheduler", metavar="ADDRESS", help="Run them on the Dask cluster at ADDRESS, "
+              "e.g. tcp://host:8786 (docs/sweeps.md).")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
 def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bounds, no_exact,
-                   as_json, quiet):
-    """Table I: baseline and six planning models on the tiny maps P and F, three bounds."""
+                   workers, scheduler, as_json, quiet):
+    """Table I: baseline and six planning models on the tiny maps P and F, three bounds.
+
+    In this process by default; with --workers or --scheduler as the shipped sweep spec
+    `table1` on Dask, with the same numbers at the same seed."""
     from uvcheck import experiments
     progress = None if quiet else (lambda text: click.echo(text, err=True))
-    result = experiments.table1(runs=runs, seed=seed, partial=partial, full=full,
-                                max_memory=max_memory, exact=not no_exact, progress=progress,
-                                per_map_bounds=per_map_bounds)
+    options = dict(runs=runs, seed=seed, partial=partial, full=full, max_memory=max_memory,
+                   exact=not no_exact, progress=progress, per_map_bounds=per_map_bounds)
+    if workers is not None or scheduler is not None:
+        from uvcheck.sweeps.table1 import table1 as table1_sweep
+        result = table1_sweep(scheduler=scheduler, workers=workers, **options)
+    else:
+        result = experiments.table1(**options)
     csv_path, png_path = experiments.write_table1(result, out_dir)
     if as_json:
         click.echo(json.dumps(result.as_dict(), indent=2))

@@ -14,7 +14,7 @@ import warnings
 from dataclasses import replace
 from pathlib import Path
 
-from uvcheck.compiler.errors import ModelError
+from uvcheck.errors import UsageError
 
 from . import SHIPPED
 from .runner import SweepResult, run_sweep
@@ -31,7 +31,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     temporary folder) and run on `scheduler` or a LocalCluster of `workers`."""
     from uvcheck import experiments
     if runs < 2:
-        raise ModelError("--runs must be at least 2 (a standard deviation needs two)")
+        raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
     started = time.perf_counter()
     paths = {"P": Path(partial) if partial else experiments._default_map(experiments.MAPS[0][1]),
              "F": Path(full) if full else experiments._default_map(experiments.MAPS[1][1])}
