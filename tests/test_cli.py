@@ -165,3 +165,16 @@ def test_the_api_exports_a_job_and_solves_exactly(write_model, tmp_path):
     from_job = api.export_prism(api.prepare(path), tmp_path / "b.prism")
     assert [p.name for p in from_result] == ["a.prism", "a.props"]
     assert [p.read_text() for p in from_result] == [p.read_text() for p in from_job]
+
+
+def test_export_prism_needs_no_build(tmp_path):
+    """The export is text: written before the build, so a model too large to build (here:
+    the dense layout beyond a small budget) is still exported, then stops at the guard."""
+    models = Path(__file__).resolve().parent.parent / "models"
+    out = tmp_path / "big.prism"
+    result = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "-T", "10min", "-q",
+                                       "--layout", "dense", "--max-memory", "10MB",
+                                       "--export-prism", str(out)])
+    assert result.exit_code == 2 and "more than the memory budget" in result.stderr
+    assert "const int H = 120;" in out.read_text()
+    assert 'R{"reward"}max=? [ F done ]' in out.with_suffix(".props").read_text()

@@ -211,14 +211,18 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
           alpha: str | tuple | None = None, exact: bool = False,
-          layout: str = "auto") -> CheckResult:
+          layout: str = "auto", export: str | Path | None = None) -> CheckResult:
     """Load, compile and solve a model: the values of its properties at the initial state.
     The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default.
     `layout`: "dense", "reachable" or "auto" (free navigation; the values are the same).
     With `exact`, each answered property is solved again in rational arithmetic
-    (`engine.exact`, small models only) into `exact_values`."""
+    (`engine.exact`, small models only) into `exact_values`. With `export`, the model is
+    first written in the PRISM language there (`export_prism`: text, so before any build,
+    and whatever the model's size)."""
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory, properties)
+    if export is not None:
+        export_prism(job, export)
     timings = {"parse": time.perf_counter() - clock}
     clock = time.perf_counter()
     compiled = job.build(layout)

@@ -179,9 +179,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
                        count_states=not no_count, max_memory=max_memory,
                        progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
-                       layout=layout)
-    if export_prism:
-        api.export_prism(result, export_prism)
+                       layout=layout, export=export_prism)
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if show_tour and not as_json:
