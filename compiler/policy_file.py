@@ -107,13 +107,16 @@ class PolicyFile:
             raise PolicyFileError(f"{self.path}: no valid 'horizon_steps' in the policy "
                                   "file") from None
 
-    def bind(self, mission: m.Mission, max_memory: int | None = None) -> Policy:
-        """The policy as a table over its planning model of `mission` (built here). States
-        missing from the file get the fallback rule of `engine.policy.from_entries`."""
+    def bind(self, mission: m.Mission, max_memory: int | None = None,
+             layout: str = "dense") -> Policy:
+        """The policy as a table over its planning model of `mission` (built here, in
+        `layout`, as `build` takes it). States missing from the file get the fallback rule
+        of `engine.policy.from_entries`."""
         if self.meta.get("model") not in (None, mission.name):
             raise PolicyFileError(f"{self.path}: the policy is for model "
                                   f"{self.meta['model']!r}, not {mission.name!r}")
-        compiled = build(mission, self.horizon_steps, self.variant.normalised()[0], max_memory)
+        compiled = build(mission, self.horizon_steps, self.variant.normalised()[0], max_memory,
+                         layout)
         expected = _columns(compiled.space)
         if self.columns != expected:
             raise PolicyFileError(f"{self.path}: expected the columns {','.join(expected)}, "

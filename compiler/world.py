@@ -174,13 +174,10 @@ class WorldModel:
 
     @cached_property
     def factors(self) -> dict[str, np.ndarray]:
-        """`state` of every configuration of the world MDP (for the exact evaluation)."""
-        f = self.space.factors()
+        """`state` of every configuration of the world MDP (for the exact evaluation), in
+        the numbering of the world's compiled model, whatever its layout."""
+        f = self.compiled().mdp.factors
         return self.state(f["node"], f["levels"], np.maximum(f["difficulty"], 0), f["served"])
-
-    @property
-    def n_configs(self) -> int:
-        return self.space.n_configs
 
     def compiled(self) -> CompiledModel:
         """The world's TimedMDP (built once; ModelError beyond the memory budget)."""

@@ -185,3 +185,21 @@ def test_unreachable_factors_have_no_configuration(models):
     assert layout.lookup([99], np.zeros_like(top), [0], [0])[0] == -1
     assert (model_size(build(mission, 12, layout="reachable").mdp)
             == model_size(build(mission, 12).mdp))
+
+
+def test_policy_and_simulate_work_where_only_the_reachable_layout_fits(models, tmp_path):
+    """library_20 under I-AD-FN has 4^20 dense level combinations: its policy is solved,
+    written, read back and executed in the reachable layout, and the exact value of the
+    executed policy is the policy's own value."""
+    path, out = models / "maps" / "library_20.uvm", tmp_path / "p.csv"
+    runner = CliRunner()
+    written = runner.invoke(main, ["policy", str(path), "--model", "I-AD-FN", "-T", "3min",
+                                   "--out", str(out), "--json"], catch_exceptions=False)
+    assert written.exit_code == 0, written.output
+    value = json.loads(written.output)["value"]
+    assert value == pytest.approx(199.8680418594, rel=1e-10)  # what Storm gives on the export
+    ran = runner.invoke(main, ["simulate", str(path), "--policy", str(out), "--runs", "50",
+                               "--seed", "2", "--json"], catch_exceptions=False)
+    assert ran.exit_code == 0, ran.output
+    report = json.loads(ran.output)
+    assert report["exact"] == pytest.approx(value, rel=1e-12) and report["fallbacks"] == 0

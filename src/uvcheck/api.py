@@ -301,14 +301,15 @@ class PolicyResult:
 
 def optimal_policy(path: str | Path, horizon: str | float | None = None,
                    alpha: str | tuple | None = None, variant: str | None = None,
-                   max_memory: str | int | None = None, out: str | Path | None = None
-                   ) -> PolicyResult:
+                   max_memory: str | int | None = None, out: str | Path | None = None,
+                   layout: str = "auto") -> PolicyResult:
     """The optimal policy of R{"reward"}max=? [ F "end" ] (written to `out` if given: CSV,
-    or JSON for a .json name; docs/policies.md)."""
+    or JSON for a .json name; docs/policies.md), solved in `layout` (as in `check`)."""
     from uvcheck.compiler.policies import optimal_policy as solve_policy
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory)
-    policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory)
+    policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory,
+                          compiled=job.build(layout))
     result = PolicyResult(job.mission, policy, job.horizon_seconds, job.alpha)
     result.timings["solve"] = time.perf_counter() - clock
     if out is not None:
@@ -373,11 +374,12 @@ def simulate(path: str | Path, horizon: str | float | None = None,
              baseline: bool = False, target_level: int | None = None,
              policy_file: str | Path | None = None, exact: bool = True,
              max_memory: str | int | None = None, policy_out: str | Path | None = None,
-             histogram: str | Path | None = None) -> SimulationReport:
+             histogram: str | Path | None = None, layout: str = "auto") -> SimulationReport:
     """Execute a policy (the optimal one of `variant`, the one in `policy_file`, or the
     baseline) `runs` times in the world model (default I-AD-FN) of the same mission, and
     compute its exact expected value there (mission model §5). The executed policy is
-    written to `policy_out` and a histogram of the rewards (PNG) to `histogram`, if given."""
+    written to `policy_out` and a histogram of the rewards (PNG) to `histogram`, if given.
+    An optimal policy is solved in `layout` (as in `check`); the same policy either way."""
     import numpy as np
 
     from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
@@ -400,9 +402,9 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     notes: list[str] = []
     policy = None
     if loaded is not None:
-        policy = loaded.bind(mission, budget)
+        policy = loaded.bind(mission, budget, layout)
     elif not baseline:
-        policy = solve_policy(mission, steps, job.variant, budget)
+        policy = solve_policy(mission, steps, job.variant, budget, compiled=job.build(layout))
         notes += list(policy.compiled.notes)
     model = WorldModel.of(mission, steps, world_variant, budget)
     if policy is not None and policy.compiled.variant == model.variant \

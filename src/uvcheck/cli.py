@@ -143,6 +143,15 @@ def main():
     _return_freed_memory_to_the_os()
 
 
+def _layout_option(command):
+    """--layout, shared by check, policy and simulate (the planning model's layout)."""
+    return click.option("--layout", type=click.Choice(["auto", "dense", "reachable"]),
+                        default="auto", show_default=True,
+                        help="Free navigation: number every level combination (dense) or "
+                        "only the configurations the horizon reaches (reachable); the "
+                        "values are the same.")(command)
+
+
 @main.command("check", epilog=CHECK_EXAMPLES)
 @click.argument("model", type=click.Path(dir_okay=True, path_type=Path))
 @click.option("--horizon", "-T", metavar="T", help="Time bound, e.g. 10min, 90s, 1.5h "
@@ -167,10 +176,7 @@ def main():
 @click.option("--exact", is_flag=True, help="Also solve in exact rational arithmetic and print "
               "each value as a fraction (small models only: at most 200,000 reachable "
               "(configuration, time) pairs).")
-@click.option("--layout", type=click.Choice(["auto", "dense", "reachable"]), default="auto",
-              show_default=True, help="Free navigation: number every level combination "
-              "(dense) or only the configurations the horizon reaches (reachable); the "
-              "values are the same.")
+@_layout_option
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
                   max_memory, show_tour, exact, layout, quiet):
@@ -304,12 +310,13 @@ def _horizon_options(command):
 @click.option("--out", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE", help="Policy file to write: CSV, or JSON for a .json name.")
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
+@_layout_option
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable summary on stdout.")
-def policy_command(model, horizon, alpha, variant, out, max_memory, as_json):
+def policy_command(model, horizon, alpha, variant, out, max_memory, layout, as_json):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                max_memory=max_memory, out=out)
+                                max_memory=max_memory, out=out, layout=layout)
     policy, mission = result.policy, result.mission
     for note in policy.compiled.notes:
         click.echo(note, err=True)
@@ -353,16 +360,17 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, as_json):
 @click.option("--policy-out", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
               help="Also write the executed policy (CSV, or JSON for .json).")
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
+@_layout_option
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
 def simulate_command(model, horizon, alpha, variant, world, policy_file, baseline,
                      target_level, runs, seed, no_exact, histogram, policy_out, max_memory,
-                     as_json):
+                     layout, as_json):
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
-                          policy_out=policy_out, histogram=histogram)
+                          policy_out=policy_out, histogram=histogram, layout=layout)
     for note in report.notes:
         click.echo(note, err=True)
     if as_json:
