@@ -336,3 +336,20 @@ def test_the_experiment_command_runs_table1_as_a_sweep(tmp_path):
         assert result.exit_code == 0, result.output
     csv = [(tmp_path / out / "table1.csv").read_text() for out in ("serial", "swept")]
     assert csv[0] == csv[1] and "I-AD-FN" in csv[0]
+
+
+def test_an_edited_include_changes_the_cells(tmp_path):
+    """The model's hash covers what it includes: a resume after editing an included file
+    runs the cells again instead of keeping the old rows."""
+    (tmp_path / "lib.uvm").write_text(ONE_SHELF.read_text())
+    (tmp_path / "m.uvm").write_text('include "lib.uvm";\n')
+    spec_path = write_spec(tmp_path, """
+[sweep]
+models = ["m.uvm"]
+horizons = ["30s"]
+[check]
+""")
+    before = {cell.id for cell, _ in expand(load_spec(spec_path))}
+    (tmp_path / "lib.uvm").write_text(ONE_SHELF.read_text().replace("reward 10", "reward 11"))
+    after = {cell.id for cell, _ in expand(load_spec(spec_path))}
+    assert before and before.isdisjoint(after)

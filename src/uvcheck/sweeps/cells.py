@@ -55,8 +55,12 @@ class Cell:
         return f"{self.kind} {self.model} {self.variant or 'planner'} {self.bound}{seed}"
 
 
-def file_sha256(path: Path) -> str:
-    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+def model_sha256(path: Path, mission) -> str:
+    """The content hash of a model: its file and the checked model it reads as, so that
+    an edit of a file it includes changes the hash too (and a resume runs its cells)."""
+    digest = hashlib.sha256(Path(path).read_bytes())
+    digest.update(repr(mission).encode())
+    return digest.hexdigest()
 
 
 def expand(spec: SweepSpec) -> list[tuple[Cell, object]]:
@@ -69,7 +73,7 @@ def expand(spec: SweepSpec) -> list[tuple[Cell, object]]:
     cells: list[tuple[Cell, object]] = []
     for i, path in enumerate(spec.models):
         mission = load(path)
-        digest = file_sha256(path)
+        digest = model_sha256(path, mission)
         for b, bound in enumerate(spec.bounds):
             seconds, alpha = bound.seconds, bound.alpha
             try:
