@@ -402,9 +402,11 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     notes: list[str] = []
     policy = None
     if loaded is not None:
-        policy = loaded.bind(mission, budget, layout)
+        policy = loaded.bind(mission, budget,
+                             _policy_layout(layout, loaded.variant, world_variant))
     elif not baseline:
-        policy = solve_policy(mission, steps, job.variant, budget, compiled=job.build(layout))
+        chosen = _policy_layout(layout, job.variant, world_variant)
+        policy = solve_policy(mission, steps, job.variant, budget, compiled=job.build(chosen))
         notes += list(policy.compiled.notes)
     model = WorldModel.of(mission, steps, world_variant, budget)
     if policy is not None and policy.compiled.variant == model.variant \
@@ -455,6 +457,17 @@ def _check_simulation_options(runs, baseline, variant, policy_file, target_level
         raise UsageError("--policy gives the policy (and its model): drop --model")
     if baseline and policy_out is not None:
         raise UsageError("--policy-out needs a policy; the baseline has none")
+
+
+def _policy_layout(layout: str, policy: Variant, world: Variant | None) -> str:
+    """The layout of a policy executed in `world`: "auto" means the same numbers as dense,
+    so it takes the reachable layout only where the policy model is the world (its states
+    are then all the world meets); a reachable policy elsewhere stops, as a fallback, in
+    world states its model does not reach in time."""
+    from uvcheck.compiler.variants import WORLD
+    if layout == "auto" and policy.normalised()[0] != (world or WORLD).normalised()[0]:
+        return "dense"
+    return layout
 
 
 def explicit_mdp(path: str | Path, horizon: str | float | None = None,
