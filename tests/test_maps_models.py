@@ -37,7 +37,8 @@ def test_core_sees_the_written_nodes_tasks_and_rounded_edges(relative):
 
 
 def test_shipped_import_matches_a_fresh_import():
-    fresh = import_strands(MODELS / "maps" / "strands_library.yaml", tasks="WayPoint.*")
+    fresh = import_strands(MODELS / "maps" / "strands_library.yaml", tasks="WayPoint.*",
+                           speed=0.55)  # as make_maps.py imports it: the corridors' top_vel
     shipped = read_model_map(MODELS / "maps" / "strands_library.uvm").map
     assert shipped.edges == pytest.approx(fresh.edges, abs=5e-4)
     assert shipped.tasks == fresh.tasks and shipped.start == fresh.start == "ChargingPoint"

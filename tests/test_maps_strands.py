@@ -107,14 +107,14 @@ def write(tmp_path):
 
 
 def test_legacy_nodes_edges_and_times(write):
-    m = import_strands(write(LEGACY, "legacy.yaml"), speed=0.25)
+    m = import_strands(write(LEGACY, "legacy.yaml"), speed=2.0)
     assert {n: (v.x, v.y) for n, v in m.nodes.items()} == {
         "A": (0.0, 0.0), "B": (3.0, 4.0), "C": (3.0, 0.0)}
     assert m.edges == pytest.approx({
         ("A", "B"): 5 / 0.5,    # top_vel 0.5
-        ("A", "C"): 3 / 0.25,   # top_vel 0 -> robot speed
+        ("A", "C"): 3 / 2.0,    # top_vel 0 -> robot speed
         ("B", "A"): 5 / 0.5,
-        ("B", "C"): 4 / 0.25,   # no top_vel -> robot speed
+        ("B", "C"): 4 / 2.0,    # no top_vel -> robot speed
         ("C", "A"): 3 / 1.0,
     })
     assert m.start == "A" and m.tasks == ["B", "C"]   # default: all but the first node
@@ -122,10 +122,33 @@ def test_legacy_nodes_edges_and_times(write):
 
 
 def test_legacy_writes_two_way_edges_once_and_one_way_edges_as_arrows(write):
-    block = map_block(import_strands(write(LEGACY, "legacy.yaml"), speed=0.25))
+    block = map_block(import_strands(write(LEGACY, "legacy.yaml"), speed=2.0))
     edges = sorted(line.strip() for line in block.splitlines() if "edge" in line)
-    assert edges == ["edge A -- B : 10 s;", "edge A -> C : 12 s;", "edge B -> C : 16 s;",
+    assert edges == ["edge A -- B : 10 s;", "edge A -> C : 1.5 s;", "edge B -> C : 2 s;",
                      "edge C -> A : 3 s;"]
+
+
+@pytest.mark.parametrize("speed", [0.25, 0.75, 2.0])
+def test_the_robot_never_goes_faster_than_its_speed_nor_an_edge_allows(write, speed):
+    m = import_strands(write(LEGACY, "legacy.yaml"), speed=speed)
+    assert m.edges == pytest.approx({
+        ("A", "B"): 5 / min(speed, 0.5), ("A", "C"): 3 / speed,
+        ("B", "A"): 5 / min(speed, 0.5), ("B", "C"): 4 / speed,
+        ("C", "A"): 3 / min(speed, 1.0)})
+
+
+def test_early_tmap2_config_mapping_caps_the_speed(write):
+    early = TMAP2.replace("""      config:
+      - {namespace: move_base/DWAPlannerROS, name: max_vel_x, value: 0.2}""",
+                          "      config: {top_vel: 0.55, max_vel_x: 0.2, inflation_radius: 0}")
+    early = early.replace("{action: move_base, config: [],",
+                          "{action: move_base, config: {top_vel: 0.8},")
+    m = import_strands(write(early, "early.tmap2.yaml"), speed=0.5)
+    assert m.edges == pytest.approx({
+        ("A", "B"): 5 / 0.5,          # config [] -> robot speed
+        ("B", "A"): 5 / 0.2,          # the lowest limit of the mapping
+        ("B", "r1_5_ca"): 4 / 0.5,    # top_vel 0.8 is above the robot speed
+    })
 
 
 def test_tmap2_speed_from_config_and_renamed_nodes(write):
@@ -149,10 +172,12 @@ def test_task_patterns_select_by_regex_and_list(write):
         import_strands(path, tasks="WayPoint.*")
 
 
-def test_shipped_formats_agree_at_the_legacy_corridor_speed(models):
-    legacy = import_strands(models / "maps" / "strands_library.yaml", tasks="WayPoint.*")
+@pytest.mark.parametrize("speed", [0.55, 0.5])  # the legacy corridors' top_vel, and below
+def test_shipped_formats_agree_at_or_below_the_legacy_corridor_speed(models, speed):
+    legacy = import_strands(models / "maps" / "strands_library.yaml", tasks="WayPoint.*",
+                            speed=speed)
     tmap2 = import_strands(models / "maps" / "strands_library.tmap2.yaml",
-                           tasks="WayPoint.*", speed=0.55)  # the legacy corridors' top_vel
+                           tasks="WayPoint.*", speed=speed)
     assert legacy.nodes == tmap2.nodes and legacy.tasks == tmap2.tasks
     assert legacy.edges == pytest.approx(tmap2.edges)
     # WayPoint2 -> WayPoint4: (2, 5) -> (6, 5) is 4 m at top_vel 0.3; one way only
@@ -188,7 +213,7 @@ def test_bad_input_is_one_clear_line_exit_2_and_no_output(case, write, tmp_path)
 def test_cli_import_writes_map_block_only(write, tmp_path):
     out = tmp_path / "m.uvm"
     result = CliRunner().invoke(maps, ["import", write(LEGACY, "legacy.yaml"), "--out",
-                                       str(out), "--speed", "0.25", "--domain", "map",
+                                       str(out), "--speed", "2", "--domain", "map",
                                        "--tasks", "B"])
     assert result.exit_code == 0, result.output
     text = out.read_text()

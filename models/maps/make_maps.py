@@ -19,7 +19,7 @@ cleaning library --out models/cleaning_library.uvm
 cleaning figure --out docs/img/cleaning_domain.png
 cleaning model --floor small --planner I-AD-FN --seed 1 --out models/cleaning_small.uvm --plot docs/img/cleaning_small.png
 cleaning model --floor office --rooms 20 --seed 1 --out models/cleaning_office.uvm --plot docs/img/cleaning_office.png
-maps import models/maps/strands_library.yaml --tasks WayPoint.* --out models/maps/strands_library.uvm
+maps import models/maps/strands_library.yaml --tasks WayPoint.* --speed 0.55 --out models/maps/strands_library.uvm
 maps import models/maps/strands_library.yaml --tasks WayPoint.* --fully-connected --out models/maps/strands_library_fc.uvm
 maps generate --kind library --tasks 20 --seed 1 --out models/maps/library_20.uvm
 maps generate --kind library --tasks 50 --seed 1 --out models/maps/library_50.uvm

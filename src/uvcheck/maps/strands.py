@@ -14,10 +14,9 @@ Legacy (``strands_navigation``): a YAML list, one entry per node::
 entries whose edges carry ``config`` (a list of ``{namespace, name, value}`` reconfigure
 entries) instead of ``top_vel``.
 
-Travel time of an edge = its straight length / speed, where the speed is the edge's
-``top_vel`` when present and > 0, else a tmap2 speed cap on the edge (``properties``
-``max_speed``/``top_vel`` or a ``config`` entry named ``max_vel_x``/``top_vel``), else the
-robot speed.
+Travel time of an edge = its straight length / speed, where the speed is the robot speed
+capped by the edge's own limit when it has one (> 0): legacy ``top_vel``, tmap2
+``properties`` ``max_speed``/``top_vel`` or a ``config`` entry named ``max_vel_x``/``top_vel``.
 """
 from __future__ import annotations
 
@@ -77,7 +76,8 @@ def _build(doc, path, speed, tasks, start) -> TopoMap:
                                Location(path, *mark))
             if target == node_name:
                 continue  # a self-loop moves nowhere; the language needs time to pass
-            seconds = m.distance(rename[node_name], rename[target]) / (edge_speed or speed)
+            cruise = speed if edge_speed is None else min(speed, edge_speed)
+            seconds = m.distance(rename[node_name], rename[target]) / cruise
             m.add_edge(rename[node_name], rename[target], seconds)
     first = choose_start(names, start)
     m.start = rename[first]
@@ -118,18 +118,27 @@ def _parse_edge(edge, source, path):
 
 
 def _edge_speed(edge) -> float | None:
-    """The edge's own speed limit in m/s, or None to use the robot speed."""
+    """The edge's own speed limit in m/s (the lowest it gives), or None if it has none.
+
+    The limit is ``top_vel`` (legacy), tmap2 ``properties`` ``max_speed``/``top_vel``, or
+    a ``config`` entry named ``max_vel_x``/``top_vel``: a list of reconfigure entries
+    ``{namespace, name, value}``, or (early tmap2) a mapping of names to values.
+
+    >>> _edge_speed({"config": {"top_vel": 0.55, "max_vel_x": 0.4}})
+    0.4
+    """
     candidates = [edge.get("top_vel")]
     props = edge.get("properties")
     if isinstance(props, dict):
         candidates += [props.get(k) for k in _SPEED_KEYS]
-    for entry in edge.get("config") or []:
-        if isinstance(entry, dict) and entry.get("name") in _SPEED_KEYS:
-            candidates.append(entry.get("value"))
-    for value in candidates:
-        if _is_number(value) and value > 0:
-            return float(value)
-    return None
+    config = edge.get("config") or []
+    if isinstance(config, dict):
+        candidates += [config.get(k) for k in _SPEED_KEYS]
+    else:
+        candidates += [entry.get("value") for entry in config
+                       if isinstance(entry, dict) and entry.get("name") in _SPEED_KEYS]
+    limits = [float(v) for v in candidates if _is_number(v) and v > 0]
+    return min(limits) if limits else None
 
 
 def _field(obj, key, kind, path, what):
