@@ -13,6 +13,8 @@ Ordering the stops is an asymmetric open-path travelling-salesman problem:
 - beyond that, nearest neighbour from the start followed by 2-opt on the open path
   (best improving segment reversal, repeated until none improves). A reversal turns the
   edges inside the segment around, so its cost is recomputed for the directed distances.
+  The nearest neighbour steps only to stops that still reach every stop left, so with
+  one-way edges it finds an order whenever one exists.
 
 Both are deterministic: ties go to the lower stop index (stops after the start are the task
 locations in file order).
@@ -137,23 +139,44 @@ def held_karp_order(cost: np.ndarray) -> list[int]:
 def heuristic_order(cost: np.ndarray) -> list[int]:
     """Nearest neighbour from index 0, then 2-opt on the open path (index 0 stays first).
 
-    Missing paths (inf) are replaced by a penalty larger than any path of finite edges, so
-    the result uses one only where the heuristic found no way around it.
+    The nearest neighbour only steps to a stop from which every stop still to visit can be
+    reached (when there is one), so it never walks into a dead end of one-way edges: it
+    finds an order of finite cost whenever one exists. Where every stop reaches every
+    other this is plain nearest neighbour. Missing paths (inf) are replaced by a penalty
+    larger than any path of finite edges, so 2-opt never trades a finite order for one
+    with a missing path.
+
+    >>> heuristic_order(np.array([[0, 1, 2], [np.inf, 0, np.inf], [np.inf, 5, 0]]))
+    [0, 2, 1]
     """
     n = len(cost)
     if n <= 2:
         return list(range(n))
-    finite = cost[np.isfinite(cost)]
+    reach = np.isfinite(cost)
+    finite = cost[reach]
     penalty = (float(finite.max()) + 1.0) * (n + 1) * 10.0 if len(finite) else 1.0
-    c = np.where(np.isfinite(cost), cost, penalty)
+    c = np.where(reach, cost, penalty)
     order, left = [0], np.ones(n, dtype=bool)
     left[0] = False
     while left.any():
-        row = np.where(left, c[order[-1]], np.inf)
+        ready = left & (reach | ~left[None, :]).all(axis=1)  # reaches every stop left
+        row = np.where(ready if ready.any() else left, c[order[-1]], np.inf)
         nxt = int(np.argmin(row))
         order.append(nxt)
         left[nxt] = False
     return two_opt(c, order)
+
+
+def stop_order(cost: np.ndarray) -> tuple[list[int], bool]:
+    """The visiting order of the stops of `cost` (index 0 first) and whether it is exact:
+    Held–Karp for up to `EXACT_LIMIT` stops after the start, else the heuristic.
+    Its cost (`path_cost`) is inf only when no order exists.
+
+    >>> stop_order(np.array([[0, 1, 9], [9, 0, 1], [1, 9, 0]]))
+    ([0, 1, 2], True)
+    """
+    exact = len(cost) - 1 <= EXACT_LIMIT
+    return (held_karp_order(cost) if exact else heuristic_order(cost)), exact
 
 
 def two_opt(cost: np.ndarray, order) -> list[int]:
@@ -228,15 +251,11 @@ def plan_tour(mission: m.Mission) -> Tour:
             raise ModelError(f"task node {mission.nodes[node].name!r} is not reachable from "
                              "the start node; a TSP tour needs every task reachable",
                              next((t.pos for t in mission.tasks if t.node == node), None))
-    n = len(stops)
     cost, paths = stop_costs(graph, stops)
-    exact = n - 1 <= EXACT_LIMIT
-    order = held_karp_order(cost) if exact else heuristic_order(cost)
-    total = path_cost(cost, order)
-    if not np.isfinite(total):
+    order, exact = stop_order(cost)
+    if not np.isfinite(path_cost(cost, order)):
         raise ModelError("no visiting order of the task locations exists along the map's "
-                         "directed edges; a TSP tour needs a path from each stop to the next"
-                         + ("" if exact else " (the tour heuristic found none)"))
+                         "directed edges; a TSP tour needs a path from each stop to the next")
     legs = []
     for i, j in zip(order, order[1:]):
         path = tuple(int(x) for x in paths[(i, j)])

@@ -632,8 +632,7 @@ CATALOGUE: list[Entry] = [
             "location is the task."),
     Entry("compiler/tour.py", "\"no visiting order of the task locations exists along the "
                               "map's directed edges; a TSP tour needs a path from each stop "
-                              "to the next\" + ('' if exact else ' (the tour heuristic found "
-                              "none)')", [
+                              "to the next\"", [
         Case(edit("  edge base -- shelf : 10 s;",
                   "  node b; task b uv difficulty {easy: 1};\n"
                   "  edge base -> shelf : 10 s; edge base -> b : 10 s;"),

@@ -8,7 +8,7 @@ import pytest
 from click.testing import CliRunner
 
 from uvcheck.cli import main
-from uvcheck.maps import MapError, import_strands, map_block
+from uvcheck.maps import MapError, import_strands, map_block, quick_tour
 from uvcheck.maps.cli import maps
 
 # Three nodes: A (0, 0), B (3, 4), C (3, 0). |AB| = 5 m, |AC| = 3 m, |BC| = 4 m.
@@ -219,3 +219,59 @@ def test_cli_import_writes_map_block_only(write, tmp_path):
     text = out.read_text()
     assert "task B uv difficulty difficulty_B;" in text and "edge A -- B : 10 s;" in text
     assert "model " not in text and "planner" not in text
+
+
+def _node(name: str, x: float, *targets: str, y: float = 0.0) -> str:
+    edges = "".join(f"\n    - {{action: move_base, edge_id: {name}_{t}, node: {t}}}"
+                    for t in targets)
+    return (f"- meta: {{map: m, node: {name}, pointset: rows}}\n  node:\n    name: {name}\n"
+            f"    pose: {{position: {{x: {x}, y: {y}, z: 0.0}}}}\n"
+            f"    edges:{edges if targets else ' []'}\n")
+
+
+def one_way_corridor(row_lengths) -> str:
+    """A dock that only undocks onto a one-way corridor c0 -> c1 -> ... (2 m apart), with a
+    two-way row r<k> of the given length (m) off each corridor node."""
+    n = len(row_lengths)
+    nodes = [_node("ChargingPoint", -1, "c0")]
+    for k, length in enumerate(row_lengths):
+        nodes.append(_node(f"c{k}", 2 * k, f"r{k}", *[f"c{k + 1}"] * (k < n - 1)))
+        nodes.append(_node(f"r{k}", 2 * k, f"c{k}", y=length))
+    return "".join(nodes)
+
+
+@pytest.mark.filterwarnings("error")
+def test_a_one_way_corridor_gets_the_tour_along_it(write, tmp_path):
+    # nearest neighbour would take the short row r1 first and never get back to r0
+    source = write(one_way_corridor([6, 1, 2]), "rows.yaml")
+    m = import_strands(source, speed=1.0, tasks=r"r\d")
+    assert quick_tour(m) == ["ChargingPoint", "r0", "r1", "r2"]
+    out = tmp_path / "rows.uvm"
+    result = CliRunner().invoke(main, ["maps", "import", source, "--out", str(out),
+                                       "--speed", "1", "--tasks", r"r\d"])
+    assert result.exit_code == 0, result.output
+    # tour 1 + 6 + (6 + 2 + 1) + (1 + 2 + 2) = 21 s, three tasks at 70 s: 231 s -> 4 min
+    assert "horizon = 4 min;" in out.read_text()
+
+
+def test_a_large_one_way_map_gets_a_tour_from_the_heuristic(write):
+    m = import_strands(write(one_way_corridor([6, 1, 2] * 4), "long.yaml"), tasks=r"r\d+")
+    tour = quick_tour(m)  # 12 tasks: beyond the exact limit
+    assert tour == ["ChargingPoint"] + [f"r{k}" for k in range(12)]
+
+
+@pytest.mark.filterwarnings("error")
+@pytest.mark.parametrize("command", ["import", "plot"])
+def test_no_tour_along_one_way_edges_is_one_clear_line(write, tmp_path, command):
+    two_ends = (_node("ChargingPoint", 0, "A") + _node("A", 2, "row1", "row2")
+                + _node("row1", 1) + _node("row2", 6))  # two one-way row ends
+    source = write(two_ends, "ends.yaml")
+    out = tmp_path / "out.uvm"
+    args = ["--tour", "quick"] if command == "plot" else []
+    result = CliRunner().invoke(main, ["maps", command, source, "--out", str(out), *args])
+    assert result.exit_code == 2
+    assert result.stderr.strip().splitlines() == [
+        f"{source}: no tour through the tasks exists along the map's directed edges: neither "
+        "of row1 and row2 can be reached from the other; choose tasks that one path can "
+        "visit with --tasks"]
+    assert not out.exists()

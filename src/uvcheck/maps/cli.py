@@ -123,7 +123,11 @@ def plot_command(source, out, tour, tasks, title):
     else:
         from .plot import plot_map  # matplotlib only when plotting
         m = import_strands(source, tasks=tasks)
-        plot_map(m, out, tour=_tour(m, tour), title=title)
+        try:
+            drawn = _tour(m, tour)
+        except MapError as e:
+            raise e.located(source) from None
+        plot_map(m, out, tour=drawn, title=title)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} tasks")
 
 

@@ -1,15 +1,17 @@
-"""A quick open tour through a map's task nodes, and the default horizon it sizes.
+"""The tour through a map's task nodes, and the default horizon it sizes.
 
-The tour is the compiler's heuristic (`uvcheck.compiler.tour.heuristic_order`: nearest
-neighbour from the start, then 2-opt) over shortest-path travel times on the map. It
-illustrates a visiting order and sizes a horizon; the planner computes its own tour.
+The tour is the TSP planner's (`uvcheck.compiler.tour.stop_order`: exact up to 10 stops
+after the start, else nearest neighbour + 2-opt) over shortest-path travel times along the
+map's directed edges, so it never takes a one-way edge backwards. It illustrates a visiting
+order and sizes a horizon; the planner computes its tour from the written model.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from uvcheck.compiler.alpha import bound_seconds
-from uvcheck.compiler.tour import heuristic_order, path_cost, stop_costs
+from uvcheck.compiler.tour import path_cost, stop_costs, stop_order
+from uvcheck.errors import MapError
 
 from .model import TopoMap
 
@@ -18,7 +20,24 @@ def _stops_and_order(m: TopoMap) -> tuple[list[str], np.ndarray, list[int]]:
     assert m.start is not None, "a tour leaves from the map's start node"
     stops = [m.start] + [t for t in m.tasks if t != m.start]
     times, _ = stop_costs(m.graph(), stops, weight="seconds")
-    return stops, times, heuristic_order(times)
+    order, _ = stop_order(times)
+    if not np.isfinite(path_cost(times, order)):
+        raise MapError(_no_order(stops, times))
+    return stops, times, order
+
+
+def _no_order(stops: list[str], times: np.ndarray) -> str:
+    """Why no tour exists: a task the start cannot reach, or two tasks that cannot reach
+    each other (each lies behind one-way edges that lead away from the other)."""
+    reach = np.isfinite(times)
+    hint = "; choose tasks that one path can visit with --tasks"
+    if not reach[0].all():
+        lost = [stops[j] for j in np.flatnonzero(~reach[0])]
+        return f"tasks unreachable from {stops[0]}: {', '.join(lost)}"
+    apart = np.argwhere(~reach & ~reach.T)
+    i, j = (int(k) for k in apart[0])
+    return (f"no tour through the tasks exists along the map's directed edges: neither of "
+            f"{stops[i]} and {stops[j]} can be reached from the other{hint}")
 
 
 def quick_tour(m: TopoMap) -> list[str]:
@@ -36,7 +55,7 @@ def quick_tour(m: TopoMap) -> list[str]:
 
 def alpha1_horizon(m: TopoMap, service_seconds: dict[str, float]) -> str:
     """A horizon of about enough time to bring every task to level 1: H(α = 1) of mission
-    model 6 (`uvcheck.compiler.alpha.bound_seconds`) over the quick tour and each task's
+    model 6 (`uvcheck.compiler.alpha.bound_seconds`) over the tour and each task's
     expected level-1 time, rounded up to whole minutes and written as a ``.uvm`` duration.
 
     >>> m = TopoMap("line"); m.add_node("b", 0, 0); m.add_node("t", 1, 0)
