@@ -275,3 +275,26 @@ def test_no_tour_along_one_way_edges_is_one_clear_line(write, tmp_path, command)
         "of row1 and row2 can be reached from the other; choose tasks that one path can "
         "visit with --tasks"]
     assert not out.exists()
+
+
+# A real map's clutter: a second dock that only undocks, an isolated no_go node and a
+# reachable one; none of them can be (or may be) served.
+CLUTTERED = (_node("ChargingPoint", 0, "A") + _node("A", 2, "ChargingPoint", "B", "no-go-2")
+             + _node("B", 4, "A") + _node("ChargingPoint2", 2, "A", y=2)
+             + _node("no_go_1", 9) + _node("no-go-2", 2, "A", y=-2))
+
+
+@pytest.mark.filterwarnings("error")
+def test_default_tasks_leave_out_unreachable_and_no_go_nodes(write, tmp_path):
+    source = write(CLUTTERED, "site.yaml")
+    m = import_strands(source)
+    assert m.start == "ChargingPoint" and m.tasks == ["A", "B"]
+    assert import_strands(source, tasks="A,no_go_1").tasks == ["A", "no_go_1"]  # as asked
+    out = tmp_path / "site.uvm"
+    result = CliRunner().invoke(main, ["maps", "import", source, "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert result.stderr.splitlines() == [
+        f"note: {source}: left out of the tasks, unreachable from ChargingPoint: "
+        "ChargingPoint2, no_go_1",
+        f"note: {source}: left out of the tasks, no_go nodes: no_go_2"]
+    assert "task A uv" in out.read_text() and "task no_go_2" not in out.read_text()

@@ -91,6 +91,7 @@ def _model_options(command):
 def import_command(source, tasks, start, **opts):
     """Import a STRANDS topological map (legacy YAML or tmap2) as .uvm."""
     m = import_strands(source, speed=opts["speed"], tasks=tasks, start=start)
+    _echo_notes(source, m)
     try:
         _write(m, f"imported from {m.source}", **opts)
     except MapError as e:
@@ -123,12 +124,18 @@ def plot_command(source, out, tour, tasks, title):
     else:
         from .plot import plot_map  # matplotlib only when plotting
         m = import_strands(source, tasks=tasks)
+        _echo_notes(source, m)
         try:
             drawn = _tour(m, tour)
         except MapError as e:
             raise e.located(source) from None
         plot_map(m, out, tour=drawn, title=title)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} tasks")
+
+
+def _echo_notes(source: str, m: TopoMap) -> None:
+    for note in m.notes:
+        click.echo(f"note: {source}: {note}", err=True)
 
 
 def _plot_file(source, out, tour: str | None = None, title: str | None = None) -> TopoMap:

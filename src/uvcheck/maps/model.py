@@ -41,6 +41,7 @@ class TopoMap:
     tasks: list[str] = field(default_factory=list)
     source: str = ""  # one line saying where the map came from, for the file header
     original_names: dict[str, str] = field(default_factory=dict)  # renamed -> as in source
+    notes: list[str] = field(default_factory=list)  # what an import left out, for the user
 
     def add_node(self, name: str, x: float, y: float) -> None:
         if name in self.nodes:

@@ -21,17 +21,21 @@ capped by the edge's own limit when it has one (> 0): legacy ``top_vel``, tmap2
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
+
+import networkx as nx
 
 from uvcheck.errors import FileAccessError, Location, MapError
 
 from .model import TopoMap
 from .names import uvm_names
-from .tasks import choose_start, select_tasks
+from .tasks import ALL_BUT_START, choose_start, select_tasks
 from .yaml_marks import load_marked, place, where
 
 DEFAULT_SPEED = 0.5  # m/s, a typical indoor service robot's cruise speed
 _SPEED_KEYS = ("max_vel_x", "top_vel", "max_speed")
+NO_GO = re.compile(r"no[_-]?go", re.IGNORECASE)  # names of places the robot must not enter
 
 
 def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
@@ -41,6 +45,8 @@ def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
 
     ``tasks`` and ``start`` use the node names of the file (see ``select_tasks``);
     names that are not valid ``.uvm`` names are renamed (``original_names`` keeps them).
+    The default tasks (all but the start) leave out nodes the robot cannot reach from the
+    start and ``no_go`` nodes; ``notes`` names them.
 
     >>> m = import_strands("models/maps/strands_library.yaml", tasks="WayPoint.*")
     >>> m.start, len(m.tasks)
@@ -82,7 +88,23 @@ def _build(doc, path, speed, tasks, start) -> TopoMap:
     first = choose_start(names, start)
     m.start = rename[first]
     m.tasks = [rename[n] for n in select_tasks(names, tasks, first)]
+    if tasks is None or tasks == ALL_BUT_START:
+        _leave_out_unservable(m, {rename[n] for n in names if NO_GO.search(n)})
     return m
+
+
+def _leave_out_unservable(m: TopoMap, no_go: set[str]) -> None:
+    """Drop from the default tasks the nodes the robot cannot reach from the start (an
+    isolated node, a second dock that only undocks) and ``no_go`` nodes, noting them."""
+    reach = nx.descendants(m.graph(), m.start) | {m.start}
+    unreachable = [t for t in m.tasks if t not in reach]
+    barred = [t for t in m.tasks if t in no_go and t in reach]
+    m.tasks = [t for t in m.tasks if t in reach and t not in no_go]
+    if unreachable:
+        m.notes.append(f"left out of the tasks, unreachable from {m.start}: "
+                       f"{', '.join(unreachable)}")
+    if barred:
+        m.notes.append(f"left out of the tasks, no_go nodes: {', '.join(barred)}")
 
 
 def _entries(doc, path):
