@@ -298,3 +298,14 @@ def test_default_tasks_leave_out_unreachable_and_no_go_nodes(write, tmp_path):
         "ChargingPoint2, no_go_1",
         f"note: {source}: left out of the tasks, no_go nodes: no_go_2"]
     assert "task A uv" in out.read_text() and "task no_go_2" not in out.read_text()
+
+
+def test_start_and_tasks_accept_the_map_names_and_the_written_names(write):
+    path = write(TMAP2.replace("name: A\n", "name: dock-0\n").replace("node: A}", "node: dock-0}")
+                 .replace("node: A\n", "node: dock-0\n"), "renamed.tmap2.yaml")
+    for start, tasks in (("dock-0", "r1.5-ca"), ("dock_0", "r1_5_ca"), ("dock_0", r"r1.5-ca")):
+        m = import_strands(path, start=start, tasks=tasks)
+        assert (m.start, m.tasks) == ("dock_0", ["r1_5_ca"]), (start, tasks)
+    assert import_strands(path, start="dock_0", tasks=r"r\d_\d_ca,B").tasks == ["B", "r1_5_ca"]
+    with pytest.raises(MapError, match="start node 'dock_1' is not in the map"):
+        import_strands(path, start="dock_1")

@@ -84,9 +84,11 @@ def _model_options(command):
 @maps.command("import")
 @click.argument("source", type=click.Path(dir_okay=False))
 @click.option("--tasks", default=None,
-              help="task nodes: comma-separated names or regular expressions "
-                   "(default: all but the start)")
-@click.option("--start", default=None, help="start node (default: ChargingPoint*, else first)")
+              help="task nodes: comma-separated names (as in the map or as written) or "
+                   "regular expressions (default: all but the start)")
+@click.option("--start", default=None,
+              help="start node, as in the map or as written (default: ChargingPoint*, "
+                   "else first)")
 @_model_options
 def import_command(source, tasks, start, **opts):
     """Import a STRANDS topological map (legacy YAML or tmap2) as .uvm."""

@@ -43,8 +43,9 @@ def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
                    start: str | None = None) -> TopoMap:
     """Read a STRANDS topological map file into a ``TopoMap``.
 
-    ``tasks`` and ``start`` use the node names of the file (see ``select_tasks``);
-    names that are not valid ``.uvm`` names are renamed (``original_names`` keeps them).
+    ``tasks`` and ``start`` use the node names of the file or the names they are written
+    as (see ``select_tasks``): names that are not valid ``.uvm`` names are renamed
+    (``original_names`` keeps them).
     The default tasks (all but the start) leave out nodes the robot cannot reach from the
     start and ``no_go`` nodes; ``notes`` names them.
 
@@ -85,9 +86,9 @@ def _build(doc, path, speed, tasks, start) -> TopoMap:
             cruise = speed if edge_speed is None else min(speed, edge_speed)
             seconds = m.distance(rename[node_name], rename[target]) / cruise
             m.add_edge(rename[node_name], rename[target], seconds)
-    first = choose_start(names, start)
+    first = choose_start(names, start, rename)
     m.start = rename[first]
-    m.tasks = [rename[n] for n in select_tasks(names, tasks, first)]
+    m.tasks = [rename[n] for n in select_tasks(names, tasks, first, rename)]
     if tasks is None or tasks == ALL_BUT_START:
         _leave_out_unservable(m, {rename[n] for n in names if NO_GO.search(n)})
     return m
