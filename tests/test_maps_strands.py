@@ -309,3 +309,64 @@ def test_start_and_tasks_accept_the_map_names_and_the_written_names(write):
     assert import_strands(path, start="dock_0", tasks=r"r\d_\d_ca,B").tasks == ["B", "r1_5_ca"]
     with pytest.raises(MapError, match="start node 'dock_1' is not in the map"):
         import_strands(path, start="dock_1")
+
+
+# The tab-indented text format of topological_utils (tmap_from_waypoints.py writes it).
+TMAP_TEXT = """\
+node:
+\tChargingPoint
+\twaypoint:
+\t\t0.0,0.0,-4.88295e-05,0,0,-0.0530802,0.99859
+\tedges:
+\t\tWayPoint1, move_base
+\t\t WayPoint2, move_base
+\tvertices:
+        1.380000,0.574000
+        0.574000,1.380000
+node:
+\tWayPoint1
+\twaypoint:
+\t\t3.0,4.0,0.0,0,0,0.928319,-0.371784
+\tedges:
+\t\tChargingPoint, move_base
+\t\tWayPoint2, ramp_climb
+\tvertices:
+        1.380000,0.574000
+node:
+\tWayPoint2
+\twaypoint:
+\t\t3.0,0.0,0.00139425,0,0,0.473654,0.880711
+\tedges:
+\t\tWayPoint1, ramp_climb
+\tvertices:
+        0.574000,1.380000
+""".replace("node:\n", "node: \n")  # the tool writes a space after the keyword
+
+
+def test_tab_indented_tmap_text_is_read(write, tmp_path):
+    source = write(TMAP_TEXT, "site.tmap")
+    m = import_strands(source, speed=0.5)
+    assert {n: (v.x, v.y) for n, v in m.nodes.items()} == {
+        "ChargingPoint": (0.0, 0.0), "WayPoint1": (3.0, 4.0), "WayPoint2": (3.0, 0.0)}
+    assert m.edges == pytest.approx({
+        ("ChargingPoint", "WayPoint1"): 10.0, ("ChargingPoint", "WayPoint2"): 6.0,
+        ("WayPoint1", "ChargingPoint"): 10.0, ("WayPoint1", "WayPoint2"): 8.0,
+        ("WayPoint2", "WayPoint1"): 8.0})
+    assert m.start == "ChargingPoint" and m.tasks == ["WayPoint1", "WayPoint2"]
+    out = tmp_path / "site.uvm"
+    result = CliRunner().invoke(main, ["maps", "import", source, "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert "(STRANDS .tmap text format)" in out.read_text()
+
+
+@pytest.mark.parametrize(("edit", "expected"), [
+    (("\t\t3.0,4.0,", "\t\tthree,4.0,"),
+     ":14:3: waypoint of 'WayPoint1': expected 'x,y,z,qx,qy,qz,qw', got 'three,4.0,"),
+    (("\t\tChargingPoint, move_base", "\t\tDock, move_base"),
+     ":16:3: edge from 'WayPoint1' to unknown node 'Dock'"),
+])
+def test_bad_tmap_text_is_located(write, edit, expected):
+    source = write(TMAP_TEXT.replace(*edit), "bad.tmap")
+    with pytest.raises(MapError) as error:
+        import_strands(source)
+    assert str(error.value).startswith(source + expected)

@@ -1,4 +1,4 @@
-"""Import STRANDS ``topological_navigation`` maps (legacy YAML list and ``tmap2``).
+"""Import STRANDS ``topological_navigation`` maps (legacy YAML list, ``tmap2``, ``.tmap``).
 
 Legacy (``strands_navigation``): a YAML list, one entry per node::
 
@@ -13,6 +13,8 @@ Legacy (``strands_navigation``): a YAML list, one entry per node::
 ``name``, ``metric_map``, ``pointset`` and ``nodes``, a list of the same ``{meta, node}``
 entries whose edges carry ``config`` (a list of ``{namespace, name, value}`` reconfigure
 entries) instead of ``top_vel``.
+
+The older tab-indented ``.tmap`` text format is read as well (see ``tmap_text``).
 
 Travel time of an edge = its straight length / speed, where the speed is the robot speed
 capped by the edge's own limit when it has one (> 0): legacy ``top_vel``, tmap2
@@ -31,6 +33,7 @@ from uvcheck.errors import FileAccessError, Location, MapError
 from .model import TopoMap
 from .names import uvm_names
 from .tasks import ALL_BUT_START, choose_start, select_tasks
+from .tmap_text import is_tmap_text, read_tmap_text
 from .yaml_marks import load_marked, place, where
 
 DEFAULT_SPEED = 0.5  # m/s, a typical indoor service robot's cruise speed
@@ -61,14 +64,20 @@ def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
     except (OSError, UnicodeDecodeError) as e:
         raise FileAccessError(f"cannot read: {e}", Location(path)) from None
     try:
-        return _build(load_marked(text, path), path, speed, tasks, start)
+        return _build(*_read(text, path), path, speed, tasks, start)
     except MapError as e:
         raise e.located(path) from None
 
 
-def _build(doc, path, speed, tasks, start) -> TopoMap:
-    entries, name, fmt = _entries(doc, path)
-    raw = [_parse_entry(e, path) for e in entries]
+def _read(text: str, path: str) -> tuple[list, str, str]:
+    """The raw nodes (see ``_parse_entry``), the map name and the format name of a file."""
+    if is_tmap_text(text):
+        return read_tmap_text(text, path), Path(path).stem, ".tmap text"
+    entries, name, fmt = _entries(load_marked(text, path), path)
+    return [_parse_entry(e, path) for e in entries], name, fmt
+
+
+def _build(raw, name, fmt, path, speed, tasks, start) -> TopoMap:
     names = [r[0] for r in raw]
     _check_unique(raw, path)
     rename = uvm_names(names)
