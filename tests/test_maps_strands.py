@@ -5,11 +5,13 @@ import re
 import textwrap
 
 import pytest
+import yaml
 from click.testing import CliRunner
 
 from uvcheck.cli import main
-from uvcheck.maps import MapError, import_strands, map_block, quick_tour
+from uvcheck.maps import MapError, import_strands, map_block, quick_tour, yaml_marks
 from uvcheck.maps.cli import maps
+from uvcheck.maps.yaml_marks import load_marked, where
 
 # Three nodes: A (0, 0), B (3, 4), C (3, 0). |AB| = 5 m, |AC| = 3 m, |BC| = 4 m.
 LEGACY = """\
@@ -370,3 +372,24 @@ def test_bad_tmap_text_is_located(write, edit, expected):
     with pytest.raises(MapError) as error:
         import_strands(source)
     assert str(error.value).startswith(source + expected)
+
+
+def _marks(obj) -> list:
+    """Every (line, column) of a loaded document's mappings and lists, depth first."""
+    if isinstance(obj, dict):
+        return [where(obj)] + [m for v in obj.values() for m in _marks(v)]
+    if isinstance(obj, list):
+        return [where(obj)] + [m for v in obj for m in _marks(v)]
+    return []
+
+
+@pytest.mark.parametrize("name", ["strands_library.yaml", "strands_library.tmap2.yaml"])
+def test_maps_load_with_libyaml_and_keep_their_positions(models, name):
+    if not yaml.__with_libyaml__:
+        pytest.skip("PyYAML without libyaml")
+    assert issubclass(yaml_marks._MarkedLoader, yaml.CSafeLoader)
+    text = (models / "maps" / name).read_text()
+    fast = load_marked(text, name)
+    plain = yaml.load(text, Loader=yaml_marks._PlainMarkedLoader)  # noqa: S506 - safe loader
+    assert fast == plain and _marks(fast) == _marks(plain)
+    assert len(_marks(fast)) > 100

@@ -20,8 +20,13 @@ class MarkedList(list):
     column: int | None = None
 
 
-class _MarkedLoader(yaml.SafeLoader):
-    """SafeLoader whose mappings and sequences carry their start mark."""
+class _MarkedLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):  # type: ignore[misc]
+    """Safe loader whose mappings and sequences carry their start mark: libyaml's parser
+    when PyYAML has it (several times faster on large maps), else PyYAML's own."""
+
+
+class _PlainMarkedLoader(yaml.SafeLoader):
+    """PyYAML's own parser, for the wording of syntax errors (libyaml words them apart)."""
 
 
 def _mark(obj, node):
@@ -37,8 +42,9 @@ def _sequence(loader, node):
     return _mark(MarkedList(loader.construct_sequence(node, deep=True)), node)
 
 
-_MarkedLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
-_MarkedLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _sequence)
+for _loader in (_MarkedLoader, _PlainMarkedLoader):
+    _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+    _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _sequence)
 
 
 def load_marked(text: str, path: str):
@@ -52,7 +58,11 @@ def load_marked(text: str, path: str):
     uvcheck.errors.MapError: m.yaml:1:9: YAML syntax: expected ',' or ']', but got '<stream end>'
     """
     try:
-        return yaml.load(text, Loader=_MarkedLoader)  # noqa: S506 - a SafeLoader subclass
+        return yaml.load(text, Loader=_MarkedLoader)  # noqa: S506 - a safe loader subclass
+    except yaml.YAMLError:
+        pass  # read again by PyYAML's parser, whose messages the error catalogue spells
+    try:
+        return yaml.load(text, Loader=_PlainMarkedLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.MarkedYAMLError as e:
         mark = e.problem_mark or e.context_mark
         problem = e.problem or e.context or "malformed YAML"
