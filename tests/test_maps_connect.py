@@ -77,3 +77,21 @@ def test_cli_fully_connected_import_of_shipped_map(models, tmp_path):
     assert len(edges) == 11 * 10 // 2   # every pair of the 11 nodes, once, two-way
     # ChargingPoint (0, 0) to WayPoint6 (10, 5): sqrt(125) m at 0.5 m/s = 22.3607 s
     assert "  edge ChargingPoint -- WayPoint6 : 22.361 s;" in edges
+
+
+@pytest.mark.parametrize("connected", [False, True])
+def test_tour_times_are_the_planners_shortest_paths_without_python_dijkstra(
+        models, monkeypatch, connected):
+    from uvcheck.compiler.tour import stop_costs
+    from uvcheck.maps import generate_floor, import_strands
+    from uvcheck.maps.tour import alpha1_horizon, shortest_seconds
+    floors = [import_strands(models / "maps" / "strands_library.yaml", tasks="WayPoint.*"),
+              generate_floor("office", 30, seed=2)]
+    for m in (fully_connected(f, SPEED) if connected else f for f in floors):
+        stops = [m.start, *m.tasks]
+        expected, _ = stop_costs(m.graph(), stops, weight="seconds")
+        assert shortest_seconds(m, stops) == pytest.approx(expected, rel=1e-12)
+        horizon = alpha1_horizon(m, {})
+        monkeypatch.setattr("networkx.single_source_dijkstra", None)  # no Python Dijkstra
+        assert alpha1_horizon(m, {}) == horizon
+        monkeypatch.undo()

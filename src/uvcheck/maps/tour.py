@@ -2,24 +2,49 @@
 
 The tour is the TSP planner's (`uvcheck.compiler.tour.stop_order`: exact up to 10 stops
 after the start, else nearest neighbour + 2-opt) over shortest-path travel times along the
-map's directed edges, so it never takes a one-way edge backwards. It illustrates a visiting
-order and sizes a horizon; the planner computes its tour from the written model.
+map's directed edges (scipy's Dijkstra), so it never takes a one-way edge backwards. It
+illustrates a visiting order and sizes a horizon; the planner computes its tour from the
+written model.
 """
 from __future__ import annotations
 
 import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
 
 from uvcheck.compiler.alpha import bound_seconds
-from uvcheck.compiler.tour import path_cost, stop_costs, stop_order
+from uvcheck.compiler.tour import path_cost, stop_order
 from uvcheck.errors import MapError
 
 from .model import TopoMap
 
 
+def shortest_seconds(m: TopoMap, stops: list[str]) -> np.ndarray:
+    """Shortest travel times (s) along the directed edges between ``stops``, inf where
+    there is no path: the costs of `uvcheck.compiler.tour.stop_costs`, computed by
+    scipy's Dijkstra, fast also on fully connected maps (n² edges).
+
+    >>> m = TopoMap("m"); [m.add_node(n, 0, 0) for n in "abc"]
+    [None, None, None]
+    >>> m.add_edge("a", "b", 2.0); m.add_edge("b", "c", 3.0)
+    >>> shortest_seconds(m, ["a", "c"]).tolist()
+    [[0.0, 5.0], [inf, 0.0]]
+    """
+    index = {name: i for i, name in enumerate(m.nodes)}
+    n = len(index)
+    rows = np.array([index[a] for a, _ in m.edges], dtype=np.int64)
+    cols = np.array([index[b] for _, b in m.edges], dtype=np.int64)
+    # a sparse matrix's explicit entries are edges, so a zero-second edge stays one
+    graph = csr_matrix((np.fromiter(m.edges.values(), dtype=float, count=len(m.edges)),
+                        (rows, cols)), shape=(n, n))
+    at = np.array([index[s] for s in stops], dtype=np.int64)
+    return dijkstra(graph, directed=True, indices=at)[:, at]
+
+
 def _stops_and_order(m: TopoMap) -> tuple[list[str], np.ndarray, list[int]]:
     assert m.start is not None, "a tour leaves from the map's start node"
     stops = [m.start] + [t for t in m.tasks if t != m.start]
-    times, _ = stop_costs(m.graph(), stops, weight="seconds")
+    times = shortest_seconds(m, stops)
     order, _ = stop_order(times)
     if not np.isfinite(path_cost(times, order)):
         raise MapError(_no_order(stops, times))
