@@ -1,6 +1,7 @@
 """``uvcheck maps``: import STRANDS maps, generate floors, plot maps.
 
     uvcheck maps import map.yaml --out map.uvm --speed 0.5 --tasks 'WayPoint.*'
+    uvcheck maps import site.tmap --out site.uvm
     uvcheck maps generate --kind library --tasks 50 --seed 1 --out library_50.uvm
     uvcheck maps plot library_50.uvm --out library_50.png --tour quick
 """
@@ -115,8 +116,8 @@ def generate_command(kind, n_tasks, **opts):
 @click.argument("source", type=click.Path(dir_okay=False))
 @click.option("--out", "out", required=True, type=click.Path(dir_okay=False))
 @click.option("--tour", default=None,
-              help="comma-separated node names to draw as arrows, or 'quick' for a "
-                   "nearest-neighbour + 2-opt tour through the tasks")
+              help="comma-separated node names to draw as arrows, or 'quick' for the "
+                   "TSP planner's order of the tasks along the directed edges")
 @click.option("--tasks", default=None, help="task nodes of a STRANDS map (as for import)")
 @click.option("--title", default=None)
 def plot_command(source, out, tour, tasks, title):
