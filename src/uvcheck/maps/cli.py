@@ -1,6 +1,7 @@
 """``uvcheck maps``: import STRANDS maps, generate floors, plot maps.
 
     uvcheck maps import map.yaml --out map.uvm --speed 0.5 --tasks 'WayPoint.*'
+    uvcheck maps import site.tmap --out site.uvm
     uvcheck maps generate --kind library --tasks 50 --seed 1 --out library_50.uvm
     uvcheck maps plot library_50.uvm --out library_50.png --tour quick
 """
@@ -84,13 +85,16 @@ def _model_options(command):
 @maps.command("import")
 @click.argument("source", type=click.Path(dir_okay=False))
 @click.option("--tasks", default=None,
-              help="task nodes: comma-separated names or regular expressions "
-                   "(default: all but the start)")
-@click.option("--start", default=None, help="start node (default: ChargingPoint*, else first)")
+              help="task nodes: comma-separated names (as in the map or as written) or "
+                   "regular expressions (default: all but the start)")
+@click.option("--start", default=None,
+              help="start node, as in the map or as written (default: ChargingPoint*, "
+                   "else first)")
 @_model_options
 def import_command(source, tasks, start, **opts):
     """Import a STRANDS topological map (legacy YAML or tmap2) as .uvm."""
     m = import_strands(source, speed=opts["speed"], tasks=tasks, start=start)
+    _echo_notes(source, m)
     try:
         _write(m, f"imported from {m.source}", **opts)
     except MapError as e:
@@ -112,8 +116,8 @@ def generate_command(kind, n_tasks, **opts):
 @click.argument("source", type=click.Path(dir_okay=False))
 @click.option("--out", "out", required=True, type=click.Path(dir_okay=False))
 @click.option("--tour", default=None,
-              help="comma-separated node names to draw as arrows, or 'quick' for a "
-                   "nearest-neighbour + 2-opt tour through the tasks")
+              help="comma-separated node names to draw as arrows, or 'quick' for the "
+                   "TSP planner's order of the tasks along the directed edges")
 @click.option("--tasks", default=None, help="task nodes of a STRANDS map (as for import)")
 @click.option("--title", default=None)
 def plot_command(source, out, tour, tasks, title):
@@ -123,8 +127,18 @@ def plot_command(source, out, tour, tasks, title):
     else:
         from .plot import plot_map  # matplotlib only when plotting
         m = import_strands(source, tasks=tasks)
-        plot_map(m, out, tour=_tour(m, tour), title=title)
+        _echo_notes(source, m)
+        try:
+            drawn = _tour(m, tour)
+        except MapError as e:
+            raise e.located(source) from None
+        plot_map(m, out, tour=drawn, title=title)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} tasks")
+
+
+def _echo_notes(source: str, m: TopoMap) -> None:
+    for note in m.notes:
+        click.echo(f"note: {source}: {note}", err=True)
 
 
 def _plot_file(source, out, tour: str | None = None, title: str | None = None) -> TopoMap:

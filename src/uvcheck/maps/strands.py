@@ -1,4 +1,4 @@
-"""Import STRANDS ``topological_navigation`` maps (legacy YAML list and ``tmap2``).
+"""Import STRANDS ``topological_navigation`` maps (legacy YAML list, ``tmap2``, ``.tmap``).
 
 Legacy (``strands_navigation``): a YAML list, one entry per node::
 
@@ -14,25 +14,31 @@ Legacy (``strands_navigation``): a YAML list, one entry per node::
 entries whose edges carry ``config`` (a list of ``{namespace, name, value}`` reconfigure
 entries) instead of ``top_vel``.
 
-Travel time of an edge = its straight length / speed, where the speed is the edge's
-``top_vel`` when present and > 0, else a tmap2 speed cap on the edge (``properties``
-``max_speed``/``top_vel`` or a ``config`` entry named ``max_vel_x``/``top_vel``), else the
-robot speed.
+The older tab-indented ``.tmap`` text format is read as well (see ``tmap_text``).
+
+Travel time of an edge = its straight length / speed, where the speed is the robot speed
+capped by the edge's own limit when it has one (> 0): legacy ``top_vel``, tmap2
+``properties`` ``max_speed``/``top_vel`` or a ``config`` entry named ``max_vel_x``/``top_vel``.
 """
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
+
+import networkx as nx
 
 from uvcheck.errors import FileAccessError, Location, MapError
 
 from .model import TopoMap
 from .names import uvm_names
-from .tasks import choose_start, select_tasks
+from .tasks import ALL_BUT_START, choose_start, select_tasks
+from .tmap_text import is_tmap_text, read_tmap_text
 from .yaml_marks import load_marked, place, where
 
 DEFAULT_SPEED = 0.5  # m/s, a typical indoor service robot's cruise speed
 _SPEED_KEYS = ("max_vel_x", "top_vel", "max_speed")
+NO_GO = re.compile(r"no[_-]?go", re.IGNORECASE)  # names of places the robot must not enter
 
 
 def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
@@ -40,8 +46,11 @@ def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
                    start: str | None = None) -> TopoMap:
     """Read a STRANDS topological map file into a ``TopoMap``.
 
-    ``tasks`` and ``start`` use the node names of the file (see ``select_tasks``);
-    names that are not valid ``.uvm`` names are renamed (``original_names`` keeps them).
+    ``tasks`` and ``start`` use the node names of the file or the names they are written
+    as (see ``select_tasks``): names that are not valid ``.uvm`` names are renamed
+    (``original_names`` keeps them).
+    The default tasks (all but the start) leave out nodes the robot cannot reach from the
+    start and ``no_go`` nodes; ``notes`` names them.
 
     >>> m = import_strands("models/maps/strands_library.yaml", tasks="WayPoint.*")
     >>> m.start, len(m.tasks)
@@ -55,14 +64,20 @@ def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
     except (OSError, UnicodeDecodeError) as e:
         raise FileAccessError(f"cannot read: {e}", Location(path)) from None
     try:
-        return _build(load_marked(text, path), path, speed, tasks, start)
+        return _build(*_read(text, path), path, speed, tasks, start)
     except MapError as e:
         raise e.located(path) from None
 
 
-def _build(doc, path, speed, tasks, start) -> TopoMap:
-    entries, name, fmt = _entries(doc, path)
-    raw = [_parse_entry(e, path) for e in entries]
+def _read(text: str, path: str) -> tuple[list, str, str]:
+    """The raw nodes (see ``_parse_entry``), the map name and the format name of a file."""
+    if is_tmap_text(text):
+        return read_tmap_text(text, path), Path(path).stem, ".tmap text"
+    entries, name, fmt = _entries(load_marked(text, path), path)
+    return [_parse_entry(e, path) for e in entries], name, fmt
+
+
+def _build(raw, name, fmt, path, speed, tasks, start) -> TopoMap:
     names = [r[0] for r in raw]
     _check_unique(raw, path)
     rename = uvm_names(names)
@@ -77,12 +92,29 @@ def _build(doc, path, speed, tasks, start) -> TopoMap:
                                Location(path, *mark))
             if target == node_name:
                 continue  # a self-loop moves nowhere; the language needs time to pass
-            seconds = m.distance(rename[node_name], rename[target]) / (edge_speed or speed)
+            cruise = speed if edge_speed is None else min(speed, edge_speed)
+            seconds = m.distance(rename[node_name], rename[target]) / cruise
             m.add_edge(rename[node_name], rename[target], seconds)
-    first = choose_start(names, start)
+    first = choose_start(names, start, rename)
     m.start = rename[first]
-    m.tasks = [rename[n] for n in select_tasks(names, tasks, first)]
+    m.tasks = [rename[n] for n in select_tasks(names, tasks, first, rename)]
+    if tasks is None or tasks == ALL_BUT_START:
+        _leave_out_unservable(m, {rename[n] for n in names if NO_GO.search(n)})
     return m
+
+
+def _leave_out_unservable(m: TopoMap, no_go: set[str]) -> None:
+    """Drop from the default tasks the nodes the robot cannot reach from the start (an
+    isolated node, a second dock that only undocks) and ``no_go`` nodes, noting them."""
+    reach = nx.descendants(m.graph(), m.start) | {m.start}
+    unreachable = [t for t in m.tasks if t not in reach]
+    barred = [t for t in m.tasks if t in no_go and t in reach]
+    m.tasks = [t for t in m.tasks if t in reach and t not in no_go]
+    if unreachable:
+        m.notes.append(f"left out of the tasks, unreachable from {m.start}: "
+                       f"{', '.join(unreachable)}")
+    if barred:
+        m.notes.append(f"left out of the tasks, no_go nodes: {', '.join(barred)}")
 
 
 def _entries(doc, path):
@@ -118,18 +150,27 @@ def _parse_edge(edge, source, path):
 
 
 def _edge_speed(edge) -> float | None:
-    """The edge's own speed limit in m/s, or None to use the robot speed."""
+    """The edge's own speed limit in m/s (the lowest it gives), or None if it has none.
+
+    The limit is ``top_vel`` (legacy), tmap2 ``properties`` ``max_speed``/``top_vel``, or
+    a ``config`` entry named ``max_vel_x``/``top_vel``: a list of reconfigure entries
+    ``{namespace, name, value}``, or (early tmap2) a mapping of names to values.
+
+    >>> _edge_speed({"config": {"top_vel": 0.55, "max_vel_x": 0.4}})
+    0.4
+    """
     candidates = [edge.get("top_vel")]
     props = edge.get("properties")
     if isinstance(props, dict):
         candidates += [props.get(k) for k in _SPEED_KEYS]
-    for entry in edge.get("config") or []:
-        if isinstance(entry, dict) and entry.get("name") in _SPEED_KEYS:
-            candidates.append(entry.get("value"))
-    for value in candidates:
-        if _is_number(value) and value > 0:
-            return float(value)
-    return None
+    config = edge.get("config") or []
+    if isinstance(config, dict):
+        candidates += [config.get(k) for k in _SPEED_KEYS]
+    else:
+        candidates += [entry.get("value") for entry in config
+                       if isinstance(entry, dict) and entry.get("name") in _SPEED_KEYS]
+    limits = [float(v) for v in candidates if _is_number(v) and v > 0]
+    return min(limits) if limits else None
 
 
 def _field(obj, key, kind, path, what):
