@@ -231,23 +231,7 @@ def test_the_command_runs_a_local_cluster_and_reports_progress(tmp_path):
     assert len((out / "results.csv").read_text().splitlines()) == 3
 
 
-MINI = """
-model "mini" { time_step = 5 s; }
-difficulty d { low, high }
-service uv {
-  level D90 reward 100; level D99 reward 50; level D999 reward 25;
-  duration loglinear (1, 2, 4) { low: {20 s: 0.5, 25 s: 0.5}; high: {15 s: 0.5, 35 s: 0.5}; }
-}
-map {
-  node base; node a; node b;
-  start base;
-  task a uv difficulty {low: 0.7, high: 0.3};
-  task b uv difficulty {low: 0.2, high: 0.8};
-  edge base -- a : 10 s;
-  edge a -- b : {10 s: 0.5, 20 s: 0.5};
-  EXTRA
-}
-"""
+MINI = (REPO / "tests" / "data" / "mini_two_shelves.uvm").read_text()
 
 
 @pytest.mark.parametrize("per_map_bounds", [False, True])

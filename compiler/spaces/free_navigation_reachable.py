@@ -38,10 +38,6 @@ class ReachableFreeNavigationSpace(FreeNavigationStates):
     layout = "reachable"
 
     @property
-    def horizon_steps(self) -> int:
-        return self.reached.horizon_steps
-
-    @property
     def n_configs(self) -> int:
         return self.reached.n_configs
 
@@ -70,7 +66,7 @@ class ReachableFreeNavigationSpace(FreeNavigationStates):
         return np.where(ok, config, -1)
 
     def build(self, horizon_steps: int) -> TimedMDP:
-        if horizon_steps != self.horizon_steps:
+        if horizon_steps != self.reached.horizon_steps:
             raise ValueError("a reachable space is built for the horizon it explored")
         return build_reachable(self.reached, self.actions)
 
