@@ -61,6 +61,14 @@ def _gb(n: float) -> str:
     return f"about {n / 1e9:.2f} GB" if n >= 1e8 else f"about {n / 1e6:.0f} MB"
 
 
+def out_of_memory() -> BudgetError:
+    """What a MemoryError means to the user: the job outgrew the memory the guard allowed
+    for (its estimates are estimates), so the same hint as the guard's."""
+    return BudgetError("out of memory: the job needs more memory than the machine gave it; "
+                       "give a smaller --max-memory to stop at an estimate first, or try a "
+                       "shorter horizon or a simpler planning model (e.g. I-ST-TSP)")
+
+
 def guard(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int) -> None:
     """Raise BudgetError if `variant` would not fit in `budget` bytes."""
     need = estimate_bytes(mission, variant, horizon_steps)

@@ -186,6 +186,11 @@ def _write(name, text):
     return prepare
 
 
+def _api_out_of_memory(folder):
+    from uvcheck.compiler.memory import out_of_memory
+    raise out_of_memory()
+
+
 def _api_zero_alpha(folder):
     from uvcheck.api import check
     check(folder / "m.uvm", alpha=())
@@ -649,6 +654,16 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/memory.py", "f'memory budget {text!r} must be positive'", [
         Case(BASE, cli("memory budget '0GB' must be positive"),
              args=("--horizon", "1min", "--max-memory", "0GB"))]),
+    Entry("compiler/memory.py", "'out of memory: the job needs more memory than the machine "
+                                "gave it; give a smaller --max-memory to stop at an estimate "
+                                "first, or try a shorter horizon or a simpler planning model "
+                                "(e.g. I-ST-TSP)'", [
+        Case(BASE, "out of memory: the job needs more memory than the machine gave it; give a "
+             "smaller --max-memory to stop at an estimate first, or try a shorter horizon or a "
+             "simpler planning model (e.g. I-ST-TSP)", api=_api_out_of_memory)],
+        doc="A job ran out of memory all the same (the guard's estimates are estimates): "
+            "every command turns the MemoryError into this line, exit code 2 (shown here "
+            "from the Python API)."),
     Entry("compiler/memory.py", "f'{variant} at {horizon_steps} steps needs "
                                 "{_gb(need)}, more than the memory budget of {budget_text} "
                                 "(--max-memory){hint}'", [

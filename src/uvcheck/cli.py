@@ -13,7 +13,9 @@ import click
 from uvcheck import __version__
 from uvcheck.errors import UvcheckError
 
-__all__ = ["main"]
+__all__ = ["INTERNAL_ERROR_EXIT", "main"]
+
+INTERNAL_ERROR_EXIT = 70  # EX_SOFTWARE of sysexits.h: a bug, not the input
 
 CHECK_EXAMPLES = """
 \b
@@ -46,20 +48,39 @@ class _MainGroup(click.Group):
     """`uvcheck MODEL ...` means `uvcheck check MODEL ...`; other words are subcommands."""
 
     def parse_args(self, ctx, args):
-        if args and args[0] not in self.list_commands(ctx) and not args[0].startswith("-"):
-            args = ["check", *args]
+        lead = 0  # the main group's own options (--debug) come before the command
+        while lead < len(args) and args[lead] == "--debug":
+            lead += 1
+        rest = args[lead:]
+        if rest and rest[0] not in self.list_commands(ctx) and not rest[0].startswith("-"):
+            args = [*args[:lead], "check", *rest]
         return super().parse_args(ctx, args)
 
     def list_commands(self, ctx):
         return sorted(set(super().list_commands(ctx)) | set(_LAZY_GROUPS))
 
     def invoke(self, ctx):
-        """Every command fails the same way: one line on stderr, exit code 2."""
+        """Every command fails the same way: one line on stderr, exit code 2 for what the
+        user caused; 70 (EX_SOFTWARE) for anything else, a bug, unless --debug asks for its
+        traceback. Click's own usage errors pass through as click prints them."""
         try:
             return super().invoke(ctx)
-        except UvcheckError as err:
-            click.echo(str(err) if err.pos is not None else f"uvcheck: error: {err}", err=True)
-            sys.exit(err.exit_code)
+        except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
+            raise
+        except Exception as err:
+            if ctx.params.get("debug"):
+                raise
+            if isinstance(err, MemoryError):
+                from uvcheck.compiler.memory import out_of_memory
+                err = out_of_memory()
+            if isinstance(err, UvcheckError):
+                click.echo(str(err) if err.pos is not None else f"uvcheck: error: {err}",
+                           err=True)
+                sys.exit(err.exit_code)
+            message = " ".join(str(err).split())
+            click.echo(f"uvcheck: internal error: {type(err).__name__}: {message} (please "
+                       "report it; --debug shows the traceback)", err=True)
+            sys.exit(INTERNAL_ERROR_EXIT)
 
     def format_commands(self, ctx, formatter):
         """The command list of --help, as click writes it, but with the lazy groups' help
@@ -134,7 +155,9 @@ class _Progress:
              epilog="Run 'uvcheck check --help' for the options of the main job.\n"
              + CHECK_EXAMPLES)
 @click.version_option(__version__, prog_name="uvcheck")
-def main():
+@click.option("--debug", is_flag=True, help="Show the traceback of an internal error (a bug) "
+              "instead of its one line.")
+def main(debug):
     """uvcheck: optimal time-bounded robot missions whose service difficulty is random.
 
     Give a .uvm model and a time bound; get the optimal expected reward and the answers to
