@@ -775,6 +775,26 @@ CATALOGUE: list[Entry] = [
              args=("--target-level", "1"))]),
     Entry("src/uvcheck/api.py", "'--runs must be at least 1'", [
         Case(BASE, cli("--runs must be at least 1"), command="simulate", args=("--runs", "0"))]),
+    Entry("src/uvcheck/api.py", "f'--runs {runs:,} is more than {MAX_RUNS:,}: run the "
+                                "simulation several times with different seeds instead'", [
+        Case(BASE, cli("--runs 10,000,000,000 is more than 10,000,000: run the simulation "
+                       "several times with different seeds instead"), command="simulate",
+             args=("--runs", "10000000000"))],
+        doc="The executions advance together, so their memory grows with --runs; beyond "
+            "10^7 (hours of simulating) run several simulations with different seeds."),
+    Entry("src/uvcheck/api.py", "f'--seed must be a non-negative integer, not {seed}'", [
+        Case(BASE, cli("--seed must be a non-negative integer, not -1"), command="simulate",
+             args=("--seed", "-1", "--runs", "5"))]),
+    Entry("src/uvcheck/api.py", "f\"{runs:,} runs need {_gb(need)}, more than the memory budget "
+                                "of {_gb(budget).removeprefix('about ')} (--max-memory): give "
+                                "fewer --runs and repeat with other seeds\"", [
+        Case(BASE, cli("1,000,000 runs need about 1.60 GB, more than the memory budget of "
+                       "1.00 GB (--max-memory): give fewer --runs and repeat with other seeds"),
+             command="simulate", args=("--runs", "1000000", "--max-memory", "1GB"))],
+        doc="The executions of a simulation advance together: their state and each round's "
+            "temporaries (about 64 bytes per task location and execution, and 1.5 kB more) "
+            "must fit in the memory budget. The draws of a round interleave the executions, "
+            "so splitting them into chunks would change the numbers of a seed."),
     Entry("src/uvcheck/api.py", "'--baseline runs the rule-based baseline: it takes no --model or "
                             "--policy'", [
         Case(BASE, cli("--baseline runs the rule-based baseline: it takes no --model or "

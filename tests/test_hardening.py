@@ -69,3 +69,31 @@ def test_running_out_of_memory_is_the_memory_guards_kind_of_line(write_model, mo
 def test_clicks_usage_errors_stay_as_they_are(write_model):
     result = invoke(write_model(ONE), "--no-such-option")
     assert result.exit_code == 2 and "Error: No such option '--no-such-option'" in result.stderr
+
+
+# ---- simulate: seeds and runs in range, a simulation that fits ---------------------------
+def test_a_negative_seed_is_a_usage_error(write_model):
+    result = invoke("simulate", write_model(ONE), "--seed", "-1", "--runs", "5")
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == "uvcheck: error: --seed must be a non-negative integer, not -1\n"
+
+
+def test_runs_beyond_ten_million_are_a_usage_error(write_model):
+    result = invoke("simulate", write_model(ONE), "--runs", "10000000000")
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == ("uvcheck: error: --runs 10,000,000,000 is more than 10,000,000: "
+                             "run the simulation several times with different seeds instead\n")
+
+
+def test_runs_beyond_the_memory_budget_stop_with_the_estimate(write_model):
+    result = invoke("simulate", write_model(ONE), "--runs", "1000000", "--max-memory", "1GB")
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == ("uvcheck: error: 1,000,000 runs need about 1.60 GB, more than the "
+                             "memory budget of 1.00 GB (--max-memory): give fewer --runs and "
+                             "repeat with other seeds\n")
+
+
+def test_runs_within_the_budget_give_todays_numbers(write_model):
+    report = api.simulate(write_model(ONE), runs=200, seed=5, max_memory="1GB")
+    again = api.simulate(write_model(ONE), runs=200, seed=5)
+    assert report.summary == again.summary and report.summary["runs"] == 200

@@ -37,13 +37,14 @@ if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alph
     from uvcheck.compiler.alpha import AlphaBound
     from uvcheck.compiler.policies import Policy
 
-__all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "CheckResult", "Job", "PolicyResult",
-           "SimulationReport", "check", "explicit_mdp", "export_prism", "load",
+__all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
+           "PolicyResult", "SimulationReport", "check", "explicit_mdp", "export_prism", "load",
            "optimal_policy", "parse_horizon", "parse_variant", "prepare", "resolve_properties",
            "simulate", "write_policy"]
 
 DEFAULT_PROPERTY = 'R{"reward"}max=? [ F "end" ]'
 MAX_HORIZON_STEPS = 10**6  # each step of the count and of every solve costs 20-70 µs
+MAX_RUNS = 10**7  # about 20 GB and an hour of simulating on the tiny maps
 _HORIZON = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(s|min|h)?\s*$")
 
 
@@ -383,7 +384,8 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     from uvcheck.compiler.simulator import simulate as run_simulation
     from uvcheck.compiler.world import WorldModel
 
-    _check_simulation_options(runs, baseline, variant, policy_file, target_level, policy_out)
+    _check_simulation_options(runs, seed, baseline, variant, policy_file, target_level,
+                              policy_out)
     timings: dict[str, float] = {}
     clock = time.perf_counter()
     mission = load(path)
@@ -405,6 +407,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
             and policy.compiled.horizon_steps == steps:  # the policy model is the world
         model = WorldModel.of(mission, steps, model.variant, budget, policy.compiled)
     notes += list(model.notes)
+    _guard_simulation(model.arrays, runs, budget)
     controller = (Baseline(model, target_level) if policy is None
                   else TranslatedPolicy(model, policy))
     timings["policy"] = time.perf_counter() - clock
@@ -435,13 +438,19 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     return report
 
 
-def _check_simulation_options(runs, baseline, variant, policy_file, target_level,
+def _check_simulation_options(runs, seed, baseline, variant, policy_file, target_level,
                               policy_out) -> None:
-    """Options of `simulate` that do not fit together (UsageError), before any work."""
+    """Options of `simulate` that do not fit together or are out of range (UsageError),
+    before any work."""
     if target_level is not None and not baseline:
         raise UsageError("--target-level is the baseline's: add --baseline")
     if runs < 1:
         raise UsageError("--runs must be at least 1")
+    if runs > MAX_RUNS:
+        raise UsageError(f"--runs {runs:,} is more than {MAX_RUNS:,}: run the simulation "
+                         "several times with different seeds instead")
+    if isinstance(seed, int) and seed < 0:
+        raise UsageError(f"--seed must be a non-negative integer, not {seed}")
     if baseline and (variant is not None or policy_file is not None):
         raise UsageError("--baseline runs the rule-based baseline: it takes no --model or "
                          "--policy")
@@ -449,6 +458,18 @@ def _check_simulation_options(runs, baseline, variant, policy_file, target_level
         raise UsageError("--policy gives the policy (and its model): drop --model")
     if baseline and policy_out is not None:
         raise UsageError("--policy-out needs a policy; the baseline has none")
+
+
+def _guard_simulation(world, runs: int, budget: int | None) -> None:
+    """BudgetError if `runs` executions, which advance together, would not fit in the
+    memory budget (None: the default)."""
+    from uvcheck.compiler.memory import _gb, default_budget
+    from uvcheck.compiler.simulator import simulation_bytes
+    need, budget = simulation_bytes(world, runs), budget or default_budget()
+    if need > budget:
+        raise BudgetError(f"{runs:,} runs need {_gb(need)}, more than the memory budget "
+                          f"of {_gb(budget).removeprefix('about ')} (--max-memory): "
+                          "give fewer --runs and repeat with other seeds")
 
 
 def explicit_mdp(path: str | Path, horizon: str | float | None = None,
