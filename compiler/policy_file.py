@@ -11,6 +11,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -101,11 +102,11 @@ class PolicyFile:
 
     @property
     def horizon_steps(self) -> int:
-        try:
-            return int(self.meta["horizon_steps"])
-        except (KeyError, ValueError):
+        steps = _whole_number(self.meta.get("horizon_steps"))
+        if steps is None or steps < 0:
             raise PolicyFileError(f"{self.path}: no valid 'horizon_steps' in the policy "
-                                  "file") from None
+                                  "file")
+        return steps
 
     def bind(self, mission: m.Mission, max_memory: int | None = None) -> Policy:
         """The policy as a table over its planning model of `mission` (built here). States
@@ -120,11 +121,24 @@ class PolicyFile:
                                   f"found {','.join(self.columns)}")
         if not self.rows:
             raise PolicyFileError(f"{self.path}: the policy file has no rows")
+        self._check_rows()
         tau, configs = self._states(compiled)
         return Policy(compiled, pol.from_entries(compiled.mdp, tau, configs,
                                                  self._choices(compiled, configs),
                                                  difficulty_neighbours(compiled)),
                       self._value())
+
+    def _check_rows(self) -> None:
+        """Every row a list of one name (or nothing) or whole number per column."""
+        for i, row in enumerate(self.rows):
+            if not isinstance(row, list) or len(row) != len(self.columns):
+                raise PolicyFileError(f"{self.path}: row {i + 1} does not have the "
+                                      f"{len(self.columns)} fields of the columns "
+                                      f"({','.join(self.columns)})")
+            cell = next((c for c in row if not _is_cell(c)), None)
+            if cell is not None:
+                raise PolicyFileError(f"{self.path}: row {i + 1}: {cell!r:.40} is neither a "
+                                      "name nor a whole number")
 
     def _states(self, compiled: CompiledModel) -> tuple[np.ndarray, np.ndarray]:
         """(τ, configuration) of every row; PolicyFileError for a row that is not a state."""
@@ -134,13 +148,21 @@ class PolicyFile:
         def column(name: str, row: list):
             return row[col[name]]
 
+        def states(rows: list[list]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+            tau = np.array([_tau(r[col["tau"]]) for r in rows], np.int64)
+            return (tau, *compiled.space.configs_from_policy(column, rows))
+
         try:
-            tau = np.array([int(r[col["tau"]]) for r in rows], np.int64)
-            configs, ok = compiled.space.configs_from_policy(column, rows)
-            ok &= (tau >= 0) & (tau <= compiled.horizon_steps)
-        except (KeyError, ValueError, IndexError, TypeError) as err:
-            raise PolicyFileError(f"{self.path}: a row does not describe a state of "
-                                  f"{compiled.variant} ({err})") from None
+            tau, configs, ok = states(rows)
+        except _NOT_A_STATE as whole:  # again row by row, to say which (on this path only)
+            bad, err = next(((i, err) for i, err in
+                             ((i, _failure(states, [row])) for i, row in enumerate(rows))
+                             if err is not None), (None, whole))
+            where = "a row" if bad is None else f"row {bad + 1}"
+            reason = "a number out of range" if isinstance(err, OverflowError) else err
+            raise PolicyFileError(f"{self.path}: {where} does not describe a state of "
+                                  f"{compiled.variant} ({reason})") from None
+        ok &= (tau >= 0) & (tau <= compiled.horizon_steps)
         if not ok.all():
             bad = int(np.flatnonzero(~ok)[0])
             raise PolicyFileError(f"{self.path}: row {bad + 1} is not a state of "
@@ -164,11 +186,59 @@ class PolicyFile:
         return choice
 
     def _value(self) -> float | None:
+        """The policy's own optimal value, if the file gives one: a finite number."""
         value = self.meta.get("value")
-        try:
-            return None if value in (None, "", "None") else float(value)
-        except ValueError:
+        if value is None or value in ("", "None"):
             return None
+        try:
+            number = float(value) if not isinstance(value, bool) else math.nan
+        except (TypeError, ValueError):
+            number = math.nan
+        if not math.isfinite(number):
+            raise PolicyFileError(f"{self.path}: the policy's value {value!r} is not a finite "
+                                  "number")
+        return number
+
+
+_NOT_A_STATE = (KeyError, ValueError, IndexError, TypeError, OverflowError)
+_LARGEST = 10**18  # a whole number of a policy file fits in int64 with room to spare
+
+
+def _failure(parse, rows) -> Exception | None:
+    try:
+        parse(rows)
+    except _NOT_A_STATE as err:
+        return err
+    return None
+
+
+def _whole_number(value) -> int | None:
+    """A whole number from a file's int, integral float or digits, or None.
+
+    >>> _whole_number("6"), _whole_number(6.0), _whole_number(2.5), _whole_number(1e400)
+    (6, 6, None, None)
+    """
+    if isinstance(value, bool):
+        return None
+    if isinstance(value, float):
+        return int(value) if value.is_integer() and abs(value) <= _LARGEST else None
+    if isinstance(value, str):
+        value = value.strip()
+        if not value.lstrip("+-").isdigit() or len(value) > 19:
+            return None
+    try:
+        number = int(value)
+    except (TypeError, ValueError):
+        return None
+    return number if abs(number) <= _LARGEST else None
+
+
+def _tau(value) -> int:
+    """A row's τ: a whole number (ValueError otherwise; 1.5 is not 1)."""
+    tau = _whole_number(value) if not isinstance(value, float) else None
+    if tau is None:
+        raise ValueError(f"tau {value!r} is not a whole number")
+    return tau
 
 
 def difficulty_neighbours(compiled: CompiledModel) -> np.ndarray:
@@ -187,13 +257,13 @@ def load_policy(path: str | Path) -> PolicyFile:
         text = path.read_text(encoding="utf-8")
     except OSError as err:
         raise FileAccessError(f"cannot read the policy file {path}: {err.strerror}") from None
+    except UnicodeDecodeError as err:
+        raise PolicyFileError(f"{path}: not UTF-8 text (byte {err.start})") from None
     if format_of(path) == "json":
-        try:
-            data = json.loads(text)
-            columns, rows = data.pop("columns"), data.pop("rows")
-        except (ValueError, KeyError, AttributeError):
-            raise PolicyFileError(f"{path}: not a uvcheck policy file (JSON)") from None
-        meta = data
+        parts = _json_parts(text)
+        if parts is None:
+            raise PolicyFileError(f"{path}: not a uvcheck policy file (JSON)")
+        meta, columns, rows = parts
     else:
         meta, body = {}, []
         for line in text.splitlines():
@@ -209,4 +279,26 @@ def load_policy(path: str | Path) -> PolicyFile:
     if meta.get("format") != FORMAT:
         raise PolicyFileError(f"{path}: not a uvcheck policy file (format "
                               f"{meta.get('format')!r})")
-    return PolicyFile(str(path), meta, list(columns), [list(r) for r in rows])
+    return PolicyFile(str(path), meta, list(columns), rows)
+
+
+def _json_parts(text: str) -> tuple[dict, list[str], list] | None:
+    """(metadata, columns, rows) of a JSON policy file, or None if it is not of that shape
+    (not JSON, nested too deeply for the parser, not an object with lists of these)."""
+    try:
+        data = json.loads(text)
+    except (ValueError, RecursionError):
+        return None
+    if not (isinstance(data, dict) and isinstance(data.get("columns"), list)
+            and all(isinstance(c, str) for c in data["columns"])
+            and isinstance(data.get("rows"), list)):
+        return None
+    columns, rows = data.pop("columns"), data.pop("rows")
+    return data, columns, rows
+
+
+def _is_cell(value) -> bool:
+    """A policy row holds names (or nothing) and whole numbers of int64's size."""
+    if value is None or isinstance(value, str):
+        return True
+    return isinstance(value, int) and not isinstance(value, bool) and abs(value) <= _LARGEST

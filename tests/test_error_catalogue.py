@@ -180,6 +180,14 @@ def _policy(name="p.csv", edit=None):
     return prepare
 
 
+def _latin1_policy(folder):
+    """prepare: the optimal policy of m.uvm as p.csv, its model name in Latin-1."""
+    _policy()(folder)
+    path = folder / "p.csv"
+    path.write_bytes(path.read_text().replace("# model: m\n", "# model: \xe9\n")
+                     .encode("latin-1"))
+
+
 def _write(name, text):
     def prepare(folder):
         (folder / name).write_text(text)
@@ -847,7 +855,13 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("{dir}/p.csv: no valid 'horizon_steps' in the policy file"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("# horizon_steps: 6",
-                                                      "# horizon_steps: six")))]),
+                                                      "# horizon_steps: six"))),
+        Case(BASE, cli("{dir}/p.json: no valid 'horizon_steps' in the policy file"),
+             command="simulate", args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_policy("p.json", edit=lambda t: t.replace('"horizon_steps": 6',
+                                                                '"horizon_steps": 1e400')))],
+        doc="The number of steps is missing, negative, a fraction or not a number (here "
+            "`six`, and 1e400 in JSON)."),
     Entry("compiler/policy_file.py", "f\"{self.path}: the policy is for model "
                                      "{self.meta['model']!r}, not {mission.name!r}\"", [
         Case(BASE, cli("{dir}/p.csv: the policy is for model 'other', not 'm'"),
@@ -864,12 +878,55 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("{dir}/p.csv: the policy file has no rows"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [])))]),
-    Entry("compiler/policy_file.py", "f'{self.path}: a row does not describe a state of "
-                                     "{compiled.variant} ({err})'", [
-        Case(BASE, cli("{dir}/p.csv: a row does not describe a state of I-AD-FN ('dock')"),
+    Entry("compiler/policy_file.py", "f'{self.path}: {where} does not describe a state of "
+                                     "{compiled.variant} ({reason})'", [
+        Case(BASE, cli("{dir}/p.csv: row 1 does not describe a state of I-AD-FN ('dock')"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].replace("base", "dock", 1)]
-                                        + rows[1:])))]),
+                                        + rows[1:]))),
+        Case(BASE, cli("{dir}/p.csv: row 2 does not describe a state of I-AD-FN (tau '2.5' is "
+                       "not a whole number)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: rows[:1] + ["2.5" + rows[1][1:]]
+                                        + rows[2:]))),
+        Case(BASE, cli("{dir}/p.csv: row 1 does not describe a state of I-AD-FN (a number out "
+                       "of range)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: [rows[0].replace(",0,", "," + "9" * 30
+                                                                      + ",", 1)] + rows[1:])))],
+        doc="A row names a node, difficulty or level the planning model does not have, or "
+            "its tau is not a whole number, or a number is too large; the row is counted "
+            "from the first row after the columns."),
+    Entry("compiler/policy_file.py", "f\"{self.path}: row {i + 1} does not have the "
+                                     "{len(self.columns)} fields of the columns "
+                                     "({','.join(self.columns)})\"", [
+        Case(BASE, cli("{dir}/p.csv: row 2 does not have the 5 fields of the columns "
+                       "(tau,node,level.shelf,difficulty,action)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: rows[:1] + [rows[1].rsplit(",", 1)[0]]
+                                        + rows[2:])))],
+        doc="A row with a field missing (or one too many, or in JSON a row that is not a "
+            "list)."),
+    Entry("compiler/policy_file.py", "f'{self.path}: row {i + 1}: {cell!r:.40} is neither a "
+                                     "name nor a whole number'", [
+        Case(BASE, cli("{dir}/p.json: row 2: 2.5 is neither a name nor a whole number"),
+             command="simulate", args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_policy("p.json", edit=lambda t: t.replace('[2, "shelf"', '[2.5, "shelf"',
+                                                                1)))],
+        doc="A JSON policy row holds a fraction, true/false, a list or an object, or a whole "
+            "number beyond 10^18 (shown to 40 characters)."),
+    Entry("compiler/policy_file.py", "f\"{self.path}: the policy's value {value!r} is not a "
+                                     "finite number\"", [
+        Case(BASE, cli("{dir}/p.csv: the policy's value 'nan' is not a finite number"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=lambda t: t.replace("# value: 7.5", "# value: nan")))],
+        doc="The policy's own optimal value, when the file gives one, is a finite number "
+            "(so that `--json` never prints NaN)."),
+    Entry("compiler/policy_file.py", "f'{path}: not UTF-8 text (byte {err.start})'", [
+        Case(BASE, cli("{dir}/p.csv: not UTF-8 text (byte 47)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_latin1_policy)],
+        doc="The policy file is not UTF-8 (here the model name of its header in Latin-1)."),
     Entry("compiler/policy_file.py", "f'{self.path}: row {bad + 1} is not a state of "
                                      "{compiled.variant}'", [
         Case(BASE, cli("{dir}/p.csv: row 2 is not a state of I-AD-FN"),
@@ -895,7 +952,15 @@ CATALOGUE: list[Entry] = [
              args=("--policy", "@missing.csv", "--runs", "5"))]),
     Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (JSON)'", [
         Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
-             args=("--policy", "@p.json", "--runs", "5"), prepare=_write("p.json", "{}"))]),
+             args=("--policy", "@p.json", "--runs", "5"), prepare=_write("p.json", "{}")),
+        Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
+             args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_write("p.json", '{"columns": ["tau"], "rows": 5}')),
+        Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
+             args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_write("p.json", "[" * 100_000))],
+        doc="Not JSON, nested too deeply to read, or not an object with a list of column "
+            "names and a list of rows."),
     Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (no header)'", [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (no header)"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5"), prepare=_write("p.csv", "\n"))]),

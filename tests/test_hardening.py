@@ -97,3 +97,92 @@ def test_runs_within_the_budget_give_todays_numbers(write_model):
     report = api.simulate(write_model(ONE), runs=200, seed=5, max_memory="1GB")
     again = api.simulate(write_model(ONE), runs=200, seed=5)
     assert report.summary == again.summary and report.summary["runs"] == 200
+
+
+# ---- policy files of every wrong form: one located line -----------------------------------
+def _policy_file(folder, name, edit):
+    """Write the optimal policy of ONE as `name` (CSV, or JSON for .json), edit its text
+    (str -> str or bytes), return its path."""
+    model = folder / "m.uvm"
+    model.write_text(ONE)
+    out = folder / name
+    assert invoke("policy", model, "--out", out).exit_code == 0
+    edited = edit(out.read_text())
+    if isinstance(edited, bytes):
+        out.write_bytes(edited)
+    else:
+        out.write_text(edited)
+    return model, out
+
+
+def _csv_row(n, new):
+    """Replace data row n (1-based) of a policy CSV by `new`."""
+    def edit(text):
+        lines = text.splitlines()
+        header = next(i for i, line in enumerate(lines) if not line.startswith("#"))
+        lines[header + n] = new
+        return "\n".join(lines) + "\n"
+    return edit
+
+
+def _json_field(key, raw):
+    """Set a top-level field of a JSON policy file to the raw JSON text `raw`."""
+    def edit(text):
+        import json
+        data = json.loads(text)
+        data[key] = "@@"
+        return json.dumps(data).replace('"@@"', raw)
+    return edit
+
+
+BAD_POLICY_FILES = [
+    ("p.csv", _csv_row(2, "2,shelf,0,easy"),
+     "row 2 does not have the 5 fields of the columns (tau,node,level.shelf,difficulty,action)"),
+    ("p.csv", _csv_row(1, "9" * 30 + ",base,0,,move base->shelf"),
+     "row 1 does not describe a state of I-AD-FN (tau '" + "9" * 30 + "' is not a whole "
+     "number)"),
+    ("p.csv", _csv_row(1, "0,base," + "9" * 30 + ",,move base->shelf"),
+     "row 1 does not describe a state of I-AD-FN (a number out of range)"),
+    ("p.csv", _csv_row(2, "2.5,shelf,0,easy,serve shelf 0->1"),
+     "row 2 does not describe a state of I-AD-FN (tau '2.5' is not a whole number)"),
+    ("p.csv", lambda t: t.replace("# model: one", "# model: caf\xe9").encode("latin-1"),
+     "not UTF-8 text (byte 50)"),
+    ("p.csv", lambda t: t.replace("# value: 7.5", "# value: nan"),
+     "the policy's value 'nan' is not a finite number"),
+    ("p.csv", lambda t: t.replace("# horizon_steps: 6", "# horizon_steps: 1e400"),
+     "no valid 'horizon_steps' in the policy file"),
+    ("p.json", _json_field("rows", "5"), "not a uvcheck policy file (JSON)"),
+    ("p.json", _json_field("columns", "[1, 2]"), "not a uvcheck policy file (JSON)"),
+    ("p.json", lambda t: "[" * 100_000 + "]" * 100_000, "not a uvcheck policy file (JSON)"),
+    ("p.json", lambda t: "[1, 2]", "not a uvcheck policy file (JSON)"),
+    ("p.json", _json_field("horizon_steps", "1e400"),
+     "no valid 'horizon_steps' in the policy file"),
+    ("p.json", _json_field("horizon_steps", "2.5"), "no valid 'horizon_steps' in the policy file"),
+    ("p.json", _json_field("horizon_steps", "-3"), "no valid 'horizon_steps' in the policy file"),
+    ("p.json", _json_field("value", "NaN"), "the policy's value nan is not a finite number"),
+    ("p.json", _json_field("value", "[]"), "the policy's value [] is not a finite number"),
+    ("p.json", lambda t: t.replace('[2, "shelf", 0, "easy"', '[2.5, "shelf", 0, "easy"', 1),
+     "row 2: 2.5 is neither a name nor a whole number"),
+    ("p.json", lambda t: t.replace('[0, "base", 0, null', f'[0, "base", {10**30}, null', 1),
+     f"row 1: {str(10**30)[:40]} is neither a name nor a whole number"),
+    ("p.json", lambda t: t.replace('[0, "base", 0, null, "move base->shelf"]', "[0]", 1),
+     "row 1 does not have the 5 fields of the columns (tau,node,level.shelf,difficulty,action)"),
+    ("p.json", lambda t: t.replace('[0, "base", 0, null, "move base->shelf"]', "7", 1),
+     "row 1 does not have the 5 fields of the columns (tau,node,level.shelf,difficulty,action)"),
+]
+
+
+@pytest.mark.parametrize("name, edit, message", BAD_POLICY_FILES,
+                         ids=[f"{n}-{m[:40]}" for n, _, m in BAD_POLICY_FILES])
+def test_a_broken_policy_file_is_one_located_line(tmp_path, name, edit, message):
+    model, path = _policy_file(tmp_path, name, edit)
+    result = invoke("simulate", model, "--policy", path, "--runs", "5", "--json")
+    assert result.exit_code == 2 and result.stdout == "", (result.stdout, result.stderr)
+    assert result.stderr == f"uvcheck: error: {path}: {message}\n"
+
+
+@pytest.mark.parametrize("name", ["p.csv", "p.json"])
+def test_an_intact_policy_file_still_runs(tmp_path, name):
+    model, path = _policy_file(tmp_path, name, lambda t: t)
+    result = invoke("simulate", model, "--policy", path, "--runs", "5", "--json")
+    assert result.exit_code == 0 and '"policy_value": 7.5' in result.stdout
