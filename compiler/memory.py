@@ -51,13 +51,31 @@ def parse_bytes(text: str) -> int:
             from None
     if value <= 0:
         raise UsageError(f"memory budget {text!r} must be positive")
+    if value < 1 or (unit in ("", "b") and value < MIN_BUDGET):  # a unit forgotten: 8 is 8 B
+        example = f"{number}GB" if unit in ("", "b") and float(number) < 1000 else "8GB"
+        raise UsageError(f"memory budget {text!r} is {value:,.10g} bytes, too small a budget "
+                         f"(at least 1 MB): give a unit, e.g. {example}")
     return int(value)
 
 
+MIN_BUDGET = 10**6  # a budget in bytes (no unit) below this is a unit forgotten
+
+
 def _gb(n: float) -> str:
-    """`about 0.27 GB`, `about 83 MB`, or `under 1 MB`."""
+    """`about 0.27 GB`, `about 83 MB`, or `under 1 MB`; beyond 1,000 GB in TB and PB, and
+    beyond 1,000 PB, what it means.
+
+    >>> _gb(2.7e8), _gb(8.3e7), _gb(4.8e15), _gb(4.76e21)
+    ('about 0.27 GB', 'about 83 MB', 'about 4.8 PB', 'about 4,760 EB (more than any machine holds)')
+    """
     if n < 1e6:
         return "under 1 MB"
+    if n >= 1e18:
+        return f"about {n / 1e18:,.0f} EB (more than any machine holds)"
+    if n >= 1e15:
+        return f"about {n / 1e15:.1f} PB"
+    if n >= 1e12:
+        return f"about {n / 1e12:.1f} TB"
     return f"about {n / 1e9:.2f} GB" if n >= 1e8 else f"about {n / 1e6:.0f} MB"
 
 

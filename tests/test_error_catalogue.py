@@ -659,6 +659,15 @@ CATALOGUE: list[Entry] = [
                                 "512MB'", [
         Case(BASE, cli("memory budget 'lots' is not a size: expected e.g. 4GB, 512MB"),
              args=("--horizon", "1min", "--max-memory", "lots"))]),
+    Entry("compiler/memory.py", "f'memory budget {text!r} is {value:,.10g} bytes, too small a "
+                                "budget (at least 1 MB): give a unit, e.g. {example}'", [
+        Case(BASE, cli("memory budget '8' is 8 bytes, too small a budget (at least 1 MB): give "
+                       "a unit, e.g. 8GB"), args=("--horizon", "1min", "--max-memory", "8")),
+        Case(BASE, cli("memory budget '0.5B' is 0.5 bytes, too small a budget (at least 1 MB): "
+                       "give a unit, e.g. 0.5GB"),
+             args=("--horizon", "1min", "--max-memory", "0.5B"))],
+        doc="A budget in bytes (a bare number, or B) under 1 MB, or under one byte in any "
+            "unit: most likely a unit forgotten."),
     Entry("compiler/memory.py", "f'memory budget {text!r} must be positive'", [
         Case(BASE, cli("memory budget '0GB' must be positive"),
              args=("--horizon", "1min", "--max-memory", "0GB"))]),
@@ -1209,7 +1218,7 @@ def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):
     result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--layout", "dense"],
                                 catch_exceptions=False)
     assert result.exit_code == 2 and result.stdout == ""
-    assert re.fullmatch(r"uvcheck: error: I-AD-FN at 12 steps needs about [0-9.]+ GB, more "
+    assert re.fullmatch(r"uvcheck: error: I-AD-FN at 12 steps needs about [0-9.]+ [GTP]B, more "
                         r"than the memory budget of [0-9.]+ GB \(--max-memory\); a simpler "
                         r"model that fits: .*\n", result.stderr), result.stderr
     # Only the configurations one minute reaches: the reachable layout (the default) solves.

@@ -186,3 +186,48 @@ def test_an_intact_policy_file_still_runs(tmp_path, name):
     model, path = _policy_file(tmp_path, name, lambda t: t)
     result = invoke("simulate", model, "--policy", path, "--runs", "5", "--json")
     assert result.exit_code == 0 and '"policy_value": 7.5' in result.stdout
+
+
+# ---- memory budgets and sizes that read well -------------------------------------------------
+@pytest.mark.parametrize("budget, message", [
+    ("8", "memory budget '8' is 8 bytes, too small a budget (at least 1 MB): give a unit, "
+          "e.g. 8GB"),
+    ("0.5B", "memory budget '0.5B' is 0.5 bytes, too small a budget (at least 1 MB): give a "
+             "unit, e.g. 0.5GB"),
+    ("500000", "memory budget '500000' is 500,000 bytes, too small a budget (at least 1 MB): "
+               "give a unit, e.g. 8GB"),
+    ("1e-10GB", "memory budget '1e-10GB' is 0.1 bytes, too small a budget (at least 1 MB): "
+                "give a unit, e.g. 8GB"),
+])
+def test_a_budget_under_one_megabyte_names_the_unit(write_model, budget, message):
+    result = invoke(write_model(ONE), "--horizon", "1min", "--max-memory", budget)
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == f"uvcheck: error: {message}\n"
+
+
+@pytest.mark.parametrize("budget", ["1MB", "1000000", "20kB"])
+def test_a_budget_with_a_unit_or_of_a_megabyte_is_a_budget(write_model, budget):
+    # 20kB names its unit: deliberate (the sweeps' tests make cells N/A with it).
+    result = invoke(write_model(ONE), "--horizon", "1min", "--max-memory", budget, "-q")
+    assert result.exit_code in (0, 2) and "too small a budget" not in result.stderr
+
+
+def _locations(count):
+    """ONE with `count` task locations of three levels in a line."""
+    nodes = "".join(f"  node s{i}; task s{i} uv difficulty {{easy: 0.5, hard: 0.5}};\n"
+                    f"  edge {'base' if i == 0 else f's{i - 1}'} -- s{i} : 10 s;\n"
+                    for i in range(count))
+    return (ONE.replace("level L1 reward 10;", "level L1 reward 10; level L2 reward 5; "
+                        "level L3 reward 1;")
+            .replace("loglinear (1)", "loglinear (1, 2, 4)")
+            .replace("task shelf uv difficulty {easy: 0.5, hard: 0.5};", nodes))
+
+
+@pytest.mark.parametrize("count, need", [
+    (20, r"about \d+\.\d PB"), (40, r"about [\d,]+ EB \(more than any machine holds\)")])
+def test_a_huge_estimate_reads_as_a_size(write_model, count, need):
+    import re
+    result = invoke(write_model(_locations(count)), "--horizon", "1min", "--layout", "dense")
+    assert result.exit_code == 2
+    assert re.match(rf"uvcheck: error: I-AD-FN at 12 steps needs {need}, more than the memory "
+                    r"budget of [\d.]+ GB \(--max-memory\)", result.stderr), result.stderr
