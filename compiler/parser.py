@@ -29,6 +29,7 @@ _READABLE = {
     "PROP_OP": "'R' or 'P'",
     "MINMAX": "'max' or 'min'",
     "$END": "end of file",
+    "$END_OF_PROPERTY": "the end of the property",
 }
 _MAX_INCLUDE_DEPTH = 32
 # Operators nested inside each other in one expression (parentheses do not count: the grammar
@@ -62,7 +63,7 @@ def _expected(names) -> str:
     return ", ".join(described)
 
 
-def _syntax_error(err: UnexpectedInput, file: str) -> ModelError:
+def _syntax_error(err: UnexpectedInput, file: str, start: str = "start") -> ModelError:
     pos = ast.Pos(file, err.line if err.line > 0 else 1, err.column if err.column > 0 else 1)
     if isinstance(err, UnexpectedCharacters):
         char = err.char if err.char.isprintable() else f"\\x{ord(err.char):02x}"
@@ -72,7 +73,10 @@ def _syntax_error(err: UnexpectedInput, file: str) -> ModelError:
         expected = getattr(err, "expected", None) or getattr(err, "accepts", None) or []
         return ModelError(f"unexpected end of file, expected {_expected(expected)}", pos)
     assert isinstance(err, UnexpectedToken)
-    expected = err.accepts or err.expected
+    # Nothing expected: the parser has a whole property and only its end may follow (lark
+    # does not list the end of input there).
+    expected = err.accepts or err.expected or {"$END" if start == "start" else
+                                               "$END_OF_PROPERTY"}
     return ModelError(f"unexpected {err.token.value!r}, expected {_expected(expected)}", pos)
 
 
@@ -339,11 +343,22 @@ def _check_nesting(tree: Tree, file: str) -> None:
         stack.extend((child, depth + 1) for child in node.children if isinstance(child, Tree))
 
 
+def _unix_lines(text: str) -> str:
+    r"""The text with every line ending (\r\n, or \r alone as old Mac editors write) as \n,
+    which is what the parser counts lines by.
+
+    >>> _unix_lines("a\r\nb\rc\n")
+    'a\nb\nc\n'
+    """
+    return text.replace("\r\n", "\n").replace("\r", "\n")
+
+
 def _parse_text(text: str, file: str, start: str = "start"):
+    text = _unix_lines(text)
     try:
         tree = _lark().parse(text, start=start)
     except UnexpectedInput as err:
-        raise _syntax_error(err, file) from None
+        raise _syntax_error(err, file, start) from None
     _check_nesting(tree, file)
     try:
         return _ToAst(file, text).transform(tree)
@@ -372,10 +387,11 @@ def read_source(path: Path, shown_as: str) -> str:
     data = data.removeprefix(b"\xef\xbb\xbf")  # a byte-order mark, as some editors write
     try:
         return data.decode("utf-8")
-    except UnicodeDecodeError as err:
-        line_start = data.rfind(b"\n", 0, err.start) + 1
-        line = data.count(b"\n", 0, err.start) + 1
-        column = len(data[line_start:err.start].decode("utf-8")) + 1
+    except UnicodeDecodeError as err:  # located by lines as the parser counts them
+        head = data[:err.start].replace(b"\r\n", b"\n").replace(b"\r", b"\n")
+        line_start = head.rfind(b"\n") + 1
+        line = head.count(b"\n") + 1
+        column = len(head[line_start:].decode("utf-8")) + 1
         raise ModelError(f"not UTF-8 text (byte {err.start})", ast.Pos(shown_as, line, column)) \
             from None
 

@@ -260,7 +260,9 @@ CATALOGUE: list[Entry] = [
         Case(None, "{dir}/m.uvm:1:11: not UTF-8 text (byte 10)",
              files={"m.uvm": b'model "caf\xe9" { time_step = 5 s; }\n'}),
         Case(None, "{dir}/m.uvm:3:11: not UTF-8 text (byte 42)",
-             files={"m.uvm": b'model "m" { time_step = 5 s; }\n\nconst A = \xe9;\n'})],
+             files={"m.uvm": b'model "m" { time_step = 5 s; }\n\nconst A = \xe9;\n'}),
+        Case(None, "{dir}/m.uvm:3:11: not UTF-8 text (byte 42)",
+             files={"m.uvm": b'model "m" { time_step = 5 s; }\r\rconst A = \xe9;\r'})],
         doc="The file is not UTF-8 (e.g. Latin-1): save it as UTF-8. The location is the "
             "first byte that is not UTF-8."),
     Entry("compiler/parser.py", "'include needs a file on disk'", [
@@ -309,7 +311,11 @@ CATALOGUE: list[Entry] = [
              located("unexpected 'start', expected ';', 'at'"), at="start"),
         Case(edit("start base;", "start base; level"),
              located("unexpected 'level', expected 'edge', 'node', 'start', 'task', '}'"),
-             at=("level", 2))],
+             at=("level", 2)),
+        Case(BASE, "<property 1>:1:20: unexpected ';', expected the end of the property",
+             args=("--horizon", "1min", "-p", 'Pmax=? [ F "end" ] ;')),
+        Case(None, "{dir}/m.uvm:3:11: unexpected ';', expected '(', '-', a name, a number",
+             files={"m.uvm": b'model "m" { time_step = 5 s; }\r\rconst A = ;\r'})],
         doc="A word or symbol where the grammar expects something else; the message lists "
             "what would be accepted."),
     Entry("compiler/parser.py", "f'unexpected end of file, expected {_expected(expected)}'", [

@@ -231,3 +231,35 @@ def test_a_huge_estimate_reads_as_a_size(write_model, count, need):
     assert result.exit_code == 2
     assert re.match(rf"uvcheck: error: I-AD-FN at 12 steps needs {need}, more than the memory "
                     r"budget of [\d.]+ GB \(--max-memory\)", result.stderr), result.stderr
+
+
+# ---- the parser: what it expects, and where, whatever the line endings ----------------------
+def test_something_after_a_whole_property_says_what_was_expected(write_model):
+    result = invoke(write_model(ONE), "--horizon", "1min", "-p", 'Pmax=? [ F "end" ] ;')
+    assert result.exit_code == 2
+    assert result.stderr == ("<property 1>:1:20: unexpected ';', expected the end of the "
+                             "property\n")
+
+
+@pytest.mark.parametrize("newline", ["\n", "\r\n", "\r"])
+def test_errors_are_located_on_their_line_whatever_the_line_endings(tmp_path, newline):
+    path = tmp_path / "m.uvm"
+    lines = ONE.splitlines()
+    lines.insert(2, "const A = ;")
+    path.write_bytes(newline.join(lines).encode())
+    result = invoke(path, "--horizon", "1min")
+    assert result.exit_code == 2
+    assert result.stderr == f"{path}:3:11: unexpected ';', expected '(', '-', a name, a number\n"
+    path.write_bytes(newline.join(lines).replace("= ;", "= \xe9;").encode("latin-1"))
+    assert invoke(path, "--horizon", "1min").stderr.startswith(f"{path}:3:11: not UTF-8 text")
+
+
+@pytest.mark.parametrize("newline", ["\r\n", "\r"])
+def test_a_model_with_other_line_endings_gives_the_same_values(tmp_path, newline):
+    path = tmp_path / "m.uvm"
+    path.write_bytes(ONE.replace("\n", newline).encode())
+    import json
+    other = json.loads(invoke(path, "--horizon", "1min", "--json").stdout)
+    path.write_text(ONE)
+    unix = json.loads(invoke(path, "--horizon", "1min", "--json").stdout)
+    assert other["values"] == unix["values"] and other["states"] == unix["states"]
