@@ -180,10 +180,23 @@ def _policy(name="p.csv", edit=None):
     return prepare
 
 
+def _latin1_policy(folder):
+    """prepare: the optimal policy of m.uvm as p.csv, its model name in Latin-1."""
+    _policy()(folder)
+    path = folder / "p.csv"
+    path.write_bytes(path.read_text().replace("# model: m\n", "# model: \xe9\n")
+                     .encode("latin-1"))
+
+
 def _write(name, text):
     def prepare(folder):
         (folder / name).write_text(text)
     return prepare
+
+
+def _api_out_of_memory(folder):
+    from uvcheck.compiler.memory import out_of_memory
+    raise out_of_memory()
 
 
 def _api_zero_alpha(folder):
@@ -247,7 +260,9 @@ CATALOGUE: list[Entry] = [
         Case(None, "{dir}/m.uvm:1:11: not UTF-8 text (byte 10)",
              files={"m.uvm": b'model "caf\xe9" { time_step = 5 s; }\n'}),
         Case(None, "{dir}/m.uvm:3:11: not UTF-8 text (byte 42)",
-             files={"m.uvm": b'model "m" { time_step = 5 s; }\n\nconst A = \xe9;\n'})],
+             files={"m.uvm": b'model "m" { time_step = 5 s; }\n\nconst A = \xe9;\n'}),
+        Case(None, "{dir}/m.uvm:3:11: not UTF-8 text (byte 42)",
+             files={"m.uvm": b'model "m" { time_step = 5 s; }\r\rconst A = \xe9;\r'})],
         doc="The file is not UTF-8 (e.g. Latin-1): save it as UTF-8. The location is the "
             "first byte that is not UTF-8."),
     Entry("compiler/parser.py", "'include needs a file on disk'", [
@@ -296,7 +311,11 @@ CATALOGUE: list[Entry] = [
              located("unexpected 'start', expected ';', 'at'"), at="start"),
         Case(edit("start base;", "start base; level"),
              located("unexpected 'level', expected 'edge', 'node', 'start', 'task', '}'"),
-             at=("level", 2))],
+             at=("level", 2)),
+        Case(BASE, "<property 1>:1:20: unexpected ';', expected the end of the property",
+             args=("--horizon", "1min", "-p", 'Pmax=? [ F "end" ] ;')),
+        Case(None, "{dir}/m.uvm:3:11: unexpected ';', expected '(', '-', a name, a number",
+             files={"m.uvm": b'model "m" { time_step = 5 s; }\r\rconst A = ;\r'})],
         doc="A word or symbol where the grammar expects something else; the message lists "
             "what would be accepted."),
     Entry("compiler/parser.py", "f'unexpected end of file, expected {_expected(expected)}'", [
@@ -645,9 +664,28 @@ CATALOGUE: list[Entry] = [
                                 "512MB'", [
         Case(BASE, cli("memory budget 'lots' is not a size: expected e.g. 4GB, 512MB"),
              args=("--horizon", "1min", "--max-memory", "lots"))]),
+    Entry("compiler/memory.py", "f'memory budget {text!r} is {value:,.10g} bytes, too small a "
+                                "budget (at least 1 MB): give a unit, e.g. {example}'", [
+        Case(BASE, cli("memory budget '8' is 8 bytes, too small a budget (at least 1 MB): give "
+                       "a unit, e.g. 8GB"), args=("--horizon", "1min", "--max-memory", "8")),
+        Case(BASE, cli("memory budget '0.5B' is 0.5 bytes, too small a budget (at least 1 MB): "
+                       "give a unit, e.g. 0.5GB"),
+             args=("--horizon", "1min", "--max-memory", "0.5B"))],
+        doc="A budget in bytes (a bare number, or B) under 1 MB, or under one byte in any "
+            "unit: most likely a unit forgotten."),
     Entry("compiler/memory.py", "f'memory budget {text!r} must be positive'", [
         Case(BASE, cli("memory budget '0GB' must be positive"),
              args=("--horizon", "1min", "--max-memory", "0GB"))]),
+    Entry("compiler/memory.py", "'out of memory: the job needs more memory than the machine "
+                                "gave it; give a smaller --max-memory to stop at an estimate "
+                                "first, or try a shorter horizon or a simpler planning model "
+                                "(e.g. I-ST-TSP)'", [
+        Case(BASE, "out of memory: the job needs more memory than the machine gave it; give a "
+             "smaller --max-memory to stop at an estimate first, or try a shorter horizon or a "
+             "simpler planning model (e.g. I-ST-TSP)", api=_api_out_of_memory)],
+        doc="A job ran out of memory all the same (the guard's estimates are estimates): "
+            "every command turns the MemoryError into this line, exit code 2 (shown here "
+            "from the Python API)."),
     Entry("compiler/memory.py", "f'{variant} at {horizon_steps} steps needs "
                                 "{_gb(need)}, more than the memory budget of {budget_text} "
                                 "(--max-memory){hint}'", [
@@ -759,6 +797,26 @@ CATALOGUE: list[Entry] = [
              args=("--target-level", "1"))]),
     Entry("src/uvcheck/api.py", "'--runs must be at least 1'", [
         Case(BASE, cli("--runs must be at least 1"), command="simulate", args=("--runs", "0"))]),
+    Entry("src/uvcheck/api.py", "f'--runs {runs:,} is more than {MAX_RUNS:,}: run the "
+                                "simulation several times with different seeds instead'", [
+        Case(BASE, cli("--runs 10,000,000,000 is more than 10,000,000: run the simulation "
+                       "several times with different seeds instead"), command="simulate",
+             args=("--runs", "10000000000"))],
+        doc="The executions advance together, so their memory grows with --runs; beyond "
+            "10^7 (hours of simulating) run several simulations with different seeds."),
+    Entry("src/uvcheck/api.py", "f'--seed must be a non-negative integer, not {seed}'", [
+        Case(BASE, cli("--seed must be a non-negative integer, not -1"), command="simulate",
+             args=("--seed", "-1", "--runs", "5"))]),
+    Entry("src/uvcheck/api.py", "f\"{runs:,} runs need {_gb(need)}, more than the memory budget "
+                                "of {_gb(budget).removeprefix('about ')} (--max-memory): give "
+                                "fewer --runs and repeat with other seeds\"", [
+        Case(BASE, cli("1,000,000 runs need about 1.60 GB, more than the memory budget of "
+                       "1.00 GB (--max-memory): give fewer --runs and repeat with other seeds"),
+             command="simulate", args=("--runs", "1000000", "--max-memory", "1GB"))],
+        doc="The executions of a simulation advance together: their state and each round's "
+            "temporaries (about 64 bytes per task location and execution, and 1.5 kB more) "
+            "must fit in the memory budget. The draws of a round interleave the executions, "
+            "so splitting them into chunks would change the numbers of a seed."),
     Entry("src/uvcheck/api.py", "'--baseline runs the rule-based baseline: it takes no --model or "
                             "--policy'", [
         Case(BASE, cli("--baseline runs the rule-based baseline: it takes no --model or "
@@ -811,7 +869,13 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("{dir}/p.csv: no valid 'horizon_steps' in the policy file"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("# horizon_steps: 6",
-                                                      "# horizon_steps: six")))]),
+                                                      "# horizon_steps: six"))),
+        Case(BASE, cli("{dir}/p.json: no valid 'horizon_steps' in the policy file"),
+             command="simulate", args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_policy("p.json", edit=lambda t: t.replace('"horizon_steps": 6',
+                                                                '"horizon_steps": 1e400')))],
+        doc="The number of steps is missing, negative, a fraction or not a number (here "
+            "`six`, and 1e400 in JSON)."),
     Entry("compiler/policy_file.py", "f\"{self.path}: the policy is for model "
                                      "{self.meta['model']!r}, not {mission.name!r}\"", [
         Case(BASE, cli("{dir}/p.csv: the policy is for model 'other', not 'm'"),
@@ -828,12 +892,55 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("{dir}/p.csv: the policy file has no rows"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [])))]),
-    Entry("compiler/policy_file.py", "f'{self.path}: a row does not describe a state of "
-                                     "{compiled.variant} ({err})'", [
-        Case(BASE, cli("{dir}/p.csv: a row does not describe a state of I-AD-FN ('dock')"),
+    Entry("compiler/policy_file.py", "f'{self.path}: {where} does not describe a state of "
+                                     "{compiled.variant} ({reason})'", [
+        Case(BASE, cli("{dir}/p.csv: row 1 does not describe a state of I-AD-FN ('dock')"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].replace("base", "dock", 1)]
-                                        + rows[1:])))]),
+                                        + rows[1:]))),
+        Case(BASE, cli("{dir}/p.csv: row 2 does not describe a state of I-AD-FN (tau '2.5' is "
+                       "not a whole number)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: rows[:1] + ["2.5" + rows[1][1:]]
+                                        + rows[2:]))),
+        Case(BASE, cli("{dir}/p.csv: row 1 does not describe a state of I-AD-FN (a number out "
+                       "of range)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: [rows[0].replace(",0,", "," + "9" * 30
+                                                                      + ",", 1)] + rows[1:])))],
+        doc="A row names a node, difficulty or level the planning model does not have, or "
+            "its tau is not a whole number, or a number is too large; the row is counted "
+            "from the first row after the columns."),
+    Entry("compiler/policy_file.py", "f\"{self.path}: row {i + 1} does not have the "
+                                     "{len(self.columns)} fields of the columns "
+                                     "({','.join(self.columns)})\"", [
+        Case(BASE, cli("{dir}/p.csv: row 2 does not have the 5 fields of the columns "
+                       "(tau,node,level.shelf,difficulty,action)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: rows[:1] + [rows[1].rsplit(",", 1)[0]]
+                                        + rows[2:])))],
+        doc="A row with a field missing (or one too many, or in JSON a row that is not a "
+            "list)."),
+    Entry("compiler/policy_file.py", "f'{self.path}: row {i + 1}: {cell!r:.40} is neither a "
+                                     "name nor a whole number'", [
+        Case(BASE, cli("{dir}/p.json: row 2: 2.5 is neither a name nor a whole number"),
+             command="simulate", args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_policy("p.json", edit=lambda t: t.replace('[2, "shelf"', '[2.5, "shelf"',
+                                                                1)))],
+        doc="A JSON policy row holds a fraction, true/false, a list or an object, or a whole "
+            "number beyond 10^18 (shown to 40 characters)."),
+    Entry("compiler/policy_file.py", "f\"{self.path}: the policy's value {value!r} is not a "
+                                     "finite number\"", [
+        Case(BASE, cli("{dir}/p.csv: the policy's value 'nan' is not a finite number"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=lambda t: t.replace("# value: 7.5", "# value: nan")))],
+        doc="The policy's own optimal value, when the file gives one, is a finite number "
+            "(so that `--json` never prints NaN)."),
+    Entry("compiler/policy_file.py", "f'{path}: not UTF-8 text (byte {err.start})'", [
+        Case(BASE, cli("{dir}/p.csv: not UTF-8 text (byte 47)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_latin1_policy)],
+        doc="The policy file is not UTF-8 (here the model name of its header in Latin-1)."),
     Entry("compiler/policy_file.py", "f'{self.path}: row {bad + 1} is not a state of "
                                      "{compiled.variant}'", [
         Case(BASE, cli("{dir}/p.csv: row 2 is not a state of I-AD-FN"),
@@ -859,7 +966,15 @@ CATALOGUE: list[Entry] = [
              args=("--policy", "@missing.csv", "--runs", "5"))]),
     Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (JSON)'", [
         Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
-             args=("--policy", "@p.json", "--runs", "5"), prepare=_write("p.json", "{}"))]),
+             args=("--policy", "@p.json", "--runs", "5"), prepare=_write("p.json", "{}")),
+        Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
+             args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_write("p.json", '{"columns": ["tau"], "rows": 5}')),
+        Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
+             args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_write("p.json", "[" * 100_000))],
+        doc="Not JSON, nested too deeply to read, or not an object with a list of column "
+            "names and a list of rows."),
     Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (no header)'", [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (no header)"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5"), prepare=_write("p.csv", "\n"))]),
@@ -1108,7 +1223,7 @@ def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):
     result = CliRunner().invoke(main, [str(path), "--horizon", "1min", "--layout", "dense"],
                                 catch_exceptions=False)
     assert result.exit_code == 2 and result.stdout == ""
-    assert re.fullmatch(r"uvcheck: error: I-AD-FN at 12 steps needs about [0-9.]+ GB, more "
+    assert re.fullmatch(r"uvcheck: error: I-AD-FN at 12 steps needs about [0-9.]+ [GTP]B, more "
                         r"than the memory budget of [0-9.]+ GB \(--max-memory\); a simpler "
                         r"model that fits: .*\n", result.stderr), result.stderr
     # Only the configurations one minute reaches: the reachable layout (the default) solves.

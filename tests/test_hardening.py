@@ -1,0 +1,265 @@
+"""Every input and every output as trustworthy as the .uvm parser: what reaches the command
+line that is not the user's fault (a bug) is one line and exit code 70, never a traceback;
+options and policy files of the wrong form are one located error line, exit code 2."""
+from __future__ import annotations
+
+import pytest
+from click.testing import CliRunner
+
+from uvcheck import api
+from uvcheck.cli import INTERNAL_ERROR_EXIT, main
+
+ONE = """model "one" { time_step = 5 s; horizon = 30 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
+}
+map { node base; node shelf; start base;
+      task shelf uv difficulty {easy: 0.5, hard: 0.5}; edge base -- shelf : 10 s; }
+"""
+
+
+def invoke(*args):
+    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
+
+
+# ---- the last resort: a bug is one line, exit 70 -------------------------------------------
+def _failing(error):
+    def check(*args, **kwargs):
+        raise error
+    return check
+
+
+@pytest.mark.parametrize("error", [TypeError("unsupported operand\ntype(s)"),
+                                   IndexError("index 7 is out of bounds"),
+                                   OverflowError("int too large"),
+                                   RecursionError("maximum recursion depth exceeded")])
+def test_an_internal_error_is_one_line_and_exit_70(write_model, monkeypatch, error):
+    monkeypatch.setattr(api, "check", _failing(error))
+    result = invoke(write_model(ONE), "--horizon", "1min")
+    assert result.exit_code == INTERNAL_ERROR_EXIT == 70 and result.stdout == ""
+    message = " ".join(str(error).split())
+    assert result.stderr == (f"uvcheck: internal error: {type(error).__name__}: {message} "
+                             "(please report it; --debug shows the traceback)\n")
+
+
+def test_debug_shows_the_traceback_of_an_internal_error(write_model, monkeypatch):
+    monkeypatch.setattr(api, "check", _failing(TypeError("a bug")))
+    with pytest.raises(TypeError, match="a bug"):
+        invoke("--debug", write_model(ONE), "--horizon", "1min")
+    with pytest.raises(TypeError, match="a bug"):
+        invoke("--debug", "check", write_model(ONE), "--horizon", "1min")
+
+
+def test_debug_leaves_a_working_job_alone(write_model):
+    result = invoke("--debug", write_model(ONE), "--horizon", "1min", "-q")
+    assert result.exit_code == 0 and "max_reward" in result.stdout
+
+
+def test_running_out_of_memory_is_the_memory_guards_kind_of_line(write_model, monkeypatch):
+    monkeypatch.setattr(api, "check", _failing(MemoryError()))
+    result = invoke(write_model(ONE), "--horizon", "1min")
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr.startswith("uvcheck: error: out of memory: ")
+    assert "--max-memory" in result.stderr and "shorter horizon" in result.stderr
+    assert result.stderr.count("\n") == 1
+
+
+def test_clicks_usage_errors_stay_as_they_are(write_model):
+    result = invoke(write_model(ONE), "--no-such-option")
+    assert result.exit_code == 2 and "Error: No such option '--no-such-option'" in result.stderr
+
+
+# ---- simulate: seeds and runs in range, a simulation that fits ---------------------------
+def test_a_negative_seed_is_a_usage_error(write_model):
+    result = invoke("simulate", write_model(ONE), "--seed", "-1", "--runs", "5")
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == "uvcheck: error: --seed must be a non-negative integer, not -1\n"
+
+
+def test_runs_beyond_ten_million_are_a_usage_error(write_model):
+    result = invoke("simulate", write_model(ONE), "--runs", "10000000000")
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == ("uvcheck: error: --runs 10,000,000,000 is more than 10,000,000: "
+                             "run the simulation several times with different seeds instead\n")
+
+
+def test_runs_beyond_the_memory_budget_stop_with_the_estimate(write_model):
+    result = invoke("simulate", write_model(ONE), "--runs", "1000000", "--max-memory", "1GB")
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == ("uvcheck: error: 1,000,000 runs need about 1.60 GB, more than the "
+                             "memory budget of 1.00 GB (--max-memory): give fewer --runs and "
+                             "repeat with other seeds\n")
+
+
+def test_runs_within_the_budget_give_todays_numbers(write_model):
+    report = api.simulate(write_model(ONE), runs=200, seed=5, max_memory="1GB")
+    again = api.simulate(write_model(ONE), runs=200, seed=5)
+    assert report.summary == again.summary and report.summary["runs"] == 200
+
+
+# ---- policy files of every wrong form: one located line -----------------------------------
+def _policy_file(folder, name, edit):
+    """Write the optimal policy of ONE as `name` (CSV, or JSON for .json), edit its text
+    (str -> str or bytes), return its path."""
+    model = folder / "m.uvm"
+    model.write_text(ONE)
+    out = folder / name
+    assert invoke("policy", model, "--out", out).exit_code == 0
+    edited = edit(out.read_text())
+    if isinstance(edited, bytes):
+        out.write_bytes(edited)
+    else:
+        out.write_text(edited)
+    return model, out
+
+
+def _csv_row(n, new):
+    """Replace data row n (1-based) of a policy CSV by `new`."""
+    def edit(text):
+        lines = text.splitlines()
+        header = next(i for i, line in enumerate(lines) if not line.startswith("#"))
+        lines[header + n] = new
+        return "\n".join(lines) + "\n"
+    return edit
+
+
+def _json_field(key, raw):
+    """Set a top-level field of a JSON policy file to the raw JSON text `raw`."""
+    def edit(text):
+        import json
+        data = json.loads(text)
+        data[key] = "@@"
+        return json.dumps(data).replace('"@@"', raw)
+    return edit
+
+
+BAD_POLICY_FILES = [
+    ("p.csv", _csv_row(2, "2,shelf,0,easy"),
+     "row 2 does not have the 5 fields of the columns (tau,node,level.shelf,difficulty,action)"),
+    ("p.csv", _csv_row(1, "9" * 30 + ",base,0,,move base->shelf"),
+     "row 1 does not describe a state of I-AD-FN (tau '" + "9" * 30 + "' is not a whole "
+     "number)"),
+    ("p.csv", _csv_row(1, "0,base," + "9" * 30 + ",,move base->shelf"),
+     "row 1 does not describe a state of I-AD-FN (a number out of range)"),
+    ("p.csv", _csv_row(2, "2.5,shelf,0,easy,serve shelf 0->1"),
+     "row 2 does not describe a state of I-AD-FN (tau '2.5' is not a whole number)"),
+    ("p.csv", lambda t: t.replace("# model: one", "# model: caf\xe9").encode("latin-1"),
+     "not UTF-8 text (byte 50)"),
+    ("p.csv", lambda t: t.replace("# value: 7.5", "# value: nan"),
+     "the policy's value 'nan' is not a finite number"),
+    ("p.csv", lambda t: t.replace("# horizon_steps: 6", "# horizon_steps: 1e400"),
+     "no valid 'horizon_steps' in the policy file"),
+    ("p.json", _json_field("rows", "5"), "not a uvcheck policy file (JSON)"),
+    ("p.json", _json_field("columns", "[1, 2]"), "not a uvcheck policy file (JSON)"),
+    ("p.json", lambda t: "[" * 100_000 + "]" * 100_000, "not a uvcheck policy file (JSON)"),
+    ("p.json", lambda t: "[1, 2]", "not a uvcheck policy file (JSON)"),
+    ("p.json", _json_field("horizon_steps", "1e400"),
+     "no valid 'horizon_steps' in the policy file"),
+    ("p.json", _json_field("horizon_steps", "2.5"), "no valid 'horizon_steps' in the policy file"),
+    ("p.json", _json_field("horizon_steps", "-3"), "no valid 'horizon_steps' in the policy file"),
+    ("p.json", _json_field("value", "NaN"), "the policy's value nan is not a finite number"),
+    ("p.json", _json_field("value", "[]"), "the policy's value [] is not a finite number"),
+    ("p.json", lambda t: t.replace('[2, "shelf", 0, "easy"', '[2.5, "shelf", 0, "easy"', 1),
+     "row 2: 2.5 is neither a name nor a whole number"),
+    ("p.json", lambda t: t.replace('[0, "base", 0, null', f'[0, "base", {10**30}, null', 1),
+     f"row 1: {str(10**30)[:40]} is neither a name nor a whole number"),
+    ("p.json", lambda t: t.replace('[0, "base", 0, null, "move base->shelf"]', "[0]", 1),
+     "row 1 does not have the 5 fields of the columns (tau,node,level.shelf,difficulty,action)"),
+    ("p.json", lambda t: t.replace('[0, "base", 0, null, "move base->shelf"]', "7", 1),
+     "row 1 does not have the 5 fields of the columns (tau,node,level.shelf,difficulty,action)"),
+]
+
+
+@pytest.mark.parametrize("name, edit, message", BAD_POLICY_FILES,
+                         ids=[f"{n}-{m[:40]}" for n, _, m in BAD_POLICY_FILES])
+def test_a_broken_policy_file_is_one_located_line(tmp_path, name, edit, message):
+    model, path = _policy_file(tmp_path, name, edit)
+    result = invoke("simulate", model, "--policy", path, "--runs", "5", "--json")
+    assert result.exit_code == 2 and result.stdout == "", (result.stdout, result.stderr)
+    assert result.stderr == f"uvcheck: error: {path}: {message}\n"
+
+
+@pytest.mark.parametrize("name", ["p.csv", "p.json"])
+def test_an_intact_policy_file_still_runs(tmp_path, name):
+    model, path = _policy_file(tmp_path, name, lambda t: t)
+    result = invoke("simulate", model, "--policy", path, "--runs", "5", "--json")
+    assert result.exit_code == 0 and '"policy_value": 7.5' in result.stdout
+
+
+# ---- memory budgets and sizes that read well -------------------------------------------------
+@pytest.mark.parametrize("budget, message", [
+    ("8", "memory budget '8' is 8 bytes, too small a budget (at least 1 MB): give a unit, "
+          "e.g. 8GB"),
+    ("0.5B", "memory budget '0.5B' is 0.5 bytes, too small a budget (at least 1 MB): give a "
+             "unit, e.g. 0.5GB"),
+    ("500000", "memory budget '500000' is 500,000 bytes, too small a budget (at least 1 MB): "
+               "give a unit, e.g. 8GB"),
+    ("1e-10GB", "memory budget '1e-10GB' is 0.1 bytes, too small a budget (at least 1 MB): "
+                "give a unit, e.g. 8GB"),
+])
+def test_a_budget_under_one_megabyte_names_the_unit(write_model, budget, message):
+    result = invoke(write_model(ONE), "--horizon", "1min", "--max-memory", budget)
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == f"uvcheck: error: {message}\n"
+
+
+@pytest.mark.parametrize("budget", ["1MB", "1000000", "20kB"])
+def test_a_budget_with_a_unit_or_of_a_megabyte_is_a_budget(write_model, budget):
+    # 20kB names its unit: deliberate (the sweeps' tests make cells N/A with it).
+    result = invoke(write_model(ONE), "--horizon", "1min", "--max-memory", budget, "-q")
+    assert result.exit_code in (0, 2) and "too small a budget" not in result.stderr
+
+
+def _locations(count):
+    """ONE with `count` task locations of three levels in a line."""
+    nodes = "".join(f"  node s{i}; task s{i} uv difficulty {{easy: 0.5, hard: 0.5}};\n"
+                    f"  edge {'base' if i == 0 else f's{i - 1}'} -- s{i} : 10 s;\n"
+                    for i in range(count))
+    return (ONE.replace("level L1 reward 10;", "level L1 reward 10; level L2 reward 5; "
+                        "level L3 reward 1;")
+            .replace("loglinear (1)", "loglinear (1, 2, 4)")
+            .replace("task shelf uv difficulty {easy: 0.5, hard: 0.5};", nodes))
+
+
+@pytest.mark.parametrize("count, need", [
+    (20, r"about \d+\.\d PB"), (40, r"about [\d,]+ EB \(more than any machine holds\)")])
+def test_a_huge_estimate_reads_as_a_size(write_model, count, need):
+    import re
+    result = invoke(write_model(_locations(count)), "--horizon", "1min", "--layout", "dense")
+    assert result.exit_code == 2
+    assert re.match(rf"uvcheck: error: I-AD-FN at 12 steps needs {need}, more than the memory "
+                    r"budget of [\d.]+ GB \(--max-memory\)", result.stderr), result.stderr
+
+
+# ---- the parser: what it expects, and where, whatever the line endings ----------------------
+def test_something_after_a_whole_property_says_what_was_expected(write_model):
+    result = invoke(write_model(ONE), "--horizon", "1min", "-p", 'Pmax=? [ F "end" ] ;')
+    assert result.exit_code == 2
+    assert result.stderr == ("<property 1>:1:20: unexpected ';', expected the end of the "
+                             "property\n")
+
+
+@pytest.mark.parametrize("newline", ["\n", "\r\n", "\r"])
+def test_errors_are_located_on_their_line_whatever_the_line_endings(tmp_path, newline):
+    path = tmp_path / "m.uvm"
+    lines = ONE.splitlines()
+    lines.insert(2, "const A = ;")
+    path.write_bytes(newline.join(lines).encode())
+    result = invoke(path, "--horizon", "1min")
+    assert result.exit_code == 2
+    assert result.stderr == f"{path}:3:11: unexpected ';', expected '(', '-', a name, a number\n"
+    path.write_bytes(newline.join(lines).replace("= ;", "= \xe9;").encode("latin-1"))
+    assert invoke(path, "--horizon", "1min").stderr.startswith(f"{path}:3:11: not UTF-8 text")
+
+
+@pytest.mark.parametrize("newline", ["\r\n", "\r"])
+def test_a_model_with_other_line_endings_gives_the_same_values(tmp_path, newline):
+    path = tmp_path / "m.uvm"
+    path.write_bytes(ONE.replace("\n", newline).encode())
+    import json
+    other = json.loads(invoke(path, "--horizon", "1min", "--json").stdout)
+    path.write_text(ONE)
+    unix = json.loads(invoke(path, "--horizon", "1min", "--json").stdout)
+    assert other["values"] == unix["values"] and other["states"] == unix["states"]
