@@ -279,3 +279,29 @@ def test_an_export_that_cannot_be_written_is_one_line(tmp_path, where):
     assert result.stderr.startswith("uvcheck: error: cannot write ") and \
         result.stderr.count("\n") == 1, result.stderr
     assert stray(tmp_path) == []
+
+
+def test_no_folder_is_made_on_the_way_to_an_output(tmp_path):
+    """An output in a folder that does not exist is refused with one line naming the folder;
+    nothing is created (it used to make the missing folders, even at the filesystem root)."""
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+    model = tmp_path / "m.uvm"
+    model.write_text(docs_example())
+    missing = tmp_path / "no" / "such"
+    result = CliRunner().invoke(main, [str(model), "-q", "--export-prism",
+                                       str(missing / "m.prism")])
+    assert result.exit_code == 2
+    assert result.stderr == f"uvcheck: error: cannot write {missing}: No such file or directory\n"
+    assert not (tmp_path / "no").exists()
+
+
+def test_the_new_content_is_on_disk_before_the_rename(tmp_path, monkeypatch):
+    events = []
+    monkeypatch.setattr(files.os, "fsync", lambda fd: events.append("fsync"))
+    real_replace = files.os.replace
+    monkeypatch.setattr(files.os, "replace",
+                        lambda a, b: (events.append("replace"), real_replace(a, b)))
+    files.write_atomic(tmp_path / "out.txt", "text\n")
+    assert events == ["fsync", "replace"] and (tmp_path / "out.txt").read_text() == "text\n"

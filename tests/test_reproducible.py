@@ -85,6 +85,7 @@ def test_export_prism_writes_the_same_bytes(folder, tmp_path):
     outputs = []
     for seed in HASH_SEEDS:
         out = tmp_path / seed / "tiny.prism"
+        out.parent.mkdir()  # outputs go into folders that exist: none is made on the way
         run(["uv_tiny.uvm", "--horizon", "1min", "-q", "--export-prism", out], folder, seed)
         outputs.append((out.read_bytes(), out.with_suffix(".props").read_bytes()))
     assert outputs[0] == outputs[1] and outputs[0][0]

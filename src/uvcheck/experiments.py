@@ -348,6 +348,7 @@ def write_table1(result: Table1, out_dir: str | Path) -> tuple[Path, Path]:
     """table1.csv and table1.png in `out_dir` (written atomically)."""
     out_dir = Path(out_dir)
     with writing(out_dir):
+        out_dir.mkdir(exist_ok=True)  # the folder asked for (not its parents)
         csv_path = write_atomic(out_dir / "table1.csv", table1_csv(result))
         png_path = write_atomic(out_dir / "table1.png", table1_png(result))
     return csv_path, png_path

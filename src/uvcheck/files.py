@@ -13,7 +13,8 @@ __all__ = ["write_atomic", "writing"]
 
 
 def write_atomic(path: str | os.PathLike, data: str | bytes) -> Path:
-    """Write ``data`` to ``path`` via a temp file in the same directory and ``os.replace``.
+    """Write ``data`` to ``path`` via a temp file in the same directory, flushed to disk,
+    and ``os.replace``. The folder must exist: no directory is made that was not asked for.
 
     >>> import tempfile, pathlib
     >>> p = pathlib.Path(tempfile.mkdtemp()) / "out.uvm"
@@ -21,16 +22,16 @@ def write_atomic(path: str | os.PathLike, data: str | bytes) -> Path:
     'map { }\\n'
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     # Same directory: os.replace is only atomic within one file system.
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
-        if isinstance(data, bytes):
-            with os.fdopen(fd, "wb") as binary:
-                binary.write(data)
-        else:
-            with os.fdopen(fd, "w", encoding="utf-8") as text:
-                text.write(data)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    except OSError as err:  # name the folder the user gave, not our temporary file
+        raise OSError(err.errno, err.strerror, str(path.parent)) from None
+    try:
+        with os.fdopen(fd, "wb") as out:
+            out.write(data if isinstance(data, bytes) else data.encode("utf-8"))
+            out.flush()
+            os.fsync(out.fileno())  # the new content is on disk before the name points to it
         os.chmod(tmp, _file_mode(path))  # mkstemp makes 0600; give the usual permissions
         os.replace(tmp, path)
     except BaseException:

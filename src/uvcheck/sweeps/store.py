@@ -53,7 +53,9 @@ class ResultStore:
 
     def append(self, row: dict, rewards=None) -> None:
         if rewards is not None:
-            write_atomic(self.rewards_path(row["cell"]), _npy(rewards))
+            path = self.rewards_path(row["cell"])
+            path.parent.mkdir(exist_ok=True)  # inside the output folder asked for
+            write_atomic(path, _npy(rewards))
         line = (json.dumps(row, separators=(",", ":"), allow_nan=True) + "\n").encode()
         self._cut_torn_tail()
         fd = os.open(self.rows_path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o666)
