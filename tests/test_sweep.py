@@ -337,3 +337,13 @@ horizons = ["30s"]
     (tmp_path / "lib.uvm").write_text(ONE_SHELF.read_text().replace("reward 10", "reward 11"))
     after = {cell.id for cell, _ in expand(load_spec(spec_path))}
     assert before and before.isdisjoint(after)
+
+
+def test_every_row_is_valid_json_even_with_undefined_numbers(tmp_path):
+    """One run has no standard deviation (NaN): the row still reads as strict JSON."""
+    from uvcheck.sweeps.store import ResultStore
+    store = ResultStore(tmp_path / "out")
+    store.append({"cell": "c1", "std": float("nan"), "values": {"r": float("inf")}})
+    line = (tmp_path / "out" / "results.jsonl").read_text().strip()
+    row = json.loads(line, parse_constant=lambda name: pytest.fail(f"{name} in {line}"))
+    assert row["std"] is None and row["values"] == {"r": "inf"}

@@ -13,6 +13,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 import os
 from pathlib import Path
 
@@ -26,6 +27,23 @@ HEAD = ("cell", "kind", "model", "model_sha256", "variant", "bound", "horizon_se
 SIZES = ("states", "choices", "transitions")
 SAMPLE = ("mean", "std", "sem", "min", "max", "exact", "policy_value", "fallbacks",
           "fallback_runs")
+
+
+def json_safe(value):
+    """`value` with its non-finite numbers written as `uvcheck --json` writes them ("inf",
+    "-inf"; NaN, an undefined number such as one run's standard deviation, as null), so
+    that every line is valid JSON.
+
+    >>> json_safe({"std": float("nan"), "values": [float("inf"), 1.5]})
+    {'std': None, 'values': ['inf', 1.5]}
+    """
+    if isinstance(value, float) and not math.isfinite(value):
+        return None if math.isnan(value) else ("inf" if value > 0 else "-inf")
+    if isinstance(value, dict):
+        return {key: json_safe(item) for key, item in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [json_safe(item) for item in value]
+    return value
 
 
 class ResultStore:
@@ -56,7 +74,8 @@ class ResultStore:
             path = self.rewards_path(row["cell"])
             path.parent.mkdir(exist_ok=True)  # inside the output folder asked for
             write_atomic(path, _npy(rewards))
-        line = (json.dumps(row, separators=(",", ":"), allow_nan=True) + "\n").encode()
+        line = (json.dumps(json_safe(row), separators=(",", ":"), allow_nan=False)
+                + "\n").encode()
         self._cut_torn_tail()
         fd = os.open(self.rows_path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o666)
         try:
