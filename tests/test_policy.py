@@ -187,3 +187,20 @@ def test_simulate_command_text_histogram_and_policy_out(write_model, tmp_path):
     bad = CliRunner().invoke(main, ["simulate", str(model), "--horizon", "40s", "--world",
                                     "I-AD-TSP"])
     assert bad.exit_code == 2 and "free-navigation" in bad.output
+
+
+def test_a_policy_run_at_another_horizon_says_so(write_model, tmp_path):
+    """A policy file's own value is for its horizon: run at another bound, `simulate` says
+    so and reports no policy value (only the exact value of what it executed)."""
+    path, out = write_model(ONE_SHELF), tmp_path / "p.csv"
+    runner = CliRunner()
+    assert runner.invoke(main, ["policy", str(path), "-T", "30s", "--out", str(out)],
+                         catch_exceptions=False).exit_code == 0
+    same = runner.invoke(main, ["simulate", str(path), "--policy", str(out), "--runs", "20",
+                                "--json"], catch_exceptions=False)
+    other = runner.invoke(main, ["simulate", str(path), "--policy", str(out), "-T", "20s",
+                                 "--runs", "20", "--json"], catch_exceptions=False)
+    assert json.loads(same.stdout)["policy_value"] is not None
+    report = json.loads(other.stdout)
+    assert report["policy_value"] is None and report["horizon_steps"] == 4
+    assert "computed for 6 steps and runs here for 4" in other.stderr

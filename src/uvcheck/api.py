@@ -406,6 +406,11 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     if loaded is not None:
         policy = loaded.bind(mission, budget,
                              _policy_layout(layout, loaded.variant, world_variant))
+        if loaded.horizon_steps != steps:  # its own value is for another bound
+            notes.append(f"the policy in {policy_file} was computed for "
+                         f"{loaded.horizon_steps} steps and runs here for {steps}: its "
+                         "value there is not this run's (the exact line is)")
+            policy.value = None
     elif not baseline:
         chosen = _policy_layout(layout, job.variant, world_variant)
         policy = solve_policy(mission, steps, job.variant, budget, compiled=job.build(chosen))
