@@ -2,7 +2,7 @@
 
 Layer τ depends only on layers τ+1..τ+Δmax (every action takes at least one step), so the
 values are exact, not a fixed-point approximation. Only Δmax+1 layers of values are alive at
-once: a sliding buffer keeps memory at O(Δmax · width) instead of O(H · width).
+once: a ring of Δmax+1 rows keeps memory at O(Δmax · width) instead of O(H · width).
 """
 from __future__ import annotations
 
@@ -40,33 +40,41 @@ def _duration_mass(mdp: TimedMDP, rows: np.ndarray) -> sp.csr_matrix:
     return sp.csr_matrix((sub.data, delays, sub.indptr), shape=(len(rows), mdp.max_delay + 1))
 
 
-class _SlidingLayers:
-    """Value rows for absolute layers; keeps the newest `depth` layers while sweeping down."""
+class _LayerRing:
+    """Value rows of the Δmax+1 newest layers while sweeping down: layer τ lives in row
+    τ mod (Δmax+1), so nothing is copied and only the layers a choice can reach are kept.
+
+    Layers τ..τ+Δmax are the ring rotated by τ mod (Δmax+1) rows; `successor_values`
+    multiplies by the outcomes with their columns rotated the same way instead of
+    rotating the values. The product sums each row's entries in the same order as the
+    unrotated product, so the values are the same to the last bit.
+    """
 
     def __init__(self, mdp: TimedMDP, fill: float):
         self.depth = mdp.max_delay + 1
-        self.total = mdp.horizon_steps + self.depth  # layers 0 .. H + Δmax
-        # A slide copies Δmax rows every Δmax+1 layers (measured: less slack costs time).
-        self.size = min(self.total, 2 * self.depth)
-        self.base = self.total - self.size
-        self.rows = np.full((self.size, mdp.width), fill)
-
-    def window(self, tau: int) -> np.ndarray:
-        """Layers τ..τ+Δmax as one flat, contiguous vector."""
-        if tau < self.base:
-            self._slide(tau)
-        start = tau - self.base
-        return self.rows[start:start + self.depth].reshape(-1)
+        self.width = mdp.width
+        self.rows = np.full((self.depth, mdp.width), fill)
+        self.flat = self.rows.reshape(-1)
+        span = self.depth * self.width
+        fits = 2 * span < np.iinfo(mdp.outcomes.indices.dtype).max
+        self.rotated = np.empty(mdp.outcomes.nnz, mdp.outcomes.indices.dtype if fits
+                                else np.int64)
 
     def layer(self, tau: int) -> np.ndarray:
-        return self.rows[tau - self.base]
+        return self.rows[tau % self.depth]
 
-    def _slide(self, tau: int) -> None:
-        keep = self.depth - 1  # layers τ+1 .. τ+Δmax stay alive
-        new_base = max(0, tau + self.depth - self.size)
-        offset = self.base - new_base
-        self.rows[offset:offset + keep] = self.rows[:keep]  # disjoint: no temporary copy
-        self.base = new_base
+    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+        """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
+        shift = tau % self.depth
+        if shift == 0:
+            return outcomes @ self.flat
+        span = self.depth * self.width
+        rotated = self.rotated[:outcomes.nnz]
+        np.add(outcomes.indices, shift * self.width, out=rotated)
+        np.subtract(rotated, span, out=rotated, where=rotated >= span)
+        turned = sp.csr_matrix((outcomes.data, rotated, outcomes.indptr), shape=outcomes.shape,
+                               copy=False)
+        return turned @ self.flat
 
 
 def _reduce(mdp: TimedMDP, q: np.ndarray, direction: Direction, n: int) -> np.ndarray:
@@ -129,7 +137,7 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.nda
     horizon = mdp.horizon_steps
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
-    layers = _SlidingLayers(mdp, end_value)  # layers past H stay at the end value
+    layers = _LayerRing(mdp, end_value)  # layers past H stay at the end value
     rewarded = None  # (choices that earn, what they earn, their duration mass)
     if query.kind is QueryKind.REWARD and query.reward is not None:
         earning = np.flatnonzero(query.reward)
@@ -137,11 +145,10 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.nda
     alive = np.zeros(mdp.max_delay + 1)
     prefix = LayerPrefixes(mdp)
     for tau in range(horizon, -1, -1):
-        window = layers.window(tau)
         layer = layers.layer(tau)
         layer[mdp.end_column] = end_value
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
-        q = first_rows(mdp.outcomes, rows) @ window
+        q = layers.successor_values(first_rows(mdp.outcomes, rows), tau)
         if rewarded is not None:
             reward_rows, reward_values, mass = rewarded
             alive[:] = 0
