@@ -29,10 +29,11 @@ class ModelSize:
     transitions: int
 
 
-def _choice_to_config(mdp: TimedMDP) -> sp.csr_matrix:
-    """(n_configs, n_choices) 0/1 matrix: which choices belong to which configuration."""
-    return sp.csr_matrix((np.ones(mdp.n_choices), (mdp.choice_config(), np.arange(mdp.n_choices))),
-                         shape=(mdp.n_configs, mdp.n_choices))
+def _per_config_sums(mdp: TimedMDP, per_choice: np.ndarray) -> np.ndarray:
+    """Per configuration, the sum over its choices (every configuration has one)."""
+    if not mdp.n_configs:
+        return np.zeros(0)
+    return np.add.reduceat(per_choice, mdp.choice_starts[:-1])
 
 
 def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
@@ -47,7 +48,7 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
     layer can reach are then a prefix (`class_prefixes`).
     """
     c = mdp.n_configs
-    _, targets = mdp.delays_and_targets()
+    targets = mdp.outcomes.indices % mdp.width
     direct = np.zeros(c, dtype=bool)
     direct[targets[targets < c]] = True
     if mdp.initial < c:
@@ -79,29 +80,38 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     (matrix class × used pairs, delay of each pair, class of each pair)."""
     c, width = mdp.n_configs, mdp.width
     n_classes = int(classes.max()) + 1
-    pattern = mdp.outcomes.copy()
-    pattern.data[:] = 1.0
-    per_config = (_choice_to_config(mdp) @ pattern).tocoo()
-    delay, target = np.divmod(per_config.col, width)
+    # A configuration's choices are consecutive rows, so its entries are one run of the
+    # outcomes' arrays: their columns, deduplicated per configuration, are its pattern.
+    per_config = sp.csr_matrix((np.ones(mdp.outcomes.nnz, dtype=np.float32),
+                                mdp.outcomes.indices.copy(),
+                                mdp.outcomes.indptr[mdp.choice_starts]),
+                               shape=(c, mdp.outcomes.shape[1]))
+    per_config.sum_duplicates()
+    index = np.int32 if max(c, n_classes * (mdp.max_delay + 1)) < 2**31 else np.int64
+    in_time = per_config.indices % width != mdp.end_column  # the end leads nowhere
+    source = np.repeat(np.arange(c, dtype=index), np.diff(per_config.indptr))[in_time]
+    delay, target = np.divmod(per_config.indices[in_time], width)
+    del per_config, in_time
+    classes = classes.astype(index)
     direct = target < c
-    rows = [per_config.row[direct]]
+    rows = [source[direct]]
     delays, ends = [delay[direct]], [classes[target[direct]]]
-    chance = (target >= c) & (target < mdp.end_column)
+    chance = target >= c
     whole = np.zeros_like(chance)
     whole[chance] = chance_class[target[chance] - c] >= 0
-    rows.append(per_config.row[whole])  # a chance node that is one class: no expansion
+    rows.append(source[whole])  # a chance node that is one class: no expansion
     delays.append(delay[whole])
-    ends.append(chance_class[target[whole] - c])
+    ends.append(chance_class[target[whole] - c].astype(index))
     split = chance & ~whole
     if split.any():
         node = target[split] - c
         starts, counts = mdp.chance.indptr[node], np.diff(mdp.chance.indptr)[node]
         offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
-        rows.append(np.repeat(per_config.row[split], counts))
+        rows.append(np.repeat(source[split], counts))
         delays.append(np.repeat(delay[split], counts))
         ends.append(classes[mdp.chance.indices[np.repeat(starts, counts) + offsets]])
     rows = classes[np.concatenate(rows)]
-    cols = np.concatenate(delays) * n_classes + np.concatenate(ends)
+    cols = np.concatenate(delays).astype(index) * index(n_classes) + np.concatenate(ends)
     wide = sp.csr_matrix((np.ones(len(rows), dtype=np.float32), (rows, cols)),
                          shape=(n_classes, (mdp.max_delay + 1) * n_classes))
     wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
@@ -159,22 +169,24 @@ class _FlatCounter:
         support[mdp.n_configs:mdp.end_column] = np.diff(mdp.chance.indptr)
         weights = support[targets]
         weights[targets == mdp.end_column] = 0  # counted with the overflow transition
-        entry_choice = np.repeat(np.arange(mdp.n_choices), np.diff(mdp.outcomes.indptr))
-        self.by_delay = sp.csr_matrix((weights, delays, mdp.outcomes.indptr),
+        indptr = mdp.outcomes.indptr
+        self.by_delay = sp.csr_matrix((weights, delays, indptr),
                                       shape=(mdp.n_choices, mdp.max_delay + 1))
-        starts = mdp.outcomes.indptr[:-1]
-        if mdp.n_choices and (np.diff(mdp.outcomes.indptr) > 0).all():  # (ufunc.at is slow)
-            self.longest = np.maximum.reduceat(delays, starts).astype(np.int64)
+        del weights
+        if mdp.n_choices and (np.diff(indptr) > 0).all():  # (ufunc.at is slow)
+            self.longest = np.maximum.reduceat(delays, indptr[:-1])
         else:
-            self.longest = np.zeros(mdp.n_choices, dtype=np.int64)
+            self.longest = np.zeros(mdp.n_choices, dtype=delays.dtype)
+            entry_choice = np.repeat(np.arange(mdp.n_choices), np.diff(indptr))
             np.maximum.at(self.longest, entry_choice, delays)
         self.ends_now = np.zeros(mdp.n_choices, dtype=bool)
-        self.ends_now[entry_choice[targets == mdp.end_column]] = True
-        to_config = _choice_to_config(mdp)
+        ending = np.flatnonzero(targets == mdp.end_column)
+        self.ends_now[np.searchsorted(indptr, ending, side="right") - 1] = True
+        del delays, targets, ending
         # Away from the horizon: every outcome in time; only stop-like choices reach the end.
-        in_time = to_config @ np.asarray(self.by_delay.sum(axis=1)).ravel()
-        ends = to_config @ self.ends_now.astype(float)
-        self.config_far = np.rint(in_time + ends).astype(np.int64)
+        # (Sums of whole numbers, exact in any order: per configuration over its choices.)
+        per_choice = np.asarray(self.by_delay.sum(axis=1)).ravel() + self.ends_now
+        self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int64)
         self.config_choices = np.diff(mdp.choice_starts)
         self.prefix = LayerPrefixes(mdp)  # configurations reachable at τ lie in its prefix
         self.mdp = mdp

@@ -88,6 +88,7 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
     max_slot = int(slots.max()) + 1
     keys = rows.astype(np.int64) * max_slot + slots
     choice_keys, entry_choice = _number_choices(keys, n_configs * max_slot)
+    del keys
     n_choices = len(choice_keys)
     choice_rows = choice_keys // max_slot
     distinct = np.count_nonzero(np.diff(choice_rows)) + 1 if len(choice_rows) else 0
@@ -96,8 +97,13 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
     choice_starts = np.searchsorted(choice_rows, np.arange(n_configs + 1)).astype(np.int64)
     max_delay = int(delays.max())
     width = n_configs + n_chance + 1
-    outcomes = sp.csr_matrix((probs, (entry_choice, delays.astype(np.int64) * width + targets)),
+    # Entry arrays in 32 bits where the sizes allow (they are the build's peak).
+    column_type = _index_type((max_delay + 1) * width)
+    columns = delays.astype(column_type) * column_type(width)
+    columns += targets
+    outcomes = sp.csr_matrix((probs, (entry_choice, columns)),
                              shape=(n_choices, (max_delay + 1) * width))
+    del columns
     outcomes.sum_duplicates()
     choice_actions = np.zeros(n_choices, dtype=np.int32)
     choice_actions[entry_choice] = actions
@@ -111,19 +117,26 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
                     factors)
 
 
+def _index_type(size: int) -> type[np.signedinteger]:
+    """The narrowest of int32 and int64 that holds every index below `size`."""
+    return np.int32 if size < 2**31 else np.int64
+
+
 def _number_choices(keys: np.ndarray, space: int) -> tuple[np.ndarray, np.ndarray]:
     """np.unique(keys, return_inverse=True) for keys in 0..space-1: by marking the keys used
-    and counting them (no sort) where the key space is not much larger than the entries."""
+    and counting them (no sort) where the key space is not much larger than the entries.
+    The inverse is int32 where it fits (there are fewer choices than keys)."""
+    rank_type = _index_type(min(space, len(keys)))
     if space > 4 * len(keys) + 4096:  # a sort (numpy's hash-based unique is slower)
         order = np.argsort(keys)
         ordered = keys[order]
         new = np.empty(len(keys), bool)
         new[:1] = True
         np.not_equal(ordered[1:], ordered[:-1], out=new[1:])
-        inverse = np.empty(len(keys), np.int64)
+        inverse = np.empty(len(keys), rank_type)
         inverse[order] = np.cumsum(new) - 1
         return ordered[new], inverse
     used = np.zeros(space, dtype=bool)
     used[keys] = True
-    rank = np.cumsum(used, dtype=np.int32 if space < 2**31 else np.int64) - 1
-    return np.flatnonzero(used), rank[keys].astype(np.int64)
+    rank = np.cumsum(used, dtype=rank_type) - 1
+    return np.flatnonzero(used), rank[keys]

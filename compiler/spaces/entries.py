@@ -28,13 +28,13 @@ class EntryCollector:
             probs: npt.ArrayLike, targets: npt.ArrayLike, rewards: dict[str, float] | None = None):
         """Every config in `configs` gets one choice in `slot` with the outcomes
         (delays[j], targets[i, j]) with probability probs[j] (targets: shape (G, m) or (m,))."""
-        configs = np.asarray(configs, dtype=np.int64)
+        configs = _compact(np.asarray(configs, dtype=np.int64))
         delays = np.asarray(delays, dtype=np.int32)
         g, m = len(configs), len(delays)
         if g == 0 or m == 0:
             return
         # Compact dtypes: the entries of a large model are many, and all alive at once here.
-        targets = np.broadcast_to(np.asarray(targets, dtype=np.int64), (g, m))
+        targets = np.broadcast_to(_compact(np.asarray(targets, dtype=np.int64)), (g, m))
         self.parts.append((np.repeat(configs, m), np.full(g * m, slot, dtype=np.int16),
                            np.tile(delays, g),
                            targets.reshape(-1), np.tile(np.asarray(probs, dtype=float), g),
@@ -57,3 +57,10 @@ class EntryCollector:
         rows, slots, delays, targets, probs = columns
         return assemble(horizon_steps, n_configs, n_chance, rows, slots, delays, targets, probs,
                         actions, self.actions.names, rewards, chance, initial, factors)
+
+
+def _compact(index: np.ndarray) -> np.ndarray:
+    """Indices as int32 where they fit (a part of int64 makes the whole column int64)."""
+    if index.size and (index.max() >= 2**31 or index.min() < -2**31):
+        return index
+    return index.astype(np.int32)
