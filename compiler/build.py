@@ -101,10 +101,14 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
 
     `layout` (free navigation): "dense" numbers every level combination, "reachable" only
     the configurations the horizon reaches (the guard then watches the exploration), "auto"
-    the reachable one unless nearly everything is reachable. The values are the same."""
+    the reachable one unless nearly everything is reachable. The values are the same. The
+    fixed-tour (TSP) models have only the dense layout ("auto" gives it)."""
     if layout not in LAYOUTS:
         raise UsageError(f"layout {layout!r} is not one of {', '.join(LAYOUTS)}")
     variant, notes = planning_variant(mission, variant)
+    if layout == "reachable" and not variant.free_navigation:
+        raise UsageError(f"layout 'reachable' is for free-navigation models; {variant} follows "
+                         "a fixed tour and has only the dense layout")
     budget = max_memory or default_budget()
     reachable = layout != "dense" and variant.free_navigation
     if not reachable:

@@ -716,6 +716,13 @@ CATALOGUE: list[Entry] = [
              api=_api_unknown_layout)],
         doc="Python API only: `build` (or `check`) with a layout other than dense, reachable "
             "or auto; the command line offers only those."),
+    Entry("compiler/build.py", "f\"layout 'reachable' is for free-navigation models; {variant} "
+                               "follows a fixed tour and has only the dense layout\"", [
+        Case(BASE, cli("layout 'reachable' is for free-navigation models; I-ST-TSP follows a "
+                       "fixed tour and has only the dense layout"),
+             args=("--horizon", "1min", "--model", "I-ST-TSP", "--layout", "reachable"))],
+        doc="The fixed-tour (TSP) models number every (stop, level, difficulty): `--layout "
+            "dense` and `auto` give that layout, `--layout reachable` is refused."),
     # ---- the command line (src/uvcheck/api.py) --------------------------------------------------
     Entry("src/uvcheck/api.py", "f'horizon {text!r} is not a time: expected a number with an "
                             "optional unit s, min or h (e.g. 10min)'", [

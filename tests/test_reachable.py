@@ -176,6 +176,24 @@ def test_json_says_which_layout_ran(models):
         assert json.loads(result.stdout)["layout"] == layout
 
 
+@pytest.mark.parametrize("variant", ["I-ST-TSP", "S-AD-TSP", "I-AD-TSP"])
+def test_tsp_models_have_the_dense_layout_and_say_so(models, variant):
+    """A fixed tour numbers every (stop, level, difficulty): auto and dense both give the
+    dense layout, --json says so, and forcing the reachable one is a clear error."""
+    runs = {}
+    for layout in ("auto", "dense"):
+        result = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "--horizon", "5min",
+                                           "--model", variant, "--json", "--layout", layout])
+        assert result.exit_code == 0, result.output
+        runs[layout] = json.loads(result.stdout)
+        assert runs[layout]["layout"] == "dense"
+    assert runs["auto"]["values"] == runs["dense"]["values"]
+    refused = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "--horizon", "5min",
+                                        "--model", variant, "--layout", "reachable"])
+    assert refused.exit_code == 2
+    assert "has only the dense layout" in refused.stderr
+
+
 def test_unreachable_factors_have_no_configuration(models):
     mission = load(models / "uv_tiny.uvm")
     layout = explore(mission, Variant.parse("I-AD-FN"), 12)
