@@ -238,7 +238,6 @@ NOT_CHAIN_REVERSED = "".join(f'label "a{k}" = !"a{k - 1}";\n' for k in range(259
 # 2^14 - 1 operators and atoms written out.
 DOUBLING = 'label "b0" = at base;\n' + "".join(f'label "b{k}" = "b{k - 1}" | "b{k - 1}";\n'
                                             for k in range(1, 15))
-LEVEL_PROPS = BASE + 'property "p" = Pmax=? [ F all levels >= 1 ];\n'
 
 CATALOGUE: list[Entry] = [
     # ---- reading files (compiler/parser.py) --------------------------------------------
@@ -636,11 +635,6 @@ CATALOGUE: list[Entry] = [
                    "Pmax=? [ F all levels >= 1 ]"))],
         doc="A TSP model keeps only the current stop's level, so it cannot answer a query "
             "over the levels of all locations (a model's own such property prints n/a)."),
-    Entry("compiler/spaces/prism_fixed_tour.py", "_LEVELS_UNKNOWN", [
-        Case(LEVEL_PROPS, cli("this planning model does not keep the level of every "
-                              "location; a label over levels needs a free-navigation model"),
-             args=("--horizon", "1min", "--model", "I-ST-TSP", "--export-prism", "@out.prism"))],
-        doc="Exporting a TSP model to PRISM with a property over levels."),
     Entry("compiler/tour.py", "f'task node {mission.nodes[node].name!r} is not reachable from "
                               "the start node; a TSP tour needs every task reachable'", [
         Case(edit("edge base -- shelf", "edge shelf -> base"),

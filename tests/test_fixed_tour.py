@@ -197,17 +197,35 @@ def test_actions_and_factors(models):
     assert st.n_chance == 6 and nd.n_chance == 0 and nd.n_configs == 1 + 6 * 4
 
 
-def test_labels_over_levels_are_refused(models):
+def test_labels_over_levels_are_refused_and_left_out_of_the_export(models):
+    """A TSP state cannot answer a property over all levels: solving it is an error, the
+    export writes the others and lists it in a comment."""
     mission = load(models / "uv_tiny.uvm")
     compiled = compile_tsp(mission, "I-AD-TSP", 60.0)
-    every = {p.name: p for p in resolve_properties(mission)}
+    every = resolve_properties(mission)
     with pytest.raises(ModelError, match="does not keep the level of every location"):
-        compiled.query(every["p_all_treated"])
-    with pytest.raises(ModelError, match="does not keep the level of every location"):
-        compiled.space.export_prism(compiled.horizon_steps, (every["p_all_treated"],))
-    model_text, _ = compiled.space.export_prism(compiled.horizon_steps, (every["max_reward"],))
+        compiled.query(next(p for p in every if p.name == "p_all_treated"))
+    model_text, props_text = compiled.space.export_prism(compiled.horizon_steps, every)
     assert 'label "home" = (!done & (i=0));' in model_text
     assert '// label "all_treated" is over levels' in model_text
+    assert ('// property "p_all_treated" is not exported: it is over the levels of all '
+            "locations, which a TSP state does not keep") in model_text.splitlines()
+    assert [line.split('"')[1] for line in props_text.splitlines()] == ["max_reward",
+                                                                      "shelves_treated"]
+
+
+@pytest.mark.storm
+def test_an_export_without_the_properties_over_levels_agrees_with_storm(models, storm_solve):
+    mission = load(models / "uv_tiny.uvm")
+    compiled = compile_tsp(mission, "I-AD-TSP", 120.0)
+    answerable = tsp_properties(mission)
+    model_text, props_text = compiled.space.export_prism(compiled.horizon_steps,
+                                                         resolve_properties(mission))
+    theirs, counts = storm_solve(model_text, props_text, [p.name for p in answerable])
+    for name, value in our_values(compiled, answerable).items():
+        assert value == pytest.approx(theirs[name], rel=RELATIVE, abs=1e-9), name
+    size = model_size(compiled.mdp)
+    assert (size.states, size.choices, size.transitions) == counts
 
 
 def test_single_service_serves_once_per_stop(models):

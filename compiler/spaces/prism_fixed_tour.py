@@ -12,25 +12,40 @@ commands are labelled `serve_<node>_<level reached>` as in the free-navigation e
 service needs no served flag, since a stop is visited once and `l` > 0 already means served.
 
 Labels over levels cannot be written: the state keeps only the current stop's level. Such
-labels are left out of the model file (with a comment), and a property that uses one raises
-ModelError.
+labels are left out of the model file, and the properties over them out of the properties
+file; a comment in the model file names each. The rest is exported as usual.
 """
 from __future__ import annotations
 
 from .. import model as m
-from ..errors import ModelError
-from ..prism_text import CMP, ExportBase
+from ..prism_text import CMP, ExportBase, property_name
 from ..prism_text import number as _num
 from .base import level_rewards, service_steps
 
-_LEVELS_UNKNOWN = ("this planning model does not keep the level of every location; a label "
-                   "over levels needs a free-navigation model")
+
+class _OverLevels(ValueError):
+    """A formula over locations' levels, which a TSP state does not keep."""
 
 
 class FixedTourExport(ExportBase):
     def __init__(self, space, horizon_steps: int):
         super().__init__(space, horizon_steps)
         self.start_draws = self.observed and self.space.tasks[0] is not None
+        self.left_out: list[m.Property] = []  # properties over levels (`document`)
+
+    def document(self, properties) -> tuple[str, str]:
+        """(model text, properties text); the properties over levels are not written, the
+        model file's header names them (PRISM's and Storm's property parsers take no
+        comments)."""
+        self.left_out = [p for p in properties if self._over_levels(p.target)]
+        return super().document([p for p in properties if p not in self.left_out])
+
+    def _over_levels(self, formula: m.Formula) -> bool:
+        try:
+            self.formula(formula)
+        except _OverLevels:
+            return True
+        return False
 
     def _name(self, i: int) -> str:
         return self.mission.nodes[self.space.node(i)].name
@@ -135,7 +150,7 @@ class FixedTourExport(ExportBase):
             return f"(!done & ({stops}))" if stops else "false"
         if isinstance(f, m.LevelAtom):
             if f.locations:
-                raise ModelError(_LEVELS_UNKNOWN)
+                raise _OverLevels(f)
             return "(!done)" if f.quantifier == "all" else "false"
         if isinstance(f, m.DifficultyAtom):
             stops = self._stops_where(self._draws)
@@ -147,10 +162,12 @@ class FixedTourExport(ExportBase):
 
     def header_comments(self) -> list[str]:
         stops = " -> ".join(self._name(i) for i in range(self.space.n_stops))
-        return [f"// tour: {stops}"]
+        return [f"// tour: {stops}"] + [
+            f'// property "{property_name(p.name)}" is not exported: it is over the levels of '
+            "all locations, which a TSP state does not keep" for p in self.left_out]
 
     def label_line(self, name: str, formula: m.Formula) -> str:
         try:
             return super().label_line(name, formula)
-        except ModelError:
+        except _OverLevels:
             return f'// label "{name}" is over levels, which a TSP state does not keep'
