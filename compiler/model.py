@@ -126,26 +126,17 @@ class LevelAtom:
     op: Comparison
     quantifier: str  # all | any
 
-    def __post_init__(self):
-        object.__setattr__(self, "op", Comparison(self.op))
-
 
 @dataclass(frozen=True)
 class DifficultyAtom:
     op: Comparison
     difficulty: int
 
-    def __post_init__(self):
-        object.__setattr__(self, "op", Comparison(self.op))
-
 
 @dataclass(frozen=True)
 class TimeAtom:
     op: Comparison
     seconds: float
-
-    def __post_init__(self):
-        object.__setattr__(self, "op", Comparison(self.op))
 
 
 @dataclass(frozen=True)
