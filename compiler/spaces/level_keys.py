@@ -52,6 +52,8 @@ class KeyCodec:
 
     # ---- fields -----------------------------------------------------------------------
     def _slot(self, k):
+        if isinstance(k, (int, np.integer)):  # one task: plain integers (this runs per group)
+            return np.int64(k // self.per_word), np.uint64(k % self.per_word * self.bits)
         k = np.asarray(k, np.int64)
         return k // self.per_word, ((k % self.per_word) * self.bits).astype(np.uint64)
 
@@ -85,8 +87,11 @@ class KeyCodec:
         out = keys.copy()
         word, shift = self._slot(k)
         step = np.asarray(by, np.int64).astype(np.uint64) << shift  # wraps for negative `by`
+        if word.ndim == 0:  # one task: one column
+            out[:, int(word)] += step
+            return out
         rows = np.arange(len(keys))
-        out[rows, np.broadcast_to(word, rows.shape)] += step
+        out[rows, word] += step
         return out
 
     def encode(self, node, code, served, levels) -> np.ndarray:
