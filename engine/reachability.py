@@ -111,7 +111,9 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
         delays.append(np.repeat(delay[split], counts))
         ends.append(classes[mdp.chance.indices[np.repeat(starts, counts) + offsets]])
     rows = classes[np.concatenate(rows)]
-    cols = np.concatenate(delays).astype(index) * index(n_classes) + np.concatenate(ends)
+    cols: np.ndarray = np.concatenate(delays).astype(index)
+    cols *= n_classes
+    cols += np.concatenate(ends)
     wide = sp.csr_matrix((np.ones(len(rows), dtype=np.float32), (rows, cols)),
                          shape=(n_classes, (mdp.max_delay + 1) * n_classes))
     wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
