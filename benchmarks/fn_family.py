@@ -64,6 +64,8 @@ FAMILY: dict[tuple[str, int], tuple[tuple[str, ...], tuple[str, ...]]] = {
 # a million states or more per floor size it builds in minutes (the rows say why not).
 STORM_STATES = {10: 1_000_000, 20: 500_000, 40: 200_000, 100: 40_000}
 STORM_LARGE = {("ring", 10, "70s"), ("ring", 20, "50s")}
+# From 20 locations on, Storm runs on the largest and the smallest variant only.
+STORM_VARIANTS = {20: (LARGEST, "S-ND-FN"), 40: (LARGEST,), 100: (LARGEST,)}
 STORM_TIMEOUT = 600.0
 
 
@@ -74,8 +76,8 @@ def storm_planned(kind: str, n: int, horizon: str, variant: str, shared: bool,
         return None if (kind, n, horizon) in STORM_LARGE else "not run: over 10 min"
     if states > STORM_STATES[n]:
         return f"not run: over {STORM_STATES[n]:,} states at {n} locations"
-    if n >= 40 and (variant != LARGEST or n >= 100 and kind != "ring"):
-        return "not run: minutes per variant at 40+ locations"
+    if n >= 20 and variant not in STORM_VARIANTS[n] or n >= 100 and kind != "ring":
+        return "not run: minutes per variant (Storm runs on the extremes)"
     return None
 
 
