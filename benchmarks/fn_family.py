@@ -18,6 +18,7 @@ file; the report (a table, and a log-log PNG) is made from that file:
 
     python benchmarks/fn_family.py --floors ring_10,grid_10 --out rows.jsonl
     python benchmarks/fn_family.py --floors ring_20 --no-storm --out rows.jsonl
+    python benchmarks/fn_family.py --floors ring_10 --large --horizons 110s --out rows.jsonl
     python benchmarks/fn_family.py --report rows.jsonl --markdown --png docs/img/fn_family.png
 
 Only the standard library is imported by the measuring process (the models are written by
@@ -42,9 +43,9 @@ VARIANTS = ("I-AD-FN", "I-ST-FN", "I-ND-FN", "S-ST-FN", "S-ND-FN")
 LARGEST = "I-AD-FN"
 PROPERTY = 'R{"reward"}max=? [ F "end" ]'
 # (kind, tasks) -> (horizons for every variant, further horizons for I-AD-FN alone), chosen
-# so that I-AD-FN spans about 1e4 .. 1e7 reachable states per floor (and 1e8 on ring_20).
+# so that I-AD-FN spans about 1e4 .. 1e7 reachable states per floor (1e8 on ring_10 at 110 s).
 FAMILY: dict[tuple[str, int], tuple[tuple[str, ...], tuple[str, ...]]] = {
-    ("ring", 10): (("30s", "50s"), ("70s", "90s")),
+    ("ring", 10): (("30s", "50s"), ("70s", "90s", "105s", "110s")),
     ("grid", 10): (("30s", "50s"), ("70s",)),
     ("library", 10): (("40s", "70s"), ("100s",)),
     ("ring", 20): (("30s", "40s"), ("50s", "60s", "70s")),
@@ -216,6 +217,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--large", action="store_true",
                         help="only the large I-AD-FN horizons (run them once, separately)")
     parser.add_argument("--shared-only", action="store_true", help="skip the large horizons")
+    parser.add_argument("--horizons", help="with --large: only these of the large horizons")
     parser.add_argument("--no-storm", action="store_true")
     parser.add_argument("--timeout", type=float, default=600.0, help="seconds per uvcheck run")
     parser.add_argument("--out", type=Path, help="append each row to this JSON-lines file")
@@ -240,7 +242,8 @@ def main(argv: list[str] | None = None) -> int:
             points = [] if args.large else [(h, v, True) for h in shared
                                             for v in args.variants.split(",")]
             if not args.shared_only:
-                points += [(h, LARGEST, False) for h in large]
+                points += [(h, LARGEST, False) for h in large
+                           if not args.horizons or h in args.horizons.split(",")]
             for horizon, variant, is_shared in points:
                 row = run_point(uvcheck, folder, kind, n, horizon, variant, is_shared,
                                 not args.no_storm, args.timeout)
