@@ -290,13 +290,58 @@ class LabelDecl:
 
 
 @dataclass(frozen=True)
+class Steps:
+    """A time bound written as a number of steps (`F<=12`)."""
+
+    steps: int
+    pos: Pos
+
+
+@dataclass(frozen=True)
+class TimeBound:
+    """`<= T` (lower None) or `[T1, T2]`; each a Duration or Steps. `op` is the comparison
+    written before T (only `<=` is a time bound; the checker says so)."""
+
+    lower: "Duration | Steps | None"
+    upper: "Duration | Steps"
+    pos: Pos
+    op: str = "<="
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """`>= 0.9` of `P>=0.9 [ ... ]`."""
+
+    op: Comparison
+    value: float
+    pos: Pos
+
+
+@dataclass(frozen=True)
 class PropertyAst:
-    """`R{"s"}max=? [ F target ]` or `Pmin=? [ F target ]`."""
+    """`R{"s"}max=? [ F target ]`, `Pmin=? [ F<=5 min target ]`, `P>=0.9 [ safe U target ]`,
+    `Pmax=? [ G target ]`, `R{"s"}max=? [ C<=T ]` (target None).
+
+    `direction` is None for a threshold form; `operator` is F, G, U or C."""
 
     kind: QueryKind
     reward: str | None
-    direction: Direction
-    target: BoolExpr
+    direction: Direction | None
+    target: BoolExpr | None
+    text: str
+    pos: Pos
+    operator: str = "F"
+    safe: BoolExpr | None = None
+    bound: TimeBound | None = None
+    threshold: Threshold | None = None
+    operator_pos: Pos | None = None
+
+
+@dataclass(frozen=True)
+class MultiAst:
+    """`multi(objective, objective, ...)`."""
+
+    objectives: tuple[PropertyAst, ...]
     text: str
     pos: Pos
 
@@ -304,7 +349,7 @@ class PropertyAst:
 @dataclass(frozen=True)
 class PropertyDecl:
     name: str
-    prop: PropertyAst
+    prop: PropertyAst | MultiAst
     pos: Pos
 
 

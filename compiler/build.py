@@ -5,15 +5,17 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
-from uvcheck.engine.query import Query, QueryKind
+import numpy as np
+
+from uvcheck.engine.query import Query
 from uvcheck.engine.timed import TimedMDP
 from uvcheck.errors import UsageError
 
 from . import model as m
 from .errors import ModelError
-from .labels import target_of
+from .labels import query_of
 from .memory import default_budget, guard
-from .spaces import ActionTable, StateSpace, space_for
+from .spaces import ActionTable, ChoiceKind, StateSpace, space_for
 from .variants import SUPPORTED, Variant
 
 if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
@@ -54,11 +56,16 @@ class CompiledModel:
     def query(self, prop: m.Property) -> Query:
         """The engine query of `prop`; ModelError if this variant's state cannot answer it."""
         factors = self.mdp.factors
-        target = target_of(prop.target, factors, self.mission.time_step,
-                           lambda k: self.space.location_levels(factors, k))
-        reward = (self.mdp.rewards[prop.reward]
-                  if prop.kind == QueryKind.REWARD and prop.reward is not None else None)
-        return Query(prop.kind, prop.direction, target, reward)
+        return query_of(prop, factors, self.mission.time_step,
+                        lambda k: self.space.location_levels(factors, k), self.mdp.rewards,
+                        self.home_choices)
+
+    def home_choices(self) -> np.ndarray:
+        """The choices that end the mission at home: stop at the start node."""
+        stop = np.flatnonzero(self.actions.kind == ChoiceKind.STOP)
+        owner = self.mdp.choice_config()
+        at_start = self.mdp.factors["node"][owner] == self.mission.start
+        return np.flatnonzero(at_start & np.isin(self.mdp.choice_actions, stop))
 
 
 def check_variant(mission: m.Mission, variant: Variant) -> None:

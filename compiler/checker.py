@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from uvcheck.engine.query import QueryKind
+from uvcheck.engine.query import Comparison, Direction, QueryKind
 from uvcheck.errors import ModelError
 
 from . import ast
@@ -476,8 +476,11 @@ def check_property(mission: m.Mission, prop: ast.PropertyAst, name: str) -> m.Pr
     return resolve_property(prop, name, resolver, mission.reward_structures)
 
 
-def resolve_property(prop: ast.PropertyAst, name: str, resolver: "_FormulaResolver",
-                     rewards) -> m.Property:
+def resolve_property(prop: ast.PropertyAst | ast.MultiAst, name: str,
+                     resolver: "_FormulaResolver", rewards) -> m.Property:
+    if isinstance(prop, ast.MultiAst):
+        raise ModelError("multi-objective queries (multi(...)) are not supported yet: ask "
+                         "each objective as its own property", prop.pos)
     reward = None
     if prop.kind is QueryKind.REWARD:
         reward = prop.reward or DEFAULT_REWARD
@@ -486,8 +489,76 @@ def resolve_property(prop: ast.PropertyAst, name: str, resolver: "_FormulaResolv
                              f"{', '.join(sorted(rewards))})", prop.pos)
     elif prop.reward is not None:
         raise ModelError("a reward structure name goes with R, not P", prop.pos)
-    return m.Property(name, prop.kind, prop.direction, resolver.formula(prop.target), reward,
-                      prop.text)
+    _check_operator(prop)
+    bound = _step_interval(prop.bound, resolver.checker) if prop.bound is not None else None
+    threshold, direction = None, prop.direction
+    if prop.threshold is not None:
+        threshold = m.Threshold(prop.threshold.op, prop.threshold.value)
+        direction = _deciding_direction(prop.threshold)
+    assert direction is not None  # the grammar gives an optimum or a threshold
+    target = m.End() if prop.target is None else resolver.formula(prop.target)
+    safe = None if prop.safe is None else resolver.formula(prop.safe)
+    return m.Property(name, prop.kind, direction, target, reward, prop.text, prop.operator,
+                      safe, bound, threshold)
+
+
+def _check_operator(prop: ast.PropertyAst) -> None:
+    """The combinations of operator, kind and bound that PRISM allows and uvcheck answers."""
+    where = prop.operator_pos or prop.pos
+    if prop.kind is QueryKind.REWARD and prop.operator not in ("F", "C"):
+        raise ModelError(f"R takes F target or C<=T (the reward earned by time T), not "
+                         f"{prop.operator}: {prop.operator} goes with P", where)
+    if prop.kind is QueryKind.PROBABILITY and prop.operator == "C":
+        raise ModelError("C<=T is a reward: write R{\"reward\"}max=? [ C<=T ]", where)
+    if prop.kind is QueryKind.REWARD and prop.operator == "F" and prop.bound is not None:
+        raise ModelError("a reward to a target takes no time bound (as in PRISM): for the "
+                         "reward earned by time T write R{\"reward\"}max=? [ C<=T ]",
+                         prop.bound.pos)
+    if prop.bound is None:
+        return
+    if prop.bound.op != "<=":
+        raise ModelError(f"a time bound is written <=T or [T1,T2], not {prop.bound.op}T",
+                         prop.bound.pos)
+    if prop.bound.lower is not None and prop.operator != "F":
+        raise ModelError(f"an interval [T1,T2] goes with F only; {prop.operator} takes <=T",
+                         prop.bound.pos)
+
+
+def _step_interval(bound: ast.TimeBound, checker: "_Checker") -> m.StepInterval:
+    """Steps of a time bound: a state at step τ is at time τ·Δ, so `<=T` keeps the steps up
+    to floor(T/Δ) and `[T1,...` starts at ceil(T1/Δ)."""
+    upper = _bound_steps(bound.upper, checker, round_up=False)
+    lower = 0 if bound.lower is None else _bound_steps(bound.lower, checker, round_up=True)
+    if lower > upper:
+        raise ModelError(f"empty time interval: no step lies in it (steps {lower} to {upper})",
+                         bound.pos)
+    return m.StepInterval(lower, upper)
+
+
+def _bound_steps(value: ast.Duration | ast.Steps, checker: "_Checker", round_up: bool) -> int:
+    if isinstance(value, ast.Steps):
+        return value.steps
+    seconds = checker.seconds(value)
+    if seconds < 0:
+        raise ModelError("a time bound must not be negative", value.pos)
+    ratio = seconds / checker.time_step
+    if not ratio <= 10_000_000:
+        raise ModelError("time bound too long: more than 10^7 time steps", value.pos)
+    nearest = round(ratio)
+    if math.isclose(ratio, nearest, rel_tol=1e-12, abs_tol=1e-12):
+        return int(nearest)
+    return int(math.ceil(ratio) if round_up else math.floor(ratio))
+
+
+def _deciding_direction(threshold: ast.Threshold) -> Direction:
+    """As in PRISM, a threshold holds for every policy: `>= p` iff the minimum is, `<= p`
+    iff the maximum is."""
+    if threshold.op in (Comparison.GE, Comparison.GT):
+        return Direction.MIN
+    if threshold.op in (Comparison.LE, Comparison.LT):
+        return Direction.MAX
+    raise ModelError(f"a threshold compares with <, <=, > or >=, not {threshold.op}",
+                     threshold.pos)
 
 
 MAX_FORMULA_DEPTH = 200  # operators and label uses inside each other, labels written out
@@ -541,6 +612,8 @@ class _FormulaResolver:
     def label(self, name: str, pos: ast.Pos) -> m.Formula:
         if name == "end":
             return m.End()
+        if name == "home" and name not in self.decls and name not in self.resolved:
+            return m.Home()  # built in, unless the model declares its own "home"
         if name in self.resolved:
             return self.resolved[name]
         if name not in self.decls:

@@ -1,27 +1,46 @@
-"""State formulas → engine targets: boolean masks over configurations, per time step."""
+"""State formulas → engine targets: boolean masks over configurations, per time step; and
+properties → engine queries."""
 from __future__ import annotations
 
 import numpy as np
 
-from uvcheck.engine.query import Target
+from uvcheck.engine.query import Query, QueryKind, StepBound, Target
 
 from . import model as m
 from .errors import ModelError
 
 
-def holds_at_end(formula: m.Formula) -> bool:
-    """Truth in the end state, where the robot is nowhere: every atom but "end" is false."""
+def holds_at_end(formula: m.Formula, home: bool = False) -> bool:
+    """Truth in an end state, where the robot is nowhere: every atom but "end" (and, in the
+    end state of a mission that stopped at its start node, `home`) is false."""
     if isinstance(formula, m.End):
         return True
+    if isinstance(formula, m.Home):
+        return home
     if isinstance(formula, m.Const):
         return formula.value
     if isinstance(formula, m.Not):
-        return not holds_at_end(formula.operand)
+        return not holds_at_end(formula.operand, home)
     if isinstance(formula, m.And):
-        return holds_at_end(formula.left) and holds_at_end(formula.right)
+        return holds_at_end(formula.left, home) and holds_at_end(formula.right, home)
     if isinstance(formula, m.Or):
-        return holds_at_end(formula.left) or holds_at_end(formula.right)
+        return holds_at_end(formula.left, home) or holds_at_end(formula.right, home)
     return False
+
+
+def uses_home(formula: m.Formula | None) -> bool:
+    """Whether `formula` mentions the built-in label "home"."""
+    if isinstance(formula, m.Home):
+        return True
+    if isinstance(formula, m.Not):
+        return uses_home(formula.operand)
+    if isinstance(formula, (m.And, m.Or)):
+        return uses_home(formula.left) or uses_home(formula.right)
+    return False
+
+
+def property_uses_home(prop: m.Property) -> bool:
+    return uses_home(prop.target) or uses_home(prop.safe)
 
 
 def _uses_time(formula: m.Formula) -> bool:
@@ -45,7 +64,7 @@ def config_mask(formula: m.Formula, factors: dict[str, np.ndarray], seconds: flo
     n = len(factors["node"])
     if isinstance(formula, m.Const):
         return np.full(n, formula.value)
-    if isinstance(formula, m.End):
+    if isinstance(formula, (m.End, m.Home)):
         return np.zeros(n, dtype=bool)
     if isinstance(formula, m.AtNode):
         return factors["node"] == formula.node
@@ -84,13 +103,33 @@ def _level_mask(atom: m.LevelAtom, factors, location_levels) -> np.ndarray:
 
 def target_of(formula: m.Formula, factors, time_step: float, location_levels=None) -> Target:
     """The engine's target for `F formula`."""
-    at_end = holds_at_end(formula)
+    at_end, at_home = holds_at_end(formula), holds_at_end(formula, home=True)
+    home = None if at_home == at_end else at_home
     if isinstance(formula, m.End):
         return Target(at_end=True)
     if _uses_time(formula):
         return Target(at_end, lambda tau: config_mask(formula, factors, tau * time_step,
-                                                      location_levels))
+                                                      location_levels), home)
     mask = config_mask(formula, factors, 0.0, location_levels)
     if not mask.any():
-        return Target(at_end)
-    return Target(at_end, lambda tau: mask)
+        return Target(at_end, None, home)
+    return Target(at_end, lambda tau: mask, home)
+
+
+def query_of(prop: m.Property, factors, time_step: float, location_levels,
+             rewards: dict[str, np.ndarray], home_choices=None) -> Query:
+    """The engine query of `prop`; `home_choices()` gives the choices that end the mission
+    at home (asked only when the property mentions "home").
+
+    G phi is the complement of F !phi (`Query.complement`); C<=T the reward earned by the
+    end of step T, which is that of the choices that finish by then."""
+    target_formula = m.Not(prop.target) if prop.operator == "G" else prop.target
+    target = target_of(target_formula, factors, time_step, location_levels)
+    safe = (None if prop.safe is None
+            else target_of(prop.safe, factors, time_step, location_levels))
+    bound = None if prop.bound is None else StepBound(prop.bound.lower, prop.bound.upper)
+    reward = (rewards[prop.reward]
+              if prop.kind is QueryKind.REWARD and prop.reward is not None else None)
+    home = home_choices() if home_choices is not None and property_uses_home(prop) else None
+    return Query(prop.kind, prop.direction, target, reward, bound, safe,
+                 complement=prop.operator == "G", home_choices=home)

@@ -113,6 +113,12 @@ class End:
 
 
 @dataclass(frozen=True)
+class Home:
+    """Holds only in the end state of a mission that ended because the robot stopped at its
+    start node within the bound (the built-in label "home")."""
+
+
+@dataclass(frozen=True)
 class AtNode:
     node: int
 
@@ -165,12 +171,40 @@ class Or:
     right: "Formula"
 
 
-Formula = Const | End | AtNode | LevelAtom | DifficultyAtom | TimeAtom | Not | And | Or
+Formula = Const | End | Home | AtNode | LevelAtom | DifficultyAtom | TimeAtom | Not | And | Or
+
+
+@dataclass(frozen=True)
+class StepInterval:
+    """Steps lower..upper of a time-bounded operator (`F<=T`: lower 0)."""
+
+    lower: int
+    upper: int
+
+
+@dataclass(frozen=True)
+class Threshold:
+    """`P>=0.9 [ ... ]`: the value of `direction` (the optimum that decides) compared."""
+
+    op: Comparison
+    value: float
+
+    def __post_init__(self):
+        object.__setattr__(self, "op", Comparison(self.op))
+
+    def holds(self, value: float) -> bool:
+        return bool(self.op.holds(value, self.value))
 
 
 @dataclass(frozen=True)
 class Property:
-    """A query at the initial state: R or P, max or min, reach `target`."""
+    """A query at the initial state: R or P, max or min, of a path formula.
+
+    `operator` F: reach `target` (`bound`: within steps lower..upper); U: reach `target`
+    through `safe` states only; G: `target` holds all along (within `bound`); C: the reward
+    earned by step `bound.upper` (`target` is End). With a `threshold`, `direction` is the
+    optimum that decides it (for all policies, as in PRISM: `P>=p` holds iff Pmin >= p).
+    """
 
     name: str
     kind: QueryKind
@@ -178,6 +212,10 @@ class Property:
     target: Formula
     reward: str | None  # reward structure for R
     text: str
+    operator: str = "F"
+    safe: Formula | None = None
+    bound: StepInterval | None = None
+    threshold: Threshold | None = None
 
     def __post_init__(self):
         object.__setattr__(self, "kind", QueryKind(self.kind))

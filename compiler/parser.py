@@ -265,12 +265,71 @@ class _ToAst(Transformer):
 
     @v_args(meta=True)
     def prop(self, meta, children):
+        (objective,) = children
+        return objective
+
+    @v_args(meta=True)
+    def multi(self, meta, children):
+        return ast.MultiAst(tuple(children), self.text[meta.start_pos:meta.end_pos],
+                            self._p(meta))
+
+    @v_args(meta=True)
+    def objective(self, meta, children):
         kind, *rest = children
-        reward = _unquote(rest.pop(0)) if rest[0].type == "STRING" else None
-        direction, target = rest
+        reward = _unquote(rest.pop(0)) if isinstance(rest[0], Token) else None
+        bound, (operator, operator_pos, safe, time_bound, target) = rest
         text = self.text[meta.start_pos:meta.end_pos]
-        return ast.PropertyAst(QueryKind(kind), reward, Direction(direction), target, text,
-                               self._p(meta))
+        direction = bound if isinstance(bound, Direction) else None
+        threshold = bound if isinstance(bound, ast.Threshold) else None
+        return ast.PropertyAst(QueryKind(kind), reward, direction, target, text, self._p(meta),
+                               operator, safe, time_bound, threshold, operator_pos)
+
+    def optimum(self, children):
+        return Direction(children[0])
+
+    @v_args(meta=True)
+    def threshold(self, meta, children):
+        op, value = children
+        return ast.Threshold(Comparison(op), float(value), self._tok(op))
+
+    # a path formula: (operator, its position, safe, time bound, target)
+    @v_args(meta=True)
+    def eventually(self, meta, children):
+        *bound, target = children
+        return ("F", self._p(meta), None, bound[0] if bound else None, target)
+
+    @v_args(meta=True)
+    def globally(self, meta, children):
+        *bound, target = children
+        return ("G", self._p(meta), None, bound[0] if bound else None, target)
+
+    @v_args(meta=True)
+    def until(self, meta, children):
+        safe, *bound, target = children
+        return ("U", self._p(meta), safe, bound[0] if bound else None, target)
+
+    @v_args(meta=True)
+    def cumulative(self, meta, children):
+        return ("C", self._p(meta), None, children[0], None)
+
+    @v_args(meta=True)
+    def upper_bound(self, meta, children):
+        op, upper = children
+        return ast.TimeBound(None, upper, self._tok(op), str(op))
+
+    @v_args(meta=True)
+    def interval_bound(self, meta, children):
+        lower, upper = children
+        return ast.TimeBound(lower, upper, self._p(meta))
+
+    def step_count(self, children):
+        (token,) = children
+        return ast.Steps(int(token), self._tok(token))
+
+    def whole_duration(self, children):
+        amount, unit = children
+        return ast.Duration(ast.Number(float(amount), self._tok(amount)), str(unit),
+                            self._tok(amount))
 
     # ---- boolean expressions
     @v_args(meta=True)

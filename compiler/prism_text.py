@@ -6,6 +6,7 @@ import re
 from uvcheck.engine.query import Comparison, QueryKind
 
 from . import model as m
+from .labels import property_uses_home, uses_home
 
 CMP = {op: op.value for op in Comparison}  # PRISM writes each comparison as the language does
 
@@ -20,11 +21,53 @@ def property_name(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_]+", "_", name).strip("_") or "property"
 
 
-def property_line(prop: m.Property, formula) -> str:
-    """`"name": R{"reward"}max=? [ F expr ]`, with `formula` turning a Formula into text."""
-    reward = f'{{"{prop.reward}"}}' if prop.kind is QueryKind.REWARD else ""
-    return (f'"{property_name(prop.name)}": {prop.kind}{reward}{prop.direction}=? '
-            f'[ F {formula(prop.target)} ]')
+def property_line(prop: m.Property, formula, horizon_steps: int) -> str:
+    """`"name": R{"reward"}max=? [ F expr ]`, with `formula` turning a Formula into text.
+
+    Each PRISM step of the export is one action, so a time bound is written through the
+    step counter t (`F<=k phi` is `(!done & t<=k) U (phi & (done | t<=k))`: a state within
+    the bound, or an end state the mission entered by a decision within it), and `C<=k`
+    as the reward structure of the choices that finish by step k (`cumulative_structure`).
+    """
+    reward = ""
+    if prop.kind is QueryKind.REWARD:
+        reward = f'{{"{cumulative_structure(prop, horizon_steps) or prop.reward}"}}'
+    if prop.threshold is not None:
+        bound = f"{prop.threshold.op.value}{number(prop.threshold.value)}"
+    else:
+        bound = f"{prop.direction}=?"
+    return f'"{property_name(prop.name)}": {prop.kind}{reward}{bound} [ {path(prop, formula)} ]'
+
+
+def path(prop: m.Property, formula) -> str:
+    """The path formula of `prop` in PRISM's language (see `property_line`)."""
+    target = formula(prop.target)
+    if prop.operator == "C":
+        return "F done"
+    bound = prop.bound
+    if bound is None:
+        if prop.operator == "U":
+            return f"{formula(prop.safe)} U {target}"
+        return f"{prop.operator} {target}"
+    k = bound.upper
+    within = f"(done | t<={k})"
+    if prop.operator == "U":
+        return f"({formula(prop.safe)} & !done & t<={k}) U ({target} & {within})"
+    if prop.operator == "G":  # not (F<=k not phi)
+        return f"!((!done & t<={k}) U (!{target} & {within}))"
+    if bound.lower > 0:
+        reached = f"(({target} & !done & t>={bound.lower} & t<={k}) | (done & {target}))"
+    else:
+        reached = f"({target} & {within})"
+    return f"(!done & t<={k}) U {reached}"
+
+
+def cumulative_structure(prop: m.Property, horizon_steps: int) -> str | None:
+    """The reward structure the export writes for `R{"r"}=? [ C<=k ]`: r of the choices that
+    finish by step min(k, H) (None for other properties)."""
+    if prop.operator != "C" or prop.bound is None:
+        return None
+    return f"{prop.reward}_by_{min(prop.bound.upper, horizon_steps)}"
 
 
 class ExportBase:
@@ -49,17 +92,56 @@ class ExportBase:
     def document(self, properties) -> tuple[str, str]:
         """(model text, properties text) in the PRISM language."""
         mission = self.mission
+        home = any(property_uses_home(p) for p in properties) or any(
+            uses_home(f) for f in mission.labels.values())
         lines = [f"// {mission.name}: {self.variant}, horizon {self.horizon_steps} steps of "
                  f"{mission.time_step:g} s, exported by uvcheck", *self.header_comments(),
                  "mdp", "", f"const int H = {self.horizon_steps};", "", "module mission"]
-        lines += self.variables() + [""] + self.commands() + ["endmodule", ""]
+        lines += self.variables() + (
+            ["  home : bool init false;  // ended by stopping at the start node"] if home
+            else [])
+        commands = self.commands()
+        lines += [""] + (self._home_stops(commands) if home else commands) + ["endmodule", ""]
         lines.append('label "end" = done;')
+        if home:
+            lines.append('label "home" = home;')
         lines += [self.label_line(name, formula) for name, formula in mission.labels.items()]
         for structure in mission.reward_structures:
             items = self.reward_items(structure) or ["  true : 0;"]
             lines += ["", f'rewards "{structure}"'] + items + ["endrewards"]
-        props = "\n".join(property_line(p, self.formula) for p in properties) + "\n"
+        lines += self._cumulative_structures(properties)
+        props = "\n".join(property_line(p, self.formula, self.horizon_steps)
+                          for p in properties) + "\n"
         return "\n".join(lines) + "\n", props
+
+    def _home_stops(self, commands: list[str]) -> list[str]:
+        """The stop command split in two: at the start node it ends in the home end state
+        (a second end state, present only when a property asks about "home")."""
+        at_start = self.atom(m.AtNode(self.mission.start))
+        result = []
+        for line in commands:
+            if line.startswith("  [stop] "):
+                guard, update = line.removeprefix("  [stop] ").removesuffix(";").split(" -> ")
+                result += [f"  [stop] {guard} & {at_start} -> {update}&(home'=true);",
+                           f"  [stop] {guard} & !{at_start} -> {update};"]
+            else:
+                result.append(line)
+        return result
+
+    def _cumulative_structures(self, properties) -> list[str]:
+        """A reward structure per `C<=k` property: the items of its structure with the
+        horizon gate `t+δ<=H` of each outcome at step k instead."""
+        lines, written = [], set()
+        for prop in properties:
+            name = cumulative_structure(prop, self.horizon_steps)
+            if name is None or name in written:
+                continue
+            written.add(name)
+            assert prop.bound is not None and prop.reward is not None
+            gate = f"<={min(prop.bound.upper, self.horizon_steps)} ?"
+            items = [item.replace("<=H ?", gate) for item in self.reward_items(prop.reward)]
+            lines += ["", f'rewards "{name}"'] + (items or ["  true : 0;"]) + ["endrewards"]
+        return lines
 
     def header_comments(self) -> list[str]:
         return []
@@ -95,6 +177,8 @@ class ExportBase:
             return "true" if f.value else "false"
         if isinstance(f, m.End):
             return "done"
+        if isinstance(f, m.Home):
+            return "home"
         if isinstance(f, m.TimeAtom):
             return f"(!done & t*{number(self.mission.time_step)}{CMP[f.op]}{number(f.seconds)})"
         if isinstance(f, m.Not):

@@ -144,7 +144,18 @@ def reachable_pairs(mdp: TimedMDP, query: Query | None = None,
 def _target_mask(query: Query | None, tau: int) -> np.ndarray | None:
     if query is None or query.target.configs_at is None:
         return None
+    if query.bound is not None and not query.bound.lower <= tau <= query.bound.upper:
+        return None
     return np.asarray(query.target.configs_at(tau), dtype=bool)
+
+
+def _unsafe_mask(query: Query, tau: int, n: int) -> np.ndarray | None:
+    """Configurations outside `safe` of `safe U target` (None: no such query)."""
+    if query.safe is None:
+        return None
+    if query.safe.configs_at is None:
+        return np.ones(n, bool)
+    return ~np.asarray(query.safe.configs_at(tau), dtype=bool)
 
 
 def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> ExactSolution:
@@ -152,7 +163,14 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
 
     Ties and the policy do not matter for the value, so no policy is kept.
     """
+    if query.complement:
+        dual = solve_exact(mdp, query.dual(), max_pairs)
+        return ExactSolution(1 - dual.initial_value, dual.pairs)
     horizon, c = mdp.horizon_steps, mdp.n_configs
+    last = horizon if query.upper is None else min(horizon, query.upper)
+    home = frozenset(np.asarray(query.home_choices).tolist()) \
+        if query.home_choices is not None else frozenset()
+    home_value = _exact(query.home_value())
     width, end = mdp.width, mdp.end_column
     layers = reachable_pairs(mdp, query, max_pairs)
     end_value = _exact(query.end_value())
@@ -166,7 +184,11 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
     chance_values: dict[tuple[int, int], Fraction | float] = {}
 
     def value(tau: int, column: int):
-        if tau > horizon or column == end:
+        if tau > horizon:
+            return end_value
+        if tau > last:
+            return Fraction(0)
+        if column == end:
             return end_value
         if column < c:
             return values[tau][column]
@@ -183,12 +205,22 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
 
     for tau in range(horizon, -1, -1):
         mask = _target_mask(query, tau)
+        unsafe = _unsafe_mask(query, tau, c)
         for config in layers[tau]:
+            if tau > last:
+                values[tau][config] = Fraction(0)
+                continue
             if mask is not None and mask[config]:
                 values[tau][config] = target_value
                 continue
+            if unsafe is not None and unsafe[config]:
+                values[tau][config] = Fraction(0)
+                continue
             best: Fraction | float | None = None
             for row in range(starts[config], starts[config + 1]):
+                if row in home:
+                    best = home_value if best is None else better(best, home_value)
+                    continue
                 q: Fraction | float = Fraction(0)
                 in_time = Fraction(0)
                 for k in range(indptr[row], indptr[row + 1]):
@@ -198,7 +230,7 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
                     p = rational(weight)
                     delay, column = divmod(int(indices[k]), width)
                     q = q + p * value(tau + delay, column)
-                    if tau + delay <= horizon:
+                    if tau + delay <= last:
                         in_time += p
                 if reward is not None and reward[row] != 0 and in_time:
                     q = q + rational(float(reward[row])) * in_time

@@ -90,6 +90,8 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
     With `keep_policy`, also the optimal choice of every (τ, configuration); ties go to the
     first optimal choice. See tests/test_engine.py for hand-built examples.
     """
+    if query.complement:  # G phi: one minus the opposite optimum of F !phi, same policy
+        return _complemented(solve(mdp, query.dual(), keep_policy, progress))
     policy = None
     if keep_policy:
         dtype = np.int8 if np.diff(mdp.choice_starts).max() < 127 else np.int32
@@ -114,6 +116,8 @@ def evaluate(mdp: TimedMDP, query: Query, policy_at: Callable[[int], np.ndarray]
     This is the induced Markov chain of the policy, solved by the same exact sweep
     (`query.direction` is ignored).
     """
+    if query.complement:
+        return _complemented(evaluate(mdp, query.dual(), policy_at, progress))
     firsts = mdp.choice_starts[:-1]
 
     def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
@@ -123,10 +127,21 @@ def evaluate(mdp: TimedMDP, query: Query, policy_at: Callable[[int], np.ndarray]
     return TimedSolution(value, start, None)
 
 
+def _complemented(solution: TimedSolution) -> TimedSolution:
+    return TimedSolution(1.0 - solution.initial_value, 1.0 - solution.values_at_start,
+                         solution.policy)
+
+
 def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.ndarray]:
     """The backward sweep; `decide(τ, choice_values, n)` turns the choice values of the
-    first n configurations into their values (layer τ needs only those, `engine.prefix`)."""
+    first n configurations into their values (layer τ needs only those, `engine.prefix`).
+
+    Past a time bound nothing counts any more: those layers are 0 (a choice there keeps the
+    default, stop). An outcome past the horizon ends the mission after a decision within it,
+    so it reads the end value (the fill of the layers past H)."""
     horizon = mdp.horizon_steps
+    last = horizon if query.upper is None else min(horizon, query.upper)
+    lower = 0 if query.bound is None else query.bound.lower
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
     layers = _SlidingLayers(mdp, end_value)  # layers past H stay at the end value
@@ -134,22 +149,36 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.nda
     if query.kind is QueryKind.REWARD and query.reward is not None:
         earning = np.flatnonzero(query.reward)
         rewarded = (earning, query.reward[earning], _duration_mass(mdp, earning))
+    home = None  # the choices that end at home, where the target differs from the end's
+    if query.home_choices is not None and query.home_value() != end_value:
+        home = np.sort(np.asarray(query.home_choices, np.int64))
     alive = np.zeros(mdp.max_delay + 1)
     prefix = LayerPrefixes(mdp)
     for tau in range(horizon, -1, -1):
         window = layers.window(tau)
         layer = layers.layer(tau)
+        if tau > last:
+            layer[:] = 0.0
+            if progress is not None:
+                progress(horizon - tau + 1)
+            continue
         layer[mdp.end_column] = end_value
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         q = first_rows(mdp.outcomes, rows) @ window
         if rewarded is not None:
             reward_rows, reward_values, mass = rewarded
             alive[:] = 0
-            alive[:horizon - tau + 1] = 1
+            alive[:last - tau + 1] = 1
             paid = int(np.searchsorted(reward_rows, rows))
             q[reward_rows[:paid]] += reward_values[:paid] * (first_rows(mass, paid) @ alive)
+        if home is not None:
+            q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
         best = decide(tau, q, n)
-        if query.target.configs_at is not None:
+        if query.safe is not None:  # safe U target: a state outside both fails
+            unsafe = (np.ones(n, bool) if query.safe.configs_at is None
+                      else ~query.safe.configs_at(tau)[:n])
+            best[unsafe] = 0.0
+        if query.target.configs_at is not None and tau >= lower:
             best[query.target.configs_at(tau)[:n]] = target_value
         layer[:n] = best
         if a:

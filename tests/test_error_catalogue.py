@@ -997,6 +997,47 @@ CATALOGUE: list[Entry] = [
         doc="Python API only: value iteration on an explicit MDP with cycles "
             "(`engine/iterative.py`) where a reward query's target is missed with positive "
             "probability (here: reward 1 forever)."),
+    # ---- property operators: time bounds, until, globally, cumulative, thresholds, multi ----
+    Entry("compiler/checker.py", "f'R takes F target or C<=T (the reward earned by time T), "
+                                 "not {prop.operator}: {prop.operator} goes with P'", [
+        Case(BASE + 'property "p" = Rmax=? [ G "end" ];\n',
+             located("R takes F target or C<=T (the reward earned by time T), not G: G goes "
+                     "with P"), at='G "end"')]),
+    Entry("compiler/checker.py", "'C<=T is a reward: write R{\"reward\"}max=? [ C<=T ]'", [
+        Case(BASE + 'property "p" = Pmax=? [ C<=1 min ];\n',
+             located('C<=T is a reward: write R{"reward"}max=? [ C<=T ]'), at="C<=")]),
+    Entry("compiler/checker.py", "'a reward to a target takes no time bound (as in PRISM): for "
+                                 "the reward earned by time T write R{\"reward\"}max=? [ C<=T ]'",
+          [Case(BASE + 'property "p" = Rmax=? [ F<=1 min "end" ];\n',
+                located('a reward to a target takes no time bound (as in PRISM): for the reward '
+                        'earned by time T write R{"reward"}max=? [ C<=T ]'), at="<=1 min")]),
+    Entry("compiler/checker.py", "f'a time bound is written <=T or [T1,T2], not "
+                                 "{prop.bound.op}T'", [
+        Case(BASE + 'property "p" = Pmax=? [ F>=1 min "end" ];\n',
+             located("a time bound is written <=T or [T1,T2], not >=T"), at=">=1 min")]),
+    Entry("compiler/checker.py", "f'an interval [T1,T2] goes with F only; {prop.operator} "
+                                 "takes <=T'", [
+        Case(BASE + 'property "p" = Pmax=? [ G[1 min, 2 min] "end" ];\n',
+             located("an interval [T1,T2] goes with F only; G takes <=T"), at="[1 min")]),
+    Entry("compiler/checker.py", "f'empty time interval: no step lies in it (steps {lower} to "
+                                 "{upper})'", [
+        Case(BASE + 'property "p" = Pmax=? [ F[20 s, 10 s] "end" ];\n',
+             located("empty time interval: no step lies in it (steps 4 to 2)"), at="[20 s")]),
+    Entry("compiler/checker.py", "'a time bound must not be negative'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=(0 - 1) min "end" ];\n',
+             located("a time bound must not be negative"), at="(0 - 1)")]),
+    Entry("compiler/checker.py", "'time bound too long: more than 10^7 time steps'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=1e9 min "end" ];\n',
+             located("time bound too long: more than 10^7 time steps"), at="1e9")]),
+    Entry("compiler/checker.py", "f'a threshold compares with <, <=, > or >=, not "
+                                 "{threshold.op}'", [
+        Case(BASE + 'property "p" = P=0.5 [ F "end" ];\n',
+             located("a threshold compares with <, <=, > or >=, not ="), at="=0.5")]),
+    Entry("compiler/checker.py", "'multi-objective queries (multi(...)) are not supported yet: "
+                                 "ask each objective as its own property'", [
+        Case(BASE + 'property "p" = multi(Pmax=? [ F "end" ], Pmin=? [ F "end" ]);\n',
+             located("multi-objective queries (multi(...)) are not supported yet: ask each "
+                     "objective as its own property"), at="multi")]),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]

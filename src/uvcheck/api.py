@@ -198,6 +198,13 @@ class CheckResult:
     def horizon_steps(self) -> int:
         return self.compiled.horizon_steps
 
+    @property
+    def verdicts(self) -> dict[str, bool]:
+        """The answered threshold properties (`P>=0.9 [ ... ]`): whether each holds, as
+        decided by its value (the optimum in `Property.direction`)."""
+        return {p.name: p.threshold.holds(self.values[p.name]) for p in self.properties
+                if p.threshold is not None and p.name in self.values}
+
     def tour(self):
         """The fixed tour of a TSP model; for a free-navigation model, the one a TSP model
         of the same mission would follow (`compiler.tour`)."""
@@ -233,7 +240,7 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         clock = time.perf_counter()
         counting = (lambda done: progress("count", done, compiled.horizon_steps + 1)) \
             if progress else None
-        size = model_size(compiled.mdp, counting)
+        size = _with_home_end(model_size(compiled.mdp, counting), job.properties)
         timings["count"] = time.perf_counter() - clock
     clock = time.perf_counter()
     values, solutions, not_applicable = {}, {}, {}
@@ -256,6 +263,16 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
     if exact:
         result.exact_values = _exact_values(compiled, job.properties, values)
     return result
+
+
+def _with_home_end(size: ModelSize, properties) -> ModelSize:
+    """The size with the home end state, when a property asks about "home": a second end
+    state (and its self-loop) that the stops at the start node lead to instead of the end,
+    as the PRISM export writes it; without "home" the two end states are one."""
+    from uvcheck.compiler.labels import property_uses_home
+    if not any(property_uses_home(p) for p in properties):
+        return size
+    return ModelSize(size.states + 1, size.choices + 1, size.transitions + 1)
 
 
 def _exact_values(compiled: CompiledModel, properties, answered) -> dict:

@@ -240,6 +240,8 @@ def _as_json(result) -> str:
         "not_applicable": result.not_applicable,
         "timings_seconds": result.timings,
     }
+    if result.verdicts:  # threshold properties: true or false, decided by their values
+        data["verdicts"] = result.verdicts
     if result.exact_values is not None:  # --exact: fractions as text
         data["exact_values"] = {k: str(v) for k, v in result.exact_values.items()}
     if result.compiled.tour is not None:
@@ -273,6 +275,12 @@ def _as_text(result) -> str:
         if prop.name in result.not_applicable:
             lines.append(f"{prop.name:<{width}}  {'n/a':>16}   {prop.text}   "
                          f"({result.not_applicable[prop.name]})")
+            continue
+        if prop.name in result.verdicts:  # the verdict, and the optimum that decided it
+            verdict = "true" if result.verdicts[prop.name] else "false"
+            lines.append(f"{prop.name:<{width}}  {verdict:>16}   {prop.text}   "
+                         f"({prop.kind}{prop.direction} = "
+                         f"{_format_value(result.values[prop.name])})")
             continue
         lines.append(f"{prop.name:<{width}}  {_format_value(result.values[prop.name]):>16}"
                      f"   {prop.text}")
