@@ -499,7 +499,7 @@ def resolve_property(prop: ast.PropertyAst | ast.MultiAst, name: str,
     target = m.End() if prop.target is None else resolver.formula(prop.target)
     safe = None if prop.safe is None else resolver.formula(prop.safe)
     return m.Property(name, prop.kind, direction, target, reward, prop.text, prop.operator,
-                      safe, bound, threshold)
+                      safe, bound, threshold, prop.pos)
 
 
 def _check_operator(prop: ast.PropertyAst) -> None:

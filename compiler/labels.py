@@ -101,6 +101,18 @@ def _level_mask(atom: m.LevelAtom, factors, location_levels) -> np.ndarray:
     return result
 
 
+def curve_obstacle(prop: m.Property) -> str | None:
+    """Why the values of `prop` for shorter horizons are not those of one sweep at later
+    starts (None: they are). They are where nothing depends on the absolute time."""
+    if prop.operator == "C":
+        return "C<=T counts to a fixed time"
+    if prop.bound is not None:
+        return "its time bound counts from the start"
+    if _uses_time(prop.target) or (prop.safe is not None and _uses_time(prop.safe)):
+        return "its labels ask about the time"
+    return None
+
+
 def target_of(formula: m.Formula, factors, time_step: float, location_levels=None) -> Target:
     """The engine's target for `F formula`."""
     at_end, at_home = holds_at_end(formula), holds_at_end(formula, home=True)

@@ -216,6 +216,7 @@ class Property:
     safe: Formula | None = None
     bound: StepInterval | None = None
     threshold: Threshold | None = None
+    pos: object = None  # where it was written (for errors that concern the whole property)
 
     def __post_init__(self):
         object.__setattr__(self, "kind", QueryKind(self.kind))

@@ -31,6 +31,15 @@ class TimedSolution:
     initial_value: float
     values_at_start: np.ndarray  # over the width of layer 0 (configurations, chance, end)
     policy: np.ndarray | None
+    # with `initial_by_layer`: the value of the initial column in every layer τ = 0..H
+    initial_by_layer: np.ndarray | None = None
+
+    def curve(self) -> np.ndarray:
+        """The value for every horizon h = 0..H: the initial column's value at layer H - h
+        (valid where the query does not depend on the absolute time: no time bound, no
+        label over the time; the callers check that)."""
+        assert self.initial_by_layer is not None, "solved without initial_by_layer"
+        return self.initial_by_layer[::-1].copy()
 
 
 def _duration_mass(mdp: TimedMDP, rows: np.ndarray) -> sp.csr_matrix:
@@ -84,14 +93,17 @@ def _best_choice(mdp: TimedMDP, q: np.ndarray, best: np.ndarray,
 
 
 def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
-          progress: Callable[[int], None] | None = None) -> TimedSolution:
+          progress: Callable[[int], None] | None = None,
+          initial_by_layer: bool = False) -> TimedSolution:
     """Optimal values of `query` by one exact backward sweep over the time layers.
 
     With `keep_policy`, also the optimal choice of every (τ, configuration); ties go to the
-    first optimal choice. See tests/test_engine.py for hand-built examples.
+    first optimal choice. With `initial_by_layer`, also the initial column's value in every
+    layer (`TimedSolution.curve`). See tests/test_engine.py for hand-built examples.
     """
     if query.complement:  # G phi: one minus the opposite optimum of F !phi, same policy
-        return _complemented(solve(mdp, query.dual(), keep_policy, progress))
+        return _complemented(solve(mdp, query.dual(), keep_policy, progress,
+                                   initial_by_layer))
     policy = None
     if keep_policy:
         dtype = np.int8 if np.diff(mdp.choice_starts).max() < 127 else np.int32
@@ -105,8 +117,9 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
             policy[tau, :n] = _best_choice(mdp, q, best, local_index, choice_config)
         return best
 
-    value, start = _sweep(mdp, query, decide, progress)
-    return TimedSolution(value, start, policy)
+    trace = np.zeros(mdp.horizon_steps + 1) if initial_by_layer else None
+    value, start = _sweep(mdp, query, decide, progress, trace)
+    return TimedSolution(value, start, policy, trace)
 
 
 def evaluate(mdp: TimedMDP, query: Query, policy_at: Callable[[int], np.ndarray],
@@ -128,13 +141,16 @@ def evaluate(mdp: TimedMDP, query: Query, policy_at: Callable[[int], np.ndarray]
 
 
 def _complemented(solution: TimedSolution) -> TimedSolution:
+    trace = solution.initial_by_layer
     return TimedSolution(1.0 - solution.initial_value, 1.0 - solution.values_at_start,
-                         solution.policy)
+                         solution.policy, None if trace is None else 1.0 - trace)
 
 
-def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.ndarray]:
+def _sweep(mdp: TimedMDP, query: Query, decide, progress,
+           trace: np.ndarray | None = None) -> tuple[float, np.ndarray]:
     """The backward sweep; `decide(τ, choice_values, n)` turns the choice values of the
     first n configurations into their values (layer τ needs only those, `engine.prefix`).
+    `trace[τ]` receives the initial column's value of layer τ.
 
     Past a time bound nothing counts any more: those layers are 0 (a choice there keeps the
     default, stop). An outcome past the horizon ends the mission after a decision within it,
@@ -184,6 +200,8 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress) -> tuple[float, np.nda
         if a:
             drawn = int(prefix.chance[tau])
             layer[c:c + drawn] = first_rows(mdp.chance, drawn) @ layer[:c]
+        if trace is not None:
+            trace[tau] = layer[mdp.initial]
         if progress is not None:
             progress(horizon - tau + 1)
     start = layers.layer(0).copy()

@@ -1038,6 +1038,28 @@ CATALOGUE: list[Entry] = [
         Case(BASE + 'property "p" = multi(Pmax=? [ F "end" ], Pmin=? [ F "end" ]);\n',
              located("multi-objective queries (multi(...)) are not supported yet: ask each "
                      "objective as its own property"), at="multi")]),
+    Entry("src/uvcheck/api.py", "f'--curve writes a .csv table or a .png picture, not "
+                                "{str(path)!r}'", [
+        Case(BASE, cli("--curve writes a .csv table or a .png picture, not 'c.txt'"),
+             args=("--horizon", "1min", "--curve", "c.txt"))]),
+    Entry("src/uvcheck/api.py", "f'--curve: the sweep gives no value against the horizon for "
+                                "{prop.text!r}: {reason}; check it with --horizon at each "
+                                "bound instead'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=20 s "end" ];\n',
+             located("--curve: the sweep gives no value against the horizon for 'Pmax=? "
+                     "[ F<=20 s \"end\" ]': its time bound counts from the start; check it "
+                     "with --horizon at each bound instead"), at='Pmax=? [ F<=',
+             args=("--horizon", "1min", "--curve", "@c.csv")),
+        Case(BASE + 'property "p" = R{"reward"}max=? [ C<=20 s ];\n',
+             located("--curve: the sweep gives no value against the horizon for "
+                     "'R{\"reward\"}max=? [ C<=20 s ]': C<=T counts to a fixed time; check it "
+                     "with --horizon at each bound instead"), at='R{',
+             args=("--horizon", "1min", "--curve", "@c.csv")),
+        Case(BASE + 'label "late" = time >= 20 s;\nproperty "p" = Pmax=? [ F "late" ];\n',
+             located("--curve: the sweep gives no value against the horizon for 'Pmax=? "
+                     "[ F \"late\" ]': its labels ask about the time; check it with --horizon "
+                     "at each bound instead"), at='Pmax=? [ F "late"',
+             args=("--horizon", "1min", "--curve", "@c.csv"))]),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]

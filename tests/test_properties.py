@@ -197,3 +197,54 @@ def test_operators_agree_with_storm(models, write_model, tmp_path, variant, hori
             assert ours == pytest.approx(theirs, rel=1e-6, abs=1e-9), prop.text
     size = result.size
     assert size is not None and (size.states, size.choices, size.transitions) == counts
+
+
+# ---- value against the time bound: --curve ---------------------------------------------------
+START_AT_TASK = """
+model "start_task" { time_step = 5 s; }
+difficulty loc { good, bad }
+service uv {
+  level D90 reward 100;
+  level D99 reward 50;
+  duration loglinear (1, 2) { good: {20 s: 0.6, 25 s: 0.4}; bad: {15 s: 0.3, 30 s: 0.7}; }
+}
+map {
+  node dock; node a; start dock;
+  task dock uv difficulty {good: 0.5, bad: 0.5};
+  task a uv difficulty {good: 0.9, bad: 0.1};
+  edge dock -- a : {10 s: 0.5, 15 s: 0.5};
+}
+"""
+CURVE_PROPERTIES = ('Rmax=? [ F "end" ]', 'Pmax=? [ F level a >= 1 ]',
+                    'Pmin=? [ G !(level a >= 2) ]', 'Pmax=? [ level a = 0 U level a >= 1 ]',
+                    'Rmin=? [ F "home" ]')
+
+
+@pytest.mark.parametrize("model, variant, properties", [
+    ("uv_tiny.uvm", "I-AD-FN", ('Rmax=? [ F "end" ]', 'Pmax=? [ F all levels >= 1 ]')),
+    ("uv_tiny.uvm", "S-ST-TSP", ('Rmax=? [ F "end" ]', 'Pmin=? [ G !"end" ]')),
+    ("start_at_task", "I-AD-FN", CURVE_PROPERTIES),
+])
+def test_the_curve_of_one_sweep_is_the_value_at_each_horizon(models, write_model, tmp_path,
+                                                             model, variant, properties):
+    path = models / model if model.endswith(".uvm") else write_model(START_AT_TASK)
+    table = tmp_path / "curve.csv"
+    result = check(path, horizon="150s", variant=variant, properties=properties, curve=table)
+    lines = table.read_text().splitlines()
+    assert len(lines) == 1 + result.horizon_steps + 1
+    for horizon in (0, 13, 24):  # steps of 5 s
+        alone = check(path, horizon=f"{5 * horizon}s" if horizon else "1s", variant=variant,
+                      properties=properties)
+        row = lines[1 + horizon].split(",")
+        assert int(row[0]) == horizon
+        for prop in properties:
+            ours = result.curves[prop][horizon]
+            assert ours == pytest.approx(alone.values[prop], rel=1e-12, abs=1e-12), \
+                (prop, horizon)
+    assert result.curves[properties[0]][-1] == result.values[properties[0]]
+
+
+def test_the_curve_is_drawn_as_a_picture(models, tmp_path):
+    picture = tmp_path / "curve.png"
+    check(models / "uv_tiny.uvm", horizon="1min", curve=picture)
+    assert picture.read_bytes().startswith(b"\x89PNG")

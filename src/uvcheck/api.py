@@ -199,6 +199,13 @@ class CheckResult:
         return self.compiled.horizon_steps
 
     @property
+    def curves(self) -> dict[str, object]:
+        """Per answered property solved for a curve: its optimal value for every horizon
+        h = 0..H (a numpy array), from the one sweep (`engine.sweep.TimedSolution.curve`)."""
+        return {name: solution.curve() for name, solution in self.solutions.items()
+                if solution.initial_by_layer is not None}
+
+    @property
     def verdicts(self) -> dict[str, bool]:
         """The answered threshold properties (`P>=0.9 [ ... ]`): whether each holds, as
         decided by its value (the optimum in `Property.direction`)."""
@@ -219,16 +226,21 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
           alpha: str | tuple | None = None, exact: bool = False,
-          layout: str = "auto", export: str | Path | None = None) -> CheckResult:
+          layout: str = "auto", export: str | Path | None = None,
+          curve: str | Path | None = None) -> CheckResult:
     """Load, compile and solve a model: the values of its properties at the initial state.
     The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default.
     `layout`: "dense", "reachable" or "auto" (free navigation; the values are the same).
     With `exact`, each answered property is solved again in rational arithmetic
     (`engine.exact`, small models only) into `exact_values`. With `export`, the model is
     first written in the PRISM language there (`export_prism`: text, so before any build,
-    and whatever the model's size)."""
+    and whatever the model's size). With `curve` (a .csv or .png name), each property's
+    optimal value for every horizon 0..H, from the same sweep, is written there
+    (`write_curve`; `CheckResult.curves`)."""
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory, properties)
+    if curve is not None:
+        _check_curve(curve, job.properties)
     if export is not None:
         export_prism(job, export)
     timings = {"parse": time.perf_counter() - clock}
@@ -254,7 +266,8 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
             continue
         report = (lambda done, name=prop.name: progress(name, done, compiled.horizon_steps + 1)) \
             if progress else None
-        solution = solve(compiled.mdp, query, keep_policy=keep_policy, progress=report)
+        solution = solve(compiled.mdp, query, keep_policy=keep_policy, progress=report,
+                         initial_by_layer=curve is not None)
         values[prop.name] = solution.initial_value
         solutions[prop.name] = solution
     timings["solve"] = time.perf_counter() - clock
@@ -262,7 +275,70 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
                          job.properties, solutions, timings, not_applicable, job.alpha)
     if exact:
         result.exact_values = _exact_values(compiled, job.properties, values)
+    if curve is not None:
+        write_curve(curve, result)
     return result
+
+
+_CURVE_FORMATS = (".csv", ".png")
+
+
+def _check_curve(path: str | Path, properties) -> None:
+    """Before any work: a curve file the command can write, for properties that have one."""
+    from uvcheck.compiler.labels import curve_obstacle
+    if Path(path).suffix.lower() not in _CURVE_FORMATS:
+        raise UsageError(f"--curve writes a .csv table or a .png picture, not {str(path)!r}")
+    for prop in properties:
+        reason = curve_obstacle(prop)
+        if reason is not None:
+            raise ModelError(f"--curve: the sweep gives no value against the horizon for "
+                             f"{prop.text!r}: {reason}; check it with --horizon at each bound "
+                             "instead", prop.pos)
+
+
+def write_curve(path: str | Path, result: CheckResult) -> Path:
+    """Each answered property's optimal value for every horizon 0..H (`CheckResult.curves`)
+    as a CSV table (`horizon_steps,horizon_seconds,<property>...`) or a PNG picture."""
+    curves = result.curves
+    steps = range(result.horizon_steps + 1)
+    seconds = [h * result.mission.time_step for h in steps]
+    path = Path(path)
+    with writing(path):
+        if path.suffix.lower() == ".png":
+            return write_atomic(path, _curve_png(seconds, curves, result.mission.name))
+        header = ",".join(["horizon_steps", "horizon_seconds",
+                           *(_csv_field(name) for name in curves)])
+        rows = [",".join([str(h), repr(float(seconds[h])),
+                          *("inf" if math.isinf(v[h]) else repr(float(v[h]))
+                            for v in curves.values())]) for h in steps]
+        return write_atomic(path, "\n".join([header, *rows]) + "\n")
+
+
+def _curve_png(seconds, curves: dict, title: str) -> bytes:
+    """Value against the time bound, one line per property (infinite values left out)."""
+    import io
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name, values in curves.items():
+        shown = np.where(np.isinf(values), np.nan, values)
+        ax.step(seconds, shown, where="post", label=name)
+    ax.set_xlabel("time bound (s)")
+    ax.set_ylabel("optimal value")
+    ax.set_title(f"{title}: value against the time bound", fontsize=10)
+    ax.legend(fontsize=8)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return buffer.getvalue()
+
+
+def _csv_field(text: str) -> str:
+    return '"' + text.replace('"', '""') + '"' if any(c in text for c in ',"\n') else text
 
 
 def _with_home_end(size: ModelSize, properties) -> ModelSize:

@@ -199,16 +199,19 @@ def _layout_option(command):
 @click.option("--exact", is_flag=True, help="Also solve in exact rational arithmetic and print "
               "each value as a fraction (small models only: at most 200,000 reachable "
               "(configuration, time) pairs).")
+@click.option("--curve", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
+              help="Also write each property's optimal value for every time bound 0..T, "
+              "from the same sweep: a .csv table or a .png picture.")
 @_layout_option
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
-                  max_memory, show_tour, exact, layout, quiet):
+                  max_memory, show_tour, exact, curve, layout, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
                        count_states=not no_count, max_memory=max_memory,
                        progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
-                       layout=layout, export=export_prism)
+                       layout=layout, export=export_prism, curve=curve)
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if show_tour and not as_json:
