@@ -479,8 +479,7 @@ def check_property(mission: m.Mission, prop: ast.PropertyAst, name: str) -> m.Pr
 def resolve_property(prop: ast.PropertyAst | ast.MultiAst, name: str,
                      resolver: "_FormulaResolver", rewards) -> m.Property:
     if isinstance(prop, ast.MultiAst):
-        raise ModelError("multi-objective queries (multi(...)) are not supported yet: ask "
-                         "each objective as its own property", prop.pos)
+        return _multi(prop, name, resolver, rewards)
     reward = None
     if prop.kind is QueryKind.REWARD:
         reward = prop.reward or DEFAULT_REWARD
@@ -500,6 +499,64 @@ def resolve_property(prop: ast.PropertyAst | ast.MultiAst, name: str,
     safe = None if prop.safe is None else resolver.formula(prop.safe)
     return m.Property(name, prop.kind, direction, target, reward, prop.text, prop.operator,
                       safe, bound, threshold, prop.pos)
+
+
+MULTI_SUPPORTED = ('multi takes two objectives, each R{"r"}max=? [ F "end" ] (or Rmin, or '
+                   'a threshold R{"r"}>=x) or P..[ F B ] with B a formula of "home" and "end" '
+                   '(true in end states only)')
+
+
+def _multi(prop: ast.MultiAst, name: str, resolver: "_FormulaResolver", rewards) -> m.Property:
+    """`multi(A, B)`: both objectives =? (a Pareto front), the first =? and the second a
+    threshold (the constrained optimum), or both thresholds (achievable at once?)."""
+    if len(prop.objectives) != 2:
+        raise ModelError(f"multi with {len(prop.objectives)} objectives: {MULTI_SUPPORTED}",
+                         prop.pos)
+    objectives = tuple(resolve_property(o, f"{name}[{i}]", resolver, rewards)
+                       for i, o in enumerate(prop.objectives))
+    for written, objective in zip(prop.objectives, objectives):
+        if not _linear_in_the_run(objective):
+            raise ModelError(f"{objective.text} cannot be an objective here: "
+                             f"{MULTI_SUPPORTED}", written.pos)
+    if objectives[0].threshold is not None and objectives[1].threshold is None:
+        raise ModelError("in multi, the objective to optimise (=?) comes first, the "
+                         "threshold second", prop.pos)
+    first = objectives[0]
+    return m.Property(name, first.kind, first.direction, first.target, first.reward,
+                      prop.text, "multi", pos=prop.pos, objectives=objectives)
+
+
+def _linear_in_the_run(prop: m.Property) -> bool:
+    """An objective the weighted sweep adds up: a reward until the end, or the probability
+    of ending in an end state where a formula of "end" and "home" holds."""
+    if prop.operator != "F" or prop.bound is not None:
+        return False
+    if prop.kind is QueryKind.REWARD:
+        return isinstance(prop.target, m.End)
+    return _only_end_atoms(prop.target) and not holds_before_the_end(prop.target)
+
+
+def _only_end_atoms(formula: m.Formula) -> bool:
+    if isinstance(formula, (m.End, m.Home, m.Const)):
+        return True
+    if isinstance(formula, m.Not):
+        return _only_end_atoms(formula.operand)
+    if isinstance(formula, (m.And, m.Or)):
+        return _only_end_atoms(formula.left) and _only_end_atoms(formula.right)
+    return False
+
+
+def holds_before_the_end(formula: m.Formula) -> bool:
+    """Truth, before the end, of a formula of "end", "home" and constants (both false)."""
+    if isinstance(formula, m.Const):
+        return formula.value
+    if isinstance(formula, m.Not):
+        return not holds_before_the_end(formula.operand)
+    if isinstance(formula, m.And):
+        return holds_before_the_end(formula.left) and holds_before_the_end(formula.right)
+    if isinstance(formula, m.Or):
+        return holds_before_the_end(formula.left) or holds_before_the_end(formula.right)
+    return False
 
 
 def _check_operator(prop: ast.PropertyAst) -> None:

@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from uvcheck.engine.query import Query, QueryKind, StepBound, Target
+from uvcheck.engine.multi import Objective
+from uvcheck.engine.query import Comparison, Direction, Query, QueryKind, StepBound, Target
 
 from . import model as m
 from .errors import ModelError
@@ -40,7 +41,8 @@ def uses_home(formula: m.Formula | None) -> bool:
 
 
 def property_uses_home(prop: m.Property) -> bool:
-    return uses_home(prop.target) or uses_home(prop.safe)
+    return (uses_home(prop.target) or uses_home(prop.safe)
+            or any(property_uses_home(o) for o in prop.objectives))
 
 
 def _uses_time(formula: m.Formula) -> bool:
@@ -106,6 +108,8 @@ def curve_obstacle(prop: m.Property) -> str | None:
     starts (None: they are). They are where nothing depends on the absolute time."""
     if prop.operator == "C":
         return "C<=T counts to a fixed time"
+    if prop.operator == "multi":
+        return "a multi-objective query has a front, not one value"
     if prop.bound is not None:
         return "its time bound counts from the start"
     if _uses_time(prop.target) or (prop.safe is not None and _uses_time(prop.safe)):
@@ -126,6 +130,26 @@ def target_of(formula: m.Formula, factors, time_step: float, location_levels=Non
     if not mask.any():
         return Target(at_end, None, home)
     return Target(at_end, lambda tau: mask, home)
+
+
+def objectives_of(prop: m.Property, rewards: dict[str, np.ndarray]) -> list[Objective]:
+    """The two objectives of a `multi` property for `engine.multi` (the checker admits only
+    those linear in the run: a reward until the end, or the probability of an end state).
+    A threshold orients its objective: `>=` is to be large, `<=` small."""
+    result = []
+    for objective in prop.objectives:
+        if objective.threshold is not None:
+            large = objective.threshold.op in (Comparison.GE, Comparison.GT)
+        else:
+            large = objective.direction is Direction.MAX
+        sense = 1.0 if large else -1.0
+        if objective.kind is QueryKind.REWARD:
+            assert objective.reward is not None
+            result.append(Objective(rewards[objective.reward], 0.0, 0.0, sense))
+        else:
+            result.append(Objective(None, float(holds_at_end(objective.target)),
+                                    float(holds_at_end(objective.target, home=True)), sense))
+    return result
 
 
 def query_of(prop: m.Property, factors, time_step: float, location_levels,

@@ -180,9 +180,6 @@ class Threshold:
     op: Comparison
     value: float
 
-    def __post_init__(self):
-        object.__setattr__(self, "op", Comparison(self.op))
-
     def holds(self, value: float) -> bool:
         return bool(self.op.holds(value, self.value))
 
@@ -193,8 +190,10 @@ class Property:
 
     `operator` F: reach `target` (`bound`: within steps lower..upper); U: reach `target`
     through `safe` states only; G: `target` holds all along (within `bound`); C: the reward
-    earned by step `bound.upper` (`target` is End). With a `threshold`, `direction` is the
-    optimum that decides it (for all policies, as in PRISM: `P>=p` holds iff Pmin >= p).
+    earned by step `bound.upper` (`target` is End); multi: two `objectives` at once (a
+    Pareto front, or the first optimised with the second as a threshold). With a
+    `threshold`, `direction` is the optimum that decides it (for all policies, as in PRISM:
+    `P>=p` holds iff Pmin >= p).
     """
 
     name: str
@@ -208,6 +207,9 @@ class Property:
     bound: StepInterval | None = None
     threshold: Threshold | None = None
     pos: object = None  # where it was written (for errors that concern the whole property)
+    # operator "multi": the two objectives of `multi(...)` (kind, direction, target and
+    # reward are the first one's)
+    objectives: tuple["Property", ...] = ()
 
     def __post_init__(self):
         object.__setattr__(self, "kind", QueryKind(self.kind))

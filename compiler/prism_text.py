@@ -29,6 +29,14 @@ def property_line(prop: m.Property, formula, horizon_steps: int) -> str:
     the bound, or an end state the mission entered by a decision within it), and `C<=k`
     as the reward structure of the choices that finish by step k (`cumulative_structure`).
     """
+    return f'"{property_name(prop.name)}": {objective_text(prop, formula, horizon_steps)}'
+
+
+def objective_text(prop: m.Property, formula, horizon_steps: int) -> str:
+    """The property without its name: `Pmax=? [ ... ]`, `P>=0.9 [ ... ]`, `multi(..., ...)`."""
+    if prop.operator == "multi":
+        return "multi(" + ", ".join(objective_text(o, formula, horizon_steps)
+                                    for o in prop.objectives) + ")"
     reward = ""
     if prop.kind is QueryKind.REWARD:
         reward = f'{{"{cumulative_structure(prop, horizon_steps) or prop.reward}"}}'
@@ -36,7 +44,7 @@ def property_line(prop: m.Property, formula, horizon_steps: int) -> str:
         bound = f"{prop.threshold.op.value}{number(prop.threshold.value)}"
     else:
         bound = f"{prop.direction}=?"
-    return f'"{property_name(prop.name)}": {prop.kind}{reward}{bound} [ {path(prop, formula)} ]'
+    return f"{prop.kind}{reward}{bound} [ {path(prop, formula)} ]"
 
 
 def path(prop: m.Property, formula) -> str:

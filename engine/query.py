@@ -101,7 +101,9 @@ class Query:
     - `complement` (kind P): the value is 1 minus that of the opposite direction, so
       `G phi` is asked as the complement of `F !phi` (and `G<=k` of `F<=k`);
     - `home_choices`: the choices that end the mission in the "home" end state, where the
-      target holds as `target.home` says (the other end state: `target.at_end`).
+      target holds as `target.home` says (the other end state: `target.at_end`);
+    - `terminal`: the values of the two end states given directly (a weighted sum of
+      objectives, `engine.multi`).
 
     `reward` has one entry per choice of the model the query is asked of. Kind and direction
     may be given as their text ("R", "max"); they are stored as the enums.
@@ -115,6 +117,7 @@ class Query:
     safe: Target | None = None
     complement: bool = False
     home_choices: np.ndarray | None = None
+    terminal: tuple[float, float] | None = None  # (end, home) values, instead of the target's
 
     def __post_init__(self):
         object.__setattr__(self, "kind", QueryKind(self.kind))
@@ -122,10 +125,14 @@ class Query:
 
     def end_value(self) -> float:
         """The value of the end state: it reaches nothing more and earns nothing more."""
+        if self.terminal is not None:
+            return self.terminal[0]
         return self._terminal(self.target.at_end)
 
     def home_value(self) -> float:
         """The value of the home end state."""
+        if self.terminal is not None:
+            return self.terminal[1]
         return self._terminal(self.target.home)
 
     def _terminal(self, holds: bool) -> float:

@@ -119,6 +119,22 @@ def _api_parse_text(folder):
     parse_text('include "lib.uvm";\n')
 
 
+MULTI_SUPPORTED = ('multi takes two objectives, each R{"r"}max=? [ F "end" ] (or Rmin, or a '
+                   'threshold R{"r"}>=x) or P..[ F B ] with B a formula of "home" and "end" '
+                   '(true in end states only)')
+ONE_SHELF_HOME = BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]);\n'
+
+
+def _api_multi_sweeps(folder):
+    from uvcheck.api import prepare
+    from uvcheck.compiler.labels import objectives_of
+    from uvcheck.engine.multi import pareto_front
+    job = prepare(folder / "m.uvm", horizon="1min")
+    compiled = job.build()
+    pareto_front(compiled.mdp, objectives_of(job.properties[0], compiled.mdp.rewards),
+                 compiled.home_choices(), max_sweeps=1)
+
+
 def _api_unknown_layout(folder):
     from uvcheck.api import load
     from uvcheck.compiler.build import build
@@ -1034,11 +1050,6 @@ CATALOGUE: list[Entry] = [
                                  "{threshold.op}'", [
         Case(BASE + 'property "p" = P=0.5 [ F "end" ];\n',
              located("a threshold compares with <, <=, > or >=, not ="), at="=0.5")]),
-    Entry("compiler/checker.py", "'multi-objective queries (multi(...)) are not supported yet: "
-                                 "ask each objective as its own property'", [
-        Case(BASE + 'property "p" = multi(Pmax=? [ F "end" ], Pmin=? [ F "end" ]);\n',
-             located("multi-objective queries (multi(...)) are not supported yet: ask each "
-                     "objective as its own property"), at="multi")]),
     Entry("src/uvcheck/api.py", "f'--curve writes a .csv table or a .png picture, not "
                                 "{str(path)!r}'", [
         Case(BASE, cli("--curve writes a .csv table or a .png picture, not 'c.txt'"),
@@ -1061,6 +1072,39 @@ CATALOGUE: list[Entry] = [
                      "[ F \"late\" ]': its labels ask about the time; check it with --horizon "
                      "at each bound instead"), at='Pmax=? [ F "late"',
              args=("--horizon", "1min", "--curve", "@c.csv"))]),
+    # ---- multi-objective queries (compiler/checker.py, engine/multi.py, src/uvcheck/api.py) ----
+    Entry("compiler/checker.py", "f'multi with {len(prop.objectives)} objectives: "
+                                 "{MULTI_SUPPORTED}'", [
+        Case(BASE + 'property "p" = multi(Pmax=? [ F "end" ], Pmin=? [ F "end" ], '
+             'Pmax=? [ F "end" ]);\n', located("multi with 3 objectives: " + MULTI_SUPPORTED),
+             at="multi")]),
+    Entry("compiler/checker.py", "f'{objective.text} cannot be an objective here: "
+                                 "{MULTI_SUPPORTED}'", [
+        Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F at shelf ]);\n',
+             located('Pmax=? [ F at shelf ] cannot be an objective here: ' + MULTI_SUPPORTED),
+             at="Pmax=? [ F at"),
+        Case(BASE + 'property "p" = multi(R{"reward"}max=? [ C<=20 s ], Pmax=? [ F "end" ]);\n',
+             located('R{"reward"}max=? [ C<=20 s ] cannot be an objective here: '
+                     + MULTI_SUPPORTED), at='R{')]),
+    Entry("compiler/checker.py", "'in multi, the objective to optimise (=?) comes first, the "
+                                 "threshold second'", [
+        Case(BASE + 'property "p" = multi(P>=0.5 [ F "end" ], Rmax=? [ F "end" ]);\n',
+             located("in multi, the objective to optimise (=?) comes first, the threshold "
+                     "second"), at="multi")]),
+    Entry("engine/multi.py", "f'multi-objective query: the front needs more than "
+                             "{self.max_sweeps:,} weighted sweeps'", [
+        Case(ONE_SHELF_HOME, "multi-objective query: the front needs more than 1 weighted "
+             "sweeps", api=_api_multi_sweeps)],
+        doc="Python API only (`engine.multi.pareto_front(..., max_sweeps=1)`); the command "
+            "line allows 1,000 weighted sweeps per query."),
+    Entry("src/uvcheck/api.py", "f'--pareto draws a .png picture, not {str(path)!r}'", [
+        Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]);\n',
+             cli("--pareto draws a .png picture, not 'f.svg'"),
+             args=("--horizon", "1min", "--pareto", "f.svg"))]),
+    Entry("src/uvcheck/api.py", "'--pareto draws the front of a multi(...) query with two =? "
+                                "objectives, and there is none'", [
+        Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
+                       "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]

@@ -32,10 +32,12 @@ from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.files import write_atomic, writing
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alpha is used
+    import numpy as np
     from numpy.random import SeedSequence
 
     from uvcheck.compiler.alpha import AlphaBound
     from uvcheck.compiler.policies import Policy
+    from uvcheck.engine.multi import Mixture, Vertex
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
            "PolicyResult", "SimulationReport", "check", "explicit_mdp", "export_prism", "load",
@@ -193,13 +195,14 @@ class CheckResult:
     not_applicable: dict[str, str] = field(default_factory=dict)
     alpha: AlphaBound | None = None  # when the bound came from --alpha
     exact_values: dict[str, Fraction | float] | None = None  # exact=True: rational values
+    multi: dict[str, MultiAnswer] = field(default_factory=dict)  # the multi(...) properties
 
     @property
     def horizon_steps(self) -> int:
         return self.compiled.horizon_steps
 
     @property
-    def curves(self) -> dict[str, object]:
+    def curves(self) -> dict[str, np.ndarray]:
         """Per answered property solved for a curve: its optimal value for every horizon
         h = 0..H (a numpy array), from the one sweep (`engine.sweep.TimedSolution.curve`)."""
         return {name: solution.curve() for name, solution in self.solutions.items()
@@ -209,8 +212,11 @@ class CheckResult:
     def verdicts(self) -> dict[str, bool]:
         """The answered threshold properties (`P>=0.9 [ ... ]`): whether each holds, as
         decided by its value (the optimum in `Property.direction`)."""
-        return {p.name: p.threshold.holds(self.values[p.name]) for p in self.properties
-                if p.threshold is not None and p.name in self.values}
+        verdicts = {p.name: p.threshold.holds(self.values[p.name]) for p in self.properties
+                    if p.threshold is not None and p.name in self.values}
+        verdicts.update({name: answer.verdict for name, answer in self.multi.items()
+                         if answer.verdict is not None})
+        return verdicts
 
     def tour(self):
         """The fixed tour of a TSP model; for a free-navigation model, the one a TSP model
@@ -227,7 +233,7 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
           progress: Callable[[str, int, int], None] | None = None,
           alpha: str | tuple | None = None, exact: bool = False,
           layout: str = "auto", export: str | Path | None = None,
-          curve: str | Path | None = None) -> CheckResult:
+          curve: str | Path | None = None, pareto: str | Path | None = None) -> CheckResult:
     """Load, compile and solve a model: the values of its properties at the initial state.
     The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default.
     `layout`: "dense", "reachable" or "auto" (free navigation; the values are the same).
@@ -236,11 +242,14 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
     first written in the PRISM language there (`export_prism`: text, so before any build,
     and whatever the model's size). With `curve` (a .csv or .png name), each property's
     optimal value for every horizon 0..H, from the same sweep, is written there
-    (`write_curve`; `CheckResult.curves`)."""
+    (`write_curve`; `CheckResult.curves`). With `pareto` (a .png name), the Pareto fronts
+    of the multi-objective properties are drawn there (`pareto_png`)."""
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory, properties)
     if curve is not None:
         _check_curve(curve, job.properties)
+    if pareto is not None:
+        _check_pareto(pareto, job.properties)
     if export is not None:
         export_prism(job, export)
     timings = {"parse": time.perf_counter() - clock}
@@ -256,7 +265,12 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         timings["count"] = time.perf_counter() - clock
     clock = time.perf_counter()
     values, solutions, not_applicable = {}, {}, {}
+    multi: dict[str, MultiAnswer] = {}
     for prop in job.properties:
+        if prop.operator == "multi":
+            multi[prop.name] = _solve_multi(compiled, prop)
+            values[prop.name] = multi[prop.name].value
+            continue
         try:
             query = compiled.query(prop)
         except ModelError as err:
@@ -272,12 +286,50 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         solutions[prop.name] = solution
     timings["solve"] = time.perf_counter() - clock
     result = CheckResult(job.mission, compiled, job.horizon_seconds, size, values,
-                         job.properties, solutions, timings, not_applicable, job.alpha)
+                         job.properties, solutions, timings, not_applicable, job.alpha,
+                         multi=multi)
     if exact:
         result.exact_values = _exact_values(compiled, job.properties, values)
     if curve is not None:
         write_curve(curve, result)
+    if pareto is not None:
+        with writing(pareto):
+            write_atomic(pareto, pareto_png(result))
     return result
+
+
+def _check_pareto(path: str | Path, properties) -> None:
+    if Path(path).suffix.lower() != ".png":
+        raise UsageError(f"--pareto draws a .png picture, not {str(path)!r}")
+    if not any(p.operator == "multi" and all(o.threshold is None for o in p.objectives)
+               for p in properties):
+        raise UsageError("--pareto draws the front of a multi(...) query with two =? "
+                         "objectives, and there is none")
+
+
+def pareto_png(result: CheckResult) -> bytes:
+    """The Pareto fronts of `result`'s multi-objective properties, one panel each: the
+    vertices (deterministic policies) and the segments between them (their mixtures)."""
+    import io
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fronts = [answer for answer in result.multi.values() if answer.pareto]
+    fig, axes = plt.subplots(1, len(fronts), figsize=(6 * len(fronts), 4.5), squeeze=False)
+    for ax, answer in zip(axes[0], fronts):
+        xs = [v.values[0] for v in answer.front]
+        ys = [v.values[1] for v in answer.front]
+        ax.plot(xs, ys, "-o", color="#4878a8", ms=4)
+        ax.set_xlabel(answer.prop.objectives[0].text)
+        ax.set_ylabel(answer.prop.objectives[1].text)
+        ax.set_title(f"{result.mission.name}: Pareto front, {len(xs)} vertices", fontsize=10)
+        ax.grid(alpha=0.3)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return buffer.getvalue()
 
 
 _CURVE_FORMATS = (".csv", ".png")
@@ -341,6 +393,51 @@ def _csv_field(text: str) -> str:
     return '"' + text.replace('"', '""') + '"' if any(c in text for c in ',"\n') else text
 
 
+@dataclass
+class MultiAnswer:
+    """The answer to a `multi(A, B)` property (`engine.multi`).
+
+    - both objectives `=?`: `front`, the Pareto front's vertices (deterministic policies),
+      from the best A to the best B; `value` is NaN;
+    - A `=?`, B a threshold: `optimum`, the best A among the policies that meet B — one
+      deterministic policy or the mixture of two (None: no policy meets B, `value` NaN);
+    - both thresholds: `verdict`, whether one policy meets both (`value`: the best A among
+      those that meet B).
+    """
+
+    prop: m.Property
+    front: list[Vertex] = field(default_factory=list)
+    optimum: Mixture | None = None
+    verdict: bool | None = None
+
+    @property
+    def pareto(self) -> bool:
+        return all(o.threshold is None for o in self.prop.objectives)
+
+    @property
+    def value(self) -> float:
+        if self.optimum is None:
+            return math.nan
+        return self.optimum.values[0]
+
+
+def _solve_multi(compiled: CompiledModel, prop: m.Property) -> MultiAnswer:
+    from uvcheck.compiler.labels import objectives_of, property_uses_home
+    from uvcheck.engine.multi import constrained_optimum, pareto_front
+    objectives = objectives_of(prop, compiled.mdp.rewards)
+    home = compiled.home_choices() if property_uses_home(prop) else None
+    first, second = prop.objectives
+    answer = MultiAnswer(prop)
+    if second.threshold is None:
+        answer.front = pareto_front(compiled.mdp, objectives, home)
+        return answer
+    answer.optimum = constrained_optimum(compiled.mdp, objectives, second.threshold.value,
+                                         home)
+    if first.threshold is not None:
+        answer.verdict = answer.optimum is not None and first.threshold.holds(answer.value)
+    return answer
+
+
 def _with_home_end(size: ModelSize, properties) -> ModelSize:
     """The size with the home end state, when a property asks about "home": a second end
     state (and its self-loop) that the stops at the start node lead to instead of the end,
@@ -356,7 +453,7 @@ def _exact_values(compiled: CompiledModel, properties, answered) -> dict:
     BudgetError, beyond the exact mode's size)."""
     from uvcheck.engine.exact import solve_exact
     return {p.name: solve_exact(compiled.mdp, compiled.query(p)).initial_value
-            for p in properties if p.name in answered}
+            for p in properties if p.name in answered and p.operator != "multi"}
 
 
 def export_prism(source: CheckResult | Job, path: str | Path) -> tuple[Path, Path]:
@@ -605,6 +702,8 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     compiled = job.build(layout)
     targets = {}
     for prop in job.properties:
+        if prop.operator == "multi":
+            continue  # two objectives, no one target
         try:
             targets[prop.name] = compiled.query(prop).target
         except ModelError:

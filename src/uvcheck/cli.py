@@ -202,16 +202,19 @@ def _layout_option(command):
 @click.option("--curve", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
               help="Also write each property's optimal value for every time bound 0..T, "
               "from the same sweep: a .csv table or a .png picture.")
+@click.option("--pareto", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.png",
+              help="Also draw the Pareto front of each multi(...) query with two =? "
+              "objectives.")
 @_layout_option
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
-                  max_memory, show_tour, exact, curve, layout, quiet):
+                  max_memory, show_tour, exact, curve, pareto, layout, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
                        count_states=not no_count, max_memory=max_memory,
                        progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
-                       layout=layout, export=export_prism, curve=curve)
+                       layout=layout, export=export_prism, curve=curve, pareto=pareto)
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if show_tour and not as_json:
@@ -245,6 +248,8 @@ def _as_json(result) -> str:
     }
     if result.verdicts:  # threshold properties: true or false, decided by their values
         data["verdicts"] = result.verdicts
+    if result.multi:  # multi(...): the front, or the optimum and its policies
+        data["multi"] = {name: _multi_json(answer) for name, answer in result.multi.items()}
     if result.exact_values is not None:  # --exact: fractions as text
         data["exact_values"] = {k: str(v) for k, v in result.exact_values.items()}
     if result.compiled.tour is not None:
@@ -253,9 +258,54 @@ def _as_json(result) -> str:
 
 
 def _json_value(value):
-    if value is None:
+    if value is None or math.isnan(value):
         return None
     return "inf" if math.isinf(value) else value
+
+
+def _multi_json(answer) -> dict:
+    data: dict = {"objectives": [o.text for o in answer.prop.objectives]}
+    if answer.pareto:
+        data["front"] = [[_json_value(v) for v in vertex.values] for vertex in answer.front]
+        return data
+    optimum = answer.optimum
+    data["feasible"] = optimum is not None
+    if optimum is not None:
+        data["values"] = [_json_value(v) for v in optimum.values]
+        data["policies"] = [[_json_value(v) for v in optimum.first.values],
+                            [_json_value(v) for v in optimum.second.values]]
+        data["weight_of_first"] = optimum.weight
+    return data
+
+
+def _multi_line(prop, answer, width: int) -> str:
+    name = f"{prop.name:<{width}}"
+    if answer.pareto:
+        return f"{name}  {'pareto front':>16}   {prop.text}   ({len(answer.front)} vertices)"
+    optimum = answer.optimum
+    if optimum is None:
+        shown = "false" if answer.verdict is not None else "infeasible"
+        return (f"{name}  {shown:>16}   {prop.text}   (no policy meets "
+                f"{prop.objectives[1].text})")
+    how = ("one deterministic policy" if optimum.weight in (0.0, 1.0)
+           or optimum.first is optimum.second else
+           f"mixes two deterministic policies, weights {optimum.weight:.6g} and "
+           f"{1 - optimum.weight:.6g}")
+    if answer.verdict is not None:
+        verdict = "true" if answer.verdict else "false"
+        return (f"{name}  {verdict:>16}   {prop.text}   (best first objective "
+                f"{_format_value(optimum.values[0])}; {how})")
+    return f"{name}  {_format_value(optimum.values[0]):>16}   {prop.text}   ({how})"
+
+
+def _pareto_table(prop, answer) -> list[str]:
+    first, second = (o.text for o in prop.objectives)
+    width = max(len(first), 16)
+    lines = [f"pareto front of {prop.name} (between vertices, the front mixes its two "
+             "neighbours' policies):", f"  {first:>{width}}   {second}"]
+    lines += [f"  {_format_value(a):>{width}}   {_format_value(b)}"
+              for a, b in (v.values for v in answer.front)]
+    return lines
 
 
 def _as_text(result) -> str:
@@ -279,6 +329,9 @@ def _as_text(result) -> str:
             lines.append(f"{prop.name:<{width}}  {'n/a':>16}   {prop.text}   "
                          f"({result.not_applicable[prop.name]})")
             continue
+        if prop.name in result.multi:
+            lines.append(_multi_line(prop, result.multi[prop.name], width))
+            continue
         if prop.name in result.verdicts:  # the verdict, and the optimum that decided it
             verdict = "true" if result.verdicts[prop.name] else "false"
             lines.append(f"{prop.name:<{width}}  {verdict:>16}   {prop.text}   "
@@ -289,6 +342,9 @@ def _as_text(result) -> str:
                      f"   {prop.text}")
     for name, value in (result.exact_values or {}).items():
         lines.append(f"exact       {name} = {value}")
+    for prop in result.properties:
+        if prop.name in result.multi and result.multi[prop.name].pareto:
+            lines += _pareto_table(prop, result.multi[prop.name])
     return "\n".join(lines)
 
 

@@ -1,0 +1,191 @@
+"""Two objectives at once: Pareto fronts and constrained optima by weighted sums on the sweep.
+
+Each objective here is linear in the run: the reward it earns (per choice, paid when the
+choice finishes within the horizon, as in `sweep`) plus the value of the end state the run
+stops in (`end`, or `home` after a home choice). So a weighted sum of two objectives is one
+query of the same backward sweep (`Query.terminal`), and its optimal deterministic policy is
+a *vertex* of the set of value pairs that policies achieve. That set is convex (a policy that
+tosses a coin at the start between two policies achieves the mix of their values), so its
+upper-right boundary — the Pareto front — is the polyline through the vertices. They are
+found by the dichotomic method: between two known vertices, the weights normal to the
+segment joining them either give a vertex beyond the segment, or prove that it lies on the
+front. Each vertex costs one sweep and one evaluation per objective, so this scales with the
+sweep (no linear program over the states).
+
+A constrained optimum — the best first objective with the second at least (or at most) a
+bound — lies on the front: at a vertex, or on a segment, where it mixes the segment's two
+deterministic policies with a weight (`Mixture`).
+
+Values are kept in the user's units; `sense` (+1 to maximise, -1 to minimise) orients them
+so that the front is the upper-right one.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from uvcheck.errors import BudgetError
+
+from .query import END, Direction, Query, QueryKind
+from .sweep import evaluate, solve
+from .timed import TimedMDP
+
+__all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "pareto_front"]
+
+# The other objective's weight when one is optimised: it only breaks ties among the optima.
+TIE_WEIGHT = 1e-9
+MAX_SWEEPS = 1000  # weighted sweeps of one query (a front has at most about as many vertices)
+
+
+@dataclass(frozen=True, eq=False)
+class Objective:
+    """An objective linear in the run: `reward` per choice (None: none), plus `end` or
+    `home` for the end state it stops in; `sense` +1 (maximise) or -1 (minimise)."""
+
+    reward: np.ndarray | None
+    end: float
+    home: float
+    sense: float = 1.0
+
+
+@dataclass(frozen=True, eq=False)
+class Vertex:
+    """A deterministic policy (`policy[τ, c]`, local choices) and its two values."""
+
+    values: tuple[float, float]
+    policy: np.ndarray
+    weights: tuple[float, float]
+
+
+@dataclass(frozen=True, eq=False)
+class Mixture:
+    """Follow `first` with probability `weight`, else `second` (one draw, at the start):
+    its values are the mix of theirs."""
+
+    first: Vertex
+    second: Vertex
+    weight: float
+
+    @property
+    def values(self) -> tuple[float, float]:
+        w = self.weight
+        a, b = self.first.values, self.second.values
+        return (w * a[0] + (1 - w) * b[0], w * a[1] + (1 - w) * b[1])
+
+
+def _query(objectives, weights, home_choices) -> Query:
+    """max Σ w_i · sense_i · objective_i as one sweep query."""
+    reward = None
+    end = home = 0.0
+    for objective, weight in zip(objectives, weights):
+        factor = weight * objective.sense
+        if objective.reward is not None and factor:
+            reward = factor * objective.reward if reward is None else \
+                reward + factor * objective.reward
+        end += factor * objective.end
+        home += factor * objective.home
+    return Query(QueryKind.REWARD, Direction.MAX, END, reward, terminal=(end, home),
+                 home_choices=home_choices)
+
+
+def objective_value(mdp: TimedMDP, objective: Objective, policy: np.ndarray,
+                    home_choices=None) -> float:
+    """The value of one objective under a deterministic policy (the induced chain)."""
+    query = _query((objective,), (objective.sense,), home_choices)  # sense² = 1
+    return evaluate(mdp, query, lambda tau: policy[tau]).initial_value
+
+
+def _vertex(mdp: TimedMDP, objectives, weights, home_choices) -> Vertex:
+    solution = solve(mdp, _query(objectives, weights, home_choices), keep_policy=True)
+    assert solution.policy is not None
+    policy = solution.policy
+    values = tuple(objective_value(mdp, o, policy, home_choices) for o in objectives)
+    return Vertex((values[0], values[1]), policy, weights)
+
+
+def _oriented(objectives, vertex: Vertex) -> np.ndarray:
+    return np.array([o.sense * v for o, v in zip(objectives, vertex.values)])
+
+
+class _Search:
+    """The dichotomic search over one MDP and two objectives (counts the vertices)."""
+
+    def __init__(self, mdp: TimedMDP, objectives, home_choices, tolerance: float,
+                 max_sweeps: int):
+        assert len(objectives) == 2, "two objectives"
+        self.mdp, self.objectives, self.home = mdp, tuple(objectives), home_choices
+        self.tolerance, self.max_sweeps = tolerance, max_sweeps
+        self.solved = 0
+
+    def vertex(self, weights) -> Vertex:
+        self.solved += 1
+        if self.solved > self.max_sweeps:
+            raise BudgetError(f"multi-objective query: the front needs more than "
+                              f"{self.max_sweeps:,} weighted sweeps")
+        return _vertex(self.mdp, self.objectives, weights, self.home)
+
+    def extremes(self) -> tuple[Vertex, Vertex]:
+        """The best vertex for the first objective, and for the second."""
+        return self.vertex((1.0, TIE_WEIGHT)), self.vertex((TIE_WEIGHT, 1.0))
+
+    def beyond(self, a: Vertex, b: Vertex) -> Vertex | None:
+        """A vertex beyond the segment a–b (a better in the first objective), or None."""
+        ua, ub = _oriented(self.objectives, a), _oriented(self.objectives, b)
+        normal = np.array([ub[1] - ua[1], ua[0] - ub[0]])
+        if not (normal > 0).all():  # one point, or a segment parallel to an axis
+            return None
+        normal /= normal.sum()
+        c = self.vertex((float(normal[0]), float(normal[1])))
+        base = float(normal @ ua)
+        if float(normal @ _oriented(self.objectives, c)) <= base + self.tolerance * \
+                max(1.0, abs(base)):
+            return None
+        return c
+
+
+def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float = 1e-9,
+                 max_sweeps: int = MAX_SWEEPS) -> list[Vertex]:
+    """The vertices of the Pareto front, from the best in the first objective to the best
+    in the second (see the module docstring)."""
+    search = _Search(mdp, objectives, home_choices, tolerance, max_sweeps)
+    first, second = search.extremes()
+
+    def between(a: Vertex, b: Vertex) -> list[Vertex]:
+        c = search.beyond(a, b)
+        return [] if c is None else between(a, c) + [c] + between(c, b)
+
+    if np.allclose(first.values, second.values, rtol=1e-12, atol=1e-12):
+        return [first]
+    return [first, *between(first, second), second]
+
+
+def constrained_optimum(mdp: TimedMDP, objectives, bound: float, home_choices=None,
+                        tolerance: float = 1e-9, max_sweeps: int = MAX_SWEEPS
+                        ) -> Mixture | None:
+    """The best first objective among the policies whose second objective is at least
+    `bound` (oriented by its sense: at most, for a minimised one): a vertex (weight 1) or the
+    mix of two; None if no policy meets the bound."""
+    search = _Search(mdp, objectives, home_choices, tolerance, max_sweeps)
+    oriented_bound = objectives[1].sense * bound
+    first, second = search.extremes()
+
+    def second_value(v: Vertex) -> float:
+        return float(_oriented(search.objectives, v)[1])
+
+    slack = tolerance * max(1.0, abs(oriented_bound))
+    if second_value(first) >= oriented_bound - slack:
+        return Mixture(first, first, 1.0)
+    if second_value(second) < oriented_bound - slack:
+        return None
+    low, high = first, second  # low misses the bound, high meets it
+    while (c := search.beyond(low, high)) is not None:
+        if abs(second_value(c) - oriented_bound) <= slack:
+            return Mixture(c, c, 1.0)
+        if second_value(c) > oriented_bound:
+            high = c
+        else:
+            low = c
+    gap = second_value(high) - second_value(low)
+    weight = (second_value(high) - oriented_bound) / gap  # on `low`
+    return Mixture(low, high, float(min(max(weight, 0.0), 1.0)))
