@@ -10,35 +10,40 @@ from __future__ import annotations
 import numpy as np
 
 from uvcheck.engine import policy as pol
+from uvcheck.engine.query import END, Direction, Query, QueryKind
 
 from .controllers import Controller, subset
 from .simulator import Decision
+from .spaces.base import ChoiceKind
 
 
 class Executor:
-    """A controller as the simulator's `Controller`: keeps each execution's memory."""
+    """A controller as the simulator's `Controller`: keeps each execution's memory, and
+    notes the executions that ended at home (by stopping at the start node)."""
 
     def __init__(self, controller: Controller):
         self.controller = controller
         self.world = controller.world
         self.memory = np.zeros(0, np.int64)
+        self.home = np.zeros(0, bool)
 
     def start(self, runs: int) -> None:
         self.memory = np.zeros(runs, np.int64)
+        self.home = np.zeros(runs, bool)
 
     def act(self, runs, tau, node, levels, difficulty, served) -> Decision:
         state = self.world.state(node, levels, difficulty, served)
         action, nxt, fallback = self.controller.decide(tau, state, self.memory[runs])
         self.memory[runs] = nxt
         acts = self.world.actions
-        return Decision(acts.kind[action], acts.arg[action], fallback)
+        kind = acts.kind[action]
+        self.home[runs[(kind == ChoiceKind.STOP) & (node == self.world.arrays.start)]] = True
+        return Decision(kind, acts.arg[action], fallback)
 
 
-def exact_value(controller: Controller) -> float:
-    """The controller's exact expected total reward in its world (the induced Markov chain
-    of the world MDP and the controller's memory, `engine.policy.evaluate_controller`)."""
+def _prepare(controller: Controller):
+    """The controller's decisions over the world MDP's configurations (`engine.policy`)."""
     world = controller.world
-    mdp = world.compiled().mdp
     table = world.local_choice
     factors = world.factors
 
@@ -52,4 +57,30 @@ def exact_value(controller: Controller) -> float:
         at = controller.prepare(subset(factors, configs), memory, local)
         return lambda tau: at(tau)[:2]
 
-    return pol.evaluate_controller(mdp, "reward", controller.n_memory, prepare)
+    return prepare
+
+
+def exact_value(controller: Controller) -> float:
+    """The controller's exact expected total reward in its world (the induced Markov chain
+    of the world MDP and the controller's memory, `engine.policy.evaluate_controller`)."""
+    mdp = controller.world.compiled().mdp
+    return pol.evaluate_controller(mdp, "reward", controller.n_memory, _prepare(controller))
+
+
+def exact_home(controller: Controller) -> float:
+    """The controller's exact probability of ending at home in its world: of stopping at the
+    start node within the bound."""
+    compiled = controller.world.compiled()
+    stops = np.flatnonzero(compiled.actions.kind == ChoiceKind.STOP)
+    node = compiled.mdp.factors["node"]
+    start = compiled.mission.start
+
+    def home_query(mdp, world_config) -> Query:
+        owner = mdp.choice_config()
+        home = np.flatnonzero(np.isin(mdp.choice_actions, stops)
+                              & (node[world_config[owner]] == start))
+        return Query(QueryKind.REWARD, Direction.MAX, END, None, terminal=(0.0, 1.0),
+                     home_choices=home)
+
+    return pol.controller_value(compiled.mdp, controller.n_memory, _prepare(controller),
+                                home_query)

@@ -1,4 +1,5 @@
-"""A planning model's policy: its compiled model and a choice for every (τ, configuration)."""
+"""A planning model's policy: its compiled model and a choice for every (τ, configuration);
+and the randomised policy of a constrained multi-objective query, a mixture of two."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -22,6 +23,7 @@ class Policy:
     compiled: CompiledModel
     table: pol.PolicyTable
     value: float | None = None
+    prop: m.Property | None = None  # the property it is optimal for (None: the reward)
 
     @property
     def variant(self) -> Variant:
@@ -34,15 +36,18 @@ def reward_query(compiled: CompiledModel) -> Query:
 
 
 def optimal_policy(mission: m.Mission, horizon_steps: int, variant: Variant,
-                   max_memory: int | None = None, compiled: CompiledModel | None = None
-                   ) -> Policy:
-    """The optimal policy of R{"reward"}max=? [ F "end" ] in `variant` (ties: first choice)."""
+                   max_memory: int | None = None, compiled: CompiledModel | None = None,
+                   prop: m.Property | None = None) -> Policy:
+    """The optimal policy of `prop` (default R{"reward"}max=? [ F "end" ]) in `variant`
+    (ties: first choice). A G property's policy is that of its complement (F not), a
+    bounded one stops past its bound (nothing counts there any more)."""
     compiled = compiled or build(mission, horizon_steps, variant, max_memory)
     mdp = compiled.mdp
-    solution = solve(mdp, reward_query(compiled), keep_policy=True)
+    query = reward_query(compiled) if prop is None else compiled.query(prop)
+    solution = solve(mdp, query, keep_policy=True)
     assert solution.policy is not None  # kept, as asked
     return Policy(compiled, pol.PolicyTable(mdp, solution.policy, _undecided(mdp)),
-                  solution.initial_value)
+                  solution.initial_value, prop)
 
 
 def _undecided(mdp) -> np.ndarray | None:
@@ -53,3 +58,54 @@ def _undecided(mdp) -> np.ndarray | None:
         return None
     taus = np.arange(mdp.horizon_steps + 1)[:, None]
     return np.where(taus < mdp.earliest[None, :], pol.STOPPED, pol.OWN).astype(np.int8)
+
+
+@dataclass(eq=False)
+class MixedPolicy:
+    """A randomised policy: follow `first` with probability `weight`, else `second`, drawn
+    once at the start — the optimum of a constrained multi-objective query (`engine.multi`).
+    `value` is its value of the first objective."""
+
+    first: Policy
+    second: Policy
+    weight: float
+    value: float | None = None
+    prop: m.Property | None = None
+
+    @property
+    def compiled(self) -> CompiledModel:
+        return self.first.compiled
+
+    @property
+    def variant(self) -> Variant:
+        return self.first.variant
+
+    @property
+    def components(self) -> tuple[tuple[Policy, float], tuple[Policy, float]]:
+        return (self.first, self.weight), (self.second, 1.0 - self.weight)
+
+
+def constrained_policy(compiled: CompiledModel, prop: m.Property) -> Policy | MixedPolicy | None:
+    """The optimal policy of `multi(A, B>=b)`: one deterministic policy, or the mixture of
+    two; None if no policy meets the threshold."""
+    from uvcheck.engine.multi import constrained_optimum
+
+    from .labels import objectives_of, property_uses_home
+    bound = prop.objectives[1].threshold
+    assert bound is not None, "a constrained query"
+    mdp = compiled.mdp
+    optimum = constrained_optimum(mdp, objectives_of(prop, mdp.rewards), bound.value,
+                                  compiled.home_choices() if property_uses_home(prop) else None)
+    if optimum is None:
+        return None
+
+    def deterministic(vertex) -> Policy:
+        return Policy(compiled, pol.PolicyTable(mdp, vertex.policy, _undecided(mdp)),
+                      vertex.values[0], prop)
+
+    if optimum.first is optimum.second or optimum.weight >= 1.0:
+        return deterministic(optimum.first)
+    if optimum.weight <= 0.0:
+        return deterministic(optimum.second)
+    return MixedPolicy(deterministic(optimum.first), deterministic(optimum.second),
+                       optimum.weight, optimum.values[0], prop)

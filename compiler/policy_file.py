@@ -22,7 +22,7 @@ from uvcheck.errors import FileAccessError, PolicyFileError, UsageError
 
 from . import model as m
 from .build import CompiledModel, build
-from .policies import Policy
+from .policies import MixedPolicy, Policy
 from .spaces import StateSpace
 from .variants import Variant
 
@@ -57,15 +57,34 @@ def _metadata(policy: Policy, rows: int) -> dict:
             "source": Path(mission.source).name, "variant": compiled.variant.name,
             "time_step_seconds": mission.time_step, "horizon_steps": compiled.horizon_steps,
             "value": policy.value, "states": rows}
+    if policy.prop is not None:  # optimal for another property than the reward's
+        meta["property"] = policy.prop.text
     if compiled.tour is not None:
         meta["tour"] = " ".join(mission.nodes[n].name for n in compiled.tour.stops)
     return meta
 
 
-def policy_text(policy: Policy, fmt: str = "csv") -> tuple[str, int]:
+def _mixture_rows(mixed: MixedPolicy) -> tuple[list[str], list[list]]:
+    """A mixed policy's rows: each component's, after a `policy` column (1 or 2)."""
+    columns: list[str] = []
+    rows: list[list] = []
+    for number, (component, _) in enumerate(mixed.components, start=1):
+        columns, own = policy_rows(component)
+        rows += [[number, *row] for row in own]
+    return ["policy", *columns], rows
+
+
+def policy_text(policy: Policy | MixedPolicy, fmt: str = "csv") -> tuple[str, int]:
     """The policy file's text in `fmt` (csv or json) and its number of rows."""
-    columns, rows = policy_rows(policy)
-    meta = _metadata(policy, len(rows))
+    if isinstance(policy, MixedPolicy):
+        columns, rows = _mixture_rows(policy)
+        meta = _metadata(policy.first, len(rows))
+        meta["value"] = policy.value
+        meta["mixture"] = (f"{policy.weight!r} {1 - policy.weight!r}" if fmt == "csv"
+                           else [policy.weight, 1 - policy.weight])
+    else:
+        columns, rows = policy_rows(policy)
+        meta = _metadata(policy, len(rows))
     if fmt == "json":
         return json.dumps({**meta, "columns": columns, "rows": rows}) + "\n", len(rows)
     if fmt != "csv":
@@ -109,10 +128,13 @@ class PolicyFile:
         return steps
 
     def bind(self, mission: m.Mission, max_memory: int | None = None,
-             layout: str = "dense") -> Policy:
+             layout: str = "dense") -> Policy | MixedPolicy:
         """The policy as a table over its planning model of `mission` (built here, in
         `layout`, as `build` takes it). States missing from the file get the fallback rule
-        of `engine.policy.from_entries`."""
+        of `engine.policy.from_entries`. A file with a `policy` column and `mixture` weights
+        is a mixed policy: each component's rows bind as a policy of their own."""
+        if self.columns[:1] == ["policy"]:
+            return self._bind_mixture(mission, max_memory, layout)
         if self.meta.get("model") not in (None, mission.name):
             raise PolicyFileError(f"{self.path}: the policy is for model "
                                   f"{self.meta['model']!r}, not {mission.name!r}")
@@ -130,6 +152,33 @@ class PolicyFile:
                                                  self._choices(compiled, configs),
                                                  difficulty_neighbours(compiled)),
                       self._value())
+
+    def _bind_mixture(self, mission: m.Mission, max_memory: int | None,
+                      layout: str) -> MixedPolicy:
+        weights = self.meta.get("mixture")
+        if isinstance(weights, str):
+            weights = weights.split()
+        try:
+            first, second = (float(w) for w in weights)  # type: ignore[union-attr]
+        except (TypeError, ValueError):
+            first = second = math.nan
+        groups: list[list] = [[], []]
+        for row in self.rows:
+            number = _whole_number(row[0]) if isinstance(row, list) and row else None
+            if number not in (1, 2):
+                first = math.nan
+                break
+            groups[number - 1].append(row[1:])
+        if not (0 < first < 1 and abs(first + second - 1) <= 1e-9 and all(groups)):
+            raise PolicyFileError(f"{self.path}: a mixed policy needs 'mixture: W1 W2' (two "
+                                  "weights in (0, 1) that add up to 1) and rows of policy 1 "
+                                  "and policy 2")
+        meta = {k: v for k, v in self.meta.items() if k != "mixture"}
+        bound = [PolicyFile(self.path, meta, self.columns[1:], rows).bind(mission, max_memory,
+                                                                          layout)
+                 for rows in groups]
+        assert isinstance(bound[0], Policy) and isinstance(bound[1], Policy)
+        return MixedPolicy(bound[0], bound[1], first, self._value())
 
     def _check_rows(self) -> None:
         """Every row a list of one name (or nothing) or whole number per column."""

@@ -228,15 +228,24 @@ def controlled_chain(world: TimedMDP, n_memory: int, prepare: Prepare
     return product, policy_at
 
 
-def evaluate_controller(world: TimedMDP, reward: str, n_memory: int, prepare: Prepare) -> float:
-    """The exact expected total `reward` of the controller in `world`, from its initial
-    state with memory 0 (see `controlled_chain`). A controller without memory is a policy
-    of the world itself (`sweep.evaluate`)."""
+def controller_value(world: TimedMDP, n_memory: int, prepare: Prepare,
+                     query_for: Callable[[TimedMDP, np.ndarray], Query]) -> float:
+    """The exact value, from the initial state with memory 0, of the query
+    `query_for(mdp, world_config)` under the controller: `mdp` is `world` itself (a
+    controller without memory is a policy of the world, `sweep.evaluate`) or its product with
+    the memory (`controlled_chain`), and `world_config[c]` the world configuration of each of
+    its configurations."""
     if n_memory == 1:
         every = np.arange(world.n_configs, dtype=np.int64)
         decide = prepare(every, np.zeros(world.n_configs, dtype=np.int64))
-        return evaluate(world, Query(QueryKind.REWARD, Direction.MAX, END, world.rewards[reward]),
+        return evaluate(world, query_for(world, every),
                         lambda tau: np.asarray(decide(tau)[0], np.int64)).initial_value
     product, policy_at = controlled_chain(world, n_memory, prepare)
-    return evaluate(product, Query(QueryKind.REWARD, Direction.MAX, END, product.rewards[reward]),
+    return evaluate(product, query_for(product, product.factors["config"]),
                     policy_at).initial_value
+
+
+def evaluate_controller(world: TimedMDP, reward: str, n_memory: int, prepare: Prepare) -> float:
+    """The exact expected total `reward` of the controller in `world` (`controller_value`)."""
+    return controller_value(world, n_memory, prepare, lambda mdp, _: Query(
+        QueryKind.REWARD, Direction.MAX, END, mdp.rewards[reward]))

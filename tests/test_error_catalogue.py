@@ -1105,6 +1105,32 @@ CATALOGUE: list[Entry] = [
                                 "objectives, and there is none'", [
         Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
                        "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
+    # ---- policies of multi-objective queries (src/uvcheck/api.py, compiler/policy_file.py) ----
+    Entry("src/uvcheck/api.py", "f'{prop.text} asks for a Pareto front, a policy per vertex: "
+                                "give the second objective a threshold (P>=p) for the one "
+                                "policy that meets it best'", [
+        Case(BASE, cli('multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]) asks for a Pareto '
+                       'front, a policy per vertex: give the second objective a threshold '
+                       '(P>=p) for the one policy that meets it best'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ])',
+                   "--out", "@p.csv"))]),
+    Entry("src/uvcheck/api.py", "f'no policy meets {prop.objectives[1].text}, so {prop.text} "
+                                "has no policy'", [
+        Case(BASE, cli('no policy meets P>=1.5 [ F "home" ], so multi(Rmax=? [ F "end" ], '
+                       'P>=1.5 [ F "home" ]) has no policy'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=1.5 [ F "home" ])',
+                   "--out", "@p.csv"))]),
+    Entry("compiler/policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2' "
+                                     "(two weights in (0, 1) that add up to 1) and rows of "
+                                     "policy 1 and policy 2\"", [
+        Case(BASE, cli("{dir}/p.csv: a mixed policy needs 'mixture: W1 W2' (two weights in "
+                       "(0, 1) that add up to 1) and rows of policy 1 and policy 2"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_write("p.csv", "# format: uvcheck-policy\n# variant: I-AD-FN\n"
+                            "# horizon_steps: 12\n# mixture: 0.5 0.6\n"
+                            "policy,tau,node,level.shelf,difficulty,action\n"
+                            "1,0,base,0,,stop\n2,0,base,0,,stop\n"))],
+          doc="A file written by `uvcheck policy -p 'multi(...)'` whose weights were edited."),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]

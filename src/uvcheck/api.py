@@ -36,7 +36,7 @@ if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alph
     from numpy.random import SeedSequence
 
     from uvcheck.compiler.alpha import AlphaBound
-    from uvcheck.compiler.policies import Policy
+    from uvcheck.compiler.policies import MixedPolicy, Policy
     from uvcheck.engine.multi import Mixture, Vertex
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
@@ -478,7 +478,7 @@ class PolicyResult:
     """An optimal policy, and where it was written."""
 
     mission: m.Mission
-    policy: Policy
+    policy: Policy | MixedPolicy
     horizon_seconds: float
     alpha: AlphaBound | None
     rows: int | None = None
@@ -493,14 +493,21 @@ class PolicyResult:
 def optimal_policy(path: str | Path, horizon: str | float | None = None,
                    alpha: str | tuple | None = None, variant: str | None = None,
                    max_memory: str | int | None = None, out: str | Path | None = None,
-                   layout: str = "auto") -> PolicyResult:
-    """The optimal policy of R{"reward"}max=? [ F "end" ] (written to `out` if given: CSV,
-    or JSON for a .json name; docs/policies.md), solved in `layout` (as in `check`)."""
+                   layout: str = "auto", prop: str | None = None) -> PolicyResult:
+    """The optimal policy of `prop` (a property's text; default R{"reward"}max=? [ F "end" ])
+    (written to `out` if given: CSV, or JSON for a .json name; docs/policies.md), solved in
+    `layout` (as in `check`)."""
     from uvcheck.compiler.policies import optimal_policy as solve_policy
     clock = time.perf_counter()
-    job = prepare(path, horizon, alpha, variant, max_memory)
-    policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory,
-                          compiled=job.build(layout))
+    job = prepare(path, horizon, alpha, variant, max_memory,
+                  properties=(prop,) if prop is not None else ())
+    asked = job.properties[0] if prop is not None else None
+    policy: Policy | MixedPolicy
+    if asked is not None and asked.operator == "multi":
+        policy = _constrained_policy(job.build(layout), asked)
+    else:
+        policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory,
+                              compiled=job.build(layout), prop=asked)
     result = PolicyResult(job.mission, policy, job.horizon_seconds, job.alpha)
     result.timings["solve"] = time.perf_counter() - clock
     if out is not None:
@@ -509,6 +516,20 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
         result.path = Path(out)
         result.timings["write"] = time.perf_counter() - clock
     return result
+
+
+def _constrained_policy(compiled: CompiledModel, prop: m.Property):
+    """The (possibly mixed) optimal policy of a constrained `multi` query."""
+    from uvcheck.compiler.policies import constrained_policy
+    if prop.objectives[1].threshold is None:
+        raise UsageError(f"{prop.text} asks for a Pareto front, a policy per vertex: give "
+                         "the second objective a threshold (P>=p) for the one policy that "
+                         "meets it best")
+    policy = constrained_policy(compiled, prop)
+    if policy is None:
+        raise UsageError(f"no policy meets {prop.objectives[1].text}, so {prop.text} has no "
+                         "policy")
+    return policy
 
 
 def write_policy(path: str | Path, policy) -> int:
@@ -541,7 +562,9 @@ class SimulationReport:
     memory: int  # controller memory values (1: memoryless)
     notes: tuple[str, ...] = ()
     timings: dict[str, float] = field(default_factory=dict)
-    policy: Policy | None = None  # when a policy was executed
+    policy: Policy | MixedPolicy | None = None  # when a policy was executed
+    # with home=True: frequency of ending at home, its standard error, the exact probability
+    home: dict | None = None
 
     def as_dict(self) -> dict:
         data = {"model": self.mission.name, "file": self.mission.source, "world": self.world,
@@ -556,6 +579,8 @@ class SimulationReport:
                 "policy_value": self.policy_value, "fallbacks": self.fallbacks,
                 "fallback_runs": self.fallback_runs, "controller_memory": self.memory,
                 "notes": list(self.notes), "timings_seconds": self.timings}
+        if self.home is not None:
+            data["home"] = self.home
         return data
 
 
@@ -565,16 +590,19 @@ def simulate(path: str | Path, horizon: str | float | None = None,
              baseline: bool = False, target_level: int | None = None,
              policy_file: str | Path | None = None, exact: bool = True,
              max_memory: str | int | None = None, policy_out: str | Path | None = None,
-             histogram: str | Path | None = None, layout: str = "auto") -> SimulationReport:
+             histogram: str | Path | None = None, layout: str = "auto",
+             home: bool = False) -> SimulationReport:
     """Execute a policy (the optimal one of `variant`, the one in `policy_file`, or the
     baseline) `runs` times in the world model (default I-AD-FN) of the same mission, and
     compute its exact expected value there (mission model §5). The executed policy is
     written to `policy_out` and a histogram of the rewards (PNG) to `histogram`, if given.
-    An optimal policy is solved in `layout` (as in `check`); the same policy either way."""
+    An optimal policy is solved in `layout` (as in `check`); the same policy either way.
+    With `home`, also how often the executions ended at home (stopped at the start node)
+    and, unless `exact` is off, the exact probability of that (`SimulationReport.home`)."""
     import numpy as np
 
     from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
-    from uvcheck.compiler.execution import Executor, exact_value
+    from uvcheck.compiler.execution import Executor, exact_home, exact_value
     from uvcheck.compiler.policies import optimal_policy as solve_policy
     from uvcheck.compiler.policy_file import load_policy
     from uvcheck.compiler.simulator import simulate as run_simulation
@@ -611,27 +639,43 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         model = WorldModel.of(mission, steps, model.variant, budget, policy.compiled)
     notes += list(model.notes)
     _guard_simulation(model.arrays, runs, budget)
-    controller = (Baseline(model, target_level) if policy is None
-                  else TranslatedPolicy(model, policy))
+    # (controller, probability): one, or the two components of a mixed policy
+    parts = ([(Baseline(model, target_level), 1.0)] if policy is None
+             else [(TranslatedPolicy(model, p), w) for p, w in _components(policy)])
     timings["policy"] = time.perf_counter() - clock
     clock = time.perf_counter()
-    sim = run_simulation(model.arrays, Executor(controller), runs,
-                         np.random.default_rng(seed))
+    rng = np.random.default_rng(seed)
+    sims, homes = [], []
+    for (controller, _), count in zip(parts, _split_runs(runs, [w for _, w in parts], rng)):
+        if count:
+            executor = Executor(controller)
+            sims.append(run_simulation(model.arrays, executor, count, rng))
+            homes.append(executor.home)
+    sim = _merged(sims)
     timings["simulate"] = time.perf_counter() - clock
-    value = None
+    value, home_exact = None, None
     if exact:
         clock = time.perf_counter()
         try:
-            value = exact_value(controller)
+            value = sum(w * exact_value(c) for c, w in parts)
+            home_exact = sum(w * exact_home(c) for c, w in parts) if home else None
             timings["exact"] = time.perf_counter() - clock
         except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
+    description = parts[0][0].description
+    if len(parts) == 2:
+        assert policy is not None  # only a mixed policy has two parts
+        description = (f"mixture of two {policy.variant} policies (weights "
+                       f"{parts[0][1]:.6g} and {parts[1][1]:.6g}, drawn at the start)")
     report = SimulationReport(
-        mission, model.variant.name, controller.description,
+        mission, model.variant.name, description,
         policy.variant.name if policy is not None else None, job.horizon_seconds, steps,
         job.alpha, seed, sim.rewards, sim.summary(), value,
         policy.value if policy is not None else None, int(sim.fallbacks.sum()),
-        int((sim.fallbacks > 0).sum()), controller.n_memory, tuple(notes), timings, policy)
+        int((sim.fallbacks > 0).sum()), max(c.n_memory for c, _ in parts), tuple(notes),
+        timings, policy)
+    if home:
+        report.home = _home_summary(np.concatenate(homes), home_exact)
     if policy_out is not None:
         write_policy(policy_out, policy)
     if histogram is not None:
@@ -639,6 +683,41 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         with writing(histogram):
             write_atomic(histogram, histogram_png(report))
     return report
+
+
+def _components(policy) -> list:
+    """(policy, probability) of each deterministic policy a policy mixes."""
+    from uvcheck.compiler.policies import MixedPolicy
+    return list(policy.components) if isinstance(policy, MixedPolicy) else [(policy, 1.0)]
+
+
+def _split_runs(runs: int, weights: list[float], rng) -> list[int]:
+    """How many executions follow each component: all of them for one (no draw, so a seed
+    gives the same numbers as ever), a binomial draw for two."""
+    if len(weights) == 1:
+        return [runs]
+    first = int(rng.binomial(runs, weights[0]))
+    return [first, runs - first]
+
+
+def _merged(sims):
+    """The executions of the components as one simulation."""
+    if len(sims) == 1:
+        return sims[0]
+    import numpy as np
+
+    from uvcheck.compiler.simulator import Simulation
+    return Simulation(*(np.concatenate([getattr(s, f) for s in sims])
+                        for f in ("rewards", "final_tau", "actions", "fallbacks")))
+
+
+def _home_summary(ended_home, exact: float | None) -> dict:
+    """How often the executions ended at home, its standard error, and the exact value."""
+    import numpy as np
+    n = len(ended_home)
+    frequency = float(np.mean(ended_home))
+    return {"frequency": frequency,
+            "standard_error": math.sqrt(frequency * (1 - frequency) / n), "exact": exact}
 
 
 def _check_simulation_options(runs, seed, baseline, variant, policy_file, target_level,

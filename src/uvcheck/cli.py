@@ -400,13 +400,15 @@ def _horizon_options(command):
 @click.option("--out", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE", help="Policy file to write: CSV, or JSON for a .json name.")
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
+@click.option("--property", "-p", "prop", metavar="PROP", help="The property whose optimal "
+              "policy to write (default: R{\"reward\"}max=? [ F \"end\" ]).")
 @_layout_option
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable summary on stdout.")
-def policy_command(model, horizon, alpha, variant, out, max_memory, layout, as_json):
+def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                max_memory=max_memory, out=out, layout=layout)
+                                max_memory=max_memory, out=out, layout=layout, prop=prop)
     policy, mission = result.policy, result.mission
     for note in policy.compiled.notes:
         click.echo(note, err=True)
@@ -424,8 +426,21 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, layout, as_j
         f"variant     {policy.variant.name}",
         f"horizon     {result.horizon_seconds:g} s = {result.horizon_steps} steps of "
         f"{mission.time_step:g} s" + _alpha_note(result.alpha),
-        f"value       {_format_value(policy.value)}   R{{\"reward\"}}max=? [ F \"end\" ]",
-        f"policy      {result.rows:,} states reachable under the policy -> {result.path}"]))
+        f"value       {_format_value(policy.value)}   "
+        + (policy.prop.text if policy.prop is not None else 'R{"reward"}max=? [ F "end" ]'),
+        f"policy      {result.rows:,} states reachable under the policy -> {result.path}"]
+        + _mixture_note(policy)))
+
+
+def _mixture_note(policy) -> list[str]:
+    from uvcheck.compiler.policies import MixedPolicy
+    if not isinstance(policy, MixedPolicy):
+        return []
+    first, second = (math.nan if p.value is None else p.value
+                     for p in (policy.first, policy.second))
+    return [f"randomised  policy 1 with probability {policy.weight:.6g} (value "
+            f"{_format_value(first)}), else policy 2 (value {_format_value(second)}), drawn "
+            "once at the start"]
 
 
 @main.command("simulate", epilog=SIMULATE_EXAMPLES)
@@ -452,15 +467,17 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, layout, as_j
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
 @_layout_option
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
+@click.option("--home", is_flag=True, help="Also report how often the mission ended at home "
+              "(stopped at the start node) and the exact probability of that.")
 def simulate_command(model, horizon, alpha, variant, world, policy_file, baseline,
                      target_level, runs, seed, no_exact, histogram, policy_out, max_memory,
-                     layout, as_json):
+                     layout, as_json, home):
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
-                          policy_out=policy_out, histogram=histogram, layout=layout)
+                          policy_out=policy_out, histogram=histogram, layout=layout, home=home)
     for note in report.notes:
         click.echo(note, err=True)
     if as_json:
@@ -491,6 +508,13 @@ def _simulation_text(report) -> str:
     if report.policy_value is not None:
         lines.append(f"policy      {report.policy_value:.4f}   the policy model's own optimal "
                      "value")
+    if report.home is not None:
+        home = report.home
+        line = (f"home        {home['frequency']:.4f} ± {home['standard_error']:.4f} of the "
+                "runs ended at home (stopped at the start node)")
+        if home["exact"] is not None:
+            line += f"; exact {home['exact']:.4f}"
+        lines.append(line)
     lines.append(f"fallbacks   {report.fallbacks} decisions in {report.fallback_runs} runs")
     t = report.timings
     lines.append("time        " + "   ".join(f"{k} {v:.3f} s" for k, v in t.items()))
