@@ -279,7 +279,15 @@ class BoolOp:
     pos: Pos
 
 
-BoolExpr = BoolConst | LabelRef | AtNode | LevelCmp | DifficultyCmp | TimeCmp | Not | BoolOp
+@dataclass(frozen=True)
+class NestedObjective:
+    """A P or R operator written inside a formula (refused by the checker)."""
+
+    pos: Pos
+
+
+BoolExpr = (BoolConst | LabelRef | AtNode | LevelCmp | DifficultyCmp | TimeCmp | Not | BoolOp
+            | NestedObjective)
 
 
 @dataclass(frozen=True)

@@ -701,6 +701,10 @@ class _FormulaResolver:
         return result
 
     def _formula(self, expr: ast.BoolExpr) -> m.Formula:
+        if isinstance(expr, ast.NestedObjective):
+            raise ModelError("a P or R operator inside a formula is not supported: a property "
+                             "is one P or R operator over a path formula (F, G, U, C) of state "
+                             "formulas, or multi(...) of two such properties", expr.pos)
         if isinstance(expr, ast.BoolConst):
             return m.Const(expr.value)
         if isinstance(expr, ast.LabelRef):

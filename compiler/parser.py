@@ -331,6 +331,10 @@ class _ToAst(Transformer):
         return ast.Duration(ast.Number(float(amount), self._tok(amount)), str(unit),
                             self._tok(amount))
 
+    @v_args(meta=True)
+    def nested_objective(self, meta, children):
+        return ast.NestedObjective(self._p(meta))
+
     # ---- boolean expressions
     @v_args(meta=True)
     def true_(self, meta, children):

@@ -1131,6 +1131,18 @@ CATALOGUE: list[Entry] = [
                             "policy,tau,node,level.shelf,difficulty,action\n"
                             "1,0,base,0,,stop\n2,0,base,0,,stop\n"))],
           doc="A file written by `uvcheck policy -p 'multi(...)'` whose weights were edited."),
+    Entry("compiler/checker.py", "'a P or R operator inside a formula is not supported: a "
+                                 "property is one P or R operator over a path formula (F, G, "
+                                 "U, C) of state formulas, or multi(...) of two such "
+                                 "properties'", [
+        Case(BASE + 'property "p" = Pmax=? [ F P>=0.5 [ F "end" ] ];\n',
+             located("a P or R operator inside a formula is not supported: a property is one "
+                     "P or R operator over a path formula (F, G, U, C) of state formulas, or "
+                     "multi(...) of two such properties"), at="P>=0.5"),
+        Case(BASE + 'label "x" = at base & Rmax=? [ F "end" ];\n',
+             located("a P or R operator inside a formula is not supported: a property is one "
+                     "P or R operator over a path formula (F, G, U, C) of state formulas, or "
+                     "multi(...) of two such properties"), at="Rmax")]),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]
