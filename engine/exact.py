@@ -158,13 +158,15 @@ def _unsafe_mask(query: Query, tau: int, n: int) -> np.ndarray | None:
     return ~np.asarray(query.safe.configs_at(tau), dtype=bool)
 
 
-def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> ExactSolution:
-    """The exact optimal value of `query` at the initial state (see the module docstring).
+def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS,
+                policy: np.ndarray | None = None) -> ExactSolution:
+    """The exact optimal value of `query` at the initial state (see the module docstring);
+    with `policy` (`policy[τ, c]`, local choices), the exact value of that policy instead.
 
     Ties and the policy do not matter for the value, so no policy is kept.
     """
     if query.complement:
-        dual = solve_exact(mdp, query.dual(), max_pairs)
+        dual = solve_exact(mdp, query.dual(), max_pairs, policy)
         return ExactSolution(1 - dual.initial_value, dual.pairs)
     horizon, c = mdp.horizon_steps, mdp.n_configs
     last = horizon if query.upper is None else min(horizon, query.upper)
@@ -217,7 +219,9 @@ def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> Exac
                 values[tau][config] = Fraction(0)
                 continue
             best: Fraction | float | None = None
-            for row in range(starts[config], starts[config + 1]):
+            rows = (range(starts[config], starts[config + 1]) if policy is None
+                    else (int(starts[config] + policy[tau, config]),))
+            for row in rows:
                 if row in home:
                     best = home_value if best is None else better(best, home_value)
                     continue

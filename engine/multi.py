@@ -31,7 +31,8 @@ from .query import END, Direction, Query, QueryKind
 from .sweep import evaluate, solve
 from .timed import TimedMDP
 
-__all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "pareto_front"]
+__all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "objective_query",
+           "objective_value", "pareto_front"]
 
 # The other objective's weight when one is optimised: it only breaks ties among the optima.
 TIE_WEIGHT = 1e-9
@@ -89,10 +90,15 @@ def _query(objectives, weights, home_choices) -> Query:
                  home_choices=home_choices)
 
 
+def objective_query(objective: Objective, home_choices=None) -> Query:
+    """One objective as a sweep query (to evaluate a policy's value of it)."""
+    return _query((objective,), (objective.sense,), home_choices)  # sense² = 1
+
+
 def objective_value(mdp: TimedMDP, objective: Objective, policy: np.ndarray,
                     home_choices=None) -> float:
     """The value of one objective under a deterministic policy (the induced chain)."""
-    query = _query((objective,), (objective.sense,), home_choices)  # sense² = 1
+    query = objective_query(objective, home_choices)
     return evaluate(mdp, query, lambda tau: policy[tau]).initial_value
 
 

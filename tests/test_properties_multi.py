@@ -3,6 +3,7 @@ hand-computed and against Storm's multi-objective engine on the export."""
 from __future__ import annotations
 
 import json
+from fractions import Fraction
 
 import pytest
 from click.testing import CliRunner
@@ -21,7 +22,8 @@ def test_hand_computed_front_and_constrained_optimum(write_model):
     back is (10, 1/4) (a 10 s leg out, then a 10 s leg back). Every other policy lies below
     the segment between them; so the best reward with home at least 1/2 mixes the two with
     weight 2/3 on serving: 20/3."""
-    result = check(write_model(ONE_SHELF), properties=(CONSTRAINED, PARETO))
+    result = check(write_model(ONE_SHELF), properties=(CONSTRAINED, PARETO), exact=True)
+    assert result.exact_values == {CONSTRAINED: Fraction(20, 3)}  # no exact line for a front
     front = [v.values for v in result.multi[PARETO].front]
     assert front == [pytest.approx((10.0, 0.25)), pytest.approx((0.0, 1.0))]
     optimum = result.multi[CONSTRAINED].optimum

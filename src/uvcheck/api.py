@@ -289,7 +289,7 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
                          job.properties, solutions, timings, not_applicable, job.alpha,
                          multi=multi)
     if exact:
-        result.exact_values = _exact_values(compiled, job.properties, values)
+        result.exact_values = _exact_values(compiled, job.properties, values, multi)
     if curve is not None:
         write_curve(curve, result)
     if pareto is not None:
@@ -448,12 +448,44 @@ def _with_home_end(size: ModelSize, properties) -> ModelSize:
     return ModelSize(size.states + 1, size.choices + 1, size.transitions + 1)
 
 
-def _exact_values(compiled: CompiledModel, properties, answered) -> dict:
+def _exact_values(compiled: CompiledModel, properties, answered, multi=None) -> dict:
     """Each answered property again, in exact rational arithmetic (TooLargeForExact, a
-    BudgetError, beyond the exact mode's size)."""
+    BudgetError, beyond the exact mode's size); a constrained multi-objective query's
+    optimum from the exact values of its policies (`_exact_optimum`; a front has none)."""
     from uvcheck.engine.exact import solve_exact
-    return {p.name: solve_exact(compiled.mdp, compiled.query(p)).initial_value
-            for p in properties if p.name in answered and p.operator != "multi"}
+    exact = {}
+    for prop in properties:
+        if prop.name not in answered:
+            continue
+        if prop.operator != "multi":
+            exact[prop.name] = solve_exact(compiled.mdp, compiled.query(prop)).initial_value
+        elif multi and multi[prop.name].optimum is not None:
+            exact[prop.name] = _exact_optimum(compiled, prop, multi[prop.name].optimum)
+    return exact
+
+
+def _exact_optimum(compiled: CompiledModel, prop: m.Property, optimum):
+    """The optimum of a constrained query in rational arithmetic: the policies the float
+    search found, evaluated exactly, mixed with the weight that meets the bound exactly."""
+    from uvcheck.compiler.labels import objectives_of, property_uses_home
+    from uvcheck.engine.exact import rational, solve_exact
+    from uvcheck.engine.multi import objective_query
+    home = compiled.home_choices() if property_uses_home(prop) else None
+    objectives = objectives_of(prop, compiled.mdp.rewards)
+
+    def values(vertex):
+        return [solve_exact(compiled.mdp, objective_query(o, home), policy=vertex.policy)
+                .initial_value for o in objectives]
+
+    low = values(optimum.first)
+    if optimum.first is optimum.second or optimum.weight >= 1.0:
+        return low[0]
+    high = values(optimum.second)
+    threshold = prop.objectives[1].threshold
+    assert threshold is not None
+    bound = rational(threshold.value)
+    weight = (high[1] - bound) / (high[1] - low[1])
+    return weight * low[0] + (1 - weight) * high[0]
 
 
 def export_prism(source: CheckResult | Job, path: str | Path) -> tuple[Path, Path]:
