@@ -94,3 +94,16 @@ def test_a_hand_computed_mixture(write_model, tmp_path):
     assert isinstance(policy, MixedPolicy)
     assert policy.weight == pytest.approx(2 / 3)
     assert (policy.first.value, policy.second.value) == pytest.approx((10.0, 0.0))
+
+
+def test_policy_json_names_the_property_and_the_mixture(two_shelves, tmp_path):
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+    run = CliRunner().invoke(main, ["policy", str(two_shelves), "-T", "3min", "-p", CONSTRAINED,
+                                    "--out", str(tmp_path / "m.csv"), "--json"],
+                             catch_exceptions=False)
+    data = json.loads(run.output)
+    assert data["property"] == CONSTRAINED
+    assert sum(data["mixture"]) == pytest.approx(1.0)
+    assert len(data["component_values"]) == 2

@@ -419,7 +419,7 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
                                "horizon_steps": result.horizon_steps,
                                "alpha": list(result.alpha.alpha) if result.alpha else None,
                                "value": policy.value, "rows": result.rows,
-                               "out": str(result.path)}, indent=2))
+                               "out": str(result.path), **_mixture_json(policy)}, indent=2))
         return
     click.echo("\n".join([
         f"model       {mission.name}  ({mission.source})",
@@ -430,6 +430,16 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
         + (policy.prop.text if policy.prop is not None else 'R{"reward"}max=? [ F "end" ]'),
         f"policy      {result.rows:,} states reachable under the policy -> {result.path}"]
         + _mixture_note(policy)))
+
+
+def _mixture_json(policy) -> dict:
+    """`policy --json`: the property, and a mixed policy's weights and components' values."""
+    from uvcheck.compiler.policies import MixedPolicy
+    data: dict = {} if policy.prop is None else {"property": policy.prop.text}
+    if isinstance(policy, MixedPolicy):
+        data["mixture"] = [policy.weight, 1 - policy.weight]
+        data["component_values"] = [policy.first.value, policy.second.value]
+    return data
 
 
 def _mixture_note(policy) -> list[str]:
