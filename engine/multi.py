@@ -9,8 +9,8 @@ tosses a coin at the start between two policies achieves the mix of their values
 upper-right boundary — the Pareto front — is the polyline through the vertices. They are
 found by the dichotomic method: between two known vertices, the weights normal to the
 segment joining them either give a vertex beyond the segment, or prove that it lies on the
-front. Each vertex costs one sweep and one evaluation per objective, so this scales with the
-sweep (no linear program over the states).
+front. Each vertex costs one sweep and one evaluation, so this scales with the sweep (no
+linear program over the states).
 
 A constrained optimum — the best first objective with the second at least (or at most) a
 bound — lies on the front: at a vertex, or on a segment, where it mixes the segment's two
@@ -103,10 +103,18 @@ def objective_value(mdp: TimedMDP, objective: Objective, policy: np.ndarray,
 
 
 def _vertex(mdp: TimedMDP, objectives, weights, home_choices) -> Vertex:
+    """The optimal policy of the weighted sum and its two values: the one of smaller weight
+    evaluated, the other from the weighted optimum (divided by a weight of at least half
+    the total, so no precision is lost) — one sweep fewer than evaluating both."""
     solution = solve(mdp, _query(objectives, weights, home_choices), keep_policy=True)
     assert solution.policy is not None
     policy = solution.policy
-    values = tuple(objective_value(mdp, o, policy, home_choices) for o in objectives)
+    small = 0 if weights[0] < weights[1] else 1
+    large = 1 - small
+    values = [0.0, 0.0]
+    values[small] = objective_value(mdp, objectives[small], policy, home_choices)
+    rest = solution.initial_value - weights[small] * objectives[small].sense * values[small]
+    values[large] = rest / (weights[large] * objectives[large].sense)
     return Vertex((values[0], values[1]), policy, weights)
 
 

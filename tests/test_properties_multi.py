@@ -58,7 +58,8 @@ def test_the_command_line_prints_the_front_and_the_mixture(write_model, tmp_path
     run = CliRunner().invoke(main, ["check", str(path), "-q", "--json", "-p", CONSTRAINED,
                                     "-p", PARETO], catch_exceptions=False)
     data = json.loads(run.output)
-    assert data["multi"][PARETO]["front"] == [[10.0, 0.25], [0.0, 1.0]]
+    front = data["multi"][PARETO]["front"]
+    assert [pytest.approx(v) for v in front] == [[10.0, 0.25], [0.0, 1.0]]
     assert data["multi"][CONSTRAINED]["weight_of_first"] == pytest.approx(2 / 3)
     assert data["values"][PARETO] is None
 
