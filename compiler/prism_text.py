@@ -21,21 +21,26 @@ def property_name(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_]+", "_", name).strip("_") or "property"
 
 
-def property_line(prop: m.Property, formula, horizon_steps: int) -> str:
+def property_line(prop: m.Property, formula, horizon_steps: int,
+                  undrawn: str | None = None) -> str:
     """`"name": R{"reward"}max=? [ F expr ]`, with `formula` turning a Formula into text.
 
     Each PRISM step of the export is one action, so a time bound is written through the
     step counter t (`F<=k phi` is `(!done & t<=k) U (phi & (done | t<=k))`: a state within
     the bound, or an end state the mission entered by a decision within it), and `C<=k`
     as the reward structure of the choices that finish by step k (`cumulative_structure`).
+    `undrawn`: the export's state before the start's difficulty is drawn (None: it has
+    none), which the mission model does not have: U, G and bounded F pass over it.
     """
-    return f'"{property_name(prop.name)}": {objective_text(prop, formula, horizon_steps)}'
+    return (f'"{property_name(prop.name)}": '
+            f'{objective_text(prop, formula, horizon_steps, undrawn)}')
 
 
-def objective_text(prop: m.Property, formula, horizon_steps: int) -> str:
+def objective_text(prop: m.Property, formula, horizon_steps: int,
+                   undrawn: str | None = None) -> str:
     """The property without its name: `Pmax=? [ ... ]`, `P>=0.9 [ ... ]`, `multi(..., ...)`."""
     if prop.operator == "multi":
-        return "multi(" + ", ".join(objective_text(o, formula, horizon_steps)
+        return "multi(" + ", ".join(objective_text(o, formula, horizon_steps, undrawn)
                                     for o in prop.objectives) + ")"
     reward = ""
     if prop.kind is QueryKind.REWARD:
@@ -44,29 +49,39 @@ def objective_text(prop: m.Property, formula, horizon_steps: int) -> str:
         bound = f"{prop.threshold.op.value}{number(prop.threshold.value)}"
     else:
         bound = f"{prop.direction}=?"
-    return f"{prop.kind}{reward}{bound} [ {path(prop, formula)} ]"
+    return f"{prop.kind}{reward}{bound} [ {path(prop, formula, undrawn)} ]"
 
 
-def path(prop: m.Property, formula) -> str:
+def path(prop: m.Property, formula, undrawn: str | None = None) -> str:
     """The path formula of `prop` in PRISM's language (see `property_line`)."""
-    target = formula(prop.target)
     if prop.operator == "C":
         return "F done"
+    target = formula(prop.target)
+    if prop.operator == "F" and prop.bound is None:
+        return f"F {target}"  # as ever (an end state cannot be the undrawn one)
+    # the undrawn state satisfies no target and every safe side
+    reached = target if undrawn is None else f"({target} & !{undrawn})"
+    if prop.operator == "G":
+        failed = f"!{target}" if undrawn is None else f"(!{target} & !{undrawn})"
     bound = prop.bound
     if bound is None:
         if prop.operator == "U":
-            return f"{formula(prop.safe)} U {target}"
-        return f"{prop.operator} {target}"
+            safe = formula(prop.safe) if undrawn is None else \
+                f"({formula(prop.safe)} | {undrawn})"
+            return f"{safe} U {reached}"
+        return f"G {target}" if undrawn is None else f"G ({target} | {undrawn})"
     k = bound.upper
     within = f"(done | t<={k})"
     if prop.operator == "U":
-        return f"({formula(prop.safe)} & !done & t<={k}) U ({target} & {within})"
+        safe = formula(prop.safe) if undrawn is None else f"({formula(prop.safe)} | {undrawn})"
+        return f"({safe} & !done & t<={k}) U ({reached} & {within})"
     if prop.operator == "G":  # not (F<=k not phi)
-        return f"!((!done & t<={k}) U (!{target} & {within}))"
+        return f"!((!done & t<={k}) U ({failed} & {within}))"
     if bound.lower > 0:
-        reached = f"(({target} & !done & t>={bound.lower} & t<={k}) | (done & {target}))"
+        reached = (f"(({reached} & !done & t>={bound.lower} & t<={k}) | "
+                   f"(done & {target}))")
     else:
-        reached = f"({target} & {within})"
+        reached = f"({reached} & {within})"
     return f"(!done & t<={k}) U {reached}"
 
 
@@ -118,7 +133,8 @@ class ExportBase:
             items = self.reward_items(structure) or ["  true : 0;"]
             lines += ["", f'rewards "{structure}"'] + items + ["endrewards"]
         lines += self._cumulative_structures(properties)
-        props = "\n".join(property_line(p, self.formula, self.horizon_steps)
+        undrawn = f"(d={self.n_difficulties})" if self.start_draws else None
+        props = "\n".join(property_line(p, self.formula, self.horizon_steps, undrawn)
                           for p in properties) + "\n"
         return "\n".join(lines) + "\n", props
 

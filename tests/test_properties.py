@@ -248,3 +248,38 @@ def test_the_curve_is_drawn_as_a_picture(models, tmp_path):
     picture = tmp_path / "curve.png"
     check(models / "uv_tiny.uvm", horizon="1min", curve=picture)
     assert picture.read_bytes().startswith(b"\x89PNG")
+
+
+START_DRAW_PROPERTIES = (
+    'Pmax=? [ difficulty = bad U level a >= 1 ]',
+    'Pmin=? [ G !(difficulty = bad) ]',
+    'Pmax=? [ G<=30s difficulty = good | !at dock ]',
+    'Pmax=? [ F<=30s !(difficulty = good) ]',
+    'Pmax=? [ F[10s,30s] at dock & difficulty = bad ]',
+    'Pmax=? [ difficulty = bad U<=40s level a >= 1 ]',
+    'Pmax=? [ G<=30s !"home" ]',
+    'R{"reward"}max=? [ C<=40s ]',
+)
+
+
+TOUR_START_DRAW_PROPERTIES = tuple(p for p in START_DRAW_PROPERTIES if "level" not in p)
+
+
+@pytest.mark.storm
+@pytest.mark.parametrize("variant, properties", [
+    ("I-AD-FN", START_DRAW_PROPERTIES), ("S-ST-FN", START_DRAW_PROPERTIES),
+    ("I-AD-TSP", TOUR_START_DRAW_PROPERTIES)])
+def test_a_start_that_draws_its_difficulty_agrees_with_storm(write_model, tmp_path, variant,
+                                                             properties):
+    """The export draws the start's difficulty in an extra first state, which the mission
+    model does not have: U, G and bounded F pass over it (`prism_text.path`)."""
+    stormpy = pytest.importorskip("stormpy")
+    result = check(write_model(START_AT_TASK), horizon="2min", variant=variant,
+                   properties=properties)
+    model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
+                                                               result.properties)
+    values, counts = _storm(stormpy, tmp_path, model_text, props_text)
+    for prop, theirs in zip(result.properties, values):
+        assert result.values[prop.name] == pytest.approx(theirs, rel=1e-6, abs=1e-9), prop.text
+    size = result.size
+    assert size is not None and (size.states, size.choices, size.transitions) == counts
