@@ -65,7 +65,9 @@ def test_cli_generate_writes_a_complete_model(tmp_path):
     text = out.read_text()
     assert text.count("\n  task ") == 20 and text.count("distribution d_") == 20
     assert re.search(r'^model "lib" \{ time_step = 5 s; horizon = \d+ min; \}$', text, re.M)
-    assert 'include "uv_distributions.uvm";' in text and "planner { model = I-ST-TSP; }" in text
+    # no library beside it: the model carries the UV library whole, so it solves there
+    assert "include" not in text and "service uv {" in text
+    assert "planner { model = I-ST-TSP; }" in text
 
 
 # name: (nodes, two-way edges written with "--", tasks) of the shipped generated maps

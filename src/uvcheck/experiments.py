@@ -29,6 +29,7 @@ import numpy as np
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.files import write_atomic, writing
+from uvcheck.shipped import shipped_model
 
 if TYPE_CHECKING:
     from uvcheck.compiler.alpha import AlphaBound
@@ -116,13 +117,6 @@ class Table1:
 _NOT_AVAILABLE = (BudgetError, ModelError)
 
 
-def _default_map(name: str) -> Path:
-    here = Path("models") / name
-    if here.exists():
-        return here
-    return Path(__file__).resolve().parent.parent / "models" / name
-
-
 def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
            full: str | Path | None = None, max_memory: str | int | None = None,
            exact: bool = True, progress: Callable[[str], None] | None = None,
@@ -144,8 +138,8 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     if runs < 2:
         raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
     started = time.perf_counter()
-    paths = {"P": Path(partial) if partial else _default_map(MAPS[0][1]),
-             "F": Path(full) if full else _default_map(MAPS[1][1])}
+    paths = {"P": Path(partial) if partial else shipped_model(MAPS[0][1]),
+             "F": Path(full) if full else shipped_model(MAPS[1][1])}
     cells: dict[tuple[str, str, int], Cell] = {}
     missions = {conn: load(paths[conn]) for conn, _ in MAPS}
     own = {(conn, b): prepare(missions[conn], alpha=alpha, max_memory=max_memory)

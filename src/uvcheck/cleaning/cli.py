@@ -14,6 +14,7 @@ import click
 from uvcheck.files import write_atomic
 from uvcheck.maps.cli import check_duration, check_planner
 from uvcheck.maps.generate import generate_floor
+from uvcheck.maps.library import library_include
 
 from .archetypes import assign_archetypes
 from .floors import SPEED, small_floor
@@ -49,8 +50,9 @@ def figure_command(out):
 @click.option("--planner", default="I-ST-TSP", show_default=True, callback=check_planner)
 @click.option("--horizon", default=None, callback=check_duration,
               help="default time bound (default: about alpha1 = 1)")
-@click.option("--include", default=LIBRARY_FILE, show_default=True,
-              help="library path written in the include line")
+@click.option("--include", default=None,
+              help="library path written in the include line (default: found next to the "
+                   "output or one folder up, else the library is written whole)")
 @click.option("--out", required=True, type=click.Path(dir_okay=False))
 @click.option("--plot", "plot_path", default=None, type=click.Path(dir_okay=False))
 def model_command(floor, rooms, seed, planner, horizon, include, out, plot_path):
@@ -58,6 +60,7 @@ def model_command(floor, rooms, seed, planner, horizon, include, out, plot_path)
     m = small_floor() if floor == "small" else generate_floor(floor, rooms, seed, SPEED)
     m.name = Path(out).stem  # the model is named after its file
     assignment = assign_archetypes(m.tasks, seed)
+    include = library_include(out, LIBRARY_FILE, include)
     text = cleaning_model(m, assignment, planner=planner, include=include,
                           horizon=horizon, comments=_comments(m, seed))
     write_atomic(out, text)

@@ -11,6 +11,8 @@ import numpy as np
 
 from uvcheck import uvm_writer as uvm
 from uvcheck.errors import DomainInputError
+from uvcheck.maps.library import CLEANING_LIBRARY as LIBRARY_FILE
+from uvcheck.maps.library import whole
 from uvcheck.maps.map_text import Tasks, model_text
 from uvcheck.maps.model import TopoMap
 from uvcheck.maps.tour import alpha1_horizon
@@ -18,7 +20,6 @@ from uvcheck.maps.tour import alpha1_horizon
 from .archetypes import ARCHETYPES, DIRTINESS
 from .durations import LEVELS, transition_distribution, transitions
 
-LIBRARY_FILE = "cleaning_library.uvm"
 TIME_STEP = "10 s"  # cleaning steps last minutes; 10 s keeps corridor hops (~8 s) honest
 
 
@@ -66,10 +67,11 @@ def expected_vacuum_seconds(archetype: str) -> float:
 
 
 def cleaning_model(m: TopoMap, assignment: dict[str, str], *, planner: str,
-                   include: str = LIBRARY_FILE, horizon: str | None = None,
+                   include: str | None = LIBRARY_FILE, horizon: str | None = None,
                    time_step: str = TIME_STEP, comments: tuple[str, ...] = (),
                    properties: tuple[str, ...] | None = None) -> str:
-    """A complete cleaning model of ``m``, each task room using its assigned archetype.
+    """A complete cleaning model of ``m``, each task room using its assigned archetype;
+    with ``include=None`` the library is written whole into it instead of included.
 
     >>> from uvcheck.cleaning.floors import small_floor
     >>> from uvcheck.cleaning.archetypes import assign_archetypes
@@ -89,5 +91,7 @@ def cleaning_model(m: TopoMap, assignment: dict[str, str], *, planner: str,
                           *properties,
                           'property "p_all_vacuumed" = Pmax=? [ F "all_vacuumed" ];')
     return model_text(m, model_name=m.name, time_step=time_step, horizon=horizon,
-                      includes=(include,), tasks=Tasks("cleaning", assignment),
+                      includes=(include,) if include else (),
+                      declarations="" if include else whole(LIBRARY_FILE, library_text()),
+                      tasks=Tasks("cleaning", assignment),
                       planner=planner, properties=properties, comments=comments)

@@ -7,7 +7,6 @@
 """
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
@@ -20,13 +19,14 @@ from uvcheck.files import write_atomic
 from .connect import fully_connected
 from .domains import uv_model
 from .generate import KINDS, generate_floor
+from .library import CLEANING_LIBRARY, UV_LIBRARY, library_include
 from .map_text import map_text
 from .model import TopoMap
 from .strands import DEFAULT_SPEED, import_strands
 from .tour import quick_tour
 
 DOMAINS = ("uv", "cleaning", "map")
-LIBRARIES = {"uv": "uv_distributions.uvm", "cleaning": "cleaning_library.uvm"}
+LIBRARIES = {"uv": UV_LIBRARY, "cleaning": CLEANING_LIBRARY}
 
 maps = click.Group("maps", help="Import, generate and plot topological maps.")
 
@@ -66,7 +66,8 @@ def _model_options(command):
                      help="uv / cleaning: a complete model; map: the map block only"),
         click.option("--include", "include", default=None,
                      help="library path written in the include line (default: found "
-                          "next to the output or one folder up, else the bare file name)"),
+                          "next to the output or one folder up, else the library is "
+                          "written whole)"),
         click.option("--seed", default=1, show_default=True, type=int,
                      help="seed of the per-location difficulty distributions"),
         click.option("--planner", default="I-ST-TSP", show_default=True, callback=check_planner,
@@ -175,7 +176,8 @@ def _write(m: TopoMap, origin: str, *, out, speed, fully_connected_map: bool, do
     m.name = Path(out).stem  # the model is named after its file
     if m.unreachable_tasks():
         raise MapError(f"tasks unreachable from {m.start}: {', '.join(m.unreachable_tasks())}")
-    include = include or _find_library(Path(out), domain)
+    if domain in LIBRARIES:
+        include = library_include(out, LIBRARIES[domain], include)
     text = _model(m, origin, domain, include, seed, planner, time_step, horizon)
     write_atomic(out, text)
     if plot_path:
@@ -196,16 +198,3 @@ def _model(m, origin, domain, include, seed, planner, time_step, horizon) -> str
                               include=include, horizon=horizon,
                               time_step=time_step or TIME_STEP, comments=comments)
     return map_text(m, include, comments)
-
-
-def _find_library(out: Path, domain: str) -> str | None:
-    """The library's path relative to ``out``'s folder if it lies there or one folder up
-    (``models/maps/x.uvm`` -> ``../uv_distributions.uvm``), else its bare file name."""
-    name = LIBRARIES.get(domain)
-    if name is None:
-        return None
-    folder = out.resolve().parent
-    for candidate in (folder / name, folder.parent / name):
-        if candidate.exists():
-            return Path(os.path.relpath(candidate, folder)).as_posix()
-    return name

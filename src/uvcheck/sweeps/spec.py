@@ -25,6 +25,7 @@ from pathlib import Path
 from typing import NoReturn
 
 from uvcheck.errors import Location, UsageError, UvcheckError
+from uvcheck.shipped import models_folder
 
 BASELINE = "baseline"
 SHIPPED_FOLDER = Path(__file__).resolve().parent  # where the package's own specs are
@@ -192,10 +193,12 @@ class _Reader:
 
     def resolve(self, item: str) -> list[Path]:
         """The files `item` names, relative to the spec (a spec shipped with the package:
-        else relative to the current folder, where a source checkout keeps its models)."""
+        else relative to the current folder, where a source checkout keeps its models, else
+        the installed copy of `models/`)."""
         found = self._matches(self.path.parent, item)
         if not found and self.path.parent == SHIPPED_FOLDER:
-            found = self._matches(Path.cwd(), item)
+            found = self._matches(Path.cwd(), item) or self._matches(
+                models_folder().parent, item)  # the folder holding `models/`
         return found
 
     @staticmethod

@@ -15,6 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from uvcheck.errors import UsageError
+from uvcheck.shipped import shipped_model
 
 from . import SHIPPED
 from .runner import SweepResult, run_sweep
@@ -33,8 +34,8 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     if runs < 2:
         raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
     started = time.perf_counter()
-    paths = {"P": Path(partial) if partial else experiments._default_map(experiments.MAPS[0][1]),
-             "F": Path(full) if full else experiments._default_map(experiments.MAPS[1][1])}
+    paths = {"P": Path(partial) if partial else shipped_model(experiments.MAPS[0][1]),
+             "F": Path(full) if full else shipped_model(experiments.MAPS[1][1])}
     spec = table1_spec(paths["P"], paths["F"], runs, seed, max_memory, exact, per_map_bounds)
     with tempfile.TemporaryDirectory(prefix="table1-") as scratch:
         result = run_sweep(spec, out or scratch, scheduler, workers, memory_per_worker,

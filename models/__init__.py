@@ -1,0 +1,2 @@
+"""The shipped models and domain libraries, installed with the package as data
+(``uvcheck.models``; see ``uvcheck.shipped``)."""
