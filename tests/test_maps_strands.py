@@ -296,6 +296,7 @@ def test_default_tasks_leave_out_unreachable_and_no_go_nodes(write, tmp_path):
     result = CliRunner().invoke(main, ["maps", "import", source, "--out", str(out)])
     assert result.exit_code == 0, result.output
     assert result.stderr.splitlines() == [
+        f"note: {source}: start ChargingPoint: the first dock (--start to choose another)",
         f"note: {source}: left out of the tasks, unreachable from ChargingPoint: "
         "ChargingPoint2, no_go_1",
         f"note: {source}: left out of the tasks, no_go nodes: no_go_2"]

@@ -16,6 +16,7 @@ from uvcheck.compiler.variants import Variant
 from uvcheck.errors import MapError
 from uvcheck.files import write_atomic
 
+from .actions import action_times
 from .connect import fully_connected
 from .domains import uv_model
 from .generate import KINDS, generate_floor
@@ -88,18 +89,28 @@ def _model_options(command):
 @click.option("--tasks", default=None,
               help="task nodes: comma-separated names (as in the map or as written) or "
                    "regular expressions (default: all but the start)")
+@click.option("--tasks-tag", default=None,
+              help="task nodes: those tagged TAG (meta.tag or node properties)")
 @click.option("--start", default=None,
               help="start node, as in the map or as written (default: ChargingPoint*, "
-                   "else first)")
+                   "else dock*/charger*, else first)")
+@click.option("--robot-type", default=None,
+              help="keep only the nodes and edges this robot type may use (tmap2 "
+                   "restrictions_planning robot_TYPE, legacy restrictions)")
+@click.option("--action-time", "action_time", multiple=True, metavar="ACTION=DURATION",
+              help="time an edge action adds to its travel, e.g. docking=30s (repeatable); "
+                   "'typical' for the documented times (docs/maps.md)")
 @_model_options
-def import_command(source, tasks, start, **opts):
+def import_command(source, tasks, tasks_tag, start, robot_type, action_time, **opts):
     """Import a STRANDS topological map (legacy YAML or tmap2) as .uvm."""
-    m = import_strands(source, speed=opts["speed"], tasks=tasks, start=start)
-    _echo_notes(source, m)
+    m = import_strands(source, speed=opts["speed"], tasks=tasks, start=start,
+                       robot_type=robot_type, tasks_tag=tasks_tag,
+                       action_times=action_times(action_time))
     try:
         _write(m, f"imported from {m.source}", **opts)
     except MapError as e:
         raise e.located(source) from None
+    _echo_notes(source, m)  # after the output: an error stays one line
 
 
 @maps.command("generate")
@@ -128,12 +139,12 @@ def plot_command(source, out, tour, tasks, title):
     else:
         from .plot import plot_map  # matplotlib only when plotting
         m = import_strands(source, tasks=tasks)
-        _echo_notes(source, m)
         try:
             drawn = _tour(m, tour)
         except MapError as e:
             raise e.located(source) from None
         plot_map(m, out, tour=drawn, title=title)
+        _echo_notes(source, m)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} tasks")
 
 

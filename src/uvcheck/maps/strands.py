@@ -18,21 +18,30 @@ The older tab-indented ``.tmap`` text format is read as well (see ``tmap_text``)
 
 Travel time of an edge = its straight length / speed, where the speed is the robot speed
 capped by the edge's own limit when it has one (> 0): legacy ``top_vel``, tmap2
-``properties`` ``max_speed``/``top_vel`` or a ``config`` entry named ``max_vel_x``/``top_vel``.
+``properties`` ``max_speed``/``top_vel`` or a ``config`` entry named ``max_vel_x``/``top_vel``;
+plus the time its action takes when ``action_times`` gives one (see ``actions``).
+
+``robot_type`` keeps only the nodes and edges that robot may use (see ``restrictions``);
+``tasks_tag`` selects the task nodes by ``meta.tag`` or node ``properties``; a tmap2
+``transformation`` that is not the identity moves the positions into its parent frame.
 """
 from __future__ import annotations
 
 import math
 import re
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import networkx as nx
 
 from uvcheck.errors import FileAccessError, Location, MapError
 
+from . import frames
+from .actions import extra_seconds
 from .model import TopoMap
 from .names import uvm_names
-from .tasks import ALL_BUT_START, choose_start, select_tasks
+from .restrictions import allows, robot_types
+from .tasks import ALL_BUT_START, choose_start, select_tasks, tagged
 from .tmap_text import is_tmap_text, read_tmap_text
 from .yaml_marks import load_marked, place, where
 
@@ -41,16 +50,54 @@ _SPEED_KEYS = ("max_vel_x", "top_vel", "max_speed")
 NO_GO = re.compile(r"no[_-]?go", re.IGNORECASE)  # names of places the robot must not enter
 
 
+@dataclass
+class RawEdge:
+    """An edge as the file gives it: target, own speed limit (m/s), where, action, restriction."""
+
+    target: str
+    speed: float | None
+    mark: tuple
+    action: str | None = None
+    restriction: object = None
+
+
+@dataclass
+class RawNode:
+    """A node as the file gives it (before renaming and filtering)."""
+
+    name: str
+    x: float
+    y: float
+    edges: list[RawEdge]
+    mark: tuple
+    tags: tuple[str, ...] = ()
+    restriction: object = None
+    properties: dict = field(default_factory=dict)
+
+
+@dataclass
+class RawMap:
+    """What a file holds: its nodes, name, format and frame transformation (or None)."""
+
+    nodes: list[RawNode]
+    name: str
+    fmt: str
+    transformation: dict | None = None
+
+
 def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
                    tasks: str | list[str] | None = None,
-                   start: str | None = None) -> TopoMap:
+                   start: str | None = None, *, robot_type: str | None = None,
+                   tasks_tag: str | None = None,
+                   action_times: dict[str, float] | None = None) -> TopoMap:
     """Read a STRANDS topological map file into a ``TopoMap``.
 
     ``tasks`` and ``start`` use the node names of the file or the names they are written
     as (see ``select_tasks``): names that are not valid ``.uvm`` names are renamed
     (``original_names`` keeps them).
     The default tasks (all but the start) leave out nodes the robot cannot reach from the
-    start and ``no_go`` nodes; ``notes`` names them.
+    start and ``no_go`` nodes; ``notes`` names them, and what else the import decided
+    (the start it chose, the restrictions and the frame it applied).
 
     >>> m = import_strands("models/maps/strands_library.yaml", tasks="WayPoint.*")
     >>> m.start, len(m.tasks)
@@ -64,43 +111,113 @@ def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
     except (OSError, UnicodeDecodeError) as e:
         raise FileAccessError(f"cannot read: {e}", Location(path)) from None
     try:
-        return _build(*_read(text, path), path, speed, tasks, start)
+        raw = _read(text, path)
+        return _build(raw, path, speed, tasks, start, robot_type, tasks_tag, action_times or {})
     except MapError as e:
         raise e.located(path) from None
 
 
-def _read(text: str, path: str) -> tuple[list, str, str]:
-    """The raw nodes (see ``_parse_entry``), the map name and the format name of a file."""
+def _read(text: str, path: str) -> RawMap:
+    """The raw nodes (see ``_parse_entry``), name, format and frame of a file."""
     if is_tmap_text(text):
-        return read_tmap_text(text, path), Path(path).stem, ".tmap text"
-    entries, name, fmt = _entries(load_marked(text, path), path)
-    return [_parse_entry(e, path) for e in entries], name, fmt
+        nodes = [RawNode(name, x, y, [RawEdge(*e) for e in edges], mark)
+                 for name, x, y, edges, mark in read_tmap_text(text, path)]
+        return RawMap(nodes, Path(path).stem, ".tmap text")
+    doc = load_marked(text, path)
+    entries, name, fmt = _entries(doc, path)
+    transformation = doc.get("transformation") if isinstance(doc, dict) else None
+    return RawMap([_parse_entry(e, path) for e in entries], name, fmt,
+                  transformation if isinstance(transformation, dict) else None)
 
 
-def _build(raw, name, fmt, path, speed, tasks, start) -> TopoMap:
-    names = [r[0] for r in raw]
-    _check_unique(raw, path)
+def _build(raw: RawMap, path, speed, tasks, start, robot_type, tasks_tag,
+           action_times) -> TopoMap:
+    _check_unique(raw.nodes, path)
+    names = [r.name for r in raw.nodes]
+    known = set(names)
+    for node in raw.nodes:
+        for edge in node.edges:
+            if edge.target not in known:
+                raise MapError(f"edge from {node.name!r} to unknown node {edge.target!r}",
+                               Location(path, *edge.mark))
+    m = TopoMap(raw.name, source=f"{Path(path).name} (STRANDS {raw.fmt} format)")
+    nodes = _restricted(raw.nodes, robot_type, m.notes)
+    names = [r.name for r in nodes]
     rename = uvm_names(names)
-    m = TopoMap(name, source=f"{Path(path).name} (STRANDS {fmt} format)")
     m.original_names = {rename[n]: n for n in names if rename[n] != n}
-    for node_name, x, y, _, _ in raw:
-        m.add_node(rename[node_name], x, y)
-    for node_name, _, _, edges, _ in raw:
-        for target, edge_speed, mark in edges:
-            if target not in rename:
-                raise MapError(f"edge from {node_name!r} to unknown node {target!r}",
-                               Location(path, *mark))
-            if target == node_name:
-                continue  # a self-loop moves nowhere; the language needs time to pass
-            cruise = speed if edge_speed is None else min(speed, edge_speed)
-            seconds = m.distance(rename[node_name], rename[target]) / cruise
-            m.add_edge(rename[node_name], rename[target], seconds)
-    first = choose_start(names, start, rename)
+    positions = _positions(raw, nodes, m.notes)
+    for node, (x, y) in zip(nodes, positions):
+        m.add_node(rename[node.name], x, y)
+    for node in nodes:
+        for edge in node.edges:
+            if edge.target == node.name or edge.target not in rename:
+                continue  # a self-loop moves nowhere; a barred node is out of the map
+            cruise = speed if edge.speed is None else min(speed, edge.speed)
+            seconds = (m.distance(rename[node.name], rename[edge.target]) / cruise
+                       + extra_seconds(edge.action, action_times))
+            m.add_edge(rename[node.name], rename[edge.target], seconds)
+    _note_untimed_actions(nodes, action_times, m.notes)
+    first = choose_start(names, start, rename, m.notes)
     m.start = rename[first]
-    m.tasks = [rename[n] for n in select_tasks(names, tasks, first, rename)]
+    if tasks_tag is not None:
+        if tasks is not None:
+            raise MapError("give --tasks or --tasks-tag, not both")
+        chosen = tagged(nodes, tasks_tag)
+        m.tasks = [rename[n] for n in chosen if n != first]
+    else:
+        m.tasks = [rename[n] for n in select_tasks(names, tasks, first, rename)]
     if tasks is None or tasks == ALL_BUT_START:
         _leave_out_unservable(m, {rename[n] for n in names if NO_GO.search(n)})
     return m
+
+
+def _restricted(nodes: list[RawNode], robot_type: str | None, notes: list[str]) -> list[RawNode]:
+    """The nodes (with their edges) a robot of ``robot_type`` may use; without a type, all,
+    with a note when the map names robot types."""
+    named = set().union(*(robot_types(n.restriction) for n in nodes),
+                        *(robot_types(e.restriction) for n in nodes for e in n.edges))
+    if robot_type is None:
+        if named:
+            notes.append(f"the map restricts nodes or edges to robot types "
+                         f"{', '.join(sorted(named))}; all kept (--robot-type to choose)")
+        return nodes
+    if named and robot_type.removeprefix("robot_") not in named:
+        raise MapError(f"--robot-type {robot_type!r}: the map's robot types are "
+                       f"{', '.join(sorted(named))}")
+    kept = [RawNode(n.name, n.x, n.y, [e for e in n.edges if allows(e.restriction, robot_type)],
+                    n.mark, n.tags, n.restriction, n.properties)
+            for n in nodes if allows(n.restriction, robot_type)]
+    dropped_nodes = len(nodes) - len(kept)
+    dropped_edges = sum(len(n.edges) for n in nodes) - sum(len(n.edges) for n in kept)
+    notes.append(f"robot type {robot_type.removeprefix('robot_')}: left out {dropped_nodes} "
+                 f"node(s) and {dropped_edges} edge(s) its restrictions bar")
+    return kept
+
+
+def _positions(raw: RawMap, nodes: list[RawNode], notes: list[str]) -> list[tuple[float, float]]:
+    """Node positions, moved into the parent frame by a transformation that is not identity."""
+    xy = [(n.x, n.y) for n in nodes]
+    t = raw.transformation
+    if t is None or frames.is_identity(t) or not xy:
+        return xy
+    yaw, dx, dy, flat = frames.yaw_and_offset(t)
+    if not flat:
+        notes.append("the map's transformation tilts out of the floor plane; positions kept "
+                     f"in frame {t.get('child', 'of the map')!r} as written")
+        return xy
+    notes.append(f"positions moved from frame {t.get('child', '?')!r} into "
+                 f"{t.get('parent', '?')!r} by the map's transformation (yaw "
+                 f"{math.degrees(yaw):g} deg, offset {dx:g}, {dy:g} m)")
+    return [(float(a), float(b)) for a, b in frames.to_parent(t, xy)]
+
+
+def _note_untimed_actions(nodes: list[RawNode], action_times: dict, notes: list[str]) -> None:
+    from .actions import family
+    untimed = sorted({str(e.action) for n in nodes for e in n.edges
+                      if family(e.action) and not extra_seconds(e.action, action_times)})
+    if untimed:
+        notes.append(f"edges with actions {', '.join(untimed)} are timed as straight-line "
+                     "travel (--action-time ACTION=DURATION, or typical, adds their time)")
 
 
 def _leave_out_unservable(m: TopoMap, no_go: set[str]) -> None:
@@ -131,8 +248,8 @@ def _entries(doc, path):
                    "(legacy format) or a mapping with 'nodes' (tmap2)", place(path, doc))
 
 
-def _parse_entry(entry, path):
-    """(name, x, y, [(target, speed or None, mark)], mark) of one ``{meta, node}`` entry."""
+def _parse_entry(entry, path) -> RawNode:
+    """The ``RawNode`` of one ``{meta, node}`` entry."""
     node = _field(entry, "node", dict, path, "node entry")
     name = str(_field(node, "name", (str, int), path, "node"))
     position = _field(_field(node, "pose", dict, path, f"node {name!r}"), "position", dict,
@@ -141,12 +258,28 @@ def _parse_entry(entry, path):
     edges = node.get("edges") or []
     if not isinstance(edges, list):
         raise MapError(f"edges of {name!r} must be a list", place(path, node))
-    return name, x, y, [_parse_edge(e, name, path) for e in edges], where(entry)
+    meta = entry.get("meta") if isinstance(entry.get("meta"), dict) else {}
+    tags = meta.get("tag") or []
+    props = node.get("properties") if isinstance(node.get("properties"), dict) else {}
+    return RawNode(name, x, y, [_parse_edge(e, name, path) for e in edges], where(entry),
+                   tuple(str(t) for t in (tags if isinstance(tags, list) else [tags])),
+                   _restriction(node), props)
 
 
-def _parse_edge(edge, source, path):
+def _parse_edge(edge, source, path) -> RawEdge:
     target = str(_field(edge, "node", (str, int), path, f"an edge of {source!r}"))
-    return target, _edge_speed(edge), where(edge)
+    action = edge.get("action")
+    return RawEdge(target, _edge_speed(edge), where(edge),
+                   None if action is None else str(action), _restriction(edge))
+
+
+def _restriction(obj):
+    """tmap2 ``restrictions_planning`` or legacy ``restrictions`` (an expression or a
+    mapping with ``robot_type``), or None."""
+    value = obj.get("restrictions_planning", obj.get("restrictions"))
+    if isinstance(value, bool):  # an unquoted True / False
+        return str(value)
+    return value if isinstance(value, (str, dict)) else None
 
 
 def _edge_speed(edge) -> float | None:
@@ -195,9 +328,9 @@ def _is_number(value) -> bool:
     return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
 
 
-def _check_unique(raw, path) -> None:
+def _check_unique(nodes: list[RawNode], path) -> None:
     seen: set[str] = set()
-    for name, *_, mark in raw:
-        if name in seen:
-            raise MapError(f"duplicate node name {name!r}", Location(path, *mark))
-        seen.add(name)
+    for node in nodes:
+        if node.name in seen:
+            raise MapError(f"duplicate node name {node.name!r}", Location(path, *node.mark))
+        seen.add(node.name)

@@ -6,17 +6,22 @@ import re
 from uvcheck.errors import MapError
 
 ALL_BUT_START = "all-but-start"
+# Dock names, most specific first: the STRANDS charging point, then docks and chargers.
+DOCKS = (re.compile(r"ChargingPoint.*"), re.compile(r"(?i)(dock|charg(er|ing)).*"))
 
 
 def choose_start(names: list[str], start: str | None = None,
-                 written: dict[str, str] | None = None) -> str:
-    """The given start, else the first ``ChargingPoint*`` node (the STRANDS dock), else the first.
+                 written: dict[str, str] | None = None,
+                 notes: list[str] | None = None) -> str:
+    """The given start, else the first dock: a ``ChargingPoint*`` node (the STRANDS dock),
+    else a ``dock*``/``charger*``/``charging*`` node (``dock_0``), else the first node; the
+    choice is added to ``notes``.
 
     ``start`` may be a name of the map or the name it is written as (``written``: map name
     -> ``.uvm`` name, e.g. ``dock-0`` -> ``dock_0``).
 
-    >>> choose_start(["WayPoint1", "ChargingPoint"])
-    'ChargingPoint'
+    >>> choose_start(["WayPoint1", "ChargingPoint"]), choose_start(["r0", "dock_1", "dock_0"])
+    ('ChargingPoint', 'dock_1')
     >>> choose_start(["dock-0", "a"], "dock_0", {"dock-0": "dock_0", "a": "a"})
     'dock-0'
     """
@@ -27,10 +32,43 @@ def choose_start(names: list[str], start: str | None = None,
         if not hits:
             raise MapError(f"start node {start!r} is not in the map")
         return hits[0]
-    docks = [n for n in names if n.startswith("ChargingPoint")]
     if not names:
         raise MapError("the map has no nodes")
-    return docks[0] if docks else names[0]
+    for pattern in DOCKS:
+        docks = [n for n in names if pattern.fullmatch(n)]
+        if docks:
+            _note(notes, f"start {docks[0]}: the first dock (--start to choose another)")
+            return docks[0]
+    _note(notes, f"start {names[0]}: the first node, no ChargingPoint*, dock* or charger* "
+                 "node (--start to choose another)")
+    return names[0]
+
+
+def _note(notes: list[str] | None, text: str) -> None:
+    if notes is not None:
+        notes.append(text)
+
+
+def tagged(nodes, tag: str) -> list[str]:
+    """Names of the nodes tagged ``tag``: in ``meta.tag``, or a node ``properties`` entry
+    ``tag``/``tags`` naming it, or a true ``properties`` flag of that name.
+
+    >>> from types import SimpleNamespace as N
+    >>> tagged([N(name="a", tags=("row_1",), properties={}),
+    ...         N(name="b", tags=(), properties={"tags": ["row_1"]}),
+    ...         N(name="c", tags=(), properties={"row_1": False})], "row_1")
+    ['a', 'b']
+    """
+    def has(node) -> bool:
+        props = node.properties
+        listed = props.get("tags", props.get("tag", []))
+        listed = listed if isinstance(listed, list) else [listed]
+        return tag in node.tags or tag in map(str, listed) or props.get(tag) is True
+
+    hits = [n.name for n in nodes if has(n)]
+    if not hits:
+        raise MapError(f"--tasks-tag {tag!r}: no node has this tag (meta.tag or properties)")
+    return hits
 
 
 def select_tasks(names: list[str], spec: str | list[str] | None, start: str,
