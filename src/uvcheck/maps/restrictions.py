@@ -51,10 +51,16 @@ def allows(restriction, robot: str | None) -> bool:
 
 
 def _allowed(restriction: dict) -> list[str]:
+    """The robot types a legacy ``restrictions`` mapping allows; empty (``robot_type: ''``,
+    as the early tmap2 files write it) allows every type.
+
+    >>> _allowed({"robot_type": ""}), _allowed({"robot_type": "short, robot_tall"})
+    ([], ['short', 'tall'])
+    """
     value = restriction.get("robot_type")
-    if value is None:
-        return []
-    return [str(v).removeprefix("robot_") for v in (value if isinstance(value, list) else [value])]
+    items = value if isinstance(value, list) else [value]
+    words = [w for v in items if v is not None for w in re.split(r"[\s,|]+", str(v)) if w]
+    return [w.removeprefix("robot_") for w in words]
 
 
 def _evaluate(text: str, robot: str) -> bool:
