@@ -112,3 +112,13 @@ def test_generate_reads_a_bag(tmp_path):
     assert "distribution difficulty_shelf1 = {low: 1};" in text
     assert "distribution difficulty_shelf2 = {high: 1};" in text
     assert "task shelf1 uv difficulty difficulty_shelf1;" in text
+
+
+def test_a_bag_named_by_its_storage_file_and_filtered_by_time_and_sigma(bag):
+    storage = next(bag.glob("*.db3"), None) or next(bag.glob("*.mcap"))
+    assert load_amcl_bag(storage, NODES).locations.tolist() == ["shelf1", "shelf2", "shelf1",
+                                                                 "base"]
+    # header stamps 1..4 s: the window keeps 2 s..3 s after the first
+    assert load_amcl_bag(bag, NODES, window=(1, 2)).locations.tolist() == ["shelf2", "shelf1"]
+    assert load_amcl_bag(bag, NODES, max_sigma=0.06).locations.tolist() == ["shelf1", "shelf1",
+                                                                            "base"]

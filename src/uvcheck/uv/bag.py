@@ -9,18 +9,65 @@ and the bag must share a frame (AMCL's ``map`` frame).
 from __future__ import annotations
 
 from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from uvcheck.errors import DomainInputError
+from uvcheck.errors import DomainInputError, UsageError
 
 from .difficulty import AmclSamples
 
 POSE_TYPES = {"geometry_msgs/msg/PoseWithCovarianceStamped",
               "geometry_msgs/PoseWithCovarianceStamped"}
 # Row-major 6x6 covariance over (x, y, z, roll, pitch, yaw).
-_VARIANCE_INDEX = (0, 7, 35)
+VARIANCE_INDEX = (0, 7, 35)
+
+
+@dataclass(frozen=True)
+class PoseLog:
+    """AMCL poses in log order: positions (n, 2) in metres, sigma_x, sigma_y, sigma_theta
+    (n, 3), and the time of each in seconds (None when the log has no times)."""
+
+    positions: np.ndarray
+    sigmas: np.ndarray
+    times: np.ndarray | None = None
+
+    def settled(self, window: tuple[float | None, float | None] = (None, None),
+                max_sigma: float | None = None) -> "PoseLog":
+        """The poses within ``window`` (seconds from the first pose: AMCL's start-up
+        transient lies before it) whose sigma_x and sigma_y are at most ``max_sigma`` m.
+
+        >>> log = PoseLog(np.zeros((3, 2)), np.array([[.5, .5, .1], [.03, .03, .01],
+        ...               [.04, .03, .01]]), np.array([100.0, 130.0, 200.0]))
+        >>> len(log.settled((20, None)).sigmas), len(log.settled(max_sigma=0.2).sigmas)
+        (2, 2)
+        """
+        keep = np.ones(len(self.sigmas), dtype=bool)
+        start, end = window
+        if start is not None or end is not None:
+            if self.times is None:
+                raise UsageError("--time-window needs a log with times (a bag or a "
+                                 "rostopic echo -p export)")
+            since = self.times - self.times.min()
+            keep &= (since >= (start or 0.0)) & (since <= (np.inf if end is None else end))
+        if max_sigma is not None:
+            keep &= np.all(self.sigmas[:, :2] <= max_sigma, axis=1)
+        if not keep.any():
+            raise DomainInputError("no AMCL pose left after the filters "
+                                   f"({_filters(window, max_sigma)})")
+        return PoseLog(self.positions[keep], self.sigmas[keep],
+                       None if self.times is None else self.times[keep])
+
+
+def _filters(window, max_sigma) -> str:
+    parts = []
+    if window != (None, None):
+        parts.append(f"--time-window {'' if window[0] is None else f'{window[0]:g}'}:"
+                     f"{'' if window[1] is None else f'{window[1]:g}'}")
+    if max_sigma is not None:
+        parts.append(f"--max-sigma {max_sigma:g}")
+    return ", ".join(parts)
 
 
 def _any_reader():
@@ -33,36 +80,56 @@ def _any_reader():
 
 
 def is_bag(path: str | Path) -> bool:
-    """A ROS 1 ``.bag`` file or a ROS 2 bag directory (``metadata.yaml`` inside).
+    """A ROS 1 ``.bag`` file, a ROS 2 bag directory (``metadata.yaml`` inside) or a ROS 2
+    bag's storage file (``.db3``, ``.mcap``) beside its ``metadata.yaml``.
 
     >>> is_bag("run1.bag"), is_bag("amcl_samples.csv")
     (True, False)
     """
     path = Path(path)
-    return path.suffix == ".bag" or (path / "metadata.yaml").is_file()
+    return path.suffix == ".bag" or (_bag_folder(path) / "metadata.yaml").is_file()
 
 
-def read_poses(path: str | Path, topic: str = "/amcl_pose") -> tuple[np.ndarray, np.ndarray]:
-    """Positions (n, 2) and pose standard deviations (n, 3) of every AMCL message on ``topic``.
+def _bag_folder(path: Path) -> Path:
+    """A ROS 2 bag is read from its folder, also when its storage file is named."""
+    return path.parent if path.suffix in (".db3", ".mcap") else path
 
-    >>> positions, sigmas = read_poses("run1.bag")  # doctest: +SKIP
+
+def read_poses(path: str | Path, topic: str = "/amcl_pose") -> PoseLog:
+    """Positions, pose standard deviations and header times of every AMCL message on
+    ``topic``.
+
+    >>> read_poses("run1.bag").sigmas.shape  # doctest: +SKIP
+    (400, 3)
     """
     any_reader = _any_reader()
-    positions, sigmas = [], []
-    with any_reader([Path(path)]) as reader:
+    positions, sigmas, times = [], [], []
+    path = Path(path) if Path(path).suffix == ".bag" else _bag_folder(Path(path))
+    with any_reader([path]) as reader:
         connections = [c for c in reader.connections if c.topic == topic]
         if not connections:
             raise DomainInputError(f"{Path(path).name}: no topic {topic}")
         if any(c.msgtype not in POSE_TYPES for c in connections):
             raise DomainInputError(f"{topic} is not geometry_msgs/PoseWithCovarianceStamped")
-        for connection, _, raw in reader.messages(connections=connections):
-            pose = reader.deserialize(raw, connection.msgtype).pose
+        for connection, stamp, raw in reader.messages(connections=connections):
+            message = reader.deserialize(raw, connection.msgtype)
+            pose = message.pose
             positions.append((pose.pose.position.x, pose.pose.position.y))
             covariance = np.asarray(pose.covariance, dtype=float)
-            sigmas.append(np.sqrt(np.maximum(covariance[list(_VARIANCE_INDEX)], 0.0)))
+            sigmas.append(np.sqrt(np.maximum(covariance[list(VARIANCE_INDEX)], 0.0)))
+            times.append(_header_seconds(message, stamp))
     if not sigmas:
         raise DomainInputError(f"{Path(path).name}: no messages on {topic}")
-    return np.array(positions), np.array(sigmas)
+    return PoseLog(np.array(positions), np.array(sigmas), np.array(times))
+
+
+def _header_seconds(message, recorded_ns: int) -> float:
+    """The message's header stamp in seconds (ROS 1 ``secs``/``nsecs``, ROS 2
+    ``sec``/``nanosec``), else the time the bag recorded it."""
+    stamp = getattr(getattr(message, "header", None), "stamp", None)
+    sec = getattr(stamp, "sec", getattr(stamp, "secs", None))
+    nsec = getattr(stamp, "nanosec", getattr(stamp, "nsecs", 0))
+    return float(sec) + float(nsec) / 1e9 if sec is not None else recorded_ns / 1e9
 
 
 def nearest_nodes(positions, nodes: Mapping[str, tuple[float, float] | None],
@@ -85,17 +152,25 @@ def nearest_nodes(positions, nodes: Mapping[str, tuple[float, float] | None],
 
 
 def load_amcl_bag(path: str | Path, nodes: Mapping[str, tuple[float, float] | None],
-                  topic: str = "/amcl_pose", max_distance: float | None = None) -> AmclSamples:
-    """AMCL samples from a bag, located at the nearest map node.
+                  topic: str = "/amcl_pose", max_distance: float | None = None,
+                  window: tuple[float | None, float | None] = (None, None),
+                  max_sigma: float | None = None) -> AmclSamples:
+    """AMCL samples from a bag, filtered (``PoseLog.settled``), located at the nearest map
+    node.
 
     Samples farther than ``max_distance`` from every node (the robot between nodes) are
     left out.
 
     >>> load_amcl_bag("run1.bag", {"shelf1": (3.0, 1.0)}, max_distance=0.5)  # doctest: +SKIP
     """
-    positions, sigmas = read_poses(path, topic)
-    locations = nearest_nodes(positions, nodes, max_distance)
+    return locate(read_poses(path, topic).settled(window, max_sigma), nodes, max_distance)
+
+
+def locate(log: PoseLog, nodes: Mapping[str, tuple[float, float] | None],
+           max_distance: float | None = None) -> AmclSamples:
+    """The poses of ``log`` as samples at their nearest node (within ``max_distance``)."""
+    locations = nearest_nodes(log.positions, nodes, max_distance)
     kept = locations != ""
     if not kept.any():
         raise DomainInputError(f"no AMCL sample within {max_distance} m of a map node")
-    return AmclSamples(locations[kept], sigmas[kept])
+    return AmclSamples(locations[kept], log.sigmas[kept])

@@ -6,6 +6,26 @@ import math
 
 import click
 
+
+def parse_window(value: str | None) -> tuple[float | None, float | None]:
+    """``--time-window START:END`` in seconds after the first pose; either side may be empty.
+
+    >>> parse_window("30:"), parse_window(":600"), parse_window(None)
+    ((30.0, None), (None, 600.0), (None, None))
+    """
+    if value is None:
+        return None, None
+    start, colon, end = value.partition(":")
+    try:
+        window = tuple(float(v) if v.strip() else None for v in (start, end))
+    except ValueError:
+        window = ()
+    if not colon or len(window) != 2 or any(v is not None and not 0 <= v < float("inf")
+                                               for v in window):
+        raise click.BadParameter(f"{value!r} is not START:END in seconds, such as 30: or 30:600")
+    return window[0], window[1]
+
+
 uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and distributions.")
 
 
@@ -13,7 +33,8 @@ uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and 
 @click.option("--robot", required=True, type=click.Path(exists=True, dir_okay=False),
               help="Robot TOML file (lamps, panel, shelf, dwell distance).")
 @click.option("--amcl", required=True, type=click.Path(exists=True),
-              help="AMCL samples: CSV (location,sigma_x,sigma_y,sigma_theta) or a ROS bag.")
+              help="AMCL samples: CSV (location,sigma_x,sigma_y,sigma_theta), a `rostopic "
+                   "echo -p /amcl_pose` CSV export, or a ROS 1 / ROS 2 bag.")
 @click.option("--map", "map_path", required=True, type=click.Path(exists=True, dir_okay=False),
               help="The .uvm map whose nodes the locations must be.")
 @click.option("--out", required=True, type=click.Path(dir_okay=False, writable=True),
@@ -30,9 +51,15 @@ uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and 
 @click.option("--max-components", "k_max", default=6, show_default=True,
               type=click.IntRange(min=1), help="Largest mixture size tried by BIC.")
 @click.option("--max-node-distance", type=click.FloatRange(min=0),
-              help="Bags only: drop samples farther than this (m) from every node.")
+              help="Bags and exports: drop samples farther than this (m) from every node.")
+@click.option("--time-window", "time_window", default=None, metavar="START:END",
+              callback=lambda ctx, param, value: parse_window(value),
+              help="Bags and exports: keep the poses from START to END seconds after the "
+                   "first (either may be left out, e.g. 30: skips AMCL's start-up).")
+@click.option("--max-sigma", type=click.FloatRange(min=0, min_open=True), default=None,
+              help="Drop poses whose sigma_x or sigma_y exceeds this (m), e.g. 0.5.")
 def generate(robot, amcl, map_path, out, library_out, seed, samples, plots_dir, topic, k_max,
-             max_node_distance):
+             max_node_distance, time_window, max_sigma):
     """Write a complete model: difficulty levels, the uv service, per-location difficulty
     distributions and the map with a uv task at each sampled location.
 
@@ -46,7 +73,8 @@ def generate(robot, amcl, map_path, out, library_out, seed, samples, plots_dir, 
 
     library = run_generate(robot, amcl, map_path, out, seed=seed, samples=samples,
                            plots_dir=plots_dir, topic=topic, k_max=k_max,
-                           max_node_distance=max_node_distance, library_out=library_out)
+                           max_node_distance=max_node_distance, library_out=library_out,
+                           window=time_window, max_sigma=max_sigma)
     _report(library, out, library_out)
 
 

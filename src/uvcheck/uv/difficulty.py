@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 from sklearn.mixture import GaussianMixture
 
-from uvcheck.errors import DomainInputError, FileAccessError
+from uvcheck.errors import DomainInputError, FileAccessError, Location
 
 COLUMNS = ("location", "sigma_x", "sigma_y", "sigma_theta")
 _NAMED_LEVELS = {2: ("low", "high"), 3: ("low", "medium", "high")}
@@ -68,7 +68,8 @@ def level_names(k: int) -> tuple[str, ...]:
 
 
 def load_amcl_csv(path: str | Path) -> AmclSamples:
-    """Read the AMCL sample CSV described in the module docstring.
+    """Read the AMCL sample CSV described in the module docstring; a row with more or
+    fewer fields than the header is an error that names its line.
 
     >>> load_amcl_csv("models/amcl_samples.csv").sigmas.shape  # doctest: +SKIP
     (3000, 3)
@@ -76,24 +77,30 @@ def load_amcl_csv(path: str | Path) -> AmclSamples:
     path = Path(path)
     try:
         with path.open(newline="") as handle:
-            reader = csv.DictReader(handle)
-            missing = [c for c in COLUMNS if c not in (reader.fieldnames or [])]
+            reader = csv.reader(handle)
+            header = next(reader, None) or []
+            missing = [c for c in COLUMNS if c not in header]
             if missing:
                 raise DomainInputError(f"{path.name}: missing column(s) {', '.join(missing)}")
-            rows = list(reader)
+            rows = [(reader.line_num, row) for row in reader if row]
     except OSError as error:
         raise FileAccessError(str(error)) from None
     except UnicodeDecodeError as error:
         raise DomainInputError(str(error)) from None
     if not rows:
         raise DomainInputError(f"{path.name}: no samples")
+    for line, row in rows:
+        if len(row) != len(header):
+            raise DomainInputError(f"expected {len(header)} fields ({', '.join(header)}), got "
+                                   f"{len(row)}: {','.join(row)!r}", Location(str(path), line))
+    index = [header.index(c) for c in COLUMNS]
     try:
-        sigmas = np.array([[float(r[c]) for c in COLUMNS[1:]] for r in rows])
+        sigmas = np.array([[float(row[i]) for i in index[1:]] for _, row in rows])
     except ValueError as error:
         raise DomainInputError(f"{path.name}: {error}") from None
     if not np.all(np.isfinite(sigmas)) or np.any(sigmas < 0):
         raise DomainInputError(f"{path.name}: standard deviations must be finite and >= 0")
-    return AmclSamples(np.array([r["location"].strip() for r in rows]), sigmas)
+    return AmclSamples(np.array([row[index[0]].strip() for _, row in rows]), sigmas)
 
 
 def fit_mixture(sigmas, k: int, seed: int) -> GaussianMixture:

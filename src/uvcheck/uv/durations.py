@@ -100,16 +100,27 @@ def level1_durations(setup: UVSetup, sigma, samples: int, rng: np.random.Generat
 
 
 def duration_distributions(setup: UVSetup, component_sigmas, samples: int, seed: int,
+                           names: tuple[str, ...] | None = None,
                            **options) -> list[DurationDistribution]:
     """Algorithm 1: one level-1 duration distribution per (ordered) difficulty level.
 
     Each level draws from its own stream ``default_rng([seed, level])`` so adding a level
-    or changing one level's sigma leaves the others' samples unchanged.
+    or changing one level's sigma leaves the others' samples unchanged. A level whose
+    poses leave the shelf unlit is named in the error, with its sigma (``names``: the
+    levels' names, default their numbers).
 
     >>> dists = duration_distributions(setup, model.means, 2000, seed=1)  # doctest: +SKIP
     >>> [round(d.mean(), 1) for d in dists]                                  # doctest: +SKIP
     [65.4, 67.5, 73.6]
     """
-    return [level1_durations(setup, sigma, samples, np.random.default_rng([seed, level]),
-                             **options)
-            for level, sigma in enumerate(np.asarray(component_sigmas, dtype=float))]
+    dists = []
+    for level, sigma in enumerate(np.asarray(component_sigmas, dtype=float)):
+        try:
+            dists.append(level1_durations(setup, sigma, samples,
+                                          np.random.default_rng([seed, level]), **options))
+        except DomainInputError as error:
+            name = names[level] if names else str(level)
+            raise DomainInputError(
+                f"difficulty level {name} (sigma_x {sigma[0]:.3f} m, sigma_y {sigma[1]:.3f} m, "
+                f"sigma_theta {np.degrees(sigma[2]):.2f} deg): {error.message}") from None
+    return dists

@@ -11,10 +11,11 @@ from pathlib import Path
 import numpy as np
 
 from uvcheck import uvm_writer as uvm
-from uvcheck.errors import DomainInputError, FileAccessError
+from uvcheck.errors import DomainInputError, FileAccessError, UsageError
 from uvcheck.files import write_atomic
 
-from .bag import is_bag, load_amcl_bag
+from .amcl_csv import is_rostopic_export, read_export
+from .bag import is_bag, load_amcl_bag, locate
 from .difficulty import AmclSamples, DifficultyModel, fit_difficulty, load_amcl_csv, location_counts
 from .durations import DurationDistribution, duration_distributions
 from .mission import model_text, read_map
@@ -51,15 +52,30 @@ def sweep_distances(setup: UVSetup, stop: float = 2.0, step: float = 0.01) -> np
 
 
 def load_samples(amcl: str | Path, nodes: Mapping, topic: str = "/amcl_pose",
-                 max_node_distance: float | None = None) -> AmclSamples:
-    """AMCL samples from a CSV file or a ROS bag (located at the nearest map node).
+                 max_node_distance: float | None = None,
+                 window: tuple[float | None, float | None] = (None, None),
+                 max_sigma: float | None = None) -> AmclSamples:
+    """AMCL samples from a ROS bag, a ``rostopic echo -p`` CSV export (both located at the
+    nearest map node) or a sample CSV; ``window`` (seconds from the first pose) and
+    ``max_sigma`` (metres, sigma_x and sigma_y) drop AMCL's start-up transient.
 
     >>> load_samples("models/amcl_samples.csv", {}).location_names()[0]  # doctest: +SKIP
     'shelf1'
     """
     if is_bag(amcl):
-        return load_amcl_bag(amcl, nodes, topic, max_node_distance)
-    return load_amcl_csv(amcl)
+        return load_amcl_bag(amcl, nodes, topic, max_node_distance, window, max_sigma)
+    if is_rostopic_export(amcl):
+        return locate(read_export(amcl).settled(window, max_sigma), nodes, max_node_distance)
+    samples = load_amcl_csv(amcl)
+    if window != (None, None):
+        raise UsageError("--time-window needs a log with times (a bag or a rostopic echo -p "
+                         "export)")
+    if max_sigma is None:
+        return samples
+    keep = np.all(samples.sigmas[:, :2] <= max_sigma, axis=1)
+    if not keep.any():
+        raise DomainInputError(f"no AMCL pose left after the filters (--max-sigma {max_sigma:g})")
+    return AmclSamples(samples.locations[keep], samples.sigmas[keep])
 
 
 def check_locations(samples: AmclSamples, nodes: Mapping, map_name: str) -> None:
@@ -85,7 +101,7 @@ def build_library(setup: UVSetup, samples: AmclSamples, seed: int = 1, n_samples
     ('low', 'medium', 'high')
     """
     model = fit_difficulty(samples.sigmas, k_max=k_max, seed=seed)
-    durations = duration_distributions(setup, model.means, n_samples, seed)
+    durations = duration_distributions(setup, model.means, n_samples, seed, model.names)
     counts = location_counts(model, samples)
     header = uvm.comment(provenance(setup, model, durations, seed, n_samples, sources or {}))
     declarations = "\n\n".join([
@@ -151,7 +167,9 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
              seed: int = 1, samples: int = 2000, plots_dir: str | Path | None = None,
              topic: str = "/amcl_pose", k_max: int = 6,
              max_node_distance: float | None = None,
-             library_out: str | Path | None = None) -> Library:
+             library_out: str | Path | None = None,
+             window: tuple[float | None, float | None] = (None, None),
+             max_sigma: float | None = None) -> Library:
     """Run the pipeline; write the complete model ``out`` and, if asked, the includable
     library ``library_out`` and the figures (each file atomically).
 
@@ -165,7 +183,7 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
     setup = load_setup(robot)
     mission = read_map(map_path)
     nodes = {node.name: node.xy for node in mission.nodes}
-    amcl_samples = load_samples(amcl, nodes, topic, max_node_distance)
+    amcl_samples = load_samples(amcl, nodes, topic, max_node_distance, window, max_sigma)
     check_locations(amcl_samples, nodes, Path(map_path).name)
     sources = {"robot": _shown(robot), "amcl": _shown(amcl), "map": _shown(map_path),
                "out": _shown(out)}
