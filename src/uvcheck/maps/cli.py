@@ -51,6 +51,8 @@ def check_duration(ctx, param, value):
     hit = _DURATION.fullmatch(value.strip())
     if not hit:
         raise click.BadParameter(f"{value!r} is not a duration such as '5 s' or '30 min'")
+    if float(hit.group(1)) == 0:
+        raise click.BadParameter(f"{value!r}: a duration must be longer than 0 s")
     return f"{hit.group(1)} {hit.group(3)}"
 
 

@@ -47,8 +47,12 @@ for _loader in (_MarkedLoader, _PlainMarkedLoader):
     _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _sequence)
 
 
+MAX_DEPTH = 200  # nesting levels; a topological map needs about eight
+
+
 def load_marked(text: str, path: str):
-    """Parse YAML text; syntax errors become a ``MapError`` with the line and column.
+    """Parse YAML text; syntax errors become a ``MapError`` with the line and column, and so
+    does nesting too deep to build (the loaders recurse per level).
 
     >>> load_marked("a: [1, 2]", "m.yaml")["a"].line
     1
@@ -61,6 +65,8 @@ def load_marked(text: str, path: str):
         return yaml.load(text, Loader=_MarkedLoader)  # noqa: S506 - a safe loader subclass
     except yaml.YAMLError:
         pass  # read again by PyYAML's parser, whose messages the error catalogue spells
+    except RecursionError:
+        raise _too_deep(text, path) from None
     try:
         return yaml.load(text, Loader=_PlainMarkedLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.MarkedYAMLError as e:
@@ -70,6 +76,31 @@ def load_marked(text: str, path: str):
         raise MapError(f"YAML syntax: {problem}", Location(path, line, col)) from None
     except yaml.YAMLError as e:
         raise MapError(f"YAML: {e}", Location(path)) from None
+    except RecursionError:
+        raise _too_deep(text, path) from None
+
+
+def _too_deep(text: str, path: str) -> MapError:
+    """The error for YAML nested deeper than ``MAX_DEPTH``, at the first level beyond it:
+    the parser's events come from a loop, not a recursion, so they can be counted.
+
+    >>> str(_too_deep("a: " + "[" * 300, "m.yaml"))
+    'm.yaml:1:203: YAML nested deeper than 200 levels'
+    """
+    depth = 0
+    try:
+        for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            if isinstance(event, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                depth += 1
+                if depth > MAX_DEPTH:
+                    mark = event.start_mark
+                    return MapError(f"YAML nested deeper than {MAX_DEPTH} levels",
+                                    Location(path, mark.line + 1, mark.column + 1))
+            elif isinstance(event, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                depth -= 1
+    except yaml.YAMLError:
+        pass  # nested too deeply before the syntax error: say the first
+    return MapError(f"YAML nested deeper than {MAX_DEPTH} levels", Location(path))
 
 
 def where(obj) -> tuple[int | None, int | None]:

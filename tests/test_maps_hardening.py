@@ -1,0 +1,36 @@
+"""Map inputs that must stop with one clear line: zero durations, YAML nested too deeply."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from uvcheck.cli import main
+
+STRANDS = Path(__file__).resolve().parent.parent / "models" / "maps" / "strands_library.yaml"
+
+
+@pytest.mark.parametrize("option, value", [("--time-step", "0s"), ("--horizon", "0 min"),
+                                           ("--time-step", "0.0 s"), ("--horizon", "0h")])
+@pytest.mark.parametrize("command", [["maps", "import", str(STRANDS)],
+                                     ["maps", "generate", "--tasks", "3"]])
+def test_a_zero_time_step_or_horizon_is_refused(tmp_path, command, option, value):
+    out = tmp_path / "m.uvm"
+    result = CliRunner().invoke(main, [*command, option, value, "--out", str(out)])
+    assert result.exit_code == 2 and not out.exists()
+    assert result.stderr.splitlines()[-1] == (
+        f"Error: Invalid value for '{option}': '{value}': a duration must be longer than 0 s")
+
+
+@pytest.mark.parametrize("text, where", [
+    ("[" * 50_000 + "\n", "1:201"),
+    ("".join("  " * i + "b:\n" for i in range(400)), "201:401"),
+])
+def test_yaml_nested_too_deeply_is_one_located_line(tmp_path, text, where):
+    path = tmp_path / "deep.yaml"
+    path.write_text(text)
+    result = CliRunner().invoke(main, ["maps", "import", str(path), "--out",
+                                       str(tmp_path / "m.uvm")])
+    assert result.exit_code == 2
+    assert result.stderr == f"{path}:{where}: YAML nested deeper than 200 levels\n"
