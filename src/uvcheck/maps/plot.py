@@ -1,6 +1,9 @@
 """Draw a map as a PNG: edges, nodes, task locations coloured by mean difficulty, a tour.
 
 Uses matplotlib's Agg canvas directly (no pyplot, no display, no global backend state).
+Nodes at the same place (the two sides of a row, a dock and its approach) are drawn a
+little apart on a small ring around it, with a line to the true place, so none hides
+another; labels near the right or top edge are written towards the inside.
 """
 from __future__ import annotations
 
@@ -34,26 +37,84 @@ def plot_map(m: TopoMap, out: str | Path, *, difficulty: dict[str, float] | None
     >>> plot_map(m, tempfile.mkdtemp() + "/m.png", difficulty={"s1": 1.2}).suffix
     '.png'
     """
+    fig = map_figure(m, difficulty=difficulty, levels=levels, tour=tour, title=title)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", bbox_inches="tight", pad_inches=0.15)
+    return write_atomic(out, buf.getvalue())
+
+
+def map_figure(m: TopoMap, *, difficulty: dict[str, float] | None = None,
+               levels: tuple[str, ...] = ("low", "medium", "high"),
+               tour: list[str] | None = None, title: str | None = None) -> Figure:
+    """The figure ``plot_map`` writes."""
     unplaced = [n.name for n in m.nodes.values() if not np.isfinite([n.x, n.y]).all()]
     if unplaced:
         raise MapError("cannot draw nodes without coordinates (node NAME at (X, Y);): "
                        + ", ".join(unplaced))
+    drawn = _spread(m)
     fig = Figure(figsize=_figsize(m), dpi=110)
     FigureCanvasAgg(fig)
     ax = fig.add_subplot()
-    _draw_edges(ax, m)
-    _draw_nodes(ax, fig, m, difficulty or {}, levels)
+    _draw_edges(ax, drawn)
+    _draw_nodes(ax, fig, drawn, difficulty or {}, levels)
+    _draw_leaders(ax, m, drawn)
     if tour:
-        _draw_tour(ax, m, tour)
+        _draw_tour(ax, drawn, tour)
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(title or m.name, pad=26)
     ax.margins(x=0.1, y=0.08)
     _legend(ax)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight", pad_inches=0.15)
-    return write_atomic(out, buf.getvalue())
+    return fig
+
+
+def coincident_groups(m: TopoMap, tolerance: float) -> list[list[str]]:
+    """Groups of two or more nodes at one place: their coordinates round to the same point
+    of a ``tolerance``-metre grid.
+
+    >>> m = TopoMap("m"); m.add_node("a", 0, 0); m.add_node("b", 0, 0.001)
+    >>> m.add_node("c", 5, 0); coincident_groups(m, 0.01)
+    [['a', 'b']]
+    """
+    names = list(m.nodes)
+    if not names:
+        return []
+    xy = m.coordinates(names)
+    grid = np.round(xy / max(tolerance, 1e-12)).astype(np.int64)
+    _, first, label = np.unique(grid, axis=0, return_index=True, return_inverse=True)
+    groups: dict[int, list[str]] = {}
+    for name, group in zip(names, label.ravel()):
+        groups.setdefault(int(group), []).append(name)
+    return [g for _, g in sorted(groups.items(), key=lambda kv: first[kv[0]]) if len(g) > 1]
+
+
+def _spread(m: TopoMap) -> TopoMap:
+    """A copy of ``m`` whose coincident nodes sit on a ring around their place (radius
+    1.5 % of the map's span), in map order from the top, clockwise."""
+    span = float(np.ptp(m.coordinates(), axis=0).max()) if len(m.nodes) > 1 else 1.0
+    radius = 0.015 * (span or 1.0)
+    groups = coincident_groups(m, radius / 3)
+    if not groups:
+        return m
+    moved = {}
+    for group in groups:
+        centre = m.nodes[group[0]]
+        for k, name in enumerate(group):
+            angle = np.pi / 2 - 2 * np.pi * k / len(group)
+            moved[name] = (centre.x + radius * np.cos(angle), centre.y + radius * np.sin(angle))
+    drawn = TopoMap(m.name, edges=m.edges, start=m.start, tasks=m.tasks)
+    for node in m.nodes.values():
+        drawn.add_node(node.name, *moved.get(node.name, (node.x, node.y)))
+    return drawn
+
+
+def _draw_leaders(ax, m: TopoMap, drawn: TopoMap) -> None:
+    """A hairline from each moved node to where it really is."""
+    for name, node in m.nodes.items():
+        at = drawn.nodes[name]
+        if (at.x, at.y) != (node.x, node.y):
+            ax.plot([node.x, at.x], [node.y, at.y], color="0.3", lw=0.5, zorder=2.5)
 
 
 def _figsize(m: TopoMap) -> tuple[float, float]:
@@ -106,10 +167,20 @@ def _draw_nodes(ax, fig, m: TopoMap, difficulty, levels) -> None:
     named = [] if len(m.nodes) > LABEL_LIMIT else (
         list(m.nodes) if len(m.nodes) <= WAYPOINT_LABEL_LIMIT
         else tasks + ([m.start] if m.start is not None else []))
+    xy = m.coordinates()
+    low, high = xy.min(axis=0), xy.max(axis=0)
     for name in named:
         n = m.nodes[name]
-        ax.annotate(n.name, (n.x, n.y), xytext=(5, 5), textcoords="offset points",
-                    fontsize=7, color="0.15", zorder=5)
+        right, top = _near_edge(n.x, low[0], high[0]), _near_edge(n.y, low[1], high[1])
+        ax.annotate(n.name, (n.x, n.y), xytext=(-5 if right else 5, -5 if top else 5),
+                    textcoords="offset points", ha="right" if right else "left",
+                    va="top" if top else "bottom", fontsize=7, color="0.15", zorder=5,
+                    annotation_clip=False)
+
+
+def _near_edge(value: float, low: float, high: float) -> bool:
+    """In the last sixth of the range: a label there is written towards the inside."""
+    return high > low and value > high - (high - low) / 6
 
 
 def _legend(ax) -> None:
