@@ -1263,3 +1263,100 @@ def test_no_traceback_reaches_the_terminal_for_a_broken_model(tmp_path):
     path.write_text(BASE.replace("start base;", "start dock;"))
     proc = script(path, "--horizon", "1min")
     assert_one_line_error(proc, f"{path}:9:9: unknown node 'dock'")
+
+
+# ---- maps, map imports and AMCL logs (docs/errors.md, its last section) ------------------------
+SITE_MAP = """\
+meta: {last_updated: x}
+name: site
+nodes:
+- meta: {map: m, node: dock_0, pointset: p}
+  node:
+    name: dock_0
+    pose: {position: {x: 0, y: 0}}
+    restrictions_planning: RESTRICTION
+    edges: [{action: undocking, edge_id: dock_0_r1, node: r1, restrictions_planning: 'True'}]
+- meta: {map: m, node: r1, pointset: p, tag: [row_1]}
+  node:
+    name: r1
+    pose: {position: {x: 4, y: 0}}
+    restrictions_planning: robot_short | robot_tall
+    edges: [{action: docking, edge_id: r1_dock_0, node: dock_0}]
+"""
+AMCL_MAP = ('model "m" { time_step = 5 s; }\n'
+            "map { node base at (0, 0); node shelf1 at (3, 1); start base;\n"
+            "  edge base -- shelf1 : 10 s; }\n")
+EXPORT_HEADER = ",".join(["%time", "field.header.stamp", "field.pose.pose.position.y"]
+                         + [f"field.pose.covariance{i}" for i in range(36)])
+EXPORT_ROW = ",".join(["1000000000", "1000000000", "1.0"] + ["0.01"] * 36)
+UV = ["uv", "generate", "--robot", str(REPO / "models" / "robot.toml"), "--map", "@map.uvm",
+      "--out", "@out.uvm", "--samples", "20"]
+MAPS_CASES = [
+    (["maps", "generate", "--tasks", "3", "--include", "nothere.uvm", "--out", "@m.uvm"], {},
+     "uvcheck: error: --include: no file 'nothere.uvm' beside m.uvm or in the current folder"),
+    (["maps", "import", "@site.tmap2.yaml", "--robot-type", "wide", "--out", "@m.uvm"],
+     {"site.tmap2.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "{dir}/site.tmap2.yaml: --robot-type 'wide': the map's robot types are short, tall"),
+    (["maps", "import", "@site.yaml", "--robot-type", "short", "--out", "@m.uvm"],
+     {"site.yaml": SITE_MAP.replace("RESTRICTION", "'robot_short |'")},
+     "{dir}/site.yaml: restriction 'robot_short |' is not a boolean expression such as "
+     "'robot_short | robot_tall'"),
+    (["maps", "import", "@site.yaml", "--tasks-tag", "row_9", "--out", "@m.uvm"],
+     {"site.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "{dir}/site.yaml: --tasks-tag 'row_9': no node has this tag (meta.tag or properties)"),
+    (["maps", "import", "@site.yaml", "--tasks", "r1", "--tasks-tag", "row_1", "--out",
+      "@m.uvm"], {"site.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "{dir}/site.yaml: give --tasks or --tasks-tag, not both"),
+    (["maps", "import", "@site.yaml", "--action-time", "docking", "--out", "@m.uvm"],
+     {"site.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "uvcheck: error: --action-time 'docking': expected ACTION=DURATION such as "
+     "'docking=30s', or 'typical'"),
+    (["maps", "import", "@site.yaml", "--time-step", "0s", "--out", "@m.uvm"],
+     {"site.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "Error: Invalid value for '--time-step': '0s': a duration must be longer than 0 s"),
+    (["maps", "import", "@deep.yaml", "--out", "@m.uvm"], {"deep.yaml": "[" * 50_000},
+     "{dir}/deep.yaml:1:201: YAML nested deeper than 200 levels"),
+    ([*UV, "--amcl", "@amcl.csv"],
+     {"map.uvm": AMCL_MAP, "amcl.csv": "location,sigma_x,sigma_y,sigma_theta\n"
+                                       "shelf1,0.03,0.02,0.01\nshelf1,0.03\n"},
+     "{dir}/amcl.csv:3: expected 4 fields (location, sigma_x, sigma_y, sigma_theta), got 2: "
+     "'shelf1,0.03'"),
+    ([*UV, "--amcl", "@amcl.csv"],
+     {"map.uvm": AMCL_MAP, "amcl.csv": f"{EXPORT_HEADER}\n{EXPORT_ROW}\n"},
+     "{dir}/amcl.csv:1: missing column(s) field.pose.pose.position.x"),
+    ([*UV, "--amcl", "@amcl.csv", "--time-window", "100:", "--max-sigma", "0.5"],
+     {"map.uvm": AMCL_MAP, "amcl.csv": EXPORT_HEADER.replace(
+         "field.pose.pose.position.y", "field.pose.pose.position.x,field.pose.pose.position.y")
+      + "\n" + EXPORT_ROW.replace("1.0,", "3.0,1.0,", 1) + "\n"},
+     "uvcheck: error: no AMCL pose left after the filters (--time-window 100:, --max-sigma 0.5)"),
+    ([*UV, "--amcl", str(REPO / "models" / "amcl_samples.csv"), "--time-window", "30:"],
+     {"map.uvm": AMCL_MAP.replace("start base;", "node shelf2 at (6, 1); node shelf3 at (9, 1);"
+                                  " node shelf4 at (9, -6); node shelf5 at (18, -6);"
+                                  " node shelf6 at (27, -6); start base;")},
+     "uvcheck: error: --time-window needs a log with times (a bag or a rostopic echo -p export)"),
+]
+
+
+@pytest.mark.parametrize("args, files, message", MAPS_CASES,
+                         ids=[re.sub(r"\W+", "_", m.replace("{dir}", ""))[:50].strip("_")
+                              for _, _, m in MAPS_CASES])
+def test_maps_and_amcl_errors_are_one_line_and_catalogued(tmp_path, monkeypatch, args, files,
+                                                          message):
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+    monkeypatch.chdir(tmp_path)
+    args = [str(tmp_path / a[1:]) if a.startswith("@") else a for a in args]
+    result = CliRunner().invoke(main, args, catch_exceptions=False)
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr.splitlines()[-1] == message.replace("{dir}", str(tmp_path))
+    if not message.startswith("Error: "):  # click's own usage lines come before its own
+        assert len(result.stderr.splitlines()) == 1
+    docs = (REPO / "docs" / "errors.md").read_text(encoding="utf-8")
+    assert message.replace("{dir}", "models") in docs
+
+
+def test_a_duration_that_cannot_be_generated_is_catalogued():
+    docs = (REPO / "docs" / "errors.md").read_text(encoding="utf-8")
+    assert ("uvcheck: error: difficulty level high (sigma_x 0.900 m, sigma_y 0.900 m, "
+            "sigma_theta 28.65 deg): 132 of 500 sampled poses leave more than a quarter of "
+            "the shelf unlit; move the dwell pose or check the robot file") in docs
