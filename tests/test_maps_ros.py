@@ -118,22 +118,35 @@ def test_actions_add_their_time_only_when_asked(site):
         action_times(["docking"])
 
 
-def test_a_transformation_that_is_not_identity_moves_the_nodes(tmp_path):
-    turned = SITE + ("\ntransformation: {child: topo_map, parent: map, "
-                     "rotation: {w: 0.7071067811865476, x: 0, y: 0, z: 0.7071067811865476}, "
-                     "translation: {x: 10, y: 0, z: 0}}\n")
+TURNED = ("\ntransformation: {child: topo_map, parent: map, "
+          "rotation: {w: 0.7071067811865476, x: 0, y: 0, z: 0.7071067811865476}, "
+          "translation: {x: 10, y: 0, z: 0}}\n")
+
+
+def test_a_transformation_moves_the_nodes_given_in_its_child_frame(tmp_path):
     path = tmp_path / "turned.tmap2.yaml"
-    path.write_text(turned)
+    path.write_text(SITE.replace("parent_frame: map", "parent_frame: topo_map") + TURNED)
     m = import_strands(path)
     assert (m.nodes["r1"].x, m.nodes["r1"].y) == pytest.approx((10, 4))
+    assert (m.nodes["dock_0"].x, m.nodes["dock_0"].y) == pytest.approx((10, 0))
     assert m.edges[("r1", "r2")] == pytest.approx(3 / 0.5)  # a rigid move keeps lengths
-    assert any("positions moved from frame 'topo_map' into 'map'" in n and "yaw 90 deg" in n
-               for n in m.notes)
-    identity = turned.replace("z: 0.7071067811865476}", "z: 0}").replace("w: 0.70710678118"
-                                                                           "65476", "w: 1")
-    path.write_text(identity.replace("x: 10", "x: 0"))
-    assert not any("frame" in n for n in import_strands(path).notes)
-    assert math.isclose(import_strands(path).nodes["r1"].x, 4)
+    assert ("positions of 3 node(s) moved from frame 'topo_map' into 'map' by the map's "
+            "transformation (yaw 90 deg, offset 10, 0 m)") in m.notes
+
+
+def test_nodes_in_the_parent_frame_stay_and_the_transformation_is_noted(tmp_path):
+    path = tmp_path / "turned.tmap2.yaml"
+    path.write_text(SITE + TURNED)  # the nodes say parent_frame: map, as the manager writes
+    m = import_strands(path)
+    assert (m.nodes["r1"].x, m.nodes["r1"].y) == (4.0, 0.0)
+    assert any("transformation ('topo_map' in 'map') is not the identity; no node is given "
+               "in 'topo_map'" in n for n in m.notes)
+    identity = TURNED.replace("w: 0.7071067811865476", "w: 1").replace(
+        "z: 0.7071067811865476", "z: 0").replace("x: 10", "x: 0")
+    path.write_text(SITE.replace("parent_frame: map", "parent_frame: topo_map") + identity)
+    plain = import_strands(path)
+    assert not any("frame" in n for n in plain.notes)
+    assert math.isclose(plain.nodes["r1"].x, 4)
 
 
 def test_cli_options_and_one_line_errors(site, tmp_path):

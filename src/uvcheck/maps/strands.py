@@ -29,7 +29,7 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import networkx as nx
@@ -73,6 +73,7 @@ class RawNode:
     tags: tuple[str, ...] = ()
     restriction: object = None
     properties: dict = field(default_factory=dict)
+    frame: str | None = None  # tmap2 parent_frame: the frame the pose is given in
 
 
 @dataclass
@@ -184,8 +185,7 @@ def _restricted(nodes: list[RawNode], robot_type: str | None, notes: list[str]) 
     if named and robot_type.removeprefix("robot_") not in named:
         raise MapError(f"--robot-type {robot_type!r}: the map's robot types are "
                        f"{', '.join(sorted(named))}")
-    kept = [RawNode(n.name, n.x, n.y, [e for e in n.edges if allows(e.restriction, robot_type)],
-                    n.mark, n.tags, n.restriction, n.properties)
+    kept = [replace(n, edges=[e for e in n.edges if allows(e.restriction, robot_type)])
             for n in nodes if allows(n.restriction, robot_type)]
     dropped_nodes = len(nodes) - len(kept)
     dropped_edges = sum(len(n.edges) for n in nodes) - sum(len(n.edges) for n in kept)
@@ -195,20 +195,44 @@ def _restricted(nodes: list[RawNode], robot_type: str | None, notes: list[str]) 
 
 
 def _positions(raw: RawMap, nodes: list[RawNode], notes: list[str]) -> list[tuple[float, float]]:
-    """Node positions, moved into the parent frame by a transformation that is not identity."""
+    """Node positions in the map's parent frame (AMCL's ``map``).
+
+    A tmap2 node's pose is given in its ``parent_frame``; the map's ``transformation``
+    places its ``child`` frame (``topo_map``) in its ``parent`` frame (``map``). So nodes in
+    the child frame are moved by it, nodes in the parent frame (what the map manager writes)
+    or in none stay; a transformation that is not the identity is always noted, and so are
+    nodes in any other frame (kept as written).
+    """
     xy = [(n.x, n.y) for n in nodes]
     t = raw.transformation
-    if t is None or frames.is_identity(t) or not xy:
+    frames_given = {n.frame for n in nodes if n.frame}
+    if t is None or frames.is_identity(t):
+        if len(frames_given) > 1:
+            notes.append(f"nodes are given in frames {', '.join(sorted(frames_given))}; "
+                         "positions kept as written")
         return xy
+    parent, child = str(t.get("parent", "map")), str(t.get("child", "topo_map"))
     yaw, dx, dy, flat = frames.yaw_and_offset(t)
-    if not flat:
-        notes.append("the map's transformation tilts out of the floor plane; positions kept "
-                     f"in frame {t.get('child', 'of the map')!r} as written")
+    moving = [i for i, n in enumerate(nodes) if n.frame == child]
+    other = sorted(frames_given - {parent, child})
+    if other:
+        notes.append(f"nodes in frame(s) {', '.join(other)}, neither {parent!r} nor {child!r}: "
+                     "positions kept as written")
+    if not moving:
+        notes.append(f"the map's transformation ({child!r} in {parent!r}) is not the identity; "
+                     f"no node is given in {child!r}, so positions are kept as written")
         return xy
-    notes.append(f"positions moved from frame {t.get('child', '?')!r} into "
-                 f"{t.get('parent', '?')!r} by the map's transformation (yaw "
-                 f"{math.degrees(yaw):g} deg, offset {dx:g}, {dy:g} m)")
-    return [(float(a), float(b)) for a, b in frames.to_parent(t, xy)]
+    if not flat:
+        notes.append(f"the map's transformation ({child!r} in {parent!r}) tilts out of the "
+                     f"floor plane; the {len(moving)} node(s) in {child!r} are kept as written")
+        return xy
+    moved = frames.to_parent(t, [xy[i] for i in moving])
+    for i, (a, b) in zip(moving, moved):
+        xy[i] = (float(a), float(b))
+    notes.append(f"positions of {len(moving)} node(s) moved from frame {child!r} into "
+                 f"{parent!r} by the map's transformation (yaw {math.degrees(yaw):g} deg, "
+                 f"offset {dx:g}, {dy:g} m)")
+    return xy
 
 
 def _note_untimed_actions(nodes: list[RawNode], action_times: dict, notes: list[str]) -> None:
@@ -261,9 +285,10 @@ def _parse_entry(entry, path) -> RawNode:
     meta = entry.get("meta") if isinstance(entry.get("meta"), dict) else {}
     tags = meta.get("tag") or []
     props = node.get("properties") if isinstance(node.get("properties"), dict) else {}
+    frame = node.get("parent_frame")
     return RawNode(name, x, y, [_parse_edge(e, name, path) for e in edges], where(entry),
                    tuple(str(t) for t in (tags if isinstance(tags, list) else [tags])),
-                   _restriction(node), props)
+                   _restriction(node), props, str(frame) if frame else None)
 
 
 def _parse_edge(edge, source, path) -> RawEdge:
