@@ -159,3 +159,11 @@ def test_cli_options_and_one_line_errors(site, tmp_path):
                                     "--out", str(out)])
     assert bad.exit_code == 2 and bad.stderr == (
         f"{site}: --robot-type 'wide': the map's robot types are short, tall\n")
+
+
+def test_plot_draws_a_strands_map_as_a_robot_type_may_use_it(site, tmp_path):
+    out = tmp_path / "site.png"
+    result = CliRunner().invoke(main, ["maps", "plot", site, "--robot-type", "short",
+                                       "--tasks-tag", "row_1", "--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert result.stdout == f"wrote {out}: 2 nodes, 1 tasks\n" and out.stat().st_size > 0

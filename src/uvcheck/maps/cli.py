@@ -133,14 +133,18 @@ def generate_command(kind, n_tasks, **opts):
               help="comma-separated node names to draw as arrows, or 'quick' for the "
                    "TSP planner's order of the tasks along the directed edges")
 @click.option("--tasks", default=None, help="task nodes of a STRANDS map (as for import)")
+@click.option("--tasks-tag", default=None, help="task nodes of a STRANDS map by tag (as for "
+                                                "import)")
+@click.option("--robot-type", default=None, help="a STRANDS map as that robot may use it "
+                                                 "(as for import)")
 @click.option("--title", default=None)
-def plot_command(source, out, tour, tasks, title):
+def plot_command(source, out, tour, tasks, tasks_tag, robot_type, title):
     """Plot a .uvm model's map or a STRANDS map as a PNG."""
     if Path(source).suffix == ".uvm":
         m = _plot_file(source, out, tour, title)
     else:
         from .plot import plot_map  # matplotlib only when plotting
-        m = import_strands(source, tasks=tasks)
+        m = import_strands(source, tasks=tasks, tasks_tag=tasks_tag, robot_type=robot_type)
         try:
             drawn = _tour(m, tour)
         except MapError as e:
