@@ -37,7 +37,7 @@ import networkx as nx
 from uvcheck.errors import FileAccessError, Location, MapError
 
 from . import frames
-from .actions import extra_seconds
+from .actions import extra_seconds, family
 from .model import TopoMap
 from .names import uvm_names
 from .restrictions import allows, robot_types
@@ -151,8 +151,8 @@ def _build(raw: RawMap, path, speed, tasks, start, robot_type, tasks_tag,
         m.add_node(rename[node.name], x, y)
     for node in nodes:
         for edge in node.edges:
-            if edge.target == node.name or edge.target not in rename:
-                continue  # a self-loop moves nowhere; a barred node is out of the map
+            if edge.target == node.name:
+                continue  # a self-loop moves nowhere; the language needs time to pass
             cruise = speed if edge.speed is None else min(speed, edge.speed)
             seconds = (m.distance(rename[node.name], rename[edge.target]) / cruise
                        + extra_seconds(edge.action, action_times))
@@ -185,8 +185,10 @@ def _restricted(nodes: list[RawNode], robot_type: str | None, notes: list[str]) 
     if named and robot_type.removeprefix("robot_") not in named:
         raise MapError(f"--robot-type {robot_type!r}: the map's robot types are "
                        f"{', '.join(sorted(named))}")
-    kept = [replace(n, edges=[e for e in n.edges if allows(e.restriction, robot_type)])
-            for n in nodes if allows(n.restriction, robot_type)]
+    names = {n.name for n in nodes if allows(n.restriction, robot_type)}
+    kept = [replace(n, edges=[e for e in n.edges if e.target in names
+                              and allows(e.restriction, robot_type)])
+            for n in nodes if n.name in names]
     dropped_nodes = len(nodes) - len(kept)
     dropped_edges = sum(len(n.edges) for n in nodes) - sum(len(n.edges) for n in kept)
     notes.append(f"robot type {robot_type.removeprefix('robot_')}: left out {dropped_nodes} "
@@ -236,7 +238,6 @@ def _positions(raw: RawMap, nodes: list[RawNode], notes: list[str]) -> list[tupl
 
 
 def _note_untimed_actions(nodes: list[RawNode], action_times: dict, notes: list[str]) -> None:
-    from .actions import family
     untimed = sorted({str(e.action) for n in nodes for e in n.edges
                       if family(e.action) and not extra_seconds(e.action, action_times)})
     if untimed:
