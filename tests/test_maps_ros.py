@@ -167,3 +167,13 @@ def test_plot_draws_a_strands_map_as_a_robot_type_may_use_it(site, tmp_path):
                                        "--tasks-tag", "row_1", "--out", str(out)])
     assert result.exit_code == 0, result.output
     assert result.stdout == f"wrote {out}: 2 nodes, 1 tasks\n" and out.stat().st_size > 0
+
+
+def test_tmap_text_edges_carry_their_action(tmp_path):
+    path = tmp_path / "site.tmap"
+    path.write_text("node:\n\tChargingPoint\n\twaypoint:\n\t\t0,0,0,0,0,0,1\n\tedges:\n"
+                    "\t\tStation, undocking\nnode:\n\tStation\n\twaypoint:\n\t\t2,0,0,0,0,0,1\n"
+                    "\tedges:\n\t\tChargingPoint, docking\n")
+    m = import_strands(path, speed=0.5, action_times=action_times(["typical"]))
+    assert m.edges == pytest.approx({("ChargingPoint", "Station"): 4 + TYPICAL["undocking"],
+                                     ("Station", "ChargingPoint"): 4 + TYPICAL["docking"]})

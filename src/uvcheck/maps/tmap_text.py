@@ -14,7 +14,8 @@ by tabs (``\t``)::
     \t\t1.380000,0.574000
 
 The waypoint is ``x,y,z`` and an orientation quaternion; an edge is ``target, action``
-(no speed limit: the robot speed applies); the vertices (the influence zone) are ignored.
+(no speed limit: the robot speed applies; the action may add time, see ``actions``); the
+vertices (the influence zone) are ignored.
 """
 from __future__ import annotations
 
@@ -36,11 +37,12 @@ def is_tmap_text(text: str) -> bool:
 
 
 def read_tmap_text(text: str, path: str) -> list[tuple]:
-    """(name, x, y, [(target, None, mark)], mark) per node, as the YAML formats give them.
+    """(name, x, y, [(target, None, mark, action)], mark) per node, as the YAML formats
+    give them (an edge's speed limit is None: the format has none).
 
     >>> read_tmap_text("node:\\n\\tA\\n\\twaypoint:\\n\\t\\t1,2,0,0,0,0,1\\n"
     ...                "\\tedges:\\n\\t\\tB, move_base\\n", "m.tmap")
-    [('A', 1.0, 2.0, [('B', None, (6, 3))], (1, 1))]
+    [('A', 1.0, 2.0, [('B', None, (6, 3), 'move_base')], (1, 1))]
     """
     nodes: list[list] = []
     section = None
@@ -68,10 +70,10 @@ def read_tmap_text(text: str, path: str) -> list[tuple]:
         elif section == "waypoint:":
             node[1], node[2] = _position(value, node[0], where)
         elif section == "edges:":
-            target = value.split(",")[0].strip()
+            target, _, action = (part.strip() for part in value.partition(","))
             if not target:
                 raise MapError(f"node {node[0]!r}: an edge without a target", where)
-            node[3].append((target, None, (number, column)))
+            node[3].append((target, None, (number, column), action or None))
     return [_complete(node, path) for node in nodes]
 
 
