@@ -2,14 +2,14 @@
 reading of the file: a plain ``yaml.safe_load`` walk, the speed rule min(robot, edge limit)
 and the straight-line length written out here again.
 
-The maps are not in this repository (other projects' data; see tests/data/REAL_MAPS.md for
-origin, licence and how to get them): set UVCHECK_REAL_MAPS to their folder.
+The maps are in tests/data/real_maps/ (origin and licence: its README.md), each behind a
+header of ``#`` lines naming them; the checksums are of the original bytes below it.
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import math
-import os
 from pathlib import Path
 
 import pytest
@@ -17,22 +17,57 @@ import yaml
 
 from uvcheck.maps import import_strands
 
-FOLDER = Path(os.environ.get("UVCHECK_REAL_MAPS", "")) if os.environ.get(
-    "UVCHECK_REAL_MAPS") else None
-SHA256 = {
-    "aaf_simulation.yaml": "99ce5157acb06c9882b1280eba67cd9b392034f5c9d54a5618ab259f3ebb1a82",
-    "riseholme.tmap2": "3faf609e9bc12c79960b1cde71e75dee8eb8b7eac916e39073e6fe37cfa6fd0d",
-    "network_autogen.tmap2.yaml":
-        "8758776bd67d3a08bba00c9c0ec1625bd9575a22980635882508cf16d33c87f3",
+FOLDER = Path(__file__).resolve().parent / "data" / "real_maps"
+# name -> (repository, commit, path there, licence file beside the maps, SHA-256 of the
+# original)
+ORIGIN = {
+    "aaf_simulation.yaml": (
+        "https://github.com/strands-project/aaf_deployment",
+        "a5c112b76b5532eec02e7d88c60378d00aab4966", "aaf_simulation/maps/aaf_simulation.yaml",
+        "LICENSE-aaf_deployment",
+        "99ce5157acb06c9882b1280eba67cd9b392034f5c9d54a5618ab259f3ebb1a82"),
+    "riseholme.tmap2": (
+        "https://github.com/LCAS/topological_navigation",
+        "2779d160730a695a7039489cbed31564d16926fc", "topological_navigation/maps/riseholme.tmap2",
+        "LICENSE-topological_navigation",
+        "3faf609e9bc12c79960b1cde71e75dee8eb8b7eac916e39073e6fe37cfa6fd0d"),
+    "network_autogen.tmap2.yaml": (
+        "https://github.com/LCAS/topological_navigation",
+        "78db0a5b10e23121024224673fb32ccd28e6942c",
+        "topological_navigation/test/conf/network_autogen.tmap2.yaml",
+        "LICENSE-topological_navigation",
+        "8758776bd67d3a08bba00c9c0ec1625bd9575a22980635882508cf16d33c87f3"),
 }
 
 
+def split_header(data: bytes) -> tuple[str, bytes]:
+    """The ``#`` lines put on top here, and the original file below them (none of the
+    originals opens with one; network_autogen has ``#`` lines further down)."""
+    lines = data.splitlines(keepends=True)
+    count = next((i for i, line in enumerate(lines) if not line.startswith(b"#")), len(lines))
+    return b"".join(lines[:count]).decode(), b"".join(lines[count:])
+
+
 def real_map(name: str) -> Path:
-    if FOLDER is None or not (FOLDER / name).is_file():
-        pytest.skip(f"{name}: set UVCHECK_REAL_MAPS (tests/data/REAL_MAPS.md)")
     path = FOLDER / name
-    assert hashlib.sha256(path.read_bytes()).hexdigest() == SHA256[name], "another version"
+    original = split_header(path.read_bytes())[1]
+    assert hashlib.sha256(original).hexdigest() == ORIGIN[name][-1], "another version"
     return path
+
+
+@pytest.mark.parametrize("name", sorted(ORIGIN))
+def test_each_map_names_its_origin_and_licence_and_is_that_version(name):
+    *origin, licence, _ = ORIGIN[name]
+    header = split_header(real_map(name).read_bytes())[0]
+    assert all(part in header for part in origin) and "MIT licence" in header
+    assert licence in header and (FOLDER / licence).read_text().startswith("The MIT License")
+
+
+@functools.cache
+def plain_reading(path: Path):
+    """``yaml.safe_load`` of the file (the pure-Python loader, not the importer's), read once
+    for all the tests: they only look at it."""
+    return yaml.safe_load(path.read_text(encoding="utf-8"))
 
 
 def entries(doc) -> list[dict]:
@@ -56,7 +91,7 @@ def limit(edge: dict) -> float | None:
 def expected_edges(path: Path, speed: float, keep=lambda entry, edge: True) -> dict:
     """(source, target) -> seconds, from the file alone (self-loops dropped, parallel edges
     the fastest)."""
-    doc = yaml.safe_load(path.read_text())
+    doc = plain_reading(path)
     xy = {e["node"]["name"]: (e["node"]["pose"]["position"]["x"],
                               e["node"]["pose"]["position"]["y"]) for e in entries(doc)}
     edges: dict = {}
@@ -97,7 +132,7 @@ def test_every_edge_of_a_real_map_as_the_file_says(name, nodes, edges, speed):
 
 def test_riseholme_config_mappings_cap_the_speed_and_empty_robot_types_bar_nothing():
     path = real_map("riseholme.tmap2")
-    doc = yaml.safe_load(path.read_text())
+    doc = plain_reading(path)
     configs = [e.get("config") for n in doc["nodes"] for e in n["node"]["edges"]]
     assert all(isinstance(c, dict) for c in configs) and len(configs) == 308
     assert {c.get("top_vel") for c in configs} == {0.55}
@@ -119,7 +154,7 @@ def allowed_for(robot: str):
 def test_network_autogen_keeps_what_each_robot_type_may_use(robot, nodes, edges):
     path = real_map("network_autogen.tmap2.yaml")
     ok = allowed_for(robot)
-    doc = yaml.safe_load(path.read_text())
+    doc = plain_reading(path)
     kept = {e["node"]["name"] for e in doc["nodes"] if ok(e["node"]["restrictions_planning"])}
 
     def keep(entry, edge) -> bool:
@@ -134,7 +169,7 @@ def test_network_autogen_keeps_what_each_robot_type_may_use(robot, nodes, edges)
 def test_network_autogen_tall_robot_tasks_are_what_it_can_reach_with_a_note():
     path = real_map("network_autogen.tmap2.yaml")
     ok = allowed_for("tall")
-    doc = yaml.safe_load(path.read_text())
+    doc = plain_reading(path)
     kept = {n["node"]["name"] for n in doc["nodes"] if ok(n["node"]["restrictions_planning"])}
     out = {n["node"]["name"]: [e["node"] for e in n["node"]["edges"]
                                if e["node"] in kept and ok(e["restrictions_planning"])]
@@ -156,7 +191,7 @@ def test_network_autogen_tall_robot_tasks_are_what_it_can_reach_with_a_note():
 
 def test_riseholme_docks_are_one_way_edges_each_timed_by_its_action():
     path = real_map("riseholme.tmap2")
-    doc = yaml.safe_load(path.read_text())
+    doc = plain_reading(path)
     actions = {(n["node"]["name"], e["node"]): e["action"] for n in doc["nodes"]
                for e in n["node"]["edges"]}
     docks = {key: a for key, a in actions.items() if a in ("dock", "undock")}
@@ -173,7 +208,7 @@ def test_riseholme_docks_are_one_way_edges_each_timed_by_its_action():
 
 def test_aaf_tags_select_tasks_and_docking_takes_its_time_when_asked():
     path = real_map("aaf_simulation.yaml")
-    doc = yaml.safe_load(path.read_text())
+    doc = plain_reading(path)
     tagged = [e["node"]["name"] for e in doc if "walking_group_resting_point"
               in (e["meta"].get("tag") or [])]
     m = import_strands(path, tasks_tag="walking_group_resting_point")

@@ -1,12 +1,12 @@
 """docs/walkthrough.md, run as written: each ``console`` block's command in one folder, in
 order, its output compared line by line with the page (``time`` lines excepted: they vary).
 
-The page's map is a real public STRANDS map that this repository does not ship (see
-tests/data/REAL_MAPS.md): set UVCHECK_REAL_MAPS to its folder, or the test is skipped.
+The page runs from the root of a checkout, on the repository's files it names (the real
+STRANDS map in tests/data/real_maps/, models/robot.toml): they are copied to the same
+places in a temporary folder, so the files the page writes land there.
 """
 from __future__ import annotations
 
-import os
 import re
 import shlex
 import shutil
@@ -14,13 +14,13 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
 from click.testing import CliRunner
 
 from uvcheck.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
 PAGE = REPO / "docs" / "walkthrough.md"
+CHECKOUT_FILES = ("tests/data/real_maps/aaf_simulation.yaml", "models/robot.toml")
 BLOCK = re.compile(r"```(console|python)\n(.*?)```", re.S)
 
 
@@ -57,11 +57,9 @@ def run(command: str) -> list[str]:
 
 
 def test_the_walkthrough_runs_as_written(tmp_path, monkeypatch):
-    folder = os.environ.get("UVCHECK_REAL_MAPS")
-    if not folder or not (Path(folder) / "aaf_simulation.yaml").is_file():
-        pytest.skip("aaf_simulation.yaml: set UVCHECK_REAL_MAPS (tests/data/REAL_MAPS.md)")
-    shutil.copy(Path(folder) / "aaf_simulation.yaml", tmp_path)
-    shutil.copy(REPO / "models" / "robot.toml", tmp_path)
+    for name in CHECKOUT_FILES:
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy(REPO / name, tmp_path / name)
     script, found = steps(PAGE.read_text(encoding="utf-8"))
     (tmp_path / "make_amcl_log.py").write_text(script)
     monkeypatch.chdir(tmp_path)
