@@ -119,6 +119,22 @@ def _api_parse_text(folder):
     parse_text('include "lib.uvm";\n')
 
 
+MULTI_SUPPORTED = ('multi takes two objectives, each R{"r"}max=? [ F "end" ] (or Rmin, or a '
+                   'threshold R{"r"}>=x) or P..[ F B ] with B a formula of "home" and "end" '
+                   '(true in end states only)')
+ONE_SHELF_HOME = BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]);\n'
+
+
+def _api_multi_sweeps(folder):
+    from uvcheck.api import prepare
+    from uvcheck.compiler.labels import objectives_of
+    from uvcheck.engine.multi import pareto_front
+    job = prepare(folder / "m.uvm", horizon="1min")
+    compiled = job.build()
+    pareto_front(compiled.mdp, objectives_of(job.properties[0], compiled.mdp.rewards),
+                 compiled.home_choices(), max_sweeps=1)
+
+
 def _api_unknown_layout(folder):
     from uvcheck.api import load
     from uvcheck.compiler.build import build
@@ -999,6 +1015,135 @@ CATALOGUE: list[Entry] = [
         doc="Python API only: value iteration on an explicit MDP with cycles "
             "(`engine/iterative.py`) where a reward query's target is missed with positive "
             "probability (here: reward 1 forever)."),
+    # ---- property operators: time bounds, until, globally, cumulative, thresholds, multi ----
+    Entry("compiler/checker.py", "f'R takes F target or C<=T (the reward earned by time T), "
+                                 "not {prop.operator}: {prop.operator} goes with P'", [
+        Case(BASE + 'property "p" = Rmax=? [ G "end" ];\n',
+             located("R takes F target or C<=T (the reward earned by time T), not G: G goes "
+                     "with P"), at='G "end"')]),
+    Entry("compiler/checker.py", "'C<=T is a reward: write R{\"reward\"}max=? [ C<=T ]'", [
+        Case(BASE + 'property "p" = Pmax=? [ C<=1 min ];\n',
+             located('C<=T is a reward: write R{"reward"}max=? [ C<=T ]'), at="C<=")]),
+    Entry("compiler/checker.py", "'a reward to a target takes no time bound (as in PRISM): for "
+                                 "the reward earned by time T write R{\"reward\"}max=? [ C<=T ]'",
+          [Case(BASE + 'property "p" = Rmax=? [ F<=1 min "end" ];\n',
+                located('a reward to a target takes no time bound (as in PRISM): for the reward '
+                        'earned by time T write R{"reward"}max=? [ C<=T ]'), at="<=1 min")]),
+    Entry("compiler/checker.py", "f'a time bound is written <=T or [T1,T2], not "
+                                 "{prop.bound.op}T'", [
+        Case(BASE + 'property "p" = Pmax=? [ F>=1 min "end" ];\n',
+             located("a time bound is written <=T or [T1,T2], not >=T"), at=">=1 min")]),
+    Entry("compiler/checker.py", "f'an interval [T1,T2] goes with F only; {prop.operator} "
+                                 "takes <=T'", [
+        Case(BASE + 'property "p" = Pmax=? [ G[1 min, 2 min] "end" ];\n',
+             located("an interval [T1,T2] goes with F only; G takes <=T"), at="[1 min")]),
+    Entry("compiler/checker.py", "f'empty time interval: no step lies in it (steps {lower} to "
+                                 "{upper})'", [
+        Case(BASE + 'property "p" = Pmax=? [ F[20 s, 10 s] "end" ];\n',
+             located("empty time interval: no step lies in it (steps 4 to 2)"), at="[20 s")]),
+    Entry("compiler/checker.py", "'a time bound must not be negative'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=(0 - 1) min "end" ];\n',
+             located("a time bound must not be negative"), at="(0 - 1)")]),
+    Entry("compiler/checker.py", "'time bound too long: more than 10^7 time steps'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=1e9 min "end" ];\n',
+             located("time bound too long: more than 10^7 time steps"), at="1e9")]),
+    Entry("compiler/checker.py", "f'a threshold compares with <, <=, > or >=, not "
+                                 "{threshold.op}'", [
+        Case(BASE + 'property "p" = P=0.5 [ F "end" ];\n',
+             located("a threshold compares with <, <=, > or >=, not ="), at="=0.5")]),
+    Entry("src/uvcheck/api.py", "f'--curve writes a .csv table or a .png picture, not "
+                                "{str(path)!r}'", [
+        Case(BASE, cli("--curve writes a .csv table or a .png picture, not 'c.txt'"),
+             args=("--horizon", "1min", "--curve", "c.txt"))]),
+    Entry("src/uvcheck/api.py", "f'--curve: the sweep gives no value against the horizon for "
+                                "{prop.text!r}: {reason}; check it with --horizon at each "
+                                "bound instead'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=20 s "end" ];\n',
+             located("--curve: the sweep gives no value against the horizon for 'Pmax=? "
+                     "[ F<=20 s \"end\" ]': its time bound counts from the start; check it "
+                     "with --horizon at each bound instead"), at='Pmax=? [ F<=',
+             args=("--horizon", "1min", "--curve", "@c.csv")),
+        Case(BASE + 'property "p" = R{"reward"}max=? [ C<=20 s ];\n',
+             located("--curve: the sweep gives no value against the horizon for "
+                     "'R{\"reward\"}max=? [ C<=20 s ]': C<=T counts to a fixed time; check it "
+                     "with --horizon at each bound instead"), at='R{',
+             args=("--horizon", "1min", "--curve", "@c.csv")),
+        Case(BASE + 'label "late" = time >= 20 s;\nproperty "p" = Pmax=? [ F "late" ];\n',
+             located("--curve: the sweep gives no value against the horizon for 'Pmax=? "
+                     "[ F \"late\" ]': its labels ask about the time; check it with --horizon "
+                     "at each bound instead"), at='Pmax=? [ F "late"',
+             args=("--horizon", "1min", "--curve", "@c.csv"))]),
+    # ---- multi-objective queries (compiler/checker.py, engine/multi.py, src/uvcheck/api.py) ----
+    Entry("compiler/checker.py", "f'multi with {len(prop.objectives)} objectives: "
+                                 "{MULTI_SUPPORTED}'", [
+        Case(BASE + 'property "p" = multi(Pmax=? [ F "end" ], Pmin=? [ F "end" ], '
+             'Pmax=? [ F "end" ]);\n', located("multi with 3 objectives: " + MULTI_SUPPORTED),
+             at="multi")]),
+    Entry("compiler/checker.py", "f'{objective.text} cannot be an objective here: "
+                                 "{MULTI_SUPPORTED}'", [
+        Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F at shelf ]);\n',
+             located('Pmax=? [ F at shelf ] cannot be an objective here: ' + MULTI_SUPPORTED),
+             at="Pmax=? [ F at"),
+        Case(BASE + 'property "p" = multi(R{"reward"}max=? [ C<=20 s ], Pmax=? [ F "end" ]);\n',
+             located('R{"reward"}max=? [ C<=20 s ] cannot be an objective here: '
+                     + MULTI_SUPPORTED), at='R{')]),
+    Entry("compiler/checker.py", "'in multi, the objective to optimise (=?) comes first, the "
+                                 "threshold second'", [
+        Case(BASE + 'property "p" = multi(P>=0.5 [ F "end" ], Rmax=? [ F "end" ]);\n',
+             located("in multi, the objective to optimise (=?) comes first, the threshold "
+                     "second"), at="multi")]),
+    Entry("engine/multi.py", "f'multi-objective query: the front needs more than "
+                             "{self.max_sweeps:,} weighted sweeps'", [
+        Case(ONE_SHELF_HOME, "multi-objective query: the front needs more than 1 weighted "
+             "sweeps", api=_api_multi_sweeps)],
+        doc="Python API only (`engine.multi.pareto_front(..., max_sweeps=1)`); the command "
+            "line allows 1,000 weighted sweeps per query."),
+    Entry("src/uvcheck/api.py", "f'--pareto draws a .png picture, not {str(path)!r}'", [
+        Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]);\n',
+             cli("--pareto draws a .png picture, not 'f.svg'"),
+             args=("--horizon", "1min", "--pareto", "f.svg"))]),
+    Entry("src/uvcheck/api.py", "'--pareto draws the front of a multi(...) query with two =? "
+                                "objectives, and there is none'", [
+        Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
+                       "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
+    # ---- policies of multi-objective queries (src/uvcheck/api.py, compiler/policy_file.py) ----
+    Entry("src/uvcheck/api.py", "f'{prop.text} asks for a Pareto front, a policy per vertex: "
+                                "give the second objective a threshold (P>=p) for the one "
+                                "policy that meets it best'", [
+        Case(BASE, cli('multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]) asks for a Pareto '
+                       'front, a policy per vertex: give the second objective a threshold '
+                       '(P>=p) for the one policy that meets it best'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ])',
+                   "--out", "@p.csv"))]),
+    Entry("src/uvcheck/api.py", "f'no policy meets {prop.objectives[1].text}, so {prop.text} "
+                                "has no policy'", [
+        Case(BASE, cli('no policy meets P>=1.5 [ F "home" ], so multi(Rmax=? [ F "end" ], '
+                       'P>=1.5 [ F "home" ]) has no policy'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=1.5 [ F "home" ])',
+                   "--out", "@p.csv"))]),
+    Entry("compiler/policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2' "
+                                     "(two weights in (0, 1) that add up to 1) and rows of "
+                                     "policy 1 and policy 2\"", [
+        Case(BASE, cli("{dir}/p.csv: a mixed policy needs 'mixture: W1 W2' (two weights in "
+                       "(0, 1) that add up to 1) and rows of policy 1 and policy 2"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_write("p.csv", "# format: uvcheck-policy\n# variant: I-AD-FN\n"
+                            "# horizon_steps: 12\n# mixture: 0.5 0.6\n"
+                            "policy,tau,node,level.shelf,difficulty,action\n"
+                            "1,0,base,0,,stop\n2,0,base,0,,stop\n"))],
+          doc="A file written by `uvcheck policy -p 'multi(...)'` whose weights were edited."),
+    Entry("compiler/checker.py", "'a P or R operator inside a formula is not supported: a "
+                                 "property is one P or R operator over a path formula (F, G, "
+                                 "U, C) of state formulas, or multi(...) of two such "
+                                 "properties'", [
+        Case(BASE + 'property "p" = Pmax=? [ F P>=0.5 [ F "end" ] ];\n',
+             located("a P or R operator inside a formula is not supported: a property is one "
+                     "P or R operator over a path formula (F, G, U, C) of state formulas, or "
+                     "multi(...) of two such properties"), at="P>=0.5"),
+        Case(BASE + 'label "x" = at base & Rmax=? [ F "end" ];\n',
+             located("a P or R operator inside a formula is not supported: a property is one "
+                     "P or R operator over a path formula (F, G, U, C) of state formulas, or "
+                     "multi(...) of two such properties"), at="Rmax")]),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]
@@ -1265,3 +1410,100 @@ def test_no_traceback_reaches_the_terminal_for_a_broken_model(tmp_path):
     path.write_text(BASE.replace("start base;", "start dock;"))
     proc = script(path, "--horizon", "1min")
     assert_one_line_error(proc, f"{path}:9:9: unknown node 'dock'")
+
+
+# ---- maps, map imports and AMCL logs (docs/errors.md, its last section) ------------------------
+SITE_MAP = """\
+meta: {last_updated: x}
+name: site
+nodes:
+- meta: {map: m, node: dock_0, pointset: p}
+  node:
+    name: dock_0
+    pose: {position: {x: 0, y: 0}}
+    restrictions_planning: RESTRICTION
+    edges: [{action: undocking, edge_id: dock_0_r1, node: r1, restrictions_planning: 'True'}]
+- meta: {map: m, node: r1, pointset: p, tag: [row_1]}
+  node:
+    name: r1
+    pose: {position: {x: 4, y: 0}}
+    restrictions_planning: robot_short | robot_tall
+    edges: [{action: docking, edge_id: r1_dock_0, node: dock_0}]
+"""
+AMCL_MAP = ('model "m" { time_step = 5 s; }\n'
+            "map { node base at (0, 0); node shelf1 at (3, 1); start base;\n"
+            "  edge base -- shelf1 : 10 s; }\n")
+EXPORT_HEADER = ",".join(["%time", "field.header.stamp", "field.pose.pose.position.y"]
+                         + [f"field.pose.covariance{i}" for i in range(36)])
+EXPORT_ROW = ",".join(["1000000000", "1000000000", "1.0"] + ["0.01"] * 36)
+UV = ["uv", "generate", "--robot", str(REPO / "models" / "robot.toml"), "--map", "@map.uvm",
+      "--out", "@out.uvm", "--samples", "20"]
+MAPS_CASES = [
+    (["maps", "generate", "--tasks", "3", "--include", "nothere.uvm", "--out", "@m.uvm"], {},
+     "uvcheck: error: --include: no file 'nothere.uvm' beside m.uvm or in the current folder"),
+    (["maps", "import", "@site.tmap2.yaml", "--robot-type", "wide", "--out", "@m.uvm"],
+     {"site.tmap2.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "{dir}/site.tmap2.yaml: --robot-type 'wide': the map's robot types are short, tall"),
+    (["maps", "import", "@site.yaml", "--robot-type", "short", "--out", "@m.uvm"],
+     {"site.yaml": SITE_MAP.replace("RESTRICTION", "'robot_short |'")},
+     "{dir}/site.yaml: restriction 'robot_short |' is not a boolean expression such as "
+     "'robot_short | robot_tall'"),
+    (["maps", "import", "@site.yaml", "--tasks-tag", "row_9", "--out", "@m.uvm"],
+     {"site.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "{dir}/site.yaml: --tasks-tag 'row_9': no node has this tag (meta.tag or properties)"),
+    (["maps", "import", "@site.yaml", "--tasks", "r1", "--tasks-tag", "row_1", "--out",
+      "@m.uvm"], {"site.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "{dir}/site.yaml: give --tasks or --tasks-tag, not both"),
+    (["maps", "import", "@site.yaml", "--action-time", "docking", "--out", "@m.uvm"],
+     {"site.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "uvcheck: error: --action-time 'docking': expected ACTION=DURATION such as "
+     "'docking=30s', or 'typical'"),
+    (["maps", "import", "@site.yaml", "--time-step", "0s", "--out", "@m.uvm"],
+     {"site.yaml": SITE_MAP.replace("RESTRICTION", "'True'")},
+     "Error: Invalid value for '--time-step': '0s': a duration must be longer than 0 s"),
+    (["maps", "import", "@deep.yaml", "--out", "@m.uvm"], {"deep.yaml": "[" * 50_000},
+     "{dir}/deep.yaml:1:201: YAML nested deeper than 200 levels"),
+    ([*UV, "--amcl", "@amcl.csv"],
+     {"map.uvm": AMCL_MAP, "amcl.csv": "location,sigma_x,sigma_y,sigma_theta\n"
+                                       "shelf1,0.03,0.02,0.01\nshelf1,0.03\n"},
+     "{dir}/amcl.csv:3: expected 4 fields (location, sigma_x, sigma_y, sigma_theta), got 2: "
+     "'shelf1,0.03'"),
+    ([*UV, "--amcl", "@amcl.csv"],
+     {"map.uvm": AMCL_MAP, "amcl.csv": f"{EXPORT_HEADER}\n{EXPORT_ROW}\n"},
+     "{dir}/amcl.csv:1: missing column(s) field.pose.pose.position.x"),
+    ([*UV, "--amcl", "@amcl.csv", "--time-window", "100:", "--max-sigma", "0.5"],
+     {"map.uvm": AMCL_MAP, "amcl.csv": EXPORT_HEADER.replace(
+         "field.pose.pose.position.y", "field.pose.pose.position.x,field.pose.pose.position.y")
+      + "\n" + EXPORT_ROW.replace("1.0,", "3.0,1.0,", 1) + "\n"},
+     "uvcheck: error: no AMCL pose left after the filters (--time-window 100:, --max-sigma 0.5)"),
+    ([*UV, "--amcl", str(REPO / "models" / "amcl_samples.csv"), "--time-window", "30:"],
+     {"map.uvm": AMCL_MAP.replace("start base;", "node shelf2 at (6, 1); node shelf3 at (9, 1);"
+                                  " node shelf4 at (9, -6); node shelf5 at (18, -6);"
+                                  " node shelf6 at (27, -6); start base;")},
+     "uvcheck: error: --time-window needs a log with times (a bag or a rostopic echo -p export)"),
+]
+
+
+@pytest.mark.parametrize("args, files, message", MAPS_CASES,
+                         ids=[re.sub(r"\W+", "_", m.replace("{dir}", ""))[:50].strip("_")
+                              for _, _, m in MAPS_CASES])
+def test_maps_and_amcl_errors_are_one_line_and_catalogued(tmp_path, monkeypatch, args, files,
+                                                          message):
+    for name, text in files.items():
+        (tmp_path / name).write_text(text)
+    monkeypatch.chdir(tmp_path)
+    args = [str(tmp_path / a[1:]) if a.startswith("@") else a for a in args]
+    result = CliRunner().invoke(main, args, catch_exceptions=False)
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr.splitlines()[-1] == message.replace("{dir}", str(tmp_path))
+    if not message.startswith("Error: "):  # click's own usage lines come before its own
+        assert len(result.stderr.splitlines()) == 1
+    docs = (REPO / "docs" / "errors.md").read_text(encoding="utf-8")
+    assert message.replace("{dir}", "models") in docs
+
+
+def test_a_duration_that_cannot_be_generated_is_catalogued():
+    docs = (REPO / "docs" / "errors.md").read_text(encoding="utf-8")
+    assert ("uvcheck: error: difficulty level high (sigma_x 0.900 m, sigma_y 0.900 m, "
+            "sigma_theta 28.65 deg): 132 of 500 sampled poses leave more than a quarter of "
+            "the shelf unlit; move the dwell pose or check the robot file") in docs
