@@ -138,12 +138,21 @@ def class_prefixes(mdp: TimedMDP, classes: np.ndarray) -> np.ndarray:
 
 
 def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) -> None:
-    """Call visit(τ, reachable_config_mask) for τ = 0..H in increasing order."""
+    """Call visit(τ, reachable_config_mask) for τ = 0..H in increasing order (the mask is
+    reused: it holds during the call only)."""
     depth = mdp.max_delay + 1
     classes, chance_class = reach_classes(mdp)
     successors, delays, targets = _successor_pattern(mdp, classes, chance_class)
     prefixes = class_prefixes(mdp, classes)
     future = np.zeros((depth, successors.shape[0]), dtype=bool)  # ring buffer: τ mod depth
+    # The layer's buffers, reused: fresh ones each layer cost page faults (measured: a third
+    # of the count's time in system calls at 20 min on uv_tiny).
+    here = np.empty(successors.shape[0], dtype=bool)
+    weights = np.empty(successors.shape[0])
+    mask = np.empty(len(classes), dtype=bool)
+    width = successors.shape[0]
+    ring = future.reshape(-1)
+    where = delays * width + targets  # each (δ, class) pair's cell of the ring at τ = 0
     if mdp.initial < mdp.n_configs:
         future[0, classes[mdp.initial]] = True
     else:
@@ -151,15 +160,20 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         first = mdp.chance.indices[mdp.chance.indptr[row]:mdp.chance.indptr[row + 1]]
         future[0, classes[first]] = True
     for tau in range(mdp.horizon_steps + 1):
-        here = future[tau % depth].copy()
+        here[:] = future[tau % depth]
         future[tau % depth] = False
-        visit(tau, here[classes])
+        visit(tau, np.take(here, classes, out=mask))
         # (Measured: a CSC product is faster than gathering the reachable rows' successors,
         # 2x at 12M states; only the classes layer τ can reach take part.)
         n = int(prefixes[tau])
-        hit = np.flatnonzero(first_rows(successors, n).T @ here[:n].astype(float))
-        hit = hit[delays[hit] <= mdp.horizon_steps - tau]
-        future[(tau + delays[hit]) % depth, targets[hit]] = True
+        weights[:n] = here[:n]
+        hit = np.flatnonzero(first_rows(successors, n).T @ weights[:n])
+        if mdp.horizon_steps - tau < mdp.max_delay:  # near the horizon: only what is in time
+            hit = hit[delays[hit] <= mdp.horizon_steps - tau]
+        at = where[hit]  # (δ, class) as a cell of the ring, shifted to layer τ
+        at += tau % depth * width
+        at[at >= ring.size] -= ring.size
+        ring[at] = True
 
 
 class _FlatCounter:
