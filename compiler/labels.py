@@ -45,6 +45,16 @@ def property_uses_home(prop: m.Property) -> bool:
             or any(property_uses_home(o) for o in prop.objectives))
 
 
+def with_home_end(size, properties):
+    """`size` (an engine ModelSize) with the home end state when a property asks about
+    "home": a second end state (and its self-loop) that the stops at the start node lead to
+    instead of the end, as the PRISM export writes it; without "home" the two end states
+    are one."""
+    if not any(property_uses_home(p) for p in properties):
+        return size
+    return type(size)(size.states + 1, size.choices + 1, size.transitions + 1)
+
+
 def _uses_time(formula: m.Formula) -> bool:
     if isinstance(formula, m.TimeAtom):
         return True

@@ -10,6 +10,7 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import check_property
 from uvcheck.compiler.errors import ModelError
+from uvcheck.compiler.labels import with_home_end
 from uvcheck.compiler.parser import parse_property
 from uvcheck.compiler.spaces.fixed_tour import FixedTourSpace
 from uvcheck.compiler.variants import Variant
@@ -46,7 +47,7 @@ def storm_check(compiled: CompiledModel, props, storm_solve):
             assert math.isinf(value), name
         else:
             assert value == pytest.approx(theirs[name], rel=RELATIVE, abs=1e-9), name
-    size = model_size(compiled.mdp)
+    size = with_home_end(model_size(compiled.mdp), props)
     assert (size.states, size.choices, size.transitions) == counts
     return ours
 
@@ -206,7 +207,7 @@ def test_labels_over_levels_are_refused(models):
     with pytest.raises(ModelError, match="does not keep the level of every location"):
         compiled.space.export_prism(compiled.horizon_steps, (every["p_all_treated"],))
     model_text, _ = compiled.space.export_prism(compiled.horizon_steps, (every["max_reward"],))
-    assert 'label "home" = (!done & (i=0));' in model_text
+    assert 'label "home"' not in model_text  # the built-in label, exported only when asked
     assert '// label "all_treated" is over levels' in model_text
 
 

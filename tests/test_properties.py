@@ -89,10 +89,13 @@ def test_a_cumulative_reward_is_the_optimum_of_the_shorter_horizon(models):
         shorter.values['Rmax=? [ F "end" ]'], rel=1e-12)
 
 
-def test_a_model_s_own_home_label_keeps_its_meaning(models):
-    """uv_tiny declares `label "home" = at base;`: true at the start, not the built-in."""
-    result = check(models / "uv_tiny.uvm", horizon="1min", properties=('Pmin=? [ F "home" ]',))
-    assert result.values['Pmin=? [ F "home" ]'] == 1.0
+def test_a_model_s_own_home_label_keeps_its_meaning(write_model):
+    """A declared `label "home" = at base;` is true at the start (Pmin 1); the built-in one
+    needs the mission to end by a stop at base, which the robot can avoid (Pmin 0)."""
+    prop = 'Pmin=? [ F "home" ]'
+    declared = write_model(ONE_SHELF + 'label "home" = at base;\n', name="declared.uvm")
+    assert check(declared, properties=(prop,)).values[prop] == 1.0
+    assert check(write_model(ONE_SHELF), properties=(prop,)).values[prop] == 0.0
 
 
 def test_home_adds_its_end_state_to_the_counts(write_model):

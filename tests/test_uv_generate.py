@@ -137,7 +137,8 @@ def test_model_keeps_the_map(model, folder):
     assert "edge dock -> shelf4 : 60 s;" in text and "edge shelf4 -> dock : 45 s;" in text
     assert "edge base -- dock : 12.5 s;" in text and "node dock at (-2.25, 0.1);" in text
     assert "include" not in text and "hand_shelf1" not in text
-    assert 'label "home" = at base;' in text
+    # "home" is the built-in label (the mission ended by a stop at the start node).
+    assert 'label "home"' not in text
 
 
 def test_model_and_library_share_the_declarations(model, library):

@@ -261,7 +261,8 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         clock = time.perf_counter()
         counting = (lambda done: progress("count", done, compiled.horizon_steps + 1)) \
             if progress else None
-        size = _with_home_end(model_size(compiled.mdp, counting), job.properties)
+        from uvcheck.compiler.labels import with_home_end
+        size = with_home_end(model_size(compiled.mdp, counting), job.properties)
         timings["count"] = time.perf_counter() - clock
     clock = time.perf_counter()
     values, solutions, not_applicable = {}, {}, {}
@@ -436,16 +437,6 @@ def _solve_multi(compiled: CompiledModel, prop: m.Property) -> MultiAnswer:
     if first.threshold is not None:
         answer.verdict = answer.optimum is not None and first.threshold.holds(answer.value)
     return answer
-
-
-def _with_home_end(size: ModelSize, properties) -> ModelSize:
-    """The size with the home end state, when a property asks about "home": a second end
-    state (and its self-loop) that the stops at the start node lead to instead of the end,
-    as the PRISM export writes it; without "home" the two end states are one."""
-    from uvcheck.compiler.labels import property_uses_home
-    if not any(property_uses_home(p) for p in properties):
-        return size
-    return ModelSize(size.states + 1, size.choices + 1, size.transitions + 1)
 
 
 def _exact_values(compiled: CompiledModel, properties, answered, multi=None) -> dict:

@@ -67,5 +67,5 @@ def model_text(mission, name: str, header: str, library: str, locations: Iterabl
         uvm.model_line(name, uvm.duration(mission.time_step),
                        None if horizon is None else uvm.duration(horizon)),
         library, block, uvm.planner_line(mission.variant),
-        "\n".join([*STANDARD_LABELS, f'label "home" = at {start};']),
+        "\n".join(STANDARD_LABELS),
         "\n".join(STANDARD_PROPERTIES))
