@@ -63,3 +63,48 @@ def _report(library, out, library_out=None) -> None:
     if library_out is not None:
         click.echo(f"wrote {library_out}: difficulty distributions for "
                    f"{', '.join(library.counts)}")
+
+
+@uv.command("distance")
+@click.option("--robot", required=True, type=click.Path(exists=True, dir_okay=False),
+              help="Robot TOML file (lamps, panel, shelf, dwell distance).")
+@click.option("--to", "stop", default=2.0, show_default=True, type=click.FloatRange(min=0),
+              help="Last dwell distance (m); the first is 1 cm ahead of the panel.")
+@click.option("--step", default=0.01, show_default=True, type=click.FloatRange(min=0.001),
+              help="Distance step (m).")
+@click.option("--every", default=0.05, show_default=True, type=click.FloatRange(min=0.001),
+              help="Print the rate every this many metres.")
+@click.option("--amcl", type=click.Path(exists=True, dir_okay=False),
+              help="AMCL samples (CSV): also run Algorithm 1 at the --at distances.")
+@click.option("--at", "at", default="", help="Comma-separated dwell distances (m) for "
+              "Algorithm 1 (default: the best distance and the robot file's).")
+@click.option("--seed", default=1, show_default=True, type=int, help="Seed of every random choice.")
+@click.option("--samples", default=2000, show_default=True, type=click.IntRange(min=1),
+              help="Pose samples per difficulty level (Algorithm 1).")
+@click.option("--plot", type=click.Path(dir_okay=False), help="Also write the sweep as a PNG.")
+def distance(robot, stop, step, every, amcl, at, seed, samples, plot):
+    """Dose rate against dwell distance: the best distance, the distances near it, how jagged
+    the curve is; with --amcl, the duration distributions of Algorithm 1 at chosen distances.
+
+    Example: uvcheck uv distance --robot models/robot_smooth.toml --amcl
+    models/amcl_samples.csv --at 0.5,1.0
+    """
+    from . import distance as dwell
+    from .robot import load_setup
+
+    setup = load_setup(robot)
+    result = dwell.sweep(setup, setup.panel.x_m + step, stop, step)
+    for line in [*dwell.format_sweep(result, every), *dwell.format_sensitivity(setup)]:
+        click.echo(line)
+    if plot:
+        from .plots import distance_sweep_plot
+        distance_sweep_plot(result.distances, result.rates, setup.distance_m, plot)
+    if amcl:
+        from .difficulty import fit_difficulty, load_amcl_csv
+        distances = ([float(d) for d in at.split(",")] if at.strip()
+                     else [result.best[0], setup.distance_m])
+        model = fit_difficulty(load_amcl_csv(amcl).sigmas, seed=seed)
+        rows = dwell.spreads(setup, model.names, model.means, distances, samples, seed)
+        click.echo("")
+        for line in dwell.format_spreads(rows):
+            click.echo(line)

@@ -5,6 +5,13 @@ at distance r, and only inside its emission cone (half-angle ``cone_half_angle_d
 around the panel normal). A shelf cell sums the irradiance of every source whose cone
 contains the cell centre; the shelf's dose rate is the first quartile over its cells
 (numpy's default, linearly interpolated percentile), a conservative single number.
+
+Two options of the robot file smooth the model (both off by default, which is the model
+above exactly): ``[lamp] cone_edge_deg`` fades each cone out linearly over an angular band
+around its half-angle instead of cutting it off, and ``[shelf] samples_per_cell`` averages
+each cell over an n x n grid of points inside it instead of taking its centre. With hard
+edges and cell centres, a cell is lit or dark as a whole, so the first quartile jumps as
+cone footprints sweep over cell centres with the dwell distance (docs/uv-domain.md).
 """
 
 from __future__ import annotations
@@ -13,7 +20,9 @@ import math
 
 import numpy as np
 
-from .robot import Lamp, UVSetup, shelf_cells, source_axis, source_positions
+from uvcheck.errors import DomainInputError
+
+from .robot import Lamp, Shelf, UVSetup, shelf_cells, source_axis, source_positions
 
 # Bounds the (poses x sources x cells) temporaries to a few tens of MB.
 _PAIRS_PER_CHUNK = 1_000_000
@@ -48,10 +57,62 @@ def cell_irradiance(lamp: Lamp, sources, axes, cells) -> np.ndarray:
     d = [cells[:, k] - sources[..., :, k, None] for k in range(3)]  # each (..., S, C)
     r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
     along = sum(d[k] * axes[..., :, k, None] for k in range(3))
+    if lamp.cone_edge_deg > 0:
+        weight = cone_weight(lamp, along / np.sqrt(np.maximum(r2, 1e-300)))
+        return (weight * (_strength(lamp) / np.maximum(r2, 1e-300))).sum(axis=-2)
     cos_half = math.cos(math.radians(lamp.cone_half_angle_deg))
     # along >= r cos(half) <=> the angle to the axis is at most the half-angle.
     inside = (along > 0) & (along * along >= r2 * cos_half**2)
     return np.where(inside, _strength(lamp) / np.where(inside, r2, 1.0), 0.0).sum(axis=-2)
+
+
+def cone_weight(lamp: Lamp, cos_angle) -> np.ndarray:
+    """The share of a source's irradiance at an angle to its axis (given as its cosine):
+    1 up to ``half - edge/2``, 0 from ``half + edge/2``, linear in the angle between.
+
+    >>> cone_weight(Lamp(cone_edge_deg=10.0), np.cos(np.radians([30, 42.5, 45, 50]))).round(3)
+    array([1.  , 0.75, 0.5 , 0.  ])
+    """
+    angle = np.degrees(np.arccos(np.clip(cos_angle, -1.0, 1.0)))
+    edge = lamp.cone_edge_deg
+    return np.clip((lamp.cone_half_angle_deg + edge / 2 - angle) / edge, 0.0, 1.0)
+
+
+def check_smoothing(setup: UVSetup, source: str = "robot file") -> None:
+    """The smoothing options must make sense: a soft edge inside (0, 90) degrees, at least one
+    point per cell.
+
+    >>> from .robot import Panel
+    >>> check_smoothing(UVSetup("r", Lamp(cone_edge_deg=100.0), Panel(), Shelf()))
+    Traceback (most recent call last):
+    uvcheck.errors.DomainInputError: robot file: cone_edge_deg must be >= 0 and keep the cone inside 0..90 degrees (half-angle +- edge/2)
+    """  # noqa: E501 - a doctest's expected message is one line
+    lamp, n = setup.lamp, setup.shelf.samples_per_cell
+    half, edge = lamp.cone_half_angle_deg, lamp.cone_edge_deg
+    if not (edge >= 0 and half - edge / 2 >= 0 and half + edge / 2 <= 90):
+        raise DomainInputError(f"{source}: cone_edge_deg must be >= 0 and keep the cone inside "
+                               "0..90 degrees (half-angle +- edge/2)")
+    if not (isinstance(n, int) and n >= 1):
+        raise DomainInputError(f"{source}: samples_per_cell must be a whole number >= 1")
+
+
+def cell_points(shelf: Shelf, distance_m: float) -> np.ndarray:
+    """The points whose irradiance is averaged per cell, shape (C, n*n, 3): the cell centre
+    for ``samples_per_cell`` n = 1, else an n x n midpoint grid inside the cell.
+
+    >>> cell_points(Shelf(width_m=0.1, height_m=0.1, cell_m=0.1, samples_per_cell=2),
+    ...             1.0)[0, :, 1:].round(3).tolist()
+    [[-0.025, 0.025], [-0.025, 0.075], [0.025, 0.025], [0.025, 0.075]]
+    """
+    cells, (rows, cols) = shelf_cells(shelf, distance_m)
+    n = shelf.samples_per_cell
+    if n == 1:
+        return cells[:, None, :]
+    offsets = (np.arange(n) + 0.5) / n - 0.5
+    dy, dz = np.meshgrid(offsets * shelf.width_m / cols, offsets * shelf.height_m / rows,
+                         indexing="ij")
+    shift = np.column_stack([np.zeros(n * n), dy.ravel(), dz.ravel()])
+    return cells[:, None, :] + shift[None, :, :]
 
 
 def first_quartile(values, axis=-1):
@@ -91,14 +152,19 @@ def cell_dose_rates(setup: UVSetup, poses=(0.0, 0.0, 0.0)) -> np.ndarray:
     >>> cell_dose_rates(UVSetup("r", Lamp(), Panel(), Shelf())).shape
     (1, 720)
     """
+    check_smoothing(setup)
     poses = np.atleast_2d(np.asarray(poses, dtype=float))
-    cells, _ = shelf_cells(setup.shelf, setup.distance_m)
+    points = cell_points(setup.shelf, setup.distance_m)  # (C, n*n, 3)
+    n_cells, per_cell = points.shape[:2]
+    flat = points.reshape(-1, 3)
     n_sources = setup.panel.strips * setup.panel.sources_per_strip
-    chunk = max(1, _PAIRS_PER_CHUNK // (n_sources * len(cells)))
-    out = np.empty((len(poses), len(cells)))
+    chunk = max(1, _PAIRS_PER_CHUNK // (n_sources * len(flat)))
+    out = np.empty((len(poses), n_cells))
     for start in range(0, len(poses), chunk):
         sources, axes = posed_sources(setup, poses[start:start + chunk])
-        out[start:start + chunk] = cell_irradiance(setup.lamp, sources, axes, cells)
+        values = cell_irradiance(setup.lamp, sources, axes, flat)
+        out[start:start + chunk] = (values if per_cell == 1 else
+                                    values.reshape(len(values), n_cells, per_cell).mean(axis=2))
     return out
 
 

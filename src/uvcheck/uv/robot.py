@@ -29,6 +29,9 @@ class Lamp:
     power_w: float = 8.0
     efficiency: float = 0.1
     cone_half_angle_deg: float = 45.0
+    # > 0: a soft cone edge, the irradiance fading linearly over this angular band centred
+    # on the half-angle (radiation.cone_weight); 0 is the hard edge
+    cone_edge_deg: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -53,6 +56,9 @@ class Shelf:
     height_m: float = 1.8
     bottom_z_m: float = 0.0
     cell_m: float = 0.05
+    # n > 1: a cell's irradiance is the mean over an n x n grid of points inside it (the
+    # cell's area integrated by the midpoint rule) rather than its centre's value
+    samples_per_cell: int = 1
 
 
 @dataclass(frozen=True)
