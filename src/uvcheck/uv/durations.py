@@ -51,13 +51,27 @@ class DurationDistribution:
         return sum(s * c for s, c in self.counts.items()) / self.total
 
 
-def sample_pose_errors(sigma, n: int, rng: np.random.Generator) -> np.ndarray:
+def sample_pose_errors(sigma, n: int, rng: np.random.Generator,
+                       toward_shelf_share: float | None = None) -> np.ndarray:
     """n pose errors (dx, dy, dtheta) with independent normal components of std ``sigma``.
+
+    With ``toward_shelf_share`` s, each dx keeps its size and points towards the shelf
+    (dx > 0) with probability s, drawn after the normal errors (unset: no further draws, the
+    symmetric errors as they are).
 
     >>> sample_pose_errors((0.1, 0.1, 0.05), 4, np.random.default_rng(0)).shape
     (4, 3)
+    >>> bool((sample_pose_errors((0.1, 0.1, 0.05), 50, np.random.default_rng(0), 1.0)[:, 0]
+    ...       >= 0).all())
+    True
     """
-    return rng.normal(0.0, np.asarray(sigma, dtype=float), size=(n, 3))
+    errors = rng.normal(0.0, np.asarray(sigma, dtype=float), size=(n, 3))
+    if toward_shelf_share is not None:
+        if not 0.0 <= toward_shelf_share <= 1.0:
+            raise DomainInputError("[pose_error] toward_shelf_share must be in [0, 1]")
+        toward = rng.random(n) < toward_shelf_share
+        errors[:, 0] = np.where(toward, 1.0, -1.0) * np.abs(errors[:, 0])
+    return errors
 
 
 def bin_durations(seconds, bin_s: int = BIN_S) -> dict[int, int]:
@@ -86,7 +100,8 @@ def level1_durations(setup: UVSetup, sigma, samples: int, rng: np.random.Generat
     >>> level1_durations(setup, (0.03, 0.03, 0.02), 500, rng).mean()  # doctest: +SKIP
     65.4
     """
-    rates = dose_rate(setup, sample_pose_errors(sigma, samples, rng))
+    share = setup.pose_error.toward_shelf_share
+    rates = dose_rate(setup, sample_pose_errors(sigma, samples, rng, share))
     dark = np.flatnonzero(rates <= 0)
     if len(dark) > max_unlit_share * samples:
         raise DomainInputError(f"{len(dark)} of {samples} sampled poses leave more than a quarter "
@@ -94,7 +109,7 @@ def level1_durations(setup: UVSetup, sigma, samples: int, rng: np.random.Generat
     redrawn = 0
     while len(dark):
         redrawn += len(dark)
-        rates[dark] = dose_rate(setup, sample_pose_errors(sigma, len(dark), rng))
+        rates[dark] = dose_rate(setup, sample_pose_errors(sigma, len(dark), rng, share))
         dark = dark[rates[dark] <= 0]
     return DurationDistribution(bin_durations(dose / rates, bin_s), redrawn)
 

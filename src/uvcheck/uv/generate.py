@@ -133,6 +133,9 @@ def _options(setup: UVSetup) -> list[str]:
     if setup.shelf.samples_per_cell > 1:
         n = setup.shelf.samples_per_cell
         lines.append(f"Each shelf cell integrated over {n} x {n} points.")
+    if setup.pose_error.toward_shelf_share is not None:
+        lines.append("Pose errors along x point towards the shelf with probability "
+                     f"{setup.pose_error.toward_shelf_share:g}.")
     return lines
 
 

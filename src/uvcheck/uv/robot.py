@@ -62,6 +62,18 @@ class Shelf:
 
 
 @dataclass(frozen=True)
+class PoseError:
+    """How Algorithm 1 draws pose errors beyond their standard deviations.
+
+    ``toward_shelf_share`` unset: dx ~ N(0, sigma_x^2), symmetric. A share s in [0, 1]: the
+    same |dx|, pointing towards the shelf with probability s (1: always), for a robot that
+    overshoots its dwell pose towards the shelf rather than stopping short of it.
+    """
+
+    toward_shelf_share: float | None = None
+
+
+@dataclass(frozen=True)
 class UVSetup:
     """Everything the irradiation model needs; ``distance_m`` is the dwell distance d."""
 
@@ -70,13 +82,14 @@ class UVSetup:
     panel: Panel
     shelf: Shelf
     distance_m: float = 1.0
+    pose_error: PoseError = PoseError()
 
     def at_distance(self, distance_m: float) -> "UVSetup":
         """The same set-up with another dwell distance, e.g. ``setup.at_distance(0.5)``."""
         return replace(self, distance_m=distance_m)
 
 
-_SECTIONS = {"lamp": Lamp, "panel": Panel, "shelf": Shelf}
+_SECTIONS = {"lamp": Lamp, "panel": Panel, "shelf": Shelf, "pose_error": PoseError}
 
 
 def load_setup(path: str | Path) -> UVSetup:
