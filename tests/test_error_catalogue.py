@@ -218,6 +218,11 @@ def _api_world_too_large(folder):
     WorldModel.of(mission, 60).compiled()
 
 
+def _api_table1_generated_on_dask(folder):
+    from uvcheck.experiments import in_process_only
+    in_process_only(2, None)
+
+
 def _rows(edit_row):
     """An edit of a policy CSV: `edit_row(rows)` changes the list of data rows."""
     def edit(text):
@@ -990,6 +995,12 @@ CATALOGUE: list[Entry] = [
         Case(BASE, "--runs must be at least 2 (a standard deviation needs two)",
              api=_api_table1_one_run)],
         doc="`uvcheck experiment table1 --runs 1`: each cell reports a standard deviation."),
+    Entry("src/uvcheck/experiments.py", "'--generated runs in this process: leave out "
+                                        "--workers and --scheduler'", [
+        Case(BASE, "--generated runs in this process: leave out --workers and --scheduler",
+             api=_api_table1_generated_on_dask)],
+        doc="`uvcheck experiment table1 --generated --workers 2`: the generated table's "
+            "bounds and readings are not the shipped sweep's."),
     Entry("engine/iterative.py", "f'value iteration did not converge within {max_iterations} "
                                  "iterations (relative epsilon {epsilon:g}); is the target "
                                  "reached with probability 1?'", [

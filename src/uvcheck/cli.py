@@ -454,10 +454,18 @@ def experiment():
               "the shipped sweep spec on a local Dask cluster of N workers (same numbers).")
 @click.option("--scheduler", metavar="ADDRESS", help="Run them on the Dask cluster at ADDRESS, "
               "e.g. tcp://host:8786 (docs/sweeps.md).")
+@click.option("--generated", is_flag=True, help="Table I from the pipeline: `uv generate` "
+              "(--robot, --amcl) on P and on the shortcut map F (default "
+              "models/uv_tiny_shortcuts.uvm), bounds from the tour rounded to whole steps, "
+              "the baseline under each reading; the models go to --out-dir.")
+@click.option("--robot", type=click.Path(exists=True, dir_okay=False), metavar="TOML",
+              help="With --generated: the robot file (default: models/robot.toml).")
+@click.option("--amcl", type=click.Path(exists=True, dir_okay=False), metavar="CSV",
+              help="With --generated: the AMCL samples (default: models/amcl_samples.csv).")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
 def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bounds, no_exact,
-                   workers, scheduler, as_json, quiet):
+                   workers, scheduler, generated, robot, amcl, as_json, quiet):
     """Table I: baseline and six planning models on the tiny maps P and F, three bounds.
 
     In this process by default; with --workers or --scheduler as the shipped sweep spec
@@ -466,7 +474,13 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
     progress = None if quiet else (lambda text: click.echo(text, err=True))
     options = dict(runs=runs, seed=seed, partial=partial, full=full, max_memory=max_memory,
                    exact=not no_exact, progress=progress, per_map_bounds=per_map_bounds)
-    if workers is not None or scheduler is not None:
+    if generated:
+        experiments.in_process_only(workers, scheduler)
+        maps = experiments.generate_maps(out_dir, robot, amcl, partial, full, seed,
+                                         progress=progress)
+        options.update(partial=maps["P"], full=maps["F"], rounded_tour=True, readings=True)
+        result = experiments.table1(**options)
+    elif workers is not None or scheduler is not None:
         from uvcheck.sweeps.table1 import table1 as table1_sweep
         result = table1_sweep(scheduler=scheduler, workers=workers, **options)
     else:
@@ -477,6 +491,7 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
         return
     click.echo(experiments.format_table1(result))
     click.echo(f"\nwrote {csv_path} and {png_path}")
+
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -88,6 +88,10 @@ class Table1:
     seconds: float = 0.0
     own_bounds: dict = field(default_factory=dict)  # (conn, bound) -> each map's own H(α)
     per_map_bounds: bool = False
+    rounded_tour: bool = False  # H(α) from the tour's edges rounded up to whole steps
+    # (conn, bound) -> reading name -> total rewards of the baseline's runs under it
+    baseline_readings: dict = field(default_factory=dict)
+    baseline_timeouts: dict = field(default_factory=dict)  # (conn, bound) -> share timed out
 
     def as_dict(self) -> dict:
         out: dict[str, Any]  # JSON-ready: lists of rows under "cells" and "ks_p_values"
@@ -123,14 +127,54 @@ def _default_map(name: str) -> Path:
     return Path(__file__).resolve().parent.parent / "models" / name
 
 
+def rounded_mission(mission):
+    """The mission with every travel time rounded up to whole time steps, as the models
+    travel (`DurationDist.steps`): its tour's expected seconds are the tour the robot drives.
+
+    >>> from uvcheck.api import load
+    >>> fc = load("models/uv_tiny_fc.uvm")
+    >>> sorted({s for e in rounded_mission(fc).edges for s in e.travel.seconds})[:3]
+    [20.0, 25.0, 30.0]
+    """
+    from dataclasses import replace
+
+    from uvcheck.compiler.model import DurationDist, seconds_to_steps
+    step = mission.time_step
+    return replace(mission, edges=tuple(
+        replace(e, travel=DurationDist(tuple(seconds_to_steps(s, step) * step
+                                             for s in e.travel.seconds), e.travel.probs))
+        for e in mission.edges))
+
+
+# Readings of the baseline's total reward (the supplement does not define its baseline).
+BASELINE_READINGS = (
+    ("kept", "keeps what it earned before the bound (today's Baseline row)"),
+    ("nothing on time-out", "earns nothing in a run the bound cuts off before its tour ends"),
+)
+
+
+def baseline_readings(rewards: np.ndarray, final_tau: np.ndarray, steps: int) -> dict:
+    """The baseline's total rewards under each reading of `BASELINE_READINGS`: a run whose
+    last action overran the bound (`final_tau` > `steps`) timed out.
+
+    >>> baseline_readings(np.array([300.0, 250.0]), np.array([80, 85]), 84)
+    {'kept': array([300., 250.]), 'nothing on time-out': array([300.,   0.])}
+    """
+    return {"kept": rewards, "nothing on time-out": np.where(final_tau > steps, 0.0, rewards)}
+
+
 def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
            full: str | Path | None = None, max_memory: str | int | None = None,
            exact: bool = True, progress: Callable[[str], None] | None = None,
-           per_map_bounds: bool = False) -> Table1:
+           per_map_bounds: bool = False, rounded_tour: bool = False,
+           readings: bool = False) -> Table1:
     """Run the Table I experiment (see the module docstring). The time bounds are H(α) of
     the partially connected map, used on both maps so that they differ only in their
     connectivity; with `per_map_bounds`, each map gets its own H(α) (the fully connected
-    map's tour is shorter, so its bounds are too)."""
+    map's tour is shorter, so its bounds are too). With `rounded_tour`, H(α) takes the tour
+    of the mission with its travel times rounded up to whole steps (`rounded_mission`), the
+    tour the models drive; with `readings`, the baseline's runs are also scored under each
+    of `BASELINE_READINGS`."""
     from scipy.stats import ks_2samp
 
     from uvcheck.api import load, prepare
@@ -148,18 +192,18 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
              "F": Path(full) if full else _default_map(MAPS[1][1])}
     cells: dict[tuple[str, str, int], Cell] = {}
     missions = {conn: load(paths[conn]) for conn, _ in MAPS}
-    own = {(conn, b): prepare(missions[conn], alpha=alpha, max_memory=max_memory)
+    own = {(conn, b): _own_bound(missions[conn], alpha, max_memory, rounded_tour)
            for conn, _ in MAPS for b, (_, alpha) in enumerate(BOUNDS)}
     jobs = {}
     bounds: dict[tuple[str, int], AlphaBound] = {}
-    for (conn, b), job in own.items():
-        used = job if per_map_bounds else own[("P", b)]
-        assert used.alpha is not None  # prepared with an alpha
-        jobs[(conn, b)] = prepare(missions[conn], horizon=used.horizon_seconds,
+    for (conn, b) in own:
+        used = own[(conn, b)] if per_map_bounds else own[("P", b)]
+        jobs[(conn, b)] = prepare(missions[conn], horizon=used.seconds,
                                   max_memory=max_memory)
-        bounds[(conn, b)] = AlphaBound(used.alpha.alpha, used.alpha.tour_seconds,
-                                       used.alpha.service_seconds, used.alpha.seconds,
-                                       jobs[(conn, b)].horizon_steps)
+        bounds[(conn, b)] = AlphaBound(used.alpha, used.tour_seconds, used.service_seconds,
+                                       used.seconds, jobs[(conn, b)].horizon_steps)
+    scored: dict[tuple[str, int], dict] = {}
+    timeouts: dict[tuple[str, int], float] = {}
     for conn_index, (conn, _) in enumerate(MAPS):
         mission = missions[conn]
         for b, (label, _) in enumerate(BOUNDS):
@@ -167,7 +211,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
             steps, budget = job.horizon_steps, job.max_memory
             if progress:
                 progress(f"{conn} {label}: {bound.seconds:g} s = {steps} steps (this map's "
-                         f"own H(alpha): {own[(conn, b)].horizon_seconds:g} s)")
+                         f"own H(alpha): {own[(conn, b)].seconds:g} s)")
             # the I-AD-FN model is the world and a planning model: build it once
             world_error: BudgetError | ModelError | None = None
             world_policy = None
@@ -205,6 +249,9 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                 sim = simulate(world.arrays, Executor(controller), runs, rng)
                 cell.rewards = sim.rewards
                 cell.summary = sim.summary()
+                if readings and row == "Baseline":
+                    scored[(conn, b)] = baseline_readings(sim.rewards, sim.final_tau, steps)
+                    timeouts[(conn, b)] = float(np.mean(sim.final_tau > steps))
                 cell.fallbacks = int(sim.fallbacks.sum())
                 if exact and world_error is None:
                     cell.exact = exact_value(controller)
@@ -225,8 +272,58 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
                     warnings.simplefilter("ignore", RuntimeWarning)
                     ks[(row, b)] = float(ks_2samp(p.rewards, f.rewards).pvalue)
     return Table1(runs, seed, {k: str(v) for k, v in paths.items()}, bounds, cells, ks,
-                  time.perf_counter() - started, {k: job.alpha for k, job in own.items()},
-                  per_map_bounds)
+                  time.perf_counter() - started, own, per_map_bounds, rounded_tour, scored,
+                  timeouts)
+
+
+# `uvcheck experiment table1 --generated`: the maps whose tasks `uv generate` regenerates
+GENERATED_MAPS = (("P", "uv_tiny.uvm"), ("F", "uv_tiny_shortcuts.uvm"))
+
+
+def in_process_only(workers: int | None, scheduler: str | None) -> None:
+    """The generated table runs here: its bounds (of the rounded tour) and readings are
+    not the shipped sweep's."""
+    if workers is not None or scheduler is not None:
+        raise UsageError("--generated runs in this process: leave out --workers and "
+                         "--scheduler")
+
+
+def generate_maps(out_dir: str | Path, robot: str | Path | None = None,
+                  amcl: str | Path | None = None, partial: str | Path | None = None,
+                  full: str | Path | None = None, seed: int = 1, samples: int = 2000,
+                  progress: Callable[[str], None] | None = None) -> dict[str, Path]:
+    """Algorithm 1 for both tiny maps: `uv generate` with `robot` and `amcl` (default the
+    shipped robot.toml and amcl_samples.csv) on P (uv_tiny.uvm) and F (uv_tiny_shortcuts.uvm),
+    writing `out_dir`/table1_P.uvm and table1_F.uvm; returns their paths by map."""
+    from uvcheck.uv.generate import generate
+    out_dir = Path(out_dir)
+    with writing(out_dir):
+        out_dir.mkdir(exist_ok=True)  # the folder asked for (not its parents)
+    given = {"P": partial, "F": full}
+    paths = {}
+    for conn, name in GENERATED_MAPS:
+        chosen = given[conn]
+        source = Path(chosen) if chosen else _default_map(name)
+        paths[conn] = out_dir / f"table1_{conn}.uvm"
+        library = generate(robot or _default_map("robot.toml"),
+                           amcl or _default_map("amcl_samples.csv"), source, paths[conn],
+                           seed=seed, samples=samples)
+        if progress:
+            means = ", ".join(f"{name} {d.mean():.1f} s" for name, d in
+                              zip(library.difficulty.names, library.durations))
+            progress(f"{conn}: {source} -> {paths[conn]} (mean level-1 durations {means})")
+    return paths
+
+
+def _own_bound(mission, alpha, max_memory, rounded_tour: bool):
+    """The map's own H(α): of its tour in seconds, or of its tour rounded to steps."""
+    from uvcheck.api import prepare
+    from uvcheck.compiler.alpha import alpha_bound
+    if rounded_tour:
+        return alpha_bound(rounded_mission(mission), alpha)
+    bound = prepare(mission, alpha=alpha, max_memory=max_memory).alpha
+    assert bound is not None  # prepared with an alpha
+    return bound
 
 
 # ---- output ------------------------------------------------------------------------------
@@ -243,6 +340,8 @@ def format_table1(result: Table1) -> str:
     head = f"{'Model':<10}{'Conn':<6}" + "".join(f"{label:<{width}}" for label in labels)
     which = ("each map's own H(alpha)" if result.per_map_bounds
              else "H(alpha) of map P on both maps")
+    if result.rounded_tour:
+        which += " (tour with travel times rounded up to whole steps)"
     lines = [f"Total reward over {result.runs} executions in the I-AD-FN world of each map "
              f"(mean ± std), seed {result.seed}; bounds: {which}", "", head, "-" * len(head)]
     for conn, _ in MAPS:
@@ -279,11 +378,37 @@ def format_table1(result: Table1) -> str:
                 own = "" if cell.policy_value is None else f" / {cell.policy_value:.1f}"
                 parts.append(f"{exact + own:<{width + 4}}")
             lines.append(f"{row if conn == 'P' else '':<10}{conn:<6}" + "".join(parts))
+    lines += _readings_lines(result, labels, width)
     fallbacks = sum(c.fallbacks for c in result.cells.values())
     lines += ["", f"fallbacks: {fallbacks} decisions in all cells; "
               f"time: {result.seconds:.0f} s"]
     lines += notes
     return "\n".join(lines)
+
+
+def _readings_lines(result: Table1, labels, width: int) -> list[str]:
+    """The baseline's runs under each reading, side by side (none unless asked for)."""
+    if not result.baseline_readings:
+        return []
+    lines = ["", "Baseline readings (the same runs, scored two ways; mean ± std, and the "
+             "share of runs that timed out)",
+             f"{'Reading':<22}{'Conn':<6}" + "".join(f"{label:<{width + 6}}" for label in labels)]
+    for name, _ in BASELINE_READINGS:
+        for conn, _ in MAPS:
+            parts = []
+            for b in range(len(BOUNDS)):
+                scored = result.baseline_readings.get((conn, b))
+                if scored is None:
+                    parts.append(f"{'N/A':<{width + 6}}")
+                    continue
+                r = scored[name]
+                text = f"{r.mean():.0f} ± {r.std(ddof=1):.0f}"
+                if name != "kept":
+                    text += f" ({result.baseline_timeouts[(conn, b)]:.0%})"
+                parts.append(f"{text:<{width + 6}}")
+            lines.append(f"{name if conn == 'P' else '':<22}{conn:<6}" + "".join(parts))
+    lines += [f"  {name}: {meaning}" for name, meaning in BASELINE_READINGS]
+    return lines
 
 
 def table1_csv(result: Table1) -> str:
