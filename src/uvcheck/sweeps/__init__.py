@@ -4,9 +4,10 @@ each cell ends and resumed after a crash (docs/sweeps.md).
 
 >>> from uvcheck.sweeps import SHIPPED
 >>> sorted(SHIPPED)
-['table1']
+['larger_maps', 'table1']
 """
 from pathlib import Path
 
 # specs shipped with the package, by the name `uvcheck sweep NAME` accepts
-SHIPPED = {"table1": Path(__file__).resolve().parent / "table1.toml"}
+SHIPPED = {name: Path(__file__).resolve().parent / f"{name}.toml"
+           for name in ("table1", "larger_maps")}

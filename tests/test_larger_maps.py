@@ -1,0 +1,65 @@
+"""FN against TSP on larger maps (`uvcheck experiment larger-maps`), at small sizes."""
+
+from pathlib import Path
+
+from click.testing import CliRunner
+
+from uvcheck import larger_maps as lm
+from uvcheck.api import load
+from uvcheck.cli import main
+from uvcheck.sweeps import SHIPPED
+from uvcheck.sweeps.spec import load_spec
+
+REPO = Path(__file__).resolve().parent.parent
+
+
+def test_maps_of_each_size_and_the_strands_library_up_to_its_ten_tasks(tmp_path):
+    cases = lm.write_maps(tmp_path / "maps", sizes=(3, 12))
+    assert [(c.kind, c.tasks, c.path is not None) for c in cases] == [
+        ("library", 3, True), ("strands", 3, True), ("library", 12, True),
+        ("strands", 12, False)]
+    assert cases[-1].reason == "strands_library.tmap2.yaml has 10 task locations, not 12"
+    assert [len(load(c.path).tasks) for c in cases[:3]] == [3, 3, 12]
+
+
+def test_fn_against_tsp_on_three_tasks(tmp_path):
+    result = lm.larger_maps(tmp_path / "out", runs=60, seed=2, sizes=(3,))
+    assert len(result.cells) == 2 * 3 * len(lm.ROWS)
+    for case in result.cases:
+        for b in range(3):
+            for family in lm.FAMILIES:
+                gap, how = result.gap(case, family, b)
+                assert how == "exact"
+                fn = result.cell(case, f"{family}-FN", b)
+                # I-AD-FN is the world's optimum: no TSP policy does better in the world
+                if family == "I-AD":
+                    assert gap >= -1e-9 and fn.exact == fn.policy_value
+                p = result.ks(case, family, b)
+                assert p is not None and 0 <= p <= 1
+    text = lm.format_larger_maps(result)
+    assert "Out of reach (0):" in text and "library      3  α1 = 1" in text
+    csv_path, png_path = lm.write_larger_maps(result, tmp_path / "out")
+    assert len(csv_path.read_text().splitlines()) == 1 + len(result.cells)
+    assert png_path.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_beyond_the_budget_a_cell_is_out_of_reach_with_the_guards_estimate(tmp_path):
+    result = lm.larger_maps(tmp_path / "out", runs=20, sizes=(3,), kinds=("library",),
+                            max_memory=2_000_000, exact=False)
+    gone = [c for c in result.cells if c.reason]
+    assert gone and {c.row for c in gone} <= {"I-AD-FN", "I-ST-FN", "S-ST-FN"}
+    assert all("more than the memory budget of 2 MB" in c.reason for c in gone)
+    assert all(c.summary is not None for c in result.cells if c.row.endswith("TSP"))
+    assert f"Out of reach ({len(gone)}):" in lm.format_larger_maps(result)
+
+
+def test_the_command_and_the_shipped_spec(tmp_path):
+    out = CliRunner().invoke(main, ["experiment", "larger-maps", "--runs", "20", "--tasks",
+                                    "2", "--maps", "strands", "--out-dir", str(tmp_path),
+                                    "-q"])
+    assert out.exit_code == 0, out.output
+    assert "strands      2  α2 = α3 = 0.5" in out.output
+    assert (tmp_path / "larger_maps.csv").exists()
+    spec = load_spec(SHIPPED["larger_maps"])
+    assert len(spec.models) == 10 and spec.simulate.runs == 1000
+    assert [m.name for m in spec.models][:2] == ["library_10.uvm", "library_15.uvm"]
