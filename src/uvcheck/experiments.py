@@ -29,6 +29,7 @@ import numpy as np
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.files import write_atomic, writing
+from uvcheck.shipped import shipped_model
 
 if TYPE_CHECKING:
     from uvcheck.compiler.alpha import AlphaBound
@@ -120,13 +121,6 @@ class Table1:
 _NOT_AVAILABLE = (BudgetError, ModelError)
 
 
-def _default_map(name: str) -> Path:
-    here = Path("models") / name
-    if here.exists():
-        return here
-    return Path(__file__).resolve().parent.parent / "models" / name
-
-
 def rounded_mission(mission):
     """The mission with every travel time rounded up to whole time steps, as the models
     travel (`DurationDist.steps`): its tour's expected seconds are the tour the robot drives.
@@ -188,8 +182,8 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     if runs < 2:
         raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
     started = time.perf_counter()
-    paths = {"P": Path(partial) if partial else _default_map(MAPS[0][1]),
-             "F": Path(full) if full else _default_map(MAPS[1][1])}
+    paths = {"P": Path(partial) if partial else shipped_model(MAPS[0][1]),
+             "F": Path(full) if full else shipped_model(MAPS[1][1])}
     cells: dict[tuple[str, str, int], Cell] = {}
     missions = {conn: load(paths[conn]) for conn, _ in MAPS}
     own = {(conn, b): _own_bound(missions[conn], alpha, max_memory, rounded_tour)
@@ -303,10 +297,10 @@ def generate_maps(out_dir: str | Path, robot: str | Path | None = None,
     paths = {}
     for conn, name in GENERATED_MAPS:
         chosen = given[conn]
-        source = Path(chosen) if chosen else _default_map(name)
+        source = Path(chosen) if chosen else shipped_model(name)
         paths[conn] = out_dir / f"table1_{conn}.uvm"
-        library = generate(robot or _default_map("robot.toml"),
-                           amcl or _default_map("amcl_samples.csv"), source, paths[conn],
+        library = generate(robot or shipped_model("robot.toml"),
+                           amcl or shipped_model("amcl_samples.csv"), source, paths[conn],
                            seed=seed, samples=samples)
         if progress:
             means = ", ".join(f"{name} {d.mean():.1f} s" for name, d in

@@ -103,19 +103,19 @@ def write_maps(out_dir: str | Path, sizes=SIZES, floor_seed: int = FLOOR_SEED,
     (default: a copy of models/uv_distributions.uvm beside them). The shipped
     models/maps/larger/ are `write_maps("models/maps/larger", SMALL_SIZES + SIZES,
     include="../../uv_distributions.uvm")`."""
-    from uvcheck.experiments import _default_map
     from uvcheck.maps.domains import uv_model
     from uvcheck.maps.generate import generate_floor
     from uvcheck.maps.strands import import_strands
+    from uvcheck.shipped import shipped_model
     out_dir = Path(out_dir)
     with writing(out_dir):
         out_dir.mkdir(exist_ok=True)  # the folder asked for (not its parents)
         if include is None:
-            shutil.copyfile(_default_map("uv_distributions.uvm"),
+            shutil.copyfile(shipped_model("uv_distributions.uvm"),
                             out_dir / "uv_distributions.uvm")
     library = include or "uv_distributions.uvm"
     cases = []
-    strands = import_strands(_default_map(f"maps/{STRANDS}")) if "strands" in kinds else None
+    strands = import_strands(shipped_model(f"maps/{STRANDS}")) if "strands" in kinds else None
     all_tasks = list(strands.tasks) if strands is not None else []
     for n in sizes:
         if "library" in kinds:

@@ -7,7 +7,6 @@
 """
 from __future__ import annotations
 
-import os
 import re
 from pathlib import Path
 
@@ -17,16 +16,18 @@ from uvcheck.compiler.variants import Variant
 from uvcheck.errors import MapError
 from uvcheck.files import write_atomic
 
+from .actions import action_times
 from .connect import fully_connected
 from .domains import uv_model
 from .generate import KINDS, generate_floor
+from .library import CLEANING_LIBRARY, UV_LIBRARY, library_include
 from .map_text import map_text
 from .model import TopoMap
 from .strands import DEFAULT_SPEED, import_strands
 from .tour import quick_tour
 
 DOMAINS = ("uv", "cleaning", "map")
-LIBRARIES = {"uv": "uv_distributions.uvm", "cleaning": "cleaning_library.uvm"}
+LIBRARIES = {"uv": UV_LIBRARY, "cleaning": CLEANING_LIBRARY}
 
 maps = click.Group("maps", help="Import, generate and plot topological maps.")
 
@@ -50,6 +51,8 @@ def check_duration(ctx, param, value):
     hit = _DURATION.fullmatch(value.strip())
     if not hit:
         raise click.BadParameter(f"{value!r} is not a duration such as '5 s' or '30 min'")
+    if float(hit.group(1)) == 0:
+        raise click.BadParameter(f"{value!r}: a duration must be longer than 0 s")
     return f"{hit.group(1)} {hit.group(3)}"
 
 
@@ -66,7 +69,8 @@ def _model_options(command):
                      help="uv / cleaning: a complete model; map: the map block only"),
         click.option("--include", "include", default=None,
                      help="library path written in the include line (default: found "
-                          "next to the output or one folder up, else the bare file name)"),
+                          "next to the output or one folder up, else the library is "
+                          "written whole)"),
         click.option("--seed", default=1, show_default=True, type=int,
                      help="seed of the per-location difficulty distributions"),
         click.option("--planner", default="I-ST-TSP", show_default=True, callback=check_planner,
@@ -87,18 +91,28 @@ def _model_options(command):
 @click.option("--tasks", default=None,
               help="task nodes: comma-separated names (as in the map or as written) or "
                    "regular expressions (default: all but the start)")
+@click.option("--tasks-tag", default=None,
+              help="task nodes: those tagged TAG (meta.tag or node properties)")
 @click.option("--start", default=None,
               help="start node, as in the map or as written (default: ChargingPoint*, "
-                   "else first)")
+                   "else dock*/charger*, else first)")
+@click.option("--robot-type", default=None,
+              help="keep only the nodes and edges this robot type may use (tmap2 "
+                   "restrictions_planning robot_TYPE, legacy restrictions)")
+@click.option("--action-time", "action_time", multiple=True, metavar="ACTION=DURATION",
+              help="time an edge action adds to its travel, e.g. docking=30s (repeatable); "
+                   "'typical' for the documented times (docs/maps.md)")
 @_model_options
-def import_command(source, tasks, start, **opts):
+def import_command(source, tasks, tasks_tag, start, robot_type, action_time, **opts):
     """Import a STRANDS topological map (legacy YAML or tmap2) as .uvm."""
-    m = import_strands(source, speed=opts["speed"], tasks=tasks, start=start)
-    _echo_notes(source, m)
+    m = import_strands(source, speed=opts["speed"], tasks=tasks, start=start,
+                       robot_type=robot_type, tasks_tag=tasks_tag,
+                       action_times=action_times(action_time))
     try:
         _write(m, f"imported from {m.source}", **opts)
     except MapError as e:
         raise e.located(source) from None
+    _echo_notes(source, m)  # after the output: an error stays one line
 
 
 @maps.command("generate")
@@ -119,20 +133,24 @@ def generate_command(kind, n_tasks, **opts):
               help="comma-separated node names to draw as arrows, or 'quick' for the "
                    "TSP planner's order of the tasks along the directed edges")
 @click.option("--tasks", default=None, help="task nodes of a STRANDS map (as for import)")
+@click.option("--tasks-tag", default=None, help="task nodes of a STRANDS map by tag (as for "
+                                                "import)")
+@click.option("--robot-type", default=None, help="a STRANDS map as that robot may use it "
+                                                 "(as for import)")
 @click.option("--title", default=None)
-def plot_command(source, out, tour, tasks, title):
+def plot_command(source, out, tour, tasks, tasks_tag, robot_type, title):
     """Plot a .uvm model's map or a STRANDS map as a PNG."""
     if Path(source).suffix == ".uvm":
         m = _plot_file(source, out, tour, title)
     else:
         from .plot import plot_map  # matplotlib only when plotting
-        m = import_strands(source, tasks=tasks)
-        _echo_notes(source, m)
+        m = import_strands(source, tasks=tasks, tasks_tag=tasks_tag, robot_type=robot_type)
         try:
             drawn = _tour(m, tour)
         except MapError as e:
             raise e.located(source) from None
         plot_map(m, out, tour=drawn, title=title)
+        _echo_notes(source, m)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} tasks")
 
 
@@ -175,7 +193,8 @@ def _write(m: TopoMap, origin: str, *, out, speed, fully_connected_map: bool, do
     m.name = Path(out).stem  # the model is named after its file
     if m.unreachable_tasks():
         raise MapError(f"tasks unreachable from {m.start}: {', '.join(m.unreachable_tasks())}")
-    include = include or _find_library(Path(out), domain)
+    if domain in LIBRARIES:
+        include = library_include(out, LIBRARIES[domain], include)
     text = _model(m, origin, domain, include, seed, planner, time_step, horizon)
     write_atomic(out, text)
     if plot_path:
@@ -196,16 +215,3 @@ def _model(m, origin, domain, include, seed, planner, time_step, horizon) -> str
                               include=include, horizon=horizon,
                               time_step=time_step or TIME_STEP, comments=comments)
     return map_text(m, include, comments)
-
-
-def _find_library(out: Path, domain: str) -> str | None:
-    """The library's path relative to ``out``'s folder if it lies there or one folder up
-    (``models/maps/x.uvm`` -> ``../uv_distributions.uvm``), else its bare file name."""
-    name = LIBRARIES.get(domain)
-    if name is None:
-        return None
-    folder = out.resolve().parent
-    for candidate in (folder / name, folder.parent / name):
-        if candidate.exists():
-            return Path(os.path.relpath(candidate, folder)).as_posix()
-    return name
