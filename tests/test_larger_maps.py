@@ -63,3 +63,14 @@ def test_the_command_and_the_shipped_spec(tmp_path):
     spec = load_spec(SHIPPED["larger_maps"])
     assert len(spec.models) == 10 and spec.simulate.runs == 1000
     assert [m.name for m in spec.models][:2] == ["library_10.uvm", "library_15.uvm"]
+
+
+def test_other_strands_maps_are_named_by_their_file(tmp_path):
+    aaf = REPO / "tests" / "data" / "real_maps" / "aaf_simulation.yaml"
+    cases = lm.write_maps(tmp_path / "maps", sizes=(3, 90), kinds=("strands",),
+                          strands_maps=(aaf,))
+    assert [(c.kind, c.tasks, c.path is not None) for c in cases] == [
+        ("aaf_simulation", 3, True), ("aaf_simulation", 90, False)]
+    assert cases[1].reason == "aaf_simulation.yaml has 84 task locations, not 90"
+    assert cases[0].path.name == "aaf_simulation_3.uvm"
+    assert len(load(cases[0].path).tasks) == 3

@@ -501,21 +501,26 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
 @click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
               help="Comma-separated numbers of task locations.")
 @click.option("--maps", "kinds", default="library,strands", show_default=True,
-              help="library (seeded floors), strands (the imported STRANDS library), or both.")
+              help="library (seeded floors), strands (imported STRANDS maps), or both.")
+@click.option("--strands", "strands_maps", multiple=True, metavar="FILE",
+              type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="A STRANDS topological map to import (repeatable; default: the shipped "
+              "models/maps/strands_library.tmap2.yaml); its first N task locations.")
 @click.option("--max-memory", default="4GB", show_default=True, metavar="SIZE",
               help="Memory budget per model; a model beyond it is out of reach.")
 @click.option("--no-exact", is_flag=True, help="Skip the exact evaluations.")
 @click.option("--out-dir", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
               show_default=True, help="Where the models, larger_maps.csv and .png go.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
-def larger_maps_command(runs, seed, sizes, kinds, max_memory, no_exact, out_dir, quiet):
+def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_exact, out_dir,
+                        quiet):
     """FN against TSP (I-AD, I-ST, S-ST) on library floors and the STRANDS library."""
     from uvcheck import larger_maps as lm
     progress = None if quiet else (lambda text: click.echo(text, err=True))
     result = lm.larger_maps(out_dir, runs=runs, seed=seed, max_memory=max_memory,
                             sizes=tuple(int(n) for n in sizes.split(",")),
                             exact=not no_exact, kinds=tuple(kinds.split(",")),
-                            progress=progress)
+                            strands_maps=strands_maps, progress=progress)
     csv_path, png_path = lm.write_larger_maps(result, out_dir)
     click.echo(lm.format_larger_maps(result))
     click.echo(f"\nwrote {csv_path} and {png_path}")

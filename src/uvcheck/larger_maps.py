@@ -98,11 +98,14 @@ class LargerMaps:
 
 
 def write_maps(out_dir: str | Path, sizes=SIZES, floor_seed: int = FLOOR_SEED,
-               kinds=("library", "strands"), include: str | None = None) -> list[MapCase]:
+               kinds=("library", "strands"), include: str | None = None,
+               strands_maps=()) -> list[MapCase]:
     """The models of the experiment in `out_dir`; they include the UV library `include`
     (default: a copy of models/uv_distributions.uvm beside them). The shipped
     models/maps/larger/ are `write_maps("models/maps/larger", SMALL_SIZES + SIZES,
-    include="../../uv_distributions.uvm")`."""
+    include="../../uv_distributions.uvm")`. With "strands" in `kinds`, the STRANDS maps are
+    `strands_maps` (paths; default the shipped library), each named by its file's stem but
+    the shipped one, named "strands"."""
     from uvcheck.maps.domains import uv_model
     from uvcheck.maps.generate import generate_floor
     from uvcheck.maps.strands import import_strands
@@ -115,8 +118,15 @@ def write_maps(out_dir: str | Path, sizes=SIZES, floor_seed: int = FLOOR_SEED,
                             out_dir / "uv_distributions.uvm")
     library = include or "uv_distributions.uvm"
     cases = []
-    strands = import_strands(shipped_model(f"maps/{STRANDS}")) if "strands" in kinds else None
-    all_tasks = list(strands.tasks) if strands is not None else []
+    imported = []
+    if "strands" in kinds:
+        for source in strands_maps or (shipped_model(f"maps/{STRANDS}"),):
+            source = Path(source)
+            shipped = source.name == STRANDS
+            name = "strands" if shipped else source.name.split(".")[0]
+            stem = "strands_library" if shipped else name
+            topo = import_strands(source)
+            imported.append((name, stem, source.name, topo, list(topo.tasks)))
     for n in sizes:
         if "library" in kinds:
             floor = generate_floor("library", n, seed=floor_seed)
@@ -125,29 +135,30 @@ def write_maps(out_dir: str | Path, sizes=SIZES, floor_seed: int = FLOOR_SEED,
                 f"Library floor of {n} task locations, seed {floor_seed} "
                 "(uvcheck experiment larger-maps).",)))
             cases.append(MapCase("library", n, path))
-        if strands is not None:
+        for name, stem, file_name, topo, all_tasks in imported:
             if n > len(all_tasks):
-                cases.append(MapCase("strands", n, None, f"{STRANDS} has "
+                cases.append(MapCase(name, n, None, f"{file_name} has "
                                      f"{len(all_tasks)} task locations, not {n}"))
                 continue
-            strands.tasks = all_tasks[:n]
-            path = out_dir / f"strands_library_{n}.uvm"
-            write_atomic(path, uv_model(strands, seed=floor_seed, include=library, comments=(
-                f"{STRANDS}, the first {n} task locations (uvcheck experiment "
+            topo.tasks = all_tasks[:n]
+            path = out_dir / f"{stem}_{n}.uvm"
+            write_atomic(path, uv_model(topo, seed=floor_seed, include=library, comments=(
+                f"{file_name}, the first {n} task locations (uvcheck experiment "
                 "larger-maps).",)))
-            cases.append(MapCase("strands", n, path))
+            cases.append(MapCase(name, n, path))
     return cases
 
 
 def larger_maps(out_dir: str | Path, runs: int = 1000, seed: int = 1,
                 sizes=SIZES, max_memory: str | int | None = "4GB", exact: bool = True,
-                kinds=("library", "strands"),
+                kinds=("library", "strands"), strands_maps=(),
                 progress: Callable[[str], None] | None = None) -> LargerMaps:
-    """Run the experiment (module docstring); the models are written to `out_dir`."""
+    """Run the experiment (module docstring); the models are written to `out_dir`, the
+    STRANDS maps are `strands_maps` (default the shipped library; `write_maps`)."""
     from uvcheck import api
     from uvcheck.experiments import BOUNDS
     started = time.perf_counter()
-    cases = write_maps(out_dir, sizes, kinds=kinds)
+    cases = write_maps(out_dir, sizes, kinds=kinds, strands_maps=strands_maps)
     cells = []
     for m, case in enumerate(cases):
         if case.path is None:
@@ -199,9 +210,10 @@ def _p(p: float | None) -> str:
 def format_larger_maps(result: LargerMaps) -> str:
     """The FN − TSP table per map, tasks, bound and family, then what was out of reach."""
     from uvcheck.experiments import BOUNDS
+    w = max([9] + [len(case.kind) + 1 for case in result.cases])
     lines = [f"FN against TSP in the I-AD-FN world: {result.runs} executions per cell, seed "
              f"{result.seed}, memory budget {result.max_memory}; each map its own H(alpha)",
-             "", f"{'map':<9}{'tasks':>5}  {'bound':<15}{'H':>7}  {'family':<6}"
+             "", f"{'map':<{w}}{'tasks':>5}  {'bound':<15}{'H':>7}  {'family':<6}"
              f"{'FN mean ± std':>16}{'exact':>8}{'TSP mean ± std':>17}{'exact':>8}"
              f"{'FN - TSP':>10}{'KS p':>9}"]
     out_of_reach = []
@@ -227,7 +239,7 @@ def format_larger_maps(result: LargerMaps) -> str:
                 gap, how = result.gap(case, family, b)
                 gap_text = "N/A" if gap is None else f"{gap:+.1f}" + ("*" if how == "sim"
                                                                       else "")
-                lines.append(f"{case.kind:<9}{case.tasks:>5}  {label:<15}{h:>7}  {family:<6}"
+                lines.append(f"{case.kind:<{w}}{case.tasks:>5}  {label:<15}{h:>7}  {family:<6}"
                              f"{parts[0]:>16}{parts[1]:>8}{parts[2]:>17}{parts[3]:>8}"
                              f"{gap_text:>10}{_p(result.ks(case, family, b)):>9}")
     lines += ["", "FN - TSP: of the exact values; * of the simulated means (no exact value: "
@@ -263,7 +275,9 @@ def larger_maps_png(result: LargerMaps) -> bytes:
     fig, axes = plt.subplots(1, len(BOUNDS), figsize=(15, 4.2), sharey=True)
     colours = {"I-AD": "#4878a8", "I-ST": "#e0913a", "S-ST": "#5a9e5a"}
     for b, ax in enumerate(axes):
-        for kind, marker, style in (("library", "o", "-"), ("strands", "s", "--")):
+        kinds = list(dict.fromkeys(case.kind for case in result.cases))
+        for k, kind in enumerate(kinds):
+            marker, style = "osD^v"[k % 5], ("-", "--", ":", "-.")[k % 4]
             for family in FAMILIES:
                 points = [(case.tasks, result.gap(case, family, b)[0]) for case in result.cases
                           if case.kind == kind and case.path is not None]
