@@ -119,6 +119,22 @@ def _api_parse_text(folder):
     parse_text('include "lib.uvm";\n')
 
 
+MULTI_SUPPORTED = ('multi takes two objectives, each R{"r"}max=? [ F "end" ] (or Rmin, or a '
+                   'threshold R{"r"}>=x) or P..[ F B ] with B a formula of "home" and "end" '
+                   '(true in end states only)')
+ONE_SHELF_HOME = BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]);\n'
+
+
+def _api_multi_sweeps(folder):
+    from uvcheck.api import prepare
+    from uvcheck.compiler.labels import objectives_of
+    from uvcheck.engine.multi import pareto_front
+    job = prepare(folder / "m.uvm", horizon="1min")
+    compiled = job.build()
+    pareto_front(compiled.mdp, objectives_of(job.properties[0], compiled.mdp.rewards),
+                 compiled.home_choices(), max_sweeps=1)
+
+
 def _api_unknown_layout(folder):
     from uvcheck.api import load
     from uvcheck.compiler.build import build
@@ -1009,6 +1025,135 @@ CATALOGUE: list[Entry] = [
         doc="Python API only: value iteration on an explicit MDP with cycles "
             "(`engine/iterative.py`) where a reward query's target is missed with positive "
             "probability (here: reward 1 forever)."),
+    # ---- property operators: time bounds, until, globally, cumulative, thresholds, multi ----
+    Entry("compiler/checker.py", "f'R takes F target or C<=T (the reward earned by time T), "
+                                 "not {prop.operator}: {prop.operator} goes with P'", [
+        Case(BASE + 'property "p" = Rmax=? [ G "end" ];\n',
+             located("R takes F target or C<=T (the reward earned by time T), not G: G goes "
+                     "with P"), at='G "end"')]),
+    Entry("compiler/checker.py", "'C<=T is a reward: write R{\"reward\"}max=? [ C<=T ]'", [
+        Case(BASE + 'property "p" = Pmax=? [ C<=1 min ];\n',
+             located('C<=T is a reward: write R{"reward"}max=? [ C<=T ]'), at="C<=")]),
+    Entry("compiler/checker.py", "'a reward to a target takes no time bound (as in PRISM): for "
+                                 "the reward earned by time T write R{\"reward\"}max=? [ C<=T ]'",
+          [Case(BASE + 'property "p" = Rmax=? [ F<=1 min "end" ];\n',
+                located('a reward to a target takes no time bound (as in PRISM): for the reward '
+                        'earned by time T write R{"reward"}max=? [ C<=T ]'), at="<=1 min")]),
+    Entry("compiler/checker.py", "f'a time bound is written <=T or [T1,T2], not "
+                                 "{prop.bound.op}T'", [
+        Case(BASE + 'property "p" = Pmax=? [ F>=1 min "end" ];\n',
+             located("a time bound is written <=T or [T1,T2], not >=T"), at=">=1 min")]),
+    Entry("compiler/checker.py", "f'an interval [T1,T2] goes with F only; {prop.operator} "
+                                 "takes <=T'", [
+        Case(BASE + 'property "p" = Pmax=? [ G[1 min, 2 min] "end" ];\n',
+             located("an interval [T1,T2] goes with F only; G takes <=T"), at="[1 min")]),
+    Entry("compiler/checker.py", "f'empty time interval: no step lies in it (steps {lower} to "
+                                 "{upper})'", [
+        Case(BASE + 'property "p" = Pmax=? [ F[20 s, 10 s] "end" ];\n',
+             located("empty time interval: no step lies in it (steps 4 to 2)"), at="[20 s")]),
+    Entry("compiler/checker.py", "'a time bound must not be negative'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=(0 - 1) min "end" ];\n',
+             located("a time bound must not be negative"), at="(0 - 1)")]),
+    Entry("compiler/checker.py", "'time bound too long: more than 10^7 time steps'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=1e9 min "end" ];\n',
+             located("time bound too long: more than 10^7 time steps"), at="1e9")]),
+    Entry("compiler/checker.py", "f'a threshold compares with <, <=, > or >=, not "
+                                 "{threshold.op}'", [
+        Case(BASE + 'property "p" = P=0.5 [ F "end" ];\n',
+             located("a threshold compares with <, <=, > or >=, not ="), at="=0.5")]),
+    Entry("src/uvcheck/api.py", "f'--curve writes a .csv table or a .png picture, not "
+                                "{str(path)!r}'", [
+        Case(BASE, cli("--curve writes a .csv table or a .png picture, not 'c.txt'"),
+             args=("--horizon", "1min", "--curve", "c.txt"))]),
+    Entry("src/uvcheck/api.py", "f'--curve: the sweep gives no value against the horizon for "
+                                "{prop.text!r}: {reason}; check it with --horizon at each "
+                                "bound instead'", [
+        Case(BASE + 'property "p" = Pmax=? [ F<=20 s "end" ];\n',
+             located("--curve: the sweep gives no value against the horizon for 'Pmax=? "
+                     "[ F<=20 s \"end\" ]': its time bound counts from the start; check it "
+                     "with --horizon at each bound instead"), at='Pmax=? [ F<=',
+             args=("--horizon", "1min", "--curve", "@c.csv")),
+        Case(BASE + 'property "p" = R{"reward"}max=? [ C<=20 s ];\n',
+             located("--curve: the sweep gives no value against the horizon for "
+                     "'R{\"reward\"}max=? [ C<=20 s ]': C<=T counts to a fixed time; check it "
+                     "with --horizon at each bound instead"), at='R{',
+             args=("--horizon", "1min", "--curve", "@c.csv")),
+        Case(BASE + 'label "late" = time >= 20 s;\nproperty "p" = Pmax=? [ F "late" ];\n',
+             located("--curve: the sweep gives no value against the horizon for 'Pmax=? "
+                     "[ F \"late\" ]': its labels ask about the time; check it with --horizon "
+                     "at each bound instead"), at='Pmax=? [ F "late"',
+             args=("--horizon", "1min", "--curve", "@c.csv"))]),
+    # ---- multi-objective queries (compiler/checker.py, engine/multi.py, src/uvcheck/api.py) ----
+    Entry("compiler/checker.py", "f'multi with {len(prop.objectives)} objectives: "
+                                 "{MULTI_SUPPORTED}'", [
+        Case(BASE + 'property "p" = multi(Pmax=? [ F "end" ], Pmin=? [ F "end" ], '
+             'Pmax=? [ F "end" ]);\n', located("multi with 3 objectives: " + MULTI_SUPPORTED),
+             at="multi")]),
+    Entry("compiler/checker.py", "f'{objective.text} cannot be an objective here: "
+                                 "{MULTI_SUPPORTED}'", [
+        Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F at shelf ]);\n',
+             located('Pmax=? [ F at shelf ] cannot be an objective here: ' + MULTI_SUPPORTED),
+             at="Pmax=? [ F at"),
+        Case(BASE + 'property "p" = multi(R{"reward"}max=? [ C<=20 s ], Pmax=? [ F "end" ]);\n',
+             located('R{"reward"}max=? [ C<=20 s ] cannot be an objective here: '
+                     + MULTI_SUPPORTED), at='R{')]),
+    Entry("compiler/checker.py", "'in multi, the objective to optimise (=?) comes first, the "
+                                 "threshold second'", [
+        Case(BASE + 'property "p" = multi(P>=0.5 [ F "end" ], Rmax=? [ F "end" ]);\n',
+             located("in multi, the objective to optimise (=?) comes first, the threshold "
+                     "second"), at="multi")]),
+    Entry("engine/multi.py", "f'multi-objective query: the front needs more than "
+                             "{self.max_sweeps:,} weighted sweeps'", [
+        Case(ONE_SHELF_HOME, "multi-objective query: the front needs more than 1 weighted "
+             "sweeps", api=_api_multi_sweeps)],
+        doc="Python API only (`engine.multi.pareto_front(..., max_sweeps=1)`); the command "
+            "line allows 1,000 weighted sweeps per query."),
+    Entry("src/uvcheck/api.py", "f'--pareto draws a .png picture, not {str(path)!r}'", [
+        Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]);\n',
+             cli("--pareto draws a .png picture, not 'f.svg'"),
+             args=("--horizon", "1min", "--pareto", "f.svg"))]),
+    Entry("src/uvcheck/api.py", "'--pareto draws the front of a multi(...) query with two =? "
+                                "objectives, and there is none'", [
+        Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
+                       "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
+    # ---- policies of multi-objective queries (src/uvcheck/api.py, compiler/policy_file.py) ----
+    Entry("src/uvcheck/api.py", "f'{prop.text} asks for a Pareto front, a policy per vertex: "
+                                "give the second objective a threshold (P>=p) for the one "
+                                "policy that meets it best'", [
+        Case(BASE, cli('multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]) asks for a Pareto '
+                       'front, a policy per vertex: give the second objective a threshold '
+                       '(P>=p) for the one policy that meets it best'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ])',
+                   "--out", "@p.csv"))]),
+    Entry("src/uvcheck/api.py", "f'no policy meets {prop.objectives[1].text}, so {prop.text} "
+                                "has no policy'", [
+        Case(BASE, cli('no policy meets P>=1.5 [ F "home" ], so multi(Rmax=? [ F "end" ], '
+                       'P>=1.5 [ F "home" ]) has no policy'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=1.5 [ F "home" ])',
+                   "--out", "@p.csv"))]),
+    Entry("compiler/policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2' "
+                                     "(two weights in (0, 1) that add up to 1) and rows of "
+                                     "policy 1 and policy 2\"", [
+        Case(BASE, cli("{dir}/p.csv: a mixed policy needs 'mixture: W1 W2' (two weights in "
+                       "(0, 1) that add up to 1) and rows of policy 1 and policy 2"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_write("p.csv", "# format: uvcheck-policy\n# variant: I-AD-FN\n"
+                            "# horizon_steps: 12\n# mixture: 0.5 0.6\n"
+                            "policy,tau,node,level.shelf,difficulty,action\n"
+                            "1,0,base,0,,stop\n2,0,base,0,,stop\n"))],
+          doc="A file written by `uvcheck policy -p 'multi(...)'` whose weights were edited."),
+    Entry("compiler/checker.py", "'a P or R operator inside a formula is not supported: a "
+                                 "property is one P or R operator over a path formula (F, G, "
+                                 "U, C) of state formulas, or multi(...) of two such "
+                                 "properties'", [
+        Case(BASE + 'property "p" = Pmax=? [ F P>=0.5 [ F "end" ] ];\n',
+             located("a P or R operator inside a formula is not supported: a property is one "
+                     "P or R operator over a path formula (F, G, U, C) of state formulas, or "
+                     "multi(...) of two such properties"), at="P>=0.5"),
+        Case(BASE + 'label "x" = at base & Rmax=? [ F "end" ];\n',
+             located("a P or R operator inside a formula is not supported: a property is one "
+                     "P or R operator over a path formula (F, G, U, C) of state formulas, or "
+                     "multi(...) of two such properties"), at="Rmax")]),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]

@@ -32,10 +32,12 @@ from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.files import write_atomic, writing
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alpha is used
+    import numpy as np
     from numpy.random import SeedSequence
 
     from uvcheck.compiler.alpha import AlphaBound
-    from uvcheck.compiler.policies import Policy
+    from uvcheck.compiler.policies import MixedPolicy, Policy
+    from uvcheck.engine.multi import Mixture, Vertex
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
            "PolicyResult", "SimulationReport", "check", "explicit_mdp", "export_prism", "load",
@@ -193,10 +195,28 @@ class CheckResult:
     not_applicable: dict[str, str] = field(default_factory=dict)
     alpha: AlphaBound | None = None  # when the bound came from --alpha
     exact_values: dict[str, Fraction | float] | None = None  # exact=True: rational values
+    multi: dict[str, MultiAnswer] = field(default_factory=dict)  # the multi(...) properties
 
     @property
     def horizon_steps(self) -> int:
         return self.compiled.horizon_steps
+
+    @property
+    def curves(self) -> dict[str, np.ndarray]:
+        """Per answered property solved for a curve: its optimal value for every horizon
+        h = 0..H (a numpy array), from the one sweep (`engine.sweep.TimedSolution.curve`)."""
+        return {name: solution.curve() for name, solution in self.solutions.items()
+                if solution.initial_by_layer is not None}
+
+    @property
+    def verdicts(self) -> dict[str, bool]:
+        """The answered threshold properties (`P>=0.9 [ ... ]`): whether each holds, as
+        decided by its value (the optimum in `Property.direction`)."""
+        verdicts = {p.name: p.threshold.holds(self.values[p.name]) for p in self.properties
+                    if p.threshold is not None and p.name in self.values}
+        verdicts.update({name: answer.verdict for name, answer in self.multi.items()
+                         if answer.verdict is not None})
+        return verdicts
 
     def tour(self):
         """The fixed tour of a TSP model; for a free-navigation model, the one a TSP model
@@ -212,16 +232,24 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
           alpha: str | tuple | None = None, exact: bool = False,
-          layout: str = "auto", export: str | Path | None = None) -> CheckResult:
+          layout: str = "auto", export: str | Path | None = None,
+          curve: str | Path | None = None, pareto: str | Path | None = None) -> CheckResult:
     """Load, compile and solve a model: the values of its properties at the initial state.
     The time bound is `horizon`, or H(`alpha`) (`compiler.alpha`), or the model's default.
     `layout`: "dense", "reachable" or "auto" (free navigation; the values are the same).
     With `exact`, each answered property is solved again in rational arithmetic
     (`engine.exact`, small models only) into `exact_values`. With `export`, the model is
     first written in the PRISM language there (`export_prism`: text, so before any build,
-    and whatever the model's size)."""
+    and whatever the model's size). With `curve` (a .csv or .png name), each property's
+    optimal value for every horizon 0..H, from the same sweep, is written there
+    (`write_curve`; `CheckResult.curves`). With `pareto` (a .png name), the Pareto fronts
+    of the multi-objective properties are drawn there (`pareto_png`)."""
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory, properties)
+    if curve is not None:
+        _check_curve(curve, job.properties)
+    if pareto is not None:
+        _check_pareto(pareto, job.properties)
     if export is not None:
         export_prism(job, export)
     timings = {"parse": time.perf_counter() - clock}
@@ -233,11 +261,16 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         clock = time.perf_counter()
         counting = (lambda done: progress("count", done, compiled.horizon_steps + 1)) \
             if progress else None
-        size = model_size(compiled.mdp, counting)
+        size = _with_home_end(model_size(compiled.mdp, counting), job.properties)
         timings["count"] = time.perf_counter() - clock
     clock = time.perf_counter()
     values, solutions, not_applicable = {}, {}, {}
+    multi: dict[str, MultiAnswer] = {}
     for prop in job.properties:
+        if prop.operator == "multi":
+            multi[prop.name] = _solve_multi(compiled, prop)
+            values[prop.name] = multi[prop.name].value
+            continue
         try:
             query = compiled.query(prop)
         except ModelError as err:
@@ -247,23 +280,212 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
             continue
         report = (lambda done, name=prop.name: progress(name, done, compiled.horizon_steps + 1)) \
             if progress else None
-        solution = solve(compiled.mdp, query, keep_policy=keep_policy, progress=report)
+        solution = solve(compiled.mdp, query, keep_policy=keep_policy, progress=report,
+                         initial_by_layer=curve is not None)
         values[prop.name] = solution.initial_value
         solutions[prop.name] = solution
     timings["solve"] = time.perf_counter() - clock
     result = CheckResult(job.mission, compiled, job.horizon_seconds, size, values,
-                         job.properties, solutions, timings, not_applicable, job.alpha)
+                         job.properties, solutions, timings, not_applicable, job.alpha,
+                         multi=multi)
     if exact:
-        result.exact_values = _exact_values(compiled, job.properties, values)
+        result.exact_values = _exact_values(compiled, job.properties, values, multi)
+    if curve is not None:
+        write_curve(curve, result)
+    if pareto is not None:
+        with writing(pareto):
+            write_atomic(pareto, pareto_png(result))
     return result
 
 
-def _exact_values(compiled: CompiledModel, properties, answered) -> dict:
+def _check_pareto(path: str | Path, properties) -> None:
+    if Path(path).suffix.lower() != ".png":
+        raise UsageError(f"--pareto draws a .png picture, not {str(path)!r}")
+    if not any(p.operator == "multi" and all(o.threshold is None for o in p.objectives)
+               for p in properties):
+        raise UsageError("--pareto draws the front of a multi(...) query with two =? "
+                         "objectives, and there is none")
+
+
+def pareto_png(result: CheckResult) -> bytes:
+    """The Pareto fronts of `result`'s multi-objective properties, one panel each: the
+    vertices (deterministic policies) and the segments between them (their mixtures)."""
+    import io
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fronts = [answer for answer in result.multi.values() if answer.pareto]
+    fig, axes = plt.subplots(1, len(fronts), figsize=(6 * len(fronts), 4.5), squeeze=False)
+    for ax, answer in zip(axes[0], fronts):
+        xs = [v.values[0] for v in answer.front]
+        ys = [v.values[1] for v in answer.front]
+        ax.plot(xs, ys, "-o", color="#4878a8", ms=4)
+        ax.set_xlabel(answer.prop.objectives[0].text)
+        ax.set_ylabel(answer.prop.objectives[1].text)
+        ax.set_title(f"{result.mission.name}: Pareto front, {len(xs)} vertices", fontsize=10)
+        ax.grid(alpha=0.3)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return buffer.getvalue()
+
+
+_CURVE_FORMATS = (".csv", ".png")
+
+
+def _check_curve(path: str | Path, properties) -> None:
+    """Before any work: a curve file the command can write, for properties that have one."""
+    from uvcheck.compiler.labels import curve_obstacle
+    if Path(path).suffix.lower() not in _CURVE_FORMATS:
+        raise UsageError(f"--curve writes a .csv table or a .png picture, not {str(path)!r}")
+    for prop in properties:
+        reason = curve_obstacle(prop)
+        if reason is not None:
+            raise ModelError(f"--curve: the sweep gives no value against the horizon for "
+                             f"{prop.text!r}: {reason}; check it with --horizon at each bound "
+                             "instead", prop.pos)
+
+
+def write_curve(path: str | Path, result: CheckResult) -> Path:
+    """Each answered property's optimal value for every horizon 0..H (`CheckResult.curves`)
+    as a CSV table (`horizon_steps,horizon_seconds,<property>...`) or a PNG picture."""
+    curves = result.curves
+    steps = range(result.horizon_steps + 1)
+    seconds = [h * result.mission.time_step for h in steps]
+    path = Path(path)
+    with writing(path):
+        if path.suffix.lower() == ".png":
+            return write_atomic(path, _curve_png(seconds, curves, result.mission.name))
+        header = ",".join(["horizon_steps", "horizon_seconds",
+                           *(_csv_field(name) for name in curves)])
+        rows = [",".join([str(h), repr(float(seconds[h])),
+                          *("inf" if math.isinf(v[h]) else repr(float(v[h]))
+                            for v in curves.values())]) for h in steps]
+        return write_atomic(path, "\n".join([header, *rows]) + "\n")
+
+
+def _curve_png(seconds, curves: dict, title: str) -> bytes:
+    """Value against the time bound, one line per property (infinite values left out)."""
+    import io
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name, values in curves.items():
+        shown = np.where(np.isinf(values), np.nan, values)
+        ax.step(seconds, shown, where="post", label=name)
+    ax.set_xlabel("time bound (s)")
+    ax.set_ylabel("optimal value")
+    ax.set_title(f"{title}: value against the time bound", fontsize=10)
+    ax.legend(fontsize=8)
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return buffer.getvalue()
+
+
+def _csv_field(text: str) -> str:
+    return '"' + text.replace('"', '""') + '"' if any(c in text for c in ',"\n') else text
+
+
+@dataclass
+class MultiAnswer:
+    """The answer to a `multi(A, B)` property (`engine.multi`).
+
+    - both objectives `=?`: `front`, the Pareto front's vertices (deterministic policies),
+      from the best A to the best B; `value` is NaN;
+    - A `=?`, B a threshold: `optimum`, the best A among the policies that meet B — one
+      deterministic policy or the mixture of two (None: no policy meets B, `value` NaN);
+    - both thresholds: `verdict`, whether one policy meets both (`value`: the best A among
+      those that meet B).
+    """
+
+    prop: m.Property
+    front: list[Vertex] = field(default_factory=list)
+    optimum: Mixture | None = None
+    verdict: bool | None = None
+
+    @property
+    def pareto(self) -> bool:
+        return all(o.threshold is None for o in self.prop.objectives)
+
+    @property
+    def value(self) -> float:
+        if self.optimum is None:
+            return math.nan
+        return self.optimum.values[0]
+
+
+def _solve_multi(compiled: CompiledModel, prop: m.Property) -> MultiAnswer:
+    from uvcheck.compiler.labels import objectives_of, property_uses_home
+    from uvcheck.engine.multi import constrained_optimum, pareto_front
+    objectives = objectives_of(prop, compiled.mdp.rewards)
+    home = compiled.home_choices() if property_uses_home(prop) else None
+    first, second = prop.objectives
+    answer = MultiAnswer(prop)
+    if second.threshold is None:
+        answer.front = pareto_front(compiled.mdp, objectives, home)
+        return answer
+    answer.optimum = constrained_optimum(compiled.mdp, objectives, second.threshold.value,
+                                         home)
+    if first.threshold is not None:
+        answer.verdict = answer.optimum is not None and first.threshold.holds(answer.value)
+    return answer
+
+
+def _with_home_end(size: ModelSize, properties) -> ModelSize:
+    """The size with the home end state, when a property asks about "home": a second end
+    state (and its self-loop) that the stops at the start node lead to instead of the end,
+    as the PRISM export writes it; without "home" the two end states are one."""
+    from uvcheck.compiler.labels import property_uses_home
+    if not any(property_uses_home(p) for p in properties):
+        return size
+    return ModelSize(size.states + 1, size.choices + 1, size.transitions + 1)
+
+
+def _exact_values(compiled: CompiledModel, properties, answered, multi=None) -> dict:
     """Each answered property again, in exact rational arithmetic (TooLargeForExact, a
-    BudgetError, beyond the exact mode's size)."""
+    BudgetError, beyond the exact mode's size); a constrained multi-objective query's
+    optimum from the exact values of its policies (`_exact_optimum`; a front has none)."""
     from uvcheck.engine.exact import solve_exact
-    return {p.name: solve_exact(compiled.mdp, compiled.query(p)).initial_value
-            for p in properties if p.name in answered}
+    exact = {}
+    for prop in properties:
+        if prop.name not in answered:
+            continue
+        if prop.operator != "multi":
+            exact[prop.name] = solve_exact(compiled.mdp, compiled.query(prop)).initial_value
+        elif multi and multi[prop.name].optimum is not None:
+            exact[prop.name] = _exact_optimum(compiled, prop, multi[prop.name].optimum)
+    return exact
+
+
+def _exact_optimum(compiled: CompiledModel, prop: m.Property, optimum):
+    """The optimum of a constrained query in rational arithmetic: the policies the float
+    search found, evaluated exactly, mixed with the weight that meets the bound exactly."""
+    from uvcheck.compiler.labels import objectives_of, property_uses_home
+    from uvcheck.engine.exact import rational, solve_exact
+    from uvcheck.engine.multi import objective_query
+    home = compiled.home_choices() if property_uses_home(prop) else None
+    objectives = objectives_of(prop, compiled.mdp.rewards)
+
+    def values(vertex):
+        return [solve_exact(compiled.mdp, objective_query(o, home), policy=vertex.policy)
+                .initial_value for o in objectives]
+
+    low = values(optimum.first)
+    if optimum.first is optimum.second or optimum.weight >= 1.0:
+        return low[0]
+    high = values(optimum.second)
+    threshold = prop.objectives[1].threshold
+    assert threshold is not None
+    bound = rational(threshold.value)
+    weight = (high[1] - bound) / (high[1] - low[1])
+    return weight * low[0] + (1 - weight) * high[0]
 
 
 def export_prism(source: CheckResult | Job, path: str | Path) -> tuple[Path, Path]:
@@ -288,7 +510,7 @@ class PolicyResult:
     """An optimal policy, and where it was written."""
 
     mission: m.Mission
-    policy: Policy
+    policy: Policy | MixedPolicy
     horizon_seconds: float
     alpha: AlphaBound | None
     rows: int | None = None
@@ -303,14 +525,21 @@ class PolicyResult:
 def optimal_policy(path: str | Path, horizon: str | float | None = None,
                    alpha: str | tuple | None = None, variant: str | None = None,
                    max_memory: str | int | None = None, out: str | Path | None = None,
-                   layout: str = "auto") -> PolicyResult:
-    """The optimal policy of R{"reward"}max=? [ F "end" ] (written to `out` if given: CSV,
-    or JSON for a .json name; docs/policies.md), solved in `layout` (as in `check`)."""
+                   layout: str = "auto", prop: str | None = None) -> PolicyResult:
+    """The optimal policy of `prop` (a property's text; default R{"reward"}max=? [ F "end" ])
+    (written to `out` if given: CSV, or JSON for a .json name; docs/policies.md), solved in
+    `layout` (as in `check`)."""
     from uvcheck.compiler.policies import optimal_policy as solve_policy
     clock = time.perf_counter()
-    job = prepare(path, horizon, alpha, variant, max_memory)
-    policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory,
-                          compiled=job.build(layout))
+    job = prepare(path, horizon, alpha, variant, max_memory,
+                  properties=(prop,) if prop is not None else ())
+    asked = job.properties[0] if prop is not None else None
+    policy: Policy | MixedPolicy
+    if asked is not None and asked.operator == "multi":
+        policy = _constrained_policy(job.build(layout), asked)
+    else:
+        policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory,
+                              compiled=job.build(layout), prop=asked)
     result = PolicyResult(job.mission, policy, job.horizon_seconds, job.alpha)
     result.timings["solve"] = time.perf_counter() - clock
     if out is not None:
@@ -319,6 +548,20 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
         result.path = Path(out)
         result.timings["write"] = time.perf_counter() - clock
     return result
+
+
+def _constrained_policy(compiled: CompiledModel, prop: m.Property):
+    """The (possibly mixed) optimal policy of a constrained `multi` query."""
+    from uvcheck.compiler.policies import constrained_policy
+    if prop.objectives[1].threshold is None:
+        raise UsageError(f"{prop.text} asks for a Pareto front, a policy per vertex: give "
+                         "the second objective a threshold (P>=p) for the one policy that "
+                         "meets it best")
+    policy = constrained_policy(compiled, prop)
+    if policy is None:
+        raise UsageError(f"no policy meets {prop.objectives[1].text}, so {prop.text} has no "
+                         "policy")
+    return policy
 
 
 def write_policy(path: str | Path, policy) -> int:
@@ -351,7 +594,9 @@ class SimulationReport:
     memory: int  # controller memory values (1: memoryless)
     notes: tuple[str, ...] = ()
     timings: dict[str, float] = field(default_factory=dict)
-    policy: Policy | None = None  # when a policy was executed
+    policy: Policy | MixedPolicy | None = None  # when a policy was executed
+    # with home=True: frequency of ending at home, its standard error, the exact probability
+    home: dict | None = None
 
     def as_dict(self) -> dict:
         data = {"model": self.mission.name, "file": self.mission.source, "world": self.world,
@@ -366,6 +611,8 @@ class SimulationReport:
                 "policy_value": self.policy_value, "fallbacks": self.fallbacks,
                 "fallback_runs": self.fallback_runs, "controller_memory": self.memory,
                 "notes": list(self.notes), "timings_seconds": self.timings}
+        if self.home is not None:
+            data["home"] = self.home
         return data
 
 
@@ -375,16 +622,19 @@ def simulate(path: str | Path, horizon: str | float | None = None,
              baseline: bool = False, target_level: int | None = None,
              policy_file: str | Path | None = None, exact: bool = True,
              max_memory: str | int | None = None, policy_out: str | Path | None = None,
-             histogram: str | Path | None = None, layout: str = "auto") -> SimulationReport:
+             histogram: str | Path | None = None, layout: str = "auto",
+             home: bool = False) -> SimulationReport:
     """Execute a policy (the optimal one of `variant`, the one in `policy_file`, or the
     baseline) `runs` times in the world model (default I-AD-FN) of the same mission, and
     compute its exact expected value there (mission model §5). The executed policy is
     written to `policy_out` and a histogram of the rewards (PNG) to `histogram`, if given.
-    An optimal policy is solved in `layout` (as in `check`); the same policy either way."""
+    An optimal policy is solved in `layout` (as in `check`); the same policy either way.
+    With `home`, also how often the executions ended at home (stopped at the start node)
+    and, unless `exact` is off, the exact probability of that (`SimulationReport.home`)."""
     import numpy as np
 
     from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
-    from uvcheck.compiler.execution import Executor, exact_value
+    from uvcheck.compiler.execution import Executor, exact_home, exact_value
     from uvcheck.compiler.policies import optimal_policy as solve_policy
     from uvcheck.compiler.policy_file import load_policy
     from uvcheck.compiler.simulator import simulate as run_simulation
@@ -421,27 +671,43 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         model = WorldModel.of(mission, steps, model.variant, budget, policy.compiled)
     notes += list(model.notes)
     _guard_simulation(model.arrays, runs, budget)
-    controller = (Baseline(model, target_level) if policy is None
-                  else TranslatedPolicy(model, policy))
+    # (controller, probability): one, or the two components of a mixed policy
+    parts = ([(Baseline(model, target_level), 1.0)] if policy is None
+             else [(TranslatedPolicy(model, p), w) for p, w in _components(policy)])
     timings["policy"] = time.perf_counter() - clock
     clock = time.perf_counter()
-    sim = run_simulation(model.arrays, Executor(controller), runs,
-                         np.random.default_rng(seed))
+    rng = np.random.default_rng(seed)
+    sims, homes = [], []
+    for (controller, _), count in zip(parts, _split_runs(runs, [w for _, w in parts], rng)):
+        if count:
+            executor = Executor(controller)
+            sims.append(run_simulation(model.arrays, executor, count, rng))
+            homes.append(executor.home)
+    sim = _merged(sims)
     timings["simulate"] = time.perf_counter() - clock
-    value = None
+    value, home_exact = None, None
     if exact:
         clock = time.perf_counter()
         try:
-            value = exact_value(controller)
+            value = sum(w * exact_value(c) for c, w in parts)
+            home_exact = sum(w * exact_home(c) for c, w in parts) if home else None
             timings["exact"] = time.perf_counter() - clock
         except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
+    description = parts[0][0].description
+    if len(parts) == 2:
+        assert policy is not None  # only a mixed policy has two parts
+        description = (f"mixture of two {policy.variant} policies (weights "
+                       f"{parts[0][1]:.6g} and {parts[1][1]:.6g}, drawn at the start)")
     report = SimulationReport(
-        mission, model.variant.name, controller.description,
+        mission, model.variant.name, description,
         policy.variant.name if policy is not None else None, job.horizon_seconds, steps,
         job.alpha, seed, sim.rewards, sim.summary(), value,
         policy.value if policy is not None else None, int(sim.fallbacks.sum()),
-        int((sim.fallbacks > 0).sum()), controller.n_memory, tuple(notes), timings, policy)
+        int((sim.fallbacks > 0).sum()), max(c.n_memory for c, _ in parts), tuple(notes),
+        timings, policy)
+    if home:
+        report.home = _home_summary(np.concatenate(homes), home_exact)
     if policy_out is not None:
         write_policy(policy_out, policy)
     if histogram is not None:
@@ -449,6 +715,41 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         with writing(histogram):
             write_atomic(histogram, histogram_png(report))
     return report
+
+
+def _components(policy) -> list:
+    """(policy, probability) of each deterministic policy a policy mixes."""
+    from uvcheck.compiler.policies import MixedPolicy
+    return list(policy.components) if isinstance(policy, MixedPolicy) else [(policy, 1.0)]
+
+
+def _split_runs(runs: int, weights: list[float], rng) -> list[int]:
+    """How many executions follow each component: all of them for one (no draw, so a seed
+    gives the same numbers as ever), a binomial draw for two."""
+    if len(weights) == 1:
+        return [runs]
+    first = int(rng.binomial(runs, weights[0]))
+    return [first, runs - first]
+
+
+def _merged(sims):
+    """The executions of the components as one simulation."""
+    if len(sims) == 1:
+        return sims[0]
+    import numpy as np
+
+    from uvcheck.compiler.simulator import Simulation
+    return Simulation(*(np.concatenate([getattr(s, f) for s in sims])
+                        for f in ("rewards", "final_tau", "actions", "fallbacks")))
+
+
+def _home_summary(ended_home, exact: float | None) -> dict:
+    """How often the executions ended at home, its standard error, and the exact value."""
+    import numpy as np
+    n = len(ended_home)
+    frequency = float(np.mean(ended_home))
+    return {"frequency": frequency,
+            "standard_error": math.sqrt(frequency * (1 - frequency) / n), "exact": exact}
 
 
 def _check_simulation_options(runs, seed, baseline, variant, policy_file, target_level,
@@ -512,6 +813,8 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     compiled = job.build(layout)
     targets = {}
     for prop in job.properties:
+        if prop.operator == "multi":
+            continue  # two objectives, no one target
         try:
             targets[prop.name] = compiled.query(prop).target
         except ModelError:
