@@ -555,10 +555,18 @@ def experiment():
               "the shipped sweep spec on a local Dask cluster of N workers (same numbers).")
 @click.option("--scheduler", metavar="ADDRESS", help="Run them on the Dask cluster at ADDRESS, "
               "e.g. tcp://host:8786 (docs/sweeps.md).")
+@click.option("--generated", is_flag=True, help="Table I from the pipeline: `uv generate` "
+              "(--robot, --amcl) on P and on the shortcut map F (default "
+              "models/uv_tiny_shortcuts.uvm), bounds from the tour rounded to whole steps, "
+              "the baseline under each reading; the models go to --out-dir.")
+@click.option("--robot", type=click.Path(exists=True, dir_okay=False), metavar="TOML",
+              help="With --generated: the robot file (default: models/robot.toml).")
+@click.option("--amcl", type=click.Path(exists=True, dir_okay=False), metavar="CSV",
+              help="With --generated: the AMCL samples (default: models/amcl_samples.csv).")
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
 def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bounds, no_exact,
-                   workers, scheduler, as_json, quiet):
+                   workers, scheduler, generated, robot, amcl, as_json, quiet):
     """Table I: baseline and six planning models on the tiny maps P and F, three bounds.
 
     In this process by default; with --workers or --scheduler as the shipped sweep spec
@@ -567,7 +575,13 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
     progress = None if quiet else (lambda text: click.echo(text, err=True))
     options = dict(runs=runs, seed=seed, partial=partial, full=full, max_memory=max_memory,
                    exact=not no_exact, progress=progress, per_map_bounds=per_map_bounds)
-    if workers is not None or scheduler is not None:
+    if generated:
+        experiments.in_process_only(workers, scheduler)
+        maps = experiments.generate_maps(out_dir, robot, amcl, partial, full, seed,
+                                         progress=progress)
+        options.update(partial=maps["P"], full=maps["F"], rounded_tour=True, readings=True)
+        result = experiments.table1(**options)
+    elif workers is not None or scheduler is not None:
         from uvcheck.sweeps.table1 import table1 as table1_sweep
         result = table1_sweep(scheduler=scheduler, workers=workers, **options)
     else:
@@ -577,6 +591,39 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
         click.echo(json.dumps(result.as_dict(), indent=2))
         return
     click.echo(experiments.format_table1(result))
+    click.echo(f"\nwrote {csv_path} and {png_path}")
+
+
+
+@experiment.command("larger-maps")
+@click.option("--runs", "-n", type=int, default=1000, show_default=True,
+              help="Executions per model, map and bound.")
+@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
+@click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
+              help="Comma-separated numbers of task locations.")
+@click.option("--maps", "kinds", default="library,strands", show_default=True,
+              help="library (seeded floors), strands (imported STRANDS maps), or both.")
+@click.option("--strands", "strands_maps", multiple=True, metavar="FILE",
+              type=click.Path(exists=True, dir_okay=False, path_type=Path),
+              help="A STRANDS topological map to import (repeatable; default: the shipped "
+              "models/maps/strands_library.tmap2.yaml); its first N task locations.")
+@click.option("--max-memory", default="4GB", show_default=True, metavar="SIZE",
+              help="Memory budget per model; a model beyond it is out of reach.")
+@click.option("--no-exact", is_flag=True, help="Skip the exact evaluations.")
+@click.option("--out-dir", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
+              show_default=True, help="Where the models, larger_maps.csv and .png go.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
+def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_exact, out_dir,
+                        quiet):
+    """FN against TSP (I-AD, I-ST, S-ST) on library floors and the STRANDS library."""
+    from uvcheck import larger_maps as lm
+    progress = None if quiet else (lambda text: click.echo(text, err=True))
+    result = lm.larger_maps(out_dir, runs=runs, seed=seed, max_memory=max_memory,
+                            sizes=tuple(int(n) for n in sizes.split(",")),
+                            exact=not no_exact, kinds=tuple(kinds.split(",")),
+                            strands_maps=strands_maps, progress=progress)
+    csv_path, png_path = lm.write_larger_maps(result, out_dir)
+    click.echo(lm.format_larger_maps(result))
     click.echo(f"\nwrote {csv_path} and {png_path}")
 
 

@@ -29,6 +29,9 @@ class Lamp:
     power_w: float = 8.0
     efficiency: float = 0.1
     cone_half_angle_deg: float = 45.0
+    # > 0: a soft cone edge, the irradiance fading linearly over this angular band centred
+    # on the half-angle (radiation.cone_weight); 0 is the hard edge
+    cone_edge_deg: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -53,6 +56,21 @@ class Shelf:
     height_m: float = 1.8
     bottom_z_m: float = 0.0
     cell_m: float = 0.05
+    # n > 1: a cell's irradiance is the mean over an n x n grid of points inside it (the
+    # cell's area integrated by the midpoint rule) rather than its centre's value
+    samples_per_cell: int = 1
+
+
+@dataclass(frozen=True)
+class PoseError:
+    """How Algorithm 1 draws pose errors beyond their standard deviations.
+
+    ``toward_shelf_share`` unset: dx ~ N(0, sigma_x^2), symmetric. A share s in [0, 1]: the
+    same |dx|, pointing towards the shelf with probability s (1: always), for a robot that
+    overshoots its dwell pose towards the shelf rather than stopping short of it.
+    """
+
+    toward_shelf_share: float | None = None
 
 
 @dataclass(frozen=True)
@@ -64,13 +82,14 @@ class UVSetup:
     panel: Panel
     shelf: Shelf
     distance_m: float = 1.0
+    pose_error: PoseError = PoseError()
 
     def at_distance(self, distance_m: float) -> "UVSetup":
         """The same set-up with another dwell distance, e.g. ``setup.at_distance(0.5)``."""
         return replace(self, distance_m=distance_m)
 
 
-_SECTIONS = {"lamp": Lamp, "panel": Panel, "shelf": Shelf}
+_SECTIONS = {"lamp": Lamp, "panel": Panel, "shelf": Shelf, "pose_error": PoseError}
 
 
 def load_setup(path: str | Path) -> UVSetup:
