@@ -10,6 +10,7 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import check_property
 from uvcheck.compiler.errors import ModelError
+from uvcheck.compiler.labels import with_home_end
 from uvcheck.compiler.parser import parse_property
 from uvcheck.compiler.spaces.fixed_tour import FixedTourSpace
 from uvcheck.compiler.variants import Variant
@@ -46,7 +47,7 @@ def storm_check(compiled: CompiledModel, props, storm_solve):
             assert math.isinf(value), name
         else:
             assert value == pytest.approx(theirs[name], rel=RELATIVE, abs=1e-9), name
-    size = model_size(compiled.mdp)
+    size = with_home_end(model_size(compiled.mdp), props)
     assert (size.states, size.choices, size.transitions) == counts
     return ours
 
@@ -205,8 +206,10 @@ def test_labels_over_levels_are_refused_and_left_out_of_the_export(models):
     every = resolve_properties(mission)
     with pytest.raises(ModelError, match="does not keep the level of every location"):
         compiled.query(next(p for p in every if p.name == "p_all_treated"))
+    only_reward = next(p for p in every if p.name == "max_reward")
+    model_text, _ = compiled.space.export_prism(compiled.horizon_steps, (only_reward,))
+    assert 'label "home"' not in model_text  # the built-in label, exported only when asked
     model_text, props_text = compiled.space.export_prism(compiled.horizon_steps, every)
-    assert 'label "home" = (!done & (i=0));' in model_text
     assert '// label "all_treated" is over levels' in model_text
     assert ('// property "p_all_treated" is not exported: it is over the levels of all '
             "locations, which a TSP state does not keep") in model_text.splitlines()
