@@ -11,6 +11,7 @@ from uvcheck.engine.query import Comparison, Direction, QueryKind
 from uvcheck.errors import FileAccessError, Location, ModelError
 
 from . import ast
+from .reading import MB, MODEL_LIMIT, decode, read_bytes, same_file_key, unix_lines
 
 __all__ = ["MAX_NESTING", "parse_file", "parse_property", "parse_text", "read_source"]
 
@@ -343,18 +344,8 @@ def _check_nesting(tree: Tree, file: str) -> None:
         stack.extend((child, depth + 1) for child in node.children if isinstance(child, Tree))
 
 
-def _unix_lines(text: str) -> str:
-    r"""The text with every line ending (\r\n, or \r alone as old Mac editors write) as \n,
-    which is what the parser counts lines by.
-
-    >>> _unix_lines("a\r\nb\rc\n")
-    'a\nb\nc\n'
-    """
-    return text.replace("\r\n", "\n").replace("\r", "\n")
-
-
 def _parse_text(text: str, file: str, start: str = "start"):
-    text = _unix_lines(text)
+    text = unix_lines(text)
     try:
         tree = _lark().parse(text, start=start)
     except UnexpectedInput as err:
@@ -371,29 +362,15 @@ def _parse_text(text: str, file: str, start: str = "start"):
 
 
 def read_source(path: Path, shown_as: str) -> str:
-    """The text of a model file; FileAccessError if it cannot be read, ModelError if it is
-    not UTF-8 text. Both name the file (`shown_as`)."""
-    where = Location(shown_as)
-    if not path.exists():
-        raise FileAccessError("no such file", where)
-    if path.is_dir():
-        raise FileAccessError("is a directory, expected a .uvm file", where)
-    try:
-        data = path.read_bytes()
-    except OSError as err:
-        raise FileAccessError(f"cannot read: {err.strerror}", where) from None
+    """The text of a model file, with \\n line endings; FileAccessError if it cannot be read
+    (see `reading`), ModelError if it is not UTF-8 text. Both name the file (`shown_as`)."""
+    data = read_bytes(path, shown_as, expected="a .uvm file", limit=MODEL_LIMIT)
     if b"\x00" in data:
-        raise ModelError("is a binary file, expected .uvm text", where)
-    data = data.removeprefix(b"\xef\xbb\xbf")  # a byte-order mark, as some editors write
+        raise ModelError("is a binary file, expected .uvm text", Location(shown_as))
     try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as err:  # located by lines as the parser counts them
-        head = data[:err.start].replace(b"\r\n", b"\n").replace(b"\r", b"\n")
-        line_start = head.rfind(b"\n") + 1
-        line = head.count(b"\n") + 1
-        column = len(head[line_start:].decode("utf-8")) + 1
-        raise ModelError(f"not UTF-8 text (byte {err.start})", ast.Pos(shown_as, line, column)) \
-            from None
+        return decode(data, shown_as)
+    except FileAccessError as err:  # not UTF-8: a model's text, wrongly encoded
+        raise ModelError(err.message, err.pos) from None
 
 
 def parse_text(text: str, file: str = "<string>") -> ast.Program:
@@ -413,29 +390,64 @@ def parse_text(text: str, file: str = "<string>") -> ast.Program:
 def parse_file(path: str | Path) -> ast.Program:
     """Parse a `.uvm` file and the files it includes, in order.
 
-    Positions name each file as it was given (includes relative to their includer).
+    Positions name each file as it was given (includes relative to their includer). A file
+    included several times is read and parsed once; its declarations come each time.
     """
-    return ast.Program(tuple(_declarations(Path(path), str(path), ())))
+    return ast.Program(tuple(_Includes().declarations(Path(path), str(path), ())))
 
 
-def _declarations(path: Path, shown_as: str, stack: tuple[Path, ...]):
-    resolved = path.resolve()
-    text = read_source(path, shown_as)
-    tree = _parse_text(text, shown_as)
-    for decl in tree.children:
-        if not isinstance(decl, tuple):
-            yield decl
-            continue
-        _, target, pos = decl
+class _Includes:
+    """The declarations of a file and its includes. Each file is read and parsed once, and
+    what it expands to is kept: a diamond of includes 30 deep is 31 parses, not 2**30. The
+    whole may be at most MODEL_LIMIT bytes of text, each file counted as often as it is
+    included."""
+
+    def __init__(self) -> None:
+        # (real path, name shown) -> (declarations with includes expanded, bytes, depth)
+        self.expanded: dict[tuple[str, str], tuple[tuple, int, int]] = {}
+
+    def declarations(self, path: Path, shown_as: str, stack: tuple[str, ...]) -> tuple:
+        return self._expand(path, shown_as, stack)[0]
+
+    def _expand(self, path: Path, shown_as: str, stack: tuple[str, ...]):
+        real = same_file_key(path)
+        text = read_source(path, shown_as)
+        size = len(text)
+        out: list = []
+        depth = 0
+        for decl in _parse_text(text, shown_as).children:
+            if not isinstance(decl, tuple):
+                out.append(decl)
+                continue
+            _, target, pos = decl
+            child_decls, child_size, child_depth = self._include(path, shown_as, target, pos,
+                                                                 stack + (real,))
+            out.extend(child_decls)
+            size += child_size
+            depth = max(depth, child_depth + 1)
+            if size > MODEL_LIMIT:
+                raise ModelError(f"the includes make more than {MODEL_LIMIT // MB} MB of model "
+                                 "text, the limit for a .uvm file (a file included many times "
+                                 "over?)", pos)
+        self.expanded[real, shown_as] = result = (tuple(out), size, depth)
+        return result
+
+    def _include(self, path: Path, shown_as: str, target: str, pos: ast.Pos,
+                 stack: tuple[str, ...]):
         child = path.parent / target
-        if child.resolve() in stack + (resolved,):
+        child_real = same_file_key(child)
+        if child_real in stack:
             raise ModelError(f"include cycle: {target!r} includes itself", pos)
-        if len(stack) >= _MAX_INCLUDE_DEPTH:
+        if len(stack) > _MAX_INCLUDE_DEPTH:
             raise ModelError("includes nested too deeply", pos)
-        if not child.is_file():
-            raise ModelError(f"cannot include {target!r}: no such file", pos)
         child_shown = str(Path(shown_as).parent / target)
-        yield from _declarations(child, child_shown, stack + (resolved,))
+        done = self.expanded.get((child_real, child_shown))
+        if done is not None and len(stack) + done[2] <= _MAX_INCLUDE_DEPTH:
+            return done  # deeper here than where it was expanded: expand it again, to fail
+        try:
+            return self._expand(child, child_shown, stack)
+        except FileAccessError as err:
+            raise ModelError(f"cannot include {target!r}: {err.message}", pos) from None
 
 
 def parse_property(text: str, file: str = "<property>") -> ast.PropertyAst:

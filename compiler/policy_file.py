@@ -23,6 +23,7 @@ from uvcheck.errors import FileAccessError, PolicyFileError, UsageError
 from . import model as m
 from .build import CompiledModel, build
 from .policies import Policy
+from .reading import POLICY_LIMIT, read_bytes
 from .spaces import StateSpace
 from .variants import Variant
 
@@ -257,9 +258,12 @@ def load_policy(path: str | Path) -> PolicyFile:
     """Read a policy file written from `policy_text` (CSV, or JSON for a .json name)."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise FileAccessError(f"cannot read the policy file {path}: {err.strerror}") from None
+        data = read_bytes(path, expected="a policy file", limit=POLICY_LIMIT)
+    except FileAccessError as err:  # the system's reason as it says it, else the reader's
+        reason = err.__cause__.strerror if isinstance(err.__cause__, OSError) else err.message
+        raise FileAccessError(f"cannot read the policy file {path}: {reason}") from None
+    try:
+        text = data.decode("utf-8")
     except UnicodeDecodeError as err:
         raise PolicyFileError(f"{path}: not UTF-8 text (byte {err.start})") from None
     if format_of(path) == "json":

@@ -194,6 +194,31 @@ def _write(name, text):
     return prepare
 
 
+def _fifo(name):
+    def prepare(folder):
+        os.mkfifo(folder / name)
+    return prepare
+
+
+def _symlink(name, target):
+    def prepare(folder):
+        (folder / name).symlink_to(target)
+    return prepare
+
+
+def _sparse(name, size):
+    def prepare(folder):
+        with open(folder / name, "wb") as f:
+            f.truncate(size)
+    return prepare
+
+
+def _api_sweep_latin1(folder):
+    from uvcheck.sweeps.spec import load_spec
+    (folder / "spec.toml").write_bytes('name = "x"\nmodels = ["café.uvm"]\n'.encode("latin-1"))
+    load_spec(folder / "spec.toml")
+
+
 def _api_out_of_memory(folder):
     from uvcheck.compiler.memory import out_of_memory
     raise out_of_memory()
@@ -228,6 +253,9 @@ def _rows(edit_row):
 
 
 CHAIN = {f"i{k}.uvm": f'include "i{k + 1}.uvm";\n' for k in range(40)}
+# b0.uvm includes b1.uvm twice, which includes b2.uvm twice, ... 30 deep.
+DIAMOND = {**{f"b{k}.uvm": f'include "b{k + 1}.uvm";\ninclude "b{k + 1}.uvm";\nconst X{k} = 1;\n'
+              for k in range(30)}, "b30.uvm": "const Z = 1;\n"}
 # 259 labels, each the negation of the one before: "a259" is 259 operators deep written out.
 # In declaration order each label is resolved before the next uses it (the written-out depth
 # gives the error); in reverse order resolving "a259" recurses through all the others (the
@@ -241,22 +269,29 @@ DOUBLING = 'label "b0" = at base;\n' + "".join(f'label "b{k}" = "b{k - 1}" | "b{
 LEVEL_PROPS = BASE + 'property "p" = Pmax=? [ F all levels >= 1 ];\n'
 
 CATALOGUE: list[Entry] = [
-    # ---- reading files (compiler/parser.py) --------------------------------------------
-    Entry("compiler/parser.py", "'no such file'", [
+    # ---- reading files (compiler/reading.py, compiler/parser.py) -----------------------
+    Entry("compiler/reading.py", "'no such file'", [
         Case(None, "{dir}/missing.uvm: no such file", model="missing.uvm")],
         doc="The model file does not exist."),
-    Entry("compiler/parser.py", "'is a directory, expected a .uvm file'", [
+    Entry("compiler/reading.py", "f'is {kind}, expected {expected}'", [
         Case(None, "{dir}/sub: is a directory, expected a .uvm file",
-             files={"sub/x.uvm": "x"}, model="sub")],
-        doc="A folder was given instead of a model file."),
-    Entry("compiler/parser.py", "f'cannot read: {err.strerror}'", [
-        Case(BASE, "{dir}/m.uvm: cannot read: Permission denied", args=("chmod000",))],
-        doc="The file exists but cannot be read (permissions)."),
+             files={"sub/x.uvm": "x"}, model="sub"),
+        Case(None, "{dir}/m.uvm: is a named pipe (FIFO), expected a .uvm file",
+             prepare=_fifo("m.uvm")),
+        Case(None, "{dir}/zero.uvm: is a character device, expected a .uvm file",
+             prepare=_symlink("zero.uvm", "/dev/zero"), model="zero.uvm")],
+        doc="A folder, a named pipe (which would wait for a writer) or a device (`/dev/zero` "
+            "never ends) was given instead of a model file: only regular files are read."),
+    Entry("compiler/reading.py", "f'cannot read: {err.strerror}'", [
+        Case(BASE, "{dir}/m.uvm: cannot read: Permission denied", args=("chmod000",)),
+        Case(None, "{dir}/loop.uvm: cannot read: Too many levels of symbolic links",
+             prepare=_symlink("loop.uvm", "loop.uvm"), model="loop.uvm")],
+        doc="The file exists but cannot be read (permissions), or is a symlink loop."),
     Entry("compiler/parser.py", "'is a binary file, expected .uvm text'", [
         Case(None, "{dir}/m.uvm: is a binary file, expected .uvm text",
              files={"m.uvm": b"\x7fELF\x02\x01\x01\x00\x00"})],
         doc="The file holds NUL bytes: not a text file."),
-    Entry("compiler/parser.py", "f'not UTF-8 text (byte {err.start})'", [
+    Entry("compiler/parser.py", "err.message", [
         Case(None, "{dir}/m.uvm:1:11: not UTF-8 text (byte 10)",
              files={"m.uvm": b'model "caf\xe9" { time_step = 5 s; }\n'}),
         Case(None, "{dir}/m.uvm:3:11: not UTF-8 text (byte 42)",
@@ -276,10 +311,20 @@ CATALOGUE: list[Entry] = [
         Case('include "i0.uvm";\n' + BASE, "{dir}/i31.uvm:1:1: includes nested too deeply",
              files={**CHAIN, "i40.uvm": "const Z = 1;\n"})],
         doc="More than 32 levels of include."),
-    Entry("compiler/parser.py", "f'cannot include {target!r}: no such file'", [
+    Entry("compiler/parser.py", "f'cannot include {target!r}: {err.message}'", [
         Case('include "lib.uvm";\n' + BASE, located("cannot include 'lib.uvm': no such file"),
-             at="include")],
-        doc="The included file does not exist (paths are relative to the including file)."),
+             at="include"),
+        Case('include "sub";\n' + BASE,
+             located("cannot include 'sub': is a directory, expected a .uvm file"),
+             at="include", files={"sub/x.uvm": "x"}),
+        Case('include "pipe.uvm";\n' + BASE,
+             located("cannot include 'pipe.uvm': is a named pipe (FIFO), expected a .uvm file"),
+             at="include", prepare=_fifo("pipe.uvm")),
+        Case('include "loop.uvm";\n' + BASE,
+             located("cannot include 'loop.uvm': cannot read: Too many levels of symbolic "
+                     "links"), at="include", prepare=_symlink("loop.uvm", "loop.uvm"))],
+        doc="The included file does not exist (paths are relative to the including file), or "
+            "cannot be read as a model file for any of the reasons above."),
     Entry("compiler/parser.py", "message", [
         Case(edit("start base;", 'start base;\n') + 'label "x" = level shelf >= ' + "9" * 5000
              + ";\n", located("whole number too long"), at="9" * 5000)],
@@ -960,7 +1005,7 @@ CATALOGUE: list[Entry] = [
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0]
                                                       + ",serve shelf 0->1"] + rows[1:])))]),
-    Entry("compiler/policy_file.py", "f'cannot read the policy file {path}: {err.strerror}'", [
+    Entry("compiler/policy_file.py", "f'cannot read the policy file {path}: {reason}'", [
         Case(BASE, cli("cannot read the policy file {dir}/missing.csv: No such file or "
                        "directory"), command="simulate",
              args=("--policy", "@missing.csv", "--runs", "5"))]),
@@ -997,6 +1042,33 @@ CATALOGUE: list[Entry] = [
         doc="Python API only: value iteration on an explicit MDP with cycles "
             "(`engine/iterative.py`) where a reward query's target is missed with positive "
             "probability (here: reward 1 forever)."),
+    # ---- reading files: limits (compiler/reading.py, compiler/parser.py) ------------------
+    Entry("compiler/reading.py", "f'is larger than {limit / MB:g} MB, the limit for {expected}'", [
+        Case(None, "{dir}/m.uvm: is larger than 16 MB, the limit for a .uvm file",
+             prepare=_sparse("m.uvm", 16_000_001)),
+        Case('include "big.uvm";\n' + BASE, located("cannot include 'big.uvm': is larger than "
+                                                    "16 MB, the limit for a .uvm file"),
+             at="include", prepare=_sparse("big.uvm", 20_000_000)),
+        Case(BASE, cli("cannot read the policy file {dir}/p.csv: is larger than 1000 MB, the "
+                       "limit for a policy file"), command="simulate",
+             args=("--policy", "@p.csv", "--runs", "5"), prepare=_sparse("p.csv", 10**9 + 1))],
+        doc="A model (or an include) over 16 MB, a policy file over 1000 MB, a robot file or "
+            "a sweep spec over 64 MB: larger than any uvcheck writes, and its parse alone "
+            "would need gigabytes. Checked before reading, and while reading for a file "
+            "that grows."),
+    Entry("compiler/reading.py", "f'not UTF-8 text (byte {err.start})'", [
+        Case(None, "{dir}/spec.toml:2:15: not UTF-8 text (byte 25)", api=_api_sweep_latin1)],
+        doc="A robot file, a sweep spec or a model that is not UTF-8 (for a model, the "
+            "message above); located at the first byte that is not."),
+    Entry("compiler/parser.py", "f'the includes make more than {MODEL_LIMIT // MB} MB of model "
+                                "text, the limit for a .uvm file (a file included many times "
+                                "over?)'", [
+        Case('include "b0.uvm";\n' + BASE, "{dir}/b12.uvm:2:1: the includes make more than 16 "
+             "MB of model text, the limit for a .uvm file (a file included many times over?)",
+             files=DIAMOND)],
+        doc="Each file is parsed once, but its declarations come as often as it is included: "
+            "here b0.uvm includes b1.uvm twice, which includes b2.uvm twice, ... 30 deep, "
+            "2^30 copies of b30.uvm. The error is in the file where the limit is reached."),
 ]
 
 CASES = [(entry, case) for entry in CATALOGUE for case in entry.cases]

@@ -263,3 +263,113 @@ def test_a_model_with_other_line_endings_gives_the_same_values(tmp_path, newline
     path.write_text(ONE)
     unix = json.loads(invoke(path, "--horizon", "1min", "--json").stdout)
     assert other["values"] == unix["values"] and other["states"] == unix["states"]
+
+
+# ---- the one reader: what is not a regular file, loops, sizes, diamonds ----------------------
+@pytest.fixture
+def no_hang():
+    """Fail a test that blocks (a FIFO opened for reading waits for a writer) within 20 s."""
+    import signal
+
+    def stop(signum, frame):
+        raise TimeoutError("blocked")
+    previous = signal.signal(signal.SIGALRM, stop)
+    signal.alarm(20)
+    yield
+    signal.alarm(0)
+    signal.signal(signal.SIGALRM, previous)
+
+
+def test_a_symlink_loop_as_the_model_or_an_include_is_one_line(tmp_path):
+    (tmp_path / "loop.uvm").symlink_to("loop.uvm")
+    result = invoke(tmp_path / "loop.uvm", "--horizon", "1min")
+    assert (result.exit_code, result.stderr) == (
+        2, f"{tmp_path}/loop.uvm: cannot read: Too many levels of symbolic links\n")
+    model = tmp_path / "m.uvm"
+    model.write_text('include "loop.uvm";\n' + ONE)
+    result = invoke(model, "--horizon", "1min")
+    assert (result.exit_code, result.stderr) == (
+        2, f"{model}:1:1: cannot include 'loop.uvm': cannot read: Too many levels of symbolic "
+           "links\n")
+
+
+@pytest.mark.parametrize("include", [False, True])
+def test_a_fifo_as_the_model_or_an_include_does_not_block(tmp_path, no_hang, include):
+    import os
+    os.mkfifo(tmp_path / "pipe.uvm")
+    model = tmp_path / "m.uvm"
+    model.write_text('include "pipe.uvm";\n' + ONE)
+    result = invoke(model if include else tmp_path / "pipe.uvm", "--horizon", "1min")
+    expected = (f"{model}:1:1: cannot include 'pipe.uvm': " if include
+                else f"{tmp_path}/pipe.uvm: ")
+    assert (result.exit_code, result.stderr) == (
+        2, expected + "is a named pipe (FIFO), expected a .uvm file\n")
+
+
+@pytest.mark.parametrize("kind", ["model", "policy"])
+def test_dev_zero_is_not_read(tmp_path, no_hang, kind):
+    (tmp_path / "zero").symlink_to("/dev/zero")
+    model = tmp_path / "m.uvm"
+    model.write_text(ONE)
+    if kind == "model":
+        result = invoke(tmp_path / "zero", "--horizon", "1min")
+        assert result.stderr == f"{tmp_path}/zero: is a character device, expected a .uvm file\n"
+    else:
+        result = invoke("simulate", model, "--policy", tmp_path / "zero", "--runs", "5")
+        assert result.stderr == (f"uvcheck: error: cannot read the policy file {tmp_path}/zero: "
+                                 "is a character device, expected a policy file\n")
+    assert result.exit_code == 2
+
+
+def test_a_directory_named_as_an_include_is_reported_as_a_directory(tmp_path):
+    (tmp_path / "lib").mkdir()
+    model = tmp_path / "m.uvm"
+    model.write_text('include "lib";\n' + ONE)
+    result = invoke(model, "--horizon", "1min")
+    assert result.stderr == (f"{model}:1:1: cannot include 'lib': is a directory, expected a "
+                             ".uvm file\n")
+
+
+def test_a_model_over_the_size_limit_is_refused_before_it_is_read(tmp_path):
+    import time
+    path = tmp_path / "m.uvm"
+    with open(path, "wb") as f:  # 50 MB, sparse: the limit is checked before reading
+        f.truncate(50_000_000)
+    start = time.monotonic()
+    result = invoke(path, "--horizon", "1min")
+    assert result.stderr == f"{path}: is larger than 16 MB, the limit for a .uvm file\n"
+    assert time.monotonic() - start < 5
+
+
+def _diamond(folder, depth, declare=True):
+    """b0.uvm includes b1.uvm twice, ... b{depth-1}.uvm includes b{depth}.uvm twice."""
+    for k in range(depth):
+        own = f"const X{k} = 1;\n" if declare else ""
+        (folder / f"b{k}.uvm").write_text(f'include "b{k + 1}.uvm";\n' * 2 + own)
+    (folder / f"b{depth}.uvm").write_text("// the bottom of the diamond\n")
+    model = folder / "m.uvm"
+    model.write_text('include "b0.uvm";\n' + ONE)
+    return model
+
+
+def test_an_include_diamond_30_deep_is_parsed_once_per_file(tmp_path):
+    import time
+    model = _diamond(tmp_path, 30)
+    start = time.monotonic()
+    result = invoke(model, "--horizon", "1min")
+    assert time.monotonic() - start < 5
+    assert result.exit_code == 2 and result.stderr == (
+        f"{tmp_path}/b12.uvm:2:1: the includes make more than 16 MB of model text, the limit "
+        "for a .uvm file (a file included many times over?)\n")
+
+
+def test_a_diamond_that_fits_gives_todays_declarations_and_errors(tmp_path):
+    from uvcheck.compiler.parser import parse_file
+    model = _diamond(tmp_path, 10, declare=False)
+    program = parse_file(model)
+    assert len(program.declarations) == len(parse_file(tmp_path / "m.uvm").declarations)
+    (tmp_path / "b10.uvm").write_text("const Z = 1;\n")
+    assert len(parse_file(model).declarations) == 2**10 + len(program.declarations)
+    result = invoke(model, "--horizon", "1min")  # each copy of Z is declared again
+    assert result.stderr == (f"{tmp_path}/b10.uvm:1:7: duplicate constant 'Z' (first declared "
+                             f"at {tmp_path}/b10.uvm:1:7)\n")

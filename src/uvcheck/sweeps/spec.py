@@ -24,7 +24,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import NoReturn
 
-from uvcheck.errors import Location, UsageError, UvcheckError
+from uvcheck.compiler.reading import SETTINGS_LIMIT, read_text
+from uvcheck.errors import FileAccessError, Location, UsageError, UvcheckError
 
 BASELINE = "baseline"
 SHIPPED_FOLDER = Path(__file__).resolve().parent  # where the package's own specs are
@@ -96,12 +97,10 @@ def load_spec(path: str | Path) -> SweepSpec:
     """Read and check a sweep spec (raises SpecError with file:line:column)."""
     path = Path(path)
     try:
-        text = path.read_bytes().decode("utf-8-sig")
-    except FileNotFoundError:
-        raise SpecError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise SpecError(f"{path}: cannot read: {getattr(err, 'strerror', None) or err}") \
-            from None
+        text = read_text(path, expected="a sweep spec (.toml)", limit=SETTINGS_LIMIT)
+    except FileAccessError as err:  # no such file, not a regular file, too large, not UTF-8
+        raise (SpecError(err.message, err.pos) if getattr(err.pos, "line", None)
+               else SpecError(f"{path}: {err.message}")) from None
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as err:

@@ -1,0 +1,131 @@
+"""The one reader of input files: models, includes, policy files, robot and sweep TOML, maps.
+
+Whatever a user names as an input, `read_bytes` reads it only if it is a regular file (a
+FIFO would block, `/dev/zero` never ends, a directory is not a file) of at most a size limit
+(checked before reading and while reading, for files that grow or whose size the system
+does not know); a symlink loop or a missing permission is the system's reason. `decode`
+makes UTF-8 text of it with every line ending as ``\\n``. Each refusal names the file as the
+user gave it (and the line and column of a byte that is not UTF-8), so the CLI prints it as
+one line with exit code 2.
+
+>>> import tempfile, pathlib
+>>> p = pathlib.Path(tempfile.mkdtemp()) / "m.uvm"
+>>> _ = p.write_bytes(b"\\xef\\xbb\\xbfconst A = 1;\\r\\n")
+>>> read_text(p, "m.uvm", expected="a .uvm file", limit=MODEL_LIMIT)
+'const A = 1;\\n'
+>>> read_text(p.parent, "out", expected="a .uvm file", limit=MODEL_LIMIT)
+Traceback (most recent call last):
+uvcheck.errors.FileAccessError: out: is a directory, expected a .uvm file
+"""
+from __future__ import annotations
+
+import errno
+import os
+import stat
+from pathlib import Path
+
+from uvcheck.errors import FileAccessError, Location
+
+__all__ = ["MB", "MODEL_LIMIT", "POLICY_LIMIT", "SETTINGS_LIMIT", "decode", "read_bytes",
+           "read_text", "unix_lines"]
+
+MB = 10**6
+# A model of 16 MB is ten thousand times the shipped ones and parses in well under a minute;
+# beyond, the parse tree alone would need gigabytes.
+MODEL_LIMIT = 16 * MB
+# A policy file has a row per (tau, configuration): large models write large ones.
+POLICY_LIMIT = 1000 * MB
+# Robot set-ups, sweep specs and maps: hand-written or generated settings.
+SETTINGS_LIMIT = 64 * MB
+_CHUNK = 1 << 20
+
+_KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a named pipe (FIFO)"),
+          (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+          (stat.S_ISSOCK, "a socket"))
+
+
+def read_bytes(path: str | os.PathLike, shown_as: str | None = None, *, expected: str,
+               limit: int) -> bytes:
+    """The bytes of a regular file of at most `limit` bytes; FileAccessError naming
+    `shown_as` (default: `path`) otherwise. `expected` says what the file should be
+    ("a .uvm file")."""
+    where = Location(str(path) if shown_as is None else shown_as)
+    try:  # O_NONBLOCK: opening a FIFO must not wait for a writer
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
+    except OSError as err:
+        raise _unreadable(err, where) from err  # the cause: the system's own reason
+    try:
+        info = os.fstat(fd)
+        for is_kind, kind in _KINDS:
+            if is_kind(info.st_mode):
+                raise FileAccessError(f"is {kind}, expected {expected}", where)
+        if info.st_size > limit:
+            raise _too_large(limit, expected, where)
+        return _read_at_most(fd, limit, where, expected)
+    except OSError as err:
+        raise _unreadable(err, where) from err
+    finally:
+        os.close(fd)
+
+
+def _read_at_most(fd: int, limit: int, where: Location, expected: str) -> bytes:
+    chunks, size = [], 0
+    while chunk := os.read(fd, _CHUNK):
+        size += len(chunk)
+        if size > limit:  # a file that grows, or whose size the system does not tell
+            raise _too_large(limit, expected, where)
+        chunks.append(chunk)
+    return b"".join(chunks)
+
+
+def _too_large(limit: int, expected: str, where: Location) -> FileAccessError:
+    return FileAccessError(f"is larger than {limit / MB:g} MB, the limit for {expected}", where)
+
+
+def _unreadable(err: OSError, where: Location) -> FileAccessError:
+    if err.errno == errno.ENOENT:
+        return FileAccessError("no such file", where)
+    return FileAccessError(f"cannot read: {err.strerror}", where)
+
+
+def decode(data: bytes, shown_as: str) -> str:
+    """UTF-8 text (a leading byte-order mark dropped) with ``\\n`` line endings; else a
+    FileAccessError located at the first byte that is not UTF-8, by lines as the parser
+    counts them.
+
+    >>> decode(b"a\\r\\nb\\xff", "f.toml")
+    Traceback (most recent call last):
+    uvcheck.errors.FileAccessError: f.toml:2:2: not UTF-8 text (byte 4)
+    """
+    data = data.removeprefix(b"\xef\xbb\xbf")  # a byte-order mark, as some editors write
+    try:
+        return unix_lines(data.decode("utf-8"))
+    except UnicodeDecodeError as err:
+        head = data[:err.start].replace(b"\r\n", b"\n").replace(b"\r", b"\n")
+        line_start = head.rfind(b"\n") + 1
+        line = head.count(b"\n") + 1
+        column = len(head[line_start:].decode("utf-8")) + 1
+        raise FileAccessError(f"not UTF-8 text (byte {err.start})",
+                              Location(shown_as, line, column)) from None
+
+
+def read_text(path: str | os.PathLike, shown_as: str | None = None, *, expected: str,
+              limit: int) -> str:
+    """`read_bytes`, then `decode`."""
+    shown = str(path) if shown_as is None else shown_as
+    return decode(read_bytes(path, shown, expected=expected, limit=limit), shown)
+
+
+def unix_lines(text: str) -> str:
+    r"""The text with every line ending (\r\n, or \r alone as old Mac editors write) as \n.
+
+    >>> unix_lines("a\r\nb\rc\n")
+    'a\nb\nc\n'
+    """
+    return text.replace("\r\n", "\n").replace("\r", "\n")
+
+
+def same_file_key(path: Path) -> str:
+    """A name for `path` that is the same for every way of writing it: the real path, as
+    far as it resolves (a symlink loop stays as it is written, for the reader to refuse)."""
+    return os.path.realpath(path)
