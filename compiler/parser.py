@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import functools
+import gc
 from pathlib import Path
 
 from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedInput, v_args
@@ -346,6 +347,19 @@ def _check_nesting(tree: Tree, file: str) -> None:
 
 def _parse_text(text: str, file: str, start: str = "start"):
     text = unix_lines(text)
+    enabled = gc.isenabled()
+    # A parse makes millions of small objects (tokens, trees, AST nodes) and no cycles:
+    # Python's cycle collector would scan them again and again for nothing (a third of the
+    # time of a large model).
+    gc.disable()
+    try:
+        return _parse_unix_text(text, file, start)
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _parse_unix_text(text: str, file: str, start: str):
     try:
         tree = _lark().parse(text, start=start)
     except UnexpectedInput as err:

@@ -30,9 +30,9 @@ __all__ = ["MB", "MODEL_LIMIT", "POLICY_LIMIT", "SETTINGS_LIMIT", "decode", "rea
            "read_text", "unix_lines"]
 
 MB = 10**6
-# A model of 16 MB is ten thousand times the shipped ones and parses in well under a minute;
-# beyond, the parse tree alone would need gigabytes.
-MODEL_LIMIT = 16 * MB
+# A model of 10 MB is thousands of times the shipped ones (and than any solvable model);
+# its parse takes about 20 s and 1.2 GB (the parse tree needs about 120 bytes per byte).
+MODEL_LIMIT = 10 * MB
 # A policy file has a row per (tau, configuration): large models write large ones.
 POLICY_LIMIT = 1000 * MB
 # Robot set-ups, sweep specs and maps: hand-written or generated settings.

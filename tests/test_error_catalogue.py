@@ -1044,15 +1044,15 @@ CATALOGUE: list[Entry] = [
             "probability (here: reward 1 forever)."),
     # ---- reading files: limits (compiler/reading.py, compiler/parser.py) ------------------
     Entry("compiler/reading.py", "f'is larger than {limit / MB:g} MB, the limit for {expected}'", [
-        Case(None, "{dir}/m.uvm: is larger than 16 MB, the limit for a .uvm file",
-             prepare=_sparse("m.uvm", 16_000_001)),
+        Case(None, "{dir}/m.uvm: is larger than 10 MB, the limit for a .uvm file",
+             prepare=_sparse("m.uvm", 10_000_001)),
         Case('include "big.uvm";\n' + BASE, located("cannot include 'big.uvm': is larger than "
-                                                    "16 MB, the limit for a .uvm file"),
+                                                    "10 MB, the limit for a .uvm file"),
              at="include", prepare=_sparse("big.uvm", 20_000_000)),
         Case(BASE, cli("cannot read the policy file {dir}/p.csv: is larger than 1000 MB, the "
                        "limit for a policy file"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5"), prepare=_sparse("p.csv", 10**9 + 1))],
-        doc="A model (or an include) over 16 MB, a policy file over 1000 MB, a robot file or "
+        doc="A model (or an include) over 10 MB, a policy file over 1000 MB, a robot file or "
             "a sweep spec over 64 MB: larger than any uvcheck writes, and its parse alone "
             "would need gigabytes. Checked before reading, and while reading for a file "
             "that grows."),
@@ -1063,7 +1063,7 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/parser.py", "f'the includes make more than {MODEL_LIMIT // MB} MB of model "
                                 "text, the limit for a .uvm file (a file included many times "
                                 "over?)'", [
-        Case('include "b0.uvm";\n' + BASE, "{dir}/b12.uvm:2:1: the includes make more than 16 "
+        Case('include "b0.uvm";\n' + BASE, "{dir}/b12.uvm:2:1: the includes make more than 10 "
              "MB of model text, the limit for a .uvm file (a file included many times over?)",
              files=DIAMOND)],
         doc="Each file is parsed once, but its declarations come as often as it is included: "

@@ -337,7 +337,7 @@ def test_a_model_over_the_size_limit_is_refused_before_it_is_read(tmp_path):
         f.truncate(50_000_000)
     start = time.monotonic()
     result = invoke(path, "--horizon", "1min")
-    assert result.stderr == f"{path}: is larger than 16 MB, the limit for a .uvm file\n"
+    assert result.stderr == f"{path}: is larger than 10 MB, the limit for a .uvm file\n"
     assert time.monotonic() - start < 5
 
 
@@ -359,7 +359,7 @@ def test_an_include_diamond_30_deep_is_parsed_once_per_file(tmp_path):
     result = invoke(model, "--horizon", "1min")
     assert time.monotonic() - start < 5
     assert result.exit_code == 2 and result.stderr == (
-        f"{tmp_path}/b12.uvm:2:1: the includes make more than 16 MB of model text, the limit "
+        f"{tmp_path}/b13.uvm:2:1: the includes make more than 10 MB of model text, the limit "
         "for a .uvm file (a file included many times over?)\n")
 
 
@@ -373,3 +373,24 @@ def test_a_diamond_that_fits_gives_todays_declarations_and_errors(tmp_path):
     result = invoke(model, "--horizon", "1min")  # each copy of Z is declared again
     assert result.stderr == (f"{tmp_path}/b10.uvm:1:7: duplicate constant 'Z' (first declared "
                              f"at {tmp_path}/b10.uvm:1:7)\n")
+
+
+def test_a_parse_runs_without_the_cycle_collector_and_restores_it(monkeypatch):
+    """Millions of tokens and nodes: the collector would rescan them for nothing (a 10 MB
+    model parsed in 41 s of CPU with it, 26 s without)."""
+    import gc
+
+    from uvcheck.compiler import parser
+    seen = []
+    real = parser._lark()
+
+    class Spy:
+        def parse(self, text, start):
+            seen.append(gc.isenabled())
+            return real.parse(text, start=start)
+    monkeypatch.setattr(parser, "_lark", lambda: Spy())
+    assert gc.isenabled()
+    parser.parse_text("const A = 1;")
+    with pytest.raises(parser.ModelError):
+        parser.parse_text("const A = " + "-" * 300 + "1;")  # nested too deeply
+    assert seen == [False, False] and gc.isenabled()
