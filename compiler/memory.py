@@ -6,6 +6,8 @@ simpler planning model would fit, instead of being killed by the operating syste
 from __future__ import annotations
 
 import math
+import resource
+from pathlib import Path
 
 from uvcheck.errors import BudgetError, UsageError
 
@@ -13,17 +15,83 @@ from . import model as m
 from .spaces import estimate_bytes
 from .variants import SIMPLER, SUPPORTED, Variant
 
+_PROC = Path("/proc")
+_CGROUP = Path("/sys/fs/cgroup")
+_UNLIMITED = 1 << 60  # cgroup v1 writes "no limit" as 2**63 rounded down to a page
+
 
 def available_bytes() -> int:
-    """MemAvailable from /proc/meminfo (or a conservative 4 GiB where it is unknown)."""
+    """What this process may still allocate: the least of the machine's MemAvailable, the
+    room under its address-space limit (`ulimit -v`) and the room under its cgroup's memory
+    limit (v2 or v1, the tightest of its ancestors: a container's or a job's), or a
+    conservative 4 GiB where none is known."""
+    known = [room for room in (_mem_available(), _address_space_room(), _cgroup_room())
+             if room is not None]
+    return max(0, min(known)) if known else 4 << 30
+
+
+def _mem_available() -> int | None:
+    """MemAvailable from /proc/meminfo."""
+    for line in _lines(_PROC / "meminfo"):
+        if line.startswith("MemAvailable:"):
+            return int(line.split()[1]) * 1024
+    return None
+
+
+def _address_space_room() -> int | None:
+    """RLIMIT_AS (soft) less the address space in use (VmSize): an allocation beyond it
+    fails however much memory the machine has."""
+    soft, _ = resource.getrlimit(resource.RLIMIT_AS)
+    if soft == resource.RLIM_INFINITY:
+        return None
+    used = next((int(line.split()[1]) * 1024 for line in _lines(_PROC / "self" / "status")
+                 if line.startswith("VmSize:")), 0)
+    return soft - used
+
+
+def _cgroup_room() -> int | None:
+    """The least room (limit - usage + reclaimable page cache) of this process's memory
+    cgroup and its ancestors, in the v2 (unified) or the v1 hierarchy."""
+    rooms = []
+    for line in _lines(_PROC / "self" / "cgroup"):
+        number, controllers, path = (line.rstrip("\n").split(":", 2) + ["", ""])[:3]
+        if number == "0" and controllers == "":
+            rooms += _rooms(_CGROUP, path, "memory.max", "memory.current", "inactive_file")
+        elif "memory" in controllers.split(","):
+            rooms += _rooms(_CGROUP / "memory", path, "memory.limit_in_bytes",
+                            "memory.usage_in_bytes", "total_inactive_file")
+    return min(rooms) if rooms else None
+
+
+def _rooms(mount: Path, path: str, limit_file: str, usage_file: str, cache_key: str):
+    """The room under each limit from the cgroup's folder up to the mount (inside a
+    container the cgroup's own path may not exist: its files are then at the mount)."""
+    folder = mount / path.lstrip("/")
+    if not folder.is_dir():
+        folder = mount
+    while True:
+        limit, usage = _number(folder / limit_file), _number(folder / usage_file)
+        if limit is not None and limit < _UNLIMITED and usage is not None:
+            cache = next((int(line.split()[1]) for line in _lines(folder / "memory.stat")
+                          if line.startswith(cache_key + " ")), 0)
+            yield limit - usage + cache
+        if folder == mount or mount not in folder.parents:
+            return
+        folder = folder.parent
+
+
+def _number(path: Path) -> int | None:
+    """The integer a cgroup file holds, or None ("max", missing, unreadable)."""
+    text = "".join(_lines(path)).strip()
+    return int(text) if text.isdigit() else None
+
+
+def _lines(path: Path) -> list[str]:
     try:
-        with open("/proc/meminfo") as meminfo:
-            for line in meminfo:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
+        with open(path, encoding="ascii", errors="replace") as handle:
+            return handle.readlines()
     except OSError:
-        pass
-    return 4 << 30
+        return []
 
 
 def default_budget() -> int:

@@ -394,3 +394,67 @@ def test_a_parse_runs_without_the_cycle_collector_and_restores_it(monkeypatch):
     with pytest.raises(parser.ModelError):
         parser.parse_text("const A = " + "-" * 300 + "1;")  # nested too deeply
     assert seen == [False, False] and gc.isenabled()
+
+
+# ---- the memory budget: the machine's, the process's and the cgroup's limits ---------------
+def _fake_system(root, meminfo_kb=64 << 20, cgroup="0::/job\n", files=None):
+    """A /proc and /sys/fs/cgroup of a machine with `meminfo_kb` available."""
+    proc, cgroups = root / "proc", root / "cgroup"
+    (proc / "self").mkdir(parents=True)
+    (proc / "meminfo").write_text(f"MemTotal: {meminfo_kb * 2} kB\nMemAvailable: "
+                                  f"{meminfo_kb} kB\n")
+    (proc / "self" / "status").write_text("Name: python\nVmSize:  1048576 kB\n")
+    (proc / "self" / "cgroup").write_text(cgroup)
+    for name, text in (files or {}).items():
+        (cgroups / name).parent.mkdir(parents=True, exist_ok=True)
+        (cgroups / name).write_text(text)
+    return proc, cgroups
+
+
+@pytest.mark.parametrize("cgroup, files, room", [
+    # v2: the job's limit of 2 GiB, 0.5 GiB used of which 0.25 GiB page cache
+    ("0::/job\n", {"job/memory.max": f"{2 << 30}\n", "job/memory.current": f"{1 << 29}\n",
+                   "job/memory.stat": f"anon 1\ninactive_file {1 << 28}\n"},
+     (2 << 30) - (1 << 29) + (1 << 28)),
+    # v2: no limit on the job, 1 GiB on its parent (a container), nothing used
+    ("0::/box/job\n", {"box/memory.max": f"{1 << 30}\n", "box/memory.current": "0\n",
+                       "box/job/memory.max": "max\n", "box/job/memory.current": "0\n"}, 1 << 30),
+    # v1, inside a container: the cgroup's own path is not mounted, its files are at the top
+    ("4:memory:/outside/job\n0::/\n", {"memory/memory.limit_in_bytes": f"{3 << 30}\n",
+                                       "memory/memory.usage_in_bytes": f"{1 << 30}\n"},
+     2 << 30),
+    # v1 without a limit: the machine's MemAvailable
+    ("4:memory:/\n", {"memory/memory.limit_in_bytes": "9223372036854771712\n",
+                      "memory/memory.usage_in_bytes": "5\n"}, 64 << 30),
+])
+def test_the_budget_is_the_room_under_the_cgroups_limit(tmp_path, monkeypatch, cgroup, files,
+                                                         room):
+    from uvcheck.compiler import memory
+    proc, cgroups = _fake_system(tmp_path, cgroup=cgroup, files=files)
+    monkeypatch.setattr(memory, "_PROC", proc)
+    monkeypatch.setattr(memory, "_CGROUP", cgroups)
+    assert memory.available_bytes() == room
+    assert memory.default_budget() == int(room * 0.7)
+
+
+def test_the_budget_is_the_room_under_ulimit_v(tmp_path, monkeypatch):
+    import resource
+
+    from uvcheck.compiler import memory
+    proc, cgroups = _fake_system(tmp_path)
+    monkeypatch.setattr(memory, "_PROC", proc)
+    monkeypatch.setattr(memory, "_CGROUP", cgroups)
+    monkeypatch.setattr(resource, "getrlimit", lambda kind: (
+        (4 << 30, resource.RLIM_INFINITY) if kind == resource.RLIMIT_AS else (-1, -1)))
+    assert memory.available_bytes() == (4 << 30) - (1 << 30)  # less the 1 GiB VmSize in use
+
+
+def test_the_guard_stops_a_job_that_the_cgroup_would_kill(tmp_path, monkeypatch, models):
+    from uvcheck.compiler import memory
+    proc, cgroups = _fake_system(tmp_path, files={"job/memory.max": f"{100 << 20}\n",
+                                                  "job/memory.current": "0\n"})
+    monkeypatch.setattr(memory, "_PROC", proc)
+    monkeypatch.setattr(memory, "_CGROUP", cgroups)
+    result = invoke(models / "uv_tiny.uvm", "--horizon", "10min")
+    assert result.exit_code == 2 and result.stderr.startswith("uvcheck: error: I-AD-FN at ")
+    assert "more than the memory budget of 73 MB (--max-memory)" in result.stderr
