@@ -21,13 +21,16 @@ from __future__ import annotations
 
 import errno
 import os
+import re
 import stat
+import tomllib
+from dataclasses import dataclass
 from pathlib import Path
 
-from uvcheck.errors import FileAccessError, Location
+from uvcheck.errors import FileAccessError, Location, UvcheckError
 
-__all__ = ["MB", "MODEL_LIMIT", "POLICY_LIMIT", "SETTINGS_LIMIT", "decode", "read_bytes",
-           "read_text", "unix_lines"]
+__all__ = ["MB", "MODEL_LIMIT", "POLICY_LIMIT", "SETTINGS_LIMIT", "TomlText", "decode",
+           "read_bytes", "read_text", "read_toml", "unix_lines"]
 
 MB = 10**6
 # A model of 10 MB is thousands of times the shipped ones (and than any solvable model);
@@ -129,3 +132,54 @@ def same_file_key(path: Path) -> str:
     """A name for `path` that is the same for every way of writing it: the real path, as
     far as it resolves (a symlink loop stays as it is written, for the reader to refuse)."""
     return os.path.realpath(path)
+
+
+_TOML_PLACE = re.compile(r"^(?P<message>.*) \(at line (?P<line>\d+), column (?P<column>\d+)\)$")
+
+
+@dataclass(frozen=True)
+class TomlText:
+    """A TOML file's values and where each is written, for located messages."""
+
+    shown: str
+    lines: tuple[str, ...]
+    data: dict
+
+    def place(self, table: str | None, key: str | None = None) -> Location:
+        """Where `key` of `[table]` (a top-level key for table None) is written: its value's
+        line and column, else the table's header, else the file.
+
+        >>> toml = TomlText("r.toml", ("name = 'r'", "[lamp]", "power_w = 8"), {})
+        >>> str(toml.place("lamp", "power_w")), str(toml.place(None, "name"))
+        ('r.toml:3:11', 'r.toml:1:8')
+        """
+        start = 0
+        if table is not None:
+            header = re.compile(rf"^\s*\[\s*{re.escape(table)}\s*\]")
+            found = next((i for i, line in enumerate(self.lines) if header.match(line)), None)
+            if found is None:  # an inline table or a value: `table = ...` at the top
+                return self.place(None, table)
+            start = found + 1
+        if key is not None:
+            pattern = re.compile(rf"^(\s*[\"']?{re.escape(key)}[\"']?\s*=\s*)")
+            for i in range(start, len(self.lines)):
+                if self.lines[i].lstrip().startswith("["):
+                    break
+                if match := pattern.match(self.lines[i]):
+                    return Location(self.shown, i + 1, match.end() + 1)
+        return Location(self.shown, start, 1) if start else Location(self.shown)
+
+
+def read_toml(path: str | os.PathLike, shown_as: str | None = None, *, expected: str,
+              limit: int, error: type[UvcheckError]) -> TomlText:
+    """`read_text`, then TOML; a syntax error is an `error` at its line and column."""
+    shown = str(path) if shown_as is None else shown_as
+    text = read_text(path, shown, expected=expected, limit=limit)
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as err:
+        match = _TOML_PLACE.match(str(err))
+        where = (Location(shown, int(match["line"]), int(match["column"])) if match
+                 else Location(shown))
+        raise error(match["message"] if match else str(err), where) from None
+    return TomlText(shown, tuple(text.splitlines()), data)

@@ -458,3 +458,19 @@ def test_the_guard_stops_a_job_that_the_cgroup_would_kill(tmp_path, monkeypatch,
     result = invoke(models / "uv_tiny.uvm", "--horizon", "10min")
     assert result.exit_code == 2 and result.stderr.startswith("uvcheck: error: I-AD-FN at ")
     assert "more than the memory budget of 73 MB (--max-memory)" in result.stderr
+
+
+# ---- uv generate: a robot file of the wrong form is one line at its value -------------------
+@pytest.mark.parametrize("old, new, message", [
+    ("power_w = 8.0", "power_w = inf", ":11:11: [lamp] power_w must be a finite number, not inf"),
+    ("strips = 4", 'strips = "four"', ":16:10: [panel] strips must be a whole number, not 'four'"),
+])
+def test_uv_generate_names_the_robot_files_line(tmp_path, models, old, new, message):
+    robot = tmp_path / "robot.toml"
+    robot.write_text((models / "robot.toml").read_text().replace(old, new))
+    out = tmp_path / "out.uvm"
+    result = invoke("uv", "generate", "--robot", robot, "--amcl", models / "amcl_samples.csv",
+                    "--map", models / "uv_tiny.uvm", "--out", out, "--samples", "20")
+    assert (result.exit_code, result.stdout) == (2, "")
+    assert result.stderr == f"{robot}{message}\n"
+    assert not out.exists()

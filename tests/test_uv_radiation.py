@@ -118,3 +118,60 @@ def test_unknown_key_in_robot_file_is_an_error():
 def test_panel_behind_the_shelf_is_an_error():
     with pytest.raises(DomainInputError, match="in front of the panel"):
         setup_from_dict({"panel": {"x_m": 0.5}, "dwell": {"distance_m": 0.4}})
+
+
+# ---- the robot file's schema: every wrong value one located line ---------------------------
+ROBOT_TEXT = ROBOT.read_text()
+
+
+LAMP_BLOCK = ROBOT_TEXT[ROBOT_TEXT.index("[lamp]"):ROBOT_TEXT.index("[panel]")]
+
+
+@pytest.mark.parametrize("old, new, at, message", [
+    (LAMP_BLOCK, "lamp = 5\n", "5\n", "lamp must be a table [lamp], not 5"),
+    ("strips = 4", 'strips = "four"', '"four"',
+     "[panel] strips must be a whole number, not 'four'"),
+    ("strips = 4", "strips = 2.5", "2.5", "[panel] strips must be a whole number, not 2.5"),
+    ("strips = 4", "strips = true", "true", "[panel] strips must be a whole number, not True"),
+    ("power_w = 8.0", "power_w = inf", "inf", "[lamp] power_w must be a finite number, not inf"),
+    ("power_w = 8.0", "power_w = nan", "nan", "[lamp] power_w must be a finite number, not nan"),
+    ("power_w = 8.0", 'power_w = "8"', '"8"', "[lamp] power_w must be a finite number, not '8'"),
+    ("power_w = 8.0", "power_w = 0", "0 ", "need power_w > 0 and 0 < efficiency <= 1"),
+    ("cell_m = 0.05", "cell_m = 1e-6", "1e-6",
+     "40 sources and 1,800,000 x 1,000,000 shelf cells are 72,000,000,000,000 source-cell pairs, "
+     "more than 1,000,000: use larger cells (cell_m) or fewer sources"),
+    ("cell_m = 0.05", "cell_m = 1e-300", "1e-300",
+     "40 sources and 1,000,000,000,000,000,000 x 1,000,000,000,000,000,000 shelf cells are "
+     + f"{40 * 10**36:,} source-cell pairs, more than 1,000,000: use larger cells (cell_m) or "
+       "fewer sources"),
+    ("strips = 4\nsources_per_strip = 10", "strips = 100000\nsources_per_strip = 100000",
+     "100000", "10,000,000,000 sources and 36 x 20 shelf cells are 7,200,000,000,000 "
+             "source-cell pairs, more than 1,000,000: use larger cells (cell_m) or fewer "
+             "sources"),
+    ('name = "SCITOS', 'nmae = "SCITOS', '"SCITOS',
+     "unknown key(s): nmae (expected name, [lamp], [panel], [shelf], [dwell])"),
+    ("distance_m = 1.0", "distance_m = 0.1", "0.1",
+     "the shelf must be in front of the panel (distance_m > panel x_m)"),
+    ("strips = 4", "strips = ", "\nsources_per", "Invalid value"),
+])
+def test_a_bad_robot_file_is_one_line_at_its_value(tmp_path, old, new, at, message):
+    from uvcheck.uv.robot import load_setup
+    path = tmp_path / "robot.toml"
+    assert old in ROBOT_TEXT
+    text = ROBOT_TEXT.replace(old, new, 1)
+    path.write_text(text)
+    with pytest.raises(DomainInputError) as caught:
+        load_setup(path)
+    offset = text.index(at, text.index(new) if new in text else 0)
+    line = text.count("\n", 0, offset) + 1
+    column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+    assert str(caught.value) == f"{path}:{line}:{column}: {message}"
+
+
+def test_a_robot_file_that_is_not_text_is_one_line(tmp_path):
+    from uvcheck.errors import FileAccessError
+    from uvcheck.uv.robot import load_setup
+    path = tmp_path / "robot.toml"
+    path.write_bytes(ROBOT_TEXT.replace("SCITOS", "SC\xceTOS").encode("latin-1"))
+    with pytest.raises(FileAccessError, match=r"robot\.toml:8:11: not UTF-8 text"):
+        load_setup(path)

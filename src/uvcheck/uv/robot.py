@@ -9,13 +9,15 @@ the file and radians in code.
 from __future__ import annotations
 
 import math
-import tomllib
+from collections.abc import Callable
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
+from typing import NoReturn
 
 import numpy as np
 
-from uvcheck.errors import DomainInputError, FileAccessError
+from uvcheck.compiler.reading import SETTINGS_LIMIT, read_toml
+from uvcheck.errors import DomainInputError
 
 
 @dataclass(frozen=True)
@@ -71,53 +73,90 @@ class UVSetup:
 
 
 _SECTIONS = {"lamp": Lamp, "panel": Panel, "shelf": Shelf}
+_TOP_LEVEL = {"name", "dwell", *_SECTIONS}
+# Source-cell pairs per pose: 40 sources and 720 cells in the shipped file (28,800). The
+# irradiance of a pose is computed for every pair, and a few thousand poses per level.
+MAX_PAIRS = 1_000_000
+
+# Where a message about a value points: (section, key); None for the file as a whole.
+Place = Callable[[str | None, str | None], object]
 
 
 def load_setup(path: str | Path) -> UVSetup:
-    """Read a robot TOML file.
+    """Read a robot TOML file; every error is located at the value it is about.
 
     >>> load_setup("models/robot.toml").panel.strips  # doctest: +SKIP
     3
     """
-    path = Path(path)
-    try:
-        with path.open("rb") as handle:
-            data = tomllib.load(handle)
-    except OSError as error:
-        raise FileAccessError(str(error)) from None
-    except tomllib.TOMLDecodeError as error:
-        raise DomainInputError(str(error)) from None
-    return setup_from_dict(data, source=path.name)
+    toml = read_toml(path, expected="a robot TOML file", limit=SETTINGS_LIMIT,
+                     error=DomainInputError)
+    return setup_from_dict(toml.data, source=toml.shown, place=toml.place)
 
 
-def setup_from_dict(data: dict, source: str = "robot file") -> UVSetup:
-    """Build a set-up from parsed TOML; unknown keys are errors so typos do not pass silently.
+def setup_from_dict(data: dict, source: str = "robot file",
+                    place: Place | None = None) -> UVSetup:
+    """Build a set-up from parsed TOML; unknown keys are errors so typos do not pass silently,
+    and each value must be of its field's type (a whole number of strips, finite lengths).
+    Messages are located by `place` (section, key), else begin with `source`.
 
     >>> setup_from_dict({"panel": {"strips": 2}, "dwell": {"distance_m": 0.8}}).distance_m
     0.8
+    >>> setup_from_dict({"panel": {"strips": 2.5}})
+    Traceback (most recent call last):
+    uvcheck.errors.DomainInputError: robot file: [panel] strips must be a whole number, not 2.5
     """
+    def fail(message: str, section: str | None = None, key: str | None = None) -> NoReturn:
+        if place is None:
+            raise DomainInputError(f"{source}: {message}")
+        raise DomainInputError(message, place(section, key))
+
+    unknown = sorted(set(data) - _TOP_LEVEL)
+    if unknown:
+        fail(f"unknown key(s): {', '.join(unknown)} (expected name, [lamp], [panel], [shelf], "
+             "[dwell])", None, unknown[0])
     parts = {}
     for section, cls in _SECTIONS.items():
-        values = data.get(section, {})
-        known = {f.name for f in fields(cls)}
-        unknown = sorted(set(values) - known)
+        values = _table(data, section, fail)
+        known = {f.name: f for f in fields(cls)}
+        unknown = sorted(set(values) - set(known))
         if unknown:
-            raise DomainInputError(f"{source}: unknown key(s) in [{section}]: {', '.join(unknown)}")
-        parts[section] = cls(**values)
-    dwell = data.get("dwell", {})
+            fail(f"unknown key(s) in [{section}]: {', '.join(unknown)}", section, unknown[0])
+        parts[section] = cls(**{key: _value(section, key, value, str(known[key].type), fail)
+                                for key, value in values.items()})
+    dwell = _table(data, "dwell", fail)
     if set(dwell) - {"distance_m"}:
-        raise DomainInputError(f"{source}: [dwell] takes only distance_m")
-    try:
-        distance_m = float(dwell.get("distance_m", 1.0))
-    except (TypeError, ValueError) as error:
-        raise DomainInputError(str(error)) from None
-    setup = UVSetup(name=str(data.get("name", "robot")), distance_m=distance_m, **parts)
-    validate(setup, source)
+        fail("[dwell] takes only distance_m", "dwell", sorted(set(dwell) - {"distance_m"})[0])
+    distance_m = _value("dwell", "distance_m", dwell.get("distance_m", 1.0), "float", fail)
+    name = data.get("name", "robot")
+    if not isinstance(name, str):
+        fail(f"name must be a string, not {name!r}", None, "name")
+    setup = UVSetup(name=name, distance_m=distance_m, **parts)
+    validate(setup, source, place)
     return setup
 
 
-def validate(setup: UVSetup, source: str = "robot file") -> None:
-    """Reject set-ups the physics cannot handle (no sources, panel behind the shelf, ...).
+def _table(data: dict, section: str, fail) -> dict:
+    values = data.get(section, {})
+    if not isinstance(values, dict):
+        fail(f"{section} must be a table [{section}], not {values!r}", None, section)
+    return values
+
+
+def _value(section: str, key: str, value, kind: str, fail):
+    """`value` as its field's type: int (a whole number, not a bool or 2.5) or float
+    (an int or a float, finite)."""
+    if kind == "int":
+        if not isinstance(value, int) or isinstance(value, bool):
+            fail(f"[{section}] {key} must be a whole number, not {value!r}", section, key)
+        return value
+    if not isinstance(value, int | float) or isinstance(value, bool) or not math.isfinite(value):
+        fail(f"[{section}] {key} must be a finite number, not {value!r}", section, key)
+    return float(value)
+
+
+def validate(setup: UVSetup, source: str = "robot file", place: Place | None = None) -> None:
+    """Reject set-ups the physics cannot handle (no sources, panel behind the shelf, more
+    source-cell pairs than the irradiance model computes in reasonable time and memory).
 
     >>> validate(UVSetup("r", Lamp(), Panel(), Shelf(), distance_m=0.2))
     Traceback (most recent call last):
@@ -125,17 +164,41 @@ def validate(setup: UVSetup, source: str = "robot file") -> None:
     """  # noqa: E501 - a doctest's expected message is one line
     p, s, lamp = setup.panel, setup.shelf, setup.lamp
     checks = [
-        (p.strips >= 1 and p.sources_per_strip >= 1, "the panel needs at least one source"),
-        (p.source_spacing_m >= 0 and p.strip_spacing_m >= 0, "spacings must be >= 0"),
-        (lamp.power_w > 0 and 0 < lamp.efficiency <= 1, "need power_w > 0 and 0 < efficiency <= 1"),
-        (0 < lamp.cone_half_angle_deg < 90, "cone_half_angle_deg must be in (0, 90)"),
-        (s.width_m > 0 and s.height_m > 0 and s.cell_m > 0, "shelf sizes must be > 0"),
+        (p.strips >= 1 and p.sources_per_strip >= 1, "the panel needs at least one source",
+         ("panel", "strips" if p.strips < 1 else "sources_per_strip")),
+        (p.source_spacing_m >= 0 and p.strip_spacing_m >= 0, "spacings must be >= 0",
+         ("panel", "source_spacing_m" if p.source_spacing_m < 0 else "strip_spacing_m")),
+        (lamp.power_w > 0 and 0 < lamp.efficiency <= 1, "need power_w > 0 and 0 < efficiency <= 1",
+         ("lamp", "power_w" if lamp.power_w <= 0 else "efficiency")),
+        (0 < lamp.cone_half_angle_deg < 90, "cone_half_angle_deg must be in (0, 90)",
+         ("lamp", "cone_half_angle_deg")),
+        (s.width_m > 0 and s.height_m > 0 and s.cell_m > 0, "shelf sizes must be > 0",
+         ("shelf", "width_m" if s.width_m <= 0 else "height_m" if s.height_m <= 0
+          else "cell_m")),
         (setup.distance_m > p.x_m,
-         "the shelf must be in front of the panel (distance_m > panel x_m)"),
+         "the shelf must be in front of the panel (distance_m > panel x_m)",
+         ("dwell", "distance_m")),
     ]
-    for ok, message in checks:
+    for ok, message, (section, key) in checks + [_size_check(setup)]:
         if not ok:
-            raise DomainInputError(f"{source}: {message}")
+            if place is None:
+                raise DomainInputError(f"{source}: {message}")
+            raise DomainInputError(message, place(section, key))
+
+
+def _size_check(setup: UVSetup) -> tuple[bool, str, tuple[str, str]]:
+    """At most MAX_PAIRS source-cell pairs, counted before anything is allocated."""
+    p, s = setup.panel, setup.shelf
+    sources = p.strips * p.sources_per_strip
+    if s.cell_m <= 0 or sources < 1:
+        return True, "", ("shelf", "cell_m")  # refused above
+    # as shelf_cells counts them; a quotient beyond 1e18 (or infinite) is too many anyway
+    rows, cols = (max(1, round(min(size / s.cell_m, 1e18))) for size in (s.height_m, s.width_m))
+    pairs = sources * rows * cols
+    return (pairs <= MAX_PAIRS,
+            f"{sources:,} sources and {rows:,} x {cols:,} shelf cells are {pairs:,} "
+            f"source-cell pairs, more than {MAX_PAIRS:,}: use larger cells (cell_m) or fewer "
+            "sources", ("panel", "strips") if sources > rows * cols else ("shelf", "cell_m"))
 
 
 def source_positions(panel: Panel) -> np.ndarray:
