@@ -29,7 +29,7 @@ from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution, solve
 from uvcheck.errors import BudgetError, ModelError, UsageError
-from uvcheck.files import write_atomic, writing
+from uvcheck.files import outputs, write_atomic, writing
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alpha is used
     from numpy.random import SeedSequence
@@ -277,7 +277,7 @@ def export_prism(source: CheckResult | Job, path: str | Path) -> tuple[Path, Pat
         space, steps = source.compiled.space, source.compiled.horizon_steps
     model_text, props_text = space.export_prism(steps, source.properties)
     path = Path(path)
-    with writing(path):
+    with writing(path), outputs():  # both files, or neither
         return (write_atomic(path, model_text),
                 write_atomic(path.with_suffix(".props"), props_text))
 

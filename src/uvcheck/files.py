@@ -1,43 +1,254 @@
-"""Writing output files so that an interrupted run leaves the old file or none, never half."""
+"""The one writer of output files: an interrupted or failed run leaves the old files or none,
+never half of one, and never some new files beside old ones.
+
+Every output goes through `write_atomic`. Alone, it writes a temporary file beside the
+target, flushes it to disk and renames it over the target (a rename is atomic within a file
+system). Inside `outputs()`, the outputs of one command (a model and its properties, a model,
+its library and its figures) are only staged: each is written to its temporary file, and when
+the block ends without error they are renamed into place together; if any write or rename
+fails, or the user interrupts (Ctrl-C, SIGTERM), the renames done are undone from hard-linked
+copies of the old files, the temporary files are removed, and the targets are as they were.
+Only a SIGKILL or a power cut in the microseconds between two renames can leave a mix.
+"""
 from __future__ import annotations
 
+import contextvars
 import os
+import signal
 import tempfile
+import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
 from uvcheck.errors import FileAccessError
 
-__all__ = ["write_atomic", "writing"]
+__all__ = ["OutputSet", "outputs", "write_atomic", "writing"]
+
+_OPEN: contextvars.ContextVar[OutputSet | None] = contextvars.ContextVar("outputs",
+                                                                          default=None)
+_HELD = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
 
 
 def write_atomic(path: str | os.PathLike, data: str | bytes) -> Path:
     """Write ``data`` to ``path`` via a temp file in the same directory, flushed to disk,
-    and ``os.replace``. The folder must exist: no directory is made that was not asked for.
+    and ``os.replace`` (inside `outputs()`: at the end of the block, with the others). The
+    folder must exist: no directory is made that was not asked for. An OSError names the
+    output (or, if the folder cannot hold it, the folder).
 
     >>> import tempfile, pathlib
     >>> p = pathlib.Path(tempfile.mkdtemp()) / "out.uvm"
     >>> _ = write_atomic(p, "map { }\\n"); p.read_text()
     'map { }\\n'
     """
-    path = Path(path)
-    # Same directory: os.replace is only atomic within one file system.
+    staged = _OPEN.get()
+    if staged is not None:
+        staged.add(path, data)
+        return Path(path)
+    with outputs() as alone:
+        alone.add(path, data)
+    return Path(path)
+
+
+@contextmanager
+def outputs() -> Iterator[OutputSet]:
+    """A set of outputs published together at the end of the block, or not at all. Every
+    `write_atomic` inside joins it; inside another `outputs()` block, the outer set.
+
+    >>> import tempfile, pathlib
+    >>> folder = pathlib.Path(tempfile.mkdtemp())
+    >>> with outputs():
+    ...     _ = write_atomic(folder / "m.prism", "dtmc\\n")
+    ...     _ = write_atomic(folder / "m.props", "P=? [ F true ]\\n")
+    ...     sorted(p.name for p in folder.iterdir() if not p.name.startswith("."))
+    []
+    >>> sorted(p.name for p in folder.iterdir())
+    ['m.prism', 'm.props']
+    """
+    outer = _OPEN.get()
+    if outer is not None:
+        yield outer
+        return
+    staged = OutputSet()
+    with _signals_as_exceptions():
+        token = _OPEN.set(staged)
+        try:
+            yield staged
+        except BaseException:
+            staged.discard()
+            raise
+        finally:
+            _OPEN.reset(token)
+        staged.publish()
+
+
+class _Signal(BaseException):
+    """SIGTERM or SIGHUP while outputs are staged: clean up, then die by it as usual."""
+
+    def __init__(self, signum: int):
+        super().__init__(signum)
+        self.signum = signum
+
+
+@contextmanager
+def _signals_as_exceptions() -> Iterator[None]:
+    """While outputs are written, SIGTERM and SIGHUP raise (as SIGINT raises
+    KeyboardInterrupt), so that the temporary files are removed before the process dies;
+    afterwards it dies of the signal as it would have. Signal handlers belong to the main
+    thread: elsewhere, nothing changes."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def raise_signal(signum, frame):
+        raise _Signal(signum)
+    previous = {s: signal.signal(s, raise_signal) for s in _HELD[1:]
+                if signal.getsignal(s) in (signal.SIG_DFL, None)}
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    except OSError as err:  # name the folder the user gave, not our temporary file
-        raise OSError(err.errno, err.strerror, str(path.parent)) from None
-    try:
-        with os.fdopen(fd, "wb") as out:
-            out.write(data if isinstance(data, bytes) else data.encode("utf-8"))
-            out.flush()
-            os.fsync(out.fileno())  # the new content is on disk before the name points to it
-        os.chmod(tmp, _file_mode(path))  # mkstemp makes 0600; give the usual permissions
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
+        yield
+    except _Signal as caught:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+        previous = {}
+        signal.raise_signal(caught.signum)
         raise
-    return path
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+
+
+class OutputSet:
+    """Outputs written to temporary files beside their targets, not yet renamed."""
+
+    def __init__(self) -> None:
+        self._staged: dict[Path, Path] = {}  # target -> its temporary file
+
+    def add(self, path: str | os.PathLike, data: str | bytes) -> Path:
+        """Write `data` to a temporary file beside `path`, flushed to disk; return the
+        temporary file (e.g. to read the new content back before it is published)."""
+        path = Path(path)
+        try:  # same directory: os.replace is only atomic within one file system
+            fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+        except OSError as err:  # name the folder the user gave, not our temporary file
+            raise OSError(err.errno, err.strerror, str(path.parent)) from None
+        tmp = Path(name)
+        try:
+            with os.fdopen(fd, "wb") as out:
+                out.write(data if isinstance(data, bytes) else data.encode("utf-8"))
+                out.flush()
+                os.fsync(out.fileno())  # the new content is on disk before the name points to it
+            os.chmod(tmp, _file_mode(path))  # mkstemp makes 0600; give the usual permissions
+        except BaseException as err:
+            tmp.unlink(missing_ok=True)
+            _raise_for(err, path)
+            raise
+        if path in self._staged:  # written twice: the last one counts
+            self._staged[path].unlink(missing_ok=True)
+        self._staged[path] = tmp
+        return tmp
+
+    def discard(self) -> None:
+        """Remove every temporary file; the targets stay as they are."""
+        for tmp in self._staged.values():
+            tmp.unlink(missing_ok=True)
+        self._staged.clear()
+
+    def publish(self) -> None:
+        """Rename every temporary file over its target; if one fails or the user interrupts,
+        put the old files back (or remove the new ones) and raise."""
+        if len(self._staged) == 1:  # one rename is atomic by itself
+            ((path, tmp),) = self._staged.items()
+            try:
+                os.replace(tmp, path)
+            except BaseException as err:
+                self.discard()
+                _raise_for(err, path)
+                raise
+            self._staged.clear()
+            return
+        backups: dict[Path, Path | None] = {}
+        done: list[Path] = []
+        current = next(iter(self._staged))
+        with _interrupts_held() as interrupted:
+            try:
+                for current in self._staged:
+                    backups[current] = _backup(current)
+                for current, tmp in self._staged.items():
+                    if interrupted:
+                        raise _interruption(interrupted[0])
+                    os.replace(tmp, current)
+                    done.append(current)
+                if interrupted:
+                    raise _interruption(interrupted[0])
+            except BaseException as err:
+                _undo(done, backups)
+                self.discard()
+                _remove(backups)
+                _raise_for(err, current)
+                raise
+        _remove(backups)
+        self._staged.clear()
+
+
+def _interruption(signum: int) -> BaseException:
+    return KeyboardInterrupt() if signum == signal.SIGINT else _Signal(signum)
+
+
+def _backup(path: Path) -> Path | None:
+    """A hard link to the file at `path` now (None if there is none, or links are not
+    possible there), to put it back if the set cannot be published."""
+    if not path.exists():
+        return None
+    backup = path.with_name(f".{path.name}.{os.getpid()}.old.tmp")
+    try:
+        backup.unlink(missing_ok=True)
+        os.link(path, backup)
+    except OSError:
+        return None
+    return backup
+
+
+def _undo(done: list[Path], backups: dict[Path, Path | None]) -> None:
+    """Put back what the renames in `done` replaced (as far as the system lets us)."""
+    for path in reversed(done):
+        backup = backups.get(path)
+        try:
+            if backup is not None:
+                os.replace(backup, path)
+                backups[path] = None
+            else:
+                path.unlink(missing_ok=True)
+        except OSError:
+            continue
+
+
+def _remove(backups: dict[Path, Path | None]) -> None:
+    for backup in backups.values():
+        if backup is not None:
+            backup.unlink(missing_ok=True)
+
+
+@contextmanager
+def _interrupts_held() -> Iterator[list[int]]:
+    """While the renames run, Ctrl-C, SIGTERM and SIGHUP are noted, not raised (the list
+    holds them): the renames are then all undone, never left half done. In the main thread
+    only (signals are handled there)."""
+    caught: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield caught
+        return
+    previous = {s: signal.signal(s, lambda signum, frame: caught.append(signum)) for s in _HELD}
+    try:
+        yield caught
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+
+
+def _raise_for(err: BaseException, path: Path) -> None:
+    """An OSError about our temporary file is reported as about the output it was for."""
+    if isinstance(err, OSError):
+        raise OSError(err.errno, err.strerror, str(path)) from None
 
 
 @contextmanager

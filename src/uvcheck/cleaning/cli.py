@@ -11,7 +11,7 @@ from pathlib import Path
 
 import click
 
-from uvcheck.files import write_atomic
+from uvcheck.files import outputs, write_atomic, writing
 from uvcheck.maps.cli import check_duration, check_planner
 from uvcheck.maps.generate import generate_floor
 
@@ -26,7 +26,8 @@ cleaning = click.Group("cleaning", help="The cleaning domain: library and models
 @click.option("--out", required=True, type=click.Path(dir_okay=False))
 def library_command(out):
     """Write the cleaning domain library (difficulty, service, archetypes)."""
-    write_atomic(out, library_text())
+    with writing(out):
+        write_atomic(out, library_text())
     click.echo(f"wrote {out}")
 
 
@@ -35,7 +36,8 @@ def library_command(out):
 def figure_command(out):
     """Draw the archetypes and the step-duration distributions as a PNG."""
     from .plot import plot_domain
-    plot_domain(out)
+    with writing(out):
+        plot_domain(out)
     click.echo(f"wrote {out}")
 
 
@@ -60,13 +62,15 @@ def model_command(floor, rooms, seed, planner, horizon, include, out, plot_path)
     assignment = assign_archetypes(m.tasks, seed)
     text = cleaning_model(m, assignment, planner=planner, include=include,
                           horizon=horizon, comments=_comments(m, seed))
-    write_atomic(out, text)
-    if plot_path:
-        from uvcheck.maps.plot import plot_map
+    with writing(out), outputs():  # the model and its plot, or neither
+        write_atomic(out, text)
+        if plot_path:
+            from uvcheck.maps.plot import plot_map
 
-        from .archetypes import mean_dirtiness
-        plot_map(m, plot_path, difficulty={v: mean_dirtiness(a) for v, a in assignment.items()},
-                 levels=("clean", "dirty", "filthy"))
+            from .archetypes import mean_dirtiness
+            plot_map(m, plot_path,
+                     difficulty={v: mean_dirtiness(a) for v, a in assignment.items()},
+                     levels=("clean", "dirty", "filthy"))
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} rooms")
 
 

@@ -15,7 +15,7 @@ import click
 
 from uvcheck.compiler.variants import Variant
 from uvcheck.errors import MapError
-from uvcheck.files import write_atomic
+from uvcheck.files import outputs, writing
 
 from .connect import fully_connected
 from .domains import uv_model
@@ -132,7 +132,8 @@ def plot_command(source, out, tour, tasks, title):
             drawn = _tour(m, tour)
         except MapError as e:
             raise e.located(source) from None
-        plot_map(m, out, tour=drawn, title=title)
+        with writing(out):
+            plot_map(m, out, tour=drawn, title=title)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} tasks")
 
 
@@ -141,18 +142,24 @@ def _echo_notes(source: str, m: TopoMap) -> None:
         click.echo(f"note: {source}: {note}", err=True)
 
 
-def _plot_file(source, out, tour: str | None = None, title: str | None = None) -> TopoMap:
-    """Plot the map of a .uvm file, tasks coloured by their distributions' mean."""
+def _plot_file(source, out, tour: str | None = None, title: str | None = None,
+               shown_as: str | None = None) -> TopoMap:
+    """Plot the map of a .uvm file, tasks coloured by their distributions' mean; `shown_as`
+    is the model's name for the user (the file being written, for a temporary file)."""
     from .model_map import read_model_map  # the parser only when reading a model
     from .plot import plot_map
     read = read_model_map(source)
+    if shown_as is not None:
+        read.map.name = Path(shown_as).stem
+    source = shown_as or source
     for name in read.missing_includes:
         click.echo(f"note: {source}: included {name} not found; tasks it describes are "
                    "drawn without colour", err=True)
     levels = next((read.order_of(d) for d in read.task_difficulty.values()),
                   None) or ("low", "medium", "high")
-    plot_map(read.map, out, difficulty=read.mean_difficulty(), levels=levels,
-             tour=_tour(read.map, tour), title=title)
+    with writing(out):
+        plot_map(read.map, out, difficulty=read.mean_difficulty(), levels=levels,
+                 tour=_tour(read.map, tour), title=title)
     return read.map
 
 
@@ -177,9 +184,10 @@ def _write(m: TopoMap, origin: str, *, out, speed, fully_connected_map: bool, do
         raise MapError(f"tasks unreachable from {m.start}: {', '.join(m.unreachable_tasks())}")
     include = include or _find_library(Path(out), domain)
     text = _model(m, origin, domain, include, seed, planner, time_step, horizon)
-    write_atomic(out, text)
-    if plot_path:
-        _plot_file(out, plot_path)
+    with writing(out), outputs() as staged:  # the model and its plot, or neither
+        model = staged.add(out, text)
+        if plot_path:  # drawn from the new model, not yet in place
+            _plot_file(model, plot_path, shown_as=out)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.edges)} directed edges, "
                f"{len(m.tasks)} tasks")
 

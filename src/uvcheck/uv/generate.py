@@ -4,7 +4,9 @@ optionally, the includable library of its difficulty, service and distribution d
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
+import shutil
+from collections.abc import Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -12,7 +14,7 @@ import numpy as np
 
 from uvcheck import uvm_writer as uvm
 from uvcheck.errors import DomainInputError, FileAccessError
-from uvcheck.files import write_atomic
+from uvcheck.files import outputs, write_atomic, writing
 
 from .bag import is_bag, load_amcl_bag
 from .difficulty import AmclSamples, DifficultyModel, fit_difficulty, load_amcl_csv, location_counts
@@ -132,7 +134,6 @@ def write_plots(library: Library, directory: str | Path) -> list[Path]:
     from . import plots  # matplotlib only when figures are asked for
 
     directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
     setup = library.setup
     distances = sweep_distances(setup)
     best, _ = best_distance(setup, distances)
@@ -178,15 +179,29 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
         "planning model), with a uv task at each sampled location."])])
     text = model_text(mission, Path(out).stem, header, library.declarations, locations)
     library = replace(library, model=text)
-    try:  # a full disk or a read-only folder: one line, like every input error
+    with writing(out), _plot_folder(plots_dir), outputs():  # all files, or none
         if library_out is not None:
             write_atomic(library_out, library.text)
         write_atomic(out, text)
         if plots_dir is not None:
             write_plots(library, plots_dir)
-    except OSError as error:
-        raise FileAccessError(str(error)) from None
     return library
+
+
+@contextmanager
+def _plot_folder(plots_dir: str | Path | None) -> Iterator[None]:
+    """Make the --plots folder the user named (not its parents: no folder is made that was
+    not asked for) and remove it again, if it was new, when the outputs cannot be written."""
+    folder = Path(plots_dir) if plots_dir is not None else None
+    made = folder is not None and not folder.exists()
+    if folder is not None and made:
+        folder.mkdir()
+    try:
+        yield
+    except BaseException:
+        if folder is not None and made:
+            shutil.rmtree(folder, ignore_errors=True)
+        raise
 
 
 def _shown(path: str | Path) -> str:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import io
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -14,15 +15,20 @@ import numpy as np  # noqa: E402
 import numpy.typing as npt  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
+from uvcheck.files import write_atomic  # noqa: E402
+
 from .durations import LEVEL1_DOSE, DurationDistribution  # noqa: E402
 from .radiation import cell_dose_rates, first_quartile  # noqa: E402
 from .robot import UVSetup, shelf_cells, source_positions  # noqa: E402
 
 
 def _save(fig, path: Path) -> Path:
-    fig.savefig(path, dpi=110)
+    """Write the figure as a PNG atomically (never a half-written picture in place of the
+    old one), with the other outputs of the command if they are written together."""
+    buffer = io.BytesIO()
+    fig.savefig(buffer, format="png", dpi=110)
     plt.close(fig)
-    return path
+    return write_atomic(path, buffer.getvalue())
 
 
 def _shelf_panel(ax, setup: UVSetup, norm: float):

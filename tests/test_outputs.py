@@ -1,0 +1,195 @@
+"""The one writer: the outputs of a command are published together or not at all, figures are
+written atomically, no temporary file is left after an error, and an error names the output
+the user asked for (`uvcheck.files.outputs`)."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+import uvcheck.files as files
+from uvcheck.cli import main
+from uvcheck.files import outputs, write_atomic
+
+MODELS = Path(__file__).resolve().parent.parent / "models"
+FULL = 28, "No space left on device"
+
+
+def invoke(*args):
+    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
+
+
+def stray(folder: Path) -> list[str]:
+    return sorted(p.name for p in folder.rglob("*") if p.name.endswith(".tmp"))
+
+
+def fail_replace_onto(monkeypatch, suffix, error=FULL):
+    """os.replace raises (a full disk) when it would put a file ending in `suffix` in place."""
+    real = os.replace
+
+    def replace(src, dst):
+        if str(dst).endswith(suffix):
+            raise OSError(*error)
+        return real(src, dst)
+    monkeypatch.setattr(files.os, "replace", replace)
+
+
+# ---- the set itself ---------------------------------------------------------------------------
+@pytest.mark.parametrize("failing", [0, 1, 2])
+@pytest.mark.parametrize("old", [False, True])
+def test_a_set_is_published_whole_or_not_at_all(tmp_path, monkeypatch, failing, old):
+    names = ["a.uvm", "b.props", "c.png"]
+    if old:
+        for name in names:
+            (tmp_path / name).write_text(f"old {name}\n")
+    fail_replace_onto(monkeypatch, names[failing])
+    with pytest.raises(OSError) as caught, outputs():
+        for name in names:
+            write_atomic(tmp_path / name, f"new {name}\n")
+    assert caught.value.filename == str(tmp_path / names[failing])  # the output, not a temp
+    for name in names:
+        path = tmp_path / name
+        assert (path.read_text() == f"old {name}\n") if old else not path.exists()
+    assert stray(tmp_path) == []
+
+
+def test_an_error_inside_the_block_publishes_nothing(tmp_path):
+    (tmp_path / "a.uvm").write_text("old\n")
+    with pytest.raises(ValueError), outputs():
+        write_atomic(tmp_path / "a.uvm", "new\n")
+        write_atomic(tmp_path / "b.uvm", "new\n")
+        raise ValueError("the command failed after writing")
+    assert (tmp_path / "a.uvm").read_text() == "old\n" and not (tmp_path / "b.uvm").exists()
+    assert stray(tmp_path) == []
+
+
+def test_an_interrupt_between_the_renames_puts_the_old_files_back(tmp_path, monkeypatch):
+    import signal
+    for name in ("m.prism", "m.props"):
+        (tmp_path / name).write_text("old\n")
+    real = os.replace
+
+    def replace(src, dst):
+        real(src, dst)
+        if str(dst).endswith(".prism"):  # Ctrl-C right after the first rename
+            os.kill(os.getpid(), signal.SIGINT)
+    monkeypatch.setattr(files.os, "replace", replace)
+    with pytest.raises(KeyboardInterrupt), outputs():
+        write_atomic(tmp_path / "m.prism", "new\n")
+        write_atomic(tmp_path / "m.props", "new\n")
+    assert [(tmp_path / n).read_text() for n in ("m.prism", "m.props")] == ["old\n", "old\n"]
+    assert stray(tmp_path) == []
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+# ---- --export-prism: the model and its properties ----------------------------------------------
+@pytest.mark.parametrize("old", [False, True])
+def test_export_prism_on_a_full_disk_leaves_neither_file(tmp_path, monkeypatch, old):
+    model, out = tmp_path / "m.uvm", tmp_path / "m.prism"
+    model.write_text((MODELS / "cleaning_small.uvm").read_text())
+    (tmp_path / "cleaning_library.uvm").write_text((MODELS / "cleaning_library.uvm").read_text())
+    if old:
+        out.write_text("old model\n")
+        out.with_suffix(".props").write_text("old props\n")
+    fail_replace_onto(monkeypatch, ".props")
+    result = invoke(model, "-q", "--export-prism", out)
+    assert result.exit_code == 2
+    assert result.stderr == (f"uvcheck: error: cannot write {out.with_suffix('.props')}: No "
+                             "space left on device\n")
+    if old:
+        assert out.read_text() == "old model\n"
+        assert out.with_suffix(".props").read_text() == "old props\n"
+    else:
+        assert not out.exists() and not out.with_suffix(".props").exists()
+    assert stray(tmp_path) == []
+
+
+# ---- uv generate: the model, the library and the figures ----------------------------------------
+def _uv_args(tmp_path, out, *more):
+    return ("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl",
+            MODELS / "amcl_samples.csv", "--map", MODELS / "uv_tiny.uvm", "--out", out,
+            "--samples", "30", "--max-components", "1", *more)
+
+
+@pytest.fixture(scope="module")
+def uv_maps(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("uvmap")
+    for name in ("uv_tiny.uvm", "uv_tiny_service.uvm"):
+        (folder / name).write_text((MODELS / name).read_text())
+    return folder
+
+
+@pytest.mark.parametrize("failing", ["library.uvm", "out.uvm", "uv_durations.png"])
+def test_uv_generate_writes_every_file_or_none(tmp_path, monkeypatch, failing):
+    out, library, plots = tmp_path / "out.uvm", tmp_path / "library.uvm", tmp_path / "img"
+    fail_replace_onto(monkeypatch, failing)
+    result = invoke(*_uv_args(tmp_path, out, "--library-out", library, "--plots", plots))
+    assert result.exit_code == 2, result.output
+    failed = next(p for p in (out, library, plots / failing) if p.name == failing)
+    assert result.stderr == f"uvcheck: error: cannot write {failed}: No space left on device\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == []  # the new --plots folder too
+
+
+def test_uv_generate_keeps_the_old_figures_when_a_figure_is_interrupted(tmp_path, monkeypatch):
+    """A figure is rendered in memory and renamed into place: an interrupted savefig leaves
+    the old picture, not a truncated one (figures used a plain savefig onto the target)."""
+    from matplotlib.figure import Figure
+    out, plots = tmp_path / "out.uvm", tmp_path / "img"
+    plots.mkdir()
+    for name in ("uv_heatmap.png", "uv_durations.png"):
+        (plots / name).write_bytes(b"\x89PNG old picture")
+    real = Figure.savefig
+    calls = []
+
+    def half(self, fname, *args, **kwargs):  # the third figure stops half-way (Ctrl-C)
+        import io
+        calls.append(fname)
+        if len(calls) < 3:
+            return real(self, fname, *args, **kwargs)
+        buffer = io.BytesIO()
+        real(self, buffer, *args, **{**kwargs, "format": "png"})
+        if isinstance(fname, str | Path):
+            Path(fname).write_bytes(buffer.getvalue()[:100])
+        else:
+            fname.write(buffer.getvalue()[:100])
+        raise KeyboardInterrupt
+    monkeypatch.setattr(Figure, "savefig", half)
+    result = CliRunner().invoke(main, [str(a) for a in _uv_args(tmp_path, out, "--plots",
+                                                               plots)])
+    assert result.exit_code != 0
+    for name in ("uv_heatmap.png", "uv_durations.png"):
+        assert (plots / name).read_bytes() == b"\x89PNG old picture"
+    assert not out.exists() and stray(tmp_path) == []
+
+
+# ---- maps: the model and its plot --------------------------------------------------------------
+def test_maps_generate_with_a_plot_that_cannot_be_written_leaves_no_model(tmp_path):
+    (tmp_path / "afile").write_text("x")
+    out, plot = tmp_path / "floor.uvm", tmp_path / "afile" / "floor.png"
+    result = invoke("maps", "generate", "--kind", "office", "--tasks", "3", "--out", out,
+                    "--plot", plot)
+    assert result.exit_code == 2  # after a note that the library is not there yet
+    assert result.stderr.splitlines()[-1] == (f"uvcheck: error: cannot write {plot.parent}: "
+                                              "Not a directory")
+    assert not out.exists() and stray(tmp_path) == []
+
+
+def test_maps_generate_with_a_plot_draws_the_new_model(tmp_path):
+    out, plot = tmp_path / "floor.uvm", tmp_path / "floor.png"
+    out.write_text("// an old model\n")
+    result = invoke("maps", "generate", "--kind", "office", "--tasks", "3", "--out", out,
+                    "--plot", plot)
+    assert result.exit_code == 0, result.output
+    assert out.read_text().count("\n  task ") == 3 and plot.read_bytes()[:4] == b"\x89PNG"
+    assert stray(tmp_path) == [] and f"note: {out}: included" in result.stderr
+
+
+def test_cleaning_model_with_a_plot_that_cannot_be_written_leaves_no_model(tmp_path):
+    (tmp_path / "afile").write_text("x")
+    out, plot = tmp_path / "c.uvm", tmp_path / "afile" / "c.png"
+    result = invoke("cleaning", "model", "--floor", "small", "--out", out, "--plot", plot)
+    assert result.exit_code == 2
+    assert result.stderr == f"uvcheck: error: cannot write {plot.parent}: Not a directory\n"
+    assert not out.exists() and stray(tmp_path) == []
