@@ -279,7 +279,10 @@ def load_policy(path: str | Path) -> PolicyFile:
                 meta[key.strip()] = value.strip()
             elif line.strip():
                 body.append(line)
-        table = list(csv.reader(body))
+        try:
+            table = list(csv.reader(body))
+        except csv.Error as err:  # a field longer than the csv module reads, ...
+            raise PolicyFileError(f"{path}: not a uvcheck policy file (CSV: {err})") from None
         if not table:
             raise PolicyFileError(f"{path}: not a uvcheck policy file (no header)")
         columns, rows = table[0], table[1:]

@@ -177,9 +177,12 @@ def read_toml(path: str | os.PathLike, shown_as: str | None = None, *, expected:
     text = read_text(path, shown, expected=expected, limit=limit)
     try:
         data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
+    except ValueError as err:  # TOMLDecodeError, or an integer beyond Python's 4300 digits
         match = _TOML_PLACE.match(str(err))
-        where = (Location(shown, int(match["line"]), int(match["column"])) if match
-                 else Location(shown))
-        raise error(match["message"] if match else str(err), where) from None
+        if match:
+            where = Location(shown, int(match["line"]), int(match["column"]))
+            raise error(match["message"], where) from None
+        if not isinstance(err, tomllib.TOMLDecodeError):
+            raise error("a whole number of more than 4300 digits", Location(shown)) from None
+        raise error(str(err), Location(shown)) from None
     return TomlText(shown, tuple(text.splitlines()), data)

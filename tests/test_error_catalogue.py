@@ -1020,6 +1020,12 @@ CATALOGUE: list[Entry] = [
              prepare=_write("p.json", "[" * 100_000))],
         doc="Not JSON, nested too deeply to read, or not an object with a list of column "
             "names and a list of rows."),
+    Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (CSV: {err})'", [
+        Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (CSV: field larger than field "
+                       "limit (131072))"), command="simulate",
+             args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_write("p.csv", "tau,node\n" + "x" * 200_000 + "\n"))],
+        doc="A line the CSV reader refuses (here a field of more than 131,072 characters)."),
     Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (no header)'", [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (no header)"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5"), prepare=_write("p.csv", "\n"))]),

@@ -474,3 +474,21 @@ def test_uv_generate_names_the_robot_files_line(tmp_path, models, old, new, mess
     assert (result.exit_code, result.stdout) == (2, "")
     assert result.stderr == f"{robot}{message}\n"
     assert not out.exists()
+
+
+# ---- found by tests/test_fuzz_inputs.py -------------------------------------------------------
+def test_a_5000_digit_integer_in_a_robot_file_or_a_spec_is_one_line(tmp_path, models):
+    from uvcheck.errors import DomainInputError
+    from uvcheck.sweeps.spec import SpecError, load_spec
+    from uvcheck.uv.robot import load_setup
+    robot = tmp_path / "robot.toml"
+    robot.write_text((models / "robot.toml").read_text().replace("strips = 4",
+                                                                 "strips = " + "9" * 5000))
+    with pytest.raises(DomainInputError) as caught:  # tomllib's ValueError, not a decode error
+        load_setup(robot)
+    assert str(caught.value) == f"{robot}: a whole number of more than 4300 digits"
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[sweep]\nname = "x"\nmodels = []\nruns = ' + "9" * 5000 + "\n")
+    with pytest.raises(SpecError) as caught:
+        load_spec(spec)
+    assert str(caught.value) == f"{spec}: a whole number of more than 4300 digits"

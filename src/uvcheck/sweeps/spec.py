@@ -19,12 +19,11 @@ from __future__ import annotations
 
 import glob
 import re
-import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import NoReturn
 
-from uvcheck.compiler.reading import SETTINGS_LIMIT, read_text
+from uvcheck.compiler.reading import SETTINGS_LIMIT, read_toml
 from uvcheck.errors import FileAccessError, Location, UsageError, UvcheckError
 
 BASELINE = "baseline"
@@ -35,7 +34,6 @@ _KEYS = {
     "check": {"properties", "count_states"},
     "simulate": {"runs", "seeds", "world", "exact", "streams", "keep_rewards"},
 }
-_TOML_PLACE = re.compile(r"^(?P<message>.*) \(at line (?P<line>\d+), column (?P<column>\d+)\)$")
 
 
 class SpecError(UsageError):
@@ -97,18 +95,12 @@ def load_spec(path: str | Path) -> SweepSpec:
     """Read and check a sweep spec (raises SpecError with file:line:column)."""
     path = Path(path)
     try:
-        text = read_text(path, expected="a sweep spec (.toml)", limit=SETTINGS_LIMIT)
+        toml = read_toml(path, expected="a sweep spec (.toml)", limit=SETTINGS_LIMIT,
+                         error=SpecError)
     except FileAccessError as err:  # no such file, not a regular file, too large, not UTF-8
         raise (SpecError(err.message, err.pos) if getattr(err.pos, "line", None)
                else SpecError(f"{path}: {err.message}")) from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        match = _TOML_PLACE.match(str(err))
-        if match:
-            raise SpecError(match["message"], Location(str(path), int(match["line"]),
-                                                       int(match["column"]))) from None
-        raise SpecError(str(err), Location(str(path))) from None
+    text, data = "\n".join(toml.lines), toml.data
     return _Reader(path, text, data).spec()
 
 
