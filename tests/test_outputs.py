@@ -193,3 +193,139 @@ def test_cleaning_model_with_a_plot_that_cannot_be_written_leaves_no_model(tmp_p
     assert result.exit_code == 2
     assert result.stderr == f"uvcheck: error: cannot write {plot.parent}: Not a directory\n"
     assert not out.exists() and stray(tmp_path) == []
+
+
+# ---- fault injection: every call of the writer fails once -------------------------------------
+FAULTS = ("mkstemp", "write", "fsync", "chmod", "link", "replace", "unlink")
+KILLS = {"count": 0}
+
+
+class _Faults:
+    """Patch the system calls of the writer to count them, and to make call number `fail`
+    of `name` raise `error` (None: count only)."""
+
+    def __init__(self, monkeypatch, name=None, fail=0, error=None):
+        self.calls = dict.fromkeys(FAULTS, 0)
+        self.name, self.fail, self.error = name, fail, error
+        for call in ("fsync", "chmod", "link", "replace", "unlink"):
+            monkeypatch.setattr(files.os, call, self._wrap(call, getattr(os, call)))
+        monkeypatch.setattr(files.tempfile, "mkstemp",
+                            self._wrap("mkstemp", files.tempfile.mkstemp))
+        real_fdopen = os.fdopen
+        monkeypatch.setattr(files.os, "fdopen", lambda *a, **k: self._File(self,
+                                                                           real_fdopen(*a, **k)))
+
+    def hit(self, call):
+        self.calls[call] += 1
+        if call == self.name and self.calls[call] == self.fail:
+            KILLS["count"] += 1
+            raise self.error
+
+    def _wrap(self, call, real):
+        def wrapped(*args, **kwargs):
+            self.hit(call)
+            return real(*args, **kwargs)
+        return wrapped
+
+    class _File:
+        def __init__(self, faults, real):
+            self.faults, self.real = faults, real
+
+        def write(self, data):  # half the data, then the fault (a full disk, Ctrl-C)
+            half = len(data) // 2
+            if self.faults.name == "write" and self.faults.calls["write"] + 1 == self.faults.fail:
+                self.real.write(data[:half])
+            self.faults.hit("write")
+            return self.real.write(data)
+
+        def __getattr__(self, name):
+            return getattr(self.real, name)
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc):
+            self.real.close()
+            return False
+
+
+def _write_set(folder, names, version):
+    with outputs():
+        for name in names:
+            write_atomic(folder / name, f"{version} {name}\n" * 1000)
+
+
+SCENARIOS = {"one file": ["out.uvm"], "a set of three": ["m.uvm", "m.props", "m.png"]}
+
+
+@pytest.mark.parametrize("scenario", sorted(SCENARIOS))
+@pytest.mark.parametrize("old", [False, True])
+@pytest.mark.parametrize("error", [OSError(28, "No space left on device"), KeyboardInterrupt()],
+                         ids=["disk full", "interrupt"])
+def test_every_call_of_the_writer_failing_leaves_old_or_new_never_mixed(tmp_path, monkeypatch,
+                                                                       scenario, old, error):
+    names = SCENARIOS[scenario]
+
+    def prepare(folder):
+        folder.mkdir()
+        if old:
+            _write_set(folder, names, "old")
+    with pytest.MonkeyPatch.context() as count:
+        prepare(tmp_path / "count")
+        counter = _Faults(count)
+        _write_set(tmp_path / "count", names, "new")
+    tried = 0
+    for name, calls in counter.calls.items():
+        for k in range(1, calls + 1):
+            folder = tmp_path / f"{name}{k}"
+            prepare(folder)
+            with pytest.MonkeyPatch.context() as patch:
+                _Faults(patch, name, k, error)
+                try:
+                    _write_set(folder, names, "new")
+                except (OSError, KeyboardInterrupt):
+                    pass
+            versions = {(folder / n).read_text().split(" ")[0] if (folder / n).exists()
+                        else None for n in names}
+            assert versions in ({"old" if old else None}, {"new"}), (name, k, versions)
+            # no temporary file is left, but the one whose removal was the call that failed
+            assert len(stray(folder)) == (name == "unlink" and len(stray(folder))), (name, k)
+            assert len(stray(folder)) <= 1
+            tried += 1
+    assert tried == sum(counter.calls.values()) >= 5
+
+
+def test_every_call_of_export_prism_failing_leaves_old_or_new(tmp_path, monkeypatch):
+    model = tmp_path / "m.uvm"
+    model.write_text((MODELS / "cleaning_small.uvm").read_text())
+    (tmp_path / "cleaning_library.uvm").write_text((MODELS / "cleaning_library.uvm").read_text())
+    out = tmp_path / "m.prism"
+    assert invoke(model, "-q", "--export-prism", tmp_path / "full.prism").exit_code == 0
+    full = [(tmp_path / "full.prism").read_text(), (tmp_path / "full.props").read_text()]
+    with pytest.MonkeyPatch.context() as count:
+        out.write_text("old\n")
+        out.with_suffix(".props").write_text("old\n")
+        counter = _Faults(count)
+        assert invoke(model, "-q", "--export-prism", out).exit_code == 0
+    for name, calls in counter.calls.items():
+        for k in range(1, calls + 1):
+            out.write_text("old\n")
+            out.with_suffix(".props").write_text("old\n")
+            with pytest.MonkeyPatch.context() as patch:
+                _Faults(patch, name, k, OSError(28, "No space left on device"))
+                result = CliRunner().invoke(main, [str(model), "-q", "--export-prism",
+                                                   str(out)])
+            now = [out.read_text(), out.with_suffix(".props").read_text()]
+            assert now in (["old\n", "old\n"], full), (name, k)
+            assert result.exit_code == (0 if now == full else 2), (name, k, result.output)
+            assert len(stray(tmp_path)) <= (name == "unlink"), (name, k)
+            for left in stray(tmp_path):
+                (tmp_path / left).unlink()
+
+
+def test_report_kills():
+    """With UVCHECK_FAULT_REPORT=FILE, write how many injected faults
+    the writer survived in this run."""
+    report = os.environ.get("UVCHECK_FAULT_REPORT")
+    if report:
+        Path(report).write_text(f"{KILLS['count']}\n")

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import contextvars
 import os
+import shutil
 import signal
 import tempfile
 import threading
@@ -139,19 +140,19 @@ class OutputSet:
                 os.fsync(out.fileno())  # the new content is on disk before the name points to it
             os.chmod(tmp, _file_mode(path))  # mkstemp makes 0600; give the usual permissions
         except BaseException as err:
-            tmp.unlink(missing_ok=True)
+            _unlink(tmp)
             _raise_for(err, path)
             raise
         if path in self._staged:  # written twice: the last one counts
-            self._staged[path].unlink(missing_ok=True)
+            _unlink(self._staged[path])
         self._staged[path] = tmp
         return tmp
 
     def discard(self) -> None:
         """Remove every temporary file; the targets stay as they are."""
-        for tmp in self._staged.values():
-            tmp.unlink(missing_ok=True)
+        staged = list(self._staged.values())
         self._staged.clear()
+        _unlink_all(staged)
 
     def publish(self) -> None:
         """Rename every temporary file over its target; if one fails or the user interrupts,
@@ -182,12 +183,16 @@ class OutputSet:
                     raise _interruption(interrupted[0])
             except BaseException as err:
                 _undo(done, backups)
-                self.discard()
-                _remove(backups)
+                try:
+                    self.discard()
+                finally:
+                    _remove(backups)
                 _raise_for(err, current)
                 raise
-        _remove(backups)
+            _remove(backups)  # signals still held: every old copy goes
         self._staged.clear()
+        if interrupted:  # while the old copies were removed: the outputs are all new
+            raise _interruption(interrupted[0])
 
 
 def _interruption(signum: int) -> BaseException:
@@ -195,16 +200,21 @@ def _interruption(signum: int) -> BaseException:
 
 
 def _backup(path: Path) -> Path | None:
-    """A hard link to the file at `path` now (None if there is none, or links are not
-    possible there), to put it back if the set cannot be published."""
+    """A hard link to the file at `path` now (a copy where the file system has no links;
+    None if there is no file), to put it back if the set cannot be published. An OSError
+    if neither can be made: then nothing is renamed."""
     if not path.exists():
         return None
     backup = path.with_name(f".{path.name}.{os.getpid()}.old.tmp")
+    _unlink(backup)
     try:
-        backup.unlink(missing_ok=True)
         os.link(path, backup)
     except OSError:
-        return None
+        try:
+            shutil.copy2(path, backup)
+        except BaseException:
+            _unlink(backup)
+            raise
     return backup
 
 
@@ -223,9 +233,27 @@ def _undo(done: list[Path], backups: dict[Path, Path | None]) -> None:
 
 
 def _remove(backups: dict[Path, Path | None]) -> None:
-    for backup in backups.values():
-        if backup is not None:
-            backup.unlink(missing_ok=True)
+    _unlink_all([backup for backup in backups.values() if backup is not None])
+
+
+def _unlink_all(paths: list[Path]) -> None:
+    """Remove temporary files, all of them even if interrupted on the way (then raise)."""
+    interrupted: BaseException | None = None
+    for path in paths:
+        try:
+            _unlink(path)
+        except BaseException as err:
+            interrupted = interrupted or err
+    if interrupted is not None:
+        raise interrupted
+
+
+def _unlink(path: Path) -> None:
+    """Remove a temporary file; one that cannot be removed is not worth an error."""
+    try:
+        path.unlink(missing_ok=True)
+    except OSError:
+        pass
 
 
 @contextmanager
