@@ -185,4 +185,6 @@ def read_toml(path: str | os.PathLike, shown_as: str | None = None, *, expected:
         if not isinstance(err, tomllib.TOMLDecodeError):
             raise error("a whole number of more than 4300 digits", Location(shown)) from None
         raise error(str(err), Location(shown)) from None
+    except RecursionError:  # tomllib reads nested arrays and tables recursively
+        raise error("arrays or tables nested too deeply to read", Location(shown)) from None
     return TomlText(shown, tuple(text.splitlines()), data)

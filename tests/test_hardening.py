@@ -492,3 +492,20 @@ def test_a_5000_digit_integer_in_a_robot_file_or_a_spec_is_one_line(tmp_path, mo
     with pytest.raises(SpecError) as caught:
         load_spec(spec)
     assert str(caught.value) == f"{spec}: a whole number of more than 4300 digits"
+
+
+def test_arrays_nested_too_deeply_in_a_robot_file_or_a_spec_are_one_line(tmp_path, models):
+    from uvcheck.errors import DomainInputError
+    from uvcheck.sweeps.spec import SpecError, load_spec
+    from uvcheck.uv.robot import load_setup
+    robot = tmp_path / "robot.toml"
+    robot.write_text((models / "robot.toml").read_text().replace("strips = 4",
+                                                                 "strips = " + "[" * 5000))
+    with pytest.raises(DomainInputError) as caught:  # tomllib's RecursionError
+        load_setup(robot)
+    assert str(caught.value) == f"{robot}: arrays or tables nested too deeply to read"
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[sweep]\nname = "x"\nmodels = ' + "[{a = " * 3000 + "\n")
+    with pytest.raises(SpecError) as caught:
+        load_spec(spec)
+    assert str(caught.value) == f"{spec}: arrays or tables nested too deeply to read"
