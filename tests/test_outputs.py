@@ -329,3 +329,25 @@ def test_report_kills():
     report = os.environ.get("UVCHECK_FAULT_REPORT")
     if report:
         Path(report).write_text(f"{KILLS['count']}\n")
+
+
+def test_sigterm_while_outputs_are_written_removes_the_temporary_files(tmp_path):
+    """SIGTERM kills without clean-up by default; while outputs are written it raises, the
+    temporary files go, and then the process dies of SIGTERM as it would have."""
+    import signal
+    import subprocess
+    import sys
+    script = ("import os, signal, sys\n"
+              "from pathlib import Path\n"
+              "from uvcheck.files import outputs, write_atomic\n"
+              "folder = Path(sys.argv[1])\n"
+              "with outputs():\n"
+              "    write_atomic(folder / 'a.uvm', 'new\\n')\n"
+              "    os.kill(os.getpid(), signal.SIGTERM)\n"
+              "    write_atomic(folder / 'b.uvm', 'new\\n')\n")
+    (tmp_path / "a.uvm").write_text("old\n")
+    proc = subprocess.run([sys.executable, "-P", "-c", script, str(tmp_path)],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == -signal.SIGTERM, proc.stderr
+    assert (tmp_path / "a.uvm").read_text() == "old\n" and not (tmp_path / "b.uvm").exists()
+    assert stray(tmp_path) == []

@@ -112,7 +112,7 @@ def _signals_as_exceptions() -> Iterator[None]:
             signal.signal(s, handler)
         previous = {}
         signal.raise_signal(caught.signum)
-        raise
+        raise SystemExit(128 + caught.signum) from None  # a handler of its own did not exit
     finally:
         for s, handler in previous.items():
             signal.signal(s, handler)
