@@ -509,3 +509,11 @@ def test_arrays_nested_too_deeply_in_a_robot_file_or_a_spec_are_one_line(tmp_pat
     with pytest.raises(SpecError) as caught:
         load_spec(spec)
     assert str(caught.value) == f"{spec}: arrays or tables nested too deeply to read"
+
+
+def test_a_model_name_too_long_for_the_system_in_a_spec_is_one_line(tmp_path):
+    from uvcheck.sweeps.spec import SpecError, load_spec
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[sweep]\nname = "x"\nmodels = ["' + "m" * 5000 + '.uvm"]\n[check]\n')
+    with pytest.raises(SpecError, match=r"spec\.toml:3:\d+: models: no file matches 'mmm"):
+        load_spec(spec)  # was an OSError (File name too long), exit code 70

@@ -194,7 +194,10 @@ class _Reader:
         full = Path(item) if Path(item).is_absolute() else folder / item
         if glob.has_magic(item):
             return [Path(p) for p in sorted(glob.glob(str(full), recursive=True))]
-        return [full] if full.is_file() else []
+        try:
+            return [full] if full.is_file() else []
+        except OSError:  # a name the system cannot even look up (too long, ...): no file
+            return []
 
     def variants(self, value) -> tuple[str | None, ...]:
         from uvcheck.compiler.variants import Variant
