@@ -517,3 +517,15 @@ def test_a_model_name_too_long_for_the_system_in_a_spec_is_one_line(tmp_path):
     spec.write_text('[sweep]\nname = "x"\nmodels = ["' + "m" * 5000 + '.uvm"]\n[check]\n')
     with pytest.raises(SpecError, match=r"spec\.toml:3:\d+: models: no file matches 'mmm"):
         load_spec(spec)  # was an OSError (File name too long), exit code 70
+
+
+def test_a_huge_glob_in_a_spec_is_no_match_at_once(tmp_path):
+    import time
+
+    from uvcheck.sweeps.spec import SpecError, load_spec
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[sweep]\nname = "x"\nmodels = ["' + "[" * 100_000 + '"]\n[check]\n')
+    start = time.monotonic()
+    with pytest.raises(SpecError, match=r"models: no file matches '\[\[\["):
+        load_spec(spec)  # glob took minutes over such a pattern
+    assert time.monotonic() - start < 5

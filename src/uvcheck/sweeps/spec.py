@@ -36,6 +36,9 @@ _KEYS = {
 }
 
 
+_PATH_MAX = 4096  # the longest path Linux looks up
+
+
 class SpecError(UsageError):
     """A sweep spec that cannot be run: refused, with its place, before any cell starts."""
 
@@ -192,6 +195,8 @@ class _Reader:
     @staticmethod
     def _matches(folder: Path, item: str) -> list[Path]:
         full = Path(item) if Path(item).is_absolute() else folder / item
+        if len(str(full)) > _PATH_MAX:  # names no file; globbing it could take minutes
+            return []
         if glob.has_magic(item):
             return [Path(p) for p in sorted(glob.glob(str(full), recursive=True))]
         try:
