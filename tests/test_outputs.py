@@ -183,7 +183,7 @@ def test_maps_generate_with_a_plot_draws_the_new_model(tmp_path):
                     "--plot", plot)
     assert result.exit_code == 0, result.output
     assert out.read_text().count("\n  task ") == 3 and plot.read_bytes()[:4] == b"\x89PNG"
-    assert stray(tmp_path) == [] and f"note: {out}: included" in result.stderr
+    assert stray(tmp_path) == [] and ".tmp" not in result.stderr  # notes name the model
 
 
 def test_cleaning_model_with_a_plot_that_cannot_be_written_leaves_no_model(tmp_path):

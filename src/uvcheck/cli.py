@@ -199,16 +199,22 @@ def _layout_option(command):
 @click.option("--exact", is_flag=True, help="Also solve in exact rational arithmetic and print "
               "each value as a fraction (small models only: at most 200,000 reachable "
               "(configuration, time) pairs).")
+@click.option("--curve", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
+              help="Also write each property's optimal value for every time bound 0..T, "
+              "from the same sweep: a .csv table or a .png picture.")
+@click.option("--pareto", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.png",
+              help="Also draw the Pareto front of each multi(...) query with two =? "
+              "objectives.")
 @_layout_option
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
-                  max_memory, show_tour, exact, layout, quiet):
+                  max_memory, show_tour, exact, curve, pareto, layout, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
                        count_states=not no_count, max_memory=max_memory,
                        progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
-                       layout=layout, export=export_prism)
+                       layout=layout, export=export_prism, curve=curve, pareto=pareto)
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if show_tour and not as_json:
@@ -240,6 +246,10 @@ def _as_json(result) -> str:
         "not_applicable": result.not_applicable,
         "timings_seconds": result.timings,
     }
+    if result.verdicts:  # threshold properties: true or false, decided by their values
+        data["verdicts"] = result.verdicts
+    if result.multi:  # multi(...): the front, or the optimum and its policies
+        data["multi"] = {name: _multi_json(answer) for name, answer in result.multi.items()}
     if result.exact_values is not None:  # --exact: fractions as text
         data["exact_values"] = {k: str(v) for k, v in result.exact_values.items()}
     if result.compiled.tour is not None:
@@ -248,9 +258,54 @@ def _as_json(result) -> str:
 
 
 def _json_value(value):
-    if value is None:
+    if value is None or math.isnan(value):
         return None
     return "inf" if math.isinf(value) else value
+
+
+def _multi_json(answer) -> dict:
+    data: dict = {"objectives": [o.text for o in answer.prop.objectives]}
+    if answer.pareto:
+        data["front"] = [[_json_value(v) for v in vertex.values] for vertex in answer.front]
+        return data
+    optimum = answer.optimum
+    data["feasible"] = optimum is not None
+    if optimum is not None:
+        data["values"] = [_json_value(v) for v in optimum.values]
+        data["policies"] = [[_json_value(v) for v in optimum.first.values],
+                            [_json_value(v) for v in optimum.second.values]]
+        data["weight_of_first"] = optimum.weight
+    return data
+
+
+def _multi_line(prop, answer, width: int) -> str:
+    name = f"{prop.name:<{width}}"
+    if answer.pareto:
+        return f"{name}  {'pareto front':>16}   {prop.text}   ({len(answer.front)} vertices)"
+    optimum = answer.optimum
+    if optimum is None:
+        shown = "false" if answer.verdict is not None else "infeasible"
+        return (f"{name}  {shown:>16}   {prop.text}   (no policy meets "
+                f"{prop.objectives[1].text})")
+    how = ("one deterministic policy" if optimum.weight in (0.0, 1.0)
+           or optimum.first is optimum.second else
+           f"mixes two deterministic policies, weights {optimum.weight:.6g} and "
+           f"{1 - optimum.weight:.6g}")
+    if answer.verdict is not None:
+        verdict = "true" if answer.verdict else "false"
+        return (f"{name}  {verdict:>16}   {prop.text}   (best first objective "
+                f"{_format_value(optimum.values[0])}; {how})")
+    return f"{name}  {_format_value(optimum.values[0]):>16}   {prop.text}   ({how})"
+
+
+def _pareto_table(prop, answer) -> list[str]:
+    first, second = (o.text for o in prop.objectives)
+    width = max(len(first), 16)
+    lines = [f"pareto front of {prop.name} (between vertices, the front mixes its two "
+             "neighbours' policies):", f"  {first:>{width}}   {second}"]
+    lines += [f"  {_format_value(a):>{width}}   {_format_value(b)}"
+              for a, b in (v.values for v in answer.front)]
+    return lines
 
 
 def _as_text(result) -> str:
@@ -274,10 +329,22 @@ def _as_text(result) -> str:
             lines.append(f"{prop.name:<{width}}  {'n/a':>16}   {prop.text}   "
                          f"({result.not_applicable[prop.name]})")
             continue
+        if prop.name in result.multi:
+            lines.append(_multi_line(prop, result.multi[prop.name], width))
+            continue
+        if prop.name in result.verdicts:  # the verdict, and the optimum that decided it
+            verdict = "true" if result.verdicts[prop.name] else "false"
+            lines.append(f"{prop.name:<{width}}  {verdict:>16}   {prop.text}   "
+                         f"({prop.kind}{prop.direction} = "
+                         f"{_format_value(result.values[prop.name])})")
+            continue
         lines.append(f"{prop.name:<{width}}  {_format_value(result.values[prop.name]):>16}"
                      f"   {prop.text}")
     for name, value in (result.exact_values or {}).items():
         lines.append(f"exact       {name} = {value}")
+    for prop in result.properties:
+        if prop.name in result.multi and result.multi[prop.name].pareto:
+            lines += _pareto_table(prop, result.multi[prop.name])
     return "\n".join(lines)
 
 
@@ -333,13 +400,15 @@ def _horizon_options(command):
 @click.option("--out", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE", help="Policy file to write: CSV, or JSON for a .json name.")
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
+@click.option("--property", "-p", "prop", metavar="PROP", help="The property whose optimal "
+              "policy to write (default: R{\"reward\"}max=? [ F \"end\" ]).")
 @_layout_option
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable summary on stdout.")
-def policy_command(model, horizon, alpha, variant, out, max_memory, layout, as_json):
+def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                max_memory=max_memory, out=out, layout=layout)
+                                max_memory=max_memory, out=out, layout=layout, prop=prop)
     policy, mission = result.policy, result.mission
     for note in policy.compiled.notes:
         click.echo(note, err=True)
@@ -350,15 +419,38 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, layout, as_j
                                "horizon_steps": result.horizon_steps,
                                "alpha": list(result.alpha.alpha) if result.alpha else None,
                                "value": policy.value, "rows": result.rows,
-                               "out": str(result.path)}, indent=2))
+                               "out": str(result.path), **_mixture_json(policy)}, indent=2))
         return
     click.echo("\n".join([
         f"model       {mission.name}  ({mission.source})",
         f"variant     {policy.variant.name}",
         f"horizon     {result.horizon_seconds:g} s = {result.horizon_steps} steps of "
         f"{mission.time_step:g} s" + _alpha_note(result.alpha),
-        f"value       {_format_value(policy.value)}   R{{\"reward\"}}max=? [ F \"end\" ]",
-        f"policy      {result.rows:,} states reachable under the policy -> {result.path}"]))
+        f"value       {_format_value(policy.value)}   "
+        + (policy.prop.text if policy.prop is not None else 'R{"reward"}max=? [ F "end" ]'),
+        f"policy      {result.rows:,} states reachable under the policy -> {result.path}"]
+        + _mixture_note(policy)))
+
+
+def _mixture_json(policy) -> dict:
+    """`policy --json`: the property, and a mixed policy's weights and components' values."""
+    from uvcheck.compiler.policies import MixedPolicy
+    data: dict = {} if policy.prop is None else {"property": policy.prop.text}
+    if isinstance(policy, MixedPolicy):
+        data["mixture"] = [policy.weight, 1 - policy.weight]
+        data["component_values"] = [policy.first.value, policy.second.value]
+    return data
+
+
+def _mixture_note(policy) -> list[str]:
+    from uvcheck.compiler.policies import MixedPolicy
+    if not isinstance(policy, MixedPolicy):
+        return []
+    first, second = (math.nan if p.value is None else p.value
+                     for p in (policy.first, policy.second))
+    return [f"randomised  policy 1 with probability {policy.weight:.6g} (value "
+            f"{_format_value(first)}), else policy 2 (value {_format_value(second)}), drawn "
+            "once at the start"]
 
 
 @main.command("simulate", epilog=SIMULATE_EXAMPLES)
@@ -385,15 +477,17 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, layout, as_j
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
 @_layout_option
 @click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
+@click.option("--home", is_flag=True, help="Also report how often the mission ended at home "
+              "(stopped at the start node) and the exact probability of that.")
 def simulate_command(model, horizon, alpha, variant, world, policy_file, baseline,
                      target_level, runs, seed, no_exact, histogram, policy_out, max_memory,
-                     layout, as_json):
+                     layout, as_json, home):
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
-                          policy_out=policy_out, histogram=histogram, layout=layout)
+                          policy_out=policy_out, histogram=histogram, layout=layout, home=home)
     for note in report.notes:
         click.echo(note, err=True)
     if as_json:
@@ -424,6 +518,13 @@ def _simulation_text(report) -> str:
     if report.policy_value is not None:
         lines.append(f"policy      {report.policy_value:.4f}   the policy model's own optimal "
                      "value")
+    if report.home is not None:
+        home = report.home
+        line = (f"home        {home['frequency']:.4f} ± {home['standard_error']:.4f} of the "
+                "runs ended at home (stopped at the start node)")
+        if home["exact"] is not None:
+            line += f"; exact {home['exact']:.4f}"
+        lines.append(line)
     lines.append(f"fallbacks   {report.fallbacks} decisions in {report.fallback_runs} runs")
     t = report.timings
     lines.append("time        " + "   ".join(f"{k} {v:.3f} s" for k, v in t.items()))
