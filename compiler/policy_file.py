@@ -23,6 +23,7 @@ from uvcheck.errors import FileAccessError, PolicyFileError, UsageError
 from . import model as m
 from .build import CompiledModel, build
 from .policies import MixedPolicy, Policy
+from .reading import POLICY_LIMIT, read_bytes
 from .spaces import StateSpace
 from .variants import Variant
 
@@ -306,9 +307,12 @@ def load_policy(path: str | Path) -> PolicyFile:
     """Read a policy file written from `policy_text` (CSV, or JSON for a .json name)."""
     path = Path(path)
     try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as err:
-        raise FileAccessError(f"cannot read the policy file {path}: {err.strerror}") from None
+        data = read_bytes(path, expected="a policy file", limit=POLICY_LIMIT)
+    except FileAccessError as err:  # the system's reason as it says it, else the reader's
+        reason = err.__cause__.strerror if isinstance(err.__cause__, OSError) else err.message
+        raise FileAccessError(f"cannot read the policy file {path}: {reason}") from None
+    try:
+        text = data.decode("utf-8")
     except UnicodeDecodeError as err:
         raise PolicyFileError(f"{path}: not UTF-8 text (byte {err.start})") from None
     if format_of(path) == "json":
@@ -324,7 +328,10 @@ def load_policy(path: str | Path) -> PolicyFile:
                 meta[key.strip()] = value.strip()
             elif line.strip():
                 body.append(line)
-        table = list(csv.reader(body))
+        try:
+            table = list(csv.reader(body))
+        except csv.Error as err:  # a field longer than the csv module reads, ...
+            raise PolicyFileError(f"{path}: not a uvcheck policy file (CSV: {err})") from None
         if not table:
             raise PolicyFileError(f"{path}: not a uvcheck policy file (no header)")
         columns, rows = table[0], table[1:]

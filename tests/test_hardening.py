@@ -263,3 +263,269 @@ def test_a_model_with_other_line_endings_gives_the_same_values(tmp_path, newline
     path.write_text(ONE)
     unix = json.loads(invoke(path, "--horizon", "1min", "--json").stdout)
     assert other["values"] == unix["values"] and other["states"] == unix["states"]
+
+
+# ---- the one reader: what is not a regular file, loops, sizes, diamonds ----------------------
+@pytest.fixture
+def no_hang():
+    """Fail a test that blocks (a FIFO opened for reading waits for a writer) within 20 s."""
+    import signal
+
+    def stop(signum, frame):
+        raise TimeoutError("blocked")
+    previous = signal.signal(signal.SIGALRM, stop)
+    signal.alarm(20)
+    yield
+    signal.alarm(0)
+    signal.signal(signal.SIGALRM, previous)
+
+
+def test_a_symlink_loop_as_the_model_or_an_include_is_one_line(tmp_path):
+    (tmp_path / "loop.uvm").symlink_to("loop.uvm")
+    result = invoke(tmp_path / "loop.uvm", "--horizon", "1min")
+    assert (result.exit_code, result.stderr) == (
+        2, f"{tmp_path}/loop.uvm: cannot read: Too many levels of symbolic links\n")
+    model = tmp_path / "m.uvm"
+    model.write_text('include "loop.uvm";\n' + ONE)
+    result = invoke(model, "--horizon", "1min")
+    assert (result.exit_code, result.stderr) == (
+        2, f"{model}:1:1: cannot include 'loop.uvm': cannot read: Too many levels of symbolic "
+           "links\n")
+
+
+@pytest.mark.parametrize("include", [False, True])
+def test_a_fifo_as_the_model_or_an_include_does_not_block(tmp_path, no_hang, include):
+    import os
+    os.mkfifo(tmp_path / "pipe.uvm")
+    model = tmp_path / "m.uvm"
+    model.write_text('include "pipe.uvm";\n' + ONE)
+    result = invoke(model if include else tmp_path / "pipe.uvm", "--horizon", "1min")
+    expected = (f"{model}:1:1: cannot include 'pipe.uvm': " if include
+                else f"{tmp_path}/pipe.uvm: ")
+    assert (result.exit_code, result.stderr) == (
+        2, expected + "is a named pipe (FIFO), expected a .uvm file\n")
+
+
+@pytest.mark.parametrize("kind", ["model", "policy"])
+def test_dev_zero_is_not_read(tmp_path, no_hang, kind):
+    (tmp_path / "zero").symlink_to("/dev/zero")
+    model = tmp_path / "m.uvm"
+    model.write_text(ONE)
+    if kind == "model":
+        result = invoke(tmp_path / "zero", "--horizon", "1min")
+        assert result.stderr == f"{tmp_path}/zero: is a character device, expected a .uvm file\n"
+    else:
+        result = invoke("simulate", model, "--policy", tmp_path / "zero", "--runs", "5")
+        assert result.stderr == (f"uvcheck: error: cannot read the policy file {tmp_path}/zero: "
+                                 "is a character device, expected a policy file\n")
+    assert result.exit_code == 2
+
+
+def test_a_directory_named_as_an_include_is_reported_as_a_directory(tmp_path):
+    (tmp_path / "lib").mkdir()
+    model = tmp_path / "m.uvm"
+    model.write_text('include "lib";\n' + ONE)
+    result = invoke(model, "--horizon", "1min")
+    assert result.stderr == (f"{model}:1:1: cannot include 'lib': is a directory, expected a "
+                             ".uvm file\n")
+
+
+def test_a_model_over_the_size_limit_is_refused_before_it_is_read(tmp_path):
+    import time
+    path = tmp_path / "m.uvm"
+    with open(path, "wb") as f:  # 50 MB, sparse: the limit is checked before reading
+        f.truncate(50_000_000)
+    start = time.monotonic()
+    result = invoke(path, "--horizon", "1min")
+    assert result.stderr == f"{path}: is larger than 10 MB, the limit for a .uvm file\n"
+    assert time.monotonic() - start < 5
+
+
+def _diamond(folder, depth, declare=True):
+    """b0.uvm includes b1.uvm twice, ... b{depth-1}.uvm includes b{depth}.uvm twice."""
+    for k in range(depth):
+        own = f"const X{k} = 1;\n" if declare else ""
+        (folder / f"b{k}.uvm").write_text(f'include "b{k + 1}.uvm";\n' * 2 + own)
+    (folder / f"b{depth}.uvm").write_text("// the bottom of the diamond\n")
+    model = folder / "m.uvm"
+    model.write_text('include "b0.uvm";\n' + ONE)
+    return model
+
+
+def test_an_include_diamond_30_deep_is_parsed_once_per_file(tmp_path):
+    import time
+    model = _diamond(tmp_path, 30)
+    start = time.monotonic()
+    result = invoke(model, "--horizon", "1min")
+    assert time.monotonic() - start < 5
+    assert result.exit_code == 2 and result.stderr == (
+        f"{tmp_path}/b13.uvm:2:1: the includes make more than 10 MB of model text, the limit "
+        "for a .uvm file (a file included many times over?)\n")
+
+
+def test_a_diamond_that_fits_gives_todays_declarations_and_errors(tmp_path):
+    from uvcheck.compiler.parser import parse_file
+    model = _diamond(tmp_path, 10, declare=False)
+    program = parse_file(model)
+    assert len(program.declarations) == len(parse_file(tmp_path / "m.uvm").declarations)
+    (tmp_path / "b10.uvm").write_text("const Z = 1;\n")
+    assert len(parse_file(model).declarations) == 2**10 + len(program.declarations)
+    result = invoke(model, "--horizon", "1min")  # each copy of Z is declared again
+    assert result.stderr == (f"{tmp_path}/b10.uvm:1:7: duplicate constant 'Z' (first declared "
+                             f"at {tmp_path}/b10.uvm:1:7)\n")
+
+
+def test_a_parse_runs_without_the_cycle_collector_and_restores_it(monkeypatch):
+    """Millions of tokens and nodes: the collector would rescan them for nothing (a 10 MB
+    model parsed in 41 s of CPU with it, 26 s without)."""
+    import gc
+
+    from uvcheck.compiler import parser
+    seen = []
+    real = parser._lark()
+
+    class Spy:
+        def parse(self, text, start):
+            seen.append(gc.isenabled())
+            return real.parse(text, start=start)
+    monkeypatch.setattr(parser, "_lark", lambda: Spy())
+    assert gc.isenabled()
+    parser.parse_text("const A = 1;")
+    with pytest.raises(parser.ModelError):
+        parser.parse_text("const A = " + "-" * 300 + "1;")  # nested too deeply
+    assert seen == [False, False] and gc.isenabled()
+
+
+# ---- the memory budget: the machine's, the process's and the cgroup's limits ---------------
+def _fake_system(root, meminfo_kb=64 << 20, cgroup="0::/job\n", files=None):
+    """A /proc and /sys/fs/cgroup of a machine with `meminfo_kb` available."""
+    proc, cgroups = root / "proc", root / "cgroup"
+    (proc / "self").mkdir(parents=True)
+    (proc / "meminfo").write_text(f"MemTotal: {meminfo_kb * 2} kB\nMemAvailable: "
+                                  f"{meminfo_kb} kB\n")
+    (proc / "self" / "status").write_text("Name: python\nVmSize:  1048576 kB\n")
+    (proc / "self" / "cgroup").write_text(cgroup)
+    for name, text in (files or {}).items():
+        (cgroups / name).parent.mkdir(parents=True, exist_ok=True)
+        (cgroups / name).write_text(text)
+    return proc, cgroups
+
+
+@pytest.mark.parametrize("cgroup, files, room", [
+    # v2: the job's limit of 2 GiB, 0.5 GiB used of which 0.25 GiB page cache
+    ("0::/job\n", {"job/memory.max": f"{2 << 30}\n", "job/memory.current": f"{1 << 29}\n",
+                   "job/memory.stat": f"anon 1\ninactive_file {1 << 28}\n"},
+     (2 << 30) - (1 << 29) + (1 << 28)),
+    # v2: no limit on the job, 1 GiB on its parent (a container), nothing used
+    ("0::/box/job\n", {"box/memory.max": f"{1 << 30}\n", "box/memory.current": "0\n",
+                       "box/job/memory.max": "max\n", "box/job/memory.current": "0\n"}, 1 << 30),
+    # v1, inside a container: the cgroup's own path is not mounted, its files are at the top
+    ("4:memory:/outside/job\n0::/\n", {"memory/memory.limit_in_bytes": f"{3 << 30}\n",
+                                       "memory/memory.usage_in_bytes": f"{1 << 30}\n"},
+     2 << 30),
+    # v1 without a limit: the machine's MemAvailable
+    ("4:memory:/\n", {"memory/memory.limit_in_bytes": "9223372036854771712\n",
+                      "memory/memory.usage_in_bytes": "5\n"}, 64 << 30),
+])
+def test_the_budget_is_the_room_under_the_cgroups_limit(tmp_path, monkeypatch, cgroup, files,
+                                                         room):
+    from uvcheck.compiler import memory
+    proc, cgroups = _fake_system(tmp_path, cgroup=cgroup, files=files)
+    monkeypatch.setattr(memory, "_PROC", proc)
+    monkeypatch.setattr(memory, "_CGROUP", cgroups)
+    assert memory.available_bytes() == room
+    assert memory.default_budget() == int(room * 0.7)
+
+
+def test_the_budget_is_the_room_under_ulimit_v(tmp_path, monkeypatch):
+    import resource
+
+    from uvcheck.compiler import memory
+    proc, cgroups = _fake_system(tmp_path)
+    monkeypatch.setattr(memory, "_PROC", proc)
+    monkeypatch.setattr(memory, "_CGROUP", cgroups)
+    monkeypatch.setattr(resource, "getrlimit", lambda kind: (
+        (4 << 30, resource.RLIM_INFINITY) if kind == resource.RLIMIT_AS else (-1, -1)))
+    assert memory.available_bytes() == (4 << 30) - (1 << 30)  # less the 1 GiB VmSize in use
+
+
+def test_the_guard_stops_a_job_that_the_cgroup_would_kill(tmp_path, monkeypatch, models):
+    from uvcheck.compiler import memory
+    proc, cgroups = _fake_system(tmp_path, files={"job/memory.max": f"{100 << 20}\n",
+                                                  "job/memory.current": "0\n"})
+    monkeypatch.setattr(memory, "_PROC", proc)
+    monkeypatch.setattr(memory, "_CGROUP", cgroups)
+    result = invoke(models / "uv_tiny.uvm", "--horizon", "10min")
+    assert result.exit_code == 2 and result.stderr.startswith("uvcheck: error: I-AD-FN at ")
+    assert "more than the memory budget of 73 MB (--max-memory)" in result.stderr
+
+
+# ---- uv generate: a robot file of the wrong form is one line at its value -------------------
+@pytest.mark.parametrize("old, new, message", [
+    ("power_w = 8.0", "power_w = inf", ":11:11: [lamp] power_w must be a finite number, not inf"),
+    ("strips = 4", 'strips = "four"', ":16:10: [panel] strips must be a whole number, not 'four'"),
+])
+def test_uv_generate_names_the_robot_files_line(tmp_path, models, old, new, message):
+    robot = tmp_path / "robot.toml"
+    robot.write_text((models / "robot.toml").read_text().replace(old, new))
+    out = tmp_path / "out.uvm"
+    result = invoke("uv", "generate", "--robot", robot, "--amcl", models / "amcl_samples.csv",
+                    "--map", models / "uv_tiny.uvm", "--out", out, "--samples", "20")
+    assert (result.exit_code, result.stdout) == (2, "")
+    assert result.stderr == f"{robot}{message}\n"
+    assert not out.exists()
+
+
+# ---- found by tests/test_fuzz_inputs.py -------------------------------------------------------
+def test_a_5000_digit_integer_in_a_robot_file_or_a_spec_is_one_line(tmp_path, models):
+    from uvcheck.errors import DomainInputError
+    from uvcheck.sweeps.spec import SpecError, load_spec
+    from uvcheck.uv.robot import load_setup
+    robot = tmp_path / "robot.toml"
+    robot.write_text((models / "robot.toml").read_text().replace("strips = 4",
+                                                                 "strips = " + "9" * 5000))
+    with pytest.raises(DomainInputError) as caught:  # tomllib's ValueError, not a decode error
+        load_setup(robot)
+    assert str(caught.value) == f"{robot}: a whole number of more than 4300 digits"
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[sweep]\nname = "x"\nmodels = []\nruns = ' + "9" * 5000 + "\n")
+    with pytest.raises(SpecError) as caught:
+        load_spec(spec)
+    assert str(caught.value) == f"{spec}: a whole number of more than 4300 digits"
+
+
+def test_arrays_nested_too_deeply_in_a_robot_file_or_a_spec_are_one_line(tmp_path, models):
+    from uvcheck.errors import DomainInputError
+    from uvcheck.sweeps.spec import SpecError, load_spec
+    from uvcheck.uv.robot import load_setup
+    robot = tmp_path / "robot.toml"
+    robot.write_text((models / "robot.toml").read_text().replace("strips = 4",
+                                                                 "strips = " + "[" * 5000))
+    with pytest.raises(DomainInputError) as caught:  # tomllib's RecursionError
+        load_setup(robot)
+    assert str(caught.value) == f"{robot}: arrays or tables nested too deeply to read"
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[sweep]\nname = "x"\nmodels = ' + "[{a = " * 3000 + "\n")
+    with pytest.raises(SpecError) as caught:
+        load_spec(spec)
+    assert str(caught.value) == f"{spec}: arrays or tables nested too deeply to read"
+
+
+def test_a_model_name_too_long_for_the_system_in_a_spec_is_one_line(tmp_path):
+    from uvcheck.sweeps.spec import SpecError, load_spec
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[sweep]\nname = "x"\nmodels = ["' + "m" * 5000 + '.uvm"]\n[check]\n')
+    with pytest.raises(SpecError, match=r"spec\.toml:3:\d+: models: no file matches 'mmm"):
+        load_spec(spec)  # was an OSError (File name too long), exit code 70
+
+
+def test_a_huge_glob_in_a_spec_is_no_match_at_once(tmp_path):
+    import time
+
+    from uvcheck.sweeps.spec import SpecError, load_spec
+    spec = tmp_path / "spec.toml"
+    spec.write_text('[sweep]\nname = "x"\nmodels = ["' + "[" * 100_000 + '"]\n[check]\n')
+    start = time.monotonic()
+    with pytest.raises(SpecError, match=r"models: no file matches '\[\[\["):
+        load_spec(spec)  # glob took minutes over such a pattern
+    assert time.monotonic() - start < 5

@@ -19,12 +19,12 @@ from __future__ import annotations
 
 import glob
 import re
-import tomllib
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import NoReturn
 
-from uvcheck.errors import Location, UsageError, UvcheckError
+from uvcheck.compiler.reading import SETTINGS_LIMIT, read_toml
+from uvcheck.errors import FileAccessError, Location, UsageError, UvcheckError
 from uvcheck.shipped import models_folder
 
 BASELINE = "baseline"
@@ -35,7 +35,9 @@ _KEYS = {
     "check": {"properties", "count_states"},
     "simulate": {"runs", "seeds", "world", "exact", "streams", "keep_rewards"},
 }
-_TOML_PLACE = re.compile(r"^(?P<message>.*) \(at line (?P<line>\d+), column (?P<column>\d+)\)$")
+
+
+_PATH_MAX = 4096  # the longest path Linux looks up
 
 
 class SpecError(UsageError):
@@ -97,20 +99,12 @@ def load_spec(path: str | Path) -> SweepSpec:
     """Read and check a sweep spec (raises SpecError with file:line:column)."""
     path = Path(path)
     try:
-        text = path.read_bytes().decode("utf-8-sig")
-    except FileNotFoundError:
-        raise SpecError(f"{path}: no such file") from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise SpecError(f"{path}: cannot read: {getattr(err, 'strerror', None) or err}") \
-            from None
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as err:
-        match = _TOML_PLACE.match(str(err))
-        if match:
-            raise SpecError(match["message"], Location(str(path), int(match["line"]),
-                                                       int(match["column"]))) from None
-        raise SpecError(str(err), Location(str(path))) from None
+        toml = read_toml(path, expected="a sweep spec (.toml)", limit=SETTINGS_LIMIT,
+                         error=SpecError)
+    except FileAccessError as err:  # no such file, not a regular file, too large, not UTF-8
+        raise (SpecError(err.message, err.pos) if getattr(err.pos, "line", None)
+               else SpecError(f"{path}: {err.message}")) from None
+    text, data = "\n".join(toml.lines), toml.data
     return _Reader(path, text, data).spec()
 
 
@@ -204,9 +198,14 @@ class _Reader:
     @staticmethod
     def _matches(folder: Path, item: str) -> list[Path]:
         full = Path(item) if Path(item).is_absolute() else folder / item
+        if len(str(full)) > _PATH_MAX:  # names no file; globbing it could take minutes
+            return []
         if glob.has_magic(item):
             return [Path(p) for p in sorted(glob.glob(str(full), recursive=True))]
-        return [full] if full.is_file() else []
+        try:
+            return [full] if full.is_file() else []
+        except OSError:  # a name the system cannot even look up (too long, ...): no file
+            return []
 
     def variants(self, value) -> tuple[str | None, ...]:
         from uvcheck.compiler.variants import Variant

@@ -20,9 +20,7 @@ import math
 
 import numpy as np
 
-from uvcheck.errors import DomainInputError
-
-from .robot import Lamp, Shelf, UVSetup, shelf_cells, source_axis, source_positions
+from .robot import Lamp, Shelf, UVSetup, shelf_cells, source_axis, source_positions, validate
 
 # Bounds the (poses x sources x cells) temporaries to a few tens of MB.
 _PAIRS_PER_CHUNK = 1_000_000
@@ -87,13 +85,7 @@ def check_smoothing(setup: UVSetup, source: str = "robot file") -> None:
     Traceback (most recent call last):
     uvcheck.errors.DomainInputError: robot file: cone_edge_deg must be >= 0 and keep the cone inside 0..90 degrees (half-angle +- edge/2)
     """  # noqa: E501 - a doctest's expected message is one line
-    lamp, n = setup.lamp, setup.shelf.samples_per_cell
-    half, edge = lamp.cone_half_angle_deg, lamp.cone_edge_deg
-    if not (edge >= 0 and half - edge / 2 >= 0 and half + edge / 2 <= 90):
-        raise DomainInputError(f"{source}: cone_edge_deg must be >= 0 and keep the cone inside "
-                               "0..90 degrees (half-angle +- edge/2)")
-    if not (isinstance(n, int) and n >= 1):
-        raise DomainInputError(f"{source}: samples_per_cell must be a whole number >= 1")
+    validate(setup, source)
 
 
 def cell_points(shelf: Shelf, distance_m: float) -> np.ndarray:
