@@ -537,26 +537,12 @@ def _linear_in_the_run(prop: m.Property) -> bool:
 
 
 def _only_end_atoms(formula: m.Formula) -> bool:
-    if isinstance(formula, (m.End, m.Home, m.Const)):
-        return True
-    if isinstance(formula, m.Not):
-        return _only_end_atoms(formula.operand)
-    if isinstance(formula, (m.And, m.Or)):
-        return _only_end_atoms(formula.left) and _only_end_atoms(formula.right)
-    return False
+    return all(isinstance(a, (m.End, m.Home, m.Const)) for a in m.atoms(formula))
 
 
 def holds_before_the_end(formula: m.Formula) -> bool:
     """Truth, before the end, of a formula of "end", "home" and constants (both false)."""
-    if isinstance(formula, m.Const):
-        return formula.value
-    if isinstance(formula, m.Not):
-        return not holds_before_the_end(formula.operand)
-    if isinstance(formula, m.And):
-        return holds_before_the_end(formula.left) and holds_before_the_end(formula.right)
-    if isinstance(formula, m.Or):
-        return holds_before_the_end(formula.left) or holds_before_the_end(formula.right)
-    return False
+    return m.evaluate(formula, lambda atom: isinstance(atom, m.Const) and atom.value)
 
 
 def _check_operator(prop: ast.PropertyAst) -> None:
@@ -622,14 +608,6 @@ MAX_FORMULA_DEPTH = 200  # operators and label uses inside each other, labels wr
 MAX_FORMULA_SIZE = 10_000  # atoms and operators of a formula, labels written out
 
 
-def _parts(formula: m.Formula) -> tuple:
-    if isinstance(formula, m.Not):
-        return (formula.operand,)
-    if isinstance(formula, (m.And, m.Or)):
-        return (formula.left, formula.right)
-    return ()
-
-
 class _FormulaResolver:
     """Boolean AST → `model.Formula` with nodes, levels and difficulties as indices.
 
@@ -656,12 +634,12 @@ class _FormulaResolver:
             if id(top) in self.shape:
                 stack.pop()
                 continue
-            todo = [p for p in _parts(top) if id(p) not in self.shape]
+            todo = [p for p in m.operands(top) if id(p) not in self.shape]
             if todo:
                 stack.extend(todo)
                 continue
             stack.pop()
-            shapes = [self.shape[id(p)] for p in _parts(top)]
+            shapes = [self.shape[id(p)] for p in m.operands(top)]
             self.shape[id(top)] = (1 + max((d for d, _ in shapes), default=0),
                                    1 + sum(n for _, n in shapes))
         return self.shape[id(formula)]

@@ -14,30 +14,14 @@ from .errors import ModelError
 def holds_at_end(formula: m.Formula, home: bool = False) -> bool:
     """Truth in an end state, where the robot is nowhere: every atom but "end" (and, in the
     end state of a mission that stopped at its start node, `home`) is false."""
-    if isinstance(formula, m.End):
-        return True
-    if isinstance(formula, m.Home):
-        return home
-    if isinstance(formula, m.Const):
-        return formula.value
-    if isinstance(formula, m.Not):
-        return not holds_at_end(formula.operand, home)
-    if isinstance(formula, m.And):
-        return holds_at_end(formula.left, home) and holds_at_end(formula.right, home)
-    if isinstance(formula, m.Or):
-        return holds_at_end(formula.left, home) or holds_at_end(formula.right, home)
-    return False
+    return m.evaluate(formula, lambda atom: isinstance(atom, m.End)
+                      or (home and isinstance(atom, m.Home))
+                      or (isinstance(atom, m.Const) and atom.value))
 
 
 def uses_home(formula: m.Formula | None) -> bool:
     """Whether `formula` mentions the built-in label "home"."""
-    if isinstance(formula, m.Home):
-        return True
-    if isinstance(formula, m.Not):
-        return uses_home(formula.operand)
-    if isinstance(formula, (m.And, m.Or)):
-        return uses_home(formula.left) or uses_home(formula.right)
-    return False
+    return formula is not None and any(isinstance(a, m.Home) for a in m.atoms(formula))
 
 
 def property_uses_home(prop: m.Property) -> bool:
@@ -56,13 +40,7 @@ def with_home_end(size, properties):
 
 
 def _uses_time(formula: m.Formula) -> bool:
-    if isinstance(formula, m.TimeAtom):
-        return True
-    if isinstance(formula, m.Not):
-        return _uses_time(formula.operand)
-    if isinstance(formula, (m.And, m.Or)):
-        return _uses_time(formula.left) or _uses_time(formula.right)
-    return False
+    return any(isinstance(a, m.TimeAtom) for a in m.atoms(formula))
 
 
 def config_mask(formula: m.Formula, factors: dict[str, np.ndarray], seconds: float,

@@ -3,6 +3,7 @@ in seconds. Built by `checker.check_program`; consumed by the state-space builde
 from __future__ import annotations
 
 import math
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import TYPE_CHECKING
@@ -163,6 +164,46 @@ class Or:
 
 
 Formula = Const | End | Home | AtNode | LevelAtom | DifficultyAtom | TimeAtom | Not | And | Or
+
+
+def operands(formula: Formula) -> tuple[Formula, ...]:
+    """The formulas `formula` is made of: one for Not, two for And and Or, none for an atom."""
+    if isinstance(formula, Not):
+        return (formula.operand,)
+    if isinstance(formula, (And, Or)):
+        return (formula.left, formula.right)
+    return ()
+
+
+def atoms(formula: Formula) -> Iterator[Formula]:
+    """The atoms of `formula`, left to right (a label used twice gives its atoms twice).
+
+    >>> [type(a).__name__ for a in atoms(Or(Not(End()), And(Home(), Const(True))))]
+    ['End', 'Home', 'Const']
+    """
+    todo = [formula]
+    while todo:
+        part = todo.pop()
+        inner = operands(part)
+        if inner:
+            todo.extend(reversed(inner))
+        else:
+            yield part
+
+
+def evaluate(formula: Formula, truth: Callable[[Formula], bool]) -> bool:
+    """The truth of `formula` when each atom `a` has truth `truth(a)`.
+
+    >>> evaluate(Or(Not(End()), Home()), lambda atom: isinstance(atom, End))
+    False
+    """
+    if isinstance(formula, Not):
+        return not evaluate(formula.operand, truth)
+    if isinstance(formula, And):
+        return evaluate(formula.left, truth) and evaluate(formula.right, truth)
+    if isinstance(formula, Or):
+        return evaluate(formula.left, truth) or evaluate(formula.right, truth)
+    return truth(formula)
 
 
 @dataclass(frozen=True)

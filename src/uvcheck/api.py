@@ -29,6 +29,7 @@ from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution, solve
 from uvcheck.errors import BudgetError, ModelError, UsageError
+from uvcheck.figures import png_bytes
 from uvcheck.files import outputs, write_atomic, writing
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alpha is used
@@ -311,7 +312,6 @@ def _check_pareto(path: str | Path, properties) -> None:
 def pareto_png(result: CheckResult) -> bytes:
     """The Pareto fronts of `result`'s multi-objective properties, one panel each: the
     vertices (deterministic policies) and the segments between them (their mixtures)."""
-    import io
 
     import matplotlib
     matplotlib.use("Agg")
@@ -327,10 +327,7 @@ def pareto_png(result: CheckResult) -> bytes:
         ax.set_ylabel(answer.prop.objectives[1].text)
         ax.set_title(f"{result.mission.name}: Pareto front, {len(xs)} vertices", fontsize=10)
         ax.grid(alpha=0.3)
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return buffer.getvalue()
+    return png_bytes(fig, dpi=110, bbox_inches="tight")
 
 
 _CURVE_FORMATS = (".csv", ".png")
@@ -369,7 +366,6 @@ def write_curve(path: str | Path, result: CheckResult) -> Path:
 
 def _curve_png(seconds, curves: dict, title: str) -> bytes:
     """Value against the time bound, one line per property (infinite values left out)."""
-    import io
 
     import matplotlib
     matplotlib.use("Agg")
@@ -384,10 +380,7 @@ def _curve_png(seconds, curves: dict, title: str) -> bytes:
     ax.set_ylabel("optimal value")
     ax.set_title(f"{title}: value against the time bound", fontsize=10)
     ax.legend(fontsize=8)
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=110, bbox_inches="tight")
-    plt.close(fig)
-    return buffer.getvalue()
+    return png_bytes(fig, dpi=110, bbox_inches="tight")
 
 
 def _csv_field(text: str) -> str:

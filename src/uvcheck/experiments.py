@@ -28,6 +28,7 @@ import numpy as np
 
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.errors import BudgetError, ModelError, UsageError
+from uvcheck.figures import png_bytes
 from uvcheck.files import write_atomic, writing
 from uvcheck.shipped import shipped_model
 
@@ -424,9 +425,8 @@ def table1_csv(result: Table1) -> str:
 
 
 def _png(figure) -> bytes:
-    buffer = io.BytesIO()
-    figure.savefig(buffer, format="png", dpi=120, bbox_inches="tight")
-    return buffer.getvalue()
+    """The experiments' figures: 120 dpi, cropped to what is drawn."""
+    return png_bytes(figure, dpi=120, bbox_inches="tight")
 
 
 def table1_png(result: Table1) -> bytes:
@@ -458,9 +458,7 @@ def table1_png(result: Table1) -> bytes:
             ax.set_ylabel("total reward (mean ± std)")
             ax.legend(title="map", fontsize=8)
     fig.suptitle(f"Table I: {result.runs} executions per bar in the I-AD-FN world", fontsize=11)
-    data = _png(fig)
-    plt.close(fig)
-    return data
+    return _png(fig)
 
 
 def write_table1(result: Table1, out_dir: str | Path) -> tuple[Path, Path]:
@@ -499,6 +497,4 @@ def histogram_png(report) -> bytes:
     ax.set_title(f"{report.mission.name}: {report.controller} in {report.world}, "
                  f"{report.horizon_seconds:g} s, {s['runs']} runs", fontsize=10)
     ax.legend(fontsize=8)
-    data = _png(fig)
-    plt.close(fig)
-    return data
+    return _png(fig)

@@ -304,9 +304,7 @@ def larger_maps_png(result: LargerMaps) -> bytes:
             ax.legend(fontsize=8)
     fig.suptitle("Free navigation against the fixed tour on larger maps (cells within the "
                  "memory budget)", fontsize=11)
-    data = _png(fig)
-    plt.close(fig)
-    return data
+    return _png(fig)
 
 
 def write_larger_maps(result: LargerMaps, out_dir: str | Path) -> tuple[Path, Path]:

@@ -1,13 +1,13 @@
 """Pictures of the cleaning domain: the archetypes (our Fig. 2) and the step durations."""
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from uvcheck.figures import png_bytes
 from uvcheck.files import write_atomic
 
 from .archetypes import ARCHETYPES, DIRTINESS
@@ -52,6 +52,4 @@ def plot_domain(out: str | Path) -> Path:
     key.legend(*ax.get_legend_handles_labels(), title="dirtiness", loc="center", frameon=False)
     fig.suptitle("Cleaning domain: dirtiness archetypes (top), step durations by dirtiness "
                  "(bottom)", fontsize=11)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight", pad_inches=0.15)
-    return write_atomic(out, buf.getvalue())
+    return write_atomic(out, png_bytes(fig, bbox_inches="tight", pad_inches=0.15))

@@ -7,7 +7,6 @@ another; labels near the right or top edge are written towards the inside.
 """
 from __future__ import annotations
 
-import io
 from pathlib import Path
 
 import numpy as np
@@ -17,6 +16,7 @@ from matplotlib.figure import Figure
 from mpl_toolkits.axes_grid1 import make_axes_locatable
 
 from uvcheck.errors import MapError
+from uvcheck.figures import png_bytes
 from uvcheck.files import write_atomic
 
 from .model import TopoMap
@@ -38,9 +38,7 @@ def plot_map(m: TopoMap, out: str | Path, *, difficulty: dict[str, float] | None
     '.png'
     """
     fig = map_figure(m, difficulty=difficulty, levels=levels, tour=tour, title=title)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", bbox_inches="tight", pad_inches=0.15)
-    return write_atomic(out, buf.getvalue())
+    return write_atomic(out, png_bytes(fig, bbox_inches="tight", pad_inches=0.15))
 
 
 def map_figure(m: TopoMap, *, difficulty: dict[str, float] | None = None,

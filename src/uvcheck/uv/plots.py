@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -15,6 +14,7 @@ import numpy as np  # noqa: E402
 import numpy.typing as npt  # noqa: E402
 from matplotlib.patches import Circle, Rectangle  # noqa: E402
 
+from uvcheck.figures import png_bytes  # noqa: E402
 from uvcheck.files import write_atomic  # noqa: E402
 
 from .durations import LEVEL1_DOSE, DurationDistribution  # noqa: E402
@@ -25,10 +25,7 @@ from .robot import UVSetup, shelf_cells, source_positions  # noqa: E402
 def _save(fig, path: Path) -> Path:
     """Write the figure as a PNG atomically (never a half-written picture in place of the
     old one), with the other outputs of the command if they are written together."""
-    buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=110)
-    plt.close(fig)
-    return write_atomic(path, buffer.getvalue())
+    return write_atomic(path, png_bytes(fig, dpi=110))
 
 
 def _shelf_panel(ax, setup: UVSetup, norm: float):
