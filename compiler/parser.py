@@ -88,13 +88,13 @@ def _pos_of(file: str, meta) -> ast.Pos:
 
 def _binop(op: str):
     """The `_ToAst` callback of a binary operator rule (`add`, `sub`, ...)."""
-    @v_args(meta=True)
     def build(self, meta, children):
         left, right = children
         return ast.BinOp(op, left, right, self._p(meta))
     return build
 
 
+@v_args(meta=True)  # every callback takes (meta, children): the AST keeps positions
 class _ToAst(Transformer):
     """Parse tree → AST dataclasses; every node keeps its source position."""
 
@@ -112,170 +112,137 @@ class _ToAst(Transformer):
         return ast.Pos(self.file, token.line, token.column)
 
     # ---- expressions
-    @v_args(meta=True)
     def number(self, meta, children):
         (token,) = children
         return ast.Number(float(token), self._tok(token))
 
-    @v_args(meta=True)
     def const_ref(self, meta, children):
         (token,) = children
         return ast.ConstRef(str(token), self._tok(token))
 
     add, sub, mul, div = _binop("+"), _binop("-"), _binop("*"), _binop("/")
 
-    @v_args(meta=True)
     def neg(self, meta, children):
         return ast.Neg(children[0], self._p(meta))
 
-    @v_args(meta=True)
     def duration(self, meta, children):
         amount, unit = children
         return ast.Duration(amount, str(unit), self._p(meta))
 
     # ---- distributions
-    @v_args(meta=True)
     def duration_outcome(self, meta, children):
         value, prob = children
         return ast.Outcome(value, prob, self._p(meta))
 
-    @v_args(meta=True)
     def name_outcome(self, meta, children):
         name, prob = children
         return ast.Outcome(str(name), prob, self._p(meta))
 
-    @v_args(meta=True)
     def categorical(self, meta, children):
         return ast.Categorical(tuple(children), self._p(meta))
 
-    @v_args(meta=True)
     def point_dist(self, meta, children):
         return ast.PointDist(children[0], self._p(meta))
 
-    @v_args(meta=True)
     def dist_ref(self, meta, children):
         (token,) = children
         return ast.DistRef(str(token), self._tok(token))
 
     # ---- declarations
-    @v_args(meta=True)
     def model_setting(self, meta, children):
         key, value = children
         return (str(key), value, self._tok(key))
 
-    @v_args(meta=True)
     def model_decl(self, meta, children):
         name, *settings = children
         return ast.ModelDecl(_unquote(name), tuple(settings), self._p(meta))
 
-    @v_args(meta=True)
     def include_decl(self, meta, children):
         return ("include", _unquote(children[0]), self._p(meta))
 
-    @v_args(meta=True)
     def const_decl(self, meta, children):
         name, value = children
         return ast.ConstDecl(str(name), value, self._tok(name))
 
-    @v_args(meta=True)
     def difficulty_decl(self, meta, children):
         name, *levels = children
         return ast.DifficultyDecl(str(name), tuple((str(t), self._tok(t)) for t in levels),
                                   self._p(meta))
 
-    @v_args(meta=True)
     def per_difficulty(self, meta, children):
         name, dist = children
         return ast.PerDifficulty(str(name), dist, self._tok(name))
 
-    @v_args(meta=True)
     def level_decl(self, meta, children):
         name, reward = children
         return ast.LevelDecl(str(name), reward, self._tok(name))
 
-    @v_args(meta=True)
     def loglinear_decl(self, meta, children):
         multipliers = tuple(c for c in children if not isinstance(c, ast.PerDifficulty))
         per = tuple(c for c in children if isinstance(c, ast.PerDifficulty))
         return ast.LogLinearDurations(multipliers, per, self._p(meta))
 
-    @v_args(meta=True)
     def transition_decl(self, meta, children):
         low, high, *per = children
         return ast.TransitionDurations(int(low), int(high), tuple(per), self._p(meta))
 
-    @v_args(meta=True)
     def service_decl(self, meta, children):
         name, *items = children
         levels = tuple(i for i in items if isinstance(i, ast.LevelDecl))
         durations = tuple(i for i in items if not isinstance(i, ast.LevelDecl))
         return ast.ServiceDecl(str(name), levels, durations, self._tok(name))
 
-    @v_args(meta=True)
     def distribution_decl(self, meta, children):
         name, dist = children
         return ast.DistributionDecl(str(name), dist, self._tok(name))
 
-    @v_args(meta=True)
     def node_decl(self, meta, children):
         name, *coords = children
         return ast.NodeDecl(str(name), tuple(coords) if coords else None, self._tok(name))
 
-    @v_args(meta=True)
     def start_decl(self, meta, children):
         return ast.StartDecl(str(children[0]), self._tok(children[0]))
 
-    @v_args(meta=True)
     def task_decl(self, meta, children):
         node, service, dist = children
         return ast.TaskDecl(str(node), str(service), dist, self._tok(node))
 
-    @v_args(meta=True)
     def edge_decl(self, meta, children):
         source, kind, target, travel = children
         return ast.EdgeDecl(str(source), str(target), str(kind) == "->", travel,
                             self._tok(source))
 
-    @v_args(meta=True)
     def map_decl(self, meta, children):
         return ast.MapDecl(tuple(children), self._p(meta))
 
-    @v_args(meta=True)
     def planner_decl(self, meta, children):
         (variant,) = children
         return ast.PlannerDecl(str(variant), self._tok(variant))
 
-    @v_args(meta=True)
     def reward_item(self, meta, children):
         service, level, value = children
         return ast.RewardItem(str(service), str(level), value, self._tok(service))
 
-    @v_args(meta=True)
     def rewards_decl(self, meta, children):
         name, *items = children
         return ast.RewardsDecl(_unquote(name), tuple(items), self._tok(name))
 
-    @v_args(meta=True)
     def label_decl(self, meta, children):
         name, expr = children
         return ast.LabelDecl(_unquote(name), expr, self._tok(name))
 
-    @v_args(meta=True)
     def property_decl(self, meta, children):
         name, prop = children
         return ast.PropertyDecl(_unquote(name), prop, self._tok(name))
 
-    @v_args(meta=True)
     def prop(self, meta, children):
         (objective,) = children
         return objective
 
-    @v_args(meta=True)
     def multi(self, meta, children):
         return ast.MultiAst(tuple(children), self.text[meta.start_pos:meta.end_pos],
                             self._p(meta))
 
-    @v_args(meta=True)
     def objective(self, meta, children):
         kind, *rest = children
         reward = _unquote(rest.pop(0)) if isinstance(rest[0], Token) else None
@@ -286,109 +253,90 @@ class _ToAst(Transformer):
         return ast.PropertyAst(QueryKind(kind), reward, direction, target, text, self._p(meta),
                                operator, safe, time_bound, threshold, operator_pos)
 
-    def optimum(self, children):
+    def optimum(self, meta, children):
         return Direction(children[0])
 
-    @v_args(meta=True)
     def threshold(self, meta, children):
         op, value = children
         return ast.Threshold(Comparison(op), float(value), self._tok(op))
 
     # a path formula: (operator, its position, safe, time bound, target)
-    @v_args(meta=True)
     def eventually(self, meta, children):
         *bound, target = children
         return ("F", self._p(meta), None, bound[0] if bound else None, target)
 
-    @v_args(meta=True)
     def globally(self, meta, children):
         *bound, target = children
         return ("G", self._p(meta), None, bound[0] if bound else None, target)
 
-    @v_args(meta=True)
     def until(self, meta, children):
         safe, *bound, target = children
         return ("U", self._p(meta), safe, bound[0] if bound else None, target)
 
-    @v_args(meta=True)
     def cumulative(self, meta, children):
         return ("C", self._p(meta), None, children[0], None)
 
-    @v_args(meta=True)
     def upper_bound(self, meta, children):
         op, upper = children
         return ast.TimeBound(None, upper, self._tok(op), str(op))
 
-    @v_args(meta=True)
     def interval_bound(self, meta, children):
         lower, upper = children
         return ast.TimeBound(lower, upper, self._p(meta))
 
-    def step_count(self, children):
+    def step_count(self, meta, children):
         (token,) = children
         return ast.Steps(int(token), self._tok(token))
 
-    def whole_duration(self, children):
+    def whole_duration(self, meta, children):
         amount, unit = children
         return ast.Duration(ast.Number(float(amount), self._tok(amount)), str(unit),
                             self._tok(amount))
 
-    @v_args(meta=True)
     def nested_objective(self, meta, children):
         return ast.NestedObjective(self._p(meta))
 
     # ---- boolean expressions
-    @v_args(meta=True)
     def true_(self, meta, children):
         return ast.BoolConst(True, self._p(meta))
 
-    @v_args(meta=True)
     def false_(self, meta, children):
         return ast.BoolConst(False, self._p(meta))
 
-    @v_args(meta=True)
     def label_ref(self, meta, children):
         return ast.LabelRef(_unquote(children[0]), self._tok(children[0]))
 
-    @v_args(meta=True)
     def at_node(self, meta, children):
         return ast.AtNode(str(children[0]), self._tok(children[0]))
 
-    def level_number(self, children):
+    def level_number(self, meta, children):
         return int(children[0])
 
-    def level_name(self, children):
+    def level_name(self, meta, children):
         return str(children[0])
 
-    @v_args(meta=True)
     def level_cmp(self, meta, children):
         node, op, level = children
         return ast.LevelCmp(str(node), None, Comparison(op), level, self._p(meta))
 
-    @v_args(meta=True)
     def levels_cmp(self, meta, children):
         quantifier, op, level = children
         return ast.LevelCmp(None, str(quantifier), Comparison(op), level, self._p(meta))
 
-    @v_args(meta=True)
     def difficulty_cmp(self, meta, children):
         op, name = children
         return ast.DifficultyCmp(Comparison(op), str(name), self._p(meta))
 
-    @v_args(meta=True)
     def time_cmp(self, meta, children):
         op, duration = children
         return ast.TimeCmp(Comparison(op), duration, self._p(meta))
 
-    @v_args(meta=True)
     def not_(self, meta, children):
         return ast.Not(children[0], self._p(meta))
 
-    @v_args(meta=True)
     def and_(self, meta, children):
         return ast.BoolOp("&", children[0], children[1], self._p(meta))
 
-    @v_args(meta=True)
     def or_(self, meta, children):
         return ast.BoolOp("|", children[0], children[1], self._p(meta))
 
