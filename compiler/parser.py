@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import functools
+import gc
 from pathlib import Path
 
 from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedInput, v_args
@@ -11,6 +12,7 @@ from uvcheck.engine.query import Comparison, Direction, QueryKind
 from uvcheck.errors import FileAccessError, Location, ModelError
 
 from . import ast
+from .reading import MB, MODEL_LIMIT, decode, read_bytes, same_file_key, unix_lines
 
 __all__ = ["MAX_NESTING", "parse_file", "parse_property", "parse_text", "read_source"]
 
@@ -86,13 +88,13 @@ def _pos_of(file: str, meta) -> ast.Pos:
 
 def _binop(op: str):
     """The `_ToAst` callback of a binary operator rule (`add`, `sub`, ...)."""
-    @v_args(meta=True)
     def build(self, meta, children):
         left, right = children
         return ast.BinOp(op, left, right, self._p(meta))
     return build
 
 
+@v_args(meta=True)  # every callback takes (meta, children): the AST keeps positions
 class _ToAst(Transformer):
     """Parse tree → AST dataclasses; every node keeps its source position."""
 
@@ -110,170 +112,137 @@ class _ToAst(Transformer):
         return ast.Pos(self.file, token.line, token.column)
 
     # ---- expressions
-    @v_args(meta=True)
     def number(self, meta, children):
         (token,) = children
         return ast.Number(float(token), self._tok(token))
 
-    @v_args(meta=True)
     def const_ref(self, meta, children):
         (token,) = children
         return ast.ConstRef(str(token), self._tok(token))
 
     add, sub, mul, div = _binop("+"), _binop("-"), _binop("*"), _binop("/")
 
-    @v_args(meta=True)
     def neg(self, meta, children):
         return ast.Neg(children[0], self._p(meta))
 
-    @v_args(meta=True)
     def duration(self, meta, children):
         amount, unit = children
         return ast.Duration(amount, str(unit), self._p(meta))
 
     # ---- distributions
-    @v_args(meta=True)
     def duration_outcome(self, meta, children):
         value, prob = children
         return ast.Outcome(value, prob, self._p(meta))
 
-    @v_args(meta=True)
     def name_outcome(self, meta, children):
         name, prob = children
         return ast.Outcome(str(name), prob, self._p(meta))
 
-    @v_args(meta=True)
     def categorical(self, meta, children):
         return ast.Categorical(tuple(children), self._p(meta))
 
-    @v_args(meta=True)
     def point_dist(self, meta, children):
         return ast.PointDist(children[0], self._p(meta))
 
-    @v_args(meta=True)
     def dist_ref(self, meta, children):
         (token,) = children
         return ast.DistRef(str(token), self._tok(token))
 
     # ---- declarations
-    @v_args(meta=True)
     def model_setting(self, meta, children):
         key, value = children
         return (str(key), value, self._tok(key))
 
-    @v_args(meta=True)
     def model_decl(self, meta, children):
         name, *settings = children
         return ast.ModelDecl(_unquote(name), tuple(settings), self._p(meta))
 
-    @v_args(meta=True)
     def include_decl(self, meta, children):
         return ("include", _unquote(children[0]), self._p(meta))
 
-    @v_args(meta=True)
     def const_decl(self, meta, children):
         name, value = children
         return ast.ConstDecl(str(name), value, self._tok(name))
 
-    @v_args(meta=True)
     def difficulty_decl(self, meta, children):
         name, *levels = children
         return ast.DifficultyDecl(str(name), tuple((str(t), self._tok(t)) for t in levels),
                                   self._p(meta))
 
-    @v_args(meta=True)
     def per_difficulty(self, meta, children):
         name, dist = children
         return ast.PerDifficulty(str(name), dist, self._tok(name))
 
-    @v_args(meta=True)
     def level_decl(self, meta, children):
         name, reward = children
         return ast.LevelDecl(str(name), reward, self._tok(name))
 
-    @v_args(meta=True)
     def loglinear_decl(self, meta, children):
         multipliers = tuple(c for c in children if not isinstance(c, ast.PerDifficulty))
         per = tuple(c for c in children if isinstance(c, ast.PerDifficulty))
         return ast.LogLinearDurations(multipliers, per, self._p(meta))
 
-    @v_args(meta=True)
     def transition_decl(self, meta, children):
         low, high, *per = children
         return ast.TransitionDurations(int(low), int(high), tuple(per), self._p(meta))
 
-    @v_args(meta=True)
     def service_decl(self, meta, children):
         name, *items = children
         levels = tuple(i for i in items if isinstance(i, ast.LevelDecl))
         durations = tuple(i for i in items if not isinstance(i, ast.LevelDecl))
         return ast.ServiceDecl(str(name), levels, durations, self._tok(name))
 
-    @v_args(meta=True)
     def distribution_decl(self, meta, children):
         name, dist = children
         return ast.DistributionDecl(str(name), dist, self._tok(name))
 
-    @v_args(meta=True)
     def node_decl(self, meta, children):
         name, *coords = children
         return ast.NodeDecl(str(name), tuple(coords) if coords else None, self._tok(name))
 
-    @v_args(meta=True)
     def start_decl(self, meta, children):
         return ast.StartDecl(str(children[0]), self._tok(children[0]))
 
-    @v_args(meta=True)
     def task_decl(self, meta, children):
         node, service, dist = children
         return ast.TaskDecl(str(node), str(service), dist, self._tok(node))
 
-    @v_args(meta=True)
     def edge_decl(self, meta, children):
         source, kind, target, travel = children
         return ast.EdgeDecl(str(source), str(target), str(kind) == "->", travel,
                             self._tok(source))
 
-    @v_args(meta=True)
     def map_decl(self, meta, children):
         return ast.MapDecl(tuple(children), self._p(meta))
 
-    @v_args(meta=True)
     def planner_decl(self, meta, children):
         (variant,) = children
         return ast.PlannerDecl(str(variant), self._tok(variant))
 
-    @v_args(meta=True)
     def reward_item(self, meta, children):
         service, level, value = children
         return ast.RewardItem(str(service), str(level), value, self._tok(service))
 
-    @v_args(meta=True)
     def rewards_decl(self, meta, children):
         name, *items = children
         return ast.RewardsDecl(_unquote(name), tuple(items), self._tok(name))
 
-    @v_args(meta=True)
     def label_decl(self, meta, children):
         name, expr = children
         return ast.LabelDecl(_unquote(name), expr, self._tok(name))
 
-    @v_args(meta=True)
     def property_decl(self, meta, children):
         name, prop = children
         return ast.PropertyDecl(_unquote(name), prop, self._tok(name))
 
-    @v_args(meta=True)
     def prop(self, meta, children):
         (objective,) = children
         return objective
 
-    @v_args(meta=True)
     def multi(self, meta, children):
         return ast.MultiAst(tuple(children), self.text[meta.start_pos:meta.end_pos],
                             self._p(meta))
 
-    @v_args(meta=True)
     def objective(self, meta, children):
         kind, *rest = children
         reward = _unquote(rest.pop(0)) if isinstance(rest[0], Token) else None
@@ -284,109 +253,90 @@ class _ToAst(Transformer):
         return ast.PropertyAst(QueryKind(kind), reward, direction, target, text, self._p(meta),
                                operator, safe, time_bound, threshold, operator_pos)
 
-    def optimum(self, children):
+    def optimum(self, meta, children):
         return Direction(children[0])
 
-    @v_args(meta=True)
     def threshold(self, meta, children):
         op, value = children
         return ast.Threshold(Comparison(op), float(value), self._tok(op))
 
     # a path formula: (operator, its position, safe, time bound, target)
-    @v_args(meta=True)
     def eventually(self, meta, children):
         *bound, target = children
         return ("F", self._p(meta), None, bound[0] if bound else None, target)
 
-    @v_args(meta=True)
     def globally(self, meta, children):
         *bound, target = children
         return ("G", self._p(meta), None, bound[0] if bound else None, target)
 
-    @v_args(meta=True)
     def until(self, meta, children):
         safe, *bound, target = children
         return ("U", self._p(meta), safe, bound[0] if bound else None, target)
 
-    @v_args(meta=True)
     def cumulative(self, meta, children):
         return ("C", self._p(meta), None, children[0], None)
 
-    @v_args(meta=True)
     def upper_bound(self, meta, children):
         op, upper = children
         return ast.TimeBound(None, upper, self._tok(op), str(op))
 
-    @v_args(meta=True)
     def interval_bound(self, meta, children):
         lower, upper = children
         return ast.TimeBound(lower, upper, self._p(meta))
 
-    def step_count(self, children):
+    def step_count(self, meta, children):
         (token,) = children
         return ast.Steps(int(token), self._tok(token))
 
-    def whole_duration(self, children):
+    def whole_duration(self, meta, children):
         amount, unit = children
         return ast.Duration(ast.Number(float(amount), self._tok(amount)), str(unit),
                             self._tok(amount))
 
-    @v_args(meta=True)
     def nested_objective(self, meta, children):
         return ast.NestedObjective(self._p(meta))
 
     # ---- boolean expressions
-    @v_args(meta=True)
     def true_(self, meta, children):
         return ast.BoolConst(True, self._p(meta))
 
-    @v_args(meta=True)
     def false_(self, meta, children):
         return ast.BoolConst(False, self._p(meta))
 
-    @v_args(meta=True)
     def label_ref(self, meta, children):
         return ast.LabelRef(_unquote(children[0]), self._tok(children[0]))
 
-    @v_args(meta=True)
     def at_node(self, meta, children):
         return ast.AtNode(str(children[0]), self._tok(children[0]))
 
-    def level_number(self, children):
+    def level_number(self, meta, children):
         return int(children[0])
 
-    def level_name(self, children):
+    def level_name(self, meta, children):
         return str(children[0])
 
-    @v_args(meta=True)
     def level_cmp(self, meta, children):
         node, op, level = children
         return ast.LevelCmp(str(node), None, Comparison(op), level, self._p(meta))
 
-    @v_args(meta=True)
     def levels_cmp(self, meta, children):
         quantifier, op, level = children
         return ast.LevelCmp(None, str(quantifier), Comparison(op), level, self._p(meta))
 
-    @v_args(meta=True)
     def difficulty_cmp(self, meta, children):
         op, name = children
         return ast.DifficultyCmp(Comparison(op), str(name), self._p(meta))
 
-    @v_args(meta=True)
     def time_cmp(self, meta, children):
         op, duration = children
         return ast.TimeCmp(Comparison(op), duration, self._p(meta))
 
-    @v_args(meta=True)
     def not_(self, meta, children):
         return ast.Not(children[0], self._p(meta))
 
-    @v_args(meta=True)
     def and_(self, meta, children):
         return ast.BoolOp("&", children[0], children[1], self._p(meta))
 
-    @v_args(meta=True)
     def or_(self, meta, children):
         return ast.BoolOp("|", children[0], children[1], self._p(meta))
 
@@ -406,18 +356,21 @@ def _check_nesting(tree: Tree, file: str) -> None:
         stack.extend((child, depth + 1) for child in node.children if isinstance(child, Tree))
 
 
-def _unix_lines(text: str) -> str:
-    r"""The text with every line ending (\r\n, or \r alone as old Mac editors write) as \n,
-    which is what the parser counts lines by.
-
-    >>> _unix_lines("a\r\nb\rc\n")
-    'a\nb\nc\n'
-    """
-    return text.replace("\r\n", "\n").replace("\r", "\n")
-
-
 def _parse_text(text: str, file: str, start: str = "start"):
-    text = _unix_lines(text)
+    text = unix_lines(text)
+    enabled = gc.isenabled()
+    # A parse makes millions of small objects (tokens, trees, AST nodes) and no cycles:
+    # Python's cycle collector would scan them again and again for nothing (a third of the
+    # time of a large model).
+    gc.disable()
+    try:
+        return _parse_unix_text(text, file, start)
+    finally:
+        if enabled:
+            gc.enable()
+
+
+def _parse_unix_text(text: str, file: str, start: str):
     try:
         tree = _lark().parse(text, start=start)
     except UnexpectedInput as err:
@@ -434,29 +387,15 @@ def _parse_text(text: str, file: str, start: str = "start"):
 
 
 def read_source(path: Path, shown_as: str) -> str:
-    """The text of a model file; FileAccessError if it cannot be read, ModelError if it is
-    not UTF-8 text. Both name the file (`shown_as`)."""
-    where = Location(shown_as)
-    if not path.exists():
-        raise FileAccessError("no such file", where)
-    if path.is_dir():
-        raise FileAccessError("is a directory, expected a .uvm file", where)
-    try:
-        data = path.read_bytes()
-    except OSError as err:
-        raise FileAccessError(f"cannot read: {err.strerror}", where) from None
+    """The text of a model file, with \\n line endings; FileAccessError if it cannot be read
+    (see `reading`), ModelError if it is not UTF-8 text. Both name the file (`shown_as`)."""
+    data = read_bytes(path, shown_as, expected="a .uvm file", limit=MODEL_LIMIT)
     if b"\x00" in data:
-        raise ModelError("is a binary file, expected .uvm text", where)
-    data = data.removeprefix(b"\xef\xbb\xbf")  # a byte-order mark, as some editors write
+        raise ModelError("is a binary file, expected .uvm text", Location(shown_as))
     try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as err:  # located by lines as the parser counts them
-        head = data[:err.start].replace(b"\r\n", b"\n").replace(b"\r", b"\n")
-        line_start = head.rfind(b"\n") + 1
-        line = head.count(b"\n") + 1
-        column = len(head[line_start:].decode("utf-8")) + 1
-        raise ModelError(f"not UTF-8 text (byte {err.start})", ast.Pos(shown_as, line, column)) \
-            from None
+        return decode(data, shown_as)
+    except FileAccessError as err:  # not UTF-8: a model's text, wrongly encoded
+        raise ModelError(err.message, err.pos) from None
 
 
 def parse_text(text: str, file: str = "<string>") -> ast.Program:
@@ -476,29 +415,64 @@ def parse_text(text: str, file: str = "<string>") -> ast.Program:
 def parse_file(path: str | Path) -> ast.Program:
     """Parse a `.uvm` file and the files it includes, in order.
 
-    Positions name each file as it was given (includes relative to their includer).
+    Positions name each file as it was given (includes relative to their includer). A file
+    included several times is read and parsed once; its declarations come each time.
     """
-    return ast.Program(tuple(_declarations(Path(path), str(path), ())))
+    return ast.Program(tuple(_Includes().declarations(Path(path), str(path), ())))
 
 
-def _declarations(path: Path, shown_as: str, stack: tuple[Path, ...]):
-    resolved = path.resolve()
-    text = read_source(path, shown_as)
-    tree = _parse_text(text, shown_as)
-    for decl in tree.children:
-        if not isinstance(decl, tuple):
-            yield decl
-            continue
-        _, target, pos = decl
+class _Includes:
+    """The declarations of a file and its includes. Each file is read and parsed once, and
+    what it expands to is kept: a diamond of includes 30 deep is 31 parses, not 2**30. The
+    whole may be at most MODEL_LIMIT bytes of text, each file counted as often as it is
+    included."""
+
+    def __init__(self) -> None:
+        # (real path, name shown) -> (declarations with includes expanded, bytes, depth)
+        self.expanded: dict[tuple[str, str], tuple[tuple, int, int]] = {}
+
+    def declarations(self, path: Path, shown_as: str, stack: tuple[str, ...]) -> tuple:
+        return self._expand(path, shown_as, stack)[0]
+
+    def _expand(self, path: Path, shown_as: str, stack: tuple[str, ...]):
+        real = same_file_key(path)
+        text = read_source(path, shown_as)
+        size = len(text)
+        out: list = []
+        depth = 0
+        for decl in _parse_text(text, shown_as).children:
+            if not isinstance(decl, tuple):
+                out.append(decl)
+                continue
+            _, target, pos = decl
+            child_decls, child_size, child_depth = self._include(path, shown_as, target, pos,
+                                                                 stack + (real,))
+            out.extend(child_decls)
+            size += child_size
+            depth = max(depth, child_depth + 1)
+            if size > MODEL_LIMIT:
+                raise ModelError(f"the includes make more than {MODEL_LIMIT // MB} MB of model "
+                                 "text, the limit for a .uvm file (a file included many times "
+                                 "over?)", pos)
+        self.expanded[real, shown_as] = result = (tuple(out), size, depth)
+        return result
+
+    def _include(self, path: Path, shown_as: str, target: str, pos: ast.Pos,
+                 stack: tuple[str, ...]):
         child = path.parent / target
-        if child.resolve() in stack + (resolved,):
+        child_real = same_file_key(child)
+        if child_real in stack:
             raise ModelError(f"include cycle: {target!r} includes itself", pos)
-        if len(stack) >= _MAX_INCLUDE_DEPTH:
+        if len(stack) > _MAX_INCLUDE_DEPTH:
             raise ModelError("includes nested too deeply", pos)
-        if not child.is_file():
-            raise ModelError(f"cannot include {target!r}: no such file", pos)
         child_shown = str(Path(shown_as).parent / target)
-        yield from _declarations(child, child_shown, stack + (resolved,))
+        done = self.expanded.get((child_real, child_shown))
+        if done is not None and len(stack) + done[2] <= _MAX_INCLUDE_DEPTH:
+            return done  # deeper here than where it was expanded: expand it again, to fail
+        try:
+            return self._expand(child, child_shown, stack)
+        except FileAccessError as err:
+            raise ModelError(f"cannot include {target!r}: {err.message}", pos) from None
 
 
 def parse_property(text: str, file: str = "<property>") -> ast.PropertyAst:

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from uvcheck.errors import DomainInputError
-from uvcheck.uv import duration_distributions, load_setup, sample_pose_errors
+from uvcheck.uv import load_setup, sample_pose_errors
 from uvcheck.uv.distance import sensitivity, spreads
 from uvcheck.uv.robot import setup_from_dict
 
@@ -35,9 +35,10 @@ def test_a_share_keeps_the_sizes_and_turns_the_signs():
 
 
 def test_a_share_outside_zero_to_one_is_refused():
-    setup = setup_from_dict({"pose_error": {"toward_shelf_share": 1.5}})
     with pytest.raises(DomainInputError, match=r"toward_shelf_share must be in \[0, 1\]"):
-        duration_distributions(setup, SIGMAS[:1], 10, seed=1)
+        setup_from_dict({"pose_error": {"toward_shelf_share": 1.5}})
+    with pytest.raises(DomainInputError, match=r"toward_shelf_share must be in \[0, 1\]"):
+        sample_pose_errors((0.1, 0.1, 0.05), 4, np.random.default_rng(0), 1.5)
 
 
 def test_the_fig1_robot_gains_closer_and_hardly_loses_sideways():
