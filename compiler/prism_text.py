@@ -57,10 +57,10 @@ def path(prop: m.Property, formula, undrawn: str | None = None) -> str:
     if prop.operator == "C":
         return "F done"
     target = formula(prop.target)
-    if prop.operator == "F" and prop.bound is None:
-        return f"F {target}"  # as ever (an end state cannot be the undrawn one)
     # the undrawn state satisfies no target and every safe side
     reached = target if undrawn is None else f"({target} & !{undrawn})"
+    if prop.operator == "F" and prop.bound is None:
+        return f"F {reached}"
     if prop.operator == "G":
         failed = f"!{target}" if undrawn is None else f"(!{target} & !{undrawn})"
     bound = prop.bound

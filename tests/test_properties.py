@@ -258,6 +258,7 @@ START_DRAW_PROPERTIES = (
     'Pmin=? [ G !(difficulty = bad) ]',
     'Pmax=? [ G<=30s difficulty = good | !at dock ]',
     'Pmax=? [ F<=30s !(difficulty = good) ]',
+    'Pmin=? [ F at dock & !(difficulty = good) ]',
     'Pmax=? [ F[10s,30s] at dock & difficulty = bad ]',
     'Pmax=? [ difficulty = bad U<=40s level a >= 1 ]',
     'Pmax=? [ G<=30s !"home" ]',
@@ -275,7 +276,7 @@ TOUR_START_DRAW_PROPERTIES = tuple(p for p in START_DRAW_PROPERTIES if "level" n
 def test_a_start_that_draws_its_difficulty_agrees_with_storm(write_model, tmp_path, variant,
                                                              properties):
     """The export draws the start's difficulty in an extra first state, which the mission
-    model does not have: U, G and bounded F pass over it (`prism_text.path`)."""
+    model does not have: every path formula passes over it (`prism_text.path`)."""
     stormpy = pytest.importorskip("stormpy")
     result = check(write_model(START_AT_TASK), horizon="2min", variant=variant,
                    properties=properties)
