@@ -29,8 +29,9 @@ from pathlib import Path
 
 from uvcheck.errors import FileAccessError, Location, UvcheckError
 
-__all__ = ["MB", "MODEL_LIMIT", "POLICY_LIMIT", "SETTINGS_LIMIT", "TomlText", "decode",
-           "read_bytes", "read_text", "read_toml", "unix_lines"]
+__all__ = ["BAG_LIMIT", "LOG_LIMIT", "MB", "MODEL_LIMIT", "POLICY_LIMIT", "SETTINGS_LIMIT",
+           "TomlText", "check_regular", "decode", "read_bytes", "read_text", "read_toml",
+           "unix_lines"]
 
 MB = 10**6
 # A model of 10 MB is thousands of times the shipped ones (and than any solvable model);
@@ -40,6 +41,10 @@ MODEL_LIMIT = 10 * MB
 POLICY_LIMIT = 1000 * MB
 # Robot set-ups, sweep specs and maps: hand-written or generated settings.
 SETTINGS_LIMIT = 64 * MB
+# Pose logs read as text (AMCL CSV exports): a row per pose message, hours of them.
+LOG_LIMIT = 1000 * MB
+# ROS bags are streamed, not read whole: the limit only keeps out what is no log.
+BAG_LIMIT = 100_000 * MB
 _CHUNK = 1 << 20
 
 _KINDS = ((stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a named pipe (FIFO)"),
@@ -53,22 +58,41 @@ def read_bytes(path: str | os.PathLike, shown_as: str | None = None, *, expected
     `shown_as` (default: `path`) otherwise. `expected` says what the file should be
     ("a .uvm file")."""
     where = Location(str(path) if shown_as is None else shown_as)
+    fd = _open_regular(path, where, expected, limit)
+    try:
+        return _read_at_most(fd, limit, where, expected)
+    except OSError as err:
+        raise _unreadable(err, where) from err
+    finally:
+        os.close(fd)
+
+
+def check_regular(path: str | os.PathLike, shown_as: str | None = None, *, expected: str,
+                  limit: int) -> None:
+    """The checks of `read_bytes` without the read, for a binary file another library
+    reads (a ROS bag): a readable regular file of at most `limit` bytes."""
+    where = Location(str(path) if shown_as is None else shown_as)
+    os.close(_open_regular(path, where, expected, limit))
+
+
+def _open_regular(path: str | os.PathLike, where: Location, expected: str, limit: int) -> int:
+    """An open descriptor of a regular file of at most `limit` bytes, else FileAccessError."""
     try:  # O_NONBLOCK: opening a FIFO must not wait for a writer
         fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK | os.O_CLOEXEC)
     except OSError as err:
         raise _unreadable(err, where) from err  # the cause: the system's own reason
     try:
         info = os.fstat(fd)
-        for is_kind, kind in _KINDS:
-            if is_kind(info.st_mode):
-                raise FileAccessError(f"is {kind}, expected {expected}", where)
-        if info.st_size > limit:
-            raise _too_large(limit, expected, where)
-        return _read_at_most(fd, limit, where, expected)
     except OSError as err:
-        raise _unreadable(err, where) from err
-    finally:
         os.close(fd)
+        raise _unreadable(err, where) from err
+    kind = next((kind for is_kind, kind in _KINDS if is_kind(info.st_mode)), None)
+    if kind is not None or info.st_size > limit:
+        os.close(fd)
+        if kind is not None:
+            raise FileAccessError(f"is {kind}, expected {expected}", where)
+        raise _too_large(limit, expected, where)
+    return fd
 
 
 def _read_at_most(fd: int, limit: int, where: Location, expected: str) -> bytes:

@@ -66,7 +66,7 @@ def test_a_file_that_is_only_a_map_reads(tmp_path):
 
 
 def test_errors_name_the_file(tmp_path):
-    with pytest.raises(FileAccessError, match=r"nothere\.uvm: cannot read: "):
+    with pytest.raises(FileAccessError, match=r"nothere\.uvm: no such file$"):
         read_model_map(tmp_path / "nothere.uvm")
     (tmp_path / "lib.uvm").write_text('difficulty d { a }\n')
     with pytest.raises(MapError, match=r"lib\.uvm: no map \{ \.\.\. \} block found"):

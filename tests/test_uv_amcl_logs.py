@@ -13,6 +13,7 @@ from uvcheck.errors import DomainInputError, UsageError
 from uvcheck.uv import load_amcl_csv, load_setup
 from uvcheck.uv.amcl_csv import is_rostopic_export, read_export
 from uvcheck.uv.bag import PoseLog, is_bag
+from uvcheck.uv.difficulty import read_csv
 from uvcheck.uv.durations import duration_distributions
 from uvcheck.uv.generate import load_samples
 
@@ -49,7 +50,7 @@ def noisy(rng, n, mean, spread, x, y, t0=0.0):
 def test_an_export_reads_as_a_bag_would(tmp_path):
     path = write_export(tmp_path / "amcl.csv", [(100.0, 2.9, 1.1, (0.03, 0.02, 0.01)),
                                                (101.5, 6.2, 0.8, (0.12, 0.10, 0.08))])
-    assert is_rostopic_export(path) and not is_rostopic_export(ROBOT)
+    assert is_rostopic_export(read_csv(path)) and not is_rostopic_export(read_csv(ROBOT))
     log = read_export(path)
     assert log.positions.tolist() == [[2.9, 1.1], [6.2, 0.8]]
     assert log.sigmas == pytest.approx(np.array([[0.03, 0.02, 0.01], [0.12, 0.10, 0.08]]))

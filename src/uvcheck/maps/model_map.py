@@ -15,7 +15,8 @@ from pathlib import Path
 from uvcheck.compiler import ast
 from uvcheck.compiler.checker import UNIT_SECONDS
 from uvcheck.compiler.parser import parse_file, parse_text, read_source
-from uvcheck.errors import FileAccessError, Location, MapError, ModelError
+from uvcheck.compiler.reading import MODEL_LIMIT, read_text
+from uvcheck.errors import Location, MapError, ModelError
 
 from .model import TopoMap
 
@@ -56,10 +57,9 @@ def read_model_map(path: str | Path) -> ModelMap:
     ('base', 4, {'clean': 0.333334, 'dirty': 0.333333, 'filthy': 0.333333})
     """
     path = Path(path)
-    try:  # the map importer's message for a file that cannot be read
-        path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as e:
-        raise FileAccessError(f"cannot read: {e}", Location(str(path))) from None
+    # the reader's message for a file that cannot be read (not the parser's, which says
+    # it is no model), before the parse
+    read_text(path, expected="a .uvm file", limit=MODEL_LIMIT)
     declarations, missing = _declarations(path)
     reader = _TreeReader(declarations)
     maps = [d for d in declarations if isinstance(d, ast.MapDecl)]

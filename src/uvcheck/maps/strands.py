@@ -34,7 +34,8 @@ from pathlib import Path
 
 import networkx as nx
 
-from uvcheck.errors import FileAccessError, Location, MapError
+from uvcheck.compiler.reading import SETTINGS_LIMIT, read_text
+from uvcheck.errors import Location, MapError
 
 from . import frames
 from .actions import extra_seconds, family
@@ -107,10 +108,7 @@ def import_strands(path: str | Path, speed: float = DEFAULT_SPEED,
     path = str(path)
     if not speed > 0:
         raise MapError(f"robot speed must be > 0 m/s, got {speed}", Location(path))
-    try:
-        text = Path(path).read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as e:
-        raise FileAccessError(f"cannot read: {e}", Location(path)) from None
+    text = read_text(path, expected="a STRANDS map (YAML or .tmap)", limit=SETTINGS_LIMIT)
     try:
         raw = _read(text, path)
         return _build(raw, path, speed, tasks, start, robot_type, tasks_tag, action_times or {})

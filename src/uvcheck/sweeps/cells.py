@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from uvcheck import __version__
+from uvcheck.compiler.reading import MODEL_LIMIT, read_bytes
 from uvcheck.errors import UvcheckError
 
 from .spec import BASELINE, SpecError, SweepSpec
@@ -58,7 +59,7 @@ class Cell:
 def model_sha256(path: Path, mission) -> str:
     """The content hash of a model: its file and the checked model it reads as, so that
     an edit of a file it includes changes the hash too (and a resume runs its cells)."""
-    digest = hashlib.sha256(Path(path).read_bytes())
+    digest = hashlib.sha256(read_bytes(path, expected="a .uvm file", limit=MODEL_LIMIT))
     digest.update(repr(mission).encode())
     return digest.hexdigest()
 

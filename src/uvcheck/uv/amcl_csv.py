@@ -9,28 +9,28 @@ positions, not locations: each pose is located at the nearest map node
 """
 from __future__ import annotations
 
-import csv
 from pathlib import Path
 
 import numpy as np
 
-from uvcheck.errors import DomainInputError, FileAccessError, Location
+from uvcheck.errors import DomainInputError, Location
 
 from .bag import VARIANCE_INDEX, PoseLog
+from .difficulty import read_csv
 
 _X, _Y = "field.pose.pose.position.x", "field.pose.pose.position.y"
 _COVARIANCE = tuple(f"field.pose.covariance{i}" for i in VARIANCE_INDEX)
 _TIMES = ("field.header.stamp", "%time")
 
 
-def is_rostopic_export(path: str | Path) -> bool:
-    """Whether ``path`` is a CSV whose header has the export's covariance columns."""
-    try:
-        with Path(path).open(newline="", encoding="utf-8") as handle:
-            header = next(csv.reader(handle), [])
-    except (OSError, UnicodeDecodeError):
-        return False
-    return _COVARIANCE[0] in header
+def is_rostopic_export(lines: list[tuple[int, list[str]]]) -> bool:
+    """Whether the rows of a CSV (see `difficulty.read_csv`) start with the export's header:
+    one with its covariance columns.
+
+    >>> is_rostopic_export([(1, ["location", "sigma_x"])])
+    False
+    """
+    return bool(lines) and _COVARIANCE[0] in lines[0][1]
 
 
 def read_export(path: str | Path) -> PoseLog:
@@ -39,14 +39,12 @@ def read_export(path: str | Path) -> PoseLog:
     >>> read_export("amcl.csv").sigmas.shape  # doctest: +SKIP
     (1200, 3)
     """
-    path = Path(path)
-    try:
-        with path.open(newline="", encoding="utf-8") as handle:
-            rows = list(csv.reader(handle))
-    except OSError as error:
-        raise FileAccessError(str(error)) from None
-    except UnicodeDecodeError as error:
-        raise DomainInputError(str(error), Location(str(path))) from None
+    return export_from_rows(read_csv(path), Path(path))
+
+
+def export_from_rows(lines: list[tuple[int, list[str]]], path: Path) -> PoseLog:
+    """The poses of the rows of a ``rostopic echo -p`` export (see `difficulty.read_csv`)."""
+    rows = [row for _, row in lines] or [[]]
     header, body = rows[0], rows[1:]
     missing = [c for c in (_X, _Y, *_COVARIANCE) if c not in header]
     if missing:

@@ -14,6 +14,7 @@ from pathlib import Path
 
 import numpy as np
 
+from uvcheck.compiler.reading import BAG_LIMIT, SETTINGS_LIMIT, check_regular
 from uvcheck.errors import DomainInputError, UsageError
 
 from .difficulty import AmclSamples
@@ -87,7 +88,7 @@ def is_bag(path: str | Path) -> bool:
     (True, False)
     """
     path = Path(path)
-    return path.suffix == ".bag" or (_bag_folder(path) / "metadata.yaml").is_file()
+    return path.suffix == ".bag" or (_bag_folder(path) / "metadata.yaml").exists()
 
 
 def _bag_folder(path: Path) -> Path:
@@ -102,9 +103,10 @@ def read_poses(path: str | Path, topic: str = "/amcl_pose") -> PoseLog:
     >>> read_poses("run1.bag").sigmas.shape  # doctest: +SKIP
     (400, 3)
     """
+    path = Path(path) if Path(path).suffix == ".bag" else _bag_folder(Path(path))
+    _check_bag(path)
     any_reader = _any_reader()
     positions, sigmas, times = [], [], []
-    path = Path(path) if Path(path).suffix == ".bag" else _bag_folder(Path(path))
     with any_reader([path]) as reader:
         connections = [c for c in reader.connections if c.topic == topic]
         if not connections:
@@ -121,6 +123,19 @@ def read_poses(path: str | Path, topic: str = "/amcl_pose") -> PoseLog:
     if not sigmas:
         raise DomainInputError(f"{Path(path).name}: no messages on {topic}")
     return PoseLog(np.array(positions), np.array(sigmas), np.array(times))
+
+
+def _check_bag(path: Path) -> None:
+    """The regular-file and size checks of the one reader for the files of a bag (a ROS 1
+    ``.bag``, or a ROS 2 folder's ``metadata.yaml`` and storage files), before the bag
+    library opens them: a FIFO would block it, a device would never end."""
+    if path.suffix == ".bag":
+        check_regular(path, expected="a ROS bag", limit=BAG_LIMIT)
+        return
+    check_regular(path / "metadata.yaml", expected="a ROS 2 bag's metadata",
+                  limit=SETTINGS_LIMIT)
+    for storage in sorted(path.glob("*.db3")) + sorted(path.glob("*.mcap")):
+        check_regular(storage, expected="a ROS 2 bag's storage file", limit=BAG_LIMIT)
 
 
 def _header_seconds(message, recorded_ns: int) -> float:

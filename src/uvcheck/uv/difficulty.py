@@ -13,15 +13,18 @@ Input CSV: a header row with at least ``location,sigma_x,sigma_y,sigma_theta``
 from __future__ import annotations
 
 import csv
+import io
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 from sklearn.mixture import GaussianMixture
 
-from uvcheck.errors import DomainInputError, FileAccessError, Location
+from uvcheck.compiler.reading import LOG_LIMIT, read_text
+from uvcheck.errors import DomainInputError, Location
 
 COLUMNS = ("location", "sigma_x", "sigma_y", "sigma_theta")
+AMCL_EXPECTED = "an AMCL CSV (or a ROS bag)"
 _NAMED_LEVELS = {2: ("low", "high"), 3: ("low", "medium", "high")}
 
 
@@ -67,6 +70,20 @@ def level_names(k: int) -> tuple[str, ...]:
     return _NAMED_LEVELS.get(k, tuple(f"d{i}" for i in range(k)))
 
 
+def read_csv(path: str | Path) -> list[tuple[int, list[str]]]:
+    """The rows of a CSV pose log, each with its line number, read by the one reader (a
+    regular file of at most `LOG_LIMIT`, UTF-8); a row `csv` cannot read names its line."""
+    text = read_text(path, expected=AMCL_EXPECTED, limit=LOG_LIMIT)
+    reader = csv.reader(io.StringIO(text))
+    rows = []
+    try:
+        for row in reader:
+            rows.append((reader.line_num, row))
+    except csv.Error as error:
+        raise DomainInputError(str(error), Location(str(path), reader.line_num)) from None
+    return rows
+
+
 def load_amcl_csv(path: str | Path) -> AmclSamples:
     """Read the AMCL sample CSV described in the module docstring; a row with more or
     fewer fields than the header is an error that names its line.
@@ -74,19 +91,16 @@ def load_amcl_csv(path: str | Path) -> AmclSamples:
     >>> load_amcl_csv("models/amcl_samples.csv").sigmas.shape  # doctest: +SKIP
     (3000, 3)
     """
-    path = Path(path)
-    try:
-        with path.open(newline="") as handle:
-            reader = csv.reader(handle)
-            header = next(reader, None) or []
-            missing = [c for c in COLUMNS if c not in header]
-            if missing:
-                raise DomainInputError(f"{path.name}: missing column(s) {', '.join(missing)}")
-            rows = [(reader.line_num, row) for row in reader if row]
-    except OSError as error:
-        raise FileAccessError(str(error)) from None
-    except UnicodeDecodeError as error:
-        raise DomainInputError(str(error)) from None
+    return samples_from_rows(read_csv(path), Path(path))
+
+
+def samples_from_rows(lines: list[tuple[int, list[str]]], path: Path) -> AmclSamples:
+    """The samples of the rows of an AMCL sample CSV (see `read_csv`)."""
+    header = lines[0][1] if lines else []
+    missing = [c for c in COLUMNS if c not in header]
+    if missing:
+        raise DomainInputError(f"{path.name}: missing column(s) {', '.join(missing)}")
+    rows = [(line, row) for line, row in lines[1:] if row]
     if not rows:
         raise DomainInputError(f"{path.name}: no samples")
     for line, row in rows:

@@ -16,9 +16,16 @@ from uvcheck import uvm_writer as uvm
 from uvcheck.errors import DomainInputError, FileAccessError, UsageError
 from uvcheck.files import outputs, write_atomic, writing
 
-from .amcl_csv import is_rostopic_export, read_export
+from .amcl_csv import export_from_rows, is_rostopic_export
 from .bag import is_bag, load_amcl_bag, locate
-from .difficulty import AmclSamples, DifficultyModel, fit_difficulty, load_amcl_csv, location_counts
+from .difficulty import (
+    AmclSamples,
+    DifficultyModel,
+    fit_difficulty,
+    location_counts,
+    read_csv,
+    samples_from_rows,
+)
 from .durations import DurationDistribution, duration_distributions
 from .mission import model_text, read_map
 from .radiation import best_distance, distance_sweep
@@ -66,9 +73,11 @@ def load_samples(amcl: str | Path, nodes: Mapping, topic: str = "/amcl_pose",
     """
     if is_bag(amcl):
         return load_amcl_bag(amcl, nodes, topic, max_node_distance, window, max_sigma)
-    if is_rostopic_export(amcl):
-        return locate(read_export(amcl).settled(window, max_sigma), nodes, max_node_distance)
-    samples = load_amcl_csv(amcl)
+    rows = read_csv(amcl)
+    if is_rostopic_export(rows):
+        log = export_from_rows(rows, Path(amcl))
+        return locate(log.settled(window, max_sigma), nodes, max_node_distance)
+    samples = samples_from_rows(rows, Path(amcl))
     if window != (None, None):
         raise UsageError("--time-window needs a log with times (a bag or a rostopic echo -p "
                          "export)")
