@@ -11,6 +11,7 @@ from click.testing import CliRunner
 
 import uvcheck.files as files
 from uvcheck.cli import main
+from uvcheck.errors import FileAccessError
 from uvcheck.files import outputs, write_atomic
 
 MODELS = Path(__file__).resolve().parent.parent / "models"
@@ -351,3 +352,44 @@ def test_sigterm_while_outputs_are_written_removes_the_temporary_files(tmp_path)
     assert proc.returncode == -signal.SIGTERM, proc.stderr
     assert (tmp_path / "a.uvm").read_text() == "old\n" and not (tmp_path / "b.uvm").exists()
     assert stray(tmp_path) == []
+
+
+# ---- experiments: the table and its figure, the generated maps  ----------------------------------
+@pytest.mark.parametrize("old", [False, True])
+@pytest.mark.parametrize("write, names", [
+    ("table1", ("table1.csv", "table1.png")),
+    ("larger_maps", ("larger_maps.csv", "larger_maps.png")),
+])
+def test_an_experiment_writes_its_table_and_figure_together(tmp_path, monkeypatch, old, write,
+                                                            names):
+    from uvcheck import experiments, larger_maps
+    module = experiments if write == "table1" else larger_maps
+    monkeypatch.setattr(module, f"{write}_csv", lambda result: "new table\n")
+    monkeypatch.setattr(module, f"{write}_png", lambda result: b"new figure")
+    if old:
+        for name in names:
+            (tmp_path / name).write_text(f"old {name}\n")
+    fail_replace_onto(monkeypatch, ".png")
+    with pytest.raises(FileAccessError, match=r"table1.png|larger_maps.png"):
+        getattr(module, f"write_{write}")(None, tmp_path)
+    for name in names:
+        path = tmp_path / name
+        assert (path.read_text() == f"old {name}\n") if old else not path.exists()
+    assert stray(tmp_path) == []
+
+
+def test_larger_maps_writes_its_models_and_library_as_one_set(tmp_path, monkeypatch):
+    from uvcheck.larger_maps import write_maps
+    fail_replace_onto(monkeypatch, "library_5.uvm")
+    with pytest.raises(FileAccessError, match="library_5.uvm"):
+        write_maps(tmp_path, sizes=(3, 5), kinds=("library",))
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_table1_generates_both_maps_or_neither(tmp_path, monkeypatch):
+    from uvcheck.experiments import generate_maps
+    fail_replace_onto(monkeypatch, "table1_F.uvm")
+    with pytest.raises(FileAccessError, match="table1_F.uvm"):
+        generate_maps(tmp_path, samples=100)
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+

@@ -28,7 +28,7 @@ import numpy as np
 
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.errors import BudgetError, ModelError, UsageError
-from uvcheck.files import write_atomic, writing
+from uvcheck.files import outputs, write_atomic, writing
 from uvcheck.shipped import shipped_model
 
 if TYPE_CHECKING:
@@ -294,18 +294,21 @@ def generate_maps(out_dir: str | Path, robot: str | Path | None = None,
     with writing(out_dir):
         out_dir.mkdir(exist_ok=True)  # the folder asked for (not its parents)
     given = {"P": partial, "F": full}
-    paths = {}
-    for conn, name in GENERATED_MAPS:
-        chosen = given[conn]
-        source = Path(chosen) if chosen else shipped_model(name)
-        paths[conn] = out_dir / f"table1_{conn}.uvm"
-        library = generate(robot or shipped_model("robot.toml"),
-                           amcl or shipped_model("amcl_samples.csv"), source, paths[conn],
-                           seed=seed, samples=samples)
-        if progress:
+    paths, notes = {}, []
+    with writing(out_dir), outputs():  # both maps, or neither
+        for conn, name in GENERATED_MAPS:
+            chosen = given[conn]
+            source = Path(chosen) if chosen else shipped_model(name)
+            paths[conn] = out_dir / f"table1_{conn}.uvm"
+            library = generate(robot or shipped_model("robot.toml"),
+                               amcl or shipped_model("amcl_samples.csv"), source, paths[conn],
+                               seed=seed, samples=samples)
             means = ", ".join(f"{name} {d.mean():.1f} s" for name, d in
                               zip(library.difficulty.names, library.durations))
-            progress(f"{conn}: {source} -> {paths[conn]} (mean level-1 durations {means})")
+            notes.append(f"{conn}: {source} -> {paths[conn]} (mean level-1 durations {means})")
+    for note in notes:  # once the maps are written
+        if progress:
+            progress(note)
     return paths
 
 
@@ -464,12 +467,15 @@ def table1_png(result: Table1) -> bytes:
 
 
 def write_table1(result: Table1, out_dir: str | Path) -> tuple[Path, Path]:
-    """table1.csv and table1.png in `out_dir` (written atomically)."""
+    """table1.csv and table1.png in `out_dir`, published together (both new, or both as
+    they were)."""
     out_dir = Path(out_dir)
     with writing(out_dir):
         out_dir.mkdir(exist_ok=True)  # the folder asked for (not its parents)
-        csv_path = write_atomic(out_dir / "table1.csv", table1_csv(result))
-        png_path = write_atomic(out_dir / "table1.png", table1_png(result))
+    csv_text, png = table1_csv(result), table1_png(result)
+    with writing(out_dir), outputs():
+        csv_path = write_atomic(out_dir / "table1.csv", csv_text)
+        png_path = write_atomic(out_dir / "table1.png", png)
     return csv_path, png_path
 
 

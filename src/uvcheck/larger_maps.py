@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import csv
 import io
-import shutil
 import time
 import warnings
 from collections.abc import Callable
@@ -27,7 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from uvcheck.errors import BudgetError, ModelError
-from uvcheck.files import write_atomic, writing
+from uvcheck.files import outputs, write_atomic, writing
 
 SIZES = (10, 15, 20, 30, 40)
 # below the sizes asked for: where free navigation still fits, so that the gap has points
@@ -113,11 +112,8 @@ def write_maps(out_dir: str | Path, sizes=SIZES, floor_seed: int = FLOOR_SEED,
     out_dir = Path(out_dir)
     with writing(out_dir):
         out_dir.mkdir(exist_ok=True)  # the folder asked for (not its parents)
-        if include is None:
-            shutil.copyfile(shipped_model("uv_distributions.uvm"),
-                            out_dir / "uv_distributions.uvm")
     library = include or "uv_distributions.uvm"
-    cases = []
+    cases: list[MapCase] = []
     imported = []
     if "strands" in kinds:
         for source in strands_maps or (shipped_model(f"maps/{STRANDS}"),):
@@ -127,25 +123,29 @@ def write_maps(out_dir: str | Path, sizes=SIZES, floor_seed: int = FLOOR_SEED,
             stem = "strands_library" if shipped else name
             topo = import_strands(source)
             imported.append((name, stem, source.name, topo, list(topo.tasks)))
-    for n in sizes:
-        if "library" in kinds:
-            floor = generate_floor("library", n, seed=floor_seed)
-            path = out_dir / f"library_{n}.uvm"
-            write_atomic(path, uv_model(floor, seed=floor_seed, include=library, comments=(
-                f"Library floor of {n} task locations, seed {floor_seed} "
-                "(uvcheck experiment larger-maps).",)))
-            cases.append(MapCase("library", n, path))
-        for name, stem, file_name, topo, all_tasks in imported:
-            if n > len(all_tasks):
-                cases.append(MapCase(name, n, None, f"{file_name} has "
-                                     f"{len(all_tasks)} task locations, not {n}"))
-                continue
-            topo.tasks = all_tasks[:n]
-            path = out_dir / f"{stem}_{n}.uvm"
-            write_atomic(path, uv_model(topo, seed=floor_seed, include=library, comments=(
-                f"{file_name}, the first {n} task locations (uvcheck experiment "
-                "larger-maps).",)))
-            cases.append(MapCase(name, n, path))
+    with writing(out_dir), outputs():  # the models and their library, as one set
+        if include is None:
+            write_atomic(out_dir / "uv_distributions.uvm",
+                         shipped_model("uv_distributions.uvm").read_bytes())
+        for n in sizes:
+            if "library" in kinds:
+                floor = generate_floor("library", n, seed=floor_seed)
+                path = out_dir / f"library_{n}.uvm"
+                write_atomic(path, uv_model(floor, seed=floor_seed, include=library, comments=(
+                    f"Library floor of {n} task locations, seed {floor_seed} "
+                    "(uvcheck experiment larger-maps).",)))
+                cases.append(MapCase("library", n, path))
+            for name, stem, file_name, topo, all_tasks in imported:
+                if n > len(all_tasks):
+                    cases.append(MapCase(name, n, None, f"{file_name} has "
+                                         f"{len(all_tasks)} task locations, not {n}"))
+                    continue
+                topo.tasks = all_tasks[:n]
+                path = out_dir / f"{stem}_{n}.uvm"
+                write_atomic(path, uv_model(topo, seed=floor_seed, include=library, comments=(
+                    f"{file_name}, the first {n} task locations (uvcheck experiment "
+                    "larger-maps).",)))
+                cases.append(MapCase(name, n, path))
     return cases
 
 
@@ -310,9 +310,12 @@ def larger_maps_png(result: LargerMaps) -> bytes:
 
 
 def write_larger_maps(result: LargerMaps, out_dir: str | Path) -> tuple[Path, Path]:
-    """larger_maps.csv and larger_maps.png in `out_dir` (written atomically)."""
+    """larger_maps.csv and larger_maps.png in `out_dir`, published together (both new, or
+    both as they were)."""
     out_dir = Path(out_dir)
     with writing(out_dir):
         out_dir.mkdir(exist_ok=True)
-        return (write_atomic(out_dir / "larger_maps.csv", larger_maps_csv(result)),
-                write_atomic(out_dir / "larger_maps.png", larger_maps_png(result)))
+    csv_text, png = larger_maps_csv(result), larger_maps_png(result)
+    with writing(out_dir), outputs():
+        return (write_atomic(out_dir / "larger_maps.csv", csv_text),
+                write_atomic(out_dir / "larger_maps.png", png))
