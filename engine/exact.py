@@ -31,8 +31,8 @@ from uvcheck.errors import BudgetError
 from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
 
-__all__ = ["MAX_PAIRS", "ExactSolution", "TooLargeForExact", "rational", "reachable_pairs",
-           "solve_exact"]
+__all__ = ["MAX_PAIRS", "ExactSolution", "TooLargeForExact", "check_fits", "rational",
+           "reachable_pairs", "solve_exact"]
 
 MAX_PAIRS = 200_000
 SIMPLE_DENOMINATOR = 10**6
@@ -156,6 +156,12 @@ def _unsafe_mask(query: Query, tau: int, n: int) -> np.ndarray | None:
     if query.safe.configs_at is None:
         return np.ones(n, bool)
     return ~np.asarray(query.safe.configs_at(tau), dtype=bool)
+
+
+def check_fits(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS) -> None:
+    """Raise the TooLargeForExact of `solve_exact(mdp, query)` now, before other work (the
+    float solve), if the model is too large for it; the pairs found are kept for it."""
+    reachable_pairs(mdp, query.dual() if query.complement else query, max_pairs)
 
 
 def solve_exact(mdp: TimedMDP, query: Query, max_pairs: int = MAX_PAIRS,

@@ -216,6 +216,16 @@ def test_too_large_for_exact_is_refused_quickly():
     assert issubclass(TooLargeForExact, BudgetError)  # one line on the command line, exit 2
 
 
+def test_check_with_exact_refuses_a_model_too_large_before_the_float_solve(monkeypatch):
+    import uvcheck.api as api
+
+    def float_solve(*args, **kwargs):
+        raise AssertionError("the float solve ran, to be discarded")
+    monkeypatch.setattr(api, "solve", float_solve)
+    with pytest.raises(TooLargeForExact, match="more than 200,000"):
+        check(MODELS / "uv_tiny.uvm", horizon="10min", exact=True, count_states=False)
+
+
 def test_check_with_exact_gives_the_exact_value_of_every_answered_property(models):
     result = check(models / "uv_tiny.uvm", horizon="1min", exact=True)
     assert result.exact_values == exact_values(result)

@@ -264,6 +264,8 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
         from uvcheck.compiler.labels import with_home_end
         size = with_home_end(model_size(compiled.mdp, counting), job.properties)
         timings["count"] = time.perf_counter() - clock
+    if exact:  # the exact mode's size limit before the float solve, not after it
+        _check_exact_fits(compiled, job.properties)
     clock = time.perf_counter()
     values, solutions, not_applicable = {}, {}, {}
     multi: dict[str, MultiAnswer] = {}
@@ -437,6 +439,20 @@ def _solve_multi(compiled: CompiledModel, prop: m.Property) -> MultiAnswer:
     if first.threshold is not None:
         answer.verdict = answer.optimum is not None and first.threshold.holds(answer.value)
     return answer
+
+
+def _check_exact_fits(compiled: CompiledModel, properties) -> None:
+    """TooLargeForExact now if a property's exact solve would refuse the model (see
+    `engine.exact.check_fits`); a property that does not apply is left to the solve."""
+    from uvcheck.engine.exact import check_fits
+    for prop in properties:
+        if prop.operator == "multi":  # its exact optimum needs the float search's policies
+            continue
+        try:
+            query = compiled.query(prop)
+        except ModelError:
+            continue
+        check_fits(compiled.mdp, query)
 
 
 def _exact_values(compiled: CompiledModel, properties, answered, multi=None) -> dict:
