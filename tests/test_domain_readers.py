@@ -126,3 +126,17 @@ def test_the_sweep_model_hash_reads_through_the_reader(tmp_path):
     path, _ = _special(tmp_path, "fifo", "m.uvm")
     with pytest.raises(FileAccessError, match=r"is a named pipe \(FIFO\), expected a .uvm"):
         _within_20s(model_sha256, Path(path), None)
+
+
+@pytest.mark.parametrize("row, message", [
+    ("shelf1,abc,0.1,0.1", "3: could not convert string to float: 'abc'"),
+    ("shelf1,-1,0.1,0.1", "3: standard deviations must be finite and >= 0"),
+    ("shelf1,0.1,nan,0.1", "3: standard deviations must be finite and >= 0"),
+])
+def test_a_bad_amcl_sample_names_its_line(tmp_path, row, message):
+    path = tmp_path / "amcl.csv"
+    path.write_text(f"location,sigma_x,sigma_y,sigma_theta\nshelf1,0.1,0.1,0.1\n{row}\n")
+    result = _invoke(["uv", "generate", "--robot", str(ROBOT), "--amcl", str(path),
+                      "--map", str(MODELS / "uv_tiny.uvm"), "--out", str(tmp_path / "u.uvm")])
+    assert result.exit_code == 2
+    assert result.stderr == f"{path}:{message}\n"

@@ -108,12 +108,17 @@ def samples_from_rows(lines: list[tuple[int, list[str]]], path: Path) -> AmclSam
             raise DomainInputError(f"expected {len(header)} fields ({', '.join(header)}), got "
                                    f"{len(row)}: {','.join(row)!r}", Location(str(path), line))
     index = [header.index(c) for c in COLUMNS]
-    try:
-        sigmas = np.array([[float(row[i]) for i in index[1:]] for _, row in rows])
-    except ValueError as error:
-        raise DomainInputError(f"{path.name}: {error}") from None
-    if not np.all(np.isfinite(sigmas)) or np.any(sigmas < 0):
-        raise DomainInputError(f"{path.name}: standard deviations must be finite and >= 0")
+    values = []
+    for line, row in rows:
+        try:
+            values.append([float(row[i]) for i in index[1:]])
+        except ValueError as error:
+            raise DomainInputError(str(error), Location(str(path), line)) from None
+    sigmas = np.array(values)
+    bad = np.flatnonzero(~np.all(np.isfinite(sigmas) & (sigmas >= 0), axis=1))
+    if len(bad):
+        raise DomainInputError("standard deviations must be finite and >= 0",
+                               Location(str(path), rows[bad[0]][0]))
     return AmclSamples(np.array([row[index[0]].strip() for _, row in rows]), sigmas)
 
 
