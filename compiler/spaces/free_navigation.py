@@ -145,7 +145,7 @@ class FreeNavigationSpace(FreeNavigationStates):
     @classmethod
     def of(cls, mission: m.Mission, variant: Variant) -> "FreeNavigationSpace":
         counts = np.array([top_level(mission, t) + 1 for t in mission.tasks], dtype=np.int64)
-        strides = np.concatenate([[1], np.cumprod(counts)[:-1]]).astype(np.int64)
+        strides = np.cumprod(np.concatenate([[1], counts]))[:len(counts)].astype(np.int64)
         n_levels = int(np.prod(counts)) if len(counts) else 1
         task_nodes = {t.node for t in mission.tasks}
         observed = difficulty_count(mission, variant)

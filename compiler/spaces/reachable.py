@@ -45,7 +45,10 @@ class Distributions:
 
     @classmethod
     def of(cls, mission: m.Mission, variant: Variant) -> "Distributions":
-        observed, single = variant.observes_difficulty, variant.single
+        # no difficulty declared (a mission without tasks): nothing to observe, and no code
+        # of a difficulty may stand for "not drawn yet"
+        observed = variant.observes_difficulty and bool(mission.difficulty_names)
+        single = variant.single
         n_diff = len(mission.difficulty_names) if observed else 1
         node_task = np.full(len(mission.nodes), -1, np.int64)
         for k, task in enumerate(mission.tasks):
