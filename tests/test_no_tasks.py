@@ -20,8 +20,10 @@ map { node base; node shelf; start base; edge base -- shelf : 10 s; }
 
 
 @pytest.mark.parametrize("text", [MAP_ONLY, SERVICES_NO_TASK], ids=["map only", "no task"])
-@pytest.mark.parametrize("layout", ["auto", "reachable", "dense"])
-@pytest.mark.parametrize("variant", ["I-AD-FN", "I-ST-FN", "S-ND-FN", "S-ST-TSP"])
+# every layout of each variant (a fixed tour has only the dense one)
+@pytest.mark.parametrize("variant, layout", [
+    (variant, layout) for variant in ("I-AD-FN", "I-ST-FN", "S-ND-FN")
+    for layout in ("auto", "reachable", "dense")] + [("S-ST-TSP", "auto"), ("S-ST-TSP", "dense")])
 def test_a_mission_without_tasks_is_worth_nothing(write_model, text, layout, variant):
     result = check(write_model(text), horizon="1min", variant=variant, layout=layout,
                    properties=('R{"reward"}max=? [ F "end" ]', 'Pmax=? [ F "home" ]'),
