@@ -9,8 +9,11 @@ tosses a coin at the start between two policies achieves the mix of their values
 upper-right boundary — the Pareto front — is the polyline through the vertices. They are
 found by the dichotomic method: between two known vertices, the weights normal to the
 segment joining them either give a vertex beyond the segment, or prove that it lies on the
-front. Each vertex costs one sweep and one evaluation, so this scales with the sweep (no
-linear program over the states).
+front. Each vertex costs one sweep and one evaluation (a segment shown to be on the front,
+one sweep), so this scales with the sweep (no linear program over the states). A front
+stops being refined where it is within a stated precision (`PARETO_PRECISION`, relative to
+each objective's magnitude): the exact front of a long mission has hundreds of vertices a
+fraction of a unit apart.
 
 A constrained optimum — the best first objective with the second at least (or at most) a
 bound — lies on the front: at a vertex, or on a segment, where it mixes the segment's two
@@ -28,7 +31,7 @@ import numpy as np
 from uvcheck.errors import BudgetError
 
 from .query import END, Direction, Query, QueryKind
-from .sweep import evaluate, solve
+from .sweep import TimedSolution, evaluate, solve
 from .timed import TimedMDP
 
 __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "objective_query",
@@ -37,6 +40,8 @@ __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "objective_q
 # The other objective's weight when one is optimised: it only breaks ties among the optima.
 TIE_WEIGHT = 1e-9
 MAX_SWEEPS = 1000  # weighted sweeps of one query (a front has at most about as many vertices)
+# A Pareto front's precision, relative to each objective's magnitude (`pareto_front`).
+PARETO_PRECISION = 1e-6
 
 
 @dataclass(frozen=True, eq=False)
@@ -102,13 +107,20 @@ def objective_value(mdp: TimedMDP, objective: Objective, policy: np.ndarray,
     return evaluate(mdp, query, lambda tau: policy[tau]).initial_value
 
 
-def _vertex(mdp: TimedMDP, objectives, weights, home_choices) -> Vertex:
-    """The optimal policy of the weighted sum and its two values: the one of smaller weight
-    evaluated, the other from the weighted optimum (divided by a weight of at least half
-    the total, so no precision is lost) — one sweep fewer than evaluating both."""
+def _weighted(mdp: TimedMDP, objectives, weights, home_choices) -> TimedSolution:
+    """The optimum of the weighted sum, with its policy."""
     solution = solve(mdp, _query(objectives, weights, home_choices), keep_policy=True)
     assert solution.policy is not None
+    return solution
+
+
+def _vertex(mdp: TimedMDP, objectives, weights, solution: TimedSolution,
+            home_choices) -> Vertex:
+    """The weighted optimum's policy and its two values: the one of smaller weight
+    evaluated, the other from the weighted optimum (divided by a weight of at least half
+    the total, so no precision is lost) — one sweep fewer than evaluating both."""
     policy = solution.policy
+    assert policy is not None
     small = 0 if weights[0] < weights[1] else 1
     large = 1 - small
     values = [0.0, 0.0]
@@ -123,7 +135,7 @@ def _oriented(objectives, vertex: Vertex) -> np.ndarray:
 
 
 class _Search:
-    """The dichotomic search over one MDP and two objectives (counts the vertices)."""
+    """The dichotomic search over one MDP and two objectives (counts the sweeps)."""
 
     def __init__(self, mdp: TimedMDP, objectives, home_choices, tolerance: float,
                  max_sweeps: int):
@@ -132,45 +144,61 @@ class _Search:
         self.tolerance, self.max_sweeps = tolerance, max_sweeps
         self.solved = 0
 
-    def vertex(self, weights) -> Vertex:
+    def _solve(self, weights) -> TimedSolution:
         self.solved += 1
         if self.solved > self.max_sweeps:
             raise BudgetError(f"multi-objective query: the front needs more than "
                               f"{self.max_sweeps:,} weighted sweeps")
-        return _vertex(self.mdp, self.objectives, weights, self.home)
+        return _weighted(self.mdp, self.objectives, weights, self.home)
+
+    def vertex(self, weights) -> Vertex:
+        return _vertex(self.mdp, self.objectives, weights, self._solve(weights), self.home)
 
     def extremes(self) -> tuple[Vertex, Vertex]:
         """The best vertex for the first objective, and for the second."""
         return self.vertex((1.0, TIE_WEIGHT)), self.vertex((TIE_WEIGHT, 1.0))
 
-    def beyond(self, a: Vertex, b: Vertex) -> Vertex | None:
-        """A vertex beyond the segment a–b (a better in the first objective), or None."""
+    def beyond(self, a: Vertex, b: Vertex, scale: np.ndarray | None = None,
+               precision: float = 0.0) -> Vertex | None:
+        """A vertex beyond the segment a–b (a better in the first objective), or None. With
+        `scale` (each objective's magnitude), also None when every vertex beyond it is
+        within `precision` · scale of it in each objective: the front between a and b lies
+        between the segment and the parallel line through the weighted optimum. The policy
+        found is evaluated only when it is returned."""
         ua, ub = _oriented(self.objectives, a), _oriented(self.objectives, b)
         normal = np.array([ub[1] - ua[1], ua[0] - ub[0]])
         if not (normal > 0).all():  # one point, or a segment parallel to an axis
             return None
         normal /= normal.sum()
-        c = self.vertex((float(normal[0]), float(normal[1])))
+        weights = (float(normal[0]), float(normal[1]))
+        solution = self._solve(weights)
         base = float(normal @ ua)
-        if float(normal @ _oriented(self.objectives, c)) <= base + self.tolerance * \
-                max(1.0, abs(base)):
+        gain = solution.initial_value - base  # the weighted optimum's lead over the segment
+        if gain <= self.tolerance * max(1.0, abs(base)):
             return None
-        return c
+        if scale is not None and (gain / normal <= precision * scale).all():
+            return None
+        return _vertex(self.mdp, self.objectives, weights, solution, self.home)
 
 
 def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float = 1e-9,
-                 max_sweeps: int = MAX_SWEEPS) -> list[Vertex]:
+                 max_sweeps: int = MAX_SWEEPS, precision: float = PARETO_PRECISION
+                 ) -> list[Vertex]:
     """The vertices of the Pareto front, from the best in the first objective to the best
-    in the second (see the module docstring)."""
+    in the second (see the module docstring), up to `precision`: every point of the front
+    is within `precision` · m_i of the polyline through them in each objective i, where m_i
+    is the largest magnitude of objective i at the two extreme vertices (or 1 if smaller),
+    like a relative precision."""
     search = _Search(mdp, objectives, home_choices, tolerance, max_sweeps)
     first, second = search.extremes()
-
-    def between(a: Vertex, b: Vertex) -> list[Vertex]:
-        c = search.beyond(a, b)
-        return [] if c is None else between(a, c) + [c] + between(c, b)
-
     if np.allclose(first.values, second.values, rtol=1e-12, atol=1e-12):
         return [first]
+    scale = np.maximum(1.0, np.maximum(np.abs(first.values), np.abs(second.values)))
+
+    def between(a: Vertex, b: Vertex) -> list[Vertex]:
+        c = search.beyond(a, b, scale, precision)
+        return [] if c is None else between(a, c) + [c] + between(c, b)
+
     return [first, *between(first, second), second]
 
 

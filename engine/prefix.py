@@ -26,6 +26,22 @@ class LayerPrefixes:
             self.configs = np.searchsorted(mdp.earliest, taus, side="right")
             self.chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
         self.choices = mdp.choice_starts[self.configs]
+        self._views: dict[tuple[str, int], sp.csr_matrix] = {}
+        self._matrices = {"outcomes": mdp.outcomes, "chance": mdp.chance}  # not the model
+
+    def outcomes(self, rows: int) -> sp.csr_matrix:
+        """The first `rows` rows of the model's outcomes (a view, made once per count)."""
+        return self._view("outcomes", rows)
+
+    def chance_rows(self, rows: int) -> sp.csr_matrix:
+        """The first `rows` chance nodes' distributions (a view, made once per count)."""
+        return self._view("chance", rows)
+
+    def _view(self, name: str, rows: int) -> sp.csr_matrix:
+        view = self._views.get((name, rows))
+        if view is None:
+            view = self._views[(name, rows)] = first_rows(self._matrices[name], rows)
+        return view
 
 
 def first_rows(matrix: sp.csr_matrix, rows: int) -> sp.csr_matrix:

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from weakref import WeakKeyDictionary
 
 import numpy as np
 import scipy.sparse as sp
@@ -17,6 +18,17 @@ from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
 
 __all__ = ["TimedSolution", "evaluate", "solve"]
+
+# Each model's layer prefixes and their row views, made once: a multi-objective query sweeps
+# the same model many times, and building the views is a fixed cost per layer.
+_PREFIXES: WeakKeyDictionary[TimedMDP, LayerPrefixes] = WeakKeyDictionary()
+
+
+def _prefixes(mdp: TimedMDP) -> LayerPrefixes:
+    prefix = _PREFIXES.get(mdp)
+    if prefix is None:
+        prefix = _PREFIXES[mdp] = LayerPrefixes(mdp)
+    return prefix
 
 
 @dataclass(frozen=True, eq=False)
@@ -169,7 +181,7 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     if query.home_choices is not None and query.home_value() != end_value:
         home = np.sort(np.asarray(query.home_choices, np.int64))
     alive = np.zeros(mdp.max_delay + 1)
-    prefix = LayerPrefixes(mdp)
+    prefix = _prefixes(mdp)
     for tau in range(horizon, -1, -1):
         window = layers.window(tau)
         layer = layers.layer(tau)
@@ -180,7 +192,7 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
             continue
         layer[mdp.end_column] = end_value
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
-        q = first_rows(mdp.outcomes, rows) @ window
+        q = prefix.outcomes(rows) @ window
         if rewarded is not None:
             reward_rows, reward_values, mass = rewarded
             alive[:] = 0
@@ -199,7 +211,7 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         layer[:n] = best
         if a:
             drawn = int(prefix.chance[tau])
-            layer[c:c + drawn] = first_rows(mdp.chance, drawn) @ layer[:c]
+            layer[c:c + drawn] = prefix.chance_rows(drawn) @ layer[:c]
         if trace is not None:
             trace[tau] = layer[mdp.initial]
         if progress is not None:
