@@ -1,0 +1,288 @@
+#!/usr/bin/env python3
+"""uvcheck against Storm on multi-objective queries: wall time, peak memory, agreement.
+
+For `uv_tiny` at a ladder of horizons and two queries,
+
+- the constrained optimum `multi(R{"reward"}max=? [ F "end" ], P>=0.95 [ F "home" ])` and
+- the Pareto front `multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ])`,
+
+this script runs, for every (horizon, query),
+
+1. uvcheck as a user does, `uvcheck MODEL --horizon T --json -q -p QUERY`, in a subprocess
+   (wall time around it, peak RSS from os.wait4 on that child: `compare_storm.run_measured`);
+2. Storm (stormpy's multi-objective engine, default settings) on the `--export-prism` output
+   of the same MDP, in another subprocess (this script with `--storm-runner`), which times
+   parsing + building and checking itself; the subprocess's wall time and peak RSS are
+   measured the same way, and it is stopped after `--timeout` seconds;
+3. agreement: the constrained optimum within 1e-6 relative of Storm's; every vertex of our
+   front inside Storm's over-approximation of the achievable set (1e-6 of the largest reward).
+
+The ratio is Storm's build + check over uvcheck's whole run (start-up included), as in
+compare_storm.py. Only the standard library is imported here, so the children's peaks are
+their own.
+
+    python benchmarks/multi_objective.py                       # 2, 3, 5, 7, 10 min
+    python benchmarks/multi_objective.py --horizons 2min,5min --timeout 120 --markdown
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from compare_storm import (  # noqa: E402  (this directory's script, not a package)
+    REPO,
+    Measured,
+    environment,
+    find_uvcheck,
+    property_formula,
+    render,
+    run_measured,
+)
+
+MODEL = "models/uv_tiny.uvm"
+QUERIES = {
+    "constrained": 'multi(R{"reward"}max=? [ F "end" ], P>=0.95 [ F "home" ])',
+    "pareto": 'multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ])',
+}
+HORIZONS = ["2min", "3min", "5min", "7min", "10min"]
+RELATIVE = 1e-6
+TIME_TARGET = 30.0
+
+
+# ---------------------------------------------------------------- the Storm runner (child)
+
+def storm_runner(prism_file: str, formula: str) -> None:
+    """Build the MDP and check one multi-objective formula; print JSON on stdout."""
+    clock = time.perf_counter()
+    import stormpy
+    import stormpy.developer as developer
+    import stormpy.info
+    imported = time.perf_counter() - clock
+    clock = time.perf_counter()
+    program = stormpy.parse_prism_program(prism_file)
+    properties = stormpy.parse_properties(formula, program)
+    model = stormpy.build_model(program, properties)
+    built = time.perf_counter() - clock
+    clock = time.perf_counter()
+    env = developer.Environment()  # default multi-objective settings
+    result = developer.perform_multi_objective_model_checking(
+        env, model, properties[0].get_raw_formula())
+    checked = time.perf_counter() - clock
+    answer = {"states": model.nr_states, "transitions": model.nr_transitions,
+              "import_s": imported, "build_s": built, "check_s": checked,
+              "precision": float(env.modelchecker().multi().precision),
+              "storm_version": stormpy.info.storm_version()}
+    if hasattr(result, "get_value"):
+        answer["value"] = result.get_value(model.initial_states[0])
+    else:  # a Pareto query: the under- and over-approximations of the achievable set
+        answer["under"] = [[float(x) for x in v]
+                           for v in result.get_under_approximation().vertices]
+        answer["over"] = [[[float(x) for x in h.normal_vector], float(h.offset)]
+                          for h in result.get_over_approximation().halfspaces]
+    print(json.dumps(answer))
+
+
+# ---------------------------------------------------------------- one row
+
+@dataclass
+class Row:
+    horizon: str
+    query: str                 # a key of QUERIES
+    uv: dict | None = None
+    uv_run: Measured | None = None
+    uv_error: str | None = None
+    storm: dict | None = None
+    storm_run: Measured | None = None
+    storm_error: str | None = None
+    problems: list[str] = field(default_factory=list)
+
+    @property
+    def ratio(self) -> float | None:
+        if self.storm and self.uv_run:
+            return (self.storm["build_s"] + self.storm["check_s"]) / self.uv_run.wall_s
+        return None
+
+    def answer(self) -> dict:
+        assert self.uv is not None, "uvcheck did not answer"
+        return self.uv["multi"][QUERIES[self.query]]
+
+
+def uvcheck_command(uvcheck: str, horizon: str, query: str, *extra: str) -> list[str]:
+    return [uvcheck, MODEL, "--horizon", horizon, "--json", "-q", "-p", QUERIES[query],
+            *extra]
+
+
+def run_row(horizon: str, query: str, uvcheck: str, timeout: float) -> Row:
+    row = Row(horizon, query)
+    run = run_measured(uvcheck_command(uvcheck, horizon, query), timeout=timeout)
+    if run.ok:
+        row.uv, row.uv_run = json.loads(run.stdout), run
+    else:
+        row.uv_error = run.failure()
+    with tempfile.TemporaryDirectory(prefix="multi_objective_") as tmp:
+        prism = Path(tmp) / "model.prism"
+        export = subprocess.run(uvcheck_command(uvcheck, horizon, query, "--no-count",
+                                                "--export-prism", str(prism)),
+                                cwd=REPO, capture_output=True, text=True)
+        if export.returncode != 0:
+            row.storm_error = f"export failed: {export.stderr.strip()[-120:]}"
+            return finish(row)
+        formula = property_formula(prism.with_suffix(".props").read_text(), QUERIES[query])
+        storm = run_measured([sys.executable, str(Path(__file__).resolve()), "--storm-runner",
+                              str(prism), formula], timeout=timeout)
+        row.storm_run = storm
+        if storm.ok:
+            row.storm = json.loads(storm.stdout)
+        else:
+            row.storm_error = (f"> {timeout:g} s" if storm.reason and "timeout" in storm.reason
+                               else storm.failure())
+    return finish(row)
+
+
+def finish(row: Row) -> Row:
+    """Agreement of the constrained optimum, or of our front with Storm's approximations."""
+    if row.uv_error:
+        row.problems.append(f"uvcheck: {row.uv_error}")
+    if not (row.uv and row.storm):
+        return row
+    if row.uv["states"] != row.storm["states"]:
+        row.problems.append(f"states {row.uv['states']} vs Storm {row.storm['states']}")
+    if row.query == "constrained":
+        ours, theirs = row.uv["values"][QUERIES["constrained"]], row.storm["value"]
+        if abs(ours - theirs) > RELATIVE * max(abs(theirs), 1.0):
+            row.problems.append(f"value {ours!r} vs Storm {theirs!r}")
+        return row
+    front = row.answer()["front"]
+    scale = max(abs(a) for a, _ in front)
+    outside = sum(1 for normal, offset in row.storm["over"] for a, b in front
+                  if normal[0] * a + normal[1] * b > offset + RELATIVE * scale)
+    if outside:
+        row.problems.append(f"{outside} (vertex, half-space) pairs outside Storm's "
+                            f"over-approximation")
+    return row
+
+
+# ---------------------------------------------------------------- the report
+
+def _s(x: float | None) -> str:
+    return "—" if x is None else (f"{x:.2f}" if x < 100 else f"{x:.0f}")
+
+
+def _mb(run: Measured | None) -> str:
+    return "—" if run is None else f"{run.maxrss_kib / 1024:.0f}"
+
+
+def result_cell(row: Row) -> str:
+    if not row.uv:
+        return "—"
+    if row.query == "constrained":
+        return f"{row.uv['values'][QUERIES['constrained']]:.6f}"
+    return f"{len(row.answer()['front'])} vertices"
+
+
+def table(rows: list[Row]) -> tuple[list[str], list[list[str]]]:
+    header = ["horizon (steps)", "states", "query", "uvcheck result", "uvcheck s", "uvcheck MB",
+              "Storm build s", "Storm check s", "Storm MB", "ratio", "values", "30× target"]
+    body = []
+    for r in rows:
+        steps = f" ({r.uv['horizon_steps']})" if r.uv else ""
+        states = f"{r.uv['states']:,}" if r.uv else "—"
+        if r.storm:
+            storm = [_s(r.storm["build_s"]), _s(r.storm["check_s"]), _mb(r.storm_run)]
+        else:
+            storm = [f"— ({r.storm_error})", "—", _mb(r.storm_run) if r.storm_run else "—"]
+        ratio = r.ratio
+        if r.problems:
+            values = "FAIL: " + "; ".join(r.problems)
+        else:
+            values = "agree" if r.uv and r.storm else "—"
+            if values == "agree" and r.query == "pareto":
+                values += f" (Storm: {len(r.storm['under'])} vertices)"
+        if ratio is not None:
+            target = "met" if ratio >= TIME_TARGET else "not met"
+        elif r.storm_error and r.storm_error.startswith(">") and r.uv_run:
+            target = f"Storm not finished (> {float(r.storm_error[2:-2]) / r.uv_run.wall_s:.0f}×)"
+        else:
+            target = "—"
+        body.append([f"{r.horizon}{steps}", states, r.query, result_cell(r),
+                     _s(r.uv_run.wall_s if r.uv_run else None), _mb(r.uv_run), *storm,
+                     "—" if ratio is None else f"{ratio:.1f}×", values, target])
+    return header, body
+
+
+def main(argv: list[str] | None = None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    if argv[:1] == ["--storm-runner"]:
+        if len(argv) != 3:
+            raise SystemExit("usage: multi_objective.py --storm-runner PRISM_FILE FORMULA")
+        storm_runner(argv[1], argv[2])
+        return 0
+    parser = argparse.ArgumentParser(description="uvcheck against Storm on multi-objective "
+                                                 "queries of uv_tiny (time, memory, values).")
+    parser.add_argument("--horizons", default=",".join(HORIZONS),
+                        help="comma-separated horizons (default: %(default)s)")
+    parser.add_argument("--queries", default=",".join(QUERIES),
+                        help="comma-separated: constrained, pareto (default: both)")
+    parser.add_argument("--timeout", type=float, default=600.0,
+                        help="seconds allowed per run, uvcheck or Storm (default 600)")
+    parser.add_argument("--markdown", action="store_true", help="print a Markdown table")
+    parser.add_argument("--json-out", type=Path, metavar="FILE", help="also save raw results")
+    args = parser.parse_args(argv)
+    queries = [q.strip() for q in args.queries.split(",") if q.strip()]
+    unknown = [q for q in queries if q not in QUERIES]
+    if unknown:
+        parser.error(f"unknown queries {unknown} (known: {', '.join(QUERIES)})")
+    uvcheck = find_uvcheck()
+    head = [("command", " ".join(["python benchmarks/multi_objective.py", *argv])),
+            *environment(), ("model", MODEL),
+            *((name, text) for name, text in QUERIES.items() if name in queries),
+            ("measured", f"one run each; Storm stopped after {args.timeout:g} s; peak = max "
+                         f"RSS of the process; MB = 2^20 bytes; ratio = Storm build + check "
+                         f"over uvcheck's whole run")]
+    print("\n".join(f"{k + ':':<12} {v}" for k, v in head), flush=True)
+    load_before = os.getloadavg()[0]
+    rows = []
+    for horizon in (h.strip() for h in args.horizons.split(",") if h.strip()):
+        for query in queries:
+            print(f"running {query} at {horizon} ...", file=sys.stderr, flush=True)
+            row = run_row(horizon, query, uvcheck, args.timeout)
+            rows.append(row)
+            print(f"  uvcheck {_s(row.uv_run.wall_s if row.uv_run else None)} s, Storm "
+                  + (_s(row.storm["build_s"] + row.storm["check_s"]) + " s" if row.storm
+                     else str(row.storm_error))
+                  + (f"  FAIL: {'; '.join(row.problems)}" if row.problems else ""),
+                  file=sys.stderr, flush=True)
+    precision = next((r.storm["precision"] for r in rows if r.storm), None)
+    storm_version = next((r.storm["storm_version"] for r in rows if r.storm), None)
+    tail = [("load", f"1-minute load average {load_before:.1f} before, "
+                     f"{os.getloadavg()[0]:.1f} after (other processes share the cores)")]
+    if storm_version:
+        tail.append(("storm", f"Storm {storm_version} via stormpy, multi-objective engine, "
+                              f"default settings (precision {precision:.3g})"))
+    print("\n".join(f"{k + ':':<12} {v}" for k, v in tail))
+    print()
+    print(render(*table(rows), args.markdown))
+    if args.json_out:
+        args.json_out.write_text(json.dumps({"header": dict(head + tail), "rows": [{
+            "horizon": r.horizon, "query": r.query,
+            "uvcheck": {k: v for k, v in (r.uv or {}).items() if k != "file"} or None,
+            "uvcheck_wall_s": r.uv_run.wall_s if r.uv_run else None,
+            "uvcheck_maxrss_kib": r.uv_run.maxrss_kib if r.uv_run else None,
+            "uvcheck_error": r.uv_error, "storm": r.storm,
+            "storm_wall_s": r.storm_run.wall_s if r.storm_run else None,
+            "storm_maxrss_kib": r.storm_run.maxrss_kib if r.storm_run else None,
+            "storm_error": r.storm_error, "problems": r.problems} for r in rows]},
+            indent=2, default=str) + "\n")
+    return 1 if any(r.problems for r in rows) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
