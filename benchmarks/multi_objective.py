@@ -204,7 +204,7 @@ def table(rows: list[Row]) -> tuple[list[str], list[list[str]]]:
             values = "FAIL: " + "; ".join(r.problems)
         else:
             values = "agree" if r.uv and r.storm else "—"
-            if values == "agree" and r.query == "pareto":
+            if values == "agree" and r.query == "pareto" and r.storm:
                 values += f" (Storm: {len(r.storm['under'])} vertices)"
         if ratio is not None:
             target = "met" if ratio >= TIME_TARGET else "not met"
