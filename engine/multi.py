@@ -24,14 +24,17 @@ so that the front is the upper-right one.
 """
 from __future__ import annotations
 
+import functools
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Concatenate, ParamSpec, TypeVar
 
 import numpy as np
 
 from uvcheck.errors import BudgetError
 
 from .query import END, Direction, Query, QueryKind
-from .sweep import TimedSolution, evaluate, solve
+from .sweep import TimedSolution, evaluate, shared_prefixes, solve
 from .timed import TimedMDP
 
 __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "objective_query",
@@ -181,6 +184,21 @@ class _Search:
         return _vertex(self.mdp, self.objectives, weights, solution, self.home)
 
 
+_Args = ParamSpec("_Args")
+_Result = TypeVar("_Result")
+
+
+def _sharing_prefixes(search: Callable[Concatenate[TimedMDP, _Args], _Result]
+                      ) -> Callable[Concatenate[TimedMDP, _Args], _Result]:
+    """`search` with every sweep of its model sharing the layers' row views."""
+    @functools.wraps(search)
+    def run(mdp: TimedMDP, *args: _Args.args, **kwargs: _Args.kwargs) -> _Result:
+        with shared_prefixes(mdp):
+            return search(mdp, *args, **kwargs)
+    return run
+
+
+@_sharing_prefixes
 def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float = 1e-9,
                  max_sweeps: int = MAX_SWEEPS, precision: float = PARETO_PRECISION
                  ) -> list[Vertex]:
@@ -202,6 +220,7 @@ def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float 
     return [first, *between(first, second), second]
 
 
+@_sharing_prefixes
 def constrained_optimum(mdp: TimedMDP, objectives, bound: float, home_choices=None,
                         tolerance: float = 1e-9, max_sweeps: int = MAX_SWEEPS
                         ) -> Mixture | None:

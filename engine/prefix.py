@@ -17,7 +17,7 @@ from .timed import TimedMDP
 class LayerPrefixes:
     """Per layer τ: `configs[τ]`, `choices[τ]`, `chance[τ]` rows in the prefix."""
 
-    def __init__(self, mdp: TimedMDP):
+    def __init__(self, mdp: TimedMDP, keep_views: bool = False):
         taus = np.arange(mdp.horizon_steps + 1)
         if mdp.earliest is None or mdp.chance_earliest is None:  # dense: every row, always
             self.configs = np.full(len(taus), mdp.n_configs, np.int64)
@@ -26,18 +26,22 @@ class LayerPrefixes:
             self.configs = np.searchsorted(mdp.earliest, taus, side="right")
             self.chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
         self.choices = mdp.choice_starts[self.configs]
-        self._views: dict[tuple[str, int], sp.csr_matrix] = {}
+        # With `keep_views`, each row view is made once and kept (for many sweeps of one
+        # model); else made when asked, so a single sweep holds no more than one at a time.
+        self._views: dict[tuple[str, int], sp.csr_matrix] | None = {} if keep_views else None
         self._matrices = {"outcomes": mdp.outcomes, "chance": mdp.chance}  # not the model
 
     def outcomes(self, rows: int) -> sp.csr_matrix:
-        """The first `rows` rows of the model's outcomes (a view, made once per count)."""
+        """The first `rows` rows of the model's outcomes (a view)."""
         return self._view("outcomes", rows)
 
     def chance_rows(self, rows: int) -> sp.csr_matrix:
-        """The first `rows` chance nodes' distributions (a view, made once per count)."""
+        """The first `rows` chance nodes' distributions (a view)."""
         return self._view("chance", rows)
 
     def _view(self, name: str, rows: int) -> sp.csr_matrix:
+        if self._views is None:
+            return first_rows(self._matrices[name], rows)
         view = self._views.get((name, rows))
         if view is None:
             view = self._views[(name, rows)] = first_rows(self._matrices[name], rows)

@@ -7,7 +7,8 @@ keeps memory at O(Δmax · width) instead of O(H · width).
 """
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from weakref import WeakKeyDictionary
 
@@ -20,16 +21,24 @@ from .timed import TimedMDP
 
 __all__ = ["TimedSolution", "evaluate", "solve"]
 
-# Each model's layer prefixes and their row views, made once: a multi-objective query sweeps
-# the same model many times, and building the views is a fixed cost per layer.
-_PREFIXES: WeakKeyDictionary[TimedMDP, LayerPrefixes] = WeakKeyDictionary()
+# The layer prefixes, with their row views kept, of the models inside `shared_prefixes`.
+_SHARED: WeakKeyDictionary[TimedMDP, LayerPrefixes] = WeakKeyDictionary()
+
+
+@contextmanager
+def shared_prefixes(mdp: TimedMDP) -> Iterator[None]:
+    """Sweeps of `mdp` inside share one set of layer prefixes and row views: a
+    multi-objective query sweeps the same model many times, and making the views is a fixed
+    cost per layer; keeping them costs memory, so only while this lasts."""
+    _SHARED[mdp] = LayerPrefixes(mdp, keep_views=True)
+    try:
+        yield
+    finally:
+        _SHARED.pop(mdp, None)
 
 
 def _prefixes(mdp: TimedMDP) -> LayerPrefixes:
-    prefix = _PREFIXES.get(mdp)
-    if prefix is None:
-        prefix = _PREFIXES[mdp] = LayerPrefixes(mdp)
-    return prefix
+    return _SHARED.get(mdp) or LayerPrefixes(mdp)
 
 
 @dataclass(frozen=True, eq=False)
