@@ -194,6 +194,169 @@ def test_mutated_sweep_specs_give_a_spec_or_one_line(data):
     OUTCOMES["spec: spec"] += 1
 
 
+# ---- STRANDS maps: legacy YAML, tmap2 YAML, .tmap text, through maps import -----------------
+# Small maps in each format, shaped as the real ones in tests/data/real_maps are (a few nodes
+# keep each example fast).
+LEGACY_MAP = """\
+- meta: {map: site, node: ChargingPoint, pointset: site}
+  node:
+    name: ChargingPoint
+    map: site
+    pose:
+      position: {x: 0.0, y: 0.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges:
+    - {action: undocking, edge_id: ChargingPoint_WayPoint1, node: WayPoint1, top_vel: 0.5}
+    verts: [{x: 0.69, y: 0.287}, {x: -0.69, y: 0.287}]
+    xy_goal_tolerance: 0.3
+- meta: {map: site, node: WayPoint1, pointset: site}
+  node:
+    name: WayPoint1
+    pose:
+      position: {x: 3.0, y: 4.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges:
+    - {action: docking, edge_id: WayPoint1_ChargingPoint, node: ChargingPoint}
+    - {action: move_base, edge_id: WayPoint1_WayPoint2, node: WayPoint2, top_vel: 1.0}
+- meta: {map: site, node: WayPoint2, pointset: site}
+  node:
+    name: WayPoint2
+    pose:
+      position: {x: 3.0, y: 0.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges:
+    - {action: move_base, edge_id: WayPoint2_WayPoint1, node: WayPoint1}
+"""
+TMAP2_MAP = """\
+meta: {last_updated: 2024-01-01_00-00-00}
+metric_map: site
+name: site_tmap2
+pointset: site_tmap2
+transformation:
+  child: topo_map
+  parent: map
+  rotation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+  translation: {x: 1.0, y: 0.0, z: 0.0}
+nodes:
+- meta: {map: site, node: dock, pointset: site_tmap2}
+  node:
+    name: dock
+    parent_frame: topo_map
+    pose:
+      position: {x: 0.0, y: 0.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    properties: {xy_goal_tolerance: 0.3, yaw_goal_tolerance: 0.1}
+    restrictions_planning: 'True'
+    edges:
+    - action: row_traversal
+      config:
+      - {namespace: move_base/DWAPlannerROS, name: max_vel_x, value: 0.2}
+      edge_id: dock_r1
+      node: r1
+      restrictions_planning: robot_short
+    - {action: move_base, config: [], edge_id: dock_r2, node: r2}
+- meta: {map: site, node: r1, pointset: site_tmap2, tag: [row_1]}
+  node:
+    name: r1
+    parent_frame: topo_map
+    pose:
+      position: {x: 3.0, y: 4.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges:
+    - {action: move_base, config: [], edge_id: r1_dock, node: dock}
+- meta: {map: site, node: r2, pointset: site_tmap2}
+  node:
+    name: r2
+    parent_frame: map
+    pose:
+      position: {x: 3.0, y: 0.0, z: 0.0}
+      orientation: {w: 1.0, x: 0.0, y: 0.0, z: 0.0}
+    edges: []
+"""
+TMAP_TEXT_MAP = ("node:\n\tChargingPoint\n\twaypoint:\n\t\t0,0,0,0,0,0,1\n\tedges:\n"
+                 "\t\tStation, undocking\n\tvertices:\n\t\t1.380000,0.574000\n"
+                 "node:\n\tStation\n\twaypoint:\n\t\t2,0.5,0,0,0,-0.05,0.99\n\tedges:\n"
+                 "\t\tChargingPoint, docking\n\t\tWayPoint1, move_base\n"
+                 "node:\n\tWayPoint1\n\twaypoint:\n\t\t-2.3003,0.120533,-4.88295e-05,0,0,0,1\n"
+                 "\tedges:\n\t\tStation, move_base\n")
+MAPS = {"legacy.yaml": LEGACY_MAP, "site.tmap2.yaml": TMAP2_MAP, "site.tmap": TMAP_TEXT_MAP}
+
+
+@pytest.mark.parametrize("name", list(MAPS))
+@FUZZ
+@given(data=st.data())
+def test_mutated_maps_give_a_model_or_one_line(name, data):
+    mutant = data.draw(mutants(MAPS[name].encode()), label="map")
+    with tempfile.TemporaryDirectory() as folder:
+        path, out = Path(folder) / name, Path(folder) / "m.uvm"
+        path.write_bytes(mutant)
+        result = _within_time(lambda: CliRunner().invoke(
+            main, ["maps", "import", str(path), "--out", str(out), "--action-time", "typical"]))
+        written = out.exists()
+    assert result.exit_code in (0, 2), (result.exit_code, result.stderr)
+    if result.exit_code == 0:
+        assert written, result.output
+        OUTCOMES[f"map {name}: model"] += 1
+    else:
+        assert result.stdout == "" and result.stderr.count("\n") == 1, result.stderr
+        assert str(path) in result.stderr, result.stderr
+        OUTCOMES[f"map {name}: error"] += 1
+
+
+# ---- AMCL logs: the sample CSV and a rostopic echo -p export, through uv generate --amcl ------
+AMCL_MAP = ('model "m" { time_step = 5 s; }\n'
+            "map { node base at (0, 0); node shelf1 at (3, 1); node shelf2 at (6, 1); start base;"
+            "\n  edge base -- shelf1 : 10 s; edge shelf1 -- shelf2 : 10 s; }\n")
+_COVARIANCE = ",".join(f"field.pose.covariance{i}" for i in range(36))
+
+
+def _shipped_samples() -> str:
+    """The header and four rows of two locations of the shipped sample CSV."""
+    lines = (MODELS / "amcl_samples.csv").read_text().splitlines()
+    return "\n".join(lines[:5] + lines[501:505]) + "\n"
+
+
+def _export() -> str:
+    """`rostopic echo -p /amcl_pose`: eight poses, four near shelf1 and four near shelf2."""
+    header = ("%time,field.header.seq,field.header.stamp,field.header.frame_id,"
+              + ",".join(f"field.pose.pose.position.{a}" for a in "xyz") + ","
+              + ",".join(f"field.pose.pose.orientation.{a}" for a in "xyzw") + "," + _COVARIANCE)
+    rows = []
+    for seq in range(8):
+        x, sigma = (3.0, 0.03 + 0.001 * seq) if seq < 4 else (6.0, 0.12 + 0.002 * seq)
+        covariance = ["0.0"] * 36
+        covariance[0] = covariance[7] = repr(sigma ** 2)
+        covariance[35] = repr((sigma / 2) ** 2)
+        stamp = (seq + 1) * 1_000_000_000
+        rows.append(",".join([str(stamp + 1000), str(seq), str(stamp), "map", repr(x), "1.02",
+                              "0.0", "0.0", "0.0", "0.0", "1.0", *covariance]))
+    return "\n".join([header, *rows]) + "\n"
+
+
+@pytest.mark.parametrize("kind", ["samples", "export"])
+@FUZZ
+@given(data=st.data())
+def test_mutated_amcl_logs_give_a_model_or_one_line(kind, data):
+    seed = _shipped_samples() if kind == "samples" else _export()
+    mutant = data.draw(mutants(seed.encode()), label="AMCL log")
+    with tempfile.TemporaryDirectory() as folder:
+        path, out = Path(folder) / "amcl.csv", Path(folder) / "m.uvm"
+        path.write_bytes(mutant)
+        (Path(folder) / "map.uvm").write_text(AMCL_MAP)
+        args = ["uv", "generate", "--robot", str(MODELS / "robot.toml"), "--amcl", str(path),
+                "--map", str(Path(folder) / "map.uvm"), "--out", str(out), "--samples", "20",
+                "--max-components", "2"]
+        result = _within_time(lambda: CliRunner().invoke(main, args))
+        written = out.exists()
+    assert result.exit_code in (0, 2), (result.exit_code, result.stderr)
+    if result.exit_code == 0:
+        assert written, result.output
+        OUTCOMES[f"AMCL {kind}: model"] += 1
+    else:
+        assert result.stdout == "" and result.stderr.count("\n") == 1, result.stderr
+        OUTCOMES[f"AMCL {kind}: error"] += 1
+
+
 def test_report_outcomes():
     """With UVCHECK_FUZZ_REPORT=FILE, write the outcome counts of this file's run as JSON."""
     import json

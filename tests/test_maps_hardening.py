@@ -1,4 +1,5 @@
-"""Map inputs that must stop with one clear line: zero durations, YAML nested too deeply."""
+"""Map inputs that must stop with one clear line: zero durations, YAML nested too deeply,
+characters YAML does not allow."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -34,3 +35,18 @@ def test_yaml_nested_too_deeply_is_one_located_line(tmp_path, text, where):
                                        str(tmp_path / "m.uvm")])
     assert result.exit_code == 2
     assert result.stderr == f"{path}:{where}: YAML nested deeper than 200 levels\n"
+
+
+@pytest.mark.parametrize("text, where", [
+    ("\x00node:\n\tA\n", "1:1"),
+    ("- meta: {node: A}\n  node: {name: \x07}\n", "2:16"),
+])
+def test_a_character_yaml_does_not_allow_is_one_located_line(tmp_path, text, where):
+    """Found by the fuzz: PyYAML's message for it spanned two lines."""
+    path = tmp_path / "site.yaml"
+    path.write_text(text)
+    result = CliRunner().invoke(main, ["maps", "import", str(path), "--out",
+                                       str(tmp_path / "m.uvm")])
+    assert result.exit_code == 2
+    assert result.stderr.startswith(f"{path}:{where}: YAML: unacceptable character #x00")
+    assert result.stderr.endswith(": special characters are not allowed\n")

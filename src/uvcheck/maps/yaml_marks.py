@@ -74,10 +74,27 @@ def load_marked(text: str, path: str):
         problem = e.problem or e.context or "malformed YAML"
         line, col = (mark.line + 1, mark.column + 1) if mark else (None, None)
         raise MapError(f"YAML syntax: {problem}", Location(path, line, col)) from None
+    except yaml.reader.ReaderError as e:
+        raise _unreadable(e, text, path) from None
     except yaml.YAMLError as e:
         raise MapError(f"YAML: {e}", Location(path)) from None
     except RecursionError:
         raise _too_deep(text, path) from None
+
+
+def _unreadable(error: yaml.reader.ReaderError, text: str, path: str) -> MapError:
+    """A character YAML does not allow, at its line and column (PyYAML's own message spans
+    two lines and counts characters from the start of the file).
+
+    >>> str(_unreadable(yaml.reader.ReaderError("", 3, 0, "unicode", "special characters "
+    ...     "are not allowed"), "a: " + chr(0), "m.yaml"))
+    'm.yaml:1:4: YAML: unacceptable character #x0000: special characters are not allowed'
+    """
+    before = text[:error.position]
+    line = before.count("\n") + 1
+    column = error.position - (before.rfind("\n") + 1) + 1
+    return MapError(f"YAML: unacceptable character #x{error.character:04x}: {error.reason}",
+                    Location(path, line, column))
 
 
 def _too_deep(text: str, path: str) -> MapError:
