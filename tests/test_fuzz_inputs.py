@@ -1,13 +1,16 @@
-"""Hostile input beyond the `.uvm` parser: mutated policy files (CSV and JSON), robot files
-and sweep specs always give a result or one error line, never a traceback or a bug (exit
-code 70).
+"""Hostile input beyond the `.uvm` parser: mutated policy files (CSV and JSON), robot files,
+sweep specs, STRANDS maps (legacy YAML, tmap2, .tmap text) and AMCL logs (the sample CSV, a
+``rostopic echo -p`` export) always give a result or one error line, never a traceback or a
+bug (exit code 70).
 
 Hypothesis mutates a valid file of each format (written by `uvcheck policy`, or shipped):
 span deletions and duplications, hostile tokens and numbers inserted or put in place of a
 number, deep nesting, raw bytes, other line endings, truncation. Each mutant is read the way
 its command reads it — `simulate --policy` through the CLI (in-process), the robot file by
-`load_setup` and then the irradiance model, the spec by `load_spec` — within HANG_SECONDS.
-The outcome must be a result, or a `UvcheckError` printed as one line naming the file.
+`load_setup` and then the irradiance model, the spec by `load_spec`, a map by `maps import`,
+an AMCL log by `uv generate --amcl` (both through the CLI) — within HANG_SECONDS. The outcome
+must be a result, or a `UvcheckError` printed as one line (naming the file, but for an AMCL
+log whose locations the map lacks).
 
 `FUZZ_EXAMPLES` examples per format by default (the same ones every run);
 `UVCHECK_FUZZ_EXAMPLES=2000 pytest tests/test_fuzz_inputs.py` is the long mode, with new

@@ -1,5 +1,5 @@
 """Map inputs that must stop with one clear line: zero durations, YAML nested too deeply,
-characters YAML does not allow."""
+characters YAML does not allow, an integer too long to convert."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -50,3 +50,14 @@ def test_a_character_yaml_does_not_allow_is_one_located_line(tmp_path, text, whe
     assert result.exit_code == 2
     assert result.stderr.startswith(f"{path}:{where}: YAML: unacceptable character #x00")
     assert result.stderr.endswith(": special characters are not allowed\n")
+
+
+def test_an_integer_too_long_to_convert_is_one_located_line(tmp_path):
+    """Found by the fuzz: a 5000-digit coordinate ended with exit code 70 (a ValueError)."""
+    path = tmp_path / "site.yaml"
+    path.write_text("- meta: {node: A}\n  node:\n    pose:\n      position: {x: " + "9" * 5000
+                    + ", y: 0}\n")
+    result = CliRunner().invoke(main, ["maps", "import", str(path), "--out",
+                                       str(tmp_path / "m.uvm")])
+    assert result.exit_code == 2
+    assert result.stderr == f"{path}:4:21: YAML syntax: an integer of more than 4300 digits\n"

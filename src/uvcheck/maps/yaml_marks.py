@@ -1,6 +1,8 @@
 """Load YAML keeping each mapping's and list's position, for error messages."""
 from __future__ import annotations
 
+import sys
+
 import yaml
 
 from uvcheck.errors import Location, MapError
@@ -42,9 +44,20 @@ def _sequence(loader, node):
     return _mark(MarkedList(loader.construct_sequence(node, deep=True)), node)
 
 
+def _integer(loader, node):
+    """An integer, or a located error for one longer than Python converts (``ValueError``)."""
+    try:
+        return loader.construct_yaml_int(node)
+    except ValueError:
+        digits = sys.get_int_max_str_digits()
+        raise yaml.constructor.ConstructorError(
+            None, None, f"an integer of more than {digits} digits", node.start_mark) from None
+
+
 for _loader in (_MarkedLoader, _PlainMarkedLoader):
     _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
     _loader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_SEQUENCE_TAG, _sequence)
+    _loader.add_constructor("tag:yaml.org,2002:int", _integer)
 
 
 MAX_DEPTH = 200  # nesting levels; a topological map needs about eight
