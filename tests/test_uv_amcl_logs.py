@@ -133,3 +133,13 @@ def test_a_ros2_bag_is_named_by_its_folder_or_its_storage_file(tmp_path):
     (folder / "run_0.db3").write_bytes(b"")
     assert is_bag(folder) and is_bag(folder / "run_0.db3") and is_bag("x.bag")
     assert not is_bag(tmp_path / "amcl.csv")
+
+
+def test_an_export_row_is_located_at_its_own_line_after_a_quoted_line_break(tmp_path):
+    """A quoted field spanning two lines moved every later error a line up."""
+    export = write_export(tmp_path / "export.csv", [(1.0, 0, 0, (0.1, 0.1, 0.1))])
+    rows = export.read_text().splitlines()
+    quoted = rows[1].replace(",map,", ',"map\nframe",')
+    export.write_text("\n".join([rows[0], quoted, "5,1,5,map,0.0"]) + "\n")
+    with pytest.raises(DomainInputError, match=r"export.csv:4: expected 47 fields"):
+        read_export(export)

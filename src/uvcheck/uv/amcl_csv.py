@@ -44,15 +44,14 @@ def read_export(path: str | Path) -> PoseLog:
 
 def export_from_rows(lines: list[tuple[int, list[str]]], path: Path) -> PoseLog:
     """The poses of the rows of a ``rostopic echo -p`` export (see `difficulty.read_csv`)."""
-    rows = [row for _, row in lines] or [[]]
-    header, body = rows[0], rows[1:]
+    header, body = (lines[0][1], lines[1:]) if lines else ([], [])
     missing = [c for c in (_X, _Y, *_COVARIANCE) if c not in header]
     if missing:
         raise DomainInputError(f"missing column(s) {', '.join(missing)}", Location(str(path), 1))
     time_column = next((c for c in _TIMES if c in header), None)
     columns = [header.index(c) for c in (_X, _Y, *_COVARIANCE)]
     values, times = [], []
-    for line, row in enumerate(body, start=2):
+    for line, row in body:  # the line a row ends on, as csv counts them
         if not row:
             continue
         if len(row) != len(header):
