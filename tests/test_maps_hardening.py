@@ -1,5 +1,6 @@
 """Map inputs that must stop with one clear line: zero durations, YAML nested too deeply,
-characters YAML does not allow, an integer too long to convert."""
+characters YAML does not allow, an integer too long to convert,
+a legacy entry whose meta is not a mapping."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -61,3 +62,17 @@ def test_an_integer_too_long_to_convert_is_one_located_line(tmp_path):
                                        str(tmp_path / "m.uvm")])
     assert result.exit_code == 2
     assert result.stderr == f"{path}:4:21: YAML syntax: an integer of more than 4300 digits\n"
+
+
+@pytest.mark.parametrize("text, message", [
+    ("- meta:\n", "1:3: node entry: missing field 'node'"),
+    ("- meta: [a]\n", "1:3: node entry: missing field 'node'"),
+    ("- meta: 3\n  node: {}\n", "2:9: node: missing field 'name'"),
+])
+def test_a_legacy_entry_whose_meta_is_not_a_mapping_is_one_line(tmp_path, text, message):
+    """Found by the fuzz: `- meta:` alone (None) ended with exit code 70 (an AttributeError)."""
+    path = tmp_path / "site.yaml"
+    path.write_text(text)
+    result = CliRunner().invoke(main, ["maps", "import", str(path), "--out",
+                                       str(tmp_path / "m.uvm")])
+    assert result.exit_code == 2 and result.stderr == f"{path}:{message}\n"

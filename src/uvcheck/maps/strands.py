@@ -260,7 +260,8 @@ def _leave_out_unservable(m: TopoMap, no_go: set[str]) -> None:
 def _entries(doc, path):
     """The node entries, the map name and the format name of a loaded document."""
     if isinstance(doc, list):
-        meta = doc[0].get("meta", {}) if doc and isinstance(doc[0], dict) else {}
+        meta = doc[0].get("meta") if doc and isinstance(doc[0], dict) else None
+        meta = meta if isinstance(meta, dict) else {}  # `meta:` alone is None
         name = str(meta.get("pointset") or meta.get("map") or Path(path).stem)
         return doc, name, "legacy"
     if isinstance(doc, dict) and "nodes" in doc:
