@@ -30,7 +30,7 @@ from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution, solve
 from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.figures import png_bytes
-from uvcheck.files import outputs, write_atomic, writing
+from uvcheck.files import outputs, write_atomic, write_output, writing
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alpha is used
     import numpy as np
@@ -297,8 +297,7 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
     if curve is not None:
         write_curve(curve, result)
     if pareto is not None:
-        with writing(pareto):
-            write_atomic(pareto, pareto_png(result))
+        write_output(pareto, pareto_png(result))
     return result
 
 
@@ -568,8 +567,7 @@ def write_policy(path: str | Path, policy) -> int:
     """Write a policy file (CSV, or JSON for a .json name) atomically; returns its rows."""
     from uvcheck.compiler.policy_file import format_of, policy_text
     text, rows = policy_text(policy, format_of(path))
-    with writing(path):
-        write_atomic(path, text)
+    write_output(path, text)
     return rows
 
 
@@ -712,8 +710,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         write_policy(policy_out, policy)
     if histogram is not None:
         from uvcheck.experiments import histogram_png
-        with writing(histogram):
-            write_atomic(histogram, histogram_png(report))
+        write_output(histogram, histogram_png(report))
     return report
 
 

@@ -294,6 +294,13 @@ def writing(path: str | os.PathLike) -> Iterator[None]:
         raise FileAccessError(f"cannot write {err.filename or path}: {err.strerror}") from None
 
 
+def write_output(path: str | os.PathLike, data: str | bytes) -> Path:
+    """One output the user asked for: written atomically, an OSError as the one-line
+    FileAccessError naming it."""
+    with writing(path):
+        return write_atomic(path, data)
+
+
 def _file_mode(path: Path) -> int:
     """The mode an existing ``path`` has, else the default for a new file (0666 & ~umask)."""
     if path.exists():

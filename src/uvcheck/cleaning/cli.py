@@ -11,7 +11,7 @@ from pathlib import Path
 
 import click
 
-from uvcheck.files import outputs, write_atomic, writing
+from uvcheck.files import outputs, write_atomic, write_output, writing
 from uvcheck.maps.cli import check_duration, check_planner
 from uvcheck.maps.generate import generate_floor
 from uvcheck.maps.library import library_include
@@ -27,8 +27,7 @@ cleaning = click.Group("cleaning", help="The cleaning domain: library and models
 @click.option("--out", required=True, type=click.Path(dir_okay=False))
 def library_command(out):
     """Write the cleaning domain library (difficulty, service, archetypes)."""
-    with writing(out):
-        write_atomic(out, library_text())
+    write_output(out, library_text())
     click.echo(f"wrote {out}")
 
 
