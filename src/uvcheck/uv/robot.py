@@ -9,15 +9,41 @@ the file and radians in code.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from dataclasses import dataclass, fields, replace
+import operator
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
-from typing import NoReturn
+from typing import Any, NoReturn, TypeVar
 
 import numpy as np
 
 from uvcheck.compiler.reading import SETTINGS_LIMIT, read_toml
 from uvcheck.errors import DomainInputError
+
+_T = TypeVar("_T")
+# The bounds a parameter may declare: `above=0` is value > 0, `at_most=1` value <= 1, ...
+_COMPARISONS = {"above": operator.gt, "at_least": operator.ge, "below": operator.lt,
+                "at_most": operator.le}
+
+
+def param(default: _T, **bounds: float) -> _T:
+    """A set-up parameter: its default and the range it must lie in, e.g.
+    ``param(0.1, above=0, at_most=1)`` for 0 < value <= 1 (unset, None, is always allowed).
+
+    >>> in_range(Lamp(efficiency=1.5), "efficiency")
+    False
+    """
+    assert set(bounds) <= set(_COMPARISONS), bounds
+    return field(default=default, metadata={"bounds": bounds})
+
+
+def in_range(section: Any, key: str) -> bool:
+    """Whether `section`'s parameter `key` lies in the range it was declared with (a NaN
+    lies in none)."""
+    value = getattr(section, key)
+    bounds = section.__dataclass_fields__[key].metadata.get("bounds", {})
+    return value is None or all(_COMPARISONS[name](value, limit)
+                                for name, limit in bounds.items())
 
 
 @dataclass(frozen=True)
@@ -28,11 +54,12 @@ class Lamp:
     docs/uv-domain.md explains why.
     """
 
-    power_w: float = 8.0
-    efficiency: float = 0.1
-    cone_half_angle_deg: float = 45.0
+    power_w: float = param(8.0, above=0)
+    efficiency: float = param(0.1, above=0, at_most=1)
+    cone_half_angle_deg: float = param(45.0, above=0, below=90)
     # > 0: a soft cone edge, the irradiance fading linearly over this angular band centred
-    # on the half-angle (radiation.cone_weight); 0 is the hard edge
+    # on the half-angle (radiation.cone_weight); 0 is the hard edge. Its range depends on
+    # the half-angle (_cone_inside).
     cone_edge_deg: float = 0.0
 
 
@@ -40,10 +67,10 @@ class Lamp:
 class Panel:
     """Vertical strips of point sources, side by side, all facing the panel's normal."""
 
-    strips: int = 4
-    sources_per_strip: int = 10
-    source_spacing_m: float = 0.15
-    strip_spacing_m: float = 0.2
+    strips: int = param(4, at_least=1)
+    sources_per_strip: int = param(10, at_least=1)
+    source_spacing_m: float = param(0.15, at_least=0)
+    strip_spacing_m: float = param(0.2, at_least=0)
     x_m: float = 0.3
     y_m: float = 0.0
     bottom_z_m: float = 0.2
@@ -54,13 +81,13 @@ class Panel:
 class Shelf:
     """The treated surface: a vertical plane facing the robot, split into square cells."""
 
-    width_m: float = 1.0
-    height_m: float = 1.8
+    width_m: float = param(1.0, above=0)
+    height_m: float = param(1.8, above=0)
     bottom_z_m: float = 0.0
-    cell_m: float = 0.05
+    cell_m: float = param(0.05, above=0)
     # n > 1: a cell's irradiance is the mean over an n x n grid of points inside it (the
     # cell's area integrated by the midpoint rule) rather than its centre's value
-    samples_per_cell: int = 1
+    samples_per_cell: int = param(1, at_least=1)
 
 
 @dataclass(frozen=True)
@@ -72,7 +99,7 @@ class PoseError:
     overshoots its dwell pose towards the shelf rather than stopping short of it.
     """
 
-    toward_shelf_share: float | None = None
+    toward_shelf_share: float | None = param(None, at_least=0, at_most=1)
 
 
 @dataclass(frozen=True)
@@ -125,9 +152,7 @@ def setup_from_dict(data: dict, source: str = "robot file",
     uvcheck.errors.DomainInputError: robot file: [panel] strips must be a whole number, not 2.5
     """
     def fail(message: str, section: str | None = None, key: str | None = None) -> NoReturn:
-        if place is None:
-            raise DomainInputError(f"{source}: {message}")
-        raise DomainInputError(message, place(section, key))
+        raise _error(message, section, key, source, place)
 
     unknown = sorted(set(data) - _TOP_LEVEL)
     if unknown:
@@ -181,38 +206,55 @@ def validate(setup: UVSetup, source: str = "robot file", place: Place | None = N
     Traceback (most recent call last):
     uvcheck.errors.DomainInputError: robot file: the shelf must be in front of the panel (distance_m > panel x_m)
     """  # noqa: E501 - a doctest's expected message is one line
-    p, s, lamp = setup.panel, setup.shelf, setup.lamp
-    checks = [
-        (p.strips >= 1 and p.sources_per_strip >= 1, "the panel needs at least one source",
-         ("panel", "strips" if p.strips < 1 else "sources_per_strip")),
-        (p.source_spacing_m >= 0 and p.strip_spacing_m >= 0, "spacings must be >= 0",
-         ("panel", "source_spacing_m" if p.source_spacing_m < 0 else "strip_spacing_m")),
-        (lamp.power_w > 0 and 0 < lamp.efficiency <= 1, "need power_w > 0 and 0 < efficiency <= 1",
-         ("lamp", "power_w" if lamp.power_w <= 0 else "efficiency")),
-        (0 < lamp.cone_half_angle_deg < 90, "cone_half_angle_deg must be in (0, 90)",
-         ("lamp", "cone_half_angle_deg")),
-        (s.width_m > 0 and s.height_m > 0 and s.cell_m > 0, "shelf sizes must be > 0",
-         ("shelf", "width_m" if s.width_m <= 0 else "height_m" if s.height_m <= 0
-          else "cell_m")),
-        (setup.distance_m > p.x_m,
-         "the shelf must be in front of the panel (distance_m > panel x_m)",
-         ("dwell", "distance_m")),
-        (lamp.cone_edge_deg >= 0 and lamp.cone_half_angle_deg - lamp.cone_edge_deg / 2 >= 0
-         and lamp.cone_half_angle_deg + lamp.cone_edge_deg / 2 <= 90,
-         "cone_edge_deg must be >= 0 and keep the cone inside 0..90 degrees (half-angle +- "
-         "edge/2)", ("lamp", "cone_edge_deg")),
-        (s.samples_per_cell >= 1, "samples_per_cell must be a whole number >= 1",
-         ("shelf", "samples_per_cell")),
-        (setup.pose_error.toward_shelf_share is None
-         or 0 <= setup.pose_error.toward_shelf_share <= 1,
-         "[pose_error] toward_shelf_share must be in [0, 1]",
-         ("pose_error", "toward_shelf_share")),
-    ]
-    for ok, message, (section, key) in checks + [_size_check(setup)]:
-        if not ok:
-            if place is None:
-                raise DomainInputError(f"{source}: {message}")
-            raise DomainInputError(message, place(section, key))
+    for message, section, key in _broken_rules(setup):
+        raise _error(message, section, key, source, place)
+
+
+def _error(message: str, section: str | None, key: str | None, source: str,
+           place: Place | None) -> DomainInputError:
+    """The error about (section, key): located by `place`, else prefixed by `source`."""
+    if place is None:
+        return DomainInputError(f"{source}: {message}")
+    return DomainInputError(message, place(section, key))
+
+
+def _cone_inside(setup: UVSetup) -> bool:
+    """A soft edge keeps the whole cone, half-angle +- edge/2, inside 0..90 degrees."""
+    half, edge = setup.lamp.cone_half_angle_deg, setup.lamp.cone_edge_deg
+    return edge >= 0 and half - edge / 2 >= 0 and half + edge / 2 <= 90
+
+
+# What a set-up must keep, in the order it is checked: (message, section, the keys it is
+# about, a test of the whole set-up). Without a test, each key must lie in the range its
+# field declares, and the first key out of range is the one reported.
+_RULES: tuple[tuple[str, str, tuple[str, ...], Callable[[UVSetup], bool] | None], ...] = (
+    ("the panel needs at least one source", "panel", ("strips", "sources_per_strip"), None),
+    ("spacings must be >= 0", "panel", ("source_spacing_m", "strip_spacing_m"), None),
+    ("need power_w > 0 and 0 < efficiency <= 1", "lamp", ("power_w", "efficiency"), None),
+    ("cone_half_angle_deg must be in (0, 90)", "lamp", ("cone_half_angle_deg",), None),
+    ("shelf sizes must be > 0", "shelf", ("width_m", "height_m", "cell_m"), None),
+    ("the shelf must be in front of the panel (distance_m > panel x_m)", "dwell",
+     ("distance_m",), lambda setup: setup.distance_m > setup.panel.x_m),
+    ("cone_edge_deg must be >= 0 and keep the cone inside 0..90 degrees (half-angle +- "
+     "edge/2)", "lamp", ("cone_edge_deg",), _cone_inside),
+    ("samples_per_cell must be a whole number >= 1", "shelf", ("samples_per_cell",), None),
+    ("[pose_error] toward_shelf_share must be in [0, 1]", "pose_error",
+     ("toward_shelf_share",), None),
+)
+
+
+def _broken_rules(setup: UVSetup) -> Iterator[tuple[str, str, str]]:
+    """The rules `setup` breaks, in the order they are checked: (message, section, key)."""
+    for message, section, keys, test in _RULES:
+        if test is not None:
+            broken = [] if test(setup) else list(keys)
+        else:
+            broken = [key for key in keys if not in_range(getattr(setup, section), key)]
+        if broken:
+            yield message, section, broken[0]
+    ok, message, (section, key) = _size_check(setup)
+    if not ok:
+        yield message, section, key
 
 
 def _size_check(setup: UVSetup) -> tuple[bool, str, tuple[str, str]]:
