@@ -86,11 +86,41 @@ def _pos_of(file: str, meta) -> ast.Pos:
     return ast.Pos(file, getattr(meta, "line", 1), getattr(meta, "column", 1))
 
 
-def _binop(op: str):
-    """The `_ToAst` callback of a binary operator rule (`add`, `sub`, ...)."""
+def _unquote(token) -> str:
+    return str(token)[1:-1]
+
+
+# The `_ToAst` callbacks that many rules share, each made for one rule's node.
+def _binop(op: str, node=ast.BinOp):
+    """A binary operator (`add`, `and_`, ...): node(op, left, right) where it was written."""
     def build(self, meta, children):
         left, right = children
-        return ast.BinOp(op, left, right, self._p(meta))
+        return node(op, left, right, self._p(meta))
+    return build
+
+
+def _token(node, value=str):
+    """A rule of one token (`3`, `N`, `"home"`): node(value(token)) at the token."""
+    def build(self, meta, children):
+        (token,) = children
+        return node(value(token), self._tok(token))
+    return build
+
+
+def _named(node, name=str):
+    """A rule that names one thing (`const N = 3;`, `label "home" = ...;`): node(name,
+    what it names) at the name."""
+    def build(self, meta, children):
+        token, value = children
+        return node(name(token), value, self._tok(token))
+    return build
+
+
+def _path(operator: str):
+    """`F` or `G` (`operator`), perhaps time-bounded, of a target: the path formula."""
+    def build(self, meta, children):
+        *bound, target = children
+        return (operator, self._p(meta), None, bound[0] if bound else None, target)
     return build
 
 
@@ -112,14 +142,7 @@ class _ToAst(Transformer):
         return ast.Pos(self.file, token.line, token.column)
 
     # ---- expressions
-    def number(self, meta, children):
-        (token,) = children
-        return ast.Number(float(token), self._tok(token))
-
-    def const_ref(self, meta, children):
-        (token,) = children
-        return ast.ConstRef(str(token), self._tok(token))
-
+    number, const_ref = _token(ast.Number, float), _token(ast.ConstRef)
     add, sub, mul, div = _binop("+"), _binop("-"), _binop("*"), _binop("/")
 
     def neg(self, meta, children):
@@ -144,9 +167,7 @@ class _ToAst(Transformer):
     def point_dist(self, meta, children):
         return ast.PointDist(children[0], self._p(meta))
 
-    def dist_ref(self, meta, children):
-        (token,) = children
-        return ast.DistRef(str(token), self._tok(token))
+    dist_ref = _token(ast.DistRef)
 
     # ---- declarations
     def model_setting(self, meta, children):
@@ -160,22 +181,14 @@ class _ToAst(Transformer):
     def include_decl(self, meta, children):
         return ("include", _unquote(children[0]), self._p(meta))
 
-    def const_decl(self, meta, children):
-        name, value = children
-        return ast.ConstDecl(str(name), value, self._tok(name))
+    const_decl = _named(ast.ConstDecl)
 
     def difficulty_decl(self, meta, children):
         name, *levels = children
         return ast.DifficultyDecl(str(name), tuple((str(t), self._tok(t)) for t in levels),
                                   self._p(meta))
 
-    def per_difficulty(self, meta, children):
-        name, dist = children
-        return ast.PerDifficulty(str(name), dist, self._tok(name))
-
-    def level_decl(self, meta, children):
-        name, reward = children
-        return ast.LevelDecl(str(name), reward, self._tok(name))
+    per_difficulty, level_decl = _named(ast.PerDifficulty), _named(ast.LevelDecl)
 
     def loglinear_decl(self, meta, children):
         multipliers = tuple(c for c in children if not isinstance(c, ast.PerDifficulty))
@@ -192,16 +205,13 @@ class _ToAst(Transformer):
         durations = tuple(i for i in items if not isinstance(i, ast.LevelDecl))
         return ast.ServiceDecl(str(name), levels, durations, self._tok(name))
 
-    def distribution_decl(self, meta, children):
-        name, dist = children
-        return ast.DistributionDecl(str(name), dist, self._tok(name))
+    distribution_decl = _named(ast.DistributionDecl)
 
     def node_decl(self, meta, children):
         name, *coords = children
         return ast.NodeDecl(str(name), tuple(coords) if coords else None, self._tok(name))
 
-    def start_decl(self, meta, children):
-        return ast.StartDecl(str(children[0]), self._tok(children[0]))
+    start_decl = _token(ast.StartDecl)
 
     def task_decl(self, meta, children):
         node, service, dist = children
@@ -215,9 +225,7 @@ class _ToAst(Transformer):
     def map_decl(self, meta, children):
         return ast.MapDecl(tuple(children), self._p(meta))
 
-    def planner_decl(self, meta, children):
-        (variant,) = children
-        return ast.PlannerDecl(str(variant), self._tok(variant))
+    planner_decl = _token(ast.PlannerDecl)
 
     def reward_item(self, meta, children):
         service, level, value = children
@@ -227,13 +235,8 @@ class _ToAst(Transformer):
         name, *items = children
         return ast.RewardsDecl(_unquote(name), tuple(items), self._tok(name))
 
-    def label_decl(self, meta, children):
-        name, expr = children
-        return ast.LabelDecl(_unquote(name), expr, self._tok(name))
-
-    def property_decl(self, meta, children):
-        name, prop = children
-        return ast.PropertyDecl(_unquote(name), prop, self._tok(name))
+    label_decl = _named(ast.LabelDecl, _unquote)
+    property_decl = _named(ast.PropertyDecl, _unquote)
 
     def prop(self, meta, children):
         (objective,) = children
@@ -261,13 +264,7 @@ class _ToAst(Transformer):
         return ast.Threshold(Comparison(op), float(value), self._tok(op))
 
     # a path formula: (operator, its position, safe, time bound, target)
-    def eventually(self, meta, children):
-        *bound, target = children
-        return ("F", self._p(meta), None, bound[0] if bound else None, target)
-
-    def globally(self, meta, children):
-        *bound, target = children
-        return ("G", self._p(meta), None, bound[0] if bound else None, target)
+    eventually, globally = _path("F"), _path("G")
 
     def until(self, meta, children):
         safe, *bound, target = children
@@ -284,9 +281,7 @@ class _ToAst(Transformer):
         lower, upper = children
         return ast.TimeBound(lower, upper, self._p(meta))
 
-    def step_count(self, meta, children):
-        (token,) = children
-        return ast.Steps(int(token), self._tok(token))
+    step_count = _token(ast.Steps, int)
 
     def whole_duration(self, meta, children):
         amount, unit = children
@@ -303,11 +298,7 @@ class _ToAst(Transformer):
     def false_(self, meta, children):
         return ast.BoolConst(False, self._p(meta))
 
-    def label_ref(self, meta, children):
-        return ast.LabelRef(_unquote(children[0]), self._tok(children[0]))
-
-    def at_node(self, meta, children):
-        return ast.AtNode(str(children[0]), self._tok(children[0]))
+    label_ref, at_node = _token(ast.LabelRef, _unquote), _token(ast.AtNode)
 
     def level_number(self, meta, children):
         return int(children[0])
@@ -334,15 +325,7 @@ class _ToAst(Transformer):
     def not_(self, meta, children):
         return ast.Not(children[0], self._p(meta))
 
-    def and_(self, meta, children):
-        return ast.BoolOp("&", children[0], children[1], self._p(meta))
-
-    def or_(self, meta, children):
-        return ast.BoolOp("|", children[0], children[1], self._p(meta))
-
-
-def _unquote(token) -> str:
-    return str(token)[1:-1]
+    and_, or_ = _binop("&", ast.BoolOp), _binop("|", ast.BoolOp)
 
 
 def _check_nesting(tree: Tree, file: str) -> None:
