@@ -3,6 +3,7 @@ and the randomised policy of a constrained multi-objective query, a mixture of t
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 
@@ -15,8 +16,20 @@ from .build import CompiledModel, build
 from .variants import Variant
 
 
+class _OnCompiledModel:
+    """What a policy, deterministic or mixed, takes from the compiled model it is for."""
+
+    if TYPE_CHECKING:  # a field of Policy, a property of MixedPolicy
+        @property
+        def compiled(self) -> CompiledModel: ...
+
+    @property
+    def variant(self) -> Variant:
+        return self.compiled.variant
+
+
 @dataclass(eq=False)
-class Policy:
+class Policy(_OnCompiledModel):
     """A planning model's policy: the compiled model, its table, and its optimal value at
     the initial state (None when unknown)."""
 
@@ -24,10 +37,6 @@ class Policy:
     table: pol.PolicyTable
     value: float | None = None
     prop: m.Property | None = None  # the property it is optimal for (None: the reward)
-
-    @property
-    def variant(self) -> Variant:
-        return self.compiled.variant
 
 
 def reward_query(compiled: CompiledModel) -> Query:
@@ -61,7 +70,7 @@ def _undecided(mdp) -> np.ndarray | None:
 
 
 @dataclass(eq=False)
-class MixedPolicy:
+class MixedPolicy(_OnCompiledModel):
     """A randomised policy: follow `first` with probability `weight`, else `second`, drawn
     once at the start — the optimum of a constrained multi-objective query (`engine.multi`).
     `value` is its value of the first objective."""
@@ -75,10 +84,6 @@ class MixedPolicy:
     @property
     def compiled(self) -> CompiledModel:
         return self.first.compiled
-
-    @property
-    def variant(self) -> Variant:
-        return self.first.variant
 
     @property
     def components(self) -> tuple[tuple[Policy, float], tuple[Policy, float]]:
