@@ -40,12 +40,16 @@ _MAX_INCLUDE_DEPTH = 32
 MAX_NESTING = 200
 
 
+def _grammar() -> str:
+    """The text of grammar/uvm.lark, the package data of `uvcheck.grammar`."""
+    from importlib import resources  # about 7 ms (it brings zipfile): only to build a parser
+    return resources.files("uvcheck.grammar").joinpath("uvm.lark").read_text(encoding="utf-8")
+
+
 @functools.cache
 def _lark() -> Lark:
-    # grammar/ sits beside compiler/ both in the source tree and in the installed package.
-    grammar = Path(__file__).resolve().parent.parent / "grammar" / "uvm.lark"
     # cache=True keeps the built LALR tables in the temp folder, keyed by the grammar's hash.
-    return Lark(grammar.read_text(encoding="utf-8"), parser="lalr", propagate_positions=True,
+    return Lark(_grammar(), parser="lalr", propagate_positions=True,
                 start=["start", "prop"], maybe_placeholders=False, cache=True)
 
 
