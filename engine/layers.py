@@ -8,12 +8,14 @@ outcomes times layers τ..τ+Δmax).
 """
 from __future__ import annotations
 
+from collections import deque
+
 import numpy as np
 import scipy.sparse as sp
 
 from .timed import TimedMDP
 
-__all__ = ["SLIDING_BYTES", "LayerRing", "SlidingLayers", "value_layers"]
+__all__ = ["SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers", "value_layers"]
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
@@ -22,8 +24,10 @@ __all__ = ["SLIDING_BYTES", "LayerRing", "SlidingLayers", "value_layers"]
 SLIDING_BYTES = 128 * 2**20
 
 
-def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing":
+def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | PrefixLayers":
     """The value layers of a sweep, all at `fill` (the value past the horizon)."""
+    if mdp.earliest is not None and mdp.chance_earliest is not None:
+        return PrefixLayers(mdp, fill)
     sliding = SlidingLayers.rows_for(mdp) * mdp.width * 8
     return SlidingLayers(mdp, fill) if sliding <= SLIDING_BYTES else LayerRing(mdp, fill)
 
@@ -99,3 +103,132 @@ class LayerRing:
         turned = sp.csr_matrix((outcomes.data, rotated, outcomes.indptr), shape=outcomes.shape,
                                copy=False)
         return turned @ self.flat
+
+
+class PrefixLayers:
+    """Layers that keep only their prefix, for models that know their earliest arrivals.
+
+    Layer τ is read only at configurations and chance nodes with e ≤ τ and at the end
+    column (`engine.prefix`), so once written it is stored as those three pieces, the
+    newest Δmax layers one after another in a circular buffer (sizes shrink as τ falls:
+    at most the largest Δmax consecutive layers, plus one layer of slack for the wrap).
+    The layer being written is a full-width row (`layer(τ)`, as the other layers give),
+    stored when the sweep asks for the next one. Layers past the horizon are one row at
+    the fill value.
+
+    All pieces live in one buffer, `values` = [layer being written | past the horizon |
+    stored], so `successor_values` is one product as with the other layers: each entry's
+    column δ·width + j moves by an offset that depends only on (δ, kind of j) at layer τ,
+    `code` = 3δ + kind (configuration, chance node, end). The product sums each row's
+    entries in the same order over the same values, so the values are the same to the
+    last bit.
+    """
+
+    CONFIG, CHANCE, END = 0, 1, 2
+
+    def __init__(self, mdp: TimedMDP, fill: float):
+        assert mdp.earliest is not None and mdp.chance_earliest is not None
+        self.depth = mdp.max_delay + 1
+        self.horizon = mdp.horizon_steps
+        self.width, self.n_configs, self.end = mdp.width, mdp.n_configs, mdp.end_column
+        taus = np.arange(self.horizon + 1)
+        self.configs = np.searchsorted(mdp.earliest, taus, side="right")
+        self.chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
+        sizes = self.configs + self.chance + 1
+        self.capacity = self.stored_bytes(sizes, self.depth) // 8
+        self.values = np.empty(2 * self.width + self.capacity)
+        self.values[self.width:2 * self.width] = fill  # past the horizon
+        self.scratch = self.values[:self.width]
+        self.scratch[:] = fill
+        self.offset = np.zeros(self.horizon + 1, np.int64)  # of each stored layer in `values`
+        self.live: deque[tuple[int, int, int]] = deque()  # (τ, start, end), oldest first
+        self.current: int | None = None
+        self.code = _entry_codes(mdp)
+        big = len(self.values) + (self.depth + 1) * self.width >= 2**31
+        self.position_type = np.int64 if big else mdp.outcomes.indices.dtype
+        self.positions = np.empty(mdp.outcomes.nnz, self.position_type)
+
+    @staticmethod
+    def stored_bytes(sizes: np.ndarray, depth: int) -> int:
+        """The circular buffer for layers of these sizes (non-decreasing in τ): the most that
+        Δmax consecutive layers take, plus the largest layer (what a wrap may leave unused:
+        with the sizes falling as they are stored, that always leaves room)."""
+        if not len(sizes):
+            return 0
+        window = np.convolve(sizes, np.ones(max(depth - 1, 1), np.int64))
+        return 8 * int(window.max() + sizes[-1])
+
+    def layer(self, tau: int) -> np.ndarray:
+        if self.current is not None and tau < self.current:
+            self._store(self.current)
+        self.current = tau
+        return self.scratch
+
+    def _store(self, tau: int) -> None:
+        """Keep layer τ's prefix (the sweep moves on to τ - 1, which reads layers up to
+        τ + Δmax - 1): drop the older layers, place it after the newest."""
+        while self.live and self.live[0][0] > tau + self.depth - 2:
+            self.live.popleft()
+        nc, na = int(self.configs[tau]), int(self.chance[tau])
+        start = self._place(nc + na + 1)
+        piece = self.values[start:start + nc + na + 1]
+        piece[:nc] = self.scratch[:nc]
+        piece[nc:nc + na] = self.scratch[self.n_configs:self.n_configs + na]
+        piece[-1] = self.scratch[self.end]
+        self.offset[tau] = start
+        self.live.append((tau, start, start + len(piece)))
+
+    def _place(self, size: int) -> int:
+        low, top = 2 * self.width, len(self.values)
+        if not self.live:
+            return low
+        oldest, newest = self.live[0][1], self.live[-1][2]
+        if self.live[-1][1] >= oldest:  # one run [oldest, newest): room after it, or wrap
+            if top - newest >= size:
+                return newest
+            free = oldest - low
+        else:  # wrapped: room between the newest and the oldest
+            free = oldest - newest
+        if free < size:
+            raise AssertionError("prefix layers: the circular buffer is too small")
+        return low if self.live[-1][1] >= oldest else newest
+
+    def _offsets(self, tau: int) -> np.ndarray:
+        """Per entry code 3δ + kind, what moves its column δ·width + j to its value."""
+        table = np.zeros((self.depth, 3), np.int64)
+        for delta in range(1, self.depth):
+            later = tau + delta
+            if later > self.horizon:
+                table[delta] = self.width  # the row past the horizon, full width
+            else:
+                nc, na = int(self.configs[later]), int(self.chance[later])
+                start = int(self.offset[later])
+                table[delta] = (start, start + nc - self.n_configs, start + nc + na - self.end)
+            table[delta] -= delta * self.width
+        return table.reshape(-1).astype(self.position_type)
+
+    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+        """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
+        nnz = outcomes.nnz
+        positions = self.positions[:nnz]
+        np.take(self._offsets(tau), self.code[:nnz], out=positions)
+        positions += outcomes.indices
+        moved = sp.csr_matrix((outcomes.data, positions, outcomes.indptr),
+                              shape=(outcomes.shape[0], len(self.values)), copy=False)
+        return moved @ self.values
+
+
+def _entry_codes(mdp: TimedMDP, chunk: int = 1 << 20) -> np.ndarray:
+    """3δ + kind of every outcome entry (kind: configuration 0, chance node 1, end 2), in
+    chunks (the delays and targets of all entries at once would cost more than the codes)."""
+    depth = mdp.max_delay + 1
+    code = np.empty(mdp.outcomes.nnz, np.uint8 if 3 * depth <= 256 else np.int32)
+    indices = mdp.outcomes.indices
+    for start in range(0, len(indices), chunk):
+        delay, target = np.divmod(indices[start:start + chunk], mdp.width)
+        part = code[start:start + chunk]
+        np.multiply(delay, 3, out=delay)
+        delay += target >= mdp.n_configs
+        delay += target == mdp.end_column
+        part[:] = delay
+    return code
