@@ -73,6 +73,26 @@ class TimedMDP:
         return np.divmod(self.outcomes.indices, self.width)
 
 
+@dataclass(frozen=True, eq=False)
+class ChoiceBlock:
+    """Choices that share their number of outcomes m: `configs[i]` gets a choice in slot
+    `slots[i]` whose outcome j takes `delays[i, j]` steps to `targets[i, j]` with
+    `probs[i, j]`. `targets` is (g, m); `slots`, `action` and the `rewards` values are one
+    per choice or one for all, `delays` and `probs` (g, m) or one row (m,) for all."""
+
+    configs: np.ndarray
+    slots: np.ndarray | int
+    delays: np.ndarray
+    targets: np.ndarray
+    probs: np.ndarray
+    action: np.ndarray | int
+    rewards: dict[str, np.ndarray | float]
+
+    @property
+    def n_outcomes(self) -> int:
+        return int(self.targets.shape[1])
+
+
 def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray,
              slots: np.ndarray, delays: np.ndarray, targets: np.ndarray, probs: np.ndarray,
              actions: np.ndarray, action_names: tuple[str, ...],
@@ -85,9 +105,39 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
     `actions` and the `rewards` values are given per entry and must agree within a choice.
     Choices are ordered by configuration, then by slot.
     """
-    max_slot = int(slots.max()) + 1
-    keys = rows.astype(np.int64) * max_slot + slots
-    choice_keys, entry_choice = _number_choices(keys, n_configs * max_slot)
+    column = lambda a: np.asarray(a)[:, None]  # noqa: E731 - each entry a block row of one
+    block = ChoiceBlock(np.asarray(rows), np.asarray(slots), column(delays), column(targets),
+                        column(probs), np.asarray(actions),
+                        {name: np.asarray(v) for name, v in rewards.items()})
+    return assemble_blocks(horizon_steps, n_configs, n_chance, [block], action_names,
+                           tuple(rewards), chance, initial, factors)
+
+
+def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
+                    blocks: list[ChoiceBlock], action_names: tuple[str, ...],
+                    reward_names: tuple[str, ...], chance: sp.csr_matrix, initial: int,
+                    factors: dict[str, np.ndarray]) -> TimedMDP:
+    """Build a TimedMDP from blocks of choices (`ChoiceBlock`), without a loop over states.
+
+    Choices are ordered by configuration, then by slot; blocks that give the same
+    (configuration, slot) make one choice of all their outcomes (their action and rewards
+    must agree). Each choice's entries are in block order, then outcome order, before the
+    columns are sorted and duplicates summed. The outcome matrix is written in place from
+    the blocks, which are taken off `blocks` as they are used (no entry-sized copies of
+    them, no triplet form: the entries are the build's peak).
+    """
+    blocks[:] = [b for b in blocks if len(b.configs) and b.n_outcomes]
+    sizes = np.array([len(b.configs) for b in blocks], np.int64)
+    max_slot = max([int(np.max(b.slots)) for b in blocks], default=0) + 1
+    max_delay = max([int(np.max(b.delays)) for b in blocks], default=0)
+    width = n_configs + n_chance + 1
+    key_type = _index_type(n_configs * max_slot)
+    keys = np.empty(int(sizes.sum()), key_type)  # (configuration, slot) of each block row
+    for b, start in zip(blocks, np.cumsum(sizes) - sizes):
+        part = keys[start:start + len(b.configs)]
+        np.multiply(b.configs, max_slot, out=part, casting="unsafe")
+        part += b.slots
+    choice_keys, block_choice = _number_choices(keys, n_configs * max_slot)
     del keys
     n_choices = len(choice_keys)
     choice_rows = choice_keys // max_slot
@@ -95,26 +145,60 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
     if distinct != n_configs:  # (choice_rows is sorted)
         raise ValueError("every configuration needs at least one choice (stop)")
     choice_starts = np.searchsorted(choice_rows, np.arange(n_configs + 1)).astype(np.int64)
-    max_delay = int(delays.max())
-    width = n_configs + n_chance + 1
-    # Entry arrays in 32 bits where the sizes allow (they are the build's peak).
-    column_type = _index_type((max_delay + 1) * width)
-    columns = delays.astype(column_type) * column_type(width)
-    columns += targets
-    outcomes = sp.csr_matrix((probs, (entry_choice, columns)),
-                             shape=(n_choices, (max_delay + 1) * width))
-    del columns
-    outcomes.sum_duplicates()
+    del choice_keys, choice_rows
+    outcomes_per_row = np.repeat([b.n_outcomes for b in blocks], sizes).astype(np.int64)
+    nnz = int(outcomes_per_row.sum())
+    column_type = _index_type(max((max_delay + 1) * width, nnz + 1))
+    starts, indptr = _first_entries(block_choice, outcomes_per_row, n_choices, column_type)
+    del outcomes_per_row
+    indices = np.empty(nnz, column_type)
+    data = np.empty(nnz)
     choice_actions = np.zeros(n_choices, dtype=np.int32)
-    choice_actions[entry_choice] = actions
-    choice_rewards = {}
-    for name, per_entry in rewards.items():
-        values = np.zeros(n_choices)
-        values[entry_choice] = per_entry
-        choice_rewards[name] = values
+    choice_rewards = {name: np.zeros(n_choices) for name in reward_names}
+    at = 0
+    while blocks:
+        b = blocks.pop(0)
+        g, m = len(b.configs), b.n_outcomes
+        ids = block_choice[at:at + g]
+        where = starts[at:at + g, None] + np.arange(m, dtype=column_type)
+        cells = np.broadcast_to(np.asarray(b.delays), (g, m)).astype(column_type)
+        cells *= column_type(width)
+        cells += b.targets
+        indices[where] = cells
+        del cells
+        data[where] = np.broadcast_to(np.asarray(b.probs, float), (g, m))
+        choice_actions[ids] = b.action
+        for name in reward_names:
+            choice_rewards[name][ids] = b.rewards.get(name, 0.0)
+        at += g
+        del b, where, ids
+    del starts, block_choice
+    outcomes = sp.csr_matrix((data, indices, indptr), shape=(n_choices, (max_delay + 1) * width),
+                             copy=False)
+    outcomes.sum_duplicates()
     return TimedMDP(horizon_steps, n_configs, n_chance, max_delay, choice_starts,
                     choice_actions, action_names, outcomes, chance, choice_rewards, initial,
                     factors)
+
+
+def _first_entries(block_choice: np.ndarray, outcomes: np.ndarray, n_choices: int,
+                   index_type: type[np.signedinteger]) -> tuple[np.ndarray, np.ndarray]:
+    """(the first entry of each block row, the row pointer of the choices), in `index_type`:
+    a choice's entries are those of its block rows one after another, in block order."""
+    per_choice = np.bincount(block_choice, weights=outcomes, minlength=n_choices)
+    indptr = np.zeros(n_choices + 1, np.int64)
+    np.cumsum(per_choice.astype(np.int64), out=indptr[1:])  # (whole numbers: exact)
+    del per_choice
+    starts = indptr[:-1][block_choice]
+    if n_choices < len(block_choice):  # rows merged into one choice: each after the earlier
+        order = np.argsort(block_choice, kind="stable")
+        before = np.cumsum(outcomes[order]) - outcomes[order]
+        ordered = block_choice[order]
+        new = np.ones(len(order), bool)
+        new[1:] = ordered[1:] != ordered[:-1]
+        group_start = np.maximum.accumulate(np.where(new, np.arange(len(order)), 0))
+        starts[order] += before - before[group_start]
+    return starts.astype(index_type), indptr.astype(index_type)
 
 
 def _index_type(size: int) -> type[np.signedinteger]:

@@ -11,7 +11,7 @@ import numpy as np
 import numpy.typing as npt
 import scipy.sparse as sp
 
-from uvcheck.engine.timed import TimedMDP, assemble
+from uvcheck.engine.timed import ChoiceBlock, TimedMDP, assemble_blocks
 
 from .base import Action, ActionTable
 
@@ -27,36 +27,25 @@ class EntryCollector:
     def add(self, configs: npt.ArrayLike, slot: int, action: Action, delays: npt.ArrayLike,
             probs: npt.ArrayLike, targets: npt.ArrayLike, rewards: dict[str, float] | None = None):
         """Every config in `configs` gets one choice in `slot` with the outcomes
-        (delays[j], targets[i, j]) with probability probs[j] (targets: shape (G, m) or (m,))."""
+        (delays[j], targets[i, j]) with probability probs[j] (targets: shape (G, m), (G, 1)
+        for one target per config, or (m,))."""
         configs = _compact(np.asarray(configs, dtype=np.int64))
         delays = np.asarray(delays, dtype=np.int32)
         g, m = len(configs), len(delays)
         if g == 0 or m == 0:
             return
-        # Compact dtypes: the entries of a large model are many, and all alive at once here.
+        # Compact dtypes, and nothing per entry: the entries of a large model are many, and
+        # all alive at once here (`assemble_blocks` writes them straight into the matrix).
         targets = np.broadcast_to(_compact(np.asarray(targets, dtype=np.int64)), (g, m))
-        self.parts.append((np.repeat(configs, m), np.full(g * m, slot, dtype=np.int16),
-                           np.tile(delays, g),
-                           targets.reshape(-1), np.tile(np.asarray(probs, dtype=float), g),
-                           self.actions.ids[action],
-                           {k: float(v) for k, v in (rewards or {}).items()}))
+        self.parts.append(ChoiceBlock(configs, slot, delays, targets,
+                                      np.asarray(probs, dtype=float), self.actions.ids[action],
+                                      {k: float(v) for k, v in (rewards or {}).items()}))
 
     def assemble(self, horizon_steps: int, n_configs: int, n_chance: int,
                  chance: sp.csr_matrix, initial: int, factors: dict) -> TimedMDP:
-        parts, self.parts = [list(p) for p in self.parts], []
-        sizes = [len(p[0]) for p in parts]
-        actions = np.repeat([p[5] for p in parts], sizes).astype(np.int32)
-        rewards = {name: np.repeat([p[6].get(name, 0.0) for p in parts], sizes)
-                   for name in self.reward_names}
-        columns = []
-        for i in range(5):  # concatenate one column at a time, freeing the parts' copies
-            columns.append(np.concatenate([p[i] for p in parts]))
-            for part in parts:
-                part[i] = None
-        del parts
-        rows, slots, delays, targets, probs = columns
-        return assemble(horizon_steps, n_configs, n_chance, rows, slots, delays, targets, probs,
-                        actions, self.actions.names, rewards, chance, initial, factors)
+        parts, self.parts = self.parts, []
+        return assemble_blocks(horizon_steps, n_configs, n_chance, parts, self.actions.names,
+                               self.reward_names, chance, initial, factors)
 
 
 def _compact(index: np.ndarray) -> np.ndarray:

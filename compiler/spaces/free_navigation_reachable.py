@@ -130,8 +130,7 @@ def _add(out, layout, rows, slot, action, steps, probs, successor, rewards=None)
         return
     target = layout.column_of(successor)
     target[target < 0] = layout.end_column  # reachable only past the horizon
-    out.add(rows, slot, action, steps, probs,
-            np.broadcast_to(target[:, None], (len(rows), len(steps))), rewards)
+    out.add(rows, slot, action, steps, probs, target[:, None], rewards)
 
 
 def _initial_column(layout: ReachableLayout) -> int:
