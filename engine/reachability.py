@@ -82,7 +82,7 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     n_classes = int(classes.max()) + 1
     # A configuration's choices are consecutive rows, so its entries are one run of the
     # outcomes' arrays: their columns, deduplicated per configuration, are its pattern.
-    per_config = sp.csr_matrix((np.ones(mdp.outcomes.nnz, dtype=np.float32),
+    per_config = sp.csr_matrix((np.ones(mdp.outcomes.nnz, dtype=bool),
                                 mdp.outcomes.indices.copy(),
                                 mdp.outcomes.indptr[mdp.choice_starts]),
                                shape=(c, mdp.outcomes.shape[1]))
@@ -103,6 +103,7 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     delays.append(delay[whole])
     ends.append(chance_class[target[whole] - c].astype(index))
     split = chance & ~whole
+    del direct, chance, whole
     if split.any():
         node = target[split] - c
         starts, counts = mdp.chance.indptr[node], np.diff(mdp.chance.indptr)[node]
@@ -110,12 +111,16 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
         rows.append(np.repeat(source[split], counts))
         delays.append(np.repeat(delay[split], counts))
         ends.append(classes[mdp.chance.indices[np.repeat(starts, counts) + offsets]])
-    rows = classes[np.concatenate(rows)]
-    cols: np.ndarray = np.concatenate(delays).astype(index)
+        del node, starts, counts, offsets
+    del source, delay, target, split
+    # (The parts are freed as they are joined: the pattern's build is the count's peak.)
+    sources = classes[_joined(rows)]
+    cols: np.ndarray = _joined(delays).astype(index)
     cols *= n_classes
-    cols += np.concatenate(ends)
-    wide = sp.csr_matrix((np.ones(len(rows), dtype=np.float32), (rows, cols)),
+    cols += _joined(ends)
+    wide = sp.csr_matrix((np.ones(len(sources), dtype=bool), (sources, cols)),
                          shape=(n_classes, (mdp.max_delay + 1) * n_classes))
+    del sources, cols
     wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
     occurs = np.zeros(wide.shape[1], dtype=bool)  # keep only the (delay, class) pairs used
     occurs[wide.indices] = True
@@ -124,6 +129,13 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     successors = sp.csr_matrix((np.ones(wide.nnz), compact[wide.indices], wide.indptr),
                                shape=(n_classes, len(used)))
     return successors, used // n_classes, used % n_classes
+
+
+def _joined(parts: list[np.ndarray]) -> np.ndarray:
+    """np.concatenate(parts), emptying the list (so each part is freed once copied)."""
+    joined = np.concatenate(parts)
+    parts.clear()
+    return joined
 
 
 def class_prefixes(mdp: TimedMDP, classes: np.ndarray) -> np.ndarray:
@@ -180,28 +192,44 @@ class _FlatCounter:
     """Transitions per choice of the flat MDP, as a function of the slack H - τ."""
 
     def __init__(self, mdp: TimedMDP):
-        delays, targets = mdp.delays_and_targets()
-        support = np.ones(mdp.width)
+        indices, width = mdp.outcomes.indices, mdp.width
+        delays = indices // width
+        support = np.ones(width)
         support[mdp.n_configs:mdp.end_column] = np.diff(mdp.chance.indptr)
-        weights = support[targets]
-        weights[targets == mdp.end_column] = 0  # counted with the overflow transition
+        support[mdp.end_column] = 0  # counted with the overflow transition
+        # Whole numbers: in 32-bit floats while every sum of them is below 2**24 (exact),
+        # which halves the largest array the count keeps.
+        exact_in_single = len(indices) * float(support.max(initial=1)) < 2**24
+        support = support.astype(np.float32 if exact_in_single else float)
+        weights = np.empty(len(indices), support.dtype)
+        ending = np.empty(len(indices), bool)
+        for start in range(0, len(indices), 1 << 20):  # (the targets of all entries at once
+            part = slice(start, start + (1 << 20))    # would be the count's largest array)
+            targets = indices[part] - delays[part] * width
+            np.take(support, targets, out=weights[part], mode="clip")  # (unbuffered)
+            np.equal(targets, mdp.end_column, out=ending[part])
+        del targets
         indptr = mdp.outcomes.indptr
         self.by_delay = sp.csr_matrix((weights, delays, indptr),
                                       shape=(mdp.n_choices, mdp.max_delay + 1))
-        del weights
+        delay_type = np.int16 if mdp.max_delay < 2**15 else delays.dtype
         if mdp.n_choices and (np.diff(indptr) > 0).all():  # (ufunc.at is slow)
-            self.longest = np.maximum.reduceat(delays, indptr[:-1])
+            firsts = indptr[:-1]
+            self.longest = np.maximum.reduceat(delays, firsts).astype(delay_type)
+            self.ends_now = np.logical_or.reduceat(ending, firsts)
+            weight_sums = np.add.reduceat(weights, firsts)  # (exact in its own type)
         else:
-            self.longest = np.zeros(mdp.n_choices, dtype=delays.dtype)
+            self.longest = np.zeros(mdp.n_choices, dtype=delay_type)
             entry_choice = np.repeat(np.arange(mdp.n_choices), np.diff(indptr))
             np.maximum.at(self.longest, entry_choice, delays)
-        self.ends_now = np.zeros(mdp.n_choices, dtype=bool)
-        ending = np.flatnonzero(targets == mdp.end_column)
-        self.ends_now[np.searchsorted(indptr, ending, side="right") - 1] = True
-        del delays, targets, ending
+            self.ends_now = np.zeros(mdp.n_choices, dtype=bool)
+            self.ends_now[entry_choice[ending]] = True
+            weight_sums = np.asarray(self.by_delay.sum(axis=1), dtype=weights.dtype).ravel()
+        del delays, ending, weights
         # Away from the horizon: every outcome in time; only stop-like choices reach the end.
         # (Sums of whole numbers, exact in any order: per configuration over its choices.)
-        per_choice = np.asarray(self.by_delay.sum(axis=1)).ravel() + self.ends_now
+        per_choice = weight_sums  # (in the weights' type: the same bound holds)
+        per_choice += self.ends_now
         self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int64)
         self.config_choices = np.diff(mdp.choice_starts)
         self.prefix = LayerPrefixes(mdp)  # configurations reachable at τ lie in its prefix
@@ -213,7 +241,8 @@ class _FlatCounter:
             return int(self.config_far[here].sum())
         n, rows = int(self.prefix.configs[tau]), int(self.prefix.choices[tau])
         active = np.repeat(here[:n], self.config_choices[:n])
-        in_time = (first_rows(self.by_delay, rows).T @ active.astype(float))[:slack + 1].sum()
+        in_time = (first_rows(self.by_delay, rows).T @ active.astype(self.by_delay.dtype)
+                   )[:slack + 1].sum()
         to_end = np.count_nonzero(active & ((self.longest[:rows] > slack)
                                             | self.ends_now[:rows]))
         return int(round(in_time)) + int(to_end)
@@ -222,10 +251,13 @@ class _FlatCounter:
 def model_size(mdp: TimedMDP, progress: Callable[[int], None] | None = None) -> ModelSize:
     """States, choices and transitions of the equivalent flat MDP; `progress(layers done)`
     is called after each time layer."""
-    counter = _FlatCounter(mdp)
-    totals = np.zeros(3, dtype=np.int64)
+    counters: list[_FlatCounter] = []  # made at the first layer, once the successor
+    totals = np.zeros(3, dtype=np.int64)  # pattern's build (the count's peak) is over
 
     def visit(tau: int, here: np.ndarray) -> None:
+        if not counters:
+            counters.append(_FlatCounter(mdp))
+        counter = counters[0]
         totals[0] += np.count_nonzero(here)
         totals[1] += int(counter.config_choices[here].sum())
         totals[2] += counter.transitions(tau, here)
