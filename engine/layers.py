@@ -2,9 +2,10 @@
 
 Layer τ depends only on layers τ+1..τ+Δmax, so only Δmax+1 layers of values are needed at
 once: a sliding window of up to 2(Δmax+1) rows, or on large models a ring of Δmax+1 rows,
-keeps memory at O(Δmax · width) instead of O(H · width). Both offer `layer(τ)` (the row to
-write layer τ's values into) and `successor_values(outcomes, τ)` (a prefix of the model's
-outcomes times layers τ..τ+Δmax).
+keeps memory at O(Δmax · width) instead of O(H · width); where the model knows its earliest
+arrivals, large models keep only each layer's prefix (`PrefixLayers`). All offer `layer(τ)`
+(the row to write layer τ's values into) and `successor_values(outcomes, τ)` (a prefix of
+the model's outcomes times layers τ..τ+Δmax).
 """
 from __future__ import annotations
 
@@ -15,20 +16,28 @@ import scipy.sparse as sp
 
 from .timed import TimedMDP
 
-__all__ = ["SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers", "value_layers"]
+__all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
+           "value_layers"]
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
 # below it the sliding window's copies cost less time than the ring's rotated columns
 # (measured: uv_tiny at 20 min, 44 MB of layers, solves 20% faster sliding).
 SLIDING_BYTES = 128 * 2**20
+# Where the model knows its earliest arrivals and two windows take more than this, the
+# sweep keeps only each layer's prefix (`PrefixLayers`): as fast as the window from there on
+# and a fraction of its memory (measured: library_10 at 100 s, a 92 MB window, 0.25 s
+# either way, 29 MB of prefixes), slower below (uv_tiny at 10 min, 38 MB: 0.20 s sliding,
+# 0.28 s by prefixes).
+PREFIX_BYTES = 48 * 2**20
 
 
 def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | PrefixLayers":
     """The value layers of a sweep, all at `fill` (the value past the horizon)."""
-    if mdp.earliest is not None and mdp.chance_earliest is not None:
-        return PrefixLayers(mdp, fill)
     sliding = SlidingLayers.rows_for(mdp) * mdp.width * 8
+    known = mdp.earliest is not None and mdp.chance_earliest is not None
+    if known and sliding > PREFIX_BYTES:
+        return PrefixLayers(mdp, fill)
     return SlidingLayers(mdp, fill) if sliding <= SLIDING_BYTES else LayerRing(mdp, fill)
 
 
@@ -144,6 +153,7 @@ class PrefixLayers:
         self.live: deque[tuple[int, int, int]] = deque()  # (τ, start, end), oldest first
         self.current: int | None = None
         self.code = _entry_codes(mdp)
+        self.deltas = np.arange(self.depth)
         big = len(self.values) + (self.depth + 1) * self.width >= 2**31
         self.position_type = np.int64 if big else mdp.outcomes.indices.dtype
         self.positions = np.empty(mdp.outcomes.nnz, self.position_type)
@@ -194,17 +204,15 @@ class PrefixLayers:
         return low if self.live[-1][1] >= oldest else newest
 
     def _offsets(self, tau: int) -> np.ndarray:
-        """Per entry code 3δ + kind, what moves its column δ·width + j to its value."""
-        table = np.zeros((self.depth, 3), np.int64)
-        for delta in range(1, self.depth):
-            later = tau + delta
-            if later > self.horizon:
-                table[delta] = self.width  # the row past the horizon, full width
-            else:
-                nc, na = int(self.configs[later]), int(self.chance[later])
-                start = int(self.offset[later])
-                table[delta] = (start, start + nc - self.n_configs, start + nc + na - self.end)
-            table[delta] -= delta * self.width
+        """Per entry code 3δ + kind, what moves its column δ·width + j to its value: layer τ
+        is the full-width row at 0, a layer past the horizon the one at `width`, a stored
+        layer its pieces (configurations, chance nodes less n_configs, end less its column)."""
+        later = np.minimum(tau + self.deltas, self.horizon)
+        nc, na, start = self.configs[later], self.chance[later], self.offset[later]
+        table = np.stack([start, start + nc - self.n_configs, start + nc + na - self.end], 1)
+        table[0] = 0
+        table[tau + self.deltas > self.horizon] = self.width
+        table -= (self.deltas * self.width)[:, None]
         return table.reshape(-1).astype(self.position_type)
 
     def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:

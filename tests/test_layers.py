@@ -1,0 +1,69 @@
+"""The sweep's value layers (engine/layers.py): the sliding window, the ring and the layers
+that keep only each layer's prefix give the same values and policies, bit for bit."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import uvcheck.engine.layers as layers
+from uvcheck.api import check
+from uvcheck.engine.layers import LayerRing, PrefixLayers, SlidingLayers, value_layers
+
+from .test_reachable import ring_model
+
+KINDS = {"sliding": (2**62, 2**62), "ring": (0, 2**62), "prefix": (0, 0)}  # (sliding, prefix)
+
+
+def solved(path, horizon, variant, kind, monkeypatch):
+    sliding, prefix = KINDS[kind]
+    monkeypatch.setattr(layers, "SLIDING_BYTES", sliding)
+    monkeypatch.setattr(layers, "PREFIX_BYTES", prefix)
+    result = check(path, horizon=horizon, variant=variant, layout="reachable", keep_policy=True)
+    chosen = value_layers(result.compiled.mdp, 0.0)
+    assert type(chosen) is {"sliding": SlidingLayers, "ring": LayerRing,
+                            "prefix": PrefixLayers}[kind]
+    return result
+
+
+@pytest.mark.parametrize("variant", ["I-AD-FN", "S-ST-FN", "I-ND-FN"])
+def test_every_kind_of_layers_gives_the_same_bits(tmp_path, monkeypatch, variant):
+    path = tmp_path / "ring.uvm"
+    path.write_text(ring_model(8) + 'property "soon" = Pmax=? [ F<=20 "home" ];\n',
+                    encoding="utf-8")
+    results = {kind: solved(path, "40s", variant, kind, monkeypatch) for kind in KINDS}
+    reference = results.pop("sliding")
+    for result in results.values():
+        assert result.values == reference.values  # exactly
+        for name, solution in reference.solutions.items():
+            assert np.array_equal(result.solutions[name].policy, solution.policy)
+
+
+def test_shipped_model_properties_agree_with_prefix_layers(monkeypatch):
+    sliding = solved("models/uv_tiny.uvm", "6min", "I-AD-FN", "sliding", monkeypatch)
+    prefix = solved("models/uv_tiny.uvm", "6min", "I-AD-FN", "prefix", monkeypatch)
+    assert prefix.values == sliding.values
+    for name, solution in sliding.solutions.items():
+        assert np.array_equal(prefix.solutions[name].policy, solution.policy)
+
+
+def test_the_circular_buffer_keeps_the_layers_the_sweep_reads_and_wraps():
+    """Driven as the sweep drives it, every stored layer a choice can still read holds what
+    was written into it, and the buffer wraps around (its capacity is the most that Δmax
+    consecutive layers take plus one layer)."""
+    mdp = check("models/uv_tiny.uvm", horizon="6min", variant="I-AD-FN", layout="reachable",
+                count_states=False).compiled.mdp
+    store = PrefixLayers(mdp, -1.0)
+    low, wrapped = 2 * mdp.width, False
+    for tau in range(mdp.horizon_steps, -1, -1):
+        layer = store.layer(tau)
+        layer[:] = tau + np.arange(mdp.width) / mdp.width  # what layer τ holds
+        for later in range(tau + 1, min(tau + store.depth, mdp.horizon_steps + 1)):
+            nc, na = int(store.configs[later]), int(store.chance[later])
+            start = int(store.offset[later])
+            stored = store.values[start:start + nc + na + 1]
+            full = later + np.arange(mdp.width) / mdp.width
+            assert np.array_equal(stored[:nc], full[:nc])
+            assert np.array_equal(stored[nc:nc + na], full[mdp.n_configs:mdp.n_configs + na])
+            assert stored[-1] == full[mdp.end_column]
+        wrapped |= len(store.live) > 1 and store.live[-1][1] == low
+    assert wrapped
