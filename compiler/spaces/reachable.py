@@ -19,6 +19,7 @@ from functools import cached_property
 import numpy as np
 import scipy.sparse as sp
 
+from uvcheck.engine.layers import PREFIX_BYTES, PrefixLayers
 from uvcheck.errors import BudgetError
 
 from .. import model as m
@@ -282,6 +283,13 @@ class Explorer:
                 successor = self.codec.with_header(raised, n, c, int(d.single))
             self.push(tau, successor, d.serve_min[k, lo, lo + by, c])
 
+    def met_by_step(self) -> np.ndarray:
+        """How many configurations and chance nodes were first met at each step so far."""
+        met = np.zeros(self.rounds[-1][0] + 1 if self.rounds else 0, np.int64)
+        for tau, keys in self.rounds:
+            met[tau] = len(keys)
+        return met
+
     # ---- the whole exploration ---------------------------------------------------------
     def start(self) -> None:
         start = np.array([self.mission.start])
@@ -300,13 +308,29 @@ class Explorer:
 
 
 def reachable_bytes(n_configs: int, n_chance: int, horizon_steps: int, entries: int,
-                    max_delay: int, words: int) -> int:
-    """Peak bytes of building and solving over these configurations (upper side)."""
+                    max_delay: int, words: int, met: np.ndarray | None = None) -> int:
+    """Peak bytes of building and solving over these configurations (upper side). `met`:
+    the configurations and chance nodes first met at each step so far (None: all at 0)."""
     width = n_configs + n_chance + 1
     keys = (n_configs + n_chance) * words * 8 * 4  # rounds, runs, the index, a sort
-    window = (2 * (max_delay + 1) + 2) * width * BYTES_PER_VALUE
+    window = _layer_bytes(width, horizon_steps, max_delay, n_configs * entries, met)
     policy = (horizon_steps + 1) * n_configs  # int8 choices, when kept
     return int(n_configs * entries * BYTES_PER_ENTRY + window + policy + keys)
+
+
+def _layer_bytes(width: int, horizon_steps: int, max_delay: int, entries: int,
+                 met: np.ndarray | None) -> int:
+    """The sweep's value layers (`engine.layers.value_layers`): the sliding window where it
+    is small, else at most the prefix layers' (the full-width row being written, the row past
+    the horizon, the stored prefixes, a column code and a position per entry)."""
+    window = (2 * (max_delay + 1) + 2) * width * BYTES_PER_VALUE
+    if window <= PREFIX_BYTES:
+        return window
+    sizes = np.full(horizon_steps + 1, width)  # the steps not explored yet: all met so far
+    if met is not None:
+        sizes[:len(met)] = np.cumsum(met) + 1
+    prefixes = 2 * width * BYTES_PER_VALUE + PrefixLayers.stored_bytes(sizes, max_delay + 1)
+    return max(PREFIX_BYTES, prefixes + 5 * entries)
 
 
 def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
@@ -329,7 +353,7 @@ def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
         if budget is None:
             continue
         need = reachable_bytes(explorer.n_configs, explorer.n_chance, horizon_steps, entries,
-                               longest, explorer.codec.n_words)
+                               longest, explorer.codec.n_words, explorer.met_by_step())
         if need > budget:
             raise BudgetError(_stop_message(variant, horizon_steps, tau, explorer, need,
                                             budget, hint(fits) if hint else ""))
