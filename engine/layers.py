@@ -10,6 +10,7 @@ the model's outcomes times layers τ..τ+Δmax).
 from __future__ import annotations
 
 from collections import deque
+from weakref import WeakKeyDictionary
 
 import numpy as np
 import scipy.sparse as sp
@@ -226,7 +227,20 @@ class PrefixLayers:
         return moved @ self.values
 
 
-def _entry_codes(mdp: TimedMDP, chunk: int = 1 << 20) -> np.ndarray:
+# The entry codes of the models swept so far, while they live: a model is often swept
+# several times (its properties, a multi-objective query), and the codes cost a pass over
+# its entries (one byte each to keep).
+_CODES: WeakKeyDictionary[TimedMDP, np.ndarray] = WeakKeyDictionary()
+
+
+def _entry_codes(mdp: TimedMDP) -> np.ndarray:
+    codes = _CODES.get(mdp)
+    if codes is None:
+        codes = _CODES[mdp] = _codes(mdp)
+    return codes
+
+
+def _codes(mdp: TimedMDP, chunk: int = 1 << 20) -> np.ndarray:
     """3δ + kind of every outcome entry (kind: configuration 0, chance node 1, end 2), in
     chunks (the delays and targets of all entries at once would cost more than the codes)."""
     depth = mdp.max_delay + 1
