@@ -22,7 +22,7 @@ class EntryCollector:
     def __init__(self, reward_names, actions: ActionTable):
         self.reward_names = tuple(reward_names)
         self.actions = actions
-        self.parts: list[tuple] = []
+        self.parts: list[ChoiceBlock] = []
 
     def add(self, configs: npt.ArrayLike, slot: int, action: Action, delays: npt.ArrayLike,
             probs: npt.ArrayLike, targets: npt.ArrayLike, rewards: dict[str, float] | None = None):
