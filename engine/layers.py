@@ -1,0 +1,256 @@
+"""The value layers of the backward sweep (`engine.sweep`).
+
+Layer τ depends only on layers τ+1..τ+Δmax, so only Δmax+1 layers of values are needed at
+once: a sliding window of up to 2(Δmax+1) rows, or on large models a ring of Δmax+1 rows,
+keeps memory at O(Δmax · width) instead of O(H · width); where the model knows its earliest
+arrivals, large models keep only each layer's prefix (`PrefixLayers`). All offer `layer(τ)`
+(the row to write layer τ's values into) and `successor_values(outcomes, τ)` (a prefix of
+the model's outcomes times layers τ..τ+Δmax).
+"""
+from __future__ import annotations
+
+from collections import deque
+from weakref import WeakKeyDictionary
+
+import numpy as np
+import scipy.sparse as sp
+
+from .timed import TimedMDP
+
+__all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
+           "value_layers"]
+
+
+# Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
+# below it the sliding window's copies cost less time than the ring's rotated columns
+# (measured: uv_tiny at 20 min, 44 MB of layers, solves 20% faster sliding).
+SLIDING_BYTES = 128 * 2**20
+# Where the model knows its earliest arrivals and two windows take more than this, the
+# sweep keeps only each layer's prefix (`PrefixLayers`): as fast as the window from there on
+# and a fraction of its memory (measured: library_10 at 100 s, a 92 MB window, 0.25 s
+# either way, 29 MB of prefixes), slower below (uv_tiny at 10 min, 38 MB: 0.20 s sliding,
+# 0.28 s by prefixes).
+PREFIX_BYTES = 48 * 2**20
+
+
+def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | PrefixLayers":
+    """The value layers of a sweep, all at `fill` (the value past the horizon)."""
+    sliding = SlidingLayers.rows_for(mdp) * mdp.width * 8
+    known = mdp.earliest is not None and mdp.chance_earliest is not None
+    if known and sliding > PREFIX_BYTES:
+        return PrefixLayers(mdp, fill)
+    return SlidingLayers(mdp, fill) if sliding <= SLIDING_BYTES else LayerRing(mdp, fill)
+
+
+class SlidingLayers:
+    """Value rows for absolute layers; keeps the newest `depth` layers while sweeping down
+    in a window of up to twice that, slid down (copied) when it runs out."""
+
+    def __init__(self, mdp: TimedMDP, fill: float):
+        self.depth = mdp.max_delay + 1
+        self.total = mdp.horizon_steps + self.depth  # layers 0 .. H + Δmax
+        self.size = self.rows_for(mdp)
+        self.base = self.total - self.size
+        self.rows = np.full((self.size, mdp.width), fill)
+
+    @staticmethod
+    def rows_for(mdp: TimedMDP) -> int:
+        # A slide copies Δmax rows every Δmax+1 layers (measured: less slack costs time).
+        return min(mdp.horizon_steps + mdp.max_delay + 1, 2 * (mdp.max_delay + 1))
+
+    def layer(self, tau: int) -> np.ndarray:
+        if tau < self.base:
+            self._slide(tau)
+        return self.rows[tau - self.base]
+
+    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+        """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
+        if tau < self.base:
+            self._slide(tau)
+        start = tau - self.base
+        return outcomes @ self.rows[start:start + self.depth].reshape(-1)
+
+    def _slide(self, tau: int) -> None:
+        keep = self.depth - 1  # layers τ+1 .. τ+Δmax stay alive
+        new_base = max(0, tau + self.depth - self.size)
+        offset = self.base - new_base
+        self.rows[offset:offset + keep] = self.rows[:keep]  # disjoint: no temporary copy
+        self.base = new_base
+
+
+class LayerRing:
+    """Value rows of the Δmax+1 newest layers while sweeping down: layer τ lives in row
+    τ mod (Δmax+1), so nothing is copied and only the layers a choice can reach are kept.
+
+    Layers τ..τ+Δmax are the ring rotated by τ mod (Δmax+1) rows; `successor_values`
+    multiplies by the outcomes with their columns rotated the same way instead of
+    rotating the values. The product sums each row's entries in the same order as the
+    unrotated product, so the values are the same to the last bit.
+    """
+
+    def __init__(self, mdp: TimedMDP, fill: float):
+        self.depth = mdp.max_delay + 1
+        self.width = mdp.width
+        self.rows = np.full((self.depth, mdp.width), fill)
+        self.flat = self.rows.reshape(-1)
+        span = self.depth * self.width
+        fits = 2 * span < np.iinfo(mdp.outcomes.indices.dtype).max
+        self.rotated = np.empty(mdp.outcomes.nnz, mdp.outcomes.indices.dtype if fits
+                                else np.int64)
+
+    def layer(self, tau: int) -> np.ndarray:
+        return self.rows[tau % self.depth]
+
+    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+        """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
+        shift = tau % self.depth
+        if shift == 0:
+            return outcomes @ self.flat
+        span = self.depth * self.width
+        rotated = self.rotated[:outcomes.nnz]
+        np.add(outcomes.indices, shift * self.width, out=rotated)
+        np.subtract(rotated, span, out=rotated, where=rotated >= span)
+        turned = sp.csr_matrix((outcomes.data, rotated, outcomes.indptr), shape=outcomes.shape,
+                               copy=False)
+        return turned @ self.flat
+
+
+class PrefixLayers:
+    """Layers that keep only their prefix, for models that know their earliest arrivals.
+
+    Layer τ is read only at configurations and chance nodes with e ≤ τ and at the end
+    column (`engine.prefix`), so once written it is stored as those three pieces, the
+    newest Δmax layers one after another in a circular buffer (sizes shrink as τ falls:
+    at most the largest Δmax consecutive layers, plus one layer of slack for the wrap).
+    The layer being written is a full-width row (`layer(τ)`, as the other layers give),
+    stored when the sweep asks for the next one. Layers past the horizon are one row at
+    the fill value.
+
+    All pieces live in one buffer, `values` = [layer being written | past the horizon |
+    stored], so `successor_values` is one product as with the other layers: each entry's
+    column δ·width + j moves by an offset that depends only on (δ, kind of j) at layer τ,
+    `code` = 3δ + kind (configuration, chance node, end). The product sums each row's
+    entries in the same order over the same values, so the values are the same to the
+    last bit.
+    """
+
+    CONFIG, CHANCE, END = 0, 1, 2
+
+    def __init__(self, mdp: TimedMDP, fill: float):
+        assert mdp.earliest is not None and mdp.chance_earliest is not None
+        self.depth = mdp.max_delay + 1
+        self.horizon = mdp.horizon_steps
+        self.width, self.n_configs, self.end = mdp.width, mdp.n_configs, mdp.end_column
+        taus = np.arange(self.horizon + 1)
+        self.configs = np.searchsorted(mdp.earliest, taus, side="right")
+        self.chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
+        sizes = self.configs + self.chance + 1
+        self.capacity = self.stored_bytes(sizes, self.depth) // 8
+        self.values = np.empty(2 * self.width + self.capacity)
+        self.values[self.width:2 * self.width] = fill  # past the horizon
+        self.scratch = self.values[:self.width]
+        self.scratch[:] = fill
+        self.offset = np.zeros(self.horizon + 1, np.int64)  # of each stored layer in `values`
+        self.live: deque[tuple[int, int, int]] = deque()  # (τ, start, end), oldest first
+        self.current: int | None = None
+        self.code = _entry_codes(mdp)
+        self.deltas = np.arange(self.depth)
+        big = len(self.values) + (self.depth + 1) * self.width >= 2**31
+        self.position_type = np.int64 if big else mdp.outcomes.indices.dtype
+        self.positions = np.empty(mdp.outcomes.nnz, self.position_type)
+
+    @staticmethod
+    def stored_bytes(sizes: np.ndarray, depth: int) -> int:
+        """The circular buffer for layers of these sizes (non-decreasing in τ): the most that
+        Δmax consecutive layers take, plus the largest layer (what a wrap may leave unused:
+        with the sizes falling as they are stored, that always leaves room)."""
+        if not len(sizes):
+            return 0
+        window = np.convolve(sizes, np.ones(max(depth - 1, 1), np.int64))
+        return 8 * int(window.max() + sizes[-1])
+
+    def layer(self, tau: int) -> np.ndarray:
+        if self.current is not None and tau < self.current:
+            self._store(self.current)
+        self.current = tau
+        return self.scratch
+
+    def _store(self, tau: int) -> None:
+        """Keep layer τ's prefix (the sweep moves on to τ - 1, which reads layers up to
+        τ + Δmax - 1): drop the older layers, place it after the newest."""
+        while self.live and self.live[0][0] > tau + self.depth - 2:
+            self.live.popleft()
+        nc, na = int(self.configs[tau]), int(self.chance[tau])
+        start = self._place(nc + na + 1)
+        piece = self.values[start:start + nc + na + 1]
+        piece[:nc] = self.scratch[:nc]
+        piece[nc:nc + na] = self.scratch[self.n_configs:self.n_configs + na]
+        piece[-1] = self.scratch[self.end]
+        self.offset[tau] = start
+        self.live.append((tau, start, start + len(piece)))
+
+    def _place(self, size: int) -> int:
+        low, top = 2 * self.width, len(self.values)
+        if not self.live:
+            return low
+        oldest, newest = self.live[0][1], self.live[-1][2]
+        if self.live[-1][1] >= oldest:  # one run [oldest, newest): room after it, or wrap
+            if top - newest >= size:
+                return newest
+            free = oldest - low
+        else:  # wrapped: room between the newest and the oldest
+            free = oldest - newest
+        if free < size:
+            raise AssertionError("prefix layers: the circular buffer is too small")
+        return low if self.live[-1][1] >= oldest else newest
+
+    def _offsets(self, tau: int) -> np.ndarray:
+        """Per entry code 3δ + kind, what moves its column δ·width + j to its value: layer τ
+        is the full-width row at 0, a layer past the horizon the one at `width`, a stored
+        layer its pieces (configurations, chance nodes less n_configs, end less its column)."""
+        later = np.minimum(tau + self.deltas, self.horizon)
+        nc, na, start = self.configs[later], self.chance[later], self.offset[later]
+        table = np.stack([start, start + nc - self.n_configs, start + nc + na - self.end], 1)
+        table[0] = 0
+        table[tau + self.deltas > self.horizon] = self.width
+        table -= (self.deltas * self.width)[:, None]
+        return table.reshape(-1).astype(self.position_type)
+
+    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+        """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
+        nnz = outcomes.nnz
+        positions = self.positions[:nnz]
+        np.take(self._offsets(tau), self.code[:nnz], out=positions)
+        positions += outcomes.indices
+        moved = sp.csr_matrix((outcomes.data, positions, outcomes.indptr),
+                              shape=(outcomes.shape[0], len(self.values)), copy=False)
+        return moved @ self.values
+
+
+# The entry codes of the models swept so far, while they live: a model is often swept
+# several times (its properties, a multi-objective query), and the codes cost a pass over
+# its entries (one byte each to keep).
+_CODES: WeakKeyDictionary[TimedMDP, np.ndarray] = WeakKeyDictionary()
+
+
+def _entry_codes(mdp: TimedMDP) -> np.ndarray:
+    codes = _CODES.get(mdp)
+    if codes is None:
+        codes = _CODES[mdp] = _codes(mdp)
+    return codes
+
+
+def _codes(mdp: TimedMDP, chunk: int = 1 << 20) -> np.ndarray:
+    """3δ + kind of every outcome entry (kind: configuration 0, chance node 1, end 2), in
+    chunks (the delays and targets of all entries at once would cost more than the codes)."""
+    depth = mdp.max_delay + 1
+    code = np.empty(mdp.outcomes.nnz, np.uint8 if 3 * depth <= 256 else np.int32)
+    indices = mdp.outcomes.indices
+    for start in range(0, len(indices), chunk):
+        delay, target = np.divmod(indices[start:start + chunk], mdp.width)
+        part = code[start:start + chunk]
+        np.multiply(delay, 3, out=delay)
+        delay += target >= mdp.n_configs
+        delay += target == mdp.end_column
+        part[:] = delay
+    return code
