@@ -127,12 +127,12 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None) -> FlatMDP:
                           + [[horizon + 1]]).astype(np.int64)
     config = np.concatenate([[-1] * pseudo] + layers + [[-1]]).astype(np.int64)
     labels = {}
-    for name, target in (targets or {}).items():
+    for name, labelled in (targets or {}).items():
         bits = np.zeros(n_states, dtype=bool)
-        bits[end] = target.at_end
-        if target.configs_at is not None:
+        bits[end] = labelled.at_end
+        if labelled.configs_at is not None:
             for t, r in enumerate(layers):
-                bits[first_id[t]:first_id[t + 1]] = target.configs_at(t)[r]
+                bits[first_id[t]:first_id[t + 1]] = labelled.configs_at(t)[r]
         labels[name] = bits
     return FlatMDP(transitions, np.concatenate([[0], np.cumsum(np.concatenate(choice_counts))]),
                    initial=0, time=time, config=config,

@@ -20,6 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from .csr import as_scipy
 from .query import END, Direction, Query, QueryKind
 from .sweep import evaluate
 from .timed import TimedMDP
@@ -140,7 +141,7 @@ def reachable_under(mdp: TimedMDP, choice_at: Callable[[int], np.ndarray]
     the local choice `choice_at(τ)[c]` (outcomes with probability 0 do not count)."""
     depth = mdp.max_delay + 1
     h, c, a, width = mdp.horizon_steps, mdp.n_configs, mdp.n_chance, mdp.width
-    pattern = mdp.chance.copy()
+    pattern = as_scipy(mdp.chance).copy()
     pattern.data = (pattern.data > 0).astype(float)
     future = np.zeros((depth, c), dtype=bool)
     if mdp.initial < c:
@@ -213,7 +214,7 @@ def controlled_chain(world: TimedMDP, n_memory: int, prepare: Prepare
     outcomes = sp.csr_matrix((sub.data, delay * width + column, sub.indptr),
                              shape=(len(world_rows), (world.max_delay + 1) * width))
     choice_starts = np.searchsorted(owner, np.arange(p + 1)).astype(np.int64)
-    chance = sp.kron(sp.identity(m, format="csr"), world.chance, format="csr")
+    chance = sp.kron(sp.identity(m, format="csr"), as_scipy(world.chance), format="csr")
     initial = world.initial if world.initial < c else m * c + (world.initial - c)
     product = TimedMDP(world.horizon_steps, p, m * a, world.max_delay, choice_starts,
                        world.choice_actions[world_rows], world.action_names, outcomes, chance,

@@ -8,10 +8,17 @@ by e(c), the configurations of layer τ are a prefix, and so are their choices (
 """
 from __future__ import annotations
 
-import numpy as np
-import scipy.sparse as sp
+from typing import TYPE_CHECKING
 
+import numpy as np
+
+from .csr import first_rows
 from .timed import TimedMDP
+
+if TYPE_CHECKING:
+    from .csr import Matrix
+
+__all__ = ["LayerPrefixes", "first_rows"]
 
 
 class LayerPrefixes:
@@ -28,18 +35,18 @@ class LayerPrefixes:
         self.choices = mdp.choice_starts[self.configs]
         # With `keep_views`, each row view is made once and kept (for many sweeps of one
         # model); else made when asked, so a single sweep holds no more than one at a time.
-        self._views: dict[tuple[str, int], sp.csr_matrix] | None = {} if keep_views else None
+        self._views: dict[tuple[str, int], Matrix] | None = {} if keep_views else None
         self._matrices = {"outcomes": mdp.outcomes, "chance": mdp.chance}  # not the model
 
-    def outcomes(self, rows: int) -> sp.csr_matrix:
+    def outcomes(self, rows: int) -> Matrix:
         """The first `rows` rows of the model's outcomes (a view)."""
         return self._view("outcomes", rows)
 
-    def chance_rows(self, rows: int) -> sp.csr_matrix:
+    def chance_rows(self, rows: int) -> Matrix:
         """The first `rows` chance nodes' distributions (a view)."""
         return self._view("chance", rows)
 
-    def _view(self, name: str, rows: int) -> sp.csr_matrix:
+    def _view(self, name: str, rows: int) -> Matrix:
         if self._views is None:
             return first_rows(self._matrices[name], rows)
         view = self._views.get((name, rows))
@@ -47,11 +54,3 @@ class LayerPrefixes:
             view = self._views[(name, rows)] = first_rows(self._matrices[name], rows)
         return view
 
-
-def first_rows(matrix: sp.csr_matrix, rows: int) -> sp.csr_matrix:
-    """The first `rows` rows of a CSR matrix, sharing its arrays (no copy)."""
-    if rows == matrix.shape[0]:
-        return matrix
-    end = matrix.indptr[rows]
-    return sp.csr_matrix((matrix.data[:end], matrix.indices[:end], matrix.indptr[:rows + 1]),
-                         shape=(rows, matrix.shape[1]), copy=False)

@@ -16,9 +16,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
-from .prefix import LayerPrefixes, first_rows
+from .csr import first_rows, from_coo, is_small, with_arrays
+from .prefix import LayerPrefixes
 from .timed import TimedMDP
 
 
@@ -82,10 +82,9 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     n_classes = int(classes.max()) + 1
     # A configuration's choices are consecutive rows, so its entries are one run of the
     # outcomes' arrays: their columns, deduplicated per configuration, are its pattern.
-    per_config = sp.csr_matrix((np.ones(mdp.outcomes.nnz, dtype=np.float32),
-                                mdp.outcomes.indices.copy(),
-                                mdp.outcomes.indptr[mdp.choice_starts]),
-                               shape=(c, mdp.outcomes.shape[1]))
+    per_config = with_arrays(mdp.outcomes, np.ones(mdp.outcomes.nnz, dtype=np.float32),
+                             mdp.outcomes.indices.copy(),
+                             mdp.outcomes.indptr[mdp.choice_starts], (c, mdp.outcomes.shape[1]))
     per_config.sum_duplicates()
     index = np.int32 if max(c, n_classes * (mdp.max_delay + 1)) < 2**31 else np.int64
     in_time = per_config.indices % width != mdp.end_column  # the end leads nowhere
@@ -114,15 +113,15 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     cols: np.ndarray = np.concatenate(delays).astype(index)
     cols *= n_classes
     cols += np.concatenate(ends)
-    wide = sp.csr_matrix((np.ones(len(rows), dtype=np.float32), (rows, cols)),
-                         shape=(n_classes, (mdp.max_delay + 1) * n_classes))
+    wide = from_coo(np.ones(len(rows), dtype=np.float32), rows, cols,
+                    (n_classes, (mdp.max_delay + 1) * n_classes), is_small(mdp.outcomes))
     wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
     occurs = np.zeros(wide.shape[1], dtype=bool)  # keep only the (delay, class) pairs used
     occurs[wide.indices] = True
     compact = np.cumsum(occurs) - 1
     used = np.flatnonzero(occurs)
-    successors = sp.csr_matrix((np.ones(wide.nnz), compact[wide.indices], wide.indptr),
-                               shape=(n_classes, len(used)))
+    successors = with_arrays(wide, np.ones(wide.nnz), compact[wide.indices], wide.indptr,
+                             (n_classes, len(used)))
     return successors, used // n_classes, used % n_classes
 
 
@@ -186,8 +185,8 @@ class _FlatCounter:
         weights = support[targets]
         weights[targets == mdp.end_column] = 0  # counted with the overflow transition
         indptr = mdp.outcomes.indptr
-        self.by_delay = sp.csr_matrix((weights, delays, indptr),
-                                      shape=(mdp.n_choices, mdp.max_delay + 1))
+        self.by_delay = with_arrays(mdp.outcomes, weights, delays, indptr,
+                                    (mdp.n_choices, mdp.max_delay + 1))
         del weights
         if mdp.n_choices and (np.diff(indptr) > 0).all():  # (ufunc.at is slow)
             self.longest = np.maximum.reduceat(delays, indptr[:-1])
@@ -201,7 +200,7 @@ class _FlatCounter:
         del delays, targets, ending
         # Away from the horizon: every outcome in time; only stop-like choices reach the end.
         # (Sums of whole numbers, exact in any order: per configuration over its choices.)
-        per_choice = np.asarray(self.by_delay.sum(axis=1)).ravel() + self.ends_now
+        per_choice = self.by_delay @ np.ones(mdp.max_delay + 1) + self.ends_now
         self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int64)
         self.config_choices = np.diff(mdp.choice_starts)
         self.prefix = LayerPrefixes(mdp)  # configurations reachable at τ lie in its prefix

@@ -10,14 +10,18 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 from weakref import WeakKeyDictionary
 
 import numpy as np
-import scipy.sparse as sp
 
+from .csr import with_arrays
 from .prefix import LayerPrefixes, first_rows
 from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
+
+if TYPE_CHECKING:
+    from .csr import Matrix
 
 __all__ = ["TimedSolution", "evaluate", "solve"]
 
@@ -64,11 +68,11 @@ class TimedSolution:
         return self.initial_by_layer[::-1].copy()
 
 
-def _duration_mass(mdp: TimedMDP, rows: np.ndarray) -> sp.csr_matrix:
+def _duration_mass(mdp: TimedMDP, rows: np.ndarray) -> Matrix:
     """(len(rows), Δmax+1): probability that choice rows[i] takes exactly δ steps."""
     sub = mdp.outcomes[rows]
     delays = sub.indices // mdp.width
-    return sp.csr_matrix((sub.data, delays, sub.indptr), shape=(len(rows), mdp.max_delay + 1))
+    return with_arrays(sub, sub.data, delays, sub.indptr, (len(rows), mdp.max_delay + 1))
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`_LayerRing`):
@@ -104,7 +108,7 @@ class _SlidingLayers:
             self._slide(tau)
         return self.rows[tau - self.base]
 
-    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+    def successor_values(self, outcomes: Matrix, tau: int) -> np.ndarray:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         if tau < self.base:
             self._slide(tau)
@@ -142,7 +146,7 @@ class _LayerRing:
     def layer(self, tau: int) -> np.ndarray:
         return self.rows[tau % self.depth]
 
-    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+    def successor_values(self, outcomes: Matrix, tau: int) -> np.ndarray:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         shift = tau % self.depth
         if shift == 0:
@@ -151,8 +155,7 @@ class _LayerRing:
         rotated = self.rotated[:outcomes.nnz]
         np.add(outcomes.indices, shift * self.width, out=rotated)
         np.subtract(rotated, span, out=rotated, where=rotated >= span)
-        turned = sp.csr_matrix((outcomes.data, rotated, outcomes.indptr), shape=outcomes.shape,
-                               copy=False)
+        turned = with_arrays(outcomes, outcomes.data, rotated, outcomes.indptr, outcomes.shape)
         return turned @ self.flat
 
 

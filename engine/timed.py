@@ -14,9 +14,14 @@ whose only entry is the end column (stop).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
+
+from .csr import SMALL_WORK, as_scipy, from_coo, is_small
+
+if TYPE_CHECKING:
+    from .csr import Matrix
 
 
 @dataclass(frozen=True, eq=False)
@@ -28,6 +33,7 @@ class TimedMDP:
     - `outcomes`: shape (n_choices, (max_delay + 1) * width); column δ·width + j holds the
       probability that the choice takes δ steps and leads to column j.
     - `chance`: shape (n_chance, n_configs), each row a distribution over configurations.
+      Both are CSR matrices: numpy-only for a small model, scipy's otherwise (`engine.csr`).
     - `rewards[name]`: per choice, earned when the choice ends within the horizon.
     - `initial`: the column of layer τ = 0 the mission starts in (a configuration or a chance
       node).
@@ -44,8 +50,8 @@ class TimedMDP:
     choice_starts: np.ndarray
     choice_actions: np.ndarray
     action_names: tuple[str, ...]
-    outcomes: sp.csr_matrix
-    chance: sp.csr_matrix
+    outcomes: Matrix
+    chance: Matrix
     rewards: dict[str, np.ndarray]
     initial: int
     factors: dict[str, np.ndarray] = field(default_factory=dict)
@@ -76,7 +82,7 @@ class TimedMDP:
 def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray,
              slots: np.ndarray, delays: np.ndarray, targets: np.ndarray, probs: np.ndarray,
              actions: np.ndarray, action_names: tuple[str, ...],
-             rewards: dict[str, np.ndarray], chance: sp.csr_matrix, initial: int,
+             rewards: dict[str, np.ndarray], chance: Matrix, initial: int,
              factors: dict[str, np.ndarray]) -> TimedMDP:
     """Build a TimedMDP from outcome entries, without a loop over states.
 
@@ -101,10 +107,13 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
     column_type = _index_type((max_delay + 1) * width)
     columns = delays.astype(column_type) * column_type(width)
     columns += targets
-    outcomes = sp.csr_matrix((probs, (entry_choice, columns)),
-                             shape=(n_choices, (max_delay + 1) * width))
+    # A small model's matrices stay in numpy (`engine.csr`); a large one's are scipy's.
+    small = len(probs) * (horizon_steps + 1) <= SMALL_WORK
+    outcomes = from_coo(probs, entry_choice, columns, (n_choices, (max_delay + 1) * width),
+                        small)
     del columns
-    outcomes.sum_duplicates()
+    if is_small(chance) and not small:
+        chance = as_scipy(chance)
     choice_actions = np.zeros(n_choices, dtype=np.int32)
     choice_actions[entry_choice] = actions
     choice_rewards = {}

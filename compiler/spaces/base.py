@@ -20,12 +20,14 @@ from functools import cached_property
 from typing import TYPE_CHECKING, Protocol
 
 import numpy as np
-import scipy.sparse as sp
+
+from uvcheck.engine.csr import from_coo
 
 from .. import model as m
 from ..variants import Variant
 
 if TYPE_CHECKING:  # pragma: no cover
+    from uvcheck.engine.csr import Matrix
     from uvcheck.engine.timed import TimedMDP
 
     from ..tour import Tour
@@ -204,12 +206,13 @@ def difficulty_count(mission: m.Mission, variant: Variant) -> int:
 
 
 def draw_matrix(rows: list, configs: list, probs: list, n_chance: int, n_configs: int
-                ) -> sp.csr_matrix:
+                ) -> Matrix:
     """The (n_chance, n_configs) matrix of difficulty draws, from per-group index arrays."""
     if not rows:
-        return sp.csr_matrix((0, n_configs))
-    return sp.csr_matrix((np.concatenate(probs), (np.concatenate(rows), np.concatenate(configs))),
-                         shape=(n_chance, n_configs))
+        return from_coo(np.zeros(0), np.zeros(0, np.int64), np.zeros(0, np.int64),
+                        (0, n_configs))
+    return from_coo(np.concatenate(probs), np.concatenate(rows), np.concatenate(configs),
+                    (n_chance, n_configs))
 
 
 def difficulty_names_of(mission: m.Mission, difficulty: np.ndarray) -> list:

@@ -7,13 +7,18 @@ Python loop runs over groups and numpy broadcasts over configurations.
 """
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
-import numpy.typing as npt
-import scipy.sparse as sp
 
 from uvcheck.engine.timed import TimedMDP, assemble
 
 from .base import Action, ActionTable
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+
+    from uvcheck.engine.csr import Matrix
 
 
 class EntryCollector:
@@ -42,7 +47,7 @@ class EntryCollector:
                            {k: float(v) for k, v in (rewards or {}).items()}))
 
     def assemble(self, horizon_steps: int, n_configs: int, n_chance: int,
-                 chance: sp.csr_matrix, initial: int, factors: dict) -> TimedMDP:
+                 chance: Matrix, initial: int, factors: dict) -> TimedMDP:
         parts, self.parts = [list(p) for p in self.parts], []
         sizes = [len(p[0]) for p in parts]
         actions = np.repeat([p[5] for p in parts], sizes).astype(np.int32)

@@ -30,9 +30,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
 
 from uvcheck.engine.timed import TimedMDP
 
@@ -42,6 +42,9 @@ from ..variants import Variant
 from . import base
 from .base import STOP, Action, ActionTable, ChoiceKind
 from .entries import EntryCollector
+
+if TYPE_CHECKING:
+    from uvcheck.engine.csr import Matrix
 
 STOP_SLOT = 0
 BYTES_PER_VALUE = 8
@@ -200,7 +203,7 @@ class FixedTourSpace:
         return FixedTourExport(self, horizon_steps).document(properties)
 
     # ---- the builder -------------------------------------------------------------------------
-    def chance_matrix(self) -> sp.csr_matrix:
+    def chance_matrix(self) -> Matrix:
         rows, cols, vals = [], [], []
         for i, k in enumerate(self.tasks):
             if self.chance_offsets[i] < 0:

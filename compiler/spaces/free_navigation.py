@@ -18,9 +18,9 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
 
 from uvcheck.engine.timed import TimedMDP
 
@@ -41,6 +41,9 @@ from .base import (
     top_level,
 )
 from .entries import EntryCollector
+
+if TYPE_CHECKING:
+    from uvcheck.engine.csr import Matrix
 
 STOP_SLOT = 0
 BYTES_PER_ENTRY = 80  # COO columns, key, inverse and the CSR result while building
@@ -240,7 +243,7 @@ class FreeNavigationSpace(FreeNavigationStates):
                 "levels": levels, "served": served.astype(np.int8)}
 
     # ---- the builder -------------------------------------------------------------------------
-    def chance_matrix(self) -> sp.csr_matrix:
+    def chance_matrix(self) -> Matrix:
         rows, cols, vals = [], [], []
         lam = np.arange(self.n_levels)
         for node, first in self.chance_offsets.items():

@@ -15,10 +15,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
 
+from uvcheck.engine.csr import from_coo
 from uvcheck.errors import BudgetError
 
 from .. import model as m
@@ -26,6 +27,9 @@ from ..variants import Variant
 from .base import service_steps
 from .free_navigation import BYTES_PER_ENTRY, BYTES_PER_VALUE  # the dense guard's sizes
 from .level_keys import KeyCodec, SortedRuns, sorted_unique
+
+if TYPE_CHECKING:
+    from uvcheck.engine.csr import Matrix
 
 
 @dataclass(frozen=True, eq=False)
@@ -175,7 +179,7 @@ class ReachableLayout:
         return {"node": node.astype(np.int32), "difficulty": difficulty.astype(np.int8),
                 "levels": self.codec.levels(self.keys), "served": served.astype(np.int8)}
 
-    def chance_matrix(self) -> sp.csr_matrix:
+    def chance_matrix(self) -> Matrix:
         """Per chance node, its distribution over the configurations of each difficulty."""
         node, _, _ = self.codec.header(self.chance_keys)
         rows, cols, vals = [], [], []
@@ -189,9 +193,10 @@ class ReachableLayout:
             cols.append(target)
             vals.append(p[hit])
         if not rows or not sum(len(r) for r in rows):
-            return sp.csr_matrix((self.n_chance, self.n_configs))
-        return sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                             shape=(self.n_chance, self.n_configs))
+            return from_coo(np.zeros(0), np.zeros(0, np.int64), np.zeros(0, np.int64),
+                            (self.n_chance, self.n_configs))
+        return from_coo(np.concatenate(vals), np.concatenate(rows), np.concatenate(cols),
+                        (self.n_chance, self.n_configs))
 
 
 class Explorer:

@@ -1,0 +1,178 @@
+"""The sparse matrices of a time-layered MDP: scipy's CSR for large models, a numpy-only one
+for small models.
+
+Importing scipy.sparse costs about 0.15 s (it loads much of numpy with it), more than the
+whole build and solve of a model of a few hundred states. So a model whose sweep is little
+work keeps its matrices in `SmallCsr`: the same three arrays (data, indices, indptr) and the
+few operations the build, the count and the sweep use, each computed as scipy computes it
+(every row's products summed in stored order, starting from zero), so the values are the
+same to the last bit. Larger models use `scipy.sparse.csr_matrix`, as before; code that
+needs more of scipy's interface converts with `as_scipy`.
+
+>>> m = from_coo(np.array([0.5, 0.25, 0.25]), np.array([0, 0, 1]), np.array([1, 1, 0]),
+...              (2, 2))
+>>> m.indptr.tolist(), m.indices.tolist(), m.data.tolist()
+([0, 1, 2], [1, 0], [0.75, 0.25])
+>>> (m @ np.array([2.0, 4.0])).tolist(), (m.T @ np.array([1.0, 1.0])).tolist()
+([3.0, 0.5], [0.25, 0.75])
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, TypeAlias
+
+import numpy as np
+
+if TYPE_CHECKING:
+    import scipy.sparse as sp
+
+Matrix: TypeAlias = "SmallCsr | sp.csr_matrix"
+
+__all__ = ["SMALL_WORK", "SmallCsr", "as_scipy", "first_rows", "from_coo", "is_small",
+           "with_arrays"]
+
+# A model's matrices are small when its outcome entries times its layers stay below this:
+# the numpy product costs about 10 ns more per entry than scipy's (measured at 3,000-300,000
+# entries), so a sweep of a small model pays at most about 10 ms for not importing scipy.
+SMALL_WORK = 2**20
+SMALL_ENTRIES = 2**16  # a matrix made before the horizon is known (the difficulty draws)
+
+
+class SmallCsr:
+    """A CSR matrix in numpy arrays alone: shape, data, indices, indptr as in scipy, with
+    products by a vector (`m @ x`, `m.T @ x`), row selection (`m[rows]`, an integer array)
+    and `sum_duplicates`."""
+
+    __slots__ = ("data", "indices", "indptr", "shape", "_rows")
+
+    def __init__(self, data: np.ndarray, indices: np.ndarray, indptr: np.ndarray,
+                 shape: tuple[int, int], rows: np.ndarray | None = None):
+        self.data, self.indices, self.indptr = data, indices, indptr
+        self.shape = (int(shape[0]), int(shape[1]))
+        self._rows = rows  # the row of each entry, made on first use
+
+    @property
+    def nnz(self) -> int:
+        return int(self.indptr[-1])
+
+    @property
+    def T(self) -> _Transposed:  # noqa: N802 (scipy's name)
+        return _Transposed(self)
+
+    def entry_rows(self) -> np.ndarray:
+        """The row of each stored entry."""
+        if self._rows is None:
+            self._rows = np.repeat(np.arange(self.shape[0], dtype=np.intp),
+                                   np.diff(self.indptr))
+        return self._rows
+
+    def __matmul__(self, x: np.ndarray) -> np.ndarray:
+        # bincount adds each row's products in entry order, as scipy's csr_matvec does.
+        return np.bincount(self.entry_rows(), weights=self.data * x[self.indices],
+                           minlength=self.shape[0])
+
+    def __getitem__(self, rows: np.ndarray) -> SmallCsr:
+        """The rows `rows` (an integer array), in that order."""
+        rows = np.asarray(rows)
+        if rows.ndim != 1 or rows.dtype.kind not in "iu":
+            raise TypeError("SmallCsr selects rows by an integer array only")
+        counts = np.diff(self.indptr)[rows]
+        indptr = np.zeros(len(rows) + 1, self.indptr.dtype)
+        np.cumsum(counts, out=indptr[1:])
+        at = np.repeat(self.indptr[rows] - indptr[:-1], counts) + np.arange(indptr[-1])
+        return SmallCsr(self.data[at], self.indices[at], indptr, (len(rows), self.shape[1]))
+
+    def first_rows(self, rows: int) -> SmallCsr:
+        """The first `rows` rows, sharing the arrays."""
+        end = self.indptr[rows]
+        return SmallCsr(self.data[:end], self.indices[:end], self.indptr[:rows + 1],
+                        (rows, self.shape[1]), self.entry_rows()[:end])
+
+    def sum_duplicates(self) -> None:
+        """Sort each row by column and add up the entries of a repeated column (in place)."""
+        self.data, self.indices, self.indptr, self._rows = _canonical(
+            self.data, self.entry_rows(), self.indices, self.shape, self.indices.dtype)
+
+    def tocsr(self) -> SmallCsr:
+        return self
+
+
+class _Transposed:
+    """`m.T` for a product `m.T @ x` (scipy's CSC product: entry order again)."""
+
+    def __init__(self, matrix: SmallCsr):
+        self.matrix = matrix
+
+    def __matmul__(self, x: np.ndarray) -> np.ndarray:
+        m = self.matrix
+        return np.bincount(m.indices, weights=m.data * x[m.entry_rows()], minlength=m.shape[1])
+
+
+def _index_type(size: int) -> type[np.signedinteger]:
+    return np.int32 if size < 2**31 else np.int64
+
+
+def _canonical(data, rows, cols, shape, index) -> tuple:
+    """(data, indices, indptr, rows) sorted by (row, column), repeated positions summed in
+    their given order (as scipy's per-row sort keeps them in rows of up to 16 entries)."""
+    order = np.lexsort((cols, rows))  # stable
+    rows, cols, data = rows[order], cols[order], data[order]
+    if len(rows) > 1:
+        new = np.empty(len(rows), bool)
+        new[0] = True
+        np.not_equal(rows[1:], rows[:-1], out=new[1:])
+        new[1:] |= cols[1:] != cols[:-1]
+        if not new.all():
+            data = np.bincount(np.cumsum(new) - 1, weights=data).astype(data.dtype)
+            rows, cols = rows[new], cols[new]
+    indptr = np.zeros(shape[0] + 1, index)
+    np.cumsum(np.bincount(rows, minlength=shape[0]), out=indptr[1:])
+    return data, cols.astype(index, copy=False), indptr, rows.astype(np.intp, copy=False)
+
+
+def from_coo(data, rows, cols, shape: tuple[int, int], small: bool | None = None) -> Matrix:
+    """The CSR matrix with entries (rows[i], cols[i]) = data[i] (repeats summed), like
+    `scipy.sparse.csr_matrix((data, (rows, cols)), shape=shape)`: a SmallCsr if `small`
+    (None: if it has at most SMALL_ENTRIES entries), else scipy's."""
+    data, rows, cols = np.asarray(data), np.asarray(rows), np.asarray(cols)
+    if small is None:
+        small = len(data) <= SMALL_ENTRIES
+    if not small:
+        import scipy.sparse as sp
+        return sp.csr_matrix((data, (rows, cols)), shape=shape)
+    data, indices, indptr, entry_rows = _canonical(data, rows.astype(np.intp), cols, shape,
+                                                   _index_type(max(shape)))
+    return SmallCsr(data, indices, indptr, shape, entry_rows)
+
+
+def with_arrays(like: Matrix, data, indices, indptr, shape: tuple[int, int]) -> Matrix:
+    """A CSR matrix of the same kind as `like` on the given arrays (shared, not copied)."""
+    if isinstance(like, SmallCsr):
+        rows = like._rows if indptr is like.indptr else None
+        return SmallCsr(data, indices, indptr, shape, rows)
+    import scipy.sparse as sp
+    return sp.csr_matrix((data, indices, indptr), shape=shape, copy=False)
+
+
+def first_rows(matrix: Matrix, rows: int) -> Matrix:
+    """The first `rows` rows of a CSR matrix, sharing its arrays (no copy)."""
+    if rows == matrix.shape[0]:
+        return matrix
+    if isinstance(matrix, SmallCsr):
+        return matrix.first_rows(rows)
+    end = matrix.indptr[rows]
+    return with_arrays(matrix, matrix.data[:end], matrix.indices[:end],
+                       matrix.indptr[:rows + 1], (rows, matrix.shape[1]))
+
+
+def is_small(matrix: Matrix) -> bool:
+    return isinstance(matrix, SmallCsr)
+
+
+def as_scipy(matrix: Matrix) -> sp.csr_matrix:
+    """The matrix as a scipy.sparse.csr_matrix (the same arrays), for scipy's whole
+    interface."""
+    if not isinstance(matrix, SmallCsr):
+        return matrix
+    import scipy.sparse as sp
+    return sp.csr_matrix((matrix.data, matrix.indices, matrix.indptr), shape=matrix.shape,
+                         copy=False)
