@@ -12,6 +12,7 @@ from uvcheck.engine.query import Comparison, Direction, QueryKind
 from uvcheck.errors import FileAccessError, Location, ModelError
 
 from . import ast
+from .lark_cache import cached_lark
 from .reading import MB, MODEL_LIMIT, decode, read_bytes, same_file_key, unix_lines
 
 __all__ = ["MAX_NESTING", "parse_file", "parse_property", "parse_text", "read_source"]
@@ -44,9 +45,10 @@ MAX_NESTING = 200
 def _lark() -> Lark:
     # grammar/ sits beside compiler/ both in the source tree and in the installed package.
     grammar = Path(__file__).resolve().parent.parent / "grammar" / "uvm.lark"
-    # cache=True keeps the built LALR tables in the temp folder, keyed by the grammar's hash.
-    return Lark(grammar.read_text(encoding="utf-8"), parser="lalr", propagate_positions=True,
-                start=["start", "prop"], maybe_placeholders=False, cache=True)
+    # The built LALR tables are kept in the user's cache folder (`lark_cache`).
+    return cached_lark(grammar.read_text(encoding="utf-8"), parser="lalr",
+                       propagate_positions=True, start=["start", "prop"],
+                       maybe_placeholders=False)
 
 
 def _describe_terminal(name: str) -> str:

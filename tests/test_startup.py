@@ -1,7 +1,8 @@
-"""Start-up: a command imports only what it needs, and a small model's matrices stay in
-numpy (with scipy's numbers to the last bit)."""
+"""Start-up: a command imports only what it needs, a small model's matrices stay in numpy
+(with scipy's numbers to the last bit), and the grammar's tables are cached safely."""
 from __future__ import annotations
 
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -89,3 +90,25 @@ def test_numpy_and_scipy_matrices_give_the_same_numbers(monkeypatch, model, vari
     assert small.values == large.values
     assert small.size == large.size
 
+
+def _parse_in_fresh_process(cache_home) -> None:
+    env = {**os.environ, "XDG_CACHE_HOME": str(cache_home)}
+    subprocess.run([sys.executable, "-c", "from uvcheck.compiler.parser import parse_text\n"
+                    "parse_text('model \"m\" { time_step = 1 s; }\\nmap { node a; start a; }')"],
+                   cwd=REPO, check=True, env=env)
+
+
+def test_the_parse_tables_are_cached_in_the_user_cache(tmp_path):
+    _parse_in_fresh_process(tmp_path)
+    cached = list((tmp_path / "uvcheck").iterdir())
+    assert len(cached) == 1 and cached[0].name.startswith("uvm-grammar-")  # no partial file
+    written = cached[0].stat().st_mtime_ns
+    _parse_in_fresh_process(tmp_path)  # loaded, not written again
+    assert cached[0].stat().st_mtime_ns == written
+
+
+def test_an_unusable_cache_folder_is_skipped(tmp_path):
+    blocked = tmp_path / "file"
+    blocked.write_text("not a folder")
+    _parse_in_fresh_process(blocked)  # no folder can be made inside a file: no cache
+    assert blocked.read_text() == "not a folder"
