@@ -2,10 +2,17 @@
 runs them (the installed console script, each run its own process).
 
 Prints the minimum and median wall time of each command over `--runs` runs, the floor a
-Python process pays before uvcheck's own code (importing numpy, scipy.sparse, click and
-lark alone), and the heaviest imports of one model run (`python -X importtime`):
+Python process pays before uvcheck's own code (importing the libraries a small model
+needs: numpy, click and lark; and with scipy.sparse, which a large model adds), and the
+heaviest imports of one model run (`python -X importtime`):
 
     python benchmarks/startup.py --runs 15
+
+With `--against OTHER` (another install's `uvcheck` script, e.g. of the previous commit),
+each uvcheck command runs alternately with OTHER's, so that both meet the same load of a
+shared machine; it prints both medians and the median of the paired differences:
+
+    python benchmarks/startup.py --runs 40 --against /path/to/other/venv/bin/uvcheck
 """
 from __future__ import annotations
 
@@ -19,28 +26,51 @@ import time
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parent.parent
-MODEL = ["models/uv_tiny.uvm", "--horizon", "1min", "-q"]  # 53 states, three properties
+MODELS = [["models/uv_tiny8.uvm", "--horizon", "1min", "-q"],  # 53 states, three properties
+          ["models/uv_tiny.uvm", "--horizon", "1min", "-q"]]  # 53 states, three properties
+FLOORS = ["import numpy, click, lark", "import numpy, scipy.sparse, click, lark"]
+
+
+def _once(argv: list[str]) -> float:
+    start = time.perf_counter()
+    subprocess.run(argv, cwd=REPO, check=True, stdout=subprocess.DEVNULL)
+    return time.perf_counter() - start
 
 
 def wall(argv: list[str], runs: int) -> list[float]:
-    """Wall times of `runs` runs after one untimed run (which writes the bytecode caches,
-    as an installed package has them)."""
-    subprocess.run(argv, cwd=REPO, check=True, stdout=subprocess.DEVNULL)
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        subprocess.run(argv, cwd=REPO, check=True, stdout=subprocess.DEVNULL)
-        times.append(time.perf_counter() - start)
-    return times
+    """Wall times of `runs` runs after one untimed run (which writes the bytecode and
+    grammar caches, as an installed package has them)."""
+    _once(argv)
+    return [_once(argv) for _ in range(runs)]
+
+
+def paired(first: list[str], second: list[str], runs: int) -> tuple[list[float], list[float]]:
+    """Wall times of `runs` runs of each command, alternating (ABBA...) after one untimed
+    run of each."""
+    _once(first)
+    _once(second)
+    a, b = [], []
+    for i in range(runs):
+        if i % 2:
+            b.append(_once(second))
+            a.append(_once(first))
+        else:
+            a.append(_once(first))
+            b.append(_once(second))
+    return a, b
+
+
+def python_of(script: str) -> str:
+    """The interpreter of a console script (its #! line)."""
+    lines = Path(script).read_text().splitlines()
+    return lines[0][2:] if lines and lines[0].startswith("#!") else sys.executable
 
 
 def heaviest_imports(uvcheck: str, top: int) -> list[tuple[int, str]]:
     """(cumulative µs, module) of the top-level imports of one model run."""
-    script = Path(uvcheck).read_text().splitlines()
-    python = script[0][2:] if script and script[0].startswith("#!") else sys.executable
-    err = subprocess.run([python, "-X", "importtime", "-c",
+    err = subprocess.run([python_of(uvcheck), "-X", "importtime", "-c",
                           "import sys; from uvcheck.cli import main; sys.argv[1:] = "
-                          f"{MODEL!r}; main()"], cwd=REPO, capture_output=True,
+                          f"{MODELS[0]!r}; main()"], cwd=REPO, capture_output=True,
                          text=True).stderr
     rows = []
     for line in err.splitlines():
@@ -50,21 +80,32 @@ def heaviest_imports(uvcheck: str, top: int) -> list[tuple[int, str]]:
     return sorted(rows, reverse=True)[:top]
 
 
+def _row(name: str, times: list[float]) -> str:
+    return f"{name:58s} min {min(times):.3f} s   median {statistics.median(times):.3f} s"
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--runs", type=int, default=15)
+    parser.add_argument("--against", metavar="UVCHECK",
+                        help="another install's uvcheck script, run alternately with this one")
     args = parser.parse_args(argv)
     uvcheck = shutil.which("uvcheck") or sys.exit("uvcheck is not installed here")
-    script = Path(uvcheck).read_text().splitlines()
-    python = script[0][2:] if script and script[0].startswith("#!") else sys.executable
-    cases = [("uvcheck --help", [uvcheck, "--help"]),
-             ("uvcheck models/uv_tiny.uvm --horizon 1min -q", [uvcheck, *MODEL]),
-             ("python -c 'import numpy, scipy.sparse, click, lark'",
-              [python, "-c", "import numpy, scipy.sparse, click, lark"]),
-             ("python -c pass", [python, "-c", "pass"])]
-    for name, command in cases:
-        times = wall(command, args.runs)
-        print(f"{name:55s} min {min(times):.3f} s   median {statistics.median(times):.3f} s")
+    python = python_of(uvcheck)
+    commands = [("uvcheck --help", ["--help"])] + [("uvcheck " + " ".join(m), m)
+                                                   for m in MODELS]
+    for name, rest in commands:
+        if args.against is None:
+            print(_row(name, wall([uvcheck, *rest], args.runs)))
+            continue
+        ours, theirs = paired([uvcheck, *rest], [args.against, *rest], args.runs)
+        print(_row(name, ours))
+        print(_row("  against", theirs))
+        gain = statistics.median(t - o for o, t in zip(ours, theirs))
+        print(f"  {'median of the paired differences (against - this)':56s} {gain:+.3f} s")
+    for code in FLOORS:
+        print(_row(f"python -c '{code}'", wall([python, "-c", code], args.runs)))
+    print(_row("python -c pass", wall([python, "-c", "pass"], args.runs)))
     print("\nheaviest imports of the model run (cumulative):")
     for micros, module in heaviest_imports(uvcheck, 12):
         print(f"  {micros / 1000:7.1f} ms  {module}")

@@ -2,13 +2,17 @@
 properties → engine queries."""
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 
-from uvcheck.engine.multi import Objective
 from uvcheck.engine.query import Comparison, Direction, Query, QueryKind, StepBound, Target
 
 from . import model as m
 from .errors import ModelError
+
+if TYPE_CHECKING:  # the multi-objective engine is imported by a multi(...) query only
+    from uvcheck.engine.multi import Objective
 
 
 def holds_at_end(formula: m.Formula, home: bool = False) -> bool:
@@ -124,6 +128,7 @@ def objectives_of(prop: m.Property, rewards: dict[str, np.ndarray]) -> list[Obje
     """The two objectives of a `multi` property for `engine.multi` (the checker admits only
     those linear in the run: a reward until the end, or the probability of an end state).
     A threshold orients its objective: `>=` is to be large, `<=` small."""
+    from uvcheck.engine.multi import Objective
     result = []
     for objective in prop.objectives:
         if objective.threshold is not None:

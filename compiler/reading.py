@@ -23,7 +23,6 @@ import errno
 import os
 import re
 import stat
-import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -199,6 +198,7 @@ def read_toml(path: str | os.PathLike, shown_as: str | None = None, *, expected:
     """`read_text`, then TOML; a syntax error is an `error` at its line and column."""
     shown = str(path) if shown_as is None else shown_as
     text = read_text(path, shown, expected=expected, limit=limit)
+    import tomllib  # (only the commands that read TOML pay for it)
     try:
         data = tomllib.loads(text)
     except ValueError as err:  # TOMLDecodeError, or an integer beyond Python's 4300 digits

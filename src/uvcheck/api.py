@@ -16,7 +16,6 @@ import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from fractions import Fraction
 from pathlib import Path
 from typing import TYPE_CHECKING
 
@@ -33,6 +32,8 @@ from uvcheck.figures import png_bytes
 from uvcheck.files import outputs, write_atomic, write_output, writing
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alpha is used
+    from fractions import Fraction
+
     import numpy as np
     from numpy.random import SeedSequence
 
@@ -176,6 +177,7 @@ def _steps(mission: m.Mission, seconds: float) -> int:
     """H = floor(T / Δ); exactly, where T / Δ overflows a float."""
     if math.isfinite(seconds / mission.time_step):
         return mission.horizon_steps(seconds)
+    from fractions import Fraction
     return math.floor(Fraction(seconds) / Fraction(mission.time_step))
 
 

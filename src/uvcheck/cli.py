@@ -3,7 +3,6 @@ from __future__ import annotations
 
 import ctypes
 import importlib
-import json
 import math
 import sys
 from pathlib import Path
@@ -227,6 +226,12 @@ def _tour_text(result) -> str:
     return format_tour(result.mission, result.tour())
 
 
+def _json_text(data) -> str:
+    """`--json` output (json is imported only when asked for)."""
+    import json
+    return json.dumps(data, indent=2)
+
+
 def _as_json(result) -> str:
     size = result.size
     data = {
@@ -254,7 +259,7 @@ def _as_json(result) -> str:
         data["exact_values"] = {k: str(v) for k, v in result.exact_values.items()}
     if result.compiled.tour is not None:
         data["tour"] = [result.mission.nodes[n].name for n in result.compiled.tour.stops]
-    return json.dumps(data, indent=2)
+    return _json_text(data)
 
 
 def _json_value(value):
@@ -413,13 +418,13 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
     for note in policy.compiled.notes:
         click.echo(note, err=True)
     if as_json:
-        click.echo(json.dumps({"model": mission.name, "file": mission.source,
+        click.echo(_json_text({"model": mission.name, "file": mission.source,
                                "variant": policy.variant.name,
                                "horizon_seconds": result.horizon_seconds,
                                "horizon_steps": result.horizon_steps,
                                "alpha": list(result.alpha.alpha) if result.alpha else None,
                                "value": policy.value, "rows": result.rows,
-                               "out": str(result.path), **_mixture_json(policy)}, indent=2))
+                               "out": str(result.path), **_mixture_json(policy)}))
         return
     click.echo("\n".join([
         f"model       {mission.name}  ({mission.source})",
@@ -491,7 +496,7 @@ def simulate_command(model, horizon, alpha, variant, world, policy_file, baselin
     for note in report.notes:
         click.echo(note, err=True)
     if as_json:
-        click.echo(json.dumps(report.as_dict(), indent=2))
+        click.echo(_json_text(report.as_dict()))
         return
     click.echo(_simulation_text(report))
 
@@ -588,7 +593,7 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
         result = experiments.table1(**options)
     csv_path, png_path = experiments.write_table1(result, out_dir)
     if as_json:
-        click.echo(json.dumps(result.as_dict(), indent=2))
+        click.echo(_json_text(result.as_dict()))
         return
     click.echo(experiments.format_table1(result))
     click.echo(f"\nwrote {csv_path} and {png_path}")
