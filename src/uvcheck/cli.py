@@ -1,7 +1,6 @@
 """The `uvcheck` command line: a thin layer over `uvcheck.api`."""
 from __future__ import annotations
 
-import ctypes
 import importlib
 import math
 import sys
@@ -111,6 +110,7 @@ def _return_freed_memory_to_the_os() -> None:
     arrays of one phase (build, count, solve) go back to the system when freed instead of
     staying in the heap and adding to the peak of the next phase. Measured on uv_tiny at
     8.5 min: peak RSS 177 -> 145 MB, same speed. Elsewhere (no glibc) this does nothing."""
+    import ctypes  # (here, not at the top: `uvcheck --help` never gets this far)
     try:
         libc = ctypes.CDLL("libc.so.6")
         libc.mallopt(-3, 1 << 20)  # M_MMAP_THRESHOLD (fixed, so not raised dynamically)
