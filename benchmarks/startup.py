@@ -1,7 +1,9 @@
 """Start-up: `uvcheck --help` and a 53-state model from text to printed value, as a user
 runs them (the installed console script, each run its own process).
 
-Prints the minimum and median wall time of each command over `--runs` runs, the floor a
+Prints the minimum and median wall time of each command over `--runs` runs, and the
+median of its CPU time (user + system: on a machine loaded by other work, this moves far
+less than the wall time, which then includes waiting for a core), the floor a
 Python process pays before uvcheck's own code (importing the libraries a small model
 needs: numpy, click and lark; and with scipy.sparse, which a large model adds), and the
 heaviest imports of one model run (`python -X importtime`):
@@ -18,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import re
+import resource
 import shutil
 import statistics
 import subprocess
@@ -31,22 +34,30 @@ MODELS = [["models/uv_tiny8.uvm", "--horizon", "1min", "-q"],  # 53 states, thre
 FLOORS = ["import numpy, click, lark", "import numpy, scipy.sparse, click, lark"]
 
 
-def _once(argv: list[str]) -> float:
-    start = time.perf_counter()
+Run = tuple[float, float]  # (wall, CPU) seconds
+
+
+def _cpu() -> float:
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
+
+
+def _once(argv: list[str]) -> Run:
+    cpu, start = _cpu(), time.perf_counter()
     subprocess.run(argv, cwd=REPO, check=True, stdout=subprocess.DEVNULL)
-    return time.perf_counter() - start
+    return time.perf_counter() - start, _cpu() - cpu
 
 
-def wall(argv: list[str], runs: int) -> list[float]:
-    """Wall times of `runs` runs after one untimed run (which writes the bytecode and
-    grammar caches, as an installed package has them)."""
+def wall(argv: list[str], runs: int) -> list[Run]:
+    """Wall and CPU times of `runs` runs after one untimed run (which writes the bytecode
+    and grammar caches, as an installed package has them)."""
     _once(argv)
     return [_once(argv) for _ in range(runs)]
 
 
-def paired(first: list[str], second: list[str], runs: int) -> tuple[list[float], list[float]]:
-    """Wall times of `runs` runs of each command, alternating (ABBA...) after one untimed
-    run of each."""
+def paired(first: list[str], second: list[str], runs: int) -> tuple[list[Run], list[Run]]:
+    """Wall and CPU times of `runs` runs of each command, alternating (ABBA...) after one
+    untimed run of each."""
     _once(first)
     _once(second)
     a, b = [], []
@@ -80,8 +91,10 @@ def heaviest_imports(uvcheck: str, top: int) -> list[tuple[int, str]]:
     return sorted(rows, reverse=True)[:top]
 
 
-def _row(name: str, times: list[float]) -> str:
-    return f"{name:58s} min {min(times):.3f} s   median {statistics.median(times):.3f} s"
+def _row(name: str, runs: list[Run]) -> str:
+    walls, cpus = [w for w, _ in runs], [c for _, c in runs]
+    return (f"{name:58s} min {min(walls):.3f} s   median {statistics.median(walls):.3f} s"
+            f"   CPU median {statistics.median(cpus):.3f} s")
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -101,8 +114,10 @@ def main(argv: list[str] | None = None) -> int:
         ours, theirs = paired([uvcheck, *rest], [args.against, *rest], args.runs)
         print(_row(name, ours))
         print(_row("  against", theirs))
-        gain = statistics.median(t - o for o, t in zip(ours, theirs))
-        print(f"  {'median of the paired differences (against - this)':56s} {gain:+.3f} s")
+        gains = [[t[i] - o[i] for o, t in zip(ours, theirs)] for i in (0, 1)]
+        print(f"  {'paired differences (against - this), median':56s} "
+              f"wall {statistics.median(gains[0]):+.3f} s   CPU "
+              f"{statistics.median(gains[1]):+.3f} s")
     for code in FLOORS:
         print(_row(f"python -c '{code}'", wall([python, "-c", code], args.runs)))
     print(_row("python -c pass", wall([python, "-c", "pass"], args.runs)))
