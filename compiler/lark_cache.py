@@ -1,7 +1,7 @@
 """The grammar's LALR tables, built once and kept between runs in the user's cache folder.
 
-Building the tables of grammar/uvm.lark takes 0.3-0.7 s; loading them from a file (Lark's
-`save` and `load`) takes a few milliseconds. The file is
+Building the tables of grammar/uvm.lark takes about 60 ms of CPU; loading them from a file
+(Lark's `save` and `load`) about 7 ms. The file is
 
 - kept in `$XDG_CACHE_HOME/uvcheck` (default `~/.cache/uvcheck`), not in the shared temp
   folder (as Lark's `cache=True` does), where another user could leave a file at the
