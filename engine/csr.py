@@ -55,7 +55,7 @@ class SmallCsr:
         return int(self.indptr[-1])
 
     @property
-    def T(self) -> _Transposed:  # noqa: N802 (scipy's name)
+    def T(self) -> _Transposed:  # (scipy's name)
         return _Transposed(self)
 
     def entry_rows(self) -> np.ndarray:
@@ -93,6 +93,7 @@ class SmallCsr:
             self.data, self.entry_rows(), self.indices, self.shape, self.indices.dtype)
 
     def tocsr(self) -> SmallCsr:
+        """As scipy's for a CSR matrix: the matrix itself."""
         return self
 
 
