@@ -41,14 +41,17 @@ _MAX_INCLUDE_DEPTH = 32
 MAX_NESTING = 200
 
 
+def _grammar() -> str:
+    """The text of grammar/uvm.lark, the package data of `uvcheck.grammar`."""
+    from importlib import resources  # about 7 ms (it brings zipfile): only to build a parser
+    return resources.files("uvcheck.grammar").joinpath("uvm.lark").read_text(encoding="utf-8")
+
+
 @functools.cache
 def _lark() -> Lark:
-    # grammar/ sits beside compiler/ both in the source tree and in the installed package.
-    grammar = Path(__file__).resolve().parent.parent / "grammar" / "uvm.lark"
     # The built LALR tables are kept in the user's cache folder (`lark_cache`).
-    return cached_lark(grammar.read_text(encoding="utf-8"), parser="lalr",
-                       propagate_positions=True, start=["start", "prop"],
-                       maybe_placeholders=False)
+    return cached_lark(_grammar(), parser="lalr", propagate_positions=True,
+                       start=["start", "prop"], maybe_placeholders=False)
 
 
 def _describe_terminal(name: str) -> str:
@@ -88,11 +91,41 @@ def _pos_of(file: str, meta) -> ast.Pos:
     return ast.Pos(file, getattr(meta, "line", 1), getattr(meta, "column", 1))
 
 
-def _binop(op: str):
-    """The `_ToAst` callback of a binary operator rule (`add`, `sub`, ...)."""
+def _unquote(token) -> str:
+    return str(token)[1:-1]
+
+
+# The `_ToAst` callbacks that many rules share, each made for one rule's node.
+def _binop(op: str, node=ast.BinOp):
+    """A binary operator (`add`, `and_`, ...): node(op, left, right) where it was written."""
     def build(self, meta, children):
         left, right = children
-        return ast.BinOp(op, left, right, self._p(meta))
+        return node(op, left, right, self._p(meta))
+    return build
+
+
+def _token(node, value=str):
+    """A rule of one token (`3`, `N`, `"home"`): node(value(token)) at the token."""
+    def build(self, meta, children):
+        (token,) = children
+        return node(value(token), self._tok(token))
+    return build
+
+
+def _named(node, name=str):
+    """A rule that names one thing (`const N = 3;`, `label "home" = ...;`): node(name,
+    what it names) at the name."""
+    def build(self, meta, children):
+        token, value = children
+        return node(name(token), value, self._tok(token))
+    return build
+
+
+def _path(operator: str):
+    """`F` or `G` (`operator`), perhaps time-bounded, of a target: the path formula."""
+    def build(self, meta, children):
+        *bound, target = children
+        return (operator, self._p(meta), None, bound[0] if bound else None, target)
     return build
 
 
@@ -114,14 +147,7 @@ class _ToAst(Transformer):
         return ast.Pos(self.file, token.line, token.column)
 
     # ---- expressions
-    def number(self, meta, children):
-        (token,) = children
-        return ast.Number(float(token), self._tok(token))
-
-    def const_ref(self, meta, children):
-        (token,) = children
-        return ast.ConstRef(str(token), self._tok(token))
-
+    number, const_ref = _token(ast.Number, float), _token(ast.ConstRef)
     add, sub, mul, div = _binop("+"), _binop("-"), _binop("*"), _binop("/")
 
     def neg(self, meta, children):
@@ -146,9 +172,7 @@ class _ToAst(Transformer):
     def point_dist(self, meta, children):
         return ast.PointDist(children[0], self._p(meta))
 
-    def dist_ref(self, meta, children):
-        (token,) = children
-        return ast.DistRef(str(token), self._tok(token))
+    dist_ref = _token(ast.DistRef)
 
     # ---- declarations
     def model_setting(self, meta, children):
@@ -162,22 +186,14 @@ class _ToAst(Transformer):
     def include_decl(self, meta, children):
         return ("include", _unquote(children[0]), self._p(meta))
 
-    def const_decl(self, meta, children):
-        name, value = children
-        return ast.ConstDecl(str(name), value, self._tok(name))
+    const_decl = _named(ast.ConstDecl)
 
     def difficulty_decl(self, meta, children):
         name, *levels = children
         return ast.DifficultyDecl(str(name), tuple((str(t), self._tok(t)) for t in levels),
                                   self._p(meta))
 
-    def per_difficulty(self, meta, children):
-        name, dist = children
-        return ast.PerDifficulty(str(name), dist, self._tok(name))
-
-    def level_decl(self, meta, children):
-        name, reward = children
-        return ast.LevelDecl(str(name), reward, self._tok(name))
+    per_difficulty, level_decl = _named(ast.PerDifficulty), _named(ast.LevelDecl)
 
     def loglinear_decl(self, meta, children):
         multipliers = tuple(c for c in children if not isinstance(c, ast.PerDifficulty))
@@ -194,16 +210,13 @@ class _ToAst(Transformer):
         durations = tuple(i for i in items if not isinstance(i, ast.LevelDecl))
         return ast.ServiceDecl(str(name), levels, durations, self._tok(name))
 
-    def distribution_decl(self, meta, children):
-        name, dist = children
-        return ast.DistributionDecl(str(name), dist, self._tok(name))
+    distribution_decl = _named(ast.DistributionDecl)
 
     def node_decl(self, meta, children):
         name, *coords = children
         return ast.NodeDecl(str(name), tuple(coords) if coords else None, self._tok(name))
 
-    def start_decl(self, meta, children):
-        return ast.StartDecl(str(children[0]), self._tok(children[0]))
+    start_decl = _token(ast.StartDecl)
 
     def task_decl(self, meta, children):
         node, service, dist = children
@@ -217,9 +230,7 @@ class _ToAst(Transformer):
     def map_decl(self, meta, children):
         return ast.MapDecl(tuple(children), self._p(meta))
 
-    def planner_decl(self, meta, children):
-        (variant,) = children
-        return ast.PlannerDecl(str(variant), self._tok(variant))
+    planner_decl = _token(ast.PlannerDecl)
 
     def reward_item(self, meta, children):
         service, level, value = children
@@ -229,13 +240,8 @@ class _ToAst(Transformer):
         name, *items = children
         return ast.RewardsDecl(_unquote(name), tuple(items), self._tok(name))
 
-    def label_decl(self, meta, children):
-        name, expr = children
-        return ast.LabelDecl(_unquote(name), expr, self._tok(name))
-
-    def property_decl(self, meta, children):
-        name, prop = children
-        return ast.PropertyDecl(_unquote(name), prop, self._tok(name))
+    label_decl = _named(ast.LabelDecl, _unquote)
+    property_decl = _named(ast.PropertyDecl, _unquote)
 
     def prop(self, meta, children):
         (objective,) = children
@@ -263,13 +269,7 @@ class _ToAst(Transformer):
         return ast.Threshold(Comparison(op), float(value), self._tok(op))
 
     # a path formula: (operator, its position, safe, time bound, target)
-    def eventually(self, meta, children):
-        *bound, target = children
-        return ("F", self._p(meta), None, bound[0] if bound else None, target)
-
-    def globally(self, meta, children):
-        *bound, target = children
-        return ("G", self._p(meta), None, bound[0] if bound else None, target)
+    eventually, globally = _path("F"), _path("G")
 
     def until(self, meta, children):
         safe, *bound, target = children
@@ -286,9 +286,7 @@ class _ToAst(Transformer):
         lower, upper = children
         return ast.TimeBound(lower, upper, self._p(meta))
 
-    def step_count(self, meta, children):
-        (token,) = children
-        return ast.Steps(int(token), self._tok(token))
+    step_count = _token(ast.Steps, int)
 
     def whole_duration(self, meta, children):
         amount, unit = children
@@ -305,11 +303,7 @@ class _ToAst(Transformer):
     def false_(self, meta, children):
         return ast.BoolConst(False, self._p(meta))
 
-    def label_ref(self, meta, children):
-        return ast.LabelRef(_unquote(children[0]), self._tok(children[0]))
-
-    def at_node(self, meta, children):
-        return ast.AtNode(str(children[0]), self._tok(children[0]))
+    label_ref, at_node = _token(ast.LabelRef, _unquote), _token(ast.AtNode)
 
     def level_number(self, meta, children):
         return int(children[0])
@@ -336,15 +330,7 @@ class _ToAst(Transformer):
     def not_(self, meta, children):
         return ast.Not(children[0], self._p(meta))
 
-    def and_(self, meta, children):
-        return ast.BoolOp("&", children[0], children[1], self._p(meta))
-
-    def or_(self, meta, children):
-        return ast.BoolOp("|", children[0], children[1], self._p(meta))
-
-
-def _unquote(token) -> str:
-    return str(token)[1:-1]
+    and_, or_ = _binop("&", ast.BoolOp), _binop("|", ast.BoolOp)
 
 
 def _check_nesting(tree: Tree, file: str) -> None:
