@@ -13,8 +13,8 @@ from collections import deque
 from weakref import WeakKeyDictionary
 
 import numpy as np
-import scipy.sparse as sp
 
+from .csr import Matrix, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
@@ -63,7 +63,7 @@ class SlidingLayers:
             self._slide(tau)
         return self.rows[tau - self.base]
 
-    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+    def successor_values(self, outcomes: Matrix, tau: int) -> np.ndarray:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         if tau < self.base:
             self._slide(tau)
@@ -101,7 +101,7 @@ class LayerRing:
     def layer(self, tau: int) -> np.ndarray:
         return self.rows[tau % self.depth]
 
-    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+    def successor_values(self, outcomes: Matrix, tau: int) -> np.ndarray:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         shift = tau % self.depth
         if shift == 0:
@@ -110,8 +110,7 @@ class LayerRing:
         rotated = self.rotated[:outcomes.nnz]
         np.add(outcomes.indices, shift * self.width, out=rotated)
         np.subtract(rotated, span, out=rotated, where=rotated >= span)
-        turned = sp.csr_matrix((outcomes.data, rotated, outcomes.indptr), shape=outcomes.shape,
-                               copy=False)
+        turned = with_arrays(outcomes, outcomes.data, rotated, outcomes.indptr, outcomes.shape)
         return turned @ self.flat
 
 
@@ -216,14 +215,14 @@ class PrefixLayers:
         table -= (self.deltas * self.width)[:, None]
         return table.reshape(-1).astype(self.position_type)
 
-    def successor_values(self, outcomes: sp.csr_matrix, tau: int) -> np.ndarray:
+    def successor_values(self, outcomes: Matrix, tau: int) -> np.ndarray:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         nnz = outcomes.nnz
         positions = self.positions[:nnz]
         np.take(self._offsets(tau), self.code[:nnz], out=positions)
         positions += outcomes.indices
-        moved = sp.csr_matrix((outcomes.data, positions, outcomes.indptr),
-                              shape=(outcomes.shape[0], len(self.values)), copy=False)
+        moved = with_arrays(outcomes, outcomes.data, positions, outcomes.indptr,
+                            (outcomes.shape[0], len(self.values)))
         return moved @ self.values
 
 

@@ -16,9 +16,9 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
-from .prefix import LayerPrefixes, first_rows
+from .csr import first_rows, from_coo, is_small, with_arrays
+from .prefix import LayerPrefixes
 from .timed import TimedMDP
 
 
@@ -82,10 +82,9 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     n_classes = int(classes.max()) + 1
     # A configuration's choices are consecutive rows, so its entries are one run of the
     # outcomes' arrays: their columns, deduplicated per configuration, are its pattern.
-    per_config = sp.csr_matrix((np.ones(mdp.outcomes.nnz, dtype=bool),
-                                mdp.outcomes.indices.copy(),
-                                mdp.outcomes.indptr[mdp.choice_starts]),
-                               shape=(c, mdp.outcomes.shape[1]))
+    per_config = with_arrays(mdp.outcomes, np.ones(mdp.outcomes.nnz, dtype=bool),
+                             mdp.outcomes.indices.copy(),
+                             mdp.outcomes.indptr[mdp.choice_starts], (c, mdp.outcomes.shape[1]))
     per_config.sum_duplicates()
     index = np.int32 if max(c, n_classes * (mdp.max_delay + 1)) < 2**31 else np.int64
     in_time = per_config.indices % width != mdp.end_column  # the end leads nowhere
@@ -118,16 +117,16 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     cols: np.ndarray = _joined(delays).astype(index)
     cols *= n_classes
     cols += _joined(ends)
-    wide = sp.csr_matrix((np.ones(len(sources), dtype=bool), (sources, cols)),
-                         shape=(n_classes, (mdp.max_delay + 1) * n_classes))
+    wide = from_coo(np.ones(len(sources), dtype=bool), sources, cols,
+                    (n_classes, (mdp.max_delay + 1) * n_classes), is_small(mdp.outcomes))
     del sources, cols
     wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
     occurs = np.zeros(wide.shape[1], dtype=bool)  # keep only the (delay, class) pairs used
     occurs[wide.indices] = True
     compact = np.cumsum(occurs) - 1
     used = np.flatnonzero(occurs)
-    successors = sp.csr_matrix((np.ones(wide.nnz), compact[wide.indices], wide.indptr),
-                               shape=(n_classes, len(used)))
+    successors = with_arrays(wide, np.ones(wide.nnz), compact[wide.indices], wide.indptr,
+                             (n_classes, len(used)))
     return successors, used // n_classes, used % n_classes
 
 
@@ -210,8 +209,8 @@ class _FlatCounter:
             np.equal(targets, mdp.end_column, out=ending[part])
         del targets
         indptr = mdp.outcomes.indptr
-        self.by_delay = sp.csr_matrix((weights, delays, indptr),
-                                      shape=(mdp.n_choices, mdp.max_delay + 1))
+        self.by_delay = with_arrays(mdp.outcomes, weights, delays, indptr,
+                                    (mdp.n_choices, mdp.max_delay + 1))
         delay_type = np.int16 if mdp.max_delay < 2**15 else delays.dtype
         if mdp.n_choices and (np.diff(indptr) > 0).all():  # (ufunc.at is slow)
             firsts = indptr[:-1]
@@ -224,7 +223,8 @@ class _FlatCounter:
             np.maximum.at(self.longest, entry_choice, delays)
             self.ends_now = np.zeros(mdp.n_choices, dtype=bool)
             self.ends_now[entry_choice[ending]] = True
-            weight_sums = np.asarray(self.by_delay.sum(axis=1), dtype=weights.dtype).ravel()
+            weight_sums = np.bincount(entry_choice, weights=weights,
+                                      minlength=mdp.n_choices).astype(weights.dtype)
         del delays, ending, weights
         # Away from the horizon: every outcome in time; only stop-like choices reach the end.
         # (Sums of whole numbers, exact in any order: per configuration over its choices.)

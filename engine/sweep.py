@@ -9,15 +9,19 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 from weakref import WeakKeyDictionary
 
 import numpy as np
-import scipy.sparse as sp
 
+from .csr import with_arrays
 from .layers import value_layers
 from .prefix import LayerPrefixes, first_rows
 from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
+
+if TYPE_CHECKING:
+    from .csr import Matrix
 
 __all__ = ["TimedSolution", "evaluate", "solve"]
 
@@ -64,11 +68,11 @@ class TimedSolution:
         return self.initial_by_layer[::-1].copy()
 
 
-def _duration_mass(mdp: TimedMDP, rows: np.ndarray) -> sp.csr_matrix:
+def _duration_mass(mdp: TimedMDP, rows: np.ndarray) -> Matrix:
     """(len(rows), Δmax+1): probability that choice rows[i] takes exactly δ steps."""
     sub = mdp.outcomes[rows]
     delays = sub.indices // mdp.width
-    return sp.csr_matrix((sub.data, delays, sub.indptr), shape=(len(rows), mdp.max_delay + 1))
+    return with_arrays(sub, sub.data, delays, sub.indptr, (len(rows), mdp.max_delay + 1))
 
 
 def _reduce(mdp: TimedMDP, q: np.ndarray, direction: Direction, n: int) -> np.ndarray:

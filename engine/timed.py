@@ -14,9 +14,14 @@ whose only entry is the end column (stop).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
-import scipy.sparse as sp
+
+from .csr import SMALL_WORK, as_scipy, from_arrays, is_small
+
+if TYPE_CHECKING:
+    from .csr import Matrix
 
 
 @dataclass(frozen=True, eq=False)
@@ -28,6 +33,7 @@ class TimedMDP:
     - `outcomes`: shape (n_choices, (max_delay + 1) * width); column δ·width + j holds the
       probability that the choice takes δ steps and leads to column j.
     - `chance`: shape (n_chance, n_configs), each row a distribution over configurations.
+      Both are CSR matrices: numpy-only for a small model, scipy's otherwise (`engine.csr`).
     - `rewards[name]`: per choice, earned when the choice ends within the horizon.
     - `initial`: the column of layer τ = 0 the mission starts in (a configuration or a chance
       node).
@@ -44,8 +50,8 @@ class TimedMDP:
     choice_starts: np.ndarray
     choice_actions: np.ndarray
     action_names: tuple[str, ...]
-    outcomes: sp.csr_matrix
-    chance: sp.csr_matrix
+    outcomes: Matrix
+    chance: Matrix
     rewards: dict[str, np.ndarray]
     initial: int
     factors: dict[str, np.ndarray] = field(default_factory=dict)
@@ -96,7 +102,7 @@ class ChoiceBlock:
 def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray,
              slots: np.ndarray, delays: np.ndarray, targets: np.ndarray, probs: np.ndarray,
              actions: np.ndarray, action_names: tuple[str, ...],
-             rewards: dict[str, np.ndarray], chance: sp.csr_matrix, initial: int,
+             rewards: dict[str, np.ndarray], chance: Matrix, initial: int,
              factors: dict[str, np.ndarray]) -> TimedMDP:
     """Build a TimedMDP from outcome entries, without a loop over states.
 
@@ -115,7 +121,7 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
 
 def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
                     blocks: list[ChoiceBlock], action_names: tuple[str, ...],
-                    reward_names: tuple[str, ...], chance: sp.csr_matrix, initial: int,
+                    reward_names: tuple[str, ...], chance: Matrix, initial: int,
                     factors: dict[str, np.ndarray]) -> TimedMDP:
     """Build a TimedMDP from blocks of choices (`ChoiceBlock`), without a loop over states.
 
@@ -173,9 +179,12 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
         at += g
         del b, where, ids
     del starts, block_choice
-    outcomes = sp.csr_matrix((data, indices, indptr), shape=(n_choices, (max_delay + 1) * width),
-                             copy=False)
+    # A small model's matrices stay in numpy (`engine.csr`); a large one's are scipy's.
+    small = nnz * (horizon_steps + 1) <= SMALL_WORK
+    outcomes = from_arrays(data, indices, indptr, (n_choices, (max_delay + 1) * width), small)
     outcomes.sum_duplicates()
+    if is_small(chance) and not small:
+        chance = as_scipy(chance)
     return TimedMDP(horizon_steps, n_configs, n_chance, max_delay, choice_starts,
                     choice_actions, action_names, outcomes, chance, choice_rewards, initial,
                     factors)
