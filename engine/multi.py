@@ -34,7 +34,7 @@ import numpy as np
 from uvcheck.errors import BudgetError
 
 from .query import END, Direction, Query, QueryKind
-from .sweep import TimedSolution, evaluate, shared_prefixes, solve
+from .sweep import TimedSolution, evaluate, shared_sweeps, solve
 from .timed import TimedMDP
 
 __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "objective_query",
@@ -188,17 +188,17 @@ _Args = ParamSpec("_Args")
 _Result = TypeVar("_Result")
 
 
-def _sharing_prefixes(search: Callable[Concatenate[TimedMDP, _Args], _Result]
+def _sharing_sweeps(search: Callable[Concatenate[TimedMDP, _Args], _Result]
                       ) -> Callable[Concatenate[TimedMDP, _Args], _Result]:
-    """`search` with every sweep of its model sharing the layers' row views."""
+    """`search` with every sweep of its model sharing what they can (`shared_sweeps`)."""
     @functools.wraps(search)
     def run(mdp: TimedMDP, *args: _Args.args, **kwargs: _Args.kwargs) -> _Result:
-        with shared_prefixes(mdp):
+        with shared_sweeps(mdp):
             return search(mdp, *args, **kwargs)
     return run
 
 
-@_sharing_prefixes
+@_sharing_sweeps
 def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float = 1e-9,
                  max_sweeps: int = MAX_SWEEPS, precision: float = PARETO_PRECISION
                  ) -> list[Vertex]:
@@ -220,7 +220,7 @@ def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float 
     return [first, *between(first, second), second]
 
 
-@_sharing_prefixes
+@_sharing_sweeps
 def constrained_optimum(mdp: TimedMDP, objectives, bound: float, home_choices=None,
                         tolerance: float = 1e-9, max_sweeps: int = MAX_SWEEPS
                         ) -> Mixture | None:

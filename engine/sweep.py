@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from weakref import WeakKeyDictionary
 
 import numpy as np
@@ -21,16 +21,25 @@ from .timed import TimedMDP
 
 __all__ = ["TimedSolution", "evaluate", "solve"]
 
-# The layer prefixes, with their row views kept, of the models inside `shared_prefixes`.
-_SHARED: WeakKeyDictionary[TimedMDP, LayerPrefixes] = WeakKeyDictionary()
+@dataclass(eq=False)
+class _Shared:
+    """What the sweeps of one model inside `shared_sweeps` share."""
+
+    prefixes: LayerPrefixes
+    masses: dict[bytes, _DurationMass] = field(default_factory=dict)
+    decisions: dict[Direction, _Decision] = field(default_factory=dict)
+
+
+_SHARED: WeakKeyDictionary[TimedMDP, _Shared] = WeakKeyDictionary()
 
 
 @contextmanager
-def shared_prefixes(mdp: TimedMDP) -> Iterator[None]:
-    """Sweeps of `mdp` inside share one set of layer prefixes and row views: a
-    multi-objective query sweeps the same model many times, and making the views is a fixed
-    cost per layer; keeping them costs memory, so only while this lasts."""
-    _SHARED[mdp] = LayerPrefixes(mdp, keep_views=True)
+def shared_sweeps(mdp: TimedMDP) -> Iterator[None]:
+    """Sweeps of `mdp` inside share one set of layer prefixes with their row views, the
+    duration mass of the choices that earn, and the table the choices are decided in: a
+    multi-objective query sweeps the same model many times, and making these is a fixed
+    cost per sweep or layer; keeping them costs memory, so only while this lasts."""
+    _SHARED[mdp] = _Shared(LayerPrefixes(mdp, keep_views=True))
     try:
         yield
     finally:
@@ -38,7 +47,29 @@ def shared_prefixes(mdp: TimedMDP) -> Iterator[None]:
 
 
 def _prefixes(mdp: TimedMDP) -> LayerPrefixes:
-    return _SHARED.get(mdp) or LayerPrefixes(mdp)
+    shared = _SHARED.get(mdp)
+    return LayerPrefixes(mdp) if shared is None else shared.prefixes
+
+
+def _masses(mdp: TimedMDP, earning: np.ndarray) -> _DurationMass:
+    """The duration mass of the `earning` choices (kept within `shared_sweeps`)."""
+    shared = _SHARED.get(mdp)
+    if shared is None:
+        return _DurationMass(mdp, earning)
+    key = earning.tobytes()
+    if key not in shared.masses:
+        shared.masses[key] = _DurationMass(mdp, earning)
+    return shared.masses[key]
+
+
+def _decision(mdp: TimedMDP, direction: Direction) -> _Decision:
+    """The table the choices are decided in (kept within `shared_sweeps`)."""
+    shared = _SHARED.get(mdp)
+    if shared is None:
+        return _Decision(mdp, direction)
+    if direction not in shared.decisions:
+        shared.decisions[direction] = _Decision(mdp, direction)
+    return shared.decisions[direction]
 
 
 @dataclass(frozen=True, eq=False)
@@ -64,11 +95,31 @@ class TimedSolution:
         return self.initial_by_layer[::-1].copy()
 
 
-def _duration_mass(mdp: TimedMDP, rows: np.ndarray) -> sp.csr_matrix:
-    """(len(rows), Δmax+1): probability that choice rows[i] takes exactly δ steps."""
-    sub = mdp.outcomes[rows]
-    delays = sub.indices // mdp.width
-    return sp.csr_matrix((sub.data, delays, sub.indptr), shape=(len(rows), mdp.max_delay + 1))
+class _DurationMass:
+    """How likely each of the earning choices `rows` (sorted) is to finish within the steps
+    left: `matrix[i, δ]` is the probability that choice rows[i] takes exactly δ steps."""
+
+    def __init__(self, mdp: TimedMDP, rows: np.ndarray):
+        sub = mdp.outcomes[rows]
+        delays = sub.indices // mdp.width
+        self.matrix = sp.csr_matrix((sub.data, delays, sub.indptr),
+                                    shape=(len(rows), mdp.max_delay + 1))
+        self.alive = np.zeros(mdp.max_delay + 1)
+        # With Δmax steps or more left every outcome finishes, in every such layer: the rows'
+        # sums (those of the product with ones, to the last bit).
+        self.finishing = self.matrix @ np.ones(mdp.max_delay + 1)
+        self.views: dict[int, sp.csr_matrix] = {}  # the first rows, for the last Δmax layers
+
+    def finished(self, paid: int, steps_left: int) -> np.ndarray:
+        """For the first `paid` rows, the probability of finishing within `steps_left`."""
+        if steps_left >= len(self.alive) - 1:
+            return self.finishing[:paid]
+        self.alive[:] = 0
+        self.alive[:steps_left + 1] = 1
+        view = self.views.get(paid)
+        if view is None:
+            view = self.views[paid] = first_rows(self.matrix, paid)
+        return view @ self.alive
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`_LayerRing`):
@@ -156,18 +207,43 @@ class _LayerRing:
         return turned @ self.flat
 
 
-def _reduce(mdp: TimedMDP, q: np.ndarray, direction: Direction, n: int) -> np.ndarray:
-    starts = mdp.choice_starts[:n]
-    return (np.maximum if direction is Direction.MAX else np.minimum).reduceat(q, starts)
+class _Decision:
+    """Each configuration's optimal value and first optimal choice, from its choices' values.
 
+    Where no configuration has many more choices than the average, the values are laid out
+    in a table of configurations × their choices (the rest of a row at the worst value), and
+    one pass along the rows finds both (about twice as fast as reducing the segments twice,
+    for the best value and then for the first choice attaining it); else by segments. Either
+    way the values and choices are the same, to the last bit.
+    """
 
-def _best_choice(mdp: TimedMDP, q: np.ndarray, best: np.ndarray,
-                 local_index: np.ndarray, choice_config: np.ndarray) -> np.ndarray:
-    """Per configuration (of the first len(best)), the first choice attaining the optimum."""
-    n = len(q)
-    hits = np.where(q == best[choice_config[:n]], local_index[:n],
-                    np.iinfo(local_index.dtype).max)
-    return np.minimum.reduceat(hits, mdp.choice_starts[:len(best)])
+    def __init__(self, mdp: TimedMDP, direction: Direction):
+        self.maximise = direction is Direction.MAX
+        self.starts = mdp.choice_starts
+        self.choice_config = mdp.choice_config()
+        counts = np.diff(mdp.choice_starts)
+        self.local_index = np.arange(mdp.n_choices) - mdp.choice_starts[self.choice_config]
+        width = int(counts.max())
+        self.table = None
+        if mdp.n_configs * width <= 2 * mdp.n_choices:
+            self.table = np.empty((mdp.n_configs, width))
+            self.slot = self.choice_config * width + self.local_index
+
+    def decide(self, q: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
+        """The optimal values of the first n configurations and their first optimal
+        (local) choices, from `q`, the values of their choices."""
+        if self.table is not None:
+            table = self.table[:n]
+            table.fill(-np.inf if self.maximise else np.inf)
+            table.reshape(-1)[self.slot[:len(q)]] = q
+            chosen = table.argmax(1) if self.maximise else table.argmin(1)
+            return table[np.arange(n), chosen], chosen
+        starts = self.starts[:n]
+        best = (np.maximum if self.maximise else np.minimum).reduceat(q, starts)
+        rows = len(q)
+        hits = np.where(q == best[self.choice_config[:rows]], self.local_index[:rows],
+                        np.iinfo(self.local_index.dtype).max)
+        return best, np.minimum.reduceat(hits, starts)
 
 
 def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
@@ -186,13 +262,12 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
     if keep_policy:
         dtype = np.int8 if np.diff(mdp.choice_starts).max() < 127 else np.int32
         policy = np.zeros((mdp.horizon_steps + 1, mdp.n_configs), dtype=dtype)
-        choice_config = mdp.choice_config()
-        local_index = (np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]).astype(dtype)
+    decision = _decision(mdp, query.direction)
 
     def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
-        best = _reduce(mdp, q, query.direction, n)
+        best, chosen = decision.decide(q, n)
         if policy is not None:
-            policy[tau, :n] = _best_choice(mdp, q, best, local_index, choice_config)
+            policy[tau, :n] = chosen
         return best
 
     trace = np.zeros(mdp.horizon_steps + 1) if initial_by_layer else None
@@ -242,11 +317,10 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     rewarded = None  # (choices that earn, what they earn, their duration mass)
     if query.kind is QueryKind.REWARD and query.reward is not None:
         earning = np.flatnonzero(query.reward)
-        rewarded = (earning, query.reward[earning], _duration_mass(mdp, earning))
+        rewarded = (earning, query.reward[earning], _masses(mdp, earning))
     home = None  # the choices that end at home, where the target differs from the end's
     if query.home_choices is not None and query.home_value() != end_value:
         home = np.sort(np.asarray(query.home_choices, np.int64))
-    alive = np.zeros(mdp.max_delay + 1)
     prefix = _prefixes(mdp)
     for tau in range(horizon, -1, -1):
         layer = layers.layer(tau)
@@ -260,10 +334,8 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         q = layers.successor_values(prefix.outcomes(rows), tau)
         if rewarded is not None:
             reward_rows, reward_values, mass = rewarded
-            alive[:] = 0
-            alive[:last - tau + 1] = 1
             paid = int(np.searchsorted(reward_rows, rows))
-            q[reward_rows[:paid]] += reward_values[:paid] * (first_rows(mass, paid) @ alive)
+            q[reward_rows[:paid]] += reward_values[:paid] * mass.finished(paid, last - tau)
         if home is not None:
             q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
         best = decide(tau, q, n)
