@@ -43,8 +43,10 @@ __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "objective_q
 # The other objective's weight when one is optimised: it only breaks ties among the optima.
 TIE_WEIGHT = 1e-9
 MAX_SWEEPS = 1000  # weighted sweeps of one query (a front has at most about as many vertices)
-# A Pareto front's precision, relative to each objective's magnitude (`pareto_front`).
+# A Pareto front's precision, relative to each objective's magnitude (`pareto_front`), and
+# at least Storm's default: absolute, in the plane of the two values.
 PARETO_PRECISION = 1e-6
+STORM_PRECISION = 1e-4
 
 
 @dataclass(frozen=True, eq=False)
@@ -110,29 +112,6 @@ def objective_value(mdp: TimedMDP, objective: Objective, policy: np.ndarray,
     return evaluate(mdp, query, lambda tau: policy[tau]).initial_value
 
 
-def _weighted(mdp: TimedMDP, objectives, weights, home_choices) -> TimedSolution:
-    """The optimum of the weighted sum, with its policy."""
-    solution = solve(mdp, _query(objectives, weights, home_choices), keep_policy=True)
-    assert solution.policy is not None
-    return solution
-
-
-def _vertex(mdp: TimedMDP, objectives, weights, solution: TimedSolution,
-            home_choices) -> Vertex:
-    """The weighted optimum's policy and its two values: the one of smaller weight
-    evaluated, the other from the weighted optimum (divided by a weight of at least half
-    the total, so no precision is lost) — one sweep fewer than evaluating both."""
-    policy = solution.policy
-    assert policy is not None
-    small = 0 if weights[0] < weights[1] else 1
-    large = 1 - small
-    values = [0.0, 0.0]
-    values[small] = objective_value(mdp, objectives[small], policy, home_choices)
-    rest = solution.initial_value - weights[small] * objectives[small].sense * values[small]
-    values[large] = rest / (weights[large] * objectives[large].sense)
-    return Vertex((values[0], values[1]), policy, weights)
-
-
 def _oriented(objectives, vertex: Vertex) -> np.ndarray:
     return np.array([o.sense * v for o, v in zip(objectives, vertex.values)])
 
@@ -148,40 +127,91 @@ class _Search:
         self.solved = 0
 
     def _solve(self, weights) -> TimedSolution:
+        """The optimum of the weighted sum, with its policy."""
         self.solved += 1
         if self.solved > self.max_sweeps:
             raise BudgetError(f"multi-objective query: the front needs more than "
                               f"{self.max_sweeps:,} weighted sweeps")
-        return _weighted(self.mdp, self.objectives, weights, self.home)
+        solution = solve(self.mdp, _query(self.objectives, weights, self.home),
+                         keep_policy=True)
+        assert solution.policy is not None
+        return solution
+
+    def _vertex(self, weights, solution: TimedSolution) -> Vertex:
+        """The weighted optimum's policy and its two values: the one of smaller weight
+        evaluated, the other from the weighted optimum (divided by a weight of at least
+        half the total, so no precision is lost) — one sweep fewer than evaluating both."""
+        policy = solution.policy
+        assert policy is not None
+        small = 0 if weights[0] < weights[1] else 1
+        large = 1 - small
+        values = [0.0, 0.0]
+        values[small] = objective_value(self.mdp, self.objectives[small], policy, self.home)
+        rest = (solution.initial_value
+                - weights[small] * self.objectives[small].sense * values[small])
+        values[large] = rest / (weights[large] * self.objectives[large].sense)
+        return Vertex((values[0], values[1]), policy, weights)
 
     def vertex(self, weights) -> Vertex:
-        return _vertex(self.mdp, self.objectives, weights, self._solve(weights), self.home)
+        return self._vertex(weights, self._solve(weights))
 
     def extremes(self) -> tuple[Vertex, Vertex]:
         """The best vertex for the first objective, and for the second."""
         return self.vertex((1.0, TIE_WEIGHT)), self.vertex((TIE_WEIGHT, 1.0))
 
+    def _segment(self, a: Vertex, b: Vertex) -> tuple[np.ndarray, np.ndarray] | None:
+        """a (oriented) and the normal of the segment a–b, summing to 1; None if it has no
+        normal with both weights positive (one point, or parallel to an axis)."""
+        ua, ub = _oriented(self.objectives, a), _oriented(self.objectives, b)
+        normal = np.array([ub[1] - ua[1], ua[0] - ub[0]])
+        if not (normal > 0).all():
+            return None
+        return ua, normal / normal.sum()
+
+    def _settled(self, lead: float, base: float, normal: np.ndarray,
+                 scale: np.ndarray | None, precision: float) -> bool:
+        """Whether no vertex `lead` beyond a segment (normal · u = base) is worth a sweep:
+        within the tolerance, or (with `scale`) within `precision` · scale of it in each
+        objective and within STORM_PRECISION of it in the plane (`pareto_front`)."""
+        if lead <= self.tolerance * max(1.0, abs(base)):
+            return True
+        return (scale is not None and bool((lead / normal <= precision * scale).all())
+                and lead / float(np.hypot(*normal)) <= STORM_PRECISION)
+
+    def apex(self, a: Vertex, b: Vertex) -> np.ndarray | None:
+        """Where the lines that bound the achievable values at a and at b meet (oriented):
+        every policy's values u have w · u ≤ w · u_v for the weights w that found vertex v,
+        so the front between a and b lies in the triangle a, apex, b. None if the lines are
+        parallel (the front between them is the segment)."""
+        wa, wb = np.array(a.weights), np.array(b.weights)
+        ua, ub = _oriented(self.objectives, a), _oriented(self.objectives, b)
+        lines = np.array([wa, wb])
+        if abs(np.linalg.det(lines)) <= 1e-15 * np.abs(lines).max() ** 2:
+            return None
+        return np.linalg.solve(lines, np.array([wa @ ua, wb @ ub]))
+
     def beyond(self, a: Vertex, b: Vertex, scale: np.ndarray | None = None,
                precision: float = 0.0) -> Vertex | None:
         """A vertex beyond the segment a–b (a better in the first objective), or None. With
         `scale` (each objective's magnitude), also None when every vertex beyond it is
-        within `precision` · scale of it in each objective: the front between a and b lies
-        between the segment and the parallel line through the weighted optimum. The policy
-        found is evaluated only when it is returned."""
-        ua, ub = _oriented(self.objectives, a), _oriented(self.objectives, b)
-        normal = np.array([ub[1] - ua[1], ua[0] - ub[0]])
-        if not (normal > 0).all():  # one point, or a segment parallel to an axis
+        within `precision` · scale of it in each objective. A sweep is made only where the
+        triangle a, apex, b (`apex`) leaves room for such a vertex; then the front between a
+        and b also lies between the segment and the parallel line through the weighted
+        optimum."""
+        segment = self._segment(a, b)
+        if segment is None:
             return None
-        normal /= normal.sum()
-        weights = (float(normal[0]), float(normal[1]))
-        solution = self._solve(weights)
+        ua, normal = segment
         base = float(normal @ ua)
-        gain = solution.initial_value - base  # the weighted optimum's lead over the segment
-        if gain <= self.tolerance * max(1.0, abs(base)):
+        apex = self.apex(a, b)
+        if apex is None or self._settled(float(normal @ apex) - base, base, normal, scale,
+                                         precision):
             return None
-        if scale is not None and (gain / normal <= precision * scale).all():
+        weights = (float(normal[0]), float(normal[1]))
+        solution = self._solve(weights)  # its policy is evaluated only if it is a vertex
+        if self._settled(solution.initial_value - base, base, normal, scale, precision):
             return None
-        return _vertex(self.mdp, self.objectives, weights, solution, self.home)
+        return self._vertex(weights, solution)
 
 
 _Args = ParamSpec("_Args")
@@ -189,7 +219,7 @@ _Result = TypeVar("_Result")
 
 
 def _sharing_sweeps(search: Callable[Concatenate[TimedMDP, _Args], _Result]
-                      ) -> Callable[Concatenate[TimedMDP, _Args], _Result]:
+                    ) -> Callable[Concatenate[TimedMDP, _Args], _Result]:
     """`search` with every sweep of its model sharing what they can (`shared_sweeps`)."""
     @functools.wraps(search)
     def run(mdp: TimedMDP, *args: _Args.args, **kwargs: _Args.kwargs) -> _Result:
