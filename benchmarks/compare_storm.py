@@ -70,8 +70,10 @@ LARGE_CASES = [
 
 # ---------------------------------------------------------------- the Storm runner (child)
 
-def storm_runner(prism_file: str, formula: str) -> None:
-    """Build and check one property with Storm; print the result as JSON on stdout."""
+def storm_build(prism_file: str, formula: str):
+    """Import stormpy, parse the PRISM file and the formula and build the MDP, timed:
+    (stormpy, the model, the properties, {import_s, parse_s, build_s}); build_s counts
+    parsing the file and the property and building the MDP."""
     clock = time.perf_counter()
     import stormpy
     import stormpy.info
@@ -82,6 +84,13 @@ def storm_runner(prism_file: str, formula: str) -> None:
     parsed = time.perf_counter() - clock
     model = stormpy.build_model(program, properties)
     built = time.perf_counter() - clock
+    return stormpy, model, properties, {"import_s": imported, "parse_s": parsed,
+                                        "build_s": built}
+
+
+def storm_runner(prism_file: str, formula: str) -> None:
+    """Build and check one property with Storm; print the result as JSON on stdout."""
+    stormpy, model, properties, times = storm_build(prism_file, formula)
     clock = time.perf_counter()
     result = stormpy.model_checking(model, properties[0], only_initial_states=True)
     value = result.get_value(model.initial_states[0])
@@ -91,12 +100,26 @@ def storm_runner(prism_file: str, formula: str) -> None:
         "states": model.nr_states,
         "choices": model.nr_choices,
         "transitions": model.nr_transitions,
-        "import_s": imported,
-        "parse_s": parsed,
-        "build_s": built,   # parsing the PRISM file and the property + building the MDP
+        **times,
         "check_s": checked,
         "storm_version": stormpy.info.storm_version(),
     }))
+
+
+def export_prism(command: list[str], prism: Path) -> str | None:
+    """Run a uvcheck `command` with `--no-count --export-prism prism` (not timed); the
+    failure as a short text, or None."""
+    export = subprocess.run([*command, "--no-count", "--export-prism", str(prism)],
+                            cwd=REPO, capture_output=True, text=True)
+    if export.returncode != 0:
+        return f"export failed: {export.stderr.strip()[-120:]}"
+    return None
+
+
+def load_line(before: float) -> tuple[str, str]:
+    """The report's line on the machine's load, given the load average before the run."""
+    return ("load", f"1-minute load average {before:.1f} before, "
+                    f"{os.getloadavg()[0]:.1f} after (other processes share the cores)")
 
 
 # ---------------------------------------------------------------- measured subprocesses
@@ -290,11 +313,8 @@ def run_case(case: Case, args, uvcheck: str) -> Row:
             row.storm_cpu_s = earlier.get("storm_cpu_s")
             return finish(row)
         prism = Path(tmp) / "model.prism"
-        export = subprocess.run(uvcheck_command(uvcheck, case, "--no-count", "--export-prism",
-                                                str(prism)),
-                                cwd=REPO, capture_output=True, text=True)
-        if export.returncode != 0:
-            row.storm_error = f"export failed: {export.stderr.strip()[-120:]}"
+        row.storm_error = export_prism(uvcheck_command(uvcheck, case), prism)
+        if row.storm_error:
             return finish(row)
         formula = property_formula(prism.with_suffix(".props").read_text(), PROPERTY.strip())
         for _ in range(args.storm_repeat):
@@ -581,8 +601,7 @@ def main(argv: list[str] | None = None) -> int:
               f"{_s(row.storm_wall_s) if row.storm else row.storm_error}"
               + (f"  FAIL: {'; '.join(row.problems)}" if row.problems else ""),
               file=sys.stderr, flush=True)
-    tail = [("load", f"1-minute load average {load_before:.1f} before, "
-                     f"{os.getloadavg()[0]:.1f} after (other processes share the cores)")]
+    tail = [load_line(load_before)]
     commit_after = _git("rev-parse", "--short", "HEAD")
     if commit_after and not commit.startswith(commit_after):
         tail.append(("warning", f"HEAD moved to {commit_after} during the run"))

@@ -29,7 +29,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import time
@@ -38,13 +37,15 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from compare_storm import (  # noqa: E402  (this directory's script, not a package)
-    REPO,
     Measured,
     environment,
+    export_prism,
     find_uvcheck,
+    load_line,
     property_formula,
     render,
     run_measured,
+    storm_build,
 )
 
 MODEL = "models/uv_tiny.uvm"
@@ -61,23 +62,15 @@ TIME_TARGET = 30.0
 
 def storm_runner(prism_file: str, formula: str) -> None:
     """Build the MDP and check one multi-objective formula; print JSON on stdout."""
-    clock = time.perf_counter()
-    import stormpy
+    stormpy, model, properties, times = storm_build(prism_file, formula)
     import stormpy.developer as developer
-    import stormpy.info
-    imported = time.perf_counter() - clock
-    clock = time.perf_counter()
-    program = stormpy.parse_prism_program(prism_file)
-    properties = stormpy.parse_properties(formula, program)
-    model = stormpy.build_model(program, properties)
-    built = time.perf_counter() - clock
     clock = time.perf_counter()
     env = developer.Environment()  # default multi-objective settings
     result = developer.perform_multi_objective_model_checking(
         env, model, properties[0].get_raw_formula())
     checked = time.perf_counter() - clock
     answer = {"states": model.nr_states, "transitions": model.nr_transitions,
-              "import_s": imported, "build_s": built, "check_s": checked,
+              "import_s": times["import_s"], "build_s": times["build_s"], "check_s": checked,
               "precision": float(env.modelchecker().multi().precision),
               "storm_version": stormpy.info.storm_version()}
     if hasattr(result, "get_value"):
@@ -129,11 +122,8 @@ def run_row(horizon: str, query: str, uvcheck: str, timeout: float) -> Row:
         row.uv_error = run.failure()
     with tempfile.TemporaryDirectory(prefix="multi_objective_") as tmp:
         prism = Path(tmp) / "model.prism"
-        export = subprocess.run(uvcheck_command(uvcheck, horizon, query, "--no-count",
-                                                "--export-prism", str(prism)),
-                                cwd=REPO, capture_output=True, text=True)
-        if export.returncode != 0:
-            row.storm_error = f"export failed: {export.stderr.strip()[-120:]}"
+        row.storm_error = export_prism(uvcheck_command(uvcheck, horizon, query), prism)
+        if row.storm_error:
             return finish(row)
         formula = property_formula(prism.with_suffix(".props").read_text(), QUERIES[query])
         storm = run_measured([sys.executable, str(Path(__file__).resolve()), "--storm-runner",
@@ -262,8 +252,7 @@ def main(argv: list[str] | None = None) -> int:
                   file=sys.stderr, flush=True)
     precision = next((r.storm["precision"] for r in rows if r.storm), None)
     storm_version = next((r.storm["storm_version"] for r in rows if r.storm), None)
-    tail = [("load", f"1-minute load average {load_before:.1f} before, "
-                     f"{os.getloadavg()[0]:.1f} after (other processes share the cores)")]
+    tail = [load_line(load_before)]
     if storm_version:
         tail.append(("storm", f"Storm {storm_version} via stormpy, multi-objective engine, "
                               f"default settings (precision {precision:.3g})"))
