@@ -1,0 +1,82 @@
+"""The multi-objective search's shortcuts (engine/multi.py, engine/sweep.py) change no
+answer: the choices decided in a table equal those of the segment reductions, the sweeps of
+`shared_sweeps` equal separate ones, and a segment settled by its supporting lines (no
+sweep) leaves the front as probing it would."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from uvcheck.api import check
+from uvcheck.compiler.labels import objectives_of
+from uvcheck.engine import multi
+from uvcheck.engine.query import Direction
+from uvcheck.engine.sweep import _Decision, shared_sweeps, solve
+
+from .test_properties import TWO_SHELVES
+
+PARETO = 'multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ])'
+
+
+@pytest.fixture
+def two_shelves(models, write_model):
+    service = (models / "uv_tiny_service.uvm").read_text()
+    write_model(service.replace('label "home" = at base;', ""), "service.uvm")
+    result = check(write_model(TWO_SHELVES), horizon="150s", properties=(PARETO,),
+                   count_states=False)
+    compiled = result.compiled
+    return (compiled.mdp, objectives_of(result.properties[0], compiled.mdp.rewards),
+            compiled.home_choices())
+
+
+@pytest.mark.parametrize("direction", [Direction.MAX, Direction.MIN])
+def test_the_table_decides_as_the_segments(two_shelves, direction):
+    """Values drawn from a few levels, so that many configurations have tied choices."""
+    mdp = two_shelves[0]
+    table = _Decision(mdp, direction)
+    assert table.table is not None, "the model's configurations have similar choice counts"
+    segments = _Decision(mdp, direction)
+    segments.table = None
+    rng = np.random.default_rng(13)
+    for n in (mdp.n_configs, mdp.n_configs // 2, 1):
+        q = rng.integers(0, 3, int(mdp.choice_starts[n])).astype(float)
+        q[::5] = np.inf if direction is Direction.MIN else -np.inf
+        best, chosen = table.decide(q, n)
+        expected_best, expected_chosen = segments.decide(q, n)
+        assert best.tobytes() == expected_best.tobytes()
+        assert (chosen == expected_chosen).all()
+
+
+def test_shared_sweeps_change_no_value_or_choice(two_shelves):
+    mdp, objectives, home = two_shelves
+    query = multi._query(objectives, (0.3, 0.7), home)
+    alone = solve(mdp, query, keep_policy=True)
+    with shared_sweeps(mdp):
+        shared = [solve(mdp, query, keep_policy=True) for _ in range(2)]
+    for solution in shared:
+        assert solution.values_at_start.tobytes() == alone.values_at_start.tobytes()
+        assert (solution.policy == alone.policy).all()
+
+
+@pytest.mark.parametrize("precision", [multi.PARETO_PRECISION, 1e-2])
+def test_segments_settled_without_a_sweep_leave_the_front_as_probing_them(two_shelves,
+                                                                         monkeypatch, precision):
+    """At a coarse precision, some segments are settled without a sweep."""
+    mdp, objectives, home = two_shelves
+    swept = []
+    original = multi._Search._solve
+
+    def counting(self, weights):
+        swept.append(weights)
+        return original(self, weights)
+
+    monkeypatch.setattr(multi._Search, "_solve", counting)
+    front = multi.pareto_front(mdp, objectives, home, precision=precision)
+    settled = len(swept)
+    swept.clear()
+    # an apex infinitely far: every segment is probed by a sweep, as before the shortcut
+    monkeypatch.setattr(multi._Search, "apex", lambda self, a, b: np.array([np.inf, np.inf]))
+    probed = multi.pareto_front(mdp, objectives, home, precision=precision)
+    assert [v.values for v in probed] == [v.values for v in front]
+    assert all((a.policy == b.policy).all() for a, b in zip(probed, front))
+    assert settled < len(swept) if precision > multi.PARETO_PRECISION else settled <= len(swept)
