@@ -11,9 +11,12 @@ found by the dichotomic method: between two known vertices, the weights normal t
 segment joining them either give a vertex beyond the segment, or prove that it lies on the
 front. Each vertex costs one sweep and one evaluation (a segment shown to be on the front,
 one sweep), so this scales with the sweep (no linear program over the states). A front
-stops being refined where it is within a stated precision (`PARETO_PRECISION`, relative to
-each objective's magnitude): the exact front of a long mission has hundreds of vertices a
-fraction of a unit apart.
+stops being refined where it is within a stated precision (`pareto_front`: relative to each
+objective's magnitude, and no finer than Storm's default): the exact front of a long mission
+has hundreds of vertices a fraction of a unit apart. A vertex's weights also bound the
+front (no policy does better for them), so the front between two vertices lies in the
+triangle under their two bounding lines; where that triangle is within the precision, the
+segment is settled without a sweep.
 
 A constrained optimum — the best first objective with the second at least (or at most) a
 bound — lies on the front: at a vertex, or on a segment, where it mixes the segment's two
@@ -43,8 +46,8 @@ __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "objective_q
 # The other objective's weight when one is optimised: it only breaks ties among the optima.
 TIE_WEIGHT = 1e-9
 MAX_SWEEPS = 1000  # weighted sweeps of one query (a front has at most about as many vertices)
-# A Pareto front's precision, relative to each objective's magnitude (`pareto_front`), and
-# at least Storm's default: absolute, in the plane of the two values.
+# A Pareto front's precision (`pareto_front`): relative to each objective's magnitude, or
+# Storm's default precision (absolute; Storm measures it in the plane) where that is larger.
 PARETO_PRECISION = 1e-6
 STORM_PRECISION = 1e-4
 
@@ -171,12 +174,14 @@ class _Search:
     def _settled(self, lead: float, base: float, normal: np.ndarray,
                  scale: np.ndarray | None, precision: float) -> bool:
         """Whether no vertex `lead` beyond a segment (normal · u = base) is worth a sweep:
-        within the tolerance, or (with `scale`) within `precision` · scale of it in each
-        objective and within STORM_PRECISION of it in the plane (`pareto_front`)."""
+        within the tolerance, or (with `scale`) within the precision of `pareto_front`."""
         if lead <= self.tolerance * max(1.0, abs(base)):
             return True
-        return (scale is not None and bool((lead / normal <= precision * scale).all())
-                and lead / float(np.hypot(*normal)) <= STORM_PRECISION)
+        if scale is None:
+            return False
+        within = np.maximum(precision * scale, STORM_PRECISION)
+        return bool((lead / normal <= within).all()) and \
+            lead / float(np.hypot(*normal)) <= STORM_PRECISION
 
     def apex(self, a: Vertex, b: Vertex) -> np.ndarray | None:
         """Where the lines that bound the achievable values at a and at b meet (oriented):
@@ -234,9 +239,12 @@ def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float 
                  ) -> list[Vertex]:
     """The vertices of the Pareto front, from the best in the first objective to the best
     in the second (see the module docstring), up to `precision`: every point of the front
-    is within `precision` · m_i of the polyline through them in each objective i, where m_i
-    is the largest magnitude of objective i at the two extreme vertices (or 1 if smaller),
-    like a relative precision."""
+    is within max(`precision` · m_i, STORM_PRECISION) of the polyline through them in each
+    objective i, where m_i is the largest magnitude of objective i at the two extreme
+    vertices (or 1 if smaller), like a relative precision; and within STORM_PRECISION of it
+    in the plane of the two values, the measure of Storm's default precision (so the front
+    is at least as precise as Storm's: its stopping test bounds that distance between its
+    over- and its under-approximation)."""
     search = _Search(mdp, objectives, home_choices, tolerance, max_sweeps)
     first, second = search.extremes()
     if np.allclose(first.values, second.values, rtol=1e-12, atol=1e-12):
