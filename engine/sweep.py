@@ -217,17 +217,23 @@ class _Decision:
     way the values and choices are the same, to the last bit.
     """
 
-    def __init__(self, mdp: TimedMDP, direction: Direction):
+    def __init__(self, mdp: TimedMDP, direction: Direction, tabled: bool | None = None):
+        """`tabled`: in a table or not (None: where the choice counts suit one)."""
         self.maximise = direction is Direction.MAX
         self.starts = mdp.choice_starts
-        self.choice_config = mdp.choice_config()
-        counts = np.diff(mdp.choice_starts)
-        self.local_index = np.arange(mdp.n_choices) - mdp.choice_starts[self.choice_config]
-        width = int(counts.max())
-        self.table = None
-        if mdp.n_configs * width <= 2 * mdp.n_choices:
+        width = int(np.diff(mdp.choice_starts).max())
+        choice_config = mdp.choice_config()
+        local_index = np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]
+        self.table: np.ndarray | None = None
+        if tabled is None:
+            tabled = mdp.n_configs * width <= 2 * mdp.n_choices
+        if tabled:
             self.table = np.empty((mdp.n_configs, width))
-            self.slot = self.choice_config * width + self.local_index
+            slot = choice_config * width + local_index
+            self.slot = slot.astype(np.int32 if mdp.n_configs * width < 2**31 else np.int64)
+        else:
+            self.choice_config = choice_config
+            self.local_index = local_index.astype(np.int8 if width < 127 else np.int32)
 
     def decide(self, q: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The optimal values of the first n configurations and their first optimal

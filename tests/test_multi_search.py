@@ -35,8 +35,7 @@ def test_the_table_decides_as_the_segments(two_shelves, direction):
     mdp = two_shelves[0]
     table = _Decision(mdp, direction)
     assert table.table is not None, "the model's configurations have similar choice counts"
-    segments = _Decision(mdp, direction)
-    segments.table = None
+    segments = _Decision(mdp, direction, tabled=False)
     rng = np.random.default_rng(13)
     for n in (mdp.n_configs, mdp.n_configs // 2, 1):
         q = rng.integers(0, 3, int(mdp.choice_starts[n])).astype(float)
