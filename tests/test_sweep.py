@@ -159,18 +159,23 @@ def test_a_cell_beyond_the_memory_budget_is_refused_with_the_guards_message(clus
     spec = load_spec(write_spec(tmp_path, f"""
         [sweep]
         models = ["{TINY}"]
-        variants = ["baseline", "I-AD-FN"]
+        variants = ["baseline", "I-AD-FN", "I-AD-TSP"]
         horizons = ["1min"]
         max_memory = "20kB"
         [simulate]
         runs = 10
         """))
     result = run_sweep(spec, tmp_path / "out", scheduler=local.scheduler_address)
-    baseline, planned = result.rows
+    baseline, explored, toured = result.rows
     assert baseline["status"] == "ok"  # no planning model to build: runs
-    assert planned["status"] == "error" and planned["seconds"] == 0.0  # never submitted
-    assert "I-AD-FN at 12 steps needs" in planned["error"]
-    assert "more than the memory budget" in planned["error"]
+    # free navigation runs in the API, whose exploration stops at the budget with its count
+    assert explored["status"] == "error" and explored["seconds"] > 0.0
+    assert "I-AD-FN at 12 steps: the exploration met 16 reachable configurations by step " \
+        "10" in explored["error"]
+    # a fixed tour has the dense layout only: refused up front by the guard's estimate
+    assert toured["status"] == "error" and toured["seconds"] == 0.0  # never submitted
+    assert "I-AD-TSP at 12 steps needs" in toured["error"]
+    assert all("more than the memory budget" in row["error"] for row in (explored, toured))
 
 
 @pytest.mark.parametrize("text, place, words", [

@@ -1,5 +1,6 @@
 """Running a sweep's cells as Dask tasks, on a LocalCluster started here or on an existing
-cluster, with resume, the memory guard up front and progress on stderr.
+cluster, with resume, the dense memory guard up front (fixed-tour models) and progress on
+stderr.
 
 Dask loads only here, when a sweep runs: `uvcheck model.uvm` does not pay for it.
 """
@@ -161,9 +162,13 @@ def _store(store, row, rewards, clock, cell, on_row) -> None:
 
 
 def _memory_need(cell: Cell, mission, budget: int | None) -> tuple[int, str | None]:
-    """Bytes the cell's models take (the guard's estimates), and the guard's message if the
-    model the API guards (the planning model; not the world, whose exact evaluation is
-    skipped with a note when it does not fit) is beyond `budget`."""
+    """Bytes to reserve for the cell, and the guard's message if it is refused up front.
+
+    Only a fixed-tour (TSP) planning model, which has the dense layout alone, is refused
+    here, by the guard's estimate. A free-navigation one goes to the API, which explores
+    its reachable configurations and stops at the budget with the count so far (the dense
+    estimate of a large map is far above what the horizon reaches); the world of an exact
+    evaluation likewise (`WorldModel.compiled`). Such a cell reserves the whole budget."""
     from uvcheck.api import parse_variant
     from uvcheck.compiler.memory import guard
     from uvcheck.compiler.spaces import estimate_bytes
@@ -172,11 +177,14 @@ def _memory_need(cell: Cell, mission, budget: int | None) -> tuple[int, str | No
                                                       or mission.variant)
     world = parse_variant(cell.world) or WORLD if cell.kind == "simulate" and cell.exact \
         else None
+    dense = planning if planning is not None and not planning.free_navigation else None
+    explored = any(v is not None and v.free_navigation for v in (planning, world))
     try:
-        need = sum(estimate_bytes(mission, v, cell.horizon_steps)
-                   for v in {x for x in (planning, world) if x is not None})
-        if planning is not None and budget is not None:
-            guard(mission, planning, cell.horizon_steps, budget)
+        need = estimate_bytes(mission, dense, cell.horizon_steps) if dense else 0
+        if explored:  # an exploration stops at the budget
+            need += budget or 0
+        if dense is not None and budget is not None:
+            guard(mission, dense, cell.horizon_steps, budget)
     except BudgetError as err:
         return need, str(err)
     except UvcheckError:
