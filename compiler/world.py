@@ -9,14 +9,13 @@
   every service step the variant has, then one move per edge), as lookup tables;
 - `state(...)`: world states by their factors, as controllers read them (no enumeration
   of configurations: any map size);
-- `space`, `factors`, `compiled()`, `local_choice`: the world's configuration numbering
-  (`FreeNavigationSpace`), the state of every configuration, the world's TimedMDP (built on
-  first use, within the memory budget) and its choices by action, on which a controller is
-  evaluated exactly (`controllers.exact_value`). Only the exact evaluation needs these.
+- `factors`, `compiled()`, `local_choice`: the state of every configuration, the world's
+  TimedMDP (built on first use, on the reachable layout, within the memory budget) and its
+  choices by action, on which a controller is evaluated exactly (`execution.exact_value`).
+  Only the exact evaluation needs these.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -180,16 +179,14 @@ class WorldModel:
         return self.state(f["node"], f["levels"], np.maximum(f["difficulty"], 0), f["served"])
 
     def compiled(self) -> CompiledModel:
-        """The world's TimedMDP (built once; ModelError beyond the memory budget)."""
+        """The world's TimedMDP (built once, within the memory budget): on the reachable
+        layout, the configurations the horizon reaches from the start under any choice,
+        which hold every configuration any controller meets; so its size follows the
+        map's reachable configurations, not its level combinations. BudgetError when
+        the exploration passes the budget."""
         if self._compiled is None:
-            configs = math.prod(self.mission.services[t.service].max_level + 1
-                                for t in self.mission.tasks) * len(self.mission.nodes)
-            if configs > 1 << 40:  # beyond any memory (and beyond int64 arithmetic soon)
-                raise ModelError(f"the {self.variant} world of {len(self.mission.tasks)} "
-                                 f"locations has about {float(configs):.1e} configurations: "
-                                 "too many for the exact evaluation (simulation works)")
             self._compiled = build(self.mission, self.horizon_steps, self.variant,
-                                   self.max_memory)
+                                   self.max_memory, layout="auto")
         return self._compiled
 
     def state(self, node, levels, difficulty, served) -> dict[str, np.ndarray]:

@@ -252,13 +252,6 @@ def _api_policy_format(folder):
     policy_text(optimal_policy(folder / "m.uvm").policy, "xml")
 
 
-def _api_world_too_large(folder):
-    from uvcheck.api import load
-    from uvcheck.compiler.world import WorldModel
-    mission = load(REPO / "models" / "maps" / "library_20.uvm")
-    WorldModel.of(mission, 60).compiled()
-
-
 def _api_table1_generated_on_dask(folder):
     from uvcheck.experiments import in_process_only
     in_process_only(2, None)
@@ -903,13 +896,6 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("the world model must be a free-navigation model (e.g. I-AD-FN), not "
                        "I-ST-TSP: the world is the map as the robot meets it"),
              command="simulate", args=("--world", "I-ST-TSP", "--runs", "5"))]),
-    Entry("compiler/world.py", "f'the {self.variant} world of {len(self.mission.tasks)} "
-                               "locations has about {float(configs):.1e} configurations: too "
-                               "many for the exact evaluation (simulation works)'", [
-        Case(BASE, "the I-AD-FN world of 20 locations has about 3.0e+13 configurations: too "
-             "many for the exact evaluation (simulation works)", api=_api_world_too_large)],
-        doc="`uvcheck simulate` prints it as a note (`No exact evaluation: ...`) and still "
-            "simulates; here from the world model of models/maps/library_20.uvm."),
     Entry("compiler/controllers.py", "f'a {pv} policy needs the difficulty, which the {wv} "
                                      "world does not observe'", [
         Case(BASE, cli("a I-AD-FN policy needs the difficulty, which the I-ND-FN world does "

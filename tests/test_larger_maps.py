@@ -2,6 +2,7 @@
 
 from pathlib import Path
 
+import pytest
 from click.testing import CliRunner
 
 from uvcheck import larger_maps as lm
@@ -74,3 +75,25 @@ def test_other_strands_maps_are_named_by_their_file(tmp_path):
     assert cases[1].reason == "aaf_simulation.yaml has 84 task locations, not 90"
     assert cases[0].path.name == "aaf_simulation_3.uvm"
     assert len(load(cases[0].path).tasks) == 3
+
+
+def test_a_policy_is_evaluated_exactly_in_the_reachable_world_as_in_the_dense_one():
+    # the world is built on the reachable layout (every configuration the horizon reaches
+    # under any choice), so a fixed tour's exact value no longer needs the dense world
+    from uvcheck.compiler.build import build
+    from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
+    from uvcheck.compiler.execution import exact_value
+    from uvcheck.compiler.policies import optimal_policy
+    from uvcheck.compiler.variants import WORLD, Variant
+    from uvcheck.compiler.world import WorldModel
+    mission, steps = load(REPO / "models" / "uv_tiny.uvm"), 36
+    reachable = WorldModel.of(mission, steps)
+    dense = WorldModel.of(mission, steps, compiled=build(mission, steps, WORLD))
+    assert reachable.compiled().layout == "reachable" and dense.compiled().layout == "dense"
+    assert reachable.compiled().mdp.n_configs < dense.compiled().mdp.n_configs
+    for name in ("I-AD-TSP", "S-ST-TSP", "I-ST-FN"):
+        policy = optimal_policy(mission, steps, Variant.parse(name))
+        values = [exact_value(TranslatedPolicy(w, policy)) for w in (reachable, dense)]
+        assert values[0] == pytest.approx(values[1], rel=1e-12, abs=1e-12), name
+    values = [exact_value(Baseline(w)) for w in (reachable, dense)]
+    assert values[0] == pytest.approx(values[1], rel=1e-12, abs=1e-12)
