@@ -32,6 +32,7 @@ def test_fn_against_tsp_on_three_tasks(tmp_path):
                 gap, how = result.gap(case, family, b)
                 assert how == "exact"
                 fn = result.cell(case, f"{family}-FN", b)
+                assert fn.configurations > 0  # the policy model's, in its layout
                 # I-AD-FN is the world's optimum: no TSP policy does better in the world
                 if family == "I-AD":
                     assert gap >= -1e-9 and fn.exact == fn.policy_value

@@ -8,9 +8,10 @@ a map with fewer task locations than asked is left out, with the reason. Per map
 tasks and Table I bound H(α) (each map its own), the optimal policies of I-AD, I-ST and S-ST
 with each navigation are executed `runs` times in the I-AD-FN world (`uvcheck.api.simulate`,
 the reachable layout where the policy model is the world), with the exact expected reward of
-each executed policy where the world fits the budget, and the two-sided Kolmogorov-Smirnov
-test between the FN and TSP samples. A policy model beyond the memory budget is out of reach:
-its row keeps the guard's message (reachable configurations met and memory needed).
+each executed policy where the world, on its reachable layout, fits the budget, and the
+two-sided Kolmogorov-Smirnov test between the FN and TSP samples. A policy model beyond the
+memory budget is out of reach: its row keeps the guard's message (reachable configurations
+met and memory needed).
 Cell streams: `numpy.random.SeedSequence([seed, map, bound, row])`.
 """
 from __future__ import annotations
@@ -58,6 +59,7 @@ class Cell:
     rewards: np.ndarray | None = field(default=None, repr=False)
     exact: float | None = None
     policy_value: float | None = None
+    configurations: int | None = None  # of the policy model, in its layout
     reason: str | None = None  # why the cell is out of reach
     seconds: float = 0.0
 
@@ -183,6 +185,8 @@ def larger_maps(out_dir: str | Path, runs: int = 1000, seed: int = 1,
                     cell.summary = report.summary
                     cell.rewards = np.asarray(report.rewards)
                     cell.exact, cell.policy_value = report.exact, report.policy_value
+                    compiled = getattr(report.policy, "compiled", None)
+                    cell.configurations = compiled.mdp.n_configs if compiled else None
                 cell.seconds = time.perf_counter() - clock
                 if progress:
                     progress(f"{case.kind} {case.tasks} {label} {row}: {_said(cell)}")
@@ -194,8 +198,9 @@ def _said(cell: Cell) -> str:
     if cell.summary is None:
         return f"out of reach: {cell.reason}"
     exact = f", exact {cell.exact:.1f}" if cell.exact is not None else ""
+    configs = f", {cell.configurations:,} configurations" if cell.configurations else ""
     return (f"{cell.summary['mean']:.1f} ± {cell.summary['std']:.1f}{exact} "
-            f"({cell.seconds:.1f} s)")
+            f"({cell.seconds:.1f} s{configs})")
 
 
 # ---- output ------------------------------------------------------------------------------
@@ -254,14 +259,15 @@ def larger_maps_csv(result: LargerMaps) -> str:
     out = io.StringIO()
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(["map", "tasks", "model", "bound", "horizon_seconds", "horizon_steps",
-                     "runs", "mean", "std", "exact", "policy_value", "out_of_reach"])
+                     "runs", "mean", "std", "exact", "policy_value", "policy_configurations",
+                     "out_of_reach"])
     fmt = lambda v: "" if v is None else f"{v:.6g}" if isinstance(v, float) else v  # noqa
     for c in result.cells:
         s = c.summary or {}
         writer.writerow([c.case.kind, c.case.tasks, c.row, BOUNDS[c.bound][0],
                          fmt(c.horizon_seconds), fmt(c.horizon_steps), s.get("runs", ""),
                          fmt(s.get("mean")), fmt(s.get("std")), fmt(c.exact),
-                         fmt(c.policy_value), c.reason or ""])
+                         fmt(c.policy_value), fmt(c.configurations), c.reason or ""])
     return out.getvalue()
 
 
