@@ -59,10 +59,10 @@ def _masses(mdp: TimedMDP, earning: np.ndarray) -> _DurationMass:
     """The duration mass of the `earning` choices (kept within `shared_sweeps`)."""
     shared = _SHARED.get(mdp)
     if shared is None:
-        return _DurationMass(mdp, earning)
+        return _DurationMass(mdp, earning, keep_views=False)
     key = earning.tobytes()
     if key not in shared.masses:
-        shared.masses[key] = _DurationMass(mdp, earning)
+        shared.masses[key] = _DurationMass(mdp, earning, keep_views=True)
     return shared.masses[key]
 
 
@@ -103,7 +103,9 @@ class _DurationMass:
     """How likely each of the earning choices `rows` (sorted) is to finish within the steps
     left: `matrix[i, δ]` is the probability that choice rows[i] takes exactly δ steps."""
 
-    def __init__(self, mdp: TimedMDP, rows: np.ndarray):
+    def __init__(self, mdp: TimedMDP, rows: np.ndarray, keep_views: bool):
+        """`keep_views`: keep the first rows made for the last layers, for the next sweep
+        (each can be a copy of the rows: worth it only where sweeps share this)."""
         sub = mdp.outcomes[rows]
         delays = sub.indices // mdp.width
         self.matrix = with_arrays(sub, sub.data, delays, sub.indptr,
@@ -112,7 +114,7 @@ class _DurationMass:
         # With Δmax steps or more left every outcome finishes, in every such layer: the rows'
         # sums (those of the product with ones, to the last bit).
         self.finishing = self.matrix @ np.ones(mdp.max_delay + 1)
-        self.views: dict[int, Matrix] = {}  # the first rows, for the last Δmax layers
+        self.views: dict[int, Matrix] | None = {} if keep_views else None
 
     def finished(self, paid: int, steps_left: int) -> np.ndarray:
         """For the first `paid` rows, the probability of finishing within `steps_left`."""
@@ -120,6 +122,8 @@ class _DurationMass:
             return self.finishing[:paid]
         self.alive[:] = 0
         self.alive[:steps_left + 1] = 1
+        if self.views is None:
+            return first_rows(self.matrix, paid) @ self.alive
         view = self.views.get(paid)
         if view is None:
             view = self.views[paid] = first_rows(self.matrix, paid)
@@ -183,17 +187,21 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
     if query.complement:  # G phi: one minus the opposite optimum of F !phi, same policy
         return _complemented(solve(mdp, query.dual(), keep_policy, progress,
                                    initial_by_layer))
-    policy = None
     if keep_policy:
         dtype = np.int8 if np.diff(mdp.choice_starts).max() < 127 else np.int32
         policy = np.zeros((mdp.horizon_steps + 1, mdp.n_configs), dtype=dtype)
-    decision = _decision(mdp, query.direction)
+        decision = _decision(mdp, query.direction)
 
-    def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
-        best, chosen = decision.decide(q, n)
-        if policy is not None:
-            policy[tau, :n] = chosen
-        return best
+        def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
+            best, policy[tau, :n] = decision.decide(q, n)
+            return best
+    else:  # the values alone: one reduction over the choices, no table of them to keep
+        policy = None
+        reduce = np.maximum if query.direction is Direction.MAX else np.minimum
+        starts = mdp.choice_starts
+
+        def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
+            return reduce.reduceat(q, starts[:n])
 
     trace = np.zeros(mdp.horizon_steps + 1) if initial_by_layer else None
     value, start = _sweep(mdp, query, decide, progress, trace)
