@@ -241,7 +241,7 @@ class _FlatCounter:
             return int(self.config_far[here].sum())
         n, rows = int(self.prefix.configs[tau]), int(self.prefix.choices[tau])
         active = np.repeat(here[:n], self.config_choices[:n])
-        in_time = (first_rows(self.by_delay, rows).T @ active.astype(self.by_delay.dtype)
+        in_time = (first_rows(self.by_delay, rows).T @ active.astype(self.by_delay.data.dtype)
                    )[:slack + 1].sum()
         to_end = np.count_nonzero(active & ((self.longest[:rows] > slack)
                                             | self.ends_now[:rows]))
