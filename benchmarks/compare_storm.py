@@ -333,11 +333,17 @@ def run_case(case: Case, args, uvcheck: str) -> Row:
     return finish(row)
 
 
-def finish(row: Row) -> Row:
-    """(3) agreement of values and counts."""
+def both_answered(row) -> bool:
+    """Whether uvcheck and Storm both answered the row (a `Row` of this script or of
+    multi_objective.py); records uvcheck's failure among the row's problems."""
     if row.uv_error:
         row.problems.append(f"uvcheck: {row.uv_error}")
-    if not (row.uv and row.storm):
+    return bool(row.uv and row.storm)
+
+
+def finish(row: Row) -> Row:
+    """(3) agreement of values and counts."""
+    if not both_answered(row):
         return row
     ours, theirs = row.uv_value, row.storm_value
     if math.isinf(ours) or math.isinf(theirs):

@@ -38,6 +38,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from compare_storm import (  # noqa: E402  (this directory's script, not a package)
     Measured,
+    both_answered,
     environment,
     export_prism,
     find_uvcheck,
@@ -139,9 +140,7 @@ def run_row(horizon: str, query: str, uvcheck: str, timeout: float) -> Row:
 
 def finish(row: Row) -> Row:
     """Agreement of the constrained optimum, or of our front with Storm's approximations."""
-    if row.uv_error:
-        row.problems.append(f"uvcheck: {row.uv_error}")
-    if not (row.uv and row.storm):
+    if not both_answered(row):
         return row
     if row.uv["states"] != row.storm["states"]:
         row.problems.append(f"states {row.uv['states']} vs Storm {row.storm['states']}")
