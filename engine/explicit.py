@@ -45,10 +45,14 @@ def _expand_chance(mdp: TimedMDP, rows, nodes, probs):
             np.repeat(probs, counts) * mdp.chance.data[at])
 
 
-def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None) -> FlatMDP:
+def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
+            home_choices: np.ndarray | None = None) -> FlatMDP:
     """The flat explicit MDP of `mdp`, with a bit-vector for each named target.
 
-    Its state, choice and transition counts are `reachability.model_size(mdp)`.
+    Its state, choice and transition counts are `reachability.model_size(mdp)`. With
+    `home_choices` (a query's `Query.home_choices`), the mission ended by one of them goes
+    to a second end state, last, as in the PRISM export (one state, choice and transition
+    more), where each target holds as its `Target.home` says.
     """
     horizon, c = mdp.horizon_steps, mdp.n_configs
     layers: list[np.ndarray] = []
@@ -56,7 +60,11 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None) -> FlatMDP:
     pseudo = 1 if mdp.initial >= c else 0
     first_id = np.concatenate([[0], np.cumsum([len(r) for r in layers])]) + pseudo
     end = int(first_id[-1])
-    n_states = end + 1
+    home_end = end + 1 if home_choices is not None else None
+    n_states = end + 1 + (home_end is not None)
+    is_home = np.zeros(mdp.n_choices, bool)
+    if home_choices is not None:
+        is_home[np.asarray(home_choices, np.int64)] = True
 
     def state_ids(tau: np.ndarray, configs: np.ndarray) -> np.ndarray:
         ids = np.full(len(tau), end, dtype=np.int64)
@@ -100,9 +108,10 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None) -> FlatMDP:
             rows.append(r)
             cols.append(state_ids(arrival, cfg))
             vals.append(p)
-        gone = ~direct & ~chance  # past the horizon, or stop: the end state
+        gone = ~direct & ~chance  # past the horizon, or stop: the end state (or home's)
+        at_home = np.repeat(is_home[choice], np.diff(sub.indptr))[gone]
         rows.append(local[gone])
-        cols.append(np.full(gone.sum(), end))
+        cols.append(np.where(at_home, end + 1, end))
         vals.append(sub.data[gone])
         ends_in_time = np.bincount(local[in_time] - next_row, weights=sub.data[in_time],
                                    minlength=len(choice))
@@ -111,25 +120,28 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None) -> FlatMDP:
         actions.append(mdp.choice_actions[choice])
         choice_counts.append(counts)
         next_row += len(choice)
-    rows.append(np.array([next_row]))  # the end state's self-loop
-    cols.append(np.array([end]))
-    vals.append(np.ones(1))
-    actions.append(np.array([len(mdp.action_names) + 1], np.int32))
+    ends = [end] if home_end is None else [end, home_end]
+    rows.append(next_row + np.arange(len(ends)))  # the end states' self-loops
+    cols.append(np.array(ends))
+    vals.append(np.ones(len(ends)))
+    actions.append(np.full(len(ends), len(mdp.action_names) + 1, np.int32))
     for k in rewards:
-        rewards[k].append(np.zeros(1))
-    choice_counts.append(np.array([1]))
-    n_choices = next_row + 1
+        rewards[k].append(np.zeros(len(ends)))
+    choice_counts.append(np.ones(len(ends), np.int64))
+    n_choices = next_row + len(ends)
     transitions = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows),
                                                         np.concatenate(cols))),
                                 shape=(n_choices, n_states))
     transitions.sum_duplicates()
     time = np.concatenate([[0] * pseudo] + [np.full(len(r), t) for t, r in enumerate(layers)]
-                          + [[horizon + 1]]).astype(np.int64)
-    config = np.concatenate([[-1] * pseudo] + layers + [[-1]]).astype(np.int64)
+                          + [[horizon + 1] * len(ends)]).astype(np.int64)
+    config = np.concatenate([[-1] * pseudo] + layers + [[-1] * len(ends)]).astype(np.int64)
     labels = {}
     for name, labelled in (targets or {}).items():
         bits = np.zeros(n_states, dtype=bool)
         bits[end] = labelled.at_end
+        if home_end is not None:
+            bits[home_end] = labelled.home
         if labelled.configs_at is not None:
             for t, r in enumerate(layers):
                 bits[first_id[t]:first_id[t + 1]] = labelled.configs_at(t)[r]

@@ -67,3 +67,37 @@ def test_flat_mdp_has_the_counted_size_and_the_swept_values(models, write_model,
         assert values[flat.initial] == pytest.approx(swept, rel=1e-9), prop.name
     assert flat.action_names[flat.choice_actions[-1]] == "end"
     assert flat.time[-1] == steps + 1 and (np.diff(flat.time) >= 0).all()
+
+
+HOME_PROPERTIES = """
+property "home" = Pmax=? [ F "home" ];
+property "home_treated" = Pmax=? [ F "home" & level a >= 1 ];
+property "r" = Rmax=? [ F "end" ];
+property "best" = multi(R{"reward"}max=? [ F "end" ], P>=0.5 [ F "home" ]);
+"""
+
+
+@pytest.mark.parametrize("variant", ["I-AD-FN", "I-AD-TSP"])
+def test_the_home_end_state_is_in_the_flat_mdp_as_check_counts_it(write_model, variant):
+    from uvcheck.api import check, explicit_mdp
+    text = START_AT_TASK.split('property "r"')[0].replace('label "a_done"', "//") + \
+        HOME_PROPERTIES
+    path = write_model(text)
+    result = check(path, horizon="100s", variant=variant)
+    flat = explicit_mdp(path, horizon="100s", variant=variant)
+    assert (flat.n_states, flat.transitions.shape[0], flat.transitions.nnz) == \
+        (result.size.states, result.size.choices, result.size.transitions)
+    assert flat.labels["home"].nonzero()[0].tolist() == [flat.n_states - 1]  # home's end
+    assert flat.action_names[flat.choice_actions[-1]] == "end"
+    answered = [n for n in ("home", "home_treated") if n in result.values]
+    assert answered == (["home", "home_treated"] if variant.endswith("FN") else ["home"])
+    for name in answered:  # (a fixed tour's state forgets the levels of the left stops)
+        values, _ = value_iteration(flat, "P", "max", flat.labels[name], epsilon=1e-12)
+        assert values[flat.initial] == pytest.approx(result.values[name], rel=1e-9), name
+    assert 0 < result.values["home"] <= 1
+
+
+def test_without_home_the_flat_mdp_has_one_end_state(write_model):
+    from uvcheck.api import explicit_mdp
+    flat = explicit_mdp(write_model(START_AT_TASK), horizon="100s")
+    assert (flat.time == flat.time.max()).sum() == 1

@@ -801,12 +801,15 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
                  max_memory: str | int | None = None, layout: str = "auto"):
     """The flat explicit MDP of a model (what PRISM or Storm would build), with a label
     bit-vector per property target: for inspection and other tools. `layout` as in
-    `check` (the states are the same; their order follows the layout).
+    `check` (the states are the same; their order follows the layout). Where a property
+    asks about "home", the mission ended by a stop at the start node has its own end state
+    (the last), as in `check`'s counts and the PRISM export.
 
     >>> flat = explicit_mdp("models/uv_tiny.uvm", horizon="1min")
     >>> flat.n_states, flat.transitions.nnz
     (53, 323)
     """
+    from uvcheck.compiler.labels import property_uses_home
     from uvcheck.engine.explicit import flatten
     job = prepare(path, horizon, alpha, variant, max_memory)
     compiled = job.build(layout)
@@ -818,4 +821,6 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
             targets[prop.name] = compiled.query(prop).target
         except ModelError:
             continue  # not answerable in this variant's state
-    return flatten(compiled.mdp, targets)
+    # The home end state where a property asks about "home", as `check` counts it.
+    home = compiled.home_choices() if any(map(property_uses_home, job.properties)) else None
+    return flatten(compiled.mdp, targets, home)
