@@ -215,21 +215,28 @@ class Case:
         return f"{Path(self.model).stem}@{self.horizon}"
 
 
-@dataclass
-class Row:
-    case: Case
+@dataclass(kw_only=True)
+class PeerRow:
+    """What every benchmark row holds of the two tools: their answers (JSON) or failures,
+    and the disagreements found (see `both_answered`)."""
+
     uv: dict | None = None            # uvcheck's JSON
+    uv_error: str | None = None
+    storm: dict | None = None         # the Storm runner's JSON
+    storm_error: str | None = None
+    problems: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Row(PeerRow):
+    case: Case
     uv_wall_s: float | None = None    # minimum over --repeat runs
     uv_walls: list[float] = field(default_factory=list)
     uv_rss_kib: int | None = None     # maximum over the runs
     uv_cpu_s: float | None = None     # of the fastest run
-    uv_error: str | None = None
-    storm: dict | None = None         # the runner's JSON
     storm_wall_s: float | None = None
     storm_rss_kib: int | None = None
     storm_cpu_s: float | None = None
-    storm_error: str | None = None
-    problems: list[str] = field(default_factory=list)
 
     # ---- derived
     @property
@@ -333,9 +340,9 @@ def run_case(case: Case, args, uvcheck: str) -> Row:
     return finish(row)
 
 
-def both_answered(row) -> bool:
-    """Whether uvcheck and Storm both answered the row (a `Row` of this script or of
-    multi_objective.py); records uvcheck's failure among the row's problems."""
+def both_answered(row: PeerRow) -> bool:
+    """Whether uvcheck and Storm both answered the row; records uvcheck's failure among the
+    row's problems."""
     if row.uv_error:
         row.problems.append(f"uvcheck: {row.uv_error}")
     return bool(row.uv and row.storm)
@@ -540,12 +547,20 @@ def find_uvcheck() -> str:
     return found
 
 
+def ran_as_storm_runner(argv: list[str], runner, script: str) -> bool:
+    """Whether `argv` asks for the script's Storm child (`--storm-runner PRISM_FILE
+    FORMULA`); if so, `runner(PRISM_FILE, FORMULA)` has run."""
+    if argv[:1] != ["--storm-runner"]:
+        return False
+    if len(argv) != 3:
+        raise SystemExit(f"usage: {script} --storm-runner PRISM_FILE FORMULA")
+    runner(argv[1], argv[2])
+    return True
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] == ["--storm-runner"]:
-        if len(argv) != 3:
-            raise SystemExit("usage: compare_storm.py --storm-runner PRISM_FILE FORMULA")
-        storm_runner(argv[1], argv[2])
+    if ran_as_storm_runner(argv, storm_runner, "compare_storm.py"):
         return 0
     parser = argparse.ArgumentParser(
         description="Time and peak memory of uvcheck and of Storm on the same MDPs, and "

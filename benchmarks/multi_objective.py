@@ -32,18 +32,20 @@ import os
 import sys
 import tempfile
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from compare_storm import (  # noqa: E402  (this directory's script, not a package)
     Measured,
+    PeerRow,
     both_answered,
     environment,
     export_prism,
     find_uvcheck,
     load_line,
     property_formula,
+    ran_as_storm_runner,
     render,
     run_measured,
     storm_build,
@@ -87,16 +89,11 @@ def storm_runner(prism_file: str, formula: str) -> None:
 # ---------------------------------------------------------------- one row
 
 @dataclass
-class Row:
+class Row(PeerRow):
     horizon: str
     query: str                 # a key of QUERIES
-    uv: dict | None = None
     uv_run: Measured | None = None
-    uv_error: str | None = None
-    storm: dict | None = None
     storm_run: Measured | None = None
-    storm_error: str | None = None
-    problems: list[str] = field(default_factory=list)
 
     @property
     def ratio(self) -> float | None:
@@ -209,10 +206,7 @@ def table(rows: list[Row]) -> tuple[list[str], list[list[str]]]:
 
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
-    if argv[:1] == ["--storm-runner"]:
-        if len(argv) != 3:
-            raise SystemExit("usage: multi_objective.py --storm-runner PRISM_FILE FORMULA")
-        storm_runner(argv[1], argv[2])
+    if ran_as_storm_runner(argv, storm_runner, "multi_objective.py"):
         return 0
     parser = argparse.ArgumentParser(description="uvcheck against Storm on multi-objective "
                                                  "queries of uv_tiny (time, memory, values).")
