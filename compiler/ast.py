@@ -33,18 +33,24 @@ class Pos:
 # ---- numeric expressions --------------------------------------------------------------
 @dataclass(frozen=True)
 class Number:
+    """A number literal: `2.5`, `1e-3`."""
+
     value: float
     pos: Pos
 
 
 @dataclass(frozen=True)
 class ConstRef:
+    """A constant's name where a number is expected: `base_reward`."""
+
     name: str
     pos: Pos
 
 
 @dataclass(frozen=True)
 class BinOp:
+    """`left op right` for one of `+ - * /`."""
+
     op: str  # one of + - * /
     left: "Expr"
     right: "Expr"
@@ -53,6 +59,8 @@ class BinOp:
 
 @dataclass(frozen=True)
 class Neg:
+    """`-operand`."""
+
     operand: "Expr"
     pos: Pos
 
@@ -62,6 +70,8 @@ Expr = Number | ConstRef | BinOp | Neg
 
 @dataclass(frozen=True)
 class Duration:
+    """`amount unit`, e.g. `12 s`, `1.5 min`, `(2 * t) h`."""
+
     amount: Expr
     unit: str  # s, min or h
     pos: Pos
@@ -79,18 +89,24 @@ class Outcome:
 
 @dataclass(frozen=True)
 class Categorical:
-    outcomes: tuple[Outcome, ...]
+    """`{ 10 s: 0.7, 20 s: 0.3 }` (durations) or `{ good: 0.8, bad: 0.2 }` (names)."""
+
+    outcomes: tuple[Outcome, ...]  # in the order written; probabilities unchecked
     pos: Pos
 
 
 @dataclass(frozen=True)
 class PointDist:
+    """A single duration where a distribution is expected: always takes it."""
+
     duration: Duration
     pos: Pos
 
 
 @dataclass(frozen=True)
 class DistRef:
+    """A declared distribution's name where a distribution is expected."""
+
     name: str
     pos: Pos
 
@@ -101,6 +117,8 @@ Dist = Categorical | PointDist | DistRef
 # ---- declarations ---------------------------------------------------------------------
 @dataclass(frozen=True)
 class ModelDecl:
+    """`model "name" { time_step = 5 s; horizon = 10 min; }` (settings in order)."""
+
     name: str
     settings: tuple[tuple[str, Duration, Pos], ...]
     pos: Pos
@@ -108,6 +126,8 @@ class ModelDecl:
 
 @dataclass(frozen=True)
 class ConstDecl:
+    """`const name = expr;`"""
+
     name: str
     value: Expr
     pos: Pos
@@ -115,6 +135,8 @@ class ConstDecl:
 
 @dataclass(frozen=True)
 class DifficultyDecl:
+    """`difficulty name { good, bad }`: the levels in order, each with its place."""
+
     name: str
     levels: tuple[tuple[str, Pos], ...]
     pos: Pos
@@ -122,6 +144,8 @@ class DifficultyDecl:
 
 @dataclass(frozen=True)
 class PerDifficulty:
+    """`good: dist;` inside a duration block: the duration for that difficulty."""
+
     difficulty: str
     dist: Dist
     pos: Pos
@@ -129,6 +153,8 @@ class PerDifficulty:
 
 @dataclass(frozen=True)
 class LevelDecl:
+    """`level name reward expr;` inside a service: one service level."""
+
     name: str
     reward: Expr
     pos: Pos
@@ -136,6 +162,9 @@ class LevelDecl:
 
 @dataclass(frozen=True)
 class LogLinearDurations:
+    """`duration loglinear(m1, m2, ...) { good: dist; ... }`: one multiplier
+    per level step, the base duration per difficulty."""
+
     multipliers: tuple[Expr, ...]
     per_difficulty: tuple[PerDifficulty, ...]
     pos: Pos
@@ -143,22 +172,28 @@ class LogLinearDurations:
 
 @dataclass(frozen=True)
 class TransitionDurations:
-    from_level: int
+    """`duration 0 -> 2 { good: dist; ... }`: one from-level → to-level pair."""
+
+    from_level: int  # service levels as numbers
     to_level: int
-    per_difficulty: tuple[PerDifficulty, ...]
+    per_difficulty: tuple[PerDifficulty, ...]  # from -> to for each difficulty
     pos: Pos
 
 
 @dataclass(frozen=True)
 class ServiceDecl:
+    """`service name { level ...; duration ...; }`: a kind of task."""
+
     name: str
-    levels: tuple[LevelDecl, ...]
+    levels: tuple[LevelDecl, ...]  # levels 1..L in order (0 is "not served")
     durations: tuple[LogLinearDurations | TransitionDurations, ...]
     pos: Pos
 
 
 @dataclass(frozen=True)
 class DistributionDecl:
+    """`distribution name = dist;`"""
+
     name: str
     dist: Dist
     pos: Pos
@@ -166,6 +201,8 @@ class DistributionDecl:
 
 @dataclass(frozen=True)
 class NodeDecl:
+    """`node name;` or `node name at (x, y);` inside a map."""
+
     name: str
     at: tuple[Expr, Expr] | None
     pos: Pos
@@ -173,12 +210,16 @@ class NodeDecl:
 
 @dataclass(frozen=True)
 class StartDecl:
+    """`start node;`: where the robot starts (and its home)."""
+
     node: str
     pos: Pos
 
 
 @dataclass(frozen=True)
 class TaskDecl:
+    """`task node service difficulty dist;`: a location to serve."""
+
     node: str
     service: str
     difficulty: Dist
@@ -187,6 +228,8 @@ class TaskDecl:
 
 @dataclass(frozen=True)
 class EdgeDecl:
+    """`edge a -- b: dist;` (both ways, `directed` False) or `edge a -> b: dist;`."""
+
     source: str
     target: str
     directed: bool
@@ -196,18 +239,24 @@ class EdgeDecl:
 
 @dataclass(frozen=True)
 class MapDecl:
+    """`map { node ...; start ...; task ...; edge ...; }`, items in order."""
+
     items: tuple[NodeDecl | StartDecl | TaskDecl | EdgeDecl, ...]
     pos: Pos
 
 
 @dataclass(frozen=True)
 class PlannerDecl:
+    """`planner { model = I-AD-FN; }`: the planning model's variant."""
+
     variant: str
     pos: Pos
 
 
 @dataclass(frozen=True)
 class RewardItem:
+    """`service.level: expr;` inside a rewards block."""
+
     service: str
     level: str
     value: Expr
@@ -216,6 +265,8 @@ class RewardItem:
 
 @dataclass(frozen=True)
 class RewardsDecl:
+    """`rewards "name" { service.level: expr; ... }`: a reward structure."""
+
     name: str
     items: tuple[RewardItem, ...]
     pos: Pos
@@ -224,18 +275,24 @@ class RewardsDecl:
 # ---- boolean expressions over states ----------------------------------------------------
 @dataclass(frozen=True)
 class BoolConst:
+    """`true` or `false`."""
+
     value: bool
     pos: Pos
 
 
 @dataclass(frozen=True)
 class LabelRef:
+    """`"name"`: a label (declared or built in) inside a formula."""
+
     name: str
     pos: Pos
 
 
 @dataclass(frozen=True)
 class AtNode:
+    """`at node`: the robot is at that node."""
+
     node: str
     pos: Pos
 
@@ -253,6 +310,8 @@ class LevelCmp:
 
 @dataclass(frozen=True)
 class DifficultyCmp:
+    """`difficulty op name`: the difficulty of the task where the robot is."""
+
     op: Comparison
     difficulty: str
     pos: Pos
@@ -260,6 +319,8 @@ class DifficultyCmp:
 
 @dataclass(frozen=True)
 class TimeCmp:
+    """`time op duration`: the time elapsed since the start."""
+
     op: Comparison
     duration: Duration
     pos: Pos
@@ -267,12 +328,16 @@ class TimeCmp:
 
 @dataclass(frozen=True)
 class Not:
+    """`!operand`."""
+
     operand: "BoolExpr"
     pos: Pos
 
 
 @dataclass(frozen=True)
 class BoolOp:
+    """`left op right` for `&` or `|`."""
+
     op: str  # & or |
     left: "BoolExpr"
     right: "BoolExpr"
@@ -292,6 +357,8 @@ BoolExpr = (BoolConst | LabelRef | AtNode | LevelCmp | DifficultyCmp | TimeCmp |
 
 @dataclass(frozen=True)
 class LabelDecl:
+    """`label "name" = formula;`"""
+
     name: str
     expr: BoolExpr
     pos: Pos
@@ -356,6 +423,8 @@ class MultiAst:
 
 @dataclass(frozen=True)
 class PropertyDecl:
+    """`property "name" = property;`"""
+
     name: str
     prop: PropertyAst | MultiAst
     pos: Pos
