@@ -135,45 +135,68 @@ def _borrow(mdp: TimedMDP, filled: np.ndarray, source: np.ndarray, has: np.ndarr
     source[:, target] = np.where(mapped >= 0, NEIGHBOUR, STOPPED)
 
 
+# ---- reachability under a policy, and controllers with memory ------------------------------
+Prepare = Callable[[np.ndarray, np.ndarray], Callable[[int], tuple[np.ndarray, np.ndarray]]]
+"""prepare(configs, memory) -> decide(τ) -> (local world choice, next memory) of each pair
+(configs[i], memory[i]); `prepare` may precompute everything that does not depend on τ."""
+
+
 def reachable_under(mdp: TimedMDP, choice_at: Callable[[int], np.ndarray]
                     ) -> Iterator[tuple[int, np.ndarray]]:
     """Yield (τ, configurations reachable at τ) for τ = 0..H when every configuration takes
     the local choice `choice_at(τ)[c]` (outcomes with probability 0 do not count)."""
-    depth = mdp.max_delay + 1
-    h, c, a, width = mdp.horizon_steps, mdp.n_configs, mdp.n_chance, mdp.width
-    pattern = as_scipy(mdp.chance).copy()
-    pattern.data = (pattern.data > 0).astype(float)
-    future = np.zeros((depth, c), dtype=bool)
-    if mdp.initial < c:
-        future[0, mdp.initial] = True
-    else:
-        future[0] = pattern[mdp.initial - c].toarray()[0] > 0
+    def prepare(configs, _memory):
+        return lambda tau: (choice_at(tau)[configs], np.zeros(len(configs), np.int64))
+
+    for tau, keys, _local, _next in _reached(mdp, prepare):
+        yield tau, keys
+
+
+def _reached(world: TimedMDP, prepare: Prepare
+             ) -> Iterator[tuple[int, np.ndarray, np.ndarray, np.ndarray]]:
+    """The forward sweep under a controller: yield (τ, keys, local, next memory) for τ = 0..H,
+    where `keys` (sorted) are the (configuration c, memory m) pairs reached at τ as m·C + c and
+    (`local`, `next memory`) the controller's decision for each. Reached pairs are kept as
+    sorted keys, not as marks over every pair: a controller reaches few of them."""
+    depth, h = world.max_delay + 1, world.horizon_steps
+    c, a, width = world.n_configs, world.n_chance, world.width
+    draws = as_scipy(world.chance)
+    arrivals: list[list[np.ndarray]] = [[] for _ in range(depth)]  # keys, by τ mod depth
+    drawn: list[list[np.ndarray]] = [[] for _ in range(depth)]  # chance keys m·A + k
+
+    def draw(chance_keys: np.ndarray) -> np.ndarray:
+        """The pairs a draw at these chance nodes can give (the draw keeps the memory)."""
+        memory, node = np.divmod(chance_keys, a)
+        sub = draws[node]
+        counts = np.diff(sub.indptr)
+        keys = np.repeat(memory, counts) * c + sub.indices
+        return keys[sub.data > 0]
+
+    start = np.array([world.initial if world.initial < c else world.initial - c], np.int64)
+    (arrivals if world.initial < c else drawn)[0].append(start)
     for tau in range(h + 1):
-        here = future[tau % depth].copy()
-        future[tau % depth] = False
-        configs = np.flatnonzero(here)
-        yield tau, configs
-        if len(configs) == 0:
+        slot = tau % depth
+        if drawn[slot]:
+            arrivals[slot].append(draw(np.unique(np.concatenate(drawn[slot]))))
+        keys = (np.unique(np.concatenate(arrivals[slot])) if arrivals[slot]
+                else np.zeros(0, np.int64))
+        arrivals[slot], drawn[slot] = [], []
+        memory, configs = np.divmod(keys, c)
+        local, nxt = (np.asarray(x, np.int64) for x in prepare(configs, memory)(tau))
+        yield tau, keys, local, nxt
+        if len(keys) == 0:
             continue
-        rows = mdp.choice_starts[configs] + choice_at(tau)[configs]
-        sub = mdp.outcomes[rows]
-        delay, target = np.divmod(sub.indices, width)
+        sub = world.outcomes[world.choice_starts[configs] + local]
+        delay, target = np.divmod(sub.indices.astype(np.int64), width)
+        entry_memory = np.repeat(nxt, np.diff(sub.indptr))
         keep = (sub.data > 0) & (delay >= 1) & (tau + delay <= h) & (target < c + a)
-        delay, target = delay[keep], target[keep]
+        delay, target, entry_memory = delay[keep], target[keep], entry_memory[keep]
         direct = target < c
-        future[(tau + delay[direct]) % depth, target[direct]] = True
-        if a and (~direct).any():
-            hits = sp.csr_matrix((np.ones(int((~direct).sum())),
-                                  (delay[~direct], target[~direct] - c)), shape=(depth, a))
-            reached = (hits @ pattern).toarray() > 0  # (delay, config)
-            for d in np.flatnonzero(reached.any(axis=1)):
-                future[(tau + d) % depth] |= reached[d]
-
-
-# ---- controllers with memory ------------------------------------------------------------
-Prepare = Callable[[np.ndarray, np.ndarray], Callable[[int], tuple[np.ndarray, np.ndarray]]]
-"""prepare(configs, memory) -> decide(τ) -> (local world choice, next memory) of each pair
-(configs[i], memory[i]); `prepare` may precompute everything that does not depend on τ."""
+        for d in np.unique(delay):
+            at = delay == d
+            here, there = at & direct, at & ~direct
+            arrivals[(tau + d) % depth].append(entry_memory[here] * c + target[here])
+            drawn[(tau + d) % depth].append(entry_memory[there] * a + target[there] - c)
 
 
 def controlled_chain(world: TimedMDP, n_memory: int, prepare: Prepare
@@ -181,52 +204,89 @@ def controlled_chain(world: TimedMDP, n_memory: int, prepare: Prepare
     """The product of `world` with a controller of `n_memory` memory values, and the
     controller's decision as a policy of the product (see the module docstring).
 
-    Product configuration m·C + c is (world configuration c, memory m); product chance node
-    m·A + k is world chance node k reached with memory m (the draw keeps the memory). A
-    product choice is a world choice together with the memory it leaves behind; its outcomes
-    are the world choice's, with targets moved to the next memory's copy.
+    Only the (configuration, memory) pairs the controller reaches from the initial state
+    (memory 0) within the horizon are in the product (`_reached`), numbered in the order of
+    m·C + c; chance nodes likewise, in the order of m·A + k (the draw keeps the memory). A
+    product choice is a world choice together with the memory it leaves behind, one for
+    each that the controller picks where the pair is reached; its outcomes are the world
+    choice's, with targets moved to the next memory's copy. An outcome that reaches no
+    product pair (past the horizon, or of probability 0) reads the end column instead: past
+    the horizon every column holds the end value, and 0 × a value adds nothing, so the
+    values of the reached pairs are those of the whole product.
     """
     c, a, m = world.n_configs, world.n_chance, n_memory
-    p = m * c
-    configs = np.tile(np.arange(c, dtype=np.int64), m)
-    memory = np.repeat(np.arange(m, dtype=np.int64), c)
-    decide = prepare(configs, memory)
     n_codes = int(np.diff(world.choice_starts).max()) * m
-    seen = np.zeros((p, n_codes), dtype=bool)
-    rows = np.arange(p)
-
-    def codes(tau: int) -> np.ndarray:
-        local, nxt = decide(tau)
-        return np.asarray(local, np.int64) * m + np.asarray(nxt, np.int64)
-
-    for tau in range(world.horizon_steps + 1):
-        seen[rows, codes(tau)] = True
-    owner, code = np.nonzero(seen)  # row-major: by product configuration, then code
+    visits = [(tau, keys, local * m + nxt) for tau, keys, local, nxt
+              in _reached(world, prepare)]
+    pairs = np.unique(np.concatenate([keys for _, keys, _ in visits]))
+    choice_keys = np.unique(np.concatenate([keys * n_codes + codes
+                                            for _, keys, codes in visits]))
+    owner = np.searchsorted(pairs, choice_keys // n_codes)
+    code = choice_keys % n_codes
+    configs, memory = pairs % c, pairs // c
     world_rows = world.choice_starts[configs[owner]] + code // m
-    next_memory = code % m
     sub = world.outcomes[world_rows]
     delay, target = np.divmod(sub.indices.astype(np.int64), world.width)
-    entry_memory = np.repeat(next_memory, np.diff(sub.indptr))
-    width = m * (c + a) + 1
-    column = np.where(target < c, entry_memory * c + target,
-                      np.where(target < c + a, m * c + entry_memory * a + (target - c),
-                               m * (c + a)))
-    outcomes = sp.csr_matrix((sub.data, delay * width + column, sub.indptr),
-                             shape=(len(world_rows), (world.max_delay + 1) * width))
-    choice_starts = np.searchsorted(owner, np.arange(p + 1)).astype(np.int64)
-    chance = sp.kron(sp.identity(m, format="csr"), as_scipy(world.chance), format="csr")
-    initial = world.initial if world.initial < c else m * c + (world.initial - c)
-    product = TimedMDP(world.horizon_steps, p, m * a, world.max_delay, choice_starts,
-                       world.choice_actions[world_rows], world.action_names, outcomes, chance,
+    entry_memory = np.repeat(code % m, np.diff(sub.indptr))
+    direct, drawn = target < c, (target >= c) & (target < c + a)
+    chance = np.unique(entry_memory[drawn] * a + target[drawn] - c)
+    end = len(pairs) + len(chance)
+    column = np.full(len(target), end, np.int64)
+    column[direct] = _position(pairs, entry_memory[direct] * c + target[direct], end)
+    column[drawn] = len(pairs) + _position(chance, entry_memory[drawn] * a + target[drawn] - c,
+                                           end - len(pairs))
+    outcomes = sp.csr_matrix((sub.data, delay * (end + 1) + column, sub.indptr),
+                             shape=(len(world_rows), (world.max_delay + 1) * (end + 1)))
+    choice_starts = np.searchsorted(owner, np.arange(len(pairs) + 1)).astype(np.int64)
+    product = TimedMDP(world.horizon_steps, len(pairs), len(chance), world.max_delay,
+                       choice_starts, world.choice_actions[world_rows], world.action_names,
+                       outcomes, _chance_rows(world, pairs, chance),
                        {name: values[world_rows] for name, values in world.rewards.items()},
-                       int(initial), {"config": configs, "memory": memory})
-    rank = (np.cumsum(seen, axis=1) - 1).astype(np.int16 if n_codes < 32000 else np.int32)
-    del seen
+                       _initial(world, pairs, chance), {"config": configs, "memory": memory})
+    decided = {tau: (np.searchsorted(pairs, keys),
+                     np.searchsorted(choice_keys, keys * n_codes + codes))
+               for tau, keys, codes in visits if len(keys)}
+    del visits
 
     def policy_at(tau: int) -> np.ndarray:
-        return rank[rows, codes(tau)].astype(np.int64)
+        """The controller's choice where a pair is reached at τ; elsewhere the first choice
+        (never followed from the initial state)."""
+        local = np.zeros(len(pairs), np.int64)
+        if tau in decided:
+            at, choice = decided[tau]
+            local[at] = choice - choice_starts[at]
+        return local
 
     return product, policy_at
+
+
+def _position(sorted_keys: np.ndarray, keys: np.ndarray, missing: int) -> np.ndarray:
+    """Each key's index in `sorted_keys`, or `missing` where it is not there."""
+    at = np.minimum(np.searchsorted(sorted_keys, keys), max(len(sorted_keys) - 1, 0))
+    found = sorted_keys[at] == keys if len(sorted_keys) else np.zeros(len(keys), bool)
+    return np.where(found, at, missing)
+
+
+def _chance_rows(world: TimedMDP, pairs: np.ndarray, chance: np.ndarray) -> sp.csr_matrix:
+    """The product's draws: chance node m·A + k draws world k's configurations with memory
+    m (draws of probability 0, to pairs never reached, left out)."""
+    c, a = world.n_configs, world.n_chance
+    memory, node = np.divmod(chance, a) if a else (chance, chance)
+    sub = as_scipy(world.chance)[node]
+    keys = np.repeat(memory, np.diff(sub.indptr)) * c + sub.indices
+    column = _position(pairs, keys, -1)
+    keep = column >= 0
+    row = np.repeat(np.arange(len(chance)), np.diff(sub.indptr))
+    return sp.csr_matrix((sub.data[keep], (row[keep], column[keep])),
+                         shape=(len(chance), len(pairs)))
+
+
+def _initial(world: TimedMDP, pairs: np.ndarray, chance: np.ndarray) -> int:
+    """The product's initial column: the world's with memory 0."""
+    c = world.n_configs
+    if world.initial < c:
+        return int(np.searchsorted(pairs, world.initial))
+    return len(pairs) + int(np.searchsorted(chance, world.initial - c))
 
 
 def controller_value(world: TimedMDP, n_memory: int, prepare: Prepare,

@@ -65,6 +65,26 @@ def test_a_controller_with_memory_on_a_hand_built_mdp():
     assert product.n_configs == 2 and product.n_choices == 2  # one choice per memory value
 
 
+@pytest.mark.parametrize("horizon, value, reached", [(6, 4.8, 4), (4, 2.0, 3)])
+def test_a_controllers_product_holds_only_the_pairs_it_reaches(horizon, value, reached):
+    # worker(H) with a memory that counts: work at memory 0 and 1, sprint at 2 (memory 3
+    # after it), stop at 3; memory 4 is never used. H = 6: τ0 work, τ1 work, τ2 sprint: 3
+    # steps to τ5 (p .8, +3.5) or 5 steps (too late); τ5 stop. Value 2 + .8·3.5 = 4.8, and
+    # the pairs of memory 0..3 reached, one choice each. H = 4: the sprint ends after the
+    # bound either way (value 2): memory 3 is reached only past the horizon, so it is not in
+    # the product (the sprint's outcomes read the end value there).
+    mdp = worker(horizon)
+
+    def prepare(configs, memory):
+        return lambda tau: (np.where(memory < 2, 1, np.where(memory == 2, 2, 0)),
+                            np.minimum(memory + 1, 3))
+
+    assert pol.evaluate_controller(mdp, "r", 5, prepare) == pytest.approx(value, abs=1e-12)
+    product, policy_at = pol.controlled_chain(mdp, 5, prepare)
+    assert product.n_configs == reached and product.n_choices == reached
+    assert product.factors["memory"].tolist() == list(range(reached))
+
+
 def rows_of(text: str) -> list[list[str]]:
     lines = [line for line in text.splitlines() if not line.startswith("#")]
     return [line.split(",") for line in lines]
