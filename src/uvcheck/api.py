@@ -711,8 +711,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     if policy_out is not None:
         write_policy(policy_out, policy)
     if histogram is not None:
-        from uvcheck.experiments import histogram_png
-        write_output(histogram, histogram_png(report))
+        write_output(histogram, _histogram_png(report))
     return report
 
 
@@ -824,3 +823,33 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
     # The home end state where a property asks about "home", as `check` counts it.
     home = compiled.home_choices() if any(map(property_uses_home, job.properties)) else None
     return flatten(compiled.mdp, targets, home)
+
+
+def _histogram_png(report: SimulationReport) -> bytes:
+    """A histogram of the total rewards of a `SimulationReport` (with mean and exact)."""
+    import matplotlib
+    import numpy as np
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    rewards = np.asarray(report.rewards, dtype=float)
+    fig, ax = plt.subplots(figsize=(7, 4))
+    distinct = np.unique(rewards)
+    step = float(np.min(np.diff(distinct))) if distinct.size > 1 else 1.0
+    span = float(distinct[-1] - distinct[0])
+    if span / step <= 80:  # rewards on a grid (sums of level rewards): one bar per value
+        edges = np.arange(distinct[0] - step / 2, distinct[-1] + step, step)
+        ax.hist(rewards, bins=edges.tolist(), color="#4878a8", rwidth=0.85)
+    else:
+        ax.hist(rewards, bins=60, color="#4878a8", edgecolor="white")
+    s = report.summary
+    ax.axvline(s["mean"], color="black", lw=1.2, label=f"mean {s['mean']:.1f}")
+    if report.exact is not None:
+        ax.axvline(report.exact, color="#c03030", lw=1.2, ls="--",
+                   label=f"exact {report.exact:.1f}")
+    ax.set_xlabel("total reward")
+    ax.set_ylabel("executions")
+    ax.set_title(f"{report.mission.name}: {report.controller} in {report.world}, "
+                 f"{report.horizon_seconds:g} s, {s['runs']} runs", fontsize=10)
+    ax.legend(fontsize=8)
+    return png_bytes(fig, dpi=120, bbox_inches="tight")

@@ -36,7 +36,7 @@ if TYPE_CHECKING:
     from uvcheck.compiler.alpha import AlphaBound
 
 __all__ = ["BOUNDS", "MAPS", "ROWS", "SUPPLEMENT", "Cell", "Table1", "format_table1",
-           "histogram_png", "table1", "table1_csv", "table1_png", "write_table1"]
+           "table1", "table1_csv", "table1_png", "write_table1"]
 
 ROWS = ("Baseline", "I-AD-FN", "I-ST-FN", "S-ST-FN", "I-AD-TSP", "I-ST-TSP", "S-ST-TSP")
 BOUNDS = (("α1 = 1", (1.0, 0.0, 0.0)), ("α1 = α2 = 0.5", (0.5, 0.5, 0.0)),
@@ -475,32 +475,3 @@ def write_table1(result: Table1, out_dir: str | Path) -> tuple[Path, Path]:
         csv_path = write_atomic(out_dir / "table1.csv", csv_text)
         png_path = write_atomic(out_dir / "table1.png", png)
     return csv_path, png_path
-
-
-def histogram_png(report) -> bytes:
-    """A histogram of the total rewards of a `SimulationReport` (with mean and exact)."""
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    rewards = np.asarray(report.rewards, dtype=float)
-    fig, ax = plt.subplots(figsize=(7, 4))
-    distinct = np.unique(rewards)
-    step = float(np.min(np.diff(distinct))) if distinct.size > 1 else 1.0
-    span = float(distinct[-1] - distinct[0])
-    if span / step <= 80:  # rewards on a grid (sums of level rewards): one bar per value
-        edges = np.arange(distinct[0] - step / 2, distinct[-1] + step, step)
-        ax.hist(rewards, bins=edges.tolist(), color="#4878a8", rwidth=0.85)
-    else:
-        ax.hist(rewards, bins=60, color="#4878a8", edgecolor="white")
-    s = report.summary
-    ax.axvline(s["mean"], color="black", lw=1.2, label=f"mean {s['mean']:.1f}")
-    if report.exact is not None:
-        ax.axvline(report.exact, color="#c03030", lw=1.2, ls="--",
-                   label=f"exact {report.exact:.1f}")
-    ax.set_xlabel("total reward")
-    ax.set_ylabel("executions")
-    ax.set_title(f"{report.mission.name}: {report.controller} in {report.world}, "
-                 f"{report.horizon_seconds:g} s, {s['runs']} runs", fontsize=10)
-    ax.legend(fontsize=8)
-    return _png(fig)
