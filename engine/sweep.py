@@ -9,19 +9,15 @@ from __future__ import annotations
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 from weakref import WeakKeyDictionary
 
 import numpy as np
 
-from .csr import with_arrays
+from .durations import DurationMass
 from .layers import value_layers
-from .prefix import LayerPrefixes, first_rows
+from .prefix import LayerPrefixes
 from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
-
-if TYPE_CHECKING:
-    from .csr import Matrix
 
 __all__ = ["TimedSolution", "evaluate", "solve"]
 
@@ -30,7 +26,7 @@ class _Shared:
     """What the sweeps of one model inside `shared_sweeps` share."""
 
     prefixes: LayerPrefixes
-    masses: dict[bytes, _DurationMass] = field(default_factory=dict)
+    masses: dict[bytes, DurationMass] = field(default_factory=dict)
     decisions: dict[Direction, _Decision] = field(default_factory=dict)
 
 
@@ -55,15 +51,19 @@ def _prefixes(mdp: TimedMDP) -> LayerPrefixes:
     return LayerPrefixes(mdp) if shared is None else shared.prefixes
 
 
-def _masses(mdp: TimedMDP, earning: np.ndarray) -> _DurationMass:
+def _masses(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
     """The duration mass of the `earning` choices (kept within `shared_sweeps`)."""
     shared = _SHARED.get(mdp)
     if shared is None:
-        return _DurationMass(mdp, earning, keep_views=False)
+        return _duration_mass(mdp, earning)
     key = earning.tobytes()
     if key not in shared.masses:
-        shared.masses[key] = _DurationMass(mdp, earning, keep_views=True)
+        shared.masses[key] = _duration_mass(mdp, earning)
     return shared.masses[key]
+
+
+def _duration_mass(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
+    return DurationMass(mdp.outcomes, mdp.width, mdp.max_delay, earning)
 
 
 def _decision(mdp: TimedMDP, direction: Direction) -> _Decision:
@@ -97,37 +97,6 @@ class TimedSolution:
         label over the time; the callers check that)."""
         assert self.initial_by_layer is not None, "solved without initial_by_layer"
         return self.initial_by_layer[::-1].copy()
-
-
-class _DurationMass:
-    """How likely each of the earning choices `rows` (sorted) is to finish within the steps
-    left: `matrix[i, δ]` is the probability that choice rows[i] takes exactly δ steps."""
-
-    def __init__(self, mdp: TimedMDP, rows: np.ndarray, keep_views: bool):
-        """`keep_views`: keep the first rows made for the last layers, for the next sweep
-        (each can be a copy of the rows: worth it only where sweeps share this)."""
-        sub = mdp.outcomes[rows]
-        delays = sub.indices // mdp.width
-        self.matrix = with_arrays(sub, sub.data, delays, sub.indptr,
-                                  (len(rows), mdp.max_delay + 1))
-        self.alive = np.zeros(mdp.max_delay + 1)
-        # With Δmax steps or more left every outcome finishes, in every such layer: the rows'
-        # sums (those of the product with ones, to the last bit).
-        self.finishing = self.matrix @ np.ones(mdp.max_delay + 1)
-        self.views: dict[int, Matrix] | None = {} if keep_views else None
-
-    def finished(self, paid: int, steps_left: int) -> np.ndarray:
-        """For the first `paid` rows, the probability of finishing within `steps_left`."""
-        if steps_left >= len(self.alive) - 1:
-            return self.finishing[:paid]
-        self.alive[:] = 0
-        self.alive[:steps_left + 1] = 1
-        if self.views is None:
-            return first_rows(self.matrix, paid) @ self.alive
-        view = self.views.get(paid)
-        if view is None:
-            view = self.views[paid] = first_rows(self.matrix, paid)
-        return view @ self.alive
 
 
 class _Decision:

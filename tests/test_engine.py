@@ -132,3 +132,50 @@ def test_a_query_takes_its_kind_and_direction_as_text_or_enum():
     assert [Comparison(op).holds(levels, 1).tolist() for op in ("=", "!=", "<", "<=", ">", ">=")
             ] == [[False, True, False], [True, False, True], [True, False, False],
                   [True, True, False], [False, False, True], [False, True, True]]
+
+
+def duration_model():
+    """Three configurations whose choices take 1-4 steps (probabilities 0.1, 0.2, 0.7 and
+    others), some sharing a distribution, some not (one swaps two outcomes' probabilities,
+    one has two outcomes of the same duration)."""
+    end = 3
+    rows = np.array([0, 0, 0, 0, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2])
+    slots = np.array([0, 1, 1, 1, 0, 1, 1, 1, 2, 0, 1, 1, 2, 2, 2])
+    delays = np.array([0, 1, 2, 4, 0, 1, 2, 4, 3, 0, 2, 2, 1, 2, 4])
+    targets = np.array([end, 1, 2, 0, end, 2, 0, 1, 0, end, 0, 1, 2, 1, 0])
+    probs = np.array([1.0, 0.1, 0.2, 0.7, 1.0, 0.1, 0.2, 0.7, 1.0, 1.0, 0.3, 0.7,
+                      0.2, 0.1, 0.7])
+    rewards = {"r": np.array([0.0, 2.0, 2.0, 2.0, 0.0, 2.0, 2.0, 2.0, 1.0, 0.0, 3.0, 3.0,
+                              1.0, 1.0, 1.0])}
+    return assemble(6, 3, 0, rows, slots, delays, targets, probs, np.zeros(15, np.int64),
+                    ("go",), rewards, sp.csr_matrix((0, 3)), 0,
+                    {"node": np.zeros(3, np.int32)})
+
+
+@pytest.mark.parametrize("collide", [False, True])
+def test_duration_mass_is_the_earning_rows_times_the_steps_left(monkeypatch, collide):
+    """The table of distinct distributions gives, to the last bit, the product of the
+    earning rows (delays as columns) with the 0/1 vector of δ ≤ s, as a copy of the rows
+    did; also when every row's hash collides (each is checked against its group's first)."""
+    from uvcheck.engine import durations
+    from uvcheck.engine.csr import SmallCsr
+    if collide:
+        monkeypatch.setattr(durations, "_hashes",
+                            lambda outcomes, width, starts, counts: np.zeros(len(starts),
+                                                                             np.uint64))
+    mdp = duration_model()
+    earning = np.flatnonzero(mdp.rewards["r"])
+    mass = durations.DurationMass(mdp.outcomes, mdp.width, mdp.max_delay, earning)
+    sub = mdp.outcomes[earning]
+    rows = SmallCsr(sub.data, sub.indices // mdp.width, sub.indptr,
+                    (len(earning), mdp.max_delay + 1))
+    for paid in (1, 3, len(earning)):
+        for steps_left in range(mdp.max_delay + 3):
+            alive = (np.arange(mdp.max_delay + 1) <= steps_left).astype(float)
+            expected = (rows @ alive)[:paid]
+            assert mass.finished(paid, steps_left).tobytes() == expected.tobytes()
+    # five earning choices, four distributions: the 1-2-4 step choices of the first two
+    # configurations share one (their targets differ), the third's comes in another order
+    assert len(mass.table[0]) == 4
+    kind = mass.kind.tolist()
+    assert kind[0] == kind[1] and len(set(kind[1:])) == 4
