@@ -77,20 +77,30 @@ def _distinct_rows(outcomes: Matrix, width: int, rows: np.ndarray
     sequence of (δ, probability) share one. Rows are grouped by a hash of that sequence,
     then checked entry by entry against their group's first row: a row that differs (two
     sequences of one hash) gets a distribution of its own, so the grouping is exact."""
-    indptr = outcomes.indptr
+    starts = outcomes.indptr[rows].astype(np.int64)
+    counts = outcomes.indptr[rows + 1] - starts
     hashes = np.empty(len(rows), np.uint64)
-    for at in range(0, len(rows), ROW_CHUNK):
-        part = rows[at:at + ROW_CHUNK]
-        hashes[at:at + ROW_CHUNK] = _hashes(outcomes, width, indptr[part],
-                                            indptr[part + 1] - indptr[part])
+    for part, length in _pieces(counts):
+        delay, bits = _sequences(outcomes, width, starts[part], length)
+        mixed = np.full(len(part), length, np.uint64)
+        for j in range(length):  # (FNV-1a over the entries' delays and probability bits)
+            mixed ^= delay[:, j]
+            mixed *= _PRIME
+            mixed ^= bits[:, j]
+            mixed *= _PRIME
+        hashes[part] = mixed
     _, first, kind = np.unique(hashes, return_index=True, return_inverse=True)
     del hashes
-    firsts = rows[first]
     same = np.empty(len(rows), bool)
-    for at in range(0, len(rows), ROW_CHUNK):
-        part = rows[at:at + ROW_CHUNK]
-        same[at:at + ROW_CHUNK] = _same_entries(outcomes, width, part,
-                                                firsts[kind[at:at + ROW_CHUNK]])
+    for part, length in _pieces(counts):
+        delay, bits = _sequences(outcomes, width, starts[part], length)
+        mine = first[kind[part]]
+        fits = counts[mine] == length
+        theirs = _sequences(outcomes, width, starts[mine[fits]], length)
+        same[part[~fits]] = False
+        same[part[fits]] = ((delay[fits] == theirs[0]).all(1)
+                            & (bits[fits] == theirs[1]).all(1))
+    firsts = rows[first]
     differ = np.flatnonzero(~same)
     if len(differ):
         kind[differ] = len(firsts) + np.arange(len(differ))
@@ -98,40 +108,21 @@ def _distinct_rows(outcomes: Matrix, width: int, rows: np.ndarray
     return kind, firsts
 
 
-def _hashes(outcomes: Matrix, width: int, starts: np.ndarray, counts: np.ndarray
-            ) -> np.ndarray:
-    """A 64-bit hash of each row's sequence of (δ, probability bits) and its length."""
-    entries = _entries(starts, counts)
-    delay = (outcomes.indices[entries] // width).astype(np.uint64)
-    place = (entries - np.repeat(starts, counts)).astype(np.uint64)
-    mixed = outcomes.data[entries].view(np.uint64) * np.uint64(0x9E3779B97F4A7C15)
-    mixed ^= (delay + np.uint64(1)) * np.uint64(0xC2B2AE3D27D4EB4F)
-    mixed ^= mixed >> np.uint64(29)
-    mixed *= (place + np.uint64(1)) * np.uint64(0x165667B19E3779F9) | np.uint64(1)
-    firsts = np.cumsum(counts) - counts
-    hashes = np.zeros(len(counts), np.uint64)
-    nonempty = counts > 0
-    hashes[nonempty] = np.add.reduceat(mixed, firsts[nonempty]) if len(mixed) else 0
-    hashes += counts.astype(np.uint64) * np.uint64(0x27D4EB2F165667C5)
-    return hashes
+_PRIME = np.uint64(0x100000001B3)
 
 
-def _same_entries(outcomes: Matrix, width: int, rows: np.ndarray, others: np.ndarray
-                  ) -> np.ndarray:
-    """Whether each row has the same sequence of (δ, probability) as the other given."""
-    indptr = outcomes.indptr
-    counts = indptr[rows + 1] - indptr[rows]
-    same = counts == indptr[others + 1] - indptr[others]
-    rows, others, counts = rows[same], others[same], counts[same]
-    mine = _entries(indptr[rows], counts)
-    theirs = _entries(indptr[others], counts)
-    # (the probabilities' bits, not their values: the sums must be the same to the last bit)
-    equal = outcomes.data[mine].view(np.uint64) == outcomes.data[theirs].view(np.uint64)
-    equal &= outcomes.indices[mine] // width == outcomes.indices[theirs] // width
-    firsts = np.cumsum(counts) - counts
-    whole = np.ones(len(rows), bool)
-    if len(equal):
-        nonempty = counts > 0
-        whole[nonempty] = np.logical_and.reduceat(equal, firsts[nonempty])
-    same[same] = whole
-    return same
+def _pieces(counts: np.ndarray):
+    """(rows, their length) for the rows of each length, ROW_CHUNK rows at a time."""
+    for length in np.unique(counts):
+        group = np.flatnonzero(counts == length)
+        for at in range(0, len(group), ROW_CHUNK):
+            yield group[at:at + ROW_CHUNK], int(length)
+
+
+def _sequences(outcomes: Matrix, width: int, starts: np.ndarray, length: int
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """The delays and the probabilities' bits (both as uint64) of rows of `length` entries
+    that start at `starts`, one row of the result per row."""
+    at = starts[:, None] + np.arange(length)
+    delay = (outcomes.indices[at] // width).astype(np.uint64)
+    return delay, outcomes.data[at].view(np.uint64)

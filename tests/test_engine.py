@@ -160,9 +160,7 @@ def test_duration_mass_is_the_earning_rows_times_the_steps_left(monkeypatch, col
     from uvcheck.engine import durations
     from uvcheck.engine.csr import SmallCsr
     if collide:
-        monkeypatch.setattr(durations, "_hashes",
-                            lambda outcomes, width, starts, counts: np.zeros(len(starts),
-                                                                             np.uint64))
+        monkeypatch.setattr(durations, "_PRIME", np.uint64(0))  # every hash 0
     mdp = duration_model()
     earning = np.flatnonzero(mdp.rewards["r"])
     mass = durations.DurationMass(mdp.outcomes, mdp.width, mdp.max_delay, earning)
@@ -179,3 +177,4 @@ def test_duration_mass_is_the_earning_rows_times_the_steps_left(monkeypatch, col
     assert len(mass.table[0]) == 4
     kind = mass.kind.tolist()
     assert kind[0] == kind[1] and len(set(kind[1:])) == 4
+
