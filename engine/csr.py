@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 Matrix: TypeAlias = "SmallCsr | sp.csr_matrix"
 
 __all__ = ["SMALL_WORK", "SmallCsr", "as_scipy", "first_rows", "from_arrays", "from_coo",
-           "is_small", "with_arrays"]
+           "is_small", "transposed_product", "with_arrays"]
 
 # A model's matrices are small when its outcome entries times its layers stay below this:
 # the numpy product costs about 10 ns more per entry than scipy's (measured at 3,000-300,000
@@ -151,8 +151,25 @@ def from_arrays(data, indices, indptr, shape: tuple[int, int], small: bool,
     the row of each entry, `rows`, where known), else scipy's."""
     if small:
         return SmallCsr(data, indices, indptr, shape, rows)
+    return _scipy_on("csr", data, indices, indptr, shape)
+
+
+def _scipy_on(kind: str, data, indices, indptr, shape: tuple[int, int]):
+    """scipy's CSR (or CSC) matrix on the given arrays, never a copy of them. scipy's
+    constructor copies an array that is a view of less than half of another (a row prefix,
+    as most layers' are: ring_20 at 50 s, 12 MB at the solve's peak and the time to copy
+    them in every such layer), so a matrix on arrays of one index type is made empty and
+    given them (its other attributes are scipy's own)."""
     import scipy.sparse as sp
-    return sp.csr_matrix((data, indices, indptr), shape=shape, copy=False)
+    make = sp.csr_matrix if kind == "csr" else sp.csc_matrix
+    data, indices, indptr = np.asarray(data), np.asarray(indices), np.asarray(indptr)
+    if indices.dtype != indptr.dtype or indptr.dtype.kind != "i" or data.dtype.byteorder == ">":
+        return make((data, indices, indptr), shape=shape, copy=False)  # (scipy unifies them)
+    matrix = make((data[:0], indices[:0], np.zeros(1, indptr.dtype)),
+                  shape=(0, shape[1]) if kind == "csr" else (shape[0], 0))
+    matrix.data, matrix.indices, matrix.indptr = data, indices, indptr
+    matrix._shape = (int(shape[0]), int(shape[1]))
+    return matrix
 
 
 def with_arrays(like: Matrix, data, indices, indptr, shape: tuple[int, int]) -> Matrix:
@@ -171,6 +188,16 @@ def first_rows(matrix: Matrix, rows: int) -> Matrix:
     end = matrix.indptr[rows]
     return with_arrays(matrix, matrix.data[:end], matrix.indices[:end],
                        matrix.indptr[:rows + 1], (rows, matrix.shape[1]))
+
+
+def transposed_product(matrix: Matrix, rows: int, x: np.ndarray) -> np.ndarray:
+    """`first_rows(matrix, rows).T @ x`, on the matrix's arrays (scipy's transpose would copy
+    a prefix's, see `_scipy_on`)."""
+    if isinstance(matrix, SmallCsr):
+        return matrix.first_rows(rows).T @ x
+    end = int(matrix.indptr[rows])
+    return _scipy_on("csc", matrix.data[:end], matrix.indices[:end], matrix.indptr[:rows + 1],
+                     (matrix.shape[1], rows)) @ x
 
 
 def is_small(matrix: Matrix) -> bool:

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .csr import first_rows, from_coo, is_small, with_arrays
+from .csr import from_coo, is_small, transposed_product, with_arrays
 from .prefix import LayerPrefixes
 from .timed import TimedMDP
 
@@ -178,13 +178,28 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         # 2x at 12M states; only the classes layer τ can reach take part.)
         n = int(prefixes[tau])
         weights[:n] = here[:n]
-        hit = np.flatnonzero(first_rows(successors, n).T @ weights[:n])
+        hit = np.flatnonzero(transposed_product(successors, n, weights[:n]))
         if mdp.horizon_steps - tau < mdp.max_delay:  # near the horizon: only what is in time
             hit = hit[delays[hit] <= mdp.horizon_steps - tau]
         at = where[hit]  # (δ, class) as a cell of the ring, shifted to layer τ
         at += tau % depth * width
         at[at >= ring.size] -= ring.size
         ring[at] = True
+
+
+def _row_reduce(ufunc: np.ufunc, values: np.ndarray, indptr: np.ndarray, dtype=None,
+                chunk: int = 1 << 18) -> np.ndarray:
+    """`ufunc.reduceat(values, indptr[:-1])` (rows of a CSR, none empty) in pieces of rows:
+    at once, reduceat copies the row pointer to a full-size intp array (ring_20 at 50 s:
+    10 MB at the count's peak)."""
+    rows = len(indptr) - 1
+    reduced = np.empty(rows, values.dtype if dtype is None else dtype)
+    for start in range(0, rows, chunk):
+        stop = min(start + chunk, rows)
+        low, high = int(indptr[start]), int(indptr[stop])
+        reduced[start:stop] = ufunc.reduceat(values[low:high],
+                                             (indptr[start:stop] - low).astype(np.intp))
+    return reduced
 
 
 class _FlatCounter:
@@ -202,8 +217,8 @@ class _FlatCounter:
         support = support.astype(np.float32 if exact_in_single else float)
         weights = np.empty(len(indices), support.dtype)
         ending = np.empty(len(indices), bool)
-        for start in range(0, len(indices), 1 << 20):  # (the targets of all entries at once
-            part = slice(start, start + (1 << 20))    # would be the count's largest array)
+        for start in range(0, len(indices), 1 << 16):  # (the targets of all entries at once
+            part = slice(start, start + (1 << 16))    # would be the count's largest array)
             targets = indices[part] - delays[part] * width
             np.take(support, targets, out=weights[part], mode="clip")  # (unbuffered)
             np.equal(targets, mdp.end_column, out=ending[part])
@@ -213,10 +228,9 @@ class _FlatCounter:
                                     (mdp.n_choices, mdp.max_delay + 1))
         delay_type = np.int16 if mdp.max_delay < 2**15 else delays.dtype
         if mdp.n_choices and (np.diff(indptr) > 0).all():  # (ufunc.at is slow)
-            firsts = indptr[:-1]
-            self.longest = np.maximum.reduceat(delays, firsts).astype(delay_type)
-            self.ends_now = np.logical_or.reduceat(ending, firsts)
-            weight_sums = np.add.reduceat(weights, firsts)  # (exact in its own type)
+            self.longest = _row_reduce(np.maximum, delays, indptr, delay_type)
+            self.ends_now = _row_reduce(np.logical_or, ending, indptr)
+            weight_sums = _row_reduce(np.add, weights, indptr)  # (exact in its own type)
         else:
             self.longest = np.zeros(mdp.n_choices, dtype=delay_type)
             entry_choice = np.repeat(np.arange(mdp.n_choices), np.diff(indptr))
@@ -241,8 +255,8 @@ class _FlatCounter:
             return int(self.config_far[here].sum())
         n, rows = int(self.prefix.configs[tau]), int(self.prefix.choices[tau])
         active = np.repeat(here[:n], self.config_choices[:n])
-        in_time = (first_rows(self.by_delay, rows).T @ active.astype(self.by_delay.data.dtype)
-                   )[:slack + 1].sum()
+        in_time = transposed_product(self.by_delay, rows,
+                                     active.astype(self.by_delay.data.dtype))[:slack + 1].sum()
         to_end = np.count_nonzero(active & ((self.longest[:rows] > slack)
                                             | self.ends_now[:rows]))
         return int(round(in_time)) + int(to_end)

@@ -178,3 +178,21 @@ def test_duration_mass_is_the_earning_rows_times_the_steps_left(monkeypatch, col
     kind = mass.kind.tolist()
     assert kind[0] == kind[1] and len(set(kind[1:])) == 4
 
+
+def test_a_row_prefix_of_a_scipy_matrix_shares_its_arrays():
+    """A prefix of rows (most layers') and its transposed product read the matrix's own
+    arrays, also where they hold less than half of its entries (scipy's constructor would
+    copy them), with scipy's products to the last bit."""
+    from uvcheck.engine.csr import first_rows, from_arrays, transposed_product
+    rng = np.random.default_rng(3)
+    dense = rng.random((40, 7)) * (rng.random((40, 7)) < 0.5)
+    full = sp.csr_matrix(dense)
+    matrix = from_arrays(full.data, full.indices, full.indptr, full.shape, small=False)
+    x, y = rng.random(7), rng.random(40)
+    for rows in (3, 10, 40):
+        prefix = first_rows(matrix, rows)
+        assert np.shares_memory(prefix.data, full.data)
+        assert np.shares_memory(prefix.indices, full.indices)
+        assert (prefix @ x).tobytes() == (full[:rows] @ x).tobytes()
+        assert (transposed_product(matrix, rows, y[:rows]).tobytes()
+                == (full[:rows].T @ y[:rows]).tobytes())
