@@ -31,6 +31,10 @@ SLIDING_BYTES = 128 * 2**20
 # either way, 29 MB of prefixes), slower below (uv_tiny at 10 min, 38 MB: 0.20 s sliding,
 # 0.28 s by prefixes).
 PREFIX_BYTES = 48 * 2**20
+# The entry codes are turned into offsets this many at a time: a take of all of them at once
+# copies the codes to a full-size intp array and buffers its output (ring_20 at 50 s: 26 MB
+# at the solve's peak), and in pieces that stay in cache it is about 2.5x faster.
+TAKE_CHUNK = 1 << 16
 
 
 def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | PrefixLayers":
@@ -219,7 +223,10 @@ class PrefixLayers:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         nnz = outcomes.nnz
         positions = self.positions[:nnz]
-        np.take(self._offsets(tau), self.code[:nnz], out=positions)
+        offsets = self._offsets(tau)
+        for start in range(0, nnz, TAKE_CHUNK):  # (one take would copy the codes to intp)
+            part = slice(start, min(start + TAKE_CHUNK, nnz))
+            np.take(offsets, self.code[part], out=positions[part], mode="clip")  # unbuffered
         positions += outcomes.indices
         moved = with_arrays(outcomes, outcomes.data, positions, outcomes.indptr,
                             (outcomes.shape[0], len(self.values)))
