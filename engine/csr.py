@@ -190,14 +190,17 @@ def first_rows(matrix: Matrix, rows: int) -> Matrix:
                        matrix.indptr[:rows + 1], (rows, matrix.shape[1]))
 
 
-def transposed_product(matrix: Matrix, rows: int, x: np.ndarray) -> np.ndarray:
-    """`first_rows(matrix, rows).T @ x`, on the matrix's arrays (scipy's transpose would copy
-    a prefix's, see `_scipy_on`)."""
+def transposed_product(matrix: Matrix, x: np.ndarray, start: int = 0) -> np.ndarray:
+    """`matrix[start:start + len(x)].T @ x`, on the matrix's arrays (scipy's transpose would
+    copy a part's, see `_scipy_on`)."""
+    stop = start + len(x)
     if isinstance(matrix, SmallCsr):
-        return matrix.first_rows(rows).T @ x
-    end = int(matrix.indptr[rows])
-    return _scipy_on("csc", matrix.data[:end], matrix.indices[:end], matrix.indptr[:rows + 1],
-                     (matrix.shape[1], rows)) @ x
+        part = matrix.first_rows(stop) if not start else matrix[np.arange(start, stop)]
+        return part.T @ x
+    low, high = int(matrix.indptr[start]), int(matrix.indptr[stop])
+    indptr = matrix.indptr[:stop + 1] if not start else matrix.indptr[start:stop + 1] - low
+    return _scipy_on("csc", matrix.data[low:high], matrix.indices[low:high], indptr,
+                     (matrix.shape[1], len(x))) @ x
 
 
 def is_small(matrix: Matrix) -> bool:

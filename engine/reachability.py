@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .csr import from_coo, is_small, transposed_product, with_arrays
+from .csr import from_arrays, from_coo, is_small, transposed_product, with_arrays
 from .prefix import LayerPrefixes
 from .timed import TimedMDP
 
@@ -91,7 +91,7 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     source = np.repeat(np.arange(c, dtype=index), np.diff(per_config.indptr))[in_time]
     delay, target = np.divmod(per_config.indices[in_time], width)
     del per_config, in_time
-    classes = classes.astype(index)
+    classes, chance_class = classes.astype(index), chance_class.astype(index)
     direct = target < c
     rows = [source[direct]]
     delays, ends = [delay[direct]], [classes[target[direct]]]
@@ -100,7 +100,7 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     whole[chance] = chance_class[target[chance] - c] >= 0
     rows.append(source[whole])  # a chance node that is one class: no expansion
     delays.append(delay[whole])
-    ends.append(chance_class[target[whole] - c].astype(index))
+    ends.append(chance_class[target[whole] - c])
     split = chance & ~whole
     del direct, chance, whole
     if split.any():
@@ -123,10 +123,13 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
     occurs = np.zeros(wide.shape[1], dtype=bool)  # keep only the (delay, class) pairs used
     occurs[wide.indices] = True
-    compact = np.cumsum(occurs) - 1
-    used = np.flatnonzero(occurs)
-    successors = with_arrays(wide, np.ones(wide.nnz), compact[wide.indices], wide.indptr,
-                             (n_classes, len(used)))
+    compact = np.cumsum(occurs, dtype=index)  # (in the index type: one per possible pair,
+    compact -= 1                              # Δmax+1 per class)
+    used = np.flatnonzero(occurs).astype(index)
+    del occurs
+    # (ones in 32-bit floats: the sweep only asks which sums are not zero)
+    successors = with_arrays(wide, np.ones(wide.nnz, np.float32), compact[wide.indices],
+                             wide.indptr, (n_classes, len(used)))
     return successors, used // n_classes, used % n_classes
 
 
@@ -159,11 +162,12 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
     # The layer's buffers, reused: fresh ones each layer cost page faults (measured: a third
     # of the count's time in system calls at 20 min on uv_tiny).
     here = np.empty(successors.shape[0], dtype=bool)
-    weights = np.empty(successors.shape[0])
+    weights = np.empty(successors.shape[0], successors.data.dtype)
     mask = np.empty(len(classes), dtype=bool)
     width = successors.shape[0]
     ring = future.reshape(-1)
-    where = delays * width + targets  # each (δ, class) pair's cell of the ring at τ = 0
+    where = delays.astype(np.int64) * width + targets  # each (δ, class) pair's cell of the
+    del targets                                        # ring at τ = 0
     if mdp.initial < mdp.n_configs:
         future[0, classes[mdp.initial]] = True
     else:
@@ -178,7 +182,7 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         # 2x at 12M states; only the classes layer τ can reach take part.)
         n = int(prefixes[tau])
         weights[:n] = here[:n]
-        hit = np.flatnonzero(transposed_product(successors, n, weights[:n]))
+        hit = np.flatnonzero(transposed_product(successors, weights[:n]))
         if mdp.horizon_steps - tau < mdp.max_delay:  # near the horizon: only what is in time
             hit = hit[delays[hit] <= mdp.horizon_steps - tau]
         at = where[hit]  # (δ, class) as a cell of the ring, shifted to layer τ
@@ -187,27 +191,25 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         ring[at] = True
 
 
-def _row_reduce(ufunc: np.ufunc, values: np.ndarray, indptr: np.ndarray, dtype=None,
-                chunk: int = 1 << 18) -> np.ndarray:
-    """`ufunc.reduceat(values, indptr[:-1])` (rows of a CSR, none empty) in pieces of rows:
-    at once, reduceat copies the row pointer to a full-size intp array (ring_20 at 50 s:
-    10 MB at the count's peak)."""
+def _row_pieces(indptr: np.ndarray, chunk: int = 1 << 16):
+    """The rows of a CSR in pieces: (their slice, their entries' slice, the first entry within
+    the piece of each non-empty one as intp, which are non-empty). In pieces, a reduceat
+    does not copy the whole row pointer to intp, nor are all the entries' delays and
+    targets made at once (ring_20 at 50 s: 10 and 17 MB at the count's peak)."""
     rows = len(indptr) - 1
-    reduced = np.empty(rows, values.dtype if dtype is None else dtype)
     for start in range(0, rows, chunk):
         stop = min(start + chunk, rows)
-        low, high = int(indptr[start]), int(indptr[stop])
-        reduced[start:stop] = ufunc.reduceat(values[low:high],
-                                             (indptr[start:stop] - low).astype(np.intp))
-    return reduced
+        low = int(indptr[start])
+        nonempty = indptr[start + 1:stop + 1] > indptr[start:stop]
+        firsts = (indptr[start:stop] - low)[nonempty].astype(np.intp)
+        yield slice(start, stop), slice(low, int(indptr[stop])), firsts, nonempty
 
 
 class _FlatCounter:
     """Transitions per choice of the flat MDP, as a function of the slack H - τ."""
 
     def __init__(self, mdp: TimedMDP):
-        indices, width = mdp.outcomes.indices, mdp.width
-        delays = indices // width
+        indices, indptr, width = mdp.outcomes.indices, mdp.outcomes.indptr, mdp.width
         support = np.ones(width)
         support[mdp.n_configs:mdp.end_column] = np.diff(mdp.chance.indptr)
         support[mdp.end_column] = 0  # counted with the overflow transition
@@ -215,37 +217,42 @@ class _FlatCounter:
         # which halves the largest array the count keeps.
         exact_in_single = len(indices) * float(support.max(initial=1)) < 2**24
         support = support.astype(np.float32 if exact_in_single else float)
-        weights = np.empty(len(indices), support.dtype)
-        ending = np.empty(len(indices), bool)
-        for start in range(0, len(indices), 1 << 16):  # (the targets of all entries at once
-            part = slice(start, start + (1 << 16))    # would be the count's largest array)
-            targets = indices[part] - delays[part] * width
-            np.take(support, targets, out=weights[part], mode="clip")  # (unbuffered)
-            np.equal(targets, mdp.end_column, out=ending[part])
-        del targets
-        indptr = mdp.outcomes.indptr
-        self.by_delay = with_arrays(mdp.outcomes, weights, delays, indptr,
-                                    (mdp.n_choices, mdp.max_delay + 1))
-        delay_type = np.int16 if mdp.max_delay < 2**15 else delays.dtype
-        if mdp.n_choices and (np.diff(indptr) > 0).all():  # (ufunc.at is slow)
-            self.longest = _row_reduce(np.maximum, delays, indptr, delay_type)
-            self.ends_now = _row_reduce(np.logical_or, ending, indptr)
-            weight_sums = _row_reduce(np.add, weights, indptr)  # (exact in its own type)
-        else:
-            self.longest = np.zeros(mdp.n_choices, dtype=delay_type)
-            entry_choice = np.repeat(np.arange(mdp.n_choices), np.diff(indptr))
-            np.maximum.at(self.longest, entry_choice, delays)
-            self.ends_now = np.zeros(mdp.n_choices, dtype=bool)
-            self.ends_now[entry_choice[ending]] = True
-            weight_sums = np.bincount(entry_choice, weights=weights,
-                                      minlength=mdp.n_choices).astype(weights.dtype)
-        del delays, ending, weights
+        n = mdp.n_choices
+        delay_type = np.int16 if mdp.max_delay < 2**15 else indices.dtype
+        self.longest = np.zeros(n, delay_type)
+        self.ends_now = np.zeros(n, bool)
+        weight_sums = np.zeros(n, support.dtype)
+        # Per choice, its entries in time by delay (`by_delay`, for the last Δmax layers): the
+        # entries to the end column weigh nothing, so they are left out (ring_20: half).
+        kept = np.zeros(n + 1, indptr.dtype)
+        for rows, entries, firsts, nonempty in _row_pieces(indptr):
+            if not len(firsts):
+                continue
+            delays, targets = np.divmod(indices[entries], width)
+            ending = targets == mdp.end_column
+            for total, values, reduce in ((self.longest, delays, np.maximum),
+                                          (self.ends_now, ending, np.logical_or),
+                                          (weight_sums, support[targets], np.add),
+                                          (kept[1:], ~ending, np.add)):
+                piece = total[rows]
+                piece[nonempty] = reduce.reduceat(values, firsts, dtype=total.dtype)
+        np.cumsum(kept, out=kept)
+        by_delays = np.empty(int(kept[-1]), indptr.dtype)
+        by_weights = np.empty(int(kept[-1]), support.dtype)
+        for rows, entries, _, _ in _row_pieces(indptr):
+            delays, targets = np.divmod(indices[entries], width)
+            in_time = targets != mdp.end_column
+            at = slice(int(kept[rows.start]), int(kept[rows.stop]))
+            by_delays[at] = delays[in_time]
+            by_weights[at] = support[targets[in_time]]
+        self.by_delay = from_arrays(by_weights, by_delays, kept,
+                                    (mdp.n_choices, mdp.max_delay + 1), is_small(mdp.outcomes))
         # Away from the horizon: every outcome in time; only stop-like choices reach the end.
         # (Sums of whole numbers, exact in any order: per configuration over its choices.)
         per_choice = weight_sums  # (in the weights' type: the same bound holds)
         per_choice += self.ends_now
-        self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int64)
-        self.config_choices = np.diff(mdp.choice_starts)
+        self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int32)
+        self.config_choices = np.diff(mdp.choice_starts).astype(np.int32)  # (sums: int64)
         self.prefix = LayerPrefixes(mdp)  # configurations reachable at τ lie in its prefix
         self.mdp = mdp
 
@@ -253,12 +260,16 @@ class _FlatCounter:
         slack = self.mdp.horizon_steps - tau
         if slack >= self.mdp.max_delay:  # (integer sums: no BLAS in the hot loop)
             return int(self.config_far[here].sum())
-        n, rows = int(self.prefix.configs[tau]), int(self.prefix.choices[tau])
-        active = np.repeat(here[:n], self.config_choices[:n])
-        in_time = transposed_product(self.by_delay, rows,
-                                     active.astype(self.by_delay.data.dtype))[:slack + 1].sum()
-        to_end = np.count_nonzero(active & ((self.longest[:rows] > slack)
-                                            | self.ends_now[:rows]))
+        n, starts = int(self.prefix.configs[tau]), self.mdp.choice_starts
+        in_time, to_end = 0.0, 0  # (whole numbers: exact in any order, in any pieces)
+        for start in range(0, n, 1 << 16):  # (all at once: the count's peak, 10 MB at ring_20)
+            stop = min(start + (1 << 16), n)
+            first, last = int(starts[start]), int(starts[stop])
+            active = np.repeat(here[start:stop], self.config_choices[start:stop])
+            in_time += float(transposed_product(
+                self.by_delay, active.astype(self.by_delay.data.dtype), first)[:slack + 1].sum())
+            to_end += np.count_nonzero(active & ((self.longest[first:last] > slack)
+                                                 | self.ends_now[first:last]))
         return int(round(in_time)) + int(to_end)
 
 

@@ -194,5 +194,7 @@ def test_a_row_prefix_of_a_scipy_matrix_shares_its_arrays():
         assert np.shares_memory(prefix.data, full.data)
         assert np.shares_memory(prefix.indices, full.indices)
         assert (prefix @ x).tobytes() == (full[:rows] @ x).tobytes()
-        assert (transposed_product(matrix, rows, y[:rows]).tobytes()
+        assert (transposed_product(matrix, y[:rows]).tobytes()
                 == (full[:rows].T @ y[:rows]).tobytes())
+        assert (transposed_product(matrix, y[rows // 2:rows], rows // 2).tobytes()
+                == (full[rows // 2:rows].T @ y[rows // 2:rows]).tobytes())

@@ -121,6 +121,7 @@ def build_reachable(layout: ReachableLayout, actions: ActionTable) -> TimedMDP:
     initial = _initial_column(layout)
     mdp = out.assemble(layout.horizon_steps, layout.n_configs, layout.n_chance,
                        layout.chance_matrix(), initial, layout.factors())
+    layout.forget_index()
     return dataclasses.replace(mdp, earliest=layout.earliest,
                                chance_earliest=layout.chance_earliest)
 

@@ -142,6 +142,12 @@ class ReachableLayout:
         order = np.argsort(both, kind="stable")
         return both[order], order
 
+    def forget_index(self) -> None:
+        """Drop the sorted keys of `column_of` (made again when next asked): the build is
+        their main user, and they take as much as the keys (ring_20 at 50 s: 5.7 MB through
+        the count and the solve)."""
+        self.__dict__.pop("_index", None)
+
     def column_of(self, keys: np.ndarray) -> np.ndarray:
         """The column of each key row (a configuration or a chance node), -1 where the key
         is not reachable within the horizon."""
