@@ -32,7 +32,7 @@ if TYPE_CHECKING:
 __all__ = ["DurationMass"]
 
 # Rows are read this many at a time (their entries' gathered copies stay small).
-ROW_CHUNK = 1 << 16
+ROW_CHUNK = 1 << 14
 
 
 class DurationMass:
@@ -57,11 +57,16 @@ class DurationMass:
         self.kind = kind.astype(np.int16 if len(firsts) < 2**15 else np.int64)
         self.finishing = self.table[max_delay][self.kind]
 
-    def finished(self, paid: int, steps_left: int) -> np.ndarray:
-        """For the first `paid` rows, the probability of finishing within `steps_left`."""
+    def finished(self, paid: int, steps_left: int, out: np.ndarray | None = None
+                 ) -> np.ndarray:
+        """For the first `paid` rows, the probability of finishing within `steps_left` (in
+        `out` if given, else a new array or a view of this object's, not to be written)."""
         if steps_left >= self.max_delay:
-            return self.finishing[:paid]
-        return self.table[steps_left][self.kind[:paid]]
+            if out is None:
+                return self.finishing[:paid]
+            out[:] = self.finishing[:paid]
+            return out
+        return np.take(self.table[steps_left], self.kind[:paid], out=out, mode="clip")
 
 
 def _entries(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:

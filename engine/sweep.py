@@ -215,11 +215,12 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     lower = 0 if query.bound is None else query.bound.lower
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
+    rewarded = None  # (choices that earn, what they earn, their duration mass, a buffer)
+    if query.kind is QueryKind.REWARD and query.reward is not None:  # (made before the
+        earning = np.flatnonzero(query.reward)                       # layers: below them)
+        rewarded = (earning, query.reward[earning], _masses(mdp, earning),
+                    np.empty(len(earning)))
     layers = value_layers(mdp, end_value)  # layers past H stay at the end value
-    rewarded = None  # (choices that earn, what they earn, their duration mass)
-    if query.kind is QueryKind.REWARD and query.reward is not None:
-        earning = np.flatnonzero(query.reward)
-        rewarded = (earning, query.reward[earning], _masses(mdp, earning))
     home = None  # the choices that end at home, where the target differs from the end's
     if query.home_choices is not None and query.home_value() != end_value:
         home = np.sort(np.asarray(query.home_choices, np.int64))
@@ -235,12 +236,15 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         q = layers.successor_values(prefix.outcomes(rows), tau)
         if rewarded is not None:
-            reward_rows, reward_values, mass = rewarded
+            reward_rows, reward_values, mass, earned = rewarded
             paid = int(np.searchsorted(reward_rows, rows))
-            q[reward_rows[:paid]] += reward_values[:paid] * mass.finished(paid, last - tau)
+            gained = mass.finished(paid, last - tau, out=earned[:paid])
+            gained *= reward_values[:paid]  # (in place: the peak is here)
+            q[reward_rows[:paid]] += gained
         if home is not None:
             q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
         best = decide(tau, q, n)
+        del q  # (else it lives on while the next layer's is made: two at the peak)
         if query.safe is not None:  # safe U target: a state outside both fails
             unsafe = (np.ones(n, bool) if query.safe.configs_at is None
                       else ~query.safe.configs_at(tau)[:n])
