@@ -14,7 +14,7 @@ from weakref import WeakKeyDictionary
 
 import numpy as np
 
-from .csr import Matrix, with_arrays
+from .csr import Matrix, from_arrays, is_small, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
@@ -35,6 +35,9 @@ PREFIX_BYTES = 48 * 2**20
 # copies the codes to a full-size intp array and buffers its output (ring_20 at 50 s: 26 MB
 # at the solve's peak), and in pieces that stay in cache it is about 2.5x faster.
 TAKE_CHUNK = 1 << 16
+# Large models' choice values are made this many rows at a time, so the entries' moved
+# columns are kept for one piece only (ring_20 at 50 s: 8.5 MB less at the solve's peak).
+PIECE_ROWS = 1 << 16
 
 
 def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | PrefixLayers":
@@ -160,7 +163,7 @@ class PrefixLayers:
         self.deltas = np.arange(self.depth)
         big = len(self.values) + (self.depth + 1) * self.width >= 2**31
         self.position_type = np.int64 if big else mdp.outcomes.indices.dtype
-        self.positions = np.empty(mdp.outcomes.nnz, self.position_type)
+        self.positions = np.empty(_most_entries(mdp.outcomes), self.position_type)
 
     @staticmethod
     def stored_bytes(sizes: np.ndarray, depth: int) -> int:
@@ -220,17 +223,42 @@ class PrefixLayers:
         return table.reshape(-1).astype(self.position_type)
 
     def successor_values(self, outcomes: Matrix, tau: int) -> np.ndarray:
-        """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
-        nnz = outcomes.nnz
-        positions = self.positions[:nnz]
-        offsets = self._offsets(tau)
-        for start in range(0, nnz, TAKE_CHUNK):  # (one take would copy the codes to intp)
-            part = slice(start, min(start + TAKE_CHUNK, nnz))
-            np.take(offsets, self.code[part], out=positions[part], mode="clip")  # unbuffered
-        positions += outcomes.indices
-        moved = with_arrays(outcomes, outcomes.data, positions, outcomes.indptr,
-                            (outcomes.shape[0], len(self.values)))
-        return moved @ self.values
+        """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax, PIECE_ROWS rows
+        at a time (scipy's matrices; a small one in one piece)."""
+        rows, indptr, offsets = outcomes.shape[0], outcomes.indptr, self._offsets(tau)
+        shape = (rows, len(self.values))
+        if is_small(outcomes) or rows <= PIECE_ROWS:
+            return self._moved(outcomes, offsets, 0, outcomes.nnz, indptr, shape) @ self.values
+        values = np.empty(rows)
+        for start in range(0, rows, PIECE_ROWS):
+            stop = min(start + PIECE_ROWS, rows)
+            low, high = int(indptr[start]), int(indptr[stop])
+            piece = self._moved(outcomes, offsets, low, high, indptr[start:stop + 1] - low,
+                                (stop - start, len(self.values)))
+            values[start:stop] = piece @ self.values
+        return values
+
+    def _moved(self, outcomes: Matrix, offsets: np.ndarray, low: int, high: int,
+               indptr: np.ndarray, shape: tuple[int, int]) -> Matrix:
+        """The entries low..high of `outcomes` with their columns moved to their values."""
+        positions = self.positions[:high - low]
+        for start in range(low, high, TAKE_CHUNK):  # (one take would copy the codes to intp)
+            part = slice(start, min(start + TAKE_CHUNK, high))
+            np.take(offsets, self.code[part], out=positions[part.start - low:part.stop - low],
+                    mode="clip")  # (unbuffered)
+        positions += outcomes.indices[low:high]
+        if indptr is outcomes.indptr:
+            return with_arrays(outcomes, outcomes.data, positions, indptr, shape)
+        return from_arrays(outcomes.data[low:high], positions, indptr, shape, small=False)
+
+
+def _most_entries(outcomes: Matrix) -> int:
+    """The most entries that `PrefixLayers.successor_values` moves at once: all of a small
+    matrix's, else the most of any PIECE_ROWS rows (or of a prefix of at most that many)."""
+    rows = outcomes.shape[0]
+    if is_small(outcomes) or rows <= PIECE_ROWS:
+        return outcomes.nnz
+    return int(np.diff(outcomes.indptr[np.r_[0:rows:PIECE_ROWS, rows]]).max())
 
 
 # The entry codes of the models swept so far, while they live: a model is often swept
