@@ -166,8 +166,9 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
     mask = np.empty(len(classes), dtype=bool)
     width = successors.shape[0]
     ring = future.reshape(-1)
-    where = delays.astype(np.int64) * width + targets  # each (δ, class) pair's cell of the
-    del targets                                        # ring at τ = 0
+    # Each (δ, class) pair's cell of the ring at τ = 0 (plus a layer's shift: below two rings).
+    where = delays.astype(np.int32 if 2 * ring.size < 2**31 else np.int64) * width + targets
+    del targets
     if mdp.initial < mdp.n_configs:
         future[0, classes[mdp.initial]] = True
     else:
@@ -218,20 +219,25 @@ class _FlatCounter:
         exact_in_single = len(indices) * float(support.max(initial=1)) < 2**24
         support = support.astype(np.float32 if exact_in_single else float)
         n = mdp.n_choices
-        delay_type = np.int16 if mdp.max_delay < 2**15 else indices.dtype
-        self.longest = np.zeros(n, delay_type)
-        self.ends_now = np.zeros(n, bool)
+        delay_type = (np.int8 if mdp.max_delay < 2**7 - 1 else np.int16
+                      if mdp.max_delay < 2**15 - 1 else indices.dtype)
+        # Per choice, the most steps it can take, or Δmax where it can end now (at the end
+        # column): near the horizon (slack < Δmax) its flat row has an end transition where
+        # this exceeds the slack (one small array for two).
+        self.late = np.zeros(n, delay_type)
+        ends_now = np.zeros(n, bool)
         weight_sums = np.zeros(n, support.dtype)
-        # Per choice, its entries in time by delay (`by_delay`, for the last Δmax layers): the
-        # entries to the end column weigh nothing, so they are left out (ring_20: half).
+        # Per configuration, its choices' entries in time by delay (`by_delay`, for the last
+        # Δmax layers): the entries to the end column weigh nothing, so they are left out
+        # (ring_20: half).
         kept = np.zeros(n + 1, indptr.dtype)
         for rows, entries, firsts, nonempty in _row_pieces(indptr):
             if not len(firsts):
                 continue
             delays, targets = np.divmod(indices[entries], width)
             ending = targets == mdp.end_column
-            for total, values, reduce in ((self.longest, delays, np.maximum),
-                                          (self.ends_now, ending, np.logical_or),
+            for total, values, reduce in ((self.late, delays, np.maximum),
+                                          (ends_now, ending, np.logical_or),
                                           (weight_sums, support[targets], np.add),
                                           (kept[1:], ~ending, np.add)):
                 piece = total[rows]
@@ -245,12 +251,16 @@ class _FlatCounter:
             at = slice(int(kept[rows.start]), int(kept[rows.stop]))
             by_delays[at] = delays[in_time]
             by_weights[at] = support[targets[in_time]]
-        self.by_delay = from_arrays(by_weights, by_delays, kept,
-                                    (mdp.n_choices, mdp.max_delay + 1), is_small(mdp.outcomes))
+        # (A configuration's choices are consecutive rows: one row of it for all of them.)
+        self.by_delay = from_arrays(by_weights, by_delays, kept[mdp.choice_starts],
+                                    (mdp.n_configs, mdp.max_delay + 1), is_small(mdp.outcomes))
+        del kept
         # Away from the horizon: every outcome in time; only stop-like choices reach the end.
         # (Sums of whole numbers, exact in any order: per configuration over its choices.)
         per_choice = weight_sums  # (in the weights' type: the same bound holds)
-        per_choice += self.ends_now
+        per_choice += ends_now
+        self.late[ends_now] = mdp.max_delay
+        del ends_now
         self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int32)
         self.config_choices = np.diff(mdp.choice_starts).astype(np.int32)  # (sums: int64)
         self.prefix = LayerPrefixes(mdp)  # configurations reachable at τ lie in its prefix
@@ -261,15 +271,14 @@ class _FlatCounter:
         if slack >= self.mdp.max_delay:  # (integer sums: no BLAS in the hot loop)
             return int(self.config_far[here].sum())
         n, starts = int(self.prefix.configs[tau]), self.mdp.choice_starts
-        in_time, to_end = 0.0, 0  # (whole numbers: exact in any order, in any pieces)
-        for start in range(0, n, 1 << 16):  # (all at once: the count's peak, 10 MB at ring_20)
+        in_time = transposed_product(self.by_delay, here[:n].astype(self.by_delay.data.dtype)
+                                     )[:slack + 1].sum()
+        to_end = 0
+        for start in range(0, n, 1 << 16):  # (all at once: the count's peak, 5 MB at ring_20)
             stop = min(start + (1 << 16), n)
             first, last = int(starts[start]), int(starts[stop])
             active = np.repeat(here[start:stop], self.config_choices[start:stop])
-            in_time += float(transposed_product(
-                self.by_delay, active.astype(self.by_delay.data.dtype), first)[:slack + 1].sum())
-            to_end += np.count_nonzero(active & ((self.longest[first:last] > slack)
-                                                 | self.ends_now[first:last]))
+            to_end += np.count_nonzero(active & (self.late[first:last] > slack))
         return int(round(in_time)) + int(to_end)
 
 
