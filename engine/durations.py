@@ -15,8 +15,12 @@ instead of 27 MB).
 >>> outcomes = from_coo(np.array([0.25, 0.75, 1.0, 0.25, 0.75]), np.array([0, 0, 1, 2, 2]),
 ...                     np.array([2, 5, 4, 3, 4]), (3, 6))
 >>> mass = DurationMass(outcomes, 2, 2, np.array([0, 1, 2]))
->>> mass.finished(3, 1).tolist(), mass.finished(3, 2).tolist(), len(mass.table[0])
+>>> mass.table[1][mass.kind].tolist(), mass.table[2][mass.kind].tolist(), len(mass.table[0])
 ([0.25, 0.0, 0.25], [1.0, 1.0, 1.0], 2)
+>>> gains = np.zeros(4)
+>>> mass.add_gains(gains, np.array([3, 1]), np.array([8.0, 2.0]), 1)  # the first two
+>>> gains.tolist()
+[0.0, 0.0, 0.0, 2.0]
 """
 from __future__ import annotations
 
@@ -33,13 +37,14 @@ __all__ = ["DurationMass"]
 
 # Rows are read this many at a time (their entries' gathered copies stay small).
 ROW_CHUNK = 1 << 14
+# Gains are added this many choices at a time.
+GAIN_PIECE = 1 << 16
 
 
 class DurationMass:
     """For the choices `rows` (sorted) of `outcomes` (columns δ·width + j, δ ≤ max_delay):
-    `finished(paid, s)`, the probability that each of the first `paid` finishes within s
-    steps, to the last bit as the product of their rows (delays as columns) with the 0/1
-    vector of δ ≤ s."""
+    the probability that each finishes within s steps, `table[s][kind]`, to the last bit as
+    the product of their rows (delays as columns) with the 0/1 vector of δ ≤ s."""
 
     def __init__(self, outcomes: Matrix, width: int, max_delay: int, rows: np.ndarray):
         self.max_delay = max_delay
@@ -55,18 +60,18 @@ class DurationMass:
         # table[s, k]: distribution k finishes within s steps (s = Δmax: every outcome).
         self.table = np.stack([own @ (steps <= s).astype(float) for s in steps])
         self.kind = kind.astype(np.int16 if len(firsts) < 2**15 else np.int64)
-        self.finishing = self.table[max_delay][self.kind]
 
-    def finished(self, paid: int, steps_left: int, out: np.ndarray | None = None
-                 ) -> np.ndarray:
-        """For the first `paid` rows, the probability of finishing within `steps_left` (in
-        `out` if given, else a new array or a view of this object's, not to be written)."""
-        if steps_left >= self.max_delay:
-            if out is None:
-                return self.finishing[:paid]
-            out[:] = self.finishing[:paid]
-            return out
-        return np.take(self.table[steps_left], self.kind[:paid], out=out, mode="clip")
+    def add_gains(self, values: np.ndarray, rows: np.ndarray, rewards: np.ndarray,
+                  steps_left: int) -> None:
+        """values[rows] += rewards × the probability that each of the first len(rows)
+        choices finishes within `steps_left`, in pieces of GAIN_PIECE choices (at once, the
+        gains and numpy's gathered copy of values[rows] are the solve's peak)."""
+        finished = self.table[min(steps_left, self.max_delay)]
+        for start in range(0, len(rows), GAIN_PIECE):
+            part = slice(start, min(start + GAIN_PIECE, len(rows)))
+            gained = finished[self.kind[part]]
+            gained *= rewards[part]
+            values[rows[part]] += gained
 
 
 def _entries(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:

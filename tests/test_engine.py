@@ -154,9 +154,10 @@ def duration_model():
 
 @pytest.mark.parametrize("collide", [False, True])
 def test_duration_mass_is_the_earning_rows_times_the_steps_left(monkeypatch, collide):
-    """The table of distinct distributions gives, to the last bit, the product of the
-    earning rows (delays as columns) with the 0/1 vector of δ ≤ s, as a copy of the rows
-    did; also when every row's hash collides (each is checked against its group's first)."""
+    """The table of distinct distributions gives, to the last bit, the gains a copy of the
+    earning rows gave (their product, delays as columns, with the 0/1 vector of δ ≤ s, times
+    the rewards); also when every row's hash collides (each is checked against its group's
+    first)."""
     from uvcheck.engine import durations
     from uvcheck.engine.csr import SmallCsr
     if collide:
@@ -167,11 +168,15 @@ def test_duration_mass_is_the_earning_rows_times_the_steps_left(monkeypatch, col
     sub = mdp.outcomes[earning]
     rows = SmallCsr(sub.data, sub.indices // mdp.width, sub.indptr,
                     (len(earning), mdp.max_delay + 1))
+    rewards = mdp.rewards["r"][earning]
     for paid in (1, 3, len(earning)):
         for steps_left in range(mdp.max_delay + 3):
             alive = (np.arange(mdp.max_delay + 1) <= steps_left).astype(float)
-            expected = (rows @ alive)[:paid]
-            assert mass.finished(paid, steps_left).tobytes() == expected.tobytes()
+            expected = np.full(mdp.n_choices, 0.5)  # as the sweep added them
+            expected[earning[:paid]] += rewards[:paid] * (rows @ alive)[:paid]
+            gains = np.full(mdp.n_choices, 0.5)
+            mass.add_gains(gains, earning[:paid], rewards[:paid], steps_left)
+            assert gains.tobytes() == expected.tobytes()
     # five earning choices, four distributions: the 1-2-4 step choices of the first two
     # configurations share one (their targets differ), the third's comes in another order
     assert len(mass.table[0]) == 4
