@@ -159,7 +159,7 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     del outcomes_per_row
     indices = np.empty(nnz, column_type)
     data = np.empty(nnz)
-    choice_actions = np.zeros(n_choices, dtype=np.int32)
+    choice_actions = np.zeros(n_choices, np.int16 if len(action_names) < 2**15 else np.int32)
     choice_rewards = {name: np.zeros(n_choices) for name in reward_names}
     at = 0
     while blocks:

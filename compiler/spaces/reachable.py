@@ -311,7 +311,7 @@ class Explorer:
         keys = np.concatenate([k for _, k in self.rounds]) if self.rounds else \
             np.zeros((0, self.codec.n_words), np.uint64)
         earliest = np.repeat([t for t, _ in self.rounds], [len(k) for _, k in self.rounds]
-                             ).astype(np.int64)
+                             ).astype(np.int32)  # (steps: far below 2**31)
         _, code, _ = self.codec.header(keys)
         drawn = self.dists.observed & (code == self.chance)
         return ReachableLayout(self.mission, self.variant, self.horizon, self.dists, self.codec,
