@@ -123,8 +123,8 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
     occurs = np.zeros(wide.shape[1], dtype=bool)  # keep only the (delay, class) pairs used
     occurs[wide.indices] = True
-    compact = np.cumsum(occurs, dtype=index)  # (in the index type: one per possible pair,
-    compact -= 1                              # Δmax+1 per class)
+    compact: np.ndarray = np.cumsum(occurs, dtype=index)  # (in the index type: one per
+    np.subtract(compact, 1, out=compact)                   # possible pair, Δmax+1 a class)
     used = np.flatnonzero(occurs).astype(index)
     del occurs
     # (ones in 32-bit floats: the sweep only asks which sums are not zero)
@@ -278,8 +278,8 @@ class _FlatCounter:
             stop = min(start + (1 << 16), n)
             first, last = int(starts[start]), int(starts[stop])
             active = np.repeat(here[start:stop], self.config_choices[start:stop])
-            to_end += np.count_nonzero(active & (self.late[first:last] > slack))
-        return int(round(in_time)) + int(to_end)
+            to_end += int(np.count_nonzero(active & (self.late[first:last] > slack)))
+        return int(round(in_time)) + to_end
 
 
 def model_size(mdp: TimedMDP, progress: Callable[[int], None] | None = None) -> ModelSize:
