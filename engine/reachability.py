@@ -242,6 +242,15 @@ class _FlatCounter:
                                           (kept[1:], ~ending, np.add)):
                 piece = total[rows]
                 piece[nonempty] = reduce.reduceat(values, firsts, dtype=total.dtype)
+        # Away from the horizon: every outcome in time; only stop-like choices reach the end.
+        # (Sums of whole numbers, exact in any order: per configuration over its choices;
+        # made before the delays by configuration, so the per-choice sums are gone by then.)
+        per_choice = weight_sums  # (in the weights' type: the same bound holds)
+        per_choice += ends_now
+        self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int32)
+        del per_choice, weight_sums
+        self.late[ends_now] = mdp.max_delay
+        del ends_now
         np.cumsum(kept, out=kept)
         by_delays = np.empty(int(kept[-1]), indptr.dtype)
         by_weights = np.empty(int(kept[-1]), support.dtype)
@@ -255,13 +264,6 @@ class _FlatCounter:
         self.by_delay = from_arrays(by_weights, by_delays, kept[mdp.choice_starts],
                                     (mdp.n_configs, mdp.max_delay + 1), is_small(mdp.outcomes))
         del kept
-        # Away from the horizon: every outcome in time; only stop-like choices reach the end.
-        # (Sums of whole numbers, exact in any order: per configuration over its choices.)
-        per_choice = weight_sums  # (in the weights' type: the same bound holds)
-        per_choice += ends_now
-        self.late[ends_now] = mdp.max_delay
-        del ends_now
-        self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int32)
         self.config_choices = np.diff(mdp.choice_starts).astype(np.int32)  # (sums: int64)
         self.prefix = LayerPrefixes(mdp)  # configurations reachable at τ lie in its prefix
         self.mdp = mdp
