@@ -18,7 +18,7 @@ instead of 27 MB).
 >>> mass.table[1][mass.kind].tolist(), mass.table[2][mass.kind].tolist(), len(mass.table[0])
 ([0.25, 0.0, 0.25], [1.0, 1.0, 1.0], 2)
 >>> gains = np.zeros(4)
->>> mass.add_gains(gains, np.array([3, 1]), np.array([8.0, 2.0]), 1)  # the first two
+>>> mass.add_gains(gains, np.array([3, 1]), np.array([0, 2.0, 0, 8.0]), 1)  # the first two
 >>> gains.tolist()
 [0.0, 0.0, 0.0, 2.0]
 """
@@ -63,14 +63,15 @@ class DurationMass:
 
     def add_gains(self, values: np.ndarray, rows: np.ndarray, rewards: np.ndarray,
                   steps_left: int) -> None:
-        """values[rows] += rewards × the probability that each of the first len(rows)
+        """values[rows] += rewards[rows] × the probability that each of the first len(rows)
         choices finishes within `steps_left`, in pieces of GAIN_PIECE choices (at once, the
-        gains and numpy's gathered copy of values[rows] are the solve's peak)."""
+        gains, the rows' rewards and numpy's gathered copy of values[rows] are the solve's
+        peak)."""
         finished = self.table[min(steps_left, self.max_delay)]
         for start in range(0, len(rows), GAIN_PIECE):
             part = slice(start, min(start + GAIN_PIECE, len(rows)))
             gained = finished[self.kind[part]]
-            gained *= rewards[part]
+            gained *= rewards[rows[part]]
             values[rows[part]] += gained
 
 
