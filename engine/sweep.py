@@ -215,11 +215,11 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     lower = 0 if query.bound is None else query.bound.lower
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
-    rewarded = None  # (choices that earn, their duration mass)
+    rewarded = None  # (choices that earn, what each choice earns, their duration mass)
     if query.kind is QueryKind.REWARD and query.reward is not None:  # (made before the
         earning = np.flatnonzero(query.reward).astype(               # layers: below them)
             np.int32 if mdp.n_choices < 2**31 else np.int64)
-        rewarded = (earning, _masses(mdp, earning))
+        rewarded = (earning, query.reward, _masses(mdp, earning))
     layers = value_layers(mdp, end_value)  # layers past H stay at the end value
     home = None  # the choices that end at home, where the target differs from the end's
     if query.home_choices is not None and query.home_value() != end_value:
@@ -236,9 +236,9 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         q = layers.successor_values(prefix.outcomes(rows), tau)
         if rewarded is not None:
-            reward_rows, mass = rewarded
+            reward_rows, reward, mass = rewarded
             paid = int(np.searchsorted(reward_rows, rows))
-            mass.add_gains(q, reward_rows[:paid], query.reward, last - tau)
+            mass.add_gains(q, reward_rows[:paid], reward, last - tau)
         if home is not None:
             q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
         best = decide(tau, q, n)
