@@ -142,6 +142,12 @@ class ReachableLayout:
         order = np.argsort(both, kind="stable")
         return both[order], order
 
+    def forget_index(self) -> None:
+        """Drop the sorted keys of `column_of` (made again when next asked): the build is
+        their main user, and they take as much as the keys (ring_20 at 50 s: 5.7 MB through
+        the count and the solve)."""
+        self.__dict__.pop("_index", None)
+
     def column_of(self, keys: np.ndarray) -> np.ndarray:
         """The column of each key row (a configuration or a chance node), -1 where the key
         is not reachable within the horizon."""
@@ -305,7 +311,7 @@ class Explorer:
         keys = np.concatenate([k for _, k in self.rounds]) if self.rounds else \
             np.zeros((0, self.codec.n_words), np.uint64)
         earliest = np.repeat([t for t, _ in self.rounds], [len(k) for _, k in self.rounds]
-                             ).astype(np.int64)
+                             ).astype(np.int32)  # (steps: far below 2**31)
         _, code, _ = self.codec.header(keys)
         drawn = self.dists.observed & (code == self.chance)
         return ReachableLayout(self.mission, self.variant, self.horizon, self.dists, self.codec,

@@ -1,0 +1,139 @@
+"""How likely the choices that earn a reward are to finish within the steps left
+(`engine.sweep`: a reward counts only if its choice ends by the bound).
+
+A choice's chance of finishing within s steps is the sum of its outcomes' probabilities
+with δ ≤ s, in entry order: the product of its row, the delays as columns, with a 0/1
+vector over δ. The earning choices of a model share a few duration distributions (the
+sequence of (δ, probability) of their entries: six among 274,842 choices on ring_20), so
+`DurationMass` keeps one table of those sums per distribution and step count and each
+choice's distribution, instead of a copy of the choices' rows (ring_20 at 50 s: 1.5 MB
+instead of 27 MB).
+
+>>> import numpy as np
+>>> from .csr import from_coo
+>>> # choices 0 and 2 take 1 or 2 steps (1/4, 3/4), choice 1 two steps; width 2
+>>> outcomes = from_coo(np.array([0.25, 0.75, 1.0, 0.25, 0.75]), np.array([0, 0, 1, 2, 2]),
+...                     np.array([2, 5, 4, 3, 4]), (3, 6))
+>>> mass = DurationMass(outcomes, 2, 2, np.array([0, 1, 2]))
+>>> mass.table[1][mass.kind].tolist(), mass.table[2][mass.kind].tolist(), len(mass.table[0])
+([0.25, 0.0, 0.25], [1.0, 1.0, 1.0], 2)
+>>> gains = np.zeros(4)
+>>> mass.add_gains(gains, np.array([3, 1]), np.array([0, 2.0, 0, 8.0]), 1)  # the first two
+>>> gains.tolist()
+[0.0, 0.0, 0.0, 2.0]
+"""
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from .csr import SmallCsr
+
+if TYPE_CHECKING:
+    from .csr import Matrix
+
+__all__ = ["DurationMass"]
+
+# Rows are read this many at a time (their entries' gathered copies stay small).
+ROW_CHUNK = 1 << 14
+# Gains are added this many choices at a time.
+GAIN_PIECE = 1 << 16
+
+
+class DurationMass:
+    """For the choices `rows` (sorted) of `outcomes` (columns δ·width + j, δ ≤ max_delay):
+    the probability that each finishes within s steps, `table[s][kind]`, to the last bit as
+    the product of their rows (delays as columns) with the 0/1 vector of δ ≤ s."""
+
+    def __init__(self, outcomes: Matrix, width: int, max_delay: int, rows: np.ndarray):
+        self.max_delay = max_delay
+        kind, firsts = _distinct_rows(outcomes, width, np.asarray(rows, np.int64))
+        # The distributions' own rows (a few), summed as the choices' rows would be.
+        starts, ends = outcomes.indptr[firsts], outcomes.indptr[firsts + 1]
+        entries = _entries(starts, ends - starts)
+        indptr = np.zeros(len(firsts) + 1, np.int64)
+        np.cumsum(ends - starts, out=indptr[1:])
+        own = SmallCsr(outcomes.data[entries], outcomes.indices[entries] // width, indptr,
+                       (len(firsts), max_delay + 1))
+        steps = np.arange(max_delay + 1)
+        # table[s, k]: distribution k finishes within s steps (s = Δmax: every outcome).
+        self.table = np.stack([own @ (steps <= s).astype(float) for s in steps])
+        self.kind = kind.astype(np.int16 if len(firsts) < 2**15 else np.int64)
+
+    def add_gains(self, values: np.ndarray, rows: np.ndarray, rewards: np.ndarray,
+                  steps_left: int) -> None:
+        """values[rows] += rewards[rows] × the probability that each of the first len(rows)
+        choices finishes within `steps_left`, in pieces of GAIN_PIECE choices (at once, the
+        gains, the rows' rewards and numpy's gathered copy of values[rows] are the solve's
+        peak)."""
+        finished = self.table[min(steps_left, self.max_delay)]
+        for start in range(0, len(rows), GAIN_PIECE):
+            part = slice(start, min(start + GAIN_PIECE, len(rows)))
+            gained = finished[self.kind[part]]
+            gained *= rewards[rows[part]]
+            values[rows[part]] += gained
+
+
+def _entries(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """The entry positions of rows that start at `starts` with `counts` entries, in order."""
+    total = int(counts.sum())
+    firsts = np.cumsum(counts) - counts
+    return np.repeat(starts - firsts, counts) + np.arange(total)
+
+
+def _distinct_rows(outcomes: Matrix, width: int, rows: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """(each row's distribution, each distribution's first row): rows with the same entry
+    sequence of (δ, probability) share one. Rows are grouped by a hash of that sequence,
+    then checked entry by entry against their group's first row: a row that differs (two
+    sequences of one hash) gets a distribution of its own, so the grouping is exact."""
+    starts = outcomes.indptr[rows].astype(np.int64)
+    counts = outcomes.indptr[rows + 1] - starts
+    hashes = np.empty(len(rows), np.uint64)
+    for part, length in _pieces(counts):
+        delay, bits = _sequences(outcomes, width, starts[part], length)
+        mixed = np.full(len(part), length, np.uint64)
+        for j in range(length):  # (FNV-1a over the entries' delays and probability bits)
+            mixed ^= delay[:, j]
+            mixed *= _PRIME
+            mixed ^= bits[:, j]
+            mixed *= _PRIME
+        hashes[part] = mixed
+    _, first, kind = np.unique(hashes, return_index=True, return_inverse=True)
+    del hashes
+    same = np.empty(len(rows), bool)
+    for part, length in _pieces(counts):
+        delay, bits = _sequences(outcomes, width, starts[part], length)
+        mine = first[kind[part]]
+        fits = counts[mine] == length
+        theirs = _sequences(outcomes, width, starts[mine[fits]], length)
+        same[part[~fits]] = False
+        same[part[fits]] = ((delay[fits] == theirs[0]).all(1)
+                            & (bits[fits] == theirs[1]).all(1))
+    firsts = rows[first]
+    differ = np.flatnonzero(~same)
+    if len(differ):
+        kind[differ] = len(firsts) + np.arange(len(differ))
+        firsts = np.concatenate([firsts, rows[differ]])
+    return kind, firsts
+
+
+_PRIME = np.uint64(0x100000001B3)
+
+
+def _pieces(counts: np.ndarray):
+    """(rows, their length) for the rows of each length, ROW_CHUNK rows at a time."""
+    for length in np.unique(counts):
+        group = np.flatnonzero(counts == length)
+        for at in range(0, len(group), ROW_CHUNK):
+            yield group[at:at + ROW_CHUNK], int(length)
+
+
+def _sequences(outcomes: Matrix, width: int, starts: np.ndarray, length: int
+               ) -> tuple[np.ndarray, np.ndarray]:
+    """The delays and the probabilities' bits (both as uint64) of rows of `length` entries
+    that start at `starts`, one row of the result per row."""
+    at = starts[:, None] + np.arange(length)
+    delay = (outcomes.indices[at] // width).astype(np.uint64)
+    return delay, outcomes.data[at].view(np.uint64)
