@@ -134,10 +134,12 @@ class _Decision:
     """Each configuration's optimal value and first optimal choice, from its choices' values.
 
     Where no configuration has many more choices than the average, the values are laid out
-    in a table of configurations × their choices (the rest of a row at the worst value), and
-    one pass along the rows finds both (about twice as fast as reducing the segments twice,
-    for the best value and then for the first choice attaining it); else by segments. Either
-    way the values and choices are the same, to the last bit.
+    in a table of choice positions × configurations (a configuration's slots past its
+    choices at the worst value), and a few passes along its rows find both: the best value
+    of each column, then the first row that attains it, by whole-row comparisons (no pass
+    per configuration, no branch per value); else by segments. Either way the values and
+    choices are the same, to the last bit (a value is read at its choice; where a value is
+    NaN, the first NaN is chosen, as an argmax chooses).
     """
 
     def __init__(self, mdp: TimedMDP, direction: Direction, tabled: bool | None = None):
@@ -147,32 +149,62 @@ class _Decision:
         width = int(np.diff(mdp.choice_starts).max())
         choice_config = mdp.choice_config()
         local_index = np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]
+        self.local_type = np.int8 if width < 127 else np.int32
         self.table: np.ndarray | None = None
         if tabled is None:
             tabled = mdp.n_configs * width <= 2 * mdp.n_choices
         if tabled:
-            self.table = np.empty((mdp.n_configs, width))
-            slot = choice_config * width + local_index
+            # `decide` writes every choice's slot of the configurations it decides, so the
+            # slots past their choices stay at the worst value from here on.
+            self.table = np.full((width, mdp.n_configs), -np.inf if self.maximise else np.inf)
+            slot = local_index * mdp.n_configs + choice_config
             self.slot = slot.astype(np.int32 if mdp.n_configs * width < 2**31 else np.int64)
+            self.configs = np.arange(mdp.n_configs)
+            self.found = np.empty(mdp.n_configs, bool)  # scratch of `_first_attaining`
+            self.missed = np.empty(mdp.n_configs, bool)
         else:
             self.choice_config = choice_config
-            self.local_index = local_index.astype(np.int8 if width < 127 else np.int32)
+            self.local_index = local_index.astype(self.local_type)
 
     def decide(self, q: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The optimal values of the first n configurations and their first optimal
-        (local) choices, from `q`, the values of their choices."""
+        (local) choices, from `q`, the values of all their choices."""
         if self.table is not None:
-            table = self.table[:n]
-            table.fill(-np.inf if self.maximise else np.inf)
-            table.reshape(-1)[self.slot[:len(q)]] = q
-            chosen = table.argmax(1) if self.maximise else table.argmin(1)
-            return table[np.arange(n), chosen], chosen
+            self.table.reshape(-1)[self.slot[:len(q)]] = q
+            table = self.table[:, :n]
+            best = table[0].copy()
+            extreme = np.maximum if self.maximise else np.minimum
+            for row in table[1:]:
+                extreme(best, row, out=best)
+            if np.isnan(best).any():
+                chosen = table.argmax(0) if self.maximise else table.argmin(0)
+            else:
+                chosen = self._first_attaining(table, best)
+            at = chosen.astype(np.intp)
+            at *= self.table.shape[1]
+            at += self.configs[:n]
+            return self.table.reshape(-1)[at], chosen
         starts = self.starts[:n]
         best = (np.maximum if self.maximise else np.minimum).reduceat(q, starts)
         rows = len(q)
         hits = np.where(q == best[self.choice_config[:rows]], self.local_index[:rows],
                         np.iinfo(self.local_index.dtype).max)
         return best, np.minimum.reduceat(hits, starts)
+
+    def _first_attaining(self, table: np.ndarray, best: np.ndarray) -> np.ndarray:
+        """Per column of `table`, the first row equal to `best` (one exists): the count of
+        rows before it, each row adding one where none so far was equal."""
+        n = len(best)
+        chosen = np.zeros(n, self.local_type)
+        found, missed = self.found[:n], self.missed[:n]
+        np.equal(table[0], best, out=found)
+        for position in range(1, len(table)):
+            np.logical_not(found, out=missed)
+            np.add(chosen, missed, out=chosen, casting="unsafe")
+            if position < len(table) - 1:
+                np.equal(table[position], best, out=missed)
+                found |= missed
+        return chosen
 
 
 def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,

@@ -46,6 +46,36 @@ def test_the_table_decides_as_the_segments(two_shelves, direction):
         assert (chosen == expected_chosen).all()
 
 
+def _argmax_reference(mdp, q, n, maximise):
+    """Each configuration's choices in a row padded with the worst value: the first
+    optimal choice as numpy's argmax finds it (the first NaN, if any), and its value."""
+    counts = np.diff(mdp.choice_starts[:n + 1])
+    table = np.full((n, int(counts.max())), -np.inf if maximise else np.inf)
+    configs = np.repeat(np.arange(n), counts)
+    table[configs, np.arange(len(q)) - mdp.choice_starts[configs]] = q
+    chosen = table.argmax(1) if maximise else table.argmin(1)
+    return table[np.arange(n), chosen], chosen
+
+
+@pytest.mark.parametrize("direction", [Direction.MAX, Direction.MIN])
+def test_the_table_decides_nan_and_signed_zeros_as_an_argmax(two_shelves, direction):
+    """A NaN (where infinities of both signs meet) is chosen where it comes first, as an
+    argmax chooses; between 0.0 and -0.0 the first is chosen, with its sign."""
+    mdp = two_shelves[0]
+    decision = _Decision(mdp, direction)
+    rng = np.random.default_rng(5)
+    for n in (mdp.n_configs, mdp.n_configs // 3):
+        q = rng.choice([0.0, -0.0, 1.0, -1.0], int(mdp.choice_starts[n]))
+        for nan in (False, True):
+            if nan:
+                q[::7] = np.nan
+            best, chosen = decision.decide(q, n)
+            expected_best, expected_chosen = _argmax_reference(
+                mdp, q, n, direction is Direction.MAX)
+            assert best.tobytes() == expected_best.tobytes()
+            assert (chosen == expected_chosen).all()
+
+
 def test_shared_sweeps_change_no_value_or_choice(two_shelves):
     mdp, objectives, home = two_shelves
     query = multi._query(objectives, (0.3, 0.7), home)
