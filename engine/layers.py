@@ -4,12 +4,14 @@ Layer τ depends only on layers τ+1..τ+Δmax, so only Δmax+1 layers of values
 once: a sliding window of up to 2(Δmax+1) rows, or on large models a ring of Δmax+1 rows,
 keeps memory at O(Δmax · width) instead of O(H · width); where the model knows its earliest
 arrivals, large models keep only each layer's prefix (`PrefixLayers`). All offer `layer(τ)`
-(the row to write layer τ's values into) and `successor_values(outcomes, τ)` (a prefix of
-the model's outcomes times layers τ..τ+Δmax).
+(the row to write layer τ's values into), `successor_values(outcomes, τ)` (a prefix of
+the model's outcomes times layers τ..τ+Δmax) and `reset(fill)` (as made anew, for the next
+sweep of the same model: no new buffers to allocate and fault in).
 """
 from __future__ import annotations
 
 from collections import deque
+from typing import TypeAlias
 from weakref import WeakKeyDictionary
 
 import numpy as np
@@ -18,7 +20,7 @@ from .csr import Matrix, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
-           "value_layers"]
+           "ValueLayers", "value_layers"]
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
@@ -33,7 +35,10 @@ SLIDING_BYTES = 128 * 2**20
 PREFIX_BYTES = 48 * 2**20
 
 
-def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | PrefixLayers":
+ValueLayers: TypeAlias = "SlidingLayers | LayerRing | PrefixLayers"
+
+
+def value_layers(mdp: TimedMDP, fill: float) -> ValueLayers:
     """The value layers of a sweep, all at `fill` (the value past the horizon)."""
     sliding = SlidingLayers.rows_for(mdp) * mdp.width * 8
     known = mdp.earliest is not None and mdp.chance_earliest is not None
@@ -44,14 +49,28 @@ def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | Pre
 
 class SlidingLayers:
     """Value rows for absolute layers; keeps the newest `depth` layers while sweeping down
-    in a window of up to twice that, slid down (copied) when it runs out."""
+    in a window of up to twice that, slid down (copied) when it runs out.
+
+    Where the model knows its earliest arrivals, a slide copies only each layer's prefix
+    (`engine.prefix`: the configurations and chance nodes with e ≤ τ, and the end column),
+    all that the sweep reads of it; the rest of a row holds no meaningful value."""
 
     def __init__(self, mdp: TimedMDP, fill: float):
         self.depth = mdp.max_delay + 1
         self.total = mdp.horizon_steps + self.depth  # layers 0 .. H + Δmax
         self.size = self.rows_for(mdp)
+        self.rows = np.empty((self.size, mdp.width))
+        self.horizon, self.n_configs, self.end = mdp.horizon_steps, mdp.n_configs, mdp.end_column
+        self.prefixes: tuple[np.ndarray, np.ndarray] | None = None  # (configs, chance) by τ
+        if mdp.earliest is not None and mdp.chance_earliest is not None:
+            taus = np.arange(self.horizon + 1)
+            self.prefixes = (np.searchsorted(mdp.earliest, taus, side="right"),
+                             np.searchsorted(mdp.chance_earliest, taus, side="right"))
+        self.reset(fill)
+
+    def reset(self, fill: float) -> None:
         self.base = self.total - self.size
-        self.rows = np.full((self.size, mdp.width), fill)
+        self.rows.fill(fill)
 
     @staticmethod
     def rows_for(mdp: TimedMDP) -> int:
@@ -74,7 +93,21 @@ class SlidingLayers:
         keep = self.depth - 1  # layers τ+1 .. τ+Δmax stay alive
         new_base = max(0, tau + self.depth - self.size)
         offset = self.base - new_base
-        self.rows[offset:offset + keep] = self.rows[:keep]  # disjoint: no temporary copy
+        if self.prefixes is None:
+            self.rows[offset:offset + keep] = self.rows[:keep]
+        else:  # each layer's prefix, the last first (rows may overlap: moved up, as memmove)
+            configs, chance = self.prefixes
+            for row in range(keep - 1, -1, -1):
+                layer = self.base + row
+                source, target = self.rows[row], self.rows[offset + row]
+                if layer > self.horizon:
+                    target[:] = source
+                    continue
+                nc, na = int(configs[layer]), int(chance[layer])
+                target[:nc] = source[:nc]
+                target[self.n_configs:self.n_configs + na] = source[self.n_configs:
+                                                                    self.n_configs + na]
+                target[self.end] = source[self.end]
         self.base = new_base
 
 
@@ -97,6 +130,9 @@ class LayerRing:
         fits = 2 * span < np.iinfo(mdp.outcomes.indices.dtype).max
         self.rotated = np.empty(mdp.outcomes.nnz, mdp.outcomes.indices.dtype if fits
                                 else np.int64)
+
+    def reset(self, fill: float) -> None:
+        self.rows.fill(fill)
 
     def layer(self, tau: int) -> np.ndarray:
         return self.rows[tau % self.depth]
@@ -146,17 +182,23 @@ class PrefixLayers:
         sizes = self.configs + self.chance + 1
         self.capacity = self.stored_bytes(sizes, self.depth) // 8
         self.values = np.empty(2 * self.width + self.capacity)
-        self.values[self.width:2 * self.width] = fill  # past the horizon
         self.scratch = self.values[:self.width]
-        self.scratch[:] = fill
         self.offset = np.zeros(self.horizon + 1, np.int64)  # of each stored layer in `values`
         self.live: deque[tuple[int, int, int]] = deque()  # (τ, start, end), oldest first
         self.current: int | None = None
+        self.reset(fill)
         self.code = _entry_codes(mdp)
         self.deltas = np.arange(self.depth)
         big = len(self.values) + (self.depth + 1) * self.width >= 2**31
         self.position_type = np.int64 if big else mdp.outcomes.indices.dtype
         self.positions = np.empty(mdp.outcomes.nnz, self.position_type)
+
+    def reset(self, fill: float) -> None:
+        self.values[self.width:2 * self.width] = fill  # past the horizon
+        self.scratch[:] = fill
+        self.offset[:] = 0
+        self.live.clear()
+        self.current = None
 
     @staticmethod
     def stored_bytes(sizes: np.ndarray, depth: int) -> int:

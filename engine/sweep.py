@@ -6,6 +6,7 @@ once (`engine.layers` keeps them), so memory is O(Δmax · width) instead of O(H
 """
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -15,7 +16,7 @@ from weakref import WeakKeyDictionary
 import numpy as np
 
 from .csr import with_arrays
-from .layers import value_layers
+from .layers import ValueLayers, value_layers
 from .prefix import LayerPrefixes, first_rows
 from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
@@ -26,12 +27,28 @@ if TYPE_CHECKING:
 __all__ = ["TimedSolution", "evaluate", "solve"]
 
 @dataclass(eq=False)
-class _Shared:
-    """What the sweeps of one model inside `shared_sweeps` share."""
+class _Scratch:
+    """What the sweeps of one thread inside `shared_sweeps` reuse: written by every sweep,
+    so each thread has its own."""
 
-    prefixes: LayerPrefixes
     masses: dict[bytes, _DurationMass] = field(default_factory=dict)
     decisions: dict[Direction, _Decision] = field(default_factory=dict)
+    layers: ValueLayers | None = None
+
+
+@dataclass(eq=False)
+class _Shared:
+    """What the sweeps of one model inside `shared_sweeps` share: the layer prefixes (read
+    only, so by every thread) and each thread's `_Scratch`."""
+
+    prefixes: LayerPrefixes
+    threads: threading.local = field(default_factory=threading.local)
+
+    def scratch(self) -> _Scratch:
+        scratch = getattr(self.threads, "scratch", None)
+        if scratch is None:
+            scratch = self.threads.scratch = _Scratch()
+        return scratch
 
 
 _SHARED: WeakKeyDictionary[TimedMDP, _Shared] = WeakKeyDictionary()
@@ -39,10 +56,11 @@ _SHARED: WeakKeyDictionary[TimedMDP, _Shared] = WeakKeyDictionary()
 
 @contextmanager
 def shared_sweeps(mdp: TimedMDP) -> Iterator[None]:
-    """Sweeps of `mdp` inside share one set of layer prefixes with their row views, the
-    duration mass of the choices that earn, and the table the choices are decided in: a
-    multi-objective query sweeps the same model many times, and making these is a fixed
-    cost per sweep or layer; keeping them costs memory, so only while this lasts."""
+    """Sweeps of `mdp` inside share one set of layer prefixes with their row views, and
+    reuse the duration mass of the choices that earn, the table the choices are decided in
+    and the value layers (each thread its own): a multi-objective query sweeps the same
+    model many times, and making these is a fixed cost per sweep or layer; keeping them
+    costs memory, so only while this lasts. Sweeps may run in several threads at once."""
     _SHARED[mdp] = _Shared(LayerPrefixes(mdp, keep_views=True))
     try:
         yield
@@ -60,10 +78,11 @@ def _masses(mdp: TimedMDP, earning: np.ndarray) -> _DurationMass:
     shared = _SHARED.get(mdp)
     if shared is None:
         return _DurationMass(mdp, earning, keep_views=False)
+    masses = shared.scratch().masses
     key = earning.tobytes()
-    if key not in shared.masses:
-        shared.masses[key] = _DurationMass(mdp, earning, keep_views=True)
-    return shared.masses[key]
+    if key not in masses:
+        masses[key] = _DurationMass(mdp, earning, keep_views=True)
+    return masses[key]
 
 
 def _decision(mdp: TimedMDP, direction: Direction) -> _Decision:
@@ -71,9 +90,23 @@ def _decision(mdp: TimedMDP, direction: Direction) -> _Decision:
     shared = _SHARED.get(mdp)
     if shared is None:
         return _Decision(mdp, direction)
-    if direction not in shared.decisions:
-        shared.decisions[direction] = _Decision(mdp, direction)
-    return shared.decisions[direction]
+    decisions = shared.scratch().decisions
+    if direction not in decisions:
+        decisions[direction] = _Decision(mdp, direction)
+    return decisions[direction]
+
+
+def _layers(mdp: TimedMDP, fill: float) -> ValueLayers:
+    """Value layers all at `fill` (within `shared_sweeps`, the thread's last ones, reset)."""
+    shared = _SHARED.get(mdp)
+    if shared is None:
+        return value_layers(mdp, fill)
+    scratch = shared.scratch()
+    if scratch.layers is None:
+        scratch.layers = value_layers(mdp, fill)
+    else:
+        scratch.layers.reset(fill)
+    return scratch.layers
 
 
 @dataclass(frozen=True, eq=False)
@@ -278,7 +311,7 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     lower = 0 if query.bound is None else query.bound.lower
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
-    layers = value_layers(mdp, end_value)  # layers past H stay at the end value
+    layers = _layers(mdp, end_value)  # layers past H stay at the end value
     rewarded = None  # (choices that earn, what they earn, their duration mass)
     if query.kind is QueryKind.REWARD and query.reward is not None:
         earning = np.flatnonzero(query.reward)

@@ -67,3 +67,26 @@ def test_the_circular_buffer_keeps_the_layers_the_sweep_reads_and_wraps():
             assert stored[-1] == full[mdp.end_column]
         wrapped |= len(store.live) > 1 and store.live[-1][1] == low
     assert wrapped
+
+
+@pytest.mark.parametrize("kind", list(KINDS))
+def test_layers_reset_for_the_next_sweep_give_what_new_layers_give(kind, monkeypatch):
+    """Within `shared_sweeps` a thread's layers are reset, not made anew: sweeps of
+    different end values after one another give the bits of separate sweeps (uv_tiny at
+    3 min slides its window, a prefix of each layer at a time)."""
+    from uvcheck.engine.query import END, Direction, Query, QueryKind
+    from uvcheck.engine.sweep import shared_sweeps, solve
+    sliding, prefix = KINDS[kind]
+    monkeypatch.setattr(layers, "SLIDING_BYTES", sliding)
+    monkeypatch.setattr(layers, "PREFIX_BYTES", prefix)
+    mdp = check("models/uv_tiny.uvm", horizon="3min", variant="I-AD-FN", layout="reachable",
+                count_states=False).compiled.mdp
+    reward = mdp.rewards[next(iter(mdp.rewards))]
+    queries = [Query(QueryKind.REWARD, Direction.MAX, END, reward, terminal=(end, -end))
+               for end in (0.0, 5.0, -2.5)]
+    alone = [solve(mdp, query, keep_policy=True) for query in queries]
+    with shared_sweeps(mdp):
+        shared = [solve(mdp, query, keep_policy=True) for query in queries]
+    for one, other in zip(alone, shared):
+        assert one.values_at_start.tobytes() == other.values_at_start.tobytes()
+        assert np.array_equal(one.policy, other.policy)
