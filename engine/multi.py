@@ -18,6 +18,14 @@ front (no policy does better for them), so the front between two vertices lies i
 triangle under their two bounding lines; where that triangle is within the precision, the
 segment is settled without a sweep.
 
+Once a segment's two vertices are known, its search depends on nothing else, so the segments'
+sweeps run in a few worker processes at once (`default_workers`; forked, so they share the
+model's matrices, each sweeping in its own scratch; threads would serialise on the
+interpreter's lock between the sweep's numpy calls). Which segments need a sweep, and the
+count of sweeps against the budget, are decided here as the results come; the vertices are
+put in order at the end, so the front, its numbers and the sweeps it takes are the same
+whatever the number of workers and their timing.
+
 A constrained optimum — the best first objective with the second at least (or at most) a
 bound — lies on the front: at a vertex, or on a segment, where it mixes the segment's two
 deterministic policies with a weight (`Mixture`).
@@ -28,7 +36,12 @@ so that the front is the upper-right one.
 from __future__ import annotations
 
 import functools
-from collections.abc import Callable
+import multiprocessing
+import os
+import threading
+from collections.abc import Callable, Iterator
+from concurrent.futures import FIRST_COMPLETED, Executor, Future, ProcessPoolExecutor, wait
+from contextlib import contextmanager
 from dataclasses import dataclass
 from typing import Concatenate, ParamSpec, TypeVar
 
@@ -40,8 +53,8 @@ from .query import END, Direction, Query, QueryKind
 from .sweep import TimedSolution, evaluate, shared_sweeps, solve
 from .timed import TimedMDP
 
-__all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "objective_query",
-           "objective_value", "pareto_front"]
+__all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "default_workers",
+           "objective_query", "objective_value", "pareto_front"]
 
 # The other objective's weight when one is optimised: it only breaks ties among the optima.
 TIE_WEIGHT = 1e-9
@@ -119,6 +132,81 @@ def _oriented(objectives, vertex: Vertex) -> np.ndarray:
     return np.array([o.sense * v for o, v in zip(objectives, vertex.values)])
 
 
+# Where a weighted sweep is less work than this (outcome entries × layers), the query stays
+# in one process: forking the workers and handing back the policies would cost more than
+# the second core gains (uv_tiny at 2 min: 1.2 M; at 10 min: 58 M).
+PARALLEL_WORK = 2**23
+
+
+def default_workers(mdp: TimedMDP | None = None) -> int:
+    """The worker processes a query's sweeps run in: two where the process may use two
+    cores and forks (more would share the memory bandwidth that a sweep mostly waits on),
+    one for a small model (`PARALLEL_WORK`)."""
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") \
+        else os.cpu_count() or 1
+    if "fork" not in multiprocessing.get_all_start_methods():
+        return 1
+    if mdp is not None and mdp.outcomes.nnz * (mdp.horizon_steps + 1) < PARALLEL_WORK:
+        return 1
+    return min(2, cores)
+
+
+class _InPlace(Executor):
+    """One worker: each task runs when submitted, in the caller's process."""
+
+    def submit(self, fn, /, *args, **kwargs) -> Future:
+        future: Future = Future()
+        try:
+            future.set_result(fn(*args, **kwargs))
+        except BaseException as failure:  # handed on by future.result(), as a worker would
+            future.set_exception(failure)
+        return future
+
+
+# The search the forked workers run their sweeps of (set before they fork; one query's
+# workers at a time).
+_FORKED: _Search | None = None
+_FORKING = threading.Lock()
+
+
+def _in_worker(method: str, *args):
+    """`method` of the search the worker was forked with."""
+    assert _FORKED is not None, "a worker forked without its search"
+    return getattr(_FORKED, method)(*args)
+
+
+class _Workers:
+    """Where the search's sweeps run: in place (one worker), or in forked processes that
+    inherit the model and the search (`submit(method, *args)` calls `search.method`)."""
+
+    def __init__(self, search: _Search, pool: Executor | None):
+        self.search, self.pool = search, pool
+
+    def submit(self, method: str, *args) -> Future:
+        if self.pool is None:
+            return _InPlace().submit(getattr(self.search, method), *args)
+        return self.pool.submit(_in_worker, method, *args)
+
+
+@contextmanager
+def _workers(search: _Search, workers: int | None) -> Iterator[_Workers]:
+    """The search's workers (None: `default_workers`); on leaving, the sweeps not started
+    are dropped and the running ones finished."""
+    global _FORKED
+    count = default_workers(search.mdp) if workers is None else workers
+    if count <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+        yield _Workers(search, None)
+        return
+    with _FORKING:
+        _FORKED = search
+        pool = ProcessPoolExecutor(count, multiprocessing.get_context("fork"))
+        try:
+            yield _Workers(search, pool)
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+            _FORKED = None
+
+
 class _Search:
     """The dichotomic search over one MDP and two objectives (counts the sweeps)."""
 
@@ -129,12 +217,16 @@ class _Search:
         self.tolerance, self.max_sweeps = tolerance, max_sweeps
         self.solved = 0
 
-    def _solve(self, weights) -> TimedSolution:
-        """The optimum of the weighted sum, with its policy."""
+    def _count(self, weights) -> None:
+        """One more weighted sweep (of `weights`), within the budget or a BudgetError: in
+        the process that runs the search, before the sweep is handed to a worker."""
         self.solved += 1
         if self.solved > self.max_sweeps:
             raise BudgetError(f"multi-objective query: the front needs more than "
                               f"{self.max_sweeps:,} weighted sweeps")
+
+    def _solve(self, weights) -> TimedSolution:
+        """The optimum of the weighted sum, with its policy (counted by `_count`)."""
         solution = solve(self.mdp, _query(self.objectives, weights, self.home),
                          keep_policy=True)
         assert solution.policy is not None
@@ -158,9 +250,13 @@ class _Search:
     def vertex(self, weights) -> Vertex:
         return self._vertex(weights, self._solve(weights))
 
-    def extremes(self) -> tuple[Vertex, Vertex]:
-        """The best vertex for the first objective, and for the second."""
-        return self.vertex((1.0, TIE_WEIGHT)), self.vertex((TIE_WEIGHT, 1.0))
+    def extremes(self, workers: _Workers) -> tuple[Vertex, Vertex]:
+        """The best vertex for the first objective, and for the second (at once)."""
+        ends = []
+        for weights in ((1.0, TIE_WEIGHT), (TIE_WEIGHT, 1.0)):
+            self._count(weights)
+            ends.append(workers.submit("vertex", weights))
+        return ends[0].result(), ends[1].result()
 
     def _segment(self, a: Vertex, b: Vertex) -> tuple[np.ndarray, np.ndarray] | None:
         """a (oriented) and the normal of the segment a–b, summing to 1; None if it has no
@@ -195,14 +291,14 @@ class _Search:
             return None
         return np.linalg.solve(lines, np.array([wa @ ua, wb @ ub]))
 
-    def beyond(self, a: Vertex, b: Vertex, scale: np.ndarray | None = None,
-               precision: float = 0.0) -> Vertex | None:
-        """A vertex beyond the segment a–b (a better in the first objective), or None. With
-        `scale` (each objective's magnitude), also None when every vertex beyond it is
-        within `precision` · scale of it in each objective. A sweep is made only where the
-        triangle a, apex, b (`apex`) leaves room for such a vertex; then the front between a
-        and b also lies between the segment and the parallel line through the weighted
-        optimum."""
+    def beyond(self, a: Vertex, b: Vertex, workers: _Workers, scale: np.ndarray | None = None,
+               precision: float = 0.0) -> Future | None:
+        """A vertex beyond the segment a–b (a better in the first objective), or None, as a
+        future of `workers`; None where no sweep is needed. With `scale` (each objective's
+        magnitude), also None when every vertex beyond it is within `precision` · scale of
+        it in each objective. A sweep is made only where the triangle a, apex, b (`apex`)
+        leaves room for such a vertex; then the front between a and b also lies between
+        the segment and the parallel line through the weighted optimum (`probe`)."""
         segment = self._segment(a, b)
         if segment is None:
             return None
@@ -213,10 +309,62 @@ class _Search:
                                          precision):
             return None
         weights = (float(normal[0]), float(normal[1]))
+        self._count(weights)
+        return workers.submit("probe", weights, base, normal, scale, precision)
+
+    def probe(self, weights, base: float, normal: np.ndarray, scale: np.ndarray | None,
+              precision: float) -> Vertex | None:
+        """The weighted optimum of `weights`, normal to a segment (normal · u = base): the
+        vertex beyond it, or None where it is settled (`_settled`)."""
         solution = self._solve(weights)  # its policy is evaluated only if it is a vertex
         if self._settled(solution.initial_value - base, base, normal, scale, precision):
             return None
         return self._vertex(weights, solution)
+
+
+@dataclass(eq=False)
+class _Segment:
+    """A segment a–b of the front's search, and once searched, the vertex found beyond it
+    with the two segments it splits into (None: none beyond it)."""
+
+    a: Vertex
+    b: Vertex
+    beyond: Vertex | None = None
+    parts: tuple[_Segment, _Segment] | None = None
+
+    def vertices(self) -> list[Vertex]:
+        """The vertices found strictly between a and b, in order."""
+        if self.parts is None:
+            return []
+        low, high = self.parts
+        return [*low.vertices(), self.beyond, *high.vertices()]
+
+
+def _between(search: _Search, workers: _Workers, first: Vertex, second: Vertex,
+             scale: np.ndarray, precision: float) -> list[Vertex]:
+    """The vertices between `first` and `second`, in order: where a vertex c lies beyond a
+    segment a–b (`_Search.beyond`), the segments a–c and c–b are searched in turn, in the
+    workers as they come (a segment's search depends only on its two ends, so the order
+    they finish in changes nothing)."""
+    root = _Segment(first, second)
+    pending: dict[Future, _Segment] = {}
+
+    def search_(segment: _Segment) -> None:
+        future = search.beyond(segment.a, segment.b, workers, scale, precision)
+        if future is not None:
+            pending[future] = segment
+
+    search_(root)
+    while pending:
+        done, _ = wait(pending, return_when=FIRST_COMPLETED)
+        for future in done:
+            segment = pending.pop(future)
+            segment.beyond = c = future.result()
+            if c is not None:
+                segment.parts = (_Segment(segment.a, c), _Segment(c, segment.b))
+                for part in segment.parts:
+                    search_(part)
+    return root.vertices()
 
 
 _Args = ParamSpec("_Args")
@@ -235,8 +383,8 @@ def _sharing_sweeps(search: Callable[Concatenate[TimedMDP, _Args], _Result]
 
 @_sharing_sweeps
 def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float = 1e-9,
-                 max_sweeps: int = MAX_SWEEPS, precision: float = PARETO_PRECISION
-                 ) -> list[Vertex]:
+                 max_sweeps: int = MAX_SWEEPS, precision: float = PARETO_PRECISION,
+                 workers: int | None = None) -> list[Vertex]:
     """The vertices of the Pareto front, from the best in the first objective to the best
     in the second (see the module docstring), up to `precision`: every point of the front
     is within max(`precision` · m_i, STORM_PRECISION) of the polyline through them in each
@@ -244,30 +392,35 @@ def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float 
     vertices (or 1 if smaller), like a relative precision; and within STORM_PRECISION of it
     in the plane of the two values, the measure of Storm's default precision (so the front
     is at least as precise as Storm's: its stopping test bounds that distance between its
-    over- and its under-approximation)."""
+    over- and its under-approximation). The sweeps run in `workers` processes (None:
+    `default_workers`); the front is the same for any number."""
     search = _Search(mdp, objectives, home_choices, tolerance, max_sweeps)
-    first, second = search.extremes()
-    if np.allclose(first.values, second.values, rtol=1e-12, atol=1e-12):
-        return [first]
-    scale = np.maximum(1.0, np.maximum(np.abs(first.values), np.abs(second.values)))
-
-    def between(a: Vertex, b: Vertex) -> list[Vertex]:
-        c = search.beyond(a, b, scale, precision)
-        return [] if c is None else between(a, c) + [c] + between(c, b)
-
-    return [first, *between(first, second), second]
+    with _workers(search, workers) as pool:
+        first, second = search.extremes(pool)
+        if np.allclose(first.values, second.values, rtol=1e-12, atol=1e-12):
+            return [first]
+        scale = np.maximum(1.0, np.maximum(np.abs(first.values), np.abs(second.values)))
+        return [first, *_between(search, pool, first, second, scale, precision), second]
 
 
 @_sharing_sweeps
 def constrained_optimum(mdp: TimedMDP, objectives, bound: float, home_choices=None,
-                        tolerance: float = 1e-9, max_sweeps: int = MAX_SWEEPS
-                        ) -> Mixture | None:
+                        tolerance: float = 1e-9, max_sweeps: int = MAX_SWEEPS,
+                        workers: int | None = None) -> Mixture | None:
     """The best first objective among the policies whose second objective is at least
     `bound` (oriented by its sense: at most, for a minimised one): a vertex (weight 1) or the
-    mix of two; None if no policy meets the bound."""
+    mix of two; None if no policy meets the bound. The two extreme vertices are found at
+    once by `workers` processes (as in `pareto_front`); the search between them is one
+    segment after another."""
     search = _Search(mdp, objectives, home_choices, tolerance, max_sweeps)
-    oriented_bound = objectives[1].sense * bound
-    first, second = search.extremes()
+    with _workers(search, workers) as pool:
+        return _constrained(search, bound, pool)
+
+
+def _constrained(search: _Search, bound: float, pool: _Workers) -> Mixture | None:
+    oriented_bound = search.objectives[1].sense * bound
+    tolerance = search.tolerance
+    first, second = search.extremes(pool)
 
     def second_value(v: Vertex) -> float:
         return float(_oriented(search.objectives, v)[1])
@@ -278,7 +431,8 @@ def constrained_optimum(mdp: TimedMDP, objectives, bound: float, home_choices=No
     if second_value(second) < oriented_bound - slack:
         return None
     low, high = first, second  # low misses the bound, high meets it
-    while (c := search.beyond(low, high)) is not None:
+    while (probe := search.beyond(low, high, pool)) is not None and \
+            (c := probe.result()) is not None:
         if abs(second_value(c) - oriented_bound) <= slack:
             return Mixture(c, c, 1.0)
         if second_value(c) > oriented_bound:

@@ -12,6 +12,7 @@ from uvcheck.compiler.labels import objectives_of
 from uvcheck.engine import multi
 from uvcheck.engine.query import Direction
 from uvcheck.engine.sweep import _Decision, shared_sweeps, solve
+from uvcheck.errors import BudgetError
 
 from .test_properties import TWO_SHELVES
 
@@ -93,13 +94,13 @@ def test_segments_settled_without_a_sweep_leave_the_front_as_probing_them(two_sh
     """At a coarse precision, some segments are settled without a sweep."""
     mdp, objectives, home = two_shelves
     swept = []
-    original = multi._Search._solve
+    original = multi._Search._count
 
     def counting(self, weights):
         swept.append(weights)
         return original(self, weights)
 
-    monkeypatch.setattr(multi._Search, "_solve", counting)
+    monkeypatch.setattr(multi._Search, "_count", counting)
     front = multi.pareto_front(mdp, objectives, home, precision=precision)
     settled = len(swept)
     swept.clear()
@@ -109,3 +110,75 @@ def test_segments_settled_without_a_sweep_leave_the_front_as_probing_them(two_sh
     assert [v.values for v in probed] == [v.values for v in front]
     assert all((a.policy == b.policy).all() for a, b in zip(probed, front))
     assert settled < len(swept) if precision > multi.PARETO_PRECISION else settled <= len(swept)
+
+
+@pytest.mark.parametrize("model, horizon", [("two shelves", "150s"), ("uv_tiny", "2min")])
+def test_the_front_is_the_same_in_one_worker_or_two(models, write_model, model, horizon):
+    """The same vertices in the same order, to the last bit, with the same policies and
+    the same number of sweeps (the segments are searched as the workers come free)."""
+    if model == "uv_tiny":
+        path = models / "uv_tiny.uvm"
+    else:
+        service = (models / "uv_tiny_service.uvm").read_text()
+        write_model(service.replace('label "home" = at base;', ""), "service.uvm")
+        path = write_model(TWO_SHELVES)
+    result = check(path, horizon=horizon, properties=(PARETO,), count_states=False)
+    compiled = result.compiled
+    mdp = compiled.mdp
+    objectives = objectives_of(result.properties[0], mdp.rewards)
+    fronts, sweeps = [], []
+    for workers in (1, 2, 2):
+        counted = []
+        original = multi._Search._count
+
+        def counting(self, weights, original=original, counted=counted):
+            counted.append(weights)
+            return original(self, weights)
+
+        multi._Search._count = counting  # type: ignore[method-assign]
+        try:
+            fronts.append(multi.pareto_front(mdp, objectives, compiled.home_choices(),
+                                             workers=workers))
+        finally:
+            multi._Search._count = original  # type: ignore[method-assign]
+        sweeps.append(sorted(counted))
+    alone = fronts[0]
+    assert len(alone) > 2
+    for front in fronts[1:]:
+        assert [np.array(v.values).tobytes() for v in front] == \
+            [np.array(v.values).tobytes() for v in alone]
+        assert [v.weights for v in front] == [v.weights for v in alone]
+        assert all((a.policy == b.policy).all() for a, b in zip(front, alone))
+    assert sweeps[1] == sweeps[0] == sweeps[2]
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_the_sweep_budget_is_counted_alike_in_one_worker_or_two(two_shelves, workers):
+    mdp, objectives, home = two_shelves
+    needed = []
+    original = multi._Search._count
+
+    def counting(self, weights):
+        needed.append(weights)
+        return original(self, weights)
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(multi._Search, "_count", counting)
+        multi.pareto_front(mdp, objectives, home, workers=workers)
+    multi.pareto_front(mdp, objectives, home, max_sweeps=len(needed), workers=workers)
+    with pytest.raises(BudgetError, match=f"more than {len(needed) - 1:,} weighted sweeps"):
+        multi.pareto_front(mdp, objectives, home, max_sweeps=len(needed) - 1,
+                           workers=workers)
+
+
+def test_a_constrained_optimum_is_the_same_in_one_worker_or_two(two_shelves):
+    mdp, objectives, home = two_shelves
+    front = multi.pareto_front(mdp, objectives, home, workers=1)
+    bound = (front[1].values[1] + front[-2].values[1]) / 2
+    one, two = (multi.constrained_optimum(mdp, objectives, bound, home, workers=workers)
+                for workers in (1, 2))
+    assert one is not None and two is not None
+    assert np.array(one.values).tobytes() == np.array(two.values).tobytes()
+    assert one.weight == two.weight
+    assert (one.first.policy == two.first.policy).all()
+    assert (one.second.policy == two.second.policy).all()
