@@ -16,7 +16,7 @@ from weakref import WeakKeyDictionary
 
 import numpy as np
 
-from .csr import Matrix, with_arrays
+from .csr import Matrix, is_small, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
@@ -60,6 +60,7 @@ class SlidingLayers:
         self.total = mdp.horizon_steps + self.depth  # layers 0 .. H + Δmax
         self.size = self.rows_for(mdp)
         self.rows = np.empty((self.size, mdp.width))
+        self.products = np.empty(mdp.outcomes.shape[0])
         self.horizon, self.n_configs, self.end = mdp.horizon_steps, mdp.n_configs, mdp.end_column
         self.prefixes: tuple[np.ndarray, np.ndarray] | None = None  # (configs, chance) by τ
         if mdp.earliest is not None and mdp.chance_earliest is not None:
@@ -87,7 +88,8 @@ class SlidingLayers:
         if tau < self.base:
             self._slide(tau)
         start = tau - self.base
-        return outcomes @ self.rows[start:start + self.depth].reshape(-1)
+        return _product(outcomes, self.rows[start:start + self.depth].reshape(-1),
+                        self.products)
 
     def _slide(self, tau: int) -> None:
         keep = self.depth - 1  # layers τ+1 .. τ+Δmax stay alive
@@ -126,6 +128,7 @@ class LayerRing:
         self.width = mdp.width
         self.rows = np.full((self.depth, mdp.width), fill)
         self.flat = self.rows.reshape(-1)
+        self.products = np.empty(mdp.outcomes.shape[0])
         span = self.depth * self.width
         fits = 2 * span < np.iinfo(mdp.outcomes.indices.dtype).max
         self.rotated = np.empty(mdp.outcomes.nnz, mdp.outcomes.indices.dtype if fits
@@ -141,13 +144,13 @@ class LayerRing:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         shift = tau % self.depth
         if shift == 0:
-            return outcomes @ self.flat
+            return _product(outcomes, self.flat, self.products)
         span = self.depth * self.width
         rotated = self.rotated[:outcomes.nnz]
         np.add(outcomes.indices, shift * self.width, out=rotated)
         np.subtract(rotated, span, out=rotated, where=rotated >= span)
         turned = with_arrays(outcomes, outcomes.data, rotated, outcomes.indptr, outcomes.shape)
-        return turned @ self.flat
+        return _product(turned, self.flat, self.products)
 
 
 class PrefixLayers:
@@ -192,6 +195,7 @@ class PrefixLayers:
         big = len(self.values) + (self.depth + 1) * self.width >= 2**31
         self.position_type = np.int64 if big else mdp.outcomes.indices.dtype
         self.positions = np.empty(mdp.outcomes.nnz, self.position_type)
+        self.products = np.empty(mdp.outcomes.shape[0])
 
     def reset(self, fill: float) -> None:
         self.values[self.width:2 * self.width] = fill  # past the horizon
@@ -265,7 +269,28 @@ class PrefixLayers:
         positions += outcomes.indices
         moved = with_arrays(outcomes, outcomes.data, positions, outcomes.indptr,
                             (outcomes.shape[0], len(self.values)))
-        return moved @ self.values
+        return _product(moved, self.values, self.products)
+
+
+def _product(outcomes: Matrix, values: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """`outcomes @ values`, for scipy's matrices into the first rows of `out` (valid until
+    the next product): scipy makes a new array for every product, and one of a megabyte or
+    more is mapped and faulted in afresh each time (the command line has glibc map every
+    such allocation), at 10 min a third of a multi-objective query's CPU time. The same
+    kernel on zeros, so the same values to the last bit."""
+    if is_small(outcomes) or outcomes.dtype != np.float64 or values.dtype != np.float64:
+        return outcomes @ values
+    try:
+        from scipy.sparse import _sparsetools
+        matvec = _sparsetools.csr_matvec
+    except (ImportError, AttributeError):  # another scipy: its own product
+        return outcomes @ values
+    rows = outcomes.shape[0]
+    result = out[:rows]
+    result.fill(0.0)
+    matvec(rows, outcomes.shape[1], outcomes.indptr, outcomes.indices, outcomes.data,
+           values, result)
+    return result
 
 
 # The entry codes of the models swept so far, while they live: a model is often swept

@@ -90,3 +90,22 @@ def test_layers_reset_for_the_next_sweep_give_what_new_layers_give(kind, monkeyp
     for one, other in zip(alone, shared):
         assert one.values_at_start.tobytes() == other.values_at_start.tobytes()
         assert np.array_equal(one.policy, other.policy)
+
+
+def test_the_product_into_a_kept_buffer_gives_scipys_bits():
+    """`_product` runs scipy's kernel into the layers' buffer: the bits of `matrix @ x`, and
+    a small matrix (numpy's) keeps its own product."""
+    import scipy.sparse as sp
+
+    from uvcheck.engine.csr import from_coo
+    rng = np.random.default_rng(3)
+    rows, cols, entries = 500, 2000, 3000
+    coo = (rng.random(entries), rng.integers(0, rows, entries), rng.integers(0, cols, entries))
+    x = rng.normal(size=cols) * 1e3
+    out = np.full(rows + 10, np.nan)
+    matrix = sp.csr_matrix((coo[0], (coo[1], coo[2])), shape=(rows, cols))
+    for first in (rows, rows // 3):
+        part = matrix[:first]
+        assert layers._product(part, x, out).tobytes() == (part @ x).tobytes()
+    small = from_coo(*coo, (rows, cols), small=True)
+    assert layers._product(small, x, out).tobytes() == (small @ x).tobytes()
