@@ -278,7 +278,7 @@ def _product(outcomes: Matrix, values: np.ndarray, out: np.ndarray) -> np.ndarra
     more is mapped and faulted in afresh each time (the command line has glibc map every
     such allocation), at 10 min a third of a multi-objective query's CPU time. The same
     kernel on zeros, so the same values to the last bit."""
-    if is_small(outcomes) or outcomes.dtype != np.float64 or values.dtype != np.float64:
+    if is_small(outcomes) or outcomes.data.dtype != np.float64 or values.dtype != np.float64:
         return outcomes @ values
     try:
         from scipy.sparse import _sparsetools

@@ -337,6 +337,7 @@ class _Segment:
         if self.parts is None:
             return []
         low, high = self.parts
+        assert self.beyond is not None, "split at the vertex beyond it"
         return [*low.vertices(), self.beyond, *high.vertices()]
 
 
