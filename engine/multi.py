@@ -133,9 +133,10 @@ def _oriented(objectives, vertex: Vertex) -> np.ndarray:
 
 
 # Where a weighted sweep is less work than this (outcome entries × layers), the query stays
-# in one process: forking the workers and handing back the policies would cost more than
-# the second core gains (uv_tiny at 2 min: 1.2 M; at 10 min: 58 M).
-PARALLEL_WORK = 2**23
+# in one process: forking the workers and handing back the policies cost about what the
+# second core gains (measured on uv_tiny's Pareto query, idle cores: at 3 min, 0.24 M,
+# 0.16 s either way; at 5 min, 3.9 M, 0.96 s with two workers, 1.57 s with one).
+PARALLEL_WORK = 2**18
 
 
 def default_workers(mdp: TimedMDP | None = None) -> int:
