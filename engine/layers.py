@@ -4,12 +4,14 @@ Layer τ depends only on layers τ+1..τ+Δmax, so only Δmax+1 layers of values
 once: a sliding window of up to 2(Δmax+1) rows, or on large models a ring of Δmax+1 rows,
 keeps memory at O(Δmax · width) instead of O(H · width); where the model knows its earliest
 arrivals, large models keep only each layer's prefix (`PrefixLayers`). All offer `layer(τ)`
-(the row to write layer τ's values into) and `successor_values(outcomes, τ)` (a prefix of
-the model's outcomes times layers τ..τ+Δmax).
+(the row to write layer τ's values into), `successor_values(outcomes, τ)` (a prefix of
+the model's outcomes times layers τ..τ+Δmax) and `reset(fill)` (as made anew, for the next
+sweep of the same model: no new buffers to allocate and fault in).
 """
 from __future__ import annotations
 
 from collections import deque
+from typing import TypeAlias
 from weakref import WeakKeyDictionary
 
 import numpy as np
@@ -18,7 +20,7 @@ from .csr import Matrix, from_arrays, is_small, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
-           "value_layers"]
+           "ValueLayers", "value_layers"]
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
@@ -40,7 +42,10 @@ TAKE_CHUNK = 1 << 16
 PIECE_ROWS = 1 << 16
 
 
-def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | PrefixLayers":
+ValueLayers: TypeAlias = "SlidingLayers | LayerRing | PrefixLayers"
+
+
+def value_layers(mdp: TimedMDP, fill: float) -> ValueLayers:
     """The value layers of a sweep, all at `fill` (the value past the horizon)."""
     sliding = SlidingLayers.rows_for(mdp) * mdp.width * 8
     known = mdp.earliest is not None and mdp.chance_earliest is not None
@@ -51,14 +56,29 @@ def value_layers(mdp: TimedMDP, fill: float) -> "SlidingLayers | LayerRing | Pre
 
 class SlidingLayers:
     """Value rows for absolute layers; keeps the newest `depth` layers while sweeping down
-    in a window of up to twice that, slid down (copied) when it runs out."""
+    in a window of up to twice that, slid down (copied) when it runs out.
+
+    Where the model knows its earliest arrivals, a slide copies only each layer's prefix
+    (`engine.prefix`: the configurations and chance nodes with e ≤ τ, and the end column),
+    all that the sweep reads of it; the rest of a row holds no meaningful value."""
 
     def __init__(self, mdp: TimedMDP, fill: float):
         self.depth = mdp.max_delay + 1
         self.total = mdp.horizon_steps + self.depth  # layers 0 .. H + Δmax
         self.size = self.rows_for(mdp)
+        self.rows = np.empty((self.size, mdp.width))
+        self.products = np.empty(mdp.outcomes.shape[0])
+        self.horizon, self.n_configs, self.end = mdp.horizon_steps, mdp.n_configs, mdp.end_column
+        self.prefixes: tuple[np.ndarray, np.ndarray] | None = None  # (configs, chance) by τ
+        if mdp.earliest is not None and mdp.chance_earliest is not None:
+            taus = np.arange(self.horizon + 1)
+            self.prefixes = (np.searchsorted(mdp.earliest, taus, side="right"),
+                             np.searchsorted(mdp.chance_earliest, taus, side="right"))
+        self.reset(fill)
+
+    def reset(self, fill: float) -> None:
         self.base = self.total - self.size
-        self.rows = np.full((self.size, mdp.width), fill)
+        self.rows.fill(fill)
 
     @staticmethod
     def rows_for(mdp: TimedMDP) -> int:
@@ -75,13 +95,28 @@ class SlidingLayers:
         if tau < self.base:
             self._slide(tau)
         start = tau - self.base
-        return outcomes @ self.rows[start:start + self.depth].reshape(-1)
+        return _product(outcomes, self.rows[start:start + self.depth].reshape(-1),
+                        self.products)
 
     def _slide(self, tau: int) -> None:
         keep = self.depth - 1  # layers τ+1 .. τ+Δmax stay alive
         new_base = max(0, tau + self.depth - self.size)
         offset = self.base - new_base
-        self.rows[offset:offset + keep] = self.rows[:keep]  # disjoint: no temporary copy
+        if self.prefixes is None:
+            self.rows[offset:offset + keep] = self.rows[:keep]
+        else:  # each layer's prefix, the last first (rows may overlap: moved up, as memmove)
+            configs, chance = self.prefixes
+            for row in range(keep - 1, -1, -1):
+                layer = self.base + row
+                source, target = self.rows[row], self.rows[offset + row]
+                if layer > self.horizon:
+                    target[:] = source
+                    continue
+                nc, na = int(configs[layer]), int(chance[layer])
+                target[:nc] = source[:nc]
+                target[self.n_configs:self.n_configs + na] = source[self.n_configs:
+                                                                    self.n_configs + na]
+                target[self.end] = source[self.end]
         self.base = new_base
 
 
@@ -100,10 +135,14 @@ class LayerRing:
         self.width = mdp.width
         self.rows = np.full((self.depth, mdp.width), fill)
         self.flat = self.rows.reshape(-1)
+        self.products = np.empty(mdp.outcomes.shape[0])
         span = self.depth * self.width
         fits = 2 * span < np.iinfo(mdp.outcomes.indices.dtype).max
         self.rotated = np.empty(mdp.outcomes.nnz, mdp.outcomes.indices.dtype if fits
                                 else np.int64)
+
+    def reset(self, fill: float) -> None:
+        self.rows.fill(fill)
 
     def layer(self, tau: int) -> np.ndarray:
         return self.rows[tau % self.depth]
@@ -112,13 +151,13 @@ class LayerRing:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         shift = tau % self.depth
         if shift == 0:
-            return outcomes @ self.flat
+            return _product(outcomes, self.flat, self.products)
         span = self.depth * self.width
         rotated = self.rotated[:outcomes.nnz]
         np.add(outcomes.indices, shift * self.width, out=rotated)
         np.subtract(rotated, span, out=rotated, where=rotated >= span)
         turned = with_arrays(outcomes, outcomes.data, rotated, outcomes.indptr, outcomes.shape)
-        return turned @ self.flat
+        return _product(turned, self.flat, self.products)
 
 
 class PrefixLayers:
@@ -153,17 +192,24 @@ class PrefixLayers:
         sizes = self.configs + self.chance + 1
         self.capacity = self.stored_bytes(sizes, self.depth) // 8
         self.values = np.empty(2 * self.width + self.capacity)
-        self.values[self.width:2 * self.width] = fill  # past the horizon
         self.scratch = self.values[:self.width]
-        self.scratch[:] = fill
         self.offset = np.zeros(self.horizon + 1, np.int64)  # of each stored layer in `values`
         self.live: deque[tuple[int, int, int]] = deque()  # (τ, start, end), oldest first
         self.current: int | None = None
+        self.reset(fill)
         self.code = _entry_codes(mdp)
         self.deltas = np.arange(self.depth)
         big = len(self.values) + (self.depth + 1) * self.width >= 2**31
         self.position_type = np.int64 if big else mdp.outcomes.indices.dtype
         self.positions = np.empty(_most_entries(mdp.outcomes), self.position_type)
+        self.products = np.empty(mdp.outcomes.shape[0])
+
+    def reset(self, fill: float) -> None:
+        self.values[self.width:2 * self.width] = fill  # past the horizon
+        self.scratch[:] = fill
+        self.offset[:] = 0
+        self.live.clear()
+        self.current = None
 
     @staticmethod
     def stored_bytes(sizes: np.ndarray, depth: int) -> int:
@@ -224,18 +270,23 @@ class PrefixLayers:
 
     def successor_values(self, outcomes: Matrix, tau: int) -> np.ndarray:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax, PIECE_ROWS rows
-        at a time (scipy's matrices; a small one in one piece)."""
+        at a time (scipy's matrices; a small one in one piece), into the layers' own buffer
+        (valid until the next call)."""
         rows, indptr, offsets = outcomes.shape[0], outcomes.indptr, self._offsets(tau)
         shape = (rows, len(self.values))
         if is_small(outcomes) or rows <= PIECE_ROWS:
-            return self._moved(outcomes, offsets, 0, outcomes.nnz, indptr, shape) @ self.values
-        values = np.empty(rows)
+            moved = self._moved(outcomes, offsets, 0, outcomes.nnz, indptr, shape)
+            return _product(moved, self.values, self.products)
+        values = self.products[:rows]
         for start in range(0, rows, PIECE_ROWS):
             stop = min(start + PIECE_ROWS, rows)
             low, high = int(indptr[start]), int(indptr[stop])
             piece = self._moved(outcomes, offsets, low, high, indptr[start:stop + 1] - low,
                                 (stop - start, len(self.values)))
-            values[start:stop] = piece @ self.values
+            part = values[start:stop]
+            product = _product(piece, self.values, part)
+            if product is not part:  # (made by scipy's own product)
+                part[:] = product
         return values
 
     def _moved(self, outcomes: Matrix, offsets: np.ndarray, low: int, high: int,
@@ -259,6 +310,28 @@ def _most_entries(outcomes: Matrix) -> int:
     if is_small(outcomes) or rows <= PIECE_ROWS:
         return outcomes.nnz
     return int(np.diff(outcomes.indptr[np.r_[0:rows:PIECE_ROWS, rows]]).max())
+
+
+def _product(outcomes: Matrix, values: np.ndarray, out: np.ndarray) -> np.ndarray:
+    """`outcomes @ values`, for scipy's matrices into the first rows of `out` (valid until
+    the next product; `out` itself where it has as many rows): scipy makes a new array for
+    every product, and one of a megabyte or more is mapped and faulted in afresh each time
+    (the command line has glibc map every such allocation), at 10 min a third of a
+    multi-objective query's CPU time. The same kernel on zeros, so the same values to the
+    last bit."""
+    if is_small(outcomes) or outcomes.data.dtype != np.float64 or values.dtype != np.float64:
+        return outcomes @ values
+    try:
+        from scipy.sparse import _sparsetools
+        matvec = _sparsetools.csr_matvec
+    except (ImportError, AttributeError):  # another scipy: its own product
+        return outcomes @ values
+    rows = outcomes.shape[0]
+    result = out if len(out) == rows else out[:rows]
+    result.fill(0.0)
+    matvec(rows, outcomes.shape[1], outcomes.indptr, outcomes.indices, outcomes.data,
+           values, result)
+    return result
 
 
 # The entry codes of the models swept so far, while they live: a model is often swept

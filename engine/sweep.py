@@ -6,6 +6,7 @@ once (`engine.layers` keeps them), so memory is O(Δmax · width) instead of O(H
 """
 from __future__ import annotations
 
+import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -14,7 +15,7 @@ from weakref import WeakKeyDictionary
 import numpy as np
 
 from .durations import DurationMass
-from .layers import value_layers
+from .layers import ValueLayers, value_layers
 from .prefix import LayerPrefixes
 from .query import Direction, Query, QueryKind
 from .timed import TimedMDP
@@ -22,12 +23,28 @@ from .timed import TimedMDP
 __all__ = ["TimedSolution", "evaluate", "solve"]
 
 @dataclass(eq=False)
-class _Shared:
-    """What the sweeps of one model inside `shared_sweeps` share."""
+class _Scratch:
+    """What the sweeps of one thread inside `shared_sweeps` reuse: written by every sweep,
+    so each thread has its own."""
 
-    prefixes: LayerPrefixes
     masses: dict[bytes, DurationMass] = field(default_factory=dict)
     decisions: dict[Direction, _Decision] = field(default_factory=dict)
+    layers: ValueLayers | None = None
+
+
+@dataclass(eq=False)
+class _Shared:
+    """What the sweeps of one model inside `shared_sweeps` share: the layer prefixes (read
+    only, so by every thread) and each thread's `_Scratch`."""
+
+    prefixes: LayerPrefixes
+    threads: threading.local = field(default_factory=threading.local)
+
+    def scratch(self) -> _Scratch:
+        scratch = getattr(self.threads, "scratch", None)
+        if scratch is None:
+            scratch = self.threads.scratch = _Scratch()
+        return scratch
 
 
 _SHARED: WeakKeyDictionary[TimedMDP, _Shared] = WeakKeyDictionary()
@@ -35,10 +52,11 @@ _SHARED: WeakKeyDictionary[TimedMDP, _Shared] = WeakKeyDictionary()
 
 @contextmanager
 def shared_sweeps(mdp: TimedMDP) -> Iterator[None]:
-    """Sweeps of `mdp` inside share one set of layer prefixes with their row views, the
-    duration mass of the choices that earn, and the table the choices are decided in: a
-    multi-objective query sweeps the same model many times, and making these is a fixed
-    cost per sweep or layer; keeping them costs memory, so only while this lasts."""
+    """Sweeps of `mdp` inside share one set of layer prefixes with their row views, and
+    reuse the duration mass of the choices that earn, the table the choices are decided in
+    and the value layers (each thread its own): a multi-objective query sweeps the same
+    model many times, and making these is a fixed cost per sweep or layer; keeping them
+    costs memory, so only while this lasts. Sweeps may run in several threads at once."""
     _SHARED[mdp] = _Shared(LayerPrefixes(mdp, keep_views=True))
     try:
         yield
@@ -56,10 +74,11 @@ def _masses(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
     shared = _SHARED.get(mdp)
     if shared is None:
         return _duration_mass(mdp, earning)
+    masses = shared.scratch().masses
     key = earning.tobytes()
-    if key not in shared.masses:
-        shared.masses[key] = _duration_mass(mdp, earning)
-    return shared.masses[key]
+    if key not in masses:
+        masses[key] = _duration_mass(mdp, earning)
+    return masses[key]
 
 
 def _duration_mass(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
@@ -71,9 +90,23 @@ def _decision(mdp: TimedMDP, direction: Direction) -> _Decision:
     shared = _SHARED.get(mdp)
     if shared is None:
         return _Decision(mdp, direction)
-    if direction not in shared.decisions:
-        shared.decisions[direction] = _Decision(mdp, direction)
-    return shared.decisions[direction]
+    decisions = shared.scratch().decisions
+    if direction not in decisions:
+        decisions[direction] = _Decision(mdp, direction)
+    return decisions[direction]
+
+
+def _layers(mdp: TimedMDP, fill: float) -> ValueLayers:
+    """Value layers all at `fill` (within `shared_sweeps`, the thread's last ones, reset)."""
+    shared = _SHARED.get(mdp)
+    if shared is None:
+        return value_layers(mdp, fill)
+    scratch = shared.scratch()
+    if scratch.layers is None:
+        scratch.layers = value_layers(mdp, fill)
+    else:
+        scratch.layers.reset(fill)
+    return scratch.layers
 
 
 @dataclass(frozen=True, eq=False)
@@ -103,10 +136,12 @@ class _Decision:
     """Each configuration's optimal value and first optimal choice, from its choices' values.
 
     Where no configuration has many more choices than the average, the values are laid out
-    in a table of configurations × their choices (the rest of a row at the worst value), and
-    one pass along the rows finds both (about twice as fast as reducing the segments twice,
-    for the best value and then for the first choice attaining it); else by segments. Either
-    way the values and choices are the same, to the last bit.
+    in a table of choice positions × configurations (a configuration's slots past its
+    choices at the worst value), and a few passes along its rows find both: the best value
+    of each column, then the first row that attains it, by whole-row comparisons (no pass
+    per configuration, no branch per value); else by segments. Either way the values and
+    choices are the same, to the last bit (a value is read at its choice; where a value is
+    NaN, the first NaN is chosen, as an argmax chooses).
     """
 
     def __init__(self, mdp: TimedMDP, direction: Direction, tabled: bool | None = None):
@@ -116,32 +151,62 @@ class _Decision:
         width = int(np.diff(mdp.choice_starts).max())
         choice_config = mdp.choice_config()
         local_index = np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]
+        self.local_type = np.int8 if width < 127 else np.int32
         self.table: np.ndarray | None = None
         if tabled is None:
             tabled = mdp.n_configs * width <= 2 * mdp.n_choices
         if tabled:
-            self.table = np.empty((mdp.n_configs, width))
-            slot = choice_config * width + local_index
+            # `decide` writes every choice's slot of the configurations it decides, so the
+            # slots past their choices stay at the worst value from here on.
+            self.table = np.full((width, mdp.n_configs), -np.inf if self.maximise else np.inf)
+            slot = local_index * mdp.n_configs + choice_config
             self.slot = slot.astype(np.int32 if mdp.n_configs * width < 2**31 else np.int64)
+            self.configs = np.arange(mdp.n_configs)
+            self.found = np.empty(mdp.n_configs, bool)  # scratch of `_first_attaining`
+            self.missed = np.empty(mdp.n_configs, bool)
         else:
             self.choice_config = choice_config
-            self.local_index = local_index.astype(np.int8 if width < 127 else np.int32)
+            self.local_index = local_index.astype(self.local_type)
 
     def decide(self, q: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The optimal values of the first n configurations and their first optimal
-        (local) choices, from `q`, the values of their choices."""
+        (local) choices, from `q`, the values of all their choices."""
         if self.table is not None:
-            table = self.table[:n]
-            table.fill(-np.inf if self.maximise else np.inf)
-            table.reshape(-1)[self.slot[:len(q)]] = q
-            chosen = table.argmax(1) if self.maximise else table.argmin(1)
-            return table[np.arange(n), chosen], chosen
+            self.table.reshape(-1)[self.slot[:len(q)]] = q
+            table = self.table[:, :n]
+            best = table[0].copy()
+            extreme = np.maximum if self.maximise else np.minimum
+            for row in table[1:]:
+                extreme(best, row, out=best)
+            if np.isnan(best).any():
+                chosen = table.argmax(0) if self.maximise else table.argmin(0)
+            else:
+                chosen = self._first_attaining(table, best)
+            at = chosen.astype(np.intp)
+            at *= self.table.shape[1]
+            at += self.configs[:n]
+            return self.table.reshape(-1)[at], chosen
         starts = self.starts[:n]
         best = (np.maximum if self.maximise else np.minimum).reduceat(q, starts)
         rows = len(q)
         hits = np.where(q == best[self.choice_config[:rows]], self.local_index[:rows],
                         np.iinfo(self.local_index.dtype).max)
         return best, np.minimum.reduceat(hits, starts)
+
+    def _first_attaining(self, table: np.ndarray, best: np.ndarray) -> np.ndarray:
+        """Per column of `table`, the first row equal to `best` (one exists): the count of
+        rows before it, each row adding one where none so far was equal."""
+        n = len(best)
+        chosen = np.zeros(n, self.local_type)
+        found, missed = self.found[:n], self.missed[:n]
+        np.equal(table[0], best, out=found)
+        for position in range(1, len(table)):
+            np.logical_not(found, out=missed)
+            np.add(chosen, missed, out=chosen, casting="unsafe")
+            if position < len(table) - 1:
+                np.equal(table[position], best, out=missed)
+                found |= missed
+        return chosen
 
 
 def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
@@ -220,7 +285,7 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         earning = np.flatnonzero(query.reward).astype(               # layers: below them)
             np.int32 if mdp.n_choices < 2**31 else np.int64)
         rewarded = (earning, query.reward, _masses(mdp, earning))
-    layers = value_layers(mdp, end_value)  # layers past H stay at the end value
+    layers = _layers(mdp, end_value)  # layers past H stay at the end value
     home = None  # the choices that end at home, where the target differs from the end's
     if query.home_choices is not None and query.home_value() != end_value:
         home = np.sort(np.asarray(query.home_choices, np.int64))
@@ -242,7 +307,6 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         if home is not None:
             q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
         best = decide(tau, q, n)
-        del q  # (else it lives on while the next layer's is made: two at the peak)
         if query.safe is not None:  # safe U target: a state outside both fails
             unsafe = (np.ones(n, bool) if query.safe.configs_at is None
                       else ~query.safe.configs_at(tau)[:n])

@@ -67,3 +67,45 @@ def test_the_circular_buffer_keeps_the_layers_the_sweep_reads_and_wraps():
             assert stored[-1] == full[mdp.end_column]
         wrapped |= len(store.live) > 1 and store.live[-1][1] == low
     assert wrapped
+
+
+@pytest.mark.parametrize("kind", list(KINDS))
+def test_layers_reset_for_the_next_sweep_give_what_new_layers_give(kind, monkeypatch):
+    """Within `shared_sweeps` a thread's layers are reset, not made anew: sweeps of
+    different end values after one another give the bits of separate sweeps (uv_tiny at
+    3 min slides its window, a prefix of each layer at a time)."""
+    from uvcheck.engine.query import END, Direction, Query, QueryKind
+    from uvcheck.engine.sweep import shared_sweeps, solve
+    sliding, prefix = KINDS[kind]
+    monkeypatch.setattr(layers, "SLIDING_BYTES", sliding)
+    monkeypatch.setattr(layers, "PREFIX_BYTES", prefix)
+    mdp = check("models/uv_tiny.uvm", horizon="3min", variant="I-AD-FN", layout="reachable",
+                count_states=False).compiled.mdp
+    reward = mdp.rewards[next(iter(mdp.rewards))]
+    queries = [Query(QueryKind.REWARD, Direction.MAX, END, reward, terminal=(end, -end))
+               for end in (0.0, 5.0, -2.5)]
+    alone = [solve(mdp, query, keep_policy=True) for query in queries]
+    with shared_sweeps(mdp):
+        shared = [solve(mdp, query, keep_policy=True) for query in queries]
+    for one, other in zip(alone, shared):
+        assert one.values_at_start.tobytes() == other.values_at_start.tobytes()
+        assert np.array_equal(one.policy, other.policy)
+
+
+def test_the_product_into_a_kept_buffer_gives_scipys_bits():
+    """`_product` runs scipy's kernel into the layers' buffer: the bits of `matrix @ x`, and
+    a small matrix (numpy's) keeps its own product."""
+    import scipy.sparse as sp
+
+    from uvcheck.engine.csr import from_coo
+    rng = np.random.default_rng(3)
+    rows, cols, entries = 500, 2000, 3000
+    coo = (rng.random(entries), rng.integers(0, rows, entries), rng.integers(0, cols, entries))
+    x = rng.normal(size=cols) * 1e3
+    out = np.full(rows + 10, np.nan)
+    matrix = sp.csr_matrix((coo[0], (coo[1], coo[2])), shape=(rows, cols))
+    for first in (rows, rows // 3):
+        part = matrix[:first]
+        assert layers._product(part, x, out).tobytes() == (part @ x).tobytes()
+    small = from_coo(*coo, (rows, cols), small=True)
+    assert layers._product(small, x, out).tobytes() == (small @ x).tobytes()
