@@ -38,6 +38,7 @@ from __future__ import annotations
 import functools
 import multiprocessing
 import os
+import sys
 import threading
 from collections.abc import Callable, Iterator
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, ProcessPoolExecutor, wait
@@ -141,15 +142,21 @@ PARALLEL_WORK = 2**18
 
 def default_workers(mdp: TimedMDP | None = None) -> int:
     """The worker processes a query's sweeps run in: two where the process may use two
-    cores and forks (more would share the memory bandwidth that a sweep mostly waits on),
-    one for a small model (`PARALLEL_WORK`)."""
+    cores and forks safely (more would share the memory bandwidth that a sweep mostly waits
+    on), one for a small model (`PARALLEL_WORK`). Only Linux forks here: on macOS a forked
+    child can crash in system libraries that started threads (Python's own warning), and
+    Windows cannot fork."""
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") \
         else os.cpu_count() or 1
-    if "fork" not in multiprocessing.get_all_start_methods():
+    if not _can_fork():
         return 1
     if mdp is not None and mdp.outcomes.nnz * (mdp.horizon_steps + 1) < PARALLEL_WORK:
         return 1
     return min(2, cores)
+
+
+def _can_fork() -> bool:
+    return sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
 
 
 class _InPlace(Executor):
@@ -195,7 +202,7 @@ def _workers(search: _Search, workers: int | None) -> Iterator[_Workers]:
     are dropped and the running ones finished."""
     global _FORKED
     count = default_workers(search.mdp) if workers is None else workers
-    if count <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+    if count <= 1 or not _can_fork():
         yield _Workers(search, None)
         return
     with _FORKING:
