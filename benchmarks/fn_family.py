@@ -64,7 +64,7 @@ FAMILY: dict[tuple[str, int], tuple[tuple[str, ...], tuple[str, ...]]] = {
 # At the shared horizons it runs up to these sizes; at the large ones only on one point of
 # a million states or more per floor size it builds in minutes (the rows say why not).
 STORM_STATES = {10: 1_000_000, 20: 500_000, 40: 200_000, 100: 40_000}
-STORM_LARGE = {("ring", 10, "70s"), ("ring", 20, "50s")}
+STORM_LARGE = {("ring", 10, "70s"), ("ring", 20, "50s"), ("library", 10, "100s")}
 # From 20 locations on, Storm runs on the largest and the smallest variant only.
 STORM_VARIANTS = {20: (LARGEST, "S-ND-FN"), 40: (LARGEST,), 100: (LARGEST,)}
 STORM_TIMEOUT = 600.0
