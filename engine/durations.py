@@ -124,7 +124,7 @@ _PRIME = np.uint64(0x100000001B3)
 
 def _pieces(counts: np.ndarray):
     """(rows, their length) for the rows of each length, ROW_CHUNK rows at a time."""
-    for length in np.unique(counts):
+    for length in np.flatnonzero(np.bincount(counts)):  # (np.unique would import numpy.ma)
         group = np.flatnonzero(counts == length)
         for at in range(0, len(group), ROW_CHUNK):
             yield group[at:at + ROW_CHUNK], int(length)
