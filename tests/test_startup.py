@@ -19,9 +19,11 @@ MODELS = REPO / "models"
 HEAVY = {"scipy", "networkx", "matplotlib", "sklearn", "dask", "yaml"}
 
 
-def _imported(code: str) -> list[str]:
-    """The top-level packages a fresh interpreter has loaded after `code`."""
-    script = f"import sys\n{code}\nprint(' '.join({{m.split('.')[0] for m in sys.modules}}))"
+def _imported(code: str, whole: bool = False) -> list[str]:
+    """The top-level packages a fresh interpreter has loaded after `code` (with `whole`,
+    every module by its whole name)."""
+    name = "m" if whole else "m.split('.')[0]"
+    script = f"import sys\n{code}\nprint(' '.join({{{name} for m in sys.modules}}))"
     out = subprocess.run([sys.executable, "-c", script], cwd=REPO, capture_output=True,
                          text=True, check=True).stdout
     return out.splitlines()[-1].split()
@@ -30,8 +32,9 @@ def _imported(code: str) -> list[str]:
 def test_a_small_check_imports_no_scipy():
     loaded = _imported("from uvcheck.cli import main\n"
                        "main(['models/uv_tiny8.uvm', '--horizon', '1min', '-q'], "
-                       "standalone_mode=False)")
-    assert not HEAVY & set(loaded)
+                       "standalone_mode=False)", whole=True)
+    assert not HEAVY & {module.split(".")[0] for module in loaded}
+    assert "numpy.ma" not in loaded  # (8 ms: np.unique of a plain array imports it)
 
 
 def test_help_imports_no_numpy():
