@@ -19,6 +19,20 @@ from .test_properties import TWO_SHELVES
 PARETO = 'multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ])'
 
 
+def count_sweeps(patch: pytest.MonkeyPatch) -> list:
+    """The weights of every weighted sweep the searches make while `patch` holds, as the
+    search counts them against its budget (`_Search._count`)."""
+    counted: list = []
+    original = multi._Search._count
+
+    def counting(self, weights):
+        counted.append(weights)
+        return original(self, weights)
+
+    patch.setattr(multi._Search, "_count", counting)
+    return counted
+
+
 @pytest.fixture
 def two_shelves(models, write_model):
     service = (models / "uv_tiny_service.uvm").read_text()
@@ -93,14 +107,7 @@ def test_segments_settled_without_a_sweep_leave_the_front_as_probing_them(two_sh
                                                                          monkeypatch, precision):
     """At a coarse precision, some segments are settled without a sweep."""
     mdp, objectives, home = two_shelves
-    swept = []
-    original = multi._Search._count
-
-    def counting(self, weights):
-        swept.append(weights)
-        return original(self, weights)
-
-    monkeypatch.setattr(multi._Search, "_count", counting)
+    swept = count_sweeps(monkeypatch)
     front = multi.pareto_front(mdp, objectives, home, precision=precision)
     settled = len(swept)
     swept.clear()
@@ -128,19 +135,10 @@ def test_the_front_is_the_same_in_one_worker_or_two(models, write_model, model, 
     objectives = objectives_of(result.properties[0], mdp.rewards)
     fronts, sweeps = [], []
     for workers in (1, 2, 2):
-        counted = []
-        original = multi._Search._count
-
-        def counting(self, weights, original=original, counted=counted):
-            counted.append(weights)
-            return original(self, weights)
-
-        multi._Search._count = counting  # type: ignore[method-assign]
-        try:
+        with pytest.MonkeyPatch.context() as patch:
+            counted = count_sweeps(patch)
             fronts.append(multi.pareto_front(mdp, objectives, compiled.home_choices(),
                                              workers=workers))
-        finally:
-            multi._Search._count = original  # type: ignore[method-assign]
         sweeps.append(sorted(counted))
     alone = fronts[0]
     assert len(alone) > 2
@@ -155,15 +153,8 @@ def test_the_front_is_the_same_in_one_worker_or_two(models, write_model, model, 
 @pytest.mark.parametrize("workers", [1, 2])
 def test_the_sweep_budget_is_counted_alike_in_one_worker_or_two(two_shelves, workers):
     mdp, objectives, home = two_shelves
-    needed = []
-    original = multi._Search._count
-
-    def counting(self, weights):
-        needed.append(weights)
-        return original(self, weights)
-
     with pytest.MonkeyPatch.context() as patch:
-        patch.setattr(multi._Search, "_count", counting)
+        needed = count_sweeps(patch)
         multi.pareto_front(mdp, objectives, home, workers=workers)
     multi.pareto_front(mdp, objectives, home, max_sweeps=len(needed), workers=workers)
     with pytest.raises(BudgetError, match=f"more than {len(needed) - 1:,} weighted sweeps"):
