@@ -6,7 +6,6 @@ once (`engine.layers` keeps them), so memory is O(Δmax · width) instead of O(H
 """
 from __future__ import annotations
 
-import threading
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -24,8 +23,8 @@ __all__ = ["TimedSolution", "evaluate", "solve"]
 
 @dataclass(eq=False)
 class _Scratch:
-    """What the sweeps of one thread inside `shared_sweeps` reuse: written by every sweep,
-    so each thread has its own."""
+    """What the sweeps inside `shared_sweeps` reuse: written by every sweep, so one sweep
+    at a time uses it (the search's worker processes each have their own copy)."""
 
     masses: dict[bytes, DurationMass] = field(default_factory=dict)
     decisions: dict[Direction, _Decision] = field(default_factory=dict)
@@ -35,16 +34,10 @@ class _Scratch:
 @dataclass(eq=False)
 class _Shared:
     """What the sweeps of one model inside `shared_sweeps` share: the layer prefixes (read
-    only, so by every thread) and each thread's `_Scratch`."""
+    only) and the `_Scratch`."""
 
     prefixes: LayerPrefixes
-    threads: threading.local = field(default_factory=threading.local)
-
-    def scratch(self) -> _Scratch:
-        scratch = getattr(self.threads, "scratch", None)
-        if scratch is None:
-            scratch = self.threads.scratch = _Scratch()
-        return scratch
+    scratch: _Scratch = field(default_factory=_Scratch)
 
 
 _SHARED: WeakKeyDictionary[TimedMDP, _Shared] = WeakKeyDictionary()
@@ -54,9 +47,10 @@ _SHARED: WeakKeyDictionary[TimedMDP, _Shared] = WeakKeyDictionary()
 def shared_sweeps(mdp: TimedMDP) -> Iterator[None]:
     """Sweeps of `mdp` inside share one set of layer prefixes with their row views, and
     reuse the duration mass of the choices that earn, the table the choices are decided in
-    and the value layers (each thread its own): a multi-objective query sweeps the same
-    model many times, and making these is a fixed cost per sweep or layer; keeping them
-    costs memory, so only while this lasts. Sweeps may run in several threads at once."""
+    and the value layers: a multi-objective query sweeps the same model many times, and
+    making these is a fixed cost per sweep or layer; keeping them costs memory, so only
+    while this lasts. One sweep at a time (each worker process of a search has its own
+    copy of what is reused)."""
     _SHARED[mdp] = _Shared(LayerPrefixes(mdp, keep_views=True))
     try:
         yield
@@ -74,7 +68,7 @@ def _masses(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
     shared = _SHARED.get(mdp)
     if shared is None:
         return _duration_mass(mdp, earning)
-    masses = shared.scratch().masses
+    masses = shared.scratch.masses
     key = earning.tobytes()
     if key not in masses:
         masses[key] = _duration_mass(mdp, earning)
@@ -90,18 +84,18 @@ def _decision(mdp: TimedMDP, direction: Direction) -> _Decision:
     shared = _SHARED.get(mdp)
     if shared is None:
         return _Decision(mdp, direction)
-    decisions = shared.scratch().decisions
+    decisions = shared.scratch.decisions
     if direction not in decisions:
         decisions[direction] = _Decision(mdp, direction)
     return decisions[direction]
 
 
 def _layers(mdp: TimedMDP, fill: float) -> ValueLayers:
-    """Value layers all at `fill` (within `shared_sweeps`, the thread's last ones, reset)."""
+    """Value layers all at `fill` (within `shared_sweeps`, the last sweep's, reset)."""
     shared = _SHARED.get(mdp)
     if shared is None:
         return value_layers(mdp, fill)
-    scratch = shared.scratch()
+    scratch = shared.scratch
     if scratch.layers is None:
         scratch.layers = value_layers(mdp, fill)
     else:

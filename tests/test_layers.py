@@ -71,7 +71,7 @@ def test_the_circular_buffer_keeps_the_layers_the_sweep_reads_and_wraps():
 
 @pytest.mark.parametrize("kind", list(KINDS))
 def test_layers_reset_for_the_next_sweep_give_what_new_layers_give(kind, monkeypatch):
-    """Within `shared_sweeps` a thread's layers are reset, not made anew: sweeps of
+    """Within `shared_sweeps` the layers are reset, not made anew: sweeps of
     different end values after one another give the bits of separate sweeps (uv_tiny at
     3 min slides its window, a prefix of each layer at a time)."""
     from uvcheck.engine.query import END, Direction, Query, QueryKind
