@@ -28,7 +28,7 @@ if TYPE_CHECKING:
 Matrix: TypeAlias = "SmallCsr | sp.csr_matrix"
 
 __all__ = ["SMALL_WORK", "SmallCsr", "as_scipy", "first_rows", "from_arrays", "from_coo",
-           "is_small", "transposed_product", "with_arrays"]
+           "is_small", "ranges", "transposed_product", "with_arrays"]
 
 # A model's matrices are small when its outcome entries times its layers stay below this:
 # the numpy product costs about 10 ns more per entry than scipy's (measured at 3,000-300,000
@@ -78,7 +78,7 @@ class SmallCsr:
         counts = np.diff(self.indptr)[rows]
         indptr = np.zeros(len(rows) + 1, self.indptr.dtype)
         np.cumsum(counts, out=indptr[1:])
-        at = np.repeat(self.indptr[rows] - indptr[:-1], counts) + np.arange(indptr[-1])
+        at = ranges(self.indptr[rows], counts)
         return SmallCsr(self.data[at], self.indices[at], indptr, (len(rows), self.shape[1]))
 
     def first_rows(self, rows: int) -> SmallCsr:
@@ -106,6 +106,18 @@ class _Transposed:
     def __matmul__(self, x: np.ndarray) -> np.ndarray:
         m = self.matrix
         return np.bincount(m.indices, weights=m.data * x[m.entry_rows()], minlength=m.shape[1])
+
+
+def ranges(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:
+    """The positions starts[i], starts[i] + 1, ..., starts[i] + counts[i] - 1, for every i
+    in order (the entries of rows that start at `starts` and hold `counts` entries).
+
+    >>> ranges(np.array([5, 0]), np.array([2, 3])).tolist()
+    [5, 6, 0, 1, 2]
+    """
+    counts = np.asarray(counts)
+    firsts = np.cumsum(counts) - counts
+    return np.repeat(np.asarray(starts) - firsts, counts) + np.arange(int(counts.sum()))
 
 
 def _index_type(size: int) -> type[np.signedinteger]:

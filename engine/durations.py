@@ -28,7 +28,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .csr import SmallCsr
+from .csr import SmallCsr, ranges
 
 if TYPE_CHECKING:
     from .csr import Matrix
@@ -51,7 +51,7 @@ class DurationMass:
         kind, firsts = _distinct_rows(outcomes, width, np.asarray(rows, np.int64))
         # The distributions' own rows (a few), summed as the choices' rows would be.
         starts, ends = outcomes.indptr[firsts], outcomes.indptr[firsts + 1]
-        entries = _entries(starts, ends - starts)
+        entries = ranges(starts, ends - starts)
         indptr = np.zeros(len(firsts) + 1, np.int64)
         np.cumsum(ends - starts, out=indptr[1:])
         own = SmallCsr(outcomes.data[entries], outcomes.indices[entries] // width, indptr,
@@ -73,13 +73,6 @@ class DurationMass:
             gained = finished[self.kind[part]]
             gained *= rewards[rows[part]]
             values[rows[part]] += gained
-
-
-def _entries(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:
-    """The entry positions of rows that start at `starts` with `counts` entries, in order."""
-    total = int(counts.sum())
-    firsts = np.cumsum(counts) - counts
-    return np.repeat(starts - firsts, counts) + np.arange(total)
 
 
 def _distinct_rows(outcomes: Matrix, width: int, rows: np.ndarray

@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import scipy.sparse as sp
 
+from .csr import ranges
 from .iterative import ExplicitMDP
 from .query import Target
 from .reachability import reachable_layers
@@ -39,8 +40,7 @@ class FlatMDP(ExplicitMDP):
 def _expand_chance(mdp: TimedMDP, rows, nodes, probs):
     """Entries (row, chance node, p) → (row, configuration, p·q) through the chance rows."""
     starts, counts = mdp.chance.indptr[nodes], np.diff(mdp.chance.indptr)[nodes]
-    offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
-    at = np.repeat(starts, counts) + offsets
+    at = ranges(starts, counts)
     return (np.repeat(rows, counts), mdp.chance.indices[at],
             np.repeat(probs, counts) * mdp.chance.data[at])
 
@@ -90,8 +90,7 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
     per_config = np.diff(mdp.choice_starts)
     for tau, configs in enumerate(layers):
         counts = per_config[configs]
-        choice = (np.repeat(mdp.choice_starts[configs], counts) + np.arange(counts.sum())
-                  - np.repeat(np.cumsum(counts) - counts, counts))
+        choice = ranges(mdp.choice_starts[configs], counts)
         sub = mdp.outcomes[choice]
         local = np.repeat(np.arange(len(choice)), np.diff(sub.indptr)) + next_row
         delay, target = np.divmod(sub.indices, mdp.width)

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .csr import from_arrays, from_coo, is_small, transposed_product, with_arrays
+from .csr import from_arrays, from_coo, is_small, ranges, transposed_product, with_arrays
 from .prefix import LayerPrefixes
 from .timed import TimedMDP
 
@@ -106,11 +106,10 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     if split.any():
         node = target[split] - c
         starts, counts = mdp.chance.indptr[node], np.diff(mdp.chance.indptr)[node]
-        offsets = np.arange(counts.sum()) - np.repeat(np.cumsum(counts) - counts, counts)
         rows.append(np.repeat(source[split], counts))
         delays.append(np.repeat(delay[split], counts))
-        ends.append(classes[mdp.chance.indices[np.repeat(starts, counts) + offsets]])
-        del node, starts, counts, offsets
+        ends.append(classes[mdp.chance.indices[ranges(starts, counts)]])
+        del node, starts, counts
     del source, delay, target, split
     # (The parts are freed as they are joined: the pattern's build is the count's peak.)
     sources = classes[_joined(rows)]
