@@ -123,16 +123,25 @@ class OutputSet:
 
     def __init__(self) -> None:
         self._staged: dict[Path, Path] = {}  # target -> its temporary file
+        self._made: list[Path] = []  # every temporary file made, staged or not yet
 
     def add(self, path: str | os.PathLike, data: str | bytes) -> Path:
         """Write `data` to a temporary file beside `path`, flushed to disk; return the
         temporary file (e.g. to read the new content back before it is published)."""
         path = Path(path)
-        try:  # same directory: os.replace is only atomic within one file system
-            fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-        except OSError as err:  # name the folder the user gave, not our temporary file
-            raise OSError(err.errno, err.strerror, str(path.parent)) from None
-        tmp = Path(name)
+        # Held while the file is made and noted: an interrupt between the two would leave
+        # behind a file that `discard` does not know of.
+        with _interrupts_held() as interrupted:
+            try:  # same directory: os.replace is only atomic within one file system
+                fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp",
+                                            dir=path.parent)
+            except OSError as err:  # name the folder the user gave, not our temporary file
+                raise OSError(err.errno, err.strerror, str(path.parent)) from None
+            tmp = Path(name)
+            self._made.append(tmp)
+        if interrupted:
+            os.close(fd)
+            raise _interruption(interrupted[0])
         try:
             with os.fdopen(fd, "wb") as out:
                 out.write(data if isinstance(data, bytes) else data.encode("utf-8"))
@@ -150,9 +159,10 @@ class OutputSet:
 
     def discard(self) -> None:
         """Remove every temporary file; the targets stay as they are."""
-        staged = list(self._staged.values())
+        made = list(dict.fromkeys([*self._staged.values(), *self._made]))
         self._staged.clear()
-        _unlink_all(staged)
+        self._made.clear()
+        _unlink_all(made)
 
     def publish(self) -> None:
         """Rename every temporary file over its target; if one fails or the user interrupts,
@@ -166,6 +176,7 @@ class OutputSet:
                 _raise_for(err, path)
                 raise
             self._staged.clear()
+            self._made.clear()
             return
         backups: dict[Path, Path | None] = {}
         done: list[Path] = []
@@ -191,6 +202,7 @@ class OutputSet:
                 raise
             _remove(backups)  # signals still held: every old copy goes
         self._staged.clear()
+        self._made.clear()
         if interrupted:  # while the old copies were removed: the outputs are all new
             raise _interruption(interrupted[0])
 
