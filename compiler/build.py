@@ -10,11 +10,12 @@ import numpy as np
 from uvcheck.engine.query import Query
 from uvcheck.engine.timed import TimedMDP
 from uvcheck.errors import UsageError
+from uvcheck.resources import default_budget
 
 from . import model as m
 from .errors import ModelError
+from .guard import guard
 from .labels import query_of
-from .memory import default_budget, guard
 from .spaces import ActionTable, ChoiceKind, StateSpace, space_for
 from .variants import SUPPORTED, Variant
 

@@ -4,9 +4,9 @@ from __future__ import annotations
 import pytest
 from click.testing import CliRunner
 
+from uvcheck.alpha import alpha_bound, parse_alpha
 from uvcheck.api import check, load
 from uvcheck.cli import main
-from uvcheck.compiler.alpha import alpha_bound, parse_alpha
 from uvcheck.compiler.errors import ModelError
 
 TWO = """

@@ -7,11 +7,11 @@ from click.testing import CliRunner
 
 from uvcheck.api import load
 from uvcheck.cli import main
-from uvcheck.compiler.controllers import Baseline
-from uvcheck.compiler.execution import Executor, exact_value
-from uvcheck.compiler.simulator import simulate
-from uvcheck.compiler.world import WorldModel
 from uvcheck.errors import UsageError
+from uvcheck.execution.controllers import Baseline
+from uvcheck.execution.evaluate import Executor, exact_value
+from uvcheck.execution.simulator import simulate
+from uvcheck.execution.world import WorldModel
 
 LINE = """
 model "line" { time_step = 1 s; }

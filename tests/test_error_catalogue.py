@@ -34,8 +34,9 @@ from uvcheck.errors import UvcheckError
 
 REPO = Path(__file__).resolve().parent.parent
 SOURCES = (sorted((REPO / "compiler").rglob("*.py")) + sorted((REPO / "engine").glob("*.py"))
+           + sorted((REPO / "src" / "uvcheck" / "execution").glob("*.py"))
            + [REPO / "src" / "uvcheck" / f"{name}.py"
-              for name in ("api", "cli", "experiments", "files")])
+              for name in ("api", "cli", "experiments", "files", "alpha", "resources")])
 
 
 def _error_classes(root=UvcheckError) -> set[str]:
@@ -48,6 +49,8 @@ assert {"ModelError", "UsageError", TooLargeForExact.__name__,
         NoConvergence.__name__} <= ERROR_CLASSES
 SCRIPT = Path(sys.executable).with_name("uvcheck")
 LOCATED = re.compile(r"^[^:\n]+:\d+:\d+: .+$")
+
+RUNTIME = "src/uvcheck/execution/"  # the runtime package, where half the catalogue's entries live
 
 BASE = """model "m" { time_step = 5 s; horizon = 30 s; }
 difficulty d { easy, hard }
@@ -237,7 +240,7 @@ def _api_sweep_latin1(folder):
 
 
 def _api_out_of_memory(folder):
-    from uvcheck.compiler.memory import out_of_memory
+    from uvcheck.resources import out_of_memory
     raise out_of_memory()
 
 
@@ -248,7 +251,7 @@ def _api_zero_alpha(folder):
 
 def _api_policy_format(folder):
     from uvcheck.api import optimal_policy
-    from uvcheck.compiler.policy_file import policy_text
+    from uvcheck.execution.policy_file import policy_text
     policy_text(optimal_policy(folder / "m.uvm").policy, "xml")
 
 
@@ -713,13 +716,13 @@ CATALOGUE: list[Entry] = [
                  "edges; a TSP tour needs a path from each stop to the next"),
              args=("--horizon", "1min", "--model", "I-ST-TSP"))],
         doc="The directed edges allow no order that visits every task (here: two dead ends)."),
-    # ---- memory (compiler/memory.py) -------------------------------------------------------
-    Entry("compiler/memory.py", "f'memory budget {text!r} is not a size: expected e.g. 4GB, "
+    # ---- memory (src/uvcheck/resources.py, compiler/guard.py) ---------------------------------
+    Entry("src/uvcheck/resources.py", "f'memory budget {text!r} is not a size: expected e.g. 4GB, "
                                 "512MB'", [
         Case(BASE, cli("memory budget 'lots' is not a size: expected e.g. 4GB, 512MB"),
              args=("--horizon", "1min", "--max-memory", "lots"))]),
-    Entry("compiler/memory.py", "f'memory budget {text!r} is {value:,.10g} bytes, too small a "
-                                "budget (at least 1 MB): give a unit, e.g. {example}'", [
+    Entry("src/uvcheck/resources.py", "f'memory budget {text!r} is {value:,.10g} bytes, too small "
+                                "a budget (at least 1 MB): give a unit, e.g. {example}'", [
         Case(BASE, cli("memory budget '8' is 8 bytes, too small a budget (at least 1 MB): give "
                        "a unit, e.g. 8GB"), args=("--horizon", "1min", "--max-memory", "8")),
         Case(BASE, cli("memory budget '0.5B' is 0.5 bytes, too small a budget (at least 1 MB): "
@@ -727,10 +730,10 @@ CATALOGUE: list[Entry] = [
              args=("--horizon", "1min", "--max-memory", "0.5B"))],
         doc="A budget in bytes (a bare number, or B) under 1 MB, or under one byte in any "
             "unit: most likely a unit forgotten."),
-    Entry("compiler/memory.py", "f'memory budget {text!r} must be positive'", [
+    Entry("src/uvcheck/resources.py", "f'memory budget {text!r} must be positive'", [
         Case(BASE, cli("memory budget '0GB' must be positive"),
              args=("--horizon", "1min", "--max-memory", "0GB"))]),
-    Entry("compiler/memory.py", "'out of memory: the job needs more memory than the machine "
+    Entry("src/uvcheck/resources.py", "'out of memory: the job needs more memory than the machine "
                                 "gave it; give a smaller --max-memory to stop at an estimate "
                                 "first, or try a shorter horizon or a simpler planning model "
                                 "(e.g. I-ST-TSP)'", [
@@ -740,9 +743,9 @@ CATALOGUE: list[Entry] = [
         doc="A job ran out of memory all the same (the guard's estimates are estimates): "
             "every command turns the MemoryError into this line, exit code 2 (shown here "
             "from the Python API)."),
-    Entry("compiler/memory.py", "f'{variant} at {horizon_steps} steps needs "
-                                "{_gb(need)}, more than the memory budget of {budget_text} "
-                                "(--max-memory){hint}'", [
+    Entry("compiler/guard.py", "f'{variant} at {horizon_steps} steps needs "
+                                "{size_text(need)}, more than the memory budget of "
+                                "{budget_text(budget)} (--max-memory){hint}'", [
         Case(None, cli("I-AD-FN at 120 steps needs about 0.27 GB, more than the memory budget "
                        "of 0.10 GB (--max-memory); a simpler model that fits: I-ND-FN (about "
                        "83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB)"),
@@ -817,19 +820,19 @@ CATALOGUE: list[Entry] = [
              "alpha () gives a time bound of 0 s", api=_api_zero_alpha)],
         doc="Python API only: an empty alpha for a map without tasks (on the command line an "
             "empty alpha is refused earlier)."),
-    # ---- alpha: the time bound from fractions of locations per level (compiler/alpha.py) -----
-    Entry("compiler/alpha.py", "f'alpha {text!r} is not a list of fractions: expected e.g. "
+    # ---- alpha: the time bound from fractions of locations per level (src/uvcheck/alpha.py) -----
+    Entry("src/uvcheck/alpha.py", "f'alpha {text!r} is not a list of fractions: expected e.g. "
                                "1,0,0 or 0.5,0.5,0'", [
         Case(BASE, cli("alpha 'half' is not a list of fractions: expected e.g. 1,0,0 or "
                        "0.5,0.5,0"), args=("--alpha", "half"))]),
-    Entry("compiler/alpha.py", "f'alpha {text!r}: every fraction must be between 0 and 1'", [
+    Entry("src/uvcheck/alpha.py", "f'alpha {text!r}: every fraction must be between 0 and 1'", [
         Case(BASE, cli("alpha '2': every fraction must be between 0 and 1"),
              args=("--alpha", "2"))]),
-    Entry("compiler/alpha.py", "f'alpha {text!r}: the fractions sum to {sum(values):g}, more "
+    Entry("src/uvcheck/alpha.py", "f'alpha {text!r}: the fractions sum to {sum(values):g}, more "
                                "than 1'", [
         Case(TWO_LEVELS, cli("alpha '0.6,0.6': the fractions sum to 1.2, more than 1"),
              args=("--alpha", "0.6,0.6"))]),
-    Entry("compiler/alpha.py", "f'alpha gives a fraction for level {len(alpha)} but the "
+    Entry("src/uvcheck/alpha.py", "f'alpha gives a fraction for level {len(alpha)} but the "
                                "services have at most {top} levels'", [
         Case(BASE, cli("alpha gives a fraction for level 2 but the services have at most 1 "
                        "levels"), args=("--alpha", "0,1"))],
@@ -851,8 +854,8 @@ CATALOGUE: list[Entry] = [
                        "or a shorter horizon"), args=("--horizon", "150h", "--exact"))],
         doc="`--exact` (rational arithmetic) is for small models: at most 200,000 "
             "(configuration, time) pairs."),
-    # ---- simulate and policy files (src/uvcheck/api.py, compiler/world.py,
-    #      compiler/controllers.py) ---------------------------------------------------------
+    # ---- simulate and policy files (src/uvcheck/api.py, src/uvcheck/execution/world.py,
+    #      src/uvcheck/execution/controllers.py) -------------------------------------
     Entry("src/uvcheck/api.py", "\"--target-level is the baseline's: add --baseline\"", [
         Case(BASE, cli("--target-level is the baseline's: add --baseline"), command="simulate",
              args=("--target-level", "1"))]),
@@ -868,9 +871,9 @@ CATALOGUE: list[Entry] = [
     Entry("src/uvcheck/api.py", "f'--seed must be a non-negative integer, not {seed}'", [
         Case(BASE, cli("--seed must be a non-negative integer, not -1"), command="simulate",
              args=("--seed", "-1", "--runs", "5"))]),
-    Entry("src/uvcheck/api.py", "f\"{runs:,} runs need {_gb(need)}, more than the memory budget "
-                                "of {_gb(budget).removeprefix('about ')} (--max-memory): give "
-                                "fewer --runs and repeat with other seeds\"", [
+    Entry("src/uvcheck/api.py", "f'{runs:,} runs need {size_text(need)}, more than the "
+                                "memory budget of {budget_text(budget)} (--max-memory): give "
+                                "fewer --runs and repeat with other seeds'", [
         Case(BASE, cli("1,000,000 runs need about 1.60 GB, more than the memory budget of "
                        "1.00 GB (--max-memory): give fewer --runs and repeat with other seeds"),
              command="simulate", args=("--runs", "1000000", "--max-memory", "1GB"))],
@@ -890,35 +893,35 @@ CATALOGUE: list[Entry] = [
     Entry("src/uvcheck/api.py", "'--policy-out needs a policy; the baseline has none'", [
         Case(BASE, cli("--policy-out needs a policy; the baseline has none"),
              command="simulate", args=("--baseline", "--policy-out", "@out.csv"))]),
-    Entry("compiler/world.py", "f'the world model must be a free-navigation model (e.g. "
+    Entry(RUNTIME + "world.py", "f'the world model must be a free-navigation model (e.g. "
                                "I-AD-FN), not {variant}: the world is the map as the robot "
                                "meets it'", [
         Case(BASE, cli("the world model must be a free-navigation model (e.g. I-AD-FN), not "
                        "I-ST-TSP: the world is the map as the robot meets it"),
              command="simulate", args=("--world", "I-ST-TSP", "--runs", "5"))]),
-    Entry("compiler/controllers.py", "f'a {pv} policy needs the difficulty, which the {wv} "
+    Entry(RUNTIME + "controllers.py", "f'a {pv} policy needs the difficulty, which the {wv} "
                                      "world does not observe'", [
         Case(BASE, cli("a I-AD-FN policy needs the difficulty, which the I-ND-FN world does "
                        "not observe"), command="simulate",
              args=("--model", "I-AD-FN", "--world", "I-ND-FN", "--runs", "5"))]),
-    Entry("compiler/controllers.py", "f'an incremental policy ({pv}) cannot run in a "
+    Entry(RUNTIME + "controllers.py", "f'an incremental policy ({pv}) cannot run in a "
                                      "single-service world ({wv}): it would serve twice in one "
                                      "visit'", [
         Case(BASE, cli("an incremental policy (I-AD-FN) cannot run in a single-service world "
                        "(S-ST-FN): it would serve twice in one visit"), command="simulate",
              args=("--model", "I-AD-FN", "--world", "S-ST-FN", "--runs", "5"))]),
-    Entry("compiler/controllers.py", "f'the target level must be between 1 and {top}, not "
+    Entry(RUNTIME + "controllers.py", "f'the target level must be between 1 and {top}, not "
                                      "{target_level}'", [
         Case(BASE, cli("the target level must be between 1 and 1, not 5"), command="simulate",
              args=("--baseline", "--target-level", "5", "--runs", "5"))]),
-    Entry("compiler/policy_file.py", "f'unknown policy format {fmt!r}: expected csv or json'", [
+    Entry(RUNTIME + "policy_file.py", "f'unknown policy format {fmt!r}: expected csv or json'", [
         Case(BASE, "unknown policy format 'xml': expected csv or json", api=_api_policy_format)],
         doc="Python API only: `policy_text` with a format other than csv or json."),
-    Entry("compiler/policy_file.py", "f\"{self.path}: no valid 'variant' in the policy file\"", [
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: no valid 'variant' in the policy file\"", [
         Case(BASE, cli("{dir}/p.csv: no valid 'variant' in the policy file"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("# variant: I-AD-FN", "# variant: X")))]),
-    Entry("compiler/policy_file.py", "f\"{self.path}: no valid 'horizon_steps' in the policy "
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: no valid 'horizon_steps' in the policy "
                                      "file\"", [
         Case(BASE, cli("{dir}/p.csv: no valid 'horizon_steps' in the policy file"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
@@ -930,23 +933,23 @@ CATALOGUE: list[Entry] = [
                                                                 '"horizon_steps": 1e400')))],
         doc="The number of steps is missing, negative, a fraction or not a number (here "
             "`six`, and 1e400 in JSON)."),
-    Entry("compiler/policy_file.py", "f\"{self.path}: the policy is for model "
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: the policy is for model "
                                      "{self.meta['model']!r}, not {mission.name!r}\"", [
         Case(BASE, cli("{dir}/p.csv: the policy is for model 'other', not 'm'"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("# model: m\n", "# model: other\n")))]),
-    Entry("compiler/policy_file.py", "f\"{self.path}: expected the columns {','.join(expected)}, "
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: expected the columns {','.join(expected)}, "
                                      "found {','.join(self.columns)}\"", [
         Case(BASE, cli("{dir}/p.csv: expected the columns tau,node,level.shelf,difficulty,action, "
                        "found tau,node,level.shelf,action"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("level.shelf,difficulty,action",
                                                       "level.shelf,action")))]),
-    Entry("compiler/policy_file.py", "f'{self.path}: the policy file has no rows'", [
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: the policy file has no rows'", [
         Case(BASE, cli("{dir}/p.csv: the policy file has no rows"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [])))]),
-    Entry("compiler/policy_file.py", "f'{self.path}: {where} does not describe a state of "
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: {where} does not describe a state of "
                                      "{compiled.variant} ({reason})'", [
         Case(BASE, cli("{dir}/p.csv: row 1 does not describe a state of I-AD-FN ('dock')"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
@@ -965,7 +968,7 @@ CATALOGUE: list[Entry] = [
         doc="A row names a node, difficulty or level the planning model does not have, or "
             "its tau is not a whole number, or a number is too large; the row is counted "
             "from the first row after the columns."),
-    Entry("compiler/policy_file.py", "f\"{self.path}: row {i + 1} does not have the "
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: row {i + 1} does not have the "
                                      "{len(self.columns)} fields of the columns "
                                      "({','.join(self.columns)})\"", [
         Case(BASE, cli("{dir}/p.csv: row 2 does not have the 5 fields of the columns "
@@ -975,7 +978,7 @@ CATALOGUE: list[Entry] = [
                                         + rows[2:])))],
         doc="A row with a field missing (or one too many, or in JSON a row that is not a "
             "list)."),
-    Entry("compiler/policy_file.py", "f'{self.path}: row {i + 1}: {cell!r:.40} is neither a "
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: row {i + 1}: {cell!r:.40} is neither a "
                                      "name nor a whole number'", [
         Case(BASE, cli("{dir}/p.json: row 2: 2.5 is neither a name nor a whole number"),
              command="simulate", args=("--policy", "@p.json", "--runs", "5"),
@@ -983,30 +986,30 @@ CATALOGUE: list[Entry] = [
                                                                 1)))],
         doc="A JSON policy row holds a fraction, true/false, a list or an object, or a whole "
             "number beyond 10^18 (shown to 40 characters)."),
-    Entry("compiler/policy_file.py", "f\"{self.path}: the policy's value {value!r} is not a "
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: the policy's value {value!r} is not a "
                                      "finite number\"", [
         Case(BASE, cli("{dir}/p.csv: the policy's value 'nan' is not a finite number"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=lambda t: t.replace("# value: 7.5", "# value: nan")))],
         doc="The policy's own optimal value, when the file gives one, is a finite number "
             "(so that `--json` never prints NaN)."),
-    Entry("compiler/policy_file.py", "f'{path}: not UTF-8 text (byte {err.start})'", [
+    Entry(RUNTIME + "policy_file.py", "f'{path}: not UTF-8 text (byte {err.start})'", [
         Case(BASE, cli("{dir}/p.csv: not UTF-8 text (byte 47)"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_latin1_policy)],
         doc="The policy file is not UTF-8 (here the model name of its header in Latin-1)."),
-    Entry("compiler/policy_file.py", "f'{self.path}: row {bad + 1} is not a state of "
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: row {bad + 1} is not a state of "
                                      "{compiled.variant}'", [
         Case(BASE, cli("{dir}/p.csv: row 2 is not a state of I-AD-FN"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: rows[:1] + ["99" + rows[1][1:]]
                                         + rows[2:])))]),
-    Entry("compiler/policy_file.py", "f'{self.path}: unknown action {err.args[0]!r}'", [
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: unknown action {err.args[0]!r}'", [
         Case(BASE, cli("{dir}/p.csv: unknown action 'dance'"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0] + ",dance"]
                                         + rows[1:])))]),
-    Entry("compiler/policy_file.py", "f'{self.path}: row {bad + 1}: action "
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: row {bad + 1}: action "
                                      "{self.rows[bad][at]!r} is not available in that "
                                      "state'", [
         Case(BASE, cli("{dir}/p.csv: row 1: action 'serve shelf 0->1' is not available in "
@@ -1014,11 +1017,11 @@ CATALOGUE: list[Entry] = [
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0]
                                                       + ",serve shelf 0->1"] + rows[1:])))]),
-    Entry("compiler/policy_file.py", "f'cannot read the policy file {path}: {reason}'", [
+    Entry(RUNTIME + "policy_file.py", "f'cannot read the policy file {path}: {reason}'", [
         Case(BASE, cli("cannot read the policy file {dir}/missing.csv: No such file or "
                        "directory"), command="simulate",
              args=("--policy", "@missing.csv", "--runs", "5"))]),
-    Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (JSON)'", [
+    Entry(RUNTIME + "policy_file.py", "f'{path}: not a uvcheck policy file (JSON)'", [
         Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
              args=("--policy", "@p.json", "--runs", "5"), prepare=_write("p.json", "{}")),
         Case(BASE, cli("{dir}/p.json: not a uvcheck policy file (JSON)"), command="simulate",
@@ -1029,16 +1032,16 @@ CATALOGUE: list[Entry] = [
              prepare=_write("p.json", "[" * 100_000))],
         doc="Not JSON, nested too deeply to read, or not an object with a list of column "
             "names and a list of rows."),
-    Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (CSV: {err})'", [
+    Entry(RUNTIME + "policy_file.py", "f'{path}: not a uvcheck policy file (CSV: {err})'", [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (CSV: field larger than field "
                        "limit (131072))"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_write("p.csv", "tau,node\n" + "x" * 200_000 + "\n"))],
         doc="A line the CSV reader refuses (here a field of more than 131,072 characters)."),
-    Entry("compiler/policy_file.py", "f'{path}: not a uvcheck policy file (no header)'", [
+    Entry(RUNTIME + "policy_file.py", "f'{path}: not a uvcheck policy file (no header)'", [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (no header)"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5"), prepare=_write("p.csv", "\n"))]),
-    Entry("compiler/policy_file.py", "f\"{path}: not a uvcheck policy file (format "
+    Entry(RUNTIME + "policy_file.py", "f\"{path}: not a uvcheck policy file (format "
                                      "{meta.get('format')!r})\"", [
         Case(BASE, cli("{dir}/p.csv: not a uvcheck policy file (format None)"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
@@ -1181,7 +1184,7 @@ CATALOGUE: list[Entry] = [
                                 "objectives, and there is none'", [
         Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
                        "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
-    # ---- policies of multi-objective queries (src/uvcheck/api.py, compiler/policy_file.py) ----
+    # ---- policies of multi-objective queries (api.py, execution/policy_file.py) -------------
     Entry("src/uvcheck/api.py", "f'{prop.text} asks for a Pareto front, a policy per vertex: "
                                 "give the second objective a threshold (P>=p) for the one "
                                 "policy that meets it best'", [
@@ -1196,7 +1199,7 @@ CATALOGUE: list[Entry] = [
                        'P>=1.5 [ F "home" ]) has no policy'), command="policy",
              args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=1.5 [ F "home" ])',
                    "--out", "@p.csv"))]),
-    Entry("compiler/policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2' "
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2' "
                                      "(two weights in (0, 1) that add up to 1) and rows of "
                                      "policy 1 and policy 2\"", [
         Case(BASE, cli("{dir}/p.csv: a mixed policy needs 'mixture: W1 W2' (two weights in "

@@ -429,7 +429,7 @@ def _fake_system(root, meminfo_kb=64 << 20, cgroup="0::/job\n", files=None):
 ])
 def test_the_budget_is_the_room_under_the_cgroups_limit(tmp_path, monkeypatch, cgroup, files,
                                                          room):
-    from uvcheck.compiler import memory
+    from uvcheck import resources as memory
     proc, cgroups = _fake_system(tmp_path, cgroup=cgroup, files=files)
     monkeypatch.setattr(memory, "_PROC", proc)
     monkeypatch.setattr(memory, "_CGROUP", cgroups)
@@ -440,7 +440,7 @@ def test_the_budget_is_the_room_under_the_cgroups_limit(tmp_path, monkeypatch, c
 def test_the_budget_is_the_room_under_ulimit_v(tmp_path, monkeypatch):
     import resource
 
-    from uvcheck.compiler import memory
+    from uvcheck import resources as memory
     proc, cgroups = _fake_system(tmp_path)
     monkeypatch.setattr(memory, "_PROC", proc)
     monkeypatch.setattr(memory, "_CGROUP", cgroups)
@@ -450,7 +450,7 @@ def test_the_budget_is_the_room_under_ulimit_v(tmp_path, monkeypatch):
 
 
 def test_the_guard_stops_a_job_that_the_cgroup_would_kill(tmp_path, monkeypatch, models):
-    from uvcheck.compiler import memory
+    from uvcheck import resources as memory
     proc, cgroups = _fake_system(tmp_path, files={"job/memory.max": f"{100 << 20}\n",
                                                   "job/memory.current": "0\n"})
     monkeypatch.setattr(memory, "_PROC", proc)

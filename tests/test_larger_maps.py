@@ -82,11 +82,11 @@ def test_a_policy_is_evaluated_exactly_in_the_reachable_world_as_in_the_dense_on
     # the world is built on the reachable layout (every configuration the horizon reaches
     # under any choice), so a fixed tour's exact value no longer needs the dense world
     from uvcheck.compiler.build import build
-    from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
-    from uvcheck.compiler.execution import exact_value
-    from uvcheck.compiler.policies import optimal_policy
     from uvcheck.compiler.variants import WORLD, Variant
-    from uvcheck.compiler.world import WorldModel
+    from uvcheck.execution.controllers import Baseline, TranslatedPolicy
+    from uvcheck.execution.evaluate import exact_value
+    from uvcheck.execution.policies import optimal_policy
+    from uvcheck.execution.world import WorldModel
     mission, steps = load(REPO / "models" / "uv_tiny.uvm"), 36
     reachable = WorldModel.of(mission, steps)
     dense = WorldModel.of(mission, steps, compiled=build(mission, steps, WORLD))

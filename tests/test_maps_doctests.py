@@ -19,7 +19,7 @@ MODULES = sorted(
     for pkg in (uvcheck.maps, uvcheck.cleaning, uvcheck.uv)
     for info in pkgutil.iter_modules(pkg.__path__)) + [
     "uvcheck.maps", "uvcheck.cleaning", "uvcheck.uv", "uvcheck.uvm_writer",
-    "uvcheck.compiler.tour", "uvcheck.compiler.alpha"]
+    "uvcheck.compiler.tour", "uvcheck.alpha"]
 
 
 @pytest.mark.parametrize("name", MODULES)

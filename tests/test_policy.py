@@ -11,16 +11,16 @@ from click.testing import CliRunner
 
 from uvcheck.api import load, write_policy
 from uvcheck.cli import main
-from uvcheck.compiler.controllers import TranslatedPolicy
-from uvcheck.compiler.execution import Executor, exact_value
-from uvcheck.compiler.policies import optimal_policy
-from uvcheck.compiler.policy_file import load_policy, policy_rows
-from uvcheck.compiler.simulator import simulate
 from uvcheck.compiler.variants import Variant
-from uvcheck.compiler.world import WorldModel
 from uvcheck.engine import policy as pol
 from uvcheck.engine.timed import assemble
 from uvcheck.errors import PolicyFileError
+from uvcheck.execution.controllers import TranslatedPolicy
+from uvcheck.execution.evaluate import Executor, exact_value
+from uvcheck.execution.policies import optimal_policy
+from uvcheck.execution.policy_file import load_policy, policy_rows
+from uvcheck.execution.simulator import simulate
+from uvcheck.execution.world import WorldModel
 
 
 def worker(horizon: int):

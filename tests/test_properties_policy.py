@@ -7,8 +7,8 @@ import json
 import pytest
 
 from uvcheck.api import check, optimal_policy, simulate
-from uvcheck.compiler.policies import MixedPolicy
-from uvcheck.compiler.policy_file import load_policy
+from uvcheck.execution.policies import MixedPolicy
+from uvcheck.execution.policy_file import load_policy
 
 from .test_properties import ONE_SHELF, TWO_SHELVES
 

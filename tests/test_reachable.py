@@ -84,8 +84,8 @@ def test_dense_and_reachable_agree_on_every_shipped_model(models, model, variant
 def test_values_and_policy_ties_agree_at_every_pair_after_earliest_arrival(models):
     """At every (c, τ) with τ ≥ e(c) the reachable sweep computes the dense layout's value,
     so the policies (ties: the first optimal choice, same slots) are the same."""
-    from uvcheck.compiler.policies import optimal_policy
     from uvcheck.compiler.spaces.free_navigation import FreeNavigationSpace
+    from uvcheck.execution.policies import optimal_policy
     mission, variant, horizon = load(models / "uv_tiny.uvm"), Variant.parse("S-ST-FN"), 30
     dense, reachable = (build(mission, horizon, variant, layout=layout)
                         for layout in ("dense", "reachable"))

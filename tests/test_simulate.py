@@ -10,14 +10,14 @@ import pytest
 
 from uvcheck import api
 from uvcheck.api import load, write_policy
-from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
-from uvcheck.compiler.execution import Executor, exact_value
-from uvcheck.compiler.policies import optimal_policy
-from uvcheck.compiler.policy_file import load_policy
-from uvcheck.compiler.simulator import simulate
 from uvcheck.compiler.spaces.free_navigation import FreeNavigationSpace
 from uvcheck.compiler.variants import Variant
-from uvcheck.compiler.world import WorldModel
+from uvcheck.execution.controllers import Baseline, TranslatedPolicy
+from uvcheck.execution.evaluate import Executor, exact_value
+from uvcheck.execution.policies import optimal_policy
+from uvcheck.execution.policy_file import load_policy
+from uvcheck.execution.simulator import simulate
+from uvcheck.execution.world import WorldModel
 
 ONE_SHELF = (Path(__file__).parent / "data" / "one_shelf.uvm").read_text()  # hand-computed
 

@@ -8,9 +8,9 @@ import pytest
 from click.testing import CliRunner
 
 from uvcheck import experiments
+from uvcheck.alpha import alpha_bound
 from uvcheck.api import load
 from uvcheck.cli import main
-from uvcheck.compiler.alpha import alpha_bound
 
 REPO = Path(__file__).resolve().parent.parent
 MODELS = REPO / "models"

@@ -154,14 +154,15 @@ def dense_configs(mission, variant) -> int:
 def _way_out(mission, variant, horizon_steps: int, budget: int, fits: int) -> str:
     """The hint of the exploration's stop: simpler models that fit (by the dense guard's
     estimate, an upper side), and the longest horizon whose configurations fit."""
-    from ..memory import _gb
+    from uvcheck.resources import size_text
+
     from . import estimate_bytes
     models = []
     for name in SIMPLER:
         if name in SUPPORTED and name != variant.name:
             need = estimate_bytes(mission, Variant.parse(name), horizon_steps)
             if need <= budget:
-                models.append(f"{name} ({_gb(need)})")
+                models.append(f"{name} ({size_text(need)})")
     hint = f"; a simpler model that fits: {', '.join(models[:3])}" if models else ""
     if fits >= 0:
         return hint + (f"; {'or ' if models else ''}a horizon of at most {fits} steps "

@@ -373,8 +373,8 @@ def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
 
 
 def _stop_message(variant, horizon_steps, tau, explorer, need, budget, hint) -> str:
-    from ..memory import _gb
+    from uvcheck.resources import budget_text, size_text
     return (f"{variant} at {horizon_steps} steps: the exploration met "
             f"{explorer.n_configs:,} reachable configurations by step {tau}, which need "
-            f"{_gb(need)}, more than the memory budget of {_gb(budget).removeprefix('about ')}"
+            f"{size_text(need)}, more than the memory budget of {budget_text(budget)}"
             f" (--max-memory){hint}")

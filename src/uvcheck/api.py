@@ -22,7 +22,6 @@ from typing import TYPE_CHECKING
 from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import UNIT_SECONDS, check_program, check_property
-from uvcheck.compiler.memory import parse_bytes
 from uvcheck.compiler.parser import parse_file, parse_property
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
@@ -30,6 +29,7 @@ from uvcheck.engine.sweep import TimedSolution, solve
 from uvcheck.errors import BudgetError, ModelError, UsageError
 from uvcheck.figures import png_bytes
 from uvcheck.files import outputs, write_atomic, write_output, writing
+from uvcheck.resources import parse_bytes
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alpha is used
     from fractions import Fraction
@@ -37,9 +37,9 @@ if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when --alph
     import numpy as np
     from numpy.random import SeedSequence
 
-    from uvcheck.compiler.alpha import AlphaBound
-    from uvcheck.compiler.policies import MixedPolicy, Policy
+    from uvcheck.alpha import AlphaBound
     from uvcheck.engine.multi import Mixture, Vertex
+    from uvcheck.execution.policies import MixedPolicy, Policy
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
            "PolicyResult", "SimulationReport", "check", "explicit_mdp", "export_prism", "load",
@@ -152,7 +152,7 @@ def _time_bound(mission: m.Mission, horizon, alpha, horizon_steps
         raise UsageError("give either a horizon (--horizon) or alpha (--alpha), not both")
     bound, steps = None, None
     if alpha is not None:
-        from uvcheck.compiler.alpha import alpha_bound
+        from uvcheck.alpha import alpha_bound
         bound = alpha_bound(mission, alpha)
         if bound.seconds <= 0:
             raise UsageError(f"alpha {alpha!r} gives a time bound of 0 s")
@@ -530,7 +530,7 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
     """The optimal policy of `prop` (a property's text; default R{"reward"}max=? [ F "end" ])
     (written to `out` if given: CSV, or JSON for a .json name; docs/policies.md), solved in
     `layout` (as in `check`)."""
-    from uvcheck.compiler.policies import optimal_policy as solve_policy
+    from uvcheck.execution.policies import optimal_policy as solve_policy
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory,
                   properties=(prop,) if prop is not None else ())
@@ -553,7 +553,7 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
 
 def _constrained_policy(compiled: CompiledModel, prop: m.Property):
     """The (possibly mixed) optimal policy of a constrained `multi` query."""
-    from uvcheck.compiler.policies import constrained_policy
+    from uvcheck.execution.policies import constrained_policy
     if prop.objectives[1].threshold is None:
         raise UsageError(f"{prop.text} asks for a Pareto front, a policy per vertex: give "
                          "the second objective a threshold (P>=p) for the one policy that "
@@ -567,7 +567,7 @@ def _constrained_policy(compiled: CompiledModel, prop: m.Property):
 
 def write_policy(path: str | Path, policy) -> int:
     """Write a policy file (CSV, or JSON for a .json name) atomically; returns its rows."""
-    from uvcheck.compiler.policy_file import format_of, policy_text
+    from uvcheck.execution.policy_file import format_of, policy_text
     text, rows = policy_text(policy, format_of(path))
     write_output(path, text)
     return rows
@@ -633,12 +633,12 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     and, unless `exact` is off, the exact probability of that (`SimulationReport.home`)."""
     import numpy as np
 
-    from uvcheck.compiler.controllers import Baseline, TranslatedPolicy
-    from uvcheck.compiler.execution import Executor, exact_home, exact_value
-    from uvcheck.compiler.policies import optimal_policy as solve_policy
-    from uvcheck.compiler.policy_file import load_policy
-    from uvcheck.compiler.simulator import simulate as run_simulation
-    from uvcheck.compiler.world import WorldModel
+    from uvcheck.execution.controllers import Baseline, TranslatedPolicy
+    from uvcheck.execution.evaluate import Executor, exact_home, exact_value
+    from uvcheck.execution.policies import optimal_policy as solve_policy
+    from uvcheck.execution.policy_file import load_policy
+    from uvcheck.execution.simulator import simulate as run_simulation
+    from uvcheck.execution.world import WorldModel
 
     _check_simulation_options(runs, seed, baseline, variant, policy_file, target_level,
                               policy_out)
@@ -717,7 +717,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
 
 def _components(policy) -> list:
     """(policy, probability) of each deterministic policy a policy mixes."""
-    from uvcheck.compiler.policies import MixedPolicy
+    from uvcheck.execution.policies import MixedPolicy
     return list(policy.components) if isinstance(policy, MixedPolicy) else [(policy, 1.0)]
 
 
@@ -736,7 +736,7 @@ def _merged(sims):
         return sims[0]
     import numpy as np
 
-    from uvcheck.compiler.simulator import Simulation
+    from uvcheck.execution.simulator import Simulation
     return Simulation(*(np.concatenate([getattr(s, f) for s in sims])
                         for f in ("rewards", "final_tau", "actions", "fallbacks")))
 
@@ -786,12 +786,12 @@ def _policy_layout(layout: str, policy: Variant, world: Variant | None) -> str:
 def _guard_simulation(world, runs: int, budget: int | None) -> None:
     """BudgetError if `runs` executions, which advance together, would not fit in the
     memory budget (None: the default)."""
-    from uvcheck.compiler.memory import _gb, default_budget
-    from uvcheck.compiler.simulator import simulation_bytes
+    from uvcheck.execution.simulator import simulation_bytes
+    from uvcheck.resources import budget_text, default_budget, size_text
     need, budget = simulation_bytes(world, runs), budget or default_budget()
     if need > budget:
-        raise BudgetError(f"{runs:,} runs need {_gb(need)}, more than the memory budget "
-                          f"of {_gb(budget).removeprefix('about ')} (--max-memory): "
+        raise BudgetError(f"{runs:,} runs need {size_text(need)}, more than the memory budget "
+                          f"of {budget_text(budget)} (--max-memory): "
                           "give fewer --runs and repeat with other seeds")
 
 

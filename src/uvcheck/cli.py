@@ -69,7 +69,7 @@ class _MainGroup(click.Group):
             if ctx.params.get("debug"):
                 raise
             if isinstance(err, MemoryError):
-                from uvcheck.compiler.memory import out_of_memory
+                from uvcheck.resources import out_of_memory
                 err = out_of_memory()
             if isinstance(err, UvcheckError):
                 click.echo(str(err) if err.pos is not None else f"uvcheck: error: {err}",
@@ -439,7 +439,7 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
 
 def _mixture_json(policy) -> dict:
     """`policy --json`: the property, and a mixed policy's weights and components' values."""
-    from uvcheck.compiler.policies import MixedPolicy
+    from uvcheck.execution.policies import MixedPolicy
     data: dict = {} if policy.prop is None else {"property": policy.prop.text}
     if isinstance(policy, MixedPolicy):
         data["mixture"] = [policy.weight, 1 - policy.weight]
@@ -448,7 +448,7 @@ def _mixture_json(policy) -> dict:
 
 
 def _mixture_note(policy) -> list[str]:
-    from uvcheck.compiler.policies import MixedPolicy
+    from uvcheck.execution.policies import MixedPolicy
     if not isinstance(policy, MixedPolicy):
         return []
     first, second = (math.nan if p.value is None else p.value

@@ -9,7 +9,7 @@ the total reward, the exact expected reward of the executed (translated) policy 
 the policy model's own optimal value, fallbacks; and per model and bound the two-sided
 Kolmogorov–Smirnov p-value between the P and F reward samples (`scipy.stats.ks_2samp`).
 
-A model that does not fit the memory budget (`compiler.memory`) is N/A, with the reason.
+A model that does not fit the memory budget (`compiler.guard`) is N/A, with the reason.
 Every cell has its own random stream: `numpy.random.SeedSequence([seed, map, bound, row])`,
 so cells are independent samples and each is reproducible on its own.
 """
@@ -33,7 +33,7 @@ from uvcheck.files import outputs, write_atomic, writing
 from uvcheck.shipped import shipped_model
 
 if TYPE_CHECKING:
-    from uvcheck.compiler.alpha import AlphaBound
+    from uvcheck.alpha import AlphaBound
 
 __all__ = ["BOUNDS", "MAPS", "ROWS", "SUPPLEMENT", "Cell", "Table1", "format_table1",
            "table1", "table1_csv", "table1_png", "write_table1"]
@@ -172,13 +172,13 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     of `BASELINE_READINGS`."""
     from scipy.stats import ks_2samp
 
+    from uvcheck.alpha import AlphaBound
     from uvcheck.api import load, prepare
-    from uvcheck.compiler.alpha import AlphaBound
-    from uvcheck.compiler.controllers import Baseline, Controller, TranslatedPolicy
-    from uvcheck.compiler.execution import Executor, exact_value
-    from uvcheck.compiler.policies import optimal_policy
-    from uvcheck.compiler.simulator import simulate
-    from uvcheck.compiler.world import WorldModel
+    from uvcheck.execution.controllers import Baseline, Controller, TranslatedPolicy
+    from uvcheck.execution.evaluate import Executor, exact_value
+    from uvcheck.execution.policies import optimal_policy
+    from uvcheck.execution.simulator import simulate
+    from uvcheck.execution.world import WorldModel
 
     if runs < 2:
         raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
@@ -315,8 +315,8 @@ def generate_maps(out_dir: str | Path, robot: str | Path | None = None,
 
 def _own_bound(mission, alpha, max_memory, rounded_tour: bool):
     """The map's own H(α): of its tour in seconds, or of its tour rounded to steps."""
+    from uvcheck.alpha import alpha_bound
     from uvcheck.api import prepare
-    from uvcheck.compiler.alpha import alpha_bound
     if rounded_tour:
         return alpha_bound(rounded_mission(mission), alpha)
     bound = prepare(mission, alpha=alpha, max_memory=max_memory).alpha

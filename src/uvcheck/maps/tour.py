@@ -12,7 +12,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from uvcheck.compiler.alpha import bound_seconds
+from uvcheck.alpha import bound_seconds
 from uvcheck.compiler.tour import path_cost, stop_order
 from uvcheck.errors import MapError
 
@@ -80,7 +80,7 @@ def quick_tour(m: TopoMap) -> list[str]:
 
 def alpha1_horizon(m: TopoMap, service_seconds: dict[str, float]) -> str:
     """A horizon of about enough time to bring every task to level 1: H(α = 1) of mission
-    model 6 (`uvcheck.compiler.alpha.bound_seconds`) over the tour and each task's
+    model 6 (`uvcheck.alpha.bound_seconds`) over the tour and each task's
     expected level-1 time, rounded up to whole minutes and written as a ``.uvm`` duration.
 
     >>> m = TopoMap("line"); m.add_node("b", 0, 0); m.add_node("t", 1, 0)

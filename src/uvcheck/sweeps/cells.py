@@ -68,8 +68,8 @@ def expand(spec: SweepSpec) -> list[tuple[Cell, object]]:
     """Every cell of the grid in the spec's order (model, bound, variant, then seeds), each
     with its mission (for the memory estimate). Loads every model: a model or bound that
     cannot be used stops here, before any work."""
+    from uvcheck.alpha import alpha_bound
     from uvcheck.api import load, prepare
-    from uvcheck.compiler.alpha import alpha_bound
     reference = load(spec.alpha_from) if spec.alpha_from else None
     cells: list[tuple[Cell, object]] = []
     for i, path in enumerate(spec.models):

@@ -90,7 +90,7 @@ def _client(scheduler, workers, memory_per_worker, say):
 
 
 def _worker_memory(text: str | None, count: int) -> int:
-    from uvcheck.compiler.memory import available_bytes, parse_bytes
+    from uvcheck.resources import available_bytes, parse_bytes
     return parse_bytes(text) if text is not None else available_bytes() // count
 
 
@@ -170,7 +170,7 @@ def _memory_need(cell: Cell, mission, budget: int | None) -> tuple[int, str | No
     estimate of a large map is far above what the horizon reaches); the world of an exact
     evaluation likewise (`WorldModel.compiled`). Such a cell reserves the whole budget."""
     from uvcheck.api import parse_variant
-    from uvcheck.compiler.memory import guard
+    from uvcheck.compiler.guard import guard
     from uvcheck.compiler.spaces import estimate_bytes
     from uvcheck.compiler.variants import WORLD
     planning = None if cell.variant == BASELINE else (parse_variant(cell.variant)

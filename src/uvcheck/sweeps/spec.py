@@ -225,8 +225,8 @@ class _Reader:
         return tuple(names)
 
     def bounds(self, sweep: dict) -> tuple[Bound, ...]:
+        from uvcheck.alpha import parse_alpha
         from uvcheck.api import parse_horizon
-        from uvcheck.compiler.alpha import parse_alpha
         if "horizons" in sweep and "alphas" in sweep:
             self.fail("sweep", "alphas", "give either horizons or alphas, not both")
         bounds = []
@@ -263,7 +263,7 @@ class _Reader:
         return found[0]
 
     def memory(self, value) -> int | None:
-        from uvcheck.compiler.memory import parse_bytes
+        from uvcheck.resources import parse_bytes
         if value is None:
             return None
         try:

@@ -47,7 +47,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
 def table1_spec(partial: Path, full: Path, runs: int, seed: int, max_memory=None,
                 exact: bool = True, per_map_bounds: bool = False):
     """The shipped spec on these two maps, with these options."""
-    from uvcheck.compiler.memory import parse_bytes
+    from uvcheck.resources import parse_bytes
     spec = load_spec(SHIPPED["table1"]).with_models(
         (partial, full), alpha_from=None if per_map_bounds else partial)
     budget = parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
@@ -60,8 +60,8 @@ def gather(result: SweepResult, paths: dict, runs: int, seed: int, per_map_bound
            seconds: float):
     """The rows of the Table I sweep as `experiments.Table1` (cells, bounds, KS p-values)."""
     from uvcheck import experiments
+    from uvcheck.alpha import AlphaBound, alpha_bound
     from uvcheck.api import load
-    from uvcheck.compiler.alpha import AlphaBound, alpha_bound
     conns = [conn for conn, _ in experiments.MAPS]
     missions = {conn: load(paths[conn]) for conn in conns}
     own = {(conn, b): alpha_bound(missions[conn], alpha) for conn in conns

@@ -32,7 +32,7 @@ from typing import Protocol
 
 import numpy as np
 
-from .spaces.base import ChoiceKind
+from uvcheck.compiler.spaces.base import ChoiceKind
 
 STOP, SERVE, MOVE = ChoiceKind.STOP, ChoiceKind.SERVE, ChoiceKind.MOVE
 KIND_NAMES: dict[int, str] = {STOP: "stop", SERVE: "serve", MOVE: "move"}
@@ -155,7 +155,7 @@ def simulation_bytes(world: WorldArrays, runs: int) -> int:
     translated policy on 6 task locations, 1,233 for the baseline on 20.
 
     >>> from uvcheck.api import load
-    >>> from uvcheck.compiler.world import WorldModel
+    >>> from uvcheck.execution.world import WorldModel
     >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 12).arrays
     >>> simulation_bytes(world, 1000)
     1920000

@@ -19,8 +19,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from . import model as m
-from .errors import ModelError
+from uvcheck.compiler import model as m
+from uvcheck.compiler.errors import ModelError
 
 
 @dataclass(frozen=True)
@@ -79,7 +79,7 @@ def alpha_bound(mission: m.Mission, alpha) -> AlphaBound:
     if any(share > 0 for share in alpha[top:]):
         raise ModelError(f"alpha gives a fraction for level {len(alpha)} but the services "
                          f"have at most {top} levels")
-    from .tour import plan_tour  # networkx: loaded only when a bound comes from α
+    from uvcheck.compiler.tour import plan_tour  # networkx: loaded only when a bound comes from α
     tour = plan_tour(mission).expected_seconds
     service = 0.0
     for task in mission.tasks:

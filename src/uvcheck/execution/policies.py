@@ -7,13 +7,12 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from uvcheck.compiler import model as m
+from uvcheck.compiler.build import CompiledModel, build
+from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
 from uvcheck.engine.query import END, Direction, Query, QueryKind
 from uvcheck.engine.sweep import solve
-
-from . import model as m
-from .build import CompiledModel, build
-from .variants import Variant
 
 
 class _OnCompiledModel:
@@ -93,9 +92,8 @@ class MixedPolicy(_OnCompiledModel):
 def constrained_policy(compiled: CompiledModel, prop: m.Property) -> Policy | MixedPolicy | None:
     """The optimal policy of `multi(A, B>=b)`: one deterministic policy, or the mixture of
     two; None if no policy meets the threshold."""
+    from uvcheck.compiler.labels import objectives_of, property_uses_home
     from uvcheck.engine.multi import constrained_optimum
-
-    from .labels import objectives_of, property_uses_home
     bound = prop.objectives[1].threshold
     assert bound is not None, "a constrained query"
     mdp = compiled.mdp

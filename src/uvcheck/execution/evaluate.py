@@ -9,12 +9,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from uvcheck.compiler.spaces.base import ChoiceKind
 from uvcheck.engine import policy as pol
 from uvcheck.engine.query import END, Direction, Query, QueryKind
 
 from .controllers import Controller, subset
 from .simulator import Decision
-from .spaces.base import ChoiceKind
 
 
 class Executor:

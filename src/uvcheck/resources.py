@@ -1,7 +1,7 @@
-"""The memory guard: estimate what building and solving will take before doing it.
+"""The machine's memory as the budget sees it, and sizes in bytes as users write and read them.
 
-A model too large for the machine should stop with a message that says so, and which
-simpler planning model would fit, instead of being killed by the operating system.
+A leaf like `uvcheck.errors`: every layer may import it (the compiler's guard, the sweep's
+workers, the API), and it imports nothing of the project but the errors.
 """
 from __future__ import annotations
 
@@ -10,10 +10,6 @@ import resource
 from pathlib import Path
 
 from uvcheck.errors import BudgetError, UsageError
-
-from . import model as m
-from .spaces import estimate_bytes
-from .variants import SIMPLER, SUPPORTED, Variant
 
 _PROC = Path("/proc")
 _CGROUP = Path("/sys/fs/cgroup")
@@ -129,11 +125,11 @@ def parse_bytes(text: str) -> int:
 MIN_BUDGET = 10**6  # a budget in bytes (no unit) below this is a unit forgotten
 
 
-def _gb(n: float) -> str:
+def size_text(n: float) -> str:
     """`about 0.27 GB`, `about 83 MB`, or `under 1 MB`; beyond 1,000 GB in TB and PB, and
     beyond 1,000 PB, what it means.
 
-    >>> _gb(2.7e8), _gb(8.3e7), _gb(4.8e15), _gb(4.76e21)
+    >>> size_text(2.7e8), size_text(8.3e7), size_text(4.8e15), size_text(4.76e21)
     ('about 0.27 GB', 'about 83 MB', 'about 4.8 PB', 'about 4,760 EB (more than any machine holds)')
     """
     if n < 1e6:
@@ -147,28 +143,15 @@ def _gb(n: float) -> str:
     return f"about {n / 1e9:.2f} GB" if n >= 1e8 else f"about {n / 1e6:.0f} MB"
 
 
+def budget_text(budget: float) -> str:
+    """A memory budget as the messages name it: `1.00 GB`, without `about` (a budget is exact,
+    not estimated)."""
+    return size_text(budget).removeprefix("about ")
+
+
 def out_of_memory() -> BudgetError:
     """What a MemoryError means to the user: the job outgrew the memory the guard allowed
     for (its estimates are estimates), so the same hint as the guard's."""
     return BudgetError("out of memory: the job needs more memory than the machine gave it; "
                        "give a smaller --max-memory to stop at an estimate first, or try a "
                        "shorter horizon or a simpler planning model (e.g. I-ST-TSP)")
-
-
-def guard(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int) -> None:
-    """Raise BudgetError if `variant` would not fit in `budget` bytes."""
-    need = estimate_bytes(mission, variant, horizon_steps)
-    if need <= budget:
-        return
-    fits = []
-    for name in SIMPLER:
-        other = Variant.parse(name)
-        if name != variant.name and name in SUPPORTED:
-            other_need = estimate_bytes(mission, other, horizon_steps)
-            if other_need <= budget:
-                fits.append(f"{name} ({_gb(other_need)})")
-    hint = (f"; a simpler model that fits: {', '.join(fits[:3])}" if fits
-            else "; no simpler model fits either: shorten the horizon or split the map")
-    budget_text = _gb(budget).removeprefix("about ")  # the budget is exact, not estimated
-    raise BudgetError(f"{variant} at {horizon_steps} steps needs {_gb(need)}, more than the "
-                     f"memory budget of {budget_text} (--max-memory){hint}")

@@ -21,14 +21,15 @@ from functools import cached_property
 
 import numpy as np
 
-from . import model as m
-from .build import CompiledModel, build
-from .errors import ModelError
+from uvcheck.compiler import model as m
+from uvcheck.compiler.build import CompiledModel, build
+from uvcheck.compiler.errors import ModelError
+from uvcheck.compiler.spaces import ActionTable, ChoiceKind
+from uvcheck.compiler.spaces.base import level_rewards, service_steps, top_level
+from uvcheck.compiler.spaces.free_navigation import FreeNavigationSpace
+from uvcheck.compiler.variants import WORLD, Variant
+
 from .simulator import WorldArrays
-from .spaces import ActionTable, ChoiceKind
-from .spaces.base import level_rewards, service_steps, top_level
-from .spaces.free_navigation import FreeNavigationSpace
-from .variants import WORLD, Variant
 
 
 def _padded(dists) -> tuple[np.ndarray, np.ndarray]:

@@ -44,12 +44,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from uvcheck.compiler.spaces import ChoiceKind
+from uvcheck.compiler.tour import Tour, plan_tour
 from uvcheck.engine import policy as pol
 from uvcheck.errors import UsageError
 
 from .policies import Policy
-from .spaces import ChoiceKind
-from .tour import Tour, plan_tour
 from .world import WorldModel
 
 IDLE, IDLE_SERVED, SERVE_MACRO, TRAVEL_MACRO = 0, 1, 2, 3

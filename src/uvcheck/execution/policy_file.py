@@ -17,15 +17,15 @@ from pathlib import Path
 
 import numpy as np
 
+from uvcheck.compiler import model as m
+from uvcheck.compiler.build import CompiledModel, build
+from uvcheck.compiler.reading import POLICY_LIMIT, read_bytes
+from uvcheck.compiler.spaces import StateSpace
+from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
 from uvcheck.errors import FileAccessError, PolicyFileError, UsageError
 
-from . import model as m
-from .build import CompiledModel, build
 from .policies import MixedPolicy, Policy
-from .reading import POLICY_LIMIT, read_bytes
-from .spaces import StateSpace
-from .variants import Variant
 
 FORMAT = "uvcheck-policy"
 VERSION = 1
