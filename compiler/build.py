@@ -55,7 +55,7 @@ class CompiledModel:
         return self.space.layout
 
     def query(self, prop: m.Property) -> Query:
-        """The engine query of `prop`; ModelError if this variant's state cannot answer it."""
+        """The engine query of `prop`; NotApplicable if this variant's state cannot answer it."""
         factors = self.mdp.factors
         return query_of(prop, factors, self.mission.time_step,
                         lambda k: self.space.location_levels(factors, k), self.mdp.rewards,

@@ -9,7 +9,7 @@ import numpy as np
 from uvcheck.engine.query import Comparison, Direction, Query, QueryKind, StepBound, Target
 
 from . import model as m
-from .errors import ModelError
+from .errors import NotApplicable
 
 if TYPE_CHECKING:  # the multi-objective engine is imported by a multi(...) query only
     from uvcheck.engine.multi import Objective
@@ -83,7 +83,7 @@ def _level_mask(atom: m.LevelAtom, factors, location_levels) -> np.ndarray:
         column = (location_levels(location) if location_levels
                   else factors["levels"][:, location])
         if column is None:
-            raise ModelError("this planning model does not keep the level of every location; "
+            raise NotApplicable("this planning model does not keep the level of every location; "
                              "a label over all levels needs a free-navigation model")
         hit = compare(column, level)
         if result is None:

@@ -26,7 +26,7 @@ from uvcheck.compiler.parser import parse_file, parse_property
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution, solve
-from uvcheck.errors import BudgetError, ModelError, UsageError
+from uvcheck.errors import BudgetError, ModelError, NotApplicable, UsageError
 from uvcheck.figures import png_bytes
 from uvcheck.files import outputs, write_atomic, write_output, writing
 from uvcheck.resources import parse_bytes
@@ -279,7 +279,7 @@ def check(path: str | Path, horizon: str | float | None = None, properties: tupl
             continue
         try:
             query = compiled.query(prop)
-        except ModelError as err:
+        except NotApplicable as err:
             if properties:  # asked for on the command line: an error
                 raise
             not_applicable[prop.name] = err.message
@@ -444,7 +444,7 @@ def _check_exact_fits(compiled: CompiledModel, properties) -> None:
             continue
         try:
             query = compiled.query(prop)
-        except ModelError:
+        except NotApplicable:
             continue
         check_fits(compiled.mdp, query)
 
@@ -818,7 +818,7 @@ def explicit_mdp(path: str | Path, horizon: str | float | None = None,
             continue  # two objectives, no one target
         try:
             targets[prop.name] = compiled.query(prop).target
-        except ModelError:
+        except NotApplicable:
             continue  # not answerable in this variant's state
     # The home end state where a property asks about "home", as `check` counts it.
     home = compiled.home_choices() if any(map(property_uses_home, job.properties)) else None

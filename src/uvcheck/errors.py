@@ -54,6 +54,12 @@ class ModelError(UvcheckError):
     """A problem in a `.uvm` model or a property: what the language or its checker refuses."""
 
 
+class NotApplicable(ModelError):
+    """A property this planning model cannot answer (its state does not keep what the
+    property asks about). Among several properties it is `n/a` with this reason, never a
+    failure of the others; callers catch it by name, never as any `ModelError`."""
+
+
 class UsageError(UvcheckError):
     """Options that do not fit together or a value of the wrong form on the command line."""
 
