@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from uvcheck.engine.query import Comparison, Direction, QueryKind
+from uvcheck.vocabulary import Comparison, Direction, PathOperator, QueryKind
 
 __all__ = ["Pos", "Number", "ConstRef", "BinOp", "Neg", "Expr", "Duration", "Outcome",
            "Categorical", "PointDist", "DistRef", "Dist", "ModelDecl", "ConstDecl",
@@ -397,7 +397,8 @@ class PropertyAst:
     """`R{"s"}max=? [ F target ]`, `Pmin=? [ F<=5 min target ]`, `P>=0.9 [ safe U target ]`,
     `Pmax=? [ G target ]`, `R{"s"}max=? [ C<=T ]` (target None).
 
-    `direction` is None for a threshold form; `operator` is F, G, U or C."""
+    `direction` is None for a threshold form; `operator` is F, G, U or C (a `multi(...)` is
+    a `MultiAst`)."""
 
     kind: QueryKind
     reward: str | None
@@ -405,7 +406,7 @@ class PropertyAst:
     target: BoolExpr | None
     text: str
     pos: Pos
-    operator: str = "F"
+    operator: PathOperator = PathOperator.EVENTUALLY
     safe: BoolExpr | None = None
     bound: TimeBound | None = None
     threshold: Threshold | None = None

@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from uvcheck.engine.query import Comparison, Direction, QueryKind
 from uvcheck.errors import ModelError
+from uvcheck.vocabulary import Comparison, Direction, PathOperator, QueryKind
 
 from . import ast
 from . import model as m
@@ -454,7 +454,8 @@ class _Checker:
         resolver = _FormulaResolver(self, decls, nodes, tasks, services)
         return {name: resolver.label(name, decl.pos) for name, decl in decls.items()}
 
-    def _properties(self, labels, rewards, nodes, tasks, services) -> tuple[m.Property, ...]:
+    def _properties(self, labels, rewards, nodes, tasks, services
+                    ) -> tuple[m.AnyProperty, ...]:
         resolver = _FormulaResolver(self, {}, nodes, tasks, services, labels)
         properties, names = [], set()
         for decl in self._all(ast.PropertyDecl):
@@ -465,7 +466,8 @@ class _Checker:
         return tuple(properties)
 
 
-def check_property(mission: m.Mission, prop: ast.PropertyAst, name: str) -> m.Property:
+def check_property(mission: m.Mission, prop: ast.PropertyAst | ast.MultiAst, name: str
+                   ) -> m.AnyProperty:
     """Resolve an ad hoc property (e.g. from `--property`) against a checked mission."""
     checker = _Checker(ast.Program(()), mission.source)
     checker.scope.consts = dict(mission.constants)
@@ -477,9 +479,14 @@ def check_property(mission: m.Mission, prop: ast.PropertyAst, name: str) -> m.Pr
 
 
 def resolve_property(prop: ast.PropertyAst | ast.MultiAst, name: str,
-                     resolver: "_FormulaResolver", rewards) -> m.Property:
+                     resolver: "_FormulaResolver", rewards) -> m.AnyProperty:
     if isinstance(prop, ast.MultiAst):
         return _multi(prop, name, resolver, rewards)
+    return _single(prop, name, resolver, rewards)
+
+
+def _single(prop: ast.PropertyAst, name: str, resolver: "_FormulaResolver", rewards
+            ) -> m.Property:
     reward = None
     if prop.kind is QueryKind.REWARD:
         reward = prop.reward or DEFAULT_REWARD
@@ -506,30 +513,30 @@ MULTI_SUPPORTED = ('multi takes two objectives, each R{"r"}max=? [ F "end" ] (or
                    '(true in end states only)')
 
 
-def _multi(prop: ast.MultiAst, name: str, resolver: "_FormulaResolver", rewards) -> m.Property:
+def _multi(prop: ast.MultiAst, name: str, resolver: "_FormulaResolver", rewards
+           ) -> m.MultiProperty:
     """`multi(A, B)`: both objectives =? (a Pareto front), the first =? and the second a
     threshold (the constrained optimum), or both thresholds (achievable at once?)."""
     if len(prop.objectives) != 2:
         raise ModelError(f"multi with {len(prop.objectives)} objectives: {MULTI_SUPPORTED}",
                          prop.pos)
-    objectives = tuple(resolve_property(o, f"{name}[{i}]", resolver, rewards)
-                       for i, o in enumerate(prop.objectives))
+    first, second = (_single(o, f"{name}[{i}]", resolver, rewards)
+                     for i, o in enumerate(prop.objectives))
+    objectives = (first, second)
     for written, objective in zip(prop.objectives, objectives):
         if not _linear_in_the_run(objective):
             raise ModelError(f"{objective.text} cannot be an objective here: "
                              f"{MULTI_SUPPORTED}", written.pos)
-    if objectives[0].threshold is not None and objectives[1].threshold is None:
+    if first.threshold is not None and second.threshold is None:
         raise ModelError("in multi, the objective to optimise (=?) comes first, the "
                          "threshold second", prop.pos)
-    first = objectives[0]
-    return m.Property(name, first.kind, first.direction, first.target, first.reward,
-                      prop.text, "multi", pos=prop.pos, objectives=objectives)
+    return m.MultiProperty(name, objectives, prop.text, prop.pos)
 
 
 def _linear_in_the_run(prop: m.Property) -> bool:
     """An objective the weighted sweep adds up: a reward until the end, or the probability
     of ending in an end state where a formula of "end" and "home" holds."""
-    if prop.operator != "F" or prop.bound is not None:
+    if prop.operator is not PathOperator.EVENTUALLY or prop.bound is not None:
         return False
     if prop.kind is QueryKind.REWARD:
         return isinstance(prop.target, m.End)
@@ -545,15 +552,19 @@ def holds_before_the_end(formula: m.Formula) -> bool:
     return m.evaluate(formula, lambda atom: isinstance(atom, m.Const) and atom.value)
 
 
+_REWARD_PATHS = (PathOperator.EVENTUALLY, PathOperator.CUMULATIVE)  # R's paths, as in PRISM
+
+
 def _check_operator(prop: ast.PropertyAst) -> None:
     """The combinations of operator, kind and bound that PRISM allows and uvcheck answers."""
     where = prop.operator_pos or prop.pos
-    if prop.kind is QueryKind.REWARD and prop.operator not in ("F", "C"):
+    if prop.kind is QueryKind.REWARD and prop.operator not in _REWARD_PATHS:
         raise ModelError(f"R takes F target or C<=T (the reward earned by time T), not "
                          f"{prop.operator}: {prop.operator} goes with P", where)
-    if prop.kind is QueryKind.PROBABILITY and prop.operator == "C":
+    if prop.kind is QueryKind.PROBABILITY and prop.operator is PathOperator.CUMULATIVE:
         raise ModelError("C<=T is a reward: write R{\"reward\"}max=? [ C<=T ]", where)
-    if prop.kind is QueryKind.REWARD and prop.operator == "F" and prop.bound is not None:
+    if (prop.kind is QueryKind.REWARD and prop.operator is PathOperator.EVENTUALLY
+            and prop.bound is not None):
         raise ModelError("a reward to a target takes no time bound (as in PRISM): for the "
                          "reward earned by time T write R{\"reward\"}max=? [ C<=T ]",
                          prop.bound.pos)
@@ -562,7 +573,7 @@ def _check_operator(prop: ast.PropertyAst) -> None:
     if prop.bound.op != "<=":
         raise ModelError(f"a time bound is written <=T or [T1,T2], not {prop.bound.op}T",
                          prop.bound.pos)
-    if prop.bound.lower is not None and prop.operator != "F":
+    if prop.bound.lower is not None and prop.operator is not PathOperator.EVENTUALLY:
         raise ModelError(f"an interval [T1,T2] goes with F only; {prop.operator} takes <=T",
                          prop.bound.pos)
 

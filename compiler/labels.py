@@ -6,7 +6,8 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from uvcheck.engine.query import Comparison, Direction, Query, QueryKind, StepBound, Target
+from uvcheck.engine.query import Query, StepBound, Target
+from uvcheck.vocabulary import Comparison, Direction, PathOperator, QueryKind
 
 from . import model as m
 from .errors import NotApplicable
@@ -28,9 +29,14 @@ def uses_home(formula: m.Formula | None) -> bool:
     return formula is not None and any(isinstance(a, m.Home) for a in m.atoms(formula))
 
 
-def property_uses_home(prop: m.Property) -> bool:
-    return (uses_home(prop.target) or uses_home(prop.safe)
-            or any(property_uses_home(o) for o in prop.objectives))
+def formulas_of(prop: m.AnyProperty) -> list[m.Formula]:
+    """The state formulas `prop` asks about: its target and safe side, or each objective's."""
+    singles = prop.objectives if isinstance(prop, m.MultiProperty) else (prop,)
+    return [f for p in singles for f in (p.target, p.safe) if f is not None]
+
+
+def property_uses_home(prop: m.AnyProperty) -> bool:
+    return any(uses_home(f) for f in formulas_of(prop))
 
 
 def with_home_end(size, properties):
@@ -95,13 +101,13 @@ def _level_mask(atom: m.LevelAtom, factors, location_levels) -> np.ndarray:
     return result
 
 
-def curve_obstacle(prop: m.Property) -> str | None:
+def curve_obstacle(prop: m.AnyProperty) -> str | None:
     """Why the values of `prop` for shorter horizons are not those of one sweep at later
     starts (None: they are). They are where nothing depends on the absolute time."""
-    if prop.operator == "C":
-        return "C<=T counts to a fixed time"
-    if prop.operator == "multi":
+    if isinstance(prop, m.MultiProperty):
         return "a multi-objective query has a front, not one value"
+    if prop.operator is PathOperator.CUMULATIVE:
+        return "C<=T counts to a fixed time"
     if prop.bound is not None:
         return "its time bound counts from the start"
     if _uses_time(prop.target) or (prop.safe is not None and _uses_time(prop.safe)):
@@ -124,7 +130,7 @@ def target_of(formula: m.Formula, factors, time_step: float, location_levels=Non
     return Target(at_end, lambda tau: mask, home)
 
 
-def objectives_of(prop: m.Property, rewards: dict[str, np.ndarray]) -> list[Objective]:
+def objectives_of(prop: m.MultiProperty, rewards: dict[str, np.ndarray]) -> list[Objective]:
     """The two objectives of a `multi` property for `engine.multi` (the checker admits only
     those linear in the run: a reward until the end, or the probability of an end state).
     A threshold orients its objective: `>=` is to be large, `<=` small."""
@@ -152,7 +158,8 @@ def query_of(prop: m.Property, factors, time_step: float, location_levels,
 
     G phi is the complement of F !phi (`Query.complement`); C<=T the reward earned by the
     end of step T, which is that of the choices that finish by then."""
-    target_formula = m.Not(prop.target) if prop.operator == "G" else prop.target
+    globally = prop.operator is PathOperator.GLOBALLY
+    target_formula = m.Not(prop.target) if globally else prop.target
     target = target_of(target_formula, factors, time_step, location_levels)
     safe = (None if prop.safe is None
             else target_of(prop.safe, factors, time_step, location_levels))
@@ -161,4 +168,4 @@ def query_of(prop: m.Property, factors, time_step: float, location_levels,
               if prop.kind is QueryKind.REWARD and prop.reward is not None else None)
     home = home_choices() if home_choices is not None and property_uses_home(prop) else None
     return Query(prop.kind, prop.direction, target, reward, bound, safe,
-                 complement=prop.operator == "G", home_choices=home)
+                 complement=globally, home_choices=home)

@@ -7,16 +7,18 @@ import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import ClassVar
 
 import numpy as np
 
-from uvcheck.engine.query import Comparison, Direction, QueryKind
+from uvcheck.vocabulary import Comparison, Direction, PathOperator, QueryKind
 
 from .variants import Variant
 
 __all__ = ["DurationDist", "seconds_to_steps", "Service", "Node", "Task", "Edge", "Const",
            "End", "AtNode", "LevelAtom", "DifficultyAtom", "TimeAtom", "Not", "And", "Or",
-           "Formula", "Property", "Mission", "Discretised", "StepDist"]
+           "Formula", "Property", "MultiProperty", "AnyProperty", "Mission", "Discretised",
+           "StepDist"]
 
 
 @dataclass(frozen=True)
@@ -224,14 +226,12 @@ class Threshold:
 
 @dataclass(frozen=True)
 class Property:
-    """A query at the initial state: R or P, max or min, of a path formula.
+    """A query at the initial state: R or P, max or min, of one path formula.
 
     `operator` F: reach `target` (`bound`: within steps lower..upper); U: reach `target`
     through `safe` states only; G: `target` holds all along (within `bound`); C: the reward
-    earned by step `bound.upper` (`target` is End); multi: two `objectives` at once (a
-    Pareto front, or the first optimised with the second as a threshold). With a
-    `threshold`, `direction` is the optimum that decides it (for all policies, as in PRISM:
-    `P>=p` holds iff Pmin >= p).
+    earned by step `bound.upper` (`target` is End). With a `threshold`, `direction` is the
+    optimum that decides it (for all policies, as in PRISM: `P>=p` holds iff Pmin >= p).
     """
 
     name: str
@@ -240,18 +240,42 @@ class Property:
     target: Formula
     reward: str | None  # reward structure for R
     text: str
-    operator: str = "F"
+    operator: PathOperator = PathOperator.EVENTUALLY
     safe: Formula | None = None
     bound: StepInterval | None = None
     threshold: Threshold | None = None
     pos: object = None  # where it was written (for errors that concern the whole property)
-    # operator "multi": the two objectives of `multi(...)` (kind, direction, target and
-    # reward are the first one's)
-    objectives: tuple["Property", ...] = ()
 
     def __post_init__(self):
         object.__setattr__(self, "kind", QueryKind(self.kind))
         object.__setattr__(self, "direction", Direction(self.direction))
+        object.__setattr__(self, "operator", PathOperator(self.operator))
+        if self.operator is PathOperator.MULTI:
+            raise ValueError("a multi(...) property is a MultiProperty")
+
+
+@dataclass(frozen=True)
+class MultiProperty:
+    """`multi(A, B)`: two objectives at once, each a single `Property` the weighted sweep
+    adds up (a reward until the end, or the probability of an end state). Both `=?` ask for
+    a Pareto front; `=?` then a threshold for the first optimised with the second met; two
+    thresholds for whether one policy meets both.
+
+    `operator` (always MULTI) and `threshold` (always None: the verdict is the answer's, not
+    one comparison) let code that walks every property read them alike.
+    """
+
+    name: str
+    objectives: tuple[Property, Property]
+    text: str
+    pos: object = None
+
+    operator: ClassVar[PathOperator] = PathOperator.MULTI
+    threshold: ClassVar[None] = None
+
+
+# Every checked property: one path formula, or several objectives at once.
+AnyProperty = Property | MultiProperty
 
 
 @dataclass(frozen=True)
@@ -273,7 +297,7 @@ class Mission:
     # reward structure name -> (service, level) -> reward for reaching that level
     reward_structures: dict[str, dict[tuple[str, int], float]]
     labels: dict[str, Formula]
-    properties: tuple[Property, ...]
+    properties: tuple[AnyProperty, ...]
     constants: dict[str, float]
     warnings: tuple[str, ...] = field(default=())
 

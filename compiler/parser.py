@@ -8,8 +8,8 @@ from pathlib import Path
 from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedInput, v_args
 from lark.exceptions import UnexpectedEOF, UnexpectedToken, VisitError
 
-from uvcheck.engine.query import Comparison, Direction, QueryKind
 from uvcheck.errors import FileAccessError, Location, ModelError
+from uvcheck.vocabulary import Comparison, Direction, PathOperator, QueryKind
 
 from . import ast
 from .lark_cache import cached_lark
@@ -121,7 +121,7 @@ def _named(node, name=str):
     return build
 
 
-def _path(operator: str):
+def _path(operator: PathOperator):
     """`F` or `G` (`operator`), perhaps time-bounded, of a target: the path formula."""
     def build(self, meta, children):
         *bound, target = children
@@ -269,14 +269,15 @@ class _ToAst(Transformer):
         return ast.Threshold(Comparison(op), float(value), self._tok(op))
 
     # a path formula: (operator, its position, safe, time bound, target)
-    eventually, globally = _path("F"), _path("G")
+    eventually = _path(PathOperator.EVENTUALLY)
+    globally = _path(PathOperator.GLOBALLY)
 
     def until(self, meta, children):
         safe, *bound, target = children
-        return ("U", self._p(meta), safe, bound[0] if bound else None, target)
+        return (PathOperator.UNTIL, self._p(meta), safe, bound[0] if bound else None, target)
 
     def cumulative(self, meta, children):
-        return ("C", self._p(meta), None, children[0], None)
+        return (PathOperator.CUMULATIVE, self._p(meta), None, children[0], None)
 
     def upper_bound(self, meta, children):
         op, upper = children

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import re
 
-from uvcheck.engine.query import Comparison, QueryKind
+from uvcheck.vocabulary import Comparison, PathOperator, QueryKind
 
 from . import model as m
 from .labels import property_uses_home, uses_home
@@ -21,7 +21,7 @@ def property_name(name: str) -> str:
     return re.sub(r"[^A-Za-z0-9_]+", "_", name).strip("_") or "property"
 
 
-def property_line(prop: m.Property, formula, horizon_steps: int,
+def property_line(prop: m.AnyProperty, formula, horizon_steps: int,
                   undrawn: str | None = None) -> str:
     """`"name": R{"reward"}max=? [ F expr ]`, with `formula` turning a Formula into text.
 
@@ -36,10 +36,10 @@ def property_line(prop: m.Property, formula, horizon_steps: int,
             f'{objective_text(prop, formula, horizon_steps, undrawn)}')
 
 
-def objective_text(prop: m.Property, formula, horizon_steps: int,
+def objective_text(prop: m.AnyProperty, formula, horizon_steps: int,
                    undrawn: str | None = None) -> str:
     """The property without its name: `Pmax=? [ ... ]`, `P>=0.9 [ ... ]`, `multi(..., ...)`."""
-    if prop.operator == "multi":
+    if isinstance(prop, m.MultiProperty):
         return "multi(" + ", ".join(objective_text(o, formula, horizon_steps, undrawn)
                                     for o in prop.objectives) + ")"
     reward = ""
@@ -54,28 +54,29 @@ def objective_text(prop: m.Property, formula, horizon_steps: int,
 
 def path(prop: m.Property, formula, undrawn: str | None = None) -> str:
     """The path formula of `prop` in PRISM's language (see `property_line`)."""
-    if prop.operator == "C":
+    operator = prop.operator
+    if operator is PathOperator.CUMULATIVE:
         return "F done"
     target = formula(prop.target)
     # the undrawn state satisfies no target and every safe side
     reached = target if undrawn is None else f"({target} & !{undrawn})"
-    if prop.operator == "F" and prop.bound is None:
+    if operator is PathOperator.EVENTUALLY and prop.bound is None:
         return f"F {reached}"
-    if prop.operator == "G":
+    if operator is PathOperator.GLOBALLY:
         failed = f"!{target}" if undrawn is None else f"(!{target} & !{undrawn})"
     bound = prop.bound
     if bound is None:
-        if prop.operator == "U":
+        if operator is PathOperator.UNTIL:
             safe = formula(prop.safe) if undrawn is None else \
                 f"({formula(prop.safe)} | {undrawn})"
             return f"{safe} U {reached}"
         return f"G {target}" if undrawn is None else f"G ({target} | {undrawn})"
     k = bound.upper
     within = f"(done | t<={k})"
-    if prop.operator == "U":
+    if operator is PathOperator.UNTIL:
         safe = formula(prop.safe) if undrawn is None else f"({formula(prop.safe)} | {undrawn})"
         return f"({safe} & !done & t<={k}) U ({reached} & {within})"
-    if prop.operator == "G":  # not (F<=k not phi)
+    if operator is PathOperator.GLOBALLY:  # not (F<=k not phi)
         return f"!((!done & t<={k}) U ({failed} & {within}))"
     if bound.lower > 0:
         reached = (f"(({reached} & !done & t>={bound.lower} & t<={k}) | "
@@ -88,7 +89,7 @@ def path(prop: m.Property, formula, undrawn: str | None = None) -> str:
 def cumulative_structure(prop: m.Property, horizon_steps: int) -> str | None:
     """The reward structure the export writes for `R{"r"}=? [ C<=k ]`: r of the choices that
     finish by step min(k, H) (None for other properties)."""
-    if prop.operator != "C" or prop.bound is None:
+    if prop.operator is not PathOperator.CUMULATIVE or prop.bound is None:
         return None
     return f"{prop.reward}_by_{min(prop.bound.upper, horizon_steps)}"
 
@@ -157,6 +158,8 @@ class ExportBase:
         horizon gate `t+δ<=H` of each outcome at step k instead."""
         lines, written = [], set()
         for prop in properties:
+            if isinstance(prop, m.MultiProperty):
+                continue  # its objectives are rewards until the end, not C<=k
             name = cumulative_structure(prop, self.horizon_steps)
             if name is None or name in written:
                 continue

@@ -27,8 +27,9 @@ from fractions import Fraction
 import numpy as np
 
 from uvcheck.errors import BudgetError
+from uvcheck.vocabulary import Direction, QueryKind
 
-from .query import Direction, Query, QueryKind
+from .query import Query
 from .timed import TimedMDP
 
 __all__ = ["MAX_PAIRS", "ExactSolution", "TooLargeForExact", "check_fits", "rational",

@@ -17,8 +17,7 @@ import numpy as np
 import scipy.sparse as sp
 
 from uvcheck.errors import UvcheckError
-
-from .query import Direction, QueryKind
+from uvcheck.vocabulary import Direction, QueryKind
 
 __all__ = ["ExplicitMDP", "NoConvergence", "value_iteration"]
 

@@ -49,8 +49,9 @@ from typing import Concatenate, ParamSpec, TypeVar
 import numpy as np
 
 from uvcheck.errors import BudgetError
+from uvcheck.vocabulary import Direction, QueryKind
 
-from .query import END, Direction, Query, QueryKind
+from .query import END, Query
 from .sweep import TimedSolution, evaluate, shared_sweeps, solve
 from .timed import TimedMDP
 

@@ -20,8 +20,10 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from uvcheck.vocabulary import Direction, QueryKind
+
 from .csr import as_scipy
-from .query import END, Direction, Query, QueryKind
+from .query import END, Query
 from .sweep import evaluate
 from .timed import TimedMDP
 

@@ -2,60 +2,19 @@
 possibly time-bounded, constrained to a set of safe states (until), or the complement of one
 (globally).
 
-The query's kind, direction and the comparisons of state formulas are enums, from the parser
-to the solvers. They are `str` enums whose values are the text of the language, so they
-print, compare and hash as that text:
-
->>> QueryKind("R") is QueryKind.REWARD, f"{Direction.MAX}", Comparison("<=").holds(2, 3)
-(True, 'max', True)
+The query's kind and direction are the language's own words (`uvcheck.vocabulary`), shared
+from the parser to the solvers.
 """
 from __future__ import annotations
 
-import operator
 from collections.abc import Callable
 from dataclasses import dataclass, replace
-from enum import StrEnum
 
 import numpy as np
 
-__all__ = ["END", "Comparison", "Direction", "Query", "QueryKind", "StepBound", "Target"]
+from uvcheck.vocabulary import Direction, QueryKind
 
-
-class QueryKind(StrEnum):
-    """`R{...}` (expected reward until the target) or `P` (probability of reaching it)."""
-
-    REWARD = "R"
-    PROBABILITY = "P"
-
-
-class Direction(StrEnum):
-    """The optimum asked for over the policies."""
-
-    MAX = "max"
-    MIN = "min"
-
-    def opposite(self) -> Direction:
-        return Direction.MIN if self is Direction.MAX else Direction.MAX
-
-
-class Comparison(StrEnum):
-    """A comparison of a state formula (`level shelf >= 2`, `time < 5 min`); the same text
-    in the language and in PRISM's."""
-
-    EQ = "="
-    NE = "!="
-    LT = "<"
-    LE = "<="
-    GT = ">"
-    GE = ">="
-
-    def holds(self, left, right):
-        """`left OP right`, elementwise for arrays."""
-        return _COMPARE[self](left, right)
-
-
-_COMPARE = {Comparison.EQ: operator.eq, Comparison.NE: operator.ne, Comparison.LT: operator.lt,
-            Comparison.LE: operator.le, Comparison.GT: operator.gt, Comparison.GE: operator.ge}
+__all__ = ["END", "Query", "StepBound", "Target"]
 
 
 @dataclass(frozen=True)

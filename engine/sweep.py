@@ -13,10 +13,12 @@ from weakref import WeakKeyDictionary
 
 import numpy as np
 
+from uvcheck.vocabulary import Direction, QueryKind
+
 from .durations import DurationMass
 from .layers import ValueLayers, value_layers
 from .prefix import LayerPrefixes
-from .query import Direction, Query, QueryKind
+from .query import Query
 from .timed import TimedMDP
 
 __all__ = ["TimedSolution", "evaluate", "solve"]

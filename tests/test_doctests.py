@@ -31,7 +31,7 @@ MODULES = sorted(
 
 def test_the_walk_finds_the_modules_with_examples():
     assert {"uvcheck.errors", "uvcheck.api", "uvcheck.files", "uvcheck.compiler.parser",
-            "uvcheck.compiler.variants", "uvcheck.engine.query", "uvcheck.engine.exact",
+            "uvcheck.compiler.variants", "uvcheck.vocabulary", "uvcheck.engine.exact",
             "uvcheck.engine.iterative"} <= set(MODULES)
 
 

@@ -5,10 +5,11 @@ import numpy as np
 import pytest
 import scipy.sparse as sp
 
-from uvcheck.engine.query import END, Comparison, Direction, Query, QueryKind, Target
+from uvcheck.engine.query import END, Query, Target
 from uvcheck.engine.reachability import model_size
 from uvcheck.engine.sweep import solve
 from uvcheck.engine.timed import assemble
+from uvcheck.vocabulary import Comparison, Direction, QueryKind
 
 
 def worker(horizon: int):

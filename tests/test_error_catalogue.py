@@ -183,7 +183,7 @@ def _api_levels_unknown(folder):
 
     from uvcheck.compiler import model as m
     from uvcheck.compiler.labels import config_mask
-    from uvcheck.engine.query import Comparison
+    from uvcheck.vocabulary import Comparison
     atom = m.LevelAtom((0,), (1,), Comparison.GE, "all")
     config_mask(atom, {"node": np.zeros(3, np.int32)}, 0.0, lambda k: None)
 

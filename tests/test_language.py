@@ -144,7 +144,7 @@ def test_a_utf8_byte_order_mark_is_accepted_and_positions_stay_right(write_model
 def test_queries_and_comparisons_are_enums_that_print_as_written(write_model):
     from uvcheck.api import resolve_properties
     from uvcheck.compiler import model as m
-    from uvcheck.engine.query import Comparison, Direction, QueryKind
+    from uvcheck.vocabulary import Comparison, Direction, QueryKind
     mission = load(write_model(BASE))
     (prop,) = resolve_properties(mission, ('Pmin=? [ F level shelf >= 1 & time < 20 s ]',))
     assert (prop.kind, prop.direction) == (QueryKind.PROBABILITY, Direction.MIN)

@@ -74,8 +74,9 @@ def test_layers_reset_for_the_next_sweep_give_what_new_layers_give(kind, monkeyp
     """Within `shared_sweeps` the layers are reset, not made anew: sweeps of
     different end values after one another give the bits of separate sweeps (uv_tiny at
     3 min slides its window, a prefix of each layer at a time)."""
-    from uvcheck.engine.query import END, Direction, Query, QueryKind
+    from uvcheck.engine.query import END, Query
     from uvcheck.engine.sweep import shared_sweeps, solve
+    from uvcheck.vocabulary import Direction, QueryKind
     sliding, prefix = KINDS[kind]
     monkeypatch.setattr(layers, "SLIDING_BYTES", sliding)
     monkeypatch.setattr(layers, "PREFIX_BYTES", prefix)

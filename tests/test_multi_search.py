@@ -10,9 +10,9 @@ import pytest
 from uvcheck.api import check
 from uvcheck.compiler.labels import objectives_of
 from uvcheck.engine import multi
-from uvcheck.engine.query import Direction
 from uvcheck.engine.sweep import _Decision, shared_sweeps, solve
 from uvcheck.errors import BudgetError
+from uvcheck.vocabulary import Direction
 
 from .test_properties import TWO_SHELVES
 

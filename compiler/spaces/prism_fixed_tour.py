@@ -18,6 +18,7 @@ file; a comment in the model file names each. The rest is exported as usual.
 from __future__ import annotations
 
 from .. import model as m
+from ..labels import formulas_of
 from ..prism_text import CMP, ExportBase, property_name
 from ..prism_text import number as _num
 from .base import level_rewards, service_steps
@@ -31,13 +32,14 @@ class FixedTourExport(ExportBase):
     def __init__(self, space, horizon_steps: int):
         super().__init__(space, horizon_steps)
         self.start_draws = self.observed and self.space.tasks[0] is not None
-        self.left_out: list[m.Property] = []  # properties over levels (`document`)
+        self.left_out: list[m.AnyProperty] = []  # properties over levels (`document`)
 
     def document(self, properties) -> tuple[str, str]:
         """(model text, properties text); the properties over levels are not written, the
         model file's header names them (PRISM's and Storm's property parsers take no
         comments)."""
-        self.left_out = [p for p in properties if self._over_levels(p.target)]
+        self.left_out = [p for p in properties
+                         if any(self._over_levels(f) for f in formulas_of(p))]
         return super().document([p for p in properties if p not in self.left_out])
 
     def _over_levels(self, formula: m.Formula) -> bool:

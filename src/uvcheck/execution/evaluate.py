@@ -11,7 +11,8 @@ import numpy as np
 
 from uvcheck.compiler.spaces.base import ChoiceKind
 from uvcheck.engine import policy as pol
-from uvcheck.engine.query import END, Direction, Query, QueryKind
+from uvcheck.engine.query import END, Query
+from uvcheck.vocabulary import Direction, QueryKind
 
 from .controllers import Controller, subset
 from .simulator import Decision

@@ -11,8 +11,9 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
-from uvcheck.engine.query import END, Direction, Query, QueryKind
+from uvcheck.engine.query import END, Query
 from uvcheck.engine.sweep import solve
+from uvcheck.vocabulary import Direction, QueryKind
 
 
 class _OnCompiledModel:
@@ -35,7 +36,7 @@ class Policy(_OnCompiledModel):
     compiled: CompiledModel
     table: pol.PolicyTable
     value: float | None = None
-    prop: m.Property | None = None  # the property it is optimal for (None: the reward)
+    prop: m.AnyProperty | None = None  # the property it is optimal for (None: the reward)
 
 
 def reward_query(compiled: CompiledModel) -> Query:
@@ -78,7 +79,7 @@ class MixedPolicy(_OnCompiledModel):
     second: Policy
     weight: float
     value: float | None = None
-    prop: m.Property | None = None
+    prop: m.MultiProperty | None = None
 
     @property
     def compiled(self) -> CompiledModel:
@@ -89,7 +90,8 @@ class MixedPolicy(_OnCompiledModel):
         return (self.first, self.weight), (self.second, 1.0 - self.weight)
 
 
-def constrained_policy(compiled: CompiledModel, prop: m.Property) -> Policy | MixedPolicy | None:
+def constrained_policy(compiled: CompiledModel, prop: m.MultiProperty
+                       ) -> Policy | MixedPolicy | None:
     """The optimal policy of `multi(A, B>=b)`: one deterministic policy, or the mixture of
     two; None if no policy meets the threshold."""
     from uvcheck.compiler.labels import objectives_of, property_uses_home
