@@ -16,7 +16,7 @@ from . import model as m
 from .errors import ModelError
 from .guard import guard
 from .labels import query_of
-from .spaces import ActionTable, ChoiceKind, StateSpace, space_for
+from .spaces import LAYOUTS, ActionTable, ChoiceKind, StateSpace, family_of, space_for
 from .variants import SUPPORTED, Variant
 
 if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
@@ -98,9 +98,6 @@ def planning_space(mission: m.Mission, variant: Variant | None = None
     return space_for(mission, variant), notes
 
 
-LAYOUTS = ("dense", "reachable", "auto")
-
-
 def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
           max_memory: int | None = None, layout: str = "dense") -> CompiledModel:
     """Compile `mission` for `variant` (default: the model's planner block), refusing with
@@ -110,26 +107,26 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
     `layout` (free navigation): "dense" numbers every level combination, "reachable" only
     the configurations the horizon reaches (the guard then watches the exploration), "auto"
     the reachable one unless nearly everything is reachable. The values are the same. The
-    fixed-tour (TSP) models have only the dense layout ("auto" gives it)."""
+    fixed-tour (TSP) models have only the dense layout ("auto" gives it); the family
+    decides (`spaces.families`)."""
     if layout not in LAYOUTS:
         raise UsageError(f"layout {layout!r} is not one of {', '.join(LAYOUTS)}")
     variant, notes = planning_variant(mission, variant)
-    if layout == "reachable" and not variant.free_navigation:
+    family = family_of(variant)
+    if layout not in (*family.layouts, "auto"):  # only the fixed tour lacks a layout
         raise UsageError(f"layout 'reachable' is for free-navigation models; {variant} follows "
                          "a fixed tour and has only the dense layout")
     budget = max_memory or default_budget()
-    reachable = layout != "dense" and variant.free_navigation
-    if not reachable:
+    explores = family.explores(layout)
+    if not explores:
         guard(mission, variant, horizon_steps, budget)
     if horizon_steps < 0:
         raise ModelError("the horizon must not be negative")
     space: StateSpace | None = None
-    if reachable:
-        from .spaces.free_navigation_reachable import reachable_space
-        space = reachable_space(mission, variant, horizon_steps, budget,
-                                auto=layout == "auto")
+    if explores:
+        space = family.explored_space(mission, variant, horizon_steps, budget, layout)
         if space is None:  # auto: nearly everything is reachable, the dense layout is faster
             guard(mission, variant, horizon_steps, budget)
     if space is None:
-        space = space_for(mission, variant)
+        space = family.space(mission, variant)
     return CompiledModel(space, horizon_steps, space.build(horizon_steps), notes)

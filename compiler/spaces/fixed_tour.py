@@ -258,10 +258,6 @@ class FixedTourSpace:
                     np.full(len(leg.steps), self.arrival(i + 1, 0)))
 
 
-def space(mission: m.Mission, variant: Variant) -> FixedTourSpace:
-    return FixedTourSpace.of(mission, variant)
-
-
 def estimate_bytes(mission: m.Mission, variant: Variant, horizon_steps: int) -> int:
     """Peak bytes of building and solving a TSP variant (an upper-side estimate)."""
     stops = len(mission.tasks) + 1

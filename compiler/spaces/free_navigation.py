@@ -306,10 +306,6 @@ class FreeNavigationSpace(FreeNavigationStates):
                             np.broadcast_to(target[:, None], (self.n_levels, len(steps))))
 
 
-def space(mission: m.Mission, variant: Variant) -> FreeNavigationSpace:
-    return FreeNavigationSpace.of(mission, variant)
-
-
 def estimate_bytes(mission: m.Mission, variant: Variant, horizon_steps: int) -> int:
     """Peak bytes of building and solving FN `variant` (an upper-side estimate)."""
     # Python integers: from 32 locations of 4 levels on, the product overflows int64.

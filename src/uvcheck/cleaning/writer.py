@@ -86,7 +86,7 @@ def cleaning_model(m: TopoMap, assignment: dict[str, str], *, planner: str,
         m, {t: expected_vacuum_seconds(assignment[t]) for t in m.tasks})
     if properties is None:
         properties = ('property "best" = Rmax=? [ F "end" ];',)
-        if planner.endswith("-FN"):  # whole-map labels need every level in the state
+        if _keeps_every_level(planner):  # whole-map labels need every level in the state
             properties = ('label "all_vacuumed" = all levels >= 1;',
                           *properties,
                           'property "p_all_vacuumed" = Pmax=? [ F "all_vacuumed" ];')
@@ -95,3 +95,13 @@ def cleaning_model(m: TopoMap, assignment: dict[str, str], *, planner: str,
                       declarations="" if include else whole(LIBRARY_FILE, library_text()),
                       tasks=Tasks("cleaning", assignment),
                       planner=planner, properties=properties, comments=comments)
+
+
+def _keeps_every_level(planner: str) -> bool:
+    """Whether the planning model's state keeps every room's level (its navigation family)."""
+    from uvcheck.compiler.spaces import family_of
+    from uvcheck.compiler.variants import Variant
+    try:
+        return family_of(Variant.parse(planner)).keeps_every_level
+    except ValueError as err:  # not a planning model's name
+        raise DomainInputError(str(err)) from None

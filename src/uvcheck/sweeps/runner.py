@@ -171,14 +171,15 @@ def _memory_need(cell: Cell, mission, budget: int | None) -> tuple[int, str | No
     evaluation likewise (`WorldModel.compiled`). Such a cell reserves the whole budget."""
     from uvcheck.api import parse_variant
     from uvcheck.compiler.guard import guard
-    from uvcheck.compiler.spaces import estimate_bytes
+    from uvcheck.compiler.spaces import estimate_bytes, family_of
     from uvcheck.compiler.variants import WORLD
     planning = None if cell.variant == BASELINE else (parse_variant(cell.variant)
                                                       or mission.variant)
     world = parse_variant(cell.world) or WORLD if cell.kind == "simulate" and cell.exact \
         else None
-    dense = planning if planning is not None and not planning.free_navigation else None
-    explored = any(v is not None and v.free_navigation for v in (planning, world))
+    # the API builds on the default layout: its family says whether that explores
+    dense = planning if planning is not None and not family_of(planning).explores() else None
+    explored = any(v is not None and family_of(v).explores() for v in (planning, world))
     try:
         need = estimate_bytes(mission, dense, cell.horizon_steps) if dense else 0
         if explored:  # an exploration stops at the budget
