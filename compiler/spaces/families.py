@@ -126,5 +126,6 @@ class FixedTour:
         return None
 
 
-FREE_NAVIGATION = FreeNavigation()
-FIXED_TOUR = FixedTour()
+# typed as the protocol, so that mypy checks each family against it
+FREE_NAVIGATION: NavigationFamily = FreeNavigation()
+FIXED_TOUR: NavigationFamily = FixedTour()
