@@ -88,3 +88,17 @@ def test_the_engine_shares_the_vocabulary_but_imports_nothing_of_the_compiler():
                      "    importlib.import_module('uvcheck.engine.' + i.name)")
     assert "uvcheck.vocabulary" in loaded and "uvcheck.engine.query" in loaded
     assert not {name for name in loaded if name.startswith("uvcheck.compiler")}
+
+
+@pytest.mark.parametrize("text", ["Pmax=? [ F all levels >= 1 ]",
+                                  "Pmax=? [ !(all levels >= 1) U at shelf ]"],
+                         ids=["target", "safe-side"])
+def test_a_tour_export_leaves_out_a_property_over_all_levels_on_either_side(write_model, text):
+    from uvcheck.compiler.build import build
+    from uvcheck.compiler.variants import Variant
+    mission = load(write_model(MODEL))
+    prop = check_property(mission, parse_property(text, "<property>"), "over_levels")
+    space = build(mission, 6, Variant.parse("I-ST-TSP")).space
+    model_text, props_text = space.export_prism(6, (prop,))
+    assert props_text.strip() == ""
+    assert '// property "over_levels" is not exported' in model_text
