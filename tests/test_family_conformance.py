@@ -34,8 +34,7 @@ from .conftest import MODELS
 
 # short horizons keep the suite fast; the second model has more edges (a fully connected map)
 SMALL_MODELS = (("uv_tiny.uvm", "1min"), ("uv_tiny_fc.uvm", "1min"))
-# planning models by their canonical name (S-AD is S-ST, `Variant.normalised`)
-VARIANTS = sorted(name for name in SUPPORTED if Variant.parse(name).normalised()[1] == ())
+VARIANTS = sorted(SUPPORTED)  # every planning model the compiler builds (S-AD is S-ST)
 
 
 @dataclass(frozen=True)
