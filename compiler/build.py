@@ -17,6 +17,7 @@ from .errors import ModelError
 from .guard import guard
 from .labels import query_of
 from .spaces import LAYOUTS, ActionTable, ChoiceKind, StateSpace, family_of, space_for
+from .spaces.families import AUTO
 from .variants import SUPPORTED, Variant
 
 if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
@@ -113,7 +114,7 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
         raise UsageError(f"layout {layout!r} is not one of {', '.join(LAYOUTS)}")
     variant, notes = planning_variant(mission, variant)
     family = family_of(variant)
-    if layout not in (*family.layouts, "auto"):  # only the fixed tour lacks a layout
+    if layout not in (*family.layouts, AUTO):  # only the fixed tour lacks a layout
         raise UsageError(f"layout 'reachable' is for free-navigation models; {variant} follows "
                          "a fixed tour and has only the dense layout")
     budget = max_memory or default_budget()

@@ -35,6 +35,9 @@ from .conftest import MODELS
 # short horizons keep the suite fast; the second model has more edges (a fully connected map)
 SMALL_MODELS = (("uv_tiny.uvm", "1min"), ("uv_tiny_fc.uvm", "1min"))
 VARIANTS = sorted(SUPPORTED)  # every planning model the compiler builds (S-AD is S-ST)
+# A fixed memory budget, not the default share of the memory available at the moment: the
+# guard's estimate (an upper side, 0.6 GB for S-ST-FN) must not fail a build on a busy machine.
+BUDGET = 4 * 10**9
 
 
 @dataclass(frozen=True)
@@ -70,7 +73,7 @@ def compiled(case: Case) -> CompiledModel:
     """The case's model, built once for every check (building is most of the time)."""
     mission_ = mission(case.model)
     steps = mission_.horizon_steps(float(case.horizon.removesuffix("min")) * 60)
-    return build(mission_, steps, Variant.parse(case.variant), layout=case.layout)
+    return build(mission_, steps, Variant.parse(case.variant), BUDGET, layout=case.layout)
 
 
 def each_case(check):
