@@ -12,6 +12,10 @@ True
 """
 from __future__ import annotations
 
+import contextvars
+import re
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 
@@ -27,18 +31,68 @@ class Location:
         return ":".join(str(p) for p in (self.path, self.line, self.column) if p is not None)
 
 
+# ---- parameters named in messages ------------------------------------------------------
+# A message names a parameter of the API (`runs`, `target_level`) by a marker that
+# `parameter` makes; each front end spells it its own way when the message is read: the
+# Python API `target_level=`, the command line its flag (`--target-level`, `spelling`).
+_PARAMETER = re.compile("\x02([A-Za-z_]+)\x1f([^\x03]*)\x03")
+Spelling = Callable[[str, str], str]  # (parameter, value or "") -> its text in a message
+
+
+def python_spelling(name: str, value: str) -> str:
+    """How the Python API names a parameter: `runs=`, `horizon=T`."""
+    return f"{name}={value}"
+
+
+_SPELLING: contextvars.ContextVar[Spelling] = contextvars.ContextVar(
+    "parameter_spelling", default=python_spelling)
+
+
+def parameter(name: str, value: object = "") -> str:
+    """A parameter of the API (and the value it is given, if the message shows one), to be
+    spelt by the front end that reads the message.
+
+    >>> str(UsageError(f"{parameter('runs')} must be at least 1"))
+    'runs= must be at least 1'
+    >>> with spelling(lambda name, value: f"--{name} {value}".strip()):
+    ...     str(UsageError(f"{parameter('runs', 0)} is too few"))
+    '--runs 0 is too few'
+    """
+    return f"\x02{name}\x1f{value}\x03"
+
+
+@contextmanager
+def spelling(spell: Spelling) -> Iterator[None]:
+    """Within the block, messages spell the parameters they name with `spell`."""
+    token = _SPELLING.set(spell)
+    try:
+        yield
+    finally:
+        _SPELLING.reset(token)
+
+
+def _spelt(text: str) -> str:
+    spell = _SPELLING.get()
+    return _PARAMETER.sub(lambda match: spell(match.group(1), match.group(2)), text)
+
+
 class UvcheckError(Exception):
     """A failure caused by the input or the options, reported as one line.
 
     `pos` is any object that prints as a place (`Location`, the parser's `Pos`), or None.
+    The message may name parameters (`parameter`); `message` spells them for the reader.
     """
 
     exit_code = 2
 
     def __init__(self, message: str, pos: object | None = None):
         super().__init__(message)
-        self.message = message
+        self.template = message
         self.pos = pos
+
+    @property
+    def message(self) -> str:
+        return _spelt(self.template)
 
     def __str__(self) -> str:
         return f"{self.pos}: {self.message}" if self.pos is not None else self.message
