@@ -15,11 +15,13 @@ from uvcheck.resources import default_budget
 from . import model as m
 from .errors import ModelError
 from .guard import guard
-from .labels import query_of
+from .labels import objectives_of, property_uses_home, query_of
 from .spaces import ActionTable, ChoiceKind, StateSpace, space_for
 from .variants import SUPPORTED, Variant
 
 if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
+    from uvcheck.engine.multi import Objective
+
     from .tour import Tour
 
 @dataclass(frozen=True, eq=False)
@@ -60,6 +62,12 @@ class CompiledModel:
         return query_of(prop, factors, self.mission.time_step,
                         lambda k: self.space.location_levels(factors, k), self.mdp.rewards,
                         self.home_choices)
+
+    def objectives(self, prop: m.Property) -> tuple[list[Objective], np.ndarray | None]:
+        """The two objectives of a `multi` property for `engine.multi`, and the choices that
+        end the mission at home where the property asks about "home" (else None)."""
+        home = self.home_choices() if property_uses_home(prop) else None
+        return objectives_of(prop, self.mdp.rewards), home
 
     def home_choices(self) -> np.ndarray:
         """The choices that end the mission at home: stop at the start node."""

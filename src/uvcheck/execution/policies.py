@@ -92,13 +92,12 @@ class MixedPolicy(_OnCompiledModel):
 def constrained_policy(compiled: CompiledModel, prop: m.Property) -> Policy | MixedPolicy | None:
     """The optimal policy of `multi(A, B>=b)`: one deterministic policy, or the mixture of
     two; None if no policy meets the threshold."""
-    from uvcheck.compiler.labels import objectives_of, property_uses_home
     from uvcheck.engine.multi import constrained_optimum
     bound = prop.objectives[1].threshold
     assert bound is not None, "a constrained query"
     mdp = compiled.mdp
-    optimum = constrained_optimum(mdp, objectives_of(prop, mdp.rewards), bound.value,
-                                  compiled.home_choices() if property_uses_home(prop) else None)
+    objectives, home = compiled.objectives(prop)
+    optimum = constrained_optimum(mdp, objectives, bound.value, home)
     if optimum is None:
         return None
 
