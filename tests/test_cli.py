@@ -157,12 +157,12 @@ def test_every_command_fails_the_same_way(write_model, tmp_path):
 def test_the_api_exports_a_job_and_solves_exactly(write_model, tmp_path):
     from fractions import Fraction
 
-    from uvcheck import api
+    from uvcheck import api, outputs
     path = write_model(ONE)
     result = api.check(path, exact=True)
     assert result.exact_values == {"max_reward": Fraction(17, 2)}
-    from_result = api.export_prism(result, tmp_path / "a.prism")
-    from_job = api.export_prism(api.prepare(path), tmp_path / "b.prism")
+    from_result = outputs.write_prism(result, tmp_path / "a.prism")
+    from_job = outputs.write_prism(api.prepare(path), tmp_path / "b.prism")
     assert [p.name for p in from_result] == ["a.prism", "a.props"]
     assert [p.read_text() for p in from_result] == [p.read_text() for p in from_job]
 

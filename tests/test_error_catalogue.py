@@ -36,7 +36,8 @@ REPO = Path(__file__).resolve().parent.parent
 SOURCES = (sorted((REPO / "compiler").rglob("*.py")) + sorted((REPO / "engine").glob("*.py"))
            + sorted((REPO / "src" / "uvcheck" / "execution").glob("*.py"))
            + [REPO / "src" / "uvcheck" / f"{name}.py"
-              for name in ("api", "cli", "experiments", "files", "alpha", "resources")])
+              for name in ("api", "answers", "outputs", "cli", "experiments", "files", "alpha",
+                           "resources")])
 
 
 def _error_classes(root=UvcheckError) -> set[str]:
@@ -186,6 +187,11 @@ def _api_levels_unknown(folder):
     from uvcheck.engine.query import Comparison
     atom = m.LevelAtom((0,), (1,), Comparison.GE, "all")
     config_mask(atom, {"node": np.zeros(3, np.int32)}, 0.0, lambda k: None)
+
+
+def _api_target_level_without_baseline(folder):
+    from uvcheck.api import simulate
+    simulate(folder / "m.uvm", target_level=1)
 
 
 def _policy(name="p.csv", edit=None):
@@ -694,10 +700,12 @@ CATALOGUE: list[Entry] = [
              "over all levels needs a free-navigation model", api=_api_levels_unknown),
         Case(BASE, cli("this planning model does not keep the level of every location; a "
                        "label over all levels needs a free-navigation model"),
-             args=("--horizon", "1min", "--model", "I-ST-TSP", "-p",
-                   "Pmax=? [ F all levels >= 1 ]"))],
+             command="policy", args=("--horizon", "1min", "--model", "I-ST-TSP", "-p",
+                                     "Pmax=? [ F all levels >= 1 ]", "--out", "@p.csv"))],
         doc="A TSP model keeps only the current stop's level, so it cannot answer a query "
-            "over the levels of all locations (a model's own such property prints n/a)."),
+            "over the levels of all locations: it has no optimal policy to write (`uvcheck "
+            "check` prints such a property, the model's own or a `-p` query, as n/a with "
+            "this reason and answers the others)."),
     Entry("compiler/tour.py", "f'task node {mission.nodes[node].name!r} is not reachable from "
                               "the start node; a TSP tour needs every task reachable'", [
         Case(edit("edge base -- shelf", "edge shelf -> base"),
@@ -792,8 +800,9 @@ CATALOGUE: list[Entry] = [
     Entry("src/uvcheck/api.py", "f'horizon {text!r} must be a positive time'", [
         Case(BASE, cli("horizon '0' must be a positive time"), args=("--horizon", "0")),
         Case(BASE, cli("horizon '1e400h' must be a positive time"), args=("--horizon", "1e400h"))]),
-    Entry("src/uvcheck/api.py", "\"no horizon: give --horizon T, --alpha A1,A2,... or 'horizon = "
-                            "T;' in the model header\"", [
+    Entry("src/uvcheck/api.py", 'f"no horizon: give {parameter(\'horizon\', \'T\')}, '
+                                "{parameter('alpha', 'A1,A2,...')} or 'horizon = T;' in the "
+                                'model header"', [
         Case(edit(" horizon = 30 s;", ""), cli("no horizon: give --horizon T, --alpha A1,A2,... "
                                                "or 'horizon = T;' in the model header"),
              args=())]),
@@ -811,8 +820,8 @@ CATALOGUE: list[Entry] = [
         doc="A horizon (or the time bound of an alpha, or a policy file's) of more than 10^6 "
             "time steps (here 10^7 s of 5 s steps), refused before any estimate of the "
             "memory: the model might fit in memory but take hours to solve."),
-    Entry("src/uvcheck/api.py", "'give either a horizon (--horizon) or alpha (--alpha), not "
-                                "both'", [
+    Entry("src/uvcheck/api.py", 'f"give either a horizon ({parameter(\'horizon\')}) or alpha '
+                                '({parameter(\'alpha\')}), not both"', [
         Case(BASE, cli("give either a horizon (--horizon) or alpha (--alpha), not both"),
              args=("--horizon", "1min", "--alpha", "1"))]),
     Entry("src/uvcheck/api.py", "f'alpha {alpha!r} gives a time bound of 0 s'", [
@@ -856,24 +865,31 @@ CATALOGUE: list[Entry] = [
             "(configuration, time) pairs."),
     # ---- simulate and policy files (src/uvcheck/api.py, src/uvcheck/execution/world.py,
     #      src/uvcheck/execution/controllers.py) -------------------------------------
-    Entry("src/uvcheck/api.py", "\"--target-level is the baseline's: add --baseline\"", [
+    Entry("src/uvcheck/api.py", 'f"{parameter(\'target_level\')} is the baseline\'s: add '
+                                '{parameter(\'baseline\', True)}"', [
         Case(BASE, cli("--target-level is the baseline's: add --baseline"), command="simulate",
-             args=("--target-level", "1"))]),
-    Entry("src/uvcheck/api.py", "'--runs must be at least 1'", [
+             args=("--target-level", "1")),
+        Case(BASE, "target_level= is the baseline's: add baseline=True",
+             api=_api_target_level_without_baseline)],
+        doc="The Python API names its parameters (`target_level=`); the command line the "
+            "flags (`--target-level`)."),
+    Entry("src/uvcheck/api.py", 'f"{parameter(\'runs\')} must be at least 1"', [
         Case(BASE, cli("--runs must be at least 1"), command="simulate", args=("--runs", "0"))]),
-    Entry("src/uvcheck/api.py", "f'--runs {runs:,} is more than {MAX_RUNS:,}: run the "
-                                "simulation several times with different seeds instead'", [
+    Entry("src/uvcheck/api.py", 'f"{parameter(\'runs\', f\'{runs:,}\')} is more than '
+                                '{MAX_RUNS:,}: run the simulation several times with different '
+                                'seeds instead"', [
         Case(BASE, cli("--runs 10,000,000,000 is more than 10,000,000: run the simulation "
                        "several times with different seeds instead"), command="simulate",
              args=("--runs", "10000000000"))],
         doc="The executions advance together, so their memory grows with --runs; beyond "
             "10^7 (hours of simulating) run several simulations with different seeds."),
-    Entry("src/uvcheck/api.py", "f'--seed must be a non-negative integer, not {seed}'", [
+    Entry("src/uvcheck/api.py", 'f"{parameter(\'seed\')} must be a non-negative integer, not '
+                                '{seed}"', [
         Case(BASE, cli("--seed must be a non-negative integer, not -1"), command="simulate",
              args=("--seed", "-1", "--runs", "5"))]),
-    Entry("src/uvcheck/api.py", "f'{runs:,} runs need {size_text(need)}, more than the "
-                                "memory budget of {budget_text(budget)} (--max-memory): give "
-                                "fewer --runs and repeat with other seeds'", [
+    Entry("src/uvcheck/api.py", 'f"{runs:,} runs need {size_text(need)}, more than the memory '
+                                "budget of {budget_text(budget)} ({parameter('max_memory')}): "
+                                'give fewer {parameter(\'runs\')} and repeat with other seeds"', [
         Case(BASE, cli("1,000,000 runs need about 1.60 GB, more than the memory budget of "
                        "1.00 GB (--max-memory): give fewer --runs and repeat with other seeds"),
              command="simulate", args=("--runs", "1000000", "--max-memory", "1GB"))],
@@ -881,16 +897,18 @@ CATALOGUE: list[Entry] = [
             "temporaries (about 64 bytes per task location and execution, and 1.5 kB more) "
             "must fit in the memory budget. The draws of a round interleave the executions, "
             "so splitting them into chunks would change the numbers of a seed."),
-    Entry("src/uvcheck/api.py", "'--baseline runs the rule-based baseline: it takes no --model or "
-                            "--policy'", [
+    Entry("src/uvcheck/api.py", 'f"{parameter(\'baseline\', True)} runs the rule-based '
+                                "baseline: it takes no {parameter('variant')} or "
+                                '{parameter(\'policy_file\')}"', [
         Case(BASE, cli("--baseline runs the rule-based baseline: it takes no --model or "
                        "--policy"), command="simulate",
              args=("--baseline", "--model", "I-AD-FN"))]),
-    Entry("src/uvcheck/api.py", "'--policy gives the policy (and its model): drop --model'", [
+    Entry("src/uvcheck/api.py", 'f"{parameter(\'policy_file\')} gives the policy (and its '
+                                'model): drop {parameter(\'variant\')}"', [
         Case(BASE, cli("--policy gives the policy (and its model): drop --model"),
              command="simulate", args=("--policy", "@p.csv", "--model", "I-AD-FN"),
              prepare=_policy())]),
-    Entry("src/uvcheck/api.py", "'--policy-out needs a policy; the baseline has none'", [
+    Entry("src/uvcheck/cli.py", "'--policy-out needs a policy; the baseline has none'", [
         Case(BASE, cli("--policy-out needs a policy; the baseline has none"),
              command="simulate", args=("--baseline", "--policy-out", "@out.csv"))]),
     Entry(RUNTIME + "world.py", "f'the world model must be a free-navigation model (e.g. "
@@ -1129,13 +1147,13 @@ CATALOGUE: list[Entry] = [
                                  "{threshold.op}'", [
         Case(BASE + 'property "p" = P=0.5 [ F "end" ];\n',
              located("a threshold compares with <, <=, > or >=, not ="), at="=0.5")]),
-    Entry("src/uvcheck/api.py", "f'--curve writes a .csv table or a .png picture, not "
-                                "{str(path)!r}'", [
+    Entry("src/uvcheck/outputs.py", 'f"{parameter(\'curve\')} writes a .csv table or a .png '
+                                    'picture, not {str(path)!r}"', [
         Case(BASE, cli("--curve writes a .csv table or a .png picture, not 'c.txt'"),
              args=("--horizon", "1min", "--curve", "c.txt"))]),
-    Entry("src/uvcheck/api.py", "f'--curve: the sweep gives no value against the horizon for "
-                                "{prop.text!r}: {reason}; check it with --horizon at each "
-                                "bound instead'", [
+    Entry("src/uvcheck/outputs.py", 'f"{parameter(\'curve\')}: the sweep gives no value '
+                                    'against the horizon for {prop.text!r}: {reason}; check it '
+                                    'with {parameter(\'horizon\')} at each bound instead"', [
         Case(BASE + 'property "p" = Pmax=? [ F<=20 s "end" ];\n',
              located("--curve: the sweep gives no value against the horizon for 'Pmax=? "
                      "[ F<=20 s \"end\" ]': its time bound counts from the start; check it "
@@ -1176,12 +1194,13 @@ CATALOGUE: list[Entry] = [
              "sweeps", api=_api_multi_sweeps)],
         doc="Python API only (`engine.multi.pareto_front(..., max_sweeps=1)`); the command "
             "line allows 1,000 weighted sweeps per query."),
-    Entry("src/uvcheck/api.py", "f'--pareto draws a .png picture, not {str(path)!r}'", [
+    Entry("src/uvcheck/outputs.py", 'f"{parameter(\'pareto\')} draws a .png picture, not '
+                                    '{str(path)!r}"', [
         Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]);\n',
              cli("--pareto draws a .png picture, not 'f.svg'"),
              args=("--horizon", "1min", "--pareto", "f.svg"))]),
-    Entry("src/uvcheck/api.py", "'--pareto draws the front of a multi(...) query with two =? "
-                                "objectives, and there is none'", [
+    Entry("src/uvcheck/outputs.py", 'f"{parameter(\'pareto\')} draws the front of a multi(...) '
+                                    'query with two =? objectives, and there is none"', [
         Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
                        "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
     # ---- policies of multi-objective queries (api.py, execution/policy_file.py) -------------

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 from click.testing import CliRunner
 
-from uvcheck.api import load, write_policy
+from uvcheck.api import load
 from uvcheck.cli import main
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
@@ -21,6 +21,7 @@ from uvcheck.execution.policies import optimal_policy
 from uvcheck.execution.policy_file import load_policy, policy_rows
 from uvcheck.execution.simulator import simulate
 from uvcheck.execution.world import WorldModel
+from uvcheck.outputs import write_policy
 
 
 def worker(horizon: int):

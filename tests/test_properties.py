@@ -9,6 +9,7 @@ from fractions import Fraction
 import pytest
 
 from uvcheck.api import check
+from uvcheck.outputs import write_curve
 
 # One shelf, 10 s or 20 s away (even odds), served in 10 s for reward 10; 30 s = 6 steps.
 ONE_SHELF = """
@@ -232,7 +233,8 @@ def test_the_curve_of_one_sweep_is_the_value_at_each_horizon(models, write_model
                                                              model, variant, properties):
     path = models / model if model.endswith(".uvm") else write_model(START_AT_TASK)
     table = tmp_path / "curve.csv"
-    result = check(path, horizon="150s", variant=variant, properties=properties, curve=table)
+    result = check(path, horizon="150s", variant=variant, properties=properties, curves=True)
+    write_curve(table, result)
     lines = table.read_text().splitlines()
     assert len(lines) == 1 + result.horizon_steps + 1
     for horizon in (0, 13, 24):  # steps of 5 s
@@ -249,7 +251,7 @@ def test_the_curve_of_one_sweep_is_the_value_at_each_horizon(models, write_model
 
 def test_the_curve_is_drawn_as_a_picture(models, tmp_path):
     picture = tmp_path / "curve.png"
-    check(models / "uv_tiny.uvm", horizon="1min", curve=picture)
+    write_curve(picture, check(models / "uv_tiny.uvm", horizon="1min", curves=True))
     assert picture.read_bytes().startswith(b"\x89PNG")
 
 

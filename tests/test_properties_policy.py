@@ -9,6 +9,7 @@ import pytest
 from uvcheck.api import check, optimal_policy, simulate
 from uvcheck.execution.policies import MixedPolicy
 from uvcheck.execution.policy_file import load_policy
+from uvcheck.outputs import write_policy
 
 from .test_properties import ONE_SHELF, TWO_SHELVES
 
@@ -33,7 +34,8 @@ def two_shelves(models, write_model):
 def test_the_policy_of_each_query_kind_attains_its_value(two_shelves, tmp_path, prop):
     """Written, read back and evaluated exactly on its own model: the property's value."""
     out = tmp_path / "p.csv"
-    result = optimal_policy(two_shelves, horizon="3min", out=out, prop=prop)
+    result = optimal_policy(two_shelves, horizon="3min", prop=prop)
+    write_policy(out, result.policy)
     checked = check(two_shelves, horizon="3min", properties=(prop,))
     assert result.policy.value == pytest.approx(checked.values[prop], abs=1e-12)
     assert load_policy(out).meta["property"] == prop
@@ -49,7 +51,8 @@ def test_the_policy_of_each_query_kind_attains_its_value(two_shelves, tmp_path, 
 def test_a_constrained_query_s_randomised_policy_runs_in_simulate(two_shelves, tmp_path,
                                                                   suffix):
     out = tmp_path / f"mixed{suffix}"
-    result = optimal_policy(two_shelves, horizon="3min", out=out, prop=CONSTRAINED)
+    result = optimal_policy(two_shelves, horizon="3min", prop=CONSTRAINED)
+    write_policy(out, result.policy)
     policy = result.policy
     assert isinstance(policy, MixedPolicy) and 0 < policy.weight < 1
     optimum = check(two_shelves, horizon="3min", properties=(CONSTRAINED,))
@@ -71,8 +74,8 @@ def test_a_constrained_query_s_randomised_policy_runs_in_simulate(two_shelves, t
 def test_home_frequency_of_a_deterministic_policy_matches_its_exact_value(two_shelves,
                                                                          tmp_path):
     out = tmp_path / "p.json"
-    optimal_policy(two_shelves, horizon="3min", out=out,
-                   prop='Pmax=? [ F<=150s level shelf1 >= 2 ]')
+    write_policy(out, optimal_policy(two_shelves, horizon="3min",
+                                     prop='Pmax=? [ F<=150s level shelf1 >= 2 ]').policy)
     report = simulate(two_shelves, policy_file=out, runs=4000, seed=5, home=True)
     home = report.home
     assert home is not None and 0 < home["exact"] < 1
@@ -90,7 +93,8 @@ def test_a_hand_computed_mixture(write_model, tmp_path):
     to get back' (10, 1/4) with weight 2/3 and 'stop at once' (0, 1)."""
     out = tmp_path / "m.csv"
     prop = 'multi(R{"reward"}max=? [ F "end" ], P>=0.5 [ F "home" ])'
-    policy = optimal_policy(write_model(ONE_SHELF), out=out, prop=prop).policy
+    policy = optimal_policy(write_model(ONE_SHELF), prop=prop).policy
+    assert write_policy(out, policy) > 0
     assert isinstance(policy, MixedPolicy)
     assert policy.weight == pytest.approx(2 / 3)
     assert (policy.first.value, policy.second.value) == pytest.approx((10.0, 0.0))

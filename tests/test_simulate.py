@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 from uvcheck import api
-from uvcheck.api import load, write_policy
+from uvcheck.api import load
 from uvcheck.compiler.spaces.free_navigation import FreeNavigationSpace
 from uvcheck.compiler.variants import Variant
 from uvcheck.execution.controllers import Baseline, TranslatedPolicy
@@ -18,6 +18,7 @@ from uvcheck.execution.policies import optimal_policy
 from uvcheck.execution.policy_file import load_policy
 from uvcheck.execution.simulator import simulate
 from uvcheck.execution.world import WorldModel
+from uvcheck.outputs import write_policy
 
 ONE_SHELF = (Path(__file__).parent / "data" / "one_shelf.uvm").read_text()  # hand-computed
 

@@ -3,13 +3,14 @@ from __future__ import annotations
 
 import importlib
 import math
+import re
 import sys
 from pathlib import Path
 
 import click
 
 from uvcheck import __version__
-from uvcheck.errors import UvcheckError
+from uvcheck.errors import UvcheckError, spelling
 
 __all__ = ["INTERNAL_ERROR_EXIT", "main"]
 
@@ -60,7 +61,23 @@ class _MainGroup(click.Group):
     def invoke(self, ctx):
         """Every command fails the same way: one line on stderr, exit code 2 for what the
         user caused; 70 (EX_SOFTWARE) for anything else, a bug, unless --debug asks for its
-        traceback. Click's own usage errors pass through as click prints them."""
+        traceback. Click's own usage errors pass through as click prints them. Messages
+        name the API's parameters as the command's flags (`_flag_spelling`)."""
+        with spelling(lambda name, value: self._flag(ctx, name, value)):
+            return self._invoke(ctx)
+
+    def _flag(self, ctx, name: str, value: str) -> str:
+        """A parameter of the API as the invoked command's option of that name spells it
+        (`variant` is `--model`; a flag without its value), else as `--name-with-dashes`."""
+        command = self.commands.get(ctx.invoked_subcommand or "")
+        option = next((p for p in getattr(command, "params", ())
+                       if isinstance(p, click.Option) and p.name == name), None)
+        flag = next((o for o in option.opts if o.startswith("--")), None) if option else None
+        flag = flag or "--" + name.replace("_", "-")
+        return flag if value == "" or (option is not None and option.is_flag) else \
+            f"{flag} {value}"
+
+    def _invoke(self, ctx):
         try:
             return super().invoke(ctx)
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
@@ -165,34 +182,59 @@ def main(debug):
     _return_freed_memory_to_the_os()
 
 
-def _layout_option(command):
-    """--layout, shared by check, policy and simulate (the planning model's layout)."""
-    return click.option("--layout", type=click.Choice(["auto", "dense", "reachable"]),
-                        default="auto", show_default=True,
-                        help="Free navigation: number every level combination (dense) or "
-                        "only the configurations the horizon reaches (reachable); the "
-                        "values are the same.")(command)
+# ---- options several commands take: each declared once ------------------------------------
+def _shared(*declarations, **attributes):
+    """An option several commands take, declared once; a command may give it its own help
+    or default, e.g. `MAX_MEMORY(default="4GB")`."""
+    def option(**own):
+        return click.option(*declarations, **{**attributes, **own})
+    return option
+
+
+HORIZON = _shared("--horizon", "-T", metavar="T", help="Time bound, e.g. 10min, 90s, 1.5h "
+                  "(default: the model's 'horizon' setting).")
+ALPHA = _shared("--alpha", metavar="A1,A2,...", help="Time bound from the fractions of "
+                "locations to bring to each level, e.g. 1,0,0 (instead of --horizon; see "
+                "docs/experiments.md).")
+VARIANT = _shared("--model", "variant", metavar="VARIANT", help="Planning model, e.g. I-AD-FN "
+                  "(default: the model's planner block).")
+MAX_MEMORY = _shared("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB (default: "
+                     "70% of the memory available); a larger model stops with an estimate "
+                     "and a hint.")
+LAYOUT = _shared("--layout", type=click.Choice(["auto", "dense", "reachable"]), default="auto",
+                 show_default=True, help="Free navigation: number every level combination "
+                 "(dense) or only the configurations the horizon reaches (reachable); the "
+                 "values are the same.")
+AS_JSON = _shared("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
+RUNS = _shared("--runs", "-n", type=int, default=1000, show_default=True,
+               help="Number of executions.")
+SEED = _shared("--seed", type=int, default=1, show_default=True, help="Random seed.")
+NO_EXACT = _shared("--no-exact", is_flag=True, help="Skip the exact evaluations.")
+QUIET = _shared("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
+OUT_DIR = _shared("--out-dir", type=click.Path(file_okay=False, path_type=Path),
+                  default=Path("."), show_default=True)
+
+
+def _wrote(*paths) -> None:
+    """Name each file a command wrote, on stderr (stdout stays the command's own output)."""
+    for path in paths:
+        click.echo(f"wrote {path}", err=True)
 
 
 @main.command("check", epilog=CHECK_EXAMPLES)
 @click.argument("model", type=click.Path(dir_okay=True, path_type=Path))
-@click.option("--horizon", "-T", metavar="T", help="Time bound, e.g. 10min, 90s, 1.5h "
-              "(default: the model's 'horizon' setting).")
-@click.option("--alpha", metavar="A1,A2,...", help="Time bound from the fractions of "
-              "locations to bring to each level, e.g. 1,0,0 (instead of --horizon; see "
-              "docs/experiments.md).")
-@click.option("--model", "variant", metavar="VARIANT",
-              help="Planning model, e.g. I-AD-FN (default: the model's planner block).")
+@HORIZON()
+@ALPHA()
+@VARIANT()
 @click.option("--property", "-p", "properties", multiple=True, metavar="PROP",
               help="A PRISM-style query, e.g. 'Pmax=? [ F \"home\" ]' (repeatable).")
-@click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
+@AS_JSON()
 @click.option("--export-prism", type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE", help="Also write the MDP in the PRISM language to FILE and its "
-              "properties to FILE with suffix .props.")
+              "properties to FILE with suffix .props (m.prism: m.props).")
 @click.option("--no-count", is_flag=True, help="Skip counting the explicit states "
               "(saves a forward sweep on very large models).")
-@click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB (default: 70% of "
-              "the memory available); a larger model stops with an estimate and a hint.")
+@MAX_MEMORY()
 @click.option("--show-tour", is_flag=True, help="Print the fixed tour (order, leg times, "
               "total) that the TSP models follow.")
 @click.option("--exact", is_flag=True, help="Also solve in exact rational arithmetic and print "
@@ -204,18 +246,28 @@ def _layout_option(command):
 @click.option("--pareto", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.png",
               help="Also draw the Pareto front of each multi(...) query with two =? "
               "objectives.")
-@_layout_option
-@click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+@LAYOUT()
+@QUIET(help="No progress bar.")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
                   max_memory, show_tour, exact, curve, pareto, layout, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
-    from uvcheck import api
-    result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
-                       count_states=not no_count, max_memory=max_memory,
-                       progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
-                       layout=layout, export=export_prism, curve=curve, pareto=pareto)
+    from uvcheck import api, outputs
+    job = api.prepare(model, horizon, alpha, variant, max_memory, tuple(properties))
+    if curve is not None:  # a wrong output name stops before any work
+        outputs.check_curve(curve, job.properties)
+    if pareto is not None:
+        outputs.check_pareto(pareto, job.properties)
+    if export_prism is not None:  # text, so before the build, whatever the model's size
+        _wrote(*outputs.write_prism(job, export_prism))
+    result = api.check(job, count_states=not no_count,
+                       progress=_Progress(not quiet and not as_json), exact=exact,
+                       layout=layout, curves=curve is not None)
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
+    if curve is not None:
+        _wrote(outputs.write_curve(curve, result))
+    if pareto is not None:
+        _wrote(outputs.write_pareto(pareto, result))
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
@@ -283,24 +335,54 @@ def _multi_json(answer) -> dict:
     return data
 
 
-def _multi_line(prop, answer, width: int) -> str:
-    name = f"{prop.name:<{width}}"
+def _answer_line(answer, width: int) -> str:
+    """One property's line: its name (none for an ad hoc query: its text is its name), what
+    it answers, its text, and a note in brackets."""
+    prop = answer.prop
+    if answer.not_applicable is not None:
+        shown, note = "n/a", answer.not_applicable
+    elif answer.is_multi:
+        shown, note = _multi_shown(answer)
+    elif answer.verdict is not None:  # the verdict, and the optimum that decided it
+        shown, note = ("true" if answer.verdict else "false"), _verdict_note(answer)
+    else:
+        shown, note = _format_value(answer.value), None
+    name = "" if _unnamed(prop) else f"{prop.name:<{width}}  "
+    return f"{name}{shown:>16}   {prop.text}" + (f"   ({note})" if note else "")
+
+
+def _unnamed(prop) -> bool:
+    """An ad hoc query (`-p`): named by its own text."""
+    return prop.name == prop.text.strip()
+
+
+def _verdict_note(answer) -> str:
+    """`Pmin = 0`, and where a threshold fails, a hint: it must hold for every policy (as in
+    PRISM), so the opposite optimum tells whether some policy meets it."""
+    note = f"{answer.decided_by} = {_format_value(answer.value)}"
+    if answer.verdict:
+        return note
+    prop = answer.prop
+    head, path = prop.text[:prop.text.index("[")], prop.text[prop.text.index("["):]
+    other = re.sub(r"(<=|>=|<|>)[^<>=]*$", f"{prop.direction.opposite()}=? ", head)
+    return f"{note}: not every policy meets it; ask {other}{path} whether some policy does"
+
+
+def _multi_shown(answer) -> tuple[str, str]:
+    prop, optimum = answer.prop, answer.optimum
     if answer.pareto:
-        return f"{name}  {'pareto front':>16}   {prop.text}   ({len(answer.front)} vertices)"
-    optimum = answer.optimum
+        return "pareto front", f"{len(answer.front)} vertices"
     if optimum is None:
         shown = "false" if answer.verdict is not None else "infeasible"
-        return (f"{name}  {shown:>16}   {prop.text}   (no policy meets "
-                f"{prop.objectives[1].text})")
+        return shown, f"no policy meets {prop.objectives[1].text}"
     how = ("one deterministic policy" if optimum.weight in (0.0, 1.0)
            or optimum.first is optimum.second else
            f"mixes two deterministic policies, weights {optimum.weight:.6g} and "
            f"{1 - optimum.weight:.6g}")
     if answer.verdict is not None:
-        verdict = "true" if answer.verdict else "false"
-        return (f"{name}  {verdict:>16}   {prop.text}   (best first objective "
-                f"{_format_value(optimum.values[0])}; {how})")
-    return f"{name}  {_format_value(optimum.values[0]):>16}   {prop.text}   ({how})"
+        return ("true" if answer.verdict else "false",
+                f"best first objective {_format_value(optimum.values[0])}; {how}")
+    return _format_value(optimum.values[0]), how
 
 
 def _pareto_table(prop, answer) -> list[str]:
@@ -329,27 +411,12 @@ def _as_text(result) -> str:
                  + (f"count {t['count']:.3f} s   " if "count" in t else "")
                  + f"solve {t['solve']:.3f} s")
     width = max(len(p.name) for p in result.properties)
-    for prop in result.properties:
-        if prop.name in result.not_applicable:
-            lines.append(f"{prop.name:<{width}}  {'n/a':>16}   {prop.text}   "
-                         f"({result.not_applicable[prop.name]})")
-            continue
-        if prop.name in result.multi:
-            lines.append(_multi_line(prop, result.multi[prop.name], width))
-            continue
-        if prop.name in result.verdicts:  # the verdict, and the optimum that decided it
-            verdict = "true" if result.verdicts[prop.name] else "false"
-            lines.append(f"{prop.name:<{width}}  {verdict:>16}   {prop.text}   "
-                         f"({prop.kind}{prop.direction} = "
-                         f"{_format_value(result.values[prop.name])})")
-            continue
-        lines.append(f"{prop.name:<{width}}  {_format_value(result.values[prop.name]):>16}"
-                     f"   {prop.text}")
+    lines += [_answer_line(result.answers[prop.name], width) for prop in result.properties]
     for name, value in (result.exact_values or {}).items():
         lines.append(f"exact       {name} = {value}")
-    for prop in result.properties:
-        if prop.name in result.multi and result.multi[prop.name].pareto:
-            lines += _pareto_table(prop, result.multi[prop.name])
+    for answer in result.multi.values():
+        if answer.pareto:
+            lines += _pareto_table(answer.prop, answer)
     return "\n".join(lines)
 
 
@@ -390,31 +457,25 @@ induced Markov chain and must agree with the simulated mean within sampling erro
 """
 
 
-def _horizon_options(command):
-    command = click.option("--alpha", metavar="A1,A2,...", help="Time bound from the "
-                           "fractions of locations to bring to each level, e.g. 1,0,0.")(command)
-    return click.option("--horizon", "-T", metavar="T", help="Time bound, e.g. 10min "
-                        "(default: the model's 'horizon' setting).")(command)
-
-
 @main.command("policy", epilog=POLICY_EXAMPLES)
 @click.argument("model", type=click.Path(dir_okay=False, path_type=Path))
-@_horizon_options
-@click.option("--model", "variant", metavar="VARIANT", help="Planning model (default: the "
-              "model's planner block).")
+@HORIZON()
+@ALPHA()
+@VARIANT()
 @click.option("--out", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE", help="Policy file to write: CSV, or JSON for a .json name.")
-@click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
+@MAX_MEMORY()
 @click.option("--property", "-p", "prop", metavar="PROP", help="The property whose optimal "
               "policy to write (default: R{\"reward\"}max=? [ F \"end\" ]).")
-@_layout_option
-@click.option("--json", "as_json", is_flag=True, help="Machine-readable summary on stdout.")
+@LAYOUT()
+@AS_JSON()
 def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json):
     """Write the optimal policy of MODEL to a file."""
-    from uvcheck import api
+    from uvcheck import api, outputs
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                max_memory=max_memory, out=out, layout=layout, prop=prop)
+                                max_memory=max_memory, layout=layout, prop=prop)
     policy, mission = result.policy, result.mission
+    rows = outputs.write_policy(out, policy)
     for note in policy.compiled.notes:
         click.echo(note, err=True)
     if as_json:
@@ -423,8 +484,8 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
                                "horizon_seconds": result.horizon_seconds,
                                "horizon_steps": result.horizon_steps,
                                "alpha": list(result.alpha.alpha) if result.alpha else None,
-                               "value": policy.value, "rows": result.rows,
-                               "out": str(result.path), **_mixture_json(policy)}))
+                               "value": policy.value, "rows": rows,
+                               "out": str(out), **_mixture_json(policy)}))
         return
     click.echo("\n".join([
         f"model       {mission.name}  ({mission.source})",
@@ -433,7 +494,7 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
         f"{mission.time_step:g} s" + _alpha_note(result.alpha),
         f"value       {_format_value(policy.value)}   "
         + (policy.prop.text if policy.prop is not None else 'R{"reward"}max=? [ F "end" ]'),
-        f"policy      {result.rows:,} states reachable under the policy -> {result.path}"]
+        f"policy      {rows:,} states reachable under the policy -> {out}"]
         + _mixture_note(policy)))
 
 
@@ -460,9 +521,10 @@ def _mixture_note(policy) -> list[str]:
 
 @main.command("simulate", epilog=SIMULATE_EXAMPLES)
 @click.argument("model", type=click.Path(dir_okay=False, path_type=Path))
-@_horizon_options
-@click.option("--model", "variant", metavar="VARIANT", help="Planning model whose optimal "
-              "policy is executed (default: the model's planner block).")
+@HORIZON()
+@ALPHA()
+@VARIANT(help="Planning model whose optimal policy is executed (default: the model's "
+         "planner block).")
 @click.option("--world", metavar="VARIANT", help="World model, a free-navigation variant "
               "(default: I-AD-FN).")
 @click.option("--policy", "policy_file", type=click.Path(dir_okay=False, path_type=Path),
@@ -471,34 +533,50 @@ def _mixture_note(policy) -> list[str]:
               "tour, serve each stop up to --target-level.")
 @click.option("--target-level", type=int, metavar="L", help="The baseline's target level "
               "(default: the top level).")
-@click.option("--runs", "-n", type=int, default=1000, show_default=True,
-              help="Number of executions.")
-@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
-@click.option("--no-exact", is_flag=True, help="Skip the exact evaluation in the world.")
+@RUNS()
+@SEED()
+@NO_EXACT(help="Skip the exact evaluation in the world.")
 @click.option("--histogram", type=click.Path(dir_okay=False, path_type=Path), metavar="PNG",
               help="Write a histogram of the total rewards.")
 @click.option("--policy-out", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE",
               help="Also write the executed policy (CSV, or JSON for .json).")
-@click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
-@_layout_option
-@click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
+@MAX_MEMORY()
+@LAYOUT()
+@AS_JSON()
 @click.option("--home", is_flag=True, help="Also report how often the mission ended at home "
               "(stopped at the start node) and the exact probability of that.")
 def simulate_command(model, horizon, alpha, variant, world, policy_file, baseline,
                      target_level, runs, seed, no_exact, histogram, policy_out, max_memory,
                      layout, as_json, home):
     """Execute a policy of MODEL in its world model, many times."""
-    from uvcheck import api
+    from uvcheck import api, outputs
+    from uvcheck.errors import UsageError
+    if baseline and policy_out is not None:
+        raise UsageError("--policy-out needs a policy; the baseline has none")
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
-                          policy_out=policy_out, histogram=histogram, layout=layout, home=home)
+                          layout=layout, home=home)
     for note in report.notes:
         click.echo(note, err=True)
+    if policy_out is not None:
+        outputs.write_policy(policy_out, report.policy)
+        _wrote(policy_out)
+    if histogram is not None:
+        _wrote(outputs.write_histogram(histogram, report))
     if as_json:
         click.echo(_json_text(report.as_dict()))
         return
     click.echo(_simulation_text(report))
+
+
+def _sampling_note(report) -> str:
+    """How far the simulated mean lies from the exact value, in standard errors."""
+    s = report.summary
+    if s["runs"] < 2:
+        return "one run has no spread to measure the simulated mean against"
+    z = (s["mean"] - report.exact) / s["sem"] if s["sem"] > 0 else 0.0
+    return f"simulated mean is {z:+.1f} standard errors away"
 
 
 def _simulation_text(report) -> str:
@@ -513,20 +591,22 @@ def _simulation_text(report) -> str:
         f"{mission.time_step:g} s" + _alpha_note(report.alpha),
         f"runs        {s['runs']} (seed {report.seed})",
         f"reward      {s['mean']:.2f} ± {s['std']:.2f} (mean ± std)   standard error "
-        f"{s['sem']:.2f}   min {s['min']:g}   max {s['max']:g}",
+        f"{s['sem']:.2f}   min {s['min']:g}   max {s['max']:g}" if s["runs"] > 1 else
+        f"reward      {s['mean']:.2f} (one run has no spread)   min {s['min']:g}   "
+        f"max {s['max']:g}",
     ]
     if report.exact is not None:
-        z = (s["mean"] - report.exact) / s["sem"] if s["sem"] > 0 else 0.0
         lines.append(f"exact       {report.exact:.4f}   expected reward of the executed "
-                     f"controller in the world (simulated mean is {z:+.1f} standard errors "
-                     "away)")
+                     f"controller in the world ({_sampling_note(report)})")
     if report.policy_value is not None:
         lines.append(f"policy      {report.policy_value:.4f}   the policy model's own optimal "
                      "value")
     if report.home is not None:
         home = report.home
-        line = (f"home        {home['frequency']:.4f} ± {home['standard_error']:.4f} of the "
-                "runs ended at home (stopped at the start node)")
+        line = (f"home        {home['frequency']:.4f} ± {home['standard_error']:.4f} "
+                "(frequency ± standard error) of the runs ended at home (stopped at the start "
+                "node)" if s["runs"] > 1 else f"home        {home['frequency']:.4f} of the "
+                "runs ended at home (stopped at the start node; one run has no spread)")
         if home["exact"] is not None:
             line += f"; exact {home['exact']:.4f}"
         lines.append(line)
@@ -542,20 +622,17 @@ def experiment():
 
 
 @experiment.command("table1")
-@click.option("--runs", "-n", type=int, default=1000, show_default=True,
-              help="Executions per model, map and bound.")
-@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
-@click.option("--out-dir", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
-              show_default=True, help="Where table1.csv and table1.png go.")
+@RUNS(help="Executions per model, map and bound.")
+@SEED()
+@OUT_DIR(help="Where table1.csv and table1.png go.")
 @click.option("--partial", type=click.Path(dir_okay=False, path_type=Path), metavar="UVM",
               help="The partially connected map (default: models/uv_tiny.uvm).")
 @click.option("--full", type=click.Path(dir_okay=False, path_type=Path), metavar="UVM",
               help="The fully connected map (default: models/uv_tiny_fc.uvm).")
-@click.option("--max-memory", metavar="SIZE", help="Memory budget per model, e.g. 8GB; a "
-              "model beyond it is N/A.")
+@MAX_MEMORY(help="Memory budget per model, e.g. 8GB; a model beyond it is N/A.")
 @click.option("--per-map-bounds", is_flag=True, help="Give each map its own H(alpha) "
               "(default: the bounds of map P on both maps, so that only connectivity differs).")
-@click.option("--no-exact", is_flag=True, help="Skip the exact evaluations.")
+@NO_EXACT()
 @click.option("--workers", type=click.IntRange(min=1), metavar="N", help="Run the 42 cells as "
               "the shipped sweep spec on a local Dask cluster of N workers (same numbers).")
 @click.option("--scheduler", metavar="ADDRESS", help="Run them on the Dask cluster at ADDRESS, "
@@ -568,8 +645,8 @@ def experiment():
               help="With --generated: the robot file (default: models/robot.toml).")
 @click.option("--amcl", type=click.Path(exists=True, dir_okay=False), metavar="CSV",
               help="With --generated: the AMCL samples (default: models/amcl_samples.csv).")
-@click.option("--json", "as_json", is_flag=True, help="Machine-readable output on stdout.")
-@click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
+@AS_JSON()
+@QUIET()
 def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bounds, no_exact,
                    workers, scheduler, generated, robot, amcl, as_json, quiet):
     """Table I: baseline and six planning models on the tiny maps P and F, three bounds.
@@ -601,9 +678,8 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
 
 
 @experiment.command("larger-maps")
-@click.option("--runs", "-n", type=int, default=1000, show_default=True,
-              help="Executions per model, map and bound.")
-@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
+@RUNS(help="Executions per model, map and bound.")
+@SEED()
 @click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
               help="Comma-separated numbers of task locations.")
 @click.option("--maps", "kinds", default="library,strands", show_default=True,
@@ -612,12 +688,11 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
               type=click.Path(exists=True, dir_okay=False, path_type=Path),
               help="A STRANDS topological map to import (repeatable; default: the shipped "
               "models/maps/strands_library.tmap2.yaml); its first N task locations.")
-@click.option("--max-memory", default="4GB", show_default=True, metavar="SIZE",
-              help="Memory budget per model; a model beyond it is out of reach.")
-@click.option("--no-exact", is_flag=True, help="Skip the exact evaluations.")
-@click.option("--out-dir", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
-              show_default=True, help="Where the models, larger_maps.csv and .png go.")
-@click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
+@MAX_MEMORY(default="4GB", show_default=True,
+            help="Memory budget per model; a model beyond it is out of reach.")
+@NO_EXACT()
+@OUT_DIR(help="Where the models, larger_maps.csv and .png go.")
+@QUIET()
 def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_exact, out_dir,
                         quiet):
     """FN against TSP (I-AD, I-ST, S-ST) on library floors and the STRANDS library."""
