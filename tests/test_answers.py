@@ -141,3 +141,15 @@ def test_a_false_threshold_names_its_deciding_optimum_and_the_other_query(write_
                          f'{ALL_D90} whether some policy does)'), line
     held = run(write_model(MODEL), "-q", "-p", 'P<=1 [ F "all_d90" ]')
     assert held.stdout.rstrip().endswith('P<=1 [ F "all_d90" ]   (Pmax = 1)'), held.stdout
+
+
+def test_a_sweep_cell_with_an_unanswerable_query_records_n_a(write_model):
+    from uvcheck.sweeps.cells import Cell, run_cell
+    cell = Cell(kind="check", model=str(write_model(MODEL)), model_sha256="-",
+                variant="I-ST-TSP", bound="30 s", horizon=30.0, alpha=None,
+                horizon_seconds=30.0, horizon_steps=6, index=(0, 0, 0),
+                properties=(ALL_D90, REWARD))
+    row, _ = run_cell(cell)
+    assert row["status"] == "ok" and row["error"] is None
+    assert list(row["not_applicable"]) == [ALL_D90]
+    assert row["values"] == {REWARD: pytest.approx(10.0, abs=1e-12)}

@@ -393,3 +393,74 @@ def test_table1_generates_both_maps_or_neither(tmp_path, monkeypatch):
         generate_maps(tmp_path, samples=100)
     assert sorted(p.name for p in tmp_path.iterdir()) == []
 
+
+
+# ---- what each command writes, and says it wrote (uvcheck.outputs) ------------------------------
+def test_every_file_a_check_or_simulation_writes_is_named_on_stderr(tmp_path):
+    from .test_properties import ONE_SHELF
+    model = tmp_path / "m.uvm"
+    model.write_text(ONE_SHELF)
+    prism, curve, front = tmp_path / "m.prism", tmp_path / "c.csv", tmp_path / "f.png"
+    result = invoke(model, "-q", "--json", "--export-prism", prism, "--curve", curve)
+    assert result.exit_code == 0, result.output
+    wrote = [prism, prism.with_suffix(".props"), curve]
+    assert result.stderr.splitlines() == [f"wrote {path}" for path in wrote]
+    assert all(path.exists() for path in wrote)
+    assert result.stdout.startswith("{")  # stdout stays the JSON alone
+    result = invoke(model, "-q", "-p", 'multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ])',
+                    "--pareto", front)
+    assert result.exit_code == 0, result.output
+    assert result.stderr == f"wrote {front}\n" and front.exists()
+    histogram, policy = tmp_path / "h.png", tmp_path / "p.csv"
+    result = invoke("simulate", model, "--runs", "20", "--histogram", histogram,
+                    "--policy-out", policy)
+    assert result.exit_code == 0, result.output
+    assert result.stderr.splitlines() == [f"wrote {policy}", f"wrote {histogram}"]
+    assert histogram.read_bytes().startswith(b"\x89PNG") and policy.stat().st_size > 0
+
+
+def test_the_props_file_is_the_export_with_the_suffix_props(tmp_path):
+    """README: FILE and FILE with the suffix .props (m.prism and m.props)."""
+    from .test_properties import ONE_SHELF
+    model = tmp_path / "m.uvm"
+    model.write_text(ONE_SHELF)
+    assert invoke(model, "-q", "--export-prism", tmp_path / "out.prism").exit_code == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.uvm", "out.prism", "out.props"]
+    readme = (MODELS.parent / "README.md").read_text(encoding="utf-8")
+    assert "FILE with the suffix .props" in readme
+
+
+def test_the_curve_picture_has_one_panel_per_unit(monkeypatch, tmp_path):
+    """A probability (0-1) and a reward never share an axis."""
+    import uvcheck.outputs as out
+    from uvcheck.api import check
+    drawn = []
+    monkeypatch.setattr(out, "png_bytes", lambda figure, **kw: drawn.append(figure) or b"png")
+    result = check(MODELS / "uv_tiny.uvm", horizon="1min", curves=True)
+    out.write_curve(tmp_path / "c.png", result)
+    labels = [ax.get_ylabel() for ax in drawn[0].axes]
+    assert labels == ['optimal reward "reward"', "optimal probability",
+                      'optimal reward "treated"']
+    lines = {ax.get_ylabel(): [line.get_label() for line in ax.get_lines()]
+             for ax in drawn[0].axes}
+    assert lines["optimal probability"] == ["p_all_treated"]
+    assert (tmp_path / "c.png").read_bytes() == b"png"
+
+
+def test_histogram_bins_never_merge_two_rewards():
+    """Rewards on a grid of 30 over a wide span: one bin per grid value (60 bins over a
+    span of 3600 would put two values in each)."""
+    import numpy as np
+
+    from uvcheck.outputs import reward_bins
+    rng = np.random.default_rng(1)
+    rewards = 30.0 * rng.integers(0, 121, size=5000)
+    edges = reward_bins(rewards)
+    assert isinstance(edges, list) and len(edges) == 122
+    counts, _ = np.histogram(rewards, bins=edges)
+    distinct, per_value = np.unique(rewards, return_counts=True)
+    assert sorted(counts[counts > 0]) == sorted(per_value)
+    centres = (np.array(edges[:-1]) + np.array(edges[1:])) / 2
+    assert set(distinct) <= set(centres[counts > 0])
+    assert reward_bins([0.0, 0.1, 1.0 / 3]) == 60  # not on a grid: bins of equal width
+    assert reward_bins([42.0, 42.0]) == [41.5, 42.5]

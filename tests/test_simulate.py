@@ -248,3 +248,23 @@ def test_table1_on_two_small_maps(write_model, tmp_path):
     na = [c for c in tight.cells.values() if c.reason]
     assert na and all("memory budget" in c.reason for c in na)
     assert "N/A" in experiments.format_table1(tight)
+
+
+def test_the_spread_of_the_simulated_rewards_is_labelled_and_one_run_has_none(tmp_path):
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+
+    from .test_properties import ONE_SHELF
+    model = tmp_path / "m.uvm"
+    model.write_text(ONE_SHELF)
+    many = CliRunner().invoke(main, ["simulate", str(model), "--runs", "50", "--home"],
+                              catch_exceptions=False).stdout
+    assert "(mean ± std)   standard error" in many
+    assert "± standard error) of the runs ended at home" in many
+    assert "standard errors away" in many
+    one = CliRunner().invoke(main, ["simulate", str(model), "--runs", "1", "--home"],
+                             catch_exceptions=False).stdout
+    assert "reward      10.00 (one run has no spread)   min 10   max 10" in one
+    assert "±" not in one and "standard errors away" not in one
+    assert "one run has no spread to measure the simulated mean against" in one

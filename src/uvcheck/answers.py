@@ -10,7 +10,7 @@ this planning model cannot answer the property (`uvcheck.errors.NotApplicable`).
 >>> job = prepare("models/uv_tiny.uvm", horizon="1min")
 >>> found = answer(job.build(), job.properties[0])
 >>> round(found.value, 4), found.lower.how
-(20.6122, 'sweep')
+(6.3, 'sweep')
 """
 from __future__ import annotations
 

@@ -209,6 +209,8 @@ def _write(m: TopoMap, origin: str, *, out, speed, fully_connected_map: bool, do
             _plot_file(model, plot_path, shown_as=out)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.edges)} directed edges, "
                f"{len(m.tasks)} tasks")
+    if plot_path:
+        click.echo(f"wrote {plot_path}", err=True)
 
 
 def _model(m, origin, domain, include, seed, planner, time_step, horizon) -> str:
