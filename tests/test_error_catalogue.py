@@ -1065,9 +1065,9 @@ CATALOGUE: list[Entry] = [
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_write("p.csv", "tau,node,action\n0,base,stop\n"))]),
     # ---- experiments and the general solver (src/uvcheck/experiments.py, engine/iterative.py) ----
-    Entry("src/uvcheck/experiments.py", "'--runs must be at least 2 (a standard deviation needs "
-                                    "two)'", [
-        Case(BASE, "--runs must be at least 2 (a standard deviation needs two)",
+    Entry("src/uvcheck/experiments.py", 'f"{parameter(\'runs\')} must be at least 2 (a '
+                                        'standard deviation needs two)"', [
+        Case(BASE, "runs= must be at least 2 (a standard deviation needs two)",
              api=_api_table1_one_run)],
         doc="`uvcheck experiment table1 --runs 1`: each cell reports a standard deviation."),
     Entry("src/uvcheck/experiments.py", "'--generated runs in this process: leave out "

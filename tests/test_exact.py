@@ -217,11 +217,11 @@ def test_too_large_for_exact_is_refused_quickly():
 
 
 def test_check_with_exact_refuses_a_model_too_large_before_the_float_solve(monkeypatch):
-    import uvcheck.api as api
+    import uvcheck.answers as answers
 
     def float_solve(*args, **kwargs):
         raise AssertionError("the float solve ran, to be discarded")
-    monkeypatch.setattr(api, "solve", float_solve)
+    monkeypatch.setattr(answers, "solve", float_solve)
     with pytest.raises(TooLargeForExact, match="more than 200,000"):
         check(MODELS / "uv_tiny.uvm", horizon="10min", exact=True, count_states=False)
 

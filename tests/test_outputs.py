@@ -185,6 +185,7 @@ def test_maps_generate_with_a_plot_draws_the_new_model(tmp_path):
     assert result.exit_code == 0, result.output
     assert out.read_text().count("\n  task ") == 3 and plot.read_bytes()[:4] == b"\x89PNG"
     assert stray(tmp_path) == [] and ".tmp" not in result.stderr  # notes name the model
+    assert result.stderr.splitlines()[-1] == f"wrote {plot}"
 
 
 def test_cleaning_model_with_a_plot_that_cannot_be_written_leaves_no_model(tmp_path):
@@ -417,6 +418,9 @@ def test_every_file_a_check_or_simulation_writes_is_named_on_stderr(tmp_path):
     assert result.exit_code == 0, result.output
     assert result.stderr.splitlines() == [f"wrote {policy}", f"wrote {histogram}"]
     assert histogram.read_bytes().startswith(b"\x89PNG") and policy.stat().st_size > 0
+    result = invoke("policy", model, "--out", tmp_path / "q.json", "--json")
+    assert result.exit_code == 0, result.output
+    assert result.stderr == f"wrote {tmp_path / 'q.json'}\n" and result.stdout.startswith("{")
 
 
 def test_the_props_file_is_the_export_with_the_suffix_props(tmp_path):

@@ -62,7 +62,7 @@ class _MainGroup(click.Group):
         """Every command fails the same way: one line on stderr, exit code 2 for what the
         user caused; 70 (EX_SOFTWARE) for anything else, a bug, unless --debug asks for its
         traceback. Click's own usage errors pass through as click prints them. Messages
-        name the API's parameters as the command's flags (`_flag_spelling`)."""
+        name the API's parameters as the command's flags (`_flag`)."""
         with spelling(lambda name, value: self._flag(ctx, name, value)):
             return self._invoke(ctx)
 
@@ -231,7 +231,7 @@ def _wrote(*paths) -> None:
 @AS_JSON()
 @click.option("--export-prism", type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE", help="Also write the MDP in the PRISM language to FILE and its "
-              "properties to FILE with suffix .props (m.prism: m.props).")
+              "properties to FILE with suffix .props (m.prism and m.props).")
 @click.option("--no-count", is_flag=True, help="Skip counting the explicit states "
               "(saves a forward sweep on very large models).")
 @MAX_MEMORY()
@@ -478,6 +478,7 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
     rows = outputs.write_policy(out, policy)
     for note in policy.compiled.notes:
         click.echo(note, err=True)
+    _wrote(out)
     if as_json:
         click.echo(_json_text({"model": mission.name, "file": mission.source,
                                "variant": policy.variant.name,

@@ -27,7 +27,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from uvcheck.compiler.variants import WORLD, Variant
-from uvcheck.errors import BudgetError, ModelError, UsageError
+from uvcheck.errors import BudgetError, ModelError, UsageError, parameter
 from uvcheck.figures import png_bytes
 from uvcheck.files import outputs, write_atomic, writing
 from uvcheck.shipped import shipped_model
@@ -181,7 +181,8 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     from uvcheck.execution.world import WorldModel
 
     if runs < 2:
-        raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
+        raise UsageError(f"{parameter('runs')} must be at least 2 (a standard deviation "
+                         "needs two)")
     started = time.perf_counter()
     paths = {"P": Path(partial) if partial else shipped_model(MAPS[0][1]),
              "F": Path(full) if full else shipped_model(MAPS[1][1])}

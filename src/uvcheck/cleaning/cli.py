@@ -74,6 +74,8 @@ def model_command(floor, rooms, seed, planner, horizon, include, out, plot_path)
                      difficulty={v: mean_dirtiness(a) for v, a in assignment.items()},
                      levels=("clean", "dirty", "filthy"))
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.tasks)} rooms")
+    if plot_path:
+        click.echo(f"wrote {plot_path}", err=True)
 
 
 def _comments(m, seed) -> tuple[str, ...]:
