@@ -269,8 +269,9 @@ def check_outcome(folder: Path, seed: Seed, content, code: int, out: str, err: s
         assert written == exported, written
         assert VALUE.search(out), out
         assert not re.search(r"\bnan\b", out, re.I), out
-        for line in err.splitlines():  # warnings and notes only
-            assert LOCATED.match(line) or " is the same model as " in line, line
+        for line in err.splitlines():  # warnings, notes and the files written only
+            assert (LOCATED.match(line) or " is the same model as " in line
+                    or line in {f"wrote {folder / name}" for name in exported}), line
         return "result"
     assert code == 2, (code, out, err)
     assert out == "", out
