@@ -107,7 +107,7 @@ def test_policy_json_names_the_property_and_the_mixture(two_shelves, tmp_path):
     run = CliRunner().invoke(main, ["policy", str(two_shelves), "-T", "3min", "-p", CONSTRAINED,
                                     "--out", str(tmp_path / "m.csv"), "--json"],
                              catch_exceptions=False)
-    data = json.loads(run.output)
+    data = json.loads(run.stdout)  # stderr names the file written
     assert data["property"] == CONSTRAINED
     assert sum(data["mixture"]) == pytest.approx(1.0)
     assert len(data["component_values"]) == 2

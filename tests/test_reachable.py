@@ -214,7 +214,7 @@ def test_policy_and_simulate_work_where_only_the_reachable_layout_fits(models, t
     written = runner.invoke(main, ["policy", str(path), "--model", "I-AD-FN", "-T", "3min",
                                    "--out", str(out), "--json"], catch_exceptions=False)
     assert written.exit_code == 0, written.output
-    value = json.loads(written.output)["value"]
+    value = json.loads(written.stdout)["value"]  # stderr names the file written
     assert value == pytest.approx(199.8680418594, rel=1e-10)  # what Storm gives on the export
     ran = runner.invoke(main, ["simulate", str(path), "--policy", str(out), "--runs", "50",
                                "--seed", "2", "--json"], catch_exceptions=False)
