@@ -10,7 +10,7 @@ from pathlib import Path
 import click
 
 from uvcheck import __version__
-from uvcheck.errors import UvcheckError, spelling
+from uvcheck.errors import UvcheckError, python_spelling, spelling
 
 __all__ = ["INTERNAL_ERROR_EXIT", "main"]
 
@@ -68,8 +68,12 @@ class _MainGroup(click.Group):
 
     def _flag(self, ctx, name: str, value: str) -> str:
         """A parameter of the API as the invoked command's option of that name spells it
-        (`variant` is `--model`; a flag without its value), else as `--name-with-dashes`."""
+        (`variant` is `--model`; a flag without its value), else as `--name-with-dashes`.
+        The lazy groups keep the API's spelling: a sweep's cells run on workers, which
+        spell a message as the API does, and its spec's keys are the API's names."""
         command = self.commands.get(ctx.invoked_subcommand or "")
+        if command is None:
+            return python_spelling(name, value)
         option = next((p for p in getattr(command, "params", ())
                        if isinstance(p, click.Option) and p.name == name), None)
         flag = next((o for o in option.opts if o.startswith("--")), None) if option else None
