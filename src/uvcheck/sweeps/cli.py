@@ -5,6 +5,7 @@ from pathlib import Path
 
 import click
 
+INTERRUPTED_EXIT = 130  # 128 + SIGINT, as a shell reports a command stopped by Ctrl-C
 SWEEP_EXAMPLES = """
 \b
 Examples:
@@ -33,13 +34,17 @@ table in DIR/results.csv; running the same command again skips them (docs/sweeps
 def sweep(spec, out, scheduler, workers, memory_per_worker, retry_failed, quiet):
     """Run every cell of the sweep SPEC (a .toml file, or the name of a shipped spec)."""
     from uvcheck.sweeps import SHIPPED
-    from uvcheck.sweeps.runner import run_sweep
+    from uvcheck.sweeps.runner import SweepInterrupted, run_sweep
     from uvcheck.sweeps.spec import load_spec
     path = SHIPPED[spec] if spec in SHIPPED and not Path(spec).exists() else Path(spec)
     say = None if quiet else (lambda text: click.echo(text, err=True))
-    result = run_sweep(load_spec(path), out, scheduler=scheduler, workers=workers,
-                       memory_per_worker=memory_per_worker, retry_failed=retry_failed,
-                       progress=say)
+    try:
+        result = run_sweep(load_spec(path), out, scheduler=scheduler, workers=workers,
+                           memory_per_worker=memory_per_worker, retry_failed=retry_failed,
+                           progress=say)
+    except SweepInterrupted as stop:  # one line, and the exit code of Ctrl-C
+        click.echo(f"uvcheck: interrupted: {stop}", err=True)
+        raise SystemExit(INTERRUPTED_EXIT) from None
     failed = result.failed
     click.echo(f"{len(result.rows)} cells ({result.ran} run now, {len(failed)} failed) -> "
                f"{result.table}")

@@ -6,6 +6,7 @@ Dask loads only here, when a sweep runs: `uvcheck model.uvm` does not pay for it
 """
 from __future__ import annotations
 
+import logging
 import os
 import time
 import uuid
@@ -21,6 +22,16 @@ from .spec import BASELINE, SweepSpec
 from .store import ResultStore
 
 WORKER_SHARE = 0.7  # of a worker's memory limit given to a cell, like --max-memory's default
+# A local worker at rest (Python, Dask, numpy, scipy and uvcheck) uses about 70 MB; below
+# this limit its nanny restarts it before or during its first cell, over and over.
+MIN_WORKER_MEMORY = 250 * 10**6
+WORKER_SETUP = "uvcheck.sweeps.worker"  # the preload of each local worker
+# The local cluster's workers run cells, they hold no data: nothing to spill, and a worker
+# paused for its memory (above 80% of its limit) would wait forever for memory it keeps.
+# Above 95% its nanny still restarts it, and a cell whose worker died so 3 times fails.
+LOCAL_CONFIG = {"distributed.worker.memory.target": False,
+                "distributed.worker.memory.spill": False,
+                "distributed.worker.memory.pause": False}
 
 
 @dataclass
@@ -44,31 +55,50 @@ def run_sweep(spec: SweepSpec, out: str | Path, scheduler: str | None = None,
 
     `scheduler`: the address of a running cluster (else a LocalCluster of `workers`
     processes, default one per core, is started and stopped here); `on_row` is called with
-    each row as it is stored."""
+    each row as it is stored. Ctrl-C raises `SweepInterrupted` once the cluster has
+    stopped, with every row stored before it kept."""
     if scheduler is not None and memory_per_worker is not None:
         raise UsageError("--memory-per-worker is for the local cluster: with --scheduler, "
                          "the workers' own --memory-limit holds")
+    count = workers or os.cpu_count() or 1
+    limit = _worker_memory(memory_per_worker, count) if scheduler is None else None
     say = progress or (lambda text: None)
     expanded = expand(spec)
     cells = [cell for cell, _ in expanded]
     store = ResultStore(out)
-    finished = store.finished()
-    todo = [(cell, mission) for cell, mission in expanded
-            if cell.id not in finished
-            or (retry_failed and finished[cell.id]["status"] != "ok")]
-    if len(todo) < len(cells):
-        say(f"{len(cells) - len(todo)} of {len(cells)} cells finished before: skipped")
-    if todo:
-        with _client(scheduler, workers, memory_per_worker, say) as client:
-            _run(client, todo, store, len(cells) - len(todo), len(cells), say, on_row)
-    finished = store.finished()
-    rows = [finished[cell.id] for cell in cells]
-    return SweepResult(cells, rows, len(todo), store.write_table(rows), store)
+    try:
+        with store.writing() as finished:
+            todo = [(cell, mission) for cell, mission in expanded
+                    if cell.id not in finished
+                    or (retry_failed and finished[cell.id]["status"] != "ok")]
+            if len(todo) < len(cells):
+                say(f"{len(cells) - len(todo)} of {len(cells)} cells finished before: "
+                    "skipped")
+            if todo:
+                with _quiet_dask(), _client(scheduler, workers, count, limit, say) as client:
+                    _run(client, todo, store, len(cells) - len(todo), len(cells), say,
+                         on_row)
+            finished = store.finished()
+            rows = [finished[cell.id] for cell in cells]
+            return SweepResult(cells, rows, len(todo), store.write_table(rows), store)
+    except KeyboardInterrupt:
+        stored = sum(cell.id in store.finished() for cell in cells)
+        raise SweepInterrupted(stored, len(cells), store.rows_path) from None
+
+
+class SweepInterrupted(KeyboardInterrupt):
+    """Ctrl-C during a sweep, once its cluster has stopped: the rows stored are kept."""
+
+    def __init__(self, stored: int, total: int, rows_path: Path):
+        super().__init__(f"{stored} of {total} cells are stored in {rows_path}; the same "
+                         "command resumes")
+        self.stored, self.total, self.rows_path = stored, total, rows_path
 
 
 # ---- the cluster --------------------------------------------------------------------------
 @contextmanager
-def _client(scheduler, workers, memory_per_worker, say):
+def _client(scheduler, workers, count, limit, say):
+    import dask
     from dask.distributed import Client
     if scheduler is not None:
         with Client(scheduler) as client:
@@ -79,19 +109,41 @@ def _client(scheduler, workers, memory_per_worker, say):
             yield client
         return
     from dask.distributed import LocalCluster
-    count = workers or os.cpu_count() or 1
-    limit = _worker_memory(memory_per_worker, count)
-    with LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
-                      memory_limit=limit, resources={"MEMORY": limit},
-                      dashboard_address=":0") as cluster, \
+    with dask.config.set(LOCAL_CONFIG), \
+            LocalCluster(n_workers=count, threads_per_worker=1, processes=True,
+                         memory_limit=limit, resources={"MEMORY": limit},
+                         dashboard_address=":0", preload=[WORKER_SETUP]) as cluster, \
             Client(cluster) as client:
         _announce(client, say)
         yield client
 
 
 def _worker_memory(text: str | None, count: int) -> int:
-    from uvcheck.resources import available_bytes, parse_bytes
-    return parse_bytes(text) if text is not None else available_bytes() // count
+    """The memory limit of each local worker: `text`, else the memory available shared
+    equally; UsageError below what a worker needs before it runs a cell."""
+    from uvcheck.resources import available_bytes, parse_bytes, size_text
+    limit = parse_bytes(text) if text is not None else available_bytes() // count
+    if limit < MIN_WORKER_MEMORY:
+        given = (f"--memory-per-worker {text}" if text is not None else
+                 f"the memory available shared by {count} workers ({size_text(limit)} "
+                 "each)")
+        raise UsageError(f"{given} is below the {MIN_WORKER_MEMORY // 10**6} MB a worker "
+                         "needs (Python, Dask and uvcheck take about 70 MB before a cell "
+                         "starts); give each worker more, or use fewer workers")
+    return limit
+
+
+@contextmanager
+def _quiet_dask():
+    """Dask's log lines (a worker restarted, a task cancelled as the sweep stops) are not
+    for the sweep's user: each cell's outcome is in its row and its progress line."""
+    logger = logging.getLogger("distributed")
+    level = logger.level
+    logger.setLevel(logging.CRITICAL)
+    try:
+        yield
+    finally:
+        logger.setLevel(level)
 
 
 def _has_dashboard() -> bool:
