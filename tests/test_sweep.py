@@ -348,7 +348,9 @@ def test_every_row_is_valid_json_even_with_undefined_numbers(tmp_path):
     """One run has no standard deviation (NaN): the row still reads as strict JSON."""
     from uvcheck.sweeps.store import ResultStore
     store = ResultStore(tmp_path / "out")
-    store.append({"cell": "c1", "std": float("nan"), "values": {"r": float("inf")}})
+    with store.writing():
+        store.append({"cell": "c1", "status": "ok", "std": float("nan"),
+                      "values": {"r": float("inf")}})
     line = (tmp_path / "out" / "results.jsonl").read_text().strip()
     row = json.loads(line, parse_constant=lambda name: pytest.fail(f"{name} in {line}"))
     assert row["std"] is None and row["values"] == {"r": "inf"}

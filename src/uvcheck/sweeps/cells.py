@@ -15,7 +15,7 @@ from pathlib import Path
 
 from uvcheck import __version__
 from uvcheck.compiler.reading import MODEL_LIMIT, read_bytes
-from uvcheck.errors import UvcheckError
+from uvcheck.errors import NotApplicable, UvcheckError
 
 from .spec import BASELINE, SpecError, SweepSpec
 
@@ -23,7 +23,7 @@ from .spec import BASELINE, SpecError, SweepSpec
 @dataclass(frozen=True)
 class Cell:
     kind: str  # "check" or "simulate"
-    model: str
+    model: str  # as the spec names it (relative to its folder): in the id and the row
     model_sha256: str
     variant: str | None  # None: the model's planner block; "baseline"
     bound: str  # the bound's label
@@ -41,13 +41,15 @@ class Cell:
     properties: tuple[str, ...] = ()
     count_states: bool = True
     max_memory: int | None = None  # the spec's budget (None: the worker's)
+    path: str = ""  # the model file's absolute path, which the worker opens
+
 
     @property
     def id(self) -> str:
         """A name for the cell from everything its numbers depend on: not the budget, nor
         its place in the grid unless its stream is drawn from it."""
         key = {k: v for k, v in asdict(self).items()
-               if k not in ("max_memory", "horizon_seconds", "horizon_steps", "index")}
+               if k not in ("max_memory", "horizon_seconds", "horizon_steps", "index", "path")}
         text = json.dumps(key, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
@@ -72,7 +74,7 @@ def expand(spec: SweepSpec) -> list[tuple[Cell, object]]:
     from uvcheck.api import load, prepare
     reference = load(spec.alpha_from) if spec.alpha_from else None
     cells: list[tuple[Cell, object]] = []
-    for i, path in enumerate(spec.models):
+    for i, (path, name) in enumerate(zip(spec.models, spec.model_names)):
         mission = load(path)
         digest = model_sha256(path, mission)
         for b, bound in enumerate(spec.bounds):
@@ -82,10 +84,10 @@ def expand(spec: SweepSpec) -> list[tuple[Cell, object]]:
                     seconds, alpha = alpha_bound(reference, bound.alpha).seconds, None
                 job = prepare(mission, seconds, alpha)
             except UvcheckError as err:
-                raise SpecError(f"{path}, {bound.label}: {err.message}", bound.pos) from None
-            base = Cell("check", str(path), digest, None, bound.label, seconds, alpha,
+                raise SpecError(f"{name}, {bound.label}: {err.message}", bound.pos) from None
+            base = Cell("check", name, digest, None, bound.label, seconds, alpha,
                         job.horizon_seconds, job.horizon_steps, (i, b, 0),
-                        max_memory=spec.max_memory)
+                        max_memory=spec.max_memory, path=str(path))
             for r, variant in enumerate(spec.variants):
                 index = (i, b, r)
                 if spec.check is not None and variant != BASELINE:
@@ -119,22 +121,14 @@ def run_cell(cell: Cell, budget: int | None = None) -> tuple[dict, object]:
     memory = budget if budget is not None else cell.max_memory
     try:
         if cell.kind == "check":
-            result = api.check(cell.model, horizon=cell.horizon, alpha=cell.alpha,
-                               properties=cell.properties, variant=cell.variant,
-                               count_states=cell.count_states, max_memory=memory)
-            size = result.size
-            row.update(values=result.values, not_applicable=result.not_applicable,
-                       states=size.states if size else None,
-                       choices=size.choices if size else None,
-                       transitions=size.transitions if size else None,
-                       timings=result.timings)
+            row.update(_check(cell, memory))
         else:
             import numpy as np
             assert cell.seed is not None, "a simulate cell has its seed"
             seed = np.random.SeedSequence(cell.stream) if cell.stream else cell.seed
             baseline = cell.variant == BASELINE
             assert cell.runs is not None, "a simulate cell has its number of runs"
-            report = api.simulate(cell.model, horizon=cell.horizon, alpha=cell.alpha,
+            report = api.simulate(cell.path, horizon=cell.horizon, alpha=cell.alpha,
                                   variant=None if baseline else cell.variant,
                                   world=cell.world, runs=cell.runs, seed=seed,
                                   baseline=baseline, exact=cell.exact, max_memory=memory)
@@ -150,6 +144,45 @@ def run_cell(cell: Cell, budget: int | None = None) -> tuple[dict, object]:
         row.update(status="error", error=str(err))
     row["seconds"] = time.perf_counter() - started
     return row, rewards
+
+
+def _check(cell: Cell, memory: int | None) -> dict:
+    """The check cell's part of its row. A property the variant cannot answer is n/a with
+    its reason, as `uvcheck check` prints it, not a failure of the cell: the API raises
+    NotApplicable (caught by name only) for a property asked for by text, so then each
+    property is asked alone and the others keep their values."""
+    from uvcheck import api
+
+    def answer(properties: tuple[str, ...]):
+        return api.check(cell.path, horizon=cell.horizon, alpha=cell.alpha,
+                         properties=properties, variant=cell.variant,
+                         count_states=cell.count_states, max_memory=memory)
+    try:
+        results = [answer(cell.properties)]
+        not_applicable = dict(results[0].not_applicable)
+    except NotApplicable as err:
+        if not cell.properties:  # the model's own: the API answers those n/a itself
+            raise
+        results, not_applicable = [], {cell.properties[0]: err.message}
+        if len(cell.properties) > 1:
+            not_applicable = {}
+            for text in cell.properties:
+                try:
+                    results.append(answer((text,)))
+                except NotApplicable as alone:
+                    not_applicable[text] = alone.message
+    values = {name: value for result in results for name, value in result.values.items()}
+    for result in results:
+        not_applicable.update(result.not_applicable)
+    size = next((result.size for result in results if result.size), None)
+    timings: dict[str, float] = {}
+    for result in results:
+        for phase, seconds in result.timings.items():
+            timings[phase] = timings.get(phase, 0.0) + seconds
+    return dict(values=values, not_applicable=not_applicable,
+                states=size.states if size else None,
+                choices=size.choices if size else None,
+                transitions=size.transitions if size else None, timings=timings)
 
 
 def base_row(cell: Cell) -> dict:

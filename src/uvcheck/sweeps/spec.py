@@ -18,6 +18,7 @@ docs/sweeps.md describes every key.
 from __future__ import annotations
 
 import glob
+import os
 import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
@@ -79,6 +80,11 @@ class SimulatePart:
 
 @dataclass(frozen=True)
 class SweepSpec:
+    """A checked spec. Its paths are resolved once, here: `models` and `alpha_from` are
+    absolute (a worker in any folder opens them), and `model_names` are the models as the
+    spec names them, relative to its folder (a cell's id and row use them, so they do not
+    depend on the folder the sweep is started from)."""
+
     path: Path
     name: str
     models: tuple[Path, ...]
@@ -88,10 +94,23 @@ class SweepSpec:
     max_memory: int | None = None
     check: CheckPart | None = None
     simulate: SimulatePart | None = field(default=None)
+    model_names: tuple[str, ...] = ()  # default: the absolute paths
+
+    def __post_init__(self) -> None:
+        if not self.model_names:
+            object.__setattr__(self, "model_names", tuple(map(str, self.models)))
 
     def with_models(self, models, alpha_from=None) -> "SweepSpec":
-        return replace(self, models=tuple(Path(p) for p in models),
-                       alpha_from=Path(alpha_from) if alpha_from else None)
+        """The spec on other model files (named by their absolute paths)."""
+        paths = tuple(_absolute(p) for p in models)
+        return replace(self, models=paths, model_names=tuple(map(str, paths)),
+                       alpha_from=_absolute(alpha_from) if alpha_from else None)
+
+
+def _absolute(path: str | Path) -> Path:
+    """`path` from the root, without resolving links (a model linked into a study is
+    named by its place there), as every later step and worker will open it."""
+    return Path(os.path.abspath(path))
 
 
 # ---- reading ------------------------------------------------------------------------------
@@ -113,6 +132,7 @@ class _Reader:
 
     def __init__(self, path: Path, text: str, data: dict):
         self.path, self.lines, self.data = path, text.splitlines(), data
+        self.folder = _absolute(path).parent  # what the spec's relative paths start from
 
     def fail(self, table: str, key: str | None, message: str) -> NoReturn:
         raise SpecError(message, self.place(table, key))
@@ -153,9 +173,10 @@ class _Reader:
         if BASELINE in variants and simulate is None:
             self.fail("sweep", "variants", "'baseline' is a controller to simulate: it needs "
                       "a [simulate] table")
+        models = self.models(sweep.get("models"))
         return SweepSpec(
             path=self.path, name=self.string("sweep", "name", self.path.stem),
-            models=self.models(sweep.get("models")), variants=variants,
+            models=tuple(models), model_names=tuple(models.values()), variants=variants,
             bounds=self.bounds(sweep), alpha_from=self.alpha_from(sweep),
             max_memory=self.memory(sweep.get("max_memory")), check=check, simulate=simulate)
 
@@ -171,10 +192,11 @@ class _Reader:
             self.fail(table, key, f"{key} must be a non-empty list")
         return value
 
-    def models(self, value) -> tuple[Path, ...]:
+    def models(self, value) -> dict[Path, str]:
+        """Each model file's absolute path and its name as the spec gives it."""
         if value is None:
             self.fail("sweep", None, "[sweep] needs models = [...] (paths or globs)")
-        paths: list[Path] = []
+        paths: dict[Path, str] = {}
         for item in self.strings("sweep", "models", value):
             if not isinstance(item, str):
                 self.fail("sweep", "models", f"models: {item!r} is not a path")
@@ -182,30 +204,35 @@ class _Reader:
             if not found:
                 self.fail("sweep", "models", f"models: no file matches {item!r} (relative "
                           f"to {self.path.parent})")
-            paths += [p for p in found if p not in paths]
-        return tuple(paths)
+            for path, name in found.items():
+                paths.setdefault(path, name)
+        return paths
 
-    def resolve(self, item: str) -> list[Path]:
+    def resolve(self, item: str) -> dict[Path, str]:
         """The files `item` names, relative to the spec (a spec shipped with the package:
         else relative to the current folder, where a source checkout keeps its models, else
-        the installed copy of `models/`)."""
-        found = self._matches(self.path.parent, item)
-        if not found and self.path.parent == SHIPPED_FOLDER:
+        the installed copy of `models/`): absolute paths, each with its name relative to
+        the folder it was found from (absolute if `item` is)."""
+        found = self._matches(self.folder, item)
+        if not found and self.folder == SHIPPED_FOLDER:
             found = self._matches(Path.cwd(), item) or self._matches(
                 models_folder().parent, item)  # the folder holding `models/`
         return found
 
     @staticmethod
-    def _matches(folder: Path, item: str) -> list[Path]:
+    def _matches(folder: Path, item: str) -> dict[Path, str]:
         full = Path(item) if Path(item).is_absolute() else folder / item
         if len(str(full)) > _PATH_MAX:  # names no file; globbing it could take minutes
-            return []
+            return {}
         if glob.has_magic(item):
-            return [Path(p) for p in sorted(glob.glob(str(full), recursive=True))]
-        try:
-            return [full] if full.is_file() else []
-        except OSError:  # a name the system cannot even look up (too long, ...): no file
-            return []
+            found = [Path(p) for p in sorted(glob.glob(str(full), recursive=True))]
+        else:
+            try:
+                found = [full] if full.is_file() else []
+            except OSError:  # a name the system cannot even look up (too long, ...)
+                found = []
+        return {_absolute(p): str(p) if Path(item).is_absolute()
+                else os.path.relpath(_absolute(p), _absolute(folder)) for p in found}
 
     def variants(self, value) -> tuple[str | None, ...]:
         from uvcheck.compiler.variants import Variant
@@ -260,7 +287,7 @@ class _Reader:
         if len(found) != 1:
             self.fail("sweep", "alpha_from", f"alpha_from: no file {item!r} (relative to "
                       f"{self.path.parent})")
-        return found[0]
+        return next(iter(found))
 
     def memory(self, value) -> int | None:
         from uvcheck.resources import parse_bytes

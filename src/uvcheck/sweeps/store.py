@@ -221,17 +221,17 @@ class ResultStore:
                 raise self._cannot_write(err, path) from None
         line = (json.dumps(json_safe(row), separators=(",", ":"), allow_nan=False)
                 + "\n").encode()
-        try:
-            with _interrupt_held():
+        with _interrupt_held():  # a Ctrl-C meanwhile stops the sweep after the row
+            try:
                 _write_all(self._fd, line)
                 os.fsync(self._fd)
-        except BaseException as err:  # a full disk, a file size limit
-            self._cut()
-            if isinstance(err, OSError):
-                raise self._cannot_write(err, self.rows_path) from None
-            raise
-        self._end += len(line)
-        self._rows[row["cell"]] = row
+            except BaseException as err:  # a full disk, a file size limit
+                self._cut()
+                if isinstance(err, OSError):
+                    raise self._cannot_write(err, self.rows_path) from None
+                raise
+            self._end += len(line)
+            self._rows[row["cell"]] = row
 
     def _cut(self) -> None:
         """Back to the last whole row (shortening a file needs no room on the disk)."""
@@ -322,9 +322,11 @@ def _npy(array) -> bytes:
 
 
 def table_csv(rows: list[dict]) -> str:
-    """One line per row: the cell, each property's value, sizes, the simulated sample,
-    each phase's time, the version. Numbers are written exactly (shortest round trip)."""
-    names = _union(row.get("values") or {} for row in rows)
+    """One line per row: the cell, each property's value (`n/a` where the variant cannot
+    answer it), sizes, the simulated sample, each phase's time, the version. Numbers are
+    written exactly (shortest round trip)."""
+    names = _union([*(row.get("values") or {}), *(row.get("not_applicable") or {})]
+                   for row in rows)
     phases = _union(row.get("timings") or {} for row in rows)
     columns = [*HEAD, *(f"value:{n}" for n in names), *SIZES, *SAMPLE,
                *(f"time_{p}_s" for p in phases), "seconds", "uvcheck_version"]
@@ -332,7 +334,9 @@ def table_csv(rows: list[dict]) -> str:
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(columns)
     for row in rows:
-        values, timings = row.get("values") or {}, row.get("timings") or {}
+        timings = row.get("timings") or {}
+        values = dict.fromkeys(row.get("not_applicable") or {}, "n/a") | (row.get("values")
+                                                                          or {})
         cells = [row.get(c) for c in HEAD] + [values.get(n) for n in names] \
             + [row.get(c) for c in (*SIZES, *SAMPLE)] + [timings.get(p) for p in phases] \
             + [row.get("seconds"), row.get("uvcheck_version")]
