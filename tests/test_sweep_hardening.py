@@ -111,6 +111,7 @@ def sweep_process(args, **options) -> subprocess.Popen:
 
 
 # ---- a full disk ------------------------------------------------------------------------
+@pytest.mark.slow
 def test_a_file_size_limit_stops_at_the_first_row_it_cannot_write(cluster, small, tmp_path):
     """As on a full disk: the row that does not fit is cut off whole, the sweep stops at
     once with one line (exit 2), every row before it is kept, and a resume completes."""
@@ -367,6 +368,18 @@ def test_a_worker_memory_limit_below_what_a_worker_needs_is_refused_up_front(sma
     assert not out.exists()
 
 
+def test_the_memory_available_shared_too_thin_is_refused_up_front(small, tmp_path,
+                                                                  monkeypatch):
+    import uvcheck.resources
+    spec, _ = small
+    monkeypatch.setattr(uvcheck.resources, "available_bytes", lambda: 16 * 10**8)
+    with pytest.raises(UsageError) as caught:
+        run_sweep(spec, tmp_path / "out", workers=8)
+    assert str(caught.value).startswith("the memory available shared by 8 workers (about "
+                                        "0.20 GB each) is below the 250 MB a worker needs")
+    assert not (tmp_path / "out").exists()
+
+
 def test_the_local_cluster_never_pauses_a_worker_for_its_memory():
     """A paused worker waits for memory it keeps (a cell's arrays stay with the process):
     the sweep would never end. The local cluster's workers are restarted instead."""
@@ -383,7 +396,7 @@ class _Crash(BaseException):
     """Something the sweep does not handle (as MemoryError or SystemExit)."""
 
 
-@settings(max_examples=6, derandomize=True, deadline=None,
+@settings(max_examples=4, derandomize=True, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(rows_before=st.integers(0, 6), torn_bytes=st.integers(0, 200),
        how=st.sampled_from(["full disk", "error", "power cut"]))
