@@ -26,7 +26,9 @@ def spec_for(maps: str, runs: int):
     from uvcheck.sweeps.table1 import table1_spec
     partial, full = REPO / "models" / "uv_tiny.uvm", REPO / "models" / "uv_tiny_fc.uvm"
     spec = table1_spec(partial, full, runs, seed=1)
-    return spec if maps == "PF" else replace(spec, models=spec.models[:1])
+    if maps == "PF":
+        return spec
+    return replace(spec, models=spec.models[:1], model_names=spec.model_names[:1])
 
 
 def timed_sweep(spec, workers: int) -> tuple[float, float, int]:

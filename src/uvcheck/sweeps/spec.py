@@ -99,6 +99,8 @@ class SweepSpec:
     def __post_init__(self) -> None:
         if not self.model_names:
             object.__setattr__(self, "model_names", tuple(map(str, self.models)))
+        if len(self.model_names) != len(self.models):
+            raise ValueError("a sweep spec names each of its models once")
 
     def with_models(self, models, alpha_from=None) -> "SweepSpec":
         """The spec on other model files (named by their absolute paths)."""
