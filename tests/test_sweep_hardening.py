@@ -154,6 +154,8 @@ def test_a_short_write_leaves_no_torn_row(tmp_path, monkeypatch):
     calls = []
 
     def short_then_full(fd, data):
+        if fd != store._fd:  # another file of this process (a worker's start, a log)
+            return real(fd, data)
         calls.append(len(data))
         if len(calls) == 1:
             return real(fd, bytes(data[:5]))
@@ -237,7 +239,7 @@ def test_an_interrupt_in_the_middle_of_a_row_stores_it_whole(tmp_path, monkeypat
     real = os.write
 
     def interrupted(fd, data):
-        if len(data) > 5:
+        if fd == store._fd and len(data) > 5:
             written = real(fd, bytes(data[:5]))
             signal.raise_signal(signal.SIGINT)
             return written
@@ -380,15 +382,20 @@ def test_the_memory_available_shared_too_thin_is_refused_up_front(small, tmp_pat
     assert not (tmp_path / "out").exists()
 
 
-def test_the_local_cluster_never_pauses_a_worker_for_its_memory():
+def test_the_local_workers_never_pause_for_memory_and_ignore_ctrl_c():
     """A paused worker waits for memory it keeps (a cell's arrays stay with the process):
-    the sweep would never end. The local cluster's workers are restarted instead."""
-    import dask
+    the sweep would never end; above 95% it is restarted instead. Ctrl-C is for the
+    sweep's process, which stops them."""
+    from uvcheck.sweeps.runner import _client
 
-    from uvcheck.sweeps.runner import LOCAL_CONFIG
-    with dask.config.set(LOCAL_CONFIG):
-        assert dask.config.get("distributed.worker.memory.pause") is False
-        assert dask.config.get("distributed.worker.memory.terminate") == 0.95
+    def worker_settings():  # local: sent to the worker by value
+        import dask
+        return (dask.config.get("distributed.worker.memory.pause"),
+                signal.getsignal(signal.SIGINT) == signal.SIG_IGN)
+    with _client(None, 1, 1, 300 * 10**6, lambda text: None) as client:
+        assert list(client.run(worker_settings).values()) == [(False, True)]
+        (worker,) = client.scheduler_info()["workers"].values()
+        assert worker["memory_limit"] == 300 * 10**6
 
 
 # ---- a kill at any moment -----------------------------------------------------------------
@@ -396,7 +403,7 @@ class _Crash(BaseException):
     """Something the sweep does not handle (as MemoryError or SystemExit)."""
 
 
-@settings(max_examples=4, derandomize=True, deadline=None,
+@settings(max_examples=4, derandomize=True, database=None, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(rows_before=st.integers(0, 6), torn_bytes=st.integers(0, 200),
        how=st.sampled_from(["full disk", "error", "power cut"]))
@@ -433,7 +440,7 @@ def test_a_sweep_stopped_at_any_row_resumes_to_the_uninterrupted_results(
 
 
 @pytest.mark.slow
-@settings(max_examples=3, derandomize=True, deadline=None,
+@settings(max_examples=3, derandomize=True, database=None, deadline=None,
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(rows_before=st.integers(0, 6))
 def test_a_sweep_killed_after_any_row_resumes_to_the_uninterrupted_results(
