@@ -15,7 +15,7 @@ from pathlib import Path
 
 from uvcheck import __version__
 from uvcheck.compiler.reading import MODEL_LIMIT, read_bytes
-from uvcheck.errors import NotApplicable, UvcheckError
+from uvcheck.errors import UvcheckError
 
 from .spec import BASELINE, SpecError, SweepSpec
 
@@ -148,37 +148,15 @@ def run_cell(cell: Cell, budget: int | None = None) -> tuple[dict, object]:
 
 def _check(cell: Cell, memory: int | None) -> dict:
     """The check cell's part of its row. A property the variant cannot answer is n/a with
-    its reason, as `uvcheck check` prints it, not a failure of the cell: the API raises
-    NotApplicable (caught by name only) for a property asked for by text, so then each
-    property is asked alone and the others keep their values."""
+    its reason, as `uvcheck check` prints it, not a failure of the cell (the API answers it
+    so, whether the model or the spec names it)."""
     from uvcheck import api
 
-    def answer(properties: tuple[str, ...]):
-        return api.check(cell.path, horizon=cell.horizon, alpha=cell.alpha,
-                         properties=properties, variant=cell.variant,
-                         count_states=cell.count_states, max_memory=memory)
-    try:
-        results = [answer(cell.properties)]
-        not_applicable = dict(results[0].not_applicable)
-    except NotApplicable as err:
-        if not cell.properties:  # the model's own: the API answers those n/a itself
-            raise
-        results, not_applicable = [], {cell.properties[0]: err.message}
-        if len(cell.properties) > 1:
-            not_applicable = {}
-            for text in cell.properties:
-                try:
-                    results.append(answer((text,)))
-                except NotApplicable as alone:
-                    not_applicable[text] = alone.message
-    values = {name: value for result in results for name, value in result.values.items()}
-    for result in results:
-        not_applicable.update(result.not_applicable)
-    size = next((result.size for result in results if result.size), None)
-    timings: dict[str, float] = {}
-    for result in results:
-        for phase, seconds in result.timings.items():
-            timings[phase] = timings.get(phase, 0.0) + seconds
+    result = api.check(cell.path, horizon=cell.horizon, alpha=cell.alpha,
+                       properties=cell.properties, variant=cell.variant,
+                       count_states=cell.count_states, max_memory=memory)
+    values, not_applicable = dict(result.values), dict(result.not_applicable)
+    size, timings = result.size, dict(result.timings)
     return dict(values=values, not_applicable=not_applicable,
                 states=size.states if size else None,
                 choices=size.choices if size else None,
