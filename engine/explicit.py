@@ -46,8 +46,13 @@ def _expand_chance(mdp: TimedMDP, rows, nodes, probs):
 
 
 def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
-            home_choices: np.ndarray | None = None) -> FlatMDP:
+            home_choices: np.ndarray | None = None,
+            earned_by: dict[str, tuple[str, int]] | None = None) -> FlatMDP:
     """The flat explicit MDP of `mdp`, with a bit-vector for each named target.
+
+    `earned_by[name] = (structure, k)` adds the reward structure `name`: that of the
+    choices' outcomes that finish by step k (a cumulative reward `C<=k` as a reward to the
+    end, which is how Storm and PRISM can ask it of the flat MDP).
 
     Its state, choice and transition counts are `reachability.model_size(mdp)`. With
     `home_choices` (a query's `Query.home_choices`), the mission ended by one of them goes
@@ -73,7 +78,8 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
             ids[pick] = first_id[t] + np.searchsorted(layers[t], configs[pick])
         return ids
 
-    rewards: dict[str, list[np.ndarray]] = {k: [] for k in mdp.rewards}
+    earned_by = earned_by or {}
+    rewards: dict[str, list[np.ndarray]] = {k: [] for k in [*mdp.rewards, *earned_by]}
     rows, cols, vals, actions = [], [], [], []
     choice_counts, next_row = [], 0
     if pseudo:  # the start draws its difficulty: one `observe` choice at τ = 0
@@ -116,6 +122,10 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
                                    minlength=len(choice))
         for k, per_choice in mdp.rewards.items():
             rewards[k].append(per_choice[choice] * ends_in_time)
+        for k, (structure, by) in earned_by.items():
+            ends_by = np.bincount(local[arrive <= by] - next_row,
+                                  weights=sub.data[arrive <= by], minlength=len(choice))
+            rewards[k].append(mdp.rewards[structure][choice] * ends_by)
         actions.append(mdp.choice_actions[choice])
         choice_counts.append(counts)
         next_row += len(choice)

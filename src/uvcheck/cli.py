@@ -189,6 +189,14 @@ def _layout_option(command):
 @click.option("--export-prism", type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE", help="Also write the MDP in the PRISM language to FILE and its "
               "properties to FILE with suffix .props.")
+@click.option("--export-explicit", nargs=2, metavar="FORMAT FILE",
+              type=(click.Choice(["drn", "prism", "umb"]), click.Path(dir_okay=False)),
+              help="Also write the explicit MDP solved (states: time step and configuration, "
+              "with the model's names) for Storm (drn, umb) or PRISM (prism: FILE.tra, .sta, "
+              ".lab, .trew), and a formula per property to FILE with suffix .props.")
+@click.option("--export-scheduler", type=click.Path(dir_okay=False), metavar="FILE.json",
+              help="With --export-explicit: also write each property's optimal scheduler "
+              "over the exported states (one choice per state) as JSON.")
 @click.option("--no-count", is_flag=True, help="Skip counting the explicit states "
               "(saves a forward sweep on very large models).")
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB (default: 70% of "
@@ -206,8 +214,9 @@ def _layout_option(command):
               "objectives.")
 @_layout_option
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
-def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
-                  max_memory, show_tour, exact, curve, pareto, layout, quiet):
+def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
+                  export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
+                  curve, pareto, layout, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
     result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
@@ -216,9 +225,22 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                        layout=layout, export=export_prism, curve=curve, pareto=pareto)
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
+    if export_explicit or export_scheduler:
+        _export_explicit(result, export_explicit, export_scheduler, model)
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
+
+
+def _export_explicit(result, export_explicit, scheduler, model) -> None:
+    """--export-explicit / --export-scheduler: write the files, naming each on stderr."""
+    from uvcheck.errors import UsageError
+    from uvcheck.explicit_export import export_checked
+    if not export_explicit:
+        raise UsageError("--export-scheduler needs --export-explicit: its choices are "
+                         "numbered over the exported states")
+    for path in export_checked(result, *export_explicit, scheduler, inputs=(Path(model),)):
+        click.echo(f"wrote {path}", err=True)
 
 
 def _tour_text(result) -> str:

@@ -18,7 +18,7 @@ import shutil
 import signal
 import tempfile
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -29,9 +29,10 @@ __all__ = ["OutputSet", "outputs", "write_atomic", "writing"]
 _OPEN: contextvars.ContextVar[OutputSet | None] = contextvars.ContextVar("outputs",
                                                                           default=None)
 _HELD = (signal.SIGINT, signal.SIGTERM, signal.SIGHUP)
+Content = str | bytes | Iterable[str | bytes]  # the text or bytes of a file, or its pieces
 
 
-def write_atomic(path: str | os.PathLike, data: str | bytes) -> Path:
+def write_atomic(path: str | os.PathLike, data: Content) -> Path:
     """Write ``data`` to ``path`` via a temp file in the same directory, flushed to disk,
     and ``os.replace`` (inside `outputs()`: at the end of the block, with the others). The
     folder must exist: no directory is made that was not asked for. An OSError names the
@@ -125,9 +126,11 @@ class OutputSet:
         self._staged: dict[Path, Path] = {}  # target -> its temporary file
         self._made: list[Path] = []  # every temporary file made, staged or not yet
 
-    def add(self, path: str | os.PathLike, data: str | bytes) -> Path:
+    def add(self, path: str | os.PathLike, data: Content) -> Path:
         """Write `data` to a temporary file beside `path`, flushed to disk; return the
-        temporary file (e.g. to read the new content back before it is published)."""
+        temporary file (e.g. to read the new content back before it is published).
+        `data` may be an iterable of pieces, written one by one (a large export is made
+        block by block, never whole in memory)."""
         path = Path(path)
         # Held while the file is made and noted: an interrupt between the two would leave
         # behind a file that `discard` does not know of.
@@ -144,7 +147,8 @@ class OutputSet:
             raise _interruption(interrupted[0])
         try:
             with os.fdopen(fd, "wb") as out:
-                out.write(data if isinstance(data, bytes) else data.encode("utf-8"))
+                for chunk in [data] if isinstance(data, (str, bytes)) else data:
+                    out.write(chunk if isinstance(chunk, bytes) else chunk.encode("utf-8"))
                 out.flush()
                 os.fsync(out.fileno())  # the new content is on disk before the name points to it
             os.chmod(tmp, _file_mode(path))  # mkstemp makes 0600; give the usual permissions

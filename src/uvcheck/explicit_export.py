@@ -1,0 +1,308 @@
+"""The explicit MDP uvcheck solves, for other tools: `--export-explicit FORMAT FILE` and the
+optimal schedulers over its states, `--export-scheduler FILE.json` (docs/export.md).
+
+The states are the (time step, configuration) pairs of the compiled model that the horizon
+reaches (`engine.explicit.flatten`: the states uvcheck counts), each with its valuation in
+the model's names: `node`, the level of each task location (`level_<node>`), `difficulty`,
+the family's own factors (`served`, or `stop` and `level` on a tour), `time` (the step),
+`done` (the end states) and `home` (the home end state, where a property asks about it).
+Every property becomes labels and, for `C<=T`, a reward structure, so that one Storm or
+PRISM formula over the flat MDP (`formulas`, written to FILE's `.props`) gives uvcheck's
+value: a time bound is part of the labels, since time is part of the state.
+"""
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from uvcheck.engine.explicit import FlatMDP, flatten
+from uvcheck.engine.explicit_formats import (ExplicitFile, drn_text, label_name, prism_lab,
+                                             prism_sta, prism_tra, prism_trew, umb_bytes)
+from uvcheck.engine.query import Query, QueryKind
+from uvcheck.errors import NotApplicable, UsageError
+from uvcheck.files import Content, outputs, write_atomic, writing
+
+if TYPE_CHECKING:
+    from uvcheck.compiler import model as m
+    from uvcheck.compiler.build import CompiledModel
+
+__all__ = ["FORMATS", "ExplicitExport", "explicit_export", "export_checked", "scheduler_json",
+           "write_explicit"]
+
+FORMATS = ("drn", "prism", "umb")
+_RESERVED = {"init", "deadlock", "end", "home"}
+
+
+@dataclass(frozen=True, eq=False)
+class ExplicitExport:
+    """The explicit model with its labels and valuations (`file`), the Storm/PRISM formula
+    of each property it answers (`formulas`, by property name) and their queries."""
+
+    file: ExplicitFile
+    formulas: dict[str, str]
+    queries: dict[str, Query]
+    compiled: CompiledModel
+
+    @property
+    def flat(self) -> FlatMDP:
+        return self.file.flat
+
+
+def explicit_export(compiled: CompiledModel, properties: tuple[m.Property, ...]
+                    ) -> ExplicitExport:
+    """The explicit model of `compiled` with the labels, rewards and formulas of
+    `properties` (a multi-objective property, or one the variant cannot answer, has none).
+
+    >>> from uvcheck.api import prepare
+    >>> job = prepare("models/uv_tiny.uvm", horizon="1min")
+    >>> export = explicit_export(job.build(), job.properties)
+    >>> export.flat.n_states, export.formulas["p_all_treated"]
+    (53, 'Pmax=? [ F "p_all_treated" ]')
+    """
+    from uvcheck.compiler.labels import property_uses_home
+    queries: dict[str, Query] = {}
+    for prop in properties:
+        if prop.operator == "multi":
+            continue
+        try:
+            queries[prop.name] = compiled.query(prop)
+        except NotApplicable:
+            continue
+    horizon = compiled.horizon_steps
+    earned_by = {_reward_by(q, p.reward or "reward", horizon): (p.reward or "reward",
+                                                                 min(q.upper, horizon))
+                 for p in properties if (q := queries.get(p.name)) is not None
+                 and q.kind is QueryKind.REWARD and q.upper is not None}
+    home = compiled.home_choices() if any(map(property_uses_home, properties)) else None
+    flat = flatten(compiled.mdp, None, home, earned_by)
+    ends = np.flatnonzero((flat.config < 0) & (flat.time == horizon + 1))
+    labels = {"end": np.isin(np.arange(flat.n_states), ends)}
+    if len(ends) == 2:
+        labels["home"] = np.arange(flat.n_states) == ends[1]
+    formulas = {}
+    for prop in properties:
+        query = queries.get(prop.name)
+        if query is None:
+            continue
+        name = _free_name(label_name(prop.name), labels)
+        formulas[prop.name] = _formula(flat, query, name, labels, ends, horizon,
+                                       prop.reward or "reward")
+    rewards = {label_name(k): v for k, v in flat.rewards.items()}
+    valuations, comments = _valuations(compiled, flat, ends)
+    return ExplicitExport(ExplicitFile(flat, labels, rewards, valuations, comments),
+                          formulas, queries, compiled)
+
+
+def _reward_by(query: Query, structure: str, horizon: int) -> str:
+    return label_name(f"{structure}_by_{min(query.upper or horizon, horizon)}")
+
+
+def _free_name(name: str, taken: dict) -> str:
+    while name in taken or name in _RESERVED:
+        name += "_"
+    return name
+
+
+def _formula(flat: FlatMDP, query: Query, name: str, labels: dict, ends: np.ndarray,
+             horizon: int, structure: str) -> str:
+    """Add the labels of `query` to `labels` as `name` (and `name_safe`); its formula.
+
+    Every path ends in an end state (time grows with each choice), so a reachability
+    within the steps lower..upper through safe states is `S U T`: S the states before the
+    end, up to step upper, where `safe` holds (the initial draw of a difficulty passes),
+    T the target's states in the interval and the end states where the target holds. Its
+    complement (`G`) is `(S & !T) U (!S & !T)`, as every path leaves S."""
+    direction = query.direction.value
+    if query.kind is QueryKind.REWARD:
+        target = _target_bits(flat, query, ends, 0, horizon)
+        if query.upper is not None:  # C<=k: the reward earned by k, to the end
+            return f'R{{"{_reward_by(query, structure, horizon)}"}}{direction}=? [ F "end" ]'
+        labels[name] = target
+        return f'R{{"{label_name(structure)}"}}{direction}=? [ F {_atom(name, target)} ]'
+    lower = query.bound.lower if query.bound is not None else 0
+    upper = min(query.upper, horizon) if query.upper is not None else horizon
+    target = _target_bits(flat, query, ends, lower, upper)
+    safe = (flat.config >= 0) & (flat.time <= upper)
+    if query.safe is not None:
+        safe &= _config_bits(flat, query.safe, 0, upper)
+    safe[(flat.config < 0) & (flat.time == 0)] = True  # the initial draw of a difficulty
+    if query.complement:
+        safe, target = safe & ~target, ~safe & ~target
+    elif query.safe is None and query.bound is None:
+        labels[name] = target
+        return f'P{direction}=? [ F {_atom(name, target)} ]'
+    labels[name], labels[f"{name}_safe"] = target, safe
+    return f'P{direction}=? [ {_atom(f"{name}_safe", safe)} U {_atom(name, target)} ]'
+
+
+def _atom(name: str, bits: np.ndarray) -> str:
+    """A label in a formula; `false` where it holds nowhere (a DRN file names only the
+    labels some state has, so Storm would not know it)."""
+    return f'"{name}"' if bits.any() else "false"
+
+
+def _config_bits(flat: FlatMDP, target, lower: int, upper: int) -> np.ndarray:
+    """The states at steps lower..upper whose configuration is in `target`."""
+    bits = np.zeros(flat.n_states, bool)
+    if target.configs_at is None:
+        return bits
+    for tau in range(lower, upper + 1):  # one pass per time step, not per state
+        first, last = np.searchsorted(flat.time, [tau, tau + 1])
+        configs = flat.config[first:last]
+        inside = configs >= 0
+        bits[first:last][inside] = target.configs_at(tau)[configs[inside]]
+    return bits
+
+
+def _target_bits(flat: FlatMDP, query: Query, ends: np.ndarray, lower: int, upper: int
+                 ) -> np.ndarray:
+    bits = _config_bits(flat, query.target, lower, upper)
+    bits[ends[0]] = query.target.at_end
+    if len(ends) == 2:
+        bits[ends[1]] = query.target.home
+    return bits
+
+
+def _valuations(compiled: CompiledModel, flat: FlatMDP, ends: np.ndarray
+                ) -> tuple[dict[str, np.ndarray], tuple[str, ...]]:
+    """Each state's factors in the model's names (-1 where the end state has none; the
+    initial draw of a difficulty is at the start with no difficulty yet)."""
+    mission, factors = compiled.mission, compiled.mdp.factors
+    config = flat.config.copy()
+    pseudo = np.flatnonzero((config < 0) & (flat.time == 0))
+    if len(pseudo):  # before the draw: the configuration of its first outcome
+        first = flat.transitions.indptr[flat.choice_starts[pseudo]]
+        config[pseudo] = flat.config[flat.transitions.indices[first]]
+    columns: dict[str, np.ndarray] = {}
+    for key, values in factors.items():
+        if key == "served" and not compiled.variant.single:
+            continue
+        if values.ndim == 2:
+            for k, task in enumerate(mission.tasks):
+                columns[f"level_{mission.nodes[task.node].name}"] = values[:, k]
+        else:
+            columns[key] = values
+    valuations = {}
+    for key, values in columns.items():
+        value = np.where(config >= 0, np.asarray(values, np.int64)[np.maximum(config, 0)], -1)
+        valuations[label_name(key)] = value
+    if len(pseudo) and "difficulty" in valuations:
+        valuations["difficulty"][pseudo] = -1
+    valuations["time"] = flat.time.astype(np.int64)
+    valuations["done"] = np.isin(np.arange(flat.n_states), ends).astype(np.int64)
+    if len(ends) == 2:
+        valuations["home"] = (np.arange(flat.n_states) == ends[1]).astype(np.int64)
+    comments = (f"uvcheck: {mission.name}, {compiled.variant.name}, "
+                f"{compiled.horizon_steps} steps of {mission.time_step:g} s",
+                "node: " + " ".join(f"{i}={n.name}" for i, n in enumerate(mission.nodes)),
+                "difficulty: -1=none " + " ".join(
+                    f"{i}={d}" for i, d in enumerate(mission.difficulty_names)),
+                "time: the step; -1: none (the end states, time H+1, where done=1)")
+    return valuations, comments
+
+
+# ---- writing ----------------------------------------------------------------------------
+def export_checked(result, fmt: str, path: str | Path, scheduler: str | Path | None = None,
+                   inputs: tuple[Path, ...] = ()) -> list[Path]:
+    """`--export-explicit FORMAT FILE` (and `--export-scheduler FILE.json`) after a check:
+    the explicit model of the checked `result` (an `api.CheckResult`) and, if asked, the
+    optimal scheduler of each property over its states; all files or none. Returns the
+    paths written."""
+    if scheduler is not None and Path(scheduler).suffix.lower() != ".json":
+        raise UsageError(f"--export-scheduler writes a .json file, not {str(scheduler)!r}")
+    export = explicit_export(result.compiled, result.properties)
+    with outputs():
+        written = write_explicit(export, fmt, path, inputs)
+        if scheduler is not None:
+            _refuse_inputs([Path(scheduler)], inputs)
+            with writing(scheduler):
+                written.append(write_atomic(scheduler, scheduler_json(export)))
+    return written
+
+
+def write_explicit(export: ExplicitExport, fmt: str, path: str | Path,
+                   inputs: tuple[Path, ...] = ()) -> list[Path]:
+    """Write `export` in `fmt` (`FORMATS`) at `path` and its formulas at `path` with the
+    suffix .props, all or none (`files.outputs`); never over one of `inputs`. The paths
+    written, in order: drn and umb `path`; prism `path`.tra, .sta, .lab, one
+    `path`.<structure>.trew per reward structure."""
+    path = Path(path)
+    model = export.file
+    if fmt == "drn":
+        files: dict[Path, Content] = {path: drn_text(model)}
+    elif fmt == "umb":
+        files = {path: umb_bytes(model)}
+    elif fmt == "prism":
+        files = {_with(path, ".tra"): prism_tra(model), _with(path, ".sta"): prism_sta(model),
+                 _with(path, ".lab"): prism_lab(model)}
+        files.update({_with(path, f".{r}.trew"): prism_trew(model, r) for r in model.rewards})
+    else:
+        raise UsageError(f"--export-explicit format {fmt!r} is not one of {', '.join(FORMATS)}")
+    files[path.with_suffix(".props")] = "".join(
+        f"// {name}\n{text}\n" for name, text in export.formulas.items())
+    _refuse_inputs(list(files), inputs)
+    with writing(path), outputs():
+        for target, data in files.items():
+            write_atomic(target, data)
+    return list(files)
+
+
+def _with(path: Path, suffix: str) -> Path:
+    return path.with_name(path.name + suffix)
+
+
+def _refuse_inputs(targets: list[Path], inputs: tuple[Path, ...]) -> None:
+    sources = {p.resolve() for p in inputs}
+    for target in targets:
+        if target.resolve() in sources:
+            raise UsageError(f"the export would write over its input {str(target)!r}")
+
+
+def scheduler_json(export: ExplicitExport) -> str:
+    """The optimal scheduler of each property over the explicit states (one choice per
+    state; time is in the state, so this memoryless scheduler is the time-indexed optimum
+    of a step-bounded property), in the form of Storm's own scheduler export:
+    `{"s": valuation, "c": [{"index": global choice, "labels": [action], "prob": 1}]}` per
+    state, plus `"state"`, the state's number. Node and difficulty in their model names."""
+    from uvcheck.engine.sweep import solve
+    compiled, flat = export.compiled, export.flat
+    mission = compiled.mission
+    states = np.arange(flat.n_states)
+    names = np.array(export.file.action_labels())
+    valuation = np.full(flat.n_states, "", dtype=str)
+    named = {"node": np.array([n.name for n in mission.nodes] + ["none"]),
+             "difficulty": np.array(list(mission.difficulty_names) + ["none"])}
+    for i, (key, values) in enumerate(export.file.valuations.items()):
+        text = (np.strings.add(np.strings.add('"', named[key][values]), '"')
+                if key in named else values.astype(str))
+        valuation = np.strings.add(valuation, np.strings.add(f'{", " if i else ""}"{key}": ',
+                                                             text))
+    head = np.strings.add(np.strings.add('    {"state": ', states.astype(str)),
+                          np.strings.add(', "s": {', valuation))
+    schedulers = {}
+    for prop_name, query in export.queries.items():
+        solution = solve(compiled.mdp, query, keep_policy=True)
+        assert solution.policy is not None
+        local = np.zeros(flat.n_states, np.int64)
+        running = flat.config >= 0
+        local[running] = solution.policy[flat.time[running], flat.config[running]]
+        choice = flat.choice_starts[:-1] + local
+        rows = np.strings.add(head, np.strings.add('}, "c": [{"index": ', choice.astype(str)))
+        rows = np.strings.add(rows, np.strings.add(', "labels": ["', np.strings.add(
+            names[flat.choice_actions[choice]], '"], "prob": 1.0}]}')))
+        schedulers[prop_name] = (solution.initial_value, ",\n".join(rows.tolist()))
+    meta = {"model": mission.name, "variant": compiled.variant.name,
+            "horizon_steps": compiled.horizon_steps, "time_step_seconds": mission.time_step,
+            "states": flat.n_states, "choices": int(flat.transitions.shape[0])}
+    parts = [json.dumps(meta)[:-1] + ', "schedulers": {']
+    for i, (prop_name, (value, rows)) in enumerate(schedulers.items()):
+        parts.append(f'{"," if i else ""}\n  {json.dumps(prop_name)}: {{"formula": '
+                     f'{json.dumps(export.formulas[prop_name])}, "value": '
+                     f'{json.dumps(value if math.isfinite(value) else "inf")}, '
+                     f'"choices": [\n{rows}\n  ]}}')
+    return "".join(parts) + "\n}}\n"
