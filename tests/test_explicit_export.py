@@ -101,8 +101,8 @@ def test_the_scheduler_applied_in_storm_attains_the_optimum(tmp_path, models, ca
     for name, scheduler in schedulers.items():
         chosen = np.array([entry["c"][0]["index"] for entry in scheduler["choices"]])
         assert len(chosen) == model.nr_states
-        actions = stormpy.BitVector(model.nr_choices, chosen.tolist())
-        states = stormpy.BitVector(model.nr_states, True)
+        actions = stormpy.datastructures.BitVector(model.nr_choices, chosen.tolist())
+        states = stormpy.datastructures.BitVector(model.nr_states, True)
         induced = stormpy.transformations.build_submodel(model, states, actions).model
         assert induced.nr_choices == induced.nr_states  # one choice per state: a chain
         value = _storm_values(induced, {name: scheduler["formula"]})[name]
@@ -117,10 +117,12 @@ def test_prism_explicit_files_load_in_storm_with_the_same_values(tmp_path, model
         ["m.tra", "m.sta", "m.lab", "m.reward.trew", "m.treated.trew", "m.reward_by_12.trew",
          "m.props", "sched.json"]
     formulas = _formulas(tmp_path / "m.props")
+    _storm_dialect(tmp_path, ["m.tra", "m.reward.trew", "m.treated.trew", "m.reward_by_12.trew"],
+                   "m.lab")
     for reward in ("reward", "treated", "reward_by_12"):
         model = stormpy.build_model_from_explicit(
-            str(tmp_path / "m.tra"), str(tmp_path / "m.lab"),
-            transition_rewards=str(tmp_path / f"m.{reward}.trew"))
+            str(tmp_path / "storm.m.tra"), str(tmp_path / "storm.m.lab"),
+            transition_rewards=str(tmp_path / f"storm.m.{reward}.trew"))
         uses = {n: f.replace(f'R{{"{reward}"}}', "R") for n, f in formulas.items()
                 if not f.startswith("R") or f'R{{"{reward}"}}' in f}
         _check_against_storm(tmp_path, model, result, uses)
@@ -128,6 +130,20 @@ def test_prism_explicit_files_load_in_storm_with_the_same_values(tmp_path, model
     assert sta[0] == "(node,difficulty,level_shelf1,level_shelf2,level_shelf3,level_shelf4," \
         "level_shelf5,level_shelf6,time,done)"
     assert len(sta) == result["states"] + 1
+
+
+def _storm_dialect(folder, tables, labels) -> None:
+    """Storm's explicit input is PRISM's with another head: the model type instead of the
+    counts, and labels declared between #DECLARATION and #END (no quotes, no numbers)."""
+    for name in tables:
+        rows = (folder / name).read_text().splitlines()[1:]
+        (folder / f"storm.{name}").write_text("mdp\n" + "\n".join(rows) + "\n")
+    head, *rows = (folder / labels).read_text().splitlines()
+    names = {pair.split("=")[0]: pair.split("=")[1].strip('"') for pair in head.split()}
+    lines = ["#DECLARATION", " ".join(names.values()), "#END"]
+    lines += [f"{row.split(':')[0]} " + " ".join(names[i] for i in row.split(":")[1].split())
+              for row in rows]
+    (folder / f"storm.{labels}").write_text("\n".join(lines) + "\n")
 
 
 def test_valuations_name_the_state_as_the_model_does(tmp_path, models):

@@ -239,8 +239,9 @@ def _export_explicit(result, export_explicit, scheduler, model) -> None:
     if not export_explicit:
         raise UsageError("--export-scheduler needs --export-explicit: its choices are "
                          "numbered over the exported states")
-    for path in export_checked(result, *export_explicit, scheduler, inputs=(Path(model),)):
-        click.echo(f"wrote {path}", err=True)
+    fmt, path = export_explicit
+    for written in export_checked(result, fmt, path, scheduler, inputs=(Path(model),)):
+        click.echo(f"wrote {written}", err=True)
 
 
 def _tour_text(result) -> str:

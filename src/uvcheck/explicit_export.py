@@ -21,8 +21,16 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from uvcheck.engine.explicit import FlatMDP, flatten
-from uvcheck.engine.explicit_formats import (ExplicitFile, drn_text, label_name, prism_lab,
-                                             prism_sta, prism_tra, prism_trew, umb_bytes)
+from uvcheck.engine.explicit_formats import (
+    ExplicitFile,
+    drn_text,
+    label_name,
+    prism_lab,
+    prism_sta,
+    prism_tra,
+    prism_trew,
+    umb_bytes,
+)
 from uvcheck.engine.query import Query, QueryKind
 from uvcheck.errors import NotApplicable, UsageError
 from uvcheck.files import Content, outputs, write_atomic, writing
@@ -300,9 +308,9 @@ def scheduler_json(export: ExplicitExport) -> str:
             "horizon_steps": compiled.horizon_steps, "time_step_seconds": mission.time_step,
             "states": flat.n_states, "choices": int(flat.transitions.shape[0])}
     parts = [json.dumps(meta)[:-1] + ', "schedulers": {']
-    for i, (prop_name, (value, rows)) in enumerate(schedulers.items()):
+    for i, (prop_name, (value, listed)) in enumerate(schedulers.items()):
         parts.append(f'{"," if i else ""}\n  {json.dumps(prop_name)}: {{"formula": '
                      f'{json.dumps(export.formulas[prop_name])}, "value": '
                      f'{json.dumps(value if math.isfinite(value) else "inf")}, '
-                     f'"choices": [\n{rows}\n  ]}}')
+                     f'"choices": [\n{listed}\n  ]}}')
     return "".join(parts) + "\n}}\n"
