@@ -36,7 +36,8 @@ REPO = Path(__file__).resolve().parent.parent
 SOURCES = (sorted((REPO / "compiler").rglob("*.py")) + sorted((REPO / "engine").glob("*.py"))
            + sorted((REPO / "src" / "uvcheck" / "execution").glob("*.py"))
            + [REPO / "src" / "uvcheck" / f"{name}.py"
-              for name in ("api", "cli", "experiments", "files", "alpha", "resources")])
+              for name in ("api", "cli", "experiments", "files", "alpha", "resources",
+                           "explicit_export")])
 
 
 def _error_classes(root=UvcheckError) -> set[str]:
@@ -186,6 +187,13 @@ def _api_levels_unknown(folder):
     from uvcheck.engine.query import Comparison
     atom = m.LevelAtom((0,), (1,), Comparison.GE, "all")
     config_mask(atom, {"node": np.zeros(3, np.int32)}, 0.0, lambda k: None)
+
+
+def _api_export_format(folder):
+    from uvcheck.api import prepare
+    from uvcheck.explicit_export import explicit_export, write_explicit
+    job = prepare(folder / "m.uvm", horizon="1min")
+    write_explicit(explicit_export(job.build(), job.properties), "xml", folder / "m.xml")
 
 
 def _policy(name="p.csv", edit=None):
@@ -1184,6 +1192,28 @@ CATALOGUE: list[Entry] = [
                                 "objectives, and there is none'", [
         Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
                        "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
+    # ---- the explicit export (cli.py, explicit_export.py) ------------------------------------
+    Entry("src/uvcheck/cli.py", "'--export-scheduler needs --export-explicit: its choices are "
+                                "numbered over the exported states'", [
+        Case(BASE, cli("--export-scheduler needs --export-explicit: its choices are numbered "
+                       "over the exported states"),
+             args=("--horizon", "1min", "--export-scheduler", "@s.json"))]),
+    Entry("src/uvcheck/explicit_export.py",
+          "f'--export-scheduler writes a .json file, not {str(scheduler)!r}'", [
+              Case(BASE, cli("--export-scheduler writes a .json file, not 's.csv'"),
+                   args=("--horizon", "1min", "--export-explicit", "drn", "@m.drn",
+                         "--export-scheduler", "s.csv"))]),
+    Entry("src/uvcheck/explicit_export.py",
+          "f'the export would write over its input {str(target)!r}'", [
+              Case(BASE, cli("the export would write over its input '{dir}/m.uvm'"),
+                   args=("--horizon", "1min", "--export-explicit", "drn", "@m.uvm"))],
+          doc="The file given (or one made from it: FILE.props, FILE.tra, ...) is the model."),
+    Entry("src/uvcheck/explicit_export.py",
+          "f\"--export-explicit format {fmt!r} is not one of {', '.join(FORMATS)}\"", [
+              Case(BASE, "--export-explicit format 'xml' is not one of drn, prism, umb",
+                   api=_api_export_format)],
+          doc="Python API only (`explicit_export.write_explicit`); the command line offers "
+              "the three formats."),
     # ---- policies of multi-objective queries (api.py, execution/policy_file.py) -------------
     Entry("src/uvcheck/api.py", "f'{prop.text} asks for a Pareto front, a policy per vertex: "
                                 "give the second objective a threshold (P>=p) for the one "
