@@ -14,7 +14,7 @@ transition; the blocks are yielded in turn (`OutputSet.add` writes them one by o
 ...                choice_actions=np.array([0, 1, 1]))
 >>> model = ExplicitFile(flat, {"goal": np.array([False, True, False])},
 ...                      {"r": np.array([2.5, 0, 0])}, {"x": np.array([0, 1, 2])})
->>> print("".join(drn_text(model)).split("@model\\n")[1].splitlines()[:5])
+>>> print(b"".join(drn_text(model)).decode().split("@model\\n")[1].splitlines()[:5])
 ['state 0 init', '//[x=0]', '\\taction go [2.5]', '\\t\\t1 : 0.5', '\\t\\t2 : 0.5']
 """
 from __future__ import annotations
@@ -83,42 +83,71 @@ def _blocks(model: ExplicitFile) -> Iterator[tuple[int, int, int, int, int, int]
         yield a, b, ka, kb, int(indptr[ka]), int(indptr[kb])
 
 
-def _join(*columns) -> np.ndarray:
-    """Elementwise concatenation of string arrays and strings."""
-    out = np.asarray(columns[0]).astype(str)
+def join_columns(*columns) -> np.ndarray:
+    """Elementwise concatenation of columns (arrays of numbers or of text, or one string
+    for all) into one bytes array: the formatting of every writer, in numpy.
+
+    >>> join_columns("s", np.array([0, 12]), ":", np.array([0.5, 1.0])).tolist()
+    [b's0:0.5', b's12:1.0']
+    """
+    out = _text(columns[0])
     for column in columns[1:]:
-        out = np.strings.add(out, np.asarray(column).astype(str))
+        out = np.strings.add(out, _text(column))
     return out
 
 
-def _lines(lines: np.ndarray) -> str:
-    return "\n".join(lines.tolist()) + "\n" if len(lines) else ""
+def _text(values) -> np.ndarray:
+    """A column as bytes: numbers in their shortest round-trip text (`7`, `0.1`, `1.0`),
+    each distinct value formatted once (a model has few distinct probabilities, levels
+    and times); many distinct whole numbers (state numbers) digit by digit."""
+    if isinstance(values, str):
+        return np.array(values.encode())
+    values = np.asarray(values)
+    if values.dtype.kind in "SO":
+        return values.astype("S") if values.dtype.kind == "O" else values
+    if values.dtype.kind == "U":
+        return np.strings.encode(values)
+    if values.dtype.kind == "b":
+        values = values.astype(np.int64)
+    if values.dtype.kind in "iu" and len(values) > 64 and values.min() >= 0 and \
+            values.max() >= 4 * len(values):
+        return _digits(values.astype(np.int64))
+    distinct, inverse = np.unique(values, return_inverse=True)
+    return np.strings.encode(distinct.astype(str))[inverse.ravel()]
 
 
-def _numbers(values: np.ndarray) -> np.ndarray:
-    """Shortest round-trip text of floats (`0.1`, `1.0`, `inf`)."""
-    return np.asarray(values, dtype=np.float64).astype(str)
+def _digits(values: np.ndarray) -> np.ndarray:
+    """Non-negative integers as decimal bytes, by their digits (no per-value formatting)."""
+    width = len(str(int(values.max())))
+    powers = 10 ** np.arange(width - 1, -1, -1, dtype=np.int64)
+    digits = (values[:, None] // powers % 10 + ord("0")).astype(np.uint8)
+    text = np.strings.lstrip(np.ascontiguousarray(digits).view(f"S{width}").ravel(), b"0")
+    return np.where(values == 0, b"0", text)
+
+
+def _lines(lines: np.ndarray) -> bytes:
+    return b"\n".join(lines.tolist()) + b"\n" if len(lines) else b""
 
 
 def _labels_per_state(model: ExplicitFile, a: int, b: int, lead: str = " ") -> np.ndarray:
     """`' init goal ...'`: the labels of states a..b-1 after their state number."""
-    out = np.where(np.arange(a, b) == model.flat.initial, f"{lead}init", "")
+    out = np.where(np.arange(a, b) == model.flat.initial, f"{lead}init".encode(), b"")
     for name, bits in model.labels.items():
-        out = np.strings.add(out, np.where(bits[a:b], f"{lead}{name}", ""))
+        out = np.strings.add(out, np.where(bits[a:b], f"{lead}{name}".encode(), b""))
     return out
 
 
 def _valuation_text(model: ExplicitFile, a: int, b: int, sep: str, assign: bool) -> np.ndarray:
     names = list(model.valuations)
-    out = np.full(b - a, "", dtype=str)
+    out = np.full(b - a, b"", dtype="S1")
     for i, name in enumerate(names):
         head = (sep if i else "") + (f"{name}=" if assign else "")
-        out = _join(out, head, model.valuations[name][a:b])
+        out = join_columns(out, head, model.valuations[name][a:b])
     return out
 
 
 # ---- Storm's DRN -----------------------------------------------------------------------
-def drn_text(model: ExplicitFile) -> Iterator[str]:
+def drn_text(model: ExplicitFile) -> Iterator[bytes]:
     """The model in Storm's explicit DRN format, block by block: each state with its labels
     and its valuation (a comment line, as Storm writes it), each choice with its action name
     and its rewards, each transition `target : probability`."""
@@ -126,44 +155,49 @@ def drn_text(model: ExplicitFile) -> Iterator[str]:
     head = [*(f"// {line}" for line in model.comments), "@type: MDP", "@value_type: double",
             "@parameters", "", "@reward_models", " ".join(rewards), "@nr_states",
             str(model.n_states), "@nr_choices", str(model.n_choices), "@model"]
-    yield "\n".join(head) + "\n"
+    yield ("\n".join(head) + "\n").encode()
     starts, matrix = flat.choice_starts, flat.transitions
-    names = np.array(model.action_labels())
+    names = _names(model)
     for a, b, ka, kb, ea, eb in _blocks(model):
         states = np.arange(a, b)
-        owner = np.repeat(states, np.diff(starts[a:b + 1]))
+        per_state = np.diff(starts[a:b + 1])
         per_choice = np.diff(matrix.indptr[ka:kb + 1])
-        choice = np.arange(ka, kb)
         # Line numbers within the block: a state and its valuation, then each choice
-        # followed by its entries (`shift`: the valuation lines of the states so far).
+        # followed by its entries.
         state_line = 2 * (states - a) + (starts[a:b] - ka) + (matrix.indptr[starts[a:b]] - ea)
-        choice_line = (owner - a) + 1 + (choice - ka) + (matrix.indptr[ka:kb] - ea)
+        choice_line = np.repeat(state_line + 2, per_state) + \
+            (np.arange(ka, kb) - np.repeat(starts[a:b], per_state)) + \
+            (matrix.indptr[ka:kb] - np.repeat(matrix.indptr[starts[a:b]], per_state))
         entry_line = np.repeat(choice_line + 1, per_choice) + \
             (np.arange(ea, eb) - np.repeat(matrix.indptr[ka:kb], per_choice))
-        lines = np.empty(int(b - a) * 2 + (kb - ka) + (eb - ea), dtype=object)
-        lines[state_line] = _join("state ", states, _labels_per_state(model, a, b)).tolist()
-        lines[state_line + 1] = _join("//[", _valuation_text(model, a, b, " & ", True),
-                                      "]").tolist()
-        shift = np.repeat(np.arange(1, b - a + 1), np.diff(starts[a:b + 1]))
-        choice_text = _join("\taction ", names[flat.choice_actions[ka:kb]])
+        lines = np.empty(2 * (b - a) + (kb - ka) + (eb - ea), dtype=object)
+        lines[state_line] = join_columns("state ", states,
+                                         _labels_per_state(model, a, b)).tolist()
+        lines[state_line + 1] = join_columns("//[", _valuation_text(model, a, b, " & ", True),
+                                             "]").tolist()
+        choice_text = join_columns("\taction ", names[flat.choice_actions[ka:kb]])
         if rewards:
-            values = [_numbers(model.rewards[r][ka:kb]) for r in rewards]
-            choice_text = _join(choice_text, " [", _comma(values), "]")
-        lines[choice_line + shift] = choice_text.tolist()
-        lines[entry_line + np.repeat(shift, per_choice)] = _join(
-            "\t\t", matrix.indices[ea:eb], " : ", _numbers(matrix.data[ea:eb])).tolist()
-        yield "\n".join(lines.tolist()) + "\n"
+            choice_text = join_columns(choice_text, " [",
+                                       _comma([model.rewards[r][ka:kb] for r in rewards]), "]")
+        lines[choice_line] = choice_text.tolist()
+        lines[entry_line] = join_columns("\t\t", matrix.indices[ea:eb], " : ",
+                                         matrix.data[ea:eb]).tolist()
+        yield _lines(lines)
+
+
+def _names(model: ExplicitFile) -> np.ndarray:
+    return np.array([name.encode() for name in model.action_labels()], dtype=object)
 
 
 def _comma(columns: list[np.ndarray]) -> np.ndarray:
-    out = columns[0]
+    out = _text(columns[0])
     for column in columns[1:]:
-        out = _join(out, ", ", column)
+        out = join_columns(out, ", ", column)
     return out
 
 
 # ---- PRISM's explicit files ------------------------------------------------------------
-def _transition_columns(model: ExplicitFile, ka: int, kb: int, ea: int, eb: int):
+def _transition_columns(model: ExplicitFile, ka: int, kb: int):
     """Per entry of choices ka..kb-1: (source state, local choice index, entries' choice)."""
     starts, matrix = model.flat.choice_starts, model.flat.transitions
     owner = np.searchsorted(starts, np.arange(ka, kb), side="right") - 1
@@ -173,51 +207,51 @@ def _transition_columns(model: ExplicitFile, ka: int, kb: int, ea: int, eb: int)
         np.repeat(np.arange(ka, kb), per_choice)
 
 
-def prism_tra(model: ExplicitFile) -> Iterator[str]:
+def prism_tra(model: ExplicitFile) -> Iterator[bytes]:
     """PRISM's explicit transitions: `states choices transitions`, then one line
     `source choice target probability action` per transition."""
     matrix = model.flat.transitions
-    yield f"{model.n_states} {model.n_choices} {matrix.nnz}\n"
-    names = np.array(model.action_labels())
+    yield f"{model.n_states} {model.n_choices} {matrix.nnz}\n".encode()
+    names = _names(model)
     for _, _, ka, kb, ea, eb in _blocks(model):
-        source, local, choice = _transition_columns(model, ka, kb, ea, eb)
-        yield _lines(_join(source, " ", local, " ", matrix.indices[ea:eb], " ",
-                           _numbers(matrix.data[ea:eb]), " ",
-                           names[model.flat.choice_actions[choice]]))
+        source, local, choice = _transition_columns(model, ka, kb)
+        yield _lines(join_columns(source, " ", local, " ", matrix.indices[ea:eb], " ",
+                                  matrix.data[ea:eb], " ",
+                                  names[model.flat.choice_actions[choice]]))
 
 
-def prism_trew(model: ExplicitFile, reward: str) -> Iterator[str]:
+def prism_trew(model: ExplicitFile, reward: str) -> Iterator[bytes]:
     """One reward structure as PRISM's transition rewards: a choice's reward on each of its
     transitions (the expected reward of taking it is the same), zero lines left out."""
     matrix, per_choice = model.flat.transitions, model.rewards[reward]
     earning = np.repeat(per_choice, np.diff(matrix.indptr)) != 0
-    yield f"{model.n_states} {model.n_choices} {int(earning.sum())}\n"
+    yield f"{model.n_states} {model.n_choices} {int(earning.sum())}\n".encode()
     for _, _, ka, kb, ea, eb in _blocks(model):
-        source, local, choice = _transition_columns(model, ka, kb, ea, eb)
+        source, local, choice = _transition_columns(model, ka, kb)
         keep = earning[ea:eb]
-        yield _lines(_join(source[keep], " ", local[keep], " ", matrix.indices[ea:eb][keep],
-                           " ", _numbers(per_choice[choice[keep]])))
+        yield _lines(join_columns(source[keep], " ", local[keep], " ",
+                                  matrix.indices[ea:eb][keep], " ", per_choice[choice[keep]]))
 
 
-def prism_sta(model: ExplicitFile) -> Iterator[str]:
+def prism_sta(model: ExplicitFile) -> Iterator[bytes]:
     """PRISM's state file: `(var1,var2,...)`, then `state:(v1,v2,...)` per state."""
-    yield "(" + ",".join(model.valuations) + ")\n"
+    yield ("(" + ",".join(model.valuations) + ")\n").encode()
     for a, b, *_ in _blocks(model):
-        yield _lines(_join(np.arange(a, b), ":(", _valuation_text(model, a, b, ",", False),
-                           ")"))
+        yield _lines(join_columns(np.arange(a, b), ":(",
+                                  _valuation_text(model, a, b, ",", False), ")"))
 
 
-def prism_lab(model: ExplicitFile) -> Iterator[str]:
+def prism_lab(model: ExplicitFile) -> Iterator[bytes]:
     """PRISM's label file: `0="init" 1="deadlock" 2="name" ...`, then `state: i j ...` for
     each state with a label (`init` is label 0; no state is a deadlock)."""
     names = ["init", "deadlock", *model.labels]
-    yield " ".join(f'{i}="{name}"' for i, name in enumerate(names)) + "\n"
+    yield (" ".join(f'{i}="{name}"' for i, name in enumerate(names)) + "\n").encode()
     for a, b, *_ in _blocks(model):
-        out = np.where(np.arange(a, b) == model.flat.initial, " 0", "")
+        out = np.where(np.arange(a, b) == model.flat.initial, b" 0", b"")
         for i, bits in enumerate(model.labels.values(), start=2):
-            out = np.strings.add(out, np.where(bits[a:b], f" {i}", ""))
+            out = np.strings.add(out, np.where(bits[a:b], f" {i}".encode(), b""))
         some = np.strings.str_len(out) > 0
-        yield _lines(_join(np.arange(a, b)[some], ":", out[some]))
+        yield _lines(join_columns(np.arange(a, b)[some], ":", out[some]))
 
 
 # ---- UMB -------------------------------------------------------------------------------

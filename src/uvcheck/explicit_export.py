@@ -24,6 +24,7 @@ from uvcheck.engine.explicit import FlatMDP, flatten
 from uvcheck.engine.explicit_formats import (
     ExplicitFile,
     drn_text,
+    join_columns,
     label_name,
     prism_lab,
     prism_sta,
@@ -271,7 +272,7 @@ def _refuse_inputs(targets: list[Path], inputs: tuple[Path, ...]) -> None:
             raise UsageError(f"the export would write over its input {str(target)!r}")
 
 
-def scheduler_json(export: ExplicitExport) -> str:
+def scheduler_json(export: ExplicitExport) -> bytes:
     """The optimal scheduler of each property over the explicit states (one choice per
     state; time is in the state, so this memoryless scheduler is the time-indexed optimum
     of a step-bounded property), in the form of Storm's own scheduler export:
@@ -280,37 +281,32 @@ def scheduler_json(export: ExplicitExport) -> str:
     from uvcheck.engine.sweep import solve
     compiled, flat = export.compiled, export.flat
     mission = compiled.mission
-    states = np.arange(flat.n_states)
-    names = np.array(export.file.action_labels())
-    valuation = np.full(flat.n_states, "", dtype=str)
-    named = {"node": np.array([n.name for n in mission.nodes] + ["none"]),
-             "difficulty": np.array(list(mission.difficulty_names) + ["none"])}
+    names = np.array([json.dumps(n).encode() for n in export.file.action_labels()], object)
+    named = {"node": [n.name for n in mission.nodes] + ["none"],
+             "difficulty": list(mission.difficulty_names) + ["none"]}
+    columns: list = ['    {"state": ', np.arange(flat.n_states), ', "s": {']
     for i, (key, values) in enumerate(export.file.valuations.items()):
-        text = (np.strings.add(np.strings.add('"', named[key][values]), '"')
-                if key in named else values.astype(str))
-        valuation = np.strings.add(valuation, np.strings.add(f'{", " if i else ""}"{key}": ',
-                                                             text))
-    head = np.strings.add(np.strings.add('    {"state": ', states.astype(str)),
-                          np.strings.add(', "s": {', valuation))
-    schedulers = {}
-    for prop_name, query in export.queries.items():
-        solution = solve(compiled.mdp, query, keep_policy=True)
-        assert solution.policy is not None
-        local = np.zeros(flat.n_states, np.int64)
-        running = flat.config >= 0
-        local[running] = solution.policy[flat.time[running], flat.config[running]]
-        choice = flat.choice_starts[:-1] + local
-        rows = np.strings.add(head, np.strings.add('}, "c": [{"index": ', choice.astype(str)))
-        rows = np.strings.add(rows, np.strings.add(', "labels": ["', np.strings.add(
-            names[flat.choice_actions[choice]], '"], "prob": 1.0}]}')))
-        schedulers[prop_name] = (solution.initial_value, ",\n".join(rows.tolist()))
+        columns.append(f'{", " if i else ""}"{key}": ')
+        columns.append(np.array([json.dumps(n).encode() for n in named[key]], object)[values]
+                       if key in named else values)
+    head = join_columns(*columns, '}, "c": [{"index": ')
     meta = {"model": mission.name, "variant": compiled.variant.name,
             "horizon_steps": compiled.horizon_steps, "time_step_seconds": mission.time_step,
             "states": flat.n_states, "choices": int(flat.transitions.shape[0])}
-    parts = [json.dumps(meta)[:-1] + ', "schedulers": {']
-    for i, (prop_name, (value, listed)) in enumerate(schedulers.items()):
+    parts = [(json.dumps(meta)[:-1] + ', "schedulers": {').encode()]
+    running = flat.config >= 0
+    for i, (prop_name, query) in enumerate(export.queries.items()):
+        solution = solve(compiled.mdp, query, keep_policy=True)
+        assert solution.policy is not None
+        local = np.zeros(flat.n_states, np.int64)
+        local[running] = solution.policy[flat.time[running], flat.config[running]]
+        choice = flat.choice_starts[:-1] + local
+        rows = join_columns(head, choice, ', "labels": [', names[flat.choice_actions[choice]],
+                            '], "prob": 1.0}]}')
+        value = solution.initial_value
         parts.append(f'{"," if i else ""}\n  {json.dumps(prop_name)}: {{"formula": '
                      f'{json.dumps(export.formulas[prop_name])}, "value": '
                      f'{json.dumps(value if math.isfinite(value) else "inf")}, '
-                     f'"choices": [\n{listed}\n  ]}}')
-    return "".join(parts) + "\n}}\n"
+                     '"choices": [\n'.encode())
+        parts.append(b",\n".join(rows.tolist()) + b"\n  ]}")
+    return b"".join(parts) + b"\n}}\n"
