@@ -87,6 +87,11 @@ def test_storm_loads_the_export_with_uvchecks_counts_and_values(tmp_path, models
     assert set(formulas) == set(result["values"]) - set(result["not_applicable"])
     model = _load(tmp_path, fmt, f"m.{fmt}")
     _check_against_storm(tmp_path, model, result, formulas)
+    if fmt == "umb":  # Storm reads the valuations back: the DRN's comment line, state 1
+        drn = tmp_path / "m.drn"
+        _export(tmp_path, models / case, horizon, "drn", "m.drn", props, variant)
+        comment = drn.read_text().split("\nstate 1", 1)[1].splitlines()[1]
+        assert model.state_valuations.to_string(1).replace("\t", " ") == comment[2:]
     if fmt == "drn":  # the choices carry the model's action names
         assert model.choice_labeling.get_labels_of_choice(0) <= {"stop", "observe"} or \
             next(iter(model.choice_labeling.get_labels_of_choice(0))).startswith("move_")
