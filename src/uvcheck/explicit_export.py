@@ -266,9 +266,11 @@ def _with(path: Path, suffix: str) -> Path:
 
 
 def _refuse_inputs(targets: list[Path], inputs: tuple[Path, ...]) -> None:
+    """UsageError for a target that is one of `inputs` or an existing model file (one the
+    model may include)."""
     sources = {p.resolve() for p in inputs}
     for target in targets:
-        if target.resolve() in sources:
+        if target.resolve() in sources or (target.suffix == ".uvm" and target.exists()):
             raise UsageError(f"the export would write over its input {str(target)!r}")
 
 
