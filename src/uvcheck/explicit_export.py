@@ -70,8 +70,10 @@ def explicit_export(compiled: CompiledModel, properties: tuple[m.Property, ...]
     >>> from uvcheck.api import prepare
     >>> job = prepare("models/uv_tiny.uvm", horizon="1min")
     >>> export = explicit_export(job.build(), job.properties)
-    >>> export.flat.n_states, export.formulas["p_all_treated"]
-    (53, 'Pmax=? [ F "p_all_treated" ]')
+    >>> export.flat.n_states, export.formulas["max_reward"]
+    (53, 'R{"reward"}max=? [ F "max_reward" ]')
+    >>> export.formulas["p_all_treated"]  # no state in 1 min has every shelf treated
+    'Pmax=? [ F false ]'
     """
     from uvcheck.compiler.labels import property_uses_home
     queries: dict[str, Query] = {}
