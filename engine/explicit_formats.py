@@ -33,7 +33,7 @@ from .explicit import FlatMDP
 __all__ = ["ExplicitFile", "drn_text", "label_name", "prism_lab", "prism_sta", "prism_tra",
            "prism_trew", "umb_bytes"]
 
-BLOCK_STATES = 1 << 16  # states formatted at once: a few MB of text per block
+BLOCK_STATES = 1 << 14  # states formatted at once: a few MB of text per block
 
 
 @dataclass(frozen=True, eq=False)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -22,6 +23,7 @@ import numpy as np
 
 from uvcheck.engine.explicit import FlatMDP, flatten
 from uvcheck.engine.explicit_formats import (
+    BLOCK_STATES,
     ExplicitFile,
     drn_text,
     join_columns,
@@ -276,41 +278,53 @@ def _refuse_inputs(targets: list[Path], inputs: tuple[Path, ...]) -> None:
             raise UsageError(f"the export would write over its input {str(target)!r}")
 
 
-def scheduler_json(export: ExplicitExport) -> bytes:
+def scheduler_json(export: ExplicitExport) -> Iterator[bytes]:
     """The optimal scheduler of each property over the explicit states (one choice per
     state; time is in the state, so this memoryless scheduler is the time-indexed optimum
     of a step-bounded property), in the form of Storm's own scheduler export:
     `{"s": valuation, "c": [{"index": global choice, "labels": [action], "prob": 1}]}` per
-    state, plus `"state"`, the state's number. Node and difficulty in their model names."""
+    state, plus `"state"`, the state's number. Node and difficulty in their model names.
+    Made one property after the other, block by block of states (`BLOCK_STATES`)."""
     from uvcheck.engine.sweep import solve
     compiled, flat = export.compiled, export.flat
     mission = compiled.mission
-    names = np.array([json.dumps(n).encode() for n in export.file.action_labels()], object)
-    named = {"node": [n.name for n in mission.nodes] + ["none"],
-             "difficulty": list(mission.difficulty_names) + ["none"]}
-    columns: list = ['    {"state": ', np.arange(flat.n_states), ', "s": {']
-    for i, (key, values) in enumerate(export.file.valuations.items()):
-        columns.append(f'{", " if i else ""}"{key}": ')
-        columns.append(np.array([json.dumps(n).encode() for n in named[key]], object)[values]
-                       if key in named else values)
-    head = join_columns(*columns, '}, "c": [{"index": ')
     meta = {"model": mission.name, "variant": compiled.variant.name,
             "horizon_steps": compiled.horizon_steps, "time_step_seconds": mission.time_step,
             "states": flat.n_states, "choices": int(flat.transitions.shape[0])}
-    parts = [(json.dumps(meta)[:-1] + ', "schedulers": {').encode()]
+    yield (json.dumps(meta)[:-1] + ', "schedulers": {').encode()
     running = flat.config >= 0
     for i, (prop_name, query) in enumerate(export.queries.items()):
         solution = solve(compiled.mdp, query, keep_policy=True)
         assert solution.policy is not None
         local = np.zeros(flat.n_states, np.int64)
         local[running] = solution.policy[flat.time[running], flat.config[running]]
-        choice = flat.choice_starts[:-1] + local
-        rows = join_columns(head, choice, ', "labels": [', names[flat.choice_actions[choice]],
-                            '], "prob": 1.0}]}')
         value = solution.initial_value
-        parts.append(f'{"," if i else ""}\n  {json.dumps(prop_name)}: {{"formula": '
-                     f'{json.dumps(export.formulas[prop_name])}, "value": '
-                     f'{json.dumps(value if math.isfinite(value) else "inf")}, '
-                     '"choices": [\n'.encode())
-        parts.append(b",\n".join(rows.tolist()) + b"\n  ]}")
-    return b"".join(parts) + b"\n}}\n"
+        del solution
+        yield (f'{"," if i else ""}\n  {json.dumps(prop_name)}: {{"formula": '
+               f'{json.dumps(export.formulas[prop_name])}, "value": '
+               f'{json.dumps(value if math.isfinite(value) else "inf")}, "choices": [\n'
+               ).encode()
+        for a in range(0, flat.n_states, BLOCK_STATES):
+            b = min(a + BLOCK_STATES, flat.n_states)
+            rows = _scheduler_rows(export, a, b, flat.choice_starts[a:b] + local[a:b])
+            yield b",\n".join(rows.tolist()) + (b",\n" if b < flat.n_states else b"\n")
+        yield b"  ]}"
+    yield b"\n}}\n"
+
+
+def _scheduler_rows(export: ExplicitExport, a: int, b: int, choice: np.ndarray) -> np.ndarray:
+    """The scheduler's JSON entries of states a..b-1, taking `choice` (global indices)."""
+    mission = export.compiled.mission
+    named = {"node": [n.name for n in mission.nodes] + ["none"],
+             "difficulty": list(mission.difficulty_names) + ["none"]}
+    columns: list = ['    {"state": ', np.arange(a, b), ', "s": {']
+    for i, (key, values) in enumerate(export.file.valuations.items()):
+        columns.append(f'{", " if i else ""}"{key}": ')
+        columns.append(_json_strings(named[key])[values[a:b]] if key in named else values[a:b])
+    actions = _json_strings(export.file.action_labels())
+    return join_columns(*columns, '}, "c": [{"index": ', choice, ', "labels": [',
+                        actions[export.flat.choice_actions[choice]], '], "prob": 1.0}]}')
+
+
+def _json_strings(texts: list[str]) -> np.ndarray:
+    return np.array([json.dumps(t).encode() for t in texts], object)
