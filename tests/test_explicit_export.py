@@ -128,8 +128,8 @@ def test_prism_explicit_files_load_in_storm_with_the_same_values(tmp_path, model
         model = stormpy.build_model_from_explicit(
             str(tmp_path / "storm.m.tra"), str(tmp_path / "storm.m.lab"),
             transition_rewards=str(tmp_path / f"storm.m.{reward}.trew"))
-        uses = {n: f.replace(f'R{{"{reward}"}}', "R") for n, f in formulas.items()
-                if not f.startswith("R") or f'R{{"{reward}"}}' in f}
+        uses = {n.split(" (rewards: ")[0]: f for n, f in formulas.items()
+                if not f.startswith("R") or n.endswith(f"m.{reward}.trew)")}
         _check_against_storm(tmp_path, model, result, uses)
     sta = (tmp_path / "m.sta").read_text().splitlines()
     assert sta[0] == "(node,difficulty,level_shelf1,level_shelf2,level_shelf3,level_shelf4," \

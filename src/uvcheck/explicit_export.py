@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -256,13 +257,27 @@ def write_explicit(export: ExplicitExport, fmt: str, path: str | Path,
         files.update({_with(path, f".{r}.trew"): prism_trew(model, r) for r in model.rewards})
     else:
         raise UsageError(f"--export-explicit format {fmt!r} is not one of {', '.join(FORMATS)}")
-    files[path.with_suffix(".props")] = "".join(
-        f"// {name}\n{text}\n" for name, text in export.formulas.items())
+    files[path.with_suffix(".props")] = _props_text(export.formulas, path if fmt == "prism"
+                                                    else None)
     _refuse_inputs(list(files), inputs)
     with writing(path), outputs():
         for target, data in files.items():
             write_atomic(target, data)
     return list(files)
+
+
+def _props_text(formulas: dict[str, str], prism: Path | None) -> str:
+    """One `// name` line and one formula per property. For PRISM's explicit files
+    (`prism`: their common name), which give one reward structure per imported .trew file
+    and so no names, a reward formula is `R..` and its comment names the file to import."""
+    lines = []
+    for name, text in formulas.items():
+        match = re.match(r'R\{"(\w+)"\}', text)
+        if prism is not None and match:
+            name = f"{name} (rewards: {_with(prism, f'.{match.group(1)}.trew').name})"
+            text = "R" + text[match.end():]
+        lines += [f"// {name}", text]
+    return "\n".join(lines) + "\n"
 
 
 def _with(path: Path, suffix: str) -> Path:
