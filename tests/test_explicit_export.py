@@ -115,6 +115,43 @@ def test_the_scheduler_applied_in_storm_attains_the_optimum(tmp_path, models, ca
         assert scheduler["value"] == pytest.approx(result["values"][name], rel=1e-12)
 
 
+START_AT_TASK = """
+model "start_task" { time_step = 5 s; }
+difficulty loc { good, bad }
+service uv {
+  level D90 reward 100;
+  level D99 reward 50;
+  duration loglinear (1, 2) { good: {20 s: 0.6, 25 s: 0.4}; bad: {15 s: 0.3, 45 s: 0.7}; }
+}
+map {
+  node dock; node a;
+  start dock;
+  task dock uv difficulty {good: 0.5, bad: 0.5};
+  task a uv difficulty {good: 0.9, bad: 0.1};
+  edge dock -- a : {10 s: 0.5, 15 s: 0.5};
+}
+property "r" = Rmax=? [ F "end" ];
+property "home" = Pmax=? [ F<=60 s "home" ];
+property "bad_a" = Pmax=? [ F<=50 s at a & difficulty = bad ];
+property "stay" = Pmin=? [ G<=40 s !(level dock >= D99) ];
+"""
+
+
+@pytest.mark.parametrize("fmt", ["drn", "umb"])
+def test_a_start_that_draws_its_difficulty_and_a_home_end_state(tmp_path, write_model, fmt):
+    """The first state draws the start's difficulty (`observe`, no difficulty yet); the
+    home end state is the last, with its own label and valuation."""
+    result, _ = _export(tmp_path, write_model(START_AT_TASK), "100s", fmt, f"m.{fmt}")
+    model = _load(tmp_path, fmt, f"m.{fmt}")
+    _check_against_storm(tmp_path, model, result, _formulas(tmp_path / "m.props"))
+    if fmt == "umb":
+        text = model.state_valuations.to_string(0).replace("\t", " ")
+        assert "node=0 & difficulty=-1 &" in text and "time=0" in text
+        last = model.state_valuations.to_string(model.nr_states - 1).replace("\t", " ")
+        assert "done=1 & home=1" in last
+        assert {"end", "home"} <= set(model.labeling.get_labels_of_state(model.nr_states - 1))
+
+
 def test_prism_explicit_files_load_in_storm_with_the_same_values(tmp_path, models):
     result, stderr = _export(tmp_path, models / "uv_tiny.uvm", "2min", "prism", "m", BOUNDED)
     written = [line.split(" ", 1)[1] for line in stderr.splitlines() if line.startswith("wrote")]
