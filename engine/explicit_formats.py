@@ -109,9 +109,13 @@ def _text(values) -> np.ndarray:
         return np.strings.encode(values)
     if values.dtype.kind == "b":
         values = values.astype(np.int64)
-    if values.dtype.kind in "iu" and len(values) > 64 and values.min() >= 0 and \
-            values.max() >= 4 * len(values):
-        return _digits(values.astype(np.int64))
+    if values.dtype.kind in "iu" and len(values):
+        low, high = int(values.min()), int(values.max())
+        if 4 * (high - low) < len(values) + 256:  # few values: a table of the range
+            table = np.strings.encode(np.arange(low, high + 1).astype(str))
+            return table[values.astype(np.int64) - low]
+        if low >= 0:
+            return _digits(values.astype(np.int64))
     distinct, inverse = np.unique(values, return_inverse=True)
     return np.strings.encode(distinct.astype(str))[inverse.ravel()]
 
