@@ -45,6 +45,39 @@ def _expand_chance(mdp: TimedMDP, rows, nodes, probs):
             np.repeat(probs, counts) * mdp.chance.data[at])
 
 
+class _RowMajor:
+    """Transition entries added a run of consecutive choices at a time (`add`, then
+    `close`), kept in CSR order as they come: no triplet form of the whole matrix, whose
+    row, column and value arrays would be its peak."""
+
+    def __init__(self, n_states: int):
+        self.index_type = np.int32 if n_states < 2**31 else np.int64
+        self.indices: list[np.ndarray] = []
+        self.data: list[np.ndarray] = []
+        self.counts: list[np.ndarray] = []
+        self.run: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
+
+    def add(self, rows: np.ndarray, cols: np.ndarray, vals: np.ndarray) -> None:
+        self.run.append((rows, cols, vals))
+
+    def close(self, first_row: int, n_rows: int) -> None:
+        """The run added since the last close is rows first_row..first_row+n_rows-1."""
+        rows = np.concatenate([r for r, _, _ in self.run]) - first_row
+        order = np.argsort(rows, kind="stable")
+        self.indices.append(np.concatenate([c for _, c, _ in self.run])[order]
+                            .astype(self.index_type))
+        self.data.append(np.concatenate([v for _, _, v in self.run])[order])
+        self.counts.append(np.bincount(rows, minlength=n_rows))
+        self.run = []
+
+    def matrix(self, shape: tuple[int, int]) -> sp.csr_matrix:
+        indptr = np.zeros(shape[0] + 1, np.int64)
+        np.cumsum(np.concatenate(self.counts), out=indptr[1:])
+        data, self.data = np.concatenate(self.data), []
+        indices, self.indices = np.concatenate(self.indices), []
+        return sp.csr_matrix((data, indices, indptr), shape=shape)
+
+
 def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
             home_choices: np.ndarray | None = None,
             earned_by: dict[str, tuple[str, int]] | None = None) -> FlatMDP:
@@ -80,14 +113,14 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
 
     earned_by = earned_by or {}
     rewards: dict[str, list[np.ndarray]] = {k: [] for k in [*mdp.rewards, *earned_by]}
-    rows, cols, vals, actions = [], [], [], []
+    entries = _RowMajor(n_states)
+    actions: list[np.ndarray] = []
     choice_counts, next_row = [], 0
     if pseudo:  # the start draws its difficulty: one `observe` choice at τ = 0
         node = np.array([mdp.initial - c])
         r, cfg, p = _expand_chance(mdp, np.zeros(1, np.int64), node, np.ones(1))
-        rows.append(r)
-        cols.append(state_ids(np.zeros(len(cfg), np.int64), cfg))
-        vals.append(p)
+        entries.add(r, state_ids(np.zeros(len(cfg), np.int64), cfg), p)
+        entries.close(0, 1)
         actions.append(np.array([len(mdp.action_names)], np.int32))
         for k in rewards:
             rewards[k].append(np.zeros(1))
@@ -104,20 +137,16 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
         in_time = arrive <= horizon
         direct = in_time & (target < c)
         chance = in_time & (target >= c) & (target < mdp.end_column)
-        rows.append(local[direct])
-        cols.append(state_ids(arrive[direct], target[direct]))
-        vals.append(sub.data[direct])
+        entries.add(local[direct], state_ids(arrive[direct], target[direct]),
+                    sub.data[direct])
         if chance.any():
             r, cfg, p = _expand_chance(mdp, local[chance], target[chance] - c, sub.data[chance])
             arrival = np.repeat(arrive[chance], np.diff(mdp.chance.indptr)[target[chance] - c])
-            rows.append(r)
-            cols.append(state_ids(arrival, cfg))
-            vals.append(p)
+            entries.add(r, state_ids(arrival, cfg), p)
         gone = ~direct & ~chance  # past the horizon, or stop: the end state (or home's)
         at_home = np.repeat(is_home[choice], np.diff(sub.indptr))[gone]
-        rows.append(local[gone])
-        cols.append(np.where(at_home, end + 1, end))
-        vals.append(sub.data[gone])
+        entries.add(local[gone], np.where(at_home, end + 1, end), sub.data[gone])
+        entries.close(next_row, len(choice))
         ends_in_time = np.bincount(local[in_time] - next_row, weights=sub.data[in_time],
                                    minlength=len(choice))
         for k, per_choice in mdp.rewards.items():
@@ -130,17 +159,14 @@ def flatten(mdp: TimedMDP, targets: dict[str, Target] | None = None,
         choice_counts.append(counts)
         next_row += len(choice)
     ends = [end] if home_end is None else [end, home_end]
-    rows.append(next_row + np.arange(len(ends)))  # the end states' self-loops
-    cols.append(np.array(ends))
-    vals.append(np.ones(len(ends)))
+    entries.add(next_row + np.arange(len(ends)), np.array(ends), np.ones(len(ends)))
+    entries.close(next_row, len(ends))  # the end states' self-loops
     actions.append(np.full(len(ends), len(mdp.action_names) + 1, np.int32))
     for k in rewards:
         rewards[k].append(np.zeros(len(ends)))
     choice_counts.append(np.ones(len(ends), np.int64))
     n_choices = next_row + len(ends)
-    transitions = sp.csr_matrix((np.concatenate(vals), (np.concatenate(rows),
-                                                        np.concatenate(cols))),
-                                shape=(n_choices, n_states))
+    transitions = entries.matrix((n_choices, n_states))
     transitions.sum_duplicates()
     time = np.concatenate([[0] * pseudo] + [np.full(len(r), t) for t, r in enumerate(layers)]
                           + [[horizon + 1] * len(ends)]).astype(np.int64)
