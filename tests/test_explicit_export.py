@@ -234,3 +234,23 @@ def test_export_is_the_same_for_the_api(models, tmp_path):
     first = export_checked(result, "drn", tmp_path / "a.drn")
     again = export_checked(result, "drn", tmp_path / "b.drn")
     assert first[0].read_text() == again[0].read_text()
+
+
+def test_a_file_written_in_pieces_is_whole_or_absent(tmp_path):
+    """The writers stream their blocks to the temporary file: a failure half-way leaves
+    neither the target nor the temporary file; an old target stays as it was."""
+    from uvcheck.files import write_atomic
+
+    def pieces():
+        yield b"state 0 init\n"
+        raise ValueError("stopped half-way")
+    target = tmp_path / "m.drn"
+    with pytest.raises(ValueError):
+        write_atomic(target, pieces())
+    assert list(tmp_path.iterdir()) == []
+    target.write_text("old\n")
+    with pytest.raises(ValueError):
+        write_atomic(target, pieces())
+    assert [p.name for p in tmp_path.iterdir()] == ["m.drn"] and target.read_text() == "old\n"
+    write_atomic(target, iter([b"state 0", " init\n"]))
+    assert target.read_text() == "state 0 init\n"
