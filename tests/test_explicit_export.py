@@ -254,3 +254,17 @@ def test_a_file_written_in_pieces_is_whole_or_absent(tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["m.drn"] and target.read_text() == "old\n"
     write_atomic(target, iter([b"state 0", " init\n"]))
     assert target.read_text() == "state 0 init\n"
+
+
+def test_properties_whose_names_meet_get_labels_of_their_own(write_model, tmp_path):
+    from uvcheck.api import prepare
+    from uvcheck.explicit_export import explicit_export
+    text = START_AT_TASK + ('property "a b" = Pmax=? [ F<=30 s at a ];\n'
+                            'property "a-b" = Pmax=? [ F at a ];\n'
+                            'property "end" = Pmax=? [ F at dock ];\n')
+    job = prepare(write_model(text), horizon="100s")
+    export = explicit_export(job.build(), job.properties)
+    assert export.formulas["a b"] == 'Pmax=? [ "a_b_safe" U "a_b" ]'
+    assert export.formulas["a-b"] == 'Pmax=? [ F "a_b_" ]'
+    assert export.formulas["end"] == 'Pmax=? [ F "end_" ]'
+    assert export.file.labels["end"].sum() == 2  # the built-in one: both end states

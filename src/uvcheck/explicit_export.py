@@ -117,7 +117,8 @@ def _reward_by(query: Query, structure: str, horizon: int) -> str:
 
 
 def _free_name(name: str, taken: dict) -> str:
-    while name in taken or name in _RESERVED:
+    """`name`, with `_` appended until neither it nor its `_safe` label is taken."""
+    while {name, f"{name}_safe"} & (taken.keys() | _RESERVED):
         name += "_"
     return name
 
