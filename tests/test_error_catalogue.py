@@ -1192,9 +1192,10 @@ CATALOGUE: list[Entry] = [
                                 "objectives, and there is none'", [
         Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
                        "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
-    # ---- the explicit export (cli.py, explicit_export.py) ------------------------------------
-    Entry("src/uvcheck/cli.py", "'--export-scheduler needs --export-explicit: its choices are "
-                                "numbered over the exported states'", [
+    # ---- the explicit export (explicit_export.py) ---------------------------------------------
+    Entry("src/uvcheck/explicit_export.py",
+          "'--export-scheduler needs --export-explicit: its choices are "
+          "numbered over the exported states'", [
         Case(BASE, cli("--export-scheduler needs --export-explicit: its choices are numbered "
                        "over the exported states"),
              args=("--horizon", "1min", "--export-scheduler", "@s.json"))]),

@@ -219,6 +219,9 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                   curve, pareto, layout, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
+    if export_explicit or export_scheduler:  # a bad request stops before any work
+        from uvcheck.explicit_export import check_request
+        check_request(export_explicit, export_scheduler)
     result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
                        count_states=not no_count, max_memory=max_memory,
                        progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
@@ -234,11 +237,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
 
 def _export_explicit(result, export_explicit, scheduler, model) -> None:
     """--export-explicit / --export-scheduler: write the files, naming each on stderr."""
-    from uvcheck.errors import UsageError
     from uvcheck.explicit_export import export_checked
-    if not export_explicit:
-        raise UsageError("--export-scheduler needs --export-explicit: its choices are "
-                         "numbered over the exported states")
     fmt, path = export_explicit
     for written in export_checked(result, fmt, path, scheduler, inputs=(Path(model),)):
         click.echo(f"wrote {written}", err=True)

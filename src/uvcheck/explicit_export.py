@@ -43,8 +43,8 @@ if TYPE_CHECKING:
     from uvcheck.compiler import model as m
     from uvcheck.compiler.build import CompiledModel
 
-__all__ = ["FORMATS", "ExplicitExport", "explicit_export", "export_checked", "scheduler_json",
-           "write_explicit"]
+__all__ = ["FORMATS", "ExplicitExport", "check_request", "explicit_export", "export_checked",
+           "scheduler_json", "write_explicit"]
 
 FORMATS = ("drn", "prism", "umb")
 _RESERVED = {"init", "deadlock", "end", "home"}
@@ -222,14 +222,24 @@ def _valuations(compiled: CompiledModel, flat: FlatMDP, ends: np.ndarray
 
 
 # ---- writing ----------------------------------------------------------------------------
+def check_request(explicit: tuple[str, str | Path] | None,
+                  scheduler: str | Path | None) -> None:
+    """UsageError, before any work, for an export that cannot be made: a scheduler without
+    the model its choices are numbered in, or not to a .json file."""
+    if not explicit:
+        raise UsageError("--export-scheduler needs --export-explicit: its choices are "
+                         "numbered over the exported states")
+    if scheduler is not None and Path(scheduler).suffix.lower() != ".json":
+        raise UsageError(f"--export-scheduler writes a .json file, not {str(scheduler)!r}")
+
+
 def export_checked(result, fmt: str, path: str | Path, scheduler: str | Path | None = None,
                    inputs: tuple[Path, ...] = ()) -> list[Path]:
     """`--export-explicit FORMAT FILE` (and `--export-scheduler FILE.json`) after a check:
     the explicit model of the checked `result` (an `api.CheckResult`) and, if asked, the
     optimal scheduler of each property over its states; all files or none. Returns the
     paths written."""
-    if scheduler is not None and Path(scheduler).suffix.lower() != ".json":
-        raise UsageError(f"--export-scheduler writes a .json file, not {str(scheduler)!r}")
+    check_request((fmt, path), scheduler)
     export = explicit_export(result.compiled, result.properties)
     with outputs():
         written = write_explicit(export, fmt, path, inputs)
