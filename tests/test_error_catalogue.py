@@ -196,6 +196,13 @@ def _api_export_format(folder):
     write_explicit(explicit_export(job.build(), job.properties), "xml", folder / "m.xml")
 
 
+def _api_export_budget(folder):
+    from uvcheck.api import check
+    from uvcheck.explicit_export import export_checked
+    export_checked(check(folder / "m.uvm", horizon="1min"), "drn", folder / "m.drn",
+                   max_memory=1000)
+
+
 def _policy(name="p.csv", edit=None):
     """prepare: write the optimal policy of m.uvm with `uvcheck policy`, then edit its text."""
     def prepare(folder):
@@ -1209,6 +1216,18 @@ CATALOGUE: list[Entry] = [
               Case(BASE, cli("the export would write over its input '{dir}/m.uvm'"),
                    args=("--horizon", "1min", "--export-explicit", "drn", "@m.uvm"))],
           doc="The file given (or one made from it: FILE.props, FILE.tra, ...) is the model."),
+    Entry("src/uvcheck/explicit_export.py",
+          "f'the explicit export of {size.states:,} states and {size.transitions:,} "
+          "transitions needs {size_text(need)}, more than the memory budget of "
+          "{budget_text(budget)} (--max-memory): shorten the horizon, or export the PRISM "
+          "language (--export-prism), which needs no build'", [
+              Case(BASE, "the explicit export of 25 states and 70 transitions needs under 1 MB, "
+                   "more than the memory budget of under 1 MB (--max-memory): shorten the "
+                   "horizon, or export the PRISM language (--export-prism), which needs no "
+                   "build", api=_api_export_budget)],
+          doc="Python API here (`explicit_export.export_checked(..., max_memory=1000)`); on the "
+              "command line the budget is `--max-memory`, and the flat MDP takes about 48 bytes "
+              "per transition."),
     Entry("src/uvcheck/explicit_export.py",
           "f\"--export-explicit format {fmt!r} is not one of {', '.join(FORMATS)}\"", [
               Case(BASE, "--export-explicit format 'xml' is not one of drn, prism, umb",

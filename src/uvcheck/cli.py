@@ -229,17 +229,18 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if export_explicit or export_scheduler:
-        _export_explicit(result, export_explicit, export_scheduler, model)
+        _export_explicit(result, export_explicit, export_scheduler, model, max_memory)
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
 
 
-def _export_explicit(result, export_explicit, scheduler, model) -> None:
+def _export_explicit(result, export_explicit, scheduler, model, max_memory) -> None:
     """--export-explicit / --export-scheduler: write the files, naming each on stderr."""
     from uvcheck.explicit_export import export_checked
     fmt, path = export_explicit
-    for written in export_checked(result, fmt, path, scheduler, inputs=(Path(model),)):
+    for written in export_checked(result, fmt, path, scheduler, inputs=(Path(model),),
+                                  max_memory=max_memory):
         click.echo(f"wrote {written}", err=True)
 
 

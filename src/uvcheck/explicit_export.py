@@ -36,7 +36,7 @@ from uvcheck.engine.explicit_formats import (
     umb_bytes,
 )
 from uvcheck.engine.query import Query, QueryKind
-from uvcheck.errors import NotApplicable, UsageError
+from uvcheck.errors import BudgetError, NotApplicable, UsageError
 from uvcheck.files import Content, outputs, write_atomic, writing
 
 if TYPE_CHECKING:
@@ -234,12 +234,15 @@ def check_request(explicit: tuple[str, str | Path] | None,
 
 
 def export_checked(result, fmt: str, path: str | Path, scheduler: str | Path | None = None,
-                   inputs: tuple[Path, ...] = ()) -> list[Path]:
+                   inputs: tuple[Path, ...] = (), max_memory: str | int | None = None
+                   ) -> list[Path]:
     """`--export-explicit FORMAT FILE` (and `--export-scheduler FILE.json`) after a check:
     the explicit model of the checked `result` (an `api.CheckResult`) and, if asked, the
-    optimal scheduler of each property over its states; all files or none. Returns the
-    paths written."""
+    optimal scheduler of each property over its states; all files or none. BudgetError
+    first if the explicit model would not fit in `max_memory` (default: 70% of the memory
+    available). Returns the paths written."""
     check_request((fmt, path), scheduler)
+    _guard(result, max_memory)
     export = explicit_export(result.compiled, result.properties)
     with outputs():
         written = write_explicit(export, fmt, path, inputs)
@@ -248,6 +251,27 @@ def export_checked(result, fmt: str, path: str | Path, scheduler: str | Path | N
             with writing(scheduler):
                 written.append(write_atomic(scheduler, scheduler_json(export)))
     return written
+
+
+BYTES_PER_TRANSITION = 48  # the flat MDP at its assembly's peak: 45 B measured at 11 million
+BYTES_PER_STATE = 200  # valuations, labels, time and configuration
+
+
+def _guard(result, max_memory: str | int | None) -> None:
+    """BudgetError if the explicit model of `result` needs more than the budget: it holds
+    every transition of every time step, which the solve never does."""
+    from uvcheck.engine.reachability import model_size
+    from uvcheck.resources import budget_text, default_budget, parse_bytes, size_text
+    size = result.size or model_size(result.compiled.mdp)
+    need = BYTES_PER_TRANSITION * size.transitions + BYTES_PER_STATE * size.states
+    budget = (parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory) \
+        or default_budget()
+    if need > budget:
+        raise BudgetError(f"the explicit export of {size.states:,} states and "
+                          f"{size.transitions:,} transitions needs {size_text(need)}, more "
+                          f"than the memory budget of {budget_text(budget)} (--max-memory): "
+                          "shorten the horizon, or export the PRISM language "
+                          "(--export-prism), which needs no build")
 
 
 def write_explicit(export: ExplicitExport, fmt: str, path: str | Path,
