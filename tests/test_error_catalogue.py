@@ -37,7 +37,7 @@ SOURCES = (sorted((REPO / "compiler").rglob("*.py")) + sorted((REPO / "engine").
            + sorted((REPO / "src" / "uvcheck" / "execution").glob("*.py"))
            + [REPO / "src" / "uvcheck" / f"{name}.py"
               for name in ("api", "answers", "outputs", "cli", "experiments", "files", "alpha",
-                           "resources")])
+                           "resources", "explicit_export")])
 
 
 def _error_classes(root=UvcheckError) -> set[str]:
@@ -192,6 +192,20 @@ def _api_levels_unknown(folder):
 def _api_target_level_without_baseline(folder):
     from uvcheck.api import simulate
     simulate(folder / "m.uvm", target_level=1)
+
+
+def _api_export_format(folder):
+    from uvcheck.api import prepare
+    from uvcheck.explicit_export import explicit_export, write_explicit
+    job = prepare(folder / "m.uvm", horizon="1min")
+    write_explicit(explicit_export(job.build(), job.properties), "xml", folder / "m.xml")
+
+
+def _api_export_budget(folder):
+    from uvcheck.api import check
+    from uvcheck.explicit_export import export_checked
+    export_checked(check(folder / "m.uvm", horizon="1min"), "drn", folder / "m.drn",
+                   max_memory=1000)
 
 
 def _policy(name="p.csv", edit=None):
@@ -1203,6 +1217,41 @@ CATALOGUE: list[Entry] = [
                                     'query with two =? objectives, and there is none"', [
         Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
                        "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
+    # ---- the explicit export (explicit_export.py) ---------------------------------------------
+    Entry("src/uvcheck/explicit_export.py",
+          "'--export-scheduler needs --export-explicit: its choices are "
+          "numbered over the exported states'", [
+        Case(BASE, cli("--export-scheduler needs --export-explicit: its choices are numbered "
+                       "over the exported states"),
+             args=("--horizon", "1min", "--export-scheduler", "@s.json"))]),
+    Entry("src/uvcheck/explicit_export.py",
+          "f'--export-scheduler writes a .json file, not {str(scheduler)!r}'", [
+              Case(BASE, cli("--export-scheduler writes a .json file, not 's.csv'"),
+                   args=("--horizon", "1min", "--export-explicit", "drn", "@m.drn",
+                         "--export-scheduler", "s.csv"))]),
+    Entry("src/uvcheck/explicit_export.py",
+          "f'the export would write over its input {str(target)!r}'", [
+              Case(BASE, cli("the export would write over its input '{dir}/m.uvm'"),
+                   args=("--horizon", "1min", "--export-explicit", "drn", "@m.uvm"))],
+          doc="The file given (or one made from it: FILE.props, FILE.tra, ...) is the model."),
+    Entry("src/uvcheck/explicit_export.py",
+          "f'the explicit export of {size.states:,} states and {size.transitions:,} "
+          "transitions needs {size_text(need)}, more than the memory budget of "
+          "{budget_text(budget)} (--max-memory): shorten the horizon, or export the PRISM "
+          "language (--export-prism), which needs no build'", [
+              Case(BASE, "the explicit export of 25 states and 70 transitions needs under 1 MB, "
+                   "more than the memory budget of under 1 MB (--max-memory): shorten the "
+                   "horizon, or export the PRISM language (--export-prism), which needs no "
+                   "build", api=_api_export_budget)],
+          doc="Python API here (`explicit_export.export_checked(..., max_memory=1000)`); on the "
+              "command line the budget is `--max-memory`, and the flat MDP takes about 48 bytes "
+              "per transition."),
+    Entry("src/uvcheck/explicit_export.py",
+          "f\"--export-explicit format {fmt!r} is not one of {', '.join(FORMATS)}\"", [
+              Case(BASE, "--export-explicit format 'xml' is not one of drn, prism, umb",
+                   api=_api_export_format)],
+          doc="Python API only (`explicit_export.write_explicit`); the command line offers "
+              "the three formats."),
     # ---- policies of multi-objective queries (api.py, execution/policy_file.py) -------------
     Entry("src/uvcheck/api.py", "f'{prop.text} asks for a Pareto front, a policy per vertex: "
                                 "give the second objective a threshold (P>=p) for the one "

@@ -236,6 +236,14 @@ def _wrote(*paths) -> None:
 @click.option("--export-prism", type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE", help="Also write the MDP in the PRISM language to FILE and its "
               "properties to FILE with suffix .props (m.prism and m.props).")
+@click.option("--export-explicit", nargs=2, metavar="FORMAT FILE",
+              type=(click.Choice(["drn", "prism", "umb"]), click.Path(dir_okay=False)),
+              help="Also write the explicit MDP solved (states: time step and configuration, "
+              "with the model's names) for Storm (drn, umb) or PRISM (prism: FILE.tra, .sta, "
+              ".lab, .trew), and a formula per property to FILE with suffix .props.")
+@click.option("--export-scheduler", type=click.Path(dir_okay=False), metavar="FILE.json",
+              help="With --export-explicit: also write each property's optimal scheduler "
+              "over the exported states (one choice per state) as JSON.")
 @click.option("--no-count", is_flag=True, help="Skip counting the explicit states "
               "(saves a forward sweep on very large models).")
 @MAX_MEMORY()
@@ -252,10 +260,14 @@ def _wrote(*paths) -> None:
               "objectives.")
 @LAYOUT()
 @QUIET(help="No progress bar.")
-def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
-                  max_memory, show_tour, exact, curve, pareto, layout, quiet):
+def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
+                  export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
+                  curve, pareto, layout, quiet):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api, outputs
+    if export_explicit or export_scheduler:  # a bad request stops before any work
+        from uvcheck.explicit_export import check_request
+        check_request(export_explicit, export_scheduler)
     job = api.prepare(model, horizon, alpha, variant, max_memory, tuple(properties))
     if curve is not None:  # a wrong output name stops before any work
         outputs.check_curve(curve, job.properties)
@@ -272,9 +284,20 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
         _wrote(outputs.write_curve(curve, result))
     if pareto is not None:
         _wrote(outputs.write_pareto(pareto, result))
+    if export_explicit or export_scheduler:
+        _export_explicit(result, export_explicit, export_scheduler, model, max_memory)
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
+
+
+def _export_explicit(result, export_explicit, scheduler, model, max_memory) -> None:
+    """--export-explicit / --export-scheduler: write the files, naming each on stderr."""
+    from uvcheck.explicit_export import export_checked
+    fmt, path = export_explicit
+    for written in export_checked(result, fmt, path, scheduler, inputs=(Path(model),),
+                                  max_memory=max_memory):
+        click.echo(f"wrote {written}", err=True)
 
 
 def _tour_text(result) -> str:
