@@ -156,6 +156,12 @@ class _Checker:
         if not seconds / self.time_step <= 10_000_000 or \
                 m.seconds_to_steps(seconds, self.time_step) > 10_000_000:
             raise ModelError("duration too long: more than 10^7 time steps", duration.pos)
+        if m.seconds_to_steps(seconds, self.time_step) < 1:
+            # Within rounding noise of 0 steps: an action of no time would make the MDP cyclic
+            # (the sweep's order and the PRISM export's t'=t+0 rest on every action's step).
+            raise ModelError(f"duration {seconds:g} s rounds to 0 time steps of "
+                             f"{self.time_step:g} s: every action takes at least one step",
+                             duration.pos)
         return seconds
 
     def _resolve(self, dist: ast.Dist, seen=()) -> ast.Categorical | ast.PointDist:

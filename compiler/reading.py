@@ -19,18 +19,21 @@ uvcheck.errors.FileAccessError: out: is a directory, expected a .uvm file
 """
 from __future__ import annotations
 
+import contextvars
 import errno
 import os
 import re
 import stat
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
 from uvcheck.errors import FileAccessError, Location, UvcheckError
 
 __all__ = ["BAG_LIMIT", "LOG_LIMIT", "MB", "MODEL_LIMIT", "POLICY_LIMIT", "SETTINGS_LIMIT",
-           "TomlText", "check_regular", "decode", "read_bytes", "read_text", "read_toml",
-           "unix_lines"]
+           "TomlText", "check_regular", "decode", "input_at", "kind_of", "noting_inputs",
+           "read_bytes", "read_text", "read_toml", "unix_lines"]
 
 MB = 10**6
 # A model of 10 MB is thousands of times the shipped ones (and than any solvable model);
@@ -85,13 +88,73 @@ def _open_regular(path: str | os.PathLike, where: Location, expected: str, limit
     except OSError as err:
         os.close(fd)
         raise _unreadable(err, where) from err
-    kind = next((kind for is_kind, kind in _KINDS if is_kind(info.st_mode)), None)
+    kind = kind_of(info.st_mode)
     if kind is not None or info.st_size > limit:
         os.close(fd)
         if kind is not None:
             raise FileAccessError(f"is {kind}, expected {expected}", where)
         raise _too_large(limit, expected, where)
+    _note_input(path, where, info)
     return fd
+
+
+def kind_of(mode: int) -> str | None:
+    """What a file of this `st_mode` is if it is not a regular file ("a directory", "a
+    character device", ...), else None.
+
+    >>> kind_of(os.stat("/dev/null").st_mode), kind_of(os.stat(__file__).st_mode)
+    ('a character device', None)
+    """
+    return next((kind for is_kind, kind in _KINDS if is_kind(mode)), None)
+
+
+# The inputs of the command running, while one runs (`noting_inputs`): (device, inode) and
+# the real path of each file read -> its name as the user gave it.
+_INPUTS: contextvars.ContextVar[dict[object, str] | None] = contextvars.ContextVar(
+    "inputs", default=None)
+
+
+@contextmanager
+def noting_inputs() -> Iterator[None]:
+    """Within the block every file read is noted, so that the writer can refuse an output
+    that would replace one of them (`input_at`). One command's block: a later command of
+    the same process may well write what an earlier one read.
+
+    >>> import tempfile, pathlib
+    >>> p = pathlib.Path(tempfile.mkdtemp()) / "m.uvm"
+    >>> _ = p.write_text("const A = 1;")
+    >>> with noting_inputs():
+    ...     _ = read_bytes(p, "m.uvm", expected="a .uvm file", limit=MODEL_LIMIT)
+    ...     input_at(p.parent / "." / "m.uvm"), input_at(p.with_name("other.uvm"))
+    ('m.uvm', None)
+    """
+    token = _INPUTS.set({})
+    try:
+        yield
+    finally:
+        _INPUTS.reset(token)
+
+
+def _note_input(path: str | os.PathLike, where: Location, info: os.stat_result) -> None:
+    noted = _INPUTS.get()
+    if noted is not None:
+        noted[(info.st_dev, info.st_ino)] = where.path
+        noted[os.path.realpath(path)] = where.path
+
+
+def input_at(path: str | os.PathLike) -> str | None:
+    """The input of the running command (as the user named it) that writing `path` would
+    replace: the same file (symlinks followed, hard links too) or the same real path; else
+    None. Outside `noting_inputs`, always None."""
+    noted = _INPUTS.get()
+    if not noted:
+        return None
+    try:
+        info = os.stat(path)
+        same_file = noted.get((info.st_dev, info.st_ino))
+    except (OSError, ValueError):
+        same_file = None
+    return same_file or noted.get(os.path.realpath(path))
 
 
 def _read_at_most(fd: int, limit: int, where: Location, expected: str) -> bytes:

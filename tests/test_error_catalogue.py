@@ -439,6 +439,16 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/checker.py", "'duration too long: more than 10^7 time steps'", [
         Case(edit(": 10 s;", ": 1e8 s;"), located("duration too long: more than 10^7 time "
                                                   "steps"), at="1e8")]),
+    Entry("compiler/checker.py", "f'duration {seconds:g} s rounds to 0 time steps of "
+                                 "{self.time_step:g} s: every action takes at least one "
+                                 "step'", [
+        Case(edit(": 10 s;", ": 1e-12 s;"), located("duration 1e-12 s rounds to 0 time steps "
+                                                    "of 5 s: every action takes at least one "
+                                                    "step"), at="1e-12")],
+        doc="A duration so short that it is 0 time steps up to rounding noise (below "
+            "10^-12 of a step): an action that takes no time would make the mission cyclic. "
+            "Any longer duration is rounded up to whole steps, so `1 s` with 5 s steps is "
+            "one step."),
     # ---- distributions -------------------------------------------------------------------
     Entry("compiler/checker.py", "f'unknown distribution {dist.name!r}'", [
         Case(edit("difficulty {easy: 0.5, hard: 0.5}", "difficulty shelf_d"),
@@ -846,6 +856,25 @@ CATALOGUE: list[Entry] = [
              args=("--out", "@f.txt/sub/p.csv"), files={"f.txt": "not a folder\n"})],
         doc="`--export-prism` (or `--out`, `--policy-out`, `--histogram`) names a file that "
             "cannot be written (here its folder would be inside a file)."),
+    Entry("src/uvcheck/files.py", "f'cannot write {path}: it is the input {same}; give the "
+                                  "output another name'", [
+        Case(BASE, cli("cannot write {dir}/m.uvm: it is the input {dir}/m.uvm; give the "
+                       "output another name"),
+             args=("--horizon", "1min", "--export-prism", "@m.uvm")),
+        Case(BASE, cli("cannot write {dir}/p.csv: it is the input {dir}/p.csv; give the "
+                       "output another name"), command="simulate",
+             args=("--policy", "@p.csv", "--runs", "5", "--policy-out", "@p.csv"),
+             prepare=_policy())],
+        doc="An output names a file the command reads: the model, an include, a policy file, "
+            "a map, a log (also through a symlink, a hard link or another spelling of its "
+            "path). Nothing is written, and the input is kept."),
+    Entry("src/uvcheck/files.py", "f'cannot write {path}: it is {kind}, not a regular file'", [
+        Case(BASE, cli("cannot write {dir}/null: it is a character device, not a regular file"),
+             args=("--horizon", "1min", "--export-prism", "@null"),
+             prepare=_symlink("null", "/dev/null"))],
+        doc="An output names a device, a named pipe or a folder: outputs are written to a "
+            "temporary file and renamed over the target, which would replace the device "
+            "(`/dev/null` itself, run as root) by a regular file."),
     Entry("engine/exact.py", "f'exact mode: more than {max_pairs:,} (configuration, time) "
                              "pairs are reachable; it is for small models: use the float "
                              "engine (the default) or a shorter horizon'", [
@@ -1009,6 +1038,24 @@ CATALOGUE: list[Entry] = [
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0] + ",dance"]
                                         + rows[1:])))]),
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: rows {first} and {second} give one "
+                                     "state two different actions'", [
+        Case(BASE, cli("{dir}/p.csv: rows 1 and 2 give one state two different actions"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: rows[:1] + [rows[0].rsplit(",", 1)[0]
+                                                                 + ",stop"] + rows[1:])))],
+        doc="Two rows of a policy file for one (tau, state) name different actions: neither "
+            "can be taken as the policy's."),
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: the policy is for a time step of "
+                                     "{shown} s, the model's is {mission.time_step:g} s\"", [
+        Case(BASE, cli("{dir}/p.csv: the policy is for a time step of 10 s, the model's is "
+                       "5 s"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=lambda text: text.replace("# time_step_seconds: 5.0",
+                                                            "# time_step_seconds: 10.0")))],
+        doc="The policy file records the time step of the model it was made for "
+            "(`time_step_seconds`); its rows count time in those steps, so on a model of "
+            "another time step every row would stand for another time."),
     Entry(RUNTIME + "policy_file.py", "f'{self.path}: row {bad + 1}: action "
                                      "{self.rows[bad][at]!r} is not available in that "
                                      "state'", [

@@ -1,8 +1,11 @@
 """The `uvcheck` command line: a thin layer over `uvcheck.api`."""
 from __future__ import annotations
 
+import errno
 import importlib
+import io
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -61,13 +64,23 @@ class _MainGroup(click.Group):
         """Every command fails the same way: one line on stderr, exit code 2 for what the
         user caused; 70 (EX_SOFTWARE) for anything else, a bug, unless --debug asks for its
         traceback. Click's own usage errors pass through as click prints them."""
+        from uvcheck.compiler.reading import noting_inputs
         try:
-            return super().invoke(ctx)
+            with noting_inputs():  # so that no output replaces an input of this command
+                done = super().invoke(ctx)
+            sys.stdout.flush()  # a full disk or a closed pipe fails here, not at exit
+            return done
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
             raise
         except Exception as err:
             if ctx.params.get("debug"):
                 raise
+            if isinstance(err, OSError) and err.filename is None and \
+                    err.errno in (errno.ENOSPC, errno.EPIPE, errno.EIO, errno.EFBIG):
+                _silence_stdout()
+                click.echo(f"uvcheck: error: cannot write the standard output: "
+                           f"{err.strerror}", err=True)
+                sys.exit(2)
             if isinstance(err, MemoryError):
                 from uvcheck.resources import out_of_memory
                 err = out_of_memory()
@@ -103,6 +116,18 @@ class _MainGroup(click.Group):
             except (ImportError, AttributeError):
                 return None
         return super().get_command(ctx, name)
+
+
+def _silence_stdout() -> None:
+    """After a write to the standard output failed without a file name (/dev/full, a
+    closed pipe; every file uvcheck writes is named), point it at /dev/null, so that the
+    interpreter's own flush at exit does not fail a second time with a traceback."""
+    try:
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, sys.stdout.fileno())
+        os.close(null)
+    except (OSError, ValueError, AttributeError, io.UnsupportedOperation):
+        pass
 
 
 def _return_freed_memory_to_the_os() -> None:

@@ -22,6 +22,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from uvcheck.compiler.reading import input_at, kind_of
 from uvcheck.errors import FileAccessError
 
 __all__ = ["OutputSet", "outputs", "write_atomic", "writing"]
@@ -129,6 +130,7 @@ class OutputSet:
         """Write `data` to a temporary file beside `path`, flushed to disk; return the
         temporary file (e.g. to read the new content back before it is published)."""
         path = Path(path)
+        _check_target(path)
         # Held while the file is made and noted: an interrupt between the two would leave
         # behind a file that `discard` does not know of.
         with _interrupts_held() as interrupted:
@@ -156,6 +158,11 @@ class OutputSet:
             _unlink(self._staged[path])
         self._staged[path] = tmp
         return tmp
+
+    def replacements(self) -> dict[str, Path]:
+        """The real path of each target -> the temporary file staged for it: what a reader
+        of the outputs reads in their place before they are published."""
+        return {os.path.realpath(target): tmp for target, tmp in self._staged.items()}
 
     def discard(self) -> None:
         """Remove every temporary file; the targets stay as they are."""
@@ -205,6 +212,22 @@ class OutputSet:
         self._made.clear()
         if interrupted:  # while the old copies were removed: the outputs are all new
             raise _interruption(interrupted[0])
+
+
+def _check_target(path: Path) -> None:
+    """Refuse an output that would replace one of the command's inputs (the model it read,
+    an include, a policy file, a map, a log), or that is not a regular file: renaming over
+    a device such as /dev/null would replace the device with a file."""
+    same = input_at(path)
+    if same is not None:
+        raise FileAccessError(f"cannot write {path}: it is the input {same}; give the output "
+                              "another name")
+    try:
+        kind = kind_of(os.stat(path).st_mode)
+    except (OSError, ValueError):  # no file there yet (or no name the system takes): written
+        return
+    if kind is not None:
+        raise FileAccessError(f"cannot write {path}: it is {kind}, not a regular file")
 
 
 def _interruption(signum: int) -> BaseException:

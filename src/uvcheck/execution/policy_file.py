@@ -139,6 +139,7 @@ class PolicyFile:
         if self.meta.get("model") not in (None, mission.name):
             raise PolicyFileError(f"{self.path}: the policy is for model "
                                   f"{self.meta['model']!r}, not {mission.name!r}")
+        self._check_time_step(mission)
         compiled = build(mission, self.horizon_steps, self.variant.normalised()[0], max_memory,
                          layout)
         expected = _columns(compiled.space)
@@ -149,8 +150,9 @@ class PolicyFile:
             raise PolicyFileError(f"{self.path}: the policy file has no rows")
         self._check_rows()
         tau, configs = self._states(compiled)
-        return Policy(compiled, pol.from_entries(compiled.mdp, tau, configs,
-                                                 self._choices(compiled, configs),
+        choices = self._choices(compiled, configs)
+        self._check_one_action_per_state(tau, configs, choices)
+        return Policy(compiled, pol.from_entries(compiled.mdp, tau, configs, choices,
                                                  difficulty_neighbours(compiled)),
                       self._value())
 
@@ -180,6 +182,34 @@ class PolicyFile:
                  for rows in groups]
         assert isinstance(bound[0], Policy) and isinstance(bound[1], Policy)
         return MixedPolicy(bound[0], bound[1], first, self._value())
+
+    def _check_time_step(self, mission: m.Mission) -> None:
+        """A policy's rows count τ in its model's time steps: on a model of another time
+        step each row would stand for another time. A file without the field (hand-written)
+        is taken as it is."""
+        if "time_step_seconds" not in self.meta:
+            return
+        recorded = self.meta["time_step_seconds"]
+        try:
+            seconds = float(recorded) if not isinstance(recorded, bool) else math.nan
+        except (TypeError, ValueError):
+            seconds = math.nan
+        if not math.isclose(seconds, mission.time_step, rel_tol=1e-9):
+            shown = f"{seconds:g}" if math.isfinite(seconds) else f"{recorded!r:.40}"
+            raise PolicyFileError(f"{self.path}: the policy is for a time step of {shown} s, "
+                                  f"the model's is {mission.time_step:g} s")
+
+    def _check_one_action_per_state(self, tau: np.ndarray, configs: np.ndarray,
+                                    choices: np.ndarray) -> None:
+        """Two rows for one state must not disagree: neither could be said to win."""
+        order = np.lexsort((configs, tau))
+        same = (tau[order][1:] == tau[order][:-1]) & (configs[order][1:] == configs[order][:-1])
+        clash = same & (choices[order][1:] != choices[order][:-1])
+        if clash.any():
+            at = int(np.flatnonzero(clash)[0])
+            first, second = sorted((int(order[at]) + 1, int(order[at + 1]) + 1))
+            raise PolicyFileError(f"{self.path}: rows {first} and {second} give one state "
+                                  "two different actions")
 
     def _check_rows(self) -> None:
         """Every row a list of one name (or nothing) or whole number per column."""

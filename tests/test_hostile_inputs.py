@@ -1,0 +1,211 @@
+"""Hostile inputs that used to give a wrong answer with exit code 0, lose an input, or
+hang: each is now one line on stderr with exit code 2 (or, where the input is fine, the
+right number)."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from uvcheck.cli import main
+
+REPO = Path(__file__).resolve().parent.parent
+MODELS = REPO / "models"
+SCRIPT = Path(sys.executable).with_name("uvcheck")
+
+ONE_SHELF = """model "m" { time_step = 5 s; horizon = 30 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
+}
+map {
+  node base; node shelf;
+  start base;
+  task shelf uv difficulty {easy: 0.5, hard: 0.5};
+  edge base -- shelf : TRAVEL;
+}
+property "r" = Rmax=? [ F "end" ];
+"""
+
+
+def run(*args: str | Path):
+    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
+
+
+def one_line_error(result, text: str) -> None:
+    assert result.exit_code == 2, (result.exit_code, result.stdout, result.stderr)
+    assert result.stdout == ""
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1 and text in lines[0], result.stderr
+
+
+# ---- durations below a step ----------------------------------------------------------------
+def test_a_travel_time_within_rounding_noise_of_zero_steps_is_refused_at_its_place(tmp_path):
+    # 1e-12 s used to be 0 steps: max_reward 0, and t'=t+0 in the PRISM export.
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "1e-12 s"))
+    result = run(path, "--horizon", "1min", "--export-prism", tmp_path / "m.prism")
+    one_line_error(result, f"{path}:11:24: duration 1e-12 s rounds to 0 time steps of 5 s: "
+                           "every action takes at least one step")
+    assert not (tmp_path / "m.prism").exists()
+
+
+def test_a_travel_time_below_one_step_rounds_up_to_one_step(tmp_path):
+    # ceil(1 s / 5 s) = 1 step: travel 5 s each way, serve (10 s easy; 20 or 30 s hard):
+    # within 60 s the shelf is always served and the robot back, so the value is 10.
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "1 s"))
+    result = run(path, "--horizon", "1min", "--json")
+    assert result.exit_code == 0, result.stderr
+    assert json.loads(result.stdout)["values"]["r"] == 10
+
+
+def test_no_exported_step_adds_zero(tmp_path):
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "1 s"))
+    assert run(path, "--horizon", "1min", "--export-prism", tmp_path / "m.prism").exit_code == 0
+    assert "t+0)" not in (tmp_path / "m.prism").read_text()
+
+
+# ---- outputs that would replace an input, or a device ----------------------------------------
+def _model(tmp_path: Path) -> Path:
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "10 s"))
+    return path
+
+
+def test_an_export_named_like_the_model_is_refused_and_the_model_kept(tmp_path):
+    path = _model(tmp_path)
+    before = path.read_bytes()
+    result = run(path, "--horizon", "1min", "--export-prism", path)
+    one_line_error(result, f"cannot write {path}: it is the input {path}; give the output "
+                           "another name")
+    assert path.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.uvm"]
+
+
+@pytest.mark.parametrize("how", ["symlink", "hardlink", "dotted"])
+def test_an_output_that_is_the_model_by_another_name_is_refused(tmp_path, how):
+    path = _model(tmp_path)
+    before = path.read_bytes()
+    other = tmp_path / "other.uvm"
+    if how == "symlink":
+        other.symlink_to(path)
+    elif how == "hardlink":
+        os.link(path, other)
+    else:
+        other = tmp_path / "." / "sub" / ".." / "m.uvm"
+        (tmp_path / "sub").mkdir()
+    result = run(path, "--horizon", "1min", "--export-prism", other)
+    one_line_error(result, "it is the input")
+    assert path.read_bytes() == before
+
+
+def test_an_output_named_like_an_include_is_refused(tmp_path):
+    (tmp_path / "lib.uvm").write_text("const X = 1;\n")
+    path = tmp_path / "m.uvm"
+    path.write_text('include "lib.uvm";\n' + ONE_SHELF.replace("TRAVEL", "10 s"))
+    result = run(path, "--horizon", "1min", "--export-prism", tmp_path / "lib.uvm")
+    one_line_error(result, f"it is the input {tmp_path / 'lib.uvm'}")
+    assert (tmp_path / "lib.uvm").read_text() == "const X = 1;\n"
+
+
+def test_a_policy_output_named_like_the_policy_read_is_refused(tmp_path):
+    path = _model(tmp_path)
+    policy = tmp_path / "p.csv"
+    assert run("policy", path, "--horizon", "1min", "--out", policy).exit_code == 0
+    before = policy.read_bytes()
+    result = run("simulate", path, "--horizon", "1min", "--policy", policy, "-n", "5",
+                 "--policy-out", policy)
+    one_line_error(result, f"cannot write {policy}: it is the input {policy}")
+    assert policy.read_bytes() == before
+
+
+def test_the_same_process_may_write_what_an_earlier_command_read(tmp_path):
+    # The inputs are those of the command running: a later command may replace them.
+    path = _model(tmp_path)
+    assert run(path, "--horizon", "1min", "-q").exit_code == 0
+    out = tmp_path / "m.prism"
+    assert run(path, "--horizon", "1min", "--export-prism", out).exit_code == 0
+    copy = tmp_path / "copy.uvm"
+    copy.write_text(path.read_text())
+    assert run(copy, "--horizon", "1min", "--export-prism", out).exit_code == 0
+
+
+def test_an_output_that_is_a_device_is_refused_not_replaced(tmp_path):
+    path = _model(tmp_path)
+    device = tmp_path / "null"
+    device.symlink_to("/dev/null")
+    result = run(path, "--horizon", "1min", "--export-prism", device)
+    one_line_error(result, f"cannot write {device}: it is a character device, not a regular "
+                           "file")
+    assert device.is_symlink() and Path(os.readlink(device)) == Path("/dev/null")
+
+
+def test_an_output_that_is_a_fifo_is_refused(tmp_path):
+    path = _model(tmp_path)
+    fifo = tmp_path / "out.prism"
+    os.mkfifo(fifo)
+    result = run(path, "--horizon", "1min", "--export-prism", fifo)
+    one_line_error(result, "it is a named pipe (FIFO), not a regular file")
+
+
+# ---- policy files ----------------------------------------------------------------------------
+@pytest.fixture
+def tiny_policy(tmp_path):
+    """(model, policy file) of uv_tiny8 at one minute, beside its include."""
+    model = tmp_path / "uv_tiny8.uvm"
+    model.write_text((MODELS / "uv_tiny8.uvm").read_text())
+    for include in ("uv_tiny_service.uvm",):
+        (tmp_path / include).write_text((MODELS / include).read_text())
+    policy = tmp_path / "p.csv"
+    assert run("policy", model, "--horizon", "1min", "--out", policy).exit_code == 0
+    return model, policy
+
+
+def test_two_rows_for_one_state_with_different_actions_are_refused(tiny_policy, tmp_path):
+    model, policy = tiny_policy
+    lines = policy.read_text().splitlines()
+    header = next(i for i, line in enumerate(lines) if not line.startswith("#"))
+    at = next(i for i in range(header + 1, len(lines)) if lines[i].endswith("0->1"))
+    lines.insert(at + 1, lines[at].rsplit(",", 1)[0] + ",stop")  # stop: always available
+    policy.write_text("\n".join(lines) + "\n")
+    result = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5")
+    one_line_error(result, f"{policy}: rows {at - header} and {at - header + 1} give one "
+                           "state two different actions")
+
+
+def test_a_repeated_row_with_the_same_action_is_harmless(tiny_policy):
+    model, policy = tiny_policy
+    lines = policy.read_text().splitlines()
+    lines.append(lines[-1])
+    policy.write_text("\n".join(lines) + "\n")
+    result = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5")
+    assert result.exit_code == 0, result.stderr
+
+
+def test_a_policy_for_another_time_step_is_refused(tiny_policy, tmp_path):
+    model, policy = tiny_policy
+    slower = tmp_path / "slow.uvm"
+    slower.write_text(model.read_text().replace("time_step = 5 s", "time_step = 10 s"))
+    assert "time_step = 10 s" in slower.read_text()
+    result = run("simulate", slower, "--horizon", "2min", "--policy", policy, "-n", "5")
+    one_line_error(result, f"{policy}: the policy is for a time step of 5 s, the model's is "
+                           "10 s")
+
+
+# ---- standard output that cannot be written --------------------------------------------------
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+def test_a_full_standard_output_is_one_line_and_exit_code_2():
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([str(SCRIPT), str(MODELS / "uv_tiny.uvm"), "-T", "1min"],
+                              stdout=full, stderr=subprocess.PIPE, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.splitlines() == ["uvcheck: error: cannot write the standard output: "
+                                        "No space left on device"], proc.stderr
