@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import functools
 import gc
+from collections.abc import Mapping
 from pathlib import Path
 
 from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedInput, v_args
@@ -400,13 +401,18 @@ def parse_text(text: str, file: str = "<string>") -> ast.Program:
     return ast.Program(decls)
 
 
-def parse_file(path: str | Path) -> ast.Program:
+def parse_file(path: str | Path, shown_as: str | None = None,
+               replacing: Mapping[str, Path] | None = None) -> ast.Program:
     """Parse a `.uvm` file and the files it includes, in order.
 
-    Positions name each file as it was given (includes relative to their includer). A file
-    included several times is read and parsed once; its declarations come each time.
+    Positions name each file as it was given (includes relative to their includer; the
+    file itself as `shown_as`, default `path`). A file included several times is read and
+    parsed once; its declarations come each time. `replacing` maps the real path of a file
+    to the file read in its place: a generator checks the model it has staged beside its
+    target, whose includes are staged too, before any of them is published.
     """
-    return ast.Program(tuple(_Includes().declarations(Path(path), str(path), ())))
+    shown = str(path) if shown_as is None else shown_as
+    return ast.Program(tuple(_Includes(replacing).declarations(Path(path), shown, ())))
 
 
 class _Includes:
@@ -415,9 +421,10 @@ class _Includes:
     whole may be at most MODEL_LIMIT bytes of text, each file counted as often as it is
     included."""
 
-    def __init__(self) -> None:
+    def __init__(self, replacing: Mapping[str, Path] | None = None) -> None:
         # (real path, name shown) -> (declarations with includes expanded, bytes, depth)
         self.expanded: dict[tuple[str, str], tuple[tuple, int, int]] = {}
+        self.replacing = dict(replacing or {})
 
     def declarations(self, path: Path, shown_as: str, stack: tuple[str, ...]) -> tuple:
         return self._expand(path, shown_as, stack)[0]
@@ -458,7 +465,7 @@ class _Includes:
         if done is not None and len(stack) + done[2] <= _MAX_INCLUDE_DEPTH:
             return done  # deeper here than where it was expanded: expand it again, to fail
         try:
-            return self._expand(child, child_shown, stack)
+            return self._expand(self.replacing.get(child_real, child), child_shown, stack)
         except FileAccessError as err:
             raise ModelError(f"cannot include {target!r}: {err.message}", pos) from None
 

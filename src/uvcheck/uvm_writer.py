@@ -14,12 +14,20 @@ planner { model = I-ST-TSP; }
 """
 from __future__ import annotations
 
+import os
 from collections.abc import Iterable, Mapping, Sequence
 from decimal import Decimal
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-__all__ = ["comment", "count_distribution", "difficulty_decl", "distribution",
+from uvcheck.errors import DomainInputError, UvcheckError
+
+if TYPE_CHECKING:
+    from uvcheck.files import OutputSet
+
+__all__ = ["check_written", "comment", "count_distribution", "difficulty_decl", "distribution",
            "distribution_decl", "document", "duration", "duration_block", "edge_lines",
            "exact_decimals", "include_line", "literal", "map_block", "model_line", "number",
            "per_difficulty_lines", "planner_line", "rounded_probabilities", "service_block"]
@@ -251,3 +259,24 @@ def map_block(nodes: Iterable[tuple[str, tuple[float, float] | None]], start: st
 def document(*blocks: str) -> str:
     """A file from its blocks: one blank line between them, empty blocks left out."""
     return "\n\n".join(block for block in blocks if block) + "\n"
+
+
+# ---- the written model, through the compiler ---------------------------------------------
+def check_written(staged: OutputSet, out: str | Path, *, whole_model: bool = True) -> None:
+    """Read the model staged for `out` (its includes as staged beside it, or as on disk)
+    through the compiler, as `uvcheck` would: a generator never publishes a model the
+    checker refuses. A `whole_model` is parsed and checked; a map alone (included by a
+    model of its own) is parsed. The refusal is a DomainInputError naming what the checker
+    found, and nothing is written.
+    """
+    from uvcheck.compiler.checker import check_program
+    from uvcheck.compiler.parser import parse_file
+    replacing = staged.replacements()
+    staged_file = replacing[os.path.realpath(out)]
+    try:
+        program = parse_file(staged_file, str(out), replacing)
+        if whole_model:
+            check_program(program, str(out))
+    except UvcheckError as err:
+        raise DomainInputError(f"{out}: not written: uvcheck would refuse the model made from "
+                               f"these inputs ({err})") from None

@@ -15,6 +15,7 @@ from uvcheck.files import outputs, write_atomic, write_output, writing
 from uvcheck.maps.cli import check_duration, check_planner
 from uvcheck.maps.generate import generate_floor
 from uvcheck.maps.library import library_include
+from uvcheck.uvm_writer import check_written
 
 from .archetypes import assign_archetypes
 from .floors import SPEED, small_floor
@@ -64,8 +65,9 @@ def model_command(floor, rooms, seed, planner, horizon, include, out, plot_path)
     include = library_include(out, LIBRARY_FILE, include)
     text = cleaning_model(m, assignment, planner=planner, include=include,
                           horizon=horizon, comments=_comments(m, seed))
-    with writing(out), outputs():  # the model and its plot, or neither
+    with writing(out), outputs() as staged:  # the model and its plot, or neither
         write_atomic(out, text)
+        check_written(staged, out)
         if plot_path:
             from uvcheck.maps.plot import plot_map
 

@@ -15,6 +15,7 @@ import click
 from uvcheck.compiler.variants import Variant
 from uvcheck.errors import MapError
 from uvcheck.files import outputs, writing
+from uvcheck.uvm_writer import check_written
 
 from .actions import action_times
 from .connect import fully_connected
@@ -205,6 +206,7 @@ def _write(m: TopoMap, origin: str, *, out, speed, fully_connected_map: bool, do
     text = _model(m, origin, domain, include, seed, planner, time_step, horizon)
     with writing(out), outputs() as staged:  # the model and its plot, or neither
         model = staged.add(out, text)
+        check_written(staged, out, whole_model=domain in LIBRARIES)
         if plot_path:  # drawn from the new model, not yet in place
             _plot_file(model, plot_path, shown_as=out)
     click.echo(f"wrote {out}: {len(m.nodes)} nodes, {len(m.edges)} directed edges, "

@@ -222,10 +222,11 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
         "planning model), with a uv task at each sampled location."])])
     text = model_text(mission, Path(out).stem, header, library.declarations, locations)
     library = replace(library, model=text)
-    with writing(out), _plot_folder(plots_dir), outputs():  # all files, or none
+    with writing(out), _plot_folder(plots_dir), outputs() as staged:  # all files, or none
         if library_out is not None:
             write_atomic(library_out, library.text)
         write_atomic(out, text)
+        uvm.check_written(staged, out)
         if plots_dir is not None:
             write_plots(library, plots_dir)
     return library
