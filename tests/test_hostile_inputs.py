@@ -209,3 +209,95 @@ def test_a_full_standard_output_is_one_line_and_exit_code_2():
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.splitlines() == ["uvcheck: error: cannot write the standard output: "
                                         "No space left on device"], proc.stderr
+
+
+# ---- ROS bags --------------------------------------------------------------------------------
+POSE_TYPE = "geometry_msgs/msg/PoseWithCovarianceStamped"
+NODES = {"base": (0.0, 0.0), "shelf1": (3.0, 1.0)}
+
+
+def _write_bag(path: Path, positions) -> None:
+    """A ROS 2 bag of AMCL poses at `positions`, written with rosbags' own writer."""
+    import numpy as np
+    from rosbags.rosbag2 import Writer
+    from rosbags.typesys import Stores, get_typestore
+    store = get_typestore(Stores.ROS2_HUMBLE)
+    types = store.types
+    with Writer(path, version=9) as writer:
+        amcl = writer.add_connection("/amcl_pose", POSE_TYPE, typestore=store)
+        for i, (x, y) in enumerate(positions):
+            covariance = np.zeros(36)
+            covariance[[0, 7, 35]] = 0.01
+            header = types["std_msgs/msg/Header"](
+                stamp=types["builtin_interfaces/msg/Time"](sec=i + 1, nanosec=0), frame_id="map")
+            pose = types["geometry_msgs/msg/Pose"](
+                position=types["geometry_msgs/msg/Point"](x=x, y=y, z=0.0),
+                orientation=types["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0))
+            message = types[POSE_TYPE](header=header, pose=types[
+                "geometry_msgs/msg/PoseWithCovariance"](pose=pose, covariance=covariance))
+            writer.write(amcl, (i + 1) * 10**9, store.serialize_cdr(message, POSE_TYPE))
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf")])
+def test_a_bag_pose_that_is_not_finite_is_refused_not_put_at_the_first_node(tmp_path, bad):
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import DomainInputError
+    from uvcheck.uv import load_amcl_bag
+    _write_bag(tmp_path / "run", [(3.0, 1.0), (bad, 1.0)])
+    with pytest.raises(DomainInputError) as caught:
+        load_amcl_bag(tmp_path / "run", NODES)
+    assert str(caught.value) == ("run: message 2 on /amcl_pose has a position, covariance or "
+                                 "time that is not a finite number")
+
+
+def test_a_bag_whose_storage_is_a_fifo_is_refused_without_waiting(tmp_path):
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import FileAccessError
+    from uvcheck.uv import load_amcl_bag
+    _write_bag(tmp_path / "run", [(3.0, 1.0)])
+    storage = next(p for p in (tmp_path / "run").iterdir() if p.name != "metadata.yaml")
+    storage.unlink()
+    os.mkfifo(storage)
+    with pytest.raises(FileAccessError, match="is a named pipe"):
+        load_amcl_bag(tmp_path / "run", NODES)
+
+
+def test_a_bag_storage_named_as_metadata_says_is_checked_too(tmp_path):
+    # metadata.yaml may name a storage file of any name: a FIFO without .db3 or .mcap.
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import FileAccessError
+    from uvcheck.uv import load_amcl_bag
+    _write_bag(tmp_path / "run", [(3.0, 1.0)])
+    folder = tmp_path / "run"
+    storage = next(p for p in folder.iterdir() if p.name != "metadata.yaml")
+    metadata = folder / "metadata.yaml"
+    metadata.write_text(metadata.read_text().replace(storage.name, "storage"))
+    storage.unlink()
+    os.mkfifo(folder / "storage")
+    with pytest.raises(FileAccessError, match="storage: is a named pipe"):
+        load_amcl_bag(folder, NODES)
+
+
+@pytest.mark.parametrize("damage", ["truncated", "garbage"])
+def test_a_damaged_bag_is_one_line_not_an_internal_error(tmp_path, damage):
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import DomainInputError
+    from uvcheck.uv import load_amcl_bag
+    _write_bag(tmp_path / "run", [(3.0, 1.0)] * 50)
+    storage = next(p for p in (tmp_path / "run").iterdir() if p.name != "metadata.yaml")
+    data = storage.read_bytes()
+    storage.write_bytes(data[:len(data) // 3] if damage == "truncated"
+                        else bytes(range(256)) * 64)
+    with pytest.raises(DomainInputError, match=r"^run: not a readable ROS bag \(truncated or "
+                                               r"not a bag: .+\)$"):
+        load_amcl_bag(tmp_path / "run", NODES)
+
+
+def test_a_ros1_bag_of_garbage_is_one_line(tmp_path):
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import DomainInputError
+    from uvcheck.uv import load_amcl_bag
+    bag = tmp_path / "run.bag"
+    bag.write_bytes(b"#ROSBAG V2.0\n" + bytes(range(256)) * 8)
+    with pytest.raises(DomainInputError, match="not a readable ROS bag"):
+        load_amcl_bag(bag, NODES)

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from uvcheck.compiler.reading import BAG_LIMIT, SETTINGS_LIMIT, check_regular
-from uvcheck.errors import DomainInputError, UsageError
+from uvcheck.errors import DomainInputError, UsageError, UvcheckError
 
 from .difficulty import AmclSamples
 
@@ -106,7 +106,23 @@ def read_poses(path: str | Path, topic: str = "/amcl_pose") -> PoseLog:
     path = Path(path) if Path(path).suffix == ".bag" else _bag_folder(Path(path))
     _check_bag(path)
     any_reader = _any_reader()
-    positions, sigmas, times = [], [], []
+    try:
+        positions, covariances, times = _messages(any_reader, path, topic)
+    except UvcheckError:
+        raise
+    except Exception as err:  # noqa: BLE001 - the bag library's many ways to fail on bad bytes
+        reason = " ".join(str(err).split())[:200] or type(err).__name__
+        raise DomainInputError(f"{path.name}: not a readable ROS bag (truncated or not a bag: "
+                               f"{reason})") from None
+    if not times:
+        raise DomainInputError(f"{Path(path).name}: no messages on {topic}")
+    return _finite_poses(path.name, topic, np.array(positions, dtype=float),
+                         np.array(covariances, dtype=float), np.array(times, dtype=float))
+
+
+def _messages(any_reader, path: Path, topic: str) -> tuple[list, list, list]:
+    """(x, y), the covariance's x, y and yaw variances, and the time of each message."""
+    positions, covariances, times = [], [], []
     with any_reader([path]) as reader:
         connections = [c for c in reader.connections if c.topic == topic]
         if not connections:
@@ -117,12 +133,22 @@ def read_poses(path: str | Path, topic: str = "/amcl_pose") -> PoseLog:
             message = reader.deserialize(raw, connection.msgtype)
             pose = message.pose
             positions.append((pose.pose.position.x, pose.pose.position.y))
-            covariance = np.asarray(pose.covariance, dtype=float)
-            sigmas.append(np.sqrt(np.maximum(covariance[list(VARIANCE_INDEX)], 0.0)))
+            covariances.append(np.asarray(pose.covariance, dtype=float)[list(VARIANCE_INDEX)])
             times.append(_header_seconds(message, stamp))
-    if not sigmas:
-        raise DomainInputError(f"{Path(path).name}: no messages on {topic}")
-    return PoseLog(np.array(positions), np.array(sigmas), np.array(times))
+    return positions, covariances, times
+
+
+def _finite_poses(name: str, topic: str, positions: np.ndarray, variances: np.ndarray,
+                  times: np.ndarray) -> PoseLog:
+    """The log, if every position, variance and time is a finite number (a NaN position
+    would be nearest to no node, and argmin would put it at the first); negative variances
+    count as 0, as AMCL's rounding can give them."""
+    bad = np.flatnonzero(~(np.isfinite(positions).all(axis=1)
+                           & np.isfinite(variances).all(axis=1) & np.isfinite(times)))
+    if len(bad):
+        raise DomainInputError(f"{name}: message {bad[0] + 1} on {topic} has a position, "
+                               "covariance or time that is not a finite number")
+    return PoseLog(positions, np.sqrt(np.maximum(variances, 0.0)), times)
 
 
 def _check_bag(path: Path) -> None:
@@ -134,7 +160,8 @@ def _check_bag(path: Path) -> None:
         return
     check_regular(path / "metadata.yaml", expected="a ROS 2 bag's metadata",
                   limit=SETTINGS_LIMIT)
-    for storage in sorted(path.glob("*.db3")) + sorted(path.glob("*.mcap")):
+    # Every file of the folder, whatever its name: metadata.yaml may name any storage file.
+    for storage in sorted(p for p in path.iterdir() if p.name != "metadata.yaml"):
         check_regular(storage, expected="a ROS 2 bag's storage file", limit=BAG_LIMIT)
 
 
