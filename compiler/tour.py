@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import textwrap
 from dataclasses import dataclass
-from typing import cast
 
 import networkx as nx
 import numpy as np
@@ -207,26 +206,56 @@ def two_opt(cost: np.ndarray, order) -> list[int]:
     return [int(x) for x in p]
 
 
-def stop_costs(graph: nx.DiGraph, stops, weight: str = "weight") -> tuple[np.ndarray, dict]:
+def stop_costs(graph: nx.DiGraph, stops, weight: str = "weight") -> tuple[np.ndarray,
+                                                                          "StopPaths"]:
     """Shortest-path costs between `stops` (Dijkstra over `weight`; inf where there is no
     path) and the paths themselves, keyed by (i, j) positions in `stops`.
 
     >>> g = nx.DiGraph(); g.add_edge("a", "b", weight=2.0); g.add_edge("b", "c", weight=3.0)
-    >>> stop_costs(g, ["a", "c"])[0].tolist()
-    [[0.0, 5.0], [inf, 0.0]]
+    >>> cost, paths = stop_costs(g, ["a", "c"])
+    >>> cost.tolist(), paths[(0, 1)]
+    ([[0.0, 5.0], [inf, 0.0]], ['a', 'b', 'c'])
     """
+    nodes = list(graph.nodes)
+    index = {node: k for k, node in enumerate(nodes)}
     n = len(stops)
     cost = np.full((n, n), np.inf)
-    paths = {}
+    # Each source's shortest-path tree as the predecessor of every node (-1: none). The
+    # paths themselves, n^2 lists as long as the map, took 2.9 GB on a chain of 1000 nodes.
+    before = np.full((n, len(nodes)), -1, dtype=np.int64 if len(nodes) >= 2**31 else np.int32)
     for i, source in enumerate(stops):
-        # Without a target the result is (distances, paths); the stubs do not overload on it.
-        distance, path = cast(tuple[dict, dict],
-                              nx.single_source_dijkstra(graph, source, weight=weight))
+        # The first predecessor is the one networkx's own paths go through (a tie keeps the
+        # one found first), so the tour is the same as with single_source_dijkstra's paths.
+        pred, distance = nx.dijkstra_predecessor_and_distance(graph, source, weight=weight)
+        for node, preceding in pred.items():
+            if preceding:
+                before[i, index[node]] = index[preceding[0]]
         for j, target in enumerate(stops):
             if target in distance:
                 cost[i, j] = distance[target]
-                paths[(i, j)] = path[target]
-    return cost, paths
+    return cost, StopPaths(nodes, index, list(stops), before, cost)
+
+
+class StopPaths:
+    """The shortest path from stop i to stop j as a list of nodes, `paths[(i, j)]`, read
+    back from the predecessor trees of `stop_costs`."""
+
+    def __init__(self, nodes: list, index: dict, stops: list, before: np.ndarray,
+                 cost: np.ndarray):
+        self._nodes, self._index, self._stops = nodes, index, stops
+        self._before, self._cost = before, cost
+
+    def __getitem__(self, pair: tuple[int, int]) -> list:
+        i, j = pair
+        if not np.isfinite(self._cost[i, j]):
+            raise KeyError(pair)
+        source = self._index[self._stops[i]]
+        at = self._index[self._stops[j]]
+        path = [at]
+        while at != source:
+            at = int(self._before[i, at])
+            path.append(at)
+        return [self._nodes[k] for k in reversed(path)]
 
 
 # ---- the tour of a mission -----------------------------------------------------------------

@@ -301,3 +301,53 @@ def test_a_ros1_bag_of_garbage_is_one_line(tmp_path):
     bag.write_bytes(b"#ROSBAG V2.0\n" + bytes(range(256)) * 8)
     with pytest.raises(DomainInputError, match="not a readable ROS bag"):
         load_amcl_bag(bag, NODES)
+
+
+# ---- limits: the fixed tour's shortest paths -------------------------------------------------
+def test_the_tour_keeps_trees_not_every_pair_s_path_on_a_long_chain():
+    # A chain of 400 stops: every pair's path held as a list is 400^3 / 6 nodes (about
+    # 85 MB); the predecessor trees are 400 x 400 integers. The paths read back are
+    # networkx's own.
+    import tracemalloc
+
+    import networkx as nx
+
+    from uvcheck.compiler.tour import stop_costs
+    graph = nx.DiGraph()
+    for k in range(399):
+        graph.add_edge(k, k + 1, weight=10.0)
+        graph.add_edge(k + 1, k, weight=10.0)
+    stops = list(range(400))
+    tracemalloc.start()
+    try:
+        cost, paths = stop_costs(graph, stops)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 20e6, peak
+    assert cost[0, 399] == 3990.0 and cost[399, 0] == 3990.0
+    for i, j in [(0, 399), (399, 0), (17, 250), (5, 5)]:
+        assert paths[(i, j)] == nx.single_source_dijkstra(graph, i)[1][j]
+
+
+def test_tour_paths_break_ties_as_networkx_does():
+    import random
+
+    import networkx as nx
+
+    from uvcheck.compiler.tour import stop_costs
+    rng = random.Random(3)
+    for seed in range(10):
+        graph = nx.gnm_random_graph(30, 90, seed=seed, directed=True)
+        for a, b in graph.edges:
+            graph[a][b]["weight"] = rng.choice([1.0, 2.0])  # many equal paths
+        stops = list(range(0, 30, 4))
+        _, paths = stop_costs(graph, stops)
+        for i, source in enumerate(stops):
+            expected = nx.single_source_dijkstra(graph, source)[1]
+            for j, target in enumerate(stops):
+                if target in expected:
+                    assert paths[(i, j)] == expected[target]
+                else:
+                    with pytest.raises(KeyError):
+                        paths[(i, j)]

@@ -267,4 +267,6 @@ def estimate_bytes(mission: m.Mission, variant: Variant, horizon_steps: int) -> 
     stops = len(mission.tasks) + 1
     top = max(base.highest_level(mission), 1) + 1
     configs = stops * top * max(len(mission.difficulty_names), 1) * 2
-    return configs * 64 * 20 + configs * BYTES_PER_VALUE * (horizon_steps + 1) // 8
+    # planning the tour: a shortest-path tree per stop over every node, the stops' costs
+    tour = stops * (len(mission.nodes) * 4 + stops * 8)
+    return configs * 64 * 20 + configs * BYTES_PER_VALUE * (horizon_steps + 1) // 8 + tour
