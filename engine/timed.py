@@ -13,7 +13,7 @@ whose only entry is the end column (stop).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -132,7 +132,7 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     the blocks, which are taken off `blocks` as they are used (no entry-sized copies of
     them, no triplet form: the entries are the build's peak).
     """
-    blocks[:] = [b for b in blocks if len(b.configs) and b.n_outcomes]
+    blocks[:] = [_within(b, horizon_steps) for b in blocks if len(b.configs) and b.n_outcomes]
     sizes = np.array([len(b.configs) for b in blocks], np.int64)
     max_slot = max([int(np.max(b.slots)) for b in blocks], default=0) + 1
     max_delay = max([int(np.max(b.delays)) for b in blocks], default=0)
@@ -188,6 +188,17 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     return TimedMDP(horizon_steps, n_configs, n_chance, max_delay, choice_starts,
                     choice_actions, action_names, outcomes, chance, choice_rewards, initial,
                     factors)
+
+
+def _within(block: ChoiceBlock, horizon_steps: int) -> ChoiceBlock:
+    """The block with every delay past the horizon as H + 1: from any τ ≥ 0 such an
+    outcome lands past the horizon, where every layer has the same value, so its exact
+    delay needs no columns (one outcome of 10^6 s in a 12-step model made 200,000 layers
+    of columns and minutes of solving)."""
+    beyond = horizon_steps + 1
+    if int(np.max(block.delays)) <= beyond:
+        return block
+    return replace(block, delays=np.minimum(block.delays, beyond))
 
 
 def _first_entries(block_choice: np.ndarray, outcomes: np.ndarray, n_choices: int,

@@ -351,3 +351,27 @@ def test_tour_paths_break_ties_as_networkx_does():
                 else:
                     with pytest.raises(KeyError):
                         paths[(i, j)]
+
+
+# ---- limits: outcomes past the horizon -------------------------------------------------------
+def test_an_outcome_far_past_the_horizon_needs_no_columns(tmp_path):
+    # Travel 10 s (2 steps) or 10^6 s, each with 1/2: only the first reaches the shelf within
+    # 12 steps; serving it (at most 30 s) and coming back fit, so the value is 1/2 x 10.
+    from uvcheck.compiler.build import build
+    from uvcheck.compiler.checker import check_program
+    from uvcheck.compiler.parser import parse_file
+    from uvcheck.compiler.variants import Variant
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "{10 s: 0.5, 1000000 s: 0.5}"))
+    result = run(path, "--horizon", "1min", "--json")
+    assert result.exit_code == 0, result.stderr
+    assert json.loads(result.stdout)["values"]["r"] == 5
+    mission = check_program(parse_file(path), str(path))
+    compiled = build(mission, 12, Variant.parse("I-AD-FN"))
+    assert compiled.mdp.max_delay == 13  # H + 1, not 200,000
+    # The same as an outcome just past the horizon (65 s: 13 steps), counts included.
+    near = tmp_path / "near.uvm"
+    near.write_text(ONE_SHELF.replace("TRAVEL", "{10 s: 0.5, 65 s: 0.5}"))
+    far, close = (json.loads(run(p, "--horizon", "1min", "--json").stdout) for p in (path, near))
+    assert [far[k] for k in ("values", "states", "choices", "transitions")] == \
+        [close[k] for k in ("values", "states", "choices", "transitions")]
