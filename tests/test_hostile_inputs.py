@@ -375,3 +375,24 @@ def test_an_outcome_far_past_the_horizon_needs_no_columns(tmp_path):
     far, close = (json.loads(run(p, "--horizon", "1min", "--json").stdout) for p in (path, near))
     assert [far[k] for k in ("values", "states", "choices", "transitions")] == \
         [close[k] for k in ("values", "states", "choices", "transitions")]
+
+
+# ---- a --tasks pattern that backtracks -------------------------------------------------------
+def test_a_task_pattern_with_nested_repetition_is_refused_before_it_is_matched(tmp_path):
+    # '(a+)+$' against a 40-letter name that almost matches: 2^40 ways to try.
+    name = "a" * 40 + "b"
+    source = tmp_path / "site.yaml"
+    source.write_text(f"- meta: {{map: m, node: base, pointset: p}}\n  node:\n    name: base\n"
+                      f"    pose: {{position: {{x: 0, y: 0}}}}\n"
+                      f"    edges: [{{action: move_base, edge_id: e1, node: {name}}}]\n"
+                      f"- meta: {{map: m, node: {name}, pointset: p}}\n  node:\n    name: {name}\n"
+                      f"    pose: {{position: {{x: 1, y: 0}}}}\n"
+                      f"    edges: [{{action: move_base, edge_id: e2, node: base}}]\n")
+    out = tmp_path / "g.uvm"
+    result = run("maps", "import", source, "--tasks", "(a+)+$", "--start", "base", "--out", out)
+    one_line_error(result, "tasks: pattern '(a+)+$' repeats a part that itself repeats or has "
+                           "alternatives (such as '(a+)+'): matching it can take exponential "
+                           "time; write it without the nested repetition")
+    assert not out.exists()
+    result = run("maps", "import", source, "--tasks", "a+b", "--start", "base", "--out", out)
+    assert result.exit_code == 0, result.stderr

@@ -94,10 +94,65 @@ def select_tasks(names: list[str], spec: str | list[str] | None, start: str,
     for pattern in filter(None, patterns):
         try:
             rx = re.compile(pattern)
-        except re.error as e:
-            raise MapError(f"tasks: bad pattern {pattern!r}: {e}") from None
+        except (re.error, RecursionError, OverflowError) as e:
+            raise MapError(f"tasks: bad pattern {pattern!r:.80}: {e}") from None
+        if _backtracks(pattern):
+            raise MapError(f"tasks: pattern {pattern!r:.80} repeats a part that itself "
+                           "repeats or has alternatives (such as '(a+)+'): matching it can "
+                           "take exponential time; write it without the nested repetition")
         hits = {n for n in names if rx.fullmatch(n) or rx.fullmatch((written or {}).get(n, n))}
         if not hits:
             raise MapError(f"tasks: {pattern!r} matches no node")
         chosen |= hits
     return [n for n in names if n in chosen]
+
+
+def _backtracks(pattern: str) -> bool:
+    """Whether the pattern repeats (without bound, or 4 times or more) a part that can
+    itself match in several ways (a variable repetition or an alternation inside): the shape
+    whose backtracking takes exponential time on a name that almost matches ('(a+)+$' on
+    'aaaa...b', '(a?){30}a{30}'). Python's re has no time limit, so such a pattern is
+    refused before it is matched.
+
+    >>> _backtracks("WayPoint.*"), _backtracks("(WayPoint|Station)[0-9]+"), _backtracks("(a+)+")
+    (False, False, True)
+    >>> _backtracks("(x|xy)*z"), _backtracks("(ab){2}"), _backtracks("(a?){30}a{30}")
+    (True, False, True)
+    """
+    from re import _constants as c
+    from re import _parser as parser
+    repeats = (c.MAX_REPEAT, c.MIN_REPEAT, getattr(c, "POSSESSIVE_REPEAT", None))
+
+    def ambiguous(items) -> bool:
+        for op, arg in items:
+            if op in repeats and arg[0] != arg[1] or op is c.BRANCH:
+                return True
+            if _children(op, arg, c) and any(ambiguous(child) for child in _children(op, arg, c)):
+                return True
+        return False
+
+    def nested(items) -> bool:
+        for op, arg in items:
+            many = arg[1] is c.MAXREPEAT or arg[1] >= 4 if op in repeats else False
+            if many and ambiguous(arg[2]):
+                return True
+            if any(nested(child) for child in _children(op, arg, c)):
+                return True
+        return False
+
+    return nested(parser.parse(pattern))
+
+
+def _children(op, arg, c) -> list:
+    """The sub-patterns of one parsed item (a group, a repetition, an alternation)."""
+    if op in (c.MAX_REPEAT, c.MIN_REPEAT) or op == getattr(c, "POSSESSIVE_REPEAT", None):
+        return [arg[2]]
+    if op is c.SUBPATTERN:
+        return [arg[3]]
+    if op is c.BRANCH:
+        return list(arg[1])
+    if op in (c.ASSERT, c.ASSERT_NOT):
+        return [arg[1]]
+    if op is getattr(c, "ATOMIC_GROUP", None):
+        return [arg]
+    return []
