@@ -396,3 +396,30 @@ def test_a_task_pattern_with_nested_repetition_is_refused_before_it_is_matched(t
     assert not out.exists()
     result = run("maps", "import", source, "--tasks", "a+b", "--start", "base", "--out", out)
     assert result.exit_code == 0, result.stderr
+
+
+# ---- options out of range --------------------------------------------------------------------
+@pytest.mark.parametrize("command", [
+    ["maps", "generate", "--out", "@g.uvm"],
+    ["cleaning", "model", "--out", "@c.uvm"],
+    ["experiment", "table1", "--runs", "2", "--out-dir", "@."],
+    ["uv", "distance", "--robot", str(MODELS / "robot.toml")],
+])
+def test_a_negative_seed_is_a_usage_error_not_an_internal_one(tmp_path, command):
+    args = [str(tmp_path / a[1:]) if a.startswith("@") else a for a in command]
+    result = run(*args, "--seed", "-1")
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.splitlines()[-1] == ("Error: Invalid value for '--seed': -1 is not in "
+                                              "the range x>=0.")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--to", "inf"], "--to inf is not a finite number of metres"),
+    (["--step", "nan"], "--step nan is not a finite number of metres"),
+    (["--to", "1e6", "--step", "0.001"], "--to 1e+06 in steps of 0.001 m is 999,999,700 "
+     "distances, more than 100,000: take a larger --step or a shorter --to"),
+])
+def test_a_distance_sweep_that_cannot_end_is_refused(args, message):
+    result = run("uv", "distance", "--robot", MODELS / "robot.toml", *args)
+    one_line_error(result, "uvcheck: error: " + message)

@@ -569,7 +569,8 @@ def experiment():
 @experiment.command("table1")
 @click.option("--runs", "-n", type=int, default=1000, show_default=True,
               help="Executions per model, map and bound.")
-@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
+@click.option("--seed", type=click.IntRange(min=0), default=1, show_default=True,
+              help="Random seed.")
 @click.option("--out-dir", type=click.Path(file_okay=False, path_type=Path), default=Path("."),
               show_default=True, help="Where table1.csv and table1.png go.")
 @click.option("--partial", type=click.Path(dir_okay=False, path_type=Path), metavar="UVM",
@@ -628,7 +629,8 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
 @experiment.command("larger-maps")
 @click.option("--runs", "-n", type=int, default=1000, show_default=True,
               help="Executions per model, map and bound.")
-@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
+@click.option("--seed", type=click.IntRange(min=0), default=1, show_default=True,
+              help="Random seed.")
 @click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
               help="Comma-separated numbers of task locations.")
 @click.option("--maps", "kinds", default="library,strands", show_default=True,

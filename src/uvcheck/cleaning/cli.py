@@ -47,7 +47,7 @@ def figure_command(out):
               show_default=True, help="small: the hand-drawn four-room floor")
 @click.option("--rooms", type=click.IntRange(min=1), default=20, show_default=True,
               help="task rooms of a generated floor")
-@click.option("--seed", type=int, default=1, show_default=True,
+@click.option("--seed", type=click.IntRange(min=0), default=1, show_default=True,
               help="seed of the floor layout and of the archetype assignment")
 @click.option("--planner", default="I-ST-TSP", show_default=True, callback=check_planner)
 @click.option("--horizon", default=None, callback=check_duration,

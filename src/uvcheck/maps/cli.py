@@ -72,7 +72,7 @@ def _model_options(command):
                      help="library path written in the include line (default: found "
                           "next to the output or one folder up, else the library is "
                           "written whole)"),
-        click.option("--seed", default=1, show_default=True, type=int,
+        click.option("--seed", default=1, show_default=True, type=click.IntRange(min=0),
                      help="seed of the per-location difficulty distributions"),
         click.option("--planner", default="I-ST-TSP", show_default=True, callback=check_planner,
                      help="planning model, e.g. I-ST-TSP, S-ST-TSP, I-AD-FN"),

@@ -6,6 +6,8 @@ import math
 
 import click
 
+from uvcheck.errors import UsageError
+
 
 def parse_window(value: str | None) -> tuple[float | None, float | None]:
     """``--time-window START:END`` in seconds after the first pose; either side may be empty.
@@ -41,7 +43,8 @@ uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and 
               help="The complete .uvm model to write (the map with the generated UV tasks).")
 @click.option("--library-out", type=click.Path(dir_okay=False, writable=True),
               help="Also write the includable library (difficulty, service, distributions).")
-@click.option("--seed", default=1, show_default=True, type=int, help="Seed of every random choice.")
+@click.option("--seed", default=1, show_default=True, type=click.IntRange(min=0),
+              help="Seed of every random choice.")
 @click.option("--samples", default=2000, show_default=True, type=click.IntRange(min=1),
               help="Pose samples per difficulty level (Algorithm 1).")
 @click.option("--plots", "plots_dir", type=click.Path(file_okay=False),
@@ -106,7 +109,8 @@ def _report(library, out, library_out=None) -> None:
               help="AMCL samples (CSV): also run Algorithm 1 at the --at distances.")
 @click.option("--at", "at", default="", help="Comma-separated dwell distances (m) for "
               "Algorithm 1 (default: the best distance and the robot file's).")
-@click.option("--seed", default=1, show_default=True, type=int, help="Seed of every random choice.")
+@click.option("--seed", default=1, show_default=True, type=click.IntRange(min=0),
+              help="Seed of every random choice.")
 @click.option("--samples", default=2000, show_default=True, type=click.IntRange(min=1),
               help="Pose samples per difficulty level (Algorithm 1).")
 @click.option("--plot", type=click.Path(dir_okay=False), help="Also write the sweep as a PNG.")
@@ -121,6 +125,7 @@ def distance(robot, stop, step, every, amcl, at, seed, samples, plot):
     from .robot import load_setup
 
     setup = load_setup(robot)
+    _check_distances(setup.panel.x_m + step, stop, step, every)
     result = dwell.sweep(setup, setup.panel.x_m + step, stop, step)
     for line in [*dwell.format_sweep(result, every), *dwell.format_sensitivity(setup)]:
         click.echo(line)
@@ -136,3 +141,18 @@ def distance(robot, stop, step, every, amcl, at, seed, samples, plot):
         click.echo("")
         for line in dwell.format_spreads(rows):
             click.echo(line)
+
+
+MAX_DISTANCES = 100_000  # of a sweep: 1 mm steps over 100 m; each is a dose-rate evaluation
+
+
+def _check_distances(first: float, stop: float, step: float, every: float) -> None:
+    """The sweep's range as numbers it can walk (inf or nan ended as an internal error, a
+    million metres in millimetres asked for 15.6 GB)."""
+    for name, value in (("--to", stop), ("--step", step), ("--every", every)):
+        if not math.isfinite(value):
+            raise UsageError(f"{name} {value} is not a finite number of metres")
+    count = (stop - first) / step + 1
+    if count > MAX_DISTANCES:
+        raise UsageError(f"--to {stop:g} in steps of {step:g} m is {count:,.0f} distances, more "
+                         f"than {MAX_DISTANCES:,}: take a larger --step or a shorter --to")
