@@ -1,6 +1,7 @@
 """Small pieces of PRISM-language text shared by the free-navigation and the tour exports."""
 from __future__ import annotations
 
+import hashlib
 import re
 
 from uvcheck.engine.query import Comparison, QueryKind
@@ -19,6 +20,22 @@ def number(x: float) -> str:
 def property_name(name: str) -> str:
     """A name PRISM accepts inside quotes (ad hoc properties are named by their text)."""
     return re.sub(r"[^A-Za-z0-9_]+", "_", name).strip("_") or "property"
+
+
+def identifier(name: str) -> str:
+    """A label's or reward structure's name as PRISM reads it: an identifier. A name that is
+    one stays as it is; another ("all treated", "énergie", "1st") becomes its letters,
+    digits and underscores with 8 hex digits of its hash, so two names never meet.
+
+    >>> identifier("all_treated"), identifier("all treated"), identifier("1st")
+    ('all_treated', 'all_treated_de04f619', '_1st_efc920c5')
+    """
+    if re.fullmatch(r"[A-Za-z_][A-Za-z0-9_]*", name):
+        return name
+    base = re.sub(r"[^A-Za-z0-9_]+", "_", name).strip("_")
+    if not base or base[0].isdigit():
+        base = "_" + base
+    return f"{base}_{hashlib.sha1(name.encode('utf-8')).hexdigest()[:8]}"
 
 
 def property_line(prop: m.Property, formula, horizon_steps: int,
@@ -44,7 +61,7 @@ def objective_text(prop: m.Property, formula, horizon_steps: int,
                                     for o in prop.objectives) + ")"
     reward = ""
     if prop.kind is QueryKind.REWARD:
-        reward = f'{{"{cumulative_structure(prop, horizon_steps) or prop.reward}"}}'
+        reward = f'{{"{identifier(cumulative_structure(prop, horizon_steps) or prop.reward)}"}}'
     if prop.threshold is not None:
         bound = f"{prop.threshold.op.value}{number(prop.threshold.value)}"
     else:
@@ -131,7 +148,7 @@ class ExportBase:
         lines += [self.label_line(name, formula) for name, formula in mission.labels.items()]
         for structure in mission.reward_structures:
             items = self.reward_items(structure) or ["  true : 0;"]
-            lines += ["", f'rewards "{structure}"'] + items + ["endrewards"]
+            lines += ["", f'rewards "{identifier(structure)}"'] + items + ["endrewards"]
         lines += self._cumulative_structures(properties)
         undrawn = f"(d={self.n_difficulties})" if self.start_draws else None
         props = "\n".join(property_line(p, self.formula, self.horizon_steps, undrawn)
@@ -164,14 +181,15 @@ class ExportBase:
             assert prop.bound is not None and prop.reward is not None
             gate = f"<={min(prop.bound.upper, self.horizon_steps)} ?"
             items = [item.replace("<=H ?", gate) for item in self.reward_items(prop.reward)]
-            lines += ["", f'rewards "{name}"'] + (items or ["  true : 0;"]) + ["endrewards"]
+            lines += ["", f'rewards "{identifier(name)}"'] + (items or ["  true : 0;"]) + \
+                ["endrewards"]
         return lines
 
     def header_comments(self) -> list[str]:
         return []
 
     def label_line(self, name: str, formula: m.Formula) -> str:
-        return f'label "{name}" = {self.formula(formula)};'
+        return f'label "{identifier(name)}" = {self.formula(formula)};'
 
     def variables(self) -> list[str]:  # pragma: no cover - every export defines it
         raise NotImplementedError

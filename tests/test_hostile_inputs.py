@@ -423,3 +423,23 @@ def test_a_negative_seed_is_a_usage_error_not_an_internal_one(tmp_path, command)
 def test_a_distance_sweep_that_cannot_end_is_refused(args, message):
     result = run("uv", "distance", "--robot", MODELS / "robot.toml", *args)
     one_line_error(result, "uvcheck: error: " + message)
+
+
+# ---- names PRISM cannot read -----------------------------------------------------------------
+def test_labels_and_reward_names_that_are_not_identifiers_export_as_storm_reads_them(
+        tmp_path, storm_solve):
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "10 s").replace(
+        'property "r"', 'rewards "énergie used" { uv.L1 : 3; }\n'
+        'label "shelf done" = all levels >= 1;\nlabel "1st" = at shelf;\nproperty "r"')
+        + 'property "e" = R{"énergie used"}max=? [ F "end" ];\n'
+        + 'property "p" = Pmax=? [ F "shelf done" ];\n')
+    result = run(path, "--horizon", "1min", "--json", "--export-prism", tmp_path / "m.prism")
+    assert result.exit_code == 0, result.stderr
+    ours = json.loads(result.stdout)["values"]
+    model = (tmp_path / "m.prism").read_text()
+    assert 'rewards "nergie_used_' in model and 'label "shelf_done_' in model
+    assert 'label "_1st_' in model
+    storm, _ = storm_solve(model, (tmp_path / "m.props").read_text(), ["r", "e", "p"])
+    assert ours == {"r": 10.0, "e": 3.0, "p": 1.0}
+    assert storm == pytest.approx(ours, rel=1e-9)
