@@ -9,7 +9,7 @@ import numpy as np
 
 from uvcheck.engine.query import Query
 from uvcheck.engine.timed import TimedMDP
-from uvcheck.errors import UsageError
+from uvcheck.errors import BudgetError, UsageError
 from uvcheck.resources import default_budget
 
 from . import model as m
@@ -129,7 +129,10 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
         space = reachable_space(mission, variant, horizon_steps, budget,
                                 auto=layout == "auto")
         if space is None:  # auto: nearly everything is reachable, the dense layout is faster
-            guard(mission, variant, horizon_steps, budget)
+            try:
+                guard(mission, variant, horizon_steps, budget)
+            except BudgetError:  # unless it does not fit where the reachable one does
+                space = reachable_space(mission, variant, horizon_steps, budget, auto=False)
     if space is None:
         space = space_for(mission, variant)
     return CompiledModel(space, horizon_steps, space.build(horizon_steps), notes)

@@ -443,3 +443,19 @@ def test_labels_and_reward_names_that_are_not_identifiers_export_as_storm_reads_
     storm, _ = storm_solve(model, (tmp_path / "m.props").read_text(), ["r", "e", "p"])
     assert ours == {"r": 10.0, "e": 3.0, "p": 1.0}
     assert storm == pytest.approx(ours, rel=1e-9)
+
+
+# ---- the exploration's hint ------------------------------------------------------------------
+def test_the_horizon_the_exploration_names_fits_and_one_step_more_does_not():
+    # At 1 h the exploration stops at step 93; counted with the hour's layers, the hint
+    # named a horizon shorter than that, though a run of 109 steps has shorter layers.
+    import re
+    result = run(MODELS / "uv_tiny.uvm", "--horizon", "1h", "--max-memory", "100MB")
+    assert result.exit_code == 2
+    stop = int(re.search(r"by step (\d+)", result.stderr).group(1))
+    fits = int(re.search(r"a horizon of at most (\d+) steps", result.stderr).group(1))
+    assert fits > stop
+    assert run(MODELS / "uv_tiny.uvm", "--horizon", f"{fits * 5}s", "--max-memory", "100MB",
+               "-q").exit_code == 0
+    assert run(MODELS / "uv_tiny.uvm", "--horizon", f"{(fits + 1) * 5}s", "--max-memory",
+               "100MB", "-q").exit_code == 2

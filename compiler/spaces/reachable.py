@@ -366,15 +366,37 @@ def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
         need = reachable_bytes(explorer.n_configs, explorer.n_chance, horizon_steps, entries,
                                longest, explorer.codec.n_words, explorer.met_by_step())
         if need > budget:
-            raise BudgetError(_stop_message(variant, horizon_steps, tau, explorer, need,
-                                            budget, hint(fits) if hint else ""))
+            message = _stop_message(variant, horizon_steps, tau, explorer, need, budget)
+            if hint:
+                fits = max(fits, _longest_fitting(explorer, tau, horizon_steps, entries,
+                                                  longest, budget))
+            raise BudgetError(message + (hint(fits) if hint else ""))
         fits = tau
     return explorer.layout()
 
 
-def _stop_message(variant, horizon_steps, tau, explorer, need, budget, hint) -> str:
+def _longest_fitting(explorer: Explorer, tau: int, horizon_steps: int, entries: int,
+                     longest: int, budget: int) -> int:
+    """The longest horizon h < horizon_steps whose reachable configurations fit in `budget`
+    as a run of horizon h needs them (its policy and value layers are h steps long, not
+    `horizon_steps`), found by exploring on from step `tau` while they fit; -1 if not even
+    h = tau does. (Counted with the long horizon's layers, uv_tiny's hint named 43 steps
+    where 360 fit.)"""
+    fits = -1
+    for h in range(tau, horizon_steps):
+        if h > tau:
+            explorer.step(h)
+        need = reachable_bytes(explorer.n_configs, explorer.n_chance, h, entries, longest,
+                               explorer.codec.n_words, explorer.met_by_step())
+        if need > budget:
+            break
+        fits = h
+    return fits
+
+
+def _stop_message(variant, horizon_steps, tau, explorer, need, budget) -> str:
     from uvcheck.resources import budget_text, size_text
     return (f"{variant} at {horizon_steps} steps: the exploration met "
             f"{explorer.n_configs:,} reachable configurations by step {tau}, which need "
             f"{size_text(need)}, more than the memory budget of {budget_text(budget)}"
-            f" (--max-memory){hint}")
+            " (--max-memory)")
