@@ -29,6 +29,12 @@ SPEEDS = st.one_of(st.sampled_from([0.5, 1.0, 1e-6, 1e6, 3.0]), st.floats(0.01, 
 TIME_STEPS = st.sampled_from([None, "1s", "5s", "0.001s", "10min"])
 
 
+def _yaml_float(x: float) -> str:
+    """A float as YAML reads it back as one ('1e+308' is a string to YAML 1.1)."""
+    text = repr(x)
+    return text.replace("e", ".0e") if "e" in text and "." not in text else text
+
+
 def _legacy_map(xs: list[float], ys: list[float]) -> str:
     """A legacy STRANDS map: a chain of nodes n0 - n1 - ... (edges both ways)."""
     entries = []
@@ -37,7 +43,7 @@ def _legacy_map(xs: list[float], ys: list[float]) -> str:
                  for j in (i - 1, i + 1) if 0 <= j < len(xs)]
         entries.append(f"- meta: {{map: m, node: n{i}, pointset: p}}\n"
                        f"  node:\n    name: n{i}\n"
-                       f"    pose: {{position: {{x: {x!r}, y: {y!r}}}}}\n"
+                       f"    pose: {{position: {{x: {_yaml_float(x)}, y: {_yaml_float(y)}}}}}\n"
                        f"    edges: [{', '.join(edges)}]\n")
     return "".join(entries)
 

@@ -459,3 +459,17 @@ def test_the_horizon_the_exploration_names_fits_and_one_step_more_does_not():
                "-q").exit_code == 0
     assert run(MODELS / "uv_tiny.uvm", "--horizon", f"{(fits + 1) * 5}s", "--max-memory",
                "100MB", "-q").exit_code == 2
+
+
+def test_an_overflowing_travel_time_is_named_not_called_unreachable(tmp_path):
+    source = tmp_path / "site.yaml"
+    source.write_text("".join(
+        f"- meta: {{map: m, node: n{i}, pointset: p}}\n  node:\n    name: n{i}\n"
+        f"    pose: {{position: {{x: {x}, y: 0.0}}}}\n"
+        f"    edges: [{{action: move_base, edge_id: e{i}, node: n{1 - i}}}]\n"
+        for i, x in enumerate(["1.0e+308", "-1.0e+308"])))
+    out = tmp_path / "g.uvm"
+    result = run("maps", "import", source, "--tasks", "n1", "--out", out)
+    one_line_error(result, f"{source}: the travel time from n0 to n1 is inf s, not a finite "
+                           "number of seconds: the nodes are too far apart for the speed")
+    assert not out.exists()

@@ -6,6 +6,7 @@ Travel times are kept in seconds (floats); the ``.uvm`` language rounds them up 
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import networkx as nx
@@ -49,7 +50,12 @@ class TopoMap:
         self.nodes[name] = Node(name, float(x), float(y))
 
     def add_edge(self, a: str, b: str, seconds: float, both_ways: bool = False) -> None:
-        """Add ``a -> b`` (and ``b -> a``); a parallel edge keeps the faster time."""
+        """Add ``a -> b`` (and ``b -> a``); a parallel edge keeps the faster time. A time
+        that is not a finite number of seconds (coordinates far apart at a low speed
+        overflow) is an error, not an edge that leaves its target unreachable."""
+        if not math.isfinite(seconds) or seconds < 0:
+            raise MapError(f"the travel time from {a} to {b} is {seconds:g} s, not a finite "
+                           "number of seconds: the nodes are too far apart for the speed")
         for u, v in ((a, b), (b, a)) if both_ways else ((a, b),):
             old = self.edges.get((u, v))
             self.edges[(u, v)] = seconds if old is None else min(old, seconds)
