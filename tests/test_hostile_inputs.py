@@ -473,3 +473,64 @@ def test_an_overflowing_travel_time_is_named_not_called_unreachable(tmp_path):
     one_line_error(result, f"{source}: the travel time from n0 to n1 is inf s, not a finite "
                            "number of seconds: the nodes are too far apart for the speed")
     assert not out.exists()
+
+
+# ---- numbers no float holds, and numbers whose squares overflow -----------------------------
+def _tmap2(rotation: str, x: str = "3.0") -> str:
+    return ("meta: {last_updated: x}\nmetric_map: site\nname: site\npointset: site\n"
+            "transformation:\n  child: topo_map\n  parent: map\n"
+            f"  rotation: {rotation}\n  translation: {{x: 1.0, y: 0.0, z: 0.0}}\nnodes:\n"
+            + "".join(f"- meta: {{map: site, node: {n}, pointset: site}}\n  node:\n"
+                      f"    name: {n}\n    parent_frame: topo_map\n"
+                      f"    pose: {{position: {{x: {px}, y: 0.0, z: 0.0}}}}\n"
+                      f"    edges: [{{action: move_base, config: [], edge_id: {n}_{o}, "
+                      f"node: {o}}}]\n"
+                      for n, o, px in (("dock", "r1", "0.0"), ("r1", "dock", x))))
+
+
+def test_a_400_digit_coordinate_in_a_map_is_one_located_line(tmp_path):
+    source = tmp_path / "site.tmap2.yaml"
+    source.write_text(_tmap2("{w: 1.0, x: 0.0, y: 0.0, z: 0.0}", x="9" * 400))
+    result = run("maps", "import", source, "--out", tmp_path / "g.uvm")
+    one_line_error(result, f"{source}:")
+    assert "field 'x' is not a finite number" in result.stderr
+
+
+def test_a_zero_quaternion_is_taken_as_no_rotation_with_a_note(tmp_path):
+    source = tmp_path / "site.tmap2.yaml"
+    source.write_text(_tmap2("{w: 0.0, x: 0.0, y: 0.0, z: 0.0}"))
+    out = tmp_path / "g.uvm"
+    result = run("maps", "import", source, "--out", out)
+    assert result.exit_code == 0, result.stderr
+    assert "the map's transformation has the zero quaternion as its rotation" in result.stderr
+    assert "node r1 at (4, 0);" in out.read_text()  # moved by the translation alone
+
+
+def test_a_standard_deviation_whose_square_overflows_is_one_line(tmp_path):
+    (tmp_path / "map.uvm").write_text(
+        'model "m" { time_step = 5 s; }\nmap { node base at (0, 0); node shelf1 at (3, 1); '
+        "start base;\n  edge base -- shelf1 : 10 s; }\n")
+    (tmp_path / "a.csv").write_text("location,sigma_x,sigma_y,sigma_theta\nshelf1,0.03,0.02,0.01\n"
+                                    "shelf1,1e200,0.02,0.01\nshelf1,0.05,0.04,0.02\n")
+    result = run("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl", tmp_path / "a.csv",
+                 "--map", tmp_path / "map.uvm", "--out", tmp_path / "o.uvm", "--samples", "20")
+    one_line_error(result, "uvcheck: error: a standard deviation of 1e+200 is more than 1e+06: "
+                           "not a localisation (its square overflows the mixture fit)")
+
+
+def test_a_robot_value_whose_square_overflows_is_one_located_line(tmp_path):
+    robot = tmp_path / "robot.toml"
+    robot.write_text((MODELS / "robot.toml").read_text().replace("distance_m = 1.0 ",
+                                                                 "distance_m = 1e308 "))
+    result = run("uv", "distance", "--robot", robot)
+    one_line_error(result, f"{robot}:32:14: [dwell] distance_m = 1e+308 is more than 1e+06 in "
+                           "size: the irradiation model's squares and sums would overflow")
+
+
+def test_the_mixture_sizes_tried_are_bounded():
+    result = run("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl",
+                 MODELS / "amcl_samples.csv", "--map", MODELS / "uv_tiny.uvm", "--out",
+                 "never.uvm", "--max-components", "100000")
+    assert result.exit_code == 2
+    assert result.stderr.splitlines()[-1] == ("Error: Invalid value for '--max-components': "
+                                              "100000 is not in the range 1<=x<=20.")

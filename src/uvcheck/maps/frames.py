@@ -14,7 +14,20 @@ import numpy as np
 
 def _number(mapping, key: str, default: float) -> float:
     value = mapping.get(key, default) if isinstance(mapping, dict) else default
-    return float(value) if isinstance(value, (int, float)) and math.isfinite(value) else default
+    try:  # (a 400-digit integer is too large for a float: OverflowError)
+        number = float(value) if isinstance(value, (int, float)) else default
+    except OverflowError:
+        return default
+    return number if math.isfinite(number) else default
+
+
+def zero_rotation(transformation) -> bool:
+    """Whether the transformation's rotation is the zero quaternion, which is no rotation
+    at all (taken as the identity, with a note)."""
+    rotation = transformation.get("rotation") if isinstance(transformation, dict) else None
+    if not isinstance(rotation, dict):
+        return False
+    return all(_number(rotation, k, 0.0) == 0 for k in ("w", "x", "y", "z"))
 
 
 def yaw_and_offset(transformation) -> tuple[float, float, float, bool]:
@@ -24,6 +37,8 @@ def yaw_and_offset(transformation) -> tuple[float, float, float, bool]:
     translation = transformation.get("translation") or {}
     w, x, y, z = (_number(rotation, k, d) for k, d in (("w", 1.0), ("x", 0.0), ("y", 0.0),
                                                          ("z", 0.0)))
+    if w == x == y == z == 0:  # the zero quaternion: no rotation defined, taken as none
+        w = 1.0
     yaw = math.atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
     return (yaw, _number(translation, "x", 0.0), _number(translation, "y", 0.0),
             abs(x) < 1e-9 and abs(y) < 1e-9)

@@ -206,6 +206,9 @@ def _positions(raw: RawMap, nodes: list[RawNode], notes: list[str]) -> list[tupl
     xy = [(n.x, n.y) for n in nodes]
     t = raw.transformation
     frames_given = {n.frame for n in nodes if n.frame}
+    if frames.zero_rotation(t):
+        notes.append("the map's transformation has the zero quaternion as its rotation (w, x, "
+                     "y, z all 0), which is no rotation; taken as the identity rotation")
     if t is None or frames.is_identity(t):
         if len(frames_given) > 1:
             notes.append(f"nodes are given in frames {', '.join(sorted(frames_given))}; "
@@ -344,13 +347,19 @@ def _field(obj, key, kind, path, what):
 
 def _number(obj, key, path, what) -> float:
     value = _field(obj, key, (int, float), path, what)
-    if not math.isfinite(value):
+    if not _is_number(value):
         raise MapError(f"{what}: field '{key}' is not a finite number", place(path, obj))
     return float(value)
 
 
 def _is_number(value) -> bool:
-    return isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value)
+    """A finite int or float (a 400-digit integer is not: no float holds it)."""
+    if not isinstance(value, (int, float)) or isinstance(value, bool):
+        return False
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
 
 
 def _check_unique(nodes: list[RawNode], path) -> None:

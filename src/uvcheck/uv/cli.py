@@ -52,7 +52,8 @@ uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and 
 @click.option("--topic", default="/amcl_pose", show_default=True,
               help="Bag topic with geometry_msgs/PoseWithCovarianceStamped.")
 @click.option("--max-components", "k_max", default=6, show_default=True,
-              type=click.IntRange(min=1), help="Largest mixture size tried by BIC.")
+              type=click.IntRange(min=1, max=20),
+              help="Largest mixture size tried by BIC (each size is a fit).")
 @click.option("--max-node-distance", type=click.FloatRange(min=0),
               help="Bags and exports: drop samples farther than this (m) from every node.")
 @click.option("--time-window", "time_window", default=None, metavar="START:END",

@@ -61,6 +61,9 @@ class DifficultyModel:
         return rank[self.mixture.predict(np.asarray(sigmas, dtype=float))]
 
 
+MAX_SIGMA = 1e6  # m (or rad): far beyond any localisation; squares stay far from overflow
+
+
 def level_names(k: int) -> tuple[str, ...]:
     """Names of K ordered levels: ``low, medium, high`` for 3, ``d0, d1, ...`` beyond.
 
@@ -143,6 +146,10 @@ def fit_difficulty(sigmas, k_max: int = 6, seed: int = 0) -> DifficultyModel:
     k_max = min(k_max, len(sigmas))
     if k_max < 1:
         raise DomainInputError("need at least one sample and k_max >= 1")
+    if len(sigmas) and float(sigmas.max()) > MAX_SIGMA:  # every reader's samples pass here
+        raise DomainInputError(f"a standard deviation of {float(sigmas.max()):g} is more than "
+                               f"{MAX_SIGMA:g}: not a localisation (its square overflows the "
+                               "mixture fit)")
     try:
         fits = {k: fit_mixture(sigmas, k, seed) for k in range(1, k_max + 1)}
     except ValueError as error:  # e.g. samples too alike for a covariance matrix

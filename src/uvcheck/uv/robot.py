@@ -195,7 +195,13 @@ def _value(section: str, key: str, value, kind: str, fail):
         return value
     if not isinstance(value, int | float) or isinstance(value, bool) or not math.isfinite(value):
         fail(f"[{section}] {key} must be a finite number, not {value!r}", section, key)
+    if abs(value) > MAX_MAGNITUDE:  # metres, watts, degrees: all far below
+        fail(f"[{section}] {key} = {float(value):g} is more than {MAX_MAGNITUDE:g} in size: "
+             "the irradiation model's squares and sums would overflow", section, key)
     return float(value)
+
+
+MAX_MAGNITUDE = 1e6
 
 
 def validate(setup: UVSetup, source: str = "robot file", place: Place | None = None) -> None:
