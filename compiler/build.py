@@ -9,7 +9,7 @@ import numpy as np
 
 from uvcheck.engine.query import Query
 from uvcheck.engine.timed import TimedMDP
-from uvcheck.errors import UsageError
+from uvcheck.errors import BudgetError, UsageError
 from uvcheck.resources import default_budget
 
 from . import model as m
@@ -17,7 +17,7 @@ from .errors import ModelError
 from .guard import guard
 from .labels import objectives_of, property_uses_home, query_of
 from .spaces import LAYOUTS, ActionTable, ChoiceKind, StateSpace, family_of, space_for
-from .spaces.families import AUTO
+from .spaces.families import AUTO, REACHABLE
 from .variants import SUPPORTED, Variant
 
 if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
@@ -135,7 +135,11 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
     if explores:
         space = family.explored_space(mission, variant, horizon_steps, budget, layout)
         if space is None:  # auto: nearly everything is reachable, the dense layout is faster
-            guard(mission, variant, horizon_steps, budget)
+            try:
+                guard(mission, variant, horizon_steps, budget)
+            except BudgetError:  # unless it does not fit where the reachable one does
+                space = family.explored_space(mission, variant, horizon_steps, budget,
+                                              REACHABLE)
     if space is None:
         space = family.space(mission, variant)
     return CompiledModel(space, horizon_steps, space.build(horizon_steps), notes)

@@ -37,7 +37,7 @@ SOURCES = (sorted((REPO / "compiler").rglob("*.py")) + sorted((REPO / "engine").
            + sorted((REPO / "src" / "uvcheck" / "execution").glob("*.py"))
            + [REPO / "src" / "uvcheck" / f"{name}.py"
               for name in ("api", "answers", "outputs", "cli", "experiments", "files", "alpha",
-                           "resources", "explicit_export")])
+                           "resources", "explicit_export", "reading")])
 
 
 def _error_classes(root=UvcheckError) -> set[str]:
@@ -306,11 +306,11 @@ DOUBLING = 'label "b0" = at base;\n' + "".join(f'label "b{k}" = "b{k - 1}" | "b{
                                             for k in range(1, 15))
 
 CATALOGUE: list[Entry] = [
-    # ---- reading files (compiler/reading.py, compiler/parser.py) -----------------------
-    Entry("compiler/reading.py", "'no such file'", [
+    # ---- reading files (src/uvcheck/reading.py, compiler/parser.py) -----------------------
+    Entry("src/uvcheck/reading.py", "'no such file'", [
         Case(None, "{dir}/missing.uvm: no such file", model="missing.uvm")],
         doc="The model file does not exist."),
-    Entry("compiler/reading.py", "f'is {kind}, expected {expected}'", [
+    Entry("src/uvcheck/reading.py", "f'is {kind}, expected {expected}'", [
         Case(None, "{dir}/sub: is a directory, expected a .uvm file",
              files={"sub/x.uvm": "x"}, model="sub"),
         Case(None, "{dir}/m.uvm: is a named pipe (FIFO), expected a .uvm file",
@@ -319,7 +319,7 @@ CATALOGUE: list[Entry] = [
              prepare=_symlink("zero.uvm", "/dev/zero"), model="zero.uvm")],
         doc="A folder, a named pipe (which would wait for a writer) or a device (`/dev/zero` "
             "never ends) was given instead of a model file: only regular files are read."),
-    Entry("compiler/reading.py", "f'cannot read: {err.strerror}'", [
+    Entry("src/uvcheck/reading.py", "f'cannot read: {err.strerror}'", [
         Case(BASE, "{dir}/m.uvm: cannot read: Permission denied", args=("chmod000",)),
         Case(None, "{dir}/loop.uvm: cannot read: Too many levels of symbolic links",
              prepare=_symlink("loop.uvm", "loop.uvm"), model="loop.uvm")],
@@ -459,6 +459,16 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/checker.py", "'duration too long: more than 10^7 time steps'", [
         Case(edit(": 10 s;", ": 1e8 s;"), located("duration too long: more than 10^7 time "
                                                   "steps"), at="1e8")]),
+    Entry("compiler/checker.py", "f'duration {seconds:g} s rounds to 0 time steps of "
+                                 "{self.time_step:g} s: every action takes at least one "
+                                 "step'", [
+        Case(edit(": 10 s;", ": 1e-12 s;"), located("duration 1e-12 s rounds to 0 time steps "
+                                                    "of 5 s: every action takes at least one "
+                                                    "step"), at="1e-12")],
+        doc="A duration so short that it is 0 time steps up to rounding noise (below "
+            "10^-12 of a step): an action that takes no time would make the mission cyclic. "
+            "Any longer duration is rounded up to whole steps, so `1 s` with 5 s steps is "
+            "one step."),
     # ---- distributions -------------------------------------------------------------------
     Entry("compiler/checker.py", "f'unknown distribution {dist.name!r}'", [
         Case(edit("difficulty {easy: 0.5, hard: 0.5}", "difficulty shelf_d"),
@@ -776,8 +786,7 @@ CATALOGUE: list[Entry] = [
                     "SHIPPED uv_tiny_service.uvm"})],
         doc="The model would not fit in the memory budget (default 70% of the memory "
             "available): the estimate, and simpler planning models that fit."),
-    Entry("compiler/spaces/reachable.py", "_stop_message(variant, horizon_steps, tau, explorer, "
-                                          "need, budget, hint(fits) if hint else '')", [
+    Entry("compiler/spaces/reachable.py", "message + (hint(fits) if hint else '')", [
         Case(None, cli("I-AD-FN at 120 steps: the exploration met 65,069 reachable "
                        "configurations by step 110, which need about 0.10 GB, more than the "
                        "memory budget of 0.10 GB (--max-memory); a simpler model that fits: "
@@ -869,6 +878,25 @@ CATALOGUE: list[Entry] = [
              args=("--out", "@f.txt/sub/p.csv"), files={"f.txt": "not a folder\n"})],
         doc="`--export-prism` (or `--out`, `--policy-out`, `--histogram`) names a file that "
             "cannot be written (here its folder would be inside a file)."),
+    Entry("src/uvcheck/files.py", "f'cannot write {path}: it is the input {same}; give the "
+                                  "output another name'", [
+        Case(BASE, cli("cannot write {dir}/m.uvm: it is the input {dir}/m.uvm; give the "
+                       "output another name"),
+             args=("--horizon", "1min", "--export-prism", "@m.uvm")),
+        Case(BASE, cli("cannot write {dir}/p.csv: it is the input {dir}/p.csv; give the "
+                       "output another name"), command="simulate",
+             args=("--policy", "@p.csv", "--runs", "5", "--policy-out", "@p.csv"),
+             prepare=_policy())],
+        doc="An output names a file the command reads: the model, an include, a policy file, "
+            "a map, a log (also through a symlink, a hard link or another spelling of its "
+            "path). Nothing is written, and the input is kept."),
+    Entry("src/uvcheck/files.py", "f'cannot write {path}: it is {kind}, not a regular file'", [
+        Case(BASE, cli("cannot write {dir}/null: it is a character device, not a regular file"),
+             args=("--horizon", "1min", "--export-prism", "@null"),
+             prepare=_symlink("null", "/dev/null"))],
+        doc="An output names a device, a named pipe or a folder: outputs are written to a "
+            "temporary file and renamed over the target, which would replace the device "
+            "(`/dev/null` itself, run as root) by a regular file."),
     Entry("engine/exact.py", "f'exact mode: more than {max_pairs:,} (configuration, time) "
                              "pairs are reachable; it is for small models: use the float "
                              "engine (the default) or a shorter horizon'", [
@@ -1041,6 +1069,24 @@ CATALOGUE: list[Entry] = [
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0] + ",dance"]
                                         + rows[1:])))]),
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: rows {first} and {second} give one "
+                                     "state two different actions'", [
+        Case(BASE, cli("{dir}/p.csv: rows 1 and 2 give one state two different actions"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=_rows(lambda rows: rows[:1] + [rows[0].rsplit(",", 1)[0]
+                                                                 + ",stop"] + rows[1:])))],
+        doc="Two rows of a policy file for one (tau, state) name different actions: neither "
+            "can be taken as the policy's."),
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: the policy is for a time step of "
+                                     "{shown} s, the model's is {mission.time_step:g} s\"", [
+        Case(BASE, cli("{dir}/p.csv: the policy is for a time step of 10 s, the model's is "
+                       "5 s"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_policy(edit=lambda text: text.replace("# time_step_seconds: 5.0",
+                                                            "# time_step_seconds: 10.0")))],
+        doc="The policy file records the time step of the model it was made for "
+            "(`time_step_seconds`); its rows count time in those steps, so on a model of "
+            "another time step every row would stand for another time."),
     Entry(RUNTIME + "policy_file.py", "f'{self.path}: row {bad + 1}: action "
                                      "{self.rows[bad][at]!r} is not available in that "
                                      "state'", [
@@ -1098,8 +1144,9 @@ CATALOGUE: list[Entry] = [
         doc="Python API only: value iteration on an explicit MDP with cycles "
             "(`engine/iterative.py`) where a reward query's target is missed with positive "
             "probability (here: reward 1 forever)."),
-    # ---- reading files: limits (compiler/reading.py, compiler/parser.py) ------------------
-    Entry("compiler/reading.py", "f'is larger than {limit / MB:g} MB, the limit for {expected}'", [
+    # ---- reading files: limits (src/uvcheck/reading.py, compiler/parser.py) ------------------
+    Entry("src/uvcheck/reading.py",
+          "f'is larger than {limit / MB:g} MB, the limit for {expected}'", [
         Case(None, "{dir}/m.uvm: is larger than 10 MB, the limit for a .uvm file",
              prepare=_sparse("m.uvm", 10_000_001)),
         Case('include "big.uvm";\n' + BASE, located("cannot include 'big.uvm': is larger than "
@@ -1112,7 +1159,7 @@ CATALOGUE: list[Entry] = [
             "a sweep spec over 64 MB: larger than any uvcheck writes, and its parse alone "
             "would need gigabytes. Checked before reading, and while reading for a file "
             "that grows."),
-    Entry("compiler/reading.py", "f'not UTF-8 text (byte {err.start})'", [
+    Entry("src/uvcheck/reading.py", "f'not UTF-8 text (byte {err.start})'", [
         Case(None, "{dir}/spec.toml:2:15: not UTF-8 text (byte 25)", api=_api_sweep_latin1)],
         doc="A robot file, a sweep spec or a model that is not UTF-8 (for a model, the "
             "message above); located at the first byte that is not."),

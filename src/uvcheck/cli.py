@@ -1,8 +1,11 @@
 """The `uvcheck` command line: a thin layer over `uvcheck.api`."""
 from __future__ import annotations
 
+import errno
 import importlib
+import io
 import math
+import os
 import re
 import sys
 from pathlib import Path
@@ -82,13 +85,23 @@ class _MainGroup(click.Group):
             f"{flag} {value}"
 
     def _invoke(self, ctx):
+        from uvcheck.reading import noting_inputs
         try:
-            return super().invoke(ctx)
+            with noting_inputs():  # so that no output replaces an input of this command
+                done = super().invoke(ctx)
+            sys.stdout.flush()  # a full disk or a closed pipe fails here, not at exit
+            return done
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
             raise
         except Exception as err:
             if ctx.params.get("debug"):
                 raise
+            if isinstance(err, OSError) and err.filename is None and \
+                    err.errno in (errno.ENOSPC, errno.EPIPE, errno.EIO, errno.EFBIG):
+                _silence_stdout()
+                click.echo(f"uvcheck: error: cannot write the standard output: "
+                           f"{err.strerror}", err=True)
+                sys.exit(2)
             if isinstance(err, MemoryError):
                 from uvcheck.resources import out_of_memory
                 err = out_of_memory()
@@ -124,6 +137,18 @@ class _MainGroup(click.Group):
             except (ImportError, AttributeError):
                 return None
         return super().get_command(ctx, name)
+
+
+def _silence_stdout() -> None:
+    """After a write to the standard output failed without a file name (/dev/full, a
+    closed pipe; every file uvcheck writes is named), point it at /dev/null, so that the
+    interpreter's own flush at exit does not fail a second time with a traceback."""
+    try:
+        null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, sys.stdout.fileno())
+        os.close(null)
+    except (OSError, ValueError, AttributeError, io.UnsupportedOperation):
+        pass
 
 
 def _return_freed_memory_to_the_os() -> None:
@@ -651,7 +676,7 @@ def experiment():
 
 @experiment.command("table1")
 @RUNS(help="Executions per model, map and bound.")
-@SEED()
+@SEED(type=click.IntRange(min=0))
 @OUT_DIR(help="Where table1.csv and table1.png go.")
 @click.option("--partial", type=click.Path(dir_okay=False, path_type=Path), metavar="UVM",
               help="The partially connected map (default: models/uv_tiny.uvm).")
@@ -707,7 +732,7 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
 
 @experiment.command("larger-maps")
 @RUNS(help="Executions per model, map and bound.")
-@SEED()
+@SEED(type=click.IntRange(min=0))
 @click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
               help="Comma-separated numbers of task locations.")
 @click.option("--maps", "kinds", default="library,strands", show_default=True,

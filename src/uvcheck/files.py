@@ -23,6 +23,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from uvcheck.errors import FileAccessError
+from uvcheck.reading import input_at, kind_of
 
 __all__ = ["OutputSet", "outputs", "write_atomic", "writing"]
 
@@ -132,6 +133,7 @@ class OutputSet:
         `data` may be an iterable of pieces, written one by one (a large export is made
         block by block, never whole in memory)."""
         path = Path(path)
+        _check_target(path)
         # Held while the file is made and noted: an interrupt between the two would leave
         # behind a file that `discard` does not know of.
         with _interrupts_held() as interrupted:
@@ -160,6 +162,11 @@ class OutputSet:
             _unlink(self._staged[path])
         self._staged[path] = tmp
         return tmp
+
+    def replacements(self) -> dict[str, Path]:
+        """The real path of each target -> the temporary file staged for it: what a reader
+        of the outputs reads in their place before they are published."""
+        return {os.path.realpath(target): tmp for target, tmp in self._staged.items()}
 
     def discard(self) -> None:
         """Remove every temporary file; the targets stay as they are."""
@@ -209,6 +216,22 @@ class OutputSet:
         self._made.clear()
         if interrupted:  # while the old copies were removed: the outputs are all new
             raise _interruption(interrupted[0])
+
+
+def _check_target(path: Path) -> None:
+    """Refuse an output that would replace one of the command's inputs (the model it read,
+    an include, a policy file, a map, a log), or that is not a regular file: renaming over
+    a device such as /dev/null would replace the device with a file."""
+    same = input_at(path)
+    if same is not None:
+        raise FileAccessError(f"cannot write {path}: it is the input {same}; give the output "
+                              "another name")
+    try:
+        kind = kind_of(os.stat(path).st_mode)
+    except (OSError, ValueError):  # no file there yet (or no name the system takes): written
+        return
+    if kind is not None:
+        raise FileAccessError(f"cannot write {path}: it is {kind}, not a regular file")
 
 
 def _interruption(signum: int) -> BaseException:

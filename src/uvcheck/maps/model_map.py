@@ -15,8 +15,8 @@ from pathlib import Path
 from uvcheck.compiler import ast
 from uvcheck.compiler.checker import UNIT_SECONDS
 from uvcheck.compiler.parser import parse_file, parse_text, read_source
-from uvcheck.compiler.reading import MODEL_LIMIT, read_text
 from uvcheck.errors import Location, MapError, ModelError
+from uvcheck.reading import MODEL_LIMIT, read_text
 
 from .model import TopoMap
 

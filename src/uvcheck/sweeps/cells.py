@@ -14,8 +14,8 @@ from dataclasses import asdict, dataclass, replace
 from pathlib import Path
 
 from uvcheck import __version__
-from uvcheck.compiler.reading import MODEL_LIMIT, read_bytes
 from uvcheck.errors import UvcheckError
+from uvcheck.reading import MODEL_LIMIT, read_bytes
 
 from .spec import BASELINE, SpecError, SweepSpec
 

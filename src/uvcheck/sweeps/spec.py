@@ -24,8 +24,8 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import NoReturn
 
-from uvcheck.compiler.reading import SETTINGS_LIMIT, read_toml
 from uvcheck.errors import FileAccessError, Location, UsageError, UvcheckError
+from uvcheck.reading import SETTINGS_LIMIT, read_toml
 from uvcheck.shipped import models_folder
 
 BASELINE = "baseline"

@@ -35,9 +35,9 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from uvcheck.compiler.reading import MB, check_regular
 from uvcheck.errors import FileAccessError, Location
 from uvcheck.files import write_atomic
+from uvcheck.reading import MB, check_regular
 
 ROWS_FILE = "results.jsonl"
 TABLE_FILE = "results.csv"

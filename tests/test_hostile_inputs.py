@@ -1,0 +1,536 @@
+"""Hostile inputs that used to give a wrong answer with exit code 0, lose an input, or
+hang: each is now one line on stderr with exit code 2 (or, where the input is fine, the
+right number)."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from click.testing import CliRunner
+
+from uvcheck.cli import main
+
+REPO = Path(__file__).resolve().parent.parent
+MODELS = REPO / "models"
+SCRIPT = Path(sys.executable).with_name("uvcheck")
+
+ONE_SHELF = """model "m" { time_step = 5 s; horizon = 30 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
+}
+map {
+  node base; node shelf;
+  start base;
+  task shelf uv difficulty {easy: 0.5, hard: 0.5};
+  edge base -- shelf : TRAVEL;
+}
+property "r" = Rmax=? [ F "end" ];
+"""
+
+
+def run(*args: str | Path):
+    return CliRunner().invoke(main, [str(a) for a in args], catch_exceptions=False)
+
+
+def one_line_error(result, text: str) -> None:
+    assert result.exit_code == 2, (result.exit_code, result.stdout, result.stderr)
+    assert result.stdout == ""
+    lines = result.stderr.splitlines()
+    assert len(lines) == 1 and text in lines[0], result.stderr
+
+
+# ---- durations below a step ----------------------------------------------------------------
+def test_a_travel_time_within_rounding_noise_of_zero_steps_is_refused_at_its_place(tmp_path):
+    # 1e-12 s used to be 0 steps: max_reward 0, and t'=t+0 in the PRISM export.
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "1e-12 s"))
+    result = run(path, "--horizon", "1min", "--export-prism", tmp_path / "m.prism")
+    one_line_error(result, f"{path}:11:24: duration 1e-12 s rounds to 0 time steps of 5 s: "
+                           "every action takes at least one step")
+    assert not (tmp_path / "m.prism").exists()
+
+
+def test_a_travel_time_below_one_step_rounds_up_to_one_step(tmp_path):
+    # ceil(1 s / 5 s) = 1 step: travel 5 s each way, serve (10 s easy; 20 or 30 s hard):
+    # within 60 s the shelf is always served and the robot back, so the value is 10.
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "1 s"))
+    result = run(path, "--horizon", "1min", "--json")
+    assert result.exit_code == 0, result.stderr
+    assert json.loads(result.stdout)["values"]["r"] == 10
+
+
+def test_no_exported_step_adds_zero(tmp_path):
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "1 s"))
+    assert run(path, "--horizon", "1min", "--export-prism", tmp_path / "m.prism").exit_code == 0
+    assert "t+0)" not in (tmp_path / "m.prism").read_text()
+
+
+# ---- outputs that would replace an input, or a device ----------------------------------------
+def _model(tmp_path: Path) -> Path:
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "10 s"))
+    return path
+
+
+def test_an_export_named_like_the_model_is_refused_and_the_model_kept(tmp_path):
+    path = _model(tmp_path)
+    before = path.read_bytes()
+    result = run(path, "--horizon", "1min", "--export-prism", path)
+    one_line_error(result, f"cannot write {path}: it is the input {path}; give the output "
+                           "another name")
+    assert path.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.uvm"]
+
+
+@pytest.mark.parametrize("how", ["symlink", "hardlink", "dotted"])
+def test_an_output_that_is_the_model_by_another_name_is_refused(tmp_path, how):
+    path = _model(tmp_path)
+    before = path.read_bytes()
+    other = tmp_path / "other.uvm"
+    if how == "symlink":
+        other.symlink_to(path)
+    elif how == "hardlink":
+        os.link(path, other)
+    else:
+        other = tmp_path / "." / "sub" / ".." / "m.uvm"
+        (tmp_path / "sub").mkdir()
+    result = run(path, "--horizon", "1min", "--export-prism", other)
+    one_line_error(result, "it is the input")
+    assert path.read_bytes() == before
+
+
+def test_an_output_named_like_an_include_is_refused(tmp_path):
+    (tmp_path / "lib.uvm").write_text("const X = 1;\n")
+    path = tmp_path / "m.uvm"
+    path.write_text('include "lib.uvm";\n' + ONE_SHELF.replace("TRAVEL", "10 s"))
+    result = run(path, "--horizon", "1min", "--export-prism", tmp_path / "lib.uvm")
+    one_line_error(result, f"it is the input {tmp_path / 'lib.uvm'}")
+    assert (tmp_path / "lib.uvm").read_text() == "const X = 1;\n"
+
+
+def test_a_policy_output_named_like_the_policy_read_is_refused(tmp_path):
+    path = _model(tmp_path)
+    policy = tmp_path / "p.csv"
+    assert run("policy", path, "--horizon", "1min", "--out", policy).exit_code == 0
+    before = policy.read_bytes()
+    result = run("simulate", path, "--horizon", "1min", "--policy", policy, "-n", "5",
+                 "--policy-out", policy)
+    one_line_error(result, f"cannot write {policy}: it is the input {policy}")
+    assert policy.read_bytes() == before
+
+
+def test_the_same_process_may_write_what_an_earlier_command_read(tmp_path):
+    # The inputs are those of the command running: a later command may replace them.
+    path = _model(tmp_path)
+    assert run(path, "--horizon", "1min", "-q").exit_code == 0
+    out = tmp_path / "m.prism"
+    assert run(path, "--horizon", "1min", "--export-prism", out).exit_code == 0
+    copy = tmp_path / "copy.uvm"
+    copy.write_text(path.read_text())
+    assert run(copy, "--horizon", "1min", "--export-prism", out).exit_code == 0
+
+
+def test_an_output_that_is_a_device_is_refused_not_replaced(tmp_path):
+    path = _model(tmp_path)
+    device = tmp_path / "null"
+    device.symlink_to("/dev/null")
+    result = run(path, "--horizon", "1min", "--export-prism", device)
+    one_line_error(result, f"cannot write {device}: it is a character device, not a regular "
+                           "file")
+    assert device.is_symlink() and Path(os.readlink(device)) == Path("/dev/null")
+
+
+def test_an_output_that_is_a_fifo_is_refused(tmp_path):
+    path = _model(tmp_path)
+    fifo = tmp_path / "out.prism"
+    os.mkfifo(fifo)
+    result = run(path, "--horizon", "1min", "--export-prism", fifo)
+    one_line_error(result, "it is a named pipe (FIFO), not a regular file")
+
+
+# ---- policy files ----------------------------------------------------------------------------
+@pytest.fixture
+def tiny_policy(tmp_path):
+    """(model, policy file) of uv_tiny8 at one minute, beside its include."""
+    model = tmp_path / "uv_tiny8.uvm"
+    model.write_text((MODELS / "uv_tiny8.uvm").read_text())
+    for include in ("uv_tiny_service.uvm",):
+        (tmp_path / include).write_text((MODELS / include).read_text())
+    policy = tmp_path / "p.csv"
+    assert run("policy", model, "--horizon", "1min", "--out", policy).exit_code == 0
+    return model, policy
+
+
+def test_two_rows_for_one_state_with_different_actions_are_refused(tiny_policy, tmp_path):
+    model, policy = tiny_policy
+    lines = policy.read_text().splitlines()
+    header = next(i for i, line in enumerate(lines) if not line.startswith("#"))
+    at = next(i for i in range(header + 1, len(lines)) if lines[i].endswith("0->1"))
+    lines.insert(at + 1, lines[at].rsplit(",", 1)[0] + ",stop")  # stop: always available
+    policy.write_text("\n".join(lines) + "\n")
+    result = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5")
+    one_line_error(result, f"{policy}: rows {at - header} and {at - header + 1} give one "
+                           "state two different actions")
+
+
+def test_a_repeated_row_with_the_same_action_is_harmless(tiny_policy):
+    model, policy = tiny_policy
+    lines = policy.read_text().splitlines()
+    lines.append(lines[-1])
+    policy.write_text("\n".join(lines) + "\n")
+    result = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5")
+    assert result.exit_code == 0, result.stderr
+
+
+def test_a_policy_for_another_time_step_is_refused(tiny_policy, tmp_path):
+    model, policy = tiny_policy
+    slower = tmp_path / "slow.uvm"
+    slower.write_text(model.read_text().replace("time_step = 5 s", "time_step = 10 s"))
+    assert "time_step = 10 s" in slower.read_text()
+    result = run("simulate", slower, "--horizon", "2min", "--policy", policy, "-n", "5")
+    one_line_error(result, f"{policy}: the policy is for a time step of 5 s, the model's is "
+                           "10 s")
+
+
+# ---- standard output that cannot be written --------------------------------------------------
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+def test_a_full_standard_output_is_one_line_and_exit_code_2():
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([str(SCRIPT), str(MODELS / "uv_tiny.uvm"), "-T", "1min"],
+                              stdout=full, stderr=subprocess.PIPE, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.splitlines() == ["uvcheck: error: cannot write the standard output: "
+                                        "No space left on device"], proc.stderr
+
+
+# ---- ROS bags --------------------------------------------------------------------------------
+POSE_TYPE = "geometry_msgs/msg/PoseWithCovarianceStamped"
+NODES = {"base": (0.0, 0.0), "shelf1": (3.0, 1.0)}
+
+
+def _write_bag(path: Path, positions) -> None:
+    """A ROS 2 bag of AMCL poses at `positions`, written with rosbags' own writer."""
+    import numpy as np
+    from rosbags.rosbag2 import Writer
+    from rosbags.typesys import Stores, get_typestore
+    store = get_typestore(Stores.ROS2_HUMBLE)
+    types = store.types
+    with Writer(path, version=9) as writer:
+        amcl = writer.add_connection("/amcl_pose", POSE_TYPE, typestore=store)
+        for i, (x, y) in enumerate(positions):
+            covariance = np.zeros(36)
+            covariance[[0, 7, 35]] = 0.01
+            header = types["std_msgs/msg/Header"](
+                stamp=types["builtin_interfaces/msg/Time"](sec=i + 1, nanosec=0), frame_id="map")
+            pose = types["geometry_msgs/msg/Pose"](
+                position=types["geometry_msgs/msg/Point"](x=x, y=y, z=0.0),
+                orientation=types["geometry_msgs/msg/Quaternion"](x=0.0, y=0.0, z=0.0, w=1.0))
+            message = types[POSE_TYPE](header=header, pose=types[
+                "geometry_msgs/msg/PoseWithCovariance"](pose=pose, covariance=covariance))
+            writer.write(amcl, (i + 1) * 10**9, store.serialize_cdr(message, POSE_TYPE))
+
+
+@pytest.mark.parametrize("bad", [float("nan"), float("inf")])
+def test_a_bag_pose_that_is_not_finite_is_refused_not_put_at_the_first_node(tmp_path, bad):
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import DomainInputError
+    from uvcheck.uv import load_amcl_bag
+    _write_bag(tmp_path / "run", [(3.0, 1.0), (bad, 1.0)])
+    with pytest.raises(DomainInputError) as caught:
+        load_amcl_bag(tmp_path / "run", NODES)
+    assert str(caught.value) == ("run: message 2 on /amcl_pose has a position, covariance or "
+                                 "time that is not a finite number")
+
+
+def test_a_bag_whose_storage_is_a_fifo_is_refused_without_waiting(tmp_path):
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import FileAccessError
+    from uvcheck.uv import load_amcl_bag
+    _write_bag(tmp_path / "run", [(3.0, 1.0)])
+    storage = next(p for p in (tmp_path / "run").iterdir() if p.name != "metadata.yaml")
+    storage.unlink()
+    os.mkfifo(storage)
+    with pytest.raises(FileAccessError, match="is a named pipe"):
+        load_amcl_bag(tmp_path / "run", NODES)
+
+
+def test_a_bag_storage_named_as_metadata_says_is_checked_too(tmp_path):
+    # metadata.yaml may name a storage file of any name: a FIFO without .db3 or .mcap.
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import FileAccessError
+    from uvcheck.uv import load_amcl_bag
+    _write_bag(tmp_path / "run", [(3.0, 1.0)])
+    folder = tmp_path / "run"
+    storage = next(p for p in folder.iterdir() if p.name != "metadata.yaml")
+    metadata = folder / "metadata.yaml"
+    metadata.write_text(metadata.read_text().replace(storage.name, "storage"))
+    storage.unlink()
+    os.mkfifo(folder / "storage")
+    with pytest.raises(FileAccessError, match="storage: is a named pipe"):
+        load_amcl_bag(folder, NODES)
+
+
+@pytest.mark.parametrize("damage", ["truncated", "garbage"])
+def test_a_damaged_bag_is_one_line_not_an_internal_error(tmp_path, damage):
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import DomainInputError
+    from uvcheck.uv import load_amcl_bag
+    _write_bag(tmp_path / "run", [(3.0, 1.0)] * 50)
+    storage = next(p for p in (tmp_path / "run").iterdir() if p.name != "metadata.yaml")
+    data = storage.read_bytes()
+    storage.write_bytes(data[:len(data) // 3] if damage == "truncated"
+                        else bytes(range(256)) * 64)
+    with pytest.raises(DomainInputError, match=r"^run: not a readable ROS bag \(truncated or "
+                                               r"not a bag: .+\)$"):
+        load_amcl_bag(tmp_path / "run", NODES)
+
+
+def test_a_ros1_bag_of_garbage_is_one_line(tmp_path):
+    pytest.importorskip("rosbags")
+    from uvcheck.errors import DomainInputError
+    from uvcheck.uv import load_amcl_bag
+    bag = tmp_path / "run.bag"
+    bag.write_bytes(b"#ROSBAG V2.0\n" + bytes(range(256)) * 8)
+    with pytest.raises(DomainInputError, match="not a readable ROS bag"):
+        load_amcl_bag(bag, NODES)
+
+
+# ---- limits: the fixed tour's shortest paths -------------------------------------------------
+def test_the_tour_keeps_trees_not_every_pair_s_path_on_a_long_chain():
+    # A chain of 400 stops: every pair's path held as a list is 400^3 / 6 nodes (about
+    # 85 MB); the predecessor trees are 400 x 400 integers. The paths read back are
+    # networkx's own.
+    import tracemalloc
+
+    import networkx as nx
+
+    from uvcheck.compiler.tour import stop_costs
+    graph = nx.DiGraph()
+    for k in range(399):
+        graph.add_edge(k, k + 1, weight=10.0)
+        graph.add_edge(k + 1, k, weight=10.0)
+    stops = list(range(400))
+    tracemalloc.start()
+    try:
+        cost, paths = stop_costs(graph, stops)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 20e6, peak
+    assert cost[0, 399] == 3990.0 and cost[399, 0] == 3990.0
+    for i, j in [(0, 399), (399, 0), (17, 250), (5, 5)]:
+        assert paths[(i, j)] == nx.single_source_dijkstra(graph, i)[1][j]
+
+
+def test_tour_paths_break_ties_as_networkx_does():
+    import random
+
+    import networkx as nx
+
+    from uvcheck.compiler.tour import stop_costs
+    rng = random.Random(3)
+    for seed in range(10):
+        graph = nx.gnm_random_graph(30, 90, seed=seed, directed=True)
+        for a, b in graph.edges:
+            graph[a][b]["weight"] = rng.choice([1.0, 2.0])  # many equal paths
+        stops = list(range(0, 30, 4))
+        _, paths = stop_costs(graph, stops)
+        for i, source in enumerate(stops):
+            expected = nx.single_source_dijkstra(graph, source)[1]
+            for j, target in enumerate(stops):
+                if target in expected:
+                    assert paths[(i, j)] == expected[target]
+                else:
+                    with pytest.raises(KeyError):
+                        paths[(i, j)]
+
+
+# ---- limits: outcomes past the horizon -------------------------------------------------------
+def test_an_outcome_far_past_the_horizon_needs_no_columns(tmp_path):
+    # Travel 10 s (2 steps) or 10^6 s, each with 1/2: only the first reaches the shelf within
+    # 12 steps; serving it (at most 30 s) and coming back fit, so the value is 1/2 x 10.
+    from uvcheck.compiler.build import build
+    from uvcheck.compiler.checker import check_program
+    from uvcheck.compiler.parser import parse_file
+    from uvcheck.compiler.variants import Variant
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "{10 s: 0.5, 1000000 s: 0.5}"))
+    result = run(path, "--horizon", "1min", "--json")
+    assert result.exit_code == 0, result.stderr
+    assert json.loads(result.stdout)["values"]["r"] == 5
+    mission = check_program(parse_file(path), str(path))
+    compiled = build(mission, 12, Variant.parse("I-AD-FN"))
+    assert compiled.mdp.max_delay == 13  # H + 1, not 200,000
+    # The same as an outcome just past the horizon (65 s: 13 steps), counts included.
+    near = tmp_path / "near.uvm"
+    near.write_text(ONE_SHELF.replace("TRAVEL", "{10 s: 0.5, 65 s: 0.5}"))
+    far, close = (json.loads(run(p, "--horizon", "1min", "--json").stdout) for p in (path, near))
+    assert [far[k] for k in ("values", "states", "choices", "transitions")] == \
+        [close[k] for k in ("values", "states", "choices", "transitions")]
+
+
+# ---- a --tasks pattern that backtracks -------------------------------------------------------
+def test_a_task_pattern_with_nested_repetition_is_refused_before_it_is_matched(tmp_path):
+    # '(a+)+$' against a 40-letter name that almost matches: 2^40 ways to try.
+    name = "a" * 40 + "b"
+    source = tmp_path / "site.yaml"
+    source.write_text(f"- meta: {{map: m, node: base, pointset: p}}\n  node:\n    name: base\n"
+                      f"    pose: {{position: {{x: 0, y: 0}}}}\n"
+                      f"    edges: [{{action: move_base, edge_id: e1, node: {name}}}]\n"
+                      f"- meta: {{map: m, node: {name}, pointset: p}}\n  node:\n    name: {name}\n"
+                      f"    pose: {{position: {{x: 1, y: 0}}}}\n"
+                      f"    edges: [{{action: move_base, edge_id: e2, node: base}}]\n")
+    out = tmp_path / "g.uvm"
+    result = run("maps", "import", source, "--tasks", "(a+)+$", "--start", "base", "--out", out)
+    one_line_error(result, "tasks: pattern '(a+)+$' repeats a part that itself repeats or has "
+                           "alternatives (such as '(a+)+'): matching it can take exponential "
+                           "time; write it without the nested repetition")
+    assert not out.exists()
+    result = run("maps", "import", source, "--tasks", "a+b", "--start", "base", "--out", out)
+    assert result.exit_code == 0, result.stderr
+
+
+# ---- options out of range --------------------------------------------------------------------
+@pytest.mark.parametrize("command", [
+    ["maps", "generate", "--out", "@g.uvm"],
+    ["cleaning", "model", "--out", "@c.uvm"],
+    ["experiment", "table1", "--runs", "2", "--out-dir", "@."],
+    ["uv", "distance", "--robot", str(MODELS / "robot.toml")],
+])
+def test_a_negative_seed_is_a_usage_error_not_an_internal_one(tmp_path, command):
+    args = [str(tmp_path / a[1:]) if a.startswith("@") else a for a in command]
+    result = run(*args, "--seed", "-1")
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.splitlines()[-1] == ("Error: Invalid value for '--seed': -1 is not in "
+                                              "the range x>=0.")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--to", "inf"], "--to inf is not a finite number of metres"),
+    (["--step", "nan"], "--step nan is not a finite number of metres"),
+    (["--to", "1e6", "--step", "0.001"], "--to 1e+06 in steps of 0.001 m is 999,999,700 "
+     "distances, more than 100,000: take a larger --step or a shorter --to"),
+])
+def test_a_distance_sweep_that_cannot_end_is_refused(args, message):
+    result = run("uv", "distance", "--robot", MODELS / "robot.toml", *args)
+    one_line_error(result, "uvcheck: error: " + message)
+
+
+# ---- names PRISM cannot read -----------------------------------------------------------------
+def test_labels_and_reward_names_that_are_not_identifiers_export_as_storm_reads_them(
+        tmp_path, storm_solve):
+    path = tmp_path / "m.uvm"
+    path.write_text(ONE_SHELF.replace("TRAVEL", "10 s").replace(
+        'property "r"', 'rewards "énergie used" { uv.L1 : 3; }\n'
+        'label "shelf done" = all levels >= 1;\nlabel "1st" = at shelf;\nproperty "r"')
+        + 'property "e" = R{"énergie used"}max=? [ F "end" ];\n'
+        + 'property "p" = Pmax=? [ F "shelf done" ];\n')
+    result = run(path, "--horizon", "1min", "--json", "--export-prism", tmp_path / "m.prism")
+    assert result.exit_code == 0, result.stderr
+    ours = json.loads(result.stdout)["values"]
+    model = (tmp_path / "m.prism").read_text()
+    assert 'rewards "nergie_used_' in model and 'label "shelf_done_' in model
+    assert 'label "_1st_' in model
+    storm, _ = storm_solve(model, (tmp_path / "m.props").read_text(), ["r", "e", "p"])
+    assert ours == {"r": 10.0, "e": 3.0, "p": 1.0}
+    assert storm == pytest.approx(ours, rel=1e-9)
+
+
+# ---- the exploration's hint ------------------------------------------------------------------
+def test_the_horizon_the_exploration_names_fits_and_one_step_more_does_not():
+    # At 1 h the exploration stops at step 93; counted with the hour's layers, the hint
+    # named a horizon shorter than that, though a run of 109 steps has shorter layers.
+    import re
+    result = run(MODELS / "uv_tiny.uvm", "--horizon", "1h", "--max-memory", "100MB")
+    assert result.exit_code == 2
+    stop = int(re.search(r"by step (\d+)", result.stderr).group(1))
+    fits = int(re.search(r"a horizon of at most (\d+) steps", result.stderr).group(1))
+    assert fits > stop
+    assert run(MODELS / "uv_tiny.uvm", "--horizon", f"{fits * 5}s", "--max-memory", "100MB",
+               "-q").exit_code == 0
+    assert run(MODELS / "uv_tiny.uvm", "--horizon", f"{(fits + 1) * 5}s", "--max-memory",
+               "100MB", "-q").exit_code == 2
+
+
+def test_an_overflowing_travel_time_is_named_not_called_unreachable(tmp_path):
+    source = tmp_path / "site.yaml"
+    source.write_text("".join(
+        f"- meta: {{map: m, node: n{i}, pointset: p}}\n  node:\n    name: n{i}\n"
+        f"    pose: {{position: {{x: {x}, y: 0.0}}}}\n"
+        f"    edges: [{{action: move_base, edge_id: e{i}, node: n{1 - i}}}]\n"
+        for i, x in enumerate(["1.0e+308", "-1.0e+308"])))
+    out = tmp_path / "g.uvm"
+    result = run("maps", "import", source, "--tasks", "n1", "--out", out)
+    one_line_error(result, f"{source}: the travel time from n0 to n1 is inf s, not a finite "
+                           "number of seconds: the nodes are too far apart for the speed")
+    assert not out.exists()
+
+
+# ---- numbers no float holds, and numbers whose squares overflow -----------------------------
+def _tmap2(rotation: str, x: str = "3.0") -> str:
+    return ("meta: {last_updated: x}\nmetric_map: site\nname: site\npointset: site\n"
+            "transformation:\n  child: topo_map\n  parent: map\n"
+            f"  rotation: {rotation}\n  translation: {{x: 1.0, y: 0.0, z: 0.0}}\nnodes:\n"
+            + "".join(f"- meta: {{map: site, node: {n}, pointset: site}}\n  node:\n"
+                      f"    name: {n}\n    parent_frame: topo_map\n"
+                      f"    pose: {{position: {{x: {px}, y: 0.0, z: 0.0}}}}\n"
+                      f"    edges: [{{action: move_base, config: [], edge_id: {n}_{o}, "
+                      f"node: {o}}}]\n"
+                      for n, o, px in (("dock", "r1", "0.0"), ("r1", "dock", x))))
+
+
+def test_a_400_digit_coordinate_in_a_map_is_one_located_line(tmp_path):
+    source = tmp_path / "site.tmap2.yaml"
+    source.write_text(_tmap2("{w: 1.0, x: 0.0, y: 0.0, z: 0.0}", x="9" * 400))
+    result = run("maps", "import", source, "--out", tmp_path / "g.uvm")
+    one_line_error(result, f"{source}:")
+    assert "field 'x' is not a finite number" in result.stderr
+
+
+def test_a_zero_quaternion_is_taken_as_no_rotation_with_a_note(tmp_path):
+    source = tmp_path / "site.tmap2.yaml"
+    source.write_text(_tmap2("{w: 0.0, x: 0.0, y: 0.0, z: 0.0}"))
+    out = tmp_path / "g.uvm"
+    result = run("maps", "import", source, "--out", out)
+    assert result.exit_code == 0, result.stderr
+    assert "the map's transformation has the zero quaternion as its rotation" in result.stderr
+    assert "node r1 at (4, 0);" in out.read_text()  # moved by the translation alone
+
+
+def test_a_standard_deviation_whose_square_overflows_is_one_line(tmp_path):
+    (tmp_path / "map.uvm").write_text(
+        'model "m" { time_step = 5 s; }\nmap { node base at (0, 0); node shelf1 at (3, 1); '
+        "start base;\n  edge base -- shelf1 : 10 s; }\n")
+    (tmp_path / "a.csv").write_text("location,sigma_x,sigma_y,sigma_theta\nshelf1,0.03,0.02,0.01\n"
+                                    "shelf1,1e200,0.02,0.01\nshelf1,0.05,0.04,0.02\n")
+    result = run("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl", tmp_path / "a.csv",
+                 "--map", tmp_path / "map.uvm", "--out", tmp_path / "o.uvm", "--samples", "20")
+    one_line_error(result, "uvcheck: error: a standard deviation of 1e+200 is more than 1e+06: "
+                           "not a localisation (its square overflows the mixture fit)")
+
+
+def test_a_robot_value_whose_square_overflows_is_one_located_line(tmp_path):
+    robot = tmp_path / "robot.toml"
+    robot.write_text((MODELS / "robot.toml").read_text().replace("distance_m = 1.0 ",
+                                                                 "distance_m = 1e308 "))
+    result = run("uv", "distance", "--robot", robot)
+    one_line_error(result, f"{robot}:32:14: [dwell] distance_m = 1e+308 is more than 1e+06 in "
+                           "size: the irradiation model's squares and sums would overflow")
+
+
+def test_the_mixture_sizes_tried_are_bounded():
+    result = run("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl",
+                 MODELS / "amcl_samples.csv", "--map", MODELS / "uv_tiny.uvm", "--out",
+                 "never.uvm", "--max-components", "100000")
+    assert result.exit_code == 2
+    assert result.stderr.splitlines()[-1] == ("Error: Invalid value for '--max-components': "
+                                              "100000 is not in the range 1<=x<=20.")
