@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import functools
 import gc
+import re
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -10,7 +11,7 @@ from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, Unexpecte
 from lark.exceptions import UnexpectedEOF, UnexpectedToken, VisitError
 
 from uvcheck.engine.query import Comparison, Direction, QueryKind
-from uvcheck.errors import FileAccessError, Location, ModelError
+from uvcheck.errors import BudgetError, FileAccessError, Location, ModelError
 
 from . import ast
 from .lark_cache import cached_lark
@@ -402,17 +403,44 @@ def parse_text(text: str, file: str = "<string>") -> ast.Program:
 
 
 def parse_file(path: str | Path, shown_as: str | None = None,
-               replacing: Mapping[str, Path] | None = None) -> ast.Program:
+               replacing: Mapping[str, Path] | None = None,
+               max_memory: int | None = None) -> ast.Program:
     """Parse a `.uvm` file and the files it includes, in order.
 
     Positions name each file as it was given (includes relative to their includer; the
     file itself as `shown_as`, default `path`). A file included several times is read and
     parsed once; its declarations come each time. `replacing` maps the real path of a file
     to the file read in its place: a generator checks the model it has staged beside its
-    target, whose includes are staged too, before any of them is published.
+    target, whose includes are staged too, before any of them is published. A file whose
+    parse would need more than `max_memory` bytes (default: 70% of what is available) is
+    a BudgetError before it is parsed.
     """
     shown = str(path) if shown_as is None else shown_as
-    return ast.Program(tuple(_Includes(replacing).declarations(Path(path), shown, ())))
+    return ast.Program(tuple(_Includes(replacing, max_memory).declarations(Path(path), shown,
+                                                                           ())))
+
+
+# Lark's parse tree and its transform take about 130 bytes per byte of text outside comments
+# (a 9.9 MB model of const lines: 1.3 GB at the peak; comments and blanks are dropped by the
+# lexer); below PARSE_CHECKED bytes of text no file is worth the look at the budget.
+PARSE_BYTES_PER_BYTE = 130
+PARSE_CHECKED = MB
+_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/|\s+", re.DOTALL)  # the grammar's COMMENT and WS
+
+
+def _check_parse_memory(text: str, shown_as: str, max_memory: int | None) -> None:
+    if len(text) < PARSE_CHECKED and max_memory is None:
+        return
+    from uvcheck.resources import budget_text, default_budget, size_text
+    budget = max_memory or default_budget()
+    size = len(text) if len(text) * PARSE_BYTES_PER_BYTE <= budget else \
+        len(_COMMENTS.sub(" ", text))
+    need = size * PARSE_BYTES_PER_BYTE
+    if need > budget:
+        raise BudgetError(f"parsing {size / MB:.1f} MB of model text (outside comments) needs "
+                          f"{size_text(need)}, "
+                          f"more than the memory budget of {budget_text(budget)} "
+                          "(--max-memory)", Location(shown_as))
 
 
 class _Includes:
@@ -421,10 +449,12 @@ class _Includes:
     whole may be at most MODEL_LIMIT bytes of text, each file counted as often as it is
     included."""
 
-    def __init__(self, replacing: Mapping[str, Path] | None = None) -> None:
+    def __init__(self, replacing: Mapping[str, Path] | None = None,
+                 max_memory: int | None = None) -> None:
         # (real path, name shown) -> (declarations with includes expanded, bytes, depth)
         self.expanded: dict[tuple[str, str], tuple[tuple, int, int]] = {}
         self.replacing = dict(replacing or {})
+        self.max_memory = max_memory
 
     def declarations(self, path: Path, shown_as: str, stack: tuple[str, ...]) -> tuple:
         return self._expand(path, shown_as, stack)[0]
@@ -433,6 +463,7 @@ class _Includes:
         real = same_file_key(path)
         text = read_source(path, shown_as)
         size = len(text)
+        _check_parse_memory(text, shown_as, self.max_memory)
         out: list = []
         depth = 0
         for decl in _parse_text(text, shown_as).children:

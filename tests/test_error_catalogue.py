@@ -317,6 +317,16 @@ CATALOGUE: list[Entry] = [
              files={"m.uvm": b'model "m" { time_step = 5 s; }\r\rconst A = \xe9;\r'})],
         doc="The file is not UTF-8 (e.g. Latin-1): save it as UTF-8. The location is the "
             "first byte that is not UTF-8."),
+    Entry("compiler/parser.py", "f'parsing {size / MB:.1f} MB of model text (outside "
+                                "comments) needs {size_text(need)}, more than the memory "
+                                "budget of {budget_text(budget)} (--max-memory)'", [
+        Case(BASE + "".join(f"const C{i} = {i};\n" for i in range(70000)),
+             "{dir}/m.uvm: parsing 1.5 MB of model text (outside comments) needs about "
+             "0.20 GB, more than the memory budget of 0.10 GB (--max-memory)",
+             args=("--horizon", "1min", "--max-memory", "100MB"))],
+        doc="The model's text is so large that its parse tree would not fit in the memory "
+            "budget (about 130 bytes per byte of text outside comments): it stops before the "
+            "parse (a 9.9 MB model took 1.3 GB whatever the budget)."),
     Entry("compiler/parser.py", "'include needs a file on disk'", [
         Case(None, "<string>:1:1: include needs a file on disk", api=_api_parse_text)],
         doc="Python API only: `parse_text` cannot follow an include; use `parse_file`."),
@@ -764,8 +774,7 @@ CATALOGUE: list[Entry] = [
                     "SHIPPED uv_tiny_service.uvm"})],
         doc="The model would not fit in the memory budget (default 70% of the memory "
             "available): the estimate, and simpler planning models that fit."),
-    Entry("compiler/spaces/reachable.py", "_stop_message(variant, horizon_steps, tau, explorer, "
-                                          "need, budget, hint(fits) if hint else '')", [
+    Entry("compiler/spaces/reachable.py", "message + (hint(fits) if hint else '')", [
         Case(None, cli("I-AD-FN at 120 steps: the exploration met 65,069 reachable "
                        "configurations by step 110, which need about 0.10 GB, more than the "
                        "memory budget of 0.10 GB (--max-memory); a simpler model that fits: "

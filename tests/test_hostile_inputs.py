@@ -534,3 +534,17 @@ def test_the_mixture_sizes_tried_are_bounded():
     assert result.exit_code == 2
     assert result.stderr.splitlines()[-1] == ("Error: Invalid value for '--max-components': "
                                               "100000 is not in the range 1<=x<=20.")
+
+
+# ---- a model too large to parse within the budget --------------------------------------------
+def test_a_model_whose_parse_would_not_fit_stops_before_the_parse(tmp_path):
+    path = tmp_path / "m.uvm"
+    body = ONE_SHELF.replace("TRAVEL", "10 s")
+    path.write_text(body + "".join(f"const C{i} = {i};\n" for i in range(70000)))
+    result = run(path, "--horizon", "1min", "--max-memory", "100MB")
+    one_line_error(result, f"{path}: parsing 1.5 MB of model text (outside comments) needs "
+                           "about 0.20 GB, more than the memory budget of 0.10 GB "
+                           "(--max-memory)")
+    # Comments and blank lines are not parse tree: 2 MB of them parse within 100 MB.
+    path.write_text(body + "// padding padding padding\n" * 80000)
+    assert run(path, "--horizon", "1min", "--max-memory", "100MB", "-q").exit_code == 0

@@ -85,9 +85,10 @@ def parse_variant(text: str | None) -> Variant | None:
         raise UsageError(str(err)) from None
 
 
-def load(path: str | Path) -> m.Mission:
-    """Parse and check a `.uvm` file (raises ModelError with file:line:column)."""
-    return check_program(parse_file(path), str(path))
+def load(path: str | Path, max_memory: int | None = None) -> m.Mission:
+    """Parse and check a `.uvm` file (raises ModelError with file:line:column; BudgetError
+    if its parse would need more than `max_memory` bytes)."""
+    return check_program(parse_file(path, max_memory=max_memory), str(path))
 
 
 def resolve_properties(mission: m.Mission, extra: tuple[str, ...] = ()) -> tuple[m.Property, ...]:
@@ -137,10 +138,10 @@ def prepare(model: str | Path | m.Mission, horizon: str | float | None = None,
     >>> job.horizon_steps, job.variant.name, [p.name for p in job.properties]
     (12, 'I-AD-FN', ['max_reward', 'p_all_treated', 'shelves_treated'])
     """
-    mission = model if isinstance(model, m.Mission) else load(model)
+    budget = parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
+    mission = model if isinstance(model, m.Mission) else load(model, budget)
     seconds, bound, steps = _time_bound(mission, horizon, alpha, horizon_steps)
     chosen = parse_variant(variant) or mission.variant
-    budget = parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory
     props = resolve_properties(mission, tuple(properties))
     return Job(mission, seconds, steps, bound, chosen, budget, props)
 
