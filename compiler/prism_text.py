@@ -61,7 +61,9 @@ def objective_text(prop: m.Property, formula, horizon_steps: int,
                                     for o in prop.objectives) + ")"
     reward = ""
     if prop.kind is QueryKind.REWARD:
-        reward = f'{{"{identifier(cumulative_structure(prop, horizon_steps) or prop.reward)}"}}'
+        structure = cumulative_structure(prop, horizon_steps) or prop.reward
+        assert structure is not None  # the checker gives every reward query its structure
+        reward = f'{{"{identifier(structure)}"}}'
     if prop.threshold is not None:
         bound = f"{prop.threshold.op.value}{number(prop.threshold.value)}"
     else:
