@@ -548,3 +548,12 @@ def test_a_model_whose_parse_would_not_fit_stops_before_the_parse(tmp_path):
     # Comments and blank lines are not parse tree: 2 MB of them parse within 100 MB.
     path.write_text(body + "// padding padding padding\n" * 80000)
     assert run(path, "--horizon", "1min", "--max-memory", "100MB", "-q").exit_code == 0
+
+
+def test_a_400_digit_number_in_a_robot_file_is_one_located_line(tmp_path):
+    robot = tmp_path / "robot.toml"
+    robot.write_text((MODELS / "robot.toml").read_text().replace("power_w = 8.0 ",
+                                                                 f"power_w = {'9' * 400} "))
+    result = run("uv", "distance", "--robot", robot)
+    one_line_error(result, f"{robot}:11:11: [lamp] power_w must be a finite number, not "
+                           + "9" * 40)

@@ -193,12 +193,20 @@ def _value(section: str, key: str, value, kind: str, fail):
         if not isinstance(value, int) or isinstance(value, bool):
             fail(f"[{section}] {key} must be a whole number, not {value!r}", section, key)
         return value
-    if not isinstance(value, int | float) or isinstance(value, bool) or not math.isfinite(value):
-        fail(f"[{section}] {key} must be a finite number, not {value!r}", section, key)
+    if not isinstance(value, int | float) or isinstance(value, bool) or not _finite(value):
+        fail(f"[{section}] {key} must be a finite number, not {value!r:.40}", section, key)
     if abs(value) > MAX_MAGNITUDE:  # metres, watts, degrees: all far below
         fail(f"[{section}] {key} = {float(value):g} is more than {MAX_MAGNITUDE:g} in size: "
              "the irradiation model's squares and sums would overflow", section, key)
     return float(value)
+
+
+def _finite(value: int | float) -> bool:
+    """A finite number that a float holds (a 400-digit integer does not)."""
+    try:
+        return math.isfinite(float(value))
+    except OverflowError:
+        return False
 
 
 MAX_MAGNITUDE = 1e6
