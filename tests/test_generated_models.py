@@ -145,3 +145,44 @@ def test_a_map_whose_travel_times_the_checker_refuses_is_not_written(tmp_path):
     assert stderr == (f"uvcheck: error: {out}: not written: uvcheck would refuse the model "
                       f"made from these inputs ({out}:50:19: duration too long: more than "
                       "10^7 time steps)\n")
+
+
+TWO_SHELVES = """model "two" { time_step = 5 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  level L2 reward 5;
+  duration loglinear (1, 2) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
+}
+map {
+  node base; node a; node b;
+  start base;
+  task a uv difficulty {easy: 0.5, hard: 0.5};
+  task b uv difficulty {easy: 0.2, hard: 0.8};
+  edge base -- a : 10 s; edge a -- b : {5 s: 0.5, 15 s: 0.5}; edge b -- base : 20 s;
+}
+"""
+
+
+@settings(max_examples=20, derandomize=True, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(variant=st.sampled_from(["I-AD-FN", "I-ST-FN", "I-ND-FN", "S-AD-FN", "I-AD-TSP",
+                                "I-ST-TSP"]),
+       steps=st.integers(0, 16), suffix=st.sampled_from([".csv", ".json"]))
+def test_a_written_policy_file_reads_back_to_the_same_decisions(tmp_path_factory, variant,
+                                                                steps, suffix):
+    from uvcheck.api import load, write_policy
+    from uvcheck.compiler.variants import Variant
+    from uvcheck.engine import policy as pol
+    from uvcheck.execution.policies import optimal_policy
+    from uvcheck.execution.policy_file import load_policy
+    folder = tmp_path_factory.mktemp("policy")
+    (folder / "m.uvm").write_text(TWO_SHELVES)
+    mission = load(folder / "m.uvm")
+    policy = optimal_policy(mission, steps, Variant.parse(variant))
+    path = folder / f"p{suffix}"
+    write_policy(path, policy)
+    loaded = load_policy(path).bind(mission)
+    assert loaded.value == policy.value  # the value's text reads back to the same float
+    for tau, configs in pol.reachable_under(policy.compiled.mdp, policy.table.choice_at):
+        assert (loaded.table.choice[tau, configs] == policy.table.choice[tau, configs]).all()
