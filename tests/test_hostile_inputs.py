@@ -470,8 +470,8 @@ def test_an_overflowing_travel_time_is_named_not_called_unreachable(tmp_path):
         for i, x in enumerate(["1.0e+308", "-1.0e+308"])))
     out = tmp_path / "g.uvm"
     result = run("maps", "import", source, "--tasks", "n1", "--out", out)
-    one_line_error(result, f"{source}: the travel time from n0 to n1 is inf s, not a finite "
-                           "number of seconds: the nodes are too far apart for the speed")
+    one_line_error(result, f"{source}: the travel time from n0 to n1 is inf s, more than 1e+15 "
+                           "s: the nodes are too far apart for the speed")
     assert not out.exists()
 
 

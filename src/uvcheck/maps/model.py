@@ -6,13 +6,16 @@ Travel times are kept in seconds (floats); the ``.uvm`` language rounds them up 
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import networkx as nx
 import numpy as np
 
 from uvcheck.errors import MapError
+
+# Far beyond any model's durations (10^7 steps of an hour are 3.6e10 s), and far enough
+# below the largest float that the sums of a tour over a million edges stay finite.
+MAX_TRAVEL_SECONDS = 1e15
 
 
 @dataclass(frozen=True)
@@ -51,11 +54,12 @@ class TopoMap:
 
     def add_edge(self, a: str, b: str, seconds: float, both_ways: bool = False) -> None:
         """Add ``a -> b`` (and ``b -> a``); a parallel edge keeps the faster time. A time
-        that is not a finite number of seconds (coordinates far apart at a low speed
-        overflow) is an error, not an edge that leaves its target unreachable."""
-        if not math.isfinite(seconds) or seconds < 0:
-            raise MapError(f"the travel time from {a} to {b} is {seconds:g} s, not a finite "
-                           "number of seconds: the nodes are too far apart for the speed")
+        beyond MAX_TRAVEL_SECONDS (coordinates far apart at a low speed, up to an overflow)
+        is an error, not an edge whose sums overflow and leave its target unreachable."""
+        if not 0 <= seconds <= MAX_TRAVEL_SECONDS:  # (and not NaN)
+            raise MapError(f"the travel time from {a} to {b} is {seconds:g} s, more than "
+                           f"{MAX_TRAVEL_SECONDS:g} s: the nodes are too far apart for the "
+                           "speed")
         for u, v in ((a, b), (b, a)) if both_ways else ((a, b),):
             old = self.edges.get((u, v))
             self.edges[(u, v)] = seconds if old is None else min(old, seconds)
