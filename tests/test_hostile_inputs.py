@@ -470,8 +470,8 @@ def test_an_overflowing_travel_time_is_named_not_called_unreachable(tmp_path):
         for i, x in enumerate(["1.0e+308", "-1.0e+308"])))
     out = tmp_path / "g.uvm"
     result = run("maps", "import", source, "--tasks", "n1", "--out", out)
-    one_line_error(result, f"{source}: the travel time from n0 to n1 is inf s, not a finite "
-                           "number of seconds: the nodes are too far apart for the speed")
+    one_line_error(result, f"{source}: the travel time from n0 to n1 is inf s, more than 1e+15 "
+                           "s: the nodes are too far apart for the speed")
     assert not out.exists()
 
 
@@ -534,3 +534,26 @@ def test_the_mixture_sizes_tried_are_bounded():
     assert result.exit_code == 2
     assert result.stderr.splitlines()[-1] == ("Error: Invalid value for '--max-components': "
                                               "100000 is not in the range 1<=x<=20.")
+
+
+# ---- a model too large to parse within the budget --------------------------------------------
+def test_a_model_whose_parse_would_not_fit_stops_before_the_parse(tmp_path):
+    path = tmp_path / "m.uvm"
+    body = ONE_SHELF.replace("TRAVEL", "10 s")
+    path.write_text(body + "".join(f"const C{i} = {i};\n" for i in range(70000)))
+    result = run(path, "--horizon", "1min", "--max-memory", "100MB")
+    one_line_error(result, f"{path}: parsing 1.5 MB of model text (outside comments) needs "
+                           "about 0.20 GB, more than the memory budget of 0.10 GB "
+                           "(--max-memory)")
+    # Comments and blank lines are not parse tree: 2 MB of them parse within 100 MB.
+    path.write_text(body + "// padding padding padding\n" * 80000)
+    assert run(path, "--horizon", "1min", "--max-memory", "100MB", "-q").exit_code == 0
+
+
+def test_a_400_digit_number_in_a_robot_file_is_one_located_line(tmp_path):
+    robot = tmp_path / "robot.toml"
+    robot.write_text((MODELS / "robot.toml").read_text().replace("power_w = 8.0 ",
+                                                                 f"power_w = {'9' * 400} "))
+    result = run("uv", "distance", "--robot", robot)
+    one_line_error(result, f"{robot}:11:11: [lamp] power_w must be a finite number, not "
+                           + "9" * 40)
