@@ -171,7 +171,8 @@ map {
        steps=st.integers(0, 16), suffix=st.sampled_from([".csv", ".json"]))
 def test_a_written_policy_file_reads_back_to_the_same_decisions(tmp_path_factory, variant,
                                                                 steps, suffix):
-    from uvcheck.api import load, write_policy
+    from uvcheck.api import load
+    from uvcheck.outputs import write_policy
     from uvcheck.compiler.variants import Variant
     from uvcheck.engine import policy as pol
     from uvcheck.execution.policies import optimal_policy
