@@ -172,11 +172,11 @@ map {
 def test_a_written_policy_file_reads_back_to_the_same_decisions(tmp_path_factory, variant,
                                                                 steps, suffix):
     from uvcheck.api import load
-    from uvcheck.outputs import write_policy
     from uvcheck.compiler.variants import Variant
     from uvcheck.engine import policy as pol
     from uvcheck.execution.policies import optimal_policy
     from uvcheck.execution.policy_file import load_policy
+    from uvcheck.outputs import write_policy
     folder = tmp_path_factory.mktemp("policy")
     (folder / "m.uvm").write_text(TWO_SHELVES)
     mission = load(folder / "m.uvm")
