@@ -64,6 +64,7 @@ class Controller:
     world: WorldModel
     n_memory: int = 1
     description: str = ""
+    tour: Tour | None = None  # the tour a tour-following controller follows
 
     def prepare(self, state: dict, memory, local=None):  # pragma: no cover - interface
         """A function of τ giving the decisions for the world states `state` (arrays of
@@ -77,6 +78,20 @@ class Controller:
         """(world action ids, next memory, fallback flags) at times `tau` (scalar or one per
         state)."""
         return self.prepare(state, memory)(tau)
+
+    def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
+        """(states × K) the levels this controller never reads again (None: it may read any):
+        a tour-following controller reads only the level of the stop it is idle at, and
+        never comes back to a stop it has left (on leg i: stops 0..i; idle at stop j: the
+        stops before j). The exact forward value merges states that differ only there."""
+        if self.tour is None:
+            return None
+        memory = np.asarray(memory, np.int64)
+        at = self.stop_of_node[state["node"]]
+        passed = np.where(self.mem_kind[memory] == TRAVEL_MACRO, self.mem_arg[memory] + 1,
+                          np.maximum(at, 0))
+        task_stop = self.stop_of_node[self.world.arrays.task_node]
+        return task_stop[None, :] < passed[:, None]
 
     # -- shared pieces --
     def _setup_travel(self, tour: Tour | None):

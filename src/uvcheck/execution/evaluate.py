@@ -1,9 +1,11 @@
 """Running a controller in its world: in the simulator, and exactly.
 
 The simulator (`simulator.py`) asks an `Executor` for one world action per execution; the
-exact evaluation solves the Markov chain that the controller induces on the world MDP.
-Both run the same `Controller.prepare`, so a simulated mean and the exact value measure the
-same behaviour.
+exact value is the forward pass over the states the controller reaches (`forward.py`), at
+any map size. Both run the same `Controller.prepare`, so a simulated mean and the exact value
+measure the same behaviour. The Markov chain the controller induces on the world's compiled
+MDP (`layout_value`, `layout_home`) gives the same numbers where the world fits: the
+cross-check of the forward pass.
 """
 from __future__ import annotations
 
@@ -14,6 +16,7 @@ from uvcheck.engine import policy as pol
 from uvcheck.engine.query import END, Direction, Query, QueryKind
 
 from .controllers import Controller, subset
+from .forward import forward_value
 from .simulator import Decision
 
 
@@ -61,15 +64,26 @@ def _prepare(controller: Controller):
 
 
 def exact_value(controller: Controller) -> float:
-    """The controller's exact expected total reward in its world (the induced Markov chain
-    of the world MDP and the controller's memory, `engine.policy.evaluate_controller`)."""
-    mdp = controller.world.compiled().mdp
-    return pol.evaluate_controller(mdp, "reward", controller.n_memory, _prepare(controller))
+    """The controller's exact expected total reward in its world (`forward.forward_value`)."""
+    return forward_value(controller).reward
 
 
 def exact_home(controller: Controller) -> float:
     """The controller's exact probability of ending at home in its world: of stopping at the
-    start node within the bound."""
+    start node within the bound (`forward.forward_value`)."""
+    return forward_value(controller).home
+
+
+def layout_value(controller: Controller) -> float:
+    """`exact_value` on the world's compiled MDP (the induced Markov chain of the world MDP
+    and the controller's memory, `engine.policy.evaluate_controller`): only where the
+    world's reachable layout fits the budget."""
+    mdp = controller.world.compiled().mdp
+    return pol.evaluate_controller(mdp, "reward", controller.n_memory, _prepare(controller))
+
+
+def layout_home(controller: Controller) -> float:
+    """`exact_home` on the world's compiled MDP (as `layout_value`)."""
     compiled = controller.world.compiled()
     stops = np.flatnonzero(compiled.actions.kind == ChoiceKind.STOP)
     node = compiled.mdp.factors["node"]

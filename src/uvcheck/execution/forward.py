@@ -1,0 +1,188 @@
+"""A controller's exact value in its world, over the states *it* reaches, at any map size.
+
+The world's semantics are read from `WorldArrays` (the simulator's tables, the mission's own
+distributions), never from a compiled world: the probability mass of each world state (node,
+levels, difficulty, served flag) with the controller's memory is pushed forward one time
+layer τ = 0..H at a time. At τ the controller decides once for every state of the layer;
+each outcome of the chosen action moves the state's mass to the layer of its end time (time
+strictly increases, so each layer is complete when it is reached), and a completed service
+step adds its reward times the mass that completed it. Nothing enumerates configurations:
+the work follows the states the controller meets.
+
+A controller may say which levels it never reads again (`Controller.forgotten_levels`, a
+tour's stops already left); those are set to 0 before a layer is merged, so states that
+behave the same from then on are one state. Every later decision and transition is the
+same for them, so the value is unchanged.
+"""
+from __future__ import annotations
+
+from collections import defaultdict
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from uvcheck.compiler.spaces.base import ChoiceKind
+
+from .controllers import Controller
+
+
+@dataclass(frozen=True)
+class ForwardValue:
+    """The controller's exact expected total reward, its probability of ending at home (stop
+    at the start node within the bound), and the largest layer it met."""
+
+    reward: float
+    home: float
+    widest_layer: int
+
+
+@dataclass
+class _Layer:
+    """States of one time layer: node, difficulty, served, memory, levels (n × K), mass."""
+
+    node: np.ndarray
+    difficulty: np.ndarray
+    served: np.ndarray
+    memory: np.ndarray
+    levels: np.ndarray
+    mass: np.ndarray
+
+    @classmethod
+    def joined(cls, parts: list["_Layer"]) -> "_Layer":
+        return cls(*(np.concatenate([getattr(p, f) for p in parts]) for f in
+                     ("node", "difficulty", "served", "memory", "levels", "mass")))
+
+    def take(self, index) -> "_Layer":
+        return _Layer(self.node[index], self.difficulty[index], self.served[index],
+                      self.memory[index], self.levels[index], self.mass[index])
+
+    def merged(self) -> "_Layer":
+        """Equal states as one, their masses summed."""
+        columns = np.column_stack([self.node, self.difficulty, self.served, self.memory,
+                                   self.levels]).astype(np.int32)
+        rows = np.ascontiguousarray(columns).view(np.dtype((np.void, 4 * columns.shape[1])))
+        _, first, inverse = np.unique(rows.ravel(), return_index=True, return_inverse=True)
+        out = self.take(first)
+        out.mass = np.bincount(inverse.ravel(), weights=self.mass, minlength=len(first))
+        return out
+
+
+def _probabilities(cdf: np.ndarray) -> np.ndarray:
+    """Per-outcome probabilities of padded cumulative tables (last axis)."""
+    return np.diff(cdf, axis=-1, prepend=0.0)
+
+
+def forward_value(controller: Controller,
+                  progress: Callable[[int, int], None] | None = None) -> ForwardValue:
+    """The exact value of `controller` in its world (see the module docstring).
+
+    >>> from uvcheck.api import load
+    >>> from uvcheck.execution.world import WorldModel
+    >>> from uvcheck.execution.controllers import Baseline
+    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 60)
+    >>> round(forward_value(Baseline(world)).reward, 6) >= 0
+    True
+    """
+    world = controller.world
+    arrays = world.arrays
+    horizon = arrays.horizon_steps
+    draws = _probabilities(arrays.difficulty_cdf)
+    pending: dict[int, list[_Layer]] = defaultdict(list)
+    start = _Layer(np.array([arrays.start]), np.zeros(1, np.int64), np.zeros(1, bool),
+                   np.zeros(1, np.int64), np.zeros((1, arrays.n_tasks), np.int64),
+                   np.ones(1))
+    pending[0].append(_arrived(arrays, draws, start))
+    reward = home = 0.0
+    widest = 0
+    for tau in range(horizon + 1):
+        if progress:
+            progress(tau, horizon)
+        if tau not in pending:
+            continue
+        layer = _Layer.joined(pending.pop(tau))
+        state = world.state(layer.node, layer.levels, layer.difficulty, layer.served)
+        forgotten = controller.forgotten_levels(state, layer.memory)
+        if forgotten is not None:
+            layer.levels = np.where(forgotten, 0, layer.levels)
+        layer = layer.merged()
+        widest = max(widest, len(layer.mass))
+        state = world.state(layer.node, layer.levels, layer.difficulty, layer.served)
+        action, memory, _ = controller.decide(tau, state, layer.memory)
+        kind = world.actions.kind[action]
+        arg = world.actions.arg[action]
+        layer.memory = np.asarray(memory, np.int64)
+        stop = kind == ChoiceKind.STOP
+        home += float(layer.mass[stop & (layer.node == arrays.start)].sum())
+        serve = np.flatnonzero(kind == ChoiceKind.SERVE)
+        if len(serve):
+            reward += _serve(arrays, draws, layer.take(serve), state["task"][serve],
+                             state["level"][serve], arg[serve], tau, pending)
+        move = np.flatnonzero(kind == ChoiceKind.MOVE)
+        if len(move):
+            _move(arrays, draws, layer.take(move), arg[move], tau, pending)
+    return ForwardValue(reward, home, widest)
+
+
+def _serve(arrays, draws, here: _Layer, task, low, high, tau: int, pending) -> float:
+    """Push the completed outcomes of service steps low→high; their expected reward."""
+    steps = arrays.serve_steps[task, low, high, here.difficulty]  # (n, J)
+    probs = _probabilities(arrays.serve_cdf[task, low, high, here.difficulty])
+    row, j = np.nonzero((probs > 0) & (tau + steps <= arrays.horizon_steps))
+    done = here.take(row)
+    done.mass = done.mass * probs[row, j]
+    done.levels = done.levels.copy()
+    done.levels[np.arange(len(row)), task[row]] = high[row]
+    done.served = np.full(len(row), arrays.single)
+    gained = float(done.mass @ arrays.serve_reward[task[row], low[row], high[row]])
+    if arrays.adaptive and arrays.observed:
+        done = _drawn(draws, done, task[row])
+        _push(pending, tau + np.repeat(steps[row, j], draws.shape[1]), done)
+    else:
+        _push(pending, tau + steps[row, j], done)
+    return gained
+
+
+def _move(arrays, draws, here: _Layer, edge, tau: int, pending) -> None:
+    """Push the completed outcomes of moves along `edge`."""
+    steps = arrays.edge_steps[edge]
+    probs = _probabilities(arrays.edge_cdf[edge])
+    row, j = np.nonzero((probs > 0) & (tau + steps <= arrays.horizon_steps))
+    moved = here.take(row)
+    moved.mass = moved.mass * probs[row, j]
+    moved.node = arrays.edge_target[edge[row]]
+    moved.served = np.zeros(len(row), bool)
+    moved.difficulty = np.zeros(len(row), np.int64)
+    arrive = tau + steps[row, j]
+    task = arrays.node_task[moved.node]
+    drawing = (task >= 0) & arrays.observed
+    if drawing.any():
+        _push(pending, np.repeat(arrive[drawing], draws.shape[1]),
+              _drawn(draws, moved.take(drawing), task[drawing]))
+    if (~drawing).any():
+        _push(pending, arrive[~drawing], moved.take(~drawing))
+
+
+def _arrived(arrays, draws, start: _Layer) -> _Layer:
+    """The start state, with its difficulty drawn where the start carries a task."""
+    task = arrays.node_task[start.node]
+    if arrays.observed and task[0] >= 0:
+        return _drawn(draws, start, task)
+    return start
+
+
+def _drawn(draws: np.ndarray, states: _Layer, task: np.ndarray) -> _Layer:
+    """Each state once per difficulty of its task's distribution, mass split by it."""
+    n_diff = draws.shape[1]
+    out = states.take(np.repeat(np.arange(len(states.mass)), n_diff))
+    out.difficulty = np.tile(np.arange(n_diff), len(states.mass))
+    out.mass = out.mass * draws[task].reshape(-1)
+    return out
+
+
+def _push(pending, when: np.ndarray, states: _Layer) -> None:
+    """Each state into the layer of its time (states of probability 0 dropped)."""
+    keep = states.mass > 0
+    when, states = when[keep], states.take(keep)
+    for t in np.unique(when):
+        pending[int(t)].append(states.take(when == t))
