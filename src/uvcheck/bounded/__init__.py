@@ -1,0 +1,113 @@
+"""The bounded engine: a certified interval [lower, upper] on the I-AD-FN optimum where the
+exact model is out of reach (docs/bounds.md).
+
+- upper: the one-price Lagrangian bound of the per-location problems
+  (`compiler.relaxation` builds them from the mission, `engine.weakly_coupled` solves them),
+  valid for every policy of the I-AD-FN semantics;
+- lower: the exact value in the I-AD-FN world of real policies (the I-AD-TSP policy, the
+  baseline, stopping at once), computed over the states each reaches
+  (`execution.forward`), never a simulated mean.
+
+>>> from uvcheck.api import load
+>>> answer = certify(load("models/uv_tiny.uvm"), 60)
+>>> answer.lower <= answer.upper
+True
+"""
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from uvcheck.compiler import model as m
+from uvcheck.compiler.relaxation import relaxation
+from uvcheck.compiler.variants import WORLD, Variant
+from uvcheck.engine.query import Direction, QueryKind
+from uvcheck.engine.weakly_coupled import one_price_bound
+from uvcheck.errors import UsageError
+
+__all__ = ["Certificate", "certify", "covered", "check_variant"]
+
+TOUR_POLICY = "I-AD-TSP"
+
+
+@dataclass(frozen=True)
+class Certificate:
+    """V* of I-AD-FN lies in [lower, upper]; `lower_how`/`upper_how` say how each was made."""
+
+    lower: float
+    upper: float
+    lower_how: str
+    upper_how: str
+    horizon_steps: int
+    timings: dict[str, float] = field(default_factory=dict)
+
+    @property
+    def gap(self) -> float:
+        """(upper − lower) / upper (0 when upper is 0)."""
+        return (self.upper - self.lower) / self.upper if self.upper > 0 else 0.0
+
+    def as_dict(self) -> dict:
+        return {"lower": self.lower, "upper": self.upper, "gap": self.gap,
+                "lower_how": self.lower_how, "upper_how": self.upper_how,
+                "horizon_steps": self.horizon_steps, "timings_seconds": self.timings}
+
+
+def covered(prop: m.Property) -> str | None:
+    """None if the bound answers `prop` (R{"reward"}max=? [ F "end" ]), else why not."""
+    if (prop.kind is QueryKind.REWARD and prop.direction is Direction.MAX
+            and prop.operator == "F" and isinstance(prop.target, m.End)
+            and prop.reward == "reward" and prop.bound is None and prop.threshold is None):
+        return None
+    return ('the bounded engine answers R{"reward"}max=? [ F "end" ] only (the mission\'s '
+            "reward, maximised, to the end)")
+
+
+def check_variant(variant: Variant | None) -> None:
+    """UsageError unless `variant` is I-AD-FN (or not given): the bound is proved for it."""
+    if variant is not None and variant != WORLD:
+        raise UsageError(f"the bounded engine bounds the {WORLD} optimum only, not {variant} "
+                         "(its proof uses free navigation, incremental steps and the "
+                         "re-drawn difficulty)")
+
+
+def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = None,
+            progress: Callable[[str], None] | None = None) -> Certificate:
+    """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`."""
+    timings: dict[str, float] = {}
+    clock = time.perf_counter()
+    problems = relaxation(mission, horizon_steps)
+    bound = one_price_bound(problems.locations, problems.budget, progress)
+    timings["upper"] = time.perf_counter() - clock
+    upper_how = (f"one price λ = {bound.price:.6g} per charged slot over the "
+                 f"{problems.budget} slots any run can charge, {len(problems.locations)} "
+                 f"per-location problems ({bound.prices_tried} prices tried, each a bound)")
+    clock = time.perf_counter()
+    lower, lower_how = _best_policy(mission, horizon_steps, max_memory, progress)
+    timings["lower"] = time.perf_counter() - clock
+    # both are exact up to float rounding; a tie may come out a hair apart
+    upper = max(bound.upper, lower)
+    return Certificate(lower, upper, lower_how, upper_how, horizon_steps, timings)
+
+
+def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
+                 progress: Callable[[str], None] | None) -> tuple[float, str]:
+    """The best exact world value of the tour policy, the baseline and stopping at once."""
+    from uvcheck.execution.controllers import Baseline, TranslatedPolicy
+    from uvcheck.execution.forward import forward_value
+    from uvcheck.execution.policies import optimal_policy
+    from uvcheck.execution.world import WorldModel
+
+    world = WorldModel.of(mission, horizon_steps)
+    if progress:
+        progress(f"solving the {TOUR_POLICY} policy")
+    tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
+    candidates = [(0.0, "stop at once")]
+    for controller in (TranslatedPolicy(world, tour), Baseline(world)):
+        if progress:
+            progress(f"exact value of the {controller.description} in the {WORLD} world")
+        value = forward_value(controller)
+        candidates.append((value.reward, f"exact value of the {controller.description} in "
+                           f"the {WORLD} world (forward over the states it reaches, at most "
+                           f"{value.widest_layer:,} per time step)"))
+    return max(candidates, key=lambda c: c[0])
