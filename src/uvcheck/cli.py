@@ -9,7 +9,7 @@ from pathlib import Path
 import click
 
 from uvcheck import __version__
-from uvcheck.errors import UvcheckError
+from uvcheck.errors import BudgetError, UvcheckError
 
 __all__ = ["INTERNAL_ERROR_EXIT", "main"]
 
@@ -206,14 +206,35 @@ def _layout_option(command):
               "objectives.")
 @_layout_option
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+@click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
+              show_default=True, help="auto: the exact optimum where it fits the memory "
+              "budget; bounded: a certified interval [lower, upper] on the I-AD-FN optimum "
+              "at any map size (docs/bounds.md).")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism, no_count,
-                  max_memory, show_tour, exact, curve, pareto, layout, quiet):
+                  max_memory, show_tour, exact, curve, pareto, layout, quiet, engine):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api
-    result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
-                       count_states=not no_count, max_memory=max_memory,
-                       progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
-                       layout=layout, export=export_prism, curve=curve, pareto=pareto)
+    if engine == "bounded":
+        from uvcheck import bounded
+        bounded.exact_only_options(export_prism=export_prism, exact=exact, curve=curve,
+                                   pareto=pareto, show_tour=show_tour)
+        bounded.check_variant(api.parse_variant(variant))
+        job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory, properties)
+        talk = None if quiet or as_json else (lambda line: click.echo(line, err=True))
+        found, refused = bounded.answers(job.mission, job.horizon_steps, job.properties,
+                                         bool(properties), job.max_memory, talk)
+        click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds, found,
+                                                   refused)) if as_json
+                   else bounded.answers_text(found, refused))
+        return
+    try:
+        result = api.check(model, horizon=horizon, properties=tuple(properties),
+                           variant=variant, count_states=not no_count, max_memory=max_memory,
+                           progress=_Progress(not quiet and not as_json), alpha=alpha,
+                           exact=exact, layout=layout, export=export_prism, curve=curve, pareto=pareto)
+    except BudgetError as err:  # out of reach: say what still answers
+        err.message += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
+        raise
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if show_tour and not as_json:

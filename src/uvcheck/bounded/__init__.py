@@ -111,3 +111,50 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
                            f"the {WORLD} world (forward over the states it reaches, at most "
                            f"{value.widest_layer:,} per time step)"))
     return max(candidates, key=lambda c: c[0])
+
+
+# ---- answering a model's properties (the command line's `--engine bounded`) ----------------
+def exact_only_options(**given) -> None:
+    """UsageError if an option of the exact engine was given with the bounded one."""
+    used = [name for name, value in given.items() if value]
+    if used:
+        raise UsageError(f"--{used[0].replace('_', '-')} needs the exact engine, not "
+                         "--engine bounded")
+
+
+def answers(mission: m.Mission, horizon_steps: int, properties: tuple[m.Property, ...],
+            asked: bool, max_memory: int | None = None,
+            progress: Callable[[str], None] | None = None
+            ) -> tuple[dict[str, Certificate], dict[str, str]]:
+    """The certificate of every property the bound covers (one computation serves them all)
+    and why each other one is not answered; UsageError if a property asked for on the
+    command line (`asked`) is not covered, or none is."""
+    refused = {p.name: why for p in properties if (why := covered(p)) is not None}
+    if refused and asked or len(refused) == len(properties):
+        name, why = next(iter(refused.items()))
+        raise UsageError(f"{why}; property {name!r} is not")
+    certificate = certify(mission, horizon_steps, max_memory, progress)
+    return {p.name: certificate for p in properties if p.name not in refused}, refused
+
+
+def answers_text(certificates: dict[str, Certificate], refused: dict[str, str]) -> str:
+    """`max_reward  in [L, U]  gap g %`, with how each side was obtained."""
+    width = max(len(name) for name in [*certificates, *refused])
+    lines = []
+    for name, c in certificates.items():
+        lines += [f"{name:<{width}}  in [{c.lower:.10g}, {c.upper:.10g}]  gap "
+                  f"{100 * c.gap:.2f} %",
+                  f"{'':<{width}}  lower: {c.lower_how}",
+                  f"{'':<{width}}  upper: {c.upper_how}"]
+    lines += [f"{name:<{width}}  n/a ({why})" for name, why in refused.items()]
+    return "\n".join(lines)
+
+
+def answers_json(mission: m.Mission, horizon_seconds: float,
+                 certificates: dict[str, Certificate], refused: dict[str, str]) -> dict:
+    """`--json` of `--engine bounded`."""
+    steps = next(iter(certificates.values())).horizon_steps
+    return {"model": mission.name, "file": mission.source, "engine": "bounded",
+            "variant": WORLD.name, "horizon_seconds": horizon_seconds, "horizon_steps": steps,
+            "intervals": {name: c.as_dict() for name, c in certificates.items()},
+            "not_applicable": refused}
