@@ -231,7 +231,8 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
         result = api.check(model, horizon=horizon, properties=tuple(properties),
                            variant=variant, count_states=not no_count, max_memory=max_memory,
                            progress=_Progress(not quiet and not as_json), alpha=alpha,
-                           exact=exact, layout=layout, export=export_prism, curve=curve, pareto=pareto)
+                           exact=exact, layout=layout, export=export_prism, curve=curve,
+                           pareto=pareto)
     except BudgetError as err:  # out of reach: say what still answers
         err.message += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
         raise
