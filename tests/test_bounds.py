@@ -1,0 +1,279 @@
+"""The bounded engine: the certified interval [L, U] on the I-AD-FN optimum (docs/bounds.md).
+
+U must hold for every policy, so it is checked against the exact optimum V* of the exact
+engine wherever that fits (hand-computed cases, uv_tiny, the shipped floors, random small
+maps); L is a real policy's exact value, checked against the product chain on the world's
+layout and the simulator."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from uvcheck import api
+from uvcheck.bounded import certify
+from uvcheck.cli import main
+from uvcheck.compiler.relaxation import relaxation
+from uvcheck.compiler.variants import Variant
+from uvcheck.engine.weakly_coupled import location_values
+from uvcheck.execution.controllers import Baseline, TranslatedPolicy
+from uvcheck.execution.evaluate import exact_home, exact_value, layout_home, layout_value
+from uvcheck.execution.policies import optimal_policy
+from uvcheck.execution.world import WorldModel
+
+QUERY = 'R{"reward"}max=? [ F "end" ]'
+TINY = "models/uv_tiny.uvm"
+FLOORS = "models/maps/larger"
+
+ONE_SHELF = """model "one" { time_step = 5 s; horizon = 30 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
+}
+map {
+  node base; node shelf;
+  start base;
+  task shelf uv difficulty {easy: 0.5, hard: 0.5};
+  edge base -- shelf : 10 s;
+}
+"""
+
+TWO_SHELVES = """model "two" { time_step = 5 s; horizon = 60 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  level L2 reward 5;
+  duration loglinear (1, 2) { easy: {10 s: 1}; hard: {15 s: 0.5, 25 s: 0.5}; }
+}
+map {
+  node base; node a; node b;
+  start base;
+  task a uv difficulty {easy: 0.7, hard: 0.3};
+  task b uv difficulty {easy: 0.2, hard: 0.8};
+  edge base -- a : 10 s;
+  edge a -- b : 15 s;
+}
+"""
+
+
+def _written(tmp_path, text: str, name: str = "m.uvm") -> str:
+    path = tmp_path / name
+    path.write_text(text)
+    return str(path)
+
+
+def _optimum(path: str, horizon=None, alpha=None) -> float:
+    result = api.check(path, horizon=horizon, alpha=alpha, variant="I-AD-FN",
+                       properties=(QUERY,), count_states=False)
+    return next(iter(result.values.values()))
+
+
+def _certified(path: str, horizon=None, alpha=None):
+    job = api.prepare(path, horizon, alpha, "I-AD-FN")
+    return certify(job.mission, job.horizon_steps)
+
+
+def _contains(answer, optimum: float) -> None:
+    assert answer.lower <= optimum + 1e-9 * max(1.0, optimum)
+    assert optimum <= answer.upper + 1e-9 * max(1.0, optimum)
+
+
+# ---- hand-computed cases -------------------------------------------------------------------
+def test_one_shelf_with_fixed_travel_the_bound_is_the_optimum(tmp_path):
+    """H = 6 steps, travel 2: easy (p ½) serves in 2 → 10; hard serves in 4 (p ½) or 6 (too
+    late) → 5; coming back to re-draw costs 4 and leaves no time. V* = ½·10 + ½·5 = 7.5, and
+    with one location and fixed travel v's own problem is the real one: U = V*."""
+    path = _written(tmp_path, ONE_SHELF)
+    answer = _certified(path)
+    assert _optimum(path) == pytest.approx(7.5)
+    assert answer.upper == pytest.approx(7.5, abs=1e-12)
+    assert answer.lower == pytest.approx(7.5, abs=1e-12)
+
+
+def test_two_shelves_the_accounting_by_hand(tmp_path):
+    """e_in, τ0, g, the caps and the budget of docs/bounds.md, on a line base - a - b
+    (2 and 3 steps) at H = 12: a: e_in 2, τ0 0, round trip min(2+2, 3+3) = 4 so g 2, cap 12;
+    b: e_in 3, d 5 so τ0 2, round trip 6 so g 3, cap 10; budget 12 − min τ0 = 12."""
+    mission = api.load(_written(tmp_path, TWO_SHELVES))
+    problems = relaxation(mission, 12)
+    a, b = problems.locations
+    assert (a.arrival, a.return_delay, a.cap, a.starts_present) == (2, 2, 12, False)
+    assert (b.arrival, b.return_delay, b.cap) == (3, 3, 10)
+    assert problems.budget == 12
+    assert problems.earliest.tolist() == [0, 2]
+    # the service steps exactly as the compiler rounds them: 10 s → 2; 15/25 s → 3/5;
+    # level 2 (multiplier 2 − 1) the same
+    assert a.steps[0, 0, :1].tolist() == [2] and a.steps[0, 1].tolist() == [3, 5]
+    assert a.probs[0, 1].tolist() == [0.5, 0.5]
+    assert a.reward.tolist() == [10.0, 5.0]
+
+
+def test_two_shelves_the_interval_holds_the_optimum(tmp_path):
+    path = _written(tmp_path, TWO_SHELVES)
+    for seconds in (20, 40, 60, 90):
+        _contains(_certified(path, f"{seconds}s"), _optimum(path, f"{seconds}s"))
+
+
+def test_every_price_is_a_bound_and_the_bound_is_convex():
+    """U(λ) = λ(H − O) + Σ W_v(λ) ≥ V* at every λ (not only the best), convex in λ."""
+    job = api.prepare(TINY, "5min", None, "I-AD-FN")
+    problems = relaxation(job.mission, job.horizon_steps)
+    prices = np.linspace(0.0, 30.0, 31)
+    totals = prices * problems.budget + location_values(problems.locations, prices).sum(axis=1)
+    optimum = _optimum(TINY, "5min")
+    assert (totals >= optimum - 1e-9).all()
+    assert (np.diff(totals, 2) >= -1e-9).all()
+
+
+def test_a_step_cut_off_by_the_horizon_is_annulled_not_charged(tmp_path):
+    """A per-location value never falls below 0 (stopping is always possible) and never
+    rises above the reward it could earn alone."""
+    job = api.prepare(_written(tmp_path, TWO_SHELVES), "60s", None, "I-AD-FN")
+    problems = relaxation(job.mission, job.horizon_steps)
+    values = location_values(problems.locations, np.array([0.0, 1.0, 100.0]))
+    assert (values >= 0).all()
+    assert (values <= 15.0 + 1e-12).all()
+    assert values[2].tolist() == [0.0, 0.0]  # at 100 per slot no step pays
+
+
+# ---- shipped models ------------------------------------------------------------------------
+@pytest.mark.parametrize("minutes", [5, 10])
+def test_uv_tiny_interval_holds_the_optimum(minutes):
+    _contains(_certified(TINY, f"{minutes}min"), _optimum(TINY, f"{minutes}min"))
+
+
+@pytest.mark.slow
+def test_uv_tiny_15_min_interval_holds_the_optimum():
+    _contains(_certified(TINY, "15min"), _optimum(TINY, "15min"))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("floor", ["library_5", "strands_library_5"])
+@pytest.mark.parametrize("alpha", ["1,0,0", "0.5,0.5,0", "0,0.5,0.5"])
+def test_shipped_floors_interval_holds_the_optimum(floor, alpha):
+    path = f"{FLOORS}/{floor}.uvm"
+    _contains(_certified(path, alpha=alpha), _optimum(path, alpha=alpha))
+
+
+# ---- random small maps ---------------------------------------------------------------------
+@st.composite
+def small_maps(draw):
+    """2-3 shelves on a random connected map (a path plus maybe a chord), random travel
+    (fixed or two outcomes), difficulty weights, durations and horizon."""
+    n = draw(st.integers(2, 3))
+    seconds = st.sampled_from([5, 10, 15, 20])
+    edges = []
+    names = ["base"] + [f"s{i}" for i in range(n)]
+    for i in range(n):
+        a, b = names[draw(st.integers(0, i))], names[i + 1]
+        if draw(st.booleans()):
+            edges.append(f"edge {a} -- {b} : {draw(seconds)} s;")
+        else:
+            edges.append(f"edge {a} -- {b} : {{{draw(seconds)} s: 0.6, {draw(seconds)} s: 0.4}};")
+    p = draw(st.sampled_from([0.2, 0.5, 0.9]))
+    easy, hard1, hard2 = draw(seconds), draw(seconds), draw(seconds)
+    tasks = "\n".join(f"  task s{i} uv difficulty {{easy: {p}, hard: {1 - p:.1f}}};"
+                      for i in range(n))
+    horizon = draw(st.sampled_from([30, 45, 60, 80]))
+    return f"""model "r" {{ time_step = 5 s; horizon = {horizon} s; }}
+difficulty d {{ easy, hard }}
+service uv {{
+  level L1 reward 10;
+  level L2 reward 4;
+  duration loglinear (1, 2) {{ easy: {{{easy} s: 1}}; hard: {{{hard1} s: 0.5, {hard2 + 5} s: 0.5}}; }}
+}}
+map {{
+  {' '.join(f'node {x};' for x in names)}
+  start base;
+{tasks}
+  {chr(10).join(edges)}
+}}
+"""
+
+
+@settings(max_examples=6, deadline=None, derandomize=True)
+@given(text=small_maps())
+def test_random_small_maps_interval_holds_the_optimum(tmp_path_factory, text):
+    path = _written(tmp_path_factory.mktemp("random"), text)
+    _contains(_certified(path), _optimum(path))
+
+
+# ---- the lower side: the exact forward value ---------------------------------------------
+@pytest.fixture(scope="module")
+def tiny_world():
+    job = api.prepare(TINY, "5min")
+    world = WorldModel.of(job.mission, job.horizon_steps)
+    return job, world
+
+
+@pytest.mark.parametrize("variant", ["I-AD-TSP", "baseline", pytest.param(
+    "S-ST-FN", marks=pytest.mark.slow)])
+def test_forward_value_equals_the_layout_evaluation(tiny_world, variant):
+    """The tour policy, the baseline and an FN policy: the forward pass over the states
+    each reaches gives the product chain's value on the world's compiled layout."""
+    job, world = tiny_world
+    if variant == "baseline":
+        controller = Baseline(world, 1)
+    else:
+        policy = optimal_policy(job.mission, job.horizon_steps, Variant.parse(variant))
+        controller = TranslatedPolicy(world, policy)
+    for _ in (controller,):
+        assert exact_value(controller) == pytest.approx(layout_value(controller), rel=1e-12)
+        assert exact_home(controller) == pytest.approx(layout_home(controller), abs=1e-12)
+
+
+def test_forward_value_is_the_simulated_mean_within_sampling_error():
+    report = api.simulate(TINY, "5min", variant="I-AD-TSP", runs=4000, seed=7)
+    sem = report.summary["sem"]
+    assert abs(report.summary["mean"] - report.exact) < 4 * sem
+
+
+@pytest.mark.slow
+def test_simulate_exact_beyond_the_world_layout():
+    """At 40 locations the world's reachable layout is far beyond any budget; the exact
+    value of the tour policy still exists (the forward pass meets few states)."""
+    report = api.simulate(f"{FLOORS}/library_40.uvm", alpha="1,0,0", variant="I-AD-TSP",
+                          runs=200, seed=3, max_memory="500MB")
+    assert report.exact is not None
+    assert abs(report.summary["mean"] - report.exact) < 5 * report.summary["sem"]
+
+
+# ---- the command line ----------------------------------------------------------------------
+def test_cli_bounded_prints_the_interval_and_how():
+    out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "-p", QUERY,
+                                    "--quiet"])
+    assert out.exit_code == 0, out.output
+    first = out.output.splitlines()[0]
+    assert " in [" in first and first.endswith(" %")
+    assert "lower: exact value of the I-AD-TSP policy" in out.output
+    assert "upper: one price" in out.output
+
+
+def test_cli_bounded_json():
+    out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "--json"])
+    data = json.loads(out.output)
+    interval = data["intervals"]["max_reward"]
+    assert interval["lower"] <= _optimum(TINY, "5min") <= interval["upper"]
+    assert set(data["not_applicable"]) == {"p_all_treated", "shelves_treated"}
+
+
+@pytest.mark.parametrize("args, words", [
+    (["--model", "I-ST-FN"], "bounds the I-AD-FN optimum only"),
+    (["-p", 'Pmax=? [ F "all_treated" ]'], 'answers R{"reward"}max=? [ F "end" ] only'),
+    (["--exact"], "--exact needs the exact engine"),
+])
+def test_cli_bounded_refuses_what_it_does_not_cover(args, words):
+    out = CliRunner().invoke(main, [TINY, "-T", "1min", "--engine", "bounded", *args])
+    assert out.exit_code == 2
+    assert words in out.output and len(out.output.strip().splitlines()) == 1
+
+
+def test_out_of_reach_says_that_the_bounded_engine_exists():
+    out = CliRunner().invoke(main, [TINY, "-T", "10min", "--max-memory", "1MB"])
+    assert out.exit_code == 2
+    assert "--engine bounded" in out.output
