@@ -176,7 +176,8 @@ def small_maps(draw):
         else:
             edges.append(f"edge {a} -- {b} : {{{draw(seconds)} s: 0.6, {draw(seconds)} s: 0.4}};")
     p = draw(st.sampled_from([0.2, 0.5, 0.9]))
-    easy, hard1, hard2 = draw(seconds), draw(seconds), draw(seconds)
+    easy, hard1, hard2 = draw(seconds), draw(seconds), draw(seconds) + 5
+    hard = f"{{{hard1} s: 0.5, {hard2} s: 0.5}}"
     tasks = "\n".join(f"  task s{i} uv difficulty {{easy: {p}, hard: {1 - p:.1f}}};"
                       for i in range(n))
     horizon = draw(st.sampled_from([30, 45, 60, 80]))
@@ -185,7 +186,7 @@ difficulty d {{ easy, hard }}
 service uv {{
   level L1 reward 10;
   level L2 reward 4;
-  duration loglinear (1, 2) {{ easy: {{{easy} s: 1}}; hard: {{{hard1} s: 0.5, {hard2 + 5} s: 0.5}}; }}
+  duration loglinear (1, 2) {{ easy: {{{easy} s: 1}}; hard: {hard}; }}
 }}
 map {{
   {' '.join(f'node {x};' for x in names)}
