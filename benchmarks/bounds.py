@@ -1,5 +1,6 @@
 """The bounded engine's interval [L, U] on the I-AD-FN optimum, beside the exact V* where it
-fits: per instance the gap, the time and the peak memory (tracemalloc: Python and numpy).
+fits: per instance the gap, the time and the peak memory (the peak resident size of a fresh
+child process that computes only the interval).
 
 Instances: uv_tiny at 5/10/15 min, the shipped 5- and 8-location floors and the library
 floors of 10-40 locations (models/maps/larger, made by `uvcheck experiment larger-maps`) at
@@ -13,9 +14,10 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing
+import resource
 import sys
 import time
-import tracemalloc
 from pathlib import Path
 
 from uvcheck import api
@@ -49,14 +51,8 @@ def measure(label, path, horizon, alpha, exact: bool, budget: str) -> dict:
     job = api.prepare(path, horizon, alpha, "I-AD-FN", budget)
     row = {"instance": label, "tasks": len(job.mission.tasks),
            "horizon_steps": job.horizon_steps}
-    tracemalloc.start()
-    clock = time.perf_counter()
-    answer = certify(job.mission, job.horizon_steps, job.max_memory)
-    row.update(lower=answer.lower, upper=answer.upper, gap=answer.gap,
-               seconds=time.perf_counter() - clock,
-               peak_mb=tracemalloc.get_traced_memory()[1] / 2**20,
-               lower_how=answer.lower_how, upper_how=answer.upper_how)
-    tracemalloc.stop()
+    with multiprocessing.get_context("fork").Pool(1) as child:
+        row.update(child.apply(_interval, (job.mission, job.horizon_steps, job.max_memory)))
     row["exact"] = None
     if exact:
         try:
@@ -66,6 +62,16 @@ def measure(label, path, horizon, alpha, exact: bool, budget: str) -> dict:
         except BudgetError as err:
             row["exact_note"] = err.message
     return row
+
+
+def _interval(mission, horizon_steps, budget) -> dict:
+    """The interval, its time and this process's peak resident size (run in a child)."""
+    clock = time.perf_counter()
+    answer = certify(mission, horizon_steps, budget)
+    return {"lower": answer.lower, "upper": answer.upper, "gap": answer.gap,
+            "seconds": time.perf_counter() - clock,
+            "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+            "lower_how": answer.lower_how, "upper_how": answer.upper_how}
 
 
 def table(rows: list[dict]) -> str:
