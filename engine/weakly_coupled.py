@@ -147,3 +147,203 @@ def one_price_bound(locations: Sequence[Location], budget: int,
         step = grid[1] - grid[0]
         low, high = max(grid[i] - step, 0.0), grid[i] + step
     return PriceBound(best[0], best[1], tried, tuple(float(v) for v in best[2]))
+
+
+# ---- time-indexed prices ---------------------------------------------------------------------
+# In global time a location's problem knows the real clock t: present at (t, l, d) it may end,
+# leave (the charged part of its next arrival starts at t + return_delay at the earliest) or
+# take the step l→l+1 (it completes iff t + δ ≤ H and is charged the prices of slots
+# t..t+δ−1); away it may end, wait one slot (free) or arrive, charged the `arrival` slots
+# ending at the arrival. It is away at its earliest start H − cap at first (present at 0 if
+# it starts present). With a price λ_t ≥ 0 on every slot, V* ≤ Σ_t λ_t + Σ_v W_v(λ).
+STOP_CHOICE, LEAVE_OR_WAIT, SERVE_OR_ARRIVE = 0, 1, 2
+SEED_FACTORS = (0.0, 0.5, 0.9, 1.1, 1.5, 2.0)
+
+
+@dataclass(frozen=True, eq=False)
+class TimedPolicies:
+    """W_v(λ) of slot prices λ, and an optimal policy's expected reward and expected charged
+    slots (K × H) per location: the column the occupation LP prices."""
+
+    values: np.ndarray  # (K,)
+    rewards: np.ndarray  # (K,)
+    charge: np.ndarray  # (K, H)
+
+
+def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.ndarray
+                 ) -> TimedPolicies:
+    """Backward induction in global time for all locations at once, then a forward pass
+    under the optimal choices for their expected reward and charged slots."""
+    steps, probs, reward, draw, has = _stacked(locations)
+    k, top, n_diff, _ = steps.shape
+    h = horizon
+    cum = np.concatenate([[0.0], np.cumsum(slot_prices)])  # price of slots before t
+    cap = np.array([loc.cap for loc in locations], np.int64)
+    entry = h - cap  # earliest start of a charged part (τ0)
+    arrival = np.array([loc.arrival for loc in locations], np.int64)
+    delay = np.array([loc.return_delay for loc in locations], np.int64)
+    start = np.array([loc.starts_present for loc in locations])
+    weight = probs * has[:, :, None, None]
+    drawn = np.zeros((h + 2, k, top + 1))
+    away = np.zeros((h + 2, k, top + 1))
+    present_choice = np.zeros((h + 1, k, top + 1, n_diff), np.int8)
+    away_choice = np.zeros((h + 1, k, top + 1), np.int8)
+    kk = np.arange(k)[:, None, None, None]
+    ll = np.arange(top)[None, :, None, None]
+    for t in range(h, -1, -1):
+        end = t + arrival
+        arrive = np.where((end <= h)[:, None],
+                          -(cum[np.minimum(end, h)] - cum[t])[:, None]
+                          + drawn[np.minimum(end, h + 1), np.arange(k)], -np.inf)
+        options = np.stack([np.zeros((k, top + 1)), away[t + 1], arrive])
+        away_choice[t] = np.argmax(options, axis=0)
+        away[t] = options.max(axis=0)
+        after = t + steps
+        fits = after <= h
+        ahead = np.minimum(after, h + 1)
+        gain = (reward[:, :, None, None] - (cum[np.minimum(after, h)] - cum[t])
+                + drawn[ahead, kk, ll + 1])
+        serve = np.einsum("kldj,kldj->kld", weight * fits, gain)
+        serve = np.where(has[:, :, None], serve, -np.inf)
+        serve = np.concatenate([serve, np.full((k, 1, n_diff), -np.inf)], axis=1)
+        back = t + delay
+        leave = np.where((back <= h)[:, None], away[np.minimum(back, h + 1), np.arange(k)], 0.0)
+        options_p = np.stack([np.zeros((k, top + 1, n_diff)),
+                              np.broadcast_to(leave[:, :, None], serve.shape), serve])
+        present_choice[t] = np.argmax(options_p, axis=0)
+        drawn[t] = np.einsum("kld,kd->kl", options_p.max(axis=0), draw)
+    values = np.where(start, drawn[0, :, 0], away[np.minimum(entry, h + 1), np.arange(k), 0])
+    values = np.where((cap >= 0) & (entry <= h), values, 0.0)
+    rewards, charge = _occupation(locations, h, steps, probs, reward, draw, has,
+                                  present_choice, away_choice)
+    return TimedPolicies(values, rewards, charge)
+
+
+def _occupation(locations, h, steps, probs, reward, draw, has, present_choice, away_choice):
+    """Expected reward and charged slots per location under the stored choices, by pushing
+    each location's probability mass forward in time."""
+    k, top, n_diff, width = steps.shape
+    cap = np.array([loc.cap for loc in locations], np.int64)
+    entry = h - cap
+    arrival = np.array([loc.arrival for loc in locations], np.int64)
+    delay = np.array([loc.return_delay for loc in locations], np.int64)
+    start = np.array([loc.starts_present for loc in locations])
+    present = np.zeros((h + 2, k, top + 1, n_diff))
+    away = np.zeros((h + 2, k, top + 1))
+    begins = np.zeros((k, h + 2))  # charged mass starting at t, minus mass ending at t
+    rewards = np.zeros(k)
+    ks = np.arange(k)
+    live = (cap >= 0) & (entry <= h)
+    present[0, start & live, 0, :] = draw[start & live]
+    away[np.minimum(entry, h + 1)[~start & live], ks[~start & live], 0] = 1.0
+    kj = np.broadcast_to(ks[:, None, None, None], steps.shape)
+    lj = np.broadcast_to(np.arange(top)[None, :, None, None], steps.shape)
+    for t in range(h + 1):
+        mass = away[t]
+        choice = away_choice[t]
+        away[t + 1] += np.where(choice == LEAVE_OR_WAIT, mass, 0.0)
+        coming = np.where(choice == SERVE_OR_ARRIVE, mass, 0.0)  # (K, L+1)
+        if coming.any():
+            total = coming.sum(axis=1)
+            end = np.minimum(t + arrival, h + 1)
+            begins[:, t] += total
+            np.add.at(begins, (ks, end), -total)
+            np.add.at(present, (end, ks), coming[:, :, None] * draw[:, None, :])
+        mass = present[t]
+        choice = present_choice[t]
+        going = np.where(choice == LEAVE_OR_WAIT, mass, 0.0).sum(axis=2)
+        if going.any():
+            back = np.minimum(t + delay, h + 1)
+            np.add.at(away, (back, ks), going)
+        serving = np.where(choice == SERVE_OR_ARRIVE, mass, 0.0)[:, :top, :]  # (K, L, D)
+        if serving.any():
+            after = t + steps
+            done = serving[..., None] * probs * (after <= h) * has[:, :, None, None]
+            rewards += np.einsum("kldj,kl->k", done, reward)
+            begins[:, t] += done.sum(axis=(1, 2, 3))
+            ends = np.minimum(after, h + 1)
+            np.add.at(begins, (kj, ends), -done)
+            np.add.at(present, (ends, kj, lj + 1),
+                      done[..., None] * draw[:, None, None, None, :])
+    charge = np.cumsum(begins, axis=1)[:, :h]
+    return rewards, charge
+
+
+def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: int,
+                       one_price: float, block: int, iterations: int = 40,
+                       tolerance: float = 1e-4, floor: float = 0.0,
+                       progress: Callable[[str], None] | None = None) -> PriceBound:
+    """min over the slot prices tried of Σ_t λ_t + Σ_v W_v(λ), one price per block of
+    `block` slots (0 before `first_slot`, where nothing can be charged), the prices from
+    column generation on the per-location occupation LP (HiGHS): the master mixes the
+    policies found so far under the blocks' capacities, its duals are the next prices
+    (smoothed towards the best so far). It starts at the one-price λ, so it is never above
+    the one-price bound's own-clock value at that λ's real-time counterpart; any prices are
+    a bound, so stopping early still is one."""
+    from scipy.optimize import linprog
+
+    h = horizon
+    blocks = np.minimum(np.arange(h) // block, (h - 1) // block)
+    n_blocks = int(blocks[-1]) + 1 if h else 0
+    size = np.bincount(blocks, minlength=n_blocks).astype(float)
+    k = len(locations)
+    if not k or not h:
+        return PriceBound(0.0, 0.0, 0, ())
+
+    def slot(prices: np.ndarray) -> np.ndarray:
+        per = prices[blocks].copy()
+        per[:first_slot] = 0.0
+        return per
+
+    columns_r: list[np.ndarray] = [np.zeros(k)]  # the "never serve" column of each location
+    columns_c: list[np.ndarray] = [np.zeros((k, n_blocks))]
+    best_prices = np.full(n_blocks, one_price)
+    best, best_values, best_slope, tried = np.inf, np.zeros(k), np.zeros(n_blocks), 0
+
+    def price(prices: np.ndarray) -> None:
+        """U at `prices` (a bound), its policies as the master's columns."""
+        nonlocal best, best_prices, best_values, best_slope, tried
+        per = slot(prices)
+        found = timed_values(locations, h, per)
+        tried += 1
+        per_block = np.zeros((k, n_blocks))
+        np.add.at(per_block.T, blocks, found.charge.T)
+        columns_r.append(found.rewards)
+        columns_c.append(per_block)
+        total = float(per.sum() + found.values.sum())
+        if total < best:  # its slope: the blocks' slots less the expected charged slots
+            best, best_prices, best_values = total, prices.copy(), found.values
+            best_slope = size - per_block.sum(axis=0)
+
+    step = 1.0
+    price(best_prices)
+    for factor in SEED_FACTORS:  # the master starts from the constant prices around λ*
+        price(np.full(n_blocks, one_price * factor))
+    for round_ in range(iterations):
+        rewards = np.concatenate(columns_r)  # column i·K + v: policy i of location v
+        charges = np.concatenate(columns_c)
+        owner = np.tile(np.arange(k), len(columns_r))
+        equal = np.zeros((k, len(owner)))
+        equal[owner, np.arange(len(owner))] = 1.0
+        master = linprog(-rewards, A_ub=charges.T, b_ub=size, A_eq=equal, b_eq=np.ones(k),
+                         bounds=(0, None), method="highs")
+        if master.status != 0:
+            break
+        duals = np.maximum(-master.ineqlin.marginals, 0.0)
+        lp_value = -master.fun  # at most the least bound over all prices
+        if progress:
+            progress(f"time-indexed prices, round {round_ + 1}/{iterations}: U = {best:.6g}, "
+                     f"the master LP {lp_value:.6g}")
+        if best - lp_value <= tolerance * max(abs(best), 1.0):
+            break
+        # a Polyak step from the best prices towards a value no bound can pass (the
+        # master's, or `floor`: a policy's value), shortened after a failure, and the duals
+        # smoothed towards the best prices: two more bounds and two more columns each
+        target = max(lp_value, floor)
+        norm = float(best_slope @ best_slope)
+        before = best
+        if norm > 0:
+            price(np.maximum(best_prices - step * (best - target) / norm * best_slope, 0.0))
+        step = step if best < before else step / 2
+        price(0.5 * best_prices + 0.5 * duals)
+    return PriceBound(best, float(best_prices.mean()), tried, tuple(float(v) for v in best_values))

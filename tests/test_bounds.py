@@ -252,7 +252,7 @@ def test_cli_bounded_prints_the_interval_and_how():
     first = out.output.splitlines()[0]
     assert " in [" in first and first.endswith(" %")
     assert "lower: exact value of the I-AD-TSP policy" in out.output
-    assert "upper: one price" in out.output
+    assert "upper: time-indexed prices" in out.output
 
 
 def test_cli_bounded_json():

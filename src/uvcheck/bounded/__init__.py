@@ -23,12 +23,14 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.relaxation import relaxation
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.engine.query import Direction, QueryKind
-from uvcheck.engine.weakly_coupled import one_price_bound
+from uvcheck.engine.weakly_coupled import one_price_bound, time_indexed_bound
 from uvcheck.errors import UsageError
 
 __all__ = ["Certificate", "certify", "covered", "check_variant"]
 
 TOUR_POLICY = "I-AD-TSP"
+PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
+PRICE_ROUNDS = 60  # column-generation rounds of the time-indexed prices
 
 
 @dataclass(frozen=True)
@@ -76,18 +78,29 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`."""
     timings: dict[str, float] = {}
     clock = time.perf_counter()
-    problems = relaxation(mission, horizon_steps)
-    bound = one_price_bound(problems.locations, problems.budget, progress)
-    timings["upper"] = time.perf_counter() - clock
-    upper_how = (f"one price λ = {bound.price:.6g} per charged slot over the "
-                 f"{problems.budget} slots any run can charge, {len(problems.locations)} "
-                 f"per-location problems ({bound.prices_tried} prices tried, each a bound)")
-    clock = time.perf_counter()
     lower, lower_how = _best_policy(mission, horizon_steps, max_memory, progress)
     timings["lower"] = time.perf_counter() - clock
-    # both are exact up to float rounding; a tie may come out a hair apart
-    upper = max(bound.upper, lower)
-    return Certificate(lower, upper, lower_how, upper_how, horizon_steps, timings)
+    clock = time.perf_counter()
+    problems = relaxation(mission, horizon_steps)
+    one = one_price_bound(problems.locations, problems.budget, progress)
+    first_slot = horizon_steps - problems.budget
+    block = max(1, -(-horizon_steps // PRICE_BLOCKS))
+    timed = time_indexed_bound(problems.locations, horizon_steps, first_slot, one.price, block,
+                               PRICE_ROUNDS, floor=lower, progress=progress)
+    timings["upper"] = time.perf_counter() - clock
+    where = (f"{len(problems.locations)} per-location problems, {problems.budget} slots any "
+             "run can charge")
+    if timed.upper < one.upper:
+        upper, upper_how = timed.upper, (
+            f"time-indexed prices, one per block of {block} slots, by column generation "
+            f"({timed.prices_tried} price vectors tried, each a bound; one price: "
+            f"{one.upper:.10g}), {where}")
+    else:
+        upper, upper_how = one.upper, (
+            f"one price λ = {one.price:.6g} per charged slot ({one.prices_tried} prices "
+            f"tried, each a bound; time-indexed prices found none lower), {where}")
+    # both sides are exact up to float rounding; a tie may come out a hair apart
+    return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings)
 
 
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
