@@ -748,7 +748,8 @@ CATALOGUE: list[Entry] = [
                                 "{budget_text(budget)} (--max-memory){hint}'", [
         Case(None, cli("I-AD-FN at 120 steps needs about 0.27 GB, more than the memory budget "
                        "of 0.10 GB (--max-memory); a simpler model that fits: I-ND-FN (about "
-                       "83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB)"),
+                       "83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB); --engine bounded "
+                       "gives a certified interval on the I-AD-FN optimum"),
              args=("--horizon", "10min", "--max-memory", "100MB", "--layout", "dense"),
              files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
                     "SHIPPED uv_tiny_service.uvm"})],
@@ -760,7 +761,8 @@ CATALOGUE: list[Entry] = [
                        "configurations by step 110, which need about 0.10 GB, more than the "
                        "memory budget of 0.10 GB (--max-memory); a simpler model that fits: "
                        "I-ND-FN (about 83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB); or "
-                       "a horizon of at most 109 steps (545 s)"),
+                       "a horizon of at most 109 steps (545 s); --engine bounded gives a certified "
+                       "interval on the I-AD-FN optimum"),
              args=("--horizon", "10min", "--max-memory", "100MB"),
              files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
                     "SHIPPED uv_tiny_service.uvm"})],

@@ -233,8 +233,9 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                            progress=_Progress(not quiet and not as_json), alpha=alpha,
                            exact=exact, layout=layout, export=export_prism, curve=curve,
                            pareto=pareto)
-    except BudgetError as err:  # out of reach: say what still answers
-        err.message += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
+    except BudgetError as err:  # beyond the memory budget: say what still answers
+        if "(--max-memory)" in err.message:
+            err.message += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
         raise
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
