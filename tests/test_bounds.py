@@ -19,7 +19,12 @@ from uvcheck.bounded import certify
 from uvcheck.cli import main
 from uvcheck.compiler.relaxation import relaxation
 from uvcheck.compiler.variants import Variant
-from uvcheck.engine.weakly_coupled import location_values
+from uvcheck.engine.weakly_coupled import (
+    location_values,
+    one_price_bound,
+    time_indexed_bound,
+    timed_values,
+)
 from uvcheck.execution.controllers import Baseline, TranslatedPolicy
 from uvcheck.execution.evaluate import exact_home, exact_value, layout_home, layout_value
 from uvcheck.execution.policies import optimal_policy
@@ -139,6 +144,56 @@ def test_a_step_cut_off_by_the_horizon_is_annulled_not_charged(tmp_path):
     assert (values >= 0).all()
     assert (values <= 15.0 + 1e-12).all()
     assert values[2].tolist() == [0.0, 0.0]  # at 100 per slot no step pays
+
+
+def _tiny_problems(horizon: str = "5min"):
+    job = api.prepare(TINY, horizon, None, "I-AD-FN")
+    return job.horizon_steps, relaxation(job.mission, job.horizon_steps)
+
+
+def test_any_slot_prices_are_a_bound():
+    """Σ_t λ_t + Σ_v W_v(λ) ≥ V* for any λ ≥ 0, not only the ones the search picks."""
+    horizon, problems = _tiny_problems()
+    optimum = _optimum(TINY, "5min")
+    rng = np.random.default_rng(5)
+    for scale in (0.0, 2.0, 8.0, 30.0):
+        prices = rng.random(horizon) * scale
+        found = timed_values(problems.locations, horizon, prices)
+        assert prices.sum() + found.values.sum() >= optimum - 1e-9
+
+
+def test_timed_policy_accounting():
+    """The priced policy's value is its reward less its priced charged slots; a location
+    is charged at most one slot at a time; nothing is charged before its earliest start."""
+    horizon, problems = _tiny_problems()
+    prices = np.linspace(8.0, 2.0, horizon)
+    found = timed_values(problems.locations, horizon, prices)
+    assert np.allclose(found.values, found.rewards - found.charge @ prices, atol=1e-9)
+    assert (found.charge >= -1e-12).all() and (found.charge <= 1 + 1e-12).all()
+    for v, earliest in enumerate(problems.earliest):
+        assert np.abs(found.charge[v, :int(earliest)]).max(initial=0.0) < 1e-12
+
+
+def test_time_indexed_prices_start_below_the_one_price_bound():
+    """The real clock is a refinement of the own counter: at the one-price λ (0 before the
+    first chargeable slot) the time-indexed bound is already at most the one-price bound,
+    and the search only keeps lower ones; both stay above V*."""
+    horizon, problems = _tiny_problems()
+    one = one_price_bound(problems.locations, problems.budget)
+    first = horizon - problems.budget
+    prices = np.where(np.arange(horizon) >= first, one.price, 0.0)
+    at_one = prices.sum() + timed_values(problems.locations, horizon, prices).values.sum()
+    assert at_one <= one.upper + 1e-9
+    timed = time_indexed_bound(problems.locations, horizon, first, one.price, 1, iterations=5)
+    assert _optimum(TINY, "5min") <= timed.upper <= at_one + 1e-9
+
+
+def test_one_shelf_time_indexed_is_the_optimum(tmp_path):
+    mission = api.load(_written(tmp_path, ONE_SHELF))
+    problems = relaxation(mission, 6)
+    timed = time_indexed_bound(problems.locations, 6, 6 - problems.budget, 0.0, 1,
+                               iterations=5)
+    assert timed.upper == pytest.approx(7.5, abs=1e-12)
 
 
 # ---- shipped models ------------------------------------------------------------------------
