@@ -27,6 +27,7 @@ from uvcheck.engine.weakly_coupled import (
 )
 from uvcheck.execution.controllers import Baseline, TranslatedPolicy
 from uvcheck.execution.evaluate import exact_home, exact_value, layout_home, layout_value
+from uvcheck.execution.forward import forward_value
 from uvcheck.execution.policies import optimal_policy
 from uvcheck.execution.world import WorldModel
 
@@ -278,9 +279,19 @@ def test_forward_value_equals_the_layout_evaluation(tiny_world, variant):
     else:
         policy = optimal_policy(job.mission, job.horizon_steps, Variant.parse(variant))
         controller = TranslatedPolicy(world, policy)
-    for _ in (controller,):
-        assert exact_value(controller) == pytest.approx(layout_value(controller), rel=1e-12)
-        assert exact_home(controller) == pytest.approx(layout_home(controller), abs=1e-12)
+    forward = forward_value(controller)
+    assert forward.reward == pytest.approx(layout_value(controller), rel=1e-12)
+    assert forward.home == pytest.approx(layout_home(controller), abs=1e-12)
+
+
+def test_exact_value_without_a_compiled_world_is_the_forward_pass():
+    job = api.prepare(TINY, "3min")
+    world = WorldModel.of(job.mission, job.horizon_steps)
+    policy = optimal_policy(job.mission, job.horizon_steps, Variant.parse("I-AD-TSP"))
+    controller = TranslatedPolicy(world, policy)
+    assert exact_value(controller) == forward_value(controller).reward
+    assert exact_home(controller) == forward_value(controller).home
+    assert not world.is_compiled  # the world's layout was never built
 
 
 def test_forward_value_is_the_simulated_mean_within_sampling_error():

@@ -64,13 +64,19 @@ def _prepare(controller: Controller):
 
 
 def exact_value(controller: Controller) -> float:
-    """The controller's exact expected total reward in its world (`forward.forward_value`)."""
+    """The controller's exact expected total reward in its world: on the world's compiled
+    MDP where that is at hand (the policy model is the world: the policy's own value, to the
+    last bit), else the forward pass over the states it reaches (`forward.forward_value`)."""
+    if controller.world.is_compiled:
+        return layout_value(controller)
     return forward_value(controller).reward
 
 
 def exact_home(controller: Controller) -> float:
     """The controller's exact probability of ending at home in its world: of stopping at the
-    start node within the bound (`forward.forward_value`)."""
+    start node within the bound (as `exact_value`)."""
+    if controller.world.is_compiled:
+        return layout_home(controller)
     return forward_value(controller).home
 
 

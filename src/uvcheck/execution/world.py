@@ -179,6 +179,11 @@ class WorldModel:
         f = self.compiled().mdp.factors
         return self.state(f["node"], f["levels"], np.maximum(f["difficulty"], 0), f["served"])
 
+    @property
+    def is_compiled(self) -> bool:
+        """Whether the world's TimedMDP is already built (given, or by `compiled()`)."""
+        return self._compiled is not None
+
     def compiled(self) -> CompiledModel:
         """The world's TimedMDP (built once, within the memory budget): on the reachable
         layout, the configurations the horizon reaches from the start under any choice,
