@@ -268,7 +268,7 @@ def tiny_world():
     return job, world
 
 
-@pytest.mark.parametrize("variant", ["I-AD-TSP", "baseline", pytest.param(
+@pytest.mark.parametrize("variant", ["I-AD-TSP", "S-ST-TSP", "baseline", pytest.param(
     "S-ST-FN", marks=pytest.mark.slow)])
 def test_forward_value_equals_the_layout_evaluation(tiny_world, variant):
     """The tour policy, the baseline and an FN policy: the forward pass over the states
