@@ -9,9 +9,9 @@ exact model is out of reach (docs/bounds.md).
   (`execution.forward`), never a simulated mean.
 
 >>> from uvcheck.api import load
->>> answer = certify(load("models/uv_tiny.uvm"), 60)
->>> answer.lower <= answer.upper
-True
+>>> answer = certify(load("models/uv_tiny.uvm"), 12)
+>>> round(answer.lower, 6), round(answer.upper, 3)
+(6.3, 7.5)
 """
 from __future__ import annotations
 

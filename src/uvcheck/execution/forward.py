@@ -80,9 +80,10 @@ def forward_value(controller: Controller,
     >>> from uvcheck.api import load
     >>> from uvcheck.execution.world import WorldModel
     >>> from uvcheck.execution.controllers import Baseline
-    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 60)
-    >>> round(forward_value(Baseline(world)).reward, 6) >= 0
-    True
+    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 24)
+    >>> value = forward_value(Baseline(world))
+    >>> round(value.reward, 6), value.widest_layer
+    (126.626, 6)
     """
     world = controller.world
     arrays = world.arrays
