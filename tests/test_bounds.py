@@ -253,7 +253,7 @@ map {{
 """
 
 
-@settings(max_examples=6, deadline=None, derandomize=True)
+@settings(max_examples=12, deadline=None, derandomize=True)
 @given(text=small_maps())
 def test_random_small_maps_interval_holds_the_optimum(tmp_path_factory, text):
     path = _written(tmp_path_factory.mktemp("random"), text)
