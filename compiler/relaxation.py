@@ -1,4 +1,4 @@
-"""The per-location problems of the one-price bound (docs/bounds.md), from a checked mission.
+"""The per-location problems of the Lagrangian bounds (docs/bounds.md), from a checked mission.
 
 This is compilation: the mission's step distributions (`Mission.in_steps`, the rounding
 every state space uses) and its map become one `engine.weakly_coupled.Location` per task
@@ -49,7 +49,8 @@ def least_travel(mission: m.Mission) -> np.ndarray:
 
 
 def relaxation(mission: m.Mission, horizon_steps: int) -> Relaxation:
-    """The one-price bound's problems for I-AD-FN with the mission's reward "reward"."""
+    """The per-location problems for I-AD-FN with the mission's reward "reward" (the same
+    problems serve the one-price and the time-indexed bound)."""
     travel = least_travel(mission)
     cheapest_in = np.full(len(mission.nodes), np.inf)
     for edge, (steps, _) in zip(mission.edges, mission.in_steps.edges):

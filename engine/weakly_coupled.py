@@ -11,6 +11,9 @@ it begins present at s = 0.
 
 `one_price_bound` gives min over the λ it tries of λ·budget + Σ_v W_v(λ), every term a valid
 bound (convex in λ); W_v for all locations and all λ of a round in one backward pass.
+`time_indexed_bound` prices every slot (one price per block) and solves each location in
+real time (`timed_values`, with the optimal policy's occupation); its prices come from column
+generation on the per-location occupation LP, and every price vector tried is a bound.
 
 >>> one = Location(cap=4, starts_present=True, arrival=1, return_delay=10**6,
 ...                reward=np.array([10.0]), steps=np.array([[[2]]]), probs=np.array([[[1.0]]]),
@@ -25,7 +28,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Location", "PriceBound", "location_values", "one_price_bound"]
+__all__ = ["Location", "PriceBound", "TimedPolicies", "location_values", "one_price_bound",
+           "time_indexed_bound", "timed_values"]
 
 GRID = 17  # prices per round of the search
 ROUNDS = 3
@@ -48,8 +52,8 @@ class Location:
 
 @dataclass(frozen=True)
 class PriceBound:
-    """The least U(λ) = λ·budget + Σ_v W_v(λ) found, its price, and how many prices were tried
-    (each one a valid bound)."""
+    """The least bound found, its price (time-indexed: the mean of its block prices), how
+    many prices (or price vectors) were tried, each one a valid bound, and W_v there."""
 
     upper: float
     price: float
