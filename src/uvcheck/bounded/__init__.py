@@ -99,7 +99,10 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
         upper, upper_how = one.upper, (
             f"one price λ = {one.price:.6g} per charged slot ({one.prices_tried} prices "
             f"tried, each a bound; time-indexed prices found none lower), {where}")
-    # both sides are exact up to float rounding; a tie may come out a hair apart
+    # both sides are exact up to float rounding, so a tie may come out a hair apart; more
+    # than that would be a wrong bound, which must never be printed as one
+    if upper < lower - 1e-9 * max(1.0, abs(lower)):
+        raise RuntimeError(f"the upper bound {upper!r} is below a policy's value {lower!r}")
     return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings)
 
 
