@@ -13,7 +13,7 @@ from pathlib import Path
 import click
 
 from uvcheck import __version__
-from uvcheck.errors import UvcheckError, python_spelling, spelling
+from uvcheck.errors import BudgetError, UvcheckError, python_spelling, spelling
 
 __all__ = ["INTERNAL_ERROR_EXIT", "main"]
 
@@ -285,11 +285,21 @@ def _wrote(*paths) -> None:
               "objectives.")
 @LAYOUT()
 @QUIET(help="No progress bar.")
+@click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
+              show_default=True, help="auto: the exact optimum where it fits the memory "
+              "budget; bounded: a certified interval [lower, upper] on the I-AD-FN optimum "
+              "at any map size (docs/bounds.md).")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
                   export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
-                  curve, pareto, layout, quiet):
+                  curve, pareto, layout, quiet, engine):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api, outputs
+    if engine == "bounded":
+        _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,
+                       export_prism=export_prism, export_explicit=export_explicit,
+                       export_scheduler=export_scheduler, exact=exact, curve=curve,
+                       pareto=pareto, show_tour=show_tour)
+        return
     if export_explicit or export_scheduler:  # a bad request stops before any work
         from uvcheck.explicit_export import check_request
         check_request(export_explicit, export_scheduler)
@@ -300,9 +310,14 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
         outputs.check_pareto(pareto, job.properties)
     if export_prism is not None:  # text, so before the build, whatever the model's size
         _wrote(*outputs.write_prism(job, export_prism))
-    result = api.check(job, count_states=not no_count,
-                       progress=_Progress(not quiet and not as_json), exact=exact,
-                       layout=layout, curves=curve is not None)
+    try:
+        result = api.check(job, count_states=not no_count,
+                           progress=_Progress(not quiet and not as_json), exact=exact,
+                           layout=layout, curves=curve is not None)
+    except BudgetError as err:  # beyond the memory budget: say what still answers
+        if "(--max-memory)" in err.message:
+            err.template += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
+        raise
     for warning in result.mission.warnings + result.compiled.notes:
         click.echo(warning, err=True)
     if curve is not None:
@@ -314,6 +329,21 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
+
+
+def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,
+                   **exact_only) -> None:
+    """--engine bounded: a certified interval on the I-AD-FN optimum per covered property."""
+    from uvcheck import api, bounded
+    bounded.exact_only_options(**exact_only)
+    bounded.check_variant(api.parse_variant(variant))
+    job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory, properties)
+    talk = None if quiet or as_json else (lambda line: click.echo(line, err=True))
+    found, refused = bounded.answers(job.mission, job.horizon_steps, job.properties,
+                                     bool(properties), job.max_memory, talk)
+    click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds, found,
+                                               refused)) if as_json
+               else bounded.answers_text(found, refused))
 
 
 def _export_explicit(result, export_explicit, scheduler, model, max_memory) -> None:

@@ -1,0 +1,353 @@
+"""The Lagrangian bound of a weakly coupled MDP: locations that share one resource (slots of
+time), each a small MDP of its own, the shared budget relaxed to a price.
+
+Each `Location` is the small problem of docs/bounds.md: a counter s of its own (at most
+`cap`), levels 0..top, difficulties 0..D−1 drawn from `draw`. Present at (s, l, d) it may end,
+leave, or take the step l→l+1: duration δ ~ `steps`/`probs`[l, d]; if s + δ > cap the step
+cannot complete (nothing); else it may be annulled (nothing, end) or completed (earn
+`reward`[l] − λδ, s += δ, a fresh difficulty). Away it may end or arrive: pay λ·`arrival`,
+s += `arrival` (+ `return_delay` after a first visit), a fresh difficulty. `starts_present`:
+it begins present at s = 0.
+
+`one_price_bound` gives min over the λ it tries of λ·budget + Σ_v W_v(λ), every term a valid
+bound (convex in λ); W_v for all locations and all λ of a round in one backward pass.
+`time_indexed_bound` prices every slot (one price per block) and solves each location in
+real time (`timed_values`, with the optimal policy's occupation); its prices come from column
+generation on the per-location occupation LP, and every price vector tried is a bound.
+
+>>> one = Location(cap=4, starts_present=True, arrival=1, return_delay=10**6,
+...                reward=np.array([10.0]), steps=np.array([[[2]]]), probs=np.array([[[1.0]]]),
+...                draw=np.array([1.0]))
+>>> round(one_price_bound([one], budget=4).upper, 6)
+10.0
+"""
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Location", "PriceBound", "TimedPolicies", "location_values", "one_price_bound",
+           "time_indexed_bound", "timed_values"]
+
+GRID = 17  # prices per round of the search
+ROUNDS = 3
+
+
+@dataclass(frozen=True, eq=False)
+class Location:
+    """One location's small problem (see the module docstring); `steps`/`probs` have shape
+    (top, D, J), padded with probability 0."""
+
+    cap: int  # the largest counter value; negative: the location can never be served
+    starts_present: bool
+    arrival: int  # charged slots of an arrival (≥ 1)
+    return_delay: int  # uncharged slots before a later arrival's charge (huge: no return)
+    reward: np.ndarray  # (top,) reward of l -> l+1
+    steps: np.ndarray  # (top, D, J) durations in slots
+    probs: np.ndarray  # (top, D, J)
+    draw: np.ndarray  # (D,) the difficulty distribution
+
+
+@dataclass(frozen=True)
+class PriceBound:
+    """The least bound found, its price (time-indexed: the mean of its block prices), how
+    many prices (or price vectors) were tried, each one a valid bound, and W_v there."""
+
+    upper: float
+    price: float
+    prices_tried: int
+    per_location: tuple[float, ...]  # W_v at the best price
+
+
+def _stacked(locations: Sequence[Location]):
+    """The locations' tables padded to common shapes (K, L, D, J); a level a location does
+    not have gets probability 0 (never served)."""
+    top = max(len(loc.reward) for loc in locations)
+    n_diff = max(len(loc.draw) for loc in locations)
+    width = max(loc.steps.shape[2] for loc in locations)
+    k = len(locations)
+    steps = np.ones((k, top, n_diff, width), np.int64)
+    probs = np.zeros((k, top, n_diff, width))
+    reward = np.zeros((k, top))
+    draw = np.zeros((k, n_diff))
+    has = np.zeros((k, top), bool)
+    for i, loc in enumerate(locations):
+        lv, dv, jv = loc.steps.shape
+        steps[i, :lv, :dv, :jv] = loc.steps
+        probs[i, :lv, :dv, :jv] = loc.probs
+        reward[i, :lv] = loc.reward
+        draw[i, :len(loc.draw)] = loc.draw
+        has[i, :lv] = True
+    return steps, probs, reward, draw, has
+
+
+def location_values(locations: Sequence[Location], prices: np.ndarray) -> np.ndarray:
+    """W_v(λ) for every price and location: (len(prices), K), by backward induction over the
+    counter s, all prices and locations at once."""
+    prices = np.asarray(prices, float)
+    steps, probs, reward, draw, has = _stacked(locations)
+    k, top, n_diff, _ = steps.shape
+    cap = np.array([loc.cap for loc in locations], np.int64)
+    arrival = np.array([loc.arrival for loc in locations], np.int64)
+    back = arrival + np.array([loc.return_delay for loc in locations], np.int64)
+    s_max = max(int(cap.max()), 0)
+    # drawn[s, λ, k, l]: present at s with level l, before the difficulty is seen; rows
+    # beyond a location's cap stay 0 (nothing can happen there)
+    drawn = np.zeros((s_max + 2, len(prices), k, top + 1))
+    kk = np.arange(k)[:, None, None, None]
+    ll = np.arange(top)[None, :, None, None]
+    cost = prices[:, None, None, None, None] * steps[None]  # λ·δ, (λ, K, L, D, J)
+    gain = reward[None, :, :, None, None] - cost
+    weight = probs * has[:, :, None, None]
+    for s in range(s_max, -1, -1):
+        after = s + steps  # (K, L, D, J)
+        fits = after <= cap[:, None, None, None]
+        nxt = drawn[np.minimum(after, s_max + 1), :, kk, ll + 1]  # (K, L, D, J, λ)
+        complete = np.maximum(gain + np.moveaxis(nxt, -1, 0), 0.0)
+        serve = np.einsum("kldj,pkldj->pkld", weight * fits, complete)
+        back_at = s + back
+        ok = back_at <= cap
+        away = np.where(ok[None, :, None],
+                        -prices[:, None, None] * arrival[None, :, None]
+                        + drawn[np.minimum(back_at, s_max + 1), :, np.arange(k), :]
+                        .transpose(1, 0, 2), 0.0)
+        present = np.maximum(np.maximum(away, 0.0)[..., None],
+                             np.concatenate([serve, np.zeros((len(prices), k, 1, n_diff))],
+                                            axis=2))
+        value = np.einsum("pkld,kd->pkl", present, draw)
+        drawn[s] = np.where((s <= cap)[None, :, None], value, 0.0)
+    first = np.where(arrival <= cap, -prices[:, None] * arrival[None, :]
+                     + drawn[np.minimum(arrival, s_max + 1), :, np.arange(k), 0].T, 0.0)
+    first = np.maximum(first, 0.0)
+    start = np.array([loc.starts_present for loc in locations])
+    values = np.where(start[None, :], drawn[0, :, :, 0], first)
+    return np.where((cap >= 0)[None, :], values, 0.0)
+
+
+def one_price_bound(locations: Sequence[Location], budget: int,
+                    progress: Callable[[str], None] | None = None) -> PriceBound:
+    """min over the prices tried of λ·`budget` + Σ_v W_v(λ): a grid on [0, λ_max], then
+    finer grids around the best (U is convex in λ; every price tried is a bound).
+    λ_max is the largest reward per slot of any step: above it no step pays and U grows."""
+    if not locations:
+        return PriceBound(0.0, 0.0, 0, ())
+    rates = [loc.reward[:, None, None] / loc.steps
+             for loc in locations if loc.cap >= 0 and len(loc.reward)]
+    high = max([float(np.max(r)) for r in rates] + [0.0])
+    low, tried, best = 0.0, 0, (np.inf, 0.0, np.zeros(len(locations)))
+    for round_ in range(ROUNDS):
+        grid = np.linspace(low, high, GRID)
+        values = location_values(locations, grid)
+        totals = grid * max(budget, 0) + values.sum(axis=1)
+        tried += len(grid)
+        i = int(np.argmin(totals))
+        if totals[i] < best[0]:
+            best = (float(totals[i]), float(grid[i]), values[i])
+        if progress:
+            progress(f"one price, round {round_ + 1}/{ROUNDS}: U = {best[0]:.6g} at "
+                     f"λ = {best[1]:.6g}")
+        step = grid[1] - grid[0]
+        low, high = max(grid[i] - step, 0.0), grid[i] + step
+    return PriceBound(best[0], best[1], tried, tuple(float(v) for v in best[2]))
+
+
+# ---- time-indexed prices ---------------------------------------------------------------------
+# In global time a location's problem knows the real clock t: present at (t, l, d) it may end,
+# leave (the charged part of its next arrival starts at t + return_delay at the earliest) or
+# take the step l→l+1 (it completes iff t + δ ≤ H and is charged the prices of slots
+# t..t+δ−1); away it may end, wait one slot (free) or arrive, charged the `arrival` slots
+# ending at the arrival. It is away at its earliest start H − cap at first (present at 0 if
+# it starts present). With a price λ_t ≥ 0 on every slot, V* ≤ Σ_t λ_t + Σ_v W_v(λ).
+STOP_CHOICE, LEAVE_OR_WAIT, SERVE_OR_ARRIVE = 0, 1, 2
+SEED_FACTORS = (0.0, 0.5, 0.9, 1.1, 1.5, 2.0)
+
+
+@dataclass(frozen=True, eq=False)
+class TimedPolicies:
+    """W_v(λ) of slot prices λ, and an optimal policy's expected reward and expected charged
+    slots (K × H) per location: the column the occupation LP prices."""
+
+    values: np.ndarray  # (K,)
+    rewards: np.ndarray  # (K,)
+    charge: np.ndarray  # (K, H)
+
+
+def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.ndarray
+                 ) -> TimedPolicies:
+    """Backward induction in global time for all locations at once, then a forward pass
+    under the optimal choices for their expected reward and charged slots."""
+    steps, probs, reward, draw, has = _stacked(locations)
+    k, top, n_diff, _ = steps.shape
+    h = horizon
+    cum = np.concatenate([[0.0], np.cumsum(slot_prices)])  # price of slots before t
+    cap = np.array([loc.cap for loc in locations], np.int64)
+    entry = h - cap  # earliest start of a charged part (τ0)
+    arrival = np.array([loc.arrival for loc in locations], np.int64)
+    delay = np.array([loc.return_delay for loc in locations], np.int64)
+    start = np.array([loc.starts_present for loc in locations])
+    weight = probs * has[:, :, None, None]
+    drawn = np.zeros((h + 2, k, top + 1))
+    away = np.zeros((h + 2, k, top + 1))
+    present_choice = np.zeros((h + 1, k, top + 1, n_diff), np.int8)
+    away_choice = np.zeros((h + 1, k, top + 1), np.int8)
+    kk = np.arange(k)[:, None, None, None]
+    ll = np.arange(top)[None, :, None, None]
+    for t in range(h, -1, -1):
+        end = t + arrival
+        arrive = np.where((end <= h)[:, None],
+                          -(cum[np.minimum(end, h)] - cum[t])[:, None]
+                          + drawn[np.minimum(end, h + 1), np.arange(k)], -np.inf)
+        options = np.stack([np.zeros((k, top + 1)), away[t + 1], arrive])
+        away_choice[t] = np.argmax(options, axis=0)
+        away[t] = options.max(axis=0)
+        after = t + steps
+        fits = after <= h
+        ahead = np.minimum(after, h + 1)
+        gain = (reward[:, :, None, None] - (cum[np.minimum(after, h)] - cum[t])
+                + drawn[ahead, kk, ll + 1])
+        serve = np.einsum("kldj,kldj->kld", weight * fits, gain)
+        serve = np.where(has[:, :, None], serve, -np.inf)
+        serve = np.concatenate([serve, np.full((k, 1, n_diff), -np.inf)], axis=1)
+        back = t + delay
+        leave = np.where((back <= h)[:, None], away[np.minimum(back, h + 1), np.arange(k)], 0.0)
+        options_p = np.stack([np.zeros((k, top + 1, n_diff)),
+                              np.broadcast_to(leave[:, :, None], serve.shape), serve])
+        present_choice[t] = np.argmax(options_p, axis=0)
+        drawn[t] = np.einsum("kld,kd->kl", options_p.max(axis=0), draw)
+    values = np.where(start, drawn[0, :, 0], away[np.minimum(entry, h + 1), np.arange(k), 0])
+    values = np.where((cap >= 0) & (entry <= h), values, 0.0)
+    rewards, charge = _occupation(locations, h, steps, probs, reward, draw, has,
+                                  present_choice, away_choice)
+    return TimedPolicies(values, rewards, charge)
+
+
+def _occupation(locations, h, steps, probs, reward, draw, has, present_choice, away_choice):
+    """Expected reward and charged slots per location under the stored choices, by pushing
+    each location's probability mass forward in time."""
+    k, top, n_diff, width = steps.shape
+    cap = np.array([loc.cap for loc in locations], np.int64)
+    entry = h - cap
+    arrival = np.array([loc.arrival for loc in locations], np.int64)
+    delay = np.array([loc.return_delay for loc in locations], np.int64)
+    start = np.array([loc.starts_present for loc in locations])
+    present = np.zeros((h + 2, k, top + 1, n_diff))
+    away = np.zeros((h + 2, k, top + 1))
+    begins = np.zeros((k, h + 2))  # charged mass starting at t, minus mass ending at t
+    rewards = np.zeros(k)
+    ks = np.arange(k)
+    live = (cap >= 0) & (entry <= h)
+    present[0, start & live, 0, :] = draw[start & live]
+    away[np.minimum(entry, h + 1)[~start & live], ks[~start & live], 0] = 1.0
+    kj = np.broadcast_to(ks[:, None, None, None], steps.shape)
+    lj = np.broadcast_to(np.arange(top)[None, :, None, None], steps.shape)
+    for t in range(h + 1):
+        mass = away[t]
+        choice = away_choice[t]
+        away[t + 1] += np.where(choice == LEAVE_OR_WAIT, mass, 0.0)
+        coming = np.where(choice == SERVE_OR_ARRIVE, mass, 0.0)  # (K, L+1)
+        if coming.any():
+            total = coming.sum(axis=1)
+            end = np.minimum(t + arrival, h + 1)
+            begins[:, t] += total
+            np.add.at(begins, (ks, end), -total)
+            np.add.at(present, (end, ks), coming[:, :, None] * draw[:, None, :])
+        mass = present[t]
+        choice = present_choice[t]
+        going = np.where(choice == LEAVE_OR_WAIT, mass, 0.0).sum(axis=2)
+        if going.any():
+            back = np.minimum(t + delay, h + 1)
+            np.add.at(away, (back, ks), going)
+        serving = np.where(choice == SERVE_OR_ARRIVE, mass, 0.0)[:, :top, :]  # (K, L, D)
+        if serving.any():
+            after = t + steps
+            done = serving[..., None] * probs * (after <= h) * has[:, :, None, None]
+            rewards += np.einsum("kldj,kl->k", done, reward)
+            begins[:, t] += done.sum(axis=(1, 2, 3))
+            ends = np.minimum(after, h + 1)
+            np.add.at(begins, (kj, ends), -done)
+            np.add.at(present, (ends, kj, lj + 1),
+                      done[..., None] * draw[:, None, None, None, :])
+    charge = np.cumsum(begins, axis=1)[:, :h]
+    return rewards, charge
+
+
+def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: int,
+                       one_price: float, block: int, iterations: int = 40,
+                       tolerance: float = 1e-4, floor: float = 0.0,
+                       progress: Callable[[str], None] | None = None) -> PriceBound:
+    """min over the slot prices tried of Σ_t λ_t + Σ_v W_v(λ), one price per block of
+    `block` slots (0 before `first_slot`, where nothing can be charged), the prices from
+    column generation on the per-location occupation LP (HiGHS): the master mixes the
+    policies found so far under the blocks' capacities, its duals are the next prices
+    (smoothed towards the best so far). It starts at the one-price λ, so it is never above
+    the one-price bound's own-clock value at that λ's real-time counterpart; any prices are
+    a bound, so stopping early still is one."""
+    from scipy.optimize import linprog
+
+    h = horizon
+    blocks = np.minimum(np.arange(h) // block, (h - 1) // block)
+    n_blocks = int(blocks[-1]) + 1 if h else 0
+    size = np.bincount(blocks, minlength=n_blocks).astype(float)
+    k = len(locations)
+    if not k or not h:
+        return PriceBound(0.0, 0.0, 0, ())
+
+    def slot(prices: np.ndarray) -> np.ndarray:
+        per = prices[blocks].copy()
+        per[:first_slot] = 0.0
+        return per
+
+    columns_r: list[np.ndarray] = [np.zeros(k)]  # the "never serve" column of each location
+    columns_c: list[np.ndarray] = [np.zeros((k, n_blocks))]
+    best_prices = np.full(n_blocks, one_price)
+    best, best_values, best_slope, tried = np.inf, np.zeros(k), np.zeros(n_blocks), 0
+
+    def price(prices: np.ndarray) -> None:
+        """U at `prices` (a bound), its policies as the master's columns."""
+        nonlocal best, best_prices, best_values, best_slope, tried
+        per = slot(prices)
+        found = timed_values(locations, h, per)
+        tried += 1
+        per_block = np.zeros((k, n_blocks))
+        np.add.at(per_block.T, blocks, found.charge.T)
+        columns_r.append(found.rewards)
+        columns_c.append(per_block)
+        total = float(per.sum() + found.values.sum())
+        if total < best:  # its slope: the blocks' slots less the expected charged slots
+            best, best_prices, best_values = total, prices.copy(), found.values
+            best_slope = size - per_block.sum(axis=0)
+
+    step = 1.0
+    price(best_prices)
+    for factor in SEED_FACTORS:  # the master starts from the constant prices around λ*
+        price(np.full(n_blocks, one_price * factor))
+    for round_ in range(iterations):
+        rewards = np.concatenate(columns_r)  # column i·K + v: policy i of location v
+        charges = np.concatenate(columns_c)
+        owner = np.tile(np.arange(k), len(columns_r))
+        equal = np.zeros((k, len(owner)))
+        equal[owner, np.arange(len(owner))] = 1.0
+        master = linprog(-rewards, A_ub=charges.T, b_ub=size, A_eq=equal, b_eq=np.ones(k),
+                         bounds=(0, None), method="highs")
+        if master.status != 0:
+            break
+        duals = np.maximum(-master.ineqlin.marginals, 0.0)
+        lp_value = -master.fun  # at most the least bound over all prices
+        if progress:
+            progress(f"time-indexed prices, round {round_ + 1}/{iterations}: U = {best:.6g}, "
+                     f"the master LP {lp_value:.6g}")
+        if best - lp_value <= tolerance * max(abs(best), 1.0):
+            break
+        # a Polyak step from the best prices towards a value no bound can pass (the
+        # master's, or `floor`: a policy's value), shortened after a failure, and the duals
+        # smoothed towards the best prices: two more bounds and two more columns each
+        target = max(lp_value, floor)
+        norm = float(best_slope @ best_slope)
+        before = best
+        if norm > 0:
+            price(np.maximum(best_prices - step * (best - target) / norm * best_slope, 0.0))
+        step = step if best < before else step / 2
+        price(0.5 * best_prices + 0.5 * duals)
+    return PriceBound(best, float(best_prices.mean()), tried, tuple(float(v) for v in best_values))
