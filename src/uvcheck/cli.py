@@ -39,6 +39,8 @@ _LAZY_GROUPS = {
     "cleaning": ("uvcheck.cleaning.cli", "cleaning", "The cleaning domain: library and models."),
     "sweep": ("uvcheck.sweeps.cli", "sweep",
               "Run every cell of the sweep SPEC (a .toml file, or the name of a shipped spec)."),
+    "report": ("uvcheck.report.cli", "report",
+               "Write a mission report: map, answer, plan over time, executions (one HTML file)."),
 }
 
 

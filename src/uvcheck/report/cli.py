@@ -1,0 +1,58 @@
+"""`uvcheck report`: the mission report as one HTML page."""
+from __future__ import annotations
+
+import shlex
+import sys
+from pathlib import Path
+
+import click
+
+REPORT_EXAMPLES = """
+\b
+Examples:
+  uvcheck report models/uv_tiny.uvm -T 10min --out report.html
+  uvcheck report models/uv_tiny.uvm --alpha 1,0,0 --runs 1000 --seed 1 --out report.html
+  uvcheck report models/uv_tiny.uvm -T 5min --model I-AD-FN --model S-ST-TSP --out cmp.html
+  uvcheck report models/maps/library_100.uvm -T 60min --model S-ST-TSP --out library.html
+\b
+The page is self-contained (it opens from a file, offline, in any current browser): the
+map, the service levels and the time bound; every property's value; the optimal policy's
+exact distribution over time on the map, with a time slider; each property's value against
+the bound; the simulated rewards with the exact mean. With several --model, the first is
+drawn over time and all are compared.
+"""
+
+
+@click.command("report", epilog=REPORT_EXAMPLES)
+@click.argument("model", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--horizon", "-T", metavar="T", help="Time bound, e.g. 10min (default: the "
+              "model's 'horizon' setting).")
+@click.option("--alpha", metavar="A1,A2,...", help="Time bound from the fractions of "
+              "locations to bring to each level, e.g. 1,0,0.")
+@click.option("--model", "variants", multiple=True, metavar="VARIANT",
+              help="Planning model (repeatable: the first is drawn over time, all are "
+              "compared; default: the model's planner block).")
+@click.option("--runs", "-n", type=int, default=1000, show_default=True,
+              help="Simulated executions per planning model (0: none).")
+@click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
+@click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
+@click.option("--out", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
+              metavar="FILE.html", help="The HTML page to write.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
+def report(model, horizon, alpha, variants, runs, seed, max_memory, out, quiet):
+    """Write a mission report: map, answer, plan over time, executions (one HTML file)."""
+    from uvcheck.errors import UsageError
+
+    from .build import gather
+    from .page import check_output, write_report
+    check_output(out, model)
+    if seed < 0:
+        raise UsageError(f"--seed must be a non-negative integer, not {seed}")
+    progress = None if quiet else (lambda text: click.echo(f"report: {text}", err=True))
+    data = gather(model, horizon=horizon, alpha=alpha, variants=tuple(variants), runs=runs,
+                  seed=seed, max_memory=max_memory, progress=progress)
+    if progress:
+        progress("writing the page")
+    command = "uvcheck " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+    path = write_report(data, out, command if sys.argv[1:2] == ["report"] else "")
+    click.echo(f"wrote {path}", err=True)
