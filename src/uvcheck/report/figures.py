@@ -158,7 +158,7 @@ def _robot_size(p: np.ndarray) -> np.ndarray:
     return np.where(p > 0, 8 + 32 * np.sqrt(np.clip(p, 0, 1)), 0).round(1)
 
 
-def plan_figure(report: Report) -> go.Figure:
+def plan_figure(report: Report) -> dict:
     """The map at each slider step: where the robot is (circles, area ∝ probability; on a
     travel, at its middle), each location's mean level (square colour), and beside it each
     location's level distribution (stacked bars). Trace order is what the page's test and
@@ -181,18 +181,21 @@ def plan_figure(report: Report) -> go.Figure:
     fig.add_trace(_edge_lines(mission, xy), row=1, col=1)
     steps = frame_steps(len(plan.reward) - 1)
 
-    def traces(t: int) -> list:
-        """The animated traces at step t: what changes with time (a frame) ..."""
+    def traces(t: int) -> list[dict]:
+        """The animated traces at step t: what changes with time (a frame; plain data, as
+        plotly's checks of every frame's objects would take seconds on a large map) ..."""
         at, moving = plan.at_node[t], plan.travel[t]
         mean_level = plan.levels[t] @ np.arange(n_levels)
-        return [go.Scatter(marker={"color": mean_level}, customdata=plan.levels[t]),
-                go.Scatter(marker={"size": _robot_size(at)}, customdata=at),
-                go.Scatter(marker={"size": _robot_size(moving)}, customdata=moving),
-                *(go.Bar(x=plan.levels[t][:, k]) for k in range(n_levels))]
+        return [{"type": "scatter", "marker": {"color": mean_level},
+                 "customdata": plan.levels[t]},
+                {"type": "scatter", "marker": {"size": _robot_size(at)}, "customdata": at},
+                {"type": "scatter", "marker": {"size": _robot_size(moving)},
+                 "customdata": moving},
+                *({"type": "bar", "x": plan.levels[t][:, k]} for k in range(n_levels))]
 
     def first_traces() -> list:
         """... and everything else, once, in the traces at step 0."""
-        start = traces(0)
+        start = [go.Scatter(d) if d["type"] == "scatter" else go.Bar(d) for d in traces(0)]
         start[0].update(x=xy[task_nodes, 0], y=xy[task_nodes, 1], mode="markers",
                         marker={"size": 14, "symbol": "square", "cmin": 0,
                                 "cmax": n_levels - 1, "colorscale": "Blues",
@@ -226,8 +229,6 @@ def plan_figure(report: Report) -> go.Figure:
     for i, trace in enumerate(first):
         fig.add_trace(trace, row=1, col=1 if i < 3 else 2)
     animated = list(range(1, 1 + len(first)))
-    fig.frames = [go.Frame(data=traces(int(t)), traces=animated, name=str(int(t)))
-                  for t in steps]
     fig.update_layout(sliders=[{
         # the steps' labels would overlap: only the current one is shown, above the slider
         "active": 0, "currentvalue": {"prefix": "time ", "font": {"size": 14}},
@@ -256,7 +257,10 @@ def plan_figure(report: Report) -> go.Figure:
     fig.update_xaxes(title_text="probability", range=[0, 1], row=1, col=2)
     fig.update_yaxes(title_text="", autorange="reversed", row=1, col=2,
                      tickfont={"size": 9 if rows > 30 else 11})
-    return fig
+    spec = fig.to_dict()
+    spec["frames"] = [{"name": str(int(t)), "traces": animated, "data": traces(int(t))}
+                      for t in steps]
+    return spec
 
 
 def _clock(seconds: float, unit: str, per: float) -> str:

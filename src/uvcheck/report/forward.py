@@ -13,8 +13,8 @@ every step t = 0..H, where the robot is and what it has done:
 An action taken at τ stays "in progress" over steps τ..τ+δ-1 and its outcome arrives at τ+δ,
 so every summary is a difference array over time: the choice's mass is added at its start
 and taken off at each outcome's arrival, and one cumulative sum gives every step at once.
-The pass itself is vectorised over the configurations reached at each step (rows of the
-sparse outcome matrix, scipy), never a loop over states.
+The pass itself is vectorised over the configurations reached at each step (the rows of
+the sparse outcome matrix), never a loop over states.
 
 >>> from uvcheck.api import prepare
 >>> from uvcheck.execution.policies import optimal_policy
@@ -29,11 +29,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.sparse as sp
 
 from uvcheck.compiler.build import CompiledModel
 from uvcheck.compiler.spaces.base import ChoiceKind
-from uvcheck.engine.csr import as_scipy
+from uvcheck.engine.csr import ranges
 
 __all__ = ["PlanOverTime", "plan_over_time"]
 
@@ -74,7 +73,7 @@ def plan_over_time(compiled: CompiledModel, choice: np.ndarray) -> PlanOverTime:
     mdp = compiled.mdp
     h, c, width = mdp.horizon_steps, mdp.n_configs, mdp.width
     parts = _ChoiceParts.of(compiled)
-    outcomes, draws = as_scipy(mdp.outcomes), sp.csr_matrix(as_scipy(mdp.chance))
+    outcomes, draws = _Rows.of(mdp.outcomes), _Rows.of(mdp.chance)
     reward = mdp.rewards["reward"]
     depth = mdp.max_delay + 1
     n_tasks, n_levels = len(compiled.mission.tasks), parts.n_levels
@@ -93,11 +92,9 @@ def plan_over_time(compiled: CompiledModel, choice: np.ndarray) -> PlanOverTime:
         np.add.at(position[tau], parts.position[rows], mass)
         held = parts.levels[configs]  # (configs, cells): flat (task, level) cells
         np.add.at(level[tau], held.ravel(), np.repeat(mass, held.shape[1]))
-        sub = outcomes[rows]
-        counts = np.diff(sub.indptr)
-        entry_row = np.repeat(np.arange(len(rows)), counts)
-        delay, target = np.divmod(sub.indices.astype(np.int64), width)
-        flow = mass[entry_row] * sub.data
+        entry_row, indices, probs = outcomes.entries(rows)
+        delay, target = np.divmod(indices, width)
+        flow = mass[entry_row] * probs
         arrive = tau + delay
         inside = arrive <= h  # past the bound: still under way at H
         end = target == mdp.end_column
@@ -136,18 +133,38 @@ def _summed(pieces: list[tuple[np.ndarray, np.ndarray]]) -> tuple[np.ndarray, np
     return unique, np.bincount(inverse, weights=mass, minlength=len(unique))
 
 
-def _arrived(columns: np.ndarray, mass: np.ndarray, n_configs: int, draws: sp.csr_matrix
+def _arrived(columns: np.ndarray, mass: np.ndarray, n_configs: int, draws: _Rows
              ) -> tuple[np.ndarray, np.ndarray]:
     """Arrivals at configurations and chance nodes as configurations: a chance node's mass
     is spread by its difficulty draw."""
     direct = columns < n_configs
-    chance = columns[~direct] - n_configs
-    sub = draws[chance]
-    counts = np.diff(sub.indptr)
-    drawn = mass[~direct][np.repeat(np.arange(len(chance)), counts)] * sub.data
-    configs, mass = _summed([(columns[direct], mass[direct]), (sub.indices, drawn)])
+    entry_row, configs, probs = draws.entries(columns[~direct] - n_configs)
+    drawn = mass[~direct][entry_row] * probs
+    configs, mass = _summed([(columns[direct], mass[direct]), (configs, drawn)])
     keep = mass > 0
     return configs[keep], mass[keep]
+
+
+@dataclass(frozen=True, eq=False)
+class _Rows:
+    """A CSR matrix's arrays, for taking the entries of a few rows at a time (one numpy
+    gather, without building a sub-matrix each step)."""
+
+    indptr: np.ndarray
+    indices: np.ndarray
+    data: np.ndarray
+
+    @classmethod
+    def of(cls, matrix) -> _Rows:
+        return cls(np.asarray(matrix.indptr, np.int64), np.asarray(matrix.indices, np.int64),
+                   np.asarray(matrix.data, float))
+
+    def entries(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """(position in `rows`, column, value) of every entry of the rows `rows`."""
+        starts = self.indptr[rows]
+        counts = self.indptr[rows + 1] - starts
+        at = ranges(starts, counts)
+        return np.repeat(np.arange(len(rows)), counts), self.indices[at], self.data[at]
 
 
 @dataclass(frozen=True, eq=False)

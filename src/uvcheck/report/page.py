@@ -94,9 +94,12 @@ def _e(text: object) -> str:
 
 
 def _figure(fig, div_id: str) -> str:
+    """A figure's element; a plain-data figure (the plan's frames) is already checked."""
     return ("<div class='figure'>" + pio.to_html(fig, full_html=False, include_plotlyjs=False,
                                                   div_id=div_id, config=_CONFIG,
-                                                  auto_play=False) + "</div>")
+                                                  auto_play=False,
+                                                  validate=not isinstance(fig, dict))
+            + "</div>")
 
 
 def _table(header: list[str], rows: Sequence[Sequence[object]],
