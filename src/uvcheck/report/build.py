@@ -15,7 +15,7 @@ import numpy as np
 from uvcheck import api
 from uvcheck.compiler.labels import curve_obstacle
 from uvcheck.errors import UsageError
-from uvcheck.execution.policies import optimal_policy
+from uvcheck.execution.policies import Policy, optimal_policy
 
 from .forward import PlanOverTime, plan_over_time
 
@@ -55,9 +55,12 @@ class Report:
 
 def gather(model: str | Path, horizon: str | None = None, alpha: str | None = None,
            variants: tuple[str, ...] = (), runs: int = 1000, seed: int = 1,
-           max_memory: str | None = None, progress: Progress | None = None) -> Report:
+           max_memory: str | None = None, exact: bool = True,
+           progress: Progress | None = None) -> Report:
     """Check, simulate and plan `model` for each of `variants` (none: the model's own
-    planning model). With `runs` = 0 nothing is simulated.
+    planning model). With `runs` = 0 nothing is simulated; with `exact` off, the executed
+    policy's exact value in the world is not computed (on a large map the world's
+    free-navigation model is far larger than a TSP model).
 
     >>> report = gather("models/uv_tiny.uvm", horizon="1min", runs=100)
     >>> report.main.variant, report.plan.at_node.shape
@@ -83,17 +86,23 @@ def gather(model: str | Path, horizon: str | None = None, alpha: str | None = No
             say(f"simulating {results[-1].variant}: {runs:,} executions")
             results[-1].simulation = api.simulate(model, horizon=horizon, alpha=alpha,
                                                   variant=variant, runs=runs, seed=seed,
-                                                  max_memory=max_memory)
+                                                  max_memory=max_memory, exact=exact)
         timings[results[-1].variant] = time.perf_counter() - clock
     clock = time.perf_counter()
     main = results[0].check
     say(f"planning over time: {main.horizon_steps + 1:,} steps of {main.compiled.variant.name}")
-    policy = optimal_policy(main.mission, main.horizon_steps, main.compiled.variant,
-                            compiled=main.compiled)
+    policy = _executed_policy(results[0]) or optimal_policy(
+        main.mission, main.horizon_steps, main.compiled.variant, compiled=main.compiled)
     plan = plan_over_time(main.compiled, policy.table.choice)
     timings["plan"] = time.perf_counter() - clock
     assert policy.value is not None  # an optimal policy knows its value
     return Report(Path(model), results, plan, policy.value, timings)
+
+
+def _executed_policy(run: ModelRun) -> Policy | None:
+    """The optimal policy the simulation executed (solved once, not again)."""
+    executed = run.simulation.policy if run.simulation is not None else None
+    return executed if isinstance(executed, Policy) and executed.prop is None else None
 
 
 def _model_run(model, horizon, alpha, variant, max_memory) -> ModelRun:

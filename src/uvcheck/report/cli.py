@@ -13,7 +13,7 @@ Examples:
   uvcheck report models/uv_tiny.uvm -T 10min --out report.html
   uvcheck report models/uv_tiny.uvm --alpha 1,0,0 --runs 1000 --seed 1 --out report.html
   uvcheck report models/uv_tiny.uvm -T 5min --model I-AD-FN --model S-ST-TSP --out cmp.html
-  uvcheck report models/maps/library_100.uvm -T 60min --model S-ST-TSP --out library.html
+  uvcheck report models/maps/library_100.uvm --model S-ST-TSP --no-exact --out library.html
 \b
 The page is self-contained (it opens from a file, offline, in any current browser): the
 map, the service levels and the time bound; every property's value; the optimal policy's
@@ -35,11 +35,13 @@ drawn over time and all are compared.
 @click.option("--runs", "-n", type=int, default=1000, show_default=True,
               help="Simulated executions per planning model (0: none).")
 @click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
+@click.option("--no-exact", is_flag=True, help="Skip the exact value of the executed policy "
+              "in the world (its free-navigation model is large on a large map).")
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
 @click.option("--out", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE.html", help="The HTML page to write.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
-def report(model, horizon, alpha, variants, runs, seed, max_memory, out, quiet):
+def report(model, horizon, alpha, variants, runs, seed, no_exact, max_memory, out, quiet):
     """Write a mission report: map, answer, plan over time, executions (one HTML file)."""
     from uvcheck.errors import UsageError
 
@@ -50,7 +52,7 @@ def report(model, horizon, alpha, variants, runs, seed, max_memory, out, quiet):
         raise UsageError(f"--seed must be a non-negative integer, not {seed}")
     progress = None if quiet else (lambda text: click.echo(f"report: {text}", err=True))
     data = gather(model, horizon=horizon, alpha=alpha, variants=tuple(variants), runs=runs,
-                  seed=seed, max_memory=max_memory, progress=progress)
+                  seed=seed, max_memory=max_memory, exact=not no_exact, progress=progress)
     if progress:
         progress("writing the page")
     command = "uvcheck " + " ".join(shlex.quote(a) for a in sys.argv[1:])

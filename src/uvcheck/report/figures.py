@@ -153,9 +153,13 @@ def frame_steps(horizon_steps: int) -> np.ndarray:
     return np.unique(np.round(np.linspace(0, horizon_steps, MAX_FRAMES)).astype(np.int64))
 
 
+SHOWN = 1e-3  # below this probability a place gets no circle (hover and data still tell)
+
+
 def _robot_size(p: np.ndarray) -> np.ndarray:
-    """Marker area grows with the probability; an impossible place has no marker."""
-    return np.where(p > 0, 8 + 32 * np.sqrt(np.clip(p, 0, 1)), 0).round(1)
+    """Marker area grows with the probability; a place the robot is hardly ever at has no
+    marker, so the likely places stand out on a large map."""
+    return np.where(p >= SHOWN, 6 + 32 * np.sqrt(np.clip(p, 0, 1)), 0).round(1)
 
 
 def plan_figure(report: Report) -> dict:
@@ -200,8 +204,11 @@ def plan_figure(report: Report) -> dict:
                         marker={"size": 14, "symbol": "square", "cmin": 0,
                                 "cmax": n_levels - 1, "colorscale": "Blues",
                                 "line": {"color": "#333", "width": 1},
-                                "colorbar": {"title": {"text": "mean level"}, "x": 0.6,
-                                             "len": 0.8}},
+                                "colorbar": {"title": {"text": "mean level",
+                                                       "side": "top"},
+                                             "orientation": "h", "x": 0.0, "xanchor": "left",
+                                             "y": 1.0, "yanchor": "bottom", "len": 0.25,
+                                             "thickness": 10}},
                         name="task locations (mean level)", text=[names[v] for v in task_nodes],
                         hovertemplate="<b>%{text}</b><br>" + "<br>".join(
                             f"P({name}) = %{{customdata[{k}]:.4f}}"
@@ -231,7 +238,8 @@ def plan_figure(report: Report) -> dict:
     animated = list(range(1, 1 + len(first)))
     fig.update_layout(sliders=[{
         # the steps' labels would overlap: only the current one is shown, above the slider
-        "active": 0, "currentvalue": {"prefix": "time ", "font": {"size": 14}},
+        "active": 0, "currentvalue": {"prefix": "time ", "font": {"size": 15,
+                                                                  "color": "#222"}},
         "font": {"color": "rgba(0,0,0,0)"}, "ticklen": 3,
         "pad": {"t": 50}, "len": 0.95,
         "steps": [{"label": _clock(t * mission.time_step, unit, per), "method": "animate",
@@ -253,7 +261,9 @@ def plan_figure(report: Report) -> dict:
         margin={"t": 90, "l": 60, "r": 20, "b": 40},
         title="The plan over time (the optimal policy's exact distribution)")
     _map_axes(fig, 1, 1)
-    fig.update_yaxes(scaleanchor="x", row=1, col=1)
+    low, high = _plan_extent(xy, plan, mission)
+    fig.update_xaxes(range=[low[0], high[0]], row=1, col=1)
+    fig.update_yaxes(scaleanchor="x", range=[low[1], high[1]], row=1, col=1)
     fig.update_xaxes(title_text="probability", range=[0, 1], row=1, col=2)
     fig.update_yaxes(title_text="", autorange="reversed", row=1, col=2,
                      tickfont={"size": 9 if rows > 30 else 11})
@@ -261,6 +271,19 @@ def plan_figure(report: Report) -> dict:
     spec["frames"] = [{"name": str(int(t)), "traces": animated, "data": traces(int(t))}
                       for t in steps]
     return spec
+
+
+def _plan_extent(xy: np.ndarray, plan, mission: m.Mission) -> tuple[np.ndarray, np.ndarray]:
+    """The part of the map the plan uses (the nodes the robot can be at, the start, the
+    task locations), with a margin: the first view of a large map; pan and zoom for more."""
+    used = (plan.at_node.max(axis=0) > 0)
+    used[[t.node for t in mission.tasks] + [mission.start]] = True
+    for j, (a, b) in enumerate(plan.travels):
+        if plan.travel[:, j].max() > 0:
+            used[[a, b]] = True
+    low, high = xy[used].min(axis=0), xy[used].max(axis=0)
+    margin = np.maximum(0.12 * (high - low), 3.0)
+    return low - margin, high + margin
 
 
 def _clock(seconds: float, unit: str, per: float) -> str:
@@ -340,8 +363,9 @@ def histogram_figure(run: ModelRun) -> go.Figure | None:
                       annotation_position="bottom right")
     fig.update_xaxes(title_text="total reward of an execution")
     fig.update_yaxes(title_text="executions (count)")
+    missing = "" if sim.exact is not None else " (exact mean not computed)"
     fig.update_layout(title=f"{run.variant}: {sim.summary['runs']:,} simulated executions in "
-                      f"{sim.world} (seed {sim.seed})", height=400, bargap=0.05)
+                      f"{sim.world} (seed {sim.seed}){missing}", height=400, bargap=0.05)
     return fig
 
 

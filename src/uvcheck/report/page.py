@@ -184,7 +184,8 @@ def _plan_note(report: Report) -> str:
             f"<b>{_e(run.variant)}</b> (value {report.plan_value:.6g}) makes the model a Markov "
             "chain; this is its exact distribution at each time, computed forward from the "
             "start (not simulated). Move the slider: red circles show where the robot is "
-            "(area grows with the probability; hover for the number), orange diamonds a travel "
+            "(area grows with the probability, none below 0.001; hover for the number), orange "
+            "diamonds a travel "
             "under way (at the edge's or leg's middle), square colours each location's mean "
             "level; the bars give each location's level distribution. Drag to pan, scroll to "
             "zoom.</p>")
