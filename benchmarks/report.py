@@ -55,8 +55,9 @@ def cases(folder: Path) -> list[tuple[str, Path, list[str]]]:
              ["--model", "S-ST-TSP"])]
 
 
-def screenshot(page_path: Path, out: Path, fraction: float = 0.4) -> None:
-    """The plan over time with the slider moved to `fraction` of the bound, and the page."""
+def screenshot(page_path: Path, out: Path, whole: bool, fraction: float = 0.4) -> None:
+    """The map, the plan over time with the slider moved to `fraction` of the bound, and
+    (`whole`) the page."""
     from playwright.sync_api import sync_playwright
     with sync_playwright() as driver:
         browser = driver.chromium.launch(executable_path="/usr/bin/chromium", args=BROWSER_ARGS)
@@ -71,7 +72,8 @@ def screenshot(page_path: Path, out: Path, fraction: float = 0.4) -> None:
         page.wait_for_timeout(1500)
         page.locator("#plan-map").screenshot(path=str(out.with_name(out.stem + "_plan.png")))
         page.locator("#mission-map").screenshot(path=str(out.with_name(out.stem + "_map.png")))
-        page.screenshot(path=str(out), full_page=True)
+        if whole:
+            page.screenshot(path=str(out), full_page=True)
         browser.close()
 
 
@@ -94,7 +96,8 @@ def main() -> None:
             rows.append((name, steps.group(2), steps.group(1), " ".join(options), seconds,
                          cpu, out.stat().st_size / 1e6))
             if args.screenshots is not None and not name.endswith("exact"):
-                screenshot(out, args.screenshots.resolve() / f"report_{name}.png")
+                screenshot(out, args.screenshots.resolve() / f"report_{name}.png",
+                           whole=not rows[:-1])
     print(f"{'model':<18} {'planning model':<15} {'steps':>6}  {'options':<28} "
           f"{'wall (s)':>8} {'CPU (s)':>8} {'page (MB)':>9}")
     for name, variant, steps, options, seconds, cpu, size in rows:

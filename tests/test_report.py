@@ -138,6 +138,19 @@ def test_report_is_one_self_contained_page(tmp_path):
     assert "763.246" not in page and "S-ST-TSP" in page
 
 
+def test_a_bound_from_alpha_shows_its_terms(tmp_path):
+    from uvcheck.alpha import alpha_bound
+    from uvcheck.api import load
+    code, output, out = _report(tmp_path, TINY, "--alpha", "0.5,0,0", "--runs", "0")
+    assert code == 0, output
+    bound = alpha_bound(load(TINY), "0.5,0,0")
+    page = out.read_text(encoding="utf-8")
+    assert (f"ceil({bound.tour_seconds:.1f} s + {bound.service_seconds:.1f} s) = "
+            f"{bound.seconds:g} s") in page
+    assert f"= {bound.steps:,} steps of 5 s" in page
+    assert "No executions were simulated" in page
+
+
 @pytest.mark.parametrize("args, message", [
     (["-T", "1min", "--out", "x.png"], "give a name ending in .html"),
     (["-T", "nope", "--out", "r.html"], "is not a time"),

@@ -240,14 +240,15 @@ def plan_figure(report: Report) -> dict:
         # the steps' labels would overlap: only the current one is shown, above the slider
         "active": 0, "currentvalue": {"prefix": "time ", "font": {"size": 15,
                                                                   "color": "#222"}},
-        "font": {"color": "rgba(0,0,0,0)"}, "ticklen": 3,
-        "pad": {"t": 50}, "len": 0.95,
+        "font": {"color": "rgba(0,0,0,0)"}, "ticklen": 3, "x": 0.14, "len": 0.86,
+        "pad": {"t": 50},
         "steps": [{"label": _clock(t * mission.time_step, unit, per), "method": "animate",
                    "args": [[str(int(t))], {"mode": "immediate", "transition": {"duration": 0},
                                             "frame": {"duration": 0, "redraw": True}}]}
                   for t in steps]}],
-        updatemenus=[{"type": "buttons", "showactive": False, "x": 0, "y": -0.12,
-                      "xanchor": "right", "buttons": [
+        updatemenus=[{"type": "buttons", "showactive": False, "direction": "left", "x": 0,
+                      "xanchor": "left", "y": 0, "yanchor": "top", "pad": {"t": 85},
+                      "buttons": [
                           {"label": "▶ play", "method": "animate",
                            "args": [None, {"frame": {"duration": 120, "redraw": True},
                                            "transition": {"duration": 0},
