@@ -30,7 +30,7 @@ def uvcheck(*args: object, cwd: Path) -> str:
     return done.stderr
 
 
-def walkthrough_model(folder: Path) -> Path:
+def walkthrough_model(folder: Path) -> None:
     """The walkthrough's aaf_uv.uvm: the AAF map imported with three stops, a stand-in
     AMCL log (the walkthrough's own script) and the UV domain's distributions from it."""
     page = (REPO / "docs" / "walkthrough.md").read_text(encoding="utf-8")
@@ -43,15 +43,16 @@ def walkthrough_model(folder: Path) -> Path:
     uvcheck("uv", "generate", "--robot", REPO / "models/robot.toml", "--amcl", "amcl.csv",
             "--map", "aaf.uvm", "--time-window", "30:", "--samples", "500", "--out",
             "aaf_uv.uvm", cwd=folder)
-    return folder / "aaf_uv.uvm"
 
 
-def cases(folder: Path) -> list[tuple[str, Path, list[str]]]:
-    return [("uv_tiny", REPO / "models/uv_tiny.uvm", ["-T", "10min"]),
-            ("aaf_strands", walkthrough_model(folder), ["-T", "5min"]),
-            ("library_100", REPO / "models/maps/library_100.uvm",
+def cases(folder: Path) -> list[tuple[str, Path, str, list[str]]]:
+    """(name, folder to run in, model as the page names it, options)."""
+    walkthrough_model(folder)
+    return [("uv_tiny", REPO, "models/uv_tiny.uvm", ["-T", "10min"]),
+            ("aaf_strands", folder, "aaf_uv.uvm", ["-T", "5min"]),
+            ("library_100", REPO, "models/maps/library_100.uvm",
              ["--model", "S-ST-TSP", "--no-exact"]),
-            ("library_100 exact", REPO / "models/maps/library_100.uvm",
+            ("library_100 exact", REPO, "models/maps/library_100.uvm",
              ["--model", "S-ST-TSP"])]
 
 
@@ -85,11 +86,11 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory() as scratch:
         folder = Path(scratch)
-        for name, model, options in cases(folder):
+        for name, where, model, options in cases(folder):
             out = folder / (name.replace(" ", "_") + ".html")
             start, cpu = time.perf_counter(), _children_cpu()
             log = uvcheck("report", model, *options, "--runs", args.runs, "--out", out,
-                          cwd=folder)
+                          cwd=where)
             seconds, cpu = time.perf_counter() - start, _children_cpu() - cpu
             steps = re.search(r"planning over time: ([\d,]+) steps of (\S+)", log)
             assert steps is not None, log

@@ -1,8 +1,6 @@
 """`uvcheck report`: the mission report as one HTML page."""
 from __future__ import annotations
 
-import shlex
-import sys
 from pathlib import Path
 
 import click
@@ -55,6 +53,5 @@ def report(model, horizon, alpha, variants, runs, seed, no_exact, max_memory, ou
                   seed=seed, max_memory=max_memory, exact=not no_exact, progress=progress)
     if progress:
         progress("writing the page")
-    command = "uvcheck " + " ".join(shlex.quote(a) for a in sys.argv[1:])
-    path = write_report(data, out, command if sys.argv[1:2] == ["report"] else "")
+    path = write_report(data, out)
     click.echo(f"wrote {path}", err=True)

@@ -129,7 +129,7 @@ def mission_map(run: ModelRun) -> go.Figure:
         x=xy[task_nodes, 0], y=xy[task_nodes, 1],
         mode="markers+text" if labelled else "markers",
         text=[names[v] + (f" ({order[v]})" if v in order else "") for v in task_nodes],
-        textposition="top center", marker={"size": 12, "symbol": "square",
+        textposition="top center", marker={"size": 12 if labelled else 7, "symbol": "square",
                                            "color": "#1f77b4"},
         name="task locations", hovertext=_task_hover(mission), hoverinfo="text"))
     start = mission.start
@@ -140,9 +140,17 @@ def mission_map(run: ModelRun) -> go.Figure:
                              hoverinfo="text"))
     _map_axes(fig)
     fig.update_yaxes(scaleanchor="x")
-    fig.update_layout(title="The mission map", height=560, legend={"orientation": "h"},
+    fig.update_layout(title="The mission map", height=_map_height(xy),
+                      legend={"orientation": "h"},
                       dragmode="pan", margin={"t": 50, "l": 60, "r": 20, "b": 40})
     return fig
+
+
+def _map_height(xy: np.ndarray) -> int:
+    """Pixels for a map about 1000 px wide at equal scale: a tall floor gets a tall figure."""
+    span = np.ptp(xy, axis=0) if len(xy) else np.ones(2)
+    ratio = float(span[1] / span[0]) if span[0] > 0 else 1.0
+    return int(np.clip(200 + 900 * ratio, 450, 1200))
 
 
 # ---- the plan over time ------------------------------------------------------------------
@@ -180,8 +188,7 @@ def plan_figure(report: Report) -> dict:
                                                range(len(levels_of) + 1, n_levels)]
     unit, per = time_unit(plan.times_seconds[-1])
     rows = max(len(task_nodes), 1)
-    fig = make_subplots(rows=1, cols=2, column_widths=[0.68, 0.32], horizontal_spacing=0.1,
-                        subplot_titles=("where the robot is", ""))
+    fig = make_subplots(rows=1, cols=2, column_widths=[0.68, 0.32], horizontal_spacing=0.1)
     fig.add_trace(_edge_lines(mission, xy), row=1, col=1)
     steps = frame_steps(len(plan.reward) - 1)
 

@@ -47,19 +47,18 @@ def check_output(out: str | Path, model: str | Path) -> None:
         raise UsageError(f"--out {str(out)!r} is the model itself: choose another name")
 
 
-def write_report(report: Report, out: str | Path, command: str = "") -> Path:
+def write_report(report: Report, out: str | Path) -> Path:
     """Write the page atomically (the old file, if any, stays until the new one is whole)."""
-    return write_output(out, page_html(report, command))
+    return write_output(out, page_html(report))
 
 
-def page_html(report: Report, command: str = "") -> str:
+def page_html(report: Report) -> str:
     run = report.main
     mission = run.check.mission
     title = f"{mission.name}: mission report ({run.variant})"
     parts = [f"<h1>{_e(title)}</h1>",
              f"<p class='note'>Made by uvcheck {_e(__version__)} from <code>"
-             f"{_e(mission.source)}</code>" + (f" with <code>{_e(command)}</code>"
-                                                if command else "") + ".</p>",
+             f"{_e(mission.source)}</code>.</p>",
              "<h2 id='mission'>The mission</h2>",
              _figure(figures.mission_map(run), "mission-map"),
              _time_bound(run), _services(mission), _tasks(mission),
