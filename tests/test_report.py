@@ -274,6 +274,7 @@ def _move_slider(page, fraction: float) -> dict:
     return _shown(page)
 
 
+@pytest.mark.slow  # a browser's start and 5 MB of plotly.js: 10-30 s
 def test_the_page_loads_and_every_figure_renders(browser_page):
     page, errors, folder = browser_page
     figures = _figures(page)
@@ -289,6 +290,7 @@ def test_the_page_loads_and_every_figure_renders(browser_page):
     assert errors == []
 
 
+@pytest.mark.slow
 def test_the_slider_shows_the_exact_distribution(browser_page):
     page, errors, _ = browser_page
     policy = _policy("I-AD-FN", "2min")
