@@ -11,6 +11,7 @@ import plotly.graph_objects as go
 from plotly.subplots import make_subplots
 
 from uvcheck.compiler import model as m
+from uvcheck.engine.query import QueryKind
 
 from .build import ModelRun, Report
 
@@ -324,7 +325,7 @@ def stop_figure(report: Report) -> go.Figure:
 
 
 def _unit(prop: m.Property) -> str:
-    if prop.kind.name == "PROBABILITY" or prop.reward is None:
+    if prop.kind is QueryKind.PROBABILITY or prop.reward is None:
         return "probability"
     return f"expected reward ({prop.reward})"
 
@@ -384,7 +385,7 @@ def comparison_figure(report: Report) -> go.Figure | None:
         return None
     names = [run.variant for run in report.runs]
     fig = go.Figure()
-    fig.add_trace(go.Bar(x=names, y=[_reward_value(run) for run in report.runs],
+    fig.add_trace(go.Bar(x=names, y=[reward_value(run) for run in report.runs],
                          name="optimal value in its own model", marker={"color": "#9ecae1"}))
     sims = [run.simulation for run in report.runs if run.simulation is not None]
     if len(sims) == len(report.runs):
@@ -402,7 +403,7 @@ def comparison_figure(report: Report) -> go.Figure | None:
     return fig
 
 
-def _reward_value(run: ModelRun) -> float:
+def reward_value(run: ModelRun) -> float:
     """R{"reward"}max=? [ F "end" ] in the model's own planning model: its policy's value."""
     sim = run.simulation
     if sim is not None and sim.policy_value is not None:

@@ -21,9 +21,6 @@ from .build import ModelRun, Report
 
 __all__ = ["check_output", "page_html", "write_report"]
 
-# the figures' element ids, which readers of the page (and its browser test) look up
-FIGURE_IDS = ("mission-map", "plan-map", "plan-stops", "value-curve", "rewards",
-              "comparison")
 _CONFIG = {"responsive": True, "scrollZoom": True, "displaylogo": False}
 _STYLE = """
 body { font-family: system-ui, -apple-system, "Segoe UI", sans-serif; margin: 0 auto;
@@ -62,7 +59,8 @@ def page_html(report: Report) -> str:
              "<h2 id='mission'>The mission</h2>",
              _figure(figures.mission_map(run), "mission-map"),
              _time_bound(run), _services(mission), _tasks(mission),
-             "<h2 id='answer'>The answer</h2>", *(_answer(r) for r in report.runs),
+             "<h2 id='answer'>The answer</h2>",
+             *(_answer(r, report.timings.get(r.variant)) for r in report.runs),
              "<h2 id='plan'>The plan over time</h2>", _plan_note(report),
              _figure(figures.plan_figure(report), "plan-map"),
              _figure(figures.stop_figure(report), "plan-stops"),
@@ -157,7 +155,8 @@ def _value_text(value: float) -> str:
     return "n/a" if isinstance(value, float) and math.isnan(value) else f"{value:.6g}"
 
 
-def _answer(run: ModelRun) -> str:
+def _answer(run: ModelRun, seconds: float | None = None) -> str:
+    """The model's values, size and timings; `seconds`: its check and simulation in all."""
     check = run.check
     verdicts = check.verdicts
     rows = [[p.name, p.text, _value_text(check.values[p.name]) if p.name in check.values
@@ -168,6 +167,8 @@ def _answer(run: ModelRun) -> str:
     counts = (f"{size.states:,} states, {size.choices:,} choices, {size.transitions:,} "
               "transitions" if size is not None else "not counted")
     timing = ", ".join(f"{k} {v:.2f} s" for k, v in check.timings.items())
+    if seconds is not None:
+        timing += f" (checked and simulated in {seconds:.1f} s)"
     notes = "".join(f"<li>{_e(n)}</li>" for n in check.compiled.notes)
     state = check.compiled.space.describe()
     return (f"<h3>{_e(run.variant)}</h3>" + _table(["property", "query", "value", "verdict"],
@@ -182,7 +183,8 @@ def _plan_note(report: Report) -> str:
     return ("<p>The optimal policy of R{\"reward\"}max=? [ F \"end\" ] in "
             f"<b>{_e(run.variant)}</b> (value {report.plan_value:.6g}) makes the model a Markov "
             "chain; this is its exact distribution at each time, computed forward from the "
-            "start (not simulated). Move the slider: red circles show where the robot is "
+            f"start (not simulated; in {report.timings.get('plan', 0):.2f} s). Move the "
+            "slider: red circles show where the robot is "
             "(area grows with the probability, none below 0.001; hover for the number), orange "
             "diamonds a travel "
             "under way (at the edge's or leg's middle), square colours each location's mean "
@@ -203,7 +205,7 @@ def _comparison_table(report: Report) -> str:
     rows = []
     for run in report.runs:
         sim = run.simulation
-        rows.append([run.variant, _value_text(figures._reward_value(run)),
+        rows.append([run.variant, _value_text(figures.reward_value(run)),
                      _value_text(sim.exact) if sim is not None and sim.exact is not None
                      else "", f"{sim.summary['mean']:.4g} ± {1.96 * sim.summary['sem']:.2g}"
                      if sim is not None else "", sim.world if sim is not None else ""])
