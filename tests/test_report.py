@@ -135,7 +135,7 @@ def test_report_is_one_self_contained_page(tmp_path):
     assert page.count("Plotly.newPlot") == 7  # map, plan, stops, curve, 2 histograms, models
     for section in ("mission", "answer", "plan", "bound", "executions"):
         assert f"id='{section}'" in page
-    assert "763.246" not in page and "S-ST-TSP" in page
+    assert "S-ST-TSP" in page and "tour (6 stops" in page  # the TSP model's tour on the map
 
 
 def test_a_bound_from_alpha_shows_its_terms(tmp_path):

@@ -57,7 +57,7 @@ def page_html(report: Report) -> str:
              f"<p class='note'>Made by uvcheck {_e(__version__)} from <code>"
              f"{_e(mission.source)}</code>.</p>",
              "<h2 id='mission'>The mission</h2>",
-             _figure(figures.mission_map(run), "mission-map"),
+             _figure(figures.mission_map(_with_tour(report)), "mission-map"),
              _time_bound(run), _services(mission), _tasks(mission),
              "<h2 id='answer'>The answer</h2>",
              *(_answer(r, report.timings.get(r.variant)) for r in report.runs),
@@ -84,6 +84,12 @@ def page_html(report: Report) -> str:
             f"<meta name='viewport' content='width=device-width, initial-scale=1'>"
             f"<title>{_e(title)}</title><style>{_STYLE}</style>"
             f"<script>{get_plotlyjs()}</script></head>\n<body>\n{body}\n</body></html>\n")
+
+
+def _with_tour(report: Report) -> ModelRun:
+    """The run whose map to draw: the first with a fixed tour (drawn on it), if any."""
+    return next((run for run in report.runs if run.check.compiled.tour is not None),
+                report.main)
 
 
 def _e(text: object) -> str:
