@@ -1,6 +1,7 @@
 """Shared helpers: write small models into a temporary folder; find the shipped models."""
 from __future__ import annotations
 
+import signal
 import textwrap
 from pathlib import Path
 
@@ -44,3 +45,15 @@ def storm_solve(tmp_path):
             values[name] = outcome.get_value(model.initial_states[0])
         return values, (model.nr_states, model.nr_choices, model.nr_transitions)
     return solve
+
+
+# ---- signals: the tests that interrupt a run set Ctrl-C's handling themselves ----------------
+@pytest.fixture
+def default_sigint():
+    """Ctrl-C raises KeyboardInterrupt in this test, and the processes it starts begin with
+    SIGINT at its default, whatever pytest was started with: a suite started in the
+    background (CI harnesses, `nohup`, `cmd &` in a script) runs with SIGINT ignored, and
+    child processes inherit an ignored signal (a handled one is reset to the default)."""
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    yield
+    signal.signal(signal.SIGINT, previous)

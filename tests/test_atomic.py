@@ -7,7 +7,9 @@ either as it was before (or absent) or complete, and no temporary file behind.
 
 Three ways in: in-process (a write that raises KeyboardInterrupt half-way), a real SIGINT
 that the process sends itself at a chosen point of the write, and SIGINT from outside at
-many moments of a real run (most land before the write; the invariant must hold for all).
+moments of a real run that the test sees (the invariant must hold for all). The processes
+interrupted set Ctrl-C's handling themselves, so the tests pass however pytest was started
+(in the background SIGINT is ignored).
 """
 from __future__ import annotations
 
@@ -159,11 +161,14 @@ def assert_old_or_complete(folder: Path, out: Path, full: tuple[str, str], old: 
 
 
 # ---- a real SIGINT ----------------------------------------------------------------------------
+# Each process that is interrupted sets Ctrl-C's handling itself: a suite started in the
+# background runs with SIGINT ignored, and its children would inherit that.
 SELF_INTERRUPT = r"""
-import os, signal, sys, time
+import os, signal, sys
 import uvcheck.files as files
 from uvcheck.cli import main
 
+signal.signal(signal.SIGINT, signal.default_int_handler)  # as in an interactive shell
 point = sys.argv.pop(1)
 which, how = point.split(" ")
 real_fdopen, real_replace = os.fdopen, os.replace
@@ -171,11 +176,11 @@ opened = []
 
 class Half:
     def __init__(self, real): self.real = real
+    def __getattr__(self, name): return getattr(self.real, name)
     def write(self, data):
         self.real.write(data[:len(data) // 2]); self.real.flush()
         os.kill(os.getpid(), signal.SIGINT)   # Ctrl-C now, half of the file written
-        time.sleep(5)
-        self.real.write(data[len(data) // 2:])
+        self.real.write(data[len(data) // 2:])  # reached only if the interrupt was lost
     def __enter__(self): return self
     def __exit__(self, *exc): self.real.close(); return False
 
@@ -188,7 +193,6 @@ def fdopen(*args, **kwargs):
 def replace(src, dst):
     if how == "rename" and str(dst).endswith(".prism" if which == "model" else ".props"):
         os.kill(os.getpid(), signal.SIGINT)   # Ctrl-C just before the rename
-        time.sleep(5)
     return real_replace(src, dst)
 
 files.os.fdopen = fdopen
@@ -228,19 +232,35 @@ def test_sigint_at_a_chosen_point_of_the_write(export_case, tmp_path, point):
         assert out.with_suffix(".props").read_text() == OLD_PROPS
 
 
-def test_sigint_at_many_moments_of_a_real_run(tmp_path):
-    """SIGINT from outside, at moments spread over a whole run of the console script."""
+def _wait_for(condition, proc: subprocess.Popen, bound: float = 300) -> None:
+    """Return once `condition()` holds or the process has ended (at most `bound` s)."""
+    deadline = time.monotonic() + bound
+    while not condition() and proc.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.001)
+
+
+def test_sigint_at_many_moments_of_a_real_run(tmp_path, default_sigint):
+    """SIGINT from outside, at moments of a run of the console script that the test sees
+    (its start, each temporary file of the export appearing, its end), not at guessed
+    times, which a loaded machine would shift."""
     for name in ("uv_tiny.uvm", "uv_tiny_service.uvm"):
         (tmp_path / name).write_text((MODELS / name).read_text())
     args = [str(SCRIPT), str(tmp_path / "uv_tiny.uvm"), "--horizon", "4min", "-q", "--no-count",
             "--export-prism"]
-    started = time.perf_counter()
     subprocess.run(args + [str(tmp_path / "full.prism")], check=True, capture_output=True,
                    timeout=300)
-    duration = time.perf_counter() - started
     full = (tmp_path / "full.prism").read_text(), (tmp_path / "full.props").read_text()
-    outcomes = []
-    for k, fraction in enumerate((0.2, 0.5, 0.8, 0.95, 1.05)):
+
+    def staged(run: Path, name: str):
+        return lambda: any(p.name.startswith(f".{name}.") for p in run.iterdir())
+    moments = {
+        "at its start": lambda run: lambda: True,
+        "as the model is written": lambda run: staged(run, "tiny.prism"),
+        "as the properties are written": lambda run: staged(run, "tiny.props"),
+        "after its end": lambda run: lambda: False,
+    }
+    outcomes = {}
+    for k, (moment, condition) in enumerate(moments.items()):
         run = tmp_path / f"run{k}"
         run.mkdir()
         out = run / "tiny.prism"
@@ -250,17 +270,18 @@ def test_sigint_at_many_moments_of_a_real_run(tmp_path):
             out.with_suffix(".props").write_text(OLD_PROPS)
         proc = subprocess.Popen(args + [str(out)], stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True)
-        time.sleep(duration * fraction)
+        _wait_for(condition(run), proc)
         if proc.poll() is None:
             proc.send_signal(signal.SIGINT)
         stdout, stderr = proc.communicate(timeout=300)
-        outcomes.append(proc.returncode)
+        outcomes[moment] = proc.returncode
         if proc.returncode == 0:
             assert out.read_text() == full[0] and out.with_suffix(".props").read_text() == full[1]
         else:
-            assert "Aborted" in stderr or proc.returncode == -signal.SIGINT, stderr
+            assert "Aborted" in stderr or proc.returncode == -signal.SIGINT, (moment, stderr)
         assert_old_or_complete(run, out, full, old)
-    assert any(code != 0 for code in outcomes), "no run was interrupted"
+    assert outcomes["at its start"] != 0, "the run at its start was not interrupted"
+    assert outcomes["after its end"] == 0, outcomes
 
 
 # ---- outputs that cannot be written -------------------------------------------------------------

@@ -66,7 +66,8 @@ def test_an_error_inside_the_block_publishes_nothing(tmp_path):
     assert stray(tmp_path) == []
 
 
-def test_an_interrupt_between_the_renames_puts_the_old_files_back(tmp_path, monkeypatch):
+def test_an_interrupt_between_the_renames_puts_the_old_files_back(tmp_path, monkeypatch,
+                                                                  default_sigint):
     import signal
     for name in ("m.prism", "m.props"):
         (tmp_path / name).write_text("old\n")
@@ -83,6 +84,34 @@ def test_an_interrupt_between_the_renames_puts_the_old_files_back(tmp_path, monk
     assert [(tmp_path / n).read_text() for n in ("m.prism", "m.props")] == ["old\n", "old\n"]
     assert stray(tmp_path) == []
     assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+
+
+def test_an_ignored_signal_stays_ignored_while_outputs_are_published(tmp_path, monkeypatch):
+    """A run shielded from Ctrl-C (started in the background: SIGINT ignored) or from SIGHUP
+    (nohup) is not stopped by one that arrives between the renames: every file is new."""
+    import signal
+    for name in ("m.prism", "m.props"):
+        (tmp_path / name).write_text("old\n")
+    real = os.replace
+
+    def replace(src, dst):
+        real(src, dst)
+        if str(dst).endswith(".prism"):
+            os.kill(os.getpid(), signal.SIGINT)
+            os.kill(os.getpid(), signal.SIGHUP)
+    monkeypatch.setattr(files.os, "replace", replace)
+    shielded = (signal.SIGINT, signal.SIGHUP)
+    previous = {s: signal.signal(s, signal.SIG_IGN) for s in shielded}
+    try:
+        with outputs():
+            write_atomic(tmp_path / "m.prism", "new\n")
+            write_atomic(tmp_path / "m.props", "new\n")
+        assert all(signal.getsignal(s) == signal.SIG_IGN for s in shielded)
+    finally:
+        for s, handler in previous.items():
+            signal.signal(s, handler)
+    assert [(tmp_path / n).read_text() for n in ("m.prism", "m.props")] == ["new\n", "new\n"]
+    assert stray(tmp_path) == []
 
 
 # ---- --export-prism: the model and its properties ----------------------------------------------

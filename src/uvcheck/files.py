@@ -271,13 +271,16 @@ def _unlink(path: Path) -> None:
 @contextmanager
 def _interrupts_held() -> Iterator[list[int]]:
     """While the renames run, Ctrl-C, SIGTERM and SIGHUP are noted, not raised (the list
-    holds them): the renames are then all undone, never left half done. In the main thread
-    only (signals are handled there)."""
+    holds them): the renames are then all undone, never left half done. A signal the process
+    ignores (SIGINT in a job started in the background, SIGHUP under nohup) stays ignored: a
+    run its user shielded from it must not be stopped by it here. In the main thread only
+    (signals are handled there)."""
     caught: list[int] = []
     if threading.current_thread() is not threading.main_thread():
         yield caught
         return
-    previous = {s: signal.signal(s, lambda signum, frame: caught.append(signum)) for s in _HELD}
+    heeded = [s for s in _HELD if signal.getsignal(s) != signal.SIG_IGN]
+    previous = {s: signal.signal(s, lambda signum, frame: caught.append(signum)) for s in heeded}
     try:
         yield caught
     finally:
