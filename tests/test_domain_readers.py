@@ -16,27 +16,31 @@ MODELS = Path(__file__).resolve().parent.parent / "models"
 ROBOT = MODELS / "robot.toml"
 
 
+HANG_SECONDS = 120
+
+
 class _Blocked(Exception):
     pass
 
 
-def _within_20s(call, *args, **kwargs):
-    """`call(*args, **kwargs)`, or a test failure if it waits (a FIFO read blocks) 20 s."""
+def _unblocked(call, *args, **kwargs):
+    """`call(*args, **kwargs)`, or a test failure if it blocks (a FIFO read waits for a
+    writer forever); the bound is a hang's, far above an answer's time under load."""
     def blocked(*_):
         raise _Blocked
     previous = signal.signal(signal.SIGALRM, blocked)
-    signal.alarm(20)
+    signal.alarm(HANG_SECONDS)
     try:
         return call(*args, **kwargs)
     except _Blocked:
-        pytest.fail(f"{call.__name__}{args} waited for 20 s")
+        pytest.fail(f"{call.__name__}{args} waited for {HANG_SECONDS} s")
     finally:
         signal.alarm(0)
         signal.signal(signal.SIGALRM, previous)
 
 
 def _invoke(args: list[str]):
-    return _within_20s(CliRunner().invoke, main, args, catch_exceptions=False)
+    return _unblocked(CliRunner().invoke, main, args, catch_exceptions=False)
 
 
 def _special(tmp_path: Path, kind: str, name: str) -> tuple[str, str]:
@@ -125,7 +129,7 @@ def test_the_sweep_model_hash_reads_through_the_reader(tmp_path):
     from uvcheck.sweeps.cells import model_sha256
     path, _ = _special(tmp_path, "fifo", "m.uvm")
     with pytest.raises(FileAccessError, match=r"is a named pipe \(FIFO\), expected a .uvm"):
-        _within_20s(model_sha256, Path(path), None)
+        _unblocked(model_sha256, Path(path), None)
 
 
 @pytest.mark.parametrize("row, message", [

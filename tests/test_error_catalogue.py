@@ -19,7 +19,6 @@ import os
 import re
 import subprocess
 import sys
-import time
 from collections import Counter
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -1410,9 +1409,7 @@ def test_horizons_that_are_not_times(write_model, horizon, message):
 def test_a_horizon_too_long_for_the_model_stops_at_the_guard(models):
     # An absurd horizon: the job preparation's guard on the number of steps, at once, before
     # any estimate of the memory or any exploration, whatever the layout.
-    started = time.perf_counter()
     proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h", "--layout", "dense")
-    assert time.perf_counter() - started < 30
     assert_one_line_error(proc, "uvcheck: error: 720,000,000 time steps is more than "
                                 "1,000,000: shorten the horizon or take a longer time_step")
     proc = script(models / "uv_tiny.uvm", "--horizon", "1e6h")

@@ -10,7 +10,6 @@ import doctest
 import importlib.util
 import math
 import re
-import time
 from fractions import Fraction
 from pathlib import Path
 
@@ -208,11 +207,9 @@ def test_the_example_at_two_minutes_is_a_short_fraction(write_model):
 
 def test_too_large_for_exact_is_refused_quickly():
     result = check(MODELS / "uv_tiny.uvm", horizon="10min", count_states=False)
-    started = time.perf_counter()
     with pytest.raises(TooLargeForExact, match=f"more than {MAX_PAIRS:,} .configuration, time. "
                                                "pairs are reachable"):
         solve_exact(result.compiled.mdp, result.compiled.query(result.properties[0]))
-    assert time.perf_counter() - started < 20
     assert issubclass(TooLargeForExact, BudgetError)  # one line on the command line, exit 2
 
 

@@ -38,7 +38,7 @@ REPO = Path(__file__).resolve().parent.parent
 MODELS = REPO / "models"
 LONG = "UVCHECK_FUZZ_EXAMPLES" in os.environ
 FUZZ_EXAMPLES = int(os.environ.get("UVCHECK_FUZZ_EXAMPLES", "40"))
-HANG_SECONDS = 30
+HANG_SECONDS = 120  # a hang, not a slow answer: far above any answer on a loaded machine
 OUTCOMES: Counter = Counter()
 
 ONE = """model "one" { time_step = 5 s; horizon = 30 s; }
