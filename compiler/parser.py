@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import functools
 import gc
+import re
 from pathlib import Path
 
 from lark import Lark, Token, Transformer, Tree, UnexpectedCharacters, UnexpectedInput, v_args
@@ -70,7 +71,8 @@ def _expected(names) -> str:
     return ", ".join(described)
 
 
-def _syntax_error(err: UnexpectedInput, file: str, start: str = "start") -> ModelError:
+def _syntax_error(err: UnexpectedInput, file: str, start: str = "start",
+                  text: str = "") -> ModelError:
     pos = ast.Pos(file, err.line if err.line > 0 else 1, err.column if err.column > 0 else 1)
     if isinstance(err, UnexpectedCharacters):
         char = err.char if err.char.isprintable() else f"\\x{ord(err.char):02x}"
@@ -84,7 +86,37 @@ def _syntax_error(err: UnexpectedInput, file: str, start: str = "start") -> Mode
     # does not list the end of input there).
     expected = err.accepts or err.expected or {"$END" if start == "start" else
                                                "$END_OF_PROPERTY"}
+    label = _unquoted_label(err.token, expected, text)
+    if label is not None:
+        start_column = pos.column - (err.token.start_pos - label[1])
+        return ModelError(f"unexpected {label[0]!r}: a label is written in quotes, "
+                          f'"{label[0]}"', ast.Pos(file, pos.line, start_column))
     return ModelError(f"unexpected {err.token.value!r}, expected {_expected(expected)}", pos)
+
+
+_WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+# The keywords a state formula may begin with: a label's name glued to one of them (`all_d90`,
+# `any_done`) is read as the keyword and then a stray rest.
+_FORMULA_WORDS = {"all", "any", "at", "level", "difficulty", "true", "false", "time"}
+
+
+def _unquoted_label(token: Token, expected, text: str) -> tuple[str, int] | None:
+    """(name, its offset) where a property names a label without its quotes: a bare name
+    where a label may stand (a string is expected), or a formula keyword and the rest of a
+    name, with no space between them. None otherwise."""
+    if not text or token.start_pos is None:
+        return None
+    begin = token.start_pos
+    while begin > 0 and (text[begin - 1].isalnum() or text[begin - 1] == "_"):
+        begin -= 1
+    word = _WORD.match(text, begin)
+    if word is None:
+        return None
+    glued = begin < token.start_pos and text[begin:token.start_pos] in _FORMULA_WORDS
+    if glued or (begin == token.start_pos and "STRING" in expected
+                 and token.type == "NAME"):
+        return word.group(), begin
+    return None
 
 
 def _pos_of(file: str, meta) -> ast.Pos:
@@ -362,7 +394,7 @@ def _parse_unix_text(text: str, file: str, start: str):
     try:
         tree = _lark().parse(text, start=start)
     except UnexpectedInput as err:
-        raise _syntax_error(err, file, start) from None
+        raise _syntax_error(err, file, start, text) from None
     _check_nesting(tree, file)
     try:
         return _ToAst(file, text).transform(tree)

@@ -379,6 +379,17 @@ CATALOGUE: list[Entry] = [
              files={"m.uvm": b'model "m" { time_step = 5 s; }\r\rconst A = ;\r'})],
         doc="A word or symbol where the grammar expects something else; the message lists "
             "what would be accepted."),
+    Entry("compiler/parser.py", "f'unexpected {label[0]!r}: a label is written in quotes, "
+                                "\"{label[0]}\"'", [
+        Case(BASE + 'label "all_d90" = all levels >= L1;\n'
+             'property "p" = Pmax=? [ F<=3min all_d90 ];\n',
+             "{dir}/m.uvm:14:33: unexpected 'all_d90': a label is written in quotes, "
+             '"all_d90"'),
+        Case(BASE, "<property 1>:1:12: unexpected 'treated': a label is written in quotes, "
+             '"treated"', args=("--horizon", "1min", "-p", "Pmax=? [ F treated ]"))],
+        doc="A property names a label without its quotes: a bare name where a label may "
+            "stand, or a name that begins with a formula's keyword (`all`, `any`, `at`), "
+            "which the parser would otherwise read as the keyword and a stray rest."),
     Entry("compiler/parser.py", "f'unexpected end of file, expected {_expected(expected)}'", [
         Case(BASE + 'label "x" = at', "{dir}/m.uvm:13:13: unexpected end of file, expected "
              "a name"),
@@ -742,9 +753,9 @@ CATALOGUE: list[Entry] = [
         doc="A job ran out of memory all the same (the guard's estimates are estimates): "
             "every command turns the MemoryError into this line, exit code 2 (shown here "
             "from the Python API)."),
-    Entry("compiler/guard.py", "f'{variant} at {horizon_steps} steps needs "
-                                "{size_text(need)}, more than the memory budget of "
-                                "{budget_text(budget)} (--max-memory){hint}'", [
+    Entry("compiler/guard.py", "f'{variant} at {horizon_steps} steps needs {need_text}, "
+                                "more than the memory budget of {budget_given} "
+                                "(--max-memory){hint}'", [
         Case(None, cli("I-AD-FN at 120 steps needs about 0.27 GB, more than the memory budget "
                        "of 0.10 GB (--max-memory); a simpler model that fits: I-ND-FN (about "
                        "83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB)"),
@@ -756,8 +767,8 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/spaces/reachable.py", "_stop_message(variant, horizon_steps, tau, explorer, "
                                           "need, budget, hint(fits) if hint else '')", [
         Case(None, cli("I-AD-FN at 120 steps: the exploration met 65,069 reachable "
-                       "configurations by step 110, which need about 0.10 GB, more than the "
-                       "memory budget of 0.10 GB (--max-memory); a simpler model that fits: "
+                       "configurations by step 110, which need about 0.101 GB, more than the "
+                       "memory budget of 0.100 GB (--max-memory); a simpler model that fits: "
                        "I-ND-FN (about 83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB); or "
                        "a horizon of at most 109 steps (545 s)"),
              args=("--horizon", "10min", "--max-memory", "100MB"),
@@ -836,6 +847,12 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("alpha gives a fraction for level 2 but the services have at most 1 "
                        "levels"), args=("--alpha", "0,1"))],
         doc="A positive fraction for a level no service has (trailing zeros are fine)."),
+    Entry("src/uvcheck/alpha.py", "_too_few_fractions(mission, alpha, top)", [
+        Case(TWO_LEVELS, cli("alpha 1 gives 1 fraction but the service uv has 2 levels (L1, "
+                             "L2): give one fraction per level, e.g. 1,0"),
+             args=("--alpha", "1"))],
+        doc="Fewer fractions than the deepest service has levels (`--alpha 1,0` on a "
+            "three-level service): a level left out is more likely a slip than a 0 meant."),
     # ---- writing and exact mode (src/uvcheck/files.py, engine/exact.py) -------------------------
     Entry("src/uvcheck/files.py", "f'cannot write {err.filename or path}: {err.strerror}'", [
         Case(BASE, cli("cannot write {dir}/f.txt/sub: Not a directory"),
@@ -1426,8 +1443,8 @@ def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):
     # The reachable layout's guard watches the exploration: the count so far, the estimate.
     proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
     assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 65,069 reachable "
-                                "configurations by step 110, which need about 0.10 GB, more "
-                                "than the memory budget of 0.10 GB (--max-memory); a simpler "
+                                "configurations by step 110, which need about 0.101 GB, more "
+                                "than the memory budget of 0.100 GB (--max-memory); a simpler "
                                 "model that fits: I-ND-FN (about 83 MB), I-AD-TSP (under 1 MB), "
                                 "I-ST-TSP (under 1 MB); or a horizon of at most 109 steps "
                                 "(545 s)")
