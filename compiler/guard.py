@@ -6,7 +6,7 @@ simpler planning model would fit, instead of being killed by the operating syste
 from __future__ import annotations
 
 from uvcheck.errors import BudgetError
-from uvcheck.resources import budget_text, size_text
+from uvcheck.resources import over_budget_texts, size_text
 
 from . import model as m
 from .spaces import estimate_bytes
@@ -27,5 +27,6 @@ def guard(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int)
                 fits.append(f"{name} ({size_text(other_need)})")
     hint = (f"; a simpler model that fits: {', '.join(fits[:3])}" if fits
             else "; no simpler model fits either: shorten the horizon or split the map")
-    raise BudgetError(f"{variant} at {horizon_steps} steps needs {size_text(need)}, more than the "
-                     f"memory budget of {budget_text(budget)} (--max-memory){hint}")
+    need_text, budget_given = over_budget_texts(need, budget)
+    raise BudgetError(f"{variant} at {horizon_steps} steps needs {need_text}, more than the "
+                     f"memory budget of {budget_given} (--max-memory){hint}")

@@ -300,6 +300,15 @@ class Mission:
             return int(nearest)
         return int(math.floor(ratio))
 
+    def short_horizon_warning(self, horizon_seconds: float) -> str | None:
+        """The warning for a bound shorter than one time step (H = 0: nothing can happen,
+        every value is the start's, which a row of zeros would hide); None otherwise."""
+        if horizon_seconds >= self.time_step or self.horizon_steps(horizon_seconds) > 0:
+            return None
+        return (f"uvcheck: warning: a horizon of {horizon_seconds:g} s is shorter than one "
+                f"time step ({self.time_step:g} s): 0 steps, so nothing can happen and every "
+                "value is the one at the start")
+
 
 StepDist = tuple[np.ndarray, np.ndarray]  # (steps, probabilities), steps ascending
 

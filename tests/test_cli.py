@@ -96,7 +96,7 @@ def test_memory_guard_stops_before_building_and_names_a_model_that_fits(models):
     result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
     assert result.exit_code == 2
     assert ("the exploration met 65,069 reachable configurations by step 110, which need "
-            "about 0.10 GB, more than the memory budget of 0.10 GB") in result.output
+            "about 0.101 GB, more than the memory budget of 0.100 GB") in result.output
     assert "a simpler model that fits: I-ND-FN" in result.output
     assert "or a horizon of at most 109 steps (545 s)" in result.output
     dense = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB",
@@ -178,3 +178,54 @@ def test_export_prism_needs_no_build(tmp_path):
     assert result.exit_code == 2 and "more than the memory budget" in result.stderr
     assert "const int H = 120;" in out.read_text()
     assert 'R{"reward"}max=? [ F done ]' in out.with_suffix(".props").read_text()
+
+
+# ---- what a new user meets in the first hour -------------------------------------------------
+def test_a_horizon_shorter_than_one_step_warns_and_still_answers(write_model):
+    """3 s at a 5 s step is 0 steps: the values (nothing can happen: 0 reward) come with a
+    warning on stderr instead of a row of zeros without a word."""
+    result = CliRunner().invoke(main, [str(write_model(ONE)), "--horizon", "3s", "-q"])
+    assert result.exit_code == 0, result.output
+    assert result.stderr == ("uvcheck: warning: a horizon of 3 s is shorter than one time step "
+                             "(5 s): 0 steps, so nothing can happen and every value is the one "
+                             "at the start\n")
+    assert "horizon     3 s = 0 steps of 5 s" in result.stdout
+    assert re.search(r"^max_reward +0 ", result.stdout, re.M)
+    one_step = CliRunner().invoke(main, [str(write_model(ONE)), "--horizon", "5s", "-q"])
+    assert one_step.exit_code == 0 and one_step.stderr == ""
+
+
+def test_too_few_alpha_fractions_name_the_levels(write_model):
+    result = CliRunner().invoke(main, [str(write_model(ONE)), "--alpha", "1"])
+    assert (result.exit_code, result.stdout) == (2, "")
+    assert result.stderr == ("uvcheck: error: alpha 1 gives 1 fraction but the service uv has "
+                             "2 levels (L1, L2): give one fraction per level, e.g. 1,0\n")
+    assert CliRunner().invoke(main, [str(write_model(ONE)), "--alpha", "1,0", "-q"]
+                              ).exit_code == 0
+
+
+@pytest.mark.parametrize("budget", [1e6, 2e6, 7.3e7, 1e8, 4e9, 1.2e12])
+@pytest.mark.parametrize("over", [1.0000001, 1.0004, 1.004, 1.04, 1.4, 3.0])
+def test_a_need_over_the_budget_reads_larger_than_it(budget, over):
+    """`needs about 1 MB, more than the memory budget of 1 MB` read as nonsense: the two
+    sizes are written with enough digits that the need reads larger."""
+    from uvcheck.resources import over_budget_texts
+    need_text, budget_given = over_budget_texts(budget * over, budget)
+    units = {"MB": 1e6, "GB": 1e9, "TB": 1e12}
+
+    def size(text: str) -> float:
+        number, unit = text.removeprefix("about ").split()
+        return float(number.replace(",", "")) * units[unit]
+    assert need_text.startswith("about ") and size(need_text) > size(budget_given), \
+        (need_text, budget_given)
+
+
+def test_a_need_just_over_a_small_budget_on_the_command_line(write_model):
+    """The guard's message at a budget of 1 MB: not `about 1 MB, more than ... 1 MB` (130,000
+    steps of the one-shelf model are estimated at about 1.2 MB)."""
+    result = CliRunner().invoke(main, [str(write_model(ONE)), "--horizon", "650000s",
+                                       "--max-memory", "1MB", "--layout", "dense"])
+    assert result.exit_code == 2, result.output
+    need, budget = re.search(r"needs about ([\d.]+) MB, more than the memory budget of "
+                             r"([\d.]+) MB", result.stderr).groups()
+    assert float(need) > float(budget), result.stderr

@@ -154,7 +154,7 @@ def test_the_guard_stops_the_exploration_with_the_count_and_a_way_out(models):
         build(mission, 120, None, max_memory=100_000_000, layout="reachable")
     assert str(caught.value) == (
         "I-AD-FN at 120 steps: the exploration met 65,069 reachable configurations by step "
-        "110, which need about 0.10 GB, more than the memory budget of 0.10 GB "
+        "110, which need about 0.101 GB, more than the memory budget of 0.100 GB "
         "(--max-memory); a simpler model that fits: I-ND-FN (about 83 MB), I-AD-TSP (under "
         "1 MB), I-ST-TSP (under 1 MB); or a horizon of at most 109 steps (545 s)")
     result = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "--horizon", "10min",

@@ -373,8 +373,9 @@ def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
 
 
 def _stop_message(variant, horizon_steps, tau, explorer, need, budget, hint) -> str:
-    from uvcheck.resources import budget_text, size_text
+    from uvcheck.resources import over_budget_texts
+    need_text, budget_given = over_budget_texts(need, budget)
     return (f"{variant} at {horizon_steps} steps: the exploration met "
             f"{explorer.n_configs:,} reachable configurations by step {tau}, which need "
-            f"{size_text(need)}, more than the memory budget of {budget_text(budget)}"
+            f"{need_text}, more than the memory budget of {budget_given}"
             f" (--max-memory){hint}")

@@ -79,6 +79,8 @@ def alpha_bound(mission: m.Mission, alpha) -> AlphaBound:
     if any(share > 0 for share in alpha[top:]):
         raise ModelError(f"alpha gives a fraction for level {len(alpha)} but the services "
                          f"have at most {top} levels")
+    if len(alpha) < top:  # a level left out is more likely a slip than a 0 meant
+        raise ModelError(_too_few_fractions(mission, alpha, top))
     from uvcheck.compiler.tour import plan_tour  # networkx: loaded only when a bound comes from α
     tour = plan_tour(mission).expected_seconds
     service = 0.0
@@ -89,6 +91,18 @@ def alpha_bound(mission: m.Mission, alpha) -> AlphaBound:
                 service += share * expected_service_seconds(mission, task, level)
     seconds = bound_seconds(tour, service)
     return AlphaBound(alpha, tour, service, seconds, mission.horizon_steps(seconds))
+
+
+def _too_few_fractions(mission: m.Mission, alpha: tuple[float, ...], top: int) -> str:
+    """The message for fewer fractions than levels, naming the levels of the deepest
+    service and the list with the missing ones as zeros."""
+    deepest = max((mission.services[t.service] for t in mission.tasks),
+                  key=lambda service: service.max_level)
+    given = ",".join(f"{a:g}" for a in alpha)
+    padded = ",".join([*(f"{a:g}" for a in alpha), *["0"] * (top - len(alpha))])
+    return (f"alpha {given} gives {len(alpha)} fraction{'s' * (len(alpha) != 1)} but the "
+            f"service {deepest.name} has {top} levels ({', '.join(deepest.level_names)}): "
+            f"give one fraction per level, e.g. {padded}")
 
 
 def bound_seconds(tour_seconds: float, service_seconds: float) -> float:

@@ -214,7 +214,8 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                        count_states=not no_count, max_memory=max_memory,
                        progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
                        layout=layout, export=export_prism, curve=curve, pareto=pareto)
-    for warning in result.mission.warnings + result.compiled.notes:
+    short = result.mission.short_horizon_warning(result.horizon_seconds)
+    for warning in result.mission.warnings + result.compiled.notes + ((short,) if short else ()):
         click.echo(warning, err=True)
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")

@@ -149,6 +149,36 @@ def budget_text(budget: float) -> str:
     return size_text(budget).removeprefix("about ")
 
 
+def over_budget_texts(need: float, budget: float) -> tuple[str, str]:
+    """(need, budget) as a message that the need is over the budget names them: as
+    `size_text` and `budget_text` where those read differently, else in the budget's unit
+    with as many more digits as it takes for the need to read larger (never `about 1 MB,
+    more than the memory budget of 1 MB`).
+
+    >>> over_budget_texts(2.7e8, 1e8), over_budget_texts(1.3e6, 1e6)
+    (('about 0.27 GB', '0.10 GB'), ('about 1.3 MB', '1.0 MB'))
+    >>> over_budget_texts(1.0004e8, 1e8)
+    ('about 0.10004 GB', '0.10000 GB')
+    """
+    need_text, budget_given = size_text(need), budget_text(budget)
+    if need <= budget or need_text.removeprefix("about ") != budget_given:
+        return need_text, budget_given
+    scale, unit, digits = _unit_of(budget)
+    for more in range(digits, digits + 10):
+        if round(need / scale, more) > round(budget / scale, more):
+            break
+    return f"about {need / scale:,.{more}f} {unit}", f"{budget / scale:,.{more}f} {unit}"
+
+
+def _unit_of(n: float) -> tuple[float, str, int]:
+    """(scale, unit, decimals) that `size_text` writes `n` with (MB below 1 MB)."""
+    for scale, unit, digits in ((1e18, "EB", 0), (1e15, "PB", 1), (1e12, "TB", 1),
+                                (1e9, "GB", 2)):
+        if n >= scale or (unit == "GB" and n >= 1e8):
+            return scale, unit, digits
+    return 1e6, "MB", 0
+
+
 def out_of_memory() -> BudgetError:
     """What a MemoryError means to the user: the job outgrew the memory the guard allowed
     for (its estimates are estimates), so the same hint as the guard's."""
