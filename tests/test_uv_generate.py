@@ -289,3 +289,56 @@ def test_generated_library_solves_to_the_independent_value(folder, library, rebu
     expected = expected_reward(lib.durations, lib.counts["shelf1"], HORIZON_S // STEP_S)
     assert 150 < expected < 175  # levels 1 and 2 fit, level 3 only with luck
     assert result.values["best"] == pytest.approx(expected, rel=1e-9)
+
+
+# ---- progress: the long steps of generate and distance report as they go ----------------------
+def _phases(reports):
+    """{phase: [done, ...]} in the order reported."""
+    phases: dict[str, list[int]] = {}
+    for name, done, total in reports:
+        phases.setdefault(name, []).append(done)
+        assert 1 <= done <= total
+    return phases
+
+
+def test_generate_reports_its_progress_and_the_same_model(folder, tmp_path):
+    from uvcheck.uv.generate import generate
+    reports = []
+    quiet = generate(MODELS / "robot.toml", MODELS / "amcl_samples.csv", folder / "map.uvm",
+                     tmp_path / "a.uvm", seed=1, samples=100, k_max=3)
+    heard = generate(MODELS / "robot.toml", MODELS / "amcl_samples.csv", folder / "map.uvm",
+                     tmp_path / "b.uvm", seed=1, samples=100, k_max=3,
+                     progress=lambda *r: reports.append(r))
+    assert heard.declarations == quiet.declarations  # reporting changes no number
+    phases = _phases(reports)
+    assert phases["fitting the difficulty mixtures"] == [1, 2, 3]
+    levels = len(heard.difficulty.names)
+    assert phases["Algorithm 1 by difficulty level"] == list(range(1, levels + 1))
+
+
+def test_distance_reports_each_distance():
+    from uvcheck.uv import distance as dwell
+    from uvcheck.uv.robot import load_setup
+    setup = load_setup(MODELS / "robot.toml")
+    reports = []
+    result = dwell.sweep(setup, 0.5, 0.6, 0.05, progress=lambda *r: reports.append(r))
+    assert _phases(reports) == {"dose rate by distance": [1, 2, 3]}
+    assert list(result.rates) == list(dwell.sweep(setup, 0.5, 0.6, 0.05).rates)
+
+
+def test_the_progress_bar_draws_on_a_terminal_only(monkeypatch):
+    import io
+    import sys
+
+    from uvcheck.progress import ProgressBar
+
+    class Terminal(io.StringIO):
+        def isatty(self):
+            return True
+    for terminal, drawn in ((Terminal(), "\rfitting [" + "#" * 30 + "] 3/3 done\n"),
+                            (io.StringIO(), "")):
+        monkeypatch.setattr(sys, "stderr", terminal)
+        bar = ProgressBar(True, "done")
+        bar("fitting", 1, 3)  # within its first second: not drawn
+        bar("fitting", 3, 3)  # the end of a phase: always drawn
+        assert terminal.getvalue() == drawn

@@ -119,34 +119,15 @@ def _return_freed_memory_to_the_os() -> None:
         pass
 
 
+def _check_progress(enabled: bool):
+    """The progress bar of check: the count of the states, then each property's sweep."""
+    from uvcheck.progress import ProgressBar
+    return ProgressBar(enabled, "steps", lambda name: "counting states" if name == "count"
+                       else f"solving {name}")
+
+
 def _format_value(value: float) -> str:
     return "inf" if math.isinf(value) else f"{value:.10g}"
-
-
-class _Progress:
-    """A one-line progress bar on stderr, only on a terminal and only for long work."""
-
-    def __init__(self, enabled: bool):
-        self.enabled = enabled and sys.stderr.isatty()
-        self.started: float | None = None
-
-    def __call__(self, name: str, done: int, total: int) -> None:
-        import time
-        if not self.enabled:
-            return
-        now = time.perf_counter()
-        if self.started is None or done == 1:
-            self.started = now
-        if now - self.started < 1.0 and done < total:
-            return
-        width = 30
-        filled = int(width * done / total)
-        what = "counting states" if name == "count" else f"solving {name}"
-        sys.stderr.write(f"\r{what} [{'#' * filled}{'.' * (width - filled)}] "
-                         f"{done}/{total} steps")
-        if done == total:
-            sys.stderr.write("\n")
-        sys.stderr.flush()
 
 
 @click.group(cls=_MainGroup, context_settings={"help_option_names": ["-h", "--help"]},
@@ -212,8 +193,9 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     from uvcheck import api
     result = api.check(model, horizon=horizon, properties=tuple(properties), variant=variant,
                        count_states=not no_count, max_memory=max_memory,
-                       progress=_Progress(not quiet and not as_json), alpha=alpha, exact=exact,
-                       layout=layout, export=export_prism, curve=curve, pareto=pareto)
+                       progress=_check_progress(not quiet and not as_json), alpha=alpha,
+                       exact=exact, layout=layout, export=export_prism, curve=curve,
+                       pareto=pareto)
     short = result.mission.short_horizon_warning(result.horizon_seconds)
     for warning in result.mission.warnings + result.compiled.notes + ((short,) if short else ()):
         click.echo(warning, err=True)
@@ -537,12 +519,22 @@ def _simulation_text(report) -> str:
     return "\n".join(lines)
 
 
-@main.group("experiment")
+@main.group("experiment", epilog="""\b
+Examples:
+  uvcheck experiment table1 --runs 1000 --seed 1 --out-dir table1/
+  uvcheck experiment larger-maps --tasks 5,10 --maps library --out-dir larger/
+""")
 def experiment():
     """Experiments of the supplement (Table I)."""
 
 
-@experiment.command("table1")
+@experiment.command("table1", epilog="""\b
+Examples:
+  uvcheck experiment table1 --out-dir table1/
+  uvcheck experiment table1 --runs 200 --seed 2 --no-exact --out-dir quick/
+  uvcheck experiment table1 --workers 2 --out-dir table1/     # on a local Dask cluster
+  uvcheck experiment table1 --generated --out-dir generated/  # from the robot and its logs
+""")
 @click.option("--runs", "-n", type=int, default=1000, show_default=True,
               help="Executions per model, map and bound.")
 @click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")
@@ -601,7 +593,11 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
 
 
 
-@experiment.command("larger-maps")
+@experiment.command("larger-maps", epilog="""\b
+Examples:
+  uvcheck experiment larger-maps --out-dir larger/
+  uvcheck experiment larger-maps --tasks 5,10 --maps library --runs 200 --out-dir quick/
+""")
 @click.option("--runs", "-n", type=int, default=1000, show_default=True,
               help="Executions per model, map and bound.")
 @click.option("--seed", type=int, default=1, show_default=True, help="Random seed.")

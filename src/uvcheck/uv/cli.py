@@ -26,7 +26,13 @@ def parse_window(value: str | None) -> tuple[float | None, float | None]:
     return window[0], window[1]
 
 
-uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and distributions.")
+uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and distributions.",
+                 epilog="""\b
+Examples:
+  uvcheck uv distance --robot models/robot.toml
+  uvcheck uv generate --robot models/robot.toml --amcl models/amcl_samples.csv
+      --map models/uv_tiny.uvm --out my_library.uvm
+""")
 
 
 @uv.command("generate")
@@ -58,14 +64,18 @@ uv = click.Group(name="uv", help="UV disinfection domain: irradiation model and 
                    "first (either may be left out, e.g. 30: skips AMCL's start-up).")
 @click.option("--max-sigma", type=click.FloatRange(min=0, min_open=True), default=None,
               help="Drop poses whose sigma_x or sigma_y exceeds this (m), e.g. 0.5.")
+@click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def generate(robot, amcl, map_path, out, library_out, seed, samples, plots_dir, topic, k_max,
-             max_node_distance, time_window, max_sigma):
+             max_node_distance, time_window, max_sigma, quiet):
     """Write a complete model: difficulty levels, the uv service, per-location difficulty
     distributions and the map with a uv task at each sampled location.
 
-    Example: uvcheck uv generate --robot models/robot.toml --amcl models/amcl_samples.csv
-    --map models/uv_tiny.uvm --out models/uv_library.uvm
-    --library-out models/uv_distributions.uvm --seed 1 --samples 2000
+    \b
+    Examples (writing into the current folder, not over the shipped models):
+      uvcheck uv generate --robot models/robot.toml --amcl models/amcl_samples.csv
+          --map models/uv_tiny.uvm --out my_library.uvm --library-out my_distributions.uvm
+      uvcheck uv generate --robot models/robot.toml --amcl models/amcl_samples.csv
+          --map models/uv_tiny.uvm --out seed2.uvm --seed 2 --plots figures/
     """
     # Imported here: the pipeline pulls in scikit-learn and matplotlib, which every other
     # uvcheck command would otherwise pay for at start-up.
@@ -74,8 +84,14 @@ def generate(robot, amcl, map_path, out, library_out, seed, samples, plots_dir, 
     library = run_generate(robot, amcl, map_path, out, seed=seed, samples=samples,
                            plots_dir=plots_dir, topic=topic, k_max=k_max,
                            max_node_distance=max_node_distance, library_out=library_out,
-                           window=time_window, max_sigma=max_sigma)
+                           window=time_window, max_sigma=max_sigma,
+                           progress=_progress(quiet))
     _report(library, out, library_out)
+
+
+def _progress(quiet: bool):
+    from uvcheck.progress import ProgressBar
+    return ProgressBar(not quiet, "done")
 
 
 def _report(library, out, library_out=None) -> None:
@@ -110,18 +126,23 @@ def _report(library, out, library_out=None) -> None:
 @click.option("--samples", default=2000, show_default=True, type=click.IntRange(min=1),
               help="Pose samples per difficulty level (Algorithm 1).")
 @click.option("--plot", type=click.Path(dir_okay=False), help="Also write the sweep as a PNG.")
-def distance(robot, stop, step, every, amcl, at, seed, samples, plot):
+@click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
+def distance(robot, stop, step, every, amcl, at, seed, samples, plot, quiet):
     """Dose rate against dwell distance: the best distance, the distances near it, how jagged
     the curve is; with --amcl, the duration distributions of Algorithm 1 at chosen distances.
 
-    Example: uvcheck uv distance --robot models/robot_smooth.toml --amcl
-    models/amcl_samples.csv --at 0.5,1.0
+    \b
+    Examples:
+      uvcheck uv distance --robot models/robot.toml
+      uvcheck uv distance --robot models/robot_smooth.toml --amcl models/amcl_samples.csv
+          --at 0.5,1.0 --plot sweep.png
     """
     from . import distance as dwell
     from .robot import load_setup
 
     setup = load_setup(robot)
-    result = dwell.sweep(setup, setup.panel.x_m + step, stop, step)
+    progress = _progress(quiet)
+    result = dwell.sweep(setup, setup.panel.x_m + step, stop, step, progress)
     for line in [*dwell.format_sweep(result, every), *dwell.format_sensitivity(setup)]:
         click.echo(line)
     if plot:
@@ -132,7 +153,8 @@ def distance(robot, stop, step, every, amcl, at, seed, samples, plot):
         distances = ([float(d) for d in at.split(",")] if at.strip()
                      else [result.best[0], setup.distance_m])
         model = fit_difficulty(load_amcl_csv(amcl).sigmas, seed=seed)
-        rows = dwell.spreads(setup, model.names, model.means, distances, samples, seed)
+        rows = dwell.spreads(setup, model.names, model.means, distances, samples, seed,
+                             progress)
         click.echo("")
         for line in dwell.format_spreads(rows):
             click.echo(line)

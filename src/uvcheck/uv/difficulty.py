@@ -22,6 +22,7 @@ from sklearn.mixture import GaussianMixture
 
 from uvcheck.compiler.reading import LOG_LIMIT, read_text
 from uvcheck.errors import DomainInputError, Location
+from uvcheck.progress import Report, report
 
 COLUMNS = ("location", "sigma_x", "sigma_y", "sigma_theta")
 AMCL_EXPECTED = "an AMCL CSV (or a ROS bag)"
@@ -132,7 +133,8 @@ def fit_mixture(sigmas, k: int, seed: int) -> GaussianMixture:
                            random_state=seed).fit(sigmas)
 
 
-def fit_difficulty(sigmas, k_max: int = 6, seed: int = 0) -> DifficultyModel:
+def fit_difficulty(sigmas, k_max: int = 6, seed: int = 0,
+                   progress: Report | None = None) -> DifficultyModel:
     """Fit K = 1..k_max, keep the lowest BIC, order components by the norm of their mean.
 
     >>> model = fit_difficulty(samples.sigmas, k_max=5, seed=1)  # doctest: +SKIP
@@ -144,7 +146,10 @@ def fit_difficulty(sigmas, k_max: int = 6, seed: int = 0) -> DifficultyModel:
     if k_max < 1:
         raise DomainInputError("need at least one sample and k_max >= 1")
     try:
-        fits = {k: fit_mixture(sigmas, k, seed) for k in range(1, k_max + 1)}
+        fits = {}
+        for k in range(1, k_max + 1):
+            fits[k] = fit_mixture(sigmas, k, seed)
+            report(progress, "fitting the difficulty mixtures", k, k_max)
     except ValueError as error:  # e.g. samples too alike for a covariance matrix
         raise DomainInputError(str(error)) from None
     bic = {k: float(m.bic(sigmas)) for k, m in fits.items()}

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from uvcheck.progress import Report, report
+
 from .durations import LEVEL1_DOSE, DurationDistribution, duration_distributions
 from .radiation import distance_sweep, dose_rate
 from .robot import UVSetup
@@ -56,10 +58,11 @@ class DistanceSweep:
         return int(((r[1:-1] > r[:-2]) & (r[1:-1] > r[2:])).sum())
 
 
-def sweep(setup: UVSetup, start: float, stop: float, step: float) -> DistanceSweep:
+def sweep(setup: UVSetup, start: float, stop: float, step: float,
+          progress: Report | None = None) -> DistanceSweep:
     """The dose rate from ``start`` to ``stop`` metres in steps of ``step``."""
     distances = np.round(np.arange(start, stop + step / 2, step), 6)
-    return DistanceSweep(distances, distance_sweep(setup, distances))
+    return DistanceSweep(distances, distance_sweep(setup, distances, progress))
 
 
 # One pose error per axis, as docs/uv-domain.md §5 quotes them: (dx, dy, dtheta), m and rad.
@@ -105,14 +108,16 @@ class Spread:
         return float(np.sqrt(sum(p * (s - mean) ** 2 for s, p in probs.items())))
 
 
-def spreads(setup: UVSetup, names, sigmas, distances, samples: int, seed: int) -> list[Spread]:
+def spreads(setup: UVSetup, names, sigmas, distances, samples: int, seed: int,
+            progress: Report | None = None) -> list[Spread]:
     """Algorithm 1 at each distance, reporting rather than refusing poses that leave the shelf
     dark (their redraws are counted in each distribution's ``unlit``)."""
     out = []
-    for d in distances:
+    for k, d in enumerate(distances, start=1):
         dists = duration_distributions(setup.at_distance(float(d)), sigmas, samples, seed,
                                        max_unlit_share=1.0)
         out += [Spread(float(d), name, dist) for name, dist in zip(names, dists)]
+        report(progress, "Algorithm 1 by distance", k, len(distances))
     return out
 
 

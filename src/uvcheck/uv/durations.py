@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from uvcheck.errors import DomainInputError
+from uvcheck.progress import Report, report
 
 from .radiation import dose_rate
 from .robot import UVSetup
@@ -116,6 +117,7 @@ def level1_durations(setup: UVSetup, sigma, samples: int, rng: np.random.Generat
 
 def duration_distributions(setup: UVSetup, component_sigmas, samples: int, seed: int,
                            names: tuple[str, ...] | None = None,
+                           progress: Report | None = None,
                            **options) -> list[DurationDistribution]:
     """Algorithm 1: one level-1 duration distribution per (ordered) difficulty level.
 
@@ -129,10 +131,12 @@ def duration_distributions(setup: UVSetup, component_sigmas, samples: int, seed:
     [65.4, 67.5, 73.6]
     """
     dists = []
-    for level, sigma in enumerate(np.asarray(component_sigmas, dtype=float)):
+    levels = np.asarray(component_sigmas, dtype=float)
+    for level, sigma in enumerate(levels):
         try:
             dists.append(level1_durations(setup, sigma, samples,
                                           np.random.default_rng([seed, level]), **options))
+            report(progress, "Algorithm 1 by difficulty level", level + 1, len(levels))
         except DomainInputError as error:
             name = names[level] if names else str(level)
             raise DomainInputError(

@@ -15,6 +15,7 @@ import numpy as np
 from uvcheck import uvm_writer as uvm
 from uvcheck.errors import DomainInputError, FileAccessError, UsageError
 from uvcheck.files import outputs, write_atomic, writing
+from uvcheck.progress import Report, report
 
 from .amcl_csv import export_from_rows, is_rostopic_export
 from .bag import is_bag, load_amcl_bag, locate
@@ -103,7 +104,8 @@ def check_locations(samples: AmclSamples, nodes: Mapping, map_name: str) -> None
 
 
 def build_library(setup: UVSetup, samples: AmclSamples, seed: int = 1, n_samples: int = 2000,
-                  k_max: int = 6, sources: Mapping[str, str] | None = None) -> Library:
+                  k_max: int = 6, sources: Mapping[str, str] | None = None,
+                  progress: Report | None = None) -> Library:
     """Fit the difficulty mixture, run Algorithm 1, render the `.uvm` text.
 
     >>> lib = build_library(load_setup("models/robot.toml"),
@@ -111,8 +113,9 @@ def build_library(setup: UVSetup, samples: AmclSamples, seed: int = 1, n_samples
     >>> lib.difficulty.names                                                   # doctest: +SKIP
     ('low', 'medium', 'high')
     """
-    model = fit_difficulty(samples.sigmas, k_max=k_max, seed=seed)
-    durations = duration_distributions(setup, model.means, n_samples, seed, model.names)
+    model = fit_difficulty(samples.sigmas, k_max=k_max, seed=seed, progress=progress)
+    durations = duration_distributions(setup, model.means, n_samples, seed, model.names,
+                                       progress=progress)
     counts = location_counts(model, samples)
     header = uvm.comment(provenance(setup, model, durations, seed, n_samples, sources or {}))
     declarations = "\n\n".join([
@@ -166,7 +169,8 @@ def _options(setup: UVSetup) -> list[str]:
     return lines
 
 
-def write_plots(library: Library, directory: str | Path) -> list[Path]:
+def write_plots(library: Library, directory: str | Path,
+                progress: Report | None = None) -> list[Path]:
     """uv_heatmap.png, uv_distance_sweep.png, uv_durations.png, uv_difficulty.png.
 
     >>> [p.name for p in write_plots(library, "docs/img")][0]  # doctest: +SKIP
@@ -179,14 +183,20 @@ def write_plots(library: Library, directory: str | Path) -> list[Path]:
     distances = sweep_distances(setup)
     best, _ = best_distance(setup, distances)
     model = library.difficulty
-    return [
-        plots.heatmap(setup, directory / "uv_heatmap.png", other_distance=best),
-        plots.distance_sweep_plot(distances, distance_sweep(setup, distances), setup.distance_m,
-                                  directory / "uv_distance_sweep.png"),
-        plots.durations_plot(model.names, library.durations, model.means,
-                             directory / "uv_durations.png"),
-        plots.difficulty_plot(model.names, library.counts, directory / "uv_difficulty.png"),
+    figures = [
+        lambda: plots.heatmap(setup, directory / "uv_heatmap.png", other_distance=best),
+        lambda: plots.distance_sweep_plot(distances, distance_sweep(setup, distances),
+                                          setup.distance_m, directory / "uv_distance_sweep.png"),
+        lambda: plots.durations_plot(model.names, library.durations, model.means,
+                                     directory / "uv_durations.png"),
+        lambda: plots.difficulty_plot(model.names, library.counts,
+                                      directory / "uv_difficulty.png"),
     ]
+    written = []
+    for k, draw in enumerate(figures, start=1):
+        written.append(draw())
+        report(progress, "drawing the figures", k, len(figures))
+    return written
 
 
 def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str | Path,
@@ -195,7 +205,7 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
              max_node_distance: float | None = None,
              library_out: str | Path | None = None,
              window: tuple[float | None, float | None] = (None, None),
-             max_sigma: float | None = None) -> Library:
+             max_sigma: float | None = None, progress: Report | None = None) -> Library:
     """Run the pipeline; write the complete model ``out`` and, if asked, the includable
     library ``library_out`` and the figures (each file atomically).
 
@@ -215,7 +225,7 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
                "out": _shown(out)}
     if library_out is not None:
         sources["library-out"] = _shown(library_out)
-    library = build_library(setup, amcl_samples, seed, samples, k_max, sources)
+    library = build_library(setup, amcl_samples, seed, samples, k_max, sources, progress)
     locations = [name for name in nodes if name in library.counts]  # in the map's order
     header = "\n".join([library.header, uvm.comment([
         "", f"The map of {_shown(map_path)} (nodes, start, edges, time step, horizon and",
@@ -227,7 +237,7 @@ def generate(robot: str | Path, amcl: str | Path, map_path: str | Path, out: str
             write_atomic(library_out, library.text)
         write_atomic(out, text)
         if plots_dir is not None:
-            write_plots(library, plots_dir)
+            write_plots(library, plots_dir, progress)
     return library
 
 

@@ -20,6 +20,8 @@ import math
 
 import numpy as np
 
+from uvcheck.progress import Report, report
+
 from .robot import Lamp, Shelf, UVSetup, shelf_cells, source_axis, source_positions, validate
 
 # Bounds the (poses x sources x cells) temporaries to a few tens of MB.
@@ -169,13 +171,18 @@ def dose_rate(setup: UVSetup, poses=(0.0, 0.0, 0.0)) -> np.ndarray:
     return first_quartile(cell_dose_rates(setup, poses), axis=1)
 
 
-def distance_sweep(setup: UVSetup, distances) -> np.ndarray:
-    """Dose rate at the exact dwell pose for each dwell distance (one pose per distance).
+def distance_sweep(setup: UVSetup, distances, progress: Report | None = None) -> np.ndarray:
+    """Dose rate at the exact dwell pose for each dwell distance (one pose per distance);
+    `progress` hears of each distance done.
 
     >>> distance_sweep(setup, [0.5, 1.0]).round(2)  # doctest: +SKIP
     array([2.03, 1.59])
     """
-    return np.array([dose_rate(setup.at_distance(d))[0] for d in distances])
+    rates = []
+    for k, d in enumerate(distances, start=1):
+        rates.append(dose_rate(setup.at_distance(d))[0])
+        report(progress, "dose rate by distance", k, len(distances))
+    return np.array(rates)
 
 
 def best_distance(setup: UVSetup, distances) -> tuple[float, float]:
