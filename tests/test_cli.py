@@ -229,3 +229,57 @@ def test_a_need_just_over_a_small_budget_on_the_command_line(write_model):
     need, budget = re.search(r"needs about ([\d.]+) MB, more than the memory budget of "
                              r"([\d.]+) MB", result.stderr).groups()
     assert float(need) > float(budget), result.stderr
+
+
+def _commands(command=None, path=("uvcheck",), parent=None):
+    """(path, command, its --help text) for every command and group of uvcheck."""
+    import click
+    command = command or main
+    ctx = click.Context(command, info_name=path[-1], parent=parent)
+    yield path, command, command.get_help(ctx)
+    if isinstance(command, click.Group):
+        for name in command.list_commands(ctx):
+            yield from _commands(command.get_command(ctx, name), (*path, name), ctx)
+
+
+def _examples(help_text: str) -> list[list[str]]:
+    """The example command lines of a --help text (continuation lines joined), as argv."""
+    import shlex
+    lines, examples = help_text.splitlines(), []
+    for k, line in enumerate(lines):
+        if line.strip().startswith("uvcheck "):
+            indent = len(line) - len(line.lstrip())
+            text = line
+            for more in lines[k + 1:]:
+                if len(more) - len(more.lstrip()) <= indent or not more.strip():
+                    break
+                text += " " + more.strip()
+            examples.append(shlex.split(text, comments=True)[1:])
+    return examples
+
+
+OUTPUT_OPTIONS = {"--out", "--out-dir", "--library-out", "--plots", "--plot", "--export-prism",
+                  "--curve", "--pareto", "--histogram", "--policy-out"}
+
+
+@pytest.mark.parametrize("path", [" ".join(p) for p, _, _ in _commands()])
+def test_every_help_has_examples_that_parse_and_write_no_shipped_file(path, monkeypatch):
+    """Every --help shows at least one example; each is a command line the command accepts
+    (its options exist, its input files are shipped), and none writes into models/."""
+    import click
+    monkeypatch.chdir(Path(__file__).resolve().parent.parent)  # the examples' paths
+    help_text = next(text for p, _, text in _commands() if " ".join(p) == path)
+    examples = _examples(help_text)
+    assert examples, f"{path} --help has no example"
+    for argv in examples:
+        for option, value in zip(argv, argv[1:]):
+            if option in OUTPUT_OPTIONS:
+                assert not value.startswith("models/"), (path, argv)
+        command, ctx, rest = main, click.Context(main, info_name="uvcheck"), list(argv)
+        if rest[0] not in main.list_commands(ctx):
+            rest.insert(0, "check")  # `uvcheck MODEL ...` is check
+        while isinstance(command, click.Group):
+            name, command, rest = command.resolve_command(ctx, rest)
+            if isinstance(command, click.Group):
+                ctx = click.Context(command, info_name=name, parent=ctx)
+        command.make_context(name, list(rest), parent=ctx)  # a usage error raises

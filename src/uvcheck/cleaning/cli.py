@@ -20,10 +20,19 @@ from .archetypes import assign_archetypes
 from .floors import SPEED, small_floor
 from .writer import LIBRARY_FILE, cleaning_model, library_text
 
-cleaning = click.Group("cleaning", help="The cleaning domain: library and models.")
+cleaning = click.Group("cleaning", help="The cleaning domain: library and models.",
+                       epilog="""\b
+Examples:
+  uvcheck cleaning model --floor small --planner I-AD-FN --out cleaning_small.uvm
+  uvcheck cleaning library --out cleaning_library.uvm
+  uvcheck cleaning figure --out cleaning_domain.png
+""")
 
 
-@cleaning.command("library")
+@cleaning.command("library", epilog="""\b
+Example:
+  uvcheck cleaning library --out cleaning_library.uvm
+""")
 @click.option("--out", required=True, type=click.Path(dir_okay=False))
 def library_command(out):
     """Write the cleaning domain library (difficulty, service, archetypes)."""
@@ -31,7 +40,10 @@ def library_command(out):
     click.echo(f"wrote {out}")
 
 
-@cleaning.command("figure")
+@cleaning.command("figure", epilog="""\b
+Example:
+  uvcheck cleaning figure --out cleaning_domain.png
+""")
 @click.option("--out", required=True, type=click.Path(dir_okay=False))
 def figure_command(out):
     """Draw the archetypes and the step-duration distributions as a PNG."""
@@ -41,7 +53,11 @@ def figure_command(out):
     click.echo(f"wrote {out}")
 
 
-@cleaning.command("model")
+@cleaning.command("model", epilog="""\b
+Examples:
+  uvcheck cleaning model --floor small --planner I-AD-FN --out cleaning_small.uvm
+  uvcheck cleaning model --floor office --rooms 20 --seed 1 --out office20.uvm --plot office20.png
+""")
 @click.option("--floor", type=click.Choice(["small", "office", "library"]), default="office",
               show_default=True, help="small: the hand-drawn four-room floor")
 @click.option("--rooms", type=click.IntRange(min=1), default=20, show_default=True,

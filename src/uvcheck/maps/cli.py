@@ -29,7 +29,13 @@ from .tour import quick_tour
 DOMAINS = ("uv", "cleaning", "map")
 LIBRARIES = {"uv": UV_LIBRARY, "cleaning": CLEANING_LIBRARY}
 
-maps = click.Group("maps", help="Import, generate and plot topological maps.")
+maps = click.Group("maps", help="Import, generate and plot topological maps.",
+                   epilog="""\b
+Examples:
+  uvcheck maps generate --kind library --tasks 20 --seed 1 --out library_20.uvm
+  uvcheck maps import models/maps/strands_library.tmap2.yaml --out strands.uvm
+  uvcheck maps plot models/uv_tiny.uvm --out uv_tiny.png --tour quick
+""")
 
 _DURATION = re.compile(r"(\d+(\.\d*)?)\s*(s|min|h)")
 
@@ -86,7 +92,11 @@ def _model_options(command):
     return command
 
 
-@maps.command("import")
+@maps.command("import", epilog="""\b
+Examples:
+  uvcheck maps import models/maps/strands_library.tmap2.yaml --out strands.uvm
+  uvcheck maps import map.tmap2.yaml --robot-type thorvald --action-time typical --out m.uvm
+""")
 @click.argument("source", type=click.Path(dir_okay=False))
 @click.option("--tasks", default=None,
               help="task nodes: comma-separated names (as in the map or as written) or "
@@ -115,7 +125,11 @@ def import_command(source, tasks, tasks_tag, start, robot_type, action_time, **o
     _echo_notes(source, m)  # after the output: an error stays one line
 
 
-@maps.command("generate")
+@maps.command("generate", epilog="""\b
+Examples:
+  uvcheck maps generate --kind office --tasks 20 --seed 1 --out office_20.uvm
+  uvcheck maps generate --kind library --tasks 100 --planner S-ST-TSP --out library_100.uvm
+""")
 @click.option("--kind", type=click.Choice(KINDS), default="office", show_default=True)
 @click.option("--tasks", "n_tasks", type=click.IntRange(min=1), default=20, show_default=True,
               help="number of task locations")
@@ -126,7 +140,11 @@ def generate_command(kind, n_tasks, **opts):
     _write(m, m.source, **opts)
 
 
-@maps.command("plot")
+@maps.command("plot", epilog="""\b
+Examples:
+  uvcheck maps plot models/uv_tiny.uvm --out uv_tiny.png --tour quick
+  uvcheck maps plot models/maps/strands_library.tmap2.yaml --out strands.png
+""")
 @click.argument("source", type=click.Path(dir_okay=False))
 @click.option("--out", "out", required=True, type=click.Path(dir_okay=False))
 @click.option("--tour", default=None,
