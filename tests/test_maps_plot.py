@@ -50,3 +50,28 @@ def test_labels_stay_inside_the_plot_area():
         extent = label.get_window_extent(renderer)
         assert box.x0 <= extent.x0 and extent.x1 <= box.x1, label.get_text()
         assert box.y0 <= extent.y0 and extent.y1 <= box.y1, label.get_text()
+
+
+def test_a_tour_lost_in_a_large_map_gets_its_own_panel_with_named_stops():
+    """A walk of three stops in a corner of a 130 m map: at the map's scale its arrows and
+    numbers overlapped and, beyond 60 nodes, no stop was named. The tour gets a panel of
+    its own, its stops named; a tour over the whole map stays in one panel."""
+    from uvcheck.maps.model import TopoMap
+    from uvcheck.maps.plot import map_figure
+    m = TopoMap("large")
+    for k in range(70):  # a corridor of waypoints, 130 m long
+        m.add_node(f"w{k}", 0.0, 130.0 * k / 69)
+        if k:
+            m.add_edge(f"w{k - 1}", f"w{k}", 5.0, both_ways=True)
+    for name, x, y in (("dock", 1.0, 0.0), ("a", 2.0, 1.0), ("b", 3.0, 0.5)):
+        m.add_node(name, x, y)
+        m.add_edge("w0", name, 5.0, both_ways=True)
+    m.start, m.tasks = "dock", ["a", "b"]
+    fig = map_figure(m, difficulty={"a": 0.0, "b": 2.0}, tour=["dock", "a", "b"])
+    panels = [ax for ax in fig.axes if ax.get_title()]
+    assert [ax.get_title() for ax in panels] == ["large", "the tour, enlarged"]
+    zoom_texts = {t.get_text() for t in panels[1].texts}
+    assert {"dock", "a", "b", "1", "2"} <= zoom_texts
+    assert not {"1", "2"} & {t.get_text() for t in panels[0].texts}  # no numbers on the map
+    whole = map_figure(m, difficulty={"a": 0.0, "b": 2.0}, tour=["dock", "a", "w69"])
+    assert [ax.get_title() for ax in whole.axes if ax.get_title()] == ["large"]

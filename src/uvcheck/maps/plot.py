@@ -13,6 +13,7 @@ import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
+from matplotlib.patches import Rectangle
 from mpl_toolkits.axes_grid1 import make_axes_locatable
 
 from uvcheck.errors import MapError
@@ -23,7 +24,9 @@ from .model import TopoMap
 
 CMAP = "RdYlGn_r"        # green = easy, red = hard, readable for most colour vision
 LABEL_LIMIT = 60         # name nodes only on maps small enough to stay legible,
-WAYPOINT_LABEL_LIMIT = 15  # and plain waypoints only on very small ones
+WAYPOINT_LABEL_LIMIT = 15  # and plain waypoints only on very small ones;
+TASK_LABEL_LIMIT = 20    # the stops of a few tasks are named on a map of any size
+ZOOM_SHARE = 0.25        # a tour within a quarter of the map's span gets a panel of its own
 
 
 def plot_map(m: TopoMap, out: str | Path, *, difficulty: dict[str, float] | None = None,
@@ -50,21 +53,55 @@ def map_figure(m: TopoMap, *, difficulty: dict[str, float] | None = None,
         raise MapError("cannot draw nodes without coordinates (node NAME at (X, Y);): "
                        + ", ".join(unplaced))
     drawn = _spread(m)
-    fig = Figure(figsize=_figsize(m), dpi=110)
+    region = _tour_region(drawn, tour) if tour else None
+    width, height = _figsize(m)
+    fig = Figure(figsize=(width + (height if region else 0), height), dpi=110)
     FigureCanvasAgg(fig)
-    ax = fig.add_subplot()
+    ax = fig.add_subplot(1, 2, 1) if region else fig.add_subplot()
     _draw_edges(ax, drawn)
-    _draw_nodes(ax, fig, drawn, difficulty or {}, levels)
+    _draw_nodes(ax, fig, drawn, difficulty or {}, levels, named=region is None)
     _draw_leaders(ax, m, drawn)
     if tour:
-        _draw_tour(ax, drawn, tour)
+        _draw_tour(ax, drawn, tour, numbered=region is None)
+    _frame(ax, title or m.name)
+    _legend(ax)
+    if region:  # the tour is lost in a large map: its stops, named and numbered, beside it
+        zoom = fig.add_subplot(1, 2, 2)
+        _draw_edges(zoom, drawn)
+        _draw_nodes(zoom, fig, drawn, difficulty or {}, levels, named=True, bar=False)
+        _draw_tour(zoom, drawn, tour or [], numbered=True)
+        _frame(zoom, "the tour, enlarged")
+        zoom.set_xlim(region[0], region[1])
+        zoom.set_ylim(region[2], region[3])
+        ax.add_patch(Rectangle((region[0], region[2]), region[1] - region[0],
+                               region[3] - region[2], fill=False, ec="navy", lw=0.8,
+                               ls="--", zorder=8))
+    return fig
+
+
+def _frame(ax, title: str) -> None:
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_title(title or m.name, pad=26)
+    ax.set_title(title, pad=26)
     ax.margins(x=0.1, y=0.08)
-    _legend(ax)
-    return fig
+
+
+def _tour_region(m: TopoMap, tour: list[str]) -> tuple[float, float, float, float] | None:
+    """(x0, x1, y0, y1) around the tour's stops, square, if the tour spans less than
+    `ZOOM_SHARE` of the map (its arrows and numbers would overlap at the map's scale);
+    None otherwise."""
+    stops = m.coordinates([name for name in tour if name in m.nodes])
+    everything = m.coordinates()
+    if len(stops) < 2:
+        return None
+    span = float(np.ptp(stops, axis=0).max())
+    whole = float(np.ptp(everything, axis=0).max())
+    if whole <= 0 or span >= ZOOM_SHARE * whole:
+        return None
+    centre = (stops.min(axis=0) + stops.max(axis=0)) / 2
+    half = 0.75 * span + 0.02 * whole  # the stops' names fit inside
+    return centre[0] - half, centre[0] + half, centre[1] - half, centre[1] + half
 
 
 def coincident_groups(m: TopoMap, tolerance: float) -> list[list[str]]:
@@ -135,7 +172,8 @@ def _draw_edges(ax, m: TopoMap) -> None:
                                         shrinkA=5, shrinkB=5, mutation_scale=12))
 
 
-def _draw_nodes(ax, fig, m: TopoMap, difficulty, levels) -> None:
+def _draw_nodes(ax, fig, m: TopoMap, difficulty, levels, named: bool = True,
+                bar: bool = True) -> None:
     tasks = [t for t in m.tasks if t in m.nodes]
     plain = [n for n in m.nodes if n not in set(tasks) and n != m.start]
     if plain:
@@ -149,11 +187,11 @@ def _draw_nodes(ax, fig, m: TopoMap, difficulty, levels) -> None:
         sc = ax.scatter(xy[:, 0], xy[:, 1], c=[difficulty[t] for t in known], cmap=CMAP,
                         norm=norm, s=70, edgecolors="black", linewidths=0.6, zorder=3,
                         label="task location")
-        # a bar as tall as the (equal-aspect) axes, not as the figure
-        cax = make_axes_locatable(ax).append_axes("right", size=0.18, pad=0.15)
-        bar = fig.colorbar(sc, cax=cax, ticks=range(len(levels)))
-        bar.ax.set_yticklabels(levels)
-        bar.set_label("mean difficulty")
+        if bar:  # a bar as tall as the (equal-aspect) axes, not as the figure
+            cax = make_axes_locatable(ax).append_axes("right", size=0.18, pad=0.15)
+            colours = fig.colorbar(sc, cax=cax, ticks=range(len(levels)))
+            colours.ax.set_yticklabels(levels)
+            colours.set_label("mean difficulty")
     if unknown:
         xy = m.coordinates(unknown)
         ax.scatter(xy[:, 0], xy[:, 1], s=70, color="white", edgecolors="black", zorder=3,
@@ -162,12 +200,13 @@ def _draw_nodes(ax, fig, m: TopoMap, difficulty, levels) -> None:
         s = m.nodes[m.start]
         ax.scatter([s.x], [s.y], marker="*", s=260, color="royalblue", edgecolors="black",
                    zorder=4, label=f"start ({m.start})")
-    named = [] if len(m.nodes) > LABEL_LIMIT else (
+    stops = tasks + ([m.start] if m.start is not None else [])
+    names = [] if not named else (
         list(m.nodes) if len(m.nodes) <= WAYPOINT_LABEL_LIMIT
-        else tasks + ([m.start] if m.start is not None else []))
+        else stops if len(m.nodes) <= LABEL_LIMIT or len(tasks) <= TASK_LABEL_LIMIT else [])
     xy = m.coordinates()
     low, high = xy.min(axis=0), xy.max(axis=0)
-    for name in named:
+    for name in names:
         n = m.nodes[name]
         right, top = _near_edge(n.x, low[0], high[0]), _near_edge(n.y, low[1], high[1])
         ax.annotate(n.name, (n.x, n.y), xytext=(-5 if right else 5, -5 if top else 5),
@@ -187,7 +226,7 @@ def _legend(ax) -> None:
               borderaxespad=0.2, markerscale=0.6)
 
 
-def _draw_tour(ax, m: TopoMap, tour: list[str]) -> None:
+def _draw_tour(ax, m: TopoMap, tour: list[str], numbered: bool = True) -> None:
     """Straight arrows from stop to stop, numbered, slightly curved to keep them apart."""
     for k, (a, b) in enumerate(zip(tour, tour[1:]), start=1):
         na, nb = m.nodes[a], m.nodes[b]
@@ -195,7 +234,7 @@ def _draw_tour(ax, m: TopoMap, tour: list[str]) -> None:
                     arrowprops=dict(arrowstyle="-|>", color="navy", lw=1.4, alpha=0.85,
                                     shrinkA=6, shrinkB=6, mutation_scale=13,
                                     connectionstyle="arc3,rad=0.15"))
-        if len(tour) <= LABEL_LIMIT:
+        if numbered and len(tour) <= LABEL_LIMIT:
             mid_x, mid_y = (na.x + nb.x) / 2, (na.y + nb.y) / 2
             ax.text(mid_x, mid_y, str(k), fontsize=7, color="navy", zorder=7,
                     ha="center", va="center",
