@@ -434,7 +434,8 @@ def _png(figure) -> bytes:
 
 def table1_png(result: Table1) -> bytes:
     """Grouped bars: one panel per bound, the models on the x axis, P and F side by side,
-    error bars one standard deviation."""
+    error bars one standard deviation. Each panel's axis starts just below its lowest bar,
+    not at 0: from 0 the models' differences, a few percent, were invisible."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -450,18 +451,32 @@ def table1_png(result: Table1) -> bytes:
                    label=conn)
             for i, c in enumerate(cells):
                 if c.summary is None:
-                    ax.text(x[i] + (k - 0.5) * 0.38, 0, "N/A", rotation=90, ha="center",
-                            va="bottom", fontsize=8)
+                    ax.text(x[i] + (k - 0.5) * 0.38, 0.02, "N/A", rotation=90,
+                            ha="center", va="bottom", fontsize=8,
+                            transform=ax.get_xaxis_transform())
+        ax.set_ylim(*_reward_range(result, b))
         bound = result.bounds[("P", b)]
         ax.set_title(f"{BOUNDS[b][0]}  (P: {bound.seconds:g} s, "
                      f"F: {result.bounds[('F', b)].seconds:g} s)", fontsize=10)
         ax.set_xticks(x, ROWS, rotation=35, ha="right", fontsize=9)
         ax.grid(axis="y", alpha=0.3)
         if b == 0:
-            ax.set_ylabel("total reward (mean ± std)")
+            ax.set_ylabel("total reward (mean ± std; the axis not from 0)")
             ax.legend(title="map", fontsize=8)
     fig.suptitle(f"Table I: {result.runs} executions per bar in the I-AD-FN world", fontsize=11)
     return _png(fig)
+
+
+def _reward_range(result: Table1, b: int) -> tuple[float, float]:
+    """The y range of bound `b`'s panel: its bars' mean ± std, with a margin of a tenth."""
+    summaries = [c.summary for (_, _, bound), c in result.cells.items()
+                 if bound == b and c.summary]
+    if not summaries:
+        return 0.0, 1.0
+    low = min(s["mean"] - s["std"] for s in summaries)
+    high = max(s["mean"] + s["std"] for s in summaries)
+    margin = 0.1 * (high - low) or 1.0
+    return max(0.0, low - margin), high + margin
 
 
 def write_table1(result: Table1, out_dir: str | Path) -> tuple[Path, Path]:

@@ -296,9 +296,10 @@ def larger_maps_png(result: LargerMaps) -> bytes:
         gone = sorted({case.tasks for case in built} - {
             case.tasks for case in built for family in FAMILIES
             if result.gap(case, family, b)[0] is not None})
-        if gone:
-            ax.plot(gone, [0] * len(gone), "x", color="#c03030", markersize=9,
-                    label="FN out of reach")
+        if gone:  # along the top, in no value's place: at y = 0 it read as "no difference"
+            ax.plot(gone, [0.95] * len(gone), "x", color="#c03030", markersize=9,
+                    transform=ax.get_xaxis_transform(), clip_on=False,
+                    label="FN out of reach (no value)")
         sizes = sorted({case.tasks for case in result.cases})
         ax.set_xticks(sizes)
         ax.axhline(0, color="black", lw=0.8)
