@@ -1,5 +1,6 @@
 """FN against TSP on larger maps (`uvcheck experiment larger-maps`), at small sizes."""
 
+import re
 from pathlib import Path
 
 import pytest
@@ -23,6 +24,7 @@ def test_maps_of_each_size_and_the_strands_library_up_to_its_ten_tasks(tmp_path)
     assert [len(load(c.path).tasks) for c in cases[:3]] == [3, 3, 12]
 
 
+@pytest.mark.slow
 def test_fn_against_tsp_on_three_tasks(tmp_path):
     result = lm.larger_maps(tmp_path / "out", runs=60, seed=2, sizes=(3,))
     assert len(result.cells) == 2 * 3 * len(lm.ROWS)
@@ -50,11 +52,15 @@ def test_beyond_the_budget_a_cell_is_out_of_reach_with_the_guards_estimate(tmp_p
                             max_memory=2_000_000, exact=False)
     gone = [c for c in result.cells if c.reason]
     assert gone and {c.row for c in gone} <= {"I-AD-FN", "I-ST-FN", "S-ST-FN"}
-    assert all("more than the memory budget of 2 MB" in c.reason for c in gone)
+    for cell in gone:  # the need written with the digits that show it over the budget
+        need, budget = re.search(r"about ([\d.]+) MB, more than the memory budget of "
+                                 r"([\d.]+) MB", cell.reason).groups()
+        assert float(budget) == 2 and float(need) > float(budget), cell.reason
     assert all(c.summary is not None for c in result.cells if c.row.endswith("TSP"))
     assert f"Out of reach ({len(gone)}):" in lm.format_larger_maps(result)
 
 
+@pytest.mark.slow
 def test_the_command_and_the_shipped_spec(tmp_path):
     out = CliRunner().invoke(main, ["experiment", "larger-maps", "--runs", "20", "--tasks",
                                     "2", "--maps", "strands", "--out-dir", str(tmp_path),

@@ -114,6 +114,7 @@ def uv_generate(folder: Path, seed: int, hash_seed: str) -> bytes:
     return (folder / "lib.uvm").read_bytes()
 
 
+@pytest.mark.slow
 def test_uv_generate_same_seed_same_bytes_other_seed_other_bytes(tmp_path):
     first = uv_generate(_uv_folder(tmp_path, "a"), 1, HASH_SEEDS[0])
     second = uv_generate(_uv_folder(tmp_path, "b"), 1, HASH_SEEDS[1])
@@ -131,6 +132,7 @@ def maps_generate(folder: Path, seed: int, hash_seed: str) -> bytes:
     return (folder / "floor.uvm").read_bytes()
 
 
+@pytest.mark.slow
 def test_maps_generate_same_seed_same_bytes_other_seed_other_bytes(tmp_path):
     first = maps_generate(tmp_path / "a", 1, HASH_SEEDS[0])
     second = maps_generate(tmp_path / "b", 1, HASH_SEEDS[1])
@@ -139,6 +141,7 @@ def test_maps_generate_same_seed_same_bytes_other_seed_other_bytes(tmp_path):
     assert other.replace(b"seed 2", b"seed 1") != first
 
 
+@pytest.mark.slow
 def test_the_generated_floor_solves_the_same_twice(tmp_path):
     """A generated model, checked twice in fresh processes: the same numbers."""
     shutil.copy(MODELS / "uv_distributions.uvm", tmp_path / "uv_distributions.uvm")  # its include

@@ -84,6 +84,7 @@ def test_a_sweep_on_two_workers_equals_the_serial_results(cluster, serial, tmp_p
     assert again.ran == 0 and again.rows == result.rows
 
 
+@pytest.mark.slow
 def test_a_killed_worker_loses_no_cell_and_duplicates_no_row(cluster, serial, tmp_path):
     local, client = cluster
     spec = load_spec(write_spec(tmp_path, GRID))
@@ -214,6 +215,7 @@ def test_the_command_refuses_a_bad_spec_before_any_work(tmp_path):
     assert not out.exists()
 
 
+@pytest.mark.slow
 def test_the_command_runs_a_local_cluster_and_reports_progress(tmp_path):
     from click.testing import CliRunner
 
@@ -239,6 +241,7 @@ def test_the_command_runs_a_local_cluster_and_reports_progress(tmp_path):
 MINI = (REPO / "tests" / "data" / "mini_two_shelves.uvm").read_text()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("per_map_bounds", [False, True])
 def test_table1_as_a_sweep_gives_the_numbers_of_the_experiment(cluster, tmp_path,
                                                                per_map_bounds):
@@ -309,6 +312,7 @@ def test_a_failing_cell_is_a_row_with_its_error_and_the_rest_go_on(cluster, tmp_
     assert ",error," in result.table.read_text().splitlines()[1]
 
 
+@pytest.mark.slow
 def test_the_experiment_command_runs_table1_as_a_sweep(tmp_path):
     """`uvcheck experiment table1 --workers 2` runs the shipped spec on Dask and writes the
     table the in-process command writes, number for number."""

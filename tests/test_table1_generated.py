@@ -70,6 +70,7 @@ def test_baseline_readings_score_the_same_runs_two_ways(write_model):
     assert "Baseline readings" in text and "nothing on time-out" in text
 
 
+@pytest.mark.slow
 def test_generate_maps_writes_both_tiny_maps_from_algorithm_1(tmp_path):
     paths = experiments.generate_maps(tmp_path / "gen", samples=200)
     assert sorted(paths) == ["F", "P"]

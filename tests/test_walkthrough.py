@@ -14,6 +14,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
 from click.testing import CliRunner
 
 from uvcheck.cli import main
@@ -56,6 +57,7 @@ def run(command: str) -> list[str]:
     return (result.stdout + result.stderr).splitlines()  # the notes come after the output
 
 
+@pytest.mark.slow
 def test_the_walkthrough_runs_as_written(tmp_path, monkeypatch):
     for name in CHECKOUT_FILES:
         (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
