@@ -173,7 +173,8 @@ EXTRA = ('Pmax=? [ F level shelf1 >= D99 ]', 'Pmin=? [ F "home" ]',
          'Rmin=? [ F at shelf4 ]', 'R{"treated"}min=? [ F "end" ]')
 
 
-@pytest.mark.parametrize("horizon", ["1min", "90s", "2min", "3min"])
+@pytest.mark.parametrize("horizon", ["1min", "90s", "2min",
+                                     pytest.param("3min", marks=pytest.mark.slow)])
 def test_float_engine_matches_exact_on_uv_tiny(horizon):
     result = check(MODELS / "uv_tiny.uvm", horizon=horizon)
     assert_close(result, exact_values(result))

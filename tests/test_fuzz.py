@@ -303,6 +303,7 @@ def check_outcome(folder: Path, seed: Seed, content, code: int, out: str, err: s
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
                                  HealthCheck.function_scoped_fixture,
                                  HealthCheck.large_base_example])
+@pytest.mark.slow
 @given(case=mutants())
 def test_mutated_models_give_a_result_or_one_located_error(tmp_path_factory, case):
     seed, content, options, done = case

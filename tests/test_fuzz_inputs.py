@@ -285,6 +285,8 @@ TMAP_TEXT_MAP = ("node:\n\tChargingPoint\n\twaypoint:\n\t\t0,0,0,0,0,0,1\n\tedge
 MAPS = {"legacy.yaml": LEGACY_MAP, "site.tmap2.yaml": TMAP2_MAP, "site.tmap": TMAP_TEXT_MAP}
 
 
+@pytest.mark.slow
+@pytest.mark.slow
 @pytest.mark.parametrize("name", list(MAPS))
 @FUZZ
 @given(data=st.data())
@@ -336,6 +338,8 @@ def _export() -> str:
     return "\n".join([header, *rows]) + "\n"
 
 
+@pytest.mark.slow
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["samples", "export"])
 @FUZZ
 @given(data=st.data())

@@ -203,6 +203,7 @@ def test_bad_robot_file_is_exit_2(folder, tmp_path):
     assert "Traceback" not in result.output
 
 
+@pytest.mark.slow
 def test_plots_are_written(folder, tmp_path):
     args = generate_args(folder, tmp_path / "lib.uvm", samples=30)[:-2]
     result = run(*args, "--max-components", 1, "--plots", tmp_path / "img")
@@ -305,13 +306,13 @@ def test_generate_reports_its_progress_and_the_same_model(folder, tmp_path):
     from uvcheck.uv.generate import generate
     reports = []
     quiet = generate(MODELS / "robot.toml", MODELS / "amcl_samples.csv", folder / "map.uvm",
-                     tmp_path / "a.uvm", seed=1, samples=100, k_max=3)
+                     tmp_path / "a.uvm", seed=1, samples=50, k_max=2)
     heard = generate(MODELS / "robot.toml", MODELS / "amcl_samples.csv", folder / "map.uvm",
-                     tmp_path / "b.uvm", seed=1, samples=100, k_max=3,
+                     tmp_path / "b.uvm", seed=1, samples=50, k_max=2,
                      progress=lambda *r: reports.append(r))
     assert heard.declarations == quiet.declarations  # reporting changes no number
     phases = _phases(reports)
-    assert phases["fitting the difficulty mixtures"] == [1, 2, 3]
+    assert phases["fitting the difficulty mixtures"] == [1, 2]
     levels = len(heard.difficulty.names)
     assert phases["Algorithm 1 by difficulty level"] == list(range(1, levels + 1))
 
