@@ -239,6 +239,7 @@ def _wait_for(condition, proc: subprocess.Popen, bound: float = 300) -> None:
         time.sleep(0.001)
 
 
+@pytest.mark.slow
 def test_sigint_at_many_moments_of_a_real_run(tmp_path, default_sigint):
     """SIGINT from outside, at moments of a run of the console script that the test sees
     (its start, each temporary file of the export appearing, its end), not at guessed

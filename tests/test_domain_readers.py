@@ -88,6 +88,7 @@ def test_uv_generate_reads_only_regular_amcl_logs(tmp_path, kind):
     assert result.stderr == f"{path}: is {called}, expected an AMCL CSV (or a ROS bag)\n"
 
 
+@pytest.mark.slow
 def test_uv_distance_reads_only_regular_amcl_logs(tmp_path):
     path, called = _special(tmp_path, "fifo", "amcl.csv")
     result = _invoke(["uv", "distance", "--robot", str(MODELS / "robot_smooth.toml"),

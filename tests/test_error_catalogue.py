@@ -90,6 +90,7 @@ class Case:
     xfail: str | None = None
     command: str = "check"  # or simulate, policy
     prepare: object = None  # a callable(folder) that writes more files first (policy files)
+    slow: bool = False  # over about ten seconds: left out of the default run
 
 
 def edit(old: str, new: str, base: str = BASE) -> str:
@@ -867,7 +868,8 @@ CATALOGUE: list[Entry] = [
                              "engine (the default) or a shorter horizon'", [
         Case(BASE, cli("exact mode: more than 200,000 (configuration, time) pairs are "
                        "reachable; it is for small models: use the float engine (the default) "
-                       "or a shorter horizon"), args=("--horizon", "150h", "--exact"))],
+                       "or a shorter horizon"), args=("--horizon", "150h", "--exact"),
+             slow=True)],
         doc="`--exact` (rational arithmetic) is for small models: at most 200,000 "
             "(configuration, time) pairs."),
     # ---- simulate and policy files (src/uvcheck/api.py, src/uvcheck/execution/world.py,
@@ -1328,7 +1330,8 @@ def _case_id(pair) -> str:
 
 
 @pytest.mark.parametrize("entry, case", [
-    pytest.param(e, c, marks=[pytest.mark.xfail(strict=True, reason=c.xfail)] if c.xfail else [],
+    pytest.param(e, c, marks=([pytest.mark.xfail(strict=True, reason=c.xfail)] if c.xfail
+                              else []) + ([pytest.mark.slow] if c.slow else []),
                  id=_case_id((e, c))) for e, c in CASES])
 def test_catalogued_error(entry, case, tmp_path):
     if case.args == ("chmod000",) and os.geteuid() == 0:

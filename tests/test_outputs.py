@@ -415,6 +415,7 @@ def test_larger_maps_writes_its_models_and_library_as_one_set(tmp_path, monkeypa
     assert sorted(p.name for p in tmp_path.iterdir()) == []
 
 
+@pytest.mark.slow
 def test_table1_generates_both_maps_or_neither(tmp_path, monkeypatch):
     from uvcheck.experiments import generate_maps
     fail_replace_onto(monkeypatch, "table1_F.uvm")

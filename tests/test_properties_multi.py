@@ -90,8 +90,9 @@ def _mix_at(front, second):
 
 
 @pytest.mark.storm
-@pytest.mark.parametrize("variant, horizon", [("I-AD-FN", "3min"), ("S-ST-FN", "150s"),
-                                              ("I-AD-TSP", "3min")])
+@pytest.mark.parametrize("variant, horizon", [
+    pytest.param("I-AD-FN", "3min", marks=pytest.mark.slow), ("S-ST-FN", "150s"),
+    ("I-AD-TSP", "3min")])
 def test_constrained_optima_and_fronts_agree_with_storm(models, write_model, tmp_path,
                                                         variant, horizon):
     stormpy = pytest.importorskip("stormpy")

@@ -46,6 +46,7 @@ def test_the_fig1_robot_gains_closer_and_hardly_loses_sideways():
     assert changes == [0.220, -0.173, -0.009, -0.001]
 
 
+@pytest.mark.slow
 def test_fig1_robot_durations_fall_and_widen_with_difficulty():
     # as `uvcheck uv distance --robot models/robot_fig1.toml --amcl ... --at 0.9` prints
     from uvcheck.uv import fit_difficulty, load_amcl_csv
