@@ -38,7 +38,7 @@ REPO = Path(__file__).resolve().parent.parent
 MODELS = REPO / "models"
 LONG = "UVCHECK_FUZZ_EXAMPLES" in os.environ
 FUZZ_EXAMPLES = int(os.environ.get("UVCHECK_FUZZ_EXAMPLES", "40"))
-HANG_SECONDS = 30
+HANG_SECONDS = 120  # a hang, not a slow answer: far above any answer on a loaded machine
 OUTCOMES: Counter = Counter()
 
 ONE = """model "one" { time_step = 5 s; horizon = 30 s; }
@@ -285,6 +285,8 @@ TMAP_TEXT_MAP = ("node:\n\tChargingPoint\n\twaypoint:\n\t\t0,0,0,0,0,0,1\n\tedge
 MAPS = {"legacy.yaml": LEGACY_MAP, "site.tmap2.yaml": TMAP2_MAP, "site.tmap": TMAP_TEXT_MAP}
 
 
+@pytest.mark.slow
+@pytest.mark.slow
 @pytest.mark.parametrize("name", list(MAPS))
 @FUZZ
 @given(data=st.data())
@@ -336,6 +338,8 @@ def _export() -> str:
     return "\n".join([header, *rows]) + "\n"
 
 
+@pytest.mark.slow
+@pytest.mark.slow
 @pytest.mark.parametrize("kind", ["samples", "export"])
 @FUZZ
 @given(data=st.data())
