@@ -21,16 +21,17 @@ STAGES = [  # (title, what it is, where it lives)
     ("results", "exact sweep, counts,\npolicies", "engine/"),
 ]
 SIDE = [  # (title, text, under stage index)
-    ("policies & the world", "policies.py, controllers.py,\nworld.py, simulator.py,\nexecution.py, policy_file.py", 4),
+    ("runtime: execution/", "policies, policy_file,\ncontrollers, world,\nsimulator, evaluate, forward", 4),
+    ("answers & bounds", "answers.py: one Answer\nper property; bounded/:\ncertified intervals", 5),
     ("PRISM export", "spaces/prism_*.py\ntext: needs no build", 3),
     ("domain tools", "uvcheck/uv, maps, cleaning\nwrite .uvm text", 0),
-    ("API and CLI", "uvcheck/api.py: jobs\nuvcheck/cli.py: options,\nprinting", 2),
+    ("API, outputs, CLI", "api.py: jobs; outputs.py:\nfiles; cli.py: options,\nprinting; report/", 2),
 ]
 
 
 def main() -> None:
-    fig, ax = plt.subplots(figsize=(13, 4.6))
-    ax.set_xlim(0, 13)
+    fig, ax = plt.subplots(figsize=(13.6, 4.6))
+    ax.set_xlim(0, 13.6)
     ax.set_ylim(0, 4.6)
     ax.axis("off")
     width, gap = 1.8, 0.36
