@@ -7,6 +7,7 @@ layout and the simulator."""
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -35,19 +36,9 @@ QUERY = 'R{"reward"}max=? [ F "end" ]'
 TINY = "models/uv_tiny.uvm"
 FLOORS = "models/maps/larger"
 
-ONE_SHELF = """model "one" { time_step = 5 s; horizon = 30 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
-}
-map {
-  node base; node shelf;
-  start base;
-  task shelf uv difficulty {easy: 0.5, hard: 0.5};
-  edge base -- shelf : 10 s;
-}
-"""
+ONE_LEVEL_SHELF = (Path(__file__).parent / "data" / "one_level_shelf.uvm").read_text()
+ONE_SHELF = ONE_LEVEL_SHELF.replace(
+    '"m" { time_step = 5 s; }', '"one" { time_step = 5 s; horizon = 30 s; }')
 
 TWO_SHELVES = """model "two" { time_step = 5 s; horizon = 60 s; }
 difficulty d { easy, hard }

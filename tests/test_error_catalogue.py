@@ -52,19 +52,9 @@ LOCATED = re.compile(r"^[^:\n]+:\d+:\d+: .+$")
 
 RUNTIME = "src/uvcheck/execution/"  # the runtime package, where half the catalogue's entries live
 
-BASE = """model "m" { time_step = 5 s; horizon = 30 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
-}
-map {
-  node base; node shelf;
-  start base;
-  task shelf uv difficulty {easy: 0.5, hard: 0.5};
-  edge base -- shelf : 10 s;
-}
-"""
+ONE_LEVEL_SHELF = (Path(__file__).parent / "data" / "one_level_shelf.uvm").read_text()
+BASE = ONE_LEVEL_SHELF.replace(
+    "time_step = 5 s; }", "time_step = 5 s; horizon = 30 s; }")
 
 TWO_LEVELS = BASE.replace("  level L1 reward 10;\n", "  level L1 reward 10;\n  level L2 reward 5;\n"
                           ).replace("loglinear (1)", "loglinear (1, 2)")

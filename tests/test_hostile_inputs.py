@@ -18,20 +18,10 @@ REPO = Path(__file__).resolve().parent.parent
 MODELS = REPO / "models"
 SCRIPT = Path(sys.executable).with_name("uvcheck")
 
-ONE_SHELF = """model "m" { time_step = 5 s; horizon = 30 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
-}
-map {
-  node base; node shelf;
-  start base;
-  task shelf uv difficulty {easy: 0.5, hard: 0.5};
-  edge base -- shelf : TRAVEL;
-}
-property "r" = Rmax=? [ F "end" ];
-"""
+ONE_LEVEL_SHELF = (Path(__file__).parent / "data" / "one_level_shelf.uvm").read_text()
+ONE_SHELF = ONE_LEVEL_SHELF.replace(
+    "time_step = 5 s; }", "time_step = 5 s; horizon = 30 s; }").replace(
+    "shelf : 10 s;", "shelf : TRAVEL;") + 'property "r" = Rmax=? [ F "end" ];\n'
 
 
 def run(*args: str | Path):

@@ -11,19 +11,8 @@ from uvcheck.errors import ModelError
 
 DOCS = Path(__file__).resolve().parent.parent / "docs"
 
-BASE = """model "m" { time_step = 5 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
-}
-map {
-  node base; node shelf;
-  start base;
-  task shelf uv difficulty {easy: 0.5, hard: 0.5};
-  edge base -- shelf : 10 s;
-}
-"""
+ONE_LEVEL_SHELF = (Path(__file__).parent / "data" / "one_level_shelf.uvm").read_text()
+BASE = ONE_LEVEL_SHELF
 
 
 def test_shipped_models_and_the_documented_example_check(models, write_model):

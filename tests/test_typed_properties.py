@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
@@ -15,19 +16,8 @@ from uvcheck.compiler.labels import property_uses_home
 from uvcheck.compiler.parser import parse_property
 from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
-MODEL = """model "m" { time_step = 5 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  duration loglinear (1) { easy: {10 s: 1}; hard: {20 s: 0.5, 30 s: 0.5}; }
-}
-map {
-  node base; node shelf;
-  start base;
-  task shelf uv difficulty {easy: 0.5, hard: 0.5};
-  edge base -- shelf : 10 s;
-}
-"""
+ONE_LEVEL_SHELF = (Path(__file__).parent / "data" / "one_level_shelf.uvm").read_text()
+MODEL = ONE_LEVEL_SHELF
 
 
 def checked(write_model, text: str) -> m.AnyProperty:
