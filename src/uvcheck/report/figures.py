@@ -334,7 +334,7 @@ def curve_figure(run: ModelRun) -> go.Figure | None:
     """Each property's optimum for every time bound, one panel (y axis) per unit."""
     if not run.curves:
         return None
-    props = {p.name: p for p in run.check.properties}
+    props = {p.name: p for p in run.check.properties if isinstance(p, m.Property)}
     units = sorted({_unit(props[name]) for name in run.curves})
     fig = make_subplots(rows=len(units), cols=1, shared_xaxes=True, vertical_spacing=0.08)
     h = run.check.horizon_steps
