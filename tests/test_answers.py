@@ -145,7 +145,8 @@ def test_a_false_threshold_names_its_deciding_optimum_and_the_other_query(write_
 
 def test_a_sweep_cell_with_an_unanswerable_query_records_n_a(write_model):
     from uvcheck.sweeps.cells import Cell, run_cell
-    cell = Cell(kind="check", model=str(write_model(MODEL)), model_sha256="-",
+    model = str(write_model(MODEL))
+    cell = Cell(kind="check", model=model, path=model, model_sha256="-",
                 variant="I-ST-TSP", bound="30 s", horizon=30.0, alpha=None,
                 horizon_seconds=30.0, horizon_steps=6, index=(0, 0, 0),
                 properties=(ALL_D90, REWARD))

@@ -949,9 +949,9 @@ CATALOGUE: list[Entry] = [
                                 '{seed}"', [
         Case(BASE, cli("--seed must be a non-negative integer, not -1"), command="simulate",
              args=("--seed", "-1", "--runs", "5"))]),
-    Entry("src/uvcheck/api.py", 'f"{runs:,} runs need {size_text(need)}, more than the memory '
-                                "budget of {budget_text(budget)} ({parameter('max_memory')}): "
-                                'give fewer {parameter(\'runs\')} and repeat with other seeds"', [
+    Entry("src/uvcheck/api.py", 'f"{runs:,} runs need {need_text}, more than the memory budget '
+                                "of {budget_given} ({parameter('max_memory')}): give fewer "
+                                '{parameter(\'runs\')} and repeat with other seeds"', [
         Case(BASE, cli("1,000,000 runs need about 1.60 GB, more than the memory budget of "
                        "1.00 GB (--max-memory): give fewer --runs and repeat with other seeds"),
              command="simulate", args=("--runs", "1000000", "--max-memory", "1GB"))],
@@ -1303,11 +1303,11 @@ CATALOGUE: list[Entry] = [
           doc="The file given (or one made from it: FILE.props, FILE.tra, ...) is the model."),
     Entry("src/uvcheck/explicit_export.py",
           "f'the explicit export of {size.states:,} states and {size.transitions:,} "
-          "transitions needs {size_text(need)}, more than the memory budget of "
-          "{budget_text(budget)} (--max-memory): shorten the horizon, or export the PRISM "
+          "transitions needs {need_text}, more than the memory budget of "
+          "{budget_given} (--max-memory): shorten the horizon, or export the PRISM "
           "language (--export-prism), which needs no build'", [
-              Case(BASE, "the explicit export of 25 states and 70 transitions needs under 1 MB, "
-                   "more than the memory budget of under 1 MB (--max-memory): shorten the "
+              Case(BASE, "the explicit export of 25 states and 70 transitions needs about 8 kB, "
+                   "more than the memory budget of 1 kB (--max-memory): shorten the "
                    "horizon, or export the PRISM language (--export-prism), which needs no "
                    "build", api=_api_export_budget)],
           doc="Python API here (`explicit_export.export_checked(..., max_memory=1000)`); on the "

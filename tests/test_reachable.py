@@ -160,7 +160,8 @@ def test_the_guard_stops_the_exploration_with_the_count_and_a_way_out(models):
     result = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "--horizon", "10min",
                                        "--max-memory", "100MB"])
     assert result.exit_code == 2
-    assert result.stderr == "uvcheck: error: " + str(caught.value) + "\n"
+    assert result.stderr == ("uvcheck: error: " + str(caught.value) + "; --engine bounded "
+                             "gives a certified interval on the I-AD-FN optimum\n")
 
 
 def test_auto_takes_dense_where_nearly_everything_is_reachable(models):

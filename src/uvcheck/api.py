@@ -562,12 +562,13 @@ def _guard_simulation(world, runs: int, budget: int | None) -> None:
     """BudgetError if `runs` executions, which advance together, would not fit in the
     memory budget (None: the default)."""
     from uvcheck.execution.simulator import simulation_bytes
-    from uvcheck.resources import budget_text, default_budget, size_text
+    from uvcheck.resources import default_budget, over_budget_texts
     need, budget = simulation_bytes(world, runs), budget or default_budget()
     if need > budget:
-        raise BudgetError(f"{runs:,} runs need {size_text(need)}, more than the memory budget "
-                          f"of {budget_text(budget)} ({parameter('max_memory')}): give "
-                          f"fewer {parameter('runs')} and repeat with other seeds")
+        need_text, budget_given = over_budget_texts(need, budget)
+        raise BudgetError(f"{runs:,} runs need {need_text}, more than the memory budget of "
+                          f"{budget_given} ({parameter('max_memory')}): give fewer "
+                          f"{parameter('runs')} and repeat with other seeds")
 
 
 def explicit_mdp(path: str | Path, horizon: str | float | None = None,

@@ -262,15 +262,16 @@ def _guard(result, max_memory: str | int | None) -> None:
     """BudgetError if the explicit model of `result` needs more than the budget: it holds
     every transition of every time step, which the solve never does."""
     from uvcheck.engine.reachability import model_size
-    from uvcheck.resources import budget_text, default_budget, parse_bytes, size_text
+    from uvcheck.resources import default_budget, over_budget_texts, parse_bytes
     size = result.size or model_size(result.compiled.mdp)
     need = BYTES_PER_TRANSITION * size.transitions + BYTES_PER_STATE * size.states
     budget = (parse_bytes(max_memory) if isinstance(max_memory, str) else max_memory) \
         or default_budget()
     if need > budget:
+        need_text, budget_given = over_budget_texts(need, budget)
         raise BudgetError(f"the explicit export of {size.states:,} states and "
-                          f"{size.transitions:,} transitions needs {size_text(need)}, more "
-                          f"than the memory budget of {budget_text(budget)} (--max-memory): "
+                          f"{size.transitions:,} transitions needs {need_text}, more "
+                          f"than the memory budget of {budget_given} (--max-memory): "
                           "shorten the horizon, or export the PRISM language "
                           "(--export-prism), which needs no build")
 

@@ -171,12 +171,13 @@ def over_budget_texts(need: float, budget: float) -> tuple[str, str]:
 
 
 def _unit_of(n: float) -> tuple[float, str, int]:
-    """(scale, unit, decimals) that `size_text` writes `n` with (MB below 1 MB)."""
+    """(scale, unit, decimals) that `size_text` writes `n` with; kB below 1 MB, which
+    `size_text` calls "under 1 MB" (only the Python API takes budgets that small)."""
     for scale, unit, digits in ((1e18, "EB", 0), (1e15, "PB", 1), (1e12, "TB", 1),
                                 (1e9, "GB", 2)):
         if n >= scale or (unit == "GB" and n >= 1e8):
             return scale, unit, digits
-    return 1e6, "MB", 0
+    return (1e6, "MB", 0) if n >= 1e6 else (1e3, "kB", 0)
 
 
 def out_of_memory() -> BudgetError:
