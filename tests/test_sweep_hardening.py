@@ -499,3 +499,15 @@ def test_a_cluster_address_with_a_worker_memory_limit_is_a_usage_error(small, tm
     spec, _ = small
     with pytest.raises(UsageError, match="--memory-per-worker is for the local cluster"):
         run_sweep(spec, tmp_path / "out", scheduler=NOWHERE, memory_per_worker="1GB")
+
+
+def test_a_model_glob_over_proc_ends(tmp_path):
+    """A glob that runs through /proc: glob.glob followed /proc/self/root round and round;
+    links to folders are not followed, so it ends (nothing there is a model)."""
+    spec = tmp_path / "spec.toml"
+    spec.write_text(SMALL.replace(f'"{ONE_SHELF}"', '"/proc/**/*.uvm"'))
+    done = subprocess.run([sys.executable, "-c", "import sys; from uvcheck.sweeps.spec import "
+                           "load_spec; load_spec(sys.argv[1])", str(spec)],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 1 and "models: no file matches '/proc/**/*.uvm'" in done.stderr
+

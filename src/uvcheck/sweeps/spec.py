@@ -227,7 +227,7 @@ class _Reader:
         if len(str(full)) > _PATH_MAX:  # names no file; globbing it could take minutes
             return {}
         if glob.has_magic(item):
-            found = [Path(p) for p in sorted(glob.glob(str(full), recursive=True))]
+            found = _glob(full)
         else:
             try:
                 found = [full] if full.is_file() else []
@@ -345,3 +345,29 @@ class _Reader:
             self.fail("simulate", "streams", f"streams must be one of {', '.join(STREAMS)}")
         return SimulatePart(runs, tuple(seeds), world, self.flag("simulate", "exact", True),
                             streams, self.flag("simulate", "keep_rewards", False))
+
+
+def _glob(pattern: Path) -> list[Path]:
+    """The files a model glob names, in the order of their names. A link to a folder is not
+    followed, as `glob.glob(..., recursive=True)` does: under /proc that went round
+    /proc/self/root for ever. Hidden files match only a pattern that names them, as in glob.
+
+    >>> _glob(Path("/proc/**/*.uvm"))
+    []
+    """
+    parts = pattern.parts
+    first = next(i for i, part in enumerate(parts) if glob.has_magic(part))
+    root, rest = Path(*parts[:first]), parts[first:]
+    try:
+        found = [path for path in root.glob("/".join(rest))
+                 if path.is_file() and not _hidden(path.relative_to(root).parts, rest)]
+    except OSError:  # a root the system cannot read
+        return []
+    return sorted(found, key=str)
+
+
+def _hidden(parts: tuple[str, ...], pattern: tuple[str, ...]) -> bool:
+    """Whether a match passes through a hidden name that no part of the pattern spells."""
+    return any(part.startswith(".") for part in parts) and \
+        not any(piece.startswith(".") for piece in pattern)
+
