@@ -82,7 +82,11 @@ def outputs() -> Iterator[OutputSet]:
             raise
         finally:
             _OPEN.reset(token)
-        staged.publish()
+        try:
+            staged.publish()
+        except BaseException:  # a Ctrl-C before its renames hold interrupts: none renamed
+            staged.discard()
+            raise
 
 
 class _Signal(BaseException):

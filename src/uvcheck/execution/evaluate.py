@@ -68,7 +68,7 @@ def exact_value(controller: Controller) -> float:
     """The controller's exact expected total reward in its world: on the world's compiled
     MDP where that is at hand (the policy model is the world: the policy's own value, to the
     last bit), else the forward pass over the states it reaches (`forward.forward_value`)."""
-    if controller.world.is_compiled:
+    if _solved_on_the_world(controller):
         return layout_value(controller)
     return forward_value(controller).reward
 
@@ -76,9 +76,19 @@ def exact_value(controller: Controller) -> float:
 def exact_home(controller: Controller) -> float:
     """The controller's exact probability of ending at home in its world: of stopping at the
     start node within the bound (as `exact_value`)."""
-    if controller.world.is_compiled:
+    if _solved_on_the_world(controller):
         return layout_home(controller)
     return forward_value(controller).home
+
+
+def _solved_on_the_world(controller: Controller) -> bool:
+    """Whether the controller follows a policy solved on the world's own compiled MDP (then
+    its value there is the policy's own, to the last bit). Decided by the controller, not by
+    whether some earlier job happened to build the world: a study's cells, run apart or
+    together, then get the same numbers."""
+    policy = getattr(controller, "policy", None)
+    return controller.world.is_compiled and policy is not None \
+        and policy.compiled is controller.world.compiled()
 
 
 def layout_value(controller: Controller) -> float:
