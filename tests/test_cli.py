@@ -195,6 +195,19 @@ def test_a_horizon_shorter_than_one_step_warns_and_still_answers(write_model):
     assert one_step.exit_code == 0 and one_step.stderr == ""
 
 
+@pytest.mark.parametrize("verb", [("policy", "--out", "p.csv"), ("simulate", "--runs", "3")],
+                         ids=lambda verb: verb[0])
+def test_policy_and_simulate_warn_of_a_horizon_shorter_than_one_step(write_model, tmp_path,
+                                                                     verb):
+    model = str(write_model(ONE))
+    command, option, value = verb
+    args = [command, model, "--horizon", "3s", option, str(tmp_path / value) if
+            command == "policy" else value]
+    result = CliRunner().invoke(main, args)
+    assert result.exit_code == 0, result.output
+    assert "uvcheck: warning: a horizon of 3 s is shorter than one time step" in result.stderr
+
+
 def test_too_few_alpha_fractions_name_the_levels(write_model):
     result = CliRunner().invoke(main, [str(write_model(ONE)), "--alpha", "1"])
     assert (result.exit_code, result.stdout) == (2, "")

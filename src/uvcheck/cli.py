@@ -301,8 +301,8 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
         if "(--max-memory)" in err.message:
             err.template += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
         raise
-    short = result.mission.short_horizon_warning(result.horizon_seconds)
-    for warning in result.mission.warnings + result.compiled.notes + ((short,) if short else ()):
+    for warning in (*result.mission.warnings, *result.compiled.notes,
+                    *_short(result.mission, result.horizon_seconds)):
         click.echo(warning, err=True)
     if curve is not None:
         _wrote(outputs.write_curve(curve, result))
@@ -328,6 +328,12 @@ def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memo
     click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds, found,
                                                refused)) if as_json
                else bounded.answers_text(found, refused))
+
+
+def _short(mission, horizon_seconds: float) -> tuple[str, ...]:
+    """The warning of a bound shorter than one time step, if it is one."""
+    warning = mission.short_horizon_warning(horizon_seconds)
+    return (warning,) if warning else ()
 
 
 def _export_explicit(result, export_explicit, scheduler, model, max_memory) -> None:
@@ -542,7 +548,7 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
                                 max_memory=max_memory, layout=layout, prop=prop)
     policy, mission = result.policy, result.mission
     rows = outputs.write_policy(out, policy)
-    for note in policy.compiled.notes:
+    for note in (*policy.compiled.notes, *_short(mission, result.horizon_seconds)):
         click.echo(note, err=True)
     _wrote(out)
     if as_json:
@@ -624,7 +630,7 @@ def simulate_command(model, horizon, alpha, variant, world, policy_file, baselin
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
                           layout=layout, home=home)
-    for note in report.notes:
+    for note in (*report.notes, *_short(report.mission, report.horizon_seconds)):
         click.echo(note, err=True)
     if policy_out is not None:
         outputs.write_policy(policy_out, report.policy)
