@@ -463,15 +463,15 @@ _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/|\s+", re.DOTALL)  # the grammar's CO
 def _check_parse_memory(text: str, shown_as: str, max_memory: int | None) -> None:
     if len(text) < PARSE_CHECKED and max_memory is None:
         return
-    from uvcheck.resources import budget_text, default_budget, size_text
+    from uvcheck.resources import default_budget, over_budget_texts
     budget = max_memory or default_budget()
     size = len(text) if len(text) * PARSE_BYTES_PER_BYTE <= budget else \
         len(_COMMENTS.sub(" ", text))
     need = size * PARSE_BYTES_PER_BYTE
     if need > budget:
+        need_text, budget_given = over_budget_texts(need, budget)
         raise BudgetError(f"parsing {size / MB:.1f} MB of model text (outside comments) needs "
-                          f"{size_text(need)}, "
-                          f"more than the memory budget of {budget_text(budget)} "
+                          f"{need_text}, more than the memory budget of {budget_given} "
                           "(--max-memory)", Location(shown_as))
 
 

@@ -328,8 +328,8 @@ CATALOGUE: list[Entry] = [
         doc="The file is not UTF-8 (e.g. Latin-1): save it as UTF-8. The location is the "
             "first byte that is not UTF-8."),
     Entry("compiler/parser.py", "f'parsing {size / MB:.1f} MB of model text (outside "
-                                "comments) needs {size_text(need)}, more than the memory "
-                                "budget of {budget_text(budget)} (--max-memory)'", [
+                                "comments) needs {need_text}, more than the memory "
+                                "budget of {budget_given} (--max-memory)'", [
         Case(BASE + "".join(f"const C{i} = {i};\n" for i in range(70000)),
              "{dir}/m.uvm: parsing 1.5 MB of model text (outside comments) needs about "
              "0.20 GB, more than the memory budget of 0.10 GB (--max-memory)",

@@ -340,9 +340,8 @@ def _export_explicit(result, export_explicit, scheduler, model, max_memory) -> N
     """--export-explicit / --export-scheduler: write the files, naming each on stderr."""
     from uvcheck.explicit_export import export_checked
     fmt, path = export_explicit
-    for written in export_checked(result, fmt, path, scheduler, inputs=(Path(model),),
-                                  max_memory=max_memory):
-        click.echo(f"wrote {written}", err=True)
+    _wrote(*export_checked(result, fmt, path, scheduler, inputs=(Path(model),),
+                           max_memory=max_memory))
 
 
 def _tour_text(result) -> str:
