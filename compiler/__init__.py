@@ -10,11 +10,10 @@ The public face, loaded on first use (`from uvcheck.compiler import build`):
 - `space_for`: a planning model's state space (`spaces/`);
 - `CompiledModel`: mission + variant + horizon → compiled model (`build.build`; the
   function shares its module's name, so import it from `uvcheck.compiler.build`);
-- `optimal_policy`, `Policy`: a planning model's optimal policy (`policies.py`);
-- `WorldModel`, `TranslatedPolicy`, `Baseline`, `simulate`, `exact_value`: executing a policy
-  in the world (`world.py`, `controllers.py`, `simulator.py`, `execution.py`);
-- `load_policy`, `policy_text`: policy files (`policy_file.py`);
-- `alpha_bound`: time bounds from α (`alpha.py`); `plan_tour`: the fixed tour (`tour.py`).
+- `plan_tour`: the fixed tour a TSP variant compiles (`tour.py`).
+
+Executing a policy (`uvcheck.execution`), H(α) (`uvcheck.alpha`) and policy files are the
+runtime's, above the compiler.
 """
 from __future__ import annotations
 
@@ -26,11 +25,7 @@ _PUBLIC = {
     "Variant": "variants", "WORLD": "variants",
     "space_for": "spaces",
     "CompiledModel": "build",
-    "optimal_policy": "policies", "Policy": "policies",
-    "WorldModel": "world", "TranslatedPolicy": "controllers", "Baseline": "controllers",
-    "simulate": "simulator", "exact_value": "execution",
-    "load_policy": "policy_file", "policy_text": "policy_file",
-    "alpha_bound": "alpha", "plan_tour": "tour",
+    "plan_tour": "tour",
 }
 __all__ = sorted(_PUBLIC)
 

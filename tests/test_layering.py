@@ -131,3 +131,21 @@ def test_imports_are_read_as_python_resolves_them(tmp_path, line, expected):
     source.write_text(line + "\n", encoding="utf-8")
     assert imported(source, "uvcheck.compiler.spaces.base" if ".." in line
                     else "uvcheck.compiler.x")[0][1] == expected
+
+
+@pytest.mark.parametrize("package", ["uvcheck.compiler", "uvcheck.compiler.spaces",
+                                     "uvcheck.engine", "uvcheck.bounded", "uvcheck.maps",
+                                     "uvcheck.uv", "uvcheck.cleaning"])
+def test_every_public_name_a_package_promises_is_there(package):
+    """A package's lazily loaded public face names modules of its own: a name left behind
+    when its module moved up a layer (the runtime out of the compiler) fails here, not at
+    a user's import."""
+    import importlib
+    module = importlib.import_module(package)
+    missing = []
+    for name in module.__all__:
+        try:
+            getattr(module, name)
+        except (AttributeError, ImportError) as err:
+            missing.append(f"{name}: {err}")
+    assert not missing, f"{package} promises names it does not have: {missing}"
