@@ -27,7 +27,7 @@ from uvcheck.engine.weakly_coupled import (
     timed_values,
 )
 from uvcheck.execution.controllers import Baseline, TranslatedPolicy
-from uvcheck.execution.evaluate import exact_home, exact_value, layout_home, layout_value
+from uvcheck.execution.evaluate import exact_value, exact_with_home, layout_home, layout_value
 from uvcheck.execution.forward import forward_value
 from uvcheck.execution.policies import optimal_policy
 from uvcheck.execution.world import WorldModel
@@ -281,7 +281,8 @@ def test_exact_value_without_a_compiled_world_is_the_forward_pass():
     policy = optimal_policy(job.mission, job.horizon_steps, Variant.parse("I-AD-TSP"))
     controller = TranslatedPolicy(world, policy)
     assert exact_value(controller) == forward_value(controller).reward
-    assert exact_home(controller) == forward_value(controller).home
+    assert exact_with_home(controller) == (forward_value(controller).reward,
+                                           forward_value(controller).home)
     assert not world.is_compiled  # the world's layout was never built
 
 

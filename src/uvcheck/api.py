@@ -414,7 +414,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     import numpy as np
 
     from uvcheck.execution.controllers import Baseline, TranslatedPolicy
-    from uvcheck.execution.evaluate import Executor, exact_home, exact_value
+    from uvcheck.execution.evaluate import Executor, exact_value, exact_with_home
     from uvcheck.execution.policies import optimal_policy as solve_policy
     from uvcheck.execution.policy_file import load_policy
     from uvcheck.execution.simulator import simulate as run_simulation
@@ -468,8 +468,12 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     if exact:
         clock = time.perf_counter()
         try:
-            value = sum(w * exact_value(c) for c, w in parts)
-            home_exact = sum(w * exact_home(c) for c, w in parts) if home else None
+            if home:  # one forward pass gives both
+                outcomes = [(w, exact_with_home(c)) for c, w in parts]
+                value = sum(w * reward for w, (reward, _) in outcomes)
+                home_exact = sum(w * at_home for w, (_, at_home) in outcomes)
+            else:
+                value = sum(w * exact_value(c) for c, w in parts)
             timings["exact"] = time.perf_counter() - clock
         except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")

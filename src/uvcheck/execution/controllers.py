@@ -163,12 +163,15 @@ class Controller:
         """Unavailable actions (or none, -1) become stop, counted as fallbacks."""
         bad = action < 0
         ok = ~bad
-        bad[ok] = ~self.world.valid(subset(state, ok), action[ok])
+        bad[ok] = ~self.world.valid(subset(state, ok, with_levels=False), action[ok])
         return (np.where(bad, 0, action), np.where(bad, IDLE, nxt), fallback | bad)
 
 
-def subset(state: dict, index) -> dict:
-    return {key: value[index] for key, value in state.items()}
+def subset(state: dict, index, with_levels: bool = True) -> dict:
+    """The states `index` of `state`; without their levels (states × tasks, most of the
+    bytes on a large map) where only the node, task, level and flags are read."""
+    return {key: value[index] for key, value in state.items()
+            if with_levels or key != "levels"}
 
 
 class TranslatedPolicy(Controller):
@@ -259,7 +262,7 @@ class TranslatedPolicy(Controller):
         k = np.minimum(np.arange(width)[None, :], count[:, None] - 1)
         pa = mdp.choice_actions[first[:, None] + k].reshape(-1)
         flat = np.repeat(np.arange(len(rows)), width)
-        a, x, bad = self._translate(subset(here, flat), pa)
+        a, x, bad = self._translate(subset(here, flat, with_levels=False), pa)
         a, x, bad = (v.reshape(len(rows), width) for v in (a, x, bad))
         a[missing], x[missing], bad[missing] = 0, IDLE, True
         if local is not None:

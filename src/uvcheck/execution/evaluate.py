@@ -73,12 +73,14 @@ def exact_value(controller: Controller) -> float:
     return forward_value(controller).reward
 
 
-def exact_home(controller: Controller) -> float:
-    """The controller's exact probability of ending at home in its world: of stopping at the
-    start node within the bound (as `exact_value`)."""
+def exact_with_home(controller: Controller) -> tuple[float, float]:
+    """`exact_value` and the exact probability of ending at home in the world (of stopping
+    at the start node within the bound), from one forward pass where the world's compiled
+    MDP is not at hand."""
     if _solved_on_the_world(controller):
-        return layout_home(controller)
-    return forward_value(controller).home
+        return layout_value(controller), layout_home(controller)
+    forward = forward_value(controller)
+    return forward.reward, forward.home
 
 
 def _solved_on_the_world(controller: Controller) -> bool:
@@ -100,7 +102,7 @@ def layout_value(controller: Controller) -> float:
 
 
 def layout_home(controller: Controller) -> float:
-    """`exact_home` on the world's compiled MDP (as `layout_value`)."""
+    """The probability of ending at home on the world's compiled MDP (as `layout_value`)."""
     compiled = controller.world.compiled()
     stops = np.flatnonzero(compiled.actions.kind == ChoiceKind.STOP)
     node = compiled.mdp.factors["node"]

@@ -59,13 +59,21 @@ class _Layer:
 
     def merged(self) -> "_Layer":
         """Equal states as one, their masses summed."""
-        columns = np.column_stack([self.node, self.difficulty, self.served, self.memory,
-                                   self.levels]).astype(np.int32)
-        rows = np.ascontiguousarray(columns).view(np.dtype((np.void, 4 * columns.shape[1])))
-        _, first, inverse = np.unique(rows.ravel(), return_index=True, return_inverse=True)
+        n = len(self.mass)
+        key = np.column_stack([self.node, self.difficulty, self.served, self.memory]) \
+            .astype(np.int32).view(np.uint8).reshape(n, -1)
+        rows = np.ascontiguousarray(np.hstack([key, self.levels.view(np.uint8)]))
+        rows = rows.view(np.dtype((np.void, rows.shape[1]))).ravel()
+        _, first, inverse = np.unique(rows, return_index=True, return_inverse=True)
         out = self.take(first)
         out.mass = np.bincount(inverse.ravel(), weights=self.mass, minlength=len(first))
         return out
+
+
+def _level_dtype(arrays) -> np.dtype:
+    """The narrowest integer type of the levels: a layer's rows are mostly levels, and
+    copying, joining and merging them is most of the pass's work on a large map."""
+    return np.min_scalar_type(int(arrays.max_level.max(initial=0)))
 
 
 def _probabilities(cdf: np.ndarray) -> np.ndarray:
@@ -91,7 +99,7 @@ def forward_value(controller: Controller,
     draws = _probabilities(arrays.difficulty_cdf)
     pending: dict[int, list[_Layer]] = defaultdict(list)
     start = _Layer(np.array([arrays.start]), np.zeros(1, np.int64), np.zeros(1, bool),
-                   np.zeros(1, np.int64), np.zeros((1, arrays.n_tasks), np.int64),
+                   np.zeros(1, np.int64), np.zeros((1, arrays.n_tasks), _level_dtype(arrays)),
                    np.ones(1))
     pending[0].append(_arrived(arrays, draws, start))
     reward = home = 0.0
@@ -182,8 +190,12 @@ def _drawn(draws: np.ndarray, states: _Layer, task: np.ndarray) -> _Layer:
 
 
 def _push(pending, when: np.ndarray, states: _Layer) -> None:
-    """Each state into the layer of its time (states of probability 0 dropped)."""
-    keep = states.mass > 0
-    when, states = when[keep], states.take(keep)
-    for t in np.unique(when):
-        pending[int(t)].append(states.take(when == t))
+    """Each state into the layer of its time (states of probability 0 dropped): sorted by
+    time once, each layer's part a slice of that."""
+    keep = np.flatnonzero(states.mass > 0)
+    order = keep[np.argsort(when[keep], kind="stable")]
+    when, states = when[order], states.take(order)
+    times, starts = np.unique(when, return_index=True)
+    ends = np.append(starts[1:], len(when))
+    for t, a, b in zip(times.tolist(), starts.tolist(), ends.tolist()):
+        pending[t].append(states.take(slice(a, b)))

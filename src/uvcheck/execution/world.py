@@ -200,10 +200,11 @@ class WorldModel:
         task at the node, -1) and `level` (that task's level, 0) added: what controllers
         read. Nothing here enumerates configurations, so any map size works."""
         node = np.asarray(node, np.int64)
-        levels = np.asarray(levels, np.int64).reshape(len(node), -1)
+        levels = np.asarray(levels).reshape(len(node), -1)  # any integer type: not copied
         task = self.arrays.node_task[node]
         if levels.shape[1]:
-            level = np.where(task >= 0, levels[np.arange(len(node)), np.maximum(task, 0)], 0)
+            level = np.where(task >= 0, levels[np.arange(len(node)), np.maximum(task, 0)],
+                             0).astype(np.int64)
         else:
             level = np.zeros(len(node), np.int64)
         return {"node": node, "levels": levels,
