@@ -11,7 +11,7 @@ import plotly.graph_objects as go
 from plotly.subplots import make_subplots
 
 from uvcheck.compiler import model as m
-from uvcheck.engine.query import QueryKind
+from uvcheck.outputs import unit_of
 
 from .build import ModelRun, Report
 
@@ -324,24 +324,18 @@ def stop_figure(report: Report) -> go.Figure:
     return fig
 
 
-def _unit(prop: m.Property) -> str:
-    if prop.kind is QueryKind.PROBABILITY or prop.reward is None:
-        return "probability"
-    return f"expected reward ({prop.reward})"
-
-
 def curve_figure(run: ModelRun) -> go.Figure | None:
     """Each property's optimum for every time bound, one panel (y axis) per unit."""
     if not run.curves:
         return None
     props = {p.name: p for p in run.check.properties if isinstance(p, m.Property)}
-    units = sorted({_unit(props[name]) for name in run.curves})
+    units = sorted({unit_of(props[name]) for name in run.curves})
     fig = make_subplots(rows=len(units), cols=1, shared_xaxes=True, vertical_spacing=0.08)
     h = run.check.horizon_steps
     seconds = np.arange(h + 1) * run.check.mission.time_step
     unit, per = time_unit(seconds[-1])
     for name, values in run.curves.items():
-        row = units.index(_unit(props[name])) + 1
+        row = units.index(unit_of(props[name])) + 1
         shown = np.where(np.isinf(values), np.nan, values)
         fig.add_trace(go.Scatter(x=seconds / per, y=shown, mode="lines", name=name,
                                  line={"shape": "hv"},
