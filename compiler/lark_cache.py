@@ -42,22 +42,25 @@ def cache_folder() -> Path | None:
     return folder
 
 
-def cached_lark(grammar: str, **options) -> Lark:
-    """`Lark(grammar, **options)`, loaded from the cache, or built and saved there for the
-    next run."""
+def cached_lark(grammar: str, postlex=None, **options) -> Lark:
+    """`Lark(grammar, postlex=postlex, **options)`, loaded from the cache, or built and
+    saved there for the next run. The post-lexer is not part of the saved tables; it is
+    given again on loading (its class names the file)."""
     folder = cache_folder()
     if folder is None:
-        return Lark(grammar, **options)
+        return Lark(grammar, postlex=postlex, **options)
     python = f"{sys.version_info[0]}.{sys.version_info[1]}"
-    text = "\0".join([grammar, repr(sorted(options.items())), lark.__version__, python])
+    text = "\0".join([grammar, repr(sorted(options.items())), type(postlex).__qualname__,
+                      lark.__version__, python])
     final = folder / f"uvm-grammar-{hashlib.sha256(text.encode()).hexdigest()[:32]}.lark"
     if final.is_file():
         try:
             with open(final, "rb") as file:
-                return Lark.load(file)
+                # Lark's own cache loads this way, handing the options saving leaves out
+                return Lark.__new__(Lark)._load(file, postlex=postlex)
         except Exception:  # unreadable (cut short, another Lark's): built and saved again
             pass
-    parser = Lark(grammar, **options)
+    parser = Lark(grammar, postlex=postlex, **options)
     partial = folder / f".{final.name}.{os.getpid()}.tmp"
     try:
         with open(partial, "wb") as file:

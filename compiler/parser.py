@@ -4,6 +4,7 @@ from __future__ import annotations
 import functools
 import gc
 import re
+import threading
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -52,7 +53,7 @@ def _grammar() -> str:
 @functools.cache
 def _lark() -> Lark:
     # The built LALR tables are kept in the user's cache folder (`lark_cache`).
-    return cached_lark(_grammar(), parser="lalr", propagate_positions=True,
+    return cached_lark(_grammar(), _WHOLE_WORDS, parser="lalr", propagate_positions=True,
                        start=["start", "prop"], maybe_placeholders=False)
 
 
@@ -96,28 +97,62 @@ def _syntax_error(err: UnexpectedInput, file: str, start: str = "start",
 
 
 _WORD = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
-# The keywords a state formula may begin with: a label's name glued to one of them (`all_d90`,
-# `any_done`) is read as the keyword and then a stray rest.
-_FORMULA_WORDS = {"all", "any", "at", "level", "difficulty", "true", "false", "time"}
 
 
 def _unquoted_label(token: Token, expected, text: str) -> tuple[str, int] | None:
     """(name, its offset) where a property names a label without its quotes: a bare name
-    where a label may stand (a string is expected), or a formula keyword and the rest of a
-    name, with no space between them. None otherwise."""
-    if not text or token.start_pos is None:
+    where a label may stand (a string is expected). None otherwise."""
+    if not text or token.start_pos is None or token.type != "NAME" \
+            or "STRING" not in expected:
         return None
-    begin = token.start_pos
-    while begin > 0 and (text[begin - 1].isalnum() or text[begin - 1] == "_"):
-        begin -= 1
-    word = _WORD.match(text, begin)
-    if word is None:
-        return None
-    glued = begin < token.start_pos and text[begin:token.start_pos] in _FORMULA_WORDS
-    if glued or (begin == token.start_pos and "STRING" in expected
-                 and token.type == "NAME"):
-        return word.group(), begin
-    return None
+    return str(token), token.start_pos
+
+
+class _WholeWords:
+    """Lark's post-lexer: a word is read whole, as in PRISM. Where no name may stand, the
+    contextual lexer matches a keyword at the start of a longer word (`nodebase`, `at_base`,
+    `levelshelf`) and then the rest as a second word, so a missing space or a label without
+    its quotes would be read as something else. A keyword with a word character right
+    after it is passed on as one name, the whole word, which the parser then refuses where
+    it stands (and the pieces the lexer made of the rest are dropped). Glued on purpose:
+    an operator and its direction (`Pmax`, `Rmin`).
+
+    The post-lexer sees tokens one at a time (the contextual lexer needs each consumed
+    before it reads the next), so it reads what follows a keyword in the text itself,
+    set per parse (per thread) in `_PARSED.text`."""
+
+    always_accept = ()
+
+    def process(self, stream):
+        inside_word_until = -1
+        for token in stream:
+            if token.start_pos < inside_word_until:
+                continue
+            if self._glued(token):
+                word = _WORD.match(_PARSED.text, token.start_pos).group()
+                inside_word_until = token.start_pos + len(word)
+                yield Token("NAME", word, token.start_pos, token.line, token.column,
+                            token.line, token.column + len(word), inside_word_until)
+                continue
+            yield token
+
+    @staticmethod
+    def _glued(token: Token) -> bool:
+        text, end = _PARSED.text, token.end_pos
+        if end is None or token.type == "NAME" or _WORD.fullmatch(token) is None \
+                or not _word_char_at(text, end):
+            return False
+        return not (token.type == "PROP_OP" and text[end:end + 3] in ("max", "min")
+                    and not _word_char_at(text, end + 3))
+
+
+def _word_char_at(text: str, offset: int) -> bool:
+    return offset < len(text) and (text[offset].isascii() and text[offset].isalnum()
+                                   or text[offset] == "_")
+
+
+_WHOLE_WORDS = _WholeWords()
+_PARSED = threading.local()  # the text being parsed, for `_WholeWords`
 
 
 def _pos_of(file: str, meta) -> ast.Pos:
@@ -393,6 +428,7 @@ def _parse_text(text: str, file: str, start: str = "start"):
 
 
 def _parse_unix_text(text: str, file: str, start: str):
+    _PARSED.text = text
     try:
         tree = _lark().parse(text, start=start)
     except UnexpectedInput as err:

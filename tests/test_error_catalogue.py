@@ -394,6 +394,9 @@ CATALOGUE: list[Entry] = [
         Case(edit("start base;", "start base; level"),
              located("unexpected 'level', expected 'edge', 'node', 'start', 'task', '}'"),
              at=("level", 2)),
+        Case(edit("node shelf;", "nodeshelf;"),
+             located("unexpected 'nodeshelf', expected 'edge', 'node', 'start', 'task', "
+                     "'}'"), at="nodeshelf"),
         Case(BASE, "<property 1>:1:20: unexpected ';', expected the end of the property",
              args=("--horizon", "1min", "-p", 'Pmax=? [ F "end" ] ;')),
         Case(None, "{dir}/m.uvm:3:11: unexpected ';', expected '(', '-', a name, a number",
@@ -407,10 +410,15 @@ CATALOGUE: list[Entry] = [
              "{dir}/m.uvm:14:33: unexpected 'all_d90': a label is written in quotes, "
              '"all_d90"'),
         Case(BASE, "<property 1>:1:12: unexpected 'treated': a label is written in quotes, "
-             '"treated"', args=("--horizon", "1min", "-p", "Pmax=? [ F treated ]"))],
+             '"treated"', args=("--horizon", "1min", "-p", "Pmax=? [ F treated ]")),
+        Case(BASE, "<property 1>:1:12: unexpected 'at_base': a label is written in quotes, "
+             '"at_base"', args=("--horizon", "1min", "-p", "Pmax=? [ F at_base ]")),
+        Case(BASE, "<property 1>:1:12: unexpected 'levelshelf': a label is written in "
+             'quotes, "levelshelf"', args=("--horizon", "1min", "-p",
+                                           "Pmax=? [ F levelshelf >= 1 ]"))],
         doc="A property names a label without its quotes: a bare name where a label may "
-            "stand, or a name that begins with a formula's keyword (`all`, `any`, `at`), "
-            "which the parser would otherwise read as the keyword and a stray rest."),
+            "stand. A word is read whole, as in PRISM: one that begins with a keyword "
+            "(`at_base`, `levelshelf`) is that name, never the keyword and a second word."),
     Entry("compiler/parser.py", "f'unexpected end of file, expected {_expected(expected)}'", [
         Case(BASE + 'label "x" = at', "{dir}/m.uvm:13:13: unexpected end of file, expected "
              "a name"),

@@ -141,3 +141,32 @@ def test_queries_and_comparisons_are_enums_that_print_as_written(write_model):
     level, time = prop.target.left, prop.target.right
     assert isinstance(level, m.LevelAtom) and level.op is Comparison.GE
     assert isinstance(time, m.TimeAtom) and time.op is Comparison.LT
+
+
+@pytest.mark.parametrize("declarations, expected", [
+    ("nodeshelf;", "unexpected 'nodeshelf', expected"),
+    ("node shelf; startbase;", "unexpected 'startbase', expected"),
+])
+def test_a_keyword_glued_to_a_name_is_one_word(write_model, declarations, expected):
+    """`nodeshelf` is a name, not `node shelf` (it was read as the declaration, exit 0)."""
+    with pytest.raises(ModelError, match=expected):
+        load(write_model(ONE_LEVEL_SHELF.replace("node shelf;", declarations, 1)))
+
+
+@pytest.mark.parametrize("formula", ["atbase", "at_base", "levelshelf >= 1", "Ftrue"])
+def test_a_formula_keyword_glued_to_a_name_is_refused(formula, write_model):
+    """`at_base` was `at _base` ("unknown node '_base'"), `atbase` the node `base` (exit 0)."""
+    from uvcheck import api
+    path = write_model(ONE_LEVEL_SHELF)
+    path_formula = formula if formula.startswith("F") else f"F {formula}"
+    with pytest.raises(ModelError, match="a label is written in quotes"):
+        api.check(path, "1min", properties=(f"Pmax=? [ {path_formula} ]",))
+
+
+@pytest.mark.parametrize("prop, value", [("Pmax=? [ F at base ]", 1.0),
+                                         ("Rmin=? [ F \"end\" ]", 0.0),
+                                         ("Pmax=? [ F<=10s true ]", 1.0)])
+def test_operators_and_units_stay_glued(prop, value, write_model):
+    from uvcheck import api
+    result = api.check(write_model(ONE_LEVEL_SHELF), "1min", properties=(prop,))
+    assert [a.value for a in result.answers.values()] == [pytest.approx(value)]
