@@ -902,6 +902,9 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("cannot write {dir}/m.uvm: it is the input {dir}/m.uvm; give the "
                        "output another name"),
              args=("--horizon", "1min", "--export-prism", "@m.uvm")),
+        Case(BASE, cli("cannot write {dir}/m.uvm: it is the input {dir}/m.uvm; give the "
+                       "output another name"),
+             args=("--horizon", "1min", "--export-explicit", "drn", "@m.uvm")),
         Case(BASE, cli("cannot write {dir}/p.csv: it is the input {dir}/p.csv; give the "
                        "output another name"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5", "--policy-out", "@p.csv"),
@@ -1296,11 +1299,6 @@ CATALOGUE: list[Entry] = [
               Case(BASE, cli("--export-scheduler writes a .json file, not 's.csv'"),
                    args=("--horizon", "1min", "--export-explicit", "drn", "@m.drn",
                          "--export-scheduler", "s.csv"))]),
-    Entry("src/uvcheck/explicit_export.py",
-          "f'the export would write over its input {str(target)!r}'", [
-              Case(BASE, cli("the export would write over its input '{dir}/m.uvm'"),
-                   args=("--horizon", "1min", "--export-explicit", "drn", "@m.uvm"))],
-          doc="The file given (or one made from it: FILE.props, FILE.tra, ...) is the model."),
     Entry("src/uvcheck/explicit_export.py",
           "f'the explicit export of {size.states:,} states and {size.transitions:,} "
           "transitions needs {need_text}, more than the memory budget of "

@@ -213,9 +213,9 @@ def test_bad_requests_fail_in_one_line_and_write_nothing(tmp_path, models):
         (["--export-scheduler", str(tmp_path / "s.json")], "needs --export-explicit"),
         (["--export-explicit", "drn", str(tmp_path / "m.drn"), "--export-scheduler",
           str(tmp_path / "s.csv")], "writes a .json file"),
-        (["--export-explicit", "drn", model], "write over its input"),
+        (["--export-explicit", "drn", model], f"it is the input {model}"),
         (["--export-explicit", "drn", str(models / "uv_tiny_service.uvm")],
-         "write over its input"),  # a file the model includes
+         "it is the input"),  # a file the model includes
         (["--export-explicit", "drn", str(tmp_path / "no" / "m.drn")], "cannot write"),
     ]
     for extra, message in cases:

@@ -309,7 +309,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     if pareto is not None:
         _wrote(outputs.write_pareto(pareto, result))
     if export_explicit or export_scheduler:
-        _export_explicit(result, export_explicit, export_scheduler, model, max_memory)
+        _export_explicit(result, export_explicit, export_scheduler, max_memory)
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
@@ -336,12 +336,11 @@ def _short(mission, horizon_seconds: float) -> tuple[str, ...]:
     return (warning,) if warning else ()
 
 
-def _export_explicit(result, export_explicit, scheduler, model, max_memory) -> None:
+def _export_explicit(result, export_explicit, scheduler, max_memory) -> None:
     """--export-explicit / --export-scheduler: write the files, naming each on stderr."""
     from uvcheck.explicit_export import export_checked
     fmt, path = export_explicit
-    _wrote(*export_checked(result, fmt, path, scheduler, inputs=(Path(model),),
-                           max_memory=max_memory))
+    _wrote(*export_checked(result, fmt, path, scheduler, max_memory=max_memory))
 
 
 def _tour_text(result) -> str:

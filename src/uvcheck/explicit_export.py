@@ -235,20 +235,19 @@ def check_request(explicit: tuple[str, str | Path] | None,
 
 
 def export_checked(result, fmt: str, path: str | Path, scheduler: str | Path | None = None,
-                   inputs: tuple[Path, ...] = (), max_memory: str | int | None = None
-                   ) -> list[Path]:
+                   max_memory: str | int | None = None) -> list[Path]:
     """`--export-explicit FORMAT FILE` (and `--export-scheduler FILE.json`) after a check:
     the explicit model of the checked `result` (an `api.CheckResult`) and, if asked, the
     optimal scheduler of each property over its states; all files or none. BudgetError
     first if the explicit model would not fit in `max_memory` (default: 70% of the memory
-    available). Returns the paths written."""
+    available). Returns the paths written. Like every output, none replaces an input of the
+    command (the model, an include: `files.write_atomic` refuses it)."""
     check_request((fmt, path), scheduler)
     _guard(result, max_memory)
     export = explicit_export(result.compiled, result.properties)
     with outputs():
-        written = write_explicit(export, fmt, path, inputs)
+        written = write_explicit(export, fmt, path)
         if scheduler is not None:
-            _refuse_inputs([Path(scheduler)], inputs)
             with writing(scheduler):
                 written.append(write_atomic(scheduler, scheduler_json(export)))
     return written
@@ -276,10 +275,9 @@ def _guard(result, max_memory: str | int | None) -> None:
                           "(--export-prism), which needs no build")
 
 
-def write_explicit(export: ExplicitExport, fmt: str, path: str | Path,
-                   inputs: tuple[Path, ...] = ()) -> list[Path]:
+def write_explicit(export: ExplicitExport, fmt: str, path: str | Path) -> list[Path]:
     """Write `export` in `fmt` (`FORMATS`) at `path` and its formulas at `path` with the
-    suffix .props, all or none (`files.outputs`); never over one of `inputs`. The paths
+    suffix .props, all or none (`files.outputs`). The paths
     written, in order: drn and umb `path`; prism `path`.tra, .sta, .lab, one
     `path`.<structure>.trew per reward structure."""
     path = Path(path)
@@ -296,7 +294,6 @@ def write_explicit(export: ExplicitExport, fmt: str, path: str | Path,
         raise UsageError(f"--export-explicit format {fmt!r} is not one of {', '.join(FORMATS)}")
     files[path.with_suffix(".props")] = _props_text(export.formulas, path if fmt == "prism"
                                                     else None)
-    _refuse_inputs(list(files), inputs)
     with writing(path), outputs():
         for target, data in files.items():
             write_atomic(target, data)
@@ -319,15 +316,6 @@ def _props_text(formulas: dict[str, str], prism: Path | None) -> str:
 
 def _with(path: Path, suffix: str) -> Path:
     return path.with_name(path.name + suffix)
-
-
-def _refuse_inputs(targets: list[Path], inputs: tuple[Path, ...]) -> None:
-    """UsageError for a target that is one of `inputs` or an existing model file (one the
-    model may include)."""
-    sources = {p.resolve() for p in inputs}
-    for target in targets:
-        if target.resolve() in sources or (target.suffix == ".uvm" and target.exists()):
-            raise UsageError(f"the export would write over its input {str(target)!r}")
 
 
 def scheduler_json(export: ExplicitExport) -> Iterator[bytes]:
