@@ -897,6 +897,16 @@ CATALOGUE: list[Entry] = [
              args=("--out", "@f.txt/sub/p.csv"), files={"f.txt": "not a folder\n"})],
         doc="`--export-prism` (or `--out`, `--policy-out`, `--histogram`) names a file that "
             "cannot be written (here its folder would be inside a file)."),
+    Entry("src/uvcheck/files.py", "f'cannot write {path}: another output of the command goes "
+                                  "there too ({other}); give each output its own name'", [
+        Case(BASE, cli("cannot write {dir}/m.props: another output of the command goes there "
+                       "too ({dir}/m.props); give each output its own name"),
+             args=("--horizon", "1min", "--export-prism", "@m.props")),
+        Case(BASE, cli("cannot write {dir}/a.csv: another output of the command goes there "
+                       "too ({dir}/a.csv); give each output its own name"),
+             args=("--horizon", "1min", "--export-prism", "@a.csv", "--curve", "@a.csv"))],
+        doc="Two outputs of one command name one file (also by another spelling of its path): "
+            "the second would replace the first. Nothing is written."),
     Entry("src/uvcheck/files.py", "f'cannot write {path}: it is the input {same}; give the "
                                   "output another name'", [
         Case(BASE, cli("cannot write {dir}/m.uvm: it is the input {dir}/m.uvm; give the "

@@ -547,3 +547,46 @@ def test_a_400_digit_number_in_a_robot_file_is_one_located_line(tmp_path):
     result = run("uv", "distance", "--robot", robot)
     one_line_error(result, f"{robot}:11:11: [lamp] power_w must be a finite number, not "
                            + "9" * 40)
+
+
+# ---- two outputs of one command at one file --------------------------------------------------
+@pytest.mark.parametrize("outputs", [
+    ["--export-prism", "m.props"],  # the model and its properties at one name
+    ["--export-prism", "a.csv", "--curve", "a.csv"],
+    ["--export-prism", "s.prism", "--export-explicit", "drn", "s.drn"],  # s.props twice
+    ["--export-explicit", "drn", "e.props"],
+    ["--export-explicit", "drn", "e.json", "--export-scheduler", "./e.json"],
+    ["--curve", "c.csv", "--export-explicit", "drn", "c.csv"],
+])
+def test_two_outputs_of_a_check_at_one_file_are_refused_before_any_is_written(
+        tmp_path, monkeypatch, outputs):
+    # Each used to write both, the second over the first, and exit 0.
+    path = _model(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    result = run(path, "--horizon", "1min", *outputs)
+    one_line_error(result, "another output of the command goes there too")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.uvm"]
+
+
+def test_a_histogram_and_a_policy_at_one_file_are_refused(tmp_path):
+    path = _model(tmp_path)
+    (tmp_path / "sub").mkdir()
+    other = tmp_path / "sub" / ".." / "h.png"
+    result = run("simulate", path, "--horizon", "1min", "-n", "5", "--histogram",
+                 tmp_path / "h.png", "--policy-out", other)
+    one_line_error(result, f"cannot write {tmp_path / 'h.png'}: another output of the command "
+                           f"goes there too ({other}); give each output its own name")
+    assert not (tmp_path / "h.png").exists()
+
+
+@pytest.mark.parametrize("command", [
+    ["maps", "generate", "--tasks", "2", "--domain", "map"],
+    ["cleaning", "model"],
+])
+def test_a_model_and_its_plot_at_one_file_are_refused(tmp_path, command):
+    # The plot used to replace the model it was drawn from, exit 0.
+    out = tmp_path / "g.png"
+    result = run(*command, "--out", out, "--plot", out)
+    one_line_error(result, f"cannot write {out}: another output of the command goes there "
+                           f"too ({out}); give each output its own name")
+    assert not out.exists()

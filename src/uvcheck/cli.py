@@ -286,6 +286,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     if export_explicit or export_scheduler:  # a bad request stops before any work
         from uvcheck.explicit_export import check_request
         check_request(export_explicit, export_scheduler)
+    _distinct_outputs(export_prism, export_explicit, export_scheduler, curve, pareto)
     job = api.prepare(model, horizon, alpha, variant, max_memory, tuple(properties))
     if curve is not None:  # a wrong output name stops before any work
         outputs.check_curve(curve, job.properties)
@@ -334,6 +335,16 @@ def _short(mission, horizon_seconds: float) -> tuple[str, ...]:
     """The warning of a bound shorter than one time step, if it is one."""
     warning = mission.short_horizon_warning(horizon_seconds)
     return (warning,) if warning else ()
+
+
+def _distinct_outputs(export_prism, export_explicit, scheduler, curve, pareto) -> None:
+    """No output of `check` replaces another one: refused before any work."""
+    from uvcheck.explicit_export import output_paths
+    from uvcheck.files import check_distinct
+    from uvcheck.outputs import prism_paths
+    check_distinct([*(prism_paths(export_prism) if export_prism else ()),
+                    *(output_paths(*export_explicit) if export_explicit else ()),
+                    scheduler, curve, pareto])
 
 
 def _export_explicit(result, export_explicit, scheduler, max_memory) -> None:
@@ -622,8 +633,10 @@ def simulate_command(model, horizon, alpha, variant, world, policy_file, baselin
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api, outputs
     from uvcheck.errors import UsageError
+    from uvcheck.files import check_distinct
     if baseline and policy_out is not None:
         raise UsageError("--policy-out needs a policy; the baseline has none")
+    check_distinct([policy_out, histogram])
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,

@@ -45,7 +45,7 @@ if TYPE_CHECKING:
     from uvcheck.compiler.build import CompiledModel
 
 __all__ = ["FORMATS", "ExplicitExport", "check_request", "explicit_export", "export_checked",
-           "scheduler_json", "write_explicit"]
+           "output_paths", "scheduler_json", "write_explicit"]
 
 FORMATS = ("drn", "prism", "umb")
 _RESERVED = {"init", "deadlock", "end", "home"}
@@ -277,27 +277,41 @@ def _guard(result, max_memory: str | int | None) -> None:
 
 def write_explicit(export: ExplicitExport, fmt: str, path: str | Path) -> list[Path]:
     """Write `export` in `fmt` (`FORMATS`) at `path` and its formulas at `path` with the
-    suffix .props, all or none (`files.outputs`). The paths
-    written, in order: drn and umb `path`; prism `path`.tra, .sta, .lab, one
-    `path`.<structure>.trew per reward structure."""
+    suffix .props, all or none (`files.outputs`). The paths written, in order: drn and umb
+    `path`; prism `path`.tra, .sta, .lab, one `path`.<structure>.trew per reward structure;
+    then the .props file."""
     path = Path(path)
     model = export.file
     if fmt == "drn":
-        files: dict[Path, Content] = {path: drn_text(model)}
+        files: list[tuple[Path, Content]] = [(path, drn_text(model))]
     elif fmt == "umb":
-        files = {path: umb_bytes(model)}
+        files = [(path, umb_bytes(model))]
     elif fmt == "prism":
-        files = {_with(path, ".tra"): prism_tra(model), _with(path, ".sta"): prism_sta(model),
-                 _with(path, ".lab"): prism_lab(model)}
-        files.update({_with(path, f".{r}.trew"): prism_trew(model, r) for r in model.rewards})
+        files = [(_with(path, ".tra"), prism_tra(model)), (_with(path, ".sta"), prism_sta(model)),
+                 (_with(path, ".lab"), prism_lab(model))]
+        files += [(_with(path, f".{r}.trew"), prism_trew(model, r)) for r in model.rewards]
     else:
         raise UsageError(f"--export-explicit format {fmt!r} is not one of {', '.join(FORMATS)}")
-    files[path.with_suffix(".props")] = _props_text(export.formulas, path if fmt == "prism"
-                                                    else None)
+    # A list, not a dict: a .props file named like the model is refused, not merged into it.
+    files.append((path.with_suffix(".props"),
+                  _props_text(export.formulas, path if fmt == "prism" else None)))
     with writing(path), outputs():
-        for target, data in files.items():
+        for target, data in files:
             write_atomic(target, data)
-    return list(files)
+    return [target for target, _ in files]
+
+
+def output_paths(fmt: str, path: str | Path) -> list[Path]:
+    """The files `write_explicit` makes of `path` in `fmt`, but the .trew files (named by
+    the model's reward structures): to check, before any work, that they are other files
+    than the command's other outputs.
+
+    >>> [str(p) for p in output_paths("prism", "out/m")]
+    ['out/m.tra', 'out/m.sta', 'out/m.lab', 'out/m.props']
+    """
+    path = Path(path)
+    models = [_with(path, s) for s in (".tra", ".sta", ".lab")] if fmt == "prism" else [path]
+    return [*models, path.with_suffix(".props")]
 
 
 def _props_text(formulas: dict[str, str], prism: Path | None) -> str:

@@ -25,7 +25,7 @@ from pathlib import Path
 from uvcheck.errors import FileAccessError
 from uvcheck.reading import input_at, kind_of
 
-__all__ = ["OutputSet", "outputs", "write_atomic", "writing"]
+__all__ = ["OutputSet", "check_distinct", "outputs", "write_atomic", "writing"]
 
 _OPEN: contextvars.ContextVar[OutputSet | None] = contextvars.ContextVar("outputs",
                                                                           default=None)
@@ -129,6 +129,7 @@ class OutputSet:
 
     def __init__(self) -> None:
         self._staged: dict[Path, Path] = {}  # target -> its temporary file
+        self._places: dict[str, Path] = {}  # the real path of each target -> the target
         self._made: list[Path] = []  # every temporary file made, staged or not yet
 
     def add(self, path: str | os.PathLike, data: Content) -> Path:
@@ -138,6 +139,9 @@ class OutputSet:
         block by block, never whole in memory)."""
         path = Path(path)
         _check_target(path)
+        place = os.path.realpath(path)
+        if place in self._places:  # the second would silently replace the first
+            raise _same_output(path, self._places[place])
         # Held while the file is made and noted: an interrupt between the two would leave
         # behind a file that `discard` does not know of.
         with _interrupts_held() as interrupted:
@@ -162,9 +166,8 @@ class OutputSet:
             _unlink(tmp)
             _raise_for(err, path)
             raise
-        if path in self._staged:  # written twice: the last one counts
-            _unlink(self._staged[path])
         self._staged[path] = tmp
+        self._places[place] = path
         return tmp
 
     def replacements(self) -> dict[str, Path]:
@@ -175,9 +178,13 @@ class OutputSet:
     def discard(self) -> None:
         """Remove every temporary file; the targets stay as they are."""
         made = list(dict.fromkeys([*self._staged.values(), *self._made]))
-        self._staged.clear()
-        self._made.clear()
+        self._clear()
         _unlink_all(made)
+
+    def _clear(self) -> None:
+        self._staged.clear()
+        self._places.clear()
+        self._made.clear()
 
     def publish(self) -> None:
         """Rename every temporary file over its target; if one fails or the user interrupts,
@@ -190,8 +197,7 @@ class OutputSet:
                 self.discard()
                 _raise_for(err, path)
                 raise
-            self._staged.clear()
-            self._made.clear()
+            self._clear()
             return
         backups: dict[Path, Path | None] = {}
         done: list[Path] = []
@@ -216,8 +222,7 @@ class OutputSet:
                 _raise_for(err, current)
                 raise
             _remove(backups)  # signals still held: every old copy goes
-        self._staged.clear()
-        self._made.clear()
+        self._clear()
         if interrupted:  # while the old copies were removed: the outputs are all new
             raise _interruption(interrupted[0])
 
@@ -236,6 +241,32 @@ def _check_target(path: Path) -> None:
         return
     if kind is not None:
         raise FileAccessError(f"cannot write {path}: it is {kind}, not a regular file")
+
+
+def check_distinct(paths: Iterable[str | os.PathLike | None]) -> None:
+    """FileAccessError, before any work, if two outputs a command writes one after the other
+    (not as one set) are one file: the second would replace the first. None is no output.
+
+    >>> check_distinct(["m.prism", "m.props", None, "curve.csv"])
+    >>> try:
+    ...     check_distinct(["m.prism", "./m.prism"])
+    ... except FileAccessError as err:
+    ...     print(str(err).split(";")[0])
+    cannot write m.prism: another output of the command goes there too (m.prism)
+    """
+    seen: dict[str, Path] = {}
+    for path in paths:
+        if path is None:
+            continue
+        place = os.path.realpath(path)
+        if place in seen:
+            raise _same_output(Path(path), seen[place])
+        seen[place] = Path(path)
+
+
+def _same_output(path: Path, other: Path) -> FileAccessError:
+    return FileAccessError(f"cannot write {path}: another output of the command goes there "
+                           f"too ({other}); give each output its own name")
 
 
 def _interruption(signum: int) -> BaseException:

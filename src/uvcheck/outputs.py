@@ -23,8 +23,8 @@ if TYPE_CHECKING:
     from uvcheck.api import CheckResult, Job, SimulationReport
 
 __all__ = ["CURVE_FORMATS", "check_curve", "check_pareto", "csv_field", "curve_png",
-           "histogram_png", "pareto_png", "reward_bins", "write_curve", "write_histogram",
-           "write_pareto", "write_policy", "write_prism"]
+           "histogram_png", "pareto_png", "prism_paths", "reward_bins", "write_curve",
+           "write_histogram", "write_pareto", "write_policy", "write_prism"]
 
 CURVE_FORMATS = (".csv", ".png")
 MAX_HISTOGRAM_BARS = 1000  # one bar per reward value up to this many, else 60 bins
@@ -51,10 +51,19 @@ def write_prism(source: CheckResult | Job, path: str | Path) -> tuple[Path, Path
     else:
         space, steps = source.compiled.space, source.compiled.horizon_steps
     model_text, props_text = space.export_prism(steps, source.properties)
+    model_path, props_path = prism_paths(path)
+    with writing(model_path), outputs():
+        return write_atomic(model_path, model_text), write_atomic(props_path, props_text)
+
+
+def prism_paths(path: str | Path) -> tuple[Path, Path]:
+    """The model and the properties file `write_prism` writes for `path`.
+
+    >>> [str(p) for p in prism_paths("out/m.prism")]
+    ['out/m.prism', 'out/m.props']
+    """
     path = Path(path)
-    with writing(path), outputs():
-        return (write_atomic(path, model_text),
-                write_atomic(path.with_suffix(".props"), props_text))
+    return path, path.with_suffix(".props")
 
 
 # ---- the value against the time bound ------------------------------------------------------
