@@ -590,3 +590,52 @@ def test_a_model_and_its_plot_at_one_file_are_refused(tmp_path, command):
     one_line_error(result, f"cannot write {out}: another output of the command goes there "
                            f"too ({out}); give each output its own name")
     assert not out.exists()
+
+
+# ---- counts without an upper bound, ranges that are empty or not numbers ---------------------
+@pytest.mark.parametrize("command, option, most", [
+    (["maps", "generate", "--out", "@g.uvm"], "--tasks", 10_000),
+    (["cleaning", "model", "--floor", "office", "--out", "@c.uvm"], "--rooms", 10_000),
+    (["uv", "distance", "--robot", str(MODELS / "robot.toml")], "--samples", 100_000),
+    (["uv", "generate", "--robot", str(MODELS / "robot.toml"), "--amcl",
+      str(MODELS / "amcl_samples.csv"), "--map", str(MODELS / "uv_tiny.uvm"), "--out",
+      "@u.uvm"], "--samples", 100_000),
+])
+def test_a_count_of_thirty_digits_is_a_usage_error_not_an_internal_one(tmp_path, command,
+                                                                        option, most):
+    # Each was `internal error: ValueError: Maximum allowed size exceeded` (exit 70).
+    args = [str(tmp_path / a[1:]) if a.startswith("@") else a for a in command]
+    result = run(*args, option, "9" * 30)
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.splitlines()[-1] == (f"Error: Invalid value for '{option}': {'9' * 30} "
+                                              f"is not in the range 1<=x<={most}.")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_a_distance_sweep_that_ends_before_it_starts_is_refused():
+    # `--to 0` (before the first distance, 1 cm ahead of the panel) was an internal error.
+    result = run("uv", "distance", "--robot", MODELS / "robot.toml", "--to", "0")
+    one_line_error(result, "uvcheck: error: --to 0 m is nearer than the first distance, 0.31 m "
+                           "(one --step ahead of the panel)")
+
+
+@pytest.mark.parametrize("option", ["--max-node-distance", "--max-sigma"])
+def test_a_sample_filter_that_is_not_a_number_is_refused(tmp_path, option):
+    # NaN passed click's range (every comparison with it is false) and filtered nothing.
+    result = run("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl",
+                 MODELS / "amcl_samples.csv", "--map", MODELS / "uv_tiny.uvm", "--out",
+                 tmp_path / "u.uvm", option, "nan")
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.splitlines()[-1] == (f"Error: Invalid value for '{option}': nan is "
+                                              "not a finite number.")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_a_sweep_horizon_of_400_digits_is_one_located_line(tmp_path):
+    # An integer beyond a float's range was `internal error: OverflowError` (exit 70).
+    (tmp_path / "m.uvm").write_text(ONE_SHELF.replace("TRAVEL", "10 s"))
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'[sweep]\nmodels = ["m.uvm"]\nhorizons = [{"9" * 400}]\n[check]\n')
+    result = run("sweep", spec, "--out", tmp_path / "out", "--workers", "1", "-q")
+    one_line_error(result, f"{spec}:3:12: horizon {'9' * 400} must be a positive time")
+    assert not (tmp_path / "out").exists()

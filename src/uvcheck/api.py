@@ -58,8 +58,8 @@ def parse_horizon(text: str | float) -> float:
     >>> parse_horizon("10min")
     600.0
     """
-    if isinstance(text, (int, float)):
-        seconds = float(text)
+    if isinstance(text, (int, float)):  # a whole number beyond a float's range is inf
+        seconds = float(text) if abs(text) < 2**1024 else math.inf
     else:
         match = _HORIZON.match(text)
         if not match:

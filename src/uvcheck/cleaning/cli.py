@@ -12,7 +12,7 @@ from pathlib import Path
 import click
 
 from uvcheck.files import outputs, write_atomic, write_output, writing
-from uvcheck.maps.cli import check_duration, check_planner
+from uvcheck.maps.cli import MAX_TASKS, check_duration, check_planner
 from uvcheck.maps.generate import generate_floor
 from uvcheck.maps.library import library_include
 from uvcheck.uvm_writer import check_written
@@ -61,7 +61,7 @@ Examples:
 """)
 @click.option("--floor", type=click.Choice(["small", "office", "library"]), default="office",
               show_default=True, help="small: the hand-drawn four-room floor")
-@click.option("--rooms", type=click.IntRange(min=1), default=20, show_default=True,
+@click.option("--rooms", type=click.IntRange(min=1, max=MAX_TASKS), default=20, show_default=True,
               help="task rooms of a generated floor")
 @click.option("--seed", type=click.IntRange(min=0), default=1, show_default=True,
               help="seed of the floor layout and of the archetype assignment")

@@ -28,6 +28,9 @@ from .strands import DEFAULT_SPEED, import_strands
 from .tour import quick_tour
 
 DOMAINS = ("uv", "cleaning", "map")
+# Far beyond any map a model is solved on (1,000 tasks take half a minute to generate and
+# check); a 30-digit count was an internal error of numpy's instead of a usage error.
+MAX_TASKS = 10_000
 LIBRARIES = {"uv": UV_LIBRARY, "cleaning": CLEANING_LIBRARY}
 
 maps = click.Group("maps", help="Import, generate and plot topological maps.",
@@ -132,7 +135,8 @@ Examples:
   uvcheck maps generate --kind library --tasks 100 --planner S-ST-TSP --out library_100.uvm
 """)
 @click.option("--kind", type=click.Choice(KINDS), default="office", show_default=True)
-@click.option("--tasks", "n_tasks", type=click.IntRange(min=1), default=20, show_default=True,
+@click.option("--tasks", "n_tasks", type=click.IntRange(min=1, max=MAX_TASKS), default=20,
+              show_default=True,
               help="number of task locations")
 @_model_options
 def generate_command(kind, n_tasks, **opts):

@@ -8,6 +8,21 @@ import click
 
 from uvcheck.errors import UsageError
 
+# Pose samples per difficulty level: 50 times the default; each is a dose-rate map of the
+# shelf, and a 30-digit count was numpy's internal error instead of a usage error.
+MAX_SAMPLES = 100_000
+
+
+class FiniteFloat(click.FloatRange):
+    """click's FloatRange without NaN and inf: NaN passes every range (each comparison with
+    it is false), and then a filter with it would keep every sample."""
+
+    def convert(self, value, param, ctx):
+        number = super().convert(value, param, ctx)
+        if not math.isfinite(number):
+            self.fail(f"{value} is not a finite number.", param, ctx)
+        return number
+
 
 def parse_window(value: str | None) -> tuple[float | None, float | None]:
     """``--time-window START:END`` in seconds after the first pose; either side may be empty.
@@ -51,7 +66,8 @@ Examples:
               help="Also write the includable library (difficulty, service, distributions).")
 @click.option("--seed", default=1, show_default=True, type=click.IntRange(min=0),
               help="Seed of every random choice.")
-@click.option("--samples", default=2000, show_default=True, type=click.IntRange(min=1),
+@click.option("--samples", default=2000, show_default=True,
+              type=click.IntRange(min=1, max=MAX_SAMPLES),
               help="Pose samples per difficulty level (Algorithm 1).")
 @click.option("--plots", "plots_dir", type=click.Path(file_okay=False),
               help="Also write the PNG figures into this directory.")
@@ -60,13 +76,13 @@ Examples:
 @click.option("--max-components", "k_max", default=6, show_default=True,
               type=click.IntRange(min=1, max=20),
               help="Largest mixture size tried by BIC (each size is a fit).")
-@click.option("--max-node-distance", type=click.FloatRange(min=0),
+@click.option("--max-node-distance", type=FiniteFloat(min=0),
               help="Bags and exports: drop samples farther than this (m) from every node.")
 @click.option("--time-window", "time_window", default=None, metavar="START:END",
               callback=lambda ctx, param, value: parse_window(value),
               help="Bags and exports: keep the poses from START to END seconds after the "
                    "first (either may be left out, e.g. 30: skips AMCL's start-up).")
-@click.option("--max-sigma", type=click.FloatRange(min=0, min_open=True), default=None,
+@click.option("--max-sigma", type=FiniteFloat(min=0, min_open=True), default=None,
               help="Drop poses whose sigma_x or sigma_y exceeds this (m), e.g. 0.5.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
 def generate(robot, amcl, map_path, out, library_out, seed, samples, plots_dir, topic, k_max,
@@ -128,7 +144,8 @@ def _report(library, out, library_out=None) -> None:
               "Algorithm 1 (default: the best distance and the robot file's).")
 @click.option("--seed", default=1, show_default=True, type=click.IntRange(min=0),
               help="Seed of every random choice.")
-@click.option("--samples", default=2000, show_default=True, type=click.IntRange(min=1),
+@click.option("--samples", default=2000, show_default=True,
+              type=click.IntRange(min=1, max=MAX_SAMPLES),
               help="Pose samples per difficulty level (Algorithm 1).")
 @click.option("--plot", type=click.Path(dir_okay=False), help="Also write the sweep as a PNG.")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bar.")
@@ -175,6 +192,9 @@ def _check_distances(first: float, stop: float, step: float, every: float) -> No
     for name, value in (("--to", stop), ("--step", step), ("--every", every)):
         if not math.isfinite(value):
             raise UsageError(f"{name} {value} is not a finite number of metres")
+    if stop < first:  # an empty sweep has no best distance
+        raise UsageError(f"--to {stop:g} m is nearer than the first distance, {first:g} m "
+                         "(one --step ahead of the panel)")
     count = (stop - first) / step + 1
     if count > MAX_DISTANCES:
         raise UsageError(f"--to {stop:g} in steps of {step:g} m is {count:,.0f} distances, more "
