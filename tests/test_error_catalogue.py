@@ -1086,11 +1086,16 @@ CATALOGUE: list[Entry] = [
              prepare=_policy(edit=lambda t: t.replace("# value: 7.5", "# value: nan")))],
         doc="The policy's own optimal value, when the file gives one, is a finite number "
             "(so that `--json` never prints NaN)."),
-    Entry(RUNTIME + "policy_file.py", "f'{path}: not UTF-8 text (byte {err.start})'", [
-        Case(BASE, cli("{dir}/p.csv: not UTF-8 text (byte 47)"),
+    Entry(RUNTIME + "policy_file.py", "f'{path}: the key {key!r} is given twice'", [
+        Case(BASE, cli("{dir}/p.csv: the key 'time_step_seconds' is given twice"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
-             prepare=_latin1_policy)],
-        doc="The policy file is not UTF-8 (here the model name of its header in Latin-1)."),
+             prepare=_policy(edit=lambda t: "# time_step_seconds: 10\n" + t)),
+        Case(BASE, cli("{dir}/p.json: the key 'time_step_seconds' is given twice"),
+             command="simulate", args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_policy("p.json", edit=lambda t: t.replace(
+                 "{", '{"time_step_seconds": 10, ', 1)))],
+        doc="A header line of a CSV policy file, or a key of a JSON object, comes twice: which "
+            "value the file means is not known."),
     Entry(RUNTIME + "policy_file.py", "f'{self.path}: row {bad + 1} is not a state of "
                                      "{compiled.variant}'", [
         Case(BASE, cli("{dir}/p.csv: row 2 is not a state of I-AD-FN"),
@@ -1193,7 +1198,9 @@ CATALOGUE: list[Entry] = [
             "would need gigabytes. Checked before reading, and while reading for a file "
             "that grows."),
     Entry("src/uvcheck/reading.py", "f'not UTF-8 text (byte {err.start})'", [
-        Case(None, "{dir}/spec.toml:2:15: not UTF-8 text (byte 25)", api=_api_sweep_latin1)],
+        Case(None, "{dir}/spec.toml:2:15: not UTF-8 text (byte 25)", api=_api_sweep_latin1),
+        Case(BASE, "{dir}/p.csv:3:10: not UTF-8 text (byte 47)", command="simulate",
+             args=("--policy", "@p.csv", "--runs", "5"), prepare=_latin1_policy)],
         doc="A robot file, a sweep spec or a model that is not UTF-8 (for a model, the "
             "message above); located at the first byte that is not."),
     Entry("compiler/parser.py", "f'the includes make more than {MODEL_LIMIT // MB} MB of model "

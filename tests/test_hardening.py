@@ -145,8 +145,6 @@ BAD_POLICY_FILES = [
      "row 1 does not describe a state of I-AD-FN (a number out of range)"),
     ("p.csv", _csv_row(2, "2.5,shelf,0,easy,serve shelf 0->1"),
      "row 2 does not describe a state of I-AD-FN (tau '2.5' is not a whole number)"),
-    ("p.csv", lambda t: t.replace("# model: one", "# model: caf\xe9").encode("latin-1"),
-     "not UTF-8 text (byte 50)"),
     ("p.csv", lambda t: t.replace("# value: 7.5", "# value: nan"),
      "the policy's value 'nan' is not a finite number"),
     ("p.csv", lambda t: t.replace("# horizon_steps: 6", "# horizon_steps: 1e400"),
@@ -179,6 +177,14 @@ def test_a_broken_policy_file_is_one_located_line(tmp_path, name, edit, message)
     result = invoke("simulate", model, "--policy", path, "--runs", "5", "--json")
     assert result.exit_code == 2 and result.stdout == "", (result.stdout, result.stderr)
     assert result.stderr == f"uvcheck: error: {path}: {message}\n"
+
+
+def test_a_policy_file_that_is_not_utf8_is_located_like_every_text_input(tmp_path):
+    model, path = _policy_file(tmp_path, "p.csv", lambda t: t.replace(
+        "# model: one", "# model: caf\xe9").encode("latin-1"))
+    result = invoke("simulate", model, "--policy", path, "--runs", "5", "--json")
+    assert result.exit_code == 2 and result.stdout == "", (result.stdout, result.stderr)
+    assert result.stderr == f"{path}:3:13: not UTF-8 text (byte 50)\n"
 
 
 @pytest.mark.parametrize("name", ["p.csv", "p.json"])

@@ -639,3 +639,31 @@ def test_a_sweep_horizon_of_400_digits_is_one_located_line(tmp_path):
     result = run("sweep", spec, "--out", tmp_path / "out", "--workers", "1", "-q")
     one_line_error(result, f"{spec}:3:12: horizon {'9' * 400} must be a positive time")
     assert not (tmp_path / "out").exists()
+
+
+# ---- policy files: a byte-order mark, a key given twice --------------------------------------
+def test_a_policy_csv_with_a_byte_order_mark_is_read_like_one_without(tiny_policy):
+    # Spreadsheets save CSV with one; it was "not a uvcheck policy file (format None)".
+    model, policy = tiny_policy
+    plain = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5", "--json")
+    policy.write_bytes(b"\xef\xbb\xbf" + policy.read_bytes())
+    marked = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5", "--json")
+    assert marked.exit_code == 0, marked.stderr
+    values = [{k: v for k, v in json.loads(r.stdout).items() if k != "timings_seconds"}
+              for r in (plain, marked)]
+    assert values[0] == values[1]
+
+
+@pytest.mark.parametrize("fmt", ["csv", "json"])
+def test_a_policy_file_that_gives_a_key_twice_is_refused(tmp_path, fmt):
+    # The last one won: a header saying 10 s and then 5 s was read as a policy for 5 s steps.
+    model = _model(tmp_path)
+    policy = tmp_path / f"p.{fmt}"
+    assert run("policy", model, "--horizon", "1min", "--out", policy).exit_code == 0
+    text = policy.read_text()
+    if fmt == "csv":
+        policy.write_text("# time_step_seconds: 10\n" + text)
+    else:
+        policy.write_text(text.replace("{", '{"time_step_seconds": 10, ', 1))
+    result = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5")
+    one_line_error(result, f"{policy}: the key 'time_step_seconds' is given twice")

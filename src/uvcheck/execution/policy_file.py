@@ -23,7 +23,7 @@ from uvcheck.compiler.spaces import StateSpace
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
 from uvcheck.errors import FileAccessError, PolicyFileError, UsageError
-from uvcheck.reading import POLICY_LIMIT, read_bytes
+from uvcheck.reading import POLICY_LIMIT, decode, read_bytes
 
 from .policies import MixedPolicy, Policy
 
@@ -341,12 +341,9 @@ def load_policy(path: str | Path) -> PolicyFile:
     except FileAccessError as err:  # the system's reason as it says it, else the reader's
         reason = err.__cause__.strerror if isinstance(err.__cause__, OSError) else err.message
         raise FileAccessError(f"cannot read the policy file {path}: {reason}") from None
-    try:
-        text = data.decode("utf-8")
-    except UnicodeDecodeError as err:
-        raise PolicyFileError(f"{path}: not UTF-8 text (byte {err.start})") from None
+    text = decode(data, str(path))  # as every text input: a byte-order mark is dropped
     if format_of(path) == "json":
-        parts = _json_parts(text)
+        parts = _json_parts(text, path)
         if parts is None:
             raise PolicyFileError(f"{path}: not a uvcheck policy file (JSON)")
         meta, columns, rows = parts
@@ -355,6 +352,8 @@ def load_policy(path: str | Path) -> PolicyFile:
         for line in text.splitlines():
             if line.startswith("#"):
                 key, _, value = line[1:].partition(":")
+                if key.strip() in meta:
+                    raise _twice(path, key.strip())
                 meta[key.strip()] = value.strip()
             elif line.strip():
                 body.append(line)
@@ -371,11 +370,24 @@ def load_policy(path: str | Path) -> PolicyFile:
     return PolicyFile(str(path), meta, list(columns), rows)
 
 
-def _json_parts(text: str) -> tuple[dict, list[str], list] | None:
+def _twice(path: Path, key: str) -> PolicyFileError:
+    """A key given twice: which one the file means is not known (a reader keeps the last)."""
+    return PolicyFileError(f"{path}: the key {key!r} is given twice")
+
+
+def _json_parts(text: str, path: Path) -> tuple[dict, list[str], list] | None:
     """(metadata, columns, rows) of a JSON policy file, or None if it is not of that shape
-    (not JSON, nested too deeply for the parser, not an object with lists of these)."""
+    (not JSON, nested too deeply for the parser, not an object with lists of these); a
+    PolicyFileError for an object that gives a key twice."""
+    def one_value_per_key(pairs: list[tuple[str, object]]) -> dict:
+        data: dict = {}
+        for key, value in pairs:
+            if key in data:
+                raise _twice(path, key)
+            data[key] = value
+        return data
     try:
-        data = json.loads(text)
+        data = json.loads(text, object_pairs_hook=one_value_per_key)
     except (ValueError, RecursionError):
         return None
     if not (isinstance(data, dict) and isinstance(data.get("columns"), list)
