@@ -505,6 +505,7 @@ def _single(prop: ast.PropertyAst, name: str, resolver: "_FormulaResolver", rewa
     bound = _step_interval(prop.bound, resolver.checker) if prop.bound is not None else None
     threshold, direction = None, prop.direction
     if prop.threshold is not None:
+        _check_threshold(prop.kind, prop.threshold)
         threshold = m.Threshold(prop.threshold.op, prop.threshold.value)
         direction = _deciding_direction(prop.threshold)
     assert direction is not None  # the grammar gives an optimum or a threshold
@@ -608,6 +609,18 @@ def _bound_steps(value: ast.Duration | ast.Steps, checker: "_Checker", round_up:
     if math.isclose(ratio, nearest, rel_tol=1e-12, abs_tol=1e-12):
         return int(nearest)
     return int(math.ceil(ratio) if round_up else math.floor(ratio))
+
+
+def _check_threshold(kind: QueryKind, threshold: ast.Threshold) -> None:
+    """A threshold the query's value can be compared with: a probability's in [0, 1] (as
+    PRISM asks; P>=1.5 would answer `false` as if the model had been checked), a reward's
+    finite (1e309 reads as inf)."""
+    value = threshold.value
+    if not math.isfinite(value):
+        raise ModelError(f"a threshold is a finite number, not {value:g}", threshold.pos)
+    if kind is QueryKind.PROBABILITY and not 0 <= value <= 1:
+        raise ModelError(f"a probability threshold is between 0 and 1, not {value:g}",
+                         threshold.pos)
 
 
 def _deciding_direction(threshold: ast.Threshold) -> Direction:

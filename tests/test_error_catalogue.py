@@ -1244,6 +1244,14 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/checker.py", "'time bound too long: more than 10^7 time steps'", [
         Case(BASE + 'property "p" = Pmax=? [ F<=1e9 min "end" ];\n',
              located("time bound too long: more than 10^7 time steps"), at="1e9")]),
+    Entry("compiler/checker.py", "f'a threshold is a finite number, not {value:g}'", [
+        Case(BASE + 'property "p" = R{"reward"}>=1e309 [ F "end" ];\n',
+             located("a threshold is a finite number, not inf"), at=">=1e309")],
+        doc="A threshold that reads as infinite (1e309 is beyond a float's range)."),
+    Entry("compiler/checker.py", "f'a probability threshold is between 0 and 1, not {value:g}'", [
+        Case(BASE + 'property "p" = P>=1.5 [ F "end" ];\n',
+             located("a probability threshold is between 0 and 1, not 1.5"), at=">=1.5")],
+        doc="As in PRISM: no probability is above 1, so P>=1.5 would only ever be false."),
     Entry("compiler/checker.py", "f'a threshold compares with <, <=, > or >=, not "
                                  "{threshold.op}'", [
         Case(BASE + 'property "p" = P=0.5 [ F "end" ];\n',
@@ -1345,9 +1353,9 @@ CATALOGUE: list[Entry] = [
                    "--out", "@p.csv"))]),
     Entry("src/uvcheck/api.py", "f'no policy meets {prop.objectives[1].text}, so {prop.text} "
                                 "has no policy'", [
-        Case(BASE, cli('no policy meets P>=1.5 [ F "home" ], so multi(Rmax=? [ F "end" ], '
-                       'P>=1.5 [ F "home" ]) has no policy'), command="policy",
-             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=1.5 [ F "home" ])',
+        Case(BASE, cli('no policy meets P>=0.5 [ F false ], so multi(Rmax=? [ F "end" ], '
+                       'P>=0.5 [ F false ]) has no policy'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=0.5 [ F false ])',
                    "--out", "@p.csv"))]),
     Entry(RUNTIME + "policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2' "
                                      "(two weights in (0, 1) that add up to 1) and rows of "

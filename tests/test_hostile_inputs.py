@@ -667,3 +667,25 @@ def test_a_policy_file_that_gives_a_key_twice_is_refused(tmp_path, fmt):
         policy.write_text(text.replace("{", '{"time_step_seconds": 10, ', 1))
     result = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5")
     one_line_error(result, f"{policy}: the key 'time_step_seconds' is given twice")
+
+
+# ---- thresholds no value can meet --------------------------------------------------------------
+@pytest.mark.parametrize("prop, column, message", [
+    ('P>=1.5 [ F "end" ]', 2, "a probability threshold is between 0 and 1, not 1.5"),
+    ('P<1e308 [ F "end" ]', 2, "a probability threshold is between 0 and 1, not 1e+308"),
+    ('R{"reward"}>=1e309 [ F "end" ]', 12, "a threshold is a finite number, not inf"),
+    ('multi(R{"reward"}max=? [ F "end" ], P>=1.5 [ F "home" ])', 38,
+     "a probability threshold is between 0 and 1, not 1.5"),
+])
+def test_a_threshold_outside_what_the_query_can_give_is_refused_at_its_place(tmp_path, prop,
+                                                                             column, message):
+    # Each answered `false` (or `infeasible`) with exit 0, as if the model had been checked.
+    path = _model(tmp_path)
+    result = run(path, "--horizon", "1min", "-p", prop)
+    one_line_error(result, f"<property 1>:1:{column}: {message}")
+
+
+def test_a_probability_threshold_of_0_or_1_is_still_a_question(tmp_path):
+    path = _model(tmp_path)
+    result = run(path, "--horizon", "1min", "-p", 'P>=1 [ F "end" ]', "-p", 'P>0 [ F "end" ]')
+    assert result.exit_code == 0, result.stderr

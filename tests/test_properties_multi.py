@@ -36,13 +36,13 @@ def test_hand_computed_front_and_constrained_optimum(write_model):
 @pytest.mark.parametrize("prop, verdict", [
     ('multi(R{"reward"}>=6 [ F "end" ], P>=0.5 [ F "home" ])', True),
     ('multi(R{"reward"}>=7 [ F "end" ], P>=0.5 [ F "home" ])', False),
-    ('multi(R{"reward"}max=? [ F "end" ], P>=1.5 [ F "home" ])', None),  # infeasible
+    ('multi(R{"reward"}max=? [ F "end" ], P>=0.5 [ F false ])', None),  # infeasible
     ('multi(R{"reward"}max=? [ F "end" ], Pmin=? [ F "home" ])', None),  # Pareto
 ])
 def test_achievability_and_infeasible_constraints(write_model, prop, verdict):
     result = check(write_model(ONE_SHELF), properties=(prop,))
     assert result.verdicts.get(prop) == verdict
-    if "1.5" in prop:
+    if "false" in prop:
         assert result.multi[prop].optimum is None
 
 
