@@ -689,3 +689,12 @@ def test_a_probability_threshold_of_0_or_1_is_still_a_question(tmp_path):
     path = _model(tmp_path)
     result = run(path, "--horizon", "1min", "-p", 'P>=1 [ F "end" ]', "-p", 'P>0 [ F "end" ]')
     assert result.exit_code == 0, result.stderr
+
+
+def test_runs_of_thirty_digits_are_refused_as_simulate_refuses_them(tmp_path):
+    # `experiment table1` was `internal error: ValueError: Maximum allowed dimension exceeded`.
+    result = run("experiment", "table1", "--no-exact", "-q", "--out-dir", tmp_path, "--runs",
+                 "9" * 30)
+    one_line_error(result, f"uvcheck: error: --runs {int('9' * 30):,} is more than 10,000,000: "
+                           "run the simulation several times with different seeds instead")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []

@@ -42,9 +42,9 @@ if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when an alp
     from uvcheck.execution.policies import MixedPolicy, Policy
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
-           "PolicyResult", "SimulationReport", "check", "explicit_mdp", "load",
-           "optimal_policy", "parse_horizon", "parse_variant", "prepare", "resolve_properties",
-           "simulate"]
+           "PolicyResult", "SimulationReport", "check", "check_most_runs", "explicit_mdp",
+           "load", "optimal_policy", "parse_horizon", "parse_variant", "prepare",
+           "resolve_properties", "simulate"]
 
 DEFAULT_PROPERTY = 'R{"reward"}max=? [ F "end" ]'
 MAX_HORIZON_STEPS = 10**6  # each step of the count and of every solve costs 20-70 µs
@@ -525,6 +525,17 @@ def _home_summary(ended_home, exact: float | None) -> dict:
             "standard_error": math.sqrt(frequency * (1 - frequency) / n), "exact": exact}
 
 
+def check_most_runs(runs: int) -> None:
+    """UsageError, before any work, for more executions than one simulation makes
+    (`MAX_RUNS`): of `simulate` and `experiment table1`.
+
+    >>> check_most_runs(1000)
+    """
+    if runs > MAX_RUNS:
+        raise UsageError(f"{parameter('runs', f'{runs:,}')} is more than {MAX_RUNS:,}: run "
+                         "the simulation several times with different seeds instead")
+
+
 def _check_simulation_options(runs, seed, baseline, variant, policy_file,
                               target_level) -> None:
     """Options of `simulate` that do not fit together or are out of range (UsageError),
@@ -534,9 +545,7 @@ def _check_simulation_options(runs, seed, baseline, variant, policy_file,
                          f"{parameter('baseline', True)}")
     if runs < 1:
         raise UsageError(f"{parameter('runs')} must be at least 1")
-    if runs > MAX_RUNS:
-        raise UsageError(f"{parameter('runs', f'{runs:,}')} is more than {MAX_RUNS:,}: run "
-                         "the simulation several times with different seeds instead")
+    check_most_runs(runs)
     if isinstance(seed, int) and seed < 0:
         raise UsageError(f"{parameter('seed')} must be a non-negative integer, not {seed}")
     if baseline and (variant is not None or policy_file is not None):

@@ -173,7 +173,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     from scipy.stats import ks_2samp
 
     from uvcheck.alpha import AlphaBound
-    from uvcheck.api import load, prepare
+    from uvcheck.api import check_most_runs, load, prepare
     from uvcheck.execution.controllers import Baseline, Controller, TranslatedPolicy
     from uvcheck.execution.evaluate import Executor, exact_value
     from uvcheck.execution.policies import optimal_policy
@@ -183,6 +183,7 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     if runs < 2:
         raise UsageError(f"{parameter('runs')} must be at least 2 (a standard deviation "
                          "needs two)")
+    check_most_runs(runs)
     started = time.perf_counter()
     paths = {"P": Path(partial) if partial else shipped_model(MAPS[0][1]),
              "F": Path(full) if full else shipped_model(MAPS[1][1])}

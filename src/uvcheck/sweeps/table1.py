@@ -33,6 +33,8 @@ def table1(runs: int = 1000, seed: int = 1, partial: str | Path | None = None,
     from uvcheck import experiments
     if runs < 2:
         raise UsageError("--runs must be at least 2 (a standard deviation needs two)")
+    from uvcheck.api import check_most_runs
+    check_most_runs(runs)
     started = time.perf_counter()
     paths = {"P": Path(partial) if partial else shipped_model(experiments.MAPS[0][1]),
              "F": Path(full) if full else shipped_model(experiments.MAPS[1][1])}
