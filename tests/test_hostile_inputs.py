@@ -698,3 +698,19 @@ def test_runs_of_thirty_digits_are_refused_as_simulate_refuses_them(tmp_path):
     one_line_error(result, f"uvcheck: error: --runs {int('9' * 30):,} is more than 10,000,000: "
                            "run the simulation several times with different seeds instead")
     assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("option, value, message", [
+    ("--tasks", "x", "'x' is not a comma-separated list of task counts from 1 to 10,000"),
+    ("--tasks", "9" * 30, f"'{'9' * 30}' is not a comma-separated list of task counts from 1 "
+                          "to 10,000"),
+    ("--tasks", "5,,10", "'5,,10' is not a comma-separated list of task counts from 1 to "
+                         "10,000"),
+    ("--maps", "nope", "'nope' names no map family: give library, strands or library,strands"),
+])
+def test_larger_maps_options_out_of_range_are_usage_errors(tmp_path, option, value, message):
+    # --tasks x was an internal error, 30 digits never ended, --maps nope wrote an empty table.
+    result = run("experiment", "larger-maps", "-q", "--out-dir", tmp_path, option, value)
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.splitlines()[-1] == f"Error: Invalid value for '{option}': {message}"
+    assert sorted(p.name for p in tmp_path.iterdir()) == []

@@ -771,6 +771,28 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
 
 
 
+def _task_counts(value: str) -> tuple[int, ...]:
+    """`--tasks 5,10`: whole numbers of task locations, each as `maps generate` takes."""
+    from uvcheck.maps.cli import MAX_TASKS
+    try:
+        counts = tuple(int(n) for n in value.split(","))
+    except ValueError:
+        counts = ()
+    if not counts or not all(1 <= n <= MAX_TASKS for n in counts):
+        raise click.BadParameter(f"{value!r} is not a comma-separated list of task counts "
+                                 f"from 1 to {MAX_TASKS:,}")
+    return counts
+
+
+def _map_kinds(value: str) -> tuple[str, ...]:
+    """`--maps library,strands`: the map families, each one the experiment knows."""
+    kinds = tuple(value.split(","))
+    if not set(kinds) <= {"library", "strands"}:
+        raise click.BadParameter(f"{value!r} names no map family: give library, strands or "
+                                 "library,strands")
+    return kinds
+
+
 @experiment.command("larger-maps", epilog="""\b
 Examples:
   uvcheck experiment larger-maps --out-dir larger/
@@ -779,8 +801,10 @@ Examples:
 @RUNS(help="Executions per model, map and bound.")
 @SEED(type=click.IntRange(min=0))
 @click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
+              callback=lambda ctx, param, value: _task_counts(value),
               help="Comma-separated numbers of task locations.")
 @click.option("--maps", "kinds", default="library,strands", show_default=True,
+              callback=lambda ctx, param, value: _map_kinds(value),
               help="library (seeded floors), strands (imported STRANDS maps), or both.")
 @click.option("--strands", "strands_maps", multiple=True, metavar="FILE",
               type=click.Path(exists=True, dir_okay=False, path_type=Path),
@@ -797,8 +821,7 @@ def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_e
     from uvcheck import larger_maps as lm
     progress = None if quiet else (lambda text: click.echo(text, err=True))
     result = lm.larger_maps(out_dir, runs=runs, seed=seed, max_memory=max_memory,
-                            sizes=tuple(int(n) for n in sizes.split(",")),
-                            exact=not no_exact, kinds=tuple(kinds.split(",")),
+                            sizes=sizes, exact=not no_exact, kinds=kinds,
                             strands_maps=strands_maps, progress=progress)
     csv_path, png_path = lm.write_larger_maps(result, out_dir)
     click.echo(lm.format_larger_maps(result))
