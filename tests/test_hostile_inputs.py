@@ -714,3 +714,17 @@ def test_larger_maps_options_out_of_range_are_usage_errors(tmp_path, option, val
     assert result.exit_code == 2, result.stderr
     assert result.stderr.splitlines()[-1] == f"Error: Invalid value for '{option}': {message}"
     assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+# ---- names that matplotlib would read as mathematics -----------------------------------------
+@pytest.mark.parametrize("title", [None, "$\\frac{$", "cost: $5 and $6"])
+def test_a_map_plot_draws_dollar_signs_as_text(tmp_path, title):
+    # A title or a node name with `$...$` went to matplotlib's mathtext parser:
+    # `internal error: ValueError: \frac{ ^ ParseSyntaxException`.
+    source = tmp_path / "site.tmap2.yaml"
+    source.write_text((MODELS / "maps" / "strands_library.tmap2.yaml").read_text()
+                      .replace("ChargingPoint", "Charging$\\frac{Point"))
+    out = tmp_path / "site.png"
+    result = run("maps", "plot", source, "--out", out, *(["--title", title] if title else []))
+    assert result.exit_code == 0, result.stderr
+    assert out.read_bytes().startswith(b"\x89PNG")

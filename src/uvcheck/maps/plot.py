@@ -83,8 +83,14 @@ def _frame(ax, title: str) -> None:
     ax.set_aspect("equal")
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
-    ax.set_title(title, pad=26)
+    ax.set_title(title, pad=26, parse_math=False)
     ax.margins(x=0.1, y=0.08)
+
+
+def _as_text(label: str) -> str:
+    """A legend label drawn as written: a `$` would start matplotlib's mathematics (and a
+    name such as `a$\\frac{$` fail to parse); legends take no parse_math."""
+    return label.replace("$", r"\$")
 
 
 def _tour_region(m: TopoMap, tour: list[str]) -> tuple[float, float, float, float] | None:
@@ -199,7 +205,7 @@ def _draw_nodes(ax, fig, m: TopoMap, difficulty, levels, named: bool = True,
     if m.start in m.nodes:
         s = m.nodes[m.start]
         ax.scatter([s.x], [s.y], marker="*", s=260, color="royalblue", edgecolors="black",
-                   zorder=4, label=f"start ({m.start})")
+                   zorder=4, label=_as_text(f"start ({m.start})"))
     stops = tasks + ([m.start] if m.start is not None else [])
     names = [] if not named else (
         list(m.nodes) if len(m.nodes) <= WAYPOINT_LABEL_LIMIT
@@ -212,7 +218,7 @@ def _draw_nodes(ax, fig, m: TopoMap, difficulty, levels, named: bool = True,
         ax.annotate(n.name, (n.x, n.y), xytext=(-5 if right else 5, -5 if top else 5),
                     textcoords="offset points", ha="right" if right else "left",
                     va="top" if top else "bottom", fontsize=7, color="0.15", zorder=5,
-                    annotation_clip=False)
+                    annotation_clip=False, parse_math=False)
 
 
 def _near_edge(value: float, low: float, high: float) -> bool:
