@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import pytest
 from click.testing import CliRunner
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
@@ -133,6 +134,31 @@ def test_a_cleaning_model_is_accepted(tmp_path_factory, floor, rooms, seed):
                                 "--seed", seed, "--out", out)
     assert code == 0, stderr
     _accepted(out)
+
+
+@pytest.mark.slow  # a mixture fit and Algorithm 1 per level: about 7 s of CPU per example
+@settings(max_examples=4, derandomize=True, deadline=None, database=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(robot=st.sampled_from(["robot.toml", "robot_smooth.toml", "robot_fig1.toml"]),
+       seed=st.integers(0, 2**31), samples=st.integers(20, 200),
+       components=st.integers(1, 4))
+def test_a_uv_model_is_accepted_with_its_library(tmp_path_factory, robot, seed, samples,
+                                                 components):
+    """`uv generate` (the model and `--library-out`): the checker accepts the model, which
+    includes the library, and its tasks are the logged locations, each on the map."""
+    folder = tmp_path_factory.mktemp("uv")
+    out, library = folder / "u.uvm", folder / "u_library.uvm"
+    code, stdout, stderr = _run(
+        "uv", "generate", "--robot", REPO / "models" / robot, "--amcl",
+        REPO / "models" / "amcl_samples.csv", "--map", REPO / "models" / "uv_tiny.uvm",
+        "--out", out, "--library-out", library, "--seed", seed, "--samples", samples,
+        "--max-components", components, "-q")
+    assert code == 0, stderr
+    mission = check_program(parse_file(out), str(out))
+    logged = {line.split(",")[0] for line in
+              (REPO / "models" / "amcl_samples.csv").read_text().splitlines()[1:]}
+    assert {mission.nodes[t.node].name for t in mission.tasks} == logged
+    check_program(parse_file(library), str(library))  # the library alone is a model part
 
 
 def test_a_map_whose_travel_times_the_checker_refuses_is_not_written(tmp_path):

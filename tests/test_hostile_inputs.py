@@ -7,6 +7,7 @@ import json
 import os
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
@@ -728,3 +729,32 @@ def test_a_map_plot_draws_dollar_signs_as_text(tmp_path, title):
     result = run("maps", "plot", source, "--out", out, *(["--title", title] if title else []))
     assert result.exit_code == 0, result.stderr
     assert out.read_bytes().startswith(b"\x89PNG")
+
+
+# ---- AMCL logs whose samples cannot carry a mixture --------------------------------------------
+def _uv_generate(tmp_path, rows: list[str]):
+    log = tmp_path / "amcl.csv"
+    log.write_text("location,sigma_x,sigma_y,sigma_theta\n" + "\n".join(rows) + "\n")
+    return run("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl", log, "--map",
+               MODELS / "uv_tiny.uvm", "--samples", "20", "-q", "--out", tmp_path / "u.uvm")
+
+
+def test_identical_samples_fit_one_level_without_warnings(tmp_path):
+    # Mixtures of 2..6 components were fitted to one distinct point: scikit-learn's
+    # ConvergenceWarning, a dozen lines with its source paths, on stderr.
+    from sklearn.exceptions import ConvergenceWarning
+    rows = [f"shelf{i},0.03,0.03,0.02" for i in (1, 2, 3) for _ in range(40)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ConvergenceWarning)
+        result = _uv_generate(tmp_path, rows)
+    assert result.exit_code == 0, result.stderr
+    assert (tmp_path / "u.uvm").exists()
+
+
+def test_a_single_sample_is_one_line_in_uvcheck_s_words(tmp_path):
+    # It was scikit-learn's "Found array with 1 sample(s) (shape=(1, 3)) while a minimum
+    # of 2 is required by GaussianMixture."
+    result = _uv_generate(tmp_path, ["shelf1,0.03,0.03,0.02"])
+    one_line_error(result, "uvcheck: error: 1 pose sample: the difficulty mixture needs at "
+                           "least two")
+    assert not (tmp_path / "u.uvm").exists()

@@ -457,6 +457,31 @@ def test_a_sweep_killed_after_any_row_resumes_to_the_uninterrupted_results(
     assert_equals_uninterrupted(out, serial)
 
 
+@pytest.mark.slow
+@settings(max_examples=4, derandomize=True, database=None, deadline=None,
+          suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
+@given(delay=st.floats(0.0, 6.0),
+       signum=st.sampled_from([signal.SIGKILL, signal.SIGTERM, signal.SIGINT]))
+def test_a_sweep_stopped_at_a_random_moment_resumes_to_the_uninterrupted_results(
+        cluster, small, tmp_path_factory, delay, signum):
+    """A signal `delay` seconds after the sweep starts, wherever it then is (importing,
+    reading the spec, running cells, appending a row, writing the table; or done): the same
+    sweep again gives the serial run's rows, each cell once. A SIGTERM or Ctrl-C leaves no
+    temporary file (a SIGKILL may, beside the outputs)."""
+    spec, serial = small
+    out = tmp_path_factory.mktemp("stopped_at_random")
+    process = sweep_process([spec.path, "--out", out, "--scheduler", cluster, "-q"])
+    try:
+        process.wait(timeout=delay)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signum)  # the whole group, as a terminal's Ctrl-C does
+    process.wait(timeout=120)
+    if signum != signal.SIGKILL and out.exists():
+        assert not [p.name for p in out.rglob(".*.tmp")]
+    run_sweep(spec, out, scheduler=cluster)
+    assert_equals_uninterrupted(out, serial)
+
+
 # ---- a query the variant cannot answer ----------------------------------------------------
 def test_a_query_the_variant_cannot_answer_is_na_in_the_cell(tmp_path):
     """A fixed tour keeps no level per location: `Pmax=? [ F "all_treated" ]` is n/a there

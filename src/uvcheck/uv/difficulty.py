@@ -145,7 +145,12 @@ def fit_difficulty(sigmas, k_max: int = 6, seed: int = 0,
     (('low', 'medium', 'high'), 3)
     """
     sigmas = np.asarray(sigmas, dtype=float)
-    k_max = min(k_max, len(sigmas))
+    if len(sigmas) < 2:  # a mixture's covariance needs two samples
+        raise DomainInputError(f"{len(sigmas)} pose sample{'s' if len(sigmas) != 1 else ''}: "
+                               "the difficulty mixture needs at least two")
+    # No more components than distinct samples: more cannot be told apart (scikit-learn
+    # fits them with a ConvergenceWarning each).
+    k_max = min(k_max, len(np.unique(sigmas, axis=0)))
     if k_max < 1:
         raise DomainInputError("need at least one sample and k_max >= 1")
     if len(sigmas) and float(sigmas.max()) > MAX_SIGMA:  # every reader's samples pass here
