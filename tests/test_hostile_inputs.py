@@ -202,6 +202,38 @@ def test_a_full_standard_output_is_one_line_and_exit_code_2():
                                         "No space left on device"], proc.stderr
 
 
+def _closed_stdout():
+    os.close(1)  # in the child, before uvcheck starts: its sys.stdout is None
+
+
+@pytest.mark.parametrize("args", [
+    [str(MODELS / "uv_tiny.uvm"), "-T", "1min"],
+    ["maps", "generate", "--tasks", "2", "--out", "@g.uvm"],
+])
+def test_a_closed_standard_output_is_one_line_and_exit_code_2(tmp_path, args):
+    # `uvcheck ... >&-` was `internal error: AttributeError: 'NoneType' object has no
+    # attribute 'flush'` (exit 70).
+    args = [str(tmp_path / a[1:]) if a.startswith("@") else a for a in args]
+    proc = subprocess.run([str(SCRIPT), *args], stderr=subprocess.PIPE, text=True,
+                          timeout=120, preexec_fn=_closed_stdout)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.splitlines()[-1] == ("uvcheck: error: cannot write the standard "
+                                            "output: it is closed"), proc.stderr
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+@pytest.mark.parametrize("args", [["--help"], ["--version"], ["check", "--help"]])
+def test_help_and_version_into_a_full_standard_output_are_one_line(args):
+    # They are printed while the options are read, before the command's own handling:
+    # a 30-line traceback of `OSError: [Errno 28] No space left on device`.
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([str(SCRIPT), *args], stdout=full, stderr=subprocess.PIPE,
+                              text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.splitlines() == ["uvcheck: error: cannot write the standard output: "
+                                        "No space left on device"], proc.stderr
+
+
 # ---- ROS bags --------------------------------------------------------------------------------
 POSE_TYPE = "geometry_msgs/msg/PoseWithCovarianceStamped"
 NODES = {"base": (0.0, 0.0), "shelf1": (3.0, 1.0)}

@@ -9,6 +9,7 @@ import os
 import re
 import sys
 from pathlib import Path
+from typing import NoReturn
 
 import click
 
@@ -51,6 +52,16 @@ _LAZY_GROUPS = {
 class _MainGroup(click.Group):
     """`uvcheck MODEL ...` means `uvcheck check MODEL ...`; other words are subcommands."""
 
+    def main(self, *args, **kwargs):
+        """click's main; the help or the version (printed while the options are read,
+        before `invoke`) into a full disk is the one line too."""
+        try:
+            return super().main(*args, **kwargs)
+        except OSError as err:
+            if not _is_stdout_error(err):
+                raise
+            _stdout_failed(err)
+
     def parse_args(self, ctx, args):
         lead = 0  # the main group's own options (--debug) come before the command
         while lead < len(args) and args[lead] == "--debug":
@@ -91,19 +102,15 @@ class _MainGroup(click.Group):
         try:
             with noting_inputs():  # so that no output replaces an input of this command
                 done = super().invoke(ctx)
-            sys.stdout.flush()  # a full disk or a closed pipe fails here, not at exit
+            _flush_stdout()  # a full disk or a closed pipe fails here, not at exit
             return done
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
             raise
         except Exception as err:
             if ctx.params.get("debug"):
                 raise
-            if isinstance(err, OSError) and err.filename is None and \
-                    err.errno in (errno.ENOSPC, errno.EPIPE, errno.EIO, errno.EFBIG):
-                _silence_stdout()
-                click.echo(f"uvcheck: error: cannot write the standard output: "
-                           f"{err.strerror}", err=True)
-                sys.exit(2)
+            if _is_stdout_error(err):
+                _stdout_failed(err)
             if isinstance(err, MemoryError):
                 from uvcheck.resources import out_of_memory
                 err = out_of_memory()
@@ -139,6 +146,27 @@ class _MainGroup(click.Group):
             except (ImportError, AttributeError):
                 return None
         return super().get_command(ctx, name)
+
+
+def _flush_stdout() -> None:
+    """Flush the standard output; EBADF if it is closed (`>&-`: Python then has no
+    sys.stdout, and click drops whatever is echoed to it)."""
+    if sys.stdout is None:
+        raise OSError(errno.EBADF, "it is closed")
+    sys.stdout.flush()
+
+
+def _is_stdout_error(err: BaseException) -> bool:
+    """A failed write of the standard output: an OSError without a file name (every file
+    uvcheck writes is named) of a full disk, a closed pipe or descriptor, a device error."""
+    return isinstance(err, OSError) and err.filename is None and err.errno in (
+        errno.ENOSPC, errno.EPIPE, errno.EIO, errno.EFBIG, errno.EBADF)
+
+
+def _stdout_failed(err: OSError) -> NoReturn:
+    _silence_stdout()
+    click.echo(f"uvcheck: error: cannot write the standard output: {err.strerror}", err=True)
+    sys.exit(2)
 
 
 def _silence_stdout() -> None:
