@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 from uvcheck.cli import main
@@ -138,6 +138,7 @@ def test_a_cleaning_model_is_accepted(tmp_path_factory, floor, rooms, seed):
 
 @pytest.mark.slow  # a mixture fit and Algorithm 1 per level: about 7 s of CPU per example
 @settings(max_examples=4, derandomize=True, deadline=None, database=None,
+          phases=[Phase.explicit, Phase.generate],  # a failure is shown, not shrunk for minutes
           suppress_health_check=[HealthCheck.function_scoped_fixture, HealthCheck.too_slow])
 @given(robot=st.sampled_from(["robot.toml", "robot_smooth.toml", "robot_fig1.toml"]),
        seed=st.integers(0, 2**31), samples=st.integers(20, 200),
@@ -158,7 +159,18 @@ def test_a_uv_model_is_accepted_with_its_library(tmp_path_factory, robot, seed, 
     logged = {line.split(",")[0] for line in
               (REPO / "models" / "amcl_samples.csv").read_text().splitlines()[1:]}
     assert {mission.nodes[t.node].name for t in mission.tasks} == logged
-    check_program(parse_file(library), str(library))  # the library alone is a model part
+    # The library is the model's own declarations: the model with them replaced by an
+    # include of the library reads back to the same tasks and distributions.
+    declarations = "\n".join(line for line in library.read_text().splitlines()
+                             if line and not line.startswith("//"))
+    body = "\n".join(line for line in out.read_text().splitlines()
+                     if line and not line.startswith("//"))
+    assert declarations in body
+    stitched = folder / "stitched.uvm"
+    stitched.write_text(body.replace(declarations, f'include "{library.name}";'))
+    again = check_program(parse_file(stitched), str(stitched))
+    assert [(t.node, t.difficulty) for t in again.tasks] == \
+        [(t.node, t.difficulty) for t in mission.tasks]
 
 
 def test_a_map_whose_travel_times_the_checker_refuses_is_not_written(tmp_path):
