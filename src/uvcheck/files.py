@@ -9,6 +9,11 @@ the block ends without error they are renamed into place together; if any write 
 fails, or the user interrupts (Ctrl-C, SIGTERM), the renames done are undone from hard-linked
 copies of the old files, the temporary files are removed, and the targets are as they were.
 Only a SIGKILL or a power cut in the microseconds between two renames can leave a mix.
+
+This is also the one place that compares outputs with inputs: a target that is a file the
+command read (`reading.input_at`: the same file, or the same real path) or that is not a
+regular file is refused, and so is a second target of one set at the real path of another;
+`check_distinct` compares, before any work, outputs a command writes one after the other.
 """
 from __future__ import annotations
 
