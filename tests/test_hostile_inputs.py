@@ -790,3 +790,21 @@ def test_a_single_sample_is_one_line_in_uvcheck_s_words(tmp_path):
     one_line_error(result, "uvcheck: error: 1 pose sample: the difficulty mixture needs at "
                            "least two")
     assert not (tmp_path / "u.uvm").exists()
+
+
+# ---- input text that would end a comment of a generated model -----------------------------------
+def test_a_newline_in_a_robot_name_stays_inside_the_generated_comment(tmp_path):
+    # The name is written into the model's opening comment; its newline ended the comment,
+    # and the rest became model text: here a declaration the model never had.
+    robot = tmp_path / "robot.toml"
+    robot.write_text((MODELS / "robot.toml").read_text().replace(
+        'name = "SCITOS-class robot, 4 x 10 UVC panel"',
+        'name = "evil\\nlabel \\"injected\\" = true;\\n// "'))
+    out = tmp_path / "u.uvm"
+    result = run("uv", "generate", "--robot", robot, "--amcl", MODELS / "amcl_samples.csv",
+                 "--map", MODELS / "uv_tiny.uvm", "--samples", "20", "--max-components", "1",
+                 "-q", "--out", out)
+    assert result.exit_code == 0, result.stderr
+    text = out.read_text()
+    assert '\nlabel "injected"' not in text
+    assert '// Robot: evil\\nlabel "injected" = true;\\n// ; dwell distance' in text

@@ -15,6 +15,7 @@ planner { model = I-ST-TSP; }
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Iterable, Mapping, Sequence
 from decimal import Decimal
 from pathlib import Path
@@ -142,12 +143,24 @@ def count_distribution(counts: Mapping[str, int]) -> str:
 
 # ---- declarations --------------------------------------------------------------------------
 def comment(lines: Sequence[str]) -> str:
-    """Lines as ``//`` comments (an empty line becomes a bare ``//``).
+    """Lines as ``//`` comments (an empty line becomes a bare ``//``). A line break or other
+    control character inside a line (from a robot's name, a file name, the command line) is
+    written as its escape: a comment never ends early, so no input text becomes model text.
 
     >>> comment(["made by hand", ""])
     '// made by hand\\n//'
+    >>> print(comment(['robot "a\\nconst X = 1;"']))
+    // robot "a\\nconst X = 1;"
     """
-    return "\n".join(f"// {line}".rstrip() for line in lines)
+    return "\n".join(f"// {_LINE_BREAKING.sub(_escape, line)}".rstrip() for line in lines)
+
+
+# Control characters but the tab, and Unicode's own line breaks.
+_LINE_BREAKING = re.compile("[\x00-\x08\x0a-\x1f\x7f\x85\u2028\u2029]")
+
+
+def _escape(match: re.Match) -> str:
+    return match.group().encode("unicode_escape").decode("ascii")
 
 
 def model_line(name: str, time_step: str, horizon: str | None = None) -> str:
