@@ -905,11 +905,24 @@ CATALOGUE: list[Entry] = [
              args=("--out", "@f.txt/sub/p.csv"), files={"f.txt": "not a folder\n"})],
         doc="`--export-prism` (or `--out`, `--policy-out`, `--histogram`) names a file that "
             "cannot be written (here its folder would be inside a file)."),
+    Entry("src/uvcheck/files.py", "f'cannot write {path}: another output of the command goes "
+                                  "there too ({other}); give each output its own name'", [
+        Case(BASE, cli("cannot write {dir}/m.props: another output of the command goes there "
+                       "too ({dir}/m.props); give each output its own name"),
+             args=("--horizon", "1min", "--export-prism", "@m.props")),
+        Case(BASE, cli("cannot write {dir}/a.csv: another output of the command goes there "
+                       "too ({dir}/a.csv); give each output its own name"),
+             args=("--horizon", "1min", "--export-prism", "@a.csv", "--curve", "@a.csv"))],
+        doc="Two outputs of one command name one file (also by another spelling of its path): "
+            "the second would replace the first. Nothing is written."),
     Entry("src/uvcheck/files.py", "f'cannot write {path}: it is the input {same}; give the "
                                   "output another name'", [
         Case(BASE, cli("cannot write {dir}/m.uvm: it is the input {dir}/m.uvm; give the "
                        "output another name"),
              args=("--horizon", "1min", "--export-prism", "@m.uvm")),
+        Case(BASE, cli("cannot write {dir}/m.uvm: it is the input {dir}/m.uvm; give the "
+                       "output another name"),
+             args=("--horizon", "1min", "--export-explicit", "drn", "@m.uvm")),
         Case(BASE, cli("cannot write {dir}/p.csv: it is the input {dir}/p.csv; give the "
                        "output another name"), command="simulate",
              args=("--policy", "@p.csv", "--runs", "5", "--policy-out", "@p.csv"),
@@ -1081,11 +1094,16 @@ CATALOGUE: list[Entry] = [
              prepare=_policy(edit=lambda t: t.replace("# value: 7.5", "# value: nan")))],
         doc="The policy's own optimal value, when the file gives one, is a finite number "
             "(so that `--json` never prints NaN)."),
-    Entry(RUNTIME + "policy_file.py", "f'{path}: not UTF-8 text (byte {err.start})'", [
-        Case(BASE, cli("{dir}/p.csv: not UTF-8 text (byte 47)"),
+    Entry(RUNTIME + "policy_file.py", "f'{path}: the key {key!r} is given twice'", [
+        Case(BASE, cli("{dir}/p.csv: the key 'time_step_seconds' is given twice"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
-             prepare=_latin1_policy)],
-        doc="The policy file is not UTF-8 (here the model name of its header in Latin-1)."),
+             prepare=_policy(edit=lambda t: "# time_step_seconds: 10\n" + t)),
+        Case(BASE, cli("{dir}/p.json: the key 'time_step_seconds' is given twice"),
+             command="simulate", args=("--policy", "@p.json", "--runs", "5"),
+             prepare=_policy("p.json", edit=lambda t: t.replace(
+                 "{", '{"time_step_seconds": 10, ', 1)))],
+        doc="A header line of a CSV policy file, or a key of a JSON object, comes twice: which "
+            "value the file means is not known."),
     Entry(RUNTIME + "policy_file.py", "f'{self.path}: row {bad + 1} is not a state of "
                                      "{compiled.variant}'", [
         Case(BASE, cli("{dir}/p.csv: row 2 is not a state of I-AD-FN"),
@@ -1188,7 +1206,9 @@ CATALOGUE: list[Entry] = [
             "would need gigabytes. Checked before reading, and while reading for a file "
             "that grows."),
     Entry("src/uvcheck/reading.py", "f'not UTF-8 text (byte {err.start})'", [
-        Case(None, "{dir}/spec.toml:2:15: not UTF-8 text (byte 25)", api=_api_sweep_latin1)],
+        Case(None, "{dir}/spec.toml:2:15: not UTF-8 text (byte 25)", api=_api_sweep_latin1),
+        Case(BASE, "{dir}/p.csv:3:10: not UTF-8 text (byte 47)", command="simulate",
+             args=("--policy", "@p.csv", "--runs", "5"), prepare=_latin1_policy)],
         doc="A robot file, a sweep spec or a model that is not UTF-8 (for a model, the "
             "message above); located at the first byte that is not."),
     Entry("compiler/parser.py", "f'the includes make more than {MODEL_LIMIT // MB} MB of model "
@@ -1232,6 +1252,14 @@ CATALOGUE: list[Entry] = [
     Entry("compiler/checker.py", "'time bound too long: more than 10^7 time steps'", [
         Case(BASE + 'property "p" = Pmax=? [ F<=1e9 min "end" ];\n',
              located("time bound too long: more than 10^7 time steps"), at="1e9")]),
+    Entry("compiler/checker.py", "f'a threshold is a finite number, not {value:g}'", [
+        Case(BASE + 'property "p" = R{"reward"}>=1e309 [ F "end" ];\n',
+             located("a threshold is a finite number, not inf"), at=">=1e309")],
+        doc="A threshold that reads as infinite (1e309 is beyond a float's range)."),
+    Entry("compiler/checker.py", "f'a probability threshold is between 0 and 1, not {value:g}'", [
+        Case(BASE + 'property "p" = P>=1.5 [ F "end" ];\n',
+             located("a probability threshold is between 0 and 1, not 1.5"), at=">=1.5")],
+        doc="As in PRISM: no probability is above 1, so P>=1.5 would only ever be false."),
     Entry("compiler/checker.py", "f'a threshold compares with <, <=, > or >=, not "
                                  "{threshold.op}'", [
         Case(BASE + 'property "p" = P=0.5 [ F "end" ];\n',
@@ -1305,11 +1333,6 @@ CATALOGUE: list[Entry] = [
                    args=("--horizon", "1min", "--export-explicit", "drn", "@m.drn",
                          "--export-scheduler", "s.csv"))]),
     Entry("src/uvcheck/explicit_export.py",
-          "f'the export would write over its input {str(target)!r}'", [
-              Case(BASE, cli("the export would write over its input '{dir}/m.uvm'"),
-                   args=("--horizon", "1min", "--export-explicit", "drn", "@m.uvm"))],
-          doc="The file given (or one made from it: FILE.props, FILE.tra, ...) is the model."),
-    Entry("src/uvcheck/explicit_export.py",
           "f'the explicit export of {size.states:,} states and {size.transitions:,} "
           "transitions needs {need_text}, more than the memory budget of "
           "{budget_given} (--max-memory): shorten the horizon, or export the PRISM "
@@ -1338,9 +1361,9 @@ CATALOGUE: list[Entry] = [
                    "--out", "@p.csv"))]),
     Entry("src/uvcheck/api.py", "f'no policy meets {prop.objectives[1].text}, so {prop.text} "
                                 "has no policy'", [
-        Case(BASE, cli('no policy meets P>=1.5 [ F "home" ], so multi(Rmax=? [ F "end" ], '
-                       'P>=1.5 [ F "home" ]) has no policy'), command="policy",
-             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=1.5 [ F "home" ])',
+        Case(BASE, cli('no policy meets P>=0.5 [ F false ], so multi(Rmax=? [ F "end" ], '
+                       'P>=0.5 [ F false ]) has no policy'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=0.5 [ F false ])',
                    "--out", "@p.csv"))]),
     Entry(RUNTIME + "policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2' "
                                      "(two weights in (0, 1) that add up to 1) and rows of "

@@ -7,6 +7,7 @@ import json
 import os
 import subprocess
 import sys
+import warnings
 from pathlib import Path
 
 import pytest
@@ -196,6 +197,38 @@ def test_a_full_standard_output_is_one_line_and_exit_code_2():
     with open("/dev/full", "w") as full:
         proc = subprocess.run([str(SCRIPT), str(MODELS / "uv_tiny.uvm"), "-T", "1min"],
                               stdout=full, stderr=subprocess.PIPE, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.splitlines() == ["uvcheck: error: cannot write the standard output: "
+                                        "No space left on device"], proc.stderr
+
+
+def _closed_stdout():
+    os.close(1)  # in the child, before uvcheck starts: its sys.stdout is None
+
+
+@pytest.mark.parametrize("args", [
+    [str(MODELS / "uv_tiny.uvm"), "-T", "1min"],
+    ["maps", "generate", "--tasks", "2", "--out", "@g.uvm"],
+])
+def test_a_closed_standard_output_is_one_line_and_exit_code_2(tmp_path, args):
+    # `uvcheck ... >&-` was `internal error: AttributeError: 'NoneType' object has no
+    # attribute 'flush'` (exit 70).
+    args = [str(tmp_path / a[1:]) if a.startswith("@") else a for a in args]
+    proc = subprocess.run([str(SCRIPT), *args], stderr=subprocess.PIPE, text=True,
+                          timeout=120, preexec_fn=_closed_stdout)
+    assert proc.returncode == 2, proc.stderr
+    assert proc.stderr.splitlines()[-1] == ("uvcheck: error: cannot write the standard "
+                                            "output: it is closed"), proc.stderr
+
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="needs /dev/full")
+@pytest.mark.parametrize("args", [["--help"], ["--version"], ["check", "--help"]])
+def test_help_and_version_into_a_full_standard_output_are_one_line(args):
+    # They are printed while the options are read, before the command's own handling:
+    # a 30-line traceback of `OSError: [Errno 28] No space left on device`.
+    with open("/dev/full", "w") as full:
+        proc = subprocess.run([str(SCRIPT), *args], stdout=full, stderr=subprocess.PIPE,
+                              text=True, timeout=120)
     assert proc.returncode == 2, proc.stderr
     assert proc.stderr.splitlines() == ["uvcheck: error: cannot write the standard output: "
                                         "No space left on device"], proc.stderr
@@ -547,3 +580,231 @@ def test_a_400_digit_number_in_a_robot_file_is_one_located_line(tmp_path):
     result = run("uv", "distance", "--robot", robot)
     one_line_error(result, f"{robot}:11:11: [lamp] power_w must be a finite number, not "
                            + "9" * 40)
+
+
+# ---- two outputs of one command at one file --------------------------------------------------
+@pytest.mark.parametrize("outputs", [
+    ["--export-prism", "m.props"],  # the model and its properties at one name
+    ["--export-prism", "a.csv", "--curve", "a.csv"],
+    ["--export-prism", "s.prism", "--export-explicit", "drn", "s.drn"],  # s.props twice
+    ["--export-explicit", "drn", "e.props"],
+    ["--export-explicit", "drn", "e.json", "--export-scheduler", "./e.json"],
+    ["--curve", "c.csv", "--export-explicit", "drn", "c.csv"],
+])
+def test_two_outputs_of_a_check_at_one_file_are_refused_before_any_is_written(
+        tmp_path, monkeypatch, outputs):
+    # Each used to write both, the second over the first, and exit 0.
+    path = _model(tmp_path)
+    monkeypatch.chdir(tmp_path)
+    result = run(path, "--horizon", "1min", *outputs)
+    one_line_error(result, "another output of the command goes there too")
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["m.uvm"]
+
+
+def test_a_histogram_and_a_policy_at_one_file_are_refused(tmp_path):
+    path = _model(tmp_path)
+    (tmp_path / "sub").mkdir()
+    other = tmp_path / "sub" / ".." / "h.png"
+    result = run("simulate", path, "--horizon", "1min", "-n", "5", "--histogram",
+                 tmp_path / "h.png", "--policy-out", other)
+    one_line_error(result, f"cannot write {tmp_path / 'h.png'}: another output of the command "
+                           f"goes there too ({other}); give each output its own name")
+    assert not (tmp_path / "h.png").exists()
+
+
+@pytest.mark.parametrize("command", [
+    ["maps", "generate", "--tasks", "2", "--domain", "map"],
+    ["cleaning", "model"],
+])
+def test_a_model_and_its_plot_at_one_file_are_refused(tmp_path, command):
+    # The plot used to replace the model it was drawn from, exit 0.
+    out = tmp_path / "g.png"
+    result = run(*command, "--out", out, "--plot", out)
+    one_line_error(result, f"cannot write {out}: another output of the command goes there "
+                           f"too ({out}); give each output its own name")
+    assert not out.exists()
+
+
+# ---- counts without an upper bound, ranges that are empty or not numbers ---------------------
+@pytest.mark.parametrize("command, option, most", [
+    (["maps", "generate", "--out", "@g.uvm"], "--tasks", 10_000),
+    (["cleaning", "model", "--floor", "office", "--out", "@c.uvm"], "--rooms", 10_000),
+    (["uv", "distance", "--robot", str(MODELS / "robot.toml")], "--samples", 100_000),
+    (["uv", "generate", "--robot", str(MODELS / "robot.toml"), "--amcl",
+      str(MODELS / "amcl_samples.csv"), "--map", str(MODELS / "uv_tiny.uvm"), "--out",
+      "@u.uvm"], "--samples", 100_000),
+])
+def test_a_count_of_thirty_digits_is_a_usage_error_not_an_internal_one(tmp_path, command,
+                                                                        option, most):
+    # Each was `internal error: ValueError: Maximum allowed size exceeded` (exit 70).
+    args = [str(tmp_path / a[1:]) if a.startswith("@") else a for a in command]
+    result = run(*args, option, "9" * 30)
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.splitlines()[-1] == (f"Error: Invalid value for '{option}': {'9' * 30} "
+                                              f"is not in the range 1<=x<={most}.")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_a_distance_sweep_that_ends_before_it_starts_is_refused():
+    # `--to 0` (before the first distance, 1 cm ahead of the panel) was an internal error.
+    result = run("uv", "distance", "--robot", MODELS / "robot.toml", "--to", "0")
+    one_line_error(result, "uvcheck: error: --to 0 m is nearer than the first distance, 0.31 m "
+                           "(one --step ahead of the panel)")
+
+
+@pytest.mark.parametrize("option", ["--max-node-distance", "--max-sigma"])
+def test_a_sample_filter_that_is_not_a_number_is_refused(tmp_path, option):
+    # NaN passed click's range (every comparison with it is false) and filtered nothing.
+    result = run("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl",
+                 MODELS / "amcl_samples.csv", "--map", MODELS / "uv_tiny.uvm", "--out",
+                 tmp_path / "u.uvm", option, "nan")
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.splitlines()[-1] == (f"Error: Invalid value for '{option}': nan is "
+                                              "not a finite number.")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_a_sweep_horizon_of_400_digits_is_one_located_line(tmp_path):
+    # An integer beyond a float's range was `internal error: OverflowError` (exit 70).
+    (tmp_path / "m.uvm").write_text(ONE_SHELF.replace("TRAVEL", "10 s"))
+    spec = tmp_path / "s.toml"
+    spec.write_text(f'[sweep]\nmodels = ["m.uvm"]\nhorizons = [{"9" * 400}]\n[check]\n')
+    result = run("sweep", spec, "--out", tmp_path / "out", "--workers", "1", "-q")
+    one_line_error(result, f"{spec}:3:12: horizon {'9' * 400} must be a positive time")
+    assert not (tmp_path / "out").exists()
+
+
+# ---- policy files: a byte-order mark, a key given twice --------------------------------------
+def test_a_policy_csv_with_a_byte_order_mark_is_read_like_one_without(tiny_policy):
+    # Spreadsheets save CSV with one; it was "not a uvcheck policy file (format None)".
+    model, policy = tiny_policy
+    plain = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5", "--json")
+    policy.write_bytes(b"\xef\xbb\xbf" + policy.read_bytes())
+    marked = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5", "--json")
+    assert marked.exit_code == 0, marked.stderr
+    values = [{k: v for k, v in json.loads(r.stdout).items() if k != "timings_seconds"}
+              for r in (plain, marked)]
+    assert values[0] == values[1]
+
+
+@pytest.mark.parametrize("fmt", ["csv", "json"])
+def test_a_policy_file_that_gives_a_key_twice_is_refused(tmp_path, fmt):
+    # The last one won: a header saying 10 s and then 5 s was read as a policy for 5 s steps.
+    model = _model(tmp_path)
+    policy = tmp_path / f"p.{fmt}"
+    assert run("policy", model, "--horizon", "1min", "--out", policy).exit_code == 0
+    text = policy.read_text()
+    if fmt == "csv":
+        policy.write_text("# time_step_seconds: 10\n" + text)
+    else:
+        policy.write_text(text.replace("{", '{"time_step_seconds": 10, ', 1))
+    result = run("simulate", model, "--horizon", "1min", "--policy", policy, "-n", "5")
+    one_line_error(result, f"{policy}: the key 'time_step_seconds' is given twice")
+
+
+# ---- thresholds no value can meet --------------------------------------------------------------
+@pytest.mark.parametrize("prop, column, message", [
+    ('P>=1.5 [ F "end" ]', 2, "a probability threshold is between 0 and 1, not 1.5"),
+    ('P<1e308 [ F "end" ]', 2, "a probability threshold is between 0 and 1, not 1e+308"),
+    ('R{"reward"}>=1e309 [ F "end" ]', 12, "a threshold is a finite number, not inf"),
+    ('multi(R{"reward"}max=? [ F "end" ], P>=1.5 [ F "home" ])', 38,
+     "a probability threshold is between 0 and 1, not 1.5"),
+])
+def test_a_threshold_outside_what_the_query_can_give_is_refused_at_its_place(tmp_path, prop,
+                                                                             column, message):
+    # Each answered `false` (or `infeasible`) with exit 0, as if the model had been checked.
+    path = _model(tmp_path)
+    result = run(path, "--horizon", "1min", "-p", prop)
+    one_line_error(result, f"<property 1>:1:{column}: {message}")
+
+
+def test_a_probability_threshold_of_0_or_1_is_still_a_question(tmp_path):
+    path = _model(tmp_path)
+    result = run(path, "--horizon", "1min", "-p", 'P>=1 [ F "end" ]', "-p", 'P>0 [ F "end" ]')
+    assert result.exit_code == 0, result.stderr
+
+
+def test_runs_of_thirty_digits_are_refused_as_simulate_refuses_them(tmp_path):
+    # `experiment table1` was `internal error: ValueError: Maximum allowed dimension exceeded`.
+    result = run("experiment", "table1", "--no-exact", "-q", "--out-dir", tmp_path, "--runs",
+                 "9" * 30)
+    one_line_error(result, f"uvcheck: error: --runs {int('9' * 30):,} is more than 10,000,000: "
+                           "run the simulation several times with different seeds instead")
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("option, value, message", [
+    ("--tasks", "x", "'x' is not a comma-separated list of task counts from 1 to 10,000"),
+    ("--tasks", "9" * 30, f"'{'9' * 30}' is not a comma-separated list of task counts from 1 "
+                          "to 10,000"),
+    ("--tasks", "5,,10", "'5,,10' is not a comma-separated list of task counts from 1 to "
+                         "10,000"),
+    ("--maps", "nope", "'nope' names no map family: give library, strands or library,strands"),
+])
+def test_larger_maps_options_out_of_range_are_usage_errors(tmp_path, option, value, message):
+    # --tasks x was an internal error, 30 digits never ended, --maps nope wrote an empty table.
+    result = run("experiment", "larger-maps", "-q", "--out-dir", tmp_path, option, value)
+    assert result.exit_code == 2, result.stderr
+    assert result.stderr.splitlines()[-1] == f"Error: Invalid value for '{option}': {message}"
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+# ---- names that matplotlib would read as mathematics -----------------------------------------
+@pytest.mark.parametrize("title", [None, "$\\frac{$", "cost: $5 and $6"])
+def test_a_map_plot_draws_dollar_signs_as_text(tmp_path, title):
+    # A title or a node name with `$...$` went to matplotlib's mathtext parser:
+    # `internal error: ValueError: \frac{ ^ ParseSyntaxException`.
+    source = tmp_path / "site.tmap2.yaml"
+    source.write_text((MODELS / "maps" / "strands_library.tmap2.yaml").read_text()
+                      .replace("ChargingPoint", "Charging$\\frac{Point"))
+    out = tmp_path / "site.png"
+    result = run("maps", "plot", source, "--out", out, *(["--title", title] if title else []))
+    assert result.exit_code == 0, result.stderr
+    assert out.read_bytes().startswith(b"\x89PNG")
+
+
+# ---- AMCL logs whose samples cannot carry a mixture --------------------------------------------
+def _uv_generate(tmp_path, rows: list[str]):
+    log = tmp_path / "amcl.csv"
+    log.write_text("location,sigma_x,sigma_y,sigma_theta\n" + "\n".join(rows) + "\n")
+    return run("uv", "generate", "--robot", MODELS / "robot.toml", "--amcl", log, "--map",
+               MODELS / "uv_tiny.uvm", "--samples", "20", "-q", "--out", tmp_path / "u.uvm")
+
+
+def test_identical_samples_fit_one_level_without_warnings(tmp_path):
+    # Mixtures of 2..6 components were fitted to one distinct point: scikit-learn's
+    # ConvergenceWarning, a dozen lines with its source paths, on stderr.
+    from sklearn.exceptions import ConvergenceWarning
+    rows = [f"shelf{i},0.03,0.03,0.02" for i in (1, 2, 3) for _ in range(40)]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ConvergenceWarning)
+        result = _uv_generate(tmp_path, rows)
+    assert result.exit_code == 0, result.stderr
+    assert (tmp_path / "u.uvm").exists()
+
+
+def test_a_single_sample_is_one_line_in_uvcheck_s_words(tmp_path):
+    # It was scikit-learn's "Found array with 1 sample(s) (shape=(1, 3)) while a minimum
+    # of 2 is required by GaussianMixture."
+    result = _uv_generate(tmp_path, ["shelf1,0.03,0.03,0.02"])
+    one_line_error(result, "uvcheck: error: 1 pose sample: the difficulty mixture needs at "
+                           "least two")
+    assert not (tmp_path / "u.uvm").exists()
+
+
+# ---- input text that would end a comment of a generated model -----------------------------------
+def test_a_newline_in_a_robot_name_stays_inside_the_generated_comment(tmp_path):
+    # The name is written into the model's opening comment; its newline ended the comment,
+    # and the rest became model text: here a declaration the model never had.
+    robot = tmp_path / "robot.toml"
+    robot.write_text((MODELS / "robot.toml").read_text().replace(
+        'name = "SCITOS-class robot, 4 x 10 UVC panel"',
+        'name = "evil\\nlabel \\"injected\\" = true;\\n// "'))
+    out = tmp_path / "u.uvm"
+    result = run("uv", "generate", "--robot", robot, "--amcl", MODELS / "amcl_samples.csv",
+                 "--map", MODELS / "uv_tiny.uvm", "--samples", "20", "--max-components", "1",
+                 "-q", "--out", out)
+    assert result.exit_code == 0, result.stderr
+    text = out.read_text()
+    assert '\nlabel "injected"' not in text
+    assert '// Robot: evil\\nlabel "injected" = true;\\n// ; dwell distance' in text

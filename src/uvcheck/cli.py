@@ -9,6 +9,7 @@ import os
 import re
 import sys
 from pathlib import Path
+from typing import NoReturn
 
 import click
 
@@ -51,6 +52,16 @@ _LAZY_GROUPS = {
 class _MainGroup(click.Group):
     """`uvcheck MODEL ...` means `uvcheck check MODEL ...`; other words are subcommands."""
 
+    def main(self, *args, **kwargs):
+        """click's main; the help or the version (printed while the options are read,
+        before `invoke`) into a full disk is the one line too."""
+        try:
+            return super().main(*args, **kwargs)
+        except OSError as err:
+            if not _is_stdout_error(err):
+                raise
+            _stdout_failed(err)
+
     def parse_args(self, ctx, args):
         lead = 0  # the main group's own options (--debug) come before the command
         while lead < len(args) and args[lead] == "--debug":
@@ -91,19 +102,15 @@ class _MainGroup(click.Group):
         try:
             with noting_inputs():  # so that no output replaces an input of this command
                 done = super().invoke(ctx)
-            sys.stdout.flush()  # a full disk or a closed pipe fails here, not at exit
+            _flush_stdout()  # a full disk or a closed pipe fails here, not at exit
             return done
         except (click.exceptions.ClickException, click.exceptions.Exit, click.Abort):
             raise
         except Exception as err:
             if ctx.params.get("debug"):
                 raise
-            if isinstance(err, OSError) and err.filename is None and \
-                    err.errno in (errno.ENOSPC, errno.EPIPE, errno.EIO, errno.EFBIG):
-                _silence_stdout()
-                click.echo(f"uvcheck: error: cannot write the standard output: "
-                           f"{err.strerror}", err=True)
-                sys.exit(2)
+            if _is_stdout_error(err):
+                _stdout_failed(err)
             if isinstance(err, MemoryError):
                 from uvcheck.resources import out_of_memory
                 err = out_of_memory()
@@ -139,6 +146,27 @@ class _MainGroup(click.Group):
             except (ImportError, AttributeError):
                 return None
         return super().get_command(ctx, name)
+
+
+def _flush_stdout() -> None:
+    """Flush the standard output; EBADF if it is closed (`>&-`: Python then has no
+    sys.stdout, and click drops whatever is echoed to it)."""
+    if sys.stdout is None:
+        raise OSError(errno.EBADF, "it is closed")
+    sys.stdout.flush()
+
+
+def _is_stdout_error(err: BaseException) -> bool:
+    """A failed write of the standard output: an OSError without a file name (every file
+    uvcheck writes is named) of a full disk, a closed pipe or descriptor, a device error."""
+    return isinstance(err, OSError) and err.filename is None and err.errno in (
+        errno.ENOSPC, errno.EPIPE, errno.EIO, errno.EFBIG, errno.EBADF)
+
+
+def _stdout_failed(err: OSError) -> NoReturn:
+    _silence_stdout()
+    click.echo(f"uvcheck: error: cannot write the standard output: {err.strerror}", err=True)
+    sys.exit(2)
 
 
 def _silence_stdout() -> None:
@@ -286,6 +314,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     if export_explicit or export_scheduler:  # a bad request stops before any work
         from uvcheck.explicit_export import check_request
         check_request(export_explicit, export_scheduler)
+    _distinct_outputs(export_prism, export_explicit, export_scheduler, curve, pareto)
     job = api.prepare(model, horizon, alpha, variant, max_memory, tuple(properties))
     if curve is not None:  # a wrong output name stops before any work
         outputs.check_curve(curve, job.properties)
@@ -309,7 +338,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     if pareto is not None:
         _wrote(outputs.write_pareto(pareto, result))
     if export_explicit or export_scheduler:
-        _export_explicit(result, export_explicit, export_scheduler, model, max_memory)
+        _export_explicit(result, export_explicit, export_scheduler, max_memory)
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
@@ -336,12 +365,21 @@ def _short(mission, horizon_seconds: float) -> tuple[str, ...]:
     return (warning,) if warning else ()
 
 
-def _export_explicit(result, export_explicit, scheduler, model, max_memory) -> None:
+def _distinct_outputs(export_prism, export_explicit, scheduler, curve, pareto) -> None:
+    """No output of `check` replaces another one: refused before any work."""
+    from uvcheck.explicit_export import output_paths
+    from uvcheck.files import check_distinct
+    from uvcheck.outputs import prism_paths
+    check_distinct([*(prism_paths(export_prism) if export_prism else ()),
+                    *(output_paths(*export_explicit) if export_explicit else ()),
+                    scheduler, curve, pareto])
+
+
+def _export_explicit(result, export_explicit, scheduler, max_memory) -> None:
     """--export-explicit / --export-scheduler: write the files, naming each on stderr."""
     from uvcheck.explicit_export import export_checked
     fmt, path = export_explicit
-    _wrote(*export_checked(result, fmt, path, scheduler, inputs=(Path(model),),
-                           max_memory=max_memory))
+    _wrote(*export_checked(result, fmt, path, scheduler, max_memory=max_memory))
 
 
 def _tour_text(result) -> str:
@@ -623,8 +661,10 @@ def simulate_command(model, horizon, alpha, variant, world, policy_file, baselin
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api, outputs
     from uvcheck.errors import UsageError
+    from uvcheck.files import check_distinct
     if baseline and policy_out is not None:
         raise UsageError("--policy-out needs a policy; the baseline has none")
+    check_distinct([policy_out, histogram])
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
@@ -759,6 +799,28 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
 
 
 
+def _task_counts(value: str) -> tuple[int, ...]:
+    """`--tasks 5,10`: whole numbers of task locations, each as `maps generate` takes."""
+    from uvcheck.maps.cli import MAX_TASKS
+    try:
+        counts = tuple(int(n) for n in value.split(","))
+    except ValueError:
+        counts = ()
+    if not counts or not all(1 <= n <= MAX_TASKS for n in counts):
+        raise click.BadParameter(f"{value!r} is not a comma-separated list of task counts "
+                                 f"from 1 to {MAX_TASKS:,}")
+    return counts
+
+
+def _map_kinds(value: str) -> tuple[str, ...]:
+    """`--maps library,strands`: the map families, each one the experiment knows."""
+    kinds = tuple(value.split(","))
+    if not set(kinds) <= {"library", "strands"}:
+        raise click.BadParameter(f"{value!r} names no map family: give library, strands or "
+                                 "library,strands")
+    return kinds
+
+
 @experiment.command("larger-maps", epilog="""\b
 Examples:
   uvcheck experiment larger-maps --out-dir larger/
@@ -767,8 +829,10 @@ Examples:
 @RUNS(help="Executions per model, map and bound.")
 @SEED(type=click.IntRange(min=0))
 @click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
+              callback=lambda ctx, param, value: _task_counts(value),
               help="Comma-separated numbers of task locations.")
 @click.option("--maps", "kinds", default="library,strands", show_default=True,
+              callback=lambda ctx, param, value: _map_kinds(value),
               help="library (seeded floors), strands (imported STRANDS maps), or both.")
 @click.option("--strands", "strands_maps", multiple=True, metavar="FILE",
               type=click.Path(exists=True, dir_okay=False, path_type=Path),
@@ -785,8 +849,7 @@ def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_e
     from uvcheck import larger_maps as lm
     progress = None if quiet else (lambda text: click.echo(text, err=True))
     result = lm.larger_maps(out_dir, runs=runs, seed=seed, max_memory=max_memory,
-                            sizes=tuple(int(n) for n in sizes.split(",")),
-                            exact=not no_exact, kinds=tuple(kinds.split(",")),
+                            sizes=sizes, exact=not no_exact, kinds=kinds,
                             strands_maps=strands_maps, progress=progress)
     csv_path, png_path = lm.write_larger_maps(result, out_dir)
     click.echo(lm.format_larger_maps(result))
