@@ -37,9 +37,13 @@ class ForwardValue:
     widest_layer: int
 
 
+_FIELDS = ("node", "difficulty", "served", "memory", "levels", "mass", "origin")
+
+
 @dataclass
 class _Layer:
-    """States of one time layer: node, difficulty, served, memory, levels (n × K), mass."""
+    """States of one time layer: node, difficulty, served, memory, levels (n × K), mass, and
+    the origin (which of several start states the mass came from: kept apart)."""
 
     node: np.ndarray
     difficulty: np.ndarray
@@ -47,20 +51,19 @@ class _Layer:
     memory: np.ndarray
     levels: np.ndarray
     mass: np.ndarray
+    origin: np.ndarray
 
     @classmethod
     def joined(cls, parts: list["_Layer"]) -> "_Layer":
-        return cls(*(np.concatenate([getattr(p, f) for p in parts]) for f in
-                     ("node", "difficulty", "served", "memory", "levels", "mass")))
+        return cls(*(np.concatenate([getattr(p, f) for p in parts]) for f in _FIELDS))
 
     def take(self, index) -> "_Layer":
-        return _Layer(self.node[index], self.difficulty[index], self.served[index],
-                      self.memory[index], self.levels[index], self.mass[index])
+        return _Layer(*(getattr(self, f)[index] for f in _FIELDS))
 
     def merged(self) -> "_Layer":
-        """Equal states as one, their masses summed."""
+        """Equal states of one origin as one, their masses summed."""
         columns = np.column_stack([self.node, self.difficulty, self.served, self.memory,
-                                   self.levels]).astype(np.int32)
+                                   self.levels, self.origin]).astype(np.int32)
         rows = np.ascontiguousarray(columns).view(np.dtype((np.void, 4 * columns.shape[1])))
         _, first, inverse = np.unique(rows.ravel(), return_index=True, return_inverse=True)
         out = self.take(first)
@@ -85,16 +88,53 @@ def forward_value(controller: Controller,
     >>> round(value.reward, 6), value.widest_layer
     (126.626, 6)
     """
+    arrays = controller.world.arrays
+    draws = _probabilities(arrays.difficulty_cdf)
+    start = _Layer(np.array([arrays.start]), np.zeros(1, np.int64), np.zeros(1, bool),
+                   np.zeros(1, np.int64), np.zeros((1, arrays.n_tasks), np.int64),
+                   np.ones(1), np.zeros(1, np.int64))
+    pending: dict[int, list[_Layer]] = defaultdict(list)
+    pending[0].append(_arrived(arrays, draws, start))
+    reward, home, widest = _pushed(controller, pending, 1, progress)
+    return ForwardValue(float(reward[0]), float(home[0]), widest)
+
+
+def values_from(controller: Controller, tau, node, levels, difficulty, memory=None
+                ) -> np.ndarray:
+    """The controller's exact expected reward from each of the given world states (time,
+    node, levels, the difficulty observed there), each taken over with `memory` (default
+    0: idle): one forward pass for all of them, their masses kept apart.
+
+    >>> from uvcheck.api import load
+    >>> from uvcheck.execution.world import WorldModel
+    >>> from uvcheck.execution.controllers import Baseline
+    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 24)
+    >>> values_from(Baseline(world), [0, 20], [0, 0], [[0] * 6] * 2, [0, 0]).round(6)
+    array([126.626,   0.   ])
+    """
+    arrays = controller.world.arrays
+    tau = np.asarray(tau, np.int64)
+    n = len(tau)
+    memory = np.zeros(n, np.int64) if memory is None else np.asarray(memory, np.int64)
+    states = _Layer(np.asarray(node, np.int64), np.asarray(difficulty, np.int64),
+                    np.zeros(n, bool), memory,
+                    np.asarray(levels, np.int64).reshape(n, arrays.n_tasks), np.ones(n),
+                    np.arange(n, dtype=np.int64))
+    pending: dict[int, list[_Layer]] = defaultdict(list)
+    _push(pending, tau, states)
+    return _pushed(controller, pending, n)[0]
+
+
+def _pushed(controller: Controller, pending: dict[int, list[_Layer]], origins: int,
+            progress: Callable[[int, int], None] | None = None
+            ) -> tuple[np.ndarray, np.ndarray, int]:
+    """Push the pending layers' mass forward to the bound: per origin its expected reward and
+    probability of stopping at home, and the widest layer."""
     world = controller.world
     arrays = world.arrays
     horizon = arrays.horizon_steps
     draws = _probabilities(arrays.difficulty_cdf)
-    pending: dict[int, list[_Layer]] = defaultdict(list)
-    start = _Layer(np.array([arrays.start]), np.zeros(1, np.int64), np.zeros(1, bool),
-                   np.zeros(1, np.int64), np.zeros((1, arrays.n_tasks), np.int64),
-                   np.ones(1))
-    pending[0].append(_arrived(arrays, draws, start))
-    reward = home = 0.0
+    reward, home = np.zeros(origins), np.zeros(origins)
     widest = 0
     for tau in range(horizon + 1):
         if progress:
@@ -113,20 +153,29 @@ def forward_value(controller: Controller,
         kind = world.actions.kind[action]
         arg = world.actions.arg[action]
         layer.memory = np.asarray(memory, np.int64)
-        stop = kind == ChoiceKind.STOP
-        home += float(layer.mass[stop & (layer.node == arrays.start)].sum())
+        stop = (kind == ChoiceKind.STOP) & (layer.node == arrays.start)
+        home += _per_origin(layer.origin[stop], layer.mass[stop], origins)
         serve = np.flatnonzero(kind == ChoiceKind.SERVE)
         if len(serve):
             reward += _serve(arrays, draws, layer.take(serve), state["task"][serve],
-                             state["level"][serve], arg[serve], tau, pending)
+                             state["level"][serve], arg[serve], tau, pending, origins)
         move = np.flatnonzero(kind == ChoiceKind.MOVE)
         if len(move):
             _move(arrays, draws, layer.take(move), arg[move], tau, pending)
-    return ForwardValue(reward, home, widest)
+    return reward, home, widest
 
 
-def _serve(arrays, draws, here: _Layer, task, low, high, tau: int, pending) -> float:
-    """Push the completed outcomes of service steps low→high; their expected reward."""
+def _per_origin(origin: np.ndarray, amount: np.ndarray, origins: int) -> np.ndarray:
+    """`amount` summed per origin (one origin: a plain sum, as the single pass always did)."""
+    if origins == 1:
+        return np.array([float(amount.sum())])
+    return np.bincount(origin, weights=amount, minlength=origins)
+
+
+def _serve(arrays, draws, here: _Layer, task, low, high, tau: int, pending,
+           origins: int) -> np.ndarray:
+    """Push the completed outcomes of service steps low→high; their expected reward per
+    origin."""
     steps = arrays.serve_steps[task, low, high, here.difficulty]  # (n, J)
     probs = _probabilities(arrays.serve_cdf[task, low, high, here.difficulty])
     row, j = np.nonzero((probs > 0) & (tau + steps <= arrays.horizon_steps))
@@ -135,7 +184,9 @@ def _serve(arrays, draws, here: _Layer, task, low, high, tau: int, pending) -> f
     done.levels = done.levels.copy()
     done.levels[np.arange(len(row)), task[row]] = high[row]
     done.served = np.full(len(row), arrays.single)
-    gained = float(done.mass @ arrays.serve_reward[task[row], low[row], high[row]])
+    earned = arrays.serve_reward[task[row], low[row], high[row]]
+    gained = (np.array([float(done.mass @ earned)]) if origins == 1
+              else np.bincount(done.origin, weights=done.mass * earned, minlength=origins))
     if arrays.adaptive and arrays.observed:
         done = _drawn(draws, done, task[row])
         _push(pending, tau + np.repeat(steps[row, j], draws.shape[1]), done)
