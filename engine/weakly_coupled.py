@@ -59,6 +59,7 @@ class PriceBound:
     price: float
     prices_tried: int
     per_location: tuple[float, ...]  # W_v at the best price
+    slot_prices: np.ndarray | None = None  # time-indexed: the best price of every slot
 
 
 def _stacked(locations: Sequence[Location]):
@@ -172,6 +173,8 @@ class TimedPolicies:
     values: np.ndarray  # (K,)
     rewards: np.ndarray  # (K,)
     charge: np.ndarray  # (K, H)
+    present: np.ndarray  # (H + 1, K, L + 1, D): W_v from present at (t, level, difficulty)
+    away: np.ndarray  # (H + 2, K, L + 1): W_v from away at level l, charged from t at the earliest
 
 
 def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.ndarray
@@ -190,6 +193,7 @@ def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.nd
     weight = probs * has[:, :, None, None]
     drawn = np.zeros((h + 2, k, top + 1))
     away = np.zeros((h + 2, k, top + 1))
+    present = np.zeros((h + 1, k, top + 1, n_diff))
     present_choice = np.zeros((h + 1, k, top + 1, n_diff), np.int8)
     away_choice = np.zeros((h + 1, k, top + 1), np.int8)
     kk = np.arange(k)[:, None, None, None]
@@ -215,12 +219,13 @@ def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.nd
         options_p = np.stack([np.zeros((k, top + 1, n_diff)),
                               np.broadcast_to(leave[:, :, None], serve.shape), serve])
         present_choice[t] = np.argmax(options_p, axis=0)
-        drawn[t] = np.einsum("kld,kd->kl", options_p.max(axis=0), draw)
+        present[t] = options_p.max(axis=0)
+        drawn[t] = np.einsum("kld,kd->kl", present[t], draw)
     values = np.where(start, drawn[0, :, 0], away[np.minimum(entry, h + 1), np.arange(k), 0])
     values = np.where((cap >= 0) & (entry <= h), values, 0.0)
     rewards, charge = _occupation(locations, h, steps, probs, reward, draw, has,
                                   present_choice, away_choice)
-    return TimedPolicies(values, rewards, charge)
+    return TimedPolicies(values, rewards, charge, present, away)
 
 
 def _occupation(locations, h, steps, probs, reward, draw, has, present_choice, away_choice):
@@ -350,4 +355,5 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
             price(np.maximum(best_prices - step * (best - target) / norm * best_slope, 0.0))
         step = step if best < before else step / 2
         price(0.5 * best_prices + 0.5 * duals)
-    return PriceBound(best, float(best_prices.mean()), tried, tuple(float(v) for v in best_values))
+    return PriceBound(best, float(best_prices.mean()), tried, tuple(float(v) for v in best_values),
+                      slot(best_prices))

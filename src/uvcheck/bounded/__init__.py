@@ -26,11 +26,14 @@ from uvcheck.engine.weakly_coupled import one_price_bound, time_indexed_bound
 from uvcheck.errors import UsageError, parameter
 from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
+from .search import SearchResult
+
 __all__ = ["Certificate", "certify", "covered", "check_variant"]
 
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
 PRICE_ROUNDS = 60  # column-generation rounds of the time-indexed prices
+SEARCH_STATES = 5_000  # states the focused search expands at most, unless told otherwise
 
 
 @dataclass(frozen=True)
@@ -43,6 +46,11 @@ class Certificate:
     upper_how: str
     horizon_steps: int
     timings: dict[str, float] = field(default_factory=dict)
+    search: SearchResult | None = None  # the focused search, where it ran
+
+    @property
+    def states_expanded(self) -> int:
+        return 0 if self.search is None else self.search.expanded
 
     @property
     def gap(self) -> float:
@@ -52,7 +60,8 @@ class Certificate:
     def as_dict(self) -> dict:
         return {"lower": self.lower, "upper": self.upper, "gap": self.gap,
                 "lower_how": self.lower_how, "upper_how": self.upper_how,
-                "horizon_steps": self.horizon_steps, "timings_seconds": self.timings}
+                "horizon_steps": self.horizon_steps, "states_expanded": self.states_expanded,
+                "timings_seconds": self.timings}
 
 
 def covered(prop: m.AnyProperty) -> str | None:
@@ -75,11 +84,15 @@ def check_variant(variant: Variant | None) -> None:
 
 
 def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = None,
-            progress: Callable[[str], None] | None = None) -> Certificate:
-    """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`."""
+            progress: Callable[[str], None] | None = None, max_states: int = SEARCH_STATES,
+            gap: float = 0.0, time_limit: float | None = None) -> Certificate:
+    """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`:
+    the known policies and the Lagrangian bound, then the focused search from the start
+    (at most `max_states` states expanded, until the relative gap is at most `gap` or
+    `time_limit` seconds have passed), which may raise L and lower U."""
     timings: dict[str, float] = {}
     clock = time.perf_counter()
-    lower, lower_how = _best_policy(mission, horizon_steps, max_memory, progress)
+    (lower, lower_how), tour = _best_policy(mission, horizon_steps, max_memory, progress)
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
     problems = relaxation(mission, horizon_steps)
@@ -100,16 +113,52 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
         upper, upper_how = one.upper, (
             f"one price λ = {one.price:.6g} per charged slot ({one.prices_tried} prices "
             f"tried, each a bound; time-indexed prices found none lower), {where}")
+    searched = None
+    if timed.slot_prices is not None and max_states > 0 and lower < upper:
+        clock = time.perf_counter()
+        searched, value = _search(mission, horizon_steps, problems, timed.slot_prices, tour,
+                                  max_states, gap, time_limit, progress)
+        timings["search"] = time.perf_counter() - clock
+        if value > lower:
+            lower, lower_how = value, (
+                f"exact value of the {searched.policy.description} in the {WORLD} world "
+                f"(forward over the states it reaches)")
+        if searched.upper < upper:
+            upper, upper_how = searched.upper, (
+                f"the bound from every state, backed up over the {searched.expanded:,} "
+                f"states searched; at the start alone: {upper:.10g} ({upper_how})")
     # both sides are exact up to float rounding, so a tie may come out a hair apart; more
     # than that would be a wrong bound, which must never be printed as one
     if upper < lower - 1e-9 * max(1.0, abs(lower)):
         raise RuntimeError(f"the upper bound {upper!r} is below a policy's value {lower!r}")
-    return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings)
+    return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings,
+                       searched)
+
+
+def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
+            max_states: int, gap: float, time_limit: float | None,
+            progress: Callable[[str], None] | None):
+    """The focused search from the start, and its policy's exact value by the forward pass
+    (never the search's own backed-up estimate)."""
+    from uvcheck.execution.forward import forward_value
+
+    from .search import focused_search, state_upper
+
+    if progress:
+        progress("focused search from the start")
+    bound = state_upper(mission, horizon_steps, problems, slot_prices)
+    found = focused_search(tour.world, bound, tour, max_states, gap, time_limit, progress)
+    value = forward_value(found.policy).reward
+    if abs(value - found.lower) > 1e-7 * max(1.0, abs(value)):
+        raise RuntimeError(f"the searched policy's exact value {value!r} is not the search's "
+                           f"lower bound {found.lower!r}")
+    return found, value
 
 
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
-                 progress: Callable[[str], None] | None) -> tuple[float, str]:
-    """The best exact world value of the tour policy, the baseline and stopping at once."""
+                 progress: Callable[[str], None] | None):
+    """The best exact world value of the tour policy, the baseline and stopping at once
+    (with how it was made), and the tour policy's controller."""
     from uvcheck.execution.controllers import Baseline, TranslatedPolicy
     from uvcheck.execution.forward import forward_value
     from uvcheck.execution.policies import optimal_policy
@@ -120,14 +169,15 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
         progress(f"solving the {TOUR_POLICY} policy")
     tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
     candidates = [(0.0, "stop at once")]
-    for controller in (TranslatedPolicy(world, tour), Baseline(world)):
+    controllers = (TranslatedPolicy(world, tour), Baseline(world))
+    for controller in controllers:
         if progress:
             progress(f"exact value of the {controller.description} in the {WORLD} world")
         value = forward_value(controller)
         candidates.append((value.reward, f"exact value of the {controller.description} in "
                            f"the {WORLD} world (forward over the states it reaches, at most "
                            f"{value.widest_layer:,} per time step)"))
-    return max(candidates, key=lambda c: c[0])
+    return max(candidates, key=lambda c: c[0]), controllers[0]
 
 
 # ---- answering a model's properties (the command line's `--engine bounded`) ----------------

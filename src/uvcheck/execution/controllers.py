@@ -362,3 +362,85 @@ class Baseline(Controller):
             action = local(np.arange(n), action)
         return lambda tau: (action, nxt, fallback)  # the baseline does not look at the time
 
+
+
+HANDOVER = -1  # a searched state's entry: hand over to the fallback controller there
+
+
+def state_keys(tau, node, levels, difficulty) -> np.ndarray:
+    """World states at times as one comparable row each (τ, node, difficulty, levels)."""
+    node = np.asarray(node, np.int64)
+    levels = np.asarray(levels, np.int64)
+    columns = np.column_stack([np.broadcast_to(np.asarray(tau, np.int64), node.shape), node,
+                               np.asarray(difficulty, np.int64),
+                               levels if levels.ndim == 2 else levels.reshape(len(node), -1)])
+    rows = np.ascontiguousarray(columns.astype(np.int32))
+    return rows.view(np.dtype((np.void, 4 * rows.shape[1]))).ravel()
+
+
+class SearchedPolicy(Controller):
+    """A table of world actions for the states a search expanded (its rows: τ, node, levels,
+    difficulty), and a fallback controller everywhere else. From the start it follows the
+    table while the state is in it; at the first state that is not (or whose entry is
+    `HANDOVER`) it hands over to the fallback, started idle there, for the rest of the run.
+    Memory 0: following the table; 1 + m: the fallback with its memory m.
+
+    >>> from uvcheck.api import load
+    >>> from uvcheck.execution.world import WorldModel
+    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 24)
+    >>> stop_at_once = SearchedPolicy(world, [0], [0], [[0] * 6], [0], [0], Baseline(world))
+    >>> from uvcheck.execution.forward import forward_value
+    >>> forward_value(stop_at_once).reward
+    0.0
+    """
+
+    def __init__(self, world: WorldModel, tau, node, levels, difficulty, action,
+                 fallback: Controller, description: str = "searched policy"):
+        self.world, self.fallback = world, fallback
+        self.keys = state_keys(tau, node, levels, difficulty)
+        self.action = np.asarray(action, np.int64)
+        self.n_memory = 1 + fallback.n_memory
+        self.description = description
+
+    def entries(self, tau, state: dict) -> np.ndarray:
+        """The table's action for each state at its time (`HANDOVER` where it has none)."""
+        query = state_keys(tau, state["node"], state["levels"], state["difficulty"])
+        if not len(query) or not len(self.keys):
+            return np.full(len(query), HANDOVER, np.int64)
+        _, inverse = np.unique(np.concatenate([self.keys, query]), return_inverse=True)
+        inverse = inverse.ravel()
+        row = np.full(int(inverse.max()) + 1, -1, np.int64)
+        row[inverse[:len(self.keys)]] = np.arange(len(self.keys))
+        found = row[inverse[len(self.keys):]]
+        return np.where(found >= 0, self.action[np.maximum(found, 0)], HANDOVER)
+
+    def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
+        """The fallback's forgotten levels while it runs; none while following the table."""
+        memory = np.asarray(memory, np.int64)
+        own = self.fallback.forgotten_levels(state, np.maximum(memory - 1, 0))
+        if own is None:
+            return None
+        return own & (memory > 0)[:, None]
+
+    def prepare(self, state, memory, local=None):
+        memory = np.asarray(memory, np.int64)
+        n = len(memory)
+        searching = memory == 0
+        handed = self.fallback.prepare(state, np.where(searching, 0, memory - 1))
+
+        def at(tau):
+            action, nxt, fallback = handed(tau)
+            action, nxt = action.copy(), nxt + 1
+            rows = np.flatnonzero(searching)
+            if len(rows):
+                times = np.broadcast_to(np.asarray(tau, np.int64), (n,))[rows]
+                entry = self.entries(times, subset(state, rows))
+                own = entry != HANDOVER
+                action[rows[own]], nxt[rows[own]] = entry[own], 0
+                fallback = fallback.copy()
+                fallback[rows[own]] = False
+            if local is not None:
+                action = local(np.arange(n), action)
+            return action, nxt, fallback
+
+        return at

@@ -1,0 +1,365 @@
+"""The focused search: raise the lower bound by solving the I-AD-FN world near the start,
+over the states a near-optimal policy visits (docs/bounds.md, "The focused search").
+
+The world is acyclic in time (every action lasts at least one step), so its states from the
+start form a DAG of time layers. The search keeps the states it has met (merged by identity:
+τ, node, levels, difficulty), each with an interval [L(s), U(s)]:
+
+- U(s): the Lagrangian bound from s (`StateUpper`, the per-location real-time problems at
+  the best slot prices), valid for every policy continued from s;
+- L(s): the exact value of the fallback controller (the fixed tour's policy) taken over at
+  s, computed for all new states of a round in one forward pass (`forward.values_from`).
+
+Each round it expands the frontier states where the gap U − L weighted by the probability
+of reaching them under the upper bound's greedy choices is largest (AO*-style), then backs
+both bounds up layer by layer from the last time to the first (vectorised over each
+layer's actions): U(s) = min(its own bound, max(0, max_a Q_U(s, a))), L(s) = max(its own,
+max_a Q_L(s, a)). It stops when the start's gap is at most the target, the state budget or
+the time limit is spent, or no frontier state has a gap.
+
+The policy it returns follows, at every expanded state, the action of the best lower bound
+where that beats handing over, and hands over to the fallback controller everywhere else:
+its value is exactly the start's backed-up L, and `execution.forward` recomputes it over
+the states it reaches (`SearchedPolicy`).
+"""
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import numpy as np
+
+from uvcheck.compiler import model as m
+from uvcheck.compiler.relaxation import Relaxation, least_travel
+from uvcheck.engine.weakly_coupled import timed_values
+from uvcheck.execution.controllers import HANDOVER, Controller, SearchedPolicy, state_keys
+from uvcheck.execution.forward import values_from
+from uvcheck.execution.world import WorldModel
+
+__all__ = ["SearchResult", "StateUpper", "focused_search", "state_upper"]
+
+FIRST_BATCH = 16  # states expanded in the first round; later rounds expand a growing share
+TOLERANCE = 1e-9  # gaps below this (relative to the start's U) count as closed
+
+
+@dataclass(frozen=True, eq=False)
+class StateUpper:
+    """U(s) = Σ_{t ≥ τ} λ_t + Σ_v W_v(λ; s) for world states s (docs/bounds.md, "The bound
+    from any state"), read off the per-location tables of one backward pass."""
+
+    horizon: int
+    tail: np.ndarray  # (H + 2,): Σ_{t ≥ τ} λ_t
+    present: np.ndarray  # (H + 1, K, L + 1, D): v's problem present at (t, level, difficulty)
+    away: np.ndarray  # (H + 2, K, L + 1): away at a level, charged from t at the earliest
+    lead: np.ndarray  # (nodes, K): dist(n, v) − e_in(v); H + 1 where v cannot be reached
+    task_node: np.ndarray  # (K,)
+
+    def __call__(self, tau, node, levels, difficulty) -> np.ndarray:
+        tau, node = np.asarray(tau, np.int64), np.asarray(node, np.int64)
+        levels = np.asarray(levels, np.int64).reshape(len(node), -1)
+        k = len(self.task_node)
+        if not k:
+            return self.tail[tau].copy()
+        tasks = np.arange(k)[None, :]
+        here = self.task_node[None, :] == node[:, None]
+        present = self.present[np.minimum(tau, self.horizon)[:, None], tasks, levels,
+                               np.asarray(difficulty, np.int64)[:, None]]
+        begins = np.minimum(tau[:, None] + self.lead[node], self.horizon + 1)
+        away = self.away[begins, tasks, levels]
+        return self.tail[tau] + np.where(here, present, away).sum(axis=1)
+
+
+def state_upper(mission: m.Mission, horizon_steps: int, problems: Relaxation,
+                slot_prices: np.ndarray) -> StateUpper:
+    """The per-state upper bound at `slot_prices` (any prices ≥ 0 give a valid bound; the
+    best the time-indexed bound found give the tightest). This is the search's one use of
+    the bound's engine (`engine.weakly_coupled.timed_values`)."""
+    h = horizon_steps
+    prices = np.asarray(slot_prices, float)
+    found = timed_values(problems.locations, h, prices)
+    tail = np.zeros(h + 2)
+    tail[:h] = np.cumsum(prices[::-1])[::-1]
+    task_node = np.array([t.node for t in mission.tasks], np.int64)
+    arrival = np.array([loc.arrival for loc in problems.locations], float)
+    travel = least_travel(mission)[:, task_node]
+    lead = np.where(np.isfinite(travel), np.maximum(travel - arrival[None, :], 0), h + 1)
+    return StateUpper(h, tail, found.present, found.away, lead.astype(np.int64), task_node)
+
+
+@dataclass(frozen=True, eq=False)
+class SearchResult:
+    """The search's interval at the start, its policy and what it spent."""
+
+    lower: float  # the start's backed-up L: the exact value of `policy`
+    upper: float  # the start's backed-up U: a bound on every policy
+    policy: SearchedPolicy
+    expanded: int  # states expanded (each has its actions' outcomes known)
+    known: int  # states met (expanded and frontier)
+    rounds: int
+    stopped: str  # why the search stopped
+
+
+class _Graph:
+    """The states met so far, their bounds, and the expanded states' actions and outcomes."""
+
+    def __init__(self, n_tasks: int):
+        self.index: dict[bytes, int] = {}
+        self.rows = np.zeros((0, 3 + n_tasks), np.int64)  # τ, node, difficulty, levels
+        self.own_upper = np.zeros(0)
+        self.own_lower = np.zeros(0)
+        self.expanded = np.zeros(0, bool)
+        self.act_parent = np.zeros(0, np.int64)
+        self.act_id = np.zeros(0, np.int64)  # world action id
+        self.act_reward = np.zeros(0)  # expected reward of the step's completion
+        self.out_act = np.zeros(0, np.int64)
+        self.out_child = np.zeros(0, np.int64)
+        self.out_prob = np.zeros(0)
+
+    def ids(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The ids of `rows` (new ones appended, bounds still to be set) and which are new."""
+        if not len(rows):
+            return np.zeros(0, np.int64), np.zeros(0, np.int64)
+        keys = state_keys(rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2])
+        unique, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+        found = np.array([self.index.get(key.tobytes(), -1) for key in unique], np.int64)
+        new = np.flatnonzero(found < 0)
+        found[new] = len(self.rows) + np.arange(len(new))
+        for key, i in zip(unique[new], found[new]):
+            self.index[key.tobytes()] = int(i)
+        self.rows = np.concatenate([self.rows, rows[first[new]]])
+        self.own_upper = np.concatenate([self.own_upper, np.zeros(len(new))])
+        self.own_lower = np.concatenate([self.own_lower, np.zeros(len(new))])
+        self.expanded = np.concatenate([self.expanded, np.zeros(len(new), bool)])
+        return found[inverse.ravel()], found[new]
+
+
+def _outcomes(world: WorldModel, rows: np.ndarray):
+    """Every action of the world states `rows` but stop, with its completed outcomes:
+    (action's state index, world action id, expected reward), (outcome's action index,
+    probability, next state row). Steps that do not complete by the bound end the run with
+    nothing, so they have no outcome."""
+    arrays = world.arrays
+    h = arrays.horizon_steps
+    tau, node, diff, levels = rows[:, 0], rows[:, 1], rows[:, 2], rows[:, 3:]
+    draws = np.diff(arrays.difficulty_cdf, axis=-1, prepend=0.0)
+    n_diff = draws.shape[1]
+    # serve l -> l+1 where the node has a task below its top level
+    task = arrays.node_task[node]
+    level = np.where(task >= 0, levels[np.arange(len(node)), np.maximum(task, 0)], 0)
+    serving = np.flatnonzero((task >= 0) & (level < arrays.max_level[np.maximum(task, 0)]))
+    s_task, s_low = task[serving], level[serving]
+    steps = arrays.serve_steps[s_task, s_low, s_low + 1, diff[serving]]
+    probs = np.diff(arrays.serve_cdf[s_task, s_low, s_low + 1, diff[serving]], axis=-1,
+                    prepend=0.0)
+    done = (probs > 0) & (tau[serving, None] + steps <= h)
+    s_reward = arrays.serve_reward[s_task, s_low, s_low + 1] * (probs * done).sum(axis=1)
+    s_id = world.actions.serve_id[s_task, s_low, s_low + 1]
+    i, j = np.nonzero(done)
+    served = rows[serving[i]].copy()
+    served[:, 0] += steps[i, j]
+    served[np.arange(len(i)), 3 + s_task[i]] += 1
+    s_out = np.repeat(i, n_diff)
+    s_prob = (probs[i, j][:, None] * draws[s_task[i]]).ravel()
+    s_rows = np.repeat(served, n_diff, axis=0)
+    s_rows[:, 2] = np.tile(np.arange(n_diff), len(i))
+    # moves along every edge out of the node
+    by_source = np.argsort(arrays.edge_source, kind="stable")
+    degree = np.bincount(arrays.edge_source, minlength=len(arrays.node_task))
+    first = np.concatenate([[0], np.cumsum(degree)])
+    count = degree[node]
+    mover = np.repeat(np.arange(len(node)), count)
+    rank = np.arange(len(mover)) - np.repeat(np.cumsum(count) - count, count)
+    edge = by_source[first[node[mover]] + rank] if len(mover) else np.zeros(0, np.int64)
+    e_steps = arrays.edge_steps[edge]
+    e_probs = np.diff(arrays.edge_cdf[edge], axis=-1, prepend=0.0)
+    arrive = (e_probs > 0) & (tau[mover, None] + e_steps <= h)
+    m_id = world.actions.edge_id[edge]
+    i, j = np.nonzero(arrive)
+    moved = rows[mover[i]].copy()
+    moved[:, 0] += e_steps[i, j]
+    moved[:, 1] = arrays.edge_target[edge[i]]
+    target_task = arrays.node_task[moved[:, 1]]
+    spread = np.where(target_task >= 0, n_diff, 1)
+    m_out = np.repeat(i, spread) + len(serving)
+    m_rows = np.repeat(moved, spread, axis=0)
+    rank = np.arange(len(m_rows)) - np.repeat(np.cumsum(spread) - spread, spread)
+    m_rows[:, 2] = np.where(np.repeat(target_task >= 0, spread), rank, 0)
+    m_prob = np.repeat(e_probs[i, j], spread) * np.where(
+        np.repeat(target_task >= 0, spread),
+        draws[np.maximum(np.repeat(target_task, spread), 0), np.minimum(rank, n_diff - 1)],
+        1.0)
+    actions = (np.concatenate([serving, mover]), np.concatenate([s_id, m_id]),
+               np.concatenate([s_reward, np.zeros(len(mover))]))
+    outcomes = (np.concatenate([s_out, m_out]), np.concatenate([s_prob, m_prob]),
+                np.concatenate([s_rows, m_rows]))
+    return actions, outcomes
+
+
+def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
+                   max_states: int, gap: float = 0.0, time_limit: float | None = None,
+                   progress: Callable[[str], None] | None = None) -> SearchResult:
+    """Expand at most `max_states` states of `world` from the start (see the module
+    docstring) until the start's relative gap (U − L)/U is at most `gap` or `time_limit`
+    seconds have passed; L from `fallback` taken over at the frontier, U from `upper`."""
+    clock = time.perf_counter()
+    arrays = world.arrays
+    graph = _Graph(arrays.n_tasks)
+    starts, start_prob = _start_states(world)
+    root, _ = graph.ids(starts)
+    _bound_new(graph, root, upper, fallback)
+    rounds, stopped = 0, "the start's interval is closed"
+    best_l = best_u = np.zeros(0)
+    while True:
+        lower_v, upper_v, best_l, best_u = _backup(graph)
+        low, high = float(start_prob @ lower_v[root]), float(start_prob @ upper_v[root])
+        if progress:
+            progress(f"focused search, round {rounds}: [{low:.6g}, {high:.6g}], "
+                     f"{int(graph.expanded.sum()):,} states expanded")
+        if high - low <= TOLERANCE * max(abs(high), 1.0):
+            break
+        if high - low <= gap * high:
+            stopped = f"the gap is at most {100 * gap:g} %"
+            break
+        if graph.expanded.sum() >= max_states:
+            stopped = f"the state budget ({max_states:,}) is spent"
+            break
+        if time_limit is not None and time.perf_counter() - clock >= time_limit:
+            stopped = f"the time limit ({time_limit:g} s) is spent"
+            break
+        weight = _reach(graph, best_u, root, start_prob) * (upper_v - lower_v)
+        weight[graph.expanded] = 0.0
+        open_ = np.flatnonzero(weight > TOLERANCE * max(abs(high), 1.0) * 1e-3)
+        if not len(open_):
+            stopped = "no frontier state has a gap"
+            break
+        batch = min(max(FIRST_BATCH, int(graph.expanded.sum()) // 2),
+                    max_states - int(graph.expanded.sum()), len(open_))
+        chosen = open_[np.argsort(-weight[open_], kind="stable")[:batch]]
+        _expand(graph, world, chosen, upper, fallback)
+        rounds += 1
+    expanded = np.flatnonzero(graph.expanded)
+    action = np.where(best_l[expanded] >= 0, graph.act_id[np.maximum(best_l[expanded], 0)],
+                      HANDOVER)
+    rows = graph.rows[expanded]
+    policy = SearchedPolicy(world, rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2], action,
+                            fallback, f"searched policy ({len(expanded):,} states searched, "
+                            f"the {fallback.description} taken over elsewhere)")
+    return SearchResult(low, high, policy, len(expanded), len(graph.rows), rounds, stopped)
+
+
+def _start_states(world: WorldModel) -> tuple[np.ndarray, np.ndarray]:
+    """The start's states (one per difficulty drawn there, if it carries a task)."""
+    arrays = world.arrays
+    row = np.zeros((1, 3 + arrays.n_tasks), np.int64)
+    row[0, 1] = arrays.start
+    task = arrays.node_task[arrays.start]
+    if task < 0 or not arrays.observed:
+        return row, np.ones(1)
+    draws = np.diff(arrays.difficulty_cdf[task], prepend=0.0)
+    rows = np.repeat(row, len(draws), axis=0)
+    rows[:, 2] = np.arange(len(draws))
+    return rows[draws > 0], draws[draws > 0]
+
+
+def _bound_new(graph: _Graph, new: np.ndarray, upper: StateUpper,
+               fallback: Controller) -> None:
+    """Each new state's own bounds: U from the relaxation, L the fallback's exact value."""
+    if not len(new):
+        return
+    rows = graph.rows[new]
+    graph.own_upper[new] = upper(rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2])
+    lower = values_from(fallback, rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2])
+    graph.own_lower[new] = np.maximum(lower, 0.0)
+    # both are exact up to float rounding; a policy's value above a bound is a wrong bound
+    over = lower > graph.own_upper[new] + 1e-9 * np.maximum(1.0, np.abs(lower))
+    if over.any():
+        raise RuntimeError("a state's upper bound is below the fallback's value there")
+    graph.own_upper[new] = np.maximum(graph.own_upper[new], graph.own_lower[new])
+
+
+def _expand(graph: _Graph, world: WorldModel, chosen: np.ndarray, upper: StateUpper,
+            fallback: Controller) -> None:
+    """Add the actions and outcomes of the states `chosen`, and bound the states new."""
+    (parent, act_id, reward), (out_act, prob, rows) = _outcomes(world, graph.rows[chosen])
+    keep = prob > 0  # a difficulty of probability 0 is never drawn
+    out_act, prob, rows = out_act[keep], prob[keep], rows[keep]
+    child, new = graph.ids(rows)
+    _bound_new(graph, new, upper, fallback)
+    graph.out_act = np.concatenate([graph.out_act, out_act + len(graph.act_id)])
+    graph.out_child = np.concatenate([graph.out_child, child])
+    graph.out_prob = np.concatenate([graph.out_prob, prob])
+    graph.act_parent = np.concatenate([graph.act_parent, chosen[parent]])
+    graph.act_id = np.concatenate([graph.act_id, act_id])
+    graph.act_reward = np.concatenate([graph.act_reward, reward])
+    graph.expanded[chosen] = True
+
+
+def _layers(graph: _Graph):
+    """The actions and outcomes grouped by their state's time, latest first: (actions in
+    order, outcomes in order, per layer (action slice, outcome slice))."""
+    act_tau = graph.rows[graph.act_parent, 0]
+    acts = np.argsort(-act_tau, kind="stable")
+    outs = np.argsort(-act_tau[graph.out_act], kind="stable")
+    taus = np.unique(act_tau)[::-1]
+    a_edges = np.searchsorted(-act_tau[acts], -taus, side="left")
+    a_ends = np.searchsorted(-act_tau[acts], -taus, side="right")
+    o_tau = -act_tau[graph.out_act][outs]
+    o_edges = np.searchsorted(o_tau, -taus, side="left")
+    o_ends = np.searchsorted(o_tau, -taus, side="right")
+    return acts, outs, list(zip(a_edges, a_ends, o_edges, o_ends))
+
+
+def _backup(graph: _Graph):
+    """Both bounds backed up from the last layer to the first: (L, U) per state and the best
+    action of each (−1: handing over for L, stopping for U; −1 where not expanded)."""
+    lower, upper = graph.own_lower.copy(), graph.own_upper.copy()
+    best_l = np.full(len(lower), -1, np.int64)
+    best_u = np.full(len(lower), -1, np.int64)
+    if not len(graph.act_id):
+        return lower, upper, best_l, best_u
+    acts, outs, layers = _layers(graph)
+    position = np.empty(len(acts), np.int64)
+    position[acts] = np.arange(len(acts))
+    for a0, a1, o0, o1 in layers:
+        mine, theirs = acts[a0:a1], outs[o0:o1]
+        where = position[graph.out_act[theirs]] - a0
+        child, prob = graph.out_child[theirs], graph.out_prob[theirs]
+        parent = graph.act_parent[mine]
+        for values, best, better in ((lower, best_l, True), (upper, best_u, False)):
+            q = graph.act_reward[mine] + np.bincount(where, weights=prob * values[child],
+                                                     minlength=len(mine))
+            top = np.full(len(values), -np.inf)
+            np.maximum.at(top, parent, q)
+            states = np.unique(parent)
+            # the first action reaching the maximum, per state
+            hit = np.flatnonzero(q >= top[parent])
+            pick = np.full(len(values), -1, np.int64)
+            pick[parent[hit[::-1]]] = mine[hit[::-1]]
+            if better:  # L: the best action where it beats handing over to the fallback
+                wins = top[states] > values[states]
+                values[states] = np.where(wins, top[states], values[states])
+                best[states] = np.where(wins, pick[states], -1)
+            else:  # U: the least of its own bound and the best action's (stop: 0)
+                best[states] = np.where(top[states] > 0, pick[states], -1)
+                values[states] = np.minimum(values[states], np.maximum(top[states], 0.0))
+    return lower, upper, best_l, best_u
+
+
+def _reach(graph: _Graph, best_u: np.ndarray, root: np.ndarray,
+           start_prob: np.ndarray) -> np.ndarray:
+    """The probability of reaching each state under U's best actions, first layer first."""
+    reach = np.zeros(len(graph.rows))
+    reach[root] += start_prob
+    if not len(graph.act_id):
+        return reach
+    acts, outs, layers = _layers(graph)
+    chosen = np.zeros(len(graph.act_id), bool)
+    picked = best_u[best_u >= 0]
+    chosen[picked] = True
+    for _, _, o0, o1 in reversed(layers):
+        theirs = outs[o0:o1]
+        theirs = theirs[chosen[graph.out_act[theirs]]]
+        parent = graph.act_parent[graph.out_act[theirs]]
+        np.add.at(reach, graph.out_child[theirs], reach[parent] * graph.out_prob[theirs])
+    return reach
