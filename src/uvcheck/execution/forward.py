@@ -43,7 +43,7 @@ _FIELDS = ("node", "difficulty", "served", "memory", "levels", "mass", "origin")
 @dataclass
 class _Layer:
     """States of one time layer: node, difficulty, served, memory, levels (n × K), mass, and
-    the origin (which of several start states the mass came from: kept apart)."""
+    the origin (`values_from`: the state a pushed row came from)."""
 
     node: np.ndarray
     difficulty: np.ndarray
@@ -60,15 +60,15 @@ class _Layer:
     def take(self, index) -> "_Layer":
         return _Layer(*(getattr(self, f)[index] for f in _FIELDS))
 
-    def merged(self) -> "_Layer":
-        """Equal states of one origin as one, their masses summed."""
+    def merged(self) -> tuple["_Layer", np.ndarray]:
+        """Equal states as one, their masses summed (and which merged state each row is)."""
         columns = np.column_stack([self.node, self.difficulty, self.served, self.memory,
-                                   self.levels, self.origin]).astype(np.int32)
+                                   self.levels]).astype(np.int32)
         rows = np.ascontiguousarray(columns).view(np.dtype((np.void, 4 * columns.shape[1])))
         _, first, inverse = np.unique(rows.ravel(), return_index=True, return_inverse=True)
         out = self.take(first)
         out.mass = np.bincount(inverse.ravel(), weights=self.mass, minlength=len(first))
-        return out
+        return out, inverse.ravel()
 
 
 def _probabilities(cdf: np.ndarray) -> np.ndarray:
@@ -89,21 +89,33 @@ def forward_value(controller: Controller,
     (126.626, 6)
     """
     arrays = controller.world.arrays
+    horizon = arrays.horizon_steps
     draws = _probabilities(arrays.difficulty_cdf)
+    pending: dict[int, list[_Layer]] = defaultdict(list)
     start = _Layer(np.array([arrays.start]), np.zeros(1, np.int64), np.zeros(1, bool),
                    np.zeros(1, np.int64), np.zeros((1, arrays.n_tasks), np.int64),
                    np.ones(1), np.zeros(1, np.int64))
-    pending: dict[int, list[_Layer]] = defaultdict(list)
     pending[0].append(_arrived(arrays, draws, start))
-    reward, home, widest = _pushed(controller, pending, 1, progress)
-    return ForwardValue(float(reward[0]), float(home[0]), widest)
+    reward = home = 0.0
+    widest = 0
+    for tau in range(horizon + 1):
+        if progress:
+            progress(tau, horizon)
+        if tau not in pending:
+            continue
+        layer, _ = _forgetting(controller, _Layer.joined(pending.pop(tau))).merged()
+        widest = max(widest, len(layer.mass))
+        stop, (_, mass, earned) = _decided(controller, draws, layer, tau, pending)
+        home += float(layer.mass[stop & (layer.node == arrays.start)].sum())
+        reward += float(mass @ earned)
+    return ForwardValue(reward, home, widest)
 
 
-def values_from(controller: Controller, tau, node, levels, difficulty, memory=None
-                ) -> np.ndarray:
+def values_from(controller: Controller, tau, node, levels, difficulty) -> np.ndarray:
     """The controller's exact expected reward from each of the given world states (time,
-    node, levels, the difficulty observed there), each taken over with `memory` (default
-    0: idle): one forward pass for all of them, their masses kept apart.
+    node, levels, the difficulty observed there), each taken over idle (memory 0): the
+    states the controller reaches from all of them, found forward layer by layer and merged
+    across them, then their values backward from the bound.
 
     >>> from uvcheck.api import load
     >>> from uvcheck.execution.world import WorldModel
@@ -113,69 +125,83 @@ def values_from(controller: Controller, tau, node, levels, difficulty, memory=No
     array([126.626,   0.   ])
     """
     arrays = controller.world.arrays
+    draws = _probabilities(arrays.difficulty_cdf)
     tau = np.asarray(tau, np.int64)
     n = len(tau)
-    memory = np.zeros(n, np.int64) if memory is None else np.asarray(memory, np.int64)
-    states = _Layer(np.asarray(node, np.int64), np.asarray(difficulty, np.int64),
-                    np.zeros(n, bool), memory,
-                    np.asarray(levels, np.int64).reshape(n, arrays.n_tasks), np.ones(n),
-                    np.arange(n, dtype=np.int64))
+    # a pending row is an edge: from the state numbered `origin` (−1 − k: the k-th given
+    # state) with probability `mass`
+    given = _Layer(np.asarray(node, np.int64), np.asarray(difficulty, np.int64),
+                   np.zeros(n, bool), np.zeros(n, np.int64),
+                   np.asarray(levels, np.int64).reshape(n, arrays.n_tasks), np.ones(n),
+                   -1 - np.arange(n, dtype=np.int64))
     pending: dict[int, list[_Layer]] = defaultdict(list)
-    _push(pending, tau, states)
-    return _pushed(controller, pending, n)[0]
+    _push(pending, tau, given)
+    start = np.zeros(n, np.int64)
+    sources, targets, probs, rewards, bounds = [], [], [], [], [0]
+    for t in range(arrays.horizon_steps + 1):
+        if t not in pending:
+            continue
+        joined = _forgetting(controller, _Layer.joined(pending.pop(t)))
+        layer, which = joined.merged()
+        number = bounds[-1] + which  # each row's merged state, numbered over all layers
+        edge = joined.origin >= 0
+        sources.append(joined.origin[edge])
+        targets.append(number[edge])
+        probs.append(joined.mass[edge])
+        start[-1 - joined.origin[~edge]] = number[~edge]
+        layer.origin = bounds[-1] + np.arange(len(layer.mass))
+        layer.mass = np.ones(len(layer.mass))
+        _, (origin, mass, earned) = _decided(controller, draws, layer, t, pending)
+        rewards.append(np.bincount(origin - bounds[-1], weights=mass * earned,
+                                   minlength=len(layer.mass)))
+        bounds.append(bounds[-1] + len(layer.mass))
+    value = np.concatenate(rewards) if rewards else np.zeros(0)
+    source = np.concatenate(sources).astype(np.int64) if sources else np.zeros(0, np.int64)
+    order = np.argsort(source, kind="stable")
+    source = source[order]
+    target = np.concatenate(targets).astype(np.int64)[order] if targets else source
+    prob = np.concatenate(probs)[order] if probs else np.zeros(0)
+    cuts = np.searchsorted(source, bounds)
+    for lo, hi in zip(cuts[-2::-1], cuts[:0:-1]):  # the last layer first
+        np.add.at(value, source[lo:hi], prob[lo:hi] * value[target[lo:hi]])
+    return value[start]
 
 
-def _pushed(controller: Controller, pending: dict[int, list[_Layer]], origins: int,
-            progress: Callable[[int, int], None] | None = None
-            ) -> tuple[np.ndarray, np.ndarray, int]:
-    """Push the pending layers' mass forward to the bound: per origin its expected reward and
-    probability of stopping at home, and the widest layer."""
+def _forgetting(controller: Controller, layer: _Layer) -> _Layer:
+    """`layer` with the levels the controller never reads again set to 0."""
+    world = controller.world
+    state = world.state(layer.node, layer.levels, layer.difficulty, layer.served)
+    forgotten = controller.forgotten_levels(state, layer.memory)
+    if forgotten is not None:
+        layer.levels = np.where(forgotten, 0, layer.levels)
+    return layer
+
+
+def _decided(controller: Controller, draws, layer: _Layer, tau: int, pending):
+    """The controller's decision for every state of the merged `layer` at `tau`, each
+    action's completed outcomes pushed to their layers: (the states that stop, (origin,
+    mass, reward) of every completed service step)."""
     world = controller.world
     arrays = world.arrays
-    horizon = arrays.horizon_steps
-    draws = _probabilities(arrays.difficulty_cdf)
-    reward, home = np.zeros(origins), np.zeros(origins)
-    widest = 0
-    for tau in range(horizon + 1):
-        if progress:
-            progress(tau, horizon)
-        if tau not in pending:
-            continue
-        layer = _Layer.joined(pending.pop(tau))
-        state = world.state(layer.node, layer.levels, layer.difficulty, layer.served)
-        forgotten = controller.forgotten_levels(state, layer.memory)
-        if forgotten is not None:
-            layer.levels = np.where(forgotten, 0, layer.levels)
-        layer = layer.merged()
-        widest = max(widest, len(layer.mass))
-        state = world.state(layer.node, layer.levels, layer.difficulty, layer.served)
-        action, memory, _ = controller.decide(tau, state, layer.memory)
-        kind = world.actions.kind[action]
-        arg = world.actions.arg[action]
-        layer.memory = np.asarray(memory, np.int64)
-        stop = (kind == ChoiceKind.STOP) & (layer.node == arrays.start)
-        home += _per_origin(layer.origin[stop], layer.mass[stop], origins)
-        serve = np.flatnonzero(kind == ChoiceKind.SERVE)
-        if len(serve):
-            reward += _serve(arrays, draws, layer.take(serve), state["task"][serve],
-                             state["level"][serve], arg[serve], tau, pending, origins)
-        move = np.flatnonzero(kind == ChoiceKind.MOVE)
-        if len(move):
-            _move(arrays, draws, layer.take(move), arg[move], tau, pending)
-    return reward, home, widest
+    state = world.state(layer.node, layer.levels, layer.difficulty, layer.served)
+    action, memory, _ = controller.decide(tau, state, layer.memory)
+    kind = world.actions.kind[action]
+    arg = world.actions.arg[action]
+    layer.memory = np.asarray(memory, np.int64)
+    serve = np.flatnonzero(kind == ChoiceKind.SERVE)
+    done = (np.zeros(0, np.int64), np.zeros(0), np.zeros(0))
+    if len(serve):
+        done = _serve(arrays, draws, layer.take(serve), state["task"][serve],
+                      state["level"][serve], arg[serve], tau, pending)
+    move = np.flatnonzero(kind == ChoiceKind.MOVE)
+    if len(move):
+        _move(arrays, draws, layer.take(move), arg[move], tau, pending)
+    return kind == ChoiceKind.STOP, done
 
 
-def _per_origin(origin: np.ndarray, amount: np.ndarray, origins: int) -> np.ndarray:
-    """`amount` summed per origin (one origin: a plain sum, as the single pass always did)."""
-    if origins == 1:
-        return np.array([float(amount.sum())])
-    return np.bincount(origin, weights=amount, minlength=origins)
-
-
-def _serve(arrays, draws, here: _Layer, task, low, high, tau: int, pending,
-           origins: int) -> np.ndarray:
-    """Push the completed outcomes of service steps low→high; their expected reward per
-    origin."""
+def _serve(arrays, draws, here: _Layer, task, low, high, tau: int, pending):
+    """Push the completed outcomes of service steps low→high: (origin, mass, reward) of
+    each."""
     steps = arrays.serve_steps[task, low, high, here.difficulty]  # (n, J)
     probs = _probabilities(arrays.serve_cdf[task, low, high, here.difficulty])
     row, j = np.nonzero((probs > 0) & (tau + steps <= arrays.horizon_steps))
@@ -184,15 +210,13 @@ def _serve(arrays, draws, here: _Layer, task, low, high, tau: int, pending,
     done.levels = done.levels.copy()
     done.levels[np.arange(len(row)), task[row]] = high[row]
     done.served = np.full(len(row), arrays.single)
-    earned = arrays.serve_reward[task[row], low[row], high[row]]
-    gained = (np.array([float(done.mass @ earned)]) if origins == 1
-              else np.bincount(done.origin, weights=done.mass * earned, minlength=origins))
+    completed = (done.origin, done.mass, arrays.serve_reward[task[row], low[row], high[row]])
     if arrays.adaptive and arrays.observed:
         done = _drawn(draws, done, task[row])
         _push(pending, tau + np.repeat(steps[row, j], draws.shape[1]), done)
     else:
         _push(pending, tau + steps[row, j], done)
-    return gained
+    return completed
 
 
 def _move(arrays, draws, here: _Layer, edge, tau: int, pending) -> None:
