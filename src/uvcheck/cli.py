@@ -13,7 +13,14 @@ from pathlib import Path
 import click
 
 from uvcheck import __version__
-from uvcheck.errors import BudgetError, UvcheckError, python_spelling, spelling
+from uvcheck.errors import (
+    BudgetError,
+    UsageError,
+    UvcheckError,
+    parameter,
+    python_spelling,
+    spelling,
+)
 
 __all__ = ["INTERNAL_ERROR_EXIT", "main"]
 
@@ -272,17 +279,28 @@ def _wrote(*paths) -> None:
               show_default=True, help="auto: the exact optimum where it fits the memory "
               "budget; bounded: a certified interval [lower, upper] on the I-AD-FN optimum "
               "at any map size (docs/bounds.md).")
+@click.option("--gap", metavar="G", help="--engine bounded: stop the focused search once "
+              "(U − L)/U is at most G, e.g. 1% (default: search until the interval closes "
+              "or the budget is spent).")
+@click.option("--time-limit", metavar="T", help="--engine bounded: stop the focused search "
+              "after T, e.g. 5min (default: none).")
+@click.option("--states", type=int, metavar="N", help="--engine bounded: expand at most N "
+              "states in the focused search (default: 5000; 0: no search).")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
                   export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
-                  curve, pareto, layout, quiet, engine):
+                  curve, pareto, layout, quiet, engine, gap, time_limit, states):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api, outputs
     if engine == "bounded":
         _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,
-                       export_prism=export_prism, export_explicit=export_explicit,
-                       export_scheduler=export_scheduler, exact=exact, curve=curve,
-                       pareto=pareto, show_tour=show_tour)
+                       (states, gap, time_limit), export_prism=export_prism,
+                       export_explicit=export_explicit, export_scheduler=export_scheduler,
+                       exact=exact, curve=curve, pareto=pareto, show_tour=show_tour)
         return
+    given = [name for name, value in (("gap", gap), ("time_limit", time_limit),
+                                      ("states", states)) if value is not None]
+    if given:
+        raise UsageError(f"{parameter(given[0])} needs {parameter('engine', 'bounded')}")
     if export_explicit or export_scheduler:  # a bad request stops before any work
         from uvcheck.explicit_export import check_request
         check_request(export_explicit, export_scheduler)
@@ -316,15 +334,16 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
 
 
 def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,
-                   **exact_only) -> None:
+                   search, **exact_only) -> None:
     """--engine bounded: a certified interval on the I-AD-FN optimum per covered property."""
     from uvcheck import api, bounded
     bounded.exact_only_options(**exact_only)
+    budget = bounded.search_budget(*search)
     bounded.check_variant(api.parse_variant(variant))
     job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory, properties)
     talk = None if quiet or as_json else (lambda line: click.echo(line, err=True))
     found, refused = bounded.answers(job.mission, job.horizon_steps, job.properties,
-                                     bool(properties), job.max_memory, talk)
+                                     bool(properties), job.max_memory, talk, budget)
     click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds, found,
                                                refused)) if as_json
                else bounded.answers_text(found, refused))
@@ -622,7 +641,6 @@ def simulate_command(model, horizon, alpha, variant, world, policy_file, baselin
                      layout, as_json, home):
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api, outputs
-    from uvcheck.errors import UsageError
     if baseline and policy_out is not None:
         raise UsageError("--policy-out needs a policy; the baseline has none")
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,

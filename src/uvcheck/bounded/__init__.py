@@ -15,11 +15,13 @@ exact model is out of reach (docs/bounds.md).
 """
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from uvcheck.compiler import model as m
+from uvcheck.compiler.checker import UNIT_SECONDS
 from uvcheck.compiler.relaxation import relaxation
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.engine.weakly_coupled import one_price_bound, time_indexed_bound
@@ -181,6 +183,46 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
 
 
 # ---- answering a model's properties (the command line's `--engine bounded`) ----------------
+_AMOUNT = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(%|s|min|h)?\s*$")
+
+
+@dataclass(frozen=True)
+class SearchBudget:
+    """How far the focused search may go: expanded states, target gap, time limit (s)."""
+
+    states: int = SEARCH_STATES
+    gap: float = 0.0
+    time_limit: float | None = None
+
+
+def search_budget(states: int | None = None, gap: str | float | None = None,
+                  time_limit: str | float | None = None) -> SearchBudget:
+    """The search's budget from the command line's words: `gap` a fraction (0.01) or a
+    percentage (1%) of U, `time_limit` a time (90s, 5min; a bare number is seconds).
+
+    >>> search_budget(gap="1%", time_limit="2min")
+    SearchBudget(states=5000, gap=0.01, time_limit=120.0)
+    """
+    if states is not None and states < 0:
+        raise UsageError(f"{parameter('states', states)} must be at least 0")
+    fraction = None if gap is None else _amount(gap, "gap", {"%": 0.01, None: 1.0})
+    if fraction is not None and fraction > 1:
+        raise UsageError(f"{parameter('gap', gap)} must be at most 100 %")
+    seconds = None if time_limit is None else _amount(time_limit, "time_limit",
+                                                      {**UNIT_SECONDS, None: 1.0})
+    return SearchBudget(SEARCH_STATES if states is None else states, fraction or 0.0, seconds)
+
+
+def _amount(text: str | float, name: str, units: dict) -> float:
+    """A non-negative number with one of `units` (None: none written), in the first unit."""
+    match = _AMOUNT.match(str(text))
+    if not match or match.group(2) not in units:
+        written = ", ".join(u for u in units if u is not None)
+        raise UsageError(f"{parameter(name, text)} is not a number with an optional unit "
+                         f"{written}")
+    return float(match.group(1)) * units[match.group(2)]
+
+
 def exact_only_options(**given) -> None:
     """UsageError if an option of the exact engine was given with the bounded one."""
     used = [name for name, value in given.items() if value]
@@ -191,7 +233,8 @@ def exact_only_options(**given) -> None:
 
 def answers(mission: m.Mission, horizon_steps: int, properties: tuple[m.AnyProperty, ...],
             asked: bool, max_memory: int | None = None,
-            progress: Callable[[str], None] | None = None
+            progress: Callable[[str], None] | None = None,
+            budget: SearchBudget = SearchBudget()
             ) -> tuple[dict[str, Certificate], dict[str, str]]:
     """The certificate of every property the bound covers (one computation serves them all)
     and why each other one is not answered; UsageError if a property asked for on the
@@ -200,7 +243,8 @@ def answers(mission: m.Mission, horizon_steps: int, properties: tuple[m.AnyPrope
     if refused and asked or len(refused) == len(properties):
         name, why = next(iter(refused.items()))
         raise UsageError(f"{why}; property {name!r} is not")
-    certificate = certify(mission, horizon_steps, max_memory, progress)
+    certificate = certify(mission, horizon_steps, max_memory, progress, budget.states,
+                          budget.gap, budget.time_limit)
     return {p.name: certificate for p in properties if p.name not in refused}, refused
 
 
@@ -213,6 +257,10 @@ def answers_text(certificates: dict[str, Certificate], refused: dict[str, str]) 
                   f"{100 * c.gap:.2f} %",
                   f"{'':<{width}}  lower: {c.lower_how}",
                   f"{'':<{width}}  upper: {c.upper_how}"]
+        if c.search is not None:
+            lines.append(f"{'':<{width}}  search: {c.search.expanded:,} states expanded "
+                         f"({c.search.known:,} met) in {c.search.rounds} rounds; stopped: "
+                         f"{c.search.stopped}")
     lines += [f"{name:<{width}}  n/a ({why})" for name, why in refused.items()]
     return "\n".join(lines)
 
