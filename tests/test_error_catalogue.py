@@ -970,6 +970,12 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("--policy gives the policy (and its model): drop --model"),
              command="simulate", args=("--policy", "@p.csv", "--model", "I-AD-FN"),
              prepare=_policy())]),
+    Entry("src/uvcheck/cli.py", "f\"{parameter(given[0])} needs {parameter('engine', "
+                                "'bounded')}\"", [
+        Case(BASE, cli("--gap needs --engine bounded"), command="check",
+             args=("--horizon", "1min", "--gap", "1%")),
+        Case(BASE, cli("--states needs --engine bounded"), command="check",
+             args=("--horizon", "1min", "--states", "10"))]),
     Entry("src/uvcheck/cli.py", "'--policy-out needs a policy; the baseline has none'", [
         Case(BASE, cli("--policy-out needs a policy; the baseline has none"),
              command="simulate", args=("--baseline", "--policy-out", "@out.csv"))]),
