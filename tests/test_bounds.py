@@ -304,10 +304,10 @@ def test_simulate_exact_beyond_the_world_layout():
 # ---- the command line ----------------------------------------------------------------------
 def test_cli_bounded_prints_the_interval_and_how():
     out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "-p", QUERY,
-                                    "--quiet"])
+                                    "--quiet", "--states", "0"])
     assert out.exit_code == 0, out.output
     first = out.output.splitlines()[0]
-    assert " in [" in first and first.endswith(" %")
+    assert first.endswith("in [390.7471561, 407.7492018]  gap 4.17 %")  # docs/bounds.md
     assert "lower: exact value of the I-AD-TSP policy" in out.output
     assert "upper: time-indexed prices" in out.output
 

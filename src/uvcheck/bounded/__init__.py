@@ -5,13 +5,16 @@ exact model is out of reach (docs/bounds.md).
   (`compiler.relaxation` builds them from the mission, `engine.weakly_coupled` solves them),
   valid for every policy of the I-AD-FN semantics;
 - lower: the exact value in the I-AD-FN world of real policies (the I-AD-TSP policy, the
-  baseline, stopping at once), computed over the states each reaches
-  (`execution.forward`), never a simulated mean.
+  baseline, stopping at once, and the focused search's policy, `search.py`), computed over
+  the states each reaches (`execution.forward`), never a simulated mean.
 
 >>> from uvcheck.api import load
->>> answer = certify(load("models/uv_tiny.uvm"), 12)
+>>> answer = certify(load("models/uv_tiny.uvm"), 12, max_states=0)
 >>> round(answer.lower, 6), round(answer.upper, 3)
 (6.3, 7.5)
+>>> answer = certify(load("models/uv_tiny.uvm"), 12)  # the search closes it
+>>> round(answer.lower, 6), round(answer.upper, 6), answer.states_expanded
+(6.3, 6.3, 4)
 """
 from __future__ import annotations
 

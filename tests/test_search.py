@@ -1,0 +1,226 @@
+"""The focused search of the bounded engine (docs/bounds.md, "The focused search"): its
+interval holds the exact optimum at every budget and closes on it with an unlimited one; the
+bound from any state holds the optimum from there; the searched policy's exact value is the
+search's lower bound, the product chain's value on the world's layout, and its simulated
+mean within sampling error."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from click.testing import CliRunner
+
+from uvcheck import api
+from uvcheck.bounded import certify, search_budget
+from uvcheck.bounded.search import focused_search, state_upper
+from uvcheck.cli import main
+from uvcheck.compiler.relaxation import relaxation
+from uvcheck.compiler.variants import Variant
+from uvcheck.engine.weakly_coupled import one_price_bound, time_indexed_bound
+from uvcheck.errors import UsageError
+from uvcheck.execution.controllers import TranslatedPolicy
+from uvcheck.execution.evaluate import Executor, layout_value
+from uvcheck.execution.forward import forward_value, values_from
+from uvcheck.execution.policies import optimal_policy
+from uvcheck.execution.simulator import simulate
+from uvcheck.execution.world import WorldModel
+
+QUERY = 'R{"reward"}max=? [ F "end" ]'
+TINY = "models/uv_tiny.uvm"
+UNLIMITED = 10**9
+
+TWO_SHELVES = """model "two" { time_step = 5 s; horizon = 60 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  level L2 reward 5;
+  duration loglinear (1, 2) { easy: {10 s: 1}; hard: {15 s: 0.5, 25 s: 0.5}; }
+}
+map {
+  node base; node a; node b;
+  start base;
+  task a uv difficulty {easy: 0.7, hard: 0.3};
+  task b uv difficulty {easy: 0.2, hard: 0.8};
+  edge base -- a : {10 s: 0.6, 20 s: 0.4};
+  edge a -- b : 15 s;
+}
+"""
+
+
+def _written(tmp_path: Path, text: str) -> str:
+    path = tmp_path / "m.uvm"
+    path.write_text(text)
+    return str(path)
+
+
+def _optimum(path: str, horizon=None) -> float:
+    result = api.check(path, horizon=horizon, variant="I-AD-FN", properties=(QUERY,),
+                       count_states=False)
+    return next(iter(result.values.values()))
+
+
+def _tour(mission, steps: int) -> TranslatedPolicy:
+    world = WorldModel.of(mission, steps)
+    return TranslatedPolicy(world, optimal_policy(mission, steps, Variant.parse("I-AD-TSP")))
+
+
+def _bound(mission, steps: int):
+    problems = relaxation(mission, steps)
+    one = one_price_bound(problems.locations, problems.budget)
+    timed = time_indexed_bound(problems.locations, steps, steps - problems.budget, one.price,
+                               1, 10)
+    return timed, state_upper(mission, steps, problems, timed.slot_prices)
+
+
+def _contains(low: float, high: float, optimum: float) -> None:
+    assert low <= optimum + 1e-9 * max(1.0, optimum) <= high + 2e-9 * max(1.0, optimum)
+
+
+# ---- the bound from any state ------------------------------------------------------------
+def test_the_bound_at_the_start_is_the_time_indexed_bound(tmp_path):
+    mission = api.load(_written(tmp_path, TWO_SHELVES))
+    timed, bound = _bound(mission, 12)
+    u = bound(np.array([0]), np.array([mission.start]), np.zeros((1, 2), int), np.array([0]))
+    assert u[0] == pytest.approx(timed.upper, rel=1e-12)
+    assert bound(np.array([12]), np.array([1]), np.zeros((1, 2), int), np.array([1]))[0] == 0
+
+
+@pytest.mark.parametrize("node, tau", [("a", 0), ("a", 3), ("a", 7), ("b", 2), ("b", 5),
+                                       ("base", 4)])
+def test_the_bound_from_a_state_holds_the_optimum_from_there(tmp_path, node, tau):
+    """From (τ, n, levels 0, d) the world is the mission started at n with H − τ steps left
+    (its start draws d as an arrival does): the bound averaged over d must hold its V*."""
+    mission = api.load(_written(tmp_path, TWO_SHELVES))
+    _, bound = _bound(mission, 12)
+    index = [n.name for n in mission.nodes].index(node)
+    task = [t.node for t in mission.tasks].index(index) if node != "base" else None
+    draw = np.array(mission.tasks[task].difficulty, float) if task is not None else None
+    diffs = np.arange(2) if task is not None else np.array([0])
+    weights = draw / draw.sum() if draw is not None else np.ones(1)
+    upper = bound(np.full(len(diffs), tau), np.full(len(diffs), index),
+                  np.zeros((len(diffs), 2), int), diffs) @ weights
+    moved = TWO_SHELVES.replace("start base;", f"start {node};").replace(
+        "horizon = 60 s", f"horizon = {5 * (12 - tau)} s")
+    (tmp_path / "moved").mkdir()
+    optimum = _optimum(_written(tmp_path / "moved", moved))
+    assert optimum <= upper + 1e-9
+
+
+# ---- the search ----------------------------------------------------------------------------
+@pytest.mark.parametrize("seconds", [20, 30, 45, 60])
+def test_unlimited_search_is_the_exact_optimum_on_two_shelves(tmp_path, seconds):
+    path = _written(tmp_path, TWO_SHELVES)
+    job = api.prepare(path, f"{seconds}s", None, "I-AD-FN")
+    answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
+    optimum = _optimum(path, f"{seconds}s")
+    assert answer.lower == pytest.approx(optimum, rel=1e-9, abs=1e-12)
+    assert answer.upper == pytest.approx(optimum, rel=1e-9, abs=1e-12)
+
+
+def test_unlimited_search_is_the_exact_optimum_on_uv_tiny_at_2_min():
+    job = api.prepare(TINY, "2min", None, "I-AD-FN")
+    answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
+    optimum = _optimum(TINY, "2min")
+    assert answer.gap < 1e-8
+    assert answer.lower == pytest.approx(optimum, rel=1e-9)
+    assert answer.search is not None and answer.search.stopped.endswith("closed")
+
+
+@pytest.mark.slow
+def test_unlimited_search_is_the_exact_optimum_on_uv_tiny_at_5_min():
+    job = api.prepare(TINY, "5min", None, "I-AD-FN")
+    answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
+    assert answer.lower == pytest.approx(_optimum(TINY, "5min"), rel=1e-9)
+    assert answer.upper == pytest.approx(answer.lower, rel=1e-8)
+
+
+def test_every_budget_holds_the_optimum_and_more_budget_narrows_it():
+    job = api.prepare(TINY, "3min", None, "I-AD-FN")
+    optimum = _optimum(TINY, "3min")
+    gaps = []
+    for states in (0, 20, UNLIMITED):
+        answer = certify(job.mission, job.horizon_steps, max_states=states)
+        _contains(answer.lower, answer.upper, optimum)
+        gaps.append(answer.upper - answer.lower)
+    assert gaps[0] > 1.0  # the tour and the Lagrangian bound alone leave a gap here
+    assert gaps[-1] < 1e-6 * optimum and gaps[-1] <= min(gaps)
+    assert gaps[1] < gaps[0]
+
+
+@pytest.fixture(scope="module")
+def partial_search():
+    """A search of uv_tiny at 2 min stopped early, so that the policy hands over at many
+    frontier states and still follows its table at others."""
+    mission = api.load(TINY)
+    steps = 24
+    tour = _tour(mission, steps)
+    _, bound = _bound(mission, steps)
+    return focused_search(tour.world, bound, tour, max_states=30), tour
+
+
+def test_the_searched_policy_is_worth_its_lower_bound_exactly(partial_search):
+    found, tour = partial_search
+    assert found.expanded == 30 and found.stopped.startswith("the state budget")
+    value = forward_value(found.policy).reward
+    assert value == pytest.approx(found.lower, rel=1e-12)
+    assert value >= forward_value(tour).reward - 1e-9  # it hands over where the tour is better
+    assert found.lower <= found.upper
+
+
+def test_the_searched_policy_on_the_world_layout(partial_search):
+    """The product chain of the policy and the world's compiled MDP (an independent exact
+    evaluation) gives the forward pass's value."""
+    found, _ = partial_search
+    assert layout_value(found.policy) == pytest.approx(forward_value(found.policy).reward,
+                                                       rel=1e-10)
+
+
+def test_the_searched_policy_simulated_mean_is_its_exact_value(partial_search):
+    found, _ = partial_search
+    run = simulate(found.policy.world.arrays, Executor(found.policy), 4000,
+                   np.random.default_rng(11))
+    summary = run.summary()
+    assert abs(summary["mean"] - found.lower) < 4 * summary["sem"]
+
+
+def test_values_from_the_start_is_the_forward_value():
+    mission = api.load(TINY)
+    tour = _tour(mission, 60)
+    start = values_from(tour, [0], [mission.start], [[0] * len(mission.tasks)], [0])
+    assert start[0] == pytest.approx(forward_value(tour).reward, rel=1e-12)
+
+
+# ---- the command line ----------------------------------------------------------------------
+def test_cli_search_closes_uv_tiny_at_3_min_and_says_so():
+    out = CliRunner().invoke(main, [TINY, "-T", "3min", "--engine", "bounded", "-p", QUERY,
+                                    "--quiet", "--json"])
+    assert out.exit_code == 0, out.output
+    interval = next(iter(json.loads(out.output)["intervals"].values()))
+    assert interval["lower"] == pytest.approx(_optimum(TINY, "3min"), rel=1e-9)
+    assert interval["states_expanded"] > 0 and interval["gap"] < 1e-8
+
+
+def test_cli_search_stops_at_the_gap():
+    out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "-p", QUERY,
+                                    "--quiet", "--gap", "3.7%"])
+    assert out.exit_code == 0, out.output
+    gap = float(out.output.splitlines()[0].split("gap ")[1].rstrip(" %"))
+    assert gap <= 3.7
+    assert "stopped: the gap is at most 3.7 %" in out.output
+
+
+@pytest.mark.parametrize("words, message", [
+    ({"gap": "1x"}, "gap=1x is not a number"), ({"gap": "120%"}, "at most 100 %"),
+    ({"time_limit": "soon"}, "time_limit=soon is not"), ({"states": -1}, "at least 0")])
+def test_search_budget_refuses_what_is_not_one(words, message):
+    with pytest.raises(UsageError, match=message):
+        search_budget(**words)
+
+
+def test_search_budget_reads_percent_fraction_and_time():
+    assert search_budget(gap="0.5%").gap == pytest.approx(0.005)
+    assert search_budget(gap="0.02").gap == pytest.approx(0.02)
+    assert search_budget(time_limit="1.5min").time_limit == 90.0
+    assert search_budget(time_limit=30).time_limit == 30.0
