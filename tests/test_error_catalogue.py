@@ -210,6 +210,19 @@ def _policy(name="p.csv", edit=None):
     return prepare
 
 
+def _searched(name="p.csv", edit=None):
+    """prepare: write the bounded engine's searched policy of m.uvm, then edit its text."""
+    def prepare(folder):
+        out = folder / name
+        result = CliRunner().invoke(main, ["policy", str(folder / "m.uvm"), "--out", str(out),
+                                           "--engine", "bounded"], catch_exceptions=False)
+        assert result.exit_code == 0, result.output
+        assert "# fallback: I-AD-TSP" in out.read_text()
+        if edit is not None:
+            out.write_text(edit(out.read_text()))
+    return prepare
+
+
 def _latin1_policy(folder):
     """prepare: the optimal policy of m.uvm as p.csv, its model name in Latin-1."""
     _policy()(folder)
@@ -970,12 +983,14 @@ CATALOGUE: list[Entry] = [
         Case(BASE, cli("--policy gives the policy (and its model): drop --model"),
              command="simulate", args=("--policy", "@p.csv", "--model", "I-AD-FN"),
              prepare=_policy())]),
-    Entry("src/uvcheck/cli.py", "f\"{parameter(given[0])} needs {parameter('engine', "
+    Entry("src/uvcheck/cli.py", "f\"{parameter(used[0])} needs {parameter('engine', "
                                 "'bounded')}\"", [
         Case(BASE, cli("--gap needs --engine bounded"), command="check",
              args=("--horizon", "1min", "--gap", "1%")),
         Case(BASE, cli("--states needs --engine bounded"), command="check",
-             args=("--horizon", "1min", "--states", "10"))]),
+             args=("--horizon", "1min", "--states", "10")),
+        Case(BASE, cli("--time-limit needs --engine bounded"), command="policy",
+             args=("--horizon", "1min", "--out", "@p.csv", "--time-limit", "1min"))]),
     Entry("src/uvcheck/cli.py", "'--policy-out needs a policy; the baseline has none'", [
         Case(BASE, cli("--policy-out needs a policy; the baseline has none"),
              command="simulate", args=("--baseline", "--policy-out", "@out.csv"))]),
@@ -1120,7 +1135,32 @@ CATALOGUE: list[Entry] = [
                        "that state"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_policy(edit=_rows(lambda rows: [rows[0].rsplit(",", 1)[0]
-                                                      + ",serve shelf 0->1"] + rows[1:])))]),
+                                                      + ",serve shelf 0->1"] + rows[1:]))),
+        Case(BASE, cli("{dir}/p.csv: row 2: action 'serve shelf 0->1' is not available in "
+                       "that state"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_searched(edit=_rows(lambda rows: rows + ["0,base,0,,stop",
+                                                               "0,base,0,,serve shelf 0->1"])))],
+        sites=2,
+        doc="A planning model's policy, or a searched policy (`uvcheck policy --engine "
+            "bounded`), names an action its state does not have."),
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: a searched policy hands over to the "
+                                     "{FALLBACK} policy, not {fallback!r}'", [
+        Case(BASE, cli("{dir}/p.csv: a searched policy hands over to the I-AD-TSP policy, "
+                       "not 'S-ST-TSP'"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_searched(edit=lambda text: text.replace("# fallback: I-AD-TSP",
+                                                              "# fallback: S-ST-TSP")))]),
+    Entry(RUNTIME + "policy_file.py", "f'{self.path}: a row does not describe a state and an "
+                                     "action of the {world.variant} world ({err})'", [
+        Case(BASE, cli("{dir}/p.csv: a row does not describe a state and an action of the "
+                       "I-AD-FN world ('dock')"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_searched(edit=_rows(lambda rows: rows + ["0,dock,0,,stop"]))),
+        Case(BASE, cli("{dir}/p.csv: a row does not describe a state and an action of the "
+                       "I-AD-FN world (level '-1' is not a whole number at least 0)"),
+             command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
+             prepare=_searched(edit=_rows(lambda rows: rows + ["0,base,-1,,stop"])))]),
     Entry(RUNTIME + "policy_file.py", "f'cannot read the policy file {path}: {reason}'", [
         Case(BASE, cli("cannot read the policy file {dir}/missing.csv: No such file or "
                        "directory"), command="simulate",

@@ -224,3 +224,26 @@ def test_search_budget_reads_percent_fraction_and_time():
     assert search_budget(gap="0.02").gap == pytest.approx(0.02)
     assert search_budget(time_limit="1.5min").time_limit == 90.0
     assert search_budget(time_limit=30).time_limit == 30.0
+
+
+def test_policy_file_of_the_search_round_trips_through_simulate(tmp_path):
+    """`policy --engine bounded` writes the searched policy (its rows and the fallback it
+    hands over to); `simulate --policy` runs it: the exact value there is the file's value,
+    and the simulated mean agrees within sampling error."""
+    out = tmp_path / "searched.csv"
+    written = CliRunner().invoke(main, ["policy", TINY, "-T", "2min", "--engine", "bounded",
+                                        "--states", "30", "--out", str(out), "--json"])
+    assert written.exit_code == 0, written.output
+    data = json.loads(written.stdout)
+    text = out.read_text()
+    assert "# fallback: I-AD-TSP" in text and data["rows"] > 0
+    assert text.count("\n") > data["rows"]  # a header line per metadata key and the columns
+    report = api.simulate(TINY, policy_file=out, runs=4000, seed=5)
+    assert report.controller.startswith("searched policy in searched.csv")
+    assert report.exact == pytest.approx(data["value"], rel=1e-12)
+    assert data["interval"]["lower"] <= data["value"] + 1e-9
+    assert abs(report.summary["mean"] - report.exact) < 4 * report.summary["sem"]
+    again = tmp_path / "again.json"
+    CliRunner().invoke(main, ["simulate", TINY, "--policy", str(out), "--runs", "10",
+                              "--policy-out", str(again)], catch_exceptions=False)
+    assert len(json.loads(again.read_text())["rows"]) == data["rows"]  # written back

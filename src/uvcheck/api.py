@@ -39,6 +39,7 @@ if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when an alp
     from numpy.random import SeedSequence
 
     from uvcheck.alpha import AlphaBound
+    from uvcheck.execution.controllers import SearchedPolicy
     from uvcheck.execution.policies import MixedPolicy, Policy
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
@@ -375,7 +376,7 @@ class SimulationReport:
     memory: int  # controller memory values (1: memoryless)
     notes: tuple[str, ...] = ()
     timings: dict[str, float] = field(default_factory=dict)
-    policy: Policy | MixedPolicy | None = None  # when a policy was executed
+    policy: Policy | MixedPolicy | SearchedPolicy | None = None  # when a policy was executed
     # with home=True: frequency of ending at home, its standard error, the exact probability
     home: dict | None = None
 
@@ -432,7 +433,17 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     world_variant = parse_variant(world)
     notes: list[str] = []
     policy = None
-    if loaded is not None:
+    searched = None
+    if loaded is not None and loaded.fallback is not None:  # a searched policy: no model
+        world_model = WorldModel.of(mission, steps, world_variant, budget)
+        tour = solve_policy(mission, steps, Variant.parse(loaded.fallback), budget)
+        searched = loaded.searched(world_model, TranslatedPolicy(world_model, tour))
+        if loaded.horizon_steps != steps:
+            notes.append(f"the policy in {policy_file} was searched for "
+                         f"{loaded.horizon_steps} steps and runs here for {steps}: its "
+                         "value there is not this run's (the exact line is)")
+            searched.value = None
+    elif loaded is not None:
         policy = loaded.bind(mission, budget,
                              _policy_layout(layout, loaded.variant, world_variant))
         if loaded.horizon_steps != steps:  # its own value is for another bound
@@ -444,14 +455,16 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         chosen = _policy_layout(layout, job.variant, world_variant)
         policy = solve_policy(mission, steps, job.variant, budget, compiled=job.build(chosen))
         notes += list(policy.compiled.notes)
-    model = WorldModel.of(mission, steps, world_variant, budget)
+    model = searched.world if searched is not None else \
+        WorldModel.of(mission, steps, world_variant, budget)
     if policy is not None and policy.compiled.variant == model.variant \
             and policy.compiled.horizon_steps == steps:  # the policy model is the world
         model = WorldModel.of(mission, steps, model.variant, budget, policy.compiled)
     notes += list(model.notes)
     _guard_simulation(model.arrays, runs, budget)
     # (controller, probability): one, or the two components of a mixed policy
-    parts = ([(Baseline(model, target_level), 1.0)] if policy is None
+    parts = ([(searched, 1.0)] if searched is not None
+             else [(Baseline(model, target_level), 1.0)] if policy is None
              else [(TranslatedPolicy(model, p), w) for p, w in _components(policy)])
     timings["policy"] = time.perf_counter() - clock
     clock = time.perf_counter()
@@ -484,7 +497,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         job.alpha, seed, sim.rewards, sim.summary(), value,
         policy.value if policy is not None else None, int(sim.fallbacks.sum()),
         int((sim.fallbacks > 0).sum()), max(c.n_memory for c, _ in parts), tuple(notes),
-        timings, policy)
+        timings, policy if searched is None else searched)
     if home:
         report.home = _home_summary(np.concatenate(homes), home_exact)
     return report

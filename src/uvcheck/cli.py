@@ -297,10 +297,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                        export_explicit=export_explicit, export_scheduler=export_scheduler,
                        exact=exact, curve=curve, pareto=pareto, show_tour=show_tour)
         return
-    given = [name for name, value in (("gap", gap), ("time_limit", time_limit),
-                                      ("states", states)) if value is not None]
-    if given:
-        raise UsageError(f"{parameter(given[0])} needs {parameter('engine', 'bounded')}")
+    _bounded_only(gap=gap, time_limit=time_limit, states=states)
     if export_explicit or export_scheduler:  # a bad request stops before any work
         from uvcheck.explicit_export import check_request
         check_request(export_explicit, export_scheduler)
@@ -331,6 +328,13 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
+
+
+def _bounded_only(**given) -> None:
+    """UsageError if an option of the bounded engine's search was given to the exact one."""
+    used = [name for name, value in given.items() if value is not None]
+    if used:
+        raise UsageError(f"{parameter(used[0])} needs {parameter('engine', 'bounded')}")
 
 
 def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,
@@ -559,9 +563,22 @@ induced Markov chain and must agree with the simulated mean within sampling erro
               "policy to write (default: R{\"reward\"}max=? [ F \"end\" ]).")
 @LAYOUT()
 @AS_JSON()
-def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json):
+@click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
+              show_default=True, help="auto: the optimal policy of the planning model; "
+              "bounded: the I-AD-FN policy of the bounded engine's focused search (rows for "
+              "the states it searched, the I-AD-TSP policy taken over elsewhere).")
+@click.option("--gap", metavar="G", help="--engine bounded: as for check.")
+@click.option("--time-limit", metavar="T", help="--engine bounded: as for check.")
+@click.option("--states", type=int, metavar="N", help="--engine bounded: as for check.")
+def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json,
+                   engine, gap, time_limit, states):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api, outputs
+    if engine == "bounded":
+        _policy_bounded(model, horizon, alpha, variant, out, max_memory, prop, as_json,
+                        (states, gap, time_limit))
+        return
+    _bounded_only(gap=gap, time_limit=time_limit, states=states)
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
                                 max_memory=max_memory, layout=layout, prop=prop)
     policy, mission = result.policy, result.mission
@@ -587,6 +604,40 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
         + (policy.prop.text if policy.prop is not None else 'R{"reward"}max=? [ F "end" ]'),
         f"policy      {rows:,} states reachable under the policy -> {out}"]
         + _mixture_note(policy)))
+
+
+def _policy_bounded(model, horizon, alpha, variant, out, max_memory, prop, as_json,
+                    search) -> None:
+    """policy --engine bounded: the focused search's policy, its exact value and interval."""
+    from uvcheck import api, bounded, outputs
+    budget = bounded.search_budget(*search)
+    bounded.check_variant(api.parse_variant(variant))
+    job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory,
+                      (prop,) if prop else ())
+    certificates, _ = bounded.answers(job.mission, job.horizon_steps, job.properties[:1],
+                                      bool(prop), job.max_memory, None, budget)
+    certificate = next(iter(certificates.values()))
+    searched = bounded.searched_policy(certificate)
+    rows = outputs.write_policy(out, searched)
+    _wrote(out)
+    mission = job.mission
+    if as_json:
+        click.echo(_json_text({"model": mission.name, "file": mission.source,
+                               "engine": "bounded", "variant": bounded.WORLD.name,
+                               "horizon_seconds": job.horizon_seconds,
+                               "horizon_steps": job.horizon_steps, "value": searched.value,
+                               "rows": rows, "out": str(out),
+                               "interval": certificate.as_dict()}))
+        return
+    click.echo("\n".join([
+        f"model       {mission.name}  ({mission.source})",
+        f"variant     {bounded.WORLD.name} (the bounded engine's focused search)",
+        f"horizon     {job.horizon_seconds:g} s = {job.horizon_steps} steps of "
+        f"{mission.time_step:g} s",
+        f"value       {_format_value(searched.value)}   exact, in [{certificate.lower:.10g}, "
+        f"{certificate.upper:.10g}] (gap {100 * certificate.gap:.2f} %)",
+        f"policy      {rows:,} states of its own, the {bounded.TOUR_POLICY} policy taken over "
+        f"elsewhere -> {out}"]))
 
 
 def _mixture_json(policy) -> dict:

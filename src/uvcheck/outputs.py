@@ -213,7 +213,9 @@ def write_histogram(path: str | Path, report: SimulationReport) -> Path:
 
 def write_policy(path: str | Path, policy) -> int:
     """Write a policy file (CSV, or JSON for a .json name) atomically; returns its rows."""
-    from uvcheck.execution.policy_file import format_of, policy_text
-    text, rows = policy_text(policy, format_of(path))
+    from uvcheck.execution.controllers import SearchedPolicy
+    from uvcheck.execution.policy_file import format_of, policy_text, searched_policy_text
+    text, rows = (searched_policy_text if isinstance(policy, SearchedPolicy)
+                  else policy_text)(policy, format_of(path))
     write_output(path, text)
     return rows

@@ -33,7 +33,8 @@ from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
 from .search import SearchResult
 
-__all__ = ["Certificate", "certify", "covered", "check_variant"]
+__all__ = ["Certificate", "SearchBudget", "certify", "check_variant", "covered",
+           "search_budget", "searched_policy"]
 
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
@@ -119,11 +120,12 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
             f"one price λ = {one.price:.6g} per charged slot ({one.prices_tried} prices "
             f"tried, each a bound; time-indexed prices found none lower), {where}")
     searched = None
-    if timed.slot_prices is not None and max_states > 0 and lower < upper:
+    if timed.slot_prices is not None:  # (a mission with a task and a step of time)
         clock = time.perf_counter()
         searched, value = _search(mission, horizon_steps, problems, timed.slot_prices, tour,
                                   max_states, gap, time_limit, progress)
         timings["search"] = time.perf_counter() - clock
+    if searched is not None and searched.expanded:
         if value > lower:
             lower, lower_how = value, (
                 f"exact value of the {searched.policy.description} in the {WORLD} world "
@@ -138,6 +140,15 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
         raise RuntimeError(f"the upper bound {upper!r} is below a policy's value {lower!r}")
     return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings,
                        searched)
+
+
+def searched_policy(certificate: Certificate):
+    """The focused search's policy (`execution.controllers.SearchedPolicy`, its exact value
+    in `value`), for a policy file."""
+    if certificate.search is None:
+        raise UsageError("the bounded engine has no policy to write here: no task can be "
+                         "served within the bound")
+    return certificate.search.policy
 
 
 def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,

@@ -33,7 +33,7 @@ import numpy as np
 from uvcheck.compiler import model as m
 from uvcheck.compiler.relaxation import Relaxation, least_travel
 from uvcheck.engine.weakly_coupled import timed_values
-from uvcheck.execution.controllers import HANDOVER, Controller, SearchedPolicy, state_keys
+from uvcheck.execution.controllers import Controller, SearchedPolicy, state_keys
 from uvcheck.execution.forward import values_from
 from uvcheck.execution.world import WorldModel
 
@@ -238,14 +238,15 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
         chosen = open_[np.argsort(-weight[open_], kind="stable")[:batch]]
         _expand(graph, world, chosen, upper, fallback)
         rounds += 1
-    expanded = np.flatnonzero(graph.expanded)
-    action = np.where(best_l[expanded] >= 0, graph.act_id[np.maximum(best_l[expanded], 0)],
-                      HANDOVER)
-    rows = graph.rows[expanded]
-    policy = SearchedPolicy(world, rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2], action,
-                            fallback, f"searched policy ({len(expanded):,} states searched, "
-                            f"the {fallback.description} taken over elsewhere)")
-    return SearchResult(low, high, policy, len(expanded), len(graph.rows), rounds, stopped)
+    # the policy's table: the states it reaches where it does not hand over
+    kept = np.flatnonzero((_reach(graph, best_l, root, start_prob) > 0) & (best_l >= 0))
+    rows = graph.rows[kept]
+    policy = SearchedPolicy(world, rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2],
+                            graph.act_id[best_l[kept]], fallback,
+                            f"searched policy ({len(kept):,} states of its own, the "
+                            f"{fallback.description} taken over elsewhere)", low)
+    return SearchResult(low, high, policy, int(graph.expanded.sum()), len(graph.rows), rounds,
+                        stopped)
 
 
 def _start_states(world: WorldModel) -> tuple[np.ndarray, np.ndarray]:
@@ -346,16 +347,17 @@ def _backup(graph: _Graph):
     return lower, upper, best_l, best_u
 
 
-def _reach(graph: _Graph, best_u: np.ndarray, root: np.ndarray,
+def _reach(graph: _Graph, best: np.ndarray, root: np.ndarray,
            start_prob: np.ndarray) -> np.ndarray:
-    """The probability of reaching each state under U's best actions, first layer first."""
+    """The probability of reaching each state under the actions `best` (−1: none followed),
+    first layer first."""
     reach = np.zeros(len(graph.rows))
     reach[root] += start_prob
     if not len(graph.act_id):
         return reach
     acts, outs, layers = _layers(graph)
     chosen = np.zeros(len(graph.act_id), bool)
-    picked = best_u[best_u >= 0]
+    picked = best[best >= 0]
     chosen[picked] = True
     for _, _, o0, o1 in reversed(layers):
         theirs = outs[o0:o1]

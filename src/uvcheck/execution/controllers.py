@@ -395,12 +395,18 @@ class SearchedPolicy(Controller):
     """
 
     def __init__(self, world: WorldModel, tau, node, levels, difficulty, action,
-                 fallback: Controller, description: str = "searched policy"):
+                 fallback: Controller, description: str = "searched policy",
+                 value: float | None = None):
         self.world, self.fallback = world, fallback
-        self.keys = state_keys(tau, node, levels, difficulty)
+        self.tau, self.node = np.asarray(tau, np.int64), np.asarray(node, np.int64)
+        self.levels = np.asarray(levels, np.int64).reshape(len(self.node),
+                                                           world.arrays.n_tasks)
+        self.difficulty = np.asarray(difficulty, np.int64)
+        self.keys = state_keys(self.tau, self.node, self.levels, self.difficulty)
         self.action = np.asarray(action, np.int64)
         self.n_memory = 1 + fallback.n_memory
         self.description = description
+        self.value = value  # its exact value in the world, where known
 
     def entries(self, tau, state: dict) -> np.ndarray:
         """The table's action for each state at its time (`HANDOVER` where it has none)."""

@@ -20,15 +20,19 @@ import numpy as np
 from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.spaces import StateSpace
+from uvcheck.compiler.spaces.base import difficulties_from_policy
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
 from uvcheck.errors import FileAccessError, PolicyFileError, UsageError
 from uvcheck.reading import POLICY_LIMIT, read_bytes
 
+from .controllers import Controller, SearchedPolicy
 from .policies import MixedPolicy, Policy
+from .world import WorldModel
 
 FORMAT = "uvcheck-policy"
 VERSION = 1
+FALLBACK = "I-AD-TSP"  # the policy a searched policy hands over to (the bounded engine's tour)
 
 
 def _columns(space: StateSpace) -> list[str]:
@@ -86,8 +90,35 @@ def policy_text(policy: Policy | MixedPolicy, fmt: str = "csv") -> tuple[str, in
     else:
         columns, rows = policy_rows(policy)
         meta = _metadata(policy, len(rows))
+    return _text(meta, columns, rows, fmt), len(rows)
+
+
+def searched_policy_text(policy: SearchedPolicy, fmt: str = "csv") -> tuple[str, int]:
+    """A searched policy's file (docs/policies.md): a row per state of its own table, in the
+    world's state columns, and the `fallback` it hands over to everywhere else."""
+    world = policy.world
+    mission = world.mission
+    space = world.space
+    names = world.actions.names
+    factors = {"node": policy.node, "levels": policy.levels, "difficulty": policy.difficulty,
+               "served": np.zeros(len(policy.node), bool)}
+    order = np.lexsort((np.arange(len(policy.node)), policy.tau))
+    cols: list = [policy.tau[order].tolist(), *space.policy_values(factors, order),
+                  [names[a] for a in policy.action[order]]]
+    rows = [list(row) for row in zip(*cols)]
+    meta = {"format": FORMAT, "version": VERSION, "model": mission.name,
+            "source": Path(mission.source).name, "variant": world.variant.name,
+            "time_step_seconds": mission.time_step, "horizon_steps": world.horizon_steps,
+            "value": policy.value, "states": len(rows), "fallback": FALLBACK,
+            "fallback_rule": "at the first state without a row, the fallback policy is taken "
+                             "over, idle, for the rest of the run"}
+    return _text(meta, _columns(space), rows, fmt), len(rows)
+
+
+def _text(meta: dict, columns: list[str], rows: list[list], fmt: str) -> str:
+    """A policy file's text: metadata, columns and rows, as JSON or CSV."""
     if fmt == "json":
-        return json.dumps({**meta, "columns": columns, "rows": rows}) + "\n", len(rows)
+        return json.dumps({**meta, "columns": columns, "rows": rows}) + "\n"
     if fmt != "csv":
         raise UsageError(f"unknown policy format {fmt!r}: expected csv or json")
     out = io.StringIO()
@@ -96,7 +127,7 @@ def policy_text(policy: Policy | MixedPolicy, fmt: str = "csv") -> tuple[str, in
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(columns)
     writer.writerows([["" if v is None else v for v in row] for row in rows])
-    return out.getvalue(), len(rows)
+    return out.getvalue()
 
 
 def format_of(path: str | Path) -> str:
@@ -127,6 +158,51 @@ class PolicyFile:
             raise PolicyFileError(f"{self.path}: no valid 'horizon_steps' in the policy "
                                   "file")
         return steps
+
+    @property
+    def fallback(self) -> str | None:
+        """The policy a searched policy hands over to (None: a planning model's policy)."""
+        fallback = self.meta.get("fallback")
+        if fallback is not None and fallback != FALLBACK:
+            raise PolicyFileError(f"{self.path}: a searched policy hands over to the "
+                                  f"{FALLBACK} policy, not {fallback!r}")
+        return fallback
+
+    def searched(self, world: WorldModel, fallback: Controller) -> SearchedPolicy:
+        """The searched policy of the file in `world`, handing over to `fallback`."""
+        self._check_rows()
+        col = {name: i for i, name in enumerate(self.columns)}
+        at = col.get("action", -1)
+
+        def column(name: str, row: list):
+            return row[col[name]]
+
+        mission = world.mission
+        nodes = {n.name: i for i, n in enumerate(mission.nodes)}
+        ids = {name: i for i, name in enumerate(world.actions.names)}
+        try:
+            tau = np.array([_tau(column("tau", r)) for r in self.rows], np.int64)
+            node = np.array([nodes[column("node", r)] for r in self.rows], np.int64)
+            levels = np.array([[_level(column(f"level.{mission.nodes[t.node].name}", r))
+                                for t in mission.tasks] for r in self.rows], np.int64)
+            difficulty = difficulties_from_policy(mission, column, self.rows)
+            action = np.array([ids[r[at]] for r in self.rows], np.int64)
+        except _NOT_A_STATE as err:
+            raise PolicyFileError(f"{self.path}: a row does not describe a state and an "
+                                  f"action of the {world.variant} world ({err})") from None
+        levels = levels.reshape(len(node), len(mission.tasks))
+        top = world.arrays.max_level
+        state = world.state(node, levels, difficulty, np.zeros(len(node), bool))
+        ok = ((tau >= 0) & (tau <= world.horizon_steps) & (levels <= top[None, :]).all(axis=1)
+              & world.valid(state, action))
+        if not ok.all():
+            bad = int(np.flatnonzero(~ok)[0])
+            raise PolicyFileError(f"{self.path}: row {bad + 1}: action "
+                                  f"{self.rows[bad][at]!r} is not available in that state")
+        return SearchedPolicy(world, tau, node, levels, difficulty, action, fallback,
+                              f"searched policy in {Path(self.path).name} ({len(node):,} "
+                              f"states of its own, the {fallback.description} taken over "
+                              "elsewhere)", self._value())
 
     def bind(self, mission: m.Mission, max_memory: int | None = None,
              layout: str = "dense") -> Policy | MixedPolicy:
@@ -322,6 +398,14 @@ def _tau(value) -> int:
     if tau is None:
         raise ValueError(f"tau {value!r} is not a whole number")
     return tau
+
+
+def _level(value) -> int:
+    """A row's level: a whole number at least 0 (ValueError otherwise)."""
+    level = _whole_number(value) if not isinstance(value, float) else None
+    if level is None or level < 0:
+        raise ValueError(f"level {value!r} is not a whole number at least 0")
+    return level
 
 
 def difficulty_neighbours(compiled: CompiledModel) -> np.ndarray:
