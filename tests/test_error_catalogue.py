@@ -991,6 +991,23 @@ CATALOGUE: list[Entry] = [
              args=("--horizon", "1min", "--states", "10")),
         Case(BASE, cli("--time-limit needs --engine bounded"), command="policy",
              args=("--horizon", "1min", "--out", "@p.csv", "--time-limit", "1min"))]),
+    Entry("src/uvcheck/cli.py", "'--policy-out needs a policy; the receding-horizon search "
+                                "re-plans at every decision instead'", [
+        Case(BASE, cli("--policy-out needs a policy; the receding-horizon search re-plans at "
+                       "every decision instead"),
+             command="simulate", args=("--receding", "5", "--policy-out", "@out.csv"))]),
+    Entry("src/uvcheck/api.py", "f\"{parameter('receding', receding)} must be at least 1 "
+                                "state\"", [
+        Case(BASE, cli("--receding 0 must be at least 1 state"), command="simulate",
+             args=("--receding", "0"))]),
+    Entry("src/uvcheck/api.py", "f\"{parameter('receding')} runs the bounded engine's search "
+                                "in the I-AD-FN world: it takes no {parameter(given[0])}\"", [
+        Case(BASE, cli("--receding runs the bounded engine's search in the I-AD-FN world: it "
+                       "takes no --baseline"), command="simulate",
+             args=("--receding", "5", "--baseline")),
+        Case(BASE, cli("--receding runs the bounded engine's search in the I-AD-FN world: it "
+                       "takes no --world"), command="simulate",
+             args=("--receding", "5", "--world", "I-AD-FN"))]),
     Entry("src/uvcheck/cli.py", "'--policy-out needs a policy; the baseline has none'", [
         Case(BASE, cli("--policy-out needs a policy; the baseline has none"),
              command="simulate", args=("--baseline", "--policy-out", "@out.csv"))]),

@@ -247,3 +247,30 @@ def test_policy_file_of_the_search_round_trips_through_simulate(tmp_path):
     CliRunner().invoke(main, ["simulate", TINY, "--policy", str(out), "--runs", "10",
                               "--policy-out", str(again)], catch_exceptions=False)
     assert len(json.loads(again.read_text())["rows"]) == data["rows"]  # written back
+
+
+# ---- the receding-horizon search -------------------------------------------------------------
+@pytest.mark.slow
+def test_receding_search_simulated_mean_is_its_exact_value():
+    """Re-planning at every decision is a controller of the state like any other: at a
+    short horizon its exact value (searching from every state it reaches) exists, and the
+    simulated mean agrees with it; it is never worse than what it hands over to at once."""
+    from uvcheck.bounded import receding_controller
+    mission = api.load(TINY)
+    controller = receding_controller(mission, 28, 4)
+    exact = forward_value(controller).reward
+    run = simulate(controller.world.arrays, Executor(controller), 400,
+                   np.random.default_rng(2))
+    summary = run.summary()
+    assert abs(summary["mean"] - exact) < 4 * summary["sem"] + 1e-9
+    assert exact >= forward_value(controller.fallback).reward - 1e-9
+    assert exact <= certify(mission, 28, max_states=0).upper + 1e-9
+
+
+def test_cli_simulate_receding_marks_its_value_as_searched():
+    out = CliRunner().invoke(main, ["simulate", TINY, "-T", "1min", "--receding", "5",
+                                    "--runs", "50", "--no-exact"])
+    assert out.exit_code == 0, out.output
+    assert "executed    receding-horizon search (at most 5 states per decision" in out.output
+    assert "\nexact " not in out.stdout  # the simulation alone
+    assert "re-plans at every decision" in out.stderr

@@ -404,14 +404,17 @@ def simulate(path: str | Path, horizon: str | float | None = None,
              baseline: bool = False, target_level: int | None = None,
              policy_file: str | Path | None = None, exact: bool = True,
              max_memory: str | int | None = None, layout: str = "auto",
-             home: bool = False) -> SimulationReport:
+             home: bool = False, receding: int | None = None) -> SimulationReport:
     """Execute a policy (the optimal one of `variant`, the one in `policy_file`, or the
     baseline) `runs` times in the world model (default I-AD-FN) of the same mission, and
     compute its exact expected value there (mission model §5). The executed policy is
     `SimulationReport.policy` (`uvcheck.outputs` writes it and a histogram of the rewards).
     An optimal policy is solved in `layout` (as in `check`); the same policy either way.
     With `home`, also how often the executions ended at home (stopped at the start node)
-    and, unless `exact` is off, the exact probability of that (`SimulationReport.home`)."""
+    and, unless `exact` is off, the exact probability of that (`SimulationReport.home`).
+    With `receding` (a number of states), the controller is the bounded engine's
+    receding-horizon search instead (docs/bounds.md): it re-plans at every decision with a
+    focused search of at most that many states, in the I-AD-FN world."""
     import numpy as np
 
     from uvcheck.execution.controllers import Baseline, TranslatedPolicy
@@ -422,6 +425,8 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     from uvcheck.execution.world import WorldModel
 
     _check_simulation_options(runs, seed, baseline, variant, policy_file, target_level)
+    if receding is not None:
+        _check_receding(receding, baseline, variant, policy_file, world)
     timings: dict[str, float] = {}
     clock = time.perf_counter()
     mission = load(path)
@@ -434,7 +439,13 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     notes: list[str] = []
     policy = None
     searched = None
-    if loaded is not None and loaded.fallback is not None:  # a searched policy: no model
+    if receding is not None:
+        from uvcheck.bounded import receding_controller
+        searched = receding_controller(mission, steps, receding, budget)
+        notes.append("the receding-horizon search re-plans at every decision: its exact "
+                     "value searches from every state it reaches (--no-exact: the "
+                     "simulation alone)")
+    elif loaded is not None and loaded.fallback is not None:  # a searched policy: no model
         world_model = WorldModel.of(mission, steps, world_variant, budget)
         tour = solve_policy(mission, steps, Variant.parse(loaded.fallback), budget)
         searched = loaded.searched(world_model, TranslatedPolicy(world_model, tour))
@@ -497,7 +508,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         job.alpha, seed, sim.rewards, sim.summary(), value,
         policy.value if policy is not None else None, int(sim.fallbacks.sum()),
         int((sim.fallbacks > 0).sum()), max(c.n_memory for c, _ in parts), tuple(notes),
-        timings, policy if searched is None else searched)
+        timings, policy if searched is None or receding is not None else searched)
     if home:
         report.home = _home_summary(np.concatenate(homes), home_exact)
     return report
@@ -558,6 +569,17 @@ def _check_simulation_options(runs, seed, baseline, variant, policy_file,
     if policy_file is not None and variant is not None:
         raise UsageError(f"{parameter('policy_file')} gives the policy (and its model): "
                          f"drop {parameter('variant')}")
+
+
+def _check_receding(receding: int, baseline, variant, policy_file, world) -> None:
+    """The receding-horizon search's options (UsageError), before any work."""
+    if receding < 1:
+        raise UsageError(f"{parameter('receding', receding)} must be at least 1 state")
+    given = [name for name, value in (("baseline", baseline), ("variant", variant),
+                                      ("policy_file", policy_file), ("world", world)) if value]
+    if given:
+        raise UsageError(f"{parameter('receding')} runs the bounded engine's search in the "
+                         f"I-AD-FN world: it takes no {parameter(given[0])}")
 
 
 def _policy_layout(layout: str, policy: Variant, world: Variant | None) -> str:

@@ -687,17 +687,23 @@ def _mixture_note(policy) -> list[str]:
 @AS_JSON()
 @click.option("--home", is_flag=True, help="Also report how often the mission ended at home "
               "(stopped at the start node) and the exact probability of that.")
+@click.option("--receding", type=int, metavar="N", help="Execute the receding-horizon search "
+              "instead of a policy: at every decision, the bounded engine's focused search "
+              "from the current state, at most N states (I-AD-FN; docs/bounds.md).")
 def simulate_command(model, horizon, alpha, variant, world, policy_file, baseline,
                      target_level, runs, seed, no_exact, histogram, policy_out, max_memory,
-                     layout, as_json, home):
+                     layout, as_json, home, receding):
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api, outputs
     if baseline and policy_out is not None:
         raise UsageError("--policy-out needs a policy; the baseline has none")
+    if receding is not None and policy_out is not None:
+        raise UsageError("--policy-out needs a policy; the receding-horizon search re-plans "
+                         "at every decision instead")
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
-                          layout=layout, home=home)
+                          layout=layout, home=home, receding=receding)
     for note in (*report.notes, *_short(report.mission, report.horizon_seconds)):
         click.echo(note, err=True)
     if policy_out is not None:

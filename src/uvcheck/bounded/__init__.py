@@ -34,7 +34,7 @@ from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 from .search import SearchResult
 
 __all__ = ["Certificate", "SearchBudget", "certify", "check_variant", "covered",
-           "search_budget", "searched_policy"]
+           "receding_controller", "search_budget", "searched_policy"]
 
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
@@ -140,6 +140,31 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
         raise RuntimeError(f"the upper bound {upper!r} is below a policy's value {lower!r}")
     return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings,
                        searched)
+
+
+def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
+                        max_memory: int | None = None):
+    """The receding-horizon controller (`search.RecedingSearch`) of `mission`'s I-AD-FN
+    world: the bounds' tables made once (the time-indexed prices, the tour's policy), then a
+    focused search of at most `states` states from each state it decides in."""
+    from uvcheck.execution.controllers import TranslatedPolicy
+    from uvcheck.execution.policies import optimal_policy
+    from uvcheck.execution.world import WorldModel
+
+    from .search import RecedingSearch, state_upper
+
+    problems = relaxation(mission, horizon_steps)
+    one = one_price_bound(problems.locations, problems.budget)
+    block = max(1, -(-horizon_steps // PRICE_BLOCKS))
+    timed = time_indexed_bound(problems.locations, horizon_steps,
+                               horizon_steps - problems.budget, one.price, block, PRICE_ROUNDS)
+    if timed.slot_prices is None:
+        raise UsageError("the receding-horizon search has nothing to plan here: no task can "
+                         "be served within the bound")
+    world = WorldModel.of(mission, horizon_steps)
+    tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
+    return RecedingSearch(state_upper(mission, horizon_steps, problems, timed.slot_prices),
+                          TranslatedPolicy(world, tour), states)
 
 
 def searched_policy(certificate: Certificate):

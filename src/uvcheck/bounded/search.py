@@ -33,11 +33,11 @@ import numpy as np
 from uvcheck.compiler import model as m
 from uvcheck.compiler.relaxation import Relaxation, least_travel
 from uvcheck.engine.weakly_coupled import timed_values
-from uvcheck.execution.controllers import Controller, SearchedPolicy, state_keys
+from uvcheck.execution.controllers import HANDOVER, Controller, SearchedPolicy, state_keys
 from uvcheck.execution.forward import values_from
 from uvcheck.execution.world import WorldModel
 
-__all__ = ["SearchResult", "StateUpper", "focused_search", "state_upper"]
+__all__ = ["RecedingSearch", "SearchResult", "StateUpper", "focused_search", "state_upper"]
 
 FIRST_BATCH = 16  # states expanded in the first round; later rounds expand a growing share
 TOLERANCE = 1e-9  # gaps below this (relative to the start's U) count as closed
@@ -198,14 +198,17 @@ def _outcomes(world: WorldModel, rows: np.ndarray):
 
 def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
                    max_states: int, gap: float = 0.0, time_limit: float | None = None,
-                   progress: Callable[[str], None] | None = None) -> SearchResult:
+                   progress: Callable[[str], None] | None = None,
+                   start: np.ndarray | None = None) -> SearchResult:
     """Expand at most `max_states` states of `world` from the start (see the module
     docstring) until the start's relative gap (U − L)/U is at most `gap` or `time_limit`
-    seconds have passed; L from `fallback` taken over at the frontier, U from `upper`."""
+    seconds have passed; L from `fallback` taken over at the frontier, U from `upper`.
+    `start`: one state row (τ, node, difficulty, levels...) to search from instead."""
     clock = time.perf_counter()
     arrays = world.arrays
     graph = _Graph(arrays.n_tasks)
-    starts, start_prob = _start_states(world)
+    starts, start_prob = (_start_states(world) if start is None
+                          else (np.asarray(start, np.int64).reshape(1, -1), np.ones(1)))
     root, _ = graph.ids(starts)
     _bound_new(graph, root, upper, fallback)
     rounds, stopped = 0, "the start's interval is closed"
@@ -365,3 +368,53 @@ def _reach(graph: _Graph, best: np.ndarray, root: np.ndarray,
         parent = graph.act_parent[graph.out_act[theirs]]
         np.add.at(reach, graph.out_child[theirs], reach[parent] * graph.out_prob[theirs])
     return reach
+
+
+class RecedingSearch(Controller):
+    """Online re-planning: at every decision, the focused search from the current state and
+    the time left (at most `states` states expanded), and the first action of its policy
+    (the tour's, where it hands over at once). Decisions are kept per state, so a state met
+    again is not searched again. Its value is simulated: an exact one would search every
+    state it can reach.
+
+    The world must be the one the bounds were made for (I-AD-FN at the same horizon)."""
+
+    def __init__(self, upper: StateUpper, fallback: Controller, states: int):
+        self.world, self.upper, self.fallback, self.states = fallback.world, upper, fallback, \
+            states
+        self.description = (f"receding-horizon search (at most {states:,} states per decision, "
+                            f"the {fallback.description} at its frontier)")
+        self.decided: dict[bytes, int] = {}
+        self.searches = 0
+
+    def prepare(self, state, memory, local=None):
+        n = len(np.asarray(memory))
+
+        def at(tau):
+            times = np.broadcast_to(np.asarray(tau, np.int64), (n,))
+            keys = state_keys(times, state["node"], state["levels"], state["difficulty"])
+            unique, inverse = np.unique(keys, return_inverse=True)
+            first = np.unique(inverse.ravel(), return_index=True)[1]
+            chosen = np.array([self._decision(key.tobytes(), times[i], state, i)
+                               for key, i in zip(unique, first)], np.int64)
+            action = chosen[inverse.ravel()]
+            if local is not None:
+                action = local(np.arange(n), action)
+            return action, np.zeros(n, np.int64), np.zeros(n, bool)
+
+        return at
+
+    def _decision(self, key: bytes, tau: int, state: dict, i: int) -> int:
+        """The world action at one state, searched once."""
+        if key in self.decided:
+            return self.decided[key]
+        row = np.concatenate([[tau, state["node"][i], state["difficulty"][i]],
+                              state["levels"][i]])
+        found = focused_search(self.world, self.upper, self.fallback, self.states, start=row)
+        self.searches += 1
+        one = {name: value[i:i + 1] for name, value in state.items()}
+        action = int(found.policy.entries(np.array([tau]), one)[0])
+        if action == HANDOVER:
+            action = int(self.fallback.decide(tau, one, np.zeros(1, np.int64))[0][0])
+        self.decided[key] = action
+        return action
