@@ -41,6 +41,7 @@ __all__ = ["RecedingSearch", "SearchResult", "StateUpper", "focused_search", "st
 
 FIRST_BATCH = 16  # states expanded in the first round; later rounds expand a growing share
 TOLERANCE = 1e-9  # gaps below this (relative to the start's U) count as closed
+NEGLIGIBLE = 1e-12  # a frontier state whose weighted gap is below this share of U waits
 
 
 @dataclass(frozen=True, eq=False)
@@ -232,7 +233,7 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
             break
         weight = _reach(graph, best_u, root, start_prob) * (upper_v - lower_v)
         weight[graph.expanded] = 0.0
-        open_ = np.flatnonzero(weight > TOLERANCE * max(abs(high), 1.0) * 1e-3)
+        open_ = np.flatnonzero(weight > NEGLIGIBLE * max(abs(high), 1.0))
         if not len(open_):
             stopped = "no frontier state has a gap"
             break

@@ -1,0 +1,108 @@
+"""The focused search's interval [L, U] by budget: per instance and state budget, the states
+expanded, L, U, the gap and the search's own time (the prices before it are not counted),
+beside the exact V* where it is given or fits.
+
+    python benchmarks/search.py --instances "uv_tiny:5min,uv_tiny:10min,library_5:1,0,0" \
+        --states 0,1000,5000,20000 --out benchmarks/results/search-DATE.jsonl
+    python benchmarks/search.py --report benchmarks/results/search-DATE.jsonl
+
+An instance is MODEL:HORIZON for a shipped model (uv_tiny:5min) or FLOOR:ALPHA for a floor
+of models/maps/larger (library_5:1,0,0).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+from uvcheck import api
+from uvcheck.bounded import certify
+from uvcheck.errors import BudgetError
+from uvcheck.files import write_atomic
+
+REPO = Path(__file__).resolve().parent.parent
+FLOORS = REPO / "models" / "maps" / "larger"
+QUERY = 'R{"reward"}max=? [ F "end" ]'
+
+
+def instance(text: str) -> tuple[str, Path, str | None, str | None]:
+    """(label, model path, horizon, alpha) of MODEL:HORIZON or FLOOR:ALPHA."""
+    name, _, rest = text.partition(":")
+    shipped = REPO / "models" / f"{name}.uvm"
+    if shipped.exists():
+        return f"{name} {rest}", shipped, rest, None
+    return f"{name} α={rest}", FLOORS / f"{name}.uvm", None, rest
+
+
+def rows(texts: list[str], budgets: list[int], exact_tasks: int, memory: str) -> list[dict]:
+    out = []
+    for text in texts:
+        label, path, horizon, alpha = instance(text)
+        job = api.prepare(path, horizon, alpha, "I-AD-FN", memory)
+        optimum = None
+        if len(job.mission.tasks) <= exact_tasks:
+            try:
+                result = api.check(path, horizon=horizon, alpha=alpha, variant="I-AD-FN",
+                                   properties=(QUERY,), count_states=False, max_memory=memory)
+                optimum = next(iter(result.values.values()))
+            except BudgetError:
+                pass
+        for states in budgets:
+            clock = time.perf_counter()
+            answer = certify(job.mission, job.horizon_steps, job.max_memory,
+                             max_states=states)
+            row = {"instance": label, "horizon_steps": job.horizon_steps, "states": states,
+                   "expanded": answer.states_expanded, "lower": answer.lower,
+                   "upper": answer.upper, "gap": answer.gap, "exact": optimum,
+                   "search_seconds": answer.timings.get("search", 0.0),
+                   "total_seconds": time.perf_counter() - clock,
+                   "stopped": answer.search.stopped if answer.search else None}
+            print(json.dumps(row), file=sys.stderr, flush=True)
+            out.append(row)
+    return out
+
+
+def table(found: list[dict]) -> str:
+    lines = ["| instance | H | budget | expanded | V* | L | U | gap (U−L)/U | search s | "
+             "total s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    for r in found:
+        exact = "–" if r["exact"] is None else f"{r['exact']:.2f}"
+        lines.append(f"| {r['instance']} | {r['horizon_steps']} | {r['states']:,} | "
+                     f"{r['expanded']:,} | {exact} | {r['lower']:.2f} | {r['upper']:.2f} | "
+                     f"{100 * r['gap']:.2f} % | {r['search_seconds']:.1f} | "
+                     f"{r['total_seconds']:.1f} |")
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--instances", default="uv_tiny:5min,uv_tiny:10min")
+    parser.add_argument("--states", default="0,1000,5000")
+    parser.add_argument("--exact-tasks", type=int, default=6,
+                        help="solve V* for instances of at most this many task locations")
+    parser.add_argument("--max-memory", default="2GB")
+    parser.add_argument("--out", type=Path, help="also write the rows (JSON lines)")
+    parser.add_argument("--report", type=Path, help="print the table of earlier rows")
+    args = parser.parse_args()
+    if args.report:
+        print(table([json.loads(line) for line in args.report.read_text().splitlines()]))
+        return
+    texts = [t for t in args.instances.split(",") if t]
+    # a floor's alpha has commas of its own: join FLOOR:a,b,c back
+    joined: list[str] = []
+    for part in texts:
+        if joined and ":" not in part:
+            joined[-1] += "," + part
+        else:
+            joined.append(part)
+    found = rows(joined, [int(s) for s in args.states.split(",")], args.exact_tasks,
+                 args.max_memory)
+    if args.out:
+        write_atomic(args.out, "".join(json.dumps(r) + "\n" for r in found))
+    print(table(found))
+
+
+if __name__ == "__main__":
+    main()
