@@ -6,6 +6,7 @@ mean within sampling error."""
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -147,6 +148,25 @@ def test_every_budget_holds_the_optimum_and_more_budget_narrows_it():
     assert gaps[0] > 1.0  # the tour and the Lagrangian bound alone leave a gap here
     assert gaps[-1] < 1e-6 * optimum and gaps[-1] <= min(gaps)
     assert gaps[1] < gaps[0]
+
+
+REPO = Path(__file__).resolve().parent.parent
+# the shipped models (a `model` header), not the libraries they include
+SHIPPED = sorted(f"models/{p.name}" for p in (REPO / "models").glob("*.uvm")
+                 if re.search(r'^model "', p.read_text(), re.MULTILINE))
+
+
+@pytest.mark.parametrize("path", SHIPPED)
+@pytest.mark.parametrize("horizon", ["2min", pytest.param("5min", marks=pytest.mark.slow)])
+def test_every_shipped_model_the_search_closes_on_the_optimum(path, horizon):
+    """Every shipped model (not the libraries they include): the interval holds V*, and the
+    default budget closes it there."""
+    job = api.prepare(path, horizon, None, "I-AD-FN")
+    answer = certify(job.mission, job.horizon_steps)
+    optimum = _optimum(path, horizon)
+    _contains(answer.lower, answer.upper, optimum)
+    assert answer.lower == pytest.approx(optimum, rel=1e-9, abs=1e-9)
+    assert answer.upper == pytest.approx(optimum, rel=1e-8, abs=1e-9)
 
 
 @pytest.fixture(scope="module")
