@@ -294,3 +294,15 @@ def test_cli_simulate_receding_marks_its_value_as_searched():
     assert "executed    receding-horizon search (at most 5 states per decision" in out.output
     assert "\nexact " not in out.stdout  # the simulation alone
     assert "re-plans at every decision" in out.stderr
+
+
+def test_receding_search_beyond_its_exact_budget_is_simulated_only(monkeypatch):
+    monkeypatch.setattr(api, "RECEDING_EXACT_SEARCHES", 1)
+    report = api.simulate(TINY, "1min", runs=20, seed=1, receding=3)
+    assert report.exact is None
+    assert any("out of reach: its value here is the simulated mean" in note
+               for note in report.notes)
+    monkeypatch.undo()
+    within = api.simulate(TINY, "1min", runs=20, seed=1, receding=3)
+    assert within.exact is not None  # a few searches: the exact value is in reach
+    assert within.summary == report.summary  # seeded: the same runs

@@ -438,13 +438,14 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     world_variant = parse_variant(world)
     notes: list[str] = []
     policy = None
-    searched = None
+    searched = replanning = None
     if receding is not None:
         from uvcheck.bounded import receding_controller
-        searched = receding_controller(mission, steps, receding, budget)
+        replanning = receding_controller(mission, steps, receding, budget)
         notes.append("the receding-horizon search re-plans at every decision: its exact "
-                     "value searches from every state it reaches (--no-exact: the "
-                     "simulation alone)")
+                     f"value searches from every state it reaches (at most "
+                     f"{RECEDING_EXACT_SEARCHES:,} more searches, else the simulated mean "
+                     "alone)")
     elif loaded is not None and loaded.fallback is not None:  # a searched policy: no model
         world_model = WorldModel.of(mission, steps, world_variant, budget)
         tour = solve_policy(mission, steps, Variant.parse(loaded.fallback), budget)
@@ -466,7 +467,8 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         chosen = _policy_layout(layout, job.variant, world_variant)
         policy = solve_policy(mission, steps, job.variant, budget, compiled=job.build(chosen))
         notes += list(policy.compiled.notes)
-    model = searched.world if searched is not None else \
+    given = searched or replanning
+    model = given.world if given is not None else \
         WorldModel.of(mission, steps, world_variant, budget)
     if policy is not None and policy.compiled.variant == model.variant \
             and policy.compiled.horizon_steps == steps:  # the policy model is the world
@@ -474,7 +476,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     notes += list(model.notes)
     _guard_simulation(model.arrays, runs, budget)
     # (controller, probability): one, or the two components of a mixed policy
-    parts = ([(searched, 1.0)] if searched is not None
+    parts = ([(given, 1.0)] if given is not None
              else [(Baseline(model, target_level), 1.0)] if policy is None
              else [(TranslatedPolicy(model, p), w) for p, w in _components(policy)])
     timings["policy"] = time.perf_counter() - clock
@@ -491,6 +493,8 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     value, home_exact = None, None
     if exact:
         clock = time.perf_counter()
+        if replanning is not None:
+            replanning.allow(RECEDING_EXACT_SEARCHES)
         try:
             value = sum(w * exact_value(c) for c, w in parts)
             home_exact = sum(w * exact_home(c) for c, w in parts) if home else None
@@ -508,7 +512,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         job.alpha, seed, sim.rewards, sim.summary(), value,
         policy.value if policy is not None else None, int(sim.fallbacks.sum()),
         int((sim.fallbacks > 0).sum()), max(c.n_memory for c, _ in parts), tuple(notes),
-        timings, policy if searched is None or receding is not None else searched)
+        timings, policy if searched is None else searched)
     if home:
         report.home = _home_summary(np.concatenate(homes), home_exact)
     return report
@@ -569,6 +573,9 @@ def _check_simulation_options(runs, seed, baseline, variant, policy_file,
     if policy_file is not None and variant is not None:
         raise UsageError(f"{parameter('policy_file')} gives the policy (and its model): "
                          f"drop {parameter('variant')}")
+
+
+RECEDING_EXACT_SEARCHES = 5_000  # searches the receding controller's exact value may take
 
 
 def _check_receding(receding: int, baseline, variant, policy_file, world) -> None:

@@ -33,6 +33,7 @@ import numpy as np
 from uvcheck.compiler import model as m
 from uvcheck.compiler.relaxation import Relaxation, least_travel
 from uvcheck.engine.weakly_coupled import timed_values
+from uvcheck.errors import BudgetError
 from uvcheck.execution.controllers import HANDOVER, Controller, SearchedPolicy, state_keys
 from uvcheck.execution.forward import values_from
 from uvcheck.execution.world import WorldModel
@@ -387,6 +388,12 @@ class RecedingSearch(Controller):
                             f"the {fallback.description} at its frontier)")
         self.decided: dict[bytes, int] = {}
         self.searches = 0
+        self.limit: int | None = None  # searches allowed in all (None: any number)
+
+    def allow(self, more: int) -> None:
+        """Allow `more` searches from now on: beyond them a decision is a BudgetError (the
+        exact evaluation, which searches from every state the controller reaches)."""
+        self.limit = self.searches + more
 
     def prepare(self, state, memory, local=None):
         n = len(np.asarray(memory))
@@ -409,6 +416,10 @@ class RecedingSearch(Controller):
         """The world action at one state, searched once."""
         if key in self.decided:
             return self.decided[key]
+        if self.limit is not None and self.searches >= self.limit:
+            raise BudgetError(f"the receding-horizon search would search from more than "
+                              f"{self.limit:,} states, which is out of reach: its value here "
+                              "is the simulated mean")
         row = np.concatenate([[tau, state["node"][i], state["difficulty"][i]],
                               state["levels"][i]])
         found = focused_search(self.world, self.upper, self.fallback, self.states, start=row)
