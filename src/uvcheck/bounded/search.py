@@ -214,7 +214,6 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
     root, _ = graph.ids(starts)
     _bound_new(graph, root, upper, fallback)
     rounds, stopped = 0, "the start's interval is closed"
-    best_l = best_u = np.zeros(0)
     while True:
         lower_v, upper_v, best_l, best_u = _backup(graph)
         low, high = float(start_prob @ lower_v[root]), float(start_prob @ upper_v[root])
