@@ -35,6 +35,7 @@ Examples:
   uvcheck models/uv_tiny.uvm --horizon 5min --json
   uvcheck models/uv_tiny.uvm --horizon 5min --export-prism /tmp/uv_tiny.prism
   uvcheck models/maps/library_100.uvm --model S-ST-TSP --show-tour
+  uvcheck models/uv_tiny.uvm --horizon 10min --engine bounded --gap 1% --time-limit 5min
 \b
 The horizon is a time bound T with a unit (s, min, h; a bare number is seconds); it
 becomes H = floor(T / time_step) steps. With -p, only those queries are answered;
@@ -532,6 +533,7 @@ POLICY_EXAMPLES = """
 Examples:
   uvcheck policy models/uv_tiny.uvm --horizon 10min --out policy.csv
   uvcheck policy models/uv_tiny.uvm --alpha 1,0,0 --model S-ST-TSP --out policy.json
+  uvcheck policy models/uv_tiny.uvm --horizon 5min --engine bounded --out searched.csv
 \b
 One row per state reachable from the initial state when following the optimal policy:
 tau, the state factors by name, the action (docs/policies.md).
@@ -543,6 +545,7 @@ Examples:
   uvcheck simulate models/uv_tiny.uvm --alpha 0.5,0.5,0 --model S-ST-TSP --runs 1000 --seed 1
   uvcheck simulate models/uv_tiny.uvm --alpha 1,0,0 --baseline --target-level 3
   uvcheck simulate models/uv_tiny.uvm --horizon 10min --policy policy.csv --histogram h.png
+  uvcheck simulate models/uv_tiny.uvm --horizon 2min --receding 50 --runs 200
 \b
 The policy of the planning model (--model, default the model's planner block; or a policy
 file, --policy) is translated into the world model (--world, default I-AD-FN) and executed
