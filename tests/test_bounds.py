@@ -189,7 +189,7 @@ def test_one_shelf_time_indexed_is_the_optimum(tmp_path):
 
 
 # ---- shipped models ------------------------------------------------------------------------
-@pytest.mark.parametrize("minutes", [5, 10])
+@pytest.mark.parametrize("minutes", [5, pytest.param(10, marks=pytest.mark.slow)])
 def test_uv_tiny_interval_holds_the_optimum(minutes):
     _contains(_certified(TINY, f"{minutes}min"), _optimum(TINY, f"{minutes}min"))
 
