@@ -313,7 +313,8 @@ def test_cli_bounded_prints_the_interval_and_how():
 
 
 def test_cli_bounded_json():
-    out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "--json"])
+    out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "--json",
+                                    "--states", "200"])
     data = json.loads(out.output)
     interval = data["intervals"]["max_reward"]
     assert interval["lower"] <= _optimum(TINY, "5min") <= interval["upper"]
