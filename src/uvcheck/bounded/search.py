@@ -8,7 +8,8 @@ start form a DAG of time layers. The search keeps the states it has met (merged 
 - U(s): the Lagrangian bound from s (`StateUpper`, the per-location real-time problems at
   the best slot prices), valid for every policy continued from s;
 - L(s): the exact value of the fallback controller (the fixed tour's policy) taken over at
-  s, computed for all new states of a round in one forward pass (`forward.values_from`).
+  s, computed for all new states of a round at once (`forward.values_from`: the states the
+  fallback reaches from all of them, forward, then their values backward).
 
 Each round it expands the frontier states where the gap U − L weighted by the probability
 of reaching them under the upper bound's greedy choices is largest (AO*-style), then backs
@@ -330,24 +331,24 @@ def _backup(graph: _Graph):
         mine, theirs = acts[a0:a1], outs[o0:o1]
         where = position[graph.out_act[theirs]] - a0
         child, prob = graph.out_child[theirs], graph.out_prob[theirs]
-        parent = graph.act_parent[mine]
+        states, owner = np.unique(graph.act_parent[mine], return_inverse=True)
+        owner = owner.ravel()  # each action's state, numbered within the layer
         for values, best, better in ((lower, best_l, True), (upper, best_u, False)):
             q = graph.act_reward[mine] + np.bincount(where, weights=prob * values[child],
                                                      minlength=len(mine))
-            top = np.full(len(values), -np.inf)
-            np.maximum.at(top, parent, q)
-            states = np.unique(parent)
+            top = np.full(len(states), -np.inf)
+            np.maximum.at(top, owner, q)
             # the first action reaching the maximum, per state
-            hit = np.flatnonzero(q >= top[parent])
-            pick = np.full(len(values), -1, np.int64)
-            pick[parent[hit[::-1]]] = mine[hit[::-1]]
+            hit = np.flatnonzero(q >= top[owner])[::-1]
+            pick = np.full(len(states), -1, np.int64)
+            pick[owner[hit]] = mine[hit]
             if better:  # L: the best action where it beats handing over to the fallback
-                wins = top[states] > values[states]
-                values[states] = np.where(wins, top[states], values[states])
-                best[states] = np.where(wins, pick[states], -1)
+                wins = top > values[states]
+                values[states] = np.where(wins, top, values[states])
+                best[states] = np.where(wins, pick, -1)
             else:  # U: the least of its own bound and the best action's (stop: 0)
-                best[states] = np.where(top[states] > 0, pick[states], -1)
-                values[states] = np.minimum(values[states], np.maximum(top[states], 0.0))
+                best[states] = np.where(top > 0, pick, -1)
+                values[states] = np.minimum(values[states], np.maximum(top, 0.0))
     return lower, upper, best_l, best_u
 
 
