@@ -110,9 +110,11 @@ def test_the_bound_from_a_state_holds_the_optimum_from_there(tmp_path, node, tau
 
 
 # ---- the search ----------------------------------------------------------------------------
+@pytest.mark.parametrize("start", ["base", "a", "b"])
 @pytest.mark.parametrize("seconds", [20, 30, 45, 60])
-def test_unlimited_search_is_the_exact_optimum_on_two_shelves(tmp_path, seconds):
-    path = _written(tmp_path, TWO_SHELVES)
+def test_unlimited_search_is_the_exact_optimum_on_two_shelves(tmp_path, seconds, start):
+    """From the base, and from a start that carries a task (its difficulty drawn there)."""
+    path = _written(tmp_path, TWO_SHELVES.replace("start base;", f"start {start};"))
     job = api.prepare(path, f"{seconds}s", None, "I-AD-FN")
     answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
     optimum = _optimum(path, f"{seconds}s")
