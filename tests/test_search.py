@@ -308,3 +308,42 @@ def test_receding_search_beyond_its_exact_budget_is_simulated_only(monkeypatch):
     within = api.simulate(TINY, "1min", runs=20, seed=1, receding=3)
     assert within.exact is not None  # a few searches: the exact value is in reach
     assert within.summary == report.summary  # seeded: the same runs
+
+
+# ---- the fallback off the tour -------------------------------------------------------------
+CORRIDOR = TWO_SHELVES.replace("node base; node a; node b;", "node base; node hall; node a; node b;"
+                               ).replace("edge base -- a : {10 s: 0.6, 20 s: 0.4};",
+                                         "edge base -- hall : 10 s;\n  edge hall -- a : 5 s;\n"
+                                         "  edge hall -- b : 20 s;")
+
+
+def test_the_tour_taken_over_off_its_tour_walks_to_the_nearest_stop(tmp_path):
+    """At a corridor node the tour's own controller stops (worth 0); taken over from
+    anywhere it walks to the nearest stop first: worth what the tour is worth from there,
+    and the same as the tour from the start (which is a stop)."""
+    from uvcheck.execution.controllers import TourFromAnywhere
+    mission = api.load(_written(tmp_path, CORRIDOR))
+    tour = _tour(mission, 12)
+    anywhere = TourFromAnywhere(tour)
+    hall = [n.name for n in mission.nodes].index("hall")
+    a = [n.name for n in mission.nodes].index("a")
+    assert values_from(tour, [0], [hall], [[0, 0]], [0])[0] == 0.0
+    from_hall = values_from(anywhere, [0], [hall], [[0, 0]], [0])[0]
+    # one step to a, where the tour's policy takes over with the difficulty drawn at a
+    draws = np.array(mission.tasks[0].difficulty, float)
+    at_a = values_from(tour, [1, 1], [a, a], [[0, 0]] * 2, [0, 1]) @ (draws / draws.sum())
+    assert from_hall == pytest.approx(at_a, rel=1e-12) and from_hall > 0
+    assert forward_value(anywhere).reward == pytest.approx(forward_value(tour).reward,
+                                                           rel=1e-12)
+    assert layout_value(anywhere) == pytest.approx(forward_value(anywhere).reward, rel=1e-12)
+
+
+@pytest.mark.parametrize("seconds", [30, 60])
+def test_unlimited_search_is_the_exact_optimum_with_a_corridor(tmp_path, seconds):
+    path = _written(tmp_path, CORRIDOR)
+    job = api.prepare(path, f"{seconds}s", None, "I-AD-FN")
+    answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
+    assert answer.lower == pytest.approx(_optimum(path, f"{seconds}s"), rel=1e-9, abs=1e-12)
+    assert answer.gap < 1e-9
+    policy = answer.search.policy
+    assert layout_value(policy) == pytest.approx(answer.lower, rel=1e-10, abs=1e-12)

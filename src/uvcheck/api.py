@@ -417,7 +417,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     focused search of at most that many states, in the I-AD-FN world."""
     import numpy as np
 
-    from uvcheck.execution.controllers import Baseline, TranslatedPolicy
+    from uvcheck.execution.controllers import Baseline, TourFromAnywhere, TranslatedPolicy
     from uvcheck.execution.evaluate import Executor, exact_home, exact_value
     from uvcheck.execution.policies import optimal_policy as solve_policy
     from uvcheck.execution.policy_file import load_policy
@@ -449,7 +449,8 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     elif loaded is not None and loaded.fallback is not None:  # a searched policy: no model
         world_model = WorldModel.of(mission, steps, world_variant, budget)
         tour = solve_policy(mission, steps, Variant.parse(loaded.fallback), budget)
-        searched = loaded.searched(world_model, TranslatedPolicy(world_model, tour))
+        searched = loaded.searched(world_model,
+                                   TourFromAnywhere(TranslatedPolicy(world_model, tour)))
         if loaded.horizon_steps != steps:
             notes.append(f"the policy in {policy_file} was searched for "
                          f"{loaded.horizon_steps} steps and runs here for {steps}: its "

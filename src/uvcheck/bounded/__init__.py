@@ -147,7 +147,7 @@ def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
     """The receding-horizon controller (`search.RecedingSearch`) of `mission`'s I-AD-FN
     world: the bounds' tables made once (the time-indexed prices, the tour's policy), then a
     focused search of at most `states` states from each state it decides in."""
-    from uvcheck.execution.controllers import TranslatedPolicy
+    from uvcheck.execution.controllers import TourFromAnywhere, TranslatedPolicy
     from uvcheck.execution.policies import optimal_policy
     from uvcheck.execution.world import WorldModel
 
@@ -164,7 +164,7 @@ def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
     world = WorldModel.of(mission, horizon_steps)
     tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
     return RecedingSearch(state_upper(mission, horizon_steps, problems, timed.slot_prices),
-                          TranslatedPolicy(world, tour), states)
+                          TourFromAnywhere(TranslatedPolicy(world, tour)), states)
 
 
 def searched_policy(certificate: Certificate):
@@ -187,8 +187,11 @@ def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
 
     if progress:
         progress("focused search from the start")
+    from uvcheck.execution.controllers import TourFromAnywhere
+
     bound = state_upper(mission, horizon_steps, problems, slot_prices)
-    found = focused_search(tour.world, bound, tour, max_states, gap, time_limit, progress)
+    found = focused_search(tour.world, bound, TourFromAnywhere(tour), max_states, gap,
+                           time_limit, progress)
     value = forward_value(found.policy).reward
     if abs(value - found.lower) > 1e-7 * max(1.0, abs(value)):
         raise RuntimeError(f"the searched policy's exact value {value!r} is not the search's "

@@ -450,3 +450,63 @@ class SearchedPolicy(Controller):
             return action, nxt, fallback
 
         return at
+
+
+class TourFromAnywhere(Controller):
+    """A tour-following controller taken over at any node: at a node that is not a stop of
+    its tour it first moves along a shortest path (each edge at its least step count) to the
+    nearest stop, then hands over to `inner` there, idle, for the rest of the run; where no
+    stop can be reached it stops. Memory 0: on the way; 1 + m: `inner` with its memory m.
+
+    >>> from uvcheck.api import load
+    >>> from uvcheck.execution.world import WorldModel
+    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 24)
+    >>> TourFromAnywhere(Baseline(world)).n_memory == 1 + Baseline(world).n_memory
+    True
+    """
+
+    def __init__(self, inner: Controller):
+        from uvcheck.compiler.relaxation import least_travel
+
+        assert inner.tour is not None, "a tour-following controller"
+        self.world, self.inner = inner.world, inner
+        self.n_memory = 1 + inner.n_memory
+        self.description = f"{inner.description} (reached by a shortest path off its tour)"
+        arrays = self.world.arrays
+        stops = np.array(inner.tour.stops, np.int64)
+        self.on_tour = np.zeros(len(arrays.node_task), bool)
+        self.on_tour[stops] = True
+        # the next move towards the nearest stop, per node (-1: none reaches a stop)
+        travel = least_travel(self.world.mission)
+        nearest = stops[np.argmin(travel[:, stops], axis=1)]
+        edge_steps = arrays.edge_steps[:, 0] if len(arrays.edge_source) else np.zeros(0)
+        via = edge_steps + travel[arrays.edge_target, nearest[arrays.edge_source]]
+        order = np.lexsort((via, arrays.edge_source))  # per source, its best edge first
+        source, first = np.unique(arrays.edge_source[order], return_index=True)
+        best = order[first]
+        useful = ~self.on_tour[source] & np.isfinite(via[best])
+        self.next_move = np.full(len(arrays.node_task), -1, np.int64)
+        self.next_move[source[useful]] = self.world.actions.edge_id[best[useful]]
+
+    def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
+        memory = np.asarray(memory, np.int64)
+        own = self.inner.forgotten_levels(state, np.maximum(memory - 1, 0))
+        return None if own is None else own & (memory > 0)[:, None]
+
+    def prepare(self, state, memory, local=None):
+        memory = np.asarray(memory, np.int64)
+        n = len(memory)
+        on_way = (memory == 0) & ~self.on_tour[state["node"]]
+        handed = self.inner.prepare(state, np.maximum(memory - 1, 0))
+
+        def at(tau):
+            action, nxt, fallback = handed(tau)
+            action, nxt = action.copy(), nxt + 1
+            move = self.next_move[state["node"][on_way]]
+            action[on_way] = np.maximum(move, 0)  # 0: stop
+            nxt[on_way] = 0
+            if local is not None:
+                action = local(np.arange(n), action)
+            return action, nxt, fallback
+
+        return at

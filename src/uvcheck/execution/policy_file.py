@@ -111,7 +111,8 @@ def searched_policy_text(policy: SearchedPolicy, fmt: str = "csv") -> tuple[str,
             "time_step_seconds": mission.time_step, "horizon_steps": world.horizon_steps,
             "value": policy.value, "states": len(rows), "fallback": FALLBACK,
             "fallback_rule": "at the first state without a row, the fallback policy is taken "
-                             "over, idle, for the rest of the run"}
+                             "over, idle, for the rest of the run (off its tour: by a "
+                             "shortest path to the nearest stop first)"}
     return _text(meta, _columns(space), rows, fmt), len(rows)
 
 
