@@ -1157,7 +1157,7 @@ CATALOGUE: list[Entry] = [
                        "that state"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_searched(edit=_rows(lambda rows: rows + ["0,base,0,,stop",
-                                                               "0,base,0,,serve shelf 0->1"])))],
+                                                               "2,base,0,,serve shelf 0->1"])))],
         sites=2,
         doc="A planning model's policy, or a searched policy (`uvcheck policy --engine "
             "bounded`), names an action its state does not have."),

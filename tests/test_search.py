@@ -347,3 +347,19 @@ def test_unlimited_search_is_the_exact_optimum_with_a_corridor(tmp_path, seconds
     assert answer.gap < 1e-9
     policy = answer.search.policy
     assert layout_value(policy) == pytest.approx(answer.lower, rel=1e-10, abs=1e-12)
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda text: text.replace("# model: uv_tiny", "# model: other"), "is for model 'other'"),
+    (lambda text: text + text.splitlines()[-1].rsplit(",", 1)[0] + ",stop\n",
+     "give one state two different actions"),
+    (lambda text: text + "999,base,0,0,0,0,0,0,low,stop\n", "a time after the file's bound"),
+    (lambda text: text.replace("level.shelf1,", "level.shelf9,"), "expected the columns")])
+def test_a_searched_policy_file_is_checked_like_any_other(tmp_path, edit, message):
+    out = tmp_path / "searched.csv"
+    CliRunner().invoke(main, ["policy", TINY, "-T", "2min", "--engine", "bounded", "--states",
+                              "30", "--out", str(out)], catch_exceptions=False)
+    assert not out.read_text().splitlines()[-1].startswith("tau")  # it has rows
+    out.write_text(edit(out.read_text()))
+    result = CliRunner().invoke(main, ["simulate", TINY, "--policy", str(out), "--runs", "5"])
+    assert result.exit_code == 2 and message in result.output, result.output

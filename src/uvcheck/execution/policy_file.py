@@ -26,7 +26,7 @@ from uvcheck.engine import policy as pol
 from uvcheck.errors import FileAccessError, PolicyFileError, UsageError
 from uvcheck.reading import POLICY_LIMIT, read_bytes
 
-from .controllers import Controller, SearchedPolicy
+from .controllers import Controller, SearchedPolicy, state_keys
 from .policies import MixedPolicy, Policy
 from .world import WorldModel
 
@@ -170,15 +170,20 @@ class PolicyFile:
         return fallback
 
     def searched(self, world: WorldModel, fallback: Controller) -> SearchedPolicy:
-        """The searched policy of the file in `world`, handing over to `fallback`."""
+        """The searched policy of the file in `world`, handing over to `fallback`: checked
+        as a planning model's file is (its model, time step, columns, rows, one action per
+        state), each row's state and action against the world."""
+        mission = world.mission
+        self._check_model(mission)
+        self._check_columns(world.space)
         self._check_rows()
         col = {name: i for i, name in enumerate(self.columns)}
-        at = col.get("action", -1)
+        at = col["action"]
+        top = world.arrays.max_level
 
         def column(name: str, row: list):
             return row[col[name]]
 
-        mission = world.mission
         nodes = {n.name: i for i, n in enumerate(mission.nodes)}
         ids = {name: i for i, name in enumerate(world.actions.names)}
         try:
@@ -188,14 +193,18 @@ class PolicyFile:
                                 for t in mission.tasks] for r in self.rows], np.int64)
             difficulty = difficulties_from_policy(mission, column, self.rows)
             action = np.array([ids[r[at]] for r in self.rows], np.int64)
+            levels = levels.reshape(len(node), len(mission.tasks))
+            outside = (tau > self.horizon_steps) | (levels > top).any(axis=1)
+            if outside.any():
+                raise ValueError(f"row {int(np.flatnonzero(outside)[0]) + 1}: a time after "
+                                 "the file's bound or a level above the top")
         except _NOT_A_STATE as err:
             raise PolicyFileError(f"{self.path}: a row does not describe a state and an "
                                   f"action of the {world.variant} world ({err})") from None
-        levels = levels.reshape(len(node), len(mission.tasks))
-        top = world.arrays.max_level
         state = world.state(node, levels, difficulty, np.zeros(len(node), bool))
-        ok = ((tau >= 0) & (tau <= world.horizon_steps) & (levels <= top[None, :]).all(axis=1)
-              & world.valid(state, action))
+        keys = np.unique(state_keys(tau, node, levels, difficulty), return_inverse=True)[1]
+        self._check_one_action_per_state(tau, keys.ravel(), action)
+        ok = world.valid(state, action)
         if not ok.all():
             bad = int(np.flatnonzero(~ok)[0])
             raise PolicyFileError(f"{self.path}: row {bad + 1}: action "
@@ -213,16 +222,10 @@ class PolicyFile:
         is a mixed policy: each component's rows bind as a policy of their own."""
         if self.columns[:1] == ["policy"]:
             return self._bind_mixture(mission, max_memory, layout)
-        if self.meta.get("model") not in (None, mission.name):
-            raise PolicyFileError(f"{self.path}: the policy is for model "
-                                  f"{self.meta['model']!r}, not {mission.name!r}")
-        self._check_time_step(mission)
+        self._check_model(mission)
         compiled = build(mission, self.horizon_steps, self.variant.normalised()[0], max_memory,
                          layout)
-        expected = _columns(compiled.space)
-        if self.columns != expected:
-            raise PolicyFileError(f"{self.path}: expected the columns {','.join(expected)}, "
-                                  f"found {','.join(self.columns)}")
+        self._check_columns(compiled.space)
         if not self.rows:
             raise PolicyFileError(f"{self.path}: the policy file has no rows")
         self._check_rows()
@@ -259,6 +262,19 @@ class PolicyFile:
                  for rows in groups]
         assert isinstance(bound[0], Policy) and isinstance(bound[1], Policy)
         return MixedPolicy(bound[0], bound[1], first, self._value())
+
+    def _check_model(self, mission: m.Mission) -> None:
+        """The file is for `mission`: its model's name and time step."""
+        if self.meta.get("model") not in (None, mission.name):
+            raise PolicyFileError(f"{self.path}: the policy is for model "
+                                  f"{self.meta['model']!r}, not {mission.name!r}")
+        self._check_time_step(mission)
+
+    def _check_columns(self, space: StateSpace) -> None:
+        expected = _columns(space)
+        if self.columns != expected:
+            raise PolicyFileError(f"{self.path}: expected the columns {','.join(expected)}, "
+                                  f"found {','.join(self.columns)}")
 
     def _check_time_step(self, mission: m.Mission) -> None:
         """A policy's rows count τ in its model's time steps: on a model of another time
