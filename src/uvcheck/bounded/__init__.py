@@ -102,11 +102,7 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
     problems = relaxation(mission, horizon_steps)
-    one = one_price_bound(problems.locations, problems.budget, progress)
-    first_slot = horizon_steps - problems.budget
-    block = max(1, -(-horizon_steps // PRICE_BLOCKS))
-    timed = time_indexed_bound(problems.locations, horizon_steps, first_slot, one.price, block,
-                               PRICE_ROUNDS, floor=lower, progress=progress)
+    one, timed, block = _prices(problems, horizon_steps, lower, progress)
     timings["upper"] = time.perf_counter() - clock
     where = (f"{len(problems.locations)} per-location problems, {problems.budget} slots any "
              "run can charge")
@@ -142,6 +138,18 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
                        searched)
 
 
+def _prices(problems, horizon_steps: int, floor: float = 0.0,
+            progress: Callable[[str], None] | None = None):
+    """The one-price bound, the time-indexed bound (its best slot prices with it) and the
+    block of slots each time-indexed price covers."""
+    one = one_price_bound(problems.locations, problems.budget, progress)
+    block = max(1, -(-horizon_steps // PRICE_BLOCKS))
+    timed = time_indexed_bound(problems.locations, horizon_steps,
+                               horizon_steps - problems.budget, one.price, block, PRICE_ROUNDS,
+                               floor=floor, progress=progress)
+    return one, timed, block
+
+
 def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
                         max_memory: int | None = None):
     """The receding-horizon controller (`search.RecedingSearch`) of `mission`'s I-AD-FN
@@ -154,10 +162,7 @@ def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
     from .search import RecedingSearch, state_upper
 
     problems = relaxation(mission, horizon_steps)
-    one = one_price_bound(problems.locations, problems.budget)
-    block = max(1, -(-horizon_steps // PRICE_BLOCKS))
-    timed = time_indexed_bound(problems.locations, horizon_steps,
-                               horizon_steps - problems.budget, one.price, block, PRICE_ROUNDS)
+    _, timed, _ = _prices(problems, horizon_steps)
     if timed.slot_prices is None:
         raise UsageError("the receding-horizon search has nothing to plan here: no task can "
                          "be served within the bound")
