@@ -189,7 +189,7 @@ def test_one_shelf_time_indexed_is_the_optimum(tmp_path):
 
 
 # ---- shipped models ------------------------------------------------------------------------
-@pytest.mark.parametrize("minutes", [5, 10])
+@pytest.mark.parametrize("minutes", [5, pytest.param(10, marks=pytest.mark.slow)])
 def test_uv_tiny_interval_holds_the_optimum(minutes):
     _contains(_certified(TINY, f"{minutes}min"), _optimum(TINY, f"{minutes}min"))
 
@@ -305,16 +305,17 @@ def test_simulate_exact_beyond_the_world_layout():
 # ---- the command line ----------------------------------------------------------------------
 def test_cli_bounded_prints_the_interval_and_how():
     out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "-p", QUERY,
-                                    "--quiet"])
+                                    "--quiet", "--states", "0"])
     assert out.exit_code == 0, out.output
     first = out.output.splitlines()[0]
-    assert " in [" in first and first.endswith(" %")
+    assert first.endswith("in [390.7471561, 407.7492018]  gap 4.17 %")  # docs/bounds.md
     assert "lower: exact value of the I-AD-TSP policy" in out.output
     assert "upper: time-indexed prices" in out.output
 
 
 def test_cli_bounded_json():
-    out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "--json"])
+    out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "--json",
+                                    "--states", "200"])
     data = json.loads(out.output)
     interval = data["intervals"]["max_reward"]
     assert interval["lower"] <= _optimum(TINY, "5min") <= interval["upper"]

@@ -39,6 +39,7 @@ if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when an alp
     from numpy.random import SeedSequence
 
     from uvcheck.alpha import AlphaBound
+    from uvcheck.execution.controllers import SearchedPolicy
     from uvcheck.execution.policies import MixedPolicy, Policy
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
@@ -375,7 +376,7 @@ class SimulationReport:
     memory: int  # controller memory values (1: memoryless)
     notes: tuple[str, ...] = ()
     timings: dict[str, float] = field(default_factory=dict)
-    policy: Policy | MixedPolicy | None = None  # when a policy was executed
+    policy: Policy | MixedPolicy | SearchedPolicy | None = None  # when a policy was executed
     # with home=True: frequency of ending at home, its standard error, the exact probability
     home: dict | None = None
 
@@ -403,17 +404,20 @@ def simulate(path: str | Path, horizon: str | float | None = None,
              baseline: bool = False, target_level: int | None = None,
              policy_file: str | Path | None = None, exact: bool = True,
              max_memory: str | int | None = None, layout: str = "auto",
-             home: bool = False) -> SimulationReport:
+             home: bool = False, receding: int | None = None) -> SimulationReport:
     """Execute a policy (the optimal one of `variant`, the one in `policy_file`, or the
     baseline) `runs` times in the world model (default I-AD-FN) of the same mission, and
     compute its exact expected value there (mission model §5). The executed policy is
     `SimulationReport.policy` (`uvcheck.outputs` writes it and a histogram of the rewards).
     An optimal policy is solved in `layout` (as in `check`); the same policy either way.
     With `home`, also how often the executions ended at home (stopped at the start node)
-    and, unless `exact` is off, the exact probability of that (`SimulationReport.home`)."""
+    and, unless `exact` is off, the exact probability of that (`SimulationReport.home`).
+    With `receding` (a number of states), the controller is the bounded engine's
+    receding-horizon search instead (docs/bounds.md): it re-plans at every decision with a
+    focused search of at most that many states, in the I-AD-FN world."""
     import numpy as np
 
-    from uvcheck.execution.controllers import Baseline, TranslatedPolicy
+    from uvcheck.execution.controllers import Baseline, TourFromAnywhere, TranslatedPolicy
     from uvcheck.execution.evaluate import Executor, exact_value, exact_with_home
     from uvcheck.execution.policies import optimal_policy as solve_policy
     from uvcheck.execution.policy_file import load_policy
@@ -421,6 +425,8 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     from uvcheck.execution.world import WorldModel
 
     _check_simulation_options(runs, seed, baseline, variant, policy_file, target_level)
+    if receding is not None:
+        _check_receding(receding, baseline, variant, policy_file, world)
     timings: dict[str, float] = {}
     clock = time.perf_counter()
     mission = load(path)
@@ -432,7 +438,25 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     world_variant = parse_variant(world)
     notes: list[str] = []
     policy = None
-    if loaded is not None:
+    searched = replanning = None
+    if receding is not None:
+        from uvcheck.bounded import receding_controller
+        replanning = receding_controller(mission, steps, receding, budget)
+        notes.append("the receding-horizon search re-plans at every decision: its exact "
+                     f"value searches from every state it reaches (at most "
+                     f"{RECEDING_EXACT_SEARCHES:,} more searches, else the simulated mean "
+                     "alone)")
+    elif loaded is not None and loaded.fallback is not None:  # a searched policy: no model
+        world_model = WorldModel.of(mission, steps, world_variant, budget)
+        tour = solve_policy(mission, steps, Variant.parse(loaded.fallback), budget)
+        searched = loaded.searched(world_model,
+                                   TourFromAnywhere(TranslatedPolicy(world_model, tour)))
+        if loaded.horizon_steps != steps:
+            notes.append(f"the policy in {policy_file} was searched for "
+                         f"{loaded.horizon_steps} steps and runs here for {steps}: its "
+                         "value there is not this run's (the exact line is)")
+            searched.value = None
+    elif loaded is not None:
         policy = loaded.bind(mission, budget,
                              _policy_layout(layout, loaded.variant, world_variant))
         if loaded.horizon_steps != steps:  # its own value is for another bound
@@ -444,14 +468,17 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         chosen = _policy_layout(layout, job.variant, world_variant)
         policy = solve_policy(mission, steps, job.variant, budget, compiled=job.build(chosen))
         notes += list(policy.compiled.notes)
-    model = WorldModel.of(mission, steps, world_variant, budget)
+    given = searched or replanning
+    model = given.world if given is not None else \
+        WorldModel.of(mission, steps, world_variant, budget)
     if policy is not None and policy.compiled.variant == model.variant \
             and policy.compiled.horizon_steps == steps:  # the policy model is the world
         model = WorldModel.of(mission, steps, model.variant, budget, policy.compiled)
     notes += list(model.notes)
     _guard_simulation(model.arrays, runs, budget)
     # (controller, probability): one, or the two components of a mixed policy
-    parts = ([(Baseline(model, target_level), 1.0)] if policy is None
+    parts = ([(given, 1.0)] if given is not None
+             else [(Baseline(model, target_level), 1.0)] if policy is None
              else [(TranslatedPolicy(model, p), w) for p, w in _components(policy)])
     timings["policy"] = time.perf_counter() - clock
     clock = time.perf_counter()
@@ -467,6 +494,8 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     value, home_exact = None, None
     if exact:
         clock = time.perf_counter()
+        if replanning is not None:
+            replanning.allow(RECEDING_EXACT_SEARCHES)
         try:
             if home:  # one forward pass gives both
                 outcomes = [(w, exact_with_home(c)) for c, w in parts]
@@ -488,7 +517,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         job.alpha, seed, sim.rewards, sim.summary(), value,
         policy.value if policy is not None else None, int(sim.fallbacks.sum()),
         int((sim.fallbacks > 0).sum()), max(c.n_memory for c, _ in parts), tuple(notes),
-        timings, policy)
+        timings, policy if searched is None else searched)
     if home:
         report.home = _home_summary(np.concatenate(homes), home_exact)
     return report
@@ -558,6 +587,20 @@ def _check_simulation_options(runs, seed, baseline, variant, policy_file,
     if policy_file is not None and variant is not None:
         raise UsageError(f"{parameter('policy_file')} gives the policy (and its model): "
                          f"drop {parameter('variant')}")
+
+
+RECEDING_EXACT_SEARCHES = 5_000  # searches the receding controller's exact value may take
+
+
+def _check_receding(receding: int, baseline, variant, policy_file, world) -> None:
+    """The receding-horizon search's options (UsageError), before any work."""
+    if receding < 1:
+        raise UsageError(f"{parameter('receding', receding)} must be at least 1 state")
+    given = [name for name, value in (("baseline", baseline), ("variant", variant),
+                                      ("policy_file", policy_file), ("world", world)) if value]
+    if given:
+        raise UsageError(f"{parameter('receding')} runs the bounded engine's search in the "
+                         f"I-AD-FN world: it takes no {parameter(given[0])}")
 
 
 def _policy_layout(layout: str, policy: Variant, world: Variant | None) -> str:

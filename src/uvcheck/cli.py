@@ -14,7 +14,14 @@ from typing import NoReturn
 import click
 
 from uvcheck import __version__
-from uvcheck.errors import BudgetError, UvcheckError, python_spelling, spelling
+from uvcheck.errors import (
+    BudgetError,
+    UsageError,
+    UvcheckError,
+    parameter,
+    python_spelling,
+    spelling,
+)
 
 __all__ = ["INTERNAL_ERROR_EXIT", "main"]
 
@@ -29,6 +36,7 @@ Examples:
   uvcheck models/uv_tiny.uvm --horizon 5min --json
   uvcheck models/uv_tiny.uvm --horizon 5min --export-prism /tmp/uv_tiny.prism
   uvcheck models/maps/library_100.uvm --model S-ST-TSP --show-tour
+  uvcheck models/uv_tiny.uvm --horizon 10min --engine bounded --gap 1% --time-limit 5min
 \b
 The horizon is a time bound T with a unit (s, min, h; a bare number is seconds); it
 becomes H = floor(T / time_step) steps. With -p, only those queries are answered;
@@ -300,17 +308,25 @@ def _wrote(*paths) -> None:
               show_default=True, help="auto: the exact optimum where it fits the memory "
               "budget; bounded: a certified interval [lower, upper] on the I-AD-FN optimum "
               "at any map size (docs/bounds.md).")
+@click.option("--gap", metavar="G", help="--engine bounded: stop the focused search once "
+              "(U − L)/U is at most G, e.g. 1% (default: search until the interval closes "
+              "or the budget is spent).")
+@click.option("--time-limit", metavar="T", help="--engine bounded: stop the focused search "
+              "after T, e.g. 5min (default: none).")
+@click.option("--states", type=int, metavar="N", help="--engine bounded: expand at most N "
+              "states in the focused search (default: 5000; 0: no search).")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
                   export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
-                  curve, pareto, layout, quiet, engine):
+                  curve, pareto, layout, quiet, engine, gap, time_limit, states):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api, outputs
     if engine == "bounded":
         _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,
-                       export_prism=export_prism, export_explicit=export_explicit,
-                       export_scheduler=export_scheduler, exact=exact, curve=curve,
-                       pareto=pareto, show_tour=show_tour)
+                       (states, gap, time_limit), export_prism=export_prism,
+                       export_explicit=export_explicit, export_scheduler=export_scheduler,
+                       exact=exact, curve=curve, pareto=pareto, show_tour=show_tour)
         return
+    _bounded_only(gap=gap, time_limit=time_limit, states=states)
     if export_explicit or export_scheduler:  # a bad request stops before any work
         from uvcheck.explicit_export import check_request
         check_request(export_explicit, export_scheduler)
@@ -344,16 +360,24 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     click.echo(_as_json(result) if as_json else _as_text(result))
 
 
+def _bounded_only(**given) -> None:
+    """UsageError if an option of the bounded engine's search was given to the exact one."""
+    used = [name for name, value in given.items() if value is not None]
+    if used:
+        raise UsageError(f"{parameter(used[0])} needs {parameter('engine', 'bounded')}")
+
+
 def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,
-                   **exact_only) -> None:
+                   search, **exact_only) -> None:
     """--engine bounded: a certified interval on the I-AD-FN optimum per covered property."""
     from uvcheck import api, bounded
     bounded.exact_only_options(**exact_only)
+    budget = bounded.search_budget(*search)
     bounded.check_variant(api.parse_variant(variant))
     job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory, properties)
     talk = None if quiet or as_json else (lambda line: click.echo(line, err=True))
     found, refused = bounded.answers(job.mission, job.horizon_steps, job.properties,
-                                     bool(properties), job.max_memory, talk)
+                                     bool(properties), job.max_memory, talk, budget)
     click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds, found,
                                                refused)) if as_json
                else bounded.answers_text(found, refused))
@@ -547,6 +571,7 @@ POLICY_EXAMPLES = """
 Examples:
   uvcheck policy models/uv_tiny.uvm --horizon 10min --out policy.csv
   uvcheck policy models/uv_tiny.uvm --alpha 1,0,0 --model S-ST-TSP --out policy.json
+  uvcheck policy models/uv_tiny.uvm --horizon 5min --engine bounded --out searched.csv
 \b
 One row per state reachable from the initial state when following the optimal policy:
 tau, the state factors by name, the action (docs/policies.md).
@@ -558,6 +583,7 @@ Examples:
   uvcheck simulate models/uv_tiny.uvm --alpha 0.5,0.5,0 --model S-ST-TSP --runs 1000 --seed 1
   uvcheck simulate models/uv_tiny.uvm --alpha 1,0,0 --baseline --target-level 3
   uvcheck simulate models/uv_tiny.uvm --horizon 10min --policy policy.csv --histogram h.png
+  uvcheck simulate models/uv_tiny.uvm --horizon 2min --receding 50 --runs 200
 \b
 The policy of the planning model (--model, default the model's planner block; or a policy
 file, --policy) is translated into the world model (--world, default I-AD-FN) and executed
@@ -578,9 +604,22 @@ induced Markov chain and must agree with the simulated mean within sampling erro
               "policy to write (default: R{\"reward\"}max=? [ F \"end\" ]).")
 @LAYOUT()
 @AS_JSON()
-def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json):
+@click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
+              show_default=True, help="auto: the optimal policy of the planning model; "
+              "bounded: the I-AD-FN policy of the bounded engine's focused search (rows for "
+              "the states it searched, the I-AD-TSP policy taken over elsewhere).")
+@click.option("--gap", metavar="G", help="--engine bounded: as for check.")
+@click.option("--time-limit", metavar="T", help="--engine bounded: as for check.")
+@click.option("--states", type=int, metavar="N", help="--engine bounded: as for check.")
+def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json,
+                   engine, gap, time_limit, states):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api, outputs
+    if engine == "bounded":
+        _policy_bounded(model, horizon, alpha, variant, out, max_memory, prop, as_json,
+                        (states, gap, time_limit))
+        return
+    _bounded_only(gap=gap, time_limit=time_limit, states=states)
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
                                 max_memory=max_memory, layout=layout, prop=prop)
     policy, mission = result.policy, result.mission
@@ -606,6 +645,40 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
         + (policy.prop.text if policy.prop is not None else 'R{"reward"}max=? [ F "end" ]'),
         f"policy      {rows:,} states reachable under the policy -> {out}"]
         + _mixture_note(policy)))
+
+
+def _policy_bounded(model, horizon, alpha, variant, out, max_memory, prop, as_json,
+                    search) -> None:
+    """policy --engine bounded: the focused search's policy, its exact value and interval."""
+    from uvcheck import api, bounded, outputs
+    budget = bounded.search_budget(*search)
+    bounded.check_variant(api.parse_variant(variant))
+    job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory,
+                      (prop,) if prop else ())
+    certificates, _ = bounded.answers(job.mission, job.horizon_steps, job.properties[:1],
+                                      bool(prop), job.max_memory, None, budget)
+    certificate = next(iter(certificates.values()))
+    searched = bounded.searched_policy(certificate)
+    rows = outputs.write_policy(out, searched)
+    _wrote(out)
+    mission = job.mission
+    if as_json:
+        click.echo(_json_text({"model": mission.name, "file": mission.source,
+                               "engine": "bounded", "variant": bounded.WORLD.name,
+                               "horizon_seconds": job.horizon_seconds,
+                               "horizon_steps": job.horizon_steps, "value": searched.value,
+                               "rows": rows, "out": str(out),
+                               "interval": certificate.as_dict()}))
+        return
+    click.echo("\n".join([
+        f"model       {mission.name}  ({mission.source})",
+        f"variant     {bounded.WORLD.name} (the bounded engine's focused search)",
+        f"horizon     {job.horizon_seconds:g} s = {job.horizon_steps} steps of "
+        f"{mission.time_step:g} s",
+        f"value       {_format_value(searched.value)}   exact, in [{certificate.lower:.10g}, "
+        f"{certificate.upper:.10g}] (gap {100 * certificate.gap:.2f} %)",
+        f"policy      {rows:,} states of its own, the {bounded.TOUR_POLICY} policy taken over "
+        f"elsewhere -> {out}"]))
 
 
 def _mixture_json(policy) -> dict:
@@ -655,20 +728,26 @@ def _mixture_note(policy) -> list[str]:
 @AS_JSON()
 @click.option("--home", is_flag=True, help="Also report how often the mission ended at home "
               "(stopped at the start node) and the exact probability of that.")
+@click.option("--receding", type=int, metavar="N", help="Execute the receding-horizon search "
+              "instead of a policy: at every decision, the bounded engine's focused search "
+              "from the current state, at most N states (I-AD-FN; docs/bounds.md).")
 def simulate_command(model, horizon, alpha, variant, world, policy_file, baseline,
                      target_level, runs, seed, no_exact, histogram, policy_out, max_memory,
-                     layout, as_json, home):
+                     layout, as_json, home, receding):
     """Execute a policy of MODEL in its world model, many times."""
     from uvcheck import api, outputs
     from uvcheck.errors import UsageError
     from uvcheck.files import check_distinct
     if baseline and policy_out is not None:
         raise UsageError("--policy-out needs a policy; the baseline has none")
+    if receding is not None and policy_out is not None:
+        raise UsageError("--policy-out needs a policy; the receding-horizon search re-plans "
+                         "at every decision instead")
     check_distinct([policy_out, histogram])
     report = api.simulate(model, horizon=horizon, alpha=alpha, variant=variant, world=world,
                           runs=runs, seed=seed, baseline=baseline, target_level=target_level,
                           policy_file=policy_file, exact=not no_exact, max_memory=max_memory,
-                          layout=layout, home=home)
+                          layout=layout, home=home, receding=receding)
     for note in (*report.notes, *_short(report.mission, report.horizon_seconds)):
         click.echo(note, err=True)
     if policy_out is not None:

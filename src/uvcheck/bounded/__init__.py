@@ -5,32 +5,41 @@ exact model is out of reach (docs/bounds.md).
   (`compiler.relaxation` builds them from the mission, `engine.weakly_coupled` solves them),
   valid for every policy of the I-AD-FN semantics;
 - lower: the exact value in the I-AD-FN world of real policies (the I-AD-TSP policy, the
-  baseline, stopping at once), computed over the states each reaches
-  (`execution.forward`), never a simulated mean.
+  baseline, stopping at once, and the focused search's policy, `search.py`), computed over
+  the states each reaches (`execution.forward`), never a simulated mean.
 
 >>> from uvcheck.api import load
->>> answer = certify(load("models/uv_tiny.uvm"), 12)
+>>> answer = certify(load("models/uv_tiny.uvm"), 12, max_states=0)
 >>> round(answer.lower, 6), round(answer.upper, 3)
 (6.3, 7.5)
+>>> answer = certify(load("models/uv_tiny.uvm"), 12)  # the search closes it
+>>> round(answer.lower, 6), round(answer.upper, 6), answer.states_expanded
+(6.3, 6.3, 4)
 """
 from __future__ import annotations
 
+import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from uvcheck.compiler import model as m
+from uvcheck.compiler.checker import UNIT_SECONDS
 from uvcheck.compiler.relaxation import relaxation
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.engine.weakly_coupled import one_price_bound, time_indexed_bound
 from uvcheck.errors import UsageError, parameter
 from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
-__all__ = ["Certificate", "certify", "covered", "check_variant"]
+from .search import SearchResult
+
+__all__ = ["Certificate", "SearchBudget", "certify", "check_variant", "covered",
+           "receding_controller", "search_budget", "searched_policy"]
 
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
 PRICE_ROUNDS = 60  # column-generation rounds of the time-indexed prices
+SEARCH_STATES = 5_000  # states the focused search expands at most, unless told otherwise
 
 
 @dataclass(frozen=True)
@@ -43,6 +52,11 @@ class Certificate:
     upper_how: str
     horizon_steps: int
     timings: dict[str, float] = field(default_factory=dict)
+    search: SearchResult | None = None  # the focused search, where it ran
+
+    @property
+    def states_expanded(self) -> int:
+        return 0 if self.search is None else self.search.expanded
 
     @property
     def gap(self) -> float:
@@ -52,7 +66,8 @@ class Certificate:
     def as_dict(self) -> dict:
         return {"lower": self.lower, "upper": self.upper, "gap": self.gap,
                 "lower_how": self.lower_how, "upper_how": self.upper_how,
-                "horizon_steps": self.horizon_steps, "timings_seconds": self.timings}
+                "horizon_steps": self.horizon_steps, "states_expanded": self.states_expanded,
+                "timings_seconds": self.timings}
 
 
 def covered(prop: m.AnyProperty) -> str | None:
@@ -75,19 +90,19 @@ def check_variant(variant: Variant | None) -> None:
 
 
 def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = None,
-            progress: Callable[[str], None] | None = None) -> Certificate:
-    """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`."""
+            progress: Callable[[str], None] | None = None, max_states: int = SEARCH_STATES,
+            gap: float = 0.0, time_limit: float | None = None) -> Certificate:
+    """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`:
+    the known policies and the Lagrangian bound, then the focused search from the start
+    (at most `max_states` states expanded, until the relative gap is at most `gap` or
+    `time_limit` seconds have passed), which may raise L and lower U."""
     timings: dict[str, float] = {}
     clock = time.perf_counter()
-    lower, lower_how = _best_policy(mission, horizon_steps, max_memory, progress)
+    (lower, lower_how), tour = _best_policy(mission, horizon_steps, max_memory, progress)
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
     problems = relaxation(mission, horizon_steps)
-    one = one_price_bound(problems.locations, problems.budget, progress)
-    first_slot = horizon_steps - problems.budget
-    block = max(1, -(-horizon_steps // PRICE_BLOCKS))
-    timed = time_indexed_bound(problems.locations, horizon_steps, first_slot, one.price, block,
-                               PRICE_ROUNDS, floor=lower, progress=progress)
+    one, timed, block = _prices(problems, horizon_steps, lower, progress)
     timings["upper"] = time.perf_counter() - clock
     where = (f"{len(problems.locations)} per-location problems, {problems.budget} slots any "
              "run can charge")
@@ -100,16 +115,99 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
         upper, upper_how = one.upper, (
             f"one price λ = {one.price:.6g} per charged slot ({one.prices_tried} prices "
             f"tried, each a bound; time-indexed prices found none lower), {where}")
+    searched = None
+    if timed.slot_prices is not None:  # (a mission with a task and a step of time)
+        clock = time.perf_counter()
+        searched, value = _search(mission, horizon_steps, problems, timed.slot_prices, tour,
+                                  max_states, gap, time_limit, progress)
+        timings["search"] = time.perf_counter() - clock
+    if searched is not None and searched.expanded:
+        if value > lower:
+            lower, lower_how = value, (
+                f"exact value of the {searched.policy.description} in the {WORLD} world "
+                f"(forward over the states it reaches)")
+        if searched.upper < upper:
+            upper, upper_how = searched.upper, (
+                f"the bound from every state, backed up over the {searched.expanded:,} "
+                f"states searched; at the start alone: {upper:.10g} ({upper_how})")
     # both sides are exact up to float rounding, so a tie may come out a hair apart; more
     # than that would be a wrong bound, which must never be printed as one
     if upper < lower - 1e-9 * max(1.0, abs(lower)):
         raise RuntimeError(f"the upper bound {upper!r} is below a policy's value {lower!r}")
-    return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings)
+    return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings,
+                       searched)
+
+
+def _prices(problems, horizon_steps: int, floor: float = 0.0,
+            progress: Callable[[str], None] | None = None):
+    """The one-price bound, the time-indexed bound (its best slot prices with it) and the
+    block of slots each time-indexed price covers."""
+    one = one_price_bound(problems.locations, problems.budget, progress)
+    block = max(1, -(-horizon_steps // PRICE_BLOCKS))
+    timed = time_indexed_bound(problems.locations, horizon_steps,
+                               horizon_steps - problems.budget, one.price, block, PRICE_ROUNDS,
+                               floor=floor, progress=progress)
+    return one, timed, block
+
+
+def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
+                        max_memory: int | None = None):
+    """The receding-horizon controller (`search.RecedingSearch`) of `mission`'s I-AD-FN
+    world: the bounds' tables made once (the time-indexed prices, the tour's policy), then a
+    focused search of at most `states` states from each state it decides in."""
+    from uvcheck.execution.controllers import TourFromAnywhere, TranslatedPolicy
+    from uvcheck.execution.policies import optimal_policy
+    from uvcheck.execution.world import WorldModel
+
+    from .search import RecedingSearch, state_upper
+
+    problems = relaxation(mission, horizon_steps)
+    _, timed, _ = _prices(problems, horizon_steps)
+    if timed.slot_prices is None:
+        raise UsageError("the receding-horizon search has nothing to plan here: no task can "
+                         "be served within the bound")
+    world = WorldModel.of(mission, horizon_steps)
+    tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
+    return RecedingSearch(state_upper(mission, horizon_steps, problems, timed.slot_prices),
+                          TourFromAnywhere(TranslatedPolicy(world, tour)), states)
+
+
+def searched_policy(certificate: Certificate):
+    """The focused search's policy (`execution.controllers.SearchedPolicy`, its exact value
+    in `value`), for a policy file."""
+    if certificate.search is None:
+        raise UsageError("the bounded engine has no policy to write here: no task can be "
+                         "served within the bound")
+    return certificate.search.policy
+
+
+def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
+            max_states: int, gap: float, time_limit: float | None,
+            progress: Callable[[str], None] | None):
+    """The focused search from the start, and its policy's exact value by the forward pass
+    (never the search's own backed-up estimate)."""
+    from uvcheck.execution.forward import forward_value
+
+    from .search import focused_search, state_upper
+
+    if progress:
+        progress("focused search from the start")
+    from uvcheck.execution.controllers import TourFromAnywhere
+
+    bound = state_upper(mission, horizon_steps, problems, slot_prices)
+    found = focused_search(tour.world, bound, TourFromAnywhere(tour), max_states, gap,
+                           time_limit, progress)
+    value = forward_value(found.policy).reward
+    if abs(value - found.lower) > 1e-7 * max(1.0, abs(value)):
+        raise RuntimeError(f"the searched policy's exact value {value!r} is not the search's "
+                           f"lower bound {found.lower!r}")
+    return found, value
 
 
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
-                 progress: Callable[[str], None] | None) -> tuple[float, str]:
-    """The best exact world value of the tour policy, the baseline and stopping at once."""
+                 progress: Callable[[str], None] | None):
+    """The best exact world value of the tour policy, the baseline and stopping at once
+    (with how it was made), and the tour policy's controller."""
     from uvcheck.execution.controllers import Baseline, TranslatedPolicy
     from uvcheck.execution.forward import forward_value
     from uvcheck.execution.policies import optimal_policy
@@ -120,17 +218,58 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
         progress(f"solving the {TOUR_POLICY} policy")
     tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
     candidates = [(0.0, "stop at once")]
-    for controller in (TranslatedPolicy(world, tour), Baseline(world)):
+    controllers = (TranslatedPolicy(world, tour), Baseline(world))
+    for controller in controllers:
         if progress:
             progress(f"exact value of the {controller.description} in the {WORLD} world")
         value = forward_value(controller)
         candidates.append((value.reward, f"exact value of the {controller.description} in "
                            f"the {WORLD} world (forward over the states it reaches, at most "
                            f"{value.widest_layer:,} per time step)"))
-    return max(candidates, key=lambda c: c[0])
+    return max(candidates, key=lambda c: c[0]), controllers[0]
 
 
 # ---- answering a model's properties (the command line's `--engine bounded`) ----------------
+_AMOUNT = re.compile(r"^\s*([0-9]*\.?[0-9]+(?:[eE][-+]?[0-9]+)?)\s*(%|s|min|h)?\s*$")
+
+
+@dataclass(frozen=True)
+class SearchBudget:
+    """How far the focused search may go: expanded states, target gap, time limit (s)."""
+
+    states: int = SEARCH_STATES
+    gap: float = 0.0
+    time_limit: float | None = None
+
+
+def search_budget(states: int | None = None, gap: str | float | None = None,
+                  time_limit: str | float | None = None) -> SearchBudget:
+    """The search's budget from the command line's words: `gap` a fraction (0.01) or a
+    percentage (1%) of U, `time_limit` a time (90s, 5min; a bare number is seconds).
+
+    >>> search_budget(gap="1%", time_limit="2min")
+    SearchBudget(states=5000, gap=0.01, time_limit=120.0)
+    """
+    if states is not None and states < 0:
+        raise UsageError(f"{parameter('states', states)} must be at least 0")
+    fraction = None if gap is None else _amount(gap, "gap", {"%": 0.01, None: 1.0})
+    if fraction is not None and fraction > 1:
+        raise UsageError(f"{parameter('gap', gap)} must be at most 100 %")
+    seconds = None if time_limit is None else _amount(time_limit, "time_limit",
+                                                      {**UNIT_SECONDS, None: 1.0})
+    return SearchBudget(SEARCH_STATES if states is None else states, fraction or 0.0, seconds)
+
+
+def _amount(text: str | float, name: str, units: dict) -> float:
+    """A non-negative number with one of `units` (None: none written), in the first unit."""
+    match = _AMOUNT.match(str(text))
+    if not match or match.group(2) not in units:
+        written = ", ".join(u for u in units if u is not None)
+        raise UsageError(f"{parameter(name, text)} is not a number with an optional unit "
+                         f"{written}")
+    return float(match.group(1)) * units[match.group(2)]
+
+
 def exact_only_options(**given) -> None:
     """UsageError if an option of the exact engine was given with the bounded one."""
     used = [name for name, value in given.items() if value]
@@ -141,7 +280,8 @@ def exact_only_options(**given) -> None:
 
 def answers(mission: m.Mission, horizon_steps: int, properties: tuple[m.AnyProperty, ...],
             asked: bool, max_memory: int | None = None,
-            progress: Callable[[str], None] | None = None
+            progress: Callable[[str], None] | None = None,
+            budget: SearchBudget = SearchBudget()
             ) -> tuple[dict[str, Certificate], dict[str, str]]:
     """The certificate of every property the bound covers (one computation serves them all)
     and why each other one is not answered; UsageError if a property asked for on the
@@ -150,7 +290,8 @@ def answers(mission: m.Mission, horizon_steps: int, properties: tuple[m.AnyPrope
     if refused and asked or len(refused) == len(properties):
         name, why = next(iter(refused.items()))
         raise UsageError(f"{why}; property {name!r} is not")
-    certificate = certify(mission, horizon_steps, max_memory, progress)
+    certificate = certify(mission, horizon_steps, max_memory, progress, budget.states,
+                          budget.gap, budget.time_limit)
     return {p.name: certificate for p in properties if p.name not in refused}, refused
 
 
@@ -163,6 +304,10 @@ def answers_text(certificates: dict[str, Certificate], refused: dict[str, str]) 
                   f"{100 * c.gap:.2f} %",
                   f"{'':<{width}}  lower: {c.lower_how}",
                   f"{'':<{width}}  upper: {c.upper_how}"]
+        if c.search is not None:
+            lines.append(f"{'':<{width}}  search: {c.search.expanded:,} states expanded "
+                         f"({c.search.known:,} met) in {c.search.rounds} rounds; stopped: "
+                         f"{c.search.stopped}")
     lines += [f"{name:<{width}}  n/a ({why})" for name, why in refused.items()]
     return "\n".join(lines)
 

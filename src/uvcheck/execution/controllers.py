@@ -365,3 +365,151 @@ class Baseline(Controller):
             action = local(np.arange(n), action)
         return lambda tau: (action, nxt, fallback)  # the baseline does not look at the time
 
+
+
+HANDOVER = -1  # a searched state's entry: hand over to the fallback controller there
+
+
+def state_keys(tau, node, levels, difficulty) -> np.ndarray:
+    """World states at times as one comparable row each (τ, node, difficulty, levels)."""
+    node = np.asarray(node, np.int64)
+    levels = np.asarray(levels, np.int64)
+    columns = np.column_stack([np.broadcast_to(np.asarray(tau, np.int64), node.shape), node,
+                               np.asarray(difficulty, np.int64),
+                               levels if levels.ndim == 2 else levels.reshape(len(node), -1)])
+    rows = np.ascontiguousarray(columns.astype(np.int32))
+    return rows.view(np.dtype((np.void, 4 * rows.shape[1]))).ravel()
+
+
+class SearchedPolicy(Controller):
+    """A table of world actions for the states a search expanded (its rows: τ, node, levels,
+    difficulty), and a fallback controller everywhere else. From the start it follows the
+    table while the state is in it; at the first state that is not (or whose entry is
+    `HANDOVER`) it hands over to the fallback, started idle there, for the rest of the run.
+    Memory 0: following the table; 1 + m: the fallback with its memory m.
+
+    >>> from uvcheck.api import load
+    >>> from uvcheck.execution.world import WorldModel
+    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 24)
+    >>> stop_at_once = SearchedPolicy(world, [0], [0], [[0] * 6], [0], [0], Baseline(world))
+    >>> from uvcheck.execution.forward import forward_value
+    >>> forward_value(stop_at_once).reward
+    0.0
+    """
+
+    def __init__(self, world: WorldModel, tau, node, levels, difficulty, action,
+                 fallback: Controller, description: str = "searched policy",
+                 value: float | None = None):
+        self.world, self.fallback = world, fallback
+        self.tau, self.node = np.asarray(tau, np.int64), np.asarray(node, np.int64)
+        self.levels = np.asarray(levels, np.int64).reshape(len(self.node),
+                                                           world.arrays.n_tasks)
+        self.difficulty = np.asarray(difficulty, np.int64)
+        self.keys = state_keys(self.tau, self.node, self.levels, self.difficulty)
+        self.action = np.asarray(action, np.int64)
+        self.n_memory = 1 + fallback.n_memory
+        self.description = description
+        self.value = value  # its exact value in the world, where known
+
+    def entries(self, tau, state: dict) -> np.ndarray:
+        """The table's action for each state at its time (`HANDOVER` where it has none)."""
+        query = state_keys(tau, state["node"], state["levels"], state["difficulty"])
+        if not len(query) or not len(self.keys):
+            return np.full(len(query), HANDOVER, np.int64)
+        _, inverse = np.unique(np.concatenate([self.keys, query]), return_inverse=True)
+        inverse = inverse.ravel()
+        row = np.full(int(inverse.max()) + 1, -1, np.int64)
+        row[inverse[:len(self.keys)]] = np.arange(len(self.keys))
+        found = row[inverse[len(self.keys):]]
+        return np.where(found >= 0, self.action[np.maximum(found, 0)], HANDOVER)
+
+    def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
+        """The fallback's forgotten levels while it runs; none while following the table."""
+        memory = np.asarray(memory, np.int64)
+        own = self.fallback.forgotten_levels(state, np.maximum(memory - 1, 0))
+        if own is None:
+            return None
+        return own & (memory > 0)[:, None]
+
+    def prepare(self, state, memory, local=None):
+        memory = np.asarray(memory, np.int64)
+        n = len(memory)
+        searching = memory == 0
+        handed = self.fallback.prepare(state, np.where(searching, 0, memory - 1))
+
+        def at(tau):
+            action, nxt, fallback = handed(tau)
+            action, nxt = action.copy(), nxt + 1
+            rows = np.flatnonzero(searching)
+            if len(rows):
+                times = np.broadcast_to(np.asarray(tau, np.int64), (n,))[rows]
+                entry = self.entries(times, subset(state, rows))
+                own = entry != HANDOVER
+                action[rows[own]], nxt[rows[own]] = entry[own], 0
+                fallback = fallback.copy()
+                fallback[rows[own]] = False
+            if local is not None:
+                action = local(np.arange(n), action)
+            return action, nxt, fallback
+
+        return at
+
+
+class TourFromAnywhere(Controller):
+    """A tour-following controller taken over at any node: at a node that is not a stop of
+    its tour it first moves along a shortest path (each edge at its least step count) to the
+    nearest stop, then hands over to `inner` there, idle, for the rest of the run; where no
+    stop can be reached it stops. Memory 0: on the way; 1 + m: `inner` with its memory m.
+
+    >>> from uvcheck.api import load
+    >>> from uvcheck.execution.world import WorldModel
+    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 24)
+    >>> TourFromAnywhere(Baseline(world)).n_memory == 1 + Baseline(world).n_memory
+    True
+    """
+
+    def __init__(self, inner: Controller):
+        from uvcheck.compiler.relaxation import least_travel
+
+        assert inner.tour is not None, "a tour-following controller"
+        self.world, self.inner = inner.world, inner
+        self.n_memory = 1 + inner.n_memory
+        self.description = f"{inner.description} (reached by a shortest path off its tour)"
+        arrays = self.world.arrays
+        stops = np.array(inner.tour.stops, np.int64)
+        self.on_tour = np.zeros(len(arrays.node_task), bool)
+        self.on_tour[stops] = True
+        # the next move towards the nearest stop, per node (-1: none reaches a stop)
+        travel = least_travel(self.world.mission)
+        nearest = stops[np.argmin(travel[:, stops], axis=1)]
+        edge_steps = arrays.edge_steps[:, 0] if len(arrays.edge_source) else np.zeros(0)
+        via = edge_steps + travel[arrays.edge_target, nearest[arrays.edge_source]]
+        order = np.lexsort((via, arrays.edge_source))  # per source, its best edge first
+        source, first = np.unique(arrays.edge_source[order], return_index=True)
+        best = order[first]
+        useful = ~self.on_tour[source] & np.isfinite(via[best])
+        self.next_move = np.full(len(arrays.node_task), -1, np.int64)
+        self.next_move[source[useful]] = self.world.actions.edge_id[best[useful]]
+
+    def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
+        memory = np.asarray(memory, np.int64)
+        own = self.inner.forgotten_levels(state, np.maximum(memory - 1, 0))
+        return None if own is None else own & (memory > 0)[:, None]
+
+    def prepare(self, state, memory, local=None):
+        memory = np.asarray(memory, np.int64)
+        n = len(memory)
+        on_way = (memory == 0) & ~self.on_tour[state["node"]]
+        handed = self.inner.prepare(state, np.maximum(memory - 1, 0))
+
+        def at(tau):
+            action, nxt, fallback = handed(tau)
+            action, nxt = action.copy(), nxt + 1
+            move = self.next_move[state["node"][on_way]]
+            action[on_way] = np.maximum(move, 0)  # 0: stop
+            nxt[on_way] = 0
+            if local is not None:
+                action = local(np.arange(n), action)
+            return action, nxt, fallback
+
+        return at
