@@ -65,10 +65,11 @@ class CompiledModel:
                         self.home_choices)
 
     def objectives(self, prop: m.MultiProperty) -> tuple[list[Objective], np.ndarray | None]:
-        """The two objectives of a `multi` property for `engine.multi`, and the choices that
-        end the mission at home where the property asks about "home" (else None)."""
+        """The objectives of a `multi` property for `engine.multi`, and the choices that end
+        the mission at home where the property asks about "home" (else None); NotApplicable
+        if this variant's state cannot answer one of them."""
         home = self.home_choices() if property_uses_home(prop) else None
-        return objectives_of(prop, self.mdp.rewards), home
+        return objectives_of(prop, self.mdp.rewards, self.query), home
 
     def home_choices(self) -> np.ndarray:
         """The choices that end the mission at home: stop at the start node."""

@@ -514,48 +514,30 @@ def _single(prop: ast.PropertyAst, name: str, resolver: "_FormulaResolver", rewa
                       safe, bound, threshold, prop.pos)
 
 
-MULTI_SUPPORTED = ('multi takes two objectives, each R{"r"}max=? [ F "end" ] (or Rmin, or '
-                   'a threshold R{"r"}>=x) or P..[ F B ] with B a formula of "home" and "end" '
-                   '(true in end states only)')
-
-
 def _multi(prop: ast.MultiAst, name: str, resolver: "_FormulaResolver", rewards
            ) -> m.MultiProperty:
-    """`multi(A, B)`: both objectives =? (a Pareto front), the first =? and the second a
-    threshold (the constrained optimum), or both thresholds (achievable at once?)."""
-    if len(prop.objectives) != 2:
-        raise ModelError(f"multi with {len(prop.objectives)} objectives: {MULTI_SUPPORTED}",
-                         prop.pos)
-    first, second = (_single(o, f"{name}[{i}]", resolver, rewards)
-                     for i, o in enumerate(prop.objectives))
-    objectives = (first, second)
+    """`multi(A, B, ...)`: every objective `=?` (a Pareto front), the first `=?` and the
+    others thresholds (the constrained optimum), or all thresholds (achievable at once?).
+    Each objective is a property the single query answers: a reward to the end or by a
+    time (`C<=T`), or a probability of `F`, `U`, `G`, time-bounded or not."""
+    objectives = tuple(_single(o, f"{name}[{i}]", resolver, rewards)
+                       for i, o in enumerate(prop.objectives))
     for written, objective in zip(prop.objectives, objectives):
-        if not _linear_in_the_run(objective):
-            raise ModelError(f"{objective.text} cannot be an objective here: "
-                             f"{MULTI_SUPPORTED}", written.pos)
-    if first.threshold is not None and second.threshold is None:
-        raise ModelError("in multi, the objective to optimise (=?) comes first, the "
-                         "threshold second", prop.pos)
+        if objective.kind is QueryKind.REWARD and not (
+                objective.operator is PathOperator.CUMULATIVE
+                or isinstance(objective.target, m.End)):
+            raise ModelError(f"{objective.text} cannot be an objective of multi: a reward "
+                             f"objective is earned until the end (F \"end\") or by a time "
+                             f"(C<=T)", written.pos)
+    optimised = [o.threshold is None for o in objectives]
+    if any(optimised[1:]) and not all(optimised):
+        if not optimised[0] or sum(optimised) == 1:
+            raise ModelError("in multi, the objective to optimise (=?) comes first, the "
+                             "thresholds after it", prop.pos)
+        raise ModelError("in multi, a Pareto front (several =?) takes no thresholds: ask "
+                         "for the front of all objectives, or optimise one under thresholds "
+                         "on the others", prop.pos)
     return m.MultiProperty(name, objectives, prop.text, prop.pos)
-
-
-def _linear_in_the_run(prop: m.Property) -> bool:
-    """An objective the weighted sweep adds up: a reward until the end, or the probability
-    of ending in an end state where a formula of "end" and "home" holds."""
-    if prop.operator is not PathOperator.EVENTUALLY or prop.bound is not None:
-        return False
-    if prop.kind is QueryKind.REWARD:
-        return isinstance(prop.target, m.End)
-    return _only_end_atoms(prop.target) and not holds_before_the_end(prop.target)
-
-
-def _only_end_atoms(formula: m.Formula) -> bool:
-    return all(isinstance(a, (m.End, m.Home, m.Const)) for a in m.atoms(formula))
-
-
-def holds_before_the_end(formula: m.Formula) -> bool:
-    """Truth, before the end, of a formula of "end", "home" and constants (both false)."""
-    return m.evaluate(formula, lambda atom: isinstance(atom, m.Const) and atom.value)
 
 
 _REWARD_PATHS = (PathOperator.EVENTUALLY, PathOperator.CUMULATIVE)  # R's paths, as in PRISM

@@ -2,6 +2,7 @@
 properties → engine queries."""
 from __future__ import annotations
 
+from collections.abc import Callable
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -130,11 +131,15 @@ def target_of(formula: m.Formula, factors, time_step: float, location_levels=Non
     return Target(at_end, lambda tau: mask, home)
 
 
-def objectives_of(prop: m.MultiProperty, rewards: dict[str, np.ndarray]) -> list[Objective]:
-    """The two objectives of a `multi` property for `engine.multi` (the checker admits only
-    those linear in the run: a reward until the end, or the probability of an end state).
-    A threshold orients its objective: `>=` is to be large, `<=` small."""
+def objectives_of(prop: m.MultiProperty, rewards: dict[str, np.ndarray],
+                  query: Callable[[m.Property], Query]) -> list[Objective]:
+    """The objectives of a `multi` property for `engine.multi`: a reward (to the end, or by
+    step T for `C<=T`), the probability of an end state (a target false at every
+    configuration, unbounded: linear in the run), or another probability, whose engine
+    query `query` gives (the weighted sweep tracks it by a flag). A threshold orients its
+    objective: `>=` is to be large, `<=` small."""
     from uvcheck.engine.multi import Objective
+    from uvcheck.engine.weighted import is_reach
     result = []
     for objective in prop.objectives:
         if objective.threshold is not None:
@@ -144,10 +149,16 @@ def objectives_of(prop: m.MultiProperty, rewards: dict[str, np.ndarray]) -> list
         sense = 1.0 if large else -1.0
         if objective.kind is QueryKind.REWARD:
             assert objective.reward is not None
-            result.append(Objective(rewards[objective.reward], 0.0, 0.0, sense))
+            upper = (objective.bound.upper if objective.operator is PathOperator.CUMULATIVE
+                     and objective.bound is not None else None)
+            result.append(Objective(rewards[objective.reward], 0.0, 0.0, sense, upper))
+            continue
+        asked = query(objective)
+        if is_reach(asked):
+            result.append(Objective(None, 0.0, 0.0, sense, reach=asked))
         else:
-            result.append(Objective(None, float(holds_at_end(objective.target)),
-                                    float(holds_at_end(objective.target, home=True)), sense))
+            result.append(Objective(None, float(asked.target.at_end),
+                                    float(asked.target.home), sense))
     return result
 
 

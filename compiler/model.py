@@ -256,22 +256,27 @@ class Property:
 
 @dataclass(frozen=True)
 class MultiProperty:
-    """`multi(A, B)`: two objectives at once, each a single `Property` the weighted sweep
-    adds up (a reward until the end, or the probability of an end state). Both `=?` ask for
-    a Pareto front; `=?` then a threshold for the first optimised with the second met; two
-    thresholds for whether one policy meets both.
+    """`multi(A, B, ...)`: several objectives at once, each a single `Property` (a reward to
+    the end or by a time, or a probability). All `=?` ask for a Pareto front; the first `=?`
+    and the others thresholds for the first optimised with the others met; all thresholds
+    for whether one policy meets them all.
 
     `operator` (always MULTI) and `threshold` (always None: the verdict is the answer's, not
     one comparison) let code that walks every property read them alike.
     """
 
     name: str
-    objectives: tuple[Property, Property]
+    objectives: tuple[Property, ...]
     text: str
     pos: object = None
 
     operator: ClassVar[PathOperator] = PathOperator.MULTI
     threshold: ClassVar[None] = None
+
+    @property
+    def constraints_text(self) -> str:
+        """The objectives after the first, as written: `P>=0.9 [ F "home" ] and ...`."""
+        return " and ".join(o.text for o in self.objectives[1:])
 
 
 # Every checked property: one path formula, or several objectives at once.

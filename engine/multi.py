@@ -40,7 +40,7 @@ import multiprocessing
 import os
 import sys
 import threading
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, ProcessPoolExecutor, wait
 from contextlib import contextmanager
 from dataclasses import dataclass
@@ -51,12 +51,14 @@ import numpy as np
 from uvcheck.errors import BudgetError
 from uvcheck.vocabulary import Direction, QueryKind
 
-from .query import END, Query
-from .sweep import TimedSolution, evaluate, shared_sweeps, solve
+from .query import END, Query, StepBound
+from .sweep import evaluate, shared_sweeps, solve
 from .timed import TimedMDP
+from .weighted import Reach, WeightedSum, memoryless, sweep_weighted
 
 __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "default_workers",
-           "objective_query", "objective_value", "pareto_front"]
+           "objective_query", "objective_value", "pareto_front", "weighted_optimum",
+           "without_memory"]
 
 # The other objective's weight when one is optimised: it only breaks ties among the optima.
 TIE_WEIGHT = 1e-9
@@ -69,42 +71,67 @@ STORM_PRECISION = 1e-4
 
 @dataclass(frozen=True, eq=False)
 class Objective:
-    """An objective linear in the run: `reward` per choice (None: none), plus `end` or
-    `home` for the end state it stops in; `sense` +1 (maximise) or -1 (minimise)."""
+    """One objective: `reward` per choice (None: none) paid for the choices that finish by
+    step `upper` (None: the horizon), plus `end` or `home` for the end state the run stops
+    in — linear in the run — or, with `reach`, the probability of a reachability query
+    (kind P: `F`, `U`, time-bounded, or a `G` as its complement), which the weighted sweep
+    tracks with a flag (`engine.weighted`); `sense` +1 (maximise) or -1 (minimise)."""
 
     reward: np.ndarray | None
     end: float
     home: float
     sense: float = 1.0
+    upper: int | None = None
+    reach: Query | None = None
+
+    @property
+    def linear(self) -> bool:
+        """Whether a weighted sum with it is one query of the plain sweep (`Query.terminal`)."""
+        return self.reach is None and self.upper is None
 
 
 @dataclass(frozen=True, eq=False)
 class Vertex:
-    """A deterministic policy (`policy[τ, c]`, local choices) and its two values."""
+    """A deterministic policy and its values, one per objective: `policy[τ, c]` (local
+    choices), or `policy[flags, τ, c]` where some objective needs the product's flags
+    (`engine.weighted`)."""
 
-    values: tuple[float, float]
+    values: tuple[float, ...]
     policy: np.ndarray
-    weights: tuple[float, float]
+    weights: tuple[float, ...]
 
 
 @dataclass(frozen=True, eq=False)
 class Mixture:
-    """Follow `first` with probability `weight`, else `second` (one draw, at the start):
-    its values are the mix of theirs."""
+    """Follow `vertices[i]` with probability `weights[i]` (one draw, at the start; the
+    weights sum to 1): its values are the mix of theirs. At most one vertex per objective."""
 
-    first: Vertex
-    second: Vertex
-    weight: float
+    vertices: tuple[Vertex, ...]
+    weights: tuple[float, ...]
 
     @property
-    def values(self) -> tuple[float, float]:
-        w = self.weight
-        a, b = self.first.values, self.second.values
-        return (w * a[0] + (1 - w) * b[0], w * a[1] + (1 - w) * b[1])
+    def values(self) -> tuple[float, ...]:
+        mixed = np.zeros(len(self.vertices[0].values))
+        for vertex, weight in zip(self.vertices, self.weights):
+            mixed += weight * np.asarray(vertex.values)
+        return tuple(float(v) for v in mixed)
+
+    @property
+    def deterministic(self) -> bool:
+        return len(self.vertices) == 1
+
+
+def _two(first: Vertex, second: Vertex, weight: float) -> Mixture:
+    """`first` with probability `weight`, else `second` (one vertex where that is all)."""
+    if first is second or weight >= 1.0:
+        return Mixture((first,), (1.0,))
+    if weight <= 0.0:
+        return Mixture((second,), (1.0,))
+    return Mixture((first, second), (weight, 1.0 - weight))
 
 
 def _query(objectives, weights, home_choices) -> Query:
-    """max Σ w_i · sense_i · objective_i as one sweep query."""
+    """max Σ w_i · sense_i · objective_i as one sweep query (linear objectives only)."""
     reward = None
     end = home = 0.0
     for objective, weight in zip(objectives, weights):
@@ -118,16 +145,80 @@ def _query(objectives, weights, home_choices) -> Query:
                  home_choices=home_choices)
 
 
+def _weighted(objectives, weights, horizon: int) -> WeightedSum:
+    """max Σ w_i · sense_i · objective_i for the product sweep: every reachability
+    objective keeps its flag, even at weight 0 (a policy of the product has them all)."""
+    gains: dict[int, np.ndarray] = {}
+    end = home = constant = 0.0
+    reaches = []
+    for objective, weight in zip(objectives, weights):
+        factor = weight * objective.sense
+        if objective.reach is not None:
+            query = objective.reach
+            if query.complement:  # G: 1 - P[F !phi]
+                reaches.append(Reach(query.dual(), -factor))
+                constant += factor
+            else:
+                reaches.append(Reach(query, factor))
+            continue
+        if objective.reward is not None and factor:
+            upper = horizon if objective.upper is None else min(horizon, objective.upper)
+            gains[upper] = gains.get(upper, 0.0) + factor * objective.reward
+        end += factor * objective.end
+        home += factor * objective.home
+    return WeightedSum(tuple(gains.items()), end, home, tuple(reaches), constant)
+
+
+def weighted_optimum(mdp: TimedMDP, objectives, weights, home_choices=None
+                     ) -> tuple[float, np.ndarray]:
+    """The optimum of Σ w_i · sense_i · objective_i and its deterministic policy: one query
+    of the plain sweep where every objective is linear, else one sweep of the product."""
+    if all(o.linear for o in objectives):
+        solution = solve(mdp, _query(objectives, weights, home_choices), keep_policy=True)
+        assert solution.policy is not None
+        return solution.initial_value, solution.policy
+    value, policy = sweep_weighted(mdp, _weighted(objectives, weights, mdp.horizon_steps),
+                                   home_choices, keep_policy=True)
+    assert policy is not None
+    return value, policy
+
+
 def objective_query(objective: Objective, home_choices=None) -> Query:
-    """One objective as a sweep query (to evaluate a policy's value of it)."""
+    """One objective as a query of the plain sweep (to evaluate a policy over (τ,
+    configuration) of it): its reachability query, its reward by step `upper`, or the
+    linear objective's own."""
+    if objective.reach is not None:
+        return objective.reach
+    if objective.upper is not None:
+        return Query(QueryKind.REWARD, Direction.MAX, END, objective.reward,
+                     StepBound(0, objective.upper), home_choices=home_choices)
     return _query((objective,), (objective.sense,), home_choices)  # sense² = 1
 
 
 def objective_value(mdp: TimedMDP, objective: Objective, policy: np.ndarray,
-                    home_choices=None) -> float:
-    """The value of one objective under a deterministic policy (the induced chain)."""
-    query = objective_query(objective, home_choices)
-    return evaluate(mdp, query, lambda tau: policy[tau]).initial_value
+                    home_choices=None, objectives=None) -> float:
+    """The value of one objective under a deterministic policy (the induced chain): by the
+    plain sweep for a policy over (τ, configuration), else by the product's with the flags
+    of `objectives` (all of the query's, `objective` among them)."""
+    if policy.ndim == 2:
+        query = objective_query(objective, home_choices)
+        return evaluate(mdp, query, lambda tau: policy[tau]).initial_value
+    assert objectives is not None, "a product policy is evaluated with its flags"
+    weights = [o.sense if o is objective else 0.0 for o in objectives]  # sense² = 1
+    value, _ = sweep_weighted(mdp, _weighted(objectives, weights, mdp.horizon_steps),
+                              home_choices, policy=policy)
+    return value
+
+
+def without_memory(mdp: TimedMDP, objectives, policy: np.ndarray) -> np.ndarray:
+    """`policy` over (τ, configuration): as it is, or a product policy that needs no
+    memory on the states it reaches (`engine.weighted.memoryless`); else the product
+    policy, unchanged."""
+    if policy.ndim == 2:
+        return policy
+    reaches = _weighted(objectives, [1.0] * len(objectives), mdp.horizon_steps).reaches
+    flat = memoryless(mdp, reaches, policy)
+    return policy if flat is None else flat
 
 
 def _oriented(objectives, vertex: Vertex) -> np.ndarray:
@@ -217,11 +308,11 @@ def _workers(search: _Search, workers: int | None) -> Iterator[_Workers]:
 
 
 class _Search:
-    """The dichotomic search over one MDP and two objectives (counts the sweeps)."""
+    """The search over one MDP and its objectives (counts the sweeps): the dichotomic one
+    of two objectives, the weight vectors of more (`_Polytope`)."""
 
     def __init__(self, mdp: TimedMDP, objectives, home_choices, tolerance: float,
                  max_sweeps: int):
-        assert len(objectives) == 2, "two objectives"
         self.mdp, self.objectives, self.home = mdp, tuple(objectives), home_choices
         self.tolerance, self.max_sweeps = tolerance, max_sweeps
         self.solved = 0
@@ -234,38 +325,41 @@ class _Search:
             raise BudgetError(f"multi-objective query: the front needs more than "
                               f"{self.max_sweeps:,} weighted sweeps")
 
-    def _solve(self, weights) -> TimedSolution:
+    def _solve(self, weights) -> tuple[float, np.ndarray]:
         """The optimum of the weighted sum, with its policy (counted by `_count`)."""
-        solution = solve(self.mdp, _query(self.objectives, weights, self.home),
-                         keep_policy=True)
-        assert solution.policy is not None
-        return solution
+        return weighted_optimum(self.mdp, self.objectives, weights, self.home)
 
-    def _vertex(self, weights, solution: TimedSolution) -> Vertex:
-        """The weighted optimum's policy and its two values: the one of smaller weight
-        evaluated, the other from the weighted optimum (divided by a weight of at least
-        half the total, so no precision is lost) — one sweep fewer than evaluating both."""
-        policy = solution.policy
-        assert policy is not None
-        small = 0 if weights[0] < weights[1] else 1
-        large = 1 - small
-        values = [0.0, 0.0]
-        values[small] = objective_value(self.mdp, self.objectives[small], policy, self.home)
-        rest = (solution.initial_value
-                - weights[small] * self.objectives[small].sense * values[small])
+    def _vertex(self, weights, optimum: tuple[float, np.ndarray]) -> Vertex:
+        """The weighted optimum's policy and its values: all but the one of the largest
+        weight evaluated, that one from the weighted optimum (divided by a weight of at
+        least 1/k of the total, so no precision is lost) — one sweep fewer than evaluating
+        them all."""
+        value, policy = optimum
+        policy = without_memory(self.mdp, self.objectives, policy)
+        large = int(np.argmax(weights))
+        values = [0.0] * len(weights)
+        rest = value
+        for i, objective in enumerate(self.objectives):
+            if i == large:
+                continue
+            values[i] = objective_value(self.mdp, objective, policy, self.home,
+                                        self.objectives)
+            rest -= weights[i] * objective.sense * values[i]
         values[large] = rest / (weights[large] * self.objectives[large].sense)
-        return Vertex((values[0], values[1]), policy, weights)
+        return Vertex(tuple(values), policy, tuple(weights))
 
     def vertex(self, weights) -> Vertex:
         return self._vertex(weights, self._solve(weights))
 
-    def extremes(self, workers: _Workers) -> tuple[Vertex, Vertex]:
-        """The best vertex for the first objective, and for the second (at once)."""
+    def extremes(self, workers: _Workers) -> tuple[Vertex, ...]:
+        """The best vertex for each objective (at once)."""
         ends = []
-        for weights in ((1.0, TIE_WEIGHT), (TIE_WEIGHT, 1.0)):
+        k = len(self.objectives)
+        for i in range(k):
+            weights = tuple(1.0 if j == i else TIE_WEIGHT for j in range(k))
             self._count(weights)
             ends.append(workers.submit("vertex", weights))
-        return ends[0].result(), ends[1].result()
+        return tuple(end.result() for end in ends)
 
     def _segment(self, a: Vertex, b: Vertex) -> tuple[np.ndarray, np.ndarray] | None:
         """a (oriented) and the normal of the segment a–b, summing to 1; None if it has no
@@ -325,10 +419,10 @@ class _Search:
               precision: float) -> Vertex | None:
         """The weighted optimum of `weights`, normal to a segment (normal · u = base): the
         vertex beyond it, or None where it is settled (`_settled`)."""
-        solution = self._solve(weights)  # its policy is evaluated only if it is a vertex
-        if self._settled(solution.initial_value - base, base, normal, scale, precision):
+        optimum = self._solve(weights)  # its policy is evaluated only if it is a vertex
+        if self._settled(optimum[0] - base, base, normal, scale, precision):
             return None
-        return self._vertex(weights, solution)
+        return self._vertex(weights, optimum)
 
 
 @dataclass(eq=False)
@@ -395,17 +489,24 @@ def _sharing_sweeps(search: Callable[Concatenate[TimedMDP, _Args], _Result]
 def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float = 1e-9,
                  max_sweeps: int = MAX_SWEEPS, precision: float = PARETO_PRECISION,
                  workers: int | None = None) -> list[Vertex]:
-    """The vertices of the Pareto front, from the best in the first objective to the best
-    in the second (see the module docstring), up to `precision`: every point of the front
-    is within max(`precision` · m_i, STORM_PRECISION) of the polyline through them in each
-    objective i, where m_i is the largest magnitude of objective i at the two extreme
-    vertices (or 1 if smaller), like a relative precision; and within STORM_PRECISION of it
-    in the plane of the two values, the measure of Storm's default precision (so the front
-    is at least as precise as Storm's: its stopping test bounds that distance between its
-    over- and its under-approximation). The sweeps run in `workers` processes (None:
-    `default_workers`); the front is the same for any number."""
+    """The vertices of the Pareto front up to `precision`.
+
+    Two objectives: from the best in the first objective to the best in the second (see
+    the module docstring); every point of the front is within max(`precision` · m_i,
+    STORM_PRECISION) of the polyline through them in each objective i, where m_i is the
+    largest magnitude of objective i at the two extreme vertices (or 1 if smaller), like a
+    relative precision; and within STORM_PRECISION of it in the plane of the two values,
+    the measure of Storm's default precision (so the front is at least as precise as
+    Storm's: its stopping test bounds that distance between its over- and its
+    under-approximation). More objectives: the vertices found by the weight vectors
+    (`_Polytope.front`), every facet of their hull within max(`precision` · m,
+    STORM_PRECISION) of the bound its normal's optimum gives, m the largest magnitude at the
+    extreme vertices. The sweeps run in `workers` processes (None: `default_workers`); the
+    front is the same for any number."""
     search = _Search(mdp, objectives, home_choices, tolerance, max_sweeps)
     with _workers(search, workers) as pool:
+        if len(search.objectives) > 2:
+            return _Polytope(search, pool, precision).front()
         first, second = search.extremes(pool)
         if np.allclose(first.values, second.values, rtol=1e-12, atol=1e-12):
             return [first]
@@ -413,18 +514,30 @@ def pareto_front(mdp: TimedMDP, objectives, home_choices=None, tolerance: float 
         return [first, *_between(search, pool, first, second, scale, precision), second]
 
 
+# A constrained optimum of three or more objectives stops where the best mixture of the
+# vertices found and the bound of the weights' half-spaces are this close (relative to the
+# optimum's magnitude, at least 1): Storm's default precision is 1e-4 absolute.
+CONSTRAINED_PRECISION = 1e-8
+
+
 @_sharing_sweeps
-def constrained_optimum(mdp: TimedMDP, objectives, bound: float, home_choices=None,
-                        tolerance: float = 1e-9, max_sweeps: int = MAX_SWEEPS,
-                        workers: int | None = None) -> Mixture | None:
-    """The best first objective among the policies whose second objective is at least
-    `bound` (oriented by its sense: at most, for a minimised one): a vertex (weight 1) or the
-    mix of two; None if no policy meets the bound. The two extreme vertices are found at
-    once by `workers` processes (as in `pareto_front`); the search between them is one
-    segment after another."""
+def constrained_optimum(mdp: TimedMDP, objectives, bounds: float | Sequence[float],
+                        home_choices=None, tolerance: float = 1e-9,
+                        max_sweeps: int = MAX_SWEEPS, workers: int | None = None,
+                        precision: float = CONSTRAINED_PRECISION) -> Mixture | None:
+    """The best first objective among the policies whose other objectives are each at least
+    their bound in `bounds` (oriented by its sense: at most, for a minimised one): one
+    vertex or the mix of several (at most one per objective); None if no policy meets the
+    bounds. Two objectives: the dichotomic search, exact to `tolerance` (the two extreme
+    vertices found at once by `workers` processes, as in `pareto_front`, then one segment
+    after another). More: the weight vectors of `_Polytope.constrained`, to `precision`."""
     search = _Search(mdp, objectives, home_choices, tolerance, max_sweeps)
+    bounds = [float(b) for b in np.atleast_1d(np.asarray(bounds, float))]
+    assert len(bounds) == len(search.objectives) - 1, "a bound per objective but the first"
     with _workers(search, workers) as pool:
-        return _constrained(search, bound, pool)
+        if len(bounds) == 1:
+            return _constrained(search, bounds[0], pool)
+        return _Polytope(search, pool, precision).constrained(bounds)
 
 
 def _constrained(search: _Search, bound: float, pool: _Workers) -> Mixture | None:
@@ -437,18 +550,187 @@ def _constrained(search: _Search, bound: float, pool: _Workers) -> Mixture | Non
 
     slack = tolerance * max(1.0, abs(oriented_bound))
     if second_value(first) >= oriented_bound - slack:
-        return Mixture(first, first, 1.0)
+        return _two(first, first, 1.0)
     if second_value(second) < oriented_bound - slack:
         return None
     low, high = first, second  # low misses the bound, high meets it
     while (probe := search.beyond(low, high, pool)) is not None and \
             (c := probe.result()) is not None:
         if abs(second_value(c) - oriented_bound) <= slack:
-            return Mixture(c, c, 1.0)
+            return _two(c, c, 1.0)
         if second_value(c) > oriented_bound:
             high = c
         else:
             low = c
     gap = second_value(high) - second_value(low)
     weight = (second_value(high) - oriented_bound) / gap  # on `low`
-    return Mixture(low, high, float(min(max(weight, 0.0), 1.0)))
+    return _two(low, high, float(min(max(weight, 0.0), 1.0)))
+
+
+class _Polytope:
+    """The weight-vector search of three or more objectives (Forejt, Kwiatkowska, Parker,
+    ATVA 2012): the vertices found (each a weighted optimum, achievable) span the *under*
+    approximation, their convex hull closed downwards; each weight vector w with its
+    optimum o bounds every policy's values u by w · u ≤ o, and these half-spaces are the
+    *over* approximation. A new weight vector is the normal that separates a point of the
+    over approximation from the under one, so each sweep either adds a vertex or cuts the
+    over approximation; the search stops where the two are within the precision. Values
+    are oriented (`_oriented`): larger is better in every objective."""
+
+    def __init__(self, search: _Search, pool: _Workers, precision: float):
+        self.search, self.pool, self.precision = search, pool, precision
+        self.vertices: list[Vertex] = list(search.extremes(pool))
+        self.cuts: list[tuple[np.ndarray, float]] = [
+            (np.array(v.weights), float(np.array(v.weights) @ self._u(v)))
+            for v in self.vertices]
+        self.scale = max(1.0, float(np.abs(self.points()).max()))
+
+    def _u(self, vertex: Vertex) -> np.ndarray:
+        return _oriented(self.search.objectives, vertex)
+
+    def points(self) -> np.ndarray:
+        return np.array([self._u(v) for v in self.vertices])
+
+    def _probe(self, weights: np.ndarray) -> None:
+        """Sweep `weights` (floored at TIE_WEIGHT, so every objective breaks ties): its
+        half-space, and its vertex where it lies beyond the known ones."""
+        self._probe_all([weights])
+
+    def _probe_all(self, many: list[np.ndarray]) -> bool:
+        """`_probe` each of `many` (in the workers at once); whether a vertex was added."""
+        futures = []
+        for weights in many:
+            w = np.maximum(weights, TIE_WEIGHT)
+            w = tuple(float(x) for x in w / w.sum())
+            self.search._count(w)
+            futures.append((np.array(w), self.pool.submit("vertex", w)))
+        added = False
+        for w, future in futures:
+            vertex = future.result()
+            level = float(w @ self._u(vertex))
+            self.cuts.append((w, level))
+            known = float((self.points() @ w).max())
+            if level > known + self.search.tolerance * max(1.0, abs(known)):
+                self.vertices.append(vertex)
+                added = True
+        return added
+
+    def constrained(self, bounds: list[float]) -> Mixture | None:
+        """The best mixture of vertices for the first objective with the others at least
+        `bounds` (in the user's senses), within `precision` · max(1, |optimum|) of the
+        over approximation's best; None if the over approximation has no point meeting
+        them."""
+        from scipy.optimize import linprog
+        objectives = self.search.objectives
+        low_bounds = np.array([o.sense * b for o, b in zip(objectives[1:], bounds)])
+        slack = self.search.tolerance * np.maximum(1.0, np.abs(low_bounds))
+        k = len(objectives)
+        while True:
+            points = self.points()
+            # the under approximation: max Σ λ u_0 with Σ λ u_j ≥ b_j, Σ λ = 1, λ ≥ 0
+            under = linprog(-points[:, 0], A_ub=-points[:, 1:].T, b_ub=-(low_bounds - slack),
+                            A_eq=np.ones((1, len(points))), b_eq=[1.0], bounds=(0, None),
+                            method="highs")
+            # the over approximation: max x_0 with w · x ≤ o for each cut, x_j ≥ b_j
+            weights = np.array([w for w, _ in self.cuts])
+            levels = np.array([o for _, o in self.cuts])
+            free = [(None, None)] + [(b, None) for b in low_bounds - slack]
+            over = linprog(-np.eye(k)[0], A_ub=weights, b_ub=levels, bounds=free,
+                           method="highs")
+            if over.status == 2:  # no point of the over approximation meets the bounds
+                return None
+            assert over.status == 0, f"the over approximation's linear program: {over.message}"
+            high = -float(over.fun)
+            low = -float(under.fun) if under.status == 0 else -np.inf
+            if high - low <= self.precision * max(1.0, abs(high)):
+                return self._mixture(under.x)
+            separation = self._separating(points, over.x)
+            if separation is None:
+                # the over approximation's best is under the known vertices' hull: only the
+                # bounds' slack can part them
+                if under.status == 0:
+                    return self._mixture(under.x)
+                return None
+            self._probe(separation)
+
+    def _separating(self, points: np.ndarray, x: np.ndarray) -> np.ndarray | None:
+        """The weights w (w ≥ 0, Σ w = 1) that most separate x from the vertices: max
+        w · x - t with w · u ≤ t for each vertex u; None if x is not beyond them."""
+        from scipy.optimize import linprog
+        n, k = points.shape
+        cost = np.concatenate([-x, [1.0]])
+        a_ub = np.hstack([points, -np.ones((n, 1))])
+        a_eq = np.concatenate([np.ones(k), [0.0]])[None, :]
+        found = linprog(cost, A_ub=a_ub, b_ub=np.zeros(n), A_eq=a_eq, b_eq=[1.0],
+                        bounds=[(0, None)] * k + [(None, None)], method="highs")
+        assert found.status == 0, f"the separating weights' linear program: {found.message}"
+        if -float(found.fun) <= self.search.tolerance * self.scale:
+            return None
+        return found.x[:k]
+
+    def _mixture(self, shares: np.ndarray) -> Mixture:
+        """The vertices with a positive share (at most k of them: a basic solution)."""
+        keep = [i for i, share in enumerate(shares) if share > 1e-12]
+        total = float(sum(shares[i] for i in keep))
+        return Mixture(tuple(self.vertices[i] for i in keep),
+                       tuple(float(shares[i]) / total for i in keep))
+
+    def front(self) -> list[Vertex]:
+        """The vertices of the Pareto front: until every facet of the hull that faces the
+        front (normal ≥ 0) is within the precision of its normal's optimum."""
+        tried: set[tuple[float, ...]] = set()
+        while True:
+            normals = [w for w in self._facet_normals()
+                       if tuple(np.round(w, 9)) not in tried]
+            if not normals:
+                return self._pareto_vertices()
+            for w in normals:
+                tried.add(tuple(np.round(w, 9)))
+            self._probe_all(normals)
+
+    def _facet_normals(self) -> list[np.ndarray]:
+        """The normals (summing to 1) of the hull's facets that face the front and leave
+        room, by the half-spaces, for a vertex beyond the precision."""
+        from scipy.spatial import ConvexHull, QhullError
+        points = self.points()
+        k = points.shape[1]
+        corner = points.min(0) - 1.0  # close the hull downwards
+        dropped = [np.where(np.eye(k, dtype=bool)[j], corner, p) for p in points
+                   for j in range(k)]
+        cloud = np.unique(np.vstack([points, dropped, corner]), axis=0)
+        try:
+            hull = ConvexHull(cloud)
+        except (QhullError, ValueError):  # flat: the vertices span fewer dimensions
+            return []
+        within = max(self.precision * self.scale, STORM_PRECISION)
+        normals = []
+        for equation in hull.equations:
+            normal, offset = equation[:k], -equation[k]
+            if (normal < -1e-12).any() or normal.sum() <= 1e-12:
+                continue
+            w = np.maximum(normal, 0.0) / normal.sum()
+            level = offset / normal.sum()
+            if self._room(w, level) > within:
+                normals.append(w)
+        return normals
+
+    def _room(self, w: np.ndarray, level: float) -> float:
+        """How far beyond w · u = level the over approximation reaches along w."""
+        from scipy.optimize import linprog
+        weights = np.array([c for c, _ in self.cuts])
+        levels = np.array([o for _, o in self.cuts])
+        k = len(w)
+        box = [(float(m) - 1.0, None) for m in self.points().min(0)]
+        best = linprog(-w, A_ub=weights, b_ub=levels, bounds=box[:k], method="highs")
+        if best.status != 0:
+            return np.inf
+        return -float(best.fun) - level
+
+    def _pareto_vertices(self) -> list[Vertex]:
+        """The vertices not dominated by another (ordered by the first objective, best
+        first)."""
+        points = self.points()
+        keep = [i for i, u in enumerate(points)
+                if not any((v >= u - 1e-12).all() and (v > u + 1e-12).any() for v in points)]
+        keep.sort(key=lambda i: -points[i, 0])
+        return [self.vertices[i] for i in keep]

@@ -92,7 +92,7 @@ def test_multi_objective_front_and_optimum(write_model):
     assert front.pareto and math.isnan(front.value) and front.exact is None
     assert [pytest.approx(v.values) for v in front.front] == [(10.0, 0.25), (0.0, 1.0)]
     optimum = found[constrained]
-    assert not optimum.pareto and optimum.optimum.weight == pytest.approx(2 / 3)
+    assert not optimum.pareto and optimum.optimum.weights[0] == pytest.approx(2 / 3)
     assert optimum.value == pytest.approx(20 / 3) and optimum.exact == Fraction(20, 3)
 
 

@@ -121,11 +121,10 @@ ONE_SHELF_HOME = BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "ho
 
 def _api_multi_sweeps(folder):
     from uvcheck.api import prepare
-    from uvcheck.compiler.labels import objectives_of
     from uvcheck.engine.multi import pareto_front
     job = prepare(folder / "m.uvm", horizon="1min")
     compiled = job.build()
-    pareto_front(compiled.mdp, objectives_of(job.properties[0], compiled.mdp.rewards),
+    pareto_front(compiled.mdp, compiled.objectives(job.properties[0])[0],
                  compiled.home_choices(), max_sweeps=1)
 
 

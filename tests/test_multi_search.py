@@ -8,7 +8,6 @@ import numpy as np
 import pytest
 
 from uvcheck.api import check
-from uvcheck.compiler.labels import objectives_of
 from uvcheck.engine import multi
 from uvcheck.engine.sweep import _Decision, shared_sweeps, solve
 from uvcheck.errors import BudgetError
@@ -40,7 +39,7 @@ def two_shelves(models, write_model):
     result = check(write_model(TWO_SHELVES), horizon="150s", properties=(PARETO,),
                    count_states=False)
     compiled = result.compiled
-    return (compiled.mdp, objectives_of(result.properties[0], compiled.mdp.rewards),
+    return (compiled.mdp, compiled.objectives(result.properties[0])[0],
             compiled.home_choices())
 
 
@@ -132,7 +131,7 @@ def test_the_front_is_the_same_in_one_worker_or_two(models, write_model, model, 
     result = check(path, horizon=horizon, properties=(PARETO,), count_states=False)
     compiled = result.compiled
     mdp = compiled.mdp
-    objectives = objectives_of(result.properties[0], mdp.rewards)
+    objectives = result.compiled.objectives(result.properties[0])[0]
     fronts, sweeps = [], []
     for workers in (1, 2, 2):
         with pytest.MonkeyPatch.context() as patch:
@@ -170,6 +169,5 @@ def test_a_constrained_optimum_is_the_same_in_one_worker_or_two(two_shelves):
                 for workers in (1, 2))
     assert one is not None and two is not None
     assert np.array(one.values).tobytes() == np.array(two.values).tobytes()
-    assert one.weight == two.weight
-    assert (one.first.policy == two.first.policy).all()
-    assert (one.second.policy == two.second.policy).all()
+    assert one.weights == two.weights
+    assert all((a.policy == b.policy).all() for a, b in zip(one.vertices, two.vertices))

@@ -28,8 +28,8 @@ def test_hand_computed_front_and_constrained_optimum(write_model):
     assert front == [pytest.approx((10.0, 0.25)), pytest.approx((0.0, 1.0))]
     optimum = result.multi[CONSTRAINED].optimum
     assert result.values[CONSTRAINED] == pytest.approx(20 / 3, rel=1e-9)
-    assert optimum.weight == pytest.approx(2 / 3, rel=1e-9)
-    assert optimum.first.values == pytest.approx((10.0, 0.25))
+    assert optimum.weights == pytest.approx((2 / 3, 1 / 3), rel=1e-9)
+    assert optimum.vertices[0].values == pytest.approx((10.0, 0.25))
     assert optimum.values[1] == pytest.approx(0.5, rel=1e-9)
 
 

@@ -54,12 +54,12 @@ def test_a_constrained_query_s_randomised_policy_runs_in_simulate(two_shelves, t
     result = optimal_policy(two_shelves, horizon="3min", prop=CONSTRAINED)
     write_policy(out, result.policy)
     policy = result.policy
-    assert isinstance(policy, MixedPolicy) and 0 < policy.weight < 1
+    assert isinstance(policy, MixedPolicy) and 0 < policy.weights[0] < 1
     optimum = check(two_shelves, horizon="3min", properties=(CONSTRAINED,))
     assert policy.value == pytest.approx(optimum.values[CONSTRAINED], rel=1e-12)
     loaded = load_policy(out).bind(result.mission)
     assert isinstance(loaded, MixedPolicy)
-    assert loaded.weight == pytest.approx(policy.weight, rel=1e-12)
+    assert loaded.weights == pytest.approx(policy.weights, rel=1e-12)
     report = simulate(two_shelves, policy_file=out, runs=20000, seed=3, home=True)
     home = report.home
     assert home is not None
@@ -96,8 +96,8 @@ def test_a_hand_computed_mixture(write_model, tmp_path):
     policy = optimal_policy(write_model(ONE_SHELF), prop=prop).policy
     assert write_policy(out, policy) > 0
     assert isinstance(policy, MixedPolicy)
-    assert policy.weight == pytest.approx(2 / 3)
-    assert (policy.first.value, policy.second.value) == pytest.approx((10.0, 0.0))
+    assert policy.weights == pytest.approx((2 / 3, 1 / 3))
+    assert [p.value for p in policy.policies] == pytest.approx((10.0, 0.0))
 
 
 def test_policy_json_names_the_property_and_the_mixture(two_shelves, tmp_path):

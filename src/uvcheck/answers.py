@@ -68,13 +68,15 @@ class Answer:
     """The answer to one property, with what applies to it.
 
     - `value`: the optimum at the initial state (in `Property.direction`; for a threshold,
-      the optimum that decides it); for `multi(A, B)` the best A among the policies that
-      meet B (NaN for a Pareto front, or when no policy meets B); None when not applicable.
+      the optimum that decides it); for `multi(A, B, ...)` the best A among the policies
+      that meet the others (NaN for a Pareto front, or when no policy meets them); None
+      when not applicable.
     - `lower`, `upper`: the interval the optimum lies in, each with how it was obtained.
     - `solution`: the engine's solution of a one-objective property.
     - `verdict`: whether a threshold property holds (as in PRISM: for every policy).
-    - `front` (both objectives `=?`): the Pareto front's vertices, from the best A to the best
-      B; `optimum` (B a threshold): one deterministic policy or the mixture of two.
+    - `front` (every objective `=?`): the Pareto front's vertices, from the best A (two
+      objectives: to the best B); `optimum` (thresholds): one deterministic policy or the
+      mixture of several, at most one per objective.
     - `exact`: the value in rational arithmetic, when asked for.
     - `not_applicable`: why this planning model cannot answer the property.
     """
@@ -100,7 +102,7 @@ class Answer:
 
     @property
     def pareto(self) -> bool:
-        """A multi-objective property with two `=?` objectives: its answer is a front."""
+        """A multi-objective property whose objectives are all `=?`: its answer is a front."""
         return isinstance(self.prop, m.MultiProperty) and all(
             o.threshold is None for o in self.prop.objectives)
 
@@ -175,16 +177,17 @@ def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy
 
 
 def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool) -> Answer:
-    """`multi(A, B)`: the front (both `=?`), else the best A among the policies that meet B
-    and, with A a threshold too, whether one policy meets both."""
+    """`multi(A, B, ...)`: the front (all `=?`), else the best A among the policies that
+    meet the others' thresholds and, with A a threshold too, whether one policy meets all."""
     from uvcheck.engine.multi import constrained_optimum, pareto_front
     prop, objectives = asked.prop, list(asked.objectives)
     assert isinstance(prop, m.MultiProperty), "a multi-objective question"
-    first, second = prop.objectives
-    if second.threshold is None:
+    first, *others = prop.objectives
+    if all(o.threshold is None for o in prop.objectives):
         return Answer(prop, math.nan,
                       front=tuple(pareto_front(compiled.mdp, objectives, asked.home)))
-    optimum = constrained_optimum(compiled.mdp, objectives, second.threshold.value, asked.home)
+    bounds = [o.threshold.value for o in others if o.threshold is not None]
+    optimum = constrained_optimum(compiled.mdp, objectives, bounds, asked.home)
     value = math.nan if optimum is None else optimum.values[0]
     verdict = None
     if first.threshold is not None:
@@ -197,21 +200,30 @@ def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool) -> Answ
 
 def _exact_optimum(compiled: CompiledModel, asked: Question, optimum: Mixture):
     """The optimum of a constrained query in rational arithmetic: the policies the float
-    search found, evaluated exactly, mixed with the weight that meets the bound exactly."""
+    search found, evaluated exactly, mixed with the weights that meet the bounds exactly
+    (two policies: the weight of the bound; more: the float search's weights, as
+    fractions), where every objective is linear (else None: a float only)."""
+    from fractions import Fraction
+
     from uvcheck.engine.exact import rational, solve_exact
     from uvcheck.engine.multi import objective_query
+    if not all(o.linear for o in asked.objectives) or \
+            any(v.policy.ndim != 2 for v in optimum.vertices):
+        return None
 
     def values(vertex):
         return [solve_exact(compiled.mdp, objective_query(o, asked.home), policy=vertex.policy)
                 .initial_value for o in asked.objectives]
 
-    low = values(optimum.first)
-    if optimum.first is optimum.second or optimum.weight >= 1.0:
-        return low[0]
-    high = values(optimum.second)
-    assert isinstance(asked.prop, m.MultiProperty), "a multi-objective question"
-    threshold = asked.prop.objectives[1].threshold
-    assert threshold is not None, "a constrained query"
-    bound = rational(threshold.value)
-    weight = (high[1] - bound) / (high[1] - low[1])
-    return weight * low[0] + (1 - weight) * high[0]
+    if optimum.deterministic:
+        return values(optimum.vertices[0])[0]
+    evaluated = [values(v) for v in optimum.vertices]
+    if len(evaluated) == 2 and len(asked.objectives) == 2:
+        low, high = evaluated
+        assert isinstance(asked.prop, m.MultiProperty), "a multi-objective question"
+        threshold = asked.prop.objectives[1].threshold
+        assert threshold is not None, "a constrained query"
+        bound = rational(threshold.value)
+        weight = (high[1] - bound) / (high[1] - low[1])
+        return weight * low[0] + (1 - weight) * high[0]
+    return sum(Fraction(w) * v[0] for w, v in zip(optimum.weights, evaluated))

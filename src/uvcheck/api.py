@@ -31,6 +31,7 @@ from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution
 from uvcheck.errors import BudgetError, ModelError, UsageError, parameter
 from uvcheck.resources import parse_bytes
+from uvcheck.vocabulary import and_list, count_word
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when an alpha is given
     from fractions import Fraction
@@ -349,7 +350,7 @@ def _constrained_policy(compiled: CompiledModel, prop: m.MultiProperty):
                          "meets it best")
     policy = constrained_policy(compiled, prop)
     if policy is None:
-        raise UsageError(f"no policy meets {prop.objectives[1].text}, so {prop.text} has no "
+        raise UsageError(f"no policy meets {prop.constraints_text}, so {prop.text} has no "
                          "policy")
     return policy
 
@@ -450,7 +451,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         model = WorldModel.of(mission, steps, model.variant, budget, policy.compiled)
     notes += list(model.notes)
     _guard_simulation(model.arrays, runs, budget)
-    # (controller, probability): one, or the two components of a mixed policy
+    # (controller, probability): one, or the components of a mixed policy
     parts = ([(Baseline(model, target_level), 1.0)] if policy is None
              else [(TranslatedPolicy(model, p), w) for p, w in _components(policy)])
     timings["policy"] = time.perf_counter() - clock
@@ -474,10 +475,11 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
     description = parts[0][0].description
-    if len(parts) == 2:
-        assert policy is not None  # only a mixed policy has two parts
-        description = (f"mixture of two {policy.variant} policies (weights "
-                       f"{parts[0][1]:.6g} and {parts[1][1]:.6g}, drawn at the start)")
+    if len(parts) > 1:
+        assert policy is not None  # only a mixed policy has several parts
+        description = (f"mixture of {count_word(len(parts))} {policy.variant} policies "
+                       f"(weights {and_list(f'{w:.6g}' for _, w in parts)}, drawn at the "
+                       "start)")
     report = SimulationReport(
         mission, model.variant.name, description,
         policy.variant.name if policy is not None else None, job.horizon_seconds, steps,

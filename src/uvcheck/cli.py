@@ -14,6 +14,7 @@ import click
 
 from uvcheck import __version__
 from uvcheck.errors import BudgetError, UvcheckError, python_spelling, spelling
+from uvcheck.vocabulary import and_list, count_word
 
 __all__ = ["INTERNAL_ERROR_EXIT", "main"]
 
@@ -400,9 +401,10 @@ def _multi_json(answer) -> dict:
     data["feasible"] = optimum is not None
     if optimum is not None:
         data["values"] = [_json_value(v) for v in optimum.values]
-        data["policies"] = [[_json_value(v) for v in optimum.first.values],
-                            [_json_value(v) for v in optimum.second.values]]
-        data["weight_of_first"] = optimum.weight
+        vertices = optimum.vertices * (2 if optimum.deterministic else 1)  # (as before: two)
+        data["policies"] = [[_json_value(v) for v in vertex.values] for vertex in vertices]
+        data["weight_of_first"] = optimum.weights[0]
+        data["weights"] = list(optimum.weights)
     return data
 
 
@@ -445,11 +447,10 @@ def _multi_shown(answer) -> tuple[str, str]:
         return "pareto front", f"{len(answer.front)} vertices"
     if optimum is None:
         shown = "false" if answer.verdict is not None else "infeasible"
-        return shown, f"no policy meets {prop.objectives[1].text}"
-    how = ("one deterministic policy" if optimum.weight in (0.0, 1.0)
-           or optimum.first is optimum.second else
-           f"mixes two deterministic policies, weights {optimum.weight:.6g} and "
-           f"{1 - optimum.weight:.6g}")
+        return shown, f"no policy meets {prop.constraints_text}"
+    how = ("one deterministic policy" if optimum.deterministic else
+           f"mixes {count_word(len(optimum.weights))} deterministic policies, weights "
+           + and_list(f"{w:.6g}" for w in optimum.weights))
     if answer.verdict is not None:
         return ("true" if answer.verdict else "false",
                 f"best first objective {_format_value(optimum.values[0])}; {how}")
@@ -457,12 +458,17 @@ def _multi_shown(answer) -> tuple[str, str]:
 
 
 def _pareto_table(prop, answer) -> list[str]:
-    first, second = (o.text for o in prop.objectives)
-    width = max(len(first), 16)
-    lines = [f"pareto front of {prop.name} (between vertices, the front mixes its two "
-             "neighbours' policies):", f"  {first:>{width}}   {second}"]
-    lines += [f"  {_format_value(a):>{width}}   {_format_value(b)}"
-              for a, b in (v.values for v in answer.front)]
+    """The front's vertices, a column per objective (the last one unpadded)."""
+    texts = [o.text for o in prop.objectives]
+    widths = [max(len(t), 16) for t in texts[:-1]]
+    between = ("between vertices, the front mixes its two neighbours' policies"
+               if len(texts) == 2 else "between vertices, the front mixes their policies")
+
+    def row(cells) -> str:
+        return "  " + "   ".join([*(f"{c:>{w}}" for c, w in zip(cells, widths)), cells[-1]])
+
+    lines = [f"pareto front of {prop.name} ({between}):", row(texts)]
+    lines += [row([_format_value(x) for x in v.values]) for v in answer.front]
     return lines
 
 
@@ -575,8 +581,8 @@ def _mixture_json(policy) -> dict:
     from uvcheck.execution.policies import MixedPolicy
     data: dict = {} if policy.prop is None else {"property": policy.prop.text}
     if isinstance(policy, MixedPolicy):
-        data["mixture"] = [policy.weight, 1 - policy.weight]
-        data["component_values"] = [policy.first.value, policy.second.value]
+        data["mixture"] = list(policy.weights)
+        data["component_values"] = [p.value for p in policy.policies]
     return data
 
 
@@ -584,11 +590,13 @@ def _mixture_note(policy) -> list[str]:
     from uvcheck.execution.policies import MixedPolicy
     if not isinstance(policy, MixedPolicy):
         return []
-    first, second = (math.nan if p.value is None else p.value
-                     for p in (policy.first, policy.second))
-    return [f"randomised  policy 1 with probability {policy.weight:.6g} (value "
-            f"{_format_value(first)}), else policy 2 (value {_format_value(second)}), drawn "
-            "once at the start"]
+    values = [_format_value(math.nan if p.value is None else p.value) for p in policy.policies]
+    if len(values) == 2:
+        return [f"randomised  policy 1 with probability {policy.weights[0]:.6g} (value "
+                f"{values[0]}), else policy 2 (value {values[1]}), drawn once at the start"]
+    shares = [f"policy {i} with probability {w:.6g} (value {value})"
+              for i, (w, value) in enumerate(zip(policy.weights, values), start=1)]
+    return [f"randomised  {', '.join(shares)}, drawn once at the start"]
 
 
 @main.command("simulate", epilog=SIMULATE_EXAMPLES)

@@ -127,8 +127,8 @@ def check_pareto(path: str | Path, properties: tuple[m.AnyProperty, ...]) -> Non
     """Before any work: a .png name, and a multi(...) query with a front to draw."""
     if Path(path).suffix.lower() != ".png":
         raise UsageError(f"{parameter('pareto')} draws a .png picture, not {str(path)!r}")
-    if not any(isinstance(p, m.MultiProperty) and all(o.threshold is None for o in p.objectives)
-               for p in properties):
+    if not any(isinstance(p, m.MultiProperty) and len(p.objectives) == 2
+               and all(o.threshold is None for o in p.objectives) for p in properties):
         raise UsageError(f"{parameter('pareto')} draws the front of a multi(...) query with "
                          "two =? objectives, and there is none")
 
@@ -144,7 +144,8 @@ def pareto_png(result: CheckResult) -> bytes:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fronts = [answer for answer in result.answers.values() if answer.pareto]
+    fronts = [answer for answer in result.answers.values()
+              if answer.pareto and len(answer.front[0].values) == 2]  # a plane's fronts
     fig, axes = plt.subplots(1, len(fronts), figsize=(6 * len(fronts), 4.5), squeeze=False)
     for ax, answer in zip(axes[0], fronts):
         xs = [v.values[0] for v in answer.front]

@@ -17,7 +17,7 @@ from __future__ import annotations
 import operator
 from enum import StrEnum
 
-__all__ = ["Comparison", "Direction", "PathOperator", "QueryKind"]
+__all__ = ["Comparison", "Direction", "PathOperator", "QueryKind", "and_list", "count_word"]
 
 
 class QueryKind(StrEnum):
@@ -67,3 +67,16 @@ class PathOperator(StrEnum):
     GLOBALLY = "G"
     CUMULATIVE = "C"
     MULTI = "multi"
+
+
+def count_word(n: int) -> str:
+    """`two` for 2, up to ten; the digits beyond."""
+    words = ("zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
+             "ten")
+    return words[n] if n < len(words) else str(n)
+
+
+def and_list(items) -> str:
+    """`a and b`, `a, b and c`."""
+    items = list(items)
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + " and " + items[-1]

@@ -1,5 +1,5 @@
 """A planning model's policy: its compiled model and a choice for every (τ, configuration);
-and the randomised policy of a constrained multi-objective query, a mixture of two."""
+and the randomised policy of a constrained multi-objective query, a mixture of several."""
 from __future__ import annotations
 
 from dataclasses import dataclass
@@ -13,6 +13,7 @@ from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
 from uvcheck.engine.query import END, Query
 from uvcheck.engine.sweep import solve
+from uvcheck.errors import UsageError
 from uvcheck.vocabulary import Direction, QueryKind
 
 
@@ -71,45 +72,48 @@ def _undecided(mdp) -> np.ndarray | None:
 
 @dataclass(eq=False)
 class MixedPolicy(_OnCompiledModel):
-    """A randomised policy: follow `first` with probability `weight`, else `second`, drawn
-    once at the start — the optimum of a constrained multi-objective query (`engine.multi`).
-    `value` is its value of the first objective."""
+    """A randomised policy: follow `policies[i]` with probability `weights[i]` (summing to
+    1), drawn once at the start — the optimum of a constrained multi-objective query
+    (`engine.multi`), at most one deterministic policy per objective. `value` is its value
+    of the first objective."""
 
-    first: Policy
-    second: Policy
-    weight: float
+    policies: tuple[Policy, ...]
+    weights: tuple[float, ...]
     value: float | None = None
     prop: m.MultiProperty | None = None
 
     @property
     def compiled(self) -> CompiledModel:
-        return self.first.compiled
+        return self.policies[0].compiled
 
     @property
-    def components(self) -> tuple[tuple[Policy, float], tuple[Policy, float]]:
-        return (self.first, self.weight), (self.second, 1.0 - self.weight)
+    def components(self) -> tuple[tuple[Policy, float], ...]:
+        return tuple(zip(self.policies, self.weights))
 
 
 def constrained_policy(compiled: CompiledModel, prop: m.MultiProperty
                        ) -> Policy | MixedPolicy | None:
-    """The optimal policy of `multi(A, B>=b)`: one deterministic policy, or the mixture of
-    two; None if no policy meets the threshold."""
+    """The optimal policy of `multi(A, B>=b, ...)`: one deterministic policy, or the
+    mixture of several; None if no policy meets the thresholds. UsageError where a
+    policy needs memory (which objectives were reached) that a policy table cannot hold."""
     from uvcheck.engine.multi import constrained_optimum
-    bound = prop.objectives[1].threshold
-    assert bound is not None, "a constrained query"
+    bounds = [o.threshold.value for o in prop.objectives[1:] if o.threshold is not None]
+    assert len(bounds) == len(prop.objectives) - 1, "a constrained query"
     mdp = compiled.mdp
     objectives, home = compiled.objectives(prop)
-    optimum = constrained_optimum(mdp, objectives, bound.value, home)
+    optimum = constrained_optimum(mdp, objectives, bounds, home)
     if optimum is None:
         return None
 
     def deterministic(vertex) -> Policy:
+        if vertex.policy.ndim != 2:
+            raise UsageError(f"a policy of {prop.text} remembers which of its objectives "
+                              "were reached, and a policy file holds one choice per state: "
+                              "it cannot be written or simulated")
         return Policy(compiled, pol.PolicyTable(mdp, vertex.policy, _undecided(mdp)),
                       vertex.values[0], prop)
 
-    if optimum.first is optimum.second or optimum.weight >= 1.0:
-        return deterministic(optimum.first)
-    if optimum.weight <= 0.0:
-        return deterministic(optimum.second)
-    return MixedPolicy(deterministic(optimum.first), deterministic(optimum.second),
-                       optimum.weight, optimum.values[0], prop)
+    if optimum.deterministic:
+        return deterministic(optimum.vertices[0])
+    return MixedPolicy(tuple(deterministic(v) for v in optimum.vertices), optimum.weights,
+                       optimum.values[0], prop)

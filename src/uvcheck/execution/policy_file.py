@@ -66,7 +66,7 @@ def _metadata(policy: Policy, rows: int) -> dict:
 
 
 def _mixture_rows(mixed: MixedPolicy) -> tuple[list[str], list[list]]:
-    """A mixed policy's rows: each component's, after a `policy` column (1 or 2)."""
+    """A mixed policy's rows: each component's, after a `policy` column (1, 2, ...)."""
     columns: list[str] = []
     rows: list[list] = []
     for number, (component, _) in enumerate(mixed.components, start=1):
@@ -79,10 +79,10 @@ def policy_text(policy: Policy | MixedPolicy, fmt: str = "csv") -> tuple[str, in
     """The policy file's text in `fmt` (csv or json) and its number of rows."""
     if isinstance(policy, MixedPolicy):
         columns, rows = _mixture_rows(policy)
-        meta = _metadata(policy.first, len(rows))
+        meta = _metadata(policy.policies[0], len(rows))
         meta["value"] = policy.value
-        meta["mixture"] = (f"{policy.weight!r} {1 - policy.weight!r}" if fmt == "csv"
-                           else [policy.weight, 1 - policy.weight])
+        meta["mixture"] = (" ".join(repr(w) for w in policy.weights) if fmt == "csv"
+                           else list(policy.weights))
     else:
         columns, rows = policy_rows(policy)
         meta = _metadata(policy, len(rows))
@@ -162,26 +162,27 @@ class PolicyFile:
         if isinstance(weights, str):
             weights = weights.split()
         try:
-            first, second = (float(w) for w in weights)  # type: ignore[union-attr]
+            shares = [float(w) for w in weights]  # type: ignore[union-attr]
         except (TypeError, ValueError):
-            first = second = math.nan
-        groups: list[list] = [[], []]
+            shares = []
+        groups: list[list] = [[] for _ in shares]
         for row in self.rows:
             number = _whole_number(row[0]) if isinstance(row, list) and row else None
-            if number not in (1, 2):
-                first = math.nan
+            if number is None or not 1 <= number <= len(shares):
+                shares = []
                 break
             groups[number - 1].append(row[1:])
-        if not (0 < first < 1 and abs(first + second - 1) <= 1e-9 and all(groups)):
-            raise PolicyFileError(f"{self.path}: a mixed policy needs 'mixture: W1 W2' (two "
-                                  "weights in (0, 1) that add up to 1) and rows of policy 1 "
-                                  "and policy 2")
+        if not (len(shares) >= 2 and all(0 < w < 1 for w in shares)
+                and abs(sum(shares) - 1) <= 1e-9 and all(groups)):
+            raise PolicyFileError(f"{self.path}: a mixed policy needs 'mixture: W1 W2 ...' "
+                                  "(two or more weights in (0, 1) that add up to 1) and rows "
+                                  "of each policy 1, 2, ...")
         meta = {k: v for k, v in self.meta.items() if k != "mixture"}
         bound = [PolicyFile(self.path, meta, self.columns[1:], rows).bind(mission, max_memory,
                                                                           layout)
                  for rows in groups]
-        assert isinstance(bound[0], Policy) and isinstance(bound[1], Policy)
-        return MixedPolicy(bound[0], bound[1], first, self._value())
+        assert all(isinstance(b, Policy) for b in bound)
+        return MixedPolicy(tuple(bound), tuple(shares), self._value())  # type: ignore[arg-type]
 
     def _check_time_step(self, mission: m.Mission) -> None:
         """A policy's rows count τ in its model's time steps: on a model of another time
