@@ -176,9 +176,9 @@ class ExportBase:
         """A reward structure per `C<=k` property: the items of its structure with the
         horizon gate `t+δ<=H` of each outcome at step k instead."""
         lines, written = [], set()
-        for prop in properties:
-            if isinstance(prop, m.MultiProperty):
-                continue  # its objectives are rewards until the end, not C<=k
+        singles = [o for p in properties
+                   for o in (p.objectives if isinstance(p, m.MultiProperty) else (p,))]
+        for prop in singles:
             name = cumulative_structure(prop, self.horizon_steps)
             if name is None or name in written:
                 continue

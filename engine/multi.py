@@ -591,16 +591,13 @@ class _Polytope:
     def points(self) -> np.ndarray:
         return np.array([self._u(v) for v in self.vertices])
 
-    def _probe(self, weights: np.ndarray) -> None:
-        """Sweep `weights` (floored at TIE_WEIGHT, so every objective breaks ties): its
-        half-space, and its vertex where it lies beyond the known ones."""
-        self._probe_all([weights])
-
-    def _probe_all(self, many: list[np.ndarray]) -> bool:
-        """`_probe` each of `many` (in the workers at once); whether a vertex was added."""
+    def _probe_all(self, many: list[np.ndarray], floor: float = 0.0) -> bool:
+        """Sweep each weight vector of `many` (in the workers at once; each floored at
+        `floor` and scaled to sum to 1): its half-space, and its vertex where it lies beyond
+        the known ones. Whether a vertex was added."""
         futures = []
         for weights in many:
-            w = np.maximum(weights, TIE_WEIGHT)
+            w = np.maximum(weights, floor)
             w = tuple(float(x) for x in w / w.sum())
             self.search._count(w)
             futures.append((np.array(w), self.pool.submit("vertex", w)))
@@ -651,7 +648,7 @@ class _Polytope:
                 if under.status == 0:
                     return self._mixture(under.x)
                 return None
-            self._probe(separation)
+            self._probe_all([separation])  # (unfloored: its cut must cut the point)
 
     def _separating(self, points: np.ndarray, x: np.ndarray) -> np.ndarray | None:
         """The weights w (w ≥ 0, Σ w = 1) that most separate x from the vertices: max
@@ -686,7 +683,7 @@ class _Polytope:
                 return self._pareto_vertices()
             for w in normals:
                 tried.add(tuple(np.round(w, 9)))
-            self._probe_all(normals)
+            self._probe_all(normals, TIE_WEIGHT)
 
     def _facet_normals(self) -> list[np.ndarray]:
         """The normals (summing to 1) of the hull's facets that face the front and leave

@@ -500,11 +500,14 @@ def _components(policy) -> list:
 
 def _split_runs(runs: int, weights: list[float], rng) -> list[int]:
     """How many executions follow each component: all of them for one (no draw, so a seed
-    gives the same numbers as ever), a binomial draw for two."""
+    gives the same numbers as ever), a binomial draw for two (as ever), a multinomial one
+    for more."""
     if len(weights) == 1:
         return [runs]
-    first = int(rng.binomial(runs, weights[0]))
-    return [first, runs - first]
+    if len(weights) == 2:
+        first = int(rng.binomial(runs, weights[0]))
+        return [first, runs - first]
+    return [int(n) for n in rng.multinomial(runs, weights)]
 
 
 def _merged(sims):

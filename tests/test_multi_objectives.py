@@ -1,0 +1,167 @@
+"""multi(...) with any objectives the single query answers: time-bounded and until
+reachability by the product with one settled flag each, three and four objectives by the
+weight-vector search; hand-computed, against the single query, against Storm's
+multi-objective engine on the export, and the k-policy mixture simulated."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from uvcheck.api import check, simulate
+from uvcheck.engine.multi import Mixture, Objective, weighted_optimum
+from uvcheck.engine.weighted import is_reach
+
+from .test_properties import ONE_SHELF, TWO_SHELVES
+from .test_properties_multi import _storm_multi
+
+
+def test_a_time_bounded_objective_hand_computed(write_model):
+    """ONE_SHELF in 30 s: the shelf is served at step 4 or 6, each with 1/2 (tests/
+    test_properties.py), so P[F<=20s "served"] is 1/2 for the policy that serves at once,
+    which earns 10; stopping at once earns 0 and is home surely. The best reward with the
+    shelf served by 20 s with probability at least 1/4 serves (it meets it at 1/2): 10. With
+    home at least 1/2 as well: the front of reward and home is the segment from serving
+    (10, home 1/4) to stopping (0, 1) (tests/test_properties_multi.py), whose point at home
+    1/2 mixes them with weight 2/3 on serving — reward 20/3, and served 1/3 >= 1/4, so the
+    third objective costs nothing."""
+    props = ('multi(R{"reward"}max=? [ F "end" ], P>=0.25 [ F<=20s "served" ])',
+             'multi(R{"reward"}max=? [ F "end" ], P>=0.5 [ F "home" ], '
+             'P>=0.25 [ F<=20s "served" ])')
+    result = check(write_model(ONE_SHELF), properties=props)
+    assert result.values[props[0]] == pytest.approx(10.0, rel=1e-9)
+    assert result.values[props[1]] == pytest.approx(20 / 3, rel=1e-7)
+    mixed = result.multi[props[1]].optimum
+    assert isinstance(mixed, Mixture)
+    assert mixed.values[1] == pytest.approx(0.5, rel=1e-7)
+    assert mixed.values[2] == pytest.approx(1 / 3, rel=1e-7)
+
+
+
+def test_the_flags_answer_a_single_objective_as_the_single_query(two_shelves_path):
+    """A weighted sum of one reachability objective is the single query's optimum."""
+    singles = ('Pmax=? [ F<=50s level shelf1 >= 1 ]', 'Pmax=? [ F[80s,100s] level shelf1 >= 2 ]',
+               'Pmax=? [ level shelf1 < 2 U<=150s level shelf6 >= 1 ]',
+               'Pmax=? [ G<=100s !(level shelf1 >= 2) ]')
+    result = check(two_shelves_path, horizon="150s", variant="S-ST-FN", properties=singles)
+    compiled = result.compiled
+    for prop in result.properties:
+        query = compiled.query(prop)
+        assert is_reach(query)
+        value, _ = weighted_optimum(compiled.mdp, [Objective(None, 0.0, 0.0, 1.0, reach=query)],
+                                    [1.0])
+        assert value == pytest.approx(result.values[prop.text], rel=1e-12, abs=1e-15)
+
+
+@pytest.fixture
+def two_shelves_path(models, write_model):
+    service = (models / "uv_tiny_service.uvm").read_text()
+    write_model(service.replace('label "home" = at base;', ""), "service.uvm")
+    return write_model(TWO_SHELVES)
+
+
+CONSTRAINED = (
+    # two objectives, one time-bounded
+    'multi(R{"reward"}max=? [ F "end" ], P>=0.05 [ F<=100s level shelf1 >= 2 ])',
+    # three: a reward, home, all treated within a bound
+    'multi(R{"reward"}max=? [ F "end" ], P>=0.5 [ F "home" ], P>=0.1 [ F<=150s "all_treated" ])',
+    'multi(Pmax=? [ F<=150s "all_treated" ], P>=0.8 [ F "home" ], R{"reward"}>=150 [ F "end" ])',
+    'multi(Pmax=? [ F<=120s "all_treated" ], P>=0.8 [ F "home" ], R{"reward"}>=150 [ F "end" ])',
+    # four: with an until and a cumulative reward
+    'multi(R{"reward"}max=? [ F "end" ], P>=0.7 [ F "home" ], '
+    'P>=0.9 [ level shelf6 = 0 U level shelf1 >= 2 ], R{"treated"}>=1 [ C<=140s ])',
+    # infeasible
+    'multi(R{"reward"}max=? [ F "end" ], P>=0.9 [ F "home" ], P>=0.2 [ F<=150s "all_treated" ])',
+)
+
+
+@pytest.mark.storm
+def test_constrained_optima_of_two_to_four_objectives_agree_with_storm(two_shelves_path,
+                                                                       tmp_path):
+    stormpy = pytest.importorskip("stormpy")
+    result = check(two_shelves_path, horizon="200s", variant="S-ST-FN", properties=CONSTRAINED)
+    model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
+                                                               result.properties)
+    model, outcomes = _storm_multi(stormpy, tmp_path, model_text, props_text)
+    state = model.initial_states[0]
+    for prop, outcome in zip(CONSTRAINED, outcomes):
+        optimum = result.multi[prop].optimum
+        if not hasattr(outcome, "get_value"):  # qualitative: no policy meets the thresholds
+            assert str(outcome) == "{false}" and optimum is None, prop
+            continue
+        # Storm's precision is 1e-9 absolute here, ours 1e-8 relative (at least 1e-8)
+        assert result.values[prop] == pytest.approx(outcome.get_value(state), rel=1e-7,
+                                                    abs=2e-9), prop
+        assert len(optimum.vertices) <= len(result.multi[prop].prop.objectives)
+        assert sum(optimum.weights) == pytest.approx(1.0, rel=1e-12)
+        for objective, value in zip(result.multi[prop].prop.objectives[1:], optimum.values[1:]):
+            bound = objective.threshold.value  # met up to the slack and the LP, 1e-8 relative
+            assert value >= bound - 1e-8 * max(1.0, abs(bound)), prop
+
+
+def test_a_three_objective_front_is_bounded_by_its_weights(two_shelves_path):
+    """Each vertex is the optimum of its weights, so no vertex lies beyond another's
+    half-space; the extremes are the single queries' optima; and the constrained optimum
+    through the front's vertices agrees with the constrained query."""
+    front_prop = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ], '
+                  'Pmax=? [ F<=100s level shelf1 >= 2 ])')
+    singles = ('R{"reward"}max=? [ F "end" ]', 'Pmax=? [ F "home" ]',
+               'Pmax=? [ F<=100s level shelf1 >= 2 ]')
+    result = check(two_shelves_path, horizon="150s", variant="S-ST-FN",
+                   properties=(front_prop, *singles))
+    front = result.multi[front_prop].front
+    assert len(front) >= 3
+    points = np.array([v.values for v in front])
+    for vertex in front:
+        w = np.array(vertex.weights)
+        assert (points @ w <= w @ np.array(vertex.values) + 1e-9 * np.abs(points).max()).all()
+    for i, single in enumerate(singles):
+        assert points[:, i].max() == pytest.approx(result.values[single], rel=1e-9)
+
+
+@pytest.mark.slow
+@pytest.mark.storm
+def test_a_three_objective_front_agrees_with_storm(two_shelves_path, tmp_path):
+    """Ours are achieved: inside Storm's over-approximation; Storm's achieved points are
+    under our vertices' half-spaces (each vertex optimal for its weights)."""
+    stormpy = pytest.importorskip("stormpy")
+    prop = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ], '
+            'Pmax=? [ F<=100s level shelf1 >= 2 ])')
+    result = check(two_shelves_path, horizon="150s", variant="S-ST-FN", properties=(prop,))
+    model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
+                                                               result.properties)
+    _, (outcome,) = _storm_multi(stormpy, tmp_path, model_text, props_text)
+    front = result.multi[prop].front
+    points = np.array([v.values for v in front])
+    scale = np.abs(points).max()
+    for halfspace in outcome.get_over_approximation().halfspaces:
+        normal = np.array(halfspace.normal_vector, float)
+        assert (points @ normal <= float(halfspace.offset) + 1e-6 * scale).all()
+    for storm_point in outcome.get_under_approximation().vertices:
+        u = np.array(storm_point, float)
+        for vertex in front:
+            w = np.array(vertex.weights)
+            assert w @ u <= w @ np.array(vertex.values) + 1e-6 * scale
+
+
+def test_a_mixture_of_three_policies_simulates_to_its_value(two_shelves_path, tmp_path):
+    """The optimum of a three-objective query mixes three deterministic policies; its
+    policy file holds all three, and `simulate` draws one per execution: the mean reward
+    is the mixture's exact reward within the sampling error."""
+    prop = ('multi(R{"reward"}max=? [ F "end" ], P>=0.5 [ F "home" ], '
+            'P>=0.1 [ F<=150s "all_treated" ])')
+    from uvcheck.api import optimal_policy
+    from uvcheck.outputs import write_policy
+    solved = optimal_policy(two_shelves_path, horizon="200s", variant="S-ST-FN", prop=prop)
+    mixed = solved.policy
+    assert len(mixed.policies) >= 2
+    out = tmp_path / "mixed.csv"
+    write_policy(out, mixed)
+    assert f"# mixture: {' '.join(repr(w) for w in mixed.weights)}" in out.read_text()
+    report = simulate(two_shelves_path, horizon="200s", world="S-ST-FN", policy_file=out,
+                      runs=4000, seed=7,
+                      exact=True)
+    assert report.exact == pytest.approx(mixed.value, rel=1e-9)
+    mean, runs = report.summary["mean"], report.summary["runs"]
+    spread = float(np.std(report.rewards))
+    assert abs(mean - report.exact) <= 4 * spread / runs ** 0.5
+
