@@ -113,9 +113,8 @@ def _api_parse_text(folder):
     parse_text('include "lib.uvm";\n')
 
 
-MULTI_SUPPORTED = ('multi takes two objectives, each R{"r"}max=? [ F "end" ] (or Rmin, or a '
-                   'threshold R{"r"}>=x) or P..[ F B ] with B a formula of "home" and "end" '
-                   '(true in end states only)')
+MEMORY_MULTI = ('multi(Pmax=? [ F at shelf & difficulty = easy ], '
+                'P>=0.7 [ F at shelf & difficulty = hard ])')
 ONE_SHELF_HOME = BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]);\n'
 
 
@@ -1250,24 +1249,25 @@ CATALOGUE: list[Entry] = [
                      "at each bound instead"), at='Pmax=? [ F "late"',
              args=("--horizon", "1min", "--curve", "@c.csv"))]),
     # ---- multi-objective queries (compiler/checker.py, engine/multi.py, src/uvcheck/api.py) ----
-    Entry("compiler/checker.py", "f'multi with {len(prop.objectives)} objectives: "
-                                 "{MULTI_SUPPORTED}'", [
-        Case(BASE + 'property "p" = multi(Pmax=? [ F "end" ], Pmin=? [ F "end" ], '
-             'Pmax=? [ F "end" ]);\n', located("multi with 3 objectives: " + MULTI_SUPPORTED),
-             at="multi")]),
-    Entry("compiler/checker.py", "f'{objective.text} cannot be an objective here: "
-                                 "{MULTI_SUPPORTED}'", [
-        Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F at shelf ]);\n',
-             located('Pmax=? [ F at shelf ] cannot be an objective here: ' + MULTI_SUPPORTED),
-             at="Pmax=? [ F at"),
-        Case(BASE + 'property "p" = multi(R{"reward"}max=? [ C<=20 s ], Pmax=? [ F "end" ]);\n',
-             located('R{"reward"}max=? [ C<=20 s ] cannot be an objective here: '
-                     + MULTI_SUPPORTED), at='R{')]),
+    Entry("compiler/checker.py", "f'{objective.text} cannot be an objective of multi: a "
+                                 "reward objective is earned until the end (F \"end\") or "
+                                 "by a time (C<=T)'", [
+        Case(BASE + 'property "p" = multi(Rmax=? [ F at shelf ], Pmax=? [ F "end" ]);\n',
+             located('Rmax=? [ F at shelf ] cannot be an objective of multi: a reward objective '
+                     'is earned until the end (F "end") or by a time (C<=T)'), at="Rmax=? [ F at")]),
     Entry("compiler/checker.py", "'in multi, the objective to optimise (=?) comes first, the "
-                                 "threshold second'", [
+                                 "thresholds after it'", [
         Case(BASE + 'property "p" = multi(P>=0.5 [ F "end" ], Rmax=? [ F "end" ]);\n',
-             located("in multi, the objective to optimise (=?) comes first, the threshold "
-                     "second"), at="multi")]),
+             located("in multi, the objective to optimise (=?) comes first, the thresholds "
+                     "after it"), at="multi")]),
+    Entry("compiler/checker.py", "'in multi, a Pareto front (several =?) takes no thresholds: "
+                                 "ask for the front of all objectives, or optimise one under "
+                                 "thresholds on the others'", [
+        Case(BASE + 'property "p" = multi(Rmax=? [ F "end" ], Pmax=? [ F "end" ], '
+             'P>=0.5 [ F at shelf ]);\n',
+             located("in multi, a Pareto front (several =?) takes no thresholds: ask for the "
+                     "front of all objectives, or optimise one under thresholds on the others"),
+             at="multi")]),
     Entry("engine/multi.py", "f'multi-objective query: the front needs more than "
                              "{self.max_sweeps:,} weighted sweeps'", [
         Case(ONE_SHELF_HOME, "multi-objective query: the front needs more than 1 weighted "
@@ -1327,17 +1327,26 @@ CATALOGUE: list[Entry] = [
                        '(P>=p) for the one policy that meets it best'), command="policy",
              args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ])',
                    "--out", "@p.csv"))]),
-    Entry("src/uvcheck/api.py", "f'no policy meets {prop.objectives[1].text}, so {prop.text} "
+    Entry(RUNTIME + "policies.py", "f'a policy of {prop.text} remembers which of its objectives "
+                                   "were reached, and a policy file holds one choice per "
+                                   "state: it cannot be written or simulated'", [
+        Case(BASE, cli(f"a policy of {MEMORY_MULTI} remembers which of its objectives were "
+                       "reached, and a policy file holds one choice per state: it cannot be "
+                       "written or simulated"), command="policy",
+             args=("--horizon", "1min", "-p", MEMORY_MULTI, "--out", "@p.csv"))],
+          doc="Visiting the shelf once when it is easy and once when it is hard: whether the "
+              "easy visit is done decides what to do at the next visit."),
+    Entry("src/uvcheck/api.py", "f'no policy meets {prop.constraints_text}, so {prop.text} "
                                 "has no policy'", [
         Case(BASE, cli('no policy meets P>=1.5 [ F "home" ], so multi(Rmax=? [ F "end" ], '
                        'P>=1.5 [ F "home" ]) has no policy'), command="policy",
              args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], P>=1.5 [ F "home" ])',
                    "--out", "@p.csv"))]),
-    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2' "
-                                     "(two weights in (0, 1) that add up to 1) and rows of "
-                                     "policy 1 and policy 2\"", [
-        Case(BASE, cli("{dir}/p.csv: a mixed policy needs 'mixture: W1 W2' (two weights in "
-                       "(0, 1) that add up to 1) and rows of policy 1 and policy 2"),
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: a mixed policy needs 'mixture: W1 W2 "
+                                     "...' (two or more weights in (0, 1) that add up to 1) "
+                                     "and rows of each policy 1, 2, ...\"", [
+        Case(BASE, cli("{dir}/p.csv: a mixed policy needs 'mixture: W1 W2 ...' (two or more "
+                       "weights in (0, 1) that add up to 1) and rows of each policy 1, 2, ..."),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_write("p.csv", "# format: uvcheck-policy\n# variant: I-AD-FN\n"
                             "# horizon_steps: 12\n# mixture: 0.5 0.6\n"
