@@ -4,6 +4,8 @@ weight-vector search; hand-computed, against the single query, against Storm's
 multi-objective engine on the export, and the k-policy mixture simulated."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -165,3 +167,29 @@ def test_a_mixture_of_three_policies_simulates_to_its_value(two_shelves_path, tm
     spread = float(np.std(report.rewards))
     assert abs(mean - report.exact) <= 4 * spread / runs ** 0.5
 
+
+
+MEMORY = ('multi(Pmax=? [ F at shelf & difficulty = easy ], '
+          'P>=0.7 [ F at shelf & difficulty = hard ])',
+          'multi(R{"reward"}max=? [ F "end" ], P>=0.6 [ F at shelf & difficulty = easy ], '
+          'P>=0.6 [ F at shelf & difficulty = hard ])')
+
+
+@pytest.mark.storm
+@pytest.mark.parametrize("variant", ["I-AD-FN", "S-ST-FN"])
+def test_objectives_that_need_memory_agree_with_storm(tmp_path, variant):
+    """Being at the shelf when it is easy, and when it is hard, are targets that stop
+    holding: the product's flags remember which were reached (in I-AD-FN the optimum needs
+    that memory, in S-ST-FN it does not), as Storm's memory product does."""
+    stormpy = pytest.importorskip("stormpy")
+    result = check(Path(__file__).parent / "data" / "one_level_shelf.uvm", horizon="1min",
+                   variant=variant, properties=MEMORY)
+    model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
+                                                               result.properties)
+    model, outcomes = _storm_multi(stormpy, tmp_path, model_text, props_text)
+    state = model.initial_states[0]
+    for prop, outcome in zip(MEMORY, outcomes):
+        assert result.values[prop] == pytest.approx(outcome.get_value(state), rel=1e-7,
+                                                    abs=2e-9), prop
+    needs_memory = any(v.policy.ndim == 3 for v in result.multi[MEMORY[0]].optimum.vertices)
+    assert needs_memory == (variant == "I-AD-FN")
