@@ -724,10 +724,15 @@ class _Polytope:
         return -float(best.fun) - level
 
     def _pareto_vertices(self) -> list[Vertex]:
-        """The vertices not dominated by another (ordered by the first objective, best
-        first)."""
+        """The vertices not dominated by another, each point once (ordered by the first
+        objective, best first)."""
         points = self.points()
-        keep = [i for i, u in enumerate(points)
-                if not any((v >= u - 1e-12).all() and (v > u + 1e-12).any() for v in points)]
+        close = 1e-12 * max(1.0, float(np.abs(points).max()))
+        keep: list[int] = []
+        for i, u in enumerate(points):
+            dominated = any((v >= u - close).all() and (v > u + close).any() for v in points)
+            if not dominated and not any(np.allclose(points[j], u, rtol=0, atol=close)
+                                         for j in keep):
+                keep.append(i)
         keep.sort(key=lambda i: -points[i, 0])
         return [self.vertices[i] for i in keep]

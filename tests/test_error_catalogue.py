@@ -1254,7 +1254,8 @@ CATALOGUE: list[Entry] = [
                                  "by a time (C<=T)'", [
         Case(BASE + 'property "p" = multi(Rmax=? [ F at shelf ], Pmax=? [ F "end" ]);\n',
              located('Rmax=? [ F at shelf ] cannot be an objective of multi: a reward objective '
-                     'is earned until the end (F "end") or by a time (C<=T)'), at="Rmax=? [ F at")]),
+                     'is earned until the end (F "end") or by a time (C<=T)'),
+             at="Rmax=? [ F at")]),
     Entry("compiler/checker.py", "'in multi, the objective to optimise (=?) comes first, the "
                                  "thresholds after it'", [
         Case(BASE + 'property "p" = multi(P>=0.5 [ F "end" ], Rmax=? [ F "end" ]);\n',
@@ -1319,14 +1320,28 @@ CATALOGUE: list[Entry] = [
           doc="Python API only (`explicit_export.write_explicit`); the command line offers "
               "the three formats."),
     # ---- policies of multi-objective queries (api.py, execution/policy_file.py) -------------
-    Entry("src/uvcheck/api.py", "f'{prop.text} asks for a Pareto front, a policy per vertex: "
-                                "give the second objective a threshold (P>=p) for the one "
-                                "policy that meets it best'", [
+    Entry("src/uvcheck/api.py", "f\"{prop.text} asks for a Pareto front, a policy per vertex: "
+                                "give {parameter('vertex')} N for the policy of its N-th "
+                                "vertex, or the objectives after the first thresholds (P>=p) "
+                                "for the one policy that meets them best\"", [
         Case(BASE, cli('multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]) asks for a Pareto '
-                       'front, a policy per vertex: give the second objective a threshold '
-                       '(P>=p) for the one policy that meets it best'), command="policy",
+                       'front, a policy per vertex: give --vertex N for the policy of its N-th '
+                       'vertex, or the objectives after the first thresholds (P>=p) for the '
+                       'one policy that meets them best'), command="policy",
              args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ])',
                    "--out", "@p.csv"))]),
+    Entry("src/uvcheck/api.py", "f\"{parameter('vertex')} picks a vertex of a Pareto front: it "
+                                "goes with -p 'multi(...)' of =? objectives\"", [
+        Case(BASE, cli("--vertex picks a vertex of a Pareto front: it goes with -p "
+                       "'multi(...)' of =? objectives"), command="policy",
+             args=("--horizon", "1min", "--vertex", "2", "--out", "@p.csv"))]),
+    Entry(RUNTIME + "policies.py", "f\"the Pareto front of {prop.text} has {len(front)} "
+                                   "{('vertex' if len(front) == 1 else 'vertices')}: there is "
+                                   "no vertex {number}\"", [
+        Case(BASE, cli('the Pareto front of multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ]) has '
+                       '1 vertex: there is no vertex 3'), command="policy",
+             args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ])',
+                   "--vertex", "3", "--out", "@p.csv"))]),
     Entry(RUNTIME + "policies.py", "f'a policy of {prop.text} remembers which of its objectives "
                                    "were reached, and a policy file holds one choice per "
                                    "state: it cannot be written or simulated'", [

@@ -193,3 +193,25 @@ def test_objectives_that_need_memory_agree_with_storm(tmp_path, variant):
                                                     abs=2e-9), prop
     needs_memory = any(v.policy.ndim == 3 for v in result.multi[MEMORY[0]].optimum.vertices)
     assert needs_memory == (variant == "I-AD-FN")
+
+
+def test_every_vertex_of_a_three_objective_front_is_a_policy_file(tmp_path):
+    """`policy --vertex N` writes the N-th vertex's policy; executed, its exact reward is
+    the vertex's, and the simulated mean agrees within the sampling error."""
+    from uvcheck.api import optimal_policy
+    from uvcheck.outputs import write_policy
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    prop = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F<=20s "end" ], '
+            'Pmax=? [ F<=30s at shelf & difficulty = hard ])')
+    front = check(shelf, horizon="1min", properties=(prop,)).multi[prop].front
+    assert [v.values for v in front] == [pytest.approx((10.0, 0.5, 0.75)),
+                                         pytest.approx((5.0, 1.0, 0.75))]
+    for number, vertex in enumerate(front, start=1):
+        policy = optimal_policy(shelf, horizon="1min", prop=prop, vertex=number).policy
+        assert policy.value == pytest.approx(vertex.values[0], rel=1e-12)
+        out = tmp_path / f"vertex{number}.csv"
+        write_policy(out, policy)
+        report = simulate(shelf, horizon="1min", policy_file=out, runs=2000, seed=3)
+        assert report.exact == pytest.approx(vertex.values[0], rel=1e-9)
+        spread = float(np.std(report.rewards))
+        assert abs(report.summary["mean"] - report.exact) <= 4 * spread / 2000 ** 0.5 + 1e-12

@@ -322,17 +322,23 @@ class PolicyResult:
 def optimal_policy(path: str | Path, horizon: str | float | None = None,
                    alpha: str | tuple | None = None, variant: str | None = None,
                    max_memory: str | int | None = None, layout: str = "auto",
-                   prop: str | None = None) -> PolicyResult:
+                   prop: str | None = None, vertex: int | None = None) -> PolicyResult:
     """The optimal policy of `prop` (a property's text; default R{"reward"}max=? [ F "end" ]),
-    solved in `layout` (as in `check`)."""
+    solved in `layout` (as in `check`); for a Pareto query (`multi` of `=?` objectives),
+    the policy of its front's `vertex`-th vertex (from 1, in the front's order)."""
     from uvcheck.execution.policies import optimal_policy as solve_policy
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory,
                   properties=(prop,) if prop is not None else ())
     asked = job.properties[0] if prop is not None else None
+    pareto = isinstance(asked, m.MultiProperty) and all(
+        o.threshold is None for o in asked.objectives)
+    if vertex is not None and not pareto:
+        raise UsageError(f"{parameter('vertex')} picks a vertex of a Pareto front: it goes "
+                         "with -p 'multi(...)' of =? objectives")
     policy: Policy | MixedPolicy
     if isinstance(asked, m.MultiProperty):
-        policy = _constrained_policy(job.build(layout), asked)
+        policy = _multi_policy(job.build(layout), asked, vertex)
     else:
         policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory,
                               compiled=job.build(layout), prop=asked)
@@ -341,13 +347,17 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
     return result
 
 
-def _constrained_policy(compiled: CompiledModel, prop: m.MultiProperty):
-    """The (possibly mixed) optimal policy of a constrained `multi` query."""
-    from uvcheck.execution.policies import constrained_policy
+def _multi_policy(compiled: CompiledModel, prop: m.MultiProperty, vertex: int | None):
+    """The (possibly mixed) optimal policy of a constrained `multi` query, or the policy of
+    a Pareto front's vertex."""
+    from uvcheck.execution.policies import constrained_policy, vertex_policy
     if prop.objectives[1].threshold is None:
-        raise UsageError(f"{prop.text} asks for a Pareto front, a policy per vertex: give "
-                         "the second objective a threshold (P>=p) for the one policy that "
-                         "meets it best")
+        if vertex is None:
+            raise UsageError(f"{prop.text} asks for a Pareto front, a policy per vertex: give "
+                             f"{parameter('vertex')} N for the policy of its N-th vertex, or "
+                             "the objectives after the first thresholds (P>=p) for the one "
+                             "policy that meets them best")
+        return vertex_policy(compiled, prop, vertex)
     policy = constrained_policy(compiled, prop)
     if policy is None:
         raise UsageError(f"no policy meets {prop.constraints_text}, so {prop.text} has no "

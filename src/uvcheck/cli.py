@@ -544,13 +544,17 @@ induced Markov chain and must agree with the simulated mean within sampling erro
 @MAX_MEMORY()
 @click.option("--property", "-p", "prop", metavar="PROP", help="The property whose optimal "
               "policy to write (default: R{\"reward\"}max=? [ F \"end\" ]).")
+@click.option("--vertex", type=click.IntRange(min=1), metavar="N", help="For a Pareto query "
+              "(-p 'multi(...)' of =? objectives): the policy of its front's N-th vertex, in "
+              "the order `check` prints them.")
 @LAYOUT()
 @AS_JSON()
-def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json):
+def policy_command(model, horizon, alpha, variant, out, max_memory, prop, vertex, layout,
+                   as_json):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api, outputs
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                max_memory=max_memory, layout=layout, prop=prop)
+                                max_memory=max_memory, layout=layout, prop=prop, vertex=vertex)
     policy, mission = result.policy, result.mission
     rows = outputs.write_policy(out, policy)
     for note in (*policy.compiled.notes, *_short(mission, result.horizon_seconds)):

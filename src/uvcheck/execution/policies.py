@@ -91,29 +91,45 @@ class MixedPolicy(_OnCompiledModel):
         return tuple(zip(self.policies, self.weights))
 
 
+def vertex_policy(compiled: CompiledModel, prop: m.MultiProperty, number: int) -> Policy:
+    """The deterministic policy of the `number`-th vertex (from 1) of the Pareto front of
+    `prop` (every objective `=?`), in the front's order; its value is the first objective's."""
+    from uvcheck.engine.multi import pareto_front
+    objectives, home = compiled.objectives(prop)
+    front = pareto_front(compiled.mdp, objectives, home)
+    if not 1 <= number <= len(front):
+        raise UsageError(f"the Pareto front of {prop.text} has {len(front)} "
+                         f"{'vertex' if len(front) == 1 else 'vertices'}: there is no vertex "
+                         f"{number}")
+    return _deterministic(compiled, prop, front[number - 1])
+
+
+def _deterministic(compiled: CompiledModel, prop: m.MultiProperty, vertex) -> Policy:
+    """A vertex's policy; UsageError where it needs memory (which objectives were reached)
+    that a policy table cannot hold."""
+    if vertex.policy.ndim != 2:
+        raise UsageError(f"a policy of {prop.text} remembers which of its objectives "
+                         "were reached, and a policy file holds one choice per state: "
+                         "it cannot be written or simulated")
+    mdp = compiled.mdp
+    return Policy(compiled, pol.PolicyTable(mdp, vertex.policy, _undecided(mdp)),
+                  vertex.values[0], prop)
+
+
 def constrained_policy(compiled: CompiledModel, prop: m.MultiProperty
                        ) -> Policy | MixedPolicy | None:
     """The optimal policy of `multi(A, B>=b, ...)`: one deterministic policy, or the
-    mixture of several; None if no policy meets the thresholds. UsageError where a
-    policy needs memory (which objectives were reached) that a policy table cannot hold."""
+    mixture of several; None if no policy meets the thresholds (UsageError where one needs
+    memory, `_deterministic`)."""
     from uvcheck.engine.multi import constrained_optimum
     bounds = [o.threshold.value for o in prop.objectives[1:] if o.threshold is not None]
     assert len(bounds) == len(prop.objectives) - 1, "a constrained query"
-    mdp = compiled.mdp
     objectives, home = compiled.objectives(prop)
-    optimum = constrained_optimum(mdp, objectives, bounds, home)
+    optimum = constrained_optimum(compiled.mdp, objectives, bounds, home)
     if optimum is None:
         return None
 
-    def deterministic(vertex) -> Policy:
-        if vertex.policy.ndim != 2:
-            raise UsageError(f"a policy of {prop.text} remembers which of its objectives "
-                              "were reached, and a policy file holds one choice per state: "
-                              "it cannot be written or simulated")
-        return Policy(compiled, pol.PolicyTable(mdp, vertex.policy, _undecided(mdp)),
-                      vertex.values[0], prop)
-
     if optimum.deterministic:
-        return deterministic(optimum.vertices[0])
-    return MixedPolicy(tuple(deterministic(v) for v in optimum.vertices), optimum.weights,
-                       optimum.values[0], prop)
+        return _deterministic(compiled, prop, optimum.vertices[0])
+    return MixedPolicy(tuple(_deterministic(compiled, prop, v) for v in optimum.vertices),
+                       optimum.weights, optimum.values[0], prop)
