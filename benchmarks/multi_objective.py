@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
 """uvcheck against Storm on multi-objective queries: wall time, peak memory, agreement.
 
-For `uv_tiny` at a ladder of horizons and two queries,
+For `uv_tiny` at a ladder of horizons and three queries,
 
-- the constrained optimum `multi(R{"reward"}max=? [ F "end" ], P>=0.95 [ F "home" ])` and
-- the Pareto front `multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ])`,
+- the constrained optimum `multi(R{"reward"}max=? [ F "end" ], P>=0.95 [ F "home" ])`,
+- the Pareto front `multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ])` and
+- a constrained optimum of three objectives, one time-bounded (the flag product and the
+  weight-vector search): `multi(R{"reward"}max=? [ F "end" ], P>=0.9 [ F "home" ],
+  P>=0.02 [ F<=100s level shelf1 >= D99 ])`,
 
 this script runs, for every (horizon, query),
 
@@ -14,7 +17,7 @@ this script runs, for every (horizon, query),
    of the same MDP, in another subprocess (this script with `--storm-runner`), which times
    parsing + building and checking itself; the subprocess's wall time and peak RSS are
    measured the same way, and it is stopped after `--timeout` seconds;
-3. agreement: the constrained optimum within 1e-6 relative of Storm's; every vertex of our
+3. agreement: the constrained optima within 1e-6 relative of Storm's; every vertex of our
    front inside Storm's over-approximation of the achievable set (1e-6 of the largest reward).
 
 The ratio is Storm's build + check over uvcheck's whole run (start-up included), as in
@@ -55,6 +58,8 @@ MODEL = "models/uv_tiny.uvm"
 QUERIES = {
     "constrained": 'multi(R{"reward"}max=? [ F "end" ], P>=0.95 [ F "home" ])',
     "pareto": 'multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ])',
+    "constrained3": 'multi(R{"reward"}max=? [ F "end" ], P>=0.9 [ F "home" ], '
+                    'P>=0.02 [ F<=100s level shelf1 >= D99 ])',
 }
 HORIZONS = ["2min", "3min", "5min", "7min", "10min"]
 RELATIVE = 1e-6
@@ -141,8 +146,8 @@ def finish(row: Row) -> Row:
         return row
     if row.uv["states"] != row.storm["states"]:
         row.problems.append(f"states {row.uv['states']} vs Storm {row.storm['states']}")
-    if row.query == "constrained":
-        ours, theirs = row.uv["values"][QUERIES["constrained"]], row.storm["value"]
+    if row.query != "pareto":
+        ours, theirs = row.uv["values"][QUERIES[row.query]], row.storm["value"]
         if abs(ours - theirs) > RELATIVE * max(abs(theirs), 1.0):
             row.problems.append(f"value {ours!r} vs Storm {theirs!r}")
         return row
@@ -169,8 +174,8 @@ def _mb(run: Measured | None) -> str:
 def result_cell(row: Row) -> str:
     if not row.uv:
         return "—"
-    if row.query == "constrained":
-        return f"{row.uv['values'][QUERIES['constrained']]:.6f}"
+    if row.query != "pareto":
+        return f"{row.uv['values'][QUERIES[row.query]]:.6f}"
     return f"{len(row.answer()['front'])} vertices"
 
 
