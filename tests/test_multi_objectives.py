@@ -215,3 +215,19 @@ def test_every_vertex_of_a_three_objective_front_is_a_policy_file(tmp_path):
         assert report.exact == pytest.approx(vertex.values[0], rel=1e-9)
         spread = float(np.std(report.rewards))
         assert abs(report.summary["mean"] - report.exact) <= 4 * spread / 2000 ** 0.5 + 1e-12
+
+
+def test_the_precision_of_a_front_is_settable(two_shelves_path):
+    """A coarser `multi_precision` (`--multi-precision`) stops the search sooner: fewer
+    vertices, each still achieved (under every finer vertex's half-space)."""
+    prop = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ], '
+            'Pmax=? [ F<=100s level shelf1 >= 2 ])')
+    fronts = [check(two_shelves_path, horizon="150s", variant="S-ST-FN", properties=(prop,),
+                    count_states=False, multi_precision=eps).multi[prop].front
+              for eps in (1e-2, 1e-6)]
+    coarse, fine = fronts
+    assert len(coarse) < len(fine)
+    points = np.array([v.values for v in coarse])
+    for vertex in fine:
+        w = np.array(vertex.weights)
+        assert (points @ w <= w @ np.array(vertex.values) + 1e-9 * np.abs(points).max()).all()

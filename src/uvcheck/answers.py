@@ -128,17 +128,21 @@ def question(compiled: CompiledModel, prop: m.AnyProperty) -> Question:
 
 def answer(compiled: CompiledModel, prop: m.AnyProperty, *, exact: bool = False,
            keep_policy: bool = False, curve: bool = False,
-           progress: Progress | None = None) -> Answer:
+           progress: Progress | None = None, multi_precision: float | None = None) -> Answer:
     """The answer to `prop` on `compiled`. With `exact`, the value again in rational
     arithmetic (`engine.exact`: small models only); with `keep_policy`, the solution keeps
     its optimal choices; with `curve`, the value for every horizon 0..H
-    (`TimedSolution.curve`)."""
-    return _answered(compiled, question(compiled, prop), exact, keep_policy, curve, progress)
+    (`TimedSolution.curve`); `multi_precision` that of a multi-objective search (a front's,
+    `engine.multi.pareto_front`, and an optimum's of three or more objectives,
+    `engine.multi.constrained_optimum`; None: their defaults)."""
+    return _answered(compiled, question(compiled, prop), exact, keep_policy, curve, progress,
+                     multi_precision)
 
 
 def answers(compiled: CompiledModel, properties: tuple[m.AnyProperty, ...], *,
             exact: bool = False, keep_policy: bool = False, curve: bool = False,
-            progress: Callable[[str, int], None] | None = None) -> dict[str, Answer]:
+            progress: Callable[[str, int], None] | None = None,
+            multi_precision: float | None = None) -> dict[str, Answer]:
     """The answer to each property, by name. With `exact`, the exact mode's size limit is
     checked for every property before any solve (TooLargeForExact at once, not after the
     float solves); `progress(name, steps done)`."""
@@ -149,7 +153,7 @@ def answers(compiled: CompiledModel, properties: tuple[m.AnyProperty, ...], *,
             if asked.query is not None:  # a multi optimum is exact from the float policies
                 check_fits(compiled.mdp, asked.query)
     return {asked.prop.name: _answered(compiled, asked, exact, keep_policy, curve,
-                                       _named(progress, asked.prop.name))
+                                       _named(progress, asked.prop.name), multi_precision)
             for asked in questions}
 
 
@@ -158,12 +162,13 @@ def _named(progress, name: str) -> Progress | None:
 
 
 def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy: bool,
-              curve: bool, progress: Progress | None) -> Answer:
+              curve: bool, progress: Progress | None,
+              multi_precision: float | None = None) -> Answer:
     prop = asked.prop
     if asked.not_applicable is not None:
         return Answer(prop, not_applicable=asked.not_applicable)
     if asked.query is None:
-        return _multi_answer(compiled, asked, exact)
+        return _multi_answer(compiled, asked, exact, multi_precision)
     solution = solve(compiled.mdp, asked.query, keep_policy=keep_policy, progress=progress,
                      initial_by_layer=curve)
     value = solution.initial_value
@@ -176,18 +181,25 @@ def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy
                   exact=rational)
 
 
-def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool) -> Answer:
+def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool,
+                  precision: float | None) -> Answer:
     """`multi(A, B, ...)`: the front (all `=?`), else the best A among the policies that
     meet the others' thresholds and, with A a threshold too, whether one policy meets all."""
-    from uvcheck.engine.multi import constrained_optimum, pareto_front
+    from uvcheck.engine.multi import (
+        CONSTRAINED_PRECISION,
+        PARETO_PRECISION,
+        constrained_optimum,
+        pareto_front,
+    )
     prop, objectives = asked.prop, list(asked.objectives)
     assert isinstance(prop, m.MultiProperty), "a multi-objective question"
     first, *others = prop.objectives
     if all(o.threshold is None for o in prop.objectives):
-        return Answer(prop, math.nan,
-                      front=tuple(pareto_front(compiled.mdp, objectives, asked.home)))
+        return Answer(prop, math.nan, front=tuple(pareto_front(
+            compiled.mdp, objectives, asked.home, precision=precision or PARETO_PRECISION)))
     bounds = [o.threshold.value for o in others if o.threshold is not None]
-    optimum = constrained_optimum(compiled.mdp, objectives, bounds, asked.home)
+    optimum = constrained_optimum(compiled.mdp, objectives, bounds, asked.home,
+                                  precision=precision or CONSTRAINED_PRECISION)
     value = math.nan if optimum is None else optimum.values[0]
     verdict = None
     if first.threshold is not None:

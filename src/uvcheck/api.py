@@ -269,7 +269,8 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
           alpha: str | tuple | None = None, exact: bool = False,
-          layout: str = "auto", curves: bool = False) -> CheckResult:
+          layout: str = "auto", curves: bool = False,
+          multi_precision: float | None = None) -> CheckResult:
     """Load, compile and solve a model: the answer to each of its properties at the initial
     state (`uvcheck.answers`). `model` is a file, or a job `prepare` made (then the time
     bound, planning model, budget and properties are the job's). The time bound is
@@ -279,7 +280,8 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
     only; `CheckResult.exact_values`). With `curves`, each property's optimal value for
     every horizon 0..H comes from the same sweep (`CheckResult.curves`). A property this
     planning model cannot answer is not applicable (`Answer.not_applicable`), never a
-    failure of the others. `progress(what, done, total)` follows the count and the solves."""
+    failure of the others. `progress(what, done, total)` follows the count and the solves.
+    `multi_precision`: that of the multi-objective searches (`answers.answers`)."""
     job = model if isinstance(model, Job) else prepare(model, horizon, alpha, variant,
                                                        max_memory, properties)
     timings = {"parse": job.prepared_in}
@@ -297,7 +299,7 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
     clock = time.perf_counter()
     solving = (lambda name, done: progress(name, done, total)) if progress else None
     found = answers(compiled, job.properties, exact=exact, keep_policy=keep_policy,
-                    curve=curves, progress=solving)
+                    curve=curves, progress=solving, multi_precision=multi_precision)
     timings["solve"] = time.perf_counter() - clock
     return CheckResult(job.mission, compiled, job.horizon_seconds, size, job.properties,
                        found, timings, job.alpha, exact)

@@ -267,6 +267,10 @@ def _wrote(*paths) -> None:
 @click.option("--pareto", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.png",
               help="Also draw the Pareto front of each multi(...) query with two =? "
               "objectives.")
+@click.option("--multi-precision", type=click.FloatRange(min=0, min_open=True, max=0.1),
+              metavar="EPS", help="The precision of multi(...) answers that are searched for, "
+              "relative to the objectives' magnitudes: Pareto fronts (default 1e-6) and "
+              "optima of three or more objectives (default 1e-8); docs/language.md.")
 @LAYOUT()
 @QUIET(help="No progress bar.")
 @click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
@@ -275,7 +279,7 @@ def _wrote(*paths) -> None:
               "at any map size (docs/bounds.md).")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
                   export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
-                  curve, pareto, layout, quiet, engine):
+                  curve, pareto, multi_precision, layout, quiet, engine):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api, outputs
     if engine == "bounded":
@@ -297,7 +301,8 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     try:
         result = api.check(job, count_states=not no_count,
                            progress=_check_progress(not quiet and not as_json), exact=exact,
-                           layout=layout, curves=curve is not None)
+                           layout=layout, curves=curve is not None,
+                           multi_precision=multi_precision)
     except BudgetError as err:  # beyond the memory budget: say what still answers
         if "(--max-memory)" in err.message:
             err.template += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
