@@ -29,8 +29,9 @@ def test_a_time_bounded_objective_hand_computed(write_model):
     props = ('multi(R{"reward"}max=? [ F "end" ], P>=0.25 [ F<=20s "served" ])',
              'multi(R{"reward"}max=? [ F "end" ], P>=0.5 [ F "home" ], '
              'P>=0.25 [ F<=20s "served" ])')
-    result = check(write_model(ONE_SHELF), properties=props)
+    result = check(write_model(ONE_SHELF), properties=props, exact=True)
     assert result.values[props[0]] == pytest.approx(10.0, rel=1e-9)
+    assert result.exact_values[props[0]] == 10  # the policy, evaluated in fractions
     assert result.values[props[1]] == pytest.approx(20 / 3, rel=1e-7)
     mixed = result.multi[props[1]].optimum
     assert isinstance(mixed, Mixture)

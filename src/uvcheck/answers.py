@@ -214,13 +214,12 @@ def _exact_optimum(compiled: CompiledModel, asked: Question, optimum: Mixture):
     """The optimum of a constrained query in rational arithmetic: the policies the float
     search found, evaluated exactly, mixed with the weights that meet the bounds exactly
     (two policies: the weight of the bound; more: the float search's weights, as
-    fractions), where every objective is linear (else None: a float only)."""
+    fractions); None where a policy needs the product's memory (no policy over states)."""
     from fractions import Fraction
 
     from uvcheck.engine.exact import rational, solve_exact
     from uvcheck.engine.multi import objective_query
-    if not all(o.linear for o in asked.objectives) or \
-            any(v.policy.ndim != 2 for v in optimum.vertices):
+    if any(v.policy.ndim != 2 for v in optimum.vertices):
         return None
 
     def values(vertex):
