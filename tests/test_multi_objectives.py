@@ -232,3 +232,32 @@ def test_the_precision_of_a_front_is_settable(two_shelves_path):
     for vertex in fine:
         w = np.array(vertex.weights)
         assert (points @ w <= w @ np.array(vertex.values) + 1e-9 * np.abs(points).max()).all()
+
+
+def test_the_command_line_prints_k_objectives(two_shelves_path, tmp_path):
+    """`check` names the k policies of a mixture and their weights (`--json`: `weights`
+    and each policy's values), and prints a front's table a column per objective."""
+    import json
+
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+    constrained = CONSTRAINED[1]
+    front = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ], '
+             'Pmax=? [ F<=100s level shelf1 >= 2 ])')
+    args = ["check", str(two_shelves_path), "--horizon", "150s", "--model", "S-ST-FN", "-q",
+            "--no-count", "-p", constrained, "-p", front]
+    run = CliRunner().invoke(main, args, catch_exceptions=False)
+    assert run.exit_code == 0, run.output
+    assert "mixes two deterministic policies, weights" in run.output \
+        or "mixes three deterministic policies, weights" in run.output
+    table = run.output[run.output.index("pareto front of"):].splitlines()
+    assert table[1].split("   ")[-1].strip() == "Pmax=? [ F<=100s level shelf1 >= 2 ]"
+    run = CliRunner().invoke(main, [*args, "--json"], catch_exceptions=False)
+    data = json.loads(run.output)["multi"]
+    mixed = data[constrained]
+    assert sum(mixed["weights"]) == pytest.approx(1.0)
+    assert mixed["weight_of_first"] == mixed["weights"][0]
+    assert all(len(values) == 3 for values in mixed["policies"] + data[front]["front"])
+    assert mixed["values"] == pytest.approx(
+        np.array(mixed["weights"]) @ np.array(mixed["policies"][:len(mixed["weights"])]))
