@@ -14,7 +14,6 @@ import click
 
 from uvcheck import __version__
 from uvcheck.errors import BudgetError, UvcheckError, python_spelling, spelling
-from uvcheck.vocabulary import and_list, count_word
 
 __all__ = ["INTERNAL_ERROR_EXIT", "main"]
 
@@ -447,6 +446,7 @@ def _verdict_note(answer) -> str:
 
 
 def _multi_shown(answer) -> tuple[str, str]:
+    from uvcheck.vocabulary import and_list, count_word
     prop, optimum = answer.prop, answer.optimum
     if answer.pareto:
         return "pareto front", f"{len(answer.front)} vertices"
