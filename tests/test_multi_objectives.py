@@ -78,10 +78,12 @@ CONSTRAINED = (
 
 
 @pytest.mark.storm
+@pytest.mark.parametrize("variant, horizon", [("S-ST-FN", "200s"), ("I-AD-FN", "150s")])
 def test_constrained_optima_of_two_to_four_objectives_agree_with_storm(two_shelves_path,
-                                                                       tmp_path):
+                                                                       tmp_path, variant,
+                                                                       horizon):
     stormpy = pytest.importorskip("stormpy")
-    result = check(two_shelves_path, horizon="200s", variant="S-ST-FN", properties=CONSTRAINED)
+    result = check(two_shelves_path, horizon=horizon, variant=variant, properties=CONSTRAINED)
     model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
                                                                result.properties)
     model, outcomes = _storm_multi(stormpy, tmp_path, model_text, props_text)
@@ -121,14 +123,17 @@ def test_a_three_objective_front_is_bounded_by_its_weights(two_shelves_path):
         assert points[:, i].max() == pytest.approx(result.values[single], rel=1e-9)
 
 
-@pytest.mark.slow
 @pytest.mark.storm
-def test_a_three_objective_front_agrees_with_storm(two_shelves_path, tmp_path):
+@pytest.mark.parametrize("prop", [
+    'multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F<=100s level shelf1 >= 2 ])',
+    'multi(Pmax=? [ level shelf6 = 0 U level shelf1 >= 2 ], Pmin=? [ F<=60s "end" ])',
+    pytest.param('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ], '
+                 'Pmax=? [ F<=100s level shelf1 >= 2 ])', marks=pytest.mark.slow)])
+def test_fronts_with_time_bounded_objectives_agree_with_storm(two_shelves_path, tmp_path,
+                                                               prop):
     """Ours are achieved: inside Storm's over-approximation; Storm's achieved points are
     under our vertices' half-spaces (each vertex optimal for its weights)."""
     stormpy = pytest.importorskip("stormpy")
-    prop = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ], '
-            'Pmax=? [ F<=100s level shelf1 >= 2 ])')
     result = check(two_shelves_path, horizon="150s", variant="S-ST-FN", properties=(prop,))
     model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
                                                                result.properties)
@@ -139,11 +144,13 @@ def test_a_three_objective_front_agrees_with_storm(two_shelves_path, tmp_path):
     for halfspace in outcome.get_over_approximation().halfspaces:
         normal = np.array(halfspace.normal_vector, float)
         assert (points @ normal <= float(halfspace.offset) + 1e-6 * scale).all()
+    # a vertex's weights are for the values oriented to be large (a minimum negated)
+    sense = np.array([1.0 if "max" in o.text else -1.0 for o in result.multi[prop].prop.objectives])
     for storm_point in outcome.get_under_approximation().vertices:
-        u = np.array(storm_point, float)
+        u = sense * np.array(storm_point, float)
         for vertex in front:
             w = np.array(vertex.weights)
-            assert w @ u <= w @ np.array(vertex.values) + 1e-6 * scale
+            assert w @ u <= w @ (sense * np.array(vertex.values)) + 1e-6 * scale
 
 
 def test_a_mixture_of_three_policies_simulates_to_its_value(two_shelves_path, tmp_path):
