@@ -624,10 +624,7 @@ class _Polytope:
         k = len(objectives)
         while True:
             points = self.points()
-            # the under approximation: max Σ λ u_0 with Σ λ u_j ≥ b_j, Σ λ = 1, λ ≥ 0
-            under = linprog(-points[:, 0], A_ub=-points[:, 1:].T, b_ub=-(low_bounds - slack),
-                            A_eq=np.ones((1, len(points))), b_eq=[1.0], bounds=(0, None),
-                            method="highs")
+            under = self._best_mixture(points, low_bounds - slack)
             # the over approximation: max x_0 with w · x ≤ o for each cut, x_j ≥ b_j
             weights = np.array([w for w, _ in self.cuts])
             levels = np.array([o for _, o in self.cuts])
@@ -640,15 +637,31 @@ class _Polytope:
             high = -float(over.fun)
             low = -float(under.fun) if under.status == 0 else -np.inf
             if high - low <= self.precision * max(1.0, abs(high)):
-                return self._mixture(under.x)
+                return self._mixture(self._met(points, low_bounds, under).x)
             separation = self._separating(points, over.x)
             if separation is None:
                 # the over approximation's best is under the known vertices' hull: only the
                 # bounds' slack can part them
                 if under.status == 0:
-                    return self._mixture(under.x)
+                    return self._mixture(self._met(points, low_bounds, under).x)
                 return None
             self._probe_all([separation])  # (unfloored: its cut must cut the point)
+
+    @staticmethod
+    def _best_mixture(points: np.ndarray, low_bounds: np.ndarray):
+        """The under approximation's best: max Σ λ u_0 with Σ λ u_j ≥ b_j, Σ λ = 1, λ ≥ 0
+        (scipy's result)."""
+        from scipy.optimize import linprog
+        return linprog(-points[:, 0], A_ub=-points[:, 1:].T, b_ub=-low_bounds,
+                       A_eq=np.ones((1, len(points))), b_eq=[1.0], bounds=(0, None),
+                       method="highs")
+
+    def _met(self, points: np.ndarray, low_bounds: np.ndarray, slack_mixture):
+        """The best mixture that meets the bounds themselves where one does (the search
+        allows them the tolerance, which a threshold met exactly would otherwise gain the
+        first objective on), else the one found with the slack."""
+        exact = self._best_mixture(points, low_bounds)
+        return exact if exact.status == 0 else slack_mixture
 
     def _separating(self, points: np.ndarray, x: np.ndarray) -> np.ndarray | None:
         """The weights w (w ≥ 0, Σ w = 1) that most separate x from the vertices: max

@@ -78,7 +78,9 @@ CONSTRAINED = (
 
 
 @pytest.mark.storm
-@pytest.mark.parametrize("variant, horizon", [("S-ST-FN", "200s"), ("I-AD-FN", "150s")])
+@pytest.mark.parametrize("variant, horizon", [pytest.param("S-ST-FN", "200s",
+                                                           marks=pytest.mark.slow),
+                                              ("I-AD-FN", "150s")])
 def test_constrained_optima_of_two_to_four_objectives_agree_with_storm(two_shelves_path,
                                                                        tmp_path, variant,
                                                                        horizon):
@@ -241,30 +243,37 @@ def test_the_precision_of_a_front_is_settable(two_shelves_path):
         assert (points @ w <= w @ np.array(vertex.values) + 1e-9 * np.abs(points).max()).all()
 
 
-def test_the_command_line_prints_k_objectives(two_shelves_path, tmp_path):
+def test_the_command_line_prints_k_objectives():
     """`check` names the k policies of a mixture and their weights (`--json`: `weights`
-    and each policy's values), and prints a front's table a column per objective."""
+    and each policy's values), and prints a front's table a column per objective. The
+    front of one_level_shelf at 1 min: serve (reward 10, ended by 20 s 1/2, at the shelf
+    when hard by 30 s 3/4) or serve and stop at once (5, 1, 3/4); ended by 20 s with 3/4
+    mixes them half and half: 7.5."""
     import json
 
     from click.testing import CliRunner
 
     from uvcheck.cli import main
-    constrained = CONSTRAINED[1]
-    front = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F "home" ], '
-             'Pmax=? [ F<=100s level shelf1 >= 2 ])')
-    args = ["check", str(two_shelves_path), "--horizon", "150s", "--model", "S-ST-FN", "-q",
-            "--no-count", "-p", constrained, "-p", front]
+    constrained = ('multi(R{"reward"}max=? [ F "end" ], P>=0.75 [ F<=20s "end" ], '
+                   'P>=0.7 [ F<=30s at shelf & difficulty = hard ])')
+    front = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F<=20s "end" ], '
+             'Pmax=? [ F<=30s at shelf & difficulty = hard ])')
+    args = ["check", str(Path(__file__).parent / "data" / "one_level_shelf.uvm"), "--horizon",
+            "1min", "-q", "--no-count", "-p", constrained, "-p", front]
     run = CliRunner().invoke(main, args, catch_exceptions=False)
     assert run.exit_code == 0, run.output
-    assert "mixes two deterministic policies, weights" in run.output \
-        or "mixes three deterministic policies, weights" in run.output
+    assert "7.5   " + constrained + "   (mixes two deterministic policies, weights 0.5 and " \
+        "0.5)" in run.output
     table = run.output[run.output.index("pareto front of"):].splitlines()
-    assert table[1].split("   ")[-1].strip() == "Pmax=? [ F<=100s level shelf1 >= 2 ]"
+    assert table[1].split("   ")[-1] == "Pmax=? [ F<=30s at shelf & difficulty = hard ]"
+    assert [row.split() for row in table[2:]] == [["10", "0.5", "0.75"], ["5", "1", "0.75"]]
     run = CliRunner().invoke(main, [*args, "--json"], catch_exceptions=False)
     data = json.loads(run.output)["multi"]
     mixed = data[constrained]
-    assert sum(mixed["weights"]) == pytest.approx(1.0)
+    assert mixed["weights"] == pytest.approx([0.5, 0.5])
     assert mixed["weight_of_first"] == mixed["weights"][0]
-    assert all(len(values) == 3 for values in mixed["policies"] + data[front]["front"])
-    assert mixed["values"] == pytest.approx(
-        np.array(mixed["weights"]) @ np.array(mixed["policies"][:len(mixed["weights"])]))
+    assert sorted(mixed["policies"]) == [pytest.approx([5.0, 1.0, 0.75]),
+                                         pytest.approx([10.0, 0.5, 0.75])]
+    assert mixed["values"] == pytest.approx([7.5, 0.75, 0.75])
+    assert data[front]["front"] == [pytest.approx([10.0, 0.5, 0.75]),
+                                    pytest.approx([5.0, 1.0, 0.75])]
