@@ -29,11 +29,9 @@ import numpy as np
 
 from uvcheck.vocabulary import Direction, QueryKind
 
-from .durations import DurationMass
 from .layers import value_layers
-from .prefix import LayerPrefixes
 from .query import Query
-from .sweep import _Decision
+from .sweep import _Decision, _masses, _prefixes
 from .timed import TimedMDP
 
 __all__ = ["Reach", "WeightedSum", "is_reach", "memoryless", "product_policy_shape",
@@ -91,10 +89,12 @@ def sweep_weighted(mdp: TimedMDP, weighted: WeightedSum, home_choices: np.ndarra
     end_values = [terminal(f, False) for f in range(combos)]
     home_values = [terminal(f, True) for f in range(combos)]
     layers = [value_layers(mdp, end_values[f]) for f in range(combos)]
-    prefix = LayerPrefixes(mdp)
-    masses = [(upper, reward, np.flatnonzero(reward),
-               DurationMass(mdp.outcomes, mdp.width, mdp.max_delay, np.flatnonzero(reward)))
-              for upper, reward in weighted.gains if np.any(reward)]
+    prefix = _prefixes(mdp)  # (the search's sweeps share them, and the masses)
+    masses = []
+    for upper, reward in weighted.gains:
+        earning = np.flatnonzero(reward)
+        if len(earning):
+            masses.append((upper, reward, earning, _masses(mdp, earning)))
     home = None if home_choices is None else np.sort(np.asarray(home_choices, np.int64))
     decision = _Decision(mdp, Direction.MAX) if policy is None else None
     chosen = None
