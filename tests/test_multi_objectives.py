@@ -72,6 +72,11 @@ CONSTRAINED = (
     # four: with an until and a cumulative reward
     'multi(R{"reward"}max=? [ F "end" ], P>=0.7 [ F "home" ], '
     'P>=0.9 [ level shelf6 = 0 U level shelf1 >= 2 ], R{"treated"}>=1 [ C<=140s ])',
+    # a bounded until; a minimised first objective with an interval
+    'multi(R{"reward"}max=? [ F "end" ], P>=0.5 [ level shelf1 < 2 U<=150s level shelf6 >= 1 ], '
+    'P>=0.5 [ F "home" ])',
+    'multi(Pmin=? [ F<=100s level shelf1 >= 2 ], R{"reward"}>=140 [ F "end" ], '
+    'P>=0.3 [ F[60s,120s] level shelf6 >= 1 ])',
     # infeasible
     'multi(R{"reward"}max=? [ F "end" ], P>=0.9 [ F "home" ], P>=0.2 [ F<=150s "all_treated" ])',
 )
