@@ -1,16 +1,19 @@
-"""Two objectives at once: Pareto fronts and constrained optima by weighted sums on the sweep.
+"""Several objectives at once: Pareto fronts and constrained optima by weighted sums on the
+sweep.
 
-Each objective here is linear in the run: the reward it earns (per choice, paid when the
-choice finishes within the horizon, as in `sweep`) plus the value of the end state the run
-stops in (`end`, or `home` after a home choice). So a weighted sum of two objectives is one
-query of the same backward sweep (`Query.terminal`), and its optimal deterministic policy is
-a *vertex* of the set of value pairs that policies achieve. That set is convex (a policy that
-tosses a coin at the start between two policies achieves the mix of their values), so its
-upper-right boundary — the Pareto front — is the polyline through the vertices. They are
-found by the dichotomic method: between two known vertices, the weights normal to the
-segment joining them either give a vertex beyond the segment, or prove that it lies on the
-front. Each vertex costs one sweep and one evaluation (a segment shown to be on the front,
-one sweep), so this scales with the sweep (no linear program over the states). A front
+An objective linear in the run — the reward it earns (per choice, paid when the choice
+finishes within the horizon, as in `sweep`) plus the value of the end state the run stops in
+(`end`, or `home` after a home choice) — adds up with others into one query of the same
+backward sweep (`Query.terminal`); a reachability objective (`F`, `U`, time-bounded) needs
+the product with a flag per such objective (`engine.weighted`), one sweep of it. Either way
+a weighted sum's optimal deterministic policy is a *vertex* of the set of values that
+policies achieve. That set is convex (a policy that tosses a coin at the start between two
+policies achieves the mix of their values); of two objectives, its upper-right boundary —
+the Pareto front — is the polyline through the vertices. They are found by the dichotomic
+method: between two known vertices, the weights normal to the segment joining them either
+give a vertex beyond the segment, or prove that it lies on the front. Each vertex costs one
+sweep and one evaluation (a segment shown to be on the front, one sweep), so this scales
+with the sweep (no linear program over the states). A front
 stops being refined where it is within a stated precision (`pareto_front`: relative to each
 objective's magnitude, and no finer than Storm's default): the exact front of a long mission
 has hundreds of vertices a fraction of a unit apart. A vertex's weights also bound the
@@ -29,6 +32,11 @@ whatever the number of workers and their timing.
 A constrained optimum — the best first objective with the second at least (or at most) a
 bound — lies on the front: at a vertex, or on a segment, where it mixes the segment's two
 deterministic policies with a weight (`Mixture`).
+
+Three or more objectives are searched by weight vectors and linear programs (`_Polytope`):
+the vertices found bound the achievable set from below, their weights' half-spaces from
+above, until the two are within the precision; an optimum mixes at most one vertex per
+objective.
 
 Values are kept in the user's units; `sense` (+1 to maximise, -1 to minimise) orients them
 so that the front is the upper-right one.
