@@ -145,7 +145,8 @@ def pareto_png(result: CheckResult) -> bytes:
     import matplotlib.pyplot as plt
 
     fronts = [answer for answer in result.answers.values()
-              if answer.pareto and len(answer.prop.objectives) == 2]  # a plane's fronts
+              if answer.pareto and isinstance(answer.prop, m.MultiProperty)
+              and len(answer.prop.objectives) == 2]  # a plane's fronts
     fig, axes = plt.subplots(1, len(fronts), figsize=(6 * len(fronts), 4.5), squeeze=False)
     for ax, answer in zip(axes[0], fronts):
         xs = [v.values[0] for v in answer.front]
