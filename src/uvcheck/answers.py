@@ -68,13 +68,15 @@ class Answer:
     """The answer to one property, with what applies to it.
 
     - `value`: the optimum at the initial state (in `Property.direction`; for a threshold,
-      the optimum that decides it); for `multi(A, B)` the best A among the policies that
-      meet B (NaN for a Pareto front, or when no policy meets B); None when not applicable.
+      the optimum that decides it); for `multi(A, B, ...)` the best A among the policies
+      that meet the others (NaN for a Pareto front, or when no policy meets them); None
+      when not applicable.
     - `lower`, `upper`: the interval the optimum lies in, each with how it was obtained.
     - `solution`: the engine's solution of a one-objective property.
     - `verdict`: whether a threshold property holds (as in PRISM: for every policy).
-    - `front` (both objectives `=?`): the Pareto front's vertices, from the best A to the best
-      B; `optimum` (B a threshold): one deterministic policy or the mixture of two.
+    - `front` (every objective `=?`): the Pareto front's vertices, from the best A (two
+      objectives: to the best B); `optimum` (thresholds): one deterministic policy or the
+      mixture of several, at most one per objective.
     - `exact`: the value in rational arithmetic, when asked for.
     - `not_applicable`: why this planning model cannot answer the property.
     """
@@ -100,7 +102,7 @@ class Answer:
 
     @property
     def pareto(self) -> bool:
-        """A multi-objective property with two `=?` objectives: its answer is a front."""
+        """A multi-objective property whose objectives are all `=?`: its answer is a front."""
         return isinstance(self.prop, m.MultiProperty) and all(
             o.threshold is None for o in self.prop.objectives)
 
@@ -126,17 +128,21 @@ def question(compiled: CompiledModel, prop: m.AnyProperty) -> Question:
 
 def answer(compiled: CompiledModel, prop: m.AnyProperty, *, exact: bool = False,
            keep_policy: bool = False, curve: bool = False,
-           progress: Progress | None = None) -> Answer:
+           progress: Progress | None = None, multi_precision: float | None = None) -> Answer:
     """The answer to `prop` on `compiled`. With `exact`, the value again in rational
     arithmetic (`engine.exact`: small models only); with `keep_policy`, the solution keeps
     its optimal choices; with `curve`, the value for every horizon 0..H
-    (`TimedSolution.curve`)."""
-    return _answered(compiled, question(compiled, prop), exact, keep_policy, curve, progress)
+    (`TimedSolution.curve`); `multi_precision` that of a multi-objective search (a front's,
+    `engine.multi.pareto_front`, and an optimum's of three or more objectives,
+    `engine.multi.constrained_optimum`; None: their defaults)."""
+    return _answered(compiled, question(compiled, prop), exact, keep_policy, curve, progress,
+                     multi_precision)
 
 
 def answers(compiled: CompiledModel, properties: tuple[m.AnyProperty, ...], *,
             exact: bool = False, keep_policy: bool = False, curve: bool = False,
-            progress: Callable[[str, int], None] | None = None) -> dict[str, Answer]:
+            progress: Callable[[str, int], None] | None = None,
+            multi_precision: float | None = None) -> dict[str, Answer]:
     """The answer to each property, by name. With `exact`, the exact mode's size limit is
     checked for every property before any solve (TooLargeForExact at once, not after the
     float solves); `progress(name, steps done)`."""
@@ -147,7 +153,7 @@ def answers(compiled: CompiledModel, properties: tuple[m.AnyProperty, ...], *,
             if asked.query is not None:  # a multi optimum is exact from the float policies
                 check_fits(compiled.mdp, asked.query)
     return {asked.prop.name: _answered(compiled, asked, exact, keep_policy, curve,
-                                       _named(progress, asked.prop.name))
+                                       _named(progress, asked.prop.name), multi_precision)
             for asked in questions}
 
 
@@ -156,12 +162,13 @@ def _named(progress, name: str) -> Progress | None:
 
 
 def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy: bool,
-              curve: bool, progress: Progress | None) -> Answer:
+              curve: bool, progress: Progress | None,
+              multi_precision: float | None = None) -> Answer:
     prop = asked.prop
     if asked.not_applicable is not None:
         return Answer(prop, not_applicable=asked.not_applicable)
     if asked.query is None:
-        return _multi_answer(compiled, asked, exact)
+        return _multi_answer(compiled, asked, exact, multi_precision)
     solution = solve(compiled.mdp, asked.query, keep_policy=keep_policy, progress=progress,
                      initial_by_layer=curve)
     value = solution.initial_value
@@ -174,17 +181,25 @@ def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy
                   exact=rational)
 
 
-def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool) -> Answer:
-    """`multi(A, B)`: the front (both `=?`), else the best A among the policies that meet B
-    and, with A a threshold too, whether one policy meets both."""
-    from uvcheck.engine.multi import constrained_optimum, pareto_front
+def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool,
+                  precision: float | None) -> Answer:
+    """`multi(A, B, ...)`: the front (all `=?`), else the best A among the policies that
+    meet the others' thresholds and, with A a threshold too, whether one policy meets all."""
+    from uvcheck.engine.multi import (
+        CONSTRAINED_PRECISION,
+        PARETO_PRECISION,
+        constrained_optimum,
+        pareto_front,
+    )
     prop, objectives = asked.prop, list(asked.objectives)
     assert isinstance(prop, m.MultiProperty), "a multi-objective question"
-    first, second = prop.objectives
-    if second.threshold is None:
-        return Answer(prop, math.nan,
-                      front=tuple(pareto_front(compiled.mdp, objectives, asked.home)))
-    optimum = constrained_optimum(compiled.mdp, objectives, second.threshold.value, asked.home)
+    first, *others = prop.objectives
+    if all(o.threshold is None for o in prop.objectives):
+        return Answer(prop, math.nan, front=tuple(pareto_front(
+            compiled.mdp, objectives, asked.home, precision=precision or PARETO_PRECISION)))
+    bounds = [o.threshold.value for o in others if o.threshold is not None]
+    optimum = constrained_optimum(compiled.mdp, objectives, bounds, asked.home,
+                                  precision=precision or CONSTRAINED_PRECISION)
     value = math.nan if optimum is None else optimum.values[0]
     verdict = None
     if first.threshold is not None:
@@ -197,21 +212,29 @@ def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool) -> Answ
 
 def _exact_optimum(compiled: CompiledModel, asked: Question, optimum: Mixture):
     """The optimum of a constrained query in rational arithmetic: the policies the float
-    search found, evaluated exactly, mixed with the weight that meets the bound exactly."""
+    search found, evaluated exactly, mixed with the weights that meet the bounds exactly
+    (two policies: the weight of the bound; more: the float search's weights, as
+    fractions); None where a policy needs the product's memory (no policy over states)."""
+    from fractions import Fraction
+
     from uvcheck.engine.exact import rational, solve_exact
     from uvcheck.engine.multi import objective_query
+    if any(v.policy.ndim != 2 for v in optimum.vertices):
+        return None
 
     def values(vertex):
         return [solve_exact(compiled.mdp, objective_query(o, asked.home), policy=vertex.policy)
                 .initial_value for o in asked.objectives]
 
-    low = values(optimum.first)
-    if optimum.first is optimum.second or optimum.weight >= 1.0:
-        return low[0]
-    high = values(optimum.second)
-    assert isinstance(asked.prop, m.MultiProperty), "a multi-objective question"
-    threshold = asked.prop.objectives[1].threshold
-    assert threshold is not None, "a constrained query"
-    bound = rational(threshold.value)
-    weight = (high[1] - bound) / (high[1] - low[1])
-    return weight * low[0] + (1 - weight) * high[0]
+    if optimum.deterministic:
+        return values(optimum.vertices[0])[0]
+    evaluated = [values(v) for v in optimum.vertices]
+    if len(evaluated) == 2 and len(asked.objectives) == 2:
+        low, high = evaluated
+        assert isinstance(asked.prop, m.MultiProperty), "a multi-objective question"
+        threshold = asked.prop.objectives[1].threshold
+        assert threshold is not None, "a constrained query"
+        bound = rational(threshold.value)
+        weight = (high[1] - bound) / (high[1] - low[1])
+        return weight * low[0] + (1 - weight) * high[0]
+    return sum(Fraction(w) * v[0] for w, v in zip(optimum.weights, evaluated))

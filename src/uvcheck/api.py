@@ -31,6 +31,7 @@ from uvcheck.engine.reachability import ModelSize, model_size
 from uvcheck.engine.sweep import TimedSolution
 from uvcheck.errors import BudgetError, ModelError, UsageError, parameter
 from uvcheck.resources import parse_bytes
+from uvcheck.vocabulary import and_list, count_word
 
 if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when an alpha is given
     from fractions import Fraction
@@ -269,7 +270,8 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
           alpha: str | tuple | None = None, exact: bool = False,
-          layout: str = "auto", curves: bool = False) -> CheckResult:
+          layout: str = "auto", curves: bool = False,
+          multi_precision: float | None = None) -> CheckResult:
     """Load, compile and solve a model: the answer to each of its properties at the initial
     state (`uvcheck.answers`). `model` is a file, or a job `prepare` made (then the time
     bound, planning model, budget and properties are the job's). The time bound is
@@ -279,7 +281,8 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
     only; `CheckResult.exact_values`). With `curves`, each property's optimal value for
     every horizon 0..H comes from the same sweep (`CheckResult.curves`). A property this
     planning model cannot answer is not applicable (`Answer.not_applicable`), never a
-    failure of the others. `progress(what, done, total)` follows the count and the solves."""
+    failure of the others. `progress(what, done, total)` follows the count and the solves.
+    `multi_precision`: that of the multi-objective searches (`answers.answers`)."""
     job = model if isinstance(model, Job) else prepare(model, horizon, alpha, variant,
                                                        max_memory, properties)
     timings = {"parse": job.prepared_in}
@@ -297,7 +300,7 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
     clock = time.perf_counter()
     solving = (lambda name, done: progress(name, done, total)) if progress else None
     found = answers(compiled, job.properties, exact=exact, keep_policy=keep_policy,
-                    curve=curves, progress=solving)
+                    curve=curves, progress=solving, multi_precision=multi_precision)
     timings["solve"] = time.perf_counter() - clock
     return CheckResult(job.mission, compiled, job.horizon_seconds, size, job.properties,
                        found, timings, job.alpha, exact)
@@ -322,17 +325,23 @@ class PolicyResult:
 def optimal_policy(path: str | Path, horizon: str | float | None = None,
                    alpha: str | tuple | None = None, variant: str | None = None,
                    max_memory: str | int | None = None, layout: str = "auto",
-                   prop: str | None = None) -> PolicyResult:
+                   prop: str | None = None, vertex: int | None = None) -> PolicyResult:
     """The optimal policy of `prop` (a property's text; default R{"reward"}max=? [ F "end" ]),
-    solved in `layout` (as in `check`)."""
+    solved in `layout` (as in `check`); for a Pareto query (`multi` of `=?` objectives),
+    the policy of its front's `vertex`-th vertex (from 1, in the front's order)."""
     from uvcheck.execution.policies import optimal_policy as solve_policy
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory,
                   properties=(prop,) if prop is not None else ())
     asked = job.properties[0] if prop is not None else None
+    pareto = isinstance(asked, m.MultiProperty) and all(
+        o.threshold is None for o in asked.objectives)
+    if vertex is not None and not pareto:
+        raise UsageError(f"{parameter('vertex')} picks a vertex of a Pareto front: it goes "
+                         "with -p 'multi(...)' of =? objectives")
     policy: Policy | MixedPolicy
     if isinstance(asked, m.MultiProperty):
-        policy = _constrained_policy(job.build(layout), asked)
+        policy = _multi_policy(job.build(layout), asked, vertex)
     else:
         policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory,
                               compiled=job.build(layout), prop=asked)
@@ -341,16 +350,20 @@ def optimal_policy(path: str | Path, horizon: str | float | None = None,
     return result
 
 
-def _constrained_policy(compiled: CompiledModel, prop: m.MultiProperty):
-    """The (possibly mixed) optimal policy of a constrained `multi` query."""
-    from uvcheck.execution.policies import constrained_policy
+def _multi_policy(compiled: CompiledModel, prop: m.MultiProperty, vertex: int | None):
+    """The (possibly mixed) optimal policy of a constrained `multi` query, or the policy of
+    a Pareto front's vertex."""
+    from uvcheck.execution.policies import constrained_policy, vertex_policy
     if prop.objectives[1].threshold is None:
-        raise UsageError(f"{prop.text} asks for a Pareto front, a policy per vertex: give "
-                         "the second objective a threshold (P>=p) for the one policy that "
-                         "meets it best")
+        if vertex is None:
+            raise UsageError(f"{prop.text} asks for a Pareto front, a policy per vertex: give "
+                             f"{parameter('vertex')} N for the policy of its N-th vertex, or "
+                             "the objectives after the first thresholds (P>=p) for the one "
+                             "policy that meets them best")
+        return vertex_policy(compiled, prop, vertex)
     policy = constrained_policy(compiled, prop)
     if policy is None:
-        raise UsageError(f"no policy meets {prop.objectives[1].text}, so {prop.text} has no "
+        raise UsageError(f"no policy meets {prop.constraints_text}, so {prop.text} has no "
                          "policy")
     return policy
 
@@ -476,7 +489,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         model = WorldModel.of(mission, steps, model.variant, budget, policy.compiled)
     notes += list(model.notes)
     _guard_simulation(model.arrays, runs, budget)
-    # (controller, probability): one, or the two components of a mixed policy
+    # (controller, probability): one, or the components of a mixed policy
     parts = ([(given, 1.0)] if given is not None
              else [(Baseline(model, target_level), 1.0)] if policy is None
              else [(TranslatedPolicy(model, p), w) for p, w in _components(policy)])
@@ -507,10 +520,11 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
     description = parts[0][0].description
-    if len(parts) == 2:
-        assert policy is not None  # only a mixed policy has two parts
-        description = (f"mixture of two {policy.variant} policies (weights "
-                       f"{parts[0][1]:.6g} and {parts[1][1]:.6g}, drawn at the start)")
+    if len(parts) > 1:
+        assert policy is not None  # only a mixed policy has several parts
+        description = (f"mixture of {count_word(len(parts))} {policy.variant} policies "
+                       f"(weights {and_list(f'{w:.6g}' for _, w in parts)}, drawn at the "
+                       "start)")
     report = SimulationReport(
         mission, model.variant.name, description,
         policy.variant.name if policy is not None else None, job.horizon_seconds, steps,
@@ -531,11 +545,14 @@ def _components(policy) -> list:
 
 def _split_runs(runs: int, weights: list[float], rng) -> list[int]:
     """How many executions follow each component: all of them for one (no draw, so a seed
-    gives the same numbers as ever), a binomial draw for two."""
+    gives the same numbers as ever), a binomial draw for two (as ever), a multinomial one
+    for more."""
     if len(weights) == 1:
         return [runs]
-    first = int(rng.binomial(runs, weights[0]))
-    return [first, runs - first]
+    if len(weights) == 2:
+        first = int(rng.binomial(runs, weights[0]))
+        return [first, runs - first]
+    return [int(n) for n in rng.multinomial(runs, weights)]
 
 
 def _merged(sims):

@@ -302,6 +302,10 @@ def _wrote(*paths) -> None:
 @click.option("--pareto", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.png",
               help="Also draw the Pareto front of each multi(...) query with two =? "
               "objectives.")
+@click.option("--multi-precision", type=click.FloatRange(min=0, min_open=True, max=0.1),
+              metavar="EPS", help="The precision of multi(...) answers that are searched for, "
+              "relative to the objectives' magnitudes: Pareto fronts (default 1e-6) and "
+              "optima of three or more objectives (default 1e-8); docs/language.md.")
 @LAYOUT()
 @QUIET(help="No progress bar.")
 @click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
@@ -317,7 +321,8 @@ def _wrote(*paths) -> None:
               "states in the focused search (default: 5000; 0: no search).")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
                   export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
-                  curve, pareto, layout, quiet, engine, gap, time_limit, states):
+                  curve, pareto, multi_precision, layout, quiet, engine, gap, time_limit,
+                  states):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api, outputs
     if engine == "bounded":
@@ -341,7 +346,8 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     try:
         result = api.check(job, count_states=not no_count,
                            progress=_check_progress(not quiet and not as_json), exact=exact,
-                           layout=layout, curves=curve is not None)
+                           layout=layout, curves=curve is not None,
+                           multi_precision=multi_precision)
     except BudgetError as err:  # beyond the memory budget: say what still answers
         if "(--max-memory)" in err.message:
             err.template += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
@@ -462,9 +468,10 @@ def _multi_json(answer) -> dict:
     data["feasible"] = optimum is not None
     if optimum is not None:
         data["values"] = [_json_value(v) for v in optimum.values]
-        data["policies"] = [[_json_value(v) for v in optimum.first.values],
-                            [_json_value(v) for v in optimum.second.values]]
-        data["weight_of_first"] = optimum.weight
+        vertices = optimum.vertices * (2 if optimum.deterministic else 1)  # (as before: two)
+        data["policies"] = [[_json_value(v) for v in vertex.values] for vertex in vertices]
+        data["weight_of_first"] = optimum.weights[0]
+        data["weights"] = list(optimum.weights)
     return data
 
 
@@ -502,16 +509,16 @@ def _verdict_note(answer) -> str:
 
 
 def _multi_shown(answer) -> tuple[str, str]:
+    from uvcheck.vocabulary import and_list, count_word
     prop, optimum = answer.prop, answer.optimum
     if answer.pareto:
         return "pareto front", f"{len(answer.front)} vertices"
     if optimum is None:
         shown = "false" if answer.verdict is not None else "infeasible"
-        return shown, f"no policy meets {prop.objectives[1].text}"
-    how = ("one deterministic policy" if optimum.weight in (0.0, 1.0)
-           or optimum.first is optimum.second else
-           f"mixes two deterministic policies, weights {optimum.weight:.6g} and "
-           f"{1 - optimum.weight:.6g}")
+        return shown, f"no policy meets {prop.constraints_text}"
+    how = ("one deterministic policy" if optimum.deterministic else
+           f"mixes {count_word(len(optimum.weights))} deterministic policies, weights "
+           + and_list(f"{w:.6g}" for w in optimum.weights))
     if answer.verdict is not None:
         return ("true" if answer.verdict else "false",
                 f"best first objective {_format_value(optimum.values[0])}; {how}")
@@ -519,12 +526,17 @@ def _multi_shown(answer) -> tuple[str, str]:
 
 
 def _pareto_table(prop, answer) -> list[str]:
-    first, second = (o.text for o in prop.objectives)
-    width = max(len(first), 16)
-    lines = [f"pareto front of {prop.name} (between vertices, the front mixes its two "
-             "neighbours' policies):", f"  {first:>{width}}   {second}"]
-    lines += [f"  {_format_value(a):>{width}}   {_format_value(b)}"
-              for a, b in (v.values for v in answer.front)]
+    """The front's vertices, a column per objective (the last one unpadded)."""
+    texts = [o.text for o in prop.objectives]
+    widths = [max(len(t), 16) for t in texts[:-1]]
+    between = ("between vertices, the front mixes its two neighbours' policies"
+               if len(texts) == 2 else "between vertices, the front mixes their policies")
+
+    def row(cells) -> str:
+        return "  " + "   ".join([*(f"{c:>{w}}" for c, w in zip(cells, widths)), cells[-1]])
+
+    lines = [f"pareto front of {prop.name} ({between}):", row(texts)]
+    lines += [row([_format_value(x) for x in v.values]) for v in answer.front]
     return lines
 
 
@@ -602,6 +614,9 @@ induced Markov chain and must agree with the simulated mean within sampling erro
 @MAX_MEMORY()
 @click.option("--property", "-p", "prop", metavar="PROP", help="The property whose optimal "
               "policy to write (default: R{\"reward\"}max=? [ F \"end\" ]).")
+@click.option("--vertex", type=click.IntRange(min=1), metavar="N", help="For a Pareto query "
+              "(-p 'multi(...)' of =? objectives): the policy of its front's N-th vertex, in "
+              "the order `check` prints them.")
 @LAYOUT()
 @AS_JSON()
 @click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
@@ -611,8 +626,8 @@ induced Markov chain and must agree with the simulated mean within sampling erro
 @click.option("--gap", metavar="G", help="--engine bounded: as for check.")
 @click.option("--time-limit", metavar="T", help="--engine bounded: as for check.")
 @click.option("--states", type=int, metavar="N", help="--engine bounded: as for check.")
-def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json,
-                   engine, gap, time_limit, states):
+def policy_command(model, horizon, alpha, variant, out, max_memory, prop, vertex, layout,
+                   as_json, engine, gap, time_limit, states):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api, outputs
     if engine == "bounded":
@@ -621,7 +636,7 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout
         return
     _bounded_only(gap=gap, time_limit=time_limit, states=states)
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                max_memory=max_memory, layout=layout, prop=prop)
+                                max_memory=max_memory, layout=layout, prop=prop, vertex=vertex)
     policy, mission = result.policy, result.mission
     rows = outputs.write_policy(out, policy)
     for note in (*policy.compiled.notes, *_short(mission, result.horizon_seconds)):
@@ -686,8 +701,8 @@ def _mixture_json(policy) -> dict:
     from uvcheck.execution.policies import MixedPolicy
     data: dict = {} if policy.prop is None else {"property": policy.prop.text}
     if isinstance(policy, MixedPolicy):
-        data["mixture"] = [policy.weight, 1 - policy.weight]
-        data["component_values"] = [policy.first.value, policy.second.value]
+        data["mixture"] = list(policy.weights)
+        data["component_values"] = [p.value for p in policy.policies]
     return data
 
 
@@ -695,11 +710,13 @@ def _mixture_note(policy) -> list[str]:
     from uvcheck.execution.policies import MixedPolicy
     if not isinstance(policy, MixedPolicy):
         return []
-    first, second = (math.nan if p.value is None else p.value
-                     for p in (policy.first, policy.second))
-    return [f"randomised  policy 1 with probability {policy.weight:.6g} (value "
-            f"{_format_value(first)}), else policy 2 (value {_format_value(second)}), drawn "
-            "once at the start"]
+    values = [_format_value(math.nan if p.value is None else p.value) for p in policy.policies]
+    if len(values) == 2:
+        return [f"randomised  policy 1 with probability {policy.weights[0]:.6g} (value "
+                f"{values[0]}), else policy 2 (value {values[1]}), drawn once at the start"]
+    shares = [f"policy {i} with probability {w:.6g} (value {value})"
+              for i, (w, value) in enumerate(zip(policy.weights, values), start=1)]
+    return [f"randomised  {', '.join(shares)}, drawn once at the start"]
 
 
 @main.command("simulate", epilog=SIMULATE_EXAMPLES)
