@@ -6,10 +6,16 @@ location, plus the budget H − O of the accounting. Quantities, per task locati
 e_in(v) the least step count of any edge into v; d(v) the least travel time from the start
 (each edge weighted by its least step count); τ0(v) = d(v) − e_in(v) (0 at the start);
 g(v) = the least round trip out of v and back, minus e_in(v); the cap C_v = H − τ0(v).
+
+The exit variant (`exits=True`) also charges the way out of the region R(v) that v
+dominates (the nodes reachable from the start only through v): e_in(v) counts only edges
+from outside R(v), a move leaving R(v) charges its first x(v) slots to v, y(v) is the least
+delay from the end of that charge to the next entry's, q(v) the least free round trip from
+v inside R(v), and a run that ends inside regions owes at most M of their exits.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.sparse import csr_matrix
@@ -30,6 +36,7 @@ class Relaxation:
     locations: tuple[Location, ...]
     budget: int  # H − O: the slots any run can charge at all
     earliest: np.ndarray  # τ0(v) per task location (a huge number: unreachable)
+    owed: int = 0  # M: exit slots a run can owe at its end (exit variant only)
 
 
 def least_travel(mission: m.Mission) -> np.ndarray:
@@ -48,9 +55,11 @@ def least_travel(mission: m.Mission) -> np.ndarray:
     return dijkstra(graph, directed=True)
 
 
-def relaxation(mission: m.Mission, horizon_steps: int) -> Relaxation:
+def relaxation(mission: m.Mission, horizon_steps: int, exits: bool = False) -> Relaxation:
     """The per-location problems for I-AD-FN with the mission's reward "reward" (the same
-    problems serve the one-price and the time-indexed bound)."""
+    problems serve the one-price and the time-indexed bound); `exits`: the exit variant."""
+    if exits:
+        return _exit_relaxation(mission, horizon_steps)
     travel = least_travel(mission)
     cheapest_in = np.full(len(mission.nodes), np.inf)
     for edge, (steps, _) in zip(mission.edges, mission.in_steps.edges):
@@ -74,6 +83,103 @@ def relaxation(mission: m.Mission, horizon_steps: int) -> Relaxation:
     first = min([t for t in earliest if np.isfinite(t)], default=horizon_steps)
     return Relaxation(tuple(locations), max(horizon_steps - int(first), 0),
                       np.array(earliest))
+
+
+def _least_edges(mission: m.Mission) -> dict[tuple[int, int], int]:
+    """The least step count of each (source, target) pair joined by an edge."""
+    weight: dict[tuple[int, int], int] = {}
+    for edge, (steps, _) in zip(mission.edges, mission.in_steps.edges):
+        key = (edge.source, edge.target)
+        weight[key] = min(weight.get(key, int(steps[0])), int(steps[0]))
+    return weight
+
+
+def _reachable(n: int, weight: dict[tuple[int, int], int], start: int,
+               removed: int | None = None) -> np.ndarray:
+    """The nodes reachable from `start` (none if it is `removed`), avoiding `removed`."""
+    seen = np.zeros(n, bool)
+    if start == removed:
+        return seen
+    out: dict[int, list[int]] = {}
+    for a, b in weight:
+        out.setdefault(a, []).append(b)
+    frontier = [start]
+    seen[start] = True
+    while frontier:
+        a = frontier.pop()
+        for b in out.get(a, ()):
+            if b != removed and not seen[b]:
+                seen[b] = True
+                frontier.append(b)
+    return seen
+
+
+def regions(mission: m.Mission) -> np.ndarray:
+    """(tasks × nodes): R(v), the nodes that task location v dominates (reachable from the
+    start, not once v is removed; v itself included; everything reachable for the start)."""
+    n = len(mission.nodes)
+    weight = _least_edges(mission)
+    reach = _reachable(n, weight, mission.start)
+    rows = [reach & ~_reachable(n, weight, mission.start, removed=task.node)
+            for task in mission.tasks]
+    return np.array(rows, bool).reshape(len(mission.tasks), n)
+
+
+def _exit_relaxation(mission: m.Mission, horizon_steps: int) -> Relaxation:
+    """The exit variant of docs/bounds.md: charged entries from outside R(v) only, the
+    first x(v) slots of every move leaving R(v), the detours inside R(v) free."""
+    n = len(mission.nodes)
+    weight = _least_edges(mission)
+    travel = least_travel(mission)
+    region = regions(mission)
+    task_at = {task.node: i for i, task in enumerate(mission.tasks)}
+    e_in = np.full(len(mission.tasks), np.inf)
+    for (a, b), w in weight.items():
+        if b in task_at and not region[task_at[b], a]:
+            e_in[task_at[b]] = min(e_in[task_at[b]], w)
+    size = region.sum(axis=1)
+    given = np.full(len(mission.tasks), np.inf)  # x(v): least head over R(v)'s exit edges
+    for (a, b), w in weight.items():
+        leaving = np.flatnonzero(region[:, a] & ~region[:, b])
+        if not len(leaving):
+            continue
+        entry = e_in[task_at[b]] if b in task_at and not region[task_at[b], a] else 0
+        inner = leaving[np.argmin(size[leaving])]
+        for region_of in leaving:
+            given[region_of] = min(given[region_of], w - entry if region_of == inner else 0)
+    given = np.where(np.isfinite(given), given, 0).astype(np.int64)
+    locations, earliest = [], []
+    for i, task in enumerate(mission.tasks):
+        v, inside = task.node, region[i]
+        at_start = v == mission.start
+        tau0 = 0.0 if at_start else travel[mission.start, v] - e_in[i]
+        reachable = at_start or np.isfinite(tau0)
+        cap = horizon_steps - int(tau0) if reachable else -1
+        x = int(given[i])
+        after_exit = min([w - x + travel[b, v] - e_in[i] for (a, b), w in weight.items()
+                          if inside[a] and not inside[b]], default=np.inf)
+        arrival = int(e_in[i]) if np.isfinite(e_in[i]) else NO_RETURN
+        delay = int(after_exit) if np.isfinite(after_exit) else NO_RETURN
+        location = _location(mission, task, cap, at_start, arrival, delay)
+        locations.append(replace(location, exit=x, detour=_detour(n, weight, inside, v)))
+        earliest.append(tau0 if reachable else np.inf)
+    first = min([t for t in earliest if np.isfinite(t)], default=horizon_steps)
+    owed = int(max((given[:, None] * region).sum(axis=0).max(initial=0), 0))
+    return Relaxation(tuple(locations), max(horizon_steps - int(first), 0),
+                      np.array(earliest), owed)
+
+
+def _detour(n: int, weight: dict[tuple[int, int], int], inside: np.ndarray, v: int) -> int:
+    """q(v): the least round trip from v back to v that stays inside R(v)."""
+    pairs = [(a, b, w) for (a, b), w in weight.items() if inside[a] and inside[b]]
+    if not pairs:
+        return NO_RETURN
+    rows, cols, vals = zip(*pairs)
+    graph = csr_matrix((vals, (rows, cols)), shape=(n, n))
+    to_v = dijkstra(graph.T.tocsr(), directed=True, indices=v)  # from each node to v
+    loops = [w + to_v[b] for a, b, w in pairs if a == v]
+    best = min(loops, default=np.inf)
+    return int(best) if np.isfinite(best) else NO_RETURN
 
 
 def _location(mission: m.Mission, task: m.Task, cap: int, at_start: bool, arrival: int,

@@ -32,6 +32,7 @@ __all__ = ["Location", "PriceBound", "TimedPolicies", "location_values", "one_pr
            "time_indexed_bound", "timed_values"]
 
 GRID = 17  # prices per round of the search
+NO_DETOUR = 1 << 40  # a detour no cap reaches
 ROUNDS = 3
 
 
@@ -48,6 +49,11 @@ class Location:
     steps: np.ndarray  # (top, D, J) durations in slots
     probs: np.ndarray  # (top, D, J)
     draw: np.ndarray  # (D,) the difficulty distribution
+    # the exit variant: charged slots of leaving the location's region (owed at the end if
+    # it never leaves; `return_delay` then counts from the end of that charge) and the least
+    # free round trip inside the region (a re-draw no other location pays for)
+    exit: int = 0
+    detour: int = NO_DETOUR
 
 
 @dataclass(frozen=True)
@@ -91,13 +97,17 @@ def location_values(locations: Sequence[Location], prices: np.ndarray) -> np.nda
     k, top, n_diff, _ = steps.shape
     cap = np.array([loc.cap for loc in locations], np.int64)
     arrival = np.array([loc.arrival for loc in locations], np.int64)
-    back = arrival + np.array([loc.return_delay for loc in locations], np.int64)
+    exit_ = np.array([loc.exit for loc in locations], np.int64)
+    charged = arrival + exit_  # a visit's entry and the exit it will owe
+    back = charged + np.array([loc.return_delay for loc in locations], np.int64)
+    detour = np.array([loc.detour for loc in locations], np.int64)
     s_max = max(int(cap.max()), 0)
     # drawn[s, λ, k, l]: present at s with level l, before the difficulty is seen; rows
     # beyond a location's cap stay 0 (nothing can happen there)
     drawn = np.zeros((s_max + 2, len(prices), k, top + 1))
     kk = np.arange(k)[:, None, None, None]
     ll = np.arange(top)[None, :, None, None]
+    ks = np.arange(k)
     cost = prices[:, None, None, None, None] * steps[None]  # λ·δ, (λ, K, L, D, J)
     gain = reward[None, :, :, None, None] - cost
     weight = probs * has[:, :, None, None]
@@ -107,19 +117,22 @@ def location_values(locations: Sequence[Location], prices: np.ndarray) -> np.nda
         nxt = drawn[np.minimum(after, s_max + 1), :, kk, ll + 1]  # (K, L, D, J, λ)
         complete = np.maximum(gain + np.moveaxis(nxt, -1, 0), 0.0)
         serve = np.einsum("kldj,pkldj->pkld", weight * fits, complete)
-        back_at = s + back
-        ok = back_at <= cap
-        away = np.where(ok[None, :, None],
-                        -prices[:, None, None] * arrival[None, :, None]
-                        + drawn[np.minimum(back_at, s_max + 1), :, np.arange(k), :]
-                        .transpose(1, 0, 2), 0.0)
-        present = np.maximum(np.maximum(away, 0.0)[..., None],
+        back_at, round_at = s + back, s + detour
+        away = np.where((back_at <= cap)[None, :, None],
+                        -prices[:, None, None] * charged[None, :, None]
+                        + drawn[np.minimum(back_at, s_max + 1), :, ks, :].transpose(1, 0, 2),
+                        0.0)
+        around = np.where((round_at <= cap)[None, :, None],
+                          drawn[np.minimum(round_at, s_max + 1), :, ks, :].transpose(1, 0, 2),
+                          0.0)
+        leave = np.maximum(np.maximum(away, around), 0.0)
+        present = np.maximum(leave[..., None],
                              np.concatenate([serve, np.zeros((len(prices), k, 1, n_diff))],
                                             axis=2))
         value = np.einsum("pkld,kd->pkl", present, draw)
         drawn[s] = np.where((s <= cap)[None, :, None], value, 0.0)
-    first = np.where(arrival <= cap, -prices[:, None] * arrival[None, :]
-                     + drawn[np.minimum(arrival, s_max + 1), :, np.arange(k), 0].T, 0.0)
+    first = np.where(arrival <= cap, -prices[:, None] * charged[None, :]
+                     + drawn[np.minimum(arrival, s_max + 1), :, ks, 0].T, 0.0)
     first = np.maximum(first, 0.0)
     start = np.array([loc.starts_present for loc in locations])
     values = np.where(start[None, :], drawn[0, :, :, 0], first)
@@ -154,131 +167,187 @@ def one_price_bound(locations: Sequence[Location], budget: int,
 
 
 # ---- time-indexed prices ---------------------------------------------------------------------
-# In global time a location's problem knows the real clock t: present at (t, l, d) it may end,
-# leave (the charged part of its next arrival starts at t + return_delay at the earliest) or
-# take the step l→l+1 (it completes iff t + δ ≤ H and is charged the prices of slots
-# t..t+δ−1); away it may end, wait one slot (free) or arrive, charged the `arrival` slots
-# ending at the arrival. It is away at its earliest start H − cap at first (present at 0 if
-# it starts present). With a price λ_t ≥ 0 on every slot, V* ≤ Σ_t λ_t + Σ_v W_v(λ).
-STOP_CHOICE, LEAVE_OR_WAIT, SERVE_OR_ARRIVE = 0, 1, 2
+# In global time a location's problem knows the real clock t. Present at (t, l, d) it may end,
+# leave (become inside) or take the step l→l+1 (it completes iff t + δ ≤ H and is charged
+# the prices of slots t..t+δ−1). Inside (left, still in its region) it may end, wait one
+# slot, come back free at t + detour, or exit: charged the `exit` slots from t, outside at
+# t + exit + return_delay. Outside it may end, wait, or arrive, charged the `arrival` slots
+# ending at the arrival. Ending while present or inside (a step cut off by H included) owes
+# the exit at the owed price. It is outside at its earliest start H − cap at first (present
+# at 0 if it starts present). With prices λ_t, μ ≥ 0: V* ≤ Σ_t λ_t + μ·M + Σ_v W_v(λ, μ).
+# the choices; ACT: serve (present), exit (inside), arrive (outside)
+END, LEAVE_OR_WAIT, ACT, RETURN = 0, 1, 2, 3
 SEED_FACTORS = (0.0, 0.5, 0.9, 1.1, 1.5, 2.0)
 
 
 @dataclass(frozen=True, eq=False)
 class TimedPolicies:
-    """W_v(λ) of slot prices λ, and an optimal policy's expected reward and expected charged
-    slots (K × H) per location: the column the occupation LP prices."""
+    """W_v(λ, μ) of slot prices λ and the owed price μ, and an optimal policy's expected
+    reward, expected charged slots (K × H) and expected owed slots per location: the column
+    the occupation LP prices."""
 
     values: np.ndarray  # (K,)
     rewards: np.ndarray  # (K,)
     charge: np.ndarray  # (K, H)
+    owed: np.ndarray  # (K,)
 
 
-def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.ndarray
-                 ) -> TimedPolicies:
+@dataclass(frozen=True)
+class _Tables:
+    """The stacked tables and per-location constants of the real-time problems."""
+
+    steps: np.ndarray
+    probs: np.ndarray
+    reward: np.ndarray
+    draw: np.ndarray
+    has: np.ndarray
+    cap: np.ndarray
+    arrival: np.ndarray
+    exit: np.ndarray
+    delay: np.ndarray
+    detour: np.ndarray
+    start: np.ndarray
+
+    @classmethod
+    def of(cls, locations: Sequence[Location]) -> _Tables:
+        def column(name: str) -> np.ndarray:
+            return np.array([getattr(loc, name) for loc in locations], np.int64)
+        exit_, delay = column("exit"), column("return_delay")
+        if (exit_ + delay < 1).any():  # the passes below rely on an exit taking time
+            raise ValueError("an exit and its return delay must last at least one slot")
+        steps, probs, reward, draw, has = _stacked(locations)
+        return cls(steps, probs, reward, draw, has, column("cap"), column("arrival"), exit_,
+                   delay, column("detour"), np.array([loc.starts_present for loc in locations]))
+
+
+def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.ndarray,
+                 owed_price: float = 0.0) -> TimedPolicies:
     """Backward induction in global time for all locations at once, then a forward pass
-    under the optimal choices for their expected reward and charged slots."""
-    steps, probs, reward, draw, has = _stacked(locations)
+    under the optimal choices for their expected reward, charged slots and owed slots."""
+    tab = _Tables.of(locations)
+    steps, probs, reward, draw, has = tab.steps, tab.probs, tab.reward, tab.draw, tab.has
     k, top, n_diff, _ = steps.shape
     h = horizon
     cum = np.concatenate([[0.0], np.cumsum(slot_prices)])  # price of slots before t
-    cap = np.array([loc.cap for loc in locations], np.int64)
-    entry = h - cap  # earliest start of a charged part (τ0)
-    arrival = np.array([loc.arrival for loc in locations], np.int64)
-    delay = np.array([loc.return_delay for loc in locations], np.int64)
-    start = np.array([loc.starts_present for loc in locations])
+    ks = np.arange(k)
+    owes = -owed_price * tab.exit  # (K,) the value of ending inside the region
+    entry = h - tab.cap  # earliest start of a charged part (τ0)
     weight = probs * has[:, :, None, None]
     drawn = np.zeros((h + 2, k, top + 1))
-    away = np.zeros((h + 2, k, top + 1))
+    outside = np.zeros((h + 2, k, top + 1))
+    inside = np.zeros((h + 2, k, top + 1))
+    inside[h + 1] = owes[:, None]
     present_choice = np.zeros((h + 1, k, top + 1, n_diff), np.int8)
-    away_choice = np.zeros((h + 1, k, top + 1), np.int8)
+    inside_choice = np.zeros((h + 1, k, top + 1), np.int8)
+    outside_choice = np.zeros((h + 1, k, top + 1), np.int8)
     kk = np.arange(k)[:, None, None, None]
     ll = np.arange(top)[None, :, None, None]
+    never = np.full((k, top + 1), -np.inf)
+
+    def priced(until: np.ndarray, t: int) -> np.ndarray:
+        return cum[np.minimum(until, h)] - cum[t]
+
     for t in range(h, -1, -1):
-        end = t + arrival
+        end = t + tab.arrival
         arrive = np.where((end <= h)[:, None],
-                          -(cum[np.minimum(end, h)] - cum[t])[:, None]
-                          + drawn[np.minimum(end, h + 1), np.arange(k)], -np.inf)
-        options = np.stack([np.zeros((k, top + 1)), away[t + 1], arrive])
-        away_choice[t] = np.argmax(options, axis=0)
-        away[t] = options.max(axis=0)
+                          -priced(end, t)[:, None] + drawn[np.minimum(end, h + 1), ks], -np.inf)
+        options = np.stack([np.zeros((k, top + 1)), outside[t + 1], arrive])
+        outside_choice[t] = np.argmax(options, axis=0)
+        outside[t] = options.max(axis=0)
+        out_at, back_at = t + tab.exit + tab.delay, t + tab.detour
+        leave = np.where((t + tab.exit <= h)[:, None],
+                         -priced(t + tab.exit, t)[:, None]
+                         + outside[np.minimum(out_at, h + 1), ks], -np.inf)
+        back = np.where((back_at <= h)[:, None], drawn[np.minimum(back_at, h + 1), ks], never)
+        options = np.stack([np.broadcast_to(owes[:, None], (k, top + 1)), inside[t + 1],
+                            leave, back])
+        inside_choice[t] = np.argmax(options, axis=0)
+        inside[t] = options.max(axis=0)
         after = t + steps
         fits = after <= h
-        ahead = np.minimum(after, h + 1)
         gain = (reward[:, :, None, None] - (cum[np.minimum(after, h)] - cum[t])
-                + drawn[ahead, kk, ll + 1])
-        serve = np.einsum("kldj,kldj->kld", weight * fits, gain)
+                + drawn[np.minimum(after, h + 1), kk, ll + 1])
+        serve = np.einsum("kldj,kldj->kld", weight, np.where(fits, gain, owes[:, None, None, None]))
         serve = np.where(has[:, :, None], serve, -np.inf)
         serve = np.concatenate([serve, np.full((k, 1, n_diff), -np.inf)], axis=1)
-        back = t + delay
-        leave = np.where((back <= h)[:, None], away[np.minimum(back, h + 1), np.arange(k)], 0.0)
-        options_p = np.stack([np.zeros((k, top + 1, n_diff)),
-                              np.broadcast_to(leave[:, :, None], serve.shape), serve])
+        options_p = np.stack([np.broadcast_to(owes[:, None, None], serve.shape),
+                              np.broadcast_to(inside[t][:, :, None], serve.shape), serve])
         present_choice[t] = np.argmax(options_p, axis=0)
         drawn[t] = np.einsum("kld,kd->kl", options_p.max(axis=0), draw)
-    values = np.where(start, drawn[0, :, 0], away[np.minimum(entry, h + 1), np.arange(k), 0])
-    values = np.where((cap >= 0) & (entry <= h), values, 0.0)
-    rewards, charge = _occupation(locations, h, steps, probs, reward, draw, has,
-                                  present_choice, away_choice)
-    return TimedPolicies(values, rewards, charge)
+    values = np.where(tab.start, drawn[0, :, 0], outside[np.minimum(entry, h + 1), ks, 0])
+    values = np.where((tab.cap >= 0) & (entry <= h), values, 0.0)
+    rewards, charge, owed = _occupation(tab, h, present_choice, inside_choice, outside_choice)
+    return TimedPolicies(values, rewards, charge, owed)
 
 
-def _occupation(locations, h, steps, probs, reward, draw, has, present_choice, away_choice):
-    """Expected reward and charged slots per location under the stored choices, by pushing
-    each location's probability mass forward in time."""
+def _occupation(tab: _Tables, h: int, present_choice, inside_choice, outside_choice):
+    """Expected reward, charged slots and owed slots per location under the stored
+    choices, by pushing each location's probability mass forward in time (present before
+    inside before outside within a slot: leaving takes no time, everything else does)."""
+    steps, probs, reward, draw, has = tab.steps, tab.probs, tab.reward, tab.draw, tab.has
     k, top, n_diff, width = steps.shape
-    cap = np.array([loc.cap for loc in locations], np.int64)
-    entry = h - cap
-    arrival = np.array([loc.arrival for loc in locations], np.int64)
-    delay = np.array([loc.return_delay for loc in locations], np.int64)
-    start = np.array([loc.starts_present for loc in locations])
+    entry = h - tab.cap
     present = np.zeros((h + 2, k, top + 1, n_diff))
-    away = np.zeros((h + 2, k, top + 1))
+    inside = np.zeros((h + 2, k, top + 1))
+    outside = np.zeros((h + 2, k, top + 1))
     begins = np.zeros((k, h + 2))  # charged mass starting at t, minus mass ending at t
-    rewards = np.zeros(k)
+    rewards, ending = np.zeros(k), np.zeros(k)  # ending: mass that ends owing the exit
     ks = np.arange(k)
-    live = (cap >= 0) & (entry <= h)
-    present[0, start & live, 0, :] = draw[start & live]
-    away[np.minimum(entry, h + 1)[~start & live], ks[~start & live], 0] = 1.0
+    live = (tab.cap >= 0) & (entry <= h)
+    present[0, tab.start & live, 0, :] = draw[tab.start & live]
+    outside[np.minimum(entry, h + 1)[~tab.start & live], ks[~tab.start & live], 0] = 1.0
     kj = np.broadcast_to(ks[:, None, None, None], steps.shape)
     lj = np.broadcast_to(np.arange(top)[None, :, None, None], steps.shape)
+
+    def charge(mass: np.ndarray, t: int, until: np.ndarray) -> None:
+        begins[:, t] += mass
+        np.add.at(begins, (ks, np.minimum(until, h + 1)), -mass)
+
     for t in range(h + 1):
-        mass = away[t]
-        choice = away_choice[t]
-        away[t + 1] += np.where(choice == LEAVE_OR_WAIT, mass, 0.0)
-        coming = np.where(choice == SERVE_OR_ARRIVE, mass, 0.0)  # (K, L+1)
-        if coming.any():
-            total = coming.sum(axis=1)
-            end = np.minimum(t + arrival, h + 1)
-            begins[:, t] += total
-            np.add.at(begins, (ks, end), -total)
-            np.add.at(present, (end, ks), coming[:, :, None] * draw[:, None, :])
-        mass = present[t]
-        choice = present_choice[t]
-        going = np.where(choice == LEAVE_OR_WAIT, mass, 0.0).sum(axis=2)
-        if going.any():
-            back = np.minimum(t + delay, h + 1)
-            np.add.at(away, (back, ks), going)
-        serving = np.where(choice == SERVE_OR_ARRIVE, mass, 0.0)[:, :top, :]  # (K, L, D)
+        mass, choice = present[t], present_choice[t]
+        ending += np.where(choice == END, mass, 0.0).sum(axis=(1, 2))
+        inside[t] += np.where(choice == LEAVE_OR_WAIT, mass, 0.0).sum(axis=2)
+        serving = np.where(choice == ACT, mass, 0.0)[:, :top, :]  # (K, L, D)
         if serving.any():
             after = t + steps
-            done = serving[..., None] * probs * (after <= h) * has[:, :, None, None]
+            started = serving[..., None] * probs * has[:, :, None, None]
+            done = started * (after <= h)
+            ending += (started - done).sum(axis=(1, 2, 3))
             rewards += np.einsum("kldj,kl->k", done, reward)
             begins[:, t] += done.sum(axis=(1, 2, 3))
             ends = np.minimum(after, h + 1)
             np.add.at(begins, (kj, ends), -done)
             np.add.at(present, (ends, kj, lj + 1),
                       done[..., None] * draw[:, None, None, None, :])
-    charge = np.cumsum(begins, axis=1)[:, :h]
-    return rewards, charge
+        mass, choice = inside[t], inside_choice[t]
+        ending += np.where(choice == END, mass, 0.0).sum(axis=1)
+        inside[t + 1] += np.where(choice == LEAVE_OR_WAIT, mass, 0.0)
+        leaving = np.where(choice == ACT, mass, 0.0)
+        if leaving.any():
+            charge(leaving.sum(axis=1), t, t + tab.exit)
+            np.add.at(outside, (np.minimum(t + tab.exit + tab.delay, h + 1), ks), leaving)
+        coming = np.where(choice == RETURN, mass, 0.0)
+        if coming.any():
+            np.add.at(present, (np.minimum(t + tab.detour, h + 1), ks),
+                      coming[:, :, None] * draw[:, None, :])
+        mass, choice = outside[t], outside_choice[t]
+        outside[t + 1] += np.where(choice == LEAVE_OR_WAIT, mass, 0.0)
+        coming = np.where(choice == ACT, mass, 0.0)  # (K, L+1)
+        if coming.any():
+            charge(coming.sum(axis=1), t, t + tab.arrival)
+            np.add.at(present, (np.minimum(t + tab.arrival, h + 1), ks),
+                      coming[:, :, None] * draw[:, None, :])
+    ending += inside[h + 1].sum(axis=1)
+    return rewards, np.cumsum(begins, axis=1)[:, :h], ending * tab.exit
 
 
 def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: int,
                        one_price: float, block: int, iterations: int = 40,
-                       tolerance: float = 1e-4, floor: float = 0.0,
+                       tolerance: float = 1e-4, floor: float = 0.0, owed: int = 0,
                        progress: Callable[[str], None] | None = None) -> PriceBound:
-    """min over the slot prices tried of Σ_t λ_t + Σ_v W_v(λ), one price per block of
-    `block` slots (0 before `first_slot`, where nothing can be charged), the prices from
+    """min over the prices tried of Σ_t λ_t + μ·`owed` + Σ_v W_v(λ, μ), one price per block
+    of `block` slots (0 before `first_slot`, where nothing can be charged) and one, μ, on
+    the exit slots a run can owe at its end (at most `owed` of them), the prices from
     column generation on the per-location occupation LP (HiGHS): the master mixes the
     policies found so far under the blocks' capacities, its duals are the next prices
     (smoothed towards the best so far). It starts at the one-price λ, so it is never above
@@ -289,7 +358,8 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
     h = horizon
     blocks = np.minimum(np.arange(h) // block, (h - 1) // block)
     n_blocks = int(blocks[-1]) + 1 if h else 0
-    size = np.bincount(blocks, minlength=n_blocks).astype(float)
+    # the capacities: each block's slots, then the owed slots (the last price is μ)
+    size = np.append(np.bincount(blocks, minlength=n_blocks).astype(float), float(owed))
     k = len(locations)
     if not k or not h:
         return PriceBound(0.0, 0.0, 0, ())
@@ -300,29 +370,30 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
         return per
 
     columns_r: list[np.ndarray] = [np.zeros(k)]  # the "never serve" column of each location
-    columns_c: list[np.ndarray] = [np.zeros((k, n_blocks))]
-    best_prices = np.full(n_blocks, one_price)
-    best, best_values, best_slope, tried = np.inf, np.zeros(k), np.zeros(n_blocks), 0
+    columns_c: list[np.ndarray] = [np.zeros((k, n_blocks + 1))]
+    best_prices = np.full(n_blocks + 1, one_price)
+    best, best_values, best_slope, tried = np.inf, np.zeros(k), np.zeros(n_blocks + 1), 0
 
     def price(prices: np.ndarray) -> None:
         """U at `prices` (a bound), its policies as the master's columns."""
         nonlocal best, best_prices, best_values, best_slope, tried
         per = slot(prices)
-        found = timed_values(locations, h, per)
+        found = timed_values(locations, h, per, float(prices[-1]))
         tried += 1
-        per_block = np.zeros((k, n_blocks))
+        per_block = np.zeros((k, n_blocks + 1))
         np.add.at(per_block.T, blocks, found.charge.T)
+        per_block[:, -1] = found.owed
         columns_r.append(found.rewards)
         columns_c.append(per_block)
-        total = float(per.sum() + found.values.sum())
-        if total < best:  # its slope: the blocks' slots less the expected charged slots
+        total = float(per.sum() + prices[-1] * owed + found.values.sum())
+        if total < best:  # its slope: the capacities less the expected charged slots
             best, best_prices, best_values = total, prices.copy(), found.values
             best_slope = size - per_block.sum(axis=0)
 
     step = 1.0
     price(best_prices)
     for factor in SEED_FACTORS:  # the master starts from the constant prices around λ*
-        price(np.full(n_blocks, one_price * factor))
+        price(np.full(n_blocks + 1, one_price * factor))
     for round_ in range(iterations):
         rewards = np.concatenate(columns_r)  # column i·K + v: policy i of location v
         charges = np.concatenate(columns_c)
@@ -350,4 +421,5 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
             price(np.maximum(best_prices - step * (best - target) / norm * best_slope, 0.0))
         step = step if best < before else step / 2
         price(0.5 * best_prices + 0.5 * duals)
-    return PriceBound(best, float(best_prices.mean()), tried, tuple(float(v) for v in best_values))
+    return PriceBound(best, float(best_prices[:-1].mean()), tried,
+                      tuple(float(v) for v in best_values))

@@ -82,23 +82,32 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     lower, lower_how = _best_policy(mission, horizon_steps, max_memory, progress)
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
-    problems = relaxation(mission, horizon_steps)
-    one = one_price_bound(problems.locations, problems.budget, progress)
+    variants = [relaxation(mission, horizon_steps, exits) for exits in (False, True)]
+    one_prices = [one_price_bound(r.locations, r.budget + r.owed, progress) for r in variants]
+    # the column generation runs on the variant whose one-price bound is lower; every bound
+    # of either variant is valid, so the answer is the least of them all
+    chosen = min((0, 1), key=lambda i: one_prices[i].upper)
+    problems, one = variants[chosen], one_prices[chosen]
     first_slot = horizon_steps - problems.budget
     block = max(1, -(-horizon_steps // PRICE_BLOCKS))
     timed = time_indexed_bound(problems.locations, horizon_steps, first_slot, one.price, block,
-                               PRICE_ROUNDS, floor=lower, progress=progress)
+                               PRICE_ROUNDS, floor=lower, owed=problems.owed,
+                               progress=progress)
     timings["upper"] = time.perf_counter() - clock
-    where = (f"{len(problems.locations)} per-location problems, {problems.budget} slots any "
-             "run can charge")
-    if timed.upper < one.upper:
+    accounting = ("entries, services and the exits of dead-end regions"
+                  f" ({problems.owed} slots owed at most)" if chosen else
+                  "entries and services")
+    where = (f"{len(problems.locations)} per-location problems charged {accounting}, "
+             f"{problems.budget} slots any run can charge")
+    least = min(one_prices, key=lambda b: b.upper)
+    if timed.upper < least.upper:
         upper, upper_how = timed.upper, (
             f"time-indexed prices, one per block of {block} slots, by column generation "
             f"({timed.prices_tried} price vectors tried, each a bound; one price: "
-            f"{one.upper:.10g}), {where}")
+            f"{least.upper:.10g}), {where}")
     else:
-        upper, upper_how = one.upper, (
-            f"one price λ = {one.price:.6g} per charged slot ({one.prices_tried} prices "
+        upper, upper_how = least.upper, (
+            f"one price λ = {least.price:.6g} per charged slot ({least.prices_tried} prices "
             f"tried, each a bound; time-indexed prices found none lower), {where}")
     # both sides are exact up to float rounding, so a tie may come out a hair apart; more
     # than that would be a wrong bound, which must never be printed as one
