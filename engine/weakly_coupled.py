@@ -178,6 +178,9 @@ def one_price_bound(locations: Sequence[Location], budget: int,
 # the choices; ACT: serve (present), exit (inside), arrive (outside)
 END, LEAVE_OR_WAIT, ACT, RETURN = 0, 1, 2, 3
 SEED_FACTORS = (0.0, 0.5, 0.9, 1.1, 1.5, 2.0)
+# the stabilised master's box: its half-width per price, as a share of the one-price λ,
+# grown after a round that found a better bound, shrunk after one that did not
+BOX, BOX_GROW, BOX_SHRINK, BOX_LEAST = 0.25, 1.5, 0.7, 1e-3
 
 
 @dataclass(frozen=True, eq=False)
@@ -359,7 +362,8 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
     blocks = np.minimum(np.arange(h) // block, (h - 1) // block)
     n_blocks = int(blocks[-1]) + 1 if h else 0
     # the capacities: each block's slots, then the owed slots (the last price is μ)
-    size = np.append(np.bincount(blocks, minlength=n_blocks).astype(float), float(owed))
+    chargeable = np.bincount(blocks[first_slot:], minlength=n_blocks)  # none before O
+    size = np.append(chargeable.astype(float), float(owed))
     k = len(locations)
     if not k or not h:
         return PriceBound(0.0, 0.0, 0, ())
@@ -394,32 +398,42 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
     price(best_prices)
     for factor in SEED_FACTORS:  # the master starts from the constant prices around λ*
         price(np.full(n_blocks + 1, one_price * factor))
+    width = np.full(n_blocks + 1, BOX * max(one_price, 1e-9))
+    eye = np.eye(n_blocks + 1)
     for round_ in range(iterations):
         rewards = np.concatenate(columns_r)  # column i·K + v: policy i of location v
         charges = np.concatenate(columns_c)
         owner = np.tile(np.arange(k), len(columns_r))
-        equal = np.zeros((k, len(owner)))
+        equal = np.zeros((k, len(owner) + 2 * len(size)))
         equal[owner, np.arange(len(owner))] = 1.0
-        master = linprog(-rewards, A_ub=charges.T, b_ub=size, A_eq=equal, b_eq=np.ones(k),
-                         bounds=(0, None), method="highs")
+        # the box: capacity bought at the box's top price and sold at its bottom one keeps
+        # the master's duals within [low, high] around the best prices (a stabilised
+        # master: its duals stay near prices known to be good instead of jumping about)
+        low, high = np.maximum(best_prices - width, 0.0), best_prices + width
+        master = linprog(np.concatenate([-rewards, high, -low]),
+                         A_ub=np.hstack([charges.T, -eye, eye]), b_ub=size, A_eq=equal,
+                         b_eq=np.ones(k), bounds=(0, None), method="highs")
         if master.status != 0:
             break
-        duals = np.maximum(-master.ineqlin.marginals, 0.0)
-        lp_value = -master.fun  # at most the least bound over all prices
+        duals = np.clip(-master.ineqlin.marginals, low, high)
+        boxed = bool(np.abs(master.x[len(owner):]).max(initial=0.0) > 1e-9)
+        lp_value = -master.fun  # without the box active: at most the least bound of all
         if progress:
             progress(f"time-indexed prices, round {round_ + 1}/{iterations}: U = {best:.6g}, "
-                     f"the master LP {lp_value:.6g}")
-        if best - lp_value <= tolerance * max(abs(best), 1.0):
+                     f"the master LP {lp_value:.6g}{' (in its box)' if boxed else ''}")
+        if not boxed and best - lp_value <= tolerance * max(abs(best), 1.0):
             break
-        # a Polyak step from the best prices towards a value no bound can pass (the
-        # master's, or `floor`: a policy's value), shortened after a failure, and the duals
-        # smoothed towards the best prices: two more bounds and two more columns each
-        target = max(lp_value, floor)
+        # a Polyak step from the best prices towards `floor` (a policy's value, which no
+        # bound can pass), shortened after a failure, and the box's duals: two more bounds
+        # and two more columns each round; the box grows after a better bound, else shrinks
         norm = float(best_slope @ best_slope)
         before = best
         if norm > 0:
-            price(np.maximum(best_prices - step * (best - target) / norm * best_slope, 0.0))
+            price(np.maximum(best_prices - step * (best - floor) / norm * best_slope, 0.0))
         step = step if best < before else step / 2
-        price(0.5 * best_prices + 0.5 * duals)
+        improved = best
+        price(duals)
+        width = width * (BOX_GROW if best < improved else BOX_SHRINK)
+        width = np.maximum(width, BOX_LEAST * max(one_price, 1e-9))
     return PriceBound(best, float(best_prices[:-1].mean()), tried,
                       tuple(float(v) for v in best_values))
