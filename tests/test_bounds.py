@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 from uvcheck import api
 from uvcheck.bounded import certify
 from uvcheck.cli import main
-from uvcheck.compiler.relaxation import relaxation
+from uvcheck.compiler.relaxation import regions, relaxation
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.weakly_coupled import (
     location_values,
@@ -188,6 +188,111 @@ def test_one_shelf_time_indexed_is_the_optimum(tmp_path):
     assert timed.upper == pytest.approx(7.5, abs=1e-12)
 
 
+# ---- the exit variant (docs/bounds.md) -----------------------------------------------------
+def _exit_bounds(mission, horizon: int, rounds: int = 3) -> tuple[float, float]:
+    """The exit variant's own one-price and time-indexed bounds (not the least of both
+    variants that `certify` answers), each of which must hold alone."""
+    problems = relaxation(mission, horizon, exits=True)
+    one = one_price_bound(problems.locations, problems.budget + problems.owed)
+    timed = time_indexed_bound(problems.locations, horizon, horizon - problems.budget,
+                               one.price, max(1, -(-horizon // 150)), iterations=rounds,
+                               owed=problems.owed)
+    return one.upper, timed.upper
+
+
+def _exit_bounds_hold(path: str, horizon=None, alpha=None, rounds: int = 3) -> None:
+    job = api.prepare(path, horizon, alpha, "I-AD-FN")
+    optimum = _optimum(path, horizon, alpha)
+    for bound in _exit_bounds(job.mission, job.horizon_steps, rounds):
+        assert optimum <= bound + 1e-9 * max(1.0, optimum)
+
+
+def test_two_shelves_the_exit_accounting_by_hand(tmp_path):
+    """On the line base - a - b (2 and 3 steps): R(a) = {a, b}, R(b) = {b}. a: entered from
+    base (e_in 2), left to base (not a task: all 2 slots, x 2), y = 2 − 2 + d(base, a) 2 − 2
+    = 0, a detour a → b → a of 6; b: entered from a (e_in 3, outside R(b)), left to a, which
+    is inside R(a), so no entry is charged there: x 3, y = 3 − 3 + 3 − 3 = 0, no detour.
+    τ0: a 0, b 5 − 3 = 2. Ending at b owes both exits: M = 2 + 3 = 5."""
+    mission = api.load(_written(tmp_path, TWO_SHELVES))
+    problems = relaxation(mission, 12, exits=True)
+    a, b = problems.locations
+    assert (a.arrival, a.exit, a.return_delay, a.detour, a.cap) == (2, 2, 0, 6, 12)
+    assert (b.arrival, b.exit, b.return_delay, b.cap) == (3, 3, 0, 10)
+    assert b.detour >= 1 << 40
+    assert problems.owed == 5 and problems.budget == 12
+    assert problems.earliest.tolist() == [0, 2]
+
+
+def test_regions_on_a_loop_are_single_nodes(tmp_path):
+    """On the cycle base - a - b - base (2, 3, 1 steps) no task dominates the other: each
+    region is its node, every departure is an exit, charged what the target's entry leaves:
+    a → base 2 (not a task), a → b 3 − e_in(b) 1 = 2, so x(a) = 2; b → a 3 − e_in(a) 2 = 1,
+    b → base 1, so x(b) = 1; no detour stays inside a single node; M = max(2, 1)."""
+    looped = TWO_SHELVES.replace("edge a -- b : 15 s;",
+                                 "edge a -- b : 15 s;\n  edge b -- base : 5 s;")
+    mission = api.load(_written(tmp_path, looped))
+    assert regions(mission).sum(axis=1).tolist() == [1, 1]
+    problems = relaxation(mission, 12, exits=True)
+    a, b = problems.locations
+    assert (a.arrival, a.exit, b.arrival, b.exit) == (2, 2, 1, 1)
+    assert min(a.detour, b.detour) >= 1 << 40 and problems.owed == 2
+    for seconds in (20, 40, 60):
+        _exit_bounds_hold(_written(tmp_path, looped.replace("60 s", f"{seconds} s")))
+
+
+def test_one_shelf_exit_variant_is_the_optimum(tmp_path):
+    """One shelf at the end of a 2-step corridor, H = 6 (V* = 7.5): the exit variant's
+    bounds are V* too (at λ = 0 nothing is priced)."""
+    mission = api.load(_written(tmp_path, ONE_SHELF))
+    one, timed = _exit_bounds(mission, 6)
+    assert one == pytest.approx(7.5, abs=1e-12) and timed == pytest.approx(7.5, abs=1e-12)
+
+
+def test_the_owed_exits_are_needed(tmp_path):
+    """The trap the owed slots avoid: price the exit of a run that ends on the shelf (μ = 1)
+    but give the owed slots no capacity, and the "bound" falls below V* = 7.5. By hand, slot
+    prices 0: easy (½) serves by t = 4 and exits by 6: 10; hard (½) serves in 4 steps (½)
+    and ends there owing 2·μ: 8, or is cut off (½) owing 2: ½·8 − ½·2 = 3; so W = 6.5, and
+    only μ·M = 2 more makes it a bound (8.5)."""
+    mission = api.load(_written(tmp_path, ONE_SHELF))
+    problems = relaxation(mission, 6, exits=True)
+    found = timed_values(problems.locations, 6, np.zeros(6), owed_price=1.0)
+    assert found.values.sum() == pytest.approx(6.5, abs=1e-12)
+    assert found.values.sum() + 1.0 * problems.owed >= 7.5
+    assert found.owed.tolist() == pytest.approx([0.5 * 2])  # every hard draw ends owing 2
+
+
+def test_exit_variant_timed_accounting():
+    """The priced policy's value is its reward less its priced charged and owed slots."""
+    horizon, _ = _tiny_problems()
+    job = api.prepare(f"{FLOORS}/library_5.uvm", None, "1,0,0", "I-AD-FN")
+    problems = relaxation(job.mission, job.horizon_steps, exits=True)
+    assert problems.owed > 0
+    prices = np.linspace(6.0, 1.0, job.horizon_steps)
+    found = timed_values(problems.locations, job.horizon_steps, prices, owed_price=3.0)
+    assert np.allclose(found.values, found.rewards - found.charge @ prices - 3.0 * found.owed,
+                       atol=1e-9)
+    assert (found.charge >= -1e-12).all() and (found.charge <= 1 + 1e-12).all()
+
+
+def test_two_shelves_the_exit_variant_holds_the_optimum(tmp_path):
+    path = _written(tmp_path, TWO_SHELVES)
+    for seconds in (20, 40, 60, 90):
+        _exit_bounds_hold(path, f"{seconds}s")
+
+
+@pytest.mark.parametrize("minutes", [5, 10])
+def test_uv_tiny_exit_variant_holds_the_optimum(minutes):
+    _exit_bounds_hold(TINY, f"{minutes}min")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("floor", ["library_5", "strands_library_5"])
+@pytest.mark.parametrize("alpha", ["1,0,0", "0.5,0.5,0", "0,0.5,0.5"])
+def test_shipped_floors_exit_variant_holds_the_optimum(floor, alpha):
+    _exit_bounds_hold(f"{FLOORS}/{floor}.uvm", alpha=alpha, rounds=10)
+
+
 # ---- shipped models ------------------------------------------------------------------------
 @pytest.mark.parametrize("minutes", [5, 10])
 def test_uv_tiny_interval_holds_the_optimum(minutes):
@@ -249,6 +354,7 @@ map {{
 def test_random_small_maps_interval_holds_the_optimum(tmp_path_factory, text):
     path = _written(tmp_path_factory.mktemp("random"), text)
     _contains(_certified(path), _optimum(path))
+    _exit_bounds_hold(path)  # the random maps are trees: every shelf closes off a region
 
 
 # ---- the lower side: the exact forward value ---------------------------------------------
