@@ -21,7 +21,7 @@ import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
-from uvcheck.engine.weakly_coupled import Location
+from uvcheck.engine.weakly_coupled import NO_DETOUR, Location
 
 from . import model as m
 from .spaces.base import level_rewards, service_steps, top_level
@@ -42,10 +42,7 @@ class Relaxation:
 def least_travel(mission: m.Mission) -> np.ndarray:
     """(nodes × nodes) least travel times in steps, each edge at its least outcome."""
     n = len(mission.nodes)
-    weight: dict[tuple[int, int], int] = {}
-    for edge, (steps, _) in zip(mission.edges, mission.in_steps.edges):
-        key = (edge.source, edge.target)
-        weight[key] = min(weight.get(key, int(steps[0])), int(steps[0]))
+    weight = _least_edges(mission)
     if not weight:
         far = np.full((n, n), np.inf)
         np.fill_diagonal(far, 0.0)
@@ -173,13 +170,13 @@ def _detour(n: int, weight: dict[tuple[int, int], int], inside: np.ndarray, v: i
     """q(v): the least round trip from v back to v that stays inside R(v)."""
     pairs = [(a, b, w) for (a, b), w in weight.items() if inside[a] and inside[b]]
     if not pairs:
-        return NO_RETURN
+        return NO_DETOUR
     rows, cols, vals = zip(*pairs)
     graph = csr_matrix((vals, (rows, cols)), shape=(n, n))
     to_v = dijkstra(graph.T.tocsr(), directed=True, indices=v)  # from each node to v
     loops = [w + to_v[b] for a, b, w in pairs if a == v]
     best = min(loops, default=np.inf)
-    return int(best) if np.isfinite(best) else NO_RETURN
+    return int(best) if np.isfinite(best) else NO_DETOUR
 
 
 def _location(mission: m.Mission, task: m.Task, cap: int, at_start: bool, arrival: int,

@@ -5,15 +5,18 @@ Each `Location` is the small problem of docs/bounds.md: a counter s of its own (
 `cap`), levels 0..top, difficulties 0..D−1 drawn from `draw`. Present at (s, l, d) it may end,
 leave, or take the step l→l+1: duration δ ~ `steps`/`probs`[l, d]; if s + δ > cap the step
 cannot complete (nothing); else it may be annulled (nothing, end) or completed (earn
-`reward`[l] − λδ, s += δ, a fresh difficulty). Away it may end or arrive: pay λ·`arrival`,
-s += `arrival` (+ `return_delay` after a first visit), a fresh difficulty. `starts_present`:
-it begins present at s = 0.
+`reward`[l] − λδ, s += δ, a fresh difficulty). Away it may end or arrive: pay
+λ·(`arrival` + `exit`), s += `arrival` (+ `exit` + `return_delay` after a first visit), a
+fresh difficulty; or, present, detour: free, s += `detour`, a fresh difficulty. `exit` and
+`detour` belong to the exit variant (the exit a visit owes, charged with its arrival here;
+0 and never otherwise). `starts_present`: it begins present at s = 0.
 
 `one_price_bound` gives min over the λ it tries of λ·budget + Σ_v W_v(λ), every term a valid
 bound (convex in λ); W_v for all locations and all λ of a round in one backward pass.
-`time_indexed_bound` prices every slot (one price per block) and solves each location in
-real time (`timed_values`, with the optimal policy's occupation); its prices come from column
-generation on the per-location occupation LP, and every price vector tried is a bound.
+`time_indexed_bound` prices every slot (one price per block) and the exits owed at the end,
+and solves each location in real time (`timed_values`, with the optimal policy's
+occupation); its prices come from column generation on the per-location occupation LP with a
+box-stabilised master, and every price vector tried is a bound.
 
 >>> one = Location(cap=4, starts_present=True, arrival=1, return_delay=10**6,
 ...                reward=np.array([10.0]), steps=np.array([[[2]]]), probs=np.array([[[1.0]]]),
@@ -346,8 +349,9 @@ def _occupation(tab: _Tables, h: int, present_choice, inside_choice, outside_cho
 
 def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: int,
                        one_price: float, block: int, iterations: int = 40,
-                       tolerance: float = 1e-4, floor: float = 0.0, owed: int = 0,
-                       progress: Callable[[str], None] | None = None) -> PriceBound:
+                       tolerance: float = 1e-4, floor: float = 0.0,
+                       progress: Callable[[str], None] | None = None, owed: int = 0
+                       ) -> PriceBound:
     """min over the prices tried of Σ_t λ_t + μ·`owed` + Σ_v W_v(λ, μ), one price per block
     of `block` slots (0 before `first_slot`, where nothing can be charged) and one, μ, on
     the exit slots a run can owe at its end (at most `owed` of them), the prices from

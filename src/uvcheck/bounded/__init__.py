@@ -1,9 +1,10 @@
 """The bounded engine: a certified interval [lower, upper] on the I-AD-FN optimum where the
 exact model is out of reach (docs/bounds.md).
 
-- upper: the one-price Lagrangian bound of the per-location problems
+- upper: the least of the Lagrangian bounds (one price, time-indexed prices) of the
+  per-location problems of two accountings, the plain one and the exit variant
   (`compiler.relaxation` builds them from the mission, `engine.weakly_coupled` solves them),
-  valid for every policy of the I-AD-FN semantics;
+  each valid for every policy of the I-AD-FN semantics;
 - lower: the exact value in the I-AD-FN world of real policies (the I-AD-TSP policy, the
   baseline, stopping at once), computed over the states each reaches
   (`execution.forward`), never a simulated mean.
