@@ -182,8 +182,8 @@ def one_price_bound(locations: Sequence[Location], budget: int,
 END, LEAVE_OR_WAIT, ACT, RETURN = 0, 1, 2, 3
 SEED_FACTORS = (0.0, 0.5, 0.9, 1.1, 1.5, 2.0)
 # the stabilised master's box: its half-width per price, as a share of the one-price λ,
-# grown after a round that found a better bound, shrunk after one that did not
-BOX, BOX_GROW, BOX_SHRINK, BOX_LEAST = 0.25, 1.5, 0.7, 1e-3
+# grown after its duals found a better bound
+BOX, BOX_GROW = 0.25, 1.5
 
 
 @dataclass(frozen=True, eq=False)
@@ -356,12 +356,11 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
     of `block` slots (0 before `first_slot`, where nothing can be charged) and one, μ, on
     the exit slots a run can owe at its end (at most `owed` of them), the prices from
     column generation on the per-location occupation LP (HiGHS): the master mixes the
-    policies found so far under the blocks' capacities, its duals are the next prices
-    (smoothed towards the best so far). It starts at the one-price λ, so it is never above
-    the one-price bound's own-clock value at that λ's real-time counterpart; any prices are
-    a bound, so stopping early still is one."""
-    from scipy.optimize import linprog
-
+    policies found so far under the blocks' capacities; its duals (smoothed towards the best
+    so far), the duals of the same master kept in a box around the best prices and a Polyak
+    step are the next prices. It starts at the one-price λ, so it is never above the
+    one-price bound's own-clock value at that λ's real-time counterpart; any prices are a
+    bound, so stopping early still is one."""
     h = horizon
     blocks = np.minimum(np.arange(h) // block, (h - 1) // block)
     n_blocks = int(blocks[-1]) + 1 if h else 0
@@ -403,41 +402,63 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
     for factor in SEED_FACTORS:  # the master starts from the constant prices around λ*
         price(np.full(n_blocks + 1, one_price * factor))
     width = np.full(n_blocks + 1, BOX * max(one_price, 1e-9))
-    eye = np.eye(n_blocks + 1)
     for round_ in range(iterations):
         rewards = np.concatenate(columns_r)  # column i·K + v: policy i of location v
         charges = np.concatenate(columns_c)
         owner = np.tile(np.arange(k), len(columns_r))
-        equal = np.zeros((k, len(owner) + 2 * len(size)))
-        equal[owner, np.arange(len(owner))] = 1.0
-        # the box: capacity bought at the box's top price and sold at its bottom one keeps
-        # the master's duals within [low, high] around the best prices (a stabilised
-        # master: its duals stay near prices known to be good instead of jumping about)
-        low, high = np.maximum(best_prices - width, 0.0), best_prices + width
-        master = linprog(np.concatenate([-rewards, high, -low]),
-                         A_ub=np.hstack([charges.T, -eye, eye]), b_ub=size, A_eq=equal,
-                         b_eq=np.ones(k), bounds=(0, None), method="highs")
-        if master.status != 0:
+        master = _master(rewards, charges, owner, k, size)
+        if master is None:
             break
-        duals = np.clip(-master.ineqlin.marginals, low, high)
-        boxed = bool(np.abs(master.x[len(owner):]).max(initial=0.0) > 1e-9)
-        lp_value = -master.fun  # without the box active: at most the least bound of all
+        lp_value, duals = master  # the LP value: at most the least bound of all prices
+        low, high = np.maximum(best_prices - width, 0.0), best_prices + width
+        boxed = _master(rewards, charges, owner, k, size, (low, high))
         if progress:
             progress(f"time-indexed prices, round {round_ + 1}/{iterations}: U = {best:.6g}, "
-                     f"the master LP {lp_value:.6g}{' (in its box)' if boxed else ''}")
-        if not boxed and best - lp_value <= tolerance * max(abs(best), 1.0):
+                     f"the master LP {lp_value:.6g}")
+        if best - lp_value <= tolerance * max(abs(best), 1.0):
             break
-        # a Polyak step from the best prices towards `floor` (a policy's value, which no
-        # bound can pass), shortened after a failure, and the box's duals: two more bounds
-        # and two more columns each round; the box grows after a better bound, else shrinks
+        # a Polyak step from the best prices towards a value no bound can pass (the
+        # master's, or `floor`: a policy's value), shortened after a failure; the duals
+        # smoothed towards the best prices; and the duals of the master kept in a box around
+        # the best prices (the box grows after they found a better bound): three more
+        # bounds and three more columns each round
+        target = max(lp_value, floor)
         norm = float(best_slope @ best_slope)
         before = best
         if norm > 0:
-            price(np.maximum(best_prices - step * (best - floor) / norm * best_slope, 0.0))
+            price(np.maximum(best_prices - step * (best - target) / norm * best_slope, 0.0))
         step = step if best < before else step / 2
-        improved = best
-        price(duals)
-        width = width * (BOX_GROW if best < improved else BOX_SHRINK)
-        width = np.maximum(width, BOX_LEAST * max(one_price, 1e-9))
+        price(0.5 * best_prices + 0.5 * duals)
+        if boxed is not None:
+            before = best
+            price(boxed[1])
+            if best < before:
+                width = width * BOX_GROW
     return PriceBound(best, float(best_prices[:-1].mean()), tried,
                       tuple(float(v) for v in best_values))
+
+
+def _master(rewards: np.ndarray, charges: np.ndarray, owner: np.ndarray, k: int,
+            size: np.ndarray, box: tuple[np.ndarray, np.ndarray] | None = None
+            ) -> tuple[float, np.ndarray] | None:
+    """The occupation LP's value and capacity duals (None if HiGHS fails). With a box
+    (low, high), capacity may also be bought at `high` and sold at `low`, which keeps the
+    duals inside the box (a stabilised master: near prices known to be good)."""
+    from scipy.optimize import linprog
+
+    extra = 0 if box is None else 2 * len(size)
+    equal = np.zeros((k, len(owner) + extra))
+    equal[owner, np.arange(len(owner))] = 1.0
+    cost, rows = -rewards, charges.T
+    if box is not None:
+        eye = np.eye(len(size))
+        cost = np.concatenate([cost, box[1], -box[0]])
+        rows = np.hstack([rows, -eye, eye])
+    master = linprog(cost, A_ub=rows, b_ub=size, A_eq=equal, b_eq=np.ones(k), bounds=(0, None),
+                     method="highs")
+    if master.status != 0:
+        return None
+    duals = np.maximum(-master.ineqlin.marginals, 0.0)
+    if box is not None:
+        duals = np.clip(duals, box[0], box[1])
+    return -master.fun, duals

@@ -31,7 +31,7 @@ __all__ = ["Certificate", "certify", "covered", "check_variant"]
 
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
-PRICE_ROUNDS = 60  # column-generation rounds of the time-indexed prices
+PRICE_ROUNDS = 40  # column-generation rounds of the time-indexed prices (three bounds each)
 
 
 @dataclass(frozen=True)
