@@ -179,12 +179,12 @@ def partial_search():
     steps = 24
     tour = _tour(mission, steps)
     _, bound = _bound(mission, steps)
-    return focused_search(tour.world, bound, tour, max_states=30), tour
+    return focused_search(tour.world, bound, tour, max_states=12), tour
 
 
 def test_the_searched_policy_is_worth_its_lower_bound_exactly(partial_search):
     found, tour = partial_search
-    assert found.expanded == 30 and found.stopped.startswith("the state budget")
+    assert found.expanded == 12 and found.stopped.startswith("the state budget")
     value = forward_value(found.policy).reward
     assert value == pytest.approx(found.lower, rel=1e-12)
     assert value >= forward_value(tour).reward - 1e-9  # it hands over where the tour is better

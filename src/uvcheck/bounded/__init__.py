@@ -1,9 +1,10 @@
 """The bounded engine: a certified interval [lower, upper] on the I-AD-FN optimum where the
 exact model is out of reach (docs/bounds.md).
 
-- upper: the one-price Lagrangian bound of the per-location problems
+- upper: the least of the Lagrangian bounds (one price, time-indexed prices) of the
+  per-location problems of two accountings, the plain one and the exit variant
   (`compiler.relaxation` builds them from the mission, `engine.weakly_coupled` solves them),
-  valid for every policy of the I-AD-FN semantics;
+  each valid for every policy of the I-AD-FN semantics;
 - lower: the exact value in the I-AD-FN world of real policies (the I-AD-TSP policy, the
   baseline, stopping at once, and the focused search's policy, `search.py`), computed over
   the states each reaches (`execution.forward`), never a simulated mean.
@@ -25,9 +26,9 @@ from dataclasses import dataclass, field
 
 from uvcheck.compiler import model as m
 from uvcheck.compiler.checker import UNIT_SECONDS
-from uvcheck.compiler.relaxation import relaxation
+from uvcheck.compiler.relaxation import Relaxation, relaxation
 from uvcheck.compiler.variants import WORLD, Variant
-from uvcheck.engine.weakly_coupled import one_price_bound, time_indexed_bound
+from uvcheck.engine.weakly_coupled import PriceBound, one_price_bound, time_indexed_bound
 from uvcheck.errors import UsageError, parameter
 from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
@@ -38,7 +39,7 @@ __all__ = ["Certificate", "SearchBudget", "certify", "check_variant", "covered",
 
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
-PRICE_ROUNDS = 60  # column-generation rounds of the time-indexed prices
+PRICE_ROUNDS = 40  # column-generation rounds of the time-indexed prices (three bounds each)
 SEARCH_STATES = 5_000  # states the focused search expands at most, unless told otherwise
 
 
@@ -101,25 +102,32 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     (lower, lower_how), tour = _best_policy(mission, horizon_steps, max_memory, progress)
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
-    problems = relaxation(mission, horizon_steps)
-    one, timed, block = _prices(problems, horizon_steps, lower, progress)
+    prices = _prices(mission, horizon_steps, lower, progress)
+    problems, one_prices, chosen = prices.problems, prices.one_prices, prices.chosen
+    timed, block = prices.timed, prices.block
     timings["upper"] = time.perf_counter() - clock
-    where = (f"{len(problems.locations)} per-location problems, {problems.budget} slots any "
-             "run can charge")
-    if timed.upper < one.upper:
+    accounting = ("entries, services and the exits of dead-end regions"
+                  f" ({problems.owed} slots owed at most)" if chosen else
+                  "entries and services")
+    where = (f"{len(problems.locations)} per-location problems charged {accounting}, "
+             f"{problems.budget} slots any run can charge")
+    least = min(one_prices, key=lambda b: b.upper)
+    if timed.upper < least.upper:
         upper, upper_how = timed.upper, (
             f"time-indexed prices, one per block of {block} slots, by column generation "
             f"({timed.prices_tried} price vectors tried, each a bound; one price: "
-            f"{one.upper:.10g}), {where}")
+            f"{least.upper:.10g}), {where}")
     else:
-        upper, upper_how = one.upper, (
-            f"one price λ = {one.price:.6g} per charged slot ({one.prices_tried} prices "
+        upper, upper_how = least.upper, (
+            f"one price λ = {least.price:.6g} per charged slot ({least.prices_tried} prices "
             f"tried, each a bound; time-indexed prices found none lower), {where}")
     searched = None
     if timed.slot_prices is not None:  # (a mission with a task and a step of time)
         clock = time.perf_counter()
-        searched, value = _search(mission, horizon_steps, problems, timed.slot_prices, tour,
-                                  max_states, gap, time_limit, progress)
+        # the bound from every state is the plain accounting's (docs/bounds.md), at the
+        # best slot prices of either: any prices give a bound
+        searched, value = _search(mission, horizon_steps, prices.plain, timed.slot_prices,
+                                  tour, max_states, gap, time_limit, progress)
         timings["search"] = time.perf_counter() - clock
     if searched is not None and searched.expanded:
         if value > lower:
@@ -138,16 +146,34 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
                        searched)
 
 
-def _prices(problems, horizon_steps: int, floor: float = 0.0,
-            progress: Callable[[str], None] | None = None):
-    """The one-price bound, the time-indexed bound (its best slot prices with it) and the
-    block of slots each time-indexed price covers."""
-    one = one_price_bound(problems.locations, problems.budget, progress)
+@dataclass(frozen=True)
+class _Prices:
+    """The bounds' prices: both accountings' problems (`plain`, and `problems`, the one the
+    column generation ran on) and one-price bounds, the time-indexed bound (its best slot
+    prices with it) and the block of slots each time-indexed price covers."""
+
+    plain: Relaxation
+    problems: Relaxation
+    chosen: int  # 0: the plain accounting, 1: the exit variant
+    one_prices: list
+    timed: PriceBound
+    block: int
+
+
+def _prices(mission: m.Mission, horizon_steps: int, floor: float = 0.0,
+            progress: Callable[[str], None] | None = None) -> _Prices:
+    """The one-price bounds of both accountings and the time-indexed prices of the one whose
+    one-price bound is lower; every bound of either is valid, so the answer is the least of
+    them all."""
+    variants = [relaxation(mission, horizon_steps, exits) for exits in (False, True)]
+    one_prices = [one_price_bound(r.locations, r.budget + r.owed, progress) for r in variants]
+    chosen = min((0, 1), key=lambda i: one_prices[i].upper)
+    problems, one = variants[chosen], one_prices[chosen]
     block = max(1, -(-horizon_steps // PRICE_BLOCKS))
     timed = time_indexed_bound(problems.locations, horizon_steps,
                                horizon_steps - problems.budget, one.price, block, PRICE_ROUNDS,
-                               floor=floor, progress=progress)
-    return one, timed, block
+                               floor=floor, owed=problems.owed, progress=progress)
+    return _Prices(variants[0], problems, chosen, one_prices, timed, block)
 
 
 def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
@@ -161,8 +187,8 @@ def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
 
     from .search import RecedingSearch, state_upper
 
-    problems = relaxation(mission, horizon_steps)
-    _, timed, _ = _prices(problems, horizon_steps)
+    prices = _prices(mission, horizon_steps)
+    problems, timed = prices.plain, prices.timed
     if timed.slot_prices is None:
         raise UsageError("the receding-horizon search has nothing to plan here: no task can "
                          "be served within the bound")
