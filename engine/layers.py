@@ -20,7 +20,7 @@ from .csr import Matrix, from_arrays, is_small, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
-           "ValueLayers", "value_layers"]
+           "ValueLayers", "value_layers", "value_layers_bytes"]
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
@@ -47,11 +47,21 @@ ValueLayers: TypeAlias = "SlidingLayers | LayerRing | PrefixLayers"
 
 def value_layers(mdp: TimedMDP, fill: float) -> ValueLayers:
     """The value layers of a sweep, all at `fill` (the value past the horizon)."""
+    return _layers_class(mdp)(mdp, fill)
+
+
+def value_layers_bytes(mdp: TimedMDP) -> int:
+    """The bytes the buffers of `value_layers(mdp, ...)` take (the entry codes of
+    `PrefixLayers` not counted: they are kept per model, not per sweep)."""
+    return _layers_class(mdp).bytes_for(mdp)
+
+
+def _layers_class(mdp: TimedMDP) -> type[SlidingLayers | LayerRing | PrefixLayers]:
     sliding = SlidingLayers.rows_for(mdp) * mdp.width * 8
     known = mdp.earliest is not None and mdp.chance_earliest is not None
     if known and sliding > PREFIX_BYTES:
-        return PrefixLayers(mdp, fill)
-    return SlidingLayers(mdp, fill) if sliding <= SLIDING_BYTES else LayerRing(mdp, fill)
+        return PrefixLayers
+    return SlidingLayers if sliding <= SLIDING_BYTES else LayerRing
 
 
 class SlidingLayers:
@@ -79,6 +89,11 @@ class SlidingLayers:
     def reset(self, fill: float) -> None:
         self.base = self.total - self.size
         self.rows.fill(fill)
+
+    @classmethod
+    def bytes_for(cls, mdp: TimedMDP) -> int:
+        """The rows and the products' buffer."""
+        return 8 * (cls.rows_for(mdp) * mdp.width + mdp.outcomes.shape[0])
 
     @staticmethod
     def rows_for(mdp: TimedMDP) -> int:
@@ -143,6 +158,12 @@ class LayerRing:
 
     def reset(self, fill: float) -> None:
         self.rows.fill(fill)
+
+    @staticmethod
+    def bytes_for(mdp: TimedMDP) -> int:
+        """The ring, the products' buffer and the rotated columns (at most 8 bytes each)."""
+        return 8 * ((mdp.max_delay + 1) * mdp.width + mdp.outcomes.shape[0]
+                    + mdp.outcomes.nnz)
 
     def layer(self, tau: int) -> np.ndarray:
         return self.rows[tau % self.depth]
@@ -210,6 +231,17 @@ class PrefixLayers:
         self.offset[:] = 0
         self.live.clear()
         self.current = None
+
+    @classmethod
+    def bytes_for(cls, mdp: TimedMDP) -> int:
+        """The values (two rows and the stored prefixes), the offsets, the products' buffer
+        and the moved columns (at most 8 bytes each)."""
+        assert mdp.earliest is not None and mdp.chance_earliest is not None
+        taus = np.arange(mdp.horizon_steps + 1)
+        sizes = (np.searchsorted(mdp.earliest, taus, side="right")
+                 + np.searchsorted(mdp.chance_earliest, taus, side="right") + 1)
+        return (16 * mdp.width + cls.stored_bytes(sizes, mdp.max_delay + 1)
+                + 8 * (len(taus) + mdp.outcomes.shape[0] + _most_entries(mdp.outcomes)))
 
     @staticmethod
     def stored_bytes(sizes: np.ndarray, depth: int) -> int:

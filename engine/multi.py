@@ -52,7 +52,7 @@ from uvcheck.errors import BudgetError
 from uvcheck.vocabulary import Direction, QueryKind
 
 from .query import END, Query
-from .sweep import TimedSolution, evaluate, shared_sweeps, solve
+from .sweep import TimedSolution, evaluate, share_before_forking, shared_sweeps, solve
 from .timed import TimedMDP
 
 __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "default_workers",
@@ -207,6 +207,7 @@ def _workers(search: _Search, workers: int | None) -> Iterator[_Workers]:
         yield _Workers(search, None)
         return
     with _FORKING:
+        search.share()
         _FORKED = search
         pool = ProcessPoolExecutor(count, multiprocessing.get_context("fork"))
         try:
@@ -225,6 +226,13 @@ class _Search:
         self.mdp, self.objectives, self.home = mdp, tuple(objectives), home_choices
         self.tolerance, self.max_sweeps = tolerance, max_sweeps
         self.solved = 0
+
+    def share(self) -> None:
+        """Make what the sweeps of every worker read (`share_before_forking`): the
+        weighted sums' and each objective's alone."""
+        queries = [_query(self.objectives, (1.0, 1.0), self.home)]
+        queries += [objective_query(o, self.home) for o in self.objectives]
+        share_before_forking(self.mdp, queries)
 
     def _count(self, weights) -> None:
         """One more weighted sweep (of `weights`), within the budget or a BudgetError: in

@@ -15,13 +15,13 @@ import numpy as np
 
 from uvcheck.vocabulary import Direction, QueryKind
 
-from .durations import DurationMass
-from .layers import ValueLayers, value_layers
+from .durations import GAIN_PIECE, DurationMass
+from .layers import ValueLayers, value_layers, value_layers_bytes
 from .prefix import LayerPrefixes
 from .query import Query
 from .timed import TimedMDP
 
-__all__ = ["TimedSolution", "evaluate", "solve"]
+__all__ = ["TimedSolution", "evaluate", "scratch_bytes", "share_before_forking", "solve"]
 
 @dataclass(eq=False)
 class _Scratch:
@@ -77,6 +77,20 @@ def _masses(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
     return masses[key]
 
 
+def _earning(mdp: TimedMDP, reward: np.ndarray) -> np.ndarray:
+    """The choices that earn (a reward other than 0)."""
+    return np.flatnonzero(reward).astype(np.int32 if mdp.n_choices < 2**31 else np.int64)
+
+
+def share_before_forking(mdp: TimedMDP, queries) -> None:
+    """Within `shared_sweeps`: make now what the sweeps of `queries` read and never write
+    (the duration mass of the choices that earn), so that the worker processes forked
+    after this share one copy of it instead of each making its own."""
+    for query in queries:
+        if query.kind is QueryKind.REWARD and query.reward is not None:
+            _masses(mdp, _earning(mdp, query.reward))
+
+
 def _duration_mass(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
     return DurationMass(mdp.outcomes, mdp.width, mdp.max_delay, earning)
 
@@ -103,6 +117,26 @@ def _layers(mdp: TimedMDP, fill: float) -> ValueLayers:
     else:
         scratch.layers.reset(fill)
     return scratch.layers
+
+
+def scratch_bytes(mdp: TimedMDP) -> int:
+    """What the sweeps of `mdp` inside `shared_sweeps` allocate in one process (a worker of
+    a multi-objective search) beyond the model and what they share (`share_before_forking`),
+    in bytes, with n_choices choices, C configurations, w the most choices of one, H steps:
+
+        the value layers (`value_layers_bytes`)
+        + the decision table: 8·w·C + 4·n_choices + 10·C (or 9·n_choices by segments)
+        + 2·(H + 1)·C (a sweep's policy, one byte a choice, and the copy handed back)
+        + 36·n_choices (a weighted reward, the choices that earn, the table's making)
+        + 28·min(n_choices, GAIN_PIECE) (the pieces of the rewards earned)
+        + 26·C + 8·width (a layer's decided values and choices, the values at τ = 0)
+
+    benchmarks/worker_memory.py checks it against what a forked worker allocates."""
+    most = int(np.diff(mdp.choice_starts).max())
+    policy = (mdp.horizon_steps + 1) * mdp.n_configs * (1 if most < 127 else 4)
+    return (value_layers_bytes(mdp) + _Decision.bytes_for(mdp) + 2 * policy
+            + 36 * mdp.n_choices + 28 * min(mdp.n_choices, GAIN_PIECE)
+            + 26 * mdp.n_configs + 8 * mdp.width)
 
 
 @dataclass(frozen=True, eq=False)
@@ -163,6 +197,15 @@ class _Decision:
         else:
             self.choice_config = choice_config
             self.local_index = local_index.astype(self.local_type)
+
+    @staticmethod
+    def bytes_for(mdp: TimedMDP) -> int:
+        """The table with its slots and scratch (tabled), or the choices' configurations and
+        local indices (by segments)."""
+        width = int(np.diff(mdp.choice_starts).max())
+        if mdp.n_configs * width <= 2 * mdp.n_choices:
+            return 8 * width * mdp.n_configs + 4 * mdp.n_choices + 10 * mdp.n_configs
+        return 9 * mdp.n_choices
 
     def decide(self, q: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The optimal values of the first n configurations and their first optimal
@@ -278,8 +321,7 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     end_value, target_value = query.end_value(), query.target_value()
     rewarded = None  # (choices that earn, what each choice earns, their duration mass)
     if query.kind is QueryKind.REWARD and query.reward is not None:  # (made before the
-        earning = np.flatnonzero(query.reward).astype(               # layers: below them)
-            np.int32 if mdp.n_choices < 2**31 else np.int64)
+        earning = _earning(mdp, query.reward)                        # layers: below them)
         rewarded = (earning, query.reward, _masses(mdp, earning))
     layers = _layers(mdp, end_value)  # layers past H stay at the end value
     home = None  # the choices that end at home, where the target differs from the end's
