@@ -5,8 +5,13 @@ simpler planning model would fit, instead of being killed by the operating syste
 """
 from __future__ import annotations
 
-from uvcheck.errors import BudgetError
-from uvcheck.resources import over_budget_texts, size_text
+import numpy as np
+
+from uvcheck.engine.multi import default_workers
+from uvcheck.engine.sweep import scratch_bytes
+from uvcheck.engine.timed import TimedMDP
+from uvcheck.errors import BudgetError, parameter
+from uvcheck.resources import default_budget, over_budget_texts, size_text
 
 from . import model as m
 from .spaces import estimate_bytes
@@ -30,3 +35,41 @@ def guard(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int)
     need_text, budget_given = over_budget_texts(need, budget)
     raise BudgetError(f"{variant} at {horizon_steps} steps needs {need_text}, more than the "
                      f"memory budget of {budget_given} (--max-memory){hint}")
+
+
+def guard_workers(mdp: TimedMDP, workers: int | None, budget: int | None
+                  ) -> tuple[int, str | None]:
+    """The worker processes a multi-objective query of `mdp` may sweep in within `budget`
+    bytes (None: `default_budget`), at most `workers` (None: `default_workers`), and a note
+    when that is fewer: each one allocates its own scratch (`engine.sweep.scratch_bytes`)
+    besides the model, which they share (forked). A BudgetError, with the need and the
+    budget, if even one does not fit.
+
+    The note rather than an error for too many: the answer is the same for any number of
+    workers (only slower), and the count asked for is what a user would set on any
+    machine; the budget is what this one has."""
+    workers = default_workers(mdp) if workers is None else workers
+    budget = budget or default_budget()
+    model, scratch = model_bytes(mdp), scratch_bytes(mdp)
+    fits = min(workers, (budget - model) // scratch if budget > model else 0)
+    if fits >= 1 and fits == workers:
+        return workers, None
+    shown = workers if fits >= 1 else 1  # the count that does not fit
+    need_text, budget_given = over_budget_texts(model + shown * scratch, budget)
+    if fits < 1:
+        raise BudgetError(f"the multi-objective query's sweeps need {need_text} with the "
+                          f"model in one process, more than the memory budget of "
+                          f"{budget_given} ({parameter('max_memory')}): shorten the horizon "
+                          f"or give a larger budget")
+    return int(fits), (f"{workers} worker processes of the multi-objective query need "
+                       f"{need_text} with the model, more than the memory budget of "
+                       f"{budget_given}: it runs in {fits} instead (the same answer)")
+
+
+def model_bytes(mdp: TimedMDP) -> int:
+    """The bytes of the model's arrays (its matrices, choices, rewards and factors)."""
+    arrays = [mdp.choice_starts, mdp.choice_actions, *mdp.rewards.values(),
+              *mdp.factors.values(), mdp.earliest, mdp.chance_earliest]
+    for matrix in (mdp.outcomes, mdp.chance):
+        arrays += [matrix.data, matrix.indices, matrix.indptr]
+    return sum(int(a.nbytes) for a in arrays if isinstance(a, np.ndarray))

@@ -77,6 +77,8 @@ class Answer:
       B; `optimum` (B a threshold): one deterministic policy or the mixture of two.
     - `exact`: the value in rational arithmetic, when asked for.
     - `not_applicable`: why this planning model cannot answer the property.
+    - `notes`: what to tell the user beside it (the worker processes of a `multi` query
+      cut to fit the memory budget).
     """
 
     prop: m.AnyProperty
@@ -89,6 +91,7 @@ class Answer:
     optimum: Mixture | None = field(default=None, repr=False)
     exact: Fraction | float | None = None
     not_applicable: str | None = None
+    notes: tuple[str, ...] = ()  # to show beside it (a multi query's workers cut by the budget)
 
     @property
     def name(self) -> str:
@@ -131,15 +134,19 @@ def answer(compiled: CompiledModel, prop: m.AnyProperty, *, exact: bool = False,
     arithmetic (`engine.exact`: small models only); with `keep_policy`, the solution keeps
     its optimal choices; with `curve`, the value for every horizon 0..H
     (`TimedSolution.curve`)."""
-    return _answered(compiled, question(compiled, prop), exact, keep_policy, curve, progress)
+    return _answered(compiled, question(compiled, prop), exact, keep_policy, curve, progress,
+                     None, None)
 
 
 def answers(compiled: CompiledModel, properties: tuple[m.AnyProperty, ...], *,
             exact: bool = False, keep_policy: bool = False, curve: bool = False,
-            progress: Callable[[str, int], None] | None = None) -> dict[str, Answer]:
+            progress: Callable[[str, int], None] | None = None, workers: int | None = None,
+            max_memory: int | None = None) -> dict[str, Answer]:
     """The answer to each property, by name. With `exact`, the exact mode's size limit is
     checked for every property before any solve (TooLargeForExact at once, not after the
-    float solves); `progress(name, steps done)`."""
+    float solves); `progress(name, steps done)`. A `multi` query sweeps in `workers`
+    processes (None: `engine.multi.default_workers`), as many as fit in `max_memory`
+    (`compiler.guard.guard_workers`)."""
     questions = [question(compiled, prop) for prop in properties]
     if exact:
         from uvcheck.engine.exact import check_fits
@@ -147,7 +154,7 @@ def answers(compiled: CompiledModel, properties: tuple[m.AnyProperty, ...], *,
             if asked.query is not None:  # a multi optimum is exact from the float policies
                 check_fits(compiled.mdp, asked.query)
     return {asked.prop.name: _answered(compiled, asked, exact, keep_policy, curve,
-                                       _named(progress, asked.prop.name))
+                                       _named(progress, asked.prop.name), workers, max_memory)
             for asked in questions}
 
 
@@ -156,12 +163,13 @@ def _named(progress, name: str) -> Progress | None:
 
 
 def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy: bool,
-              curve: bool, progress: Progress | None) -> Answer:
+              curve: bool, progress: Progress | None, workers: int | None,
+              max_memory: int | None) -> Answer:
     prop = asked.prop
     if asked.not_applicable is not None:
         return Answer(prop, not_applicable=asked.not_applicable)
     if asked.query is None:
-        return _multi_answer(compiled, asked, exact)
+        return _multi_answer(compiled, asked, exact, workers, max_memory)
     solution = solve(compiled.mdp, asked.query, keep_policy=keep_policy, progress=progress,
                      initial_by_layer=curve)
     value = solution.initial_value
@@ -174,17 +182,22 @@ def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy
                   exact=rational)
 
 
-def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool) -> Answer:
+def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool, workers: int | None,
+                  max_memory: int | None) -> Answer:
     """`multi(A, B)`: the front (both `=?`), else the best A among the policies that meet B
     and, with A a threshold too, whether one policy meets both."""
+    from uvcheck.compiler.guard import guard_workers
     from uvcheck.engine.multi import constrained_optimum, pareto_front
     prop, objectives = asked.prop, list(asked.objectives)
     assert isinstance(prop, m.MultiProperty), "a multi-objective question"
     first, second = prop.objectives
+    workers, note = guard_workers(compiled.mdp, workers, max_memory)
+    notes = () if note is None else (note,)
     if second.threshold is None:
-        return Answer(prop, math.nan,
-                      front=tuple(pareto_front(compiled.mdp, objectives, asked.home)))
-    optimum = constrained_optimum(compiled.mdp, objectives, second.threshold.value, asked.home)
+        front = pareto_front(compiled.mdp, objectives, asked.home, workers=workers)
+        return Answer(prop, math.nan, front=tuple(front), notes=notes)
+    optimum = constrained_optimum(compiled.mdp, objectives, second.threshold.value, asked.home,
+                                  workers=workers)
     value = math.nan if optimum is None else optimum.values[0]
     verdict = None
     if first.threshold is not None:
@@ -192,7 +205,7 @@ def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool) -> Answ
     rational = None
     if exact and optimum is not None:
         rational = _exact_optimum(compiled, asked, optimum)
-    return Answer(prop, value, verdict=verdict, optimum=optimum, exact=rational)
+    return Answer(prop, value, verdict=verdict, optimum=optimum, exact=rational, notes=notes)
 
 
 def _exact_optimum(compiled: CompiledModel, asked: Question, optimum: Mixture):

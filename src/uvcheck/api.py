@@ -268,7 +268,8 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
           max_memory: str | int | None = None,
           progress: Callable[[str, int, int], None] | None = None,
           alpha: str | tuple | None = None, exact: bool = False,
-          layout: str = "auto", curves: bool = False) -> CheckResult:
+          layout: str = "auto", curves: bool = False, workers: int | None = None
+          ) -> CheckResult:
     """Load, compile and solve a model: the answer to each of its properties at the initial
     state (`uvcheck.answers`). `model` is a file, or a job `prepare` made (then the time
     bound, planning model, budget and properties are the job's). The time bound is
@@ -278,7 +279,12 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
     only; `CheckResult.exact_values`). With `curves`, each property's optimal value for
     every horizon 0..H comes from the same sweep (`CheckResult.curves`). A property this
     planning model cannot answer is not applicable (`Answer.not_applicable`), never a
-    failure of the others. `progress(what, done, total)` follows the count and the solves."""
+    failure of the others. `progress(what, done, total)` follows the count and the solves.
+    A multi(...) query sweeps in `workers` processes (None: two where two cores and the
+    model's size make it pay, `engine.multi.default_workers`), as many of them as fit in
+    the memory budget (fewer with a note in `Answer.notes`); the answer is the same for any
+    number."""
+    check_workers(workers)
     job = model if isinstance(model, Job) else prepare(model, horizon, alpha, variant,
                                                        max_memory, properties)
     timings = {"parse": job.prepared_in}
@@ -296,22 +302,32 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
     clock = time.perf_counter()
     solving = (lambda name, done: progress(name, done, total)) if progress else None
     found = answers(compiled, job.properties, exact=exact, keep_policy=keep_policy,
-                    curve=curves, progress=solving)
+                    curve=curves, progress=solving, workers=workers, max_memory=job.max_memory)
     timings["solve"] = time.perf_counter() - clock
     return CheckResult(job.mission, compiled, job.horizon_seconds, size, job.properties,
                        found, timings, job.alpha, exact)
 
 
+def check_workers(workers: int | None) -> None:
+    """A UsageError unless `workers` (worker processes) is None or a whole number ≥ 1."""
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int)
+                                or workers < 1):
+        raise UsageError(f"{parameter('workers')} must be a whole number, at least 1, not "
+                         f"{workers!r}")
+
+
 # ---- policies and simulation (mission model §5) -------------------------------------------
 @dataclass
 class PolicyResult:
-    """An optimal policy (`uvcheck.outputs.write_policy` writes it to a file)."""
+    """An optimal policy (`uvcheck.outputs.write_policy` writes it to a file), and the notes
+    to show beside it."""
 
     mission: m.Mission
     policy: Policy | MixedPolicy
     horizon_seconds: float
     alpha: AlphaBound | None
     timings: dict[str, float] = field(default_factory=dict)
+    notes: tuple[str, ...] = ()
 
     @property
     def horizon_steps(self) -> int:
@@ -321,37 +337,44 @@ class PolicyResult:
 def optimal_policy(path: str | Path, horizon: str | float | None = None,
                    alpha: str | tuple | None = None, variant: str | None = None,
                    max_memory: str | int | None = None, layout: str = "auto",
-                   prop: str | None = None) -> PolicyResult:
+                   prop: str | None = None, workers: int | None = None) -> PolicyResult:
     """The optimal policy of `prop` (a property's text; default R{"reward"}max=? [ F "end" ]),
-    solved in `layout` (as in `check`)."""
+    solved in `layout` (as in `check`); a multi(...) query's sweeps in `workers` processes
+    (as in `check`)."""
     from uvcheck.execution.policies import optimal_policy as solve_policy
+    check_workers(workers)
     clock = time.perf_counter()
     job = prepare(path, horizon, alpha, variant, max_memory,
                   properties=(prop,) if prop is not None else ())
     asked = job.properties[0] if prop is not None else None
     policy: Policy | MixedPolicy
+    notes: tuple[str, ...] = ()
     if isinstance(asked, m.MultiProperty):
-        policy = _constrained_policy(job.build(layout), asked)
+        policy, notes = _constrained_policy(job.build(layout), asked, workers, job.max_memory)
     else:
         policy = solve_policy(job.mission, job.horizon_steps, job.variant, job.max_memory,
                               compiled=job.build(layout), prop=asked)
-    result = PolicyResult(job.mission, policy, job.horizon_seconds, job.alpha)
+    result = PolicyResult(job.mission, policy, job.horizon_seconds, job.alpha, notes=notes)
     result.timings["solve"] = time.perf_counter() - clock
     return result
 
 
-def _constrained_policy(compiled: CompiledModel, prop: m.MultiProperty):
-    """The (possibly mixed) optimal policy of a constrained `multi` query."""
+def _constrained_policy(compiled: CompiledModel, prop: m.MultiProperty, workers: int | None,
+                        budget: int | None) -> tuple[Policy | MixedPolicy, tuple[str, ...]]:
+    """The (possibly mixed) optimal policy of a constrained `multi` query, and the notes
+    about its workers (`compiler.guard.guard_workers`)."""
+    from uvcheck.compiler.guard import guard_workers
     from uvcheck.execution.policies import constrained_policy
     if prop.objectives[1].threshold is None:
         raise UsageError(f"{prop.text} asks for a Pareto front, a policy per vertex: give "
                          "the second objective a threshold (P>=p) for the one policy that "
                          "meets it best")
-    policy = constrained_policy(compiled, prop)
+    count, note = guard_workers(compiled.mdp, workers, budget)
+    policy = constrained_policy(compiled, prop, workers=count)
     if policy is None:
         raise UsageError(f"no policy meets {prop.objectives[1].text}, so {prop.text} has no "
                          "policy")
-    return policy
+    return policy, () if note is None else (note,)
 
 
 @dataclass

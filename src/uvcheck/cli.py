@@ -213,6 +213,10 @@ VARIANT = _shared("--model", "variant", metavar="VARIANT", help="Planning model,
 MAX_MEMORY = _shared("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB (default: "
                      "70% of the memory available); a larger model stops with an estimate "
                      "and a hint.")
+WORKERS = _shared("--workers", type=int, metavar="N", help="Worker processes a multi(...) "
+                  "query's sweeps run in (default: 2 where the model is large enough and the "
+                  "process may use two cores, else 1); fewer if N do not fit in the memory "
+                  "budget, with a note. The answer is the same for any N.")
 LAYOUT = _shared("--layout", type=click.Choice(["auto", "dense", "reachable"]), default="auto",
                  show_default=True, help="Free navigation: number every level combination "
                  "(dense) or only the configurations the horizon reaches (reachable); the "
@@ -267,6 +271,7 @@ def _wrote(*paths) -> None:
               help="Also draw the Pareto front of each multi(...) query with two =? "
               "objectives.")
 @LAYOUT()
+@WORKERS()
 @QUIET(help="No progress bar.")
 @click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
               show_default=True, help="auto: the exact optimum where it fits the memory "
@@ -274,7 +279,7 @@ def _wrote(*paths) -> None:
               "at any map size (docs/bounds.md).")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
                   export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
-                  curve, pareto, layout, quiet, engine):
+                  curve, pareto, layout, workers, quiet, engine):
     """Solve MODEL: the optimal value of each property at the initial state."""
     from uvcheck import api, outputs
     if engine == "bounded":
@@ -296,13 +301,14 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     try:
         result = api.check(job, count_states=not no_count,
                            progress=_check_progress(not quiet and not as_json), exact=exact,
-                           layout=layout, curves=curve is not None)
+                           layout=layout, curves=curve is not None, workers=workers)
     except BudgetError as err:  # beyond the memory budget: say what still answers
         if "(--max-memory)" in err.message:
             err.template += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
         raise
     for warning in (*result.mission.warnings, *result.compiled.notes,
-                    *_short(result.mission, result.horizon_seconds)):
+                    *_short(result.mission, result.horizon_seconds),
+                    *(note for a in result.answers.values() for note in a.notes)):
         click.echo(warning, err=True)
     if curve is not None:
         _wrote(outputs.write_curve(curve, result))
@@ -539,15 +545,19 @@ induced Markov chain and must agree with the simulated mean within sampling erro
 @click.option("--property", "-p", "prop", metavar="PROP", help="The property whose optimal "
               "policy to write (default: R{\"reward\"}max=? [ F \"end\" ]).")
 @LAYOUT()
+@WORKERS()
 @AS_JSON()
-def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, as_json):
+def policy_command(model, horizon, alpha, variant, out, max_memory, prop, layout, workers,
+                   as_json):
     """Write the optimal policy of MODEL to a file."""
     from uvcheck import api, outputs
     result = api.optimal_policy(model, horizon=horizon, alpha=alpha, variant=variant,
-                                max_memory=max_memory, layout=layout, prop=prop)
+                                max_memory=max_memory, layout=layout, prop=prop,
+                                workers=workers)
     policy, mission = result.policy, result.mission
     rows = outputs.write_policy(out, policy)
-    for note in (*policy.compiled.notes, *_short(mission, result.horizon_seconds)):
+    for note in (*policy.compiled.notes, *_short(mission, result.horizon_seconds),
+                 *result.notes):
         click.echo(note, err=True)
     _wrote(out)
     if as_json:

@@ -90,16 +90,17 @@ class MixedPolicy(_OnCompiledModel):
         return (self.first, self.weight), (self.second, 1.0 - self.weight)
 
 
-def constrained_policy(compiled: CompiledModel, prop: m.MultiProperty
-                       ) -> Policy | MixedPolicy | None:
+def constrained_policy(compiled: CompiledModel, prop: m.MultiProperty,
+                       workers: int | None = None) -> Policy | MixedPolicy | None:
     """The optimal policy of `multi(A, B>=b)`: one deterministic policy, or the mixture of
-    two; None if no policy meets the threshold."""
+    two; None if no policy meets the threshold. The search sweeps in `workers` processes
+    (None: `engine.multi.default_workers`)."""
     from uvcheck.engine.multi import constrained_optimum
     bound = prop.objectives[1].threshold
     assert bound is not None, "a constrained query"
     mdp = compiled.mdp
     objectives, home = compiled.objectives(prop)
-    optimum = constrained_optimum(mdp, objectives, bound.value, home)
+    optimum = constrained_optimum(mdp, objectives, bound.value, home, workers=workers)
     if optimum is None:
         return None
 
