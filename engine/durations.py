@@ -17,10 +17,11 @@ instead of 27 MB).
 >>> mass = DurationMass(outcomes, 2, 2, np.array([0, 1, 2]))
 >>> mass.table[1][mass.kind].tolist(), mass.table[2][mass.kind].tolist(), len(mass.table[0])
 ([0.25, 0.0, 0.25], [1.0, 1.0, 1.0], 2)
->>> gains = np.zeros(4)
->>> mass.add_gains(gains, np.array([3, 1]), np.array([0, 2.0, 0, 8.0]), 1)  # the first two
->>> gains.tolist()
-[0.0, 0.0, 0.0, 2.0]
+>>> values = np.zeros(4)  # the three choices' rewards 2, 0 and 8 at 1, 2 and 3
+>>> gains = mass.gains(np.array([1, 2, 3]), np.array([0, 2.0, 0, 8.0]))
+>>> gains.add(values, 3, 1)  # with one step left
+>>> values.tolist()
+[0.0, 0.5, 0.0, 2.0]
 """
 from __future__ import annotations
 
@@ -33,12 +34,10 @@ from .csr import SmallCsr, ranges
 if TYPE_CHECKING:
     from .csr import Matrix
 
-__all__ = ["DurationMass"]
+__all__ = ["DurationMass", "Gains"]
 
 # Rows are read this many at a time (their entries' gathered copies stay small).
 ROW_CHUNK = 1 << 14
-# Gains are added this many choices at a time.
-GAIN_PIECE = 1 << 16
 
 
 class DurationMass:
@@ -61,18 +60,35 @@ class DurationMass:
         self.table = np.stack([own @ (steps <= s).astype(float) for s in steps])
         self.kind = kind.astype(np.int16 if len(firsts) < 2**15 else np.int64)
 
-    def add_gains(self, values: np.ndarray, rows: np.ndarray, rewards: np.ndarray,
-                  steps_left: int) -> None:
-        """values[rows] += rewards[rows] × the probability that each of the first len(rows)
-        choices finishes within `steps_left`, in pieces of GAIN_PIECE choices (at once, the
-        gains, the rows' rewards and numpy's gathered copy of values[rows] are the solve's
-        peak)."""
-        finished = self.table[min(steps_left, self.max_delay)]
-        for start in range(0, len(rows), GAIN_PIECE):
-            part = slice(start, min(start + GAIN_PIECE, len(rows)))
-            gained = finished[self.kind[part]]
-            gained *= rewards[rows[part]]
-            values[rows[part]] += gained
+    def gains(self, rows: np.ndarray, rewards: np.ndarray) -> Gains:
+        """What the choices `rows` (those this table was made for) earn by `rewards` (per
+        choice of the model), for the layers of one sweep (`Gains`)."""
+        return Gains(self, rows, rewards)
+
+
+class Gains:
+    """Per earning choice, its reward times the probability that it finishes within the
+    steps left, added to a layer's choice values (`add`). Those of every step count from
+    Δmax on (all layers of a sweep but its last Δmax) are the same, so they are made once.
+
+    (The module docstring has an example.)"""
+
+    def __init__(self, mass: DurationMass, rows: np.ndarray, rewards: np.ndarray):
+        self.mass, self.rows = mass, rows
+        self.rewards = rewards[rows]
+        self.full = mass.table[mass.max_delay][mass.kind] * self.rewards
+
+    def add(self, values: np.ndarray, paid: int, steps_left: int) -> None:
+        """values[rows[:paid]] += the first `paid` choices' gains with `steps_left` steps
+        left (by `np.add.at`: the rows are distinct, so each value gets the one sum, the
+        same bits as `+=` on the fancy index, and faster on numpy 2)."""
+        mass = self.mass
+        if steps_left >= mass.max_delay:
+            gained = self.full[:paid]
+        else:
+            gained = mass.table[steps_left][mass.kind[:paid]]
+            gained *= self.rewards[:paid]
+        np.add.at(values, self.rows[:paid], gained)
 
 
 def _distinct_rows(outcomes: Matrix, width: int, rows: np.ndarray

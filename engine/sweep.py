@@ -15,7 +15,7 @@ import numpy as np
 
 from uvcheck.vocabulary import Direction, QueryKind
 
-from .durations import GAIN_PIECE, DurationMass
+from .durations import DurationMass
 from .layers import ValueLayers, value_layers, value_layers_bytes
 from .prefix import LayerPrefixes
 from .query import Query
@@ -128,14 +128,14 @@ def scratch_bytes(mdp: TimedMDP) -> int:
         + the decision table: 8·w·C + 4·n_choices + 10·C (or 9·n_choices by segments)
         + 2·(H + 1)·C (a sweep's policy, one byte a choice, and the copy handed back)
         + 36·n_choices (a weighted reward, the choices that earn, the table's making)
-        + 28·min(n_choices, GAIN_PIECE) (the pieces of the rewards earned)
+        + 32·n_choices (what the choices that earn gain, `Gains`: at most all choices)
         + 26·C + 8·width (a layer's decided values and choices, the values at τ = 0)
 
     benchmarks/worker_memory.py checks it against what a forked worker allocates."""
     most = int(np.diff(mdp.choice_starts).max())
     policy = (mdp.horizon_steps + 1) * mdp.n_configs * (1 if most < 127 else 4)
     return (value_layers_bytes(mdp) + _Decision.bytes_for(mdp) + 2 * policy
-            + 36 * mdp.n_choices + 28 * min(mdp.n_choices, GAIN_PIECE)
+            + 68 * mdp.n_choices
             + 26 * mdp.n_configs + 8 * mdp.width)
 
 
@@ -319,10 +319,10 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     lower = 0 if query.bound is None else query.bound.lower
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
-    rewarded = None  # (choices that earn, what each choice earns, their duration mass)
+    rewarded = None  # (choices that earn, what they earn by the steps left)
     if query.kind is QueryKind.REWARD and query.reward is not None:  # (made before the
         earning = _earning(mdp, query.reward)                        # layers: below them)
-        rewarded = (earning, query.reward, _masses(mdp, earning))
+        rewarded = (earning, _masses(mdp, earning).gains(earning, query.reward))
     layers = _layers(mdp, end_value)  # layers past H stay at the end value
     home = None  # the choices that end at home, where the target differs from the end's
     if query.home_choices is not None and query.home_value() != end_value:
@@ -339,9 +339,8 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         q = layers.successor_values(prefix.outcomes(rows), tau)
         if rewarded is not None:
-            reward_rows, reward, mass = rewarded
-            paid = int(np.searchsorted(reward_rows, rows))
-            mass.add_gains(q, reward_rows[:paid], reward, last - tau)
+            reward_rows, gains = rewarded
+            gains.add(q, int(np.searchsorted(reward_rows, rows)), last - tau)
         if home is not None:
             q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
         best = decide(tau, q, n)

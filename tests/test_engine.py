@@ -176,7 +176,7 @@ def test_duration_mass_is_the_earning_rows_times_the_steps_left(monkeypatch, col
             expected = np.full(mdp.n_choices, 0.5)  # as the sweep added them
             expected[earning[:paid]] += rewards[:paid] * (rows @ alive)[:paid]
             gains = np.full(mdp.n_choices, 0.5)
-            mass.add_gains(gains, earning[:paid], mdp.rewards["r"], steps_left)
+            mass.gains(earning, mdp.rewards["r"]).add(gains, paid, steps_left)
             assert gains.tobytes() == expected.tobytes()
     # five earning choices, four distributions: the 1-2-4 step choices of the first two
     # configurations share one (their targets differ), the third's comes in another order
