@@ -125,7 +125,7 @@ def scratch_bytes(mdp: TimedMDP) -> int:
     in bytes, with n_choices choices, C configurations, w the most choices of one, H steps:
 
         the value layers (`value_layers_bytes`)
-        + the decision table: 8·w·C + 4·n_choices + 10·C (or 9·n_choices by segments)
+        + the decision table: 12·w·C + 10·C (or 9·n_choices by segments)
         + 2·(H + 1)·C (a sweep's policy, one byte a choice, and the copy handed back)
         + 36·n_choices (a weighted reward, the choices that earn, the table's making)
         + 32·n_choices (what the choices that earn gain, `Gains`: at most all choices)
@@ -166,12 +166,16 @@ class _Decision:
     """Each configuration's optimal value and first optimal choice, from its choices' values.
 
     Where no configuration has many more choices than the average, the values are laid out
-    in a table of choice positions × configurations (a configuration's slots past its
-    choices at the worst value), and a few passes along its rows find both: the best value
-    of each column, then the first row that attains it, by whole-row comparisons (no pass
-    per configuration, no branch per value); else by segments. Either way the values and
-    choices are the same, to the last bit (a value is read at its choice; where a value is
-    NaN, the first NaN is chosen, as an argmax chooses).
+    in a table of choice positions × configurations, and a few passes along its rows find
+    both: the best value of each column, then the first row that attains it, by whole-row
+    comparisons (no pass per configuration, no branch per value); else by segments. Either
+    way the values and choices are the same, to the last bit (a value is read at its
+    choice; where a value is NaN, the first NaN is chosen, as an argmax chooses).
+
+    Each row of the table is gathered from the choice values (`source`; a gather is about
+    four times as fast as scattering the values into it): a configuration's slots past its
+    choices repeat its first choice's value, which changes neither the best value nor the
+    first row that attains it (row 0 holds it).
     """
 
     def __init__(self, mdp: TimedMDP, direction: Direction, tabled: bool | None = None):
@@ -179,23 +183,23 @@ class _Decision:
         self.maximise = direction is Direction.MAX
         self.starts = mdp.choice_starts
         width = int(np.diff(mdp.choice_starts).max())
-        choice_config = mdp.choice_config()
-        local_index = np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]
         self.local_type = np.int8 if width < 127 else np.int32
         self.table: np.ndarray | None = None
         if tabled is None:
             tabled = mdp.n_configs * width <= 2 * mdp.n_choices
         if tabled:
-            # `decide` writes every choice's slot of the configurations it decides, so the
-            # slots past their choices stay at the worst value from here on.
-            self.table = np.full((width, mdp.n_configs), -np.inf if self.maximise else np.inf)
-            slot = local_index * mdp.n_configs + choice_config
-            self.slot = slot.astype(np.int32 if mdp.n_configs * width < 2**31 else np.int64)
+            self.table = np.empty((width, mdp.n_configs))
+            counts = np.diff(mdp.choice_starts)
+            source = np.repeat(mdp.choice_starts[None, :-1], width, 0)
+            for position in range(1, width):  # (the first choice where it has no more)
+                source[position] += np.where(counts > position, position, 0)
+            self.source = source.astype(np.int32 if mdp.n_choices < 2**31 else np.int64)
             self.configs = np.arange(mdp.n_configs)
             self.found = np.empty(mdp.n_configs, bool)  # scratch of `_first_attaining`
             self.missed = np.empty(mdp.n_configs, bool)
         else:
-            self.choice_config = choice_config
+            self.choice_config = mdp.choice_config()
+            local_index = np.arange(mdp.n_choices) - mdp.choice_starts[self.choice_config]
             self.local_index = local_index.astype(self.local_type)
 
     @staticmethod
@@ -204,15 +208,16 @@ class _Decision:
         local indices (by segments)."""
         width = int(np.diff(mdp.choice_starts).max())
         if mdp.n_configs * width <= 2 * mdp.n_choices:
-            return 8 * width * mdp.n_configs + 4 * mdp.n_choices + 10 * mdp.n_configs
+            return 12 * width * mdp.n_configs + 10 * mdp.n_configs
         return 9 * mdp.n_choices
 
     def decide(self, q: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The optimal values of the first n configurations and their first optimal
         (local) choices, from `q`, the values of all their choices."""
         if self.table is not None:
-            self.table.reshape(-1)[self.slot[:len(q)]] = q
             table = self.table[:, :n]
+            for row, source in zip(table, self.source):
+                np.take(q, source[:n], out=row, mode="clip")  # (unbuffered; all in range)
             best = table[0].copy()
             extreme = np.maximum if self.maximise else np.minimum
             for row in table[1:]:
