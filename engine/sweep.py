@@ -324,15 +324,19 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     lower = 0 if query.bound is None else query.bound.lower
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
-    rewarded = None  # (choices that earn, what they earn by the steps left)
+    prefix = _prefixes(mdp)
+    # Per layer, how many of the choices that earn, and of those that end at home, are in
+    # its prefix (counted for all layers at once: one search of a scalar costs a pass).
+    rewarded = None  # (what the choices that earn gain by the steps left, their counts)
     if query.kind is QueryKind.REWARD and query.reward is not None:  # (made before the
         earning = _earning(mdp, query.reward)                        # layers: below them)
-        rewarded = (earning, _masses(mdp, earning).gains(earning, query.reward))
+        rewarded = (_masses(mdp, earning).gains(earning, query.reward),
+                    np.searchsorted(earning, prefix.choices))
     layers = _layers(mdp, end_value)  # layers past H stay at the end value
     home = None  # the choices that end at home, where the target differs from the end's
     if query.home_choices is not None and query.home_value() != end_value:
         home = np.sort(np.asarray(query.home_choices, np.int64))
-    prefix = _prefixes(mdp)
+        homes = np.searchsorted(home, prefix.choices)
     for tau in range(horizon, -1, -1):
         layer = layers.layer(tau)
         if tau > last:
@@ -344,10 +348,10 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         q = layers.successor_values(prefix.outcomes(rows), tau)
         if rewarded is not None:
-            reward_rows, gains = rewarded
-            gains.add(q, int(np.searchsorted(reward_rows, rows)), last - tau)
+            gains, paid = rewarded
+            gains.add(q, int(paid[tau]), last - tau)
         if home is not None:
-            q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
+            q[home[:int(homes[tau])]] = query.home_value()
         best = decide(tau, q, n)
         if query.safe is not None:  # safe U target: a state outside both fails
             unsafe = (np.ones(n, bool) if query.safe.configs_at is None
