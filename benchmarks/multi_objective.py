@@ -18,21 +18,27 @@ this script runs, for every (horizon, query),
    front inside Storm's over-approximation of the achievable set (1e-6 of the largest reward).
 
 The ratio is Storm's build + check over uvcheck's whole run (start-up included), as in
-compare_storm.py. Only the standard library is imported here, so the children's peaks are
-their own.
+compare_storm.py. With `--runs N` each tool runs N times per row (uvcheck's runs half before
+Storm's and half after, so that a change of the machine's load falls on both); the table
+gives the min and the median of each, and the ratio of the medians and of the minima; the
+30× target is judged on the medians. Only the standard library is imported here, so the
+children's peaks are their own.
 
     python benchmarks/multi_objective.py                       # 2, 3, 5, 7, 10 min
     python benchmarks/multi_objective.py --horizons 2min,5min --timeout 120 --markdown
+    python benchmarks/multi_objective.py --horizons 10min --queries pareto --runs 3 \
+        --storm-runs 2 --timeout 6000 --markdown --json-out benchmarks/results/FILE.json
 """
 from __future__ import annotations
 
 import argparse
 import json
 import os
+import statistics
 import sys
 import tempfile
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -92,13 +98,38 @@ def storm_runner(prism_file: str, formula: str) -> None:
 class Row(PeerRow):
     horizon: str
     query: str                 # a key of QUERIES
-    uv_run: Measured | None = None
-    storm_run: Measured | None = None
+    uv_runs: list[Measured] = field(default_factory=list)      # the successful ones
+    storm_runs: list[Measured] = field(default_factory=list)   # every one started
+    storm_answers: list[dict] = field(default_factory=list)    # the Storm runner's JSON
+
+    @property
+    def uv_run(self) -> Measured | None:
+        """The median run of uvcheck (by wall time; the lower of the two middle ones)."""
+        ordered = sorted(self.uv_runs, key=lambda run: run.wall_s)
+        return ordered[(len(ordered) - 1) // 2] if ordered else None
+
+    @property
+    def storm_run(self) -> Measured | None:
+        return self.storm_runs[-1] if self.storm_runs else None
+
+    def uv_seconds(self) -> list[float]:
+        return [run.wall_s for run in self.uv_runs]
+
+    def storm_seconds(self) -> list[float]:
+        return [answer["build_s"] + answer["check_s"] for answer in self.storm_answers]
 
     @property
     def ratio(self) -> float | None:
-        if self.storm and self.uv_run:
-            return (self.storm["build_s"] + self.storm["check_s"]) / self.uv_run.wall_s
+        """Storm's median build + check over uvcheck's median whole run."""
+        if self.storm_answers and self.uv_runs:
+            return statistics.median(self.storm_seconds()) / statistics.median(
+                self.uv_seconds())
+        return None
+
+    @property
+    def ratio_of_minima(self) -> float | None:
+        if self.storm_answers and self.uv_runs:
+            return min(self.storm_seconds()) / min(self.uv_seconds())
         return None
 
     def answer(self) -> dict:
@@ -111,27 +142,44 @@ def uvcheck_command(uvcheck: str, horizon: str, query: str, *extra: str) -> list
             *extra]
 
 
-def run_row(horizon: str, query: str, uvcheck: str, timeout: float) -> Row:
+def run_row(horizon: str, query: str, uvcheck: str, timeout: float, runs: int = 1,
+            storm_runs: int = 1) -> Row:
+    """`runs` runs of uvcheck (the first half before Storm's, the rest after) and
+    `storm_runs` of Storm; a failed run of either stops its runs."""
     row = Row(horizon, query)
-    run = run_measured(uvcheck_command(uvcheck, horizon, query), timeout=timeout)
-    if run.ok:
-        row.uv, row.uv_run = json.loads(run.stdout), run
-    else:
-        row.uv_error = run.failure()
+
+    def run_uvcheck(count: int) -> None:
+        for _ in range(count):
+            if row.uv_error:
+                return
+            run = run_measured(uvcheck_command(uvcheck, horizon, query), timeout=timeout)
+            if not run.ok:
+                row.uv_error = run.failure()
+                return
+            answer = json.loads(run.stdout)
+            if row.uv is not None and answer.get("multi") != row.uv.get("multi"):
+                row.problems.append("uvcheck's answer differs between runs")
+            row.uv = answer
+            row.uv_runs.append(run)
+
+    run_uvcheck((runs + 1) // 2)
     with tempfile.TemporaryDirectory(prefix="multi_objective_") as tmp:
         prism = Path(tmp) / "model.prism"
         row.storm_error = export_prism(uvcheck_command(uvcheck, horizon, query), prism)
-        if row.storm_error:
-            return finish(row)
-        formula = property_formula(prism.with_suffix(".props").read_text(), QUERIES[query])
-        storm = run_measured([sys.executable, str(Path(__file__).resolve()), "--storm-runner",
-                              str(prism), formula], timeout=timeout)
-        row.storm_run = storm
-        if storm.ok:
-            row.storm = json.loads(storm.stdout)
-        else:
-            row.storm_error = (f"> {timeout:g} s" if storm.reason and "timeout" in storm.reason
-                               else storm.failure())
+        if not row.storm_error:
+            formula = property_formula(prism.with_suffix(".props").read_text(),
+                                       QUERIES[query])
+            for _ in range(storm_runs):
+                storm = run_measured([sys.executable, str(Path(__file__).resolve()),
+                                      "--storm-runner", str(prism), formula], timeout=timeout)
+                row.storm_runs.append(storm)
+                if not storm.ok:
+                    row.storm_error = (f"> {timeout:g} s" if storm.reason
+                                       and "timeout" in storm.reason else storm.failure())
+                    break
+                row.storm_answers.append(json.loads(storm.stdout))
+                row.storm = row.storm_answers[-1]
+    run_uvcheck(runs - (runs + 1) // 2)
     return finish(row)
 
 
@@ -174,18 +222,31 @@ def result_cell(row: Row) -> str:
     return f"{len(row.answer()['front'])} vertices"
 
 
+def _spread(values: list[float]) -> str:
+    """One value, or the min and the median of several."""
+    if len(values) <= 1:
+        return _s(values[0] if values else None)
+    return f"{_s(min(values))} / {_s(statistics.median(values))}"
+
+
 def table(rows: list[Row]) -> tuple[list[str], list[list[str]]]:
-    header = ["horizon (steps)", "states", "query", "uvcheck result", "uvcheck s", "uvcheck MB",
-              "Storm build s", "Storm check s", "Storm MB", "ratio", "values", "30× target"]
+    several = any(len(r.uv_runs) > 1 or len(r.storm_answers) > 1 for r in rows)
+    spread = " (min / median)" if several else ""
+    header = ["horizon (steps)", "states", "query", "uvcheck result", f"uvcheck s{spread}",
+              "uvcheck MB", f"Storm build s{spread}", f"Storm check s{spread}", "Storm MB",
+              "ratio" + (" of medians" if several else ""),
+              *(["ratio of minima"] if several else []), "values", "30× target"]
     body = []
     for r in rows:
         steps = f" ({r.uv['horizon_steps']})" if r.uv else ""
         states = f"{r.uv['states']:,}" if r.uv else "—"
-        if r.storm:
-            storm = [_s(r.storm["build_s"]), _s(r.storm["check_s"]), _mb(r.storm_run)]
+        if r.storm_answers:
+            storm = [_spread([a["build_s"] for a in r.storm_answers]),
+                     _spread([a["check_s"] for a in r.storm_answers]), _mb(r.storm_run)]
         else:
             storm = [f"— ({r.storm_error})", "—", _mb(r.storm_run) if r.storm_run else "—"]
         ratio = r.ratio
+        minima = r.ratio_of_minima
         if r.problems:
             values = "FAIL: " + "; ".join(r.problems)
         else:
@@ -199,8 +260,10 @@ def table(rows: list[Row]) -> tuple[list[str], list[list[str]]]:
         else:
             target = "—"
         body.append([f"{r.horizon}{steps}", states, r.query, result_cell(r),
-                     _s(r.uv_run.wall_s if r.uv_run else None), _mb(r.uv_run), *storm,
-                     "—" if ratio is None else f"{ratio:.1f}×", values, target])
+                     _spread(r.uv_seconds()), _mb(r.uv_run), *storm,
+                     "—" if ratio is None else f"{ratio:.1f}×",
+                     *([("—" if minima is None else f"{minima:.1f}×")] if several else []),
+                     values, target])
     return header, body
 
 
@@ -216,6 +279,10 @@ def main(argv: list[str] | None = None) -> int:
                         help="comma-separated: constrained, pareto (default: both)")
     parser.add_argument("--timeout", type=float, default=600.0,
                         help="seconds allowed per run, uvcheck or Storm (default 600)")
+    parser.add_argument("--runs", type=int, default=1,
+                        help="runs of uvcheck per row (default 1; min and median shown)")
+    parser.add_argument("--storm-runs", type=int, default=1,
+                        help="runs of Storm per row (default 1)")
     parser.add_argument("--markdown", action="store_true", help="print a Markdown table")
     parser.add_argument("--json-out", type=Path, metavar="FILE", help="also save raw results")
     args = parser.parse_args(argv)
@@ -223,20 +290,23 @@ def main(argv: list[str] | None = None) -> int:
     unknown = [q for q in queries if q not in QUERIES]
     if unknown:
         parser.error(f"unknown queries {unknown} (known: {', '.join(QUERIES)})")
+    if args.runs < 1 or args.storm_runs < 1:
+        parser.error("--runs and --storm-runs must be at least 1")
     uvcheck = find_uvcheck()
     head = [("command", " ".join(["python benchmarks/multi_objective.py", *argv])),
             *environment(), ("model", MODEL),
             *((name, text) for name, text in QUERIES.items() if name in queries),
-            ("measured", f"one run each; Storm stopped after {args.timeout:g} s; peak = max "
-                         f"RSS of the process; MB = 2^20 bytes; ratio = Storm build + check "
-                         f"over uvcheck's whole run")]
+            ("measured", f"{args.runs} run(s) of uvcheck, {args.storm_runs} of Storm per "
+                         f"row; Storm stopped after {args.timeout:g} s; peak = max RSS of the "
+                         f"process (uvcheck's median run); MB = 2^20 bytes; ratio = Storm "
+                         f"build + check over uvcheck's whole run (medians)")]
     print("\n".join(f"{k + ':':<12} {v}" for k, v in head), flush=True)
     load_before = os.getloadavg()[0]
     rows = []
     for horizon in (h.strip() for h in args.horizons.split(",") if h.strip()):
         for query in queries:
             print(f"running {query} at {horizon} ...", file=sys.stderr, flush=True)
-            row = run_row(horizon, query, uvcheck, args.timeout)
+            row = run_row(horizon, query, uvcheck, args.timeout, args.runs, args.storm_runs)
             rows.append(row)
             print(f"  uvcheck {_s(row.uv_run.wall_s if row.uv_run else None)} s, Storm "
                   + (_s(row.storm["build_s"] + row.storm["check_s"]) + " s" if row.storm
@@ -256,12 +326,14 @@ def main(argv: list[str] | None = None) -> int:
         args.json_out.write_text(json.dumps({"header": dict(head + tail), "rows": [{
             "horizon": r.horizon, "query": r.query,
             "uvcheck": {k: v for k, v in (r.uv or {}).items() if k != "file"} or None,
-            "uvcheck_wall_s": r.uv_run.wall_s if r.uv_run else None,
-            "uvcheck_maxrss_kib": r.uv_run.maxrss_kib if r.uv_run else None,
-            "uvcheck_error": r.uv_error, "storm": r.storm,
-            "storm_wall_s": r.storm_run.wall_s if r.storm_run else None,
-            "storm_maxrss_kib": r.storm_run.maxrss_kib if r.storm_run else None,
-            "storm_error": r.storm_error, "problems": r.problems} for r in rows]},
+            "uvcheck_wall_s": r.uv_seconds(),
+            "uvcheck_cpu_s": [run.cpu_s for run in r.uv_runs],
+            "uvcheck_maxrss_kib": [run.maxrss_kib for run in r.uv_runs],
+            "uvcheck_error": r.uv_error, "storm": r.storm_answers,
+            "storm_wall_s": [run.wall_s for run in r.storm_runs],
+            "storm_maxrss_kib": [run.maxrss_kib for run in r.storm_runs],
+            "storm_error": r.storm_error, "ratio_of_medians": r.ratio,
+            "ratio_of_minima": r.ratio_of_minima, "problems": r.problems} for r in rows]},
             indent=2, default=str) + "\n")
     return 1 if any(r.problems for r in rows) else 0
 
