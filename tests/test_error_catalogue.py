@@ -198,6 +198,12 @@ def _api_export_budget(folder):
                    max_memory=1000)
 
 
+def _api_workers_budget(folder):
+    from uvcheck.api import prepare
+    from uvcheck.compiler.guard import guard_workers
+    guard_workers(prepare(folder / "m.uvm", horizon="1min").build().mdp, 1, 1000)
+
+
 def _policy(name="p.csv", edit=None):
     """prepare: write the optimal policy of m.uvm with `uvcheck policy`, then edit its text."""
     def prepare(folder):
@@ -798,6 +804,19 @@ CATALOGUE: list[Entry] = [
                     "SHIPPED uv_tiny_service.uvm"})],
         doc="The model would not fit in the memory budget (default 70% of the memory "
             "available): the estimate, and simpler planning models that fit."),
+    Entry("compiler/guard.py", "f\"the multi-objective query's sweeps need {need_text} with "
+                                "the model in one process, more than the memory budget of "
+                                "{budget_given} ({parameter('max_memory')}): shorten the "
+                                "horizon or give a larger budget\"", [
+        Case(BASE, "the multi-objective query's sweeps need about 3 kB with the model in one "
+                   "process, more than the memory budget of 1 kB (max_memory=): shorten the "
+                   "horizon or give a larger budget", api=_api_workers_budget)],
+        doc="The worker processes of a multi(...) query each sweep in their own scratch "
+            "(value layers, decision table, policies); where not even one fits beside the "
+            "model, the query stops here. Python API here "
+            "(`compiler.guard.guard_workers(mdp, 1, 1000)`); where the budget holds some "
+            "workers but not as many as asked (`--workers N`), the query runs in those that "
+            "fit, with a note on stderr, and gives the same answer."),
     Entry("compiler/spaces/reachable.py", "message + (hint(fits) if hint else '')", [
         Case(None, cli("I-AD-FN at 120 steps: the exploration met 65,069 reachable "
                        "configurations by step 110, which need about 0.101 GB, more than the "
@@ -856,6 +875,14 @@ CATALOGUE: list[Entry] = [
         doc="A horizon (or the time bound of an alpha, or a policy file's) of more than 10^6 "
             "time steps (here 10^7 s of 5 s steps), refused before any estimate of the "
             "memory: the model might fit in memory but take hours to solve."),
+    Entry("src/uvcheck/api.py", 'f"{parameter(\'workers\')} must be a whole number, at least 1, '
+                                'not {workers!r}"', [
+        Case(BASE, cli("--workers must be a whole number, at least 1, not 0"),
+             args=("--horizon", "1min", "--workers", "0")),
+        Case(BASE, cli("--workers must be a whole number, at least 1, not -1"),
+             command="policy", args=("--horizon", "1min", "--out", "@p.csv", "--workers", "-1"))],
+        doc="`--workers N` (check, policy) sets the worker processes a multi(...) query's "
+            "sweeps run in; the Python API takes `workers=` (an int, not a bool or float)."),
     Entry("src/uvcheck/api.py", 'f"give either a horizon ({parameter(\'horizon\')}) or alpha '
                                 '({parameter(\'alpha\')}), not both"', [
         Case(BASE, cli("give either a horizon (--horizon) or alpha (--alpha), not both"),
