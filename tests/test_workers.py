@@ -137,3 +137,22 @@ def test_the_scratch_formula_bounds_what_a_worker_allocates(tiny_3min):
         finally:
             tracemalloc.stop()
     assert peak <= scratch_bytes(mdp) <= 2 * peak
+
+
+def test_report_takes_workers(tmp_path, models):
+    """`uvcheck report` answers a model's multi(...) property with the workers asked for;
+    a bad count is one line, and nothing is written."""
+    text = (models / "uv_tiny.uvm").read_text() + f'\nproperty "front" = {PARETO};\n'
+    (tmp_path / "uv_tiny_service.uvm").write_text(
+        (models / "uv_tiny_service.uvm").read_text())
+    model = tmp_path / "front.uvm"
+    model.write_text(text)
+    code, out, err = run("report", model, "-T", "1min", "--runs", "0", "--workers", "0",
+                         "--out", tmp_path / "r.html")
+    assert (code, out) == (2, "")
+    assert err == "uvcheck: error: --workers must be a whole number, at least 1, not 0\n"
+    assert not (tmp_path / "r.html").exists()
+    code, _, err = run("report", model, "-T", "1min", "--runs", "0", "--workers", "2", "-q",
+                       "--out", tmp_path / "r.html")
+    assert code == 0, err
+    assert (tmp_path / "r.html").exists()

@@ -55,11 +55,12 @@ class Report:
 def gather(model: str | Path, horizon: str | None = None, alpha: str | None = None,
            variants: tuple[str, ...] = (), runs: int = 1000, seed: int = 1,
            max_memory: str | None = None, exact: bool = True,
-           progress: Progress | None = None) -> Report:
+           progress: Progress | None = None, workers: int | None = None) -> Report:
     """Check, simulate and plan `model` for each of `variants` (none: the model's own
     planning model). With `runs` = 0 nothing is simulated; with `exact` off, the executed
     policy's exact value in the world is not computed (on a large map the world's
-    free-navigation model is far larger than a TSP model).
+    free-navigation model is far larger than a TSP model). A multi(...) property's sweeps
+    run in `workers` processes (as in `api.check`).
 
     >>> report = gather("models/uv_tiny.uvm", horizon="1min", runs=100)
     >>> report.main.variant, report.plan.at_node.shape
@@ -72,6 +73,7 @@ def gather(model: str | Path, horizon: str | None = None, alpha: str | None = No
         raise UsageError(f"--runs {runs:,} is more than {api.MAX_RUNS:,}")
     if len(set(variants)) != len(variants):
         raise UsageError("a planning model is given twice (--model)")
+    api.check_workers(workers)
     for variant in variants or (None,):  # every option checked before any work
         api.prepare(model, horizon, alpha, variant, max_memory)
     timings: dict[str, float] = {}
@@ -80,7 +82,7 @@ def gather(model: str | Path, horizon: str | None = None, alpha: str | None = No
         clock = time.perf_counter()
         name = variant or "the model's planning model"
         say(f"checking {name}")
-        results.append(_model_run(model, horizon, alpha, variant, max_memory))
+        results.append(_model_run(model, horizon, alpha, variant, max_memory, workers))
         if runs:
             say(f"simulating {results[-1].variant}: {runs:,} executions")
             results[-1].simulation = api.simulate(model, horizon=horizon, alpha=alpha,
@@ -104,12 +106,12 @@ def _executed_policy(run: ModelRun) -> Policy | None:
     return executed if isinstance(executed, Policy) and executed.prop is None else None
 
 
-def _model_run(model, horizon, alpha, variant, max_memory) -> ModelRun:
+def _model_run(model, horizon, alpha, variant, max_memory, workers) -> ModelRun:
     """`api.check` with the value against the bound of every property that has one, from
     the same sweep; the others (whose targets are not one sweep's) are named with why."""
     job = api.prepare(model, horizon, alpha, variant, max_memory)
     no_curve = {p.name: reason for p in job.properties
                 if (reason := curve_obstacle(p)) is not None}
-    result = api.check(job, curves=True)
+    result = api.check(job, curves=True, workers=workers)
     curves = {name: curve for name, curve in result.curves.items() if name not in no_curve}
     return ModelRun(result, None, curves, no_curve)

@@ -38,8 +38,11 @@ drawn over time and all are compared.
 @click.option("--max-memory", metavar="SIZE", help="Memory budget, e.g. 8GB.")
 @click.option("--out", "-o", required=True, type=click.Path(dir_okay=False, path_type=Path),
               metavar="FILE.html", help="The HTML page to write.")
+@click.option("--workers", type=int, metavar="N", help="Worker processes the sweeps of a "
+              "multi(...) property run in (as uvcheck check --workers).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress lines on stderr.")
-def report(model, horizon, alpha, variants, runs, seed, no_exact, max_memory, out, quiet):
+def report(model, horizon, alpha, variants, runs, seed, no_exact, max_memory, workers, out,
+           quiet):
     """Write a mission report: map, answer, plan over time, executions (one HTML file)."""
     from uvcheck.errors import UsageError
 
@@ -48,9 +51,15 @@ def report(model, horizon, alpha, variants, runs, seed, no_exact, max_memory, ou
     check_output(out, model)
     if seed < 0:
         raise UsageError(f"--seed must be a non-negative integer, not {seed}")
+    if workers is not None and workers < 1:  # (a lazy group: spelt as the flag here)
+        raise UsageError(f"--workers must be a whole number, at least 1, not {workers}")
     progress = None if quiet else (lambda text: click.echo(f"report: {text}", err=True))
     data = gather(model, horizon=horizon, alpha=alpha, variants=tuple(variants), runs=runs,
-                  seed=seed, max_memory=max_memory, exact=not no_exact, progress=progress)
+                  seed=seed, max_memory=max_memory, exact=not no_exact, progress=progress,
+                  workers=workers)
+    for note in (note for run in data.runs for a in run.check.answers.values()
+                 for note in a.notes):
+        click.echo(note, err=True)
     if progress:
         progress("writing the page")
     path = write_report(data, out)
