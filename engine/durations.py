@@ -83,6 +83,8 @@ class Gains:
         left (by `np.add.at`: the rows are distinct, so each value gets the one sum, the
         same bits as `+=` on the fancy index, and faster on numpy 2)."""
         mass = self.mass
+        if not paid:  # (none yet; at 0 steps the table is empty, of integers)
+            return
         if steps_left >= mass.max_delay:
             gained = self.full[:paid]
         else:
