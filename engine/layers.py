@@ -20,7 +20,7 @@ from .csr import Matrix, from_arrays, is_small, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
-           "ValueLayers", "value_layers", "value_layers_bytes"]
+           "ValueLayers", "share_entry_codes", "value_layers", "value_layers_bytes"]
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
@@ -54,6 +54,14 @@ def value_layers_bytes(mdp: TimedMDP) -> int:
     """The bytes the buffers of `value_layers(mdp, ...)` take (the entry codes of
     `PrefixLayers` not counted: they are kept per model, not per sweep)."""
     return _layers_class(mdp).bytes_for(mdp)
+
+
+def share_entry_codes(mdp: TimedMDP) -> None:
+    """Make now the entry codes that the model's `PrefixLayers` read (if it has those), so
+    that worker processes forked after this share one copy instead of each making its
+    own (a pass over the entries and a byte each)."""
+    if _layers_class(mdp) is PrefixLayers:
+        _entry_codes(mdp)
 
 
 def _layers_class(mdp: TimedMDP) -> type[SlidingLayers | LayerRing | PrefixLayers]:

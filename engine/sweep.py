@@ -16,7 +16,7 @@ import numpy as np
 from uvcheck.vocabulary import Direction, QueryKind
 
 from .durations import DurationMass
-from .layers import ValueLayers, value_layers, value_layers_bytes
+from .layers import ValueLayers, share_entry_codes, value_layers, value_layers_bytes
 from .prefix import LayerPrefixes
 from .query import Query
 from .timed import TimedMDP
@@ -84,8 +84,10 @@ def _earning(mdp: TimedMDP, reward: np.ndarray) -> np.ndarray:
 
 def share_before_forking(mdp: TimedMDP, queries) -> None:
     """Within `shared_sweeps`: make now what the sweeps of `queries` read and never write
-    (the duration mass of the choices that earn), so that the worker processes forked
-    after this share one copy of it instead of each making its own."""
+    (the duration mass of the choices that earn, the layers' entry codes), so that the
+    worker processes forked after this share one copy of it instead of each making its
+    own."""
+    share_entry_codes(mdp)
     for query in queries:
         if query.kind is QueryKind.REWARD and query.reward is not None:
             _masses(mdp, _earning(mdp, query.reward))

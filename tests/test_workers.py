@@ -156,3 +156,21 @@ def test_report_takes_workers(tmp_path, models):
                        "--out", tmp_path / "r.html")
     assert code == 0, err
     assert (tmp_path / "r.html").exists()
+
+
+def test_the_entry_codes_of_prefix_layers_are_made_before_the_fork(monkeypatch):
+    """Where the sweeps keep layers by their prefixes (forced here on a small model), the
+    searching process makes their entry codes before it forks, so the workers share them;
+    the front is the one of one worker."""
+    from uvcheck.engine import layers
+    monkeypatch.setattr(layers, "PREFIX_BYTES", 0)
+    job = api.prepare("models/uv_tiny.uvm", horizon="2min", properties=(PARETO,))
+    compiled = job.build("auto")
+    mdp = compiled.mdp
+    assert layers._layers_class(mdp) is layers.PrefixLayers and mdp not in layers._CODES
+    asked = question(compiled, job.properties[0])
+    forked = multi.pareto_front(mdp, asked.objectives, asked.home, workers=2)
+    assert mdp in layers._CODES  # (made in this process: the workers' own would not be)
+    fronts = [forked, multi.pareto_front(mdp, asked.objectives, asked.home, workers=1)]
+    assert [v.values for v in fronts[0]] == [v.values for v in fronts[1]]
+    assert all((a.policy == b.policy).all() for a, b in zip(*fronts))
