@@ -331,6 +331,7 @@ def main(argv: list[str] | None = None) -> int:
             "uvcheck_maxrss_kib": [run.maxrss_kib for run in r.uv_runs],
             "uvcheck_error": r.uv_error, "storm": r.storm_answers,
             "storm_wall_s": [run.wall_s for run in r.storm_runs],
+            "storm_cpu_s": [run.cpu_s for run in r.storm_runs],
             "storm_maxrss_kib": [run.maxrss_kib for run in r.storm_runs],
             "storm_error": r.storm_error, "ratio_of_medians": r.ratio,
             "ratio_of_minima": r.ratio_of_minima, "problems": r.problems} for r in rows]},
