@@ -60,7 +60,7 @@ from uvcheck.errors import BudgetError
 from uvcheck.vocabulary import Direction, QueryKind
 
 from .query import END, Query, StepBound
-from .sweep import evaluate, shared_sweeps, solve
+from .sweep import evaluate, share_before_forking, shared_sweeps, solve
 from .timed import TimedMDP
 from .weighted import Reach, WeightedSum, memoryless, sweep_weighted
 
@@ -306,6 +306,7 @@ def _workers(search: _Search, workers: int | None) -> Iterator[_Workers]:
         yield _Workers(search, None)
         return
     with _FORKING:
+        search.share()
         _FORKED = search
         pool = ProcessPoolExecutor(count, multiprocessing.get_context("fork"))
         try:
@@ -324,6 +325,17 @@ class _Search:
         self.mdp, self.objectives, self.home = mdp, tuple(objectives), home_choices
         self.tolerance, self.max_sweeps = tolerance, max_sweeps
         self.solved = 0
+
+    def share(self) -> None:
+        """Make what the sweeps of every worker read (`share_before_forking`): the
+        weighted sums' and each objective's alone, where they are sweeps of the model
+        itself (objectives linear in the run; a reachability objective's sweeps are of the
+        product, `engine.weighted`)."""
+        linear = [o for o in self.objectives if o.linear]
+        queries = [objective_query(o, self.home) for o in linear]
+        if len(linear) == len(self.objectives):
+            queries.append(_query(self.objectives, (1.0,) * len(linear), self.home))
+        share_before_forking(self.mdp, queries)
 
     def _count(self, weights) -> None:
         """One more weighted sweep (of `weights`), within the budget or a BudgetError: in

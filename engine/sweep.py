@@ -16,12 +16,12 @@ import numpy as np
 from uvcheck.vocabulary import Direction, QueryKind
 
 from .durations import DurationMass
-from .layers import ValueLayers, value_layers
+from .layers import ValueLayers, share_entry_codes, value_layers, value_layers_bytes
 from .prefix import LayerPrefixes
 from .query import Query
 from .timed import TimedMDP
 
-__all__ = ["TimedSolution", "evaluate", "solve"]
+__all__ = ["TimedSolution", "evaluate", "scratch_bytes", "share_before_forking", "solve"]
 
 @dataclass(eq=False)
 class _Scratch:
@@ -77,6 +77,22 @@ def _masses(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
     return masses[key]
 
 
+def _earning(mdp: TimedMDP, reward: np.ndarray) -> np.ndarray:
+    """The choices that earn (a reward other than 0)."""
+    return np.flatnonzero(reward).astype(np.int32 if mdp.n_choices < 2**31 else np.int64)
+
+
+def share_before_forking(mdp: TimedMDP, queries) -> None:
+    """Within `shared_sweeps`: make now what the sweeps of `queries` read and never write
+    (the duration mass of the choices that earn, the layers' entry codes), so that the
+    worker processes forked after this share one copy of it instead of each making its
+    own."""
+    share_entry_codes(mdp)
+    for query in queries:
+        if query.kind is QueryKind.REWARD and query.reward is not None:
+            _masses(mdp, _earning(mdp, query.reward))
+
+
 def _duration_mass(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
     return DurationMass(mdp.outcomes, mdp.width, mdp.max_delay, earning)
 
@@ -103,6 +119,26 @@ def _layers(mdp: TimedMDP, fill: float) -> ValueLayers:
     else:
         scratch.layers.reset(fill)
     return scratch.layers
+
+
+def scratch_bytes(mdp: TimedMDP) -> int:
+    """What the sweeps of `mdp` inside `shared_sweeps` allocate in one process (a worker of
+    a multi-objective search) beyond the model and what they share (`share_before_forking`),
+    in bytes, with n_choices choices, C configurations, w the most choices of one, H steps:
+
+        the value layers (`value_layers_bytes`)
+        + the decision table: 12·w·C + 10·C (or 9·n_choices by segments)
+        + 2·(H + 1)·C (a sweep's policy, one byte a choice, and the copy handed back)
+        + 36·n_choices (a weighted reward, the choices that earn, the table's making)
+        + 32·n_choices (what the choices that earn gain, `Gains`: at most all choices)
+        + 26·C + 8·width (a layer's decided values and choices, the values at τ = 0)
+
+    benchmarks/worker_memory.py checks it against what a forked worker allocates."""
+    most = int(np.diff(mdp.choice_starts).max())
+    policy = (mdp.horizon_steps + 1) * mdp.n_configs * (1 if most < 127 else 4)
+    return (value_layers_bytes(mdp) + _Decision.bytes_for(mdp) + 2 * policy
+            + 68 * mdp.n_choices
+            + 26 * mdp.n_configs + 8 * mdp.width)
 
 
 @dataclass(frozen=True, eq=False)
@@ -132,12 +168,16 @@ class _Decision:
     """Each configuration's optimal value and first optimal choice, from its choices' values.
 
     Where no configuration has many more choices than the average, the values are laid out
-    in a table of choice positions × configurations (a configuration's slots past its
-    choices at the worst value), and a few passes along its rows find both: the best value
-    of each column, then the first row that attains it, by whole-row comparisons (no pass
-    per configuration, no branch per value); else by segments. Either way the values and
-    choices are the same, to the last bit (a value is read at its choice; where a value is
-    NaN, the first NaN is chosen, as an argmax chooses).
+    in a table of choice positions × configurations, and a few passes along its rows find
+    both: the best value of each column, then the first row that attains it, by whole-row
+    comparisons (no pass per configuration, no branch per value); else by segments. Either
+    way the values and choices are the same, to the last bit (a value is read at its
+    choice; where a value is NaN, the first NaN is chosen, as an argmax chooses).
+
+    Each row of the table is gathered from the choice values (`source`; a gather is about
+    four times as fast as scattering the values into it): a configuration's slots past its
+    choices repeat its first choice's value, which changes neither the best value nor the
+    first row that attains it (row 0 holds it).
     """
 
     def __init__(self, mdp: TimedMDP, direction: Direction, tabled: bool | None = None):
@@ -145,31 +185,41 @@ class _Decision:
         self.maximise = direction is Direction.MAX
         self.starts = mdp.choice_starts
         width = int(np.diff(mdp.choice_starts).max())
-        choice_config = mdp.choice_config()
-        local_index = np.arange(mdp.n_choices) - mdp.choice_starts[choice_config]
         self.local_type = np.int8 if width < 127 else np.int32
         self.table: np.ndarray | None = None
         if tabled is None:
             tabled = mdp.n_configs * width <= 2 * mdp.n_choices
         if tabled:
-            # `decide` writes every choice's slot of the configurations it decides, so the
-            # slots past their choices stay at the worst value from here on.
-            self.table = np.full((width, mdp.n_configs), -np.inf if self.maximise else np.inf)
-            slot = local_index * mdp.n_configs + choice_config
-            self.slot = slot.astype(np.int32 if mdp.n_configs * width < 2**31 else np.int64)
+            self.table = np.empty((width, mdp.n_configs))
+            counts = np.diff(mdp.choice_starts)
+            source = np.repeat(mdp.choice_starts[None, :-1], width, 0)
+            for position in range(1, width):  # (the first choice where it has no more)
+                source[position] += np.where(counts > position, position, 0)
+            self.source = source.astype(np.int32 if mdp.n_choices < 2**31 else np.int64)
             self.configs = np.arange(mdp.n_configs)
             self.found = np.empty(mdp.n_configs, bool)  # scratch of `_first_attaining`
             self.missed = np.empty(mdp.n_configs, bool)
         else:
-            self.choice_config = choice_config
+            self.choice_config = mdp.choice_config()
+            local_index = np.arange(mdp.n_choices) - mdp.choice_starts[self.choice_config]
             self.local_index = local_index.astype(self.local_type)
+
+    @staticmethod
+    def bytes_for(mdp: TimedMDP) -> int:
+        """The table with its slots and scratch (tabled), or the choices' configurations and
+        local indices (by segments)."""
+        width = int(np.diff(mdp.choice_starts).max())
+        if mdp.n_configs * width <= 2 * mdp.n_choices:
+            return 12 * width * mdp.n_configs + 10 * mdp.n_configs
+        return 9 * mdp.n_choices
 
     def decide(self, q: np.ndarray, n: int) -> tuple[np.ndarray, np.ndarray]:
         """The optimal values of the first n configurations and their first optimal
         (local) choices, from `q`, the values of all their choices."""
         if self.table is not None:
-            self.table.reshape(-1)[self.slot[:len(q)]] = q
             table = self.table[:, :n]
+            for row, source in zip(table, self.source):
+                np.take(q, source[:n], out=row, mode="clip")  # (unbuffered; all in range)
             best = table[0].copy()
             extreme = np.maximum if self.maximise else np.minimum
             for row in table[1:]:
@@ -276,16 +326,19 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
     lower = 0 if query.bound is None else query.bound.lower
     c, a = mdp.n_configs, mdp.n_chance
     end_value, target_value = query.end_value(), query.target_value()
-    rewarded = None  # (choices that earn, what each choice earns, their duration mass)
+    prefix = _prefixes(mdp)
+    # Per layer, how many of the choices that earn, and of those that end at home, are in
+    # its prefix (counted for all layers at once: one search of a scalar costs a pass).
+    rewarded = None  # (what the choices that earn gain by the steps left, their counts)
     if query.kind is QueryKind.REWARD and query.reward is not None:  # (made before the
-        earning = np.flatnonzero(query.reward).astype(               # layers: below them)
-            np.int32 if mdp.n_choices < 2**31 else np.int64)
-        rewarded = (earning, query.reward, _masses(mdp, earning))
+        earning = _earning(mdp, query.reward)                        # layers: below them)
+        rewarded = (_masses(mdp, earning).gains(earning, query.reward),
+                    np.searchsorted(earning, prefix.choices))
     layers = _layers(mdp, end_value)  # layers past H stay at the end value
     home = None  # the choices that end at home, where the target differs from the end's
     if query.home_choices is not None and query.home_value() != end_value:
         home = np.sort(np.asarray(query.home_choices, np.int64))
-    prefix = _prefixes(mdp)
+        homes = np.searchsorted(home, prefix.choices)
     for tau in range(horizon, -1, -1):
         layer = layers.layer(tau)
         if tau > last:
@@ -297,11 +350,10 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         q = layers.successor_values(prefix.outcomes(rows), tau)
         if rewarded is not None:
-            reward_rows, reward, mass = rewarded
-            paid = int(np.searchsorted(reward_rows, rows))
-            mass.add_gains(q, reward_rows[:paid], reward, last - tau)
+            gains, paid = rewarded
+            gains.add(q, int(paid[tau]), last - tau)
         if home is not None:
-            q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
+            q[home[:int(homes[tau])]] = query.home_value()
         best = decide(tau, q, n)
         if query.safe is not None:  # safe U target: a state outside both fails
             unsafe = (np.ones(n, bool) if query.safe.configs_at is None

@@ -79,6 +79,8 @@ class Answer:
       mixture of several, at most one per objective.
     - `exact`: the value in rational arithmetic, when asked for.
     - `not_applicable`: why this planning model cannot answer the property.
+    - `notes`: what to tell the user beside it (the worker processes of a `multi` query
+      cut to fit the memory budget).
     """
 
     prop: m.AnyProperty
@@ -91,6 +93,7 @@ class Answer:
     optimum: Mixture | None = field(default=None, repr=False)
     exact: Fraction | float | None = None
     not_applicable: str | None = None
+    notes: tuple[str, ...] = ()  # to show beside it (a multi query's workers cut by the budget)
 
     @property
     def name(self) -> str:
@@ -136,16 +139,19 @@ def answer(compiled: CompiledModel, prop: m.AnyProperty, *, exact: bool = False,
     `engine.multi.pareto_front`, and an optimum's of three or more objectives,
     `engine.multi.constrained_optimum`; None: their defaults)."""
     return _answered(compiled, question(compiled, prop), exact, keep_policy, curve, progress,
-                     multi_precision)
+                     multi_precision, None, None)
 
 
 def answers(compiled: CompiledModel, properties: tuple[m.AnyProperty, ...], *,
             exact: bool = False, keep_policy: bool = False, curve: bool = False,
             progress: Callable[[str, int], None] | None = None,
-            multi_precision: float | None = None) -> dict[str, Answer]:
+            multi_precision: float | None = None, workers: int | None = None,
+            max_memory: int | None = None) -> dict[str, Answer]:
     """The answer to each property, by name. With `exact`, the exact mode's size limit is
     checked for every property before any solve (TooLargeForExact at once, not after the
-    float solves); `progress(name, steps done)`."""
+    float solves); `progress(name, steps done)`. A `multi` query sweeps in `workers`
+    processes (None: `engine.multi.default_workers`), as many as fit in `max_memory`
+    (`compiler.guard.guard_workers`)."""
     questions = [question(compiled, prop) for prop in properties]
     if exact:
         from uvcheck.engine.exact import check_fits
@@ -153,7 +159,8 @@ def answers(compiled: CompiledModel, properties: tuple[m.AnyProperty, ...], *,
             if asked.query is not None:  # a multi optimum is exact from the float policies
                 check_fits(compiled.mdp, asked.query)
     return {asked.prop.name: _answered(compiled, asked, exact, keep_policy, curve,
-                                       _named(progress, asked.prop.name), multi_precision)
+                                       _named(progress, asked.prop.name), multi_precision,
+                                       workers, max_memory)
             for asked in questions}
 
 
@@ -162,13 +169,13 @@ def _named(progress, name: str) -> Progress | None:
 
 
 def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy: bool,
-              curve: bool, progress: Progress | None,
-              multi_precision: float | None = None) -> Answer:
+              curve: bool, progress: Progress | None, multi_precision: float | None,
+              workers: int | None, max_memory: int | None) -> Answer:
     prop = asked.prop
     if asked.not_applicable is not None:
         return Answer(prop, not_applicable=asked.not_applicable)
     if asked.query is None:
-        return _multi_answer(compiled, asked, exact, multi_precision)
+        return _multi_answer(compiled, asked, exact, multi_precision, workers, max_memory)
     solution = solve(compiled.mdp, asked.query, keep_policy=keep_policy, progress=progress,
                      initial_by_layer=curve)
     value = solution.initial_value
@@ -182,9 +189,12 @@ def _answered(compiled: CompiledModel, asked: Question, exact: bool, keep_policy
 
 
 def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool,
-                  precision: float | None) -> Answer:
+                  precision: float | None, workers: int | None,
+                  max_memory: int | None) -> Answer:
     """`multi(A, B, ...)`: the front (all `=?`), else the best A among the policies that
-    meet the others' thresholds and, with A a threshold too, whether one policy meets all."""
+    meet the others' thresholds and, with A a threshold too, whether one policy meets all.
+    The sweeps run in `workers` processes, as many as fit in `max_memory`."""
+    from uvcheck.compiler.guard import guard_workers
     from uvcheck.engine.multi import (
         CONSTRAINED_PRECISION,
         PARETO_PRECISION,
@@ -194,12 +204,15 @@ def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool,
     prop, objectives = asked.prop, list(asked.objectives)
     assert isinstance(prop, m.MultiProperty), "a multi-objective question"
     first, *others = prop.objectives
+    workers, note = guard_workers(compiled.mdp, workers, max_memory, objectives)
+    notes = () if note is None else (note,)
     if all(o.threshold is None for o in prop.objectives):
-        return Answer(prop, math.nan, front=tuple(pareto_front(
-            compiled.mdp, objectives, asked.home, precision=precision or PARETO_PRECISION)))
+        front = pareto_front(compiled.mdp, objectives, asked.home, workers=workers,
+                             precision=precision or PARETO_PRECISION)
+        return Answer(prop, math.nan, front=tuple(front), notes=notes)
     bounds = [o.threshold.value for o in others if o.threshold is not None]
     optimum = constrained_optimum(compiled.mdp, objectives, bounds, asked.home,
-                                  precision=precision or CONSTRAINED_PRECISION)
+                                  workers=workers, precision=precision or CONSTRAINED_PRECISION)
     value = math.nan if optimum is None else optimum.values[0]
     verdict = None
     if first.threshold is not None:
@@ -207,7 +220,7 @@ def _multi_answer(compiled: CompiledModel, asked: Question, exact: bool,
     rational = None
     if exact and optimum is not None:
         rational = _exact_optimum(compiled, asked, optimum)
-    return Answer(prop, value, verdict=verdict, optimum=optimum, exact=rational)
+    return Answer(prop, value, verdict=verdict, optimum=optimum, exact=rational, notes=notes)
 
 
 def _exact_optimum(compiled: CompiledModel, asked: Question, optimum: Mixture):

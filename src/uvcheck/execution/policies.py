@@ -91,12 +91,14 @@ class MixedPolicy(_OnCompiledModel):
         return tuple(zip(self.policies, self.weights))
 
 
-def vertex_policy(compiled: CompiledModel, prop: m.MultiProperty, number: int) -> Policy:
+def vertex_policy(compiled: CompiledModel, prop: m.MultiProperty, number: int,
+                  workers: int | None = None) -> Policy:
     """The deterministic policy of the `number`-th vertex (from 1) of the Pareto front of
-    `prop` (every objective `=?`), in the front's order; its value is the first objective's."""
+    `prop` (every objective `=?`), in the front's order; its value is the first objective's.
+    The search sweeps in `workers` processes (as `constrained_policy`)."""
     from uvcheck.engine.multi import pareto_front
     objectives, home = compiled.objectives(prop)
-    front = pareto_front(compiled.mdp, objectives, home)
+    front = pareto_front(compiled.mdp, objectives, home, workers=workers)
     if not 1 <= number <= len(front):
         raise UsageError(f"the Pareto front of {prop.text} has {len(front)} "
                          f"{'vertex' if len(front) == 1 else 'vertices'}: there is no vertex "
@@ -116,16 +118,17 @@ def _deterministic(compiled: CompiledModel, prop: m.MultiProperty, vertex) -> Po
                   vertex.values[0], prop)
 
 
-def constrained_policy(compiled: CompiledModel, prop: m.MultiProperty
-                       ) -> Policy | MixedPolicy | None:
+def constrained_policy(compiled: CompiledModel, prop: m.MultiProperty,
+                       workers: int | None = None) -> Policy | MixedPolicy | None:
     """The optimal policy of `multi(A, B>=b, ...)`: one deterministic policy, or the
     mixture of several; None if no policy meets the thresholds (UsageError where one needs
-    memory, `_deterministic`)."""
+    memory, `_deterministic`). The search sweeps in `workers` processes (None:
+    `engine.multi.default_workers`)."""
     from uvcheck.engine.multi import constrained_optimum
     bounds = [o.threshold.value for o in prop.objectives[1:] if o.threshold is not None]
     assert len(bounds) == len(prop.objectives) - 1, "a constrained query"
     objectives, home = compiled.objectives(prop)
-    optimum = constrained_optimum(compiled.mdp, objectives, bounds, home)
+    optimum = constrained_optimum(compiled.mdp, objectives, bounds, home, workers=workers)
     if optimum is None:
         return None
 
