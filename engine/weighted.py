@@ -94,7 +94,7 @@ def sweep_weighted(mdp: TimedMDP, weighted: WeightedSum, home_choices: np.ndarra
     for upper, reward in weighted.gains:
         earning = np.flatnonzero(reward)
         if len(earning):
-            masses.append((upper, reward, earning, _masses(mdp, earning)))
+            masses.append((upper, earning, _masses(mdp, earning).gains(earning, reward)))
     home = None if home_choices is None else np.sort(np.asarray(home_choices, np.int64))
     decision = _Decision(mdp, Direction.MAX) if policy is None else None
     chosen = None
@@ -108,10 +108,9 @@ def sweep_weighted(mdp: TimedMDP, weighted: WeightedSum, home_choices: np.ndarra
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         expired = sum(1 << i for i, upper in enumerate(uppers) if tau > upper)
         gains = np.zeros(rows)
-        for upper, reward, earning, mass in masses:
+        for upper, earning, earned in masses:
             if tau <= upper:
-                paid = int(np.searchsorted(earning, rows))
-                mass.add_gains(gains, earning[:paid], reward, upper - tau)
+                earned.add(gains, int(np.searchsorted(earning, rows)), upper - tau)
         settles = _settling(reaches, tau, n, lowers, uppers)
         outcomes = prefix.outcomes(rows)
         for flags in range(full, -1, -1):
