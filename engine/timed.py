@@ -13,6 +13,7 @@ whose only entry is the end column (stop).
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
@@ -37,7 +38,8 @@ class TimedMDP:
     - `rewards[name]`: per choice, earned when the choice ends within the horizon.
     - `initial`: the column of layer τ = 0 the mission starts in (a configuration or a chance
       node).
-    - `factors`: per configuration, the value of each state factor (for labels and display).
+    - `factors`: per configuration, the value of each state factor (for labels and display;
+      a layout may decode them when first read).
     - `earliest`, `chance_earliest` (optional): the earliest step at which each configuration
       and chance node can occur, non-decreasing; layer τ then needs only the prefix of
       configurations with earliest ≤ τ (`engine.prefix`). None: every layer needs them all.
@@ -54,7 +56,7 @@ class TimedMDP:
     chance: Matrix
     rewards: dict[str, np.ndarray]
     initial: int
-    factors: dict[str, np.ndarray] = field(default_factory=dict)
+    factors: Mapping[str, np.ndarray] = field(default_factory=dict)
     earliest: np.ndarray | None = None
     chance_earliest: np.ndarray | None = None
 
@@ -103,7 +105,7 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
              slots: np.ndarray, delays: np.ndarray, targets: np.ndarray, probs: np.ndarray,
              actions: np.ndarray, action_names: tuple[str, ...],
              rewards: dict[str, np.ndarray], chance: Matrix, initial: int,
-             factors: dict[str, np.ndarray]) -> TimedMDP:
+             factors: Mapping[str, np.ndarray]) -> TimedMDP:
     """Build a TimedMDP from outcome entries, without a loop over states.
 
     Each entry belongs to choice (`rows[i]` = configuration, `slots[i]` = the choice's slot
@@ -122,7 +124,7 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
 def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
                     blocks: list[ChoiceBlock], action_names: tuple[str, ...],
                     reward_names: tuple[str, ...], chance: Matrix, initial: int,
-                    factors: dict[str, np.ndarray]) -> TimedMDP:
+                    factors: Mapping[str, np.ndarray]) -> TimedMDP:
     """Build a TimedMDP from blocks of choices (`ChoiceBlock`), without a loop over states.
 
     Choices are ordered by configuration, then by slot; blocks that give the same

@@ -14,6 +14,7 @@ meaning back from its name.
 """
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import IntEnum
 from functools import cached_property
@@ -135,12 +136,12 @@ class StateSpace(Protocol):
         """The time-layered MDP of this space up to `horizon_steps`."""
         ...
 
-    def factors(self) -> dict[str, np.ndarray]:
+    def factors(self) -> Mapping[str, np.ndarray]:
         """Per configuration: `node`, `difficulty` (-1 where none is observed) and the
         family's own factors (levels, served flag, tour position...)."""
         ...
 
-    def location_levels(self, factors: dict[str, np.ndarray], location: int
+    def location_levels(self, factors: Mapping[str, np.ndarray], location: int
                         ) -> np.ndarray | None:
         """The level of task location `location` per configuration, or None where the
         state does not keep it (labels over levels then cannot be answered)."""
@@ -151,7 +152,7 @@ class StateSpace(Protocol):
         `difficulty`, `served`), -1 where this space has none (e.g. a node off the tour)."""
         ...
 
-    def with_difficulty(self, factors: dict[str, np.ndarray], difficulty: int) -> np.ndarray:
+    def with_difficulty(self, factors: Mapping[str, np.ndarray], difficulty: int) -> np.ndarray:
         """For configurations given by their factors: the configuration that differs only
         in observing `difficulty`, -1 where there is none."""
         ...
@@ -164,7 +165,7 @@ class StateSpace(Protocol):
         """The state columns of a policy file (between `tau` and `action`)."""
         ...
 
-    def policy_values(self, factors: dict[str, np.ndarray], configs: np.ndarray) -> list[list]:
+    def policy_values(self, factors: Mapping[str, np.ndarray], configs: np.ndarray) -> list[list]:
         """The state columns' values of `configs`, one list per column."""
         ...
 

@@ -16,6 +16,8 @@ from uvcheck.engine.timed import ChoiceBlock, TimedMDP, assemble_blocks
 from .base import Action, ActionTable
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+
     import numpy.typing as npt
 
     from uvcheck.engine.csr import Matrix
@@ -47,7 +49,7 @@ class EntryCollector:
                                       {k: float(v) for k, v in (rewards or {}).items()}))
 
     def assemble(self, horizon_steps: int, n_configs: int, n_chance: int,
-                 chance: Matrix, initial: int, factors: dict) -> TimedMDP:
+                 chance: Matrix, initial: int, factors: Mapping) -> TimedMDP:
         parts, self.parts = self.parts, []
         return assemble_blocks(horizon_steps, n_configs, n_chance, parts, self.actions.names,
                                self.reward_names, chance, initial, factors)

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass
 from functools import cached_property
 
@@ -45,7 +46,7 @@ class ReachableFreeNavigationSpace(FreeNavigationStates):
     def actions(self) -> ActionTable:
         return free_navigation_actions(self.mission, self.variant)
 
-    def factors(self) -> dict[str, np.ndarray]:
+    def factors(self) -> Mapping[str, np.ndarray]:
         return self.reached.factors()
 
     def config_of_factors(self, node, levels, difficulty, served, strict: bool = False

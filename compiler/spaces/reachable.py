@@ -13,6 +13,7 @@ difficulty is not drawn yet) likewise; its lookups turn factors into indices.
 """
 from __future__ import annotations
 
+from collections.abc import Iterator, Mapping
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TYPE_CHECKING
@@ -178,13 +179,10 @@ class ReachableLayout:
         column = self.column_of(keys)
         return np.where(ok & (column >= 0) & (column < self.n_configs), column, -1)
 
-    def factors(self) -> dict[str, np.ndarray]:
+    def factors(self) -> LayoutFactors:
         """As the dense layout's: node, difficulty (-1 where none is observed), levels
-        (C × K int8), served."""
-        node, code, served = self.codec.header(self.keys)
-        difficulty = np.where(self.dists.draws[node], code, -1)
-        return {"node": node.astype(np.int32), "difficulty": difficulty.astype(np.int8),
-                "levels": self.codec.levels(self.keys), "served": served.astype(np.int8)}
+        (C × K int8), served; each decoded from the keys when first read."""
+        return LayoutFactors(self)
 
     def chance_matrix(self) -> Matrix:
         """Per chance node, its distribution over the configurations of each difficulty."""
@@ -204,6 +202,40 @@ class ReachableLayout:
                             (self.n_chance, self.n_configs))
         return from_coo(np.concatenate(vals), np.concatenate(rows), np.concatenate(cols),
                         (self.n_chance, self.n_configs))
+
+
+class LayoutFactors(Mapping[str, np.ndarray]):
+    """A reachable layout's factors (`ReachableLayout.factors`), each decoded from the keys
+    the first time it is read and kept from then on: the keys hold them all, and a check
+    whose properties name no level never needs the levels, a byte per configuration and
+    task (ring of 40 shelves: 40 of the model's 250 bytes per configuration)."""
+
+    NAMES = ("node", "difficulty", "levels", "served")
+
+    def __init__(self, layout: ReachableLayout):
+        self._layout = layout
+        self._made: dict[str, np.ndarray] = {}
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name not in self.NAMES:
+            raise KeyError(name)
+        if name not in self._made:
+            layout = self._layout
+            if name == "levels":
+                self._made[name] = layout.codec.levels(layout.keys)
+            else:  # (the header's three together: one pass over the keys)
+                node, code, served = layout.codec.header(layout.keys)
+                self._made["difficulty"] = np.where(layout.dists.draws[node], code,
+                                                    -1).astype(np.int8)
+                self._made["node"], self._made["served"] = (node.astype(np.int32),
+                                                            served.astype(np.int8))
+        return self._made[name]
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.NAMES)
+
+    def __len__(self) -> int:
+        return len(self.NAMES)
 
 
 class Explorer:
