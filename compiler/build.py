@@ -108,7 +108,8 @@ def planning_space(mission: m.Mission, variant: Variant | None = None
 
 
 def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
-          max_memory: int | None = None, layout: str = "dense") -> CompiledModel:
+          max_memory: int | None = None, layout: str = "dense", policy: bool = True
+          ) -> CompiledModel:
     """Compile `mission` for `variant` (default: the model's planner block), refusing with
     a BudgetError when the estimate exceeds `max_memory` bytes (default: 70% of available).
     The number of steps is the caller's to bound (`uvcheck.api.prepare` does).
@@ -117,7 +118,8 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
     the configurations the horizon reaches (the guard then watches the exploration), "auto"
     the reachable one unless nearly everything is reachable. The values are the same. The
     fixed-tour (TSP) models have only the dense layout ("auto" gives it); the family
-    decides (`spaces.families`)."""
+    decides (`spaces.families`). `policy`: whether the solve will keep an optimal policy
+    (the reachable layout's guard counts it only then)."""
     if layout not in LAYOUTS:
         raise UsageError(f"layout {layout!r} is not one of {', '.join(LAYOUTS)}")
     variant, notes = planning_variant(mission, variant)
@@ -133,13 +135,13 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
         raise ModelError("the horizon must not be negative")
     space: StateSpace | None = None
     if explores:
-        space = family.explored_space(mission, variant, horizon_steps, budget, layout)
+        space = family.explored_space(mission, variant, horizon_steps, budget, layout, policy)
         if space is None:  # auto: nearly everything is reachable, the dense layout is faster
             try:
                 guard(mission, variant, horizon_steps, budget)
             except BudgetError:  # unless it does not fit where the reachable one does
                 space = family.explored_space(mission, variant, horizon_steps, budget,
-                                              REACHABLE)
+                                              REACHABLE, policy)
     if space is None:
         space = family.space(mission, variant)
     return CompiledModel(space, horizon_steps, space.build(horizon_steps), notes)

@@ -93,12 +93,12 @@ def test_help_teaches_by_example():
 
 
 def test_memory_guard_stops_before_building_and_names_a_model_that_fits(models):
-    result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
+    result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "70MB")
     assert result.exit_code == 2
-    assert ("the exploration met 65,069 reachable configurations by step 110, which need "
-            "about 0.101 GB, more than the memory budget of 0.100 GB") in result.output
-    assert "a simpler model that fits: I-ND-FN" in result.output
-    assert "or a horizon of at most 109 steps (545 s)" in result.output
+    assert ("the exploration met 57,485 reachable configurations by step 103, which need "
+            "about 70.3 MB, more than the memory budget of 70.0 MB") in result.output
+    assert "a simpler model that fits: I-AD-TSP" in result.output
+    assert "or a horizon of at most 102 steps (510 s)" in result.output
     dense = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB",
                 "--layout", "dense")
     assert "needs about 0.27 GB, more than the memory budget of 0.10 GB" in dense.output

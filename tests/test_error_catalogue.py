@@ -799,13 +799,13 @@ CATALOGUE: list[Entry] = [
         doc="The model would not fit in the memory budget (default 70% of the memory "
             "available): the estimate, and simpler planning models that fit."),
     Entry("compiler/spaces/reachable.py", "message + (hint(fits) if hint else '')", [
-        Case(None, cli("I-AD-FN at 120 steps: the exploration met 65,069 reachable "
-                       "configurations by step 110, which need about 0.101 GB, more than the "
-                       "memory budget of 0.100 GB (--max-memory); a simpler model that fits: "
-                       "I-ND-FN (about 83 MB), I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB); or "
-                       "a horizon of at most 109 steps (545 s); --engine bounded gives a certified "
+        Case(None, cli("I-AD-FN at 120 steps: the exploration met 57,485 reachable "
+                       "configurations by step 103, which need about 70.3 MB, more than the "
+                       "memory budget of 70.0 MB (--max-memory); a simpler model that fits: "
+                       "I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB), S-ST-TSP (under 1 MB); or "
+                       "a horizon of at most 102 steps (510 s); --engine bounded gives a certified "
                        "interval on the I-AD-FN optimum"),
-             args=("--horizon", "10min", "--max-memory", "100MB"),
+             args=("--horizon", "10min", "--max-memory", "70MB"),
              files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
                     "SHIPPED uv_tiny_service.uvm"})],
         doc="The reachable layout (free navigation, the default) watches its exploration of "
@@ -1561,13 +1561,13 @@ def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):
                                 "memory budget of 0.10 GB (--max-memory); a simpler model "
                                 "that fits:")
     # The reachable layout's guard watches the exploration: the count so far, the estimate.
-    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB")
-    assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 65,069 reachable "
-                                "configurations by step 110, which need about 0.101 GB, more "
-                                "than the memory budget of 0.100 GB (--max-memory); a simpler "
-                                "model that fits: I-ND-FN (about 83 MB), I-AD-TSP (under 1 MB), "
-                                "I-ST-TSP (under 1 MB); or a horizon of at most 109 steps "
-                                "(545 s)")
+    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "70MB")
+    assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 57,485 reachable "
+                                "configurations by step 103, which need about 70.3 MB, more "
+                                "than the memory budget of 70.0 MB (--max-memory); a simpler "
+                                "model that fits: I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB), "
+                                "S-ST-TSP (under 1 MB); or a horizon of at most 102 steps "
+                                "(510 s)")
 
 
 def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):

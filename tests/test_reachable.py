@@ -15,7 +15,7 @@ from uvcheck.cli import main
 from uvcheck.compiler.build import build
 from uvcheck.compiler.spaces.free_navigation_reachable import dense_configs
 from uvcheck.compiler.spaces.level_keys import KeyCodec
-from uvcheck.compiler.spaces.reachable import explore
+from uvcheck.compiler.spaces.reachable import Explorer, explore
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import model_size
 from uvcheck.errors import BudgetError
@@ -151,17 +151,35 @@ def test_a_level_vector_wider_than_64_bits(write_model):
 def test_the_guard_stops_the_exploration_with_the_count_and_a_way_out(models):
     mission = load(models / "uv_tiny.uvm")
     with pytest.raises(BudgetError) as caught:
-        build(mission, 120, None, max_memory=100_000_000, layout="reachable")
+        build(mission, 120, None, max_memory=70_000_000, layout="reachable", policy=False)
     assert str(caught.value) == (
-        "I-AD-FN at 120 steps: the exploration met 65,069 reachable configurations by step "
-        "110, which need about 0.101 GB, more than the memory budget of 0.100 GB "
-        "(--max-memory); a simpler model that fits: I-ND-FN (about 83 MB), I-AD-TSP (under "
-        "1 MB), I-ST-TSP (under 1 MB); or a horizon of at most 109 steps (545 s)")
+        "I-AD-FN at 120 steps: the exploration met 57,485 reachable configurations by step "
+        "103, which need about 70.3 MB, more than the memory budget of 70.0 MB "
+        "(--max-memory); a simpler model that fits: I-AD-TSP (under 1 MB), I-ST-TSP (under "
+        "1 MB), S-ST-TSP (under 1 MB); or a horizon of at most 102 steps (510 s)")
     result = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "--horizon", "10min",
-                                       "--max-memory", "100MB"])
+                                       "--max-memory", "70MB"])
     assert result.exit_code == 2
     assert result.stderr == ("uvcheck: error: " + str(caught.value) + "; --engine bounded "
                              "gives a certified interval on the I-AD-FN optimum\n")
+
+
+@pytest.mark.parametrize("variant", FREE_NAVIGATION)
+def test_the_guard_counts_the_choices_and_entries_the_build_makes(write_model, variant):
+    # The guard's estimate is made of the exploration's counts: they must be the model's.
+    path = write_model(ring_model(10), "ring.uvm")
+    mission = load(path)
+    explorer = Explorer(mission, Variant.parse(variant), 25)
+    explorer.start()
+    for tau in range(26):
+        explorer.step(tau)
+    size, layout = explorer.size(), explorer.layout()
+    mdp = build(mission, 25, Variant.parse(variant), layout="reachable").mdp
+    assert (size.configs, size.chance) == (mdp.n_configs, mdp.n_chance) == (
+        layout.n_configs, layout.n_chance)
+    assert size.choices == mdp.n_choices
+    assert size.entries == mdp.outcomes.nnz
+    assert size.draws == mdp.chance.nnz
 
 
 def test_auto_takes_dense_where_nearly_everything_is_reachable(models):

@@ -65,10 +65,11 @@ class NavigationFamily(Protocol):
         ...
 
     def explored_space(self, mission: m.Mission, variant: Variant, horizon_steps: int,
-                       budget: int, layout: str) -> StateSpace | None:
+                       budget: int, layout: str, policy: bool = True) -> StateSpace | None:
         """The space over what `horizon_steps` reaches (when `explores(layout)`); None where
         auto found nearly every configuration reachable (the dense layout is then faster).
-        BudgetError as soon as the exploration passes `budget`."""
+        BudgetError as soon as the exploration passes `budget` (`policy`: counting a policy
+        the solve keeps)."""
         ...
 
 
@@ -95,9 +96,10 @@ class FreeNavigation:
         return layout != DENSE
 
     def explored_space(self, mission: m.Mission, variant: Variant, horizon_steps: int,
-                       budget: int, layout: str) -> StateSpace | None:
+                       budget: int, layout: str, policy: bool = True) -> StateSpace | None:
         from .free_navigation_reachable import reachable_space
-        return reachable_space(mission, variant, horizon_steps, budget, auto=layout == AUTO)
+        return reachable_space(mission, variant, horizon_steps, budget, auto=layout == AUTO,
+                               policy=policy)
 
 
 @dataclass(frozen=True)
@@ -122,7 +124,7 @@ class FixedTour:
         return False
 
     def explored_space(self, mission: m.Mission, variant: Variant, horizon_steps: int,
-                       budget: int, layout: str) -> StateSpace | None:
+                       budget: int, layout: str, policy: bool = True) -> StateSpace | None:
         return None
 
 

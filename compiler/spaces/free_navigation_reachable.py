@@ -73,21 +73,35 @@ class ReachableFreeNavigationSpace(FreeNavigationStates):
 
 
 def reachable_space(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int,
-                    auto: bool) -> ReachableFreeNavigationSpace | None:
+                    auto: bool, policy: bool = True) -> ReachableFreeNavigationSpace | None:
     """The reachable space of FN `variant`; with `auto`, None where nearly every dense
     configuration is reachable (the dense layout is then faster). BudgetError as soon as the
-    exploration passes `budget`."""
+    exploration passes `budget` (`policy`: counting a policy kept by the solve)."""
     give_up = int(AUTO_DENSE_SHARE * dense_configs(mission, variant)) if auto else None
     reached = explore(mission, variant, horizon_steps, budget, give_up,
-                      lambda fits: _way_out(mission, variant, horizon_steps, budget, fits))
+                      lambda fits: _way_out(mission, variant, horizon_steps, budget, fits),
+                      policy)
     return None if reached is None else ReachableFreeNavigationSpace(mission, variant, reached)
 
 
 def build_reachable(layout: ReachableLayout, actions: ActionTable) -> TimedMDP:
+    out = _collect_choices(layout, actions)
+    # The lookup's sorted keys and the configurations' headers are done with: dropped
+    # before the assembly, the build's peak (ring of 40 shelves: 64 bytes per configuration).
+    chance, initial = layout.chance_matrix(), _initial_column(layout)
+    layout.forget_index()
+    mdp = out.assemble(layout.horizon_steps, layout.n_configs, layout.n_chance, chance,
+                       initial, layout.factors())
+    return dataclasses.replace(mdp, earliest=layout.earliest,
+                               chance_earliest=layout.chance_earliest)
+
+
+def _collect_choices(layout: ReachableLayout, actions: ActionTable) -> EntryCollector:
+    """Every configuration's choices, block by block (their targets looked up)."""
     mission, dists = layout.mission, layout.dists
     out = EntryCollector(mission.reward_structures, actions)
-    node, code, served = layout.codec.header(layout.keys)
-    by_node = np.argsort(node, kind="stable")
+    node, code, served = (x.astype(np.int32) for x in layout.codec.header(layout.keys))
+    by_node = np.argsort(node, kind="stable").astype(np.int32)
     bounds = np.searchsorted(node[by_node], np.arange(len(mission.nodes) + 1))
     at = lambda n: by_node[bounds[n]:bounds[n + 1]]  # noqa: E731 - configurations at node n
     out.add(np.arange(layout.n_configs), STOP_SLOT, STOP, [0], [1.0], [layout.end_column])
@@ -119,12 +133,7 @@ def build_reachable(layout: ReachableLayout, actions: ActionTable) -> TimedMDP:
         code_there = dists.n_difficulties if dists.draws[target] else 0
         successor = layout.codec.with_header(layout.keys[rows], target, code_there, 0)
         _add(out, layout, rows, slot, action, steps, probs, successor)
-    initial = _initial_column(layout)
-    mdp = out.assemble(layout.horizon_steps, layout.n_configs, layout.n_chance,
-                       layout.chance_matrix(), initial, layout.factors())
-    layout.forget_index()
-    return dataclasses.replace(mdp, earliest=layout.earliest,
-                               chance_earliest=layout.chance_earliest)
+    return out
 
 
 def _add(out, layout, rows, slot, action, steps, probs, successor, rewards=None):

@@ -21,13 +21,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 
 from uvcheck.engine.csr import from_coo
-from uvcheck.engine.layers import PREFIX_BYTES, PrefixLayers
+from uvcheck.engine.layers import PIECE_ROWS, PREFIX_BYTES, PrefixLayers
 from uvcheck.errors import BudgetError
 
 from .. import model as m
 from ..variants import Variant
-from .base import service_steps
-from .free_navigation import BYTES_PER_ENTRY, BYTES_PER_VALUE  # the dense guard's sizes
+from .base import highest_level, service_steps
+from .free_navigation import BYTES_PER_VALUE
 from .level_keys import KeyCodec, SortedRuns, sorted_unique
 
 if TYPE_CHECKING:
@@ -100,14 +100,34 @@ class Distributions:
         shortest = np.array([e[2].min() for e in self.edges], np.int64)
         return first, order, target, shortest
 
-    def entries_per_config(self) -> int:
-        """An upper bound on the outcome entries of one configuration (for the guard)."""
+    @property
+    def longest_delay(self) -> int:
+        """The most steps any one action takes (Δmax, at least 1)."""
+        return max([int(s.max()) for _, _, s, _ in self.edges]
+                   + [int(s.max()) for s, _ in self.serves.values()] + [1])
+
+    def choice_sizes(self, horizon_steps: int
+                     ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The choices and outcome entries a configuration gets in the build (for the
+        guard): per node, those of stop and the moves from it, (choices, entries); per
+        (task, level, difficulty code), those of its service actions from that level. An
+        entry per distinct delay, as the build stores them (every delay past the horizon
+        as one, `engine.timed`)."""
+        def entries(steps: np.ndarray) -> int:
+            return len(np.unique(np.minimum(steps, horizon_steps + 1)))
+
         first, order, _, _ = self.moves_by_source
-        per_edge = np.array([len(e[2]) for e in self.edges], np.int64)[order]
-        moves = max([int(per_edge[first[n]:first[n + 1]].sum())
-                     for n in range(len(first) - 1)] + [0])
-        serve = max([len(s) for s, _ in self.serves.values()] + [0])
-        return 1 + moves + self.max_step * serve
+        per_edge = np.array([entries(e[2]) for e in self.edges], np.int64)[order]
+        node_entries = 1 + np.add.reduceat(np.append(per_edge, 0), first[:-1]) * (
+            first[1:] > first[:-1])
+        node_choices = 1 + np.diff(first)
+        top = int(self.level_counts.max()) if len(self.level_counts) else 1
+        shape = (len(self.level_counts), top, self.n_difficulties)
+        serve_choices, serve_entries = np.zeros(shape, np.int64), np.zeros(shape, np.int64)
+        for (k, low, _, d), (steps, _) in self.serves.items():
+            serve_choices[k, low, d] += 1
+            serve_entries[k, low, d] += entries(steps)
+        return node_choices, node_entries, serve_choices, serve_entries
 
 
 @dataclass(frozen=True, eq=False)
@@ -141,12 +161,12 @@ class ReachableLayout:
         """Every column's key sorted, and the column (config, then chance) of each."""
         both = self.codec.sortable(np.concatenate([self.keys, self.chance_keys]))
         order = np.argsort(both, kind="stable")
-        return both[order], order
+        return both[order], order.astype(np.int32 if len(order) < 2**31 else np.int64)
 
     def forget_index(self) -> None:
-        """Drop the sorted keys of `column_of` (made again when next asked): the build is
-        their main user, and they take as much as the keys (ring_20 at 50 s: 5.7 MB through
-        the count and the solve)."""
+        """Drop the sorted keys of `column_of` (made again when next asked): the build's
+        lookups are their main user, and they take as much as the keys and a column each
+        (ring_20 at 50 s: 5.7 MB through the assembly, the count and the solve)."""
         self.__dict__.pop("_index", None)
 
     def column_of(self, keys: np.ndarray) -> np.ndarray:
@@ -251,6 +271,9 @@ class Explorer:
         self.seen = SortedRuns()
         self.rounds: list[tuple[int, np.ndarray]] = []  # (τ, new keys)
         self.n_configs = self.n_chance = 0
+        self.n_choices = self.n_entries = 0  # those the build gives the configurations
+        self.n_draws = 0  # the entries of the chance nodes' distributions
+        self.choice_sizes = dists.choice_sizes(horizon_steps)
 
     # ---- arrivals ----------------------------------------------------------------------
     def arrival(self, keys: np.ndarray, node: np.ndarray) -> np.ndarray:
@@ -294,9 +317,24 @@ class Explorer:
         configs = ~(self.dists.observed & (code == self.chance))
         self.n_configs += int(configs.sum())
         self.n_chance += int((~configs).sum())
+        self.n_draws += int(self.dists.support[self.dists.node_task[node[~configs]]].sum())
         keys, node, code, served = keys[configs], node[configs], code[configs], served[configs]
+        self._count_choices(keys, node, code, served)
         self._push_moves(tau, keys, node)
         self._push_serves(tau, keys, node, code, served)
+
+    def _count_choices(self, keys, node, code, served) -> None:
+        """Add the choices and entries that the build gives these configurations."""
+        node_choices, node_entries, serve_choices, serve_entries = self.choice_sizes
+        self.n_choices += int(node_choices[node].sum())
+        self.n_entries += int(node_entries[node].sum())
+        task = self.dists.node_task[node]
+        serving = np.flatnonzero((task >= 0) & (served == 0))
+        if len(serving):
+            k = task[serving]
+            cell = (k, self.codec.level(keys[serving], k), code[serving])
+            self.n_choices += int(serve_choices[cell].sum())
+            self.n_entries += int(serve_entries[cell].sum())
 
     def _push_moves(self, tau, keys, node):
         first, order, target, shortest = self.dists.moves_by_source
@@ -326,6 +364,14 @@ class Explorer:
                 successor = self.codec.with_header(raised, n, c, int(d.single))
             self.push(tau, successor, d.serve_min[k, lo, lo + by, c])
 
+    def size(self) -> LayoutSize:
+        """What the guard counts of the exploration so far."""
+        first = self.dists.moves_by_source[0]
+        slots = 1 + highest_level(self.mission) + int(np.diff(first).max(initial=0))
+        return LayoutSize(self.n_configs, self.n_chance, self.n_choices, self.n_entries,
+                          self.n_draws, self.codec.n_words, self.codec.n_tasks,
+                          len(self.mission.reward_structures), slots)
+
     def met_by_step(self) -> np.ndarray:
         """How many configurations and chance nodes were first met at each step so far."""
         met = np.zeros(self.rounds[-1][0] + 1 if self.rounds else 0, np.int64)
@@ -350,22 +396,98 @@ class Explorer:
                                keys[~drawn], earliest[~drawn], keys[drawn], earliest[drawn])
 
 
-def reachable_bytes(n_configs: int, n_chance: int, horizon_steps: int, entries: int,
-                    max_delay: int, words: int, met: np.ndarray | None = None) -> int:
-    """Peak bytes of building and solving over these configurations (upper side). `met`:
-    the configurations and chance nodes first met at each step so far (None: all at 0)."""
-    width = n_configs + n_chance + 1
-    keys = (n_configs + n_chance) * words * 8 * 4  # rounds, runs, the index, a sort
-    window = _layer_bytes(width, horizon_steps, max_delay, n_configs * entries, met)
-    policy = (horizon_steps + 1) * n_configs  # int8 choices, when kept
-    return int(n_configs * entries * BYTES_PER_ENTRY + window + policy + keys)
+# What the phases make in pieces of a fixed size, whatever the model's (the solve's entry
+# codes a million entries at a time, the count's rows 65,536 at a time): measured 7-16 MB.
+PIECE_BYTES = 16 * 2**20
 
 
-def _layer_bytes(width: int, horizon_steps: int, max_delay: int, entries: int,
+@dataclass(frozen=True)
+class LayoutSize:
+    """What an exploration has met so far, as the memory guard counts it: configurations
+    and chance nodes, the choices and outcome entries the build gives the configurations,
+    the chance nodes' distributions' entries, and the key words and reward structures."""
+
+    configs: int
+    chance: int
+    choices: int
+    entries: int
+    draws: int
+    words: int
+    tasks: int
+    rewards: int
+    slots: int  # choice slots of a configuration (the build numbers its choices by them)
+
+
+def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
+                    met: np.ndarray | None = None, policy: bool = True,
+                    phase: str | None = "all") -> int:
+    """Peak bytes of building, counting and solving over these configurations (upper side):
+    the compiled model, which lives through all three, and the largest of the three phases'
+    own arrays (each counted from the arrays the phase makes; checked against the measured
+    peaks by benchmarks/layout_bytes.py). `met`: the configurations and chance nodes first
+    met at each step so far (None: all at 0); `policy`: whether the solve keeps the optimal
+    choice of every (τ, configuration). `phase`: one phase's peak (build, count or solve),
+    or None for the model alone (benchmarks/layout_bytes.py prints them)."""
+    c, a, n, e = size.configs, size.chance, size.choices, size.entries
+    width = c + a + 1
+    index = 4 if max(width * (max_delay + 1), e + 1) < 2**31 else 8
+    model = ((8 * size.words + 4) * (c + a)  # keys, earliest steps
+             + 8 * c + (2 + index + 8 * size.rewards) * n  # choice starts, actions, row
+             + (index + 8) * e  # pointer, rewards; the outcomes' columns and probabilities
+             + (index + 8) * size.draws + index * a  # the chance nodes' distributions
+             + (size.tasks + 6) * c)  # the factors, once a property reads them
+    phases = {"build": _build_bytes(size, index), "count": _count_bytes(size, index),
+              "solve": _solve_bytes(size, index, horizon_steps, max_delay, met, policy)}
+    if phase is None:
+        return int(model)
+    own = max(phases.values()) if phase == "all" else phases[phase]
+    return int(model + own + PIECE_BYTES)
+
+
+def _build_bytes(size: LayoutSize, index: int) -> int:
+    """The build's own arrays at its peak (`build_reachable`, `assemble_blocks`): the sorted
+    keys of the lookup and their columns, the header of every configuration, the blocks of
+    choices (a configuration and a target each), then either the numbering of the choices
+    or the choice of each block row and its first entry with the row pointer in int64."""
+    c, a, n = size.configs, size.chance, size.choices
+    lookup = (8 * size.words + 8) * (c + a) + 32 * c
+    blocks = 8 * n
+    space = c * size.slots
+    numbering = (5 * space + 8 * n) if space <= 4 * n + 4096 else 28 * n
+    entries = (4 + 8 + 8 + 8 + 2 * index) * n
+    return lookup + blocks + max(numbering, entries)
+
+
+def _count_bytes(size: LayoutSize, index: int) -> int:
+    """The forward count's own arrays at its peak (`engine.reachability`): the classes of
+    the configurations, then each configuration's successor pattern, its (delay, class)
+    pairs with the chance nodes expanded and their matrix."""
+    c, a, e = size.configs, size.chance, size.entries
+    classes = 8 * (c + a) + 16 * c
+    pattern = (1 + index) * e + index * c  # every entry a flag and its column
+    pairs = 3 * index * (e + size.draws) + (2 * index + 1) * (e + size.draws)
+    return classes + pattern + pairs
+
+
+def _solve_bytes(size: LayoutSize, index: int, horizon_steps: int, max_delay: int,
+                 met: np.ndarray | None, policy: bool) -> int:
+    """The solve's own arrays (`engine.sweep`): the value layers, a value per choice and its
+    entries' column codes, the earning choices and their distribution, a configuration's
+    decided values and the factors a property reads; with `policy`, every (τ,
+    configuration)'s choice and the choices' owners."""
+    c, a, n, e = size.configs, size.chance, size.choices, size.entries
+    width = c + a + 1
+    layers = _layer_bytes(width, horizon_steps, max_delay, met)
+    per_choice = 8 * n + e + 6 * n + 16 * c + 8 * width + index * min(e, 64 * PIECE_ROWS)
+    kept = (horizon_steps + 1) * c + 10 * n if policy else 0
+    return layers + per_choice + kept
+
+
+def _layer_bytes(width: int, horizon_steps: int, max_delay: int,
                  met: np.ndarray | None) -> int:
     """The sweep's value layers (`engine.layers.value_layers`): the sliding window where it
     is small, else at most the prefix layers' (the full-width row being written, the row past
-    the horizon, the stored prefixes, a column code and a position per entry)."""
+    the horizon, the stored prefixes)."""
     window = (2 * (max_delay + 1) + 2) * width * BYTES_PER_VALUE
     if window <= PREFIX_BYTES:
         return window
@@ -373,20 +495,18 @@ def _layer_bytes(width: int, horizon_steps: int, max_delay: int, entries: int,
     if met is not None:
         sizes[:len(met)] = np.cumsum(met) + 1
     prefixes = 2 * width * BYTES_PER_VALUE + PrefixLayers.stored_bytes(sizes, max_delay + 1)
-    return max(PREFIX_BYTES, prefixes + 5 * entries)
+    return max(PREFIX_BYTES, prefixes)
 
 
 def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
             budget: int | None = None, give_up_above: int | None = None,
-            hint=None) -> ReachableLayout | None:
+            hint=None, policy: bool = True) -> ReachableLayout | None:
     """The reachable layout of `variant` within `horizon_steps`; None as soon as more than
     `give_up_above` configurations are met (the dense layout is then the better choice);
     BudgetError as soon as the configurations met so far need more than `budget` bytes
-    (`hint(steps that fit)` words the way out)."""
+    (`hint(steps that fit)` words the way out; `policy`: the solve keeps its policy)."""
     explorer = Explorer(mission, variant, horizon_steps)
-    entries = explorer.dists.entries_per_config()
-    longest = max([int(s.max()) for _, _, s, _ in explorer.dists.edges]
-                  + [int(s.max()) for s, _ in explorer.dists.serves.values()] + [1])
+    longest = explorer.dists.longest_delay
     explorer.start()
     fits = -1  # the longest horizon (in steps) whose reachable configurations fit
     for tau in range(horizon_steps + 1):
@@ -395,20 +515,20 @@ def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
             return None
         if budget is None:
             continue
-        need = reachable_bytes(explorer.n_configs, explorer.n_chance, horizon_steps, entries,
-                               longest, explorer.codec.n_words, explorer.met_by_step())
+        need = reachable_bytes(explorer.size(), horizon_steps, longest,
+                               explorer.met_by_step(), policy)
         if need > budget:
             message = _stop_message(variant, horizon_steps, tau, explorer, need, budget)
             if hint:
-                fits = max(fits, _longest_fitting(explorer, tau, horizon_steps, entries,
-                                                  longest, budget))
+                fits = max(fits, _longest_fitting(explorer, tau, horizon_steps, longest,
+                                                  budget, policy))
             raise BudgetError(message + (hint(fits) if hint else ""))
         fits = tau
     return explorer.layout()
 
 
-def _longest_fitting(explorer: Explorer, tau: int, horizon_steps: int, entries: int,
-                     longest: int, budget: int) -> int:
+def _longest_fitting(explorer: Explorer, tau: int, horizon_steps: int, longest: int,
+                     budget: int, policy: bool) -> int:
     """The longest horizon h < horizon_steps whose reachable configurations fit in `budget`
     as a run of horizon h needs them (its policy and value layers are h steps long, not
     `horizon_steps`), found by exploring on from step `tau` while they fit; -1 if not even
@@ -418,8 +538,7 @@ def _longest_fitting(explorer: Explorer, tau: int, horizon_steps: int, entries: 
     for h in range(tau, horizon_steps):
         if h > tau:
             explorer.step(h)
-        need = reachable_bytes(explorer.n_configs, explorer.n_chance, h, entries, longest,
-                               explorer.codec.n_words, explorer.met_by_step())
+        need = reachable_bytes(explorer.size(), h, longest, explorer.met_by_step(), policy)
         if need > budget:
             break
         fits = h

@@ -118,10 +118,12 @@ class Job:
     properties: tuple[m.AnyProperty, ...]
     prepared_in: float = field(default=0.0, compare=False)  # seconds the preparation took
 
-    def build(self, layout: str = "dense") -> CompiledModel:
+    def build(self, layout: str = "dense", policy: bool = True) -> CompiledModel:
         """The time-layered MDP of the job (stops at the memory guard first); `layout` as
-        in `compiler.build.build` (free navigation: dense, reachable or auto)."""
-        return build(self.mission, self.horizon_steps, self.variant, self.max_memory, layout)
+        in `compiler.build.build` (free navigation: dense, reachable or auto), `policy`:
+        whether an optimal policy will be kept (the guard counts it)."""
+        return build(self.mission, self.horizon_steps, self.variant, self.max_memory, layout,
+                     policy)
 
 
 def prepare(model: str | Path | m.Mission, horizon: str | float | None = None,
@@ -283,7 +285,9 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
                                                        max_memory, properties)
     timings = {"parse": job.prepared_in}
     clock = time.perf_counter()
-    compiled = job.build(layout)
+    # (a multi-objective property decides its choices in every layer, as a policy does)
+    keeps = keep_policy or any(isinstance(p, m.MultiProperty) for p in job.properties)
+    compiled = job.build(layout, policy=keeps)
     timings["build"] = time.perf_counter() - clock
     total = compiled.horizon_steps + 1
     size = None
