@@ -153,10 +153,10 @@ def test_the_guard_stops_the_exploration_with_the_count_and_a_way_out(models):
     with pytest.raises(BudgetError) as caught:
         build(mission, 120, None, max_memory=70_000_000, layout="reachable", policy=False)
     assert str(caught.value) == (
-        "I-AD-FN at 120 steps: the exploration met 57,485 reachable configurations by step "
-        "103, which need about 70.3 MB, more than the memory budget of 70.0 MB "
+        "I-AD-FN at 120 steps: the exploration met 67,985 reachable configurations by step "
+        "115, which need about 70.5 MB, more than the memory budget of 70.0 MB "
         "(--max-memory); a simpler model that fits: I-AD-TSP (under 1 MB), I-ST-TSP (under "
-        "1 MB), S-ST-TSP (under 1 MB); or a horizon of at most 102 steps (510 s)")
+        "1 MB), S-ST-TSP (under 1 MB); or a horizon of at most 114 steps (570 s)")
     result = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "--horizon", "10min",
                                        "--max-memory", "70MB"])
     assert result.exit_code == 2

@@ -396,8 +396,8 @@ class Explorer:
                                keys[~drawn], earliest[~drawn], keys[drawn], earliest[drawn])
 
 
-# What the phases make in pieces of a fixed size, whatever the model's (the solve's entry
-# codes a million entries at a time, the count's rows 65,536 at a time): measured 7-16 MB.
+# What the phases make in pieces of a fixed size (the solve's entry codes a million entries
+# at a time, the count's rows 65,536 at a time), at most 16 bytes an entry: measured 7-16 MB.
 PIECE_BYTES = 16 * 2**20
 
 
@@ -441,7 +441,7 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
     if phase is None:
         return int(model)
     own = max(phases.values()) if phase == "all" else phases[phase]
-    return int(model + own + PIECE_BYTES)
+    return int(model + own + min(PIECE_BYTES, 16 * e))
 
 
 def _build_bytes(size: LayoutSize, index: int) -> int:
