@@ -62,15 +62,15 @@ class DurationMass:
         self.kind = kind.astype(np.int16 if len(firsts) < 2**15 else np.int64)
 
     def add_gains(self, values: np.ndarray, rows: np.ndarray, rewards: np.ndarray,
-                  steps_left: int) -> None:
-        """values[rows] += rewards[rows] × the probability that each of the first len(rows)
-        choices finishes within `steps_left`, in pieces of GAIN_PIECE choices (at once, the
-        gains, the rows' rewards and numpy's gathered copy of values[rows] are the solve's
-        peak)."""
+                  steps_left: int, first: int = 0) -> None:
+        """values[rows] += rewards[rows] × the probability that each of the choices
+        first..first + len(rows) - 1 (of `DurationMass`'s) finishes within `steps_left`, in
+        pieces of GAIN_PIECE choices (at once, the gains, the rows' rewards and numpy's
+        gathered copy of values[rows] are the solve's peak)."""
         finished = self.table[min(steps_left, self.max_delay)]
         for start in range(0, len(rows), GAIN_PIECE):
             part = slice(start, min(start + GAIN_PIECE, len(rows)))
-            gained = finished[self.kind[part]]
+            gained = finished[self.kind[first + part.start:first + part.stop]]
             gained *= rewards[rows[part]]
             values[rows[part]] += gained
 

@@ -198,11 +198,21 @@ class PrefixLayers:
         self.current: int | None = None
         self.reset(fill)
         self.code = _entry_codes(mdp)
+        self.rows_total = mdp.outcomes.shape[0]
         self.deltas = np.arange(self.depth)
         big = len(self.values) + (self.depth + 1) * self.width >= 2**31
         self.position_type = np.int64 if big else mdp.outcomes.indices.dtype
         self.positions = np.empty(_most_entries(mdp.outcomes), self.position_type)
-        self.products = np.empty(mdp.outcomes.shape[0])
+        self._products: np.ndarray | None = None  # (made for a whole layer's product only)
+        self.piece = np.empty(0)  # one piece's choice values (`successor_pieces`)
+
+    @property
+    def products(self) -> np.ndarray:
+        """A value per choice: where a whole layer's choice values are asked for at once
+        (the sweeps that keep a policy); the others take them piece by piece."""
+        if self._products is None:
+            self._products = np.empty(self.rows_total)
+        return self._products
 
     def reset(self, fill: float) -> None:
         self.values[self.width:2 * self.width] = fill  # past the horizon
@@ -289,6 +299,30 @@ class PrefixLayers:
                 part[:] = product
         return values
 
+    def successor_pieces(self, outcomes: Matrix, tau: int, starts: np.ndarray, n: int):
+        """`successor_values` for the first n configurations (`starts`: their first choices)
+        a piece of configurations at a time, so that no value per choice of the whole layer
+        is kept (ring of 40 shelves: 8 of the solve's 360 bytes per configuration): yields
+        (first configuration, end, first choice, the piece's choice values), the values
+        valid until the next piece. The same products, row by row, as `successor_values`."""
+        indptr, offsets = outcomes.indptr, self._offsets(tau)
+        bounds = _config_pieces(starts, n)
+        for first, end in zip(bounds[:-1], bounds[1:]):
+            low_row, high_row = int(starts[first]), int(starts[end])
+            low, high = int(indptr[low_row]), int(indptr[high_row])
+            if high - low > len(self.positions):
+                self.positions = np.empty(high - low, self.position_type)
+            if high_row - low_row > len(self.piece):
+                self.piece = np.empty(max(high_row - low_row, PIECE_ROWS))
+            piece = self._moved(outcomes, offsets, low, high,
+                                indptr[low_row:high_row + 1] - low,
+                                (high_row - low_row, len(self.values)))
+            part = self.piece[:high_row - low_row]
+            product = _product(piece, self.values, part)
+            if product is not part:  # (made by scipy's own product)
+                part[:] = product
+            yield int(first), int(end), low_row, part
+
     def _moved(self, outcomes: Matrix, offsets: np.ndarray, low: int, high: int,
                indptr: np.ndarray, shape: tuple[int, int]) -> Matrix:
         """The entries low..high of `outcomes` with their columns moved to their values."""
@@ -301,6 +335,17 @@ class PrefixLayers:
         if indptr is outcomes.indptr:
             return with_arrays(outcomes, outcomes.data, positions, indptr, shape)
         return from_arrays(outcomes.data[low:high], positions, indptr, shape, small=False)
+
+
+def _config_pieces(starts: np.ndarray, n: int) -> np.ndarray:
+    """The bounds of pieces of the first n configurations with about PIECE_ROWS choices
+    each (a configuration with more is a piece of its own)."""
+    rows = int(starts[n])
+    cuts = np.searchsorted(starts[:n + 1], np.arange(0, rows, PIECE_ROWS))
+    bounds = np.append(cuts, n)
+    keep = np.ones(len(bounds), bool)
+    keep[1:] = bounds[1:] != bounds[:-1]
+    return bounds[keep]
 
 
 def _most_entries(outcomes: Matrix) -> int:

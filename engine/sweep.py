@@ -16,7 +16,7 @@ import numpy as np
 from uvcheck.vocabulary import Direction, QueryKind
 
 from .durations import DurationMass
-from .layers import ValueLayers, value_layers
+from .layers import PrefixLayers, ValueLayers, value_layers
 from .prefix import LayerPrefixes
 from .query import Query
 from .timed import TimedMDP
@@ -225,6 +225,7 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
         def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
             best, policy[tau, :n] = decision.decide(q, n)
             return best
+        piece = None
     else:  # the values alone: one reduction over the choices, no table of them to keep
         policy = None
         reduce = np.maximum if query.direction is Direction.MAX else np.minimum
@@ -233,8 +234,11 @@ def solve(mdp: TimedMDP, query: Query, keep_policy: bool = False,
         def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
             return reduce.reduceat(q, starts[:n])
 
+        def piece(tau: int, q: np.ndarray, first: int, end: int, row: int) -> np.ndarray:
+            return reduce.reduceat(q, starts[first:end] - row)
+
     trace = np.zeros(mdp.horizon_steps + 1) if initial_by_layer else None
-    value, start = _sweep(mdp, query, decide, progress, trace)
+    value, start = _sweep(mdp, query, decide, progress, trace, piece)
     return TimedSolution(value, start, policy, trace)
 
 
@@ -252,7 +256,10 @@ def evaluate(mdp: TimedMDP, query: Query, policy_at: Callable[[int], np.ndarray]
     def decide(tau: int, q: np.ndarray, n: int) -> np.ndarray:
         return q[firsts[:n] + policy_at(tau)[:n]]
 
-    value, start = _sweep(mdp, query, decide, progress)
+    def piece(tau: int, q: np.ndarray, first: int, end: int, row: int) -> np.ndarray:
+        return q[firsts[first:end] - row + policy_at(tau)[first:end]]
+
+    value, start = _sweep(mdp, query, decide, progress, piece=piece)
     return TimedSolution(value, start, None)
 
 
@@ -263,10 +270,13 @@ def _complemented(solution: TimedSolution) -> TimedSolution:
 
 
 def _sweep(mdp: TimedMDP, query: Query, decide, progress,
-           trace: np.ndarray | None = None) -> tuple[float, np.ndarray]:
+           trace: np.ndarray | None = None, piece=None) -> tuple[float, np.ndarray]:
     """The backward sweep; `decide(τ, choice_values, n)` turns the choice values of the
     first n configurations into their values (layer τ needs only those, `engine.prefix`).
-    `trace[τ]` receives the initial column's value of layer τ.
+    `trace[τ]` receives the initial column's value of layer τ. Where the layers keep only
+    prefixes, `piece(τ, choice_values, first, end, first_choice)` (if given) decides the
+    configurations first..end-1 from their choices' values alone, so the choice values
+    are made a piece at a time (`PrefixLayers.successor_pieces`), to the same values.
 
     Past a time bound nothing counts any more: those layers are 0 (a choice there keeps the
     default, stop). An outcome past the horizon ends the mission after a decision within it,
@@ -295,14 +305,16 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
             continue
         layer[mdp.end_column] = end_value
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
-        q = layers.successor_values(prefix.outcomes(rows), tau)
-        if rewarded is not None:
-            reward_rows, reward, mass = rewarded
-            paid = int(np.searchsorted(reward_rows, rows))
-            mass.add_gains(q, reward_rows[:paid], reward, last - tau)
-        if home is not None:
-            q[home[:int(np.searchsorted(home, rows))]] = query.home_value()
-        best = decide(tau, q, n)
+        if piece is not None and isinstance(layers, PrefixLayers):
+            best = np.empty(n)
+            for first, end, row, q in layers.successor_pieces(prefix.outcomes(rows), tau,
+                                                              mdp.choice_starts, n):
+                _choice_terms(q, row, rewarded, home, query, last - tau)
+                best[first:end] = piece(tau, q, first, end, row)
+        else:
+            q = layers.successor_values(prefix.outcomes(rows), tau)
+            _choice_terms(q, 0, rewarded, home, query, last - tau)
+            best = decide(tau, q, n)
         if query.safe is not None:  # safe U target: a state outside both fails
             unsafe = (np.ones(n, bool) if query.safe.configs_at is None
                       else ~query.safe.configs_at(tau)[:n])
@@ -319,3 +331,17 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
             progress(horizon - tau + 1)
     start = layers.layer(0).copy()
     return float(start[mdp.initial]), start
+
+
+def _choice_terms(q: np.ndarray, row: int, rewarded, home, query: Query,
+                  steps_left: int) -> None:
+    """Add to the choice values q (of choices row..row + len(q) - 1) the rewards of those
+    that earn, within `steps_left`, and set those that end at home to its value."""
+    end = row + len(q)
+    if rewarded is not None:
+        reward_rows, reward, mass = rewarded
+        low, high = np.searchsorted(reward_rows, [row, end])
+        mass.add_gains(q, reward_rows[low:high] - row, reward[row:end], steps_left, int(low))
+    if home is not None:
+        low, high = np.searchsorted(home, [row, end])
+        q[home[low:high] - row] = query.home_value()

@@ -110,3 +110,27 @@ def test_the_product_into_a_kept_buffer_gives_scipys_bits():
         assert layers._product(part, x, out).tobytes() == (part @ x).tobytes()
     small = from_coo(*coo, (rows, cols), small=True)
     assert layers._product(small, x, out).tobytes() == (small @ x).tobytes()
+
+
+@pytest.mark.parametrize("variant", ["I-AD-FN", "S-ST-FN"])
+def test_values_and_evaluations_by_pieces_of_configurations_give_the_same_bits(
+        tmp_path, monkeypatch, variant):
+    """Without a policy to keep, the prefix layers make a layer's choice values a piece of
+    configurations at a time (`PrefixLayers.successor_pieces`): the values are those of the
+    sliding window, bit for bit, with pieces of a few choices (the rewards, the home choices
+    and the decisions split across them), and so is a policy's evaluation."""
+    from uvcheck.engine.sweep import evaluate, solve
+    path = tmp_path / "ring.uvm"
+    path.write_text(ring_model(8) + 'property "soon" = Pmax=? [ F<=20 "home" ];\n',
+                    encoding="utf-8")
+    reference = solved(path, "40s", variant, "sliding", monkeypatch)
+    monkeypatch.setattr(layers, "PIECE_ROWS", 7)
+    pieces = solved(path, "40s", variant, "prefix", monkeypatch)
+    compiled = pieces.compiled
+    for prop in pieces.properties:
+        query, whole = compiled.query(prop), pieces.solutions[prop.name]  # (a whole layer)
+        alone = solve(compiled.mdp, query)  # the values alone: by pieces
+        assert alone.policy is None and alone.initial_value == reference.values[prop.name]
+        assert alone.values_at_start.tobytes() == whole.values_at_start.tobytes()
+        kept = evaluate(compiled.mdp, query, whole.policy.__getitem__)
+        assert kept.values_at_start.tobytes() == alone.values_at_start.tobytes()
