@@ -82,7 +82,7 @@ def in_process(path: Path, horizon: str, policy: bool, own: bool = False) -> Non
         ReachableFreeNavigationSpace,
         build_reachable,
     )
-    from uvcheck.compiler.spaces.reachable import Explorer, reachable_bytes
+    from uvcheck.compiler.spaces.reachable import Explorer, SolveNeeds, reachable_bytes
     from uvcheck.engine.reachability import model_size
 
     # a model file's own properties (what its check answers), a floor's the one above
@@ -122,12 +122,14 @@ def in_process(path: Path, horizon: str, policy: bool, own: bool = False) -> Non
     print(f"\n{'phase (tracemalloc peak)':34} {'MB':>9} {'B/config':>9} {'s':>7}")
     for phase, (peak, seconds) in peaks.items():
         print(f"{phase:34} {peak / 1e6:9.1f} {peak / n:9.1f} {seconds:7.2f}")
-    guess = reachable_bytes(size, steps, layout.dists.longest_delay, met, policy)
-    model = reachable_bytes(size, steps, layout.dists.longest_delay, met, policy, phase=None)
+    from uvcheck.compiler.labels import property_reads_levels
+    needs = SolveNeeds(policy, any(property_reads_levels(p) for p in job.properties))
+    guess = reachable_bytes(size, steps, layout.dists.longest_delay, met, needs)
+    model = reachable_bytes(size, steps, layout.dists.longest_delay, met, needs, phase=None)
     print(f"\n{'the guard, by phase':34} {'estimate':>9} {'traced':>9} (MB, the model's "
           f"{model / 1e6:.1f} and {total / 1e6:.1f} included)")
     for phase in ("build", "count", "solve"):
-        part = reachable_bytes(size, steps, layout.dists.longest_delay, met, policy, phase)
+        part = reachable_bytes(size, steps, layout.dists.longest_delay, met, needs, phase)
         print(f"{phase:34} {part / 1e6:9.1f} {peaks[phase][0] / 1e6:9.1f}")
     top = max(p for p, _ in peaks.values())
     print(f"\nguard estimate{' (policy kept)' if policy else ''} {guess / 1e6:.1f} MB "

@@ -23,6 +23,7 @@ from .variants import SUPPORTED, Variant
 if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
     from uvcheck.engine.multi import Objective
 
+    from .spaces.reachable import SolveNeeds
     from .tour import Tour
 
 @dataclass(frozen=True, eq=False)
@@ -108,8 +109,8 @@ def planning_space(mission: m.Mission, variant: Variant | None = None
 
 
 def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
-          max_memory: int | None = None, layout: str = "dense", policy: bool = True
-          ) -> CompiledModel:
+          max_memory: int | None = None, layout: str = "dense",
+          needs: SolveNeeds | None = None) -> CompiledModel:
     """Compile `mission` for `variant` (default: the model's planner block), refusing with
     a BudgetError when the estimate exceeds `max_memory` bytes (default: 70% of available).
     The number of steps is the caller's to bound (`uvcheck.api.prepare` does).
@@ -118,8 +119,9 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
     the configurations the horizon reaches (the guard then watches the exploration), "auto"
     the reachable one unless nearly everything is reachable. The values are the same. The
     fixed-tour (TSP) models have only the dense layout ("auto" gives it); the family
-    decides (`spaces.families`). `policy`: whether the solve will keep an optimal policy
-    (the reachable layout's guard counts it only then)."""
+    decides (`spaces.families`). `needs`: what the runs after the build ask of it (an
+    optimal policy kept, the levels read: the reachable layout's guard counts them only
+    then; the default, everything)."""
     if layout not in LAYOUTS:
         raise UsageError(f"layout {layout!r} is not one of {', '.join(LAYOUTS)}")
     variant, notes = planning_variant(mission, variant)
@@ -135,13 +137,13 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
         raise ModelError("the horizon must not be negative")
     space: StateSpace | None = None
     if explores:
-        space = family.explored_space(mission, variant, horizon_steps, budget, layout, policy)
+        space = family.explored_space(mission, variant, horizon_steps, budget, layout, needs)
         if space is None:  # auto: nearly everything is reachable, the dense layout is faster
             try:
                 guard(mission, variant, horizon_steps, budget)
             except BudgetError:  # unless it does not fit where the reachable one does
                 space = family.explored_space(mission, variant, horizon_steps, budget,
-                                              REACHABLE, policy)
+                                              REACHABLE, needs)
     if space is None:
         space = family.space(mission, variant)
     return CompiledModel(space, horizon_steps, space.build(horizon_steps), notes)

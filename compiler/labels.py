@@ -35,6 +35,11 @@ def formulas_of(prop: m.AnyProperty) -> list[m.Formula]:
     return [f for p in singles for f in (p.target, p.safe) if f is not None]
 
 
+def property_reads_levels(prop: m.AnyProperty) -> bool:
+    """Whether `prop` asks about a task location's level (its labels included)."""
+    return any(isinstance(a, m.LevelAtom) for f in formulas_of(prop) for a in m.atoms(f))
+
+
 def property_uses_home(prop: m.AnyProperty) -> bool:
     return any(uses_home(f) for f in formulas_of(prop))
 

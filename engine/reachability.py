@@ -122,12 +122,13 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
     occurs = np.zeros(wide.shape[1], dtype=bool)  # keep only the (delay, class) pairs used
     occurs[wide.indices] = True
-    compact: np.ndarray = np.cumsum(occurs, dtype=index)  # (in the index type: one per
-    np.subtract(compact, 1, out=compact)                   # possible pair, Δmax+1 a class)
     used = np.flatnonzero(occurs).astype(index)
     del occurs
-    # (ones in 32-bit floats: the sweep only asks which sums are not zero)
-    successors = with_arrays(wide, np.ones(wide.nnz, np.float32), compact[wide.indices],
+    # Each pair's rank among those used, found in them (a running count over every possible
+    # pair, Δmax+1 a class, took 4 bytes a pair: uv_tiny at 10 min, a third of the count's
+    # own arrays). (Ones in 32-bit floats: the sweep only asks which sums are not zero.)
+    compact = np.searchsorted(used, wide.indices).astype(index)
+    successors = with_arrays(wide, np.ones(wide.nnz, np.float32), compact,
                              wide.indptr, (n_classes, len(used)))
     return successors, used // n_classes, used % n_classes
 

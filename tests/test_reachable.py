@@ -13,6 +13,7 @@ from click.testing import CliRunner
 from uvcheck.api import check, load
 from uvcheck.cli import main
 from uvcheck.compiler.build import build
+from uvcheck.compiler.spaces.base import ChoiceKind
 from uvcheck.compiler.spaces.free_navigation_reachable import dense_configs
 from uvcheck.compiler.spaces.level_keys import KeyCodec
 from uvcheck.compiler.spaces.reachable import Explorer, explore
@@ -174,10 +175,13 @@ def test_the_guard_counts_the_choices_and_entries_the_build_makes(write_model, v
     for tau in range(26):
         explorer.step(tau)
     size, layout = explorer.size(), explorer.layout()
-    mdp = build(mission, 25, Variant.parse(variant), layout="reachable").mdp
+    compiled = build(mission, 25, Variant.parse(variant), layout="reachable")
+    mdp = compiled.mdp
     assert (size.configs, size.chance) == (mdp.n_configs, mdp.n_chance) == (
         layout.n_configs, layout.n_chance)
     assert size.choices == mdp.n_choices
+    serve = np.flatnonzero(compiled.actions.kind == ChoiceKind.SERVE)
+    assert size.serves == np.isin(mdp.choice_actions, serve).sum()
     assert size.entries == mdp.outcomes.nnz
     assert size.draws == mdp.chance.nnz
 

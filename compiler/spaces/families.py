@@ -20,6 +20,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from .. import model as m
     from ..variants import Variant
     from .base import StateSpace
+    from .reachable import SolveNeeds
 
 DENSE, REACHABLE, AUTO = "dense", "reachable", "auto"
 LAYOUTS = (DENSE, REACHABLE, AUTO)  # what a build may ask for; auto lets the family choose
@@ -65,11 +66,12 @@ class NavigationFamily(Protocol):
         ...
 
     def explored_space(self, mission: m.Mission, variant: Variant, horizon_steps: int,
-                       budget: int, layout: str, policy: bool = True) -> StateSpace | None:
+                       budget: int, layout: str, needs: SolveNeeds | None = None
+                       ) -> StateSpace | None:
         """The space over what `horizon_steps` reaches (when `explores(layout)`); None where
         auto found nearly every configuration reachable (the dense layout is then faster).
-        BudgetError as soon as the exploration passes `budget` (`policy`: counting a policy
-        the solve keeps)."""
+        BudgetError as soon as the exploration passes `budget` (counting what the runs after
+        it ask, `needs`)."""
         ...
 
 
@@ -96,10 +98,11 @@ class FreeNavigation:
         return layout != DENSE
 
     def explored_space(self, mission: m.Mission, variant: Variant, horizon_steps: int,
-                       budget: int, layout: str, policy: bool = True) -> StateSpace | None:
+                       budget: int, layout: str, needs: SolveNeeds | None = None
+                       ) -> StateSpace | None:
         from .free_navigation_reachable import reachable_space
         return reachable_space(mission, variant, horizon_steps, budget, auto=layout == AUTO,
-                               policy=policy)
+                               needs=needs)
 
 
 @dataclass(frozen=True)
@@ -124,7 +127,8 @@ class FixedTour:
         return False
 
     def explored_space(self, mission: m.Mission, variant: Variant, horizon_steps: int,
-                       budget: int, layout: str, policy: bool = True) -> StateSpace | None:
+                       budget: int, layout: str, needs: SolveNeeds | None = None
+                       ) -> StateSpace | None:
         return None
 
 

@@ -23,7 +23,7 @@ from ..variants import SIMPLER, SUPPORTED, Variant
 from .base import STOP, Action, ActionTable, ChoiceKind, highest_level, level_rewards
 from .entries import EntryCollector
 from .free_navigation import STOP_SLOT, FreeNavigationStates, free_navigation_actions
-from .reachable import Distributions, ReachableLayout, explore
+from .reachable import Distributions, ReachableLayout, SolveNeeds, explore
 
 AUTO_DENSE_SHARE = 0.95  # measured: below it the reachable layout is faster (uv_tiny, 10 min)
 
@@ -73,14 +73,15 @@ class ReachableFreeNavigationSpace(FreeNavigationStates):
 
 
 def reachable_space(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int,
-                    auto: bool, policy: bool = True) -> ReachableFreeNavigationSpace | None:
+                    auto: bool, needs: SolveNeeds | None = None
+                    ) -> ReachableFreeNavigationSpace | None:
     """The reachable space of FN `variant`; with `auto`, None where nearly every dense
     configuration is reachable (the dense layout is then faster). BudgetError as soon as the
-    exploration passes `budget` (`policy`: counting a policy kept by the solve)."""
+    exploration passes `budget` (counting what the runs after it ask, `needs`)."""
     give_up = int(AUTO_DENSE_SHARE * dense_configs(mission, variant)) if auto else None
     reached = explore(mission, variant, horizon_steps, budget, give_up,
                       lambda fits: _way_out(mission, variant, horizon_steps, budget, fits),
-                      policy)
+                      needs)
     return None if reached is None else ReachableFreeNavigationSpace(mission, variant, reached)
 
 

@@ -271,7 +271,7 @@ class Explorer:
         self.seen = SortedRuns()
         self.rounds: list[tuple[int, np.ndarray]] = []  # (τ, new keys)
         self.n_configs = self.n_chance = 0
-        self.n_choices = self.n_entries = 0  # those the build gives the configurations
+        self.n_choices = self.n_serves = self.n_entries = 0  # what the build gives them
         self.n_draws = 0  # the entries of the chance nodes' distributions
         self.choice_sizes = dists.choice_sizes(horizon_steps)
 
@@ -333,7 +333,9 @@ class Explorer:
         if len(serving):
             k = task[serving]
             cell = (k, self.codec.level(keys[serving], k), code[serving])
-            self.n_choices += int(serve_choices[cell].sum())
+            serves = int(serve_choices[cell].sum())
+            self.n_choices += serves
+            self.n_serves += serves
             self.n_entries += int(serve_entries[cell].sum())
 
     def _push_moves(self, tau, keys, node):
@@ -368,7 +370,8 @@ class Explorer:
         """What the guard counts of the exploration so far."""
         first = self.dists.moves_by_source[0]
         slots = 1 + highest_level(self.mission) + int(np.diff(first).max(initial=0))
-        return LayoutSize(self.n_configs, self.n_chance, self.n_choices, self.n_entries,
+        return LayoutSize(self.n_configs, self.n_chance, self.n_choices, self.n_serves,
+                          self.n_entries,
                           self.n_draws, self.codec.n_words, self.codec.n_tasks,
                           len(self.mission.reward_structures), slots)
 
@@ -396,6 +399,19 @@ class Explorer:
                                keys[~drawn], earliest[~drawn], keys[drawn], earliest[drawn])
 
 
+@dataclass(frozen=True)
+class SolveNeeds:
+    """What the runs after the build will ask of the model, as the guard counts it:
+    whether the solve keeps an optimal policy, and whether a property reads the levels of
+    the task locations (their factor, a byte per configuration and task)."""
+
+    policy: bool = True
+    levels: bool = True
+
+
+EVERYTHING = SolveNeeds()
+
+
 # What the phases make in pieces of a fixed size (the solve's entry codes a million entries
 # at a time, the count's rows 65,536 at a time), at most 16 bytes an entry: measured 7-16 MB.
 PIECE_BYTES = 16 * 2**20
@@ -410,6 +426,7 @@ class LayoutSize:
     configs: int
     chance: int
     choices: int
+    serves: int  # of the choices: the services (the choices that may earn a reward)
     entries: int
     draws: int
     words: int
@@ -419,15 +436,16 @@ class LayoutSize:
 
 
 def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
-                    met: np.ndarray | None = None, policy: bool = True,
+                    met: np.ndarray | None = None, needs: SolveNeeds = EVERYTHING,
                     phase: str | None = "all") -> int:
     """Peak bytes of building, counting and solving over these configurations (upper side):
     the compiled model, which lives through all three, and the largest of the three phases'
     own arrays (each counted from the arrays the phase makes; checked against the measured
     peaks by benchmarks/layout_bytes.py). `met`: the configurations and chance nodes first
-    met at each step so far (None: all at 0); `policy`: whether the solve keeps the optimal
-    choice of every (τ, configuration). `phase`: one phase's peak (build, count or solve),
-    or None for the model alone (benchmarks/layout_bytes.py prints them)."""
+    met at each step so far (None: all at 0); `needs`: whether the solve keeps the optimal
+    choice of every (τ, configuration) and whether a property reads the levels. `phase`:
+    one phase's peak (build, count or solve), or None for the model alone
+    (benchmarks/layout_bytes.py prints them)."""
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
     index = 4 if max(width * (max_delay + 1), e + 1) < 2**31 else 8
@@ -435,9 +453,10 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
              + 8 * c + (2 + index + 8 * size.rewards) * n  # choice starts, actions, row
              + (index + 8) * e  # pointer, rewards; the outcomes' columns and probabilities
              + (index + 8) * size.draws + index * a  # the chance nodes' distributions
-             + (size.tasks + 6) * c)  # the factors, once a property reads them
-    phases = {"build": _build_bytes(size, index), "count": _count_bytes(size, index),
-              "solve": _solve_bytes(size, index, horizon_steps, max_delay, met, policy)}
+             + (size.tasks * needs.levels + 6) * c)  # the factors a property reads
+    phases = {"build": _build_bytes(size, index),
+              "count": _count_bytes(size, index, max_delay),
+              "solve": _solve_bytes(size, index, horizon_steps, max_delay, met, needs.policy)}
     if phase is None:
         return int(model)
     own = max(phases.values()) if phase == "all" else phases[phase]
@@ -458,28 +477,34 @@ def _build_bytes(size: LayoutSize, index: int) -> int:
     return lookup + blocks + max(numbering, entries)
 
 
-def _count_bytes(size: LayoutSize, index: int) -> int:
+def _count_bytes(size: LayoutSize, index: int, max_delay: int) -> int:
     """The forward count's own arrays at its peak (`engine.reachability`): the classes of
-    the configurations, then each configuration's successor pattern, its (delay, class)
-    pairs with the chance nodes expanded and their matrix."""
+    the configurations, then each configuration's successor pattern and its (delay, class)
+    pairs with the chance nodes expanded, or their matrix with a flag for every possible
+    pair (a class for each configuration and chance node at most)."""
     c, a, e = size.configs, size.chance, size.entries
     classes = 8 * (c + a) + 16 * c
     pattern = (1 + index) * e + index * c  # every entry a flag and its column
-    pairs = 3 * index * (e + size.draws) + (2 * index + 1) * (e + size.draws)
-    return classes + pattern + pairs
+    # the pairs' sources, delays and classes, at most one per entry in time or drawn, and
+    # their matrix (measured: 9 bytes a pair at the peak on rings of 20 and 40 shelves)
+    pairs = 12 * (e + size.draws)
+    matrix = (9 + 2 * index) * (e + size.draws) + (max_delay + 1) * (c + a)
+    return classes + max(pattern + pairs, matrix)
 
 
 def _solve_bytes(size: LayoutSize, index: int, horizon_steps: int, max_delay: int,
                  met: np.ndarray | None, policy: bool) -> int:
-    """The solve's own arrays (`engine.sweep`): the value layers, a value per choice and its
-    entries' column codes, the earning choices and their distribution, a configuration's
-    decided values and the factors a property reads; with `policy`, every (τ,
-    configuration)'s choice and the choices' owners."""
+    """The solve's own arrays (`engine.sweep`): the value layers, the entries' column codes,
+    the earning choices and their distribution, a configuration's decided values and a
+    piece's choice values; with `policy`, every (τ, configuration)'s choice, the choices'
+    owners and a value per choice of the whole layer."""
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
     layers = _layer_bytes(width, horizon_steps, max_delay, met)
-    per_choice = 8 * n + e + 6 * n + 16 * c + 8 * width + index * min(e, 64 * PIECE_ROWS)
-    kept = (horizon_steps + 1) * c + 10 * n if policy else 0
+    per_piece = index * min(e, 64 * PIECE_ROWS) + 8 * min(n, 2 * PIECE_ROWS)
+    earning = 6 * size.serves  # (the rewards are the services')
+    per_choice = e + earning + 16 * c + 8 * width + per_piece
+    kept = (horizon_steps + 1) * c + 18 * n if policy else 0  # (and a value per choice)
     return layers + per_choice + kept
 
 
@@ -500,11 +525,13 @@ def _layer_bytes(width: int, horizon_steps: int, max_delay: int,
 
 def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
             budget: int | None = None, give_up_above: int | None = None,
-            hint=None, policy: bool = True) -> ReachableLayout | None:
+            hint=None, needs: SolveNeeds | None = None) -> ReachableLayout | None:
     """The reachable layout of `variant` within `horizon_steps`; None as soon as more than
     `give_up_above` configurations are met (the dense layout is then the better choice);
     BudgetError as soon as the configurations met so far need more than `budget` bytes
-    (`hint(steps that fit)` words the way out; `policy`: the solve keeps its policy)."""
+    (`hint(steps that fit)` words the way out; `needs`: what the runs after it ask, by
+    default everything)."""
+    needs = needs or EVERYTHING
     explorer = Explorer(mission, variant, horizon_steps)
     longest = explorer.dists.longest_delay
     explorer.start()
@@ -516,19 +543,19 @@ def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
         if budget is None:
             continue
         need = reachable_bytes(explorer.size(), horizon_steps, longest,
-                               explorer.met_by_step(), policy)
+                               explorer.met_by_step(), needs)
         if need > budget:
             message = _stop_message(variant, horizon_steps, tau, explorer, need, budget)
             if hint:
                 fits = max(fits, _longest_fitting(explorer, tau, horizon_steps, longest,
-                                                  budget, policy))
+                                                  budget, needs))
             raise BudgetError(message + (hint(fits) if hint else ""))
         fits = tau
     return explorer.layout()
 
 
 def _longest_fitting(explorer: Explorer, tau: int, horizon_steps: int, longest: int,
-                     budget: int, policy: bool) -> int:
+                     budget: int, needs: SolveNeeds) -> int:
     """The longest horizon h < horizon_steps whose reachable configurations fit in `budget`
     as a run of horizon h needs them (its policy and value layers are h steps long, not
     `horizon_steps`), found by exploring on from step `tau` while they fit; -1 if not even
@@ -538,7 +565,7 @@ def _longest_fitting(explorer: Explorer, tau: int, horizon_steps: int, longest: 
     for h in range(tau, horizon_steps):
         if h > tau:
             explorer.step(h)
-        need = reachable_bytes(explorer.size(), h, longest, explorer.met_by_step(), policy)
+        need = reachable_bytes(explorer.size(), h, longest, explorer.met_by_step(), needs)
         if need > budget:
             break
         fits = h

@@ -25,6 +25,7 @@ from uvcheck.answers import Answer, answers, question
 from uvcheck.compiler import model as m
 from uvcheck.compiler.build import CompiledModel, build
 from uvcheck.compiler.checker import UNIT_SECONDS, check_program, check_property
+from uvcheck.compiler.labels import property_reads_levels
 from uvcheck.compiler.parser import parse_file, parse_property
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import ModelSize, model_size
@@ -39,6 +40,7 @@ if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when an alp
     from numpy.random import SeedSequence
 
     from uvcheck.alpha import AlphaBound
+    from uvcheck.compiler.spaces.reachable import SolveNeeds
     from uvcheck.execution.policies import MixedPolicy, Policy
 
 __all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
@@ -118,12 +120,11 @@ class Job:
     properties: tuple[m.AnyProperty, ...]
     prepared_in: float = field(default=0.0, compare=False)  # seconds the preparation took
 
-    def build(self, layout: str = "dense", policy: bool = True) -> CompiledModel:
-        """The time-layered MDP of the job (stops at the memory guard first); `layout` as
-        in `compiler.build.build` (free navigation: dense, reachable or auto), `policy`:
-        whether an optimal policy will be kept (the guard counts it)."""
+    def build(self, layout: str = "dense", needs: SolveNeeds | None = None) -> CompiledModel:
+        """The time-layered MDP of the job (stops at the memory guard first); `layout` and
+        `needs` as in `compiler.build.build` (free navigation: dense, reachable or auto)."""
         return build(self.mission, self.horizon_steps, self.variant, self.max_memory, layout,
-                     policy)
+                     needs)
 
 
 def prepare(model: str | Path | m.Mission, horizon: str | float | None = None,
@@ -287,7 +288,9 @@ def check(model: str | Path | Job, horizon: str | float | None = None,
     clock = time.perf_counter()
     # (a multi-objective property decides its choices in every layer, as a policy does)
     keeps = keep_policy or any(isinstance(p, m.MultiProperty) for p in job.properties)
-    compiled = job.build(layout, policy=keeps)
+    levels = any(property_reads_levels(p) for p in job.properties)
+    from uvcheck.compiler.spaces.reachable import SolveNeeds
+    compiled = job.build(layout, SolveNeeds(policy=keeps, levels=levels))
     timings["build"] = time.perf_counter() - clock
     total = compiled.horizon_steps + 1
     size = None
