@@ -93,12 +93,12 @@ def test_help_teaches_by_example():
 
 
 def test_memory_guard_stops_before_building_and_names_a_model_that_fits(models):
-    result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "70MB")
+    result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "60MB")
     assert result.exit_code == 2
-    assert ("the exploration met 67,985 reachable configurations by step 115, which need "
-            "about 70.5 MB, more than the memory budget of 70.0 MB") in result.output
+    assert ("the exploration met 60,605 reachable configurations by step 105, which need "
+            "about 61 MB, more than the memory budget of 60 MB") in result.output
     assert "a simpler model that fits: I-AD-TSP" in result.output
-    assert "or a horizon of at most 114 steps (570 s)" in result.output
+    assert "or a horizon of at most 104 steps (520 s)" in result.output
     dense = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB",
                 "--layout", "dense")
     assert "needs about 0.27 GB, more than the memory budget of 0.10 GB" in dense.output

@@ -799,13 +799,13 @@ CATALOGUE: list[Entry] = [
         doc="The model would not fit in the memory budget (default 70% of the memory "
             "available): the estimate, and simpler planning models that fit."),
     Entry("compiler/spaces/reachable.py", "message + (hint(fits) if hint else '')", [
-        Case(None, cli("I-AD-FN at 120 steps: the exploration met 67,985 reachable "
-                       "configurations by step 115, which need about 70.5 MB, more than the "
-                       "memory budget of 70.0 MB (--max-memory); a simpler model that fits: "
+        Case(None, cli("I-AD-FN at 120 steps: the exploration met 60,605 reachable "
+                       "configurations by step 105, which need about 61 MB, more than the "
+                       "memory budget of 60 MB (--max-memory); a simpler model that fits: "
                        "I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB), S-ST-TSP (under 1 MB); or "
-                       "a horizon of at most 114 steps (570 s); --engine bounded gives a certified "
+                       "a horizon of at most 104 steps (520 s); --engine bounded gives a certified "
                        "interval on the I-AD-FN optimum"),
-             args=("--horizon", "10min", "--max-memory", "70MB"),
+             args=("--horizon", "10min", "--max-memory", "60MB"),
              files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
                     "SHIPPED uv_tiny_service.uvm"})],
         doc="The reachable layout (free navigation, the default) watches its exploration of "
@@ -1561,10 +1561,10 @@ def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):
                                 "memory budget of 0.10 GB (--max-memory); a simpler model "
                                 "that fits:")
     # The reachable layout's guard watches the exploration: the count so far, the estimate.
-    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "70MB")
-    assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 67,985 reachable "
-                                "configurations by step 115, which need about 70.5 MB, more "
-                                "than the memory budget of 70.0 MB (--max-memory); a simpler "
+    proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "60MB")
+    assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 60,605 reachable "
+                                "configurations by step 105, which need about 61 MB, more "
+                                "than the memory budget of 60 MB (--max-memory); a simpler "
                                 "model that fits: I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB), "
                                 "S-ST-TSP (under 1 MB); or a horizon of at most 102 steps "
                                 "(510 s)")

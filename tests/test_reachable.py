@@ -16,7 +16,7 @@ from uvcheck.compiler.build import build
 from uvcheck.compiler.spaces.base import ChoiceKind
 from uvcheck.compiler.spaces.free_navigation_reachable import dense_configs
 from uvcheck.compiler.spaces.level_keys import KeyCodec
-from uvcheck.compiler.spaces.reachable import Explorer, explore
+from uvcheck.compiler.spaces.reachable import Explorer, SolveNeeds, explore
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.reachability import model_size
 from uvcheck.errors import BudgetError
@@ -152,14 +152,15 @@ def test_a_level_vector_wider_than_64_bits(write_model):
 def test_the_guard_stops_the_exploration_with_the_count_and_a_way_out(models):
     mission = load(models / "uv_tiny.uvm")
     with pytest.raises(BudgetError) as caught:
-        build(mission, 120, None, max_memory=70_000_000, layout="reachable", policy=False)
+        build(mission, 120, None, max_memory=60_000_000, layout="reachable",
+              needs=SolveNeeds(policy=False))  # (as the check: its properties read levels)
     assert str(caught.value) == (
-        "I-AD-FN at 120 steps: the exploration met 67,985 reachable configurations by step "
-        "115, which need about 70.5 MB, more than the memory budget of 70.0 MB "
+        "I-AD-FN at 120 steps: the exploration met 60,605 reachable configurations by step "
+        "105, which need about 61 MB, more than the memory budget of 60 MB "
         "(--max-memory); a simpler model that fits: I-AD-TSP (under 1 MB), I-ST-TSP (under "
-        "1 MB), S-ST-TSP (under 1 MB); or a horizon of at most 114 steps (570 s)")
+        "1 MB), S-ST-TSP (under 1 MB); or a horizon of at most 104 steps (520 s)")
     result = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "--horizon", "10min",
-                                       "--max-memory", "70MB"])
+                                       "--max-memory", "60MB"])
     assert result.exit_code == 2
     assert result.stderr == ("uvcheck: error: " + str(caught.value) + "; --engine bounded "
                              "gives a certified interval on the I-AD-FN optimum\n")

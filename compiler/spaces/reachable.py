@@ -464,17 +464,18 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
 
 
 def _build_bytes(size: LayoutSize, index: int) -> int:
-    """The build's own arrays at its peak (`build_reachable`, `assemble_blocks`): the sorted
-    keys of the lookup and their columns, the header of every configuration, the blocks of
-    choices (a configuration and a target each), then either the numbering of the choices
-    or the choice of each block row and its first entry with the row pointer in int64."""
+    """The build's own arrays at its peak (`build_reachable`, `assemble_blocks`): the blocks
+    of choices (a configuration and a target each) and, while they are collected, the
+    sorted keys of the lookup with their columns and every configuration's header; in the
+    assembly (the lookup dropped), the numbering of the choices, or the choice of each
+    block row and its first entry with the row pointer in int64."""
     c, a, n = size.configs, size.chance, size.choices
-    lookup = (8 * size.words + 8) * (c + a) + 32 * c
+    lookup = (8 * size.words + 4) * (c + a) + 24 * c  # (the header decoded in 64 bits)
     blocks = 8 * n
     space = c * size.slots
     numbering = (5 * space + 8 * n) if space <= 4 * n + 4096 else 28 * n
     entries = (4 + 8 + 8 + 8 + 2 * index) * n
-    return lookup + blocks + max(numbering, entries)
+    return blocks + max(lookup, numbering, entries)
 
 
 def _count_bytes(size: LayoutSize, index: int, max_delay: int) -> int:
