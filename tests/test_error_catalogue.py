@@ -1566,8 +1566,8 @@ def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):
                                 "configurations by step 105, which need about 61 MB, more "
                                 "than the memory budget of 60 MB (--max-memory); a simpler "
                                 "model that fits: I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB), "
-                                "S-ST-TSP (under 1 MB); or a horizon of at most 102 steps "
-                                "(510 s)")
+                                "S-ST-TSP (under 1 MB); or a horizon of at most 104 steps "
+                                "(520 s)")
 
 
 def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):
