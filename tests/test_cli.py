@@ -95,10 +95,10 @@ def test_help_teaches_by_example():
 def test_memory_guard_stops_before_building_and_names_a_model_that_fits(models):
     result = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "60MB")
     assert result.exit_code == 2
-    assert ("the exploration met 60,605 reachable configurations by step 105, which need "
+    assert ("the exploration met 59,543 reachable configurations by step 104, which need "
             "about 61 MB, more than the memory budget of 60 MB") in result.output
     assert "a simpler model that fits: I-AD-TSP" in result.output
-    assert "or a horizon of at most 104 steps (520 s)" in result.output
+    assert "or a horizon of at most 103 steps (515 s)" in result.output
     dense = run(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "100MB",
                 "--layout", "dense")
     assert "needs about 0.27 GB, more than the memory budget of 0.10 GB" in dense.output

@@ -799,11 +799,11 @@ CATALOGUE: list[Entry] = [
         doc="The model would not fit in the memory budget (default 70% of the memory "
             "available): the estimate, and simpler planning models that fit."),
     Entry("compiler/spaces/reachable.py", "message + (hint(fits) if hint else '')", [
-        Case(None, cli("I-AD-FN at 120 steps: the exploration met 60,605 reachable "
-                       "configurations by step 105, which need about 61 MB, more than the "
+        Case(None, cli("I-AD-FN at 120 steps: the exploration met 59,543 reachable "
+                       "configurations by step 104, which need about 61 MB, more than the "
                        "memory budget of 60 MB (--max-memory); a simpler model that fits: "
                        "I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB), S-ST-TSP (under 1 MB); or "
-                       "a horizon of at most 104 steps (520 s); --engine bounded gives a certified "
+                       "a horizon of at most 103 steps (515 s); --engine bounded gives a certified "
                        "interval on the I-AD-FN optimum"),
              args=("--horizon", "10min", "--max-memory", "60MB"),
              files={"m.uvm": "SHIPPED uv_tiny.uvm", "uv_tiny_service.uvm":
@@ -1562,12 +1562,12 @@ def test_a_small_budget_stops_at_the_guard_with_a_model_that_fits(models):
                                 "that fits:")
     # The reachable layout's guard watches the exploration: the count so far, the estimate.
     proc = script(models / "uv_tiny.uvm", "--horizon", "10min", "--max-memory", "60MB")
-    assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 60,605 reachable "
-                                "configurations by step 105, which need about 61 MB, more "
+    assert_one_line_error(proc, "I-AD-FN at 120 steps: the exploration met 59,543 reachable "
+                                "configurations by step 104, which need about 61 MB, more "
                                 "than the memory budget of 60 MB (--max-memory); a simpler "
                                 "model that fits: I-AD-TSP (under 1 MB), I-ST-TSP (under 1 MB), "
-                                "S-ST-TSP (under 1 MB); or a horizon of at most 104 steps "
-                                "(520 s)")
+                                "S-ST-TSP (under 1 MB); or a horizon of at most 103 steps "
+                                "(515 s)")
 
 
 def test_a_map_too_large_for_free_navigation_stops_at_the_guard(write_model):

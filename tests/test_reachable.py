@@ -155,10 +155,10 @@ def test_the_guard_stops_the_exploration_with_the_count_and_a_way_out(models):
         build(mission, 120, None, max_memory=60_000_000, layout="reachable",
               needs=SolveNeeds(policy=False))  # (as the check: its properties read levels)
     assert str(caught.value) == (
-        "I-AD-FN at 120 steps: the exploration met 60,605 reachable configurations by step "
-        "105, which need about 61 MB, more than the memory budget of 60 MB "
+        "I-AD-FN at 120 steps: the exploration met 59,543 reachable configurations by step "
+        "104, which need about 61 MB, more than the memory budget of 60 MB "
         "(--max-memory); a simpler model that fits: I-AD-TSP (under 1 MB), I-ST-TSP (under "
-        "1 MB), S-ST-TSP (under 1 MB); or a horizon of at most 104 steps (520 s)")
+        "1 MB), S-ST-TSP (under 1 MB); or a horizon of at most 103 steps (515 s)")
     result = CliRunner().invoke(main, [str(models / "uv_tiny.uvm"), "--horizon", "10min",
                                        "--max-memory", "60MB"])
     assert result.exit_code == 2

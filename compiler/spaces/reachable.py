@@ -502,10 +502,13 @@ def _solve_bytes(size: LayoutSize, index: int, horizon_steps: int, max_delay: in
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
     layers = _layer_bytes(width, horizon_steps, max_delay, met)
-    per_piece = index * min(e, 64 * PIECE_ROWS) + 8 * min(n, 2 * PIECE_ROWS)
+    # a value per choice of the whole layer, but for the prefix layers' pieces (no policy)
+    sliding = min(horizon_steps + max_delay + 1, 2 * (max_delay + 1)) * width * BYTES_PER_VALUE
+    by_pieces = not policy and sliding > PREFIX_BYTES  # (as `engine.layers.value_layers`)
+    values = 8 * min(n, 2 * PIECE_ROWS) if by_pieces else 8 * n
     earning = 6 * size.serves  # (the rewards are the services')
-    per_choice = e + earning + 16 * c + 8 * width + per_piece
-    kept = (horizon_steps + 1) * c + 18 * n if policy else 0  # (and a value per choice)
+    per_choice = e + earning + 16 * c + 8 * width + index * min(e, 64 * PIECE_ROWS) + values
+    kept = (horizon_steps + 1) * c + 10 * n if policy else 0
     return layers + per_choice + kept
 
 
