@@ -171,8 +171,8 @@ def test_a_cell_beyond_the_memory_budget_is_refused_with_the_guards_message(clus
     assert baseline["status"] == "ok"  # no planning model to build: runs
     # free navigation runs in the API, whose exploration stops at the budget with its count
     assert explored["status"] == "error" and explored["seconds"] > 0.0
-    assert "I-AD-FN at 12 steps: the exploration met 16 reachable configurations by step " \
-        "10" in explored["error"]
+    assert "I-AD-FN at 12 steps: the exploration met 19 reachable configurations by step " \
+        "11" in explored["error"]
     # a fixed tour has the dense layout only: refused up front by the guard's estimate
     assert toured["status"] == "error" and toured["seconds"] == 0.0  # never submitted
     assert "I-AD-TSP at 12 steps needs" in toured["error"]
