@@ -23,6 +23,7 @@ from .variants import SUPPORTED, Variant
 if TYPE_CHECKING:  # the tour needs networkx: imported only when a TSP model is built
     from uvcheck.engine.multi import Objective
 
+    from .spaces.reachable import SolveNeeds
     from .tour import Tour
 
 @dataclass(frozen=True, eq=False)
@@ -109,7 +110,8 @@ def planning_space(mission: m.Mission, variant: Variant | None = None
 
 
 def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None,
-          max_memory: int | None = None, layout: str = "dense") -> CompiledModel:
+          max_memory: int | None = None, layout: str = "dense",
+          needs: SolveNeeds | None = None) -> CompiledModel:
     """Compile `mission` for `variant` (default: the model's planner block), refusing with
     a BudgetError when the estimate exceeds `max_memory` bytes (default: 70% of available).
     The number of steps is the caller's to bound (`uvcheck.api.prepare` does).
@@ -118,7 +120,9 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
     the configurations the horizon reaches (the guard then watches the exploration), "auto"
     the reachable one unless nearly everything is reachable. The values are the same. The
     fixed-tour (TSP) models have only the dense layout ("auto" gives it); the family
-    decides (`spaces.families`)."""
+    decides (`spaces.families`). `needs`: what the runs after the build ask of it (an
+    optimal policy kept, the levels read: the reachable layout's guard counts them only
+    then; the default, everything)."""
     if layout not in LAYOUTS:
         raise UsageError(f"layout {layout!r} is not one of {', '.join(LAYOUTS)}")
     variant, notes = planning_variant(mission, variant)
@@ -134,13 +138,13 @@ def build(mission: m.Mission, horizon_steps: int, variant: Variant | None = None
         raise ModelError("the horizon must not be negative")
     space: StateSpace | None = None
     if explores:
-        space = family.explored_space(mission, variant, horizon_steps, budget, layout)
+        space = family.explored_space(mission, variant, horizon_steps, budget, layout, needs)
         if space is None:  # auto: nearly everything is reachable, the dense layout is faster
             try:
                 guard(mission, variant, horizon_steps, budget)
             except BudgetError:  # unless it does not fit where the reachable one does
                 space = family.explored_space(mission, variant, horizon_steps, budget,
-                                              REACHABLE)
+                                              REACHABLE, needs)
     if space is None:
         space = family.space(mission, variant)
     return CompiledModel(space, horizon_steps, space.build(horizon_steps), notes)

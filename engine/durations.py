@@ -92,6 +92,20 @@ class Gains:
             gained *= self.rewards[:paid]
         np.add.at(values, self.rows[:paid], gained)
 
+    def add_within(self, values: np.ndarray, row: int, end: int, steps_left: int) -> None:
+        """As `add`, for the earning choices among row..end-1 only, into `values` of those
+        choices (values[c - row]): the gains of a piece of a layer's choices."""
+        low, high = (int(i) for i in np.searchsorted(self.rows, [row, end]))
+        if high <= low:
+            return
+        mass = self.mass
+        if steps_left >= mass.max_delay:
+            gained = self.full[low:high]
+        else:
+            gained = mass.table[steps_left][mass.kind[low:high]]
+            gained *= self.rewards[low:high]
+        np.add.at(values, self.rows[low:high] - row, gained)
+
 
 def _distinct_rows(outcomes: Matrix, width: int, rows: np.ndarray
                    ) -> tuple[np.ndarray, np.ndarray]:
