@@ -76,8 +76,8 @@ def _certified(path: str, horizon=None, alpha=None):
 
 
 def _contains(answer, optimum: float) -> None:
-    assert answer.lower <= optimum + 1e-9 * max(1.0, optimum)
-    assert optimum <= answer.upper + 1e-9 * max(1.0, optimum)
+    assert answer.lower.value <= optimum + 1e-9 * max(1.0, optimum)
+    assert optimum <= answer.upper.value + 1e-9 * max(1.0, optimum)
 
 
 # ---- hand-computed cases -------------------------------------------------------------------
@@ -88,8 +88,8 @@ def test_one_shelf_with_fixed_travel_the_bound_is_the_optimum(tmp_path):
     path = _written(tmp_path, ONE_SHELF)
     answer = _certified(path)
     assert _optimum(path) == pytest.approx(7.5)
-    assert answer.upper == pytest.approx(7.5, abs=1e-12)
-    assert answer.lower == pytest.approx(7.5, abs=1e-12)
+    assert answer.upper.value == pytest.approx(7.5, abs=1e-12)
+    assert answer.lower.value == pytest.approx(7.5, abs=1e-12)
 
 
 def test_two_shelves_the_accounting_by_hand(tmp_path):
@@ -316,7 +316,11 @@ def test_cli_bounded_json():
     out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "--json"])
     data = json.loads(out.output)
     interval = data["intervals"]["max_reward"]
-    assert interval["lower"] <= _optimum(TINY, "5min") <= interval["upper"]
+    assert interval["lower"]["value"] <= _optimum(TINY, "5min") <= interval["upper"]["value"]
+    assert interval["lower"]["how"].startswith("exact value of the I-AD-TSP policy")
+    assert interval["upper"]["how"].startswith("time-indexed prices")
+    assert interval["gap"] == pytest.approx(1 - interval["lower"]["value"]
+                                            / interval["upper"]["value"])
     assert set(data["not_applicable"]) == {"p_all_treated", "shelves_treated"}
 
 

@@ -69,14 +69,17 @@ class Answer:
 
     - `value`: the optimum at the initial state (in `Property.direction`; for a threshold,
       the optimum that decides it); for `multi(A, B)` the best A among the policies that
-      meet B (NaN for a Pareto front, or when no policy meets B); None when not applicable.
-    - `lower`, `upper`: the interval the optimum lies in, each with how it was obtained.
+      meet B (NaN for a Pareto front, or when no policy meets B); None when not applicable,
+      or when only an interval is known (the bounded engine, `uvcheck.bounded`).
+    - `lower`, `upper`: the interval the optimum lies in, each with how it was obtained
+      (both the value, `SWEEP`, from the exact engine; two sides from the bounded one).
     - `solution`: the engine's solution of a one-objective property.
     - `verdict`: whether a threshold property holds (as in PRISM: for every policy).
     - `front` (both objectives `=?`): the Pareto front's vertices, from the best A to the best
       B; `optimum` (B a threshold): one deterministic policy or the mixture of two.
     - `exact`: the value in rational arithmetic, when asked for.
     - `not_applicable`: why this planning model cannot answer the property.
+    - `timings`: the seconds each side of a bounded engine's interval took.
     """
 
     prop: m.AnyProperty
@@ -89,10 +92,20 @@ class Answer:
     optimum: Mixture | None = field(default=None, repr=False)
     exact: Fraction | float | None = None
     not_applicable: str | None = None
+    timings: dict[str, float] = field(default_factory=dict, compare=False)
 
     @property
     def name(self) -> str:
         return self.prop.name
+
+    @property
+    def gap(self) -> float | None:
+        """(upper − lower) / upper, the interval's width relative to its top (0 when the top
+        is 0); None without an interval."""
+        if self.lower is None or self.upper is None:
+            return None
+        width = self.upper.value - self.lower.value
+        return width / self.upper.value if self.upper.value > 0 else 0.0
 
     @property
     def is_multi(self) -> bool:

@@ -323,11 +323,11 @@ def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memo
     bounded.check_variant(api.parse_variant(variant))
     job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory, properties)
     talk = None if quiet or as_json else (lambda line: click.echo(line, err=True))
-    found, refused = bounded.answers(job.mission, job.horizon_steps, job.properties,
-                                     bool(properties), job.max_memory, talk)
-    click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds, found,
-                                               refused)) if as_json
-               else bounded.answers_text(found, refused))
+    found = bounded.answers(job.mission, job.horizon_steps, job.properties, bool(properties),
+                            job.max_memory, talk)
+    click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds,
+                                               job.horizon_steps, found)) if as_json
+               else bounded.answers_text(found))
 
 
 def _short(mission, horizon_seconds: float) -> tuple[str, ...]:

@@ -8,51 +8,36 @@ exact model is out of reach (docs/bounds.md).
   baseline, stopping at once), computed over the states each reaches
   (`execution.forward`), never a simulated mean.
 
+Its answers are the exact engine's `uvcheck.answers.Answer`, with `value` None (the optimum
+is not known, only the interval) and `lower`/`upper` saying how each side was obtained.
+
 >>> from uvcheck.api import load
 >>> answer = certify(load("models/uv_tiny.uvm"), 12)
->>> round(answer.lower, 6), round(answer.upper, 3)
-(6.3, 7.5)
+>>> round(answer.lower.value, 6), round(answer.upper.value, 3), answer.name
+(6.3, 7.5, 'max_reward')
 """
 from __future__ import annotations
 
+import dataclasses
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
 
+from uvcheck.answers import Answer, Bound
 from uvcheck.compiler import model as m
+from uvcheck.compiler.checker import check_property
+from uvcheck.compiler.parser import parse_property
 from uvcheck.compiler.relaxation import relaxation
 from uvcheck.compiler.variants import WORLD, Variant
 from uvcheck.engine.weakly_coupled import one_price_bound, time_indexed_bound
 from uvcheck.errors import UsageError, parameter
 from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
-__all__ = ["Certificate", "certify", "covered", "check_variant"]
+__all__ = ["COVERED_QUERY", "answers", "certify", "check_variant", "covered"]
 
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
 PRICE_ROUNDS = 60  # column-generation rounds of the time-indexed prices
-
-
-@dataclass(frozen=True)
-class Certificate:
-    """V* of I-AD-FN lies in [lower, upper]; `lower_how`/`upper_how` say how each was made."""
-
-    lower: float
-    upper: float
-    lower_how: str
-    upper_how: str
-    horizon_steps: int
-    timings: dict[str, float] = field(default_factory=dict)
-
-    @property
-    def gap(self) -> float:
-        """(upper − lower) / upper (0 when upper is 0)."""
-        return (self.upper - self.lower) / self.upper if self.upper > 0 else 0.0
-
-    def as_dict(self) -> dict:
-        return {"lower": self.lower, "upper": self.upper, "gap": self.gap,
-                "lower_how": self.lower_how, "upper_how": self.upper_how,
-                "horizon_steps": self.horizon_steps, "timings_seconds": self.timings}
+COVERED_QUERY = 'R{"reward"}max=? [ F "end" ]'  # the one query the bound answers
 
 
 def covered(prop: m.AnyProperty) -> str | None:
@@ -62,8 +47,8 @@ def covered(prop: m.AnyProperty) -> str | None:
             and isinstance(prop.target, m.End)
             and prop.reward == "reward" and prop.bound is None and prop.threshold is None):
         return None
-    return ('the bounded engine answers R{"reward"}max=? [ F "end" ] only (the mission\'s '
-            "reward, maximised, to the end)")
+    return (f"the bounded engine answers {COVERED_QUERY} only (the mission's reward, "
+            "maximised, to the end)")
 
 
 def check_variant(variant: Variant | None) -> None:
@@ -75,40 +60,56 @@ def check_variant(variant: Variant | None) -> None:
 
 
 def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = None,
-            progress: Callable[[str], None] | None = None) -> Certificate:
-    """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`."""
+            progress: Callable[[str], None] | None = None,
+            prop: m.Property | None = None) -> Answer:
+    """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`,
+    as the answer to `prop` (default: COVERED_QUERY, named max_reward; `covered` says which
+    properties it answers)."""
     timings: dict[str, float] = {}
     clock = time.perf_counter()
-    lower, lower_how = _best_policy(mission, horizon_steps, max_memory, progress)
+    lower = _best_policy(mission, horizon_steps, max_memory, progress)
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
+    upper = _least_bound(mission, horizon_steps, lower.value, progress)
+    timings["upper"] = time.perf_counter() - clock
+    # both sides are exact up to float rounding, so a tie may come out a hair apart; more
+    # than that would be a wrong bound, which must never be printed as one
+    if upper.value < lower.value - 1e-9 * max(1.0, abs(lower.value)):
+        raise RuntimeError(f"the upper bound {upper.value!r} is below a policy's value "
+                           f"{lower.value!r}")
+    if upper.value < lower.value:
+        upper = Bound(lower.value, upper.how)
+    return Answer(prop or _covered_query(mission), lower=lower, upper=upper, timings=timings)
+
+
+def _covered_query(mission: m.Mission) -> m.AnyProperty:
+    """COVERED_QUERY checked against `mission`, named as the API names its default."""
+    return check_property(mission, parse_property(COVERED_QUERY, "<bounded engine>"),
+                          "max_reward")
+
+
+def _least_bound(mission: m.Mission, horizon_steps: int, floor: float,
+                 progress: Callable[[str], None] | None) -> Bound:
+    """The least of the one-price bound and the time-indexed bounds tried (each is one)."""
     problems = relaxation(mission, horizon_steps)
     one = one_price_bound(problems.locations, problems.budget, progress)
     first_slot = horizon_steps - problems.budget
     block = max(1, -(-horizon_steps // PRICE_BLOCKS))
     timed = time_indexed_bound(problems.locations, horizon_steps, first_slot, one.price, block,
-                               PRICE_ROUNDS, floor=lower, progress=progress)
-    timings["upper"] = time.perf_counter() - clock
+                               PRICE_ROUNDS, floor=floor, progress=progress)
     where = (f"{len(problems.locations)} per-location problems, {problems.budget} slots any "
              "run can charge")
     if timed.upper < one.upper:
-        upper, upper_how = timed.upper, (
-            f"time-indexed prices, one per block of {block} slots, by column generation "
-            f"({timed.prices_tried} price vectors tried, each a bound; one price: "
-            f"{one.upper:.10g}), {where}")
-    else:
-        upper, upper_how = one.upper, (
-            f"one price λ = {one.price:.6g} per charged slot ({one.prices_tried} prices "
-            f"tried, each a bound; time-indexed prices found none lower), {where}")
-    # both sides are exact up to float rounding, so a tie may come out a hair apart; more
-    # than that would be a wrong bound, which must never be printed as one
-    if upper < lower - 1e-9 * max(1.0, abs(lower)):
-        raise RuntimeError(f"the upper bound {upper!r} is below a policy's value {lower!r}")
-    return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings)
+        return Bound(timed.upper, f"time-indexed prices, one per block of {block} slots, by "
+                     f"column generation ({timed.prices_tried} price vectors tried, each a "
+                     f"bound; one price: {one.upper:.10g}), {where}")
+    return Bound(one.upper, f"one price λ = {one.price:.6g} per charged slot "
+                 f"({one.prices_tried} prices tried, each a bound; time-indexed prices found "
+                 f"none lower), {where}")
 
 
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
-                 progress: Callable[[str], None] | None) -> tuple[float, str]:
+                 progress: Callable[[str], None] | None) -> Bound:
     """The best exact world value of the tour policy, the baseline and stopping at once."""
     from uvcheck.execution.controllers import Baseline, TranslatedPolicy
     from uvcheck.execution.forward import forward_value
@@ -119,15 +120,15 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
     if progress:
         progress(f"solving the {TOUR_POLICY} policy")
     tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
-    candidates = [(0.0, "stop at once")]
+    candidates = [Bound(0.0, "stop at once")]
     for controller in (TranslatedPolicy(world, tour), Baseline(world)):
         if progress:
             progress(f"exact value of the {controller.description} in the {WORLD} world")
         value = forward_value(controller)
-        candidates.append((value.reward, f"exact value of the {controller.description} in "
-                           f"the {WORLD} world (forward over the states it reaches, at most "
-                           f"{value.widest_layer:,} per time step)"))
-    return max(candidates, key=lambda c: c[0])
+        candidates.append(Bound(value.reward, f"exact value of the {controller.description} "
+                                f"in the {WORLD} world (forward over the states it reaches, "
+                                f"at most {value.widest_layer:,} per time step)"))
+    return max(candidates, key=lambda c: c.value)
 
 
 # ---- answering a model's properties (the command line's `--engine bounded`) ----------------
@@ -141,37 +142,50 @@ def exact_only_options(**given) -> None:
 
 def answers(mission: m.Mission, horizon_steps: int, properties: tuple[m.AnyProperty, ...],
             asked: bool, max_memory: int | None = None,
-            progress: Callable[[str], None] | None = None
-            ) -> tuple[dict[str, Certificate], dict[str, str]]:
-    """The certificate of every property the bound covers (one computation serves them all)
-    and why each other one is not answered; UsageError if a property asked for on the
-    command line (`asked`) is not covered, or none is."""
+            progress: Callable[[str], None] | None = None) -> dict[str, Answer]:
+    """The answer to each property, by name: the certified interval where the bound covers
+    it (one computation serves them all), else not applicable with the reason. UsageError
+    if a property asked for on the command line (`asked`) is not covered, or none is."""
     refused = {p.name: why for p in properties if (why := covered(p)) is not None}
     if refused and asked or len(refused) == len(properties):
         name, why = next(iter(refused.items()))
         raise UsageError(f"{why}; property {name!r} is not")
-    certificate = certify(mission, horizon_steps, max_memory, progress)
-    return {p.name: certificate for p in properties if p.name not in refused}, refused
+    first = next(p for p in properties if p.name not in refused)
+    assert isinstance(first, m.Property), "a covered property"
+    found = certify(mission, horizon_steps, max_memory, progress, first)
+    return {p.name: Answer(p, not_applicable=refused[p.name]) if p.name in refused
+            else dataclasses.replace(found, prop=p) for p in properties}
 
 
-def answers_text(certificates: dict[str, Certificate], refused: dict[str, str]) -> str:
+def answers_text(found: dict[str, Answer]) -> str:
     """`max_reward  in [L, U]  gap g %`, with how each side was obtained."""
-    width = max(len(name) for name in [*certificates, *refused])
+    width = max(len(name) for name in found)
     lines = []
-    for name, c in certificates.items():
-        lines += [f"{name:<{width}}  in [{c.lower:.10g}, {c.upper:.10g}]  gap "
-                  f"{100 * c.gap:.2f} %",
-                  f"{'':<{width}}  lower: {c.lower_how}",
-                  f"{'':<{width}}  upper: {c.upper_how}"]
-    lines += [f"{name:<{width}}  n/a ({why})" for name, why in refused.items()]
+    for name, a in found.items():
+        if a.lower is None or a.upper is None:
+            lines.append(f"{name:<{width}}  n/a ({a.not_applicable})")
+            continue
+        lines += [f"{name:<{width}}  in [{a.lower.value:.10g}, {a.upper.value:.10g}]  gap "
+                  f"{100 * (a.gap or 0.0):.2f} %",
+                  f"{'':<{width}}  lower: {a.lower.how}",
+                  f"{'':<{width}}  upper: {a.upper.how}"]
     return "\n".join(lines)
 
 
-def answers_json(mission: m.Mission, horizon_seconds: float,
-                 certificates: dict[str, Certificate], refused: dict[str, str]) -> dict:
-    """`--json` of `--engine bounded`."""
-    steps = next(iter(certificates.values())).horizon_steps
+def answers_json(mission: m.Mission, horizon_seconds: float, horizon_steps: int,
+                 found: dict[str, Answer]) -> dict:
+    """`--json` of `--engine bounded`: per covered property its interval, each side with how
+    it was obtained; the others' reasons; how long each side took."""
+    intervals, refused, timings = {}, {}, {}
+    for name, a in found.items():
+        if a.lower is None or a.upper is None:
+            refused[name] = a.not_applicable
+            continue
+        intervals[name] = {"lower": {"value": a.lower.value, "how": a.lower.how},
+                           "upper": {"value": a.upper.value, "how": a.upper.how},
+                           "gap": a.gap}
+        timings = a.timings
     return {"model": mission.name, "file": mission.source, "engine": "bounded",
-            "variant": WORLD.name, "horizon_seconds": horizon_seconds, "horizon_steps": steps,
-            "intervals": {name: c.as_dict() for name, c in certificates.items()},
-            "not_applicable": refused}
+            "variant": WORLD.name, "horizon_seconds": horizon_seconds,
+            "horizon_steps": horizon_steps, "intervals": intervals,
+            "not_applicable": refused, "timings_seconds": timings}
