@@ -29,4 +29,5 @@ def guard(mission: m.Mission, variant: Variant, horizon_steps: int, budget: int)
             else "; no simpler model fits either: shorten the horizon or split the map")
     need_text, budget_given = over_budget_texts(need, budget)
     raise BudgetError(f"{variant} at {horizon_steps} steps needs {need_text}, more than the "
-                     f"memory budget of {budget_given} (--max-memory){hint}")
+                     f"memory budget of {budget_given} (--max-memory){hint}",
+                     build=variant.name)

@@ -370,7 +370,7 @@ def explore(mission: m.Mission, variant: Variant, horizon_steps: int,
             if hint:
                 fits = max(fits, _longest_fitting(explorer, tau, horizon_steps, entries,
                                                   longest, budget))
-            raise BudgetError(message + (hint(fits) if hint else ""))
+            raise BudgetError(message + (hint(fits) if hint else ""), build=variant.name)
         fits = tau
     return explorer.layout()
 

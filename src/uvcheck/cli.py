@@ -298,7 +298,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                            progress=_check_progress(not quiet and not as_json), exact=exact,
                            layout=layout, curves=curve is not None)
     except BudgetError as err:  # beyond the memory budget: say what still answers
-        if "(--max-memory)" in err.message:
+        if _bounded_answers(err, job.properties):
             err.template += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
         raise
     for warning in (*result.mission.warnings, *result.compiled.notes,
@@ -313,6 +313,17 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
     if show_tour and not as_json:
         click.echo(_tour_text(result) + "\n")
     click.echo(_as_json(result) if as_json else _as_text(result))
+
+
+def _bounded_answers(err: BudgetError, properties) -> bool:
+    """Whether `--engine bounded` answers what the exact engine could not: the guard stopped
+    a free-navigation build (a fixed tour over the budget is the bounded engine's own lower
+    side) and the bound covers one of the properties asked."""
+    from uvcheck import bounded
+    from uvcheck.compiler.variants import NavigationMode, Variant
+    return (err.build is not None
+            and Variant.parse(err.build).navigation is NavigationMode.FREE
+            and any(bounded.covered(prop) is None for prop in properties))
 
 
 def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,

@@ -119,7 +119,19 @@ class UsageError(UvcheckError):
 
 
 class BudgetError(UvcheckError):
-    """A job larger than the memory or time budget: stopped before the work, with a hint."""
+    """A job larger than the memory or time budget: stopped before the work, with a hint.
+
+    `build` names the planning model (e.g. "I-AD-FN") whose exact build the memory guard
+    stopped, so that a front end can say what still answers without reading the message;
+    None for every other budget (a parse, a horizon, a simulation's runs, an export).
+
+    >>> BudgetError("too big", build="I-AD-FN").build
+    'I-AD-FN'
+    """
+
+    def __init__(self, message: str, pos: object | None = None, build: str | None = None):
+        super().__init__(message, pos)
+        self.build = build
 
 
 class PolicyFileError(UvcheckError):
