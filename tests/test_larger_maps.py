@@ -49,7 +49,7 @@ def test_fn_against_tsp_on_three_tasks(tmp_path):
 
 def test_beyond_the_budget_a_cell_is_out_of_reach_with_the_guards_estimate(tmp_path):
     result = lm.larger_maps(tmp_path / "out", runs=20, sizes=(3,), kinds=("library",),
-                            max_memory=2_000_000, exact=False)
+                            max_memory=2_000_000, exact=False, bounded=False)
     gone = [c for c in result.cells if c.reason]
     assert gone and {c.row for c in gone} <= {"I-AD-FN", "I-ST-FN", "S-ST-FN"}
     for cell in gone:  # the need written with the digits that show it over the budget

@@ -774,10 +774,15 @@ def table1_command(runs, seed, out_dir, partial, full, max_memory, per_map_bound
 Examples:
   uvcheck experiment larger-maps --out-dir larger/
   uvcheck experiment larger-maps --tasks 5,10 --maps library --runs 200 --out-dir quick/
+  uvcheck experiment larger-maps --tasks 100 --maps library --json --out-dir wide/
+\b
+Where I-AD-FN is out of exact reach, the bounded engine's certified interval [L, U] on its
+optimum is reported beside the TSP values (--no-bounded leaves it out). Maps of more than
+40 task locations are run at alpha1 = 1 only.
 """)
 @RUNS(help="Executions per model, map and bound.")
 @SEED(type=click.IntRange(min=0))
-@click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
+@click.option("--tasks", "sizes", default="5,8,10,15,20,30,40,100", show_default=True,
               help="Comma-separated numbers of task locations.")
 @click.option("--maps", "kinds", default="library,strands", show_default=True,
               help="library (seeded floors), strands (imported STRANDS maps), or both.")
@@ -788,18 +793,26 @@ Examples:
 @MAX_MEMORY(default="4GB", show_default=True,
             help="Memory budget per model; a model beyond it is out of reach.")
 @NO_EXACT()
+@click.option("--no-bounded", is_flag=True, help="No certified interval where I-AD-FN is out "
+              "of exact reach (the bounded engine is most of the time of the larger maps).")
 @OUT_DIR(help="Where the models, larger_maps.csv and .png go.")
+@AS_JSON()
 @QUIET()
-def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_exact, out_dir,
-                        quiet):
+def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_exact,
+                        no_bounded, out_dir, as_json, quiet):
     """FN against TSP (I-AD, I-ST, S-ST) on library floors and the STRANDS library."""
     from uvcheck import larger_maps as lm
     progress = None if quiet else (lambda text: click.echo(text, err=True))
     result = lm.larger_maps(out_dir, runs=runs, seed=seed, max_memory=max_memory,
                             sizes=tuple(int(n) for n in sizes.split(",")),
                             exact=not no_exact, kinds=tuple(kinds.split(",")),
-                            strands_maps=strands_maps, progress=progress)
+                            strands_maps=strands_maps, bounded=not no_bounded,
+                            progress=progress)
     csv_path, png_path = lm.write_larger_maps(result, out_dir)
+    if as_json:
+        click.echo(_json_text(lm.larger_maps_json(result)))
+        _wrote(csv_path, png_path)
+        return
     click.echo(lm.format_larger_maps(result))
     click.echo(f"\nwrote {csv_path} and {png_path}")
 
