@@ -104,3 +104,61 @@ def test_a_policy_is_evaluated_exactly_in_the_reachable_world_as_in_the_dense_on
         assert values[0] == pytest.approx(values[1], rel=1e-12, abs=1e-12), name
     values = [exact_value(Baseline(w)) for w in (reachable, dense)]
     assert values[0] == pytest.approx(values[1], rel=1e-12, abs=1e-12)
+
+
+@pytest.mark.slow
+def test_out_of_exact_reach_the_certified_interval_holds_the_optimum(tmp_path):
+    """Five task locations at α1 = 1 under a 1 MB budget: I-AD-FN is out of reach, so the
+    bounded engine answers; its interval holds the exact engine's optimum (solved here
+    with room), and its L is at least the tour's exact world value."""
+    import json
+
+    from uvcheck.api import check
+    result = lm.larger_maps(tmp_path / "out", runs=20, sizes=(5,), kinds=("library",),
+                            max_memory=1_000_000, bounds=(0,))
+    (case,) = result.cases
+    fn, tour = result.cell(case, "I-AD-FN", 0), result.cell(case, "I-AD-TSP", 0)
+    assert fn.summary is None and fn.reason.startswith("I-AD-FN at 74 steps")
+    low, high = fn.interval.lower.value, fn.interval.upper.value
+    optimum = check(case.path, alpha="1,0,0", variant="I-AD-FN", count_states=False,
+                    properties=('R{"reward"}max=? [ F "end" ]',)).values
+    (optimum,) = optimum.values()
+    assert low <= optimum + 1e-9 <= high + 2e-9
+    assert low >= tour.exact - 1e-9 * tour.exact
+    best = max(result.cell(case, f"{f}-TSP", 0).exact for f in lm.FAMILIES)
+    assert result.interval_gap(case, 0) == pytest.approx((low - best, high - best))
+    text = lm.format_larger_maps(result)
+    assert f"[{low:.1f}, {high:.1f}]" in text and f"{100 * fn.interval.gap:.2f} %" in text
+    csv_path, png_path = lm.write_larger_maps(result, tmp_path / "out")
+    rows = {r["model"]: r for r in __import__("csv").DictReader(csv_path.open())}
+    assert float(rows["I-AD-FN"]["certified_lower"]) == pytest.approx(low, rel=1e-5)
+    assert rows["I-AD-FN"]["upper_how"] == fn.interval.upper.how
+    assert rows["I-AD-TSP"]["certified_lower"] == ""
+    data = json.loads(json.dumps(lm.larger_maps_json(result)))
+    assert data["certified_ranges"][0]["fn_minus_best_tsp"] == pytest.approx(
+        [low - best, high - best])
+    assert png_path.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_maps_beyond_all_bounds_up_to_run_at_the_shortest_bound_only(tmp_path, monkeypatch):
+    monkeypatch.setattr(lm, "ALL_BOUNDS_UP_TO", 2)
+    result = lm.larger_maps(tmp_path / "out", runs=5, sizes=(2, 3), kinds=("library",),
+                            exact=False, bounded=False)
+    small, large = result.cases
+    assert result.bounds_of(small) == [0, 1, 2] and result.bounds_of(large) == [0]
+    assert len(result.cells) == 4 * len(lm.ROWS)
+    text = lm.format_larger_maps(result)
+    assert "library      3  α1 = 1" in text and "library      3  α1 = α2" not in text
+    assert lm.larger_maps_png(result)[:4] == b"\x89PNG"
+
+
+def test_the_command_writes_json(tmp_path):
+    import json
+    out = CliRunner().invoke(main, ["experiment", "larger-maps", "--runs", "5", "--tasks", "2",
+                                    "--maps", "library", "--no-exact", "--json", "-q",
+                                    "--out-dir", str(tmp_path)])
+    assert out.exit_code == 0, out.output
+    data = json.loads(out.stdout)
+    assert len(data["cells"]) == 3 * len(lm.ROWS) and data["certified_ranges"] == []
+    assert {"certified_lower", "certified_upper", "lower_how"} <= set(data["cells"][0])
+    assert f"wrote {tmp_path / 'larger_maps.csv'}" in out.stderr

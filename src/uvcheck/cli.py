@@ -271,7 +271,8 @@ def _wrote(*paths) -> None:
 @click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
               show_default=True, help="auto: the exact optimum where it fits the memory "
               "budget; bounded: a certified interval [lower, upper] on the I-AD-FN optimum "
-              "at any map size (docs/bounds.md).")
+              "of R{\"reward\"}max=? [ F \"end\" ] at any map size, other queries refused "
+              "(docs/bounds.md).")
 def check_command(model, horizon, alpha, variant, properties, as_json, export_prism,
                   export_explicit, export_scheduler, no_count, max_memory, show_tour, exact,
                   curve, pareto, layout, quiet, engine):
