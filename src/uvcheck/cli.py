@@ -316,7 +316,8 @@ def _wrote(*paths) -> None:
 @click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
               show_default=True, help="auto: the exact optimum where it fits the memory "
               "budget; bounded: a certified interval [lower, upper] on the I-AD-FN optimum "
-              "at any map size (docs/bounds.md).")
+              "of R{\"reward\"}max=? [ F \"end\" ] at any map size, other queries refused "
+              "(docs/bounds.md).")
 @click.option("--gap", metavar="G", help="--engine bounded: stop the focused search once "
               "(U − L)/U is at most G, e.g. 1% (default: search until the interval closes "
               "or the budget is spent).")
@@ -354,7 +355,7 @@ def check_command(model, horizon, alpha, variant, properties, as_json, export_pr
                            layout=layout, curves=curve is not None,
                            multi_precision=multi_precision, workers=workers)
     except BudgetError as err:  # beyond the memory budget: say what still answers
-        if "(--max-memory)" in err.message:
+        if _bounded_answers(err, job.properties):
             err.template += "; --engine bounded gives a certified interval on the I-AD-FN optimum"
         raise
     for warning in (*result.mission.warnings, *result.compiled.notes,
@@ -377,6 +378,17 @@ def _bounded_only(**given) -> None:
     used = [name for name, value in given.items() if value is not None]
     if used:
         raise UsageError(f"{parameter(used[0])} needs {parameter('engine', 'bounded')}")
+
+
+def _bounded_answers(err: BudgetError, properties) -> bool:
+    """Whether `--engine bounded` answers what the exact engine could not: the guard stopped
+    a free-navigation build (a fixed tour over the budget is the bounded engine's own lower
+    side) and the bound covers one of the properties asked."""
+    from uvcheck import bounded
+    from uvcheck.compiler.variants import NavigationMode, Variant
+    return (err.build is not None
+            and Variant.parse(err.build).navigation is NavigationMode.FREE
+            and any(bounded.covered(prop) is None for prop in properties))
 
 
 def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memory, quiet,
@@ -930,10 +942,15 @@ def _map_kinds(value: str) -> tuple[str, ...]:
 Examples:
   uvcheck experiment larger-maps --out-dir larger/
   uvcheck experiment larger-maps --tasks 5,10 --maps library --runs 200 --out-dir quick/
+  uvcheck experiment larger-maps --tasks 100 --maps library --json --out-dir wide/
+\b
+Where I-AD-FN is out of exact reach, the bounded engine's certified interval [L, U] on its
+optimum is reported beside the TSP values (--no-bounded leaves it out). Maps of more than
+40 task locations are run at alpha1 = 1 only.
 """)
 @RUNS(help="Executions per model, map and bound.")
 @SEED(type=click.IntRange(min=0))
-@click.option("--tasks", "sizes", default="5,8,10,15,20,30,40", show_default=True,
+@click.option("--tasks", "sizes", default="5,8,10,15,20,30,40,100", show_default=True,
               callback=lambda ctx, param, value: _task_counts(value),
               help="Comma-separated numbers of task locations.")
 @click.option("--maps", "kinds", default="library,strands", show_default=True,
@@ -946,17 +963,25 @@ Examples:
 @MAX_MEMORY(default="4GB", show_default=True,
             help="Memory budget per model; a model beyond it is out of reach.")
 @NO_EXACT()
+@click.option("--no-bounded", is_flag=True, help="No certified interval where I-AD-FN is out "
+              "of exact reach (the bounded engine is most of the time of the larger maps).")
 @OUT_DIR(help="Where the models, larger_maps.csv and .png go.")
+@AS_JSON()
 @QUIET()
-def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_exact, out_dir,
-                        quiet):
+def larger_maps_command(runs, seed, sizes, kinds, strands_maps, max_memory, no_exact,
+                        no_bounded, out_dir, as_json, quiet):
     """FN against TSP (I-AD, I-ST, S-ST) on library floors and the STRANDS library."""
     from uvcheck import larger_maps as lm
     progress = None if quiet else (lambda text: click.echo(text, err=True))
     result = lm.larger_maps(out_dir, runs=runs, seed=seed, max_memory=max_memory,
                             sizes=sizes, exact=not no_exact, kinds=kinds,
-                            strands_maps=strands_maps, progress=progress)
+                            strands_maps=strands_maps, bounded=not no_bounded,
+                            progress=progress)
     csv_path, png_path = lm.write_larger_maps(result, out_dir)
+    if as_json:
+        click.echo(_json_text(lm.larger_maps_json(result)))
+        _wrote(csv_path, png_path)
+        return
     click.echo(lm.format_larger_maps(result))
     click.echo(f"\nwrote {csv_path} and {png_path}")
 
