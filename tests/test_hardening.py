@@ -452,13 +452,13 @@ def test_the_budget_is_the_room_under_ulimit_v(tmp_path, monkeypatch):
 
 def test_the_guard_stops_a_job_that_the_cgroup_would_kill(tmp_path, monkeypatch, models):
     from uvcheck import resources as memory
-    proc, cgroups = _fake_system(tmp_path, files={"job/memory.max": f"{100 << 20}\n",
+    proc, cgroups = _fake_system(tmp_path, files={"job/memory.max": f"{60 << 20}\n",
                                                   "job/memory.current": "0\n"})
     monkeypatch.setattr(memory, "_PROC", proc)
     monkeypatch.setattr(memory, "_CGROUP", cgroups)
     result = invoke(models / "uv_tiny.uvm", "--horizon", "10min")
     assert result.exit_code == 2 and result.stderr.startswith("uvcheck: error: I-AD-FN at ")
-    assert "more than the memory budget of 73 MB (--max-memory)" in result.stderr
+    assert "more than the memory budget of 44.0 MB (--max-memory)" in result.stderr
 
 
 # ---- uv generate: a robot file of the wrong form is one line at its value -------------------

@@ -114,7 +114,7 @@ class Distributions:
         entry per distinct delay, as the build stores them (every delay past the horizon
         as one, `engine.timed`)."""
         def entries(steps: np.ndarray) -> int:
-            return len(np.unique(np.minimum(steps, horizon_steps + 1)))
+            return len(sorted_unique(np.minimum(steps, horizon_steps + 1).ravel()))
 
         first, order, _, _ = self.moves_by_source
         per_edge = np.array([entries(e[2]) for e in self.edges], np.int64)[order]

@@ -415,11 +415,13 @@ def _short(mission, horizon_seconds: float) -> tuple[str, ...]:
 
 def _distinct_outputs(export_prism, export_explicit, scheduler, curve, pareto) -> None:
     """No output of `check` replaces another one: refused before any work."""
-    from uvcheck.explicit_export import output_paths
     from uvcheck.files import check_distinct
     from uvcheck.outputs import prism_paths
-    check_distinct([*(prism_paths(export_prism) if export_prism else ()),
-                    *(output_paths(*export_explicit) if export_explicit else ()),
+    explicit: list = []
+    if export_explicit:  # (the export's module brings scipy: only where it is asked for)
+        from uvcheck.explicit_export import output_paths
+        explicit = output_paths(*export_explicit)
+    check_distinct([*(prism_paths(export_prism) if export_prism else ()), *explicit,
                     scheduler, curve, pareto])
 
 
