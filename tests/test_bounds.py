@@ -40,22 +40,7 @@ ONE_LEVEL_SHELF = (Path(__file__).parent / "data" / "one_level_shelf.uvm").read_
 ONE_SHELF = ONE_LEVEL_SHELF.replace(
     '"m" { time_step = 5 s; }', '"one" { time_step = 5 s; horizon = 30 s; }')
 
-TWO_SHELVES = """model "two" { time_step = 5 s; horizon = 60 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  level L2 reward 5;
-  duration loglinear (1, 2) { easy: {10 s: 1}; hard: {15 s: 0.5, 25 s: 0.5}; }
-}
-map {
-  node base; node a; node b;
-  start base;
-  task a uv difficulty {easy: 0.7, hard: 0.3};
-  task b uv difficulty {easy: 0.2, hard: 0.8};
-  edge base -- a : 10 s;
-  edge a -- b : 15 s;
-}
-"""
+TWO_SHELVES = (Path(__file__).parent / "data" / "two_shelves.uvm").read_text()
 
 
 def _written(tmp_path, text: str, name: str = "m.uvm") -> str:

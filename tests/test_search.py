@@ -32,22 +32,9 @@ QUERY = 'R{"reward"}max=? [ F "end" ]'
 TINY = "models/uv_tiny.uvm"
 UNLIMITED = 10**9
 
-TWO_SHELVES = """model "two" { time_step = 5 s; horizon = 60 s; }
-difficulty d { easy, hard }
-service uv {
-  level L1 reward 10;
-  level L2 reward 5;
-  duration loglinear (1, 2) { easy: {10 s: 1}; hard: {15 s: 0.5, 25 s: 0.5}; }
-}
-map {
-  node base; node a; node b;
-  start base;
-  task a uv difficulty {easy: 0.7, hard: 0.3};
-  task b uv difficulty {easy: 0.2, hard: 0.8};
-  edge base -- a : {10 s: 0.6, 20 s: 0.4};
-  edge a -- b : 15 s;
-}
-"""
+# the two shelves of tests/test_bounds.py with a random first edge
+TWO_SHELVES = (Path(__file__).parent / "data" / "two_shelves.uvm").read_text().replace(
+    "edge base -- a : 10 s;", "edge base -- a : {10 s: 0.6, 20 s: 0.4};")
 
 
 def _written(tmp_path: Path, text: str) -> str:
