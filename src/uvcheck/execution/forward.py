@@ -16,6 +16,7 @@ same for them, so the value is unchanged.
 """
 from __future__ import annotations
 
+import functools
 from collections import defaultdict
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -61,16 +62,42 @@ class _Layer:
         return _Layer(*(getattr(self, f)[index] for f in _FIELDS))
 
     def merged(self) -> tuple["_Layer", np.ndarray]:
-        """Equal states as one, their masses summed (and which merged state each row is)."""
+        """Equal states as one, their masses summed (and which merged state each row is).
+        The states are grouped by a 64-bit hash of their bytes (sorting integers is about
+        twice as fast as sorting whole rows), and every group is checked to hold equal
+        states only; where one does not (a collision), they are grouped by the rows
+        themselves."""
+        words = self._words()
+        with np.errstate(over="ignore"):  # the hash is arithmetic modulo 2**64
+            hashed = words @ _multipliers(words.shape[1]) if len(words) else words[:, 0]
+        _, first, inverse = np.unique(hashed, return_index=True, return_inverse=True)
+        inverse = inverse.ravel()
+        if not np.array_equal(words, words[first[inverse]]):
+            rows = np.ascontiguousarray(words).view(np.dtype((np.void, 8 * words.shape[1])))
+            _, first, inverse = np.unique(rows.ravel(), return_index=True, return_inverse=True)
+            inverse = inverse.ravel()
+        out = self.take(first)
+        out.mass = np.bincount(inverse, weights=self.mass, minlength=len(first))
+        return out, inverse
+
+    def _words(self) -> np.ndarray:
+        """Each state's fields as 64-bit words (n × w): the header as 32-bit integers, the
+        levels as bytes, zero-padded to whole words."""
         n = len(self.mass)
         key = np.column_stack([self.node, self.difficulty, self.served, self.memory]) \
             .astype(np.int32).view(np.uint8).reshape(n, -1)
-        rows = np.ascontiguousarray(np.hstack([key, self.levels.view(np.uint8)]))
-        rows = rows.view(np.dtype((np.void, rows.shape[1]))).ravel()
-        _, first, inverse = np.unique(rows, return_index=True, return_inverse=True)
-        out = self.take(first)
-        out.mass = np.bincount(inverse.ravel(), weights=self.mass, minlength=len(first))
-        return out, inverse.ravel()
+        levels = self.levels.view(np.uint8).reshape(n, -1)
+        width = key.shape[1] + levels.shape[1]
+        rows = np.zeros((n, -(-width // 8) * 8), np.uint8)
+        rows[:, :key.shape[1]] = key
+        rows[:, key.shape[1]:width] = levels
+        return rows.view(np.uint64)
+
+
+@functools.cache
+def _multipliers(count: int) -> np.ndarray:
+    """Fixed odd 64-bit multipliers of the row hash (seeded: every run merges alike)."""
+    return np.random.default_rng(20261224).integers(0, 2**63, count, np.uint64) * 2 + 1
 
 
 def _level_dtype(arrays) -> np.dtype:
@@ -270,7 +297,7 @@ def _push(pending, when: np.ndarray, states: _Layer) -> None:
     keep = np.flatnonzero(states.mass > 0)
     order = keep[np.argsort(when[keep], kind="stable")]
     when, states = when[order], states.take(order)
-    times, starts = np.unique(when, return_index=True)
+    starts = np.flatnonzero(np.diff(when, prepend=-1))  # sorted: where each time begins
     ends = np.append(starts[1:], len(when))
-    for t, a, b in zip(times.tolist(), starts.tolist(), ends.tolist()):
+    for t, a, b in zip(when[starts].tolist(), starts.tolist(), ends.tolist()):
         pending[t].append(states.take(slice(a, b)))
