@@ -428,3 +428,17 @@ def test_out_of_reach_says_that_the_bounded_engine_exists():
     out = CliRunner().invoke(main, [TINY, "-T", "10min", "--max-memory", "1MB"])
     assert out.exit_code == 2
     assert "--engine bounded" in out.output
+
+
+def test_the_forward_pass_is_the_same_when_every_hash_collides(monkeypatch):
+    """A layer's states are grouped by a hash of their bytes and checked; with every hash
+    equal (multipliers 0) the check fails and the rows themselves group them: the same
+    value, the same widest layer."""
+    from uvcheck.execution import forward
+    from uvcheck.execution.controllers import Baseline
+    world = WorldModel.of(api.load(TINY), 60)
+    hashed = forward_value(Baseline(world))
+    monkeypatch.setattr(forward, "_multipliers", lambda count: np.zeros(count, np.uint64))
+    grouped = forward_value(Baseline(world))
+    assert (grouped.reward, grouped.widest_layer) == (hashed.reward, hashed.widest_layer)
+    assert hashed.reward == pytest.approx(layout_value(Baseline(world)), rel=1e-12)
