@@ -2,6 +2,8 @@
 and solving it by value iteration gives the sweep's values."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -14,21 +16,8 @@ from uvcheck.engine.reachability import model_size
 from uvcheck.engine.sweep import solve
 from uvcheck.errors import ModelError
 
-START_AT_TASK = """
-model "start_task" { time_step = 5 s; }
-difficulty loc { good, bad }
-service uv {
-  level D90 reward 100;
-  level D99 reward 50;
-  duration loglinear (1, 2) { good: {20 s: 0.6, 25 s: 0.4}; bad: {15 s: 0.3, 45 s: 0.7}; }
-}
-map {
-  node dock; node a;
-  start dock;
-  task dock uv difficulty {good: 0.5, bad: 0.5};
-  task a uv difficulty {good: 0.9, bad: 0.1};
-  edge dock -- a : {10 s: 0.5, 15 s: 0.5};
-}
+# a mission whose start carries a task (the first state draws its difficulty)
+START_AT_TASK = (Path(__file__).parent / "data" / "start_at_task.uvm").read_text() + """\
 label "a_done" = level a >= 1;
 property "r" = Rmax=? [ F "end" ];
 property "p" = Pmax=? [ F "a_done" ];

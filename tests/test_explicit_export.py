@@ -5,6 +5,7 @@ the exported labels and formulas; the exported scheduler, applied in Storm, atta
 from __future__ import annotations
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -115,21 +116,8 @@ def test_the_scheduler_applied_in_storm_attains_the_optimum(tmp_path, models, ca
         assert scheduler["value"] == pytest.approx(result["values"][name], rel=1e-12)
 
 
-START_AT_TASK = """
-model "start_task" { time_step = 5 s; }
-difficulty loc { good, bad }
-service uv {
-  level D90 reward 100;
-  level D99 reward 50;
-  duration loglinear (1, 2) { good: {20 s: 0.6, 25 s: 0.4}; bad: {15 s: 0.3, 45 s: 0.7}; }
-}
-map {
-  node dock; node a;
-  start dock;
-  task dock uv difficulty {good: 0.5, bad: 0.5};
-  task a uv difficulty {good: 0.9, bad: 0.1};
-  edge dock -- a : {10 s: 0.5, 15 s: 0.5};
-}
+# a mission whose start carries a task (the first state draws its difficulty)
+START_AT_TASK = (Path(__file__).parent / "data" / "start_at_task.uvm").read_text() + """\
 property "r" = Rmax=? [ F "end" ];
 property "home" = Pmax=? [ F<=60 s "home" ];
 property "bad_a" = Pmax=? [ F<=50 s at a & difficulty = bad ];
