@@ -68,10 +68,10 @@ def _interval(mission, horizon_steps, budget) -> dict:
     """The interval, its time and this process's peak resident size (run in a child)."""
     clock = time.perf_counter()
     answer = certify(mission, horizon_steps, budget)
-    return {"lower": answer.lower, "upper": answer.upper, "gap": answer.gap,
+    return {"lower": answer.lower.value, "upper": answer.upper.value, "gap": answer.gap,
             "seconds": time.perf_counter() - clock,
             "peak_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
-            "lower_how": answer.lower_how, "upper_how": answer.upper_how}
+            "lower_how": answer.lower.how, "upper_how": answer.upper.how}
 
 
 def table(rows: list[dict]) -> str:

@@ -53,12 +53,13 @@ def rows(texts: list[str], budgets: list[int], exact_tasks: int, memory: str) ->
             clock = time.perf_counter()
             answer = certify(job.mission, job.horizon_steps, job.max_memory,
                              max_states=states)
+            how = answer.certified
             row = {"instance": label, "horizon_steps": job.horizon_steps, "states": states,
-                   "expanded": answer.states_expanded, "lower": answer.lower,
-                   "upper": answer.upper, "gap": answer.gap, "exact": optimum,
-                   "search_seconds": answer.timings.get("search", 0.0),
+                   "expanded": how.states_expanded, "lower": answer.lower.value,
+                   "upper": answer.upper.value, "gap": answer.gap, "exact": optimum,
+                   "search_seconds": how.timings.get("search", 0.0),
                    "total_seconds": time.perf_counter() - clock,
-                   "stopped": answer.search.stopped if answer.search else None}
+                   "stopped": how.search.stopped if how.search else None}
             print(json.dumps(row), file=sys.stderr, flush=True)
             out.append(row)
     return out

@@ -61,8 +61,8 @@ def _certified(path: str, horizon=None, alpha=None):
 
 
 def _contains(answer, optimum: float) -> None:
-    assert answer.lower <= optimum + 1e-9 * max(1.0, optimum)
-    assert optimum <= answer.upper + 1e-9 * max(1.0, optimum)
+    assert answer.lower.value <= optimum + 1e-9 * max(1.0, optimum)
+    assert optimum <= answer.upper.value + 1e-9 * max(1.0, optimum)
 
 
 # ---- hand-computed cases -------------------------------------------------------------------
@@ -73,8 +73,8 @@ def test_one_shelf_with_fixed_travel_the_bound_is_the_optimum(tmp_path):
     path = _written(tmp_path, ONE_SHELF)
     answer = _certified(path)
     assert _optimum(path) == pytest.approx(7.5)
-    assert answer.upper == pytest.approx(7.5, abs=1e-12)
-    assert answer.lower == pytest.approx(7.5, abs=1e-12)
+    assert answer.upper.value == pytest.approx(7.5, abs=1e-12)
+    assert answer.lower.value == pytest.approx(7.5, abs=1e-12)
 
 
 def test_two_shelves_the_accounting_by_hand(tmp_path):

@@ -119,7 +119,7 @@ def test_out_of_exact_reach_the_certified_interval_holds_the_optimum(tmp_path):
     (case,) = result.cases
     fn, tour = result.cell(case, "I-AD-FN", 0), result.cell(case, "I-AD-TSP", 0)
     assert fn.summary is None and fn.reason.startswith("I-AD-FN at 74 steps")
-    low, high = fn.interval.lower, fn.interval.upper
+    low, high = fn.interval.lower.value, fn.interval.upper.value
     optimum = check(case.path, alpha="1,0,0", variant="I-AD-FN", count_states=False,
                     properties=('R{"reward"}max=? [ F "end" ]',)).values
     (optimum,) = optimum.values()
@@ -132,7 +132,7 @@ def test_out_of_exact_reach_the_certified_interval_holds_the_optimum(tmp_path):
     csv_path, png_path = lm.write_larger_maps(result, tmp_path / "out")
     rows = {r["model"]: r for r in __import__("csv").DictReader(csv_path.open())}
     assert float(rows["I-AD-FN"]["certified_lower"]) == pytest.approx(low, rel=1e-5)
-    assert rows["I-AD-FN"]["upper_how"] == fn.interval.upper_how
+    assert rows["I-AD-FN"]["upper_how"] == fn.interval.upper.how
     assert rows["I-AD-TSP"]["certified_lower"] == ""
     data = json.loads(json.dumps(lm.larger_maps_json(result)))
     assert data["certified_ranges"][0]["fn_minus_best_tsp"] == pytest.approx(

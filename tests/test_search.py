@@ -105,8 +105,8 @@ def test_unlimited_search_is_the_exact_optimum_on_two_shelves(tmp_path, seconds,
     job = api.prepare(path, f"{seconds}s", None, "I-AD-FN")
     answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
     optimum = _optimum(path, f"{seconds}s")
-    assert answer.lower == pytest.approx(optimum, rel=1e-9, abs=1e-12)
-    assert answer.upper == pytest.approx(optimum, rel=1e-9, abs=1e-12)
+    assert answer.lower.value == pytest.approx(optimum, rel=1e-9, abs=1e-12)
+    assert answer.upper.value == pytest.approx(optimum, rel=1e-9, abs=1e-12)
 
 
 def test_unlimited_search_is_the_exact_optimum_on_uv_tiny_at_2_min():
@@ -114,16 +114,17 @@ def test_unlimited_search_is_the_exact_optimum_on_uv_tiny_at_2_min():
     answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
     optimum = _optimum(TINY, "2min")
     assert answer.gap < 1e-8
-    assert answer.lower == pytest.approx(optimum, rel=1e-9)
-    assert answer.search is not None and answer.search.stopped.endswith("closed")
+    assert answer.lower.value == pytest.approx(optimum, rel=1e-9)
+    search = answer.certified.search
+    assert search is not None and search.stopped.endswith("closed")
 
 
 @pytest.mark.slow
 def test_unlimited_search_is_the_exact_optimum_on_uv_tiny_at_5_min():
     job = api.prepare(TINY, "5min", None, "I-AD-FN")
     answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
-    assert answer.lower == pytest.approx(_optimum(TINY, "5min"), rel=1e-9)
-    assert answer.upper == pytest.approx(answer.lower, rel=1e-8)
+    assert answer.lower.value == pytest.approx(_optimum(TINY, "5min"), rel=1e-9)
+    assert answer.upper.value == pytest.approx(answer.lower.value, rel=1e-8)
 
 
 def test_every_budget_holds_the_optimum_and_more_budget_narrows_it():
@@ -132,8 +133,8 @@ def test_every_budget_holds_the_optimum_and_more_budget_narrows_it():
     gaps = []
     for states in (0, 20, UNLIMITED):
         answer = certify(job.mission, job.horizon_steps, max_states=states)
-        _contains(answer.lower, answer.upper, optimum)
-        gaps.append(answer.upper - answer.lower)
+        _contains(answer.lower.value, answer.upper.value, optimum)
+        gaps.append(answer.upper.value - answer.lower.value)
     assert gaps[0] > 1.0  # the tour and the Lagrangian bound alone leave a gap here
     assert gaps[-1] < 1e-6 * optimum and gaps[-1] <= min(gaps)
     assert gaps[1] < gaps[0]
@@ -153,9 +154,9 @@ def test_every_shipped_model_the_search_closes_on_the_optimum(path, horizon):
     job = api.prepare(path, horizon, None, "I-AD-FN")
     answer = certify(job.mission, job.horizon_steps)
     optimum = _optimum(path, horizon)
-    _contains(answer.lower, answer.upper, optimum)
-    assert answer.lower == pytest.approx(optimum, rel=1e-9, abs=1e-9)
-    assert answer.upper == pytest.approx(optimum, rel=1e-8, abs=1e-9)
+    _contains(answer.lower.value, answer.upper.value, optimum)
+    assert answer.lower.value == pytest.approx(optimum, rel=1e-9, abs=1e-9)
+    assert answer.upper.value == pytest.approx(optimum, rel=1e-8, abs=1e-9)
 
 
 @pytest.fixture(scope="module")
@@ -273,7 +274,7 @@ def test_receding_search_simulated_mean_is_its_exact_value():
     summary = run.summary()
     assert abs(summary["mean"] - exact) < 4 * summary["sem"] + 1e-9
     assert exact >= forward_value(controller.fallback).reward - 1e-9
-    assert exact <= certify(mission, 28, max_states=0).upper + 1e-9
+    assert exact <= certify(mission, 28, max_states=0).upper.value + 1e-9
 
 
 def test_cli_simulate_receding_marks_its_value_as_searched():
@@ -330,10 +331,11 @@ def test_unlimited_search_is_the_exact_optimum_with_a_corridor(tmp_path, seconds
     path = _written(tmp_path, CORRIDOR)
     job = api.prepare(path, f"{seconds}s", None, "I-AD-FN")
     answer = certify(job.mission, job.horizon_steps, max_states=UNLIMITED)
-    assert answer.lower == pytest.approx(_optimum(path, f"{seconds}s"), rel=1e-9, abs=1e-12)
+    assert answer.lower.value == pytest.approx(_optimum(path, f"{seconds}s"), rel=1e-9,
+                                               abs=1e-12)
     assert answer.gap < 1e-9
-    policy = answer.search.policy
-    assert layout_value(policy) == pytest.approx(answer.lower, rel=1e-10, abs=1e-12)
+    policy = answer.certified.search.policy
+    assert layout_value(policy) == pytest.approx(answer.lower.value, rel=1e-10, abs=1e-12)
 
 
 @pytest.mark.parametrize("edit, message", [

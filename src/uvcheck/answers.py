@@ -6,6 +6,11 @@ with the interval it is known to lie in, the engine's solution, a threshold's ve
 multi-objective front or optimum, the exact rational value when asked for, or the reason
 this planning model cannot answer the property (`uvcheck.errors.NotApplicable`).
 
+The bounded engine (`uvcheck.bounded`) answers with the same `Answer`: no value, the
+certified interval [lower, upper] with how each side was obtained, and how it was
+certified (`Certification`: the horizon, the seconds each side took, the focused search
+and its policy).
+
 >>> from uvcheck.api import prepare
 >>> job = prepare("models/uv_tiny.uvm", horizon="1min")
 >>> found = answer(job.build(), job.properties[0])
@@ -31,8 +36,10 @@ if TYPE_CHECKING:  # the multi-objective and exact engines load only when a quer
     import numpy as np
 
     from uvcheck.engine.multi import Mixture, Objective, Vertex
+    from uvcheck.execution.controllers import SearchedPolicy
 
-__all__ = ["SWEEP", "Answer", "Bound", "Question", "answer", "answers", "question"]
+__all__ = ["SWEEP", "Answer", "Bound", "Certification", "FocusedSearch", "Question", "answer",
+           "answers", "question"]
 
 # How a bound was obtained. The backward sweep over the time layers is exact up to float
 # rounding, so its value is both bounds; a bounded engine gives two different ones.
@@ -48,6 +55,34 @@ class Bound:
 
     value: float
     how: str
+
+
+@dataclass(frozen=True)
+class FocusedSearch:
+    """The bounded engine's focused search from the start: its policy (a table over the
+    states it expanded, the fixed tour elsewhere; its exact value in `policy.value`) and
+    what it spent."""
+
+    policy: SearchedPolicy = field(repr=False)
+    expanded: int  # states expanded
+    known: int  # states met (expanded and frontier)
+    rounds: int
+    stopped: str  # why it stopped
+
+
+@dataclass(frozen=True)
+class Certification:
+    """How the bounded engine certified an interval: at `horizon_steps`, in the seconds
+    `timings` gives per side ("lower", "upper", "search"), with the focused search where it
+    ran (None where no task can be served within the bound)."""
+
+    horizon_steps: int
+    timings: dict[str, float] = field(default_factory=dict)
+    search: FocusedSearch | None = None
+
+    @property
+    def states_expanded(self) -> int:
+        return 0 if self.search is None else self.search.expanded
 
 
 @dataclass(frozen=True)
@@ -70,8 +105,10 @@ class Answer:
     - `value`: the optimum at the initial state (in `Property.direction`; for a threshold,
       the optimum that decides it); for `multi(A, B, ...)` the best A among the policies
       that meet the others (NaN for a Pareto front, or when no policy meets them); None
-      when not applicable.
-    - `lower`, `upper`: the interval the optimum lies in, each with how it was obtained.
+      when not applicable, and from the bounded engine, which knows the interval only.
+    - `lower`, `upper`: the interval the optimum lies in, each with how it was obtained
+      (the sweep: both the value; the bounded engine: a real policy's exact value, and a
+      bound on every policy); `gap` its width relative to the upper end.
     - `solution`: the engine's solution of a one-objective property.
     - `verdict`: whether a threshold property holds (as in PRISM: for every policy).
     - `front` (every objective `=?`): the Pareto front's vertices, from the best A (two
@@ -81,6 +118,7 @@ class Answer:
     - `not_applicable`: why this planning model cannot answer the property.
     - `notes`: what to tell the user beside it (the worker processes of a `multi` query
       cut to fit the memory budget).
+    - `certified`: the bounded engine's `Certification` (its horizon, timings and search).
     """
 
     prop: m.AnyProperty
@@ -94,10 +132,20 @@ class Answer:
     exact: Fraction | float | None = None
     not_applicable: str | None = None
     notes: tuple[str, ...] = ()  # to show beside it (a multi query's workers cut by the budget)
+    certified: Certification | None = field(default=None, repr=False)
 
     @property
     def name(self) -> str:
         return self.prop.name
+
+    @property
+    def gap(self) -> float | None:
+        """(upper − lower) / upper: 0 for an exact value (and when upper is 0), None without
+        an interval."""
+        if self.lower is None or self.upper is None:
+            return None
+        low, high = self.lower.value, self.upper.value
+        return 0.0 if low == high or not high > 0 else (high - low) / high
 
     @property
     def is_multi(self) -> bool:

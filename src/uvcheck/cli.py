@@ -400,11 +400,11 @@ def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memo
     bounded.check_variant(api.parse_variant(variant))
     job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory, properties)
     talk = None if quiet or as_json else (lambda line: click.echo(line, err=True))
-    found, refused = bounded.answers(job.mission, job.horizon_steps, job.properties,
-                                     bool(properties), job.max_memory, talk, budget)
-    click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds, found,
-                                               refused)) if as_json
-               else bounded.answers_text(found, refused))
+    found = bounded.answers(job.mission, job.horizon_steps, job.properties, bool(properties),
+                            job.max_memory, talk, budget)
+    click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds,
+                                               job.horizon_steps, found)) if as_json
+               else bounded.answers_text(found))
 
 
 def _short(mission, horizon_seconds: float) -> tuple[str, ...]:
@@ -693,28 +693,29 @@ def _policy_bounded(model, horizon, alpha, variant, out, max_memory, prop, as_js
     bounded.check_variant(api.parse_variant(variant))
     job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory,
                       (prop,) if prop else ())
-    certificates, _ = bounded.answers(job.mission, job.horizon_steps, job.properties[:1],
-                                      bool(prop), job.max_memory, None, budget)
-    certificate = next(iter(certificates.values()))
-    searched = bounded.searched_policy(certificate)
+    found = bounded.answers(job.mission, job.horizon_steps, job.properties[:1], bool(prop),
+                            job.max_memory, None, budget)
+    certified = next(iter(found.values()))
+    searched = bounded.searched_policy(certified)
     rows = outputs.write_policy(out, searched)
     _wrote(out)
-    mission = job.mission
+    mission, low, high = job.mission, certified.lower, certified.upper
+    assert low is not None and high is not None, "a certified answer"
     if as_json:
         click.echo(_json_text({"model": mission.name, "file": mission.source,
                                "engine": "bounded", "variant": bounded.WORLD.name,
                                "horizon_seconds": job.horizon_seconds,
                                "horizon_steps": job.horizon_steps, "value": searched.value,
                                "rows": rows, "out": str(out),
-                               "interval": certificate.as_dict()}))
+                               "interval": bounded.interval_json(certified)}))
         return
     click.echo("\n".join([
         f"model       {mission.name}  ({mission.source})",
         f"variant     {bounded.WORLD.name} (the bounded engine's focused search)",
         f"horizon     {job.horizon_seconds:g} s = {job.horizon_steps} steps of "
         f"{mission.time_step:g} s",
-        f"value       {_format_value(searched.value)}   exact, in [{certificate.lower:.10g}, "
-        f"{certificate.upper:.10g}] (gap {100 * certificate.gap:.2f} %)",
+        f"value       {_format_value(searched.value)}   exact, in [{low.value:.10g}, "
+        f"{high.value:.10g}] (gap {100 * (certified.gap or 0.0):.2f} %)",
         f"policy      {rows:,} states of its own, the {bounded.TOUR_POLICY} policy taken over "
         f"elsewhere -> {out}"]))
 

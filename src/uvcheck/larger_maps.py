@@ -13,9 +13,10 @@ two-sided Kolmogorov-Smirnov test between the FN and TSP samples. A policy model
 memory budget is out of reach: its row keeps the guard's message (reachable configurations
 met and memory needed). Where I-AD-FN is out of reach, the bounded engine
 (`uvcheck.bounded.certify`) gives its certified interval [L, U] on the I-AD-FN optimum
-instead, L the exact world value of the tour policy or better, so that FN − TSP lies in
-[L − TSP, U − TSP]. Maps of more than ALL_BOUNDS_UP_TO task locations (the 100-location
-floor) are run at the shortest bound, α1 = 1, only.
+instead (an `uvcheck.answers.Answer` whose bounds say how each was obtained), L the exact
+world value of the tour policy or better, so that FN − TSP lies in [L − TSP, U − TSP].
+Maps of more than ALL_BOUNDS_UP_TO task locations (the 100-location floor) are run at the
+shortest bound, α1 = 1, only.
 Cell streams: `numpy.random.SeedSequence([seed, map, bound, row])`.
 """
 from __future__ import annotations
@@ -35,7 +36,7 @@ from uvcheck.errors import BudgetError, ModelError
 from uvcheck.files import outputs, write_atomic, writing
 
 if TYPE_CHECKING:
-    from uvcheck.bounded import Certificate
+    from uvcheck.answers import Answer
 
 SIZES = (10, 15, 20, 30, 40)
 # below the sizes asked for: where free navigation still fits, so that the gap has points
@@ -73,7 +74,7 @@ class Cell:
     policy_value: float | None = None
     configurations: int | None = None  # of the policy model, in its layout
     reason: str | None = None  # why the cell is out of reach
-    interval: Certificate | None = field(default=None, repr=False)  # the bounded [L, U]
+    interval: Answer | None = field(default=None, repr=False)  # the bounded [L, U]
     seconds: float = 0.0
 
 
@@ -347,12 +348,12 @@ def _intervals_table(result: LargerMaps, w: int) -> list[str]:
     return lines
 
 
-def _sides(cell_or_certificate: Cell | Certificate) -> tuple[float, float]:
-    """(L, U) of a certified cell or of the bounded engine's certificate."""
-    interval = (cell_or_certificate.interval if isinstance(cell_or_certificate, Cell)
-                else cell_or_certificate)
-    assert interval is not None, "a certified cell"
-    return interval.lower, interval.upper
+def _sides(cell: Cell) -> tuple[float, float]:
+    """(L, U) of a certified cell."""
+    interval = cell.interval
+    assert interval is not None and interval.lower is not None \
+        and interval.upper is not None, "a certified cell"
+    return interval.lower.value, interval.upper.value
 
 
 CSV_COLUMNS = ["map", "tasks", "model", "bound", "horizon_seconds", "horizon_steps", "runs",
@@ -385,11 +386,11 @@ def _rows(result: LargerMaps) -> list[dict]:
             "horizon_steps": c.horizon_steps, "runs": s.get("runs"), "mean": s.get("mean"),
             "std": s.get("std"), "exact": c.exact, "policy_value": c.policy_value,
             "policy_configurations": c.configurations, "out_of_reach": c.reason,
-            "certified_lower": a.lower if a else None,
-            "certified_upper": a.upper if a else None,
+            "certified_lower": a.lower.value if a and a.lower else None,
+            "certified_upper": a.upper.value if a and a.upper else None,
             "certified_gap": a.gap if a else None,
-            "lower_how": a.lower_how if a else None,
-            "upper_how": a.upper_how if a else None})
+            "lower_how": a.lower.how if a and a.lower else None,
+            "upper_how": a.upper.how if a and a.upper else None})
     return rows
 
 

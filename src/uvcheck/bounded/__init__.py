@@ -9,12 +9,16 @@ exact model is out of reach (docs/bounds.md).
   baseline, stopping at once, and the focused search's policy, `search.py`), computed over
   the states each reaches (`execution.forward`), never a simulated mean.
 
+It answers with the typed `uvcheck.answers.Answer`: no value, the interval in `lower` and
+`upper` (each with how it was obtained), and in `certified` the horizon, the seconds each
+side took and the focused search with its policy.
+
 >>> from uvcheck.api import load
 >>> answer = certify(load("models/uv_tiny.uvm"), 12, max_states=0)
->>> round(answer.lower, 6), round(answer.upper, 3)
-(6.3, 7.5)
+>>> round(answer.lower.value, 6), round(answer.upper.value, 3), answer.value
+(6.3, 7.5, None)
 >>> answer = certify(load("models/uv_tiny.uvm"), 12)  # the search closes it
->>> round(answer.lower, 6), round(answer.upper, 6), answer.states_expanded
+>>> round(answer.lower.value, 6), round(answer.upper.value, 6), answer.certified.states_expanded
 (6.3, 6.3, 4)
 """
 from __future__ import annotations
@@ -22,8 +26,9 @@ from __future__ import annotations
 import re
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, replace
 
+from uvcheck.answers import Answer, Bound, Certification, FocusedSearch
 from uvcheck.compiler import model as m
 from uvcheck.compiler.checker import UNIT_SECONDS
 from uvcheck.compiler.relaxation import Relaxation, relaxation
@@ -34,41 +39,14 @@ from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
 from .search import SearchResult
 
-__all__ = ["Certificate", "SearchBudget", "certify", "check_variant", "covered",
-           "receding_controller", "search_budget", "searched_policy"]
+__all__ = ["REWARD_QUERY", "SearchBudget", "answers", "certify", "check_variant", "covered",
+           "interval_json", "receding_controller", "search_budget", "searched_policy"]
 
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
 PRICE_ROUNDS = 40  # column-generation rounds of the time-indexed prices (three bounds each)
 SEARCH_STATES = 5_000  # states the focused search expands at most, unless told otherwise
-
-
-@dataclass(frozen=True)
-class Certificate:
-    """V* of I-AD-FN lies in [lower, upper]; `lower_how`/`upper_how` say how each was made."""
-
-    lower: float
-    upper: float
-    lower_how: str
-    upper_how: str
-    horizon_steps: int
-    timings: dict[str, float] = field(default_factory=dict)
-    search: SearchResult | None = None  # the focused search, where it ran
-
-    @property
-    def states_expanded(self) -> int:
-        return 0 if self.search is None else self.search.expanded
-
-    @property
-    def gap(self) -> float:
-        """(upper − lower) / upper (0 when upper is 0)."""
-        return (self.upper - self.lower) / self.upper if self.upper > 0 else 0.0
-
-    def as_dict(self) -> dict:
-        return {"lower": self.lower, "upper": self.upper, "gap": self.gap,
-                "lower_how": self.lower_how, "upper_how": self.upper_how,
-                "horizon_steps": self.horizon_steps, "states_expanded": self.states_expanded,
-                "timings_seconds": self.timings}
+REWARD_QUERY = 'R{"reward"}max=? [ F "end" ]'  # the one query the bound answers (`covered`)
 
 
 def covered(prop: m.AnyProperty) -> str | None:
@@ -92,11 +70,12 @@ def check_variant(variant: Variant | None) -> None:
 
 def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = None,
             progress: Callable[[str], None] | None = None, max_states: int = SEARCH_STATES,
-            gap: float = 0.0, time_limit: float | None = None) -> Certificate:
-    """The certified interval on the optimal expected reward of I-AD-FN at `horizon_steps`:
-    the known policies and the Lagrangian bound, then the focused search from the start
-    (at most `max_states` states expanded, until the relative gap is at most `gap` or
-    `time_limit` seconds have passed), which may raise L and lower U."""
+            gap: float = 0.0, time_limit: float | None = None) -> Answer:
+    """The answer to REWARD_QUERY (named max_reward) with the certified interval on the
+    optimal expected reward of I-AD-FN at `horizon_steps`: the known policies and the
+    Lagrangian bound, then the focused search from the start (at most `max_states` states
+    expanded, until the relative gap is at most `gap` or `time_limit` seconds have passed),
+    which may raise L and lower U."""
     timings: dict[str, float] = {}
     clock = time.perf_counter()
     (lower, lower_how), tour = _best_policy(mission, horizon_steps, max_memory, progress)
@@ -142,8 +121,24 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     # than that would be a wrong bound, which must never be printed as one
     if upper < lower - 1e-9 * max(1.0, abs(lower)):
         raise RuntimeError(f"the upper bound {upper!r} is below a policy's value {lower!r}")
-    return Certificate(lower, max(upper, lower), lower_how, upper_how, horizon_steps, timings,
-                       searched)
+    return _certified(Bound(lower, lower_how), Bound(max(upper, lower), upper_how),
+                      Certification(horizon_steps, timings, _focused(searched)))
+
+
+def _certified(lower: Bound, upper: Bound, certification: Certification) -> Answer:
+    """The answer to REWARD_QUERY: the interval, no value (unknown within it)."""
+    prop = m.Property("max_reward", QueryKind.REWARD, Direction.MAX, m.End(), "reward",
+                      REWARD_QUERY)
+    return Answer(prop, lower=lower, upper=upper, certified=certification)
+
+
+def _focused(searched: SearchResult | None) -> FocusedSearch | None:
+    """What the answer keeps of the focused search: its policy and what it spent (its own
+    interval at the start is in the answer's bounds wherever it is the better one)."""
+    if searched is None:
+        return None
+    return FocusedSearch(searched.policy, searched.expanded, searched.known, searched.rounds,
+                         searched.stopped)
 
 
 @dataclass(frozen=True)
@@ -198,13 +193,14 @@ def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
                           TourFromAnywhere(TranslatedPolicy(world, tour)), states)
 
 
-def searched_policy(certificate: Certificate):
-    """The focused search's policy (`execution.controllers.SearchedPolicy`, its exact value
-    in `value`), for a policy file."""
-    if certificate.search is None:
+def searched_policy(answer: Answer):
+    """The focused search's policy of a bounded answer (`execution.controllers.
+    SearchedPolicy`, its exact value in `value`), for a policy file."""
+    search = None if answer.certified is None else answer.certified.search
+    if search is None:
         raise UsageError("the bounded engine has no policy to write here: no task can be "
                          "served within the bound")
-    return certificate.search.policy
+    return search.policy
 
 
 def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
@@ -307,42 +303,60 @@ def exact_only_options(**given) -> None:
 def answers(mission: m.Mission, horizon_steps: int, properties: tuple[m.AnyProperty, ...],
             asked: bool, max_memory: int | None = None,
             progress: Callable[[str], None] | None = None,
-            budget: SearchBudget = SearchBudget()
-            ) -> tuple[dict[str, Certificate], dict[str, str]]:
-    """The certificate of every property the bound covers (one computation serves them all)
-    and why each other one is not answered; UsageError if a property asked for on the
-    command line (`asked`) is not covered, or none is."""
+            budget: SearchBudget = SearchBudget()) -> dict[str, Answer]:
+    """The answer to each property, by name: the certified interval where the bound covers
+    it (one computation serves them all), else not applicable with the reason; UsageError
+    if a property asked for on the command line (`asked`) is not covered, or none is."""
     refused = {p.name: why for p in properties if (why := covered(p)) is not None}
     if refused and asked or len(refused) == len(properties):
         name, why = next(iter(refused.items()))
         raise UsageError(f"{why}; property {name!r} is not")
-    certificate = certify(mission, horizon_steps, max_memory, progress, budget.states,
-                          budget.gap, budget.time_limit)
-    return {p.name: certificate for p in properties if p.name not in refused}, refused
+    certified = certify(mission, horizon_steps, max_memory, progress, budget.states,
+                        budget.gap, budget.time_limit)
+    return {p.name: Answer(p, not_applicable=refused[p.name]) if p.name in refused
+            else replace(certified, prop=p) for p in properties}
 
 
-def answers_text(certificates: dict[str, Certificate], refused: dict[str, str]) -> str:
-    """`max_reward  in [L, U]  gap g %`, with how each side was obtained."""
-    width = max(len(name) for name in [*certificates, *refused])
+def interval_json(answer: Answer) -> dict:
+    """A certified answer's interval as `--json` gives it."""
+    assert answer.lower is not None and answer.upper is not None, "a certified answer"
+    assert answer.certified is not None, "a certified answer"
+    return {"lower": answer.lower.value, "upper": answer.upper.value, "gap": answer.gap,
+            "lower_how": answer.lower.how, "upper_how": answer.upper.how,
+            "horizon_steps": answer.certified.horizon_steps,
+            "states_expanded": answer.certified.states_expanded,
+            "timings_seconds": answer.certified.timings}
+
+
+def answers_text(found: dict[str, Answer]) -> str:
+    """`max_reward  in [L, U]  gap g %`, with how each side was obtained; then the
+    properties the bound does not answer."""
+    width = max(len(name) for name in found)
     lines = []
-    for name, c in certificates.items():
-        lines += [f"{name:<{width}}  in [{c.lower:.10g}, {c.upper:.10g}]  gap "
-                  f"{100 * c.gap:.2f} %",
-                  f"{'':<{width}}  lower: {c.lower_how}",
-                  f"{'':<{width}}  upper: {c.upper_how}"]
-        if c.search is not None:
-            lines.append(f"{'':<{width}}  search: {c.search.expanded:,} states expanded "
-                         f"({c.search.known:,} met) in {c.search.rounds} rounds; stopped: "
-                         f"{c.search.stopped}")
-    lines += [f"{name:<{width}}  n/a ({why})" for name, why in refused.items()]
+    for name, a in found.items():
+        if a.not_applicable is not None:
+            continue
+        assert a.lower is not None and a.upper is not None and a.certified is not None
+        lines += [f"{name:<{width}}  in [{a.lower.value:.10g}, {a.upper.value:.10g}]  gap "
+                  f"{100 * (a.gap or 0.0):.2f} %",
+                  f"{'':<{width}}  lower: {a.lower.how}",
+                  f"{'':<{width}}  upper: {a.upper.how}"]
+        if (search := a.certified.search) is not None:
+            lines.append(f"{'':<{width}}  search: {search.expanded:,} states expanded "
+                         f"({search.known:,} met) in {search.rounds} rounds; stopped: "
+                         f"{search.stopped}")
+    lines += [f"{name:<{width}}  n/a ({a.not_applicable})" for name, a in found.items()
+              if a.not_applicable is not None]
     return "\n".join(lines)
 
 
-def answers_json(mission: m.Mission, horizon_seconds: float,
-                 certificates: dict[str, Certificate], refused: dict[str, str]) -> dict:
+def answers_json(mission: m.Mission, horizon_seconds: float, horizon_steps: int,
+                 found: dict[str, Answer]) -> dict:
     """`--json` of `--engine bounded`."""
-    steps = next(iter(certificates.values())).horizon_steps
     return {"model": mission.name, "file": mission.source, "engine": "bounded",
-            "variant": WORLD.name, "horizon_seconds": horizon_seconds, "horizon_steps": steps,
-            "intervals": {name: c.as_dict() for name, c in certificates.items()},
-            "not_applicable": refused}
+            "variant": WORLD.name, "horizon_seconds": horizon_seconds,
+            "horizon_steps": horizon_steps,
+            "intervals": {name: interval_json(a) for name, a in found.items()
+                          if a.not_applicable is None},
+            "not_applicable": {name: a.not_applicable for name, a in found.items()
+                               if a.not_applicable is not None}}
