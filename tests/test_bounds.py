@@ -7,6 +7,7 @@ layout and the simulator."""
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 
 import numpy as np
@@ -391,6 +392,58 @@ def test_simulate_exact_beyond_the_world_layout():
                           runs=200, seed=3, max_memory="500MB")
     assert report.exact is not None
     assert abs(report.summary["mean"] - report.exact) < 5 * report.summary["sem"]
+
+
+# ---- the typed answer and the API ----------------------------------------------------------
+def test_the_bounded_answer_is_the_typed_answer_of_the_exact_engine():
+    """api.check_bounded answers each property with the `Answer` check gives: no value, the
+    interval with how each side was obtained (holding the exact engine's optimum), the
+    search and its policy; an uncovered property is an answer with its reason."""
+    from uvcheck.answers import Answer
+    from uvcheck.bounded import REWARD_QUERY
+    optimum = _optimum(TINY, "3min")
+    result = api.check_bounded(TINY, horizon="3min", states=20)
+    found = result.answers["max_reward"]
+    assert isinstance(found, Answer) and found.value is None and found.verdict is None
+    assert found.prop is result.properties[0] and found.prop.text == REWARD_QUERY
+    low, high = found.lower, found.upper
+    assert low.value <= optimum + 1e-9 <= high.value + 2e-9 and low.value < high.value
+    assert found.gap == pytest.approx((high.value - low.value) / high.value)
+    assert result.intervals == {"max_reward": (low.value, high.value)}
+    assert low.how.startswith("exact value of the ") and "states" in low.how
+    assert high.how.startswith("the bound from every state, backed up over the 20 states")
+    search = found.certified.search
+    assert found.certified.horizon_steps == result.horizon_steps == 36
+    assert found.certified.states_expanded == search.expanded == 20
+    assert set(found.certified.timings) == {"lower", "upper", "search"}
+    assert low.value >= search.policy.value - 1e-9  # L is at least the searched policy's value
+    assert forward_value(search.policy).reward == pytest.approx(search.policy.value, rel=1e-12)
+    refused = result.answers["p_all_treated"]
+    assert refused.not_applicable.startswith("the bounded engine answers")
+    assert refused.lower is None and refused.gap is None and refused.certified is None
+    assert set(result.not_applicable) == {"p_all_treated", "shelves_treated"}
+
+
+def test_the_api_and_certify_give_the_same_interval_as_the_command_line():
+    found = api.check_bounded(TINY, horizon="5min", properties=(QUERY,), states=0)
+    (certified,) = found.answers.values()
+    job = api.prepare(TINY, "5min", None, "I-AD-FN")
+    direct = certify(job.mission, job.horizon_steps, max_states=0)
+    assert (certified.lower, certified.upper) == (direct.lower, direct.upper)
+    assert (certified.lower.value, certified.upper.value) == pytest.approx(
+        (390.7471561, 407.7233747), abs=1e-7)  # the command line's line, docs/bounds.md
+    assert certified.certified.search is not None and certified.certified.states_expanded == 0
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"variant": "I-ST-FN"}, "bounds the I-AD-FN optimum only"),
+    ({"properties": ('Pmax=? [ F "all_treated" ]',)}, 'answers R{"reward"}max=? [ F "end" ]'),
+    ({"gap": "x"}, "gap=x is not a number with an optional unit %"),
+])
+def test_the_api_refuses_what_the_bound_does_not_cover(kwargs, words):
+    from uvcheck.errors import UsageError
+    with pytest.raises(UsageError, match=re.escape(words)):
+        api.check_bounded(TINY, horizon="1min", **kwargs)
 
 
 # ---- the command line ----------------------------------------------------------------------

@@ -1,9 +1,11 @@
 """The Python API behind the command line: load a model, compile it, answer its properties.
 
-Every entry point (`check`, `optimal_policy`, `simulate`, `explicit_mdp`, and the
-experiments) starts from one `Job`, made by `prepare`: the checked mission, its time bound,
-planning model, memory budget and properties. `check` is prepare, build, then the answers
-(`uvcheck.answers`); the files a command writes are `uvcheck.outputs`'. Messages name the
+Every entry point (`check`, `check_bounded`, `optimal_policy`, `simulate`, `explicit_mdp`,
+and the experiments) starts from one `Job`, made by `prepare`: the checked mission, its time
+bound, planning model, memory budget and properties. `check` is prepare, build, then the
+answers (`uvcheck.answers`); `check_bounded` answers with the same typed `Answer`, a
+certified interval, where the exact model is out of reach; the files a command writes are
+`uvcheck.outputs`'. Messages name the
 parameters of these functions (`runs=`); the command line spells them as its flags.
 
 >>> from uvcheck.api import check
@@ -45,10 +47,10 @@ if TYPE_CHECKING:  # loaded on use: the tour planner (networkx) only when an alp
     from uvcheck.execution.controllers import SearchedPolicy
     from uvcheck.execution.policies import MixedPolicy, Policy
 
-__all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "CheckResult", "Job",
-           "PolicyResult", "SimulationReport", "check", "check_most_runs", "explicit_mdp",
-           "load", "optimal_policy", "parse_horizon", "parse_variant", "prepare",
-           "resolve_properties", "simulate"]
+__all__ = ["DEFAULT_PROPERTY", "MAX_HORIZON_STEPS", "MAX_RUNS", "BoundedResult", "CheckResult",
+           "Job", "PolicyResult", "SimulationReport", "check", "check_bounded",
+           "check_most_runs", "explicit_mdp", "load", "optimal_policy", "parse_horizon",
+           "parse_variant", "prepare", "resolve_properties", "simulate"]
 
 DEFAULT_PROPERTY = 'R{"reward"}max=? [ F "end" ]'
 MAX_HORIZON_STEPS = 10**6  # each step of the count and of every solve costs 20-70 µs
@@ -325,6 +327,67 @@ def check_workers(workers: int | None) -> None:
                                 or workers < 1):
         raise UsageError(f"{parameter('workers')} must be a whole number, at least 1, not "
                          f"{workers!r}")
+
+
+# ---- check --engine bounded: certified intervals ------------------------------------------
+@dataclass
+class BoundedResult:
+    """Everything `uvcheck model.uvm --engine bounded` prints, as data: the answer to each
+    property (`uvcheck.answers.Answer`, by name), a certified interval on the I-AD-FN
+    optimum (`lower`, `upper`, `gap`, `certified`) or why the bound does not answer it."""
+
+    mission: m.Mission
+    horizon_seconds: float
+    horizon_steps: int
+    properties: tuple[m.AnyProperty, ...]
+    answers: dict[str, Answer]
+    alpha: AlphaBound | None = None  # when the bound came from an alpha
+
+    @property
+    def intervals(self) -> dict[str, tuple[float, float]]:
+        """(lower, upper) of each answered property."""
+        return {name: (a.lower.value, a.upper.value) for name, a in self.answers.items()
+                if a.lower is not None and a.upper is not None}
+
+    @property
+    def not_applicable(self) -> dict[str, str]:
+        """The properties the bound does not answer, with the reason."""
+        return {name: a.not_applicable for name, a in self.answers.items()
+                if a.not_applicable is not None}
+
+
+def check_bounded(model: str | Path | m.Mission, horizon: str | float | None = None,
+                  properties: tuple[str, ...] = (), variant: str | None = None,
+                  max_memory: str | int | None = None,
+                  progress: Callable[[str], None] | None = None,
+                  alpha: str | tuple | None = None, states: int | None = None,
+                  gap: str | float | None = None,
+                  time_limit: str | float | None = None) -> BoundedResult:
+    """The bounded engine (docs/bounds.md): per property, a certified interval [L, U] on
+    the I-AD-FN optimum at any map size, L a real policy's exact value and U a bound on
+    every policy, as the same `Answer` `check` gives (no value; `lower`, `upper` with how
+    each was obtained, `gap`; `certified`: the focused search, its policy, the timings).
+    The arguments are `check`'s; `variant` may only be I-AD-FN (or None). The focused
+    search expands at most `states` states (default 5000; 0: none), until the gap is at
+    most `gap` (0.01 or "1%") or `time_limit` ("5min") has passed. It answers
+    R{"reward"}max=? [ F "end" ] only: others are not applicable, or a UsageError when
+    asked for in `properties`. `progress(line)` follows the steps.
+
+    >>> result = check_bounded("models/uv_tiny.uvm", horizon="1min")
+    >>> found = result.answers["max_reward"]
+    >>> round(found.lower.value, 6), round(found.upper.value, 6), found.gap
+    (6.3, 6.3, 0.0)
+    >>> found.certified.search.stopped, sorted(result.not_applicable)
+    ("the start's interval is closed", ['p_all_treated', 'shelves_treated'])
+    """
+    from uvcheck import bounded
+    budget = bounded.search_budget(states, gap, time_limit)
+    bounded.check_variant(parse_variant(variant))
+    job = prepare(model, horizon, alpha, bounded.WORLD.name, max_memory, tuple(properties))
+    found = bounded.answers(job.mission, job.horizon_steps, job.properties, bool(properties),
+                            job.max_memory, progress, budget)
+    return BoundedResult(job.mission, job.horizon_seconds, job.horizon_steps, job.properties,
+                         found, job.alpha)
 
 
 # ---- policies and simulation (mission model §5) -------------------------------------------

@@ -396,15 +396,13 @@ def _check_bounded(model, horizon, alpha, variant, properties, as_json, max_memo
     """--engine bounded: a certified interval on the I-AD-FN optimum per covered property."""
     from uvcheck import api, bounded
     bounded.exact_only_options(**exact_only)
-    budget = bounded.search_budget(*search)
-    bounded.check_variant(api.parse_variant(variant))
-    job = api.prepare(model, horizon, alpha, bounded.WORLD.name, max_memory, properties)
     talk = None if quiet or as_json else (lambda line: click.echo(line, err=True))
-    found = bounded.answers(job.mission, job.horizon_steps, job.properties, bool(properties),
-                            job.max_memory, talk, budget)
-    click.echo(_json_text(bounded.answers_json(job.mission, job.horizon_seconds,
-                                               job.horizon_steps, found)) if as_json
-               else bounded.answers_text(found))
+    states, gap, time_limit = search
+    result = api.check_bounded(model, horizon, tuple(properties), variant, max_memory, talk,
+                               alpha, states, gap, time_limit)
+    click.echo(_json_text(bounded.answers_json(result.mission, result.horizon_seconds,
+                                               result.horizon_steps, result.answers))
+               if as_json else bounded.answers_text(result.answers))
 
 
 def _short(mission, horizon_seconds: float) -> tuple[str, ...]:
