@@ -144,6 +144,29 @@ def test_help_lists_the_lazy_groups_with_their_own_help():
         assert group.get_short_help_str(1000) == short_help
 
 
+@pytest.mark.parametrize("width", [60, 80, 120])
+def test_the_lazy_groups_short_help_is_what_click_makes_of_the_groups_own(width):
+    """The command list shortens each lazy group's help as click shortens the imported
+    group's own (at a narrow width too, where it is cut), and no deprecated click helper is
+    called for it."""
+    import importlib
+    import warnings
+
+    import click
+
+    from uvcheck.cli import _LAZY_GROUPS
+    ctx = click.Context(main, info_name="uvcheck")
+    formatter = click.HelpFormatter(width=width)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", DeprecationWarning)
+        main.format_commands(ctx, formatter)
+    rows = dict(line.split(None, 1) for line in formatter.getvalue().splitlines()[1:])
+    limit = width - 6 - max(len(name) for name in main.list_commands(ctx))
+    for name, (module, attribute, _) in _LAZY_GROUPS.items():
+        group = getattr(importlib.import_module(module), attribute)
+        assert rows[name].strip() == group.get_short_help_str(limit)
+
+
 def test_every_command_fails_the_same_way(write_model, tmp_path):
     path = write_model(ONE)
     for args in (["check", path, "--horizon", "ten"], ["policy", path, "--horizon", "ten",

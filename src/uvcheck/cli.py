@@ -138,9 +138,9 @@ class _MainGroup(click.Group):
         limit = formatter.width - 6 - max(len(name) for name in names)
         rows = []
         for name in names:
-            if name in _LAZY_GROUPS:
-                rows.append((name, click.utils.make_default_short_help(_LAZY_GROUPS[name][2],
-                                                                       limit)))
+            if name in _LAZY_GROUPS:  # (a bare command carries the help click shortens)
+                stand_in = click.Command(name, help=_LAZY_GROUPS[name][2])
+                rows.append((name, stand_in.get_short_help_str(limit)))
             elif not (command := self.get_command(ctx, name)).hidden:
                 rows.append((name, command.get_short_help_str(limit)))
         with formatter.section("Commands"):
