@@ -46,6 +46,7 @@ def test_a_value_with_its_interval_solution_and_exact_value(write_model):
     assert found.solution.initial_value == found.value
     assert found.verdict is None and found.decided_by is None
     assert found.not_applicable is None and not found.is_multi
+    assert found.gap == 0.0 and found.certified is None  # exact: both ends the same value
 
 
 def test_a_threshold_keeps_its_verdict_and_the_optimum_that_decides_it(write_model):
