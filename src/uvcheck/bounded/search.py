@@ -104,10 +104,13 @@ class SearchResult:
 
 
 class _Graph:
-    """The states met so far, their bounds, and the expanded states' actions and outcomes."""
+    """The states met so far, their bounds, and the expanded states' actions and outcomes.
+    A state's bounds are the state's, whatever the search's root, so any part of the graph
+    reachable from a state is a valid graph to search from there (`reachable_from`)."""
 
     def __init__(self, n_tasks: int):
-        self.index: dict[bytes, int] = {}
+        self.keys = state_keys([], np.zeros(0, np.int64), np.zeros((0, n_tasks)), [])
+        self.key_id = np.zeros(0, np.int64)  # the id of each of `keys` (sorted)
         self.rows = np.zeros((0, 3 + n_tasks), np.int64)  # τ, node, difficulty, levels
         self.own_upper = np.zeros(0)
         self.own_lower = np.zeros(0)
@@ -119,22 +122,58 @@ class _Graph:
         self.out_child = np.zeros(0, np.int64)
         self.out_prob = np.zeros(0)
 
+    def find(self, keys: np.ndarray) -> np.ndarray:
+        """The ids of the states `keys` (`state_keys`), −1 where not met."""
+        if not len(self.keys):
+            return np.full(len(keys), -1, np.int64)
+        at = np.minimum(np.searchsorted(self.keys, keys), len(self.keys) - 1)
+        return np.where(self.keys[at] == keys, self.key_id[at], -1)
+
     def ids(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The ids of `rows` (new ones appended, bounds still to be set) and which are new."""
         if not len(rows):
             return np.zeros(0, np.int64), np.zeros(0, np.int64)
         keys = state_keys(rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2])
         unique, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
-        found = np.array([self.index.get(key.tobytes(), -1) for key in unique], np.int64)
+        found = self.find(unique)
         new = np.flatnonzero(found < 0)
         found[new] = len(self.rows) + np.arange(len(new))
-        for key, i in zip(unique[new], found[new]):
-            self.index[key.tobytes()] = int(i)
+        at = np.searchsorted(self.keys, unique[new])
+        self.keys = np.insert(self.keys, at, unique[new])
+        self.key_id = np.insert(self.key_id, at, found[new])
         self.rows = np.concatenate([self.rows, rows[first[new]]])
         self.own_upper = np.concatenate([self.own_upper, np.zeros(len(new))])
         self.own_lower = np.concatenate([self.own_lower, np.zeros(len(new))])
         self.expanded = np.concatenate([self.expanded, np.zeros(len(new), bool)])
         return found[inverse.ravel()], found[new]
+
+    def reachable_from(self, roots: np.ndarray) -> _Graph:
+        """The sub-graph of the states reachable from the states `roots` through expanded
+        states' outcomes (their ids in the same order), bounds and expansions as here."""
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import breadth_first_order
+
+        n = len(self.rows)
+        # one edge per outcome, and a source state n with an edge to every root
+        source = np.concatenate([self.act_parent[self.out_act], np.full(len(roots), n)])
+        target = np.concatenate([self.out_child, roots])
+        edges = csr_matrix((np.ones(len(source), np.int8), (source, target)), (n + 1, n + 1))
+        keep = np.zeros(n + 1, bool)
+        keep[breadth_first_order(edges, n, directed=True, return_predecessors=False)] = True
+        keep = keep[:n]
+        renumber = np.cumsum(keep) - 1
+        acts = keep[self.act_parent]  # an expanded state's actions, all or none
+        outs = acts[self.out_act]
+        sub = _Graph(self.rows.shape[1] - 3)
+        known = keep[self.key_id]
+        sub.keys, sub.key_id = self.keys[known], renumber[self.key_id[known]]
+        sub.rows, sub.expanded = self.rows[keep], self.expanded[keep]
+        sub.own_upper, sub.own_lower = self.own_upper[keep], self.own_lower[keep]
+        sub.act_parent = renumber[self.act_parent[acts]]
+        sub.act_id, sub.act_reward = self.act_id[acts], self.act_reward[acts]
+        sub.out_act = (np.cumsum(acts) - 1)[self.out_act[outs]]
+        sub.out_child, sub.out_prob = renumber[self.out_child[outs]], self.out_prob[outs]
+        return sub
 
 
 def _outcomes(world: WorldModel, rows: np.ndarray):
@@ -207,13 +246,43 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
     docstring) until the start's relative gap (U − L)/U is at most `gap` or `time_limit`
     seconds have passed; L from `fallback` taken over at the frontier, U from `upper`.
     `start`: one state row (τ, node, difficulty, levels...) to search from instead."""
-    clock = time.perf_counter()
-    arrays = world.arrays
-    graph = _Graph(arrays.n_tasks)
+    graph = _Graph(world.arrays.n_tasks)
     starts, start_prob = (_start_states(world) if start is None
                           else (np.asarray(start, np.int64).reshape(1, -1), np.ones(1)))
     root, _ = graph.ids(starts)
     _bound_new(graph, root, upper, fallback)
+    found = _search(graph, root, start_prob, world, upper, fallback, max_states, gap,
+                    time_limit, progress)
+    # the policy's table: the states it reaches where it does not hand over
+    best_l = found.best_lower
+    kept = np.flatnonzero((_reach(graph, best_l, root, start_prob) > 0) & (best_l >= 0))
+    rows = graph.rows[kept]
+    policy = SearchedPolicy(world, rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2],
+                            graph.act_id[best_l[kept]], fallback,
+                            f"searched policy ({len(kept):,} states of its own, the "
+                            f"{fallback.description} taken over elsewhere)", found.lower)
+    return SearchResult(found.lower, found.upper, policy, int(graph.expanded.sum()),
+                        len(graph.rows), found.rounds, found.stopped)
+
+
+@dataclass(frozen=True, eq=False)
+class _Searched:
+    """What a search of a graph ended with: the roots' interval, the best action of L per
+    state (`_backup`), its rounds and why it stopped."""
+
+    lower: float
+    upper: float
+    best_lower: np.ndarray
+    rounds: int
+    stopped: str
+
+
+def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: WorldModel,
+            upper: StateUpper, fallback: Controller, max_states: int, gap: float,
+            time_limit: float | None, progress: Callable[[str], None] | None) -> _Searched:
+    """Expand `graph` (its roots bounded) from `root` until at most `max_states` of its
+    states are expanded, those it had already included (see `focused_search`)."""
+    clock = time.perf_counter()
     rounds, stopped = 0, "the start's interval is closed"
     while True:
         lower_v, upper_v, best_l, best_u = _backup(graph)
@@ -243,15 +312,7 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
         chosen = open_[np.argsort(-weight[open_], kind="stable")[:batch]]
         _expand(graph, world, chosen, upper, fallback)
         rounds += 1
-    # the policy's table: the states it reaches where it does not hand over
-    kept = np.flatnonzero((_reach(graph, best_l, root, start_prob) > 0) & (best_l >= 0))
-    rows = graph.rows[kept]
-    policy = SearchedPolicy(world, rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2],
-                            graph.act_id[best_l[kept]], fallback,
-                            f"searched policy ({len(kept):,} states of its own, the "
-                            f"{fallback.description} taken over elsewhere)", low)
-    return SearchResult(low, high, policy, int(graph.expanded.sum()), len(graph.rows), rounds,
-                        stopped)
+    return _Searched(low, high, best_l, rounds, stopped)
 
 
 def _start_states(world: WorldModel) -> tuple[np.ndarray, np.ndarray]:
