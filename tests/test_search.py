@@ -259,7 +259,6 @@ def test_policy_file_of_the_search_round_trips_through_simulate(tmp_path):
 
 
 # ---- the receding-horizon search -------------------------------------------------------------
-@pytest.mark.slow
 def test_receding_search_simulated_mean_is_its_exact_value():
     """Re-planning at every decision is a controller of the state like any other: at a
     short horizon its exact value (searching from every state it reaches) exists, and the
@@ -295,6 +294,92 @@ def test_receding_search_beyond_its_exact_budget_is_simulated_only(monkeypatch):
     within = api.simulate(TINY, "1min", runs=20, seed=1, receding=3)
     assert within.exact is not None  # a few searches: the exact value is in reach
     assert within.summary == report.summary  # seeded: the same runs
+
+
+def _receding(steps: int, states: int, reuse: bool = True):
+    from uvcheck.bounded import receding_controller
+    from uvcheck.bounded.search import RecedingSearch
+    made = receding_controller(api.load(TINY), steps, states)
+    return RecedingSearch(made.upper, made.fallback, states, reuse=reuse)
+
+
+def _action(graph, best: int) -> int:
+    return int(graph.act_id[best]) if best >= 0 else -1
+
+
+def test_the_graph_reachable_from_a_state_is_a_graph_to_search_from_there():
+    """The sub-graph kept for a state holds exactly the states reachable from it (a plain
+    walk of the graph's outcomes), the same backed-up bounds there, and searching it on
+    closes on what a fresh unlimited search from that state finds."""
+    from uvcheck.bounded.search import _backup, _bound_new, _Graph, _search, _start_states
+    controller = _receding(24, 1)
+    world, upper, tour = controller.world, controller.upper, controller.fallback
+    graph = _Graph(world.arrays.n_tasks)
+    starts, start_prob = _start_states(world)
+    root, _ = graph.ids(starts)
+    _bound_new(graph, root, upper, tour)
+    _search(graph, root, start_prob, world, upper, tour, 200, 0.0, None, None)
+    later = np.flatnonzero(graph.expanded & (graph.rows[:, 0] > 0))
+    state = int(later[np.argmin(graph.rows[later, 0])])  # expanded, with a subtree
+    children: dict[int, list[int]] = {}
+    for a, c in zip(graph.act_parent[graph.out_act], graph.out_child):
+        children.setdefault(int(a), []).append(int(c))
+    walked, todo = set(), [state]
+    while todo:
+        s = todo.pop()
+        if s not in walked:
+            walked.add(s)
+            todo += children.get(s, [])
+    key = graph.keys[graph.key_id == state]
+    sub = graph.reachable_from(np.array([state]))
+    assert sorted(map(tuple, sub.rows)) == sorted(map(tuple, graph.rows[sorted(walked)]))
+    assert 1 < len(sub.rows) < len(graph.rows) and sub.expanded.sum() > 1
+    here = int(sub.find(key)[0])
+    full, part = _backup(graph), _backup(sub)
+    assert part[0][here] == full[0][state] and part[1][here] == full[1][state]
+    for kind in (2, 3):  # the best actions of L and U (−1: hand over, stop)
+        assert _action(sub, part[kind][here]) == _action(graph, full[kind][state])
+    continued = _search(sub, np.array([here]), np.ones(1), world, upper, tour, UNLIMITED,
+                        0.0, None, None)
+    fresh = focused_search(world, upper, tour, UNLIMITED, start=graph.rows[state])
+    assert continued.lower == pytest.approx(fresh.lower, rel=1e-12)
+    assert continued.upper == pytest.approx(fresh.lower, rel=1e-9)
+
+
+def test_receding_search_with_no_binding_budget_is_optimal_and_reuses_its_graphs():
+    """With a budget that lets every search close, the controller is an optimal policy
+    whether it keeps its graphs or not (its exact value is V*), and keeping them leaves
+    fewer states to expand."""
+    optimum = _optimum(TINY, "2min")
+    kept, fresh = _receding(24, UNLIMITED), _receding(24, UNLIMITED, reuse=False)
+    assert forward_value(kept).reward == pytest.approx(optimum, rel=1e-9)
+    assert forward_value(fresh).reward == pytest.approx(optimum, rel=1e-9)
+    assert kept.searches == fresh.searches and kept.reused > 0 and fresh.reused == 0
+    assert kept.expansions < fresh.expansions
+
+
+def test_receding_search_forgets_the_oldest_kept_graphs_beyond_its_limit(monkeypatch):
+    """Beyond KEPT_STATES the oldest kept graphs go (their states are searched afresh):
+    the decisions stay those of searches of the states, the value and the runs seeded."""
+    import uvcheck.bounded.search as search
+    monkeypatch.setattr(search, "KEPT_STATES", 0)
+    controller = _receding(24, UNLIMITED)
+    run = simulate(controller.world.arrays, Executor(controller), 50, np.random.default_rng(3))
+    assert len(controller.graphs) <= 1 and controller.reused > 0
+    assert forward_value(controller).reward == pytest.approx(_optimum(TINY, "2min"), rel=1e-9)
+    again = _receding(24, UNLIMITED)
+    rerun = simulate(again.world.arrays, Executor(again), 50, np.random.default_rng(3))
+    assert np.array_equal(run.rewards, rerun.rewards)
+
+
+def test_receding_search_repeats_for_a_seed_and_keeps_its_value():
+    """The same command gives the same numbers; its exact value is the simulated mean's
+    (within sampling error) with a budget that binds."""
+    first = api.simulate(TINY, "2min", runs=300, seed=4, receding=3)
+    second = api.simulate(TINY, "2min", runs=300, seed=4, receding=3)
+    assert first.summary == second.summary and first.exact == second.exact
+    assert first.exact is not None
+    assert abs(first.summary["mean"] - first.exact) < 4 * first.summary["sem"]
 
 
 # ---- the fallback off the tour -------------------------------------------------------------

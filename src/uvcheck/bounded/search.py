@@ -35,7 +35,7 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.relaxation import Relaxation, least_travel
 from uvcheck.engine.weakly_coupled import timed_values
 from uvcheck.errors import BudgetError
-from uvcheck.execution.controllers import HANDOVER, Controller, SearchedPolicy, state_keys
+from uvcheck.execution.controllers import Controller, SearchedPolicy, state_keys
 from uvcheck.execution.forward import values_from
 from uvcheck.execution.world import WorldModel
 
@@ -433,22 +433,40 @@ def _reach(graph: _Graph, best: np.ndarray, root: np.ndarray,
     return reach
 
 
+KEPT_STATES = 1_000_000  # states the kept sub-graphs waiting for their decisions may hold
+
+
 class RecedingSearch(Controller):
     """Online re-planning: at every decision, the focused search from the current state and
-    the time left (at most `states` states expanded), and the first action of its policy
-    (the tour's, where it hands over at once). Decisions are kept per state, so a state met
-    again is not searched again. Its value is simulated: an exact one would search every
-    state it can reach.
+    the time left, and the first action of its policy (the tour's, where it hands over at
+    once). Its graph holds at most `states` expanded states, those kept from the search that
+    led here included: after deciding, the sub-graph reachable from the action's outcomes is
+    kept, and the decision at an outcome continues the search on the part reachable from it
+    (its bounds are the states', valid whatever the root); a state no kept graph holds is
+    searched afresh. With `reuse` off every search is fresh.
+
+    Decisions are kept per state, so a state met again is not searched again and the
+    controller is a function of the state (the first search of a state decides it). Its value
+    is simulated: an exact one would search every state it can reach.
 
     The world must be the one the bounds were made for (I-AD-FN at the same horizon)."""
 
-    def __init__(self, upper: StateUpper, fallback: Controller, states: int):
+    def __init__(self, upper: StateUpper, fallback: Controller, states: int,
+                 reuse: bool = True):
         self.world, self.upper, self.fallback, self.states = fallback.world, upper, fallback, \
             states
-        self.description = (f"receding-horizon search (at most {states:,} states per decision, "
-                            f"the {fallback.description} at its frontier)")
+        self.reuse = reuse
+        kept = ", those kept from the previous decision's search included" if reuse else ""
+        self.description = (f"receding-horizon search (at most {states:,} states per decision"
+                            f"{kept}, the {fallback.description} at its frontier)")
         self.decided: dict[bytes, int] = {}
+        self.kept: dict[bytes, int] = {}  # an undecided state → the kept graph holding it
+        self.graphs: dict[int, tuple[_Graph, set[bytes]]] = {}  # (graph, states waiting),
+        # by the search that kept it, oldest first
+        self.kept_states = 0  # states of all kept graphs
         self.searches = 0
+        self.reused = 0  # searches that continued a kept graph
+        self.expansions = 0  # states expanded by all searches (kept ones not counted again)
         self.limit: int | None = None  # searches allowed in all (None: any number)
 
     def allow(self, more: int) -> None:
@@ -464,8 +482,8 @@ class RecedingSearch(Controller):
             keys = state_keys(times, state["node"], state["levels"], state["difficulty"])
             unique, inverse = np.unique(keys, return_inverse=True)
             first = np.unique(inverse.ravel(), return_index=True)[1]
-            chosen = np.array([self._decision(key.tobytes(), times[i], state, i)
-                               for key, i in zip(unique, first)], np.int64)
+            chosen = np.array([self._decision(unique[j:j + 1], times[i], state, i)
+                               for j, i in enumerate(first)], np.int64)
             action = chosen[inverse.ravel()]
             if local is not None:
                 action = local(np.arange(n), action)
@@ -473,21 +491,75 @@ class RecedingSearch(Controller):
 
         return at
 
-    def _decision(self, key: bytes, tau: int, state: dict, i: int) -> int:
-        """The world action at one state, searched once."""
-        if key in self.decided:
-            return self.decided[key]
+    def _decision(self, key: np.ndarray, tau: int, state: dict, i: int) -> int:
+        """The world action at one state (`key`: its one `state_keys`), searched once."""
+        name = key[0].tobytes()
+        if name in self.decided:
+            return self.decided[name]
         if self.limit is not None and self.searches >= self.limit:
             raise BudgetError(f"the receding-horizon search would search from more than "
                               f"{self.limit:,} states, which is out of reach: its value here "
                               "is the simulated mean")
-        row = np.concatenate([[tau, state["node"][i], state["difficulty"][i]],
-                              state["levels"][i]])
-        found = focused_search(self.world, self.upper, self.fallback, self.states, start=row)
+        graph, root = self._graph_from(key, tau, state, i)
+        before = int(graph.expanded.sum())
+        found = _search(graph, root, np.ones(1), self.world, self.upper, self.fallback,
+                        self.states, 0.0, None, None)
         self.searches += 1
-        one = {name: value[i:i + 1] for name, value in state.items()}
-        action = int(found.policy.entries(np.array([tau]), one)[0])
-        if action == HANDOVER:
+        self.expansions += int(graph.expanded.sum()) - before
+        best = int(found.best_lower[root[0]])
+        if best >= 0:
+            action = int(graph.act_id[best])
+        else:  # the search's policy hands over at once
+            one = {factor: value[i:i + 1] for factor, value in state.items()}
             action = int(self.fallback.decide(tau, one, np.zeros(1, np.int64))[0][0])
-        self.decided[key] = action
+        self.decided[name] = action
+        if self.reuse:
+            self._keep(graph, int(root[0]), action)
         return action
+
+    def _graph_from(self, key: np.ndarray, tau: int, state: dict, i: int):
+        """The graph to search from one state: the part of the kept graph holding it that is
+        reachable from it, else a fresh one. (graph, the state's id there)"""
+        name = key[0].tobytes()
+        held = self.kept.pop(name, None)
+        if held is not None:
+            kept, waiting = self.graphs[held]
+            waiting.remove(name)
+            if not waiting:  # every state it was kept for is decided
+                self._drop(held)
+            graph = kept.reachable_from(kept.find(key))
+            self.reused += 1
+            return graph, graph.find(key)
+        graph = _Graph(self.world.arrays.n_tasks)
+        row = np.concatenate([[tau, state["node"][i], state["difficulty"][i]],
+                              state["levels"][i]]).astype(np.int64)
+        root, _ = graph.ids(row[None])
+        _bound_new(graph, root, self.upper, self.fallback)
+        return graph, root
+
+    def _keep(self, graph: _Graph, root: int, action: int) -> None:
+        """Keep the sub-graph reachable from the outcomes of `action` at `root` for their
+        decisions (nothing where the search did not expand it, or the action stops)."""
+        acts = np.flatnonzero((graph.act_parent == root) & (graph.act_id == action))
+        children = np.unique(graph.out_child[np.isin(graph.out_act, acts)])
+        if not len(children):
+            return
+        sub = graph.reachable_from(children)
+        waiting = [name for name in (k.tobytes() for k in graph.keys[np.isin(graph.key_id,
+                                                                          children)])
+                   if name not in self.decided and name not in self.kept]
+        if not waiting:
+            return
+        held = self.searches
+        self.graphs[held] = (sub, set(waiting))
+        self.kept.update(dict.fromkeys(waiting, held))
+        self.kept_states += len(sub.rows)
+        while self.kept_states > KEPT_STATES and len(self.graphs) > 1:  # the oldest go
+            self._drop(next(iter(self.graphs)))
+
+    def _drop(self, held: int) -> None:
+        """Forget a kept graph; the states still waiting for it will be searched afresh."""
+        graph, waiting = self.graphs.pop(held)
+        self.kept_states -= len(graph.rows)
+        for name in waiting:
+            del self.kept[name]
