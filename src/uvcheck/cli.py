@@ -770,7 +770,9 @@ def _mixture_note(policy) -> list[str]:
               "(stopped at the start node) and the exact probability of that.")
 @click.option("--receding", type=int, metavar="N", help="Execute the receding-horizon search "
               "instead of a policy: at every decision, the bounded engine's focused search "
-              "from the current state, at most N states (I-AD-FN; docs/bounds.md).")
+              "from the current state, continuing the previous decision's search graph "
+              "where it holds that state, with at most N expanded states in all, the kept "
+              "ones included (I-AD-FN; docs/bounds.md).")
 def simulate_command(model, horizon, alpha, variant, world, policy_file, baseline,
                      target_level, runs, seed, no_exact, histogram, policy_out, max_memory,
                      layout, as_json, home, receding):
