@@ -517,7 +517,8 @@ class RecedingSearch(Controller):
             self._keep(graph, int(root[0]), action)
         return action
 
-    def _graph_from(self, key: np.ndarray, tau: int, state: dict, i: int):
+    def _graph_from(self, key: np.ndarray, tau: int, state: dict,
+                    i: int) -> tuple[_Graph, np.ndarray]:
         """The graph to search from one state: the part of the kept graph holding it that is
         reachable from it, else a fresh one. (graph, the state's id there)"""
         name = key[0].tobytes()
