@@ -35,7 +35,7 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.relaxation import Relaxation, least_travel
 from uvcheck.engine.weakly_coupled import timed_values
 from uvcheck.errors import BudgetError
-from uvcheck.execution.controllers import HANDOVER, Controller, SearchedPolicy, state_keys
+from uvcheck.execution.controllers import Controller, SearchedPolicy, state_keys
 from uvcheck.execution.forward import values_from
 from uvcheck.execution.world import WorldModel
 
@@ -104,10 +104,13 @@ class SearchResult:
 
 
 class _Graph:
-    """The states met so far, their bounds, and the expanded states' actions and outcomes."""
+    """The states met so far, their bounds, and the expanded states' actions and outcomes.
+    A state's bounds are the state's, whatever the search's root, so any part of the graph
+    reachable from a state is a valid graph to search from there (`reachable_from`)."""
 
     def __init__(self, n_tasks: int):
-        self.index: dict[bytes, int] = {}
+        self.keys = state_keys([], np.zeros(0, np.int64), np.zeros((0, n_tasks)), [])
+        self.key_id = np.zeros(0, np.int64)  # the id of each of `keys` (sorted)
         self.rows = np.zeros((0, 3 + n_tasks), np.int64)  # τ, node, difficulty, levels
         self.own_upper = np.zeros(0)
         self.own_lower = np.zeros(0)
@@ -119,22 +122,58 @@ class _Graph:
         self.out_child = np.zeros(0, np.int64)
         self.out_prob = np.zeros(0)
 
+    def find(self, keys: np.ndarray) -> np.ndarray:
+        """The ids of the states `keys` (`state_keys`), −1 where not met."""
+        if not len(self.keys):
+            return np.full(len(keys), -1, np.int64)
+        at = np.minimum(np.searchsorted(self.keys, keys), len(self.keys) - 1)
+        return np.where(self.keys[at] == keys, self.key_id[at], -1)
+
     def ids(self, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """The ids of `rows` (new ones appended, bounds still to be set) and which are new."""
         if not len(rows):
             return np.zeros(0, np.int64), np.zeros(0, np.int64)
         keys = state_keys(rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2])
         unique, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
-        found = np.array([self.index.get(key.tobytes(), -1) for key in unique], np.int64)
+        found = self.find(unique)
         new = np.flatnonzero(found < 0)
         found[new] = len(self.rows) + np.arange(len(new))
-        for key, i in zip(unique[new], found[new]):
-            self.index[key.tobytes()] = int(i)
+        at = np.searchsorted(self.keys, unique[new])
+        self.keys = np.insert(self.keys, at, unique[new])
+        self.key_id = np.insert(self.key_id, at, found[new])
         self.rows = np.concatenate([self.rows, rows[first[new]]])
         self.own_upper = np.concatenate([self.own_upper, np.zeros(len(new))])
         self.own_lower = np.concatenate([self.own_lower, np.zeros(len(new))])
         self.expanded = np.concatenate([self.expanded, np.zeros(len(new), bool)])
         return found[inverse.ravel()], found[new]
+
+    def reachable_from(self, roots: np.ndarray) -> _Graph:
+        """The sub-graph of the states reachable from the states `roots` through expanded
+        states' outcomes (their ids in the same order), bounds and expansions as here."""
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import breadth_first_order
+
+        n = len(self.rows)
+        # one edge per outcome, and a source state n with an edge to every root
+        source = np.concatenate([self.act_parent[self.out_act], np.full(len(roots), n)])
+        target = np.concatenate([self.out_child, roots])
+        edges = csr_matrix((np.ones(len(source), np.int8), (source, target)), (n + 1, n + 1))
+        keep = np.zeros(n + 1, bool)
+        keep[breadth_first_order(edges, n, directed=True, return_predecessors=False)] = True
+        keep = keep[:n]
+        renumber = np.cumsum(keep) - 1
+        acts = keep[self.act_parent]  # an expanded state's actions, all or none
+        outs = acts[self.out_act]
+        sub = _Graph(self.rows.shape[1] - 3)
+        known = keep[self.key_id]
+        sub.keys, sub.key_id = self.keys[known], renumber[self.key_id[known]]
+        sub.rows, sub.expanded = self.rows[keep], self.expanded[keep]
+        sub.own_upper, sub.own_lower = self.own_upper[keep], self.own_lower[keep]
+        sub.act_parent = renumber[self.act_parent[acts]]
+        sub.act_id, sub.act_reward = self.act_id[acts], self.act_reward[acts]
+        sub.out_act = (np.cumsum(acts) - 1)[self.out_act[outs]]
+        sub.out_child, sub.out_prob = renumber[self.out_child[outs]], self.out_prob[outs]
+        return sub
 
 
 def _outcomes(world: WorldModel, rows: np.ndarray):
@@ -207,13 +246,43 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
     docstring) until the start's relative gap (U − L)/U is at most `gap` or `time_limit`
     seconds have passed; L from `fallback` taken over at the frontier, U from `upper`.
     `start`: one state row (τ, node, difficulty, levels...) to search from instead."""
-    clock = time.perf_counter()
-    arrays = world.arrays
-    graph = _Graph(arrays.n_tasks)
+    graph = _Graph(world.arrays.n_tasks)
     starts, start_prob = (_start_states(world) if start is None
                           else (np.asarray(start, np.int64).reshape(1, -1), np.ones(1)))
     root, _ = graph.ids(starts)
     _bound_new(graph, root, upper, fallback)
+    found = _search(graph, root, start_prob, world, upper, fallback, max_states, gap,
+                    time_limit, progress)
+    # the policy's table: the states it reaches where it does not hand over
+    best_l = found.best_lower
+    kept = np.flatnonzero((_reach(graph, best_l, root, start_prob) > 0) & (best_l >= 0))
+    rows = graph.rows[kept]
+    policy = SearchedPolicy(world, rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2],
+                            graph.act_id[best_l[kept]], fallback,
+                            f"searched policy ({len(kept):,} states of its own, the "
+                            f"{fallback.description} taken over elsewhere)", found.lower)
+    return SearchResult(found.lower, found.upper, policy, int(graph.expanded.sum()),
+                        len(graph.rows), found.rounds, found.stopped)
+
+
+@dataclass(frozen=True, eq=False)
+class _Searched:
+    """What a search of a graph ended with: the roots' interval, the best action of L per
+    state (`_backup`), its rounds and why it stopped."""
+
+    lower: float
+    upper: float
+    best_lower: np.ndarray
+    rounds: int
+    stopped: str
+
+
+def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: WorldModel,
+            upper: StateUpper, fallback: Controller, max_states: int, gap: float,
+            time_limit: float | None, progress: Callable[[str], None] | None) -> _Searched:
+    """Expand `graph` (its roots bounded) from `root` until at most `max_states` of its
+    states are expanded, those it had already included (see `focused_search`)."""
+    clock = time.perf_counter()
     rounds, stopped = 0, "the start's interval is closed"
     while True:
         lower_v, upper_v, best_l, best_u = _backup(graph)
@@ -243,15 +312,7 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
         chosen = open_[np.argsort(-weight[open_], kind="stable")[:batch]]
         _expand(graph, world, chosen, upper, fallback)
         rounds += 1
-    # the policy's table: the states it reaches where it does not hand over
-    kept = np.flatnonzero((_reach(graph, best_l, root, start_prob) > 0) & (best_l >= 0))
-    rows = graph.rows[kept]
-    policy = SearchedPolicy(world, rows[:, 0], rows[:, 1], rows[:, 3:], rows[:, 2],
-                            graph.act_id[best_l[kept]], fallback,
-                            f"searched policy ({len(kept):,} states of its own, the "
-                            f"{fallback.description} taken over elsewhere)", low)
-    return SearchResult(low, high, policy, int(graph.expanded.sum()), len(graph.rows), rounds,
-                        stopped)
+    return _Searched(low, high, best_l, rounds, stopped)
 
 
 def _start_states(world: WorldModel) -> tuple[np.ndarray, np.ndarray]:
@@ -372,22 +433,40 @@ def _reach(graph: _Graph, best: np.ndarray, root: np.ndarray,
     return reach
 
 
+KEPT_STATES = 1_000_000  # states the kept sub-graphs waiting for their decisions may hold
+
+
 class RecedingSearch(Controller):
     """Online re-planning: at every decision, the focused search from the current state and
-    the time left (at most `states` states expanded), and the first action of its policy
-    (the tour's, where it hands over at once). Decisions are kept per state, so a state met
-    again is not searched again. Its value is simulated: an exact one would search every
-    state it can reach.
+    the time left, and the first action of its policy (the tour's, where it hands over at
+    once). Its graph holds at most `states` expanded states, those kept from the search that
+    led here included: after deciding, the sub-graph reachable from the action's outcomes is
+    kept, and the decision at an outcome continues the search on the part reachable from it
+    (its bounds are the states', valid whatever the root); a state no kept graph holds is
+    searched afresh. With `reuse` off every search is fresh.
+
+    Decisions are kept per state, so a state met again is not searched again and the
+    controller is a function of the state (the first search of a state decides it). Its value
+    is simulated: an exact one would search every state it can reach.
 
     The world must be the one the bounds were made for (I-AD-FN at the same horizon)."""
 
-    def __init__(self, upper: StateUpper, fallback: Controller, states: int):
+    def __init__(self, upper: StateUpper, fallback: Controller, states: int,
+                 reuse: bool = True):
         self.world, self.upper, self.fallback, self.states = fallback.world, upper, fallback, \
             states
-        self.description = (f"receding-horizon search (at most {states:,} states per decision, "
-                            f"the {fallback.description} at its frontier)")
+        self.reuse = reuse
+        kept = ", those kept from the previous decision's search included" if reuse else ""
+        self.description = (f"receding-horizon search (at most {states:,} states per decision"
+                            f"{kept}, the {fallback.description} at its frontier)")
         self.decided: dict[bytes, int] = {}
+        self.kept: dict[bytes, int] = {}  # an undecided state → the kept graph holding it
+        self.graphs: dict[int, tuple[_Graph, set[bytes]]] = {}  # (graph, states waiting),
+        # by the search that kept it, oldest first
+        self.kept_states = 0  # states of all kept graphs
         self.searches = 0
+        self.reused = 0  # searches that continued a kept graph
+        self.expansions = 0  # states expanded by all searches (kept ones not counted again)
         self.limit: int | None = None  # searches allowed in all (None: any number)
 
     def allow(self, more: int) -> None:
@@ -403,8 +482,8 @@ class RecedingSearch(Controller):
             keys = state_keys(times, state["node"], state["levels"], state["difficulty"])
             unique, inverse = np.unique(keys, return_inverse=True)
             first = np.unique(inverse.ravel(), return_index=True)[1]
-            chosen = np.array([self._decision(key.tobytes(), times[i], state, i)
-                               for key, i in zip(unique, first)], np.int64)
+            chosen = np.array([self._decision(unique[j:j + 1], times[i], state, i)
+                               for j, i in enumerate(first)], np.int64)
             action = chosen[inverse.ravel()]
             if local is not None:
                 action = local(np.arange(n), action)
@@ -412,21 +491,76 @@ class RecedingSearch(Controller):
 
         return at
 
-    def _decision(self, key: bytes, tau: int, state: dict, i: int) -> int:
-        """The world action at one state, searched once."""
-        if key in self.decided:
-            return self.decided[key]
+    def _decision(self, key: np.ndarray, tau: int, state: dict, i: int) -> int:
+        """The world action at one state (`key`: its one `state_keys`), searched once."""
+        name = key[0].tobytes()
+        if name in self.decided:
+            return self.decided[name]
         if self.limit is not None and self.searches >= self.limit:
             raise BudgetError(f"the receding-horizon search would search from more than "
                               f"{self.limit:,} states, which is out of reach: its value here "
                               "is the simulated mean")
-        row = np.concatenate([[tau, state["node"][i], state["difficulty"][i]],
-                              state["levels"][i]])
-        found = focused_search(self.world, self.upper, self.fallback, self.states, start=row)
+        graph, root = self._graph_from(key, tau, state, i)
+        before = int(graph.expanded.sum())
+        found = _search(graph, root, np.ones(1), self.world, self.upper, self.fallback,
+                        self.states, 0.0, None, None)
         self.searches += 1
-        one = {name: value[i:i + 1] for name, value in state.items()}
-        action = int(found.policy.entries(np.array([tau]), one)[0])
-        if action == HANDOVER:
+        self.expansions += int(graph.expanded.sum()) - before
+        best = int(found.best_lower[root[0]])
+        if best >= 0:
+            action = int(graph.act_id[best])
+        else:  # the search's policy hands over at once
+            one = {factor: value[i:i + 1] for factor, value in state.items()}
             action = int(self.fallback.decide(tau, one, np.zeros(1, np.int64))[0][0])
-        self.decided[key] = action
+        self.decided[name] = action
+        if self.reuse:
+            self._keep(graph, int(root[0]), action)
         return action
+
+    def _graph_from(self, key: np.ndarray, tau: int, state: dict,
+                    i: int) -> tuple[_Graph, np.ndarray]:
+        """The graph to search from one state: the part of the kept graph holding it that is
+        reachable from it, else a fresh one. (graph, the state's id there)"""
+        name = key[0].tobytes()
+        held = self.kept.pop(name, None)
+        if held is not None:
+            kept, waiting = self.graphs[held]
+            waiting.remove(name)
+            if not waiting:  # every state it was kept for is decided
+                self._drop(held)
+            graph = kept.reachable_from(kept.find(key))
+            self.reused += 1
+            return graph, graph.find(key)
+        graph = _Graph(self.world.arrays.n_tasks)
+        row = np.concatenate([[tau, state["node"][i], state["difficulty"][i]],
+                              state["levels"][i]]).astype(np.int64)
+        root, _ = graph.ids(row[None])
+        _bound_new(graph, root, self.upper, self.fallback)
+        return graph, root
+
+    def _keep(self, graph: _Graph, root: int, action: int) -> None:
+        """Keep the sub-graph reachable from the outcomes of `action` at `root` for their
+        decisions (nothing where the search did not expand it, or the action stops)."""
+        acts = np.flatnonzero((graph.act_parent == root) & (graph.act_id == action))
+        children = np.unique(graph.out_child[np.isin(graph.out_act, acts)])
+        if not len(children):
+            return
+        sub = graph.reachable_from(children)
+        waiting = [name for name in (k.tobytes() for k in graph.keys[np.isin(graph.key_id,
+                                                                          children)])
+                   if name not in self.decided and name not in self.kept]
+        if not waiting:
+            return
+        held = self.searches
+        self.graphs[held] = (sub, set(waiting))
+        self.kept.update(dict.fromkeys(waiting, held))
+        self.kept_states += len(sub.rows)
+        while self.kept_states > KEPT_STATES and len(self.graphs) > 1:  # the oldest go
+            self._drop(next(iter(self.graphs)))
+
+    def _drop(self, held: int) -> None:
+        """Forget a kept graph; the states still waiting for it will be searched afresh."""
+        graph, waiting = self.graphs.pop(held)
+        self.kept_states -= len(graph.rows)
+        for name in waiting:
+            del self.kept[name]
