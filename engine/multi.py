@@ -65,7 +65,7 @@ from .timed import TimedMDP
 from .weighted import Reach, WeightedSum, memoryless, sweep_weighted
 
 __all__ = ["Mixture", "Objective", "Vertex", "constrained_optimum", "default_workers",
-           "objective_query", "objective_value", "pareto_front", "weighted_optimum",
+           "flagged", "objective_query", "objective_value", "pareto_front", "weighted_optimum",
            "without_memory"]
 
 # The other objective's weight when one is optimised: it only breaks ties among the optima.
@@ -218,14 +218,19 @@ def objective_value(mdp: TimedMDP, objective: Objective, policy: np.ndarray,
     return value
 
 
+def flagged(objectives, horizon: int) -> tuple[Reach, ...]:
+    """The reachability objectives the product keeps a flag for, in the order of the flags
+    (bit i of a product policy's `flags`): those of `objectives` with a `reach`."""
+    return _weighted(objectives, [1.0] * len(objectives), horizon).reaches
+
+
 def without_memory(mdp: TimedMDP, objectives, policy: np.ndarray) -> np.ndarray:
     """`policy` over (τ, configuration): as it is, or a product policy that needs no
     memory on the states it reaches (`engine.weighted.memoryless`); else the product
     policy, unchanged."""
     if policy.ndim == 2:
         return policy
-    reaches = _weighted(objectives, [1.0] * len(objectives), mdp.horizon_steps).reaches
-    flat = memoryless(mdp, reaches, policy)
+    flat = memoryless(mdp, flagged(objectives, mdp.horizon_steps), policy)
     return policy if flat is None else flat
 
 

@@ -35,7 +35,7 @@ from .sweep import _Decision, _masses, _prefixes
 from .timed import TimedMDP
 
 __all__ = ["Reach", "WeightedSum", "is_reach", "memoryless", "product_policy_shape",
-           "sweep_weighted"]
+           "settled_flags", "sweep_weighted"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -192,6 +192,23 @@ def is_reach(query: Query) -> bool:
         q.target.configs_at is not None or q.bound is not None or q.safe is not None)
 
 
+def settled_flags(mdp: TimedMDP, reaches: Sequence[Reach], tau: int) -> np.ndarray:
+    """Per configuration, the flags the product sets on being there at τ: the objectives
+    it reaches (or, for `S U L`, fails) and those whose window has passed. A run's flags
+    after a state are its flags before, or these: what a policy of the product chooses by.
+
+    The same rule as the sweep's, so a runtime that keeps the flags along a run (a policy
+    file with memory, `uvcheck.execution`) decides as the product policy does."""
+    horizon = mdp.horizon_steps
+    uppers = [horizon if r.query.upper is None else min(horizon, r.query.upper)
+              for r in reaches]
+    lowers = [0 if r.query.bound is None else r.query.bound.lower for r in reaches]
+    codes = np.zeros(mdp.n_configs, np.int64)
+    for settled, _bonus, where in _settling(reaches, tau, mdp.n_configs, lowers, uppers):
+        codes[where] = settled
+    return codes | sum(1 << i for i, upper in enumerate(uppers) if tau > upper)
+
+
 def memoryless(mdp: TimedMDP, reaches: Sequence[Reach], policy: np.ndarray
                ) -> np.ndarray | None:
     """The product policy `policy[flags, τ, c]` as one over (τ, c) where it needs no memory:
@@ -199,22 +216,13 @@ def memoryless(mdp: TimedMDP, reaches: Sequence[Reach], policy: np.ndarray
     target that, once reached, holds until the end); None where it does not. A pair it does
     not reach keeps the choice of no flags set."""
     from .policy import _reached
-    horizon = mdp.horizon_steps
-    uppers = [horizon if r.query.upper is None else min(horizon, r.query.upper)
-              for r in reaches]
-    lowers = [0 if r.query.bound is None else r.query.bound.lower for r in reaches]
     flat = policy[0].copy()
     mixed = False
 
     def prepare(configs: np.ndarray, memory: np.ndarray):
         def decide(tau: int) -> tuple[np.ndarray, np.ndarray]:
             nonlocal mixed
-            codes = np.zeros(mdp.n_configs, np.int64)
-            for settled, _bonus, where in _settling(reaches, tau, mdp.n_configs, lowers,
-                                                    uppers):
-                codes[where] = settled
-            expired = sum(1 << i for i, upper in enumerate(uppers) if tau > upper)
-            flags = memory | codes[configs] | expired
+            flags = memory | settled_flags(mdp, reaches, tau)[configs]
             local = policy[flags, tau, configs].astype(np.int64)
             if len(configs):
                 order = np.lexsort((local, configs))

@@ -427,6 +427,8 @@ class SimulationReport:
     policy: Policy | MixedPolicy | SearchedPolicy | None = None  # when a policy was executed
     # with home=True: frequency of ending at home, its standard error, the exact probability
     home: dict | None = None
+    # a policy of a multi(...) property: the exact value of each objective in the world
+    objectives: dict[str, float] | None = None
 
     def as_dict(self) -> dict:
         data = {"model": self.mission.name, "file": self.mission.source, "world": self.world,
@@ -443,6 +445,8 @@ class SimulationReport:
                 "notes": list(self.notes), "timings_seconds": self.timings}
         if self.home is not None:
             data["home"] = self.home
+        if self.objectives is not None:
+            data["objectives"] = self.objectives
         return data
 
 
@@ -539,7 +543,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
             homes.append(executor.home)
     sim = _merged(sims)
     timings["simulate"] = time.perf_counter() - clock
-    value, home_exact = None, None
+    value, home_exact, objectives = None, None, None
     if exact:
         clock = time.perf_counter()
         if replanning is not None:
@@ -551,6 +555,8 @@ def simulate(path: str | Path, horizon: str | float | None = None,
                 home_exact = sum(w * at_home for w, (_, at_home) in outcomes)
             else:
                 value = sum(w * exact_value(c) for c, w in parts)
+            if policy is not None and isinstance(policy.prop, m.MultiProperty):
+                objectives = _exact_objectives(policy.prop, parts)
             timings["exact"] = time.perf_counter() - clock
         except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
@@ -569,7 +575,19 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         timings, policy if searched is None else searched)
     if home:
         report.home = _home_summary(np.concatenate(homes), home_exact)
+    report.objectives = objectives
     return report
+
+
+def _exact_objectives(prop: m.MultiProperty, parts) -> dict[str, float]:
+    """Each objective's exact value under the executed (mixture of) controllers."""
+    import numpy as np
+
+    from uvcheck.execution.evaluate import exact_objectives
+    total = np.zeros(len(prop.objectives))
+    for controller, weight in parts:
+        total += weight * np.asarray(exact_objectives(controller, prop))
+    return {o.text: float(v) for o, v in zip(prop.objectives, total)}
 
 
 def _components(policy) -> list:

@@ -841,6 +841,8 @@ def _simulation_text(report) -> str:
         if home["exact"] is not None:
             line += f"; exact {home['exact']:.4f}"
         lines.append(line)
+    for text, value in (report.objectives or {}).items():
+        lines.append(f"objective   {value:.6g}   {text} (exact, of the executed controller)")
     lines.append(f"fallbacks   {report.fallbacks} decisions in {report.fallback_runs} runs")
     t = report.timings
     lines.append("time        " + "   ".join(f"{k} {v:.3f} s" for k, v in t.items()))

@@ -204,6 +204,32 @@ class TranslatedPolicy(Controller):
         self._setup_travel(self.space.tour)
         self._finish_memory()
         self._policy_actions()
+        # a policy of the multi-objective product also remembers its flags: memory
+        # flags · n_macro + macro memory
+        self.flags = policy.memory
+        self.n_macro = self.n_memory
+        if self.flags is not None:
+            self.n_memory *= len(self.flags.tables)
+            self.description = f"{pv} policy with memory of {len(self.flags.reaches)} flags"
+        self._settled: dict[int, np.ndarray] = {}
+
+    def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
+        if self.flags is not None:  # a flag's objective may read any level
+            return None
+        return super().forgotten_levels(state, memory)
+
+    def _flags_after(self, flags: np.ndarray, tau: np.ndarray, pc: np.ndarray) -> np.ndarray:
+        """The flags after being at the policy configurations `pc` at times `tau`: those
+        before, and those the product sets there (`engine.weighted.settled_flags`)."""
+        assert self.flags is not None
+        after = flags.copy()
+        for step in np.unique(tau):
+            step = int(step)
+            if step not in self._settled:
+                self._settled[step] = self.flags.settled_at(step)
+            at = tau == step
+            after[at] |= self._settled[step][pc[at]]
+        return after
 
     def _policy_config(self, state: dict, served_memory: np.ndarray) -> np.ndarray:
         """The policy model's configuration of each world state (-1 where it has none);
@@ -228,7 +254,7 @@ class TranslatedPolicy(Controller):
                                [table.high, moves, table.leg], 0)
 
     def prepare(self, state, memory, local=None):
-        memory = np.asarray(memory, np.int64)
+        flags, memory = np.divmod(np.asarray(memory, np.int64), self.n_macro)
         n = len(memory)
         task, level = state["task"], state["level"]
         kind_m, arg_m = self.mem_kind[memory], self.mem_arg[memory]
@@ -273,9 +299,11 @@ class TranslatedPolicy(Controller):
         line = np.arange(len(rows)) * width
 
         def at(tau):
-            out_a, out_x, out_f = action.copy(), nxt.copy(), fallback.copy()
+            out_a, out_x, out_f = action.copy(), nxt + self.n_macro * flags, fallback.copy()
             if not len(rows):
                 return out_a, out_x, out_f
+            if self.flags is not None:
+                return flagged(tau, out_a, out_x, out_f)
             if np.ndim(tau) == 0:  # one time for all (the exact evaluation)
                 tp = min(int(tau), horizon)
                 pick = line + table.choice[tp][pc]
@@ -290,6 +318,26 @@ class TranslatedPolicy(Controller):
             out_a[rows] = a[pick]
             out_x[rows] = x[pick]
             out_f[rows] = bad[pick] | late | fb
+            return out_a, out_x, out_f
+
+        def flagged(tau, out_a, out_x, out_f):
+            """`at` for a policy with flags: the flags updated where the policy decides,
+            then the choice of the table of those flags."""
+            assert self.flags is not None
+            t = np.broadcast_to(np.asarray(tau, np.int64), (n,))[rows]
+            tp = np.minimum(t, horizon)
+            held = flags[rows]
+            after = np.where(missing, held, self._flags_after(held, tp, pc))
+            pick = np.zeros(len(rows), np.int64)
+            fb = np.zeros(len(rows), bool)
+            for code in np.unique(after):
+                sel = after == code
+                own = self.flags.tables[code]
+                pick[sel] = line[sel] + own.choice[tp[sel], pc[sel]]
+                fb[sel] = own.is_fallback(tp[sel], pc[sel])
+            out_a[rows] = a[pick]
+            out_x[rows] = x[pick] + self.n_macro * after
+            out_f[rows] = bad[pick] | (t > horizon) | fb
             return out_a, out_x, out_f
 
         return at

@@ -13,6 +13,7 @@ import numpy as np
 
 from uvcheck.compiler.spaces.base import ChoiceKind
 from uvcheck.engine import policy as pol
+from uvcheck.engine.multi import objective_query
 from uvcheck.engine.query import END, Query
 from uvcheck.vocabulary import Direction, QueryKind
 
@@ -117,3 +118,59 @@ def layout_home(controller: Controller) -> float:
 
     return pol.controller_value(compiled.mdp, controller.n_memory, _prepare(controller),
                                 home_query)
+
+
+def exact_objectives(controller: Controller, prop) -> tuple[float, ...]:
+    """The exact value of each objective of the multi-objective property `prop` under the
+    controller, in its world (built here where it is not; BudgetError past the budget): on
+    the induced chain of the world MDP and the controller's memory, as `layout_value`. A
+    chain needs no flags: the probability of reaching a target is that of its first
+    visit, whatever the run does after."""
+    compiled = controller.world.compiled()
+    mdp = compiled.mdp
+    objectives, home = compiled.objectives(prop)
+    values = []
+    for objective in objectives:
+        query = objective_query(objective, home)
+        lifted = _with_indicators(mdp, query)
+        values.append(pol.controller_value(
+            lifted, controller.n_memory, _prepare(controller),
+            lambda chain, world_config, query=query: _lifted(query, chain, world_config)))
+    return tuple(values)
+
+
+# the per-choice arrays of a query, carried into the controller's chain as rewards are
+_OWN_REWARD, _HOME = "objective's own reward", "home choice"
+
+
+def _with_indicators(mdp, query: Query):
+    """The world MDP with the query's per-choice reward and its home choices as two more
+    rewards, which the controller's chain takes over choice by choice."""
+    from dataclasses import replace
+    rewards = dict(mdp.rewards)
+    rewards[_OWN_REWARD] = (np.zeros(mdp.n_choices) if query.reward is None
+                            else np.asarray(query.reward, float))
+    indicator = np.zeros(mdp.n_choices)
+    if query.home_choices is not None:
+        indicator[query.home_choices] = 1.0
+    rewards[_HOME] = indicator
+    return replace(mdp, rewards=rewards)
+
+
+def _lifted(query: Query, chain, world_config: np.ndarray) -> Query:
+    """`query` of the world MDP as one of the controller's chain over it: its targets at a
+    chain configuration are those of its world configuration, its per-choice arrays those
+    of the world choice."""
+    from dataclasses import replace
+
+    def lift(target):
+        if target is None or target.configs_at is None:
+            return target
+        at = target.configs_at
+        return replace(target, configs_at=lambda tau: at(tau)[world_config])
+
+    home = (None if query.home_choices is None
+            else np.flatnonzero(chain.rewards[_HOME] > 0))
+    reward = None if query.reward is None else chain.rewards[_OWN_REWARD]
+    return replace(query, target=lift(query.target), safe=lift(query.safe), reward=reward,
+                   home_choices=home)

@@ -13,6 +13,7 @@ from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
 from uvcheck.engine.query import END, Query
 from uvcheck.engine.sweep import solve
+from uvcheck.engine.weighted import Reach, settled_flags
 from uvcheck.errors import UsageError
 from uvcheck.vocabulary import Direction, QueryKind
 
@@ -29,15 +30,52 @@ class _OnCompiledModel:
         return self.compiled.variant
 
 
+@dataclass(frozen=True, eq=False)
+class FlagMemory:
+    """What a policy of the multi-objective product remembers along a run: one flag per
+    reachability objective (`objectives`: their texts, in the flags' order; `reaches`:
+    theirs for `engine.weighted`), set once the run settles that objective, and a table of
+    choices per combination of the flags (`tables[flags]`, bit i for objective i)."""
+
+    objectives: tuple[str, ...]
+    reaches: tuple[Reach, ...]
+    tables: tuple[pol.PolicyTable, ...]
+
+    def settled_at(self, tau: int) -> np.ndarray:
+        """Per configuration of the policy model, the flags being there at τ sets."""
+        return settled_flags(self.tables[0].mdp, self.reaches, tau)
+
+
 @dataclass(eq=False)
 class Policy(_OnCompiledModel):
     """A planning model's policy: the compiled model, its table, and its optimal value at
-    the initial state (None when unknown)."""
+    the initial state (None when unknown). With `memory`, a policy of the multi-objective
+    product: it chooses by the flags too, and `table` is that of no flag set."""
 
     compiled: CompiledModel
     table: pol.PolicyTable
     value: float | None = None
     prop: m.AnyProperty | None = None  # the property it is optimal for (None: the reward)
+    memory: FlagMemory | None = None
+
+
+def product_flags(compiled: CompiledModel, prop: m.MultiProperty
+                  ) -> tuple[tuple[str, ...], tuple[Reach, ...]]:
+    """The flags of `prop`'s product: the texts of its reachability objectives and their
+    `Reach`es, in the flags' order."""
+    from uvcheck.engine.multi import flagged
+    objectives, _ = compiled.objectives(prop)
+    texts = tuple(o.text for o, objective in zip(prop.objectives, objectives)
+                  if objective.reach is not None)
+    return texts, flagged(objectives, compiled.horizon_steps)
+
+
+def flag_memory(compiled: CompiledModel, prop: m.MultiProperty,
+                tables: list[pol.PolicyTable]) -> FlagMemory:
+    """The flags of `prop`'s product with a table for each combination of them."""
+    texts, reaches = product_flags(compiled, prop)
+    assert len(tables) == 2 ** len(reaches), "a table per combination of the flags"
+    return FlagMemory(texts, reaches, tuple(tables))
 
 
 def reward_query(compiled: CompiledModel) -> Query:
@@ -90,6 +128,18 @@ class MixedPolicy(_OnCompiledModel):
     def components(self) -> tuple[tuple[Policy, float], ...]:
         return tuple(zip(self.policies, self.weights))
 
+    def with_one_memory(self) -> MixedPolicy:
+        """The mixture with every policy keyed by the flags where one of them is (one file
+        of one set of columns): a policy without memory chooses alike under every flag."""
+        memory = next((p.memory for p in self.policies if p.memory is not None), None)
+        if memory is None:
+            return self
+        policies = tuple(p if p.memory is not None else Policy(
+            p.compiled, p.table, p.value, p.prop,
+            FlagMemory(memory.objectives, memory.reaches, (p.table,) * len(memory.tables)))
+            for p in self.policies)
+        return MixedPolicy(policies, self.weights, self.value, self.prop)
+
 
 def vertex_policy(compiled: CompiledModel, prop: m.MultiProperty, number: int,
                   workers: int | None = None) -> Policy:
@@ -107,23 +157,23 @@ def vertex_policy(compiled: CompiledModel, prop: m.MultiProperty, number: int,
 
 
 def _deterministic(compiled: CompiledModel, prop: m.MultiProperty, vertex) -> Policy:
-    """A vertex's policy; UsageError where it needs memory (which objectives were reached)
-    that a policy table cannot hold."""
-    if vertex.policy.ndim != 2:
-        raise UsageError(f"a policy of {prop.text} remembers which of its objectives "
-                         "were reached, and a policy file holds one choice per state: "
-                         "it cannot be written or simulated")
+    """A vertex's policy: over (τ, configuration), or, where it needs to remember which
+    objectives were settled, over the product's flags too (`FlagMemory`)."""
     mdp = compiled.mdp
-    return Policy(compiled, pol.PolicyTable(mdp, vertex.policy, _undecided(mdp)),
-                  vertex.values[0], prop)
+    undecided = _undecided(mdp)
+    if vertex.policy.ndim == 2:
+        return Policy(compiled, pol.PolicyTable(mdp, vertex.policy, undecided),
+                      vertex.values[0], prop)
+    memory = flag_memory(compiled, prop, [pol.PolicyTable(mdp, flags, undecided)
+                                          for flags in vertex.policy])
+    return Policy(compiled, memory.tables[0], vertex.values[0], prop, memory)
 
 
 def constrained_policy(compiled: CompiledModel, prop: m.MultiProperty,
                        workers: int | None = None) -> Policy | MixedPolicy | None:
     """The optimal policy of `multi(A, B>=b, ...)`: one deterministic policy, or the
-    mixture of several; None if no policy meets the thresholds (UsageError where one needs
-    memory, `_deterministic`). The search sweeps in `workers` processes (None:
-    `engine.multi.default_workers`)."""
+    mixture of several; None if no policy meets the thresholds. The search sweeps in
+    `workers` processes (None: `engine.multi.default_workers`)."""
     from uvcheck.engine.multi import constrained_optimum
     bounds = [o.threshold.value for o in prop.objectives[1:] if o.threshold is not None]
     assert len(bounds) == len(prop.objectives) - 1, "a constrained query"

@@ -23,11 +23,12 @@ from uvcheck.compiler.spaces import StateSpace
 from uvcheck.compiler.spaces.base import difficulties_from_policy
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine import policy as pol
+from uvcheck.engine.weighted import settled_flags
 from uvcheck.errors import FileAccessError, PolicyFileError, UsageError
 from uvcheck.reading import POLICY_LIMIT, decode, read_bytes
 
 from .controllers import Controller, SearchedPolicy, state_keys
-from .policies import MixedPolicy, Policy
+from .policies import FlagMemory, MixedPolicy, Policy, product_flags
 from .world import WorldModel
 
 FORMAT = "uvcheck-policy"
@@ -35,24 +36,69 @@ VERSION = 1
 FALLBACK = "I-AD-TSP"  # the policy a searched policy hands over to (the bounded engine's tour)
 
 
-def _columns(space: StateSpace) -> list[str]:
-    return ["tau", *space.policy_columns(), "action"]
+def _columns(space: StateSpace, flags: int = 0) -> list[str]:
+    return ["tau", *space.policy_columns(), *_flag_columns(flags), "action"]
+
+
+def _flag_columns(flags: int) -> list[str]:
+    return [f"flag.{i + 1}" for i in range(flags)]
 
 
 def policy_rows(policy: Policy) -> tuple[list[str], list[list]]:
     """(columns, rows): one row per (τ, configuration) reachable from the initial state when
-    following the policy, in order of τ then configuration."""
-    compiled, table = policy.compiled, policy.table
+    following the policy, in order of τ then configuration; a policy with memory: one per
+    (τ, configuration, flags), the flags after those the state itself sets."""
+    compiled = policy.compiled
     mdp = compiled.mdp
+    if policy.memory is not None:
+        tau, conf, flags = _flagged_states(policy)
+        actions = np.zeros(len(tau), np.int64)
+        for code in np.unique(flags):
+            at = flags == code
+            actions[at] = policy.memory.tables[code].actions(tau[at], conf[at])
+    else:
+        tau, conf = _states_under(policy)
+        flags, actions = np.zeros(0, np.int64), policy.table.actions(tau, conf)
+    count = 0 if policy.memory is None else len(policy.memory.reaches)
+    cols: list = [tau.tolist(), *compiled.space.policy_values(mdp.factors, conf)]
+    cols += [((flags >> i) & 1).tolist() for i in range(count)]
+    cols.append([mdp.action_names[a] for a in actions])
+    return _columns(compiled.space, count), [list(row) for row in zip(*cols)]
+
+
+def _states_under(policy: Policy) -> tuple[np.ndarray, np.ndarray]:
+    """(τ, configuration) of every pair reachable under a policy without memory."""
     taus, configs = [], []
-    for step, reached in pol.reachable_under(mdp, table.choice_at):
+    for step, reached in pol.reachable_under(policy.compiled.mdp, policy.table.choice_at):
         taus.append(np.full(len(reached), step, np.int64))
         configs.append(reached)
-    tau = np.concatenate(taus) if taus else np.zeros(0, np.int64)
-    conf = np.concatenate(configs) if configs else np.zeros(0, np.int64)
-    cols: list = [tau.tolist(), *compiled.space.policy_values(mdp.factors, conf)]
-    cols.append([mdp.action_names[a] for a in table.actions(tau, conf)])
-    return _columns(compiled.space), [list(row) for row in zip(*cols)]
+    if not taus:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64)
+    return np.concatenate(taus), np.concatenate(configs)
+
+
+def _flagged_states(policy: Policy) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(τ, configuration, flags) of every triple reachable under a policy with memory, the
+    flags as the state leaves them (those it arrived with and those it sets), in order of
+    τ, configuration, flags: the product's forward sweep, the flags as its memory."""
+    memory = policy.memory
+    assert memory is not None, "a policy of the product"
+    mdp = policy.compiled.mdp
+    choices = np.stack([table.choice for table in memory.tables])
+
+    def prepare(configs: np.ndarray, arrived: np.ndarray):
+        def decide(tau: int):
+            flags = arrived | memory.settled_at(tau)[configs]
+            return choices[flags, tau, configs].astype(np.int64), flags
+        return decide
+
+    found = [(np.full(len(keys), tau, np.int64), keys % mdp.n_configs, flags)
+             for tau, keys, _local, flags in pol._reached(mdp, prepare)]
+    if not found:
+        return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0, np.int64)
+    tau, conf, flags = (np.concatenate(part) for part in zip(*found))
+    unique = np.unique(np.stack([tau, conf, flags]), axis=1)
+    return unique[0], unique[1], unique[2]
 
 
 def _metadata(policy: Policy, rows: int) -> dict:
@@ -66,6 +112,8 @@ def _metadata(policy: Policy, rows: int) -> dict:
         meta["property"] = policy.prop.text
     if compiled.tour is not None:
         meta["tour"] = " ".join(mission.nodes[n].name for n in compiled.tour.stops)
+    if policy.memory is not None:
+        meta["memory"] = list(policy.memory.objectives)
     return meta
 
 
@@ -82,6 +130,7 @@ def _mixture_rows(mixed: MixedPolicy) -> tuple[list[str], list[list]]:
 def policy_text(policy: Policy | MixedPolicy, fmt: str = "csv") -> tuple[str, int]:
     """The policy file's text in `fmt` (csv or json) and its number of rows."""
     if isinstance(policy, MixedPolicy):
+        policy = policy.with_one_memory()
         columns, rows = _mixture_rows(policy)
         meta = _metadata(policy.policies[0], len(rows))
         meta["value"] = policy.value
@@ -124,6 +173,8 @@ def _text(meta: dict, columns: list[str], rows: list[list], fmt: str) -> str:
         raise UsageError(f"unknown policy format {fmt!r}: expected csv or json")
     out = io.StringIO()
     for key, value in meta.items():
+        if key == "memory":  # the flags' objectives: texts without a semicolon
+            value = "; ".join(value)
         out.write(f"# {key}: {value}\n")
     writer = csv.writer(out, lineterminator="\n")
     writer.writerow(columns)
@@ -143,6 +194,8 @@ class PolicyFile:
     meta: dict
     columns: list[str]
     rows: list[list]
+    # a CSV file's rows: each one's line and the column each field starts at (None: JSON)
+    places: list[tuple[int, list[int]]] | None = None
 
     @property
     def variant(self) -> Variant:
@@ -225,16 +278,100 @@ class PolicyFile:
         self._check_model(mission)
         compiled = build(mission, self.horizon_steps, self.variant.normalised()[0], max_memory,
                          layout)
-        self._check_columns(compiled.space)
+        flagged = self._flagged(mission, compiled)
+        self._check_columns(compiled.space, 0 if flagged is None else len(flagged[1][1]))
         if not self.rows:
             raise PolicyFileError(f"{self.path}: the policy file has no rows")
         self._check_rows()
         tau, configs = self._states(compiled)
         choices = self._choices(compiled, configs)
-        self._check_one_action_per_state(tau, configs, choices)
-        return Policy(compiled, pol.from_entries(compiled.mdp, tau, configs, choices,
-                                                 difficulty_neighbours(compiled)),
-                      self._value())
+        neighbours = difficulty_neighbours(compiled)
+        if flagged is None:
+            self._check_one_action_per_state(tau, configs, choices)
+            return Policy(compiled, pol.from_entries(compiled.mdp, tau, configs, choices,
+                                                     neighbours), self._value())
+        prop, (texts, reaches) = flagged
+        flags = self._flags(compiled, len(reaches), tau, configs, reaches)
+        self._check_one_action_per_state(tau, configs << len(reaches) | flags, choices)
+        tables = [pol.from_entries(compiled.mdp, tau[flags == code], configs[flags == code],
+                                   choices[flags == code], neighbours)
+                  for code in range(2 ** len(reaches))]
+        memory = FlagMemory(texts, reaches, tuple(tables))
+        return Policy(compiled, tables[0], self._value(), prop, memory)
+
+    def _flagged(self, mission: m.Mission, compiled: CompiledModel):
+        """(the multi property, its flags' texts and `Reach`es) of a file with `memory`
+        (None without): the memory must name the property's reachability objectives, in
+        their order."""
+        named = self.meta.get("memory")
+        if named is None:
+            return None
+        if isinstance(named, str):
+            named = [text.strip() for text in named.split(";")]
+        if not (isinstance(named, list) and named
+                and all(isinstance(t, str) and t for t in named)):
+            raise PolicyFileError(f"{self.path}: 'memory' names no objectives (expected "
+                                  "'memory: OBJECTIVE; OBJECTIVE; ...', the reachability "
+                                  "objectives of the 'property')")
+        prop = self._multi_property(mission)
+        texts, reaches = product_flags(compiled, prop)
+        if list(texts) != named:
+            expected = "; ".join(texts) if texts else "none"
+            raise PolicyFileError(f"{self.path}: the memory names {'; '.join(named)!r:.200}, "
+                                  f"but the flags of {prop.text} are its reachability "
+                                  f"objectives: {expected}")
+        return prop, (texts, reaches)
+
+    def _multi_property(self, mission: m.Mission) -> m.MultiProperty:
+        """The `property` a file with memory was written for: a multi-objective one."""
+        from uvcheck.compiler.checker import check_property
+        from uvcheck.compiler.parser import parse_property
+        from uvcheck.errors import UvcheckError
+        text = self.meta.get("property")
+        prop = None
+        if isinstance(text, str):
+            try:
+                prop = check_property(mission, parse_property(text, "<property>"), "")
+            except UvcheckError:
+                prop = None
+        if not isinstance(prop, m.MultiProperty):
+            raise PolicyFileError(f"{self.path}: a policy with 'memory' needs the 'property' "
+                                  "it is for, a multi(...) property of the model")
+        return prop
+
+    def _flags(self, compiled: CompiledModel, count: int, tau: np.ndarray,
+               configs: np.ndarray, reaches) -> np.ndarray:
+        """Each row's flags from its `flag.i` columns (0 or 1); a row whose state sets a
+        flag (reaches, or settles, that objective there) must have it set."""
+        start = self.columns.index("flag.1")
+        flags = np.zeros(len(self.rows), np.int64)
+        for i in range(count):
+            for r, row in enumerate(self.rows):
+                bit = _whole_number(row[start + i])
+                if bit not in (0, 1):
+                    raise PolicyFileError(f"{self._place(r, start + i)}: flag.{i + 1} is "
+                                          f"{row[start + i]!r:.40}, not 0 or 1")
+                flags[r] |= bit << i
+        settled = np.zeros(len(self.rows), np.int64)
+        for step in np.unique(tau):
+            at = tau == step
+            settled[at] = settled_flags(compiled.mdp, reaches, int(step))[configs[at]]
+        unset = settled & ~flags
+        if unset.any():
+            r = int(np.flatnonzero(unset)[0])
+            i = int(np.flatnonzero([(int(unset[r]) >> k) & 1 for k in range(count)])[0])
+            raise PolicyFileError(f"{self._place(r, start + i)}: flag.{i + 1} is 0, but the "
+                                  "row's state settles that objective (reaches its target, "
+                                  "leaves its 'U' region or is past its window), which sets "
+                                  "the flag")
+        return flags
+
+    def _place(self, row: int, column: int) -> str:
+        """Where a row's field is: file:line:column in a CSV file; in JSON, its row."""
+        if self.places is None or row >= len(self.places):
+            return f"{self.path}: row {row + 1}"
+        line, starts = self.places[row]
+        return f"{self.path}:{line}:{starts[column] if column < len(starts) else 1}"
 
     def _bind_mixture(self, mission: m.Mission, max_memory: int | None,
                       layout: str) -> MixedPolicy:
@@ -246,21 +383,26 @@ class PolicyFile:
         except (TypeError, ValueError):
             shares = []
         groups: list[list] = [[] for _ in shares]
-        for row in self.rows:
+        places: list[list] = [[] for _ in shares]
+        for r, row in enumerate(self.rows):
             number = _whole_number(row[0]) if isinstance(row, list) and row else None
             if number is None or not 1 <= number <= len(shares):
                 shares = []
                 break
             groups[number - 1].append(row[1:])
+            if self.places is not None:
+                line, starts = self.places[r]
+                places[number - 1].append((line, starts[1:]))
         if not (len(shares) >= 2 and all(0 < w < 1 for w in shares)
                 and abs(sum(shares) - 1) <= 1e-9 and all(groups)):
             raise PolicyFileError(f"{self.path}: a mixed policy needs 'mixture: W1 W2 ...' "
                                   "(two or more weights in (0, 1) that add up to 1) and rows "
                                   "of each policy 1, 2, ...")
         meta = {k: v for k, v in self.meta.items() if k != "mixture"}
-        bound = [PolicyFile(self.path, meta, self.columns[1:], rows).bind(mission, max_memory,
-                                                                          layout)
-                 for rows in groups]
+        bound = [PolicyFile(self.path, meta, self.columns[1:], rows,
+                            where if self.places is not None else None
+                            ).bind(mission, max_memory, layout)
+                 for rows, where in zip(groups, places)]
         assert all(isinstance(b, Policy) for b in bound)
         return MixedPolicy(tuple(bound), tuple(shares), self._value())  # type: ignore[arg-type]
 
@@ -271,8 +413,8 @@ class PolicyFile:
                                   f"{self.meta['model']!r}, not {mission.name!r}")
         self._check_time_step(mission)
 
-    def _check_columns(self, space: StateSpace) -> None:
-        expected = _columns(space)
+    def _check_columns(self, space: StateSpace, flags: int = 0) -> None:
+        expected = _columns(space, flags)
         if self.columns != expected:
             raise PolicyFileError(f"{self.path}: expected the columns {','.join(expected)}, "
                                   f"found {','.join(self.columns)}")
@@ -449,9 +591,10 @@ def load_policy(path: str | Path) -> PolicyFile:
         if parts is None:
             raise PolicyFileError(f"{path}: not a uvcheck policy file (JSON)")
         meta, columns, rows = parts
+        places = None
     else:
-        meta, body = {}, []
-        for line in text.splitlines():
+        meta, body, numbers = {}, [], []
+        for number, line in enumerate(text.splitlines(), start=1):
             if line.startswith("#"):
                 key, _, value = line[1:].partition(":")
                 if key.strip() in meta:
@@ -459,6 +602,7 @@ def load_policy(path: str | Path) -> PolicyFile:
                 meta[key.strip()] = value.strip()
             elif line.strip():
                 body.append(line)
+                numbers.append(number)
         try:
             table = list(csv.reader(body))
         except csv.Error as err:  # a field longer than the csv module reads, ...
@@ -466,10 +610,28 @@ def load_policy(path: str | Path) -> PolicyFile:
         if not table:
             raise PolicyFileError(f"{path}: not a uvcheck policy file (no header)")
         columns, rows = table[0], table[1:]
+        places = _places(body[1:], numbers[1:]) if len(table) == len(body) else None
     if meta.get("format") != FORMAT:
         raise PolicyFileError(f"{path}: not a uvcheck policy file (format "
                               f"{meta.get('format')!r})")
-    return PolicyFile(str(path), meta, list(columns), rows)
+    return PolicyFile(str(path), meta, list(columns), rows, places)
+
+
+def _places(lines: list[str], numbers: list[int]) -> list[tuple[int, list[int]]]:
+    """Each CSV row's line number and the column (from 1) each of its fields starts at; a
+    line with quotes (where a comma may be inside a field) is placed at its first column.
+
+    >>> _places(["0,base,,stop"], [12])
+    [(12, [1, 3, 8, 9])]
+    """
+    places = []
+    for line, number in zip(lines, numbers):
+        starts = [1]
+        if '"' not in line:
+            for field in line.split(",")[:-1]:
+                starts.append(starts[-1] + len(field) + 1)
+        places.append((number, starts))
+    return places
 
 
 def _twice(path: Path, key: str) -> PolicyFileError:
