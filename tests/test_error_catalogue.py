@@ -214,6 +214,20 @@ def _policy(name="p.csv", edit=None):
     return prepare
 
 
+def _memory_policy(edit):
+    """prepare: write the policy of MEMORY_MULTI (it needs the flags' memory) at 1 min, then
+    edit its text."""
+    def prepare(folder):
+        out = folder / "p.csv"
+        result = CliRunner().invoke(main, ["policy", str(folder / "m.uvm"), "--horizon", "1min",
+                                           "-p", MEMORY_MULTI, "--out", str(out)],
+                                    catch_exceptions=False)
+        assert result.exit_code == 0, result.output
+        assert "# memory: " in out.read_text()
+        out.write_text(edit(out.read_text()))
+    return prepare
+
+
 def _searched(name="p.csv", edit=None):
     """prepare: write the bounded engine's searched policy of m.uvm, then edit its text."""
     def prepare(folder):
@@ -1463,15 +1477,51 @@ CATALOGUE: list[Entry] = [
                        '1 vertex: there is no vertex 3'), command="policy",
              args=("--horizon", "1min", "-p", 'multi(Rmax=? [ F "end" ], Pmax=? [ F "home" ])',
                    "--vertex", "3", "--out", "@p.csv"))]),
-    Entry(RUNTIME + "policies.py", "f'a policy of {prop.text} remembers which of its objectives "
-                                   "were reached, and a policy file holds one choice per "
-                                   "state: it cannot be written or simulated'", [
-        Case(BASE, cli(f"a policy of {MEMORY_MULTI} remembers which of its objectives were "
-                       "reached, and a policy file holds one choice per state: it cannot be "
-                       "written or simulated"), command="policy",
-             args=("--horizon", "1min", "-p", MEMORY_MULTI, "--out", "@p.csv"))],
-          doc="Visiting the shelf once when it is easy and once when it is hard: whether the "
-              "easy visit is done decides what to do at the next visit."),
+    Entry(RUNTIME + "policy_file.py", "f'{self._place(r, start + i)}: flag.{i + 1} is "
+                                     "{row[start + i]!r:.40}, not 0 or 1'", [
+        Case(BASE, cli("{dir}/p.csv:14:16: flag.1 is '2', not 0 or 1"), command="simulate",
+             args=("--horizon", "1min", "--policy", "@p.csv", "--runs", "5"),
+             prepare=_memory_policy(lambda t: t.replace("2,shelf,0,easy,1,0,",
+                                                        "2,shelf,0,easy,2,0,")))],
+          doc="A policy with memory (the flags of `multi(...)`'s reachability objectives): "
+              "a flag is 0 or 1."),
+    Entry(RUNTIME + "policy_file.py", "f\"{self._place(r, start + i)}: flag.{i + 1} is 0, but "
+                                     "the row's state settles that objective (reaches its "
+                                     "target, leaves its 'U' region or is past its window), "
+                                     "which sets the flag\"", [
+        Case(BASE, cli("{dir}/p.csv:14:16: flag.1 is 0, but the row's state settles that "
+                       "objective (reaches its target, leaves its 'U' region or is past its "
+                       "window), which sets the flag"), command="simulate",
+             args=("--horizon", "1min", "--policy", "@p.csv", "--runs", "5"),
+             prepare=_memory_policy(lambda t: t.replace("2,shelf,0,easy,1,0,",
+                                                        "2,shelf,0,easy,0,0,")))],
+          doc="At the shelf when it is easy, the first objective's target holds: no run is "
+              "there with its flag still 0."),
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: 'memory' names no objectives (expected "
+                                     "'memory: OBJECTIVE; OBJECTIVE; ...', the reachability "
+                                     "objectives of the 'property')\"", [
+        Case(BASE, cli("{dir}/p.csv: 'memory' names no objectives (expected 'memory: "
+                       "OBJECTIVE; OBJECTIVE; ...', the reachability objectives of the "
+                       "'property')"), command="simulate",
+             args=("--horizon", "1min", "--policy", "@p.csv", "--runs", "5"),
+             prepare=_memory_policy(lambda t: re.sub("# memory: .*", "# memory:", t)))]),
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: the memory names {'; '.join(named)!r:.200}, "
+                                     "but the flags of {prop.text} are its reachability "
+                                     "objectives: {expected}\"", [
+        Case(BASE, cli("{dir}/p.csv: the memory names 'P>=0.7 [ F at shelf & difficulty = hard "
+                       "]', but the flags of " + MEMORY_MULTI + " are its reachability "
+                       "objectives: Pmax=? [ F at shelf & difficulty = easy ]; P>=0.7 [ F at "
+                       "shelf & difficulty = hard ]"), command="simulate",
+             args=("--horizon", "1min", "--policy", "@p.csv", "--runs", "5"),
+             prepare=_memory_policy(lambda t: re.sub(
+                 "# memory: .*", "# memory: P>=0.7 [ F at shelf & difficulty = hard ]", t)))]),
+    Entry(RUNTIME + "policy_file.py", "f\"{self.path}: a policy with 'memory' needs the "
+                                     "'property' it is for, a multi(...) property of the "
+                                     "model\"", [
+        Case(BASE, cli("{dir}/p.csv: a policy with 'memory' needs the 'property' it is for, "
+                       "a multi(...) property of the model"), command="simulate",
+             args=("--horizon", "1min", "--policy", "@p.csv", "--runs", "5"),
+             prepare=_memory_policy(lambda t: re.sub("# property: .*\n", "", t)))]),
     Entry("src/uvcheck/api.py", "f'no policy meets {prop.constraints_text}, so {prop.text} "
                                 "has no policy'", [
         Case(BASE, cli('no policy meets P>=0.5 [ F false ], so multi(Rmax=? [ F "end" ], '

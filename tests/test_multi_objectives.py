@@ -282,3 +282,112 @@ def test_the_command_line_prints_k_objectives():
     assert mixed["values"] == pytest.approx([7.5, 0.75, 0.75])
     assert data[front]["front"] == [pytest.approx([10.0, 0.5, 0.75]),
                                     pytest.approx([5.0, 1.0, 0.75])]
+
+
+MIXED_MEMORY = ('multi(R{"reward"}min=? [ F "end" ], '
+                'P>=0.9 [ F at shelf & difficulty = hard ], '
+                'P>=0.8 [ F at shelf & difficulty = easy ])')
+
+
+def _flag_frequencies(shelf: Path, policy_file: Path, runs: int, seed: int) -> np.ndarray:
+    """How often the runs of a policy with memory end with each flag set (a plain `F`
+    objective's flag is set once its target is reached), simulated in its own world."""
+    from uvcheck.api import load
+    from uvcheck.execution.controllers import TranslatedPolicy
+    from uvcheck.execution.evaluate import Executor
+    from uvcheck.execution.policy_file import load_policy
+    from uvcheck.execution.simulator import simulate as run_simulation
+    from uvcheck.execution.world import WorldModel
+    mission = load(shelf)
+    policy = load_policy(policy_file).bind(mission)
+    world = WorldModel.of(mission, policy.compiled.horizon_steps, policy.variant, None,
+                          policy.compiled)
+    controller = TranslatedPolicy(world, policy)
+    executor = Executor(controller)
+    run_simulation(world.arrays, executor, runs, np.random.default_rng(seed))
+    flags = executor.memory // controller.n_macro
+    return np.array([(flags >> i & 1).mean() for i in range(len(policy.memory.reaches))])
+
+
+@pytest.mark.parametrize("fmt", ["csv", "json"])
+def test_a_policy_that_needs_memory_is_written_and_executed(tmp_path, fmt):
+    """MEMORY[0]'s optimum in I-AD-FN chooses by the product's flags (the refusal of the
+    Storm test above): its file keys each row by the state and the flags, and executed with
+    the flags kept along the run, each objective's exact value is the optimum's (Storm's
+    too, by that test); the runs' flags at the end agree with them within the sampling
+    error."""
+    from uvcheck.api import optimal_policy
+    from uvcheck.outputs import write_policy
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    prop = MEMORY[0]
+    optimum = check(shelf, horizon="1min", variant="I-AD-FN",
+                    properties=(prop,)).multi[prop].optimum
+    assert optimum.deterministic and optimum.vertices[0].policy.ndim == 3
+    policy = optimal_policy(shelf, horizon="1min", variant="I-AD-FN", prop=prop).policy
+    out = tmp_path / f"memory.{fmt}"
+    write_policy(out, policy)
+    text = out.read_text()
+    if fmt == "csv":
+        assert ("# memory: Pmax=? [ F at shelf & difficulty = easy ]; "
+                "P>=0.7 [ F at shelf & difficulty = hard ]\n") in text
+        assert "tau,node,level.shelf,difficulty,flag.1,flag.2,action\n" in text
+        # the shelf seen easy, then hard (after serving): the same state, other flags
+        assert "8,shelf,1,hard,0,1,move shelf->base\n" in text
+        assert "8,shelf,1,hard,1,1,stop\n" in text
+    report = simulate(shelf, horizon="1min", world="I-AD-FN", policy_file=out, runs=4000,
+                      seed=5)
+    assert report.controller == "I-AD-FN policy with memory of 2 flags"
+    assert report.memory == 4 and report.fallbacks == 0
+    assert list(report.objectives) == [o.text for o in report.policy.prop.objectives]
+    assert list(report.objectives.values()) == pytest.approx(optimum.values, abs=1e-9)
+    assert list(report.objectives.values()) == pytest.approx([7 / 8, 15 / 16], abs=1e-12)
+    simulated = _flag_frequencies(shelf, out, 4000, 5)
+    exact = np.array(optimum.values)
+    assert (np.abs(simulated - exact) <= 4 * np.sqrt(exact * (1 - exact) / 4000)).all()
+
+
+def test_a_mixture_of_policies_with_memory_is_written_and_executed(tmp_path):
+    """The least reward with the shelf seen hard with probability 0.9 and easy with 0.8:
+    the front's two vertices, (reward 0, easy 7/8, hard 7/8) and (5/4, 7/8, 15/16), both
+    choosing by the flags, mixed 3/5 and 2/5 (hard 0.9, reward 1/2). Executed from its
+    file, the mixture's exact objectives are the optimum's, and the simulated reward agrees
+    within the sampling error."""
+    from uvcheck.api import optimal_policy
+    from uvcheck.outputs import write_policy
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    optimum = check(shelf, horizon="1min", variant="I-AD-FN",
+                    properties=(MIXED_MEMORY,)).multi[MIXED_MEMORY].optimum
+    assert len(optimum.vertices) == 2 and all(v.policy.ndim == 3 for v in optimum.vertices)
+    assert optimum.values == pytest.approx((0.5, 0.9, 0.875), abs=1e-9)
+    mixed = optimal_policy(shelf, horizon="1min", variant="I-AD-FN", prop=MIXED_MEMORY).policy
+    out = tmp_path / "mixed.csv"
+    write_policy(out, mixed)
+    assert "policy,tau,node,level.shelf,difficulty,flag.1,flag.2,action\n" in out.read_text()
+    report = simulate(shelf, horizon="1min", world="I-AD-FN", policy_file=out, runs=4000,
+                      seed=11)
+    assert list(report.objectives.values()) == pytest.approx(optimum.values, abs=1e-9)
+    assert report.exact == pytest.approx(optimum.values[0], abs=1e-9)
+    spread = float(np.std(report.rewards))
+    assert abs(report.summary["mean"] - report.exact) <= 4 * spread / 4000 ** 0.5
+
+
+def test_a_vertex_that_needs_memory_is_a_policy_file(tmp_path):
+    """`policy --vertex 1` of a front whose vertex chooses by the flags writes them; read
+    back, its exact objectives are the vertex's."""
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    prop = ('multi(Pmax=? [ F at shelf & difficulty = easy ], '
+            'Pmax=? [ F at shelf & difficulty = hard ])')
+    out = tmp_path / "vertex.csv"
+    run = CliRunner().invoke(main, ["policy", str(shelf), "--horizon", "1min", "--model",
+                                    "I-AD-FN", "-p", prop, "--vertex", "1", "--out", str(out)],
+                             catch_exceptions=False)
+    assert run.exit_code == 0, run.output
+    run = CliRunner().invoke(main, ["simulate", str(shelf), "--horizon", "1min", "--world",
+                                    "I-AD-FN", "--policy", str(out), "--runs", "200"],
+                             catch_exceptions=False)
+    assert run.exit_code == 0, run.output
+    assert "objective   0.875   Pmax=? [ F at shelf & difficulty = easy ]" in run.output
+    assert "objective   0.9375   Pmax=? [ F at shelf & difficulty = hard ]" in run.output

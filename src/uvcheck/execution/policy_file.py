@@ -404,7 +404,9 @@ class PolicyFile:
                             ).bind(mission, max_memory, layout)
                  for rows, where in zip(groups, places)]
         assert all(isinstance(b, Policy) for b in bound)
-        return MixedPolicy(tuple(bound), tuple(shares), self._value())  # type: ignore[arg-type]
+        prop = bound[0].prop if isinstance(bound[0].prop, m.MultiProperty) else None
+        return MixedPolicy(tuple(bound), tuple(shares), self._value(),  # type: ignore[arg-type]
+                           prop)
 
     def _check_model(self, mission: m.Mission) -> None:
         """The file is for `mission`: its model's name and time step."""
