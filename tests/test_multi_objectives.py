@@ -391,3 +391,53 @@ def test_a_vertex_that_needs_memory_is_a_policy_file(tmp_path):
     assert run.exit_code == 0, run.output
     assert "objective   0.875   Pmax=? [ F at shelf & difficulty = easy ]" in run.output
     assert "objective   0.9375   Pmax=? [ F at shelf & difficulty = hard ]" in run.output
+
+
+def _storm_front(stormpy, tmp_path, model_text: str, props_text: str):
+    """Storm's Pareto result of the one exported property (all `=?`), at Storm's default
+    precision: its over- and under-approximations bound the achievable set whatever the
+    precision."""
+    import stormpy.developer as developer
+    path = tmp_path / "exported.prism"
+    path.write_text(model_text)
+    program = stormpy.parse_prism_program(str(path))
+    parsed = stormpy.parse_properties(";".join(props_text.strip().splitlines()), program)
+    model = stormpy.build_model(program, parsed)
+    env = developer.Environment()
+    (formula,) = [p.get_raw_formula() for p in parsed]
+    return developer.perform_multi_objective_model_checking(env, model, formula)
+
+
+FRONT4 = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F<=20s "end" ], '
+          'Pmax=? [ F<=30s at shelf & difficulty = hard ], Pmax=? [ F "home" ])')
+
+
+@pytest.mark.storm
+def test_a_four_objective_front_agrees_with_storm(tmp_path):
+    """The front of four objectives on one_level_shelf at 1 min in I-AD-FN (reward, ended
+    by 20 s, at the shelf when hard by 30 s, home), five vertices: each of ours lies inside
+    Storm's over-approximation (it is achieved), each vertex of Storm's under-approximation
+    lies under every one of our vertices' weight half-spaces (ours bound the set from
+    above), both within 1e-6 of the largest coordinate; here the two sets of vertices are
+    the same."""
+    stormpy = pytest.importorskip("stormpy")
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    result = check(shelf, horizon="1min", variant="I-AD-FN", properties=(FRONT4,))
+    front = result.multi[FRONT4].front
+    model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
+                                                               result.properties)
+    storm = _storm_front(stormpy, tmp_path, model_text, props_text)
+    ours = np.array([v.values for v in front])
+    assert ours.shape == (5, 4)
+    tolerance = 1e-6 * np.abs(ours).max()
+    halfspaces = storm.get_over_approximation().halfspaces
+    normals = np.array([[float(x) for x in h.normal_vector] for h in halfspaces])
+    offsets = np.array([float(h.offset) for h in halfspaces])
+    assert (ours @ normals.T <= offsets + tolerance).all()
+    under = np.array([[float(x) for x in v] for v in storm.get_under_approximation().vertices])
+    weights = np.array([v.weights for v in front])
+    assert (under @ weights.T <= (weights * ours).sum(axis=1) + tolerance).all()
+
+    def nearest(points, others):
+        return np.abs(points[:, None, :] - others[None, :, :]).max(axis=2).min(axis=1)
+    assert (nearest(ours, under) <= tolerance).all() and (nearest(under, ours) <= tolerance).all()
