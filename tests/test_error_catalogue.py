@@ -1421,9 +1421,9 @@ CATALOGUE: list[Entry] = [
              cli("--pareto draws a .png picture, not 'f.svg'"),
              args=("--horizon", "1min", "--pareto", "f.svg"))]),
     Entry("src/uvcheck/outputs.py", 'f"{parameter(\'pareto\')} draws the front of a multi(...) '
-                                    'query with two =? objectives, and there is none"', [
-        Case(BASE, cli("--pareto draws the front of a multi(...) query with two =? objectives, "
-                       "and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
+                                    'query whose objectives are all =?, and there is none"', [
+        Case(BASE, cli("--pareto draws the front of a multi(...) query whose objectives are all "
+                       "=?, and there is none"), args=("--horizon", "1min", "--pareto", "f.png"))]),
     # ---- the explicit export (explicit_export.py) ---------------------------------------------
     Entry("src/uvcheck/explicit_export.py",
           "'--export-scheduler needs --export-explicit: its choices are "

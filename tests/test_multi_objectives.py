@@ -441,3 +441,44 @@ def test_a_four_objective_front_agrees_with_storm(tmp_path):
     def nearest(points, others):
         return np.abs(points[:, None, :] - others[None, :, :]).max(axis=2).min(axis=1)
     assert (nearest(ours, under) <= tolerance).all() and (nearest(under, ours) <= tolerance).all()
+
+
+def test_a_front_of_three_or_more_objectives_is_drawn_as_its_pairwise_projections(tmp_path):
+    """`--pareto` of FRONT4 beside a two-objective front: one PNG; the four objectives'
+    picture has a panel per pair of objectives (six), each with the five vertices
+    projected and their projected hull, a closed polygon through some of them with every
+    vertex inside; the two-objective front keeps its one panel."""
+    import matplotlib.image
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+    from uvcheck.outputs import pareto_figure
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    plane = 'multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F<=20s "end" ])'
+    picture = tmp_path / "front.png"
+    run = CliRunner().invoke(main, ["check", str(shelf), "--horizon", "1min", "--model",
+                                    "I-AD-FN", "-q", "--no-count", "-p", FRONT4, "-p", plane,
+                                    "--pareto", str(picture)], catch_exceptions=False)
+    assert run.exit_code == 0, run.output
+    assert picture.read_bytes().startswith(b"\x89PNG")
+    height, width, _ = matplotlib.image.imread(picture).shape
+    assert width > height > 300
+    result = check(shelf, horizon="1min", variant="I-AD-FN", properties=(FRONT4, plane))
+    points = np.array([v.values for v in result.multi[FRONT4].front])
+    figure = pareto_figure(result)
+    panels = [ax for ax in figure.axes if ax.axison]
+    assert len(panels) == 6 + 1
+    pairs = set()
+    for ax in panels[:6]:
+        hull, vertices = (np.column_stack(line.get_data()) for line in ax.get_lines())
+        pair = next((x, y) for x in range(4) for y in range(x + 1, 4)
+                    if np.allclose(vertices, points[:, [x, y]]))
+        pairs.add(pair)
+        assert np.allclose(hull[0], hull[-1])  # closed
+        corners = hull[:-1]
+        assert all(any(np.allclose(c, p) for p in vertices) for c in corners)
+        for a, b in zip(corners, np.roll(corners, -1, axis=0)):  # counter-clockwise, all in
+            turn = (b[0] - a[0]) * (vertices[:, 1] - a[1]) - (b[1] - a[1]) * (vertices[:, 0] - a[0])
+            assert (turn >= -1e-12).all()
+    assert pairs == {(x, y) for x in range(4) for y in range(x + 1, 4)}
+    assert panels[6].get_title() == "m: Pareto front, 2 vertices"

@@ -304,8 +304,8 @@ def _wrote(*paths) -> None:
               help="Also write each property's optimal value for every time bound 0..T, "
               "from the same sweep: a .csv table or a .png picture.")
 @click.option("--pareto", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.png",
-              help="Also draw the Pareto front of each multi(...) query with two =? "
-              "objectives.")
+              help="Also draw the Pareto front of each multi(...) query whose objectives "
+              "are all =? (of three or more: the pairwise projections).")
 @click.option("--multi-precision", type=click.FloatRange(min=0, min_open=True, max=0.1),
               metavar="EPS", help="The precision of multi(...) answers that are searched for, "
               "relative to the objectives' magnitudes: Pareto fronts (default 1e-6) and "

@@ -136,10 +136,14 @@ def check_pareto(path: str | Path, properties: tuple[m.AnyProperty, ...]) -> Non
     """Before any work: a .png name, and a multi(...) query with a front to draw."""
     if Path(path).suffix.lower() != ".png":
         raise UsageError(f"{parameter('pareto')} draws a .png picture, not {str(path)!r}")
-    if not any(isinstance(p, m.MultiProperty) and len(p.objectives) == 2
-               and all(o.threshold is None for o in p.objectives) for p in properties):
-        raise UsageError(f"{parameter('pareto')} draws the front of a multi(...) query with "
-                         "two =? objectives, and there is none")
+    if not any(_is_front(p) for p in properties):
+        raise UsageError(f"{parameter('pareto')} draws the front of a multi(...) query whose "
+                         "objectives are all =?, and there is none")
+
+
+def _is_front(prop: m.AnyProperty) -> bool:
+    return isinstance(prop, m.MultiProperty) and all(o.threshold is None
+                                                     for o in prop.objectives)
 
 
 def write_pareto(path: str | Path, result: CheckResult) -> Path:
@@ -147,26 +151,116 @@ def write_pareto(path: str | Path, result: CheckResult) -> Path:
 
 
 def pareto_png(result: CheckResult) -> bytes:
-    """The Pareto fronts of `result`'s multi-objective properties, one panel each: the
-    vertices (deterministic policies) and the segments between them (their mixtures)."""
+    return png_bytes(pareto_figure(result), dpi=110, bbox_inches="tight")
+
+
+FRONT_COLOUR = "#4878a8"
+
+
+def pareto_figure(result: CheckResult):
+    """The Pareto fronts of `result`'s multi-objective properties, side by side. Of two
+    objectives: the vertices (deterministic policies) and the segments between them (their
+    mixtures). Of k >= 3: the matrix of the k(k-1)/2 pairwise projections (objective i
+    against objective j below the diagonal), each with the vertices as points and the edges
+    of their projected hull, the projection of the set of mixtures; the objectives' texts
+    and units in a key where the upper triangle would be."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fronts = [answer for answer in result.answers.values()
-              if answer.pareto and isinstance(answer.prop, m.MultiProperty)
-              and len(answer.prop.objectives) == 2]  # a plane's fronts
-    fig, axes = plt.subplots(1, len(fronts), figsize=(6 * len(fronts), 4.5), squeeze=False)
-    for ax, answer in zip(axes[0], fronts):
-        xs = [v.values[0] for v in answer.front]
-        ys = [v.values[1] for v in answer.front]
-        ax.plot(xs, ys, "-o", color="#4878a8", ms=4)
-        assert isinstance(answer.prop, m.MultiProperty), "a front answers a multi(...) query"
-        ax.set_xlabel(answer.prop.objectives[0].text)
-        ax.set_ylabel(answer.prop.objectives[1].text)
-        ax.set_title(f"{result.mission.name}: Pareto front, {len(xs)} vertices", fontsize=10)
-        ax.grid(alpha=0.3)
-    return png_bytes(fig, dpi=110, bbox_inches="tight")
+              if answer.pareto and isinstance(answer.prop, m.MultiProperty)]
+    widths = [6.0 if len(a.prop.objectives) == 2 else 3.2 * (len(a.prop.objectives) - 1)
+              for a in fronts]
+    heights = [4.5 if len(a.prop.objectives) == 2 else w for a, w in zip(fronts, widths)]
+    fig = plt.figure(figsize=(sum(widths), max(heights)))
+    panels = fig.subfigures(1, len(fronts), width_ratios=widths, squeeze=False)[0]
+    for panel, answer in zip(panels, fronts):
+        if len(answer.prop.objectives) == 2:
+            _plane_front(panel.subplots(), answer, result.mission.name)
+        else:
+            _projected_front(panel, answer, result.mission.name)
+    return fig
+
+
+def _plane_front(ax, answer, name: str) -> None:
+    xs = [v.values[0] for v in answer.front]
+    ys = [v.values[1] for v in answer.front]
+    ax.plot(xs, ys, "-o", color=FRONT_COLOUR, ms=4)
+    ax.set_xlabel(answer.prop.objectives[0].text)
+    ax.set_ylabel(answer.prop.objectives[1].text)
+    ax.set_title(f"{name}: Pareto front, {_vertices(len(xs))}", fontsize=10)
+    ax.grid(alpha=0.3)
+
+
+def _projected_front(panel, answer, name: str) -> None:
+    """The pairwise projections of a front of three or more objectives (`pareto_figure`)."""
+    import numpy as np
+
+    objectives = answer.prop.objectives
+    k = len(objectives)
+    points = np.array([v.values for v in answer.front], dtype=float)
+    axes = panel.subplots(k - 1, k - 1, squeeze=False)
+    for row in range(k - 1):
+        for col in range(k - 1):
+            ax = axes[row, col]
+            x, y = col, row + 1
+            if x >= y:
+                ax.set_axis_off()
+                continue
+            hull = convex_hull_2d(points[:, [x, y]])
+            ax.plot(*np.vstack([hull, hull[:1]]).T, "-", color=FRONT_COLOUR, lw=1.2,
+                    alpha=0.8, label="projected hull")
+            ax.plot(points[:, x], points[:, y], "o", color="#c44e52", ms=4, label="vertices")
+            for axis, i in ((ax.xaxis, x), (ax.yaxis, y)):
+                axis.set_label_text(f"{i + 1}: {unit_of(objectives[i])}", fontsize=8)
+            ax.tick_params(labelsize=7)
+            ax.grid(alpha=0.3)
+            if row < k - 2:
+                ax.set_xlabel("")
+            if col > 0:
+                ax.set_ylabel("")
+    key = "\n".join([*(f"{i + 1}: {o.text}" for i, o in enumerate(objectives)), "",
+                     "points: the vertices (deterministic policies)",
+                     "lines: their projected hull (the mixtures')"])
+    axes[0, 1].text(0.05, 1.0, key, ha="left", va="top", fontsize=8,
+                    transform=axes[0, 1].transAxes)
+    panel.suptitle(f"{name}: Pareto front of {k} objectives, {_vertices(len(points))} "
+                   "(pairwise projections)", fontsize=10)
+
+
+def _vertices(count: int) -> str:
+    return f"{count} vertex" if count == 1 else f"{count} vertices"
+
+
+def convex_hull_2d(points):
+    """The convex hull of 2-D points, counter-clockwise from the lowest-leftmost, without
+    collinear points (Andrew's monotone chain; one point, or a segment's two ends, where
+    the points span no area).
+
+    >>> convex_hull_2d([[0, 0], [1, 1], [2, 0], [1, 0], [1, 0.5]]).tolist()
+    [[0.0, 0.0], [2.0, 0.0], [1.0, 1.0]]
+    """
+    import numpy as np
+
+    unique = np.unique(np.asarray(points, dtype=float), axis=0)  # sorted by x, then y
+    if len(unique) <= 2:
+        return unique
+
+    def chain(ordered):
+        out: list = []
+        for p in ordered:
+            while len(out) >= 2 and _turn(out[-2], out[-1], p) <= 0:
+                out.pop()
+            out.append(p)
+        return out[:-1]
+
+    return np.array(chain(unique) + chain(unique[::-1]))
+
+
+def _turn(a, b, c) -> float:
+    """> 0 where a → b → c turns left (counter-clockwise)."""
+    return float((b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0]))
 
 
 # ---- simulations and policies ------------------------------------------------------------
