@@ -555,11 +555,16 @@ def simulate(path: str | Path, horizon: str | float | None = None,
                 home_exact = sum(w * at_home for w, (_, at_home) in outcomes)
             else:
                 value = sum(w * exact_value(c) for c, w in parts)
-            if policy is not None and isinstance(policy.prop, m.MultiProperty):
-                objectives = _exact_objectives(policy.prop, parts)
             timings["exact"] = time.perf_counter() - clock
         except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
+        if value is not None and policy is not None and isinstance(policy.prop,
+                                                                   m.MultiProperty):
+            try:  # on the world's compiled model: it must fit, and answer the objectives
+                objectives = _exact_objectives(policy.prop, parts)
+                timings["exact"] = time.perf_counter() - clock
+            except (BudgetError, ModelError) as err:
+                notes.append(f"no exact value of the objectives: {err.message}")
     description = parts[0][0].description
     if len(parts) > 1:
         assert policy is not None  # only a mixed policy has several parts

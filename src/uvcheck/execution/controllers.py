@@ -53,6 +53,9 @@ from .policies import Policy
 from .world import WorldModel
 
 IDLE, IDLE_SERVED, SERVE_MACRO, TRAVEL_MACRO = 0, 1, 2, 3
+# the times whose settled flags a controller with flags keeps (one int64 per configuration
+# each): the runs of a simulation are at nearby times, so a few suffice
+SETTLED_KEPT = 16
 
 
 # ---- controllers -------------------------------------------------------------------------
@@ -226,6 +229,8 @@ class TranslatedPolicy(Controller):
         for step in np.unique(tau):
             step = int(step)
             if step not in self._settled:
+                if len(self._settled) >= SETTLED_KEPT:  # the oldest time first: runs move on
+                    del self._settled[next(iter(self._settled))]
                 self._settled[step] = self.flags.settled_at(step)
             at = tau == step
             after[at] |= self._settled[step][pc[at]]

@@ -289,7 +289,8 @@ class PolicyFile:
         if flagged is None:
             self._check_one_action_per_state(tau, configs, choices)
             return Policy(compiled, pol.from_entries(compiled.mdp, tau, configs, choices,
-                                                     neighbours), self._value())
+                                                     neighbours), self._value(),
+                          self._parsed_multi(mission))
         prop, (texts, reaches) = flagged
         flags = self._flags(compiled, len(reaches), tau, configs, reaches)
         self._check_one_action_per_state(tau, configs << len(reaches) | flags, choices)
@@ -324,20 +325,26 @@ class PolicyFile:
 
     def _multi_property(self, mission: m.Mission) -> m.MultiProperty:
         """The `property` a file with memory was written for: a multi-objective one."""
+        prop = self._parsed_multi(mission)
+        if prop is None:
+            raise PolicyFileError(f"{self.path}: a policy with 'memory' needs the 'property' "
+                                  "it is for, a multi(...) property of the model")
+        return prop
+
+    def _parsed_multi(self, mission: m.Mission) -> m.MultiProperty | None:
+        """The file's `property` where it is a multi(...) property of `mission` (then
+        `simulate` also evaluates each objective), else None."""
         from uvcheck.compiler.checker import check_property
         from uvcheck.compiler.parser import parse_property
         from uvcheck.errors import UvcheckError
         text = self.meta.get("property")
-        prop = None
-        if isinstance(text, str):
-            try:
-                prop = check_property(mission, parse_property(text, "<property>"), "")
-            except UvcheckError:
-                prop = None
-        if not isinstance(prop, m.MultiProperty):
-            raise PolicyFileError(f"{self.path}: a policy with 'memory' needs the 'property' "
-                                  "it is for, a multi(...) property of the model")
-        return prop
+        if not isinstance(text, str) or not text.startswith("multi"):
+            return None
+        try:
+            prop = check_property(mission, parse_property(text, "<property>"), "")
+        except UvcheckError:
+            return None
+        return prop if isinstance(prop, m.MultiProperty) else None
 
     def _flags(self, compiled: CompiledModel, count: int, tau: np.ndarray,
                configs: np.ndarray, reaches) -> np.ndarray:
