@@ -682,7 +682,18 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, vertex
         f"value       {_format_value(policy.value)}   "
         + (policy.prop.text if policy.prop is not None else 'R{"reward"}max=? [ F "end" ]'),
         f"policy      {rows:,} states reachable under the policy -> {out}"]
-        + _mixture_note(policy)))
+        + _mixture_note(policy) + _memory_note(policy)))
+
+
+def _memory_note(policy) -> list[str]:
+    """A policy of the multi-objective product keys its rows by the flags too."""
+    from uvcheck.execution.policies import MixedPolicy
+    parts = policy.policies if isinstance(policy, MixedPolicy) else (policy,)
+    memory = next((p.memory for p in parts if p.memory is not None), None)
+    if memory is None:
+        return []
+    return [f"memory      a row per state and flags: one flag per reachability objective "
+            f"({len(memory.reaches)}), set once the run settles it"]
 
 
 def _policy_bounded(model, horizon, alpha, variant, out, max_memory, prop, as_json,

@@ -20,7 +20,10 @@ A macro in progress is the controller's *memory*: `SERVE(t)` (still raising the 
 `IDLE_SERVED` (the visit has served). Memory changes only when the controller decides, so a
 controller is a function decide(τ, world state, memory) → (world action, next memory),
 shared by the simulator (`Executor`) and the exact evaluation (`exact_value`, the product
-chain of `uvcheck.engine.policy.controlled_chain`). It reads world states by their factors
+chain of `uvcheck.engine.policy.controlled_chain`). A policy of the multi-objective product
+(`Policy.memory`) also remembers its flags, one per reachability objective: the memory is
+flags · (macro memories) + macro memory, and the flags are set where the policy decides, by
+the product's rule (`engine.weighted.settled_flags`). It reads world states by their factors
 (`WorldModel.state`), so it also runs in worlds far too large to enumerate.
 
 **Fallback rule** (counted as *fallbacks*): where the policy has no decision for the world's
