@@ -2,7 +2,9 @@
 
 A file holds one row per state reachable from the initial state when following the policy:
 `tau`, the state columns of the policy's state space (`StateSpace.policy_columns`), and the
-action's name. Reading a file back builds the policy model and maps each row to its
+action's name. A policy of the multi-objective product that needs its flags (`Policy.memory`)
+has a row per reachable (τ, state, flags), a `flag.i` column per flag and a `memory` line
+naming the flags' objectives. Reading a file back builds the policy model and maps each row to its
 configuration through the same space, so a file and the policy it came from agree by
 construction. Writing the text to disk is the caller's (the API writes it atomically).
 """
