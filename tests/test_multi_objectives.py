@@ -482,3 +482,33 @@ def test_a_front_of_three_or_more_objectives_is_drawn_as_its_pairwise_projection
             assert (turn >= -1e-12).all()
     assert pairs == {(x, y) for x in range(4) for y in range(x + 1, 4)}
     assert panels[6].get_title() == "m: Pareto front, 2 vertices"
+
+
+def test_a_mixture_of_a_policy_with_memory_and_one_without_is_one_file(tmp_path):
+    """The best probability of ending by 20 s with the shelf seen easy with 0.875 and hard
+    with 0.85: of the front of the three, only (easy 7/8, hard 15/16, ended 1/4), which
+    chooses by the flags, and (7/8, 3/4, 1/2), which does not, see easy that often; mixed
+    8/15 and 7/15 (hard 0.85), ended by 20 s 11/30. Both policies are written with the
+    flags' columns, one per objective (all three are reachability objectives; the policy
+    without memory chooses alike under all), and read back the mixture's exact objectives
+    are the optimum's."""
+    from uvcheck.api import optimal_policy
+    from uvcheck.outputs import write_policy
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    prop = ('multi(Pmax=? [ F<=20s "end" ], P>=0.875 [ F at shelf & difficulty = easy ], '
+            'P>=0.85 [ F at shelf & difficulty = hard ])')
+    mixed = optimal_policy(shelf, horizon="1min", variant="I-AD-FN", prop=prop).policy
+    assert [p.memory is not None for p in mixed.policies] == [False, True]
+    assert mixed.weights == pytest.approx((7 / 15, 8 / 15), abs=1e-9)
+    out = tmp_path / "mixed.json"
+    write_policy(out, mixed)
+    import json
+    data = json.loads(out.read_text())
+    assert data["memory"] == ['Pmax=? [ F<=20s "end" ]',
+                              "P>=0.875 [ F at shelf & difficulty = easy ]",
+                              "P>=0.85 [ F at shelf & difficulty = hard ]"]
+    assert data["columns"][-4:] == ["flag.1", "flag.2", "flag.3", "action"]
+    assert {row[0] for row in data["rows"]} == {1, 2}
+    report = simulate(shelf, horizon="1min", world="I-AD-FN", policy_file=out, runs=500,
+                      seed=2)
+    assert list(report.objectives.values()) == pytest.approx([11 / 30, 0.875, 0.85], abs=1e-9)
