@@ -282,3 +282,233 @@ def test_the_command_line_prints_k_objectives():
     assert mixed["values"] == pytest.approx([7.5, 0.75, 0.75])
     assert data[front]["front"] == [pytest.approx([10.0, 0.5, 0.75]),
                                     pytest.approx([5.0, 1.0, 0.75])]
+
+
+MIXED_MEMORY = ('multi(R{"reward"}min=? [ F "end" ], '
+                'P>=0.9 [ F at shelf & difficulty = hard ], '
+                'P>=0.8 [ F at shelf & difficulty = easy ])')
+
+
+def _flag_frequencies(shelf: Path, policy_file: Path, runs: int, seed: int) -> np.ndarray:
+    """How often the runs of a policy with memory end with each flag set (a plain `F`
+    objective's flag is set once its target is reached), simulated in its own world."""
+    from uvcheck.api import load
+    from uvcheck.execution.controllers import TranslatedPolicy
+    from uvcheck.execution.evaluate import Executor
+    from uvcheck.execution.policy_file import load_policy
+    from uvcheck.execution.simulator import simulate as run_simulation
+    from uvcheck.execution.world import WorldModel
+    mission = load(shelf)
+    policy = load_policy(policy_file).bind(mission)
+    world = WorldModel.of(mission, policy.compiled.horizon_steps, policy.variant, None,
+                          policy.compiled)
+    controller = TranslatedPolicy(world, policy)
+    executor = Executor(controller)
+    run_simulation(world.arrays, executor, runs, np.random.default_rng(seed))
+    flags = executor.memory // controller.n_macro
+    return np.array([(flags >> i & 1).mean() for i in range(len(policy.memory.reaches))])
+
+
+@pytest.mark.parametrize("fmt", ["csv", "json"])
+def test_a_policy_that_needs_memory_is_written_and_executed(tmp_path, fmt):
+    """MEMORY[0]'s optimum in I-AD-FN chooses by the product's flags (the refusal of the
+    Storm test above): its file keys each row by the state and the flags, and executed with
+    the flags kept along the run, each objective's exact value is the optimum's (Storm's
+    too, by that test); the runs' flags at the end agree with them within the sampling
+    error."""
+    from uvcheck.api import optimal_policy
+    from uvcheck.outputs import write_policy
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    prop = MEMORY[0]
+    optimum = check(shelf, horizon="1min", variant="I-AD-FN",
+                    properties=(prop,)).multi[prop].optimum
+    assert optimum.deterministic and optimum.vertices[0].policy.ndim == 3
+    policy = optimal_policy(shelf, horizon="1min", variant="I-AD-FN", prop=prop).policy
+    out = tmp_path / f"memory.{fmt}"
+    write_policy(out, policy)
+    text = out.read_text()
+    if fmt == "csv":
+        assert ("# memory: Pmax=? [ F at shelf & difficulty = easy ]; "
+                "P>=0.7 [ F at shelf & difficulty = hard ]\n") in text
+        assert "tau,node,level.shelf,difficulty,flag.1,flag.2,action\n" in text
+        # the shelf seen easy, then hard (after serving): the same state, other flags
+        assert "8,shelf,1,hard,0,1,move shelf->base\n" in text
+        assert "8,shelf,1,hard,1,1,stop\n" in text
+    report = simulate(shelf, horizon="1min", world="I-AD-FN", policy_file=out, runs=4000,
+                      seed=5)
+    assert report.controller == "I-AD-FN policy with memory of 2 flags"
+    assert report.memory == 4 and report.fallbacks == 0
+    assert list(report.objectives) == [o.text for o in report.policy.prop.objectives]
+    assert list(report.objectives.values()) == pytest.approx(optimum.values, abs=1e-9)
+    assert list(report.objectives.values()) == pytest.approx([7 / 8, 15 / 16], abs=1e-12)
+    simulated = _flag_frequencies(shelf, out, 4000, 5)
+    exact = np.array(optimum.values)
+    assert (np.abs(simulated - exact) <= 4 * np.sqrt(exact * (1 - exact) / 4000)).all()
+
+
+def test_a_mixture_of_policies_with_memory_is_written_and_executed(tmp_path):
+    """The least reward with the shelf seen hard with probability 0.9 and easy with 0.8:
+    the front's two vertices, (reward 0, easy 7/8, hard 7/8) and (5/4, 7/8, 15/16), both
+    choosing by the flags, mixed 3/5 and 2/5 (hard 0.9, reward 1/2). Executed from its
+    file, the mixture's exact objectives are the optimum's, and the simulated reward agrees
+    within the sampling error."""
+    from uvcheck.api import optimal_policy
+    from uvcheck.outputs import write_policy
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    optimum = check(shelf, horizon="1min", variant="I-AD-FN",
+                    properties=(MIXED_MEMORY,)).multi[MIXED_MEMORY].optimum
+    assert len(optimum.vertices) == 2 and all(v.policy.ndim == 3 for v in optimum.vertices)
+    assert optimum.values == pytest.approx((0.5, 0.9, 0.875), abs=1e-9)
+    mixed = optimal_policy(shelf, horizon="1min", variant="I-AD-FN", prop=MIXED_MEMORY).policy
+    out = tmp_path / "mixed.csv"
+    write_policy(out, mixed)
+    assert "policy,tau,node,level.shelf,difficulty,flag.1,flag.2,action\n" in out.read_text()
+    report = simulate(shelf, horizon="1min", world="I-AD-FN", policy_file=out, runs=4000,
+                      seed=11)
+    assert list(report.objectives.values()) == pytest.approx(optimum.values, abs=1e-9)
+    assert report.exact == pytest.approx(optimum.values[0], abs=1e-9)
+    spread = float(np.std(report.rewards))
+    assert abs(report.summary["mean"] - report.exact) <= 4 * spread / 4000 ** 0.5
+
+
+def test_a_vertex_that_needs_memory_is_a_policy_file(tmp_path):
+    """`policy --vertex 1` of a front whose vertex chooses by the flags writes them; read
+    back, its exact objectives are the vertex's."""
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    prop = ('multi(Pmax=? [ F at shelf & difficulty = easy ], '
+            'Pmax=? [ F at shelf & difficulty = hard ])')
+    out = tmp_path / "vertex.csv"
+    run = CliRunner().invoke(main, ["policy", str(shelf), "--horizon", "1min", "--model",
+                                    "I-AD-FN", "-p", prop, "--vertex", "1", "--out", str(out)],
+                             catch_exceptions=False)
+    assert run.exit_code == 0, run.output
+    run = CliRunner().invoke(main, ["simulate", str(shelf), "--horizon", "1min", "--world",
+                                    "I-AD-FN", "--policy", str(out), "--runs", "200"],
+                             catch_exceptions=False)
+    assert run.exit_code == 0, run.output
+    assert "objective   0.875   Pmax=? [ F at shelf & difficulty = easy ]" in run.output
+    assert "objective   0.9375   Pmax=? [ F at shelf & difficulty = hard ]" in run.output
+
+
+def _storm_front(stormpy, tmp_path, model_text: str, props_text: str):
+    """Storm's Pareto result of the one exported property (all `=?`), at Storm's default
+    precision: its over- and under-approximations bound the achievable set whatever the
+    precision."""
+    import stormpy.developer as developer
+    path = tmp_path / "exported.prism"
+    path.write_text(model_text)
+    program = stormpy.parse_prism_program(str(path))
+    parsed = stormpy.parse_properties(";".join(props_text.strip().splitlines()), program)
+    model = stormpy.build_model(program, parsed)
+    env = developer.Environment()
+    (formula,) = [p.get_raw_formula() for p in parsed]
+    return developer.perform_multi_objective_model_checking(env, model, formula)
+
+
+FRONT4 = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F<=20s "end" ], '
+          'Pmax=? [ F<=30s at shelf & difficulty = hard ], Pmax=? [ F "home" ])')
+
+
+@pytest.mark.storm
+def test_a_four_objective_front_agrees_with_storm(tmp_path):
+    """The front of four objectives on one_level_shelf at 1 min in I-AD-FN (reward, ended
+    by 20 s, at the shelf when hard by 30 s, home), five vertices: each of ours lies inside
+    Storm's over-approximation (it is achieved), each vertex of Storm's under-approximation
+    lies under every one of our vertices' weight half-spaces (ours bound the set from
+    above), both within 1e-6 of the largest coordinate; here the two sets of vertices are
+    the same."""
+    stormpy = pytest.importorskip("stormpy")
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    result = check(shelf, horizon="1min", variant="I-AD-FN", properties=(FRONT4,))
+    front = result.multi[FRONT4].front
+    model_text, props_text = result.compiled.space.export_prism(result.compiled.horizon_steps,
+                                                               result.properties)
+    storm = _storm_front(stormpy, tmp_path, model_text, props_text)
+    ours = np.array([v.values for v in front])
+    assert ours.shape == (5, 4)
+    tolerance = 1e-6 * np.abs(ours).max()
+    halfspaces = storm.get_over_approximation().halfspaces
+    normals = np.array([[float(x) for x in h.normal_vector] for h in halfspaces])
+    offsets = np.array([float(h.offset) for h in halfspaces])
+    assert (ours @ normals.T <= offsets + tolerance).all()
+    under = np.array([[float(x) for x in v] for v in storm.get_under_approximation().vertices])
+    weights = np.array([v.weights for v in front])
+    assert (under @ weights.T <= (weights * ours).sum(axis=1) + tolerance).all()
+
+    def nearest(points, others):
+        return np.abs(points[:, None, :] - others[None, :, :]).max(axis=2).min(axis=1)
+    assert (nearest(ours, under) <= tolerance).all() and (nearest(under, ours) <= tolerance).all()
+
+
+def test_a_front_of_three_or_more_objectives_is_drawn_as_its_pairwise_projections(tmp_path):
+    """`--pareto` of FRONT4 beside a two-objective front: one PNG; the four objectives'
+    picture has a panel per pair of objectives (six), each with the five vertices
+    projected and their projected hull, a closed polygon through some of them with every
+    vertex inside; the two-objective front keeps its one panel."""
+    import matplotlib.image
+    from click.testing import CliRunner
+
+    from uvcheck.cli import main
+    from uvcheck.outputs import pareto_figure
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    plane = 'multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F<=20s "end" ])'
+    picture = tmp_path / "front.png"
+    run = CliRunner().invoke(main, ["check", str(shelf), "--horizon", "1min", "--model",
+                                    "I-AD-FN", "-q", "--no-count", "-p", FRONT4, "-p", plane,
+                                    "--pareto", str(picture)], catch_exceptions=False)
+    assert run.exit_code == 0, run.output
+    assert picture.read_bytes().startswith(b"\x89PNG")
+    height, width, _ = matplotlib.image.imread(picture).shape
+    assert width > height > 300
+    result = check(shelf, horizon="1min", variant="I-AD-FN", properties=(FRONT4, plane))
+    points = np.array([v.values for v in result.multi[FRONT4].front])
+    figure = pareto_figure(result)
+    panels = [ax for ax in figure.axes if ax.axison]
+    assert len(panels) == 6 + 1
+    pairs = set()
+    for ax in panels[:6]:
+        hull, vertices = (np.column_stack(line.get_data()) for line in ax.get_lines())
+        pair = next((x, y) for x in range(4) for y in range(x + 1, 4)
+                    if np.allclose(vertices, points[:, [x, y]]))
+        pairs.add(pair)
+        assert np.allclose(hull[0], hull[-1])  # closed
+        corners = hull[:-1]
+        assert all(any(np.allclose(c, p) for p in vertices) for c in corners)
+        for a, b in zip(corners, np.roll(corners, -1, axis=0)):  # counter-clockwise, all in
+            turn = (b[0] - a[0]) * (vertices[:, 1] - a[1]) - (b[1] - a[1]) * (vertices[:, 0] - a[0])
+            assert (turn >= -1e-12).all()
+    assert pairs == {(x, y) for x in range(4) for y in range(x + 1, 4)}
+    assert panels[6].get_title() == "m: Pareto front, 2 vertices"
+
+
+def test_a_mixture_of_a_policy_with_memory_and_one_without_is_one_file(tmp_path):
+    """The best probability of ending by 20 s with the shelf seen easy with 0.875 and hard
+    with 0.85: of the front of the three, only (easy 7/8, hard 15/16, ended 1/4), which
+    chooses by the flags, and (7/8, 3/4, 1/2), which does not, see easy that often; mixed
+    8/15 and 7/15 (hard 0.85), ended by 20 s 11/30. Both policies are written with the
+    flags' columns, one per objective (all three are reachability objectives; the policy
+    without memory chooses alike under all), and read back the mixture's exact objectives
+    are the optimum's."""
+    from uvcheck.api import optimal_policy
+    from uvcheck.outputs import write_policy
+    shelf = Path(__file__).parent / "data" / "one_level_shelf.uvm"
+    prop = ('multi(Pmax=? [ F<=20s "end" ], P>=0.875 [ F at shelf & difficulty = easy ], '
+            'P>=0.85 [ F at shelf & difficulty = hard ])')
+    mixed = optimal_policy(shelf, horizon="1min", variant="I-AD-FN", prop=prop).policy
+    assert [p.memory is not None for p in mixed.policies] == [False, True]
+    assert mixed.weights == pytest.approx((7 / 15, 8 / 15), abs=1e-9)
+    out = tmp_path / "mixed.json"
+    write_policy(out, mixed)
+    import json
+    data = json.loads(out.read_text())
+    assert data["memory"] == ['Pmax=? [ F<=20s "end" ]',
+                              "P>=0.875 [ F at shelf & difficulty = easy ]",
+                              "P>=0.85 [ F at shelf & difficulty = hard ]"]
+    assert data["columns"][-4:] == ["flag.1", "flag.2", "flag.3", "action"]
+    assert {row[0] for row in data["rows"]} == {1, 2}
+    report = simulate(shelf, horizon="1min", world="I-AD-FN", policy_file=out, runs=500,
+                      seed=2)
+    assert list(report.objectives.values()) == pytest.approx([11 / 30, 0.875, 0.85], abs=1e-9)

@@ -490,6 +490,8 @@ class SimulationReport:
     policy: Policy | MixedPolicy | SearchedPolicy | None = None  # when a policy was executed
     # with home=True: frequency of ending at home, its standard error, the exact probability
     home: dict | None = None
+    # a policy of a multi(...) property: the exact value of each objective in the world
+    objectives: dict[str, float] | None = None
 
     def as_dict(self) -> dict:
         data = {"model": self.mission.name, "file": self.mission.source, "world": self.world,
@@ -506,6 +508,8 @@ class SimulationReport:
                 "notes": list(self.notes), "timings_seconds": self.timings}
         if self.home is not None:
             data["home"] = self.home
+        if self.objectives is not None:
+            data["objectives"] = self.objectives
         return data
 
 
@@ -602,7 +606,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
             homes.append(executor.home)
     sim = _merged(sims)
     timings["simulate"] = time.perf_counter() - clock
-    value, home_exact = None, None
+    value, home_exact, objectives = None, None, None
     if exact:
         clock = time.perf_counter()
         if replanning is not None:
@@ -617,6 +621,13 @@ def simulate(path: str | Path, horizon: str | float | None = None,
             timings["exact"] = time.perf_counter() - clock
         except (BudgetError, ModelError) as err:  # too large: the simulation still stands
             notes.append(f"no exact evaluation: {err.message}")
+        if value is not None and policy is not None and isinstance(policy.prop,
+                                                                   m.MultiProperty):
+            try:  # on the world's compiled model: it must fit, and answer the objectives
+                objectives = _exact_objectives(policy.prop, parts)
+                timings["exact"] = time.perf_counter() - clock
+            except (BudgetError, ModelError) as err:
+                notes.append(f"no exact value of the objectives: {err.message}")
     description = parts[0][0].description
     if len(parts) > 1:
         assert policy is not None  # only a mixed policy has several parts
@@ -632,7 +643,19 @@ def simulate(path: str | Path, horizon: str | float | None = None,
         timings, policy if searched is None else searched)
     if home:
         report.home = _home_summary(np.concatenate(homes), home_exact)
+    report.objectives = objectives
     return report
+
+
+def _exact_objectives(prop: m.MultiProperty, parts) -> dict[str, float]:
+    """Each objective's exact value under the executed (mixture of) controllers."""
+    import numpy as np
+
+    from uvcheck.execution.evaluate import exact_objectives
+    total = np.zeros(len(prop.objectives))
+    for controller, weight in parts:
+        total += weight * np.asarray(exact_objectives(controller, prop))
+    return {o.text: float(v) for o, v in zip(prop.objectives, total)}
 
 
 def _components(policy) -> list:

@@ -304,8 +304,8 @@ def _wrote(*paths) -> None:
               help="Also write each property's optimal value for every time bound 0..T, "
               "from the same sweep: a .csv table or a .png picture.")
 @click.option("--pareto", type=click.Path(dir_okay=False, path_type=Path), metavar="FILE.png",
-              help="Also draw the Pareto front of each multi(...) query with two =? "
-              "objectives.")
+              help="Also draw the Pareto front of each multi(...) query whose objectives "
+              "are all =? (of three or more: the pairwise projections).")
 @click.option("--multi-precision", type=click.FloatRange(min=0, min_open=True, max=0.1),
               metavar="EPS", help="The precision of multi(...) answers that are searched for, "
               "relative to the objectives' magnitudes: Pareto fronts (default 1e-6) and "
@@ -680,7 +680,18 @@ def policy_command(model, horizon, alpha, variant, out, max_memory, prop, vertex
         f"value       {_format_value(policy.value)}   "
         + (policy.prop.text if policy.prop is not None else 'R{"reward"}max=? [ F "end" ]'),
         f"policy      {rows:,} states reachable under the policy -> {out}"]
-        + _mixture_note(policy)))
+        + _mixture_note(policy) + _memory_note(policy)))
+
+
+def _memory_note(policy) -> list[str]:
+    """A policy of the multi-objective product keys its rows by the flags too."""
+    from uvcheck.execution.policies import MixedPolicy
+    parts = policy.policies if isinstance(policy, MixedPolicy) else (policy,)
+    memory = next((p.memory for p in parts if p.memory is not None), None)
+    if memory is None:
+        return []
+    return [f"memory      a row per state and flags: one flag per reachability objective "
+            f"({len(memory.reaches)}), set once the run settles it"]
 
 
 def _policy_bounded(model, horizon, alpha, variant, out, max_memory, prop, as_json,
@@ -842,6 +853,8 @@ def _simulation_text(report) -> str:
         if home["exact"] is not None:
             line += f"; exact {home['exact']:.4f}"
         lines.append(line)
+    for text, value in (report.objectives or {}).items():
+        lines.append(f"objective   {value:.6g}   {text} (exact, of the executed controller)")
     lines.append(f"fallbacks   {report.fallbacks} decisions in {report.fallback_runs} runs")
     t = report.timings
     lines.append("time        " + "   ".join(f"{k} {v:.3f} s" for k, v in t.items()))
