@@ -168,15 +168,14 @@ def pareto_figure(result: CheckResult):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fronts = [answer for answer in result.answers.values()
+    fronts = [(answer, len(answer.prop.objectives)) for answer in result.answers.values()
               if answer.pareto and isinstance(answer.prop, m.MultiProperty)]
-    widths = [6.0 if len(a.prop.objectives) == 2 else 3.2 * (len(a.prop.objectives) - 1)
-              for a in fronts]
-    heights = [4.5 if len(a.prop.objectives) == 2 else w for a, w in zip(fronts, widths)]
+    widths = [6.0 if k == 2 else 3.2 * (k - 1) for _, k in fronts]
+    heights = [4.5 if k == 2 else w for (_, k), w in zip(fronts, widths)]
     fig = plt.figure(figsize=(sum(widths), max(heights)))
     panels = fig.subfigures(1, len(fronts), width_ratios=widths, squeeze=False)[0]
-    for panel, answer in zip(panels, fronts):
-        if len(answer.prop.objectives) == 2:
+    for panel, (answer, k) in zip(panels, fronts):
+        if k == 2:
             _plane_front(panel.subplots(), answer, result.mission.name)
         else:
             _projected_front(panel, answer, result.mission.name)

@@ -9,6 +9,8 @@ cross-check of the forward pass.
 """
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from uvcheck.compiler.spaces.base import ChoiceKind
@@ -133,9 +135,8 @@ def exact_objectives(controller: Controller, prop) -> tuple[float, ...]:
     for objective in objectives:
         query = objective_query(objective, home)
         lifted = _with_indicators(mdp, query)
-        values.append(pol.controller_value(
-            lifted, controller.n_memory, _prepare(controller),
-            lambda chain, world_config, query=query: _lifted(query, chain, world_config)))
+        values.append(pol.controller_value(lifted, controller.n_memory, _prepare(controller),
+                                           partial(_lifted, query)))
     return tuple(values)
 
 
