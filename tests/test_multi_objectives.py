@@ -397,15 +397,8 @@ def _storm_front(stormpy, tmp_path, model_text: str, props_text: str):
     """Storm's Pareto result of the one exported property (all `=?`), at Storm's default
     precision: its over- and under-approximations bound the achievable set whatever the
     precision."""
-    import stormpy.developer as developer
-    path = tmp_path / "exported.prism"
-    path.write_text(model_text)
-    program = stormpy.parse_prism_program(str(path))
-    parsed = stormpy.parse_properties(";".join(props_text.strip().splitlines()), program)
-    model = stormpy.build_model(program, parsed)
-    env = developer.Environment()
-    (formula,) = [p.get_raw_formula() for p in parsed]
-    return developer.perform_multi_objective_model_checking(env, model, formula)
+    _, (front,) = _storm_multi(stormpy, tmp_path, model_text, props_text, precise=False)
+    return front
 
 
 FRONT4 = ('multi(R{"reward"}max=? [ F "end" ], Pmax=? [ F<=20s "end" ], '

@@ -65,7 +65,9 @@ def test_the_command_line_prints_the_front_and_the_mixture(write_model, tmp_path
 
 
 # ---- against Storm's multi-objective engine ---------------------------------------------------
-def _storm_multi(stormpy, tmp_path, model_text, props_text):
+def _storm_multi(stormpy, tmp_path, model_text, props_text, precise: bool = True):
+    """Storm's multi-objective results of the exported properties, at 1e-9 absolute
+    (`precise`) or at Storm's default precision."""
     import stormpy.developer as developer
     path = tmp_path / "exported.prism"
     path.write_text(model_text)
@@ -73,9 +75,10 @@ def _storm_multi(stormpy, tmp_path, model_text, props_text):
     parsed = stormpy.parse_properties(";".join(props_text.strip().splitlines()), program)
     model = stormpy.build_model(program, parsed)
     env = developer.Environment()
-    settings = env.modelchecker().multi()
-    settings.precision = stormpy.Rational("1/1000000000")
-    settings.precision_type = developer.MultiObjectivePrecisionType.ABSOLUTE
+    if precise:
+        settings = env.modelchecker().multi()
+        settings.precision = stormpy.Rational("1/1000000000")
+        settings.precision_type = developer.MultiObjectivePrecisionType.ABSOLUTE
     return model, [developer.perform_multi_objective_model_checking(
         env, model, p.get_raw_formula()) for p in parsed]
 
