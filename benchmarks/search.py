@@ -7,7 +7,12 @@ beside the exact V* where it is given or fits.
     python benchmarks/search.py --report benchmarks/results/search-DATE.jsonl
 
 An instance is MODEL:HORIZON for a shipped model (uv_tiny:5min) or FLOOR:ALPHA for a floor
-of models/maps/larger (library_5:1,0,0).
+of models/maps/larger (library_5:1,0,0). A budget `tenth` is a tenth of the states of the
+exact engine's model of that instance (where V* is solved), and `--gap` stops a search
+once its interval is that narrow (relative to U), as `--gap` on the command line does:
+
+    python benchmarks/search.py --instances "uv_tiny:10min,library_5:1,0,0" --states tenth \
+        --gap 0.01 --exact-tasks 5 --max-memory 8GB
 """
 from __future__ import annotations
 
@@ -36,25 +41,35 @@ def instance(text: str) -> tuple[str, Path, str | None, str | None]:
     return f"{name} α={rest}", FLOORS / f"{name}.uvm", None, rest
 
 
-def rows(texts: list[str], budgets: list[int], exact_tasks: int, memory: str) -> list[dict]:
+TENTH = "tenth"  # a budget of a tenth of the exact model's states
+
+
+def rows(texts: list[str], budgets: list[str], exact_tasks: int, memory: str,
+         gap: float = 0.0) -> list[dict]:
     out = []
     for text in texts:
         label, path, horizon, alpha = instance(text)
         job = api.prepare(path, horizon, alpha, "I-AD-FN", memory)
-        optimum = None
+        optimum, exact_states = None, None
         if len(job.mission.tasks) <= exact_tasks:
             try:
                 result = api.check(path, horizon=horizon, alpha=alpha, variant="I-AD-FN",
-                                   properties=(QUERY,), count_states=False, max_memory=memory)
+                                   properties=(QUERY,), count_states=TENTH in budgets,
+                                   max_memory=memory)
                 optimum = next(iter(result.values.values()))
+                exact_states = result.size.states if result.size else None
             except BudgetError:
                 pass
-        for states in budgets:
+        for budget in budgets:
+            if budget == TENTH and exact_states is None:
+                continue  # no exact model to take a tenth of
+            states = exact_states // 10 if budget == TENTH else int(budget)
             clock = time.perf_counter()
             answer = certify(job.mission, job.horizon_steps, job.max_memory,
-                             max_states=states)
+                             max_states=states, gap=gap)
             how = answer.certified
             row = {"instance": label, "horizon_steps": job.horizon_steps, "states": states,
+                   "exact_states": exact_states, "gap_asked": gap,
                    "expanded": how.states_expanded, "lower": answer.lower.value,
                    "upper": answer.upper.value, "gap": answer.gap, "exact": optimum,
                    "search_seconds": how.timings.get("search", 0.0),
@@ -66,11 +81,13 @@ def rows(texts: list[str], budgets: list[int], exact_tasks: int, memory: str) ->
 
 
 def table(found: list[dict]) -> str:
-    lines = ["| instance | H | budget | expanded | V* | L | U | gap (U−L)/U | search s | "
-             "total s |", "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| instance | H | exact states | budget | expanded | V* | L | U | "
+             "gap (U−L)/U | search s | total s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in found:
         exact = "–" if r["exact"] is None else f"{r['exact']:.2f}"
-        lines.append(f"| {r['instance']} | {r['horizon_steps']} | {r['states']:,} | "
+        size = "–" if r.get("exact_states") is None else f"{r['exact_states']:,}"
+        lines.append(f"| {r['instance']} | {r['horizon_steps']} | {size} | {r['states']:,} | "
                      f"{r['expanded']:,} | {exact} | {r['lower']:.2f} | {r['upper']:.2f} | "
                      f"{100 * r['gap']:.2f} % | {r['search_seconds']:.1f} | "
                      f"{r['total_seconds']:.1f} |")
@@ -80,7 +97,10 @@ def table(found: list[dict]) -> str:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--instances", default="uv_tiny:5min,uv_tiny:10min")
-    parser.add_argument("--states", default="0,1000,5000")
+    parser.add_argument("--states", default="0,1000,5000",
+                        help=f"the budgets: numbers of states, or {TENTH!r}")
+    parser.add_argument("--gap", type=float, default=0.0,
+                        help="stop a search at this relative gap (0: use the whole budget)")
     parser.add_argument("--exact-tasks", type=int, default=6,
                         help="solve V* for instances of at most this many task locations")
     parser.add_argument("--max-memory", default="2GB")
@@ -98,8 +118,7 @@ def main() -> None:
             joined[-1] += "," + part
         else:
             joined.append(part)
-    found = rows(joined, [int(s) for s in args.states.split(",")], args.exact_tasks,
-                 args.max_memory)
+    found = rows(joined, args.states.split(","), args.exact_tasks, args.max_memory, args.gap)
     if args.out:
         write_atomic(args.out, "".join(json.dumps(r) + "\n" for r in found))
     print(table(found))
