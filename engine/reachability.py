@@ -17,7 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .csr import from_arrays, from_coo, is_small, ranges, transposed_product, with_arrays
+from .csr import from_arrays, is_small, ranges, transposed_product
 from .prefix import LayerPrefixes
 from .timed import TimedMDP
 
@@ -48,9 +48,11 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
     layer can reach are then a prefix (`class_prefixes`).
     """
     c = mdp.n_configs
-    targets = mdp.outcomes.indices % mdp.width
     direct = np.zeros(c, dtype=bool)
-    direct[targets[targets < c]] = True
+    indices = mdp.outcomes.indices
+    for start in range(0, len(indices), 1 << 20):  # (all at once: 4 bytes an entry)
+        targets = indices[start:start + (1 << 20)] % mdp.width
+        direct[targets[targets < c]] = True
     if mdp.initial < c:
         direct[mdp.initial] = True
     chance_row = np.repeat(np.arange(mdp.n_chance), np.diff(mdp.chance.indptr))
@@ -77,60 +79,72 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
 
 def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndarray):
     """Which (delay, class) each class can reach in one choice, chance nodes expanded:
-    (matrix class × used pairs, delay of each pair, class of each pair)."""
-    c, width = mdp.n_configs, mdp.width
+    (matrix class × used pairs, delay of each pair, class of each pair).
+
+    The (class, delay, class) triples are made a piece of configurations at a time, each
+    piece's kept once as one integer key, so no array has an element per outcome entry of
+    the whole model (ring_20 at 60 s: 121 bytes per configuration at the count's peak with
+    the configurations' patterns made all at once)."""
     n_classes = int(classes.max()) + 1
-    # A configuration's choices are consecutive rows, so its entries are one run of the
-    # outcomes' arrays: their columns, deduplicated per configuration, are its pattern.
-    per_config = with_arrays(mdp.outcomes, np.ones(mdp.outcomes.nnz, dtype=bool),
-                             mdp.outcomes.indices.copy(),
-                             mdp.outcomes.indptr[mdp.choice_starts], (c, mdp.outcomes.shape[1]))
-    per_config.sum_duplicates()
-    index = np.int32 if max(c, n_classes * (mdp.max_delay + 1)) < 2**31 else np.int64
-    in_time = per_config.indices % width != mdp.end_column  # the end leads nowhere
-    source = np.repeat(np.arange(c, dtype=index), np.diff(per_config.indptr))[in_time]
-    delay, target = np.divmod(per_config.indices[in_time], width)
-    del per_config, in_time
-    classes, chance_class = classes.astype(index), chance_class.astype(index)
-    direct = target < c
-    rows = [source[direct]]
-    delays, ends = [delay[direct]], [classes[target[direct]]]
-    chance = target >= c
-    whole = np.zeros_like(chance)
-    whole[chance] = chance_class[target[chance] - c] >= 0
-    rows.append(source[whole])  # a chance node that is one class: no expansion
-    delays.append(delay[whole])
-    ends.append(chance_class[target[whole] - c])
-    split = chance & ~whole
-    del direct, chance, whole
-    if split.any():
-        node = target[split] - c
-        starts, counts = mdp.chance.indptr[node], np.diff(mdp.chance.indptr)[node]
-        rows.append(np.repeat(source[split], counts))
-        delays.append(np.repeat(delay[split], counts))
-        ends.append(classes[mdp.chance.indices[ranges(starts, counts)]])
-        del node, starts, counts
-    del source, delay, target, split
-    # (The parts are freed as they are joined: the pattern's build is the count's peak.)
-    sources = classes[_joined(rows)]
-    cols: np.ndarray = _joined(delays).astype(index)
-    cols *= n_classes
-    cols += _joined(ends)
-    wide = from_coo(np.ones(len(sources), dtype=bool), sources, cols,
-                    (n_classes, (mdp.max_delay + 1) * n_classes), is_small(mdp.outcomes))
-    del sources, cols
-    wide.sum_duplicates()  # per-row sorts: far cheaper than one global unique
-    occurs = np.zeros(wide.shape[1], dtype=bool)  # keep only the (delay, class) pairs used
-    occurs[wide.indices] = True
+    depth = mdp.max_delay + 1
+    pairs = depth * n_classes
+    index = np.int32 if max(mdp.n_configs, pairs) < 2**31 else np.int64
+    assert n_classes * pairs < 2**63  # (a class and a pair in one key)
+    keys = [np.unique(_piece_keys(mdp, classes, chance_class, configs, entries, pairs))
+            for configs, _, entries in _config_pieces(mdp)]
+    key = _joined(keys)
+    key.sort()
+    if len(key) > 1:
+        new = np.empty(len(key), bool)
+        new[0] = True
+        np.not_equal(key[1:], key[:-1], out=new[1:])
+        key = key[new]
+        del new
+    source, pair = np.divmod(key, pairs)
+    del key
+    indptr = np.zeros(n_classes + 1, index)
+    np.cumsum(np.bincount(source, minlength=n_classes), out=indptr[1:])
+    del source
+    occurs = np.zeros(pairs, dtype=bool)  # keep only the (delay, class) pairs used
+    occurs[pair] = True
     used = np.flatnonzero(occurs).astype(index)
     del occurs
     # Each pair's rank among those used, found in them (a running count over every possible
     # pair, Δmax+1 a class, took 4 bytes a pair: uv_tiny at 10 min, a third of the count's
     # own arrays). (Ones in 32-bit floats: the sweep only asks which sums are not zero.)
-    compact = np.searchsorted(used, wide.indices).astype(index)
-    successors = with_arrays(wide, np.ones(wide.nnz, np.float32), compact,
-                             wide.indptr, (n_classes, len(used)))
+    compact = np.searchsorted(used, pair).astype(index)
+    del pair
+    successors = from_arrays(np.ones(len(compact), np.float32), compact, indptr,
+                             (n_classes, len(used)), is_small(mdp.outcomes))
     return successors, used // n_classes, used % n_classes
+
+
+def _piece_keys(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndarray,
+                configs: slice, entries: slice, pairs: int) -> np.ndarray:
+    """source class · pairs + delay · n_classes + target class, for every outcome in time
+    of the configurations `configs` (their outcome entries `entries`), chance nodes that
+    are not one class expanded to their configurations' classes."""
+    c, width = mdp.n_configs, mdp.width
+    n_classes = pairs // (mdp.max_delay + 1)
+    per_config = np.diff(mdp.outcomes.indptr[mdp.choice_starts[configs.start:configs.stop + 1]])
+    source = np.repeat(classes[configs], per_config)
+    delay, target = np.divmod(mdp.outcomes.indices[entries].astype(np.int64), width)
+    in_time = target != mdp.end_column  # the end leads nowhere
+    source, delay, target = source[in_time], delay[in_time], target[in_time]
+    ends = np.empty(len(target), np.int64)
+    direct = target < c
+    ends[direct] = classes[target[direct]]
+    ends[~direct] = chance_class[target[~direct] - c]
+    split = ~direct
+    split[split] = ends[split] < 0  # a chance node of several classes: expanded
+    parts = [(source[~split], delay[~split], ends[~split])]
+    if split.any():
+        node = target[split] - c
+        starts, counts = mdp.chance.indptr[node], np.diff(mdp.chance.indptr)[node]
+        parts.append((np.repeat(source[split], counts), np.repeat(delay[split], counts),
+                      classes[mdp.chance.indices[ranges(starts, counts)]]))
+    return np.concatenate([s.astype(np.int64) * pairs + d * n_classes + e
+                           for s, d, e in parts])
 
 
 def _joined(parts: list[np.ndarray]) -> np.ndarray:
@@ -192,78 +206,82 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         ring[at] = True
 
 
-def _row_pieces(indptr: np.ndarray, chunk: int = 1 << 16):
-    """The rows of a CSR in pieces: (their slice, their entries' slice, the first entry within
-    the piece of each non-empty one as intp, which are non-empty). In pieces, a reduceat
-    does not copy the whole row pointer to intp, nor are all the entries' delays and
-    targets made at once (ring_20 at 50 s: 10 and 17 MB at the count's peak)."""
-    rows = len(indptr) - 1
-    for start in range(0, rows, chunk):
-        stop = min(start + chunk, rows)
-        low = int(indptr[start])
-        nonempty = indptr[start + 1:stop + 1] > indptr[start:stop]
-        firsts = (indptr[start:stop] - low)[nonempty].astype(np.intp)
-        yield slice(start, stop), slice(low, int(indptr[stop])), firsts, nonempty
+def _config_pieces(mdp: TimedMDP, chunk: int = 1 << 16):
+    """The configurations in pieces of `chunk`: (their slice, their choices' slice, their
+    entries' slice). A configuration's choices are consecutive rows, so its entries are one
+    run of the outcomes' arrays."""
+    starts, indptr = mdp.choice_starts, mdp.outcomes.indptr
+    for first in range(0, mdp.n_configs, chunk):
+        end = min(first + chunk, mdp.n_configs)
+        rows = slice(int(starts[first]), int(starts[end]))
+        yield slice(first, end), rows, slice(int(indptr[rows.start]), int(indptr[rows.stop]))
+
+
+def _sums(values: np.ndarray, counts: np.ndarray, dtype) -> np.ndarray:
+    """Per group of `counts` consecutive values (a count may be 0), their sum."""
+    out = np.zeros(len(counts), dtype)
+    nonempty = counts > 0
+    if nonempty.any():
+        firsts = (np.cumsum(counts) - counts)[nonempty].astype(np.intp)
+        out[nonempty] = np.add.reduceat(values, firsts, dtype=dtype)
+    return out
 
 
 class _FlatCounter:
-    """Transitions per choice of the flat MDP, as a function of the slack H - τ."""
+    """Transitions per choice of the flat MDP, as a function of the slack H - τ.
+
+    Everything is made a piece of configurations at a time, and only what the layers read
+    is kept: per choice the most steps it can take (one byte), per configuration its
+    transitions away from the horizon, and for the last Δmax layers its entries in time as
+    (delay, weight) in the narrowest types that hold them (ring_20 at 60 s: the count's
+    peak 148 bytes per configuration above the model before, with a float32 and an index
+    per entry and three arrays per choice). Every sum is of whole numbers, in integers,
+    so the counts are exact."""
 
     def __init__(self, mdp: TimedMDP):
-        indices, indptr, width = mdp.outcomes.indices, mdp.outcomes.indptr, mdp.width
-        support = np.ones(width)
-        support[mdp.n_configs:mdp.end_column] = np.diff(mdp.chance.indptr)
-        support[mdp.end_column] = 0  # counted with the overflow transition
-        # Whole numbers: in 32-bit floats while every sum of them is below 2**24 (exact),
-        # which halves the largest array the count keeps.
-        exact_in_single = len(indices) * float(support.max(initial=1)) < 2**24
-        support = support.astype(np.float32 if exact_in_single else float)
-        n = mdp.n_choices
+        indices, width, end = mdp.outcomes.indices, mdp.width, mdp.end_column
+        support = np.ones(width, np.int64)
+        support[mdp.n_configs:end] = np.diff(mdp.chance.indptr)
+        support[end] = 0  # counted with the overflow transition
+        most = int(support.max(initial=1))
+        weight_type = np.uint8 if most < 2**8 else np.uint16 if most < 2**16 else np.int64
         delay_type = (np.int8 if mdp.max_delay < 2**7 - 1 else np.int16
-                      if mdp.max_delay < 2**15 - 1 else indices.dtype)
+                      if mdp.max_delay < 2**15 - 1 else np.int64)
         # Per choice, the most steps it can take, or Δmax where it can end now (at the end
         # column): near the horizon (slack < Δmax) its flat row has an end transition where
-        # this exceeds the slack (one small array for two).
-        self.late = np.zeros(n, delay_type)
-        ends_now = np.zeros(n, bool)
-        weight_sums = np.zeros(n, support.dtype)
-        # Per configuration, its choices' entries in time by delay (`by_delay`, for the last
-        # Δmax layers): the entries to the end column weigh nothing, so they are left out
-        # (ring_20: half).
-        kept = np.zeros(n + 1, indptr.dtype)
-        for rows, entries, firsts, nonempty in _row_pieces(indptr):
-            if not len(firsts):
-                continue
+        # this exceeds the slack.
+        self.late = np.zeros(mdp.n_choices, delay_type)
+        self.config_far = np.zeros(mdp.n_configs, np.int64)  # transitions, slack ≥ Δmax
+        in_time = np.zeros(mdp.n_configs + 1, np.int64)  # then: each one's first entry
+        starts, indptr = mdp.choice_starts, mdp.outcomes.indptr
+        for configs, rows, entries in _config_pieces(mdp):
             delays, targets = np.divmod(indices[entries], width)
-            ending = targets == mdp.end_column
-            for total, values, reduce in ((self.late, delays, np.maximum),
-                                          (ends_now, ending, np.logical_or),
-                                          (weight_sums, support[targets], np.add),
-                                          (kept[1:], ~ending, np.add)):
-                piece = total[rows]
-                piece[nonempty] = reduce.reduceat(values, firsts, dtype=total.dtype)
-        # Away from the horizon: every outcome in time; only stop-like choices reach the end.
-        # (Sums of whole numbers, exact in any order: per configuration over its choices;
-        # made before the delays by configuration, so the per-choice sums are gone by then.)
-        per_choice = weight_sums  # (in the weights' type: the same bound holds)
-        per_choice += ends_now
-        self.config_far = np.rint(_per_config_sums(mdp, per_choice)).astype(np.int32)
-        del per_choice, weight_sums
-        self.late[ends_now] = mdp.max_delay
-        del ends_now
-        np.cumsum(kept, out=kept)
-        by_delays = np.empty(int(kept[-1]), indptr.dtype)
-        by_weights = np.empty(int(kept[-1]), support.dtype)
-        for rows, entries, _, _ in _row_pieces(indptr):
+            ending = targets == end
+            per_choice = np.diff(indptr[rows.start:rows.stop + 1])
+            late = self.late[rows]
+            late[:] = _max_per_group(delays, per_choice, delay_type)
+            ends_now = _sums(ending, per_choice, np.int64) > 0
+            late[ends_now] = mdp.max_delay
+            per_config = np.diff(indptr[starts[configs.start:configs.stop + 1]])
+            choices = np.diff(starts[configs.start:configs.stop + 1])
+            # Away from the horizon: every outcome in time; only stop-like choices reach
+            # the end.
+            self.config_far[configs] = (_sums(support[targets], per_config, np.int64)
+                                        + _sums(ends_now, choices, np.int64))
+            in_time[configs.start + 1:configs.stop + 1] = _sums(~ending, per_config,
+                                                                np.int64)
+        np.cumsum(in_time, out=in_time)
+        self.entry_starts = in_time.astype(np.int32 if in_time[-1] < 2**31 else np.int64)
+        del in_time
+        self.delays = np.empty(int(self.entry_starts[-1]), delay_type)
+        self.weights = np.empty(int(self.entry_starts[-1]), weight_type)
+        for configs, _, entries in _config_pieces(mdp):
             delays, targets = np.divmod(indices[entries], width)
-            in_time = targets != mdp.end_column
-            at = slice(int(kept[rows.start]), int(kept[rows.stop]))
-            by_delays[at] = delays[in_time]
-            by_weights[at] = support[targets[in_time]]
-        # (A configuration's choices are consecutive rows: one row of it for all of them.)
-        self.by_delay = from_arrays(by_weights, by_delays, kept[mdp.choice_starts],
-                                    (mdp.n_configs, mdp.max_delay + 1), is_small(mdp.outcomes))
-        del kept
+            kept = targets != end
+            at = slice(int(self.entry_starts[configs.start]),
+                       int(self.entry_starts[configs.stop]))
+            self.delays[at] = delays[kept]
+            self.weights[at] = support[targets[kept]]
         self.config_choices = np.diff(mdp.choice_starts).astype(np.int32)  # (sums: int64)
         self.prefix = LayerPrefixes(mdp)  # configurations reachable at τ lie in its prefix
         self.mdp = mdp
@@ -273,15 +291,27 @@ class _FlatCounter:
         if slack >= self.mdp.max_delay:  # (integer sums: no BLAS in the hot loop)
             return int(self.config_far[here].sum())
         n, starts = int(self.prefix.configs[tau]), self.mdp.choice_starts
-        in_time = transposed_product(self.by_delay, here[:n].astype(self.by_delay.data.dtype)
-                                     )[:slack + 1].sum()
-        to_end = 0
+        in_time = to_end = 0
         for start in range(0, n, 1 << 16):  # (all at once: the count's peak, 5 MB at ring_20)
             stop = min(start + (1 << 16), n)
+            first, last = int(self.entry_starts[start]), int(self.entry_starts[stop])
+            active = np.repeat(here[start:stop], np.diff(self.entry_starts[start:stop + 1]))
+            active &= self.delays[first:last] <= slack
+            in_time += int(self.weights[first:last][active].sum(dtype=np.int64))
             first, last = int(starts[start]), int(starts[stop])
             active = np.repeat(here[start:stop], self.config_choices[start:stop])
             to_end += int(np.count_nonzero(active & (self.late[first:last] > slack)))
-        return int(round(in_time)) + to_end
+        return in_time + to_end
+
+
+def _max_per_group(values: np.ndarray, counts: np.ndarray, dtype) -> np.ndarray:
+    """Per group of `counts` consecutive values (a count may be 0: 0), their largest."""
+    out = np.zeros(len(counts), dtype)
+    nonempty = counts > 0
+    if nonempty.any():
+        firsts = (np.cumsum(counts) - counts)[nonempty].astype(np.intp)
+        out[nonempty] = np.maximum.reduceat(values, firsts).astype(dtype)
+    return out
 
 
 def model_size(mdp: TimedMDP, progress: Callable[[int], None] | None = None) -> ModelSize:
