@@ -250,7 +250,7 @@ class _FlatCounter:
         # Per choice, the most steps it can take, or Δmax where it can end now (at the end
         # column): near the horizon (slack < Δmax) its flat row has an end transition where
         # this exceeds the slack.
-        self.late = np.zeros(mdp.n_choices, delay_type)
+        self.late: np.ndarray = np.zeros(mdp.n_choices, delay_type)
         self.config_far = np.zeros(mdp.n_configs, np.int64)  # transitions, slack ≥ Δmax
         in_time = np.zeros(mdp.n_configs + 1, np.int64)  # then: each one's first entry
         starts, indptr = mdp.choice_starts, mdp.outcomes.indptr
@@ -273,7 +273,7 @@ class _FlatCounter:
         np.cumsum(in_time, out=in_time)
         self.entry_starts = in_time.astype(np.int32 if in_time[-1] < 2**31 else np.int64)
         del in_time
-        self.delays = np.empty(int(self.entry_starts[-1]), delay_type)
+        self.delays: np.ndarray = np.empty(int(self.entry_starts[-1]), delay_type)
         self.weights = np.empty(int(self.entry_starts[-1]), weight_type)
         for configs, _, entries in _config_pieces(mdp):
             delays, targets = np.divmod(indices[entries], width)
