@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from uvcheck.engine.csr import CodedCsr
 from uvcheck.engine.multi import default_workers
 from uvcheck.engine.sweep import scratch_bytes
 from uvcheck.engine.timed import TimedMDP
@@ -76,5 +77,6 @@ def model_bytes(mdp: TimedMDP) -> int:
     arrays = [mdp.choice_starts, mdp.choice_actions, *mdp.rewards.values(),
               *mdp.factors.values(), mdp.earliest, mdp.chance_earliest]
     for matrix in (mdp.outcomes, mdp.chance):
-        arrays += [matrix.data, matrix.indices, matrix.indptr]
+        values = [matrix.codes, matrix.table] if isinstance(matrix, CodedCsr) else [matrix.data]
+        arrays += [*values, matrix.indices, matrix.indptr]
     return sum(int(a.nbytes) for a in arrays if isinstance(a, np.ndarray))

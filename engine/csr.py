@@ -25,10 +25,11 @@ import numpy as np
 if TYPE_CHECKING:
     import scipy.sparse as sp
 
-Matrix: TypeAlias = "SmallCsr | sp.csr_matrix"
+Matrix: TypeAlias = "SmallCsr | CodedCsr | sp.csr_matrix"
 
-__all__ = ["SMALL_WORK", "SmallCsr", "as_scipy", "first_rows", "from_arrays", "from_coo",
-           "is_small", "ranges", "transposed_product", "with_arrays"]
+__all__ = ["SMALL_WORK", "CodedCsr", "SmallCsr", "as_scipy", "coded", "entry_values",
+           "first_rows", "from_arrays", "from_coo", "is_small", "ranges",
+           "transposed_product", "values_at", "with_arrays"]
 
 # A model's matrices are small when its outcome entries times its layers stay below this:
 # the numpy product costs about 10 ns more per entry than scipy's (measured at 3,000-300,000
@@ -108,6 +109,120 @@ class _Transposed:
         return np.bincount(m.indices, weights=m.data * x[m.entry_rows()], minlength=m.shape[1])
 
 
+class CodedCsr:
+    """A large CSR matrix whose values are few (a model's outcome probabilities: a handful
+    of distributions), stored as a table of the distinct values and a code per entry (one
+    or two bytes instead of eight). `values(low, high)` and `values_at(positions)` decode
+    the entries a reader needs, the float64 values themselves (the table holds their bits);
+    `data` decodes them all, and products and row selections go through scipy's matrix on
+    the decoded values, for the readers that need the whole.
+
+    >>> m = coded(from_coo(np.array([0.5, 0.25, 0.25]), np.array([0, 1, 1]),
+    ...                    np.array([1, 0, 1]), (2, 2), small=False))
+    >>> m.table.tolist(), m.codes.tolist(), m.values(1, 3).tolist()
+    ([0.25, 0.5], [1, 0, 0], [0.25, 0.25])
+    >>> (m @ np.array([2.0, 4.0])).tolist(), m[np.array([1])].toarray().tolist()
+    ([2.0, 1.5], [[0.25, 0.25]])
+    """
+
+    __slots__ = ("codes", "table", "indices", "indptr", "shape")
+
+    def __init__(self, codes: np.ndarray, table: np.ndarray, indices: np.ndarray,
+                 indptr: np.ndarray, shape: tuple[int, int]):
+        self.codes, self.table, self.indices, self.indptr = codes, table, indices, indptr
+        self.shape = (int(shape[0]), int(shape[1]))
+
+    @property
+    def nnz(self) -> int:
+        return int(self.indptr[-1])
+
+    @property
+    def dtype(self) -> np.dtype:
+        return self.table.dtype
+
+    @property
+    def data(self) -> np.ndarray:
+        """Every entry's value (a new array: the readers of a few entries take `values`)."""
+        return self.table[self.codes]
+
+    def values(self, low: int, high: int) -> np.ndarray:
+        """The values of entries low..high-1."""
+        return self.table[self.codes[low:high]]
+
+    def values_at(self, positions: np.ndarray) -> np.ndarray:
+        return self.table[self.codes[positions]]
+
+    def first_rows(self, rows: int) -> CodedCsr:
+        """The first `rows` rows, sharing the arrays."""
+        end = int(self.indptr[rows])
+        return CodedCsr(self.codes[:end], self.table, self.indices[:end],
+                        self.indptr[:rows + 1], (rows, self.shape[1]))
+
+    def decoded(self):
+        """scipy's matrix on the decoded values (the same indices and row pointer)."""
+        return from_arrays(self.data, self.indices, self.indptr, self.shape, small=False)
+
+    def __matmul__(self, x: np.ndarray) -> np.ndarray:
+        return self.decoded() @ x
+
+    @property
+    def T(self):  # (scipy's name)
+        return self.decoded().T
+
+    def __getitem__(self, rows: np.ndarray):
+        """The rows `rows` (an integer array), in that order, as scipy's matrix."""
+        rows = np.asarray(rows)
+        if rows.ndim != 1 or rows.dtype.kind not in "iu":
+            raise TypeError("CodedCsr selects rows by an integer array only")
+        counts = np.diff(self.indptr)[rows]
+        indptr = np.zeros(len(rows) + 1, self.indptr.dtype)
+        np.cumsum(counts, out=indptr[1:])
+        at = ranges(self.indptr[rows], counts)
+        return from_arrays(self.values_at(at), self.indices[at], indptr,
+                           (len(rows), self.shape[1]), small=False)
+
+    def tocsr(self):
+        return self.decoded()
+
+
+# The entries a matrix is coded a piece at a time (its sorts and searches stay small).
+CODE_CHUNK = 1 << 20
+
+
+def coded(matrix: Matrix) -> Matrix:
+    """The matrix as a `CodedCsr` (a small or coded one: itself), its codes of one, two or
+    (past 65,536 distinct values, by their bits) four bytes. The codes are found a piece of
+    entries at a time, so the coding adds no more than the codes to the matrix's arrays."""
+    if isinstance(matrix, (SmallCsr, CodedCsr)) or matrix.data.dtype != np.float64:
+        return matrix
+    bits = matrix.data.view(np.uint64)
+    table = np.zeros(0, np.uint64)
+    for start in range(0, len(bits), CODE_CHUNK):
+        table = np.union1d(table, bits[start:start + CODE_CHUNK])
+    code_type = (np.uint8 if len(table) <= 2**8 else np.uint16 if len(table) <= 2**16
+                 else np.uint32)
+    codes = np.empty(len(bits), code_type)
+    for start in range(0, len(bits), CODE_CHUNK):
+        part = bits[start:start + CODE_CHUNK]
+        codes[start:start + len(part)] = np.searchsorted(table, part)
+    return CodedCsr(codes, table.view(np.float64), matrix.indices, matrix.indptr,
+                    matrix.shape)
+
+
+def entry_values(matrix: Matrix, low: int, high: int) -> np.ndarray:
+    """The values of the matrix's entries low..high-1 (decoded where it is coded)."""
+    if isinstance(matrix, CodedCsr):
+        return matrix.values(low, high)
+    return matrix.data[low:high]
+
+
+def values_at(matrix: Matrix, positions: np.ndarray) -> np.ndarray:
+    """The values of the matrix's entries at `positions` (decoded where it is coded)."""
+    if isinstance(matrix, CodedCsr):
+        return matrix.values_at(positions)
+    return matrix.data[positions]
+
+
 def ranges(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:
     """The positions starts[i], starts[i] + 1, ..., starts[i] + counts[i] - 1, for every i
     in order (the entries of rows that start at `starts` and hold `counts` entries).
@@ -158,7 +273,7 @@ def from_coo(data, rows, cols, shape: tuple[int, int], small: bool | None = None
 
 
 def from_arrays(data, indices, indptr, shape: tuple[int, int], small: bool,
-                rows: np.ndarray | None = None) -> Matrix:
+                rows: np.ndarray | None = None) -> SmallCsr | sp.csr_matrix:
     """The CSR matrix on the given arrays (shared, not copied): a SmallCsr if `small` (with
     the row of each entry, `rows`, where known), else scipy's."""
     if small:
@@ -186,16 +301,17 @@ def _scipy_on(kind: str, data, indices, indptr, shape: tuple[int, int]):
 
 def with_arrays(like: Matrix, data, indices, indptr, shape: tuple[int, int]) -> Matrix:
     """A CSR matrix of the same kind as `like` on the given arrays (shared, not copied)."""
-    small = isinstance(like, SmallCsr)
-    rows = like._rows if small and indptr is like.indptr else None
-    return from_arrays(data, indices, indptr, shape, small, rows)
+    if isinstance(like, SmallCsr):
+        rows = like._rows if indptr is like.indptr else None
+        return from_arrays(data, indices, indptr, shape, True, rows)
+    return from_arrays(data, indices, indptr, shape, False)
 
 
 def first_rows(matrix: Matrix, rows: int) -> Matrix:
     """The first `rows` rows of a CSR matrix, sharing its arrays (no copy)."""
     if rows == matrix.shape[0]:
         return matrix
-    if isinstance(matrix, SmallCsr):
+    if isinstance(matrix, (SmallCsr, CodedCsr)):
         return matrix.first_rows(rows)
     end = matrix.indptr[rows]
     return with_arrays(matrix, matrix.data[:end], matrix.indices[:end],
@@ -211,8 +327,8 @@ def transposed_product(matrix: Matrix, x: np.ndarray, start: int = 0) -> np.ndar
         return part.T @ x
     low, high = int(matrix.indptr[start]), int(matrix.indptr[stop])
     indptr = matrix.indptr[:stop + 1] if not start else matrix.indptr[start:stop + 1] - low
-    return _scipy_on("csc", matrix.data[low:high], matrix.indices[low:high], indptr,
-                     (matrix.shape[1], len(x))) @ x
+    return _scipy_on("csc", entry_values(matrix, low, high), matrix.indices[low:high],
+                     indptr, (matrix.shape[1], len(x))) @ x
 
 
 def is_small(matrix: Matrix) -> bool:
@@ -220,8 +336,10 @@ def is_small(matrix: Matrix) -> bool:
 
 
 def as_scipy(matrix: Matrix) -> sp.csr_matrix:
-    """The matrix as a scipy.sparse.csr_matrix (the same arrays), for scipy's whole
-    interface."""
+    """The matrix as a scipy.sparse.csr_matrix (the same arrays, a coded one's values
+    decoded), for scipy's whole interface."""
+    if isinstance(matrix, CodedCsr):
+        return matrix.decoded()
     if not isinstance(matrix, SmallCsr):
         return matrix
     import scipy.sparse as sp

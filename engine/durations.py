@@ -29,7 +29,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .csr import SmallCsr, ranges
+from .csr import SmallCsr, ranges, values_at
 
 if TYPE_CHECKING:
     from .csr import Matrix
@@ -53,8 +53,8 @@ class DurationMass:
         entries = ranges(starts, ends - starts)
         indptr = np.zeros(len(firsts) + 1, np.int64)
         np.cumsum(ends - starts, out=indptr[1:])
-        own = SmallCsr(outcomes.data[entries], outcomes.indices[entries] // width, indptr,
-                       (len(firsts), max_delay + 1))
+        own = SmallCsr(values_at(outcomes, entries), outcomes.indices[entries] // width,
+                       indptr, (len(firsts), max_delay + 1))
         steps = np.arange(max_delay + 1)
         # table[s, k]: distribution k finishes within s steps (s = Δmax: every outcome).
         self.table = np.stack([own @ (steps <= s).astype(float) for s in steps])
@@ -161,4 +161,4 @@ def _sequences(outcomes: Matrix, width: int, starts: np.ndarray, length: int
     that start at `starts`, one row of the result per row."""
     at = starts[:, None] + np.arange(length)
     delay = (outcomes.indices[at] // width).astype(np.uint64)
-    return delay, outcomes.data[at].view(np.uint64)
+    return delay, values_at(outcomes, at).view(np.uint64)

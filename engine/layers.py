@@ -16,11 +16,12 @@ from weakref import WeakKeyDictionary
 
 import numpy as np
 
-from .csr import Matrix, from_arrays, is_small, with_arrays
+from .csr import Matrix, entry_values, from_arrays, is_small, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
-           "ValueLayers", "share_entry_codes", "value_layers", "value_layers_bytes"]
+           "ValueLayers", "share_entry_codes", "sweeps_by_prefixes", "value_layers",
+           "value_layers_bytes"]
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
@@ -54,6 +55,13 @@ def value_layers_bytes(mdp: TimedMDP) -> int:
     """The bytes the buffers of `value_layers(mdp, ...)` take (the entry codes of
     `PrefixLayers` not counted: they are kept per model, not per sweep)."""
     return _layers_class(mdp).bytes_for(mdp)
+
+
+def sweeps_by_prefixes(mdp: TimedMDP) -> bool:
+    """Whether the sweeps of `mdp` keep `PrefixLayers` (its large reachable models'), which
+    read the outcomes a piece of rows at a time (a coded matrix's values decoded by
+    pieces, `engine.csr.CodedCsr`)."""
+    return _layers_class(mdp) is PrefixLayers
 
 
 def share_entry_codes(mdp: TimedMDP) -> None:
@@ -372,9 +380,10 @@ class PrefixLayers:
             np.take(offsets, self.code[part], out=positions[part.start - low:part.stop - low],
                     mode="clip")  # (unbuffered)
         positions += outcomes.indices[low:high]
+        values = entry_values(outcomes, low, high)  # (a coded matrix's: decoded)
         if indptr is outcomes.indptr:
-            return with_arrays(outcomes, outcomes.data, positions, indptr, shape)
-        return from_arrays(outcomes.data[low:high], positions, indptr, shape, small=False)
+            return with_arrays(outcomes, values, positions, indptr, shape)
+        return from_arrays(values, positions, indptr, shape, small=False)
 
 
 def _config_pieces(starts: np.ndarray, n: int) -> np.ndarray:

@@ -134,3 +134,39 @@ def test_values_and_evaluations_by_pieces_of_configurations_give_the_same_bits(
         assert alone.values_at_start.tobytes() == whole.values_at_start.tobytes()
         kept = evaluate(compiled.mdp, query, whole.policy.__getitem__)
         assert kept.values_at_start.tobytes() == alone.values_at_start.tobytes()
+
+
+@pytest.mark.parametrize("variant", ["I-AD-FN", "S-ST-FN"])
+def test_coded_probabilities_give_the_same_bits(tmp_path, monkeypatch, variant):
+    """A reachable model swept by prefix layers keeps its outcome probabilities as codes into
+    a table of the distinct ones (`engine.csr.CodedCsr`), decoded a piece of rows at a time:
+    its values, policies, policy evaluations and flat counts are those of the same model
+    with float64 probabilities swept by the sliding window, bit for bit (scipy's matrices
+    forced: a small model keeps numpy's, which are not coded)."""
+    import uvcheck.engine.timed as timed
+    from uvcheck.engine.csr import CodedCsr, as_scipy
+    from uvcheck.engine.reachability import model_size
+    from uvcheck.engine.sweep import evaluate, solve
+    monkeypatch.setattr(timed, "SMALL_WORK", 0)
+    path = tmp_path / "ring.uvm"
+    path.write_text(ring_model(8) + 'property "soon" = Pmax=? [ F<=20 "home" ];\n',
+                    encoding="utf-8")
+    reference = solved(path, "40s", variant, "sliding", monkeypatch)
+    plain = reference.compiled.mdp.outcomes
+    monkeypatch.setattr(layers, "PIECE_ROWS", 7)
+    pieces = solved(path, "40s", variant, "prefix", monkeypatch)
+    mdp = pieces.compiled.mdp
+    assert isinstance(mdp.outcomes, CodedCsr) and mdp.outcomes.codes.dtype == np.uint8
+    assert mdp.outcomes.data.tobytes() == plain.data.tobytes()
+    assert np.array_equal(mdp.outcomes.indices, plain.indices)
+    rows = np.array([5, 0, mdp.n_choices - 1, 5])
+    assert (as_scipy(mdp.outcomes[rows]) != plain[rows]).nnz == 0
+    assert pieces.values == reference.values  # exactly
+    assert model_size(mdp) == model_size(reference.compiled.mdp)
+    for prop in pieces.properties:
+        query, whole = pieces.compiled.query(prop), pieces.solutions[prop.name]
+        assert np.array_equal(whole.policy, reference.solutions[prop.name].policy)
+        alone = solve(mdp, query)  # the values alone: by pieces of configurations
+        assert alone.values_at_start.tobytes() == whole.values_at_start.tobytes()
+        kept = evaluate(mdp, query, whole.policy.__getitem__)
+        assert kept.values_at_start.tobytes() == alone.values_at_start.tobytes()

@@ -16,6 +16,8 @@ from functools import cached_property
 
 import numpy as np
 
+from uvcheck.engine.csr import coded
+from uvcheck.engine.layers import sweeps_by_prefixes
 from uvcheck.engine.timed import TimedMDP
 
 from .. import model as m
@@ -93,8 +95,14 @@ def build_reachable(layout: ReachableLayout, actions: ActionTable) -> TimedMDP:
     layout.forget_index()
     mdp = out.assemble(layout.horizon_steps, layout.n_configs, layout.n_chance, chance,
                        initial, layout.factors())
-    return dataclasses.replace(mdp, earliest=layout.earliest,
-                               chance_earliest=layout.chance_earliest)
+    mdp = dataclasses.replace(mdp, earliest=layout.earliest,
+                              chance_earliest=layout.chance_earliest)
+    if not sweeps_by_prefixes(mdp):
+        return mdp
+    # Swept a piece of rows at a time: the probabilities as a code per entry into a table
+    # of the few distinct ones (ring of 40 shelves: 8 bytes an entry, 64 a configuration,
+    # to one), decoded by pieces to the same float64 values.
+    return dataclasses.replace(mdp, outcomes=coded(mdp.outcomes))
 
 
 def _collect_choices(layout: ReachableLayout, actions: ActionTable) -> EntryCollector:
