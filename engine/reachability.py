@@ -100,7 +100,10 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
         np.not_equal(key[1:], key[:-1], out=new[1:])
         key = key[new]
         del new
-    source, pair = np.divmod(key, pairs)
+    source, pair = np.empty(len(key), index), np.empty(len(key), index)
+    for start in range(0, len(key), 1 << 20):  # (at once: two arrays of 8 bytes a key)
+        part = slice(start, start + (1 << 20))
+        source[part], pair[part] = np.divmod(key[part], pairs)
     del key
     indptr = np.zeros(n_classes + 1, index)
     np.cumsum(np.bincount(source, minlength=n_classes), out=indptr[1:])
@@ -206,13 +209,17 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         ring[at] = True
 
 
-def _config_pieces(mdp: TimedMDP, chunk: int = 1 << 16):
-    """The configurations in pieces of `chunk`: (their slice, their choices' slice, their
-    entries' slice). A configuration's choices are consecutive rows, so its entries are one
-    run of the outcomes' arrays."""
+def _config_pieces(mdp: TimedMDP, entries: int = 1 << 16):
+    """The configurations in pieces of about `entries` outcome entries (a configuration
+    with more is a piece of its own): (their slice, their choices' slice, their entries'
+    slice). A configuration's choices are consecutive rows, so its entries are one run of
+    the outcomes' arrays."""
     starts, indptr = mdp.choice_starts, mdp.outcomes.indptr
-    for first in range(0, mdp.n_configs, chunk):
-        end = min(first + chunk, mdp.n_configs)
+    firsts = indptr[starts]  # (each configuration's first entry)
+    bounds = np.unique(np.append(np.searchsorted(firsts, np.arange(0, int(firsts[-1]),
+                                                                   entries)), mdp.n_configs))
+    del firsts
+    for first, end in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
         rows = slice(int(starts[first]), int(starts[end]))
         yield slice(first, end), rows, slice(int(indptr[rows.start]), int(indptr[rows.stop]))
 
