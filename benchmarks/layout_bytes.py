@@ -45,8 +45,14 @@ def _nbytes(value) -> int:
     if hasattr(value, "_made"):  # a layout's factors: those decoded so far
         return _nbytes(value._made)
     if hasattr(value, "indptr"):
-        return int(value.data.nbytes + value.indices.nbytes + value.indptr.nbytes)
+        return _nbytes(_values(value)) + int(value.indices.nbytes + value.indptr.nbytes)
     return int(getattr(value, "nbytes", 0))
+
+
+def _values(matrix):
+    """A matrix's values as stored: a coded one's codes and table, else its data."""
+    return {"codes": matrix.codes, "table": matrix.table} if hasattr(matrix, "codes") else \
+        matrix.data
 
 
 def model_parts(mdp, layout) -> list[tuple[str, int]]:
@@ -57,7 +63,8 @@ def model_parts(mdp, layout) -> list[tuple[str, int]]:
             ("choice starts", _nbytes(mdp.choice_starts)),
             ("choice actions", _nbytes(mdp.choice_actions)),
             ("outcome columns (indices)", _nbytes(o.indices)),
-            ("outcome probabilities (data)", _nbytes(o.data)),
+            ("outcome probabilities (codes)" if hasattr(o, "codes") else
+             "outcome probabilities (data)", _nbytes(_values(o))),
             ("outcome row pointer", _nbytes(o.indptr)),
             ("rewards per choice", _nbytes(mdp.rewards)),
             ("factors (those decoded)", _nbytes(mdp.factors)),

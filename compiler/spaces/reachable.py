@@ -20,7 +20,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from uvcheck.engine.csr import from_coo
+from uvcheck.engine.csr import SMALL_WORK, from_coo
 from uvcheck.engine.layers import PIECE_ROWS, PREFIX_BYTES, PrefixLayers
 from uvcheck.errors import BudgetError
 
@@ -449,12 +449,17 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
     index = 4 if max(width * (max_delay + 1), e + 1) < 2**31 else 8
+    # the probabilities of a large model swept by prefix layers: a code each (at most 4
+    # bytes, `engine.csr.coded`), made after the build (its peak holds them in float64)
+    coded = e * (horizon_steps + 1) > SMALL_WORK and _by_prefixes(width, horizon_steps,
+                                                                   max_delay)
+    value = 4 if coded else 8
     model = ((8 * size.words + 4) * (c + a)  # keys, earliest steps
              + 8 * c + (2 + index + 8 * size.rewards) * n  # choice starts, actions, row
-             + (index + 8) * e  # pointer, rewards; the outcomes' columns and probabilities
+             + (index + value) * e  # pointer, rewards; the outcomes' columns and values
              + (index + 8) * size.draws + index * a  # the chance nodes' distributions
              + (size.tasks * needs.levels + 6) * c)  # the factors a property reads
-    phases = {"build": _build_bytes(size, index),
+    phases = {"build": _build_bytes(size, index) + (8 - value) * e,
               "count": _count_bytes(size, index, max_delay),
               "solve": _solve_bytes(size, index, horizon_steps, max_delay, met, needs.policy)}
     if phase is None:
@@ -503,13 +508,19 @@ def _solve_bytes(size: LayoutSize, index: int, horizon_steps: int, max_delay: in
     width = c + a + 1
     layers = _layer_bytes(width, horizon_steps, max_delay, met)
     # a value per choice of the whole layer, but for the prefix layers' pieces (no policy)
-    sliding = min(horizon_steps + max_delay + 1, 2 * (max_delay + 1)) * width * BYTES_PER_VALUE
-    by_pieces = not policy and sliding > PREFIX_BYTES  # (as `engine.layers.value_layers`)
+    by_pieces = not policy and _by_prefixes(width, horizon_steps, max_delay)
     values = 8 * min(n, 2 * PIECE_ROWS) if by_pieces else 8 * n
     earning = 6 * size.serves  # (the rewards are the services')
     per_choice = e + earning + 16 * c + 8 * width + index * min(e, 64 * PIECE_ROWS) + values
     kept = (horizon_steps + 1) * c + 10 * n if policy else 0
     return layers + per_choice + kept
+
+
+def _by_prefixes(width: int, horizon_steps: int, max_delay: int) -> bool:
+    """Whether the sweeps keep prefix layers (as `engine.layers.sweeps_by_prefixes`: two
+    windows of full-width layers take more than PREFIX_BYTES)."""
+    sliding = min(horizon_steps + max_delay + 1, 2 * (max_delay + 1)) * width * BYTES_PER_VALUE
+    return sliding > PREFIX_BYTES
 
 
 def _layer_bytes(width: int, horizon_steps: int, max_delay: int,
