@@ -160,7 +160,12 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     starts, indptr = _first_entries(block_choice, outcomes_per_row, n_choices, column_type)
     del outcomes_per_row
     indices = np.empty(nnz, column_type)
-    data = np.empty(nnz)
+    # The probabilities are written as codes into the table of the blocks' distinct ones
+    # (by their bits), decoded once the blocks are gone: a byte an entry instead of eight
+    # at the build's peak (ring of 40 shelves: 56 bytes a configuration), the same values.
+    table = _distinct_bits([b.probs for b in blocks])
+    codes = np.empty(nnz, np.uint8 if len(table) <= 2**8 else np.uint16
+                     if len(table) <= 2**16 else np.uint32)
     choice_actions = np.zeros(n_choices, np.int16 if len(action_names) < 2**15 else np.int32)
     choice_rewards = {name: np.zeros(n_choices) for name in reward_names}
     at = 0
@@ -174,13 +179,15 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
         cells += b.targets
         indices[where] = cells
         del cells
-        data[where] = np.broadcast_to(np.asarray(b.probs, float), (g, m))
+        codes[where] = np.broadcast_to(_codes_of(b.probs, table), (g, m))
         choice_actions[ids] = b.action
         for name in reward_names:
             choice_rewards[name][ids] = b.rewards.get(name, 0.0)
         at += g
         del b, where, ids
     del starts, block_choice
+    data = table.view(np.float64)[codes]
+    del codes
     # A small model's matrices stay in numpy (`engine.csr`); a large one's are scipy's.
     small = nnz * (horizon_steps + 1) <= SMALL_WORK
     outcomes = from_arrays(data, indices, indptr, (n_choices, (max_delay + 1) * width), small)
@@ -190,6 +197,19 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     return TimedMDP(horizon_steps, n_configs, n_chance, max_delay, choice_starts,
                     choice_actions, action_names, outcomes, chance, choice_rewards, initial,
                     factors)
+
+
+def _distinct_bits(probs: list) -> np.ndarray:
+    """The distinct float64 values among `probs` (arrays), as sorted uint64 bits."""
+    table = np.zeros(0, np.uint64)
+    for p in probs:
+        table = np.union1d(table, np.asarray(p, float).view(np.uint64))
+    return table
+
+
+def _codes_of(probs, table: np.ndarray) -> np.ndarray:
+    """Each value's position in `table` (`_distinct_bits`, which holds it)."""
+    return np.searchsorted(table, np.asarray(probs, float).view(np.uint64))
 
 
 def _within(block: ChoiceBlock, horizon_steps: int) -> ChoiceBlock:
