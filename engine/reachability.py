@@ -100,7 +100,8 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
         np.not_equal(key[1:], key[:-1], out=new[1:])
         key = key[new]
         del new
-    source, pair = np.empty(len(key), index), np.empty(len(key), index)
+    source: np.ndarray = np.empty(len(key), index)
+    pair: np.ndarray = np.empty(len(key), index)
     for start in range(0, len(key), 1 << 20):  # (at once: two arrays of 8 bytes a key)
         part = slice(start, start + (1 << 20))
         source[part], pair[part] = np.divmod(key[part], pairs)

@@ -164,8 +164,8 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     # (by their bits), decoded once the blocks are gone: a byte an entry instead of eight
     # at the build's peak (ring of 40 shelves: 56 bytes a configuration), the same values.
     table = _distinct_bits([b.probs for b in blocks])
-    codes = np.empty(nnz, np.uint8 if len(table) <= 2**8 else np.uint16
-                     if len(table) <= 2**16 else np.uint32)
+    codes: np.ndarray = np.empty(nnz, np.uint8 if len(table) <= 2**8 else np.uint16
+                                 if len(table) <= 2**16 else np.uint32)
     choice_actions = np.zeros(n_choices, np.int16 if len(action_names) < 2**15 else np.int32)
     choice_rewards = {name: np.zeros(n_choices) for name in reward_names}
     at = 0
