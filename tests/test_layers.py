@@ -145,6 +145,8 @@ def test_coded_probabilities_give_the_same_bits(tmp_path, monkeypatch, variant):
     forced: a small model keeps numpy's, which are not coded)."""
     import uvcheck.engine.timed as timed
     from uvcheck.engine.csr import CodedCsr, as_scipy
+    from uvcheck.engine.explicit import flatten
+    from uvcheck.engine.policy import reachable_under
     from uvcheck.engine.reachability import model_size
     from uvcheck.engine.sweep import evaluate, solve
     monkeypatch.setattr(timed, "SMALL_WORK", 0)
@@ -170,3 +172,10 @@ def test_coded_probabilities_give_the_same_bits(tmp_path, monkeypatch, variant):
         assert alone.values_at_start.tobytes() == whole.values_at_start.tobytes()
         kept = evaluate(mdp, query, whole.policy.__getitem__)
         assert kept.values_at_start.tobytes() == alone.values_at_start.tobytes()
+    # the readers of whole rows: the flat explicit MDP and a policy's forward reach
+    flat, plain_flat = flatten(mdp), flatten(reference.compiled.mdp)
+    assert (flat.transitions != plain_flat.transitions).nnz == 0
+    policy = next(iter(pieces.solutions.values())).policy
+    reached = [(tau, c.tolist()) for tau, c in reachable_under(mdp, policy.__getitem__)]
+    assert reached == [(tau, c.tolist()) for tau, c in
+                       reachable_under(reference.compiled.mdp, policy.__getitem__)]
