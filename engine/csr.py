@@ -7,7 +7,9 @@ work keeps its matrices in `SmallCsr`: the same three arrays (data, indices, ind
 few operations the build, the count and the sweep use, each computed as scipy computes it
 (every row's products summed in stored order, starting from zero), so the values are the
 same to the last bit. Larger models use `scipy.sparse.csr_matrix`, as before; code that
-needs more of scipy's interface converts with `as_scipy`.
+needs more of scipy's interface converts with `as_scipy`. A large reachable model's outcomes
+are a `CodedCsr`: a code per entry into a table of the few distinct probabilities, decoded
+by the sweep a piece of rows at a time (`entry_values`, `values_at`).
 
 >>> m = from_coo(np.array([0.5, 0.25, 0.25]), np.array([0, 0, 1]), np.array([1, 1, 0]),
 ...              (2, 2))
@@ -111,8 +113,8 @@ class _Transposed:
 
 class CodedCsr:
     """A large CSR matrix whose values are few (a model's outcome probabilities: a handful
-    of distributions), stored as a table of the distinct values and a code per entry (one
-    or two bytes instead of eight). `values(low, high)` and `values_at(positions)` decode
+    of distributions), stored as a table of the distinct values and a code per entry (one,
+    two or four bytes instead of eight). `values(low, high)` and `values_at(positions)` decode
     the entries a reader needs, the float64 values themselves (the table holds their bits);
     `data` decodes them all, and products and row selections go through scipy's matrix on
     the decoded values, for the readers that need the whole.
