@@ -19,7 +19,7 @@ import numpy as np
 
 from .csr import from_arrays, is_small, ranges, transposed_product
 from .prefix import LayerPrefixes
-from .timed import TimedMDP
+from .timed import TimedMDP, distinct
 
 
 @dataclass(frozen=True)
@@ -90,7 +90,7 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     pairs = depth * n_classes
     index = np.int32 if max(mdp.n_configs, pairs) < 2**31 else np.int64
     assert n_classes * pairs < 2**63  # (a class and a pair in one key)
-    keys = [np.unique(_piece_keys(mdp, classes, chance_class, configs, entries, pairs))
+    keys = [distinct(np.sort(_piece_keys(mdp, classes, chance_class, configs, entries, pairs)))
             for configs, _, entries in _config_pieces(mdp)]
     key = _joined(keys)
     key.sort()
@@ -217,8 +217,8 @@ def _config_pieces(mdp: TimedMDP, entries: int = 1 << 16):
     the outcomes' arrays."""
     starts, indptr = mdp.choice_starts, mdp.outcomes.indptr
     firsts = indptr[starts]  # (each configuration's first entry)
-    bounds = np.unique(np.append(np.searchsorted(firsts, np.arange(0, int(firsts[-1]),
-                                                                   entries)), mdp.n_configs))
+    bounds = distinct(np.append(np.searchsorted(firsts, np.arange(0, int(firsts[-1]),
+                                                                  entries)), mdp.n_configs))
     del firsts
     for first, end in zip(bounds[:-1].tolist(), bounds[1:].tolist()):
         rows = slice(int(starts[first]), int(starts[end]))

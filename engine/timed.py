@@ -199,11 +199,20 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
                     factors)
 
 
+def distinct(ordered: np.ndarray) -> np.ndarray:
+    """The distinct values of a non-decreasing array (np.unique would sort it again, and
+    its first call imports numpy.ma, a cost a small check notices)."""
+    if len(ordered) < 2:
+        return ordered
+    return ordered[np.concatenate([[True], ordered[1:] != ordered[:-1]])]
+
+
 def _distinct_bits(probs: list) -> np.ndarray:
     """The distinct float64 values among `probs` (arrays), as sorted uint64 bits."""
     table = np.zeros(0, np.uint64)
     for p in probs:
-        table = np.union1d(table, np.asarray(p, float).view(np.uint64))
+        bits = np.asarray(p, float).ravel().view(np.uint64)
+        table = distinct(np.sort(np.concatenate([table, bits])))
     return table
 
 
