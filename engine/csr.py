@@ -40,6 +40,18 @@ SMALL_WORK = 2**20
 SMALL_ENTRIES = 2**16  # a matrix made before the horizon is known (the difficulty draws)
 
 
+def _selected(indptr: np.ndarray, rows, kind: str) -> tuple[np.ndarray, np.ndarray]:
+    """The row pointer of the rows `rows` (an integer array) in that order, and the entries
+    they take from a matrix with row pointer `indptr`."""
+    rows = np.asarray(rows)
+    if rows.ndim != 1 or rows.dtype.kind not in "iu":
+        raise TypeError(f"{kind} selects rows by an integer array only")
+    counts = np.diff(indptr)[rows]
+    selected = np.zeros(len(rows) + 1, indptr.dtype)
+    np.cumsum(counts, out=selected[1:])
+    return selected, ranges(indptr[rows], counts)
+
+
 class SmallCsr:
     """A CSR matrix in numpy arrays alone: shape, data, indices, indptr as in scipy, with
     products by a vector (`m @ x`, `m.T @ x`), row selection (`m[rows]`, an integer array)
@@ -75,14 +87,8 @@ class SmallCsr:
 
     def __getitem__(self, rows: np.ndarray) -> SmallCsr:
         """The rows `rows` (an integer array), in that order."""
-        rows = np.asarray(rows)
-        if rows.ndim != 1 or rows.dtype.kind not in "iu":
-            raise TypeError("SmallCsr selects rows by an integer array only")
-        counts = np.diff(self.indptr)[rows]
-        indptr = np.zeros(len(rows) + 1, self.indptr.dtype)
-        np.cumsum(counts, out=indptr[1:])
-        at = ranges(self.indptr[rows], counts)
-        return SmallCsr(self.data[at], self.indices[at], indptr, (len(rows), self.shape[1]))
+        indptr, at = _selected(self.indptr, rows, "SmallCsr")
+        return SmallCsr(self.data[at], self.indices[at], indptr, (len(indptr) - 1, self.shape[1]))
 
     def first_rows(self, rows: int) -> SmallCsr:
         """The first `rows` rows, sharing the arrays."""
@@ -173,15 +179,9 @@ class CodedCsr:
 
     def __getitem__(self, rows: np.ndarray):
         """The rows `rows` (an integer array), in that order, as scipy's matrix."""
-        rows = np.asarray(rows)
-        if rows.ndim != 1 or rows.dtype.kind not in "iu":
-            raise TypeError("CodedCsr selects rows by an integer array only")
-        counts = np.diff(self.indptr)[rows]
-        indptr = np.zeros(len(rows) + 1, self.indptr.dtype)
-        np.cumsum(counts, out=indptr[1:])
-        at = ranges(self.indptr[rows], counts)
+        indptr, at = _selected(self.indptr, rows, "CodedCsr")
         return from_arrays(self.values_at(at), self.indices[at], indptr,
-                           (len(rows), self.shape[1]), small=False)
+                           (len(indptr) - 1, self.shape[1]), small=False)
 
     def tocsr(self):
         return self.decoded()
