@@ -13,17 +13,17 @@ locations (uv_tiny always), within the memory budget.
 from __future__ import annotations
 
 import argparse
-import json
 import multiprocessing
 import resource
 import sys
 import time
 from pathlib import Path
 
+import jsonl_rows  # (this directory's module: the script's folder is on sys.path)
+
 from uvcheck import api
 from uvcheck.bounded import certify
 from uvcheck.errors import BudgetError
-from uvcheck.files import write_atomic
 
 REPO = Path(__file__).resolve().parent.parent
 FLOORS = REPO / "models" / "maps" / "larger"
@@ -95,20 +95,17 @@ def main(argv=None) -> None:
     parser.add_argument("--exact-tasks", type=int, default=6,
                         help="solve V* exactly for floors of at most this many tasks")
     parser.add_argument("--max-memory", default="3GB")
-    parser.add_argument("--out", type=Path, help="JSONL of the rows")
-    parser.add_argument("--report", type=Path, help="print the table of a JSONL and stop")
+    jsonl_rows.add_options(parser)
     args = parser.parse_args(argv)
     if args.report:
-        rows = [json.loads(line) for line in args.report.read_text().splitlines() if line]
-        print(table(rows))
+        print(table(jsonl_rows.read(args.report)))
         return
     rows = []
     for label, path, horizon, alpha in instances(args.maps.split(",")):
         exact = label.startswith("uv_tiny") or tasks_of(path) <= args.exact_tasks
         print(f"{label} ...", file=sys.stderr, flush=True)
         rows.append(measure(label, path, horizon, alpha, exact, args.max_memory))
-        if args.out:
-            write_atomic(args.out, "".join(json.dumps(r) + "\n" for r in rows))
+        jsonl_rows.write(args.out, rows)
     print(table(rows))
 
 

@@ -17,6 +17,7 @@ import sys
 import time
 from pathlib import Path
 
+import jsonl_rows  # (this directory's module: the script's folder is on sys.path)
 import numpy as np
 
 from uvcheck import api
@@ -26,7 +27,6 @@ from uvcheck.errors import BudgetError
 from uvcheck.execution.evaluate import Executor
 from uvcheck.execution.forward import forward_value
 from uvcheck.execution.simulator import simulate
-from uvcheck.files import write_atomic
 
 REPO = Path(__file__).resolve().parent.parent
 
@@ -98,17 +98,15 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--exact-searches", type=int, default=5_000,
                         help="searches the exact value may take after the runs")
-    parser.add_argument("--out", type=Path, help="also write the rows (JSON lines)")
-    parser.add_argument("--report", type=Path, help="print the table of earlier rows")
+    jsonl_rows.add_options(parser)
     args = parser.parse_args()
     if args.report:
-        print(table([json.loads(line) for line in args.report.read_text().splitlines()]))
+        print(table(jsonl_rows.read(args.report)))
         return
     found = rows([t for t in args.instances.split(",") if t],
                  [int(s) for s in args.states.split(",")], args.runs, args.seed,
                  args.exact_searches)
-    if args.out:
-        write_atomic(args.out, "".join(json.dumps(r) + "\n" for r in found))
+    jsonl_rows.write(args.out, found)
     print(table(found))
 
 

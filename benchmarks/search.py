@@ -22,10 +22,11 @@ import sys
 import time
 from pathlib import Path
 
+import jsonl_rows  # (this directory's module: the script's folder is on sys.path)
+
 from uvcheck import api
 from uvcheck.bounded import certify
 from uvcheck.errors import BudgetError
-from uvcheck.files import write_atomic
 
 REPO = Path(__file__).resolve().parent.parent
 FLOORS = REPO / "models" / "maps" / "larger"
@@ -104,11 +105,10 @@ def main() -> None:
     parser.add_argument("--exact-tasks", type=int, default=6,
                         help="solve V* for instances of at most this many task locations")
     parser.add_argument("--max-memory", default="2GB")
-    parser.add_argument("--out", type=Path, help="also write the rows (JSON lines)")
-    parser.add_argument("--report", type=Path, help="print the table of earlier rows")
+    jsonl_rows.add_options(parser)
     args = parser.parse_args()
     if args.report:
-        print(table([json.loads(line) for line in args.report.read_text().splitlines()]))
+        print(table(jsonl_rows.read(args.report)))
         return
     texts = [t for t in args.instances.split(",") if t]
     # a floor's alpha has commas of its own: join FLOOR:a,b,c back
@@ -119,8 +119,7 @@ def main() -> None:
         else:
             joined.append(part)
     found = rows(joined, args.states.split(","), args.exact_tasks, args.max_memory, args.gap)
-    if args.out:
-        write_atomic(args.out, "".join(json.dumps(r) + "\n" for r in found))
+    jsonl_rows.write(args.out, found)
     print(table(found))
 
 
