@@ -191,6 +191,14 @@ class CodedCsr:
 CODE_CHUNK = 1 << 20
 
 
+def distinct(ordered: np.ndarray) -> np.ndarray:
+    """The distinct values of a non-decreasing array (np.unique would sort it again, and
+    its first call imports numpy.ma, a cost a small check notices)."""
+    if len(ordered) < 2:
+        return ordered
+    return ordered[np.concatenate([[True], ordered[1:] != ordered[:-1]])]
+
+
 def coded(matrix: Matrix) -> Matrix:
     """The matrix as a `CodedCsr` (a small or coded one: itself), its codes of one, two or
     (past 65,536 distinct values, by their bits) four bytes. The codes are found a piece of
@@ -200,7 +208,8 @@ def coded(matrix: Matrix) -> Matrix:
     bits = matrix.data.view(np.uint64)
     table = np.zeros(0, np.uint64)
     for start in range(0, len(bits), CODE_CHUNK):
-        table = np.union1d(table, bits[start:start + CODE_CHUNK])
+        chunk = distinct(np.sort(bits[start:start + CODE_CHUNK]))
+        table = distinct(np.sort(np.concatenate([table, chunk])))
     code_type = (np.uint8 if len(table) <= 2**8 else np.uint16 if len(table) <= 2**16
                  else np.uint32)
     codes = np.empty(len(bits), code_type)

@@ -17,9 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .csr import from_arrays, is_small, ranges, transposed_product
+from .csr import distinct, from_arrays, is_small, ranges, transposed_product
 from .prefix import LayerPrefixes
-from .timed import TimedMDP, distinct
+from .timed import TimedMDP
 
 
 @dataclass(frozen=True)

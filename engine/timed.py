@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .csr import SMALL_WORK, as_scipy, from_arrays, is_small
+from .csr import SMALL_WORK, as_scipy, distinct, from_arrays, is_small
 
 if TYPE_CHECKING:
     from .csr import Matrix
@@ -199,21 +199,10 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
                     factors)
 
 
-def distinct(ordered: np.ndarray) -> np.ndarray:
-    """The distinct values of a non-decreasing array (np.unique would sort it again, and
-    its first call imports numpy.ma, a cost a small check notices)."""
-    if len(ordered) < 2:
-        return ordered
-    return ordered[np.concatenate([[True], ordered[1:] != ordered[:-1]])]
-
-
 def _distinct_bits(probs: list) -> np.ndarray:
     """The distinct float64 values among `probs` (arrays), as sorted uint64 bits."""
-    table = np.zeros(0, np.uint64)
-    for p in probs:
-        bits = np.asarray(p, float).ravel().view(np.uint64)
-        table = distinct(np.sort(np.concatenate([table, bits])))
-    return table
+    return distinct(np.sort(np.concatenate(
+        [np.zeros(0, np.uint64)] + [np.asarray(p, float).ravel().view(np.uint64) for p in probs])))
 
 
 def _codes_of(probs, table: np.ndarray) -> np.ndarray:
