@@ -181,7 +181,14 @@ def _detour(n: int, weight: dict[tuple[int, int], int], inside: np.ndarray, v: i
 
 def _location(mission: m.Mission, task: m.Task, cap: int, at_start: bool, arrival: int,
               delay: int) -> Location:
-    """One task location's tables: step l→l+1 at each difficulty, rounded as compiled."""
+    """One task location's problem: its tables (`service_tables`) and its accounting."""
+    reward, steps, probs, draw = service_tables(mission, task)
+    return Location(cap, at_start, arrival, delay, reward, steps, probs, draw)
+
+
+def service_tables(mission: m.Mission, task: m.Task):
+    """(reward (top,), steps (top, D, J), probs (top, D, J), draw (D,)) of a task location:
+    the step l→l+1 at each difficulty, rounded as compiled, padded with probability 0."""
     top = top_level(mission, task)
     n_diff = len(task.difficulty)
     dists = [[service_steps(mission, task, low, low + 1, d) for d in range(n_diff)]
@@ -196,4 +203,4 @@ def _location(mission: m.Mission, task: m.Task, cap: int, at_start: bool, arriva
     reward = np.array([level_rewards(mission, task.service, low, low + 1).get("reward", 0.0)
                        for low in range(top)])
     draw = np.asarray(task.difficulty, float)
-    return Location(cap, at_start, arrival, delay, reward, steps, probs, draw / draw.sum())
+    return reward, steps, probs, draw / draw.sum()

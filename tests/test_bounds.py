@@ -20,6 +20,7 @@ from uvcheck import api
 from uvcheck.bounded import certify
 from uvcheck.cli import main
 from uvcheck.compiler.relaxation import regions, relaxation
+from uvcheck.compiler.sections import MAX_MEMBERS, TABLE_CELLS, section_tour
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.weakly_coupled import (
     location_values,
@@ -31,6 +32,7 @@ from uvcheck.execution.controllers import Baseline, TranslatedPolicy
 from uvcheck.execution.evaluate import exact_value, exact_with_home, layout_home, layout_value
 from uvcheck.execution.forward import forward_value
 from uvcheck.execution.policies import optimal_policy
+from uvcheck.execution.section_tour import SectionTourPolicy
 from uvcheck.execution.world import WorldModel
 
 QUERY = 'R{"reward"}max=? [ F "end" ]'
@@ -351,6 +353,62 @@ def tiny_world():
     return job, world
 
 
+# ---- the section tour: a real policy, its plan's value its executed value ----------------
+def _section_tour(path: str, horizon=None, alpha=None):
+    job = api.prepare(path, horizon, alpha, "I-AD-FN")
+    world = WorldModel.of(job.mission, job.horizon_steps)
+    return SectionTourPolicy.solved(world)
+
+
+@pytest.mark.parametrize("path, horizon, alpha", [
+    (TINY, "2min", None), ("models/uv_library.uvm", "2min", None),
+    ("models/cleaning_small.uvm", "2min", None), (f"{FLOORS}/library_5.uvm", None, "1,0,0")])
+def test_section_tour_plan_is_its_executed_value_and_at_most_the_optimum(path, horizon, alpha):
+    """The backward induction over sections gives the value the forward pass measures in
+    the world, and the product chain on the world's layout too (three independent
+    computations); as a real policy it never passes V*."""
+    policy = _section_tour(path, horizon, alpha)
+    executed = forward_value(policy).reward
+    assert policy.plan.value == pytest.approx(executed, rel=1e-12, abs=1e-12)
+    if horizon == "2min":
+        assert layout_value(policy) == pytest.approx(executed, rel=1e-12, abs=1e-12)
+    assert executed <= _optimum(path, horizon, alpha) + 1e-9
+
+
+def test_section_tour_is_the_optimum_where_one_section_holds_the_floor():
+    """uv_tiny's six shelves are one section: at 5 min the section tour is the exact
+    engine's optimum (394.9267296, docs/bounds.md), where the fixed tour has 390.7471561."""
+    policy = _section_tour(TINY, "5min")
+    assert len(policy.sections.members) == 1
+    assert forward_value(policy).reward == pytest.approx(_optimum(TINY, "5min"), abs=1e-9)
+    assert forward_value(policy).reward == pytest.approx(394.9267296, abs=1e-7)
+
+
+@settings(max_examples=12, deadline=None, derandomize=True)
+@given(text=small_maps())
+def test_random_small_maps_section_tour_is_a_real_policy(tmp_path_factory, text):
+    path = _written(tmp_path_factory.mktemp("sections"), text)
+    policy = _section_tour(path)
+    executed = forward_value(policy).reward
+    assert policy.plan.value == pytest.approx(executed, rel=1e-12, abs=1e-12)
+    assert layout_value(policy) == pytest.approx(executed, rel=1e-12, abs=1e-12)
+    assert executed <= _optimum(path) + 1e-9
+
+
+def test_sections_cover_every_location_once_within_the_table_limit():
+    """library_40: aisles cut into sections of at most 6 shelves, each shelf in one; the
+    level cap keeps each decision table within its limit; legs only go forward."""
+    job = api.prepare(f"{FLOORS}/library_40.uvm", None, "1,0,0", "I-AD-FN")
+    tour = section_tour(job.mission, job.horizon_steps)
+    tasks = np.concatenate([s.tasks for s in tour.problem.sections])
+    assert sorted(tasks.tolist()) == list(range(40))
+    for section in tour.problem.sections:
+        assert 1 <= len(section.tasks) <= MAX_MEMBERS
+        cells = (job.horizon_steps + 1) * len(section.tasks) * section.combinations * 3
+        assert cells <= TABLE_CELLS and section.cap >= 2
+    assert all(leg.target > leg.source for leg in tour.problem.legs)
+
+
 @pytest.mark.parametrize("variant", ["I-AD-TSP", "S-ST-TSP", "baseline", pytest.param(
     "S-ST-FN", marks=pytest.mark.slow)])
 def test_forward_value_equals_the_layout_evaluation(tiny_world, variant):
@@ -431,7 +489,7 @@ def test_the_api_and_certify_give_the_same_interval_as_the_command_line():
     direct = certify(job.mission, job.horizon_steps, max_states=0)
     assert (certified.lower, certified.upper) == (direct.lower, direct.upper)
     assert (certified.lower.value, certified.upper.value) == pytest.approx(
-        (390.7471561, 407.7233747), abs=1e-7)  # the command line's line, docs/bounds.md
+        (394.9267296, 407.7233747), abs=1e-7)  # the command line's line, docs/bounds.md
     assert certified.certified.search is not None and certified.certified.states_expanded == 0
 
 
@@ -452,8 +510,8 @@ def test_cli_bounded_prints_the_interval_and_how():
                                     "--quiet", "--states", "0"])
     assert out.exit_code == 0, out.output
     first = out.output.splitlines()[0]
-    assert first.endswith("in [390.7471561, 407.7233747]  gap 4.16 %")  # docs/bounds.md
-    assert "lower: exact value of the I-AD-TSP policy" in out.output
+    assert first.endswith("in [394.9267296, 407.7233747]  gap 3.14 %")  # docs/bounds.md
+    assert "lower: exact value of the section tour (1 section of at most 6" in out.output
     assert "upper: time-indexed prices" in out.output
 
 

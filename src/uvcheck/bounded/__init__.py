@@ -228,11 +228,12 @@ def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
 
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
                  progress: Callable[[str], None] | None):
-    """The best exact world value of the tour policy, the baseline and stopping at once
-    (with how it was made), and the tour policy's controller."""
+    """The best exact world value of the tour policy, the section tour, the baseline and
+    stopping at once (with how it was made), and the tour policy's controller."""
     from uvcheck.execution.controllers import Baseline, TranslatedPolicy
     from uvcheck.execution.forward import forward_value
     from uvcheck.execution.policies import optimal_policy
+    from uvcheck.execution.section_tour import SectionTourPolicy
     from uvcheck.execution.world import WorldModel
 
     world = WorldModel.of(mission, horizon_steps)
@@ -240,7 +241,10 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
         progress(f"solving the {TOUR_POLICY} policy")
     tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
     candidates = [(0.0, "stop at once")]
-    controllers = (TranslatedPolicy(world, tour), Baseline(world))
+    if progress:
+        progress("solving the section tour")
+    controllers = (TranslatedPolicy(world, tour), SectionTourPolicy.solved(world),
+                   Baseline(world))
     for controller in controllers:
         if progress:
             progress(f"exact value of the {controller.description} in the {WORLD} world")

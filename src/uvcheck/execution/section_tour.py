@@ -1,0 +1,145 @@
+"""The section tour as a controller of the world (docs/bounds.md, "The lower bound").
+
+`engine.section_tour.solve` gives the best policy that visits the mission's sections in
+order and navigates freely inside each (`compiler.sections`). Executed in the world it reads
+the node, the levels of the current section's members, the difficulty and τ:
+
+- idle at a member: the plan's decision there (serve one level step, move to another
+  member, stop, or leave along the leg the plan names for that member and time);
+- idle at the start (not a member): the start's leg;
+- on a leg of more than one edge: memory 1 + leg, the next edge of its path, idle on
+  arriving at the leg's target.
+
+Anywhere else it stops (never reached: legs end at members). Its exact value in the world
+(`forward.forward_value`) is therefore the plan's value: the plan solves the world's own
+dynamics for this policy. Levels of the sections it has passed are never read again, so
+the forward value may merge states that differ only there.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from uvcheck.compiler.sections import SectionTour, section_tour
+from uvcheck.engine.section_tour import LEAVE, MOVE_BASE, SERVE, Plan, solve
+
+from .controllers import Controller
+from .world import WorldModel
+
+
+class SectionTourPolicy(Controller):
+    """The section tour's plan, executed (see the module).
+
+    >>> from uvcheck.api import load
+    >>> from uvcheck.execution.forward import forward_value
+    >>> world = WorldModel.of(load("models/uv_tiny.uvm"), 24)
+    >>> policy = SectionTourPolicy.solved(world)
+    >>> round(policy.plan.value, 9) == round(forward_value(policy).reward, 9)
+    True
+    """
+
+    def __init__(self, world: WorldModel, tour: SectionTour, plan: Plan):
+        self.world, self.sections, self.plan = world, tour, plan
+        mission = world.mission
+        n_nodes, n_legs = len(mission.nodes), len(tour.paths)
+        self.n_memory = 1 + n_legs
+        sizes = [len(nodes) for nodes in tour.members]
+        count = f"{len(sizes)} section" + ("s" if len(sizes) != 1 else "")
+        self.description = (f"section tour ({count} of at most {max(sizes, default=0)} "
+                            "locations, in the tour's order)")
+        self.section_of = np.full(n_nodes, -1, np.int64)
+        self.member_of = np.full(n_nodes, -1, np.int64)
+        for g, nodes in enumerate(tour.members):
+            self.section_of[list(nodes)] = g
+            self.member_of[list(nodes)] = np.arange(len(nodes))
+        task_section = np.full(len(mission.tasks), len(sizes), np.int64)
+        for g, section in enumerate(tour.problem.sections):
+            task_section[section.tasks] = g
+        self.task_section = task_section
+        legs = tour.problem.legs
+        self.leg_target = np.array([tour.members[leg.target][leg.target_member] for leg in legs]
+                                   + [-1], np.int64)
+        self.leg_section = np.array([leg.target for leg in legs] + [0], np.int64)
+        edge_target = np.array([e.target for e in mission.edges], np.int64)
+        self.next_edge = np.full((max(n_legs, 1), n_nodes), -1, np.int64)
+        for index, path in enumerate(tour.paths):
+            for edge in path:
+                self.next_edge[index, mission.edges[edge].source] = edge
+        self.first_edge = np.array([path[0] for path in tour.paths] + [0], np.int64)
+        self.edge_target = edge_target
+
+    @classmethod
+    def solved(cls, world: WorldModel) -> SectionTourPolicy:
+        """The optimal section tour of `world`'s mission at its horizon."""
+        tour = section_tour(world.mission, world.horizon_steps)
+        return cls(world, tour, solve(tour.problem, world.horizon_steps))
+
+    def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
+        memory = np.asarray(memory, np.int64)
+        here = self.section_of[state["node"]]
+        on_leg = memory > 0
+        current = np.where(on_leg, self.leg_section[np.maximum(memory - 1, 0)],
+                           np.maximum(here, 0))
+        return self.task_section[None, :] < current[:, None]
+
+    def prepare(self, state, memory, local=None):
+        memory = np.asarray(memory, np.int64)
+        node, n = state["node"], len(memory)
+        on_leg = memory > 0
+        leg = np.maximum(memory - 1, 0)
+        leg_edge = self.next_edge[np.minimum(leg, len(self.next_edge) - 1), node]
+        section, member = self.section_of[node], self.member_of[node]
+        idle_member = ~on_leg & (section >= 0)
+        at_start = ~on_leg & (node == self.world.mission.start) & (section < 0)
+        groups = [(g, np.flatnonzero(idle_member & (section == g)))
+                  for g in range(len(self.plan.decisions))]
+        groups = [(g, rows) for g, rows in groups if len(rows)]
+        combos = {g: Plan.combination(self.sections.problem.sections[g],
+                                      state["levels"][rows][:, self.sections.problem
+                                                            .sections[g].tasks])
+                  for g, rows in groups}
+
+        def at(tau):
+            tau = np.broadcast_to(np.asarray(tau, np.int64), (n,))
+            action = np.zeros(n, np.int64)
+            nxt = np.zeros(n, np.int64)
+            fallback = ~(on_leg | idle_member | at_start)
+            edge = np.where(on_leg, leg_edge, -1)
+            nxt = np.where(on_leg & (edge >= 0)
+                           & (self.edge_target[np.maximum(edge, 0)] != self.leg_target[leg]),
+                           memory, 0)
+            fallback |= on_leg & (edge < 0)
+            if at_start.any() and self.plan.start_leg is not None:
+                edge, nxt = self._leave(edge, nxt, at_start, self.plan.start_leg)
+            for g, rows in groups:
+                code = self.plan.decisions[g][tau[rows], member[rows], combos[g],
+                                              state["difficulty"][rows]]
+                serve = rows[code == SERVE]
+                level = state["level"][serve]
+                action[serve] = self._serve_id(state["task"][serve], level, level + 1)
+                moving = code >= MOVE_BASE
+                moves = self.sections.problem.sections[g].moves
+                labels = np.array([mv.label for mv in moves] + [0], np.int64)
+                edge[rows[moving]] = labels[code[moving].astype(np.int64) - MOVE_BASE]
+                leaving = rows[code == LEAVE]
+                legs = self.plan.leaving[g][member[leaving], tau[leaving]]
+                for leg_index in np.unique(legs[legs >= 0]):
+                    chosen = np.zeros(n, bool)
+                    chosen[leaving[legs == leg_index]] = True
+                    edge, nxt = self._leave(edge, nxt, chosen, int(leg_index))
+            moving = edge >= 0
+            action[moving] = self.world.actions.edge_id[edge[moving]]
+            action, nxt, fallback = self._checked(state, action, nxt, fallback)
+            if local is not None:
+                action = local(np.arange(n), action)
+            return action, nxt, fallback
+
+        return at
+
+    def _leave(self, edge, nxt, rows, leg_index: int):
+        """Start leg `leg_index` in `rows`: its first edge; memory 1 + leg unless the leg is
+        that one edge."""
+        first = self.first_edge[leg_index]
+        edge = np.where(rows, first, edge)
+        one_edge = self.edge_target[first] == self.leg_target[leg_index]
+        return edge, np.where(rows, 0 if one_edge else 1 + leg_index, nxt)
+
