@@ -246,7 +246,7 @@ def test_policy_file_of_the_search_round_trips_through_simulate(tmp_path):
     assert written.exit_code == 0, written.output
     data = json.loads(written.stdout)
     text = out.read_text()
-    assert "# fallback: I-AD-TSP" in text and data["rows"] > 0
+    assert re.search("^# fallback: (I-AD-TSP|section tour)$", text, re.M) and data["rows"] > 0
     assert text.count("\n") > data["rows"]  # a header line per metadata key and the columns
     report = api.simulate(TINY, policy_file=out, runs=4000, seed=5)
     assert report.controller.startswith("searched policy in searched.csv")
@@ -257,6 +257,23 @@ def test_policy_file_of_the_search_round_trips_through_simulate(tmp_path):
     CliRunner().invoke(main, ["simulate", TINY, "--policy", str(out), "--runs", "10",
                               "--policy-out", str(again)], catch_exceptions=False)
     assert len(json.loads(again.read_text())["rows"]) == data["rows"]  # written back
+
+
+def test_searched_policy_handing_over_to_the_section_tour_round_trips(tmp_path):
+    """At 5 min on uv_tiny the section tour (the exact optimum there, 394.9267296) beats the
+    fixed tour, so the search hands over to it; the file names it and `simulate --policy`
+    solves it again: the exact value there is the file's, V*."""
+    out = tmp_path / "searched.csv"
+    written = CliRunner().invoke(main, ["policy", TINY, "-T", "5min", "--engine", "bounded",
+                                        "--states", "30", "--out", str(out), "--json"])
+    assert written.exit_code == 0, written.output
+    data = json.loads(written.stdout)
+    assert "# fallback: section tour\n" in out.read_text()
+    assert data["value"] == pytest.approx(394.9267296, abs=1e-7)
+    report = api.simulate(TINY, horizon="5min", policy_file=out, runs=10, seed=5)
+    assert report.controller.endswith("the section tour (1 section of at most 6 locations, "
+                                      "in the tour's order) taken over elsewhere)")
+    assert report.exact == pytest.approx(data["value"], rel=1e-12)
 
 
 # ---- the receding-horizon search -------------------------------------------------------------

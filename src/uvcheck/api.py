@@ -532,7 +532,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
     focused search of at most that many states, in the I-AD-FN world."""
     import numpy as np
 
-    from uvcheck.execution.controllers import Baseline, TourFromAnywhere, TranslatedPolicy
+    from uvcheck.execution.controllers import Baseline, TranslatedPolicy
     from uvcheck.execution.evaluate import Executor, exact_value, exact_with_home
     from uvcheck.execution.policies import optimal_policy as solve_policy
     from uvcheck.execution.policy_file import load_policy
@@ -563,9 +563,7 @@ def simulate(path: str | Path, horizon: str | float | None = None,
                      "alone)")
     elif loaded is not None and loaded.fallback is not None:  # a searched policy: no model
         world_model = WorldModel.of(mission, steps, world_variant, budget)
-        tour = solve_policy(mission, steps, Variant.parse(loaded.fallback), budget)
-        searched = loaded.searched(world_model,
-                                   TourFromAnywhere(TranslatedPolicy(world_model, tour)))
+        searched = loaded.searched(world_model, _fallback(loaded.fallback, world_model, budget))
         if loaded.horizon_steps != steps:
             notes.append(f"the policy in {policy_file} was searched for "
                          f"{loaded.horizon_steps} steps and runs here for {steps}: its "
@@ -739,6 +737,20 @@ def _check_receding(receding: int, baseline, variant, policy_file, world) -> Non
     if given:
         raise UsageError(f"{parameter('receding')} runs the bounded engine's search in the "
                          f"I-AD-FN world: it takes no {parameter(given[0])}")
+
+
+def _fallback(name: str, world, budget: int | None):
+    """The controller a searched policy's file hands over to, by its name there: the section
+    tour or the tour's policy (reached off its tour by a shortest path), solved again."""
+    from uvcheck.execution.controllers import TourFromAnywhere, TranslatedPolicy
+    from uvcheck.execution.policies import optimal_policy
+    from uvcheck.execution.policy_file import SECTION_TOUR
+    from uvcheck.execution.section_tour import SectionTourPolicy
+
+    if name == SECTION_TOUR:
+        return SectionTourPolicy.solved(world)
+    tour = optimal_policy(world.mission, world.horizon_steps, Variant.parse(name), budget)
+    return TourFromAnywhere(TranslatedPolicy(world, tour))
 
 
 def _policy_layout(layout: str, policy: Variant, world: Variant | None) -> str:

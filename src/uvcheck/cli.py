@@ -641,7 +641,8 @@ induced Markov chain and must agree with the simulated mean within sampling erro
 @click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
               show_default=True, help="auto: the optimal policy of the planning model; "
               "bounded: the I-AD-FN policy of the bounded engine's focused search (rows for "
-              "the states it searched, the I-AD-TSP policy taken over elsewhere).")
+              "the states it searched, the I-AD-TSP policy or the section tour, whichever is "
+              "better, taken over elsewhere).")
 @click.option("--gap", metavar="G", help="--engine bounded: as for check.")
 @click.option("--time-limit", metavar="T", help="--engine bounded: as for check.")
 @click.option("--states", type=int, metavar="N", help="--engine bounded: as for check.")
@@ -725,8 +726,8 @@ def _policy_bounded(model, horizon, alpha, variant, out, max_memory, prop, as_js
         f"{mission.time_step:g} s",
         f"value       {_format_value(searched.value)}   exact, in [{low.value:.10g}, "
         f"{high.value:.10g}] (gap {100 * (certified.gap or 0.0):.2f} %)",
-        f"policy      {rows:,} states of its own, the {bounded.TOUR_POLICY} policy taken over "
-        f"elsewhere -> {out}"]))
+        f"policy      {rows:,} states of its own, the {searched.fallback.description} taken "
+        f"over elsewhere -> {out}"]))
 
 
 def _mixture_json(policy) -> dict:

@@ -78,7 +78,7 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     which may raise L and lower U."""
     timings: dict[str, float] = {}
     clock = time.perf_counter()
-    (lower, lower_how), tour = _best_policy(mission, horizon_steps, max_memory, progress)
+    (lower, lower_how), fallback = _best_policy(mission, horizon_steps, max_memory, progress)
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
     prices = _prices(mission, horizon_steps, lower, progress)
@@ -106,7 +106,7 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
         # the bound from every state is the plain accounting's (docs/bounds.md), at the
         # best slot prices of either: any prices give a bound
         searched, value = _search(mission, horizon_steps, prices.plain, timed.slot_prices,
-                                  tour, max_states, gap, time_limit, progress)
+                                  fallback, max_states, gap, time_limit, progress)
         timings["search"] = time.perf_counter() - clock
     if searched is not None and searched.expanded:
         if value > lower:
@@ -203,22 +203,21 @@ def searched_policy(answer: Answer):
     return search.policy
 
 
-def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
+def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, fallback,
             max_states: int, gap: float, time_limit: float | None,
             progress: Callable[[str], None] | None):
-    """The focused search from the start, and its policy's exact value by the forward pass
-    (never the search's own backed-up estimate)."""
+    """The focused search from the start, handing over to `fallback` at its frontier, and
+    its policy's exact value by the forward pass (never the search's own backed-up
+    estimate)."""
     from uvcheck.execution.forward import forward_value
 
     from .search import focused_search, state_upper
 
     if progress:
         progress("focused search from the start")
-    from uvcheck.execution.controllers import TourFromAnywhere
-
     bound = state_upper(mission, horizon_steps, problems, slot_prices)
-    found = focused_search(tour.world, bound, TourFromAnywhere(tour), max_states, gap,
-                           time_limit, progress)
+    found = focused_search(fallback.world, bound, fallback, max_states, gap, time_limit,
+                           progress)
     value = forward_value(found.policy).reward
     if abs(value - found.lower) > 1e-7 * max(1.0, abs(value)):
         raise RuntimeError(f"the searched policy's exact value {value!r} is not the search's "
@@ -229,8 +228,9 @@ def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
                  progress: Callable[[str], None] | None):
     """The best exact world value of the tour policy, the section tour, the baseline and
-    stopping at once (with how it was made), and the tour policy's controller."""
-    from uvcheck.execution.controllers import Baseline, TranslatedPolicy
+    stopping at once (with how it was made), and the focused search's fallback: the better
+    of the tour policy (reached off its tour by a shortest path) and the section tour."""
+    from uvcheck.execution.controllers import Baseline, TourFromAnywhere, TranslatedPolicy
     from uvcheck.execution.forward import forward_value
     from uvcheck.execution.policies import optimal_policy
     from uvcheck.execution.section_tour import SectionTourPolicy
@@ -252,7 +252,10 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
         candidates.append((value.reward, f"exact value of the {controller.description} in "
                            f"the {WORLD} world (forward over the states it reaches, at most "
                            f"{value.widest_layer:,} per time step)"))
-    return max(candidates, key=lambda c: c[0]), controllers[0]
+    tour_value, section_value = candidates[1][0], candidates[2][0]
+    fallback = (controllers[1] if section_value > tour_value
+                else TourFromAnywhere(controllers[0]))
+    return max(candidates, key=lambda c: c[0]), fallback
 
 
 # ---- answering a model's properties (the command line's `--engine bounded`) ----------------

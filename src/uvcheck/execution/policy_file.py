@@ -35,7 +35,17 @@ from .world import WorldModel
 
 FORMAT = "uvcheck-policy"
 VERSION = 1
-FALLBACK = "I-AD-TSP"  # the policy a searched policy hands over to (the bounded engine's tour)
+SECTION_TOUR = "section tour"
+# the policies a searched policy may hand over to (the bounded engine's fallbacks), by the
+# name its file gives, with the rule the file states
+FALLBACKS = {
+    "I-AD-TSP": "at the first state without a row, the fallback policy is taken over, idle, "
+                "for the rest of the run (off its tour: by a shortest path to the nearest stop "
+                "first)",
+    SECTION_TOUR: "at the first state without a row, the section tour (solved again for the "
+                  "model and bound) is taken over for the rest of the run (away from its "
+                  "sections: by a shortest path to the nearest of their locations first)",
+}
 
 
 def _columns(space: StateSpace, flags: int = 0) -> list[str]:
@@ -151,6 +161,9 @@ def searched_policy_text(policy: SearchedPolicy, fmt: str = "csv") -> tuple[str,
     mission = world.mission
     space = world.space
     names = world.actions.names
+    from .section_tour import SectionTourPolicy  # (networkx: only when writing one)
+
+    fallback = SECTION_TOUR if isinstance(policy.fallback, SectionTourPolicy) else "I-AD-TSP"
     factors = {"node": policy.node, "levels": policy.levels, "difficulty": policy.difficulty,
                "served": np.zeros(len(policy.node), bool)}
     order = np.lexsort((np.arange(len(policy.node)), policy.tau))
@@ -160,10 +173,8 @@ def searched_policy_text(policy: SearchedPolicy, fmt: str = "csv") -> tuple[str,
     meta = {"format": FORMAT, "version": VERSION, "model": mission.name,
             "source": Path(mission.source).name, "variant": world.variant.name,
             "time_step_seconds": mission.time_step, "horizon_steps": world.horizon_steps,
-            "value": policy.value, "states": len(rows), "fallback": FALLBACK,
-            "fallback_rule": "at the first state without a row, the fallback policy is taken "
-                             "over, idle, for the rest of the run (off its tour: by a "
-                             "shortest path to the nearest stop first)"}
+            "value": policy.value, "states": len(rows), "fallback": fallback,
+            "fallback_rule": FALLBACKS[fallback]}
     return _text(meta, _columns(space), rows, fmt), len(rows)
 
 
@@ -219,9 +230,9 @@ class PolicyFile:
     def fallback(self) -> str | None:
         """The policy a searched policy hands over to (None: a planning model's policy)."""
         fallback = self.meta.get("fallback")
-        if fallback is not None and fallback != FALLBACK:
+        if fallback is not None and fallback not in FALLBACKS:
             raise PolicyFileError(f"{self.path}: a searched policy hands over to the "
-                                  f"{FALLBACK} policy, not {fallback!r}")
+                                  f"I-AD-TSP policy or the {SECTION_TOUR}, not {fallback!r}")
         return fallback
 
     def searched(self, world: WorldModel, fallback: Controller) -> SearchedPolicy:

@@ -10,10 +10,13 @@ the node, the levels of the current section's members, the difficulty and τ:
 - on a leg of more than one edge: memory 1 + leg, the next edge of its path, idle on
   arriving at the leg's target.
 
-Anywhere else it stops (never reached: legs end at members). Its exact value in the world
-(`forward.forward_value`) is therefore the plan's value: the plan solves the world's own
-dynamics for this policy. Levels of the sections it has passed are never read again, so
-the forward value may merge states that differ only there.
+From the start its exact value in the world (`forward.forward_value`) is the plan's value:
+the plan solves the world's own dynamics for this policy. It can also take over at any state
+(the focused search's fallback): idle at a node that is not a member (nor the start at
+τ = 0) it moves along a shortest path (each edge at its least step count) to the nearest
+member, and a level above the section's cap reads as the cap (not served further). Levels of
+the sections it has passed are never read again, so the forward value may merge states that
+differ only there.
 """
 from __future__ import annotations
 
@@ -39,6 +42,7 @@ class SectionTourPolicy(Controller):
 
     def __init__(self, world: WorldModel, tour: SectionTour, plan: Plan):
         self.world, self.sections, self.plan = world, tour, plan
+        self.start_leg = -1 if plan.start_leg is None else plan.start_leg  # -1: stop
         mission = world.mission
         n_nodes, n_legs = len(mission.nodes), len(tour.paths)
         self.n_memory = 1 + n_legs
@@ -66,6 +70,29 @@ class SectionTourPolicy(Controller):
                 self.next_edge[index, mission.edges[edge].source] = edge
         self.first_edge = np.array([path[0] for path in tour.paths] + [0], np.int64)
         self.edge_target = edge_target
+        self._towards_members()
+
+    def _towards_members(self) -> None:
+        """Per node: the nearest member's section and the world action of the first move
+        towards it (-1: a member already, or none is reachable)."""
+        from uvcheck.compiler.relaxation import least_travel
+
+        arrays = self.world.arrays
+        members = np.flatnonzero(self.section_of >= 0)
+        n_nodes = len(self.section_of)
+        self.next_move = np.full(n_nodes, -1, np.int64)
+        self.nearest_section = np.where(self.section_of >= 0, self.section_of, 0)
+        if not len(members) or not len(arrays.edge_source):
+            return
+        travel = least_travel(self.world.mission)
+        nearest = members[np.argmin(travel[:, members], axis=1)]
+        self.nearest_section = self.section_of[nearest]
+        via = arrays.edge_steps[:, 0] + travel[arrays.edge_target, nearest[arrays.edge_source]]
+        order = np.lexsort((via, arrays.edge_source))  # per source, its best edge first
+        source, first = np.unique(arrays.edge_source[order], return_index=True)
+        best = order[first]
+        useful = (self.section_of[source] < 0) & np.isfinite(via[best])
+        self.next_move[source[useful]] = self.world.actions.edge_id[best[useful]]
 
     @classmethod
     def solved(cls, world: WorldModel) -> SectionTourPolicy:
@@ -78,7 +105,7 @@ class SectionTourPolicy(Controller):
         here = self.section_of[state["node"]]
         on_leg = memory > 0
         current = np.where(on_leg, self.leg_section[np.maximum(memory - 1, 0)],
-                           np.maximum(here, 0))
+                           np.where(here >= 0, here, self.nearest_section[state["node"]]))
         return self.task_section[None, :] < current[:, None]
 
     def prepare(self, state, memory, local=None):
@@ -89,27 +116,27 @@ class SectionTourPolicy(Controller):
         leg_edge = self.next_edge[np.minimum(leg, len(self.next_edge) - 1), node]
         section, member = self.section_of[node], self.member_of[node]
         idle_member = ~on_leg & (section >= 0)
-        at_start = ~on_leg & (node == self.world.mission.start) & (section < 0)
+        elsewhere = ~on_leg & (section < 0)
+        starting = elsewhere & (node == self.world.mission.start)
         groups = [(g, np.flatnonzero(idle_member & (section == g)))
                   for g in range(len(self.plan.decisions))]
         groups = [(g, rows) for g, rows in groups if len(rows)]
-        combos = {g: Plan.combination(self.sections.problem.sections[g],
-                                      state["levels"][rows][:, self.sections.problem
-                                                            .sections[g].tasks])
-                  for g, rows in groups}
+        combos = {g: self._combination(g, state["levels"][rows]) for g, rows in groups}
 
         def at(tau):
             tau = np.broadcast_to(np.asarray(tau, np.int64), (n,))
             action = np.zeros(n, np.int64)
-            nxt = np.zeros(n, np.int64)
-            fallback = ~(on_leg | idle_member | at_start)
             edge = np.where(on_leg, leg_edge, -1)
             nxt = np.where(on_leg & (edge >= 0)
                            & (self.edge_target[np.maximum(edge, 0)] != self.leg_target[leg]),
                            memory, 0)
-            fallback |= on_leg & (edge < 0)
-            if at_start.any() and self.plan.start_leg is not None:
-                edge, nxt = self._leave(edge, nxt, at_start, self.plan.start_leg)
+            fallback = on_leg & (edge < 0)
+            at_start = starting & (tau == 0)
+            if at_start.any() and self.start_leg >= 0:
+                edge, nxt = self._leave(edge, nxt, at_start, self.start_leg)
+            walking = elsewhere & ~at_start
+            edge = np.where(walking, -1, edge)
+            action[walking] = np.maximum(self.next_move[node[walking]], 0)  # 0: stop
             for g, rows in groups:
                 code = self.plan.decisions[g][tau[rows], member[rows], combos[g],
                                               state["difficulty"][rows]]
@@ -134,6 +161,12 @@ class SectionTourPolicy(Controller):
             return action, nxt, fallback
 
         return at
+
+    def _combination(self, g: int, levels: np.ndarray) -> np.ndarray:
+        """Section g's level-combination index of world levels (states × K), each level
+        read as at most the section's cap."""
+        section = self.sections.problem.sections[g]
+        return Plan.combination(section, np.minimum(levels[:, section.tasks], section.cap))
 
     def _leave(self, edge, nxt, rows, leg_index: int):
         """Start leg `leg_index` in `rows`: its first edge; memory 1 + leg unless the leg is
