@@ -82,31 +82,17 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
     prices = _prices(mission, horizon_steps, lower, progress)
-    problems, one_prices, chosen = prices.problems, prices.one_prices, prices.chosen
-    timed, block = prices.timed, prices.block
     timings["upper"] = time.perf_counter() - clock
-    accounting = ("entries, services and the exits of dead-end regions"
-                  f" ({problems.owed} slots owed at most)" if chosen else
-                  "entries and services")
-    where = (f"{len(problems.locations)} per-location problems charged {accounting}, "
-             f"{problems.budget} slots any run can charge")
-    least = min(one_prices, key=lambda b: b.upper)
-    if timed.upper < least.upper:
-        upper, upper_how = timed.upper, (
-            f"time-indexed prices, one per block of {block} slots, by column generation "
-            f"({timed.prices_tried} price vectors tried, each a bound; one price: "
-            f"{least.upper:.10g}), {where}")
-    else:
-        upper, upper_how = least.upper, (
-            f"one price λ = {least.price:.6g} per charged slot ({least.prices_tried} prices "
-            f"tried, each a bound; time-indexed prices found none lower), {where}")
+    upper, upper_how = prices.upper()
     searched = None
-    if timed.slot_prices is not None:  # (a mission with a task and a step of time)
+    plain = prices.plain.timed
+    if plain.slot_prices is not None:  # (a mission with a task and a step of time)
         clock = time.perf_counter()
         # the bound from every state is the plain accounting's (docs/bounds.md), at the
-        # best slot prices of either: any prices give a bound
-        searched, value = _search(mission, horizon_steps, prices.plain, timed.slot_prices,
-                                  tour, max_states, gap, time_limit, progress)
+        # slot prices fitted to it
+        searched, value = _search(mission, horizon_steps, prices.plain.problems,
+                                  plain.slot_prices, tour, max_states, gap, time_limit,
+                                  progress)
         timings["search"] = time.perf_counter() - clock
     if searched is not None and searched.expanded:
         if value > lower:
@@ -142,33 +128,82 @@ def _focused(searched: SearchResult | None) -> FocusedSearch | None:
 
 
 @dataclass(frozen=True)
-class _Prices:
-    """The bounds' prices: both accountings' problems (`plain`, and `problems`, the one the
-    column generation ran on) and one-price bounds, the time-indexed bound (its best slot
-    prices with it) and the block of slots each time-indexed price covers."""
+class _Accounting:
+    """One accounting's per-location problems and its two bounds: the one-price bound and
+    the time-indexed one (with its best slot prices)."""
 
-    plain: Relaxation
+    exits: bool  # the exit variant
     problems: Relaxation
-    chosen: int  # 0: the plain accounting, 1: the exit variant
-    one_prices: list
+    one_price: PriceBound
     timed: PriceBound
+
+    @property
+    def charges(self) -> str:
+        """What the accounting charges, as the upper line names it."""
+        if self.exits:
+            return ("entries, services and the exits of dead-end regions"
+                    f" ({self.problems.owed} slots owed at most)")
+        return "entries and services"
+
+    @property
+    def least(self) -> PriceBound:
+        """The lower of its two bounds (the one-price bound on a tie)."""
+        return min((self.one_price, self.timed), key=lambda b: b.upper)
+
+
+@dataclass(frozen=True)
+class _Prices:
+    """The bounds of both accountings, the plain one and the exit variant, each priced with
+    one price and with time-indexed prices (one per block of `block` slots)."""
+
+    accountings: tuple[_Accounting, ...]  # the plain accounting first
     block: int
+
+    @property
+    def plain(self) -> _Accounting:
+        return self.accountings[0]
+
+    def upper(self) -> tuple[float, str]:
+        """The least bound of all, and the upper line's sentence: its prices, its
+        accounting and the other accounting's least bound."""
+        best = min(self.accountings, key=lambda a: a.least.upper)
+        least, problems = best.least, best.problems
+        if least is best.timed:
+            how = (f"time-indexed prices, one per block of {self.block} slots, by column "
+                   f"generation ({least.prices_tried} price vectors tried, each a bound; one "
+                   f"price: {best.one_price.upper:.10g})")
+        else:
+            how = (f"one price λ = {least.price:.6g} per charged slot ({least.prices_tried} "
+                   f"prices tried, each a bound; time-indexed prices found none lower)")
+        how += (f", {len(problems.locations)} per-location problems charged {best.charges}, "
+                f"{problems.budget} slots any run can charge")
+        for other in self.accountings:
+            if other is not best:
+                how += f"; charging {other.charges} instead: {other.least.upper:.10g} at best"
+        return least.upper, how
 
 
 def _prices(mission: m.Mission, horizon_steps: int, floor: float = 0.0,
-            progress: Callable[[str], None] | None = None) -> _Prices:
-    """The one-price bounds of both accountings and the time-indexed prices of the one whose
-    one-price bound is lower; every bound of either is valid, so the answer is the least of
-    them all."""
-    variants = [relaxation(mission, horizon_steps, exits) for exits in (False, True)]
-    one_prices = [one_price_bound(r.locations, r.budget + r.owed, progress) for r in variants]
-    chosen = min((0, 1), key=lambda i: one_prices[i].upper)
-    problems, one = variants[chosen], one_prices[chosen]
+            progress: Callable[[str], None] | None = None,
+            exits: tuple[bool, ...] = (False, True)) -> _Prices:
+    """The one-price and the time-indexed bounds of each accounting in `exits` (False: the
+    plain one, True: the exit variant); every bound of either is valid, so the answer is
+    the least of them all. Neither accounting's bound is always the lower one
+    (docs/bounds.md), so both are priced in full."""
     block = max(1, -(-horizon_steps // PRICE_BLOCKS))
-    timed = time_indexed_bound(problems.locations, horizon_steps,
-                               horizon_steps - problems.budget, one.price, block, PRICE_ROUNDS,
-                               floor=floor, owed=problems.owed, progress=progress)
-    return _Prices(variants[0], problems, chosen, one_prices, timed, block)
+    accountings = []
+    for charges_exits in exits:
+        problems = relaxation(mission, horizon_steps, charges_exits)
+        one = one_price_bound(problems.locations, problems.budget + problems.owed, progress)
+        if progress:
+            progress("time-indexed prices of the "
+                     + ("exit variant" if charges_exits else "plain accounting"))
+        timed = time_indexed_bound(problems.locations, horizon_steps,
+                                   horizon_steps - problems.budget, one.price, block,
+                                   PRICE_ROUNDS, floor=floor, owed=problems.owed,
+                                   progress=progress)
+        accountings.append(_Accounting(charges_exits, problems, one, timed))
+    return _Prices(tuple(accountings), block)
 
 
 def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
@@ -182,8 +217,8 @@ def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
 
     from .search import RecedingSearch, state_upper
 
-    prices = _prices(mission, horizon_steps)
-    problems, timed = prices.plain, prices.timed
+    plain = _prices(mission, horizon_steps, exits=(False,)).plain
+    problems, timed = plain.problems, plain.timed
     if timed.slot_prices is None:
         raise UsageError("the receding-horizon search has nothing to plan here: no task can "
                          "be served within the bound")
