@@ -279,6 +279,66 @@ def test_shipped_floors_exit_variant_holds_the_optimum(floor, alpha):
     _exit_bounds_hold(f"{FLOORS}/{floor}.uvm", alpha=alpha, rounds=10)
 
 
+# ---- both accountings priced (docs/bounds.md) ----------------------------------------------
+# Three shelves off a hallway (s0, s2 in dead ends behind h0) at H = 12: the plain
+# accounting's one-price bound is the lower one (24.31 against 25.29), but the exit
+# variant's time-indexed bound ends lower (16.18 against 16.78)
+HALLWAY = """model "hallway" { time_step = 5 s; horizon = 60 s; }
+difficulty d { easy, hard }
+service uv {
+  level L1 reward 10;
+  level L2 reward 4;
+  duration loglinear (1, 2) { easy: {5 s: 1}; hard: {20 s: 0.5, 25 s: 0.5}; }
+}
+map {
+  node base; node h0; node s0; node s1; node s2;
+  start base;
+  task s0 uv difficulty {easy: 0.2, hard: 0.8};
+  task s1 uv difficulty {easy: 0.2, hard: 0.8};
+  task s2 uv difficulty {easy: 0.2, hard: 0.8};
+  edge base -- h0 : 20 s;
+  edge h0 -- s0 : 5 s;
+  edge base -- s1 : 20 s;
+  edge h0 -- s2 : 5 s;
+}
+"""
+
+
+def _both_accountings(mission, horizon: int, floor: float):
+    """Each accounting's one-price and time-indexed bound, priced as `certify` prices them
+    (its rounds, its floor), from the engine's own functions."""
+    from uvcheck.bounded import PRICE_ROUNDS
+    bounds = {}
+    for exits in (False, True):
+        problems = relaxation(mission, horizon, exits=exits)
+        one = one_price_bound(problems.locations, problems.budget + problems.owed)
+        timed = time_indexed_bound(problems.locations, horizon, horizon - problems.budget,
+                                   one.price, 1, PRICE_ROUNDS, floor=floor, owed=problems.owed)
+        bounds[exits] = (one.upper, timed.upper)
+    return bounds
+
+
+def test_both_accountings_are_priced_and_the_least_bound_answers(tmp_path):
+    """The accounting whose one-price bound is lower is not the one whose time-indexed bound
+    is: U is the least time-indexed bound of the two (not the plain accounting's, which
+    pricing only the one-price choice answered), it holds V*, and the upper line names the
+    exit variant with the plain accounting's best beside it."""
+    path = _written(tmp_path, HALLWAY)
+    job = api.prepare(path, None, None, "I-AD-FN")
+    answer = certify(job.mission, job.horizon_steps, max_states=0)
+    bounds = _both_accountings(job.mission, job.horizon_steps, answer.lower.value)
+    (plain_one, plain_timed), (exit_one, exit_timed) = bounds[False], bounds[True]
+    assert plain_one < exit_one and exit_timed < plain_timed - 0.5  # the case of the issue
+    assert answer.upper.value == pytest.approx(min(plain_timed, exit_timed), abs=1e-9)
+    assert answer.upper.value == pytest.approx(16.17576492, abs=1e-7)
+    optimum = _optimum(path)
+    assert optimum == pytest.approx(12.59648, abs=1e-9) and optimum <= answer.upper.value
+    how = answer.upper.how
+    assert how.startswith("time-indexed prices") and "charged entries, services and the " \
+        "exits of dead-end regions (4 slots owed at most)" in how
+    assert how.endswith(f"; charging entries and services instead: {plain_timed:.10g} at best")
+
+
 # ---- shipped models ------------------------------------------------------------------------
 @pytest.mark.parametrize("minutes", [5, pytest.param(10, marks=pytest.mark.slow)])
 def test_uv_tiny_interval_holds_the_optimum(minutes):
