@@ -8,6 +8,7 @@ the three Table I bounds H(α). V* is solved only for floors of at most --exact-
 locations (uv_tiny always), within the memory budget.
 
     python benchmarks/bounds.py --out benchmarks/results/bounds-DATE.jsonl
+    python benchmarks/bounds.py --maps library_8 --alphas "0,0.5,0.5" --exact-tasks 0
     python benchmarks/bounds.py --report benchmarks/results/bounds-DATE.jsonl
 """
 from __future__ import annotations
@@ -31,15 +32,15 @@ ALPHAS = ("1,0,0", "0.5,0.5,0", "0,0.5,0.5")
 QUERY = 'R{"reward"}max=? [ F "end" ]'
 
 
-def instances(names: list[str]):
-    """(label, model path, horizon, alpha) of every instance."""
+def instances(names: list[str], alphas: tuple[str, ...] = ALPHAS):
+    """(label, model path, horizon, alpha) of every instance (the floors at `alphas`)."""
     for name in names:
         if name == "uv_tiny":
             for minutes in (5, 10, 15):
                 yield (f"uv_tiny {minutes} min", REPO / "models" / "uv_tiny.uvm",
                        f"{minutes}min", None)
         else:
-            for alpha in ALPHAS:
+            for alpha in alphas:
                 yield f"{name} α={alpha}", FLOORS / f"{name}.uvm", None, alpha
 
 
@@ -95,13 +96,16 @@ def main(argv=None) -> None:
     parser.add_argument("--exact-tasks", type=int, default=6,
                         help="solve V* exactly for floors of at most this many tasks")
     parser.add_argument("--max-memory", default="3GB")
+    parser.add_argument("--alphas", default=";".join(ALPHAS),
+                        help="the floors' bounds H(alpha), separated by ';'")
     jsonl_rows.add_options(parser)
     args = parser.parse_args(argv)
     if args.report:
         print(table(jsonl_rows.read(args.report)))
         return
     rows = []
-    for label, path, horizon, alpha in instances(args.maps.split(",")):
+    for label, path, horizon, alpha in instances(args.maps.split(","),
+                                                 tuple(args.alphas.split(";"))):
         exact = label.startswith("uv_tiny") or tasks_of(path) <= args.exact_tasks
         print(f"{label} ...", file=sys.stderr, flush=True)
         rows.append(measure(label, path, horizon, alpha, exact, args.max_memory))
