@@ -1,19 +1,24 @@
 """The section tour of a mission (docs/bounds.md, "The lower bound"): its sections, legs and
 tables for `engine.section_tour`, from the checked mission.
 
-- **Sections**: the task locations joined by direct edges form groups (an aisle of shelves);
-  each group, walked breadth first from its location nearest the start, is cut into
-  sections of at most `MAX_MEMBERS` consecutive locations. Sections are visited in the order
-  the TSP tour first reaches one of their locations.
-- **Moves** inside a section: the map's edges between two of its members.
+- **Sections**, of at most `MAX_MEMBERS` task locations each, visited in the order of the
+  TSP tour, cut one of two ways (`CUTS`): "stops", runs of consecutive stops of the tour;
+  "aisles", the groups of task locations joined by direct edges (an aisle of shelves),
+  each walked breadth first from its location nearest the start and cut into runs, ordered
+  by where the tour first reaches one of their locations.
+- **Moves** inside a section: the map's edges between two of its members, and between any
+  two members the shortest path by expected travel time (as the tour's legs) where it has
+  more than one edge and passes no other member of the section.
 - **Legs**: from each member (and from the start) to each member of every later section,
-  along the shortest path by expected travel time (as the tour's legs), the duration the
-  convolution of the edges' step distributions; a leg whose path passes another member of
-  its target section first is left out (that member is where it would enter).
+  along the shortest path by expected travel time, the duration the convolution of the
+  edges' step distributions; a leg whose path passes another member of its target section
+  first is left out (that member is where it would enter).
 - **Levels tracked**: up to the highest cap whose decision table (time × member × level
   combination × difficulty, one byte each) stays within `TABLE_CELLS`.
 
-Durations come from `Mission.in_steps`, the rounding every state space uses.
+Every route of more than one edge (a leg, a move along a path) is numbered in `routes`: the
+legs first, in the order of `Problem.legs`, then the moves, whose label is their route's
+number. Durations come from `Mission.in_steps`, the rounding every state space uses.
 """
 from __future__ import annotations
 
@@ -36,37 +41,47 @@ TABLE_CELLS = 25_000_000  # decision-table cells per section (bytes)
 @dataclass(frozen=True, eq=False)
 class SectionTour:
     """The engine's problem, and what executing its plan needs: each section's member
-    nodes and each leg's path as the mission's edge indices."""
+    nodes and each route's path as the mission's edge indices (see the module)."""
 
     problem: Problem
     members: tuple[tuple[int, ...], ...]  # node of each member, per section
-    paths: tuple[tuple[int, ...], ...]  # edge indices of each leg, in order
+    routes: tuple[tuple[int, ...], ...]  # edge indices of each leg, then of each move
 
 
-def section_tour(mission: m.Mission, horizon_steps: int) -> SectionTour:
-    """The section tour problem of `mission` at H = `horizon_steps` (see the module)."""
-    order = _sections(mission)
+def section_tour(mission: m.Mission, horizon_steps: int, cut: str = "stops") -> SectionTour:
+    """The section tour problem of `mission` at H = `horizon_steps`, its sections cut by
+    `cut` (one of `CUTS`; see the module)."""
+    stops = [v for v in plan_tour(mission).stops if mission.task_at(v) is not None]
+    order = CUTS[cut](mission, stops)
     member_of = {v: (g, i) for g, nodes in enumerate(order) for i, v in enumerate(nodes)}
-    sections = tuple(_section(mission, nodes, member_of, horizon_steps)
-                     for nodes in order)
-    legs, paths = _legs(mission, order, member_of)
+    graph, edge_of = _graph(mission)
+    routes = {v: nx.single_source_dijkstra_path(graph, v, weight="weight")
+              for v in [mission.start] + stops}
+    legs, paths = _legs(mission, order, member_of, routes, edge_of)
+    sections = []
+    for nodes in order:
+        moves, more = _moves(mission, nodes, member_of, routes, edge_of, len(paths))
+        sections.append(_section(mission, nodes, moves, horizon_steps))
+        paths.extend(more)
     start = member_of.get(mission.start)
-    return SectionTour(Problem(sections, tuple(legs), start), tuple(map(tuple, order)),
+    return SectionTour(Problem(tuple(sections), tuple(legs), start), tuple(map(tuple, order)),
                        tuple(paths))
 
 
-def _sections(mission: m.Mission) -> list[list[int]]:
-    """The member nodes of every section, in visiting order."""
-    task_nodes = {t.node for t in mission.tasks}
-    joined: dict[int, set[int]] = {v: set() for v in task_nodes}
+def _by_stops(mission: m.Mission, stops: list[int]) -> list[list[int]]:
+    return [stops[i:i + MAX_MEMBERS] for i in range(0, len(stops), MAX_MEMBERS)]
+
+
+def _by_aisles(mission: m.Mission, stops: list[int]) -> list[list[int]]:
+    joined: dict[int, set[int]] = {v: set() for v in stops}
     for edge in mission.edges:
-        if edge.source in task_nodes and edge.target in task_nodes:
+        if edge.source in joined and edge.target in joined:
             joined[edge.source].add(edge.target)
             joined[edge.target].add(edge.source)
     travel = least_travel(mission)
     seen: set[int] = set()
     cut: list[list[int]] = []
-    for root in sorted(task_nodes, key=lambda v: (travel[mission.start, v], v)):
+    for root in sorted(stops, key=lambda v: (travel[mission.start, v], v)):
         if root in seen:
             continue
         walk, frontier = [], [root]
@@ -78,12 +93,59 @@ def _sections(mission: m.Mission) -> list[list[int]]:
                 seen.add(nxt)
                 frontier.append(nxt)
         cut.extend(walk[i:i + MAX_MEMBERS] for i in range(0, len(walk), MAX_MEMBERS))
-    reached = {v: i for i, v in enumerate(plan_tour(mission).stops)}
+    reached = {v: i for i, v in enumerate(stops)}
     return sorted(cut, key=lambda nodes: min(reached[v] for v in nodes))
 
 
-def _section(mission: m.Mission, nodes: list[int], member_of, horizon_steps: int) -> Section:
-    """One section's tables, moves and the highest level cap its decision table affords."""
+CUTS = {"stops": _by_stops, "aisles": _by_aisles}  # how sections are cut (see the module)
+
+
+def _graph(mission: m.Mission):
+    """The map by expected travel time (the cheapest of parallel edges) and each pair's
+    edge index, as the tour plans its legs."""
+    graph: nx.DiGraph[int] = nx.DiGraph()
+    graph.add_nodes_from(range(len(mission.nodes)))
+    edge_of: dict[tuple[int, int], int] = {}
+    for k, edge in enumerate(mission.edges):
+        mean = edge.travel.mean_seconds()
+        pair = (edge.source, edge.target)
+        if pair not in edge_of or mean < graph.edges[pair]["weight"]:
+            graph.add_edge(*pair, weight=mean)
+            edge_of[pair] = k
+    return graph, edge_of
+
+
+def _route(mission: m.Mission, path, edge_of) -> tuple[tuple[int, ...], np.ndarray, np.ndarray]:
+    """A path's edge indices and its duration distribution in steps."""
+    hops = tuple(edge_of[pair] for pair in zip(path, path[1:]))
+    steps, probs = convolve_steps(mission.in_steps.edges[k] for k in hops)
+    return hops, steps, probs
+
+
+def _moves(mission: m.Mission, nodes: list[int], member_of, routes, edge_of, first: int):
+    """A section's moves (its members' edges, and the paths of more than one edge between
+    them that pass no other member, labelled by route number from `first`) and those
+    routes' edge indices."""
+    moves: list[Move] = []
+    paths: list[tuple[int, ...]] = []
+    for k, (e, (travel, chance)) in enumerate(zip(mission.edges, mission.in_steps.edges)):
+        if e.source in nodes and e.target in nodes and e.source != e.target:
+            moves.append(Move(member_of[e.source][1], member_of[e.target][1],
+                              np.asarray(travel), np.asarray(chance), -1 - k))
+    for a in nodes:
+        for b in nodes:
+            path = routes[a].get(b)
+            if a == b or path is None or len(path) < 3 or any(x in nodes for x in path[1:-1]):
+                continue
+            hops, steps, probs = _route(mission, path, edge_of)
+            moves.append(Move(member_of[a][1], member_of[b][1], steps, probs,
+                              first + len(paths)))
+            paths.append(hops)
+    return tuple(moves), paths
+
+
+def _section(mission: m.Mission, nodes: list[int], moves, horizon_steps: int) -> Section:
+    """One section's tables and the highest level cap its decision table affords."""
     task_of = {t.node: k for k, t in enumerate(mission.tasks)}
     tables = [service_tables(mission, mission.tasks[task_of[v]]) for v in nodes]
     n = len(nodes)
@@ -101,40 +163,24 @@ def _section(mission: m.Mission, nodes: list[int], member_of, horizon_steps: int
     cap = 1
     while (cap < top and (horizon_steps + 1) * n * (cap + 2) ** n * n_diff <= TABLE_CELLS):
         cap += 1
-    moves = tuple(Move(member_of[e.source][1], member_of[e.target][1], np.asarray(travel),
-                       np.asarray(chance), k)
-                  for k, (e, (travel, chance)) in enumerate(zip(mission.edges,
-                                                                mission.in_steps.edges))
-                  if e.source in nodes and e.target in nodes)
     tasks = np.array([task_of[v] for v in nodes])
     tops = np.array([top_level(mission, mission.tasks[k]) for k in tasks])
     return Section(tasks, reward, steps, probs, draw, cap, moves, tops)
 
 
-def _legs(mission: m.Mission, order: list[list[int]], member_of):
+def _legs(mission: m.Mission, order: list[list[int]], member_of, routes, edge_of):
     """Every leg (from each member, and the start, to each member of a later section) and
     its path's edge indices."""
-    graph: nx.DiGraph[int] = nx.DiGraph()
-    graph.add_nodes_from(range(len(mission.nodes)))
-    edge_of: dict[tuple[int, int], int] = {}
-    for k, edge in enumerate(mission.edges):
-        mean = edge.travel.mean_seconds()
-        pair = (edge.source, edge.target)
-        if pair not in edge_of or mean < graph.edges[pair]["weight"]:
-            graph.add_edge(*pair, weight=mean)
-            edge_of[pair] = k
     sources = [(-1, 0, mission.start)] if mission.start not in member_of else []
     sources += [(g, i, v) for g, nodes in enumerate(order) for i, v in enumerate(nodes)]
     legs, paths = [], []
     for g, i, v in sources:
-        routes = nx.single_source_dijkstra_path(graph, v, weight="weight")
         for h in range(g + 1, len(order)):
             for j, target in enumerate(order[h]):
-                path = routes.get(target)
-                if path is None or any(member_of.get(x, (-1,))[0] == h for x in path[1:-1]):
+                path = routes[v].get(target)
+                if path is None or any(x in order[h] for x in path[1:-1]):
                     continue
-                hops = [edge_of[pair] for pair in zip(path, path[1:])]
-                steps, probs = convolve_steps(mission.in_steps.edges[k] for k in hops)
+                hops, steps, probs = _route(mission, path, edge_of)
                 legs.append(Leg(g, i, h, j, steps, probs))
-                paths.append(tuple(hops))
+                paths.append(hops)
     return legs, paths

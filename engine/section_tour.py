@@ -38,14 +38,14 @@ MOVE_BASE = 3
 
 @dataclass(frozen=True, eq=False)
 class Move:
-    """A direct move between two members of a section: step distribution and a label (the
-    caller's edge id)."""
+    """A move between two members of a section: its step distribution and a label of the
+    caller's (which edge or path it takes)."""
 
     source: int
     target: int
     steps: np.ndarray
     probs: np.ndarray
-    label: int = -1
+    label: int = 0
 
 
 @dataclass(frozen=True, eq=False)

@@ -20,7 +20,7 @@ from uvcheck import api
 from uvcheck.bounded import certify
 from uvcheck.cli import main
 from uvcheck.compiler.relaxation import regions, relaxation
-from uvcheck.compiler.sections import MAX_MEMBERS, TABLE_CELLS, section_tour
+from uvcheck.compiler.sections import CUTS, MAX_MEMBERS, TABLE_CELLS, section_tour
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.weakly_coupled import (
     location_values,
@@ -414,20 +414,22 @@ def tiny_world():
 
 
 # ---- the section tour: a real policy, its plan's value its executed value ----------------
-def _section_tour(path: str, horizon=None, alpha=None):
+def _section_tour(path: str, horizon=None, alpha=None, cut="stops"):
     job = api.prepare(path, horizon, alpha, "I-AD-FN")
     world = WorldModel.of(job.mission, job.horizon_steps)
-    return SectionTourPolicy.solved(world)
+    return SectionTourPolicy.solved(world, cut)
 
 
+@pytest.mark.parametrize("cut", sorted(CUTS))
 @pytest.mark.parametrize("path, horizon, alpha", [
     (TINY, "2min", None), ("models/uv_library.uvm", "2min", None),
     ("models/cleaning_small.uvm", "2min", None), (f"{FLOORS}/library_5.uvm", None, "1,0,0")])
-def test_section_tour_plan_is_its_executed_value_and_at_most_the_optimum(path, horizon, alpha):
+def test_section_tour_plan_is_its_executed_value_and_at_most_the_optimum(path, horizon, alpha,
+                                                                         cut):
     """The backward induction over sections gives the value the forward pass measures in
     the world, and the product chain on the world's layout too (three independent
     computations); as a real policy it never passes V*."""
-    policy = _section_tour(path, horizon, alpha)
+    policy = _section_tour(path, horizon, alpha, cut)
     executed = forward_value(policy).reward
     assert policy.plan.value == pytest.approx(executed, rel=1e-12, abs=1e-12)
     if horizon == "2min":
@@ -448,18 +450,21 @@ def test_section_tour_is_the_optimum_where_one_section_holds_the_floor():
 @given(text=small_maps())
 def test_random_small_maps_section_tour_is_a_real_policy(tmp_path_factory, text):
     path = _written(tmp_path_factory.mktemp("sections"), text)
-    policy = _section_tour(path)
-    executed = forward_value(policy).reward
-    assert policy.plan.value == pytest.approx(executed, rel=1e-12, abs=1e-12)
-    assert layout_value(policy) == pytest.approx(executed, rel=1e-12, abs=1e-12)
-    assert executed <= _optimum(path) + 1e-9
+    optimum = _optimum(path)
+    for cut in CUTS:
+        policy = _section_tour(path, cut=cut)
+        executed = forward_value(policy).reward
+        assert policy.plan.value == pytest.approx(executed, rel=1e-12, abs=1e-12)
+        assert layout_value(policy) == pytest.approx(executed, rel=1e-12, abs=1e-12)
+        assert executed <= optimum + 1e-9
 
 
-def test_sections_cover_every_location_once_within_the_table_limit():
-    """library_40: aisles cut into sections of at most 6 shelves, each shelf in one; the
-    level cap keeps each decision table within its limit; legs only go forward."""
+@pytest.mark.parametrize("cut", sorted(CUTS))
+def test_sections_cover_every_location_once_within_the_table_limit(cut):
+    """library_40: sections of at most 6 shelves, each shelf in one; the level cap keeps
+    each decision table within its limit; legs only go forward."""
     job = api.prepare(f"{FLOORS}/library_40.uvm", None, "1,0,0", "I-AD-FN")
-    tour = section_tour(job.mission, job.horizon_steps)
+    tour = section_tour(job.mission, job.horizon_steps, cut)
     tasks = np.concatenate([s.tasks for s in tour.problem.sections])
     assert sorted(tasks.tolist()) == list(range(40))
     for section in tour.problem.sections:
@@ -571,7 +576,7 @@ def test_cli_bounded_prints_the_interval_and_how():
     assert out.exit_code == 0, out.output
     first = out.output.splitlines()[0]
     assert first.endswith("in [394.9267296, 407.7233747]  gap 3.14 %")  # docs/bounds.md
-    assert "lower: exact value of the section tour (1 section of at most 6" in out.output
+    assert "lower: exact value of the section tour by stops (1 section of at most 6" in out.output
     assert "upper: time-indexed prices" in out.output
 
 

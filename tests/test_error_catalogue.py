@@ -235,7 +235,8 @@ def _searched(name="p.csv", edit=None):
         result = CliRunner().invoke(main, ["policy", str(folder / "m.uvm"), "--out", str(out),
                                            "--engine", "bounded"], catch_exceptions=False)
         assert result.exit_code == 0, result.output
-        assert re.search("^# fallback: (I-AD-TSP|section tour)$", out.read_text(), re.M)
+        assert re.search("^# fallback: (I-AD-TSP|section tour by (stops|aisles))$",
+                         out.read_text(), re.M)
         if edit is not None:
             out.write_text(edit(out.read_text()))
     return prepare
@@ -1227,10 +1228,10 @@ CATALOGUE: list[Entry] = [
         doc="A planning model's policy, or a searched policy (`uvcheck policy --engine "
             "bounded`), names an action its state does not have."),
     Entry(RUNTIME + "policy_file.py", "f'{self.path}: a searched policy hands over to the "
-                                     "I-AD-TSP policy or the {SECTION_TOUR}, not "
+                                     "I-AD-TSP policy or a section tour, not "
                                      "{fallback!r}'", [
         Case(BASE, cli("{dir}/p.csv: a searched policy hands over to the I-AD-TSP policy or "
-                       "the section tour, not 'S-ST-TSP'"),
+                       "a section tour, not 'S-ST-TSP'"),
              command="simulate", args=("--policy", "@p.csv", "--runs", "5"),
              prepare=_searched(edit=lambda text: re.sub("^# fallback: .*$",
                                                         "# fallback: S-ST-TSP", text,

@@ -246,7 +246,8 @@ def test_policy_file_of_the_search_round_trips_through_simulate(tmp_path):
     assert written.exit_code == 0, written.output
     data = json.loads(written.stdout)
     text = out.read_text()
-    assert re.search("^# fallback: (I-AD-TSP|section tour)$", text, re.M) and data["rows"] > 0
+    assert re.search("^# fallback: (I-AD-TSP|section tour by (stops|aisles))$", text, re.M)
+    assert data["rows"] > 0
     assert text.count("\n") > data["rows"]  # a header line per metadata key and the columns
     report = api.simulate(TINY, policy_file=out, runs=4000, seed=5)
     assert report.controller.startswith("searched policy in searched.csv")
@@ -268,11 +269,11 @@ def test_searched_policy_handing_over_to_the_section_tour_round_trips(tmp_path):
                                         "--states", "30", "--out", str(out), "--json"])
     assert written.exit_code == 0, written.output
     data = json.loads(written.stdout)
-    assert "# fallback: section tour\n" in out.read_text()
+    assert "# fallback: section tour by stops\n" in out.read_text()
     assert data["value"] == pytest.approx(394.9267296, abs=1e-7)
     report = api.simulate(TINY, horizon="5min", policy_file=out, runs=10, seed=5)
-    assert report.controller.endswith("the section tour (1 section of at most 6 locations, "
-                                      "in the tour's order) taken over elsewhere)")
+    assert report.controller.endswith("the section tour by stops (1 section of at most 6 "
+                                      "locations, in the tour's order) taken over elsewhere)")
     assert report.exact == pytest.approx(data["value"], rel=1e-12)
 
 

@@ -747,8 +747,8 @@ def _fallback(name: str, world, budget: int | None):
     from uvcheck.execution.policy_file import SECTION_TOUR
     from uvcheck.execution.section_tour import SectionTourPolicy
 
-    if name == SECTION_TOUR:
-        return SectionTourPolicy.solved(world)
+    if name.startswith(SECTION_TOUR):
+        return SectionTourPolicy.solved(world, name[len(SECTION_TOUR):])
     tour = optimal_policy(world.mission, world.horizon_steps, Variant.parse(name), budget)
     return TourFromAnywhere(TranslatedPolicy(world, tour))
 

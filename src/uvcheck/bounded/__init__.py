@@ -262,9 +262,10 @@ def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, fallb
 
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
                  progress: Callable[[str], None] | None):
-    """The best exact world value of the tour policy, the section tour, the baseline and
-    stopping at once (with how it was made), and the focused search's fallback: the better
-    of the tour policy (reached off its tour by a shortest path) and the section tour."""
+    """The best exact world value of the tour policy, the two section tours, the baseline
+    and stopping at once (with how it was made), and the focused search's fallback: the best
+    of the tour policy (reached off its tour by a shortest path) and the section tours."""
+    from uvcheck.compiler.sections import CUTS
     from uvcheck.execution.controllers import Baseline, TourFromAnywhere, TranslatedPolicy
     from uvcheck.execution.forward import forward_value
     from uvcheck.execution.policies import optimal_policy
@@ -277,9 +278,9 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
     tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
     candidates = [(0.0, "stop at once")]
     if progress:
-        progress("solving the section tour")
-    controllers = (TranslatedPolicy(world, tour), SectionTourPolicy.solved(world),
-                   Baseline(world))
+        progress("solving the section tours")
+    controllers = (TranslatedPolicy(world, tour), *(SectionTourPolicy.solved(world, cut)
+                                                    for cut in CUTS), Baseline(world))
     for controller in controllers:
         if progress:
             progress(f"exact value of the {controller.description} in the {WORLD} world")
@@ -287,9 +288,10 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
         candidates.append((value.reward, f"exact value of the {controller.description} in "
                            f"the {WORLD} world (forward over the states it reaches, at most "
                            f"{value.widest_layer:,} per time step)"))
-    tour_value, section_value = candidates[1][0], candidates[2][0]
-    fallback = (controllers[1] if section_value > tour_value
-                else TourFromAnywhere(controllers[0]))
+    # the search's fallback: the best of the tour and the section tours (a tie: the tour)
+    tours = candidates[1:-1]
+    best = max(range(len(tours)), key=lambda i: (tours[i][0], -i))
+    fallback = controllers[best] if best else TourFromAnywhere(controllers[0])
     return max(candidates, key=lambda c: c[0]), fallback
 
 

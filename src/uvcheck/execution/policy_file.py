@@ -35,16 +35,18 @@ from .world import WorldModel
 
 FORMAT = "uvcheck-policy"
 VERSION = 1
-SECTION_TOUR = "section tour"
+SECTION_TOUR = "section tour by "  # + how its sections are cut
+_SECTIONS = ("at the first state without a row, the section tour (solved again for the model "
+             "and bound) is taken over for the rest of the run (away from its sections: by a "
+             "shortest path to the nearest of their locations first)")
 # the policies a searched policy may hand over to (the bounded engine's fallbacks), by the
 # name its file gives, with the rule the file states
 FALLBACKS = {
     "I-AD-TSP": "at the first state without a row, the fallback policy is taken over, idle, "
                 "for the rest of the run (off its tour: by a shortest path to the nearest stop "
                 "first)",
-    SECTION_TOUR: "at the first state without a row, the section tour (solved again for the "
-                  "model and bound) is taken over for the rest of the run (away from its "
-                  "sections: by a shortest path to the nearest of their locations first)",
+    SECTION_TOUR + "stops": _SECTIONS,
+    SECTION_TOUR + "aisles": _SECTIONS,
 }
 
 
@@ -163,7 +165,8 @@ def searched_policy_text(policy: SearchedPolicy, fmt: str = "csv") -> tuple[str,
     names = world.actions.names
     from .section_tour import SectionTourPolicy  # (networkx: only when writing one)
 
-    fallback = SECTION_TOUR if isinstance(policy.fallback, SectionTourPolicy) else "I-AD-TSP"
+    fallback = (SECTION_TOUR + policy.fallback.cut
+                if isinstance(policy.fallback, SectionTourPolicy) else "I-AD-TSP")
     factors = {"node": policy.node, "levels": policy.levels, "difficulty": policy.difficulty,
                "served": np.zeros(len(policy.node), bool)}
     order = np.lexsort((np.arange(len(policy.node)), policy.tau))
@@ -232,7 +235,7 @@ class PolicyFile:
         fallback = self.meta.get("fallback")
         if fallback is not None and fallback not in FALLBACKS:
             raise PolicyFileError(f"{self.path}: a searched policy hands over to the "
-                                  f"I-AD-TSP policy or the {SECTION_TOUR}, not {fallback!r}")
+                                  f"I-AD-TSP policy or a section tour, not {fallback!r}")
         return fallback
 
     def searched(self, world: WorldModel, fallback: Controller) -> SearchedPolicy:

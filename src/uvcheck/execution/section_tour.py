@@ -5,10 +5,11 @@ order and navigates freely inside each (`compiler.sections`). Executed in the wo
 the node, the levels of the current section's members, the difficulty and τ:
 
 - idle at a member: the plan's decision there (serve one level step, move to another
-  member, stop, or leave along the leg the plan names for that member and time);
+  member along an edge or a path, stop, or leave along the leg the plan names for that
+  member and time);
 - idle at the start (not a member): the start's leg;
-- on a leg of more than one edge: memory 1 + leg, the next edge of its path, idle on
-  arriving at the leg's target.
+- on a route of more than one edge (a leg, or a move along a path): memory 1 + route, the
+  next edge of its path, idle on arriving at the route's target.
 
 From the start its exact value in the world (`forward.forward_value`) is the plan's value:
 the plan solves the world's own dynamics for this policy. It can also take over at any state
@@ -40,16 +41,16 @@ class SectionTourPolicy(Controller):
     True
     """
 
-    def __init__(self, world: WorldModel, tour: SectionTour, plan: Plan):
-        self.world, self.sections, self.plan = world, tour, plan
+    def __init__(self, world: WorldModel, tour: SectionTour, plan: Plan, cut: str):
+        self.world, self.sections, self.plan, self.cut = world, tour, plan, cut
         self.start_leg = -1 if plan.start_leg is None else plan.start_leg  # -1: stop
         mission = world.mission
-        n_nodes, n_legs = len(mission.nodes), len(tour.paths)
-        self.n_memory = 1 + n_legs
+        n_nodes = len(mission.nodes)
+        self.n_memory = 1 + len(tour.routes)
         sizes = [len(nodes) for nodes in tour.members]
         count = f"{len(sizes)} section" + ("s" if len(sizes) != 1 else "")
-        self.description = (f"section tour ({count} of at most {max(sizes, default=0)} "
-                            "locations, in the tour's order)")
+        self.description = (f"section tour by {cut} ({count} of at most "
+                            f"{max(sizes, default=0)} locations, in the tour's order)")
         self.section_of = np.full(n_nodes, -1, np.int64)
         self.member_of = np.full(n_nodes, -1, np.int64)
         for g, nodes in enumerate(tour.members):
@@ -59,17 +60,20 @@ class SectionTourPolicy(Controller):
         for g, section in enumerate(tour.problem.sections):
             task_section[section.tasks] = g
         self.task_section = task_section
-        legs = tour.problem.legs
-        self.leg_target = np.array([tour.members[leg.target][leg.target_member] for leg in legs]
-                                   + [-1], np.int64)
-        self.leg_section = np.array([leg.target for leg in legs] + [0], np.int64)
-        edge_target = np.array([e.target for e in mission.edges], np.int64)
-        self.next_edge = np.full((max(n_legs, 1), n_nodes), -1, np.int64)
-        for index, path in enumerate(tour.paths):
+        problem = tour.problem
+        targets = [(leg.target, tour.members[leg.target][leg.target_member])
+                   for leg in problem.legs]
+        for g, section in enumerate(problem.sections):
+            targets += [(g, tour.members[g][mv.target]) for mv in section.moves
+                        if mv.label >= 0]
+        self.route_section = np.array([g for g, _ in targets] + [0], np.int64)
+        self.route_target = np.array([v for _, v in targets] + [-1], np.int64)
+        self.next_edge = np.full((max(len(tour.routes), 1), n_nodes), -1, np.int64)
+        for index, path in enumerate(tour.routes):
             for edge in path:
                 self.next_edge[index, mission.edges[edge].source] = edge
-        self.first_edge = np.array([path[0] for path in tour.paths] + [0], np.int64)
-        self.edge_target = edge_target
+        self.first_edge = np.array([path[0] for path in tour.routes] + [0], np.int64)
+        self.edge_target = np.array([e.target for e in mission.edges], np.int64)
         self._towards_members()
 
     def _towards_members(self) -> None:
@@ -95,16 +99,17 @@ class SectionTourPolicy(Controller):
         self.next_move[source[useful]] = self.world.actions.edge_id[best[useful]]
 
     @classmethod
-    def solved(cls, world: WorldModel) -> SectionTourPolicy:
-        """The optimal section tour of `world`'s mission at its horizon."""
-        tour = section_tour(world.mission, world.horizon_steps)
-        return cls(world, tour, solve(tour.problem, world.horizon_steps))
+    def solved(cls, world: WorldModel, cut: str = "stops") -> SectionTourPolicy:
+        """The optimal section tour of `world`'s mission at its horizon, its sections cut
+        by `cut` (`compiler.sections.CUTS`)."""
+        tour = section_tour(world.mission, world.horizon_steps, cut)
+        return cls(world, tour, solve(tour.problem, world.horizon_steps), cut)
 
     def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
         memory = np.asarray(memory, np.int64)
         here = self.section_of[state["node"]]
         on_leg = memory > 0
-        current = np.where(on_leg, self.leg_section[np.maximum(memory - 1, 0)],
+        current = np.where(on_leg, self.route_section[np.maximum(memory - 1, 0)],
                            np.where(here >= 0, here, self.nearest_section[state["node"]]))
         return self.task_section[None, :] < current[:, None]
 
@@ -128,12 +133,12 @@ class SectionTourPolicy(Controller):
             action = np.zeros(n, np.int64)
             edge = np.where(on_leg, leg_edge, -1)
             nxt = np.where(on_leg & (edge >= 0)
-                           & (self.edge_target[np.maximum(edge, 0)] != self.leg_target[leg]),
+                           & (self.edge_target[np.maximum(edge, 0)] != self.route_target[leg]),
                            memory, 0)
             fallback = on_leg & (edge < 0)
             at_start = starting & (tau == 0)
             if at_start.any() and self.start_leg >= 0:
-                edge, nxt = self._leave(edge, nxt, at_start, self.start_leg)
+                edge, nxt = self._start_route(edge, nxt, at_start, self.start_leg)
             walking = elsewhere & ~at_start
             edge = np.where(walking, -1, edge)
             action[walking] = np.maximum(self.next_move[node[walking]], 0)  # 0: stop
@@ -143,16 +148,18 @@ class SectionTourPolicy(Controller):
                 serve = rows[code == SERVE]
                 level = state["level"][serve]
                 action[serve] = self._serve_id(state["task"][serve], level, level + 1)
-                moving = code >= MOVE_BASE
                 moves = self.sections.problem.sections[g].moves
                 labels = np.array([mv.label for mv in moves] + [0], np.int64)
-                edge[rows[moving]] = labels[code[moving].astype(np.int64) - MOVE_BASE]
-                leaving = rows[code == LEAVE]
-                legs = self.plan.leaving[g][member[leaving], tau[leaving]]
-                for leg_index in np.unique(legs[legs >= 0]):
+                label = labels[np.maximum(code.astype(np.int64) - MOVE_BASE, 0)]
+                by_edge = code >= MOVE_BASE
+                by_edge[by_edge] = label[by_edge] < 0  # label −1 − e: along edge e
+                edge[rows[by_edge]] = -1 - label[by_edge]
+                routes = np.where(code == LEAVE, self.plan.leaving[g][member[rows], tau[rows]],
+                                  np.where((code >= MOVE_BASE) & ~by_edge, label, -1))
+                for route in np.unique(routes[routes >= 0]):
                     chosen = np.zeros(n, bool)
-                    chosen[leaving[legs == leg_index]] = True
-                    edge, nxt = self._leave(edge, nxt, chosen, int(leg_index))
+                    chosen[rows[routes == route]] = True
+                    edge, nxt = self._start_route(edge, nxt, chosen, int(route))
             moving = edge >= 0
             action[moving] = self.world.actions.edge_id[edge[moving]]
             action, nxt, fallback = self._checked(state, action, nxt, fallback)
@@ -168,11 +175,10 @@ class SectionTourPolicy(Controller):
         section = self.sections.problem.sections[g]
         return Plan.combination(section, np.minimum(levels[:, section.tasks], section.cap))
 
-    def _leave(self, edge, nxt, rows, leg_index: int):
-        """Start leg `leg_index` in `rows`: its first edge; memory 1 + leg unless the leg is
-        that one edge."""
-        first = self.first_edge[leg_index]
+    def _start_route(self, edge, nxt, rows, route: int):
+        """Start route `route` (a leg or a move's path) in `rows`: its first edge; memory
+        1 + route unless the route is that one edge."""
+        first = self.first_edge[route]
         edge = np.where(rows, first, edge)
-        one_edge = self.edge_target[first] == self.leg_target[leg_index]
-        return edge, np.where(rows, 0 if one_edge else 1 + leg_index, nxt)
-
+        one_edge = self.edge_target[first] == self.route_target[route]
+        return edge, np.where(rows, 0 if one_edge else 1 + route, nxt)
