@@ -85,13 +85,13 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     timings["upper"] = time.perf_counter() - clock
     upper, upper_how = prices.upper()
     searched = None
-    plain = prices.plain.timed
-    if plain.slot_prices is not None:  # (a mission with a task and a step of time)
+    plain = prices.plain
+    if plain.timed.slot_prices is not None:  # (a mission with a task and a step of time)
         clock = time.perf_counter()
         # the bound from every state is the plain accounting's (docs/bounds.md), at the
         # slot prices fitted to it
-        searched, value = _search(mission, horizon_steps, prices.plain.problems,
-                                  plain.slot_prices, tour, max_states, gap, time_limit,
+        searched, value = _search(mission, horizon_steps, plain.problems,
+                                  plain.timed.slot_prices, tour, max_states, gap, time_limit,
                                   progress)
         timings["search"] = time.perf_counter() - clock
     if searched is not None and searched.expanded:
