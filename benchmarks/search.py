@@ -42,6 +42,18 @@ def instance(text: str) -> tuple[str, Path, str | None, str | None]:
     return f"{name} α={rest}", FLOORS / f"{name}.uvm", None, rest
 
 
+def instance_list(text: str) -> list[str]:
+    """The instances of a comma-separated list (a floor's alpha has commas of its own:
+    FLOOR:a,b,c is joined back)."""
+    joined: list[str] = []
+    for part in (t for t in text.split(",") if t):
+        if joined and ":" not in part:
+            joined[-1] += "," + part
+        else:
+            joined.append(part)
+    return joined
+
+
 TENTH = "tenth"  # a budget of a tenth of the exact model's states
 
 
@@ -110,15 +122,8 @@ def main() -> None:
     if args.report:
         print(table(jsonl_rows.read(args.report)))
         return
-    texts = [t for t in args.instances.split(",") if t]
-    # a floor's alpha has commas of its own: join FLOOR:a,b,c back
-    joined: list[str] = []
-    for part in texts:
-        if joined and ":" not in part:
-            joined[-1] += "," + part
-        else:
-            joined.append(part)
-    found = rows(joined, args.states.split(","), args.exact_tasks, args.max_memory, args.gap)
+    found = rows(instance_list(args.instances), args.states.split(","), args.exact_tasks,
+                 args.max_memory, args.gap)
     jsonl_rows.write(args.out, found)
     print(table(found))
 

@@ -260,16 +260,17 @@ def test_policy_file_of_the_search_round_trips_through_simulate(tmp_path):
     assert len(json.loads(again.read_text())["rows"]) == data["rows"]  # written back
 
 
-def test_searched_policy_handing_over_to_the_section_tour_round_trips(tmp_path):
-    """At 5 min on uv_tiny the section tour (the exact optimum there, 394.9267296) beats the
-    fixed tour, so the search hands over to it; the file names it and `simulate --policy`
-    solves it again: the exact value there is the file's, V*."""
+def test_the_bounded_policy_is_the_section_tour_where_that_is_better(tmp_path):
+    """At 5 min on uv_tiny the section tour is the exact optimum (394.9267296) and beats the
+    searched policy of 30 states, so the bounded policy is the section tour from the start:
+    a file of no rows that names it; `simulate --policy` solves it again and its exact value
+    there is the file's, V*."""
     out = tmp_path / "searched.csv"
     written = CliRunner().invoke(main, ["policy", TINY, "-T", "5min", "--engine", "bounded",
                                         "--states", "30", "--out", str(out), "--json"])
     assert written.exit_code == 0, written.output
     data = json.loads(written.stdout)
-    assert "# fallback: section tour by stops\n" in out.read_text()
+    assert "# fallback: section tour by stops\n" in out.read_text() and data["rows"] == 0
     assert data["value"] == pytest.approx(394.9267296, abs=1e-7)
     report = api.simulate(TINY, horizon="5min", policy_file=out, runs=10, seed=5)
     assert report.controller.endswith("the section tour by stops (1 section of at most 6 "

@@ -641,8 +641,8 @@ induced Markov chain and must agree with the simulated mean within sampling erro
 @click.option("--engine", type=click.Choice(["auto", "bounded"]), default="auto",
               show_default=True, help="auto: the optimal policy of the planning model; "
               "bounded: the I-AD-FN policy of the bounded engine's focused search (rows for "
-              "the states it searched, the I-AD-TSP policy or the section tour, whichever is "
-              "better, taken over elsewhere).")
+              "the states it searched, the I-AD-TSP policy taken over elsewhere; or a section "
+              "tour, from the start, where that is worth more).")
 @click.option("--gap", metavar="G", help="--engine bounded: as for check.")
 @click.option("--time-limit", metavar="T", help="--engine bounded: as for check.")
 @click.option("--states", type=int, metavar="N", help="--engine bounded: as for check.")

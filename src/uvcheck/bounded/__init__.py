@@ -78,7 +78,8 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     which may raise L and lower U."""
     timings: dict[str, float] = {}
     clock = time.perf_counter()
-    (lower, lower_how), fallback = _best_policy(mission, horizon_steps, max_memory, progress)
+    (lower, lower_how), tour, sections = _best_policy(mission, horizon_steps, max_memory,
+                                                      progress)
     timings["lower"] = time.perf_counter() - clock
     clock = time.perf_counter()
     prices = _prices(mission, horizon_steps, lower, progress)
@@ -91,7 +92,7 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
         # the bound from every state is the plain accounting's (docs/bounds.md), at the
         # slot prices fitted to it
         searched, value = _search(mission, horizon_steps, plain.problems,
-                                  plain.timed.slot_prices, fallback, max_states, gap,
+                                  plain.timed.slot_prices, tour, max_states, gap,
                                   time_limit, progress)
         timings["search"] = time.perf_counter() - clock
     if searched is not None and searched.expanded:
@@ -108,7 +109,7 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
     if upper < lower - 1e-9 * max(1.0, abs(lower)):
         raise RuntimeError(f"the upper bound {upper!r} is below a policy's value {lower!r}")
     return _certified(Bound(lower, lower_how), Bound(max(upper, lower), upper_how),
-                      Certification(horizon_steps, timings, _focused(searched)))
+                      Certification(horizon_steps, timings, _focused(searched, sections)))
 
 
 def _certified(lower: Bound, upper: Bound, certification: Certification) -> Answer:
@@ -118,12 +119,21 @@ def _certified(lower: Bound, upper: Bound, certification: Certification) -> Answ
     return Answer(prop, lower=lower, upper=upper, certified=certification)
 
 
-def _focused(searched: SearchResult | None) -> FocusedSearch | None:
+def _focused(searched: SearchResult | None, sections) -> FocusedSearch | None:
     """What the answer keeps of the focused search: its policy and what it spent (its own
-    interval at the start is in the answer's bounds wherever it is the better one)."""
+    interval at the start is in the answer's bounds wherever it is the better one). Where
+    the better section tour is worth more than the searched policy, the policy kept is that
+    section tour from the start (a searched policy of no rows of its own)."""
+    from uvcheck.execution.controllers import SearchedPolicy
+
     if searched is None:
         return None
-    return FocusedSearch(searched.policy, searched.expanded, searched.known, searched.rounds,
+    policy = searched.policy
+    section_tour, value = sections
+    if policy.value is None or value > policy.value:
+        policy = SearchedPolicy(section_tour.world, [], [], [], [], [], section_tour,
+                                f"{section_tour.description}, from the start", value)
+    return FocusedSearch(policy, searched.expanded, searched.known, searched.rounds,
                          searched.stopped)
 
 
@@ -238,12 +248,13 @@ def searched_policy(answer: Answer):
     return search.policy
 
 
-def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, fallback,
+def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
             max_states: int, gap: float, time_limit: float | None,
             progress: Callable[[str], None] | None):
-    """The focused search from the start, handing over to `fallback` at its frontier, and
-    its policy's exact value by the forward pass (never the search's own backed-up
-    estimate)."""
+    """The focused search from the start, handing over to the tour's controller at its
+    frontier (`TourFromAnywhere`), and its policy's exact value by the forward pass (never
+    the search's own backed-up estimate)."""
+    from uvcheck.execution.controllers import TourFromAnywhere
     from uvcheck.execution.forward import forward_value
 
     from .search import focused_search, state_upper
@@ -251,8 +262,8 @@ def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, fallb
     if progress:
         progress("focused search from the start")
     bound = state_upper(mission, horizon_steps, problems, slot_prices)
-    found = focused_search(fallback.world, bound, fallback, max_states, gap, time_limit,
-                           progress)
+    found = focused_search(tour.world, bound, TourFromAnywhere(tour), max_states, gap,
+                           time_limit, progress)
     value = forward_value(found.policy).reward
     if abs(value - found.lower) > 1e-7 * max(1.0, abs(value)):
         raise RuntimeError(f"the searched policy's exact value {value!r} is not the search's "
@@ -263,10 +274,10 @@ def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, fallb
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
                  progress: Callable[[str], None] | None):
     """The best exact world value of the tour policy, the two section tours, the baseline
-    and stopping at once (with how it was made), and the focused search's fallback: the best
-    of the tour policy (reached off its tour by a shortest path) and the section tours."""
+    and stopping at once (with how it was made), the tour policy's controller (the focused
+    search's fallback) and the better section tour with its value."""
     from uvcheck.compiler.sections import CUTS
-    from uvcheck.execution.controllers import Baseline, TourFromAnywhere, TranslatedPolicy
+    from uvcheck.execution.controllers import Baseline, TranslatedPolicy
     from uvcheck.execution.forward import forward_value
     from uvcheck.execution.policies import optimal_policy
     from uvcheck.execution.section_tour import SectionTourPolicy
@@ -288,11 +299,11 @@ def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
         candidates.append((value.reward, f"exact value of the {controller.description} in "
                            f"the {WORLD} world (forward over the states it reaches, at most "
                            f"{value.widest_layer:,} per time step)"))
-    # the search's fallback: the best of the tour and the section tours (a tie: the tour)
-    tours = candidates[1:-1]
-    best = max(range(len(tours)), key=lambda i: (tours[i][0], -i))
-    fallback = controllers[best] if best else TourFromAnywhere(controllers[0])
-    return max(candidates, key=lambda c: c[0]), fallback
+    # (the search hands over to the tour: from the many states it hands over at, a section
+    # tour reaches its sections' level combinations from each, which costs gigabytes)
+    best = 1 + max(range(len(CUTS)), key=lambda i: (candidates[2 + i][0], -i))
+    sections = (controllers[best], candidates[1 + best][0])
+    return max(candidates, key=lambda c: c[0]), controllers[0], sections
 
 
 # ---- answering a model's properties (the command line's `--engine bounded`) ----------------

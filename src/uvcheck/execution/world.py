@@ -200,7 +200,8 @@ class WorldModel:
         task at the node, -1) and `level` (that task's level, 0) added: what controllers
         read. Nothing here enumerates configurations, so any map size works."""
         node = np.asarray(node, np.int64)
-        levels = np.asarray(levels).reshape(len(node), -1)  # any integer type: not copied
+        # any integer type: not copied (the width given: none can be inferred from 0 rows)
+        levels = np.asarray(levels).reshape(len(node), len(self.mission.tasks))
         task = self.arrays.node_task[node]
         if levels.shape[1]:
             level = np.where(task >= 0, levels[np.arange(len(node)), np.maximum(task, 0)],
