@@ -30,7 +30,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["LEAVE", "Leg", "Move", "Plan", "Problem", "SERVE", "STOP", "Section", "solve"]
+__all__ = ["LEAVE", "Leg", "Move", "Plan", "Problem", "SERVE", "STOP", "Section", "ceiling",
+           "solve"]
 
 STOP, SERVE, LEAVE = 0, 1, 2  # decision codes; MOVE_BASE + j: the section's move j
 MOVE_BASE = 3
@@ -110,6 +111,16 @@ class Plan:
         """The level-combination index of members' levels (states × n), each ≤ cap."""
         stride = (section.cap + 1) ** np.arange(len(section.tasks))
         return np.asarray(levels, np.int64) @ stride
+
+
+def ceiling(problem: Problem) -> float:
+    """The most any section tour of `problem` can earn: every level step within the caps."""
+    total = 0.0
+    for section in problem.sections:
+        served = np.minimum(section.tops, section.cap)
+        steps = np.arange(section.reward.shape[1])[None, :] < served[:, None]
+        total += float((section.reward * steps).sum())
+    return total
 
 
 def solve(problem: Problem, horizon: int) -> Plan:

@@ -22,6 +22,7 @@ from uvcheck.cli import main
 from uvcheck.compiler.relaxation import regions, relaxation
 from uvcheck.compiler.sections import CUTS, MAX_MEMBERS, TABLE_CELLS, section_tour
 from uvcheck.compiler.variants import Variant
+from uvcheck.engine.section_tour import ceiling
 from uvcheck.engine.weakly_coupled import (
     location_values,
     one_price_bound,
@@ -472,6 +473,21 @@ def test_sections_cover_every_location_once_within_the_table_limit(cut):
         cells = (job.horizon_steps + 1) * len(section.tasks) * section.combinations * 3
         assert cells <= TABLE_CELLS and section.cap >= 2
     assert all(leg.target > leg.source for leg in tour.problem.legs)
+
+
+def test_the_ceiling_of_a_section_tour_counts_every_level_within_the_caps():
+    """At the longest bound of the 40-location floor a section of 6 shelves affords levels up
+    to 2 (of 3: 100 + 50 per shelf), a smaller one all 3 (100 + 50 + 25): by stops 6100, by
+    aisles 6400 at most, both below the fixed tour's exact 6481.09 there
+    (docs/experiments.md), so the engine skips solving them."""
+    job = api.prepare(f"{FLOORS}/library_40.uvm", None, "0,0.5,0.5", "I-AD-FN")
+    worth = {2: 150.0, 3: 175.0}
+    found = {}
+    for cut in CUTS:
+        problem = section_tour(job.mission, job.horizon_steps, cut).problem
+        found[cut] = ceiling(problem)
+        assert found[cut] == sum(worth[s.cap] * len(s.tasks) for s in problem.sections)
+    assert found == {"stops": 6100.0, "aisles": 6400.0}
 
 
 @pytest.mark.parametrize("variant", ["I-AD-TSP", "S-ST-TSP", "baseline", pytest.param(

@@ -129,8 +129,8 @@ def _focused(searched: SearchResult | None, sections) -> FocusedSearch | None:
     if searched is None:
         return None
     policy = searched.policy
-    section_tour, value = sections
-    if policy.value is None or value > policy.value:
+    section_tour, value = sections if sections is not None else (None, -1.0)
+    if section_tour is not None and (policy.value is None or value > policy.value):
         policy = SearchedPolicy(section_tour.world, [], [], [], [], [], section_tour,
                                 f"{section_tour.description}, from the start", value)
     return FocusedSearch(policy, searched.expanded, searched.known, searched.rounds,
@@ -273,37 +273,58 @@ def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
 
 def _best_policy(mission: m.Mission, horizon_steps: int, max_memory: int | None,
                  progress: Callable[[str], None] | None):
-    """The best exact world value of the tour policy, the two section tours, the baseline
-    and stopping at once (with how it was made), the tour policy's controller (the focused
-    search's fallback) and the better section tour with its value."""
-    from uvcheck.compiler.sections import CUTS
+    """The best exact world value of the tour policy, the section tours, the baseline and
+    stopping at once (with how it was made), the tour policy's controller (the focused
+    search's fallback) and the best section tour with its value (None if none was solved)."""
     from uvcheck.execution.controllers import Baseline, TranslatedPolicy
-    from uvcheck.execution.forward import forward_value
     from uvcheck.execution.policies import optimal_policy
-    from uvcheck.execution.section_tour import SectionTourPolicy
     from uvcheck.execution.world import WorldModel
 
     world = WorldModel.of(mission, horizon_steps)
     if progress:
         progress(f"solving the {TOUR_POLICY} policy")
-    tour = optimal_policy(mission, horizon_steps, Variant.parse(TOUR_POLICY), max_memory)
-    candidates = [(0.0, "stop at once")]
+    tour = TranslatedPolicy(world, optimal_policy(mission, horizon_steps,
+                                                  Variant.parse(TOUR_POLICY), max_memory))
+    candidates = [(0.0, "stop at once", None)]
+    for controller in (tour, Baseline(world)):
+        candidates.append(_valued(controller, progress))
+    sections = None
+    for controller in _section_tours(world, candidates[1][0], progress):
+        candidates.append(_valued(controller, progress))
+        if sections is None or candidates[-1][0] > sections[1]:
+            sections = (controller, candidates[-1][0])
+    value, how, _ = max(candidates, key=lambda c: c[0])
+    return (value, how), tour, sections
+
+
+def _valued(controller, progress):
+    """(exact world value, how it was made, controller) by the forward pass."""
+    from uvcheck.execution.forward import forward_value
+
     if progress:
-        progress("solving the section tours")
-    controllers = (TranslatedPolicy(world, tour), *(SectionTourPolicy.solved(world, cut)
-                                                    for cut in CUTS), Baseline(world))
-    for controller in controllers:
+        progress(f"exact value of the {controller.description} in the {WORLD} world")
+    value = forward_value(controller)
+    return (value.reward, f"exact value of the {controller.description} in the {WORLD} world "
+            f"(forward over the states it reaches, at most {value.widest_layer:,} per time "
+            "step)", controller)
+
+
+def _section_tours(world, tour_value: float, progress):
+    """The section tours of both cuts, solved, except those whose levels within their caps
+    are worth no more than the tour's value in all (they cannot beat it; this skips the
+    long bounds, where a section's table affords too few levels)."""
+    from uvcheck.compiler.sections import CUTS, section_tour
+    from uvcheck.engine.section_tour import ceiling, solve
+    from uvcheck.execution.section_tour import SectionTourPolicy
+
+    for cut in CUTS:
+        problem = section_tour(world.mission, world.horizon_steps, cut)
+        if ceiling(problem.problem) <= tour_value:
+            continue
         if progress:
-            progress(f"exact value of the {controller.description} in the {WORLD} world")
-        value = forward_value(controller)
-        candidates.append((value.reward, f"exact value of the {controller.description} in "
-                           f"the {WORLD} world (forward over the states it reaches, at most "
-                           f"{value.widest_layer:,} per time step)"))
-    # (the search hands over to the tour: from the many states it hands over at, a section
-    # tour reaches its sections' level combinations from each, which costs gigabytes)
-    best = 1 + max(range(len(CUTS)), key=lambda i: (candidates[2 + i][0], -i))
-    sections = (controllers[best], candidates[1 + best][0])
-    return max(candidates, key=lambda c: c[0]), controllers[0], sections
+            progress(f"solving the section tour by {cut}")
+        yield SectionTourPolicy(world, problem, solve(problem.problem, world.horizon_steps),
+                                cut)
 
 
 # ---- answering a model's properties (the command line's `--engine bounded`) ----------------
