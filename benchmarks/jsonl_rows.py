@@ -21,3 +21,14 @@ def read(path: Path) -> list[dict]:
 def write(path: Path | None, rows: list[dict]) -> None:
     if path is not None:
         write_atomic(path, "".join(json.dumps(r) + "\n" for r in rows))
+
+
+def report_or_measure(args: argparse.Namespace, table, measure) -> None:
+    """`--report`: print the table of earlier rows; else measure (`measure()` gives the
+    rows), write them to `--out` and print their table."""
+    if args.report:
+        print(table(read(args.report)))
+        return
+    found = measure()
+    write(args.out, found)
+    print(table(found))

@@ -100,14 +100,9 @@ def main() -> None:
                         help="searches the exact value may take after the runs")
     jsonl_rows.add_options(parser)
     args = parser.parse_args()
-    if args.report:
-        print(table(jsonl_rows.read(args.report)))
-        return
-    found = rows([t for t in args.instances.split(",") if t],
-                 [int(s) for s in args.states.split(",")], args.runs, args.seed,
-                 args.exact_searches)
-    jsonl_rows.write(args.out, found)
-    print(table(found))
+    jsonl_rows.report_or_measure(args, table, lambda: rows(
+        [t for t in args.instances.split(",") if t], [int(s) for s in args.states.split(",")],
+        args.runs, args.seed, args.exact_searches))
 
 
 if __name__ == "__main__":

@@ -119,13 +119,9 @@ def main() -> None:
     parser.add_argument("--max-memory", default="2GB")
     jsonl_rows.add_options(parser)
     args = parser.parse_args()
-    if args.report:
-        print(table(jsonl_rows.read(args.report)))
-        return
-    found = rows(instance_list(args.instances), args.states.split(","), args.exact_tasks,
-                 args.max_memory, args.gap)
-    jsonl_rows.write(args.out, found)
-    print(table(found))
+    jsonl_rows.report_or_measure(args, table, lambda: rows(
+        instance_list(args.instances), args.states.split(","), args.exact_tasks,
+        args.max_memory, args.gap))
 
 
 if __name__ == "__main__":

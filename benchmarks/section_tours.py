@@ -74,14 +74,9 @@ def main() -> None:
                         help="rows of benchmarks/search.py whose `exact` is V*")
     jsonl_rows.add_options(parser)
     args = parser.parse_args()
-    if args.report:
-        print(table(jsonl_rows.read(args.report)))
-        return
-    known = {r["instance"]: r["exact"] for path in args.exact_from
-             for r in jsonl_rows.read(path) if r.get("exact") is not None}
-    found = rows(instance_list(args.instances), known)
-    jsonl_rows.write(args.out, found)
-    print(table(found))
+    jsonl_rows.report_or_measure(args, table, lambda: rows(instance_list(args.instances), {
+        r["instance"]: r["exact"] for path in args.exact_from
+        for r in jsonl_rows.read(path) if r.get("exact") is not None}))
 
 
 if __name__ == "__main__":

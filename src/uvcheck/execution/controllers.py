@@ -511,6 +511,32 @@ class SearchedPolicy(Controller):
         return at
 
 
+def moves_towards(world: WorldModel, targets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per node: the world action of the first move along a shortest path (each edge at its
+    least step count) to the nearest of the nodes `targets` (-1 at a target, or where none is
+    reachable), and that nearest target."""
+    from uvcheck.compiler.relaxation import least_travel
+
+    arrays = world.arrays
+    n_nodes = len(arrays.node_task)
+    next_move = np.full(n_nodes, -1, np.int64)
+    if not len(targets):
+        return next_move, np.zeros(n_nodes, np.int64)
+    travel = least_travel(world.mission)
+    nearest = targets[np.argmin(travel[:, targets], axis=1)]
+    if not len(arrays.edge_source):
+        return next_move, nearest
+    via = arrays.edge_steps[:, 0] + travel[arrays.edge_target, nearest[arrays.edge_source]]
+    order = np.lexsort((via, arrays.edge_source))  # per source, its best edge first
+    source, first = np.unique(arrays.edge_source[order], return_index=True)
+    best = order[first]
+    is_target = np.zeros(n_nodes, bool)
+    is_target[targets] = True
+    useful = ~is_target[source] & np.isfinite(via[best])
+    next_move[source[useful]] = world.actions.edge_id[best[useful]]
+    return next_move, nearest
+
+
 class TourFromAnywhere(Controller):
     """A tour-following controller taken over at any node: at a node that is not a stop of
     its tour it first moves along a shortest path (each edge at its least step count) to the
@@ -525,8 +551,6 @@ class TourFromAnywhere(Controller):
     """
 
     def __init__(self, inner: Controller):
-        from uvcheck.compiler.relaxation import least_travel
-
         assert inner.tour is not None, "a tour-following controller"
         self.world, self.inner = inner.world, inner
         self.n_memory = 1 + inner.n_memory
@@ -535,17 +559,7 @@ class TourFromAnywhere(Controller):
         stops = np.array(inner.tour.stops, np.int64)
         self.on_tour = np.zeros(len(arrays.node_task), bool)
         self.on_tour[stops] = True
-        # the next move towards the nearest stop, per node (-1: none reaches a stop)
-        travel = least_travel(self.world.mission)
-        nearest = stops[np.argmin(travel[:, stops], axis=1)]
-        edge_steps = arrays.edge_steps[:, 0] if len(arrays.edge_source) else np.zeros(0)
-        via = edge_steps + travel[arrays.edge_target, nearest[arrays.edge_source]]
-        order = np.lexsort((via, arrays.edge_source))  # per source, its best edge first
-        source, first = np.unique(arrays.edge_source[order], return_index=True)
-        best = order[first]
-        useful = ~self.on_tour[source] & np.isfinite(via[best])
-        self.next_move = np.full(len(arrays.node_task), -1, np.int64)
-        self.next_move[source[useful]] = self.world.actions.edge_id[best[useful]]
+        self.next_move, _ = moves_towards(self.world, stops)
 
     def forgotten_levels(self, state: dict, memory) -> np.ndarray | None:
         memory = np.asarray(memory, np.int64)

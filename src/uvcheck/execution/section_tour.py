@@ -26,7 +26,7 @@ import numpy as np
 from uvcheck.compiler.sections import SectionTour, section_tour
 from uvcheck.engine.section_tour import LEAVE, MOVE_BASE, SERVE, Plan, solve
 
-from .controllers import Controller
+from .controllers import Controller, moves_towards
 from .world import WorldModel
 
 
@@ -79,24 +79,10 @@ class SectionTourPolicy(Controller):
     def _towards_members(self) -> None:
         """Per node: the nearest member's section and the world action of the first move
         towards it (-1: a member already, or none is reachable)."""
-        from uvcheck.compiler.relaxation import least_travel
-
-        arrays = self.world.arrays
         members = np.flatnonzero(self.section_of >= 0)
-        n_nodes = len(self.section_of)
-        self.next_move = np.full(n_nodes, -1, np.int64)
-        self.nearest_section = np.where(self.section_of >= 0, self.section_of, 0)
-        if not len(members) or not len(arrays.edge_source):
-            return
-        travel = least_travel(self.world.mission)
-        nearest = members[np.argmin(travel[:, members], axis=1)]
-        self.nearest_section = self.section_of[nearest]
-        via = arrays.edge_steps[:, 0] + travel[arrays.edge_target, nearest[arrays.edge_source]]
-        order = np.lexsort((via, arrays.edge_source))  # per source, its best edge first
-        source, first = np.unique(arrays.edge_source[order], return_index=True)
-        best = order[first]
-        useful = (self.section_of[source] < 0) & np.isfinite(via[best])
-        self.next_move[source[useful]] = self.world.actions.edge_id[best[useful]]
+        self.next_move, nearest = moves_towards(self.world, members)
+        self.nearest_section = self.section_of[nearest] if len(members) else \
+            np.zeros(len(self.section_of), np.int64)
 
     @classmethod
     def solved(cls, world: WorldModel, cut: str = "stops") -> SectionTourPolicy:
