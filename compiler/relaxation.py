@@ -12,6 +12,9 @@ dominates (the nodes reachable from the start only through v): e_in(v) counts on
 from outside R(v), a move leaving R(v) charges its first x(v) slots to v, y(v) is the least
 delay from the end of that charge to the next entry's, q(v) the least free round trip from
 v inside R(v), and a run that ends inside regions owes at most M of their exits.
+
+Both also give each location its share of the gateway slots (`gateway_shares`): the first
+entry into a node without a task that guards it, a move no location is charged for.
 """
 from __future__ import annotations
 
@@ -78,7 +81,8 @@ def relaxation(mission: m.Mission, horizon_steps: int, exits: bool = False) -> R
         locations.append(_location(mission, task, cap, at_start, arrival, delay))
         earliest.append(tau0 if reachable else np.inf)
     first = min([t for t in earliest if np.isfinite(t)], default=horizon_steps)
-    return Relaxation(tuple(locations), max(horizon_steps - int(first), 0),
+    shares = gateway_shares(mission, locations, int(first), heads={})
+    return Relaxation(_with_gateways(locations, shares), max(horizon_steps - int(first), 0),
                       np.array(earliest))
 
 
@@ -162,8 +166,50 @@ def _exit_relaxation(mission: m.Mission, horizon_steps: int) -> Relaxation:
         earliest.append(tau0 if reachable else np.inf)
     first = min([t for t in earliest if np.isfinite(t)], default=horizon_steps)
     owed = int(max((given[:, None] * region).sum(axis=0).max(initial=0), 0))
-    return Relaxation(tuple(locations), max(horizon_steps - int(first), 0),
+    # a move that leaves regions: the head it charges to the innermost one
+    heads: dict[tuple[int, int], int] = {}
+    for (a, b) in weight:
+        leaving = np.flatnonzero(region[:, a] & ~region[:, b])
+        if len(leaving):
+            heads[a, b] = int(given[leaving[np.argmin(size[leaving])]])
+    shares = gateway_shares(mission, locations, int(first), heads)
+    return Relaxation(_with_gateways(locations, shares), max(horizon_steps - int(first), 0),
                       np.array(earliest), owed)
+
+
+def gateway_shares(mission: m.Mission, locations: list[Location], first: int,
+                   heads: dict[tuple[int, int], int]) -> np.ndarray:
+    """Per task location, its share of the gateway slots (docs/bounds.md, "Gateways").
+
+    A gateway is a node h without a task, not the start, that dominates task locations: every
+    path from the start to them passes h. A run that serves one of them has entered h before,
+    and the uncharged part of that first entry (the least duration of a move into h from a
+    node h does not dominate, less the exit head `heads` charges on it, and only its slots
+    from `first` = O on) is ê(h) slots no location is charged for. ê(h) is split equally
+    among the dominated locations that can be served."""
+    n = len(mission.nodes)
+    weight = _least_edges(mission)
+    reach = _reachable(n, weight, mission.start)
+    travel = least_travel(mission)[mission.start]
+    task_nodes = np.array([task.node for task in mission.tasks], np.int64)
+    servable = np.array([loc.cap >= 0 and len(loc.reward) > 0 for loc in locations], bool)
+    shares = np.zeros(len(mission.tasks))
+    for h in range(n):
+        if h == mission.start or not reach[h] or h in set(task_nodes.tolist()):
+            continue
+        behind = reach & ~_reachable(n, weight, mission.start, removed=h)
+        served = behind[task_nodes] & servable
+        entries = [w - heads.get((a, b), 0) for (a, b), w in weight.items()
+                   if b == h and reach[a] and not behind[a]]
+        slots = min(min(entries, default=0), int(travel[h]) - first)
+        if served.any() and slots > 0:
+            shares[served] += slots / served.sum()
+    return shares
+
+
+def _with_gateways(locations: list[Location], shares: np.ndarray) -> tuple[Location, ...]:
+    return tuple(replace(loc, gateway=float(share)) if share else loc
+                 for loc, share in zip(locations, shares))
 
 
 def _detour(n: int, weight: dict[tuple[int, int], int], inside: np.ndarray, v: int) -> int:

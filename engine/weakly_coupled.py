@@ -9,14 +9,17 @@ cannot complete (nothing); else it may be annulled (nothing, end) or completed (
 λ·(`arrival` + `exit`), s += `arrival` (+ `exit` + `return_delay` after a first visit), a
 fresh difficulty; or, present, detour: free, s += `detour`, a fresh difficulty. `exit` and
 `detour` belong to the exit variant (the exit a visit owes, charged with its arrival here;
-0 and never otherwise). `starts_present`: it begins present at s = 0.
+0 and never otherwise). `starts_present`: it begins present at s = 0. `gateway`: the
+location's share of the gateway slots, charged at the slot price when the step from level 0
+starts (docs/bounds.md, "Gateways"; 0 where no gateway lies before it).
 
 `one_price_bound` gives min over the λ it tries of λ·budget + Σ_v W_v(λ), every term a valid
 bound (convex in λ); W_v for all locations and all λ of a round in one backward pass.
-`time_indexed_bound` prices every slot (one price per block) and the exits owed at the end,
-and solves each location in real time (`timed_values`, with the optimal policy's
-occupation); its prices come from column generation on the per-location occupation LP with a
-box-stabilised master, and every price vector tried is a bound.
+`time_indexed_bound` prices every slot (one price per block), the exits owed at the end and,
+where there are gateway shares, the whole budget once more (ν), and solves each location in
+real time (`timed_values`, with the optimal policy's occupation); its prices come from column
+generation on the per-location occupation LP with a box-stabilised master, and every price
+vector tried is a bound.
 
 >>> one = Location(cap=4, starts_present=True, arrival=1, return_delay=10**6,
 ...                reward=np.array([10.0]), steps=np.array([[[2]]]), probs=np.array([[[1.0]]]),
@@ -57,6 +60,9 @@ class Location:
     # free round trip inside the region (a re-draw no other location pays for)
     exit: int = 0
     detour: int = NO_DETOUR
+    # its share of the gateway entries (slots no location is charged for, which a run must
+    # spend before it can serve here): charged once, when the step from level 0 starts
+    gateway: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -105,6 +111,9 @@ def location_values(locations: Sequence[Location], prices: np.ndarray) -> np.nda
     charged = arrival + exit_  # a visit's entry and the exit it will owe
     back = charged + np.array([loc.return_delay for loc in locations], np.int64)
     detour = np.array([loc.detour for loc in locations], np.int64)
+    first_step = np.zeros((len(prices), k, top))  # λ·gateway on the step from level 0
+    if top:
+        first_step[:, :, 0] = prices[:, None] * np.array([loc.gateway for loc in locations])
     s_max = max(int(cap.max()), 0)
     # drawn[s, λ, k, l]: present at s with level l, before the difficulty is seen; rows
     # beyond a location's cap stay 0 (nothing can happen there)
@@ -120,7 +129,8 @@ def location_values(locations: Sequence[Location], prices: np.ndarray) -> np.nda
         fits = after <= cap[:, None, None, None]
         nxt = drawn[np.minimum(after, s_max + 1), :, kk, ll + 1]  # (K, L, D, J, λ)
         complete = np.maximum(gain + np.moveaxis(nxt, -1, 0), 0.0)
-        serve = np.einsum("kldj,pkldj->pkld", weight * fits, complete)
+        serve = (np.einsum("kldj,pkldj->pkld", weight * fits, complete)
+                 - first_step[..., None])
         back_at, round_at = s + back, s + detour
         away = np.where((back_at <= cap)[None, :, None],
                         -prices[:, None, None] * charged[None, :, None]
@@ -197,6 +207,7 @@ class TimedPolicies:
     rewards: np.ndarray  # (K,)
     charge: np.ndarray  # (K, H)
     owed: np.ndarray  # (K,)
+    gateway: np.ndarray  # (K,) expected gateway slots (its share, times P(level 0 served))
     present: np.ndarray  # (H + 1, K, L + 1, D): W_v from present at (t, level, difficulty)
     away: np.ndarray  # (H + 2, K, L + 1): W_v from outside v's region at level l, charged
     # from t at the earliest (the plain accounting: from away)
@@ -217,6 +228,7 @@ class _Tables:
     delay: np.ndarray
     detour: np.ndarray
     start: np.ndarray
+    gateway: np.ndarray
 
     @classmethod
     def of(cls, locations: Sequence[Location]) -> _Tables:
@@ -227,13 +239,15 @@ class _Tables:
             raise ValueError("an exit and its return delay must last at least one slot")
         steps, probs, reward, draw, has = _stacked(locations)
         return cls(steps, probs, reward, draw, has, column("cap"), column("arrival"), exit_,
-                   delay, column("detour"), np.array([loc.starts_present for loc in locations]))
+                   delay, column("detour"), np.array([loc.starts_present for loc in locations]),
+                   np.array([loc.gateway for loc in locations], float))
 
 
 def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.ndarray,
-                 owed_price: float = 0.0) -> TimedPolicies:
+                 owed_price: float = 0.0, gateway_price: float = 0.0) -> TimedPolicies:
     """Backward induction in global time for all locations at once, then a forward pass
-    under the optimal choices for their expected reward, charged slots and owed slots."""
+    under the optimal choices for their expected reward, charged slots, owed slots and
+    gateway slots (charged at `gateway_price` each when the step from level 0 starts)."""
     tab = _Tables.of(locations)
     steps, probs, reward, draw, has = tab.steps, tab.probs, tab.reward, tab.draw, tab.has
     k, top, n_diff, _ = steps.shape
@@ -279,6 +293,8 @@ def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.nd
         gain = (reward[:, :, None, None] - (cum[np.minimum(after, h)] - cum[t])
                 + drawn[np.minimum(after, h + 1), kk, ll + 1])
         serve = np.einsum("kldj,kldj->kld", weight, np.where(fits, gain, owes[:, None, None, None]))
+        if top:
+            serve[:, 0] -= gateway_price * tab.gateway[:, None]
         serve = np.where(has[:, :, None], serve, -np.inf)
         serve = np.concatenate([serve, np.full((k, 1, n_diff), -np.inf)], axis=1)
         options_p = np.stack([np.broadcast_to(owes[:, None, None], serve.shape),
@@ -288,14 +304,16 @@ def timed_values(locations: Sequence[Location], horizon: int, slot_prices: np.nd
         drawn[t] = np.einsum("kld,kd->kl", present[t], draw)
     values = np.where(tab.start, drawn[0, :, 0], outside[np.minimum(entry, h + 1), ks, 0])
     values = np.where((tab.cap >= 0) & (entry <= h), values, 0.0)
-    rewards, charge, owed = _occupation(tab, h, present_choice, inside_choice, outside_choice)
-    return TimedPolicies(values, rewards, charge, owed, present, outside)
+    rewards, charge, owed, first = _occupation(tab, h, present_choice, inside_choice,
+                                               outside_choice)
+    return TimedPolicies(values, rewards, charge, owed, first * tab.gateway, present, outside)
 
 
 def _occupation(tab: _Tables, h: int, present_choice, inside_choice, outside_choice):
-    """Expected reward, charged slots and owed slots per location under the stored
-    choices, by pushing each location's probability mass forward in time (present before
-    inside before outside within a slot: leaving takes no time, everything else does)."""
+    """Expected reward, charged slots, owed slots and P(the step from level 0 starts) per
+    location under the stored choices, by pushing each location's probability mass forward
+    in time (present before inside before outside within a slot: leaving takes no time,
+    everything else does)."""
     steps, probs, reward, draw, has = tab.steps, tab.probs, tab.reward, tab.draw, tab.has
     k, top, n_diff, width = steps.shape
     entry = h - tab.cap
@@ -304,6 +322,7 @@ def _occupation(tab: _Tables, h: int, present_choice, inside_choice, outside_cho
     outside = np.zeros((h + 2, k, top + 1))
     begins = np.zeros((k, h + 2))  # charged mass starting at t, minus mass ending at t
     rewards, ending = np.zeros(k), np.zeros(k)  # ending: mass that ends owing the exit
+    first = np.zeros(k)  # mass that starts the step from level 0
     ks = np.arange(k)
     live = (tab.cap >= 0) & (entry <= h)
     present[0, tab.start & live, 0, :] = draw[tab.start & live]
@@ -323,6 +342,7 @@ def _occupation(tab: _Tables, h: int, present_choice, inside_choice, outside_cho
         if serving.any():
             after = t + steps
             started = serving[..., None] * probs * has[:, :, None, None]
+            first += started[:, 0].sum(axis=(1, 2))
             done = started * (after <= h)
             ending += (started - done).sum(axis=(1, 2, 3))
             rewards += np.einsum("kldj,kl->k", done, reward)
@@ -350,7 +370,7 @@ def _occupation(tab: _Tables, h: int, present_choice, inside_choice, outside_cho
             np.add.at(present, (np.minimum(t + tab.arrival, h + 1), ks),
                       coming[:, :, None] * draw[:, None, :])
     ending += inside[h + 1].sum(axis=1)
-    return rewards, np.cumsum(begins, axis=1)[:, :h], ending * tab.exit
+    return rewards, np.cumsum(begins, axis=1)[:, :h], ending * tab.exit, first
 
 
 def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: int,
@@ -370,35 +390,53 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
     h = horizon
     blocks = np.minimum(np.arange(h) // block, (h - 1) // block)
     n_blocks = int(blocks[-1]) + 1 if h else 0
-    # the capacities: each block's slots, then the owed slots (the last price is μ)
-    chargeable = np.bincount(blocks[first_slot:], minlength=n_blocks)  # none before O
-    size = np.append(chargeable.astype(float), float(owed))
     k = len(locations)
     if not k or not h:
         return PriceBound(0.0, 0.0, 0, ())
+    # the prices: one per block, μ on the owed slots, and, where a location has a gateway
+    # share, ν on the whole budget (every chargeable slot and every gateway slot: the
+    # gateways' slots are real slots, but no location knows when they are spent)
+    gateways = any(loc.gateway > 0 for loc in locations)
+    chargeable = np.bincount(blocks[first_slot:], minlength=n_blocks)  # none before O
+    size = np.append(chargeable.astype(float), float(owed))
+    if gateways:
+        size = np.append(size, float(h - first_slot))
+    n_prices = len(size)
 
     def slot(prices: np.ndarray) -> np.ndarray:
         per = prices[blocks].copy()
+        if gateways:
+            per += prices[-1]
         per[:first_slot] = 0.0
         return per
 
+    def constant(value: float) -> np.ndarray:
+        """The prices that charge every chargeable slot, owed slot and gateway slot `value`."""
+        prices = np.full(n_prices, value)
+        if gateways:
+            prices[:n_blocks] = 0.0
+        return prices
+
     columns_r: list[np.ndarray] = [np.zeros(k)]  # the "never serve" column of each location
-    columns_c: list[np.ndarray] = [np.zeros((k, n_blocks + 1))]
-    best_prices = np.full(n_blocks + 1, one_price)
-    best, best_values, best_slope, tried = np.inf, np.zeros(k), np.zeros(n_blocks + 1), 0
+    columns_c: list[np.ndarray] = [np.zeros((k, n_prices))]
+    best_prices = constant(one_price)
+    best, best_values, best_slope, tried = np.inf, np.zeros(k), np.zeros(n_prices), 0
 
     def price(prices: np.ndarray) -> None:
         """U at `prices` (a bound), its policies as the master's columns."""
         nonlocal best, best_prices, best_values, best_slope, tried
         per = slot(prices)
-        found = timed_values(locations, h, per, float(prices[-1]))
+        gateway_price = float(prices[-1]) if gateways else 0.0
+        found = timed_values(locations, h, per, float(prices[n_blocks]), gateway_price)
         tried += 1
-        per_block = np.zeros((k, n_blocks + 1))
+        per_block = np.zeros((k, n_prices))
         np.add.at(per_block.T, blocks, found.charge.T)
-        per_block[:, -1] = found.owed
+        per_block[:, n_blocks] = found.owed
+        if gateways:
+            per_block[:, -1] = found.charge[:, first_slot:].sum(axis=1) + found.gateway
         columns_r.append(found.rewards)
         columns_c.append(per_block)
-        total = float(per.sum() + prices[-1] * owed + found.values.sum())
+        total = float(per.sum() + prices[n_blocks] * owed + found.values.sum())
         if total < best:  # its slope: the capacities less the expected charged slots
             best, best_prices, best_values = total, prices.copy(), found.values
             best_slope = size - per_block.sum(axis=0)
@@ -406,8 +444,8 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
     step = 1.0
     price(best_prices)
     for factor in SEED_FACTORS:  # the master starts from the constant prices around λ*
-        price(np.full(n_blocks + 1, one_price * factor))
-    width = np.full(n_blocks + 1, BOX * max(one_price, 1e-9))
+        price(constant(one_price * factor))
+    width = np.full(n_prices, BOX * max(one_price, 1e-9))
     for round_ in range(iterations):
         rewards = np.concatenate(columns_r)  # column i·K + v: policy i of location v
         charges = np.concatenate(columns_c)
@@ -440,8 +478,9 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
             price(boxed[1])
             if best < before:
                 width = width * BOX_GROW
-    return PriceBound(best, float(best_prices[:-1].mean()), tried,
-                      tuple(float(v) for v in best_values), slot(best_prices))
+    mean = float(best_prices[:n_blocks].mean()) + (float(best_prices[-1]) if gateways else 0.0)
+    return PriceBound(best, mean, tried, tuple(float(v) for v in best_values),
+                      slot(best_prices))
 
 
 def _master(rewards: np.ndarray, charges: np.ndarray, owner: np.ndarray, k: int,

@@ -282,10 +282,56 @@ def test_shipped_floors_exit_variant_holds_the_optimum(floor, alpha):
     _exit_bounds_hold(f"{FLOORS}/{floor}.uvm", alpha=alpha, rounds=10)
 
 
+# ---- gateways (docs/bounds.md) -------------------------------------------------------------
+GATEWAY = (Path(__file__).parent / "data" / "gateway.uvm").read_text()
+
+
+def test_a_gateway_share_by_hand(tmp_path):
+    """base - a (1 step), base - hall (2) - b (1), one level of 10 in 2 steps, H = 5. O = τ0(a)
+    = 0, and b lies behind hall, a node without a task first entered from base: ê = min(2,
+    d(hall) − O = 2) = 2 slots, all b's. Plain, one price: U(λ) = 5λ + (10 − 3λ)⁺ + (10 −
+    5λ)⁺, least 14 at λ = 2 (without the share b pays 3 slots: 50/3). Exit variant (x = 1
+    for each, M = 1): 6λ + (10 − 4λ)⁺ + (10 − 6λ)⁺, least 40/3 at λ = 5/3 (without: 15).
+    V* = 10: a's service ends at 3, and b is 3 more steps away."""
+    path = _written(tmp_path, GATEWAY)
+    mission = api.load(path)
+    plain, exits = relaxation(mission, 5), relaxation(mission, 5, exits=True)
+    assert [loc.gateway for loc in plain.locations] == [0.0, 2.0]
+    assert [loc.gateway for loc in exits.locations] == [0.0, 2.0]
+    assert (plain.budget, exits.owed) == (5, 1)
+    at_two = 2 * plain.budget + location_values(plain.locations, np.array([2.0])).sum()
+    assert at_two == pytest.approx(14.0, abs=1e-12)
+    at_five_thirds = (5 / 3 * (exits.budget + exits.owed)
+                      + location_values(exits.locations, np.array([5 / 3])).sum())
+    assert at_five_thirds == pytest.approx(40 / 3, abs=1e-12)
+    # the grid of prices finds them to within its last step
+    assert 14.0 <= one_price_bound(plain.locations, plain.budget).upper < 14.01
+    assert 40 / 3 <= one_price_bound(exits.locations, exits.budget + exits.owed).upper < 13.34
+    assert _optimum(path) == pytest.approx(10.0)
+    answer = _certified(path)
+    _contains(answer, 10.0)
+    assert answer.upper.value <= 40 / 3 + 1e-9
+
+
+def test_the_time_indexed_bound_prices_the_gateway_shares(tmp_path):
+    """ν on the budget: constant prices at the one-price λ charge the shares as the one-price
+    bound does, so the time-indexed bound starts at or below it."""
+    mission = api.load(_written(tmp_path, GATEWAY))
+    plain = relaxation(mission, 5)
+    one = one_price_bound(plain.locations, plain.budget)
+    timed = time_indexed_bound(plain.locations, 5, 5 - plain.budget, one.price, 1,
+                               iterations=5)
+    assert 10.0 - 1e-9 <= timed.upper <= one.upper + 1e-9
+    # the search's table from the best slot prices charges no share (a gateway may lie
+    # behind the state): at the start it is at least the bound itself
+    table = timed_values(plain.locations, 5, timed.slot_prices)
+    assert timed.slot_prices.sum() + table.values.sum() >= timed.upper - 1e-9
+
+
 # ---- both accountings priced (docs/bounds.md) ----------------------------------------------
-# Three shelves off a hallway (s0, s2 in dead ends behind h0) at H = 12: the plain
-# accounting's one-price bound is the lower one (24.31 against 25.29), but the exit
-# variant's time-indexed bound ends lower (16.18 against 16.78)
+# Three shelves off a hallway (s0, s2 in dead ends behind h0, a gateway) at H = 12: the plain
+# accounting's one-price bound is the lower one (18.52 against 21.60), but the exit
+# variant's time-indexed bound ends lower (16.05 against 16.49)
 HALLWAY = """model "hallway" { time_step = 5 s; horizon = 60 s; }
 difficulty d { easy, hard }
 service uv {
@@ -331,15 +377,16 @@ def test_both_accountings_are_priced_and_the_least_bound_answers(tmp_path):
     answer = certify(job.mission, job.horizon_steps, max_states=0)
     bounds = _both_accountings(job.mission, job.horizon_steps, answer.lower.value)
     (plain_one, plain_timed), (exit_one, exit_timed) = bounds[False], bounds[True]
-    assert plain_one < exit_one and exit_timed < plain_timed - 0.5  # the case of the issue
+    assert plain_one < exit_one and exit_timed < plain_timed - 0.4  # the case of the issue
     assert answer.upper.value == pytest.approx(min(plain_timed, exit_timed), abs=1e-9)
-    assert answer.upper.value == pytest.approx(16.17576492, abs=1e-7)
+    assert answer.upper.value == pytest.approx(16.05232991, abs=1e-7)
     optimum = _optimum(path)
     assert optimum == pytest.approx(12.59648, abs=1e-9) and optimum <= answer.upper.value
     how = answer.upper.how
     assert how.startswith("time-indexed prices") and "charged entries, services and the " \
         "exits of dead-end regions (4 slots owed at most)" in how
-    assert how.endswith(f"; charging entries and services instead: {plain_timed:.10g} at best")
+    assert how.endswith("; charging entries and services plus 4 slots of first entries into "
+                        f"gateways instead: {plain_timed:.10g} at best")
 
 
 # ---- shipped models ------------------------------------------------------------------------
@@ -363,14 +410,18 @@ def test_shipped_floors_interval_holds_the_optimum(floor, alpha):
 
 # ---- random small maps ---------------------------------------------------------------------
 @st.composite
-def small_maps(draw):
-    """2-3 shelves on a random connected map (a path plus maybe a chord), random travel
-    (fixed or two outcomes), difficulty weights, durations and horizon."""
+def small_maps(draw, hallways: bool = False):
+    """2-3 shelves on a random connected map (a tree grown from the base), random travel
+    (fixed or two outcomes), difficulty weights, durations and horizon; `hallways`: 1-2
+    more nodes without a task in the tree (gateways where shelves lie behind them)."""
     n = draw(st.integers(2, 3))
     seconds = st.sampled_from([5, 10, 15, 20])
     edges = []
-    names = ["base"] + [f"s{i}" for i in range(n)]
-    for i in range(n):
+    order = [f"s{i}" for i in range(n)]
+    if hallways:
+        order = draw(st.permutations(order + [f"h{i}" for i in range(draw(st.integers(1, 2)))]))
+    names = ["base"] + list(order)
+    for i in range(len(order)):
         a, b = names[draw(st.integers(0, i))], names[i + 1]
         if draw(st.booleans()):
             edges.append(f"edge {a} -- {b} : {draw(seconds)} s;")
@@ -404,6 +455,13 @@ def test_random_small_maps_interval_holds_the_optimum(tmp_path_factory, text):
     path = _written(tmp_path_factory.mktemp("random"), text)
     _contains(_certified(path), _optimum(path))
     _exit_bounds_hold(path)  # the random maps are trees: every shelf closes off a region
+
+
+@settings(max_examples=12, deadline=None, derandomize=True)
+@given(text=small_maps(hallways=True))
+def test_random_maps_with_hallways_interval_holds_the_optimum(tmp_path_factory, text):
+    path = _written(tmp_path_factory.mktemp("hallways"), text)
+    _contains(_certified(path), _optimum(path))
 
 
 # ---- the lower side: the exact forward value ---------------------------------------------

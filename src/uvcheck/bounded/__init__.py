@@ -151,9 +151,14 @@ class _Accounting:
     def charges(self) -> str:
         """What the accounting charges, as the upper line names it."""
         if self.exits:
-            return ("entries, services and the exits of dead-end regions"
-                    f" ({self.problems.owed} slots owed at most)")
-        return "entries and services"
+            charged = ("entries, services and the exits of dead-end regions"
+                       f" ({self.problems.owed} slots owed at most)")
+        else:
+            charged = "entries and services"
+        gateway = sum(loc.gateway for loc in self.problems.locations)
+        if gateway:
+            charged += f" plus {gateway:.4g} slots of first entries into gateways"
+        return charged
 
     @property
     def least(self) -> PriceBound:
