@@ -54,16 +54,22 @@ def rows(texts: list[str], known: dict[str, float]) -> list[dict]:
 
 
 def table(found: list[dict]) -> str:
-    lines = ["| instance | H | V* | I-AD-TSP | by stops | by aisles | best below V* | "
-             "seconds (stops, aisles) |", "|---|---|---|---|---|---|---|---|"]
+    """One column per cut (and its seconds); "–" where a row predates the cut."""
+    def cell(r: dict, key: str, spec: str) -> str:
+        return "–" if r.get(key) is None else format(r[key], spec)
+
+    lines = ["| instance | H | V* | I-AD-TSP | " + " | ".join(f"by {cut}" for cut in CUTS)
+             + " | best below V* | seconds (" + ", ".join(CUTS) + ") |",
+             "|---|---|---|---|" + "---|" * len(CUTS) + "---|---|"]
     for r in found:
-        best = max(r["tour"], *(r[cut] for cut in CUTS))
-        exact = "–" if r["exact"] is None else f"{r['exact']:.4f}"
+        best = max([r["tour"]] + [r[cut] for cut in CUTS if r.get(cut) is not None])
         below = ("–" if r["exact"] is None
                  else f"{100 * (r['exact'] - best) / r['exact']:.4f} %")
-        lines.append(f"| {r['instance']} | {r['horizon_steps']} | {exact} | {r['tour']:.4f} | "
-                     f"{r['stops']:.4f} | {r['aisles']:.4f} | {below} | "
-                     f"{r['stops_seconds']:.1f}, {r['aisles_seconds']:.1f} |")
+        lines.append(f"| {r['instance']} | {r['horizon_steps']} | {cell(r, 'exact', '.4f')} | "
+                     f"{r['tour']:.4f} | "
+                     + " | ".join(cell(r, cut, ".4f") for cut in CUTS)
+                     + f" | {below} | "
+                     + ", ".join(cell(r, f"{cut}_seconds", ".1f") for cut in CUTS) + " |")
     return "\n".join(lines)
 
 

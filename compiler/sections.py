@@ -2,10 +2,12 @@
 tables for `engine.section_tour`, from the checked mission.
 
 - **Sections**, of at most `MAX_MEMBERS` task locations each, visited in the order of the
-  TSP tour, cut one of two ways (`CUTS`): "stops", runs of consecutive stops of the tour;
+  TSP tour, cut one of three ways (`CUTS`): "stops", runs of consecutive stops of the tour;
   "aisles", the groups of task locations joined by direct edges (an aisle of shelves),
   each walked breadth first from its location nearest the start and cut into runs, ordered
-  by where the tour first reaches one of their locations.
+  by where the tour first reaches one of their locations; "aisles at every level", the same
+  walks cut into the longest runs whose tables afford every level (at long bounds the
+  level cap of six locations leaves the top levels out, and shorter runs keep them).
 - **Moves** inside a section: the map's edges between two of its members, and between any
   two members the shortest path by expected travel time (as the tour's legs) where it has
   more than one edge and passes no other member of the section.
@@ -52,7 +54,7 @@ def section_tour(mission: m.Mission, horizon_steps: int, cut: str = "stops") -> 
     """The section tour problem of `mission` at H = `horizon_steps`, its sections cut by
     `cut` (one of `CUTS`; see the module)."""
     stops = [v for v in plan_tour(mission).stops if mission.task_at(v) is not None]
-    order = CUTS[cut](mission, stops)
+    order = CUTS[cut](mission, stops, horizon_steps)
     member_of = {v: (g, i) for g, nodes in enumerate(order) for i, v in enumerate(nodes)}
     graph, edge_of = _graph(mission)
     routes = {v: nx.single_source_dijkstra_path(graph, v, weight="weight")
@@ -68,11 +70,32 @@ def section_tour(mission: m.Mission, horizon_steps: int, cut: str = "stops") -> 
                        tuple(paths))
 
 
-def _by_stops(mission: m.Mission, stops: list[int]) -> list[list[int]]:
+def _by_stops(mission: m.Mission, stops: list[int], horizon_steps: int) -> list[list[int]]:
     return [stops[i:i + MAX_MEMBERS] for i in range(0, len(stops), MAX_MEMBERS)]
 
 
-def _by_aisles(mission: m.Mission, stops: list[int]) -> list[list[int]]:
+def _by_aisles(mission: m.Mission, stops: list[int], horizon_steps: int,
+               members: int = MAX_MEMBERS) -> list[list[int]]:
+    cut = [walk[i:i + members] for walk in _aisle_walks(mission, stops)
+           for i in range(0, len(walk), members)]
+    reached = {v: i for i, v in enumerate(stops)}
+    return sorted(cut, key=lambda nodes: min(reached[v] for v in nodes))
+
+
+def _by_aisles_at_every_level(mission: m.Mission, stops: list[int],
+                              horizon_steps: int) -> list[list[int]]:
+    """The aisles cut into the longest runs (at most `MAX_MEMBERS`) whose decision tables
+    track every level of their locations."""
+    for members in range(MAX_MEMBERS, 1, -1):
+        cut = _by_aisles(mission, stops, horizon_steps, members)
+        if all(_affords_every_level(mission, nodes, horizon_steps) for nodes in cut):
+            return cut
+    return _by_aisles(mission, stops, horizon_steps, 1)
+
+
+def _aisle_walks(mission: m.Mission, stops: list[int]) -> list[list[int]]:
+    """Each group of task locations joined by direct edges, walked breadth first from its
+    location nearest the start."""
     joined: dict[int, set[int]] = {v: set() for v in stops}
     for edge in mission.edges:
         if edge.source in joined and edge.target in joined:
@@ -80,7 +103,7 @@ def _by_aisles(mission: m.Mission, stops: list[int]) -> list[list[int]]:
             joined[edge.target].add(edge.source)
     travel = least_travel(mission)
     seen: set[int] = set()
-    cut: list[list[int]] = []
+    walks: list[list[int]] = []
     for root in sorted(stops, key=lambda v: (travel[mission.start, v], v)):
         if root in seen:
             continue
@@ -92,12 +115,13 @@ def _by_aisles(mission: m.Mission, stops: list[int]) -> list[list[int]]:
             for nxt in sorted(joined[node] - seen):
                 seen.add(nxt)
                 frontier.append(nxt)
-        cut.extend(walk[i:i + MAX_MEMBERS] for i in range(0, len(walk), MAX_MEMBERS))
-    reached = {v: i for i, v in enumerate(stops)}
-    return sorted(cut, key=lambda nodes: min(reached[v] for v in nodes))
+        walks.append(walk)
+    return walks
 
 
-CUTS = {"stops": _by_stops, "aisles": _by_aisles}  # how sections are cut (see the module)
+# how sections are cut (see the module)
+CUTS = {"stops": _by_stops, "aisles": _by_aisles,
+        "aisles at every level": _by_aisles_at_every_level}
 
 
 def _graph(mission: m.Mission):
@@ -160,12 +184,26 @@ def _section(mission: m.Mission, nodes: list[int], moves, horizon_steps: int) ->
         lv, dv, jv = s.shape
         reward[i, :lv], steps[i, :lv, :dv, :jv], probs[i, :lv, :dv, :jv] = r, s, p
         draw[i, :dv] = d
-    cap = 1
-    while (cap < top and (horizon_steps + 1) * n * (cap + 2) ** n * n_diff <= TABLE_CELLS):
-        cap += 1
+    cap = _level_cap(n, top, n_diff, horizon_steps)
     tasks = np.array([task_of[v] for v in nodes])
     tops = np.array([top_level(mission, mission.tasks[k]) for k in tasks])
     return Section(tasks, reward, steps, probs, draw, cap, moves, tops)
+
+
+def _level_cap(n: int, top: int, n_diff: int, horizon_steps: int) -> int:
+    """The highest level cap whose decision table for `n` members stays within
+    `TABLE_CELLS` (at least 1)."""
+    cap = 1
+    while cap < top and (horizon_steps + 1) * n * (cap + 2) ** n * n_diff <= TABLE_CELLS:
+        cap += 1
+    return cap
+
+
+def _affords_every_level(mission: m.Mission, nodes: list[int], horizon_steps: int) -> bool:
+    tasks = [mission.tasks[k] for k in map(mission.task_at, nodes) if k is not None]
+    top = max(top_level(mission, task) for task in tasks)
+    n_diff = max(len(task.difficulty) for task in tasks)
+    return _level_cap(len(nodes), top, n_diff, horizon_steps) >= top
 
 
 def _legs(mission: m.Mission, order: list[list[int]], member_of, routes, edge_of):

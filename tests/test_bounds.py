@@ -537,7 +537,8 @@ def test_the_ceiling_of_a_section_tour_counts_every_level_within_the_caps():
     """At the longest bound of the 40-location floor a section of 6 shelves affords levels up
     to 2 (of 3: 100 + 50 per shelf), a smaller one all 3 (100 + 50 + 25): by stops 6100, by
     aisles 6400 at most, both below the fixed tour's exact 6481.09 there
-    (docs/experiments.md), so the engine skips solving them."""
+    (docs/experiments.md), so the engine skips solving them. The aisles at every level are
+    cut into runs of at most 4, each with all 3 levels: 7000, every level of every shelf."""
     job = api.prepare(f"{FLOORS}/library_40.uvm", None, "0,0.5,0.5", "I-AD-FN")
     worth = {2: 150.0, 3: 175.0}
     found = {}
@@ -545,7 +546,9 @@ def test_the_ceiling_of_a_section_tour_counts_every_level_within_the_caps():
         problem = section_tour(job.mission, job.horizon_steps, cut).problem
         found[cut] = ceiling(problem)
         assert found[cut] == sum(worth[s.cap] * len(s.tasks) for s in problem.sections)
-    assert found == {"stops": 6100.0, "aisles": 6400.0}
+    assert found == {"stops": 6100.0, "aisles": 6400.0, "aisles at every level": 7000.0}
+    every_level = section_tour(job.mission, job.horizon_steps, "aisles at every level").problem
+    assert max(len(s.tasks) for s in every_level.sections) == 4
 
 
 @pytest.mark.parametrize("variant", ["I-AD-TSP", "S-ST-TSP", "baseline", pytest.param(

@@ -315,17 +315,19 @@ def _valued(controller, progress):
 
 
 def _section_tours(world, tour_value: float, progress):
-    """The section tours of both cuts, solved, except those whose levels within their caps
+    """The section tours of every cut, solved, except those whose levels within their caps
     are worth no more than the tour's value in all (they cannot beat it; this skips the
     long bounds, where a section's table affords too few levels)."""
     from uvcheck.compiler.sections import CUTS, section_tour
     from uvcheck.engine.section_tour import ceiling, solve
     from uvcheck.execution.section_tour import SectionTourPolicy
 
+    seen = []
     for cut in CUTS:
         problem = section_tour(world.mission, world.horizon_steps, cut)
-        if ceiling(problem.problem) <= tour_value:
-            continue
+        if problem.members in seen or ceiling(problem.problem) <= tour_value:
+            continue  # (the same sections as another cut's, or no better than the tour)
+        seen.append(problem.members)
         if progress:
             progress(f"solving the section tour by {cut}")
         yield SectionTourPolicy(world, problem, solve(problem.problem, world.horizon_steps),

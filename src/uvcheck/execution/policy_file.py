@@ -47,6 +47,7 @@ FALLBACKS = {
                 "first)",
     SECTION_TOUR + "stops": _SECTIONS,
     SECTION_TOUR + "aisles": _SECTIONS,
+    SECTION_TOUR + "aisles at every level": _SECTIONS,
 }
 
 
