@@ -278,6 +278,31 @@ def test_the_bounded_policy_is_the_section_tour_where_that_is_better(tmp_path):
     assert report.exact == pytest.approx(data["value"], rel=1e-12)
 
 
+def test_a_bounded_policy_file_may_hand_over_to_every_cut_of_section_tour(tmp_path):
+    """Each cut of compiler.sections.CUTS is a fallback a file may name; `simulate --policy`
+    solves that section tour again, and its exact value there is the tour's plan value."""
+    from uvcheck.compiler.sections import CUTS
+    from uvcheck.execution.policy_file import FALLBACKS, SECTION_TOUR
+    from uvcheck.execution.section_tour import SectionTourPolicy
+    from uvcheck.execution.world import WorldModel
+
+    assert {SECTION_TOUR + cut for cut in CUTS} <= set(FALLBACKS)
+    out = tmp_path / "searched.csv"
+    written = CliRunner().invoke(main, ["policy", TINY, "-T", "2min", "--engine", "bounded",
+                                        "--states", "0", "--out", str(out)])
+    assert written.exit_code == 0, written.output
+    text = re.sub("(?m)^# fallback: .*$", "# fallback: section tour by aisles at every level",
+                  out.read_text())
+    edited = tmp_path / "edited.csv"
+    edited.write_text(text)
+    report = api.simulate(TINY, horizon="2min", policy_file=edited, runs=5, seed=5)
+    assert "the section tour by aisles at every level (" in report.controller
+    job = api.prepare(TINY, "2min", None, "I-AD-FN")
+    plan = SectionTourPolicy.solved(WorldModel.of(job.mission, job.horizon_steps),
+                                    "aisles at every level").plan
+    assert report.exact == pytest.approx(plan.value, rel=1e-12)
+
+
 # ---- the receding-horizon search -------------------------------------------------------------
 def test_receding_search_simulated_mean_is_its_exact_value():
     """Re-planning at every decision is a controller of the state like any other: at a
