@@ -328,6 +328,17 @@ def test_the_time_indexed_bound_prices_the_gateway_shares(tmp_path):
     assert timed.slot_prices.sum() + table.values.sum() >= timed.upper - 1e-9
 
 
+@pytest.mark.slow
+def test_library_8_with_its_gateways_holds_the_optimum():
+    """The smallest shipped floor whose hallway guards shelves (2 gateway slots) at α1 = 1:
+    U with the shares still lies above the exact optimum (712.60, 4.2 M states)."""
+    path = f"{FLOORS}/library_8.uvm"
+    job = api.prepare(path, None, "1,0,0", "I-AD-FN")
+    assert sum(loc.gateway for loc in relaxation(job.mission, job.horizon_steps).locations) == 2
+    _contains(certify(job.mission, job.horizon_steps, max_states=0),
+              _optimum(path, alpha="1,0,0"))
+
+
 # ---- both accountings priced (docs/bounds.md) ----------------------------------------------
 # Three shelves off a hallway (s0, s2 in dead ends behind h0, a gateway) at H = 12: the plain
 # accounting's one-price bound is the lower one (18.52 against 21.60), but the exit
