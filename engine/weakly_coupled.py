@@ -486,8 +486,8 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
 def _master(rewards: np.ndarray, charges: np.ndarray, owner: np.ndarray, k: int,
             size: np.ndarray, box: tuple[np.ndarray, np.ndarray] | None = None
             ) -> tuple[float, np.ndarray] | None:
-    """The occupation LP's value and capacity duals (None if HiGHS fails). With a box
-    (low, high), capacity may also be bought at `high` and sold at `low`, which keeps the
+    """The occupation LP's value and capacity duals (None if every HiGHS method fails). With a
+    box (low, high), capacity may also be bought at `high` and sold at `low`, which keeps the
     duals inside the box (a stabilised master: near prices known to be good)."""
     from scipy.optimize import linprog
 
@@ -499,9 +499,12 @@ def _master(rewards: np.ndarray, charges: np.ndarray, owner: np.ndarray, k: int,
         eye = np.eye(len(size))
         cost = np.concatenate([cost, box[1], -box[0]])
         rows = np.hstack([rows, -eye, eye])
-    master = linprog(cost, A_ub=rows, b_ub=size, A_eq=equal, b_eq=np.ones(k), bounds=(0, None),
-                     method="highs")
-    if master.status != 0:
+    for method in ("highs", "highs-ipm", "highs-ds"):  # another method where one gives up
+        master = linprog(cost, A_ub=rows, b_ub=size, A_eq=equal, b_eq=np.ones(k),
+                         bounds=(0, None), method=method)
+        if master.status == 0:
+            break
+    else:
         return None
     duals = np.maximum(-master.ineqlin.marginals, 0.0)
     if box is not None:
