@@ -20,8 +20,8 @@ from .csr import Matrix, entry_values, from_arrays, is_small, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
-           "ValueLayers", "share_entry_codes", "sweeps_by_prefixes", "value_layers",
-           "value_layers_bytes"]
+           "ValueLayers", "prefix_layers_for", "share_entry_codes", "sweeps_by_prefixes",
+           "value_layers", "value_layers_bytes"]
 
 
 # Where two windows of layers take more than this, the sweep keeps one (`LayerRing`):
@@ -72,8 +72,18 @@ def share_entry_codes(mdp: TimedMDP) -> None:
         _entry_codes(mdp)
 
 
+def prefix_layers_for(width: int, horizon_steps: int, max_delay: int) -> bool:
+    """Whether a model of this width, horizon and longest delay that knows its earliest
+    arrivals is swept by `PrefixLayers` (`sweeps_by_prefixes`), before the model is made."""
+    return _sliding_bytes(width, horizon_steps, max_delay) > PREFIX_BYTES
+
+
+def _sliding_bytes(width: int, horizon_steps: int, max_delay: int) -> int:
+    return min(horizon_steps + max_delay + 1, 2 * (max_delay + 1)) * width * 8
+
+
 def _layers_class(mdp: TimedMDP) -> type[SlidingLayers | LayerRing | PrefixLayers]:
-    sliding = SlidingLayers.rows_for(mdp) * mdp.width * 8
+    sliding = _sliding_bytes(mdp.width, mdp.horizon_steps, mdp.max_delay)
     known = mdp.earliest is not None and mdp.chance_earliest is not None
     if known and sliding > PREFIX_BYTES:
         return PrefixLayers

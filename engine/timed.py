@@ -13,13 +13,13 @@ whose only entry is the end column (stop).
 """
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING
 
 import numpy as np
 
-from .csr import SMALL_WORK, as_scipy, distinct, from_arrays, is_small
+from .csr import SMALL_WORK, CodedCsr, as_scipy, distinct, from_arrays, is_small
 
 if TYPE_CHECKING:
     from .csr import Matrix
@@ -124,7 +124,8 @@ def assemble(horizon_steps: int, n_configs: int, n_chance: int, rows: np.ndarray
 def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
                     blocks: list[ChoiceBlock], action_names: tuple[str, ...],
                     reward_names: tuple[str, ...], chance: Matrix, initial: int,
-                    factors: Mapping[str, np.ndarray]) -> TimedMDP:
+                    factors: Mapping[str, np.ndarray],
+                    keep_codes: Callable[[int], bool] | None = None) -> TimedMDP:
     """Build a TimedMDP from blocks of choices (`ChoiceBlock`), without a loop over states.
 
     Choices are ordered by configuration, then by slot; blocks that give the same
@@ -132,7 +133,9 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     must agree). Each choice's entries are in block order, then outcome order, before the
     columns are sorted and duplicates summed. The outcome matrix is written in place from
     the blocks, which are taken off `blocks` as they are used (no entry-sized copies of
-    them, no triplet form: the entries are the build's peak).
+    them, no triplet form: the entries are the build's peak). `keep_codes(max_delay)`: whether
+    a large model's outcomes are to be a `CodedCsr` (its sweeps decode them by pieces); they
+    are then made without the float64 values where no row repeats a column.
     """
     blocks[:] = [_within(b, horizon_steps) for b in blocks if len(b.configs) and b.n_outcomes]
     sizes = np.array([len(b.configs) for b in blocks], np.int64)
@@ -146,7 +149,7 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
         np.multiply(b.configs, max_slot, out=part, casting="unsafe")
         part += b.slots
     choice_keys, block_choice = _number_choices(keys, n_configs * max_slot)
-    del keys
+    del keys, part  # (the last part is a view of the keys: it would keep them)
     n_choices = len(choice_keys)
     choice_rows = choice_keys // max_slot
     distinct = np.count_nonzero(np.diff(choice_rows)) + 1 if len(choice_rows) else 0
@@ -154,8 +157,9 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
         raise ValueError("every configuration needs at least one choice (stop)")
     choice_starts = np.searchsorted(choice_rows, np.arange(n_configs + 1)).astype(np.int64)
     del choice_keys, choice_rows
-    outcomes_per_row = np.repeat([b.n_outcomes for b in blocks], sizes).astype(np.int64)
-    nnz = int(outcomes_per_row.sum())
+    # (outcomes a block row: few, so int32; the sum in int64)
+    outcomes_per_row = np.repeat(np.array([b.n_outcomes for b in blocks], np.int32), sizes)
+    nnz = int(outcomes_per_row.sum(dtype=np.int64))
     column_type = _index_type(max((max_delay + 1) * width, nnz + 1))
     starts, indptr = _first_entries(block_choice, outcomes_per_row, n_choices, column_type)
     del outcomes_per_row
@@ -173,7 +177,8 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
         b = blocks.pop(0)
         g, m = len(b.configs), b.n_outcomes
         ids = block_choice[at:at + g]
-        where = starts[at:at + g, None] + np.arange(m, dtype=column_type)
+        first = indptr[ids] if starts is None else starts[at:at + g]
+        where = first[:, None] + np.arange(m, dtype=column_type)
         cells = np.broadcast_to(np.asarray(b.delays), (g, m)).astype(column_type)
         cells *= column_type(width)
         cells += b.targets
@@ -184,19 +189,37 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
         for name in reward_names:
             choice_rewards[name][ids] = b.rewards.get(name, 0.0)
         at += g
-        del b, where, ids
+        del b, where, ids, first
     del starts, block_choice
-    data = table.view(np.float64)[codes]
-    del codes
     # A small model's matrices stay in numpy (`engine.csr`); a large one's are scipy's.
     small = nnz * (horizon_steps + 1) <= SMALL_WORK
-    outcomes = from_arrays(data, indices, indptr, (n_choices, (max_delay + 1) * width), small)
-    outcomes.sum_duplicates()
+    shape = (n_choices, (max_delay + 1) * width)
+    if (not small and keep_codes is not None and keep_codes(max_delay)
+            and _canonical_rows(indices, indptr)):  # (as scipy's: nothing to sort or sum)
+        outcomes: Matrix = CodedCsr(codes, table.view(np.float64), indices, indptr, shape)
+    else:
+        data = table.view(np.float64)[codes]
+        del codes
+        outcomes = from_arrays(data, indices, indptr, shape, small)
+        outcomes.sum_duplicates()
     if is_small(chance) and not small:
         chance = as_scipy(chance)
     return TimedMDP(horizon_steps, n_configs, n_chance, max_delay, choice_starts,
                     choice_actions, action_names, outcomes, chance, choice_rewards, initial,
                     factors)
+
+
+def _canonical_rows(indices: np.ndarray, indptr: np.ndarray, chunk: int = 1 << 20) -> bool:
+    """Whether every row's columns increase (none repeated), a chunk of entries at a time."""
+    for low in range(0, len(indices) - 1, chunk):
+        high = min(low + chunk + 1, len(indices))
+        rising = indices[low + 1:high] > indices[low:high - 1]
+        # (a row's first entry may be below the last one's of the row before)
+        firsts = indptr[np.searchsorted(indptr, low + 1):np.searchsorted(indptr, high)]
+        rising[firsts[(firsts > low) & (firsts < high)] - low - 1] = True
+        if not rising.all():
+            return False
+    return True
 
 
 def _distinct_bits(probs: list) -> np.ndarray:
@@ -221,24 +244,38 @@ def _within(block: ChoiceBlock, horizon_steps: int) -> ChoiceBlock:
     return replace(block, delays=np.minimum(block.delays, beyond))
 
 
+# Block rows are counted into their choices this many at a time (`_first_entries`).
+ROW_PIECE = 1 << 20
+
+
 def _first_entries(block_choice: np.ndarray, outcomes: np.ndarray, n_choices: int,
-                   index_type: type[np.signedinteger]) -> tuple[np.ndarray, np.ndarray]:
+                   index_type: type[np.signedinteger]
+                   ) -> tuple[np.ndarray | None, np.ndarray]:
     """(the first entry of each block row, the row pointer of the choices), in `index_type`:
-    a choice's entries are those of its block rows one after another, in block order."""
-    per_choice = np.bincount(block_choice, weights=outcomes, minlength=n_choices)
+    a choice's entries are those of its block rows one after another, in block order. The
+    first entries are None where every block row is a choice of its own: its first entry is
+    then its choice's, read from the row pointer (ring of 20 shelves: 17 bytes a
+    configuration less at the build's peak)."""
+    # Counted in whole numbers a piece of rows at a time: a bincount with weights would
+    # make float64 copies of the rows and their counts (ring of 20 shelves: 100 bytes a
+    # configuration at the build's peak).
     indptr = np.zeros(n_choices + 1, np.int64)
-    np.cumsum(per_choice.astype(np.int64), out=indptr[1:])  # (whole numbers: exact)
-    del per_choice
+    for at in range(0, len(block_choice), ROW_PIECE):
+        np.add.at(indptr[1:], block_choice[at:at + ROW_PIECE], outcomes[at:at + ROW_PIECE])
+    np.cumsum(indptr, out=indptr)
+    indptr = indptr.astype(index_type)
+    if n_choices == len(block_choice):
+        return None, indptr
     starts = indptr[:-1][block_choice]
     if n_choices < len(block_choice):  # rows merged into one choice: each after the earlier
         order = np.argsort(block_choice, kind="stable")
-        before = np.cumsum(outcomes[order]) - outcomes[order]
+        before = np.cumsum(outcomes[order], dtype=np.int64) - outcomes[order]
         ordered = block_choice[order]
         new = np.ones(len(order), bool)
         new[1:] = ordered[1:] != ordered[:-1]
         group_start = np.maximum.accumulate(np.where(new, np.arange(len(order)), 0))
         starts[order] += before - before[group_start]
-    return starts.astype(index_type), indptr.astype(index_type)
+    return starts.astype(index_type, copy=False), indptr
 
 
 def _index_type(size: int) -> type[np.signedinteger]:

@@ -16,7 +16,7 @@ from uvcheck.engine.timed import ChoiceBlock, TimedMDP, assemble_blocks
 from .base import Action, ActionTable
 
 if TYPE_CHECKING:
-    from collections.abc import Mapping
+    from collections.abc import Callable, Mapping
 
     import numpy.typing as npt
 
@@ -49,10 +49,12 @@ class EntryCollector:
                                       {k: float(v) for k, v in (rewards or {}).items()}))
 
     def assemble(self, horizon_steps: int, n_configs: int, n_chance: int,
-                 chance: Matrix, initial: int, factors: Mapping) -> TimedMDP:
+                 chance: Matrix, initial: int, factors: Mapping,
+                 keep_codes: Callable[[int], bool] | None = None) -> TimedMDP:
+        """The model (`keep_codes`: as `assemble_blocks` takes it)."""
         parts, self.parts = self.parts, []
         return assemble_blocks(horizon_steps, n_configs, n_chance, parts, self.actions.names,
-                               self.reward_names, chance, initial, factors)
+                               self.reward_names, chance, initial, factors, keep_codes)
 
 
 def _compact(index: np.ndarray) -> np.ndarray:

@@ -17,7 +17,7 @@ from functools import cached_property
 import numpy as np
 
 from uvcheck.engine.csr import coded
-from uvcheck.engine.layers import sweeps_by_prefixes
+from uvcheck.engine.layers import prefix_layers_for, sweeps_by_prefixes
 from uvcheck.engine.timed import TimedMDP
 
 from .. import model as m
@@ -93,16 +93,19 @@ def build_reachable(layout: ReachableLayout, actions: ActionTable) -> TimedMDP:
     # before the assembly, the build's peak (ring of 40 shelves: 64 bytes per configuration).
     chance, initial = layout.chance_matrix(), _initial_column(layout)
     layout.forget_index()
-    mdp = out.assemble(layout.horizon_steps, layout.n_configs, layout.n_chance, chance,
-                       initial, layout.factors())
+    # Swept a piece of rows at a time (prefix layers), the probabilities are kept as a code
+    # per entry into a table of the few distinct ones (ring of 40 shelves: 8 bytes an
+    # entry, 64 a configuration, to one), decoded by pieces to the same float64 values; the
+    # assembly keeps the codes it writes (never all the entries in float64 where no choice
+    # repeats a column: ring of 20 shelves, 63 bytes a configuration at the build's peak).
+    width, steps = layout.n_configs + layout.n_chance + 1, layout.horizon_steps
+    mdp = out.assemble(steps, layout.n_configs, layout.n_chance, chance, initial,
+                       layout.factors(), lambda delay: prefix_layers_for(width, steps, delay))
     mdp = dataclasses.replace(mdp, earliest=layout.earliest,
                               chance_earliest=layout.chance_earliest)
     if not sweeps_by_prefixes(mdp):
         return mdp
-    # Swept a piece of rows at a time: the probabilities as a code per entry into a table
-    # of the few distinct ones (ring of 40 shelves: 8 bytes an entry, 64 a configuration,
-    # to one), decoded by pieces to the same float64 values.
-    return dataclasses.replace(mdp, outcomes=coded(mdp.outcomes))
+    return dataclasses.replace(mdp, outcomes=coded(mdp.outcomes))  # (if not coded yet)
 
 
 def _collect_choices(layout: ReachableLayout, actions: ActionTable) -> EntryCollector:
