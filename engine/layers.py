@@ -211,19 +211,21 @@ class PrefixLayers:
     """Layers that keep only their prefix, for models that know their earliest arrivals.
 
     Layer τ is read only at configurations and chance nodes with e ≤ τ and at the end
-    column (`engine.prefix`), so once written it is stored as those three pieces, the
-    newest Δmax layers one after another in a circular buffer (sizes shrink as τ falls:
-    at most the largest Δmax consecutive layers, plus one layer of slack for the wrap).
-    The layer being written is a full-width row (`layer(τ)`, as the other layers give),
-    stored when the sweep asks for the next one. Layers past the horizon are one row at
-    the fill value.
+    column (`engine.prefix`), so once written it is stored as those pieces, each for as
+    long as an entry can still read it: the configurations' piece for the longest delay of
+    an entry into a configuration, the chance nodes' and the end's for the longest delay of
+    an entry into those (a mission's moves into configurations take a few steps, its
+    services into chance nodes up to Δmax: ring of 20 shelves, 4 and 26). Each kind of
+    piece lives in a circular buffer of its own (`_Pieces`). The layer being written is a
+    full-width row (`layer(τ)`, as the other layers give), stored when the sweep asks for
+    the next one. Layers past the horizon are one row at the fill value.
 
     All pieces live in one buffer, `values` = [layer being written | past the horizon |
-    stored], so `successor_values` is one product as with the other layers: each entry's
-    column δ·width + j moves by an offset that depends only on (δ, kind of j) at layer τ,
-    `code` = 3δ + kind (configuration, chance node, end). The product sums each row's
-    entries in the same order over the same values, so the values are the same to the
-    last bit.
+    stored configurations | stored chance nodes and ends], so `successor_values` is one
+    product as with the other layers: each entry's column δ·width + j moves by an offset
+    that depends only on (δ, kind of j) at layer τ, `code` = 3δ + kind (configuration,
+    chance node, end). The product sums each row's entries in the same order over the same
+    values, so the values are the same to the last bit.
     """
 
     CONFIG, CHANCE, END = 0, 1, 2
@@ -236,15 +238,19 @@ class PrefixLayers:
         taus = np.arange(self.horizon + 1)
         self.configs = np.searchsorted(mdp.earliest, taus, side="right")
         self.chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
-        sizes = self.configs + self.chance + 1
-        self.capacity = self.stored_bytes(sizes, self.depth) // 8
-        self.values = np.empty(2 * self.width + self.capacity)
+        codes = _entry_codes(mdp)
+        reach_configs, reach_chance = codes.reach()
+        low = 2 * self.width
+        size_configs = self.stored_bytes(self.configs, reach_configs) // 8
+        self.stored_configs = _Pieces(low, low + size_configs, reach_configs)
+        size_chance = self.stored_bytes(self.chance + 1, reach_chance) // 8
+        self.stored_chance = _Pieces(low + size_configs, low + size_configs + size_chance,
+                                     reach_chance)
+        self.values = np.empty(low + size_configs + size_chance)
         self.scratch = self.values[:self.width]
-        self.offset = np.zeros(self.horizon + 1, np.int64)  # of each stored layer in `values`
-        self.live: deque[tuple[int, int, int]] = deque()  # (τ, start, end), oldest first
         self.current: int | None = None
         self.reset(fill)
-        self.code = _entry_codes(mdp)
+        self.code = codes.code
         self.rows_total = mdp.outcomes.shape[0]
         self.deltas = np.arange(self.depth)
         big = len(self.values) + (self.depth + 1) * self.width >= 2**31
@@ -264,29 +270,32 @@ class PrefixLayers:
     def reset(self, fill: float) -> None:
         self.values[self.width:2 * self.width] = fill  # past the horizon
         self.scratch[:] = fill
-        self.offset[:] = 0
-        self.live.clear()
+        self.stored_configs.reset(self.horizon)
+        self.stored_chance.reset(self.horizon)
         self.current = None
 
     @classmethod
     def bytes_for(cls, mdp: TimedMDP) -> int:
-        """The values (two rows and the stored prefixes), the offsets, the products' buffer
+        """The values (two rows and the stored pieces), the offsets, the products' buffer
         and the moved columns (at most 8 bytes each)."""
         assert mdp.earliest is not None and mdp.chance_earliest is not None
         taus = np.arange(mdp.horizon_steps + 1)
-        sizes = (np.searchsorted(mdp.earliest, taus, side="right")
-                 + np.searchsorted(mdp.chance_earliest, taus, side="right") + 1)
-        return (16 * mdp.width + cls.stored_bytes(sizes, mdp.max_delay + 1)
-                + 8 * (len(taus) + mdp.outcomes.shape[0] + _most_entries(mdp.outcomes)))
+        configs = np.searchsorted(mdp.earliest, taus, side="right")
+        chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
+        reach_configs, reach_chance = _entry_codes(mdp).reach()
+        return (16 * mdp.width + cls.stored_bytes(configs, reach_configs)
+                + cls.stored_bytes(chance + 1, reach_chance)
+                + 8 * (2 * len(taus) + mdp.outcomes.shape[0] + _most_entries(mdp.outcomes)))
 
     @staticmethod
-    def stored_bytes(sizes: np.ndarray, depth: int) -> int:
-        """The circular buffer for layers of these sizes (non-decreasing in τ): the most that
-        Δmax consecutive layers take, plus the largest layer (what a wrap may leave unused:
-        with the sizes falling as they are stored, that always leaves room)."""
-        if not len(sizes):
+    def stored_bytes(sizes: np.ndarray, reach: int) -> int:
+        """A circular buffer for pieces of these sizes (non-decreasing in τ), each kept while
+        the `reach` layers below it may read it: the most that `reach` consecutive pieces
+        take, plus the largest (what a wrap may leave unused: with the sizes falling as
+        they are stored, that always leaves room). None kept where `reach` is 0."""
+        if not len(sizes) or reach < 1:
             return 0
-        window = np.convolve(sizes, np.ones(max(depth - 1, 1), np.int64))
+        window = np.convolve(sizes, np.ones(reach, np.int64))
         return 8 * int(window.max() + sizes[-1])
 
     def layer(self, tau: int) -> np.ndarray:
@@ -296,41 +305,26 @@ class PrefixLayers:
         return self.scratch
 
     def _store(self, tau: int) -> None:
-        """Keep layer τ's prefix (the sweep moves on to τ - 1, which reads layers up to
-        τ + Δmax - 1): drop the older layers, place it after the newest."""
-        while self.live and self.live[0][0] > tau + self.depth - 2:
-            self.live.popleft()
+        """Keep layer τ's pieces (the sweep moves on to τ - 1): the configurations' values,
+        then the chance nodes' with the end's, each where an entry can still read it."""
         nc, na = int(self.configs[tau]), int(self.chance[tau])
-        start = self._place(nc + na + 1)
-        piece = self.values[start:start + nc + na + 1]
-        piece[:nc] = self.scratch[:nc]
-        piece[nc:nc + na] = self.scratch[self.n_configs:self.n_configs + na]
-        piece[-1] = self.scratch[self.end]
-        self.offset[tau] = start
-        self.live.append((tau, start, start + len(piece)))
-
-    def _place(self, size: int) -> int:
-        low, top = 2 * self.width, len(self.values)
-        if not self.live:
-            return low
-        oldest, newest = self.live[0][1], self.live[-1][2]
-        if self.live[-1][1] >= oldest:  # one run [oldest, newest): room after it, or wrap
-            if top - newest >= size:
-                return newest
-            free = oldest - low
-        else:  # wrapped: room between the newest and the oldest
-            free = oldest - newest
-        if free < size:
-            raise AssertionError("prefix layers: the circular buffer is too small")
-        return low if self.live[-1][1] >= oldest else newest
+        piece = self.stored_configs.store(self.values, tau, nc)
+        if piece is not None:
+            piece[:] = self.scratch[:nc]
+        piece = self.stored_chance.store(self.values, tau, na + 1)
+        if piece is not None:
+            piece[:na] = self.scratch[self.n_configs:self.n_configs + na]
+            piece[-1] = self.scratch[self.end]
 
     def _offsets(self, tau: int) -> np.ndarray:
         """Per entry code 3δ + kind, what moves its column δ·width + j to its value: layer τ
         is the full-width row at 0, a layer past the horizon the one at `width`, a stored
-        layer its pieces (configurations, chance nodes less n_configs, end less its column)."""
+        layer its pieces (configurations, chance nodes less n_configs, end less its column;
+        those no entry reads any more at a place they no longer hold)."""
         later = np.minimum(tau + self.deltas, self.horizon)
-        nc, na, start = self.configs[later], self.chance[later], self.offset[later]
-        table = np.stack([start, start + nc - self.n_configs, start + nc + na - self.end], 1)
+        na = self.chance[later]
+        configs, chance = self.stored_configs.offset[later], self.stored_chance.offset[later]
+        table = np.stack([configs, chance - self.n_configs, chance + na - self.end], 1)
         table[0] = 0
         table[tau + self.deltas > self.horizon] = self.width
         table -= (self.deltas * self.width)[:, None]
@@ -396,6 +390,46 @@ class PrefixLayers:
         return from_arrays(values, positions, indptr, shape, small=False)
 
 
+class _Pieces:
+    """One kind of the stored layers' pieces (`PrefixLayers`) in values[low:top], a
+    circular buffer: layer τ's piece is kept while the sweep is at τ - `reach` or later."""
+
+    def __init__(self, low: int, top: int, reach: int):
+        self.low, self.top, self.reach = low, top, reach
+        self.live: deque[tuple[int, int, int]] = deque()  # (τ, start, end), oldest first
+        self.offset = np.zeros(0, np.int64)  # of each layer's piece in the values
+
+    def reset(self, horizon: int) -> None:
+        self.live.clear()
+        self.offset = np.zeros(horizon + 1, np.int64)
+
+    def store(self, values: np.ndarray, tau: int, size: int) -> np.ndarray | None:
+        """Room for layer τ's piece of `size` values (None where no entry reads it), the
+        pieces the sweep at τ - 1 reads no more dropped."""
+        if self.reach < 1:
+            return None
+        while self.live and self.live[0][0] > tau + self.reach - 1:
+            self.live.popleft()
+        start = self._place(size)
+        self.offset[tau] = start
+        self.live.append((tau, start, start + size))
+        return values[start:start + size]
+
+    def _place(self, size: int) -> int:
+        if not self.live:
+            return self.low
+        oldest, newest = self.live[0][1], self.live[-1][2]
+        if self.live[-1][1] >= oldest:  # one run [oldest, newest): room after it, or wrap
+            if self.top - newest >= size:
+                return newest
+            free = oldest - self.low
+        else:  # wrapped: room between the newest and the oldest
+            free = oldest - newest
+        if free < size:
+            raise AssertionError("prefix layers: the circular buffer is too small")
+        return self.low if self.live[-1][1] >= oldest else newest
+
+
 def _config_pieces(starts: np.ndarray, n: int) -> np.ndarray:
     """The bounds of pieces of the first n configurations with about PIECE_ROWS choices
     each (a configuration with more is a piece of its own)."""
@@ -441,27 +475,44 @@ def _product(outcomes: Matrix, values: np.ndarray, out: np.ndarray) -> np.ndarra
 # The entry codes of the models swept so far, while they live: a model is often swept
 # several times (its properties, a multi-objective query), and the codes cost a pass over
 # its entries (one byte each to keep).
-_CODES: WeakKeyDictionary[TimedMDP, np.ndarray] = WeakKeyDictionary()
+_CODES: WeakKeyDictionary[TimedMDP, _EntryCodes] = WeakKeyDictionary()
 
 
-def _entry_codes(mdp: TimedMDP) -> np.ndarray:
+class _EntryCodes:
+    """3δ + kind of every outcome entry (kind: configuration 0, chance node 1, end 2), and
+    the longest delay of an entry of each kind (0 where there is none)."""
+
+    def __init__(self, code: np.ndarray, longest: np.ndarray):
+        self.code, self.longest = code, longest
+
+    def reach(self) -> tuple[int, int]:
+        """How many later layers read a layer's configurations, and its chance nodes with
+        its end."""
+        return int(self.longest[0]), int(self.longest[1:].max())
+
+
+def _entry_codes(mdp: TimedMDP) -> _EntryCodes:
     codes = _CODES.get(mdp)
     if codes is None:
         codes = _CODES[mdp] = _codes(mdp)
     return codes
 
 
-def _codes(mdp: TimedMDP, chunk: int = 1 << 20) -> np.ndarray:
-    """3δ + kind of every outcome entry (kind: configuration 0, chance node 1, end 2), in
-    chunks (the delays and targets of all entries at once would cost more than the codes)."""
+def _codes(mdp: TimedMDP, chunk: int = 1 << 20) -> _EntryCodes:
+    """The entry codes, in chunks (the delays and targets of all entries at once would cost
+    more than the codes)."""
     depth = mdp.max_delay + 1
     code = np.empty(mdp.outcomes.nnz, np.uint8 if 3 * depth <= 256 else np.int32)
+    longest = np.zeros(3, np.int64)
     indices = mdp.outcomes.indices
     for start in range(0, len(indices), chunk):
         delay, target = np.divmod(indices[start:start + chunk], mdp.width)
+        kind = (target >= mdp.n_configs).astype(np.int8)
+        kind += target == mdp.end_column
+        for k in range(3):
+            longest[k] = max(longest[k], int(delay.max(where=kind == k, initial=0)))
         part = code[start:start + chunk]
         np.multiply(delay, 3, out=delay)
-        delay += target >= mdp.n_configs
-        delay += target == mdp.end_column
+        delay += kind
         part[:] = delay
-    return code
+    return _EntryCodes(code, longest)

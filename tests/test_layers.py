@@ -46,27 +46,38 @@ def test_shipped_model_properties_agree_with_prefix_layers(monkeypatch):
         assert np.array_equal(prefix.solutions[name].policy, solution.policy)
 
 
-def test_the_circular_buffer_keeps_the_layers_the_sweep_reads_and_wraps():
-    """Driven as the sweep drives it, every stored layer a choice can still read holds what
-    was written into it, and the buffer wraps around (its capacity is the most that Δmax
-    consecutive layers take plus one layer)."""
+def test_the_circular_buffers_keep_the_pieces_the_sweep_reads_and_wrap():
+    """Driven as the sweep drives it, every stored piece an entry can still read holds what
+    was written into it (the configurations' for the longest delay into a configuration,
+    the chance nodes' and the end's for the longest into those), and both buffers wrap
+    around (each one's capacity is the most that its reach of consecutive pieces takes plus
+    one piece)."""
     mdp = check("models/uv_tiny.uvm", horizon="6min", variant="I-AD-FN", layout="reachable",
                 count_states=False).compiled.mdp
     store = PrefixLayers(mdp, -1.0)
-    low, wrapped = 2 * mdp.width, False
+    configs, chance = store.stored_configs, store.stored_chance
+    delay, target = np.divmod(mdp.outcomes.indices, mdp.width)
+    into_configs = target < mdp.n_configs
+    assert configs.reach == delay[into_configs].max() < chance.reach == delay[~into_configs].max()
+    wrapped = set()
     for tau in range(mdp.horizon_steps, -1, -1):
         layer = store.layer(tau)
         layer[:] = tau + np.arange(mdp.width) / mdp.width  # what layer τ holds
-        for later in range(tau + 1, min(tau + store.depth, mdp.horizon_steps + 1)):
+        for later in range(tau + 1, mdp.horizon_steps + 1):
             nc, na = int(store.configs[later]), int(store.chance[later])
-            start = int(store.offset[later])
-            stored = store.values[start:start + nc + na + 1]
             full = later + np.arange(mdp.width) / mdp.width
-            assert np.array_equal(stored[:nc], full[:nc])
-            assert np.array_equal(stored[nc:nc + na], full[mdp.n_configs:mdp.n_configs + na])
-            assert stored[-1] == full[mdp.end_column]
-        wrapped |= len(store.live) > 1 and store.live[-1][1] == low
-    assert wrapped
+            if later - tau <= configs.reach:
+                start = int(configs.offset[later])
+                assert np.array_equal(store.values[start:start + nc], full[:nc])
+            if later - tau <= chance.reach:
+                start = int(chance.offset[later])
+                stored = store.values[start:start + na + 1]
+                assert np.array_equal(stored[:na], full[mdp.n_configs:mdp.n_configs + na])
+                assert stored[-1] == full[mdp.end_column]
+        for name, pieces in (("configs", configs), ("chance", chance)):
+            if len(pieces.live) > 1 and pieces.live[-1][1] == pieces.low:
+                wrapped.add(name)
+    assert wrapped == {"configs", "chance"}
 
 
 @pytest.mark.parametrize("kind", list(KINDS))

@@ -101,6 +101,20 @@ class Distributions:
         return first, order, target, shortest
 
     @property
+    def longest_into_configs(self) -> int:
+        """The most steps an action that lands in a configuration takes (a move to a node
+        that draws no difficulty, a service but one that re-draws where it is drawn; the
+        value layers keep a layer's configurations that long, `engine.layers`)."""
+        return max([int(s.max()) for _, target, s, _ in self.edges if not self.draws[target]]
+                   + [int(s.max()) for (k, _, _, _), (s, _) in self.serves.items()
+                      if not (self.adaptive and self.draws[self.node_of_task[k]])] + [0])
+
+    @cached_property
+    def node_of_task(self) -> np.ndarray:
+        return np.flatnonzero(self.node_task >= 0)[np.argsort(
+            self.node_task[self.node_task >= 0])]
+
+    @property
     def longest_delay(self) -> int:
         """The most steps any one action takes (Δmax, at least 1)."""
         return max([int(s.max()) for _, _, s, _ in self.edges]
@@ -270,6 +284,7 @@ class Explorer:
         self.pending: dict[int, list[np.ndarray]] = {}
         self.seen = SortedRuns()
         self.rounds: list[tuple[int, np.ndarray]] = []  # (τ, new keys)
+        self.chance_met: list[int] = []  # the chance nodes among each round's keys
         self.n_configs = self.n_chance = 0
         self.n_choices = self.n_serves = self.n_entries = 0  # what the build gives them
         self.n_draws = 0  # the entries of the chance nodes' distributions
@@ -317,6 +332,7 @@ class Explorer:
         configs = ~(self.dists.observed & (code == self.chance))
         self.n_configs += int(configs.sum())
         self.n_chance += int((~configs).sum())
+        self.chance_met.append(int((~configs).sum()))
         self.n_draws += int(self.dists.support[self.dists.node_task[node[~configs]]].sum())
         keys, node, code, served = keys[configs], node[configs], code[configs], served[configs]
         self._count_choices(keys, node, code, served)
@@ -373,13 +389,15 @@ class Explorer:
         return LayoutSize(self.n_configs, self.n_chance, self.n_choices, self.n_serves,
                           self.n_entries,
                           self.n_draws, self.codec.n_words, self.codec.n_tasks,
-                          len(self.mission.reward_structures), slots)
+                          len(self.mission.reward_structures), slots,
+                          self.dists.longest_into_configs)
 
     def met_by_step(self) -> np.ndarray:
-        """How many configurations and chance nodes were first met at each step so far."""
-        met = np.zeros(self.rounds[-1][0] + 1 if self.rounds else 0, np.int64)
-        for tau, keys in self.rounds:
-            met[tau] = len(keys)
+        """How many configurations and chance nodes were first met at each step so far,
+        (steps, 2)."""
+        met = np.zeros((self.rounds[-1][0] + 1 if self.rounds else 0, 2), np.int64)
+        for (tau, keys), chance in zip(self.rounds, self.chance_met):
+            met[tau] = len(keys) - chance, chance
         return met
 
     # ---- the whole exploration ---------------------------------------------------------
@@ -433,6 +451,7 @@ class LayoutSize:
     tasks: int
     rewards: int
     slots: int  # choice slots of a configuration (the build numbers its choices by them)
+    into_configs: int | None = None  # the longest delay into a configuration (None: any)
 
 
 def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
@@ -442,8 +461,9 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
     the compiled model, which lives through all three, and the largest of the three phases'
     own arrays (each counted from the arrays the phase makes; checked against the measured
     peaks by benchmarks/layout_bytes.py). `met`: the configurations and chance nodes first
-    met at each step so far (None: all at 0); `needs`: whether the solve keeps the optimal
-    choice of every (τ, configuration) and whether a property reads the levels. `phase`:
+    met at each step so far, a row (configurations, chance nodes) a step (None: all at 0);
+    `needs`: whether the solve keeps the optimal choice of every (τ, configuration) and
+    whether a property reads the levels. `phase`:
     one phase's peak (build, count or solve), or None for the model alone
     (benchmarks/layout_bytes.py prints them)."""
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
@@ -506,7 +526,8 @@ def _solve_bytes(size: LayoutSize, index: int, horizon_steps: int, max_delay: in
     owners and a value per choice of the whole layer."""
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
-    layers = _layer_bytes(width, horizon_steps, max_delay, met)
+    into_configs = max_delay if size.into_configs is None else size.into_configs
+    layers = _layer_bytes(size, horizon_steps, max_delay, into_configs, met)
     # a value per choice of the whole layer, but for the prefix layers' pieces (no policy)
     by_pieces = not policy and _by_prefixes(width, horizon_steps, max_delay)
     values = 8 * min(n, 2 * PIECE_ROWS) if by_pieces else 8 * n
@@ -523,18 +544,24 @@ def _by_prefixes(width: int, horizon_steps: int, max_delay: int) -> bool:
     return sliding > PREFIX_BYTES
 
 
-def _layer_bytes(width: int, horizon_steps: int, max_delay: int,
+def _layer_bytes(size: LayoutSize, horizon_steps: int, max_delay: int, into_configs: int,
                  met: np.ndarray | None) -> int:
     """The sweep's value layers (`engine.layers.value_layers`): the sliding window where it
     is small, else at most the prefix layers' (the full-width row being written, the row past
-    the horizon, the stored prefixes)."""
+    the horizon, each layer's configurations kept for the longest delay into one, its
+    chance nodes and end for the longest delay)."""
+    width = size.configs + size.chance + 1
     window = (2 * (max_delay + 1) + 2) * width * BYTES_PER_VALUE
     if window <= PREFIX_BYTES:
         return window
-    sizes = np.full(horizon_steps + 1, width)  # the steps not explored yet: all met so far
+    # the steps not explored yet: all met so far
+    configs = np.full(horizon_steps + 1, size.configs)
+    chance = np.full(horizon_steps + 1, size.chance + 1)
     if met is not None:
-        sizes[:len(met)] = np.cumsum(met) + 1
-    prefixes = 2 * width * BYTES_PER_VALUE + PrefixLayers.stored_bytes(sizes, max_delay + 1)
+        configs[:len(met)] = np.cumsum(met[:, 0])
+        chance[:len(met)] = np.cumsum(met[:, 1]) + 1
+    prefixes = (2 * width * BYTES_PER_VALUE + PrefixLayers.stored_bytes(configs, into_configs)
+                + PrefixLayers.stored_bytes(chance, max_delay))
     return max(PREFIX_BYTES, prefixes)
 
 
