@@ -68,43 +68,39 @@ class DurationMass:
 
 class Gains:
     """Per earning choice, its reward times the probability that it finishes within the
-    steps left, added to a layer's choice values (`add`). Those of every step count from
-    Δmax on (all layers of a sweep but its last Δmax) are the same, so they are made once.
+    steps left, added to a layer's choice values (`add`), made for the choices a layer or
+    a piece of it reads only (a copy of the earning choices' rewards and gains would cost
+    16 bytes each for the whole sweep: ring of 20 shelves, 16 bytes a configuration).
 
     (The module docstring has an example.)"""
 
     def __init__(self, mass: DurationMass, rows: np.ndarray, rewards: np.ndarray):
-        self.mass, self.rows = mass, rows
-        self.rewards = rewards[rows]
-        self.full = mass.table[mass.max_delay][mass.kind] * self.rewards
+        self.mass, self.rows, self.rewards = mass, rows, rewards
+
+    def _gained(self, low: int, high: int, steps_left: int) -> np.ndarray:
+        """The gains of the earning choices rows[low:high] with `steps_left` steps left."""
+        mass = self.mass
+        gained = mass.table[min(steps_left, mass.max_delay)][mass.kind[low:high]]
+        gained *= self.rewards[self.rows[low:high]]
+        return gained
 
     def add(self, values: np.ndarray, paid: int, steps_left: int) -> None:
         """values[rows[:paid]] += the first `paid` choices' gains with `steps_left` steps
         left (by `np.add.at`: the rows are distinct, so each value gets the one sum, the
         same bits as `+=` on the fancy index, and faster on numpy 2)."""
-        mass = self.mass
         if not paid:  # (none yet; at 0 steps the table is empty, of integers)
             return
-        if steps_left >= mass.max_delay:
-            gained = self.full[:paid]
-        else:
-            gained = mass.table[steps_left][mass.kind[:paid]]
-            gained *= self.rewards[:paid]
-        np.add.at(values, self.rows[:paid], gained)
+        np.add.at(values, self.rows[:paid], self._gained(0, paid, steps_left))
 
     def add_within(self, values: np.ndarray, row: int, end: int, steps_left: int) -> None:
         """As `add`, for the earning choices among row..end-1 only, into `values` of those
         choices (values[c - row]): the gains of a piece of a layer's choices."""
-        low, high = (int(i) for i in np.searchsorted(self.rows, [row, end]))
+        # (the bounds in the rows' own type: else numpy searches a converted copy of them)
+        low, high = (int(i) for i in np.searchsorted(
+            self.rows, np.array([row, end], self.rows.dtype)))
         if high <= low:
             return
-        mass = self.mass
-        if steps_left >= mass.max_delay:
-            gained = self.full[low:high]
-        else:
-            gained = mass.table[steps_left][mass.kind[low:high]]
-            gained *= self.rewards[low:high]
-        np.add.at(values, self.rows[low:high] - row, gained)
+        np.add.at(values, self.rows[low:high] - row, self._gained(low, high, steps_left))
 
 
 def _distinct_rows(outcomes: Matrix, width: int, rows: np.ndarray

@@ -218,10 +218,10 @@ class PrefixLayers:
     services into chance nodes up to Δmax: ring of 20 shelves, 4 and 26). Each kind of
     piece lives in a circular buffer of its own (`_Pieces`). The layer being written is a
     full-width row (`layer(τ)`, as the other layers give), stored when the sweep asks for
-    the next one. Layers past the horizon are one row at the fill value.
+    the next one. Layers past the horizon are one cell at the fill value.
 
-    All pieces live in one buffer, `values` = [layer being written | past the horizon |
-    stored configurations | stored chance nodes and ends], so `successor_values` is one
+    All pieces live in one buffer, `values` = [layer being written | the one cell past the
+    horizon | stored configurations | stored chance nodes and ends], so `successor_values` is one
     product as with the other layers: each entry's column δ·width + j moves by an offset
     that depends only on (δ, kind of j) at layer τ, `code` = 3δ + kind (configuration,
     chance node, end). The product sums each row's entries in the same order over the same
@@ -240,7 +240,7 @@ class PrefixLayers:
         self.chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
         codes = _entry_codes(mdp)
         reach_configs, reach_chance = codes.reach()
-        low = 2 * self.width
+        low = self.width + 1
         size_configs = self.stored_bytes(self.configs, reach_configs) // 8
         self.stored_configs = _Pieces(low, low + size_configs, reach_configs)
         size_chance = self.stored_bytes(self.chance + 1, reach_chance) // 8
@@ -268,7 +268,7 @@ class PrefixLayers:
         return self._products
 
     def reset(self, fill: float) -> None:
-        self.values[self.width:2 * self.width] = fill  # past the horizon
+        self.values[self.width] = fill  # past the horizon
         self.scratch[:] = fill
         self.stored_configs.reset(self.horizon)
         self.stored_chance.reset(self.horizon)
@@ -276,14 +276,14 @@ class PrefixLayers:
 
     @classmethod
     def bytes_for(cls, mdp: TimedMDP) -> int:
-        """The values (two rows and the stored pieces), the offsets, the products' buffer
-        and the moved columns (at most 8 bytes each)."""
+        """The values (a row, the cell past the horizon and the stored pieces), the offsets,
+        the products' buffer and the moved columns (at most 8 bytes each)."""
         assert mdp.earliest is not None and mdp.chance_earliest is not None
         taus = np.arange(mdp.horizon_steps + 1)
         configs = np.searchsorted(mdp.earliest, taus, side="right")
         chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
         reach_configs, reach_chance = _entry_codes(mdp).reach()
-        return (16 * mdp.width + cls.stored_bytes(configs, reach_configs)
+        return (8 * (mdp.width + 1) + cls.stored_bytes(configs, reach_configs)
                 + cls.stored_bytes(chance + 1, reach_chance)
                 + 8 * (2 * len(taus) + mdp.outcomes.shape[0] + _most_entries(mdp.outcomes)))
 
@@ -316,11 +316,12 @@ class PrefixLayers:
             piece[:na] = self.scratch[self.n_configs:self.n_configs + na]
             piece[-1] = self.scratch[self.end]
 
-    def _offsets(self, tau: int) -> np.ndarray:
+    def _offsets(self, tau: int) -> tuple[np.ndarray, int | None]:
         """Per entry code 3δ + kind, what moves its column δ·width + j to its value: layer τ
-        is the full-width row at 0, a layer past the horizon the one at `width`, a stored
-        layer its pieces (configurations, chance nodes less n_configs, end less its column;
-        those no entry reads any more at a place they no longer hold)."""
+        is the full-width row at 0, a stored layer its pieces (configurations, chance nodes
+        less n_configs, end less its column; those no entry reads any more at a place they
+        no longer hold); and the least code past the horizon (None: none is), whose entries
+        read the one cell at `width` (`_moved`)."""
         later = np.minimum(tau + self.deltas, self.horizon)
         na = self.chance[later]
         configs, chance = self.stored_configs.offset[later], self.stored_chance.offset[later]
@@ -328,7 +329,8 @@ class PrefixLayers:
         table[0] = 0
         table[tau + self.deltas > self.horizon] = self.width
         table -= (self.deltas * self.width)[:, None]
-        return table.reshape(-1).astype(self.position_type)
+        past = 3 * (self.horizon - tau + 1) if tau + self.depth - 1 > self.horizon else None
+        return table.reshape(-1).astype(self.position_type), past
 
     def successor_values(self, outcomes: Matrix, tau: int) -> np.ndarray:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax, PIECE_ROWS rows
@@ -337,13 +339,13 @@ class PrefixLayers:
         rows, indptr, offsets = outcomes.shape[0], outcomes.indptr, self._offsets(tau)
         shape = (rows, len(self.values))
         if is_small(outcomes) or rows <= PIECE_ROWS:
-            moved = self._moved(outcomes, offsets, 0, outcomes.nnz, indptr, shape)
+            moved = self._moved(outcomes, *offsets, 0, outcomes.nnz, indptr, shape)
             return _product(moved, self.values, self.products)
         values = self.products[:rows]
         for start in range(0, rows, PIECE_ROWS):
             stop = min(start + PIECE_ROWS, rows)
             low, high = int(indptr[start]), int(indptr[stop])
-            piece = self._moved(outcomes, offsets, low, high, indptr[start:stop + 1] - low,
+            piece = self._moved(outcomes, *offsets, low, high, indptr[start:stop + 1] - low,
                                 (stop - start, len(self.values)))
             part = values[start:stop]
             product = _product(piece, self.values, part)
@@ -366,7 +368,7 @@ class PrefixLayers:
                 self.positions = np.empty(high - low, self.position_type)
             if high_row - low_row > len(self.piece):
                 self.piece = np.empty(max(high_row - low_row, PIECE_ROWS))
-            piece = self._moved(outcomes, offsets, low, high,
+            piece = self._moved(outcomes, *offsets, low, high,
                                 indptr[low_row:high_row + 1] - low,
                                 (high_row - low_row, len(self.values)))
             part = self.piece[:high_row - low_row]
@@ -375,15 +377,20 @@ class PrefixLayers:
                 part[:] = product
             yield int(first), int(end), low_row, part
 
-    def _moved(self, outcomes: Matrix, offsets: np.ndarray, low: int, high: int,
-               indptr: np.ndarray, shape: tuple[int, int]) -> Matrix:
-        """The entries low..high of `outcomes` with their columns moved to their values."""
+    def _moved(self, outcomes: Matrix, offsets: np.ndarray, past: int | None, low: int,
+               high: int, indptr: np.ndarray, shape: tuple[int, int]) -> Matrix:
+        """The entries low..high of `outcomes` with their columns moved to their values (those
+        of codes from `past` on to the one cell past the horizon: every layer there holds
+        the fill, so one cell instead of a row of them)."""
         positions = self.positions[:high - low]
         for start in range(low, high, TAKE_CHUNK):  # (one take would copy the codes to intp)
             part = slice(start, min(start + TAKE_CHUNK, high))
-            np.take(offsets, self.code[part], out=positions[part.start - low:part.stop - low],
-                    mode="clip")  # (unbuffered)
-        positions += outcomes.indices[low:high]
+            moved = positions[part.start - low:part.stop - low]
+            code = self.code[part]
+            np.take(offsets, code, out=moved, mode="clip")  # (unbuffered)
+            moved += outcomes.indices[part]
+            if past is not None:
+                moved[code >= past] = self.width
         values = entry_values(outcomes, low, high)  # (a coded matrix's: decoded)
         if indptr is outcomes.indptr:
             return with_arrays(outcomes, values, positions, indptr, shape)

@@ -365,7 +365,9 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         layer[mdp.end_column] = end_value
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         if piece is not None and isinstance(layers, PrefixLayers):
-            best = np.empty(n)
+            # decided straight into the layer's row (the pieces read only later layers and
+            # this one's end column): no array of the layer's values besides it
+            best = layer[:n]
             for first, end, row, q in layers.successor_pieces(prefix.outcomes(rows), tau,
                                                               mdp.choice_starts, n):
                 _choice_terms(q, row, rewarded, home, query, last - tau)

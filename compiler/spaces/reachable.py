@@ -547,7 +547,7 @@ def _by_prefixes(width: int, horizon_steps: int, max_delay: int) -> bool:
 def _layer_bytes(size: LayoutSize, horizon_steps: int, max_delay: int, into_configs: int,
                  met: np.ndarray | None) -> int:
     """The sweep's value layers (`engine.layers.value_layers`): the sliding window where it
-    is small, else at most the prefix layers' (the full-width row being written, the row past
+    is small, else at most the prefix layers' (the full-width row being written, the cell past
     the horizon, each layer's configurations kept for the longest delay into one, its
     chance nodes and end for the longest delay)."""
     width = size.configs + size.chance + 1
@@ -560,7 +560,7 @@ def _layer_bytes(size: LayoutSize, horizon_steps: int, max_delay: int, into_conf
     if met is not None:
         configs[:len(met)] = np.cumsum(met[:, 0])
         chance[:len(met)] = np.cumsum(met[:, 1]) + 1
-    prefixes = (2 * width * BYTES_PER_VALUE + PrefixLayers.stored_bytes(configs, into_configs)
+    prefixes = ((width + 1) * BYTES_PER_VALUE + PrefixLayers.stored_bytes(configs, into_configs)
                 + PrefixLayers.stored_bytes(chance, max_delay))
     return max(PREFIX_BYTES, prefixes)
 
