@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from uvcheck.engine.csr import CodedCsr
+from uvcheck.engine.csr import CodedCsr, CodedVector
 from uvcheck.engine.multi import default_workers
 from uvcheck.engine.sweep import scratch_bytes
 from uvcheck.engine.timed import TimedMDP
@@ -74,8 +74,10 @@ def guard_workers(mdp: TimedMDP, workers: int | None, budget: int | None,
 
 def model_bytes(mdp: TimedMDP) -> int:
     """The bytes of the model's arrays (its matrices, choices, rewards and factors)."""
-    arrays = [mdp.choice_starts, mdp.choice_actions, *mdp.rewards.values(),
-              *mdp.factors.values(), mdp.earliest, mdp.chance_earliest]
+    arrays = [mdp.choice_starts, mdp.choice_actions, *mdp.factors.values(), mdp.earliest,
+              mdp.chance_earliest]
+    for reward in mdp.rewards.values():
+        arrays += [reward.codes, reward.table] if isinstance(reward, CodedVector) else [reward]
     for matrix in (mdp.outcomes, mdp.chance):
         values = [matrix.codes, matrix.table] if isinstance(matrix, CodedCsr) else [matrix.data]
         arrays += [*values, matrix.indices, matrix.indptr]

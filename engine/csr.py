@@ -29,8 +29,8 @@ if TYPE_CHECKING:
 
 Matrix: TypeAlias = "SmallCsr | CodedCsr | sp.csr_matrix"
 
-__all__ = ["SMALL_WORK", "CodedCsr", "SmallCsr", "as_scipy", "coded", "entry_values",
-           "first_rows", "from_arrays", "from_coo", "is_small", "ranges",
+__all__ = ["SMALL_WORK", "CodedCsr", "CodedVector", "SmallCsr", "as_scipy", "coded",
+           "entry_values", "first_rows", "from_arrays", "from_coo", "is_small", "ranges",
            "transposed_product", "values_at", "with_arrays"]
 
 # A model's matrices are small when its outcome entries times its layers stay below this:
@@ -185,6 +185,76 @@ class CodedCsr:
 
     def tocsr(self):
         return self.decoded()
+
+
+class CodedVector(np.lib.mixins.NDArrayOperatorsMixin):
+    """A long float64 vector of few distinct values (a large reachable model's rewards per
+    choice: four on a ring of shelves), as a table of them and a code per element (one,
+    two or four bytes instead of eight). Indexing decodes what it selects; numpy reads it
+    as the decoded array (`np.asarray`, arithmetic and comparisons give plain arrays), so
+    a reader of the whole sees the same float64 values to the last bit.
+
+    >>> v = CodedVector(np.array([1, 0, 1], np.uint8), np.array([0.0, 2.5]))
+    >>> v[np.array([0, 2])].tolist(), (v * 2).tolist(), v.nonzero_positions().tolist()
+    ([2.5, 2.5], [5.0, 0.0, 5.0], [0, 2])
+    """
+
+    __slots__ = ("codes", "table")
+    _READERS = frozenset({"astype", "copy", "tolist", "sum", "max", "min", "any", "all",
+                          "mean", "reshape", "ravel", "view", "tobytes"})
+
+    def __init__(self, codes: np.ndarray, table: np.ndarray):
+        self.codes, self.table = codes, table
+
+    @property
+    def shape(self) -> tuple[int, ...]:
+        return self.codes.shape
+
+    @property
+    def dtype(self) -> np.dtype:
+        return self.table.dtype
+
+    @property
+    def ndim(self) -> int:
+        return 1
+
+    @property
+    def size(self) -> int:
+        return int(self.codes.size)
+
+    @property
+    def nbytes(self) -> int:
+        return int(self.codes.nbytes + self.table.nbytes)
+
+    def __len__(self) -> int:
+        return len(self.codes)
+
+    def __getitem__(self, key):
+        return self.table[self.codes[key]]
+
+    def __iter__(self):
+        return iter(np.asarray(self))
+
+    def __array__(self, dtype=None, copy=None) -> np.ndarray:
+        values = self.table[self.codes]
+        return values if dtype is None else values.astype(dtype, copy=False)
+
+    def __array_ufunc__(self, ufunc, method, *inputs, **kwargs):
+        if any(isinstance(x, CodedVector) for x in kwargs.get("out", ())):
+            return NotImplemented  # (written into: never, it is read only)
+        inputs = tuple(np.asarray(x) if isinstance(x, CodedVector) else x for x in inputs)
+        return getattr(ufunc, method)(*inputs, **kwargs)
+
+    def __getattr__(self, name: str):
+        """An array method that reads the values (`_READERS`), on the decoded array."""
+        if name in CodedVector._READERS:
+            return getattr(np.asarray(self), name)
+        raise AttributeError(name)
+
+    def nonzero_positions(self) -> np.ndarray:
+        """The positions of the elements other than 0 (`np.flatnonzero` of the values, by
+        their codes: no decoded copy of all)."""
+        return np.flatnonzero((self.table != 0)[self.codes])
 
 
 # The entries a matrix is coded a piece at a time (its sorts and searches stay small).

@@ -15,6 +15,7 @@ import numpy as np
 
 from uvcheck.vocabulary import Direction, QueryKind
 
+from .csr import CodedVector
 from .durations import DurationMass
 from .layers import (
     PrefixLayers,
@@ -85,7 +86,9 @@ def _masses(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
 
 def _earning(mdp: TimedMDP, reward: np.ndarray) -> np.ndarray:
     """The choices that earn (a reward other than 0)."""
-    return np.flatnonzero(reward).astype(np.int32 if mdp.n_choices < 2**31 else np.int64)
+    earning = (reward.nonzero_positions() if isinstance(reward, CodedVector)
+               else np.flatnonzero(reward))
+    return earning.astype(np.int32 if mdp.n_choices < 2**31 else np.int64)
 
 
 def share_before_forking(mdp: TimedMDP, queries) -> None:

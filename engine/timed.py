@@ -15,11 +15,11 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, cast
 
 import numpy as np
 
-from .csr import SMALL_WORK, CodedCsr, as_scipy, distinct, from_arrays, is_small
+from .csr import SMALL_WORK, CodedCsr, CodedVector, as_scipy, distinct, from_arrays, is_small
 
 if TYPE_CHECKING:
     from .csr import Matrix
@@ -168,10 +168,20 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     # (by their bits), decoded once the blocks are gone: a byte an entry instead of eight
     # at the build's peak (ring of 40 shelves: 56 bytes a configuration), the same values.
     table = _distinct_bits([b.probs for b in blocks])
-    codes: np.ndarray = np.empty(nnz, np.uint8 if len(table) <= 2**8 else np.uint16
-                                 if len(table) <= 2**16 else np.uint32)
+    codes: np.ndarray = np.empty(nnz, _code_type(len(table)))
     choice_actions = np.zeros(n_choices, np.int16 if len(action_names) < 2**15 else np.int32)
-    choice_rewards = {name: np.zeros(n_choices) for name in reward_names}
+    # A large model swept by prefix layers keeps its rewards as a code per choice into the
+    # table of the blocks' distinct ones (`CodedVector`: ring of 20 shelves, 34 bytes a
+    # configuration to 4), written as codes here.
+    small = nnz * (horizon_steps + 1) <= SMALL_WORK
+    by_codes = not small and keep_codes is not None and keep_codes(max_delay)
+    reward_table = _distinct_bits([0.0] + [v for b in blocks for v in b.rewards.values()])
+    choice_rewards = {name: np.zeros(n_choices, _code_type(len(reward_table))) if by_codes
+                      else np.zeros(n_choices) for name in reward_names}
+    zero = _codes_of(0.0, reward_table)
+    if by_codes and zero:
+        for codes_of_reward in choice_rewards.values():
+            codes_of_reward.fill(zero)
     at = 0
     while blocks:
         b = blocks.pop(0)
@@ -187,15 +197,19 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
         codes[where] = np.broadcast_to(_codes_of(b.probs, table), (g, m))
         choice_actions[ids] = b.action
         for name in reward_names:
-            choice_rewards[name][ids] = b.rewards.get(name, 0.0)
+            earned = b.rewards.get(name, 0.0)
+            choice_rewards[name][ids] = _codes_of(earned, reward_table) if by_codes else earned
         at += g
         del b, where, ids, first
     del starts, block_choice
+    rewards = choice_rewards
+    if by_codes:  # (read as the float64 arrays they stand for: typed as those)
+        rewards = {name: cast(np.ndarray, CodedVector(codes_of_reward,
+                                                      reward_table.view(np.float64)))
+                   for name, codes_of_reward in choice_rewards.items()}
     # A small model's matrices stay in numpy (`engine.csr`); a large one's are scipy's.
-    small = nnz * (horizon_steps + 1) <= SMALL_WORK
     shape = (n_choices, (max_delay + 1) * width)
-    if (not small and keep_codes is not None and keep_codes(max_delay)
-            and _canonical_rows(indices, indptr)):  # (as scipy's: nothing to sort or sum)
+    if by_codes and _canonical_rows(indices, indptr):  # (as scipy's: nothing to sort or sum)
         outcomes: Matrix = CodedCsr(codes, table.view(np.float64), indices, indptr, shape)
     else:
         data = table.view(np.float64)[codes]
@@ -205,8 +219,12 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     if is_small(chance) and not small:
         chance = as_scipy(chance)
     return TimedMDP(horizon_steps, n_configs, n_chance, max_delay, choice_starts,
-                    choice_actions, action_names, outcomes, chance, choice_rewards, initial,
-                    factors)
+                    choice_actions, action_names, outcomes, chance, rewards, initial, factors)
+
+
+def _code_type(distinct: int) -> type[np.unsignedinteger]:
+    """The narrowest code of a table of `distinct` values."""
+    return np.uint8 if distinct <= 2**8 else np.uint16 if distinct <= 2**16 else np.uint32
 
 
 def _canonical_rows(indices: np.ndarray, indptr: np.ndarray, chunk: int = 1 << 20) -> bool:
