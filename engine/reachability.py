@@ -71,7 +71,11 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
         classes = rank[classes]
     whole = np.ones(mdp.n_chance, dtype=bool)
     np.logical_and.at(whole, chance_row, shared[mdp.chance.indices])
-    chance_class = np.full(mdp.n_chance, -1, dtype=np.int64)
+    # (in int32 where they fit: the classes live through the count, ring of 20 shelves
+    # 5.3 bytes a configuration less at its peak)
+    kind = np.int32 if mdp.n_chance + c < 2**31 else np.int64
+    classes = classes.astype(kind)
+    chance_class = np.full(mdp.n_chance, -1, dtype=kind)
     first = mdp.chance.indices[mdp.chance.indptr[:-1][whole]]
     chance_class[whole] = classes[first]
     return classes, chance_class
@@ -259,7 +263,9 @@ class _FlatCounter:
         # column): near the horizon (slack < Δmax) its flat row has an end transition where
         # this exceeds the slack.
         self.late: np.ndarray = np.zeros(mdp.n_choices, delay_type)
-        self.config_far = np.zeros(mdp.n_configs, np.int64)  # transitions, slack ≥ Δmax
+        # transitions, slack ≥ Δmax (a configuration's in int32: numpy sums them in int64)
+        bound = (most + 1) * (mdp.outcomes.nnz + mdp.n_choices)
+        self.config_far = np.zeros(mdp.n_configs, np.int32 if bound < 2**31 else np.int64)
         in_time = np.zeros(mdp.n_configs + 1, np.int64)  # then: each one's first entry
         starts, indptr = mdp.choice_starts, mdp.outcomes.indptr
         for configs, rows, entries in _config_pieces(mdp):
