@@ -20,7 +20,8 @@ from .csr import Matrix, entry_values, from_arrays, is_small, with_arrays
 from .timed import TimedMDP
 
 __all__ = ["PREFIX_BYTES", "SLIDING_BYTES", "LayerRing", "PrefixLayers", "SlidingLayers",
-           "ValueLayers", "prefix_layers_for", "share_entry_codes", "sweeps_by_prefixes",
+           "ValueLayers", "prefix_layers_for", "product_into", "share_entry_codes",
+           "sweeps_by_prefixes",
            "value_layers", "value_layers_bytes"]
 
 
@@ -136,7 +137,7 @@ class SlidingLayers:
         if tau < self.base:
             self._slide(tau)
         start = tau - self.base
-        return _product(outcomes, self.rows[start:start + self.depth].reshape(-1),
+        return product_into(outcomes, self.rows[start:start + self.depth].reshape(-1),
                         self.products)
 
     def _slide(self, tau: int) -> None:
@@ -198,13 +199,13 @@ class LayerRing:
         """`outcomes` (a prefix of the model's rows) times layers τ..τ+Δmax."""
         shift = tau % self.depth
         if shift == 0:
-            return _product(outcomes, self.flat, self.products)
+            return product_into(outcomes, self.flat, self.products)
         span = self.depth * self.width
         rotated = self.rotated[:outcomes.nnz]
         np.add(outcomes.indices, shift * self.width, out=rotated)
         np.subtract(rotated, span, out=rotated, where=rotated >= span)
         turned = with_arrays(outcomes, outcomes.data, rotated, outcomes.indptr, outcomes.shape)
-        return _product(turned, self.flat, self.products)
+        return product_into(turned, self.flat, self.products)
 
 
 class PrefixLayers:
@@ -220,12 +221,13 @@ class PrefixLayers:
     full-width row (`layer(τ)`, as the other layers give), stored when the sweep asks for
     the next one. Layers past the horizon are one cell at the fill value.
 
-    All pieces live in one buffer, `values` = [layer being written | the one cell past the
-    horizon | stored configurations | stored chance nodes and ends], so `successor_values` is one
-    product as with the other layers: each entry's column δ·width + j moves by an offset
-    that depends only on (δ, kind of j) at layer τ, `code` = 3δ + kind (configuration,
-    chance node, end). The product sums each row's entries in the same order over the same
-    values, so the values are the same to the last bit.
+    All that the products read lives in one buffer, `values` = [the end of the layer being
+    written | the one cell past the horizon | stored configurations | stored chance nodes
+    and ends] (an entry of no delay leads to the end: every action takes a step), so
+    `successor_values` is one product as with the other layers: each entry's column
+    δ·width + j moves by an offset that depends only on (δ, kind of j) at layer τ, `code` =
+    3δ + kind (configuration, chance node, end). The product sums each row's entries in the
+    same order over the same values, so the values are the same to the last bit.
     """
 
     CONFIG, CHANCE, END = 0, 1, 2
@@ -240,14 +242,14 @@ class PrefixLayers:
         self.chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
         codes = _entry_codes(mdp)
         reach_configs, reach_chance = codes.reach()
-        low = self.width + 1
+        low = 2  # (the end of the layer being written, the cell past the horizon)
         size_configs = self.stored_bytes(self.configs, reach_configs) // 8
         self.stored_configs = _Pieces(low, low + size_configs, reach_configs)
         size_chance = self.stored_bytes(self.chance + 1, reach_chance) // 8
         self.stored_chance = _Pieces(low + size_configs, low + size_configs + size_chance,
                                      reach_chance)
         self.values = np.empty(low + size_configs + size_chance)
-        self.scratch = self.values[:self.width]
+        self.scratch = np.empty(self.width)  # (apart: a sweep may hand it over, `row_zero`)
         self.current: int | None = None
         self.reset(fill)
         self.code = codes.code
@@ -268,7 +270,7 @@ class PrefixLayers:
         return self._products
 
     def reset(self, fill: float) -> None:
-        self.values[self.width] = fill  # past the horizon
+        self.values[:2] = fill  # the end being written, past the horizon
         self.scratch[:] = fill
         self.stored_configs.reset(self.horizon)
         self.stored_chance.reset(self.horizon)
@@ -276,14 +278,15 @@ class PrefixLayers:
 
     @classmethod
     def bytes_for(cls, mdp: TimedMDP) -> int:
-        """The values (a row, the cell past the horizon and the stored pieces), the offsets,
-        the products' buffer and the moved columns (at most 8 bytes each)."""
+        """The row being written, the values (its end, the cell past the horizon and the
+        stored pieces), the offsets, the products' buffer and the moved columns (at most 8
+        bytes each)."""
         assert mdp.earliest is not None and mdp.chance_earliest is not None
         taus = np.arange(mdp.horizon_steps + 1)
         configs = np.searchsorted(mdp.earliest, taus, side="right")
         chance = np.searchsorted(mdp.chance_earliest, taus, side="right")
         reach_configs, reach_chance = _entry_codes(mdp).reach()
-        return (8 * (mdp.width + 1) + cls.stored_bytes(configs, reach_configs)
+        return (8 * (mdp.width + 2) + cls.stored_bytes(configs, reach_configs)
                 + cls.stored_bytes(chance + 1, reach_chance)
                 + 8 * (2 * len(taus) + mdp.outcomes.shape[0] + _most_entries(mdp.outcomes)))
 
@@ -304,6 +307,12 @@ class PrefixLayers:
         self.current = tau
         return self.scratch
 
+    def row_zero(self) -> np.ndarray:
+        """Layer 0's row itself, for a sweep whose layers are done with (no copy of it
+        beside the stored layers at the sweep's end: ring of 20 shelves, 10.6 bytes a
+        configuration); the layers are not to be used again."""
+        return self.scratch
+
     def _store(self, tau: int) -> None:
         """Keep layer τ's pieces (the sweep moves on to τ - 1): the configurations' values,
         then the chance nodes' with the end's, each where an entry can still read it."""
@@ -317,17 +326,17 @@ class PrefixLayers:
             piece[-1] = self.scratch[self.end]
 
     def _offsets(self, tau: int) -> tuple[np.ndarray, int | None]:
-        """Per entry code 3δ + kind, what moves its column δ·width + j to its value: layer τ
-        is the full-width row at 0, a stored layer its pieces (configurations, chance nodes
+        """Per entry code 3δ + kind, what moves its column δ·width + j to its value: layer τ's
+        end is at 0, a stored layer's pieces where they are (configurations, chance nodes
         less n_configs, end less its column; those no entry reads any more at a place they
         no longer hold); and the least code past the horizon (None: none is), whose entries
-        read the one cell at `width` (`_moved`)."""
+        read the one cell at 1 (`_moved`)."""
         later = np.minimum(tau + self.deltas, self.horizon)
         na = self.chance[later]
         configs, chance = self.stored_configs.offset[later], self.stored_chance.offset[later]
         table = np.stack([configs, chance - self.n_configs, chance + na - self.end], 1)
-        table[0] = 0
-        table[tau + self.deltas > self.horizon] = self.width
+        table[0] = -self.end  # (in layer τ itself the end alone, at 0: δ ≥ 1 but to the end)
+        table[tau + self.deltas > self.horizon] = 1
         table -= (self.deltas * self.width)[:, None]
         past = 3 * (self.horizon - tau + 1) if tau + self.depth - 1 > self.horizon else None
         return table.reshape(-1).astype(self.position_type), past
@@ -337,10 +346,11 @@ class PrefixLayers:
         at a time (scipy's matrices; a small one in one piece), into the layers' own buffer
         (valid until the next call)."""
         rows, indptr, offsets = outcomes.shape[0], outcomes.indptr, self._offsets(tau)
+        self.values[0] = self.scratch[self.end]
         shape = (rows, len(self.values))
         if is_small(outcomes) or rows <= PIECE_ROWS:
             moved = self._moved(outcomes, *offsets, 0, outcomes.nnz, indptr, shape)
-            return _product(moved, self.values, self.products)
+            return product_into(moved, self.values, self.products)
         values = self.products[:rows]
         for start in range(0, rows, PIECE_ROWS):
             stop = min(start + PIECE_ROWS, rows)
@@ -348,7 +358,7 @@ class PrefixLayers:
             piece = self._moved(outcomes, *offsets, low, high, indptr[start:stop + 1] - low,
                                 (stop - start, len(self.values)))
             part = values[start:stop]
-            product = _product(piece, self.values, part)
+            product = product_into(piece, self.values, part)
             if product is not part:  # (made by scipy's own product)
                 part[:] = product
         return values
@@ -360,6 +370,7 @@ class PrefixLayers:
         (first configuration, end, first choice, the piece's choice values), the values
         valid until the next piece. The same products, row by row, as `successor_values`."""
         indptr, offsets = outcomes.indptr, self._offsets(tau)
+        self.values[0] = self.scratch[self.end]
         bounds = _config_pieces(starts, n)
         for first, end in zip(bounds[:-1], bounds[1:]):
             low_row, high_row = int(starts[first]), int(starts[end])
@@ -372,7 +383,7 @@ class PrefixLayers:
                                 indptr[low_row:high_row + 1] - low,
                                 (high_row - low_row, len(self.values)))
             part = self.piece[:high_row - low_row]
-            product = _product(piece, self.values, part)
+            product = product_into(piece, self.values, part)
             if product is not part:  # (made by scipy's own product)
                 part[:] = product
             yield int(first), int(end), low_row, part
@@ -390,7 +401,7 @@ class PrefixLayers:
             np.take(offsets, code, out=moved, mode="clip")  # (unbuffered)
             moved += outcomes.indices[part]
             if past is not None:
-                moved[code >= past] = self.width
+                moved[code >= past] = 1
         values = entry_values(outcomes, low, high)  # (a coded matrix's: decoded)
         if indptr is outcomes.indptr:
             return with_arrays(outcomes, values, positions, indptr, shape)
@@ -457,7 +468,7 @@ def _most_entries(outcomes: Matrix) -> int:
     return int(np.diff(outcomes.indptr[np.r_[0:rows:PIECE_ROWS, rows]]).max())
 
 
-def _product(outcomes: Matrix, values: np.ndarray, out: np.ndarray) -> np.ndarray:
+def product_into(outcomes: Matrix, values: np.ndarray, out: np.ndarray) -> np.ndarray:
     """`outcomes @ values`, for scipy's matrices into the first rows of `out` (valid until
     the next product; `out` itself where it has as many rows): scipy makes a new array for
     every product, and one of a megabyte or more is mapped and faulted in afresh each time

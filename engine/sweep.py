@@ -20,6 +20,7 @@ from .durations import DurationMass
 from .layers import (
     PrefixLayers,
     ValueLayers,
+    product_into,
     share_entry_codes,
     value_layers,
     value_layers_bytes,
@@ -392,12 +393,17 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         layer[:n] = best
         if a:
             drawn = int(prefix.chance[tau])
-            layer[c:c + drawn] = prefix.chance_rows(drawn) @ layer[:c]
+            chance = layer[c:c + drawn]  # (the product written into it: no array beside)
+            drawn_values = product_into(prefix.chance_rows(drawn), layer[:c], chance)
+            if drawn_values is not chance:  # (a small matrix's own product)
+                chance[:] = drawn_values
         if trace is not None:
             trace[tau] = layer[mdp.initial]
         if progress is not None:
             progress(horizon - tau + 1)
-    start = layers.layer(0).copy()
+    # (a sweep's own prefix layers hand their row over: no copy of it beside them)
+    handed = isinstance(layers, PrefixLayers) and _SHARED.get(mdp) is None
+    start = layers.row_zero() if handed else layers.layer(0).copy()
     return float(start[mdp.initial]), start
 
 

@@ -105,7 +105,7 @@ def test_layers_reset_for_the_next_sweep_give_what_new_layers_give(kind, monkeyp
 
 
 def test_the_product_into_a_kept_buffer_gives_scipys_bits():
-    """`_product` runs scipy's kernel into the layers' buffer: the bits of `matrix @ x`, and
+    """`product_into` runs scipy's kernel into the layers' buffer: the bits of `matrix @ x`, and
     a small matrix (numpy's) keeps its own product."""
     import scipy.sparse as sp
 
@@ -118,9 +118,9 @@ def test_the_product_into_a_kept_buffer_gives_scipys_bits():
     matrix = sp.csr_matrix((coo[0], (coo[1], coo[2])), shape=(rows, cols))
     for first in (rows, rows // 3):
         part = matrix[:first]
-        assert layers._product(part, x, out).tobytes() == (part @ x).tobytes()
+        assert layers.product_into(part, x, out).tobytes() == (part @ x).tobytes()
     small = from_coo(*coo, (rows, cols), small=True)
-    assert layers._product(small, x, out).tobytes() == (small @ x).tobytes()
+    assert layers.product_into(small, x, out).tobytes() == (small @ x).tobytes()
 
 
 @pytest.mark.parametrize("variant", ["I-AD-FN", "S-ST-FN"])
