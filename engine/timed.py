@@ -151,8 +151,13 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     choice_keys, block_choice = _number_choices(keys, n_configs * max_slot)
     del keys, part  # (the last part is a view of the keys: it would keep them)
     n_choices = len(choice_keys)
-    choice_rows = choice_keys // max_slot
-    distinct = np.count_nonzero(np.diff(choice_rows)) + 1 if len(choice_rows) else 0
+    # (the configuration of each choice in place of its key, and the changes between them
+    # as flags: arrays of 8 bytes a choice were the build's peak, ring of 40 shelves 70
+    # bytes a configuration)
+    choice_rows = choice_keys
+    choice_rows //= max_slot
+    changes = np.count_nonzero(choice_rows[1:] != choice_rows[:-1])
+    distinct = changes + 1 if len(choice_rows) else 0
     if distinct != n_configs:  # (choice_rows is sorted)
         raise ValueError("every configuration needs at least one choice (stop)")
     choice_starts = np.searchsorted(choice_rows, np.arange(n_configs + 1)).astype(np.int64)
@@ -317,5 +322,12 @@ def _number_choices(keys: np.ndarray, space: int) -> tuple[np.ndarray, np.ndarra
         return ordered[new], inverse
     used = np.zeros(space, dtype=bool)
     used[keys] = True
-    rank = np.cumsum(used, dtype=rank_type) - 1
-    return np.flatnonzero(used), rank[keys]
+    # (in place: numpy's cumsum of the marks in another type first casts them all, and the
+    # rank less one was a third array over the key space; on the ring of 40 shelves these
+    # were the build's peak, 112 bytes a configuration instead of 56)
+    rank = used.astype(rank_type)
+    np.cumsum(rank, out=rank)
+    rank -= 1
+    inverse = rank[keys]
+    del rank  # (before the keys used are listed: the two were the peak next, 35 bytes more)
+    return np.flatnonzero(used), inverse
