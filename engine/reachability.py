@@ -83,7 +83,7 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
 
 def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndarray):
     """Which (delay, class) each class can reach in one choice, chance nodes expanded:
-    (matrix class × used pairs, delay of each pair, class of each pair).
+    (matrix class × used pairs, each used pair as delay · n_classes + class).
 
     The (class, delay, class) triples are made a piece of configurations at a time, each
     piece's kept once as one integer key, so no array has an element per outcome entry of
@@ -124,7 +124,7 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     del pair
     successors = from_arrays(np.ones(len(compact), np.float32), compact, indptr,
                              (n_classes, len(used)), is_small(mdp.outcomes))
-    return successors, used // n_classes, used % n_classes
+    return successors, used
 
 
 def _piece_keys(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndarray,
@@ -178,7 +178,7 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
     reused: it holds during the call only)."""
     depth = mdp.max_delay + 1
     classes, chance_class = reach_classes(mdp)
-    successors, delays, targets = _successor_pattern(mdp, classes, chance_class)
+    successors, pairs = _successor_pattern(mdp, classes, chance_class)
     prefixes = class_prefixes(mdp, classes)
     future = np.zeros((depth, successors.shape[0]), dtype=bool)  # ring buffer: τ mod depth
     # The layer's buffers, reused: fresh ones each layer cost page faults (measured: a third
@@ -188,9 +188,10 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
     mask = np.empty(len(classes), dtype=bool)
     width = successors.shape[0]
     ring = future.reshape(-1)
-    # Each (δ, class) pair's cell of the ring at τ = 0 (plus a layer's shift: below two rings).
-    where = delays.astype(np.int32 if 2 * ring.size < 2**31 else np.int64) * width + targets
-    del targets
+    # Each (δ, class) pair's cell of the ring at τ = 0, δ · width + class: the pair's own
+    # number (plus a layer's shift: below two rings).
+    where = pairs.astype(np.int32 if 2 * ring.size < 2**31 else np.int64, copy=False)
+    del pairs
     if mdp.initial < mdp.n_configs:
         future[0, classes[mdp.initial]] = True
     else:
@@ -205,9 +206,11 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         # 2x at 12M states; only the classes layer τ can reach take part.)
         n = int(prefixes[tau])
         weights[:n] = here[:n]
-        hit = np.flatnonzero(transposed_product(successors, weights[:n]))
+        # (flags, not the hits' positions: an int64 each was the count's peak, ring of 20
+        # shelves 8 bytes a configuration)
+        hit = transposed_product(successors, weights[:n]) != 0
         if mdp.horizon_steps - tau < mdp.max_delay:  # near the horizon: only what is in time
-            hit = hit[delays[hit] <= mdp.horizon_steps - tau]
+            hit &= where < (mdp.horizon_steps - tau + 1) * width  # (δ ≤ the steps left)
         at = where[hit]  # (δ, class) as a cell of the ring, shifted to layer τ
         at += tau % depth * width
         at[at >= ring.size] -= ring.size
