@@ -100,6 +100,20 @@ class Distributions:
         shortest = np.array([e[2].min() for e in self.edges], np.int64)
         return first, order, target, shortest
 
+    @cached_property
+    def probabilities(self) -> int:
+        """How many distinct probabilities the build's outcomes take (at most: the moves'
+        and the services', and a stop's 1)."""
+        probs = [np.asarray(p, float).ravel() for *_, p in self.edges]
+        probs += [np.asarray(p, float).ravel() for _, p in self.serves.values()]
+        return len(sorted_unique(np.concatenate(probs + [np.ones(1)]).view(np.uint64)))
+
+    @property
+    def reward_values(self) -> int:
+        """How many distinct rewards a choice earns at most: one per service action (of
+        any structure), and 0."""
+        return len(self.serves) + 1
+
     @property
     def longest_into_configs(self) -> int:
         """The most steps an action that lands in a configuration takes (a move to a node
@@ -390,7 +404,8 @@ class Explorer:
                           self.n_entries,
                           self.n_draws, self.codec.n_words, self.codec.n_tasks,
                           len(self.mission.reward_structures), slots,
-                          self.dists.longest_into_configs)
+                          self.dists.longest_into_configs, self.dists.probabilities,
+                          self.dists.reward_values)
 
     def met_by_step(self) -> np.ndarray:
         """How many configurations and chance nodes were first met at each step so far,
@@ -452,6 +467,8 @@ class LayoutSize:
     rewards: int
     slots: int  # choice slots of a configuration (the build numbers its choices by them)
     into_configs: int | None = None  # the longest delay into a configuration (None: any)
+    probabilities: int = 2**32  # distinct outcome probabilities (their codes' table)
+    reward_values: int = 2**32  # distinct rewards per choice, 0 among them
 
 
 def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
@@ -469,17 +486,22 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
     index = 4 if max(width * (max_delay + 1), e + 1) < 2**31 else 8
-    # the probabilities of a large model swept by prefix layers: a code each (at most 4
-    # bytes, `engine.csr.coded`), made after the build (its peak holds them in float64)
+    # A large model swept by prefix layers keeps its probabilities and rewards as codes
+    # (`engine.timed.assemble_blocks`), of 1, 2 or 4 bytes by the distinct values. Where a
+    # delay reaches past the horizon (those outcomes merged into one column may sum to new
+    # probabilities), the build decodes them all to float64 and codes them again.
     coded = e * (horizon_steps + 1) > SMALL_WORK and _by_prefixes(width, horizon_steps,
                                                                    max_delay)
-    value = 4 if coded else 8
-    model = ((8 * size.words + 4) * (c + a)  # keys, earliest steps
-             + 8 * c + (2 + index + 8 * size.rewards) * n  # choice starts, actions, row
-             + (index + value) * e  # pointer, rewards; the outcomes' columns and values
-             + (index + 8) * size.draws + index * a  # the chance nodes' distributions
-             + (size.tasks * needs.levels + 6) * c)  # the factors a property reads
-    phases = {"build": _build_bytes(size, index) + (8 - value) * e,
+    merged = max_delay > horizon_steps + 1
+    value = (4 if merged else _code_bytes(size.probabilities)) if coded else 8
+    reward = _code_bytes(size.reward_values) if coded else 8
+    layout = ((8 * size.words + 4) * (c + a)  # keys, earliest steps
+              + (index + 8) * size.draws + index * a  # the chance nodes' distributions
+              + (size.tasks * needs.levels + 6) * c)  # the factors a property reads
+    choices = (8 * c + (2 + index + reward * size.rewards) * n  # choice starts, actions,
+               + (index + value) * e)  # row pointer, rewards; the outcomes' columns, values
+    model = layout + choices
+    phases = {"build": _build_bytes(size, index, choices, 8 * e if coded and merged else 0),
               "count": _count_bytes(size, index, max_delay),
               "solve": _solve_bytes(size, index, horizon_steps, max_delay, met, needs.policy)}
     if phase is None:
@@ -488,19 +510,25 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
     return int(model + own + min(PIECE_BYTES, 16 * e))
 
 
-def _build_bytes(size: LayoutSize, index: int) -> int:
+def _code_bytes(distinct: int) -> int:
+    """The bytes of a code into a table of this many distinct values."""
+    return 1 if distinct <= 2**8 else 2 if distinct <= 2**16 else 4
+
+
+def _build_bytes(size: LayoutSize, index: int, choices: int, decoded: int) -> int:
     """The build's own arrays at its peak (`build_reachable`, `assemble_blocks`): the blocks
-    of choices (a configuration and a target each) and, while they are collected, the
-    sorted keys of the lookup with their columns and every configuration's header; in the
-    assembly (the lookup dropped), the numbering of the choices, or the choice of each
-    block row and its first entry with the row pointer in int64."""
+    of choices (a configuration and a target each) and, before the choices' arrays of the
+    model (`choices` bytes) are made, the sorted keys of the lookup with their columns and
+    every configuration's header, or the numbering of the choices; then the choice of each
+    block row and a block's cells and positions, or (`decoded`) the probabilities in float64
+    where they are coded again."""
     c, a, n = size.configs, size.chance, size.choices
     lookup = (8 * size.words + 4) * (c + a) + 24 * c  # (the header decoded in 64 bits)
     blocks = 8 * n
     space = c * size.slots
     numbering = (5 * space + 8 * n) if space <= 4 * n + 4096 else 28 * n
-    entries = (4 + 8 + 8 + 8 + 2 * index) * n
-    return blocks + max(lookup, numbering, entries)
+    entries = (4 + 2 * index) * n
+    return blocks + max(lookup - choices, numbering - choices, entries, decoded)
 
 
 def _count_bytes(size: LayoutSize, index: int, max_delay: int) -> int:
@@ -509,21 +537,24 @@ def _count_bytes(size: LayoutSize, index: int, max_delay: int) -> int:
     pairs with the chance nodes expanded, or their matrix with a flag for every possible
     pair (a class for each configuration and chance node at most)."""
     c, a, e = size.configs, size.chance, size.entries
-    classes = 8 * (c + a) + 16 * c
+    classes = 4 * (c + a) + 12 * c  # (and per configuration its far transitions, its
+    #                                first entry in time and its choices, in int32)
     pattern = (1 + index) * e + index * c  # every entry a flag and its column
     # the pairs' sources, delays and classes, at most one per entry in time or drawn, and
-    # their matrix (measured: 9 bytes a pair at the peak on rings of 20 and 40 shelves)
+    # their matrix with each pair's ring cell, a layer's product and flags (measured: 5.4
+    # bytes an entry or draw at the peak on the ring of 20 shelves), the ring of layers
     pairs = 12 * (e + size.draws)
-    matrix = (9 + 2 * index) * (e + size.draws) + (max_delay + 1) * (c + a)
+    matrix = (7 + index) * (e + size.draws) + (max_delay + 1) * (c + a)
     return classes + max(pattern + pairs, matrix)
 
 
 def _solve_bytes(size: LayoutSize, index: int, horizon_steps: int, max_delay: int,
                  met: np.ndarray | None, policy: bool) -> int:
     """The solve's own arrays (`engine.sweep`): the value layers, the entries' column codes,
-    the earning choices and their distribution, a configuration's decided values and a
-    piece's choice values; with `policy`, every (τ, configuration)'s choice, the choices'
-    owners and a value per choice of the whole layer."""
+    the earning choices and their distribution, a configuration's flags and a piece's
+    choice values (layer 0 handed over as the values at the start, not copied); with
+    `policy`, every (τ, configuration)'s choice, the choices' owners and a value per
+    choice of the whole layer."""
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
     into_configs = max_delay if size.into_configs is None else size.into_configs
@@ -532,7 +563,12 @@ def _solve_bytes(size: LayoutSize, index: int, horizon_steps: int, max_delay: in
     by_pieces = not policy and _by_prefixes(width, horizon_steps, max_delay)
     values = 8 * min(n, 2 * PIECE_ROWS) if by_pieces else 8 * n
     earning = 6 * size.serves  # (the rewards are the services')
-    per_choice = e + earning + 16 * c + 8 * width + index * min(e, 64 * PIECE_ROWS) + values
+    # a configuration's flags, and its decided values where a whole layer's are decided at
+    # once; the values at the start copied but from the prefix layers (handed over)
+    prefixes = _by_prefixes(width, horizon_steps, max_delay)
+    decided = 8 * c if by_pieces else 16 * c
+    start = 0 if prefixes else 8 * width
+    per_choice = e + earning + decided + start + index * min(e, 64 * PIECE_ROWS) + values
     kept = (horizon_steps + 1) * c + 10 * n if policy else 0
     return layers + per_choice + kept
 
