@@ -190,3 +190,52 @@ def test_coded_probabilities_give_the_same_bits(tmp_path, monkeypatch, variant):
     reached = [(tau, c.tolist()) for tau, c in reachable_under(mdp, policy.__getitem__)]
     assert reached == [(tau, c.tolist()) for tau, c in
                        reachable_under(reference.compiled.mdp, policy.__getitem__)]
+
+
+@pytest.mark.parametrize("variant", ["I-AD-FN", "I-ND-FN"])
+def test_a_model_swept_by_prefixes_keeps_codes_of_the_same_values(tmp_path, monkeypatch,
+                                                                   variant):
+    """Swept by prefix layers, a large reachable model keeps its outcome probabilities and
+    its rewards per choice as codes into tables of the distinct ones (written so by the
+    assembly): decoded, the same bits as the model assembled without them, and the same
+    forward count."""
+    from uvcheck.engine import timed
+    from uvcheck.engine.csr import CodedCsr, CodedVector
+    from uvcheck.engine.reachability import model_size
+    monkeypatch.setattr(timed, "SMALL_WORK", 0)  # (scipy's matrices, as a large model's)
+    path = tmp_path / "ring.uvm"
+    path.write_text(ring_model(8), encoding="utf-8")
+    plain = solved(path, "40s", variant, "sliding", monkeypatch).compiled.mdp
+    kept = solved(path, "40s", variant, "prefix", monkeypatch).compiled.mdp
+    assert isinstance(kept.outcomes, CodedCsr) and not isinstance(plain.outcomes, CodedCsr)
+    assert kept.outcomes.codes.dtype == np.uint8
+    for part in ("indices", "indptr"):
+        assert np.array_equal(getattr(kept.outcomes, part), getattr(plain.outcomes, part))
+    assert kept.outcomes.data.tobytes() == plain.outcomes.data.tobytes()
+    assert set(kept.rewards) == set(plain.rewards)
+    for name, reward in kept.rewards.items():
+        assert isinstance(reward, CodedVector) and reward.codes.dtype == np.uint8
+        assert np.asarray(reward).tobytes() == plain.rewards[name].tobytes()
+        assert np.array_equal(reward.nonzero_positions(), np.flatnonzero(plain.rewards[name]))
+    assert model_size(kept) == model_size(plain)
+
+
+def test_a_coded_vector_reads_as_the_array_it_stands_for():
+    """Indexing, numpy's functions, arithmetic and comparisons see the decoded float64
+    values; it cannot be written into."""
+    from uvcheck.engine.csr import CodedVector
+    table = np.array([0.0, -0.0, 1.5, np.nan])
+    codes = np.array([2, 0, 1, 3, 2], np.uint8)
+    coded, plain = CodedVector(codes, table), table[codes]
+    assert (len(coded), coded.shape, coded.dtype) == (5, (5,), np.float64)
+    assert coded[np.array([4, 0])].tolist() == [1.5, 1.5] and coded[2] == 0.0
+    assert np.asarray(coded).tobytes() == plain.tobytes()
+    assert np.array_equal(coded.nonzero_positions(), np.flatnonzero(plain))  # NaN counts
+    assert (2.0 * coded)[0] == 3.0 and (coded + coded)[4] == 3.0
+    assert (coded > 0).tolist() == [True, False, False, False, True]
+    assert np.array_equal(np.concatenate([coded, [7.0]])[:5], plain, equal_nan=True)
+    assert coded.astype(np.float32).dtype == np.float32
+    assert coded.nbytes == codes.nbytes + table.nbytes
+    with pytest.raises(TypeError):
+        coded[0] = 1.0
+    assert not hasattr(coded, "fill")  # (no array method that writes)
