@@ -402,8 +402,10 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         if progress is not None:
             progress(horizon - tau + 1)
     # (a sweep's own prefix layers hand their row over: no copy of it beside them)
-    handed = isinstance(layers, PrefixLayers) and _SHARED.get(mdp) is None
-    start = layers.row_zero() if handed else layers.layer(0).copy()
+    if isinstance(layers, PrefixLayers) and _SHARED.get(mdp) is None:
+        start = layers.row_zero()
+    else:
+        start = layers.layer(0).copy()
     return float(start[mdp.initial]), start
 
 
