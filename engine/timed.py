@@ -144,6 +144,7 @@ def assemble_blocks(horizon_steps: int, n_configs: int, n_chance: int,
     width = n_configs + n_chance + 1
     key_type = _index_type(n_configs * max_slot)
     keys = np.empty(int(sizes.sum()), key_type)  # (configuration, slot) of each block row
+    part = keys[:0]  # (each block's part of the keys, a view)
     for b, start in zip(blocks, np.cumsum(sizes) - sizes):
         part = keys[start:start + len(b.configs)]
         np.multiply(b.configs, max_slot, out=part, casting="unsafe")
