@@ -71,7 +71,11 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
         classes = rank[classes]
     whole = np.ones(mdp.n_chance, dtype=bool)
     np.logical_and.at(whole, chance_row, shared[mdp.chance.indices])
-    chance_class = np.full(mdp.n_chance, -1, dtype=np.int64)
+    # (in int32 where they fit: the classes live through the count, ring of 20 shelves
+    # 5.3 bytes a configuration less at its peak)
+    kind = np.int32 if mdp.n_chance + c < 2**31 else np.int64
+    classes = classes.astype(kind)
+    chance_class = np.full(mdp.n_chance, -1, dtype=kind)
     first = mdp.chance.indices[mdp.chance.indptr[:-1][whole]]
     chance_class[whole] = classes[first]
     return classes, chance_class
@@ -79,7 +83,7 @@ def reach_classes(mdp: TimedMDP) -> tuple[np.ndarray, np.ndarray]:
 
 def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndarray):
     """Which (delay, class) each class can reach in one choice, chance nodes expanded:
-    (matrix class × used pairs, delay of each pair, class of each pair).
+    (matrix class × used pairs, each used pair as delay · n_classes + class).
 
     The (class, delay, class) triples are made a piece of configurations at a time, each
     piece's kept once as one integer key, so no array has an element per outcome entry of
@@ -120,7 +124,7 @@ def _successor_pattern(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndar
     del pair
     successors = from_arrays(np.ones(len(compact), np.float32), compact, indptr,
                              (n_classes, len(used)), is_small(mdp.outcomes))
-    return successors, used // n_classes, used % n_classes
+    return successors, used
 
 
 def _piece_keys(mdp: TimedMDP, classes: np.ndarray, chance_class: np.ndarray,
@@ -174,7 +178,7 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
     reused: it holds during the call only)."""
     depth = mdp.max_delay + 1
     classes, chance_class = reach_classes(mdp)
-    successors, delays, targets = _successor_pattern(mdp, classes, chance_class)
+    successors, pairs = _successor_pattern(mdp, classes, chance_class)
     prefixes = class_prefixes(mdp, classes)
     future = np.zeros((depth, successors.shape[0]), dtype=bool)  # ring buffer: τ mod depth
     # The layer's buffers, reused: fresh ones each layer cost page faults (measured: a third
@@ -184,9 +188,10 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
     mask = np.empty(len(classes), dtype=bool)
     width = successors.shape[0]
     ring = future.reshape(-1)
-    # Each (δ, class) pair's cell of the ring at τ = 0 (plus a layer's shift: below two rings).
-    where = delays.astype(np.int32 if 2 * ring.size < 2**31 else np.int64) * width + targets
-    del targets
+    # Each (δ, class) pair's cell of the ring at τ = 0, δ · width + class: the pair's own
+    # number (plus a layer's shift: below two rings).
+    where = pairs.astype(np.int32 if 2 * ring.size < 2**31 else np.int64, copy=False)
+    del pairs
     if mdp.initial < mdp.n_configs:
         future[0, classes[mdp.initial]] = True
     else:
@@ -201,9 +206,11 @@ def reachable_layers(mdp: TimedMDP, visit: Callable[[int, np.ndarray], None]) ->
         # 2x at 12M states; only the classes layer τ can reach take part.)
         n = int(prefixes[tau])
         weights[:n] = here[:n]
-        hit = np.flatnonzero(transposed_product(successors, weights[:n]))
+        # (flags, not the hits' positions: an int64 each was the count's peak, ring of 20
+        # shelves 8 bytes a configuration)
+        hit = transposed_product(successors, weights[:n]) != 0
         if mdp.horizon_steps - tau < mdp.max_delay:  # near the horizon: only what is in time
-            hit = hit[delays[hit] <= mdp.horizon_steps - tau]
+            hit &= where < (mdp.horizon_steps - tau + 1) * width  # (δ ≤ the steps left)
         at = where[hit]  # (δ, class) as a cell of the ring, shifted to layer τ
         at += tau % depth * width
         at[at >= ring.size] -= ring.size
@@ -259,7 +266,9 @@ class _FlatCounter:
         # column): near the horizon (slack < Δmax) its flat row has an end transition where
         # this exceeds the slack.
         self.late: np.ndarray = np.zeros(mdp.n_choices, delay_type)
-        self.config_far = np.zeros(mdp.n_configs, np.int64)  # transitions, slack ≥ Δmax
+        # transitions, slack ≥ Δmax (a configuration's in int32: numpy sums them in int64)
+        bound = (most + 1) * (mdp.outcomes.nnz + mdp.n_choices)
+        self.config_far = np.zeros(mdp.n_configs, np.int32 if bound < 2**31 else np.int64)
         in_time = np.zeros(mdp.n_configs + 1, np.int64)  # then: each one's first entry
         starts, indptr = mdp.choice_starts, mdp.outcomes.indptr
         for configs, rows, entries in _config_pieces(mdp):

@@ -15,10 +15,12 @@ import numpy as np
 
 from uvcheck.vocabulary import Direction, QueryKind
 
+from .csr import CodedVector
 from .durations import DurationMass
 from .layers import (
     PrefixLayers,
     ValueLayers,
+    product_into,
     share_entry_codes,
     value_layers,
     value_layers_bytes,
@@ -85,7 +87,9 @@ def _masses(mdp: TimedMDP, earning: np.ndarray) -> DurationMass:
 
 def _earning(mdp: TimedMDP, reward: np.ndarray) -> np.ndarray:
     """The choices that earn (a reward other than 0)."""
-    return np.flatnonzero(reward).astype(np.int32 if mdp.n_choices < 2**31 else np.int64)
+    earning = (reward.nonzero_positions() if isinstance(reward, CodedVector)
+               else np.flatnonzero(reward))
+    return earning.astype(np.int32 if mdp.n_choices < 2**31 else np.int64)
 
 
 def share_before_forking(mdp: TimedMDP, queries) -> None:
@@ -365,7 +369,9 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         layer[mdp.end_column] = end_value
         n, rows = int(prefix.configs[tau]), int(prefix.choices[tau])
         if piece is not None and isinstance(layers, PrefixLayers):
-            best = np.empty(n)
+            # decided straight into the layer's row (the pieces read only later layers and
+            # this one's end column): no array of the layer's values besides it
+            best = layer[:n]
             for first, end, row, q in layers.successor_pieces(prefix.outcomes(rows), tau,
                                                               mdp.choice_starts, n):
                 _choice_terms(q, row, rewarded, home, query, last - tau)
@@ -387,12 +393,19 @@ def _sweep(mdp: TimedMDP, query: Query, decide, progress,
         layer[:n] = best
         if a:
             drawn = int(prefix.chance[tau])
-            layer[c:c + drawn] = prefix.chance_rows(drawn) @ layer[:c]
+            chance = layer[c:c + drawn]  # (the product written into it: no array beside)
+            drawn_values = product_into(prefix.chance_rows(drawn), layer[:c], chance)
+            if drawn_values is not chance:  # (a small matrix's own product)
+                chance[:] = drawn_values
         if trace is not None:
             trace[tau] = layer[mdp.initial]
         if progress is not None:
             progress(horizon - tau + 1)
-    start = layers.layer(0).copy()
+    # (a sweep's own prefix layers hand their row over: no copy of it beside them)
+    if isinstance(layers, PrefixLayers) and _SHARED.get(mdp) is None:
+        start = layers.row_zero()
+    else:
+        start = layers.layer(0).copy()
     return float(start[mdp.initial]), start
 
 

@@ -46,27 +46,38 @@ def test_shipped_model_properties_agree_with_prefix_layers(monkeypatch):
         assert np.array_equal(prefix.solutions[name].policy, solution.policy)
 
 
-def test_the_circular_buffer_keeps_the_layers_the_sweep_reads_and_wraps():
-    """Driven as the sweep drives it, every stored layer a choice can still read holds what
-    was written into it, and the buffer wraps around (its capacity is the most that Δmax
-    consecutive layers take plus one layer)."""
+def test_the_circular_buffers_keep_the_pieces_the_sweep_reads_and_wrap():
+    """Driven as the sweep drives it, every stored piece an entry can still read holds what
+    was written into it (the configurations' for the longest delay into a configuration,
+    the chance nodes' and the end's for the longest into those), and both buffers wrap
+    around (each one's capacity is the most that its reach of consecutive pieces takes plus
+    one piece)."""
     mdp = check("models/uv_tiny.uvm", horizon="6min", variant="I-AD-FN", layout="reachable",
                 count_states=False).compiled.mdp
     store = PrefixLayers(mdp, -1.0)
-    low, wrapped = 2 * mdp.width, False
+    configs, chance = store.stored_configs, store.stored_chance
+    delay, target = np.divmod(mdp.outcomes.indices, mdp.width)
+    into_configs = target < mdp.n_configs
+    assert configs.reach == delay[into_configs].max() < chance.reach == delay[~into_configs].max()
+    wrapped = set()
     for tau in range(mdp.horizon_steps, -1, -1):
         layer = store.layer(tau)
         layer[:] = tau + np.arange(mdp.width) / mdp.width  # what layer τ holds
-        for later in range(tau + 1, min(tau + store.depth, mdp.horizon_steps + 1)):
+        for later in range(tau + 1, mdp.horizon_steps + 1):
             nc, na = int(store.configs[later]), int(store.chance[later])
-            start = int(store.offset[later])
-            stored = store.values[start:start + nc + na + 1]
             full = later + np.arange(mdp.width) / mdp.width
-            assert np.array_equal(stored[:nc], full[:nc])
-            assert np.array_equal(stored[nc:nc + na], full[mdp.n_configs:mdp.n_configs + na])
-            assert stored[-1] == full[mdp.end_column]
-        wrapped |= len(store.live) > 1 and store.live[-1][1] == low
-    assert wrapped
+            if later - tau <= configs.reach:
+                start = int(configs.offset[later])
+                assert np.array_equal(store.values[start:start + nc], full[:nc])
+            if later - tau <= chance.reach:
+                start = int(chance.offset[later])
+                stored = store.values[start:start + na + 1]
+                assert np.array_equal(stored[:na], full[mdp.n_configs:mdp.n_configs + na])
+                assert stored[-1] == full[mdp.end_column]
+        for name, pieces in (("configs", configs), ("chance", chance)):
+            if len(pieces.live) > 1 and pieces.live[-1][1] == pieces.low:
+                wrapped.add(name)
+    assert wrapped == {"configs", "chance"}
 
 
 @pytest.mark.parametrize("kind", list(KINDS))
@@ -94,7 +105,7 @@ def test_layers_reset_for_the_next_sweep_give_what_new_layers_give(kind, monkeyp
 
 
 def test_the_product_into_a_kept_buffer_gives_scipys_bits():
-    """`_product` runs scipy's kernel into the layers' buffer: the bits of `matrix @ x`, and
+    """`product_into` runs scipy's kernel into the layers' buffer: the bits of `matrix @ x`, and
     a small matrix (numpy's) keeps its own product."""
     import scipy.sparse as sp
 
@@ -107,9 +118,9 @@ def test_the_product_into_a_kept_buffer_gives_scipys_bits():
     matrix = sp.csr_matrix((coo[0], (coo[1], coo[2])), shape=(rows, cols))
     for first in (rows, rows // 3):
         part = matrix[:first]
-        assert layers._product(part, x, out).tobytes() == (part @ x).tobytes()
+        assert layers.product_into(part, x, out).tobytes() == (part @ x).tobytes()
     small = from_coo(*coo, (rows, cols), small=True)
-    assert layers._product(small, x, out).tobytes() == (small @ x).tobytes()
+    assert layers.product_into(small, x, out).tobytes() == (small @ x).tobytes()
 
 
 @pytest.mark.parametrize("variant", ["I-AD-FN", "S-ST-FN"])
@@ -179,3 +190,52 @@ def test_coded_probabilities_give_the_same_bits(tmp_path, monkeypatch, variant):
     reached = [(tau, c.tolist()) for tau, c in reachable_under(mdp, policy.__getitem__)]
     assert reached == [(tau, c.tolist()) for tau, c in
                        reachable_under(reference.compiled.mdp, policy.__getitem__)]
+
+
+@pytest.mark.parametrize("variant", ["I-AD-FN", "I-ND-FN"])
+def test_a_model_swept_by_prefixes_keeps_codes_of_the_same_values(tmp_path, monkeypatch,
+                                                                   variant):
+    """Swept by prefix layers, a large reachable model keeps its outcome probabilities and
+    its rewards per choice as codes into tables of the distinct ones (written so by the
+    assembly): decoded, the same bits as the model assembled without them, and the same
+    forward count."""
+    from uvcheck.engine import timed
+    from uvcheck.engine.csr import CodedCsr, CodedVector
+    from uvcheck.engine.reachability import model_size
+    monkeypatch.setattr(timed, "SMALL_WORK", 0)  # (scipy's matrices, as a large model's)
+    path = tmp_path / "ring.uvm"
+    path.write_text(ring_model(8), encoding="utf-8")
+    plain = solved(path, "40s", variant, "sliding", monkeypatch).compiled.mdp
+    kept = solved(path, "40s", variant, "prefix", monkeypatch).compiled.mdp
+    assert isinstance(kept.outcomes, CodedCsr) and not isinstance(plain.outcomes, CodedCsr)
+    assert kept.outcomes.codes.dtype == np.uint8
+    for part in ("indices", "indptr"):
+        assert np.array_equal(getattr(kept.outcomes, part), getattr(plain.outcomes, part))
+    assert kept.outcomes.data.tobytes() == plain.outcomes.data.tobytes()
+    assert set(kept.rewards) == set(plain.rewards)
+    for name, reward in kept.rewards.items():
+        assert isinstance(reward, CodedVector) and reward.codes.dtype == np.uint8
+        assert np.asarray(reward).tobytes() == plain.rewards[name].tobytes()
+        assert np.array_equal(reward.nonzero_positions(), np.flatnonzero(plain.rewards[name]))
+    assert model_size(kept) == model_size(plain)
+
+
+def test_a_coded_vector_reads_as_the_array_it_stands_for():
+    """Indexing, numpy's functions, arithmetic and comparisons see the decoded float64
+    values; it cannot be written into."""
+    from uvcheck.engine.csr import CodedVector
+    table = np.array([0.0, -0.0, 1.5, np.nan])
+    codes = np.array([2, 0, 1, 3, 2], np.uint8)
+    coded, plain = CodedVector(codes, table), table[codes]
+    assert (len(coded), coded.shape, coded.dtype) == (5, (5,), np.float64)
+    assert coded[np.array([4, 0])].tolist() == [1.5, 1.5] and coded[2] == 0.0
+    assert np.asarray(coded).tobytes() == plain.tobytes()
+    assert np.array_equal(coded.nonzero_positions(), np.flatnonzero(plain))  # NaN counts
+    assert (2.0 * coded)[0] == 3.0 and (coded + coded)[4] == 3.0
+    assert (coded > 0).tolist() == [True, False, False, False, True]
+    assert np.array_equal(np.concatenate([coded, [7.0]])[:5], plain, equal_nan=True)
+    assert coded.astype(np.float32).dtype == np.float32
+    assert coded.nbytes == codes.nbytes + table.nbytes
+    with pytest.raises(TypeError):
+        coded[0] = 1.0
+    assert not hasattr(coded, "fill")  # (no array method that writes)

@@ -100,6 +100,34 @@ class Distributions:
         shortest = np.array([e[2].min() for e in self.edges], np.int64)
         return first, order, target, shortest
 
+    @cached_property
+    def probabilities(self) -> int:
+        """How many distinct probabilities the build's outcomes take (at most: the moves'
+        and the services', and a stop's 1)."""
+        probs = [np.asarray(p, float).ravel() for *_, p in self.edges]
+        probs += [np.asarray(p, float).ravel() for _, p in self.serves.values()]
+        return len(sorted_unique(np.concatenate(probs + [np.ones(1)]).view(np.uint64)))
+
+    @property
+    def reward_values(self) -> int:
+        """How many distinct rewards a choice earns at most: one per service action (of
+        any structure), and 0."""
+        return len(self.serves) + 1
+
+    @property
+    def longest_into_configs(self) -> int:
+        """The most steps an action that lands in a configuration takes (a move to a node
+        that draws no difficulty, a service but one that re-draws where it is drawn; the
+        value layers keep a layer's configurations that long, `engine.layers`)."""
+        return max([int(s.max()) for _, target, s, _ in self.edges if not self.draws[target]]
+                   + [int(s.max()) for (k, _, _, _), (s, _) in self.serves.items()
+                      if not (self.adaptive and self.draws[self.node_of_task[k]])] + [0])
+
+    @cached_property
+    def node_of_task(self) -> np.ndarray:
+        return np.flatnonzero(self.node_task >= 0)[np.argsort(
+            self.node_task[self.node_task >= 0])]
+
     @property
     def longest_delay(self) -> int:
         """The most steps any one action takes (Δmax, at least 1)."""
@@ -270,6 +298,7 @@ class Explorer:
         self.pending: dict[int, list[np.ndarray]] = {}
         self.seen = SortedRuns()
         self.rounds: list[tuple[int, np.ndarray]] = []  # (τ, new keys)
+        self.chance_met: list[int] = []  # the chance nodes among each round's keys
         self.n_configs = self.n_chance = 0
         self.n_choices = self.n_serves = self.n_entries = 0  # what the build gives them
         self.n_draws = 0  # the entries of the chance nodes' distributions
@@ -317,6 +346,7 @@ class Explorer:
         configs = ~(self.dists.observed & (code == self.chance))
         self.n_configs += int(configs.sum())
         self.n_chance += int((~configs).sum())
+        self.chance_met.append(int((~configs).sum()))
         self.n_draws += int(self.dists.support[self.dists.node_task[node[~configs]]].sum())
         keys, node, code, served = keys[configs], node[configs], code[configs], served[configs]
         self._count_choices(keys, node, code, served)
@@ -373,13 +403,16 @@ class Explorer:
         return LayoutSize(self.n_configs, self.n_chance, self.n_choices, self.n_serves,
                           self.n_entries,
                           self.n_draws, self.codec.n_words, self.codec.n_tasks,
-                          len(self.mission.reward_structures), slots)
+                          len(self.mission.reward_structures), slots,
+                          self.dists.longest_into_configs, self.dists.probabilities,
+                          self.dists.reward_values)
 
     def met_by_step(self) -> np.ndarray:
-        """How many configurations and chance nodes were first met at each step so far."""
-        met = np.zeros(self.rounds[-1][0] + 1 if self.rounds else 0, np.int64)
-        for tau, keys in self.rounds:
-            met[tau] = len(keys)
+        """How many configurations and chance nodes were first met at each step so far,
+        (steps, 2)."""
+        met = np.zeros((self.rounds[-1][0] + 1 if self.rounds else 0, 2), np.int64)
+        for (tau, keys), chance in zip(self.rounds, self.chance_met):
+            met[tau] = len(keys) - chance, chance
         return met
 
     # ---- the whole exploration ---------------------------------------------------------
@@ -433,6 +466,9 @@ class LayoutSize:
     tasks: int
     rewards: int
     slots: int  # choice slots of a configuration (the build numbers its choices by them)
+    into_configs: int | None = None  # the longest delay into a configuration (None: any)
+    probabilities: int = 2**32  # distinct outcome probabilities (their codes' table)
+    reward_values: int = 2**32  # distinct rewards per choice, 0 among them
 
 
 def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
@@ -442,24 +478,30 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
     the compiled model, which lives through all three, and the largest of the three phases'
     own arrays (each counted from the arrays the phase makes; checked against the measured
     peaks by benchmarks/layout_bytes.py). `met`: the configurations and chance nodes first
-    met at each step so far (None: all at 0); `needs`: whether the solve keeps the optimal
-    choice of every (τ, configuration) and whether a property reads the levels. `phase`:
+    met at each step so far, a row (configurations, chance nodes) a step (None: all at 0);
+    `needs`: whether the solve keeps the optimal choice of every (τ, configuration) and
+    whether a property reads the levels. `phase`:
     one phase's peak (build, count or solve), or None for the model alone
     (benchmarks/layout_bytes.py prints them)."""
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
     index = 4 if max(width * (max_delay + 1), e + 1) < 2**31 else 8
-    # the probabilities of a large model swept by prefix layers: a code each (at most 4
-    # bytes, `engine.csr.coded`), made after the build (its peak holds them in float64)
+    # A large model swept by prefix layers keeps its probabilities and rewards as codes
+    # (`engine.timed.assemble_blocks`), of 1, 2 or 4 bytes by the distinct values. Where a
+    # delay reaches past the horizon (those outcomes merged into one column may sum to new
+    # probabilities), the build decodes them all to float64 and codes them again.
     coded = e * (horizon_steps + 1) > SMALL_WORK and _by_prefixes(width, horizon_steps,
                                                                    max_delay)
-    value = 4 if coded else 8
-    model = ((8 * size.words + 4) * (c + a)  # keys, earliest steps
-             + 8 * c + (2 + index + 8 * size.rewards) * n  # choice starts, actions, row
-             + (index + value) * e  # pointer, rewards; the outcomes' columns and values
-             + (index + 8) * size.draws + index * a  # the chance nodes' distributions
-             + (size.tasks * needs.levels + 6) * c)  # the factors a property reads
-    phases = {"build": _build_bytes(size, index) + (8 - value) * e,
+    merged = max_delay > horizon_steps + 1
+    value = (4 if merged else _code_bytes(size.probabilities)) if coded else 8
+    reward = _code_bytes(size.reward_values) if coded else 8
+    layout = ((8 * size.words + 4) * (c + a)  # keys, earliest steps
+              + (index + 8) * size.draws + index * a  # the chance nodes' distributions
+              + (size.tasks * needs.levels + 6) * c)  # the factors a property reads
+    choices = (8 * c + (2 + index + reward * size.rewards) * n  # choice starts, actions,
+               + (index + value) * e)  # row pointer, rewards; the outcomes' columns, values
+    model = layout + choices
+    phases = {"build": _build_bytes(size, index, choices, 8 * e if coded and merged else 0),
               "count": _count_bytes(size, index, max_delay),
               "solve": _solve_bytes(size, index, horizon_steps, max_delay, met, needs.policy)}
     if phase is None:
@@ -468,19 +510,25 @@ def reachable_bytes(size: LayoutSize, horizon_steps: int, max_delay: int,
     return int(model + own + min(PIECE_BYTES, 16 * e))
 
 
-def _build_bytes(size: LayoutSize, index: int) -> int:
+def _code_bytes(distinct: int) -> int:
+    """The bytes of a code into a table of this many distinct values."""
+    return 1 if distinct <= 2**8 else 2 if distinct <= 2**16 else 4
+
+
+def _build_bytes(size: LayoutSize, index: int, choices: int, decoded: int) -> int:
     """The build's own arrays at its peak (`build_reachable`, `assemble_blocks`): the blocks
-    of choices (a configuration and a target each) and, while they are collected, the
-    sorted keys of the lookup with their columns and every configuration's header; in the
-    assembly (the lookup dropped), the numbering of the choices, or the choice of each
-    block row and its first entry with the row pointer in int64."""
+    of choices (a configuration and a target each) and, before the choices' arrays of the
+    model (`choices` bytes) are made, the sorted keys of the lookup with their columns and
+    every configuration's header, or the numbering of the choices; then the choice of each
+    block row and a block's cells and positions, or (`decoded`) the probabilities in float64
+    where they are coded again."""
     c, a, n = size.configs, size.chance, size.choices
     lookup = (8 * size.words + 4) * (c + a) + 24 * c  # (the header decoded in 64 bits)
     blocks = 8 * n
     space = c * size.slots
     numbering = (5 * space + 8 * n) if space <= 4 * n + 4096 else 28 * n
-    entries = (4 + 8 + 8 + 8 + 2 * index) * n
-    return blocks + max(lookup, numbering, entries)
+    entries = (4 + 2 * index) * n
+    return blocks + max(lookup - choices, numbering - choices, entries, decoded)
 
 
 def _count_bytes(size: LayoutSize, index: int, max_delay: int) -> int:
@@ -489,29 +537,38 @@ def _count_bytes(size: LayoutSize, index: int, max_delay: int) -> int:
     pairs with the chance nodes expanded, or their matrix with a flag for every possible
     pair (a class for each configuration and chance node at most)."""
     c, a, e = size.configs, size.chance, size.entries
-    classes = 8 * (c + a) + 16 * c
+    classes = 4 * (c + a) + 12 * c  # (and per configuration its far transitions, its
+    #                                first entry in time and its choices, in int32)
     pattern = (1 + index) * e + index * c  # every entry a flag and its column
     # the pairs' sources, delays and classes, at most one per entry in time or drawn, and
-    # their matrix (measured: 9 bytes a pair at the peak on rings of 20 and 40 shelves)
+    # their matrix with each pair's ring cell, a layer's product and flags (measured: 5.4
+    # bytes an entry or draw at the peak on the ring of 20 shelves), the ring of layers
     pairs = 12 * (e + size.draws)
-    matrix = (9 + 2 * index) * (e + size.draws) + (max_delay + 1) * (c + a)
+    matrix = (7 + index) * (e + size.draws) + (max_delay + 1) * (c + a)
     return classes + max(pattern + pairs, matrix)
 
 
 def _solve_bytes(size: LayoutSize, index: int, horizon_steps: int, max_delay: int,
                  met: np.ndarray | None, policy: bool) -> int:
     """The solve's own arrays (`engine.sweep`): the value layers, the entries' column codes,
-    the earning choices and their distribution, a configuration's decided values and a
-    piece's choice values; with `policy`, every (τ, configuration)'s choice, the choices'
-    owners and a value per choice of the whole layer."""
+    the earning choices and their distribution, a configuration's flags and a piece's
+    choice values (layer 0 handed over as the values at the start, not copied); with
+    `policy`, every (τ, configuration)'s choice, the choices' owners and a value per
+    choice of the whole layer."""
     c, a, n, e = size.configs, size.chance, size.choices, size.entries
     width = c + a + 1
-    layers = _layer_bytes(width, horizon_steps, max_delay, met)
+    into_configs = max_delay if size.into_configs is None else size.into_configs
+    layers = _layer_bytes(size, horizon_steps, max_delay, into_configs, met)
     # a value per choice of the whole layer, but for the prefix layers' pieces (no policy)
     by_pieces = not policy and _by_prefixes(width, horizon_steps, max_delay)
     values = 8 * min(n, 2 * PIECE_ROWS) if by_pieces else 8 * n
     earning = 6 * size.serves  # (the rewards are the services')
-    per_choice = e + earning + 16 * c + 8 * width + index * min(e, 64 * PIECE_ROWS) + values
+    # a configuration's flags, and its decided values where a whole layer's are decided at
+    # once; the values at the start copied but from the prefix layers (handed over)
+    prefixes = _by_prefixes(width, horizon_steps, max_delay)
+    decided = 8 * c if by_pieces else 16 * c
+    start = 0 if prefixes else 8 * width
+    per_choice = e + earning + decided + start + index * min(e, 64 * PIECE_ROWS) + values
     kept = (horizon_steps + 1) * c + 10 * n if policy else 0
     return layers + per_choice + kept
 
@@ -523,18 +580,24 @@ def _by_prefixes(width: int, horizon_steps: int, max_delay: int) -> bool:
     return sliding > PREFIX_BYTES
 
 
-def _layer_bytes(width: int, horizon_steps: int, max_delay: int,
+def _layer_bytes(size: LayoutSize, horizon_steps: int, max_delay: int, into_configs: int,
                  met: np.ndarray | None) -> int:
     """The sweep's value layers (`engine.layers.value_layers`): the sliding window where it
-    is small, else at most the prefix layers' (the full-width row being written, the row past
-    the horizon, the stored prefixes)."""
+    is small, else at most the prefix layers' (the full-width row being written, the cell past
+    the horizon, each layer's configurations kept for the longest delay into one, its
+    chance nodes and end for the longest delay)."""
+    width = size.configs + size.chance + 1
     window = (2 * (max_delay + 1) + 2) * width * BYTES_PER_VALUE
     if window <= PREFIX_BYTES:
         return window
-    sizes = np.full(horizon_steps + 1, width)  # the steps not explored yet: all met so far
+    # the steps not explored yet: all met so far
+    configs = np.full(horizon_steps + 1, size.configs)
+    chance = np.full(horizon_steps + 1, size.chance + 1)
     if met is not None:
-        sizes[:len(met)] = np.cumsum(met) + 1
-    prefixes = 2 * width * BYTES_PER_VALUE + PrefixLayers.stored_bytes(sizes, max_delay + 1)
+        configs[:len(met)] = np.cumsum(met[:, 0])
+        chance[:len(met)] = np.cumsum(met[:, 1]) + 1
+    prefixes = ((width + 1) * BYTES_PER_VALUE + PrefixLayers.stored_bytes(configs, into_configs)
+                + PrefixLayers.stored_bytes(chance, max_delay))
     return max(PREFIX_BYTES, prefixes)
 
 
