@@ -140,12 +140,13 @@ def _exit_relaxation(mission: m.Mission, horizon_steps: int) -> Relaxation:
             e_in[task_at[b]] = min(e_in[task_at[b]], w)
     size = region.sum(axis=1)
     given = np.full(len(mission.tasks), np.inf)  # x(v): least head over R(v)'s exit edges
+    innermost: dict[tuple[int, int], int] = {}  # a move leaving regions: the innermost one
     for (a, b), w in weight.items():
         leaving = np.flatnonzero(region[:, a] & ~region[:, b])
         if not len(leaving):
             continue
         entry = e_in[task_at[b]] if b in task_at and not region[task_at[b], a] else 0
-        inner = leaving[np.argmin(size[leaving])]
+        inner = innermost[a, b] = int(leaving[np.argmin(size[leaving])])
         for region_of in leaving:
             given[region_of] = min(given[region_of], w - entry if region_of == inner else 0)
     given = np.where(np.isfinite(given), given, 0).astype(np.int64)
@@ -166,12 +167,7 @@ def _exit_relaxation(mission: m.Mission, horizon_steps: int) -> Relaxation:
         earliest.append(tau0 if reachable else np.inf)
     first = min([t for t in earliest if np.isfinite(t)], default=horizon_steps)
     owed = int(max((given[:, None] * region).sum(axis=0).max(initial=0), 0))
-    # a move that leaves regions: the head it charges to the innermost one
-    heads: dict[tuple[int, int], int] = {}
-    for (a, b) in weight:
-        leaving = np.flatnonzero(region[:, a] & ~region[:, b])
-        if len(leaving):
-            heads[a, b] = int(given[leaving[np.argmin(size[leaving])]])
+    heads = {move: int(given[inner]) for move, inner in innermost.items()}  # x charged on it
     shares = gateway_shares(mission, locations, int(first), heads)
     return Relaxation(_with_gateways(locations, shares), max(horizon_steps - int(first), 0),
                       np.array(earliest), owed)
@@ -194,9 +190,8 @@ def gateway_shares(mission: m.Mission, locations: list[Location], first: int,
     task_nodes = np.array([task.node for task in mission.tasks], np.int64)
     servable = np.array([loc.cap >= 0 and len(loc.reward) > 0 for loc in locations], bool)
     shares = np.zeros(len(mission.tasks))
-    for h in range(n):
-        if h == mission.start or not reach[h] or h in set(task_nodes.tolist()):
-            continue
+    for h in sorted(set(np.flatnonzero(reach).tolist()) - set(task_nodes.tolist())
+                    - {mission.start}):
         behind = reach & ~_reachable(n, weight, mission.start, removed=h)
         served = behind[task_nodes] & servable
         entries = [w - heads.get((a, b), 0) for (a, b), w in weight.items()
