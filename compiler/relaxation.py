@@ -15,15 +15,21 @@ v inside R(v), and a run that ends inside regions owes at most M of their exits.
 
 Both also give each location its share of the gateway slots (`gateway_shares`): the first
 entry into a node without a task that guards it, a move no location is charged for.
+
+The exit variant also gives its *groups* (`aisle_groups`): where a location's region holds
+other locations and nothing else (a dead-end aisle of shelves), the region's locations as
+one `engine.groups.Group`, solved jointly with every move inside it charged in full.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
+from uvcheck.engine.groups import Group, GroupExit, GroupMove
 from uvcheck.engine.weakly_coupled import NO_DETOUR, Location
 
 from . import model as m
@@ -40,6 +46,9 @@ class Relaxation:
     budget: int  # H − O: the slots any run can charge at all
     earliest: np.ndarray  # τ0(v) per task location (a huge number: unreachable)
     owed: int = 0  # M: exit slots a run can owe at its end (exit variant only)
+    # the exit variant's groups and, per group, its members' task indices (member order)
+    groups: tuple[Group, ...] = ()
+    grouped: tuple[tuple[int, ...], ...] = ()
 
 
 def least_travel(mission: m.Mission) -> np.ndarray:
@@ -169,8 +178,73 @@ def _exit_relaxation(mission: m.Mission, horizon_steps: int) -> Relaxation:
     owed = int(max((given[:, None] * region).sum(axis=0).max(initial=0), 0))
     heads = {move: int(given[inner]) for move, inner in innermost.items()}  # x charged on it
     shares = gateway_shares(mission, locations, int(first), heads)
-    return Relaxation(_with_gateways(locations, shares), max(horizon_steps - int(first), 0),
-                      np.array(earliest), owed)
+    located = _with_gateways(locations, shares)
+    found = aisle_groups(mission, located, region, heads, e_in, travel, horizon_steps)
+    return Relaxation(located, max(horizon_steps - int(first), 0), np.array(earliest), owed,
+                      tuple(g for g, _ in found), tuple(members for _, members in found))
+
+
+def aisle_groups(mission: m.Mission, locations: Sequence[Location], region: np.ndarray,
+                 heads: dict[tuple[int, int], int], e_in: np.ndarray, travel: np.ndarray,
+                 horizon_steps: int) -> list[tuple[Group, tuple[int, ...]]]:
+    """The exit variant's groups (docs/bounds.md, "Aisles solved jointly"): every region R(r)
+    of a task location r (not the start) whose nodes are all task locations, at least two,
+    and that lies in no other such region; each with its members' task indices (r first).
+    A move inside the region is charged in full; a move out of it charges the head the exit
+    variant charges on it (`heads`); the run owes, ending at a member, the exits of the
+    members' regions it is in (`Location.exit`), as the locations alone would."""
+    task_at = {task.node: i for i, task in enumerate(mission.tasks)}
+    is_task = np.zeros(len(mission.nodes), bool)
+    is_task[list(task_at)] = True
+    candidates = [i for i, task in enumerate(mission.tasks)
+                  if task.node != mission.start and locations[i].cap >= 0
+                  and region[i].sum() >= 2 and is_task[region[i]].all()]
+    roots = [i for i in candidates
+             if not any(j != i and (region[i] <= region[j]).all() for j in candidates)]
+    return [_group(mission, locations, region, heads, e_in, travel, horizon_steps, r)
+            for r in roots]
+
+
+def _group(mission: m.Mission, locations: Sequence[Location], region: np.ndarray,
+           heads: dict[tuple[int, int], int], e_in: np.ndarray, travel: np.ndarray,
+           horizon_steps: int, root: int) -> tuple[Group, tuple[int, ...]]:
+    """The group of R(root)'s task locations (see `aisle_groups`)."""
+    task_at = {task.node: i for i, task in enumerate(mission.tasks)}
+    nodes = [mission.tasks[root].node] + sorted(int(v) for v in np.flatnonzero(region[root])
+                                                if v != mission.tasks[root].node)
+    member = {v: k for k, v in enumerate(nodes)}
+    tasks = tuple(task_at[v] for v in nodes)
+    own = [locations[k] for k in tasks]
+    top = max(len(loc.reward) for loc in own)
+    n_diff = max(len(loc.draw) for loc in own)
+    width = max(loc.steps.shape[2] for loc in own)
+    n = len(nodes)
+    reward, draw = np.zeros((n, top)), np.zeros((n, n_diff))
+    steps, probs = np.ones((n, top, n_diff, width), np.int64), np.zeros((n, top, n_diff, width))
+    for i, loc in enumerate(own):
+        lv, dv, jv = loc.steps.shape
+        reward[i, :lv], draw[i, :dv] = loc.reward, loc.draw
+        steps[i, :lv, :dv, :jv], probs[i, :lv, :dv, :jv] = loc.steps, loc.probs
+    moves, exits = [], []
+    arrival = int(e_in[root])
+    for edge, (outcomes, chance) in zip(mission.edges, mission.in_steps.edges):
+        a, b = edge.source, edge.target
+        if a in member and b in member and a != b:
+            moves.append(GroupMove(member[a], member[b], np.asarray(outcomes, np.int64),
+                                   np.asarray(chance, float) / np.sum(chance)))
+        elif a in member and b not in member:
+            head = heads.get((a, b), 0)
+            back = int(outcomes[0]) - head + travel[b, nodes[0]] - arrival
+            delay = int(back) if np.isfinite(back) else NO_RETURN
+            exits.append(GroupExit(member[a], head, delay))
+    owed = np.array([sum(loc.exit for k, loc in zip(tasks, own) if region[k, v])
+                     for v in nodes], np.int64)
+    earliest = horizon_steps - own[0].cap
+    group = Group(earliest, arrival, reward, steps, probs, draw,
+                  np.array([len(loc.reward) for loc in own], np.int64), tuple(moves),
+                  tuple(dict.fromkeys(exits)), owed,
+                  np.array([loc.gateway for loc in own], float))
+    return group, tasks
 
 
 def gateway_shares(mission: m.Mission, locations: list[Location], first: int,

@@ -75,6 +75,8 @@ class PriceBound:
     prices_tried: int
     per_location: tuple[float, ...]  # W_v at the best price
     slot_prices: np.ndarray | None = None  # time-indexed: the best price of every slot
+    owed_price: float = 0.0  # time-indexed: μ, the best price of an owed exit slot
+    gateway_price: float = 0.0  # time-indexed: ν, the best price of a gateway slot
 
 
 def _stacked(locations: Sequence[Location]):
@@ -480,7 +482,8 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
                 width = width * BOX_GROW
     mean = float(best_prices[:n_blocks].mean()) + (float(best_prices[-1]) if gateways else 0.0)
     return PriceBound(best, mean, tried, tuple(float(v) for v in best_values),
-                      slot(best_prices))
+                      slot(best_prices), float(best_prices[n_blocks]),
+                      float(best_prices[-1]) if gateways else 0.0)
 
 
 def _master(rewards: np.ndarray, charges: np.ndarray, owner: np.ndarray, k: int,

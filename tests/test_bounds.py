@@ -22,6 +22,7 @@ from uvcheck.cli import main
 from uvcheck.compiler.relaxation import regions, relaxation
 from uvcheck.compiler.sections import CUTS, MAX_MEMBERS, TABLE_CELLS, section_tour
 from uvcheck.compiler.variants import Variant
+from uvcheck.engine.groups import group_values
 from uvcheck.engine.section_tour import ceiling
 from uvcheck.engine.weakly_coupled import (
     location_values,
@@ -194,6 +195,11 @@ def _exit_bounds_hold(path: str, horizon=None, alpha=None, rounds: int = 3) -> N
     optimum = _optimum(path, horizon, alpha)
     for bound in _exit_bounds(job.mission, job.horizon_steps, rounds):
         assert optimum <= bound + 1e-9 * max(1.0, optimum)
+    problems = relaxation(job.mission, job.horizon_steps, exits=True)
+    for price in (0.0, 1.0, 3.0):  # the groups' bound, where the map has any
+        grouped, alone = _grouped_upper(problems, job.horizon_steps, price)
+        assert optimum <= grouped + 1e-9 * max(1.0, optimum)
+        assert grouped <= alone + 1e-9 * max(1.0, alone)
 
 
 def test_two_shelves_the_exit_accounting_by_hand(tmp_path):
@@ -398,6 +404,66 @@ def test_both_accountings_are_priced_and_the_least_bound_answers(tmp_path):
         "exits of dead-end regions (4 slots owed at most)" in how
     assert how.endswith("; charging entries and services plus 4 slots of first entries into "
                         f"gateways instead: {plain_timed:.10g} at best")
+
+
+# ---- groups: a dead-end aisle's locations solved jointly (docs/bounds.md) ----------------
+AISLE = (Path(__file__).parent / "data" / "aisle.uvm").read_text()
+
+
+def _grouped_upper(problems, horizon: int, price: float) -> tuple[float, float]:
+    """(with the groups, per location alone) at price λ on every chargeable slot and μ = ν
+    = λ: both are valid bounds, and the first is never above the second."""
+    prices = np.zeros(horizon)
+    prices[horizon - problems.budget:] = price
+    alone = timed_values(problems.locations, horizon, prices, price, price).values
+    joint = group_values(problems.groups, horizon, prices, price, price)
+    grouped = {k for members in problems.grouped for k in members}
+    common = prices.sum() + price * problems.owed
+    rest = sum(w for k, w in enumerate(alone) if k not in grouped)
+    return float(common + rest + joint.sum()), float(common + alone.sum())
+
+
+def test_an_aisle_group_by_hand(tmp_path):
+    """base - a - b, every move 1 step, one level of 10 in 2 steps, H = 5. R(a) = {a, b}
+    holds tasks only: one group, entered at a (1 slot), left from a (its exit head x(a) = 1,
+    then no delay), owing 1 slot ending at a and 2 at b (x(a) + x(b)). At zero prices it is
+    the whole problem: 10 = V* (a's service ends at 3, b's would end at 6), where the
+    locations alone give 20. At λ = μ = 1: serve a, paying 1 + 2 slots and 1 owed: 6; the
+    bound 5 + 2 + 6 = 13, the locations alone 5 + 2 + 2·(10 − 4) = 19."""
+    mission = api.load(_written(tmp_path, AISLE))
+    problems = relaxation(mission, 5, exits=True)
+    assert problems.grouped == ((0, 1),) and problems.owed == 2
+    (aisle,) = problems.groups
+    assert (aisle.earliest, aisle.arrival, aisle.owed.tolist()) == (0, 1, [1, 2])
+    assert [(ex.member, ex.head, ex.delay) for ex in aisle.exits] == [(0, 1, 0)]
+    assert sorted((mv.source, mv.target) for mv in aisle.moves) == [(0, 1), (1, 0)]
+    assert group_values(problems.groups, 5, np.zeros(5)).tolist() == [10.0]
+    assert _grouped_upper(problems, 5, 0.0) == (10.0, 20.0)
+    assert _grouped_upper(problems, 5, 1.0) == pytest.approx((13.0, 19.0), abs=1e-12)
+    assert _optimum(_written(tmp_path, AISLE)) == pytest.approx(10.0)
+    _contains(_certified(_written(tmp_path, AISLE)), 10.0)
+
+
+def test_no_group_where_an_aisle_has_two_ends_or_a_hallway(tmp_path):
+    """A region with a node without a task is not a group (gateway.uvm: b lies behind
+    hall), nor is a loop's (no location dominates another)."""
+    assert relaxation(api.load(_written(tmp_path, GATEWAY)), 5, exits=True).groups == ()
+    looped = AISLE.replace("edge a -- b : 5 s;", "edge a -- b : 5 s;\n  edge b -- base : 5 s;")
+    assert relaxation(api.load(_written(tmp_path, looped, "loop.uvm")), 5,
+                      exits=True).groups == ()
+
+
+def test_library_5_groups_hold_the_optimum():
+    """The 5-location floor's aisle is one group; at α1 = 1 its bound at several prices lies
+    between V* (441.32, exact engine) and the locations' own bound at the same prices."""
+    path = f"{FLOORS}/library_5.uvm"
+    job = api.prepare(path, None, "1,0,0", "I-AD-FN")
+    problems = relaxation(job.mission, job.horizon_steps, exits=True)
+    assert [len(members) for members in problems.grouped] == [5]
+    optimum = _optimum(path, alpha="1,0,0")
+    for price in (0.5, 2.0, 4.0, 6.0):
+        grouped, alone = _grouped_upper(problems, job.horizon_steps, price)
+        assert optimum <= grouped <= alone + 1e-9
 
 
 # ---- shipped models ------------------------------------------------------------------------

@@ -28,12 +28,20 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
+import numpy as np
+
 from uvcheck.answers import Answer, Bound, Certification, FocusedSearch
 from uvcheck.compiler import model as m
 from uvcheck.compiler.checker import UNIT_SECONDS
 from uvcheck.compiler.relaxation import Relaxation, relaxation
 from uvcheck.compiler.variants import WORLD, Variant
-from uvcheck.engine.weakly_coupled import PriceBound, one_price_bound, time_indexed_bound
+from uvcheck.engine.groups import group_values
+from uvcheck.engine.weakly_coupled import (
+    PriceBound,
+    one_price_bound,
+    time_indexed_bound,
+    timed_values,
+)
 from uvcheck.errors import UsageError, parameter
 from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
@@ -139,13 +147,15 @@ def _focused(searched: SearchResult | None, sections) -> FocusedSearch | None:
 
 @dataclass(frozen=True)
 class _Accounting:
-    """One accounting's per-location problems and its two bounds: the one-price bound and
-    the time-indexed one (with its best slot prices)."""
+    """One accounting's per-location problems and its bounds: the one-price bound, the
+    time-indexed one (with its best slot prices) and, where it has groups, the bound with
+    them solved jointly at those prices."""
 
     exits: bool  # the exit variant
     problems: Relaxation
     one_price: PriceBound
     timed: PriceBound
+    grouped: PriceBound | None = None
 
     @property
     def charges(self) -> str:
@@ -162,8 +172,15 @@ class _Accounting:
 
     @property
     def least(self) -> PriceBound:
-        """The lower of its two bounds (the one-price bound on a tie)."""
-        return min((self.one_price, self.timed), key=lambda b: b.upper)
+        """The lowest of its bounds (the first on a tie)."""
+        found = (self.one_price, self.timed) + ((self.grouped,) if self.grouped else ())
+        return min(found, key=lambda b: b.upper)
+
+    def groups_text(self) -> str:
+        """The groups, as the upper line names them."""
+        sizes = [len(members) for members in self.problems.grouped]
+        return (f"the locations of {len(sizes)} dead-end aisles solved jointly "
+                f"({min(sizes)} to {max(sizes)} each)")
 
 
 @dataclass(frozen=True)
@@ -183,7 +200,11 @@ class _Prices:
         accounting and the other accounting's least bound."""
         best = min(self.accountings, key=lambda a: a.least.upper)
         least, problems = best.least, best.problems
-        if least is best.timed:
+        if least is best.grouped:
+            how = (f"{best.groups_text()} at the best of the per-location problems' "
+                   f"prices (time-indexed, one per block of {self.block} slots: "
+                   f"{best.timed.upper:.10g} there; one price: {best.one_price.upper:.10g})")
+        elif least is best.timed:
             how = (f"time-indexed prices, one per block of {self.block} slots, by column "
                    f"generation ({least.prices_tried} price vectors tried, each a bound; one "
                    f"price: {best.one_price.upper:.10g})")
@@ -217,8 +238,36 @@ def _prices(mission: m.Mission, horizon_steps: int, floor: float = 0.0,
                                    horizon_steps - problems.budget, one.price, block,
                                    PRICE_ROUNDS, floor=floor, owed=problems.owed,
                                    progress=progress)
-        accountings.append(_Accounting(charges_exits, problems, one, timed))
+        grouped = _grouped(problems, one, timed, horizon_steps, progress)
+        accountings.append(_Accounting(charges_exits, problems, one, timed, grouped))
     return _Prices(tuple(accountings), block)
+
+
+def _grouped(problems: Relaxation, one: PriceBound, timed: PriceBound, horizon_steps: int,
+             progress: Callable[[str], None] | None) -> PriceBound | None:
+    """The least bound with each group's locations solved as one problem (docs/bounds.md,
+    "Aisles solved jointly"), at the time-indexed bound's best prices and at the one-price
+    λ on every chargeable slot; None without groups. Any prices give a valid bound."""
+    if not problems.groups or timed.slot_prices is None:
+        return None
+    if progress:
+        progress(f"{len(problems.groups)} groups of locations solved jointly")
+    level = np.zeros(horizon_steps)
+    level[horizon_steps - problems.budget:] = one.price
+    tried = [(timed.slot_prices, timed.owed_price, timed.gateway_price),
+             (level, one.price, one.price)]
+    grouped = {k for members in problems.grouped for k in members}
+    best = None
+    for prices, owed, gateway in tried:
+        alone = (timed.per_location if prices is timed.slot_prices else
+                 timed_values(problems.locations, horizon_steps, prices, owed, gateway).values)
+        joint = group_values(problems.groups, horizon_steps, prices, owed, gateway)
+        rest = [float(w) for k, w in enumerate(alone) if k not in grouped]
+        upper = float(prices.sum() + owed * problems.owed + sum(rest) + joint.sum())
+        if best is None or upper < best.upper:
+            best = PriceBound(upper, float(prices.mean()), len(tried),
+                              tuple(rest) + tuple(joint.tolist()), prices, owed, gateway)
+    return best
 
 
 def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
