@@ -36,6 +36,7 @@ from . import model as m
 from .spaces.base import level_rewards, service_steps, top_level
 
 NO_RETURN = 1 << 40  # a return delay no cap reaches
+GROUP_CELLS = 1 << 15  # a group's members × level combinations at most (its table per time)
 
 
 @dataclass(frozen=True, eq=False)
@@ -189,16 +190,23 @@ def aisle_groups(mission: m.Mission, locations: Sequence[Location], region: np.n
                  horizon_steps: int) -> list[tuple[Group, tuple[int, ...]]]:
     """The exit variant's groups (docs/bounds.md, "Aisles solved jointly"): every region R(r)
     of a task location r (not the start) whose nodes are all task locations, at least two,
-    and that lies in no other such region; each with its members' task indices (r first).
+    whose table (members × level combinations) is at most `GROUP_CELLS`, and that lies in
+    no other such region; each with its members' task indices (r first).
     A move inside the region is charged in full; a move out of it charges the head the exit
     variant charges on it (`heads`); the run owes, ending at a member, the exits of the
     members' regions it is in (`Location.exit`), as the locations alone would."""
     task_at = {task.node: i for i, task in enumerate(mission.tasks)}
     is_task = np.zeros(len(mission.nodes), bool)
     is_task[list(task_at)] = True
+    def cells(i: int) -> int:
+        members = np.flatnonzero(region[i] & is_task)
+        return len(members) * int(np.prod([len(locations[task_at[int(v)]].reward) + 1
+                                           for v in members]))
+
     candidates = [i for i, task in enumerate(mission.tasks)
                   if task.node != mission.start and locations[i].cap >= 0
-                  and region[i].sum() >= 2 and is_task[region[i]].all()]
+                  and region[i].sum() >= 2 and is_task[region[i]].all()
+                  and cells(i) <= GROUP_CELLS]
     roots = [i for i in candidates
              if not any(j != i and (region[i] <= region[j]).all() for j in candidates)]
     return [_group(mission, locations, region, heads, e_in, travel, horizon_steps, r)

@@ -19,7 +19,7 @@ from hypothesis import strategies as st
 from uvcheck import api
 from uvcheck.bounded import certify
 from uvcheck.cli import main
-from uvcheck.compiler.relaxation import regions, relaxation
+from uvcheck.compiler.relaxation import GROUP_CELLS, regions, relaxation
 from uvcheck.compiler.sections import CUTS, MAX_MEMBERS, TABLE_CELLS, section_tour
 from uvcheck.compiler.variants import Variant
 from uvcheck.engine.groups import group_values
@@ -451,6 +451,16 @@ def test_no_group_where_an_aisle_has_two_ends_or_a_hallway(tmp_path):
     looped = AISLE.replace("edge a -- b : 5 s;", "edge a -- b : 5 s;\n  edge b -- base : 5 s;")
     assert relaxation(api.load(_written(tmp_path, looped, "loop.uvm")), 5,
                       exits=True).groups == ()
+
+
+def test_a_region_too_large_for_one_table_gives_its_largest_regions_inside():
+    """The STRANDS 10-location floor is one region of 10 shelves behind its first (4^10
+    level combinations): too large a table, so its groups are the largest regions inside it
+    that fit, 5 and 2 shelves, each within `GROUP_CELLS`."""
+    job = api.prepare(f"{FLOORS}/strands_library_10.uvm", None, "1,0,0", "I-AD-FN")
+    problems = relaxation(job.mission, job.horizon_steps, exits=True)
+    assert sorted(len(members) for members in problems.grouped) == [2, 5]
+    assert all(len(g.tops) * g.combinations <= GROUP_CELLS for g in problems.groups)
 
 
 def test_library_5_groups_hold_the_optimum():

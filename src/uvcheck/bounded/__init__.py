@@ -4,7 +4,8 @@ exact model is out of reach (docs/bounds.md).
 - upper: the least of the Lagrangian bounds (one price, time-indexed prices) of the
   per-location problems of two accountings, the plain one and the exit variant
   (`compiler.relaxation` builds them from the mission, `engine.weakly_coupled` solves them),
-  each valid for every policy of the I-AD-FN semantics;
+  and of the exit variant with each dead-end aisle's locations solved as one problem
+  (`engine.groups`), each valid for every policy of the I-AD-FN semantics;
 - lower: the exact value in the I-AD-FN world of real policies (the I-AD-TSP policy, the
   baseline, stopping at once, and the focused search's policy, `search.py`), computed over
   the states each reaches (`execution.forward`), never a simulated mean.
