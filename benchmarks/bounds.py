@@ -5,10 +5,13 @@ child process that computes only the interval).
 Instances: uv_tiny at 5/10/15 min, the shipped 5- and 8-location floors and the library
 floors of 10-40 locations (models/maps/larger, made by `uvcheck experiment larger-maps`) at
 the three Table I bounds H(α). V* is solved only for floors of at most --exact-tasks task
-locations (uv_tiny always), within the memory budget.
+locations (uv_tiny always), within the memory budget. `--floors DIR` reads the floors from
+another folder (floors the project does not ship, as `uvcheck.larger_maps.write_maps` writes
+them with another seed); their rows are labelled with the folder's name.
 
     python benchmarks/bounds.py --out benchmarks/results/bounds-DATE.jsonl
     python benchmarks/bounds.py --maps library_8 --alphas "0,0.5,0.5" --exact-tasks 0
+    python benchmarks/bounds.py --maps library_40 --floors seed2 --alphas "1,0,0"
     python benchmarks/bounds.py --report benchmarks/results/bounds-DATE.jsonl
 """
 from __future__ import annotations
@@ -32,8 +35,10 @@ ALPHAS = ("1,0,0", "0.5,0.5,0", "0,0.5,0.5")
 QUERY = 'R{"reward"}max=? [ F "end" ]'
 
 
-def instances(names: list[str], alphas: tuple[str, ...] = ALPHAS):
-    """(label, model path, horizon, alpha) of every instance (the floors at `alphas`)."""
+def instances(names: list[str], alphas: tuple[str, ...] = ALPHAS, floors: Path = FLOORS):
+    """(label, model path, horizon, alpha) of every instance (the floors at `alphas`, read
+    from `floors`; a floor of another folder than the shipped one is labelled with it)."""
+    where = "" if floors.resolve() == FLOORS.resolve() else f"{floors.name}/"
     for name in names:
         if name == "uv_tiny":
             for minutes in (5, 10, 15):
@@ -41,7 +46,7 @@ def instances(names: list[str], alphas: tuple[str, ...] = ALPHAS):
                        f"{minutes}min", None)
         else:
             for alpha in alphas:
-                yield f"{name} α={alpha}", FLOORS / f"{name}.uvm", None, alpha
+                yield f"{where}{name} α={alpha}", floors / f"{name}.uvm", None, alpha
 
 
 def tasks_of(path: Path) -> int:
@@ -98,6 +103,8 @@ def main(argv=None) -> None:
     parser.add_argument("--max-memory", default="3GB")
     parser.add_argument("--alphas", default=";".join(ALPHAS),
                         help="the floors' bounds H(alpha), separated by ';'")
+    parser.add_argument("--floors", type=Path, default=FLOORS,
+                        help="the folder of the floors (default: the shipped ones)")
     jsonl_rows.add_options(parser)
     args = parser.parse_args(argv)
     if args.report:
@@ -105,7 +112,7 @@ def main(argv=None) -> None:
         return
     rows = []
     for label, path, horizon, alpha in instances(args.maps.split(","),
-                                                 tuple(args.alphas.split(";"))):
+                                                 tuple(args.alphas.split(";")), args.floors):
         exact = label.startswith("uv_tiny") or tasks_of(path) <= args.exact_tasks
         print(f"{label} ...", file=sys.stderr, flush=True)
         rows.append(measure(label, path, horizon, alpha, exact, args.max_memory))
