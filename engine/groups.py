@@ -96,6 +96,7 @@ def _value(group: Group, h: int, cum: np.ndarray, owed_price: float,
            gateway_price: float) -> float:
     if group.earliest > h:
         return 0.0
+    start = 0.0
     n = len(group.tops)
     combos = group.combinations
     stride = np.cumprod(np.concatenate([[1], np.asarray(group.tops[:-1], np.int64) + 1]))
@@ -137,7 +138,9 @@ def _value(group: Group, h: int, cum: np.ndarray, owed_price: float,
         wait = outside[(t + 1) % ring] if t < h else np.zeros(combos)
         drawn[t % ring] = here
         outside[t % ring] = np.maximum(np.maximum(wait, 0.0), enter)
-    return float(outside[group.earliest % ring, 0])
+        if t == group.earliest:  # (the ring holds only the last few times)
+            start = float(outside[t % ring, 0])
+    return start
 
 
 @dataclass(frozen=True, eq=False)

@@ -444,6 +444,20 @@ def test_an_aisle_group_by_hand(tmp_path):
     _contains(_certified(_written(tmp_path, AISLE)), 10.0)
 
 
+def test_a_group_entered_later_than_its_actions_reach(tmp_path):
+    """base - hall (8 steps) - a - b (1 step each), H = 13: the group {a, b} is entered from
+    τ0(a) = 9 − 1 = 8 on, later than any of its actions reaches ahead (2 steps). At zero
+    prices it serves a by 11, and b would end at 14: 10 (V* too)."""
+    far = AISLE.replace("horizon = 25 s", "horizon = 65 s").replace(
+        "node base; node a; node b;", "node base; node hall; node a; node b;").replace(
+        "edge base -- a : 5 s;", "edge base -- hall : 40 s;\n  edge hall -- a : 5 s;")
+    path = _written(tmp_path, far)
+    (aisle,) = relaxation(api.load(path), 13, exits=True).groups
+    assert aisle.earliest == 8
+    assert group_values([aisle], 13, np.zeros(13)).tolist() == [10.0]
+    assert _optimum(path) == pytest.approx(10.0)
+
+
 def test_no_group_where_an_aisle_has_two_ends_or_a_hallway(tmp_path):
     """A region with a node without a task is not a group (gateway.uvm: b lies behind
     hall), nor is a loop's (no location dominates another)."""
