@@ -94,53 +94,60 @@ def group_values(groups: Sequence[Group], horizon: int, slot_prices: np.ndarray,
 
 def _value(group: Group, h: int, cum: np.ndarray, owed_price: float,
            gateway_price: float) -> float:
+    """W_g: backward in time over (member, level combination), outside beside it."""
     if group.earliest > h:
         return 0.0
-    start = 0.0
-    n = len(group.tops)
-    combos = group.combinations
+    if group.arrival < 1 or any(ex.head + ex.delay < 1 for ex in group.exits):
+        raise ValueError("an entry, and an exit with its delay, must last at least one slot")
+    n, combos = len(group.tops), group.combinations
     stride = np.cumprod(np.concatenate([[1], np.asarray(group.tops[:-1], np.int64) + 1]))
     owes = -owed_price * np.asarray(group.owed, float)
     serving = [_serving(group, i, stride, combos, gateway_price) for i in range(n)]
-    reach = _reach(group, h)
-    ring = reach + 1  # future times an action reads: t + 1 .. t + reach
+    ring = _reach(group, h) + 1  # the times an action reads: t + 1 .. t + reach
     drawn = np.zeros((ring, n, combos))  # on arrival at a member, before the draw
     outside = np.zeros((ring, combos))
-    moves_from = [[mv for mv in group.moves if mv.source == i] for i in range(n)]
-    exits_from = [[ex for ex in group.exits if ex.member == i] for i in range(n)]
+    start = 0.0
 
-    def priced(until: np.ndarray, t: int) -> np.ndarray:
+    def priced(until, t: int) -> np.ndarray:
         return cum[np.minimum(until, h)] - cum[t]
 
     for t in range(h, -1, -1):
         here = np.empty((n, combos))
         for i in range(n):
-            best = np.full(combos, owes[i])
-            for mv in moves_from[i]:
-                after = t + mv.steps
-                fits = after <= h
-                ahead = drawn[after[fits] % ring, mv.target]  # (outcomes that fit, C)
-                value = mv.probs[fits] @ (ahead - priced(after[fits], t)[:, None])
-                best = np.maximum(best, value + mv.probs[~fits].sum() * owes[i])
-            for ex in exits_from[i]:
-                if t + ex.head <= h:
-                    back = t + ex.head + ex.delay
-                    later = outside[back % ring] if back <= h else 0.0
-                    best = np.maximum(best, later - priced(np.array(t + ex.head), t))
+            best = _leaving(group, i, t, h, ring, drawn, outside, priced, owes[i])
             serve = np.full((combos, group.draw.shape[1]), -np.inf)
             for step in serving[i]:
                 serve[step.combos] = step.value(t, h, ring, drawn[:, i], priced, owes[i])
             here[i] = np.maximum(best[:, None], serve) @ group.draw[i]
+        enter = np.full(combos, -np.inf)
         if t + group.arrival <= h:
-            enter = drawn[(t + group.arrival) % ring, 0] - priced(np.array(t + group.arrival), t)
-        else:
-            enter = np.full(combos, -np.inf)
+            enter = drawn[(t + group.arrival) % ring, 0] - priced(t + group.arrival, t)
         wait = outside[(t + 1) % ring] if t < h else np.zeros(combos)
         drawn[t % ring] = here
         outside[t % ring] = np.maximum(np.maximum(wait, 0.0), enter)
         if t == group.earliest:  # (the ring holds only the last few times)
             start = float(outside[t % ring, 0])
     return start
+
+
+def _leaving(group: Group, i: int, t: int, h: int, ring: int, drawn: np.ndarray,
+             outside: np.ndarray, priced, owes: float) -> np.ndarray:
+    """At member i at time t, per level combination, the best of ending (owing), each move
+    to another member and each exit."""
+    best = np.full(drawn.shape[2], owes)
+    for mv in group.moves:
+        if mv.source == i:
+            after = t + mv.steps
+            fits = after <= h
+            ahead = drawn[after[fits] % ring, mv.target]  # (outcomes that fit, C)
+            value = mv.probs[fits] @ (ahead - priced(after[fits], t)[:, None])
+            best = np.maximum(best, value + mv.probs[~fits].sum() * owes)
+    for ex in group.exits:
+        if ex.member == i and t + ex.head <= h:
+            back = t + ex.head + ex.delay
+            later = outside[back % ring] if back <= h else 0.0
+            best = np.maximum(best, later - priced(t + ex.head, t))
+    return best
 
 
 @dataclass(frozen=True, eq=False)
