@@ -30,7 +30,7 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 from uvcheck.engine.groups import Group, GroupExit, GroupMove
-from uvcheck.engine.weakly_coupled import NO_DETOUR, Location
+from uvcheck.engine.weakly_coupled import NO_DETOUR, Location, stacked
 
 from . import model as m
 from .spaces.base import level_rewards, service_steps, top_level
@@ -198,6 +198,7 @@ def aisle_groups(mission: m.Mission, locations: Sequence[Location], region: np.n
     task_at = {task.node: i for i, task in enumerate(mission.tasks)}
     is_task = np.zeros(len(mission.nodes), bool)
     is_task[list(task_at)] = True
+
     def cells(i: int) -> int:
         members = np.flatnonzero(region[i] & is_task)
         return len(members) * int(np.prod([len(locations[task_at[int(v)]].reward) + 1
@@ -223,16 +224,7 @@ def _group(mission: m.Mission, locations: Sequence[Location], region: np.ndarray
     member = {v: k for k, v in enumerate(nodes)}
     tasks = tuple(task_at[v] for v in nodes)
     own = [locations[k] for k in tasks]
-    top = max(len(loc.reward) for loc in own)
-    n_diff = max(len(loc.draw) for loc in own)
-    width = max(loc.steps.shape[2] for loc in own)
-    n = len(nodes)
-    reward, draw = np.zeros((n, top)), np.zeros((n, n_diff))
-    steps, probs = np.ones((n, top, n_diff, width), np.int64), np.zeros((n, top, n_diff, width))
-    for i, loc in enumerate(own):
-        lv, dv, jv = loc.steps.shape
-        reward[i, :lv], draw[i, :dv] = loc.reward, loc.draw
-        steps[i, :lv, :dv, :jv], probs[i, :lv, :dv, :jv] = loc.steps, loc.probs
+    steps, probs, reward, draw, _ = stacked(own)
     moves, exits = [], []
     arrival = int(e_in[root])
     for edge, (outcomes, chance) in zip(mission.edges, mission.in_steps.edges):

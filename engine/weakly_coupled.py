@@ -35,7 +35,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["Location", "PriceBound", "TimedPolicies", "location_values", "one_price_bound",
-           "time_indexed_bound", "timed_values"]
+           "stacked", "time_indexed_bound", "timed_values"]
 
 GRID = 17  # prices per round of the search
 NO_DETOUR = 1 << 40  # a detour no cap reaches
@@ -79,7 +79,7 @@ class PriceBound:
     gateway_price: float = 0.0  # time-indexed: ν, the best price of a gateway slot
 
 
-def _stacked(locations: Sequence[Location]):
+def stacked(locations: Sequence[Location]):
     """The locations' tables padded to common shapes (K, L, D, J); a level a location does
     not have gets probability 0 (never served)."""
     top = max(len(loc.reward) for loc in locations)
@@ -105,7 +105,7 @@ def location_values(locations: Sequence[Location], prices: np.ndarray) -> np.nda
     """W_v(λ) for every price and location: (len(prices), K), by backward induction over the
     counter s, all prices and locations at once."""
     prices = np.asarray(prices, float)
-    steps, probs, reward, draw, has = _stacked(locations)
+    steps, probs, reward, draw, has = stacked(locations)
     k, top, n_diff, _ = steps.shape
     cap = np.array([loc.cap for loc in locations], np.int64)
     arrival = np.array([loc.arrival for loc in locations], np.int64)
@@ -239,7 +239,7 @@ class _Tables:
         exit_, delay = column("exit"), column("return_delay")
         if (exit_ + delay < 1).any():  # the passes below rely on an exit taking time
             raise ValueError("an exit and its return delay must last at least one slot")
-        steps, probs, reward, draw, has = _stacked(locations)
+        steps, probs, reward, draw, has = stacked(locations)
         return cls(steps, probs, reward, draw, has, column("cap"), column("arrival"), exit_,
                    delay, column("detour"), np.array([loc.starts_present for loc in locations]),
                    np.array([loc.gateway for loc in locations], float))
