@@ -180,8 +180,10 @@ class _Accounting:
     def groups_text(self) -> str:
         """The groups, as the upper line names them."""
         sizes = [len(members) for members in self.problems.grouped]
-        return (f"the locations of {len(sizes)} dead-end aisles solved jointly "
-                f"({min(sizes)} to {max(sizes)} each)")
+        aisles = "1 dead-end aisle" if len(sizes) == 1 else f"{len(sizes)} dead-end aisles"
+        each = (f"{sizes[0]} locations" if len(sizes) == 1 else f"{min(sizes)} each"
+                if min(sizes) == max(sizes) else f"{min(sizes)} to {max(sizes)} each")
+        return f"the locations of {aisles} solved jointly ({each})"
 
 
 @dataclass(frozen=True)
@@ -216,7 +218,10 @@ class _Prices:
                 f"{problems.budget} slots any run can charge")
         for other in self.accountings:
             if other is not best:
-                how += f"; charging {other.charges} instead: {other.least.upper:.10g} at best"
+                jointly = (f", with {other.groups_text()}" if other.least is other.grouped
+                           else "")
+                how += (f"; charging {other.charges} instead{jointly}: "
+                        f"{other.least.upper:.10g} at best")
         return least.upper, how
 
 
