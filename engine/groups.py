@@ -35,7 +35,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Group", "GroupExit", "GroupMove", "group_values"]
+from .weakly_coupled import Location, PriceBound, timed_values
+
+__all__ = ["Group", "GroupExit", "GroupMove", "grouped_bound", "group_values"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -90,6 +92,24 @@ def group_values(groups: Sequence[Group], horizon: int, slot_prices: np.ndarray,
     slots, owed slots and gateway shares, from outside at its earliest slot."""
     cum = np.concatenate([[0.0], np.cumsum(np.asarray(slot_prices, float))])
     return np.array([_value(g, horizon, cum, owed_price, gateway_price) for g in groups])
+
+
+def grouped_bound(locations: Sequence[Location], groups: Sequence[Group],
+                  grouped: Sequence[Sequence[int]], horizon: int, slot_prices: np.ndarray,
+                  owed_price: float, gateway_price: float, owed: int,
+                  alone: Sequence[float] | None = None) -> PriceBound:
+    """Σ_t λ_t + μ·`owed` + Σ_g W_g + Σ_{v in no group} W_v at these prices, a bound for
+    every λ, μ, ν ≥ 0: `grouped` holds each group's location indices, `alone` the
+    locations' own W_v at these prices where known (else solved here)."""
+    prices = np.asarray(slot_prices, float)
+    own = (timed_values(locations, horizon, prices, owed_price, gateway_price).values
+           if alone is None else alone)
+    joint = group_values(groups, horizon, prices, owed_price, gateway_price)
+    members = {k for group in grouped for k in group}
+    rest = [float(w) for k, w in enumerate(own) if k not in members]
+    upper = float(prices.sum() + owed_price * owed + sum(rest) + joint.sum())
+    return PriceBound(upper, float(prices.mean()) if len(prices) else 0.0, 1,
+                      tuple(rest) + tuple(joint.tolist()), prices, owed_price, gateway_price)
 
 
 def _value(group: Group, h: int, cum: np.ndarray, owed_price: float,

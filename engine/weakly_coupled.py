@@ -480,10 +480,10 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
             price(boxed[1])
             if best < before:
                 width = width * BOX_GROW
-    mean = float(best_prices[:n_blocks].mean()) + (float(best_prices[-1]) if gateways else 0.0)
-    return PriceBound(best, mean, tried, tuple(float(v) for v in best_values),
-                      slot(best_prices), float(best_prices[n_blocks]),
-                      float(best_prices[-1]) if gateways else 0.0)
+    nu = float(best_prices[-1]) if gateways else 0.0
+    return PriceBound(best, float(best_prices[:n_blocks].mean()) + nu, tried,
+                      tuple(float(v) for v in best_values), slot(best_prices),
+                      float(best_prices[n_blocks]), nu)
 
 
 def _master(rewards: np.ndarray, charges: np.ndarray, owner: np.ndarray, k: int,

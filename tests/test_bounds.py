@@ -22,7 +22,7 @@ from uvcheck.cli import main
 from uvcheck.compiler.relaxation import GROUP_CELLS, regions, relaxation
 from uvcheck.compiler.sections import CUTS, MAX_MEMBERS, TABLE_CELLS, section_tour
 from uvcheck.compiler.variants import Variant
-from uvcheck.engine.groups import group_values
+from uvcheck.engine.groups import group_values, grouped_bound
 from uvcheck.engine.section_tour import ceiling
 from uvcheck.engine.weakly_coupled import (
     location_values,
@@ -416,11 +416,9 @@ def _grouped_upper(problems, horizon: int, price: float) -> tuple[float, float]:
     prices = np.zeros(horizon)
     prices[horizon - problems.budget:] = price
     alone = timed_values(problems.locations, horizon, prices, price, price).values
-    joint = group_values(problems.groups, horizon, prices, price, price)
-    grouped = {k for members in problems.grouped for k in members}
-    common = prices.sum() + price * problems.owed
-    rest = sum(w for k, w in enumerate(alone) if k not in grouped)
-    return float(common + rest + joint.sum()), float(common + alone.sum())
+    grouped = grouped_bound(problems.locations, problems.groups, problems.grouped, horizon,
+                            prices, price, price, problems.owed, alone)
+    return grouped.upper, float(prices.sum() + price * problems.owed + alone.sum())
 
 
 def test_an_aisle_group_by_hand(tmp_path):

@@ -36,13 +36,8 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.checker import UNIT_SECONDS
 from uvcheck.compiler.relaxation import Relaxation, relaxation
 from uvcheck.compiler.variants import WORLD, Variant
-from uvcheck.engine.groups import group_values
-from uvcheck.engine.weakly_coupled import (
-    PriceBound,
-    one_price_bound,
-    time_indexed_bound,
-    timed_values,
-)
+from uvcheck.engine.groups import grouped_bound
+from uvcheck.engine.weakly_coupled import PriceBound, one_price_bound, time_indexed_bound
 from uvcheck.errors import UsageError, parameter
 from uvcheck.vocabulary import Direction, PathOperator, QueryKind
 
@@ -260,20 +255,13 @@ def _grouped(problems: Relaxation, one: PriceBound, timed: PriceBound, horizon_s
         progress(f"{len(problems.groups)} groups of locations solved jointly")
     level = np.zeros(horizon_steps)
     level[horizon_steps - problems.budget:] = one.price
-    tried = [(timed.slot_prices, timed.owed_price, timed.gateway_price),
-             (level, one.price, one.price)]
-    grouped = {k for members in problems.grouped for k in members}
-    best = None
-    for prices, owed, gateway in tried:
-        alone = (timed.per_location if prices is timed.slot_prices else
-                 timed_values(problems.locations, horizon_steps, prices, owed, gateway).values)
-        joint = group_values(problems.groups, horizon_steps, prices, owed, gateway)
-        rest = [float(w) for k, w in enumerate(alone) if k not in grouped]
-        upper = float(prices.sum() + owed * problems.owed + sum(rest) + joint.sum())
-        if best is None or upper < best.upper:
-            best = PriceBound(upper, float(prices.mean()), len(tried),
-                              tuple(rest) + tuple(joint.tolist()), prices, owed, gateway)
-    return best
+    found = [grouped_bound(problems.locations, problems.groups, problems.grouped,
+                           horizon_steps, prices, owed, gateway, problems.owed, alone)
+             for prices, owed, gateway, alone in (
+                 (timed.slot_prices, timed.owed_price, timed.gateway_price,
+                  timed.per_location),
+                 (level, one.price, one.price, None))]
+    return min(found, key=lambda b: b.upper)
 
 
 def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
