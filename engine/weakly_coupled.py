@@ -31,11 +31,13 @@ from __future__ import annotations
 
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
-__all__ = ["Location", "PriceBound", "TimedPolicies", "location_values", "one_price_bound",
-           "stacked", "time_indexed_bound", "timed_values"]
+__all__ = ["JointProblems", "Location", "Policies", "PriceBound", "TimedPolicies",
+           "location_values", "one_price_bound", "stacked", "time_indexed_bound",
+           "timed_values"]
 
 GRID = 17  # prices per round of the search
 NO_DETOUR = 1 << 40  # a detour no cap reaches
@@ -65,6 +67,20 @@ class Location:
     gateway: float = 0.0
 
 
+class JointProblems(Protocol):
+    """Problems that each stand for several locations in the bound (their row of `covers`,
+    G × K), solved at slot prices λ, the owed price μ and the gateway price ν: W of each
+    (`values`), or W with an optimal policy's occupation (`policies`, the master's column)."""
+
+    covers: np.ndarray
+
+    def values(self, slot_prices: np.ndarray, owed_price: float,
+               gateway_price: float) -> np.ndarray: ...
+
+    def policies(self, slot_prices: np.ndarray, owed_price: float,
+                 gateway_price: float) -> Policies: ...
+
+
 @dataclass(frozen=True)
 class PriceBound:
     """The least bound found, its price (time-indexed: the mean of its block prices), how
@@ -77,6 +93,7 @@ class PriceBound:
     slot_prices: np.ndarray | None = None  # time-indexed: the best price of every slot
     owed_price: float = 0.0  # time-indexed: μ, the best price of an owed exit slot
     gateway_price: float = 0.0  # time-indexed: ν, the best price of a gateway slot
+    jointly: PriceBound | None = None  # time-indexed with joint problems: their best bound
 
 
 def stacked(locations: Sequence[Location]):
@@ -200,16 +217,23 @@ BOX, BOX_GROW = 0.25, 1.5
 
 
 @dataclass(frozen=True, eq=False)
-class TimedPolicies:
-    """W_v(λ, μ) of slot prices λ and the owed price μ, and an optimal policy's expected
-    reward, expected charged slots (K × H) and expected owed slots per location: the column
-    the occupation LP prices."""
+class Policies:
+    """W of each problem at slot prices λ, the owed price μ and the gateway price ν, and an
+    optimal policy's expected reward, charged slots (× H), owed slots and gateway slots:
+    the column the occupation LP prices."""
 
     values: np.ndarray  # (K,)
     rewards: np.ndarray  # (K,)
     charge: np.ndarray  # (K, H)
     owed: np.ndarray  # (K,)
     gateway: np.ndarray  # (K,) expected gateway slots (its share, times P(level 0 served))
+
+
+@dataclass(frozen=True, eq=False)
+class TimedPolicies(Policies):
+    """The per-location problems' `Policies` and their value tables (the bound from any
+    state reads them)."""
+
     present: np.ndarray  # (H + 1, K, L + 1, D): W_v from present at (t, level, difficulty)
     away: np.ndarray  # (H + 2, K, L + 1): W_v from outside v's region at level l, charged
     # from t at the earliest (the plain accounting: from away)
@@ -378,7 +402,8 @@ def _occupation(tab: _Tables, h: int, present_choice, inside_choice, outside_cho
 def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: int,
                        one_price: float, block: int, iterations: int = 40,
                        tolerance: float = 1e-4, floor: float = 0.0,
-                       progress: Callable[[str], None] | None = None, owed: int = 0
+                       progress: Callable[[str], None] | None = None, owed: int = 0,
+                       joint: JointProblems | None = None, joint_rounds: int = 0
                        ) -> PriceBound:
     """min over the prices tried of Σ_t λ_t + μ·`owed` + Σ_v W_v(λ, μ), one price per block
     of `block` slots (0 before `first_slot`, where nothing can be charged) and one, μ, on
@@ -388,7 +413,13 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
     so far), the duals of the same master kept in a box around the best prices and a Polyak
     step are the next prices. It starts at the one-price λ, so it is never above the
     one-price bound's own-clock value at that λ's real-time counterpart; any prices are a
-    bound, so stopping early still is one."""
+    bound, so stopping early still is one.
+
+    `joint` holds problems that each replace the locations of its row of `covers` in the
+    sum; where given, the bound with them is priced from the best prices above and the
+    constant one-price λ, then in `joint_rounds` more rounds (their policies the master's
+    columns, in place of those locations' own), and the result carries its best as
+    `jointly`."""
     h = horizon
     blocks = np.minimum(np.arange(h) // block, (h - 1) // block)
     n_blocks = int(blocks[-1]) + 1 if h else 0
@@ -419,71 +450,141 @@ def time_indexed_bound(locations: Sequence[Location], horizon: int, first_slot: 
             prices[:n_blocks] = 0.0
         return prices
 
-    columns_r: list[np.ndarray] = [np.zeros(k)]  # the "never serve" column of each location
-    columns_c: list[np.ndarray] = [np.zeros((k, n_prices))]
-    best_prices = constant(one_price)
-    best, best_values, best_slope, tried = np.inf, np.zeros(k), np.zeros(n_prices), 0
-
-    def price(prices: np.ndarray) -> None:
-        """U at `prices` (a bound), its policies as the master's columns."""
-        nonlocal best, best_prices, best_values, best_slope, tried
-        per = slot(prices)
-        gateway_price = float(prices[-1]) if gateways else 0.0
-        found = timed_values(locations, h, per, float(prices[n_blocks]), gateway_price)
-        tried += 1
-        per_block = np.zeros((k, n_prices))
-        np.add.at(per_block.T, blocks, found.charge.T)
-        per_block[:, n_blocks] = found.owed
+    def per_block(found: Policies) -> np.ndarray:
+        """The policies' expected use of each price's slots: their master columns."""
+        used = np.zeros((len(found.rewards), n_prices))
+        np.add.at(used.T, blocks, found.charge.T)
+        used[:, n_blocks] = found.owed
         if gateways:
-            per_block[:, -1] = found.charge[:, first_slot:].sum(axis=1) + found.gateway
-        columns_r.append(found.rewards)
-        columns_c.append(per_block)
-        total = float(per.sum() + prices[n_blocks] * owed + found.values.sum())
-        if total < best:  # its slope: the capacities less the expected charged slots
-            best, best_prices, best_values = total, prices.copy(), found.values
-            best_slope = size - per_block.sum(axis=0)
+            used[:, -1] = found.charge[:, first_slot:].sum(axis=1) + found.gateway
+        return used
 
-    step = 1.0
-    price(best_prices)
+    covered = np.zeros((0, k), bool) if joint is None else np.asarray(joint.covers, bool)
+    alone = ~covered.any(axis=0)
+    master = _Columns(k, size, len(covered))
+
+    def price(prices: np.ndarray, jointly: bool) -> tuple[float, np.ndarray, np.ndarray]:
+        """U at `prices` (a bound), its slope and W of each problem in the sum; their
+        policies become the master's columns."""
+        per = slot(prices)
+        mu, nu = float(prices[n_blocks]), float(prices[-1]) if gateways else 0.0
+        found = timed_values(locations, h, per, mu, nu)
+        used = per_block(found)
+        master.add(found.rewards, used, np.arange(k))
+        values = found.values
+        if jointly and joint is not None and joint_rounds:  # their policies are columns
+            solved = joint.policies(per, mu, nu)
+            together = per_block(solved)
+            master.add(solved.rewards, together, k + np.arange(len(covered)))
+            values = np.concatenate([found.values[alone], solved.values])
+            used = np.concatenate([used[alone], together])
+        elif jointly and joint is not None:  # no round to come: their values alone
+            values = np.concatenate([found.values[alone], joint.values(per, mu, nu)])
+        total = float(per.sum() + mu * owed + values.sum())
+        return total, size - used.sum(axis=0), values
+
+    best = _Descent(price, constant(one_price), np.arange(k), False, tolerance, floor)
+    best.price(best.prices)
     for factor in SEED_FACTORS:  # the master starts from the constant prices around λ*
-        price(constant(one_price * factor))
-    width = np.full(n_prices, BOX * max(one_price, 1e-9))
-    for round_ in range(iterations):
-        rewards = np.concatenate(columns_r)  # column i·K + v: policy i of location v
-        charges = np.concatenate(columns_c)
-        owner = np.tile(np.arange(k), len(columns_r))
-        master = _master(rewards, charges, owner, k, size)
-        if master is None:
-            break
-        lp_value, duals = master  # the LP value: at most the least bound of all prices
-        low, high = np.maximum(best_prices - width, 0.0), best_prices + width
-        boxed = _master(rewards, charges, owner, k, size, (low, high))
-        if progress:
-            progress(f"time-indexed prices, round {round_ + 1}/{iterations}: U = {best:.6g}, "
-                     f"the master LP {lp_value:.6g}")
-        if best - lp_value <= tolerance * max(abs(best), 1.0):
-            break
-        # a Polyak step from the best prices towards a value no bound can pass (the
-        # master's, or `floor`: a policy's value), shortened after a failure; the duals
-        # smoothed towards the best prices; and the duals of the master kept in a box around
-        # the best prices (the box grows after they found a better bound): three more
-        # bounds and three more columns each round
-        target = max(lp_value, floor)
-        norm = float(best_slope @ best_slope)
-        before = best
-        if norm > 0:
-            price(np.maximum(best_prices - step * (best - target) / norm * best_slope, 0.0))
-        step = step if best < before else step / 2
-        price(0.5 * best_prices + 0.5 * duals)
-        if boxed is not None:
-            before = best
-            price(boxed[1])
-            if best < before:
-                width = width * BOX_GROW
-    nu = float(best_prices[-1]) if gateways else 0.0
-    return PriceBound(best, float(best_prices[:n_blocks].mean()) + nu, tried,
-                      tuple(float(v) for v in best_values), slot(best_prices),
-                      float(best_prices[n_blocks]), nu)
+        best.price(constant(one_price * factor))
+    best.descend(master, iterations, BOX * max(one_price, 1e-9), progress,
+                 "time-indexed prices")
+    nu = float(best.prices[-1]) if gateways else 0.0
+    jointly = None
+    if joint is not None:
+        problems = np.concatenate([np.flatnonzero(alone), k + np.arange(len(covered))])
+        together = _Descent(price, best.prices, problems, True, tolerance, floor)
+        together.price(best.prices)
+        together.price(constant(one_price))
+        together.descend(master, joint_rounds, BOX * max(one_price, 1e-9), progress,
+                         "prices with the locations solved jointly")
+        joint_nu = float(together.prices[-1]) if gateways else 0.0
+        jointly = PriceBound(together.best, float(together.prices[:n_blocks].mean()) + joint_nu,
+                             together.tried, tuple(float(v) for v in together.values),
+                             slot(together.prices), float(together.prices[n_blocks]),
+                             joint_nu)
+    return PriceBound(best.best, float(best.prices[:n_blocks].mean()) + nu, best.tried,
+                      tuple(float(v) for v in best.values), slot(best.prices),
+                      float(best.prices[n_blocks]), nu, jointly)
+
+
+class _Columns:
+    """The master's columns: each a policy's expected reward and use of each price's slots,
+    and its problem (0..K−1: a location's; K + g: joint problem g's)."""
+
+    def __init__(self, k: int, size: np.ndarray, joint: int):
+        self.size = size
+        self.rewards: list[np.ndarray] = [np.zeros(k + joint)]  # the "never serve" columns
+        self.charges: list[np.ndarray] = [np.zeros((k + joint, len(size)))]
+        self.owners: list[np.ndarray] = [np.arange(k + joint)]
+
+    def add(self, rewards: np.ndarray, charges: np.ndarray, owners: np.ndarray) -> None:
+        self.rewards.append(rewards)
+        self.charges.append(charges)
+        self.owners.append(owners)
+
+    def solve(self, problems: np.ndarray, box: tuple[np.ndarray, np.ndarray] | None = None
+              ) -> tuple[float, np.ndarray] | None:
+        """The master over the columns of `problems` (each mixed to weight 1)."""
+        owners = np.concatenate(self.owners)
+        used = np.isin(owners, problems)
+        row = np.searchsorted(problems, owners[used])
+        return _master(np.concatenate(self.rewards)[used], np.concatenate(self.charges)[used],
+                       row, len(problems), self.size, box)
+
+
+class _Descent:
+    """The best prices found so far and the steps from them (a Polyak step, the master's
+    duals smoothed towards them, the duals of the master kept in a box around them)."""
+
+    def __init__(self, price, start: np.ndarray, problems: np.ndarray, jointly: bool,
+                 tolerance: float, floor: float):
+        """`price(prices, jointly)`: the bound, its slope and W of each problem in it;
+        `problems`: the master's (locations 0..K−1, joint problems K + g)."""
+        self._price, self.problems, self.jointly = price, problems, jointly
+        self.tolerance, self.floor = tolerance, floor
+        self.best, self.prices, self.tried = np.inf, start.copy(), 0
+        self.values, self.slope = np.zeros(0), np.zeros(len(start))
+
+    def price(self, prices: np.ndarray) -> None:
+        total, slope, values = self._price(prices, self.jointly)
+        self.tried += 1
+        if total < self.best:  # its slope: the capacities less the expected charged slots
+            self.best, self.prices, self.values, self.slope = total, prices.copy(), values, slope
+
+    def descend(self, master: _Columns, rounds: int, width: float,
+                progress: Callable[[str], None] | None, label: str) -> None:
+        step, widths = 1.0, np.full(len(self.prices), width)
+        for round_ in range(rounds):
+            solved = master.solve(self.problems)
+            if solved is None:
+                break
+            lp_value, duals = solved  # the LP value: at most the least bound of all prices
+            low, high = np.maximum(self.prices - widths, 0.0), self.prices + widths
+            boxed = master.solve(self.problems, (low, high))
+            if progress:
+                progress(f"{label}, round {round_ + 1}/{rounds}: U = {self.best:.6g}, "
+                         f"the master LP {lp_value:.6g}")
+            if self.best - lp_value <= self.tolerance * max(abs(self.best), 1.0):
+                break
+            # a Polyak step from the best prices towards a value no bound can pass (the
+            # master's, or `floor`: a policy's value), shortened after a failure; the duals
+            # smoothed towards the best prices; and the duals of the master kept in a box
+            # around the best prices (the box grows after they found a better bound): three
+            # more bounds and three more columns each round
+            target = max(lp_value, self.floor)
+            norm = float(self.slope @ self.slope)
+            before = self.best
+            if norm > 0:
+                self.price(np.maximum(self.prices - step * (self.best - target) / norm
+                                      * self.slope, 0.0))
+            step = step if self.best < before else step / 2
+            self.price(0.5 * self.prices + 0.5 * duals)
+            if boxed is not None:
+                before = self.best
+                self.price(boxed[1])
+                if self.best < before:
+                    widths = widths * BOX_GROW
 
 
 def _master(rewards: np.ndarray, charges: np.ndarray, owner: np.ndarray, k: int,

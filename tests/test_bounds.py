@@ -22,7 +22,7 @@ from uvcheck.cli import main
 from uvcheck.compiler.relaxation import GROUP_CELLS, regions, relaxation
 from uvcheck.compiler.sections import CUTS, MAX_MEMBERS, TABLE_CELLS, section_tour
 from uvcheck.compiler.variants import Variant
-from uvcheck.engine.groups import group_values, grouped_bound
+from uvcheck.engine.groups import GroupProblems, group_policies, group_values, grouped_bound
 from uvcheck.engine.section_tour import ceiling
 from uvcheck.engine.weakly_coupled import (
     location_values,
@@ -200,6 +200,23 @@ def _exit_bounds_hold(path: str, horizon=None, alpha=None, rounds: int = 3) -> N
         grouped, alone = _grouped_upper(problems, job.horizon_steps, price)
         assert optimum <= grouped + 1e-9 * max(1.0, optimum)
         assert grouped <= alone + 1e-9 * max(1.0, alone)
+    if problems.groups:
+        _occupation_prices_its_value(problems.groups, job.horizon_steps)
+
+
+def _occupation_prices_its_value(groups, horizon: int) -> None:
+    """A group's optimal policy, priced: its reward less its charged, owed and gateway
+    slots at the prices is W_g, at random prices (the master's column is that policy)."""
+    rng = np.random.default_rng(horizon)
+    for _ in range(2):
+        prices, owed, gateway = rng.uniform(0, 4, horizon), rng.uniform(0, 4), rng.uniform(0, 2)
+        found = group_policies(groups, horizon, prices, owed, gateway)
+        assert found.values == pytest.approx(group_values(groups, horizon, prices, owed,
+                                                          gateway), abs=1e-12)
+        priced = found.rewards - found.charge @ prices - owed * found.owed \
+            - gateway * found.gateway
+        assert priced == pytest.approx(found.values, abs=1e-9)
+        assert (found.charge >= -1e-12).all() and (found.charge <= 1 + 1e-12).all()
 
 
 def test_two_shelves_the_exit_accounting_by_hand(tmp_path):
@@ -440,6 +457,45 @@ def test_an_aisle_group_by_hand(tmp_path):
     assert _grouped_upper(problems, 5, 1.0) == pytest.approx((13.0, 19.0), abs=1e-12)
     assert _optimum(_written(tmp_path, AISLE)) == pytest.approx(10.0)
     _contains(_certified(_written(tmp_path, AISLE)), 10.0)
+
+
+def test_an_aisle_groups_policy_by_hand(tmp_path):
+    """The aisle above (H = 5), its group's optimal policy. At λ = 1 on every slot and μ = 1
+    it waits (free) until the last entry that still serves a: enters at 2 (slot 2), serves
+    a in slots 3 and 4 (10 at 5) and ends at a, owing 1: 10 − 3 − 1 = 6. At zero prices the
+    same policy is optimal (waiting is the first of equal choices)."""
+    (aisle,) = relaxation(api.load(_written(tmp_path, AISLE)), 5, exits=True).groups
+    for price in (0.0, 1.0):
+        found = group_policies([aisle], 5, np.full(5, price), price)
+        assert found.values.tolist() == [10.0 - 4 * price]
+        assert found.rewards.tolist() == [10.0] and found.owed.tolist() == [1.0]
+        assert found.charge.tolist() == [[0.0, 0.0, 1.0, 1.0, 1.0]]
+        assert found.gateway.tolist() == [0.0]
+
+
+def test_the_groups_priced_by_column_generation(tmp_path):
+    """The time-indexed bound with the groups as joint problems: its best lies at or below
+    the groups' bound at the per-location problems' best prices (its first price vector)
+    and at the one price, and at or above V*; on library_5 at α1 = 1 it is lower."""
+    path = "models/maps/larger/library_5.uvm"
+    job = api.prepare(path, None, "1,0,0", "I-AD-FN")
+    h = job.horizon_steps
+    problems = relaxation(job.mission, h, exits=True)
+    one = one_price_bound(problems.locations, problems.budget + problems.owed)
+    joint = GroupProblems.of(problems.groups, problems.grouped, len(problems.locations), h)
+    timed = time_indexed_bound(problems.locations, h, h - problems.budget, one.price, 1,
+                               iterations=5, owed=problems.owed, joint=joint, joint_rounds=3)
+    jointly = timed.jointly
+    at_timed = grouped_bound(problems.locations, problems.groups, problems.grouped, h,
+                             timed.slot_prices, timed.owed_price, timed.gateway_price,
+                             problems.owed)
+    assert jointly.upper < at_timed.upper - 0.5
+    assert jointly.upper <= _grouped_upper(problems, h, one.price)[0]
+    again = grouped_bound(problems.locations, problems.groups, problems.grouped, h,
+                          jointly.slot_prices, jointly.owed_price, jointly.gateway_price,
+                          problems.owed)
+    assert again.upper == pytest.approx(jointly.upper, abs=1e-9)
+    assert _optimum(path, None, "1,0,0") <= jointly.upper
 
 
 def test_a_group_entered_later_than_its_actions_reach(tmp_path):

@@ -36,7 +36,7 @@ from uvcheck.compiler import model as m
 from uvcheck.compiler.checker import UNIT_SECONDS
 from uvcheck.compiler.relaxation import Relaxation, relaxation
 from uvcheck.compiler.variants import WORLD, Variant
-from uvcheck.engine.groups import grouped_bound
+from uvcheck.engine.groups import GroupProblems
 from uvcheck.engine.weakly_coupled import PriceBound, one_price_bound, time_indexed_bound
 from uvcheck.errors import UsageError, parameter
 from uvcheck.vocabulary import Direction, PathOperator, QueryKind
@@ -49,6 +49,9 @@ __all__ = ["REWARD_QUERY", "SearchBudget", "answers", "certify", "check_variant"
 TOUR_POLICY = "I-AD-TSP"
 PRICE_BLOCKS = 150  # at most this many time-indexed prices (blocks of ⌈H/150⌉ slots)
 PRICE_ROUNDS = 40  # column-generation rounds of the time-indexed prices (three bounds each)
+# more rounds with the groups solved jointly (three bounds each), at most GROUP_ROUNDS and
+# as many as fit GROUP_WORK cell-slots of the groups' tables (members × combinations × H)
+GROUP_ROUNDS, GROUP_WORK = 12, 10**8
 SEARCH_STATES = 5_000  # states the focused search expands at most, unless told otherwise
 REWARD_QUERY = 'R{"reward"}max=? [ F "end" ]'  # the one query the bound answers (`covered`)
 
@@ -145,7 +148,7 @@ def _focused(searched: SearchResult | None, sections) -> FocusedSearch | None:
 class _Accounting:
     """One accounting's per-location problems and its bounds: the one-price bound, the
     time-indexed one (with its best slot prices) and, where it has groups, the bound with
-    them solved jointly at those prices."""
+    them solved jointly at prices fitted to them."""
 
     exits: bool  # the exit variant
     problems: Relaxation
@@ -199,9 +202,12 @@ class _Prices:
         best = min(self.accountings, key=lambda a: a.least.upper)
         least, problems = best.least, best.problems
         if least is best.grouped:
-            how = (f"{best.groups_text()} at the best of the per-location problems' "
-                   f"prices (time-indexed, one per block of {self.block} slots: "
-                   f"{best.timed.upper:.10g} there; one price: {best.one_price.upper:.10g})")
+            how = (f"{best.groups_text()} at the best of {least.prices_tried} price "
+                   f"vectors, each a bound (the per-location problems' best time-indexed "
+                   f"prices, one per block of {self.block} slots, the one price and "
+                   f"{least.prices_tried - 2} fitted to the groups by column generation; the "
+                   f"per-location problems alone: {best.timed.upper:.10g} at theirs, "
+                   f"{best.one_price.upper:.10g} at one price)")
         elif least is best.timed:
             how = (f"time-indexed prices, one per block of {self.block} slots, by column "
                    f"generation ({least.prices_tried} price vectors tried, each a bound; one "
@@ -238,30 +244,21 @@ def _prices(mission: m.Mission, horizon_steps: int, floor: float = 0.0,
         timed = time_indexed_bound(problems.locations, horizon_steps,
                                    horizon_steps - problems.budget, one.price, block,
                                    PRICE_ROUNDS, floor=floor, owed=problems.owed,
-                                   progress=progress)
-        grouped = _grouped(problems, one, timed, horizon_steps, progress)
-        accountings.append(_Accounting(charges_exits, problems, one, timed, grouped))
+                                   progress=progress, **_joint(problems, horizon_steps))
+        accountings.append(_Accounting(charges_exits, problems, one, timed, timed.jointly))
     return _Prices(tuple(accountings), block)
 
 
-def _grouped(problems: Relaxation, one: PriceBound, timed: PriceBound, horizon_steps: int,
-             progress: Callable[[str], None] | None) -> PriceBound | None:
-    """The least bound with each group's locations solved as one problem (docs/bounds.md,
-    "Aisles solved jointly"), at the time-indexed bound's best prices and at the one-price
-    λ on every chargeable slot; None without groups. Any prices give a valid bound."""
-    if not problems.groups or timed.slot_prices is None:
-        return None
-    if progress:
-        progress(f"{len(problems.groups)} groups of locations solved jointly")
-    level = np.zeros(horizon_steps)
-    level[horizon_steps - problems.budget:] = one.price
-    found = [grouped_bound(problems.locations, problems.groups, problems.grouped,
-                           horizon_steps, prices, owed, gateway, problems.owed, alone)
-             for prices, owed, gateway, alone in (
-                 (timed.slot_prices, timed.owed_price, timed.gateway_price,
-                  timed.per_location),
-                 (level, one.price, one.price, None))]
-    return min(found, key=lambda b: b.upper)
+def _joint(problems: Relaxation, horizon_steps: int) -> dict:
+    """The groups as the time-indexed bound's joint problems (docs/bounds.md, "Aisles solved
+    jointly"), their prices fitted in up to `GROUP_ROUNDS` more rounds (fewer where the
+    groups' tables are large: `GROUP_WORK`); none without groups."""
+    if not problems.groups:
+        return {}
+    work = 3 * horizon_steps * sum(len(g.tops) * g.combinations for g in problems.groups)
+    return dict(joint=GroupProblems.of(problems.groups, problems.grouped,
+                                       len(problems.locations), horizon_steps),
+                joint_rounds=min(GROUP_ROUNDS, GROUP_WORK // work))
 
 
 def receding_controller(mission: m.Mission, horizon_steps: int, states: int,
