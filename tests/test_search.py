@@ -221,6 +221,16 @@ def test_cli_search_stops_at_the_gap():
     assert "stopped: the gap is at most 3.7 %" in out.output
 
 
+def test_cli_search_not_started_where_the_bounds_already_meet_the_gap():
+    """At 5 min the policies' values and the bounds at the start are within 10 % before any
+    search ([394.93, 407.72], 3.1 %): the search expands nothing."""
+    out = CliRunner().invoke(main, [TINY, "-T", "5min", "--engine", "bounded", "-p", QUERY,
+                                    "--quiet", "--gap", "10%"])
+    assert out.exit_code == 0, out.output
+    assert "search: 0 states expanded" in out.output
+    assert "stopped: the gap is at most 10 %" in out.output
+
+
 @pytest.mark.parametrize("words, message", [
     ({"gap": "1x"}, "gap=1x is not a number"), ({"gap": "120%"}, "at most 100 %"),
     ({"time_limit": "soon"}, "time_limit=soon is not"), ({"states": -1}, "at least 0")])

@@ -29,8 +29,6 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-import numpy as np
-
 from uvcheck.answers import Answer, Bound, Certification, FocusedSearch
 from uvcheck.compiler import model as m
 from uvcheck.compiler.checker import UNIT_SECONDS
@@ -100,7 +98,7 @@ def certify(mission: m.Mission, horizon_steps: int, max_memory: int | None = Non
         # slot prices fitted to it
         searched, value = _search(mission, horizon_steps, plain.problems,
                                   plain.timed.slot_prices, tour, max_states, gap,
-                                  time_limit, progress)
+                                  time_limit, progress, (lower, upper))
         timings["search"] = time.perf_counter() - clock
     if searched is not None and searched.expanded:
         if value > lower:
@@ -295,10 +293,11 @@ def searched_policy(answer: Answer):
 
 def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
             max_states: int, gap: float, time_limit: float | None,
-            progress: Callable[[str], None] | None):
+            progress: Callable[[str], None] | None, known: tuple[float, float]):
     """The focused search from the start, handing over to the tour's controller at its
     frontier (`TourFromAnywhere`), and its policy's exact value by the forward pass (never
-    the search's own backed-up estimate)."""
+    the search's own backed-up estimate); `known`: the interval before it, which the gap
+    is measured with too."""
     from uvcheck.execution.controllers import TourFromAnywhere
     from uvcheck.execution.forward import forward_value
 
@@ -308,7 +307,7 @@ def _search(mission: m.Mission, horizon_steps: int, problems, slot_prices, tour,
         progress("focused search from the start")
     bound = state_upper(mission, horizon_steps, problems, slot_prices)
     found = focused_search(tour.world, bound, TourFromAnywhere(tour), max_states, gap,
-                           time_limit, progress)
+                           time_limit, progress, known=known)
     value = forward_value(found.policy).reward
     if abs(value - found.lower) > 1e-7 * max(1.0, abs(value)):
         raise RuntimeError(f"the searched policy's exact value {value!r} is not the search's "

@@ -241,18 +241,21 @@ def _outcomes(world: WorldModel, rows: np.ndarray):
 def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
                    max_states: int, gap: float = 0.0, time_limit: float | None = None,
                    progress: Callable[[str], None] | None = None,
-                   start: np.ndarray | None = None) -> SearchResult:
+                   start: np.ndarray | None = None,
+                   known: tuple[float, float] | None = None) -> SearchResult:
     """Expand at most `max_states` states of `world` from the start (see the module
     docstring) until the start's relative gap (U − L)/U is at most `gap` or `time_limit`
     seconds have passed; L from `fallback` taken over at the frontier, U from `upper`.
-    `start`: one state row (τ, node, difficulty, levels...) to search from instead."""
+    `start`: one state row (τ, node, difficulty, levels...) to search from instead.
+    `known`: an interval at the start from elsewhere (other policies' values, other
+    bounds), which the gap is measured with too."""
     graph = _Graph(world.arrays.n_tasks)
     starts, start_prob = (_start_states(world) if start is None
                           else (np.asarray(start, np.int64).reshape(1, -1), np.ones(1)))
     root, _ = graph.ids(starts)
     _bound_new(graph, root, upper, fallback)
     found = _search(graph, root, start_prob, world, upper, fallback, max_states, gap,
-                    time_limit, progress)
+                    time_limit, progress, known or (-np.inf, np.inf))
     # the policy's table: the states it reaches where it does not hand over
     best_l = found.best_lower
     kept = np.flatnonzero((_reach(graph, best_l, root, start_prob) > 0) & (best_l >= 0))
@@ -279,7 +282,8 @@ class _Searched:
 
 def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: WorldModel,
             upper: StateUpper, fallback: Controller, max_states: int, gap: float,
-            time_limit: float | None, progress: Callable[[str], None] | None) -> _Searched:
+            time_limit: float | None, progress: Callable[[str], None] | None,
+            known: tuple[float, float]) -> _Searched:
     """Expand `graph` (its roots bounded) from `root` until at most `max_states` of its
     states are expanded, those it had already included (see `focused_search`)."""
     clock = time.perf_counter()
@@ -292,7 +296,8 @@ def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: Worl
                      f"{int(graph.expanded.sum()):,} states expanded")
         if high - low <= TOLERANCE * max(abs(high), 1.0):
             break
-        if high - low <= gap * high:
+        narrowest = max(low, known[0]), min(high, known[1])
+        if narrowest[1] - narrowest[0] <= gap * narrowest[1]:
             stopped = f"the gap is at most {100 * gap:g} %"
             break
         if graph.expanded.sum() >= max_states:
