@@ -15,7 +15,10 @@ more, owing the member's exits. The state is (time, member, every member's level
 difficulty): every level is tracked, so the value is the group's optimum, not a restriction.
 
 `group_values` gives W_g for slot prices λ_t, the owed price μ and the gateway price ν, by
-backward induction in time (a ring of the future times an action can reach).
+backward induction in time (a ring of the future times an action can reach);
+`group_policies` also the optimal policy's occupation (every time kept, then a forward
+pass), which `GroupProblems` hands to `weakly_coupled.time_indexed_bound` as the groups'
+columns.
 
 >>> shelf = dict(reward=np.array([[10.0], [10.0]]), steps=np.full((2, 1, 1, 1), 2),
 ...              probs=np.ones((2, 1, 1, 1)), draw=np.ones((2, 1)), tops=np.array([1, 1]))

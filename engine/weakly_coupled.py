@@ -19,7 +19,8 @@ bound (convex in λ); W_v for all locations and all λ of a round in one backwar
 where there are gateway shares, the whole budget once more (ν), and solves each location in
 real time (`timed_values`, with the optimal policy's occupation); its prices come from column
 generation on the per-location occupation LP with a box-stabilised master, and every price
-vector tried is a bound.
+vector tried is a bound. Given `JointProblems` (several locations solved as one problem each,
+as `engine.groups` does), it goes on pricing the bound with them in their locations' place.
 
 >>> one = Location(cap=4, starts_present=True, arrival=1, return_delay=10**6,
 ...                reward=np.array([10.0]), steps=np.array([[[2]]]), probs=np.array([[[1.0]]]),
