@@ -283,7 +283,7 @@ class _Searched:
 def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: WorldModel,
             upper: StateUpper, fallback: Controller, max_states: int, gap: float,
             time_limit: float | None, progress: Callable[[str], None] | None,
-            known: tuple[float, float]) -> _Searched:
+            known: tuple[float, float] = (-np.inf, np.inf)) -> _Searched:
     """Expand `graph` (its roots bounded) from `root` until at most `max_states` of its
     states are expanded, those it had already included (see `focused_search`)."""
     clock = time.perf_counter()
