@@ -242,7 +242,7 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
                    max_states: int, gap: float = 0.0, time_limit: float | None = None,
                    progress: Callable[[str], None] | None = None,
                    start: np.ndarray | None = None,
-                   known: tuple[float, float] | None = None) -> SearchResult:
+                   known: tuple[float, float] = (-np.inf, np.inf)) -> SearchResult:
     """Expand at most `max_states` states of `world` from the start (see the module
     docstring) until the start's relative gap (U − L)/U is at most `gap` or `time_limit`
     seconds have passed; L from `fallback` taken over at the frontier, U from `upper`.
@@ -255,7 +255,7 @@ def focused_search(world: WorldModel, upper: StateUpper, fallback: Controller,
     root, _ = graph.ids(starts)
     _bound_new(graph, root, upper, fallback)
     found = _search(graph, root, start_prob, world, upper, fallback, max_states, gap,
-                    time_limit, progress, known or (-np.inf, np.inf))
+                    time_limit, progress, known)
     # the policy's table: the states it reaches where it does not hand over
     best_l = found.best_lower
     kept = np.flatnonzero((_reach(graph, best_l, root, start_prob) > 0) & (best_l >= 0))
