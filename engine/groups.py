@@ -311,12 +311,8 @@ class _Pass:
             done = outcomes[:, fits]
             flow.charged(done.sum(axis=0), t, after[fits])
             flow.reward += done.sum() * step.reward
-            # the member's level is the middle axis of (higher members, its level, lower
-            # members): the step lands one level up, a slice, not a scatter
-            lower = int(np.prod(np.asarray(group.tops[:i], np.int64) + 1))
             for arrival, landing in zip(after[fits], done.T):
-                flow.arriving[arrival, i].reshape(-1, int(group.tops[i]) + 1, lower)[
-                    :, level + 1, :] += landing.reshape(-1, lower)
+                flow.arriving[arrival, i, step.above] += landing  # one level up
             flow.owed += outcomes[:, ~fits].sum() * group.owed[i]
 
 
