@@ -15,7 +15,7 @@ from click.testing import CliRunner
 
 from uvcheck import api
 from uvcheck.bounded import certify, search_budget
-from uvcheck.bounded.search import focused_search, state_upper
+from uvcheck.bounded.search import PRICE_SCALES, focused_search, state_upper
 from uvcheck.cli import main
 from uvcheck.compiler.relaxation import relaxation
 from uvcheck.compiler.variants import Variant
@@ -54,12 +54,12 @@ def _tour(mission, steps: int) -> TranslatedPolicy:
     return TranslatedPolicy(world, optimal_policy(mission, steps, Variant.parse("I-AD-TSP")))
 
 
-def _bound(mission, steps: int):
+def _bound(mission, steps: int, scales=PRICE_SCALES):
     problems = relaxation(mission, steps)
     one = one_price_bound(problems.locations, problems.budget)
     timed = time_indexed_bound(problems.locations, steps, steps - problems.budget, one.price,
                                1, 10)
-    return timed, state_upper(mission, steps, problems, timed.slot_prices)
+    return timed, state_upper(mission, steps, problems, timed.slot_prices, scales)
 
 
 def _contains(low: float, high: float, optimum: float) -> None:
@@ -68,11 +68,32 @@ def _contains(low: float, high: float, optimum: float) -> None:
 
 # ---- the bound from any state ------------------------------------------------------------
 def test_the_bound_at_the_start_is_the_time_indexed_bound(tmp_path):
+    """At the fitted prices alone; scaled ones may only lower it."""
     mission = api.load(_written(tmp_path, TWO_SHELVES))
-    timed, bound = _bound(mission, 12)
-    u = bound(np.array([0]), np.array([mission.start]), np.zeros((1, 2), int), np.array([0]))
-    assert u[0] == pytest.approx(timed.upper, rel=1e-12)
+    timed, bound = _bound(mission, 12, scales=(1.0,))
+    start = np.array([0]), np.array([mission.start]), np.zeros((1, 2), int), np.array([0])
+    assert bound(*start)[0] == pytest.approx(timed.upper, rel=1e-12)
     assert bound(np.array([12]), np.array([1]), np.zeros((1, 2), int), np.array([1]))[0] == 0
+    assert _bound(mission, 12)[1](*start)[0] <= timed.upper * (1 + 1e-12)
+
+
+def test_the_bound_from_a_state_is_the_least_over_the_scaled_prices():
+    """At random states of uv_tiny's world at 3 min: the bound with all scales is the least
+    of the bounds at each scale alone, and some state is held tighter by a scale other than
+    1 than by the fitted prices."""
+    job = api.prepare(TINY, "3min", None, "I-AD-FN")
+    mission, steps = job.mission, job.horizon_steps
+    rng = np.random.default_rng(7)
+    n = 2000
+    tops = np.array([mission.services[t.service].max_level for t in mission.tasks])
+    n_diff = len(mission.tasks[0].difficulty)
+    rows = (rng.integers(0, steps + 1, n), rng.integers(0, len(mission.nodes), n),
+            rng.integers(0, tops + 1, (n, len(tops))), rng.integers(0, n_diff, n))
+    least = _bound(mission, steps)[1](*rows)
+    each = np.array([_bound(mission, steps, scales=(f,))[1](*rows) for f in PRICE_SCALES])
+    np.testing.assert_allclose(least, each.min(axis=0), rtol=1e-12)
+    fitted = each[list(PRICE_SCALES).index(1.0)]
+    assert (least < fitted - 1e-6).any()
 
 
 @pytest.mark.parametrize("node, tau", [("a", 0), ("a", 3), ("a", 7), ("b", 2), ("b", 5),

@@ -6,7 +6,8 @@ start form a DAG of time layers. The search keeps the states it has met (merged 
 τ, node, levels, difficulty), each with an interval [L(s), U(s)]:
 
 - U(s): the Lagrangian bound from s (`StateUpper`, the per-location real-time problems at
-  the best slot prices), valid for every policy continued from s;
+  the best slot prices scaled by each of `PRICE_SCALES`, the least), valid for every policy
+  continued from s;
 - L(s): the exact value of the fallback controller (the fixed tour's policy) taken over at
   s, computed for all new states of a round at once (`forward.values_from`: the states the
   fallback reaches from all of them, forward, then their values backward).
@@ -44,17 +45,21 @@ __all__ = ["RecedingSearch", "SearchResult", "StateUpper", "focused_search", "st
 FIRST_BATCH = 16  # states expanded in the first round; later rounds expand a growing share
 TOLERANCE = 1e-9  # gaps below this (relative to the start's U) count as closed
 NEGLIGIBLE = 1e-12  # a frontier state whose weighted gap is below this share of U waits
+# the factors the bound from a state scales the fitted slot prices by: 1/4 to 2, three a
+# doubling (docs/bounds.md, "The bound from any state")
+PRICE_SCALES = tuple(2.0 ** (np.arange(-6, 4) / 3))
 
 
 @dataclass(frozen=True, eq=False)
 class StateUpper:
-    """U(s) = Σ_{t ≥ τ} λ_t + Σ_v W_v(λ; s) for world states s (docs/bounds.md, "The bound
-    from any state"), read off the per-location tables of one backward pass."""
+    """U(s) = min over price vectors λ of Σ_{t ≥ τ} λ_t + Σ_v W_v(λ; s) for world states s
+    (docs/bounds.md, "The bound from any state"), read off the per-location tables of one
+    backward pass per vector (each table's first axis is the vector's)."""
 
     horizon: int
-    tail: np.ndarray  # (H + 2,): Σ_{t ≥ τ} λ_t
-    present: np.ndarray  # (H + 1, K, L + 1, D): v's problem present at (t, level, difficulty)
-    away: np.ndarray  # (H + 2, K, L + 1): away at a level, charged from t at the earliest
+    tail: np.ndarray  # (P, H + 2): Σ_{t ≥ τ} λ_t
+    present: np.ndarray  # (P, H + 1, K, L + 1, D): v's problem present at (t, level, difficulty)
+    away: np.ndarray  # (P, H + 2, K, L + 1): away at a level, charged from t at the earliest
     lead: np.ndarray  # (nodes, K): dist(n, v) − e_in(v); H + 1 where v cannot be reached
     task_node: np.ndarray  # (K,)
 
@@ -63,31 +68,44 @@ class StateUpper:
         levels = np.asarray(levels, np.int64).reshape(len(node), -1)
         k = len(self.task_node)
         if not k:
-            return self.tail[tau].copy()
+            return self.tail[:, tau].min(axis=0)
         tasks = np.arange(k)[None, :]
         here = self.task_node[None, :] == node[:, None]
-        present = self.present[np.minimum(tau, self.horizon)[:, None], tasks, levels,
-                               np.asarray(difficulty, np.int64)[:, None]]
+        at = np.minimum(tau, self.horizon)[:, None]
+        drawn = np.asarray(difficulty, np.int64)[:, None]
         begins = np.minimum(tau[:, None] + self.lead[node], self.horizon + 1)
-        away = self.away[begins, tasks, levels]
-        return self.tail[tau] + np.where(here, present, away).sum(axis=1)
+        least = np.full(len(node), np.inf)
+        for present, away, tail in zip(self.present, self.away, self.tail):
+            found = np.where(here, present[at, tasks, levels, drawn],
+                             away[begins, tasks, levels]).sum(axis=1)
+            least = np.minimum(least, tail[tau] + found)
+        return least
 
 
 def state_upper(mission: m.Mission, horizon_steps: int, problems: Relaxation,
-                slot_prices: np.ndarray) -> StateUpper:
-    """The per-state upper bound at `slot_prices` (any prices ≥ 0 give a valid bound; the
-    best the time-indexed bound found give the tightest). This is the search's one use of
-    the bound's engine (`engine.weakly_coupled.timed_values`)."""
+                slot_prices: np.ndarray,
+                scales: tuple[float, ...] = PRICE_SCALES) -> StateUpper:
+    """The per-state upper bound at `slot_prices` times each of `scales` (any prices ≥ 0
+    give a valid bound, so the least of them is one too; the best prices the time-indexed
+    bound found give the tightest at the start, and states later in the run, with less left
+    to serve, are often held tighter by lower ones). This is the search's one use of the
+    bound's engine (`engine.weakly_coupled.timed_values`)."""
     h = horizon_steps
-    prices = np.asarray(slot_prices, float)
-    found = timed_values(problems.locations, h, prices)
-    tail = np.zeros(h + 2)
-    tail[:h] = np.cumsum(prices[::-1])[::-1]
+    tails, present, away = [], [], []
+    for scale in scales:
+        prices = scale * np.asarray(slot_prices, float)
+        found = timed_values(problems.locations, h, prices)
+        tail = np.zeros(h + 2)
+        tail[:h] = np.cumsum(prices[::-1])[::-1]
+        tails.append(tail)
+        present.append(found.present)
+        away.append(found.away)
     task_node = np.array([t.node for t in mission.tasks], np.int64)
     arrival = np.array([loc.arrival for loc in problems.locations], float)
     travel = least_travel(mission)[:, task_node]
     lead = np.where(np.isfinite(travel), np.maximum(travel - arrival[None, :], 0), h + 1)
-    return StateUpper(h, tail, found.present, found.away, lead.astype(np.int64), task_node)
+    return StateUpper(h, np.array(tails), np.array(present), np.array(away),
+                      lead.astype(np.int64), task_node)
 
 
 @dataclass(frozen=True, eq=False)
