@@ -42,7 +42,10 @@ from uvcheck.execution.world import WorldModel
 
 __all__ = ["RecedingSearch", "SearchResult", "StateUpper", "focused_search", "state_upper"]
 
-FIRST_BATCH = 16  # states expanded in the first round; later rounds expand a growing share
+FIRST_BATCH = 16  # states expanded in the first round at least
+# later rounds expand 1/GROWTH as many states as are expanded: small steps follow the
+# gap where it moves, at the price of more backups (docs/bounds.md, "The focused search")
+GROWTH = 16
 TOLERANCE = 1e-9  # gaps below this (relative to the start's U) count as closed
 NEGLIGIBLE = 1e-12  # a frontier state whose weighted gap is below this share of U waits
 # the factors the bound from a state scales the fitted slot prices by: 1/4 to 2, three a
@@ -330,7 +333,7 @@ def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: Worl
         if not len(open_):
             stopped = "no frontier state has a gap"
             break
-        batch = min(max(FIRST_BATCH, int(graph.expanded.sum()) // 2),
+        batch = min(max(FIRST_BATCH, int(graph.expanded.sum()) // GROWTH),
                     max_states - int(graph.expanded.sum()), len(open_))
         chosen = open_[np.argsort(-weight[open_], kind="stable")[:batch]]
         _expand(graph, world, chosen, upper, fallback)
