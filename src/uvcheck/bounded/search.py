@@ -42,9 +42,10 @@ from uvcheck.execution.world import WorldModel
 
 __all__ = ["RecedingSearch", "SearchResult", "StateUpper", "focused_search", "state_upper"]
 
-FIRST_BATCH = 16  # states expanded in the first round at least
-# later rounds expand 1/GROWTH as many states as are expanded: small steps follow the
-# gap where it moves, at the price of more backups (docs/bounds.md, "The focused search")
+FIRST_BATCH = 16  # states a round expands at least
+# a round expands 1/GROWTH as many states as are expanded, and at least one per time layer:
+# small rounds follow the gap where it moves, and a round's fixed part (passes over every
+# time layer) stays below its batch's (docs/bounds.md, "The focused search")
 GROWTH = 16
 TOLERANCE = 1e-9  # gaps below this (relative to the start's U) count as closed
 NEGLIGIBLE = 1e-12  # a frontier state whose weighted gap is below this share of U waits
@@ -333,8 +334,9 @@ def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: Worl
         if not len(open_):
             stopped = "no frontier state has a gap"
             break
-        batch = min(max(FIRST_BATCH, int(graph.expanded.sum()) // GROWTH),
-                    max_states - int(graph.expanded.sum()), len(open_))
+        expanded = int(graph.expanded.sum())
+        batch = min(max(FIRST_BATCH, expanded // GROWTH, world.arrays.horizon_steps),
+                    max_states - expanded, len(open_))
         chosen = open_[np.argsort(-weight[open_], kind="stable")[:batch]]
         _expand(graph, world, chosen, upper, fallback)
         rounds += 1
