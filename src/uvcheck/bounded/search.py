@@ -43,9 +43,9 @@ from uvcheck.execution.world import WorldModel
 __all__ = ["RecedingSearch", "SearchResult", "StateUpper", "focused_search", "state_upper"]
 
 FIRST_BATCH = 16  # states a round expands at least
-# a round expands 1/GROWTH as many states as are expanded, and at least one per time layer:
-# small rounds follow the gap where it moves, and a round's fixed part (passes over every
-# time layer) stays below its batch's (docs/bounds.md, "The focused search")
+# a round expands 1/GROWTH as many states as are expanded, and at least one per time layer
+# left from its root: small rounds follow the gap where it moves, and a round's fixed part
+# (passes over those layers) stays below its batch's (docs/bounds.md, "The focused search")
 GROWTH = 16
 TOLERANCE = 1e-9  # gaps below this (relative to the start's U) count as closed
 NEGLIGIBLE = 1e-12  # a frontier state whose weighted gap is below this share of U waits
@@ -310,6 +310,7 @@ def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: Worl
     states are expanded, those it had already included (see `focused_search`)."""
     clock = time.perf_counter()
     rounds, stopped = 0, "the start's interval is closed"
+    layers = world.arrays.horizon_steps - int(graph.rows[root, 0].min())  # left from the root
     while True:
         lower_v, upper_v, best_l, best_u = _backup(graph)
         low, high = float(start_prob @ lower_v[root]), float(start_prob @ upper_v[root])
@@ -335,7 +336,7 @@ def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: Worl
             stopped = "no frontier state has a gap"
             break
         expanded = int(graph.expanded.sum())
-        batch = min(max(FIRST_BATCH, expanded // GROWTH, world.arrays.horizon_steps),
+        batch = min(max(FIRST_BATCH, expanded // GROWTH, layers),
                     max_states - expanded, len(open_))
         chosen = open_[np.argsort(-weight[open_], kind="stable")[:batch]]
         _expand(graph, world, chosen, upper, fallback)
