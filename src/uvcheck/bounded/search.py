@@ -314,16 +314,17 @@ def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: Worl
     while True:
         lower_v, upper_v, best_l, best_u = _backup(graph)
         low, high = float(start_prob @ lower_v[root]), float(start_prob @ upper_v[root])
+        expanded = int(graph.expanded.sum())
         if progress:
             progress(f"focused search, round {rounds}: [{low:.6g}, {high:.6g}], "
-                     f"{int(graph.expanded.sum()):,} states expanded")
+                     f"{expanded:,} states expanded")
         if high - low <= TOLERANCE * max(abs(high), 1.0):
             break
         narrowest = max(low, known[0]), min(high, known[1])
         if narrowest[1] - narrowest[0] <= gap * narrowest[1]:
             stopped = f"the gap is at most {100 * gap:g} %"
             break
-        if graph.expanded.sum() >= max_states:
+        if expanded >= max_states:
             stopped = f"the state budget ({max_states:,}) is spent"
             break
         if time_limit is not None and time.perf_counter() - clock >= time_limit:
@@ -335,7 +336,6 @@ def _search(graph: _Graph, root: np.ndarray, start_prob: np.ndarray, world: Worl
         if not len(open_):
             stopped = "no frontier state has a gap"
             break
-        expanded = int(graph.expanded.sum())
         batch = min(max(FIRST_BATCH, expanded // GROWTH, layers),
                     max_states - expanded, len(open_))
         chosen = open_[np.argsort(-weight[open_], kind="stable")[:batch]]
