@@ -123,7 +123,8 @@ def test_the_product_into_a_kept_buffer_gives_scipys_bits():
     assert layers.product_into(small, x, out).tobytes() == (small @ x).tobytes()
 
 
-@pytest.mark.parametrize("variant", ["I-AD-FN", "S-ST-FN"])
+# the S-ST-FN cases take over ten seconds (pieces of 7 rows in a Python loop): slow
+@pytest.mark.parametrize("variant", ["I-AD-FN", pytest.param("S-ST-FN", marks=pytest.mark.slow)])
 def test_values_and_evaluations_by_pieces_of_configurations_give_the_same_bits(
         tmp_path, monkeypatch, variant):
     """Without a policy to keep, the prefix layers make a layer's choice values a piece of
@@ -147,7 +148,7 @@ def test_values_and_evaluations_by_pieces_of_configurations_give_the_same_bits(
         assert kept.values_at_start.tobytes() == alone.values_at_start.tobytes()
 
 
-@pytest.mark.parametrize("variant", ["I-AD-FN", "S-ST-FN"])
+@pytest.mark.parametrize("variant", ["I-AD-FN", pytest.param("S-ST-FN", marks=pytest.mark.slow)])
 def test_coded_probabilities_give_the_same_bits(tmp_path, monkeypatch, variant):
     """A reachable model swept by prefix layers keeps its outcome probabilities as codes into
     a table of the distinct ones (`engine.csr.CodedCsr`), decoded a piece of rows at a time:
