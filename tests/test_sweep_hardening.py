@@ -234,6 +234,33 @@ def test_ctrl_c_to_the_process_group_stops_with_one_line_and_keeps_the_rows(tmp_
     assert_equals_uninterrupted(out, serial)
 
 
+def test_a_callback_failing_on_dask_s_event_loop_is_not_logged_during_a_sweep(caplog):
+    """Ctrl-C before a client call has started makes Dask's cancel callback fail on its
+    event loop, which tornado logs with a traceback (seen once in the test above): the sweep
+    keeps tornado's and Dask's loggers quiet while its cluster runs, and restores them."""
+    import logging
+
+    from tornado.ioloop import IOLoop
+
+    from uvcheck.sweeps.runner import _quiet_dask
+
+    def cancel():  # as Dask's: its coroutine's future not made yet
+        raise NameError("cannot access free variable 'future'")
+
+    loop, before = IOLoop(make_current=False), logging.getLogger("tornado.application").level
+    with caplog.at_level(logging.DEBUG), _quiet_dask():
+        loop.add_callback(cancel)
+        loop.add_callback(loop.stop)
+        loop.start()
+        logging.getLogger("distributed.nanny").warning("a worker restarted")
+    loop.close()
+    assert [r.getMessage() for r in caplog.records] == []
+    assert logging.getLogger("tornado.application").level == before
+    with caplog.at_level(logging.DEBUG):  # outside a sweep they are logged as before
+        logging.getLogger("tornado.application").error("after")
+    assert [r.getMessage() for r in caplog.records] == ["after"]
+
+
 def test_an_interrupt_in_the_middle_of_a_row_stores_it_whole(tmp_path, monkeypatch):
     """Ctrl-C between two writes of one row takes effect after the row."""
     real = os.write

@@ -133,17 +133,25 @@ def _worker_memory(text: str | None, count: int) -> int:
     return limit
 
 
+# Dask's loggers, and tornado's where its event loop reports a failed callback: Ctrl-C
+# before a client call has started makes Dask's cancel callback fail on its loop (a
+# traceback logged there, nothing lost)
+QUIET_LOGGERS = ("distributed", "tornado.application")
+
+
 @contextmanager
 def _quiet_dask():
     """Dask's log lines (a worker restarted, a task cancelled as the sweep stops) are not
     for the sweep's user: each cell's outcome is in its row and its progress line."""
-    logger = logging.getLogger("distributed")
-    level = logger.level
-    logger.setLevel(logging.CRITICAL)
+    loggers = [logging.getLogger(name) for name in QUIET_LOGGERS]
+    levels = [logger.level for logger in loggers]
+    for logger in loggers:
+        logger.setLevel(logging.CRITICAL)
     try:
         yield
     finally:
-        logger.setLevel(level)
+        for logger, level in zip(loggers, levels):
+            logger.setLevel(level)
 
 
 def _has_dashboard() -> bool:
