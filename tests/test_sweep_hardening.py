@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import errno
 import json
+import logging
 import os
 import resource
 import signal
@@ -25,11 +26,12 @@ from uvcheck.cli import main
 from uvcheck.errors import FileAccessError, UsageError
 from uvcheck.sweeps import store as store_module
 from uvcheck.sweeps.cells import expand, run_cell
-from uvcheck.sweeps.runner import SweepInterrupted, run_sweep
+from uvcheck.sweeps.runner import SweepInterrupted, _quiet_dask, run_sweep
 from uvcheck.sweeps.spec import load_spec
 from uvcheck.sweeps.store import ResultStore
 
 distributed = pytest.importorskip("distributed")
+IOLoop = pytest.importorskip("tornado.ioloop").IOLoop  # Dask's event loop
 
 REPO = Path(__file__).resolve().parent.parent
 ONE_SHELF = REPO / "tests" / "data" / "one_shelf.uvm"
@@ -238,12 +240,6 @@ def test_a_callback_failing_on_dask_s_event_loop_is_not_logged_during_a_sweep(ca
     """Ctrl-C before a client call has started makes Dask's cancel callback fail on its
     event loop, which tornado logs with a traceback (seen once in the test above): the sweep
     keeps tornado's and Dask's loggers quiet while its cluster runs, and restores them."""
-    import logging
-
-    from tornado.ioloop import IOLoop
-
-    from uvcheck.sweeps.runner import _quiet_dask
-
     def cancel():  # as Dask's: its coroutine's future not made yet
         raise NameError("cannot access free variable 'future'")
 

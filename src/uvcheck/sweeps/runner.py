@@ -141,8 +141,9 @@ QUIET_LOGGERS = ("distributed", "tornado.application")
 
 @contextmanager
 def _quiet_dask():
-    """Dask's log lines (a worker restarted, a task cancelled as the sweep stops) are not
-    for the sweep's user: each cell's outcome is in its row and its progress line."""
+    """Dask's log lines (a worker restarted, a task cancelled as the sweep stops) and
+    tornado's about Dask's loop are not for the sweep's user: each cell's outcome is in its
+    row and its progress line."""
     loggers = [logging.getLogger(name) for name in QUIET_LOGGERS]
     levels = [logger.level for logger in loggers]
     for logger in loggers:
