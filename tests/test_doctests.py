@@ -22,11 +22,13 @@ import uvcheck.engine
 REPO = Path(__file__).resolve().parent.parent
 ELSEWHERE = ("uvcheck.maps", "uvcheck.cleaning")  # tests/test_maps_doctests.py
 NOT_IMPORTED = {"uvcheck.__main__"}
-MODULES = sorted(
+# a set: in an installed (not editable) package compiler/ and engine/ lie inside uvcheck/, so
+# the walk of uvcheck finds their modules too
+MODULES = sorted({
     info.name for package in (uvcheck, uvcheck.compiler, uvcheck.engine)
     for info in pkgutil.walk_packages(package.__path__, package.__name__ + ".")
     if info.name not in NOT_IMPORTED
-    and not any(info.name == pkg or info.name.startswith(pkg + ".") for pkg in ELSEWHERE))
+    and not any(info.name == pkg or info.name.startswith(pkg + ".") for pkg in ELSEWHERE)})
 
 
 def test_the_walk_finds_the_modules_with_examples():
