@@ -257,6 +257,35 @@ def test_a_callback_failing_on_dask_s_event_loop_is_not_logged_during_a_sweep(ca
     assert [r.getMessage() for r in caplog.records] == ["after"]
 
 
+class _CtrlCWhileCollected:
+    """Ctrl-C arriving while Python runs this object's finalizer, as while a Dask future is
+    collected (seen once in the process-group test above, on two test workers): the
+    KeyboardInterrupt raised there is printed as "Exception ignored" and lost."""
+
+    def __del__(self):
+        signal.raise_signal(signal.SIGINT)
+        sum(range(1000))  # the handler runs here, inside the finalizer
+
+
+def test_ctrl_c_lost_in_a_finalizer_still_stops_the_sweep(cluster, small, tmp_path, capfd):
+    """The sweep keeps the Ctrl-C (an event its run checks), stops as for any other, and
+    prints no traceback of the interrupt the finalizer swallowed."""
+    spec, serial = small
+    out, hook = tmp_path / "out", sys.unraisablehook
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)  # as by default
+    try:
+        with pytest.raises(SweepInterrupted) as stopped:
+            run_sweep(spec, out, scheduler=cluster, on_row=lambda row: _CtrlCWhileCollected())
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    assert stopped.value.total == len(serial)
+    assert 1 <= stopped.value.stored == len(stored_rows(out)) <= len(serial)
+    assert "Exception ignored" not in capfd.readouterr().err
+    assert sys.unraisablehook is hook  # restored
+    run_sweep(spec, out, scheduler=cluster)  # and the same sweep resumes to the end
+    assert_equals_uninterrupted(out, serial)
+
+
 def test_an_interrupt_in_the_middle_of_a_row_stores_it_whole(tmp_path, monkeypatch):
     """Ctrl-C between two writes of one row takes effect after the row."""
     real = os.write

@@ -8,9 +8,12 @@ from __future__ import annotations
 
 import logging
 import os
+import signal
+import sys
+import threading
 import time
 import uuid
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,6 +29,7 @@ WORKER_SHARE = 0.7  # of a worker's memory limit given to a cell, like --max-mem
 # this limit its nanny restarts it before or during its first cell, over and over.
 MIN_WORKER_MEMORY = 250 * 10**6
 WORKER_SETUP = "uvcheck.sweeps.worker"  # the preload of each local worker
+POLL_SECONDS = 0.1  # between looks for a finished task (and for a Ctrl-C kept)
 # The local cluster's workers run cells, they hold no data: nothing to spill, and a worker
 # paused for its memory (above 80% of its limit) would wait forever for memory it keeps.
 # Above 95% its nanny still restarts it, and a cell whose worker died so 3 times fails.
@@ -75,9 +79,12 @@ def run_sweep(spec: SweepSpec, out: str | Path, scheduler: str | None = None,
                 say(f"{len(cells) - len(todo)} of {len(cells)} cells finished before: "
                     "skipped")
             if todo:
-                with _quiet_dask(), _client(scheduler, workers, count, limit, say) as client:
+                with _ctrl_c_kept() as interrupted, _quiet_dask(), \
+                        _client(scheduler, workers, count, limit, say) as client:
                     _run(client, todo, store, len(cells) - len(todo), len(cells), say,
-                         on_row)
+                         on_row, interrupted)
+                if interrupted.is_set():  # (lost in a finalizer as the cluster stopped)
+                    raise KeyboardInterrupt
             finished = store.finished()
             rows = [finished[cell.id] for cell in cells]
             return SweepResult(cells, rows, len(todo), store.write_table(rows), store)
@@ -155,6 +162,37 @@ def _quiet_dask():
             logger.setLevel(level)
 
 
+@contextmanager
+def _ctrl_c_kept() -> Iterator[threading.Event]:
+    """An event set by Ctrl-C while the cluster runs, besides the KeyboardInterrupt as
+    before. Python runs the handler wherever the main thread is, and there an interrupt
+    raised inside a finalizer (a Dask future collected at that moment) is printed as
+    "Exception ignored" and lost: the run checks the event, and that traceback is not
+    printed. Nothing changes where Ctrl-C is ignored or outside the main thread."""
+    interrupted = threading.Event()
+    previous = (signal.getsignal(signal.SIGINT)
+                if threading.current_thread() is threading.main_thread() else None)
+    if not callable(previous):
+        yield interrupted
+        return
+
+    def handler(signum, frame):
+        interrupted.set()
+        previous(signum, frame)
+
+    def unraisable(info) -> None:
+        if not (info.exc_type and issubclass(info.exc_type, KeyboardInterrupt)):
+            hook(info)
+
+    hook, sys.unraisablehook = sys.unraisablehook, unraisable
+    signal.signal(signal.SIGINT, handler)
+    try:
+        yield interrupted
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        sys.unraisablehook = hook
+
+
 def _has_dashboard() -> bool:
     try:
         import bokeh  # noqa: F401  (the dashboard needs it)
@@ -171,7 +209,9 @@ def _announce(client, say) -> None:
 
 
 # ---- running ------------------------------------------------------------------------------
-def _run(client, todo, store, done, total, say, on_row) -> None:
+def _run(client, todo, store, done, total, say, on_row, interrupted) -> None:
+    """Every cell of `todo` as a task, each row stored as its task ends, until all have
+    or `interrupted` is set (KeyboardInterrupt; the tasks left are cancelled)."""
     from dask.distributed import as_completed
     workers = client.scheduler_info()["workers"].values()
     limits = [w.get("memory_limit") or 0 for w in workers]
@@ -192,11 +232,15 @@ def _run(client, todo, store, done, total, say, on_row) -> None:
         future = client.submit(run_cell, cell, cell_budget, key=f"cell-{cell.id}-{run}",
                                pure=False, resources=resources)
         futures[future] = cell
+    pending = as_completed(list(futures))
     try:
-        for future in as_completed(list(futures)):
-            cell = futures.pop(future)
-            row, rewards = _outcome(future, cell)
-            _store(store, row, rewards, clock, cell, on_row)
+        while futures:
+            for future in pending.next_batch(block=False):
+                cell = futures.pop(future)
+                row, rewards = _outcome(future, cell)
+                _store(store, row, rewards, clock, cell, on_row)
+            if interrupted.is_set() or (futures and interrupted.wait(POLL_SECONDS)):
+                raise KeyboardInterrupt
     finally:
         client.cancel(list(futures))
 
